@@ -1,0 +1,50 @@
+# pkmflex: every target sets up what it needs, so each works on a fresh clone.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-stamp
+GENTMP := $(shell mktemp -u /tmp/pkmflex-gen.XXXXXX)
+OUT    ?= out
+
+.PHONY: venv generate check-generated test test-long bench reproduce notebooks clean
+
+venv: $(STAMP)
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e '.[test,derive,plot,notebooks,bench]'
+	touch $(STAMP)
+
+## generate: re-derive Eqs. 1-50 and emit the kernels and the paper audit into generated/
+generate: venv
+	PYTHONHASHSEED=0 $(BIN)/python -m derive generated
+
+## check-generated: regenerate into a temporary folder; fail on any difference from generated/
+check-generated: venv
+	PYTHONHASHSEED=0 $(BIN)/python -m derive $(GENTMP) > /dev/null
+	diff -r -x __pycache__ generated $(GENTMP) && echo "generated/ is up to date"
+	rm -rf $(GENTMP)
+
+## test: the whole test suite (with check-generated and the notebooks)
+test: venv check-generated
+	$(BIN)/python -m pytest -q tests
+
+## test-long: the property tests with a longer hypothesis profile
+test-long: venv
+	HYPOTHESIS_PROFILE=long $(BIN)/python -m pytest -q tests
+
+## bench: the benchmark suite; writes benchmarks/RESULTS.md
+bench: venv
+	$(BIN)/python benchmarks/run.py
+
+## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
+reproduce: venv
+	$(BIN)/pkmflex reproduce --out $(OUT)
+
+## notebooks: render the notebooks to executed .ipynb files in notebooks/
+notebooks: venv
+	$(BIN)/python -m jupytext --to ipynb --execute notebooks/*.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis generated/__pycache__ $(OUT)

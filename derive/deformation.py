@@ -1,0 +1,46 @@
+"""Strut and joint deformation and the angular deformation of the platform (Eqs. 44-49).
+
+MODEL.md reads the printed factor ``l_i s_i`` as the projection ``s_i^T``. With
+a^u_i, a^l_i the accelerations of the centres of the upper and lower parts (Eqs. 46-47):
+
+    u_i   = -tau_{i+2} l_i / (E0 SA) - m3i s_i.(g - a^u_i) l_i1/(2 E0 SA)
+            + m4i s_i.(g - a^l_i) l_i2/(2 E0 SA)                                  (Eq. 45)
+    u^J_i = -(m3i s_i.(g - a^u_i) + m4i s_i.(g - a^l_i)) / k                       (Eq. 48)
+    U_i   = d l_i / d alpha at fixed A   (= J[l_i, alpha])                           (Eq. 44)
+    d_alpha = sum_i w_i U_i (u_i + u^J_i) / sum_i w_i U_i^2  over the active struts (Eq. 49)
+"""
+import sympy as sp
+
+from .kinematics import rotate90
+from .symbols import ACTIVE, GRAVITY, P, TAU
+
+
+def deformation(prog, pos, vel, acc, J):
+    """Add Eqs. 44-49 to ``prog``; return dict of u, u_joint, U (3 each) and d_alpha."""
+    EA = P["E0"] * P["SA"]
+    g = GRAVITY
+    u, uJ, U = [], [], []
+    for i in (1, 2, 3):
+        m3, m4, li1, li2 = P[f"m3{i}"], P[f"m4{i}"], P[f"l{i}1"], P[f"l{i}2"]
+        s = pos.s[i]
+        w, wd = vel.phid[i], acc.phidd[i]
+        r_u = -li1 / 2 * s
+        r_l = li2 / 2 * s
+        a_u = prog.define_vector(f"a_upper{i}", acc.aE[i] + wd * rotate90(r_u) - w ** 2 * r_u,
+                                 "Eq. 46", f"acceleration of the centre of upper part {i}")
+        a_l = prog.define_vector(f"a_lower{i}", acc.aB + wd * rotate90(r_l) - w ** 2 * r_l,
+                                 "Eq. 47", f"acceleration of the centre of lower part {i}")
+        f_u = prog.define(f"fs_upper{i}", m3 * (s.T * (g - a_u))[0], "Eq. 45",
+                          f"m3{i} s_{i}.(g - a_u) (N)")
+        f_l = prog.define(f"fs_lower{i}", m4 * (s.T * (g - a_l))[0], "Eq. 45",
+                          f"m4{i} s_{i}.(g - a_l) (N)")
+        u.append(prog.define(f"u{i}", (-TAU[i + 1] * pos.l[i] - f_u * li1 / 2 + f_l * li2 / 2) / EA,
+                             "Eq. 45", f"axial deformation of strut {i} (m)"))
+        uJ.append(prog.define(f"uJ{i}", -(f_u + f_l) / P["k"], "Eq. 48",
+                              f"deformation of joint {i} (m)"))
+        U.append(J[i + 1, 2])
+    w = ACTIVE[2:]
+    num = sp.Add(*[w[i] * U[i] * (u[i] + uJ[i]) for i in range(3)])
+    den = sp.Add(*[w[i] * U[i] ** 2 for i in range(3)])
+    d_alpha = prog.define("d_alpha", num / den, "Eq. 49", "angular deformation of the platform (rad)")
+    return {"u": u, "u_joint": uJ, "U": U, "d_alpha": d_alpha}

@@ -1,0 +1,103 @@
+"""Inertial forces and moments about the pivots and the virtual-work equation (Eqs. 32-43, 50).
+
+Every moving body is described by its pivot (the point the paper chooses), the pivot's velocity
+and acceleration, the body's angular velocity and acceleration, the vector r_PG from the pivot to
+the centre of mass, and the rotational inertia I_P about the pivot. Its inertial wrench about the
+pivot (gravity included) is
+
+    F   = -m (a_P + omegadot E r_PG - omega^2 r_PG - g)
+    M_P = -I_P omegadot - m r_PG x (a_P - g)
+
+and the virtual-work equation (Eq. 42) with the link Jacobians H = d v_P / d pdot,
+G = d omega / d pdot gives the generalized force the actuators must supply,
+
+    Q = -sum_b (H_b^T F_b + G_b^T M_b),       J_a^T tau_a = Q - Q_ext  (Eqs. 43, 50).
+"""
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .kinematics import link_jacobians, rotate90
+from .program import cross
+from .symbols import ACCEL, GRAVITY, P, RATE, WRENCH
+
+
+@dataclass
+class Body:
+    """A moving body as the virtual-work equation sees it (see module docstring)."""
+    name: str
+    mass: sp.Expr
+    inertia: sp.Expr            # about the pivot
+    v_pivot: sp.Matrix
+    a_pivot: sp.Matrix
+    omega: sp.Expr
+    omegadot: sp.Expr
+    r_pg: sp.Matrix
+    eqs_jacobian: str
+    eqs_wrench: str
+
+
+def bodies(pos, vel, acc):
+    """The ten moving bodies of MODEL.md, in a fixed order."""
+    zero2 = sp.zeros(2, 1)
+    out = []
+    for i in (1, 2):
+        vE = sp.Matrix([0, vel.qd[i]])
+        out.append(Body(f"slider{i}", P[f"m1{i}"], sp.S.Zero, vE, acc.aE[i], sp.S.Zero,
+                        sp.S.Zero, zero2, "Eqs. 16-17", "Eqs. 32-33"))
+    for i in (1, 2):
+        vD = sp.Matrix([0, vel.qd[i]])
+        out.append(Body(f"link{i}", P[f"m2{i}"], P[f"I2{i}"], vD, acc.aE[i], vel.bd[i],
+                        acc.bdd[i], -P[f"L{i}"] / 2 * pos.n[i], "Eqs. 18-19", "Eqs. 34-35"))
+    for i in (1, 2, 3):
+        vE = sp.Matrix([0, vel.qd[i]]) if i < 3 else zero2
+        out.append(Body(f"upper{i}", P[f"m3{i}"], P[f"I3{i}"], vE, acc.aE[i], vel.phid[i],
+                        acc.phidd[i], -P[f"l{i}1"] / 2 * pos.s[i], "Eqs. 20-21", "Eqs. 36-37"))
+    for i in (1, 2, 3):
+        out.append(Body(f"lower{i}", P[f"m4{i}"], P[f"I4{i}"], vel.vB, acc.aB, vel.phid[i],
+                        acc.phidd[i], P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 22-23", "Eqs. 38-39"))
+    out.append(Body("platform", P["mN"], P["IN"], sp.Matrix(RATE[:2]), acc.aA, RATE[2],
+                    ACCEL[2], pos.RrB / 2, "Eqs. 24-25", "Eqs. 40-41"))
+    return out
+
+
+def inertial_wrenches(prog, body_list):
+    """Eqs. 32-41: inertial force (N) and moment about the pivot (N m) of each body."""
+    out = {}
+    g = GRAVITY
+    for b in body_list:
+        a_rel = b.a_pivot - g
+        F = -b.mass * (a_rel + b.omegadot * rotate90(b.r_pg) - b.omega ** 2 * b.r_pg)
+        M = -b.inertia * b.omegadot - b.mass * cross(b.r_pg, a_rel)
+        Fs = sp.Matrix([e if sp.sympify(e).is_Atom else
+                        prog.define(f"F_{b.name}_{c}", e, b.eqs_wrench,
+                                    f"inertial force on {b.name} (N)")
+                        for e, c in zip(F, "xy")])
+        Ms = sp.sympify(M)
+        if not Ms.is_Atom:
+            Ms = prog.define(f"M_{b.name}", Ms, b.eqs_wrench,
+                             f"inertial moment on {b.name} about its pivot (N m)")
+        out[b.name] = (Fs, Ms)
+    return out
+
+
+def generalized_force(prog, pos, vel, acc):
+    """Eqs. 42-43: Q = -sum_b (H_b^T F_b + G_b^T M_b), on p = (x, y, alpha)."""
+    body_list = bodies(pos, vel, acc)
+    HG = link_jacobians(prog, pos, vel, body_list)
+    wrenches = inertial_wrenches(prog, body_list)
+    Q = []
+    for k, c in enumerate(("x", "y", "alpha")):
+        terms = []
+        for b in body_list:
+            H, G = HG[b.name]
+            F, M = wrenches[b.name]
+            terms.append(H[0, k] * F[0] + H[1, k] * F[1] + G[0, k] * M)
+        Q.append(prog.define(f"Q_{c}", -sp.Add(*terms), "Eq. 43",
+                             f"generalized force on {c} ({'N m' if c == 'alpha' else 'N'})"))
+    return sp.Matrix(Q), body_list, HG
+
+
+def external_wrench():
+    """Eq. 50: Q_ext = (Fx, Fy, Mz), an external wrench on the platform at A."""
+    return sp.Matrix(WRENCH)

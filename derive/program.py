@@ -1,0 +1,139 @@
+"""Straight-line programs: the derivation as an ordered list of named intermediate quantities.
+
+The paper computes in stages (unit vectors, rates, accelerations, pivot wrenches). A
+:class:`Program` records each stage quantity as a named symbol with its defining expression, the
+equation it belongs to, and, where known, its time derivative. Expressions refer only to inputs
+and to earlier names, so the program can be
+
+- differentiated in time (:meth:`Program.ddt`, chain rule through the recorded rates),
+- differentiated with respect to an input (:meth:`Program.grad`, chain rule through definitions),
+- expanded into closed form (:meth:`Program.expand`) for audits and cross-checks,
+- emitted as code with the names kept as temporaries (:mod:`derive.emit`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+
+@dataclass
+class Definition:
+    symbol: sp.Symbol
+    expr: sp.Expr
+    eq: str          # equation tag, e.g. "Eq. 12"
+    doc: str = ""
+
+
+@dataclass
+class Program:
+    """An ordered set of definitions over a fixed set of input symbols."""
+
+    inputs: tuple
+    rates: dict = field(default_factory=dict)       # symbol -> its time derivative (expr)
+    defs: list = field(default_factory=list)
+    _by_symbol: dict = field(default_factory=dict)
+
+    # -- building ---------------------------------------------------------------------------
+    def define(self, name: str, expr, eq: str, doc: str = "", rate=None) -> sp.Symbol:
+        """Record ``name = expr`` and return the new symbol."""
+        if name in {str(s) for s in self._by_symbol} or name in {str(s) for s in self.inputs}:
+            raise ValueError(f"name {name!r} defined twice")
+        sym = sp.Symbol(name, real=True)
+        expr = sp.sympify(expr)
+        unknown = expr.free_symbols - set(self._by_symbol) - set(self.inputs) - _parameter_set()
+        if unknown:
+            raise ValueError(f"{name} uses undefined symbols {sorted(map(str, unknown))}")
+        d = Definition(sym, expr, eq, doc)
+        self.defs.append(d)
+        self._by_symbol[sym] = d
+        if rate is not None:
+            self.rates[sym] = sp.sympify(rate)
+        return sym
+
+    def define_vector(self, name: str, components, eq: str, doc: str = "") -> sp.Matrix:
+        """Define the components ``name_x``, ``name_y`` (or ``name_0..``) of a vector."""
+        comps = list(components)
+        suffixes = ("x", "y") if len(comps) == 2 else tuple(str(i) for i in range(len(comps)))
+        return sp.Matrix([self.define(f"{name}_{s}", c, eq, doc) for s, c in zip(suffixes, comps)])
+
+    def set_rate(self, sym, rate) -> None:
+        self.rates[sym] = sp.sympify(rate)
+
+    def definition(self, sym) -> Definition:
+        return self._by_symbol[sym]
+
+    def __contains__(self, sym) -> bool:
+        return sym in self._by_symbol
+
+    # -- calculus ---------------------------------------------------------------------------
+    def rate_of(self, sym):
+        """Time derivative of an input or a defined symbol."""
+        if sym in self.rates:
+            return self.rates[sym]
+        if sym in _parameter_set():
+            return sp.S.Zero
+        if sym in self._by_symbol:
+            return self.ddt(self._by_symbol[sym].expr)
+        raise KeyError(f"no time derivative known for {sym}")
+
+    def ddt(self, expr):
+        """Total time derivative of ``expr`` by the chain rule over its free symbols."""
+        expr = sp.sympify(expr)
+        if isinstance(expr, sp.MatrixBase):
+            return expr.applyfunc(self.ddt)
+        syms = sorted(expr.free_symbols - _parameter_set(), key=str)
+        return sp.Add(*[sp.diff(expr, s) * self.rate_of(s) for s in syms])
+
+    def grad(self, expr, var, _memo=None):
+        """Total derivative of ``expr`` with respect to the input ``var`` through definitions."""
+        memo = {} if _memo is None else _memo
+        expr = sp.sympify(expr)
+        if isinstance(expr, sp.MatrixBase):
+            return expr.applyfunc(lambda e: self.grad(e, var, memo))
+        total = sp.diff(expr, var)
+        for s in sorted(expr.free_symbols & set(self._by_symbol), key=str):
+            if s not in memo:
+                memo[s] = self.grad(self._by_symbol[s].expr, var, memo)
+            if memo[s] != 0:
+                total += sp.diff(expr, s) * memo[s]
+        return total
+
+    # -- closed form ------------------------------------------------------------------------
+    def expand(self, expr):
+        """Substitute every definition, giving ``expr`` in inputs and parameters only."""
+        expr = sp.sympify(expr)
+        for d in reversed(self.defs):
+            if d.symbol in expr.free_symbols:
+                expr = expr.xreplace({d.symbol: d.expr})
+        return expr
+
+    def dependencies(self, outputs) -> list:
+        """Definitions needed for ``outputs``, in program order."""
+        needed = set()
+        stack = [s for e in outputs for s in sp.sympify(e).free_symbols if s in self._by_symbol]
+        while stack:
+            s = stack.pop()
+            if s in needed:
+                continue
+            needed.add(s)
+            stack.extend(t for t in self._by_symbol[s].expr.free_symbols
+                         if t in self._by_symbol and t not in needed)
+        return [d for d in self.defs if d.symbol in needed]
+
+
+def _parameter_set():
+    from .symbols import PARAMETERS
+    return _PSET if _PSET else _PSET.update(PARAMETERS) or _PSET
+
+
+_PSET: set = set()
+
+
+def cross(a, b):
+    """z component of the planar cross product a x b."""
+    return a[0] * b[1] - a[1] * b[0]
+
+
+#: E = [[0, -1], [1, 0]]: rotation by +90 degrees (Eq. 9).
+E90 = sp.Matrix([[0, -1], [1, 0]])

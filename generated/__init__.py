@@ -1,0 +1,1 @@
+"""Kernels emitted by ``derive/emit.py``: do not edit; run ``make generate``."""

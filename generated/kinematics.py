@@ -1,0 +1,187 @@
+"""Position and velocity analysis: inverse kinematics and Jacobian.
+
+Emitted by ``derive/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 1-15.
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g')
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def inverse_kinematics(p, theta, q, beta_sc, phi_sc):
+    """Joint coordinates q = (q1, q2, l1, l2, l3) (m) and the sines and cosines of the link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``
+    q : (5, N) float64, written: joint coordinates (m)
+    beta_sc : (4, N) float64, written: sin, cos of beta_1, beta_2
+    phi_sc : (6, N) float64, written: sin, cos of phi_1..phi_3
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    h = theta[3]
+    H = theta[4]
+    d = theta[5]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        # Eq. 1
+        ca = math.cos(alpha)
+        sa = math.sin(alpha)
+        t0 = -x
+        B_x = -l0*sa - t0
+        B_y = ca*l0 + y
+        # Eq. 2
+        t1 = (0.5)*d
+        sb1 = (t1 + x)/L1
+        cb1 = math.sqrt(1.0 - (sb1*sb1))
+        # Eq. 4
+        q1 = L1*cb1 + y
+        # Eq. 2
+        sb2 = (-t0 - t1)/L2
+        cb2 = math.sqrt(1.0 - (sb2*sb2))
+        # Eq. 5
+        q2 = L2*cb2 + y
+        # Eq. 3
+        BE1_x = -B_x - t1
+        t2 = -B_y + h
+        BE1_y = q1 + t2
+        # Eq. 6
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))
+        # Eq. 3
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3
+        cphi1 = BE1_y*t3
+        BE2_x = -B_x + t1
+        BE2_y = q2 + t2
+        # Eq. 7
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))
+        # Eq. 3
+        t4 = 1.0/l2
+        sphi2 = -BE2_x*t4
+        cphi2 = BE2_y*t4
+        BE3_x = -B_x
+        BE3_y = -B_y + H
+        # Eq. 8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))
+        # Eq. 3
+        t5 = 1.0/l3
+        sphi3 = -BE3_x*t5
+        cphi3 = BE3_y*t5
+        # outputs
+        q[0, i] = q1
+        q[1, i] = q2
+        q[2, i] = l1
+        q[3, i] = l2
+        q[4, i] = l3
+        beta_sc[0, i] = sb1
+        beta_sc[1, i] = cb1
+        beta_sc[2, i] = sb2
+        beta_sc[3, i] = cb2
+        phi_sc[0, i] = sphi1
+        phi_sc[1, i] = cphi1
+        phi_sc[2, i] = sphi2
+        phi_sc[3, i] = cphi2
+        phi_sc[4, i] = sphi3
+        phi_sc[5, i] = cphi3
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def jacobian(p, theta, J):
+    """Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``
+    J : (15, N) float64, written: J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    h = theta[3]
+    H = theta[4]
+    d = theta[5]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        # Eq. 1
+        ca = math.cos(alpha)
+        sa = math.sin(alpha)
+        t0 = -x
+        B_x = -l0*sa - t0
+        B_y = ca*l0 + y
+        # Eq. 2
+        t1 = (0.5)*d
+        sb1 = (t1 + x)/L1
+        cb1 = math.sqrt(1.0 - (sb1*sb1))
+        # Eq. 4
+        q1 = L1*cb1 + y
+        # Eq. 2
+        sb2 = (-t0 - t1)/L2
+        cb2 = math.sqrt(1.0 - (sb2*sb2))
+        # Eq. 5
+        q2 = L2*cb2 + y
+        # Eq. 3
+        BE1_x = -B_x - t1
+        t2 = -B_y + h
+        BE1_y = q1 + t2
+        # Eq. 6
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))
+        # Eq. 3
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3
+        cphi1 = BE1_y*t3
+        BE2_x = -B_x + t1
+        BE2_y = q2 + t2
+        # Eq. 7
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))
+        # Eq. 3
+        t4 = 1.0/l2
+        sphi2 = -BE2_x*t4
+        cphi2 = BE2_y*t4
+        BE3_x = -B_x
+        BE3_y = -B_y + H
+        # Eq. 8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))
+        # Eq. 3
+        t5 = 1.0/l3
+        sphi3 = -BE3_x*t5
+        cphi3 = BE3_y*t5
+        # Eq. 15
+        t6 = sb1/cb1
+        J_q1_x = -t6
+        t7 = sb2/cb2
+        J_q2_x = -t7
+        J_l1_x = -cphi1*t6 + sphi1
+        J_l1_a = l0*(-ca*sphi1 + cphi1*sa)
+        J_l2_x = -cphi2*t7 + sphi2
+        J_l2_a = l0*(-ca*sphi2 + cphi2*sa)
+        J_l3_y = -cphi3
+        J_l3_a = l0*(-ca*sphi3 + cphi3*sa)
+        # outputs
+        J[0, i] = J_q1_x
+        J[1, i] = 1.0
+        J[2, i] = 0.0
+        J[3, i] = J_q2_x
+        J[4, i] = 1.0
+        J[5, i] = 0.0
+        J[6, i] = J_l1_x
+        J[7, i] = 0.0
+        J[8, i] = J_l1_a
+        J[9, i] = J_l2_x
+        J[10, i] = 0.0
+        J[11, i] = J_l2_a
+        J[12, i] = sphi3
+        J[13, i] = J_l3_y
+        J[14, i] = J_l3_a
