@@ -165,7 +165,7 @@ def _emit_body(defs, outputs, indent):
             red = reduced[k]
             k += 1
             emit_deps(red)
-            out_lines.append(f"{pad}{arr}[{row}, i] = {code(red)}")
+            out_lines.append(f"{pad}out_{arr}[{row}, i] = {code(red)}")
     if out_lines:
         lines.append(f"{pad}# outputs")
     return lines + out_lines
@@ -185,7 +185,7 @@ def render_kernel(k: Kernel) -> str:
     for _, outs, _ in k.outputs:
         for o in outs:
             used |= sp.sympify(o).free_symbols
-    args = list(k.inputs) + ["theta"] + (["w"] if k.uses_active else []) + [a for a, _, _ in k.outputs]
+    args = list(k.inputs) + ["theta"] + (["w"] if k.uses_active else []) + [f"out_{a}" for a, _, _ in k.outputs]
     first = k.inputs[0]
     lines = [
         "",
@@ -204,7 +204,7 @@ def render_kernel(k: Kernel) -> str:
     if k.uses_active:
         lines.append("    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order")
     for a, outs, doc in k.outputs:
-        lines.append(f"    {a} : ({len(outs)}, N) float64, written: {doc}")
+        lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {doc}")
     lines.append('    """')
     for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
         if s in used:

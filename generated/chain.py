@@ -13,7 +13,7 @@ PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22'
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def full_chain(p, pd, pdd, fext, theta, w, tau, d_alpha, cond):
+def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
     """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the estimate sqrt(condF(J_a^T J_a)) >= cond2(J_a) of the active Jacobian's condition.
 
     Parameters
@@ -24,9 +24,9 @@ def full_chain(p, pd, pdd, fext, theta, w, tau, d_alpha, cond):
     fext : (3, N) float64, rows (Fx, Fy, Mz)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
-    tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
-    d_alpha : (1, N) float64, written: d_alpha (rad)
-    cond : (1, N) float64, written: condition estimate of J_a
+    out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_cond : (1, N) float64, written: condition estimate of J_a
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -366,10 +366,10 @@ def full_chain(p, pd, pdd, fext, theta, w, tau, d_alpha, cond):
         # Eq. 49
         d_alpha = (t88*(u1 + uJ1) + t89*(u2 + uJ2) + t90*(u3 + uJ3))/t91
         # outputs
-        tau[0, i] = tau1
-        tau[1, i] = tau2
-        tau[2, i] = tau3
-        tau[3, i] = tau4
-        tau[4, i] = tau5
-        d_alpha[0, i] = d_alpha
-        cond[0, i] = cond_Ja
+        out_tau[0, i] = tau1
+        out_tau[1, i] = tau2
+        out_tau[2, i] = tau3
+        out_tau[3, i] = tau4
+        out_tau[4, i] = tau5
+        out_d_alpha[0, i] = d_alpha
+        out_cond[0, i] = cond_Ja

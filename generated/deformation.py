@@ -13,7 +13,7 @@ PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22'
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def deformation(p, pd, pdd, tau, theta, w, u, u_joint, U, d_alpha):
+def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alpha):
     """Strut deformations u_i (m, Eq. 45), joint deformations u^J_i (m, Eq. 48), compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.
 
     Parameters
@@ -24,10 +24,10 @@ def deformation(p, pd, pdd, tau, theta, w, u, u_joint, U, d_alpha):
     tau : (5, N) float64, rows (tau1, tau2, tau3, tau4, tau5)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
-    u : (3, N) float64, written: u1..u3 (m)
-    u_joint : (3, N) float64, written: uJ1..uJ3 (m)
-    U : (3, N) float64, written: U1..U3 (m/rad)
-    d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_u : (3, N) float64, written: u1..u3 (m)
+    out_u_joint : (3, N) float64, written: uJ1..uJ3 (m)
+    out_U : (3, N) float64, written: U1..U3 (m/rad)
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -232,13 +232,13 @@ def deformation(p, pd, pdd, tau, theta, w, u, u_joint, U, d_alpha):
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5)
         # outputs
-        u[0, i] = u1
-        u[1, i] = u2
-        u[2, i] = u3
-        u_joint[0, i] = uJ1
-        u_joint[1, i] = uJ2
-        u_joint[2, i] = uJ3
-        U[0, i] = J_l1_a
-        U[1, i] = J_l2_a
-        U[2, i] = J_l3_a
-        d_alpha[0, i] = d_alpha
+        out_u[0, i] = u1
+        out_u[1, i] = u2
+        out_u[2, i] = u3
+        out_u_joint[0, i] = uJ1
+        out_u_joint[1, i] = uJ2
+        out_u_joint[2, i] = uJ3
+        out_U[0, i] = J_l1_a
+        out_U[1, i] = J_l2_a
+        out_U[2, i] = J_l3_a
+        out_d_alpha[0, i] = d_alpha

@@ -13,7 +13,7 @@ PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22'
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def generalized_forces(p, pd, pdd, theta, Q):
+def generalized_forces(p, pd, pdd, theta, out_Q):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).
 
     Parameters
@@ -22,7 +22,7 @@ def generalized_forces(p, pd, pdd, theta, Q):
     pd : (3, N) float64, rows (xd, yd, alphad)
     pdd : (3, N) float64, rows (xdd, ydd, alphadd)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
-    Q : (3, N) float64, written: Q = (Qx, Qy, Qalpha)
+    out_Q : (3, N) float64, written: Q = (Qx, Qy, Qalpha)
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -246,20 +246,20 @@ def generalized_forces(p, pd, pdd, theta, Q):
         t70 = l0*t11*(ca*cphi3 + sa*sphi3)
         Q_alpha = F_lower1_x*t2 + F_lower1_y*t1 + F_lower2_x*t2 + F_lower2_y*t1 + F_lower3_x*t2 + F_lower3_y*t1 + M_lower1*t68 + M_lower2*t69 + M_lower3*t70 - M_platform + M_upper1*t68 + M_upper2*t69 + M_upper3*t70
         # outputs
-        Q[0, i] = Q_x
-        Q[1, i] = Q_y
-        Q[2, i] = Q_alpha
+        out_Q[0, i] = Q_x
+        out_Q[1, i] = Q_y
+        out_Q[2, i] = Q_alpha
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def mass_matrix(p, theta, M):
+def mass_matrix(p, theta, out_M):
     """Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part of Q (Eqs. 1-43 with pdot = 0, g = 0).
 
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
-    M : (9, N) float64, written: M row-major
+    out_M : (9, N) float64, written: M row-major
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -490,19 +490,19 @@ def mass_matrix(p, theta, M):
         Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_platform_y_m2 - F_upper1_y_m2 - F_upper2_y_m2 - M_lower3_m2*t43 - M_upper3_m2*t43
         Q_alpha_m2 = F_lower1_x_m2*t2 + F_lower1_y_m2*t1 + F_lower2_x_m2*t2 + F_lower2_y_m2*t1 + F_lower3_x_m2*t2 + F_lower3_y_m2*t1 + M_lower1_m2*t44 + M_lower2_m2*t45 + M_lower3_m2*t46 - M_platform_m2 + M_upper1_m2*t44 + M_upper2_m2*t45 + M_upper3_m2*t46
         # outputs
-        M[0, i] = Q_x_m0
-        M[1, i] = Q_x_m1
-        M[2, i] = Q_x_m2
-        M[3, i] = Q_y_m0
-        M[4, i] = Q_y_m1
-        M[5, i] = Q_y_m2
-        M[6, i] = Q_alpha_m0
-        M[7, i] = Q_alpha_m1
-        M[8, i] = Q_alpha_m2
+        out_M[0, i] = Q_x_m0
+        out_M[1, i] = Q_x_m1
+        out_M[2, i] = Q_x_m2
+        out_M[3, i] = Q_y_m0
+        out_M[4, i] = Q_y_m1
+        out_M[5, i] = Q_y_m2
+        out_M[6, i] = Q_alpha_m0
+        out_M[7, i] = Q_alpha_m1
+        out_M[8, i] = Q_alpha_m2
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def bias_forces(p, pd, theta, C):
+def bias_forces(p, pd, theta, out_C):
     """Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 (Eqs. 1-43).
 
     Parameters
@@ -510,7 +510,7 @@ def bias_forces(p, pd, theta, C):
     p : (3, N) float64, rows (x, y, alpha)
     pd : (3, N) float64, rows (xd, yd, alphad)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
-    C : (3, N) float64, written: C
+    out_C : (3, N) float64, written: C
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -720,20 +720,20 @@ def bias_forces(p, pd, theta, C):
         t64 = l0*t11*(ca*cphi3 + sa*sphi3)
         Q_alpha_c = F_lower1_x_c*t2 + F_lower1_y_c*t1 + F_lower2_x_c*t2 + F_lower2_y_c*t1 + F_lower3_x_c*t2 + F_lower3_y_c*t1 + M_lower1_c*t62 + M_lower2_c*t63 + M_lower3_c*t64 + M_upper1_c*t62 + M_upper2_c*t63 + M_upper3_c*t64
         # outputs
-        C[0, i] = Q_x_c
-        C[1, i] = Q_y_c
-        C[2, i] = Q_alpha_c
+        out_C[0, i] = Q_x_c
+        out_C[1, i] = Q_y_c
+        out_C[2, i] = Q_alpha_c
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def gravity_forces(p, theta, G):
+def gravity_forces(p, theta, out_G):
     """Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).
 
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
-    G : (3, N) float64, written: G
+    out_G : (3, N) float64, written: G
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -858,6 +858,6 @@ def gravity_forces(p, theta, G):
         t28 = l0*t8*(ca*cphi3 + sa*sphi3)
         Q_alpha_g = F_lower1_y_g*t1 + F_lower2_y_g*t1 + F_lower3_y_g*t1 + M_lower1_g*t26 + M_lower2_g*t27 + M_lower3_g*t28 - M_platform_g + M_upper1_g*t26 + M_upper2_g*t27 + M_upper3_g*t28
         # outputs
-        G[0, i] = Q_x_g
-        G[1, i] = Q_y_g
-        G[2, i] = Q_alpha_g
+        out_G[0, i] = Q_x_g
+        out_G[1, i] = Q_y_g
+        out_G[2, i] = Q_alpha_g

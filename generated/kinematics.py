@@ -13,16 +13,16 @@ PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22'
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def inverse_kinematics(p, theta, q, beta_sc, phi_sc):
+def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
     """Joint coordinates q = (q1, q2, l1, l2, l3) (m) and the sines and cosines of the link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).
 
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
-    q : (5, N) float64, written: joint coordinates (m)
-    beta_sc : (4, N) float64, written: sin, cos of beta_1, beta_2
-    phi_sc : (6, N) float64, written: sin, cos of phi_1..phi_3
+    out_q : (5, N) float64, written: joint coordinates (m)
+    out_beta_sc : (4, N) float64, written: sin, cos of beta_1, beta_2
+    out_phi_sc : (6, N) float64, written: sin, cos of phi_1..phi_3
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -78,32 +78,32 @@ def inverse_kinematics(p, theta, q, beta_sc, phi_sc):
         sphi3 = -BE3_x*t5
         cphi3 = BE3_y*t5
         # outputs
-        q[0, i] = q1
-        q[1, i] = q2
-        q[2, i] = l1
-        q[3, i] = l2
-        q[4, i] = l3
-        beta_sc[0, i] = sb1
-        beta_sc[1, i] = cb1
-        beta_sc[2, i] = sb2
-        beta_sc[3, i] = cb2
-        phi_sc[0, i] = sphi1
-        phi_sc[1, i] = cphi1
-        phi_sc[2, i] = sphi2
-        phi_sc[3, i] = cphi2
-        phi_sc[4, i] = sphi3
-        phi_sc[5, i] = cphi3
+        out_q[0, i] = q1
+        out_q[1, i] = q2
+        out_q[2, i] = l1
+        out_q[3, i] = l2
+        out_q[4, i] = l3
+        out_beta_sc[0, i] = sb1
+        out_beta_sc[1, i] = cb1
+        out_beta_sc[2, i] = sb2
+        out_beta_sc[3, i] = cb2
+        out_phi_sc[0, i] = sphi1
+        out_phi_sc[1, i] = cphi1
+        out_phi_sc[2, i] = sphi2
+        out_phi_sc[3, i] = cphi2
+        out_phi_sc[4, i] = sphi3
+        out_phi_sc[5, i] = cphi3
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def jacobian(p, theta, J):
+def jacobian(p, theta, out_J):
     """Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).
 
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
     theta : (36,) float64, parameters in the order of ``PARAMETERS``
-    J : (15, N) float64, written: J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha
+    out_J : (15, N) float64, written: J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -170,18 +170,18 @@ def jacobian(p, theta, J):
         J_l3_y = -cphi3
         J_l3_a = l0*(-ca*sphi3 + cphi3*sa)
         # outputs
-        J[0, i] = J_q1_x
-        J[1, i] = 1.0
-        J[2, i] = 0.0
-        J[3, i] = J_q2_x
-        J[4, i] = 1.0
-        J[5, i] = 0.0
-        J[6, i] = J_l1_x
-        J[7, i] = 0.0
-        J[8, i] = J_l1_a
-        J[9, i] = J_l2_x
-        J[10, i] = 0.0
-        J[11, i] = J_l2_a
-        J[12, i] = sphi3
-        J[13, i] = J_l3_y
-        J[14, i] = J_l3_a
+        out_J[0, i] = J_q1_x
+        out_J[1, i] = 1.0
+        out_J[2, i] = 0.0
+        out_J[3, i] = J_q2_x
+        out_J[4, i] = 1.0
+        out_J[5, i] = 0.0
+        out_J[6, i] = J_l1_x
+        out_J[7, i] = 0.0
+        out_J[8, i] = J_l1_a
+        out_J[9, i] = J_l2_x
+        out_J[10, i] = 0.0
+        out_J[11, i] = J_l2_a
+        out_J[12, i] = sphi3
+        out_J[13, i] = J_l3_y
+        out_J[14, i] = J_l3_a

@@ -1,0 +1,22 @@
+"""pkmflex: kinematics, inverse dynamics and flexible deformation of a planar 3-DOF parallel
+manipulator with one or two additional (redundant) branches, from symbolically derived,
+compiled kernels.
+
+>>> import pkmflex as pf
+>>> robot = pf.Manipulator.paper_case("one")
+>>> tau = robot.actuator_forces([0.0, 0.4, 0.0], [0.5, 0.0, 0.1], [1.0, 0.0, 0.0])
+"""
+from .manipulator import PAPER_CASES, Deformation, InverseKinematics, Manipulator
+from .parameters import PARAMETER_NAMES, Parameters
+from .validation import InvalidSampleError
+
+
+def set_num_threads(n: int) -> None:
+    """Number of threads the kernels use (Numba's thread pool)."""
+    import numba
+    numba.set_num_threads(int(n))
+
+
+__all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "InverseKinematics",
+           "Deformation", "InvalidSampleError", "set_num_threads"]
+__version__ = "0.1.0"
