@@ -1,0 +1,133 @@
+"""The public API: shapes, the paper's cases, parameter validation, errors."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import pkmflex as pf
+from conftest import random_states
+
+
+def test_import_does_not_pull_in_sympy():
+    code = ("import sys, pkmflex as pf; r = pf.Manipulator.paper_case('two');"
+            "r.actuator_forces([0, 0.4, 0], [0, 0, 0], [0, 0, 0]);"
+            "r.deformation([0, 0.4, 0], [0, 0, 0], [0, 0, 0]);"
+            "print('sympy' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_shapes_single_and_batch():
+    robot = pf.Manipulator.paper_case("one")
+    p, pd, pdd = random_states(7, seed=30)
+    assert robot.jacobian(p).shape == (7, 5, 3)
+    assert robot.jacobian(p[0]).shape == (5, 3)
+    ik = robot.inverse_kinematics(p)
+    assert ik.q.shape == (7, 5) and ik.beta.shape == (7, 2) and ik.phi.shape == (7, 3)
+    assert robot.generalized_forces(p, pd, pdd).shape == (7, 3)
+    assert robot.generalized_forces(p[0], pd[0], pdd[0]).shape == (3,)
+    assert robot.mass_matrix(p).shape == (7, 3, 3)
+    assert robot.bias_forces(p, pd).shape == (7, 3)
+    assert robot.gravity_forces(p[0]).shape == (3,)
+    assert robot.actuator_forces(p, pd, pdd).shape == (7, 5)
+    assert robot.actuator_forces(p[0], pd[0], pdd[0], f_ext=[1.0, 0, 0]).shape == (5,)
+    d = robot.deformation(p, pd, pdd)
+    assert d.d_alpha.shape == (7,) and d.u.shape == (7, 3) and d.u_joint.shape == (7, 3)
+    # a single sample equals the same sample in a batch
+    np.testing.assert_array_equal(robot.actuator_forces(p[3], pd[3], pdd[3]),
+                                  robot.actuator_forces(p, pd, pdd)[3])
+
+
+def test_paper_cases():
+    assert pf.Manipulator.paper_case("none").actuators == ("q1", "q2", "l2")
+    assert pf.Manipulator.paper_case("one").actuators == ("q1", "q2", "l1", "l2")
+    assert pf.Manipulator.paper_case("two").actuators == ("q1", "q2", "l1", "l2", "l3")
+    with pytest.raises(ValueError, match="unknown case"):
+        pf.Manipulator.paper_case("three")
+    with pytest.raises(ValueError, match="unknown actuator"):
+        pf.Manipulator(pf.Parameters.paper(), actuators=("q1", "q2", "l4"))
+
+
+def test_absent_strut_changes_only_its_own_inertia():
+    """Adding strut 3 adds exactly its two parts' gravity load to G."""
+    p, _, _ = random_states(20, seed=31)
+    par = pf.Parameters.paper()
+    g_one = pf.Manipulator.paper_case("one").gravity_forces(p)
+    g_two = pf.Manipulator.paper_case("two").gravity_forces(p)
+    # strut 3 hangs from E3 = (0, H) to B: its weight acts through B and E3 only
+    phi3 = pf.Manipulator.paper_case("two").inverse_kinematics(p).phi[:, 2]
+    s = np.column_stack([-np.sin(phi3), np.cos(phi3)])
+    l3 = pf.Manipulator.paper_case("two").inverse_kinematics(p).q[:, 4]
+    # potential of strut 3: m33 g (H - l31/2 cos) + m43 g (yB + l32/2 cos); only differences in p matter
+    h = 1e-6
+
+    def V3(pp):
+        ik = pf.Manipulator.paper_case("two").inverse_kinematics(pp)
+        c = np.cos(ik.phi[:, 2])
+        yB = pp[:, 1] + par.l0 * np.cos(pp[:, 2])
+        return par.g * (par.m33 * (par.H - par.l31 / 2 * c) + par.m43 * (yB + par.l32 / 2 * c))
+
+    grad = np.column_stack([(V3(p + h * e) - V3(p - h * e)) / (2 * h) for e in np.eye(3)])
+    np.testing.assert_allclose(g_two - g_one, grad, atol=1e-5)
+    assert s.shape == (20, 2) and np.all(l3 > 0)
+
+
+def test_parameters_validation_names_the_field():
+    par = pf.Parameters.paper()
+    assert par.replace(mN=200.0).mN == 200.0
+    assert par.mN == 150.0                      # frozen: the original is unchanged
+    for field, value in [("mN", -1.0), ("L1", 0.0), ("I21", float("nan")), ("k", float("inf"))]:
+        with pytest.raises(ValueError, match=field):
+            par.replace(**{field: value})
+    with pytest.raises(TypeError, match="unknown"):
+        par.replace(mass=1.0)
+    with pytest.raises(dataclass_error()):
+        par.mN = 3.0
+
+
+def dataclass_error():
+    import dataclasses
+    return dataclasses.FrozenInstanceError
+
+
+def test_unreachable_pose_names_the_sample():
+    robot = pf.Manipulator.paper_case("two")
+    p, pd, pdd = random_states(10, seed=32)
+    p[6, 0] = 2.0                               # |x - c_1| > L_1
+    with pytest.raises(ValueError, match=r"sample 6.*unreachable"):
+        robot.actuator_forces(p, pd, pdd)
+    with pytest.raises(ValueError, match="sample 6"):
+        robot.jacobian(p)
+
+
+def test_non_finite_and_wrong_shape():
+    robot = pf.Manipulator.paper_case("two")
+    p, pd, pdd = random_states(5, seed=33)
+    pd[3, 1] = np.nan
+    with pytest.raises(ValueError, match=r"pdot is not finite at sample 3"):
+        robot.generalized_forces(p, pd, pdd)
+    with pytest.raises(ValueError, match=r"shape"):
+        robot.jacobian(np.zeros((4, 2)))
+    with pytest.raises(ValueError, match=r"samples"):
+        robot.generalized_forces(p, pd[:3], pdd)
+
+
+def test_singular_active_jacobian_is_refused():
+    """For the non-redundant machine, J_a is singular when strut 2 is parallel to the platform."""
+    robot = pf.Manipulator.paper_case("none")
+    x, y = 0.1, 0.4
+
+    def f(a):   # sin(phi_2 - alpha): J[l2, alpha] = -l0 sin(phi_2 - alpha)
+        return np.sin(robot.inverse_kinematics([x, y, a]).phi[1] - a)
+
+    lo, hi = -1.2, 0.0
+    assert f(lo) * f(hi) < 0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
+    p = np.array([[0.0, 0.4, 0.0], [x, y, 0.5 * (lo + hi)]])
+    with pytest.raises(ValueError, match=r"sample 1.*singular"):
+        robot.actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
+    # the redundant machine is not singular there
+    pf.Manipulator.paper_case("two").actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
