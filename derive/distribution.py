@@ -6,7 +6,9 @@ With activity weights w_j in {0, 1} (joint order), the active rows J_a of J give
 
 which is tau_a = J_a (J_a^T J_a)^-1 (Q - Q_ext) and tau_j = 0 for an inactive actuator. The
 3x3 solve is written out with the adjugate, so the emitted loop has no branch. The Frobenius
-condition number of N bounds the 2-norm condition of J_a: cond2(J_a) <= sqrt(condF(N)).
+condition number of N bounds the 2-norm condition of J_a from above,
+cond2(J_a)^2 = cond2(N) <= condF(N) <= 3 cond2(N), so a sample with condF(N) <= cond_max^2 is
+certainly regular and only the others need an exact check.
 """
 import sympy as sp
 
@@ -14,7 +16,7 @@ from .symbols import ACTIVE
 
 
 def minimum_norm_forces(prog, J, Qe):
-    """Add the distribution; return (tau (5,), condition estimate of J_a)."""
+    """Add the distribution; return (tau (5,), Frobenius condition number of J_a^T J_a)."""
     w = ACTIVE
     N = sp.zeros(3, 3)
     names = {}
@@ -36,7 +38,10 @@ def minimum_norm_forces(prog, J, Qe):
                        "lambda = (J_a^T J_a)^-1 (Q - Q_ext)") for r in range(3)]
     tau = [prog.define(f"tau{j + 1}", w[j] * sum(J[j, c] * lam[c] for c in range(3)),
                        "min-norm", "actuator force (N)") for j in range(5)]
-    fro = lambda M: sum(M[r, c] ** 2 for r in range(3) for c in range(3))
-    cond = prog.define("cond_Ja", sp.sqrt(sp.sqrt(fro(N) * fro(sp.Matrix(3, 3, lambda r, c: Ninv[r, c])))),
-                       "min-norm", "sqrt(condF(J_a^T J_a)) >= cond2(J_a)")
+    def fro2(M):
+        return sum(M[r, c] ** 2 for r in range(3) for c in range(3))
+
+    ninv = sp.Matrix(3, 3, lambda r, c: Ninv[r, c])
+    cond = prog.define("cond_N", sp.sqrt(fro2(N) * fro2(ninv)), "min-norm",
+                       "condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2")
     return tau, cond

@@ -38,6 +38,41 @@ from numba import njit, prange
 PARAMETERS = {params!r}
 '''
 
+# sin and cos as branch-free polynomials the compiler can vectorize across samples (math.sin
+# and math.cos are scalar library calls, which keep the loop scalar): Cody-Waite reduction by
+# pi/2 in three parts (exact quadrant for |x| < 2**20 pi/2), Cephes minimax polynomials on
+# [-pi/4, pi/4]; within 2.3e-16 of the C library (tests/test_kernels.py).
+SINCOS = '''
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+'''
+
 INPUT_ARRAYS = {
     "p": POSE, "pd": RATE, "pdd": ACCEL, "fext": WRENCH, "tau": TAU,
 }
@@ -57,11 +92,23 @@ class KernelPrinter(PythonCodePrinter):
             if abs(n) > 1:
                 prod = f"({prod})"
             return prod if n > 0 else f"1.0/{prod}"
-        if e == sp.S.Half:
-            return f"math.sqrt({self._print(b)})"
-        if e == -sp.S.Half:
-            return f"1.0/math.sqrt({self._print(b)})"
+        if e.is_Rational and e.q in (2, 4):
+            # x**(n/2) and x**(n/4) through sqrt: no pow call in the loop
+            root = f"math.sqrt({self._print(b)})"
+            if e.q == 4:
+                root = f"math.sqrt({root})"
+            n = abs(int(e.p))
+            prod = "*".join([root] * n)
+            if n > 1:
+                prod = f"({prod})"
+            return prod if e > 0 else f"1.0/{prod}"
         return super()._print_Pow(expr, rational)
+
+    def _print_sin(self, expr):
+        return f"_sin({self._print(expr.args[0])})"
+
+    def _print_cos(self, expr):
+        return f"_cos({self._print(expr.args[0])})"
 
     def _print_Rational(self, expr):
         return repr(float(expr))
@@ -223,7 +270,7 @@ def render_kernel(k: Kernel) -> str:
 
 
 def render_module(title, eqs, kernels) -> str:
-    text = HEADER.format(title=title, eqs=eqs, params=PARAMETER_NAMES)
+    text = HEADER.format(title=title, eqs=eqs, params=PARAMETER_NAMES) + SINCOS
     for k in kernels:
         text += render_kernel(k)
     return text
@@ -306,12 +353,12 @@ def kernels():
                         "Implements Eqs. 1-49 and the minimum-norm force distribution.", [
         Kernel("full_chain",
                "Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces "
-               "tau (N) and angular deformation d_alpha (rad) in one pass, plus the estimate "
-               "sqrt(condF(J_a^T J_a)) >= cond2(J_a) of the active Jacobian's condition.",
+               "tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius "
+               "condition number of J_a^T J_a (>= cond2(J_a)^2).",
                ("p", "pd", "pdd", "fext"),
                [("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
                 ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
-                ("cond", [c.cond], "condition estimate of J_a")],
+                ("cond", [c.cond], "condF(J_a^T J_a)")],
                plain(c.prog, chain_out)[0], uses_active=True),
     ])
     return mods

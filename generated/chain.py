@@ -12,9 +12,38 @@ from numba import njit, prange
 PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g')
 
 
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
 @njit(parallel=True, cache=True, error_model="numpy")
 def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
-    """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the estimate sqrt(condF(J_a^T J_a)) >= cond2(J_a) of the active Jacobian's condition.
+    """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius condition number of J_a^T J_a (>= cond2(J_a)^2).
 
     Parameters
     ----------
@@ -26,7 +55,7 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
     out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
     out_d_alpha : (1, N) float64, written: d_alpha (rad)
-    out_cond : (1, N) float64, written: condition estimate of J_a
+    out_cond : (1, N) float64, written: condF(J_a^T J_a)
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -83,8 +112,8 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
         Fy = fext[1, i]
         Mz = fext[2, i]
         # Eq. 1
-        ca = math.cos(alpha)
-        sa = math.sin(alpha)
+        ca = _cos(alpha)
+        sa = _sin(alpha)
         t0 = -x
         t1 = l0*sa
         B_x = -t0 - t1
@@ -322,7 +351,7 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0)
         tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0)
         tau5 = w5*(J_l3_a*lam2 + J_l3_y*lam1 + lam0*sphi3)
-        cond_Ja = ((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t92 + 2.0*t96 + 2.0*t97)**(0.25)*((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))**(0.25)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t92 + 2.0*t96 + 2.0*t97)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))
         # Eq. 46
         a_upper1_x = cphi1*phidd1*t48 - t49*t53
         a_upper1_y = qdd1 + t52
@@ -372,4 +401,4 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
         out_tau[3, i] = tau4
         out_tau[4, i] = tau5
         out_d_alpha[0, i] = d_alpha
-        out_cond[0, i] = cond_Ja
+        out_cond[0, i] = cond_N

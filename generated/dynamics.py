@@ -12,6 +12,35 @@ from numba import njit, prange
 PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g')
 
 
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
 @njit(parallel=True, cache=True, error_model="numpy")
 def generalized_forces(p, pd, pdd, theta, out_Q):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).
@@ -68,8 +97,8 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         ydd = pdd[1, i]
         alphadd = pdd[2, i]
         # Eq. 1
-        ca = math.cos(alpha)
-        sa = math.sin(alpha)
+        ca = _cos(alpha)
+        sa = _sin(alpha)
         t0 = -x
         t1 = l0*sa
         B_x = -t0 - t1
@@ -296,8 +325,8 @@ def mass_matrix(p, theta, out_M):
         y = p[1, i]
         alpha = p[2, i]
         # Eq. 1
-        ca = math.cos(alpha)
-        sa = math.sin(alpha)
+        ca = _cos(alpha)
+        sa = _sin(alpha)
         t0 = -x
         t1 = l0*sa
         B_x = -t0 - t1
@@ -549,8 +578,8 @@ def bias_forces(p, pd, theta, out_C):
         yd = pd[1, i]
         alphad = pd[2, i]
         # Eq. 1
-        ca = math.cos(alpha)
-        sa = math.sin(alpha)
+        ca = _cos(alpha)
+        sa = _sin(alpha)
         t0 = -x
         t1 = l0*sa
         B_x = -t0 - t1
@@ -764,8 +793,8 @@ def gravity_forces(p, theta, out_G):
         y = p[1, i]
         alpha = p[2, i]
         # Eq. 1
-        ca = math.cos(alpha)
-        sa = math.sin(alpha)
+        ca = _cos(alpha)
+        sa = _sin(alpha)
         t0 = -x
         t1 = l0*sa
         B_x = -t0 - t1
