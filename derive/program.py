@@ -108,6 +108,23 @@ class Program:
                 expr = expr.xreplace({d.symbol: d.expr})
         return expr
 
+    def evaluate(self, outputs, values: dict, modules="numpy"):
+        """Evaluate ``outputs`` definition by definition, without CSE or code generation.
+
+        ``values`` maps input and parameter symbols to numbers or arrays. The reference the
+        emitted kernels are tested against: each definition is lambdified on its own.
+        """
+        env = dict(values)
+        for d in self.dependencies(outputs):
+            args = sorted(d.expr.free_symbols, key=str)
+            env[d.symbol] = sp.lambdify(args, d.expr, modules=modules)(*[env[a] for a in args])
+        res = []
+        for o in outputs:
+            o = sp.sympify(o)
+            args = sorted(o.free_symbols, key=str)
+            res.append(sp.lambdify(args, o, modules=modules)(*[env[a] for a in args]))
+        return res
+
     def dependencies(self, outputs) -> list:
         """Definitions needed for ``outputs``, in program order."""
         needed = set()
