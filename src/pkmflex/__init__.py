@@ -9,6 +9,8 @@ compiled kernels.
 from .manipulator import PAPER_CASES, Deformation, InverseKinematics, Manipulator
 from .parameters import PARAMETER_NAMES, Parameters
 from .validation import InvalidSampleError
+from .validation import REASONS, Masked, PkmflexWarning, PoseReport
+from .parameters import ParameterFileError, reference_path
 
 
 def set_num_threads(n: int) -> None:
@@ -19,4 +21,6 @@ def set_num_threads(n: int) -> None:
 
 __all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "InverseKinematics",
            "Deformation", "InvalidSampleError", "set_num_threads"]
+__all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
+            "reference_path"]
 __version__ = "0.1.0"

@@ -68,11 +68,26 @@ class Manipulator:
         rank 3. Sliders and links are always present (an unactuated slider is passive); a strut
         that is not actuated is absent from the model.
     cond_max : float
-        Threshold on cond(J_a) above which a pose is refused as singular.
+        Threshold on cond(J_a) above which a pose is refused as singular (default 1e8);
+        ``np.inf`` turns the check off.
+    check_columns : bool
+        Also refuse poses that drive a slider off its column (``q_i`` outside ``[0, H - h]``).
+
+    Notes
+    -----
+    Every method checks its inputs in one place (:mod:`pkmflex.validation`): shapes and
+    finiteness, reachability of both links, strut lengths > 0, optionally the sliders on their
+    columns, and, where the active Jacobian is inverted (:meth:`actuator_forces`,
+    :meth:`deformation`), its conditioning. The kinematic and dynamic quantities (``q``, ``J``,
+    ``Q``, ``M``, ``C``, ``G``) are well defined at a singular ``J_a``, so those methods do not
+    refuse it; :meth:`check_poses` reports every check. By default the first bad sample raises
+    :class:`~pkmflex.InvalidSampleError`; with ``on_invalid="mask"`` a method returns a
+    :class:`~pkmflex.validation.Masked` result instead: the usual value with NaN at the bad
+    samples, plus a :class:`~pkmflex.validation.PoseReport` (``valid``, reason codes, counts).
     """
 
     def __init__(self, params: Parameters | None = None, actuators=PAPER_CASES["two"],
-                 cond_max: float = validation.COND_MAX):
+                 cond_max: float = validation.COND_MAX, check_columns: bool = False):
         params = Parameters.paper() if params is None else params
         if not isinstance(params, Parameters):
             raise TypeError(f"params must be a Parameters, got {type(params).__name__}")
@@ -86,11 +101,19 @@ class Manipulator:
             raise ValueError(f"actuators listed twice: {acts}")
         if len(acts) < 3:
             raise ValueError(f"at least 3 actuators are needed for 3 DOF, got {acts}")
-        if not (np.isfinite(cond_max) and cond_max > 1):
-            raise ValueError(f"cond_max must be a finite number > 1, got {cond_max}")
+        try:
+            cond_max = float(cond_max)
+        except (TypeError, ValueError):
+            raise TypeError(f"cond_max must be a number > 1, got {cond_max!r}") from None
+        if not cond_max > 1:
+            raise ValueError(f"cond_max must be a number > 1 (or inf), got {cond_max}")
+        if not isinstance(check_columns, (bool, np.bool_)):
+            raise TypeError(f"check_columns must be True or False, got {check_columns!r}")
+        self.check_columns = bool(check_columns)
         self.params = params
+        params.warn_findings()
         self.actuators = tuple(j for j in JOINTS if j in acts)
-        self.cond_max = float(cond_max)
+        self.cond_max = cond_max
         self.active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])
         present = dict(params.as_dict())
         for i in (1, 2, 3):
@@ -115,20 +138,94 @@ class Manipulator:
         """Parameter vector passed to the kernels, absent struts' inertia set to zero (36,)."""
         return self._theta.copy()
 
-    # -- helpers ----------------------------------------------------------------------------
-    def _poses(self, p):
-        P, single = validation.as_batch("p", p)
-        validation.raise_first("p", P, validation.pose_problems(self.params, P))
-        q = np.empty((5, P.shape[1]))
-        bsc = np.empty((4, P.shape[1]))
-        psc = np.empty((6, P.shape[1]))
+    # -- checks -----------------------------------------------------------------------------
+    def _prepare(self, on_invalid, p, **rates):
+        """Parse the inputs, run the inverse kinematics and the pre-kernel checks."""
+        mask = validation.on_invalid_mode(on_invalid)
+        P, single = validation.as_batch("p", p, finite=False)
+        n = P.shape[1]
+        R = {}
+        for name, value in rates.items():
+            if value is None and name == "f_ext":     # omitted: no external wrench
+                R[name] = np.zeros((3, n))
+                continue
+            a, _ = validation.as_batch(name, value, finite=False)
+            R[name] = validation.match_batch(name, a, n)
+        code = validation.nonfinite_codes(P, *R.values())
+        validation.reach_codes(self.params, P, code)
+        q = np.empty((5, n))
+        bsc = np.empty((4, n))
+        psc = np.empty((6, n))
         kernels.inverse_kinematics(P, self._theta_geom, q, bsc, psc)
-        validation.raise_first("p", P, validation.pose_problems(self.params, P, q))
-        return P, single, (q, bsc, psc)
+        validation.joint_codes(self.params, q, code, self.check_columns)
+        return _Batch(P, single, R, q, bsc, psc, code, mask)
 
-    def _rates(self, name, value, n):
-        a, _ = validation.as_batch(name, value)
-        return validation.match_batch(name, a, n)
+    def _jacobian_at(self, P, idx):
+        J = np.empty((15, idx.size))
+        kernels.jacobian(np.ascontiguousarray(P[:, idx]), self._theta_geom, J)
+        return J
+
+    def _finish(self, b, what, *outputs, conds=None):
+        """Check the outputs; raise for the first bad sample, or NaN-fill and report (mask)."""
+        validation.result_codes(b.code, *outputs)
+        i = validation.first_invalid(b.code)
+        message = None
+        if i is not None:
+            if b.code[i] == validation.NONFINITE:
+                inputs = {"p": b.P, **b.R}
+                name = next(k for k, a in inputs.items() if not np.isfinite(a[:, i]).all())
+                reason = "non-finite input"
+                message = f"{name} is not finite at sample {i}: {inputs[name][:, i].tolist()}"
+            else:
+                reason = validation.describe(self.params, b.P, i, b.code, b.q, conds,
+                                             self.cond_max, what)
+                message = validation.invalid_message(b.P, i, reason)
+            if not b.mask:
+                raise validation.InvalidSampleError(message, index=i, reason=reason)
+            validation.mask_columns(b.code, *outputs)
+        return validation.report(b.code, message) if b.mask else None
+
+    @staticmethod
+    def _wrap(value, rep):
+        return value if rep is None else validation.Masked(value, rep)
+
+    def check_poses(self, p, check_columns: bool | None = None) -> validation.PoseReport:
+        """Every pose check, singularity included, without raising.
+
+        Parameters
+        ----------
+        p : (3,) or (N, 3) array_like
+            Pose(s) (m, m, rad); NaN or inf samples are reported, not refused.
+        check_columns : bool, optional
+            Also check the sliders on their columns (default: the manipulator's setting).
+
+        Returns
+        -------
+        PoseReport
+            ``valid`` (N,) bool, ``code`` (N,) reason codes, ``counts`` per reason and the
+            message for the first invalid sample.
+        """
+        P, _ = validation.as_batch("p", p, finite=False)
+        n = P.shape[1]
+        code = validation.nonfinite_codes(P)
+        validation.reach_codes(self.params, P, code)
+        q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+        kernels.inverse_kinematics(P, self._theta_geom, q, bsc, psc)
+        columns = self.check_columns if check_columns is None else bool(check_columns)
+        validation.joint_codes(self.params, q, code, columns)
+        J = np.empty((15, n))
+        kernels.jacobian(P, self._theta_geom, J)
+        with np.errstate(all="ignore"):
+            est = validation.active_cond_estimate(J, self.active)
+        _, conds = validation.singular_codes(est, lambda idx: J[:, idx], self.active,
+                                             self.cond_max, code)
+        validation.result_codes(code, q, J)
+        i = validation.first_invalid(code)
+        message = None
+        if i is not None:
+            reason = validation.describe(self.params, P, i, code, q, conds, self.cond_max, "J")
+            message = validation.invalid_message(P, i, reason)
+        return validation.report(code, message)
 
     @staticmethod
     def _out(a, single, shape):
@@ -137,108 +234,134 @@ class Manipulator:
         return r[0] if single else r
 
     # -- kinematics -------------------------------------------------------------------------
-    def inverse_kinematics(self, p) -> InverseKinematics:
-        """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8)."""
-        P, single, (q, bsc, psc) = self._poses(p)
-        beta = np.arctan2(bsc[0::2], bsc[1::2])
-        phi = np.arctan2(psc[0::2], psc[1::2])
-        return InverseKinematics(self._out(q, single, (5,)), self._out(beta, single, (2,)),
-                                 self._out(phi, single, (3,)))
+    def inverse_kinematics(self, p, on_invalid: str = "raise") -> InverseKinematics:
+        """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8).
 
-    def jacobian(self, p) -> np.ndarray:
-        """Jacobian ``J`` (..., 5, 3) with qdot = J pdot, rows (q1, q2, l1, l2, l3) (Eq. 15)."""
-        P, single, _ = self._poses(p)
-        J = np.empty((15, P.shape[1]))
-        kernels.jacobian(P, self._theta_geom, J)
-        validation.check_finite_output("J", P, J)
-        return self._out(J, single, (5, 3))
+        ``on_invalid="mask"`` returns ``Masked(InverseKinematics, PoseReport)`` instead.
+        """
+        b = self._prepare(on_invalid, p)
+        rep = self._finish(b, "q", b.q, b.bsc, b.psc)
+        with np.errstate(invalid="ignore"):
+            beta = np.arctan2(b.bsc[0::2], b.bsc[1::2])
+            phi = np.arctan2(b.psc[0::2], b.psc[1::2])
+        ik = InverseKinematics(self._out(b.q, b.single, (5,)), self._out(beta, b.single, (2,)),
+                               self._out(phi, b.single, (3,)))
+        return self._wrap(ik, rep)
+
+    def jacobian(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """Jacobian ``J`` (..., 5, 3) with qdot = J pdot, rows (q1, q2, l1, l2, l3) (Eq. 15).
+
+        ``on_invalid="mask"`` returns ``Masked(J, PoseReport)`` instead.
+        """
+        b = self._prepare(on_invalid, p)
+        J = np.empty((15, b.n))
+        kernels.jacobian(b.P, self._theta_geom, J)
+        rep = self._finish(b, "J", J)
+        return self._wrap(self._out(J, b.single, (5, 3)), rep)
 
     # -- dynamics ---------------------------------------------------------------------------
-    def generalized_forces(self, p, pdot, pddot) -> np.ndarray:
-        """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43)."""
-        P, single, _ = self._poses(p)
-        n = P.shape[1]
-        Pd, Pdd = self._rates("pdot", pdot, n), self._rates("pddot", pddot, n)
-        Q = np.empty((3, n))
-        kernels.generalized_forces(P, Pd, Pdd, self._theta, Q)
-        validation.check_finite_output("Q", P, Q)
-        return self._out(Q, single, (3,))
+    def generalized_forces(self, p, pdot, pddot, on_invalid: str = "raise") -> np.ndarray:
+        """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43).
 
-    def mass_matrix(self, p) -> np.ndarray:
-        """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2)."""
-        P, single, _ = self._poses(p)
-        M = np.empty((9, P.shape[1]))
-        kernels.mass_matrix(P, self._theta, M)
-        validation.check_finite_output("M", P, M)
-        return self._out(M, single, (3, 3))
+        ``on_invalid="mask"`` returns ``Masked(Q, PoseReport)`` instead.
+        """
+        b = self._prepare(on_invalid, p, pdot=pdot, pddot=pddot)
+        Q = np.empty((3, b.n))
+        kernels.generalized_forces(b.P, b.R["pdot"], b.R["pddot"], self._theta, Q)
+        rep = self._finish(b, "Q", Q)
+        return self._wrap(self._out(Q, b.single, (3,)), rep)
 
-    def bias_forces(self, p, pdot) -> np.ndarray:
-        """Velocity-product forces ``C(p, pdot)`` (..., 3) (N, N, N m)."""
-        P, single, _ = self._poses(p)
-        Pd = self._rates("pdot", pdot, P.shape[1])
-        C = np.empty((3, P.shape[1]))
-        kernels.bias_forces(P, Pd, self._theta, C)
-        validation.check_finite_output("C", P, C)
-        return self._out(C, single, (3,))
+    def mass_matrix(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2).
 
-    def gravity_forces(self, p) -> np.ndarray:
-        """Gravity forces ``G(p)`` (..., 3) (N, N, N m)."""
-        P, single, _ = self._poses(p)
-        G = np.empty((3, P.shape[1]))
-        kernels.gravity_forces(P, self._theta, G)
-        validation.check_finite_output("G", P, G)
-        return self._out(G, single, (3,))
+        ``on_invalid="mask"`` returns ``Masked(M, PoseReport)`` instead.
+        """
+        b = self._prepare(on_invalid, p)
+        M = np.empty((9, b.n))
+        kernels.mass_matrix(b.P, self._theta, M)
+        rep = self._finish(b, "M", M)
+        return self._wrap(self._out(M, b.single, (3, 3)), rep)
 
-    def _chain(self, p, pdot, pddot, f_ext):
-        P, single, ik = self._poses(p)
-        n = P.shape[1]
-        Pd, Pdd = self._rates("pdot", pdot, n), self._rates("pddot", pddot, n)
-        F = np.zeros((3, n)) if f_ext is None else self._rates("f_ext", f_ext, n)
-        tau = np.empty((5, n))
-        da = np.empty((1, n))
-        cond = np.empty((1, n))
-        kernels.full_chain(P, Pd, Pdd, F, self._theta, self.active, tau, da, cond)
-        self._check_singular(P, cond[0])
-        validation.check_finite_output("tau", P, tau, da)
+    def bias_forces(self, p, pdot, on_invalid: str = "raise") -> np.ndarray:
+        """Velocity-product forces ``C(p, pdot)`` (..., 3) (N, N, N m).
+
+        ``on_invalid="mask"`` returns ``Masked(C, PoseReport)`` instead.
+        """
+        b = self._prepare(on_invalid, p, pdot=pdot)
+        C = np.empty((3, b.n))
+        kernels.bias_forces(b.P, b.R["pdot"], self._theta, C)
+        rep = self._finish(b, "C", C)
+        return self._wrap(self._out(C, b.single, (3,)), rep)
+
+    def gravity_forces(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """Gravity forces ``G(p)`` (..., 3) (N, N, N m).
+
+        ``on_invalid="mask"`` returns ``Masked(G, PoseReport)`` instead.
+        """
+        b = self._prepare(on_invalid, p)
+        G = np.empty((3, b.n))
+        kernels.gravity_forces(b.P, self._theta, G)
+        rep = self._finish(b, "G", G)
+        return self._wrap(self._out(G, b.single, (3,)), rep)
+
+    def _chain(self, on_invalid, p, pdot, pddot, f_ext):
+        """Min-norm forces and d_alpha for a batch, the singularity check, the batch context."""
+        b = self._prepare(on_invalid, p, pdot=pdot, pddot=pddot, f_ext=f_ext)
+        tau = np.empty((5, b.n))
+        da = np.empty((1, b.n))
+        cond = np.empty((1, b.n))
+        kernels.full_chain(b.P, b.R["pdot"], b.R["pddot"], b.R["f_ext"], self._theta,
+                           self.active, tau, da, cond)
+        # the kernel writes condF(J_a^T J_a) >= cond2(J_a)^2, so its square root bounds
+        # cond2(J_a) from above: only the samples it flags are confirmed exactly
+        with np.errstate(invalid="ignore"):
+            est = np.sqrt(cond[0])
+        _, conds = validation.singular_codes(est, lambda idx: self._jacobian_at(b.P, idx),
+                                             self.active, self.cond_max, b.code)
         tau += 0.0                          # inactive actuators: -0.0 -> 0.0
-        return P, Pd, Pdd, single, tau, da
+        return b, tau, da, conds
 
-    def _check_singular(self, P, cond_est):
-        # cond_est >= cond2(J_a) >= cond_est / sqrt(3): confirm flagged samples exactly
-        suspect = np.flatnonzero(~(cond_est <= self.cond_max))
-        if suspect.size == 0:
-            return
-        J = np.empty((15, suspect.size))
-        kernels.jacobian(np.ascontiguousarray(P[:, suspect]), self._theta_geom, J)
-        Ja = J.T.reshape(-1, 5, 3)[:, self.active > 0, :]
-        with np.errstate(all="ignore"):
-            c = np.linalg.cond(Ja)
-        bad = ~(c <= self.cond_max)
-        if bad.any():
-            j = int(np.argmax(bad))
-            i = int(suspect[j])
-            x, y, a = P[:, i]
-            reason = f"singular active Jacobian: cond(J_a) = {c[j]:.3g} > {self.cond_max:.3g}"
-            raise validation.InvalidSampleError(
-                f"invalid pose at sample {i} (p = ({x:.6g}, {y:.6g}, {a:.6g})): {reason}",
-                index=i, reason=reason)
-
-    def actuator_forces(self, p, pdot, pddot, f_ext=None) -> np.ndarray:
+    def actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> np.ndarray:
         """Minimum-norm actuator forces ``tau`` (..., 5) (N), 0 for inactive actuators.
 
         Solves J_a^T tau_a = Q - Q_ext with the least 2-norm tau_a; ``f_ext`` = (Fx, Fy, Mz)
-        at A, ``(3,)`` or ``(N, 3)``.
+        at A, ``(3,)`` or ``(N, 3)``. A singular active Jacobian (cond(J_a) > ``cond_max``)
+        is refused. ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
         """
-        _, _, _, single, tau, _ = self._chain(p, pdot, pddot, f_ext)
-        return self._out(tau, single, (5,))
+        b, tau, da, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
+        rep = self._finish(b, "tau", tau, da, conds=conds)
+        return self._wrap(self._out(tau, b.single, (5,)), rep)
 
     # -- deformation ------------------------------------------------------------------------
-    def deformation(self, p, pdot, pddot, f_ext=None) -> Deformation:
-        """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49)."""
-        P, Pd, Pdd, single, tau, da = self._chain(p, pdot, pddot, f_ext)
-        n = P.shape[1]
+    def deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> Deformation:
+        """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49).
+
+        ``on_invalid="mask"`` returns ``Masked(Deformation, PoseReport)`` instead.
+        """
+        b, tau, da, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
+        n = b.n
         u, uJ, U, da2 = (np.empty((3, n)), np.empty((3, n)), np.empty((3, n)), np.empty((1, n)))
-        kernels.deformation_kernel(P, Pd, Pdd, tau, self._theta, self.active, u, uJ, U, da2)
-        validation.check_finite_output("deformation", P, u, uJ, U, da2)
-        return Deformation(self._out(da2, single, ()), self._out(u, single, (3,)), self._out(uJ, single, (3,)),
-                           self._out(U, single, (3,)), self._out(tau, single, (5,)))
+        kernels.deformation_kernel(b.P, b.R["pdot"], b.R["pddot"], tau, self._theta,
+                                   self.active, u, uJ, U, da2)
+        rep = self._finish(b, "deformation", tau, da, u, uJ, U, da2, conds=conds)
+        d = Deformation(self._out(da2, b.single, ()), self._out(u, b.single, (3,)),
+                        self._out(uJ, b.single, (3,)), self._out(U, b.single, (3,)),
+                        self._out(tau, b.single, (5,)))
+        return self._wrap(d, rep)
+
+
+@dataclass
+class _Batch:
+    """A parsed batch: poses (3, N), rates by name, inverse kinematics and reason codes."""
+    P: np.ndarray
+    single: bool
+    R: dict
+    q: np.ndarray
+    bsc: np.ndarray
+    psc: np.ndarray
+    code: np.ndarray
+    mask: bool
+
+    @property
+    def n(self) -> int:
+        return self.P.shape[1]

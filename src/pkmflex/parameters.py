@@ -8,9 +8,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import tomllib
+import warnings
 from dataclasses import dataclass, fields
 
 import numpy as np
+
+from .validation import PkmflexWarning
 
 #: Field order = order of the kernels' parameter vector (checked against generated/ on import).
 PARAMETER_NAMES = (
@@ -20,6 +24,9 @@ PARAMETER_NAMES = (
     "m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN",
     "E0", "SA", "k", "g",
 )
+
+#: Fields with a default value; every other field is required in a parameter file.
+OPTIONAL = ("k", "g")
 
 UNITS = {**{n: "m" for n in ("l0", "L1", "L2", "h", "H", "d", "l11", "l21", "l31", "l12", "l22", "l32")},
          **{n: "kg m^2" for n in ("I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN")},
@@ -83,6 +90,10 @@ class Parameters:
                 raise ValueError(f"parameter {f.name} = {v} {UNITS[f.name]} must be > 0")
         if self.h >= self.H:
             raise ValueError(f"parameter h = {self.h} m must be below the column height H = {self.H} m")
+        if self.d >= self.L1 + self.L2:
+            # |x - c1| < L1 and |x - c2| < L2 have no common x: no pose is reachable
+            raise ValueError(f"parameter d = {self.d} m: the columns are too far apart for the "
+                             f"links to meet (L1 + L2 = {self.L1 + self.L2} m); no pose is reachable")
 
     @classmethod
     def paper(cls) -> "Parameters":
@@ -105,6 +116,198 @@ class Parameters:
     def as_dict(self) -> dict:
         return {n: getattr(self, n) for n in PARAMETER_NAMES}
 
+    # -- consistency ------------------------------------------------------------------------
+    def consistency_findings(self, poses=None) -> list[str]:
+        """Inconsistencies no single value shows; the set is accepted, each is worth a look.
+
+        Checked:
+
+        * parallel-axis theorem: an inertia about a pivot cannot be below ``m r^2`` for the
+          body's centre at distance ``r`` from it (links about D_i, r = L_i/2; upper strut
+          parts about E_i, r = l_i1/2; lower parts about B, r = l_i2/2; platform about A,
+          r = l0/2);
+        * over the reference poses: every pose reachable by both links; each telescopic strut
+          no longer than its two parts together and no shorter than the longer part; each slider
+          on its column (``0 <= q_i <= H - h``).
+
+        Parameters
+        ----------
+        poses : (N, 3) or (3,) array_like, optional
+            Reference poses (m, m, rad); default :func:`reference_path`, the paper's Section 4
+            path. All three struts are checked (the parameters do not say which are actuated).
+
+        Returns
+        -------
+        list of str
+            One line per finding, empty when the set is consistent.
+        """
+        out = []
+        for name, mass, pivot, r, rname in self._pivot_bodies():
+            I, m = getattr(self, name), getattr(self, mass)
+            bound = m * r * r
+            if I < bound * (1.0 - 1e-12):
+                out.append(f"{name} = {I:.6g} kg m^2 is below {mass} ({rname})^2 = {bound:.6g} "
+                           f"kg m^2: no body of mass {m:.6g} kg with its centre {r:.6g} m from "
+                           f"{pivot} has so small an inertia about {pivot} (parallel-axis theorem)")
+        P = reference_path() if poses is None else np.asarray(poses, dtype=np.float64)
+        P = np.atleast_2d(P)
+        if P.ndim != 2 or P.shape[1] != 3 or not np.isfinite(P).all():
+            raise ValueError(f"poses must be finite with shape (3,) or (N, 3), got {P.shape}")
+        where = "the reference path" if poses is None else "the given poses"
+        q, reachable = _joints(self, P)
+        for i, L, c in ((1, self.L1, -self.d / 2), (2, self.L2, self.d / 2)):
+            far = ~(np.abs(P[:, 0] - c) < L)
+            if far.any():
+                j = int(np.argmax(far))
+                out.append(f"{int(far.sum())} of {len(P)} poses of {where} are out of reach of "
+                           f"link {i} (first: p = {_fmt(P[j])}, |x - c{i}| = "
+                           f"{abs(P[j, 0] - c):.6g} m >= L{i} = {L:.6g} m)")
+        if not reachable.any():
+            return out
+        q = q[reachable]
+        for i in (1, 2, 3):
+            upper, lower = getattr(self, f"l{i}1"), getattr(self, f"l{i}2")
+            lo, hi = float(q[:, 1 + i].min()), float(q[:, 1 + i].max())
+            if hi > upper + lower:
+                out.append(f"strut {i} must reach {hi:.6g} m on {where}, longer than its two "
+                           f"parts together (l{i}1 + l{i}2 = {upper + lower:.6g} m)")
+            if lo < max(upper, lower):
+                longer = f"l{i}1" if upper >= lower else f"l{i}2"
+                out.append(f"strut {i} must shorten to {lo:.6g} m on {where}, shorter than its "
+                           f"longer part ({longer} = {max(upper, lower):.6g} m)")
+        top = self.H - self.h
+        for i in (1, 2):
+            lo, hi = float(q[:, i - 1].min()), float(q[:, i - 1].max())
+            if lo < 0.0 or hi > top:
+                out.append(f"slider {i} is driven off its column on {where}: q{i} in "
+                           f"[{lo:.6g}, {hi:.6g}] m, the column allows [0, H - h] = "
+                           f"[0, {top:.6g}] m")
+        return out
+
+    def _pivot_bodies(self):
+        """(inertia, mass, pivot, r, r as text) for every body with a rotational inertia."""
+        rows = [(f"I2{i}", f"m2{i}", f"D_{i}", getattr(self, f"L{i}") / 2, f"L{i}/2")
+                for i in (1, 2)]
+        rows += [(f"I3{i}", f"m3{i}", f"E_{i}", getattr(self, f"l{i}1") / 2, f"l{i}1/2")
+                 for i in (1, 2, 3)]
+        rows += [(f"I4{i}", f"m4{i}", "B", getattr(self, f"l{i}2") / 2, f"l{i}2/2")
+                 for i in (1, 2, 3)]
+        rows.append(("IN", "mN", "A", self.l0 / 2, "l0/2"))
+        return rows
+
+    def warn_findings(self) -> None:
+        """Emit each :meth:`consistency_findings` as a :class:`PkmflexWarning`.
+
+        Once per distinct parameter set per process, and never for the unmodified paper set,
+        whose findings are properties of the reference data (see ``pkmflex check-params``).
+        Called by :class:`~pkmflex.Manipulator` and :meth:`from_toml`.
+        """
+        if self in _WARNED or self == _paper_set():
+            return
+        _WARNED.add(self)
+        for finding in self.consistency_findings():
+            warnings.warn(finding, PkmflexWarning, stacklevel=3)
+
+    # -- files ------------------------------------------------------------------------------
+    @classmethod
+    def from_toml(cls, path) -> "Parameters":
+        """Load a parameter set from a flat TOML file of ``name = number`` lines (SI units).
+
+        Every field is required except ``k`` and ``g`` (defaults 1e8 N/m and 9.8 m/s^2).
+        The file is parsed as data only (``tomllib``); nothing in it is evaluated.
+
+        Raises
+        ------
+        ParameterFileError
+            (a ``ValueError``) naming the file and every unknown, missing or mistyped key, or
+            the field and value a check refuses. ``OSError`` if the file cannot be read.
+        """
+        with open(path, "rb") as f:
+            try:
+                data = tomllib.load(f)
+            except tomllib.TOMLDecodeError as exc:
+                raise ParameterFileError(f"{path}: not a valid TOML file: {exc}") from None
+            except UnicodeDecodeError as exc:
+                raise ParameterFileError(f"{path}: not a UTF-8 text file: {exc}") from None
+        problems = []
+        unknown = sorted(set(data) - set(PARAMETER_NAMES))
+        if unknown:
+            problems.append(f"unknown key(s): {', '.join(unknown)}")
+        missing = [n for n in PARAMETER_NAMES if n not in data and n not in OPTIONAL]
+        if missing:
+            problems.append(f"missing key(s): {', '.join(missing)}")
+        for n in PARAMETER_NAMES:
+            v = data.get(n)
+            if n in data and (isinstance(v, bool) or not isinstance(v, (int, float))):
+                problems.append(f"{n} must be a number, got {_toml_type(v)} {v!r}")
+        if problems:
+            raise ParameterFileError(f"{path}: " + "; ".join(problems))
+        try:
+            par = cls(**{n: float(data[n]) for n in PARAMETER_NAMES if n in data})
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise ParameterFileError(f"{path}: {exc}") from None
+        par.warn_findings()
+        return par
+
+    def to_toml(self, path) -> None:
+        """Write the parameter set as flat TOML that :meth:`from_toml` reads back exactly."""
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(self.toml_text())
+
+    def toml_text(self) -> str:
+        """The parameter set as flat TOML text, one ``name = value  # unit`` line per field."""
+        lines = ["# pkmflex parameter set, SI units; inertias about the pivots of MODEL.md"]
+        for n in PARAMETER_NAMES:
+            lines.append(f"{n} = {float(getattr(self, n))!r}  # {UNITS[n]}")
+        return "\n".join(lines) + "\n"
+
     def to_vector(self) -> np.ndarray:
         """The kernels' parameter vector ``theta`` (36,), in :data:`PARAMETER_NAMES` order."""
         return np.array([getattr(self, n) for n in PARAMETER_NAMES], dtype=np.float64)
+
+
+class ParameterFileError(ValueError):
+    """A parameter file cannot be used; the message names the file and each problem."""
+
+
+_WARNED: set = set()
+_PAPER = None
+
+
+def _paper_set() -> Parameters:
+    global _PAPER
+    if _PAPER is None:
+        _PAPER = Parameters.paper()
+    return _PAPER
+
+
+def reference_path(n: int = 201) -> np.ndarray:
+    """The paper's Section 4 path as poses (n, 3): A from (-0.4, 0.4) m to (0.4, 0.4) m,
+    alpha linear in path length from -pi/10 to pi/10 rad."""
+    s = np.linspace(0.0, 1.0, n)
+    return np.column_stack([-0.4 + 0.8 * s, np.full(n, 0.4), -np.pi / 10 + (np.pi / 5) * s])
+
+
+def _joints(par: Parameters, P: np.ndarray):
+    """Joint coordinates (N, 5) (q1, q2, l1, l2, l3) of poses (N, 3) from the closed-form
+    geometry of MODEL.md, and which poses both links reach (N,) bool."""
+    x, y, a = P[:, 0], P[:, 1], P[:, 2]
+    c1, c2 = -par.d / 2, par.d / 2
+    reach = (np.abs(x - c1) < par.L1) & (np.abs(x - c2) < par.L2)
+    with np.errstate(invalid="ignore"):
+        q1 = y + np.sqrt(par.L1 ** 2 - (x - c1) ** 2)
+        q2 = y + np.sqrt(par.L2 ** 2 - (x - c2) ** 2)
+    bx, by = x - par.l0 * np.sin(a), y + par.l0 * np.cos(a)
+    l1 = np.hypot(c1 - bx, q1 + par.h - by)
+    l2 = np.hypot(c2 - bx, q2 + par.h - by)
+    l3 = np.hypot(-bx, par.H - by)
+    return np.column_stack([q1, q2, l1, l2, l3]), reach
+
+
+def _fmt(p) -> str:
+    return "(" + ", ".join(f"{v:.6g}" for v in p) + ")"
+
+
+def _toml_type(v) -> str:
+    return {bool: "a boolean", str: "a string", list: "an array", dict: "a table"}.get(
+        type(v), type(v).__name__)

@@ -1,15 +1,44 @@
-"""Input checks shared by every entry point: shapes, finiteness, reachability, singularity.
+"""Input and pose checks shared by every entry point of :class:`~pkmflex.Manipulator`.
 
-Inputs are converted to float64 structure-of-arrays batches ``(3, N)``; a problem raises
-:class:`InvalidSampleError` (a ``ValueError``) that names the argument, the index of the first
-bad sample, its value and the reason.
+Inputs are converted to float64 structure-of-arrays batches ``(3, N)``. Each sample then gets a
+reason code (:data:`REASONS`, 0 = valid), computed with vectorized array operations in this
+order, the first failing check giving the reason:
+
+1. ``non-finite input``: a NaN or inf in the pose, rates, accelerations or wrench;
+2. ``unreachable``: ``|x - c_i| >= L_i`` for link i (c_1 = -d/2, c_2 = +d/2);
+3. ``zero strut length``: ``l_i <= STRUT_MIN`` for a strut i (B on top of E_i);
+4. ``slider off column``: ``q_i`` outside ``[0, H - h]`` (only when the column check is on);
+5. ``singular``: ``cond2(J_a) > cond_max`` (only where the active Jacobian is inverted, and in
+   :meth:`Manipulator.check_poses`);
+6. ``non-finite result``: a kernel output is NaN or inf although the checks above passed.
+
+By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
+argument, the index, the pose and the reason; in mask mode the codes are returned as a
+:class:`PoseReport`.
 """
 from __future__ import annotations
+
+import numbers
+from dataclasses import dataclass
 
 import numpy as np
 
 #: Default threshold on cond(J_a) above which a pose counts as singular.
 COND_MAX = 1.0e8
+
+#: Strut lengths at or below this (m) count as zero (the strut direction is undefined).
+STRUT_MIN = 1.0e-12
+
+#: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
+REASONS = ("valid", "non-finite input", "unreachable", "zero strut length", "slider off column",
+           "singular", "non-finite result")
+VALID, NONFINITE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR, BAD_RESULT = range(len(REASONS))
+
+ON_INVALID = ("raise", "mask")
+
+
+class PkmflexWarning(UserWarning):
+    """A consistency finding: the inputs are accepted but probably not what was meant."""
 
 
 class InvalidSampleError(ValueError):
@@ -21,19 +50,100 @@ class InvalidSampleError(ValueError):
         self.reason = reason
 
 
-def as_batch(name: str, value, width: int = 3):
-    """Return (array (width, N) float64 C-contiguous, single) from ``(width,)`` or ``(N, width)``."""
+@dataclass(frozen=True)
+class PoseReport:
+    """Which samples of a batch are valid, and why the others are not.
+
+    Attributes
+    ----------
+    valid : (N,) bool
+        True where the sample passed every check (N = 1 for a single sample).
+    code : (N,) int8
+        Reason code per sample, an index into :data:`REASONS` (0 = valid).
+    counts : dict of str to int
+        Number of samples per reason, for the reasons that occur (never ``"valid"``).
+    first : str or None
+        Full message for the first invalid sample (index, pose, reason with numbers), or None.
+    """
+    valid: np.ndarray
+    code: np.ndarray
+    counts: dict
+    first: str | None = None
+
+    @property
+    def reasons(self) -> np.ndarray:
+        """(N,) str: the reason name of each sample (``"valid"`` where valid)."""
+        return np.asarray(REASONS)[self.code]
+
+    @property
+    def n_invalid(self) -> int:
+        return int(self.valid.size - np.count_nonzero(self.valid))
+
+    def __bool__(self):
+        """True when every sample is valid."""
+        return self.n_invalid == 0
+
+
+@dataclass(frozen=True)
+class Masked:
+    """Result of a :class:`~pkmflex.Manipulator` method called with ``on_invalid="mask"``.
+
+    Attributes
+    ----------
+    value
+        What the method returns by default (array or result object), with NaN in every
+        output of an invalid sample.
+    report : PoseReport
+        Which samples are valid, their reasons and the count per reason.
+    """
+    value: object
+    report: PoseReport
+
+    @property
+    def valid(self) -> np.ndarray:
+        return self.report.valid
+
+    @property
+    def counts(self) -> dict:
+        return self.report.counts
+
+
+def on_invalid_mode(on_invalid) -> bool:
+    """True for mask mode; refuse anything but ``"raise"`` and ``"mask"``."""
+    if not (isinstance(on_invalid, str) and on_invalid in ON_INVALID):
+        raise ValueError(f"on_invalid must be one of {ON_INVALID}, got {on_invalid!r}")
+    return on_invalid == "mask"
+
+
+def _as_real_array(name, value):
     if value is None:
         raise TypeError(f"{name} is required")
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be an array of real numbers, got {type(value).__name__}")
     try:
         a = np.asarray(value)
     except Exception as exc:                     # ragged lists and the like
         raise ValueError(f"{name} cannot be read as an array: {exc}") from None
-    if a.dtype == object or a.dtype.kind not in "biuf":
-        try:
-            a = a.astype(np.float64)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} must hold real numbers, got dtype {a.dtype}") from None
+    kind = a.dtype.kind
+    if kind in "iuf":
+        return a
+    if kind == "O":
+        # object arrays are converted only if every element is a real number
+        if not all(isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+                   for v in a.flat):
+            raise ValueError(f"{name} must hold real numbers, got an object array with "
+                             f"non-numeric elements")
+        return a.astype(np.float64)
+    raise ValueError(f"{name} must hold real numbers, got dtype {a.dtype}")
+
+
+def as_batch(name: str, value, width: int = 3, finite: bool = True):
+    """Return ``(array (width, N) float64 C-contiguous, single)`` from ``(width,)`` or ``(N, width)``.
+
+    ``finite=True`` raises :class:`InvalidSampleError` at the first sample holding NaN or inf;
+    ``finite=False`` leaves them for :func:`nonfinite_codes` (mask mode).
+    """
+    a = _as_real_array(name, value)
     if a.ndim == 1 and a.shape[0] == width:
         single = True
         a = a[None, :]
@@ -41,12 +151,14 @@ def as_batch(name: str, value, width: int = 3):
         single = False
     else:
         raise ValueError(f"{name} must have shape ({width},) or (N, {width}), got {a.shape}")
-    a = np.ascontiguousarray(a.T, dtype=np.float64)
-    bad = ~np.isfinite(a).all(axis=0)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise InvalidSampleError(f"{name} is not finite at sample {i}: {a[:, i].tolist()}",
-                                 index=i, reason="non-finite input")
+    with np.errstate(over="ignore"):            # e.g. float128 beyond the float64 range -> inf
+        a = np.ascontiguousarray(a.T, dtype=np.float64)
+    if finite:
+        bad = ~np.isfinite(a).all(axis=0)
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise InvalidSampleError(f"{name} is not finite at sample {i}: {a[:, i].tolist()}",
+                                     index=i, reason="non-finite input")
     return a, single
 
 
@@ -59,46 +171,148 @@ def match_batch(name: str, a: np.ndarray, n: int) -> np.ndarray:
     raise ValueError(f"{name} has {a.shape[1]} samples, p has {n}")
 
 
+# -- per-sample reason codes ------------------------------------------------------------------
+def _set(code, bad, reason):
+    """Give ``reason`` to the samples in ``bad`` that have no reason yet (in place)."""
+    code[bad & (code == VALID)] = reason
+
+
+def nonfinite_codes(*batches) -> np.ndarray:
+    """(N,) int8 codes: NONFINITE where any of the ``(k, N)`` batches is NaN or inf."""
+    n = batches[0].shape[1]
+    code = np.zeros(n, dtype=np.int8)
+    for a in batches:
+        _set(code, ~np.isfinite(a).all(axis=0), NONFINITE)
+    return code
+
+
+def reach_codes(params, P, code):
+    """Mark poses a link cannot reach, ``|x - c_i| >= L_i`` (in place); return ``code``."""
+    x = P[0]
+    for c, L in ((-params.d / 2, params.L1), (params.d / 2, params.L2)):
+        _set(code, ~(np.abs(x - c) < L), UNREACHABLE)
+    return code
+
+
+def joint_codes(params, q, code, columns: bool = False):
+    """Mark zero-length struts and, with ``columns``, sliders off their columns (in place).
+
+    ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m).
+    """
+    _set(code, ~(q[2:5] > STRUT_MIN).all(axis=0), ZERO_STRUT)
+    if columns:
+        top = params.H - params.h
+        _set(code, ~((q[0:2] >= 0.0) & (q[0:2] <= top)).all(axis=0), OFF_COLUMN)
+    return code
+
+
+def active_cond_estimate(J, active):
+    """Upper estimate ``sqrt(condF(J_a^T J_a)) >= cond2(J_a)`` per sample, vectorized.
+
+    J : (15, N) row-major 5x3 Jacobians (the kernels' layout); active : (5,) 0/1 weights.
+    Returns (N,); inf where J_a^T J_a is exactly singular, NaN where J is not finite.
+    """
+    Jr = J.reshape(5, 3, -1)[np.asarray(active) > 0]          # (k, 3, N)
+    N = np.einsum("rin,rjn->ijn", Jr, Jr)                       # (3, 3, N) = J_a^T J_a
+    a, b, c = N[0, 0], N[0, 1], N[0, 2]
+    d, e, f = N[1, 1], N[1, 2], N[2, 2]
+    # cofactors of the symmetric N (its adjugate)
+    A, B, C = d * f - e * e, c * e - b * f, b * e - c * d
+    D, E, F = a * f - c * c, b * c - a * e, a * d - b * b
+    det = a * A + b * B + c * C
+    normN = np.sqrt(a * a + d * d + f * f + 2.0 * (b * b + c * c + e * e))
+    normAdj = np.sqrt(A * A + D * D + F * F + 2.0 * (B * B + C * C + E * E))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.sqrt(normN * normAdj / np.abs(det))
+
+
+def exact_cond(J, active):
+    """cond2(J_a) per sample by SVD; J (15, M) as in :func:`active_cond_estimate`."""
+    Ja = J.T.reshape(-1, 5, 3)[:, np.asarray(active) > 0, :]
+    with np.errstate(all="ignore"):
+        return np.linalg.cond(Ja) if Ja.shape[0] else np.empty(0)
+
+
+def singular_codes(cond_est, jacobian_of, active, cond_max, code):
+    """Mark samples with cond2(J_a) > cond_max (in place); return ``(code, {index: cond})``.
+
+    ``cond_est`` (N,) is an upper estimate of cond2(J_a); samples above ``cond_max`` are
+    confirmed with the exact condition number of ``jacobian_of(indices) -> (15, M)``.
+    """
+    if not np.isfinite(cond_max):
+        return code, {}
+    suspect = np.flatnonzero(~(cond_est <= cond_max) & (code == VALID))
+    if suspect.size == 0:
+        return code, {}
+    c = exact_cond(jacobian_of(suspect), active)
+    bad = ~(c <= cond_max)
+    code[suspect[bad]] = SINGULAR
+    return code, dict(zip(suspect[bad].tolist(), c[bad].tolist()))
+
+
+def result_codes(code, *arrays):
+    """Mark samples whose ``(k, N)`` outputs hold NaN or inf (in place); return ``code``."""
+    for a in arrays:
+        _set(code, ~np.isfinite(a).all(axis=0), BAD_RESULT)
+    return code
+
+
+# -- reporting --------------------------------------------------------------------------------
 def _pose_text(P, i):
     x, y, a = P[:, i]
     return f"p = ({x:.6g}, {y:.6g}, {a:.6g})"
 
 
-def pose_problems(params, P: np.ndarray, q: np.ndarray | None = None):
-    """Per-sample reasons a pose is not valid (None where valid), before any kernel runs.
-
-    ``q`` (5, N): joint coordinates from the inverse kinematics, for the strut-length check.
-    """
-    reasons = np.full(P.shape[1], None, dtype=object)
-    x = P[0]
-    for i, (c, L) in enumerate(((-params.d / 2, params.L1), (params.d / 2, params.L2)), start=1):
-        off = np.abs(x - c)
-        bad = (off >= L) & np.equal(reasons, None)
-        for j in np.flatnonzero(bad)[:1]:
-            reasons[j] = f"unreachable: |x - c{i}| = {off[j]:.6g} m >= L{i} = {L:.6g} m"
-        reasons[bad & np.equal(reasons, None)] = f"unreachable by link {i}"
-    if q is not None:
-        for i in range(3):
-            bad = ~(q[2 + i] > 1e-12) & np.equal(reasons, None)
-            reasons[bad] = f"strut l{i + 1} has zero length"
-    return reasons
-
-
-def raise_first(name, P, reasons):
-    """Raise for the first sample with a reason, if any."""
-    bad = np.flatnonzero(~np.equal(reasons, None))
-    if bad.size:
-        i = int(bad[0])
-        raise InvalidSampleError(f"invalid pose at sample {i} ({_pose_text(P, i)}): {reasons[i]}",
-                                 index=i, reason=reasons[i])
+def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None):
+    """The reason of sample ``i``, with the numbers that make it so."""
+    r = int(code[i])
+    if r == UNREACHABLE:
+        for k, (c, L) in enumerate(((-params.d / 2, params.L1), (params.d / 2, params.L2)), 1):
+            off = abs(P[0, i] - c)
+            if not off < L:
+                return f"unreachable: |x - c{k}| = {off:.6g} m >= L{k} = {L:.6g} m"
+    if r == ZERO_STRUT and q is not None:
+        k = int(np.argmin(q[2:5, i]))
+        return f"strut l{k + 1} has zero length ({q[2 + k, i]:.3g} m)"
+    if r == OFF_COLUMN and q is not None:
+        top = params.H - params.h
+        k = 0 if not (0.0 <= q[0, i] <= top) else 1
+        return (f"slider off column: q{k + 1} = {q[k, i]:.6g} m outside [0, H - h] = "
+                f"[0, {top:.6g}] m")
+    if r == SINGULAR and conds is not None and i in conds:
+        return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
+    if r == BAD_RESULT:
+        return f"{what or 'result'} is not finite: degenerate pose"
+    return REASONS[r]
 
 
-def check_finite_output(what, P, *arrays):
-    """Raise if a kernel produced a non-finite value (a pose the checks above did not catch)."""
-    bad = np.zeros(P.shape[1], dtype=bool)
-    for a in arrays:
-        bad |= ~np.isfinite(a).all(axis=0)
+def report(code, message=None) -> PoseReport:
+    """A :class:`PoseReport` from reason codes (N,)."""
+    valid = code == VALID
+    counts = {}
+    if not valid.all():
+        hist = np.bincount(code, minlength=len(REASONS))
+        counts = {REASONS[r]: int(hist[r]) for r in range(1, len(REASONS)) if hist[r]}
+    return PoseReport(valid=valid, code=code, counts=counts, first=message)
+
+
+def first_invalid(code) -> int | None:
+    bad = np.flatnonzero(code != VALID)
+    return int(bad[0]) if bad.size else None
+
+
+def invalid_message(P, i, reason):
+    return f"invalid pose at sample {i} ({_pose_text(P, i)}): {reason}"
+
+
+def raise_for(P, i, reason):
+    """Raise :class:`InvalidSampleError` for sample ``i`` with its detailed ``reason``."""
+    raise InvalidSampleError(invalid_message(P, i, reason), index=i, reason=reason)
+
+
+def mask_columns(code, *arrays):
+    """Set every ``(k, N)`` output to NaN at the invalid samples (in place)."""
+    bad = code != VALID
     if bad.any():
-        i = int(np.argmax(bad))
-        raise InvalidSampleError(f"{what} is not finite at sample {i} ({_pose_text(P, i)}): "
-                                 "degenerate pose", index=i, reason="non-finite result")
+        for a in arrays:
+            a[:, bad] = np.nan
