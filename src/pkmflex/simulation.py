@@ -1,0 +1,357 @@
+"""Forces and deformation along a trajectory, and the maximum horizontal payload (Section 4).
+
+:func:`simulate` evaluates the actuator forces and the flexible deformation of a
+:class:`~pkmflex.Manipulator` at every sample of a :class:`~pkmflex.trajectory.Trajectory`.
+:meth:`SimulationResult.max_payload` gives, per instant, the largest horizontal force the
+machine can carry within an allowable angular deformation and actuator force limits
+(MODEL.md, last paragraph), in closed form: the forces and the deformation are affine in the
+external force, so two evaluations give slope and offset exactly.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .manipulator import JOINTS, Manipulator
+from .trajectory import Trajectory
+from .validation import InvalidSampleError
+
+#: Points of the platform at which a payload may act.
+APPLICATION_POINTS = ("A", "B", "centre")
+
+#: Default force limit of every actuator (N); an assumption, the paper gives none.
+TAU_MAX_DEFAULT = 1.0e4
+
+#: Samples evaluated per call of the kernels.
+CHUNK = 100_000
+
+
+def _lever(robot: Manipulator, p: np.ndarray, at: str) -> np.ndarray:
+    """Vector (N, 2) from A to the point of application (m)."""
+    if at not in APPLICATION_POINTS:
+        raise ValueError(f"point of application must be one of {APPLICATION_POINTS}, got {at!r}")
+    frac = {"A": 0.0, "B": 1.0, "centre": 0.5}[at]
+    l0 = robot.params.l0
+    alpha = p[:, 2]
+    return frac * l0 * np.column_stack([-np.sin(alpha), np.cos(alpha)])
+
+
+def wrench_at_A(robot: Manipulator, p, force, at: str = "A") -> np.ndarray:
+    """The wrench about A (Fx, Fy, Mz) (N, 3) of a load applied at point ``at`` of the platform.
+
+    Parameters
+    ----------
+    robot : Manipulator
+    p : (N, 3) poses (m, m, rad)
+    force : (3,) or (N, 3)
+        (Fx, Fy, Mz) applied at ``at`` (N, N, N m); Mz is a pure couple.
+    at : {"A", "B", "centre"}
+        Point of application; "centre" is the midpoint of A-B.
+    """
+    p = np.asarray(p, dtype=np.float64)
+    F = np.broadcast_to(np.asarray(force, dtype=np.float64), p.shape).copy()
+    r = _lever(robot, p, at)
+    F[:, 2] += r[:, 0] * F[:, 1] - r[:, 1] * F[:, 0]
+    return F
+
+
+@dataclass(frozen=True)
+class Payload:
+    """Maximum horizontal payload per instant.
+
+    Attributes
+    ----------
+    t : (N,) times (s)
+    fx_max : (N,) largest force magnitude (N) along ``direction`` within every limit; 0 where a
+        limit is exceeded without payload, ``inf`` where no limit depends on the force
+    binding : (N,) str, the limit that binds: ``"d_alpha"``, an actuator name, or ``"none"``
+    direction : +1 (along +X) or -1 (along -X)
+    at : point of application ("A", "B" or "centre")
+    d_alpha_allow : allowable |d_alpha| (rad)
+    tau_max : (5,) force limits (N), joint order; only active actuators count
+    """
+    t: np.ndarray
+    fx_max: np.ndarray
+    binding: np.ndarray
+    direction: int
+    at: str
+    d_alpha_allow: float
+    tau_max: np.ndarray
+
+    def force(self) -> np.ndarray:
+        """The maximum payload as a force (Fx, Fy, Mz) at the point of application (N, 3)."""
+        F = np.zeros((self.fx_max.shape[0], 3))
+        F[:, 0] = self.direction * self.fx_max
+        return F
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Forces and deformation along a trajectory.
+
+    Attributes
+    ----------
+    t : (N,) times (s)
+    p, pdot, pddot : (N, 3) pose, rate and acceleration (m, rad; per s, per s^2)
+    f_ext : (N, 3) external wrench about A (Fx, Fy, Mz) (N, N, N m)
+    tau : (N, 5) actuator forces (N), joint order (q1, q2, l1, l2, l3), 0 for inactive ones
+    d_alpha : (N,) angular deformation of the platform about A (rad)
+    u, u_joint : (N, 3) axial strut and joint deformations (m), 0 for absent struts
+    U : (N, 3) compatibility d l_i / d alpha (m/rad)
+    actuators : the active actuators
+    robot : the machine simulated (used by :meth:`max_payload`)
+    """
+    t: np.ndarray
+    p: np.ndarray
+    pdot: np.ndarray
+    pddot: np.ndarray
+    f_ext: np.ndarray
+    tau: np.ndarray
+    d_alpha: np.ndarray
+    u: np.ndarray
+    u_joint: np.ndarray
+    U: np.ndarray
+    actuators: tuple
+    robot: Manipulator = field(repr=False, compare=False)
+
+    def __len__(self) -> int:
+        return int(self.t.shape[0])
+
+    def max_payload(self, d_alpha_allow: float = 1.0e-4, tau_max=None, direction: int = +1,
+                    at: str = "A", progress=None) -> Payload:
+        """Largest horizontal force at each instant within the deformation and force limits.
+
+        The payload ``Fx >= 0`` (magnitude, along ``direction``) acts at point ``at`` on top of
+        this result's own external wrench. Because ``tau`` and ``d_alpha`` are affine in the
+        external force, the largest ``Fx`` with ``|d_alpha| <= d_alpha_allow`` and
+        ``|tau_j| <= tau_max_j`` for every active ``j`` is found in closed form.
+
+        Parameters
+        ----------
+        d_alpha_allow : float
+            Allowable angular deformation (rad), > 0.
+        tau_max : float, (5,) array_like, dict or None
+            Force limits (N): one for all, one per joint (joint order), or a dict by actuator
+            name (missing names take the default); default 10 kN each.
+        direction : {+1, -1}
+            Payload along +X or -X.
+        at : {"A", "B", "centre"}
+            Point of application; off A, the force also exerts a moment about A.
+        progress : callable(done, total), True or None
+            Progress report, see :func:`simulate`.
+
+        Returns
+        -------
+        Payload
+        """
+        allow = float(d_alpha_allow)
+        if not (math.isfinite(allow) and allow > 0.0):
+            raise ValueError("d_alpha_allow must be a positive finite angle (rad), "
+                             f"got {d_alpha_allow!r}")
+        if direction not in (1, -1):
+            raise ValueError(f"direction must be +1 or -1, got {direction!r}")
+        limits = _tau_limits(tau_max)
+        unit = wrench_at_A(self.robot, self.p, [float(direction), 0.0, 0.0], at)
+        tau1, da1 = _evaluate(self.robot, self.p, self.pdot, self.pddot, self.f_ext + unit,
+                              progress)[:2]
+        # Offset a and slope b of every limited quantity, rows: d_alpha, then the 5 actuators.
+        a = np.column_stack([self.d_alpha, self.tau])
+        b = np.column_stack([da1 - self.d_alpha, tau1 - self.tau])
+        c = np.concatenate([[allow], limits])
+        names = np.array(("d_alpha",) + JOINTS, dtype=object)
+        counts = np.concatenate([[True], self.robot.active > 0])
+        a, b, c, names = a[:, counts], b[:, counts], c[counts], names[counts]
+        fx, k = largest_load(a, b, c)
+        binding = np.where(np.isinf(fx), "none", names[k]).astype(str)
+        return Payload(t=self.t.copy(), fx_max=fx, binding=binding, direction=int(direction),
+                       at=at, d_alpha_allow=allow, tau_max=limits)
+
+    def columns(self, payload: Payload | None = None) -> dict:
+        """The result as named columns ``{"t [s]": (N,), ...}`` (the layout of :meth:`to_csv`)."""
+        cols = {"t [s]": self.t}
+        for j, name in enumerate(("x [m]", "y [m]", "alpha [rad]")):
+            cols[name] = self.p[:, j]
+        for j, name in enumerate(("xdot [m/s]", "ydot [m/s]", "alphadot [rad/s]")):
+            cols[name] = self.pdot[:, j]
+        for j, name in enumerate(("xddot [m/s^2]", "yddot [m/s^2]", "alphaddot [rad/s^2]")):
+            cols[name] = self.pddot[:, j]
+        for j, name in enumerate(("Fx [N]", "Fy [N]", "Mz [N m]")):
+            cols[name] = self.f_ext[:, j]
+        for j, joint in enumerate(JOINTS):
+            cols[f"tau_{joint} [N]"] = self.tau[:, j]
+        cols["d_alpha [rad]"] = self.d_alpha
+        for i in range(3):
+            cols[f"u{i + 1} [m]"] = self.u[:, i]
+        for i in range(3):
+            cols[f"uJ{i + 1} [m]"] = self.u_joint[:, i]
+        if payload is not None:
+            cols["fx_max [N]"] = payload.fx_max
+            cols["binding"] = payload.binding
+        return cols
+
+    def to_csv(self, path, payload: Payload | None = None) -> None:
+        """Write the result (and optionally a :class:`Payload`) as CSV, one row per sample.
+
+        The header names every column with its unit; numbers are written in their shortest
+        exact decimal form, so :func:`read_csv` returns them bit for bit.
+        """
+        write_csv(path, self.columns(payload))
+
+
+def largest_load(offset, slope, limit):
+    """Largest ``F >= 0`` with ``|offset_k + slope_k F| <= limit_k`` for every k, per row.
+
+    Parameters
+    ----------
+    offset, slope : (N, K) values of the limited quantities at no load and their change per
+        unit load
+    limit : (K,) positive limits
+
+    Returns
+    -------
+    F : (N,) the largest load; 0 where a quantity is already beyond its limit at no load,
+        ``inf`` where no quantity changes with the load
+    which : (N,) int, index k of the limit that binds (the first exceeded one where F = 0)
+    """
+    a, b = np.asarray(offset, dtype=np.float64), np.asarray(slope, dtype=np.float64)
+    c = np.asarray(limit, dtype=np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # |a + b F| reaches c where b F = c sign(b) - a, on the side b moves towards
+        f = np.where(b != 0.0, (c - a * np.sign(b)) / np.abs(b), np.inf)
+    exceeded = np.abs(a) > c
+    f = np.where(exceeded, 0.0, np.maximum(f, 0.0))
+    which = np.where(exceeded.any(axis=1), np.argmax(exceeded, axis=1), np.argmin(f, axis=1))
+    return f[np.arange(f.shape[0]), which], which
+
+
+def _tau_limits(tau_max) -> np.ndarray:
+    if tau_max is None:
+        lim = np.full(5, TAU_MAX_DEFAULT)
+    elif isinstance(tau_max, dict):
+        unknown = set(tau_max) - set(JOINTS)
+        if unknown:
+            raise ValueError(f"unknown actuator(s) in tau_max: {sorted(unknown)}")
+        lim = np.array([float(tau_max.get(j, TAU_MAX_DEFAULT)) for j in JOINTS])
+    else:
+        lim = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (5,)).copy() \
+            if np.ndim(tau_max) in (0, 1) and np.size(tau_max) in (1, 5) else None
+        if lim is None:
+            raise ValueError("tau_max must be a number or 5 numbers (joint order), "
+                             f"got {tau_max!r}")
+    if not (np.isfinite(lim).all() and (lim > 0).all()):
+        raise ValueError(f"tau_max must be positive and finite, got {lim.tolist()}")
+    return lim
+
+
+def _stderr_progress(done, total):
+    sys.stderr.write(f"\rsimulating: {done}/{total} samples ({100.0 * done / total:3.0f} %)")
+    if done >= total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+def _evaluate(robot, p, pdot, pddot, f_ext, progress):
+    """tau (N,5), d_alpha (N,), u, u_joint, U (N,3), in chunks of :data:`CHUNK` samples."""
+    report = _stderr_progress if progress is True else progress
+    n = p.shape[0]
+    tau, da = np.empty((n, 5)), np.empty(n)
+    u, uj, U = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
+    for lo in range(0, n, CHUNK):
+        hi = min(lo + CHUNK, n)
+        try:
+            d = robot.deformation(p[lo:hi], pdot[lo:hi], pddot[lo:hi], f_ext[lo:hi])
+        except InvalidSampleError as exc:
+            if exc.index is None or lo == 0:
+                raise
+            # re-number the offending sample within the whole trajectory
+            message = str(exc).replace(f"sample {exc.index}", f"sample {exc.index + lo}", 1)
+            raise InvalidSampleError(message, index=exc.index + lo, reason=exc.reason) from None
+        tau[lo:hi], da[lo:hi] = d.tau, d.d_alpha
+        u[lo:hi], uj[lo:hi], U[lo:hi] = d.u, d.u_joint, d.U
+        if report is not None:
+            report(hi, n)
+    return tau, da, u, uj, U
+
+
+def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
+             progress=None) -> SimulationResult:
+    """Actuator forces and flexible deformation of ``robot`` along ``traj``.
+
+    Parameters
+    ----------
+    robot : Manipulator
+    traj : Trajectory
+    f_ext : None, (3,) or (N, 3) array_like
+        External load (Fx, Fy, Mz) (N, N, N m) applied at point ``at`` of the platform;
+        None for no load.
+    at : {"A", "B", "centre"}
+        Point of application of ``f_ext``; off A the force also exerts a moment about A.
+    progress : callable(done, total), True or None
+        Called after every chunk of samples; ``True`` writes a progress line to stderr.
+
+    Returns
+    -------
+    SimulationResult
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, an unreachable or singular pose (naming the first bad sample).
+    """
+    if not isinstance(robot, Manipulator):
+        raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
+    if not isinstance(traj, Trajectory):
+        raise TypeError(f"traj must be a Trajectory, got {type(traj).__name__}")
+    if progress is not None and progress is not True and not callable(progress):
+        raise TypeError("progress must be None, True or a callable(done, total)")
+    p = np.ascontiguousarray(traj.p, dtype=np.float64)
+    n = p.shape[0]
+    if f_ext is None:
+        F = np.zeros((n, 3))
+    else:
+        F = np.asarray(f_ext, dtype=np.float64)
+        if F.shape not in ((3,), (n, 3)):
+            raise ValueError(f"f_ext must have shape (3,) or ({n}, 3), got {F.shape}")
+        if not np.isfinite(F).all():
+            raise ValueError("f_ext must be finite")
+        F = wrench_at_A(robot, p, F, at)
+    _lever(robot, p[:1], at)                        # validates ``at`` when f_ext is None
+    tau, da, u, uj, U = _evaluate(robot, p, traj.pdot, traj.pddot, F, progress)
+    return SimulationResult(t=traj.t.copy(), p=p.copy(), pdot=traj.pdot.copy(),
+                            pddot=traj.pddot.copy(), f_ext=F, tau=tau, d_alpha=da, u=u,
+                            u_joint=uj, U=U, actuators=robot.actuators, robot=robot)
+
+
+def write_csv(path, columns: dict) -> None:
+    """Write named columns (equal length; numbers or strings) as CSV with a header row."""
+    names = list(columns)
+    cols = [np.asarray(columns[k]) for k in names]
+    n = {c.shape[0] for c in cols}
+    if len(n) > 1:
+        raise ValueError(f"columns differ in length: {sorted(n)}")
+    text = [[repr(float(v)) if c.dtype.kind in "biuf" else str(v) for v in c] for c in cols]
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(names)
+        w.writerows(zip(*text))
+
+
+def read_csv(path) -> dict:
+    """Read a CSV written by :func:`write_csv`: ``{name: (N,) float array or str array}``."""
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(fh))
+    if not rows:
+        raise ValueError(f"{path} is empty")
+    names, body = rows[0], rows[1:]
+    out = {}
+    for j, name in enumerate(names):
+        raw = [r[j] for r in body]
+        try:
+            out[name] = np.array([float(v) for v in raw])
+        except ValueError:
+            out[name] = np.array(raw, dtype=str)
+    return out
