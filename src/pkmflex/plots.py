@@ -1,0 +1,199 @@
+"""Figures 2-8 of the paper from simulation results (matplotlib, extra ``plot``).
+
+Each figure is written as a PNG together with a CSV of the data it shows (same name, ``.csv``).
+matplotlib is imported on first use, with the non-interactive Agg backend.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .manipulator import JOINTS
+from .simulation import write_csv
+
+#: Line colour per actuator, shared by every force figure.
+ACTUATOR_COLOURS = {"q1": "tab:blue", "q2": "tab:orange", "l1": "tab:green", "l2": "tab:red",
+                    "l3": "tab:purple"}
+#: Line colour per paper case.
+CASE_COLOURS = {"none": "0.45", "one": "tab:blue", "two": "tab:red"}
+CASE_LABELS = {"none": "none (q1, q2, l2)", "one": "one additional branch (+ l1)",
+               "two": "two additional branches (+ l1, l3)"}
+
+
+def _pyplot():
+    try:
+        import matplotlib
+    except ImportError:
+        raise ImportError("the figures need matplotlib: pip install pkmflex[plot]") from None
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
+def _label(case):
+    return CASE_LABELS.get(case, case)
+
+
+def deformation_figure(path, t, curves: dict, title: str, reference: dict | None = None):
+    """Angular deformation d_alpha over time, one line per case.
+
+    Parameters
+    ----------
+    path : str or Path, PNG to write
+    t : (N,) times (s)
+    curves : {case: (N,) d_alpha (rad)}, solid lines
+    title : figure title
+    reference : {case: (N,) d_alpha (rad)} or None, thin dotted lines (e.g. without payload)
+    """
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for case, y in curves.items():
+        ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=1.6, label=_label(case))
+    for case, y in (reference or {}).items():
+        ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=0.9, ls=":",
+                label=f"{case}, without payload")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel(r"angular deformation $d\alpha$ ($\mu$rad)")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    _save(fig, path)
+
+
+def forces_figure(path, t, tau, actuators, title: str, reference=None):
+    """Driving forces of the active actuators over time.
+
+    Parameters
+    ----------
+    path : PNG to write
+    t : (N,) times (s)
+    tau : (N, 5) actuator forces (N), joint order
+    actuators : active actuators of ``tau``
+    title : figure title
+    reference : (tau (N, 5), actuators, label) or None, drawn dashed in the same colours
+    """
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    tau = np.asarray(tau)
+    for j, joint in enumerate(JOINTS):
+        if joint in actuators:
+            ax.plot(t, tau[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=1.6,
+                    label=f"$\\tau$ {joint}")
+    if reference is not None:
+        rtau, racts, rlabel = reference
+        for j, joint in enumerate(JOINTS):
+            if joint in racts:
+                ax.plot(t, np.asarray(rtau)[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=0.9,
+                        ls="--", label=f"$\\tau$ {joint}, {rlabel}")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("driving force (kN)")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    _save(fig, path)
+
+
+def payload_figure(path, t, curves: dict, title: str):
+    """Maximum horizontal payload over time.
+
+    Parameters
+    ----------
+    path : PNG to write
+    t : (N,) times (s)
+    curves : {case: (fx_max along +X (N,), fx_max along -X (N,))} (N)
+    title : figure title
+    """
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for case, (pos, neg) in curves.items():
+        c = CASE_COLOURS.get(case)
+        ax.plot(t, np.asarray(pos) / 1e3, color=c, lw=1.6, label=f"{_label(case)}, +X")
+        ax.plot(t, np.asarray(neg) / 1e3, color=c, lw=1.0, ls="--", label=f"{case}, -X")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("maximum horizontal payload |Fx| (kN)")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    _save(fig, path)
+
+
+def _tau_columns(prefix, res):
+    return {f"tau_{prefix}_{j} [N]": res.tau[:, k] for k, j in enumerate(JOINTS)
+            if j in res.actuators}
+
+
+def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> list:
+    """Write Figs. 2-8 (``fig2.png`` ... ``fig8.png``) and their data (``figN.csv``).
+
+    Parameters
+    ----------
+    out_dir : folder to write into (must exist)
+    runs : {case: {"free": SimulationResult, "loaded": SimulationResult,
+                   "payload+": Payload, "payload-": Payload}}; cases among "none", "one",
+        "two" ("none" is drawn as the reference where present)
+    payload_text : description of the applied payload, for the titles
+    limits_text : description of the limits of the maximum payload, for the title of Fig. 6
+
+    Returns
+    -------
+    list of Path, the PNG files written
+    """
+    out = Path(out_dir)
+    cases = [c for c in ("none", "one", "two") if c in runs]
+    t = runs[cases[0]]["free"].t
+    written = []
+
+    def emit(name, columns, draw):
+        write_csv(out / f"{name}.csv", {"t [s]": t, **columns})
+        draw(out / f"{name}.png")
+        written.append(out / f"{name}.png")
+
+    free = {c: runs[c]["free"].d_alpha for c in cases}
+    loaded = {c: runs[c]["loaded"].d_alpha for c in cases}
+    emit("fig2", {f"d_alpha_{c} [rad]": v for c, v in free.items()},
+         lambda p: deformation_figure(p, t, free, "Fig. 2  Angular deformation, link and joint "
+                                      "deformation, no payload"))
+
+    def forces(name, case, key, what):
+        if case not in runs:
+            return
+        res = runs[case][key]
+        ref = runs["none"][key] if "none" in runs else None
+        cols = _tau_columns(case, res)
+        if ref is not None:
+            cols.update(_tau_columns("none", ref))
+        emit(name, cols, lambda p: forces_figure(
+            p, t, res.tau, res.actuators, what,
+            None if ref is None else (ref.tau, ref.actuators, "none")))
+
+    forces("fig3", "one", "free", "Fig. 3  Driving forces, no payload (one additional branch)")
+    forces("fig4", "two", "free", "Fig. 4  Driving forces, no payload (two additional branches)")
+    emit("fig5", {**{f"d_alpha_{c}_payload [rad]": v for c, v in loaded.items()},
+                  **{f"d_alpha_{c}_no_payload [rad]": v for c, v in free.items()}},
+         lambda p: deformation_figure(p, t, loaded, f"Fig. 5  Angular deformation with payload "
+                                      f"({payload_text})", reference=free))
+    pay = {c: (runs[c]["payload+"].fx_max, runs[c]["payload-"].fx_max) for c in cases}
+    cols = {}
+    for c in cases:
+        cols[f"fx_max_{c}_+X [N]"] = runs[c]["payload+"].fx_max
+        cols[f"binding_{c}_+X"] = runs[c]["payload+"].binding
+        cols[f"fx_max_{c}_-X [N]"] = runs[c]["payload-"].fx_max
+        cols[f"binding_{c}_-X"] = runs[c]["payload-"].binding
+    emit("fig6", cols, lambda p: payload_figure(
+        p, t, pay, f"Fig. 6  Maximum horizontal payload ({limits_text})"))
+    forces("fig7", "one", "loaded", f"Fig. 7  Driving forces with payload, {payload_text} "
+           "(one additional branch)")
+    forces("fig8", "two", "loaded", f"Fig. 8  Driving forces with payload, {payload_text} "
+           "(two additional branches)")
+    return written
