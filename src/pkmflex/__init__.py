@@ -11,6 +11,8 @@ from .parameters import PARAMETER_NAMES, Parameters
 from .validation import InvalidSampleError
 from .validation import REASONS, Masked, PkmflexWarning, PoseReport
 from .parameters import ParameterFileError, reference_path
+from .trajectory import Trajectory, line_trajectory, paper_trajectory
+from .simulation import Payload, SimulationResult, simulate
 
 
 def set_num_threads(n: int) -> None:
@@ -21,6 +23,8 @@ def set_num_threads(n: int) -> None:
 
 __all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "InverseKinematics",
            "Deformation", "InvalidSampleError", "set_num_threads"]
+__all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "SimulationResult",
+            "Payload"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path"]
 __version__ = "0.1.0"
