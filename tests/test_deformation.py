@@ -12,6 +12,8 @@ from bodies import body_frames
 from conftest import random_states
 
 G = np.array([0.0, -9.8])
+# changed parameter sets draw consistency warnings, which are not under test here
+pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
 
 def smooth_path(t):

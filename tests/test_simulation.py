@@ -13,6 +13,8 @@ from pkmflex import cli, simulation
 pytest.importorskip("ruckig")
 
 N = 201
+# changed parameter sets draw consistency warnings, which are not under test here
+pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
 
 @pytest.fixture(scope="module")
@@ -215,6 +217,22 @@ def test_simulate_command(tmp_path, capsys):
     assert np.array_equal(data["d_alpha [rad]"], expect.d_alpha)
     assert np.all(data["Fx [N]"] == 1500.0)
     assert "max |d_alpha|" in capsys.readouterr().out
+
+
+def test_simulate_reads_a_parameter_file(tmp_path, capsys):
+    if not hasattr(pf.Parameters, "to_toml"):
+        pytest.skip("parameter files are not supported")
+    par = pf.Parameters.paper().replace(k=2e7, mN=180.0)
+    par.to_toml(tmp_path / "p.toml")
+    out = tmp_path / "s.csv"
+    assert cli.main(["simulate", "--case", "one", "-n", "51", "--params", str(tmp_path / "p.toml"),
+                     "--out", str(out)]) == 0
+    expect = pf.simulate(pf.Manipulator.paper_case("one", par), pf.paper_trajectory(n=51))
+    assert np.array_equal(simulation.read_csv(out)["tau_q1 [N]"], expect.tau[:, 0])
+    (tmp_path / "bad.toml").write_text("l0 = 'long'\n")
+    assert cli.main(["simulate", "--params", str(tmp_path / "bad.toml")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert err[-1].startswith("pkmflex: error: ") and "bad.toml" in err[-1]
 
 
 def test_check_params_runs(capsys):

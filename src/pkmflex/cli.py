@@ -13,12 +13,13 @@ import argparse
 import math
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
 
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
-from . import parameters
+from . import parameters, validation
 from .parameters import Parameters
 from .simulation import APPLICATION_POINTS, TAU_MAX_DEFAULT, simulate, write_csv
 from .trajectory import PAPER_END, PAPER_START, line_trajectory
@@ -365,12 +366,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"{PROG}: warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+
 def main(argv=None) -> int:
     """Run the ``pkmflex`` command; returns the exit status (2 on a user error)."""
     try:
         args = build_parser().parse_args(argv)
-        return args.run(args)
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            if args.run is cmd_check_params:
+                # the findings are printed as the result; do not repeat them as warnings
+                warnings.simplefilter("ignore", getattr(validation, "PkmflexWarning", UserWarning))
+            return args.run(args)
     except (UsageError, ValueError, ImportError) as exc:
+        if isinstance(exc, ImportError) and "pip install pkmflex[" not in str(exc):
+            raise                           # a broken installation, not a missing extra
         message = " ".join(str(exc).split()) or type(exc).__name__
         print(f"{PROG}: error: {message}", file=sys.stderr)
         return 2
