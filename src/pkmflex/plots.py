@@ -31,6 +31,12 @@ def _pyplot():
     return plt
 
 
+def _legend(ax, ncol=2):
+    # below the axes, so that no curve is hidden
+    ax.legend(fontsize=8, ncol=ncol, loc="upper center", bbox_to_anchor=(0.5, -0.16),
+              frameon=False)
+
+
 def _save(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -54,7 +60,7 @@ def deformation_figure(path, t, curves: dict, title: str, reference: dict | None
     reference : {case: (N,) d_alpha (rad)} or None, thin dotted lines (e.g. without payload)
     """
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, ax = plt.subplots(figsize=(7.5, 5.2))
     for case, y in curves.items():
         ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=1.6, label=_label(case))
     for case, y in (reference or {}).items():
@@ -65,7 +71,7 @@ def deformation_figure(path, t, curves: dict, title: str, reference: dict | None
     ax.set_ylabel(r"angular deformation $d\alpha$ ($\mu$rad)")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    _legend(ax)
     _save(fig, path)
 
 
@@ -82,7 +88,7 @@ def forces_figure(path, t, tau, actuators, title: str, reference=None):
     reference : (tau (N, 5), actuators, label) or None, drawn dashed in the same colours
     """
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, ax = plt.subplots(figsize=(7.5, 5.2))
     tau = np.asarray(tau)
     for j, joint in enumerate(JOINTS):
         if joint in actuators:
@@ -99,7 +105,7 @@ def forces_figure(path, t, tau, actuators, title: str, reference=None):
     ax.set_ylabel("driving force (kN)")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, ncol=2)
+    _legend(ax, ncol=3)
     _save(fig, path)
 
 
@@ -114,7 +120,7 @@ def payload_figure(path, t, curves: dict, title: str):
     title : figure title
     """
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, ax = plt.subplots(figsize=(7.5, 5.2))
     for case, (pos, neg) in curves.items():
         c = CASE_COLOURS.get(case)
         ax.plot(t, np.asarray(pos) / 1e3, color=c, lw=1.6, label=f"{_label(case)}, +X")
@@ -124,7 +130,7 @@ def payload_figure(path, t, curves: dict, title: str):
     ax.set_ylim(bottom=0.0)
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    _legend(ax)
     _save(fig, path)
 
 
