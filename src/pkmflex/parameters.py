@@ -159,7 +159,7 @@ class Parameters:
             far = ~(np.abs(P[:, 0] - c) < L)
             if far.any():
                 j = int(np.argmax(far))
-                out.append(f"{int(far.sum())} of {len(P)} poses of {where} are out of reach of "
+                out.append(f"{int(far.sum())} of {len(P)} poses ({where}) are out of reach of "
                            f"link {i} (first: p = {_fmt(P[j])}, |x - c{i}| = "
                            f"{abs(P[j, 0] - c):.6g} m >= L{i} = {L:.6g} m)")
         if not reachable.any():
