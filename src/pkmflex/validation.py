@@ -5,12 +5,15 @@ reason code (:data:`REASONS`, 0 = valid), computed with vectorized array operati
 order, the first failing check giving the reason:
 
 1. ``non-finite input``: a NaN or inf in the pose, rates, accelerations or wrench;
-2. ``unreachable``: ``|x - c_i| >= L_i`` for link i (c_1 = -d/2, c_2 = +d/2);
-3. ``zero strut length``: ``l_i <= STRUT_MIN`` for a strut i (B on top of E_i);
-4. ``slider off column``: ``q_i`` outside ``[0, H - h]`` (only when the column check is on);
-5. ``singular``: ``cond2(J_a) > cond_max`` (only where the active Jacobian is inverted, and in
+2. ``alpha out of range``: ``|alpha| > ALPHA_MAX`` (1e6 rad), beyond which the kernels' sine
+   and cosine lose accuracy;
+3. ``unreachable``: ``|x - c_i| >= L_i`` for link i (c_1 = -d/2, c_2 = +d/2);
+4. ``zero strut length``: ``l_i <= STRUT_MIN`` for a strut i (B on top of E_i);
+5. ``slider off column``: ``q_i`` outside ``[0, H - h]`` (only when the column check is on);
+6. ``singular``: ``cond2(J_a) > cond_max`` (only where the active Jacobian is inverted, and in
    :meth:`Manipulator.check_poses`);
-6. ``non-finite result``: a kernel output is NaN or inf although the checks above passed.
+7. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
+   the geometry overflowed, |p| beyond ~1e154 m).
 
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
@@ -29,10 +32,15 @@ COND_MAX = 1.0e8
 #: Strut lengths at or below this (m) count as zero (the strut direction is undefined).
 STRUT_MIN = 1.0e-12
 
+#: Largest |alpha| (rad) accepted: the kernels' range reduction of sin/cos is exact to 1 ulp up
+#: to about 1.6e6 rad and degrades beyond (1e-9 absolute at 1e7 rad).
+ALPHA_MAX = 1.0e6
+
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
-REASONS = ("valid", "non-finite input", "unreachable", "zero strut length", "slider off column",
-           "singular", "non-finite result")
-VALID, NONFINITE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR, BAD_RESULT = range(len(REASONS))
+REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
+           "slider off column", "singular", "non-finite result")
+(VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
+ BAD_RESULT) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -174,7 +182,14 @@ def match_batch(name: str, a: np.ndarray, n: int) -> np.ndarray:
 # -- per-sample reason codes ------------------------------------------------------------------
 def _set(code, bad, reason):
     """Give ``reason`` to the samples in ``bad`` that have no reason yet (in place)."""
-    code[bad & (code == VALID)] = reason
+    if bad.any():                               # the common all-valid case stays cheap
+        code[bad & (code == VALID)] = reason
+
+
+def _set_rows(code, ok, reason):
+    """As :func:`_set` for a ``(k, N)`` array ``ok`` of per-row passes."""
+    if not ok.all():
+        _set(code, ~ok.all(axis=0), reason)
 
 
 def nonfinite_codes(*batches) -> np.ndarray:
@@ -182,15 +197,18 @@ def nonfinite_codes(*batches) -> np.ndarray:
     n = batches[0].shape[1]
     code = np.zeros(n, dtype=np.int8)
     for a in batches:
-        _set(code, ~np.isfinite(a).all(axis=0), NONFINITE)
+        _set_rows(code, np.isfinite(a), NONFINITE)
     return code
 
 
 def reach_codes(params, P, code):
-    """Mark poses a link cannot reach, ``|x - c_i| >= L_i`` (in place); return ``code``."""
+    """Mark poses with ``|alpha| > ALPHA_MAX`` or that a link cannot reach, ``|x - c_i| >= L_i``
+    (in place); return ``code``."""
+    _set(code, ~(np.abs(P[2]) <= ALPHA_MAX), ALPHA_RANGE)
     x = P[0]
-    for c, L in ((-params.d / 2, params.L1), (params.d / 2, params.L2)):
-        _set(code, ~(np.abs(x - c) < L), UNREACHABLE)
+    # |x - c_i| < L_i for both links: x in (c2 - L2, c1 + L1), and NaN fails
+    lo, hi = params.d / 2 - params.L2, -params.d / 2 + params.L1
+    _set(code, ~((x > lo) & (x < hi)), UNREACHABLE)
     return code
 
 
@@ -199,10 +217,13 @@ def joint_codes(params, q, code, columns: bool = False):
 
     ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m).
     """
-    _set(code, ~(q[2:5] > STRUT_MIN).all(axis=0), ZERO_STRUT)
+    # an overflow in the geometry (|p| ~ 1e154 m or more) would pass the length test below
+    lengths = q[2:5]       # NaN or inf only if the sums of squares overflowed or q_i did
+    _set_rows(code, lengths < np.inf, BAD_RESULT)
+    _set_rows(code, lengths > STRUT_MIN, ZERO_STRUT)
     if columns:
         top = params.H - params.h
-        _set(code, ~((q[0:2] >= 0.0) & (q[0:2] <= top)).all(axis=0), OFF_COLUMN)
+        _set_rows(code, (q[0:2] >= 0.0) & (q[0:2] <= top), OFF_COLUMN)
     return code
 
 
@@ -253,7 +274,7 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code):
 def result_codes(code, *arrays):
     """Mark samples whose ``(k, N)`` outputs hold NaN or inf (in place); return ``code``."""
     for a in arrays:
-        _set(code, ~np.isfinite(a).all(axis=0), BAD_RESULT)
+        _set_rows(code, np.isfinite(a), BAD_RESULT)
     return code
 
 
@@ -266,6 +287,8 @@ def _pose_text(P, i):
 def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None):
     """The reason of sample ``i``, with the numbers that make it so."""
     r = int(code[i])
+    if r == ALPHA_RANGE:
+        return f"alpha out of range: |alpha| = {abs(P[2, i]):.6g} rad > {ALPHA_MAX:.6g} rad"
     if r == UNREACHABLE:
         for k, (c, L) in enumerate(((-params.d / 2, params.L1), (params.d / 2, params.L2)), 1):
             off = abs(P[0, i] - c)
@@ -282,6 +305,8 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
     if r == SINGULAR and conds is not None and i in conds:
         return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
     if r == BAD_RESULT:
+        if q is not None and not np.isfinite(q[:, i]).all():
+            return "inverse kinematics is not finite: pose too far from the machine"
         return f"{what or 'result'} is not finite: degenerate pose"
     return REASONS[r]
 
