@@ -157,7 +157,7 @@ class Manipulator:
         bsc = np.empty((4, n))
         psc = np.empty((6, n))
         kernels.inverse_kinematics(P, self._theta_geom, q, bsc, psc)
-        validation.joint_codes(self.params, q, code, self.check_columns)
+        validation.joint_codes(self.params, q, code, self.check_columns, bsc)
         return _Batch(P, single, R, q, bsc, psc, code, mask)
 
     def _jacobian_at(self, P, idx):
@@ -212,7 +212,7 @@ class Manipulator:
         q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
         kernels.inverse_kinematics(P, self._theta_geom, q, bsc, psc)
         columns = self.check_columns if check_columns is None else bool(check_columns)
-        validation.joint_codes(self.params, q, code, columns)
+        validation.joint_codes(self.params, q, code, columns, bsc)
         J = np.empty((15, n))
         kernels.jacobian(P, self._theta_geom, J)
         with np.errstate(all="ignore"):

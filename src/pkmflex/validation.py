@@ -212,11 +212,15 @@ def reach_codes(params, P, code):
     return code
 
 
-def joint_codes(params, q, code, columns: bool = False):
+def joint_codes(params, q, code, columns: bool = False, beta_sc=None):
     """Mark zero-length struts and, with ``columns``, sliders off their columns (in place).
 
-    ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m).
+    ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m);
+    ``beta_sc`` (4, N): sin, cos of beta_1, beta_2; a link whose cos(beta_i) rounded to 0
+    (|x - c_i| within an ulp of L_i) counts as out of reach.
     """
+    if beta_sc is not None:
+        _set_rows(code, beta_sc[1::2] > 0.0, UNREACHABLE)
     # an overflow in the geometry (|p| ~ 1e154 m or more) would pass the length test below
     lengths = q[2:5]       # NaN or inf only if the sums of squares overflowed or q_i did
     _set_rows(code, lengths < np.inf, BAD_RESULT)
@@ -250,8 +254,12 @@ def active_cond_estimate(J, active):
 def exact_cond(J, active):
     """cond2(J_a) per sample by SVD; J (15, M) as in :func:`active_cond_estimate`."""
     Ja = J.T.reshape(-1, 5, 3)[:, np.asarray(active) > 0, :]
-    with np.errstate(all="ignore"):
-        return np.linalg.cond(Ja) if Ja.shape[0] else np.empty(0)
+    finite = np.isfinite(Ja).all(axis=(1, 2))
+    c = np.full(Ja.shape[0], np.inf)
+    if finite.any():
+        with np.errstate(all="ignore"):
+            c[finite] = np.linalg.cond(Ja[finite])
+    return c
 
 
 def singular_codes(cond_est, jacobian_of, active, cond_max, code):
@@ -294,6 +302,7 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
             off = abs(P[0, i] - c)
             if not off < L:
                 return f"unreachable: |x - c{k}| = {off:.6g} m >= L{k} = {L:.6g} m"
+        return "unreachable: a link is within rounding of its full extension (cos(beta) = 0)"
     if r == ZERO_STRUT and q is not None:
         k = int(np.argmin(q[2:5, i]))
         return f"strut l{k + 1} has zero length ({q[2 + k, i]:.3g} m)"
