@@ -188,14 +188,30 @@ f = fill([-2000.0, -2000.0, -200.0], [2000.0, 2000.0, 200.0])
 def rss():
     with open("/proc/self/statm") as fh:
         return int(fh.read().split()[1]) * resource.getpagesize()
+def peak_rss():
+    try:                                                  # VmHWM, resettable on Linux
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+try:                                                      # reset the peak to the current RSS
+    with open("/proc/self/clear_refs", "w") as fh:
+        fh.write("5")
+    reset = True
+except OSError:
+    reset = False
 before = rss()
-peak_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+peak_before = peak_rss()
 t0 = time.perf_counter()
 tau = robot.actuator_forces(p, pd, pdd, f)
 dt = time.perf_counter() - t0
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+peak = peak_rss()
 print(json.dumps({"n": n, "rss_before": before, "peak_before": peak_before, "peak": peak,
-                  "inputs_bytes": p.nbytes * 4, "output_bytes": tau.nbytes, "call_s": dt}))
+                  "peak_reset": reset, "inputs_bytes": p.nbytes * 4, "output_bytes": tau.nbytes,
+                  "call_s": dt}))
 """
 
 
@@ -313,7 +329,8 @@ _ARITH = r"(?:add|sub|mul|div|sqrt|max|min|v?fn?m(?:add|sub)\d*)"
 
 
 def instruction_mix(dispatcher, args):
-    """Counts of double-precision arithmetic instructions in a fresh compile of ``dispatcher``.
+    """What the compiler made of ``dispatcher``'s loop: arithmetic instructions by register
+    width (machine code), vector width and transcendental/power calls (LLVM IR).
 
     Cached code cannot be inspected, so the Python function is compiled again with the same
     options, without the cache.
@@ -323,8 +340,16 @@ def instruction_mix(dispatcher, args):
     fresh = numba.njit(**opts)(dispatcher.py_func)
     fresh(*args)
     asm = fresh.inspect_asm(fresh.signatures[0])
+    ir = fresh.inspect_llvm(fresh.signatures[0])
     count = lambda pat: len(re.findall(pat, asm, flags=re.M))
+    lanes = [int(k) for k in re.findall(r"<(\d+) x double>", ir)]
+    libm = re.findall(r"call[^@\n]*@(?:llvm\.)?((?:sin|cos|tan|pow|exp|log|atan2?|asin|acos)"
+                      r"(?:\.v\d+f64|\.f64)?)\(", ir)
     return {
+        "vector width": max(lanes) if lanes else 1,
+        "libm": ", ".join(f"{libm.count(f)} {f}" for f in sorted(set(libm))) or "none",
+        "div/sqrt packed": count(r"^\s+v(?:div|sqrt)pd\s"),
+        "div/sqrt scalar": count(r"^\s+v(?:div|sqrt)sd\s"),
         "zmm (8 lanes)": count(rf"^\s+v{_ARITH}pd\s+.*%zmm"),
         "ymm (4 lanes)": count(rf"^\s+v{_ARITH}pd\s+.*%ymm"),
         "xmm (2 lanes)": count(rf"^\s+v{_ARITH}pd\s+.*%xmm"),
@@ -401,6 +426,7 @@ def render(info, cases, ref, ops, base_meta, start, gen, gen_emit, mem, acc, vec
         f"Numba thread pool {info['numba_threads']}")
     add(f"- Python {info['python']}, NumPy {info['numpy']}, Numba {info['numba']} "
         f"(SVML {'available' if info['svml'] else 'not available'}), SymPy {info['sympy']}")
+    add(f"- Numba threading layer: {info['threading_layer']}")
     add(f"- pkmflex at commit {info['commit']}")
     add(f"- Load average (1, 5, 15 min) at the start: {info['load_start']}, at the end: "
         f"{info['load_end']}; on 2 cores, anything above ~0.1 besides this run means other "
@@ -459,12 +485,14 @@ def render(info, cases, ref, ops, base_meta, start, gen, gen_emit, mem, acc, vec
     nbig = max(ref) if ref else 0
     k1 = ref.get(nbig)
     v = k1.median if k1 is not None and not k1.error else None
-    add(f"| pkmflex kernel, 1 thread, N = {nbig:.0e} | {v:.1f} ns/sample | <= {TARGETS['ns_1t_1e6']:.0f} ns at N = 1e6 | "
+    add(f"| pkmflex kernel, 1 thread, N = {nbig:.0e} | {v:.1f} ns/sample (best round {min(k1.samples):.1f}) | <= {TARGETS['ns_1t_1e6']:.0f} ns at N = 1e6 | "
         f"{_met(v, TARGETS['ns_1t_1e6'])} |" if v is not None else "| pkmflex kernel, 1 thread | error | | |")
     k2 = [c for c in two if c.n == nbig]
     if k2 and v is not None and not k2[0].error:
         s = v / k2[0].median
-        add(f"| speed-up on 2 threads, N = {nbig:.0e} | {s:.2f}x ({k2[0].median:.1f} ns/sample) | "
+        best = min(k1.samples) / min(k2[0].samples)
+        add(f"| speed-up on 2 threads, N = {nbig:.0e} | {s:.2f}x ({k2[0].median:.1f} ns/sample; "
+            f"best rounds {best:.2f}x) | "
             f">= {TARGETS['speedup_2t']}x | {_met(s, TARGETS['speedup_2t'], below=False)} |")
     w = start.get("warm")
     if w:
@@ -513,14 +541,20 @@ def render(info, cases, ref, ops, base_meta, start, gen, gen_emit, mem, acc, vec
             "compile of each kernel with its own options; packed instructions on zmm/ymm "
             "registers mean the loop is vectorized across samples.")
         add("")
-        add("| kernel | packed zmm | packed ymm | packed xmm | scalar | call instructions |")
-        add("|---|---:|---:|---:|---:|---:|")
+        add("| kernel | vector width (doubles) | packed zmm | packed ymm | packed xmm | scalar | "
+            "of which div/sqrt, packed / scalar | sin, cos, pow calls in the IR |")
+        add("|---|---:|---:|---:|---:|---:|---:|---|")
         for name, m in vec.items():
             if "error" in m:
-                add(f"| {name} | error: {m['error']} | | | | |")
+                add(f"| {name} | error: {m['error']} | | | | | | |")
             else:
-                add(f"| {name} | {m['zmm (8 lanes)']} | {m['ymm (4 lanes)']} | {m['xmm (2 lanes)']} | "
-                    f"{m['scalar']} | {m['calls']} |")
+                add(f"| {name} | {m['vector width']} | {m['zmm (8 lanes)']} | {m['ymm (4 lanes)']} | "
+                    f"{m['xmm (2 lanes)']} | {m['scalar']} | {m['div/sqrt packed']} / "
+                    f"{m['div/sqrt scalar']} | {m['libm']} |")
+        add("")
+        add("Scalar instructions are mostly the loop's scalar remainder, a second copy of the body. "
+            "Without SVML, a vector `llvm.sin`/`llvm.cos`/`llvm.pow` is split into one libm call "
+            "per lane.")
         add("")
     return "\n".join(L) + "\n"
 
@@ -624,6 +658,10 @@ def main(argv=None):
 
     log(f"timing ({rounds} rounds):")
     time_cases(cases, rounds, min_time, log)
+    try:
+        info["threading_layer"] = numba.threading_layer()
+    except ValueError:
+        info["threading_layer"] = "unknown"
     ref = {c.n: c for c in cases if c.variant == "pkmflex kernel" and c.threads == 1}
     for c in cases:
         med, rng, _ = _fmt_ns(c)
