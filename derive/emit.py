@@ -73,6 +73,14 @@ def _cos(x):
     return -v if (n + 1) & 2 else v
 '''
 
+INIT = '''"""Kernels emitted by ``derive/emit.py``: do not edit; run ``make generate``."""
+# Numba caches compiled kernels next to these files, keyed by file; loaded under another module
+# name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
+# later run, so only the installed name may import them.
+if __name__ != "pkmflex.generated":
+    raise ImportError(f"import the kernels as pkmflex.generated, not as {__name__}")
+'''
+
 INPUT_ARRAYS = {
     "p": POSE, "pd": RATE, "pdd": ACCEL, "fext": WRENCH, "tau": TAU,
 }
@@ -226,13 +234,20 @@ def count_ops(kernel) -> int:
 
 
 def render_kernel(k: Kernel) -> str:
+    """One kernel: a ``prange`` loop over the samples.
+
+    Numba marks the iterations of a ``prange`` loop independent, which lets LLVM vectorize the
+    body across samples without run-time alias checks (a plain ``range`` loop over a dozen
+    arrays stays scalar); the thread pool hands each thread a contiguous block of samples.
+    """
     used = set()
     for _, e, _ in k.defs:
         used |= e.free_symbols
     for _, outs, _ in k.outputs:
         for o in outs:
             used |= sp.sympify(o).free_symbols
-    args = list(k.inputs) + ["theta"] + (["w"] if k.uses_active else []) + [f"out_{a}" for a, _, _ in k.outputs]
+    args = (list(k.inputs) + ["theta"] + (["w"] if k.uses_active else [])
+            + [f"out_{a}" for a, _, _ in k.outputs])
     first = k.inputs[0]
     lines = [
         "",
@@ -250,8 +265,8 @@ def render_kernel(k: Kernel) -> str:
     lines.append("    theta : (%d,) float64, parameters in the order of ``PARAMETERS``" % len(PARAMETERS))
     if k.uses_active:
         lines.append("    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order")
-    for a, outs, doc in k.outputs:
-        lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {doc}")
+    for a, outs, d in k.outputs:
+        lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {d}")
     lines.append('    """')
     for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
         if s in used:
@@ -368,8 +383,7 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     out = Path(argv[0] if argv else "generated")
     out.mkdir(parents=True, exist_ok=True)
-    (out / "__init__.py").write_text(
-        '"""Kernels emitted by ``derive/emit.py``: do not edit; run ``make generate``."""\n')
+    (out / "__init__.py").write_text(INIT)
     for fname, (title, eqs, ks) in kernels().items():
         (out / fname).write_text(render_module(title, eqs, ks))
         print(f"wrote {out / fname}: " + ", ".join(f"{k.name} ({count_ops(k)} ops)" for k in ks))
