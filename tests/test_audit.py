@@ -1,0 +1,77 @@
+"""The paper audit: complete, computed verdicts, and a comparison that catches a wrong formula."""
+import json
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from derive import audit, printed
+from derive.model import build
+
+import pkmflex as pf
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def result():
+    return audit.audit()
+
+
+def test_every_equation_has_a_verdict(result):
+    eqs = result["equations"]
+    assert sorted(map(int, eqs)) == list(range(1, 51))
+    for k, e in eqs.items():
+        assert e["status"] in audit.STATUSES, k
+        assert {"status", "printed", "derived", "max_abs_diff", "note"} <= set(e), k
+        if e["status"] == "erratum":
+            assert e["corrected"], k
+        if e["status"] in ("erratum", "convention", "not-checkable"):
+            assert e["note"], k
+
+
+def test_no_unexplained_disagreement(result):
+    """Every disagreement is explained by a verified convention or correction."""
+    assert result["meta"]["counts"]["not-checkable"] == 0
+
+
+def test_committed_audit_is_current(result):
+    committed = json.loads((ROOT / "generated" / "paper_audit.json").read_text())
+    assert committed == json.loads(json.dumps(result, sort_keys=True))
+
+
+def test_table_1_is_the_runtime_default():
+    assert printed.TABLE_1 == pf.Parameters.paper().as_dict()
+
+
+def _one(eq, reading):
+    m = build()
+    gv = audit.given(m)
+    targets = audit.derived_targets(m, gv)
+    env = audit.random_states(m, n=32)
+    return audit.compare(reading, gv, targets[eq], env, m.prog)
+
+
+def test_a_sign_error_is_caught():
+    """Flip one sign in an equation that matches: the comparison must reject it."""
+    good = printed.EQUATIONS[10].printed
+    r = _one(10, good)
+    assert r["ok"] and r["match"]
+    bad = lambda G: {k: -v for k, v in good(G).items()}
+    r = _one(10, bad)
+    assert r["ok"] and not r["match"] and r["max_abs_diff"] > 0.1
+
+
+def test_a_small_error_in_a_small_quantity_is_caught():
+    """A 1 % error in the strut deformation (micrometres) is far above the tolerance."""
+    corr = printed.EQUATIONS[45].corrected[1]
+    assert _one(45, corr)["match"]
+    off = lambda G: {k: v * 1.01 for k, v in corr(G).items()}
+    assert not _one(45, off)["match"]
+
+
+def test_dimension_check():
+    L, xd, xdd = printed.P["L1"], sp.Symbol("xd", real=True), sp.Symbol("xdd", real=True)
+    assert audit.dimension(xdd * L + xd ** 2) == (0, 2, -2)
+    with pytest.raises(audit.DimensionError):
+        audit.dimension(xdd * L + xd)
