@@ -26,9 +26,9 @@ check-generated: venv
 	diff -r -x __pycache__ generated $(GENTMP) && echo "generated/ is up to date"
 	rm -rf $(GENTMP)
 
-## test: the whole test suite (with check-generated and the notebooks)
+## test: the whole test suite (with check-generated; tests/test_notebooks.py executes every notebook)
 test: venv check-generated
-	$(BIN)/python -m pytest -q tests
+	PKMFLEX_ROOT=$(CURDIR) $(BIN)/python -m pytest -q tests
 
 ## test-long: the property tests with a longer hypothesis profile
 test-long: venv
@@ -42,9 +42,9 @@ bench: venv
 reproduce: venv
 	$(BIN)/pkmflex reproduce --out $(OUT)
 
-## notebooks: render the notebooks to executed .ipynb files in notebooks/
+## notebooks: render the notebooks (jupytext scripts) to executed .ipynb files in notebooks/
 notebooks: venv
-	$(BIN)/python -m jupytext --to ipynb --execute notebooks/*.py
+	PKMFLEX_ROOT=$(CURDIR) $(BIN)/python tests/test_notebooks.py notebooks
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis generated/__pycache__ $(OUT)
