@@ -7,7 +7,7 @@ the batch shape of ``p``. Joint order is ``(q1, q2, l1, l2, l3)`` everywhere.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -234,11 +234,8 @@ class Manipulator:
         return r[0] if single else r
 
     # -- kinematics -------------------------------------------------------------------------
-    def inverse_kinematics(self, p, on_invalid: str = "raise") -> InverseKinematics:
-        """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8).
-
-        ``on_invalid="mask"`` returns ``Masked(InverseKinematics, PoseReport)`` instead.
-        """
+    def _inverse_kinematics(self, p, on_invalid: str = "raise") -> InverseKinematics:
+        """One chunk of :meth:`inverse_kinematics`."""
         b = self._prepare(on_invalid, p)
         rep = self._finish(b, "q", b.q, b.bsc, b.psc)
         with np.errstate(invalid="ignore"):
@@ -248,11 +245,8 @@ class Manipulator:
                                self._out(phi, b.single, (3,)))
         return self._wrap(ik, rep)
 
-    def jacobian(self, p, on_invalid: str = "raise") -> np.ndarray:
-        """Jacobian ``J`` (..., 5, 3) with qdot = J pdot, rows (q1, q2, l1, l2, l3) (Eq. 15).
-
-        ``on_invalid="mask"`` returns ``Masked(J, PoseReport)`` instead.
-        """
+    def _jacobian(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """One chunk of :meth:`jacobian`."""
         b = self._prepare(on_invalid, p)
         J = np.empty((15, b.n))
         kernels.jacobian(b.P, self._theta_geom, J)
@@ -260,44 +254,32 @@ class Manipulator:
         return self._wrap(self._out(J, b.single, (5, 3)), rep)
 
     # -- dynamics ---------------------------------------------------------------------------
-    def generalized_forces(self, p, pdot, pddot, on_invalid: str = "raise") -> np.ndarray:
-        """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43).
-
-        ``on_invalid="mask"`` returns ``Masked(Q, PoseReport)`` instead.
-        """
+    def _generalized_forces(self, p, pdot, pddot, on_invalid: str = "raise") -> np.ndarray:
+        """One chunk of :meth:`generalized_forces`."""
         b = self._prepare(on_invalid, p, pdot=pdot, pddot=pddot)
         Q = np.empty((3, b.n))
         kernels.generalized_forces(b.P, b.R["pdot"], b.R["pddot"], self._theta, Q)
         rep = self._finish(b, "Q", Q)
         return self._wrap(self._out(Q, b.single, (3,)), rep)
 
-    def mass_matrix(self, p, on_invalid: str = "raise") -> np.ndarray:
-        """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2).
-
-        ``on_invalid="mask"`` returns ``Masked(M, PoseReport)`` instead.
-        """
+    def _mass_matrix(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """One chunk of :meth:`mass_matrix`."""
         b = self._prepare(on_invalid, p)
         M = np.empty((9, b.n))
         kernels.mass_matrix(b.P, self._theta, M)
         rep = self._finish(b, "M", M)
         return self._wrap(self._out(M, b.single, (3, 3)), rep)
 
-    def bias_forces(self, p, pdot, on_invalid: str = "raise") -> np.ndarray:
-        """Velocity-product forces ``C(p, pdot)`` (..., 3) (N, N, N m).
-
-        ``on_invalid="mask"`` returns ``Masked(C, PoseReport)`` instead.
-        """
+    def _bias_forces(self, p, pdot, on_invalid: str = "raise") -> np.ndarray:
+        """One chunk of :meth:`bias_forces`."""
         b = self._prepare(on_invalid, p, pdot=pdot)
         C = np.empty((3, b.n))
         kernels.bias_forces(b.P, b.R["pdot"], self._theta, C)
         rep = self._finish(b, "C", C)
         return self._wrap(self._out(C, b.single, (3,)), rep)
 
-    def gravity_forces(self, p, on_invalid: str = "raise") -> np.ndarray:
-        """Gravity forces ``G(p)`` (..., 3) (N, N, N m).
-
-        ``on_invalid="mask"`` returns ``Masked(G, PoseReport)`` instead.
-        """
+    def _gravity_forces(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """One chunk of :meth:`gravity_forces`."""
         b = self._prepare(on_invalid, p)
         G = np.empty((3, b.n))
         kernels.gravity_forces(b.P, self._theta, G)
@@ -321,23 +303,15 @@ class Manipulator:
         tau += 0.0                          # inactive actuators: -0.0 -> 0.0
         return b, tau, da, conds
 
-    def actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> np.ndarray:
-        """Minimum-norm actuator forces ``tau`` (..., 5) (N), 0 for inactive actuators.
-
-        Solves J_a^T tau_a = Q - Q_ext with the least 2-norm tau_a; ``f_ext`` = (Fx, Fy, Mz)
-        at A, ``(3,)`` or ``(N, 3)``. A singular active Jacobian (cond(J_a) > ``cond_max``)
-        is refused. ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
-        """
+    def _actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> np.ndarray:
+        """One chunk of :meth:`actuator_forces`."""
         b, tau, da, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
         rep = self._finish(b, "tau", tau, da, conds=conds)
         return self._wrap(self._out(tau, b.single, (5,)), rep)
 
     # -- deformation ------------------------------------------------------------------------
-    def deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> Deformation:
-        """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49).
-
-        ``on_invalid="mask"`` returns ``Masked(Deformation, PoseReport)`` instead.
-        """
+    def _deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> Deformation:
+        """One chunk of :meth:`deformation`."""
         b, tau, da, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
         n = b.n
         u, uJ, U, da2 = (np.empty((3, n)), np.empty((3, n)), np.empty((3, n)), np.empty((1, n)))
@@ -348,6 +322,110 @@ class Manipulator:
                         self._out(uJ, b.single, (3,)), self._out(U, b.single, (3,)),
                         self._out(tau, b.single, (5,)))
         return self._wrap(d, rep)
+
+
+    # -- public methods: the implementations above, over chunks of CHUNK samples ---------------
+    def inverse_kinematics(self, p, on_invalid: str = "raise") -> InverseKinematics:
+        """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8).
+
+        Returns ``InverseKinematics(q (..., 5) m, beta (..., 2) rad, phi (..., 3) rad)``;
+        ``on_invalid="mask"`` returns ``Masked(InverseKinematics, PoseReport)`` instead.
+        """
+        return self._chunked(self._inverse_kinematics, on_invalid, p)
+
+    def jacobian(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """Jacobian ``J`` (..., 5, 3) with qdot = J pdot, rows (q1, q2, l1, l2, l3) (Eq. 15)."""
+        return self._chunked(self._jacobian, on_invalid, p)
+
+    def generalized_forces(self, p, pdot, pddot, on_invalid: str = "raise") -> np.ndarray:
+        """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43)."""
+        return self._chunked(self._generalized_forces, on_invalid, p, pdot, pddot)
+
+    def mass_matrix(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2)."""
+        return self._chunked(self._mass_matrix, on_invalid, p)
+
+    def bias_forces(self, p, pdot, on_invalid: str = "raise") -> np.ndarray:
+        """Velocity-product forces ``C(p, pdot)`` (..., 3) (N, N, N m)."""
+        return self._chunked(self._bias_forces, on_invalid, p, pdot)
+
+    def gravity_forces(self, p, on_invalid: str = "raise") -> np.ndarray:
+        """Gravity forces ``G(p)`` (..., 3) (N, N, N m)."""
+        return self._chunked(self._gravity_forces, on_invalid, p)
+
+    def actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> np.ndarray:
+        """Minimum-norm actuator forces ``tau`` (..., 5) (N), 0 for inactive actuators.
+
+        Solves J_a^T tau_a = Q - Q_ext with the least 2-norm tau_a; ``f_ext`` = (Fx, Fy, Mz)
+        at A, ``(3,)`` or ``(N, 3)``. A singular active Jacobian (cond(J_a) > ``cond_max``)
+        is refused. ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
+        """
+        return self._chunked(self._actuator_forces, on_invalid, p, pdot, pddot, f_ext)
+
+    def deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> Deformation:
+        """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49).
+
+        Returns ``Deformation(d_alpha (...,) rad, u (..., 3) m, u_joint (..., 3) m,
+        U (..., 3) m/rad, tau (..., 5) N)``; ``on_invalid="mask"`` returns
+        ``Masked(Deformation, PoseReport)`` instead.
+        """
+        return self._chunked(self._deformation, on_invalid, p, pdot, pddot, f_ext)
+
+    def _chunked(self, impl, on_invalid, p, *others):
+        """Run ``impl`` over chunks of at most :data:`CHUNK` samples and join the results.
+
+        Keeps the working memory bounded (the outputs aside) for any batch size; an error
+        names the sample's index in the whole batch.
+        """
+        validation.on_invalid_mode(on_invalid)
+        try:
+            pa = np.asarray(p)
+        except Exception:            # not an array: the implementation says why
+            pa = None
+        if pa is None or pa.ndim != 2 or pa.shape[0] <= CHUNK:
+            return impl(p, *others, on_invalid=on_invalid)
+        n = pa.shape[0]
+        sliced = [o is not None and np.ndim(o) == 2 and np.shape(o)[0] == n for o in others]
+        others = [np.asarray(o) if cut else o for o, cut in zip(others, sliced)]
+        parts = []
+        for start in range(0, n, CHUNK):
+            stop = min(n, start + CHUNK)
+            args = [o[start:stop] if cut else o for o, cut in zip(others, sliced)]
+            try:
+                parts.append(impl(pa[start:stop], *args, on_invalid=on_invalid))
+            except validation.InvalidSampleError as err:
+                raise _shifted(err, start) from None
+        return _join(parts)
+
+
+#: Samples per chunk of the public methods (bounds their working memory to about 70 MB).
+CHUNK = 1 << 18
+
+
+def _shifted(err, offset):
+    """The same error for a sample counted from the start of the whole batch."""
+    i = err.index + offset
+    message = str(err).replace(f"sample {err.index}", f"sample {i}", 1)
+    return validation.InvalidSampleError(message, index=i, reason=err.reason)
+
+
+def _join(parts):
+    """Concatenate chunk results: arrays, result dataclasses, or Masked(value, report)."""
+    first = parts[0]
+    if isinstance(first, validation.Masked):
+        value = _join([m.value for m in parts])
+        code = np.concatenate([m.report.code for m in parts])
+        message, offset = None, 0
+        for m in parts:
+            if m.report.first is not None and message is None:
+                i = int(np.flatnonzero(m.report.code != validation.VALID)[0])
+                message = m.report.first.replace(f"sample {i}", f"sample {i + offset}", 1)
+            offset += m.report.code.size
+        return validation.Masked(value, validation.report(code, message))
+    if isinstance(first, np.ndarray):
+        return np.concatenate(parts)
+    return type(first)(**{f.name: np.concatenate([getattr(r, f.name) for r in parts])
+                          for f in fields(first)})
 
 
 @dataclass
