@@ -104,7 +104,9 @@ def load_parameters(path=None, k=None) -> Parameters:
         try:
             params = reader(path)
         except (file_error, ValueError, TypeError, KeyError, OSError) as exc:
-            raise UsageError(f"cannot read parameters from {path}: {exc}") from None
+            text = str(exc)
+            raise UsageError(text if str(path) in text
+                             else f"cannot read parameters from {path}: {text}") from None
     if k is not None:
         params = params.replace(k=k)
     return params
@@ -370,8 +372,27 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
     print(f"{PROG}: warning: {' '.join(str(message).split())}", file=sys.stderr)
 
 
+#: Options whose value is a pose, which may start with a minus sign.
+POSE_OPTIONS = ("--start", "--end")
+
+
+def _join_pose_values(argv):
+    """``--start -0.4,0.4,0`` -> ``--start=-0.4,0.4,0``: argparse takes a value starting with
+    '-' for an option unless it is joined with '='."""
+    out, i = [], 0
+    while i < len(argv):
+        if argv[i] in POSE_OPTIONS and i + 1 < len(argv):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out
+
+
 def main(argv=None) -> int:
     """Run the ``pkmflex`` command; returns the exit status (2 on a user error)."""
+    argv = _join_pose_values(list(sys.argv[1:] if argv is None else argv))
     try:
         args = build_parser().parse_args(argv)
         with warnings.catch_warnings():
