@@ -387,15 +387,18 @@ class Manipulator:
         n = pa.shape[0]
         sliced = [o is not None and np.ndim(o) == 2 and np.shape(o)[0] == n for o in others]
         others = [np.asarray(o) if cut else o for o, cut in zip(others, sliced)]
-        parts = []
+        result = None
         for start in range(0, n, CHUNK):
             stop = min(n, start + CHUNK)
             args = [o[start:stop] if cut else o for o, cut in zip(others, sliced)]
             try:
-                parts.append(impl(pa[start:stop], *args, on_invalid=on_invalid))
+                part = impl(pa[start:stop], *args, on_invalid=on_invalid)
             except validation.InvalidSampleError as err:
                 raise _shifted(err, start) from None
-        return _join(parts)
+            if result is None:
+                result = _Joined(part, n)
+            result.put(part, start)
+        return result.value()
 
 
 #: Samples per chunk of the public methods (bounds their working memory to about 70 MB).
@@ -409,23 +412,44 @@ def _shifted(err, offset):
     return validation.InvalidSampleError(message, index=i, reason=err.reason)
 
 
-def _join(parts):
-    """Concatenate chunk results: arrays, result dataclasses, or Masked(value, report)."""
-    first = parts[0]
-    if isinstance(first, validation.Masked):
-        value = _join([m.value for m in parts])
-        code = np.concatenate([m.report.code for m in parts])
-        message, offset = None, 0
-        for m in parts:
-            if m.report.first is not None and message is None:
-                i = int(np.flatnonzero(m.report.code != validation.VALID)[0])
-                message = m.report.first.replace(f"sample {i}", f"sample {i + offset}", 1)
-            offset += m.report.code.size
-        return validation.Masked(value, validation.report(code, message))
-    if isinstance(first, np.ndarray):
-        return np.concatenate(parts)
-    return type(first)(**{f.name: np.concatenate([getattr(r, f.name) for r in parts])
-                          for f in fields(first)})
+class _Joined:
+    """The result of a whole batch, filled chunk by chunk (each chunk result is then freed).
+
+    Holds arrays, result dataclasses of arrays, or ``Masked(value, report)``.
+    """
+
+    def __init__(self, part, n):
+        self.masked = isinstance(part, validation.Masked)
+        value = part.value if self.masked else part
+        self.kind = type(value)
+        if isinstance(value, np.ndarray):
+            self.arrays = {None: np.empty((n,) + value.shape[1:], dtype=value.dtype)}
+        else:
+            self.arrays = {f.name: np.empty((n,) + getattr(value, f.name).shape[1:])
+                           for f in fields(value)}
+        self.code = np.empty(n, dtype=np.int8) if self.masked else None
+        self.first = None
+
+    def put(self, part, start):
+        value = part.value if self.masked else part
+        for name, out in self.arrays.items():
+            piece = value if name is None else getattr(value, name)
+            out[start:start + piece.shape[0]] = piece
+        if self.masked:
+            code = part.report.code
+            self.code[start:start + code.size] = code
+            if self.first is None and part.report.first is not None:
+                i = int(np.flatnonzero(code != validation.VALID)[0])
+                self.first = part.report.first.replace(f"sample {i}", f"sample {i + start}", 1)
+
+    def value(self):
+        if None in self.arrays:
+            value = self.arrays[None]
+        else:
+            value = self.kind(**self.arrays)
+        if self.masked:
+            return validation.Masked(value, validation.report(self.code, self.first))
+        return value
 
 
 @dataclass
