@@ -18,55 +18,32 @@
 # (Eq. 6) against the derived one.
 
 # %%
-import json
 import os
 import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from IPython.display import Markdown, Math, display
 
 ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
 sys.path.insert(0, str(ROOT))
 
 import pkmflex as pf
 
-AUDIT = json.loads((ROOT / "generated" / "paper_audit.json").read_text())["equations"]
+sys.path.insert(0, str(ROOT / "notebooks"))
+import auditview  # noqa: E402
+
+AUDIT = auditview.load(ROOT)
 params = pf.Parameters.paper()
 
 
-def show(numbers):
-    """Printed and derived forms of the given equations, with the audit's verdict."""
-    for k in numbers:
-        e = AUDIT[str(k)]
-        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**"
-                         + ("" if e["max_abs_diff"] in (None, 0.0)
-                            else f", largest difference {e['max_abs_diff']:g}")))
-        display(Markdown("printed:"), Math(e["printed"]))
-        if e["corrected"]:
-            display(Markdown("corrected:"), Math(e["corrected"]))
-        display(Markdown("derived:"), Math(e["derived"]))
-        if e["note"]:
-            display(Markdown(f"> {e['note']}"))
-
-
-def verdicts(numbers):
-    rows = ["| Eq. | quantity | verdict | max abs diff |", "|---:|---|---|---:|"]
-    for k in numbers:
-        e = AUDIT[str(k)]
-        d = "" if e["max_abs_diff"] is None else f"{e['max_abs_diff']:g}"
-        rows.append(f"| {k} | {e['quantity']} | {e['status']} | {d} |")
-    display(Markdown("\n".join(rows)))
-
-
-verdicts(range(1, 26))
+auditview.verdicts(AUDIT, range(1, 26))
 
 # %% [markdown]
 # ## 2.1 Position analysis (Eqs. 1-8)
 
 # %%
-show(range(1, 9))
+auditview.show(AUDIT, range(1, 9))
 
 # %% [markdown]
 # Loop closure of the compiled inverse kinematics at random poses of the workspace:
@@ -115,7 +92,7 @@ plt.show()
 # ## 2.2 Velocity analysis (Eqs. 9-13) and 2.3 the Jacobian (Eqs. 14-15)
 
 # %%
-show(range(9, 16))
+auditview.show(AUDIT, range(9, 16))
 
 # %% [markdown]
 # The compiled Jacobian against central finite differences of the compiled inverse kinematics.
@@ -175,4 +152,4 @@ plt.show()
 # `H` maps pdot to the velocity of the body's pivot, `G` to its angular velocity.
 
 # %%
-show(range(16, 26))
+auditview.show(AUDIT, range(16, 26))

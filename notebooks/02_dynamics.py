@@ -17,7 +17,6 @@
 # derivation (`derive.lagrange`), and `Q = M pddot + C + G`.
 
 # %%
-import json
 import os
 import sys
 import time
@@ -25,48 +24,26 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from IPython.display import Markdown, Math, display
 
 ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
 sys.path.insert(0, str(ROOT))
 
 import pkmflex as pf
 
-AUDIT = json.loads((ROOT / "generated" / "paper_audit.json").read_text())["equations"]
+sys.path.insert(0, str(ROOT / "notebooks"))
+import auditview  # noqa: E402
+
+AUDIT = auditview.load(ROOT)
 params = pf.Parameters.paper()
 
 
-def show(numbers):
-    """Printed and derived forms of the given equations, with the audit's verdict."""
-    for k in numbers:
-        e = AUDIT[str(k)]
-        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**"
-                         + ("" if e["max_abs_diff"] in (None, 0.0)
-                            else f", largest difference {e['max_abs_diff']:g}")))
-        display(Markdown("printed:"), Math(e["printed"]))
-        if e["corrected"]:
-            display(Markdown("corrected:"), Math(e["corrected"]))
-        display(Markdown("derived:"), Math(e["derived"]))
-        if e["note"]:
-            display(Markdown(f"> {e['note']}"))
-
-
-def verdicts(numbers):
-    rows = ["| Eq. | quantity | verdict | max abs diff |", "|---:|---|---|---:|"]
-    for k in numbers:
-        e = AUDIT[str(k)]
-        d = "" if e["max_abs_diff"] is None else f"{e['max_abs_diff']:g}"
-        rows.append(f"| {k} | {e['quantity']} | {e['status']} | {d} |")
-    display(Markdown("\n".join(rows)))
-
-
-verdicts(range(26, 44))
+auditview.verdicts(AUDIT, range(26, 44))
 
 # %% [markdown]
 # ## 3.1 Accelerations (Eqs. 26-31)
 
 # %%
-show(range(26, 32))
+auditview.show(AUDIT, range(26, 32))
 
 # %% [markdown]
 # Along a smooth test motion `p(t)`, the joint accelerations `d/dt (J pdot)` by finite
@@ -111,13 +88,13 @@ plt.show()
 # the sign of the platform's centre-of-mass offset wrong.
 
 # %%
-show(range(32, 42))
+auditview.show(AUDIT, range(32, 42))
 
 # %% [markdown]
 # ## 3.3 The dynamic equation (Eqs. 42-43)
 
 # %%
-show((42, 43))
+auditview.show(AUDIT, (42, 43))
 
 # %% [markdown]
 # ### Cross-check with an independent Lagrange derivation

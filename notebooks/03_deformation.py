@@ -18,48 +18,28 @@
 # the printed errors.
 
 # %%
-import json
 import os
 import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from IPython.display import Markdown, Math, display
 
 ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
 sys.path.insert(0, str(ROOT))
 
 import pkmflex as pf
 
-AUDIT = json.loads((ROOT / "generated" / "paper_audit.json").read_text())["equations"]
+sys.path.insert(0, str(ROOT / "notebooks"))
+import auditview  # noqa: E402
+
+AUDIT = auditview.load(ROOT)
 params = pf.Parameters.paper()
 
-
-def show(numbers):
-    """Printed and derived forms of the given equations, with the audit's verdict."""
-    for k in numbers:
-        e = AUDIT[str(k)]
-        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**"
-                         + ("" if e["max_abs_diff"] in (None, 0.0)
-                            else f", largest difference {e['max_abs_diff']:g}")))
-        display(Markdown("printed:"), Math(e["printed"]))
-        if e["corrected"]:
-            display(Markdown("corrected:"), Math(e["corrected"]))
-        display(Markdown("derived:"), Math(e["derived"]))
-        if e["note"]:
-            display(Markdown(f"> {e['note']}"))
-
-
-rows = ["| Eq. | quantity | verdict | max abs diff |", "|---:|---|---|---:|"]
-for k in range(44, 50):
-    e = AUDIT[str(k)]
-    d = "" if e["max_abs_diff"] is None else f"{e['max_abs_diff']:g}"
-    rows.append(f"| {k} | {e['quantity']} | {e['status']} | {d} |")
-display(Markdown("\n".join(rows)))
+auditview.verdicts(AUDIT, range(44, 50))
 
 # %%
-show(range(44, 50))
+auditview.show(AUDIT, range(44, 50))
 
 # %% [markdown]
 # ## U_i = d l_i / d alpha at fixed A

@@ -19,7 +19,6 @@
 # falls back to the `Manipulator` methods with its own S-curve otherwise.
 
 # %%
-import json
 import os
 import sys
 from pathlib import Path
@@ -33,7 +32,10 @@ sys.path.insert(0, str(ROOT))
 
 import pkmflex as pf
 
-AUDIT = json.loads((ROOT / "generated" / "paper_audit.json").read_text())["equations"]
+sys.path.insert(0, str(ROOT / "notebooks"))
+import auditview  # noqa: E402
+
+AUDIT = auditview.load(ROOT)
 e = AUDIT["50"]
 display(Markdown(f"**Eq. 50** ({e['quantity']}): **{e['status']}**"))
 display(Markdown("printed:"), Math(e["printed"]))

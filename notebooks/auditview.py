@@ -1,0 +1,36 @@
+"""Show the paper audit (generated/paper_audit.json) in a notebook: printed, corrected and
+derived forms of an equation side by side, and a table of verdicts."""
+import json
+from pathlib import Path
+
+from IPython.display import Markdown, Math, display
+
+
+def load(root: Path) -> dict:
+    """The audit's entries by equation number (str)."""
+    return json.loads((root / "generated" / "paper_audit.json").read_text())["equations"]
+
+
+def show(audit, numbers):
+    """Printed and derived forms of the given equations, with the audit's verdict."""
+    for k in numbers:
+        e = audit[str(k)]
+        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**"
+                         + ("" if e["max_abs_diff"] in (None, 0.0)
+                            else f", largest difference {e['max_abs_diff']:g}")))
+        display(Markdown("printed:"), Math(e["printed"]))
+        if e["corrected"]:
+            display(Markdown("corrected:"), Math(e["corrected"]))
+        display(Markdown("derived:"), Math(e["derived"]))
+        if e["note"]:
+            display(Markdown(f"> {e['note']}"))
+
+
+def verdicts(audit, numbers):
+    """A table of the verdicts of the given equations."""
+    rows = ["| Eq. | quantity | verdict | max abs diff |", "|---:|---|---|---:|"]
+    for k in numbers:
+        e = audit[str(k)]
+        d = "" if e["max_abs_diff"] is None else f"{e['max_abs_diff']:g}"
+        rows.append(f"| {k} | {e['quantity']} | {e['status']} | {d} |")
+    display(Markdown("\n".join(rows)))
