@@ -38,7 +38,7 @@ class Body:
 
 
 def bodies(pos, vel, acc):
-    """The ten moving bodies of MODEL.md, in a fixed order."""
+    """The eleven moving bodies of MODEL.md's table (its text says 10), in a fixed order."""
     zero2 = sp.zeros(2, 1)
     out = []
     for i in (1, 2):
