@@ -9,6 +9,9 @@ Modules, in the order of the paper:
 - :mod:`derive.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43, 50
 - :mod:`derive.distribution` minimum-norm force distribution over the active actuators
 - :mod:`derive.deformation`  strut and joint deformation, Eqs. 44-49
+- :mod:`derive.model`        the stages assembled into one program (and the full chain)
 - :mod:`derive.lagrange`     independent second derivation with ``sympy.physics.mechanics``
+- :mod:`derive.printed`      the paper's equations as printed, typos included
+- :mod:`derive.audit`        printed against derived: ``generated/paper_audit.json``, ``AUDIT.md``
 - :mod:`derive.emit`         the code emitter that writes ``generated/``
 """

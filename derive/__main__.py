@@ -3,7 +3,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import emit
+from . import audit, emit
 
 
 def main(argv=None):
@@ -11,12 +11,7 @@ def main(argv=None):
     out = Path(argv[0] if argv else "generated")
     t0 = time.perf_counter()
     emit.main([str(out)])
-    try:
-        from . import audit
-    except ImportError:          # the audit module is optional while it is being built
-        audit = None
-    if audit is not None:
-        audit.main([str(out)])
+    audit.main([str(out)])
     print(f"generated {out} in {time.perf_counter() - t0:.1f} s")
 
 

@@ -12,11 +12,14 @@ a^u_i, a^l_i the accelerations of the centres of the upper and lower parts (Eqs.
 import sympy as sp
 
 from .kinematics import rotate90
-from .symbols import ACTIVE, GRAVITY, P, TAU
+from .symbols import ACTIVE, GRAVITY, P
 
 
-def deformation(prog, pos, vel, acc, J):
-    """Add Eqs. 44-49 to ``prog``; return dict of u, u_joint, U (3 each) and d_alpha."""
+def deformation(prog, pos, vel, acc, J, tau):
+    """Add Eqs. 44-49 to ``prog``; return dict of u, u_joint, U (3 each) and d_alpha.
+
+    ``tau``: the five actuator forces (symbols or expressions), joint order.
+    """
     EA = P["E0"] * P["SA"]
     g = GRAVITY
     u, uJ, U = [], [], []
@@ -34,7 +37,7 @@ def deformation(prog, pos, vel, acc, J):
                           f"m3{i} s_{i}.(g - a_u) (N)")
         f_l = prog.define(f"fs_lower{i}", m4 * (s.T * (g - a_l))[0], "Eq. 45",
                           f"m4{i} s_{i}.(g - a_l) (N)")
-        u.append(prog.define(f"u{i}", (-TAU[i + 1] * pos.l[i] - f_u * li1 / 2 + f_l * li2 / 2) / EA,
+        u.append(prog.define(f"u{i}", (-tau[i + 1] * pos.l[i] - f_u * li1 / 2 + f_l * li2 / 2) / EA,
                              "Eq. 45", f"axial deformation of strut {i} (m)"))
         uJ.append(prog.define(f"uJ{i}", -(f_u + f_l) / P["k"], "Eq. 48",
                               f"deformation of joint {i} (m)"))

@@ -18,7 +18,6 @@ from .symbols import ACTIVE
 def minimum_norm_forces(prog, J, Qe):
     """Add the distribution; return (tau (5,), Frobenius condition number of J_a^T J_a)."""
     w = ACTIVE
-    N = sp.zeros(3, 3)
     names = {}
     for r in range(3):
         for c in range(r, 3):

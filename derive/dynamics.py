@@ -84,7 +84,7 @@ def inertial_wrenches(prog, body_list):
 def generalized_force(prog, pos, vel, acc):
     """Eqs. 42-43: Q = -sum_b (H_b^T F_b + G_b^T M_b), on p = (x, y, alpha)."""
     body_list = bodies(pos, vel, acc)
-    HG = link_jacobians(prog, pos, vel, body_list)
+    HG = link_jacobians(prog, body_list)
     wrenches = inertial_wrenches(prog, body_list)
     Q = []
     for k, c in enumerate(("x", "y", "alpha")):

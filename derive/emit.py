@@ -185,8 +185,10 @@ def plain(prog, outputs):
 def _emit_body(defs, outputs, indent):
     """Lines computing ``outputs`` from ``defs`` with CSE; returns (lines, output names)."""
     exprs = [e for _, e, _ in defs] + [sp.sympify(o) for _, outs, _ in outputs for o in outs]
-    taken = {str(s) for s, _, _ in defs}
-    temps = sp.numbered_symbols("t", real=True, exclude=[sp.Symbol(n) for n in taken])
+    # CSE temporaries t0, t1, ... must not shadow a named quantity, an input or a parameter
+    taken = {str(s) for s, _, _ in defs} | {str(s) for e in exprs for s in e.free_symbols}
+    temps = sp.numbered_symbols("t", real=True,
+                                exclude=[sp.Symbol(n, real=True) for n in sorted(taken)])
     repl, reduced = sp.cse(exprs, symbols=temps, order="none")
     repl_expr = dict(repl)
     repl_order = {s: k for k, (s, _) in enumerate(repl)}
@@ -262,7 +264,8 @@ def render_kernel(k: Kernel) -> str:
     for a in k.inputs:
         names = ", ".join(str(s) for s in INPUT_ARRAYS[a])
         lines.append(f"    {a} : ({len(INPUT_ARRAYS[a])}, N) float64, rows ({names})")
-    lines.append("    theta : (%d,) float64, parameters in the order of ``PARAMETERS``" % len(PARAMETERS))
+    lines.append("    theta : (%d,) float64, parameters in the order of ``PARAMETERS``; for a strut "
+                 "that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0" % len(PARAMETERS))
     if k.uses_active:
         lines.append("    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order")
     for a, outs, d in k.outputs:

@@ -10,7 +10,7 @@ from types import SimpleNamespace
 import sympy as sp
 
 from .program import E90
-from .symbols import ACCEL, RATE, P, alphad, x, y, xd, yd
+from .symbols import ACCEL, JOINT_NAMES, RATE, P, alphad, x, y, xd, yd
 
 
 def _unit_simplify(expr, pairs):
@@ -82,7 +82,7 @@ def velocity_analysis(prog, pos):
 
 def jacobian(prog, vel):
     """Eqs. 14-15: J[j, k] = d qdot_j / d pdot_k, rows (q1, q2, l1, l2, l3)."""
-    names = ("q1", "q2", "l1", "l2", "l3")
+    names = JOINT_NAMES
     J = sp.zeros(5, 3)
     for j, qd in enumerate(vel.qdot):
         for k, (rate, c) in enumerate(zip(RATE, "xya")):
@@ -122,7 +122,7 @@ def acceleration_analysis(prog, pos, vel):
     return a
 
 
-def link_jacobians(prog, pos, vel, bodies):
+def link_jacobians(prog, bodies):
     """Eqs. 16-25: H = d v_pivot / d pdot (2x3) and G = d omega / d pdot (1x3) of each body."""
     out = {}
     for b in bodies:

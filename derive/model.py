@@ -2,17 +2,14 @@
 from functools import lru_cache
 from types import SimpleNamespace
 
-import sympy as sp
-
 from . import deformation, distribution, dynamics, geometry, kinematics
 from .program import Program
 from .symbols import ACCEL, ACTIVE, POSE, RATE, TAU, WRENCH
 
 
-@lru_cache(maxsize=None)
-def build():
-    """Return a namespace with the program ``prog`` and the symbols of every stage."""
-    prog = Program(inputs=POSE + RATE + ACCEL + WRENCH + TAU + ACTIVE)
+def _stages(inputs):
+    """Eqs. 1-43: positions, rates, Jacobian, accelerations and the generalized force."""
+    prog = Program(inputs=inputs)
     prog.rates.update(dict(zip(POSE, RATE)))
     m = SimpleNamespace(prog=prog)
     m.pos = geometry.position_analysis(prog)
@@ -20,7 +17,17 @@ def build():
     m.J = kinematics.jacobian(prog, m.vel)
     m.acc = kinematics.acceleration_analysis(prog, m.pos, m.vel)
     m.Q, m.bodies, m.HG = dynamics.generalized_force(prog, m.pos, m.vel, m.acc)
-    m.deform = deformation.deformation(prog, m.pos, m.vel, m.acc, m.J)
+    return m
+
+
+@lru_cache(maxsize=None)
+def build():
+    """The model with the actuator forces tau1..tau5 as inputs of the deformation (Eqs. 1-49).
+
+    Returns a namespace with the program ``prog`` and the symbols of every stage.
+    """
+    m = _stages(POSE + RATE + ACCEL + WRENCH + TAU + ACTIVE)
+    m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, TAU)
     return m
 
 
@@ -30,15 +37,8 @@ def build_chain():
 
     A separate program because here tau1..tau5 are computed, not given.
     """
-    prog = Program(inputs=POSE + RATE + ACCEL + WRENCH + ACTIVE)
-    prog.rates.update(dict(zip(POSE, RATE)))
-    m = SimpleNamespace(prog=prog)
-    m.pos = geometry.position_analysis(prog)
-    m.vel = kinematics.velocity_analysis(prog, m.pos)
-    m.J = kinematics.jacobian(prog, m.vel)
-    m.acc = kinematics.acceleration_analysis(prog, m.pos, m.vel)
-    m.Q, m.bodies, m.HG = dynamics.generalized_force(prog, m.pos, m.vel, m.acc)
+    m = _stages(POSE + RATE + ACCEL + WRENCH + ACTIVE)
     Qe = [m.Q[k] - WRENCH[k] for k in range(3)]
-    m.tau, m.cond = distribution.minimum_norm_forces(prog, m.J, Qe)
-    m.deform = deformation.deformation(prog, m.pos, m.vel, m.acc, m.J)
+    m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
+    m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
     return m

@@ -44,9 +44,4 @@ def column_x(i):
     return -P["d"] / 2 if i == 1 else P["d"] / 2
 
 
-def strut_params(i):
-    """(m3i, m4i, I3i, I4i, li1, li2) of strut i (i = 1, 2, 3)."""
-    return (P[f"m3{i}"], P[f"m4{i}"], P[f"I3{i}"], P[f"I4{i}"], P[f"l{i}1"], P[f"l{i}2"])
-
-
 GRAVITY = sp.Matrix([0, -P["g"]])   # g = [0, -g] (Eq. 32)

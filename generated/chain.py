@@ -51,7 +51,7 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
     pd : (3, N) float64, rows (xd, yd, alphad)
     pdd : (3, N) float64, rows (xdd, ydd, alphadd)
     fext : (3, N) float64, rows (Fx, Fy, Mz)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
     out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
     out_d_alpha : (1, N) float64, written: d_alpha (rad)

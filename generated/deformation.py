@@ -51,7 +51,7 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
     pd : (3, N) float64, rows (xd, yd, alphad)
     pdd : (3, N) float64, rows (xdd, ydd, alphadd)
     tau : (5, N) float64, rows (tau1, tau2, tau3, tau4, tau5)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
     out_u : (3, N) float64, written: u1..u3 (m)
     out_u_joint : (3, N) float64, written: uJ1..uJ3 (m)

@@ -48,7 +48,7 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_q : (5, N) float64, written: joint coordinates (m)
     out_beta_sc : (4, N) float64, written: sin, cos of beta_1, beta_2
     out_phi_sc : (6, N) float64, written: sin, cos of phi_1..phi_3
@@ -131,7 +131,7 @@ def jacobian(p, theta, out_J):
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_J : (15, N) float64, written: J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha
     """
     l0 = theta[0]
