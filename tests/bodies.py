@@ -1,4 +1,4 @@
-"""An independent NumPy model of the ten bodies, written from MODEL.md's geometry only.
+"""An independent NumPy model of the eleven bodies, written from MODEL.md's geometry only.
 
 Used by the tests as ground truth that shares no code with derive/ or generated/: body centres,
 angles, and the kinetic and potential energy of the bodies present.

@@ -139,7 +139,7 @@ def test_generalized_force_accuracy(errors, record_property):
     record_property("worst_rel_error_Q", e)
     for case, (eQ, _, _) in errors.items():
         inside = eQ[: len(INSIDE)]
-        assert inside.max() < 1e-13, (case, inside.max())
+        assert inside.max() < 2e-14, (case, inside.max())
         # towards the reach limit the terms grow like 1/cos(beta)^3 and cancel: the error may
         # grow like eps / cos(beta)^2, with cos(beta) ~ sqrt(2 delta / L)
         delta = X_EDGE - np.abs(EDGE[:, 0])
@@ -155,7 +155,7 @@ def test_actuator_force_accuracy(errors, record_property):
         # backward-stable distribution: error up to about cond(J_a)^2 eps on top of Q's
         bound = 100 * EPS * cond ** 2 + 10 * eQ
         assert np.all(et < bound), (case, (et / bound).max())
-        assert et[: len(INSIDE)].max() < 1e-11, case
+        assert et[: len(INSIDE)].max() < 2e-14, case
 
 
 # -- robustness ---------------------------------------------------------------------------------

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
+from bodies import body_frames
 from conftest import random_states
 
 
@@ -49,28 +50,32 @@ def test_paper_cases():
         pf.Manipulator(pf.Parameters.paper(), actuators=("q1", "q2", "l4"))
 
 
-def test_absent_strut_changes_only_its_own_inertia():
-    """Adding strut 3 adds exactly its two parts' gravity load to G."""
-    p, _, _ = random_states(20, seed=31)
-    par = pf.Parameters.paper()
-    g_one = pf.Manipulator.paper_case("one").gravity_forces(p)
-    g_two = pf.Manipulator.paper_case("two").gravity_forces(p)
-    # strut 3 hangs from E3 = (0, H) to B: its weight acts through B and E3 only
-    phi3 = pf.Manipulator.paper_case("two").inverse_kinematics(p).phi[:, 2]
-    s = np.column_stack([-np.sin(phi3), np.cos(phi3)])
-    l3 = pf.Manipulator.paper_case("two").inverse_kinematics(p).q[:, 4]
-    # potential of strut 3: m33 g (H - l31/2 cos) + m43 g (yB + l32/2 cos); only differences in p matter
-    h = 1e-6
+def test_absent_strut_removes_exactly_its_two_parts(params):
+    """Case "two" minus case "one" is strut 3 alone: its weight in G and its kinetic energy in
+    M, both from the independent body model (tests/bodies.py)."""
+    p, pd, _ = random_states(30, seed=31)
+    one, two = pf.Manipulator.paper_case("one"), pf.Manipulator.paper_case("two")
+    parts = ("upper3", "lower3")
 
     def V3(pp):
-        ik = pf.Manipulator.paper_case("two").inverse_kinematics(pp)
-        c = np.cos(ik.phi[:, 2])
-        yB = pp[:, 1] + par.l0 * np.cos(pp[:, 2])
-        return par.g * (par.m33 * (par.H - par.l31 / 2 * c) + par.m43 * (yB + par.l32 / 2 * c))
+        frames = body_frames(params, pp)
+        return sum(frames[n][3] * params.g * frames[n][1] for n in parts)
 
+    h = 1e-6
     grad = np.column_stack([(V3(p + h * e) - V3(p - h * e)) / (2 * h) for e in np.eye(3)])
-    np.testing.assert_allclose(g_two - g_one, grad, atol=1e-5)
-    assert s.shape == (20, 2) and np.all(l3 > 0)
+    np.testing.assert_allclose(two.gravity_forces(p) - one.gravity_forces(p), grad, atol=1e-5)
+
+    # kinetic energy of strut 3 at velocity pd: body velocities by differences along p + t pd
+    frames = body_frames(params, p)
+    ahead, behind = body_frames(params, p + h * pd), body_frames(params, p - h * pd)
+    T3 = 0.0
+    for n in parts:
+        _, _, _, m, Ic = frames[n]
+        vx, vy, om = ((ahead[n][k] - behind[n][k]) / (2 * h) for k in range(3))
+        T3 = T3 + 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2
+    dM = two.mass_matrix(p) - one.mass_matrix(p)
+    np.testing.assert_allclose(0.5 * np.einsum("ni,nij,nj->n", pd, dM, pd), T3,
+                               rtol=1e-6, atol=1e-8)
 
 
 def test_parameters_validation_names_the_field():

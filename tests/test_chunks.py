@@ -39,3 +39,10 @@ def test_chunked_error_names_the_index_in_the_whole_batch(small_chunks):
     assert np.flatnonzero(~masked.valid).tolist() == [700, 900]
     assert "sample 700" in masked.report.first
     assert np.isnan(masked.value[[700, 900]]).all() and np.isfinite(np.delete(masked.value, [700, 900], 0)).all()
+
+
+def test_chunked_mismatch_names_the_whole_batch(small_chunks):
+    robot = pf.Manipulator.paper_case("two")
+    p, pd, pdd = random_states(1000, seed=52)
+    with pytest.raises(ValueError, match="pddot has 999 samples, p has 1000"):
+        robot.generalized_forces(p, pd, pdd[:999])

@@ -446,7 +446,7 @@ CLI_ERRORS = [
 def test_cli_reports_user_errors_in_one_line(run_cli, files, args):
     args = [a.format(d=files) for a in args]
     r = run_cli(*args, "-n", "51") if args[:1] == ["simulate"] and "-n" not in args else run_cli(*args)
-    assert r.returncode != 0, r.stdout
+    assert r.returncode == 2, (r.returncode, r.stdout)
     assert "Traceback" not in r.stderr, r.stderr
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     errors = [ln for ln in lines if not ln.startswith("pkmflex: warning:")]

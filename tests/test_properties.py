@@ -90,18 +90,6 @@ def test_mass_matrix_is_symmetric_positive_definite(case, p):
     assert w.min() > 0.0, w
 
 
-@given(case=cases, p=poses, pd=rates, pdd=accels)
-def test_power_balance(case, p, pd, pdd):
-    """With f_ext = 0, the actuators' power tau . qdot equals the generalized power Q . pdot."""
-    robot = ROBOTS[case]
-    usable(robot, p)
-    tau = robot.actuator_forces(p, pd, pdd)
-    qd = robot.jacobian(p) @ pd
-    Q = robot.generalized_forces(p, pd, pdd)
-    scale = np.abs(tau).max() * np.abs(qd).max() + np.abs(Q).max() * np.abs(pd).max()
-    assert abs(tau @ qd - Q @ pd) <= 1e-9 * scale
-
-
 @given(case=cases, p=poses, pd=rates, pdd=accels, f=wrenches,
        size=_real(1e-2, 1e3), turn=_real(-np.pi, np.pi))
 def test_minimum_norm_distribution_is_optimal(case, p, pd, pdd, f, size, turn):

@@ -235,11 +235,15 @@ def test_simulate_reads_a_parameter_file(tmp_path, capsys):
     assert err[-1].startswith("pkmflex: error: ") and "bad.toml" in err[-1]
 
 
-def test_check_params_runs(capsys):
+def test_check_params_reports_the_paper_findings(capsys):
+    """Table 1 has I3i = 7.2 < m3i (l_i1/2)^2 = 15 kg m^2, and strut 3 must reach ~2.38 m
+    with parts of 1 + 0.5 m: check-params lists them and exits with status 1."""
     status = cli.main(["check-params"])
-    captured = capsys.readouterr()
-    assert status in (0, 1)
-    assert captured.out or captured.err
+    out = capsys.readouterr().out
+    assert status == 1
+    for name in ("I31", "I32", "I33"):
+        assert name in out
+    assert "l3" in out or "strut 3" in out
 
 
 @pytest.mark.parametrize("argv, match", [

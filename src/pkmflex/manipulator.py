@@ -378,6 +378,7 @@ class Manipulator:
         names the sample's index in the whole batch.
         """
         validation.on_invalid_mode(on_invalid)
+        names = _RATE_NAMES[:len(others)]
         try:
             pa = np.asarray(p)
         except Exception:            # not an array: the implementation says why
@@ -385,6 +386,9 @@ class Manipulator:
         if pa is None or pa.ndim != 2 or pa.shape[0] <= CHUNK:
             return impl(p, *others, on_invalid=on_invalid)
         n = pa.shape[0]
+        for name, o in zip(names, others):
+            if o is not None and np.ndim(o) == 2 and np.shape(o)[0] not in (1, n):
+                raise ValueError(f"{name} has {np.shape(o)[0]} samples, p has {n}")
         sliced = [o is not None and np.ndim(o) == 2 and np.shape(o)[0] == n for o in others]
         others = [np.asarray(o) if cut else o for o, cut in zip(others, sliced)]
         result = None
@@ -400,6 +404,9 @@ class Manipulator:
             result.put(part, start)
         return result.value()
 
+
+#: Names of the arguments after ``p``, in the order the methods take them.
+_RATE_NAMES = ("pdot", "pddot", "f_ext")
 
 #: Samples per chunk of the public methods (bounds their working memory to about 70 MB).
 CHUNK = 1 << 18
