@@ -271,7 +271,7 @@ def compare(reading, gv, target, env, prog):
     try:
         value = reading(gv)
         pairs = _entry_pairs(value, target)
-    except (printed.Unreadable, sp.ShapeError, ValueError, TypeError) as err:
+    except (printed.Unreadable, sp.ShapeError) as err:
         return {"ok": False, "why": _why(err)}
     lhs = [a for a, _ in pairs.values()]
     rhs = [b for _, b in pairs.values()]
@@ -390,8 +390,8 @@ def audit(n=N_STATES, seed=SEED) -> dict:
             if entry["status"] is None:
                 entry["status"] = "not-checkable"
                 notes.append("No reading of the printed form agrees with the derivation.")
-        if eq.remark:
-            notes.append(eq.remark)
+        if eq.remark and entry["status"] in ("erratum", "convention"):
+            notes.append(eq.remark)     # commentary on a discrepancy the comparison found
         entry["note"] = " ".join(notes)
         out[str(num)] = entry
     counts = {s: sum(e["status"] == s for e in out.values()) for s in STATUSES}

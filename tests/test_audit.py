@@ -75,3 +75,19 @@ def test_dimension_check():
     assert audit.dimension(xdd * L + xd ** 2) == (0, 2, -2)
     with pytest.raises(audit.DimensionError):
         audit.dimension(xdd * L + xd)
+
+
+def test_readme_quotes_the_audit_counts():
+    """The counts in the README are those the audit computed."""
+    import json
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    counts = json.loads((root / "generated" / "paper_audit.json").read_text())["meta"]["counts"]
+    text = (root / "README.md").read_text()
+    m = re.search(r"(\d+) equations match, (\d+) are errata\*\*.*?\*\*(\d+) agree after a stated "
+                  r"convention\*\*.*?(\d+) are not checkable", text, re.S)
+    assert m, "README audit summary not found"
+    assert tuple(map(int, m.groups())) == (counts["match"], counts["erratum"],
+                                           counts["convention"], counts["not-checkable"])
