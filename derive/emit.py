@@ -15,6 +15,7 @@ Run ``python -m derive.emit OUTDIR`` (``make generate``); output is byte-identic
 """
 from __future__ import annotations
 
+import hashlib
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -74,6 +75,9 @@ def _cos(x):
 '''
 
 INIT = '''"""Kernels emitted by ``derive/emit.py``: do not edit; run ``make generate``."""
+#: SHA-256 of the derivation's sources (derive/*.py) these files were emitted from.
+DERIVATION_SHA256 = "{digest}"
+
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
 # later run, so only the installed name may import them.
@@ -382,11 +386,19 @@ def kernels():
     return mods
 
 
+def derivation_digest() -> str:
+    """SHA-256 over the derivation's sources, so generated/ changes whenever derive/ does."""
+    h = hashlib.sha256()
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     out = Path(argv[0] if argv else "generated")
     out.mkdir(parents=True, exist_ok=True)
-    (out / "__init__.py").write_text(INIT)
+    (out / "__init__.py").write_text(INIT.replace("{digest}", derivation_digest()))
     for fname, (title, eqs, ks) in kernels().items():
         (out / fname).write_text(render_module(title, eqs, ks))
         print(f"wrote {out / fname}: " + ", ".join(f"{k.name} ({count_ops(k)} ops)" for k in ks))
