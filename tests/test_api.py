@@ -136,3 +136,14 @@ def test_singular_active_jacobian_is_refused():
         robot.actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
     # the redundant machine is not singular there
     pf.Manipulator.paper_case("two").actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
+
+
+def test_manipulator_state_is_read_only():
+    """The kernels' parameter vector is built once: the inputs it comes from cannot change."""
+    robot = pf.Manipulator.paper_case("one")
+    for name, value in (("params", pf.Parameters.paper().replace(mN=1.0)), ("actuators", ("q1",)),
+                        ("cond_max", 10.0)):
+        with pytest.raises(AttributeError):
+            setattr(robot, name, value)
+    robot.active[0] = 0.0                       # a copy: the machine keeps its actuators
+    assert robot.active[0] == 1.0

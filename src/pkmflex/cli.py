@@ -96,14 +96,9 @@ def load_parameters(path=None, k=None) -> Parameters:
     else:
         if not Path(path).is_file():
             raise UsageError(f"parameter file not found: {path}")
-        reader = getattr(Parameters, "from_toml", None)
-        if reader is None:
-            raise UsageError("this version of pkmflex cannot read parameter files "
-                             "(Parameters.from_toml is not available)")
-        file_error = getattr(parameters, "ParameterFileError", ValueError)
         try:
-            params = reader(path)
-        except (file_error, ValueError, TypeError, KeyError, OSError) as exc:
+            params = Parameters.from_toml(path)
+        except (parameters.ParameterFileError, ValueError, TypeError, KeyError, OSError) as exc:
             text = str(exc)
             raise UsageError(text if str(path) in text
                              else f"cannot read parameters from {path}: {text}") from None
@@ -300,12 +295,7 @@ def cmd_simulate(args) -> int:
 # -- check-params -----------------------------------------------------------------------------
 def cmd_check_params(args) -> int:
     params = load_parameters(args.params)
-    check = getattr(params, "consistency_findings", None)
-    if check is None:
-        print("this version of pkmflex has no consistency checks "
-              "(Parameters.consistency_findings is not available)", file=sys.stderr)
-        return 0
-    findings = list(check())
+    findings = list(params.consistency_findings())
     for f in findings:
         print(f)
     if not findings:
@@ -399,7 +389,7 @@ def main(argv=None) -> int:
             warnings.showwarning = _show_warning
             if args.run is cmd_check_params:
                 # the findings are printed as the result; do not repeat them as warnings
-                warnings.simplefilter("ignore", getattr(validation, "PkmflexWarning", UserWarning))
+                warnings.simplefilter("ignore", validation.PkmflexWarning)
             return args.run(args)
     except (UsageError, ValueError, ImportError) as exc:
         if isinstance(exc, ImportError) and "pip install pkmflex[" not in str(exc):

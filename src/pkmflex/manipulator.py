@@ -109,18 +109,17 @@ class Manipulator:
             raise ValueError(f"cond_max must be a number > 1 (or inf), got {cond_max}")
         if not isinstance(check_columns, (bool, np.bool_)):
             raise TypeError(f"check_columns must be True or False, got {check_columns!r}")
-        self.check_columns = bool(check_columns)
-        self.params = params
+        self._check_columns = bool(check_columns)
+        self._params = params
         params.warn_findings()
-        self.actuators = tuple(j for j in JOINTS if j in acts)
-        self.cond_max = cond_max
-        self.active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])
+        self._actuators = tuple(j for j in JOINTS if j in acts)
+        self._cond_max = cond_max
+        self._active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])
         present = dict(params.as_dict())
         for i in (1, 2, 3):
-            if self.active[1 + i] == 0.0:
+            if self._active[1 + i] == 0.0:
                 for f in _STRUT_FIELDS[i]:
                     present[f] = 0.0        # an absent strut carries no inertia or weight
-        self._theta_geom = params.to_vector()
         self._theta = np.array([present[n] for n in params.as_dict()], dtype=np.float64)
 
     @classmethod
@@ -131,7 +130,31 @@ class Manipulator:
         return cls(params, actuators=PAPER_CASES[case], **kw)
 
     def __repr__(self):
-        return f"Manipulator(actuators={self.actuators})"
+        return f"Manipulator(actuators={self._actuators})"
+
+    # read-only: the kernels' parameter vector is built from these once, in __init__
+    @property
+    def params(self) -> Parameters:
+        """The parameter set."""
+        return self._params
+
+    @property
+    def actuators(self) -> tuple:
+        """Active actuators, in joint order."""
+        return self._actuators
+
+    @property
+    def active(self) -> np.ndarray:
+        """Activity weights (5,), 1.0 for an active actuator, joint order (a copy)."""
+        return self._active.copy()
+
+    @property
+    def cond_max(self) -> float:
+        return self._cond_max
+
+    @property
+    def check_columns(self) -> bool:
+        return self._check_columns
 
     @property
     def theta(self) -> np.ndarray:
@@ -152,17 +175,17 @@ class Manipulator:
             a, _ = validation.as_batch(name, value, finite=False)
             R[name] = validation.match_batch(name, a, n)
         code = validation.nonfinite_codes(P, *R.values())
-        validation.reach_codes(self.params, P, code)
+        validation.reach_codes(self._params, P, code)
         q = np.empty((5, n))
         bsc = np.empty((4, n))
         psc = np.empty((6, n))
-        kernels.inverse_kinematics(P, self._theta_geom, q, bsc, psc)
-        validation.joint_codes(self.params, q, code, self.check_columns, bsc)
+        kernels.inverse_kinematics(P, self._theta, q, bsc, psc)
+        validation.joint_codes(self._params, q, code, self._check_columns, bsc)
         return _Batch(P, single, R, q, bsc, psc, code, mask)
 
     def _jacobian_at(self, P, idx):
         J = np.empty((15, idx.size))
-        kernels.jacobian(np.ascontiguousarray(P[:, idx]), self._theta_geom, J)
+        kernels.jacobian(np.ascontiguousarray(P[:, idx]), self._theta, J)
         return J
 
     def _finish(self, b, what, *outputs, conds=None):
@@ -177,8 +200,8 @@ class Manipulator:
                 reason = "non-finite input"
                 message = f"{name} is not finite at sample {i}: {inputs[name][:, i].tolist()}"
             else:
-                reason = validation.describe(self.params, b.P, i, b.code, b.q, conds,
-                                             self.cond_max, what)
+                reason = validation.describe(self._params, b.P, i, b.code, b.q, conds,
+                                             self._cond_max, what)
                 message = validation.invalid_message(b.P, i, reason)
             if not b.mask:
                 raise validation.InvalidSampleError(message, index=i, reason=reason)
@@ -208,22 +231,22 @@ class Manipulator:
         P, _ = validation.as_batch("p", p, finite=False)
         n = P.shape[1]
         code = validation.nonfinite_codes(P)
-        validation.reach_codes(self.params, P, code)
+        validation.reach_codes(self._params, P, code)
         q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
-        kernels.inverse_kinematics(P, self._theta_geom, q, bsc, psc)
-        columns = self.check_columns if check_columns is None else bool(check_columns)
-        validation.joint_codes(self.params, q, code, columns, bsc)
+        kernels.inverse_kinematics(P, self._theta, q, bsc, psc)
+        columns = self._check_columns if check_columns is None else bool(check_columns)
+        validation.joint_codes(self._params, q, code, columns, bsc)
         J = np.empty((15, n))
-        kernels.jacobian(P, self._theta_geom, J)
+        kernels.jacobian(P, self._theta, J)
         with np.errstate(all="ignore"):
-            est = validation.active_cond_estimate(J, self.active)
-        _, conds = validation.singular_codes(est, lambda idx: J[:, idx], self.active,
-                                             self.cond_max, code)
+            est = validation.active_cond_estimate(J, self._active)
+        _, conds = validation.singular_codes(est, lambda idx: J[:, idx], self._active,
+                                             self._cond_max, code)
         validation.result_codes(code, q, J)
         i = validation.first_invalid(code)
         message = None
         if i is not None:
-            reason = validation.describe(self.params, P, i, code, q, conds, self.cond_max, "J")
+            reason = validation.describe(self._params, P, i, code, q, conds, self._cond_max, "J")
             message = validation.invalid_message(P, i, reason)
         return validation.report(code, message)
 
@@ -249,7 +272,7 @@ class Manipulator:
         """One chunk of :meth:`jacobian`."""
         b = self._prepare(on_invalid, p)
         J = np.empty((15, b.n))
-        kernels.jacobian(b.P, self._theta_geom, J)
+        kernels.jacobian(b.P, self._theta, J)
         rep = self._finish(b, "J", J)
         return self._wrap(self._out(J, b.single, (5, 3)), rep)
 
@@ -293,13 +316,13 @@ class Manipulator:
         da = np.empty((1, b.n))
         cond = np.empty((1, b.n))
         kernels.full_chain(b.P, b.R["pdot"], b.R["pddot"], b.R["f_ext"], self._theta,
-                           self.active, tau, da, cond)
+                           self._active, tau, da, cond)
         # the kernel writes condF(J_a^T J_a) >= cond2(J_a)^2, so its square root bounds
         # cond2(J_a) from above: only the samples it flags are confirmed exactly
         with np.errstate(invalid="ignore"):
             est = np.sqrt(cond[0])
         _, conds = validation.singular_codes(est, lambda idx: self._jacobian_at(b.P, idx),
-                                             self.active, self.cond_max, b.code)
+                                             self._active, self._cond_max, b.code)
         tau += 0.0                          # inactive actuators: -0.0 -> 0.0
         return b, tau, da, conds
 
@@ -316,7 +339,7 @@ class Manipulator:
         n = b.n
         u, uJ, U, da2 = (np.empty((3, n)), np.empty((3, n)), np.empty((3, n)), np.empty((1, n)))
         kernels.deformation_kernel(b.P, b.R["pdot"], b.R["pddot"], tau, self._theta,
-                                   self.active, u, uJ, U, da2)
+                                   self._active, u, uJ, U, da2)
         rep = self._finish(b, "deformation", tau, da, u, uJ, U, da2, conds=conds)
         d = Deformation(self._out(da2, b.single, ()), self._out(u, b.single, (3,)),
                         self._out(uJ, b.single, (3,)), self._out(U, b.single, (3,)),

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import validation
 from .manipulator import JOINTS, Manipulator
 from .trajectory import Trajectory
 from .validation import InvalidSampleError
@@ -313,11 +314,8 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
     if f_ext is None:
         F = np.zeros((n, 3))
     else:
-        F = np.asarray(f_ext, dtype=np.float64)
-        if F.shape not in ((3,), (n, 3)):
-            raise ValueError(f"f_ext must have shape (3,) or ({n}, 3), got {F.shape}")
-        if not np.isfinite(F).all():
-            raise ValueError("f_ext must be finite")
+        F, single = validation.as_batch("f_ext", f_ext)     # names the first non-finite sample
+        F = validation.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
     _lever(robot, p[:1], at)                        # validates ``at`` when f_ext is None
     tau, da, u, uj, U = _evaluate(robot, p, traj.pdot, traj.pddot, F, progress)

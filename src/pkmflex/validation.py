@@ -339,11 +339,6 @@ def invalid_message(P, i, reason):
     return f"invalid pose at sample {i} ({_pose_text(P, i)}): {reason}"
 
 
-def raise_for(P, i, reason):
-    """Raise :class:`InvalidSampleError` for sample ``i`` with its detailed ``reason``."""
-    raise InvalidSampleError(invalid_message(P, i, reason), index=i, reason=reason)
-
-
 def mask_columns(code, *arrays):
     """Set every ``(k, N)`` output to NaN at the invalid samples (in place)."""
     bad = code != VALID
