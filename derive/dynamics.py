@@ -19,7 +19,7 @@ import sympy as sp
 
 from .kinematics import link_jacobians, rotate90
 from .program import cross
-from .symbols import ACCEL, GRAVITY, P, RATE, WRENCH
+from .symbols import GRAVITY, P, RATE, WRENCH
 
 
 @dataclass
@@ -33,31 +33,30 @@ class Body:
     omega: sp.Expr
     omegadot: sp.Expr
     r_pg: sp.Matrix
-    eqs_jacobian: str
     eqs_wrench: str
 
 
-def bodies(pos, vel, acc):
-    """The eleven moving bodies of MODEL.md's table (its text says 10), in a fixed order."""
-    zero2 = sp.zeros(2, 1)
-    out = []
-    for i in (1, 2):
-        vE = sp.Matrix([0, vel.qd[i]])
-        out.append(Body(f"slider{i}", P[f"m1{i}"], sp.S.Zero, vE, acc.aE[i], sp.S.Zero,
-                        sp.S.Zero, zero2, "Eqs. 16-17", "Eqs. 32-33"))
-    for i in (1, 2):
-        vD = sp.Matrix([0, vel.qd[i]])
-        out.append(Body(f"link{i}", P[f"m2{i}"], P[f"I2{i}"], vD, acc.aE[i], vel.bd[i],
-                        acc.bdd[i], -P[f"L{i}"] / 2 * pos.n[i], "Eqs. 18-19", "Eqs. 34-35"))
-    for i in (1, 2, 3):
-        vE = sp.Matrix([0, vel.qd[i]]) if i < 3 else zero2
-        out.append(Body(f"upper{i}", P[f"m3{i}"], P[f"I3{i}"], vE, acc.aE[i], vel.phid[i],
-                        acc.phidd[i], -P[f"l{i}1"] / 2 * pos.s[i], "Eqs. 20-21", "Eqs. 36-37"))
-    for i in (1, 2, 3):
-        out.append(Body(f"lower{i}", P[f"m4{i}"], P[f"I4{i}"], vel.vB, acc.aB, vel.phid[i],
-                        acc.phidd[i], P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 22-23", "Eqs. 38-39"))
-    out.append(Body("platform", P["mN"], P["IN"], sp.Matrix(RATE[:2]), acc.aA, RATE[2],
-                    ACCEL[2], pos.RrB / 2, "Eqs. 24-25", "Eqs. 40-41"))
+def bodies(prog, pos, vel, acc):
+    """The eleven moving bodies of MODEL.md's table (its text says 10), in a fixed order.
+
+    Pivot velocities and accelerations are the time derivatives of the pivot positions
+    (E_i for a slider and an upper strut part, D_i for a link, B for a lower part, A for the
+    platform); angular accelerations are the time derivatives of the angular rates.
+    """
+    def body(name, m, inertia, pivot, omega, r_pg, eqs):
+        v = prog.ddt(pivot)
+        return Body(name, m, inertia, v, prog.ddt(v), omega, prog.ddt(omega), r_pg, eqs)
+
+    zero = sp.S.Zero
+    out = [body(f"slider{i}", P[f"m1{i}"], zero, pos.Ecol[i], zero, sp.zeros(2, 1),
+                "Eqs. 32-33") for i in (1, 2)]
+    out += [body(f"link{i}", P[f"m2{i}"], P[f"I2{i}"], pos.D[i], vel.bd[i],
+                 -P[f"L{i}"] / 2 * pos.n[i], "Eqs. 34-35") for i in (1, 2)]
+    out += [body(f"upper{i}", P[f"m3{i}"], P[f"I3{i}"], pos.Ecol[i], vel.phid[i],
+                 -P[f"l{i}1"] / 2 * pos.s[i], "Eqs. 36-37") for i in (1, 2, 3)]
+    out += [body(f"lower{i}", P[f"m4{i}"], P[f"I4{i}"], pos.B, vel.phid[i],
+                 P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 38-39") for i in (1, 2, 3)]
+    out.append(body("platform", P["mN"], P["IN"], pos.A, RATE[2], pos.RrB / 2, "Eqs. 40-41"))
     return out
 
 
@@ -83,7 +82,7 @@ def inertial_wrenches(prog, body_list):
 
 def generalized_force(prog, pos, vel, acc):
     """Eqs. 42-43: Q = -sum_b (H_b^T F_b + G_b^T M_b), on p = (x, y, alpha)."""
-    body_list = bodies(pos, vel, acc)
+    body_list = bodies(prog, pos, vel, acc)
     HG = link_jacobians(prog, body_list)
     wrenches = inertial_wrenches(prog, body_list)
     Q = []

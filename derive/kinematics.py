@@ -116,9 +116,10 @@ def acceleration_analysis(prog, pos, vel):
                                  "Eq. 30", f"d2 phi_{i}/dt2 (rad/s^2)")
         prog.set_rate(vel.ld[i], a.ldd[i])
         prog.set_rate(vel.phid[i], a.phidd[i])
-    # Eq. 31: D_i and E_i move with the slider
-    a.aE = {1: sp.Matrix([0, a.qdd[1]]), 2: sp.Matrix([0, a.qdd[2]]), 3: sp.zeros(2, 1)}
-    a.aA = sp.Matrix([ACCEL[0], ACCEL[1]])
+    # Eq. 31: the pivots' accelerations, by differentiating their positions twice
+    # (D_i and E_i move with slider i; E_3 is fixed)
+    a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in (1, 2, 3)}
+    a.aA = prog.ddt(prog.ddt(pos.A))
     return a
 
 

@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/*.py) these files were emitted from.
-DERIVATION_SHA256 = "9fb69a38a207d5a680c04d3b85ebd651727e6979e5c3c7bc4aea34075ae1d3bb"
+DERIVATION_SHA256 = "39263dd380ffe1fd47608369c2e8578f9191ead0c1945aea704b42a0ce20c65b"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
