@@ -431,11 +431,11 @@ def render(info, cases, ref, ops, base_meta, start, gen, gen_emit, mem, acc, vec
     add(f"- Load average (1, 5, 15 min) at the start: {info['load_start']}, at the end: "
         f"{info['load_end']}; on 2 cores, anything above ~0.1 besides this run means other "
         f"processes competed for the CPU and the timings (two threads most of all) are pessimistic.")
-    add(f"- Inputs: the same random valid states for every variant (x in [-0.4, 0.4] m, "
-        f"y in [0.2, 0.8] m, alpha in [-0.5, 0.5] rad, random rates, accelerations and external "
-        f"wrench), Table 1 parameters, the paper's case \"two\" (all five actuators).")
+    add("- Inputs: the same random valid states for every variant (x in [-0.4, 0.4] m, "
+        "y in [0.2, 0.8] m, alpha in [-0.5, 0.5] rad, random rates, accelerations and external "
+        "wrench), Table 1 parameters, the paper's case \"two\" (all five actuators).")
     add("")
-    add(f"## Full chain: ns per sample")
+    add("## Full chain: ns per sample")
     add("")
     add(f"Inverse kinematics, Jacobian, Q, minimum-norm tau and d_alpha (and the condition "
         f"estimate) per sample. Median of {rounds} timed rounds after a warm-up, variants "
