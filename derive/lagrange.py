@@ -86,7 +86,7 @@ def lagrange_model():
     rep.update(dict(zip((x, y, al), POSE)))
 
     def plain(e):
-        return e.subs(rep)   # derivatives first: dict order is kept by subs
+        return e.subs(rep)   # subs replaces the higher derivatives first (larger expressions)
 
     Mq, fq, T, V = plain(Mq), plain(fq), plain(T), plain(V)
     Q = Mq * sp.Matrix(ACCEL) - fq
