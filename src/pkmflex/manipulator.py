@@ -421,7 +421,7 @@ class Manipulator:
             try:
                 part = impl(pa[start:stop], *args, on_invalid=on_invalid)
             except validation.InvalidSampleError as err:
-                raise _shifted(err, start) from None
+                raise err.shifted(start) from None
             if result is None:
                 result = _Joined(part, n)
             result.put(part, start)
@@ -435,13 +435,6 @@ _RATE_NAMES = ("pdot", "pddot", "f_ext")
 #: the allocator reuses its blocks instead of mapping fresh pages for every chunk (about 30 %
 #: faster than 2^18 samples).
 CHUNK = 1 << 16
-
-
-def _shifted(err, offset):
-    """The same error for a sample counted from the start of the whole batch."""
-    i = err.index + offset
-    message = str(err).replace(f"sample {err.index}", f"sample {i}", 1)
-    return validation.InvalidSampleError(message, index=i, reason=err.reason)
 
 
 class _Joined:
@@ -472,7 +465,7 @@ class _Joined:
             self.code[start:start + code.size] = code
             if self.first is None and part.report.first is not None:
                 i = int(np.flatnonzero(code != validation.VALID)[0])
-                self.first = part.report.first.replace(f"sample {i}", f"sample {i + start}", 1)
+                self.first = validation.renumbered(part.report.first, i, start)
 
     def value(self):
         if None in self.arrays:

@@ -16,15 +16,6 @@ import numpy as np
 
 from .validation import PkmflexWarning
 
-#: Field order = order of the kernels' parameter vector (checked against generated/ on import).
-PARAMETER_NAMES = (
-    "l0", "L1", "L2", "h", "H", "d",
-    "l11", "l21", "l31", "l12", "l22", "l32",
-    "I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN",
-    "m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN",
-    "E0", "SA", "k", "g",
-)
-
 #: Fields with a default value; every other field is required in a parameter file.
 OPTIONAL = ("k", "g")
 
@@ -266,6 +257,10 @@ class Parameters:
         return np.array([getattr(self, n) for n in PARAMETER_NAMES], dtype=np.float64)
 
 
+#: Field order = order of the kernels' parameter vector (checked against generated/ on import).
+PARAMETER_NAMES = tuple(f.name for f in fields(Parameters))
+
+
 class ParameterFileError(ValueError):
     """A parameter file cannot be used; the message names the file and each problem."""
 
@@ -282,26 +277,24 @@ def _paper_set() -> Parameters:
 
 
 def reference_path(n: int = 201) -> np.ndarray:
-    """The paper's Section 4 path as poses (n, 3): A from (-0.4, 0.4) m to (0.4, 0.4) m,
-    alpha linear in path length from -pi/10 to pi/10 rad."""
-    s = np.linspace(0.0, 1.0, n)
-    return np.column_stack([-0.4 + 0.8 * s, np.full(n, 0.4), -np.pi / 10 + (np.pi / 5) * s])
+    """The paper's Section 4 path as poses (n, 3): A on the straight line from ``PAPER_START``
+    to ``PAPER_END`` (:mod:`pkmflex.trajectory`), alpha linear in path length."""
+    from .trajectory import PAPER_END, PAPER_START
+    s = np.linspace(0.0, 1.0, n)[:, None]
+    return (1.0 - s) * np.asarray(PAPER_START) + s * np.asarray(PAPER_END)
 
 
 def _joints(par: Parameters, P: np.ndarray):
-    """Joint coordinates (N, 5) (q1, q2, l1, l2, l3) of poses (N, 3) from the closed-form
-    geometry of MODEL.md, and which poses both links reach (N,) bool."""
-    x, y, a = P[:, 0], P[:, 1], P[:, 2]
-    c1, c2 = -par.d / 2, par.d / 2
-    reach = (np.abs(x - c1) < par.L1) & (np.abs(x - c2) < par.L2)
-    with np.errstate(invalid="ignore"):
-        q1 = y + np.sqrt(par.L1 ** 2 - (x - c1) ** 2)
-        q2 = y + np.sqrt(par.L2 ** 2 - (x - c2) ** 2)
-    bx, by = x - par.l0 * np.sin(a), y + par.l0 * np.cos(a)
-    l1 = np.hypot(c1 - bx, q1 + par.h - by)
-    l2 = np.hypot(c2 - bx, q2 + par.h - by)
-    l3 = np.hypot(-bx, par.H - by)
-    return np.column_stack([q1, q2, l1, l2, l3]), reach
+    """Joint coordinates (N, 5) (q1, q2, l1, l2, l3) of poses (N, 3), from the compiled inverse
+    kinematics, and which poses both links reach (N,) bool."""
+    from . import kernels                       # imported here: kernels imports this module
+    x = P[:, 0]
+    reach = (np.abs(x + par.d / 2) < par.L1) & (np.abs(x - par.d / 2) < par.L2)
+    Pt = np.ascontiguousarray(P.T)
+    n = Pt.shape[1]
+    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    kernels.inverse_kinematics(Pt, par.to_vector(), q, bsc, psc)
+    return q.T, reach
 
 
 def _fmt(p) -> str:

@@ -266,11 +266,7 @@ def _evaluate(robot, p, pdot, pddot, f_ext, progress):
         try:
             d = robot.deformation(p[lo:hi], pdot[lo:hi], pddot[lo:hi], f_ext[lo:hi])
         except InvalidSampleError as exc:
-            if exc.index is None or lo == 0:
-                raise
-            # re-number the offending sample within the whole trajectory
-            message = str(exc).replace(f"sample {exc.index}", f"sample {exc.index + lo}", 1)
-            raise InvalidSampleError(message, index=exc.index + lo, reason=exc.reason) from None
+            raise exc.shifted(lo) from None     # numbered within the whole trajectory
         tau[lo:hi], da[lo:hi] = d.tau, d.d_alpha
         u[lo:hi], uj[lo:hi], U[lo:hi] = d.u, d.u_joint, d.U
         if report is not None:

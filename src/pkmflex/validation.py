@@ -57,6 +57,18 @@ class InvalidSampleError(ValueError):
         self.index = index
         self.reason = reason
 
+    def shifted(self, offset: int) -> "InvalidSampleError":
+        """The same error for a batch that starts ``offset`` samples earlier (chunked runs)."""
+        if self.index is None or offset == 0:
+            return self
+        return InvalidSampleError(renumbered(str(self), self.index, offset),
+                                  index=self.index + offset, reason=self.reason)
+
+
+def renumbered(message: str, index: int, offset: int) -> str:
+    """``message`` with its first "sample <index>" counted ``offset`` samples later."""
+    return message.replace(f"sample {index}", f"sample {index + offset}", 1)
+
 
 @dataclass(frozen=True)
 class PoseReport:
