@@ -382,6 +382,18 @@ def kernels():
                 ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
                 ("cond", [c.cond], "condF(J_a^T J_a)")],
                plain(c.prog, chain_out)[0], uses_active=True),
+        Kernel("deformation_chain",
+               "As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint "
+               "deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) "
+               "under the minimum-norm forces, in one pass.",
+               ("p", "pd", "pdd", "fext"),
+               [("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
+                ("u", c.deform["u"], "u1..u3 (m)"), ("u_joint", c.deform["u_joint"], "uJ1..uJ3 (m)"),
+                ("U", c.deform["U"], "U1..U3 (m/rad)"),
+                ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
+                ("cond", [c.cond], "condF(J_a^T J_a)")],
+               plain(c.prog, chain_out + c.deform["u"] + c.deform["u_joint"] + c.deform["U"])[0],
+               uses_active=True),
     ])
     return mods
 

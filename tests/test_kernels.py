@@ -30,16 +30,19 @@ def test_full_chain_equals_unoptimized_derivation(case):
     p, pd, pdd = random_states(300, seed=40)
     f = np.random.default_rng(41).normal(0, 1000, (300, 3))
     c = model.build_chain()
-    ref = c.prog.evaluate(list(c.tau) + [c.deform["d_alpha"]],
-                          _values(p, pd, pdd, f, robot.active, robot.theta))
+    outs = list(c.tau) + [c.deform["d_alpha"]] + c.deform["u"] + c.deform["u_joint"] + c.deform["U"]
+    ref = c.prog.evaluate(outs, _values(p, pd, pdd, f, robot.active, robot.theta))
     ref = np.array([np.broadcast_to(r, (300,)) for r in ref])
     n = p.shape[0]
+    args = [np.ascontiguousarray(a.T) for a in (p, pd, pdd, f)] + [robot.theta, robot.active]
     tau, da, cond = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
-    kernels.full_chain(*(np.ascontiguousarray(a.T) for a in (p, pd, pdd, f)), robot.theta,
-                       robot.active, tau, da, cond)
-    got = np.vstack([tau, da])
+    kernels.full_chain(*args, tau, da, cond)
+    u, uJ, U = np.empty((3, n)), np.empty((3, n)), np.empty((3, n))
+    tau2, da2, cond2 = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
+    kernels.deformation_chain(*args, tau2, u, uJ, U, da2, cond2)
     scale = np.abs(ref).max(axis=1, keepdims=True) + 1e-300
-    assert np.max(np.abs(got - ref) / scale) < 1e-12
+    assert np.max(np.abs(np.vstack([tau, da]) - ref[:6]) / scale[:6]) < 1e-12
+    assert np.max(np.abs(np.vstack([tau2, da2, u, uJ, U]) - ref) / scale) < 1e-12
 
 
 def test_generalized_force_and_deformation_kernels_equal_unoptimized_derivation():

@@ -19,6 +19,7 @@ bias_forces = dynamics.bias_forces
 gravity_forces = dynamics.gravity_forces
 deformation_kernel = deformation.deformation
 full_chain = chain.full_chain
+deformation_chain = chain.deformation_chain
 
 __all__ = ["inverse_kinematics", "jacobian", "generalized_forces", "mass_matrix", "bias_forces",
-           "gravity_forces", "deformation_kernel", "full_chain"]
+           "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain"]

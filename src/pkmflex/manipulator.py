@@ -309,41 +309,42 @@ class Manipulator:
         rep = self._finish(b, "G", G)
         return self._wrap(self._out(G, b.single, (3,)), rep)
 
-    def _chain(self, on_invalid, p, pdot, pddot, f_ext):
-        """Min-norm forces and d_alpha for a batch, the singularity check, the batch context."""
+    def _chain(self, on_invalid, p, pdot, pddot, f_ext, deformation=False):
+        """Min-norm forces and d_alpha (and with ``deformation`` u, u_joint, U) for a batch in
+        one kernel pass, the singularity check, and the batch context."""
         b = self._prepare(on_invalid, p, pdot=pdot, pddot=pddot, f_ext=f_ext)
-        tau = np.empty((5, b.n))
-        da = np.empty((1, b.n))
-        cond = np.empty((1, b.n))
-        kernels.full_chain(b.P, b.R["pdot"], b.R["pddot"], b.R["f_ext"], self._theta,
-                           self._active, tau, da, cond)
+        out = {"tau": np.empty((5, b.n))}
+        if deformation:
+            out.update(u=np.empty((3, b.n)), u_joint=np.empty((3, b.n)), U=np.empty((3, b.n)))
+        out.update(d_alpha=np.empty((1, b.n)), cond=np.empty((1, b.n)))
+        kernel = kernels.deformation_chain if deformation else kernels.full_chain
+        kernel(b.P, b.R["pdot"], b.R["pddot"], b.R["f_ext"], self._theta, self._active,
+               *out.values())
         # the kernel writes condF(J_a^T J_a) >= cond2(J_a)^2, so its square root bounds
         # cond2(J_a) from above: only the samples it flags are confirmed exactly
         with np.errstate(invalid="ignore"):
-            est = np.sqrt(cond[0])
+            est = np.sqrt(out.pop("cond")[0])
         _, conds = validation.singular_codes(est, lambda idx: self._jacobian_at(b.P, idx),
                                              self._active, self._cond_max, b.code)
-        tau += 0.0                          # inactive actuators: -0.0 -> 0.0
-        return b, tau, da, conds
+        out["tau"] += 0.0                   # inactive actuators: -0.0 -> 0.0
+        return b, out, conds
 
     def _actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> np.ndarray:
         """One chunk of :meth:`actuator_forces`."""
-        b, tau, da, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
-        rep = self._finish(b, "tau", tau, da, conds=conds)
-        return self._wrap(self._out(tau, b.single, (5,)), rep)
+        b, out, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
+        rep = self._finish(b, "tau", *out.values(), conds=conds)
+        return self._wrap(self._out(out["tau"], b.single, (5,)), rep)
 
     # -- deformation ------------------------------------------------------------------------
     def _deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise") -> Deformation:
         """One chunk of :meth:`deformation`."""
-        b, tau, da, conds = self._chain(on_invalid, p, pdot, pddot, f_ext)
-        n = b.n
-        u, uJ, U, da2 = (np.empty((3, n)), np.empty((3, n)), np.empty((3, n)), np.empty((1, n)))
-        kernels.deformation_kernel(b.P, b.R["pdot"], b.R["pddot"], tau, self._theta,
-                                   self._active, u, uJ, U, da2)
-        rep = self._finish(b, "deformation", tau, da, u, uJ, U, da2, conds=conds)
-        d = Deformation(self._out(da2, b.single, ()), self._out(u, b.single, (3,)),
-                        self._out(uJ, b.single, (3,)), self._out(U, b.single, (3,)),
-                        self._out(tau, b.single, (5,)))
+        b, out, conds = self._chain(on_invalid, p, pdot, pddot, f_ext, deformation=True)
+        rep = self._finish(b, "deformation", *out.values(), conds=conds)
+        d = Deformation(self._out(out["d_alpha"], b.single, ()),
+                        self._out(out["u"], b.single, (3,)),
+                        self._out(out["u_joint"], b.single, (3,)),
+                        self._out(out["U"], b.single, (3,)),
+                        self._out(out["tau"], b.single, (5,)))
         return self._wrap(d, rep)
 
 
