@@ -13,6 +13,7 @@ from .validation import REASONS, Masked, PkmflexWarning, PoseReport
 from .parameters import ParameterFileError, reference_path
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
+from .states import random_states
 
 
 def set_num_threads(n: int) -> None:
@@ -24,7 +25,7 @@ def set_num_threads(n: int) -> None:
 __all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "InverseKinematics",
            "Deformation", "InvalidSampleError", "set_num_threads"]
 __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "SimulationResult",
-            "Payload"]
+            "Payload", "random_states"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path"]
 __version__ = "0.1.0"

@@ -7,9 +7,20 @@ This module only imports them and checks that their parameter order is the one o
 from .generated import chain, deformation, dynamics, kinematics
 from .parameters import PARAMETER_NAMES
 
-for _mod in (chain, deformation, dynamics, kinematics):
-    if tuple(_mod.PARAMETERS) != PARAMETER_NAMES:
-        raise ImportError(f"{_mod.__name__} was emitted for another parameter order; run make generate")
+_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics)
+          if tuple(m.PARAMETERS) != PARAMETER_NAMES]
+
+
+def require_current() -> None:
+    """Refuse to run kernels emitted for another parameter order than :class:`Parameters`.
+
+    Checked when a :class:`~pkmflex.Manipulator` is built rather than on import, so that
+    ``import pkmflex`` (and the paper audit of ``make generate``) works while ``generated/`` is
+    being brought up to date.
+    """
+    if _STALE:
+        raise RuntimeError(f"{', '.join(_STALE)} emitted for another parameter order than "
+                           "pkmflex.Parameters; run make generate")
 
 inverse_kinematics = kinematics.inverse_kinematics
 jacobian = kinematics.jacobian

@@ -88,6 +88,7 @@ class Manipulator:
 
     def __init__(self, params: Parameters | None = None, actuators=PAPER_CASES["two"],
                  cond_max: float = validation.COND_MAX, check_columns: bool = False):
+        kernels.require_current()
         params = Parameters.paper() if params is None else params
         if not isinstance(params, Parameters):
             raise TypeError(f"params must be a Parameters, got {type(params).__name__}")
