@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
+from pkmflex import batches
 from pkmflex import cli, simulation
 
 pytest.importorskip("ruckig")
@@ -146,7 +147,7 @@ def test_payload_at_B_is_a_force_and_a_moment_about_A(traj):
 
 def test_chunks_and_progress(monkeypatch, traj, results):
     calls = []
-    monkeypatch.setattr(simulation, "CHUNK", 50)
+    monkeypatch.setattr(batches, "CHUNK", 50)
     res = pf.simulate(results["two"].robot, traj,
                       progress=lambda done, total: calls.append((done, total)))
     assert calls == [(50, N), (100, N), (150, N), (200, N), (N, N)]
@@ -155,7 +156,7 @@ def test_chunks_and_progress(monkeypatch, traj, results):
 
 
 def test_an_unreachable_sample_is_named_across_chunks(monkeypatch):
-    monkeypatch.setattr(simulation, "CHUNK", 50)
+    monkeypatch.setattr(batches, "CHUNK", 50)
     tr = pf.line_trajectory((0.0, 0.4, 0.0), (1.6, 0.4, 0.0), n=N)
     x = tr.p[:, 0]
     first = int(np.argmax(np.abs(x + 0.585) >= 1.15))     # |x - c1| >= L1, c1 = -d/2

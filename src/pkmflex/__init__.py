@@ -6,7 +6,8 @@ compiled kernels.
 >>> robot = pf.Manipulator.paper_case("one")
 >>> tau = robot.actuator_forces([0.0, 0.4, 0.0], [0.5, 0.0, 0.1], [1.0, 0.0, 0.0])
 """
-from .manipulator import PAPER_CASES, Deformation, InverseKinematics, Manipulator
+from .manipulator import PAPER_CASES, Manipulator
+from .results import Deformation, InverseKinematics
 from .parameters import PARAMETER_NAMES, Parameters
 from .validation import InvalidSampleError
 from .validation import REASONS, Masked, PkmflexWarning, PoseReport

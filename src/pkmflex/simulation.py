@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import math
-import sys
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -19,17 +18,12 @@ import numpy as np
 from . import validation
 from .manipulator import JOINTS, Manipulator
 from .trajectory import Trajectory
-from .validation import InvalidSampleError
 
 #: Points of the platform at which a payload may act.
 APPLICATION_POINTS = ("A", "B", "centre")
 
 #: Default force limit of every actuator (N); an assumption, the paper gives none.
 TAU_MAX_DEFAULT = 1.0e4
-
-#: Samples evaluated per call of the kernels.
-CHUNK = 100_000
-
 
 def _lever(robot: Manipulator, p: np.ndarray, at: str) -> np.ndarray:
     """Vector (N, 2) from A to the point of application (m)."""
@@ -157,8 +151,9 @@ class SimulationResult:
             raise ValueError(f"direction must be +1 or -1, got {direction!r}")
         limits = _tau_limits(tau_max)
         unit = wrench_at_A(self.robot, self.p, [float(direction), 0.0, 0.0], at)
-        tau1, da1 = _evaluate(self.robot, self.p, self.pdot, self.pddot, self.f_ext + unit,
-                              progress)[:2]
+        loaded = self.robot.deformation(self.p, self.pdot, self.pddot, self.f_ext + unit,
+                                        progress=progress)
+        tau1, da1 = loaded.tau, loaded.d_alpha
         # Offset a and slope b of every limited quantity, rows: d_alpha, then the 5 actuators.
         a = np.column_stack([self.d_alpha, self.tau])
         b = np.column_stack([da1 - self.d_alpha, tau1 - self.tau])
@@ -248,32 +243,6 @@ def _tau_limits(tau_max) -> np.ndarray:
     return lim
 
 
-def _stderr_progress(done, total):
-    sys.stderr.write(f"\rsimulating: {done}/{total} samples ({100.0 * done / total:3.0f} %)")
-    if done >= total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
-
-
-def _evaluate(robot, p, pdot, pddot, f_ext, progress):
-    """tau (N,5), d_alpha (N,), u, u_joint, U (N,3), in chunks of :data:`CHUNK` samples."""
-    report = _stderr_progress if progress is True else progress
-    n = p.shape[0]
-    tau, da = np.empty((n, 5)), np.empty(n)
-    u, uj, U = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
-    for lo in range(0, n, CHUNK):
-        hi = min(lo + CHUNK, n)
-        try:
-            d = robot.deformation(p[lo:hi], pdot[lo:hi], pddot[lo:hi], f_ext[lo:hi])
-        except InvalidSampleError as exc:
-            raise exc.shifted(lo) from None     # numbered within the whole trajectory
-        tau[lo:hi], da[lo:hi] = d.tau, d.d_alpha
-        u[lo:hi], uj[lo:hi], U[lo:hi] = d.u, d.u_joint, d.U
-        if report is not None:
-            report(hi, n)
-    return tau, da, u, uj, U
-
-
 def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
              progress=None) -> SimulationResult:
     """Actuator forces and flexible deformation of ``robot`` along ``traj``.
@@ -303,8 +272,6 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
         raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
     if not isinstance(traj, Trajectory):
         raise TypeError(f"traj must be a Trajectory, got {type(traj).__name__}")
-    if progress is not None and progress is not True and not callable(progress):
-        raise TypeError("progress must be None, True or a callable(done, total)")
     p = np.ascontiguousarray(traj.p, dtype=np.float64)
     n = p.shape[0]
     if f_ext is None:
@@ -314,10 +281,11 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
         F = validation.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
     _lever(robot, p[:1], at)                        # validates ``at`` when f_ext is None
-    tau, da, u, uj, U = _evaluate(robot, p, traj.pdot, traj.pddot, F, progress)
+    d = robot.deformation(p, traj.pdot, traj.pddot, F, progress=progress)
     return SimulationResult(t=traj.t.copy(), p=p.copy(), pdot=traj.pdot.copy(),
-                            pddot=traj.pddot.copy(), f_ext=F, tau=tau, d_alpha=da, u=u,
-                            u_joint=uj, U=U, actuators=robot.actuators, robot=robot)
+                            pddot=traj.pddot.copy(), f_ext=F, tau=d.tau, d_alpha=d.d_alpha,
+                            u=d.u, u_joint=d.u_joint, U=d.U, actuators=robot.actuators,
+                            robot=robot)
 
 
 def write_csv(path, columns: dict) -> None:

@@ -57,18 +57,6 @@ class InvalidSampleError(ValueError):
         self.index = index
         self.reason = reason
 
-    def shifted(self, offset: int) -> "InvalidSampleError":
-        """The same error for a batch that starts ``offset`` samples earlier (chunked runs)."""
-        if self.index is None or offset == 0:
-            return self
-        return InvalidSampleError(renumbered(str(self), self.index, offset),
-                                  index=self.index + offset, reason=self.reason)
-
-
-def renumbered(message: str, index: int, offset: int) -> str:
-    """``message`` with its first "sample <index>" counted ``offset`` samples later."""
-    return message.replace(f"sample {index}", f"sample {index + offset}", 1)
-
 
 @dataclass(frozen=True)
 class PoseReport:
@@ -135,7 +123,8 @@ def on_invalid_mode(on_invalid) -> bool:
     return on_invalid == "mask"
 
 
-def _as_real_array(name, value):
+def real_array(name, value):
+    """``value`` as an array of real numbers (int or float dtype); refuse anything else."""
     if value is None:
         raise TypeError(f"{name} is required")
     if isinstance(value, (str, bytes)):
@@ -163,7 +152,7 @@ def as_batch(name: str, value, width: int = 3, finite: bool = True):
     ``finite=True`` raises :class:`InvalidSampleError` at the first sample holding NaN or inf;
     ``finite=False`` leaves them for :func:`nonfinite_codes` (mask mode).
     """
-    a = _as_real_array(name, value)
+    a = real_array(name, value)
     if a.ndim == 1 and a.shape[0] == width:
         single = True
         a = a[None, :]
@@ -347,8 +336,9 @@ def first_invalid(code) -> int | None:
     return int(bad[0]) if bad.size else None
 
 
-def invalid_message(P, i, reason):
-    return f"invalid pose at sample {i} ({_pose_text(P, i)}): {reason}"
+def invalid_message(P, i, reason, index=None):
+    """Message for column ``i`` of ``P``, numbered ``index`` in the whole batch (default i)."""
+    return f"invalid pose at sample {i if index is None else index} ({_pose_text(P, i)}): {reason}"
 
 
 def mask_columns(code, *arrays):
