@@ -1,17 +1,31 @@
 """Symbolic derivation of the pkmflex model (requires SymPy; never imported at run time).
 
-Modules, in the order of the paper:
+``python -m derive OUTDIR`` (``make generate``) emits the kernels and the paper audit.
+Subpackages by role:
 
-- :mod:`derive.symbols`      parameter, pose and rate symbols, with their fixed orders
-- :mod:`derive.program`      straight-line programs of named intermediate quantities
-- :mod:`derive.geometry`     position analysis, Eqs. 1-8
-- :mod:`derive.kinematics`   velocities, Jacobian, link Jacobians, accelerations, Eqs. 9-31
-- :mod:`derive.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43, 50
-- :mod:`derive.distribution` minimum-norm force distribution over the active actuators
-- :mod:`derive.deformation`  strut and joint deformation, Eqs. 44-49
-- :mod:`derive.model`        the stages assembled into one program (and the full chain)
-- :mod:`derive.lagrange`     independent second derivation with ``sympy.physics.mechanics``
-- :mod:`derive.printed`      the paper's equations as printed, typos included
-- :mod:`derive.audit`        printed against derived: ``generated/paper_audit.json``, ``AUDIT.md``
-- :mod:`derive.emit`         the code emitter that writes ``generated/``
+- :mod:`derive.model`: the derivation, in the order of the paper
+
+  - :mod:`derive.model.symbols`      parameter, pose and rate symbols, with their fixed orders
+  - :mod:`derive.model.planar`       planar cross product and the rotation by +90 degrees
+  - :mod:`derive.model.geometry`     position analysis, Eqs. 1-8
+  - :mod:`derive.model.kinematics`   velocities, Jacobian, link Jacobians, accelerations, Eqs. 9-31
+  - :mod:`derive.model.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43
+  - :mod:`derive.model.distribution` minimum-norm force distribution over the active actuators
+  - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
+  - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
+
+- :mod:`derive.reference.lagrange`: independent second derivation of the dynamics with
+  ``sympy.physics.mechanics``
+- :mod:`derive.codegen`: from the derivation to ``generated/``
+
+  - :mod:`derive.codegen.program`    straight-line programs of named intermediate quantities
+  - :mod:`derive.codegen.printer`    SymPy expressions as scalar Numba code
+  - :mod:`derive.codegen.catalog`    what is emitted: the kernels, their inputs and outputs
+  - :mod:`derive.codegen.render`     how a kernel is written: module text, loop, CSE, comments
+  - :mod:`derive.codegen.emit`       writes ``generated/`` and the digest of these sources
+
+- :mod:`derive.audit`: the paper audit
+
+  - :mod:`derive.audit.printed`      the paper's equations as printed, typos included
+  - :mod:`derive.audit.compare`      printed against derived: ``paper_audit.json``, ``AUDIT.md``
 """

@@ -1,19 +1,49 @@
-"""``python -m derive OUTDIR``: emit every kernel and the paper audit into OUTDIR."""
+"""``python -m derive OUTDIR``: emit every kernel and the paper audit into OUTDIR.
+
+``python -m derive --check DIR`` emits into a temporary folder (removed afterwards, whatever
+happens) and compares it with DIR: exit status 0 if DIR is up to date, 1 otherwise, with the
+difference printed (``make check-generated``).
+"""
 import sys
+import tempfile
 import time
 from pathlib import Path
 
-from . import audit, emit
+from .audit import compare
+from .codegen import emit
 
 
-def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    out = Path(argv[0] if argv else "generated")
+def generate(out: Path, log=print) -> str:
+    """Write the kernels and the audit into ``out``; return a one-sentence summary."""
     t0 = time.perf_counter()
-    emit.main([str(out)])
-    audit.main([str(out)])
-    print(f"generated {out} in {time.perf_counter() - t0:.1f} s")
+    written = emit.main([str(out)], log=log)
+    result = compare.main([str(out)], log=log)
+    counts = " / ".join(f"{v} {k}" for k, v in result["meta"]["counts"].items())
+    return (f"{out}/: {len(written)} kernel modules ({sum(written.values())} lines), "
+            f"audit {counts}, in {time.perf_counter() - t0:.1f} s")
+
+
+def check(target: Path) -> int:
+    """0 if ``target`` holds what the derivation emits now, else 1 (the difference printed)."""
+    with tempfile.TemporaryDirectory(prefix="pkmflex-gen-") as tmp:
+        generate(Path(tmp), log=lambda *_: None)
+        diff = emit.differences(target, Path(tmp))
+    if not diff:
+        print(f"{target}/ is up to date")
+        return 0
+    print("\n".join(diff))
+    if len(diff) > 1:
+        print(f"{target}/ differs from what derive/ emits: run `make generate`")
+    return 1
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["--check"]:
+        return check(Path(argv[1] if len(argv) > 1 else "generated"))
+    print(generate(Path(argv[0] if argv else "generated")))
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -1,6 +1,6 @@
 """Position and velocity analysis: inverse kinematics and Jacobian.
 
-Emitted by ``derive/emit.py`` from the derivation in ``derive/``: do not edit; run
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
 ``make generate``. Implements Eqs. 1-15.
 """
 import math
@@ -64,48 +64,48 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         y = p[1, i]
         alpha = p[2, i]
         # Eq. 1
-        ca = _cos(alpha)
-        sa = _sin(alpha)
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
         t0 = -x
-        B_x = -l0*sa - t0
-        B_y = ca*l0 + y
+        B_x = -l0*sa - t0  # position of B (m)
+        B_y = ca*l0 + y  # position of B (m)
         # Eq. 2
         t1 = (0.5)*d
-        sb1 = (t1 + x)/L1
-        cb1 = math.sqrt(1.0 - (sb1*sb1))
+        sb1 = (t1 + x)/L1  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        q1 = L1*cb1 + y
+        q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        sb2 = (-t0 - t1)/L2
-        cb2 = math.sqrt(1.0 - (sb2*sb2))
+        sb2 = (-t0 - t1)/L2  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        q2 = L2*cb2 + y
+        q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B_x - t1
+        BE1_x = -B_x - t1  # E_1 - B (m)
         t2 = -B_y + h
-        BE1_y = q1 + t2
+        BE1_y = q1 + t2  # E_1 - B (m)
         # Eq. 6
-        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t3 = 1.0/l1
-        sphi1 = -BE1_x*t3
-        cphi1 = BE1_y*t3
-        BE2_x = -B_x + t1
-        BE2_y = q2 + t2
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
+        BE2_x = -B_x + t1  # E_2 - B (m)
+        BE2_y = q2 + t2  # E_2 - B (m)
         # Eq. 7
-        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t4 = 1.0/l2
-        sphi2 = -BE2_x*t4
-        cphi2 = BE2_y*t4
-        BE3_x = -B_x
-        BE3_y = -B_y + H
+        sphi2 = -BE2_x*t4  # sin(phi_2)
+        cphi2 = BE2_y*t4  # cos(phi_2)
+        BE3_x = -B_x  # E_3 - B (m)
+        BE3_y = -B_y + H  # E_3 - B (m)
         # Eq. 8
-        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t5 = 1.0/l3
-        sphi3 = -BE3_x*t5
-        cphi3 = BE3_y*t5
+        sphi3 = -BE3_x*t5  # sin(phi_3)
+        cphi3 = BE3_y*t5  # cos(phi_3)
         # outputs
         out_q[0, i] = q1
         out_q[1, i] = q2
@@ -145,59 +145,59 @@ def jacobian(p, theta, out_J):
         y = p[1, i]
         alpha = p[2, i]
         # Eq. 1
-        ca = _cos(alpha)
-        sa = _sin(alpha)
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
         t0 = -x
-        B_x = -l0*sa - t0
-        B_y = ca*l0 + y
+        B_x = -l0*sa - t0  # position of B (m)
+        B_y = ca*l0 + y  # position of B (m)
         # Eq. 2
         t1 = (0.5)*d
-        sb1 = (t1 + x)/L1
-        cb1 = math.sqrt(1.0 - (sb1*sb1))
+        sb1 = (t1 + x)/L1  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        q1 = L1*cb1 + y
+        q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        sb2 = (-t0 - t1)/L2
-        cb2 = math.sqrt(1.0 - (sb2*sb2))
+        sb2 = (-t0 - t1)/L2  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        q2 = L2*cb2 + y
+        q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B_x - t1
+        BE1_x = -B_x - t1  # E_1 - B (m)
         t2 = -B_y + h
-        BE1_y = q1 + t2
+        BE1_y = q1 + t2  # E_1 - B (m)
         # Eq. 6
-        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t3 = 1.0/l1
-        sphi1 = -BE1_x*t3
-        cphi1 = BE1_y*t3
-        BE2_x = -B_x + t1
-        BE2_y = q2 + t2
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
+        BE2_x = -B_x + t1  # E_2 - B (m)
+        BE2_y = q2 + t2  # E_2 - B (m)
         # Eq. 7
-        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t4 = 1.0/l2
-        sphi2 = -BE2_x*t4
-        cphi2 = BE2_y*t4
-        BE3_x = -B_x
-        BE3_y = -B_y + H
+        sphi2 = -BE2_x*t4  # sin(phi_2)
+        cphi2 = BE2_y*t4  # cos(phi_2)
+        BE3_x = -B_x  # E_3 - B (m)
+        BE3_y = -B_y + H  # E_3 - B (m)
         # Eq. 8
-        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t5 = 1.0/l3
-        sphi3 = -BE3_x*t5
-        cphi3 = BE3_y*t5
+        sphi3 = -BE3_x*t5  # sin(phi_3)
+        cphi3 = BE3_y*t5  # cos(phi_3)
         # Eq. 15
         t6 = sb1/cb1
-        J_q1_x = -t6
+        J_q1_x = -t6  # dq1/dx (m/m)
         t7 = sb2/cb2
-        J_q2_x = -t7
-        J_l1_x = -cphi1*t6 + sphi1
-        J_l1_a = l0*(-ca*sphi1 + cphi1*sa)
-        J_l2_x = -cphi2*t7 + sphi2
-        J_l2_a = l0*(-ca*sphi2 + cphi2*sa)
-        J_l3_y = -cphi3
-        J_l3_a = l0*(-ca*sphi3 + cphi3*sa)
+        J_q2_x = -t7  # dq2/dx (m/m)
+        J_l1_x = -cphi1*t6 + sphi1  # dl1/dx (m/m)
+        J_l1_a = l0*(-ca*sphi1 + cphi1*sa)  # dl1/dalpha (m/rad)
+        J_l2_x = -cphi2*t7 + sphi2  # dl2/dx (m/m)
+        J_l2_a = l0*(-ca*sphi2 + cphi2*sa)  # dl2/dalpha (m/rad)
+        J_l3_y = -cphi3  # dl3/dy (m/m)
+        J_l3_a = l0*(-ca*sphi3 + cphi3*sa)  # dl3/dalpha (m/rad)
         # outputs
         out_J[0, i] = J_q1_x
         out_J[1, i] = 1.0

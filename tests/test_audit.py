@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from derive import audit, printed
+from derive.audit import compare, printed
 from derive.model import build
 
 import pkmflex as pf
@@ -15,14 +15,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def result():
-    return audit.audit()
+    return compare.audit()
 
 
 def test_every_equation_has_a_verdict(result):
     eqs = result["equations"]
     assert sorted(map(int, eqs)) == list(range(1, 51))
     for k, e in eqs.items():
-        assert e["status"] in audit.STATUSES, k
+        assert e["status"] in compare.STATUSES, k
         assert {"status", "printed", "derived", "max_abs_diff", "note"} <= set(e), k
         if e["status"] == "erratum":
             assert e["corrected"], k
@@ -46,10 +46,10 @@ def test_table_1_is_the_runtime_default():
 
 def _one(eq, reading):
     m = build()
-    gv = audit.given(m)
-    targets = audit.derived_targets(m, gv)
-    env = audit.random_states(m, n=32)
-    return audit.compare(reading, gv, targets[eq], env, m.prog)
+    gv = compare.given(m)
+    targets = compare.derived_targets(m, gv)
+    env = compare.random_states(m, n=32)
+    return compare.compare(reading, gv, targets[eq], env, m.prog)
 
 
 def test_a_sign_error_is_caught():
@@ -72,9 +72,9 @@ def test_a_small_error_in_a_small_quantity_is_caught():
 
 def test_dimension_check():
     L, xd, xdd = printed.P["L1"], sp.Symbol("xd", real=True), sp.Symbol("xdd", real=True)
-    assert audit.dimension(xdd * L + xd ** 2) == (0, 2, -2)
-    with pytest.raises(audit.DimensionError):
-        audit.dimension(xdd * L + xd)
+    assert compare.dimension(xdd * L + xd ** 2) == (0, 2, -2)
+    with pytest.raises(compare.DimensionError):
+        compare.dimension(xdd * L + xd)
 
 
 def test_readme_quotes_the_audit_counts():

@@ -11,7 +11,7 @@ from pkmflex.generated import chain as chain_module
 
 sp = pytest.importorskip("sympy")
 from derive import model                                      # noqa: E402
-from derive.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH  # noqa: E402
+from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH  # noqa: E402
 
 
 def _values(p, pd, pdd, f, w, theta):

@@ -8,7 +8,10 @@ and to earlier names, so the program can be
 - differentiated in time (:meth:`Program.ddt`, chain rule through the recorded rates),
 - differentiated with respect to an input (:meth:`Program.grad`, chain rule through definitions),
 - expanded into closed form (:meth:`Program.expand`) for audits and cross-checks,
-- emitted as code with the names kept as temporaries (:mod:`derive.emit`).
+- emitted as code with the names kept as temporaries (:mod:`derive.codegen.render`).
+
+Symbols that are neither inputs nor defined are the program's parameters: constant in time and
+given to it explicitly (``Program(inputs=..., parameters=...)``).
 """
 from __future__ import annotations
 
@@ -19,39 +22,43 @@ import sympy as sp
 
 @dataclass
 class Definition:
+    """``symbol = expr``, from equation ``eq``; ``doc`` says what it is, with its unit."""
+
     symbol: sp.Symbol
     expr: sp.Expr
     eq: str          # equation tag, e.g. "Eq. 12"
-    doc: str = ""
+    doc: str
 
 
 @dataclass
 class Program:
-    """An ordered set of definitions over a fixed set of input symbols."""
+    """An ordered set of definitions over fixed input and parameter symbols."""
 
     inputs: tuple
+    parameters: tuple
     rates: dict = field(default_factory=dict)       # symbol -> its time derivative (expr)
     defs: list = field(default_factory=list)
     _by_symbol: dict = field(default_factory=dict)
 
+    def __post_init__(self):
+        self._parameters = frozenset(self.parameters)
+
     # -- building ---------------------------------------------------------------------------
-    def define(self, name: str, expr, eq: str, doc: str = "", rate=None) -> sp.Symbol:
+    def define(self, name: str, expr, eq: str, doc: str) -> sp.Symbol:
         """Record ``name = expr`` and return the new symbol."""
         if name in {str(s) for s in self._by_symbol} or name in {str(s) for s in self.inputs}:
             raise ValueError(f"name {name!r} defined twice")
         sym = sp.Symbol(name, real=True)
         expr = sp.sympify(expr)
-        unknown = expr.free_symbols - set(self._by_symbol) - set(self.inputs) - _parameter_set()
+        unknown = expr.free_symbols - set(self._by_symbol) - set(self.inputs) - self._parameters
         if unknown:
             raise ValueError(f"{name} uses undefined symbols {sorted(map(str, unknown))}")
         d = Definition(sym, expr, eq, doc)
         self.defs.append(d)
         self._by_symbol[sym] = d
-        if rate is not None:
-            self.rates[sym] = sp.sympify(rate)
         return sym
 
-    def define_vector(self, name: str, components, eq: str, doc: str = "") -> sp.Matrix:
+    def define_vector(self, name: str, components, eq: str, doc: str) -> sp.Matrix:
         """Define the components ``name_x``, ``name_y`` (or ``name_0..``) of a vector."""
         comps = list(components)
         suffixes = ("x", "y") if len(comps) == 2 else tuple(str(i) for i in range(len(comps)))
@@ -71,7 +78,7 @@ class Program:
         """Time derivative of an input or a defined symbol."""
         if sym in self.rates:
             return self.rates[sym]
-        if sym in _parameter_set():
+        if sym in self._parameters:
             return sp.S.Zero
         if sym in self._by_symbol:
             return self.ddt(self._by_symbol[sym].expr)
@@ -82,7 +89,7 @@ class Program:
         expr = sp.sympify(expr)
         if isinstance(expr, sp.MatrixBase):
             return expr.applyfunc(self.ddt)
-        syms = sorted(expr.free_symbols - _parameter_set(), key=str)
+        syms = sorted(expr.free_symbols - self._parameters, key=str)
         return sp.Add(*[sp.diff(expr, s) * self.rate_of(s) for s in syms])
 
     def grad(self, expr, var, _memo=None):
@@ -138,19 +145,3 @@ class Program:
                          if t in self._by_symbol and t not in needed)
         return [d for d in self.defs if d.symbol in needed]
 
-
-def _parameter_set():
-    from .symbols import PARAMETERS
-    return _PSET if _PSET else _PSET.update(PARAMETERS) or _PSET
-
-
-_PSET: set = set()
-
-
-def cross(a, b):
-    """z component of the planar cross product a x b."""
-    return a[0] * b[1] - a[1] * b[0]
-
-
-#: E = [[0, -1], [1, 0]]: rotation by +90 degrees (Eq. 9).
-E90 = sp.Matrix([[0, -1], [1, 0]])

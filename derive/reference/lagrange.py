@@ -16,7 +16,7 @@ import sympy as sp
 from sympy.physics.mechanics import (LagrangesMethod, Lagrangian, Particle, Point,
                                      ReferenceFrame, RigidBody, dynamicsymbols, inertia)
 
-from .symbols import ACCEL, P, PARAMETERS, POSE, RATE, column_x
+from ..model.symbols import ACCEL, P, PARAMETERS, POSE, RATE, column_x
 
 
 @lru_cache(maxsize=None)

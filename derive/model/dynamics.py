@@ -1,4 +1,4 @@
-"""Inertial forces and moments about the pivots and the virtual-work equation (Eqs. 32-43, 50).
+"""Inertial forces and moments about the pivots and the virtual-work equation (Eqs. 32-43).
 
 Every moving body is described by its pivot (the point the paper chooses), the pivot's velocity
 and acceleration, the body's angular velocity and acceleration, the vector r_PG from the pivot to
@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .kinematics import link_jacobians, rotate90
-from .program import cross
-from .symbols import GRAVITY, P, RATE, WRENCH
+from .kinematics import link_jacobians
+from .planar import cross, rotate90
+from .symbols import GRAVITY, P, RATE
 
 
 @dataclass
@@ -95,8 +95,3 @@ def generalized_force(prog, pos, vel, acc):
         Q.append(prog.define(f"Q_{c}", -sp.Add(*terms), "Eq. 43",
                              f"generalized force on {c} ({'N m' if c == 'alpha' else 'N'})"))
     return sp.Matrix(Q), body_list, HG
-
-
-def external_wrench():
-    """Eq. 50: Q_ext = (Fx, Fy, Mz), an external wrench on the platform at A."""
-    return sp.Matrix(WRENCH)

@@ -3,13 +3,13 @@ from functools import lru_cache
 from types import SimpleNamespace
 
 from . import deformation, distribution, dynamics, geometry, kinematics
-from .program import Program
-from .symbols import ACCEL, ACTIVE, POSE, RATE, TAU, WRENCH
+from ..codegen.program import Program
+from .symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
 
 def _stages(inputs):
     """Eqs. 1-43: positions, rates, Jacobian, accelerations and the generalized force."""
-    prog = Program(inputs=inputs)
+    prog = Program(inputs=inputs, parameters=PARAMETERS)
     prog.rates.update(dict(zip(POSE, RATE)))
     m = SimpleNamespace(prog=prog)
     m.pos = geometry.position_analysis(prog)

@@ -9,7 +9,6 @@ from types import SimpleNamespace
 
 import sympy as sp
 
-from .program import E90
 from .symbols import ACCEL, JOINT_NAMES, RATE, P, alphad, x, y, xd, yd
 
 
@@ -87,7 +86,10 @@ def jacobian(prog, vel):
     for j, qd in enumerate(vel.qdot):
         for k, (rate, c) in enumerate(zip(RATE, "xya")):
             e = sp.factor_terms(prog.grad(qd, rate))
-            J[j, k] = e if e.is_Atom else prog.define(f"J_{names[j]}_{c}", e, "Eq. 15")
+            if not e.is_Atom:
+                coord, unit = ("alpha", "m/rad") if c == "a" else (c, "m/m")
+                e = prog.define(f"J_{names[j]}_{c}", e, "Eq. 15", f"d{names[j]}/d{coord} ({unit})")
+            J[j, k] = e
     return J
 
 
@@ -97,8 +99,8 @@ def acceleration_analysis(prog, pos, vel):
     prog.set_rate(xd, ACCEL[0])
     prog.set_rate(yd, ACCEL[1])
     prog.set_rate(alphad, ACCEL[2])
-    a.aB = prog.define_vector("aB", prog.ddt(sp.Matrix([prog.definition(c).expr for c in vel.vB])), "Eq. 26",
-                              "acceleration of B (m/s^2)")
+    vB = sp.Matrix([prog.definition(c).expr for c in vel.vB])
+    a.aB = prog.define_vector("aB", prog.ddt(vB), "Eq. 26", "acceleration of B (m/s^2)")
     prog.set_rate(vel.vB[0], a.aB[0])
     prog.set_rate(vel.vB[1], a.aB[1])
     a.qdd, a.bdd, a.ldd, a.phidd = {}, {}, {}, {}
@@ -131,8 +133,3 @@ def link_jacobians(prog, bodies):
         G = sp.Matrix(1, 3, lambda r, k: sp.factor_terms(prog.grad(b.omega, RATE[k])))
         out[b.name] = (H, G)
     return out
-
-
-def rotate90(v):
-    """E v: rotation of a planar vector by +90 degrees."""
-    return E90 * v

@@ -9,13 +9,13 @@ matrix in MODEL.md's symbols (or a pair ``(lhs, rhs)`` for a relation):
 - ``conventions``: candidate readings under a stated change of sign or reference;
 - ``corrected``: the corrected form.
 
-Nothing here says whether a reading is right: :mod:`derive.audit` compares every reading with
-the project's derivation and computes the verdict.
+Nothing here says whether a reading is right: :mod:`derive.audit.compare` compares every
+reading with the project's derivation and computes the verdict.
 
 Symbols and the paper's conventions
 -----------------------------------
-Angles are carried by their sines and cosines, as in :mod:`derive.geometry`: ``sb1, cb1`` for
-beta_1, ``sphi1, cphi1`` for phi_1, ``sa, ca`` for alpha. Rates and accelerations of the
+Angles are carried by their sines and cosines, as in :mod:`derive.model.geometry`: ``sb1, cb1``
+for beta_1, ``sphi1, cphi1`` for phi_1, ``sa, ca`` for alpha. Rates and accelerations of the
 staged quantities use the program's names (``bd1`` = d beta_1/dt, ``phidd1``, ``qd1``, ``ld1``,
 ``vB_x``, ``aB_y``, ...). The paper leaves the orientation of its vectors to its Fig. 1, which is
 missing; it is read off the printed equations:
@@ -41,7 +41,7 @@ from typing import Callable
 
 import sympy as sp
 
-from .symbols import GRAVITY, P, RATE, TAU, WRENCH, alphad, alphadd, x, xd, xdd, y, yd, ydd
+from ..model.symbols import GRAVITY, P, RATE, TAU, WRENCH, alphad, alphadd, x, xd, xdd, y, yd, ydd
 
 #: Table 1 of the paper as printed (SI units), then MODEL.md's defaults for k and g.
 TABLE_1 = {

@@ -11,7 +11,7 @@ a^u_i, a^l_i the accelerations of the centres of the upper and lower parts (Eqs.
 """
 import sympy as sp
 
-from .kinematics import rotate90
+from .planar import rotate90
 from .symbols import ACTIVE, GRAVITY, P
 
 
@@ -30,9 +30,9 @@ def deformation(prog, pos, vel, acc, J, tau):
         r_u = -li1 / 2 * s
         r_l = li2 / 2 * s
         a_u = prog.define_vector(f"a_upper{i}", acc.aE[i] + wd * rotate90(r_u) - w ** 2 * r_u,
-                                 "Eq. 46", f"acceleration of the centre of upper part {i}")
+                                 "Eq. 46", f"acceleration of the centre of upper part {i} (m/s^2)")
         a_l = prog.define_vector(f"a_lower{i}", acc.aB + wd * rotate90(r_l) - w ** 2 * r_l,
-                                 "Eq. 47", f"acceleration of the centre of lower part {i}")
+                                 "Eq. 47", f"acceleration of the centre of lower part {i} (m/s^2)")
         f_u = prog.define(f"fs_upper{i}", m3 * (s.T * (g - a_u))[0], "Eq. 45",
                           f"m3{i} s_{i}.(g - a_u) (N)")
         f_l = prog.define(f"fs_lower{i}", m4 * (s.T * (g - a_l))[0], "Eq. 45",
@@ -45,5 +45,6 @@ def deformation(prog, pos, vel, acc, J, tau):
     w = ACTIVE[2:]
     num = sp.Add(*[w[i] * U[i] * (u[i] + uJ[i]) for i in range(3)])
     den = sp.Add(*[w[i] * U[i] ** 2 for i in range(3)])
-    d_alpha = prog.define("d_alpha", num / den, "Eq. 49", "angular deformation of the platform (rad)")
+    d_alpha = prog.define("d_alpha", num / den, "Eq. 49",
+                          "angular deformation of the platform (rad)")
     return {"u": u, "u_joint": uJ, "U": U, "d_alpha": d_alpha}

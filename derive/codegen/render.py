@@ -1,0 +1,209 @@
+"""How a kernel is written: the module text around it, its loop and its body.
+
+Every kernel
+
+- loops over a batch of samples laid out as structure of arrays (inputs ``(3, N)``, outputs
+  ``(k, N)``), with ``prange`` so the batch is split over threads,
+- takes the parameter vector ``theta`` (order: ``PARAMETERS`` in the emitted module) and, where
+  needed, the actuator activity weights ``w`` (5,), and uses no global state,
+- keeps the paper's staged quantities as named temporaries, one line each, under a comment naming
+  the equation (``# Eq. 26``) and followed by what the quantity is and its unit
+  (``aB_x = ...  # acceleration of B (m/s^2)``), and shares the remaining repeated
+  subexpressions through ``sympy.cse``,
+- has no branch in its loop: invalid samples come out as NaN and are diagnosed by the runtime.
+
+The text depends only on the definitions and SymPy's (pinned) CSE: symbol sets are sorted by
+name or by program order before anything is printed, so it is the same for every
+``PYTHONHASHSEED``.
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from ..model.symbols import ACCEL, ACTIVE, PARAMETER_NAMES, PARAMETERS, POSE, RATE, TAU, WRENCH
+from .printer import code
+
+HEADER = '''"""{title}
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. {eqs}
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = {params!r}
+'''
+
+# sin and cos as branch-free polynomials the compiler can vectorize across samples (math.sin
+# and math.cos are scalar library calls, which keep the loop scalar): Cody-Waite reduction by
+# pi/2 in three parts (exact quadrant for |x| < 2**20 pi/2), Cephes minimax polynomials on
+# [-pi/4, pi/4]; within 2.3e-16 of the C library (tests/test_kernels.py).
+SINCOS = '''
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+'''
+
+INIT = '''"""Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
+#: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
+DERIVATION_SHA256 = "{digest}"
+
+# Numba caches compiled kernels next to these files, keyed by file; loaded under another module
+# name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
+# later run, so only the installed name may import them.
+if __name__ != "pkmflex.generated":
+    raise ImportError(f"import the kernels as pkmflex.generated, not as {__name__}")
+'''
+
+#: The rows of each input array a kernel can take.
+INPUT_ARRAYS = {
+    "p": POSE, "pd": RATE, "pdd": ACCEL, "fext": WRENCH, "tau": TAU,
+}
+
+
+def _emit_body(defs, outputs, indent):
+    """Lines computing ``outputs`` from the definitions ``defs`` with CSE.
+
+    ``defs``: :class:`~derive.codegen.program.Definition` in program order; ``outputs``:
+    ``[(array name, [expr, ...], doc)]``, written as ``out_<name>[row, i]``.
+    """
+    exprs = [d.expr for d in defs] + [sp.sympify(o) for _, outs, _ in outputs for o in outs]
+    # CSE temporaries t0, t1, ... must not shadow a named quantity, an input or a parameter
+    taken = {str(d.symbol) for d in defs} | {str(s) for e in exprs for s in e.free_symbols}
+    temps = sp.numbered_symbols("t", real=True,
+                                exclude=[sp.Symbol(n, real=True) for n in sorted(taken)])
+    repl, reduced = sp.cse(exprs, symbols=temps, order="none")
+    repl_expr = dict(repl)
+    repl_order = {s: k for k, (s, _) in enumerate(repl)}
+    emitted = set()
+    lines = []
+    pad = " " * indent
+
+    def emit_repl(sym):
+        if sym in emitted:
+            return
+        for dep in sorted(repl_expr[sym].free_symbols & set(repl_expr), key=repl_order.get):
+            emit_repl(dep)
+        emitted.add(sym)
+        lines.append(f"{pad}{sym} = {code(repl_expr[sym])}")
+
+    def emit_deps(expr):
+        for dep in sorted(expr.free_symbols & set(repl_expr), key=repl_order.get):
+            emit_repl(dep)
+
+    last_eq = None
+    for d, red in zip(defs, reduced[:len(defs)]):
+        if d.eq != last_eq:
+            lines.append(f"{pad}# {d.eq}")
+            last_eq = d.eq
+        emit_deps(red)
+        comment = f"  # {d.doc}" if d.doc else ""
+        lines.append(f"{pad}{d.symbol} = {code(red)}{comment}")
+    out_lines = []
+    k = len(defs)
+    for arr, outs, _ in outputs:
+        for row, _ in enumerate(outs):
+            red = reduced[k]
+            k += 1
+            emit_deps(red)
+            out_lines.append(f"{pad}out_{arr}[{row}, i] = {code(red)}")
+    if out_lines:
+        lines.append(f"{pad}# outputs")
+    return lines + out_lines
+
+
+def count_ops(kernel) -> int:
+    """Arithmetic operations of the kernel body after CSE (SymPy's count_ops)."""
+    exprs = [d.expr for d in kernel.defs] + [o for _, outs, _ in kernel.outputs for o in outs]
+    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="none")
+    return int(sum(sp.count_ops(e) for _, e in repl) + sum(sp.count_ops(e) for e in reduced))
+
+
+def render_kernel(k) -> str:
+    """One kernel (a :class:`~derive.codegen.catalog.Kernel`): a ``prange`` loop over the samples.
+
+    Numba marks the iterations of a ``prange`` loop independent, which lets LLVM vectorize the
+    body across samples without run-time alias checks (a plain ``range`` loop over a dozen
+    arrays stays scalar); the thread pool hands each thread a contiguous block of samples.
+    """
+    used = set()
+    for d in k.defs:
+        used |= d.expr.free_symbols
+    for _, outs, _ in k.outputs:
+        for o in outs:
+            used |= sp.sympify(o).free_symbols
+    args = (list(k.inputs) + ["theta"] + (["w"] if k.uses_active else [])
+            + [f"out_{a}" for a, _, _ in k.outputs])
+    first = k.inputs[0]
+    lines = [
+        "",
+        "",
+        '@njit(parallel=True, cache=True, error_model="numpy")',
+        f"def {k.name}({', '.join(args)}):",
+        f'    """{k.doc}',
+        "",
+        "    Parameters",
+        "    ----------",
+    ]
+    for a in k.inputs:
+        names = ", ".join(str(s) for s in INPUT_ARRAYS[a])
+        lines.append(f"    {a} : ({len(INPUT_ARRAYS[a])}, N) float64, rows ({names})")
+    lines.append(f"    theta : ({len(PARAMETERS)},) float64, parameters in the order of "
+                 "``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, "
+                 "I4i set to 0")
+    if k.uses_active:
+        lines.append("    w : (5,) float64, actuator activity weights (1 active, 0 inactive), "
+                     "joint order")
+    for a, outs, d in k.outputs:
+        lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {d}")
+    lines.append('    """')
+    for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
+        if s in used:
+            lines.append(f"    {n} = theta[{j}]")
+    if k.uses_active:
+        for j, s in enumerate(ACTIVE):
+            if s in used:
+                lines.append(f"    {s} = w[{j}]")
+    lines.append(f"    for i in prange({first}.shape[1]):")
+    for a in k.inputs:
+        for r, s in enumerate(INPUT_ARRAYS[a]):
+            if s in used:
+                lines.append(f"        {s} = {a}[{r}, i]")
+    lines += _emit_body(k.defs, k.outputs, 8)
+    return "\n".join(lines) + "\n"
+
+
+def render_module(title, eqs, kernels) -> str:
+    """A module of ``generated/``: header, the sin/cos helpers and the kernels."""
+    text = HEADER.format(title=title, eqs=eqs, params=PARAMETER_NAMES) + SINCOS
+    for k in kernels:
+        text += render_kernel(k)
+    return text

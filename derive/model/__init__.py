@@ -1,0 +1,14 @@
+"""The model: symbols, the staged derivation by the paper's sections, and its assembly.
+
+- :mod:`derive.model.symbols`      parameter, pose and rate symbols, with their fixed orders
+- :mod:`derive.model.planar`       planar cross product and the rotation by +90 degrees
+- :mod:`derive.model.geometry`     position analysis, Eqs. 1-8
+- :mod:`derive.model.kinematics`   velocities, Jacobian, link Jacobians, accelerations, Eqs. 9-31
+- :mod:`derive.model.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43
+- :mod:`derive.model.distribution` minimum-norm force distribution over the active actuators
+- :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
+- :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
+"""
+from .assemble import build, build_chain
+
+__all__ = ["build", "build_chain"]
