@@ -3,7 +3,6 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
-GENTMP := $(shell mktemp -u /tmp/pkmflex-gen.XXXXXX)
 OUT    ?= out
 
 .PHONY: venv generate check-generated test test-long bench reproduce notebooks clean
@@ -20,11 +19,9 @@ $(STAMP): pyproject.toml
 generate: venv
 	PYTHONHASHSEED=0 $(BIN)/python -m derive generated
 
-## check-generated: regenerate into a temporary folder; fail on any difference from generated/
+## check-generated: regenerate into a temporary folder (removed afterwards); fail on any difference
 check-generated: venv
-	PYTHONHASHSEED=0 $(BIN)/python -m derive $(GENTMP) > /dev/null
-	diff -r -x __pycache__ generated $(GENTMP) && echo "generated/ is up to date"
-	rm -rf $(GENTMP)
+	PYTHONHASHSEED=0 $(BIN)/python -m derive --check generated
 
 ## test: the whole test suite (with check-generated; tests/test_notebooks.py executes every notebook)
 test: venv check-generated
