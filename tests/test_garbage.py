@@ -458,7 +458,7 @@ def test_cli_check_params_prints_every_finding(run_cli, files):
     r = run_cli("check-params")
     assert "Traceback" not in r.stderr
     out = r.stdout.strip().splitlines()
-    assert out == pf.Parameters.paper().consistency_findings()
+    assert out == pf.paper.consistency_findings(pf.Parameters.paper())
     ok = files / "ok.toml"
     pf.Parameters.paper().replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0, I33=60.0,
                                   I43=5.0).to_toml(ok)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import parameters as parameters_module
+from pkmflex import paper as paper_module
 
 PAPER = pf.Parameters.paper()
 
@@ -14,9 +14,9 @@ PAPER = pf.Parameters.paper()
 @pytest.fixture
 def fresh_warnings():
     """Forget which parameter sets have already warned (warnings are once per set)."""
-    parameters_module._WARNED.clear()
+    paper_module._WARNED.clear()
     yield
-    parameters_module._WARNED.clear()
+    paper_module._WARNED.clear()
 
 
 # -- hard checks --------------------------------------------------------------------------------
@@ -50,7 +50,8 @@ def test_columns_close_enough_for_the_links_to_meet(fresh_warnings):
     par = PAPER.replace(d=2.29)                 # reachable only near x = 0
     with pytest.warns(pf.PkmflexWarning) as record:
         robot = pf.Manipulator(par, actuators=("q1", "q2", "l2"))
-    assert any("out of reach of link 1" in str(w.message) for w in record)
+    assert len(record) == 1
+    assert any("out of reach of link 1" in f for f in pf.paper.consistency_findings(par))
     assert robot.check_poses([0.0, 0.4, 0.0]).valid.all()
 
 
@@ -64,7 +65,7 @@ def test_the_paper_set_loads_without_warnings():
 
 
 def test_paper_findings():
-    findings = PAPER.consistency_findings()
+    findings = pf.paper.consistency_findings(PAPER)
     text = "\n".join(findings)
     # I3i = 7.2 kg m^2 about E_i, but m3i (l_i1/2)^2 = 60 * 0.5^2 = 15 kg m^2
     for i in (1, 2, 3):
@@ -81,47 +82,51 @@ def test_paper_findings():
 def test_findings_for_a_consistent_set_are_empty():
     # strut 3 lengthened to span 2.35-2.38 m; its inertias raised to m r^2 at the least
     par = PAPER.replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0, I33=60.0, I43=5.0)
-    assert par.consistency_findings() == []
-    assert len(PAPER.replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0).consistency_findings()) == 2
+    assert pf.paper.consistency_findings(par) == []
+    assert len(pf.paper.consistency_findings(PAPER.replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0))) == 2
 
 
 def test_parallel_axis_finding_is_strict_at_the_bound():
     # a point mass at the centre: I = m r^2 exactly is possible
-    assert not any(f.startswith("IN ") for f in PAPER.replace(IN=150.0 * 0.125 ** 2).consistency_findings())
-    assert any(f.startswith("IN ") for f in PAPER.replace(IN=0.99 * 150.0 * 0.125 ** 2).consistency_findings())
+    assert not any(f.startswith("IN ") for f in pf.paper.consistency_findings(PAPER.replace(IN=150.0 * 0.125 ** 2)))
+    assert any(f.startswith("IN ") for f in pf.paper.consistency_findings(PAPER.replace(IN=0.99 * 150.0 * 0.125 ** 2)))
 
 
 def test_strut_shorter_than_its_longer_part():
     # strut 1 is 1.09 to 1.18 m long on the paper's path
-    findings = PAPER.replace(l11=1.2, l12=0.6).consistency_findings()
+    findings = pf.paper.consistency_findings(PAPER.replace(l11=1.2, l12=0.6))
     assert any(f.startswith("strut 1 must shorten to 1.09") and "l11 = 1.2" in f for f in findings)
 
 
 def test_slider_driven_off_its_column():
     # q_i = 0.4 + sqrt(1.15^2 - (x -+ 0.585)^2) reaches 1.535 m, above H - h = 1.25 m
-    findings = PAPER.replace(H=1.5).consistency_findings()
+    findings = pf.paper.consistency_findings(PAPER.replace(H=1.5))
     for i in (1, 2):
         assert any(f.startswith(f"slider {i} is driven off its column") and "1.535" in f
                    for f in findings), findings
 
 
 def test_findings_at_given_poses():
-    assert not any("strut 3" in f for f in PAPER.consistency_findings(poses=[0.0, 1.7, 0.0]))
+    assert not any("strut 3" in f for f in pf.paper.consistency_findings(PAPER, poses=[0.0, 1.7, 0.0]))
     # l3 = 3 - 1.0 - 0.25 = 1.75 m > 1.5 m
     assert any(f.startswith("strut 3 must reach 1.75 m on the given poses")
-               for f in PAPER.consistency_findings(poses=[[0.0, 1.0, 0.0]]))
+               for f in pf.paper.consistency_findings(PAPER, poses=[[0.0, 1.0, 0.0]]))
     # |0.6 - c1| = 0.6 + 0.585 > L1 = 1.15
-    far = PAPER.consistency_findings(poses=[[0.0, 0.4, 0.0], [0.6, 0.4, 0.0]])
+    far = pf.paper.consistency_findings(PAPER, poses=[[0.0, 0.4, 0.0], [0.6, 0.4, 0.0]])
     assert any("1 of 2 poses (the given poses) are out of reach of link 1" in f for f in far)
     with pytest.raises(ValueError, match="poses"):
-        PAPER.consistency_findings(poses=[[np.nan, 0.4, 0.0]])
+        pf.paper.consistency_findings(PAPER, poses=[[np.nan, 0.4, 0.0]])
 
 
 def test_findings_are_warned_once_per_parameter_set(fresh_warnings):
     par = PAPER.replace(mN=151.0)
     with pytest.warns(pf.PkmflexWarning) as record:
         pf.Manipulator(par)
-    assert sorted(str(w.message) for w in record) == sorted(par.consistency_findings())
+    findings = pf.paper.consistency_findings(par)
+    assert len(findings) == 4 and len(record) == 1       # one line per parameter set
+    message = str(record[0].message)
+    assert message.startswith("4 consistency finding(s) for this parameter set: " + findings[0])
+    assert "(and 3 more)" in message and "pkmflex check-params" in message
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         pf.Manipulator(par)                     # the same set again: no repeat
@@ -135,6 +140,7 @@ def test_toml_round_trip_is_exact(tmp_path, fresh_warnings):
     par.to_toml(path)
     with pytest.warns(pf.PkmflexWarning):
         back = pf.Parameters.from_toml(path)
+        pf.Manipulator(back)                     # a machine built from it warns, once
     assert back == par
     with warnings.catch_warnings():
         warnings.simplefilter("error")

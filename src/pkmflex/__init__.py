@@ -11,7 +11,9 @@ from .results import Deformation, InverseKinematics
 from .parameters import PARAMETER_NAMES, Parameters
 from .validation import InvalidSampleError
 from .validation import REASONS, Masked, PkmflexWarning, PoseReport
-from .parameters import ParameterFileError, reference_path
+from .parameters import ParameterFileError
+from .paper import STUDY, PaperStudy, reference_path
+from . import paper
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
@@ -28,5 +30,5 @@ __all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "Inver
 __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "SimulationResult",
             "Payload", "random_states"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
-            "reference_path"]
+            "reference_path", "paper", "PaperStudy", "STUDY"]
 __version__ = "0.1.0"

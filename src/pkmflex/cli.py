@@ -18,19 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
+from . import paper, parameters, validation
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
-from . import parameters, validation
+from .paper import STUDY, PaperStudy
 from .parameters import Parameters
-from .simulation import APPLICATION_POINTS, TAU_MAX_DEFAULT, simulate, write_csv
-from .trajectory import PAPER_END, PAPER_START, line_trajectory
+from .simulation import APPLICATION_POINTS, simulate
+from .trajectory import line_trajectory
 
 PROG = "pkmflex"
-
-#: Default payload of Section 4.2 (MODEL.md): 2000 N along +X at A.
-FX_DEFAULT = 2000.0
-
-#: A ratio max|d_alpha|(one) / max|d_alpha|(two) up to this value counts as "about as little".
-SIMILAR_RATIO = 1.25
 
 
 class UsageError(Exception):
@@ -101,124 +96,10 @@ def _progress_for(n):
 
 
 # -- reproduce ------------------------------------------------------------------------------------
-def run_paper(params: Parameters, n: int, v_max: float, a_max: float, j_max: float, fx: float,
-              at: str, d_alpha_allow: float, tau_max: float, progress=None) -> dict:
-    """Sections 4.1 and 4.2 for the cases none, one and two.
-
-    Returns ``{case: {"free", "loaded": SimulationResult, "payload+", "payload-": Payload}}``
-    and the trajectory under the key ``"trajectory"``.
-    """
-    traj = line_trajectory(PAPER_START, PAPER_END, v_max=v_max, a_max=a_max, j_max=j_max, n=n)
-    runs = {"trajectory": traj}
-    for case in ("none", "one", "two"):
-        robot = Manipulator.paper_case(case, params)
-        free = simulate(robot, traj, progress=progress)
-        loaded = simulate(robot, traj, f_ext=[fx, 0.0, 0.0], at=at, progress=progress)
-        runs[case] = {
-            "free": free, "loaded": loaded,
-            "payload+": free.max_payload(d_alpha_allow, tau_max, +1, at=at),
-            "payload-": free.max_payload(d_alpha_allow, tau_max, -1, at=at),
-        }
-    return runs
-
-
-def _most_common(labels):
-    values, counts = np.unique(labels, return_counts=True)
-    order = np.argsort(-counts)
-    return ", ".join(f"{values[i]} {100.0 * counts[i] / len(labels):.0f} %" for i in order)
-
-
-def summary(runs: dict) -> tuple[list[dict], list[str]]:
-    """Per-case summary rows (numbers) and the paper's conclusion checked in numbers (lines)."""
-    rows = []
-    for case in ("none", "one", "two"):
-        r = runs[case]
-        row = {"case": case, "actuators": ",".join(r["free"].actuators)}
-        for key, tag in (("free", "no_payload"), ("loaded", "payload")):
-            row[f"max_abs_d_alpha_{tag} [rad]"] = float(np.max(np.abs(r[key].d_alpha)))
-        for key, tag in (("free", "no_payload"), ("loaded", "payload")):
-            for j, joint in enumerate(JOINTS):
-                active = joint in r[key].actuators
-                row[f"max_abs_tau_{joint}_{tag} [N]"] = (
-                    float(np.max(np.abs(r[key].tau[:, j]))) if active else math.nan)
-        for key, tag in (("payload+", "+X"), ("payload-", "-X")):
-            row[f"payload_min_{tag} [N]"] = float(np.min(r[key].fx_max))
-            row[f"payload_mean_{tag} [N]"] = float(np.mean(r[key].fx_max))
-            row[f"binding_{tag}"] = _most_common(r[key].binding)
-        rows.append(row)
-
-    by = {row["case"]: row for row in rows}
-
-    def ratio(key):
-        return by["one"][key] / by["two"][key]
-
-    def rms_difference(key):
-        diff = runs["one"][key].d_alpha - runs["two"][key].d_alpha
-        return float(np.sqrt(np.mean(np.square(diff))))
-
-    lines = []
-    for key, tag, what in (("free", "no_payload", "Without payload (Section 4.1)"),
-                           ("loaded", "payload", "With payload (Section 4.2)")):
-        col = f"max_abs_d_alpha_{tag} [rad]"
-        lines.append(f"{what}: max |d_alpha| one / two = {by['one'][col] * 1e6:.2f} / "
-                     f"{by['two'][col] * 1e6:.2f} urad = {ratio(col):.3f}; RMS of "
-                     f"d_alpha(one) - d_alpha(two) = {rms_difference(key) * 1e6:.2f} urad.")
-    free_col, load_col = "max_abs_d_alpha_no_payload [rad]", "max_abs_d_alpha_payload [rad]"
-    growth = {c: by[c][load_col] / by[c][free_col] for c in ("none", "one", "two")}
-    lines.append("Effect of the payload on the deformation (max |d_alpha| with / without payload): "
-                 + ", ".join(f"{c} {g:.4f}" for c, g in growth.items()) + ".")
-    lines.append("Maximum payload one / two: min "
-                 f"{ratio('payload_min_+X [N]'):.3f} (+X), {ratio('payload_min_-X [N]'):.3f} (-X); "
-                 f"mean {ratio('payload_mean_+X [N]'):.3f} (+X), "
-                 f"{ratio('payload_mean_-X [N]'):.3f} (-X).")
-    forces = [f"{j} {ratio(f'max_abs_tau_{j}_no_payload [N]'):.3f}; "
-              f"{ratio(f'max_abs_tau_{j}_payload [N]'):.3f}" for j in ("q1", "q2", "l1", "l2")]
-    lines.append("Driving forces one / two (max |tau_j|, no payload; with payload): "
-                 + ", ".join(forces) + ".")
-    r_free, r_load = ratio(free_col), ratio(load_col)
-    holds = r_free <= SIMILAR_RATIO and r_load <= SIMILAR_RATIO
-    lines.append(
-        f"Conclusion (one additional branch deforms about as little as two, i.e. max |d_alpha| "
-        f"one / two <= {SIMILAR_RATIO}): {'HOLDS' if holds else 'DOES NOT HOLD'} "
-        f"({r_free:.3f} without, {r_load:.3f} with payload).")
-    larger = all(growth[c] > 1.0 for c in ("one", "two"))
-    lines.append(
-        "Conclusion (the deformation with payload is greater than without, cases one and two): "
-        f"{'HOLDS' if larger else 'DOES NOT HOLD'} (one {growth['one']:.4f}, two "
-        f"{growth['two']:.4f}).")
-    return rows, lines
-
-
-def _fmt(v, scale=1.0, digits=1):
-    return "-" if isinstance(v, float) and math.isnan(v) else f"{v * scale:.{digits}f}"
-
-
-def summary_markdown(rows, lines, setup: str) -> str:
-    """The summary as a Markdown document (the table printed by ``pkmflex reproduce``)."""
-    head = ["case", "actuators", "max abs d_alpha (urad) no payload / payload"]
-    head += [f"max abs tau {j} (N) no payload / payload" for j in JOINTS]
-    head += ["max payload +X (N) min / mean", "max payload -X (N) min / mean", "binding +X"]
-    out = ["# pkmflex reproduce: summary", "", setup, "",
-           "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for r in rows:
-        cells = [r["case"], r["actuators"],
-                 f"{_fmt(r['max_abs_d_alpha_no_payload [rad]'], 1e6, 2)} / "
-                 f"{_fmt(r['max_abs_d_alpha_payload [rad]'], 1e6, 2)}"]
-        for j in JOINTS:
-            a, b = r[f"max_abs_tau_{j}_no_payload [N]"], r[f"max_abs_tau_{j}_payload [N]"]
-            cells.append("-" if math.isnan(a) else f"{_fmt(a)} / {_fmt(b)}")
-        for tag in ("+X", "-X"):
-            low, mean = r[f"payload_min_{tag} [N]"], r[f"payload_mean_{tag} [N]"]
-            cells.append(f"{_fmt(low)} / {_fmt(mean)}")
-        cells.append(r["binding_+X"])
-        out.append("| " + " | ".join(cells) + " |")
-    out += ["", "## The paper's conclusion, in numbers", ""] + [f"- {line}" for line in lines]
-    return "\n".join(out) + "\n"
-
-
 def cmd_reproduce(args) -> int:
-    from . import plots
-
+    study = PaperStudy(n=args.n, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max,
+                       fx=args.fx, at=args.at, d_alpha_allow=args.d_alpha_allow,
+                       tau_max=args.tau_max)
     out = Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -226,25 +107,7 @@ def cmd_reproduce(args) -> int:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
     t0 = time.perf_counter()
-    runs = run_paper(params, args.n, args.v_max, args.a_max, args.j_max, args.fx, args.at,
-                     args.d_alpha_allow, args.tau_max, _progress_for(args.n))
-    traj = runs["trajectory"]
-    payload_text = f"Fx = {args.fx:g} N at {args.at}"
-    limits_text = f"|d_alpha| <= {args.d_alpha_allow:g} rad, |tau_j| <= {args.tau_max:g} N"
-    plots.paper_figures(out, {c: runs[c] for c in ("none", "one", "two")}, payload_text,
-                        limits_text)
-    for case in ("none", "one", "two"):
-        runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv", runs[case]["payload+"])
-        runs[case]["loaded"].to_csv(out / f"simulation_{case}_payload.csv")
-    rows, lines = summary(runs)
-    setup = (f"Section 4: A from {PAPER_START[:2]} m to {PAPER_END[:2]} m, alpha "
-             f"{PAPER_START[2]:.4f} to {PAPER_END[2]:.4f} rad; v_max = {args.v_max:g} m/s, "
-             f"a_max = {args.a_max:g} m/s^2, j_max = {args.j_max:g} m/s^3, duration "
-             f"{traj.duration:.4f} s, {args.n} samples; joint stiffness k = {params.k:g} N/m; "
-             f"payload (Section 4.2) {payload_text}; maximum payload within {limits_text}.")
-    md = summary_markdown(rows, lines, setup)
-    (out / "summary.md").write_text(md)
-    write_csv(out / "summary.csv", {k: np.array([r[k] for r in rows]) for k in rows[0]})
+    md = paper.reproduce(out, params, study, _progress_for(args.n))
     print(md, end="")
     print(f"\nwrote fig2.png ... fig8.png, their CSVs, summary.md and summary.csv to {out} "
           f"in {time.perf_counter() - t0:.1f} s")
@@ -274,7 +137,7 @@ def cmd_simulate(args) -> int:
     sign = "+X" if direction > 0 else "-X"
     print(f"additional payload along {sign} within |d_alpha| <= {args.d_alpha_allow:g} rad and "
           f"|tau_j| <= {args.tau_max:g} N: min {np.min(pay.fx_max):.6g} N, mean "
-          f"{np.mean(pay.fx_max):.6g} N (binding: {_most_common(pay.binding)})")
+          f"{np.mean(pay.fx_max):.6g} N (binding: {paper.most_common(pay.binding)})")
     if args.out:
         print(f"wrote {args.out}")
     return 0
@@ -283,7 +146,7 @@ def cmd_simulate(args) -> int:
 # -- check-params -----------------------------------------------------------------------------
 def cmd_check_params(args) -> int:
     params = load_parameters(args.params)
-    findings = list(params.consistency_findings())
+    findings = paper.consistency_findings(params)
     for f in findings:
         print(f)
     if not findings:
@@ -296,20 +159,22 @@ def _common(p, n_default):
     p.add_argument("--params", metavar="FILE.toml",
                    help="parameter file (default: the paper's Table 1)")
     p.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k (default 1e8 N/m)")
-    p.add_argument("--v-max", type=_positive, default=1.2, metavar="M/S",
-                   help="speed limit of A (m/s), default 1.2")
-    p.add_argument("--a-max", type=_positive, default=10.0, metavar="M/S2",
-                   help="acceleration limit of A (m/s^2), default 10")
-    p.add_argument("--j-max", type=_positive, default=100.0, metavar="M/S3",
-                   help="jerk limit of A (m/s^3), default 100")
+    p.add_argument("--v-max", type=_positive, default=STUDY.v_max, metavar="M/S",
+                   help=f"speed limit of A (m/s), default {STUDY.v_max:g}")
+    p.add_argument("--a-max", type=_positive, default=STUDY.a_max, metavar="M/S2",
+                   help=f"acceleration limit of A (m/s^2), default {STUDY.a_max:g}")
+    p.add_argument("--j-max", type=_positive, default=STUDY.j_max, metavar="M/S3",
+                   help=f"jerk limit of A (m/s^3), default {STUDY.j_max:g}")
     p.add_argument("-n", "--n", type=_count, default=n_default, metavar="N",
                    help=f"samples, default {n_default}")
-    p.add_argument("--at", choices=APPLICATION_POINTS, default="A",
-                   help="point of application of the payload (default A)")
-    p.add_argument("--d-alpha-allow", type=_positive, default=1.0e-4, metavar="RAD",
-                   help="allowable |d_alpha| for the maximum payload (rad), default 1e-4")
-    p.add_argument("--tau-max", type=_positive, default=TAU_MAX_DEFAULT, metavar="N",
-                   help="force limit of every actuator for the maximum payload (N), default 1e4")
+    p.add_argument("--at", choices=APPLICATION_POINTS, default=STUDY.at,
+                   help=f"point of application of the payload (default {STUDY.at})")
+    p.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
+                   metavar="RAD", help="allowable |d_alpha| for the maximum payload (rad), "
+                   f"default {STUDY.d_alpha_allow:g}")
+    p.add_argument("--tau-max", type=_positive, default=STUDY.tau_max, metavar="N",
+                   help="force limit of every actuator for the maximum payload (N), "
+                   f"default {STUDY.tau_max:g}")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -319,9 +184,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     rep = sub.add_parser("reproduce", help="the paper's Section 4: Figs. 2-8 and a summary")
     rep.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    _common(rep, 1001)
-    rep.add_argument("--fx", type=_finite, default=FX_DEFAULT, metavar="N",
-                     help="payload of Section 4.2, along X (N), default 2000")
+    _common(rep, STUDY.n)
+    rep.add_argument("--fx", type=_finite, default=STUDY.fx, metavar="N",
+                     help=f"payload of Section 4.2, along X (N), default {STUDY.fx:g}")
     rep.set_defaults(run=cmd_reproduce)
 
     sim = sub.add_parser("simulate", help="one machine along a straight-line trajectory")
@@ -330,11 +195,11 @@ def build_parser() -> argparse.ArgumentParser:
                        help="paper case (default two)")
     which.add_argument("--actuators", type=_actuators, metavar="LIST",
                        help="active actuators, e.g. q1,q2,l1,l2")
-    sim.add_argument("--start", type=_pose, default=PAPER_START, metavar="X,Y,ALPHA",
+    sim.add_argument("--start", type=_pose, default=STUDY.start, metavar="X,Y,ALPHA",
                      help="start pose (m, m, rad), default the paper's")
-    sim.add_argument("--end", type=_pose, default=PAPER_END, metavar="X,Y,ALPHA",
+    sim.add_argument("--end", type=_pose, default=STUDY.end, metavar="X,Y,ALPHA",
                      help="end pose (m, m, rad), default the paper's")
-    _common(sim, 1001)
+    _common(sim, STUDY.n)
     sim.add_argument("--fx", type=_finite, default=0.0, metavar="N",
                      help="horizontal payload (N), default 0")
     sim.add_argument("--out", metavar="FILE.csv", help="write the samples as CSV")
@@ -350,16 +215,22 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
     print(f"{PROG}: warning: {' '.join(str(message).split())}", file=sys.stderr)
 
 
-#: Options whose value is a pose, which may start with a minus sign.
-POSE_OPTIONS = ("--start", "--end")
-
-
-def _join_pose_values(argv):
-    """``--start -0.4,0.4,0`` -> ``--start=-0.4,0.4,0``: argparse takes a value starting with
-    '-' for an option unless it is joined with '='."""
+def _join_option_values(parser, argv):
+    """``--fx -1e3`` -> ``--fx=-1e3``: argparse takes a value that starts with '-' for an
+    option of its own unless it is joined with '='; every option that takes a value is joined."""
+    takes_value = set()
+    actions = list(parser._actions)
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                actions += sub._actions
+    for action in actions:
+        if action.option_strings and action.nargs is None and not isinstance(
+                action, (argparse._StoreConstAction, argparse._HelpAction)):
+            takes_value.update(action.option_strings)
     out, i = [], 0
     while i < len(argv):
-        if argv[i] in POSE_OPTIONS and i + 1 < len(argv):
+        if argv[i] in takes_value and i + 1 < len(argv):
             out.append(f"{argv[i]}={argv[i + 1]}")
             i += 2
         else:
@@ -370,9 +241,10 @@ def _join_pose_values(argv):
 
 def main(argv=None) -> int:
     """Run the ``pkmflex`` command; returns the exit status (2 on a user error)."""
-    argv = _join_pose_values(list(sys.argv[1:] if argv is None else argv))
+    parser = build_parser()
+    argv = _join_option_values(parser, list(sys.argv[1:] if argv is None else argv))
     try:
-        args = build_parser().parse_args(argv)
+        args = parser.parse_args(argv)
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning
             if args.run is cmd_check_params:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels, validation
+from . import kernels, paper, validation
 from .batches import evaluate
 from .parameters import Parameters
 from .results import Deformation, InverseKinematics
@@ -84,7 +84,7 @@ class Manipulator:
             raise TypeError(f"check_columns must be True or False, got {check_columns!r}")
         self._check_columns = bool(check_columns)
         self._params = params
-        params.warn_findings()
+        paper.warn_findings(params)
         self._actuators = tuple(j for j in JOINTS if j in acts)
         self._cond_max = cond_max
         self._active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])

@@ -9,12 +9,10 @@ from __future__ import annotations
 import dataclasses
 import math
 import tomllib
-import warnings
 from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .validation import PkmflexWarning
 
 #: Fields with a default value; every other field is required in a parameter file.
 OPTIONAL = ("k", "g")
@@ -108,29 +106,12 @@ class Parameters:
         return {n: getattr(self, n) for n in PARAMETER_NAMES}
 
     # -- consistency ------------------------------------------------------------------------
-    def consistency_findings(self, poses=None) -> list[str]:
-        """Inconsistencies no single value shows; the set is accepted, each is worth a look.
+    def inertia_findings(self) -> list[str]:
+        """Inertias below the parallel-axis bound: about a pivot, no body has less than ``m r^2``
+        for its centre at distance ``r`` (links about D_i, r = L_i/2; upper strut parts about
+        E_i, r = l_i1/2; lower parts about B, r = l_i2/2; platform about A, r = l0/2).
 
-        Checked:
-
-        * parallel-axis theorem: an inertia about a pivot cannot be below ``m r^2`` for the
-          body's centre at distance ``r`` from it (links about D_i, r = L_i/2; upper strut
-          parts about E_i, r = l_i1/2; lower parts about B, r = l_i2/2; platform about A,
-          r = l0/2);
-        * over the reference poses: every pose reachable by both links; each telescopic strut
-          no longer than its two parts together and no shorter than the longer part; each slider
-          on its column (``0 <= q_i <= H - h``).
-
-        Parameters
-        ----------
-        poses : (N, 3) or (3,) array_like, optional
-            Reference poses (m, m, rad); default :func:`reference_path`, the paper's Section 4
-            path. All three struts are checked (the parameters do not say which are actuated).
-
-        Returns
-        -------
-        list of str
-            One line per finding, empty when the set is consistent.
+        The checks along a path are :func:`pkmflex.paper.consistency_findings`.
         """
         out = []
         for name, mass, pivot, r, rname in self._pivot_bodies():
@@ -140,39 +121,6 @@ class Parameters:
                 out.append(f"{name} = {I:.6g} kg m^2 is below {mass} ({rname})^2 = {bound:.6g} "
                            f"kg m^2: no body of mass {m:.6g} kg with its centre {r:.6g} m from "
                            f"{pivot} has so small an inertia about {pivot} (parallel-axis theorem)")
-        P = reference_path() if poses is None else np.asarray(poses, dtype=np.float64)
-        P = np.atleast_2d(P)
-        if P.ndim != 2 or P.shape[1] != 3 or not np.isfinite(P).all():
-            raise ValueError(f"poses must be finite with shape (3,) or (N, 3), got {P.shape}")
-        where = "the reference path" if poses is None else "the given poses"
-        q, reachable = _joints(self, P)
-        for i, L, c in ((1, self.L1, -self.d / 2), (2, self.L2, self.d / 2)):
-            far = ~(np.abs(P[:, 0] - c) < L)
-            if far.any():
-                j = int(np.argmax(far))
-                out.append(f"{int(far.sum())} of {len(P)} poses ({where}) are out of reach of "
-                           f"link {i} (first: p = {_fmt(P[j])}, |x - c{i}| = "
-                           f"{abs(P[j, 0] - c):.6g} m >= L{i} = {L:.6g} m)")
-        if not reachable.any():
-            return out
-        q = q[reachable]
-        for i in (1, 2, 3):
-            upper, lower = getattr(self, f"l{i}1"), getattr(self, f"l{i}2")
-            lo, hi = float(q[:, 1 + i].min()), float(q[:, 1 + i].max())
-            if hi > upper + lower:
-                out.append(f"strut {i} must reach {hi:.6g} m on {where}, longer than its two "
-                           f"parts together (l{i}1 + l{i}2 = {upper + lower:.6g} m)")
-            if lo < max(upper, lower):
-                longer = f"l{i}1" if upper >= lower else f"l{i}2"
-                out.append(f"strut {i} must shorten to {lo:.6g} m on {where}, shorter than its "
-                           f"longer part ({longer} = {max(upper, lower):.6g} m)")
-        top = self.H - self.h
-        for i in (1, 2):
-            lo, hi = float(q[:, i - 1].min()), float(q[:, i - 1].max())
-            if lo < 0.0 or hi > top:
-                out.append(f"slider {i} is driven off its column on {where}: q{i} in "
-                           f"[{lo:.6g}, {hi:.6g}] m, the column allows [0, H - h] = "
-                           f"[0, {top:.6g}] m")
         return out
 
     def _pivot_bodies(self):
@@ -185,19 +133,6 @@ class Parameters:
                  for i in (1, 2, 3)]
         rows.append(("IN", "mN", "A", self.l0 / 2, "l0/2"))
         return rows
-
-    def warn_findings(self) -> None:
-        """Emit each :meth:`consistency_findings` as a :class:`PkmflexWarning`.
-
-        Once per distinct parameter set per process, and never for the unmodified paper set,
-        whose findings are properties of the reference data (see ``pkmflex check-params``).
-        Called by :class:`~pkmflex.Manipulator` and :meth:`from_toml`.
-        """
-        if self in _WARNED or self == _paper_set():
-            return
-        _WARNED.add(self)
-        for finding in self.consistency_findings():
-            warnings.warn(finding, PkmflexWarning, stacklevel=3)
 
     # -- files ------------------------------------------------------------------------------
     @classmethod
@@ -237,7 +172,6 @@ class Parameters:
             par = cls(**{n: float(data[n]) for n in PARAMETER_NAMES if n in data})
         except (TypeError, ValueError, OverflowError) as exc:
             raise ParameterFileError(f"{path}: {exc}") from None
-        par.warn_findings()
         return par
 
     def to_toml(self, path) -> None:
@@ -263,42 +197,6 @@ PARAMETER_NAMES = tuple(f.name for f in fields(Parameters))
 
 class ParameterFileError(ValueError):
     """A parameter file cannot be used; the message names the file and each problem."""
-
-
-_WARNED: set = set()
-_PAPER = None
-
-
-def _paper_set() -> Parameters:
-    global _PAPER
-    if _PAPER is None:
-        _PAPER = Parameters.paper()
-    return _PAPER
-
-
-def reference_path(n: int = 201) -> np.ndarray:
-    """The paper's Section 4 path as poses (n, 3): A on the straight line from ``PAPER_START``
-    to ``PAPER_END`` (:mod:`pkmflex.trajectory`), alpha linear in path length."""
-    from .trajectory import PAPER_END, PAPER_START
-    s = np.linspace(0.0, 1.0, n)[:, None]
-    return (1.0 - s) * np.asarray(PAPER_START) + s * np.asarray(PAPER_END)
-
-
-def _joints(par: Parameters, P: np.ndarray):
-    """Joint coordinates (N, 5) (q1, q2, l1, l2, l3) of poses (N, 3), from the compiled inverse
-    kinematics, and which poses both links reach (N,) bool."""
-    from . import kernels                       # imported here: kernels imports this module
-    x = P[:, 0]
-    reach = (np.abs(x + par.d / 2) < par.L1) & (np.abs(x - par.d / 2) < par.L2)
-    Pt = np.ascontiguousarray(P.T)
-    n = Pt.shape[1]
-    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
-    kernels.inverse_kinematics(Pt, par.to_vector(), q, bsc, psc)
-    return q.T, reach
-
-
-def _fmt(p) -> str:
-    return "(" + ", ".join(f"{v:.6g}" for v in p) + ")"
 
 
 def _toml_type(v) -> str:

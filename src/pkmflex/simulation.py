@@ -17,13 +17,14 @@ import numpy as np
 
 from . import validation
 from .manipulator import JOINTS, Manipulator
+from .paper import STUDY
 from .trajectory import Trajectory
 
 #: Points of the platform at which a payload may act.
 APPLICATION_POINTS = ("A", "B", "centre")
 
 #: Default force limit of every actuator (N); an assumption, the paper gives none.
-TAU_MAX_DEFAULT = 1.0e4
+TAU_MAX_DEFAULT = STUDY.tau_max
 
 def _lever(robot: Manipulator, p: np.ndarray, at: str) -> np.ndarray:
     """Vector (N, 2) from A to the point of application (m)."""
@@ -116,7 +117,7 @@ class SimulationResult:
     def __len__(self) -> int:
         return int(self.t.shape[0])
 
-    def max_payload(self, d_alpha_allow: float = 1.0e-4, tau_max=None, direction: int = +1,
+    def max_payload(self, d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=None, direction: int = +1,
                     at: str = "A", progress=None) -> Payload:
         """Largest horizontal force at each instant within the deformation and force limits.
 

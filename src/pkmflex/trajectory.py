@@ -12,9 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: The paper's path (Section 4.1): A from (-0.4, 0.4) m to (0.4, 0.4) m, alpha from -pi/10 to pi/10.
-PAPER_START = (-0.4, 0.4, -math.pi / 10)
-PAPER_END = (0.4, 0.4, math.pi / 10)
+from .paper import PAPER_END, PAPER_START, STUDY
 
 
 @dataclass(frozen=True)
@@ -128,8 +126,8 @@ def _path_profile(length, v_max, a_max, j_max, n):
     return t, s, sd, sdd, sddd
 
 
-def line_trajectory(start, end, v_max: float = 1.2, a_max: float = 10.0, j_max: float = 100.0,
-                    n: int = 1001) -> Trajectory:
+def line_trajectory(start, end, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
+                    j_max: float = STUDY.j_max, n: int = STUDY.n) -> Trajectory:
     """Straight-line motion of A from ``start`` to ``end``, alpha linear in the path length.
 
     Parameters
@@ -170,11 +168,12 @@ def line_trajectory(start, end, v_max: float = 1.2, a_max: float = 10.0, j_max: 
                       v_max=v_max, a_max=a_max, j_max=j_max)
 
 
-def paper_trajectory(n: int = 1001, v_max: float = 1.2, a_max: float = 10.0,
-                     j_max: float = 100.0) -> Trajectory:
+def paper_trajectory(n: int = STUDY.n, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
+                     j_max: float = STUDY.j_max) -> Trajectory:
     """The path of the paper's Section 4 (:data:`PAPER_START` to :data:`PAPER_END`).
 
-    The paper gives only ``v_max = 1.2 m/s``; ``a_max`` and ``j_max`` are MODEL.md defaults.
+    The paper gives only ``v_max = 1.2 m/s``; ``a_max`` and ``j_max`` are MODEL.md defaults
+    (:data:`pkmflex.paper.STUDY`).
     See :func:`line_trajectory`.
     """
     return line_trajectory(PAPER_START, PAPER_END, v_max=v_max, a_max=a_max, j_max=j_max, n=n)
