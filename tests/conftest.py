@@ -1,7 +1,9 @@
-"""Shared fixtures: random valid states and the independent Lagrange model (built once)."""
+"""Shared fixtures: hypothesis profiles and the independent Lagrange model (built once).
+
+Random valid states come from :func:`pkmflex.random_states`, the one definition.
+"""
 import os
 
-import numpy as np
 import pytest
 
 import pkmflex as pf
@@ -16,20 +18,10 @@ except ImportError:  # pragma: no cover
     pass
 
 
-def random_states(n, seed=0):
-    """Random poses in the reachable workspace of the paper's machine, rates and accelerations."""
-    rng = np.random.default_rng(seed)
-    p = np.column_stack([rng.uniform(-0.45, 0.45, n), rng.uniform(0.1, 0.9, n),
-                         rng.uniform(-0.6, 0.6, n)])
-    pd = rng.normal(0.0, 1.0, (n, 3))
-    pdd = rng.normal(0.0, 8.0, (n, 3))
-    return p, pd, pdd
-
-
 @pytest.fixture(scope="session")
 def lagrange():
     """NumPy functions (Q, M, T, V)(x, y, alpha, xd, ..., alphadd, *theta) of derive.lagrange."""
-    from derive import lagrange as lg
+    from derive.reference import lagrange as lg
     return lg.numeric()
 
 

@@ -7,7 +7,7 @@ import pytest
 
 import pkmflex as pf
 from bodies import body_frames
-from conftest import random_states
+from pkmflex import random_states
 
 
 def test_import_does_not_pull_in_sympy():

@@ -9,7 +9,7 @@ import pytest
 
 import pkmflex as pf
 from bodies import body_frames
-from conftest import random_states
+from pkmflex import random_states
 
 G = np.array([0.0, -9.8])
 # changed parameter sets draw consistency warnings, which are not under test here

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from conftest import random_states
+from pkmflex import random_states
 
 
 @pytest.mark.parametrize("acts", [("q1", "q2", "l2"), ("q1", "q2", "l1", "l2"),

@@ -4,7 +4,7 @@ import pytest
 
 import pkmflex as pf
 from bodies import body_frames, present_bodies
-from conftest import random_states
+from pkmflex import random_states
 
 CASES = ("none", "one", "two")
 

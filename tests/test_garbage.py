@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from conftest import random_states
+from pkmflex import random_states
 
 ROBOT = pf.Manipulator.paper_case("two")
 

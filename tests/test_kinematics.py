@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from conftest import random_states
+from pkmflex import random_states
 
 
 @pytest.fixture(scope="module")
