@@ -33,7 +33,7 @@ test-long: venv
 
 ## bench: the benchmark suite; writes benchmarks/RESULTS.md
 bench: venv
-	$(BIN)/python benchmarks/run.py
+	$(BIN)/python -m benchmarks.run
 
 ## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
 reproduce: venv

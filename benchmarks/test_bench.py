@@ -1,20 +1,14 @@
 """pytest-benchmark version of the main timings (no timing assertions).
 
-Run with ``.venv/bin/python -m pytest benchmarks/test_bench.py`` (not part of ``make test``).
-The first run builds the baselines (see ``baselines.py``; about a minute), later runs load them
-from ``benchmarks/.results/``. ``make bench`` (``run.py``) is the full suite and writes
-``RESULTS.md``.
+Run from the repository root with ``python -m pytest benchmarks/test_bench.py`` (not part of
+``make test``). The first run builds the baselines' CSE result (see :mod:`benchmarks.baselines`;
+about a minute), later runs load it from ``benchmarks/.results/``. ``python -m benchmarks.run``
+(``make bench``) is the full suite and writes ``RESULTS.md``.
 """
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import baselines  # noqa: E402
-from run import random_states  # noqa: E402
+from benchmarks import baselines, harness
 
 N = 100_000
 
@@ -23,7 +17,7 @@ N = 100_000
 def setup():
     import pkmflex
     robot = pkmflex.Manipulator.paper_case("two")
-    soa = random_states(N)
+    soa = harness.structure_of_arrays(harness.random_inputs(N, robot))
     return robot, soa, baselines.load(log=lambda m: None)
 
 
@@ -34,27 +28,39 @@ def _outs(n):
 @pytest.mark.parametrize("threads", [1, 2])
 def test_pkmflex_kernel(benchmark, setup, threads):
     import numba
+
     from pkmflex import kernels
     robot, soa, _ = setup
     if threads > numba.config.NUMBA_NUM_THREADS:
         pytest.skip("not enough threads")
-    numba.set_num_threads(threads)
-    out = _outs(N)
+    harness.set_threads(threads)
     try:
-        benchmark(kernels.full_chain, *soa, robot.theta, robot.active, *out)
+        benchmark(kernels.full_chain, *soa, robot.theta, robot.active, *_outs(N))
     finally:
-        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+        harness.set_threads(None)
 
 
-def test_actuator_forces_api(benchmark, setup):
+@pytest.mark.parametrize("threads", [1, 2])
+def test_actuator_forces_api(benchmark, setup, threads):
+    import numba
     robot, soa, _ = setup
-    args = [np.ascontiguousarray(a.T) for a in soa]
-    benchmark(robot.actuator_forces, *args)
+    if threads > numba.config.NUMBA_NUM_THREADS:
+        pytest.skip("not enough threads")
+    harness.set_threads(threads)
+    try:
+        benchmark(robot.actuator_forces, *(np.ascontiguousarray(a.T) for a in soa))
+    finally:
+        harness.set_threads(None)
 
 
-def test_single_pass_baseline(benchmark, setup):
+@pytest.mark.parametrize("variant", ["single_pass", "single_pass_libm"])
+def test_single_pass_baseline(benchmark, setup, variant):
     robot, soa, base = setup
-    benchmark(base.single_pass, *soa, robot.theta, *_outs(N))
+    harness.set_threads(1)
+    try:
+        benchmark(getattr(base, variant), *soa, robot.theta, *_outs(N))
+    finally:
+        harness.set_threads(None)
 
 
 def test_lambdify_baseline(benchmark, setup):
@@ -64,13 +70,14 @@ def test_lambdify_baseline(benchmark, setup):
                        warmup_rounds=1)
 
 
-def test_pkmflex_agrees_with_single_pass(setup):
-    """The accuracy check of run.py, as a test: pkmflex equals the unoptimized chain."""
+@pytest.mark.parametrize("variant", ["single_pass", "single_pass_libm"])
+def test_pkmflex_agrees_with_single_pass(setup, variant):
+    """The accuracy check of the suite, as a test: pkmflex equals the unoptimized chain."""
     from pkmflex import kernels
     robot, soa, base = setup
     a, b = _outs(N), _outs(N)
     kernels.full_chain(*soa, robot.theta, robot.active, *a)
-    base.single_pass(*soa, robot.theta, *b)
+    getattr(base, variant)(*soa, robot.theta, *b)
     a, b = np.vstack(a), np.vstack(b)
     normwise = (np.abs(a - b).max(axis=1) / np.abs(b).max(axis=1)).max()
     assert normwise <= 1e-12
