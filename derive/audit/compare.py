@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
+from pkmflex import states
 
 from ..model import build, dynamics
 from ..model.symbols import ACCEL, ACTIVE, P, POSE, RATE, TAU, WRENCH
@@ -123,18 +124,19 @@ def derived_targets(m, gv) -> dict:
 def random_states(m, n=N_STATES, seed=SEED) -> dict:
     """{symbol: (n,) complex array} for every input, parameter and program quantity.
 
-    Poses in the reachable workspace (x in [-0.4, 0.4] m, y in [0.2, 0.8] m, alpha in
-    [-0.5, 0.5] rad), normal rates (1 m/s, 1 rad/s) and accelerations (10 m/s^2, 10 rad/s^2),
+    Poses, rates and accelerations from :func:`pkmflex.random_states` (poses uniform in the
+    reachable box x in [-0.4, 0.4] m, y in [0.2, 0.8] m, alpha in [-0.5, 0.5] rad; normal rates
+    of 1 m/s, 1 rad/s and accelerations of 10 m/s^2, 10 rad/s^2), then from the same generator
     an external wrench (2 kN, 2 kN, 0.5 kN m); all five actuators active, tau the minimum-norm
     solution of J^T tau = Q.
     """
     rng = np.random.default_rng(seed)
+    p, pd, pdd = states.random_states(n, rng, validate=False, x=(-0.4, 0.4), y=(0.2, 0.8),
+                                      alpha=(-0.5, 0.5), pddot_scale=10.0)
+    wrench = [rng.normal(0.0, 2000.0, n), rng.normal(0.0, 2000.0, n), rng.normal(0.0, 500.0, n)]
     env = {s: np.full(n, v, dtype=complex) for s, v in
            ((P[k], val) for k, val in printed.TABLE_1.items())}
-    draws = [rng.uniform(-0.4, 0.4, n), rng.uniform(0.2, 0.8, n), rng.uniform(-0.5, 0.5, n),
-             *rng.normal(0.0, 1.0, (3, n)), *rng.normal(0.0, 10.0, (3, n)),
-             rng.normal(0.0, 2000.0, n), rng.normal(0.0, 2000.0, n), rng.normal(0.0, 500.0, n)]
-    for s, v in zip(POSE + RATE + ACCEL + WRENCH, draws):
+    for s, v in zip(POSE + RATE + ACCEL + WRENCH, [*p.T, *pd.T, *pdd.T, *wrench]):
         env[s] = v.astype(complex)
     for s in ACTIVE:
         env[s] = np.ones(n, dtype=complex)
