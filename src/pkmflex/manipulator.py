@@ -8,6 +8,7 @@ the batch shape of ``p``. Joint order is ``(q1, q2, l1, l2, l3)`` everywhere.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import kernels, paper, validation
 from .batches import evaluate
@@ -58,7 +59,8 @@ class Manipulator:
     samples, plus a :class:`~pkmflex.validation.PoseReport` (``valid``, reason codes, counts).
     """
 
-    def __init__(self, params: Parameters | None = None, actuators=PAPER_CASES["two"],
+    def __init__(self, params: Parameters | None = None,
+                 actuators: str | tuple[str, ...] = PAPER_CASES["two"],
                  cond_max: float = validation.COND_MAX, check_columns: bool = False):
         kernels.require_current()
         params = Parameters.paper() if params is None else params
@@ -134,7 +136,7 @@ class Manipulator:
         """Parameter vector passed to the kernels, absent struts' inertia set to zero (36,)."""
         return self._theta.copy()
 
-    def check_poses(self, p, check_columns: bool | None = None) -> validation.PoseReport:
+    def check_poses(self, p: ArrayLike, check_columns: bool | None = None) -> validation.PoseReport:
         """Every pose check, singularity included, without raising.
 
         Parameters
@@ -153,7 +155,7 @@ class Manipulator:
         return evaluate(self, "check_poses", p, "mask", check_columns=check_columns).report
 
     # -- kinematics -------------------------------------------------------------------------
-    def inverse_kinematics(self, p, on_invalid: str = "raise", progress=None) -> InverseKinematics:
+    def inverse_kinematics(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> InverseKinematics:
         """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8).
 
         Returns ``InverseKinematics(q (..., 5) m, beta (..., 2) rad, phi (..., 3) rad)``;
@@ -161,30 +163,32 @@ class Manipulator:
         """
         return evaluate(self, "inverse_kinematics", p, on_invalid, progress)
 
-    def jacobian(self, p, on_invalid: str = "raise", progress=None) -> np.ndarray:
+    def jacobian(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Jacobian ``J`` (..., 5, 3) with qdot = J pdot, rows (q1, q2, l1, l2, l3) (Eq. 15)."""
         return evaluate(self, "jacobian", p, on_invalid, progress)
 
     # -- dynamics ---------------------------------------------------------------------------
-    def generalized_forces(self, p, pdot, pddot, on_invalid: str = "raise",
-                           progress=None) -> np.ndarray:
+    def generalized_forces(self, p: ArrayLike, pdot: ArrayLike, pddot: ArrayLike,
+                           on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43)."""
         return evaluate(self, "generalized_forces", p, on_invalid, progress, pdot=pdot,
                         pddot=pddot)
 
-    def mass_matrix(self, p, on_invalid: str = "raise", progress=None) -> np.ndarray:
+    def mass_matrix(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2)."""
         return evaluate(self, "mass_matrix", p, on_invalid, progress)
 
-    def bias_forces(self, p, pdot, on_invalid: str = "raise", progress=None) -> np.ndarray:
+    def bias_forces(self, p: ArrayLike, pdot: ArrayLike, on_invalid: str = "raise",
+                    progress=None) -> np.ndarray:
         """Velocity-product forces ``C(p, pdot)`` (..., 3) (N, N, N m)."""
         return evaluate(self, "bias_forces", p, on_invalid, progress, pdot=pdot)
 
-    def gravity_forces(self, p, on_invalid: str = "raise", progress=None) -> np.ndarray:
+    def gravity_forces(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Gravity forces ``G(p)`` (..., 3) (N, N, N m)."""
         return evaluate(self, "gravity_forces", p, on_invalid, progress)
 
-    def actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
+    def actuator_forces(self, p: ArrayLike, pdot: ArrayLike, pddot: ArrayLike,
+                        f_ext: ArrayLike | None = None, on_invalid: str = "raise",
                         progress=None) -> np.ndarray:
         """Minimum-norm actuator forces ``tau`` (..., 5) (N), 0 for inactive actuators.
 
@@ -196,7 +200,8 @@ class Manipulator:
                         pddot=pddot, f_ext=f_ext)
 
     # -- deformation ------------------------------------------------------------------------
-    def deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
+    def deformation(self, p: ArrayLike, pdot: ArrayLike, pddot: ArrayLike,
+                    f_ext: ArrayLike | None = None, on_invalid: str = "raise",
                     progress=None) -> Deformation:
         """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49).
 
