@@ -18,22 +18,13 @@
 # (Eq. 6) against the derived one.
 
 # %%
-import os
-import sys
-from pathlib import Path
-
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
-sys.path.insert(0, str(ROOT))
-
 import pkmflex as pf
+from notebooks import auditview
 
-sys.path.insert(0, str(ROOT / "notebooks"))
-import auditview  # noqa: E402
-
-AUDIT = auditview.load(ROOT)
+AUDIT = auditview.load()
 params = pf.Parameters.paper()
 
 
@@ -50,11 +41,9 @@ auditview.show(AUDIT, range(1, 9))
 # `|D_i - A| = L_i`, `|E_i - B| = l_i` and `E_i - B = l_i s_i`.
 
 # %%
-rng = np.random.default_rng(1)
 n = 500
-p = np.column_stack([rng.uniform(-0.4, 0.4, n), rng.uniform(0.2, 0.8, n),
-                     rng.uniform(-0.5, 0.5, n)])
 robot = pf.Manipulator.paper_case("two")
+p, _, _ = pf.random_states(n, 1, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5))
 ik = robot.inverse_kinematics(p)
 x, y, a = p.T
 B = np.column_stack([x - params.l0 * np.sin(a), y + params.l0 * np.cos(a)])

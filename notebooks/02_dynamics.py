@@ -14,26 +14,18 @@
 # Section 3.1-3.3 of the paper. Printed and derived forms with the audit's verdicts, then
 # numerical cross-checks of the compiled kernels: accelerations against finite differences of
 # the velocities, the virtual-work generalized force `Q` against an independent Lagrange
-# derivation (`derive.lagrange`), and `Q = M pddot + C + G`.
+# derivation (`derive.reference.lagrange`), and `Q = M pddot + C + G`.
 
 # %%
-import os
-import sys
 import time
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
-sys.path.insert(0, str(ROOT))
-
 import pkmflex as pf
+from notebooks import auditview
 
-sys.path.insert(0, str(ROOT / "notebooks"))
-import auditview  # noqa: E402
-
-AUDIT = auditview.load(ROOT)
+AUDIT = auditview.load()
 params = pf.Parameters.paper()
 
 
@@ -99,21 +91,20 @@ auditview.show(AUDIT, (42, 43))
 # %% [markdown]
 # ### Cross-check with an independent Lagrange derivation
 #
-# `derive.lagrange` builds the energies of the 11 bodies from the closed-form inverse kinematics
-# (no staged quantity of the virtual-work derivation) and applies Lagrange's equations. Building
-# it takes tens of seconds.
+# `derive.reference.lagrange` builds the energies of the 11 bodies from the closed-form inverse
+# kinematics (no staged quantity of the virtual-work derivation) and applies Lagrange's
+# equations. Building it takes tens of seconds.
 
 # %%
-from derive import lagrange
+from derive.reference import lagrange
 
 t0 = time.perf_counter()
 fQ, fM, fT, fV = lagrange.numeric()
 print(f"Lagrange model built in {time.perf_counter() - t0:.0f} s")
 
-rng = np.random.default_rng(7)
 n = 200
-ps = np.column_stack([rng.uniform(-0.4, 0.4, n), rng.uniform(0.2, 0.8, n), rng.uniform(-0.5, 0.5, n)])
-pds, pdds = rng.normal(0, 1, (n, 3)), rng.normal(0, 10, (n, 3))
+ps, pds, pdds = pf.random_states(n, 7, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5),
+                                 pddot_scale=10.0)
 theta = params.to_vector()
 Q_vw = robot.generalized_forces(ps, pds, pdds)
 def batch(values):

@@ -18,22 +18,13 @@
 # the printed errors.
 
 # %%
-import os
-import sys
-from pathlib import Path
-
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
-sys.path.insert(0, str(ROOT))
-
 import pkmflex as pf
+from notebooks import auditview
 
-sys.path.insert(0, str(ROOT / "notebooks"))
-import auditview  # noqa: E402
-
-AUDIT = auditview.load(ROOT)
+AUDIT = auditview.load()
 params = pf.Parameters.paper()
 
 auditview.verdicts(AUDIT, range(44, 50))
@@ -48,11 +39,10 @@ auditview.show(AUDIT, range(44, 50))
 # printed Eq. 44 (`l0 (sin phi_i cos alpha + cos phi_i sin alpha)`).
 
 # %%
-rng = np.random.default_rng(3)
 n = 400
-p = np.column_stack([rng.uniform(-0.4, 0.4, n), rng.uniform(0.2, 0.8, n), rng.uniform(-0.5, 0.5, n)])
-pd, pdd = rng.normal(0, 1, (n, 3)), rng.normal(0, 10, (n, 3))
 robot = pf.Manipulator.paper_case("two")
+p, pd, pdd = pf.random_states(n, 3, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5),
+                              pddot_scale=10.0)
 d = robot.deformation(p, pd, pdd)
 h = 1e-6
 da = np.array([0.0, 0.0, h])

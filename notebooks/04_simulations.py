@@ -19,23 +19,14 @@
 # falls back to the `Manipulator` methods with its own S-curve otherwise.
 
 # %%
-import os
-import sys
-from pathlib import Path
-
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, Math, display
 
-ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
-sys.path.insert(0, str(ROOT))
-
 import pkmflex as pf
+from notebooks import auditview
 
-sys.path.insert(0, str(ROOT / "notebooks"))
-import auditview  # noqa: E402
-
-AUDIT = auditview.load(ROOT)
+AUDIT = auditview.load()
 e = AUDIT["50"]
 display(Markdown(f"**Eq. 50** ({e['quantity']}): **{e['status']}**"))
 display(Markdown("printed:"), Math(e["printed"]))

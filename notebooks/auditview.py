@@ -6,9 +6,13 @@ from pathlib import Path
 from IPython.display import Markdown, Math, display
 
 
-def load(root: Path) -> dict:
+#: The audit the notebooks show: generated/paper_audit.json of this repository.
+AUDIT_FILE = Path(__file__).resolve().parents[1] / "generated" / "paper_audit.json"
+
+
+def load() -> dict:
     """The audit's entries by equation number (str)."""
-    return json.loads((root / "generated" / "paper_audit.json").read_text())["equations"]
+    return json.loads(AUDIT_FILE.read_text())["equations"]
 
 
 def show(audit, numbers):

@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from conftest import random_states
-from pkmflex import kernels
+from pkmflex import kernels, random_states
 from pkmflex.generated import chain as chain_module
 
 sp = pytest.importorskip("sympy")
@@ -82,3 +81,20 @@ def test_kernels_carry_their_equation_numbers():
         assert f"# {eq}\n" in dyn
     assert "# Eq. 15\n" in (gen / "kinematics.py").read_text()
     assert "# Eq. 49" in (gen / "deformation.py").read_text()
+
+
+def test_named_quantities_carry_their_description():
+    """Every named definition in a kernel's loop ends with what it is (and its unit)."""
+    import re
+    from pathlib import Path
+    gen = Path(chain_module.__file__).parent
+    dyn = (gen / "dynamics.py").read_text()
+    assert re.search(r"^        aB_x = .*  # acceleration of B \(m/s\^2\)$", dyn, re.M)
+    assert re.search(r"^        Q_alpha_g = .*  # generalized force on alpha \(N m\), at pdot = 0, "
+                     r"pddot = 0$", dyn, re.M)
+    for name in ("chain.py", "deformation.py", "dynamics.py", "kinematics.py"):
+        for body in (gen / name).read_text().split("    for i in prange(")[1:]:
+            for line in body.splitlines()[1:]:
+                m = re.match(r"        (\w+) = (.*)$", line)
+                if m and not re.fullmatch(r"t\d+", m[1]) and not re.match(r"\w+\[\d, i\]$", m[2]):
+                    assert re.search(r"\S  # \S", line), (name, line)
