@@ -105,8 +105,9 @@ def evaluate(
         if a.shape[0] not in (1, n):
             raise ValueError(f"{key} has {a.shape[0]} samples, p has {n}")
         R[key] = a
-    out = {o.name: np.empty((n,) + o.shape) for o in qty.outputs}
-    code = np.zeros(n, dtype=np.int8)
+    kept = [o for o in qty.outputs if qty.keep is None or o.name in qty.keep]
+    out = {o.name: np.empty((n,) + o.shape) for o in kept}
+    code = np.zeros(n, dtype=np.int8) if mask else None  # per chunk only when raising
     first = None
     columns = robot.check_columns if check_columns is None else bool(check_columns)
     theta = robot._theta
@@ -119,8 +120,10 @@ def evaluate(
         m = hi - lo
         Pc = _chunk(P, lo, hi)
         Rc = {k: _chunk(a, lo, hi) for k, a in R.items()}
-        cc = code[lo:hi]
-        cc[:] = validation.nonfinite_codes(Pc, *Rc.values())
+        cc = validation.nonfinite_codes(Pc, *Rc.values())
+        if mask:
+            code[lo:hi] = cc
+            cc = code[lo:hi]
         validation.reach_codes(robot.params, Pc, cc)
         q, bsc, psc = np.empty((5, m)), np.empty((4, m)), np.empty((6, m))
         kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
@@ -152,13 +155,16 @@ def evaluate(
                 raise validation.InvalidSampleError(message, index=lo + i, reason=reason)
             first = first if first is not None else message
             validation.mask_columns(cc, *bufs.values())
-        for o in qty.outputs:
+        for o in kept:
             out[o.name][lo:hi] = bufs[o.name].T.reshape((m,) + o.shape)
         if report is not None:
             report(hi, n)
     if single:
         out = {k: v[0] for k, v in out.items()}
-    value = qty.result(out) if qty.result is not None else out[qty.outputs[0].name]
+    if qty.result is not None:
+        value = qty.result(out)
+    else:
+        value = out[kept[0].name] if kept else None
     return validation.Masked(value, validation.report(code, first)) if mask else value
 
 

@@ -52,6 +52,9 @@ class Quantity:
     result : callable or None
         ``result(arrays) -> value`` from ``{output name: (N, *shape) array}``; None returns the
         single output (or the first, if there are more).
+    keep : tuple of str or None
+        The outputs the result is built from (kept for the whole batch); the others live only
+        as long as their chunk. None keeps every output.
     """
 
     kernel: str
@@ -62,6 +65,7 @@ class Quantity:
     constants: tuple = ()
     singular: str | None = None
     result: Callable | None = None
+    keep: tuple | None = None
 
 
 def _inverse_kinematics(o):
@@ -89,7 +93,9 @@ QUANTITIES = {
         "inverse_kinematics", (), IK_OUTPUTS, "q", result=_inverse_kinematics
     ),
     "jacobian": Quantity("jacobian", (), (Output("J", 15, (5, 3)),), "J"),
-    "check_poses": Quantity("jacobian", (), (Output("J", 15, (5, 3)),), "J", singular="jacobian"),
+    "check_poses": Quantity(
+        "jacobian", (), (Output("J", 15, (5, 3)),), "J", singular="jacobian", keep=()
+    ),
     "generalized_forces": Quantity(
         "generalized_forces", ("pdot", "pddot"), (Output("Q", 3, _V3),), "Q"
     ),
@@ -104,6 +110,7 @@ QUANTITIES = {
         uses_active=True,
         singular="cond",
         result=_tau,
+        keep=("tau",),
     ),
     "deformation": Quantity(
         "deformation_chain",
@@ -119,5 +126,6 @@ QUANTITIES = {
         uses_active=True,
         singular="cond",
         result=_deformation,
+        keep=("tau", "u", "u_joint", "U", "d_alpha"),
     ),
 }
