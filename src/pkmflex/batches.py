@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from . import kernels, validation
+from . import kernels, layout, validation
 from .quantities import QUANTITIES, Quantity
 
 #: Samples per chunk: about 20 MB of working memory, small enough that the allocator reuses its
@@ -51,14 +51,27 @@ def _rows(name, value, n=None):
     raise ValueError(f"{name} must have shape (3,) or (N, 3), got {a.shape}")
 
 
-def _chunk(a, lo, hi):
-    """Rows ``lo:hi`` (or the one broadcast row) as a float64 ``(3, hi - lo)`` C array."""
-    if a.shape[0] == 1:
-        part = np.broadcast_to(a[0][:, None], (3, hi - lo))
-    else:
-        part = a[lo:hi].T
+def _native(a):
+    """``a`` as an array the compiled copies read: float64 in native byte order, else a copy."""
+    if a.dtype == np.float64 and a.dtype.isnative:
+        return a
     with np.errstate(over="ignore"):  # e.g. float128 beyond the float64 range -> inf
-        return np.ascontiguousarray(part, dtype=np.float64)
+        return a.astype(np.float64)
+
+
+class _Buffers:
+    """Working arrays of one chunk size, reused from chunk to chunk (a shorter last chunk gets
+    its own, so that every array the kernels see is C-contiguous)."""
+
+    def __init__(self, shapes: dict, size: int):
+        self.shapes, self.size = shapes, size
+        self.full = self._make(size)
+
+    def _make(self, m):
+        return {k: np.empty((rows, m)) for k, rows in self.shapes.items()}
+
+    def get(self, m):
+        return self.full if m == self.size else self._make(m)
 
 
 def evaluate(
@@ -115,23 +128,36 @@ def evaluate(
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
     ]
     kernel = getattr(kernels, qty.kernel)
+    P = _native(P)
+    R = {k: _native(a) for k, a in R.items()}
+    size = min(n, CHUNK)
+    shapes = {"p": 3, **{k: 3 for k in R}, "q": 5, "beta_sc": 4, "phi_sc": 6}
+    if qty.kernel != "inverse_kinematics":
+        shapes.update({o.name: o.rows for o in qty.outputs})
+    buffers = _Buffers(shapes, size)
+    rows_out = {o.name: out[o.name].reshape(n, o.rows) for o in kept}
     for lo in range(0, n, CHUNK):
         hi = min(n, lo + CHUNK)
         m = hi - lo
-        Pc = _chunk(P, lo, hi)
-        Rc = {k: _chunk(a, lo, hi) for k, a in R.items()}
-        cc = validation.nonfinite_codes(Pc, *Rc.values())
+        b = buffers.get(m)
         if mask:
-            code[lo:hi] = cc
             cc = code[lo:hi]
+        else:
+            cc = np.zeros(m, dtype=np.int8)
+        Pc = b["p"]
+        layout.gather(P, lo, Pc, cc, validation.NONFINITE)
+        Rc = {}
+        for k, a in R.items():
+            layout.gather(a, lo, b[k], cc, validation.NONFINITE)
+            Rc[k] = b[k]
         validation.reach_codes(robot.params, Pc, cc)
-        q, bsc, psc = np.empty((5, m)), np.empty((4, m)), np.empty((6, m))
+        q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
         kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
         validation.joint_codes(robot.params, q, cc, columns, bsc)
         if qty.kernel == "inverse_kinematics":
             bufs = {"q": q, "beta_sc": bsc, "phi_sc": psc}
         else:
-            bufs = {o.name: np.empty((o.rows, m)) for o in qty.outputs}
+            bufs = {o.name: b[o.name] for o in qty.outputs}
             kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
         conds = {}
         if qty.singular is not None:
@@ -147,16 +173,20 @@ def evaluate(
                 est, lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta), robot._active,
                 robot.cond_max, cc,
             )
-        validation.result_codes(cc, *bufs.values())
+        for name, buf in bufs.items():
+            if name in rows_out:
+                layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
+            else:
+                layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
         i = validation.first_invalid(cc)
         if i is not None:
             message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds)
             if not mask:
                 raise validation.InvalidSampleError(message, index=lo + i, reason=reason)
             first = first if first is not None else message
-            validation.mask_columns(cc, *bufs.values())
-        for o in kept:
-            out[o.name][lo:hi] = bufs[o.name].T.reshape((m,) + o.shape)
+            bad = cc != validation.VALID
+            for rows in rows_out.values():
+                rows[lo:hi][bad] = np.nan
         if report is not None:
             report(hi, n)
     if single:

@@ -76,12 +76,11 @@ def _inverse_kinematics(o):
 
 
 def _tau(o):
-    o["tau"] += 0.0  # an inactive actuator's -0.0 reads 0.0
     return o["tau"]
 
 
 def _deformation(o):
-    return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], _tau(o))
+    return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], o["tau"])
 
 
 _V3 = (3,)
