@@ -150,7 +150,7 @@ def as_batch(name: str, value, width: int = 3, finite: bool = True):
     """Return ``(array (width, N) float64 C-contiguous, single)`` from ``(width,)`` or ``(N, width)``.
 
     ``finite=True`` raises :class:`InvalidSampleError` at the first sample holding NaN or inf;
-    ``finite=False`` leaves them for :func:`nonfinite_codes` (mask mode).
+    ``finite=False`` leaves them to the caller.
     """
     a = real_array(name, value)
     if a.ndim == 1 and a.shape[0] == width:
@@ -191,15 +191,6 @@ def _set_rows(code, ok, reason):
     """As :func:`_set` for a ``(k, N)`` array ``ok`` of per-row passes."""
     if not ok.all():
         _set(code, ~ok.all(axis=0), reason)
-
-
-def nonfinite_codes(*batches) -> np.ndarray:
-    """(N,) int8 codes: NONFINITE where any of the ``(k, N)`` batches is NaN or inf."""
-    n = batches[0].shape[1]
-    code = np.zeros(n, dtype=np.int8)
-    for a in batches:
-        _set_rows(code, np.isfinite(a), NONFINITE)
-    return code
 
 
 def reach_codes(params, P, code):
@@ -280,13 +271,6 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code):
     return code, dict(zip(suspect[bad].tolist(), c[bad].tolist()))
 
 
-def result_codes(code, *arrays):
-    """Mark samples whose ``(k, N)`` outputs hold NaN or inf (in place); return ``code``."""
-    for a in arrays:
-        _set_rows(code, np.isfinite(a), BAD_RESULT)
-    return code
-
-
 # -- reporting --------------------------------------------------------------------------------
 def _pose_text(P, i):
     x, y, a = P[:, i]
@@ -339,11 +323,3 @@ def first_invalid(code) -> int | None:
 def invalid_message(P, i, reason, index=None):
     """Message for column ``i`` of ``P``, numbered ``index`` in the whole batch (default i)."""
     return f"invalid pose at sample {i if index is None else index} ({_pose_text(P, i)}): {reason}"
-
-
-def mask_columns(code, *arrays):
-    """Set every ``(k, N)`` output to NaN at the invalid samples (in place)."""
-    bad = code != VALID
-    if bad.any():
-        for a in arrays:
-            a[:, bad] = np.nan
