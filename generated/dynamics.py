@@ -281,6 +281,253 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
+def generalized_forces_checked(p, pd, pdd, theta, out_Q, out_checks):
+    """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43). Also writes the quantities of the runtime's pose checks.
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    out_Q : (3, N) float64, written: Q = (Qx, Qy, Qalpha)
+    out_checks : (7, N) float64, written: q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    h = theta[3]
+    H = theta[4]
+    d = theta[5]
+    l11 = theta[6]
+    l21 = theta[7]
+    l31 = theta[8]
+    l12 = theta[9]
+    l22 = theta[10]
+    l32 = theta[11]
+    I21 = theta[12]
+    I22 = theta[13]
+    I31 = theta[14]
+    I32 = theta[15]
+    I33 = theta[16]
+    I41 = theta[17]
+    I42 = theta[18]
+    I43 = theta[19]
+    IN = theta[20]
+    m11 = theta[21]
+    m12 = theta[22]
+    m21 = theta[23]
+    m22 = theta[24]
+    m31 = theta[25]
+    m32 = theta[26]
+    m33 = theta[27]
+    m41 = theta[28]
+    m42 = theta[29]
+    m43 = theta[30]
+    mN = theta[31]
+    g = theta[35]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = -x
+        t1 = l0*sa
+        B_x = -t0 - t1  # position of B (m)
+        t2 = ca*l0
+        B_y = t2 + y  # position of B (m)
+        # Eq. 2
+        t3 = 1.0/L1
+        t4 = (0.5)*d
+        sb1 = t3*(t4 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t5 = L1*cb1
+        q1 = t5 + y  # slider 1 position (m)
+        # Eq. 2
+        t6 = 1.0/L2
+        sb2 = t6*(-t0 - t4)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t7 = L2*cb2
+        q2 = t7 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B_x - t4  # E_1 - B (m)
+        t8 = -B_y + h
+        BE1_y = q1 + t8  # E_1 - B (m)
+        # Eq. 6
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t9 = 1.0/l1
+        sphi1 = -BE1_x*t9  # sin(phi_1)
+        cphi1 = BE1_y*t9  # cos(phi_1)
+        BE2_x = -B_x + t4  # E_2 - B (m)
+        BE2_y = q2 + t8  # E_2 - B (m)
+        # Eq. 7
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t10 = 1.0/l2
+        sphi2 = -BE2_x*t10  # sin(phi_2)
+        cphi2 = BE2_y*t10  # cos(phi_2)
+        BE3_x = -B_x  # E_3 - B (m)
+        BE3_y = -B_y + H  # E_3 - B (m)
+        # Eq. 8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
+        # Eq. 3
+        t11 = 1.0/l3
+        sphi3 = -BE3_x*t11  # sin(phi_3)
+        cphi3 = BE3_y*t11  # cos(phi_3)
+        # Eq. 9
+        vB_x = -alphad*t2 + xd  # velocity of B (m/s)
+        vB_y = -alphad*t1 + yd  # velocity of B (m/s)
+        # Eq. 10
+        t12 = 1.0/cb1
+        t13 = sb1*xd
+        t14 = cb1*yd - t13
+        qd1 = t12*t14  # slider 1 rate (m/s)
+        # Eq. 11
+        t15 = t12*t3
+        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t16 = 1.0/cb2
+        t17 = sb2*xd
+        t18 = cb2*yd - t17
+        qd2 = t16*t18  # slider 2 rate (m/s)
+        # Eq. 11
+        t19 = t16*t6
+        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t20 = sphi1*vB_x
+        ld1 = cphi1*qd1 - cphi1*vB_y + t20  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t21 = cphi1*vB_x - qd1*sphi1 + sphi1*vB_y
+        phid1 = t21*t9  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t22 = sphi2*vB_x
+        ld2 = cphi2*qd2 - cphi2*vB_y + t22  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t23 = cphi2*vB_x - qd2*sphi2 + sphi2*vB_y
+        phid2 = t10*t23  # d phi_2/dt (rad/s)
+        # Eq. 12
+        t24 = cphi3*vB_y
+        ld3 = sphi3*vB_x - t24  # strut 3 stretch rate (m/s)
+        # Eq. 13
+        t25 = cphi3*vB_x + sphi3*vB_y
+        phid3 = t11*t25  # d phi_3/dt (rad/s)
+        # Eq. 26
+        t26 = (alphad*alphad)
+        t27 = t1*t26
+        t28 = alphadd*t2
+        aB_x = t27 - t28 + xdd  # acceleration of B (m/s^2)
+        t29 = -ydd
+        t30 = alphadd*t1
+        t31 = t2*t26
+        aB_y = -t29 - t30 - t31  # acceleration of B (m/s^2)
+        # Eq. 29
+        t32 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t13*t3*t32 + t15*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        t33 = sb1*t12
+        qdd1 = -bd1*sb1*(t12*yd - t14*t32) - bd1*xd - t29 - t33*xdd  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t34 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t17*t34*t6 + t19*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        t35 = sb2*t16
+        qdd2 = -bd2*sb2*(t16*yd - t18*t34) - bd2*xd - t29 - t35*xdd  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t36 = cphi1*t9
+        t37 = sphi1*t9
+        t38 = -vB_y
+        phidd1 = aB_x*t36 + aB_y*t37 - phid1*t20*t9 + phid1*t36*(-qd1 - t38) - qdd1*t37 - ld1*t21/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t39 = cphi2*t10
+        t40 = sphi2*t10
+        phidd2 = aB_x*t39 + aB_y*t40 - phid2*t10*t22 + phid2*t39*(-qd2 - t38) - qdd2*t40 - ld2*t23/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t41 = cphi3*t11
+        t42 = sphi3*t11
+        t43 = phid3*t11
+        phidd3 = aB_x*t41 + aB_y*t42 - sphi3*t43*vB_x + t24*t43 - ld3*t25/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t44 = g + qdd1
+        F_slider1_y = -m11*t44  # inertial force on slider1 (N)
+        t45 = g + qdd2
+        F_slider2_y = -m12*t45  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t46 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t5 + bdd1*t46 + t44)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t44*t46  # inertial moment on link1 about its pivot (N m)
+        t47 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t7 + bdd2*t47 + t45)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t45*t47  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t48 = (0.5)*l11
+        t49 = (phid1*phid1)
+        t50 = cphi1*t49
+        t51 = phidd1*sphi1
+        F_upper1_y = -m31*(t44 + t48*t50 + t48*t51)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t44*t48  # inertial moment on upper1 about its pivot (N m)
+        t52 = (0.5)*l21
+        t53 = (phid2*phid2)
+        t54 = cphi2*t53
+        t55 = phidd2*sphi2
+        F_upper2_y = -m32*(t45 + t52*t54 + t52*t55)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t45*t52  # inertial moment on upper2 about its pivot (N m)
+        M_upper3 = -I33*phidd3 - 0.5*g*l31*m33*sphi3  # inertial moment on upper3 about its pivot (N m)
+        # Eqs. 38-39
+        t56 = (0.5)*l12
+        t57 = sphi1*t56
+        t58 = cphi1*t56
+        F_lower1_x = -m41*(aB_x - phidd1*t58 + t49*t57)  # inertial force on lower1 (N)
+        t59 = aB_y + g
+        F_lower1_y = -m41*(-t50*t56 - t51*t56 + t59)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB_x*t58 - t57*t59)  # inertial moment on lower1 about its pivot (N m)
+        t60 = (0.5)*l22
+        t61 = sphi2*t60
+        t62 = cphi2*t60
+        F_lower2_x = -m42*(aB_x - phidd2*t62 + t53*t61)  # inertial force on lower2 (N)
+        F_lower2_y = -m42*(-t54*t60 - t55*t60 + t59)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB_x*t62 - t59*t61)  # inertial moment on lower2 about its pivot (N m)
+        t63 = (0.5)*l32
+        t64 = (phid3*phid3)*t63
+        t65 = phidd3*t63
+        F_lower3_x = -m43*(aB_x - cphi3*t65 + sphi3*t64)  # inertial force on lower3 (N)
+        F_lower3_y = -m43*(-cphi3*t64 - sphi3*t65 + t59)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB_x*cphi3*t63 - sphi3*t59*t63)  # inertial moment on lower3 about its pivot (N m)
+        # Eqs. 40-41
+        F_platform_x = -mN*((0.5)*t27 - 0.5*t28 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(g - t29 - 0.5*t30 - 0.5*t31)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-0.5*t1*(g + ydd) - 0.5*t2*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t66 = t9*(cphi1 + sphi1*t33)
+        t67 = t10*(cphi2 + sphi2*t35)
+        Q_x = F_link1_y*sb1*t12 + F_link2_y*sb2*t16 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t12 + F_slider2_y*sb2*t16 + F_upper1_y*sb1*t12 + F_upper2_y*sb2*t16 - M_link1*t15 - M_link2*t19 - M_lower1*t66 - M_lower2*t67 - M_lower3*t41 - M_upper1*t66 - M_upper2*t67 - M_upper3*t41  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y - F_upper2_y - M_lower3*t42 - M_upper3*t42  # generalized force on y (N)
+        t68 = l0*t9*(ca*cphi1 + sa*sphi1)
+        t69 = l0*t10*(ca*cphi2 + sa*sphi2)
+        t70 = l0*t11*(ca*cphi3 + sa*sphi3)
+        Q_alpha = F_lower1_x*t2 + F_lower1_y*t1 + F_lower2_x*t2 + F_lower2_y*t1 + F_lower3_x*t2 + F_lower3_y*t1 + M_lower1*t68 + M_lower2*t69 + M_lower3*t70 - M_platform + M_upper1*t68 + M_upper2*t69 + M_upper3*t70  # generalized force on alpha (N m)
+        # outputs
+        out_Q[0, i] = Q_x
+        out_Q[1, i] = Q_y
+        out_Q[2, i] = Q_alpha
+        out_checks[0, i] = q1
+        out_checks[1, i] = q2
+        out_checks[2, i] = l1
+        out_checks[3, i] = l2
+        out_checks[4, i] = l3
+        out_checks[5, i] = cb1
+        out_checks[6, i] = cb2
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
 def mass_matrix(p, theta, out_M):
     """Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part of Q (Eqs. 1-43 with pdot = 0, g = 0).
 

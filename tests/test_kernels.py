@@ -98,3 +98,33 @@ def test_named_quantities_carry_their_description():
                 m = re.match(r"        (\w+) = (.*)$", line)
                 if m and not re.fullmatch(r"t\d+", m[1]) and not re.match(r"\w+\[\d, i\]$", m[2]):
                     assert re.search(r"\S  # \S", line), (name, line)
+
+
+@pytest.mark.parametrize("case", ("one", "two"))
+def test_checked_kernels_write_the_same_values_and_the_inverse_kinematics(case):
+    """The ``_checked`` twins the API calls: the same outputs bit for bit, plus q and cos(beta)
+    equal to the inverse kinematics kernel's (to a few ulps: the CSE of the two differs)."""
+    robot = pf.Manipulator.paper_case(case)
+    p, pd, pdd = random_states(500, seed=45, robot=robot)
+    f = np.random.default_rng(46).normal(0, 1000, (500, 3))
+    n = p.shape[0]
+    P, Pd, Pdd, F = (np.ascontiguousarray(a.T) for a in (p, pd, pdd, f))
+    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    kernels.inverse_kinematics(P, robot.theta, q, bsc, psc)
+    expect_checks = np.vstack([q, bsc[1::2]])
+    for plain_k, checked_k, rows in (
+        (kernels.full_chain, kernels.full_chain_checked, (5, 1, 1)),
+        (kernels.deformation_chain, kernels.deformation_chain_checked, (5, 3, 3, 3, 1, 1)),
+    ):
+        a = [np.empty((r, n)) for r in rows]
+        b = [np.empty((r, n)) for r in rows] + [np.empty((7, n))]
+        plain_k(P, Pd, Pdd, F, robot.theta, robot.active, *a)
+        checked_k(P, Pd, Pdd, F, robot.theta, robot.active, *b)
+        for x, y in zip(a, b):
+            np.testing.assert_array_equal(x, y)
+        np.testing.assert_allclose(b[-1], expect_checks, rtol=1e-15, atol=0)
+    Q, Q2, checks = np.empty((3, n)), np.empty((3, n)), np.empty((7, n))
+    kernels.generalized_forces(P, Pd, Pdd, robot.theta, Q)
+    kernels.generalized_forces_checked(P, Pd, Pdd, robot.theta, Q2, checks)
+    np.testing.assert_array_equal(Q, Q2)
+    np.testing.assert_allclose(checks, expect_checks, rtol=1e-15, atol=0)

@@ -62,6 +62,20 @@ def plain(prog, outputs):
     return prog.dependencies(outputs)
 
 
+def checked(kernel, prog, pos):
+    """The same kernel, named ``<name>_checked``, that also writes what the runtime's pose
+    checks need (q1, q2, l1, l2, l3 and cos(beta_1), cos(beta_2)), so no separate inverse
+    kinematics pass is needed before it."""
+    checks = [pos.q[1], pos.q[2], pos.l[1], pos.l[2], pos.l[3], pos.cb[1], pos.cb[2]]
+    outputs = kernel.outputs + [
+        ("checks", checks, "q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks")
+    ]
+    exprs = [e for _, outs, _ in outputs for e in outs]
+    return Kernel(kernel.name + "_checked",
+                  kernel.doc + " Also writes the quantities of the runtime's pose checks.",
+                  kernel.inputs, outputs, plain(prog, exprs), kernel.uses_active)
+
+
 def _kinematics(m):
     prog = m.prog
     q = [m.pos.q[1], m.pos.q[2], m.pos.l[1], m.pos.l[2], m.pos.l[3]]
@@ -101,12 +115,15 @@ def _dynamics(m):
     M = [columns[c][r] for r in range(3) for c in range(3)]
     C_defs, C = specialize(prog, Q, {**no_accel, **no_gravity}, "_c", "pddot = 0, g = 0")
     G_defs, G = specialize(prog, Q, {**no_rate, **no_accel}, "_g", "pdot = 0, pddot = 0")
+    generalized = Kernel(
+        "generalized_forces",
+        "Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity "
+        "demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).",
+        ("p", "pd", "pdd"), [("Q", Q, "Q = (Qx, Qy, Qalpha)")], plain(prog, Q))
     return ("Inverse dynamics by the principle of virtual work.",
             "Implements Eqs. 1-43 (generalized force Q = M pddot + C + G).", [
-        Kernel("generalized_forces",
-               "Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity "
-               "demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).",
-               ("p", "pd", "pdd"), [("Q", Q, "Q = (Qx, Qy, Qalpha)")], plain(prog, Q)),
+        generalized,
+        checked(generalized, prog, m.pos),
         Kernel("mass_matrix",
                "Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part "
                "of Q (Eqs. 1-43 with pdot = 0, g = 0).",
@@ -144,24 +161,26 @@ def _chain(c):
     tau = ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators")
     d_alpha = ("d_alpha", [dfm["d_alpha"]], "d_alpha (rad)")
     cond = ("cond", [c.cond], "condF(J_a^T J_a)")
+    full = Kernel(
+        "full_chain",
+        "Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces "
+        "tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius "
+        "condition number of J_a^T J_a (>= cond2(J_a)^2).",
+        ("p", "pd", "pdd", "fext"), [tau, d_alpha, cond],
+        plain(c.prog, chain_out), uses_active=True)
+    deformation = Kernel(
+        "deformation_chain",
+        "As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint "
+        "deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) "
+        "under the minimum-norm forces, in one pass.",
+        ("p", "pd", "pdd", "fext"),
+        [tau, ("u", dfm["u"], "u1..u3 (m)"), ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
+         ("U", dfm["U"], "U1..U3 (m/rad)"), d_alpha, cond],
+        plain(c.prog, chain_out + dfm["u"] + dfm["u_joint"] + dfm["U"]),
+        uses_active=True)
     return ("The full per-sample chain in one pass.",
-            "Implements Eqs. 1-49 and the minimum-norm force distribution.", [
-        Kernel("full_chain",
-               "Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces "
-               "tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius "
-               "condition number of J_a^T J_a (>= cond2(J_a)^2).",
-               ("p", "pd", "pdd", "fext"), [tau, d_alpha, cond],
-               plain(c.prog, chain_out), uses_active=True),
-        Kernel("deformation_chain",
-               "As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint "
-               "deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) "
-               "under the minimum-norm forces, in one pass.",
-               ("p", "pd", "pdd", "fext"),
-               [tau, ("u", dfm["u"], "u1..u3 (m)"), ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-                ("U", dfm["U"], "U1..U3 (m/rad)"), d_alpha, cond],
-               plain(c.prog, chain_out + dfm["u"] + dfm["u_joint"] + dfm["U"]),
-               uses_active=True),
-    ])
+            "Implements Eqs. 1-49 and the minimum-norm force distribution.",
+            [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)])
 
 
 def kernels():

@@ -131,7 +131,9 @@ def evaluate(
     P = _native(P)
     R = {k: _native(a) for k, a in R.items()}
     size = min(n, CHUNK)
-    shapes = {"p": 3, **{k: 3 for k in R}, "q": 5, "beta_sc": 4, "phi_sc": 6}
+    shapes = {"p": 3, **{k: 3 for k in R}}
+    if not qty.checks:
+        shapes.update(q=5, beta_sc=4, phi_sc=6)
     if qty.kernel != "inverse_kinematics":
         shapes.update({o.name: o.rows for o in qty.outputs})
     buffers = _Buffers(shapes, size)
@@ -151,14 +153,21 @@ def evaluate(
             layout.gather(a, lo, b[k], cc, validation.NONFINITE)
             Rc[k] = b[k]
         validation.reach_codes(robot.params, Pc, cc)
-        q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
-        kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
-        validation.joint_codes(robot.params, q, cc, columns, bsc)
         if qty.kernel == "inverse_kinematics":
+            q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
+            kernel(Pc, theta, q, bsc, psc)
             bufs = {"q": q, "beta_sc": bsc, "phi_sc": psc}
+            cos_beta = bsc[1::2]
         else:
+            if not qty.checks:
+                q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
+                kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
+                cos_beta = bsc[1::2]
             bufs = {o.name: b[o.name] for o in qty.outputs}
             kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
+            if qty.checks:
+                q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
+        validation.joint_codes(robot.params, q, cc, columns, cos_beta)
         conds = {}
         if qty.singular is not None:
             if qty.singular == "cond":
@@ -176,7 +185,7 @@ def evaluate(
         for name, buf in bufs.items():
             if name in rows_out:
                 layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
-            else:
+            elif name != "checks":  # the checks' values were tested by joint_codes
                 layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
         i = validation.first_invalid(cc)
         if i is not None:

@@ -25,12 +25,16 @@ def require_current() -> None:
 inverse_kinematics = kinematics.inverse_kinematics
 jacobian = kinematics.jacobian
 generalized_forces = dynamics.generalized_forces
+generalized_forces_checked = dynamics.generalized_forces_checked
 mass_matrix = dynamics.mass_matrix
 bias_forces = dynamics.bias_forces
 gravity_forces = dynamics.gravity_forces
 deformation_kernel = deformation.deformation
 full_chain = chain.full_chain
 deformation_chain = chain.deformation_chain
+full_chain_checked = chain.full_chain_checked
+deformation_chain_checked = chain.deformation_chain_checked
 
 __all__ = ["inverse_kinematics", "jacobian", "generalized_forces", "mass_matrix", "bias_forces",
-           "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain"]
+           "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain",
+           "generalized_forces_checked", "full_chain_checked", "deformation_chain_checked"]

@@ -10,9 +10,11 @@ needed. Self-contained (no project imports) so that Numba's cache stays valid.
 
 from __future__ import annotations
 
-import math
-
 from numba import njit
+
+
+# x - x is 0.0 for a finite x and NaN for NaN or +-inf: summed over a sample's values it tells
+# whether all are finite without a branch per value, which keeps these loops vectorizable.
 
 
 @njit(cache=True, error_model="numpy")
@@ -22,17 +24,24 @@ def gather(a, lo, out, code, flag):
     Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``.
     """
     m = out.shape[1]
-    single = a.shape[0] == 1
+    if a.shape[0] == 1:
+        x0, x1, x2 = a[0, 0], a[0, 1], a[0, 2]
+        bad = (x0 - x0) + (x1 - x1) + (x2 - x2) != 0.0
+        for j in range(m):
+            out[0, j] = x0
+            out[1, j] = x1
+            out[2, j] = x2
+            code[j] = flag if (bad and code[j] == 0) else code[j]
+        return
     for j in range(m):
-        r = 0 if single else lo + j
-        x0 = float(a[r, 0])
-        x1 = float(a[r, 1])
-        x2 = float(a[r, 2])
+        x0 = a[lo + j, 0]
+        x1 = a[lo + j, 1]
+        x2 = a[lo + j, 2]
         out[0, j] = x0
         out[1, j] = x1
         out[2, j] = x2
-        if code[j] == 0 and not (math.isfinite(x0) and math.isfinite(x1) and math.isfinite(x2)):
-            code[j] = flag
+        bad = (x0 - x0) + (x1 - x1) + (x2 - x2) != 0.0
+        code[j] = flag if (bad and code[j] == 0) else code[j]
 
 
 @njit(cache=True, error_model="numpy")
@@ -43,13 +52,12 @@ def scatter(buf, out, lo, code, flag):
     """
     k, m = buf.shape
     for j in range(m):
-        finite = True
+        s = 0.0
         for r in range(k):
             v = buf[r, j]
             out[lo + j, r] = v + 0.0
-            finite = finite and math.isfinite(v)
-        if code[j] == 0 and not finite:
-            code[j] = flag
+            s += v - v
+        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
 
 
 @njit(cache=True, error_model="numpy")
@@ -57,8 +65,8 @@ def mark_nonfinite(buf, code, flag):
     """``code[j] = flag`` where column j of ``buf`` (k, m) is not finite and ``code[j]`` is 0."""
     k, m = buf.shape
     for j in range(m):
-        if code[j] == 0:
-            for r in range(k):
-                if not math.isfinite(buf[r, j]):
-                    code[j] = flag
-                    break
+        s = 0.0
+        for r in range(k):
+            v = buf[r, j]
+            s += v - v
+        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]

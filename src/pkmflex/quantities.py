@@ -52,6 +52,9 @@ class Quantity:
     result : callable or None
         ``result(arrays) -> value`` from ``{output name: (N, *shape) array}``; None returns the
         single output (or the first, if there are more).
+    checks : bool
+        The kernel's last output ``checks`` (7 rows: q1, q2, l1, l2, l3, cos(beta_1),
+        cos(beta_2)) is what the pose checks need, so no inverse kinematics runs before it.
     keep : tuple of str or None
         The outputs the result is built from (kept for the whole batch); the others live only
         as long as their chunk. None keeps every output.
@@ -66,6 +69,7 @@ class Quantity:
     singular: str | None = None
     result: Callable | None = None
     keep: tuple | None = None
+    checks: bool = False
 
 
 def _inverse_kinematics(o):
@@ -85,7 +89,8 @@ def _deformation(o):
 
 _V3 = (3,)
 IK_OUTPUTS = (Output("q", 5, (5,)), Output("beta_sc", 4, (4,)), Output("phi_sc", 6, (6,)))
-CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()))
+CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()), Output("checks", 7, (7,)))
+CHECKS = (Output("checks", 7, (7,)),)
 
 QUANTITIES = {
     "inverse_kinematics": Quantity(
@@ -96,13 +101,14 @@ QUANTITIES = {
         "jacobian", (), (Output("J", 15, (5, 3)),), "J", singular="jacobian", keep=()
     ),
     "generalized_forces": Quantity(
-        "generalized_forces", ("pdot", "pddot"), (Output("Q", 3, _V3),), "Q"
+        "generalized_forces_checked", ("pdot", "pddot"), (Output("Q", 3, _V3),) + CHECKS, "Q",
+        keep=("Q",), checks=True,
     ),
     "mass_matrix": Quantity("mass_matrix", (), (Output("M", 9, (3, 3)),), "M"),
     "bias_forces": Quantity("bias_forces", ("pdot",), (Output("C", 3, _V3),), "C"),
     "gravity_forces": Quantity("gravity_forces", (), (Output("G", 3, _V3),), "G"),
     "actuator_forces": Quantity(
-        "full_chain",
+        "full_chain_checked",
         ("pdot", "pddot", "f_ext"),
         (Output("tau", 5, (5,)),) + CHAIN_TAIL,
         "tau",
@@ -110,9 +116,10 @@ QUANTITIES = {
         singular="cond",
         result=_tau,
         keep=("tau",),
+        checks=True,
     ),
     "deformation": Quantity(
-        "deformation_chain",
+        "deformation_chain_checked",
         ("pdot", "pddot", "f_ext"),
         (
             Output("tau", 5, (5,)),
@@ -126,5 +133,6 @@ QUANTITIES = {
         singular="cond",
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
+        checks=True,
     ),
 }

@@ -204,15 +204,15 @@ def reach_codes(params, P, code):
     return code
 
 
-def joint_codes(params, q, code, columns: bool = False, beta_sc=None):
+def joint_codes(params, q, code, columns: bool = False, cos_beta=None):
     """Mark zero-length struts and, with ``columns``, sliders off their columns (in place).
 
     ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m);
-    ``beta_sc`` (4, N): sin, cos of beta_1, beta_2; a link whose cos(beta_i) rounded to 0
+    ``cos_beta`` (2, N): cos(beta_1), cos(beta_2); a link whose cos(beta_i) rounded to 0
     (|x - c_i| within an ulp of L_i) counts as out of reach.
     """
-    if beta_sc is not None:
-        _set_rows(code, beta_sc[1::2] > 0.0, UNREACHABLE)
+    if cos_beta is not None:
+        _set_rows(code, cos_beta > 0.0, UNREACHABLE)
     # an overflow in the geometry (|p| ~ 1e154 m or more) would pass the length test below
     lengths = q[2:5]       # NaN or inf only if the sums of squares overflowed or q_i did
     _set_rows(code, lengths < np.inf, BAD_RESULT)
