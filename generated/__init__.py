@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "92d34a5c72433a90c2d192af1c9ead9ac41c7abd3256b41f33f97f738635e6df"
+DERIVATION_SHA256 = "c5534aa79566a1197ec4bdbfdadeb22c671f280223312d48e44a80571fae7087"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -9,7 +9,7 @@ import numpy as np
 from numba import njit, prange
 
 #: Order of the parameter vector ``theta`` every kernel here takes.
-PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g')
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link')
 
 
 @njit(inline="always", error_model="numpy")
@@ -51,7 +51,7 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
     pd : (3, N) float64, rows (xd, yd, alphad)
     pdd : (3, N) float64, rows (xdd, ydd, alphadd)
     fext : (3, N) float64, rows (Fx, Fy, Mz)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
     out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
     out_d_alpha : (1, N) float64, written: d_alpha (rad)
@@ -414,7 +414,7 @@ def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, o
     pd : (3, N) float64, rows (xd, yd, alphad)
     pdd : (3, N) float64, rows (xdd, ydd, alphadd)
     fext : (3, N) float64, rows (Fx, Fy, Mz)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
     out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
     out_u : (3, N) float64, written: u1..u3 (m)

@@ -9,7 +9,7 @@ import numpy as np
 from numba import njit, prange
 
 #: Order of the parameter vector ``theta`` every kernel here takes.
-PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g')
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link')
 
 
 @njit(inline="always", error_model="numpy")
@@ -50,7 +50,7 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
     p : (3, N) float64, rows (x, y, alpha)
     pd : (3, N) float64, rows (xd, yd, alphad)
     pdd : (3, N) float64, rows (xdd, ydd, alphadd)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_Q : (3, N) float64, written: Q = (Qx, Qy, Qalpha)
     """
     l0 = theta[0]
@@ -287,7 +287,7 @@ def mass_matrix(p, theta, out_M):
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_M : (9, N) float64, written: M row-major
     """
     l0 = theta[0]
@@ -538,7 +538,7 @@ def bias_forces(p, pd, theta, out_C):
     ----------
     p : (3, N) float64, rows (x, y, alpha)
     pd : (3, N) float64, rows (xd, yd, alphad)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_C : (3, N) float64, written: C
     """
     l0 = theta[0]
@@ -761,7 +761,7 @@ def gravity_forces(p, theta, out_G):
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_G : (3, N) float64, written: G
     """
     l0 = theta[0]

@@ -9,7 +9,7 @@ import numpy as np
 from numba import njit, prange
 
 #: Order of the parameter vector ``theta`` every kernel here takes.
-PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g')
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'l11', 'l21', 'l31', 'l12', 'l22', 'l32', 'I21', 'I22', 'I31', 'I32', 'I33', 'I41', 'I42', 'I43', 'IN', 'm11', 'm12', 'm21', 'm22', 'm31', 'm32', 'm33', 'm41', 'm42', 'm43', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link')
 
 
 @njit(inline="always", error_model="numpy")
@@ -48,7 +48,7 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_q : (5, N) float64, written: joint coordinates (m)
     out_beta_sc : (4, N) float64, written: sin, cos of beta_1, beta_2
     out_phi_sc : (6, N) float64, written: sin, cos of phi_1..phi_3
@@ -131,7 +131,7 @@ def jacobian(p, theta, out_J):
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
-    theta : (36,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     out_J : (15, N) float64, written: J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha
     """
     l0 = theta[0]

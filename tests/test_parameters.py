@@ -23,6 +23,9 @@ def fresh_warnings():
 @pytest.mark.parametrize("name", pf.PARAMETER_NAMES)
 @pytest.mark.parametrize("value", [0.0, -1.0, math.nan, math.inf, -math.inf])
 def test_every_field_must_be_finite_and_positive(name, value):
+    if value == math.inf and name in ("k_slider", "k_link"):
+        assert getattr(PAPER.replace(**{name: value}), name) == math.inf    # rigid
+        return
     with pytest.raises(ValueError, match=rf"\b{name} = "):
         PAPER.replace(**{name: value})
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..model import build, build_chain
+from ..model import build, build_chain, build_stiffness
 from ..model.symbols import ACCEL, P, RATE
 from .program import Definition
 
@@ -164,8 +164,54 @@ def _chain(c):
     ])
 
 
+def _stiffness(s):
+    st = s.stiff
+    C = [st.C[r, c] for r in range(3) for c in range(3)]
+    K = [st.K[r, c] for r in range(3) for c in range(3)]
+    cond = ("cond", [s.cond], "condF(J_a^T J_a)")
+    dfm = s.deform
+    forces = [("tau", st.tau, "tau1..tau5 (N), stiffness model, 0 for inactive actuators"),
+              ("link_force", st.link_force, "tensions of links 1, 2 (N)"),
+              ("slider_deviation", st.slider_deviation,
+               "slider deviations from the commanded positions (m)")]
+    return ("The position-controlled stiffness model: Cartesian compliance, deflection and forces.",
+            "Implements MODEL.md, Stiffness (with Eqs. 1-49).", [
+        Kernel("compliance",
+               "Cartesian compliance C (3x3, row-major flat) at A in (x, y, alpha): dp = C w for "
+               "a wrench w = (Fx, Fy, Mz) the springs take up (m/N, 1/N, rad/(N m)); 0 along "
+               "rigid directions. Plus the Frobenius condition number of J_a^T J_a.",
+               ("p",), [("C", C, "C row-major"), cond], plain(s.prog, C + [s.cond]),
+               uses_active=True),
+        Kernel("stiffness_matrix",
+               "Cartesian stiffness K = C^-1 (3x3, row-major flat; N/m, N, N m/rad), valid only "
+               "without a rigid chain (an actuated slider with rigid drive and link).",
+               ("p",), [("K", K, "K row-major")], plain(s.prog, K), uses_active=True),
+        Kernel("deflection",
+               "Platform displacement dp = C (Q_ext - Q) (m, m, rad) under the load the springs "
+               "take up, the actuator forces, link tensions and slider deviations it needs, "
+               "and the Frobenius condition number of J_a^T J_a.",
+               ("p", "pd", "pdd", "fext"), [("dp", st.dp, "dx, dy, d_alpha (m, m, rad)")]
+               + forces + [cond],
+               plain(s.prog, st.dp + st.tau + st.link_force + st.slider_deviation + [s.cond]),
+               uses_active=True),
+        Kernel("weighted_deformation_chain",
+               "As ``deformation_chain`` (minimum-norm forces, Eqs. 44-48), with the least "
+               "squares of Eq. 49 weighted by the strut chain stiffnesses 1/(l_i/(E0 SA) + 1/k) "
+               "(the force-controlled counterpart of the stiffness model).",
+               ("p", "pd", "pdd", "fext"),
+               [("tau", list(s.tau), "tau1..tau5 (N), minimum norm"),
+                ("u", dfm["u"], "u1..u3 (m)"), ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
+                ("U", dfm["U"], "U1..U3 (m/rad)"),
+                ("d_alpha", [st.d_alpha_weighted], "weighted d_alpha (rad)"), cond],
+               plain(s.prog, list(s.tau) + dfm["u"] + dfm["u_joint"] + dfm["U"]
+                     + [st.d_alpha_weighted, s.cond]),
+               uses_active=True),
+    ])
+
+
 def kernels():
     """All emitted modules: {file name: (title, equations, [Kernel])}."""
     m = build()
     return {"kinematics.py": _kinematics(m), "dynamics.py": _dynamics(m),
-            "deformation.py": _deformation(m), "chain.py": _chain(build_chain())}
+            "deformation.py": _deformation(m), "chain.py": _chain(build_chain()),
+            "stiffness.py": _stiffness(build_stiffness())}

@@ -2,7 +2,7 @@
 from functools import lru_cache
 from types import SimpleNamespace
 
-from . import deformation, distribution, dynamics, geometry, kinematics
+from . import deformation, distribution, dynamics, geometry, kinematics, stiffness
 from ..codegen.program import Program
 from .symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
@@ -41,4 +41,20 @@ def build_chain():
     Qe = [m.Q[k] - WRENCH[k] for k in range(3)]
     m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
     m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
+    return m
+
+
+@lru_cache(maxsize=None)
+def build_stiffness():
+    """The stiffness model (MODEL.md, "Stiffness") beside the paper's deformation.
+
+    One program: the stages, the minimum-norm distribution and Eqs. 44-49 (for Eq. 49 weighted
+    by the strut chain stiffnesses), and the Cartesian compliance, the deflection under
+    ``Q_ext - Q`` and the element forces of the stiffness model.
+    """
+    m = _stages(POSE + RATE + ACCEL + WRENCH + ACTIVE)
+    Qe = [m.Q[k] - WRENCH[k] for k in range(3)]
+    m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
+    m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
+    m.stiff = stiffness.stiffness_model(m.prog, m.pos, m.J, [-e for e in Qe], m.deform)
     return m

@@ -1,18 +1,19 @@
 """Symbols of the model, in the fixed orders every emitted kernel uses.
 
 The order of :data:`PARAMETER_NAMES` is the order of the parameter vector ``theta`` passed to
-every kernel; it follows Table 1 of the paper, then the joint stiffness ``k`` and gravity ``g``
-(MODEL.md).
+every kernel; it follows Table 1 of the paper, then the joint stiffness ``k``, gravity ``g``
+(MODEL.md) and the stiffnesses of the slider drives and of the links, ``k_slider`` and ``k_link``
+(``inf`` where rigid; MODEL.md, "Stiffness").
 """
 import sympy as sp
 
-#: Parameter vector order (Table 1, then k and g). SI units.
+#: Parameter vector order (Table 1, then k, g, k_slider and k_link). SI units.
 PARAMETER_NAMES = (
     "l0", "L1", "L2", "h", "H", "d",
     "l11", "l21", "l31", "l12", "l22", "l32",
     "I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN",
     "m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN",
-    "E0", "SA", "k", "g",
+    "E0", "SA", "k", "g", "k_slider", "k_link",
 )
 
 PARAMETERS = tuple(sp.Symbol(n, positive=True) for n in PARAMETER_NAMES)

@@ -7,7 +7,7 @@ compiled kernels.
 >>> tau = robot.actuator_forces([0.0, 0.4, 0.0], [0.5, 0.0, 0.1], [1.0, 0.0, 0.0])
 """
 from .manipulator import PAPER_CASES, Manipulator
-from .results import Deformation, InverseKinematics
+from .results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
 from .parameters import PARAMETER_NAMES, Parameters
 from .validation import InvalidSampleError
 from .validation import REASONS, Masked, PkmflexWarning, PoseReport
@@ -17,6 +17,7 @@ from . import paper
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
+from . import stiffness
 
 
 def set_num_threads(n: int) -> None:
@@ -31,4 +32,5 @@ __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "Si
             "Payload", "random_states"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path", "paper", "PaperStudy", "STUDY"]
+__all__ += ["Deflection", "PrincipalStiffness", "stiffness"]
 __version__ = "0.1.0"

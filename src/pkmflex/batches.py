@@ -98,7 +98,7 @@ def evaluate(
     R = {}
     for key in qty.inputs:
         value = inputs.get(key)
-        if value is None and key == "f_ext":  # omitted: no external wrench
+        if value is None and key in qty.optional:  # omitted: zero (no wrench, at rest)
             R[key] = np.zeros((1, 3))
             continue
         a, _ = _rows(key, value)
@@ -143,6 +143,7 @@ def evaluate(
             _, conds = validation.singular_codes(
                 est, lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta), robot._active,
                 robot.cond_max, cc,
+                validation.FREE if qty.free else validation.SINGULAR,
             )
         validation.result_codes(cc, *bufs.values())
         i = validation.first_invalid(cc)

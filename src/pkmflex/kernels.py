@@ -4,10 +4,10 @@ This module only imports them and checks that their parameter order is the one o
 :class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
 ``(k, N)`` out (see each kernel's docstring).
 """
-from .generated import chain, deformation, dynamics, kinematics
+from .generated import chain, deformation, dynamics, kinematics, stiffness
 from .parameters import PARAMETER_NAMES
 
-_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics)
+_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness)
           if tuple(m.PARAMETERS) != PARAMETER_NAMES]
 
 
@@ -31,6 +31,11 @@ gravity_forces = dynamics.gravity_forces
 deformation_kernel = deformation.deformation
 full_chain = chain.full_chain
 deformation_chain = chain.deformation_chain
+compliance = stiffness.compliance
+stiffness_matrix = stiffness.stiffness_matrix
+deflection = stiffness.deflection
+weighted_deformation_chain = stiffness.weighted_deformation_chain
 
 __all__ = ["inverse_kinematics", "jacobian", "generalized_forces", "mass_matrix", "bias_forces",
            "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain"]
+__all__ += ["compliance", "stiffness_matrix", "deflection", "weighted_deformation_chain"]

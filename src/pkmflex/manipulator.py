@@ -10,9 +10,10 @@ from __future__ import annotations
 import numpy as np
 
 from . import kernels, paper, validation
+from . import stiffness as stiffness_model
 from .batches import evaluate
 from .parameters import Parameters
-from .results import Deformation, InverseKinematics
+from .results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
 
 JOINTS = ("q1", "q2", "l1", "l2", "l3")
 
@@ -131,7 +132,7 @@ class Manipulator:
 
     @property
     def theta(self) -> np.ndarray:
-        """Parameter vector passed to the kernels, absent struts' inertia set to zero (36,)."""
+        """Parameter vector passed to the kernels, absent struts' inertia set to zero (38,)."""
         return self._theta.copy()
 
     def check_poses(self, p, check_columns: bool | None = None) -> validation.PoseReport:
@@ -206,3 +207,72 @@ class Manipulator:
         """
         return evaluate(self, "deformation", p, on_invalid, progress, pdot=pdot, pddot=pddot,
                         f_ext=f_ext)
+
+    # -- stiffness model (MODEL.md, "Stiffness") ------------------------------------------------
+    def compliance(self, p, on_invalid: str = "raise", progress=None) -> np.ndarray:
+        """Cartesian compliance ``C`` (..., 3, 3) at A in (x, y, alpha): ``dp = C w``.
+
+        The position-controlled stiffness model: every element (strut chains, slider drives,
+        links) is a spring, the sliders condensed out. ``w = (Fx, Fy, Mz)`` is a wrench the
+        springs take up; units m/N, 1/N (= m/(N m) = rad/N), rad/(N m). Always finite and
+        symmetric positive semidefinite: a rigid direction (an actuated slider whose drive and
+        link are both rigid) has zero compliance. A pose where the chains leave the platform a
+        free direction (cond(J_a) > ``cond_max``) is refused as ``"free direction"``.
+        """
+        return evaluate(self, "compliance", p, on_invalid, progress)
+
+    def stiffness(self, p, on_invalid: str = "raise", progress=None) -> np.ndarray:
+        """Cartesian stiffness ``K = C^-1`` (..., 3, 3) (N/m, N, N m/rad).
+
+        Raises ``ValueError`` (whatever ``on_invalid``) if a chain is rigid (an actuated slider
+        with ``k_slider = k_link = inf``, the paper's default): K is infinite there; use
+        :meth:`compliance` or :meth:`principal_stiffness`. K is finite at every pose
+        (singular where the platform has a free direction, which is not refused here).
+        """
+        return stiffness_model.stiffness(self, p, on_invalid, progress)
+
+    def deflection(self, p, pdot=None, pddot=None, f_ext=None, on_invalid: str = "raise",
+                   progress=None) -> Deflection:
+        """Displacement of the platform under the load the springs take up, and the forces.
+
+        ``dp = C (Q_ext - Q)`` with ``Q = Q(p, pdot, pddot)`` (omitted rates and accelerations
+        are zero: statics under gravity); ``f_ext = (Fx, Fy, Mz)`` at A. Returns
+        ``Deflection(dp (..., 3) m, m, rad; tau (..., 5) N; link_force (..., 2) N;
+        slider_deviation (..., 2) m)``; ``on_invalid="mask"`` returns ``Masked(Deflection,
+        PoseReport)``. A free direction is refused as for :meth:`compliance`.
+        """
+        return evaluate(self, "deflection", p, on_invalid, progress, pdot=pdot, pddot=pddot,
+                        f_ext=f_ext)
+
+    def stiffness_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
+                         progress=None) -> np.ndarray:
+        """Actuator forces ``tau`` (..., 5) (N) of the stiffness model, 0 for inactive ones.
+
+        The forces the actuated elements carry when the platform takes up ``Q - Q_ext``
+        (``J_a^T tau_a = Q - Q_ext``): the distribution minimizing the complementary energy
+        ``tau_a^T C_a tau_a / 2`` of the joint-space compliance ``C_a`` (MODEL.md). For
+        independent compliant chains, the weighted minimum-norm distribution with weights 1/k.
+        """
+        return evaluate(self, "stiffness_forces", p, on_invalid, progress, pdot=pdot,
+                        pddot=pddot, f_ext=f_ext)
+
+    def principal_stiffness(self, p, length=None, on_invalid: str = "raise",
+                            progress=None) -> PrincipalStiffness:
+        """Principal stiffnesses (N/m) and directions of the finite part of the stiffness.
+
+        In the coordinates ``(x, y, length alpha)`` (``length`` default ``params.l0``): the
+        eigenvalues of the compliance there, inverted, rigid directions left out. Returns
+        ``PrincipalStiffness(stiffness (..., m), directions (..., 3, m), length)``, ``m`` = 3
+        minus the number of rigid chains (1 for the paper's rigid sliders and links: the
+        rotation). ``on_invalid="mask"`` returns ``Masked(PrincipalStiffness, PoseReport)``.
+        """
+        return stiffness_model.principal_stiffness(self, p, length, on_invalid, progress)
+
+    def weighted_deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
+                             progress=None) -> Deformation:
+        """As :meth:`deformation`, with the least squares of Eq. 49 weighted by the strut chain
+        stiffnesses ``k_i = 1 / (l_i/(E0 SA) + 1/k)``: the force-controlled counterpart of the
+        stiffness model (``d_alpha`` differs from its rigid-slider value only by the struts'
+        own inertia and weight in Eqs. 45, 48)."""
+        return evaluate(self, "weighted_deformation", p, on_invalid, progress, pdot=pdot,
+                        pddot=pddot, f_ext=f_ext)

@@ -180,9 +180,11 @@ def warn_findings(params: Parameters) -> None:
     """One :class:`PkmflexWarning` line for a parameter set with consistency findings.
 
     Once per distinct set per process, and never for the unmodified paper set, whose findings
-    are properties of the reference data (``pkmflex check-params`` lists them).
+    are properties of the reference data (``pkmflex check-params`` lists them), nor for the
+    paper set with other slider-drive and link stiffnesses, which no finding depends on.
     """
-    if params in _WARNED or params == Parameters.paper():
+    if params in _WARNED or params.replace(k_slider=math.inf, k_link=math.inf) == \
+            Parameters.paper():
         return
     _WARNED.add(params)
     findings = consistency_findings(params)

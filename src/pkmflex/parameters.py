@@ -2,7 +2,8 @@
 
 All values in SI units: lengths in m, masses in kg, rotational inertias in kg m^2 about the
 pivots of MODEL.md (links about D_i, upper strut parts about E_i, lower parts about B, platform
-about A), Young's modulus in Pa, section area in m^2, joint stiffness in N/m, gravity in m/s^2.
+about A), Young's modulus in Pa, section area in m^2, joint stiffness in N/m, gravity in m/s^2,
+slider-drive and link stiffnesses in N/m (``inf``: rigid, the paper's assumption).
 """
 from __future__ import annotations
 
@@ -15,12 +16,16 @@ import numpy as np
 
 
 #: Fields with a default value; every other field is required in a parameter file.
-OPTIONAL = ("k", "g")
+OPTIONAL = ("k", "g", "k_slider", "k_link")
+
+#: Fields that may be ``inf``: a rigid element (MODEL.md, "Stiffness"); every other field must be
+#: finite.
+MAY_BE_RIGID = ("k_slider", "k_link")
 
 UNITS = {**{n: "m" for n in ("l0", "L1", "L2", "h", "H", "d", "l11", "l21", "l31", "l12", "l22", "l32")},
          **{n: "kg m^2" for n in ("I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN")},
          **{n: "kg" for n in ("m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN")},
-         "E0": "Pa", "SA": "m^2", "k": "N/m", "g": "m/s^2"}
+         "E0": "Pa", "SA": "m^2", "k": "N/m", "g": "m/s^2", "k_slider": "N/m", "k_link": "N/m"}
 
 
 @dataclass(frozen=True)
@@ -65,6 +70,8 @@ class Parameters:
     SA: float       #: section area of the struts (m^2)
     k: float = 1.0e8    #: slider-strut joint stiffness (N/m); not given by the paper
     g: float = 9.8      #: gravity (m/s^2), along -Y
+    k_slider: float = math.inf  #: axial stiffness of an actuated slider's drive (N/m); inf: rigid
+    k_link: float = math.inf    #: axial stiffness of each link A-D_i (N/m); inf: rigid
 
     def __post_init__(self):
         for f in fields(self):
@@ -73,8 +80,10 @@ class Parameters:
                 raise TypeError(f"parameter {f.name} must be a real number, got {type(v).__name__} {v!r}")
             v = float(v)
             object.__setattr__(self, f.name, v)
-            if not math.isfinite(v):
-                raise ValueError(f"parameter {f.name} = {v} is not finite")
+            if not math.isfinite(v) and not (v == math.inf and f.name in MAY_BE_RIGID):
+                rigid = f" (only {' and '.join(MAY_BE_RIGID)} may be inf: rigid)" \
+                    if v == math.inf else ""
+                raise ValueError(f"parameter {f.name} = {v} is not finite{rigid}")
             if v <= 0.0:
                 raise ValueError(f"parameter {f.name} = {v} {UNITS[f.name]} must be > 0")
         if self.h >= self.H:
@@ -86,7 +95,8 @@ class Parameters:
 
     @classmethod
     def paper(cls) -> "Parameters":
-        """Table 1 of the paper, with the MODEL.md defaults k = 1e8 N/m and g = 9.8 m/s^2."""
+        """Table 1 of the paper, with the MODEL.md defaults k = 1e8 N/m and g = 9.8 m/s^2 (and
+        rigid slider drives and links, k_slider = k_link = inf)."""
         return cls(l0=0.25, L1=1.15, L2=1.15, h=0.25, H=3.0, d=1.17,
                    l11=1.0, l21=1.0, l31=1.0, l12=0.5, l22=0.5, l32=0.5,
                    I21=105.6, I22=105.6, I31=7.2, I32=7.2, I33=7.2,
@@ -139,7 +149,8 @@ class Parameters:
     def from_toml(cls, path) -> "Parameters":
         """Load a parameter set from a flat TOML file of ``name = number`` lines (SI units).
 
-        Every field is required except ``k`` and ``g`` (defaults 1e8 N/m and 9.8 m/s^2).
+        Every field is required except ``k`` and ``g`` (defaults 1e8 N/m and 9.8 m/s^2) and
+        ``k_slider``, ``k_link`` (default ``inf``, rigid; written ``inf`` in TOML).
         The file is parsed as data only (``tomllib``); nothing in it is evaluated.
 
         Raises
@@ -187,7 +198,7 @@ class Parameters:
         return "\n".join(lines) + "\n"
 
     def to_vector(self) -> np.ndarray:
-        """The kernels' parameter vector ``theta`` (36,), in :data:`PARAMETER_NAMES` order."""
+        """The kernels' parameter vector ``theta`` (38,), in :data:`PARAMETER_NAMES` order."""
         return np.array([getattr(self, n) for n in PARAMETER_NAMES], dtype=np.float64)
 
 

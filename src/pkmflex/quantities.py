@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .results import Deformation, InverseKinematics
+from .results import Deflection, Deformation, InverseKinematics
 
 
 @dataclass(frozen=True)
@@ -52,6 +52,11 @@ class Quantity:
     result : callable or None
         ``result(arrays) -> value`` from ``{output name: (N, *shape) array}``; None returns the
         single output (or the first, if there are more).
+    optional : tuple of str
+        Batched inputs that may be omitted (None): they are zero.
+    free : bool
+        Report a singular ``J_a`` as ``"free direction"`` (the stiffness model: the platform is
+        not held in every direction) instead of ``"singular"``.
     """
 
     kernel: str
@@ -62,6 +67,8 @@ class Quantity:
     constants: tuple = ()
     singular: str | None = None
     result: Callable | None = None
+    optional: tuple = ("f_ext",)
+    free: bool = False
 
 
 def _inverse_kinematics(o):
@@ -78,6 +85,10 @@ def _tau(o):
 
 def _deformation(o):
     return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], _tau(o))
+
+
+def _deflection(o):
+    return Deflection(o["dp"], _tau(o), o["link_force"], o["slider_deviation"])
 
 
 _V3 = (3,)
@@ -107,6 +118,62 @@ QUANTITIES = {
     ),
     "deformation": Quantity(
         "deformation_chain",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("tau", 5, (5,)),
+            Output("u", 3, _V3),
+            Output("u_joint", 3, _V3),
+            Output("U", 3, _V3),
+        )
+        + CHAIN_TAIL,
+        "deformation",
+        uses_active=True,
+        singular="cond",
+        result=_deformation,
+    ),
+    # the stiffness model (MODEL.md, "Stiffness"; pkmflex.stiffness)
+    "compliance": Quantity(
+        "compliance", (), (Output("C", 9, (3, 3)), Output("cond", 1, ())), "compliance",
+        uses_active=True, singular="cond", free=True,
+    ),
+    "stiffness": Quantity(
+        "stiffness_matrix", (), (Output("K", 9, (3, 3)),), "stiffness", uses_active=True,
+    ),
+    "deflection": Quantity(
+        "deflection",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("dp", 3, _V3),
+            Output("tau", 5, (5,)),
+            Output("link_force", 2, (2,)),
+            Output("slider_deviation", 2, (2,)),
+            Output("cond", 1, ()),
+        ),
+        "deflection",
+        uses_active=True,
+        singular="cond",
+        result=_deflection,
+        optional=("pdot", "pddot", "f_ext"),
+        free=True,
+    ),
+    "stiffness_forces": Quantity(
+        "deflection",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("dp", 3, _V3),
+            Output("tau", 5, (5,)),
+            Output("link_force", 2, (2,)),
+            Output("slider_deviation", 2, (2,)),
+            Output("cond", 1, ()),
+        ),
+        "tau",
+        uses_active=True,
+        singular="cond",
+        result=_tau,
+        free=True,
+    ),
+    "weighted_deformation": Quantity(
+        "weighted_deformation_chain",
         ("pdot", "pddot", "f_ext"),
         (
             Output("tau", 5, (5,)),

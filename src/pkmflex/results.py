@@ -37,3 +37,40 @@ class Deformation:
     u_joint: np.ndarray
     U: np.ndarray
     tau: np.ndarray
+
+
+@dataclass(frozen=True)
+class Deflection:
+    """Deflection of the platform under the stiffness model (MODEL.md, "Stiffness").
+
+    dp : (..., 3) displacement of the platform (dx, dy, d_alpha) (m, m, rad) at A, the springs
+        taking up the load Q - Q_ext: ``dp = C (Q_ext - Q)``
+    tau : (..., 5) actuator forces (N), joint order, 0 for inactive actuators: the forces of the
+        slider drives and of the strut chains (positive pushes a slider up, a strut longer)
+    link_force : (..., 2) tensions of the links A-D_1, A-D_2 (N)
+    slider_deviation : (..., 2) actual minus commanded slider positions (m)
+    """
+
+    dp: np.ndarray
+    tau: np.ndarray
+    link_force: np.ndarray
+    slider_deviation: np.ndarray
+
+
+@dataclass(frozen=True)
+class PrincipalStiffness:
+    """Principal stiffnesses of the finite part of the Cartesian stiffness.
+
+    In the coordinates ``(x, y, length * alpha)`` (m), conjugate to ``(Fx, Fy, Mz / length)``
+    (N), so every stiffness is in N/m; a direction ``(0, 0, 1)`` of stiffness ``k`` is a
+    rotational stiffness ``k length^2`` (N m/rad).
+
+    stiffness : (..., m) principal stiffnesses (N/m), ascending (softest first); m = 3 minus the
+        number of rigid chains (actuated sliders with rigid drive and link)
+    directions : (..., 3, m) unit vectors, column j the direction of ``stiffness[..., j]``
+    length : the length scale of alpha (m)
+    """
+
+    stiffness: np.ndarray
+    directions: np.ndarray
+    length: float

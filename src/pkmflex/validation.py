@@ -13,7 +13,10 @@ order, the first failing check giving the reason:
 6. ``singular``: ``cond2(J_a) > cond_max`` (only where the active Jacobian is inverted, and in
    :meth:`Manipulator.check_poses`);
 7. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
-   the geometry overflowed, |p| beyond ~1e154 m).
+   the geometry overflowed, |p| beyond ~1e154 m);
+8. ``free direction``: the stiffness model's name for check 6 (:meth:`Manipulator.compliance`,
+   :meth:`Manipulator.deflection`, :meth:`Manipulator.stiffness_forces`): the active chains do
+   not constrain all three directions of the platform, so its compliance is unbounded.
 
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
@@ -38,9 +41,9 @@ ALPHA_MAX = 1.0e6
 
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
 REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
-           "slider off column", "singular", "non-finite result")
+           "slider off column", "singular", "non-finite result", "free direction")
 (VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
- BAD_RESULT) = range(len(REASONS))
+ BAD_RESULT, FREE) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -263,11 +266,12 @@ def exact_cond(J, active):
     return c
 
 
-def singular_codes(cond_est, jacobian_of, active, cond_max, code):
+def singular_codes(cond_est, jacobian_of, active, cond_max, code, reason=SINGULAR):
     """Mark samples with cond2(J_a) > cond_max (in place); return ``(code, {index: cond})``.
 
     ``cond_est`` (N,) is an upper estimate of cond2(J_a); samples above ``cond_max`` are
     confirmed with the exact condition number of ``jacobian_of(indices) -> (15, M)``.
+    ``reason``: the code they get (``SINGULAR``, or ``FREE`` for the stiffness model).
     """
     if not np.isfinite(cond_max):
         return code, {}
@@ -276,7 +280,7 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code):
         return code, {}
     c = exact_cond(jacobian_of(suspect), active)
     bad = ~(c <= cond_max)
-    code[suspect[bad]] = SINGULAR
+    code[suspect[bad]] = reason
     return code, dict(zip(suspect[bad].tolist(), c[bad].tolist()))
 
 
@@ -314,6 +318,10 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
                 f"[0, {top:.6g}] m")
     if r == SINGULAR and conds is not None and i in conds:
         return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
+    if r == FREE and conds is not None and i in conds:
+        return (f"free direction: the active chains do not constrain all three directions of "
+                f"the platform (cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}), its compliance "
+                "is unbounded")
     if r == BAD_RESULT:
         if q is not None and not np.isfinite(q[:, i]).all():
             return "inverse kinematics is not finite: pose too far from the machine"
