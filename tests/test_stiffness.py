@@ -150,7 +150,8 @@ def test_rigid_sliders_and_links_rotate_the_platform_by_the_moment_over_sum_k_U2
 @pytest.mark.parametrize("set_name", list(SETS))
 def test_eq49_weighted_by_k_is_the_force_controlled_counterpart(set_name, case):
     """Weighted by k_i, Eq. 49 gives d_alpha = (Q_ext - Q)_alpha / sum k U^2 (the stiffness model
-    with rigid sliders) plus the struts' own loads of Eqs. 45, 48, whatever the distribution."""
+    with rigid sliders) plus what u_i + u^J_i holds beyond -tau_i / k_i: the struts' own loads
+    (Eqs. 45, 48) and tau_i / k, the joint compliance Eq. 48 does not apply to tau."""
     par = SETS[set_name]
     robot = pf.Manipulator.paper_case(case, par)
     p, pd, pdd = pf.random_states(200, seed=41, robot=robot)
@@ -162,7 +163,7 @@ def test_eq49_weighted_by_k_is_the_force_controlled_counterpart(set_name, case):
     lengths = robot.inverse_kinematics(p).q[:, 2:]
     k = strut_chain_stiffness(par, lengths) * robot.active[2:]
     own = paper_model.u + paper_model.u_joint + paper_model.tau[:, 2:] / strut_chain_stiffness(
-        par, lengths)                                        # the tau-free part of u + u^J
+        par, lengths)                                        # u + u^J beyond -tau / k_i
     U = paper_model.U
     expected = stiff + (k * U * own).sum(axis=1) / (k * U ** 2).sum(axis=1)
     assert np.abs(w.d_alpha - expected).max() < 1e-9 * np.abs(w.d_alpha).max()
@@ -351,3 +352,67 @@ def test_deflection_inputs_are_checked_like_every_method():
     single = robot.deflection([0.0, 0.4, 0.1])
     assert single.dp.shape == (3,) and single.tau.shape == (5,) and single.link_force.shape == (2,)
     assert robot.compliance(np.empty((0, 3))).shape == (0, 3, 3)
+
+
+# -- the emitted kernels and the derivation ------------------------------------------------------
+def _symbol_values(p, pd, pdd, f, robot):
+    from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, WRENCH
+
+    vals = {}
+    for syms, arr in ((POSE, p), (RATE, pd), (ACCEL, pdd), (WRENCH, f)):
+        vals.update(zip(syms, arr.T))
+    vals.update(zip(ACTIVE, robot.active))
+    vals.update(zip(PARAMETERS, robot.theta))
+    return vals
+
+
+@pytest.mark.parametrize("stiffness", ["rigid", "finite"])
+@pytest.mark.parametrize("set_name", list(SETS))
+def test_kernels_equal_the_unoptimized_derivation(set_name, stiffness):
+    """CSE, the printer and the loop change nothing beyond 1e-12 (norm-wise per output)."""
+    pytest.importorskip("sympy")
+    from derive.model import build_stiffness
+
+    m = build_stiffness()
+    st = m.stiff
+    for actuators in ("none", "two", "passive2"):
+        _, robot = machine(set_name, stiffness, actuators)
+        p, pd, pdd = pf.random_states(200, seed=95, robot=robot)
+        f = np.random.default_rng(96).normal(0.0, 1e3, (200, 3))
+        C = list(st.C)
+        outs = C + st.dp + st.tau + st.link_force + st.slider_deviation + [st.d_alpha_weighted]
+        want = m.prog.evaluate(outs, _symbol_values(p, pd, pdd, f, robot))
+        want = np.array([np.broadcast_to(np.asarray(r, dtype=float), (200,)) for r in want])
+        d = robot.deflection(p, pd, pdd, f)
+        got = np.vstack([robot.compliance(p).reshape(200, 9).T, d.dp.T, d.tau.T,
+                         d.link_force.T, d.slider_deviation.T,
+                         robot.weighted_deformation(p, pd, pdd, f).d_alpha[None, :]])
+        # scales per group: compliance, displacements (dp, slider deviations), forces, d_alpha
+        groups = [range(0, 9), list(range(9, 12)) + [19, 20], range(12, 19), [21]]
+        for rows in groups:
+            rows = list(rows)
+            scale = np.abs(want[rows]).max()
+            assert np.abs(got[rows] - want[rows]).max() <= 1e-12 * scale
+        if stiffness == "rigid":
+            assert ((want[:9] == 0.0) == (got[:9] == 0.0)).all()   # rigid zeros stay exact
+
+
+def test_element_rows_are_the_rigid_chain_jacobian():
+    """The derived element elongations, at fixed commanded joints, relate to the Jacobian as the
+    rigid-chain kinematics says: a link row is -l_s J_q, a strut row J_l - s_s J_q."""
+    pytest.importorskip("sympy")
+    from derive.model import build_stiffness
+
+    m = build_stiffness()
+    rows, J = m.stiff.rows, m.J
+    robot = pf.Manipulator.paper_case("two", SETS["asymmetric"])
+    p, pd, pdd = pf.random_states(100, seed=97, robot=robot)
+    vals = _symbol_values(p, pd, pdd, np.zeros_like(p), robot)
+    exprs = []
+    for i in (1, 2):
+        ls, ss = rows["link"][i][3], rows["strut"][i][3]
+        exprs += [rows["link"][i][c] + ls * J[i - 1, c] for c in range(3)]
+        exprs += [rows["strut"][i][c] + ss * J[i - 1, c] - J[i + 1, c] for c in range(3)]
+    exprs += [rows["strut"][3][c] - J[4, c] for c in range(3)] + [rows["strut"][3][3]]
+    for e in m.prog.evaluate(exprs, vals):
+        assert np.abs(np.asarray(e, dtype=float)).max() < 1e-13

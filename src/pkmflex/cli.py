@@ -109,8 +109,8 @@ def cmd_reproduce(args) -> int:
     t0 = time.perf_counter()
     md = paper.reproduce(out, params, study, _progress_for(args.n))
     print(md, end="")
-    print(f"\nwrote fig2.png ... fig8.png, their CSVs, summary.md and summary.csv to {out} "
-          f"in {time.perf_counter() - t0:.1f} s")
+    print(f"\nwrote fig2.png ... fig8.png, stiffness_d_alpha.png, stiffness_deflection.png, "
+          f"their CSVs, summary.md and summary.csv to {out} in {time.perf_counter() - t0:.1f} s")
     return 0
 
 

@@ -272,7 +272,9 @@ class Manipulator:
                              progress=None) -> Deformation:
         """As :meth:`deformation`, with the least squares of Eq. 49 weighted by the strut chain
         stiffnesses ``k_i = 1 / (l_i/(E0 SA) + 1/k)``: the force-controlled counterpart of the
-        stiffness model (``d_alpha`` differs from its rigid-slider value only by the struts'
-        own inertia and weight in Eqs. 45, 48)."""
+        stiffness model. ``d_alpha`` differs from the stiffness model's with rigid drives and
+        links by ``sum_i k_i U_i (u_i + u^J_i + tau_i / k_i) / sum_i k_i U_i^2``: the struts'
+        own inertia and weight (Eqs. 45, 48) and the joint, which Eq. 48 loads with those
+        alone (MODEL.md)."""
         return evaluate(self, "weighted_deformation", p, on_invalid, progress, pdot=pdot,
                         pddot=pddot, f_ext=f_ext)

@@ -207,8 +207,9 @@ def _fmt(p) -> str:
 def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=None) -> dict:
     """Sections 4.1 and 4.2 for the cases none, one and two.
 
-    Returns ``{case: {"free", "loaded": SimulationResult, "payload+", "payload-": Payload}}``
-    and the trajectory under the key ``"trajectory"``.
+    Returns ``{case: {"free", "loaded": SimulationResult, "payload+", "payload-": Payload}}``,
+    the trajectory under the key ``"trajectory"`` and the stiffness model beside Eq. 49
+    (:func:`pkmflex.stiffness_study.run`) under ``"stiffness"``.
     """
     # imported here: the trajectory and simulation modules take their defaults from this one
     from .manipulator import Manipulator
@@ -230,6 +231,9 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
             "payload+": free.max_payload(study.d_alpha_allow, study.tau_max, +1, at=study.at),
             "payload-": free.max_payload(study.d_alpha_allow, study.tau_max, -1, at=study.at),
         }
+    from . import stiffness_study
+
+    runs["stiffness"] = stiffness_study.run(params, study, traj, runs)
     return runs
 
 
@@ -369,6 +373,9 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
     """Run the study and write Figs. 2-8 (PNG and CSV), every sample as CSV, and
     ``summary.md`` / ``summary.csv`` into ``out_dir``; return the summary as Markdown.
 
+    Beside the paper's figures: ``stiffness_d_alpha.png`` and ``stiffness_deflection.png``
+    (with CSVs), the stiffness model beside Eq. 49, whose maxima close the summary.
+
     Needs matplotlib (``pip install pkmflex[plot]``) and ruckig for the trajectory.
     """
     from . import plots
@@ -385,8 +392,16 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
         runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv",
                                   runs[case]["payload+"])
         runs[case]["loaded"].to_csv(out / f"simulation_{case}_payload.csv")
+    from . import stiffness_study
+
+    comp = runs["stiffness"]
+    plots.stiffness_figures(out, runs["trajectory"].t, comp,
+                            stiffness_study.finite_text(comp["finite"]), payload_text)
     rows, lines = summary(runs, study)
     md = summary_markdown(rows, lines, setup_text(params, study, runs["trajectory"].duration))
+    md += stiffness_study.summary_markdown(comp)
+    extra = stiffness_study.summary_columns(comp)
+    rows = [{**row, **extra[row["case"]]} for row in rows]
     (out / "summary.md").write_text(md)
     write_csv(out / "summary.csv", {k: np.array([r[k] for r in rows]) for k in rows[0]})
     return md

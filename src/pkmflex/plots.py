@@ -203,3 +203,83 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
     forces("fig8", "two", "loaded", f"Fig. 8  Driving forces with payload, {payload_text} "
            "(two additional branches)")
     return written
+
+
+#: Line style per model of the stiffness comparison (pkmflex.stiffness_study.MODELS).
+MODEL_STYLES = {"paper": ("0.35", "-", 1.6), "weighted": ("tab:green", "--", 1.4),
+                "stiffness_rigid": ("tab:blue", ":", 1.8), "stiffness_finite": ("tab:red", "-", 1.2)}
+
+
+def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: str) -> list:
+    """The stiffness model beside Eq. 49: ``stiffness_d_alpha.png`` and
+    ``stiffness_deflection.png``, each with its CSV.
+
+    Parameters
+    ----------
+    out_dir : folder to write into (must exist)
+    t : (N,) times (s)
+    comp : the result of :func:`pkmflex.stiffness_study.run`
+    finite_text : where the finite stiffnesses come from, for the titles
+    payload_text : description of the payload, for the titles
+
+    Returns
+    -------
+    list of Path, the PNG files written
+    """
+    from .stiffness_study import MODEL_LABELS, MODELS
+
+    plt = _pyplot()
+    out = Path(out_dir)
+    cases = [c for c in ("none", "one", "two") if c in comp]
+    loads = (("free", "no payload"), ("loaded", f"payload {payload_text}"))
+    cols = {"t [s]": t}
+    fig, axes = plt.subplots(2, len(cases), figsize=(12.5, 7.2), sharex=True, squeeze=False)
+    for r, (key, what) in enumerate(loads):
+        for c, case in enumerate(cases):
+            ax = axes[r, c]
+            for model in MODELS:
+                y = comp[case][key][model]
+                cols[f"d_alpha_{model}_{case}_{'no_payload' if r == 0 else 'payload'} [rad]"] = y
+                colour, ls, lw = MODEL_STYLES[model]
+                ax.plot(t, 1e6 * np.asarray(y), color=colour, ls=ls, lw=lw,
+                        label=MODEL_LABELS[model])
+            ax.axhline(0.0, color="k", lw=0.5)
+            ax.set_title(f"{_label(case)}, {what}", fontsize=8)
+            ax.grid(alpha=0.3)
+            if c == 0:
+                ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
+            if r == 1:
+                ax.set_xlabel("time t (s)")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
+    fig.suptitle(f"Angular deformation: Eq. 49 and the stiffness model\n(finite: {finite_text})",
+                 fontsize=9)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.96))
+    png = out / "stiffness_d_alpha.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    written = [png]
+
+    cols = {"t [s]": t}
+    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    for case in cases:
+        for key, ls, tag in (("free", "-", "no_payload"), ("loaded", "--", "payload")):
+            res = comp[case][key]
+            for name in ("dx", "dy", "dA"):
+                cols[f"{name}_finite_{case}_{tag} [m]"] = res[f"{name}_finite"]
+            ax.plot(t, 1e6 * res["dA_finite"], color=CASE_COLOURS.get(case), ls=ls,
+                    lw=1.6 if key == "free" else 1.0,
+                    label=f"{_label(case)}, {'no payload' if key == 'free' else 'payload'}")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel(r"displacement of A, $|dA| = \sqrt{dx^2 + dy^2}$ ($\mu$m)")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title(f"Displacement of the tool point A, stiffness model\n({finite_text})",
+                 fontsize=8)
+    ax.grid(alpha=0.3)
+    _legend(ax)
+    png = out / "stiffness_deflection.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    _save(fig, png)
+    written.append(png)
+    return written
