@@ -12,6 +12,7 @@ Subpackages by role:
   - :mod:`derive.model.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43
   - :mod:`derive.model.distribution` minimum-norm force distribution over the active actuators
   - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
+  - :mod:`derive.model.stiffness`    the position-controlled stiffness model (Cartesian compliance)
   - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 
 - :mod:`derive.reference.lagrange`: independent second derivation of the dynamics with

@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "c5534aa79566a1197ec4bdbfdadeb22c671f280223312d48e44a80571fae7087"
+DERIVATION_SHA256 = "fa62a0578fd6d0b48915b9b12747e36bc2269c63deecb10d40cb1a7841141cdc"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

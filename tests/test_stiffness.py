@@ -416,3 +416,38 @@ def test_element_rows_are_the_rigid_chain_jacobian():
     exprs += [rows["strut"][3][c] - J[4, c] for c in range(3)] + [rows["strut"][3][3]]
     for e in m.prog.evaluate(exprs, vals):
         assert np.abs(np.asarray(e, dtype=float)).max() < 1e-13
+
+
+def test_closed_form_of_the_bordered_system_is_exact():
+    """derive's closed-form solution of [[K, B^T], [B, -D]] [x; f] = [g; 0], in exact rational
+    arithmetic against SymPy's own solve, for D invertible, singular and zero."""
+    sp = pytest.importorskip("sympy")
+    from derive.codegen.program import Program
+    from derive.model.stiffness import bordered_solve
+
+    Ks = sp.symbols("k00 k01 k02 k11 k12 k22")
+    us, vs, ds = sp.symbols("u0:3"), sp.symbols("v0:3"), sp.symbols("d1 d2")
+    prog = Program(inputs=Ks + us + vs + ds, parameters=())
+    K = sp.Matrix([[Ks[0], Ks[1], Ks[2]], [Ks[1], Ks[3], Ks[4]], [Ks[2], Ks[4], Ks[5]]])
+    names = {"adj": "a", "det": "det", "n": "n", "Xu": "Xu", "Xv": "Xv", "num": "num",
+             "Delta": "Delta", "X": "X", "F": "F"}
+    X, F, _ = bordered_solve(prog, K, us, vs, ds[0], ds[1], names)
+    rng = np.random.default_rng(5)
+    for d in ((3, 7), (0, 5), (0, 0)):
+        R = sp.Matrix(3, 2, [sp.Rational(int(v), 7) for v in rng.integers(-9, 10, 6)])
+        Kv = R * R.T                                     # rank 2: singular, as K_s can be
+        u = [sp.Rational(int(v), 3) for v in rng.integers(-9, 10, 3)]
+        v = [sp.Rational(int(v), 5) for v in rng.integers(-9, 10, 3)]
+        vals = dict(zip(Ks, [Kv[0, 0], Kv[0, 1], Kv[0, 2], Kv[1, 1], Kv[1, 2], Kv[2, 2]]))
+        vals.update(zip(us, u))
+        vals.update(zip(vs, v))
+        vals.update(zip(ds, [sp.Rational(d[0], 11), sp.Rational(d[1], 13)]))
+        S = sp.zeros(5, 5)
+        S[:3, :3] = Kv
+        S[3, :3], S[4, :3] = sp.Matrix([u]), sp.Matrix([v])
+        S[:3, 3], S[:3, 4] = sp.Matrix(u), sp.Matrix(v)
+        S[3, 3], S[4, 4] = -vals[ds[0]], -vals[ds[1]]
+        inv = S.inv()
+        got_X = X.applyfunc(lambda e: prog.expand(e).xreplace(vals))
+        got_F = F.applyfunc(lambda e: prog.expand(e).xreplace(vals))
+        assert got_X == inv[:3, :3] and got_F == inv[3:, :3]

@@ -551,7 +551,10 @@ def _equations():
         "with U, u, u^J as derived.",
         lambda G: compat(G, False),
         conventions=[("the overdetermined system read in the least-squares sense, "
-                      "U^T u' = U^T U d alpha (exact for one active strut)",
+                      "U^T u' = U^T U d alpha (exact for one active strut); unweighted, it "
+                      "takes every strut chain as equally stiff, while weighted by the chain "
+                      "stiffnesses k_i it is the force-controlled counterpart of the stiffness "
+                      "model (MODEL.md, Stiffness)",
                       lambda G: compat(G, True))])
 
     # ---- 4.2 Payload ------------------------------------------------------------------------
