@@ -41,7 +41,11 @@ def test_committed_audit_is_current(result):
 
 
 def test_table_1_is_the_runtime_default():
-    assert printed.TABLE_1 == pf.Parameters.paper().as_dict()
+    defaults = pf.Parameters.paper().as_dict()
+    assert {k: defaults[k] for k in printed.TABLE_1} == printed.TABLE_1
+    # beyond Table 1, k and g: the rigid slider drives and links of the stiffness model
+    assert {k: v for k, v in defaults.items() if k not in printed.TABLE_1} == {
+        "k_slider": float("inf"), "k_link": float("inf")}
 
 
 def _one(eq, reading):
