@@ -1,4 +1,4 @@
-"""Benchmark of the stiffness model: ``compliance`` and ``deflection`` against the deformation chain.
+"""Benchmark of the stiffness model: ``compliance`` and ``deflection`` beside the deformation chain.
 
 On the same random valid states (case "two", the realistic finite drive and link stiffnesses of
 :func:`pkmflex.stiffness.realistic_parameters`; the kernels do the same arithmetic for rigid

@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "fa62a0578fd6d0b48915b9b12747e36bc2269c63deecb10d40cb1a7841141cdc"
+DERIVATION_SHA256 = "6fbf40008ef9b5ad5bfd5b84fe25b55de48a2733b4cf02fc67d77005126cf7b4"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

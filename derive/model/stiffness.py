@@ -233,7 +233,8 @@ def stiffness_model(prog, pos, J, g, deform):
     K_s = sp.Matrix(3, 3, lambda r, c: Ks[r, c])
     G, d = {}, {}
     for i in (1, 2):
-        G[i] = [prog.define(f"G{i}_{'xya'[c]}", w[i - 1] * (Jq[i][c] - beta_[i] * rho[i] * Jl[i][c]),
+        G[i] = [prog.define(f"G{i}_{'xya'[c]}",
+                            w[i - 1] * (Jq[i][c] - beta_[i] * rho[i] * Jl[i][c]),
                             TAG, f"slider {i} port row, strut {i} eliminated") for c in range(3)]
         # 1 - w_i on its own line: w_i d + (1 - w_i) is then exact for w_i in {0, 1}
         passive = prog.define(f"passive_q{i}", 1 - w[i - 1], TAG, f"1 if slider {i} is passive")
@@ -247,7 +248,8 @@ def stiffness_model(prog, pos, J, g, deform):
 
     # -- deflection and forces under the load g = Q_ext - Q ------------------------------------
     gv = [prog.define(f"g_{c}", e, TAG, "load the springs take up, Q_ext - Q "
-                      f"({'N m' if c == 'alpha' else 'N'})") for c, e in zip(("x", "y", "alpha"), g)]
+                      f"({'N m' if c == 'alpha' else 'N'})")
+          for c, e in zip(("x", "y", "alpha"), g)]
     dp = [prog.define(f"dp_{c}", sum(out.C[r, k] * gv[k] for k in range(3)), TAG,
                       f"platform displacement d{c} ({'rad' if c == 'alpha' else 'm'})")
           for r, c in enumerate(("x", "y", "alpha"))]

@@ -25,7 +25,8 @@ MAY_BE_RIGID = ("k_slider", "k_link")
 UNITS = {**{n: "m" for n in ("l0", "L1", "L2", "h", "H", "d", "l11", "l21", "l31", "l12", "l22", "l32")},
          **{n: "kg m^2" for n in ("I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN")},
          **{n: "kg" for n in ("m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN")},
-         "E0": "Pa", "SA": "m^2", "k": "N/m", "g": "m/s^2", "k_slider": "N/m", "k_link": "N/m"}
+         "E0": "Pa", "SA": "m^2", "k": "N/m", "g": "m/s^2",
+         "k_slider": "N/m", "k_link": "N/m"}
 
 
 @dataclass(frozen=True)

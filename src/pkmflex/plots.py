@@ -207,7 +207,8 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
 
 #: Line style per model of the stiffness comparison (pkmflex.stiffness_study.MODELS).
 MODEL_STYLES = {"paper": ("0.35", "-", 1.6), "weighted": ("tab:green", "--", 1.4),
-                "stiffness_rigid": ("tab:blue", ":", 1.8), "stiffness_finite": ("tab:red", "-", 1.2)}
+                "stiffness_rigid": ("tab:blue", ":", 1.8),
+                "stiffness_finite": ("tab:red", "-", 1.2)}
 
 
 def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: str) -> list:
