@@ -4,10 +4,10 @@ This module only imports them and checks that their parameter order is the one o
 :class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
 ``(k, N)`` out (see each kernel's docstring).
 """
-from .generated import chain, deformation, dynamics, kinematics
+from .generated import chain, deformation, dynamics, kinematics, stiffness
 from .parameters import PARAMETER_NAMES
 
-_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics)
+_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness)
           if tuple(m.PARAMETERS) != PARAMETER_NAMES]
 
 
@@ -38,3 +38,9 @@ deformation_chain_checked = chain.deformation_chain_checked
 __all__ = ["inverse_kinematics", "jacobian", "generalized_forces", "mass_matrix", "bias_forces",
            "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain",
            "generalized_forces_checked", "full_chain_checked", "deformation_chain_checked"]
+compliance = stiffness.compliance
+stiffness_matrix = stiffness.stiffness_matrix
+deflection = stiffness.deflection
+weighted_deformation_chain = stiffness.weighted_deformation_chain
+
+__all__ += ["compliance", "stiffness_matrix", "deflection", "weighted_deformation_chain"]

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .results import Deformation, InverseKinematics
+from .results import Deflection, Deformation, InverseKinematics
 
 
 @dataclass(frozen=True)
@@ -58,6 +58,11 @@ class Quantity:
     keep : tuple of str or None
         The outputs the result is built from (kept for the whole batch); the others live only
         as long as their chunk. None keeps every output.
+    optional : tuple of str
+        Batched inputs that may be omitted (None): they are zero.
+    free : bool
+        Report a singular ``J_a`` as ``"free direction"`` (the stiffness model: the platform is
+        not held in every direction) instead of ``"singular"``.
     """
 
     kernel: str
@@ -70,6 +75,8 @@ class Quantity:
     result: Callable | None = None
     keep: tuple | None = None
     checks: bool = False
+    optional: tuple = ("f_ext",)
+    free: bool = False
 
 
 def _inverse_kinematics(o):
@@ -87,9 +94,13 @@ def _deformation(o):
     return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], o["tau"])
 
 
+def _deflection(o):
+    return Deflection(o["dp"], _tau(o), o["link_force"], o["slider_deviation"])
+
+
 _V3 = (3,)
 IK_OUTPUTS = (Output("q", 5, (5,)), Output("beta_sc", 4, (4,)), Output("phi_sc", 6, (6,)))
-CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()), Output("checks", 7, (7,)))
+CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()))
 CHECKS = (Output("checks", 7, (7,)),)
 
 QUANTITIES = {
@@ -110,7 +121,7 @@ QUANTITIES = {
     "actuator_forces": Quantity(
         "full_chain_checked",
         ("pdot", "pddot", "f_ext"),
-        (Output("tau", 5, (5,)),) + CHAIN_TAIL,
+        (Output("tau", 5, (5,)),) + CHAIN_TAIL + CHECKS,
         "tau",
         uses_active=True,
         singular="cond",
@@ -127,12 +138,71 @@ QUANTITIES = {
             Output("u_joint", 3, _V3),
             Output("U", 3, _V3),
         )
-        + CHAIN_TAIL,
+        + CHAIN_TAIL
+        + CHECKS,
         "deformation",
         uses_active=True,
         singular="cond",
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
         checks=True,
+    ),
+    # the stiffness model (MODEL.md, "Stiffness"; pkmflex.stiffness)
+    "compliance": Quantity(
+        "compliance", (), (Output("C", 9, (3, 3)), Output("cond", 1, ())), "compliance",
+        uses_active=True, singular="cond", free=True,
+    ),
+    "stiffness": Quantity(
+        "stiffness_matrix", (), (Output("K", 9, (3, 3)),), "stiffness", uses_active=True,
+    ),
+    "deflection": Quantity(
+        "deflection",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("dp", 3, _V3),
+            Output("tau", 5, (5,)),
+            Output("link_force", 2, (2,)),
+            Output("slider_deviation", 2, (2,)),
+            Output("cond", 1, ()),
+        ),
+        "deflection",
+        uses_active=True,
+        singular="cond",
+        result=_deflection,
+        optional=("pdot", "pddot", "f_ext"),
+        free=True,
+    ),
+    "stiffness_forces": Quantity(
+        "deflection",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("dp", 3, _V3),
+            Output("tau", 5, (5,)),
+            Output("link_force", 2, (2,)),
+            Output("slider_deviation", 2, (2,)),
+            Output("cond", 1, ()),
+        ),
+        "tau",
+        uses_active=True,
+        singular="cond",
+        result=_tau,
+        free=True,
+        keep=("tau",),
+    ),
+    "weighted_deformation": Quantity(
+        "weighted_deformation_chain",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("tau", 5, (5,)),
+            Output("u", 3, _V3),
+            Output("u_joint", 3, _V3),
+            Output("U", 3, _V3),
+        )
+        + CHAIN_TAIL,
+        "deformation",
+        uses_active=True,
+        singular="cond",
+        result=_deformation,
+        keep=("tau", "u", "u_joint", "U", "d_alpha"),
     ),
 }
