@@ -63,7 +63,7 @@ def _chunk(a, lo, hi):
 
 def evaluate(
     robot, name: str, p, on_invalid="raise", progress=None, constants=(), check_columns=None,
-    **inputs,
+    check_struts=None, **inputs,
 ):
     """Run quantity ``name`` of :data:`QUANTITIES` for ``robot`` over the batch ``p``.
 
@@ -83,6 +83,8 @@ def evaluate(
         Per-call vectors for the kernel, in the order of the row's ``constants``.
     check_columns : bool, optional
         Check the sliders on their columns (default: the robot's setting).
+    check_struts : bool, optional
+        Check every active strut against its telescopic range (default: the robot's setting).
     **inputs
         The row's batched inputs (``pdot``, ``pddot``, ``f_ext``), each ``(3,)`` or ``(N, 3)``.
 
@@ -109,6 +111,8 @@ def evaluate(
     code = np.zeros(n, dtype=np.int8)
     first = None
     columns = robot.check_columns if check_columns is None else bool(check_columns)
+    telescopic = robot.check_struts if check_struts is None else bool(check_struts)
+    struts = robot._active[2:] > 0 if telescopic else None
     theta = robot._theta
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
@@ -124,7 +128,7 @@ def evaluate(
         validation.reach_codes(robot.params, Pc, cc)
         q, bsc, psc = np.empty((5, m)), np.empty((4, m)), np.empty((6, m))
         kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
-        validation.joint_codes(robot.params, q, cc, columns, bsc)
+        validation.joint_codes(robot.params, q, cc, columns, bsc, struts)
         if qty.kernel == "inverse_kinematics":
             bufs = {"q": q, "beta_sc": bsc, "phi_sc": psc}
         else:
@@ -147,7 +151,7 @@ def evaluate(
         validation.result_codes(cc, *bufs.values())
         i = validation.first_invalid(cc)
         if i is not None:
-            message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds)
+            message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts)
             if not mask:
                 raise validation.InvalidSampleError(message, index=lo + i, reason=reason)
             first = first if first is not None else message
@@ -168,7 +172,7 @@ def _jacobian_at(Pc, idx, theta):
     return J
 
 
-def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds):
+def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None):
     """(message, reason) for sample ``i`` of a chunk starting at ``lo``."""
     if cc[i] == validation.NONFINITE:
         given = {"p": Pc, **Rc}
@@ -178,6 +182,6 @@ def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds):
             "non-finite input",
         )
     reason = validation.describe(
-        robot.params, Pc, i, cc, q, conds, robot.cond_max, qty.what
+        robot.params, Pc, i, cc, q, conds, robot.cond_max, qty.what, struts
     )
     return validation.invalid_message(Pc, i, reason, index=lo + i), reason

@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike
 
 from . import kernels, paper, validation
 from .batches import evaluate
-from .parameters import Parameters
+from .parameters import PARAMETER_NAMES, Parameters
 from .results import Deformation, InverseKinematics
 
 JOINTS = ("q1", "q2", "l1", "l2", "l3")
@@ -25,6 +25,28 @@ PAPER_CASES = {
 }
 
 _STRUT_FIELDS = {i: (f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}") for i in (1, 2, 3)}
+
+
+def kernel_theta(values, active) -> np.ndarray:
+    """The kernels' parameter vector(s) for a choice of actuators.
+
+    Parameters
+    ----------
+    values : (36,) or (D, 36) array_like
+        Parameter values in :data:`~pkmflex.PARAMETER_NAMES` order (SI units).
+    active : (5,) array_like
+        Activity weights, joint order (1.0 active, 0.0 inactive).
+
+    Returns
+    -------
+    (36,) or (D, 36) float64 array, a copy with the masses and inertias of every absent
+    (not actuated) strut set to 0: an absent strut carries no inertia or weight.
+    """
+    theta = np.array(values, dtype=np.float64)
+    for i in (1, 2, 3):
+        if active[1 + i] == 0.0:
+            theta[..., [PARAMETER_NAMES.index(f) for f in _STRUT_FIELDS[i]]] = 0.0
+    return theta
 
 
 class Manipulator:
@@ -43,6 +65,10 @@ class Manipulator:
         ``np.inf`` turns the check off.
     check_columns : bool
         Also refuse poses that drive a slider off its column (``q_i`` outside ``[0, H - h]``).
+    check_struts : bool
+        Also refuse poses where an active strut is outside its telescopic range
+        ``[max(l_i1, l_i2), l_i1 + l_i2]`` (off by default: the paper's strut 3 is outside it
+        along the paper's path).
 
     Notes
     -----
@@ -61,7 +87,8 @@ class Manipulator:
 
     def __init__(self, params: Parameters | None = None,
                  actuators: str | tuple[str, ...] = PAPER_CASES["two"],
-                 cond_max: float = validation.COND_MAX, check_columns: bool = False):
+                 cond_max: float = validation.COND_MAX, check_columns: bool = False,
+                 check_struts: bool = False):
         kernels.require_current()
         params = Parameters.paper() if params is None else params
         if not isinstance(params, Parameters):
@@ -84,18 +111,16 @@ class Manipulator:
             raise ValueError(f"cond_max must be a number > 1 (or inf), got {cond_max}")
         if not isinstance(check_columns, (bool, np.bool_)):
             raise TypeError(f"check_columns must be True or False, got {check_columns!r}")
+        if not isinstance(check_struts, (bool, np.bool_)):
+            raise TypeError(f"check_struts must be True or False, got {check_struts!r}")
         self._check_columns = bool(check_columns)
+        self._check_struts = bool(check_struts)
         self._params = params
         paper.warn_findings(params)
         self._actuators = tuple(j for j in JOINTS if j in acts)
         self._cond_max = cond_max
         self._active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])
-        present = dict(params.as_dict())
-        for i in (1, 2, 3):
-            if self._active[1 + i] == 0.0:
-                for f in _STRUT_FIELDS[i]:
-                    present[f] = 0.0        # an absent strut carries no inertia or weight
-        self._theta = np.array([present[n] for n in params.as_dict()], dtype=np.float64)
+        self._theta = kernel_theta(params.to_vector(), self._active)
 
     @classmethod
     def paper_case(cls, case: str, params: Parameters | None = None, **kw) -> "Manipulator":
@@ -132,11 +157,16 @@ class Manipulator:
         return self._check_columns
 
     @property
+    def check_struts(self) -> bool:
+        return self._check_struts
+
+    @property
     def theta(self) -> np.ndarray:
         """Parameter vector passed to the kernels, absent struts' inertia set to zero (36,)."""
         return self._theta.copy()
 
-    def check_poses(self, p: ArrayLike, check_columns: bool | None = None) -> validation.PoseReport:
+    def check_poses(self, p: ArrayLike, check_columns: bool | None = None,
+                    check_struts: bool | None = None) -> validation.PoseReport:
         """Every pose check, singularity included, without raising.
 
         Parameters
@@ -145,6 +175,8 @@ class Manipulator:
             Pose(s) (m, m, rad); NaN or inf samples are reported, not refused.
         check_columns : bool, optional
             Also check the sliders on their columns (default: the manipulator's setting).
+        check_struts : bool, optional
+            Also check the active struts' telescopic ranges (default: the manipulator's setting).
 
         Returns
         -------
@@ -152,7 +184,8 @@ class Manipulator:
             ``valid`` (N,) bool, ``code`` (N,) reason codes, ``counts`` per reason and the
             message for the first invalid sample.
         """
-        return evaluate(self, "check_poses", p, "mask", check_columns=check_columns).report
+        return evaluate(self, "check_poses", p, "mask", check_columns=check_columns,
+                        check_struts=check_struts).report
 
     # -- kinematics -------------------------------------------------------------------------
     def inverse_kinematics(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> InverseKinematics:

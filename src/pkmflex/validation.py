@@ -15,6 +15,13 @@ order, the first failing check giving the reason:
 7. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
    the geometry overflowed, |p| beyond ~1e154 m).
 
+``strut out of telescopic range`` (code 8, listed last so that the other codes keep their
+numbers) is checked right after the columns, only when that check is on
+(``Manipulator(..., check_struts=True)``, and always in the workspace maps and design sweeps):
+an active strut i whose length ``l_i`` lies outside ``[max(l_i1, l_i2), l_i1 + l_i2]``, the
+range its two parts can span. The paper's own strut 3 is outside it along the paper's path, so
+the check is off by default and the paper's results stay the defaults.
+
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
 :class:`PoseReport`.
@@ -38,9 +45,9 @@ ALPHA_MAX = 1.0e6
 
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
 REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
-           "slider off column", "singular", "non-finite result")
+           "slider off column", "singular", "non-finite result", "strut out of telescopic range")
 (VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
- BAD_RESULT) = range(len(REASONS))
+ BAD_RESULT, TELESCOPIC) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -213,12 +220,20 @@ def reach_codes(params, P, code):
     return code
 
 
-def joint_codes(params, q, code, columns: bool = False, beta_sc=None):
+def telescopic_range(params):
+    """(lower (3,), upper (3,)) lengths (m) struts 1-3 can span: ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
+    upper = np.array([getattr(params, f"l{i}1") for i in (1, 2, 3)])
+    lower = np.array([getattr(params, f"l{i}2") for i in (1, 2, 3)])
+    return np.maximum(upper, lower), upper + lower
+
+
+def joint_codes(params, q, code, columns: bool = False, beta_sc=None, struts=None):
     """Mark zero-length struts and, with ``columns``, sliders off their columns (in place).
 
     ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m);
     ``beta_sc`` (4, N): sin, cos of beta_1, beta_2; a link whose cos(beta_i) rounded to 0
-    (|x - c_i| within an ulp of L_i) counts as out of reach.
+    (|x - c_i| within an ulp of L_i) counts as out of reach. ``struts``: None, or (3,) bool,
+    the struts whose length must lie in :func:`telescopic_range` (the active ones).
     """
     if beta_sc is not None:
         _set_rows(code, beta_sc[1::2] > 0.0, UNREACHABLE)
@@ -229,6 +244,11 @@ def joint_codes(params, q, code, columns: bool = False, beta_sc=None):
     if columns:
         top = params.H - params.h
         _set_rows(code, (q[0:2] >= 0.0) & (q[0:2] <= top), OFF_COLUMN)
+    if struts is not None and np.any(struts):
+        lo, hi = telescopic_range(params)
+        rows = np.flatnonzero(struts)
+        lengths = q[2 + rows]
+        _set_rows(code, (lengths >= lo[rows, None]) & (lengths <= hi[rows, None]), TELESCOPIC)
     return code
 
 
@@ -293,8 +313,10 @@ def _pose_text(P, i):
     return f"p = ({x:.6g}, {y:.6g}, {a:.6g})"
 
 
-def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None):
-    """The reason of sample ``i``, with the numbers that make it so."""
+def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None,
+             struts=None):
+    """The reason of sample ``i``, with the numbers that make it so (``struts``: the (3,) bool
+    of struts checked against their telescopic range, None for all)."""
     r = int(code[i])
     if r == ALPHA_RANGE:
         return f"alpha out of range: |alpha| = {abs(P[2, i]):.6g} rad > {ALPHA_MAX:.6g} rad"
@@ -312,6 +334,13 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
         k = 0 if not (0.0 <= q[0, i] <= top) else 1
         return (f"slider off column: q{k + 1} = {q[k, i]:.6g} m outside [0, H - h] = "
                 f"[0, {top:.6g}] m")
+    if r == TELESCOPIC and q is not None:
+        lo, hi = telescopic_range(params)
+        out = [k for k in range(3) if (struts is None or struts[k])
+               and not lo[k] <= q[2 + k, i] <= hi[k]]
+        k = out[0] if out else 0
+        return (f"strut out of telescopic range: l{k + 1} = {q[2 + k, i]:.6g} m outside "
+                f"[max(l{k + 1}1, l{k + 1}2), l{k + 1}1 + l{k + 1}2] = [{lo[k]:.6g}, {hi[k]:.6g}] m")
     if r == SINGULAR and conds is not None and i in conds:
         return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
     if r == BAD_RESULT:
