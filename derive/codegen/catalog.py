@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..model import build, build_chain
+from ..model import build, build_chain, build_design
 from ..model.symbols import ACCEL, P, RATE
 from .program import Definition
 
@@ -164,8 +164,31 @@ def _chain(c):
     ])
 
 
+def _design(c):
+    q = [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3]]
+    outs = [("q", q, "joint coordinates q1, q2, l1, l2, l3 (m)"),
+            ("cb", [c.pos.cb[1], c.pos.cb[2]], "cos(beta_1), cos(beta_2)"),
+            ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
+            ("tau_fx", list(c.tau_fx), "d tau_j / d Fx for a force Fx at A (N/N)"),
+            ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
+            ("d_alpha_fx", [c.d_alpha_fx], "d d_alpha / d Fx for a force Fx at A (rad/N)"),
+            ("cond", [c.cond], "condF(J_a^T J_a)")]
+    exprs = [e for _, es, _ in outs for e in es]
+    return ("Workspace maps and design sweeps: the full chain with the payload sensitivities.",
+            "Implements Eqs. 1-49, the minimum-norm force distribution and its exact slopes "
+            "with respect to a horizontal force at A.", [
+        Kernel("design_chain",
+               "As ``full_chain``, with the joint coordinates q (m), cos(beta_i) and the exact "
+               "slopes of tau (N/N) and d_alpha (rad/N) per unit horizontal force Fx at A "
+               "(tau and d_alpha are affine in Fx), in one pass: everything a workspace map "
+               "point or a sample of a design sweep needs.",
+               ("p", "pd", "pdd", "fext"), outs, plain(c.prog, exprs), uses_active=True),
+    ])
+
+
 def kernels():
     """All emitted modules: {file name: (title, equations, [Kernel])}."""
     m = build()
     return {"kinematics.py": _kinematics(m), "dynamics.py": _dynamics(m),
-            "deformation.py": _deformation(m), "chain.py": _chain(build_chain())}
+            "deformation.py": _deformation(m), "chain.py": _chain(build_chain()),
+            "design.py": _design(build_design())}

@@ -7,8 +7,9 @@
 - :mod:`derive.model.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43
 - :mod:`derive.model.distribution` minimum-norm force distribution over the active actuators
 - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
+- :mod:`derive.model.design`       payload sensitivities d tau / d Fx, d d_alpha / d Fx
 - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 """
-from .assemble import build, build_chain
+from .assemble import build, build_chain, build_design
 
-__all__ = ["build", "build_chain"]
+__all__ = ["build", "build_chain", "build_design"]

@@ -2,7 +2,7 @@
 from functools import lru_cache
 from types import SimpleNamespace
 
-from . import deformation, distribution, dynamics, geometry, kinematics
+from . import deformation, design, distribution, dynamics, geometry, kinematics
 from ..codegen.program import Program
 from .symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
@@ -31,14 +31,27 @@ def build():
     return m
 
 
+def _chain():
+    m = _stages(POSE + RATE + ACCEL + WRENCH + ACTIVE)
+    Qe = [m.Q[k] - WRENCH[k] for k in range(3)]
+    m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
+    m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
+    return m
+
+
 @lru_cache(maxsize=None)
 def build_chain():
     """The full chain: the model plus the minimum-norm distribution feeding the deformation.
 
     A separate program because here tau1..tau5 are computed, not given.
     """
-    m = _stages(POSE + RATE + ACCEL + WRENCH + ACTIVE)
-    Qe = [m.Q[k] - WRENCH[k] for k in range(3)]
-    m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
-    m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
+    return _chain()
+
+
+@lru_cache(maxsize=None)
+def build_design():
+    """The full chain with the payload sensitivities d tau / d Fx and d d_alpha / d Fx
+    (:mod:`derive.model.design`), for the workspace maps and the design sweeps."""
+    m = _chain()
+    m.tau_fx, m.d_alpha_fx = design.payload_sensitivity(m.prog, m.tau, m.deform["d_alpha"])
     return m

@@ -80,6 +80,11 @@ def _deformation(o):
     return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], _tau(o))
 
 
+def _design(o):
+    _tau(o)
+    return o
+
+
 _V3 = (3,)
 IK_OUTPUTS = (Output("q", 5, (5,)), Output("beta_sc", 4, (4,)), Output("phi_sc", 6, (6,)))
 CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()))
@@ -119,5 +124,23 @@ QUANTITIES = {
         uses_active=True,
         singular="cond",
         result=_deformation,
+    ),
+    # the workspace maps and the design sweeps' exact path (pkmflex.workspace, pkmflex.metrics)
+    "design": Quantity(
+        "design_chain",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("q", 5, (5,)),
+            Output("cb", 2, (2,)),
+            Output("tau", 5, (5,)),
+            Output("tau_fx", 5, (5,)),
+            Output("d_alpha", 1, ()),
+            Output("d_alpha_fx", 1, ()),
+            Output("cond", 1, ()),
+        ),
+        "design quantities",
+        uses_active=True,
+        singular="cond",
+        result=_design,
     ),
 }
