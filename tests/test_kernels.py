@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from conftest import random_states
+from pkmflex import random_states
 from pkmflex import kernels
 from pkmflex.generated import chain as chain_module
 

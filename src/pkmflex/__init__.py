@@ -17,6 +17,7 @@ from . import paper
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
+from .workspace import WorkspaceMap, workspace_map
 
 
 def set_num_threads(n: int) -> None:
@@ -31,4 +32,5 @@ __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "Si
             "Payload", "random_states"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path", "paper", "PaperStudy", "STUDY"]
+__all__ += ["WorkspaceMap", "workspace_map"]
 __version__ = "0.1.0"

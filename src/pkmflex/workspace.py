@@ -1,0 +1,418 @@
+"""Workspace maps: validity, conditioning, deformation and payload over a grid of poses.
+
+:func:`workspace_map` evaluates one machine at every point of a grid in the plane ``(x, y)`` at a
+fixed ``alpha``, or in the plane ``(x, alpha)`` at a fixed ``y``, for a given motion (static by
+default) and returns a :class:`WorkspaceMap`: 2-D arrays laid out as ``np.meshgrid(x, rows)``,
+shape ``(len(rows), len(x))``, where ``rows`` is ``y`` or ``alpha``.
+
+Every point gets a reason code (:data:`pkmflex.REASONS`) with every check on: reach, strut
+lengths, the sliders on their columns, the active struts within their telescopic ranges and
+the conditioning of ``J_a``. The values (``cond``, ``d_alpha``, ``tau``, the payload) are given
+wherever the model itself is defined (``model_valid``: reachable, no zero strut, regular, finite),
+so that a region the machine could only reach with longer struts or columns still shows its
+numbers; ``valid`` is the feasible workspace, where every check passes. All values come from one
+compiled kernel, ``design_chain`` (:mod:`pkmflex.kernels`), through :func:`pkmflex.batches.evaluate`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import kernels, validation
+from .batches import evaluate
+from .manipulator import JOINTS, Manipulator
+from .paper import STUDY
+from .simulation import _tau_limits, largest_load
+
+#: Units of every array of a :class:`WorkspaceMap` (also written into its files).
+UNITS = {"x": "m", "y": "m", "alpha": "rad", "valid": "-", "model_valid": "-", "reason": "-",
+         "cond": "-", "d_alpha": "rad", "max_payload": "N", "binding": "-",
+         "max_payload_minus_x": "N", "binding_minus_x": "-", "tau": "N", "q": "m",
+         "peak_tau": "N"}
+
+#: The model's own failures: where these codes stand, the map has no values (NaN).
+MODEL_FAILURES = (validation.NONFINITE, validation.ALPHA_RANGE, validation.UNREACHABLE,
+                  validation.ZERO_STRUT, validation.SINGULAR, validation.BAD_RESULT)
+
+
+@dataclass(frozen=True)
+class WorkspaceMap:
+    """One machine over a grid of poses; every 2-D array has shape ``(len(rows), len(x))``.
+
+    Attributes
+    ----------
+    x : (nx,) float
+        Grid of x (m), the columns.
+    rows : (nr,) float
+        Grid of the second coordinate, the rows: y (m) for ``plane == "xy"``, alpha (rad) for
+        ``plane == "x-alpha"``.
+    plane : {"xy", "x-alpha"}
+    fixed : float
+        The coordinate held fixed: alpha (rad) in the plane xy, y (m) in the plane x-alpha.
+    valid : (nr, nx) bool
+        Every check passes (the feasible workspace).
+    reason : (nr, nx) int8
+        Reason code of every point (:data:`pkmflex.REASONS`; 0 = valid), with every check on.
+    model_valid : (nr, nx) bool
+        The model is defined: reachable, no zero-length strut, ``cond(J_a) <= cond_max``, finite.
+        Values are given here, NaN elsewhere.
+    cond : (nr, nx) float
+        2-norm condition number of the active Jacobian ``J_a``.
+    d_alpha : (nr, nx) float
+        Angular deformation (rad) under the minimum-norm forces, for the given motion and load.
+    tau : (5, nr, nx) float
+        Minimum-norm actuator forces (N), joint order, 0 for an inactive actuator.
+    q : (5, nr, nx) float
+        Joint coordinates q1, q2, l1, l2, l3 (m).
+    peak_tau : (nr, nx) float
+        Largest |tau_j| over the active actuators (N).
+    max_payload, max_payload_minus_x : (nr, nx) float
+        Largest additional force Fx >= 0 at A along +X (along -X) within ``|d_alpha| <=
+        d_alpha_allow`` and ``|tau_j| <= tau_max_j`` (N); 0 where a limit is already exceeded,
+        inf where no limit depends on the force (MODEL.md, maximum payload).
+    binding, binding_minus_x : (nr, nx) str
+        The limit that binds: ``"d_alpha"``, an actuator name, ``"none"``, or ``""`` where the
+        model is not defined.
+    actuators : tuple of str
+    params : Parameters
+    d_alpha_allow : float
+        Allowable |d_alpha| (rad).
+    tau_max : (5,) float
+        Force limits (N), joint order.
+    motion : dict
+        ``{"pdot": (3,), "pddot": (3,), "f_ext": (3,)}`` when the motion is uniform over the
+        grid, else the per-point arrays (N, 3).
+    """
+
+    x: np.ndarray
+    rows: np.ndarray
+    plane: str
+    fixed: float
+    valid: np.ndarray
+    reason: np.ndarray
+    model_valid: np.ndarray
+    cond: np.ndarray
+    d_alpha: np.ndarray
+    tau: np.ndarray
+    q: np.ndarray
+    peak_tau: np.ndarray
+    max_payload: np.ndarray
+    binding: np.ndarray
+    max_payload_minus_x: np.ndarray
+    binding_minus_x: np.ndarray
+    actuators: tuple
+    params: object = field(repr=False)
+    d_alpha_allow: float = STUDY.d_alpha_allow
+    tau_max: np.ndarray = field(default_factory=lambda: np.full(5, STUDY.tau_max))
+    motion: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def shape(self) -> tuple:
+        return self.valid.shape
+
+    @property
+    def row_name(self) -> str:
+        """``"y"`` or ``"alpha"``."""
+        return "y" if self.plane == "xy" else "alpha"
+
+    @property
+    def y(self):
+        """y (m): the rows (plane xy) or the fixed value (plane x-alpha)."""
+        return self.rows if self.plane == "xy" else self.fixed
+
+    @property
+    def alpha(self):
+        """alpha (rad): the fixed value (plane xy) or the rows (plane x-alpha)."""
+        return self.fixed if self.plane == "xy" else self.rows
+
+    @property
+    def reasons(self) -> np.ndarray:
+        """(nr, nx) str: the reason name of every point."""
+        return np.asarray(validation.REASONS)[self.reason]
+
+    @property
+    def counts(self) -> dict:
+        """Number of points per reason, for the reasons that occur (``"valid"`` included)."""
+        hist = np.bincount(self.reason.ravel(), minlength=len(validation.REASONS))
+        return {validation.REASONS[r]: int(hist[r]) for r in range(len(hist)) if hist[r]}
+
+    @property
+    def reachable(self) -> np.ndarray:
+        """(nr, nx) bool: both links reach A (the reachable workspace)."""
+        return ~np.isin(self.reason, (validation.UNREACHABLE, validation.NONFINITE,
+                                      validation.ALPHA_RANGE))
+
+    def columns(self) -> dict:
+        """The map as flat named columns, one entry per grid point (row-major), with units."""
+        X, R = np.meshgrid(self.x, self.rows)
+        other = np.full(X.size, self.fixed)
+        cols = {"x [m]": X.ravel()}
+        if self.plane == "xy":
+            cols["y [m]"], cols["alpha [rad]"] = R.ravel(), other
+        else:
+            cols["y [m]"], cols["alpha [rad]"] = other, R.ravel()
+        cols["valid"] = self.valid.ravel()
+        cols["model_valid"] = self.model_valid.ravel()
+        cols["reason"] = self.reasons.ravel()
+        cols["cond [-]"] = self.cond.ravel()
+        cols["d_alpha [rad]"] = self.d_alpha.ravel()
+        for j, name in enumerate(JOINTS):
+            cols[f"tau_{name} [N]"] = self.tau[j].ravel()
+        for j, name in enumerate(JOINTS):
+            cols[f"{name} [m]"] = self.q[j].ravel()
+        cols["peak_tau [N]"] = self.peak_tau.ravel()
+        cols["max_payload [N]"] = self.max_payload.ravel()
+        cols["binding"] = self.binding.ravel()
+        cols["max_payload_minus_x [N]"] = self.max_payload_minus_x.ravel()
+        cols["binding_minus_x"] = self.binding_minus_x.ravel()
+        return cols
+
+    def metadata(self) -> dict:
+        """What the map is of: machine, plane, limits, motion, parameters and units."""
+        motion = {k: np.asarray(v).tolist() if np.asarray(v).size <= 3 else "per point"
+                  for k, v in self.motion.items()}
+        return {"actuators": list(self.actuators), "plane": self.plane,
+                "fixed": {"alpha [rad]" if self.plane == "xy" else "y [m]": self.fixed},
+                "d_alpha_allow [rad]": self.d_alpha_allow,
+                "tau_max [N]": np.asarray(self.tau_max).tolist(), "motion": motion,
+                "reasons": list(validation.REASONS), "units": UNITS,
+                "parameters": self.params.as_dict()}
+
+    def to_npz(self, path) -> None:
+        """Write every array and ``metadata`` (JSON, with the units) to a ``.npz`` file."""
+        arrays = {name: getattr(self, name) for name in (
+            "x", "rows", "valid", "reason", "model_valid", "cond", "d_alpha", "tau", "q",
+            "peak_tau", "max_payload", "max_payload_minus_x")}
+        arrays["binding"] = self.binding.astype(str)
+        arrays["binding_minus_x"] = self.binding_minus_x.astype(str)
+        arrays["metadata"] = np.array(json.dumps(self.metadata()))
+        np.savez_compressed(path, **arrays)
+
+    def to_parquet(self, path) -> None:
+        """Write :meth:`columns` as a Parquet table (units in the names and in the schema
+        metadata). Needs pandas and pyarrow: ``pip install pkmflex[sweep]``."""
+        pa, pq = _pyarrow()
+        table = pa.table(self.columns())
+        meta = dict(table.schema.metadata or {})
+        meta[b"pkmflex"] = json.dumps(self.metadata()).encode()
+        pq.write_table(table.replace_schema_metadata(meta), path)
+
+
+def _pyarrow():
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+    except ImportError:
+        raise ImportError("Parquet output needs pyarrow: pip install pkmflex[sweep]") from None
+    return pa, pq
+
+
+def _axis(name, value, unit):
+    a = validation.real_array(name, value)
+    if a.ndim != 1:
+        raise ValueError(f"{name} must be a number or a 1-D grid ({unit}), got shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"the grid of {name} is empty")
+    a = a.astype(np.float64)
+    if not np.isfinite(a).all():
+        i = int(np.argmax(~np.isfinite(a)))
+        raise ValueError(f"the grid of {name} is not finite at index {i}: {a[i]}")
+    return a
+
+
+def _motion(name, value, npts, shape):
+    """(3,) or per point (npts, 3) from None, (3,), (npts, 3) or (*shape, 3)."""
+    if value is None:
+        return np.zeros(3)
+    a = validation.real_array(name, value).astype(np.float64)
+    if a.shape == (3,):
+        out = a
+    elif a.shape in ((npts, 3), tuple(shape) + (3,)):
+        out = a.reshape(npts, 3)
+    else:
+        raise ValueError(f"{name} must have shape (3,), ({npts}, 3) or {tuple(shape) + (3,)}, "
+                         f"got {a.shape}")
+    if not np.isfinite(out).all():
+        raise ValueError(f"{name} is not finite")
+    return out
+
+
+def grid_points(x, y, alpha=0.0):
+    """The poses (N, 3) of a grid, its plane, fixed value, rows and shape.
+
+    Exactly one of ``y`` and ``alpha`` may be a vector; a scalar ``y`` with a vector ``alpha``
+    gives the plane (x, alpha). Returns ``(P (N, 3), plane, fixed, x, rows)``, points in the
+    order of ``np.meshgrid(x, rows)`` flattened row by row.
+    """
+    x = _axis("x", x, "m")
+    y_vec, a_vec = np.ndim(y) > 0, np.ndim(alpha) > 0
+    if y_vec and a_vec:
+        raise ValueError("give either y or alpha as a grid (vector), not both: the map is over "
+                         "(x, y) at a fixed alpha or over (x, alpha) at a fixed y")
+    if not y_vec and not a_vec:
+        raise ValueError("y (or alpha) must be a grid (vector): the map is over (x, y) or "
+                         "(x, alpha)")
+    if y_vec:
+        rows, plane, fixed = _axis("y", y, "m"), "xy", _axis("alpha", [alpha], "rad")[0]
+    else:
+        rows, plane, fixed = _axis("alpha", alpha, "rad"), "x-alpha", _axis("y", [y], "m")[0]
+    X, R = np.meshgrid(x, rows)
+    F = np.full(X.size, fixed)
+    if plane == "xy":
+        P = np.column_stack([X.ravel(), R.ravel(), F])
+    else:
+        P = np.column_stack([X.ravel(), F, R.ravel()])
+    return P, plane, float(fixed), x, rows
+
+
+def payload_limits(values, slopes, actuators_active, d_alpha_allow, tau_max, direction=+1):
+    """Largest force along ``direction`` X at A per sample and the index of its binding limit.
+
+    ``values`` (N, 6): d_alpha (rad) and tau (N) at no additional load; ``slopes`` (N, 6): their
+    change per unit Fx (rad/N, N/N); only d_alpha and the active actuators count
+    (``actuators_active`` (5,) bool). Returns ``(F (N,), names (N,) str)`` from
+    :func:`pkmflex.simulation.largest_load`; ``"none"`` where F is infinite.
+    """
+    keep = np.concatenate([[True], np.asarray(actuators_active, dtype=bool)])
+    names = np.array(("d_alpha",) + JOINTS, dtype=object)[keep]
+    c = np.concatenate([[float(d_alpha_allow)], np.asarray(tau_max, dtype=np.float64)])[keep]
+    F, which = largest_load(values[:, keep], direction * slopes[:, keep], c)
+    return F, np.where(np.isinf(F), "none", names.astype(str)[which])
+
+
+#: Below this bound on cond(J_a) the closed-form eigenvalues of J_a^T J_a give cond(J_a) to
+#: about eps cond^2 < 1e-9 relative; above it, an SVD of J_a.
+_GRAM_COND_MAX = 1.0e3
+
+
+def active_cond(robot, P, cond_gram):
+    """2-norm condition number of the active Jacobian at poses P (M, 3).
+
+    ``cond_gram`` (M,): the kernel's Frobenius condition number of N = J_a^T J_a, whose square
+    root bounds cond2(J_a) from above. Where that bound is below ``_GRAM_COND_MAX``, cond2(J_a)
+    is ``sqrt(lambda_max / lambda_min)`` from the closed-form (trigonometric) eigenvalues of the
+    symmetric 3x3 N, vectorized; elsewhere the singular values of J_a (``numpy.linalg``), which
+    stay accurate up to the singular poses. Both from the compiled Jacobian.
+    """
+    m = P.shape[0]
+    J = np.empty((15, m))
+    kernels.jacobian(np.ascontiguousarray(P.T), robot._theta, J)
+    rows = J.reshape(5, 3, m)[robot._active > 0]                 # (k, 3, M)
+    N = np.einsum("rim,rjm->ijm", rows, rows)
+    a, b, c, d, e, f = N[0, 0], N[0, 1], N[0, 2], N[1, 1], N[1, 2], N[2, 2]
+    q = (a + d + f) / 3.0
+    p = np.sqrt(((a - q) ** 2 + (d - q) ** 2 + (f - q) ** 2 + 2.0 * (b * b + c * c + e * e))
+                / 6.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        A, D, F = (a - q) / p, (d - q) / p, (f - q) / p
+        Bn, Cn, En = b / p, c / p, e / p
+        r = 0.5 * (A * (D * F - En * En) - Bn * (Bn * F - En * Cn) + Cn * (Bn * En - D * Cn))
+        phi = np.arccos(np.clip(r, -1.0, 1.0)) / 3.0
+        big = q + 2.0 * p * np.cos(phi)
+        small = q + 2.0 * p * np.cos(phi + 2.0 * math.pi / 3.0)
+        cond = np.sqrt(big / small)
+    cond = np.where(p == 0.0, 1.0, cond)                        # N a multiple of the identity
+    hard = ~(np.sqrt(cond_gram) <= _GRAM_COND_MAX) | ~np.isfinite(cond)
+    if hard.any():
+        cond[hard] = validation.exact_cond(J[:, hard], robot._active)
+    return cond
+
+
+def workspace_map(robot: Manipulator, x, y, alpha=0.0, pdot=None, pddot=None, f_ext=None,
+                  d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=None,
+                  check_columns: bool = True, check_struts: bool = True,
+                  progress=None) -> WorkspaceMap:
+    """Evaluate ``robot`` over a grid of poses.
+
+    Parameters
+    ----------
+    robot : Manipulator
+        The machine (its actuators, parameters and ``cond_max``).
+    x : (nx,) array_like
+        Grid of x (m).
+    y, alpha : float or (n,) array_like
+        A vector ``y`` (m) with a scalar ``alpha`` (rad, default 0) maps the plane (x, y); a
+        scalar ``y`` with a vector ``alpha`` maps the plane (x, alpha).
+    pdot, pddot : None, (3,) or per point (nr, nx, 3) / (N, 3) array_like
+        Rate (m/s, m/s, rad/s) and acceleration (m/s^2, m/s^2, rad/s^2); None: at rest (static).
+    f_ext : None, (3,) or per point array_like
+        External wrench (Fx, Fy, Mz) at A (N, N, N m) on top of which the payload is computed.
+    d_alpha_allow : float
+        Allowable |d_alpha| for the payload (rad), default 1e-4.
+    tau_max : float, (5,) array_like, dict or None
+        Actuator force limits (N), default 10 kN each (as :meth:`SimulationResult.max_payload`).
+    check_columns, check_struts : bool
+        Count a slider off its column, an active strut outside its telescopic range, as invalid
+        (default on; the values are computed there all the same).
+    progress : None, True or callable(done, total)
+        Progress of the evaluation, see :func:`pkmflex.batches.evaluate`.
+
+    Returns
+    -------
+    WorkspaceMap
+    """
+    if not isinstance(robot, Manipulator):
+        raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
+    allow = float(d_alpha_allow)
+    if not (math.isfinite(allow) and allow > 0.0):
+        raise ValueError(f"d_alpha_allow must be a positive finite angle (rad), got "
+                         f"{d_alpha_allow!r}")
+    limits = _tau_limits(tau_max)
+    P, plane, fixed, xs, rows = grid_points(x, y, alpha)
+    shape = (rows.size, xs.size)
+    n = P.shape[0]
+    motion = {k: _motion(k, v, n, shape) for k, v in (("pdot", pdot), ("pddot", pddot),
+                                                       ("f_ext", f_ext))}
+    model = evaluate(robot, "design", P, "mask", progress, check_columns=False,
+                     check_struts=False, **motion)
+    checked = evaluate(robot, "design", P, "mask", check_columns=check_columns,
+                       check_struts=check_struts, **motion)
+    values, ok = model.value, model.valid
+    cond = np.full(n, np.nan)
+    idx = np.flatnonzero(ok)
+    if idx.size:
+        cond[idx] = active_cond(robot, P[idx], values["cond"][idx])
+    active = robot._active > 0
+    a = np.column_stack([values["d_alpha"], values["tau"]])
+    b = np.column_stack([values["d_alpha_fx"], values["tau_fx"]])
+    pay, bind = np.full(n, np.nan), np.full(n, "", dtype="<U7")
+    pay_m, bind_m = np.full(n, np.nan), np.full(n, "", dtype="<U7")
+    if idx.size:
+        pay[idx], bind[idx] = payload_limits(a[idx], b[idx], active, allow, limits, +1)
+        pay_m[idx], bind_m[idx] = payload_limits(a[idx], b[idx], active, allow, limits, -1)
+    tau = values["tau"]
+    with np.errstate(invalid="ignore"):
+        peak = np.where(ok, np.max(np.abs(tau[:, active]), axis=1), np.nan)
+
+    def grid(v):
+        return np.asarray(v).reshape(shape)
+
+    def rows5(v):
+        return np.ascontiguousarray(np.asarray(v).T.reshape((5,) + shape))
+
+    return WorkspaceMap(
+        x=xs, rows=rows, plane=plane, fixed=fixed, valid=grid(checked.valid),
+        reason=grid(checked.report.code), model_valid=grid(ok), cond=grid(cond),
+        d_alpha=grid(values["d_alpha"]), tau=rows5(tau), q=rows5(values["q"]),
+        peak_tau=grid(peak), max_payload=grid(pay), binding=grid(bind),
+        max_payload_minus_x=grid(pay_m), binding_minus_x=grid(bind_m),
+        actuators=robot.actuators, params=robot.params, d_alpha_allow=allow, tau_max=limits,
+        motion=motion,
+    )
+
+
+def default_axes(params, plane: str = "xy", shape=(401, 401)):
+    """Default grid axes for a parameter set: x over the reach of both links
+    ``[c2 - L2, c1 + L1]`` (m), y over the column ``[0, H - h]`` (m), alpha over
+    ``[-pi/4, pi/4]`` (rad). ``shape`` is ``(n_x, n_rows)``. Returns ``(x, rows)``."""
+    nx, nr = shape
+    x = np.linspace(params.d / 2 - params.L2, params.L1 - params.d / 2, int(nx))
+    if plane == "xy":
+        return x, np.linspace(0.0, params.H - params.h, int(nr))
+    if plane == "x-alpha":
+        return x, np.linspace(-math.pi / 4, math.pi / 4, int(nr))
+    raise ValueError(f"plane must be 'xy' or 'x-alpha', got {plane!r}")
