@@ -40,11 +40,13 @@ def test_design_chain_equals_unoptimized_derivation(name, case):
     ref = np.array([np.broadcast_to(r, (N,)) for r in c.prog.evaluate(outs, vals)])
     got = np.vstack(_outputs(robot, p, pd, pdd, f))
     scale = np.abs(ref).max(axis=1, keepdims=True) + 1e-300
-    if case == "none":
-        # a force at A does not reach the one strut of the non-redundant machine (MODEL.md):
-        # d d_alpha / d Fx is zero up to round-off, so it is compared with d_alpha's own size
-        scale[18] = np.abs(ref[17]).max()
-    assert np.max(np.abs(got - ref) / scale) < 1e-12
+    # a force at A does not reach the one strut of the non-redundant machine (MODEL.md): its
+    # slopes are zero up to round-off there, so slopes are compared on physical scales, 1 N/N
+    # and d_alpha's size per 10 kN
+    scale[12:17] = np.maximum(scale[12:17], 1.0)
+    scale[18] = max(scale[18, 0], np.abs(ref[17]).max() / 1e4)
+    err = np.abs(got - ref) / scale
+    assert err.max() < 1e-12, (err.max(axis=1), scale.ravel())
 
 
 @pytest.mark.parametrize("case", tuple(pf.PAPER_CASES))
