@@ -3,17 +3,16 @@ over a path that computes the built-in ones.
 
 For each design and case, the compiled kernel ``design_chain`` evaluates every sample of the
 path (joint coordinates, minimum-norm forces, d_alpha and their slopes per unit force at A), and
-:func:`_path_stats`, a compiled loop over those outputs, reduces them to the built-in metrics
-in the same pass: validity (the count of invalid samples, the first one and its reason), the
+:func:`_path_stats`, compiled loops over those outputs, reduces them to the built-in metrics: validity (the count of invalid samples, the first one and its reason), the
 largest |d_alpha| and |tau_j|, the minimum and mean of the maximum payload along +X and -X at A
 (MODEL.md; the binding limit at the minimum), and the ranges of the strut lengths and slider
 positions.
 
-The compiled pass decides exactly the two feasibility checks, the sliders on their columns and
-the active struts within their telescopic ranges; for the model's own failures (a pose out of
-reach, a zero strut, a possibly singular ``J_a``, a non-finite value) it only flags the design,
-which is then evaluated again through :func:`pkmflex.batches.evaluate`, whose checks are the
-definition (:func:`exact_stats`). Both give the same row; the metrics are taken over the samples
+The compiled pass decides the reach, the zero struts, the sliders on their columns and the
+active struts within their telescopic ranges as :mod:`pkmflex.validation` does; where it cannot
+decide (a possibly singular ``J_a``, a non-finite value) it flags the design, which is then
+evaluated again through :func:`pkmflex.batches.evaluate`, whose checks are the definition
+(:func:`exact_stats`). Both give the same row; the metrics are taken over the samples
 where the model is defined (reason ``valid``, ``slider off column`` or ``strut out of
 telescopic range``), NaN if there are none.
 
@@ -31,7 +30,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from . import validation
 from .batches import evaluate
@@ -63,133 +62,152 @@ UNITS = {"n_samples": "-", "n_invalid": "-", "first_invalid": "-", "max_abs_d_al
 
 
 # -- the compiled pass ----------------------------------------------------------------------------
-@njit(cache=True, error_model="numpy")
-def _payload(a, b, c, use, direction):
-    """Largest F >= 0 with |a_k + direction b_k F| <= c_k for the used k, and the binding index:
-    the scalar form of :func:`pkmflex.simulation.largest_load` (-1 where F is infinite)."""
-    best = math.inf
-    which = -1
-    exceeded = -1
-    for k in range(a.shape[0]):
-        if not use[k]:
-            continue
-        bk = direction * b[k]
-        if abs(a[k]) > c[k] and exceeded < 0:
-            exceeded = k
-        if bk != 0.0:
-            f = (c[k] - a[k] * (1.0 if bk > 0.0 else -1.0)) / abs(bk)
-            if f < 0.0:
-                f = 0.0
-            if f < best:
-                best = f
-                which = k
-    if exceeded >= 0:
-        return 0.0, exceeded
-    return best, which
+@njit(inline="always", error_model="numpy")
+def _limit(a, b, c, on, k, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin):
+    """One limit |a + b F| <= c of the payload F >= 0 along +X and -X: the running minimum of
+    the load at which it binds, kept as a fraction num/den (den = |b|; den = 0: no bound) so
+    that the minimum over the limits takes no division; ``exc``: the first limit exceeded at
+    F = 0. The scalar form of :func:`pkmflex.simulation.largest_load`."""
+    free = (b == 0.0) | (not on)
+    den = 0.0 if free else abs(b)
+    sa = a if b > 0.0 else -a
+    num_p = 1.0 if free else max(c - sa, 0.0)
+    num_m = 1.0 if free else max(c + sa, 0.0)
+    lt_p = num_p * d_p < n_p * den
+    lt_m = num_m * d_m < n_m * den
+    e = on & (abs(a) > c) & (exc < 0.0)
+    return (num_p if lt_p else n_p, den if lt_p else d_p, k if lt_p else w_p,
+            num_m if lt_m else n_m, den if lt_m else d_m, k if lt_m else w_m,
+            k if e else exc, fin & (abs(a) < math.inf) & (abs(b) < math.inf))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(parallel=True, cache=True, error_model="numpy")
 def _path_stats(p, q, cb, tau, tau_fx, d_alpha, d_alpha_fx, cond, bounds, limits, use,
-                checks, out):
-    """Reduce one design's per-sample kernel outputs (``(k, N)`` arrays) into ``out`` (N_STATS,).
+                checks, F_p, W_p, F_m, W_m, flag, out):
+    """The statistics ``out`` (N_STATS,) of one design from the kernel's outputs, ``(k, N)``
+    arrays, in two loops. First, per sample (branch-free, so that the loop vectorizes): the
+    payload along
+    +X and -X with the index of its binding limit (``F_*``, ``W_*``, -1 for none), and ``flag``:
+    the reason code (0 valid, 3 unreachable, 4 zero strut length, 5 slider off column, 8 strut
+    out of telescopic range), or -1 where it takes the exact route to decide (a possibly
+    singular J_a, a non-finite value).
 
-    bounds : (9,) x_lo, x_hi (reach of both links), H - h, telescopic lower (3) and upper (3)
+    bounds : (9,) x_lo, x_hi (reach of both links), H - h, telescopic lower (3), upper (3) (m)
     limits : (9,) d_alpha_allow, tau_max (5), cond_max, STRUT_MIN, ALPHA_MAX
-    use : (6,) bool, the limits that count (d_alpha and the active actuators)
-    checks : (5,) bool, check the columns, then strut i against its range (i = 1, 2, 3), and
-        whether strut checks are on at all (index 4, unused here)
+    use : (6,) bool, the limits that count: d_alpha, then the active actuators
+    checks : (4,) bool, check the columns, then strut i's telescopic range (i = 1, 2, 3)
+    F_p, W_p, F_m, W_m, flag : (N,) scratch
     """
-    n = p.shape[1]
-    for k in range(N_STATS):
-        out[k] = math.nan
-    n_suspect = 0
-    n_invalid = 0
-    first = -1
-    first_code = 0
-    max_da = 0.0
-    max_tau = np.zeros(5)
-    min_pay, sum_pay, bind_min = math.inf, 0.0, -1
-    min_neg, sum_neg, bind_neg = math.inf, 0.0, -1
-    lmin = np.full(3, math.inf)
-    lmax = np.full(3, -math.inf)
-    qmin = np.full(2, math.inf)
-    qmax = np.full(2, -math.inf)
-    a = np.empty(6)
-    b = np.empty(6)
-    c = np.empty(6)
-    c[0] = limits[0]
-    for j in range(5):
-        c[1 + j] = limits[1 + j]
-    cond_max, strut_min, alpha_max = limits[6], limits[7], limits[8]
-    for i in range(n):
+    c0, c1, c2, c3, c4, c5 = limits[0], limits[1], limits[2], limits[3], limits[4], limits[5]
+    cond_max2 = limits[6] * limits[6]
+    strut_min, alpha_max = limits[7], limits[8]
+    x_lo, x_hi, top = bounds[0], bounds[1], bounds[2]
+    lo1, lo2, lo3, hi1, hi2, hi3 = bounds[3], bounds[4], bounds[5], bounds[6], bounds[7], bounds[8]
+    u1, u2, u3, u4, u5 = use[1], use[2], use[3], use[4], use[5]
+    ch0, ch1, ch2, ch3 = checks[0], checks[1], checks[2], checks[3]
+    inf = math.inf
+    for i in prange(p.shape[1]):
         x = p[0, i]
-        suspect = not (x > bounds[0] and x < bounds[1]) or not (abs(p[2, i]) <= alpha_max)
-        suspect = suspect or not (cb[0, i] > 0.0 and cb[1, i] > 0.0)
-        for r in range(3):
-            length = q[2 + r, i]
-            if not (length > strut_min and length < math.inf):
-                suspect = True
-        if not (math.sqrt(cond[0, i]) <= cond_max):
-            suspect = True
-        a[0] = d_alpha[0, i]
-        b[0] = d_alpha_fx[0, i]
-        for j in range(5):
-            a[1 + j] = tau[j, i]
-            b[1 + j] = tau_fx[j, i]
-        for k in range(6):
-            if not (math.isfinite(a[k]) and math.isfinite(b[k])):
-                suspect = True
-        if suspect:
-            n_suspect += 1
+        l1, l2, l3 = q[2, i], q[3, i], q[4, i]
+        # the order of validation: out of reach (|x - c_i| < L_i fails, or cos(beta_i) = 0),
+        # a zero-length strut, then the feasibility checks; a length that overflowed, alpha
+        # out of range, a possibly singular J_a (sqrt(condF(J_a^T J_a)) bounds cond2(J_a) from
+        # above) or a non-finite value where the model is defined send the design to the
+        # exact route
+        reach = (x > x_lo) & (x < x_hi) & (cb[0, i] > 0.0) & (cb[1, i] > 0.0)
+        short = ~((l1 > strut_min) & (l2 > strut_min) & (l3 > strut_min))
+        big = ~((l1 < inf) & (l2 < inf) & (l3 < inf))
+        model = reach & ~short & ~big
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = 1.0, 0.0, -1.0, 1.0, 0.0, -1.0, -1.0, True
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
+            d_alpha[0, i], d_alpha_fx[0, i], c0, True, 0.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
+            tau[0, i], tau_fx[0, i], c1, u1, 1.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
+            tau[1, i], tau_fx[1, i], c2, u2, 2.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
+            tau[2, i], tau_fx[2, i], c3, u3, 3.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
+            tau[3, i], tau_fx[3, i], c4, u4, 4.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+        n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
+            tau[4, i], tau_fx[4, i], c5, u5, 5.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+        ex = exc >= 0.0
+        F_p[i] = 0.0 if ex else n_p / d_p
+        W_p[i] = exc if ex else w_p
+        F_m[i] = 0.0 if ex else n_m / d_m
+        W_m[i] = exc if ex else w_m
+        off = ch0 & ~((q[0, i] >= 0.0) & (q[0, i] <= top) & (q[1, i] >= 0.0) & (q[1, i] <= top))
+        tel = ((ch1 & ~((l1 >= lo1) & (l1 <= hi1))) | (ch2 & ~((l2 >= lo2) & (l2 <= hi2)))
+               | (ch3 & ~((l3 >= lo3) & (l3 <= hi3))))
+        # validation's UNREACHABLE, ZERO_STRUT, OFF_COLUMN, TELESCOPIC
+        code = 3.0 if ~reach else (4.0 if short else (5.0 if off else (8.0 if tel else 0.0)))
+        suspect = ((abs(p[2, i]) > alpha_max) | (reach & big)
+                   | (model & ~((cond[0, i] <= cond_max2) & fin)))
+        flag[i] = -1.0 if suspect else code
+    # then the reduction (:func:`_reduce`)
+    _reduce(q, tau, d_alpha, F_p, W_p, F_m, W_m, flag, out)
+
+
+@njit(cache=True, error_model="numpy")
+def _reduce(q, tau, d_alpha, F_p, W_p, F_m, W_m, flag, out):
+    """The statistics (N_STATS,) of one design from its samples, in one loop of independent
+    running extrema (see :data:`STAT_NAMES`), over the samples where the model is defined; the
+    metrics are left NaN if any sample is flagged -1 (the exact route then computes them)."""
+    n = q.shape[1]
+    n_model = 0
+    inf = math.inf
+    for k in range(out.shape[0]):
+        out[k] = math.nan
+    n_sus, n_inv, first, code = 0, 0, -1, 0.0
+    mda, t0, t1, t2, t3, t4 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    b_p, w_p, s_p, b_m, w_m, s_m = inf, -1.0, 0.0, inf, -1.0, 0.0
+    l1lo, l1hi, l2lo, l2hi, l3lo, l3hi = inf, -inf, inf, -inf, inf, -inf
+    q1lo, q1hi, q2lo, q2hi = inf, -inf, inf, -inf
+    for i in range(n):
+        f = flag[i]
+        if f < 0.0:
+            n_sus += 1
             continue
-        code = 0
-        if checks[0] and not (q[0, i] >= 0.0 and q[0, i] <= bounds[2]
-                              and q[1, i] >= 0.0 and q[1, i] <= bounds[2]):
-            code = 5                                     # validation.OFF_COLUMN
-        if code == 0:
-            for r in range(3):
-                if checks[1 + r] and not (q[2 + r, i] >= bounds[3 + r]
-                                          and q[2 + r, i] <= bounds[6 + r]):
-                    code = 8                             # validation.TELESCOPIC
-        if code != 0:
-            n_invalid += 1
+        if f > 0.0:
+            n_inv += 1
             if first < 0:
-                first = i
-                first_code = code
-        max_da = max(max_da, abs(a[0]))
-        for j in range(5):
-            max_tau[j] = max(max_tau[j], abs(a[1 + j]))
-        f, w = _payload(a, b, c, use, 1.0)
-        sum_pay += f
-        if f < min_pay:
-            min_pay, bind_min = f, w
-        f, w = _payload(a, b, c, use, -1.0)
-        sum_neg += f
-        if f < min_neg:
-            min_neg, bind_neg = f, w
-        for r in range(3):
-            lmin[r] = min(lmin[r], q[2 + r, i])
-            lmax[r] = max(lmax[r], q[2 + r, i])
-        for r in range(2):
-            qmin[r] = min(qmin[r], q[r, i])
-            qmax[r] = max(qmax[r], q[r, i])
-    out[0] = n_suspect
-    out[1] = n_invalid
-    out[2] = first
-    out[3] = first_code
-    if n_suspect == 0 and n > 0:
-        out[4] = max_da
-        for j in range(5):
-            out[5 + j] = max_tau[j]
-        out[10], out[11], out[12] = min_pay, sum_pay, bind_min
-        out[13], out[14], out[15] = min_neg, sum_neg, bind_neg
-        for r in range(3):
-            out[16 + 2 * r] = lmin[r]
-            out[17 + 2 * r] = lmax[r]
-        for r in range(2):
-            out[22 + 2 * r] = qmin[r]
-            out[23 + 2 * r] = qmax[r]
-        out[26] = n
+                first, code = i, f
+            if f == 3.0 or f == 4.0:
+                continue                          # unreachable, zero strut: no values
+        n_model += 1
+        mda = max(mda, abs(d_alpha[0, i]))
+        t0 = max(t0, abs(tau[0, i]))
+        t1 = max(t1, abs(tau[1, i]))
+        t2 = max(t2, abs(tau[2, i]))
+        t3 = max(t3, abs(tau[3, i]))
+        t4 = max(t4, abs(tau[4, i]))
+        s_p += F_p[i]
+        s_m += F_m[i]
+        if F_p[i] < b_p:
+            b_p, w_p = F_p[i], W_p[i]
+        if F_m[i] < b_m:
+            b_m, w_m = F_m[i], W_m[i]
+        l1lo, l1hi = min(l1lo, q[2, i]), max(l1hi, q[2, i])
+        l2lo, l2hi = min(l2lo, q[3, i]), max(l2hi, q[3, i])
+        l3lo, l3hi = min(l3lo, q[4, i]), max(l3hi, q[4, i])
+        q1lo, q1hi = min(q1lo, q[0, i]), max(q1hi, q[0, i])
+        q2lo, q2hi = min(q2lo, q[1, i]), max(q2hi, q[1, i])
+    out[0], out[1], out[2], out[3] = n_sus, n_inv, first, code
+    out[26] = n_model
+    if n_sus > 0 or n_model == 0:
+        return
+    out[4], out[5], out[6], out[7], out[8], out[9] = mda, t0, t1, t2, t3, t4
+    out[10], out[11], out[12] = b_p, s_p, (w_p if b_p < inf else -1.0)
+    out[13], out[14], out[15] = b_m, s_m, (w_m if b_m < inf else -1.0)
+    out[16], out[17], out[18], out[19], out[20], out[21] = l1lo, l1hi, l2lo, l2hi, l3lo, l3hi
+    out[22], out[23], out[24], out[25] = q1lo, q1hi, q2lo, q2hi
+
+
+def path_stats(bufs, p, bounds, limits, use, checks, scratch, out) -> None:
+    """The statistics (N_STATS,) of one design into ``out``, from the kernel's outputs
+    ``bufs`` = (q, cb, tau, tau_fx, d_alpha, d_alpha_fx, cond), ``(k, N)`` each; ``scratch``:
+    five (N,) arrays."""
+    _path_stats(p, *bufs, bounds, limits, use, checks, *scratch, out)
 
 
 # -- settings of a sweep ----------------------------------------------------------------------------

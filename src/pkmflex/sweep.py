@@ -81,15 +81,16 @@ def _active(actuators) -> np.ndarray:
 
 
 def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limits: Limits,
-                  metric_names: tuple, exact: bool = False) -> dict:
+                  chosen: tuple, exact: bool = False) -> dict:
     """Rows (design-major: every case of a design in turn) for the designs of ``table``,
     numbered from ``start``, as ``{column: (R,) array}``.
 
+    ``chosen``: the :class:`~pkmflex.metrics.Metric` objects to report (they travel with the
+    task, so a metric registered in the calling process also runs on a cluster's workers).
     ``exact=True`` evaluates every design through :func:`pkmflex.metrics.exact_stats` instead
     of the compiled pass (the reference the compiled pass is tested against).
     """
     kernels.require_current()
-    chosen = mt.resolve(metric_names)
     extra = [m for m in chosen if m.compute is not None]
     D, n = len(table), path.n
     labels = [mt.case_label(c) for c in cases]
@@ -103,10 +104,10 @@ def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limi
             thetas = kernel_theta(table.values, active)
             use = np.concatenate([[True], active > 0])
             checks = np.array([limits.check_columns]
-                              + [limits.check_struts and active[2 + r] > 0 for r in range(3)]
-                              + [limits.check_struts])
+                              + [limits.check_struts and active[2 + r] > 0 for r in range(3)])
             stats = np.full((D, N_STATS), np.nan)
             bufs = [np.empty((k, n)) for k in (5, 2, 5, 5, 1, 1, 1)]
+            scratch = [np.empty(n) for _ in range(5)]
             added = {c: np.full(D, np.nan) for m in extra for c in m.columns}
             for j in range(D):
                 if table.problems[j]:
@@ -115,7 +116,8 @@ def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limi
                 if not exact:
                     kernels.design_chain(path.p, path.pdot, path.pddot, path.f_ext, thetas[j],
                                          active, *bufs)
-                    mt._path_stats(path.p, *bufs, bounds[j], lim, use, checks, stats[j])
+                    mt._path_stats(path.p, *bufs, bounds[j], lim, use, checks, *scratch,
+                                   stats[j])
                 if exact or stats[j, mt.S["n_suspect"]] > 0:
                     done = exact_stats(table.parameters(j), acts, path, limits, stats[j])
                 if extra:
@@ -366,7 +368,8 @@ def sweep(designs, cases=("none", "one", "two"), trajectory=None, metrics=None,
         raise ValueError("cases is empty: give at least one case")
     for c in cases:
         mt.case_actuators(c)                              # refuse bad cases before any work
-    metric_names = tuple(m.name for m in mt.resolve(metrics))
+    chosen = mt.resolve(metrics)
+    metric_names = tuple(m.name for m in chosen)
     from .simulation import _tau_limits
 
     lim = _tau_limits(tau_max)
@@ -389,7 +392,7 @@ def sweep(designs, cases=("none", "one", "two"), trajectory=None, metrics=None,
                 results[k] = store.read(k)
     todo = [k for k in range(len(bounds)) if k not in results]
     step, close = _progress(progress, len(bounds))
-    args = (cases, path, limits, metric_names, exact)
+    args = (cases, path, limits, chosen, exact)
     try:
         step(len(results))
         if engine == "local":
@@ -446,14 +449,13 @@ def _run_dask(table, bounds, todo, args, results, store, step, scheduler, n_work
 
     client, cluster, owned = _client(scheduler, n_workers, connect_timeout)
     try:
-        cases, path, limits, metric_names, exact = args
+        cases, path, limits, chosen, exact = args
         shared = client.scatter(path, broadcast=True)
         futures = {}
         for k in todo:
             lo, hi = bounds[k]
             f = client.submit(run_partition, table.part(lo, hi), lo, cases, shared, limits,
-                              metric_names, exact, key=f"pkmflex-sweep-{k}-{id(table)}",
-                              retries=3, pure=False)
+                              chosen, exact, retries=3, pure=False)
             futures[f] = k
         for f in as_completed(list(futures)):
             k = futures[f]
