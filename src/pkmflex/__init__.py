@@ -18,6 +18,9 @@ from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
 from .workspace import WorkspaceMap, workspace_map
+from .designs import DesignTable, design_table
+from .metrics import METRICS, register_metric
+from .sweeps import sweep
 
 
 def set_num_threads(n: int) -> None:
@@ -32,5 +35,6 @@ __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "Si
             "Payload", "random_states"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path", "paper", "PaperStudy", "STUDY"]
-__all__ += ["WorkspaceMap", "workspace_map"]
+__all__ += ["WorkspaceMap", "workspace_map", "DesignTable", "design_table", "METRICS",
+            "register_metric", "sweep"]
 __version__ = "0.1.0"

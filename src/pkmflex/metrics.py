@@ -506,11 +506,14 @@ def stat_columns(stats: np.ndarray, active: np.ndarray, n: int) -> dict:
         idx = np.where(np.isnan(k), len(names) - 1, k + 1).astype(int)
         return names[idx].astype(str)
 
-    first_code = s[:, S["first_code"]].astype(int)
+    def count(col, missing):                       # NaN for a design that is no machine
+        return np.nan_to_num(s[:, S[col]], nan=missing).astype(np.int64)
+
+    first_code = count("first_code", 0)
     cols = {
         "n_samples": np.full(s.shape[0], n, dtype=np.int64),
-        "n_invalid": s[:, S["n_invalid"]].astype(np.int64),
-        "first_invalid": s[:, S["first_invalid"]].astype(np.int64),
+        "n_invalid": count("n_invalid", 0),
+        "first_invalid": count("first_invalid", -1),
         "first_reason": np.where(first_code > 0, np.asarray(validation.REASONS)[first_code],
                                  "").astype(str),
         "max_abs_d_alpha": s[:, S["max_abs_d_alpha"]],
