@@ -3,6 +3,8 @@
     pkmflex reproduce --out DIR        Figs. 2-8, their CSVs and summary.md / summary.csv
     pkmflex simulate [options]         one machine along a straight-line trajectory
     pkmflex check-params [--params F]  consistency findings of a parameter set
+    pkmflex workspace [options]        maps of one machine over a grid of poses (heatmaps, data)
+    pkmflex sweep [options]            many designs x cases along a path, as a Parquet table
 
 A user error (bad argument, invalid pose, missing file) prints one line
 ``pkmflex: error: ...`` to stderr and exits with status 2.
@@ -154,6 +156,200 @@ def cmd_check_params(args) -> int:
     return 1 if findings else 0
 
 
+# -- workspace and sweep (pkmflex.workspace, pkmflex.sweeps) -----------------------------------------
+def _range(text):
+    parts = text.replace(" ", "").split(":")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"a range is LOW:HIGH, got {text!r}")
+    lo, hi = (_finite(v) for v in parts)
+    return lo, hi
+
+
+def _shape(text):
+    parts = text.lower().split("x")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"a grid is NXxNY, e.g. 401x401, got {text!r}")
+    return tuple(_number(int, lambda v: v >= 2, "at least 2", kind="an integer")(v)
+                 for v in parts)
+
+
+def _vector(text):
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 3:
+        raise argparse.ArgumentTypeError(f"a rate or acceleration is x,y,alpha, got {text!r}")
+    return tuple(_finite(p) for p in parts)
+
+
+def _axis(text):
+    from .designs import parse_axis
+    try:
+        return parse_axis(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def cmd_workspace(args) -> int:
+    from . import workspace
+
+    params = load_parameters(args.params, args.k)
+    actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
+    robot = Manipulator(params, actuators=actuators)
+    x, rows = workspace.default_axes(params, args.plane, args.grid)
+    if args.x_range:
+        x = np.linspace(*args.x_range, args.grid[0])
+    second = args.y_range if args.plane == "xy" else args.alpha_range
+    if second:
+        rows = np.linspace(*second, args.grid[1])
+    y, alpha = (rows, args.alpha) if args.plane == "xy" else (args.y, rows)
+    t0 = time.perf_counter()
+    m = workspace.workspace_map(robot, x, y, alpha, pdot=args.pdot, pddot=args.pddot,
+                                f_ext=[args.fx, 0.0, 0.0], d_alpha_allow=args.d_alpha_allow,
+                                tau_max=args.tau_max)
+    elapsed = time.perf_counter() - t0
+    formats = ("npz", "parquet") if args.format == "both" else (args.format,)
+    written = workspace.write(m, args.out, formats, figures=not args.no_figures)
+    for line in workspace.summary(m):
+        print(line)
+    print(f"map computed in {elapsed:.3f} s; wrote {len(written)} files to {args.out}")
+    return 0
+
+
+def cmd_sweep(args) -> int:
+    from . import designs, sweeps
+
+    base = load_parameters(args.params, args.k)
+    if args.designs and args.grid:
+        raise UsageError("give either --designs FILE or --grid axes, not both")
+    if args.designs:
+        table = designs.read_designs(args.designs)
+    elif args.grid:
+        table = dict(args.grid)
+        if len(table) != len(args.grid):
+            raise UsageError("a parameter is given twice in --grid")
+    else:
+        raise UsageError("give the designs: --grid NAME=LOW:HIGH:COUNT (repeated) or "
+                         "--designs FILE.csv|.parquet")
+    traj = line_trajectory(STUDY.start, STUDY.end, v_max=args.v_max, a_max=args.a_max,
+                           j_max=args.j_max, n=args.n)
+    t0 = time.perf_counter()
+    df = sweeps.sweep(table, cases=args.cases, trajectory=traj,
+                      metrics=args.metrics, engine=args.engine, scheduler=args.scheduler,
+                      base=base, d_alpha_allow=args.d_alpha_allow, tau_max=args.tau_max,
+                      check_columns=not args.no_column_check,
+                      check_struts=not args.no_strut_check, out=args.out, resume=args.resume,
+                      partition_size=args.partition_size, n_workers=args.workers,
+                      progress=True if sys.stderr.isatty() else None)
+    elapsed = time.perf_counter() - t0
+    for line in sweeps.summary(df):
+        print(line)
+    samples = len(df) * args.n
+    print(f"{samples:.3g} kernel samples in {elapsed:.2f} s ({samples / elapsed:.3g} "
+          f"samples/s, engine {args.engine}); wrote {args.out}")
+    if args.plots:
+        from . import design_plots
+
+        plots = Path(args.plots)
+        plots.mkdir(parents=True, exist_ok=True)
+        design_plots.pareto_plot(df, plots / "pareto.png")
+        design_plots.sensitivity_plot(df, plots / "sensitivity.png")
+        print(f"wrote pareto.png and sensitivity.png to {plots}")
+    return 0
+
+
+def _cases(text):
+    from .metrics import case_actuators
+
+    cases = tuple(c for c in text.replace(" ", "").split(",") if c)
+    if not cases:
+        raise argparse.ArgumentTypeError("give at least one case")
+    for c in cases:
+        try:
+            case_actuators(c)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    return cases
+
+
+def _add_design_tools(sub):
+    ws = sub.add_parser("workspace", help="maps of one machine over a grid of poses")
+    which = ws.add_mutually_exclusive_group()
+    which.add_argument("--case", choices=tuple(PAPER_CASES), default="two",
+                       help="paper case (default two)")
+    which.add_argument("--actuators", type=_actuators, metavar="LIST",
+                       help="active actuators, e.g. q1,q2,l1,l2")
+    ws.add_argument("--plane", choices=("xy", "x-alpha"), default="xy",
+                    help="map (x, y) at a fixed alpha, or (x, alpha) at a fixed y (default xy)")
+    ws.add_argument("--alpha", type=_finite, default=0.0, metavar="RAD",
+                    help="alpha of the plane xy (rad), default 0")
+    ws.add_argument("--y", type=_finite, default=STUDY.start[1], metavar="M",
+                    help=f"y of the plane x-alpha (m), default {STUDY.start[1]:g}")
+    ws.add_argument("--grid", type=_shape, default=(401, 401), metavar="NXxNY",
+                    help="grid points along x and along y (or alpha), default 401x401")
+    ws.add_argument("--x-range", type=_range, metavar="LO:HI",
+                    help="x range (m), default the reach of both links")
+    ws.add_argument("--y-range", type=_range, metavar="LO:HI",
+                    help="y range (m), default [0, H - h]")
+    ws.add_argument("--alpha-range", type=_range, metavar="LO:HI",
+                    help="alpha range (rad), default [-pi/4, pi/4]")
+    ws.add_argument("--pdot", type=_vector, metavar="X,Y,A",
+                    help="platform rate (m/s, m/s, rad/s) at every point, default at rest")
+    ws.add_argument("--pddot", type=_vector, metavar="X,Y,A",
+                    help="platform acceleration (m/s^2, m/s^2, rad/s^2), default 0")
+    ws.add_argument("--fx", type=_finite, default=0.0, metavar="N",
+                    help="horizontal load at A on top of which the payload is computed (N)")
+    ws.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
+                    metavar="RAD", help="allowable |d_alpha| of the payload (rad), default "
+                    f"{STUDY.d_alpha_allow:g}")
+    ws.add_argument("--tau-max", type=_positive, default=STUDY.tau_max, metavar="N",
+                    help=f"force limit of every actuator (N), default {STUDY.tau_max:g}")
+    ws.add_argument("--params", metavar="FILE.toml", help="parameter file (default: Table 1)")
+    ws.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k")
+    ws.add_argument("--format", choices=("npz", "parquet", "both"), default="npz",
+                    help="data file format (default npz; parquet needs pkmflex[sweep])")
+    ws.add_argument("--no-figures", action="store_true", help="write the data only")
+    ws.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    ws.set_defaults(run=cmd_workspace)
+
+    sw = sub.add_parser("sweep", help="many designs x cases along the paper's path")
+    sw.add_argument("--grid", type=_axis, action="append", metavar="NAME=LO:HI:COUNT",
+                    help="a parameter axis (repeat for a grid): NAME=LO:HI:COUNT, "
+                    "NAME=V1,V2,... or NAME=VALUE")
+    sw.add_argument("--designs", metavar="FILE", help="design table, .csv or .parquet, one "
+                    "design per row, columns parameter names")
+    sw.add_argument("--cases", type=_cases, default=("none", "one", "two"), metavar="LIST",
+                    help="cases, e.g. one,two or q1,q2,l1,l3 (default none,one,two)")
+    sw.add_argument("--out", required=True, metavar="FILE.parquet", help="the table")
+    sw.add_argument("--resume", action="store_true",
+                    help="reuse the partitions an interrupted sweep wrote next to --out")
+    sw.add_argument("--engine", choices=("local", "dask"), default="local")
+    sw.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler, e.g. tcp://host:8786 "
+                    "(default: a LocalCluster on this machine)")
+    sw.add_argument("--workers", type=_number(int, lambda v: v >= 1, "at least 1",
+                                              kind="an integer"),
+                    metavar="N", help="LocalCluster workers (default one per core)")
+    sw.add_argument("--partition-size", type=_number(int, lambda v: v >= 1, "at least 1",
+                                                     kind="an integer"),
+                    metavar="N", help="designs per task (default about 2e6 kernel samples)")
+    sw.add_argument("--metrics", type=lambda t: tuple(m for m in t.split(",") if m),
+                    metavar="LIST", help="registered metrics (default every built-in one)")
+    sw.add_argument("--params", metavar="FILE.toml", help="base parameters (default Table 1)")
+    sw.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k of the base")
+    sw.add_argument("-n", "--n", type=_count, default=STUDY.n, metavar="N",
+                    help=f"samples along the paper's path, default {STUDY.n}")
+    sw.add_argument("--v-max", type=_positive, default=STUDY.v_max, metavar="M/S")
+    sw.add_argument("--a-max", type=_positive, default=STUDY.a_max, metavar="M/S2")
+    sw.add_argument("--j-max", type=_positive, default=STUDY.j_max, metavar="M/S3")
+    sw.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
+                    metavar="RAD")
+    sw.add_argument("--tau-max", type=_positive, default=STUDY.tau_max, metavar="N")
+    sw.add_argument("--no-strut-check", action="store_true",
+                    help="do not count struts outside their telescopic range as invalid")
+    sw.add_argument("--no-column-check", action="store_true",
+                    help="do not count sliders off their columns as invalid")
+    sw.add_argument("--plots", metavar="DIR", help="also write the Pareto and sensitivity plots")
+    sw.set_defaults(run=cmd_sweep)
+
+
 # -- parser and entry point ---------------------------------------------------------------------
 def _common(p, n_default):
     p.add_argument("--params", metavar="FILE.toml",
@@ -208,6 +404,7 @@ def build_parser() -> argparse.ArgumentParser:
     chk = sub.add_parser("check-params", help="consistency findings of a parameter set")
     chk.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")
     chk.set_defaults(run=cmd_check_params)
+    _add_design_tools(sub)
     return parser
 
 

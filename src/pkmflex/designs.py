@@ -218,3 +218,20 @@ def parse_axis(text: str):
 
 
 __all__ = ["DesignTable", "design_table", "machine_problems", "parse_axis", "UNITS"]
+
+
+def read_designs(path):
+    """A design table from a CSV or Parquet file (one design per row, columns parameter
+    names), as a pandas DataFrame for :func:`design_table`. Needs pandas (and pyarrow for
+    Parquet): ``pip install pkmflex[sweep]``."""
+    try:
+        import pandas as pd
+    except ImportError:
+        raise ImportError("reading a design table needs pandas: pip install pkmflex[sweep]") \
+            from None
+    text = str(path)
+    if text.endswith(".parquet"):
+        return pd.read_parquet(path)
+    if text.endswith(".csv"):
+        return pd.read_csv(path)
+    raise ValueError(f"a design table is a .csv or .parquet file, got {text}")

@@ -469,3 +469,23 @@ def _run_dask(table, bounds, todo, args, results, store, step, scheduler, n_work
         if cluster is not None:
             client.close()
             cluster.close()
+
+
+def summary(df) -> list:
+    """A few lines describing a sweep's table in numbers (for the command line): rows per
+    status, and per case the design of least max |d_alpha| among those with status ok."""
+    lines = [f"{len(df)} rows ({df.design.nunique()} designs x {df.case.nunique()} cases)"]
+    counts = df.status.where(~df.status.str.startswith("invalid design"), "invalid design")
+    lines.append("status: " + ", ".join(f"{k} {v}" for k, v in counts.value_counts().items()))
+    varied = [n for n in PARAMETER_NAMES if df[n].nunique() > 1]
+    for case in dict.fromkeys(df.case):
+        ok = df[(df.case == case) & (df.status == "ok")]
+        if ok.empty:
+            lines.append(f"{case}: no design with status ok")
+            continue
+        best = ok.loc[ok.max_abs_d_alpha.idxmin()]
+        params = ", ".join(f"{n} = {best[n]:.4g}" for n in varied)
+        lines.append(f"{case}: least max |d_alpha| {best.max_abs_d_alpha * 1e6:.4g} urad at "
+                     f"design {best.design} ({params}); peak |tau| {best.peak_tau:.6g} N, "
+                     f"min payload +X {best.min_max_payload:.6g} N")
+    return lines

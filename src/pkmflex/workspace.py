@@ -416,3 +416,49 @@ def default_axes(params, plane: str = "xy", shape=(401, 401)):
     if plane == "x-alpha":
         return x, np.linspace(-math.pi / 4, math.pi / 4, int(nr))
     raise ValueError(f"plane must be 'xy' or 'x-alpha', got {plane!r}")
+
+
+def summary(m: WorkspaceMap) -> list:
+    """A few lines describing a map in numbers (for the command line)."""
+    valid, ok = m.valid, m.model_valid
+    lines = [f"machine {','.join(m.actuators)}; plane {m.plane} at "
+             + (f"alpha = {m.fixed:g} rad" if m.plane == "xy" else f"y = {m.fixed:g} m")
+             + f"; grid {m.x.size} x {m.rows.size} = {m.valid.size} points",
+             "points: " + ", ".join(f"{k} {v}" for k, v in m.counts.items())]
+    for name, where in (("feasible (every check)", valid), ("model defined", ok)):
+        if not where.any():
+            lines.append(f"{name}: no point")
+            continue
+        pay = m.max_payload[where]
+        lines.append(
+            f"{name}: cond(J_a) {np.nanmin(m.cond[where]):.4g} to {np.nanmax(m.cond[where]):.4g}; "
+            f"|d_alpha| up to {np.nanmax(np.abs(m.d_alpha[where])) * 1e6:.4g} urad; peak |tau| "
+            f"up to {np.nanmax(m.peak_tau[where]):.6g} N; max payload +X "
+            f"{np.nanmin(pay):.6g} to {np.nanmax(pay):.6g} N")
+    return lines
+
+
+def write(m: WorkspaceMap, out_dir, formats=("npz",), figures: bool = True,
+          prefix: str = "ws") -> list:
+    """Write a map into ``out_dir``: ``<prefix>.npz`` and/or ``<prefix>.parquet``, and the
+    heatmaps ``<prefix>_<map>.png`` (:func:`pkmflex.design_plots.workspace_figures`); returns
+    the paths written."""
+    from pathlib import Path
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for fmt in formats:
+        if fmt == "npz":
+            m.to_npz(out / f"{prefix}.npz")
+            written.append(out / f"{prefix}.npz")
+        elif fmt == "parquet":
+            m.to_parquet(out / f"{prefix}.parquet")
+            written.append(out / f"{prefix}.parquet")
+        else:
+            raise ValueError(f"format must be 'npz' or 'parquet', got {fmt!r}")
+    if figures:
+        from .design_plots import workspace_figures
+
+        written += workspace_figures(m, out, prefix)
+    return written
