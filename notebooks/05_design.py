@@ -210,7 +210,8 @@ pd.crosstab(two_rows.status, fits.rename("strut 3 fits"))
 text = []
 if len(both):
     b1 = best[(best.case == "one") & (best.goal == "least max |d_alpha|")].iloc[0]
-    edge = [k for k in grid if b1[k] in (np.min(grid[k]), np.max(grid[k]))]
+    # strut 3's parts do not enter case one
+    edge = [k for k in ("L1", "L2", "d") if b1[k] in (np.min(grid[k]), np.max(grid[k]))]
     better = (both["one"] < both["none"]).mean()
     worse = (both["two"] > both["one"]).mean()
     text.append(
