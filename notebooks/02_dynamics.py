@@ -104,7 +104,7 @@ auditview.show(AUDIT, (42, 43))
 # it takes tens of seconds.
 
 # %%
-from derive import lagrange
+from derive.reference import lagrange
 
 t0 = time.perf_counter()
 fQ, fM, fT, fV = lagrange.numeric()

@@ -113,8 +113,8 @@ written = workspace.write(maps["one"], out / "maps_one", prefix="one")
 # %% [markdown]
 # ## 2. A sweep over the link lengths, the column distance and strut 3's parts
 #
-# 5 x 5 x 5 values of `L1`, `L2`, `d` (Table 1's values among them), and 3 x 3 of strut 3's parts `l31`, `l32` (the other
-# parameters from Table 1), for the three cases along the paper's path (1001 samples), every
+# 5 x 5 x 5 values of `L1`, `L2`, `d` (Table 1's values among them), and 3 x 3 of strut 3's
+# parts `l31`, `l32` (the other parameters from Table 1), for the three cases along the paper's path (1001 samples), every
 # check on. The rest of Table 1 is kept, including strut 3's masses, so a longer strut 3 is
 # only a geometric change here.
 
@@ -225,7 +225,7 @@ if len(both):
     text.append(
         f"- Best one-branch design of this grid: L1 = {b1.L1:.3g} m, L2 = {b1.L2:.3g} m, "
         f"d = {b1.d:.3g} m, max |d_alpha| {b1['max |d_alpha| (urad)']:.2f} urad against "
-        f"{df[(df.case == 'one') & np.isclose(df.L1, 1.15) & np.isclose(df.L2, 1.15) & np.isclose(df.d, 1.17)].max_abs_d_alpha.iloc[0] * 1e6:.2f} urad "
+        f"{near[near.case == 'one'].max_abs_d_alpha.iloc[0] * 1e6:.2f} urad "
         "for Table 1's lengths"
         + (f"; it lies on the edge of the grid in {', '.join(edge)}, so the next sweep should "
            "extend those axes." if edge else "."))

@@ -15,7 +15,8 @@ JOINTS = ("q1", "q2", "l1", "l2", "l3")
 
 
 def geometry(par, p):
-    """Joint coordinates (N, 5), strut unit vectors s_i (N, 3, 2) (from B to E_i), cos(beta) (N, 2)."""
+    """Joint coordinates (N, 5), strut unit vectors s_i (N, 3, 2) (from B to E_i) and
+    cos(beta_i) (N, 2)."""
     p = np.atleast_2d(np.asarray(p, dtype=float))
     x, y, a = p[:, 0], p[:, 1], p[:, 2]
     c = {1: -par.d / 2, 2: par.d / 2}

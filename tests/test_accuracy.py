@@ -50,8 +50,8 @@ def reference(lagrange):
     """mpmath functions Q*(p, pd, pdd, theta) (Lagrange) and J*(p, theta) (closed form)."""
     import sympy as sp
 
-    from derive import lagrange as lg
-    from derive.symbols import ACCEL, P, PARAMETERS, POSE, RATE
+    from derive.reference import lagrange as lg
+    from derive.model.symbols import ACCEL, P, PARAMETERS, POSE, RATE
 
     Q, _, _, _ = lg.lagrange_model()            # cached by the session's `lagrange` fixture
     args = list(POSE) + list(RATE) + list(ACCEL) + list(PARAMETERS)

@@ -310,3 +310,56 @@ def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper
     with pytest.raises(ValueError, match="partitions of another sweep"):
         pf.sweep(grid, trajectory=paper_traj, out=out, partition_size=2, resume=True,
                  d_alpha_allow=2e-4)
+
+
+def test_the_compiled_payload_is_largest_load():
+    """Per sample, the compiled pass's payload and binding index are those of
+    simulation.largest_load, slopes of zero and limits exceeded at no load included."""
+    from pkmflex.simulation import largest_load
+
+    rng = np.random.default_rng(11)
+    n = 4000
+    a = rng.normal(0, 1, (n, 6)) * np.array([6e-5, 6e3, 6e3, 6e3, 6e3, 6e3])
+    b = rng.normal(0, 1, (n, 6)) * np.array([1e-8, 0.5, 0.5, 0.5, 0.5, 0.5])
+    b[rng.random((n, 6)) < 0.1] = 0.0
+    b[:50] = 0.0                                              # no limit depends on the load
+    c = np.array([1e-4, 1e4, 1e4, 9e3, 1e4, 8e3])
+    use = np.array([True, True, False, True, True, True])
+    q = np.tile([[1.0], [1.0], [1.2], [1.2], [1.2]], n)
+    bufs = (q, np.ones((2, n)), np.ascontiguousarray(a[:, 1:].T),
+            np.ascontiguousarray(b[:, 1:].T), np.ascontiguousarray(a[:, :1].T),
+            np.ascontiguousarray(b[:, :1].T), np.ones((1, n)))
+    p = np.zeros((3, n))
+    bounds = np.array([-1.0, 1.0, 5.0, 0.5, 0.5, 0.5, 2.0, 2.0, 2.0])
+    limits = np.array([*c, 1e8, 1e-12, 1e6])
+    scratch = [np.empty(n) for _ in range(5)]
+    out = np.empty(metrics.N_STATS)
+    metrics.path_stats(bufs, p, bounds, limits, use, np.zeros(4, dtype=bool), scratch, out)
+    for direction, (F, W) in ((1, scratch[:2]), (-1, scratch[2:4])):
+        want, which = largest_load(a[:, use], direction * b[:, use], c[use])
+        np.testing.assert_array_equal(F, want)
+        names = np.flatnonzero(use)[which]
+        finite = np.isfinite(want)
+        np.testing.assert_array_equal(W[finite], names[finite])
+        assert (W[~finite] == -1).all() and (~finite).sum() >= 20
+    assert (scratch[4] == 0).all()
+    assert out[metrics.S["min_max_payload"]] == scratch[0].min()
+    assert out[metrics.S["n_model"]] == n
+
+
+def test_a_singular_path_takes_the_exact_route():
+    """With cond_max = 15, part of the path counts as singular (cond(J_a) runs from 11 to 20 on
+    it for Table 1, case none): the compiled pass cannot decide it and the design's row is the
+    one of the checked route."""
+    traj = pf.line_trajectory([-0.5, 0.3, -0.5], [0.5, 0.3, 0.5], n=101)
+    df = pf.sweep([{}, {"L1": 1.2}], cases=("none",), trajectory=traj, cond_max=15.0)
+    exact = pf.sweep([{}, {"L1": 1.2}], cases=("none",), trajectory=traj, cond_max=15.0,
+                     exact=True)
+    assert_same_table(df, exact, rtol=1e-12)
+    assert (df.status == "singular").any()
+    for _, row in df.iterrows():
+        par = designs.design_table([{"L1": row.L1}]).parameters(0)
+        rep = pf.Manipulator(par, pf.PAPER_CASES["none"], cond_max=15.0, check_columns=True,
+                             check_struts=True).check_poses(traj.p)
+        assert row.n_invalid == rep.n_invalid
+        assert row.first_reason == pf.REASONS[rep.code[row.first_invalid]]

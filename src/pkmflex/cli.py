@@ -39,7 +39,7 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-# -- argument helpers ---------------------------------------------------------------------------
+# -- argument helpers -----------------------------------------------------------------------------
 def _number(convert, ok, requirement, kind="a number"):
     """An argparse type: ``convert`` the text, then require ``ok(value)``."""
     def parse(text):
@@ -116,7 +116,7 @@ def cmd_reproduce(args) -> int:
     return 0
 
 
-# -- simulate ---------------------------------------------------------------------------------
+# -- simulate -------------------------------------------------------------------------------------
 def cmd_simulate(args) -> int:
     params = load_parameters(args.params, args.k)
     actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
@@ -145,7 +145,7 @@ def cmd_simulate(args) -> int:
     return 0
 
 
-# -- check-params -----------------------------------------------------------------------------
+# -- check-params ---------------------------------------------------------------------------------
 def cmd_check_params(args) -> int:
     params = load_parameters(args.params)
     findings = paper.consistency_findings(params)
@@ -156,7 +156,7 @@ def cmd_check_params(args) -> int:
     return 1 if findings else 0
 
 
-# -- workspace and sweep (pkmflex.workspace, pkmflex.sweeps) -----------------------------------------
+# -- workspace and sweep (pkmflex.workspace, pkmflex.sweeps) --------------------------------------
 def _range(text):
     parts = text.replace(" ", "").split(":")
     if len(parts) != 2:
@@ -350,7 +350,7 @@ def _add_design_tools(sub):
     sw.set_defaults(run=cmd_sweep)
 
 
-# -- parser and entry point ---------------------------------------------------------------------
+# -- parser and entry point -----------------------------------------------------------------------
 def _common(p, n_default):
     p.add_argument("--params", metavar="FILE.toml",
                    help="parameter file (default: the paper's Table 1)")

@@ -3,7 +3,8 @@ over a path that computes the built-in ones.
 
 For each design and case, the compiled kernel ``design_chain`` evaluates every sample of the
 path (joint coordinates, minimum-norm forces, d_alpha and their slopes per unit force at A), and
-:func:`_path_stats`, compiled loops over those outputs, reduces them to the built-in metrics: validity (the count of invalid samples, the first one and its reason), the
+:func:`_path_stats`, compiled loops over those outputs, reduces them to the built-in metrics:
+validity (the count of invalid samples, the first one and its reason), the
 largest |d_alpha| and |tau_j|, the minimum and mean of the maximum payload along +X and -X at A
 (MODEL.md; the binding limit at the minimum), and the ranges of the strut lengths and slider
 positions.
@@ -37,7 +38,7 @@ from .batches import evaluate
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
 from .parameters import PARAMETER_NAMES
 
-# -- layout of the per-design statistics --------------------------------------------------------
+# -- layout of the per-design statistics ----------------------------------------------------------
 STAT_NAMES = (
     "n_suspect", "n_invalid", "first_invalid", "first_code", "max_abs_d_alpha",
     "max_abs_tau_q1", "max_abs_tau_q2", "max_abs_tau_l1", "max_abs_tau_l2", "max_abs_tau_l3",
@@ -210,7 +211,7 @@ def path_stats(bufs, p, bounds, limits, use, checks, scratch, out) -> None:
     _path_stats(p, *bufs, bounds, limits, use, checks, *scratch, out)
 
 
-# -- settings of a sweep ----------------------------------------------------------------------------
+# -- settings of a sweep --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Limits:
     """Limits and checks of a sweep (SI units).
@@ -303,7 +304,7 @@ def design_bounds(values: np.ndarray) -> np.ndarray:
                             v[:, k["H"]] - v[:, k["h"]], np.maximum(up, low), up + low])
 
 
-# -- the exact path -----------------------------------------------------------------------------
+# -- the exact path -------------------------------------------------------------------------------
 def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) -> dict:
     """The statistics of one design through :func:`pkmflex.batches.evaluate` (the checks'
     definition); writes ``out`` (N_STATS,) as :func:`_path_stats` does and returns the

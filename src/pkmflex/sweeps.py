@@ -60,7 +60,7 @@ def _require(module, what):
         raise ImportError(f"{what} needs {module}: pip install pkmflex[sweep]") from None
 
 
-# -- one partition ----------------------------------------------------------------------------------
+# -- one partition --------------------------------------------------------------------------------
 @contextmanager
 def _kernel_threads(n):
     if n >= SINGLE_THREAD_BELOW:
@@ -165,7 +165,7 @@ def _rows(table, start, labels, acts_of, per_case, chosen, n):
     return out
 
 
-# -- the sweep ----------------------------------------------------------------------------------------
+# -- the sweep ------------------------------------------------------------------------------------
 def _path_of(trajectory, f_ext) -> Path:
     if trajectory is None:
         from .trajectory import paper_trajectory

@@ -221,7 +221,8 @@ def reach_codes(params, P, code):
 
 
 def telescopic_range(params):
-    """(lower (3,), upper (3,)) lengths (m) struts 1-3 can span: ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
+    """(lower (3,), upper (3,)): the lengths (m) struts 1-3 can span,
+    ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
     upper = np.array([getattr(params, f"l{i}1") for i in (1, 2, 3)])
     lower = np.array([getattr(params, f"l{i}2") for i in (1, 2, 3)])
     return np.maximum(upper, lower), upper + lower
@@ -339,8 +340,9 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
         out = [k for k in range(3) if (struts is None or struts[k])
                and not lo[k] <= q[2 + k, i] <= hi[k]]
         k = out[0] if out else 0
-        return (f"strut out of telescopic range: l{k + 1} = {q[2 + k, i]:.6g} m outside "
-                f"[max(l{k + 1}1, l{k + 1}2), l{k + 1}1 + l{k + 1}2] = [{lo[k]:.6g}, {hi[k]:.6g}] m")
+        s = k + 1
+        return (f"strut out of telescopic range: l{s} = {q[2 + k, i]:.6g} m outside "
+                f"[max(l{s}1, l{s}2), l{s}1 + l{s}2] = [{lo[k]:.6g}, {hi[k]:.6g}] m")
     if r == SINGULAR and conds is not None and i in conds:
         return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
     if r == BAD_RESULT:

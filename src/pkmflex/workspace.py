@@ -10,8 +10,9 @@ lengths, the sliders on their columns, the active struts within their telescopic
 the conditioning of ``J_a``. The values (``cond``, ``d_alpha``, ``tau``, the payload) are given
 wherever the model itself is defined (``model_valid``: reachable, no zero strut, regular, finite),
 so that a region the machine could only reach with longer struts or columns still shows its
-numbers; ``valid`` is the feasible workspace, where every check passes. All values come from one
-compiled kernel, ``design_chain`` (:mod:`pkmflex.kernels`), through :func:`pkmflex.batches.evaluate`.
+numbers; ``valid`` is the feasible workspace, where every check passes. All values come from
+one compiled kernel, ``design_chain`` (:mod:`pkmflex.kernels`), through
+:func:`pkmflex.batches.evaluate`.
 """
 
 from __future__ import annotations
