@@ -71,6 +71,18 @@ def bare_kernels(traj, repeat):
     return out
 
 
+def workspace_map_time(repeat):
+    """Seconds for a 401x401 static map of case two (kernels loaded), and its ns/point."""
+    import pkmflex as pf
+    from pkmflex import workspace
+
+    robot = pf.Manipulator.paper_case("two")
+    x, y = workspace.default_axes(robot.params, "xy", (401, 401))
+    pf.workspace_map(robot, x, y, alpha=0.1)
+    t = _best(lambda: pf.workspace_map(robot, x, y, alpha=0.1), repeat)
+    return t, t / x.size / y.size * 1e9
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--designs", type=int, default=10_000)
@@ -121,6 +133,9 @@ def main(argv=None):
     dask_ns = t_dask / samples * 1e9
     rows.append((f"sweep, Dask LocalCluster", f"{args.workers} workers x 1 thread", dask_ns))
 
+    t_map, ns_map = workspace_map_time(args.repeat)
+    rows.append(("workspace map 401x401 (every check, exact cond, payload +X and -X)",
+                 "default threads", ns_map))
     print("| variant | parallelism | ns/sample | samples/s |")
     print("|---|---|---:|---:|")
     for name, par, ns in rows:
@@ -131,6 +146,7 @@ def main(argv=None):
     print(f"Dask ({args.workers} workers) / local engine: {local_ns / dask_ns:.2f} (goal >= 0.7)")
     print(f"sweep wall times: local {t_local:.2f} s, Dask {t_dask:.2f} s (cluster start "
           f"{t_start:.1f} s and first tasks {t_warm:.1f} s not included)")
+    print(f"workspace map 401x401: {t_map:.3f} s")
     print("statuses: " + ", ".join(f"{k} {v}" for k, v in statuses.value_counts().items()))
     per_worker = 1e9 / dask_ns / args.workers
     hour = per_worker * 100 * 3600
