@@ -8,8 +8,9 @@
 - :mod:`derive.model.distribution` minimum-norm force distribution over the active actuators
 - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
 - :mod:`derive.model.stiffness`    the position-controlled stiffness model (Cartesian compliance)
+- :mod:`derive.model.design`       payload sensitivities d tau / d Fx, d d_alpha / d Fx
 - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 """
-from .assemble import build, build_chain, build_stiffness
+from .assemble import build, build_chain, build_design, build_stiffness
 
-__all__ = ["build", "build_chain", "build_stiffness"]
+__all__ = ["build", "build_chain", "build_design", "build_stiffness"]

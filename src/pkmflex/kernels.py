@@ -4,10 +4,10 @@ This module only imports them and checks that their parameter order is the one o
 :class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
 ``(k, N)`` out (see each kernel's docstring).
 """
-from .generated import chain, deformation, dynamics, kinematics, stiffness
+from .generated import chain, deformation, design, dynamics, kinematics, stiffness
 from .parameters import PARAMETER_NAMES
 
-_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness)
+_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness, design)
           if tuple(m.PARAMETERS) != PARAMETER_NAMES]
 
 
@@ -44,3 +44,6 @@ deflection = stiffness.deflection
 weighted_deformation_chain = stiffness.weighted_deformation_chain
 
 __all__ += ["compliance", "stiffness_matrix", "deflection", "weighted_deformation_chain"]
+design_chain = design.design_chain
+
+__all__ += ["design_chain"]

@@ -98,6 +98,11 @@ def _deflection(o):
     return Deflection(o["dp"], _tau(o), o["link_force"], o["slider_deviation"])
 
 
+def _design(o):
+    _tau(o)
+    return o
+
+
 _V3 = (3,)
 IK_OUTPUTS = (Output("q", 5, (5,)), Output("beta_sc", 4, (4,)), Output("phi_sc", 6, (6,)))
 CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()))
@@ -204,5 +209,23 @@ QUANTITIES = {
         singular="cond",
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
+    ),
+    # the workspace maps and the design sweeps' exact path (pkmflex.workspace, pkmflex.metrics)
+    "design": Quantity(
+        "design_chain",
+        ("pdot", "pddot", "f_ext"),
+        (
+            Output("q", 5, (5,)),
+            Output("cb", 2, (2,)),
+            Output("tau", 5, (5,)),
+            Output("tau_fx", 5, (5,)),
+            Output("d_alpha", 1, ()),
+            Output("d_alpha_fx", 1, ()),
+            Output("cond", 1, ()),
+        ),
+        "design quantities",
+        uses_active=True,
+        singular="cond",
+        result=_design,
     ),
 }
