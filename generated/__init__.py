@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "92d34a5c72433a90c2d192af1c9ead9ac41c7abd3256b41f33f97f738635e6df"
+DERIVATION_SHA256 = "402c547770a56c57c134f76ede20ca5b6571c00656fceae8ef02009fed45302a"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -11,9 +11,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..model import build, build_chain
-from ..model.symbols import ACCEL, P, RATE
-from .program import Definition
+from ..model import build, build_chain, forward
+from ..model.symbols import ACCEL, ACTIVE, P, PARAMETERS, POSE, RATE, TAU, WRENCH
+from .program import Definition, Program
 
 
 @dataclass
@@ -84,21 +84,32 @@ def _kinematics(m):
     ])
 
 
+def _mass_matrix(prog, Q):
+    """(definitions, M row-major flat): column c of M is Q at pdot = 0, pddot = e_c, g = 0."""
+    no_rate = dict.fromkeys(RATE, 0)
+    mass_defs, columns = [], []
+    for c in range(3):
+        unit = {a: int(r == c) for r, a in enumerate(ACCEL)}
+        at = "pdot = 0, pddot = ({}), g = 0".format(", ".join(str(v) for v in unit.values()))
+        d, o = specialize(prog, Q, {**no_rate, **unit, P["g"]: 0}, f"_m{c}", at)
+        mass_defs = _merge(mass_defs, d)
+        columns.append(o)
+    return mass_defs, [columns[c][r] for r in range(3) for c in range(3)]
+
+
+def _merge(defs, more):
+    """``defs`` followed by the definitions of ``more`` it does not hold yet (order kept)."""
+    known = {x.symbol for x in defs}
+    return defs + [x for x in more if x.symbol not in known]
+
+
 def _dynamics(m):
     prog = m.prog
     Q = list(m.Q)
     no_rate = dict.fromkeys(RATE, 0)
     no_accel = dict.fromkeys(ACCEL, 0)
     no_gravity = {P["g"]: 0}
-    mass_defs, columns = [], []
-    for c in range(3):
-        unit = {a: int(r == c) for r, a in enumerate(ACCEL)}
-        at = "pdot = 0, pddot = ({}), g = 0".format(", ".join(str(v) for v in unit.values()))
-        d, o = specialize(prog, Q, {**no_rate, **unit, **no_gravity}, f"_m{c}", at)
-        known = {x.symbol for x in mass_defs}
-        mass_defs += [x for x in d if x.symbol not in known]
-        columns.append(o)
-    M = [columns[c][r] for r in range(3) for c in range(3)]
+    mass_defs, M = _mass_matrix(prog, Q)
     C_defs, C = specialize(prog, Q, {**no_accel, **no_gravity}, "_c", "pddot = 0, g = 0")
     G_defs, G = specialize(prog, Q, {**no_rate, **no_accel}, "_g", "pdot = 0, pddot = 0")
     return ("Inverse dynamics by the principle of virtual work.",
@@ -164,8 +175,34 @@ def _chain(c):
     ])
 
 
+def _forward(m):
+    """pddot from the actuator forces, with the mass matrix and C + G of the inverse dynamics."""
+    prog = m.prog
+    Q = list(m.Q)
+    mass_defs, M = _mass_matrix(prog, Q)
+    h_defs, h = specialize(prog, Q, dict.fromkeys(ACCEL, 0), "_h", "pddot = 0")
+    J_defs = plain(prog, list(m.J))
+    defs = _merge(_merge(mass_defs, h_defs), J_defs)
+    solve = Program(inputs=POSE + RATE + TAU + WRENCH + ACTIVE + tuple(d.symbol for d in defs),
+                    parameters=PARAMETERS)
+    pddot, cond = forward.forward_dynamics(solve, sp.Matrix(3, 3, M), h, m.J)
+    return ("Forward dynamics: the platform accelerations that given actuator forces produce.",
+            "Implements Eqs. 1-43 and 50, solved for pddot.", [
+        Kernel("forward_dynamics",
+               "Platform acceleration pddot (m/s^2, m/s^2, rad/s^2) from the actuator forces "
+               "tau (N; inactive ones do not act) and the external wrench at A: "
+               "pddot = M^-1 (J^T W tau + Q_ext - C - G), with M, C + G the inverse dynamics' "
+               "own (Eqs. 1-43, 50); plus the Frobenius condition number of M.",
+               ("p", "pd", "tau", "fext"),
+               [("pdd", pddot, "pddot = (xdd, ydd, alphadd)"),
+                ("cond_M", [cond], "condF(M) >= cond2(M)")],
+               defs + solve.dependencies(pddot + [cond]), uses_active=True),
+    ])
+
+
 def kernels():
     """All emitted modules: {file name: (title, equations, [Kernel])}."""
     m = build()
     return {"kinematics.py": _kinematics(m), "dynamics.py": _dynamics(m),
-            "deformation.py": _deformation(m), "chain.py": _chain(build_chain())}
+            "deformation.py": _deformation(m), "chain.py": _chain(build_chain()),
+            "forward.py": _forward(m)}

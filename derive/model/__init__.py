@@ -7,6 +7,7 @@
 - :mod:`derive.model.dynamics`     inertial wrenches and the virtual-work equation, Eqs. 32-43
 - :mod:`derive.model.distribution` minimum-norm force distribution over the active actuators
 - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
+- :mod:`derive.model.forward`      forward dynamics: pddot from the actuator forces (Eq. 43 solved)
 - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 """
 from .assemble import build, build_chain

@@ -15,7 +15,7 @@ import sys
 import numpy as np
 
 from . import kernels, validation
-from .quantities import QUANTITIES, Quantity
+from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
 #: Samples per chunk: about 20 MB of working memory, small enough that the allocator reuses its
 #: blocks instead of mapping fresh pages for every chunk (about 30 % faster than 2^18 samples).
@@ -41,20 +41,21 @@ def progress_hook(progress):
     raise TypeError("progress must be None, True or a callable(done, total)")
 
 
-def _rows(name, value, n=None):
-    """``(array (M, 3) of real numbers, single)`` from a ``(3,)`` or ``(M, 3)`` input."""
+def _rows(name, value, width=3):
+    """``(array (M, width) of real numbers, single)`` from a ``(width,)`` or ``(M, width)``
+    input."""
     a = validation.real_array(name, value)
-    if a.ndim == 1 and a.shape[0] == 3:
+    if a.ndim == 1 and a.shape[0] == width:
         return a[None, :], True
-    if a.ndim == 2 and a.shape[1] == 3:
+    if a.ndim == 2 and a.shape[1] == width:
         return a, False
-    raise ValueError(f"{name} must have shape (3,) or (N, 3), got {a.shape}")
+    raise ValueError(f"{name} must have shape ({width},) or (N, {width}), got {a.shape}")
 
 
 def _chunk(a, lo, hi):
-    """Rows ``lo:hi`` (or the one broadcast row) as a float64 ``(3, hi - lo)`` C array."""
+    """Rows ``lo:hi`` (or the one broadcast row) as a float64 ``(width, hi - lo)`` C array."""
     if a.shape[0] == 1:
-        part = np.broadcast_to(a[0][:, None], (3, hi - lo))
+        part = np.broadcast_to(a[0][:, None], (a.shape[1], hi - lo))
     else:
         part = a[lo:hi].T
     with np.errstate(over="ignore"):  # e.g. float128 beyond the float64 range -> inf
@@ -101,10 +102,12 @@ def evaluate(
         if value is None and key == "f_ext":  # omitted: no external wrench
             R[key] = np.zeros((1, 3))
             continue
-        a, _ = _rows(key, value)
+        a, _ = _rows(key, value, INPUT_WIDTH.get(key, 3))
         if a.shape[0] not in (1, n):
             raise ValueError(f"{key} has {a.shape[0]} samples, p has {n}")
         R[key] = a
+    if qty.validate is not None:
+        qty.validate(robot, R)
     out = {o.name: np.empty((n,) + o.shape) for o in qty.outputs}
     code = np.zeros(n, dtype=np.int8)
     first = None
@@ -131,7 +134,9 @@ def evaluate(
             bufs = {o.name: np.empty((o.rows, m)) for o in qty.outputs}
             kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
         conds = {}
-        if qty.singular is not None:
+        if qty.singular == "mass":
+            _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
+        elif qty.singular is not None:
             if qty.singular == "cond":
                 # condF(J_a^T J_a) >= cond2(J_a)^2: its square root bounds cond2(J_a) from
                 # above, so only the samples it flags are confirmed exactly

@@ -195,6 +195,19 @@ class Manipulator:
         return evaluate(self, "actuator_forces", p, on_invalid, progress, pdot=pdot,
                         pddot=pddot, f_ext=f_ext)
 
+    def forward_dynamics(self, p, pdot, tau, f_ext=None, on_invalid: str = "raise",
+                         progress=None) -> np.ndarray:
+        """Platform acceleration ``pddot`` (..., 3) (m/s^2, m/s^2, rad/s^2) that the actuator
+        forces ``tau`` produce: ``pddot = M^-1 (J_a^T tau_a + Q_ext - C - G)``.
+
+        ``tau`` (5,) or (N, 5) in joint order (N); an inactive actuator's entry must be 0.
+        Only the part of ``tau_a`` outside the null space of ``J_a^T`` acts. ``f_ext`` =
+        (Fx, Fy, Mz) at A. A pose with ``condF(M) > cond_max`` is refused as a singular mass
+        matrix. ``on_invalid="mask"`` returns ``Masked(pddot, PoseReport)`` instead.
+        """
+        return evaluate(self, "forward_dynamics", p, on_invalid, progress, pdot=pdot, tau=tau,
+                        f_ext=f_ext)
+
     # -- deformation ------------------------------------------------------------------------
     def deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
                     progress=None) -> Deformation:

@@ -46,9 +46,14 @@ class Quantity:
         The kernel takes the activity weights ``w`` (5,) after ``theta``.
     constants : tuple of str
         Per-call vectors passed after ``w`` (given by the method, not batched).
-    singular : None, "cond" or "jacobian"
+    singular : None, "cond", "jacobian" or "mass"
         Refuse poses with ``cond2(J_a) > cond_max``: from the kernel's ``cond`` output
         (``condF(J_a^T J_a)``), or from its ``J`` output; None where ``J_a`` is not inverted.
+        ``"mass"``: refuse ``condF(M) > cond_max`` from the kernel's ``cond_M`` output, where
+        the mass matrix is inverted.
+    validate : callable or None
+        ``validate(robot, inputs)`` with ``{name: (1 or N, width) array}``, run once on the
+        whole batch before any chunk; raises ``ValueError`` on a bad argument.
     result : callable or None
         ``result(arrays) -> value`` from ``{output name: (N, *shape) array}``; None returns the
         single output (or the first, if there are more).
@@ -62,6 +67,25 @@ class Quantity:
     constants: tuple = ()
     singular: str | None = None
     result: Callable | None = None
+    validate: Callable | None = None
+
+
+#: Samples of a batched input that are not 3-vectors (the actuator forces, joint order).
+INPUT_WIDTH = {"tau": 5}
+
+
+def _no_inactive_force(robot, inputs):
+    """Refuse a nonzero force for an inactive actuator (it is passive or absent)."""
+    tau = inputs["tau"]
+    inactive = robot.active == 0.0
+    bad = ((tau[:, inactive] != 0.0) & np.isfinite(tau[:, inactive])).any(axis=1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        names = [j for j, a in zip(("q1", "q2", "l1", "l2", "l3"), robot.active) if a == 0.0]
+        k = int(np.argmax(tau[i, inactive] != 0.0))
+        raise ValueError(f"tau gives {tau[i, inactive][k]:.6g} N to the inactive actuator "
+                         f"{names[k]} at sample {i}; an inactive actuator carries no force "
+                         f"(active: {', '.join(robot.actuators)})")
 
 
 def _inverse_kinematics(o):
@@ -104,6 +128,15 @@ QUANTITIES = {
         uses_active=True,
         singular="cond",
         result=_tau,
+    ),
+    "forward_dynamics": Quantity(
+        "forward_dynamics",
+        ("pdot", "tau", "f_ext"),
+        (Output("pdd", 3, _V3), Output("cond_M", 1, ())),
+        "pddot",
+        uses_active=True,
+        singular="mass",
+        validate=_no_inactive_force,
     ),
     "deformation": Quantity(
         "deformation_chain",

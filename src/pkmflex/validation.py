@@ -13,7 +13,9 @@ order, the first failing check giving the reason:
 6. ``singular``: ``cond2(J_a) > cond_max`` (only where the active Jacobian is inverted, and in
    :meth:`Manipulator.check_poses`);
 7. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
-   the geometry overflowed, |p| beyond ~1e154 m).
+   the geometry overflowed, |p| beyond ~1e154 m);
+8. ``singular mass matrix``: ``condF(M) > cond_max`` (only where M is inverted, the forward
+   dynamics); checked before 7. Listed last so that the other codes keep their numbers.
 
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
@@ -38,9 +40,9 @@ ALPHA_MAX = 1.0e6
 
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
 REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
-           "slider off column", "singular", "non-finite result")
+           "slider off column", "singular", "non-finite result", "singular mass matrix")
 (VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
- BAD_RESULT) = range(len(REASONS))
+ BAD_RESULT, SINGULAR_MASS) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -280,6 +282,19 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code):
     return code, dict(zip(suspect[bad].tolist(), c[bad].tolist()))
 
 
+def mass_codes(cond_M, cond_max, code):
+    """Mark samples with ``condF(M) > cond_max`` (in place); return ``(code, {index: cond})``.
+
+    ``cond_M`` (N,): the Frobenius condition number of the mass matrix, an upper bound of
+    cond2(M); NaN or inf (an exactly singular M) counts as singular.
+    """
+    if not np.isfinite(cond_max):
+        return code, {}
+    bad = np.flatnonzero(~(cond_M <= cond_max) & (code == VALID))
+    code[bad] = SINGULAR_MASS
+    return code, dict(zip(bad.tolist(), cond_M[bad].tolist()))
+
+
 def result_codes(code, *arrays):
     """Mark samples whose ``(k, N)`` outputs hold NaN or inf (in place); return ``code``."""
     for a in arrays:
@@ -314,6 +329,9 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
                 f"[0, {top:.6g}] m")
     if r == SINGULAR and conds is not None and i in conds:
         return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
+    if r == SINGULAR_MASS and conds is not None and i in conds:
+        return (f"singular mass matrix: condF(M) = {conds[i]:.3g} > {cond_max:.3g}; the "
+                "inertia cannot be inverted at this pose")
     if r == BAD_RESULT:
         if q is not None and not np.isfinite(q[:, i]).all():
             return "inverse kinematics is not finite: pose too far from the machine"
