@@ -17,6 +17,8 @@ from . import paper
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
+from .integration import IntegrationResult, integrate
+from .tracking import TrackingResult, time_scale_limit, track
 
 
 def set_num_threads(n: int) -> None:
@@ -29,6 +31,7 @@ __all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "Inver
            "Deformation", "InvalidSampleError", "set_num_threads"]
 __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "SimulationResult",
             "Payload", "random_states"]
+__all__ += ["integrate", "IntegrationResult", "track", "TrackingResult", "time_scale_limit"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path", "paper", "PaperStudy", "STUDY"]
 __version__ = "0.1.0"

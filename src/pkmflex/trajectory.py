@@ -8,11 +8,46 @@ time-optimal, rest-to-rest, seven-segment profile under the limits ``v_max`` (m/
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .paper import PAPER_END, PAPER_START, STUDY
+
+
+@dataclass(frozen=True)
+class PathProfile:
+    """The jerk-limited profile of the path length as its segments of constant jerk.
+
+    Segment k starts at ``starts[k]`` (s) with path length ``s[k]`` (m), speed ``v[k]`` (m/s)
+    and acceleration ``a[k]`` (m/s^2) and runs with jerk ``j[k]`` (m/s^3); ``duration`` (s) ends
+    the last one. Before 0 the path rests at 0, after ``duration`` at ``length``.
+    """
+
+    starts: np.ndarray
+    s: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    j: np.ndarray
+    duration: float
+    length: float
+
+    def at(self, t):
+        """``(s, sdot, sddot, sdddot)`` at time(s) ``t`` (s), each of the shape of ``t``.
+
+        The cubic of the segment that holds ``t``; exactly at rest outside ``[0, duration]``.
+        """
+        t = np.asarray(t, dtype=np.float64)
+        k = np.clip(np.searchsorted(self.starts, t, side="right") - 1, 0, len(self.j) - 1)
+        tau = t - self.starts[k]
+        s0, v0, a0, j = self.s[k], self.v[k], self.a[k], self.j[k]
+        s = s0 + tau * (v0 + tau * (a0 / 2.0 + tau * j / 6.0))
+        v = v0 + tau * (a0 + tau * j / 2.0)
+        a = a0 + tau * j
+        before, after = t <= 0.0, t >= self.duration
+        rest = before | after
+        s = np.where(before, 0.0, np.where(after, self.length, s))
+        return s, np.where(rest, 0.0, v), np.where(rest, 0.0, a), np.where(rest, 0.0, j)
 
 
 @dataclass(frozen=True)
@@ -31,6 +66,9 @@ class Trajectory:
         End poses (m, m, rad).
     v_max, a_max, j_max : float
         Limits of the path-length profile (m/s, m/s^2, m/s^3).
+    profile : PathProfile or None
+        The profile itself (its segments), which :meth:`at` evaluates; None for a trajectory
+        made of samples only.
     """
     t: np.ndarray
     p: np.ndarray
@@ -45,6 +83,40 @@ class Trajectory:
     v_max: float
     a_max: float
     j_max: float
+    profile: PathProfile | None = field(default=None, repr=False, compare=False)
+
+    def at(self, t):
+        """Pose, rate and acceleration at time(s) ``t`` from the jerk-limited profile itself.
+
+        Parameters
+        ----------
+        t : float or array_like (s)
+            Any times; before 0 the platform rests at ``start``, after :attr:`duration` at
+            ``end``.
+
+        Returns
+        -------
+        p, pdot, pddot : (..., 3) ndarray
+            (m, m, rad), (m/s, m/s, rad/s), (m/s^2, m/s^2, rad/s^2), ``t``'s shape plus 3.
+        """
+        if self.profile is None:
+            raise ValueError("this trajectory holds samples only; at() needs the profile of "
+                             "line_trajectory or paper_trajectory")
+        try:
+            tt = np.asarray(t, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"t must be a time or an array of times (s), got {t!r}") from None
+        if not np.isfinite(tt).all():
+            raise ValueError("t must be finite")
+        s, sd, sdd, _ = self.profile.at(tt)
+        direction = (self.end - self.start) / self.length
+        p = self.start + s[..., None] * direction
+        if np.ndim(s) == 0:
+            after = tt >= self.profile.duration
+        else:
+            after = (tt >= self.profile.duration)[..., None]
+        p = np.where(after, self.end, p)            # exactly the end pose, as the samples
+        return p, sd[..., None] * direction, sdd[..., None] * direction
 
     @property
     def duration(self) -> float:
@@ -123,7 +195,13 @@ def _path_profile(length, v_max, a_max, j_max, n):
     # Exact ends: ruckig reaches the target to round-off only.
     s[0], sd[0], sdd[0] = 0.0, 0.0, 0.0
     s[-1], sd[-1], sdd[-1] = length, 0.0, 0.0
-    return t, s, sd, sdd, sddd
+    if prof.brake.duration != 0.0 or prof.accel.duration != 0.0:   # not from rest to rest
+        raise ValueError("ruckig planned a profile with a brake or acceleration phase")
+    f64 = lambda v: np.asarray(v, dtype=np.float64)  # noqa: E731
+    segments = PathProfile(starts=np.concatenate([[0.0], ends[:-1]]), s=f64(prof.p)[:-1],
+                           v=f64(prof.v)[:-1], a=f64(prof.a)[:-1], j=f64(prof.j),
+                           duration=float(traj.duration), length=float(length))
+    return t, s, sd, sdd, sddd, segments
 
 
 def line_trajectory(start, end, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
@@ -159,13 +237,13 @@ def line_trajectory(start, end, v_max: float = STUDY.v_max, a_max: float = STUDY
     if not length > 0.0:
         raise ValueError(f"start and end put A at the same point {p0[:2].tolist()}; "
                          "the path length of A must be positive")
-    t, s, sd, sdd, sddd = _path_profile(length, v_max, a_max, j_max, n)
+    t, s, sd, sdd, sddd, segments = _path_profile(length, v_max, a_max, j_max, n)
     direction = (p1 - p0) / length             # dp/ds: (1, 1, rad/m)
     p = p0 + s[:, None] * direction
     p[-1] = p1
     return Trajectory(t=t, p=p, pdot=sd[:, None] * direction, pddot=sdd[:, None] * direction,
                       s=s, sdot=sd, sddot=sdd, sdddot=sddd, start=p0, end=p1,
-                      v_max=v_max, a_max=a_max, j_max=j_max)
+                      v_max=v_max, a_max=a_max, j_max=j_max, profile=segments)
 
 
 def paper_trajectory(n: int = STUDY.n, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,

@@ -1,0 +1,609 @@
+"""The motion that given forces produce: the forward dynamics integrated in time.
+
+:func:`integrate` integrates ``pddot = M^-1 (J_a^T tau_a + Q_ext - C - G)`` (the kernel of
+:meth:`Manipulator.forward_dynamics`) from an initial state, with the actuator forces given as
+samples on the output times (linear in between), as a constant, or as a callable
+``tau(t, p, pdot)`` (a controller). One trajectory goes through ``scipy.integrate.solve_ivp``
+(adaptive, ``DOP853`` by default); ``method="RK4"`` steps a whole batch of initial conditions at
+once with a fixed-step classical Runge-Kutta scheme, each stage one call of the compiled kernel
+over the batch.
+
+A trajectory that leaves the workspace (a link out of reach, a strut of zero length, with the
+column check a slider off its column, or a singular mass matrix) stops there: the result holds
+what was integrated, the time and the reason (the reason names of :data:`pkmflex.REASONS`).
+"""
+
+from __future__ import annotations
+
+import math
+from contextlib import contextmanager
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import kernels, validation
+from .manipulator import JOINTS, Manipulator
+
+#: Methods of ``scipy.integrate.solve_ivp``, and the batched fixed-step scheme.
+IVP_METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
+METHODS = IVP_METHODS + ("RK4",)
+
+#: Default absolute tolerance of the adaptive methods, per state component (m, rad, m/s, rad/s).
+ATOL = 1e-12
+
+#: Batches smaller than this run on one thread: waking the thread pool costs more than the work.
+SERIAL_BELOW = 4096
+
+#: Check names, in the order of the margins of :class:`_Workspace`, as in :data:`REASONS`.
+_MARGIN_REASONS = (validation.UNREACHABLE, validation.UNREACHABLE, validation.ZERO_STRUT,
+                   validation.ZERO_STRUT, validation.ZERO_STRUT)
+_COLUMN_REASONS = (validation.OFF_COLUMN,) * 4
+
+
+@dataclass(frozen=True)
+class IntegrationResult:
+    """The motion integrated by :func:`integrate`.
+
+    Attributes
+    ----------
+    t : (K,) ndarray
+        Output times (s). One trajectory: the requested times it reached (K <= N); a batch:
+        every requested time (K = N).
+    p, pdot : (K, 3) or (M, K, 3) ndarray
+        Pose (m, m, rad) and rate (m/s, m/s, rad/s) at ``t``; for a batch of M trajectories,
+        NaN after a trajectory stopped.
+    pddot : (K, 3) ndarray or None
+        Acceleration at ``t`` (m/s^2, m/s^2, rad/s^2); one trajectory only (None for a batch).
+    tau : (K, 5) ndarray or None
+        Actuator forces applied at ``t`` (N, joint order); one trajectory only.
+    f_ext : (K, 3) ndarray or None
+        External wrench at A applied at ``t`` (N, N, N m); one trajectory only.
+    completed : bool or (M,) bool
+        True where the integration reached the last requested time.
+    t_stop : float or (M,) ndarray
+        Time the integration ended (s): the last requested time, or where it stopped.
+    reason : str or None, or (M,) object ndarray
+        Why it stopped early: a reason of :data:`pkmflex.REASONS` (``"unreachable"``,
+        ``"zero strut length"``, ``"slider off column"``, ``"singular mass matrix"``, ...) or
+        ``"integration failed"``; None where completed.
+    message : str
+        One line: "completed", or the first stop with its time, pose and numbers.
+    method : str
+        The integration method.
+    nfev : int
+        Forward-dynamics evaluations (samples; a batch counts every trajectory).
+    """
+
+    t: np.ndarray
+    p: np.ndarray
+    pdot: np.ndarray
+    pddot: np.ndarray | None
+    tau: np.ndarray | None
+    f_ext: np.ndarray | None
+    completed: object
+    t_stop: object
+    reason: object
+    message: str
+    method: str
+    nfev: int
+
+    def __len__(self) -> int:
+        return int(self.t.shape[0])
+
+
+class IntegrationError(ValueError):
+    """A force callable returned something that cannot drive the integration."""
+
+
+# -- inputs ------------------------------------------------------------------------------------
+def _import_scipy():
+    try:
+        from scipy.integrate import solve_ivp
+    except ImportError:
+        raise ImportError("integrating one trajectory with an adaptive method needs scipy: "
+                          "pip install pkmflex[motion] (or use method=\"RK4\")") from None
+    return solve_ivp
+
+
+def _times(t):
+    try:
+        a = np.asarray(t, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"t must be an array of times (s), got {t!r}") from None
+    if a.ndim != 1 or a.shape[0] < 2:
+        raise ValueError(f"t must be a 1-D array of at least 2 times, got shape {a.shape}")
+    bad = ~np.isfinite(a)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(f"t is not finite at sample {i}: {a[i]}")
+    step = np.diff(a)
+    if not (step > 0).all():
+        i = int(np.argmax(~(step > 0))) + 1
+        raise ValueError(f"t must be strictly increasing: t[{i}] = {a[i]!r} s <= "
+                         f"t[{i - 1}] = {a[i - 1]!r} s")
+    return a
+
+
+def _states(name, value):
+    """(M, 3) float64 and single, finite (names the first bad sample)."""
+    a, single = validation.as_batch(name, value)
+    return np.array(a.T, dtype=np.float64, order="C"), single    # a copy: never the caller's
+
+
+class _Signal:
+    """Forces (``tau``, width 5) or a wrench (``f_ext``, width 3) along the integration.
+
+    A constant ``(width,)``; samples on the output times ``(N, width)`` (every trajectory) or
+    ``(M, N, width)`` (one series per trajectory), linear between the samples; or a callable
+    ``f(t, p, pdot)`` returning ``(width,)`` or, for a batch of M, ``(M, width)``.
+    """
+
+    def __init__(self, name, value, t, m, width, single, robot):
+        self.name, self.width, self.t, self.m, self.single = name, width, t, m, single
+        self.inactive = (robot.active == 0.0) if width == 5 else None
+        self.robot = robot
+        n = t.shape[0]
+        if value is None:
+            value = np.zeros(width)
+        if callable(value):
+            self.kind, self.fn = "callable", value
+            return
+        a = validation.real_array(name, value)
+        shapes = [(width,), (n, width)] + ([] if single else [(m, n, width)])
+        if a.shape not in shapes:
+            want = " or ".join(str(s) for s in shapes)
+            raise ValueError(f"{name} must have shape {want} (sampled on t, {n} times), "
+                             f"got {a.shape}")
+        a = np.asarray(a, dtype=np.float64)
+        flat = a.reshape(-1, width)
+        bad = ~np.isfinite(flat).all(axis=1)
+        if bad.any():
+            i = int(np.argmax(bad))
+            where = (f"sample {i}" if a.ndim < 3 else
+                     f"trajectory {i // n}, sample {i % n}")
+            raise ValueError(f"{name} is not finite at {where}: {flat[i].tolist()}")
+        self._check_inactive(flat, lambda i: f"sample {i}" if a.ndim < 3 else
+                             f"trajectory {i // n}, sample {i % n}")
+        self.kind = {1: "const", 2: "shared", 3: "each"}[a.ndim]
+        self.a = a
+
+    def _check_inactive(self, flat, where):
+        if self.inactive is None or not self.inactive.any():
+            return
+        bad = (flat[:, self.inactive] != 0.0).any(axis=1)
+        if bad.any():
+            i = int(np.argmax(bad))
+            names = [j for j, off in zip(JOINTS, self.inactive) if off]
+            k = int(np.argmax(flat[i, self.inactive] != 0.0))
+            raise ValueError(f"{self.name} gives {flat[i, self.inactive][k]:.6g} N to the "
+                             f"inactive actuator {names[k]} at {where(i)}; an inactive "
+                             f"actuator carries no force (active: "
+                             f"{', '.join(self.robot.actuators)})")
+
+    def at(self, t, P, V, idx):
+        """Values (width, len(idx)) at time ``t`` for trajectories ``idx`` in state P, V (3, m)."""
+        m = idx.shape[0]
+        if self.kind == "const":
+            return np.repeat(self.a[:, None], m, axis=1)
+        if self.kind == "callable":
+            return self._call(t, P, V, m)
+        k = min(max(int(np.searchsorted(self.t, t, side="right")) - 1, 0), self.t.shape[0] - 2)
+        w = (t - self.t[k]) / (self.t[k + 1] - self.t[k])
+        if self.kind == "shared":
+            row = (1.0 - w) * self.a[k] + w * self.a[k + 1]
+            return np.repeat(row[:, None], m, axis=1)
+        rows = (1.0 - w) * self.a[idx, k] + w * self.a[idx, k + 1]
+        return np.ascontiguousarray(rows.T)
+
+    def _call(self, t, P, V, m):
+        if self.single:
+            out = self.fn(float(t), P[:, 0].copy(), V[:, 0].copy())
+        else:
+            out = self.fn(float(t), np.ascontiguousarray(P.T), np.ascontiguousarray(V.T))
+        try:
+            a = np.asarray(out, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise IntegrationError(f"{self.name}(t, p, pdot) returned {type(out).__name__}, "
+                                   f"not an array of numbers, at t = {t:.9g} s") from None
+        ok = [(self.width,)] + ([] if self.single else [(m, self.width)])
+        if a.shape not in ok:
+            want = " or ".join(str(s) for s in ok)
+            raise IntegrationError(f"{self.name}(t, p, pdot) returned shape {a.shape} at "
+                                   f"t = {t:.9g} s; expected {want}")
+        rows = a.reshape(-1, self.width)
+        if not np.isfinite(rows).all():
+            raise IntegrationError(f"{self.name}(t, p, pdot) returned a non-finite value at "
+                                   f"t = {t:.9g} s: {a.tolist()}")
+        self._check_inactive(rows, lambda i: f"t = {t:.9g} s" + ("" if self.single else
+                                                                f", trajectory {i}"))
+        if rows.shape[0] == 1:
+            return np.repeat(rows[0][:, None], m, axis=1)
+        return np.ascontiguousarray(rows.T)
+
+
+@contextmanager
+def _threads_for(m):
+    """One Numba thread for small batches, the whole pool otherwise."""
+    import numba
+    before = numba.get_num_threads()
+    try:
+        if m < SERIAL_BELOW:
+            numba.set_num_threads(1)
+        yield
+    finally:
+        numba.set_num_threads(before)
+
+
+# -- the dynamics and the workspace ------------------------------------------------------------
+class _Dynamics:
+    """pddot of a batch (3, m) through the compiled kernel, with the cheap validity test."""
+
+    def __init__(self, robot: Manipulator, tau: _Signal, f_ext: _Signal):
+        self.robot, self.tau, self.f_ext = robot, tau, f_ext
+        self.theta, self.w = robot._theta, robot._active
+        self.cond_max = robot.cond_max
+        self.columns = robot.check_columns
+        self.nfev = 0
+        self.refusals = {}
+
+    def forces(self, t, P, V, idx):
+        """(tau (5, m), f_ext (3, m)) at time t for the trajectories ``idx`` in state P, V.
+
+        A force callable that raises :class:`~pkmflex.InvalidSampleError` (a controller asked
+        about a state it cannot handle, e.g. a trial stage of an adaptive step beyond the
+        workspace) refuses that state: its forces are NaN, and the reason is kept for the
+        diagnosis. The error's ``index`` names the refused sample of a batch.
+        """
+        try:
+            return self.tau.at(t, P, V, idx), self.f_ext.at(t, P, V, idx)
+        except validation.InvalidSampleError:
+            pass
+        m = P.shape[1]
+        T, F = np.full((5, m), np.nan), np.full((3, m), np.nan)
+        sel = np.arange(m)
+        while sel.size:
+            try:
+                T[:, sel] = self.tau.at(t, P[:, sel], V[:, sel], idx[sel])
+                F[:, sel] = self.f_ext.at(t, P[:, sel], V[:, sel], idx[sel])
+                break
+            except validation.InvalidSampleError as exc:
+                j = exc.index
+                gone = sel[j:j + 1] if isinstance(j, int) and 0 <= j < sel.size else sel
+                text = str(exc.reason or exc)
+                name = next((r for r in sorted(validation.REASONS, key=len, reverse=True)
+                             if text.startswith(r)), "refused by the force callable")
+                for g in idx[gone]:
+                    self.refusals[int(g)] = (name, f"the force callable refused the state: {exc}")
+                sel = sel[~np.isin(sel, gone)]
+        return T, F
+
+    def accel(self, t, P, V, idx, strict=True):
+        """(pddot (3, m), bad (m,) bool, (tau, f)) at time t for the states P, V (3, m).
+
+        ``bad``: a non-finite pddot (a link out of reach, a strut of zero length, a state the
+        force callable refused) and, if ``strict``, a singular mass matrix or a slider off its
+        column. The adaptive methods find those two as events instead, where the dynamics is
+        still defined.
+        """
+        T, F = self.forces(t, P, V, idx)
+        m = P.shape[1]
+        A, cond = np.empty((3, m)), np.empty((1, m))
+        kernels.forward_dynamics(P, V, T, F, self.theta, self.w, A, cond)
+        self.nfev += m
+        with np.errstate(invalid="ignore"):
+            bad = ~np.isfinite(A).all(axis=0)
+            if not strict:
+                return A, bad, (T, F)
+            bad |= ~(cond[0] <= self.cond_max)
+            if self.columns:
+                q = self.joints(P)[0]
+                top = self.robot.params.H - self.robot.params.h
+                bad |= ~((q[0:2] >= 0.0) & (q[0:2] <= top)).all(axis=0)
+        return A, bad, (T, F)
+
+    def joints(self, P):
+        m = P.shape[1]
+        q, bsc, psc = np.empty((5, m)), np.empty((4, m)), np.empty((6, m))
+        kernels.inverse_kinematics(P, self.theta, q, bsc, psc)
+        return q, bsc
+
+    def diagnose(self, P, V, T, F, idx):
+        """(reason names (m,), first message) for states P, V (3, m) of trajectories ``idx``:
+        the full checks of the forward dynamics, or the reason the force callable refused."""
+        m = P.shape[1]
+        names = np.full(m, "integration failed", dtype=object)
+        ok = np.isfinite(T).all(axis=0) & np.isfinite(F).all(axis=0)
+        first = None
+        if ok.any():
+            r = self.robot.forward_dynamics(P[:, ok].T, V[:, ok].T, T[:, ok].T, F[:, ok].T,
+                                            on_invalid="mask")
+            names[ok] = np.asarray(validation.REASONS, dtype=object)[r.report.code]
+            first = r.report.first
+        for j in np.flatnonzero(~ok):
+            names[j], msg = self.refusals.get(int(idx[j]), ("integration failed", None))
+            first = first or msg
+        names[names == "valid"] = "integration failed"
+        return names, first
+
+
+class _Workspace:
+    """Signed distances to the workspace's edges for one state (positive inside).
+
+    Margins: the reach of links 1 and 2 (m), the lengths of struts 1-3 above STRUT_MIN (m),
+    with the column check both ends of both columns (m), and log(cond_max / condF(M)). Each is
+    a terminal event of ``solve_ivp``; the last state the events saw is the last accepted step.
+    """
+
+    def __init__(self, dyn: _Dynamics):
+        self.dyn = dyn
+        par = dyn.robot.params
+        self.c = np.array([-par.d / 2, par.d / 2])
+        self.L = np.array([par.L1, par.L2])
+        self.top = par.H - par.h
+        self.reasons = _MARGIN_REASONS + (_COLUMN_REASONS if dyn.columns else ())
+        if math.isfinite(dyn.cond_max):
+            self.reasons += (validation.SINGULAR_MASS,)
+        self._key = None
+        self.last = None
+
+    def margins(self, t, y):
+        key = (t, y.tobytes())
+        if key == self._key:
+            return self._value
+        P, V = y[:3, None].copy(), y[3:, None].copy()
+        q, _ = self.dyn.joints(P)
+        m = [*(self.L - np.abs(y[0] - self.c)), *(q[2:5, 0] - validation.STRUT_MIN)]
+        if self.dyn.columns:
+            m += [q[0, 0], self.top - q[0, 0], q[1, 0], self.top - q[1, 0]]
+        if math.isfinite(self.dyn.cond_max):
+            T, F = self.dyn.forces(t, P, V, np.zeros(1, dtype=np.int64))
+            A, cond = np.empty((3, 1)), np.empty((1, 1))
+            kernels.forward_dynamics(P, V, T, F, self.dyn.theta, self.dyn.w, A, cond)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                m.append(math.log(self.dyn.cond_max) - math.log(cond[0, 0])
+                         if cond[0, 0] > 0 else -1.0)
+        self._key, self._value = key, np.asarray(m, dtype=np.float64)
+        self.last = (t, y.copy())
+        return self._value
+
+    def events(self):
+        def event(k):
+            def g(t, y):
+                return self.margins(t, y)[k]
+            g.terminal = True
+            g.direction = -1.0
+            return g
+        return [event(k) for k in range(len(self.reasons))]
+
+    def describe(self, k, t, y):
+        """The message for margin ``k`` crossing zero at time t in state y."""
+        code = np.array([self.reasons[k]], dtype=np.int8)
+        P = y[:3, None].copy()
+        q, _ = self.dyn.joints(P)
+        conds = {}
+        if self.reasons[k] == validation.SINGULAR_MASS:
+            conds = {0: self.dyn.cond_max * math.exp(-self.margins(t, y)[k])}
+        text = validation.describe(self.dyn.robot.params, P, 0, code, q, conds,
+                                   self.dyn.cond_max, "pddot")
+        reach = self.L - np.abs(y[0] - self.c)
+        i = int(np.argmin(reach))
+        if self.reasons[k] == validation.SINGULAR_MASS and reach[i] < 1e-3 * self.L[i]:
+            text += (f" (link {i + 1} at full extension: |x - c{i + 1}| = "
+                     f"{abs(y[0] - self.c[i]):.9g} m, L{i + 1} = {self.L[i]:.6g} m)")
+        return f"left the workspace at t = {t:.9g} s ({validation._pose_text(P, 0)}): {text}"
+
+
+# -- the integrators -----------------------------------------------------------------------------
+def _solve_one(dyn, t, p0, v0, method, rtol, atol, m_index=0):
+    """One trajectory with solve_ivp: (t, P (K, 3), V (K, 3), t_stop, reason, message).
+
+    Sampled forces are linear between their samples, so their derivative jumps at every sample:
+    the integration restarts there instead of letting the step control find the kinks (about
+    four times fewer evaluations on the paper's path).
+    """
+    solve_ivp = _import_scipy()
+    idx = np.array([m_index], dtype=np.int64)
+    invalid = {}
+
+    def rhs(tt, y):
+        P, V = y[:3, None].copy(), y[3:, None].copy()
+        A, bad, (T, F) = dyn.accel(tt, P, V, idx, strict=False)
+        if bad[0]:
+            if np.isfinite(y).all():          # the latest state the solver tried beyond the edge
+                invalid["state"] = (tt, P, V, T, F)
+            return np.full(6, np.nan)
+        return np.concatenate([y[3:], A[:, 0]])
+
+    space = _Workspace(dyn)
+    events = space.events()
+    sampled = dyn.tau.kind in ("shared", "each") or dyn.f_ext.kind in ("shared", "each")
+    cuts = np.arange(len(t)) if sampled else np.array([0, len(t) - 1])
+    y = np.concatenate([p0, v0])
+    ts, ys = [t[:1]], [y[:, None]]
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        sol = solve_ivp(rhs, (t[a], t[b]), y, method=method, t_eval=t[a + 1:b + 1], rtol=rtol,
+                        atol=atol, events=events)
+        ts.append(sol.t)
+        ys.append(sol.y)
+        if sol.status != 0:
+            break
+        y = sol.y[:, -1]
+    tt, Y = np.concatenate(ts), np.hstack(ys)
+    P, V = Y[:3].T.copy(), Y[3:].T.copy()
+    if sol.status == 0:
+        return tt, P, V, float(t[-1]), None, "completed"
+    if sol.status == 1:
+        k = next(i for i, te in enumerate(sol.t_events) if len(te))
+        t_stop, y_stop = float(sol.t_events[k][0]), sol.y_events[k][0]
+        reason = validation.REASONS[space.reasons[k]]
+        return tt, P, V, t_stop, reason, space.describe(k, t_stop, y_stop)
+    t_last = float(space.last[0]) if space.last is not None else float(t[0])
+    if "state" in invalid:
+        _, Pb, Vb, Tb, Fb = invalid["state"]
+        names, first = dyn.diagnose(Pb, Vb, Tb, Fb, idx)
+        reason = str(names[0])
+        return (tt, P, V, t_last, reason,
+                f"stopped at t = {t_last:.9g} s, the next step leaves the workspace: {first}")
+    return tt, P, V, t_last, "integration failed", \
+        f"integration failed at t = {t_last:.9g} s: {sol.message}"
+
+
+def _rk4(dyn, t, P0, V0, substeps):
+    """Classical RK4 on the grid t (``substeps`` steps per interval) for a batch (M, 3).
+
+    Returns (P (M, N, 3), V (M, N, 3), t_stop (M,), reasons (M,), first message). A trajectory
+    stops at the last step whose four stages were all valid.
+    """
+    m, n = P0.shape[0], t.shape[0]
+    Pout = np.full((m, n, 3), np.nan)
+    Vout = np.full((m, n, 3), np.nan)
+    Pout[:, 0], Vout[:, 0] = P0, V0
+    P, V = np.ascontiguousarray(P0.T), np.ascontiguousarray(V0.T)
+    alive = np.ones(m, dtype=bool)
+    t_stop = np.full(m, t[-1])
+    reasons = np.full(m, None, dtype=object)
+    first = None
+    for k in range(n - 1):
+        h = (t[k + 1] - t[k]) / substeps
+        for sub in range(substeps):
+            idx = np.flatnonzero(alive)
+            if idx.size == 0:
+                break
+            ts = t[k] + sub * h
+            p, v = P[:, idx], V[:, idx]
+            a1, b1, f1 = dyn.accel(ts, p, v, idx)
+            p2, v2 = p + 0.5 * h * v, v + 0.5 * h * a1
+            a2, b2, f2 = dyn.accel(ts + 0.5 * h, p2, v2, idx)
+            p3, v3 = p + 0.5 * h * v2, v + 0.5 * h * a2
+            a3, b3, f3 = dyn.accel(ts + 0.5 * h, p3, v3, idx)
+            p4, v4 = p + h * v3, v + h * a3
+            a4, b4, f4 = dyn.accel(ts + h, p4, v4, idx)
+            bad = b1 | b2 | b3 | b4
+            if bad.any():
+                stages = ((p, v, f1), (p2, v2, f2), (p3, v3, f3), (p4, v4, f4))
+                which = np.argmax(np.vstack([b1, b2, b3, b4]), axis=0)    # first bad stage
+                for s, (ps, vs, (Ts, Fs)) in enumerate(stages):
+                    sel = np.flatnonzero(bad & (which == s))
+                    if sel.size == 0:
+                        continue
+                    gone = idx[sel]
+                    names, msg = dyn.diagnose(ps[:, sel], vs[:, sel], Ts[:, sel], Fs[:, sel],
+                                              gone)
+                    reasons[gone] = [str(r) for r in names]
+                    t_stop[gone] = ts
+                    if first is None:
+                        first = (f"trajectory {gone[0]} stopped at t = {ts:.9g} s, the next "
+                                 f"step leaves the workspace: {msg}")
+                alive[idx[bad]] = False
+            ok = ~bad
+            go = idx[ok]
+            P[:, go] = (p + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4))[:, ok]
+            V[:, go] = (v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4))[:, ok]
+        live = np.flatnonzero(alive)
+        Pout[live, k + 1] = P[:, live].T
+        Vout[live, k + 1] = V[:, live].T
+        if live.size == 0:
+            break
+    return Pout, Vout, t_stop, reasons, first
+
+
+def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "DOP853",
+              rtol: float = 1e-10, atol: float = ATOL, substeps: int = 1) -> IntegrationResult:
+    """Integrate the forward dynamics of ``robot`` from ``(p0, pdot0)`` over the times ``t``.
+
+    Parameters
+    ----------
+    robot : Manipulator
+    t : (N,) array_like
+        Output times (s), strictly increasing; the integration starts at ``t[0]``.
+    p0, pdot0 : (3,) or (M, 3) array_like
+        Initial pose (m, m, rad) and rate (m/s, m/s, rad/s); (M, 3) integrates M trajectories.
+    tau : (5,), (N, 5), (M, N, 5) array_like or callable
+        Actuator forces (N, joint order; 0 for inactive actuators): a constant, samples on
+        ``t`` (linear in between; (M, N, 5) one series per trajectory), or a callable
+        ``tau(t, p, pdot)`` returning (5,) (for a batch: p, pdot (M, 3), returning (5,) or
+        (M, 5)), e.g. a controller.
+    f_ext : None, (3,), (N, 3), (M, N, 3) array_like or callable
+        External wrench (Fx, Fy, Mz) at A (N, N, N m), like ``tau``; None for none.
+    method : str
+        ``"DOP853"`` (default), ``"RK45"``, ``"RK23"``, ``"Radau"``, ``"BDF"``, ``"LSODA"``:
+        ``scipy.integrate.solve_ivp`` per trajectory (extra ``motion``); ``"RK4"``: fixed-step
+        classical Runge-Kutta on the grid ``t``, all trajectories at once.
+    rtol, atol : float
+        Tolerances of the adaptive methods (atol per state component: m, rad, m/s, rad/s).
+    substeps : int
+        RK4 steps per interval of ``t`` (>= 1).
+
+    Returns
+    -------
+    IntegrationResult
+        One trajectory (``p0`` of shape (3,)): ``p``, ``pdot``, ``pddot`` (K, 3) and ``tau``
+        (K, 5) at the K requested times reached. A batch: ``p``, ``pdot`` (M, N, 3), NaN after
+        a trajectory's stop.
+
+    Raises
+    ------
+    ValueError
+        On a bad time grid (non-increasing, non-finite), a non-finite or ill-shaped state or
+        force, a force on an inactive actuator, an unknown method or tolerance, an invalid
+        initial state (:class:`~pkmflex.InvalidSampleError`), or a force callable that returns
+        the wrong shape or a non-finite value (:class:`IntegrationError`, naming the time).
+    """
+    if not isinstance(robot, Manipulator):
+        raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; choose among {METHODS}")
+    for name, v in (("rtol", rtol), ("atol", atol)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be a positive finite number, got {v!r}")
+    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
+        raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
+    t = _times(t)
+    P0, single = _states("p0", p0)
+    V0, single_v = _states("pdot0", pdot0)
+    if V0.shape[0] != P0.shape[0]:
+        if V0.shape[0] == 1:
+            V0 = np.repeat(V0, P0.shape[0], axis=0)
+        else:
+            raise ValueError(f"pdot0 has {V0.shape[0]} states, p0 has {P0.shape[0]}")
+    single = single and single_v
+    m = P0.shape[0]
+    tau_s = _Signal("tau", tau, t, m, 5, single, robot)
+    f_s = _Signal("f_ext", f_ext, t, m, 3, single, robot)
+    dyn = _Dynamics(robot, tau_s, f_s)
+    with _threads_for(m):
+        # the initial states must be valid: refused with their reason, as any other input
+        idx = np.arange(m)
+        P, V = np.ascontiguousarray(P0.T), np.ascontiguousarray(V0.T)
+        T, F = dyn.forces(t[0], P, V, idx)
+        robot.forward_dynamics(P0, V0, T.T, F.T)
+        if method == "RK4":
+            Pout, Vout, t_stop, reasons, first = _rk4(dyn, t, P0, V0, int(substeps))
+        else:
+            Pout, Vout = np.full((m, len(t), 3), np.nan), np.full((m, len(t), 3), np.nan)
+            t_stop, reasons, first = np.empty(m), np.full(m, None, dtype=object), None
+            for j in range(m):
+                tt, Pj, Vj, ts, r, msg = _solve_one(dyn, t, P0[j], V0[j], method, rtol, atol,
+                                                    m_index=j)
+                Pout[j, :len(tt)], Vout[j, :len(tt)] = Pj, Vj
+                t_stop[j], reasons[j] = ts, r
+                if r is not None and first is None:
+                    first = msg if single else f"trajectory {j}: {msg}"
+        completed = np.array([r is None for r in reasons])
+        message = "completed" if first is None else first
+        if not single:
+            return IntegrationResult(t=t, p=Pout, pdot=Vout, pddot=None, tau=None, f_ext=None,
+                                     completed=completed, t_stop=t_stop, reason=reasons,
+                                     message=message, method=method, nfev=dyn.nfev)
+        k = int(np.isfinite(Pout[0, :, 0]).sum())
+        p, v, tk = Pout[0, :k], Vout[0, :k], t[:k]
+        taus, fs = np.empty((k, 5)), np.empty((k, 3))
+        one = np.zeros(1, dtype=np.int64)
+        for i in range(k):
+            Ti, Fi = dyn.forces(tk[i], p[i][:, None].copy(), v[i][:, None].copy(), one)
+            taus[i], fs[i] = Ti[:, 0], Fi[:, 0]
+        pdd = robot.forward_dynamics(p, v, taus, fs, on_invalid="mask").value
+    return IntegrationResult(t=tk.copy(), p=p.copy(), pdot=v.copy(), pddot=pdd, tau=taus,
+                             f_ext=fs, completed=bool(completed[0]), t_stop=float(t_stop[0]),
+                             reason=reasons[0], message=message, method=method,
+                             nfev=dyn.nfev)
