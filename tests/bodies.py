@@ -60,3 +60,22 @@ def energy(par, actuators, p_of_t, t, h=1e-4):
         om = sum(w * f[name][2] for w, f in zip(weights, shifted)) / h
         total += 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2 + m * par.g * cy
     return total
+
+
+def state_energy(par, actuators, p, pdot, h=1e-4):
+    """(total, kinetic) energy (J) of states (N, 3): body velocities by 6th-order differences of
+    the body positions along the direction of motion, r(p + k h pdot), h in seconds."""
+    stencil = np.array([-3, -2, -1, 1, 2, 3])
+    weights = np.array([-1, 9, -45, 45, -9, 1]) / 60.0
+    frames = body_frames(par, p)
+    shifted = [body_frames(par, p + k * h * pdot) for k in stencil]
+    total, kinetic = np.zeros(len(p)), np.zeros(len(p))
+    for name in present_bodies(actuators):
+        cx, cy, ang, m, Ic = frames[name]
+        vx = sum(w * f[name][0] for w, f in zip(weights, shifted)) / h
+        vy = sum(w * f[name][1] for w, f in zip(weights, shifted)) / h
+        om = sum(w * f[name][2] for w, f in zip(weights, shifted)) / h
+        k = 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2
+        kinetic += k
+        total += k + m * par.g * cy
+    return total, kinetic

@@ -62,6 +62,9 @@ class IntegrationResult:
         True where the integration reached the last requested time.
     t_stop : float or (M,) ndarray
         Time the integration ended (s): the last requested time, or where it stopped.
+    p_stop, pdot_stop : (3,) or (M, 3) ndarray
+        The state at ``t_stop``: the last state integrated (an adaptive method's event: on the
+        workspace's edge; RK4: the last valid step).
     reason : str or None, or (M,) object ndarray
         Why it stopped early: a reason of :data:`pkmflex.REASONS` (``"unreachable"``,
         ``"zero strut length"``, ``"slider off column"``, ``"singular mass matrix"``, ...) or
@@ -82,6 +85,8 @@ class IntegrationResult:
     f_ext: np.ndarray | None
     completed: object
     t_stop: object
+    p_stop: np.ndarray
+    pdot_stop: np.ndarray
     reason: object
     message: str
     method: str
@@ -119,8 +124,8 @@ def _times(t):
     step = np.diff(a)
     if not (step > 0).all():
         i = int(np.argmax(~(step > 0))) + 1
-        raise ValueError(f"t must be strictly increasing: t[{i}] = {a[i]!r} s <= "
-                         f"t[{i - 1}] = {a[i - 1]!r} s")
+        raise ValueError(f"t must be strictly increasing: t[{i}] = {float(a[i])!r} s <= "
+                         f"t[{i - 1}] = {float(a[i - 1])!r} s")
     return a
 
 
@@ -394,12 +399,13 @@ class _Workspace:
 
 
 # -- the integrators -----------------------------------------------------------------------------
-def _solve_one(dyn, t, p0, v0, method, rtol, atol, m_index=0):
-    """One trajectory with solve_ivp: (t, P (K, 3), V (K, 3), t_stop, reason, message).
+def _solve_one(dyn, t, p0, v0, method, rtol, atol, breaks, m_index=0):
+    """One trajectory with solve_ivp: (t, P (K, 3), V (K, 3), t_stop, y_stop (6,), reason,
+    message).
 
     Sampled forces are linear between their samples, so their derivative jumps at every sample:
     the integration restarts there instead of letting the step control find the kinks (about
-    four times fewer evaluations on the paper's path).
+    four times fewer evaluations on the paper's path); so it does at the given ``breaks``.
     """
     solve_ivp = _import_scipy()
     idx = np.array([m_index], dtype=np.int64)
@@ -417,41 +423,46 @@ def _solve_one(dyn, t, p0, v0, method, rtol, atol, m_index=0):
     space = _Workspace(dyn)
     events = space.events()
     sampled = dyn.tau.kind in ("shared", "each") or dyn.f_ext.kind in ("shared", "each")
-    cuts = np.arange(len(t)) if sampled else np.array([0, len(t) - 1])
+    cuts = t if sampled else t[[0, -1]]
+    cuts = np.union1d(cuts, breaks[(breaks > t[0]) & (breaks < t[-1])])
     y = np.concatenate([p0, v0])
     ts, ys = [t[:1]], [y[:, None]]
     for a, b in zip(cuts[:-1], cuts[1:]):
-        sol = solve_ivp(rhs, (t[a], t[b]), y, method=method, t_eval=t[a + 1:b + 1], rtol=rtol,
-                        atol=atol, events=events)
-        ts.append(sol.t)
-        ys.append(sol.y)
+        inner = t[(t > a) & (t <= b)]
+        sol = solve_ivp(rhs, (a, b), y, method=method, t_eval=np.union1d(inner, [b]),
+                        rtol=rtol, atol=atol, events=events)
+        keep = np.isin(sol.t, inner)            # a break between samples is not an output
+        ts.append(sol.t[keep])
+        ys.append(sol.y[:, keep])
         if sol.status != 0:
             break
-        y = sol.y[:, -1]
+        y = sol.y[:, -1]                        # the state at b
     tt, Y = np.concatenate(ts), np.hstack(ys)
     P, V = Y[:3].T.copy(), Y[3:].T.copy()
     if sol.status == 0:
-        return tt, P, V, float(t[-1]), None, "completed"
+        return tt, P, V, float(t[-1]), sol.y[:, -1], None, "completed"
     if sol.status == 1:
         k = next(i for i, te in enumerate(sol.t_events) if len(te))
         t_stop, y_stop = float(sol.t_events[k][0]), sol.y_events[k][0]
         reason = validation.REASONS[space.reasons[k]]
-        return tt, P, V, t_stop, reason, space.describe(k, t_stop, y_stop)
-    t_last = float(space.last[0]) if space.last is not None else float(t[0])
+        return tt, P, V, t_stop, y_stop, reason, space.describe(k, t_stop, y_stop)
+    t_last, y_last = space.last if space.last is not None else (float(t[0]), Y[:, 0])
+    t_last = float(t_last)
     if "state" in invalid:
         _, Pb, Vb, Tb, Fb = invalid["state"]
         names, first = dyn.diagnose(Pb, Vb, Tb, Fb, idx)
         reason = str(names[0])
-        return (tt, P, V, t_last, reason,
+        return (tt, P, V, t_last, y_last, reason,
                 f"stopped at t = {t_last:.9g} s, the next step leaves the workspace: {first}")
-    return tt, P, V, t_last, "integration failed", \
+    return tt, P, V, t_last, y_last, "integration failed", \
         f"integration failed at t = {t_last:.9g} s: {sol.message}"
 
 
 def _rk4(dyn, t, P0, V0, substeps):
     """Classical RK4 on the grid t (``substeps`` steps per interval) for a batch (M, 3).
 
-    Returns (P (M, N, 3), V (M, N, 3), t_stop (M,), reasons (M,), first message). A trajectory
+    Returns (P (M, N, 3), V (M, N, 3), t_stop (M,), y_stop (M, 6), reasons (M,), first
+    message). A trajectory
     stops at the last step whose four stages were all valid.
     """
     m, n = P0.shape[0], t.shape[0]
@@ -461,6 +472,7 @@ def _rk4(dyn, t, P0, V0, substeps):
     P, V = np.ascontiguousarray(P0.T), np.ascontiguousarray(V0.T)
     alive = np.ones(m, dtype=bool)
     t_stop = np.full(m, t[-1])
+    y_stop = np.full((m, 6), np.nan)
     reasons = np.full(m, None, dtype=object)
     first = None
     for k in range(n - 1):
@@ -491,6 +503,7 @@ def _rk4(dyn, t, P0, V0, substeps):
                                               gone)
                     reasons[gone] = [str(r) for r in names]
                     t_stop[gone] = ts
+                    y_stop[gone] = np.vstack([p[:, sel], v[:, sel]]).T
                     if first is None:
                         first = (f"trajectory {gone[0]} stopped at t = {ts:.9g} s, the next "
                                  f"step leaves the workspace: {msg}")
@@ -504,11 +517,14 @@ def _rk4(dyn, t, P0, V0, substeps):
         Vout[live, k + 1] = V[:, live].T
         if live.size == 0:
             break
-    return Pout, Vout, t_stop, reasons, first
+    done = np.flatnonzero(alive)
+    y_stop[done] = np.vstack([P[:, done], V[:, done]]).T
+    return Pout, Vout, t_stop, y_stop, reasons, first
 
 
 def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "DOP853",
-              rtol: float = 1e-10, atol: float = ATOL, substeps: int = 1) -> IntegrationResult:
+              rtol: float = 1e-10, atol: float = ATOL, substeps: int = 1,
+              breaks=None) -> IntegrationResult:
     """Integrate the forward dynamics of ``robot`` from ``(p0, pdot0)`` over the times ``t``.
 
     Parameters
@@ -533,6 +549,10 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
         Tolerances of the adaptive methods (atol per state component: m, rad, m/s, rad/s).
     substeps : int
         RK4 steps per interval of ``t`` (>= 1).
+    breaks : array_like, optional
+        Times (s) where the forces are not smooth (e.g. a profile's jerk switches,
+        ``traj.profile.starts``): the adaptive methods restart there instead of stepping over
+        the kink. Sampled forces restart at every sample anyway.
 
     Returns
     -------
@@ -559,6 +579,9 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
     if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
         raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
     t = _times(t)
+    breaks = np.zeros(0) if breaks is None else np.asarray(breaks, dtype=np.float64).ravel()
+    if not np.isfinite(breaks).all():
+        raise ValueError("breaks must be finite times (s)")
     P0, single = _states("p0", p0)
     V0, single_v = _states("pdot0", pdot0)
     if V0.shape[0] != P0.shape[0]:
@@ -578,13 +601,14 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
         T, F = dyn.forces(t[0], P, V, idx)
         robot.forward_dynamics(P0, V0, T.T, F.T)
         if method == "RK4":
-            Pout, Vout, t_stop, reasons, first = _rk4(dyn, t, P0, V0, int(substeps))
+            Pout, Vout, t_stop, y_stop, reasons, first = _rk4(dyn, t, P0, V0, int(substeps))
         else:
             Pout, Vout = np.full((m, len(t), 3), np.nan), np.full((m, len(t), 3), np.nan)
             t_stop, reasons, first = np.empty(m), np.full(m, None, dtype=object), None
+            y_stop = np.empty((m, 6))
             for j in range(m):
-                tt, Pj, Vj, ts, r, msg = _solve_one(dyn, t, P0[j], V0[j], method, rtol, atol,
-                                                    m_index=j)
+                tt, Pj, Vj, ts, y_stop[j], r, msg = _solve_one(dyn, t, P0[j], V0[j], method,
+                                                               rtol, atol, breaks, m_index=j)
                 Pout[j, :len(tt)], Vout[j, :len(tt)] = Pj, Vj
                 t_stop[j], reasons[j] = ts, r
                 if r is not None and first is None:
@@ -593,7 +617,8 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
         message = "completed" if first is None else first
         if not single:
             return IntegrationResult(t=t, p=Pout, pdot=Vout, pddot=None, tau=None, f_ext=None,
-                                     completed=completed, t_stop=t_stop, reason=reasons,
+                                     completed=completed, t_stop=t_stop, p_stop=y_stop[:, :3],
+                                     pdot_stop=y_stop[:, 3:], reason=reasons,
                                      message=message, method=method, nfev=dyn.nfev)
         k = int(np.isfinite(Pout[0, :, 0]).sum())
         p, v, tk = Pout[0, :k], Vout[0, :k], t[:k]
@@ -605,5 +630,6 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
         pdd = robot.forward_dynamics(p, v, taus, fs, on_invalid="mask").value
     return IntegrationResult(t=tk.copy(), p=p.copy(), pdot=v.copy(), pddot=pdd, tau=taus,
                              f_ext=fs, completed=bool(completed[0]), t_stop=float(t_stop[0]),
+                             p_stop=y_stop[0, :3].copy(), pdot_stop=y_stop[0, 3:].copy(),
                              reason=reasons[0], message=message, method=method,
                              nfev=dyn.nfev)

@@ -212,8 +212,9 @@ def track(robot: Manipulator, traj: Trajectory, kp, kd, tau_max=STUDY.tau_max,
     pr0, vr0, _ = traj.at(t[0]) if np.ndim(t) == 1 and len(t) else (None, None, None)
     p0 = pr0 if p0 is None else p0
     pdot0 = vr0 if pdot0 is None else pdot0
+    breaks = None if traj.profile is None else traj.profile.starts   # the jerk switches
     res = integrate(robot, t, p0, pdot0, tau, f_ext=_wrench(f_ext), method=method, rtol=rtol,
-                    atol=atol)
+                    atol=atol, breaks=breaks)
     cmd = np.array([command(tk, pk, vk) for tk, pk, vk in zip(res.t, res.p, res.pdot)])
     cmd = cmd.reshape(-1, 5)
     limits = _tau_limits(tau_max)
