@@ -14,6 +14,7 @@ from .validation import REASONS, Masked, PkmflexWarning, PoseReport
 from .parameters import ParameterFileError
 from .paper import STUDY, PaperStudy, reference_path
 from . import paper
+from . import plots
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states

@@ -1,7 +1,8 @@
 """The ``pkmflex`` command: reproduce the paper's Section 4, simulate one machine, check parameters.
 
-    pkmflex reproduce --out DIR        Figs. 2-8, their CSVs and summary.md / summary.csv
+    pkmflex reproduce --out DIR        Figs. 1-8, their CSVs and summary.md / summary.csv
     pkmflex simulate [options]         one machine along a straight-line trajectory
+    pkmflex animate --out FILE.gif     the machine moving along the path (GIF; MP4 with ffmpeg)
     pkmflex check-params [--params F]  consistency findings of a parameter set
 
 A user error (bad argument, invalid pose, missing file) prints one line
@@ -109,7 +110,7 @@ def cmd_reproduce(args) -> int:
     t0 = time.perf_counter()
     md = paper.reproduce(out, params, study, _progress_for(args.n))
     print(md, end="")
-    print(f"\nwrote fig2.png ... fig8.png, their CSVs, summary.md and summary.csv to {out} "
+    print(f"\nwrote fig1.png ... fig8.png, their CSVs, summary.md and summary.csv to {out} "
           f"in {time.perf_counter() - t0:.1f} s")
     return 0
 
@@ -140,6 +141,31 @@ def cmd_simulate(args) -> int:
           f"{np.mean(pay.fx_max):.6g} N (binding: {paper.most_common(pay.binding)})")
     if args.out:
         print(f"wrote {args.out}")
+    return 0
+
+
+# -- animate ----------------------------------------------------------------------------------
+def cmd_animate(args) -> int:
+    from . import animation
+
+    suffix = Path(args.out).suffix.lower()
+    if suffix not in animation.FORMATS:           # before the simulation, not after it
+        raise UsageError(f"unknown output format {suffix or '(none)'!r} for {args.out}; "
+                         f"choose among {', '.join(animation.FORMATS)}")
+    params = load_parameters(args.params, args.k)
+    actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
+    robot = Manipulator(params, actuators=actuators)
+    traj = line_trajectory(args.start, args.end, v_max=args.v_max, a_max=args.a_max,
+                           j_max=args.j_max, n=args.n)
+    force = [args.fx, 0.0, 0.0] if args.fx else None
+    t0 = time.perf_counter()
+    info = animation.animate(robot, traj, args.out, f_ext=force, at=args.at,
+                             frames=args.frames, fps=args.fps, magnify=args.magnify,
+                             dpi=args.dpi)
+    w, h = info["size"]
+    print(f"wrote {info['path']}: {info['frames']} frames ({w} x {h} px) of {len(traj)} samples "
+          f"over {traj.duration:.4f} s, d_alpha magnified x {info['magnify']:g}, in "
+          f"{time.perf_counter() - t0:.1f} s")
     return 0
 
 
@@ -204,6 +230,30 @@ def build_parser() -> argparse.ArgumentParser:
                      help="horizontal payload (N), default 0")
     sim.add_argument("--out", metavar="FILE.csv", help="write the samples as CSV")
     sim.set_defaults(run=cmd_simulate)
+
+    ani = sub.add_parser("animate", help="the machine moving along a straight-line trajectory")
+    which = ani.add_mutually_exclusive_group()
+    which.add_argument("--case", choices=tuple(PAPER_CASES), default="two",
+                       help="paper case (default two)")
+    which.add_argument("--actuators", type=_actuators, metavar="LIST",
+                       help="active actuators, e.g. q1,q2,l1,l2")
+    ani.add_argument("--start", type=_pose, default=STUDY.start, metavar="X,Y,ALPHA",
+                     help="start pose (m, m, rad), default the paper's")
+    ani.add_argument("--end", type=_pose, default=STUDY.end, metavar="X,Y,ALPHA",
+                     help="end pose (m, m, rad), default the paper's")
+    _common(ani, STUDY.n)
+    ani.add_argument("--fx", type=_finite, default=0.0, metavar="N",
+                     help="horizontal payload (N), default 0")
+    ani.add_argument("--out", required=True, metavar="FILE.gif",
+                     help="output file: .gif (pillow) or .mp4 (ffmpeg)")
+    ani.add_argument("--frames", type=_count, default=120, metavar="N",
+                     help="frames drawn, spread over the samples (default 120)")
+    ani.add_argument("--fps", type=_count, default=24, metavar="N",
+                     help="frames per second (default 24)")
+    ani.add_argument("--magnify", type=_positive, metavar="FACTOR",
+                     help="magnification of d_alpha (default: max |d_alpha| shown as 0.15 rad)")
+    ani.add_argument("--dpi", type=_count, default=90, metavar="N", help="resolution (default 90)")
+    ani.set_defaults(run=cmd_animate)
 
     chk = sub.add_parser("check-params", help="consistency findings of a parameter set")
     chk.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")

@@ -364,7 +364,8 @@ def setup_text(params: Parameters, study: PaperStudy, duration: float) -> str:
 
 def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STUDY,
               progress=None) -> str:
-    """Run the study and write Figs. 2-8 (PNG and CSV), every sample as CSV, and
+    """Run the study and write Figs. 2-8 (PNG and CSV), Fig. 1 reconstructed (the machine at
+    the start pose, :func:`pkmflex.drawing.figure1`), every sample as CSV, and
     ``summary.md`` / ``summary.csv`` into ``out_dir``; return the summary as Markdown.
 
     Needs matplotlib (``pip install pkmflex[plot]``) and ruckig for the trajectory.
@@ -379,6 +380,7 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
     payload_text = f"Fx = {study.fx:g} N at {study.at}"
     limits_text = f"|d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= {study.tau_max:g} N"
     plots.paper_figures(out, {c: runs[c] for c in CASES}, payload_text, limits_text)
+    plots.figure1(out / "fig1.png", params, study.start)     # the machine, to scale
     for case in CASES:
         runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv",
                                   runs[case]["payload+"])

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .drawing import MachineDrawing, draw, figure1  # noqa: F401  (pf.plots.draw)
 from .manipulator import JOINTS
 from .simulation import write_csv
 
