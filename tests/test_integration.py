@@ -222,6 +222,26 @@ def test_a_callable_for_a_batch_gets_the_batch():
     pf.integrate(ROBOT, T, np.array([P0, P0]), np.array([V0, V0]), tau, method="RK4")
     assert set(seen) == {(2, 3)}
     with pytest.raises(ValueError, match=r"returned shape \(3, 5\) .* expected \(5,\) or "
-                                         r"\(2, 5\)"):
+                                         r"\(2, 5\)$"):
         pf.integrate(ROBOT, T, np.array([P0, P0]), np.array([V0, V0]),
                      lambda t, p, pdot: np.zeros((3, 5)), method="RK4")
+
+
+def test_a_batch_callable_may_answer_for_every_trajectory():
+    """Rows for all M trajectories: those of the ones still running are used."""
+    robot = pf.Manipulator.paper_case("two")
+    t = np.linspace(0.0, 0.3, 31)
+    p0 = np.array([[0.3, 0.5, 0.0]] * 3)
+    v0 = np.array([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [-0.2, 0.0, 0.0]])
+    hold = robot.actuator_forces(p0, np.zeros_like(p0), np.zeros_like(p0))
+    hold[2] *= 1.01
+    seen = []
+
+    def tau(tt, p, pdot):
+        seen.append(len(p))
+        return hold
+
+    res = pf.integrate(robot, t, p0, v0, tau, method="RK4")
+    assert res.completed.tolist() == [True, False, True] and min(seen) == 2
+    alone = pf.integrate(robot, t, p0[2], v0[2], hold[2], method="RK4")
+    np.testing.assert_array_equal(res.p[2], alone.p)

@@ -38,7 +38,7 @@ def test_notebook_executes(script, tmp_path):
 
 
 def test_all_parts_have_a_notebook():
-    assert [p.stem[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04"]
+    assert [p.stem[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04", "05"]
 
 
 if __name__ == "__main__":

@@ -140,7 +140,9 @@ class _Signal:
 
     A constant ``(width,)``; samples on the output times ``(N, width)`` (every trajectory) or
     ``(M, N, width)`` (one series per trajectory), linear between the samples; or a callable
-    ``f(t, p, pdot)`` returning ``(width,)`` or, for a batch of M, ``(M, width)``.
+    ``f(t, p, pdot)`` returning ``(width,)``. For a batch of M the callable gets the states of
+    the m trajectories still running, ``(m, 3)`` in their order, and returns ``(width,)``,
+    ``(m, width)`` or ``(M, width)`` (one row per trajectory: the running ones' are used).
     """
 
     def __init__(self, name, value, t, m, width, single, robot):
@@ -191,7 +193,7 @@ class _Signal:
         if self.kind == "const":
             return np.repeat(self.a[:, None], m, axis=1)
         if self.kind == "callable":
-            return self._call(t, P, V, m)
+            return self._call(t, P, V, m, idx)
         k = min(max(int(np.searchsorted(self.t, t, side="right")) - 1, 0), self.t.shape[0] - 2)
         w = (t - self.t[k]) / (self.t[k + 1] - self.t[k])
         if self.kind == "shared":
@@ -200,7 +202,7 @@ class _Signal:
         rows = (1.0 - w) * self.a[idx, k] + w * self.a[idx, k + 1]
         return np.ascontiguousarray(rows.T)
 
-    def _call(self, t, P, V, m):
+    def _call(self, t, P, V, m, idx):
         if self.single:
             out = self.fn(float(t), P[:, 0].copy(), V[:, 0].copy())
         else:
@@ -210,12 +212,14 @@ class _Signal:
         except (TypeError, ValueError):
             raise IntegrationError(f"{self.name}(t, p, pdot) returned {type(out).__name__}, "
                                    f"not an array of numbers, at t = {t:.9g} s") from None
-        ok = [(self.width,)] + ([] if self.single else [(m, self.width)])
+        ok = [(self.width,)] + ([] if self.single else [(m, self.width), (self.m, self.width)])
         if a.shape not in ok:
-            want = " or ".join(str(s) for s in ok)
+            want = " or ".join(dict.fromkeys(str(s) for s in ok))
             raise IntegrationError(f"{self.name}(t, p, pdot) returned shape {a.shape} at "
                                    f"t = {t:.9g} s; expected {want}")
         rows = a.reshape(-1, self.width)
+        if rows.shape[0] == self.m != m:        # one row per trajectory: the running ones
+            rows = rows[idx]
         if not np.isfinite(rows).all():
             raise IntegrationError(f"{self.name}(t, p, pdot) returned a non-finite value at "
                                    f"t = {t:.9g} s: {a.tolist()}")
@@ -537,8 +541,9 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
     tau : (5,), (N, 5), (M, N, 5) array_like or callable
         Actuator forces (N, joint order; 0 for inactive actuators): a constant, samples on
         ``t`` (linear in between; (M, N, 5) one series per trajectory), or a callable
-        ``tau(t, p, pdot)`` returning (5,) (for a batch: p, pdot (M, 3), returning (5,) or
-        (M, 5)), e.g. a controller.
+        ``tau(t, p, pdot)`` returning (5,), e.g. a controller. For a batch it gets the m
+        trajectories still running, p and pdot (m, 3), and returns (5,), (m, 5) or (M, 5)
+        (one row per trajectory, of which the running ones are used).
     f_ext : None, (3,), (N, 3), (M, N, 3) array_like or callable
         External wrench (Fx, Fy, Mz) at A (N, N, N m), like ``tau``; None for none.
     method : str

@@ -204,3 +204,51 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
     forces("fig8", "two", "loaded", f"Fig. 8  Driving forces with payload, {payload_text} "
            "(two additional branches)")
     return written
+
+
+def tracking_figure(path, result, title: str = "Tracking under force limits"):
+    """Tracking error and actuator forces of a :class:`~pkmflex.tracking.TrackingResult`,
+    with the intervals where a force limit bites shaded; PNG with its data as CSV.
+
+    Parameters
+    ----------
+    path : PNG to write (the CSV takes the same name)
+    result : TrackingResult
+    title : figure title
+    """
+    plt = _pyplot()
+    r = result
+    t = r.t
+    fig, (ax_e, ax_f) = plt.subplots(2, 1, figsize=(7.5, 6.4), sharex=True)
+    ax_e.plot(t, r.error_position * 1e3, color="tab:blue", lw=1.5, label="|A - A_ref| (mm)")
+    ax_e.plot(t, np.abs(r.error_alpha) * 1e3, color="tab:red", lw=1.2,
+              label="|alpha - alpha_ref| (mrad)")
+    ax_e.set_ylabel("tracking error")
+    ax_e.grid(alpha=0.3)
+    ax_e.legend(fontsize=8, frameon=False)
+    active = [j for j in JOINTS if np.any(r.tau[:, JOINTS.index(j)] != 0.0)]
+    cols = {"t [s]": t, "error_A [m]": r.error_position, "error_alpha [rad]": r.error_alpha}
+    for joint in active:
+        k = JOINTS.index(joint)
+        c = ACTUATOR_COLOURS[joint]
+        ax_f.plot(t, r.tau[:, k] / 1e3, color=c, lw=1.5, label=f"{joint} applied")
+        ax_f.plot(t, r.tau_cmd[:, k] / 1e3, color=c, lw=0.9, ls="--")
+        cols[f"tau_{joint} [N]"] = r.tau[:, k]
+        cols[f"tau_cmd_{joint} [N]"] = r.tau_cmd[:, k]
+        cols[f"saturated_{joint}"] = r.saturated[:, k].astype(float)
+    for lim in np.unique(r.tau_max[[JOINTS.index(j) for j in active]]):
+        for sign in (1, -1):
+            ax_f.axhline(sign * lim / 1e3, color="k", lw=0.8, ls=":")
+    for t0, t1, _ in r.saturation_intervals():
+        for a in (ax_e, ax_f):
+            a.axvspan(t0, t1, color="0.85", zorder=0)
+    ax_f.set_ylabel("force (kN); dashed: commanded")
+    ax_f.set_xlabel("time t (s)")
+    ax_f.grid(alpha=0.3)
+    _legend(ax_f, ncol=5)
+    onset = r.saturation_onset
+    ax_e.set_title(f"{title}\n" + ("no force limit bites" if onset is None else
+                                   f"saturation (shaded) from t = {onset:.3f} s; max error "
+                                   f"{r.max_error_position * 1e3:.2f} mm"), fontsize=10)
+    write_csv(Path(path).with_suffix(".csv"), cols)
+    _save(fig, path)
