@@ -116,3 +116,24 @@ def test_bad_arguments(kw, error, match):
         pf.track(robot, path, args.pop("kp"), args.pop("kd"), **args)
     with pytest.raises(TypeError, match="traj must be a Trajectory"):
         pf.track(robot, path.p, 1.0, 1.0)
+
+
+def test_tracking_figure_writes_its_data(tmp_path):
+    import matplotlib
+    matplotlib.use("Agg")
+    from pkmflex import simulation
+
+    robot = pf.Manipulator.paper_case("one")
+    path = pf.paper_trajectory(n=101)
+    s, _, _ = pf.time_scale_limit(robot, path)
+    res = pf.track(robot, tracking.scaled(path, 1.3 * s), kp=400.0, kd=40.0)
+    pf.plots.tracking_figure(tmp_path / "trk.png", res)
+    assert (tmp_path / "trk.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    data = simulation.read_csv(tmp_path / "trk.csv")
+    np.testing.assert_array_equal(data["t [s]"], res.t)
+    np.testing.assert_array_equal(data["error_A [m]"], res.error_position)
+    for j, joint in enumerate(("q1", "q2", "l1", "l2")):
+        np.testing.assert_array_equal(data[f"tau_{joint} [N]"], res.tau[:, j])
+        np.testing.assert_array_equal(data[f"saturated_{joint}"], res.saturated[:, j])
+    assert "tau_l3 [N]" not in data                      # inactive in case one
+    assert data["saturated_q2"].any()

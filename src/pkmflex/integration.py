@@ -466,8 +466,8 @@ def _rk4(dyn, t, P0, V0, substeps):
     """Classical RK4 on the grid t (``substeps`` steps per interval) for a batch (M, 3).
 
     Returns (P (M, N, 3), V (M, N, 3), t_stop (M,), y_stop (M, 6), reasons (M,), first
-    message). A trajectory
-    stops at the last step whose four stages were all valid.
+    message). A trajectory stops at the last step whose four stages were all valid. While
+    every trajectory runs, the stages work on the state arrays themselves (no gather).
     """
     m, n = P0.shape[0], t.shape[0]
     Pout = np.full((m, n, 3), np.nan)
@@ -479,14 +479,16 @@ def _rk4(dyn, t, P0, V0, substeps):
     y_stop = np.full((m, 6), np.nan)
     reasons = np.full(m, None, dtype=object)
     first = None
+    everyone = np.arange(m)
     for k in range(n - 1):
         h = (t[k + 1] - t[k]) / substeps
         for sub in range(substeps):
-            idx = np.flatnonzero(alive)
+            all_alive = bool(alive.all())
+            idx = everyone if all_alive else np.flatnonzero(alive)
             if idx.size == 0:
                 break
             ts = t[k] + sub * h
-            p, v = P[:, idx], V[:, idx]
+            p, v = (P, V) if all_alive else (P[:, idx], V[:, idx])
             a1, b1, f1 = dyn.accel(ts, p, v, idx)
             p2, v2 = p + 0.5 * h * v, v + 0.5 * h * a1
             a2, b2, f2 = dyn.accel(ts + 0.5 * h, p2, v2, idx)
@@ -512,15 +514,25 @@ def _rk4(dyn, t, P0, V0, substeps):
                         first = (f"trajectory {gone[0]} stopped at t = {ts:.9g} s, the next "
                                  f"step leaves the workspace: {msg}")
                 alive[idx[bad]] = False
-            ok = ~bad
-            go = idx[ok]
-            P[:, go] = (p + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4))[:, ok]
-            V[:, go] = (v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4))[:, ok]
+            dp = v + 2.0 * v2 + 2.0 * v3 + v4
+            dv = a1 + 2.0 * a2 + 2.0 * a3 + a4
+            if all_alive and not bad.any():
+                P += (h / 6.0) * dp                 # p and v are P and V themselves
+                V += (h / 6.0) * dv
+            else:
+                ok = ~bad
+                go = idx[ok]
+                P[:, go] = (p + (h / 6.0) * dp)[:, ok]
+                V[:, go] = (v + (h / 6.0) * dv)[:, ok]
+        if alive.all():
+            Pout[:, k + 1] = P.T
+            Vout[:, k + 1] = V.T
+            continue
         live = np.flatnonzero(alive)
-        Pout[live, k + 1] = P[:, live].T
-        Vout[live, k + 1] = V[:, live].T
         if live.size == 0:
             break
+        Pout[live, k + 1] = P[:, live].T
+        Vout[live, k + 1] = V[:, live].T
     done = np.flatnonzero(alive)
     y_stop[done] = np.vstack([P[:, done], V[:, done]]).T
     return Pout, Vout, t_stop, y_stop, reasons, first
