@@ -1,9 +1,13 @@
-"""The machine moving along a trajectory (matplotlib.animation; extra ``plot``).
+"""The machine moving along a trajectory (matplotlib and pillow; extra ``plot``).
 
 Each frame draws the machine at one sample (:class:`~pkmflex.drawing.MachineDrawing`) with
 the force colours and the platform's deformation magnified (the factor printed on the frame),
 the time, and below it the traces of d_alpha and of the actuator forces with a cursor at that
-time. A GIF is written with the pillow writer, an MP4 with ffmpeg where it is installed.
+time. A GIF is written with pillow from the canvas, the still parts drawn once and only the
+moving artists per frame (matplotlib's blitting: ``copy_from_bbox``, ``restore_region``,
+``draw_artist``); ``matplotlib.animation``'s writers redraw the whole figure for every frame,
+about 0.35 s of CPU per frame here against 0.1 s. An MP4 is written with
+``matplotlib.animation.FFMpegWriter`` where ffmpeg is installed.
 """
 
 from __future__ import annotations
@@ -36,8 +40,8 @@ def magnification(d_alpha) -> float:
 
 
 class GifWriter:
-    """A GIF of the frames the canvas holds, with pillow; the interface of matplotlib's
-    movie writers (``saving``, ``grab_frame``).
+    """A GIF of the frames the canvas holds, with pillow; the calls of matplotlib's
+    movie writers (``setup``, ``grab_frame``, ``finish``).
 
     matplotlib's ``PillowWriter`` redraws the whole figure for every frame; here
     :func:`animate` draws the still parts once and only the moving artists per frame, so the
@@ -136,8 +140,8 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
     ValueError
         On an unknown output format, an MP4 without ffmpeg, a bad frame count.
     """
-    from .plots import _pyplot
     from .drawing import MachineDrawing
+    from .plots import ACTUATOR_COLOURS, _pyplot
 
     path = Path(out)
     if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 2:
@@ -170,7 +174,6 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
     ax_d.set_ylabel(r"$d\alpha$ ($\mu$rad)")
     ax_d.grid(alpha=0.3)
     ax_t = fig.add_subplot(grid[2], sharex=ax_d)
-    from .plots import ACTUATOR_COLOURS
     for j, joint in enumerate(JOINTS):
         if joint in robot.actuators:
             ax_t.plot(res.t, res.tau[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=1.2,
@@ -196,8 +199,8 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
             a.set_animated(True)
         fig.canvas.draw()
         background = fig.canvas.copy_from_bbox(fig.bbox)
-    writer.setup(fig, path, dpi)
     try:
+        writer.setup(fig, path, dpi)
         for count, k in enumerate(picks, 1):
             frame(k)
             if not writer.redraws:
@@ -207,8 +210,8 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
             writer.grab_frame()
             if progress is not None:
                 progress(count, len(picks))
-    finally:
         writer.finish()
-    size = fig.canvas.get_width_height(physical=True)
-    plt.close(fig)
+        size = fig.canvas.get_width_height(physical=True)
+    finally:
+        plt.close(fig)
     return {"path": path, "frames": int(len(picks)), "magnify": factor, "size": size}
