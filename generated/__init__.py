@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "f95b4b5e33a607d6793ff871838658b79d5ec3d4d7a7d73b2c600bdbe039ff2b"
+DERIVATION_SHA256 = "294d6d4b0869530b30841f8f5b2741462f21b963c10548546d245442d200127a"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

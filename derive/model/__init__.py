@@ -9,6 +9,7 @@
 - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
 - :mod:`derive.model.stiffness`    the position-controlled stiffness model (Cartesian compliance)
 - :mod:`derive.model.design`       payload sensitivities d tau / d Fx, d d_alpha / d Fx
+- :mod:`derive.model.forward`      forward dynamics: pddot from the actuator forces (Eq. 43 solved)
 - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 """
 from .assemble import build, build_chain, build_design, build_stiffness

@@ -14,6 +14,7 @@ from .validation import REASONS, Masked, PkmflexWarning, PoseReport
 from .parameters import ParameterFileError
 from .paper import STUDY, PaperStudy, reference_path
 from . import paper
+from . import plots
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
@@ -22,6 +23,8 @@ from .workspace import WorkspaceMap, workspace_map
 from .designs import DesignTable, design_table
 from .metrics import METRICS, register_metric
 from .sweeps import sweep
+from .integration import IntegrationResult, integrate
+from .tracking import TrackingResult, time_scale_limit, track
 
 
 def set_num_threads(n: int) -> None:
@@ -34,6 +37,7 @@ __all__ = ["Manipulator", "Parameters", "PARAMETER_NAMES", "PAPER_CASES", "Inver
            "Deformation", "InvalidSampleError", "set_num_threads"]
 __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "SimulationResult",
             "Payload", "random_states"]
+__all__ += ["integrate", "IntegrationResult", "track", "TrackingResult", "time_scale_limit"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path", "paper", "PaperStudy", "STUDY"]
 __all__ += ["Deflection", "PrincipalStiffness", "stiffness"]

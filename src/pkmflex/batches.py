@@ -15,7 +15,7 @@ import sys
 import numpy as np
 
 from . import kernels, layout, validation
-from .quantities import QUANTITIES, Quantity
+from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
 #: Samples per chunk: about 20 MB of working memory, small enough that the allocator reuses its
 #: blocks instead of mapping fresh pages for every chunk (about 30 % faster than 2^18 samples).
@@ -41,14 +41,15 @@ def progress_hook(progress):
     raise TypeError("progress must be None, True or a callable(done, total)")
 
 
-def _rows(name, value, n=None):
-    """``(array (M, 3) of real numbers, single)`` from a ``(3,)`` or ``(M, 3)`` input."""
+def _rows(name, value, width=3):
+    """``(array (M, width) of real numbers, single)`` from a ``(width,)`` or ``(M, width)``
+    input."""
     a = validation.real_array(name, value)
-    if a.ndim == 1 and a.shape[0] == 3:
+    if a.ndim == 1 and a.shape[0] == width:
         return a[None, :], True
-    if a.ndim == 2 and a.shape[1] == 3:
+    if a.ndim == 2 and a.shape[1] == width:
         return a, False
-    raise ValueError(f"{name} must have shape (3,) or (N, 3), got {a.shape}")
+    raise ValueError(f"{name} must have shape ({width},) or (N, {width}), got {a.shape}")
 
 
 def _native(a):
@@ -114,12 +115,14 @@ def evaluate(
     for key in qty.inputs:
         value = inputs.get(key)
         if value is None and key in qty.optional:  # omitted: zero (no wrench, at rest)
-            R[key] = np.zeros((1, 3))
+            R[key] = np.zeros((1, INPUT_WIDTH.get(key, 3)))
             continue
-        a, _ = _rows(key, value)
+        a, _ = _rows(key, value, INPUT_WIDTH.get(key, 3))
         if a.shape[0] not in (1, n):
             raise ValueError(f"{key} has {a.shape[0]} samples, p has {n}")
         R[key] = a
+    if qty.validate is not None:
+        qty.validate(robot, R)
     kept = [o for o in qty.outputs if qty.keep is None or o.name in qty.keep]
     out = {o.name: np.empty((n,) + o.shape) for o in kept}
     code = np.zeros(n, dtype=np.int8) if mask else None  # per chunk only when raising
@@ -135,7 +138,7 @@ def evaluate(
     P = _native(P)
     R = {k: _native(a) for k, a in R.items()}
     size = min(n, CHUNK)
-    shapes = {"p": 3, **{k: 3 for k in R}}
+    shapes = {"p": 3, **{k: a.shape[1] for k, a in R.items()}}
     if not qty.checks:
         shapes.update(q=5, beta_sc=4, phi_sc=6)
     if qty.kernel != "inverse_kinematics":
@@ -173,7 +176,9 @@ def evaluate(
                 q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
         validation.joint_codes(robot.params, q, cc, columns, cos_beta, struts)
         conds = {}
-        if qty.singular is not None:
+        if qty.singular == "mass":
+            _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
+        elif qty.singular is not None:
             if qty.singular == "cond":
                 # condF(J_a^T J_a) >= cond2(J_a)^2: its square root bounds cond2(J_a) from
                 # above, so only the samples it flags are confirmed exactly

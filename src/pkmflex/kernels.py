@@ -4,10 +4,11 @@ This module only imports them and checks that their parameter order is the one o
 :class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
 ``(k, N)`` out (see each kernel's docstring).
 """
-from .generated import chain, deformation, design, dynamics, kinematics, stiffness
+from .generated import chain, deformation, design, dynamics, forward, kinematics, stiffness
 from .parameters import PARAMETER_NAMES
 
-_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness, design)
+_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness, design,
+                               forward)
           if tuple(m.PARAMETERS) != PARAMETER_NAMES]
 
 
@@ -47,3 +48,6 @@ __all__ += ["compliance", "stiffness_matrix", "deflection", "weighted_deformatio
 design_chain = design.design_chain
 
 __all__ += ["design_chain"]
+forward_dynamics = forward.forward_dynamics
+
+__all__ += ["forward_dynamics"]

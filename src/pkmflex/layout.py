@@ -19,10 +19,13 @@ from numba import njit
 
 @njit(cache=True, error_model="numpy")
 def gather(a, lo, out, code, flag):
-    """Rows ``lo : lo + m`` of ``a`` (N, 3) into ``out`` (3, m); ``a`` with one row is repeated.
+    """Rows ``lo : lo + m`` of ``a`` (N, k) into ``out`` (k, m); ``a`` with one row is repeated.
 
     Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``.
     """
+    if a.shape[1] != 3:
+        _gather_any(a, lo, out, code, flag)
+        return
     m = out.shape[1]
     if a.shape[0] == 1:
         x0, x1, x2 = a[0, 0], a[0, 1], a[0, 2]
@@ -42,6 +45,21 @@ def gather(a, lo, out, code, flag):
         out[2, j] = x2
         bad = (x0 - x0) + (x1 - x1) + (x2 - x2) != 0.0
         code[j] = flag if (bad and code[j] == 0) else code[j]
+
+
+@njit(cache=True, error_model="numpy")
+def _gather_any(a, lo, out, code, flag):
+    """:func:`gather` for any width k (the actuator forces, k = 5)."""
+    k, m = out.shape
+    single = a.shape[0] == 1
+    for j in range(m):
+        r = 0 if single else lo + j
+        s = 0.0
+        for c in range(k):
+            v = a[r, c]
+            out[c, j] = v
+            s += v - v
+        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
 
 
 @njit(cache=True, error_model="numpy")

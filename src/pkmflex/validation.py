@@ -14,16 +14,20 @@ order, the first failing check giving the reason:
    :meth:`Manipulator.check_poses`);
 7. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
    the geometry overflowed, |p| beyond ~1e154 m);
-9. ``free direction`` (code 9): the stiffness model's name for check 6 (:meth:`Manipulator.compliance`,
-   :meth:`Manipulator.deflection`, :meth:`Manipulator.stiffness_forces`): the active chains do
-   not constrain all three directions of the platform, so its compliance is unbounded.
+8. ``strut out of telescopic range`` (code 8): checked right after the columns, only when that
+   check is on (``Manipulator(..., check_struts=True)``, and always in the workspace maps and
+   design sweeps): an active strut i whose length ``l_i`` lies outside
+   ``[max(l_i1, l_i2), l_i1 + l_i2]``, the range its two parts can span. The paper's own strut 3
+   is outside it along the paper's path, so the check is off by default and the paper's results
+   stay the defaults.
+9. ``free direction`` (code 9): the stiffness model's name for check 6
+   (:meth:`Manipulator.compliance`, :meth:`Manipulator.deflection`,
+   :meth:`Manipulator.stiffness_forces`): the active chains do not constrain all three
+   directions of the platform, so its compliance is unbounded.
+10. ``singular mass matrix`` (code 10): ``condF(M) > cond_max`` (only where M is inverted, the
+    forward dynamics); checked before 7.
 
-``strut out of telescopic range`` (code 8, listed after the original seven so that they keep
-their numbers) is checked right after the columns, only when that check is on
-(``Manipulator(..., check_struts=True)``, and always in the workspace maps and design sweeps):
-an active strut i whose length ``l_i`` lies outside ``[max(l_i1, l_i2), l_i1 + l_i2]``, the
-range its two parts can span. The paper's own strut 3 is outside it along the paper's path, so
-the check is off by default and the paper's results stay the defaults.
+Codes 8-10 come after the original seven so that those keep their numbers.
 
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
@@ -49,9 +53,9 @@ ALPHA_MAX = 1.0e6
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
 REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
            "slider off column", "singular", "non-finite result",
-           "strut out of telescopic range", "free direction")
+           "strut out of telescopic range", "free direction", "singular mass matrix")
 (VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
- BAD_RESULT, TELESCOPIC, FREE) = range(len(REASONS))
+ BAD_RESULT, TELESCOPIC, FREE, SINGULAR_MASS) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -297,6 +301,19 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code, reason=SINGULA
     return code, dict(zip(suspect[bad].tolist(), c[bad].tolist()))
 
 
+def mass_codes(cond_M, cond_max, code):
+    """Mark samples with ``condF(M) > cond_max`` (in place); return ``(code, {index: cond})``.
+
+    ``cond_M`` (N,): the Frobenius condition number of the mass matrix, an upper bound of
+    cond2(M); NaN or inf (an exactly singular M) counts as singular.
+    """
+    if not np.isfinite(cond_max):
+        return code, {}
+    bad = np.flatnonzero(~(cond_M <= cond_max) & (code == VALID))
+    code[bad] = SINGULAR_MASS
+    return code, dict(zip(bad.tolist(), cond_M[bad].tolist()))
+
+
 # -- reporting --------------------------------------------------------------------------------
 def _pose_text(P, i):
     x, y, a = P[:, i]
@@ -338,6 +355,9 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
         return (f"free direction: the active chains do not constrain all three directions of "
                 f"the platform (cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}), its compliance "
                 "is unbounded")
+    if r == SINGULAR_MASS and conds is not None and i in conds:
+        return (f"singular mass matrix: condF(M) = {conds[i]:.3g} > {cond_max:.3g}; the "
+                "inertia cannot be inverted at this pose")
     if r == BAD_RESULT:
         if q is not None and not np.isfinite(q[:, i]).all():
             return "inverse kinematics is not finite: pose too far from the machine"
