@@ -3,17 +3,35 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
+# pkmflex with the extra `all` only: what `make reproduce` needs
+RUN_STAMP := $(VENV)/.run-stamp
+LOG    := $(VENV)/install.log
+DEV_EXTRAS := [test,derive,plot,io,notebooks,bench]
+RUN_EXTRAS := [all]
 OUT    ?= out
 
-.PHONY: venv generate check-generated test test-long bench reproduce notebooks clean
+.PHONY: venv venv-run generate check-generated test test-long bench reproduce notebooks clean
 
 venv: $(STAMP)
 
+venv-run: $(RUN_STAMP)
+
+# pip's own messages go to $(LOG); on a failure its last lines are shown
+define pip_install
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	@echo "installing pkmflex$(1) into $(VENV)/ (a few minutes the first time; log: $(LOG))"
+	@$(BIN)/python -m pip install --upgrade pip > $(LOG) 2>&1 \
+	  && $(BIN)/python -m pip install -e '.$(1)' >> $(LOG) 2>&1 \
+	  || { tail -n 20 $(LOG); echo "installation failed: see $(LOG)"; exit 1; }
+endef
+
 $(STAMP): pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e '.[test,derive,plot,notebooks,bench]'
-	touch $(STAMP)
+	$(call pip_install,$(DEV_EXTRAS))
+	@touch $(STAMP) $(RUN_STAMP)
+
+$(RUN_STAMP): pyproject.toml
+	$(call pip_install,$(RUN_EXTRAS))
+	@touch $(RUN_STAMP)
 
 ## generate: re-derive Eqs. 1-50 and emit the kernels and the paper audit into generated/
 generate: venv
@@ -36,8 +54,8 @@ bench: venv
 	$(BIN)/python -m benchmarks.run
 
 ## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
-reproduce: venv
-	$(BIN)/pkmflex reproduce --out $(OUT)
+reproduce: venv-run
+	@$(BIN)/pkmflex reproduce --out $(OUT)
 
 ## notebooks: render the notebooks (jupytext scripts) to executed .ipynb files in notebooks/
 notebooks: venv

@@ -418,7 +418,8 @@ CLI_ERRORS = [
     ("simulate", "--start", "0,0.4,0", "--end", "0,0.4,0"),
     ("simulate", "--end", "0,0.4,1e300"),
     ("simulate", "-n", "0"),
-    ("simulate", "-n", "1e3"),
+    ("simulate", "-n", "1.5e3"),
+    ("simulate", "-n", "2.5"),
     ("simulate", "--v-max", "-1"),
     ("simulate", "--fx", "nan"),
     ("simulate", "--case", "three"),
@@ -438,7 +439,6 @@ CLI_ERRORS = [
     ("check-params", "--params", "{d}/negative.toml"),
     ("check-params", "--params"),
     ("frobnicate",),
-    (),
 ]
 
 
@@ -449,7 +449,7 @@ def test_cli_reports_user_errors_in_one_line(run_cli, files, args):
     assert r.returncode == 2, (r.returncode, r.stdout)
     assert "Traceback" not in r.stderr, r.stderr
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
-    errors = [ln for ln in lines if not ln.startswith("pkmflex: warning:")]
+    errors = [ln for ln in lines if not ln.startswith(("pkmflex: warning:", "pkmflex: note:"))]
     assert len(errors) == 1, r.stderr
     assert errors[0].startswith("pkmflex: error:") or errors[0].startswith("usage:"), r.stderr
 

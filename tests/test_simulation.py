@@ -253,10 +253,10 @@ def test_check_params_reports_the_paper_findings(capsys):
     (["simulate", "--actuators", "q1,q2,x9"], "unknown actuator"),
     (["simulate", "--actuators", "q1,q2"], "at least 3 actuators"),
     (["simulate", "--start", "2.0,0.4,0.0", "-n", "11"], "unreachable"),
-    (["simulate", "--start", "0.1,0.4,0.0", "--end", "0.1,0.4,0.2"], "same point"),
+    (["simulate", "--start", "0.1,0.4,0.2", "--end", "0.1,0.4,0.2"], "same pose"),
     (["simulate", "--params", "/nonexistent/p.toml"], "p.toml"),
-    (["reproduce"], "--out"),
-    ([], "command"),
+    (["reproduce", "--out"], "--out"),
+    (["frobnicate"], "frobnicate"),
 ])
 def test_user_errors_give_one_line_and_status_2(capsys, argv, match):
     assert cli.main(argv) == 2

@@ -93,8 +93,8 @@ def test_bad_arguments(kw, match):
 
 
 def test_bad_endpoints():
-    with pytest.raises(ValueError, match="same point"):
-        pf.line_trajectory((0.1, 0.4, 0.0), (0.1, 0.4, 0.3))
+    with pytest.raises(ValueError, match="same pose"):
+        pf.line_trajectory((0.1, 0.4, 0.3), (0.1, 0.4, 0.3))
     with pytest.raises(ValueError, match="shape"):
         pf.line_trajectory((0.1, 0.4), (0.2, 0.4, 0.0))
     with pytest.raises(ValueError, match="finite"):

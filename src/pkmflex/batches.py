@@ -58,7 +58,10 @@ def _chunk(a, lo, hi):
     else:
         part = a[lo:hi].T
     with np.errstate(over="ignore"):  # e.g. float128 beyond the float64 range -> inf
-        return np.ascontiguousarray(part, dtype=np.float64)
+        out = np.ascontiguousarray(part, dtype=np.float64)
+    # always writable: Numba compiles a kernel once per signature, and a read-only array (a
+    # broadcast single sample) would be a second signature, i.e. a second compilation
+    return out if out.flags.writeable else out.copy()
 
 
 def evaluate(
@@ -161,6 +164,8 @@ def evaluate(
             report(hi, n)
     if single:
         out = {k: v[0] for k, v in out.items()}
+    if qty.check is not None:
+        qty.check(robot, out)
     if qty.result is not None:
         value = qty.result(out)
     else:

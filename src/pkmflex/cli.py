@@ -1,8 +1,10 @@
-"""The ``pkmflex`` command: reproduce the paper's Section 4, simulate one machine, check parameters.
+"""The ``pkmflex`` command: reproduce the paper's Section 4, simulate one machine, parameters.
 
-    pkmflex reproduce --out DIR        Figs. 2-8, their CSVs and summary.md / summary.csv
-    pkmflex simulate [options]         one machine along a straight-line trajectory
+    pkmflex reproduce [--out DIR]      Figs. 2-8, their CSVs and summary.md / summary.csv
+    pkmflex simulate [options]         one machine along a planned or given trajectory
     pkmflex check-params [--params F]  consistency findings of a parameter set
+    pkmflex params [--template]        a parameter set (or a commented template) as TOML
+    pkmflex warm-up                    compile every kernel into Numba's cache, ahead of use
 
 A user error (bad argument, invalid pose, missing file) prints one line
 ``pkmflex: error: ...`` to stderr and exits with status 2.
@@ -18,12 +20,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import paper, parameters, validation
+from . import __version__, output, paper, parameters, validation, validity
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
 from .paper import STUDY, PaperStudy
 from .parameters import Parameters
-from .simulation import APPLICATION_POINTS, simulate
-from .trajectory import line_trajectory
+from .simulation import APPLICATION_POINTS
+from .trajectory import Trajectory, line_motion
 
 PROG = "pkmflex"
 
@@ -53,7 +55,18 @@ def _number(convert, ok, requirement, kind="a number"):
 
 _positive = _number(float, lambda v: math.isfinite(v) and v > 0, "a positive finite number")
 _finite = _number(float, math.isfinite, "finite")
-_count = _number(int, lambda v: v >= 2, "at least 2", kind="an integer")
+def _integer(text):
+    """An integer count in any notation: ``1001``, ``1_000_000``, ``1e8`` (not ``1.5``)."""
+    try:
+        return int(text)
+    except ValueError:
+        v = float(text)                  # ValueError for text that is no number at all
+        if not (math.isfinite(v) and v == int(v)):
+            raise ValueError(text) from None
+        return int(v)
+
+
+_count = _number(_integer, lambda v: v >= 2, "at least 2", kind="an integer")
 
 
 def _pose(text):
@@ -73,15 +86,22 @@ def _actuators(text):
 
 
 def load_parameters(path=None, k=None) -> Parameters:
-    """The paper's parameters, or those of a TOML file; ``k`` overrides the joint stiffness."""
+    """The paper's parameters, or those of a TOML file (fields it does not give from the
+    paper's set); ``k`` overrides the joint stiffness."""
     if path is None:
         params = Parameters.paper()
     else:
-        if not Path(path).is_file():
-            raise UsageError(f"parameter file not found: {path}")
+        where = Path(path)
+        if where.is_dir():
+            raise UsageError(f"parameter file {path}: is a directory, expected a TOML file")
+        if not where.exists():
+            raise UsageError(f"parameter file {path}: no such file")
         try:
             params = Parameters.from_toml(path)
-        except (parameters.ParameterFileError, ValueError, TypeError, KeyError, OSError) as exc:
+        except OSError as exc:
+            raise UsageError(f"parameter file {path}: cannot be read "
+                             f"({exc.strerror or exc})") from None
+        except (parameters.ParameterFileError, ValueError, TypeError, KeyError) as exc:
             text = str(exc)
             raise UsageError(text if str(path) in text
                              else f"cannot read parameters from {path}: {text}") from None
@@ -107,10 +127,11 @@ def cmd_reproduce(args) -> int:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
     t0 = time.perf_counter()
-    md = paper.reproduce(out, params, study, _progress_for(args.n))
+    md = paper.reproduce(out, params, study, _progress_for(6 * args.n),
+                         fig_format=args.format, dpi=args.dpi)
     print(md, end="")
-    print(f"\nwrote fig2.png ... fig8.png, their CSVs, summary.md and summary.csv to {out} "
-          f"in {time.perf_counter() - t0:.1f} s")
+    print(f"\nwrote fig2.{args.format} ... fig8.{args.format}, their CSVs, summary.md and "
+          f"summary.csv to {out}/ in {time.perf_counter() - t0:.1f} s")
     return 0
 
 
@@ -118,28 +139,51 @@ def cmd_reproduce(args) -> int:
 def cmd_simulate(args) -> int:
     params = load_parameters(args.params, args.k)
     actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
-    robot = Manipulator(params, actuators=actuators)
-    traj = line_trajectory(args.start, args.end, v_max=args.v_max, a_max=args.a_max,
-                           j_max=args.j_max, n=args.n)
-    progress = _progress_for(args.n)
+    robot = Manipulator(params, actuators=actuators, check_columns=args.check_columns)
+    if args.trajectory is not None:
+        given = [o for o, v in (("--start", args.start), ("--end", args.end), ("-n", args.n))
+                 if v is not None]
+        if given:
+            raise UsageError(f"--trajectory gives the motion: drop {', '.join(given)}")
+        motion, n = Trajectory.from_csv(args.trajectory), None
+        samples = len(motion)
+        what = f"the trajectory of {args.trajectory}"
+    else:
+        start = STUDY.start if args.start is None else args.start
+        end = STUDY.end if args.end is None else args.end
+        if tuple(start) == tuple(end):
+            raise UsageError(f"--start and --end are the same pose {list(start)}: the motion "
+                             "must move A or turn the platform")
+        motion = line_motion(start, end, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max)
+        n = samples = STUDY.n if args.n is None else args.n
+        what = "a straight line"
     force = [args.fx, 0.0, 0.0] if args.fx else None
-    res = simulate(robot, traj, f_ext=force, at=args.at, progress=progress)
     direction = -1 if args.fx < 0 else +1
-    pay = res.max_payload(args.d_alpha_allow, args.tau_max, direction, at=args.at)
-    if args.out:
-        res.to_csv(args.out, pay)
-    print(f"machine: {','.join(robot.actuators)}; {len(traj)} samples over {traj.duration:.4f} s; "
-          f"payload Fx = {args.fx:g} N at {args.at}")
-    print(f"max |d_alpha| = {np.max(np.abs(res.d_alpha)):.6g} rad")
+    limits = {"d_alpha_allow": args.d_alpha_allow, "tau_max": args.tau_max,
+              "direction": direction}
+    if args.out is not None:
+        output.format_of(args.out, args.format)   # an unknown extension before any work
+    run = output.stream_simulation(robot, motion, n, path=args.out, fmt=args.format,
+                                   f_ext=force, at=args.at, payload=limits,
+                                   progress=_progress_for(samples))
+    print(f"machine: {','.join(robot.actuators)}; {what}, {run.n} samples over "
+          f"{run.duration:.4f} s; payload Fx = {args.fx:g} N at {args.at}")
+    flag = ""
+    if run.outside_validity:
+        flag = (f"  OUTSIDE THE MODEL'S VALIDITY at {run.outside_validity} of {run.n} samples "
+                f"(small deformation: |d_alpha| <= {validity.D_ALPHA_MAX:g} rad, strain <= "
+                f"{validity.STRAIN_MAX:g}); the results are not physical")
+    print(f"max |d_alpha| = {run.max_abs_d_alpha:.6g} rad{flag}")
     for j, joint in enumerate(JOINTS):
         if joint in robot.actuators:
-            print(f"max |tau_{joint}| = {np.max(np.abs(res.tau[:, j])):.6g} N")
+            print(f"max |tau_{joint}| = {run.max_abs_tau[j]:.6g} N")
     sign = "+X" if direction > 0 else "-X"
+    binding = ", ".join(f"{k} {100.0 * v / run.n:.0f} %" for k, v in run.binding.most_common())
     print(f"additional payload along {sign} within |d_alpha| <= {args.d_alpha_allow:g} rad and "
-          f"|tau_j| <= {args.tau_max:g} N: min {np.min(pay.fx_max):.6g} N, mean "
-          f"{np.mean(pay.fx_max):.6g} N (binding: {paper.most_common(pay.binding)})")
+          f"|tau_j| <= {args.tau_max:g} N: min {run.payload_min:.6g} N, mean "
+          f"{run.payload_mean:.6g} N (binding: {binding})")
     if args.out:
-        print(f"wrote {args.out}")
+        print(f"wrote {args.out} ({output.format_of(args.out, args.format)})")
     return 0
 
 
@@ -154,6 +198,27 @@ def cmd_check_params(args) -> int:
     return 1 if findings else 0
 
 
+# -- params ---------------------------------------------------------------------------------
+def cmd_params(args) -> int:
+    if args.template:
+        if args.params is not None:
+            raise UsageError("--template prints the paper's set as a template: drop --params")
+        print(Parameters.template_text(), end="")
+    else:
+        print(load_parameters(args.params).toml_text(), end="")
+    return 0
+
+
+# -- warm-up --------------------------------------------------------------------------------
+def cmd_warm_up(args) -> int:
+    from . import compilecache
+
+    t0 = time.perf_counter()
+    done = compilecache.warm_up(processes=args.processes, log=lambda m: print(m, flush=True))
+    print(f"{len(done)} kernels ready in Numba's cache in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
 # -- parser and entry point ---------------------------------------------------------------------
 def _common(p, n_default):
     p.add_argument("--params", metavar="FILE.toml",
@@ -166,7 +231,7 @@ def _common(p, n_default):
     p.add_argument("--j-max", type=_positive, default=STUDY.j_max, metavar="M/S3",
                    help=f"jerk limit of A (m/s^3), default {STUDY.j_max:g}")
     p.add_argument("-n", "--n", type=_count, default=n_default, metavar="N",
-                   help=f"samples, default {n_default}")
+                   help=f"samples (e.g. 1001, 1e6), default {n_default or STUDY.n}")
     p.add_argument("--at", choices=APPLICATION_POINTS, default=STUDY.at,
                    help=f"point of application of the payload (default {STUDY.at})")
     p.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
@@ -177,41 +242,118 @@ def _common(p, n_default):
                    f"default {STUDY.tau_max:g}")
 
 
+def _subcommand(sub, name, summary, description, examples):
+    """A subcommand with a one-line ``summary`` (in ``pkmflex --help``), a ``description``
+    and ``examples`` (in ``pkmflex NAME --help``)."""
+    return sub.add_parser(name, help=summary, description=description,
+                          epilog="examples:\n" + "\n".join(f"  {e}" for e in examples),
+                          formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog=PROG, description="Deformation analysis of a 3-DOF parallel manipulator "
-                     "with one or two additional branches.")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+                     "with one or two additional branches (Chen, Wu, Yu and Wang, 2013).",
+                     epilog="Run 'pkmflex COMMAND --help' for a command's options and examples.",
+                     formatter_class=lambda prog: argparse.HelpFormatter(prog,
+                                                                         max_help_position=28))
+    parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
-    rep = sub.add_parser("reproduce", help="the paper's Section 4: Figs. 2-8 and a summary")
-    rep.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    rep = _subcommand(
+        sub, "reproduce", "the paper's Section 4: Figs. 2-8 and a summary",
+        "Run Sections 4.1 (no payload) and 4.2 (payload) for the machines none, one and two\n"
+        "along the paper's path; write Figs. 2-8, the data of each figure (figN.csv), every\n"
+        "sample (simulation_*.csv) and the summary with the paper's conclusion checked in\n"
+        "numbers (summary.md, summary.csv).",
+        ["pkmflex reproduce                       # into out/",
+         "pkmflex reproduce --out results --format svg --dpi 200",
+         "pkmflex reproduce -n 5001 --fx 3000 --at centre --params my.toml"])
+    rep.add_argument("--out", default="out", metavar="DIR", help="output folder (default out/)")
     _common(rep, STUDY.n)
     rep.add_argument("--fx", type=_finite, default=STUDY.fx, metavar="N",
                      help=f"payload of Section 4.2, along X (N), default {STUDY.fx:g}")
+    rep.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
+                     help="file format of the figures (default png)")
+    rep.add_argument("--dpi", type=_number(_integer, lambda v: 10 <= v <= 2400,
+                                           "between 10 and 2400", kind="an integer"),
+                     default=120, metavar="DPI", help="resolution of PNG figures (default 120)")
     rep.set_defaults(run=cmd_reproduce)
 
-    sim = sub.add_parser("simulate", help="one machine along a straight-line trajectory")
+    sim = _subcommand(
+        sub, "simulate", "one machine along a planned or given trajectory",
+        "Simulate one machine along a straight line (jerk-limited S-profile, as in the paper)\n"
+        "or along a trajectory read from a CSV file; print max |d_alpha|, max |tau_j| and the\n"
+        "additional payload the machine can carry, and write every sample (--out). The run\n"
+        "goes piece by piece, so any number of samples fits in memory.",
+        ["pkmflex simulate --case one --fx 1500 --at centre --out one.csv",
+         "pkmflex simulate --actuators q1,q2,l1,l3 --start -0.3,0.5,0 --end 0.3,0.6,0.2 "
+         "-n 5001",
+         "pkmflex simulate --start 0,0.4,-0.3 --end 0,0.4,0.3      # rotation only",
+         "pkmflex simulate --trajectory motion.csv --out run.parquet",
+         "pkmflex simulate -n 1e7 --out big.npz"])
     which = sim.add_mutually_exclusive_group()
     which.add_argument("--case", choices=tuple(PAPER_CASES), default="two",
                        help="paper case (default two)")
     which.add_argument("--actuators", type=_actuators, metavar="LIST",
                        help="active actuators, e.g. q1,q2,l1,l2")
-    sim.add_argument("--start", type=_pose, default=STUDY.start, metavar="X,Y,ALPHA",
+    sim.add_argument("--start", type=_pose, metavar="X,Y,ALPHA",
                      help="start pose (m, m, rad), default the paper's")
-    sim.add_argument("--end", type=_pose, default=STUDY.end, metavar="X,Y,ALPHA",
+    sim.add_argument("--end", type=_pose, metavar="X,Y,ALPHA",
                      help="end pose (m, m, rad), default the paper's")
-    _common(sim, STUDY.n)
+    sim.add_argument("--trajectory", metavar="FILE.csv",
+                     help="motion from a CSV file (columns t [s], x [m], y [m], alpha [rad], "
+                     "optionally the rates) instead of --start/--end/-n")
+    _common(sim, None)
     sim.add_argument("--fx", type=_finite, default=0.0, metavar="N",
                      help="horizontal payload (N), default 0")
-    sim.add_argument("--out", metavar="FILE.csv", help="write the samples as CSV")
+    sim.add_argument("--check-columns", action="store_true",
+                     help="also refuse poses that drive a slider off its column")
+    sim.add_argument("--out", metavar="FILE", help="write every sample (.csv, .parquet, .npz)")
+    sim.add_argument("--format", choices=output.FORMATS,
+                     help="format of --out (default: from its extension, else csv)")
     sim.set_defaults(run=cmd_simulate)
 
-    chk = sub.add_parser("check-params", help="consistency findings of a parameter set")
+    chk = _subcommand(
+        sub, "check-params", "consistency findings of a parameter set",
+        "List what no single value of a parameter set shows (inertias below m r^2, struts\n"
+        "too short or too long for the paper's path, sliders off their columns); exit status\n"
+        "1 if there are any (as for the paper's own set), 0 if none.",
+        ["pkmflex check-params", "pkmflex check-params --params my.toml"])
     chk.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")
     chk.set_defaults(run=cmd_check_params)
+
+    par = _subcommand(
+        sub, "params", "print a parameter set, or a commented template, as TOML",
+        "Print the parameter set of --params (the fields it does not give from the paper's\n"
+        "set) as TOML, or with --template a commented file with every field, its unit and\n"
+        "meaning, to change only the lines you need.",
+        ["pkmflex params --template > my.toml", "pkmflex params --params my.toml"])
+    par.add_argument("--template", action="store_true",
+                     help="a commented template with units instead of a parameter set")
+    par.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")
+    par.set_defaults(run=cmd_params)
+
+    warm = _subcommand(
+        sub, "warm-up", "compile every kernel into Numba's cache, ahead of first use",
+        "Compile every kernel for this machine and store it in Numba's cache, in parallel\n"
+        "processes; later runs load the kernels instead of compiling them on first use.",
+        ["pkmflex warm-up", "pkmflex warm-up --processes 1"])
+    warm.add_argument("--processes", type=_number(_integer, lambda v: v >= 1, "at least 1",
+                                                  kind="an integer"),
+                      metavar="N", help="compiling processes (default: one per core)")
+    warm.set_defaults(run=cmd_warm_up)
     return parser
 
 
+_SHOWN: set = set()
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None):
+    # every validity warning of a run has one cause (the parameters): show the first only
+    if issubclass(category, validity.ValidityWarning):
+        if category in _SHOWN:
+            return
+        _SHOWN.add(category)
     print(f"{PROG}: warning: {' '.join(str(message).split())}", file=sys.stderr)
 
 
@@ -243,16 +385,23 @@ def main(argv=None) -> int:
     """Run the ``pkmflex`` command; returns the exit status (2 on a user error)."""
     parser = build_parser()
     argv = _join_option_values(parser, list(sys.argv[1:] if argv is None else argv))
+    _SHOWN.clear()
     try:
+        if not argv:
+            parser.print_help()
+            return 0
         args = parser.parse_args(argv)
+        if args.command is None:
+            raise UsageError("a command is required: reproduce, simulate, check-params, "
+                             "params or warm-up (pkmflex --help)")
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning
             if args.run is cmd_check_params:
                 # the findings are printed as the result; do not repeat them as warnings
                 warnings.simplefilter("ignore", validation.PkmflexWarning)
             return args.run(args)
-    except (UsageError, ValueError, ImportError) as exc:
-        if isinstance(exc, ImportError) and "pip install pkmflex[" not in str(exc):
+    except (UsageError, ValueError, ImportError, MemoryError) as exc:
+        if isinstance(exc, ImportError) and "pip install pkmflex" not in str(exc):
             raise                           # a broken installation, not a missing extra
         message = " ".join(str(exc).split()) or type(exc).__name__
         print(f"{PROG}: error: {message}", file=sys.stderr)

@@ -8,19 +8,45 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import tomllib
 from dataclasses import dataclass, fields
 
 import numpy as np
 
 
-#: Fields with a default value; every other field is required in a parameter file.
+#: Fields with a default value of their own (not from Table 1).
 OPTIONAL = ("k", "g")
+
+#: Fields that may be zero: a machine in the horizontal plane has g = 0.
+NON_NEGATIVE = ("g",)
 
 UNITS = {**{n: "m" for n in ("l0", "L1", "L2", "h", "H", "d", "l11", "l21", "l31", "l12", "l22", "l32")},
          **{n: "kg m^2" for n in ("I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN")},
          **{n: "kg" for n in ("m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN")},
          "E0": "Pa", "SA": "m^2", "k": "N/m", "g": "m/s^2"}
+
+
+#: What each field is (for the parameter-file template).
+DESCRIPTIONS = {
+    "l0": "platform length A-B", "L1": "length of link A-D_1", "L2": "length of link A-D_2",
+    "h": "slider length D_i-E_i", "H": "column height, Y of the fixed pivot E_3",
+    "d": "distance between the columns",
+    **{f"l{i}1": f"upper-part length of strut {i}" for i in (1, 2, 3)},
+    **{f"l{i}2": f"lower-part length of strut {i}" for i in (1, 2, 3)},
+    **{f"I2{i}": f"inertia of link {i} about D_{i}" for i in (1, 2)},
+    **{f"I3{i}": f"inertia of the upper part of strut {i} about E_{i}" for i in (1, 2, 3)},
+    **{f"I4{i}": f"inertia of the lower part of strut {i} about B" for i in (1, 2, 3)},
+    "IN": "inertia of the platform about A",
+    **{f"m1{i}": f"mass of slider {i}" for i in (1, 2)},
+    **{f"m2{i}": f"mass of link {i}" for i in (1, 2)},
+    **{f"m3{i}": f"mass of the upper part of strut {i}" for i in (1, 2, 3)},
+    **{f"m4{i}": f"mass of the lower part of strut {i}" for i in (1, 2, 3)},
+    "mN": "mass of the platform", "E0": "Young's modulus of the struts",
+    "SA": "section area of the struts",
+    "k": "slider-strut joint stiffness (not given by the paper)",
+    "g": "gravity along -Y (0: a machine in the horizontal plane)",
+}
 
 
 @dataclass(frozen=True)
@@ -64,7 +90,7 @@ class Parameters:
     E0: float       #: Young's modulus of the struts (Pa)
     SA: float       #: section area of the struts (m^2)
     k: float = 1.0e8    #: slider-strut joint stiffness (N/m); not given by the paper
-    g: float = 9.8      #: gravity (m/s^2), along -Y
+    g: float = 9.8      #: gravity (m/s^2), along -Y; 0 for a machine in the horizontal plane
 
     def __post_init__(self):
         for f in fields(self):
@@ -75,7 +101,10 @@ class Parameters:
             object.__setattr__(self, f.name, v)
             if not math.isfinite(v):
                 raise ValueError(f"parameter {f.name} = {v} is not finite")
-            if v <= 0.0:
+            if f.name in NON_NEGATIVE:
+                if v < 0.0:
+                    raise ValueError(f"parameter {f.name} = {v} {UNITS[f.name]} must be >= 0")
+            elif v <= 0.0:
                 raise ValueError(f"parameter {f.name} = {v} {UNITS[f.name]} must be > 0")
         if self.h >= self.H:
             raise ValueError(f"parameter h = {self.h} m must be below the column height H = {self.H} m")
@@ -136,18 +165,32 @@ class Parameters:
 
     # -- files ------------------------------------------------------------------------------
     @classmethod
-    def from_toml(cls, path) -> "Parameters":
+    def from_toml(cls, path, base: "Parameters | None" = None,
+                  strict: bool = False) -> "Parameters":
         """Load a parameter set from a flat TOML file of ``name = number`` lines (SI units).
 
-        Every field is required except ``k`` and ``g`` (defaults 1e8 N/m and 9.8 m/s^2).
-        The file is parsed as data only (``tomllib``); nothing in it is evaluated.
+        A file may give only the fields it changes: the others are those of ``base`` (default
+        the paper's set, :meth:`paper`). The file is parsed as data only (``tomllib``);
+        nothing in it is evaluated. :meth:`template_text` is a commented starting point.
+
+        Parameters
+        ----------
+        path : str or Path
+            The TOML file.
+        base : Parameters, optional
+            Where the fields the file does not give come from (default :meth:`paper`).
+        strict : bool
+            Require every field but ``k`` and ``g`` in the file (no fields from ``base``).
 
         Raises
         ------
         ParameterFileError
-            (a ``ValueError``) naming the file and every unknown, missing or mistyped key, or
-            the field and value a check refuses. ``OSError`` if the file cannot be read.
+            (a ``ValueError``) naming the file and every unknown, missing (``strict``) or
+            mistyped key, or the field and value a check refuses; also for a path that is a
+            directory. ``OSError`` if the file cannot be read.
         """
+        if os.path.isdir(path):
+            raise ParameterFileError(f"{path}: is a directory, not a parameter file")
         with open(path, "rb") as f:
             try:
                 data = tomllib.load(f)
@@ -160,7 +203,7 @@ class Parameters:
         if unknown:
             problems.append(f"unknown key(s): {', '.join(unknown)}")
         missing = [n for n in PARAMETER_NAMES if n not in data and n not in OPTIONAL]
-        if missing:
+        if missing and strict:
             problems.append(f"missing key(s): {', '.join(missing)}")
         for n in PARAMETER_NAMES:
             v = data.get(n)
@@ -168,8 +211,10 @@ class Parameters:
                 problems.append(f"{n} must be a number, got {_toml_type(v)} {v!r}")
         if problems:
             raise ParameterFileError(f"{path}: " + "; ".join(problems))
+        given = {n: float(data[n]) for n in PARAMETER_NAMES if n in data}
+        fill = {} if strict else (cls.paper() if base is None else base).as_dict()
         try:
-            par = cls(**{n: float(data[n]) for n in PARAMETER_NAMES if n in data})
+            par = cls(**{**fill, **given})
         except (TypeError, ValueError, OverflowError) as exc:
             raise ParameterFileError(f"{path}: {exc}") from None
         return par
@@ -184,6 +229,24 @@ class Parameters:
         lines = ["# pkmflex parameter set, SI units; inertias about the pivots of MODEL.md"]
         for n in PARAMETER_NAMES:
             lines.append(f"{n} = {float(getattr(self, n))!r}  # {UNITS[n]}")
+        return "\n".join(lines) + "\n"
+
+    @classmethod
+    def template_text(cls) -> str:
+        """A commented parameter file: every field with the paper's value, its unit and
+        meaning, commented out; uncomment and change only the lines you need
+        (``pkmflex params --template > my.toml``)."""
+        paper = cls.paper()
+        lines = [
+            "# pkmflex parameter file (TOML), SI units; inertias about the pivots of MODEL.md.",
+            "# Every line is commented out: uncomment and change the fields you need. A field",
+            "# that is not given takes the paper's value (Table 1; k and g: MODEL.md).",
+            "# Use it with: pkmflex simulate --params my.toml",
+            "",
+        ]
+        for n in PARAMETER_NAMES:
+            lines.append(f"# {n} = {float(getattr(paper, n))!r}".ljust(24)
+                         + f"# {UNITS[n]}: {DESCRIPTIONS[n]}")
         return "\n".join(lines) + "\n"
 
     def to_vector(self) -> np.ndarray:

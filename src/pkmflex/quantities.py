@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import validity
 from .results import Deformation, InverseKinematics
 
 
@@ -55,6 +56,9 @@ class Quantity:
     keep : tuple of str or None
         The outputs the result is built from (kept for the whole batch); the others live only
         as long as their chunk. None keeps every output.
+    check : callable or None
+        ``check(robot, arrays)`` on the whole batch's kept outputs before the result is
+        built, e.g. a warning where a model leaves its validity; None for no check.
     """
 
     kernel: str
@@ -66,6 +70,7 @@ class Quantity:
     singular: str | None = None
     result: Callable | None = None
     keep: tuple | None = None
+    check: Callable | None = None
 
 
 def _inverse_kinematics(o):
@@ -82,6 +87,11 @@ def _tau(o):
 
 def _deformation(o):
     return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], _tau(o))
+
+
+def _small_deformation(robot, o):
+    # warn_outside -> here -> batches.evaluate -> Manipulator.deformation -> the caller
+    validity.warn_outside(robot.params, o["d_alpha"], o["u"], o["u_joint"], stacklevel=5)
 
 
 _V3 = (3,)
@@ -127,5 +137,6 @@ QUANTITIES = {
         singular="cond",
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
+        check=_small_deformation,
     ),
 }

@@ -9,13 +9,13 @@ external force, so two evaluations give slope and offset exactly.
 """
 from __future__ import annotations
 
-import csv
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import validation
+from . import memory, validation, validity
 from .manipulator import JOINTS, Manipulator
 from .paper import STUDY
 from .trajectory import Trajectory
@@ -151,9 +151,13 @@ class SimulationResult:
         if direction not in (1, -1):
             raise ValueError(f"direction must be +1 or -1, got {direction!r}")
         limits = _tau_limits(tau_max)
+        memory.require(len(self), memory.PAYLOAD_BYTES, "the maximum payload")
         unit = wrench_at_A(self.robot, self.p, [float(direction), 0.0, 0.0], at)
-        loaded = self.robot.deformation(self.p, self.pdot, self.pddot, self.f_ext + unit,
-                                        progress=progress)
+        with warnings.catch_warnings():
+            # 1 N more than this result, which has warned already if it is outside validity
+            warnings.simplefilter("ignore", validity.ValidityWarning)
+            loaded = self.robot.deformation(self.p, self.pdot, self.pddot, self.f_ext + unit,
+                                            progress=progress)
         tau1, da1 = loaded.tau, loaded.d_alpha
         # Offset a and slope b of every limited quantity, rows: d_alpha, then the 5 actuators.
         a = np.column_stack([self.d_alpha, self.tau])
@@ -166,6 +170,12 @@ class SimulationResult:
         binding = np.where(np.isinf(fx), "none", names[k]).astype(str)
         return Payload(t=self.t.copy(), fx_max=fx, binding=binding, direction=int(direction),
                        at=at, d_alpha_allow=allow, tau_max=limits)
+
+    @property
+    def validity(self) -> list[str]:
+        """Where the result leaves the small-deformation model's validity, one line per
+        limit exceeded (:mod:`pkmflex.validity`); empty when it holds everywhere."""
+        return validity.findings(self.robot.params, self.d_alpha, self.u, self.u_joint)
 
     def columns(self, payload: Payload | None = None) -> dict:
         """The result as named columns ``{"t [s]": (N,), ...}`` (the layout of :meth:`to_csv`)."""
@@ -197,6 +207,13 @@ class SimulationResult:
         exact decimal form, so :func:`read_csv` returns them bit for bit.
         """
         write_csv(path, self.columns(payload))
+
+    def write(self, path, payload: Payload | None = None, fmt: str | None = None) -> None:
+        """Write the result as CSV, Parquet or ``.npz`` (``fmt`` or the extension of
+        ``path``; see :mod:`pkmflex.output`), one row per sample."""
+        from . import output
+
+        output.write(path, self.columns(payload), fmt)
 
 
 def largest_load(offset, slope, limit):
@@ -282,6 +299,7 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
         F = validation.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
     _lever(robot, p[:1], at)                        # validates ``at`` when f_ext is None
+    memory.require(n, memory.SIMULATION_BYTES, "simulate")
     d = robot.deformation(p, traj.pdot, traj.pddot, F, progress=progress)
     return SimulationResult(t=traj.t.copy(), p=p.copy(), pdot=traj.pdot.copy(),
                             pddot=traj.pddot.copy(), f_ext=F, tau=d.tau, d_alpha=d.d_alpha,
@@ -290,31 +308,15 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
 
 
 def write_csv(path, columns: dict) -> None:
-    """Write named columns (equal length; numbers or strings) as CSV with a header row."""
-    names = list(columns)
-    cols = [np.asarray(columns[k]) for k in names]
-    n = {c.shape[0] for c in cols}
-    if len(n) > 1:
-        raise ValueError(f"columns differ in length: {sorted(n)}")
-    text = [[repr(float(v)) if c.dtype.kind in "biuf" else str(v) for v in c] for c in cols]
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(names)
-        w.writerows(zip(*text))
+    """Write named columns (equal length; numbers or strings) as CSV with a header row
+    (:func:`pkmflex.output.write`: pyarrow's writer when installed)."""
+    from . import output
+
+    output.write(path, columns, "csv")
 
 
 def read_csv(path) -> dict:
     """Read a CSV written by :func:`write_csv`: ``{name: (N,) float array or str array}``."""
-    with open(path, newline="") as fh:
-        rows = list(csv.reader(fh))
-    if not rows:
-        raise ValueError(f"{path} is empty")
-    names, body = rows[0], rows[1:]
-    out = {}
-    for j, name in enumerate(names):
-        raw = [r[j] for r in body]
-        try:
-            out[name] = np.array([float(v) for v in raw])
-        except ValueError:
-            out[name] = np.array(raw, dtype=str)
-    return out
+    from . import output
+
+    return output.read(path, "csv")

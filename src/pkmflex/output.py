@@ -1,0 +1,441 @@
+"""Writing results: CSV, Parquet and ``.npz`` tables, written at once or streamed in pieces.
+
+A table is a dict of equal-length columns ``{"name [unit]": (N,) array}`` of numbers or short
+strings (the layout of :meth:`SimulationResult.columns`). :func:`write` writes one at once,
+:class:`TableWriter` appends pieces, :func:`read` reads any of the three formats back (numbers
+bit for bit). :func:`stream_simulation` runs a simulation and its maximum payload piece by
+piece and writes every piece as it is computed, so that a run of any length needs only the
+memory of one piece.
+
+Formats (:data:`FORMATS`, chosen by ``fmt`` or the file's extension):
+
+- ``csv``: a header row of the column names, numbers in their shortest exact decimal form;
+  written by pyarrow's CSV writer when pyarrow is installed (``pip install pkmflex[io]``;
+  about 50x faster), else by the standard library's;
+- ``parquet``: one row group per piece (needs pyarrow, ``pip install pkmflex[io]``);
+- ``npz``: NumPy's zip of ``.npy`` arrays, one per column under the name without its unit,
+  and ``columns``, the full names in order (numpy only).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import re
+import shutil
+import tempfile
+import zipfile
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+#: The table formats, and the extensions that select them.
+FORMATS = ("csv", "parquet", "npz")
+EXTENSIONS = {".csv": "csv", ".parquet": "parquet", ".pq": "parquet", ".npz": "npz"}
+
+#: Samples per piece of :func:`stream_simulation`: about 60 MB of working memory.
+PIECE = 1 << 17
+
+#: Width of a string column in ``.npz`` (the longest label written is ``"d_alpha"``).
+STRING_WIDTH = 16
+
+
+def _pyarrow():
+    try:
+        import pyarrow
+        import pyarrow.csv
+        import pyarrow.parquet
+    except ImportError:
+        return None
+    return pyarrow
+
+
+def format_of(path, fmt: str | None = None) -> str:
+    """The format of ``path``: ``fmt`` if given, else from the extension (default ``csv``)."""
+    if fmt is not None:
+        if fmt not in FORMATS:
+            raise ValueError(f"unknown format {fmt!r}; choose among {', '.join(FORMATS)}")
+        return fmt
+    ext = Path(path).suffix.lower()
+    if ext and ext not in EXTENSIONS:
+        raise ValueError(f"{path}: unknown extension {ext!r}; use .csv, .parquet or .npz, or "
+                         "give the format")
+    return EXTENSIONS.get(ext, "csv")
+
+
+def _key(name: str) -> str:
+    """``"tau_q1 [N]"`` -> ``"tau_q1"``: the name of a column in an ``.npz`` file."""
+    return re.sub(r"\s*\[.*\]\s*$", "", name)
+
+
+def _is_number(a: np.ndarray) -> bool:
+    return a.dtype.kind in "biuf"
+
+
+class TableWriter:
+    """Write a table in pieces: ``with TableWriter(path) as w: w.write(columns)``.
+
+    Every piece must have the same column names in the same order. The file is complete when
+    the writer is closed (on leaving the ``with`` block); on an exception the partial file is
+    removed.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file to write; its folder must exist.
+    fmt : {"csv", "parquet", "npz"}, optional
+        Default: from the extension (:func:`format_of`).
+    """
+
+    def __init__(self, path, fmt: str | None = None):
+        self.path = Path(path)
+        self.fmt = format_of(path, fmt)
+        self.rows = 0
+        self._names = None
+        self._arrow = _pyarrow()
+        if self.fmt == "parquet" and self._arrow is None:
+            raise ImportError("writing Parquet needs pyarrow: pip install pkmflex[io]")
+        if not self.path.parent.is_dir():
+            raise FileNotFoundError(2, "no such folder", str(self.path.parent))
+        self._sink = None
+        self._tmp = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, tb):
+        if kind is None:
+            self.close()
+        else:
+            self.abort()
+        return False
+
+    # -- pieces -----------------------------------------------------------------------------
+    def write(self, columns: dict) -> None:
+        """Append a piece ``{name: (m,) array}`` (equal lengths)."""
+        names = list(columns)
+        arrays = [np.asarray(columns[k]) for k in names]
+        lengths = {a.shape[0] for a in arrays}
+        if len(lengths) > 1:
+            raise ValueError(f"columns differ in length: {sorted(lengths)}")
+        if self._names is None:
+            self._names = names
+            self._open(arrays)
+        elif names != self._names:
+            raise ValueError("every piece must have the columns of the first, in order")
+        getattr(self, f"_write_{self.fmt}")(arrays)
+        self.rows += lengths.pop() if lengths else 0
+
+    def _open(self, arrays):
+        if self.fmt == "csv" and self._arrow is not None:
+            pa = self._arrow
+            schema = pa.schema([(n, pa.float64() if _is_number(a) else pa.string())
+                                for n, a in zip(self._names, arrays)])
+            # strings are quoted, numbers never
+            opts = pa.csv.WriteOptions(include_header=True, quoting_style="needed")
+            self._schema = schema
+            self._sink = pa.csv.CSVWriter(str(self.path), schema, write_options=opts)
+        elif self.fmt == "csv":
+            self._sink = open(self.path, "w", newline="", encoding="utf-8")
+            self._csv = csv.writer(self._sink)
+            self._csv.writerow(self._names)
+        elif self.fmt == "parquet":
+            pa = self._arrow
+            self._schema = pa.schema([(n, pa.float64() if _is_number(a) else pa.string())
+                                      for n, a in zip(self._names, arrays)])
+            self._sink = pa.parquet.ParquetWriter(str(self.path), self._schema)
+        else:
+            self._tmp = Path(tempfile.mkdtemp(prefix=".pkmflex-", dir=self.path.parent))
+            self._dtypes = [np.dtype(np.float64) if _is_number(a) else
+                            np.dtype(f"<U{STRING_WIDTH}") for a in arrays]
+            self._parts = [open(self._tmp / f"{k}.bin", "wb") for k in range(len(arrays))]
+
+    def _arrow_batch(self, arrays):
+        pa = self._arrow
+        cols = [pa.array(np.asarray(a, dtype=np.float64)) if _is_number(a)
+                else pa.array(a.astype(str).tolist(), type=pa.string()) for a in arrays]
+        return pa.record_batch(cols, schema=self._schema)
+
+    def _write_csv(self, arrays):
+        if self._arrow is not None:
+            self._sink.write_batch(self._arrow_batch(arrays))
+            return
+        text = [[repr(float(v)) for v in a.tolist()] if _is_number(a) else a.astype(str)
+                for a in arrays]
+        self._csv.writerows(zip(*text))
+
+    def _write_parquet(self, arrays):
+        self._sink.write_batch(self._arrow_batch(arrays))
+
+    def _write_npz(self, arrays):
+        for a, dt, fh in zip(arrays, self._dtypes, self._parts):
+            fh.write(np.ascontiguousarray(a, dtype=dt).tobytes())
+
+    # -- end ----------------------------------------------------------------------------------
+    def close(self) -> None:
+        """Finish the file (an empty table if nothing was written)."""
+        if self._names is None:
+            self._names = []
+            self._open([])
+        if self.fmt == "npz":
+            self._finish_npz()
+        else:
+            self._sink.close()
+        self._sink = None
+
+    def abort(self) -> None:
+        """Close and remove the partial file."""
+        try:
+            if self._sink is not None:
+                self._sink.close()
+            for fh in getattr(self, "_parts", []):
+                fh.close()
+        finally:
+            if self._tmp is not None:
+                shutil.rmtree(self._tmp, ignore_errors=True)
+            if self.path.exists():
+                self.path.unlink()
+
+    def _finish_npz(self):
+        try:
+            for fh in self._parts:
+                fh.close()
+            with zipfile.ZipFile(self.path, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+                header = np.array(self._names, dtype=str)
+                with zf.open("columns.npy", "w", force_zip64=True) as out:
+                    np.lib.format.write_array(out, header, allow_pickle=False)
+                for k, (name, dt) in enumerate(zip(self._names, self._dtypes)):
+                    with zf.open(f"{_key(name)}.npy", "w", force_zip64=True) as out:
+                        np.lib.format.write_array_header_2_0(out, {
+                            "descr": np.lib.format.dtype_to_descr(dt),
+                            "fortran_order": False, "shape": (self.rows,)})
+                        with open(self._tmp / f"{k}.bin", "rb") as part:
+                            shutil.copyfileobj(part, out, 1 << 22)
+        finally:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+
+
+def write(path, columns: dict, fmt: str | None = None, piece: int = PIECE) -> None:
+    """Write a table ``{name: (N,) array}`` to ``path`` (format from ``fmt`` or the extension),
+    ``piece`` rows at a time (bounded memory beyond the columns)."""
+    names = list(columns)
+    arrays = {k: np.asarray(columns[k]) for k in names}
+    n = {a.shape[0] for a in arrays.values()}
+    if len(n) > 1:
+        raise ValueError(f"columns differ in length: {sorted(n)}")
+    n = n.pop() if n else 0
+    with TableWriter(path, fmt) as w:
+        for lo in range(0, max(n, 1), piece):
+            w.write({k: a[lo:lo + piece] for k, a in arrays.items()})
+
+
+def read(path, fmt: str | None = None) -> dict:
+    """Read a table written by :func:`write`: ``{name: (N,) float64 or str array}``."""
+    fmt = format_of(path, fmt)
+    if fmt == "npz":
+        with np.load(path, allow_pickle=False) as z:
+            names = z["columns"].tolist()
+            return {n: z[_key(n)] for n in names}
+    if fmt == "parquet":
+        pa = _pyarrow()
+        if pa is None:
+            raise ImportError("reading Parquet needs pyarrow: pip install pkmflex[io]")
+        table = pa.parquet.read_table(str(path))
+        return {n: _from_arrow(table.column(n)) for n in table.column_names}
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    if not rows:
+        raise ValueError(f"{path} is empty")
+    names, body = rows[0], rows[1:]
+    out = {}
+    for j, name in enumerate(names):
+        raw = [r[j] for r in body]
+        try:
+            out[name] = np.array([float(v) for v in raw])
+        except ValueError:
+            out[name] = np.array(raw, dtype=str)
+    return out
+
+
+def _from_arrow(col):
+    values = col.to_numpy()
+    return values.astype(str) if values.dtype.kind == "O" else values.astype(np.float64)
+
+
+# -- streaming a simulation -----------------------------------------------------------------------
+@dataclass
+class RunSummary:
+    """What :func:`stream_simulation` accumulated over every piece.
+
+    Attributes
+    ----------
+    n : int
+        Samples.
+    duration : float
+        Duration of the motion (s).
+    actuators : tuple of str
+    max_abs_d_alpha : float
+        max |d_alpha| (rad); ``argmax_d_alpha`` its sample.
+    max_abs_tau : (5,) ndarray
+        max |tau_j| per actuator (N), joint order (0 for inactive ones).
+    payload_min, payload_mean : float
+        Minimum and mean of the maximum payload (N); NaN without a payload.
+    binding : collections.Counter
+        Samples per binding limit of the maximum payload.
+    outside_validity : int
+        Samples outside the small-deformation model's validity (:mod:`pkmflex.validity`).
+    validity : list of str
+        Its findings on the first piece that has any.
+    path : Path or None
+        The file written.
+    """
+    n: int = 0
+    duration: float = 0.0
+    actuators: tuple = ()
+    max_abs_d_alpha: float = 0.0
+    argmax_d_alpha: int = 0
+    max_abs_tau: np.ndarray = field(default_factory=lambda: np.zeros(5))
+    payload_min: float = math.inf
+    payload_sum: float = 0.0
+    binding: Counter = field(default_factory=Counter)
+    outside_validity: int = 0
+    validity: list = field(default_factory=list)
+    path: Path | None = None
+
+    @property
+    def payload_mean(self) -> float:
+        return self.payload_sum / self.n if self.n and self.binding else math.nan
+
+
+def stream_simulation(robot, motion, n: int | None = None, path=None, fmt: str | None = None,
+                      f_ext=None, at: str = "A", payload: dict | None = None,
+                      piece: int = PIECE, progress=None) -> RunSummary:
+    """Simulate ``robot`` along ``motion`` piece by piece, writing each piece as it is done.
+
+    Memory is that of one piece whatever the number of samples; the samples written are
+    those :func:`~pkmflex.simulate` and :meth:`~pkmflex.SimulationResult.max_payload` give for
+    the whole trajectory, bit for bit.
+
+    Parameters
+    ----------
+    robot : Manipulator
+    motion : Motion or Trajectory
+        A planned motion (then ``n`` samples of it are made piece by piece) or a sampled
+        trajectory (``n`` ignored).
+    n : int, optional
+        Samples of a :class:`~pkmflex.trajectory.Motion`.
+    path : str or Path, optional
+        File to write every sample to (:meth:`SimulationResult.columns` layout, with the
+        maximum payload); None writes nothing (only the summary is kept).
+    fmt : {"csv", "parquet", "npz"}, optional
+        Default: from the extension of ``path``.
+    f_ext, at
+        External load and its point of application, as for :func:`~pkmflex.simulate`.
+    payload : dict, optional
+        Keyword arguments of :meth:`~pkmflex.SimulationResult.max_payload`
+        (``d_alpha_allow``, ``tau_max``, ``direction``; ``at`` is ``at``); None skips the
+        maximum payload.
+    piece : int
+        Samples per piece.
+    progress : callable(done, total), True or None
+        Called after every piece is computed and written; True writes a line to stderr.
+
+    Returns
+    -------
+    RunSummary
+    """
+    import warnings
+
+    from . import batches, validity
+    from .simulation import simulate
+    from .trajectory import Motion, Trajectory
+    from .validation import InvalidSampleError
+
+    if isinstance(motion, Motion):
+        if n is None:
+            raise ValueError("n (samples) is required for a Motion")
+        total = int(n)
+        cut = lambda lo, hi: motion.piece(total, lo, hi)  # noqa: E731
+        duration = motion.duration
+    elif isinstance(motion, Trajectory):
+        total = len(motion)
+        cut = motion.piece
+        duration = motion.duration
+    else:
+        raise TypeError(f"motion must be a Motion or a Trajectory, got {type(motion).__name__}")
+    piece = int(piece)
+    if piece < 1:
+        raise ValueError(f"piece must be a positive number of samples, got {piece}")
+    report = batches.progress_hook(progress)
+    summary = RunSummary(n=total, duration=duration, actuators=robot.actuators,
+                         path=None if path is None else Path(path))
+    writer = TableWriter(path, fmt) if path is not None else None
+    try:
+        for lo in range(0, total, piece):
+            hi = min(total, lo + piece)
+            tr = cut(lo, hi)
+            try:
+                with warnings.catch_warnings():
+                    # the summary counts the samples outside the model's validity instead
+                    warnings.simplefilter("ignore", validity.ValidityWarning)
+                    res = simulate(robot, tr, f_ext=f_ext, at=at)
+                    pay = None if payload is None else res.max_payload(at=at, **payload)
+            except InvalidSampleError as exc:
+                raise _renumbered(exc, lo) from None
+            _accumulate(summary, res, pay, lo)
+            if writer is not None:
+                writer.write(res.columns(pay))
+            if report is not None:
+                report(hi, total)
+    except BaseException:
+        if writer is not None:
+            writer.abort()
+        raise
+    if writer is not None:
+        writer.close()
+    if summary.outside_validity:
+        warnings.warn(f"{summary.outside_validity} of {total} samples: "
+                      + "; ".join(summary.validity), validity.ValidityWarning, stacklevel=2)
+    return summary
+
+
+def _renumbered(exc, lo):
+    from .validation import InvalidSampleError
+
+    if exc.index is None or lo == 0:
+        return exc
+    text = str(exc).replace(f"sample {exc.index}", f"sample {exc.index + lo}", 1)
+    return InvalidSampleError(text, index=exc.index + lo, reason=exc.reason)
+
+
+def _accumulate(summary, res, pay, lo):
+    from . import validity
+
+    if len(res) == 0:
+        return
+    da = np.abs(res.d_alpha)
+    k = int(np.argmax(da))
+    if da[k] > summary.max_abs_d_alpha or lo == 0:
+        summary.max_abs_d_alpha, summary.argmax_d_alpha = float(da[k]), lo + k
+    summary.max_abs_tau = np.maximum(summary.max_abs_tau, np.abs(res.tau).max(axis=0))
+    if pay is not None:
+        summary.payload_min = min(summary.payload_min, float(pay.fx_max.min()))
+        summary.payload_sum += float(pay.fx_max.sum())
+        summary.binding.update(Counter(pay.binding.tolist()))
+    outside = validity.outside(res.robot.params, res.d_alpha, res.u, res.u_joint)
+    count = int(outside.sum())
+    if count and not summary.validity:
+        summary.validity = validity.findings(res.robot.params, res.d_alpha, res.u,
+                                             res.u_joint, offset=lo)
+    summary.outside_validity += count
+
+
+def remove_quietly(path) -> None:
+    """Remove ``path`` if it exists (a partial output after an error)."""
+    try:
+        os.unlink(path)
+    except OSError:
+        pass
