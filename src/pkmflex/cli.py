@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, output, paper, parameters, validation, validity
+from . import __version__, compilecache, output, paper, parameters, validation, validity
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
 from .paper import STUDY, PaperStudy
 from .parameters import Parameters
@@ -126,6 +126,7 @@ def cmd_reproduce(args) -> int:
     except OSError as exc:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
+    compilecache.ensure()
     t0 = time.perf_counter()
     md = paper.reproduce(out, params, study, _progress_for(6 * args.n),
                          fig_format=args.format, dpi=args.dpi)
@@ -163,6 +164,7 @@ def cmd_simulate(args) -> int:
               "direction": direction}
     if args.out is not None:
         output.format_of(args.out, args.format)   # an unknown extension before any work
+    compilecache.ensure()
     run = output.stream_simulation(robot, motion, n, path=args.out, fmt=args.format,
                                    f_ext=force, at=args.at, payload=limits,
                                    progress=_progress_for(samples))
@@ -211,8 +213,6 @@ def cmd_params(args) -> int:
 
 # -- warm-up --------------------------------------------------------------------------------
 def cmd_warm_up(args) -> int:
-    from . import compilecache
-
     t0 = time.perf_counter()
     done = compilecache.warm_up(processes=args.processes, log=lambda m: print(m, flush=True))
     print(f"{len(done)} kernels ready in Numba's cache in {time.perf_counter() - t0:.1f} s")

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import kernels
+from . import batches, kernels
 from .parameters import Parameters
 from .validation import PkmflexWarning
 
@@ -217,16 +217,27 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     traj = line_trajectory(study.start, study.end, v_max=study.v_max, a_max=study.a_max,
                            j_max=study.j_max, n=study.n)
     runs = {"trajectory": traj}
-    for case in CASES:
+    report = batches.progress_hook(progress)
+    stages = 4 * len(CASES)
+
+    def stage(k):
+        # one progress over the whole study: stage k of the 12 passes over the samples
+        if report is None:
+            return None
+        return lambda done, total: report(k * total + done, stages * total)
+
+    for c, case in enumerate(CASES):
         robot = Manipulator.paper_case(case, params)
-        free = simulate(robot, traj, progress=progress)
+        free = simulate(robot, traj, progress=stage(4 * c))
         loaded = simulate(robot, traj, f_ext=[study.fx, 0.0, 0.0], at=study.at,
-                          progress=progress)
+                          progress=stage(4 * c + 1))
         runs[case] = {
             "free": free,
             "loaded": loaded,
-            "payload+": free.max_payload(study.d_alpha_allow, study.tau_max, +1, at=study.at),
-            "payload-": free.max_payload(study.d_alpha_allow, study.tau_max, -1, at=study.at),
+            "payload+": free.max_payload(study.d_alpha_allow, study.tau_max, +1, at=study.at,
+                                         progress=stage(4 * c + 2)),
+            "payload-": free.max_payload(study.d_alpha_allow, study.tau_max, -1, at=study.at,
+                                         progress=stage(4 * c + 3)),
         }
     return runs
 
@@ -302,20 +313,90 @@ def summary(runs: dict, study: PaperStudy = STUDY) -> tuple[list[dict], list[str
         + ", ".join(forces)
         + "."
     )
-    r_free, r_load = ratio(free_col), ratio(load_col)
-    holds = r_free <= study.similar_ratio and r_load <= study.similar_ratio
+    full = verdicts(runs, study)
+    (r_free, r_load), holds, larger = full["ratios"], full["similar"], full["larger"]
+    blocked = not_conclusive(runs, study)
+
+    def verdict(ok):
+        if blocked:
+            return "NOT CONCLUSIVE"
+        return "HOLDS" if ok else "DOES NOT HOLD"
+
     lines.append(
         f"Conclusion (one additional branch deforms about as little as two, i.e. max |d_alpha| "
-        f"one / two <= {study.similar_ratio}): {'HOLDS' if holds else 'DOES NOT HOLD'} "
+        f"one / two <= {study.similar_ratio}): {verdict(holds)} "
         f"({r_free:.3f} without, {r_load:.3f} with payload)."
     )
-    larger = all(growth[c] > 1.0 for c in ("one", "two"))
     lines.append(
         "Conclusion (the deformation with payload is greater than without, cases one and two): "
-        f"{'HOLDS' if larger else 'DOES NOT HOLD'} (one {growth['one']:.4f}, two "
-        f"{growth['two']:.4f})."
+        f"{verdict(larger)} (one {growth['one']:.4f}, two {growth['two']:.4f})."
     )
+    lines += [f"Not conclusive: {why}" for why in blocked]
     return rows, lines
+
+
+#: Fewest samples in a phase of the S-profile for a run to resolve it.
+MIN_SAMPLES_PER_PHASE = 10
+
+
+def verdicts(runs: dict, study: PaperStudy = STUDY, every: int = 1) -> dict:
+    """The two conclusions of the paper on every ``every``-th sample of the runs.
+
+    Returns ``{"ratios": (no payload, payload) of max |d_alpha| one / two, "similar": bool,
+    "growth": {case: max |d_alpha| with / without payload}, "larger": bool}``.
+    """
+    def peak(case, key):
+        return float(np.max(np.abs(runs[case][key].d_alpha[::every])))
+
+    ratios = tuple(peak("one", key) / peak("two", key) for key in ("free", "loaded"))
+    growth = {c: peak(c, "loaded") / peak(c, "free") for c in CASES}
+    return {"ratios": ratios, "similar": all(r <= study.similar_ratio for r in ratios),
+            "growth": growth, "larger": all(growth[c] > 1.0 for c in ("one", "two"))}
+
+
+def not_conclusive(runs: dict, study: PaperStudy = STUDY) -> list[str]:
+    """Why the runs cannot decide the paper's conclusions (empty if they can).
+
+    A run too coarse to conclude: a phase of the S-profile holds fewer than
+    :data:`MIN_SAMPLES_PER_PHASE` samples, or a conclusion changes when only every other
+    sample is used (the sampled maxima have not converged). A run outside the deformation
+    model's validity (:mod:`pkmflex.validity`) concludes nothing about the machine.
+    """
+    out = []
+    traj = runs["trajectory"]
+    dt = traj.duration / (len(traj) - 1)
+    if traj.phases:
+        begin, end, name = min(traj.phases, key=lambda ph: ph[1] - ph[0])
+        per = (end - begin) / dt
+        if per < MIN_SAMPLES_PER_PHASE:
+            need = int(math.ceil(MIN_SAMPLES_PER_PHASE * traj.duration / (end - begin))) + 1
+            out.append(
+                f"too coarse to conclude: {len(traj)} samples put {per:.2g} in the shortest "
+                f"phase of the S-profile ({name}, {end - begin:.3g} s), fewer than "
+                f"{MIN_SAMPLES_PER_PHASE}; use at least n = {need}."
+            )
+    if len(traj) >= 5:
+        full, half = verdicts(runs, study), verdicts(runs, study, every=2)
+        changed = [k for k in ("similar", "larger") if full[k] != half[k]]
+        if changed:
+            out.append(
+                "too coarse to conclude: the conclusion(s) "
+                + ", ".join({"similar": "one ~ two", "larger": "payload > none"}[k]
+                            for k in changed)
+                + f" change when only every other of the {len(traj)} samples is used; "
+                "use more samples."
+            )
+    from .validity import findings
+
+    for case in CASES:
+        for key in ("free", "loaded"):
+            res = runs[case][key]
+            found = findings(res.robot.params, res.d_alpha, res.u, res.u_joint)
+            if found:
+                out.append(f"the deformation is outside the model's validity (case {case}): "
+                           + "; ".join(found) + ".")
+                return out
+    return out
 
 
 def _fmt_number(v, scale=1.0, digits=1):
@@ -363,11 +444,12 @@ def setup_text(params: Parameters, study: PaperStudy, duration: float) -> str:
 
 
 def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STUDY,
-              progress=None) -> str:
-    """Run the study and write Figs. 2-8 (PNG and CSV), every sample as CSV, and
-    ``summary.md`` / ``summary.csv`` into ``out_dir``; return the summary as Markdown.
+              progress=None, fig_format: str = "png", dpi: int = 120) -> str:
+    """Run the study and write Figs. 2-8 (``fig_format``: png, svg or pdf, and CSV), every
+    sample as CSV, and ``summary.md`` / ``summary.csv`` into ``out_dir``; return the summary
+    as Markdown. ``dpi`` is the resolution of PNG figures.
 
-    Needs matplotlib (``pip install pkmflex[plot]``) and ruckig for the trajectory.
+    Needs matplotlib (``pip install pkmflex[plot]``, or ``pkmflex[all]``).
     """
     from . import plots
     from .simulation import write_csv
@@ -377,8 +459,10 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
     params = Parameters.paper() if params is None else params
     runs = run(params, study, progress)
     payload_text = f"Fx = {study.fx:g} N at {study.at}"
-    limits_text = f"|d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= {study.tau_max:g} N"
-    plots.paper_figures(out, {c: runs[c] for c in CASES}, payload_text, limits_text)
+    limits_text = (f"at {study.at}, |d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= "
+                   f"{study.tau_max:g} N")
+    plots.paper_figures(out, {c: runs[c] for c in CASES}, payload_text, limits_text,
+                        fmt=fig_format, dpi=dpi, phases=runs["trajectory"].phases)
     for case in CASES:
         runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv",
                                   runs[case]["payload+"])

@@ -1,10 +1,14 @@
 """Figures 2-8 of the paper from simulation results (matplotlib, extra ``plot``).
 
-Each figure is written as a PNG together with a CSV of the data it shows (same name, ``.csv``).
-matplotlib is imported on first use, with the non-interactive Agg backend.
+Each figure is written as an image (PNG, SVG or PDF) together with a CSV of the data it shows
+(same name, ``.csv``). matplotlib is imported on first use, with the non-interactive Agg
+backend. Every time axis marks the phases of the S-profile (numbered bands, named in a line
+under the axes).
 """
 from __future__ import annotations
 
+import textwrap
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -19,27 +23,28 @@ ACTUATOR_COLOURS = {"q1": "tab:blue", "q2": "tab:orange", "l1": "tab:green", "l2
 CASE_COLOURS = {"none": "0.45", "one": "tab:blue", "two": "tab:red"}
 CASE_LABELS = {"none": "none (q1, q2, l2)", "one": "one additional branch (+ l1)",
                "two": "two additional branches (+ l1, l3)"}
+#: Colour per binding limit of the maximum payload.
+BINDING_COLOURS = {"d_alpha": "black", "none": "white", **ACTUATOR_COLOURS}
+#: What each actuator is, for the figures.
+ACTUATOR_NAMES = {"q1": "slider 1", "q2": "slider 2", "l1": "strut 1", "l2": "strut 2",
+                  "l3": "strut 3"}
+
+FORMATS = ("png", "svg", "pdf")
 
 
 def _pyplot():
     try:
         import matplotlib
     except ImportError:
-        raise ImportError("the figures need matplotlib: pip install pkmflex[plot]") from None
+        raise ImportError("the figures need matplotlib: pip install pkmflex[plot] "
+                          "(or pkmflex[all])") from None
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
 
 
-def _legend(ax, ncol=2):
-    # below the axes, so that no curve is hidden
-    ax.legend(fontsize=8, ncol=ncol, loc="upper center", bbox_to_anchor=(0.5, -0.16),
-              frameon=False)
-
-
-def _save(fig, path):
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
+def _save(fig, path, dpi=120):
+    fig.savefig(path, dpi=dpi, bbox_inches="tight")
     import matplotlib.pyplot as plt
     plt.close(fig)
 
@@ -48,90 +53,246 @@ def _label(case):
     return CASE_LABELS.get(case, case)
 
 
-def deformation_figure(path, t, curves: dict, title: str, reference: dict | None = None):
+def mark_phases(axes, phases, caption_fig=None):
+    """Shade every other phase of the S-profile on each of ``axes`` and number the phases at
+    the top of the first; with ``caption_fig``, name them in a line under the figure."""
+    if not phases:
+        return
+    for ax in axes:
+        for k, (t0, t1, _) in enumerate(phases):
+            if k % 2 == 0:
+                ax.axvspan(t0, t1, color="0.93", zorder=0, lw=0)
+    top = axes[0]
+    for k, (t0, t1, _) in enumerate(phases):
+        top.text(0.5 * (t0 + t1), 1.0, str(k + 1), transform=top.get_xaxis_transform(),
+                 ha="center", va="bottom", fontsize=7, color="0.35")
+    if caption_fig is not None:
+        names = "; ".join(f"{k + 1} {name}" for k, (_, _, name) in enumerate(phases))
+        caption_fig.text(0.5, -0.01, textwrap.fill(f"phases of the S-profile: {names}", 130),
+                         ha="center", va="top", fontsize=7, color="0.35")
+
+
+def _time_axis(ax):
+    ax.set_xlabel("time t (s)")
+    ax.grid(alpha=0.3)
+
+
+def deformation_figure(path, t, curves: dict, title: str, reference: dict | None = None,
+                       phases=(), dpi=120):
     """Angular deformation d_alpha over time, one line per case.
+
+    With ``reference`` (e.g. the deformation without payload) a second panel shows the
+    difference ``curves - reference`` per case, which is what the payload changes.
 
     Parameters
     ----------
-    path : str or Path, PNG to write
+    path : str or Path, image to write
     t : (N,) times (s)
     curves : {case: (N,) d_alpha (rad)}, solid lines
     title : figure title
-    reference : {case: (N,) d_alpha (rad)} or None, thin dotted lines (e.g. without payload)
+    reference : {case: (N,) d_alpha (rad)} or None, thin dotted lines in the first panel
+    phases : the trajectory's phases ``(begin, end, name)``, marked on the time axis
+    dpi : resolution of a PNG
     """
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    if reference:
+        fig, (ax, dx) = plt.subplots(2, 1, figsize=(7.5, 6.4), sharex=True,
+                                     gridspec_kw={"height_ratios": [3, 2]})
+    else:
+        fig, ax = plt.subplots(figsize=(7.5, 4.6))
+        dx = None
     for case, y in curves.items():
-        ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=1.6, label=_label(case))
+        ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=1.6,
+                label=_label(case) + (", with payload" if reference else ""))
     for case, y in (reference or {}).items():
         ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=0.9, ls=":",
                 label=f"{case}, without payload")
     ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel(r"angular deformation $d\alpha$ ($\mu$rad)")
-    ax.set_title(title, fontsize=10)
+    ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
+    ax.set_title(title, fontsize=10, pad=12)
     ax.grid(alpha=0.3)
-    _legend(ax)
-    _save(fig, path)
+    ax.legend(fontsize=7, ncol=2 if reference else 1, loc="best", framealpha=0.85)
+    axes = [ax]
+    if dx is not None:
+        for case, y in curves.items():
+            diff = np.asarray(y) - np.asarray(reference[case])
+            dx.plot(t, 1e9 * diff, color=CASE_COLOURS.get(case), lw=1.4, label=case)
+        dx.axhline(0.0, color="k", lw=0.5)
+        dx.set_ylabel("with - without payload\n(nrad)")
+        dx.legend(fontsize=7, ncol=3, loc="best", framealpha=0.85)
+        axes.append(dx)
+        _time_axis(dx)
+    else:
+        _time_axis(ax)
+    mark_phases(axes, phases, fig)
+    fig.tight_layout()
+    _save(fig, path, dpi)
 
 
-def forces_figure(path, t, tau, actuators, title: str, reference=None):
-    """Driving forces of the active actuators over time.
+def _pair_legend(ax, handles, ref_handles):
+    """A legend of two columns that reads in pairs: a curve beside its reference."""
+    plt = _pyplot()
+    blank = plt.Line2D([], [], color="none")
+    left, right = [], []
+    for joint, h in handles.items():
+        left.append((h, h.get_label()))
+        r = ref_handles.get(joint)
+        right.append((r, r.get_label()) if r is not None else (blank, ""))
+    for joint, r in ref_handles.items():
+        if joint not in handles:
+            left.append((blank, ""))
+            right.append((r, r.get_label()))
+    # matplotlib fills a legend column by column: first every curve, then every reference
+    items = left + right
+    ax.legend([h for h, _ in items], [lab for _, lab in items], ncol=2, fontsize=7,
+              loc="best", framealpha=0.85)
+
+
+def forces_figure(path, t, tau, actuators, title: str, reference=None, phases=(), dpi=120,
+                  case: str = ""):
+    """Driving forces of the active actuators over time: sliders and struts in two panels.
+
+    The slider forces (several kN) and the strut forces (below 1 kN in the paper's study) get
+    a panel and a scale each; a reference machine is drawn dashed in the same colours, its
+    legend entry beside the curve it compares with.
 
     Parameters
     ----------
-    path : PNG to write
+    path : image to write
     t : (N,) times (s)
     tau : (N, 5) actuator forces (N), joint order
     actuators : active actuators of ``tau``
     title : figure title
     reference : (tau (N, 5), actuators, label) or None, drawn dashed in the same colours
+    phases : the trajectory's phases, marked on the time axis
+    dpi : resolution of a PNG
+    case : name of the machine of ``tau``, for the legend
     """
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.6), sharex=True)
     tau = np.asarray(tau)
-    for j, joint in enumerate(JOINTS):
-        if joint in actuators:
-            ax.plot(t, tau[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=1.6,
-                    label=f"$\\tau$ {joint}")
-    if reference is not None:
-        rtau, racts, rlabel = reference
+    who = f" ({case})" if case else ""
+    for ax, group, unit, scale in ((top, ("q1", "q2"), "kN", 1e-3),
+                                   (bottom, ("l1", "l2", "l3"), "N", 1.0)):
+        handles, refs = {}, {}
         for j, joint in enumerate(JOINTS):
-            if joint in racts:
-                ax.plot(t, np.asarray(rtau)[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=0.9,
-                        ls="--", label=f"$\\tau$ {joint}, {rlabel}")
-    ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel("driving force (kN)")
-    ax.set_title(title, fontsize=10)
-    ax.grid(alpha=0.3)
-    _legend(ax, ncol=3)
-    _save(fig, path)
+            if joint in group and joint in actuators:
+                (handles[joint],) = ax.plot(t, tau[:, j] * scale, color=ACTUATOR_COLOURS[joint],
+                                            lw=1.6, label=f"$\\tau$ {joint}{who}")
+        if reference is not None:
+            rtau, racts, rlabel = reference
+            for j, joint in enumerate(JOINTS):
+                if joint in group and joint in racts:
+                    (refs[joint],) = ax.plot(t, np.asarray(rtau)[:, j] * scale,
+                                             color=ACTUATOR_COLOURS[joint], lw=0.9, ls="--",
+                                             label=f"$\\tau$ {joint} ({rlabel})")
+        ax.axhline(0.0, color="k", lw=0.5)
+        kind = "slider" if group[0].startswith("q") else "strut"
+        ax.set_ylabel(f"{kind} force ({unit})")
+        ax.grid(alpha=0.3)
+        if handles or refs:
+            _pair_legend(ax, handles, refs)
+    top.set_title(title, fontsize=10, pad=12)
+    _time_axis(bottom)
+    mark_phases([top, bottom], phases, fig)
+    fig.tight_layout()
+    _save(fig, path, dpi)
 
 
-def payload_figure(path, t, curves: dict, title: str):
-    """Maximum horizontal payload over time.
+def binding_text(bindings: dict) -> str:
+    """What limits the maximum payload, in words: ``bindings`` is ``{(case, "+X"): (N,)
+    labels}``."""
+    limits = {key: Counter(v.tolist()) for key, v in bindings.items()}
+    alone = {key: next(iter(c)) for key, c in limits.items() if len(c) == 1}
+    if len(alone) == len(limits):
+        by_direction = {}
+        for (case, sign), label in alone.items():
+            by_direction.setdefault(sign, set()).add(label)
+        if all(len(v) == 1 for v in by_direction.values()):
+            parts = [f"{sign}: the {ACTUATOR_NAMES.get(lab, lab)} force ({lab})"
+                     if lab in ACTUATOR_NAMES else f"{sign}: {lab}"
+                     for sign, (lab,) in sorted(by_direction.items())]
+            forces = all(lab in ACTUATOR_NAMES for v in by_direction.values() for lab in v)
+            tail = (" - the payload is set by the assumed actuator force limit, not by the "
+                    "deformation" if forces else "")
+            return ("binding limit at every sample of every case, " + "; ".join(parts) + tail)
+    parts = []
+    for (case, sign), c in limits.items():
+        total = sum(c.values())
+        parts.append(f"{case} {sign}: " + ", ".join(
+            f"{lab} {100.0 * k / total:.0f} %" for lab, k in c.most_common()))
+    return "binding limit: " + "; ".join(parts)
+
+
+def payload_figure(path, t, curves: dict, title: str, bindings: dict | None = None,
+                   phases=(), dpi=120):
+    """Maximum horizontal payload over time, and which limit binds.
 
     Parameters
     ----------
-    path : PNG to write
+    path : image to write
     t : (N,) times (s)
     curves : {case: (fx_max along +X (N,), fx_max along -X (N,))} (N)
     title : figure title
+    bindings : {case: (binding +X (N,), binding -X (N,))} or None: drawn as a strip per case
+        and direction under the curves, and summed up in words on the figure
+    phases : the trajectory's phases, marked on the time axis
+    dpi : resolution of a PNG
     """
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    if bindings:
+        fig, (ax, bx) = plt.subplots(2, 1, figsize=(8.5, 7.0), sharex=True,
+                                     gridspec_kw={"height_ratios": [4, 1.5]})
+    else:
+        fig, ax = plt.subplots(figsize=(7.5, 5.0))
+        bx = None
     for case, (pos, neg) in curves.items():
         c = CASE_COLOURS.get(case)
         ax.plot(t, np.asarray(pos) / 1e3, color=c, lw=1.6, label=f"{_label(case)}, +X")
         ax.plot(t, np.asarray(neg) / 1e3, color=c, lw=1.0, ls="--", label=f"{case}, -X")
-    ax.set_xlabel("time t (s)")
     ax.set_ylabel("maximum horizontal payload |Fx| (kN)")
     ax.set_ylim(bottom=0.0)
-    ax.set_title(title, fontsize=10)
+    ax.set_title(title, fontsize=10, pad=12)
     ax.grid(alpha=0.3)
-    _legend(ax)
-    _save(fig, path)
+    if bx is not None:
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    else:
+        ax.legend(fontsize=7, ncol=2, loc="best", framealpha=0.85)
+    axes = [ax]
+    if bx is not None:
+        rows = [(case, sign, labels) for case, pair in bindings.items()
+                for sign, labels in zip(("+X", "-X"), pair)]
+        names = sorted({lab for _, _, labels in rows for lab in np.asarray(labels).tolist()})
+        edges = np.concatenate([[t[0]], 0.5 * (t[1:] + t[:-1]), [t[-1]]])
+        for r, (case, sign, labels) in enumerate(rows):
+            labels = np.asarray(labels)
+            for name in names:
+                on = labels == name
+                if on.any():
+                    # one bar per run of equal labels
+                    starts = np.flatnonzero(on & ~np.r_[False, on[:-1]])
+                    stops = np.flatnonzero(on & ~np.r_[on[1:], False])
+                    bx.broken_barh([(edges[a], edges[b + 1] - edges[a])
+                                    for a, b in zip(starts, stops)], (r - 0.4, 0.8),
+                                   color=BINDING_COLOURS.get(name, "0.6"), edgecolor="none")
+        bx.set_yticks(range(len(rows)), [f"{case} {sign}" for case, sign, _ in rows],
+                      fontsize=7)
+        bx.set_ylim(len(rows) - 0.5, -0.5)
+        handles = [plt.Rectangle((0, 0), 1, 1, color=BINDING_COLOURS.get(n, "0.6"),
+                                 ec="0.5", lw=0.5) for n in names]
+        bx.legend(handles, [f"{n} ({ACTUATOR_NAMES[n]} force)" if n in ACTUATOR_NAMES else n
+                            for n in names], title="binding limit", title_fontsize=7,
+                  fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
+        text = binding_text({(case, sign): np.asarray(labels) for case, sign, labels in rows})
+        bx.set_title(textwrap.fill(text, 110), fontsize=8, loc="left")
+        axes.append(bx)
+        _time_axis(bx)
+        bx.grid(False)
+    else:
+        _time_axis(ax)
+    mark_phases(axes, phases, fig)
+    fig.tight_layout()
+    _save(fig, path, dpi)
 
 
 def _tau_columns(prefix, res):
@@ -139,8 +300,9 @@ def _tau_columns(prefix, res):
             if j in res.actuators}
 
 
-def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> list:
-    """Write Figs. 2-8 (``fig2.png`` ... ``fig8.png``) and their data (``figN.csv``).
+def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str, fmt: str = "png",
+                  dpi: int = 120, phases=()) -> list:
+    """Write Figs. 2-8 (``fig2.<fmt>`` ... ``fig8.<fmt>``) and their data (``figN.csv``).
 
     Parameters
     ----------
@@ -150,11 +312,16 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
         "two" ("none" is drawn as the reference where present)
     payload_text : description of the applied payload, for the titles
     limits_text : description of the limits of the maximum payload, for the title of Fig. 6
+    fmt : {"png", "svg", "pdf"}, the image format
+    dpi : resolution of PNG images
+    phases : the trajectory's S-profile phases ``(begin, end, name)``, marked on every figure
 
     Returns
     -------
-    list of Path, the PNG files written
+    list of Path, the images written
     """
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown figure format {fmt!r}; choose among {', '.join(FORMATS)}")
     out = Path(out_dir)
     cases = [c for c in ("none", "one", "two") if c in runs]
     t = runs[cases[0]]["free"].t
@@ -162,14 +329,15 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
 
     def emit(name, columns, draw):
         write_csv(out / f"{name}.csv", {"t [s]": t, **columns})
-        draw(out / f"{name}.png")
-        written.append(out / f"{name}.png")
+        draw(out / f"{name}.{fmt}")
+        written.append(out / f"{name}.{fmt}")
 
     free = {c: runs[c]["free"].d_alpha for c in cases}
     loaded = {c: runs[c]["loaded"].d_alpha for c in cases}
     emit("fig2", {f"d_alpha_{c} [rad]": v for c, v in free.items()},
-         lambda p: deformation_figure(p, t, free, "Fig. 2  Angular deformation, link and joint "
-                                      "deformation, no payload"))
+         lambda p: deformation_figure(
+             p, t, free, "Fig. 2  Angular deformation of the platform about A, no payload",
+             phases=phases, dpi=dpi))
 
     def forces(name, case, key, what):
         if case not in runs:
@@ -181,15 +349,21 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
             cols.update(_tau_columns("none", ref))
         emit(name, cols, lambda p: forces_figure(
             p, t, res.tau, res.actuators, what,
-            None if ref is None else (ref.tau, ref.actuators, "none")))
+            None if ref is None else (ref.tau, ref.actuators, "none"), phases=phases,
+            dpi=dpi, case=case))
 
-    forces("fig3", "one", "free", "Fig. 3  Driving forces, no payload (one additional branch)")
-    forces("fig4", "two", "free", "Fig. 4  Driving forces, no payload (two additional branches)")
+    forces("fig3", "one", "free", "Fig. 3  Driving forces without payload: one additional "
+           "branch (solid) against none (dashed)")
+    forces("fig4", "two", "free", "Fig. 4  Driving forces without payload: two additional "
+           "branches (solid) against none (dashed)")
     emit("fig5", {**{f"d_alpha_{c}_payload [rad]": v for c, v in loaded.items()},
-                  **{f"d_alpha_{c}_no_payload [rad]": v for c, v in free.items()}},
-         lambda p: deformation_figure(p, t, loaded, f"Fig. 5  Angular deformation with payload "
-                                      f"({payload_text})", reference=free))
+                  **{f"d_alpha_{c}_no_payload [rad]": v for c, v in free.items()},
+                  **{f"d_alpha_{c}_difference [rad]": loaded[c] - free[c] for c in cases}},
+         lambda p: deformation_figure(
+             p, t, loaded, f"Fig. 5  Angular deformation with payload ({payload_text}) and "
+             "its change by the payload", reference=free, phases=phases, dpi=dpi))
     pay = {c: (runs[c]["payload+"].fx_max, runs[c]["payload-"].fx_max) for c in cases}
+    bind = {c: (runs[c]["payload+"].binding, runs[c]["payload-"].binding) for c in cases}
     cols = {}
     for c in cases:
         cols[f"fx_max_{c}_+X [N]"] = runs[c]["payload+"].fx_max
@@ -197,9 +371,10 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str) -> l
         cols[f"fx_max_{c}_-X [N]"] = runs[c]["payload-"].fx_max
         cols[f"binding_{c}_-X"] = runs[c]["payload-"].binding
     emit("fig6", cols, lambda p: payload_figure(
-        p, t, pay, f"Fig. 6  Maximum horizontal payload ({limits_text})"))
-    forces("fig7", "one", "loaded", f"Fig. 7  Driving forces with payload, {payload_text} "
-           "(one additional branch)")
-    forces("fig8", "two", "loaded", f"Fig. 8  Driving forces with payload, {payload_text} "
-           "(two additional branches)")
+        p, t, pay, f"Fig. 6  Maximum horizontal payload and the limit that binds "
+        f"({limits_text})", bindings=bind, phases=phases, dpi=dpi))
+    forces("fig7", "one", "loaded", f"Fig. 7  Driving forces with payload ({payload_text}): "
+           "one additional branch (solid) against none (dashed)")
+    forces("fig8", "two", "loaded", f"Fig. 8  Driving forces with payload ({payload_text}): "
+           "two additional branches (solid) against none (dashed)")
     return written
