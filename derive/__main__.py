@@ -18,9 +18,12 @@ def generate(out: Path, log=print) -> str:
     t0 = time.perf_counter()
     written = emit.main([str(out)], log=log)
     result = compare.main([str(out)], log=log)
-    counts = " / ".join(f"{v} {k}" for k, v in result["meta"]["counts"].items())
-    return (f"{out}/: {len(written)} kernel modules ({sum(written.values())} lines), "
-            f"audit {counts}, in {time.perf_counter() - t0:.1f} s")
+    c = result["meta"]["counts"]
+    return (f"Re-derived the model and wrote {len(written)} kernel modules "
+            f"({sum(written.values())} lines) and the paper audit into {out}/ in "
+            f"{time.perf_counter() - t0:.1f} s: of Eqs. 1-50, {c['match']} match the paper, "
+            f"{c['erratum']} are errata, {c['convention']} agree after a stated convention and "
+            f"{c['not-checkable']} could not be checked. `git diff {out}/` shows what changed.")
 
 
 def check(target: Path) -> int:

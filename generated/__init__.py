@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "355c857373ef7cb4a244d468e5cbb03752ccfaeafc2b178842fb25398766a992"
+DERIVATION_SHA256 = "48ff4dcb2b5abdb71166ba71d2b60190435ff247a00471c4fa8f905ca832cb39"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -273,7 +273,8 @@ def summary(runs: dict, study: PaperStudy = STUDY) -> tuple[list[dict], list[str
     by = {row["case"]: row for row in rows}
 
     def ratio(key):
-        return by["one"][key] / by["two"][key]
+        a, b = by["one"][key], by["two"][key]
+        return a / b if b != 0.0 else (math.nan if a == 0.0 else math.inf)
 
     def rms_difference(key):
         diff = runs["one"][key].d_alpha - runs["two"][key].d_alpha
@@ -348,8 +349,11 @@ def verdicts(runs: dict, study: PaperStudy = STUDY, every: int = 1) -> dict:
     def peak(case, key):
         return float(np.max(np.abs(runs[case][key].d_alpha[::every])))
 
-    ratios = tuple(peak("one", key) / peak("two", key) for key in ("free", "loaded"))
-    growth = {c: peak(c, "loaded") / peak(c, "free") for c in CASES}
+    def div(a, b):
+        return a / b if b != 0.0 else (math.nan if a == 0.0 else math.inf)
+
+    ratios = tuple(div(peak("one", key), peak("two", key)) for key in ("free", "loaded"))
+    growth = {c: div(peak(c, "loaded"), peak(c, "free")) for c in CASES}
     return {"ratios": ratios, "similar": all(r <= study.similar_ratio for r in ratios),
             "growth": growth, "larger": all(growth[c] > 1.0 for c in ("one", "two"))}
 
