@@ -242,6 +242,15 @@ def _common(p, n_default):
                    f"default {STUDY.tau_max:g}")
 
 
+class _CommandList(argparse.HelpFormatter):
+    """Help with every command and its summary on one line (argparse sizes the column by the
+    commands' names without the indentation it prints them with)."""
+
+    def add_arguments(self, actions):
+        super().add_arguments(actions)
+        self._action_max_length = max(self._action_max_length, 18)
+
+
 def _subcommand(sub, name, summary, description, examples):
     """A subcommand with a one-line ``summary`` (in ``pkmflex --help``), a ``description``
     and ``examples`` (in ``pkmflex NAME --help``)."""
@@ -254,8 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog=PROG, description="Deformation analysis of a 3-DOF parallel manipulator "
                      "with one or two additional branches (Chen, Wu, Yu and Wang, 2013).",
                      epilog="Run 'pkmflex COMMAND --help' for a command's options and examples.",
-                     formatter_class=lambda prog: argparse.HelpFormatter(prog,
-                                                                         max_help_position=28))
+                     formatter_class=_CommandList)
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
@@ -334,7 +342,7 @@ def build_parser() -> argparse.ArgumentParser:
     par.set_defaults(run=cmd_params)
 
     warm = _subcommand(
-        sub, "warm-up", "compile every kernel into Numba's cache, ahead of first use",
+        sub, "warm-up", "compile all kernels into Numba's cache ahead of first use",
         "Compile every kernel for this machine and store it in Numba's cache, in parallel\n"
         "processes; later runs load the kernels instead of compiling them on first use.",
         ["pkmflex warm-up", "pkmflex warm-up --processes 1"])

@@ -120,7 +120,8 @@ class Trajectory:
             Rates (m/s, m/s, rad/s) and accelerations (m/s^2, m/s^2, rad/s^2). Omitted, ``pdot``
             is the derivative of ``p`` and ``pddot`` that of ``pdot`` (given or computed) by
             :func:`numpy.gradient` of second order (:data:`DIFFERENTIATION`): exact for
-            poses quadratic in time, error O(dt^2) for smooth motions.
+            poses quadratic in time; for smooth motions the error of ``pdot`` is O(dt^2), that
+            of ``pddot`` O(dt^2) inside and O(dt) at the first and last sample.
 
         Returns
         -------

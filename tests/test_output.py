@@ -1,0 +1,132 @@
+"""Result files: CSV, Parquet and npz, written at once or in pieces, and streamed simulations.
+
+Truths: the arrays written (every number must read back bit for bit), and the in-memory
+simulation and maximum payload (a streamed run must write exactly their samples).
+"""
+import numpy as np
+import pytest
+
+import pkmflex as pf
+from pkmflex import batches, output, validity
+
+import parameter_sets
+
+pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
+
+FORMATS = ["csv", "npz", pytest.param("parquet", marks=pytest.mark.skipif(
+    output._pyarrow() is None, reason="pyarrow is not installed"))]
+
+
+def awkward_columns(n=1000, seed=5):
+    rng = np.random.default_rng(seed)
+    x = rng.normal(size=n) * 10.0 ** rng.integers(-300, 300, n)
+    x[:6] = [0.0, -0.0, 1 / 3, 5e-324, 1.7976931348623157e308, 0.1]
+    return {"t [s]": np.arange(n) * 0.1, "x [m/s^2]": x,
+            "binding": np.array(["q1", "d_alpha", "none", "l3"] * (n // 4))}
+
+
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_every_number_reads_back_bit_for_bit(tmp_path, fmt):
+    cols = awkward_columns()
+    path = tmp_path / f"table.{fmt}"
+    output.write(path, cols, piece=77)
+    back = output.read(path)
+    assert list(back) == list(cols)
+    for k, v in cols.items():
+        if v.dtype.kind == "f":
+            assert np.array_equal(back[k].view(np.int64), v.view(np.int64)), k   # -0.0 too
+        else:
+            assert back[k].tolist() == v.tolist()
+
+
+def test_the_standard_library_writer_gives_the_same_values(tmp_path, monkeypatch):
+    cols = awkward_columns(200)
+    output.write(tmp_path / "arrow.csv", cols)
+    monkeypatch.setattr(output, "_pyarrow", lambda: None)
+    output.write(tmp_path / "plain.csv", cols)
+    a, b = output.read(tmp_path / "arrow.csv"), output.read(tmp_path / "plain.csv")
+    for k in cols:
+        assert np.array_equal(a[k], b[k])
+
+
+def test_format_from_the_extension_and_refusals(tmp_path):
+    assert output.format_of("a.CSV") == "csv" and output.format_of("a.pq") == "parquet"
+    assert output.format_of("a") == "csv" and output.format_of("a.txt", "npz") == "npz"
+    with pytest.raises(ValueError, match="unknown extension '.xlsx'"):
+        output.format_of("a.xlsx")
+    with pytest.raises(ValueError, match="unknown format"):
+        output.format_of("a.csv", "hdf5")
+    with pytest.raises(FileNotFoundError):
+        output.TableWriter(tmp_path / "no" / "such.csv")
+    with output.TableWriter(tmp_path / "x.npz") as w:
+        w.write({"a [m]": np.zeros(3)})
+        with pytest.raises(ValueError, match="columns of the first"):
+            w.write({"b [m]": np.zeros(3)})
+
+
+def test_a_failed_write_leaves_no_partial_file(tmp_path):
+    path = tmp_path / "part.npz"
+    with pytest.raises(RuntimeError):
+        with output.TableWriter(path) as w:
+            w.write({"a [m]": np.zeros(5)})
+            raise RuntimeError("interrupted")
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("name", parameter_sets.SETS)
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_a_streamed_run_writes_the_in_memory_samples(tmp_path, name, fmt):
+    robot = pf.Manipulator(parameter_sets.SETS[name], actuators=("q1", "q2", "l1", "l2"))
+    motion = pf.trajectory.line_motion((-0.35, 0.45, -0.2), (0.3, 0.55, 0.25))
+    n = 2001
+    limits = {"d_alpha_allow": 1e-4, "tau_max": 1e4, "direction": -1}
+    path = tmp_path / f"run.{fmt}"
+    run = output.stream_simulation(robot, motion, n, path=path, f_ext=[-500.0, 0.0, 0.0],
+                                   at="centre", payload=limits, piece=333)
+    res = pf.simulate(robot, motion.trajectory(n), f_ext=[-500.0, 0.0, 0.0], at="centre")
+    pay = res.max_payload(at="centre", **limits)
+    back = output.read(path)
+    for k, v in res.columns(pay).items():
+        assert np.array_equal(back[k], v), k
+    assert run.max_abs_d_alpha == np.abs(res.d_alpha).max()
+    assert run.argmax_d_alpha == int(np.argmax(np.abs(res.d_alpha)))
+    np.testing.assert_array_equal(run.max_abs_tau, np.abs(res.tau).max(axis=0))
+    assert run.payload_min == pay.fx_max.min()
+    assert run.payload_mean == pytest.approx(pay.fx_max.mean(), rel=1e-13)
+    assert sum(run.binding.values()) == n and run.outside_validity == 0
+
+
+def test_stream_progress_counts_every_sample_and_errors_are_numbered_in_the_whole_run(
+        tmp_path):
+    robot = pf.Manipulator.paper_case("one")
+    calls = []
+    output.stream_simulation(robot, pf.paper_trajectory(n=1000), path=tmp_path / "a.csv",
+                             piece=300, progress=lambda d, t: calls.append((d, t)))
+    assert calls == [(300, 1000), (600, 1000), (900, 1000), (1000, 1000)]
+    far = pf.trajectory.line_motion((0.0, 0.4, 0.0), (1.6, 0.4, 0.0))
+    x = far.trajectory(1001).p[:, 0]
+    first = int(np.argmax(np.abs(x + 0.585) >= 1.15))    # |x - c1| >= L1
+    assert first > 300
+    path = tmp_path / "far.csv"
+    with pytest.raises(ValueError, match=f"invalid pose at sample {first} ") as exc:
+        output.stream_simulation(robot, far, 1001, path=path, piece=300)
+    assert exc.value.index == first and not path.exists()
+
+
+def test_a_streamed_run_outside_validity_warns_once_with_the_count():
+    robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2",
+                                                                                 "l2"))
+    with pytest.warns(validity.ValidityWarning, match="101 of 101 samples") as record:
+        run = output.stream_simulation(robot, pf.paper_trajectory(n=101), piece=40,
+                                       payload={})
+    assert len([w for w in record if issubclass(w.category, validity.ValidityWarning)]) == 1
+    assert run.outside_validity == 101 and run.max_abs_d_alpha > 1e10
+
+
+def test_the_chunk_loop_and_the_pieces_agree_when_both_split(tmp_path, monkeypatch):
+    monkeypatch.setattr(batches, "CHUNK", 64)
+    robot = pf.Manipulator.paper_case("two")
+    tr = pf.paper_trajectory(n=500)
+    output.stream_simulation(robot, tr, path=tmp_path / "s.npz", piece=100)
+    back = output.read(tmp_path / "s.npz")
+    np.testing.assert_array_equal(back["d_alpha [rad]"], pf.simulate(robot, tr).d_alpha)
