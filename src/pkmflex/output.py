@@ -11,7 +11,7 @@ Formats (:data:`FORMATS`, chosen by ``fmt`` or the file's extension):
 
 - ``csv``: a header row of the column names, numbers in their shortest exact decimal form;
   written by pyarrow's CSV writer when pyarrow is installed (``pip install pkmflex[io]``;
-  about 50x faster), else by the standard library's;
+  about 8x faster), else by the standard library's;
 - ``parquet``: one row group per piece (needs pyarrow, ``pip install pkmflex[io]``);
 - ``npz``: NumPy's zip of ``.npy`` arrays, one per column under the name without its unit,
   and ``columns``, the full names in order (numpy only).
