@@ -23,6 +23,9 @@ def fresh_warnings():
 @pytest.mark.parametrize("name", pf.PARAMETER_NAMES)
 @pytest.mark.parametrize("value", [0.0, -1.0, math.nan, math.inf, -math.inf])
 def test_every_field_must_be_finite_and_positive(name, value):
+    if name == "g" and value == 0.0:
+        assert PAPER.replace(g=0.0).g == 0.0         # a machine in the horizontal plane
+        return
     with pytest.raises(ValueError, match=rf"\b{name} = "):
         PAPER.replace(**{name: value})
 
@@ -167,7 +170,7 @@ def test_k_and_g_are_optional_integers_are_numbers(tmp_path):
 
 @pytest.mark.parametrize("text, pattern", [
     (_paper_lines(mass="1.0"), r"unknown key\(s\): mass"),
-    (_paper_lines(mN=None, IN=None), r"missing key\(s\): IN, mN"),
+
     (_paper_lines(mN='"150"'), r"mN must be a number, got a string '150'"),
     (_paper_lines(mN="true"), r"mN must be a number, got a boolean True"),
     (_paper_lines(mN="[150.0]"), r"mN must be a number, got an array"),
@@ -179,7 +182,6 @@ def test_k_and_g_are_optional_integers_are_numbers(tmp_path):
     (_paper_lines(h="3.5"), r"h = 3.5 m must be below"),
     (_paper_lines(mN="150.0 kg"), r"not a valid TOML file"),
     ("mN = 1\nmN = 2\n", r"not a valid TOML file"),
-    ("", r"missing key\(s\): l0, L1, L2"),
 ])
 def test_bad_files_are_reported_by_name(tmp_path, text, pattern):
     path = _write(tmp_path, text)
@@ -189,10 +191,31 @@ def test_bad_files_are_reported_by_name(tmp_path, text, pattern):
     assert isinstance(exc.value, ValueError)
 
 
+@pytest.mark.parametrize("text, pattern", [
+    (_paper_lines(mN=None, IN=None), r"missing key\(s\): IN, mN"),
+    ("", r"missing key\(s\): l0, L1, L2"),
+])
+def test_strict_files_must_give_every_field(tmp_path, text, pattern):
+    path = _write(tmp_path, text)
+    with pytest.raises(pf.ParameterFileError, match=pattern):
+        pf.Parameters.from_toml(path, strict=True)
+
+
+def test_a_partial_file_takes_the_other_fields_from_the_base(tmp_path):
+    path = _write(tmp_path, "mN = 180.0\nk = 5e7\n")
+    assert pf.Parameters.from_toml(path) == PAPER.replace(mN=180.0, k=5e7)
+    base = PAPER.replace(L1=1.2, g=0.0)
+    assert pf.Parameters.from_toml(path, base=base) == base.replace(mN=180.0, k=5e7)
+    assert pf.Parameters.from_toml(_write(tmp_path, "")) == PAPER
+    (tmp_path / "dir.toml").mkdir()
+    with pytest.raises(pf.ParameterFileError, match="dir.toml: is a directory"):
+        pf.Parameters.from_toml(tmp_path / "dir.toml")
+
+
 def test_several_problems_are_reported_together(tmp_path):
     path = _write(tmp_path, _paper_lines(mN=None, mass="1.0", IN='"x"'))
     with pytest.raises(pf.ParameterFileError) as exc:
-        pf.Parameters.from_toml(path)
+        pf.Parameters.from_toml(path, strict=True)
     msg = str(exc.value)
     assert "unknown key(s): mass" in msg and "missing key(s): mN" in msg and "IN must be" in msg
 
