@@ -20,7 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, compilecache, output, paper, parameters, validation, validity
+from . import (__version__, compilecache, output, paper, parameters, plots, validation,
+               validity)
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
 from .paper import STUDY, PaperStudy
 from .parameters import Parameters
@@ -126,6 +127,7 @@ def cmd_reproduce(args) -> int:
     except OSError as exc:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
+    plots.require()                       # a missing matplotlib before any work
     compilecache.ensure()
     t0 = time.perf_counter()
     md = paper.reproduce(out, params, study, _progress_for(6 * args.n),

@@ -458,6 +458,7 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
     from . import plots
     from .simulation import write_csv
 
+    plots.require()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     params = Parameters.paper() if params is None else params

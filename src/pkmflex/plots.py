@@ -43,6 +43,11 @@ def _pyplot():
     return plt
 
 
+def require() -> None:
+    """Raise the ImportError naming the extra if matplotlib is missing (before a long run)."""
+    _pyplot()
+
+
 def _save(fig, path, dpi=120):
     fig.savefig(path, dpi=dpi, bbox_inches="tight")
     import matplotlib.pyplot as plt
