@@ -104,3 +104,16 @@ print(json.dumps({n: len(getattr(kernels, n).signatures) for n in kernels.__all_
 
 def test_the_version_is_the_packages():
     assert pf.__version__ == PROJECT["version"]
+
+
+def test_make_generate_ends_with_a_sentence(monkeypatch, tmp_path):
+    import derive.__main__ as entry
+
+    monkeypatch.setattr(entry.emit, "main", lambda argv, log: {"a.py": 10, "b.py": 5})
+    monkeypatch.setattr(entry.compare, "main", lambda argv, log: {"meta": {"counts": {
+        "match": 19, "erratum": 23, "convention": 8, "not-checkable": 0}}})
+    text = entry.generate(tmp_path, log=lambda *_: None)
+    assert text.startswith("Re-derived the model and wrote 2 kernel modules (15 lines)")
+    assert "of Eqs. 1-50, 19 match the paper, 23 are errata, 8 agree after a stated " \
+           "convention and 0 could not be checked." in text
+    assert text.endswith(f"`git diff {tmp_path}/` shows what changed.")
