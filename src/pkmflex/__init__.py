@@ -17,6 +17,11 @@ from . import paper
 from .trajectory import Trajectory, line_trajectory, paper_trajectory
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
+from .trajectory import Motion, line_motion, waypoint_motion
+from .memory import MemoryBudgetError
+from .validity import ValidityWarning
+from .compilecache import warm_up
+from . import output, validity
 
 
 def set_num_threads(n: int) -> None:
@@ -31,4 +36,9 @@ __all__ += ["Trajectory", "paper_trajectory", "line_trajectory", "simulate", "Si
             "Payload", "random_states"]
 __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileError",
             "reference_path", "paper", "PaperStudy", "STUDY"]
+__all__ += ["Motion", "line_motion", "waypoint_motion", "MemoryBudgetError", "ValidityWarning",
+            "warm_up", "output", "validity"]
 __version__ = "0.1.0"
+#: The paper this package implements.
+__citation__ = ("Chen, Wu, Yu and Wang, \"Deformation analysis of a 3-DOF parallel manipulator "
+                "with one or two additional branches\" (2013)")
