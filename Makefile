@@ -43,7 +43,7 @@ check-generated: venv
 
 ## test: the whole test suite (with check-generated; tests/test_notebooks.py executes every notebook)
 test: venv check-generated
-	PKMFLEX_ROOT=$(CURDIR) $(BIN)/python -m pytest -q tests
+	$(BIN)/python -m pytest -q tests
 
 ## test-long: the property tests with a longer hypothesis profile
 test-long: venv
@@ -59,7 +59,7 @@ reproduce: venv-run
 
 ## notebooks: render the notebooks (jupytext scripts) to executed .ipynb files in notebooks/
 notebooks: venv
-	PKMFLEX_ROOT=$(CURDIR) $(BIN)/python tests/test_notebooks.py notebooks
+	$(BIN)/python tests/test_notebooks.py notebooks
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis generated/__pycache__ $(OUT)

@@ -20,7 +20,7 @@ except ImportError:  # pragma: no cover
 
 @pytest.fixture(scope="session")
 def lagrange():
-    """NumPy functions (Q, M, T, V)(x, y, alpha, xd, ..., alphadd, *theta) of derive.lagrange."""
+    """NumPy functions (Q, M, T, V)(x, y, alpha, xd, ..., alphadd, *theta) of derive.reference.lagrange."""
     from derive.reference import lagrange as lg
     return lg.numeric()
 

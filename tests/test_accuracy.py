@@ -1,7 +1,7 @@
 """Numerical robustness and accuracy of the kernels.
 
 Accuracy: the generalized force Q and the minimum-norm forces tau of the float64 kernels against
-the Lagrange derivation (derive/lagrange.py) and a closed-form Jacobian, both evaluated with
+the Lagrange derivation (derive/reference/lagrange.py) and a closed-form Jacobian, both evaluated with
 mpmath at 40 digits, at 50 poses across the workspace (30 inside, 20 within 1e-2 .. 1e-11 m of
 the reach limit of a link). The errors are norm-wise per sample,
 ``max_k |Q_k - Q*_k| / max_k |Q*_k|``; ``pytest -s`` prints the worst.
@@ -50,8 +50,8 @@ def reference(lagrange):
     """mpmath functions Q*(p, pd, pdd, theta) (Lagrange) and J*(p, theta) (closed form)."""
     import sympy as sp
 
-    from derive import lagrange as lg
-    from derive.symbols import ACCEL, P, PARAMETERS, POSE, RATE
+    from derive.reference import lagrange as lg
+    from derive.model.symbols import ACCEL, P, PARAMETERS, POSE, RATE
 
     Q, _, _, _ = lg.lagrange_model()            # cached by the session's `lagrange` fixture
     args = list(POSE) + list(RATE) + list(ACCEL) + list(PARAMETERS)

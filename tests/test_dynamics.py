@@ -1,4 +1,4 @@
-"""The virtual-work kernels against the independent Lagrange derivation (derive/lagrange.py)."""
+"""The virtual-work kernels against the independent Lagrange derivation (derive/reference/lagrange.py)."""
 import numpy as np
 import pytest
 
