@@ -138,3 +138,14 @@ def test_a_run_outside_the_models_validity_does_not_conclude():
     lines = _conclusions(1001, pf.Parameters.paper().replace(E0=2.1e-11))
     assert any("outside the model's validity" in ln for ln in lines)
     assert all("NOT CONCLUSIVE" in ln for ln in lines if ln.startswith("Conclusion"))
+
+
+def test_reproduce_reports_progress_over_the_whole_run(tmp_path):
+    calls = []
+    paper.reproduce(tmp_path, study=pf.PaperStudy(n=101),
+                    progress=lambda done, total: calls.append((done, total)))
+    totals = {t for _, t in calls}
+    assert totals == {19 * 101}                       # 12 passes, the figures, 6 files
+    done = [d for d, _ in calls]
+    assert done == sorted(done) and done[-1] == 19 * 101
+    assert done[-7:] == [k * 101 for k in range(13, 20)]     # writing included

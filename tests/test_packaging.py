@@ -99,8 +99,9 @@ print(json.dumps({n: len(getattr(kernels, n).signatures) for n in kernels.__all_
 """
     counts = json.loads(subprocess.run([sys.executable, "-c", code], capture_output=True,
                                        text=True, check=True).stdout)
-    used = {n: c for n, c in counts.items() if n != "deformation_kernel"}
-    assert set(used.values()) == {1}, counts
+    # every kernel the API called was compiled once, whatever the calls' shapes
+    assert max(counts.values()) == 1 and set(counts.values()) <= {0, 1}, counts
+    assert counts["inverse_kinematics"] == counts["jacobian"] == 1
 
 
 def test_the_version_is_the_packages():

@@ -15,23 +15,30 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 
+import inspect
+
 from . import kernels
+from .quantities import QUANTITIES
 
-#: Every kernel, the most expensive to compile first (so that parallel workers finish together).
-KERNELS = ("deformation_chain", "full_chain", "mass_matrix", "bias_forces",
-           "generalized_forces", "deformation_kernel", "gravity_forces", "inverse_kinematics",
-           "jacobian")
 
-#: What the command line's simulations call: the pose checks, the deformation chain and, for
-#: poses close to a singularity, the Jacobian.
-SIMULATION = ("deformation_chain", "inverse_kinematics", "jacobian")
+def _cost(name):
+    """Length of a kernel's source: a proxy of its compilation time."""
+    return len(inspect.getsource(getattr(kernels, name).py_func))
+
+
+#: Every kernel of :mod:`pkmflex.kernels`, the most expensive to compile first (so that
+#: parallel workers finish together).
+KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
+
+#: What the command line's simulations call: the deformation's kernel (from the table of
+#: quantities), the inverse kinematics of the pose checks and, for poses close to a
+#: singularity, the Jacobian.
+SIMULATION = (QUANTITIES["deformation"].kernel, "inverse_kinematics", "jacobian")
 
 
 def _signature(kernel):
     """Numba signature of a kernel: 1-D C arrays for ``theta`` and ``w``, 2-D C arrays for the
     batches (every argument is float64 and writable, as :mod:`pkmflex.batches` passes them)."""
-    import inspect
-
     from numba import types
 
     names = inspect.signature(kernel.py_func).parameters

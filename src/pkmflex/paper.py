@@ -462,16 +462,30 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     params = Parameters.paper() if params is None else params
-    runs = run(params, study, progress)
+    # one progress over the whole run: 12 passes over the samples, then the figures and the
+    # six sample files, each counted as one pass
+    report = batches.progress_hook(progress)
+    passes = 4 * len(CASES) + 1 + 2 * len(CASES)
+    n = study.n
+
+    def done(k):
+        if report is not None:
+            report(k * n, passes * n)
+
+    runs = run(params, study, None if report is None else
+               (lambda d, t: report(d, t // (4 * len(CASES)) * passes)))
     payload_text = f"Fx = {study.fx:g} N at {study.at}"
     limits_text = (f"at {study.at}, |d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= "
                    f"{study.tau_max:g} N")
     plots.paper_figures(out, {c: runs[c] for c in CASES}, payload_text, limits_text,
                         fmt=fig_format, dpi=dpi, phases=runs["trajectory"].phases)
-    for case in CASES:
+    done(4 * len(CASES) + 1)
+    for c, case in enumerate(CASES):
         runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv",
                                   runs[case]["payload+"])
+        done(4 * len(CASES) + 2 + 2 * c)
         runs[case]["loaded"].to_csv(out / f"simulation_{case}_payload.csv")
+        done(4 * len(CASES) + 3 + 2 * c)
     rows, lines = summary(runs, study)
     md = summary_markdown(rows, lines, setup_text(params, study, runs["trajectory"].duration))
     (out / "summary.md").write_text(md)
