@@ -61,7 +61,7 @@ def human(nbytes: float) -> str:
     return f"{int(nbytes)} B"
 
 
-def require(n_samples: int, bytes_per_sample: int, what: str) -> int:
+def require(n_samples: int, bytes_per_sample: int, what: str, advice: str = ADVICE) -> int:
     """Refuse ``what`` over ``n_samples`` if its estimate exceeds the usable memory.
 
     Parameters
@@ -72,6 +72,8 @@ def require(n_samples: int, bytes_per_sample: int, what: str) -> int:
         Its cost per sample (bytes), e.g. :data:`SIMULATION_BYTES`.
     what : str
         The run's name in the message.
+    advice : str
+        How to run it instead (the end of the message; default :data:`ADVICE`).
 
     Returns
     -------
@@ -89,6 +91,6 @@ def require(n_samples: int, bytes_per_sample: int, what: str) -> int:
         raise MemoryBudgetError(
             f"{what} of {n_samples:.4g} samples would need about {human(need)} of memory, "
             f"more than the {human(USABLE_FRACTION * free)} this machine can spare "
-            f"({human(free)} available); {ADVICE}"
+            f"({human(free)} available); {advice}"
         )
     return need

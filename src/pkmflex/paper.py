@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import batches, kernels
+from . import batches, kernels, memory
 from .parameters import Parameters
 from .validation import PkmflexWarning
 
@@ -214,6 +214,11 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     from .trajectory import line_trajectory
 
     params = Parameters.paper() if params is None else params
+    # every run of the study is kept for the figures: refuse what does not fit, up front
+    memory.require(study.n, memory.TRAJECTORY_BYTES + 2 * len(CASES) * memory.SIMULATION_BYTES
+                   + 2 * len(CASES) * memory.PAYLOAD_BYTES, "the paper's study",
+                   "use fewer samples: the figures need every run of the study in memory (1001 "
+                   "samples resolve it; `pkmflex simulate --out FILE` streams a single run)")
     traj = line_trajectory(study.start, study.end, v_max=study.v_max, a_max=study.a_max,
                            j_max=study.j_max, n=study.n)
     runs = {"trajectory": traj}
