@@ -221,3 +221,10 @@ def test_warm_up_fills_an_empty_cache_and_the_cli_says_when_it_compiles(tmp_path
     missing = json.loads(subprocess.run([sys.executable, "-c", probe], capture_output=True,
                                         text=True, env=env).stdout)
     assert set(missing) == set(compilecache.KERNELS) - set(compilecache.SIMULATION)
+
+
+def test_a_study_that_does_not_fit_is_refused_up_front(tmp_path, capsys):
+    assert cli.main(["reproduce", "-n", "1e11", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "would need about" in err[0] and "use fewer samples" in err[0]
+    assert list(tmp_path.iterdir()) == []
