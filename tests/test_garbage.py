@@ -418,7 +418,7 @@ CLI_ERRORS = [
     ("simulate", "--start", "0,0.4,0", "--end", "0,0.4,0"),
     ("simulate", "--end", "0,0.4,1e300"),
     ("simulate", "-n", "0"),
-    ("simulate", "-n", "1.5e3"),
+    ("simulate", "-n", "1e-3"),
     ("simulate", "-n", "2.5"),
     ("simulate", "--v-max", "-1"),
     ("simulate", "--fx", "nan"),
