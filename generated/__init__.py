@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "294d6d4b0869530b30841f8f5b2741462f21b963c10548546d245442d200127a"
+DERIVATION_SHA256 = "6c8ba6f0217dd6b2c1584baf1e1c3be02e9e96586e362825c16e7e5895ba90dd"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -25,6 +25,11 @@ from .metrics import METRICS, register_metric
 from .sweeps import sweep
 from .integration import IntegrationResult, integrate
 from .tracking import TrackingResult, time_scale_limit, track
+from .trajectory import Motion, line_motion, waypoint_motion
+from .memory import MemoryBudgetError
+from .validity import ValidityWarning
+from .compilecache import warm_up
+from . import output, validity
 
 
 def set_num_threads(n: int) -> None:
@@ -43,4 +48,9 @@ __all__ += ["PoseReport", "Masked", "REASONS", "PkmflexWarning", "ParameterFileE
 __all__ += ["Deflection", "PrincipalStiffness", "stiffness"]
 __all__ += ["WorkspaceMap", "workspace_map", "DesignTable", "design_table", "METRICS",
             "register_metric", "sweep"]
+__all__ += ["Motion", "line_motion", "waypoint_motion", "MemoryBudgetError", "ValidityWarning",
+            "warm_up", "output", "validity"]
 __version__ = "0.1.0"
+#: The paper this package implements.
+__citation__ = ("Chen, Wu, Yu and Wang, \"Deformation analysis of a 3-DOF parallel manipulator "
+                "with one or two additional branches\" (2013)")

@@ -210,6 +210,8 @@ def evaluate(
             report(hi, n)
     if single:
         out = {k: v[0] for k, v in out.items()}
+    if qty.check is not None:
+        qty.check(robot, out)
     if qty.result is not None:
         value = qty.result(out)
     else:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import validity
 from .results import Deflection, Deformation, InverseKinematics
 
 
@@ -68,6 +69,9 @@ class Quantity:
     free : bool
         Report a singular ``J_a`` as ``"free direction"`` (the stiffness model: the platform is
         not held in every direction) instead of ``"singular"``.
+    check : callable or None
+        ``check(robot, arrays)`` on the whole batch's kept outputs before the result is
+        built, e.g. a warning where a model leaves its validity; None for no check.
     """
 
     kernel: str
@@ -83,6 +87,7 @@ class Quantity:
     optional: tuple = ("f_ext",)
     free: bool = False
     validate: Callable | None = None
+    check: Callable | None = None
 
 
 #: Samples of a batched input that are not 3-vectors (the actuator forces, joint order).
@@ -125,6 +130,11 @@ def _deflection(o):
 def _design(o):
     _tau(o)
     return o
+
+
+def _small_deformation(robot, o):
+    # warn_outside -> here -> batches.evaluate -> Manipulator.deformation -> the caller
+    validity.warn_outside(robot.params, o["d_alpha"], o["u"], o["u_joint"], stacklevel=5)
 
 
 _V3 = (3,)
@@ -243,6 +253,7 @@ QUANTITIES = {
         singular="cond",
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
+        check=_small_deformation,
     ),
     # the workspace maps and the design sweeps' exact path (pkmflex.workspace, pkmflex.metrics)
     "design": Quantity(
