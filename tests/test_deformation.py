@@ -2,16 +2,18 @@
 
 The accelerations of the centres of the strut parts come from finite differences of the body
 positions of ``bodies.py`` (MODEL.md geometry only) along a smooth trajectory; U comes from a
-finite difference of the strut lengths in alpha.
+finite difference of the strut lengths in alpha. Every constant (gravity included) comes from the
+parameter set; every test runs on Table 1 and on the asymmetric set.
 """
 import numpy as np
 import pytest
 
 import pkmflex as pf
 from bodies import body_frames
+from parameter_sets import SETS
 from pkmflex import random_states
 
-G = np.array([0.0, -9.8])
+PARAMS = pytest.mark.parametrize("base", SETS.values(), ids=SETS.keys())
 # changed parameter sets draw consistency warnings, which are not under test here
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -56,6 +58,7 @@ def centre_accelerations(par, t, h=1e-3):
 def reference_deformation(par, robot, p, a_up, a_lo, tau, h=1e-6):
     """Eqs. 45, 48, 44 and 49 in plain NumPy: u, u_joint (N, 3), U (N, 3), d_alpha (N,)."""
     EA = par.E0 * par.SA
+    G = np.array([0.0, -par.g])
     l, s = strut_geometry(par, p)
     shift = np.array([0.0, 0.0, h])
     U = (strut_geometry(par, p + shift)[0] - strut_geometry(par, p - shift)[0]) / (2 * h)
@@ -75,10 +78,11 @@ def reference_deformation(par, robot, p, a_up, a_lo, tau, h=1e-6):
     return u, uj, U, d_alpha
 
 
+@PARAMS
 @pytest.mark.parametrize("case", ["none", "one", "two"])
-@pytest.mark.parametrize("k", [1.0e8, 3.0e6])
-def test_u_and_d_alpha_against_numpy_eqs_45_to_49(case, k):
-    par = pf.Parameters.paper().replace(k=k)
+@pytest.mark.parametrize("k", [None, 3.0e6])
+def test_u_and_d_alpha_against_numpy_eqs_45_to_49(base, case, k):
+    par = base if k is None else base.replace(k=k)
     robot = pf.Manipulator.paper_case(case, par)
     t = np.linspace(0.0, 2.5, 41)
     p, pd, pdd = smooth_path(t)
@@ -97,9 +101,10 @@ def test_u_and_d_alpha_against_numpy_eqs_45_to_49(case, k):
     assert np.abs(d.d_alpha - da).max() <= 1e-7 * np.abs(da).max()
 
 
-def test_U_is_the_change_of_strut_length_with_alpha_at_fixed_A():
-    robot = pf.Manipulator.paper_case("two")
-    p, pd, pdd = random_states(30, seed=11)
+@PARAMS
+def test_U_is_the_change_of_strut_length_with_alpha_at_fixed_A(base):
+    robot = pf.Manipulator.paper_case("two", base)
+    p, pd, pdd = random_states(30, seed=11, robot=robot)
     h = 1e-6
     shift = np.array([0.0, 0.0, h])
     l_plus = robot.inverse_kinematics(p + shift).q[:, 2:]
@@ -109,13 +114,14 @@ def test_U_is_the_change_of_strut_length_with_alpha_at_fixed_A():
     assert np.abs(U - dl).max() < 1e-8
     # and it does not depend on which struts are active
     assert robot.deformation(p, pd, pdd).U == pytest.approx(
-        pf.Manipulator.paper_case("none").deformation(p, pd, pdd).U, abs=1e-14)
+        pf.Manipulator.paper_case("none", base).deformation(p, pd, pdd).U, abs=1e-14)
 
 
+@PARAMS
 @pytest.mark.parametrize("case", ["none", "one", "two"])
-def test_tau_and_d_alpha_are_affine_in_f_ext(case):
-    robot = pf.Manipulator.paper_case(case)
-    p, pd, pdd = random_states(25, seed=5)
+def test_tau_and_d_alpha_are_affine_in_f_ext(base, case):
+    robot = pf.Manipulator.paper_case(case, base)
+    p, pd, pdd = random_states(25, seed=5, robot=robot)
     rng = np.random.default_rng(7)
     f1 = rng.normal(0.0, [2e3, 2e3, 300.0], (25, 3))
     f2 = rng.normal(0.0, [2e3, 2e3, 300.0], (25, 3))
@@ -131,11 +137,12 @@ def test_tau_and_d_alpha_are_affine_in_f_ext(case):
         assert np.abs(a12 - pred).max() <= 1e-11 * scale, name
 
 
-def test_non_redundant_machine_deformation_ignores_a_force_at_A():
+@PARAMS
+def test_non_redundant_machine_deformation_ignores_a_force_at_A(base):
     # In {q1, q2, l2} the alpha row of J_a^T tau_a = Q - Q_ext involves only l2 (the sliders do
     # not depend on alpha), so a force at A reaches neither tau_l2 nor d_alpha (MODEL.md).
-    robot = pf.Manipulator.paper_case("none")
-    p, pd, pdd = random_states(20, seed=9)
+    robot = pf.Manipulator.paper_case("none", base)
+    p, pd, pdd = random_states(20, seed=9, robot=robot)
     f = np.column_stack([np.full(20, 5e3), np.full(20, -3e3), np.zeros(20)])
     d0, d1 = robot.deformation(p, pd, pdd), robot.deformation(p, pd, pdd, f)
     assert d1.tau[:, 3] == pytest.approx(d0.tau[:, 3], rel=1e-10, abs=1e-9)

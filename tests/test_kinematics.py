@@ -1,18 +1,25 @@
-"""Inverse kinematics and Jacobian against the geometry and against finite differences."""
+"""Inverse kinematics and Jacobian against the geometry and against finite differences, on
+Table 1 and on the asymmetric parameter set."""
 import numpy as np
 import pytest
 
 import pkmflex as pf
+from parameter_sets import SETS
 from pkmflex import random_states
 
 
+@pytest.fixture(scope="module", params=list(SETS), ids=list(SETS))
+def params(request):
+    return SETS[request.param]
+
+
 @pytest.fixture(scope="module")
-def robot():
-    return pf.Manipulator.paper_case("two")
+def robot(params):
+    return pf.Manipulator.paper_case("two", params)
 
 
 def test_inverse_kinematics_closes_every_loop(robot, params):
-    p, _, _ = random_states(300, seed=1)
+    p, _, _ = random_states(300, seed=1, robot=robot)
     ik = robot.inverse_kinematics(p)
     x, y, a = p.T
     B = np.column_stack([x - params.l0 * np.sin(a), y + params.l0 * np.cos(a)])
@@ -33,7 +40,7 @@ def test_inverse_kinematics_closes_every_loop(robot, params):
 
 
 def test_jacobian_matches_central_differences(robot):
-    p, _, _ = random_states(250, seed=2)
+    p, _, _ = random_states(250, seed=2, robot=robot)
     J = robot.jacobian(p)
     h = 1e-6
     for k in range(3):

@@ -1,12 +1,14 @@
 """Along a smooth trajectory, actuator power equals d(kinetic + potential energy)/dt.
 
-The energy is computed from body positions (tests/bodies.py), not from the kernels.
+The energy is computed from body positions (tests/bodies.py), not from the kernels, on Table 1
+and on the asymmetric parameter set.
 """
 import numpy as np
 import pytest
 
 import pkmflex as pf
 from bodies import energy
+from parameter_sets import SETS
 
 
 def p_of_t(t):
@@ -27,9 +29,10 @@ def pdd_of_t(t):
                             -0.4 * 0.9 ** 2 * np.sin(0.9 * t + 1.0)])
 
 
+@pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
 @pytest.mark.parametrize("case", ("none", "one", "two"))
-def test_actuator_power_equals_energy_rate(params, case):
-    robot = pf.Manipulator.paper_case(case)
+def test_actuator_power_equals_energy_rate(par, case):
+    robot = pf.Manipulator.paper_case(case, par)
     t = np.linspace(0.0, 4.0, 201)
     p, pd, pdd = p_of_t(t), pd_of_t(t), pdd_of_t(t)
     tau = robot.actuator_forces(p, pd, pdd)
@@ -37,15 +40,16 @@ def test_actuator_power_equals_energy_rate(params, case):
     power = np.sum(tau * qd, axis=1)
     h = 1e-3
     w = np.array([1, -8, 8, -1]) / 12.0
-    dE = sum(wk * energy(params, robot.actuators, p_of_t, t + k * h)
+    dE = sum(wk * energy(par, robot.actuators, p_of_t, t + k * h)
              for wk, k in zip(w, (-2, -1, 1, 2))) / h
     scale = np.abs(power).max()
     assert scale > 100.0                      # the path really moves the machine
     np.testing.assert_allclose(power, dE, rtol=0, atol=1e-7 * scale)
 
 
-def test_inactive_actuators_do_no_work():
-    robot = pf.Manipulator.paper_case("one")
+@pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
+def test_inactive_actuators_do_no_work(par):
+    robot = pf.Manipulator.paper_case("one", par)
     t = np.linspace(0.0, 2.0, 51)
     tau = robot.actuator_forces(p_of_t(t), pd_of_t(t), pdd_of_t(t))
     assert np.all(tau[:, 4] == 0.0)

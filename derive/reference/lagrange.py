@@ -1,105 +1,145 @@
 """Second, independent derivation of the dynamics with ``sympy.physics.mechanics``.
 
-Every body is placed in the base frame through the closed-form inverse kinematics (no staged
-quantity of :mod:`derive.model` is used), given its mass and its central inertia
-``I_G = I_pivot - m |r_PG|^2`` (parallel-axis theorem), and Lagrange's method on the
-generalized coordinates p = (x, y, alpha) gives
+Shares nothing with :mod:`derive.model`: the bodies come from :mod:`derive.reference.placement`
+(its own column positions, its closed-form inverse kinematics, its own list of bodies from the
+struts present), each given its mass and its central inertia ``I_G = I_pivot - m |r_PG|^2``
+(parallel-axis theorem), and Lagrange's method on the generalized coordinates
+p = (x, y, alpha) gives
 
     M(p) pddot - f(p, pdot) = Q,
 
-the generalized force that inertia and gravity demand (with no applied force). Used by the tests
-to check the virtual-work kernels; slow to build (tens of seconds), so cached.
+the generalized force that inertia and gravity demand (with no applied force). The Lagrangian
+is a sum over the bodies, so Lagrange's equations are too: they are formed once for the bodies
+every machine has and once for each strut's two parts, and a machine's Q is the sum over the
+groups it has. A strut that is not actuated is left out here, from the actuators alone; the
+runtime's parameter vector (with its zeroed inertias) is never used. Slow to build (a minute
+for all four groups), so cached.
 """
+from __future__ import annotations
+
 from functools import lru_cache
 
+import numpy as np
 import sympy as sp
 from sympy.physics.mechanics import (LagrangesMethod, Lagrangian, Particle, Point,
                                      ReferenceFrame, RigidBody, dynamicsymbols, inertia)
 
-from ..model.symbols import ACCEL, P, PARAMETERS, POSE, RATE, column_x
+from .placement import (ACCEL, POSE, RATE, STRUTS, Compiled, base_bodies, par,
+                        present_struts, strut_bodies)
+
+GROUPS = ("base",) + tuple(f"strut{i}" for i in STRUTS)
+
+
+def _group_bodies(group):
+    return base_bodies() if group == "base" else strut_bodies(int(group[-1]))
 
 
 @lru_cache(maxsize=None)
-def lagrange_model():
-    """Return (Q, M, f, energies) as expressions in POSE, RATE, ACCEL and the parameters.
-
-    ``energies`` = (T, V): kinetic and potential energy in POSE and RATE.
-    """
+def group_model(group: str):
+    """(Q, M, f, (T, V)) of one group of bodies ("base", "strut1", "strut2", "strut3")."""
     x, y, al = dynamicsymbols("x y alpha")
     t = dynamicsymbols._t
-    g = P["g"]
+    to_t = dict(zip(POSE, (x, y, al)))
+    g = par("g")
     N = ReferenceFrame("N")
     O = Point("O")
     O.set_vel(N, 0)
-
-    def point_at(name, px, py):
-        pt = O.locatenew(name, px * N.x + py * N.y)
-        pt.set_vel(N, pt.pos_from(O).dt(N))
-        return pt
-
-    def rigid(name, angle, cx, cy, m, I_pivot, r):
-        frame = N.orientnew(name + "_frame", "Axis", (angle, N.z))
-        G = point_at(name + "_G", cx, cy)
-        body = RigidBody(name, G, frame, m, (inertia(frame, 0, 0, I_pivot - m * r ** 2), G))
-        body.potential_energy = m * g * cy
-        return body
-
-    l0, h, H = P["l0"], P["h"], P["H"]
-    Bx, By = x - l0 * sp.sin(al), y + l0 * sp.cos(al)
     parts = []
-    # platform: centre midway A-B, inertia IN about A
-    parts.append(rigid("platform", al, x - l0 * sp.sin(al) / 2, y + l0 * sp.cos(al) / 2,
-                       P["mN"], P["IN"], l0 / 2))
-    qs = {}
-    for i in (1, 2):
-        L, c = P[f"L{i}"], column_x(i)
-        beta = sp.asin((x - c) / L)
-        q = y + sp.sqrt(L ** 2 - (x - c) ** 2)
-        qs[i] = q
-        slider = Particle(f"slider{i}", point_at(f"S{i}", c, q), P[f"m1{i}"])
-        slider.potential_energy = P[f"m1{i}"] * g * q
-        parts.append(slider)
-        parts.append(rigid(f"link{i}", beta, (x + c) / 2, (y + q) / 2, P[f"m2{i}"], P[f"I2{i}"],
-                           L / 2))
-    tops = {1: (column_x(1), qs[1] + h), 2: (column_x(2), qs[2] + h), 3: (sp.S.Zero, H)}
-    for i in (1, 2, 3):
-        ex, ey = tops[i]
-        dx, dy = ex - Bx, ey - By
-        length = sp.sqrt(dx ** 2 + dy ** 2)
-        phi = sp.atan2(-dx, dy)
-        li1, li2 = P[f"l{i}1"], P[f"l{i}2"]
-        parts.append(rigid(f"upper{i}", phi, ex - li1 / 2 * dx / length, ey - li1 / 2 * dy / length,
-                           P[f"m3{i}"], P[f"I3{i}"], li1 / 2))
-        parts.append(rigid(f"lower{i}", phi, Bx + li2 / 2 * dx / length, By + li2 / 2 * dy / length,
-                           P[f"m4{i}"], P[f"I4{i}"], li2 / 2))
+    for b in _group_bodies(group):
+        cx, cy = (c.xreplace(to_t) for c in b.centre)
+        G = O.locatenew(b.name + "_G", cx * N.x + cy * N.y)
+        G.set_vel(N, G.pos_from(O).dt(N))
+        if b.angle is None:
+            part = Particle(b.name, G, b.mass)
+        else:
+            frame = N.orientnew(b.name + "_frame", "Axis", (b.angle.xreplace(to_t), N.z))
+            part = RigidBody(b.name, G, frame, b.mass,
+                             (inertia(frame, 0, 0, b.central_inertia), G))
+        part.potential_energy = b.mass * g * cy
+        parts.append(part)
 
-    Lag = Lagrangian(N, *parts)
-    lm = LagrangesMethod(Lag, [x, y, al])
+    lm = LagrangesMethod(Lagrangian(N, *parts), [x, y, al])
     lm.form_lagranges_equations()
-    Mq, fq = lm.mass_matrix, lm.forcing
-    T = sum(b.kinetic_energy(N) for b in parts)
-    V = sum(b.potential_energy for b in parts)
-    qdd = [sp.diff(v, t, 2) for v in (x, y, al)]
-    qd = [sp.diff(v, t) for v in (x, y, al)]
-    rep = dict(zip(qdd, ACCEL))
-    rep.update(dict(zip(qd, RATE)))
-    rep.update(dict(zip((x, y, al), POSE)))
+    qs = (x, y, al)
+    rep = {sp.diff(v, t, 2): a for v, a in zip(qs, ACCEL)}
+    rep.update({sp.diff(v, t): r for v, r in zip(qs, RATE)})
+    rep.update(dict(zip(qs, POSE)))
 
     def plain(e):
-        return e.subs(rep)   # subs replaces the higher derivatives first (larger expressions)
+        # xreplace matches whole subtrees from the top, so a second derivative is replaced
+        # before the first derivative and the coordinate inside it
+        return e.xreplace(rep)
 
-    Mq, fq, T, V = plain(Mq), plain(fq), plain(T), plain(V)
+    Mq, fq = plain(lm.mass_matrix), plain(lm.forcing)
+    T = plain(sum((b.kinetic_energy(N) for b in parts), sp.S.Zero))
+    V = plain(sum((b.potential_energy for b in parts), sp.S.Zero))
     Q = Mq * sp.Matrix(ACCEL) - fq
     return Q, Mq, fq, (T, V)
 
 
+def lagrange_model(struts=STRUTS):
+    """(Q, M, f, (T, V)) in POSE, RATE, ACCEL and the parameters for the struts present.
+
+    ``struts``: the struts present (a subset of 1, 2, 3); the sliders, links and platform are
+    always there.
+    """
+    groups = ["base"] + [f"strut{i}" for i in STRUTS if i in tuple(struts)]
+    models = [group_model(gr) for gr in groups]
+    Q = sum((m[0] for m in models[1:]), models[0][0])
+    M = sum((m[1] for m in models[1:]), models[0][1])
+    f = sum((m[2] for m in models[1:]), models[0][2])
+    T = sp.Add(*[m[3][0] for m in models])
+    V = sp.Add(*[m[3][1] for m in models])
+    return Q, M, f, (T, V)
+
+
 @lru_cache(maxsize=None)
-def numeric():
-    """Vectorized NumPy functions (Q, M, T, V) of (p, pd, pdd, theta) from the Lagrange model."""
-    Q, Mq, fq, (T, V) = lagrange_model()
-    args = list(POSE) + list(RATE) + list(ACCEL) + list(PARAMETERS)
-    fQ = sp.lambdify(args, list(Q), modules="numpy", cse=True)
-    fM = sp.lambdify(args, list(Mq), modules="numpy", cse=True)
-    fT = sp.lambdify(args, T, modules="numpy", cse=True)
-    fV = sp.lambdify(args, V, modules="numpy", cse=True)
-    return fQ, fM, fT, fV
+def _compiled(group: str):
+    Q, M, _, (T, V) = group_model(group)
+    return Compiled(list(Q)), Compiled(list(M)), Compiled([T]), Compiled([V])
+
+
+class Numeric:
+    """Q, M, T and V of the Lagrange derivation as NumPy functions, for one set of struts.
+
+    Every method takes the parameter set ``params`` (a mapping or a ``Parameters``; values by
+    name) and states of shape (3,) or (N, 3).
+    """
+
+    def __init__(self, struts):
+        self.struts = tuple(struts)
+        self._groups = ["base"] + [f"strut{i}" for i in STRUTS if i in self.struts]
+        for gr in self._groups:
+            _compiled(gr)
+
+    def _sum(self, k, *args):
+        return sum(_compiled(gr)[k](*args) for gr in self._groups)
+
+    def Q(self, params, p, pd, pdd):
+        """Generalized force (..., 3) (N, N, N m)."""
+        return self._sum(0, params, p, pd, pdd)
+
+    def M(self, params, p):
+        """Mass matrix (..., 3, 3)."""
+        m = self._sum(1, params, p)
+        return m.reshape(m.shape[:-1] + (3, 3))
+
+    def T(self, params, p, pd):
+        """Kinetic energy (...,) (J)."""
+        return self._sum(2, params, p, pd)[..., 0]
+
+    def V(self, params, p):
+        """Potential energy (...,) (J), zero at Y = 0."""
+        return self._sum(3, params, p)[..., 0]
+
+
+@lru_cache(maxsize=None)
+def numeric(actuators=("q1", "q2", "l1", "l2", "l3")) -> Numeric:
+    """The Lagrange derivation for a machine with these actuators (MODEL.md: a strut that is
+    not actuated is absent)."""
+    return Numeric(present_struts(actuators))
+
+
+def generalized_force(params, actuators, p, pd, pdd) -> np.ndarray:
+    """Q (..., 3) of the Lagrange derivation for the given parameters and actuators."""
+    return numeric(tuple(actuators)).Q(params, p, pd, pdd)
