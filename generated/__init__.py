@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "355c857373ef7cb4a244d468e5cbb03752ccfaeafc2b178842fb25398766a992"
+DERIVATION_SHA256 = "b0e2e7a5568579ac23db9e78e1e730246ab6091082839db9a958e11f6e67c713"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -91,27 +91,23 @@ auditview.show(AUDIT, (42, 43))
 # %% [markdown]
 # ### Cross-check with an independent Lagrange derivation
 #
-# `derive.reference.lagrange` builds the energies of the 11 bodies from the closed-form inverse
-# kinematics (no staged quantity of the virtual-work derivation) and applies Lagrange's
-# equations. Building it takes tens of seconds.
+# `derive.reference.lagrange` builds the energies of the bodies of the machine from its own
+# closed-form placement (`derive.reference.placement`: no staged quantity of the virtual-work
+# derivation, the absent struts left out from the actuators) and applies Lagrange's equations.
+# Building it takes some seconds.
 
 # %%
 from derive.reference import lagrange
 
 t0 = time.perf_counter()
-fQ, fM, fT, fV = lagrange.numeric()
+reference = lagrange.numeric(robot.actuators)
 print(f"Lagrange model built in {time.perf_counter() - t0:.0f} s")
 
 n = 200
 ps, pds, pdds = pf.random_states(n, 7, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5),
                                  pddot_scale=10.0)
-theta = params.to_vector()
 Q_vw = robot.generalized_forces(ps, pds, pdds)
-def batch(values):
-    return np.array([np.broadcast_to(v, (n,)) for v in values])
-
-
-Q_lg = batch(fQ(*ps.T, *pds.T, *pdds.T, *theta)).T
+Q_lg = reference.Q(params, ps, pds, pdds)
 rel = np.abs(Q_vw - Q_lg).max() / np.abs(Q_lg).max()
 print(f"virtual work vs Lagrange: relative max difference {rel:.1e}")
 assert rel < 1e-9
@@ -120,7 +116,7 @@ M = robot.mass_matrix(ps)
 C = robot.bias_forces(ps, pds)
 G = robot.gravity_forces(ps)
 rel2 = np.abs(np.einsum("nij,nj->ni", M, pdds) + C + G - Q_vw).max() / np.abs(Q_vw).max()
-M_lg = batch(fM(*ps.T, *pds.T, *pdds.T, *theta)).reshape(3, 3, n).transpose(2, 0, 1)
+M_lg = reference.M(params, ps)
 rel3 = np.abs(M - M_lg).max() / np.abs(M_lg).max()
 print(f"Q = M pddot + C + G: {rel2:.1e};  M vs Lagrange: {rel3:.1e}")
 assert rel2 < 1e-10 and rel3 < 1e-9
@@ -152,21 +148,18 @@ ax.set_xlabel("t (s)"); ax.legend(fontsize=7, ncol=3); fig.tight_layout()
 plt.show()
 
 # %% [markdown]
-# Contributions to the generalized force along the paper's Section 4 motion (if the trajectory
-# module is present): inertia `M pddot`, velocity products `C`, gravity `G`.
+# Contributions to the generalized force along the paper's Section 4 motion: inertia `M pddot`,
+# velocity products `C`, gravity `G`.
 
 # %%
-if hasattr(pf, "paper_trajectory"):
-    tr = pf.paper_trajectory()
-    Mt = robot.mass_matrix(tr.p)
-    parts = {"M pddot": np.einsum("nij,nj->ni", Mt, tr.pddot), "C": robot.bias_forces(tr.p, tr.pdot),
-             "G": robot.gravity_forces(tr.p)}
-    fig, axs = plt.subplots(1, 3, figsize=(12, 3))
-    for k, (axx, lab) in enumerate(zip(axs, ("$Q_x$ (N)", "$Q_y$ (N)", "$Q_\\alpha$ (N m)"))):
-        for name, v in parts.items():
-            axx.plot(tr.t, v[:, k], label=name)
-        axx.set_xlabel("t (s)"); axx.set_title(lab); axx.legend(fontsize=8)
-    fig.tight_layout()
-    plt.show()
-else:
-    print("pkmflex.paper_trajectory is not available in this version")
+tr = pf.paper_trajectory()
+Mt = robot.mass_matrix(tr.p)
+parts = {"M pddot": np.einsum("nij,nj->ni", Mt, tr.pddot), "C": robot.bias_forces(tr.p, tr.pdot),
+         "G": robot.gravity_forces(tr.p)}
+fig, axs = plt.subplots(1, 3, figsize=(12, 3))
+for k, (axx, lab) in enumerate(zip(axs, ("$Q_x$ (N)", "$Q_y$ (N)", "$Q_\\alpha$ (N m)"))):
+    for name, v in parts.items():
+        axx.plot(tr.t, v[:, k], label=name)
+    axx.set_xlabel("t (s)"); axx.set_title(lab); axx.legend(fontsize=8)
+fig.tight_layout()
+plt.show()

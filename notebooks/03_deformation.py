@@ -103,13 +103,10 @@ plt.show()
 # ## Angular deformation along the paper's motion, for the three machines
 
 # %%
-if hasattr(pf, "paper_trajectory"):
-    tr = pf.paper_trajectory()
-    fig, ax = plt.subplots(figsize=(7, 3))
-    for case in ("none", "one", "two"):
-        dd = pf.Manipulator.paper_case(case).deformation(tr.p, tr.pdot, tr.pddot)
-        ax.plot(tr.t, dd.d_alpha * 1e6, label=case)
-    ax.set_xlabel("t (s)"); ax.set_ylabel("$d\\alpha$ (µrad)"); ax.legend(); fig.tight_layout()
-    plt.show()
-else:
-    print("pkmflex.paper_trajectory is not available in this version")
+tr = pf.paper_trajectory()
+fig, ax = plt.subplots(figsize=(7, 3))
+for case in ("none", "one", "two"):
+    dd = pf.Manipulator.paper_case(case).deformation(tr.p, tr.pdot, tr.pddot)
+    ax.plot(tr.t, dd.d_alpha * 1e6, label=case)
+ax.set_xlabel("t (s)"); ax.set_ylabel("$d\\alpha$ (µrad)"); ax.legend(); fig.tight_layout()
+plt.show()

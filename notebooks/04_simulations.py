@@ -39,29 +39,9 @@ display(Markdown(f"> {e['note']}"))
 # ## The trajectory
 
 # %%
-if hasattr(pf, "paper_trajectory"):
-    tr = pf.paper_trajectory()
-    t, p, pd, pdd = tr.t, tr.p, tr.pdot, tr.pddot
-    s, sd = tr.s, tr.sdot
-else:
-    # Fallback: a seven-segment jerk-limited profile of the path length, sampled numerically.
-    L, v_max, a_max, j_max = 0.8, 1.2, 10.0, 100.0
-    tj = a_max / j_max
-    ta = v_max / a_max - tj
-    tv = (L - v_max * (v_max / a_max)) / v_max
-    T = 2 * (2 * tj + ta) + tv
-    t = np.linspace(0.0, T, 2001)
-    bounds = np.cumsum([0, tj, ta, tj, tv, tj, ta, tj])
-    jerk = np.select([t < bounds[k + 1] for k in range(7)], [j_max, 0, -j_max, 0, -j_max, 0, j_max], 0.0)
-    dt = t[1] - t[0]
-    sdd = np.concatenate([[0], np.cumsum((jerk[1:] + jerk[:-1]) / 2) * dt])
-    sd = np.concatenate([[0], np.cumsum((sdd[1:] + sdd[:-1]) / 2) * dt])
-    s = np.concatenate([[0], np.cumsum((sd[1:] + sd[:-1]) / 2) * dt])
-    s *= L / s[-1]
-    a_rate = (np.pi / 5) / L
-    p = np.column_stack([-0.4 + s, np.full_like(s, 0.4), -np.pi / 10 + a_rate * s])
-    pd = np.column_stack([sd, 0 * sd, a_rate * sd])
-    pdd = np.column_stack([sdd, 0 * sdd, a_rate * sdd])
+tr = pf.paper_trajectory()
+t, p, pd, pdd = tr.t, tr.p, tr.pdot, tr.pddot
+s, sd = tr.s, tr.sdot
 
 fig, ax = plt.subplots(1, 2, figsize=(10, 3))
 ax[0].plot(t, s, label="s (m)"); ax[0].plot(t, sd, label="ds/dt (m/s)")
@@ -81,11 +61,8 @@ JOINTS = ("q1", "q2", "l1", "l2", "l3")
 
 
 def run(robot, f_ext=None):
-    if hasattr(pf, "simulate") and hasattr(pf, "paper_trajectory"):
-        res = pf.simulate(robot, tr, f_ext=f_ext)
-        return res.tau, res.d_alpha, res
-    d = robot.deformation(p, pd, pdd, f_ext=None if f_ext is None else np.broadcast_to(f_ext, p.shape))
-    return d.tau, d.d_alpha, None
+    res = pf.simulate(robot, tr, f_ext=f_ext)
+    return res.tau, res.d_alpha, res
 
 
 runs = {name: run(robot) for name, robot in cases.items()}
@@ -153,19 +130,16 @@ fig.tight_layout()
 plt.show()
 
 # %%
-if all(r[2] is not None and hasattr(r[2], "max_payload") for r in runs.values()):
-    fig, ax = plt.subplots(figsize=(7, 3))
-    for name, (_, _, res) in runs.items():
-        pl = res.max_payload()
-        ax.plot(t, pl.fx_max / 1e3, label=f"'{name}'")
-        kinds, counts = np.unique(pl.binding, return_counts=True)
-        print(f"{name}: binding limits " + ", ".join(f"{k} ({c} samples)" for k, c in zip(kinds, counts)))
-        # the payload found is feasible, and 1 % more violates a limit somewhere
-        edge = pf.simulate(cases[name], tr, f_ext=pl.force())
-        assert np.all(np.abs(edge.d_alpha) <= 1e-4 * (1 + 1e-9))
-        assert np.all(np.abs(edge.tau) <= 1e4 * (1 + 1e-9))
-    ax.set_xlabel("t (s)"); ax.set_ylabel("max payload $F_x$ (kN)"); ax.set_title("Fig. 6"); ax.legend()
-    fig.tight_layout()
-    plt.show()
-else:
-    print("pkmflex.simulate / SimulationResult.max_payload are not available in this version")
+fig, ax = plt.subplots(figsize=(7, 3))
+for name, (_, _, res) in runs.items():
+    pl = res.max_payload()
+    ax.plot(t, pl.fx_max / 1e3, label=f"'{name}'")
+    kinds, counts = np.unique(pl.binding, return_counts=True)
+    print(f"{name}: binding limits " + ", ".join(f"{k} ({c} samples)" for k, c in zip(kinds, counts)))
+    # the payload found is feasible, and 1 % more violates a limit somewhere
+    edge = pf.simulate(cases[name], tr, f_ext=pl.force())
+    assert np.all(np.abs(edge.d_alpha) <= 1e-4 * (1 + 1e-9))
+    assert np.all(np.abs(edge.tau) <= 1e4 * (1 + 1e-9))
+ax.set_xlabel("t (s)"); ax.set_ylabel("max payload $F_x$ (kN)"); ax.set_title("Fig. 6"); ax.legend()
+fig.tight_layout()
+plt.show()

@@ -19,7 +19,8 @@ def show(audit, numbers):
     """Printed and derived forms of the given equations, with the audit's verdict."""
     for k in numbers:
         e = audit[str(k)]
-        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**"
+        built = " (holds by construction)" if e.get("by_construction") else ""
+        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**{built}"
                          + ("" if e["max_abs_diff"] in (None, 0.0)
                             else f", largest difference {e['max_abs_diff']:g}")))
         display(Markdown("printed:"), Math(e["printed"]))
@@ -28,6 +29,8 @@ def show(audit, numbers):
         display(Markdown("derived:"), Math(e["derived"]))
         if e["note"]:
             display(Markdown(f"> {e['note']}"))
+        if e.get("by_construction"):
+            display(Markdown(f"> By construction: {e['by_construction_reason']}"))
 
 
 def verdicts(audit, numbers):
@@ -36,5 +39,6 @@ def verdicts(audit, numbers):
     for k in numbers:
         e = audit[str(k)]
         d = "" if e["max_abs_diff"] is None else f"{e['max_abs_diff']:g}"
-        rows.append(f"| {k} | {e['quantity']} | {e['status']} | {d} |")
+        built = " (by construction)" if e.get("by_construction") else ""
+        rows.append(f"| {k} | {e['quantity']} | {e['status']}{built} | {d} |")
     display(Markdown("\n".join(rows)))

@@ -7,7 +7,10 @@ import pytest
 
 import pkmflex as pf
 from bodies import body_frames
+from parameter_sets import SETS
 from pkmflex import random_states
+
+PARAMS = pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
 
 
 def test_import_does_not_pull_in_sympy():
@@ -50,32 +53,40 @@ def test_paper_cases():
         pf.Manipulator(pf.Parameters.paper(), actuators=("q1", "q2", "l4"))
 
 
-def test_absent_strut_removes_exactly_its_two_parts(params):
-    """Case "two" minus case "one" is strut 3 alone: its weight in G and its kinetic energy in
-    M, both from the independent body model (tests/bodies.py)."""
-    p, pd, _ = random_states(30, seed=31)
-    one, two = pf.Manipulator.paper_case("one"), pf.Manipulator.paper_case("two")
-    parts = ("upper3", "lower3")
+def _diff(f, p, v, h):
+    """Derivative of f along v at p by 4th-order central differences."""
+    return (8 * (f(p + h * v) - f(p - h * v)) - f(p + 2 * h * v) + f(p - 2 * h * v)) / (12 * h)
 
-    def V3(pp):
-        frames = body_frames(params, pp)
-        return sum(frames[n][3] * params.g * frames[n][1] for n in parts)
 
-    h = 1e-6
-    grad = np.column_stack([(V3(p + h * e) - V3(p - h * e)) / (2 * h) for e in np.eye(3)])
-    np.testing.assert_allclose(two.gravity_forces(p) - one.gravity_forces(p), grad, atol=1e-5)
+@PARAMS
+@pytest.mark.parametrize("strut, less", [(3, "one"), (1, ("q1", "q2", "l2", "l3"))])
+def test_absent_strut_removes_exactly_its_two_parts(par, strut, less):
+    """A machine with strut i minus the same machine without it is strut i alone: its weight in
+    G and its kinetic energy in M, both from the independent body model (tests/bodies.py)."""
+    more = pf.Manipulator.paper_case("two", par)
+    less = (pf.Manipulator.paper_case(less, par) if isinstance(less, str)
+            else pf.Manipulator(par, actuators=less))
+    p, pd, _ = random_states(30, seed=31, robot=more)
+    parts = (f"upper{strut}", f"lower{strut}")
 
-    # kinetic energy of strut 3 at velocity pd: body velocities by differences along p + t pd
-    frames = body_frames(params, p)
-    ahead, behind = body_frames(params, p + h * pd), body_frames(params, p - h * pd)
-    T3 = 0.0
+    def V(pp):
+        frames = body_frames(par, pp)
+        return sum(frames[n][3] * par.g * frames[n][1] for n in parts)
+
+    h = 1e-4
+    grad = np.column_stack([_diff(V, p, e, h) for e in np.eye(3)])
+    np.testing.assert_allclose(more.gravity_forces(p) - less.gravity_forces(p), grad,
+                               rtol=1e-9, atol=1e-9 * np.abs(grad).max())
+
+    # kinetic energy of the strut at velocity pd: body velocities by differences along p + t pd
+    frames = body_frames(par, p)
+    T = 0.0
     for n in parts:
         _, _, _, m, Ic = frames[n]
-        vx, vy, om = ((ahead[n][k] - behind[n][k]) / (2 * h) for k in range(3))
-        T3 = T3 + 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2
-    dM = two.mass_matrix(p) - one.mass_matrix(p)
-    np.testing.assert_allclose(0.5 * np.einsum("ni,nij,nj->n", pd, dM, pd), T3,
-                               rtol=1e-6, atol=1e-8)
+        vx, vy, om = (_diff(lambda pp: body_frames(par, pp)[n][k], p, pd, h) for k in range(3))
+        T = T + 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2
+    dM = more.mass_matrix(p) - less.mass_matrix(p)
+    np.testing.assert_allclose(0.5 * np.einsum("ni,nij,nj->n", pd, dM, pd), T, rtol=1e-9)
 
 
 def test_parameters_validation_names_the_field():
@@ -96,9 +107,10 @@ def dataclass_error():
     return dataclasses.FrozenInstanceError
 
 
-def test_unreachable_pose_names_the_sample():
-    robot = pf.Manipulator.paper_case("two")
-    p, pd, pdd = random_states(10, seed=32)
+@PARAMS
+def test_unreachable_pose_names_the_sample(par):
+    robot = pf.Manipulator.paper_case("two", par)
+    p, pd, pdd = random_states(10, seed=32, robot=robot)
     p[6, 0] = 2.0                               # |x - c_1| > L_1
     with pytest.raises(ValueError, match=r"sample 6.*unreachable"):
         robot.actuator_forces(p, pd, pdd)
@@ -118,9 +130,10 @@ def test_non_finite_and_wrong_shape():
         robot.generalized_forces(p, pd[:3], pdd)
 
 
-def test_singular_active_jacobian_is_refused():
+@PARAMS
+def test_singular_active_jacobian_is_refused(par):
     """For the non-redundant machine, J_a is singular when strut 2 is parallel to the platform."""
-    robot = pf.Manipulator.paper_case("none")
+    robot = pf.Manipulator.paper_case("none", par)
     x, y = 0.1, 0.4
 
     def f(a):   # sin(phi_2 - alpha): J[l2, alpha] = -l0 sin(phi_2 - alpha)
@@ -135,7 +148,7 @@ def test_singular_active_jacobian_is_refused():
     with pytest.raises(ValueError, match=r"sample 1.*singular"):
         robot.actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
     # the redundant machine is not singular there
-    pf.Manipulator.paper_case("two").actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
+    pf.Manipulator.paper_case("two", par).actuator_forces(p, np.zeros((2, 3)), np.zeros((2, 3)))
 
 
 def test_manipulator_state_is_read_only():

@@ -3,15 +3,19 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
+from parameter_sets import SETS
 from pkmflex import random_states
+
+PARAMS = pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
 
 
 @pytest.mark.parametrize("acts", [("q1", "q2", "l2"), ("q1", "q2", "l1", "l2"),
                                   ("q1", "q2", "l1", "l2", "l3"), ("q1", "l1", "l2", "l3"),
                                   ("q2", "l1", "l3")])
-def test_minimum_norm_solution(acts):
-    robot = pf.Manipulator(pf.Parameters.paper(), actuators=acts)
-    p, pd, pdd = random_states(200, seed=20)
+@PARAMS
+def test_minimum_norm_solution(par, acts):
+    robot = pf.Manipulator(par, actuators=acts)
+    p, pd, pdd = random_states(200, seed=20, robot=robot)
     f_ext = np.random.default_rng(21).normal(0, 500, (200, 3))
     tau = robot.actuator_forces(p, pd, pdd, f_ext=f_ext)
     Q = robot.generalized_forces(p, pd, pdd)
@@ -27,9 +31,10 @@ def test_minimum_norm_solution(acts):
     assert np.all(tau[:, ~act] == 0.0)
 
 
-def test_any_other_solution_is_larger():
-    robot = pf.Manipulator.paper_case("two")
-    p, pd, pdd = random_states(50, seed=22)
+@PARAMS
+def test_any_other_solution_is_larger(par):
+    robot = pf.Manipulator.paper_case("two", par)
+    p, pd, pdd = random_states(50, seed=22, robot=robot)
     tau = robot.actuator_forces(p, pd, pdd)
     J = robot.jacobian(p)
     rng = np.random.default_rng(23)
@@ -40,9 +45,10 @@ def test_any_other_solution_is_larger():
         assert np.linalg.norm(other) > np.linalg.norm(tau[n])
 
 
-def test_external_force_enters_affinely():
-    robot = pf.Manipulator.paper_case("two")
-    p, pd, pdd = random_states(100, seed=24)
+@PARAMS
+def test_external_force_enters_affinely(par):
+    robot = pf.Manipulator.paper_case("two", par)
+    p, pd, pdd = random_states(100, seed=24, robot=robot)
     t0 = robot.actuator_forces(p, pd, pdd)
     f = np.array([2000.0, -300.0, 50.0])
     t1 = robot.actuator_forces(p, pd, pdd, f_ext=f)

@@ -105,3 +105,15 @@ def test_mass_matrix_symmetric_positive_definite(par):
     M = robot.mass_matrix(p)
     np.testing.assert_allclose(M, np.swapaxes(M, 1, 2), rtol=0, atol=1e-11 * np.abs(M).max())
     assert np.all(np.linalg.eigvalsh(M) > 0)
+
+
+@PARAMS
+def test_the_reference_lagrange_equations_are_the_librarys(par):
+    """The reference forms Lagrange's equations by differentiating T and V itself; the library's
+    LagrangesMethod gives the same Q (the base group: platform, sliders and links)."""
+    from derive.reference import lagrange as lg
+    from derive.reference.placement import Compiled
+    p, pd, pdd = random_states(100, seed=16, robot=pf.Manipulator.paper_case("none", par))
+    mine = Compiled(list(lg.group_model("base")[0]))(par, p, pd, pdd)
+    library = Compiled(list(lg.lagranges_method("base")))(par, p, pd, pdd)
+    assert _rel_err(mine, library) < 1e-12

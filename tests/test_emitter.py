@@ -8,14 +8,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy as sp
 
-sp = pytest.importorskip("sympy")
-from derive.codegen import emit                                   # noqa: E402
-from derive.codegen.catalog import Kernel, plain, specialize      # noqa: E402
-from derive.codegen.printer import KernelPrinter, code           # noqa: E402
-from derive.codegen.program import Program                       # noqa: E402
-from derive.codegen.render import render_kernel, render_module   # noqa: E402
-from derive.model.symbols import P, PARAMETERS, POSE             # noqa: E402
+from derive.codegen import emit
+from derive.codegen.catalog import Kernel, plain, specialize
+from derive.codegen.printer import KernelPrinter, code
+from derive.codegen.program import Program
+from derive.codegen.render import render_kernel, render_module
+from derive.model.symbols import P, PARAMETERS, POSE
 
 ROOT = Path(__file__).resolve().parents[1]
 x, y, z = sp.symbols("x y z", real=True)
@@ -210,7 +210,6 @@ def test_named_definitions_carry_their_description():
 
 
 def test_rendered_kernel_compiles_and_computes(tmp_path):
-    pytest.importorskip("numba")
     kernels = _tiny_kernels()
     path = tmp_path / "tiny_kernels.py"
     path.write_text(render_module("Tiny kernels for the tests.", "", kernels))

@@ -376,7 +376,7 @@ def _cli():
         return [str(exe)]
     if shutil.which("pkmflex"):
         return [shutil.which("pkmflex")]
-    pytest.skip("the pkmflex command is not installed")
+    pytest.fail("the pkmflex command is not installed: pip install -e '.[test]'")
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,9 @@
-"""The emitted kernels against the unoptimized derivation, and their building blocks."""
+"""The emitted kernels against the unoptimized derivation, and their building blocks.
+
+An emitter check, not an independent truth: the reference is the same derivation the kernels
+are printed from, evaluated without CSE, the printer or the loop (the independent checks of
+the derivation itself are the Lagrange, finite-difference and energy tests).
+"""
 import math
 
 import numpy as np
@@ -6,11 +11,11 @@ import pytest
 
 import pkmflex as pf
 from pkmflex import kernels, random_states
+from parameter_sets import SETS
 from pkmflex.generated import chain as chain_module
 
-sp = pytest.importorskip("sympy")
-from derive import model                                      # noqa: E402
-from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH  # noqa: E402
+from derive import model
+from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
 
 def _values(p, pd, pdd, f, w, theta):
@@ -22,11 +27,12 @@ def _values(p, pd, pdd, f, w, theta):
     return vals
 
 
+@pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
 @pytest.mark.parametrize("case", ("none", "one", "two"))
-def test_full_chain_equals_unoptimized_derivation(case):
+def test_full_chain_equals_unoptimized_derivation(case, par):
     """CSE, the printer, the polynomial sin/cos and the loop change nothing beyond 1e-12."""
-    robot = pf.Manipulator.paper_case(case)
-    p, pd, pdd = random_states(300, seed=40)
+    robot = pf.Manipulator.paper_case(case, par)
+    p, pd, pdd = random_states(300, seed=40, robot=robot)
     f = np.random.default_rng(41).normal(0, 1000, (300, 3))
     c = model.build_chain()
     outs = list(c.tau) + [c.deform["d_alpha"]] + c.deform["u"] + c.deform["u_joint"] + c.deform["U"]
@@ -44,10 +50,11 @@ def test_full_chain_equals_unoptimized_derivation(case):
     assert np.max(np.abs(np.vstack([tau2, da2, u, uJ, U]) - ref) / scale) < 1e-12
 
 
-def test_generalized_force_and_deformation_kernels_equal_unoptimized_derivation():
+@pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
+def test_generalized_force_and_deformation_kernels_equal_unoptimized_derivation(par):
     m = model.build()
-    robot = pf.Manipulator.paper_case("two")
-    p, pd, pdd = random_states(300, seed=42)
+    robot = pf.Manipulator.paper_case("two", par)
+    p, pd, pdd = random_states(300, seed=42, robot=robot)
     tau = np.random.default_rng(43).normal(0, 3000, (300, 5))
     vals = _values(p, pd, pdd, np.zeros_like(p), robot.active, robot.theta)
     vals.update(zip(TAU, tau.T))

@@ -1,9 +1,10 @@
-"""Properties over the whole reachable workspace, with hypothesis.
+"""Properties over drawn machines and states, with hypothesis.
 
-Poses are drawn from the reachable workspace of the paper's machine (both links reach, struts of
-non-zero length, sliders on their columns, the active Jacobian well conditioned); rates and
-accelerations at random. The profile is set in conftest.py: "ci" (derandomized, the default) or
-"long" (HYPOTHESIS_PROFILE=long).
+Every test draws a parameter set (:func:`strategies.parameter_sets`: every field independent,
+inertias above the parallel-axis bound, g, E0, SA and k varied), a machine and a seed; the state
+comes from :func:`pkmflex.random_states` for that machine (reachable, struts of non-zero length,
+not singular), and the tests also assume a well conditioned active Jacobian. The profile is set
+in conftest.py: "ci" (derandomized, the default) or "long" (HYPOTHESIS_PROFILE=long).
 """
 import numpy as np
 import pytest
@@ -11,24 +12,17 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 import pkmflex as pf
+from strategies import actuator_sets, parameter_sets, seeds, states, usable
 
-CASES = ("none", "one", "two")
-ROBOTS = {c: pf.Manipulator.paper_case(c) for c in CASES}
-PAR = pf.Parameters.paper()
-# reachable: |x -+ d/2| < L_i gives |x| < L - d/2 = 0.565 m; keep 0.015 m off the boundary,
-# where 1/cos(beta_i) makes finite differences meaningless
-X_MAX = min(PAR.L1, PAR.L2) - PAR.d / 2 - 0.015
+# drawn parameter sets draw consistency warnings, which are not under test here
+pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
 
 def _real(lo, hi):
     return st.floats(lo, hi, allow_nan=False, allow_infinity=False)
 
 
-poses = st.tuples(_real(-X_MAX, X_MAX), _real(-0.5, 1.6), _real(-1.0, 1.0)).map(np.array)
-rates = st.tuples(_real(-2.0, 2.0), _real(-2.0, 2.0), _real(-3.0, 3.0)).map(np.array)
-accels = st.tuples(_real(-20.0, 20.0), _real(-20.0, 20.0), _real(-30.0, 30.0)).map(np.array)
 wrenches = st.tuples(_real(-5e3, 5e3), _real(-5e3, 5e3), _real(-1e3, 1e3)).map(np.array)
-cases = st.sampled_from(CASES)
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -41,12 +35,12 @@ def one_thread():
     numba.set_num_threads(n)
 
 
-def usable(robot, p, cond_max=1e4):
-    """Assume a pose valid for ``robot`` with a well conditioned active Jacobian."""
-    rep = robot.check_poses(p, check_columns=True)
-    assume(bool(rep))
-    Ja = robot.jacobian(p)[robot.active > 0]
-    assume(np.linalg.cond(Ja) < cond_max)
+def machine(par, actuators, seed):
+    """(robot, p, pd, pdd): one valid, well conditioned state of the drawn machine."""
+    robot = pf.Manipulator(par, actuators=actuators)
+    p, pd, pdd = (a[0] for a in states(robot, seed))
+    assume(usable(robot, p))
+    return robot, p, pd, pdd
 
 
 def mirror(v):
@@ -54,10 +48,9 @@ def mirror(v):
     return v * np.array([-1.0, 1.0, -1.0])
 
 
-@given(p=poses)
-def test_jacobian_matches_central_differences_of_the_inverse_kinematics(p):
-    robot = ROBOTS["two"]
-    usable(robot, p)
+@given(par=parameter_sets(), seed=seeds)
+def test_jacobian_matches_central_differences_of_the_inverse_kinematics(par, seed):
+    robot, p, _, _ = machine(par, pf.PAPER_CASES["two"], seed)
     h = 1e-6
     fd = np.column_stack([(robot.inverse_kinematics(p + h * e).q
                            - robot.inverse_kinematics(p - h * e).q) / (2 * h) for e in np.eye(3)])
@@ -66,35 +59,30 @@ def test_jacobian_matches_central_differences_of_the_inverse_kinematics(p):
     np.testing.assert_allclose(J, fd, rtol=0, atol=2e-7 * max(1.0, np.abs(J).max()))
 
 
-@given(case=cases, p=poses, pd=rates, pdd=accels)
-def test_generalized_force_matches_the_lagrange_derivation(lagrange, case, p, pd, pdd):
-    fQ, fM, _, _ = lagrange
-    robot = ROBOTS[case]
-    usable(robot, p)
+@given(par=parameter_sets(), acts=actuator_sets, seed=seeds)
+def test_generalized_force_matches_the_lagrange_derivation(lagrange, par, acts, seed):
+    robot, p, pd, pdd = machine(par, acts, seed)
+    ref = lagrange(acts)
     Q = robot.generalized_forces(p, pd, pdd)
-    Q_lag = np.array(fQ(*p, *pd, *pdd, *robot.theta), dtype=float)
+    Q_lag = ref.Q(par, p, pd, pdd)
     np.testing.assert_allclose(Q, Q_lag, rtol=0, atol=1e-10 * np.abs(Q_lag).max())
-    M_lag = np.array(fM(*p, *pd, *pdd, *robot.theta), dtype=float).reshape(3, 3)
-    M = robot.mass_matrix(p)
-    np.testing.assert_allclose(M, M_lag, rtol=0, atol=1e-10 * np.abs(M_lag).max())
+    M_lag = ref.M(par, p)
+    np.testing.assert_allclose(robot.mass_matrix(p), M_lag, rtol=0,
+                               atol=1e-10 * np.abs(M_lag).max())
 
 
-@given(case=cases, p=poses)
-def test_mass_matrix_is_symmetric_positive_definite(case, p):
-    robot = ROBOTS[case]
-    usable(robot, p)
+@given(par=parameter_sets(), acts=actuator_sets, seed=seeds)
+def test_mass_matrix_is_symmetric_positive_definite(par, acts, seed):
+    robot, p, _, _ = machine(par, acts, seed)
     M = robot.mass_matrix(p)
     np.testing.assert_allclose(M, M.T, rtol=0, atol=1e-12 * np.abs(M).max())
-    w = np.linalg.eigvalsh(M)
-    # the platform alone (150 kg, 10.12 kg m^2 about A) already bounds M from below
-    assert w.min() > 0.0, w
+    assert np.linalg.eigvalsh(M).min() > 0.0
 
 
-@given(case=cases, p=poses, pd=rates, pdd=accels, f=wrenches,
+@given(par=parameter_sets(), acts=actuator_sets, seed=seeds, f=wrenches,
        size=_real(1e-2, 1e3), turn=_real(-np.pi, np.pi))
-def test_minimum_norm_distribution_is_optimal(case, p, pd, pdd, f, size, turn):
-    robot = ROBOTS[case]
-    usable(robot, p)
+def test_minimum_norm_distribution_is_optimal(par, acts, seed, f, size, turn):
+    robot, p, pd, pdd = machine(par, acts, seed)
     act = robot.active > 0
     tau = robot.actuator_forces(p, pd, pdd, f_ext=f)
     Q = robot.generalized_forces(p, pd, pdd)
@@ -117,12 +105,11 @@ def test_minimum_norm_distribution_is_optimal(case, p, pd, pdd, f, size, turn):
 
 
 @pytest.mark.parametrize("case", ("one", "two"))
-@given(p=poses, pd=rates, pdd=accels, f=wrenches)
-def test_mirror_symmetry(case, p, pd, pdd, f):
-    """The paper's parameters are symmetric about X = 0: mirrored states give mirrored forces."""
-    robot = ROBOTS[case]
-    usable(robot, p)
-    usable(robot, mirror(p))
+@given(par=parameter_sets(symmetric=True), seed=seeds, f=wrenches)
+def test_mirror_symmetry(case, par, seed, f):
+    """A machine symmetric about X = 0 gives mirrored forces for mirrored states."""
+    robot, p, pd, pdd = machine(par, pf.PAPER_CASES[case], seed)
+    assume(bool(robot.check_poses(mirror(p))) and usable(robot, mirror(p)))
     Q = robot.generalized_forces(p, pd, pdd)
     Qm = robot.generalized_forces(mirror(p), mirror(pd), mirror(pdd))
     np.testing.assert_allclose(Qm, mirror(Q), rtol=0, atol=1e-9 * np.abs(Q).max())
@@ -136,27 +123,23 @@ def test_mirror_symmetry(case, p, pd, pdd, f):
     np.testing.assert_allclose(dm.u, d.u[[1, 0, 2]], rtol=0, atol=1e-9 * np.abs(d.u).max())
 
 
-@given(case=cases, p=poses)
-def test_force_at_rest_is_the_gradient_of_the_potential_energy(lagrange, case, p):
-    _, _, _, fV = lagrange
-    robot = ROBOTS[case]
-    usable(robot, p)
+@given(par=parameter_sets(), acts=actuator_sets, seed=seeds)
+def test_force_at_rest_is_the_gradient_of_the_potential_energy(lagrange, par, acts, seed):
+    robot, p, _, _ = machine(par, acts, seed)
+    V = lagrange(acts).V
+    h = 1e-4                                    # 4th-order differences
+    grad = np.array([(8 * (V(par, p + h * e) - V(par, p - h * e)) - V(par, p + 2 * h * e)
+                      + V(par, p - 2 * h * e)) / (12 * h) for e in np.eye(3)])
     zero = np.zeros(3)
-    h = 1e-5
-
-    def V(pp):
-        return float(fV(*pp, *zero, *zero, *robot.theta))
-
-    grad = np.array([(V(p + h * e) - V(p - h * e)) / (2 * h) for e in np.eye(3)])
     Q = robot.generalized_forces(p, zero, zero)
-    np.testing.assert_allclose(Q, grad, rtol=0, atol=1e-6 * np.abs(grad).max())
+    np.testing.assert_allclose(Q, grad, rtol=0, atol=1e-9 * np.abs(grad).max())
     np.testing.assert_allclose(robot.gravity_forces(p), Q, rtol=0, atol=1e-12 * np.abs(Q).max())
 
 
-@given(case=cases, p=poses, pd=rates, pdd=accels, f1=wrenches, f2=wrenches, a=_real(-2.0, 3.0))
-def test_deformation_is_affine_in_the_external_wrench(case, p, pd, pdd, f1, f2, a):
-    robot = ROBOTS[case]
-    usable(robot, p)
+@given(par=parameter_sets(), acts=actuator_sets, seed=seeds, f1=wrenches, f2=wrenches,
+       a=_real(-2.0, 3.0))
+def test_deformation_is_affine_in_the_external_wrench(par, acts, seed, f1, f2, a):
+    robot, p, pd, pdd = machine(par, acts, seed)
     d1 = robot.deformation(p, pd, pdd, f_ext=f1)
     d2 = robot.deformation(p, pd, pdd, f_ext=f2)
     da = robot.deformation(p, pd, pdd, f_ext=a * f1 + (1 - a) * f2)

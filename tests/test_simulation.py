@@ -6,12 +6,11 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+import ruckig  # noqa: F401  (test extra: a missing ruckig fails the run, it never skips)
 
 import pkmflex as pf
 from pkmflex import batches
 from pkmflex import cli, simulation
-
-pytest.importorskip("ruckig")
 
 N = 201
 # changed parameter sets draw consistency warnings, which are not under test here
@@ -140,7 +139,7 @@ def test_payload_at_B_is_a_force_and_a_moment_about_A(traj):
     res = pf.simulate(robot, traj, f_ext=[1500.0, 0.0, 0.0], at="B")
     alpha = traj.p[:, 2]
     # r = B - A = l0 (-sin a, cos a); Mz = r_x Fy - r_y Fx
-    assert res.f_ext[:, 2] == pytest.approx(-0.25 * np.cos(alpha) * 1500.0, rel=1e-14)
+    assert res.f_ext[:, 2] == pytest.approx(-robot.params.l0 * np.cos(alpha) * 1500.0, rel=1e-14)
     direct = robot.deformation(traj.p, traj.pdot, traj.pddot, res.f_ext)
     assert res.d_alpha == pytest.approx(direct.d_alpha, rel=1e-14, abs=1e-20)
 
@@ -159,7 +158,8 @@ def test_an_unreachable_sample_is_named_across_chunks(monkeypatch):
     monkeypatch.setattr(batches, "CHUNK", 50)
     tr = pf.line_trajectory((0.0, 0.4, 0.0), (1.6, 0.4, 0.0), n=N)
     x = tr.p[:, 0]
-    first = int(np.argmax(np.abs(x + 0.585) >= 1.15))     # |x - c1| >= L1, c1 = -d/2
+    par = pf.Parameters.paper()
+    first = int(np.argmax(np.abs(x + par.d / 2) >= par.L1))     # |x - c1| >= L1, c1 = -d/2
     assert first > 50
     with pytest.raises(ValueError, match=f"sample {first} "):
         pf.simulate(pf.Manipulator.paper_case("one"), tr)
@@ -221,8 +221,6 @@ def test_simulate_command(tmp_path, capsys):
 
 
 def test_simulate_reads_a_parameter_file(tmp_path, capsys):
-    if not hasattr(pf.Parameters, "to_toml"):
-        pytest.skip("parameter files are not supported")
     par = pf.Parameters.paper().replace(k=2e7, mN=180.0)
     par.to_toml(tmp_path / "p.toml")
     out = tmp_path / "s.csv"

@@ -3,10 +3,9 @@ import math
 
 import numpy as np
 import pytest
+import ruckig  # noqa: F401  (test extra: a missing ruckig fails the run, it never skips)
 
 import pkmflex as pf
-
-pytest.importorskip("ruckig")
 
 LIMITS = dict(v_max=1.2, a_max=10.0, j_max=100.0)
 

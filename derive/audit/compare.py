@@ -2,14 +2,21 @@
 
 For each equation of :mod:`derive.audit.printed` the audit evaluates the literal reading, the
 candidate readings under a stated convention and the corrected form at ``N_STATES`` random
-valid states (fixed seed; Table 1 parameters) and compares each with the derived quantity of
-:func:`derive.model.build`. The verdict is computed, in this order:
+valid states (fixed seed; Table 1 parameters unless others are given) and compares each with an
+independent counterpart where :mod:`derive.audit.independent` has one (the closed-form placement
+and its time derivatives, Newton-Euler from the centres of mass, Lagrange's equations), and
+with the derived quantity of :func:`derive.model.build` otherwise. The verdict is computed, in
+this order:
 
-- ``match``: the literal reading agrees with the derivation;
+- ``match``: the literal reading agrees with the counterpart;
 - ``convention``: a candidate reading under a stated change of sign or reference agrees;
 - ``erratum``: the literal reading disagrees (or cannot be evaluated) and the corrected form
   agrees; the error size is the largest difference of the literal reading;
 - ``not-checkable``: no reading can be evaluated and agree (the note says why).
+
+Beside the verdict, ``by_construction`` says whether it holds by construction (no independent
+check exists: the equation defines the quantity, or the derivation's own formula is the
+corrected form), with a one-line reason (:data:`derive.audit.independent.BY_CONSTRUCTION`).
 
 Two values agree when, entry by entry, ``max |printed - derived| <= RTOL * scale`` over all
 states (``scale``: the entry's largest magnitude). Where cheap, agreement is also shown
@@ -34,7 +41,7 @@ from pkmflex import states
 
 from ..model import build, dynamics
 from ..model.symbols import ACCEL, ACTIVE, P, POSE, RATE, TAU, WRENCH
-from . import printed
+from . import independent, printed
 
 #: Random states compared at, and the seed that draws them.
 N_STATES = 256
@@ -121,30 +128,32 @@ def derived_targets(m, gv) -> dict:
 
 
 # -- random valid states and numerical evaluation -----------------------------------------------
-def random_states(m, n=N_STATES, seed=SEED) -> dict:
-    """{symbol: (n,) complex array} for every input, parameter and program quantity.
+def random_states(m, n=N_STATES, seed=SEED, parameters=None) -> dict:
+    """{symbol: (n,) complex array} for every input, parameter, program quantity and
+    independent counterpart (:func:`derive.audit.independent.evaluate`).
 
     Poses, rates and accelerations from :func:`pkmflex.random_states` (poses uniform in the
     reachable box x in [-0.4, 0.4] m, y in [0.2, 0.8] m, alpha in [-0.5, 0.5] rad; normal rates
     of 1 m/s, 1 rad/s and accelerations of 10 m/s^2, 10 rad/s^2), then from the same generator
     an external wrench (2 kN, 2 kN, 0.5 kN m); all five actuators active, tau the minimum-norm
-    solution of J^T tau = Q.
+    solution of J^T tau = Q with J and Q of the independent reference (closed-form Jacobian,
+    Lagrange's equations). ``parameters``: {name: value} (default Table 1 and MODEL.md's k, g).
     """
+    parameters = dict(printed.TABLE_1 if parameters is None else parameters)
     rng = np.random.default_rng(seed)
     p, pd, pdd = states.random_states(n, rng, validate=False, x=(-0.4, 0.4), y=(0.2, 0.8),
                                       alpha=(-0.5, 0.5), pddot_scale=10.0)
     wrench = [rng.normal(0.0, 2000.0, n), rng.normal(0.0, 2000.0, n), rng.normal(0.0, 500.0, n)]
     env = {s: np.full(n, v, dtype=complex) for s, v in
-           ((P[k], val) for k, val in printed.TABLE_1.items())}
+           ((P[k], parameters[k]) for k in P)}
     for s, v in zip(POSE + RATE + ACCEL + WRENCH, [*p.T, *pd.T, *pdd.T, *wrench]):
         env[s] = v.astype(complex)
     for s in ACTIVE:
         env[s] = np.ones(n, dtype=complex)
-    for s in TAU:
-        env[s] = np.zeros(n, dtype=complex)
-    _run_program(m.prog, env)
-    J = _numeric(list(m.J), env).real.reshape(5, 3, n).transpose(2, 0, 1)
-    Q = _numeric(list(m.Q), env).real.T
+    ref = independent.evaluate(parameters, p, pd, pdd)
+    env.update({s: v.astype(complex) for s, v in ref.items()})
+    J = independent.jacobian(parameters, p)
+    Q = independent.lagrange_Q(parameters, p, pd, pdd)
     lam = np.linalg.solve(np.einsum("nji,njk->nik", J, J), Q[..., None])
     tau = np.einsum("njk,nk->nj", J, lam[..., 0])
     for j, s in enumerate(TAU):
@@ -268,8 +277,12 @@ def _entry_pairs(value, target):
 
 
 # -- comparison ----------------------------------------------------------------------------------
-def compare(reading, gv, target, env, prog):
-    """Evaluate one reading and compare it with the derivation; return a result dict."""
+def compare(reading, gv, target, env, prog, derived=None):
+    """Evaluate one reading and compare it with ``target`` (numerically); return a result dict.
+
+    ``derived``: the derivation's counterpart, for the symbolic check where ``target`` is an
+    independent one (default: ``target`` itself).
+    """
     try:
         value = reading(gv)
         pairs = _entry_pairs(value, target)
@@ -296,7 +309,8 @@ def compare(reading, gv, target, env, prog):
            "labels": [lab for lab in labels if lab], "nonreal": nonreal,
            "dimension": dimension_problem(value, target)}
     if res["match"]:
-        res["symbolic"] = _symbolic(pairs, prog)
+        res["symbolic"] = _symbolic(pairs if derived is None else _entry_pairs(value, derived),
+                                    prog)
     return res
 
 
@@ -341,20 +355,52 @@ def _symbolic(pairs, prog, levels=6, max_ops=200):
 
 
 # -- the audit -----------------------------------------------------------------------------------
-def audit(n=N_STATES, seed=SEED) -> dict:
-    """Run the comparison for Eqs. 1-50; return {"equations": {...}, "meta": {...}}."""
+def independent_targets() -> dict:
+    """{equation: (what it is, {label: Matrix})}: the counterpart each equation is compared with
+    where it is not the derivation's own quantity."""
+    out = {k: (independent.SOURCES[src], mats)
+           for k, (src, mats) in independent.reference_targets().items()}
+    q_ext = independent.Q_LAGRANGE - sp.Matrix(WRENCH)
+    out[50] = (independent.SOURCES["lagrange"], {"": q_ext})
+    return out
+
+
+#: What an equation without an independent counterpart is compared with.
+_DERIVATION = "the derivation (derive/model)"
+_TAU_SOURCE = ("the derivation's inertial wrenches, with tau solving J^T tau = Q of Lagrange's "
+               "equations (derive/reference/lagrange.py) and the closed-form J")
+
+
+def audit(n=N_STATES, seed=SEED, parameters=None) -> dict:
+    """Run the comparison for Eqs. 1-50; return {"equations": {...}, "meta": {...}}.
+
+    ``parameters``: {name: value} the states are evaluated with (default Table 1 and MODEL.md's
+    k and g, the audit written to generated/).
+    """
     m = build()
     gv = given(m)
     targets = derived_targets(m, gv)
-    env = random_states(m, n, seed)
+    indep = independent_targets()
+    env = random_states(m, n, seed, parameters)
     out = {}
     for num, eq in sorted(printed.EQUATIONS.items()):
         tgt = targets.get(num, {})
-        lit = compare(eq.printed, gv, tgt, env, m.prog)
+        source, ref = indep.get(num, (_TAU_SOURCE if num == 42 else _DERIVATION, None))
+
+        def compare_with(reading):
+            if ref is None:
+                return compare(reading, gv, tgt, env, m.prog)
+            return compare(reading, gv, ref, env, m.prog, derived=tgt)
+
+        lit = compare_with(eq.printed)
+        what = "the derivation" if ref is None else "the independent reference"
+        why = independent.BY_CONSTRUCTION.get(num)
         entry = {"quantity": eq.quantity, "printed": eq.latex, "reading": eq.reading,
                  "derived": _derived_text(num, tgt, m.prog, gv), "corrected": None,
                  "remark": eq.remark or None, "max_abs_diff": None,
-                 "max_rel_diff": None, "symbolic": None, "dimension": None}
+                 "max_rel_diff": None, "symbolic": None, "dimension": None,
+                 "checked_against": source, "by_construction": why is not None,
+                 "by_construction_reason": why}
         notes = []
         if lit["ok"]:
             entry["max_abs_diff"], entry["max_rel_diff"] = lit["max_abs_diff"], lit["max_rel_diff"]
@@ -366,7 +412,7 @@ def audit(n=N_STATES, seed=SEED) -> dict:
         else:
             if lit["ok"]:
                 where = f" (for {', '.join(lit['labels'])})" if lit["labels"] else ""
-                notes.append(f"The printed form disagrees with the derivation{where}; largest "
+                notes.append(f"The printed form disagrees with {what}{where}; largest "
                              f"difference {lit['max_abs_diff']:g} (relative {lit['max_rel_diff']:g}).")
                 if lit["nonreal"]:
                     notes.append(f"It has no real value at {lit['nonreal']} of {n} states.")
@@ -374,31 +420,35 @@ def audit(n=N_STATES, seed=SEED) -> dict:
                     notes.append(f"It is dimensionally inconsistent: {lit['dimension']}.")
             entry["status"] = None
             for desc, rd in eq.conventions:
-                r = compare(rd, gv, tgt, env, m.prog)
+                r = compare_with(rd)
                 if r["ok"] and r["match"]:
                     entry["status"], entry["symbolic"] = "convention", r["symbolic"]
-                    notes.append(f"Agrees with the derivation under the convention: {desc}.")
+                    notes.append(f"Agrees with {what} under the convention: {desc}.")
                     break
                 notes.append(f"Candidate convention '{desc}' does not agree.")
             if entry["status"] is None and eq.corrected is not None:
                 text, rd = eq.corrected
-                r = compare(rd, gv, tgt, env, m.prog)
+                r = compare_with(rd)
                 if r["ok"] and r["match"]:
                     entry["status"], entry["symbolic"] = "erratum", r["symbolic"]
                     entry["corrected"] = text
-                    notes.append("The corrected form agrees with the derivation.")
+                    notes.append(f"The corrected form agrees with {what}.")
                 else:
-                    notes.append("The corrected form does not agree with the derivation either.")
+                    notes.append(f"The corrected form does not agree with {what} either.")
             if entry["status"] is None:
                 entry["status"] = "not-checkable"
-                notes.append("No reading of the printed form agrees with the derivation.")
+                notes.append(f"No reading of the printed form agrees with {what}.")
         if eq.remark and entry["status"] in ("erratum", "convention"):
             notes.append(eq.remark)     # commentary on a discrepancy the comparison found
         entry["note"] = " ".join(notes)
         out[str(num)] = entry
     counts = {s: sum(e["status"] == s for e in out.values()) for s in STATUSES}
+    built = {s: sum(e["status"] == s and e["by_construction"] for e in out.values())
+             for s in STATUSES}
     meta = {"states": n, "seed": seed, "rtol": RTOL, "counts": counts,
-            "parameters": "Table 1 of the paper; k = 1e8 N/m, g = 9.8 m/s^2 (MODEL.md)"}
+            "by_construction": built,
+            "parameters": ("Table 1 of the paper; k = 1e8 N/m, g = 9.8 m/s^2 (MODEL.md)"
+                           if parameters is None else "given")}
     return {"equations": out, "meta": meta}
 
 
@@ -473,24 +523,35 @@ def _derived_text(num, target, prog, gv):
 # -- writing --------------------------------------------------------------------------------------
 def render_markdown(result) -> str:
     eqs, meta = result["equations"], result["meta"]
-    c = meta["counts"]
+    c, b = meta["counts"], meta["by_construction"]
     lines = [
         "# Audit of the paper's printed equations",
         "",
         "Generated by `derive/audit/compare.py` (`make generate`): do not edit. Every numbered "
         "equation of the paper, transcribed as printed in `derive/audit/printed.py`, is compared "
-        "with the "
-        f"project's derivation at {meta['states']} random valid states (seed {meta['seed']}; "
-        f"{meta['parameters']}) with relative tolerance {meta['rtol']:g}; where cheap, also "
-        "symbolically. Each equation is checked locally: the quantities it takes from other "
-        "equations have their derived values, so an error is reported where it is printed.",
+        f"at {meta['states']} random valid states (seed {meta['seed']}; "
+        f"{meta['parameters']}) with relative tolerance {meta['rtol']:g} with an independent "
+        "counterpart that shares no code with the derivation (`derive/audit/independent.py`: "
+        "the closed-form placement of `derive/reference/placement.py` and its time derivatives, "
+        "Newton-Euler from its centres of mass, Lagrange's equations of "
+        "`derive/reference/lagrange.py`), and where there is none (Eqs. 45, 48, 49, the "
+        "deformation model) with the project's derivation; where cheap, also symbolically "
+        "with the derivation. Each equation is checked locally: the quantities it takes from "
+        "other equations have their derived values, so an error is reported where it is "
+        "printed. The tests run the same audit on a second, asymmetric parameter set "
+        "(`tests/parameter_sets.py`) and require the same verdicts.",
         "",
         "Verdicts: **match** (the printed form agrees), **convention** (agrees after the stated "
         "change of sign or reference), **erratum** (the printed form is wrong; the corrected "
-        "form agrees), **not-checkable** (no reading can be evaluated and agree).",
+        "form agrees), **not-checkable** (no reading can be evaluated and agree). A verdict "
+        "that **holds by construction** (the equation defines the quantity, or the corrected "
+        "form is the derivation's own formula) shows nothing about the derivation; it is marked "
+        "so, with the reason, and counted apart.",
         "",
         f"**Summary:** {c['match']} match, {c['erratum']} erratum, {c['convention']} convention, "
-        f"{c['not-checkable']} not-checkable (of {len(eqs)}).",
+        f"{c['not-checkable']} not-checkable (of {len(eqs)}); of these, "
+        f"{sum(b.values())} hold by construction ({b['match']} match, {b['erratum']} erratum, "
+        f"{b['convention']} convention) and {len(eqs) - sum(b.values())} are checked.",
         "",
         "| Eq. | quantity | verdict | max abs diff | symbolic | note |",
         "|---:|---|---|---:|---|---|",
@@ -500,9 +561,10 @@ def render_markdown(result) -> str:
         diff = "" if e["max_abs_diff"] is None else f"{e['max_abs_diff']:g}"
         sym = e["symbolic"] or ""
         note = e["note"].replace("|", "\\|")
-        lines.append(f"| {k} | {e['quantity']} | {e['status']} | {diff} | {sym} | {note} |")
+        verdict = e["status"] + (" (holds by construction)" if e["by_construction"] else "")
+        lines.append(f"| {k} | {e['quantity']} | {verdict} | {diff} | {sym} | {note} |")
     lines += ["", "## Errata", "",
-              "Printed form, corrected form (verified against the derivation) and the size of the "
+              "Printed form, corrected form (verified as the table says) and the size of the "
               "error of the printed form at the audit's states (largest absolute difference, in "
               "the units of the quantity; relative to the quantity's largest magnitude).", ""]
     for k in sorted(eqs, key=int):
@@ -516,7 +578,18 @@ def render_markdown(result) -> str:
                   f"- corrected: $`{e['corrected']}`$",
                   f"- error size: {size}",
                   f"- {e['note']}", ""]
-    lines += ["## Conventions", ""]
+    lines += ["## Holding by construction", "",
+              "These verdicts are not evidence for the derivation: no independent counterpart "
+              "exists.", ""]
+    for k in sorted(eqs, key=int):
+        e = eqs[k]
+        if e["by_construction"]:
+            lines.append(f"- Eq. {k} ({e['quantity']}, {e['status']}): "
+                         f"{e['by_construction_reason']}")
+    lines += ["", "## Checked against", ""]
+    for k in sorted(eqs, key=int):
+        lines.append(f"- Eq. {k}: {eqs[k]['checked_against']}")
+    lines += ["", "## Conventions", ""]
     for k in sorted(eqs, key=int):
         e = eqs[k]
         if e["status"] == "convention":
@@ -541,7 +614,9 @@ def main(argv=None, log=print):
     (out / "AUDIT.md").write_text(render_markdown(result))
     c = result["meta"]["counts"]
     log(f"wrote {out / 'paper_audit.json'}, {out / 'AUDIT.md'}: "
-        + ", ".join(f"{v} {k}" for k, v in c.items()) + f" ({time.perf_counter() - t0:.1f} s)")
+        + ", ".join(f"{v} {k}" for k, v in c.items())
+        + f", {sum(result['meta']['by_construction'].values())} of them by construction"
+        + f" ({time.perf_counter() - t0:.1f} s)")
     return result
 
 
