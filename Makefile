@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out
 
-.PHONY: venv generate check-generated test test-long bench reproduce notebooks clean
+.PHONY: venv generate check-generated test test-long mutation bench reproduce notebooks clean
 
 venv: $(STAMP)
 
@@ -30,6 +30,10 @@ test: venv check-generated
 ## test-long: the property tests with a longer hypothesis profile
 test-long: venv
 	HYPOTHESIS_PROFILE=long $(BIN)/python -m pytest -q tests
+
+## mutation: plausible bugs, each in a copy of the repository, run against their tests (not in test)
+mutation: venv
+	$(BIN)/python tools/mutation.py
 
 ## bench: the benchmark suite; writes benchmarks/RESULTS.md
 bench: venv

@@ -14,8 +14,11 @@ Subpackages by role:
   - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
   - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 
-- :mod:`derive.reference.lagrange`: independent second derivation of the dynamics with
-  ``sympy.physics.mechanics``
+- :mod:`derive.reference`: the independent reference, sharing no code with :mod:`derive.model`
+
+  - :mod:`derive.reference.placement`  closed-form placement of the points and bodies
+  - :mod:`derive.reference.lagrange`   Lagrange's equations from the energies that
+    ``sympy.physics.mechanics`` computes
 - :mod:`derive.codegen`: from the derivation to ``generated/``
 
   - :mod:`derive.codegen.program`    straight-line programs of named intermediate quantities
@@ -27,5 +30,6 @@ Subpackages by role:
 - :mod:`derive.audit`: the paper audit
 
   - :mod:`derive.audit.printed`      the paper's equations as printed, typos included
+  - :mod:`derive.audit.independent`  their independent counterparts, and what holds by construction
   - :mod:`derive.audit.compare`      printed against derived: ``paper_audit.json``, ``AUDIT.md``
 """

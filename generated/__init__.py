@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "b0e2e7a5568579ac23db9e78e1e730246ab6091082839db9a958e11f6e67c713"
+DERIVATION_SHA256 = "b9df5ef27f4be31531ddff7452e61221eec3fa1de334960d48980e06cb825bc6"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

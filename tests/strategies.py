@@ -25,7 +25,8 @@ def parameter_sets(draw, symmetric=False):
     """A physically consistent :class:`pkmflex.Parameters`; ``symmetric``: mirror-symmetric
     about X = 0 (link, slider and strut 2 equal to link, slider and strut 1)."""
     v = {}
-    v["l0"], v["h"], v["H"] = draw(_real(0.18, 0.32)), draw(_real(0.18, 0.32)), draw(_real(2.7, 3.3))
+    v["l0"], v["h"] = draw(_real(0.18, 0.32)), draw(_real(0.18, 0.32))
+    v["H"] = draw(_real(2.7, 3.3))
     v["d"] = draw(_real(0.9, 1.25))
     for i in (1, 2):
         v[f"L{i}"] = draw(_real(1.0, 1.35))

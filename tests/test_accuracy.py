@@ -68,7 +68,7 @@ def closed_form_jacobian():
     """mpmath J*(p, params) of joint coordinates written out here from MODEL.md's geometry."""
     import sympy as sp
 
-    from derive.reference.placement import POSE, Compiled, par as P
+    from derive.reference.placement import POSE, par as P
     x, y, a = POSE
     l0, h, H, d = P("l0"), P("h"), P("H"), P("d")
     q1 = y + sp.sqrt(P("L1") ** 2 - (x + d / 2) ** 2)

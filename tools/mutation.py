@@ -85,7 +85,8 @@ MUTATIONS = [
       "    g = GRAVITY\n", "    g = sp.Matrix([0, -sp.Rational(49, 5)])\n",
       DEF, "the deformation uses a literal 9.8 m/s^2 instead of the parameter g"),
     M("columns-swapped", "derive/model/symbols.py",
-      'return -P["d"] / 2 if i == 1 else P["d"] / 2', 'return P["d"] / 2 if i == 1 else -P["d"] / 2',
+      'return -P["d"] / 2 if i == 1 else P["d"] / 2',
+      'return P["d"] / 2 if i == 1 else -P["d"] / 2',
       LAG, "column 1 placed at +d/2 and column 2 at -d/2"),
     M("centripetal-sign", "derive/model/dynamics.py",
       "- b.omega ** 2 * b.r_pg)", "+ b.omega ** 2 * b.r_pg)",
@@ -238,7 +239,8 @@ def regenerate(copy: Path, audit: bool) -> subprocess.CompletedProcess:
     code = ("import sys; from pathlib import Path; from derive.codegen import emit; "
             "emit.main(['generated'], log=lambda *a: None)")
     if audit:
-        code += "; from derive.audit import compare; compare.main(['generated'], log=lambda *a: None)"
+        code += ("; from derive.audit import compare; "
+                 "compare.main(['generated'], log=lambda *a: None)")
     return subprocess.run([sys.executable, "-c", code], cwd=copy, capture_output=True, text=True,
                           env=environment(copy, jit=True), timeout=900)
 
@@ -333,8 +335,8 @@ def main(argv=None) -> int:
             if ctl.returncode != 0:
                 print(ctl.stdout[-4000:], ctl.stderr[-2000:])
                 raise SystemExit("the unmutated copy fails its tests: no mutation can be judged")
-            print(f"control ({'derive, NUMBA_DISABLE_JIT=1' if derive_mode else 'runtime, compiled'}"
-                  f"): {len(tests)} test selections pass on the unmutated copy "
+            mode = "derive, NUMBA_DISABLE_JIT=1" if derive_mode else "runtime, compiled"
+            print(f"control ({mode}): {len(tests)} test selections pass on the unmutated copy "
                   f"({time.perf_counter() - t0:.0f} s)", flush=True)
             return derive_mode, base
 

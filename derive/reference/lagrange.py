@@ -22,7 +22,6 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-import numpy as np
 import sympy as sp
 from sympy.physics.mechanics import (LagrangesMethod, Lagrangian, Particle, Point,
                                      ReferenceFrame, RigidBody, dynamicsymbols, inertia)
@@ -163,7 +162,3 @@ def numeric(actuators=("q1", "q2", "l1", "l2", "l3")) -> Numeric:
     not actuated is absent)."""
     return Numeric(present_struts(actuators))
 
-
-def generalized_force(params, actuators, p, pd, pdd) -> np.ndarray:
-    """Q (..., 3) of the Lagrange derivation for the given parameters and actuators."""
-    return numeric(tuple(actuators)).Q(params, p, pd, pdd)

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+import numpy as np
 import sympy as sp
 
 JOINTS = ("q1", "q2", "l1", "l2", "l3")
@@ -178,8 +179,6 @@ class Compiled:
         self._n = len(exprs)
 
     def __call__(self, params, p, pd=None, pdd=None):
-        import numpy as np
-
         vals = parameter_values(params)
         missing = [n for n in self.names if n not in vals]
         if missing:
