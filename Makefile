@@ -10,7 +10,7 @@ DEV_EXTRAS := [test,derive,plot,io,notebooks,bench]
 RUN_EXTRAS := [all]
 OUT    ?= out
 
-.PHONY: venv venv-run generate check-generated test test-long bench reproduce notebooks clean
+.PHONY: venv venv-run generate check-generated test test-long mutation bench reproduce notebooks clean
 
 venv: $(STAMP)
 
@@ -49,9 +49,17 @@ test: venv check-generated
 test-long: venv
 	HYPOTHESIS_PROFILE=long $(BIN)/python -m pytest -q tests
 
+## mutation: plausible bugs, each in a copy of the repository, run against their tests (not in test)
+mutation: venv
+	$(BIN)/python tools/mutation.py
+
 ## bench: the benchmark suite; writes benchmarks/RESULTS.md
 bench: venv
 	$(BIN)/python -m benchmarks.run
+	$(BIN)/python -m benchmarks.stiffness
+	$(BIN)/python -m benchmarks.motion
+	$(BIN)/python -m benchmarks.output
+	$(BIN)/python -m benchmarks.sweep
 
 ## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
 reproduce: venv-run

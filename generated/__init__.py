@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "6c8ba6f0217dd6b2c1584baf1e1c3be02e9e96586e362825c16e7e5895ba90dd"
+DERIVATION_SHA256 = "21e279ef3936542086300729d40e2df3ff211aff79f9befd20d32ac144aac018"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

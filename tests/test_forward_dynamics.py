@@ -85,17 +85,16 @@ def jacobian_cs(par, p, h=1e-30):
 @pytest.mark.parametrize("case", CASES)
 def test_any_forces_against_lagrange(lagrange, case, set_name):
     """pddot = M^-1 (J^T tau + Q_ext - Q(p, pdot, 0)) with Lagrange's M and Q, numpy's solve."""
-    fQ, fM, _, _ = lagrange
     par = SETS[set_name]
     robot = _robot(case, par)
+    ref_model = lagrange(robot.actuators)
     p, pd, _ = pf.random_states(300, seed=74, robot=robot)
     rng = np.random.default_rng(75)
     tau = rng.normal(0.0, 3000.0, (len(p), 5)) * robot.active
     f = rng.normal(0.0, 800.0, p.shape)
     zero = np.zeros_like(p)
-    th = robot.theta
-    M = np.array(fM(*p.T, *zero.T, *zero.T, *th)).T.reshape(-1, 3, 3)
-    h = np.array(fQ(*p.T, *pd.T, *zero.T, *th)).T
+    M = ref_model.M(par, p)
+    h = ref_model.Q(par, p, pd, zero)
     rhs = np.einsum("nji,nj->ni", jacobian_cs(par, p), tau) + f - h
     ref = np.linalg.solve(M, rhs[..., None])[..., 0]
     got = robot.forward_dynamics(p, pd, tau, f)
@@ -104,13 +103,11 @@ def test_any_forces_against_lagrange(lagrange, case, set_name):
 
 def _singular_set(lagrange, case, pose):
     """Table 1 with a heavy platform and IN chosen so that Lagrange's M is singular at pose."""
-    _, fM, _, _ = lagrange
     par = SETS["table1"].replace(mN=1000.0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", pf.PkmflexWarning)
-        th = _robot(case, par).theta
-    zero = np.zeros(3)
-    M = np.array(fM(*pose, *zero, *zero, *th), dtype=float).reshape(3, 3)
+        ref_model = lagrange(_robot(case, par).actuators)
+    M = np.asarray(ref_model.M(par, pose), dtype=float).reshape(3, 3)
     # det M is affine in IN (which enters M[2, 2] only): the root is IN - det M / det M[:2, :2]
     IN = par.IN - np.linalg.det(M) / np.linalg.det(M[:2, :2])
     assert IN > 0.0
@@ -118,7 +115,7 @@ def _singular_set(lagrange, case, pose):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", pf.PkmflexWarning)     # IN below mN (l0/2)^2
         robot = _robot(case, par)
-    M = np.array(fM(*pose, *zero, *zero, *robot.theta), dtype=float).reshape(3, 3)
+    M = np.asarray(ref_model.M(par, pose), dtype=float).reshape(3, 3)
     assert np.linalg.cond(M) > 1e12
     return robot
 

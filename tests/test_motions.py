@@ -229,7 +229,7 @@ def test_a_machine_in_the_horizontal_plane(name, lagrange):
     p, pd, pdd = pf.random_states(40, seed=11, robot=robot)
     assert np.all(robot.gravity_forces(p) == 0.0)
     Q = robot.generalized_forces(p, pd, pdd)
-    ref = np.array(lagrange[0](*p.T, *pd.T, *pdd.T, *robot.theta)).T
+    ref = lagrange(robot.actuators).Q(par, p, pd, pdd)
     assert np.all(np.abs(Q - ref) <= 1e-9 * np.abs(ref).max(axis=1, keepdims=True))
     with pytest.raises(ValueError, match=r"g = -9.8 m/s\^2 must be >= 0"):
         par.replace(g=-9.8)
