@@ -6,11 +6,11 @@ STAMP  := $(VENV)/.installed-stamp
 # pkmflex with the extra `all` only: what `make reproduce` needs
 RUN_STAMP := $(VENV)/.run-stamp
 LOG    := $(VENV)/install.log
-DEV_EXTRAS := [test,derive,plot,io,notebooks,bench]
+DEV_EXTRAS := [test,derive,plot,io,notebooks,bench,lint]
 RUN_EXTRAS := [all]
 OUT    ?= out
 
-.PHONY: venv venv-run generate check-generated test test-long mutation bench reproduce notebooks clean
+.PHONY: venv venv-run generate check-generated lint test test-long mutation bench reproduce notebooks clean
 
 venv: $(STAMP)
 
@@ -41,8 +41,13 @@ generate: venv
 check-generated: venv
 	PYTHONHASHSEED=0 $(BIN)/python -m derive --check generated
 
-## test: the whole test suite (with check-generated; tests/test_notebooks.py executes every notebook)
-test: venv check-generated
+## lint: ruff's rules and formatting (configured in pyproject.toml; generated/ excluded)
+lint: venv
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+## test: lint, check-generated, then the whole test suite (tests/test_notebooks.py runs the notebooks)
+test: venv lint check-generated
 	$(BIN)/python -m pytest -q tests
 
 ## test-long: the property tests with a longer hypothesis profile

@@ -1,4 +1,5 @@
 """Accuracy of one chain against another, and what the compiler made of a kernel's loop."""
+
 from __future__ import annotations
 
 import re
@@ -34,6 +35,7 @@ def instruction_mix(dispatcher, args):
     options, without the cache.
     """
     import numba
+
     opts = {k: v for k, v in dispatcher.targetoptions.items() if k not in ("cache", "nopython")}
     fresh = numba.njit(**opts)(dispatcher.py_func)
     fresh(*args)
@@ -44,8 +46,11 @@ def instruction_mix(dispatcher, args):
         return len(re.findall(pat, asm, flags=re.M))
 
     lanes = [int(k) for k in re.findall(r"<(\d+) x double>", ir)]
-    libm = re.findall(r"call[^@\n]*@(?:llvm\.)?((?:sin|cos|tan|pow|exp|log|atan2?|asin|acos)"
-                      r"(?:\.v\d+f64|\.f64)?)\(", ir)
+    libm = re.findall(
+        r"call[^@\n]*@(?:llvm\.)?((?:sin|cos|tan|pow|exp|log|atan2?|asin|acos)"
+        r"(?:\.v\d+f64|\.f64)?)\(",
+        ir,
+    )
     return {
         "vector width": max(lanes) if lanes else 1,
         "libm": ", ".join(f"{libm.count(f)} {f}" for f in sorted(set(libm))) or "none",

@@ -23,6 +23,7 @@ tracked), keyed by a hash of the derivation (staged definitions, outputs, SymPy'
 :data:`BUILDER_VERSION`). The sources are printed from it on every :func:`load`, with the
 printer of the day, and rewritten only when they change (which keeps Numba's cache valid).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -56,12 +57,13 @@ DECORATOR = '@njit(parallel=True, cache=True, error_model="numpy")'
 @dataclass
 class Baselines:
     """The built baselines: three callables, their operation counts and how they were built."""
+
     key: str
-    single_pass: object          # (p, pd, pdd, fext, theta, out_tau, out_d_alpha, out_cond)
-    single_pass_libm: object     # the same, with libm sin and cos
-    lambdify: object             # (x, y, alpha, xd, ..., Mz, *theta) -> 7 arrays
+    single_pass: object  # (p, pd, pdd, fext, theta, out_tau, out_d_alpha, out_cond)
+    single_pass_libm: object  # the same, with libm sin and cos
+    lambdify: object  # (x, y, alpha, xd, ..., Mz, *theta) -> 7 arrays
     meta: dict = field(default_factory=dict)
-    built_now: bool = False      # False when the CSE result came from the cache
+    built_now: bool = False  # False when the CSE result came from the cache
 
 
 class LibmPrinter(KernelPrinter):
@@ -85,6 +87,7 @@ def chain_outputs(chain) -> list:
 def derivation_key(chain) -> str:
     """Hash of everything the CSE result depends on: definitions, outputs, SymPy, the builder."""
     import sympy as sp
+
     h = hashlib.sha256()
     h.update(f"builder {BUILDER_VERSION} sympy {sp.__version__} w {CASE_WEIGHTS}\n".encode())
     h.update(("inputs " + " ".join(map(sp.srepr, chain.prog.inputs)) + "\n").encode())
@@ -96,19 +99,25 @@ def derivation_key(chain) -> str:
 
 def _input_rows():
     from derive.model.symbols import ACCEL, POSE, RATE, WRENCH
+
     return {"p": POSE, "pd": RATE, "pdd": ACCEL, "fext": WRENCH}
 
 
 def _kernel(name, doc, repl, reduced, printer) -> list:
     from derive.model.symbols import PARAMETER_NAMES, PARAMETERS
+
     used = set()
     for _, e in repl:
         used |= e.free_symbols
     for e in reduced:
         used |= e.free_symbols
-    lines = ["", "", DECORATOR,
-             f"def {name}(p, pd, pdd, fext, theta, out_tau, out_d_alpha, out_cond):",
-             f'    """{doc}"""']
+    lines = [
+        "",
+        "",
+        DECORATOR,
+        f"def {name}(p, pd, pdd, fext, theta, out_tau, out_d_alpha, out_cond):",
+        f'    """{doc}"""',
+    ]
     for j, (pname, sym) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
         if sym in used:
             lines.append(f"    {pname} = theta[{j}]")
@@ -128,42 +137,68 @@ def _kernel(name, doc, repl, reduced, printer) -> list:
 def render_single_pass(repl, reduced) -> str:
     """Source of both single-pass kernels from one CSE result (replacements, reduced outputs)."""
     from derive.codegen.render import SINCOS
-    poly = _kernel("single_pass_chain", "The full chain from the closed form after one "
-                   "sympy.cse pass, printed by KernelPrinter.", repl, reduced, code)
-    libm = _kernel("single_pass_chain_libm", "single_pass_chain with libm sin and cos.",
-                   repl, reduced, _LIBM.doprint)
+
+    poly = _kernel(
+        "single_pass_chain",
+        "The full chain from the closed form after one sympy.cse pass, printed by KernelPrinter.",
+        repl,
+        reduced,
+        code,
+    )
+    libm = _kernel(
+        "single_pass_chain_libm",
+        "single_pass_chain with libm sin and cos.",
+        repl,
+        reduced,
+        _LIBM.doprint,
+    )
     for a, b in zip(poly[5:], libm[5:]):
         if a != b.replace("math.sin(", "_sin(").replace("math.cos(", "_cos("):
             raise AssertionError(f"the libm variant differs beyond sin and cos:\n{a}\n{b}")
-    head = ['"""Single-pass CSE baselines of the full chain (case "two"): printed by '
-            'benchmarks/baselines.py."""', "import math", "", "import numpy as np",
-            "from numba import njit, prange"]
+    head = [
+        '"""Single-pass CSE baselines of the full chain (case "two"): printed by '
+        'benchmarks/baselines.py."""',
+        "import math",
+        "",
+        "import numpy as np",
+        "from numba import njit, prange",
+    ]
     return "\n".join(head) + "\n" + SINCOS + "\n".join(poly + libm) + "\n"
 
 
 def lambdify_args():
     """Argument order of the NumPy baseline: the 12 input rows, then the 36 parameters."""
     from derive.model.symbols import PARAMETERS
+
     return [s for syms in _input_rows().values() for s in syms] + list(PARAMETERS)
 
 
 def render_lambdify(repl, reduced) -> str:
     """Source of ``sympy.lambdify(..., "numpy")`` of the outputs, given their CSE result."""
     import sympy as sp
+
     exprs_cse = (list(repl), list(reduced))
-    f = sp.lambdify(lambdify_args(), list(reduced), modules="numpy",
-                    cse=lambda exprs: exprs_cse, docstring_limit=0)
+    f = sp.lambdify(
+        lambdify_args(),
+        list(reduced),
+        modules="numpy",
+        cse=lambda exprs: exprs_cse,
+        docstring_limit=0,
+    )
     body = inspect.getsource(f)
-    return ('"""sympy.lambdify (NumPy) baseline of the full chain (case "two"): printed by '
-            'benchmarks/baselines.py."""\n'
-            "import numpy\n"
-            "from numpy import *  # the namespace sympy.lambdify evaluates its code in\n\n\n"
-            + body.replace("def _lambdifygenerated(", "def lambdify_chain(", 1))
+    return (
+        '"""sympy.lambdify (NumPy) baseline of the full chain (case "two"): printed by '
+        'benchmarks/baselines.py."""\n'
+        "import numpy\n"
+        "from numpy import *  # the namespace sympy.lambdify evaluates its code in\n\n\n"
+        + body.replace("def _lambdifygenerated(", "def lambdify_chain(", 1)
+    )
 
 
 def count_ops_cse(repl, reduced) -> int:
     """SymPy's count_ops over the CSE replacements and the reduced expressions."""
     import sympy as sp
+
     return int(sum(sp.count_ops(e) for _, e in repl) + sum(sp.count_ops(e) for e in reduced))
 
 
@@ -172,6 +207,7 @@ def pkmflex_chain_ops():
     try:
         from derive.codegen import catalog
         from derive.codegen.render import count_ops
+
         t0 = time.perf_counter()
         kernel = next(k for k in catalog.kernels()["chain.py"][2] if k.name == "full_chain")
         return count_ops(kernel), time.perf_counter() - t0
@@ -183,15 +219,19 @@ def pkmflex_chain_ops():
 def build(chain, key: str, folder: Path, log=print) -> dict:
     """Expand and CSE the chain; store the result and its metadata in ``folder``."""
     import sympy as sp
+
     from derive.model.symbols import ACTIVE
+
     times = {}
     t0 = time.perf_counter()
     weights = {w: sp.Integer(v) for w, v in zip(ACTIVE, CASE_WEIGHTS)}
     expanded = [chain.prog.expand(o).xreplace(weights) for o in chain_outputs(chain)]
     times["expand_s"] = time.perf_counter() - t0
     closed_form_ops = [int(sp.count_ops(e)) for e in expanded]
-    log(f"  expanded the {len(expanded)} outputs into closed form in {times['expand_s']:.1f} s "
-        f"(expression trees of {closed_form_ops} ops before CSE)")
+    log(
+        f"  expanded the {len(expanded)} outputs into closed form in {times['expand_s']:.1f} s "
+        f"(expression trees of {closed_form_ops} ops before CSE)"
+    )
     t0 = time.perf_counter()
     repl, reduced = sp.cse(expanded, symbols=sp.numbered_symbols("t", real=True))
     times["cse_s"] = time.perf_counter() - t0
@@ -200,11 +240,16 @@ def build(chain, key: str, folder: Path, log=print) -> dict:
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "cse.pickle").write_bytes(pickle.dumps((repl, reduced)))
     return {
-        "key": key, "sympy": sp.__version__, "builder_version": BUILDER_VERSION,
-        "case_weights": list(CASE_WEIGHTS), "outputs": list(OUTPUT_NAMES),
-        "ops_after_cse": ops, "cse_replacements": len(repl),
+        "key": key,
+        "sympy": sp.__version__,
+        "builder_version": BUILDER_VERSION,
+        "case_weights": list(CASE_WEIGHTS),
+        "outputs": list(OUTPUT_NAMES),
+        "ops_after_cse": ops,
+        "cse_replacements": len(repl),
         "closed_form_ops": closed_form_ops,
-        **times, "built": time.strftime("%Y-%m-%d %H:%M:%S"),
+        **times,
+        "built": time.strftime("%Y-%m-%d %H:%M:%S"),
     }
 
 
@@ -224,6 +269,7 @@ def _import_file(path: Path, name: str):
 def load(log=print) -> Baselines:
     """The baselines for the current derivation, from the cached CSE result or built now."""
     from derive.model.assemble import build_chain
+
     t0 = time.perf_counter()
     chain = build_chain()
     key = derivation_key(chain)
@@ -242,13 +288,20 @@ def load(log=print) -> Baselines:
     meta["load_s"] = time.perf_counter() - t0
     sp_mod = _import_file(folder / "single_pass_chain.py", f"_bench_single_pass_{key}")
     np_mod = _import_file(folder / "lambdify_chain.py", f"_bench_lambdify_{key}")
-    return Baselines(key, sp_mod.single_pass_chain, sp_mod.single_pass_chain_libm,
-                     np_mod.lambdify_chain, meta, built_now)
+    return Baselines(
+        key,
+        sp_mod.single_pass_chain,
+        sp_mod.single_pass_chain_libm,
+        np_mod.lambdify_chain,
+        meta,
+        built_now,
+    )
 
 
 def run_lambdify(fn, p, pd, pdd, fext, theta):
     """Evaluate the NumPy baseline on structure-of-arrays inputs; returns a (7, N) array."""
     import numpy as np
+
     rows = fn(*p, *pd, *pdd, *fext, *theta)
     n = p.shape[1]
     return np.vstack([np.broadcast_to(np.asarray(r, dtype=np.float64), (n,)) for r in rows])

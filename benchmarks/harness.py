@@ -3,6 +3,7 @@
 Every timed variant is a :class:`Case`; :func:`time_cases` warms them all up, then times them
 round by round, alternating the order, so that noise from other processes hits them alike.
 """
+
 from __future__ import annotations
 
 import datetime
@@ -33,6 +34,7 @@ def random_inputs(n: int, robot, seed: int = 2024):
     wrench is uniform within :data:`WRENCH_HALF_WIDTH`, from the same generator.
     """
     import pkmflex
+
     rng = np.random.default_rng(seed)
     p, pd, pdd = pkmflex.random_states(n, rng, robot=robot, **STATE_BOX)
     f = rng.uniform(-1.0, 1.0, (n, 3)) * np.array(WRENCH_HALF_WIDTH)
@@ -47,12 +49,14 @@ def structure_of_arrays(arrays):
 def set_threads(n=None):
     """Numba's thread count for the following calls; ``None``: the whole pool."""
     import numba
+
     numba.set_num_threads(numba.config.NUMBA_NUM_THREADS if n is None else n)
 
 
 def thread_counts():
     """The thread counts to time: 1 and, if the pool has them, 2."""
     import numba
+
     return [1, 2] if numba.config.NUMBA_NUM_THREADS >= 2 else [1]
 
 
@@ -71,7 +75,7 @@ class Case:
         self.key, self.variant, self.note = key, variant, note
         self.threads, self.n, self.fn = threads, n, fn
         self.loops = 1
-        self.samples = []           # ns per sample, one per round
+        self.samples = []  # ns per sample, one per round
         self.first_call_s = None
         self.error = None
 
@@ -119,11 +123,14 @@ def time_cases(cases, rounds, min_time, log):
     """Warm up every case, then time ``rounds`` rounds of all of them, alternating the order."""
     for c in cases:
         c.warm_up(min_time)
-        state = (f"error: {c.error}" if c.error else
-                 f"first call {c.first_call_s:.2f} s, {c.loops} call(s) per round")
+        state = (
+            f"error: {c.error}"
+            if c.error
+            else f"first call {c.first_call_s:.2f} s, {c.loops} call(s) per round"
+        )
         log(f"  warm-up {c.variant} [{c.threads} thr, N={c.n:.0e}]: {state}")
     for r in range(rounds):
-        for c in (cases if r % 2 == 0 else cases[::-1]):
+        for c in cases if r % 2 == 0 else cases[::-1]:
             c.run_once()
     set_threads(None)
 
@@ -132,6 +139,7 @@ def machine_info():
     """CPU, SIMD flags, versions, Numba's pool, the commit and the load average now."""
     import numba
     import sympy
+
     cpu = platform.processor() or "unknown"
     flags = []
     try:
@@ -144,20 +152,31 @@ def machine_info():
         pass
     simd = [f for f in ("avx2", "fma", "avx512f", "avx512dq", "avx512vl") if f in flags]
     try:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
-                                capture_output=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", "derive", "generated",
-                                "src"], cwd=ROOT, text=True, capture_output=True).stdout.strip()
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True, capture_output=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--", "derive", "generated", "src"],
+            cwd=ROOT,
+            text=True,
+            capture_output=True,
+        ).stdout.strip()
         if dirty:
             commit += " (with uncommitted changes in derive/, generated/ or src/)"
     except OSError:
         commit = "unknown"
     return {
         "date": datetime.datetime.now().strftime("%Y-%m-%d %H:%M"),
-        "cpu": cpu, "cores": os.cpu_count(), "simd": " ".join(simd) or "none reported",
-        "python": platform.python_version(), "numpy": np.__version__, "numba": numba.__version__,
-        "sympy": sympy.__version__, "svml": bool(getattr(numba.config, "USING_SVML", False)),
-        "numba_threads": numba.config.NUMBA_NUM_THREADS, "commit": commit,
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "simd": " ".join(simd) or "none reported",
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "sympy": sympy.__version__,
+        "svml": bool(getattr(numba.config, "USING_SVML", False)),
+        "numba_threads": numba.config.NUMBA_NUM_THREADS,
+        "commit": commit,
         "load_start": load_average(),
     }
 
@@ -165,6 +184,7 @@ def machine_info():
 def threading_layer():
     """Numba's threading layer once a parallel kernel has run, else ``"unknown"``."""
     import numba
+
     try:
         return numba.threading_layer()
     except ValueError:

@@ -5,6 +5,7 @@ Rows print nanoseconds per sample (per forward-dynamics evaluation for the integ
 median of interleaved rounds after a warm-up (:func:`benchmarks.harness.time_cases`), on the
 same random valid states as the rest of the suite. ``python -m benchmarks.motion [--quick]``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,10 +42,16 @@ def kernel_cases(robot, sizes, threads):
         for k in threads:
             cases.append(Case("fd", "forward_dynamics kernel", k, n, fd))
             cases.append(Case("chain", "full_chain kernel (inverse, for scale)", k, n, chain))
-        if n >= 10 ** 5:
-            cases.append(Case("fd_api", "robot.forward_dynamics (checks, layout)", 1, n,
-                              lambda p=p, pd=pd, tau=tau, f=f: robot.forward_dynamics(
-                                  p, pd, tau, f)))
+        if n >= 10**5:
+            cases.append(
+                Case(
+                    "fd_api",
+                    "robot.forward_dynamics (checks, layout)",
+                    1,
+                    n,
+                    lambda p=p, pd=pd, tau=tau, f=f: robot.forward_dynamics(p, pd, tau, f),
+                )
+            )
     del pf
     return cases
 
@@ -55,8 +62,9 @@ def rk4_cases(robot, batches, steps):
 
     cases = []
     for m in batches:
-        p0, v0, _ = pf.random_states(m, seed=5, robot=robot, x=(-0.2, 0.2), y=(0.4, 0.6),
-                                     alpha=(-0.2, 0.2), pdot_scale=0.1)
+        p0, v0, _ = pf.random_states(
+            m, seed=5, robot=robot, x=(-0.2, 0.2), y=(0.4, 0.6), alpha=(-0.2, 0.2), pdot_scale=0.1
+        )
         hold = robot.actuator_forces(p0, np.zeros_like(p0), np.zeros_like(p0)).mean(axis=0)
         t = np.linspace(0.0, 0.01 * steps, steps + 1)
         evaluations = 4 * steps * m
@@ -64,8 +72,15 @@ def rk4_cases(robot, batches, steps):
         def run(p0=p0, v0=v0, t=t):
             pf.integrate(robot, t, p0, v0, hold, method="RK4")
 
-        cases.append(Case("rk4", f"integrate RK4, {m} trajectories x {steps} steps "
-                          "(per evaluation)", None, evaluations, run))
+        cases.append(
+            Case(
+                "rk4",
+                f"integrate RK4, {m} trajectories x {steps} steps (per evaluation)",
+                None,
+                evaluations,
+                run,
+            )
+        )
     return cases
 
 
@@ -75,17 +90,22 @@ def single_trajectory(robot, rounds):
 
     traj = pf.paper_trajectory()
     out = {}
-    for label, tau in (("tau(t) from traj.at (callable)",
-                        lambda t, p, pdot: robot.actuator_forces(*traj.at(t))),
-                       ("sampled tau (1001 samples)",
-                        robot.actuator_forces(traj.p, traj.pdot, traj.pddot)),
-                       ("tau = 0 free fall, 1 s", None)):
+    for label, tau in (
+        ("tau(t) from traj.at (callable)", lambda t, p, pdot: robot.actuator_forces(*traj.at(t))),
+        ("sampled tau (1001 samples)", robot.actuator_forces(traj.p, traj.pdot, traj.pddot)),
+        ("tau = 0 free fall, 1 s", None),
+    ):
         times, nfev = [], 0
         for _ in range(rounds):
             t0 = time.perf_counter()
             if tau is None:
-                res = pf.integrate(robot, np.linspace(0.0, 1.0, 201), [-0.2, 0.5, 0.1],
-                                   [0.3, 0.2, -0.5], np.zeros(5))
+                res = pf.integrate(
+                    robot,
+                    np.linspace(0.0, 1.0, 201),
+                    [-0.2, 0.5, 0.1],
+                    [0.3, 0.2, -0.5],
+                    np.zeros(5),
+                )
             else:
                 res = pf.integrate(robot, traj.t, traj.p[0], traj.pdot[0], tau)
             times.append(time.perf_counter() - t0)
@@ -118,10 +138,9 @@ def main(argv=None):
     robot = pf.Manipulator.paper_case("two")
     quick = args.quick
     rounds = args.rounds or (3 if quick else 7)
-    sizes = (10 ** 4, 10 ** 5) if quick else (10 ** 3, 10 ** 5, 10 ** 6)
+    sizes = (10**4, 10**5) if quick else (10**3, 10**5, 10**6)
     cases = kernel_cases(robot, sizes, harness.thread_counts())
-    cases += rk4_cases(robot, (100, 10000) if not quick else (100, 1000), 100 if not quick
-                       else 20)
+    cases += rk4_cases(robot, (100, 10000) if not quick else (100, 1000), 100 if not quick else 20)
     print(f"load average at start: {harness.load_average()}")
     harness.time_cases(cases, rounds, 0.05 if quick else 0.2, print)
     print("\n| variant | threads | N | ns/sample (median) | best |")
@@ -132,15 +151,19 @@ def main(argv=None):
             print(f"| {c.variant} | {thr} | {c.n:.0e} | {c.median:.1f} | {c.best:.1f} |")
         else:
             print(f"| {c.variant} | {c.threads} | {c.n:.0e} | failed: {c.error} | |")
-    print("\n| one trajectory (solve_ivp, DOP853, rtol 1e-10) | best s | evaluations | "
-          "us/evaluation |")
+    print(
+        "\n| one trajectory (solve_ivp, DOP853, rtol 1e-10) | best s | evaluations | "
+        "us/evaluation |"
+    )
     print("|---|---:|---:|---:|")
     for label, (best, nfev, per) in single_trajectory(robot, 2 if quick else 3).items():
         print(f"| {label} | {best:.3f} | {nfev} | {per:.1f} |")
     frames = 24 if quick else 120
     wall, cpu, info = animation_time(robot, frames)
-    print(f"\nanimate, 1001-sample path, {info['frames']} frames {info['size']}: "
-          f"{wall:.1f} s wall, {cpu:.1f} s CPU (load average now {harness.load_average()})")
+    print(
+        f"\nanimate, 1001-sample path, {info['frames']} frames {info['size']}: "
+        f"{wall:.1f} s wall, {cpu:.1f} s CPU (load average now {harness.load_average()})"
+    )
 
 
 if __name__ == "__main__":

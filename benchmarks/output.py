@@ -4,6 +4,7 @@ simulation with its maximum payload.
 
 ``python -m benchmarks.output [N]`` prints one row per variant (N samples, default 1e6).
 """
+
 from __future__ import annotations
 
 import sys
@@ -40,27 +41,47 @@ def rows(n: int = 1_000_000) -> list[tuple[str, int, float]]:
     ref = ruckig.Trajectory(1)
     ruckig.Ruckig(1).calculate(inp, ref)
     ts = np.linspace(0.0, ref.duration, m)
-    out.append(("trajectory, ruckig at_time per sample (before)", m,
-                _best(lambda: [ref.at_time(float(x)) for x in ts], 1)))
+    out.append(
+        (
+            "trajectory, ruckig at_time per sample (before)",
+            m,
+            _best(lambda: [ref.at_time(float(x)) for x in ts], 1),
+        )
+    )
     robot = pf.Manipulator.paper_case("two")
     res = pf.simulate(robot, motion.trajectory(n))
     cols = res.columns(res.max_payload())
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp)
         for fmt in ("csv", "parquet", "npz"):
-            out.append((f"write {fmt}", n, _best(lambda f=fmt: output.write(d / f"r.{f}", cols),
-                                                 1)))
+            out.append(
+                (f"write {fmt}", n, _best(lambda f=fmt: output.write(d / f"r.{f}", cols), 1))
+            )
         keep = output._pyarrow
         output._pyarrow = lambda: None
         try:
             small = {k: v[:m] for k, v in cols.items()}
-            out.append(("write csv, standard library (no pyarrow)", m,
-                        _best(lambda: output.write(d / "s.csv", small), 1)))
+            out.append(
+                (
+                    "write csv, standard library (no pyarrow)",
+                    m,
+                    _best(lambda: output.write(d / "s.csv", small), 1),
+                )
+            )
         finally:
             output._pyarrow = keep
-        out.append(("stream_simulation to npz (simulate + max payload + write)", n,
-                    _best(lambda: output.stream_simulation(
-                        robot, motion, n, path=d / "s.npz", payload={}), 1)))
+        out.append(
+            (
+                "stream_simulation to npz (simulate + max payload + write)",
+                n,
+                _best(
+                    lambda: output.stream_simulation(
+                        robot, motion, n, path=d / "s.npz", payload={}
+                    ),
+                    1,
+                ),
+            )
+        )
     return [(name, k, 1e9 * sec / k) for name, k, sec in out]
 
 

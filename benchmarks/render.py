@@ -1,4 +1,5 @@
 """The report: console lines and the Markdown of ``benchmarks/RESULTS.md``."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -7,27 +8,33 @@ import numpy as np
 
 #: Targets of the performance issue, for context in the report.
 TARGETS = {
-    "ns_1t_1e6": 60.0,          # ns per sample, one thread, N = 1e6
-    "speedup_2t": 1.8,          # two threads over one, N = 1e6
-    "warm_start_s": 1.5,        # import + first call, warm Numba cache
-    "cold_start_s": 60.0,       # import + first call, cold Numba cache
-    "generate_s": 120.0,        # make generate
-    "accuracy": 1e-12,          # relative to the unoptimized derivation
+    "ns_1t_1e6": 60.0,  # ns per sample, one thread, N = 1e6
+    "speedup_2t": 1.8,  # two threads over one, N = 1e6
+    "warm_start_s": 1.5,  # import + first call, warm Numba cache
+    "cold_start_s": 60.0,  # import + first call, cold Numba cache
+    "generate_s": 120.0,  # make generate
+    "accuracy": 1e-12,  # relative to the unoptimized derivation
 }
 
 #: Keys of the timed variants (``Case.key``).
 KERNEL, API, SINGLE_PASS, SINGLE_PASS_LIBM, LAMBDIFY = (
-    "kernel", "api", "single_pass", "single_pass_libm", "lambdify")
+    "kernel",
+    "api",
+    "single_pass",
+    "single_pass_libm",
+    "lambdify",
+)
 
 
 @dataclass
 class Report:
     """Everything one run measured; see :func:`markdown`."""
+
     info: dict
     cases: list
     rounds: int
     total_s: float = 0.0
-    ops: tuple = (None, None)          # (pkmflex chain ops after CSE, seconds to count)
+    ops: tuple = (None, None)  # (pkmflex chain ops after CSE, seconds to count)
     baseline: dict = field(default_factory=dict)
     emitter_module: str = ""
     start: dict = field(default_factory=dict)
@@ -93,23 +100,33 @@ def markdown(r: Report) -> str:
     info = r.info
     L = ["# Benchmark results", ""]
     add = L.append
-    add(f"Written by `make bench` (`python -m benchmarks.run`) on {info['date']}; the whole run "
-        f"took {r.total_s / 60:.1f} min.")
+    add(
+        f"Written by `make bench` (`python -m benchmarks.run`) on {info['date']}; the whole run "
+        f"took {r.total_s / 60:.1f} min."
+    )
     add("")
-    add(f"- Machine: {info['cpu']}, {info['cores']} cores ({info['simd']}); "
-        f"Numba thread pool {info['numba_threads']}")
-    add(f"- Python {info['python']}, NumPy {info['numpy']}, Numba {info['numba']} "
-        f"(SVML {'available' if info['svml'] else 'not available'}), SymPy {info['sympy']}")
+    add(
+        f"- Machine: {info['cpu']}, {info['cores']} cores ({info['simd']}); "
+        f"Numba thread pool {info['numba_threads']}"
+    )
+    add(
+        f"- Python {info['python']}, NumPy {info['numpy']}, Numba {info['numba']} "
+        f"(SVML {'available' if info['svml'] else 'not available'}), SymPy {info['sympy']}"
+    )
     add(f"- Numba threading layer: {info.get('threading_layer', 'unknown')}")
     add(f"- pkmflex at commit {info['commit']}")
-    add(f"- Load average (1, 5, 15 min) at the start: {info['load_start']}, at the end: "
+    add(
+        f"- Load average (1, 5, 15 min) at the start: {info['load_start']}, at the end: "
         f"{info.get('load_end', '?')}; on 2 cores, anything above ~0.1 besides this run means "
         f"other processes competed for the CPU and the timings (two threads most of all) are "
-        f"pessimistic.")
-    add("- Inputs: the same random valid states for every variant (`pkmflex.random_states` with "
+        f"pessimistic."
+    )
+    add(
+        "- Inputs: the same random valid states for every variant (`pkmflex.random_states` with "
         "x in [-0.4, 0.4] m, y in [0.2, 0.8] m, alpha in [-0.5, 0.5] rad, rates ~ N(0, 1), "
         "accelerations ~ N(0, 8); external wrench uniform in +-2000 N, +-200 N m), Table 1 "
-        "parameters, the paper's case \"two\" (all five actuators).")
+        'parameters, the paper\'s case "two" (all five actuators).'
+    )
     add("")
     L += _timings(r)
     L += _ops(r)
@@ -121,28 +138,33 @@ def markdown(r: Report) -> str:
 def _timings(r):
     ref = r.reference()
     L = ["## Full chain: ns per sample", ""]
-    L.append(f"Inverse kinematics, Jacobian, Q, minimum-norm tau and d_alpha (and the condition "
-             f"estimate) per sample. Median of {r.rounds} timed rounds after a warm-up, variants "
-             f"interleaved; the last column divides by pkmflex's kernel on one thread at the "
-             f"same N (> 1: slower than pkmflex).")
+    L.append(
+        f"Inverse kinematics, Jacobian, Q, minimum-norm tau and d_alpha (and the condition "
+        f"estimate) per sample. Median of {r.rounds} timed rounds after a warm-up, variants "
+        f"interleaved; the last column divides by pkmflex's kernel on one thread at the "
+        f"same N (> 1: slower than pkmflex)."
+    )
     L.append("")
-    L.append("| variant | threads | N | ns/sample (median) | range over rounds "
-             "| ratio to pkmflex kernel, 1 thread |")
+    L.append(
+        "| variant | threads | N | ns/sample (median) | range over rounds "
+        "| ratio to pkmflex kernel, 1 thread |"
+    )
     L.append("|---|---:|---:|---:|---:|---:|")
     for c in r.cases:
         med, rng = fmt_ns(c)
         ratio = _ratio(c, ref)
         label = c.variant + (f" ({c.note})" if c.note else "")
-        L.append(f"| {label} | {c.threads} | {c.n:.0e} | {med} | {rng} | "
-                 f"{f'{ratio:.2f}x' if ratio is not None else ''} |")
+        L.append(
+            f"| {label} | {c.threads} | {c.n:.0e} | {med} | {rng} | "
+            f"{f'{ratio:.2f}x' if ratio is not None else ''} |"
+        )
     L.append("")
     parts = []
     for c in r.cases:
         if c.key == KERNEL and c.threads == 2 and c.ok and c.n in ref and ref[c.n].ok:
             parts.append(f"N = {c.n:.0e}: {ref[c.n].median / c.median:.2f}x")
     if parts:
-        L += ["Speed-up of pkmflex's kernel on two threads over one: " + ", ".join(parts) + ".",
-              ""]
+        L += ["Speed-up of pkmflex's kernel on two threads over one: " + ", ".join(parts) + ".", ""]
     n = max(ref) if ref else None
     k, sp1, lib = (r.find(key, n) for key in (KERNEL, SINGLE_PASS, SINGLE_PASS_LIBM))
     if k and sp1 and lib:
@@ -155,7 +177,8 @@ def _timings(r):
             f"{k.median:.1f} = {sp1.median / k.median:.2f}x. The same single-pass code with "
             f"libm `math.sin`/`math.cos` isolates the polynomials: {lib.median:.1f} / "
             f"{sp1.median:.1f} = {lib.median / sp1.median:.2f}x. Both baselines have the "
-            f"activity weights w = 1 folded in as constants; pkmflex reads w at run time.")
+            f"activity weights w = 1 folded in as constants; pkmflex reads w at run time."
+        )
         L.append("")
     return L
 
@@ -163,20 +186,33 @@ def _timings(r):
 def _ops(r):
     b = r.baseline
     pk_ops, _ = r.ops
-    L = ["## Operation counts after CSE", "",
-         "`sympy.count_ops` over the CSE replacements and the reduced expressions.", "",
-         "| chain | operations | how it is built | build time |", "|---|---:|---|---|"]
-    L.append(f"| pkmflex emitted chain | {pk_ops if pk_ops is not None else 'n/a'} | staged "
-             f"definitions + CSE | emitter {_gen_value(r.gen_emit)[0]} for all kernels |")
+    L = [
+        "## Operation counts after CSE",
+        "",
+        "`sympy.count_ops` over the CSE replacements and the reduced expressions.",
+        "",
+        "| chain | operations | how it is built | build time |",
+        "|---|---:|---|---|",
+    ]
+    L.append(
+        f"| pkmflex emitted chain | {pk_ops if pk_ops is not None else 'n/a'} | staged "
+        f"definitions + CSE | emitter {_gen_value(r.gen_emit)[0]} for all kernels |"
+    )
     if b:
-        build = (f"{b.get('build_total_s', float('nan')):.1f} s (expand {b['expand_s']:.1f} s, "
-                 f"CSE {b['cse_s']:.1f} s); cached, loaded in {b['load_s']:.1f} s this run")
-        L.append(f"| single-pass CSE baselines (Numba; polynomial and libm sin/cos) | "
-                 f"{b['ops_after_cse']} | closed form (`Program.expand`, "
-                 f"{sum(b['closed_form_ops']):,} ops as trees), one `sympy.cse`, "
-                 f"{b['cse_replacements']} temporaries | {build} |")
-        L.append(f"| lambdify baseline (NumPy) | {b['ops_after_cse']} | the same CSE result "
-                 f"through `sympy.lambdify(modules=\"numpy\")` | (same build) |")
+        build = (
+            f"{b.get('build_total_s', float('nan')):.1f} s (expand {b['expand_s']:.1f} s, "
+            f"CSE {b['cse_s']:.1f} s); cached, loaded in {b['load_s']:.1f} s this run"
+        )
+        L.append(
+            f"| single-pass CSE baselines (Numba; polynomial and libm sin/cos) | "
+            f"{b['ops_after_cse']} | closed form (`Program.expand`, "
+            f"{sum(b['closed_form_ops']):,} ops as trees), one `sympy.cse`, "
+            f"{b['cse_replacements']} temporaries | {build} |"
+        )
+        L.append(
+            f"| lambdify baseline (NumPy) | {b['ops_after_cse']} | the same CSE result "
+            f'through `sympy.lambdify(modules="numpy")` | (same build) |'
+        )
     L.append("")
     return L
 
@@ -184,43 +220,61 @@ def _ops(r):
 def _checks(r):
     ref = r.reference()
     T = TARGETS
-    L = ["## Start-up, generation, memory, accuracy", "",
-         "| measurement | value | target | met |", "|---|---|---|---|"]
+    L = [
+        "## Start-up, generation, memory, accuracy",
+        "",
+        "| measurement | value | target | met |",
+        "|---|---|---|---|",
+    ]
     nbig = max(ref) if ref else 0
     k1 = ref.get(nbig)
     v = k1.median if k1 is not None and k1.ok else None
     if v is not None:
-        L.append(f"| pkmflex kernel, 1 thread, N = {nbig:.0e} | {v:.1f} ns/sample (best round "
-                 f"{k1.best:.1f}) | <= {T['ns_1t_1e6']:.0f} ns at N = 1e6 | "
-                 f"{_met(v, T['ns_1t_1e6'])} |")
+        L.append(
+            f"| pkmflex kernel, 1 thread, N = {nbig:.0e} | {v:.1f} ns/sample (best round "
+            f"{k1.best:.1f}) | <= {T['ns_1t_1e6']:.0f} ns at N = 1e6 | "
+            f"{_met(v, T['ns_1t_1e6'])} |"
+        )
     else:
         L.append("| pkmflex kernel, 1 thread | error | | |")
     k2 = r.find(KERNEL, nbig, threads=2)
     if k2 and v is not None:
         s = v / k2.median
-        L.append(f"| speed-up on 2 threads, N = {nbig:.0e} | {s:.2f}x ({k2.median:.1f} "
-                 f"ns/sample; best rounds {k1.best / k2.best:.2f}x) | >= {T['speedup_2t']}x | "
-                 f"{_met(s, T['speedup_2t'], below=False)} |")
+        L.append(
+            f"| speed-up on 2 threads, N = {nbig:.0e} | {s:.2f}x ({k2.median:.1f} "
+            f"ns/sample; best rounds {k1.best / k2.best:.2f}x) | >= {T['speedup_2t']}x | "
+            f"{_met(s, T['speedup_2t'], below=False)} |"
+        )
     L += _start_rows(r.start)
     text, val = _gen_value(r.gen)
-    L.append(f"| `make generate` (`python -m derive <tmpdir>`: emitter and paper audit) | "
-             f"{text} | <= {T['generate_s']:.0f} s | {_met(val, T['generate_s'])} |")
+    L.append(
+        f"| `make generate` (`python -m derive <tmpdir>`: emitter and paper audit) | "
+        f"{text} | <= {T['generate_s']:.0f} s | {_met(val, T['generate_s'])} |"
+    )
     text, _ = _gen_value(r.gen_emit)
-    L.append(f"| of which the kernel emitter alone (`python -m {r.emitter_module} <tmpdir>`) | "
-             f"{text} | | |")
+    L.append(
+        f"| of which the kernel emitter alone (`python -m {r.emitter_module} <tmpdir>`) | "
+        f"{text} | | |"
+    )
     L.append(_memory_row(r.mem))
     acc = r.acc
     if acc:
         nw, el, where, name = acc["pkmflex_vs_single_pass"]
-        L.append(f"| accuracy: pkmflex vs single-pass baseline, N = {acc['n']:.0e}, max over "
-                 f"outputs of max abs difference / max abs value | {nw:.1e} (elementwise max "
-                 f"{el:.1e}, on {name} where abs value = {where:.1e} of its largest) | "
-                 f"<= {T['accuracy']:.0e} | {_met(nw, T['accuracy'])} |")
-        for key, what in (("libm_vs_single_pass", "single-pass with libm sin/cos"),
-                          ("lambdify_vs_single_pass", "lambdify")):
+        L.append(
+            f"| accuracy: pkmflex vs single-pass baseline, N = {acc['n']:.0e}, max over "
+            f"outputs of max abs difference / max abs value | {nw:.1e} (elementwise max "
+            f"{el:.1e}, on {name} where abs value = {where:.1e} of its largest) | "
+            f"<= {T['accuracy']:.0e} | {_met(nw, T['accuracy'])} |"
+        )
+        for key, what in (
+            ("libm_vs_single_pass", "single-pass with libm sin/cos"),
+            ("lambdify_vs_single_pass", "lambdify"),
+        ):
             if key in acc:
-                L.append(f"| accuracy: {what} vs single-pass baseline (same CSE, sanity check) "
-                         f"| {acc[key][0]:.1e} | | |")
+                L.append(
+                    f"| accuracy: {what} vs single-pass baseline (same CSE, sanity check) "
+                    f"| {acc[key][0]:.1e} | | |"
+                )
     L.append("")
     return L
 
@@ -230,24 +284,32 @@ def _start_rows(start):
     L = []
     w = start.get("warm")
     if w:
-        L.append(f"| cold start, warm Numba cache: `import pkmflex` + first `full_chain` call | "
-                 f"{w['import_and_first_call_s']:.2f} s (import {w['import_s']:.2f} s, call "
-                 f"{w['first_kernel_call_s']:.2f} s; whole interpreter {w['wall_s']:.2f} s; "
-                 f"median of {w['runs']}) | <= {T['warm_start_s']} s | "
-                 f"{_met(w['import_and_first_call_s'], T['warm_start_s'])} |")
-        L.append(f"| then a first `actuator_forces` call, warm cache | "
-                 f"{_seconds(w['first_api_call_s'], 2)} | | |")
+        L.append(
+            f"| cold start, warm Numba cache: `import pkmflex` + first `full_chain` call | "
+            f"{w['import_and_first_call_s']:.2f} s (import {w['import_s']:.2f} s, call "
+            f"{w['first_kernel_call_s']:.2f} s; whole interpreter {w['wall_s']:.2f} s; "
+            f"median of {w['runs']}) | <= {T['warm_start_s']} s | "
+            f"{_met(w['import_and_first_call_s'], T['warm_start_s'])} |"
+        )
+        L.append(
+            f"| then a first `actuator_forces` call, warm cache | "
+            f"{_seconds(w['first_api_call_s'], 2)} | | |"
+        )
     elif "warm_error" in start:
         L.append(f"| cold start, warm cache | error: {start['warm_error']} | | |")
     c = start.get("cold")
     if c:
-        L.append(f"| cold start, empty Numba cache (`NUMBA_CACHE_DIR` = new temp dir) | "
-                 f"{c['import_and_first_call_s']:.1f} s (first call "
-                 f"{c['first_kernel_call_s']:.1f} s; median of {c['runs']}) | "
-                 f"< {T['cold_start_s']:.0f} s | "
-                 f"{_met(c['import_and_first_call_s'], T['cold_start_s'])} |")
-        L.append(f"| then a first `actuator_forces` call, empty cache | "
-                 f"{_seconds(c['first_api_call_s'], 1)} | | |")
+        L.append(
+            f"| cold start, empty Numba cache (`NUMBA_CACHE_DIR` = new temp dir) | "
+            f"{c['import_and_first_call_s']:.1f} s (first call "
+            f"{c['first_kernel_call_s']:.1f} s; median of {c['runs']}) | "
+            f"< {T['cold_start_s']:.0f} s | "
+            f"{_met(c['import_and_first_call_s'], T['cold_start_s'])} |"
+        )
+        L.append(
+            f"| then a first `actuator_forces` call, empty cache | "
+            f"{_seconds(c['first_api_call_s'], 1)} | | |"
+        )
     elif "cold_error" in start:
         L.append(f"| cold start, empty cache | error: {start['cold_error']} | | |")
     elif start:
@@ -270,33 +332,48 @@ def _memory_row(mem):
     if small != big:
         bounded = extra <= 3 * max(ok[small]["extra_bytes"], 16 * 2**20)
     verdict = {None: "n/a", True: "yes", False: "**no**"}[bounded]
-    how = {None: "", True: "bounded (chunked)",
-           False: f"grows with N, {extra / big:.0f} bytes/sample"}[bounded]
+    how = {
+        None: "",
+        True: "bounded (chunked)",
+        False: f"grows with N, {extra / big:.0f} bytes/sample",
+    }[bounded]
     if not all(m["peak_reset"] for m in ok.values()):
         how += "; peak not resettable, so an upper bound"
-    return (f"| {what} (outputs {r['output_bytes'] / 2**20:,.0f} MiB at N = {big:.0e}) | "
-            f"{'; '.join(parts)}; {how}; call took {r['call_s']:.1f} s at N = {big:.0e} | "
-            f"bounded memory | {verdict} |")
+    return (
+        f"| {what} (outputs {r['output_bytes'] / 2**20:,.0f} MiB at N = {big:.0e}) | "
+        f"{'; '.join(parts)}; {how}; call took {r['call_s']:.1f} s at N = {big:.0e} | "
+        f"bounded memory | {verdict} |"
+    )
 
 
 def _hot_loop(r):
     if not r.vec:
         return []
-    L = ["## What the compiler makes of the hot loop", "",
-         "Double-precision arithmetic instructions in the machine code of a fresh (uncached) "
-         "compile of each kernel with its own options; packed instructions on zmm/ymm registers "
-         "mean the loop is vectorized across samples.", "",
-         "| kernel | vector width (doubles) | packed zmm | packed ymm | packed xmm | scalar | "
-         "of which div/sqrt, packed / scalar | sin, cos, pow calls in the IR |",
-         "|---|---:|---:|---:|---:|---:|---:|---|"]
+    L = [
+        "## What the compiler makes of the hot loop",
+        "",
+        "Double-precision arithmetic instructions in the machine code of a fresh (uncached) "
+        "compile of each kernel with its own options; packed instructions on zmm/ymm registers "
+        "mean the loop is vectorized across samples.",
+        "",
+        "| kernel | vector width (doubles) | packed zmm | packed ymm | packed xmm | scalar | "
+        "of which div/sqrt, packed / scalar | sin, cos, pow calls in the IR |",
+        "|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
     for name, m in r.vec.items():
         if "error" in m:
             L.append(f"| {name} | error: {m['error']} | | | | | | |")
         else:
-            L.append(f"| {name} | {m['vector width']} | {m['zmm (8 lanes)']} | "
-                     f"{m['ymm (4 lanes)']} | {m['xmm (2 lanes)']} | {m['scalar']} | "
-                     f"{m['div/sqrt packed']} / {m['div/sqrt scalar']} | {m['libm']} |")
-    L += ["", "Scalar instructions are mostly the loop's scalar remainder, a second copy of the "
-          "body. Without SVML, a vector `llvm.sin`/`llvm.cos`/`llvm.pow` is split into one libm "
-          "call per lane.", ""]
+            L.append(
+                f"| {name} | {m['vector width']} | {m['zmm (8 lanes)']} | "
+                f"{m['ymm (4 lanes)']} | {m['xmm (2 lanes)']} | {m['scalar']} | "
+                f"{m['div/sqrt packed']} / {m['div/sqrt scalar']} | {m['libm']} |"
+            )
+    L += [
+        "",
+        "Scalar instructions are mostly the loop's scalar remainder, a second copy of the "
+        "body. Without SVML, a vector `llvm.sin`/`llvm.cos`/`llvm.pow` is split into one libm "
+        "call per lane.",
+        "",
+    ]
     return L

@@ -27,6 +27,7 @@ Usage, from the repository root::
 
 The first run builds the baselines' CSE result (about a minute) into ``benchmarks/.results/``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -52,6 +53,7 @@ def _outputs(n):
 def build_cases(robot, base, soa, api_in, sizes, threads):
     """The timed variants, each with its own output arrays."""
     from pkmflex import kernels
+
     theta, active = robot.theta, robot.active
 
     def kernel(n, o):
@@ -67,14 +69,34 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
         p, pd, pdd, f = soa[n]
         return lambda: base.lambdify(*p, *pd, *pdd, *f, *theta)
 
-    cases = [Case(KERNEL, "pkmflex kernel", t, n, kernel(n, _outputs(n)))
-             for t in threads for n in sizes]
-    cases += [Case(API, "pkmflex `actuator_forces` API", t, n, api(n),
-                   "validation, layout conversion") for t in threads for n in api_in]
-    cases += [Case(SINGLE_PASS, "single-pass CSE baseline (Numba)", 1, n,
-                   single(base.single_pass, n, _outputs(n))) for n in sizes[1:]]
-    cases += [Case(SINGLE_PASS_LIBM, "single-pass CSE baseline, libm sin/cos (Numba)", 1, n,
-                   single(base.single_pass_libm, n, _outputs(n))) for n in sizes[1:]]
+    cases = [
+        Case(KERNEL, "pkmflex kernel", t, n, kernel(n, _outputs(n))) for t in threads for n in sizes
+    ]
+    cases += [
+        Case(API, "pkmflex `actuator_forces` API", t, n, api(n), "validation, layout conversion")
+        for t in threads
+        for n in api_in
+    ]
+    cases += [
+        Case(
+            SINGLE_PASS,
+            "single-pass CSE baseline (Numba)",
+            1,
+            n,
+            single(base.single_pass, n, _outputs(n)),
+        )
+        for n in sizes[1:]
+    ]
+    cases += [
+        Case(
+            SINGLE_PASS_LIBM,
+            "single-pass CSE baseline, libm sin/cos (Numba)",
+            1,
+            n,
+            single(base.single_pass_libm, n, _outputs(n)),
+        )
+        for n in sizes[1:]
+    ]
     cases.append(Case(LAMBDIFY, "lambdify baseline (NumPy)", 1, sizes[1], lam(sizes[1])))
     return cases
 
@@ -82,6 +104,7 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
 def check_accuracy(robot, base, soa, n, n_lambdify, log):
     """pkmflex, the libm variant and lambdify against the single-pass baseline."""
     from pkmflex import kernels
+
     try:
         harness.set_threads(None)
         outs = {k: _outputs(n) for k in ("pkmflex", "single", "libm")}
@@ -89,12 +112,17 @@ def check_accuracy(robot, base, soa, n, n_lambdify, log):
         base.single_pass(*soa[n], robot.theta, *outs["single"])
         base.single_pass_libm(*soa[n], robot.theta, *outs["libm"])
         a, b, c = (np.vstack(outs[k]) for k in ("pkmflex", "single", "libm"))
-        acc = {"n": n, "pkmflex_vs_single_pass": analysis.compare(a, b),
-               "libm_vs_single_pass": analysis.compare(c, b)}
+        acc = {
+            "n": n,
+            "pkmflex_vs_single_pass": analysis.compare(a, b),
+            "libm_vs_single_pass": analysis.compare(c, b),
+        }
         lam = baselines.run_lambdify(base.lambdify, *soa[n_lambdify], robot.theta)
         acc["lambdify_vs_single_pass"] = analysis.compare(lam, b[:, :n_lambdify])
-        log(f"  pkmflex vs single pass: normwise {acc['pkmflex_vs_single_pass'][0]:.2e}, "
-            f"elementwise {acc['pkmflex_vs_single_pass'][1]:.2e}")
+        log(
+            f"  pkmflex vs single pass: normwise {acc['pkmflex_vs_single_pass'][0]:.2e}, "
+            f"elementwise {acc['pkmflex_vs_single_pass'][1]:.2e}"
+        )
         return acc
     except Exception as exc:
         log(f"  error: {exc!r}")
@@ -104,14 +132,16 @@ def check_accuracy(robot, base, soa, n, n_lambdify, log):
 def inspect_loops(robot, base, soa, log):
     """The instruction mix of pkmflex's kernel and of the single-pass baselines."""
     from pkmflex import kernels
+
     n = 64
     small = tuple(np.ascontiguousarray(a[:, :n]) for a in soa)
     theta = (robot.theta,)
     vec = {}
-    for name, disp, extra in (("pkmflex full_chain", kernels.full_chain, theta + (robot.active,)),
-                              ("single-pass CSE baseline", base.single_pass, theta),
-                              ("single-pass CSE baseline, libm sin/cos", base.single_pass_libm,
-                               theta)):
+    for name, disp, extra in (
+        ("pkmflex full_chain", kernels.full_chain, theta + (robot.active,)),
+        ("single-pass CSE baseline", base.single_pass, theta),
+        ("single-pass CSE baseline, libm sin/cos", base.single_pass_libm, theta),
+    ):
         try:
             vec[name] = analysis.instruction_mix(disp, small + extra + _outputs(n))
             log(f"  {name}: {vec[name]}")
@@ -122,10 +152,14 @@ def inspect_loops(robot, base, soa, log):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m benchmarks.run",
-                                 description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true",
-                    help="small sizes, few rounds, no empty-cache or memory run (a smoke test)")
+    ap = argparse.ArgumentParser(
+        prog="python -m benchmarks.run", description=__doc__.splitlines()[0]
+    )
+    ap.add_argument(
+        "--quick",
+        action="store_true",
+        help="small sizes, few rounds, no empty-cache or memory run (a smoke test)",
+    )
     ap.add_argument("--rounds", type=int, default=None, help="timed rounds per variant")
     ap.add_argument("--no-write", action="store_true", help="do not write benchmarks/RESULTS.md")
     args = ap.parse_args(argv)
@@ -147,8 +181,10 @@ def main(argv=None):
     log("baselines:")
     base = baselines.load(log=lambda m: log("  " + m))
     meta = base.meta
-    log(f"  {'built' if base.built_now else 'loaded from cache'} "
-        f"({meta['ops_after_cse']} ops after CSE) in {meta['load_s']:.1f} s")
+    log(
+        f"  {'built' if base.built_now else 'loaded from cache'} "
+        f"({meta['ops_after_cse']} ops after CSE) in {meta['load_s']:.1f} s"
+    )
     ops = baselines.pkmflex_chain_ops()
     log(f"  pkmflex emitted chain: {ops[0]} ops after CSE")
 
@@ -161,8 +197,9 @@ def main(argv=None):
     log(f"timing ({rounds} rounds):")
     harness.time_cases(cases, rounds, min_time, log)
     info["threading_layer"] = harness.threading_layer()
-    report = Report(info=info, cases=cases, rounds=rounds, ops=ops, baseline=meta,
-                    emitter_module=EMITTER_MODULE)
+    report = Report(
+        info=info, cases=cases, rounds=rounds, ops=ops, baseline=meta, emitter_module=EMITTER_MODULE
+    )
     for line in render.case_lines(report):
         log(line)
 

@@ -14,6 +14,7 @@ Usage, from the repository root::
     python -m benchmarks.stiffness               # N = 1e6, 7 rounds
     python -m benchmarks.stiffness --n 100000 --rounds 3
 """
+
 from __future__ import annotations
 
 import argparse
@@ -37,22 +38,43 @@ def build_cases(robot, inputs, n, threads):
     cases = []
     for t in threads:
         cases += [
-            Case("compliance", "kernel compliance", t, n,
-                 lambda: kernels.compliance(P, theta, active, C, cond)),
-            Case("deflection", "kernel deflection", t, n,
-                 lambda: kernels.deflection(P, Pd, Pdd, F, theta, active, dp, tau, link, slide,
-                                            cond)),
-            Case("deformation", "kernel deformation_chain (reference)", t, n,
-                 lambda: kernels.deformation_chain(P, Pd, Pdd, F, theta, active, tau, u, uj, U,
-                                                   da, cond)),
+            Case(
+                "compliance",
+                "kernel compliance",
+                t,
+                n,
+                lambda: kernels.compliance(P, theta, active, C, cond),
+            ),
+            Case(
+                "deflection",
+                "kernel deflection",
+                t,
+                n,
+                lambda: kernels.deflection(
+                    P, Pd, Pdd, F, theta, active, dp, tau, link, slide, cond
+                ),
+            ),
+            Case(
+                "deformation",
+                "kernel deformation_chain (reference)",
+                t,
+                n,
+                lambda: kernels.deformation_chain(
+                    P, Pd, Pdd, F, theta, active, tau, u, uj, U, da, cond
+                ),
+            ),
         ]
     t = threads[-1]
     cases += [
         Case("api_compliance", "robot.compliance", t, n, lambda: robot.compliance(p)),
-        Case("api_deflection", "robot.deflection", t, n,
-             lambda: robot.deflection(p, pd, pdd, f)),
-        Case("api_deformation", "robot.deformation (reference)", t, n,
-             lambda: robot.deformation(p, pd, pdd, f)),
+        Case("api_deflection", "robot.deflection", t, n, lambda: robot.deflection(p, pd, pdd, f)),
+        Case(
+            "api_deformation",
+            "robot.deformation (reference)",
+            t,
+            n,
+            lambda: robot.deformation(p, pd, pdd, f),
+        ),
     ]
     return cases
 
@@ -67,7 +89,8 @@ def main(argv=None) -> list:
     ap.add_argument("--min-time", type=float, default=0.2, help="seconds per timing (0.2)")
     args = ap.parse_args(argv)
     robot = pf.Manipulator.paper_case(
-        "two", pf.stiffness.realistic_parameters(pf.Parameters.paper()))
+        "two", pf.stiffness.realistic_parameters(pf.Parameters.paper())
+    )
     inputs = harness.random_inputs(args.n, robot)
     threads = harness.thread_counts()
     cases = build_cases(robot, inputs, args.n, threads)

@@ -5,6 +5,7 @@ Run from the repository root with ``python -m pytest benchmarks/test_bench.py`` 
 about a minute), later runs load it from ``benchmarks/.results/``. ``python -m benchmarks.run``
 (``make bench``) is the full suite and writes ``RESULTS.md``.
 """
+
 import numpy as np
 import pytest
 
@@ -16,6 +17,7 @@ N = 100_000
 @pytest.fixture(scope="module")
 def setup():
     import pkmflex
+
     robot = pkmflex.Manipulator.paper_case("two")
     soa = harness.structure_of_arrays(harness.random_inputs(N, robot))
     return robot, soa, baselines.load(log=lambda m: None)
@@ -30,6 +32,7 @@ def test_pkmflex_kernel(benchmark, setup, threads):
     import numba
 
     from pkmflex import kernels
+
     robot, soa, _ = setup
     if threads > numba.config.NUMBA_NUM_THREADS:
         pytest.skip("not enough threads")
@@ -43,6 +46,7 @@ def test_pkmflex_kernel(benchmark, setup, threads):
 @pytest.mark.parametrize("threads", [1, 2])
 def test_actuator_forces_api(benchmark, setup, threads):
     import numba
+
     robot, soa, _ = setup
     if threads > numba.config.NUMBA_NUM_THREADS:
         pytest.skip("not enough threads")
@@ -66,14 +70,16 @@ def test_single_pass_baseline(benchmark, setup, variant):
 def test_lambdify_baseline(benchmark, setup):
     robot, soa, base = setup
     p, pd, pdd, f = soa
-    benchmark.pedantic(base.lambdify, args=(*p, *pd, *pdd, *f, *robot.theta), rounds=5,
-                       warmup_rounds=1)
+    benchmark.pedantic(
+        base.lambdify, args=(*p, *pd, *pdd, *f, *robot.theta), rounds=5, warmup_rounds=1
+    )
 
 
 @pytest.mark.parametrize("variant", ["single_pass", "single_pass_libm"])
 def test_pkmflex_agrees_with_single_pass(setup, variant):
     """The accuracy check of the suite, as a test: pkmflex equals the unoptimized chain."""
     from pkmflex import kernels
+
     robot, soa, base = setup
     a, b = _outs(N), _outs(N)
     kernels.full_chain(*soa, robot.theta, robot.active, *a)

@@ -4,6 +4,7 @@
 happens) and compares it with DIR: exit status 0 if DIR is up to date, 1 otherwise, with the
 difference printed (``make check-generated``).
 """
+
 import sys
 import tempfile
 import time
@@ -19,11 +20,13 @@ def generate(out: Path, log=print) -> str:
     written = emit.main([str(out)], log=log)
     result = compare.main([str(out)], log=log)
     c = result["meta"]["counts"]
-    return (f"Re-derived the model and wrote {len(written)} kernel modules "
-            f"({sum(written.values())} lines) and the paper audit into {out}/ in "
-            f"{time.perf_counter() - t0:.1f} s: of Eqs. 1-50, {c['match']} match the paper, "
-            f"{c['erratum']} are errata, {c['convention']} agree after a stated convention and "
-            f"{c['not-checkable']} could not be checked. `git diff {out}/` shows what changed.")
+    return (
+        f"Re-derived the model and wrote {len(written)} kernel modules "
+        f"({sum(written.values())} lines) and the paper audit into {out}/ in "
+        f"{time.perf_counter() - t0:.1f} s: of Eqs. 1-50, {c['match']} match the paper, "
+        f"{c['erratum']} are errata, {c['convention']} agree after a stated convention and "
+        f"{c['not-checkable']} could not be checked. `git diff {out}/` shows what changed."
+    )
 
 
 def check(target: Path) -> int:

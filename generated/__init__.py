@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "21e279ef3936542086300729d40e2df3ff211aff79f9befd20d32ac144aac018"
+DERIVATION_SHA256 = "026534e8dd86fe74f9a9e8c01fd3e33817da3455a0f8e6e3770c307a95aefdba"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

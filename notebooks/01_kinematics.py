@@ -48,15 +48,21 @@ ik = robot.inverse_kinematics(p)
 x, y, a = p.T
 B = np.column_stack([x - params.l0 * np.sin(a), y + params.l0 * np.cos(a)])
 c = np.array([-params.d / 2, params.d / 2])
-E = [np.column_stack([np.full(n, c[0]), ik.q[:, 0] + params.h]),
-     np.column_stack([np.full(n, c[1]), ik.q[:, 1] + params.h]),
-     np.column_stack([np.zeros(n), np.full(n, params.H)])]
-err_link = max(np.abs(np.hypot(c[i] - x, ik.q[:, i] - y) - (params.L1, params.L2)[i]).max()
-               for i in range(2))
+E = [
+    np.column_stack([np.full(n, c[0]), ik.q[:, 0] + params.h]),
+    np.column_stack([np.full(n, c[1]), ik.q[:, 1] + params.h]),
+    np.column_stack([np.zeros(n), np.full(n, params.H)]),
+]
+err_link = max(
+    np.abs(np.hypot(c[i] - x, ik.q[:, i] - y) - (params.L1, params.L2)[i]).max() for i in range(2)
+)
 err_strut = max(np.abs(np.hypot(*(E[i] - B).T) - ik.q[:, 2 + i]).max() for i in range(3))
 s = np.stack([-np.sin(ik.phi), np.cos(ik.phi)], axis=-1)
 err_dir = max(np.abs(E[i] - B - ik.q[:, 2 + i, None] * s[:, i]).max() for i in range(3))
-print(f"link closure {err_link:.1e} m, strut length {err_strut:.1e} m, strut direction {err_dir:.1e} m")
+print(
+    f"link closure {err_link:.1e} m, strut length {err_strut:.1e} m, "
+    f"strut direction {err_dir:.1e} m"
+)
 assert max(err_link, err_strut, err_dir) < 1e-12
 
 # %% [markdown]
@@ -74,7 +80,10 @@ assert np.allclose(l1_corrected, q[:, 2], rtol=1e-12)
 fig, ax = plt.subplots(figsize=(6, 3))
 ax.plot(xs, q[:, 2], label="derived $l_1$ (kernel)")
 ax.plot(xs, l1_printed, "--", label="printed Eq. 6")
-ax.set_xlabel("x (m)"); ax.set_ylabel("$l_1$ (m)"); ax.legend(); fig.tight_layout()
+ax.set_xlabel("x (m)")
+ax.set_ylabel("$l_1$ (m)")
+ax.legend()
+fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -91,8 +100,11 @@ h = 1e-6
 J = robot.jacobian(p)
 J_fd = np.empty_like(J)
 for k in range(3):
-    dp = np.zeros(3); dp[k] = h
-    J_fd[:, :, k] = (robot.inverse_kinematics(p + dp).q - robot.inverse_kinematics(p - dp).q) / (2 * h)
+    dp = np.zeros(3)
+    dp[k] = h
+    J_fd[:, :, k] = (robot.inverse_kinematics(p + dp).q - robot.inverse_kinematics(p - dp).q) / (
+        2 * h
+    )
 err = np.abs(J - J_fd).max()
 print(f"max |J - J_fd| = {err:.2e}")
 assert err < 1e-6
@@ -112,7 +124,8 @@ ax[0].plot(xs, J13_printed, "--", label="printed $J_{13}$")
 ax[1].plot(xs, Jl[:, 4, 1], label="derived $J_{l_3,y} = -\\cos\\varphi_3$")
 ax[1].plot(xs, 0 * xs, "--", label="printed $J_{25} = 0$")
 for a_ in ax:
-    a_.set_xlabel("x (m)"); a_.legend(fontsize=8)
+    a_.set_xlabel("x (m)")
+    a_.legend(fontsize=8)
 fig.tight_layout()
 plt.show()
 
@@ -130,7 +143,8 @@ for axx, case in zip(axs, ("none", "one", "two")):
     cond = np.linalg.cond(Jg[:, act, :]).reshape(gx.shape)
     cs = axx.contourf(gx, gy, cond, levels=20)
     fig.colorbar(cs, ax=axx)
-    axx.set_title(f"cond($J_a$), case '{case}'"); axx.set_xlabel("x (m)")
+    axx.set_title(f"cond($J_a$), case '{case}'")
+    axx.set_xlabel("x (m)")
 axs[0].set_ylabel("y (m)")
 fig.tight_layout()
 plt.show()

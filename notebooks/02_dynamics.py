@@ -49,9 +49,12 @@ t = np.linspace(0.0, 1.0, 2001)
 dt = t[1] - t[0]
 w = 2 * np.pi
 p = np.column_stack([0.3 * np.sin(w * t), 0.5 + 0.2 * np.sin(2 * w * t), 0.4 * np.sin(w * t + 1)])
-pd = np.column_stack([0.3 * w * np.cos(w * t), 0.4 * w * np.cos(2 * w * t), 0.4 * w * np.cos(w * t + 1)])
-pdd = np.column_stack([-0.3 * w**2 * np.sin(w * t), -0.8 * w**2 * np.sin(2 * w * t),
-                       -0.4 * w**2 * np.sin(w * t + 1)])
+pd = np.column_stack(
+    [0.3 * w * np.cos(w * t), 0.4 * w * np.cos(2 * w * t), 0.4 * w * np.cos(w * t + 1)]
+)
+pdd = np.column_stack(
+    [-0.3 * w**2 * np.sin(w * t), -0.8 * w**2 * np.sin(2 * w * t), -0.4 * w**2 * np.sin(w * t + 1)]
+)
 J = robot.jacobian(p)
 qd = np.einsum("njk,nk->nj", J, pd)
 qdd_fd = np.gradient(qd, dt, axis=0, edge_order=2)
@@ -64,12 +67,17 @@ assert err < 1e-4
 ik = robot.inverse_kinematics(p)
 beta = ik.beta[:, 0]
 bd = pd[:, 0] / (params.L1 * np.cos(beta))
-bdd = pdd[:, 0] / (params.L1 * np.cos(beta)) + pd[:, 0] ** 2 * np.tan(beta) / (params.L1**2 * np.cos(beta) ** 2)
+bdd = pdd[:, 0] / (params.L1 * np.cos(beta)) + pd[:, 0] ** 2 * np.tan(beta) / (
+    params.L1**2 * np.cos(beta) ** 2
+)
 qdd1_printed = pdd[:, 1] - params.L1 * bdd * np.sin(beta) - params.L1 * bd * np.cos(beta)
 fig, ax = plt.subplots(figsize=(7, 3))
 ax.plot(t, qdd[:, 0], label="derived $\\ddot q_1$")
 ax.plot(t, qdd1_printed, "--", label="printed Eq. 27")
-ax.set_xlabel("t (s)"); ax.set_ylabel("m/s$^2$"); ax.legend(); fig.tight_layout()
+ax.set_xlabel("t (s)")
+ax.set_ylabel("m/s$^2$")
+ax.legend()
+fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -104,8 +112,9 @@ reference = lagrange.numeric(robot.actuators)
 print(f"Lagrange model built in {time.perf_counter() - t0:.0f} s")
 
 n = 200
-ps, pds, pdds = pf.random_states(n, 7, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5),
-                                 pddot_scale=10.0)
+ps, pds, pdds = pf.random_states(
+    n, 7, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5), pddot_scale=10.0
+)
 Q_vw = robot.generalized_forces(ps, pds, pdds)
 Q_lg = reference.Q(params, ps, pds, pdds)
 rel = np.abs(Q_vw - Q_lg).max() / np.abs(Q_lg).max()
@@ -129,8 +138,8 @@ assert rel2 < 1e-10 and rel3 < 1e-9
 # %%
 l0, mN, IN, g = params.l0, params.mN, params.IN, params.g
 a = p[:, 2]
-r = l0 * np.column_stack([-np.sin(a), np.cos(a)])           # R r'_B
-Er = np.column_stack([-r[:, 1], r[:, 0]])                    # E R r'_B
+r = l0 * np.column_stack([-np.sin(a), np.cos(a)])  # R r'_B
+Er = np.column_stack([-r[:, 1], r[:, 0]])  # E R r'_B
 acc = pdd[:, :2] - np.array([0.0, -g])
 
 
@@ -144,7 +153,9 @@ fig, ax = plt.subplots(figsize=(7, 3))
 for j, name in enumerate(("$F_x$ (N)", "$F_y$ (N)", "$M$ (N m)")):
     ax.plot(t, platform_wrench(+1)[:, j], label=f"derived {name}")
     ax.plot(t, platform_wrench(-1)[:, j], "--", label=f"printed {name}")
-ax.set_xlabel("t (s)"); ax.legend(fontsize=7, ncol=3); fig.tight_layout()
+ax.set_xlabel("t (s)")
+ax.legend(fontsize=7, ncol=3)
+fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -154,12 +165,17 @@ plt.show()
 # %%
 tr = pf.paper_trajectory()
 Mt = robot.mass_matrix(tr.p)
-parts = {"M pddot": np.einsum("nij,nj->ni", Mt, tr.pddot), "C": robot.bias_forces(tr.p, tr.pdot),
-         "G": robot.gravity_forces(tr.p)}
+parts = {
+    "M pddot": np.einsum("nij,nj->ni", Mt, tr.pddot),
+    "C": robot.bias_forces(tr.p, tr.pdot),
+    "G": robot.gravity_forces(tr.p),
+}
 fig, axs = plt.subplots(1, 3, figsize=(12, 3))
 for k, (axx, lab) in enumerate(zip(axs, ("$Q_x$ (N)", "$Q_y$ (N)", "$Q_\\alpha$ (N m)"))):
     for name, v in parts.items():
         axx.plot(tr.t, v[:, k], label=name)
-    axx.set_xlabel("t (s)"); axx.set_title(lab); axx.legend(fontsize=8)
+    axx.set_xlabel("t (s)")
+    axx.set_title(lab)
+    axx.legend(fontsize=8)
 fig.tight_layout()
 plt.show()

@@ -41,8 +41,9 @@ auditview.show(AUDIT, range(44, 50))
 # %%
 n = 400
 robot = pf.Manipulator.paper_case("two")
-p, pd, pdd = pf.random_states(n, 3, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5),
-                              pddot_scale=10.0)
+p, pd, pdd = pf.random_states(
+    n, 3, robot, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5), pddot_scale=10.0
+)
 d = robot.deformation(p, pd, pdd)
 h = 1e-6
 da = np.array([0.0, 0.0, h])
@@ -57,7 +58,9 @@ fig, ax = plt.subplots(figsize=(5, 4))
 for i in range(3):
     ax.plot(d.U[:, i], U_printed[:, i], ".", ms=3, label=f"strut {i + 1}")
 ax.plot([-0.3, 0.3], [-0.3, 0.3], "k:", lw=1)
-ax.set_xlabel("derived $U_i$ (m/rad)"); ax.set_ylabel("printed Eq. 44 (m/rad)"); ax.legend()
+ax.set_xlabel("derived $U_i$ (m/rad)")
+ax.set_ylabel("printed Eq. 44 (m/rad)")
+ax.legend()
 fig.tight_layout()
 plt.show()
 
@@ -72,9 +75,11 @@ plt.show()
 up = d.u + d.u_joint
 da_ls = np.einsum("ni,ni->n", d.U, up) / np.einsum("ni,ni->n", d.U, d.U)
 resid = up - d.U * d.d_alpha[:, None]
-print(f"d_alpha vs least squares: {np.abs(d.d_alpha - da_ls).max():.1e} rad; "
-      f"U^T residual: {np.abs(np.einsum('ni,ni->n', d.U, resid)).max():.1e}; "
-      f"residual itself up to {np.abs(resid).max():.1e} m")
+print(
+    f"d_alpha vs least squares: {np.abs(d.d_alpha - da_ls).max():.1e} rad; "
+    f"U^T residual: {np.abs(np.einsum('ni,ni->n', d.U, resid)).max():.1e}; "
+    f"residual itself up to {np.abs(resid).max():.1e} m"
+)
 assert np.allclose(d.d_alpha, da_ls, rtol=1e-10, atol=1e-18)
 
 none = pf.Manipulator.paper_case("none")
@@ -95,7 +100,8 @@ l1 = robot.inverse_kinematics(p).q[:, 2]
 fig, ax = plt.subplots(figsize=(5, 4))
 ax.plot(d.u_joint[:, 0] * 1e6, l1 * d.u_joint[:, 0] * 1e6, ".", ms=3)
 ax.plot([-15, 15], [-15, 15], "k:", lw=1)
-ax.set_xlabel("derived $u^J_1$ (µm)"); ax.set_ylabel("printed Eq. 48 (µm)")
+ax.set_xlabel("derived $u^J_1$ (µm)")
+ax.set_ylabel("printed Eq. 48 (µm)")
 fig.tight_layout()
 plt.show()
 
@@ -108,5 +114,8 @@ fig, ax = plt.subplots(figsize=(7, 3))
 for case in ("none", "one", "two"):
     dd = pf.Manipulator.paper_case(case).deformation(tr.p, tr.pdot, tr.pddot)
     ax.plot(tr.t, dd.d_alpha * 1e6, label=case)
-ax.set_xlabel("t (s)"); ax.set_ylabel("$d\\alpha$ (µrad)"); ax.legend(); fig.tight_layout()
+ax.set_xlabel("t (s)")
+ax.set_ylabel("$d\\alpha$ (µrad)")
+ax.legend()
+fig.tight_layout()
 plt.show()

@@ -44,9 +44,13 @@ t, p, pd, pdd = tr.t, tr.p, tr.pdot, tr.pddot
 s, sd = tr.s, tr.sdot
 
 fig, ax = plt.subplots(1, 2, figsize=(10, 3))
-ax[0].plot(t, s, label="s (m)"); ax[0].plot(t, sd, label="ds/dt (m/s)")
-ax[0].set_xlabel("t (s)"); ax[0].legend()
-ax[1].plot(p[:, 0], p[:, 2]); ax[1].set_xlabel("x (m)"); ax[1].set_ylabel("alpha (rad)")
+ax[0].plot(t, s, label="s (m)")
+ax[0].plot(t, sd, label="ds/dt (m/s)")
+ax[0].set_xlabel("t (s)")
+ax[0].legend()
+ax[1].plot(p[:, 0], p[:, 2])
+ax[1].set_xlabel("x (m)")
+ax[1].set_ylabel("alpha (rad)")
 fig.tight_layout()
 plt.show()
 print(f"duration {t[-1]:.3f} s, max speed {sd.max():.3f} m/s")
@@ -67,9 +71,12 @@ def run(robot, f_ext=None):
 
 runs = {name: run(robot) for name, robot in cases.items()}
 fig, ax = plt.subplots(figsize=(7, 3))
-for name, (tau, da, _) in runs.items():
+for name, (_tau, da, _) in runs.items():
     ax.plot(t, da * 1e6, label=f"{name} additional branch(es)")
-ax.set_xlabel("t (s)"); ax.set_ylabel("$d\\alpha$ (µrad)"); ax.set_title("Fig. 2"); ax.legend()
+ax.set_xlabel("t (s)")
+ax.set_ylabel("$d\\alpha$ (µrad)")
+ax.set_title("Fig. 2")
+ax.legend()
 fig.tight_layout()
 plt.show()
 
@@ -78,7 +85,9 @@ for axx, (name, (tau, _, _)), fig_no in zip(axs, runs.items(), (3, 4)):
     for j, joint in enumerate(JOINTS):
         if joint in cases[name].actuators:
             axx.plot(t, tau[:, j] / 1e3, label=joint)
-    axx.set_xlabel("t (s)"); axx.set_title(f"Fig. {fig_no}: case '{name}'"); axx.legend(ncol=3, fontsize=8)
+    axx.set_xlabel("t (s)")
+    axx.set_title(f"Fig. {fig_no}: case '{name}'")
+    axx.legend(ncol=3, fontsize=8)
 axs[0].set_ylabel("driving force (kN)")
 fig.tight_layout()
 plt.show()
@@ -98,7 +107,10 @@ for name, robot in cases.items():
     Ja = J[:, act]
     proj = Ja @ np.linalg.pinv(Ja)
     off = np.abs(tau[:, act] - np.einsum("nij,nj->ni", proj, tau[:, act])).max()
-    print(f"{name}: relative |J_a^T tau_a - Q| = {resid:.1e}; component outside range(J_a) {off:.1e} N")
+    print(
+        f"{name}: relative |J_a^T tau_a - Q| = {resid:.1e}; "
+        f"component outside range(J_a) {off:.1e} N"
+    )
     assert resid < 1e-10 and off < 1e-6
 
 # %% [markdown]
@@ -114,7 +126,10 @@ fig, ax = plt.subplots(figsize=(7, 3))
 for name in cases:
     ax.plot(t, runs[name][1] * 1e6, ":", label=f"'{name}', no payload")
     ax.plot(t, loaded[name][1] * 1e6, label=f"'{name}', Fx = 2 kN")
-ax.set_xlabel("t (s)"); ax.set_ylabel("$d\\alpha$ (µrad)"); ax.set_title("Fig. 5"); ax.legend(fontsize=8)
+ax.set_xlabel("t (s)")
+ax.set_ylabel("$d\\alpha$ (µrad)")
+ax.set_title("Fig. 5")
+ax.legend(fontsize=8)
 fig.tight_layout()
 plt.show()
 
@@ -123,7 +138,8 @@ for axx, name, fig_no in zip(axs, cases, (7, 8)):
     for j, joint in enumerate(JOINTS):
         if joint in cases[name].actuators:
             axx.plot(t, loaded[name][0][:, j] / 1e3, label=joint)
-    axx.set_xlabel("t (s)"); axx.set_title(f"Fig. {fig_no}: case '{name}', Fx = 2 kN")
+    axx.set_xlabel("t (s)")
+    axx.set_title(f"Fig. {fig_no}: case '{name}', Fx = 2 kN")
     axx.legend(ncol=3, fontsize=8)
 axs[0].set_ylabel("driving force (kN)")
 fig.tight_layout()
@@ -135,11 +151,16 @@ for name, (_, _, res) in runs.items():
     pl = res.max_payload()
     ax.plot(t, pl.fx_max / 1e3, label=f"'{name}'")
     kinds, counts = np.unique(pl.binding, return_counts=True)
-    print(f"{name}: binding limits " + ", ".join(f"{k} ({c} samples)" for k, c in zip(kinds, counts)))
+    print(
+        f"{name}: binding limits " + ", ".join(f"{k} ({c} samples)" for k, c in zip(kinds, counts))
+    )
     # the payload found is feasible, and 1 % more violates a limit somewhere
     edge = pf.simulate(cases[name], tr, f_ext=pl.force())
     assert np.all(np.abs(edge.d_alpha) <= 1e-4 * (1 + 1e-9))
     assert np.all(np.abs(edge.tau) <= 1e4 * (1 + 1e-9))
-ax.set_xlabel("t (s)"); ax.set_ylabel("max payload $F_x$ (kN)"); ax.set_title("Fig. 6"); ax.legend()
+ax.set_xlabel("t (s)")
+ax.set_ylabel("max payload $F_x$ (kN)")
+ax.set_title("Fig. 6")
+ax.legend()
 fig.tight_layout()
 plt.show()

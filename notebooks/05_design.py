@@ -18,17 +18,13 @@
 # the text only says where to look.
 
 # %%
-import os
-import sys
+import tempfile
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
-
-ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
-sys.path.insert(0, str(ROOT))
 
 import pkmflex as pf
 from pkmflex import design_plots, workspace
@@ -52,21 +48,34 @@ maps = {c: pf.workspace_map(robot[c], x, y, alpha=0.0) for c in CASES}
 rows = []
 for c, m in maps.items():
     feasible = m.valid
-    rows.append({"case": c, **{k: v for k, v in m.counts.items()},
-                 "feasible share": feasible.mean(),
-                 "max |d_alpha| feasible (urad)": np.nanmax(np.abs(m.d_alpha[feasible])) * 1e6
-                 if feasible.any() else np.nan,
-                 "min payload feasible (N)": np.nanmin(m.max_payload[feasible])
-                 if feasible.any() else np.nan})
+    rows.append(
+        {
+            "case": c,
+            **{k: v for k, v in m.counts.items()},
+            "feasible share": feasible.mean(),
+            "max |d_alpha| feasible (urad)": np.nanmax(np.abs(m.d_alpha[feasible])) * 1e6
+            if feasible.any()
+            else np.nan,
+            "min payload feasible (N)": np.nanmin(m.max_payload[feasible])
+            if feasible.any()
+            else np.nan,
+        }
+    )
 pd.DataFrame(rows).set_index("case")
 
 # %%
 fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
 for ax, (c, m) in zip(axes, maps.items()):
     X, Y = np.meshgrid(m.x, m.rows)
-    im = ax.imshow(np.where(m.model_valid, m.d_alpha * 1e6, np.nan), origin="lower",
-                   extent=[m.x[0], m.x[-1], m.rows[0], m.rows[-1]], aspect="auto",
-                   cmap="RdBu_r", vmin=-80, vmax=80)
+    im = ax.imshow(
+        np.where(m.model_valid, m.d_alpha * 1e6, np.nan),
+        origin="lower",
+        extent=[m.x[0], m.x[-1], m.rows[0], m.rows[-1]],
+        aspect="auto",
+        cmap="RdBu_r",
+        vmin=-80,
+        vmax=80,
+    )
     ax.contour(X, Y, m.valid.astype(float), levels=[0.5], colors="k", linestyles="--")
     ax.plot([-0.4, 0.4], [0.4, 0.4], color="magenta", lw=2)
     ax.set_title(f"{c}: d_alpha (urad), alpha = 0, static")
@@ -85,9 +94,15 @@ xa, al = workspace.default_axes(pf.Parameters.paper(), "x-alpha", (201, 121))
 plane = {c: pf.workspace_map(robot[c], xa, 0.4, alpha=al) for c in CASES}
 fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
 for ax, (c, m) in zip(axes, plane.items()):
-    im = ax.imshow(np.where(m.model_valid, m.max_payload / 1e3, np.nan), origin="lower",
-                   extent=[m.x[0], m.x[-1], m.rows[0], m.rows[-1]], aspect="auto",
-                   cmap="viridis", vmin=0, vmax=20)
+    im = ax.imshow(
+        np.where(m.model_valid, m.max_payload / 1e3, np.nan),
+        origin="lower",
+        extent=[m.x[0], m.x[-1], m.rows[0], m.rows[-1]],
+        aspect="auto",
+        cmap="viridis",
+        vmin=0,
+        vmax=20,
+    )
     ax.plot([-0.4, 0.4], [-np.pi / 10, np.pi / 10], color="magenta", lw=2)
     ax.set_title(f"{c}: max payload +X at A (kN), y = 0.4 m")
     ax.set_xlabel("x (m)")
@@ -95,18 +110,21 @@ for ax, (c, m) in zip(axes, plane.items()):
     fig.colorbar(im, ax=ax, label="kN")
 fig.tight_layout()
 two = plane["two"]
-display(Markdown(
-    f"Case two in this plane: {two.counts.get('strut out of telescopic range', 0)} of "
-    f"{two.valid.size} points have a strut outside its telescopic range; strut 3 there spans "
-    f"{np.nanmin(two.q[4]):.3f} to {np.nanmax(two.q[4]):.3f} m against "
-    f"l31 + l32 = {pf.Parameters.paper().l31 + pf.Parameters.paper().l32:.2f} m."))
+display(
+    Markdown(
+        f"Case two in this plane: {two.counts.get('strut out of telescopic range', 0)} of "
+        f"{two.valid.size} points have a strut outside its telescopic range; strut 3 there spans "
+        f"{np.nanmin(two.q[4]):.3f} to {np.nanmax(two.q[4]):.3f} m against "
+        f"l31 + l32 = {pf.Parameters.paper().l31 + pf.Parameters.paper().l32:.2f} m."
+    )
+)
 
 # %% [markdown]
 # The same maps as files, as `pkmflex workspace` writes them (heatmaps with colour bars, the
 # reachable and feasible boundaries and the paper's path; data as `.npz`):
 
 # %%
-out = Path("design_study")
+out = Path(tempfile.mkdtemp(prefix="pkmflex-design-"))  # the figures, outside the repository
 written = workspace.write(maps["one"], out / "maps_one", prefix="one")
 [p.name for p in written]
 
@@ -114,24 +132,43 @@ written = workspace.write(maps["one"], out / "maps_one", prefix="one")
 # ## 2. A sweep over the link lengths, the column distance and strut 3's parts
 #
 # 5 x 5 x 5 values of `L1`, `L2`, `d` (Table 1's values among them), and 3 x 3 of strut 3's
-# parts `l31`, `l32` (the other parameters from Table 1), for the three cases along the paper's path (1001 samples), every
+# parts `l31`, `l32` (the other parameters from Table 1), for the three cases along the
+# paper's path (1001 samples), every
 # check on. The rest of Table 1 is kept, including strut 3's masses, so a longer strut 3 is
 # only a geometric change here.
 
 # %%
-grid = {"L1": np.linspace(1.05, 1.25, 5), "L2": np.linspace(1.05, 1.25, 5),
-        "d": np.linspace(1.07, 1.27, 5), "l31": [1.0, 1.5, 2.0], "l32": [0.5, 1.0, 1.4]}
+grid = {
+    "L1": np.linspace(1.05, 1.25, 5),
+    "L2": np.linspace(1.05, 1.25, 5),
+    "d": np.linspace(1.07, 1.27, 5),
+    "l31": [1.0, 1.5, 2.0],
+    "l32": [0.5, 1.0, 1.4],
+}
 traj = pf.paper_trajectory()
 df = pf.sweep(grid, trajectory=traj)
-display(Markdown(f"{len(df)} rows, {df.design.nunique()} designs x {df.case.nunique()} "
-                 f"cases, {len(df) * len(traj):.3g} kernel samples."))
+display(
+    Markdown(
+        f"{len(df)} rows, {df.design.nunique()} designs x {df.case.nunique()} "
+        f"cases, {len(df) * len(traj):.3g} kernel samples."
+    )
+)
 df.groupby("case").status.value_counts().unstack(fill_value=0)
 
 # %%
 # the paper's L1, L2 and d, with every pair of strut 3's parts
 near = df[np.isclose(df.L1, 1.15) & np.isclose(df.L2, 1.15) & np.isclose(df.d, 1.17)]
-cols = ["case", "l31", "l32", "status", "max_abs_d_alpha", "peak_tau", "min_max_payload",
-        "l3_min", "l3_max"]
+cols = [
+    "case",
+    "l31",
+    "l32",
+    "status",
+    "max_abs_d_alpha",
+    "peak_tau",
+    "min_max_payload",
+    "l3_min",
+    "l3_max",
+]
 near[cols].sort_values(["case", "l31", "l32"])
 
 # %% [markdown]
@@ -157,12 +194,21 @@ for c in CASES:
     r = ok[ok.case == c]
     if r.empty:
         continue
-    for goal, row in (("least max |d_alpha|", r.loc[r.max_abs_d_alpha.idxmin()]),
-                      ("largest min payload", r.loc[r.min_max_payload.idxmax()])):
-        best.append({"case": c, "goal": goal, "design": int(row.design),
-                     **{k: row[k] for k in grid},
-                     "max |d_alpha| (urad)": row.max_abs_d_alpha * 1e6,
-                     "peak tau (N)": row.peak_tau, "min payload (N)": row.min_max_payload})
+    for goal, row in (
+        ("least max |d_alpha|", r.loc[r.max_abs_d_alpha.idxmin()]),
+        ("largest min payload", r.loc[r.min_max_payload.idxmax()]),
+    ):
+        best.append(
+            {
+                "case": c,
+                "goal": goal,
+                "design": int(row.design),
+                **{k: row[k] for k in grid},
+                "max |d_alpha| (urad)": row.max_abs_d_alpha * 1e6,
+                "peak tau (N)": row.peak_tau,
+                "min payload (N)": row.min_max_payload,
+            }
+        )
 best = pd.DataFrame(best)
 best
 
@@ -173,22 +219,28 @@ ratio_one = (both["one"] / both["none"]).describe()
 ratio_two = (both["two"] / both["one"]).describe() if "two" in both else None
 lines = [f"Designs feasible in all three cases: {len(both)} of {df.design.nunique()}."]
 if len(both):
-    lines.append(f"One additional branch: max |d_alpha| one / none = {ratio_one['min']:.3f} to "
-                 f"{ratio_one['max']:.3f} (median {ratio_one['50%']:.3f}).")
-    lines.append(f"Two additional branches: max |d_alpha| two / one = {ratio_two['min']:.3f} "
-                 f"to {ratio_two['max']:.3f} (median {ratio_two['50%']:.3f}).")
+    lines.append(
+        f"One additional branch: max |d_alpha| one / none = {ratio_one['min']:.3f} to "
+        f"{ratio_one['max']:.3f} (median {ratio_one['50%']:.3f})."
+    )
+    lines.append(
+        f"Two additional branches: max |d_alpha| two / one = {ratio_two['min']:.3f} "
+        f"to {ratio_two['max']:.3f} (median {ratio_two['50%']:.3f})."
+    )
     b1 = best[(best.case == "one") & (best.goal == "least max |d_alpha|")].iloc[0]
     b2 = best[(best.case == "two") & (best.goal == "least max |d_alpha|")]
     lines.append(
         f"Least deformation with one branch: {b1['max |d_alpha| (urad)']:.2f} urad at L1 = "
         f"{b1.L1:.3g} m, L2 = {b1.L2:.3g} m, d = {b1.d:.3g} m (peak force "
-        f"{b1['peak tau (N)']:.0f} N).")
+        f"{b1['peak tau (N)']:.0f} N)."
+    )
     if len(b2):
         b2 = b2.iloc[0]
         lines.append(
             f"With two branches: {b2['max |d_alpha| (urad)']:.2f} urad at L1 = {b2.L1:.3g} m, "
             f"L2 = {b2.L2:.3g} m, d = {b2.d:.3g} m, l31 = {b2.l31:.3g} m, l32 = {b2.l32:.3g} m "
-            f"(peak force {b2['peak tau (N)']:.0f} N).")
+            f"(peak force {b2['peak tau (N)']:.0f} N)."
+        )
 display(Markdown("\n\n".join(lines)))
 
 # %% [markdown]
@@ -199,7 +251,8 @@ display(Markdown("\n\n".join(lines)))
 # %%
 two_rows = df[df.case == "two"]
 fits = (two_rows.l31 + two_rows.l32 >= two_rows.l3_max) & (
-    np.maximum(two_rows.l31, two_rows.l32) <= two_rows.l3_min)
+    np.maximum(two_rows.l31, two_rows.l32) <= two_rows.l3_min
+)
 pd.crosstab(two_rows.status, fits.rename("strut 3 fits"))
 
 # %% [markdown]
@@ -217,16 +270,23 @@ if len(both):
     text.append(
         f"- One additional branch (actuated strut 1) lowers max |d_alpha| below the "
         f"non-redundant machine's in {better:.0%} of the {len(both)} designs feasible in every "
-        f"case, by a factor {1 / ratio_one['50%']:.2f} (median).")
+        f"case, by a factor {1 / ratio_one['50%']:.2f} (median)."
+    )
     text.append(
         f"- The second additional branch (strut 3) raises it again in {worse:.0%} of them, by "
         f"a factor {ratio_two['50%']:.2f} (median): under the minimum-norm distribution strut 3 "
-        "takes load it then deforms under, so it is not worth adding for deformation.")
+        "takes load it then deforms under, so it is not worth adding for deformation."
+    )
     text.append(
         f"- Best one-branch design of this grid: L1 = {b1.L1:.3g} m, L2 = {b1.L2:.3g} m, "
         f"d = {b1.d:.3g} m, max |d_alpha| {b1['max |d_alpha| (urad)']:.2f} urad against "
         f"{near[near.case == 'one'].max_abs_d_alpha.iloc[0] * 1e6:.2f} urad "
         "for Table 1's lengths"
-        + (f"; it lies on the edge of the grid in {', '.join(edge)}, so the next sweep should "
-           "extend those axes." if edge else "."))
+        + (
+            f"; it lies on the edge of the grid in {', '.join(edge)}, so the next sweep should "
+            "extend those axes."
+            if edge
+            else "."
+        )
+    )
 display(Markdown("\n".join(text)))

@@ -18,19 +18,18 @@
 # (`pkmflex.track`), and the machine itself drawn to scale (the paper's missing Fig. 1).
 
 # %%
-import os
-import sys
+
+import tempfile
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = Path(os.environ.get("PKMFLEX_ROOT", Path.cwd().parent)).resolve()
-sys.path.insert(0, str(ROOT / "tests"))
-
 import pkmflex as pf
 from pkmflex import tracking
-from bodies import state_energy   # the independent body model of the tests
+from tests.bodies import state_energy  # the independent body model of the tests
+
+FIGURES = Path(tempfile.mkdtemp(prefix="pkmflex-motion-"))  # outside the repository
 
 # %% [markdown]
 # ## Inverse, then forward dynamics
@@ -61,14 +60,24 @@ traj = pf.paper_trajectory()
 fig, ax = plt.subplots(figsize=(7.5, 3.2))
 for case in ("none", "one", "two"):
     robot = pf.Manipulator.paper_case(case)
-    res = pf.integrate(robot, traj.t, traj.p[0], traj.pdot[0],
-                       lambda t, p, pdot: robot.actuator_forces(*traj.at(t)))
+    res = pf.integrate(
+        robot,
+        traj.t,
+        traj.p[0],
+        traj.pdot[0],
+        lambda t, p, pdot: robot.actuator_forces(*traj.at(t)),
+    )
     dev = np.abs(res.p - traj.p)
     ax.semilogy(res.t, np.maximum(np.hypot(dev[:, 0], dev[:, 1]), 1e-18), label=case)
-    print(f"{case}: {res.message}; at the end |A - A_path| = {np.hypot(*dev[-1, :2]):.1e} m, "
-          f"|alpha - alpha_path| = {dev[-1, 2]:.1e} rad ({res.nfev} evaluations)")
+    print(
+        f"{case}: {res.message}; at the end |A - A_path| = {np.hypot(*dev[-1, :2]):.1e} m, "
+        f"|alpha - alpha_path| = {dev[-1, 2]:.1e} rad ({res.nfev} evaluations)"
+    )
     assert dev[:, :2].max() < 1e-6 and dev[:, 2].max() < 1e-6
-ax.set_xlabel("t (s)"); ax.set_ylabel("|A - A_path| (m)"); ax.legend(); ax.grid(alpha=0.3)
+ax.set_xlabel("t (s)")
+ax.set_ylabel("|A - A_path| (m)")
+ax.legend()
+ax.grid(alpha=0.3)
 fig.tight_layout()
 plt.show()
 
@@ -88,10 +97,15 @@ for case in ("none", "one", "two"):
     E, T = state_energy(robot.params, robot.actuators, res.p, res.pdot)
     drift = (E - E[0]) / T.max()
     ax.plot(res.t, drift, label=case)
-    print(f"{case}: kinetic energy up to {T.max() / 1e3:.1f} kJ, energy drift "
-          f"{np.abs(drift).max():.1e} of it")
+    print(
+        f"{case}: kinetic energy up to {T.max() / 1e3:.1f} kJ, energy drift "
+        f"{np.abs(drift).max():.1e} of it"
+    )
     assert np.abs(drift).max() < 1e-9
-ax.set_xlabel("t (s)"); ax.set_ylabel("(E - E0) / max T"); ax.legend(); ax.grid(alpha=0.3)
+ax.set_xlabel("t (s)")
+ax.set_ylabel("(E - E0) / max T")
+ax.legend()
+ax.grid(alpha=0.3)
 fig.tight_layout()
 plt.show()
 
@@ -108,17 +122,21 @@ v0 = np.column_stack([np.linspace(-3.0, 3.0, 25), np.zeros(25), np.zeros(25)])
 hold = robot.actuator_forces(p0, np.zeros_like(p0), np.zeros_like(p0))
 t = np.linspace(0.0, 0.5, 251)
 batch = pf.integrate(robot, t, p0, v0, lambda tt, p, pdot: hold, method="RK4")
-print(f"{batch.completed.sum()} of 25 completed; stops: "
-      + ", ".join(f"{r} ({n})" for r, n in zip(*np.unique(
-          [r for r in batch.reason if r is not None], return_counts=True))))
+print(
+    f"{batch.completed.sum()} of 25 completed; stops: "
+    + ", ".join(
+        f"{r} ({n})"
+        for r, n in zip(*np.unique([r for r in batch.reason if r is not None], return_counts=True))
+    )
+)
 fig, ax = plt.subplots(figsize=(7.5, 3.2))
 for j in range(25):
-    ax.plot(batch.t, batch.p[j, :, 0], color="tab:red" if not batch.completed[j] else "0.4",
-            lw=0.9)
+    ax.plot(batch.t, batch.p[j, :, 0], color="tab:red" if not batch.completed[j] else "0.4", lw=0.9)
 ax.axhline(robot.params.L1 - robot.params.d / 2, color="k", ls=":", lw=0.8)
 ax.axhline(robot.params.d / 2 - robot.params.L2, color="k", ls=":", lw=0.8)
-ax.set_xlabel("t (s)"); ax.set_ylabel("x (m)"); ax.set_title("held forces, initial x-speeds "
-                                                              "-3 .. 3 m/s (red: stopped)")
+ax.set_xlabel("t (s)")
+ax.set_ylabel("x (m)")
+ax.set_title("held forces, initial x-speeds -3 .. 3 m/s (red: stopped)")
 fig.tight_layout()
 plt.show()
 
@@ -133,15 +151,20 @@ plt.show()
 # %%
 robot = pf.Manipulator.paper_case("two")
 s_max, binding, t_bind = pf.time_scale_limit(robot, traj, tau_max=1e4)
-print(f"the paper's path can run {s_max:.4f} times faster before {binding} exceeds 10 kN "
-      f"(at t = {t_bind:.3f} s of the original path)")
+print(
+    f"the paper's path can run {s_max:.4f} times faster before {binding} exceeds 10 kN "
+    f"(at t = {t_bind:.3f} s of the original path)"
+)
 for factor in (0.95, 1.2):
     run = pf.track(robot, tracking.scaled(traj, factor * s_max), kp=400.0, kd=40.0)
     print(f"{factor:.2f} x s_max: {run.summary()}")
-pf.plots.tracking_figure("tracking.png", run, title=f"case two, {1.2 * s_max:.3f} times "
-                         "faster than the paper's path")
+pf.plots.tracking_figure(
+    FIGURES / "tracking.png",
+    run,
+    title=f"case two, {1.2 * s_max:.3f} times faster than the paper's path",
+)
 plt.figure(figsize=(9, 7.5))
-plt.imshow(plt.imread("tracking.png"))
+plt.imshow(plt.imread(FIGURES / "tracking.png"))
 plt.axis("off")
 plt.show()
 
@@ -153,15 +176,16 @@ plt.show()
 # of the payload case as colours and the platform deformation magnified.
 
 # %%
-pf.plots.figure1("fig1.png")
+pf.plots.figure1(FIGURES / "fig1.png")
 k = 450
 robot = pf.Manipulator.paper_case("two")
 run = pf.simulate(robot, traj, f_ext=[2000.0, 0.0, 0.0])
 fig, axs = plt.subplots(1, 2, figsize=(12, 7.5))
-axs[0].imshow(plt.imread("fig1.png"))
+axs[0].imshow(plt.imread(FIGURES / "fig1.png"))
 axs[0].axis("off")
-d = pf.plots.draw(robot, traj.p[k], forces=run.tau[k], ax=axs[1], d_alpha=run.d_alpha[k],
-                  magnify=2000.0)
+d = pf.plots.draw(
+    robot, traj.p[k], forces=run.tau[k], ax=axs[1], d_alpha=run.d_alpha[k], magnify=2000.0
+)
 axs[1].set_title(f"t = {traj.t[k]:.3f} s, Fx = 2 kN at A", fontsize=10)
 fig.tight_layout()
 plt.show()

@@ -1,10 +1,10 @@
 """Show the paper audit (generated/paper_audit.json) in a notebook: printed, corrected and
 derived forms of an equation side by side, and a table of verdicts."""
+
 import json
 from pathlib import Path
 
 from IPython.display import Markdown, Math, display
-
 
 #: The audit the notebooks show: generated/paper_audit.json of this repository.
 AUDIT_FILE = Path(__file__).resolve().parents[1] / "generated" / "paper_audit.json"
@@ -20,9 +20,16 @@ def show(audit, numbers):
     for k in numbers:
         e = audit[str(k)]
         built = " (holds by construction)" if e.get("by_construction") else ""
-        display(Markdown(f"**Eq. {k}** ({e['quantity']}): **{e['status']}**{built}"
-                         + ("" if e["max_abs_diff"] in (None, 0.0)
-                            else f", largest difference {e['max_abs_diff']:g}")))
+        display(
+            Markdown(
+                f"**Eq. {k}** ({e['quantity']}): **{e['status']}**{built}"
+                + (
+                    ""
+                    if e["max_abs_diff"] in (None, 0.0)
+                    else f", largest difference {e['max_abs_diff']:g}"
+                )
+            )
+        )
         display(Markdown("printed:"), Math(e["printed"]))
         if e["corrected"]:
             display(Markdown("corrected:"), Math(e["corrected"]))

@@ -3,6 +3,7 @@
 Used by the tests as ground truth that shares no code with derive/ or generated/: body centres,
 angles, and the kinetic and potential energy of the bodies present.
 """
+
 import numpy as np
 
 
@@ -30,10 +31,20 @@ def body_frames(par, p):
         l1, l2 = getattr(par, f"l{i}1"), getattr(par, f"l{i}2")
         m3, m4 = getattr(par, f"m3{i}"), getattr(par, f"m4{i}")
         I3, I4 = getattr(par, f"I3{i}"), getattr(par, f"I4{i}")
-        out[f"upper{i}"] = (ex - l1 / 2 * dx / length, ey - l1 / 2 * dy / length, phi,
-                            m3, I3 - m3 * (l1 / 2) ** 2)
-        out[f"lower{i}"] = (Bx + l2 / 2 * dx / length, By + l2 / 2 * dy / length, phi,
-                            m4, I4 - m4 * (l2 / 2) ** 2)
+        out[f"upper{i}"] = (
+            ex - l1 / 2 * dx / length,
+            ey - l1 / 2 * dy / length,
+            phi,
+            m3,
+            I3 - m3 * (l1 / 2) ** 2,
+        )
+        out[f"lower{i}"] = (
+            Bx + l2 / 2 * dx / length,
+            By + l2 / 2 * dy / length,
+            phi,
+            m4,
+            I4 - m4 * (l2 / 2) ** 2,
+        )
     return out
 
 
@@ -58,7 +69,7 @@ def energy(par, actuators, p_of_t, t, h=1e-4):
         vx = sum(w * f[name][0] for w, f in zip(weights, shifted)) / h
         vy = sum(w * f[name][1] for w, f in zip(weights, shifted)) / h
         om = sum(w * f[name][2] for w, f in zip(weights, shifted)) / h
-        total += 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2 + m * par.g * cy
+        total += 0.5 * m * (vx**2 + vy**2) + 0.5 * Ic * om**2 + m * par.g * cy
     return total
 
 
@@ -75,7 +86,7 @@ def state_energy(par, actuators, p, pdot, h=1e-4):
         vx = sum(w * f[name][0] for w, f in zip(weights, shifted)) / h
         vy = sum(w * f[name][1] for w, f in zip(weights, shifted)) / h
         om = sum(w * f[name][2] for w, f in zip(weights, shifted)) / h
-        k = 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2
+        k = 0.5 * m * (vx**2 + vy**2) + 0.5 * Ic * om**2
         kinetic += k
         total += k + m * par.g * cy
     return total, kinetic

@@ -4,6 +4,7 @@ Random valid states come from :func:`pkmflex.random_states`, the one definition.
 dependency is imported here or in the test module that needs it, never skipped: a missing one
 fails the run (``pip install pkmflex[test]``).
 """
+
 import os
 
 import pytest
@@ -23,6 +24,7 @@ def lagrange():
     ``Q(params, p, pd, pdd)``, ``M(params, p)``, ``T(params, p, pd)``, ``V(params, p)`` that take
     the parameter set itself (by field name), never the runtime's parameter vector."""
     from derive.reference import lagrange as lg
+
     return lambda actuators: lg.numeric(tuple(actuators))
 
 

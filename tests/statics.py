@@ -6,10 +6,10 @@ potential energy of the bodies present (tests/bodies.py), the minimum-norm force
 pseudo-inverse, the deformation of Eqs. 45-49 at rest, the maximum payload as a linear program
 solved by ``scipy.optimize.linprog``, and the reason codes of the pose checks.
 """
-import numpy as np
-from scipy.optimize import linprog
 
 import bodies
+import numpy as np
+from scipy.optimize import linprog
 
 JOINTS = ("q1", "q2", "l1", "l2", "l3")
 
@@ -32,8 +32,11 @@ def geometry(par, p):
         length = np.hypot(dx, dy)
         lengths.append(length)
         units.append(np.column_stack([dx / length, dy / length]))
-    return (np.column_stack([q[1], q[2]] + lengths), np.stack(units, axis=1),
-            np.column_stack([cb[1], cb[2]]))
+    return (
+        np.column_stack([q[1], q[2]] + lengths),
+        np.stack(units, axis=1),
+        np.column_stack([cb[1], cb[2]]),
+    )
 
 
 def jacobian(par, p, h=1e-6):
@@ -60,9 +63,10 @@ def gravity(par, actuators, p, h=1e-5):
     for k in range(3):
         e = np.zeros(3)
         e[k] = h
-        G[:, k] = (8 * (potential(par, actuators, p + e) - potential(par, actuators, p - e))
-                   - (potential(par, actuators, p + 2 * e)
-                      - potential(par, actuators, p - 2 * e))) / (12 * h)
+        G[:, k] = (
+            8 * (potential(par, actuators, p + e) - potential(par, actuators, p - e))
+            - (potential(par, actuators, p + 2 * e) - potential(par, actuators, p - 2 * e))
+        ) / (12 * h)
     return G
 
 
@@ -93,10 +97,10 @@ def deformation(par, actuators, p, tau):
             continue
         m3, m4 = getattr(par, f"m3{i}"), getattr(par, f"m4{i}")
         l1, l2 = getattr(par, f"l{i}1"), getattr(par, f"l{i}2")
-        sg = -par.g * s[:, i - 1, 1]                      # s_i . (0, -g)
+        sg = -par.g * s[:, i - 1, 1]  # s_i . (0, -g)
         u = -tau[:, 1 + i] * q[:, 1 + i] / EA - m3 * sg * l1 / (2 * EA) + m4 * sg * l2 / (2 * EA)
         uj = -(m3 * sg + m4 * sg) / par.k
-        U = J[:, 1 + i, 2]                                # d l_i / d alpha at fixed A
+        U = J[:, 1 + i, 2]  # d l_i / d alpha at fixed A
         num += U * (u + uj)
         den += U * U
     return num / den
@@ -116,7 +120,7 @@ def payload(par, actuators, p, d_alpha_allow=1e-4, tau_max=1e4, direction=1.0):
     """
     rows = active_rows(actuators)
     names = ["d_alpha"] + [JOINTS[r] for r in rows]
-    unit = 1000.0                                         # N; the slopes are exact differences
+    unit = 1000.0  # N; the slopes are exact differences
     t0 = forces(par, actuators, p)
     t1 = forces(par, actuators, p, (direction * unit, 0.0, 0.0))
     a = np.column_stack([deformation(par, actuators, p, t0), t0[:, rows]])
@@ -125,7 +129,7 @@ def payload(par, actuators, p, d_alpha_allow=1e-4, tau_max=1e4, direction=1.0):
     F = np.zeros(a.shape[0])
     binding = np.empty(a.shape[0], dtype=object)
     exceeded = (np.abs(a) > c).any(axis=1)
-    scale = 1.0 / c                                       # rows of similar size for the solver
+    scale = 1.0 / c  # rows of similar size for the solver
     for n in range(a.shape[0]):
         if exceeded[n]:
             binding[n] = names[int(np.argmax(np.abs(a[n]) > c))]

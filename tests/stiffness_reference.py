@@ -6,6 +6,7 @@ elements and the small-displacement kinematics of a rigid platform, the energy i
 are constraints (their rows span what ``z`` may not do) and the sliders are condensed out, by the
 Schur complement where nothing is rigid. Used by tests/test_stiffness.py.
 """
+
 import math
 
 import numpy as np
@@ -21,7 +22,7 @@ def geometry(par, p):
     B = A + par.l0 * np.array([-math.sin(a), math.cos(a)])
     g = {"A": A, "B": B, "dB_dalpha": par.l0 * np.array([-math.cos(a), -math.sin(a)])}
     for i, (c, L) in enumerate(((-par.d / 2, par.L1), (par.d / 2, par.L2)), 1):
-        q = y + math.sqrt(L ** 2 - (x - c) ** 2)
+        q = y + math.sqrt(L**2 - (x - c) ** 2)
         g[f"q{i}"] = q
         g[f"D{i}"] = np.array([c, q])
         g[f"E{i}"] = np.array([c, q + par.h])
@@ -29,10 +30,10 @@ def geometry(par, p):
     for i in (1, 2, 3):
         v = g[f"E{i}"] - B
         g[f"l{i}"] = float(np.hypot(*v))
-        g[f"s{i}"] = v / g[f"l{i}"]                  # unit vector from B to E_i
+        g[f"s{i}"] = v / g[f"l{i}"]  # unit vector from B to E_i
     for i in (1, 2):
         v = g[f"D{i}"] - A
-        g[f"n{i}"] = v / np.hypot(*v)                  # unit vector from A to D_i
+        g[f"n{i}"] = v / np.hypot(*v)  # unit vector from A to D_i
     return g
 
 
@@ -47,22 +48,22 @@ def elements(par, actuators, p):
     for i in (1, 2):
         if f"q{i}" in actuators:
             row = np.zeros(5)
-            row[2 + i] = 1.0                            # the drive stretches by the deviation
+            row[2 + i] = 1.0  # the drive stretches by the deviation
             out.append((f"drive{i}", row, 1.0 / par.k_slider))
         n = g[f"n{i}"]
         row = np.zeros(5)
-        row[0:2] = -n                                   # A moves by (dx, dy)
-        row[2 + i] = n[1]                               # D_i moves up by s_i
+        row[0:2] = -n  # A moves by (dx, dy)
+        row[2 + i] = n[1]  # D_i moves up by s_i
         out.append((f"link{i}", row, 1.0 / par.k_link))
     for i in (1, 2, 3):
         if f"l{i}" not in actuators:
             continue
         s = g[f"s{i}"]
         row = np.zeros(5)
-        row[0:2] = -s                                   # B moves by (dx, dy) ...
-        row[2] = -s @ g["dB_dalpha"]                    # ... and by d_alpha dB/dalpha
+        row[0:2] = -s  # B moves by (dx, dy) ...
+        row[2] = -s @ g["dB_dalpha"]  # ... and by d_alpha dB/dalpha
         if i < 3:
-            row[2 + i] = s[1]                           # E_i moves with slider i
+            row[2 + i] = s[1]  # E_i moves with slider i
         out.append((f"strut{i}", row, g[f"l{i}"] / (par.E0 * par.SA) + 1.0 / par.k))
     return out
 
@@ -89,7 +90,7 @@ def compliance(par, actuators, p):
     R = np.array(rigid)
     _, sv, Vt = np.linalg.svd(R)
     rank = int(np.sum(sv > 1e-12 * sv[0]))
-    N = Vt[rank:].T                                     # (5, m) orthonormal, R N = 0
+    N = Vt[rank:].T  # (5, m) orthonormal, R N = 0
     Hr = N.T @ H @ N
     return (N @ np.linalg.inv(Hr) @ N.T)[:3, :3]
 
@@ -110,7 +111,7 @@ def solve(par, actuators, p, load):
     m = len(rigid)
     S = np.zeros((5 + m, 5 + m))
     S[:5, :5] = H
-    scale = np.abs(H).max()              # rigid rows scaled like H: a balanced system
+    scale = np.abs(H).max()  # rigid rows scaled like H: a balanced system
     for k, (_, row) in enumerate(rigid):
         S[:5, 5 + k] = scale * row
         S[5 + k, :5] = scale * row
@@ -134,7 +135,7 @@ def _length(par, name, z):
         return z[2 + i], grad
     c = (-par.d / 2, par.d / 2, 0.0)[i - 1]
     if name.startswith("link"):
-        v = np.array([c - x, z[2 + i] - y])            # D_i - A
+        v = np.array([c - x, z[2 + i] - y])  # D_i - A
         length = float(np.hypot(*v))
         e = v / length
         grad[0:2] = -e
@@ -167,7 +168,7 @@ def equilibrium(par, actuators, p, wrench, tol=1e-14):
     rest = {name: _length(par, name, z0)[0] for name, _ in els}
     rigid = [name for name, c in els if c == 0.0]
     fscale = max(float(np.abs(wrench).max()), 1.0)
-    zscale = 1e-6                                       # unknowns of order one
+    zscale = 1e-6  # unknowns of order one
 
     def residual(u):
         z = z0 + zscale * u[:5]
@@ -187,9 +188,10 @@ def equilibrium(par, actuators, p, wrench, tol=1e-14):
         return res
 
     # forward-difference steps of 1e-9 m: well above the rounding of lengths near 1 m
-    sol = root(residual, np.zeros(5 + len(rigid)), method="hybr",
-               options={"xtol": tol, "eps": 1e-6})
+    sol = root(
+        residual, np.zeros(5 + len(rigid)), method="hybr", options={"xtol": tol, "eps": 1e-6}
+    )
     worst = float(np.abs(residual(sol.x)).max())
-    if worst > 1e-8:        # ~1e-13 m at 1e8 N/m: far below the second-order terms
+    if worst > 1e-8:  # ~1e-13 m at 1e8 N/m: far below the second-order terms
         raise RuntimeError(f"equilibrium not found (residual {worst:.3g}): {sol.message}")
     return zscale * sol.x[:3]

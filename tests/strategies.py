@@ -8,6 +8,7 @@ the parallel-axis bound, and the geometry keeps the default box of
 columns 0.9-1.25 m apart), so :func:`states` draws valid states for any drawn machine.
 ``g``, ``E0``, ``SA`` and ``k`` vary too.
 """
+
 import numpy as np
 from hypothesis import strategies as st
 
@@ -38,11 +39,18 @@ def parameter_sets(draw, symmetric=False):
         v[f"m4{i}"] = TABLE_1.m41 * draw(_real(0.8, 1.25))
     v["mN"] = TABLE_1.mN * draw(_real(0.8, 1.25))
     if symmetric:
-        for a, b in (("L2", "L1"), ("m12", "m11"), ("m22", "m21"), ("l21", "l11"),
-                     ("l22", "l12"), ("m32", "m31"), ("m42", "m41")):
+        for a, b in (
+            ("L2", "L1"),
+            ("m12", "m11"),
+            ("m22", "m21"),
+            ("l21", "l11"),
+            ("l22", "l12"),
+            ("m32", "m31"),
+            ("m42", "m41"),
+        ):
             v[a] = v[b]
 
-    def above_bound(m, r):               # about the pivot: the bound m r^2 and a central part
+    def above_bound(m, r):  # about the pivot: the bound m r^2 and a central part
         return v[m] * v[r] ** 2 / 4 * (1.0 + draw(_real(0.02, 1.0)))
 
     for i in (1, 2):
@@ -63,7 +71,7 @@ def parameter_sets(draw, symmetric=False):
 #: The machines the properties are checked on: the paper's three and two other valid ones.
 ACTUATOR_SETS = tuple(pf.PAPER_CASES.values()) + (("q1", "l1", "l2", "l3"), ("q2", "l1", "l3"))
 actuator_sets = st.sampled_from(ACTUATOR_SETS)
-seeds = st.integers(0, 2 ** 32 - 1)
+seeds = st.integers(0, 2**32 - 1)
 
 
 def states(robot, seed, n=1):

@@ -10,12 +10,13 @@ norm-wise per sample, ``max_k |Q_k - Q*_k| / max_k |Q*_k|``; ``pytest -s`` print
 Robustness: towards the workspace boundary and towards a singular pose every result stays
 finite or the pose is refused; nothing overflows to inf silently.
 """
+
 import mpmath as mp
 import numpy as np
 import pytest
+from parameter_sets import SETS
 
 import pkmflex as pf
-from parameter_sets import SETS
 
 PAR = pf.Parameters.paper()
 CASES = ("none", "one", "two")
@@ -35,17 +36,18 @@ def _poses(par):
     lo, hi = reach(par)
     inside = []
     while len(inside) < 30:
-        p = np.array([rng.uniform(lo + 0.06, hi - 0.06), rng.uniform(-0.5, 1.6),
-                      rng.uniform(-1.0, 1.0)])
+        p = np.array(
+            [rng.uniform(lo + 0.06, hi - 0.06), rng.uniform(-0.5, 1.6), rng.uniform(-1.0, 1.0)]
+        )
         if robot.check_poses(p).valid.all():
             inside.append(p)
     edge, delta, link = [], [], []
     for k in range(2, 12):
         for side in (-1.0, 1.0):
-            x = hi - 10.0 ** -k if side > 0 else lo + 10.0 ** -k
+            x = hi - 10.0**-k if side > 0 else lo + 10.0**-k
             edge.append([x, rng.uniform(0.0, 1.2), rng.uniform(-0.5, 0.5)])
-            delta.append(10.0 ** -k)
-            link.append(1 if side > 0 else 2)      # x -> c1 + L1: link 1; x -> c2 - L2: link 2
+            delta.append(10.0**-k)
+            link.append(1 if side > 0 else 2)  # x -> c1 + L1: link 1; x -> c2 - L2: link 2
     return np.array(inside), np.array(edge), np.array(delta), np.array(link)
 
 
@@ -68,15 +70,23 @@ def closed_form_jacobian():
     """mpmath J*(p, params) of joint coordinates written out here from MODEL.md's geometry."""
     import sympy as sp
 
-    from derive.reference.placement import POSE, par as P
+    from derive.reference.placement import POSE
+    from derive.reference.placement import par as P
+
     x, y, a = POSE
     l0, h, H, d = P("l0"), P("h"), P("H"), P("d")
     q1 = y + sp.sqrt(P("L1") ** 2 - (x + d / 2) ** 2)
     q2 = y + sp.sqrt(P("L2") ** 2 - (x - d / 2) ** 2)
     bx, by = x - l0 * sp.sin(a), y + l0 * sp.cos(a)
-    q = sp.Matrix([q1, q2, sp.sqrt((-d / 2 - bx) ** 2 + (q1 + h - by) ** 2),
-                   sp.sqrt((d / 2 - bx) ** 2 + (q2 + h - by) ** 2),
-                   sp.sqrt(bx ** 2 + (H - by) ** 2)])
+    q = sp.Matrix(
+        [
+            q1,
+            q2,
+            sp.sqrt((-d / 2 - bx) ** 2 + (q1 + h - by) ** 2),
+            sp.sqrt((d / 2 - bx) ** 2 + (q2 + h - by) ** 2),
+            sp.sqrt(bx**2 + (H - by) ** 2),
+        ]
+    )
     return _MpCompiled(list(q.jacobian(sp.Matrix(POSE))))
 
 
@@ -87,6 +97,7 @@ class _MpCompiled:
         import sympy as sp
 
         from derive.reference.placement import ACCEL, POSE, RATE, par
+
         free = set().union(*(sp.sympify(e).free_symbols for e in exprs))
         self.names = sorted(s.name for s in free if s not in POSE + RATE + ACCEL)
         args = list(POSE + RATE + ACCEL) + [par(n) for n in self.names]
@@ -101,6 +112,7 @@ class _MpCompiled:
 def lagrange_mp(lagrange):
     """mpmath Q*(params, p, pd, pdd) of the Lagrange derivation, per set of struts present."""
     from derive.reference import lagrange as lg
+
     cache = {}
 
     def get(actuators):
@@ -108,6 +120,7 @@ def lagrange_mp(lagrange):
         if struts not in cache:
             cache[struts] = _MpCompiled(list(lg.lagrange_model(struts)[0]))
         return cache[struts]
+
     return get
 
 
@@ -148,8 +161,15 @@ def errors(request, lagrange_mp, closed_form_jacobian):
             Qf = lagrange_mp(robot.actuators)
             eQ, et = [], []
             for n in range(len(st.poses)):
-                Qr, tr = _reference_forces(Qf, closed_form_jacobian, robot, st.poses[n],
-                                           st.pdot[n], st.pddot[n], st.f_ext[n])
+                Qr, tr = _reference_forces(
+                    Qf,
+                    closed_form_jacobian,
+                    robot,
+                    st.poses[n],
+                    st.pdot[n],
+                    st.pddot[n],
+                    st.f_ext[n],
+                )
                 eQ.append(_rel(Q[n], Qr))
                 et.append(_rel(tau[n], tr))
             Ja = robot.jacobian(st.poses)[:, robot.active > 0]
@@ -158,8 +178,10 @@ def errors(request, lagrange_mp, closed_form_jacobian):
 
 
 def _worst(st, errors, which):
-    worst = max(((errs[which][n], case, n) for case, errs in errors.items()
-                 for n in range(len(st.poses))), key=lambda t: t[0])
+    worst = max(
+        ((errs[which][n], case, n) for case, errs in errors.items() for n in range(len(st.poses))),
+        key=lambda t: t[0],
+    )
     e, case, n = worst
     return e, f"case {case}, p = ({', '.join(f'{v:.12g}' for v in st.poses[n])})"
 
@@ -168,8 +190,10 @@ def _table(st, errors):
     """Print the worst errors inside and per distance from the reach limit."""
     print("distance to reach limit (m) | worst rel. error Q | worst rel. error tau")
     rows = [("inside", slice(0, st.n_inside))]
-    rows += [(f"{dl:.0e}", st.n_inside + np.flatnonzero(st.delta == dl))
-             for dl in sorted(set(st.delta), reverse=True)]
+    rows += [
+        (f"{dl:.0e}", st.n_inside + np.flatnonzero(st.delta == dl))
+        for dl in sorted(set(st.delta), reverse=True)
+    ]
     for label, idx in rows:
         eq = max(errs[0][idx].max() for errs in errors.values())
         et = max(errs[1][idx].max() for errs in errors.values())
@@ -189,7 +213,7 @@ def test_generalized_force_accuracy(errors, record_property):
         # towards the reach limit the terms grow like 1/cos(beta)^3 and cancel: the error may
         # grow like eps / cos(beta)^2, with cos(beta) ~ sqrt(2 delta / L)
         cos_beta = np.sqrt(2.0 * st.delta / L)
-        assert np.all(eQ[st.n_inside:] < 100 * EPS / cos_beta ** 2), (case, eQ[st.n_inside:])
+        assert np.all(eQ[st.n_inside :] < 100 * EPS / cos_beta**2), (case, eQ[st.n_inside :])
 
 
 def test_actuator_force_accuracy(errors, record_property):
@@ -199,7 +223,7 @@ def test_actuator_force_accuracy(errors, record_property):
     record_property("worst_rel_error_tau", e)
     for case, (eQ, et, cond) in errs.items():
         # backward-stable distribution: error up to about cond(J_a)^2 eps on top of Q's
-        bound = 100 * EPS * cond ** 2 + 10 * eQ
+        bound = 100 * EPS * cond**2 + 10 * eQ
         assert np.all(et < bound), (case, (et / bound).max())
         assert et[: st.n_inside].max() < 2e-14, case
 
@@ -210,18 +234,26 @@ def test_actuator_force_accuracy(errors, record_property):
 def test_towards_the_reach_limit_results_stay_finite_or_are_refused(par, case):
     robot = pf.Manipulator.paper_case(case, par)
     edge = reach(par)[1]
-    x = edge - np.array([10.0 ** -k for k in range(1, 17)] + [0.0])
+    x = edge - np.array([10.0**-k for k in range(1, 17)] + [0.0])
     x = np.concatenate([x, np.nextafter(edge, 0.0)[None]])
     p = np.column_stack([x, np.full_like(x, 0.4), np.zeros_like(x)])
     pd, pdd = np.tile([0.5, 0.1, 0.2], (len(x), 1)), np.tile([2.0, 1.0, -1.0], (len(x), 1))
     rep = robot.check_poses(p)
-    for name, args in (("jacobian", (p,)), ("inverse_kinematics", (p,)), ("mass_matrix", (p,)),
-                       ("gravity_forces", (p,)), ("bias_forces", (p, pd)),
-                       ("generalized_forces", (p, pd, pdd)), ("actuator_forces", (p, pd, pdd)),
-                       ("deformation", (p, pd, pdd))):
+    for name, args in (
+        ("jacobian", (p,)),
+        ("inverse_kinematics", (p,)),
+        ("mass_matrix", (p,)),
+        ("gravity_forces", (p,)),
+        ("bias_forces", (p, pd)),
+        ("generalized_forces", (p, pd, pdd)),
+        ("actuator_forces", (p, pd, pdd)),
+        ("deformation", (p, pd, pdd)),
+    ):
         m = getattr(robot, name)(*args, on_invalid="mask")
         value = m.value
-        outs = [np.asarray(v) for v in vars(value).values()] if hasattr(value, "__dict__") else [value]
+        outs = (
+            [np.asarray(v) for v in vars(value).values()] if hasattr(value, "__dict__") else [value]
+        )
         for a in outs:
             # valid samples are finite, refused ones NaN: never inf, never a silent NaN
             assert np.isfinite(a[m.valid]).all(), name
@@ -233,7 +265,7 @@ def test_towards_the_reach_limit_results_stay_finite_or_are_refused(par, case):
             np.testing.assert_array_equal(m.valid, rep.valid)
         else:
             np.testing.assert_array_equal(m.valid, rep.valid | (rep.reasons == "singular"))
-            assert m.valid[:14].all(), name     # down to 1e-14 m from the limit
+            assert m.valid[:14].all(), name  # down to 1e-14 m from the limit
 
 
 def _singular_alpha(robot, x, y):
@@ -250,7 +282,7 @@ def _singular_alpha(robot, x, y):
 def test_towards_a_singular_pose_forces_grow_then_the_pose_is_refused(par):
     robot = pf.Manipulator.paper_case("none", par)
     a0 = _singular_alpha(robot, 0.1, 0.4)
-    offsets = np.array([10.0 ** -k for k in range(1, 17)] + [0.0])
+    offsets = np.array([10.0**-k for k in range(1, 17)] + [0.0])
     p = np.column_stack([np.full(offsets.size, 0.1), np.full(offsets.size, 0.4), a0 + offsets])
     zero = np.zeros_like(p)
     m = robot.actuator_forces(p, zero, zero, on_invalid="mask")
@@ -272,14 +304,24 @@ def test_towards_a_singular_pose_forces_grow_then_the_pose_is_refused(par):
 def test_kernel_condition_estimate_bounds_the_exact_condition(par, case):
     """The singularity check may only miss nothing: the kernel's estimate is >= cond2(J_a)."""
     from pkmflex import kernels
+
     robot = pf.Manipulator.paper_case(case, par)
     a0 = _singular_alpha(pf.Manipulator.paper_case("none", par), 0.1, 0.4)
-    p = np.vstack([Study(par).poses, [[0.1, 0.4, a0 + 10.0 ** -k] for k in range(2, 12)]])
+    p = np.vstack([Study(par).poses, [[0.1, 0.4, a0 + 10.0**-k] for k in range(2, 12)]])
     P = np.ascontiguousarray(p.T)
     n = P.shape[1]
     tau, da, cond = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
-    kernels.full_chain(P, np.zeros_like(P), np.zeros_like(P), np.zeros_like(P), robot.theta,
-                       robot.active, tau, da, cond)
+    kernels.full_chain(
+        P,
+        np.zeros_like(P),
+        np.zeros_like(P),
+        np.zeros_like(P),
+        robot.theta,
+        robot.active,
+        tau,
+        da,
+        cond,
+    )
     exact = np.linalg.cond(robot.jacobian(p)[:, robot.active > 0])
     est = np.sqrt(cond[0])
     assert np.all(est >= exact * (1 - 1e-6)), (est / exact).min()

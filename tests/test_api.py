@@ -1,23 +1,26 @@
 """The public API: shapes, the paper's cases, parameter validation, errors."""
+
 import subprocess
 import sys
 
 import numpy as np
 import pytest
-
-import pkmflex as pf
 from bodies import body_frames
 from parameter_sets import SETS
+
+import pkmflex as pf
 from pkmflex import random_states
 
 PARAMS = pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
 
 
 def test_import_does_not_pull_in_sympy():
-    code = ("import sys, pkmflex as pf; r = pf.Manipulator.paper_case('two');"
-            "r.actuator_forces([0, 0.4, 0], [0, 0, 0], [0, 0, 0]);"
-            "r.deformation([0, 0.4, 0], [0, 0, 0], [0, 0, 0]);"
-            "print('sympy' in sys.modules)")
+    code = (
+        "import sys, pkmflex as pf; r = pf.Manipulator.paper_case('two');"
+        "r.actuator_forces([0, 0.4, 0], [0, 0, 0], [0, 0, 0]);"
+        "r.deformation([0, 0.4, 0], [0, 0, 0], [0, 0, 0]);"
+        "print('sympy' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 
@@ -39,8 +42,9 @@ def test_shapes_single_and_batch():
     d = robot.deformation(p, pd, pdd)
     assert d.d_alpha.shape == (7,) and d.u.shape == (7, 3) and d.u_joint.shape == (7, 3)
     # a single sample equals the same sample in a batch
-    np.testing.assert_array_equal(robot.actuator_forces(p[3], pd[3], pdd[3]),
-                                  robot.actuator_forces(p, pd, pdd)[3])
+    np.testing.assert_array_equal(
+        robot.actuator_forces(p[3], pd[3], pdd[3]), robot.actuator_forces(p, pd, pdd)[3]
+    )
 
 
 def test_paper_cases():
@@ -64,8 +68,11 @@ def test_absent_strut_removes_exactly_its_two_parts(par, strut, less):
     """A machine with strut i minus the same machine without it is strut i alone: its weight in
     G and its kinetic energy in M, both from the independent body model (tests/bodies.py)."""
     more = pf.Manipulator.paper_case("two", par)
-    less = (pf.Manipulator.paper_case(less, par) if isinstance(less, str)
-            else pf.Manipulator(par, actuators=less))
+    less = (
+        pf.Manipulator.paper_case(less, par)
+        if isinstance(less, str)
+        else pf.Manipulator(par, actuators=less)
+    )
     p, pd, _ = random_states(30, seed=31, robot=more)
     parts = (f"upper{strut}", f"lower{strut}")
 
@@ -75,8 +82,12 @@ def test_absent_strut_removes_exactly_its_two_parts(par, strut, less):
 
     h = 1e-4
     grad = np.column_stack([_diff(V, p, e, h) for e in np.eye(3)])
-    np.testing.assert_allclose(more.gravity_forces(p) - less.gravity_forces(p), grad,
-                               rtol=1e-9, atol=1e-9 * np.abs(grad).max())
+    np.testing.assert_allclose(
+        more.gravity_forces(p) - less.gravity_forces(p),
+        grad,
+        rtol=1e-9,
+        atol=1e-9 * np.abs(grad).max(),
+    )
 
     # kinetic energy of the strut at velocity pd: body velocities by differences along p + t pd
     frames = body_frames(par, p)
@@ -84,7 +95,7 @@ def test_absent_strut_removes_exactly_its_two_parts(par, strut, less):
     for n in parts:
         _, _, _, m, Ic = frames[n]
         vx, vy, om = (_diff(lambda pp: body_frames(par, pp)[n][k], p, pd, h) for k in range(3))
-        T = T + 0.5 * m * (vx ** 2 + vy ** 2) + 0.5 * Ic * om ** 2
+        T = T + 0.5 * m * (vx**2 + vy**2) + 0.5 * Ic * om**2
     dM = more.mass_matrix(p) - less.mass_matrix(p)
     np.testing.assert_allclose(0.5 * np.einsum("ni,nij,nj->n", pd, dM, pd), T, rtol=1e-9)
 
@@ -92,7 +103,7 @@ def test_absent_strut_removes_exactly_its_two_parts(par, strut, less):
 def test_parameters_validation_names_the_field():
     par = pf.Parameters.paper()
     assert par.replace(mN=200.0).mN == 200.0
-    assert par.mN == 150.0                      # frozen: the original is unchanged
+    assert par.mN == 150.0  # frozen: the original is unchanged
     for field, value in [("mN", -1.0), ("L1", 0.0), ("I21", float("nan")), ("k", float("inf"))]:
         with pytest.raises(ValueError, match=field):
             par.replace(**{field: value})
@@ -104,6 +115,7 @@ def test_parameters_validation_names_the_field():
 
 def dataclass_error():
     import dataclasses
+
     return dataclasses.FrozenInstanceError
 
 
@@ -111,7 +123,7 @@ def dataclass_error():
 def test_unreachable_pose_names_the_sample(par):
     robot = pf.Manipulator.paper_case("two", par)
     p, pd, pdd = random_states(10, seed=32, robot=robot)
-    p[6, 0] = 2.0                               # |x - c_1| > L_1
+    p[6, 0] = 2.0  # |x - c_1| > L_1
     with pytest.raises(ValueError, match=r"sample 6.*unreachable"):
         robot.actuator_forces(p, pd, pdd)
     with pytest.raises(ValueError, match="sample 6"):
@@ -136,7 +148,7 @@ def test_singular_active_jacobian_is_refused(par):
     robot = pf.Manipulator.paper_case("none", par)
     x, y = 0.1, 0.4
 
-    def f(a):   # sin(phi_2 - alpha): J[l2, alpha] = -l0 sin(phi_2 - alpha)
+    def f(a):  # sin(phi_2 - alpha): J[l2, alpha] = -l0 sin(phi_2 - alpha)
         return np.sin(robot.inverse_kinematics([x, y, a]).phi[1] - a)
 
     lo, hi = -1.2, 0.0
@@ -154,9 +166,12 @@ def test_singular_active_jacobian_is_refused(par):
 def test_manipulator_state_is_read_only():
     """The kernels' parameter vector is built once: the inputs it comes from cannot change."""
     robot = pf.Manipulator.paper_case("one")
-    for name, value in (("params", pf.Parameters.paper().replace(mN=1.0)), ("actuators", ("q1",)),
-                        ("cond_max", 10.0)):
+    for name, value in (
+        ("params", pf.Parameters.paper().replace(mN=1.0)),
+        ("actuators", ("q1",)),
+        ("cond_max", 10.0),
+    ):
         with pytest.raises(AttributeError):
             setattr(robot, name, value)
-    robot.active[0] = 0.0                       # a copy: the machine keeps its actuators
+    robot.active[0] = 0.0  # a copy: the machine keeps its actuators
     assert robot.active[0] == 1.0

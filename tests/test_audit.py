@@ -1,17 +1,17 @@
 """The paper audit: complete, computed verdicts on Table 1 and on the asymmetric set, verdicts
 that hold by construction marked, and a comparison that catches a wrong formula."""
+
 import ast
 import json
 from pathlib import Path
 
 import pytest
 import sympy as sp
-
-from derive.audit import compare, independent, printed
-from derive.model import build
 from parameter_sets import SETS
 
 import pkmflex as pf
+from derive.audit import compare, independent, printed
+from derive.model import build
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMITTED = json.loads((ROOT / "generated" / "paper_audit.json").read_text())
@@ -50,7 +50,8 @@ def test_by_construction_is_counted_apart(result):
     eqs, meta = result["equations"], result["meta"]
     for status in compare.STATUSES:
         assert meta["by_construction"][status] == sum(
-            e["status"] == status and e["by_construction"] for e in eqs.values())
+            e["status"] == status and e["by_construction"] for e in eqs.values()
+        )
     built = sorted(int(k) for k, e in eqs.items() if e["by_construction"])
     assert built == sorted(independent.BY_CONSTRUCTION)
     # where the reference has the quantity, the verdict rests on it, not on the derivation
@@ -85,7 +86,9 @@ def test_table_1_is_the_runtime_default():
     assert {k: defaults[k] for k in printed.TABLE_1} == printed.TABLE_1
     # beyond Table 1, k and g: the rigid slider drives and links of the stiffness model
     assert {k: v for k, v in defaults.items() if k not in printed.TABLE_1} == {
-        "k_slider": float("inf"), "k_link": float("inf")}
+        "k_slider": float("inf"),
+        "k_link": float("inf"),
+    }
 
 
 def _one(eq, reading, par):
@@ -139,6 +142,7 @@ def test_the_generalized_force_is_checked_against_lagrange(par):
     def without_platform(G):
         Hp, Gp = G.H["platform"], G.G["platform"]
         return {"": read(G)[""] + Hp.T * G.F["platform"] + Gp.T * G.M["platform"]}
+
     assert not _one(43, without_platform, par)["match"]
 
 
@@ -155,12 +159,14 @@ def test_the_references_share_nothing_with_the_model():
                 continue
             for name in names:
                 assert not any(bad in name for bad in ("model", "pkmflex", "codegen", "audit")), (
-                    path.name, name)
+                    path.name,
+                    name,
+                )
 
 
 def test_dimension_check():
     L, xd, xdd = printed.P["L1"], sp.Symbol("xd", real=True), sp.Symbol("xdd", real=True)
-    assert compare.dimension(xdd * L + xd ** 2) == (0, 2, -2)
+    assert compare.dimension(xdd * L + xd**2) == (0, 2, -2)
     with pytest.raises(compare.DimensionError):
         compare.dimension(xdd * L + xd)
 
@@ -172,16 +178,33 @@ def test_readme_quotes_the_audit_counts():
     meta = COMMITTED["meta"]
     counts, built = meta["counts"], meta["by_construction"]
     text = (ROOT / "README.md").read_text()
-    m = re.search(r"(\d+) equations match, (\d+) are errata\*\*.*?\*\*(\d+) agree after a stated "
-                  r"convention\*\*.*?(\d+) are not checkable", text, re.S)
+    m = re.search(
+        r"(\d+) equations match, (\d+) are errata\*\*.*?\*\*(\d+) agree after a stated "
+        r"convention\*\*.*?(\d+) are not checkable",
+        text,
+        re.S,
+    )
     assert m, "README audit summary not found"
-    assert tuple(map(int, m.groups())) == (counts["match"], counts["erratum"],
-                                           counts["convention"], counts["not-checkable"])
-    m = re.search(r"\*\*(\d+) of the (\d+) verdicts hold by construction\*\* \((\d+) match, "
-                  r"(\d+) errata, (\d+) convention\)", text)
+    assert tuple(map(int, m.groups())) == (
+        counts["match"],
+        counts["erratum"],
+        counts["convention"],
+        counts["not-checkable"],
+    )
+    m = re.search(
+        r"\*\*(\d+) of the (\d+) verdicts hold by construction\*\* \((\d+) match, "
+        r"(\d+) errata, (\d+) convention\)",
+        text,
+    )
     assert m, "README by-construction count not found"
-    assert tuple(map(int, m.groups())) == (sum(built.values()), sum(counts.values()),
-                                           built["match"], built["erratum"], built["convention"])
+    assert tuple(map(int, m.groups())) == (
+        sum(built.values()),
+        sum(counts.values()),
+        built["match"],
+        built["erratum"],
+        built["convention"],
+    )
     listed = re.search(r"hold by construction\*\* \([^)]*\): Eqs\. ([\d,\s]+)", text)
     assert listed and [int(v) for v in listed[1].split(",")] == sorted(
-        int(k) for k, e in COMMITTED["equations"].items() if e["by_construction"])
+        int(k) for k, e in COMMITTED["equations"].items() if e["by_construction"]
+    )

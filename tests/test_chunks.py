@@ -1,4 +1,5 @@
 """Batches larger than a chunk give the same results, indices and reports as one pass."""
+
 import numpy as np
 import pytest
 
@@ -20,7 +21,7 @@ def test_chunked_equals_one_pass(monkeypatch):
         "J": lambda: robot.jacobian(p),
         "d": lambda: robot.deformation(p, pd, pdd),
         "phi": lambda: robot.inverse_kinematics(p).phi,
-        "C": lambda: robot.bias_forces(p, pd[0]),        # one pdot for the whole batch
+        "C": lambda: robot.bias_forces(p, pd[0]),  # one pdot for the whole batch
         "M": lambda: robot.mass_matrix(p),
     }
     whole = {k: call() for k, call in calls.items()}

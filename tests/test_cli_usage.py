@@ -4,6 +4,7 @@ output formats, large runs in bounded memory, and flags for results outside the 
 
 Truths: the Python API computing the same run, the TOML parser, the files written.
 """
+
 import builtins
 import json
 import os
@@ -26,15 +27,21 @@ EXE = Path(sys.executable).with_name("pkmflex")
 def run(*args, cwd=None, env=None):
     if not EXE.exists():
         pytest.skip("the pkmflex command is not installed")
-    return subprocess.run([str(EXE), *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd, env=env, timeout=600)
+    return subprocess.run(
+        [str(EXE), *map(str, args)], capture_output=True, text=True, cwd=cwd, env=env, timeout=600
+    )
 
 
 def one_error_line(r):
-    lines = [ln for ln in r.stderr.splitlines()
-             if ln.strip() and not ln.startswith(("pkmflex: warning:", "pkmflex: note:"))]
+    lines = [
+        ln
+        for ln in r.stderr.splitlines()
+        if ln.strip() and not ln.startswith(("pkmflex: warning:", "pkmflex: note:"))
+    ]
     assert r.returncode == 2 and len(lines) == 1 and lines[0].startswith("pkmflex: error: "), (
-        r.returncode, r.stderr)
+        r.returncode,
+        r.stderr,
+    )
     return lines[0]
 
 
@@ -45,11 +52,14 @@ def test_version_and_bare_usage():
     assert r.returncode == 0 and r.stdout.startswith("usage: pkmflex")
     commands = cli.build_parser()._subparsers._group_actions[0].choices
     lines = r.stdout.splitlines()
-    for name, sub in commands.items():
+    for name, _sub in commands.items():
         hit = [ln for ln in lines if ln.strip().startswith(name + " ")]
-        assert len(hit) == 1, name                      # the command and its summary, one line
-        summary = next(a.help for a in cli.build_parser()._subparsers._group_actions[0]
-                       ._choices_actions if a.dest == name)
+        assert len(hit) == 1, name  # the command and its summary, one line
+        summary = next(
+            a.help
+            for a in cli.build_parser()._subparsers._group_actions[0]._choices_actions
+            if a.dest == name
+        )
         assert summary and summary in hit[0]
 
 
@@ -70,8 +80,12 @@ def test_bad_parameter_paths_get_one_line_naming_the_path_and_the_problem(tmp_pa
     (tmp_path / "folder.toml").mkdir()
     (tmp_path / "prose.toml").write_text("this is not TOML\n")
     (tmp_path / "binary.toml").write_bytes(b"\xff\xfe\x00\x01")
-    for name, problem in (("folder.toml", "is a directory"), ("prose.toml", "not a valid TOML"),
-                          ("binary.toml", "not a UTF-8 text file"), ("absent.toml", "no such")):
+    for name, problem in (
+        ("folder.toml", "is a directory"),
+        ("prose.toml", "not a valid TOML"),
+        ("binary.toml", "not a UTF-8 text file"),
+        ("absent.toml", "no such"),
+    ):
         line = one_error_line(run("simulate", "-n", "11", "--params", tmp_path / name))
         assert str(tmp_path / name) in line and problem in line, line
 
@@ -96,11 +110,14 @@ def test_an_unreadable_parameter_file(tmp_path, monkeypatch, capsys):
 def test_a_partial_parameter_file_takes_the_rest_from_the_paper(tmp_path):
     (tmp_path / "mine.toml").write_text("# only what changes\nk = 5.0e7\nmN = 180.0\n")
     out = tmp_path / "run.csv"
-    r = run("simulate", "--case", "one", "-n", "101", "--params", tmp_path / "mine.toml",
-            "--out", out)
+    r = run(
+        "simulate", "--case", "one", "-n", "101", "--params", tmp_path / "mine.toml", "--out", out
+    )
     assert r.returncode == 0, r.stderr
-    expect = pf.simulate(pf.Manipulator.paper_case("one", pf.Parameters.paper().replace(
-        k=5.0e7, mN=180.0)), pf.paper_trajectory(n=101))
+    expect = pf.simulate(
+        pf.Manipulator.paper_case("one", pf.Parameters.paper().replace(k=5.0e7, mN=180.0)),
+        pf.paper_trajectory(n=101),
+    )
     np.testing.assert_array_equal(output.read(out)["d_alpha [rad]"], expect.d_alpha)
     r = run("params", "--params", tmp_path / "mine.toml")
     assert tomllib.loads(r.stdout) == pf.Parameters.paper().replace(k=5.0e7, mN=180.0).as_dict()
@@ -109,7 +126,7 @@ def test_a_partial_parameter_file_takes_the_rest_from_the_paper(tmp_path):
 def test_the_template_is_commented_with_units_and_uncommented_is_the_paper_set(tmp_path):
     r = run("params", "--template")
     assert r.returncode == 0
-    assert tomllib.loads(r.stdout) == {}                     # every field commented out
+    assert tomllib.loads(r.stdout) == {}  # every field commented out
     body = [ln for ln in r.stdout.splitlines() if ln.startswith("# ") and " = " in ln]
     assert [ln.split()[1] for ln in body] == list(pf.PARAMETER_NAMES)
     for ln, name in zip(body, pf.PARAMETER_NAMES):
@@ -139,11 +156,12 @@ def test_counts_in_scientific_notation_and_the_column_check(tmp_path):
 
 
 def test_a_trajectory_file_drives_the_simulation(tmp_path):
-    tr = pf.Trajectory.from_waypoints([(-0.3, 0.4, 0.0), (0.2, 0.5, 0.2), (0.2, 0.5, -0.1)],
-                                      n=801)
+    tr = pf.Trajectory.from_waypoints([(-0.3, 0.4, 0.0), (0.2, 0.5, 0.2), (0.2, 0.5, -0.1)], n=801)
     traj_file = tmp_path / "motion.csv"
-    output.write(traj_file, {"t [s]": tr.t, "x [m]": tr.p[:, 0], "y [m]": tr.p[:, 1],
-                             "alpha [rad]": tr.p[:, 2]})
+    output.write(
+        traj_file,
+        {"t [s]": tr.t, "x [m]": tr.p[:, 0], "y [m]": tr.p[:, 1], "alpha [rad]": tr.p[:, 2]},
+    )
     out = tmp_path / "run.parquet"
     r = run("simulate", "--case", "one", "--trajectory", traj_file, "--out", out)
     assert r.returncode == 0, r.stderr
@@ -161,8 +179,9 @@ def test_output_formats_hold_the_same_samples(tmp_path, fmt):
     out = tmp_path / "run.data"
     r = run("simulate", "-n", "201", "--fx", "-1e3", "--out", out, "--format", fmt)
     assert r.returncode == 0, r.stderr
-    res = pf.simulate(pf.Manipulator.paper_case("two"), pf.paper_trajectory(n=201),
-                      f_ext=[-1000.0, 0.0, 0.0])
+    res = pf.simulate(
+        pf.Manipulator.paper_case("two"), pf.paper_trajectory(n=201), f_ext=[-1000.0, 0.0, 0.0]
+    )
     pay = res.max_payload(direction=-1)
     back = output.read(out, fmt)
     for k, v in res.columns(pay).items():
@@ -173,19 +192,19 @@ def test_a_large_run_streams_in_bounded_memory(tmp_path):
     """3e6 samples held at once need about 2 GB (trajectory, result and payload); streamed
     in pieces the process stays far below that."""
     out = tmp_path / "big.npz"
-    code = ("import resource, subprocess, sys; "
-            f"r = subprocess.run([{str(EXE)!r}, 'simulate', '-n', '3e6', '--out', {str(out)!r}],"
-            " capture_output=True, text=True); "
-            "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss); "
-            "sys.stderr.write(r.stderr)")
+    code = (
+        "import resource, subprocess, sys; "
+        f"r = subprocess.run([{str(EXE)!r}, 'simulate', '-n', '3e6', '--out', {str(out)!r}],"
+        " capture_output=True, text=True); "
+        "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss); "
+        "sys.stderr.write(r.stderr)"
+    )
     if not EXE.exists():
         pytest.skip("the pkmflex command is not installed")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       timeout=600)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     status, peak_kib = map(int, r.stdout.split())
     assert status == 0, r.stderr
-    in_memory = 3e6 * (memory.TRAJECTORY_BYTES + memory.SIMULATION_BYTES
-                       + memory.PAYLOAD_BYTES)
+    in_memory = 3e6 * (memory.TRAJECTORY_BYTES + memory.SIMULATION_BYTES + memory.PAYLOAD_BYTES)
     assert peak_kib * 1024 < 0.4 * in_memory, (peak_kib, in_memory)
     with np.load(out) as z:
         assert z["d_alpha"].shape == (3_000_000,) and z["columns"][0] == "t [s]"
@@ -216,10 +235,12 @@ def test_warm_up_fills_an_empty_cache_and_the_cli_says_when_it_compiles(tmp_path
     assert r.returncode == 0 and len(notes) == 1 and "compiling 3 kernel(s)" in notes[0]
     r = run("simulate", "-n", "11", env=env)
     assert r.returncode == 0 and "pkmflex: note:" not in r.stderr
-    probe = ("import json, pkmflex.compilecache as c; "
-             "print(json.dumps(c.missing()))")
-    missing = json.loads(subprocess.run([sys.executable, "-c", probe], capture_output=True,
-                                        text=True, env=env).stdout)
+    probe = "import json, pkmflex.compilecache as c; print(json.dumps(c.missing()))"
+    missing = json.loads(
+        subprocess.run(
+            [sys.executable, "-c", probe], capture_output=True, text=True, env=env
+        ).stdout
+    )
     assert set(missing) == set(compilecache.KERNELS) - set(compilecache.SIMULATION)
 
 

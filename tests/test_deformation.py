@@ -5,12 +5,13 @@ positions of ``bodies.py`` (MODEL.md geometry only) along a smooth trajectory; U
 finite difference of the strut lengths in alpha. Every constant (gravity included) comes from the
 parameter set; every test runs on Table 1 and on the asymmetric set.
 """
+
 import numpy as np
 import pytest
-
-import pkmflex as pf
 from bodies import body_frames
 from parameter_sets import SETS
+
+import pkmflex as pf
 from pkmflex import random_states
 
 PARAMS = pytest.mark.parametrize("base", SETS.values(), ids=SETS.keys())
@@ -25,7 +26,7 @@ def smooth_path(t):
     ph = np.array([0.2, 1.1, -0.4])
     mid = np.array([0.0, 0.5, 0.0])
     arg = np.outer(t, w) + ph
-    return mid + amp * np.sin(arg), amp * w * np.cos(arg), -amp * w ** 2 * np.sin(arg)
+    return mid + amp * np.sin(arg), amp * w * np.cos(arg), -amp * w**2 * np.sin(arg)
 
 
 def strut_geometry(par, p):
@@ -34,7 +35,7 @@ def strut_geometry(par, p):
     B = np.column_stack([x - par.l0 * np.sin(a), y + par.l0 * np.cos(a)])
     E = []
     for c, L in ((-par.d / 2, par.L1), (par.d / 2, par.L2)):
-        q = y + np.sqrt(L ** 2 - (x - c) ** 2)
+        q = y + np.sqrt(L**2 - (x - c) ** 2)
         E.append(np.column_stack([np.full_like(x, c), q + par.h]))
     E.append(np.column_stack([np.zeros_like(x), np.full_like(x, par.H)]))
     d = np.stack([e - B for e in E], axis=1)
@@ -52,7 +53,7 @@ def centre_accelerations(par, t, h=1e-3):
         for i in (1, 2, 3):
             up[:, i - 1] += w * np.column_stack(f[f"upper{i}"][:2])
             lo[:, i - 1] += w * np.column_stack(f[f"lower{i}"][:2])
-    return up / h ** 2, lo / h ** 2
+    return up / h**2, lo / h**2
 
 
 def reference_deformation(par, robot, p, a_up, a_lo, tau, h=1e-6):
@@ -66,7 +67,7 @@ def reference_deformation(par, robot, p, a_up, a_lo, tau, h=1e-6):
     uj = np.zeros((p.shape[0], 3))
     for i in range(3):
         if f"l{i + 1}" not in robot.actuators:
-            continue                                    # absent strut: no deformation
+            continue  # absent strut: no deformation
         m3, m4 = getattr(par, f"m3{i + 1}"), getattr(par, f"m4{i + 1}")
         li1, li2 = getattr(par, f"l{i + 1}1"), getattr(par, f"l{i + 1}2")
         f_up = m3 * np.einsum("nk,nk->n", s[:, i], G - a_up[:, i])
@@ -74,7 +75,7 @@ def reference_deformation(par, robot, p, a_up, a_lo, tau, h=1e-6):
         u[:, i] = -tau[:, 2 + i] * l[:, i] / EA - f_up * li1 / (2 * EA) + f_lo * li2 / (2 * EA)
         uj[:, i] = -(f_up + f_lo) / par.k
     act = np.array([f"l{i}" in robot.actuators for i in (1, 2, 3)], dtype=float)
-    d_alpha = (act * U * (u + uj)).sum(axis=1) / (act * U ** 2).sum(axis=1)
+    d_alpha = (act * U * (u + uj)).sum(axis=1) / (act * U**2).sum(axis=1)
     return u, uj, U, d_alpha
 
 
@@ -86,8 +87,9 @@ def test_u_and_d_alpha_against_numpy_eqs_45_to_49(base, case, k):
     robot = pf.Manipulator.paper_case(case, par)
     t = np.linspace(0.0, 2.5, 41)
     p, pd, pdd = smooth_path(t)
-    f_ext = np.column_stack([np.linspace(-3e3, 3e3, t.size), np.full(t.size, 500.0),
-                             np.full(t.size, -200.0)])
+    f_ext = np.column_stack(
+        [np.linspace(-3e3, 3e3, t.size), np.full(t.size, 500.0), np.full(t.size, -200.0)]
+    )
     d = robot.deformation(p, pd, pdd, f_ext)
     tau = robot.actuator_forces(p, pd, pdd, f_ext)
     assert d.tau == pytest.approx(tau, rel=1e-12, abs=1e-9)
@@ -114,7 +116,8 @@ def test_U_is_the_change_of_strut_length_with_alpha_at_fixed_A(base):
     assert np.abs(U - dl).max() < 1e-8
     # and it does not depend on which struts are active
     assert robot.deformation(p, pd, pdd).U == pytest.approx(
-        pf.Manipulator.paper_case("none", base).deformation(p, pd, pdd).U, abs=1e-14)
+        pf.Manipulator.paper_case("none", base).deformation(p, pd, pdd).U, abs=1e-14
+    )
 
 
 @PARAMS
@@ -147,4 +150,4 @@ def test_non_redundant_machine_deformation_ignores_a_force_at_A(base):
     d0, d1 = robot.deformation(p, pd, pdd), robot.deformation(p, pd, pdd, f)
     assert d1.tau[:, 3] == pytest.approx(d0.tau[:, 3], rel=1e-10, abs=1e-9)
     assert d1.d_alpha == pytest.approx(d0.d_alpha, rel=1e-10, abs=1e-18)
-    assert np.abs(d1.tau[:, :2] - d0.tau[:, :2]).max() > 100.0      # the sliders carry it
+    assert np.abs(d1.tau[:, :2] - d0.tau[:, :2]).max() > 100.0  # the sliders carry it

@@ -1,14 +1,15 @@
 """The design_chain kernel: against the unoptimized derivation, and its payload slopes against
 the change of the full chain's forces and deformation under a horizontal force at A."""
+
 import numpy as np
 import pytest
+from parameter_sets import SETS
 
 import pkmflex as pf
-from parameter_sets import SETS
 from pkmflex import kernels
 
 sp = pytest.importorskip("sympy")
-from derive import model                                      # noqa: E402
+from derive import model  # noqa: E402
 from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, WRENCH  # noqa: E402
 
 N = 200
@@ -29,9 +30,12 @@ def test_design_chain_equals_unoptimized_derivation(name, case):
     p, pd, pdd = pf.random_states(N, seed=60, robot=robot)
     f = np.random.default_rng(61).normal(0, 1000, (N, 3))
     c = model.build_design()
-    outs = ([c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3], c.pos.cb[1],
-             c.pos.cb[2]] + list(c.tau) + list(c.tau_fx) + [c.deform["d_alpha"], c.d_alpha_fx,
-                                                             c.cond])
+    outs = (
+        [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3], c.pos.cb[1], c.pos.cb[2]]
+        + list(c.tau)
+        + list(c.tau_fx)
+        + [c.deform["d_alpha"], c.d_alpha_fx, c.cond]
+    )
     vals = {}
     for syms, arr in ((POSE, p), (RATE, pd), (ACCEL, pdd), (WRENCH, f)):
         vals.update(zip(syms, arr.T))
@@ -64,7 +68,7 @@ def test_payload_slopes_are_the_change_under_a_force_at_A(name, case):
     fd_tau = (d1.tau - d0.tau) / step
     fd_da = (d1.d_alpha - d0.d_alpha) / step
     assert np.abs(tau_fx.T - fd_tau).max() <= 1e-10 * np.abs(fd_tau).max()
-    if case == "none":                       # zero up to round-off, see above
+    if case == "none":  # zero up to round-off, see above
         assert np.abs(da_fx).max() <= 1e-15 * np.abs(da).max()
         assert np.abs(fd_da).max() <= 1e-15 * np.abs(da).max()
     else:

@@ -1,17 +1,25 @@
 """Minimum-norm force distribution: equilibrium, optimality, inactive actuators, payload."""
+
 import numpy as np
 import pytest
+from parameter_sets import SETS
 
 import pkmflex as pf
-from parameter_sets import SETS
 from pkmflex import random_states
 
 PARAMS = pytest.mark.parametrize("par", SETS.values(), ids=SETS.keys())
 
 
-@pytest.mark.parametrize("acts", [("q1", "q2", "l2"), ("q1", "q2", "l1", "l2"),
-                                  ("q1", "q2", "l1", "l2", "l3"), ("q1", "l1", "l2", "l3"),
-                                  ("q2", "l1", "l3")])
+@pytest.mark.parametrize(
+    "acts",
+    [
+        ("q1", "q2", "l2"),
+        ("q1", "q2", "l1", "l2"),
+        ("q1", "q2", "l1", "l2", "l3"),
+        ("q1", "l1", "l2", "l3"),
+        ("q2", "l1", "l3"),
+    ],
+)
 @PARAMS
 def test_minimum_norm_solution(par, acts):
     robot = pf.Manipulator(par, actuators=acts)
@@ -39,7 +47,7 @@ def test_any_other_solution_is_larger(par):
     J = robot.jacobian(p)
     rng = np.random.default_rng(23)
     for n in range(50):
-        null = np.linalg.svd(J[n].T)[2][3:]          # basis of null(J^T), 2 x 5
+        null = np.linalg.svd(J[n].T)[2][3:]  # basis of null(J^T), 2 x 5
         other = tau[n] + rng.normal(0, 100, 2) @ null
         np.testing.assert_allclose(J[n].T @ other, J[n].T @ tau[n], atol=1e-7)
         assert np.linalg.norm(other) > np.linalg.norm(tau[n])
@@ -57,5 +65,6 @@ def test_external_force_enters_affinely(par):
     # a static external force at rest is balanced by the actuators: J_a^T dtau = -f
     zero = np.zeros_like(p)
     dtau = robot.actuator_forces(p, zero, zero, f_ext=f) - robot.actuator_forces(p, zero, zero)
-    np.testing.assert_allclose(np.einsum("nji,nj->ni", robot.jacobian(p), dtau),
-                               np.broadcast_to(-f, (100, 3)), atol=1e-8)
+    np.testing.assert_allclose(
+        np.einsum("nji,nj->ni", robot.jacobian(p), dtau), np.broadcast_to(-f, (100, 3)), atol=1e-8
+    )

@@ -4,19 +4,20 @@ the animation (GIF frames) and the animate command, all rendered headless (Agg).
 Independent truth: the points of MODEL.md's geometry written out here (NumPy), and the colour
 map evaluated here at the forces the inverse dynamics gives.
 """
+
 import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-import matplotlib                                        # noqa: E402
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt                          # noqa: E402
-import numpy as np                                       # noqa: E402
-import pytest                                            # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from parameter_sets import SETS  # noqa: E402
 
-import pkmflex as pf                                     # noqa: E402
-from parameter_sets import SETS                          # noqa: E402
+import pkmflex as pf  # noqa: E402
 from pkmflex import animation, cli, drawing, simulation  # noqa: E402
 
 PIL = pytest.importorskip("PIL.Image")
@@ -57,16 +58,19 @@ def test_the_drawing_is_to_scale(case, set_name):
         struts = drawing.present_struts(robot)
         assert struts == tuple(i for i in (1, 2, 3) if f"l{i}" in robot.actuators)
         for i in struts:
-            np.testing.assert_allclose(d.upper[i].get_xydata(), [ref[f"E{i}"], ref[f"U{i}"]],
-                                       atol=1e-13)
-            np.testing.assert_allclose(d.lower[i].get_xydata(), [ref["B"], ref[f"L{i}"]],
-                                       atol=1e-13)
+            np.testing.assert_allclose(
+                d.upper[i].get_xydata(), [ref[f"E{i}"], ref[f"U{i}"]], atol=1e-13
+            )
+            np.testing.assert_allclose(
+                d.lower[i].get_xydata(), [ref["B"], ref[f"L{i}"]], atol=1e-13
+            )
             gap = ref[f"l{i}"] > getattr(par, f"l{i}1") + getattr(par, f"l{i}2")
             assert (len(d.gaps[i].get_xdata()) == 2) == gap
             assert f"l{i} = {ref[f'l{i}']:.3f} m" in d.length_labels[i].get_text()
         for i in (1, 2):
-            np.testing.assert_allclose(d.links[i].get_xydata(), [ref["A"], ref[f"D{i}"]],
-                                       atol=1e-13)
+            np.testing.assert_allclose(
+                d.links[i].get_xydata(), [ref["A"], ref[f"D{i}"]], atol=1e-13
+            )
             assert d.sliders[i].get_xy()[1] == pytest.approx(ref[f"D{i}"][1], abs=1e-13)
         np.testing.assert_allclose(d.platform.get_xydata(), [ref["A"], ref["B"]], atol=1e-13)
         labels = {k: v.get_text() for k, v in d.pivot_labels.items()}
@@ -88,7 +92,7 @@ def _pixel(fig, ax, point):
 def test_members_are_coloured_by_their_force_in_pixels(set_name):
     par = SETS[set_name]
     robot = pf.Manipulator.paper_case("two", par)
-    pose = np.array([0.0, 0.5, 0.0])              # links and struts well apart
+    pose = np.array([0.0, 0.5, 0.0])  # links and struts well apart
     _, pd, pdd = pf.random_states(1, seed=91, robot=robot)
     tau = robot.actuator_forces(pose, pd[0], pdd[0])
     fig, ax = plt.subplots(figsize=(6, 8), dpi=100)
@@ -98,11 +102,13 @@ def test_members_are_coloured_by_their_force_in_pixels(set_name):
     cmap = plt.get_cmap(drawing.FORCE_CMAP)
     assert d.force_limit == lim
     # the middle of link i has slider i's colour, the middle of strut i's upper part strut i's
-    for where, force in ((0.5 * (ref["A"] + ref["D1"]), tau[0]),
-                         (0.5 * (ref["A"] + ref["D2"]), tau[1]),
-                         (0.5 * (ref["E1"] + ref["U1"]), tau[2]),
-                         (0.5 * (ref["E2"] + ref["U2"]), tau[3]),
-                         (0.5 * (ref["E3"] + ref["U3"]), tau[4])):
+    for where, force in (
+        (0.5 * (ref["A"] + ref["D1"]), tau[0]),
+        (0.5 * (ref["A"] + ref["D2"]), tau[1]),
+        (0.5 * (ref["E1"] + ref["U1"]), tau[2]),
+        (0.5 * (ref["E2"] + ref["U2"]), tau[3]),
+        (0.5 * (ref["E3"] + ref["U3"]), tau[4]),
+    ):
         want = np.array(cmap(0.5 + 0.5 * force / lim)[:3])
         assert np.abs(_pixel(fig, ax, where) - want).max() < 0.03
     assert d.colorbar is not None
@@ -135,13 +141,29 @@ def test_figure1_png_and_csv(tmp_path, set_name):
     ref = geometry(par, pf.paper.PAPER_START)
     for name, x, y in zip(data["point"], data["x [m]"], data["y [m]"]):
         np.testing.assert_allclose([x, y], ref[name], rtol=0, atol=1e-13)
-    assert set(data["point"]) == {"A", "B", "D1", "D2", "E1", "E2", "E3", "U1", "L1", "U2",
-                                  "L2", "U3", "L3"}
+    assert set(data["point"]) == {
+        "A",
+        "B",
+        "D1",
+        "D2",
+        "E1",
+        "E2",
+        "E3",
+        "U1",
+        "L1",
+        "U2",
+        "L2",
+        "U3",
+        "L3",
+    }
     img = np.asarray(PIL.open(path).convert("RGB")) / 255.0
     assert img.shape[0] > 800 and img.shape[1] > 600
     # the drawing holds the struts' blue, the links' green and, for Table 1, strut 3's red gap
-    for colour, present in ((drawing.STRUT_COLOUR, True), (drawing.LINK_COLOUR, True),
-                            (drawing.GAP_COLOUR, set_name == "table1")):
+    for colour, present in (
+        (drawing.STRUT_COLOUR, True),
+        (drawing.LINK_COLOUR, True),
+        (drawing.GAP_COLOUR, set_name == "table1"),
+    ):
         rgb = np.array(matplotlib.colors.to_rgb(colour))
         count = int((np.abs(img - rgb).max(axis=2) < 0.04).sum())
         assert (count > 50) == present, (colour, count)
@@ -167,8 +189,15 @@ def test_animation_frames_in_a_gif(tmp_path):
     traj = pf.paper_trajectory(n=51)
     out = tmp_path / "two.gif"
     seen = []
-    info = animation.animate(robot, traj, out, f_ext=[2000.0, 0.0, 0.0], frames=4, dpi=50,
-                             progress=lambda k, n: seen.append((k, n)))
+    info = animation.animate(
+        robot,
+        traj,
+        out,
+        f_ext=[2000.0, 0.0, 0.0],
+        frames=4,
+        dpi=50,
+        progress=lambda k, n: seen.append((k, n)),
+    )
     assert seen == [(1, 4), (2, 4), (3, 4), (4, 4)]
     im = PIL.open(out)
     assert im.format == "GIF" and im.n_frames == 4 and im.size == info["size"]
@@ -205,8 +234,26 @@ def test_animation_refuses_unknown_formats_and_mp4_without_ffmpeg(tmp_path):
 
 def test_animate_command(tmp_path, capsys):
     out = tmp_path / "one.gif"
-    assert cli.main(["animate", "--case", "one", "--fx", "-1500", "-n", "31", "--frames", "3",
-                     "--dpi", "40", "--out", str(out)]) == 0
+    assert (
+        cli.main(
+            [
+                "animate",
+                "--case",
+                "one",
+                "--fx",
+                "-1500",
+                "-n",
+                "31",
+                "--frames",
+                "3",
+                "--dpi",
+                "40",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     assert PIL.open(out).n_frames == 3
     assert "3 frames" in capsys.readouterr().out
     assert cli.main(["animate", "--out", str(tmp_path / "one.webm")]) == 2

@@ -4,12 +4,13 @@
 The reference is given the parameter set and the actuators, never ``robot.theta``: it places
 the columns and leaves the absent struts out itself.
 """
+
 import numpy as np
 import pytest
-
-import pkmflex as pf
 from bodies import body_frames, present_bodies
 from parameter_sets import SETS
+
+import pkmflex as pf
 from pkmflex import random_states
 
 CASES = ("none", "one", "two")
@@ -45,11 +46,13 @@ def test_mass_bias_gravity_match_lagrange(lagrange, par, case):
     assert np.max(np.abs(M - M_lag)) < 1e-9 * np.max(np.abs(M_lag))
     # gravity: Lagrange Q at rest; bias: Lagrange Q with pddot = 0 minus gravity
     G_lag = ref.Q(par, p, zero, zero)
-    np.testing.assert_allclose(robot.gravity_forces(p), G_lag, rtol=0,
-                               atol=1e-9 * np.abs(G_lag).max())
+    np.testing.assert_allclose(
+        robot.gravity_forces(p), G_lag, rtol=0, atol=1e-9 * np.abs(G_lag).max()
+    )
     C_lag = ref.Q(par, p, pd, zero) - G_lag
-    np.testing.assert_allclose(robot.bias_forces(p, pd), C_lag, rtol=0,
-                               atol=1e-9 * np.abs(C_lag).max())
+    np.testing.assert_allclose(
+        robot.bias_forces(p, pd), C_lag, rtol=0, atol=1e-9 * np.abs(C_lag).max()
+    )
 
 
 @PARAMS
@@ -61,8 +64,9 @@ def test_the_reference_tells_the_machines_and_the_sides_apart(lagrange, par):
     Q = robot.generalized_forces(p, pd, pdd)
     for other in (("q1", "q2", "l1", "l2", "l3"), ("q1", "q2", "l2")):
         assert _rel_err(Q, lagrange(other).Q(par, p, pd, pdd)) > 1e-3
-    mirrored = lagrange(robot.actuators).Q(par, p * [-1, 1, -1], pd * [-1, 1, -1],
-                                            pdd * [-1, 1, -1]) * [-1, 1, -1]
+    mirrored = lagrange(robot.actuators).Q(
+        par, p * [-1, 1, -1], pd * [-1, 1, -1], pdd * [-1, 1, -1]
+    ) * [-1, 1, -1]
     if par is SETS["asymmetric"]:
         assert _rel_err(Q, mirrored) > 1e-3
 
@@ -73,8 +77,11 @@ def test_Q_is_M_pddot_plus_C_plus_G(par):
     robot = pf.Manipulator.paper_case("two", par)
     p, pd, pdd = random_states(200, seed=12, robot=robot)
     Q = robot.generalized_forces(p, pd, pdd)
-    rebuilt = (np.einsum("nij,nj->ni", robot.mass_matrix(p), pdd) + robot.bias_forces(p, pd)
-               + robot.gravity_forces(p))
+    rebuilt = (
+        np.einsum("nij,nj->ni", robot.mass_matrix(p), pdd)
+        + robot.bias_forces(p, pd)
+        + robot.gravity_forces(p)
+    )
     np.testing.assert_allclose(Q, rebuilt, rtol=0, atol=1e-10 * np.abs(Q).max())
 
 
@@ -90,12 +97,17 @@ def test_gravity_is_gradient_of_potential(par, case):
         frames = body_frames(par, pp)
         return sum(frames[n][3] * par.g * frames[n][1] for n in names)
 
-    h = 1e-4          # 4th-order differences: truncation ~ h^4, rounding ~ eps V / h
-    grad = np.column_stack([(8 * (V(p + h * e) - V(p - h * e)) - V(p + 2 * h * e)
-                             + V(p - 2 * h * e)) / (12 * h) for e in np.eye(3)])
+    h = 1e-4  # 4th-order differences: truncation ~ h^4, rounding ~ eps V / h
+    grad = np.column_stack(
+        [
+            (8 * (V(p + h * e) - V(p - h * e)) - V(p + 2 * h * e) + V(p - 2 * h * e)) / (12 * h)
+            for e in np.eye(3)
+        ]
+    )
     zero = np.zeros_like(p)
-    np.testing.assert_allclose(robot.generalized_forces(p, zero, zero), grad, rtol=0,
-                               atol=1e-9 * np.abs(grad).max())
+    np.testing.assert_allclose(
+        robot.generalized_forces(p, zero, zero), grad, rtol=0, atol=1e-9 * np.abs(grad).max()
+    )
 
 
 @PARAMS
@@ -113,6 +125,7 @@ def test_the_reference_lagrange_equations_are_the_librarys(par):
     LagrangesMethod gives the same Q (the base group: platform, sliders and links)."""
     from derive.reference import lagrange as lg
     from derive.reference.placement import Compiled
+
     p, pd, pdd = random_states(100, seed=16, robot=pf.Manipulator.paper_case("none", par))
     mine = Compiled(list(lg.group_model("base")[0]))(par, p, pd, pdd)
     library = Compiled(list(lg.lagranges_method("base")))(par, p, pd, pdd)

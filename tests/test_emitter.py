@@ -1,5 +1,6 @@
 """The emitter under test: the printer's exact output, constant folding, CSE names, a compiled
 kernel, and the digest and comparison behind ``make check-generated``."""
+
 import hashlib
 import importlib.util
 import math
@@ -15,7 +16,7 @@ from derive.codegen.catalog import Kernel, plain, specialize
 from derive.codegen.printer import KernelPrinter, code
 from derive.codegen.program import Program
 from derive.codegen.render import render_kernel, render_module
-from derive.model.symbols import P, PARAMETERS, POSE
+from derive.model.symbols import PARAMETERS, POSE, P
 
 ROOT = Path(__file__).resolve().parents[1]
 x, y, z = sp.symbols("x y z", real=True)
@@ -23,50 +24,75 @@ R = sp.Rational
 
 
 # -- the printer, exact strings ------------------------------------------------------------------
-@pytest.mark.parametrize("expr, text", [
-    (x ** 2, "(x*x)"),
-    (x ** 3, "(x*x*x)"),
-    (x ** -1, "1.0/x"),
-    (x ** -2, "1.0/(x*x)"),
-    (y / x ** 2, "y/(x*x)"),
-    ((x + y) ** 2, "((x + y)*(x + y))"),
-    (-x ** 2, "-(x*x)"),
-    (x ** 2 * y ** 2, "(x*x)*(y*y)"),
-])
+@pytest.mark.parametrize(
+    "expr, text",
+    [
+        (x**2, "(x*x)"),
+        (x**3, "(x*x*x)"),
+        (x**-1, "1.0/x"),
+        (x**-2, "1.0/(x*x)"),
+        (y / x**2, "y/(x*x)"),
+        ((x + y) ** 2, "((x + y)*(x + y))"),
+        (-(x**2), "-(x*x)"),
+        (x**2 * y**2, "(x*x)*(y*y)"),
+    ],
+)
 def test_integer_powers_are_products(expr, text):
     assert code(expr) == text
 
 
-@pytest.mark.parametrize("expr, text", [
-    (sp.sqrt(x), "math.sqrt(x)"),
-    (x ** R(-1, 2), "1.0/math.sqrt(x)"),
-    (x ** R(3, 2), "(x*math.sqrt(x))"),
-    (x ** R(-3, 2), "1.0/(x*math.sqrt(x))"),
-    (x ** R(5, 2), "(x*x*math.sqrt(x))"),
-    (x ** R(1, 4), "math.sqrt(math.sqrt(x))"),
-    (x ** R(3, 4), "math.sqrt(x*math.sqrt(x))"),
-    (x ** R(5, 4), "(x*math.sqrt(math.sqrt(x)))"),
-    (x ** R(7, 4), "(x*math.sqrt(x*math.sqrt(x)))"),
-    (x ** R(-5, 4), "1.0/(x*math.sqrt(math.sqrt(x)))"),
-    ((x + y) ** R(3, 2), "((x + y)*math.sqrt(x + y))"),
-    ((x + y) ** R(3, 4), "math.sqrt((x + y)*math.sqrt(x + y))"),
-    (y / x ** R(3, 2), "y/(x*math.sqrt(x))"),
-    (y / sp.sqrt(x), "y/math.sqrt(x)"),
-])
+@pytest.mark.parametrize(
+    "expr, text",
+    [
+        (sp.sqrt(x), "math.sqrt(x)"),
+        (x ** R(-1, 2), "1.0/math.sqrt(x)"),
+        (x ** R(3, 2), "(x*math.sqrt(x))"),
+        (x ** R(-3, 2), "1.0/(x*math.sqrt(x))"),
+        (x ** R(5, 2), "(x*x*math.sqrt(x))"),
+        (x ** R(1, 4), "math.sqrt(math.sqrt(x))"),
+        (x ** R(3, 4), "math.sqrt(x*math.sqrt(x))"),
+        (x ** R(5, 4), "(x*math.sqrt(math.sqrt(x)))"),
+        (x ** R(7, 4), "(x*math.sqrt(x*math.sqrt(x)))"),
+        (x ** R(-5, 4), "1.0/(x*math.sqrt(math.sqrt(x)))"),
+        ((x + y) ** R(3, 2), "((x + y)*math.sqrt(x + y))"),
+        ((x + y) ** R(3, 4), "math.sqrt((x + y)*math.sqrt(x + y))"),
+        (y / x ** R(3, 2), "y/(x*math.sqrt(x))"),
+        (y / sp.sqrt(x), "y/math.sqrt(x)"),
+    ],
+)
 def test_half_and_quarter_powers_take_one_or_two_square_roots(expr, text):
     assert code(expr) == text
 
 
 def test_other_powers_fall_back_to_pow():
     assert code(x ** R(1, 3)) == "x**(0.3333333333333333)"
-    assert code(x ** y) == "x**y"
+    assert code(x**y) == "x**y"
 
 
-@pytest.mark.parametrize("e", [R(1, 2), R(-1, 2), R(3, 2), R(-3, 2), R(5, 2), R(7, 2), R(1, 4),
-                               R(3, 4), R(5, 4), R(-3, 4), R(7, 4), R(9, 4), 2, 3, -1, -4])
+@pytest.mark.parametrize(
+    "e",
+    [
+        R(1, 2),
+        R(-1, 2),
+        R(3, 2),
+        R(-3, 2),
+        R(5, 2),
+        R(7, 2),
+        R(1, 4),
+        R(3, 4),
+        R(5, 4),
+        R(-3, 4),
+        R(7, 4),
+        R(9, 4),
+        2,
+        3,
+        -1,
+        -4,
+    ],
+)
 def test_printed_powers_have_the_value_of_the_power(e):
     """The printed text, evaluated, is x**e to a few ulp (math.pow as the truth)."""
-    f = eval("lambda x: " + code(x ** e), {"math": math})
+    f = eval("lambda x: " + code(x**e), {"math": math})
     for v in (0.3, 1.7, 2.0, 12.5, 1e-3):
         assert f(v) == pytest.approx(math.pow(v, float(e)), rel=4e-16), (e, v)
 
@@ -88,7 +114,7 @@ def test_sin_and_cos_are_the_polynomial_helpers():
 
 def test_a_fresh_printer_prints_the_same():
     p = KernelPrinter({"fully_qualified_modules": True, "standard": "python3"})
-    e = (x + y) ** R(3, 2) / z ** 2 + sp.sin(x)
+    e = (x + y) ** R(3, 2) / z**2 + sp.sin(x)
     assert p.doprint(e) == code(e)
 
 
@@ -147,31 +173,40 @@ def _tiny_kernels():
     X, Y, A = POSE
     l0, L1 = P["l0"], P["L1"]
     prog = Program(inputs=POSE, parameters=PARAMETERS)
-    r2 = prog.define("r2", X ** 2 + Y ** 2 + l0, "Eq. T1", "squared radius (m^2)")
+    r2 = prog.define("r2", X**2 + Y**2 + l0, "Eq. T1", "squared radius (m^2)")
     c = prog.define("c", sp.cos(A), "Eq. T1", "cos(alpha)")
     s = prog.define("s", sp.sin(A), "Eq. T2", "sin(alpha)")
     outs = [r2 ** R(3, 2) * c, s / r2 ** R(3, 4) + L1 * r2 ** R(-1, 2), c * c + s * s]
-    first = Kernel("powers", "Powers and angles.", ("p",), [("v", outs, "three values")],
-                   plain(prog, outs))
+    first = Kernel(
+        "powers", "Powers and angles.", ("p",), [("v", outs, "three values")], plain(prog, outs)
+    )
     prog2 = Program(inputs=POSE, parameters=PARAMETERS)
     t0 = prog2.define("t0", (X + Y) ** 2 + (X + Y) * A, "Eq. T3", "named t0")
     t1 = prog2.define("t1", (X + Y) ** 2 * t0 + (X + Y) * A, "Eq. T3", "named t1")
     outs2 = [t0 + t1 + (X + Y) ** 2 * A, t1 * (X + Y)]
-    second = Kernel("names", "Temporaries beside t0, t1.", ("p",), [("v", outs2, "two values")],
-                    plain(prog2, outs2))
+    second = Kernel(
+        "names",
+        "Temporaries beside t0, t1.",
+        ("p",),
+        [("v", outs2, "two values")],
+        plain(prog2, outs2),
+    )
     return first, second
 
 
 def _reference(p, theta):
     X, Y, A = p
     l0, L1 = theta[PARAMETERS.index(P["l0"])], theta[PARAMETERS.index(P["L1"])]
-    r2 = X ** 2 + Y ** 2 + l0
-    powers = [r2 ** 1.5 * np.cos(A), np.sin(A) / r2 ** 0.75 + L1 / np.sqrt(r2),
-              np.cos(A) ** 2 + np.sin(A) ** 2]
+    r2 = X**2 + Y**2 + l0
+    powers = [
+        r2**1.5 * np.cos(A),
+        np.sin(A) / r2**0.75 + L1 / np.sqrt(r2),
+        np.cos(A) ** 2 + np.sin(A) ** 2,
+    ]
     u = X + Y
-    t0 = u ** 2 + u * A
-    t1 = u ** 2 * t0 + u * A
-    return np.array(powers), np.array([t0 + t1 + u ** 2 * A, t1 * u])
+    t0 = u**2 + u * A
+    t1 = u**2 * t0 + u * A
+    return np.array(powers), np.array([t0 + t1 + u**2 * A, t1 * u])
 
 
 def test_cse_temporaries_never_shadow_a_name():
@@ -179,9 +214,9 @@ def test_cse_temporaries_never_shadow_a_name():
     body = render_kernel(names).split("for i in prange", 1)[1]
     assigned = re.findall(r"^\s+(\w+) = ", body, re.M)
     temps = [a for a in assigned if re.fullmatch(r"t\d+", a)]
-    assert temps.count("t0") == 1 and temps.count("t1") == 1     # the named quantities
-    assert len(temps) > 2                                         # and CSE temporaries beside
-    assert len(assigned) == len(set(assigned))                    # nothing assigned twice
+    assert temps.count("t0") == 1 and temps.count("t1") == 1  # the named quantities
+    assert len(temps) > 2  # and CSE temporaries beside
+    assert len(assigned) == len(set(assigned))  # nothing assigned twice
 
 
 def test_cse_temporaries_avoid_names_of_other_assumptions():
@@ -192,8 +227,9 @@ def test_cse_temporaries_avoid_names_of_other_assumptions():
     prog = Program(inputs=POSE, parameters=(t0,))
     t1 = prog.define("t1", (X + Y) ** 2 * t0 + (X + Y) * A, "Eq. T4", "named t1")
     outs = [t1 + (X + Y) ** 2 * A, t1 * (X + Y) * t0]
-    text = render_kernel(Kernel("shadow", "Shadowing.", ("p",), [("v", outs, "two values")],
-                                plain(prog, outs)))
+    text = render_kernel(
+        Kernel("shadow", "Shadowing.", ("p",), [("v", outs, "two values")], plain(prog, outs))
+    )
     assigned = re.findall(r"^\s+(\w+) = ", text.split("for i in prange", 1)[1], re.M)
     assert "t0" not in assigned and assigned.count("t1") == 1
     assert len([a for a in assigned if re.fullmatch(r"t\d+", a)]) > 1
@@ -202,8 +238,12 @@ def test_cse_temporaries_avoid_names_of_other_assumptions():
 def test_named_definitions_carry_their_description():
     powers, _ = _tiny_kernels()
     text = render_kernel(powers)
-    assert re.search(r"^        # Eq\. T1\n(        t\d+ = .*\n)*        r2 = .*  # squared radius "
-                     r"\(m\^2\)$", text, re.M)
+    assert re.search(
+        r"^        # Eq\. T1\n(        t\d+ = .*\n)*        r2 = .*  # squared radius "
+        r"\(m\^2\)$",
+        text,
+        re.M,
+    )
     assert re.search(r"^        s = _sin\(alpha\)  # sin\(alpha\)$", text, re.M)
     # r2**(3/2) and r2**(-1/2) take one square root each, r2**(-3/4) two
     assert text.count("math.sqrt(") == 4
@@ -218,8 +258,9 @@ def test_rendered_kernel_compiles_and_computes(tmp_path):
     spec.loader.exec_module(mod)
     rng = np.random.default_rng(5)
     n = 257
-    p = np.ascontiguousarray(np.vstack([rng.uniform(-1, 1, n), rng.uniform(-1, 1, n),
-                                        rng.uniform(-20, 20, n)]))
+    p = np.ascontiguousarray(
+        np.vstack([rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-20, 20, n)])
+    )
     theta = rng.uniform(0.5, 2.0, len(PARAMETERS))
     ref_powers, ref_names = _reference(p, theta)
     out = np.empty((3, n))
@@ -260,11 +301,15 @@ def _init(digest):
 
 def test_a_digest_only_difference_is_named_in_one_line(tmp_path):
     a = _tree(tmp_path / "a", {"__init__.py": _init("0"), "k.py": "v = 1\n"})
-    b = _tree(tmp_path / "b", {"__init__.py": _init("1"), "k.py": "v = 1\n",
-                               "__pycache__/k.cpython-311.pyc": "ignored"})
+    b = _tree(
+        tmp_path / "b",
+        {"__init__.py": _init("1"), "k.py": "v = 1\n", "__pycache__/k.cpython-311.pyc": "ignored"},
+    )
     assert emit.differences(a, a) == []
-    assert emit.differences(a, b) == ["derive/ changed but the emitted kernels did not: run "
-                                      "`make generate` to record the new digest"]
+    assert emit.differences(a, b) == [
+        "derive/ changed but the emitted kernels did not: run "
+        "`make generate` to record the new digest"
+    ]
 
 
 def test_a_kernel_difference_is_shown_as_a_diff(tmp_path):

@@ -4,6 +4,7 @@ titles and marks (SVG text), formats and resolution; the study's verdicts.
 Truths: the per-sample simulation files written beside the figures, the S-profile's phase
 times, and runs whose resolution or validity is known to be insufficient.
 """
+
 import re
 import struct
 
@@ -43,9 +44,10 @@ def test_fig6_names_the_limit_that_binds(study):
         sim = output.read(study / f"simulation_{case}_no_payload.csv")
         assert fig6[f"binding_{case}_+X"].tolist() == sim["binding"].tolist()
         np.testing.assert_array_equal(fig6[f"fx_max_{case}_+X [N]"], sim["fx_max [N]"])
-        assert set(fig6[f"binding_{case}_+X"]) == {"q1"}          # as the issue observed
-    text = plots.binding_text({(c, s): fig6[f"binding_{c}_{s}"] for c in paper.CASES
-                               for s in ("+X", "-X")})
+        assert set(fig6[f"binding_{case}_+X"]) == {"q1"}  # as the issue observed
+    text = plots.binding_text(
+        {(c, s): fig6[f"binding_{c}_{s}"] for c in paper.CASES for s in ("+X", "-X")}
+    )
     assert "every sample" in text and "slider 1 force (q1)" in text
     assert "not by the deformation" in text
 
@@ -68,9 +70,15 @@ def svg_text(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("svg")
     runs = paper.run(study=pf.PaperStudy(n=201))
-    with matplotlib.rc_context({"svg.fonttype": "none"}):          # text as text
-        plots.paper_figures(out, {c: runs[c] for c in paper.CASES}, "Fx = 2000 N at A",
-                            "at A", fmt="svg", phases=runs["trajectory"].phases)
+    with matplotlib.rc_context({"svg.fonttype": "none"}):  # text as text
+        plots.paper_figures(
+            out,
+            {c: runs[c] for c in paper.CASES},
+            "Fx = 2000 N at A",
+            "at A",
+            fmt="svg",
+            phases=runs["trajectory"].phases,
+        )
     return {k: (out / f"fig{k}.svg").read_text() for k in range(2, 9)}, runs
 
 
@@ -87,8 +95,7 @@ def test_titles_say_what_is_plotted_and_phases_are_marked(svg_text):
     assert len(phases) == 7
     for k in range(2, 9):
         assert "phases of the S-profile" in svg[k]
-        assert all(name in re.sub(r"\s+", " ", svg[k]) for *_, name in phases
-                   if len(name) < 20)
+        assert all(name in re.sub(r"\s+", " ", svg[k]) for *_, name in phases if len(name) < 20)
 
 
 def _png_width(path):
@@ -100,8 +107,9 @@ def test_dpi_and_formats(tmp_path):
     curves = {"one": 1e-5 * np.sin(t)}
     for dpi in (60, 120):
         plots.deformation_figure(tmp_path / f"d{dpi}.png", t, curves, "d", dpi=dpi)
-    assert _png_width(tmp_path / "d120.png") / _png_width(tmp_path / "d60.png") == \
-        pytest.approx(2.0, rel=0.02)
+    assert _png_width(tmp_path / "d120.png") / _png_width(tmp_path / "d60.png") == pytest.approx(
+        2.0, rel=0.02
+    )
     plots.deformation_figure(tmp_path / "d.pdf", t, curves, "d")
     assert (tmp_path / "d.pdf").read_bytes()[:5] == b"%PDF-"
     with pytest.raises(ValueError, match="unknown figure format"):
@@ -142,10 +150,13 @@ def test_a_run_outside_the_models_validity_does_not_conclude():
 
 def test_reproduce_reports_progress_over_the_whole_run(tmp_path):
     calls = []
-    paper.reproduce(tmp_path, study=pf.PaperStudy(n=101),
-                    progress=lambda done, total: calls.append((done, total)))
+    paper.reproduce(
+        tmp_path,
+        study=pf.PaperStudy(n=101),
+        progress=lambda done, total: calls.append((done, total)),
+    )
     totals = {t for _, t in calls}
-    assert totals == {19 * 101}                       # 12 passes, the figures, 6 files
+    assert totals == {19 * 101}  # 12 passes, the figures, 6 files
     done = [d for d, _ in calls]
     assert done == sorted(done) and done[-1] == 19 * 101
-    assert done[-7:] == [k * 101 for k in range(13, 20)]     # writing included
+    assert done[-7:] == [k * 101 for k in range(13, 20)]  # writing included

@@ -5,13 +5,14 @@ the Lagrange derivation (derive/reference/lagrange.py) solved with ``numpy.linal
 the actuators' generalized force ``J^T tau`` from joint coordinates written out here and
 differentiated by complex steps; both share no code with the forward-dynamics kernel's solve.
 """
+
 import warnings
 
 import numpy as np
 import pytest
+from parameter_sets import SETS
 
 import pkmflex as pf
-from parameter_sets import SETS
 
 CASES = ("none", "one", "two")
 
@@ -56,7 +57,7 @@ def test_internal_forces_do_not_act(case, set_name):
     for n in range(len(p)):
         N = _null_space(J[n][act])
         shifted[n, act] += N @ rng.normal(0.0, 5000.0, N.shape[1])
-    assert np.abs(shifted - tau).max() > 1000.0          # really different forces
+    assert np.abs(shifted - tau).max() > 1000.0  # really different forces
     back = robot.forward_dynamics(p, pd, shifted)
     assert _per_sample_rel(back, pdd).max() < 1e-10
 
@@ -66,11 +67,11 @@ def joint_coordinates(par, p):
     arguments allowed)."""
     x, y, a = p.T
     bx, by = x - par.l0 * np.sin(a), y + par.l0 * np.cos(a)
-    q1 = y + np.sqrt(par.L1 ** 2 - (x + par.d / 2) ** 2)
-    q2 = y + np.sqrt(par.L2 ** 2 - (x - par.d / 2) ** 2)
+    q1 = y + np.sqrt(par.L1**2 - (x + par.d / 2) ** 2)
+    q2 = y + np.sqrt(par.L2**2 - (x - par.d / 2) ** 2)
     l1 = np.sqrt((-par.d / 2 - bx) ** 2 + (q1 + par.h - by) ** 2)
     l2 = np.sqrt((par.d / 2 - bx) ** 2 + (q2 + par.h - by) ** 2)
-    l3 = np.sqrt(bx ** 2 + (par.H - by) ** 2)
+    l3 = np.sqrt(bx**2 + (par.H - by) ** 2)
     return np.column_stack([q1, q2, l1, l2, l3])
 
 
@@ -113,7 +114,7 @@ def _singular_set(lagrange, case, pose):
     assert IN > 0.0
     par = par.replace(IN=IN)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", pf.PkmflexWarning)     # IN below mN (l0/2)^2
+        warnings.simplefilter("ignore", pf.PkmflexWarning)  # IN below mN (l0/2)^2
         robot = _robot(case, par)
     M = np.asarray(ref_model.M(par, pose), dtype=float).reshape(3, 3)
     assert np.linalg.cond(M) > 1e12
@@ -153,12 +154,15 @@ def test_shapes_single_and_batch():
     assert robot.forward_dynamics(np.empty((0, 3)), np.empty((0, 3)), tau[:0]).shape == (0, 3)
 
 
-@pytest.mark.parametrize("tau, match", [
-    (np.zeros(4), r"tau must have shape \(5,\) or \(N, 5\), got \(4,\)"),
-    (np.zeros((2, 3)), r"tau must have shape \(5,\) or \(N, 5\)"),
-    (np.zeros((3, 5)), "tau has 3 samples, p has 2"),
-    ("1,2,3,4,5", "tau must be an array of real numbers"),
-])
+@pytest.mark.parametrize(
+    "tau, match",
+    [
+        (np.zeros(4), r"tau must have shape \(5,\) or \(N, 5\), got \(4,\)"),
+        (np.zeros((2, 3)), r"tau must have shape \(5,\) or \(N, 5\)"),
+        (np.zeros((3, 5)), "tau has 3 samples, p has 2"),
+        ("1,2,3,4,5", "tau must be an array of real numbers"),
+    ],
+)
 def test_bad_tau_is_refused(tau, match):
     robot = pf.Manipulator.paper_case("two")
     p, pd, _ = pf.random_states(2, seed=77, robot=robot)
@@ -179,7 +183,7 @@ def test_non_finite_tau_names_the_sample():
 
 
 def test_force_on_an_inactive_actuator_is_refused():
-    robot = pf.Manipulator.paper_case("one")              # l3 inactive
+    robot = pf.Manipulator.paper_case("one")  # l3 inactive
     p, pd, _ = pf.random_states(3, seed=79, robot=robot)
     tau = np.zeros((3, 5))
     tau[1, 4] = 250.0

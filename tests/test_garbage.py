@@ -4,6 +4,7 @@ Each input either works (is converted and computed, with the same result as the 
 input) or raises a ValueError / TypeError that names the argument; nothing crashes, nothing
 returns a silent NaN or inf.
 """
+
 import os
 import shutil
 import subprocess
@@ -90,7 +91,7 @@ def _read_only(a):
 @pytest.mark.parametrize("name", FUNCS)
 def test_equivalent_array_forms_give_the_same_result(name, form):
     inputs = exact_clean()
-    if form in ("float16", "float32"):          # lossy: compare with the same values in float64
+    if form in ("float16", "float32"):  # lossy: compare with the same values in float64
         inputs = {k: np.asarray(FORMS[form](v)).astype(np.float64) for k, v in inputs.items()}
     ref = arrays(call(name, inputs))
     got = arrays(call(name, {k: FORMS[form](v) for k, v in inputs.items()}))
@@ -100,11 +101,15 @@ def test_equivalent_array_forms_give_the_same_result(name, form):
 
 @pytest.mark.parametrize("name", FUNCS)
 def test_integer_arrays_work(name):
-    ints = {"p": np.array([[0, 1, 0], [0, 0, 1]]), "pdot": np.array([[1, 0, -1], [0, 2, 0]]),
-            "pddot": np.array([[3, -4, 5], [0, 0, 0]]), "f_ext": np.array([[100, 0, 0], [0, 5, 0]])}
+    ints = {
+        "p": np.array([[0, 1, 0], [0, 0, 1]]),
+        "pdot": np.array([[1, 0, -1], [0, 2, 0]]),
+        "pddot": np.array([[3, -4, 5], [0, 0, 0]]),
+        "f_ext": np.array([[100, 0, 0], [0, 5, 0]]),
+    }
     ref = arrays(call(name, {k: v.astype(float) for k, v in ints.items()}))
     for dtype in (np.int8, np.int32, np.int64, np.uint64):
-        if dtype == np.uint64:                  # unsigned: non-negative values only
+        if dtype == np.uint64:  # unsigned: non-negative values only
             got = arrays(call(name, {k: np.abs(v).astype(dtype) for k, v in ints.items()}))
             want = arrays(call(name, {k: np.abs(v).astype(float) for k, v in ints.items()}))
         else:
@@ -128,8 +133,10 @@ def test_single_sample_as_list_and_broadcast_rates(name):
     # rates given once for a whole batch of poses
     if len(ARGS[name]) > 1:
         shared = {"p": inputs["p"], **{k: v[1] for k, v in inputs.items() if k != "p"}}
-        expanded = {"p": inputs["p"], **{k: np.tile(v[1], (4, 1)) for k, v in inputs.items()
-                                         if k != "p"}}
+        expanded = {
+            "p": inputs["p"],
+            **{k: np.tile(v[1], (4, 1)) for k, v in inputs.items() if k != "p"},
+        }
         for a, b in zip(arrays(call(name, shared)), arrays(call(name, expanded))):
             np.testing.assert_array_equal(a, b)
 
@@ -192,8 +199,10 @@ BAD_VALUES = {
 }
 
 
-@pytest.mark.parametrize("name, arg, kind", [(f, a, k) for f, a in PAIRS for k in BAD_VALUES
-                                             if not (a == "f_ext" and k == "None")])
+@pytest.mark.parametrize(
+    "name, arg, kind",
+    [(f, a, k) for f, a in PAIRS for k in BAD_VALUES if not (a == "f_ext" and k == "None")],
+)
 def test_non_numbers_are_refused(name, arg, kind):
     """(f_ext=None means no external wrench, see test_f_ext_none_is_no_wrench.)"""
     value, error, pattern = BAD_VALUES[kind]
@@ -210,7 +219,7 @@ def test_non_finite_inputs_name_the_argument_and_sample(name, arg, bad):
     good = arrays(call(name, inputs))
     inputs[arg] = inputs[arg].copy()
     inputs[arg][4, 1] = bad
-    if name == "check_poses":                   # reports, never raises
+    if name == "check_poses":  # reports, never raises
         rep = call(name, inputs)
         assert rep.counts == {"non-finite input": 1} and not rep.valid[4]
         return
@@ -275,8 +284,8 @@ def test_manipulator_arguments():
 def _bad_batch():
     """Valid poses with one unreachable, one zero-length strut 3, one alpha far out of range."""
     p, pd, pdd = random_states(8, seed=41)
-    p[1] = [0.7, 0.4, 0.0]                      # |x - c1| = 1.285 m >= L1 = 1.15 m
-    p[3] = [0.0, 3.0 - 0.25, 0.0]              # B = E_3 = (0, H)
+    p[1] = [0.7, 0.4, 0.0]  # |x - c1| = 1.285 m >= L1 = 1.15 m
+    p[3] = [0.0, 3.0 - 0.25, 0.0]  # B = E_3 = (0, H)
     p[6] = [0.0, 0.4, 2e6]
     return {"p": p, "pdot": pd, "pddot": pdd, "f_ext": np.zeros((8, 3))}
 
@@ -289,15 +298,19 @@ def test_invalid_poses_raise_at_the_first_and_mask_all(name):
         rep = call(name, inputs)
         assert rep.counts == expected and "sample 1" in rep.first
         return
-    with pytest.raises(pf.InvalidSampleError, match=r"sample 1 \(p = \(0.7, 0.4, 0\)\): "
-                                                  r"unreachable: \|x - c1\| = 1.285 m"):
+    with pytest.raises(
+        pf.InvalidSampleError,
+        match=r"sample 1 \(p = \(0.7, 0.4, 0\)\): "
+        r"unreachable: \|x - c1\| = 1.285 m",
+    ):
         call(name, inputs)
     m = call(name, inputs, on_invalid="mask")
     assert m.counts == expected
     bad = np.isin(np.arange(8), [1, 3, 6])
     np.testing.assert_array_equal(m.valid, ~bad)
-    np.testing.assert_array_equal(m.report.reasons[[1, 3, 6]],
-                                  ["unreachable", "zero strut length", "alpha out of range"])
+    np.testing.assert_array_equal(
+        m.report.reasons[[1, 3, 6]], ["unreachable", "zero strut length", "alpha out of range"]
+    )
     good = {k: v[~bad] for k, v in inputs.items()}
     for a, b in zip(arrays(m), arrays(call(name, good))):
         assert np.isnan(a[bad]).all()
@@ -366,7 +379,8 @@ def test_huge_batch(huge, name):
         bad["p"][1_999_998, 0] = 5.0
         m = call(name, bad, on_invalid="mask")
         assert m.counts == {"unreachable": 1} and m.report.first.startswith(
-            "invalid pose at sample 1999998")
+            "invalid pose at sample 1999998"
+        )
 
 
 # -- the command line ---------------------------------------------------------------------------
@@ -389,8 +403,10 @@ def cli_env(tmp_path_factory):
 @pytest.fixture
 def run_cli(cli_env):
     def run(*args, timeout=600):
-        return subprocess.run(_cli() + list(args), capture_output=True, text=True,
-                              timeout=timeout, env=cli_env)
+        return subprocess.run(
+            _cli() + list(args), capture_output=True, text=True, timeout=timeout, env=cli_env
+        )
+
     return run
 
 
@@ -400,18 +416,20 @@ def files(tmp_path_factory):
     (d / "garbage.toml").write_text("this is = = not toml\n")
     (d / "binary.toml").write_bytes(b"\xff\xfe\x00\x01")
     (d / "unknown.toml").write_text(pf.Parameters.paper().toml_text() + "mass = 1.0\n")
-    (d / "string.toml").write_text(pf.Parameters.paper().toml_text().replace("mN = 150.0",
-                                                                             'mN = "150"'))
-    (d / "negative.toml").write_text(pf.Parameters.paper().toml_text().replace("mN = 150.0",
-                                                                               "mN = -150.0"))
+    (d / "string.toml").write_text(
+        pf.Parameters.paper().toml_text().replace("mN = 150.0", 'mN = "150"')
+    )
+    (d / "negative.toml").write_text(
+        pf.Parameters.paper().toml_text().replace("mN = 150.0", "mN = -150.0")
+    )
     (d / "far.toml").write_text(pf.Parameters.paper().toml_text().replace("d = 1.17", "d = 2.5"))
     (d / "dir.toml").mkdir()
     return d
 
 
 CLI_ERRORS = [
-    ("simulate", "--start", "2,0.4,0"),                      # unreachable
-    ("simulate", "--start=-0.1,2.75,0", "--end=0.1,2.75,0"),      # strut 3 of zero length
+    ("simulate", "--start", "2,0.4,0"),  # unreachable
+    ("simulate", "--start=-0.1,2.75,0", "--end=0.1,2.75,0"),  # strut 3 of zero length
     ("simulate", "--start", "nan,0.4,0"),
     ("simulate", "--start", "a,b,c"),
     ("simulate", "--start", "0,0.4"),
@@ -445,7 +463,11 @@ CLI_ERRORS = [
 @pytest.mark.parametrize("args", CLI_ERRORS, ids=" ".join)
 def test_cli_reports_user_errors_in_one_line(run_cli, files, args):
     args = [a.format(d=files) for a in args]
-    r = run_cli(*args, "-n", "51") if args[:1] == ["simulate"] and "-n" not in args else run_cli(*args)
+    r = (
+        run_cli(*args, "-n", "51")
+        if args[:1] == ["simulate"] and "-n" not in args
+        else run_cli(*args)
+    )
     assert r.returncode == 2, (r.returncode, r.stdout)
     assert "Traceback" not in r.stderr, r.stderr
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
@@ -460,8 +482,9 @@ def test_cli_check_params_prints_every_finding(run_cli, files):
     out = r.stdout.strip().splitlines()
     assert out == pf.paper.consistency_findings(pf.Parameters.paper())
     ok = files / "ok.toml"
-    pf.Parameters.paper().replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0, I33=60.0,
-                                  I43=5.0).to_toml(ok)
+    pf.Parameters.paper().replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0, I33=60.0, I43=5.0).to_toml(
+        ok
+    )
     r = run_cli("check-params", "--params", str(ok))
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr
 

@@ -4,18 +4,18 @@ An emitter check, not an independent truth: the reference is the same derivation
 are printed from, evaluated without CSE, the printer or the loop (the independent checks of
 the derivation itself are the Lagrange, finite-difference and energy tests).
 """
+
 import math
 
 import numpy as np
 import pytest
-
-import pkmflex as pf
-from pkmflex import kernels, random_states
 from parameter_sets import SETS
 from pkmflex.generated import chain as chain_module
 
+import pkmflex as pf
 from derive import model
 from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
+from pkmflex import kernels, random_states
 
 
 def _values(p, pd, pdd, f, w, theta):
@@ -82,6 +82,7 @@ def test_polynomial_sin_cos_match_the_c_library(limit):
 
 def test_kernels_carry_their_equation_numbers():
     from pathlib import Path
+
     gen = Path(chain_module.__file__).parent
     dyn = (gen / "dynamics.py").read_text()
     for eq in ("Eq. 1", "Eq. 12", "Eq. 26", "Eq. 30", "Eqs. 36-37", "Eq. 43"):
@@ -94,11 +95,16 @@ def test_named_quantities_carry_their_description():
     """Every named definition in a kernel's loop ends with what it is (and its unit)."""
     import re
     from pathlib import Path
+
     gen = Path(chain_module.__file__).parent
     dyn = (gen / "dynamics.py").read_text()
     assert re.search(r"^        aB_x = .*  # acceleration of B \(m/s\^2\)$", dyn, re.M)
-    assert re.search(r"^        Q_alpha_g = .*  # generalized force on alpha \(N m\), at pdot = 0, "
-                     r"pddot = 0$", dyn, re.M)
+    assert re.search(
+        r"^        Q_alpha_g = .*  # generalized force on alpha \(N m\), at pdot = 0, "
+        r"pddot = 0$",
+        dyn,
+        re.M,
+    )
     for name in ("chain.py", "deformation.py", "dynamics.py", "kinematics.py"):
         for body in (gen / name).read_text().split("    for i in prange(")[1:]:
             for line in body.splitlines()[1:]:

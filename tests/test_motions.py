@@ -3,16 +3,16 @@
 Truths: closed-form derivatives of analytic motions, ruckig's own evaluation of its profile,
 the textbook duration of a seven-phase profile, and the limits the profile must respect.
 """
+
 import math
 
 import numpy as np
+import parameter_sets
 import pytest
 
 import pkmflex as pf
 from pkmflex import memory, trajectory
 from pkmflex.trajectory import Trajectory
-
-import parameter_sets
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -20,7 +20,7 @@ pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 # -- from_arrays --------------------------------------------------------------------------------
 def test_rates_of_a_quadratic_motion_are_exact_on_any_spacing():
     rng = np.random.default_rng(3)
-    t = np.sort(np.concatenate([[0.0, 1.0], rng.random(60)]))        # non-uniform
+    t = np.sort(np.concatenate([[0.0, 1.0], rng.random(60)]))  # non-uniform
     c0, c1, c2 = np.array([0.1, 0.4, -0.2]), np.array([0.3, -0.2, 0.5]), np.array([-0.4, 0.1, 0.8])
     p = c0 + c1 * t[:, None] + c2 * t[:, None] ** 2
     tr = Trajectory.from_arrays(t, p)
@@ -34,11 +34,11 @@ def test_rates_of_a_smooth_motion_converge_at_second_order():
     for n in (201, 401, 801):
         t = np.linspace(0.0, 1.0, n)
         w = 2 * math.pi
-        p = np.column_stack([0.1 * np.sin(w * t), 0.4 + 0.05 * np.cos(w * t), 0.2 * t ** 3])
-        exact_v = np.column_stack([0.1 * w * np.cos(w * t), -0.05 * w * np.sin(w * t),
-                                   0.6 * t ** 2])
-        exact_a = np.column_stack([-0.1 * w * w * np.sin(w * t), -0.05 * w * w * np.cos(w * t),
-                                   1.2 * t])
+        p = np.column_stack([0.1 * np.sin(w * t), 0.4 + 0.05 * np.cos(w * t), 0.2 * t**3])
+        exact_v = np.column_stack([0.1 * w * np.cos(w * t), -0.05 * w * np.sin(w * t), 0.6 * t**2])
+        exact_a = np.column_stack(
+            [-0.1 * w * w * np.sin(w * t), -0.05 * w * w * np.cos(w * t), 1.2 * t]
+        )
         tr = Trajectory.from_arrays(t, p)
         err_a = np.abs(tr.pddot - exact_a)
         errors.append((np.abs(tr.pdot - exact_v).max(), err_a[2:-2].max(), err_a.max()))
@@ -62,16 +62,21 @@ def test_given_rates_are_kept_and_a_simulation_runs_on_them():
     assert np.abs(derived.tau - a.tau).max() < 0.05 * np.abs(a.tau).max()
 
 
-@pytest.mark.parametrize("kw, match", [
-    (dict(t=[0.0, 1.0, 1.0], p=np.zeros((3, 3))), r"t must increase strictly: t\[1\]"),
-    (dict(t=[0.0, np.nan, 2.0], p=np.zeros((3, 3))), "t is not finite at sample 1"),
-    (dict(t=[0.0, 1.0, 2.0], p=np.zeros((3, 2))), r"p must have shape \(3, 3\)"),
-    (dict(t=[0.0, 1.0, 2.0], p=[[0, 0, 0], [0, 0, np.inf], [0, 0, 0]]),
-     "p is not finite at sample 1"),
-    (dict(t=[0.0, 1.0], p=np.zeros((2, 3))), "at least 3 samples"),
-    (dict(t=[0.0, 1.0, 2.0], p=np.zeros((3, 3)), pdot=np.zeros((2, 3))), "pdot must have"),
-    (dict(t=[[0.0, 1.0]], p=np.zeros((2, 3))), r"t must have shape \(N,\)"),
-])
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        (dict(t=[0.0, 1.0, 1.0], p=np.zeros((3, 3))), r"t must increase strictly: t\[1\]"),
+        (dict(t=[0.0, np.nan, 2.0], p=np.zeros((3, 3))), "t is not finite at sample 1"),
+        (dict(t=[0.0, 1.0, 2.0], p=np.zeros((3, 2))), r"p must have shape \(3, 3\)"),
+        (
+            dict(t=[0.0, 1.0, 2.0], p=[[0, 0, 0], [0, 0, np.inf], [0, 0, 0]]),
+            "p is not finite at sample 1",
+        ),
+        (dict(t=[0.0, 1.0], p=np.zeros((2, 3))), "at least 3 samples"),
+        (dict(t=[0.0, 1.0, 2.0], p=np.zeros((3, 3)), pdot=np.zeros((2, 3))), "pdot must have"),
+        (dict(t=[[0.0, 1.0]], p=np.zeros((2, 3))), r"t must have shape \(N,\)"),
+    ],
+)
 def test_bad_samples_are_named(kw, match):
     with pytest.raises(ValueError, match=match):
         Trajectory.from_arrays(**kw)
@@ -90,24 +95,26 @@ def test_a_simulation_csv_reads_back_as_its_trajectory(tmp_path):
 
 def test_a_plain_csv_of_poses_gets_its_rates_by_differentiation(tmp_path):
     t = np.linspace(0.0, 2.0, 81)
-    p = np.column_stack([0.2 * t - 0.2, 0.4 + 0.0 * t, 0.1 * t ** 2])
+    p = np.column_stack([0.2 * t - 0.2, 0.4 + 0.0 * t, 0.1 * t**2])
     path = tmp_path / "poses.csv"
-    np.savetxt(path, np.column_stack([t, p]), delimiter=",", header="t,x,y,alpha",
-               comments="")
+    np.savetxt(path, np.column_stack([t, p]), delimiter=",", header="t,x,y,alpha", comments="")
     tr = Trajectory.from_csv(path)
     np.testing.assert_allclose(tr.pdot[:, 2], 0.2 * t, atol=1e-12)
     np.testing.assert_allclose(tr.pdot[:, 0], 0.2, atol=1e-12)
 
 
-@pytest.mark.parametrize("text, match", [
-    ("t,x,y\n0,0,0.4\n", "column.*alpha.*missing"),
-    ("t [s],x [mm],y [m],alpha [rad]\n0,0,0.4,0\n", r"is in mm, expected m"),
-    ("t,x,y,alpha,x\n0,0,0.4,0,1\n", "appears twice"),
-    ("t,x,y,alpha,xdot\n0,0,0.4,0,1\n1,0,0.4,0,1\n2,0,0.4,0,1\n", "ydot, alphadot missing"),
-    ("t,x,y,alpha\n0,0,0.4,0\n1,zero,0.4,0\n", "zero"),
-    ("", "empty file"),
-    ("t,x,y,alpha\n0,0,0.4,0\n0,0.1,0.4,0\n1,0.2,0.4,0\n", "increase strictly"),
-])
+@pytest.mark.parametrize(
+    "text, match",
+    [
+        ("t,x,y\n0,0,0.4\n", "column.*alpha.*missing"),
+        ("t [s],x [mm],y [m],alpha [rad]\n0,0,0.4,0\n", r"is in mm, expected m"),
+        ("t,x,y,alpha,x\n0,0,0.4,0,1\n", "appears twice"),
+        ("t,x,y,alpha,xdot\n0,0,0.4,0,1\n1,0,0.4,0,1\n2,0,0.4,0,1\n", "ydot, alphadot missing"),
+        ("t,x,y,alpha\n0,0,0.4,0\n1,zero,0.4,0\n", "zero"),
+        ("", "empty file"),
+        ("t,x,y,alpha\n0,0,0.4,0\n0,0.1,0.4,0\n1,0.2,0.4,0\n", "increase strictly"),
+    ],
+)
 def test_bad_csv_files_are_named(tmp_path, text, match):
     path = tmp_path / "bad.csv"
     path.write_text(text)
@@ -166,8 +173,9 @@ def test_waypoints_are_passed_at_rest_within_the_limits():
 
 
 def test_a_rotation_only_move_is_a_valid_motion():
-    tr = pf.line_trajectory((0.05, 0.45, -0.4), (0.05, 0.45, 0.4), n=4001, w_max=1.5,
-                            dw_max=8.0, ddw_max=60.0)
+    tr = pf.line_trajectory(
+        (0.05, 0.45, -0.4), (0.05, 0.45, 0.4), n=4001, w_max=1.5, dw_max=8.0, ddw_max=60.0
+    )
     assert tr.duration == pytest.approx(_duration(0.8, 1.5, 8.0, 60.0), rel=1e-12)
     assert np.all(tr.p[:, :2] == [0.05, 0.45]) and np.all(tr.pdot[:, :2] == 0.0)
     assert tr.p[-1, 2] == 0.4 and tr.length == 0.0
@@ -178,9 +186,10 @@ def test_a_rotation_only_move_is_a_valid_motion():
 
 def test_angular_limits_slow_a_move_of_A_that_turns_fast():
     free = pf.line_trajectory((-0.1, 0.4, -0.5), (0.1, 0.4, 0.5), n=2001)
-    assert np.abs(free.pdot[:, 2]).max() > 1.0                  # A's limits alone
-    slow = pf.line_trajectory((-0.1, 0.4, -0.5), (0.1, 0.4, 0.5), n=2001, w_max=1.0,
-                              dw_max=10.0, ddw_max=100.0)
+    assert np.abs(free.pdot[:, 2]).max() > 1.0  # A's limits alone
+    slow = pf.line_trajectory(
+        (-0.1, 0.4, -0.5), (0.1, 0.4, 0.5), n=2001, w_max=1.0, dw_max=10.0, ddw_max=100.0
+    )
     assert np.abs(slow.pdot[:, 2]).max() <= 1.0 * (1 + 1e-12)
     # kappa = 5 rad/m: the profile of s runs under v = 0.2, a = 2, j = 20
     assert slow.duration == pytest.approx(_duration(0.2, 0.2, 2.0, 20.0), rel=1e-12)
@@ -191,8 +200,9 @@ def test_pieces_of_a_motion_are_the_whole_sampled_at_once():
     whole = motion.trajectory(1001)
     parts = [motion.piece(1001, lo, min(1001, lo + 97)) for lo in range(0, 1001, 97)]
     for key in ("t", "p", "pdot", "pddot", "s", "sdot", "sddot", "sdddot"):
-        np.testing.assert_array_equal(np.concatenate([getattr(p, key) for p in parts]),
-                                      getattr(whole, key))
+        np.testing.assert_array_equal(
+            np.concatenate([getattr(p, key) for p in parts]), getattr(whole, key)
+        )
     np.testing.assert_array_equal(whole.t, np.linspace(0.0, motion.duration, 1001))
 
 
@@ -208,11 +218,11 @@ def test_equal_waypoints_and_bad_limits_are_refused():
 # -- memory -------------------------------------------------------------------------------------
 def test_a_run_that_does_not_fit_is_refused_before_anything_is_allocated(monkeypatch):
     with pytest.raises(memory.MemoryBudgetError, match=r"1e\+12 samples.*TB.*split it"):
-        pf.paper_trajectory(n=10 ** 12)
-    tr = pf.paper_trajectory(n=10 ** 4)
+        pf.paper_trajectory(n=10**12)
+    tr = pf.paper_trajectory(n=10**4)
     robot = pf.Manipulator.paper_case("one")
     res = pf.simulate(robot, tr)
-    monkeypatch.setattr(memory, "available_bytes", lambda: 10 ** 6)     # 1 MB free
+    monkeypatch.setattr(memory, "available_bytes", lambda: 10**6)  # 1 MB free
     with pytest.raises(memory.MemoryBudgetError, match=r"simulate of 1e\+04 samples.*2.2 MB"):
         pf.simulate(robot, tr)
     with pytest.raises(memory.MemoryBudgetError, match="maximum payload"):

@@ -6,6 +6,7 @@ repository root as the kernel's working directory, so they import ``derive`` and
 ``python tests/test_notebooks.py OUTDIR`` renders the executed notebooks into OUTDIR
 (``make notebooks``).
 """
+
 import os
 import sys
 import time
@@ -26,8 +27,9 @@ def execute(script: Path, out_dir: Path, timeout: int = 600) -> Path:
 
     os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
     nb = jupytext.read(script)
-    NotebookClient(nb, timeout=timeout, kernel_name="python3",
-                   resources={"metadata": {"path": str(ROOT)}}).execute()
+    NotebookClient(
+        nb, timeout=timeout, kernel_name="python3", resources={"metadata": {"path": str(ROOT)}}
+    ).execute()
     out = out_dir / (script.stem + ".ipynb")
     nbformat.write(nb, out)
     return out

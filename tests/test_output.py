@@ -3,26 +3,35 @@
 Truths: the arrays written (every number must read back bit for bit), and the in-memory
 simulation and maximum payload (a streamed run must write exactly their samples).
 """
+
 import numpy as np
+import parameter_sets
 import pytest
 
 import pkmflex as pf
 from pkmflex import batches, output, validity
 
-import parameter_sets
-
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
-FORMATS = ["csv", "npz", pytest.param("parquet", marks=pytest.mark.skipif(
-    output._pyarrow() is None, reason="pyarrow is not installed"))]
+FORMATS = [
+    "csv",
+    "npz",
+    pytest.param(
+        "parquet",
+        marks=pytest.mark.skipif(output._pyarrow() is None, reason="pyarrow is not installed"),
+    ),
+]
 
 
 def awkward_columns(n=1000, seed=5):
     rng = np.random.default_rng(seed)
     x = rng.normal(size=n) * 10.0 ** rng.integers(-300, 300, n)
     x[:6] = [0.0, -0.0, 1 / 3, 5e-324, 1.7976931348623157e308, 0.1]
-    return {"t [s]": np.arange(n) * 0.1, "x [m/s^2]": x,
-            "binding": np.array(["q1", "d_alpha", "none", "l3"] * (n // 4))}
+    return {
+        "t [s]": np.arange(n) * 0.1,
+        "x [m/s^2]": x,
+        "binding": np.array(["q1", "d_alpha", "none", "l3"] * (n // 4)),
+    }
 
 
 @pytest.mark.parametrize("fmt", FORMATS)
@@ -34,7 +43,7 @@ def test_every_number_reads_back_bit_for_bit(tmp_path, fmt):
     assert list(back) == list(cols)
     for k, v in cols.items():
         if v.dtype.kind == "f":
-            assert np.array_equal(back[k].view(np.int64), v.view(np.int64)), k   # -0.0 too
+            assert np.array_equal(back[k].view(np.int64), v.view(np.int64)), k  # -0.0 too
         else:
             assert back[k].tolist() == v.tolist()
 
@@ -81,8 +90,16 @@ def test_a_streamed_run_writes_the_in_memory_samples(tmp_path, name, fmt):
     n = 2001
     limits = {"d_alpha_allow": 1e-4, "tau_max": 1e4, "direction": -1}
     path = tmp_path / f"run.{fmt}"
-    run = output.stream_simulation(robot, motion, n, path=path, f_ext=[-500.0, 0.0, 0.0],
-                                   at="centre", payload=limits, piece=333)
+    run = output.stream_simulation(
+        robot,
+        motion,
+        n,
+        path=path,
+        f_ext=[-500.0, 0.0, 0.0],
+        at="centre",
+        payload=limits,
+        piece=333,
+    )
     res = pf.simulate(robot, motion.trajectory(n), f_ext=[-500.0, 0.0, 0.0], at="centre")
     pay = res.max_payload(at="centre", **limits)
     back = output.read(path)
@@ -96,16 +113,20 @@ def test_a_streamed_run_writes_the_in_memory_samples(tmp_path, name, fmt):
     assert sum(run.binding.values()) == n and run.outside_validity == 0
 
 
-def test_stream_progress_counts_every_sample_and_errors_are_numbered_in_the_whole_run(
-        tmp_path):
+def test_stream_progress_counts_every_sample_and_errors_are_numbered_in_the_whole_run(tmp_path):
     robot = pf.Manipulator.paper_case("one")
     calls = []
-    output.stream_simulation(robot, pf.paper_trajectory(n=1000), path=tmp_path / "a.csv",
-                             piece=300, progress=lambda d, t: calls.append((d, t)))
+    output.stream_simulation(
+        robot,
+        pf.paper_trajectory(n=1000),
+        path=tmp_path / "a.csv",
+        piece=300,
+        progress=lambda d, t: calls.append((d, t)),
+    )
     assert calls == [(300, 1000), (600, 1000), (900, 1000), (1000, 1000)]
     far = pf.trajectory.line_motion((0.0, 0.4, 0.0), (1.6, 0.4, 0.0))
     x = far.trajectory(1001).p[:, 0]
-    first = int(np.argmax(np.abs(x + 0.585) >= 1.15))    # |x - c1| >= L1
+    first = int(np.argmax(np.abs(x + 0.585) >= 1.15))  # |x - c1| >= L1
     assert first > 300
     path = tmp_path / "far.csv"
     with pytest.raises(ValueError, match=f"invalid pose at sample {first} ") as exc:
@@ -114,11 +135,9 @@ def test_stream_progress_counts_every_sample_and_errors_are_numbered_in_the_whol
 
 
 def test_a_streamed_run_outside_validity_warns_once_with_the_count():
-    robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2",
-                                                                                 "l2"))
+    robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2", "l2"))
     with pytest.warns(validity.ValidityWarning, match="101 of 101 samples") as record:
-        run = output.stream_simulation(robot, pf.paper_trajectory(n=101), piece=40,
-                                       payload={})
+        run = output.stream_simulation(robot, pf.paper_trajectory(n=101), piece=40, payload={})
     assert len([w for w in record if issubclass(w.category, validity.ValidityWarning)]) == 1
     assert run.outside_validity == 101 and run.max_abs_d_alpha > 1e10
 

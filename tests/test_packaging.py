@@ -1,6 +1,7 @@
 """Packaging: license, typing marker, citation, extras and the errors that name them, the
 Makefile's install of `make reproduce`, and one compilation per kernel.
 """
+
 import builtins
 import json
 import subprocess
@@ -34,8 +35,10 @@ def test_the_package_is_typed():
 def test_the_paper_is_cited_with_authors_title_and_year(where):
     text = " ".join((ROOT / where).read_text().split())
     assert "Chen, Wu, Yu and Wang" in text
-    assert "Deformation analysis of a 3-DOF parallel manipulator with one or two additional " \
-           "branches" in text
+    assert (
+        "Deformation analysis of a 3-DOF parallel manipulator with one or two additional "
+        "branches" in text
+    )
     assert "2013" in text
 
 
@@ -48,7 +51,7 @@ def test_the_main_job_needs_no_extra_and_all_holds_the_rest():
     deps = " ".join(PROJECT["dependencies"])
     assert "ruckig" in deps and "numpy" in deps and "numba" in deps
     extras = PROJECT["optional-dependencies"]
-    assert {d.split(">")[0] for d in extras["all"]} == {"matplotlib", "pyarrow"}
+    assert {d.split(">")[0] for d in extras["all"]} == {"matplotlib", "pillow", "pyarrow"}
     for name in ("matplotlib", "pyarrow", "ruckig"):
         assert any(d.startswith(name) for d in extras["test"]), name
 
@@ -61,6 +64,7 @@ def test_missing_extras_are_named_in_one_line(monkeypatch, tmp_path, capsys):
             if name.split(".")[0] in names:
                 raise ImportError(f"No module named {name!r}")
             return real_import(name, *a, **kw)
+
         return fake
 
     monkeypatch.setattr(builtins, "__import__", without("matplotlib"))
@@ -78,7 +82,7 @@ def test_make_reproduce_installs_only_the_extra_it_needs_and_quietly():
     make = (ROOT / "Makefile").read_text()
     assert "reproduce: venv-run" in make and "RUN_EXTRAS := [all]" in make
     rule = make.split("define pip_install", 1)[1].split("endef", 1)[0]
-    assert "> $(LOG)" in rule and ">> $(LOG)" in rule     # pip's output goes to the log
+    assert "> $(LOG)" in rule and ">> $(LOG)" in rule  # pip's output goes to the log
 
 
 def test_one_sample_and_a_batch_share_one_compilation():
@@ -97,8 +101,11 @@ for x in (slice(0, 1), slice(None)):
     r.actuator_forces(one(p), one(pd), one(pdd)); r.deformation(one(p), one(pd), one(pdd))
 print(json.dumps({n: len(getattr(kernels, n).signatures) for n in kernels.__all__}))
 """
-    counts = json.loads(subprocess.run([sys.executable, "-c", code], capture_output=True,
-                                       text=True, check=True).stdout)
+    counts = json.loads(
+        subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        ).stdout
+    )
     # every kernel the API called was compiled once, whatever the calls' shapes
     assert max(counts.values()) == 1 and set(counts.values()) <= {0, 1}, counts
     assert counts["inverse_kinematics"] == counts["jacobian"] == 1
@@ -112,10 +119,17 @@ def test_make_generate_ends_with_a_sentence(monkeypatch, tmp_path):
     import derive.__main__ as entry
 
     monkeypatch.setattr(entry.emit, "main", lambda argv, log: {"a.py": 10, "b.py": 5})
-    monkeypatch.setattr(entry.compare, "main", lambda argv, log: {"meta": {"counts": {
-        "match": 19, "erratum": 23, "convention": 8, "not-checkable": 0}}})
+    monkeypatch.setattr(
+        entry.compare,
+        "main",
+        lambda argv, log: {
+            "meta": {"counts": {"match": 19, "erratum": 23, "convention": 8, "not-checkable": 0}}
+        },
+    )
     text = entry.generate(tmp_path, log=lambda *_: None)
     assert text.startswith("Re-derived the model and wrote 2 kernel modules (15 lines)")
-    assert "of Eqs. 1-50, 19 match the paper, 23 are errata, 8 agree after a stated " \
-           "convention and 0 could not be checked." in text
+    assert (
+        "of Eqs. 1-50, 19 match the paper, 23 are errata, 8 agree after a stated "
+        "convention and 0 could not be checked." in text
+    )
     assert text.endswith(f"`git diff {tmp_path}/` shows what changed.")

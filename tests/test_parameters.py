@@ -1,4 +1,5 @@
 """Parameter checks: hard errors naming the field, consistency findings, TOML files."""
+
 import math
 import warnings
 
@@ -24,10 +25,10 @@ def fresh_warnings():
 @pytest.mark.parametrize("value", [0.0, -1.0, math.nan, math.inf, -math.inf])
 def test_every_field_must_be_finite_and_positive(name, value):
     if value == math.inf and name in ("k_slider", "k_link"):
-        assert getattr(PAPER.replace(**{name: value}), name) == math.inf    # rigid
+        assert getattr(PAPER.replace(**{name: value}), name) == math.inf  # rigid
         return
     if name == "g" and value == 0.0:
-        assert PAPER.replace(g=0.0).g == 0.0         # a machine in the horizontal plane
+        assert PAPER.replace(g=0.0).g == 0.0  # a machine in the horizontal plane
         return
     with pytest.raises(ValueError, match=rf"\b{name} = "):
         PAPER.replace(**{name: value})
@@ -53,7 +54,7 @@ def test_columns_close_enough_for_the_links_to_meet(fresh_warnings):
     # |x - c1| < L1 and |x - c2| < L2 have a common x only if d < L1 + L2
     with pytest.raises(ValueError, match=r"d = 2.3 m.*no pose is reachable"):
         PAPER.replace(d=2.3)
-    par = PAPER.replace(d=2.29)                 # reachable only near x = 0
+    par = PAPER.replace(d=2.29)  # reachable only near x = 0
     with pytest.warns(pf.PkmflexWarning) as record:
         robot = pf.Manipulator(par, actuators=("q1", "q2", "l2"))
     assert len(record) == 1
@@ -89,13 +90,21 @@ def test_findings_for_a_consistent_set_are_empty():
     # strut 3 lengthened to span 2.35-2.38 m; its inertias raised to m r^2 at the least
     par = PAPER.replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0, I33=60.0, I43=5.0)
     assert pf.paper.consistency_findings(par) == []
-    assert len(pf.paper.consistency_findings(PAPER.replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0))) == 2
+    assert (
+        len(pf.paper.consistency_findings(PAPER.replace(I31=15.0, I32=15.0, l31=2.0, l32=1.0))) == 2
+    )
 
 
 def test_parallel_axis_finding_is_strict_at_the_bound():
     # a point mass at the centre: I = m r^2 exactly is possible
-    assert not any(f.startswith("IN ") for f in pf.paper.consistency_findings(PAPER.replace(IN=150.0 * 0.125 ** 2)))
-    assert any(f.startswith("IN ") for f in pf.paper.consistency_findings(PAPER.replace(IN=0.99 * 150.0 * 0.125 ** 2)))
+    assert not any(
+        f.startswith("IN ")
+        for f in pf.paper.consistency_findings(PAPER.replace(IN=150.0 * 0.125**2))
+    )
+    assert any(
+        f.startswith("IN ")
+        for f in pf.paper.consistency_findings(PAPER.replace(IN=0.99 * 150.0 * 0.125**2))
+    )
 
 
 def test_strut_shorter_than_its_longer_part():
@@ -108,15 +117,20 @@ def test_slider_driven_off_its_column():
     # q_i = 0.4 + sqrt(1.15^2 - (x -+ 0.585)^2) reaches 1.535 m, above H - h = 1.25 m
     findings = pf.paper.consistency_findings(PAPER.replace(H=1.5))
     for i in (1, 2):
-        assert any(f.startswith(f"slider {i} is driven off its column") and "1.535" in f
-                   for f in findings), findings
+        assert any(
+            f.startswith(f"slider {i} is driven off its column") and "1.535" in f for f in findings
+        ), findings
 
 
 def test_findings_at_given_poses():
-    assert not any("strut 3" in f for f in pf.paper.consistency_findings(PAPER, poses=[0.0, 1.7, 0.0]))
+    assert not any(
+        "strut 3" in f for f in pf.paper.consistency_findings(PAPER, poses=[0.0, 1.7, 0.0])
+    )
     # l3 = 3 - 1.0 - 0.25 = 1.75 m > 1.5 m
-    assert any(f.startswith("strut 3 must reach 1.75 m on the given poses")
-               for f in pf.paper.consistency_findings(PAPER, poses=[[0.0, 1.0, 0.0]]))
+    assert any(
+        f.startswith("strut 3 must reach 1.75 m on the given poses")
+        for f in pf.paper.consistency_findings(PAPER, poses=[[0.0, 1.0, 0.0]])
+    )
     # |0.6 - c1| = 0.6 + 0.585 > L1 = 1.15
     far = pf.paper.consistency_findings(PAPER, poses=[[0.0, 0.4, 0.0], [0.6, 0.4, 0.0]])
     assert any("1 of 2 poses (the given poses) are out of reach of link 1" in f for f in far)
@@ -129,14 +143,14 @@ def test_findings_are_warned_once_per_parameter_set(fresh_warnings):
     with pytest.warns(pf.PkmflexWarning) as record:
         pf.Manipulator(par)
     findings = pf.paper.consistency_findings(par)
-    assert len(findings) == 4 and len(record) == 1       # one line per parameter set
+    assert len(findings) == 4 and len(record) == 1  # one line per parameter set
     message = str(record[0].message)
     assert message.startswith("4 consistency finding(s) for this parameter set: " + findings[0])
     assert "(and 3 more)" in message and "pkmflex check-params" in message
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        pf.Manipulator(par)                     # the same set again: no repeat
-        pf.Manipulator(PAPER)                   # the paper set: its findings are documented
+        pf.Manipulator(par)  # the same set again: no repeat
+        pf.Manipulator(PAPER)  # the paper set: its findings are documented
 
 
 # -- TOML files -------------------------------------------------------------------------------
@@ -146,7 +160,7 @@ def test_toml_round_trip_is_exact(tmp_path, fresh_warnings):
     par.to_toml(path)
     with pytest.warns(pf.PkmflexWarning):
         back = pf.Parameters.from_toml(path)
-        pf.Manipulator(back)                     # a machine built from it warns, once
+        pf.Manipulator(back)  # a machine built from it warns, once
     assert back == par
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -171,21 +185,23 @@ def test_k_and_g_are_optional_integers_are_numbers(tmp_path):
     assert par == PAPER
 
 
-@pytest.mark.parametrize("text, pattern", [
-    (_paper_lines(mass="1.0"), r"unknown key\(s\): mass"),
-
-    (_paper_lines(mN='"150"'), r"mN must be a number, got a string '150'"),
-    (_paper_lines(mN="true"), r"mN must be a number, got a boolean True"),
-    (_paper_lines(mN="[150.0]"), r"mN must be a number, got an array"),
-    (_paper_lines(mN="1979-05-27"), r"mN must be a number, got date"),
-    (_paper_lines() + "[extra]\nx = 1\n", r"unknown key\(s\): extra"),
-    (_paper_lines(mN="-150.0"), r"mN = -150.0 kg must be > 0"),
-    (_paper_lines(mN="inf"), r"mN = inf is not finite"),
-    (_paper_lines(mN="nan"), r"mN = nan is not finite"),
-    (_paper_lines(h="3.5"), r"h = 3.5 m must be below"),
-    (_paper_lines(mN="150.0 kg"), r"not a valid TOML file"),
-    ("mN = 1\nmN = 2\n", r"not a valid TOML file"),
-])
+@pytest.mark.parametrize(
+    "text, pattern",
+    [
+        (_paper_lines(mass="1.0"), r"unknown key\(s\): mass"),
+        (_paper_lines(mN='"150"'), r"mN must be a number, got a string '150'"),
+        (_paper_lines(mN="true"), r"mN must be a number, got a boolean True"),
+        (_paper_lines(mN="[150.0]"), r"mN must be a number, got an array"),
+        (_paper_lines(mN="1979-05-27"), r"mN must be a number, got date"),
+        (_paper_lines() + "[extra]\nx = 1\n", r"unknown key\(s\): extra"),
+        (_paper_lines(mN="-150.0"), r"mN = -150.0 kg must be > 0"),
+        (_paper_lines(mN="inf"), r"mN = inf is not finite"),
+        (_paper_lines(mN="nan"), r"mN = nan is not finite"),
+        (_paper_lines(h="3.5"), r"h = 3.5 m must be below"),
+        (_paper_lines(mN="150.0 kg"), r"not a valid TOML file"),
+        ("mN = 1\nmN = 2\n", r"not a valid TOML file"),
+    ],
+)
 def test_bad_files_are_reported_by_name(tmp_path, text, pattern):
     path = _write(tmp_path, text)
     with pytest.raises(pf.ParameterFileError, match=pattern) as exc:
@@ -194,10 +210,13 @@ def test_bad_files_are_reported_by_name(tmp_path, text, pattern):
     assert isinstance(exc.value, ValueError)
 
 
-@pytest.mark.parametrize("text, pattern", [
-    (_paper_lines(mN=None, IN=None), r"missing key\(s\): IN, mN"),
-    ("", r"missing key\(s\): l0, L1, L2"),
-])
+@pytest.mark.parametrize(
+    "text, pattern",
+    [
+        (_paper_lines(mN=None, IN=None), r"missing key\(s\): IN, mN"),
+        ("", r"missing key\(s\): l0, L1, L2"),
+    ],
+)
 def test_strict_files_must_give_every_field(tmp_path, text, pattern):
     path = _write(tmp_path, text)
     with pytest.raises(pf.ParameterFileError, match=pattern):
@@ -226,9 +245,11 @@ def test_several_problems_are_reported_together(tmp_path):
 def test_file_content_is_never_evaluated(tmp_path):
     marker = tmp_path / "marker"
     payload = f"__import__('pathlib').Path({str(marker)!r}).touch()"
-    for text in (_paper_lines(mN=repr(payload).replace("'", '"')),
-                 _paper_lines(mN="0.0 + 150.0"),
-                 _paper_lines() + f"# {payload}\n"):
+    for text in (
+        _paper_lines(mN=repr(payload).replace("'", '"')),
+        _paper_lines(mN="0.0 + 150.0"),
+        _paper_lines() + f"# {payload}\n",
+    ):
         path = _write(tmp_path, text)
         try:
             pf.Parameters.from_toml(path)

@@ -6,13 +6,14 @@ comes from :func:`pkmflex.random_states` for that machine (reachable, struts of 
 not singular), and the tests also assume a well conditioned active Jacobian. The profile is set
 in conftest.py: "ci" (derandomized, the default) or "long" (HYPOTHESIS_PROFILE=long).
 """
+
 import numpy as np
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
+from strategies import actuator_sets, parameter_sets, seeds, states, usable
 
 import pkmflex as pf
-from strategies import actuator_sets, parameter_sets, seeds, states, usable
 
 # drawn parameter sets draw consistency warnings, which are not under test here
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
@@ -29,6 +30,7 @@ wrenches = st.tuples(_real(-5e3, 5e3), _real(-5e3, 5e3), _real(-1e3, 1e3)).map(n
 def one_thread():
     """Single samples: the kernels' thread pool only adds start-up latency."""
     import numba
+
     n = numba.get_num_threads()
     numba.set_num_threads(1)
     yield
@@ -52,8 +54,13 @@ def mirror(v):
 def test_jacobian_matches_central_differences_of_the_inverse_kinematics(par, seed):
     robot, p, _, _ = machine(par, pf.PAPER_CASES["two"], seed)
     h = 1e-6
-    fd = np.column_stack([(robot.inverse_kinematics(p + h * e).q
-                           - robot.inverse_kinematics(p - h * e).q) / (2 * h) for e in np.eye(3)])
+    fd = np.column_stack(
+        [
+            (robot.inverse_kinematics(p + h * e).q - robot.inverse_kinematics(p - h * e).q)
+            / (2 * h)
+            for e in np.eye(3)
+        ]
+    )
     J = robot.jacobian(p)
     # truncation O(h^2 q''') plus rounding O(eps |q| / h)
     np.testing.assert_allclose(J, fd, rtol=0, atol=2e-7 * max(1.0, np.abs(J).max()))
@@ -67,8 +74,9 @@ def test_generalized_force_matches_the_lagrange_derivation(lagrange, par, acts, 
     Q_lag = ref.Q(par, p, pd, pdd)
     np.testing.assert_allclose(Q, Q_lag, rtol=0, atol=1e-10 * np.abs(Q_lag).max())
     M_lag = ref.M(par, p)
-    np.testing.assert_allclose(robot.mass_matrix(p), M_lag, rtol=0,
-                               atol=1e-10 * np.abs(M_lag).max())
+    np.testing.assert_allclose(
+        robot.mass_matrix(p), M_lag, rtol=0, atol=1e-10 * np.abs(M_lag).max()
+    )
 
 
 @given(par=parameter_sets(), acts=actuator_sets, seed=seeds)
@@ -79,8 +87,14 @@ def test_mass_matrix_is_symmetric_positive_definite(par, acts, seed):
     assert np.linalg.eigvalsh(M).min() > 0.0
 
 
-@given(par=parameter_sets(), acts=actuator_sets, seed=seeds, f=wrenches,
-       size=_real(1e-2, 1e3), turn=_real(-np.pi, np.pi))
+@given(
+    par=parameter_sets(),
+    acts=actuator_sets,
+    seed=seeds,
+    f=wrenches,
+    size=_real(1e-2, 1e3),
+    turn=_real(-np.pi, np.pi),
+)
 def test_minimum_norm_distribution_is_optimal(par, acts, seed, f, size, turn):
     robot, p, pd, pdd = machine(par, acts, seed)
     act = robot.active > 0
@@ -91,11 +105,12 @@ def test_minimum_norm_distribution_is_optimal(par, acts, seed, f, size, turn):
     np.testing.assert_allclose(Ja.T @ tau[act], Q - f, rtol=0, atol=1e-9 * scale)
     assert np.all(tau[~act] == 0.0)
     k = int(act.sum())
-    if k == 3:                                  # non-redundant: the solution is unique
-        np.testing.assert_allclose(tau[act], np.linalg.solve(Ja.T, Q - f), rtol=0,
-                                   atol=1e-9 * np.abs(tau).max())
+    if k == 3:  # non-redundant: the solution is unique
+        np.testing.assert_allclose(
+            tau[act], np.linalg.solve(Ja.T, Q - f), rtol=0, atol=1e-9 * np.abs(tau).max()
+        )
         return
-    null = np.linalg.svd(Ja.T)[2][3:]           # orthonormal basis of null(J_a^T), (k - 3, k)
+    null = np.linalg.svd(Ja.T)[2][3:]  # orthonormal basis of null(J_a^T), (k - 3, k)
     n = size * np.array([np.cos(turn), np.sin(turn)])[: k - 3] @ null
     other = tau[act] + n
     np.testing.assert_allclose(Ja.T @ other, Q - f, rtol=0, atol=1e-9 * (scale + np.abs(n).max()))
@@ -113,7 +128,7 @@ def test_mirror_symmetry(case, par, seed, f):
     Q = robot.generalized_forces(p, pd, pdd)
     Qm = robot.generalized_forces(mirror(p), mirror(pd), mirror(pdd))
     np.testing.assert_allclose(Qm, mirror(Q), rtol=0, atol=1e-9 * np.abs(Q).max())
-    swap = [1, 0, 3, 2, 4]                      # sliders 1 <-> 2, struts 1 <-> 2, strut 3 kept
+    swap = [1, 0, 3, 2, 4]  # sliders 1 <-> 2, struts 1 <-> 2, strut 3 kept
     tau = robot.actuator_forces(p, pd, pdd, f_ext=f)
     taum = robot.actuator_forces(mirror(p), mirror(pd), mirror(pdd), f_ext=mirror(f))
     np.testing.assert_allclose(taum, tau[swap], rtol=0, atol=1e-9 * np.abs(tau).max())
@@ -127,17 +142,32 @@ def test_mirror_symmetry(case, par, seed, f):
 def test_force_at_rest_is_the_gradient_of_the_potential_energy(lagrange, par, acts, seed):
     robot, p, _, _ = machine(par, acts, seed)
     V = lagrange(acts).V
-    h = 1e-4                                    # 4th-order differences
-    grad = np.array([(8 * (V(par, p + h * e) - V(par, p - h * e)) - V(par, p + 2 * h * e)
-                      + V(par, p - 2 * h * e)) / (12 * h) for e in np.eye(3)])
+    h = 1e-4  # 4th-order differences
+    grad = np.array(
+        [
+            (
+                8 * (V(par, p + h * e) - V(par, p - h * e))
+                - V(par, p + 2 * h * e)
+                + V(par, p - 2 * h * e)
+            )
+            / (12 * h)
+            for e in np.eye(3)
+        ]
+    )
     zero = np.zeros(3)
     Q = robot.generalized_forces(p, zero, zero)
     np.testing.assert_allclose(Q, grad, rtol=0, atol=1e-9 * np.abs(grad).max())
     np.testing.assert_allclose(robot.gravity_forces(p), Q, rtol=0, atol=1e-12 * np.abs(Q).max())
 
 
-@given(par=parameter_sets(), acts=actuator_sets, seed=seeds, f1=wrenches, f2=wrenches,
-       a=_real(-2.0, 3.0))
+@given(
+    par=parameter_sets(),
+    acts=actuator_sets,
+    seed=seeds,
+    f1=wrenches,
+    f2=wrenches,
+    a=_real(-2.0, 3.0),
+)
 def test_deformation_is_affine_in_the_external_wrench(par, acts, seed, f1, f2, a):
     robot, p, pd, pdd = machine(par, acts, seed)
     d1 = robot.deformation(p, pd, pdd, f_ext=f1)
@@ -146,7 +176,8 @@ def test_deformation_is_affine_in_the_external_wrench(par, acts, seed, f1, f2, a
     for name in ("d_alpha", "u", "u_joint", "tau"):
         v1, v2, va = (np.asarray(getattr(d, name)) for d in (d1, d2, da))
         scale = max(np.abs(v1).max(), np.abs(v2).max(), np.abs(va).max())
-        np.testing.assert_allclose(va, a * v1 + (1 - a) * v2, rtol=0, atol=1e-9 * scale + 1e-300,
-                                   err_msg=name)
+        np.testing.assert_allclose(
+            va, a * v1 + (1 - a) * v2, rtol=0, atol=1e-9 * scale + 1e-300, err_msg=name
+        )
     # the joint deformation depends on accelerations and gravity only, not on f_ext
     np.testing.assert_array_equal(d1.u_joint, d2.u_joint)

@@ -1,4 +1,5 @@
 """The README's Python examples run as written, in order."""
+
 import re
 from pathlib import Path
 
@@ -8,7 +9,7 @@ README = Path(__file__).resolve().parent.parent / "README.md"
 def test_readme_python_examples_run(tmp_path, monkeypatch):
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(), re.S)
     assert len(blocks) >= 3
-    monkeypatch.chdir(tmp_path)                 # the examples write files
+    monkeypatch.chdir(tmp_path)  # the examples write files
     namespace = {}
     for code in blocks:
         exec(compile(code, str(README), "exec"), namespace)

@@ -1,4 +1,5 @@
 """Simulation along a trajectory, the maximum payload, CSV output and the command line."""
+
 import math
 import subprocess
 import sys
@@ -9,8 +10,7 @@ import pytest
 import ruckig  # noqa: F401  (test extra: a missing ruckig fails the run, it never skips)
 
 import pkmflex as pf
-from pkmflex import batches
-from pkmflex import cli, simulation
+from pkmflex import batches, cli, simulation
 
 N = 201
 # changed parameter sets draw consistency warnings, which are not under test here
@@ -24,14 +24,15 @@ def traj():
 
 @pytest.fixture(scope="module")
 def results(traj):
-    return {case: pf.simulate(pf.Manipulator.paper_case(case), traj)
-            for case in ("none", "one", "two")}
+    return {
+        case: pf.simulate(pf.Manipulator.paper_case(case), traj) for case in ("none", "one", "two")
+    }
 
 
 def wrench(robot, p, fx, at):
     """(Fx, 0, 0) at point ``at`` as a wrench about A, from MODEL.md's geometry (N, 3)."""
     frac = {"A": 0.0, "B": 1.0, "centre": 0.5}[at]
-    ry = frac * robot.params.l0 * np.cos(p[:, 2])       # lever arm A -> point, Y component
+    ry = frac * robot.params.l0 * np.cos(p[:, 2])  # lever arm A -> point, Y component
     return np.column_stack([fx, np.zeros_like(fx), -ry * fx])
 
 
@@ -52,18 +53,22 @@ def test_simulate_matches_the_manipulator_sample_by_sample(traj, results):
     assert r.d_alpha[k] == pytest.approx(d.d_alpha, rel=1e-14, abs=1e-20)
     assert r.t == pytest.approx(traj.t) and r.actuators == ("q1", "q2", "l1", "l2")
     assert r.tau.shape == (N, 5) and r.u.shape == (N, 3) and r.u_joint.shape == (N, 3)
-    assert np.all(r.tau[:, 4] == 0.0)               # l3 inactive
+    assert np.all(r.tau[:, 4] == 0.0)  # l3 inactive
 
 
-@pytest.mark.parametrize("case, at, direction, tau_max, expect", [
-    ("one", "A", +1, 1e4, "q1"),
-    ("two", "A", -1, 1e4, "q2"),
-    ("one", "B", +1, 1e9, "d_alpha"),             # huge force limits: the deformation binds
-    ("two", "centre", -1, 1e9, "d_alpha"),
-    ("none", "B", +1, 1e9, "d_alpha"),
-])
-def test_at_the_maximum_payload_the_binding_limit_is_met(results, case, at, direction, tau_max,
-                                                         expect):
+@pytest.mark.parametrize(
+    "case, at, direction, tau_max, expect",
+    [
+        ("one", "A", +1, 1e4, "q1"),
+        ("two", "A", -1, 1e4, "q2"),
+        ("one", "B", +1, 1e9, "d_alpha"),  # huge force limits: the deformation binds
+        ("two", "centre", -1, 1e9, "d_alpha"),
+        ("none", "B", +1, 1e9, "d_alpha"),
+    ],
+)
+def test_at_the_maximum_payload_the_binding_limit_is_met(
+    results, case, at, direction, tau_max, expect
+):
     res = results[case]
     robot = res.robot
     allow = 1e-4
@@ -74,10 +79,10 @@ def test_at_the_maximum_payload_the_binding_limit_is_met(results, case, at, dire
     at_max = limited(robot, res, pay.fx_max, direction, at, allow, lim)
     names = ["d_alpha"] + [j for j in robot.actuators]
     col = names.index(expect)
-    assert at_max[:, col] == pytest.approx(1.0, abs=1e-9)          # met to round-off
-    assert np.all(at_max <= 1.0 + 1e-9)                              # nothing else exceeded
+    assert at_max[:, col] == pytest.approx(1.0, abs=1e-9)  # met to round-off
+    assert np.all(at_max <= 1.0 + 1e-9)  # nothing else exceeded
     above = limited(robot, res, pay.fx_max * (1 + 1e-6), direction, at, allow, lim)
-    assert np.all(above[:, col] > 1.0)                               # just above: violated
+    assert np.all(above[:, col] > 1.0)  # just above: violated
 
 
 def test_maximum_payload_agrees_with_a_bisection(results):
@@ -104,7 +109,7 @@ def test_a_limit_exceeded_without_payload_gives_zero(results):
     assert over.any() and (~over).any()
     assert np.all(pay.fx_max[over] == 0.0) and np.all(pay.binding[over] == "l1")
     assert np.all(pay.fx_max[~over] > 0.0)
-    small = res.max_payload(d_alpha_allow=1e-7)      # |d_alpha| is above 0.1 urad almost always
+    small = res.max_payload(d_alpha_allow=1e-7)  # |d_alpha| is above 0.1 urad almost always
     tiny = np.abs(res.d_alpha) > 1e-7
     assert np.all(small.fx_max[tiny] == 0.0) and np.all(small.binding[tiny] == "d_alpha")
 
@@ -147,8 +152,9 @@ def test_payload_at_B_is_a_force_and_a_moment_about_A(traj):
 def test_chunks_and_progress(monkeypatch, traj, results):
     calls = []
     monkeypatch.setattr(batches, "CHUNK", 50)
-    res = pf.simulate(results["two"].robot, traj,
-                      progress=lambda done, total: calls.append((done, total)))
+    res = pf.simulate(
+        results["two"].robot, traj, progress=lambda done, total: calls.append((done, total))
+    )
     assert calls == [(50, N), (100, N), (150, N), (200, N), (N, N)]
     assert np.array_equal(res.tau, results["two"].tau)
     assert np.array_equal(res.d_alpha, results["two"].d_alpha)
@@ -159,7 +165,7 @@ def test_an_unreachable_sample_is_named_across_chunks(monkeypatch):
     tr = pf.line_trajectory((0.0, 0.4, 0.0), (1.6, 0.4, 0.0), n=N)
     x = tr.p[:, 0]
     par = pf.Parameters.paper()
-    first = int(np.argmax(np.abs(x + par.d / 2) >= par.L1))     # |x - c1| >= L1, c1 = -d/2
+    first = int(np.argmax(np.abs(x + par.d / 2) >= par.L1))  # |x - c1| >= L1, c1 = -d/2
     assert first > 50
     with pytest.raises(ValueError, match=f"sample {first} "):
         pf.simulate(pf.Manipulator.paper_case("one"), tr)
@@ -202,14 +208,34 @@ def test_reproduce_writes_figures_data_and_summary(tmp_path, capsys):
     # the summary agrees with the per-case simulation CSV it was computed from
     sim = simulation.read_csv(out / "simulation_two_no_payload.csv")
     assert summary["max_abs_d_alpha_no_payload [rad]"][2] == np.abs(sim["d_alpha [rad]"]).max()
-    assert summary["payload_min_+X [N]"][1] == simulation.read_csv(
-        out / "simulation_one_no_payload.csv")["fx_max [N]"].min()
+    assert (
+        summary["payload_min_+X [N]"][1]
+        == simulation.read_csv(out / "simulation_one_no_payload.csv")["fx_max [N]"].min()
+    )
 
 
 def test_simulate_command(tmp_path, capsys):
     path = tmp_path / "s.csv"
-    assert cli.main(["simulate", "--actuators", "q1,q2,l1,l2", "-n", "101", "--fx", "1500",
-                     "--at", "centre", "--k", "5e7", "--out", str(path)]) == 0
+    assert (
+        cli.main(
+            [
+                "simulate",
+                "--actuators",
+                "q1,q2,l1,l2",
+                "-n",
+                "101",
+                "--fx",
+                "1500",
+                "--at",
+                "centre",
+                "--k",
+                "5e7",
+                "--out",
+                str(path),
+            ]
+        )
+        == 0
+    )
     data = simulation.read_csv(path)
     assert data["t [s]"].shape == (101,)
     robot = pf.Manipulator(pf.Parameters.paper().replace(k=5e7), actuators=("q1", "q2", "l1", "l2"))
@@ -224,8 +250,22 @@ def test_simulate_reads_a_parameter_file(tmp_path, capsys):
     par = pf.Parameters.paper().replace(k=2e7, mN=180.0)
     par.to_toml(tmp_path / "p.toml")
     out = tmp_path / "s.csv"
-    assert cli.main(["simulate", "--case", "one", "-n", "51", "--params", str(tmp_path / "p.toml"),
-                     "--out", str(out)]) == 0
+    assert (
+        cli.main(
+            [
+                "simulate",
+                "--case",
+                "one",
+                "-n",
+                "51",
+                "--params",
+                str(tmp_path / "p.toml"),
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     expect = pf.simulate(pf.Manipulator.paper_case("one", par), pf.paper_trajectory(n=51))
     assert np.array_equal(simulation.read_csv(out)["tau_q1 [N]"], expect.tau[:, 0])
     (tmp_path / "bad.toml").write_text("l0 = 'long'\n")
@@ -245,17 +285,20 @@ def test_check_params_reports_the_paper_findings(capsys):
     assert "l3" in out or "strut 3" in out
 
 
-@pytest.mark.parametrize("argv, match", [
-    (["simulate", "--v-max", "-1"], "--v-max"),
-    (["simulate", "--case", "three"], "--case"),
-    (["simulate", "--actuators", "q1,q2,x9"], "unknown actuator"),
-    (["simulate", "--actuators", "q1,q2"], "at least 3 actuators"),
-    (["simulate", "--start", "2.0,0.4,0.0", "-n", "11"], "unreachable"),
-    (["simulate", "--start", "0.1,0.4,0.2", "--end", "0.1,0.4,0.2"], "same pose"),
-    (["simulate", "--params", "/nonexistent/p.toml"], "p.toml"),
-    (["reproduce", "--out"], "--out"),
-    (["frobnicate"], "frobnicate"),
-])
+@pytest.mark.parametrize(
+    "argv, match",
+    [
+        (["simulate", "--v-max", "-1"], "--v-max"),
+        (["simulate", "--case", "three"], "--case"),
+        (["simulate", "--actuators", "q1,q2,x9"], "unknown actuator"),
+        (["simulate", "--actuators", "q1,q2"], "at least 3 actuators"),
+        (["simulate", "--start", "2.0,0.4,0.0", "-n", "11"], "unreachable"),
+        (["simulate", "--start", "0.1,0.4,0.2", "--end", "0.1,0.4,0.2"], "same pose"),
+        (["simulate", "--params", "/nonexistent/p.toml"], "p.toml"),
+        (["reproduce", "--out"], "--out"),
+        (["frobnicate"], "frobnicate"),
+    ],
+)
 def test_user_errors_give_one_line_and_status_2(capsys, argv, match):
     assert cli.main(argv) == 2
     captured = capsys.readouterr()
@@ -267,8 +310,11 @@ def test_user_errors_give_one_line_and_status_2(capsys, argv, match):
 
 def test_user_error_from_a_real_process():
     code = "import sys; from pkmflex.cli import main; sys.exit(main())"
-    proc = subprocess.run([sys.executable, "-c", code, "simulate", "--end", "1.8,0.4,0.0"],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-c", code, "simulate", "--end", "1.8,0.4,0.0"],
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and proc.stderr.startswith("pkmflex: error: ")
     assert "Traceback" not in proc.stderr

@@ -11,23 +11,33 @@
   counterpart; the platform sags under gravity.
 Every value test runs on both parameter sets of tests/parameter_sets.py.
 """
+
 import math
 
 import numpy as np
 import pytest
-
-import pkmflex as pf
 import stiffness_reference as ref
 from parameter_sets import SETS
 
+import pkmflex as pf
+
 INF = math.inf
 #: (k_slider, k_link) in N/m: the paper's rigid elements, each one finite, both finite.
-STIFFNESS = {"rigid": (INF, INF), "drive": (1.0e8, INF), "link": (INF, 2.7e8),
-             "finite": (1.0e8, 2.7e8)}
+STIFFNESS = {
+    "rigid": (INF, INF),
+    "drive": (1.0e8, INF),
+    "link": (INF, 2.7e8),
+    "finite": (1.0e8, 2.7e8),
+}
 #: The paper's machines and subsets with a passive slider (with and without its strut).
-ACTUATORS = {"none": ("q1", "q2", "l2"), "one": ("q1", "q2", "l1", "l2"),
-             "two": ("q1", "q2", "l1", "l2", "l3"), "passive2": ("q1", "l1", "l2", "l3"),
-             "passive1": ("q2", "l1", "l2"), "passive12": ("l1", "l2", "l3")}
+ACTUATORS = {
+    "none": ("q1", "q2", "l2"),
+    "one": ("q1", "q2", "l1", "l2"),
+    "two": ("q1", "q2", "l1", "l2", "l3"),
+    "passive2": ("q1", "l1", "l2", "l3"),
+    "passive1": ("q2", "l1", "l2"),
+    "passive12": ("l1", "l2", "l3"),
+}
 
 
 def machine(set_name, stiffness, actuators):
@@ -72,8 +82,9 @@ def test_compliance_against_numpy_assembly_of_the_energy(set_name, stiffness, ac
 
 @pytest.mark.parametrize("stiffness", list(STIFFNESS))
 @pytest.mark.parametrize("set_name", list(SETS))
-def test_compliance_is_symmetric_positive_semidefinite_and_stiffness_its_inverse(set_name,
-                                                                                 stiffness):
+def test_compliance_is_symmetric_positive_semidefinite_and_stiffness_its_inverse(
+    set_name, stiffness
+):
     for actuators in ACTUATORS:
         par, robot = machine(set_name, stiffness, actuators)
         p, _, _ = pf.random_states(300, seed=7, robot=robot)
@@ -97,8 +108,9 @@ def test_compliance_is_symmetric_positive_semidefinite_and_stiffness_its_inverse
 @pytest.mark.parametrize("actuators", ["none", "one", "two", "passive2", "passive12"])
 @pytest.mark.parametrize("stiffness", list(STIFFNESS))
 @pytest.mark.parametrize("set_name", list(SETS))
-def test_nonlinear_equilibrium_reproduces_compliance_to_second_order(set_name, stiffness,
-                                                                     actuators):
+def test_nonlinear_equilibrium_reproduces_compliance_to_second_order(
+    set_name, stiffness, actuators
+):
     pytest.importorskip("scipy")
     par, robot = machine(set_name, stiffness, actuators)
     p, _, _ = pf.random_states(3, seed=23, robot=robot)
@@ -106,7 +118,7 @@ def test_nonlinear_equilibrium_reproduces_compliance_to_second_order(set_name, s
     for k in range(p.shape[0]):
         C = robot.compliance(p[k])
         w = rng.normal(0.0, 1.0, 3) * np.array([1.0, 1.0, 0.1])
-        w *= 2e-5 / np.abs(C @ w).max()                 # a displacement of 20 um or urad
+        w *= 2e-5 / np.abs(C @ w).max()  # a displacement of 20 um or urad
         err = []
         for eps in (1.0, 0.5):
             dp = ref.equilibrium(par, ACTUATORS[actuators], p[k], eps * w)
@@ -126,7 +138,7 @@ def test_rigid_sliders_and_links_rotate_the_platform_by_the_moment_over_sum_k_U2
     p, pd, pdd = pf.random_states(200, seed=31, robot=robot)
     f = np.random.default_rng(32).normal(0.0, [2e3, 2e3, 300.0], (200, 3))
     d = robot.deflection(p, pd, pdd, f)
-    assert (d.dp[:, :2] == 0.0).all()                       # A is held exactly
+    assert (d.dp[:, :2] == 0.0).all()  # A is held exactly
     assert (d.slider_deviation == 0.0).all()
     g = f - robot.generalized_forces(p, pd, pdd)
     # U_i = d l_i / d alpha at fixed A (Eq. 44): B turns about A, E_i stays
@@ -137,13 +149,14 @@ def test_rigid_sliders_and_links_rotate_the_platform_by_the_moment_over_sum_k_U2
             U[n, i - 1] = -geo[f"s{i}"] @ geo["dB_dalpha"]
             lengths[n, i - 1] = geo[f"l{i}"]
     act = robot.active[2:]
-    kU2 = (act * strut_chain_stiffness(par, lengths) * U ** 2).sum(axis=1)
+    kU2 = (act * strut_chain_stiffness(par, lengths) * U**2).sum(axis=1)
     cond = np.linalg.cond(robot.jacobian(p)[:, robot.active > 0])
     assert (np.abs(d.dp[:, 2] * kU2 / g[:, 2] - 1.0) < 2e-15 * cond).all()
     # the strut forces share the moment in proportion to k_i U_i (complementary energy)
     tau_l = act * strut_chain_stiffness(par, lengths) * U * (-g[:, 2] / kU2)[:, None]
-    assert (np.abs(d.tau[:, 2:] - tau_l).max(axis=1)
-            < 2e-15 * cond * np.abs(tau_l).max(axis=1)).all()
+    assert (
+        np.abs(d.tau[:, 2:] - tau_l).max(axis=1) < 2e-15 * cond * np.abs(tau_l).max(axis=1)
+    ).all()
 
 
 @pytest.mark.parametrize("case", ["none", "one", "two"])
@@ -162,10 +175,13 @@ def test_eq49_weighted_by_k_is_the_force_controlled_counterpart(set_name, case):
     stiff = robot.deflection(p, pd, pdd, f).dp[:, 2]
     lengths = robot.inverse_kinematics(p).q[:, 2:]
     k = strut_chain_stiffness(par, lengths) * robot.active[2:]
-    own = paper_model.u + paper_model.u_joint + paper_model.tau[:, 2:] / strut_chain_stiffness(
-        par, lengths)                                        # u + u^J beyond -tau / k_i
+    own = (
+        paper_model.u
+        + paper_model.u_joint
+        + paper_model.tau[:, 2:] / strut_chain_stiffness(par, lengths)
+    )  # u + u^J beyond -tau / k_i
     U = paper_model.U
-    expected = stiff + (k * U * own).sum(axis=1) / (k * U ** 2).sum(axis=1)
+    expected = stiff + (k * U * own).sum(axis=1) / (k * U**2).sum(axis=1)
     assert np.abs(w.d_alpha - expected).max() < 1e-9 * np.abs(w.d_alpha).max()
     # unweighted (the paper) it is the same only with one active strut
     if case == "none":
@@ -192,14 +208,14 @@ def test_deflection_and_element_forces_against_numpy_saddle_point(set_name, stif
     cond = np.linalg.cond(J[:, robot.active > 0])
     for k in range(p.shape[0]):
         z, t = ref.solve(par, acts, p[k], g[k])
-        tol = 2e-12 * cond[k]                # both lose accuracy like the conditioning
+        tol = 2e-12 * cond[k]  # both lose accuracy like the conditioning
         scale = np.abs(z).max()
         assert np.abs(d.dp[k] - z[:3]).max() < tol * scale
         assert np.abs(d.slider_deviation[k] - z[3:]).max() < tol * scale
         fscale = max(abs(v) for v in t.values())
         for i in (1, 2):
             assert d.link_force[k, i - 1] == pytest.approx(t[f"link{i}"], abs=tol * fscale)
-            if f"q{i}" in acts:              # a drive pushing up is a drive in compression
+            if f"q{i}" in acts:  # a drive pushing up is a drive in compression
                 assert d.tau[k, i - 1] == pytest.approx(-t[f"drive{i}"], abs=tol * fscale)
         for i in (1, 2, 3):
             if f"l{i}" in acts:
@@ -214,7 +230,7 @@ def test_platform_sags_under_gravity_with_finite_drives(set_name, case):
     par = SETS[set_name].replace(k_slider=1.0e8)
     robot = pf.Manipulator.paper_case(case, par)
     p, _, _ = pf.random_states(500, seed=61, robot=robot)
-    d = robot.deflection(p)                                  # at rest, no load but gravity
+    d = robot.deflection(p)  # at rest, no load but gravity
     # gravity does positive work on the displacement: the potential energy decreases
     assert (np.einsum("ni,ni->n", -robot.gravity_forces(p), d.dp) > 0.0).all()
     # the drives' compression is their stiffness times their deviation
@@ -238,8 +254,7 @@ def test_independent_compliant_chains_give_the_weighted_minimum_norm_distributio
         tau = robot.stiffness_forces(p, pd, pdd, f)
         Qe = robot.generalized_forces(p, pd, pdd) - f
         lengths = robot.inverse_kinematics(p).q[:, 2:]
-        k = np.column_stack([np.full((100, 2), par.k_slider),
-                             strut_chain_stiffness(par, lengths)])
+        k = np.column_stack([np.full((100, 2), par.k_slider), strut_chain_stiffness(par, lengths)])
         J = robot.jacobian(p)
         act = robot.active > 0
         for n in range(100):
@@ -262,7 +277,7 @@ def test_principal_stiffness_of_the_finite_part(set_name, stiffness):
         assert ps.stiffness.shape == (50, 1) and ps.directions.shape == (50, 3, 1)
         assert np.abs(np.abs(ps.directions[:, 2, 0]) - 1.0).max() < 1e-15
         C = robot.compliance(p)
-        assert ps.stiffness[:, 0] == pytest.approx(1.0 / (C[:, 2, 2] * ell ** 2), rel=1e-12)
+        assert ps.stiffness[:, 0] == pytest.approx(1.0 / (C[:, 2, 2] * ell**2), rel=1e-12)
         return
     assert ps.stiffness.shape == (50, 3) and (np.diff(ps.stiffness, axis=1) >= 0).all()
     for k in range(50):
@@ -310,7 +325,7 @@ def test_toml_round_trip_keeps_inf_and_finite_stiffnesses(tmp_path):
     assert "k_slider = inf  # N/m" in text
     lines = [ln for ln in text.splitlines() if not ln.startswith(("k_slider", "k_link"))]
     path.write_text("\n".join(lines) + "\n")
-    assert pf.Parameters.from_toml(path) == pf.Parameters.paper()      # optional, rigid
+    assert pf.Parameters.from_toml(path) == pf.Parameters.paper()  # optional, rigid
 
 
 def test_a_free_direction_is_a_per_sample_error_with_its_own_reason():
@@ -320,12 +335,15 @@ def test_a_free_direction_is_a_per_sample_error_with_its_own_reason():
     good, _, _ = pf.random_states(4, seed=91, robot=robot)
     x, y = 0.2, 0.5
     c2 = par.d / 2
-    E2 = np.array([c2, y + math.sqrt(par.L2 ** 2 - (x - c2) ** 2) + par.h])
+    E2 = np.array([c2, y + math.sqrt(par.L2**2 - (x - c2) ** 2) + par.h])
     e = (E2 - np.array([x, y])) / np.hypot(*(E2 - np.array([x, y])))
-    alpha = math.atan2(-e[0], e[1])                          # B on the line A-E_2
+    alpha = math.atan2(-e[0], e[1])  # B on the line A-E_2
     p = np.vstack([good[:2], [x, y, alpha], good[2:]])
-    for method, args in ((robot.compliance, ()), (robot.deflection, ()),
-                         (robot.stiffness_forces, (np.zeros((5, 3)), np.zeros((5, 3))))):
+    for method, args in (
+        (robot.compliance, ()),
+        (robot.deflection, ()),
+        (robot.stiffness_forces, (np.zeros((5, 3)), np.zeros((5, 3)))),
+    ):
         with pytest.raises(pf.InvalidSampleError, match="sample 2.*free direction") as exc:
             method(p, *args)
         assert exc.value.index == 2 and exc.value.reason.startswith("free direction")
@@ -345,8 +363,9 @@ def test_deflection_inputs_are_checked_like_every_method():
     with pytest.raises(ValueError, match="pdot has 2 samples, p has 3"):
         robot.deflection(np.zeros((3, 3)) + [0.0, 0.4, 0.0], np.zeros((2, 3)))
     with pytest.raises(pf.InvalidSampleError, match="f_ext is not finite at sample 1"):
-        robot.deflection(np.zeros((3, 3)) + [0.0, 0.4, 0.0], f_ext=[[0, 0, 0], [math.nan, 0, 0],
-                                                                     [0, 0, 0]])
+        robot.deflection(
+            np.zeros((3, 3)) + [0.0, 0.4, 0.0], f_ext=[[0, 0, 0], [math.nan, 0, 0], [0, 0, 0]]
+        )
     with pytest.raises(pf.InvalidSampleError, match="sample 0.*unreachable"):
         robot.compliance([2.0, 0.4, 0.0])
     single = robot.deflection([0.0, 0.4, 0.1])
@@ -384,9 +403,16 @@ def test_kernels_equal_the_unoptimized_derivation(set_name, stiffness):
         want = m.prog.evaluate(outs, _symbol_values(p, pd, pdd, f, robot))
         want = np.array([np.broadcast_to(np.asarray(r, dtype=float), (200,)) for r in want])
         d = robot.deflection(p, pd, pdd, f)
-        got = np.vstack([robot.compliance(p).reshape(200, 9).T, d.dp.T, d.tau.T,
-                         d.link_force.T, d.slider_deviation.T,
-                         robot.weighted_deformation(p, pd, pdd, f).d_alpha[None, :]])
+        got = np.vstack(
+            [
+                robot.compliance(p).reshape(200, 9).T,
+                d.dp.T,
+                d.tau.T,
+                d.link_force.T,
+                d.slider_deviation.T,
+                robot.weighted_deformation(p, pd, pdd, f).d_alpha[None, :],
+            ]
+        )
         # scales per group: compliance, displacements (dp, slider deviations), forces, d_alpha
         groups = [range(0, 9), list(range(9, 12)) + [19, 20], range(12, 19), [21]]
         for rows in groups:
@@ -394,7 +420,7 @@ def test_kernels_equal_the_unoptimized_derivation(set_name, stiffness):
             scale = np.abs(want[rows]).max()
             assert np.abs(got[rows] - want[rows]).max() <= 1e-12 * scale
         if stiffness == "rigid":
-            assert ((want[:9] == 0.0) == (got[:9] == 0.0)).all()   # rigid zeros stay exact
+            assert ((want[:9] == 0.0) == (got[:9] == 0.0)).all()  # rigid zeros stay exact
 
 
 def test_element_rows_are_the_rigid_chain_jacobian():
@@ -429,13 +455,22 @@ def test_closed_form_of_the_bordered_system_is_exact():
     us, vs, ds = sp.symbols("u0:3"), sp.symbols("v0:3"), sp.symbols("d1 d2")
     prog = Program(inputs=Ks + us + vs + ds, parameters=())
     K = sp.Matrix([[Ks[0], Ks[1], Ks[2]], [Ks[1], Ks[3], Ks[4]], [Ks[2], Ks[4], Ks[5]]])
-    names = {"adj": "a", "det": "det", "n": "n", "Xu": "Xu", "Xv": "Xv", "num": "num",
-             "Delta": "Delta", "X": "X", "F": "F"}
+    names = {
+        "adj": "a",
+        "det": "det",
+        "n": "n",
+        "Xu": "Xu",
+        "Xv": "Xv",
+        "num": "num",
+        "Delta": "Delta",
+        "X": "X",
+        "F": "F",
+    }
     X, F, _ = bordered_solve(prog, K, us, vs, ds[0], ds[1], names)
     rng = np.random.default_rng(5)
     for d in ((3, 7), (0, 5), (0, 0)):
         R = sp.Matrix(3, 2, [sp.Rational(int(v), 7) for v in rng.integers(-9, 10, 6)])
-        Kv = R * R.T                                     # rank 2: singular, as K_s can be
+        Kv = R * R.T  # rank 2: singular, as K_s can be
         u = [sp.Rational(int(v), 3) for v in rng.integers(-9, 10, 3)]
         v = [sp.Rational(int(v), 5) for v in rng.integers(-9, 10, 3)]
         vals = dict(zip(Ks, [Kv[0, 0], Kv[0, 1], Kv[0, 2], Kv[1, 1], Kv[1, 2], Kv[2, 2]]))

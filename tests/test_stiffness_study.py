@@ -1,18 +1,19 @@
 """The stiffness model beside Eq. 49 along the paper's path (pkmflex.stiffness_study), and its
 figures and summary in ``pkmflex reproduce``."""
+
 import math
 
 import numpy as np
 import pytest
+from parameter_sets import SETS
 
 import pkmflex as pf
 from pkmflex import cli, simulation, stiffness_study
-from parameter_sets import SETS
 
 
 def test_realistic_stiffnesses_are_a_ball_screw_and_links_of_the_struts_section():
     # 40 mm screw, 34 mm root, 1.5 m loaded, nut and bearing 1e9 N/m each, steel
-    screw = 2.1e11 * math.pi * 0.034 ** 2 / 4 / 1.5
+    screw = 2.1e11 * math.pi * 0.034**2 / 4 / 1.5
     expected = 1 / (1 / screw + 2 / 1.0e9)
     assert pf.stiffness.ball_screw_stiffness() == pytest.approx(expected, rel=1e-15)
     assert 1.0e8 < expected < 1.02e8
@@ -21,20 +22,23 @@ def test_realistic_stiffnesses_are_a_ball_screw_and_links_of_the_struts_section(
         assert real.k_link == pytest.approx(par.E0 * par.SA / max(par.L1, par.L2), rel=1e-15)
         assert stiffness_study.finite_parameters(par) == real
         given = par.replace(k_slider=5.0e7)
-        assert stiffness_study.finite_parameters(given) is given       # a given set is kept
+        assert stiffness_study.finite_parameters(given) is given  # a given set is kept
 
 
 @pytest.mark.parametrize("set_name", list(SETS))
 def test_the_four_models_along_the_path(set_name):
     par = SETS[set_name]
     study = pf.PaperStudy(n=201)
-    traj = pf.line_trajectory(study.start, study.end, v_max=study.v_max, a_max=study.a_max,
-                              j_max=study.j_max, n=study.n)
+    traj = pf.line_trajectory(
+        study.start, study.end, v_max=study.v_max, a_max=study.a_max, j_max=study.j_max, n=study.n
+    )
     comp = stiffness_study.run(par, study, traj)
-    assert comp["rigid"].k_slider == math.inf and comp["finite"] == \
-        pf.stiffness.realistic_parameters(par)
-    F = simulation.wrench_at_A(pf.Manipulator.paper_case("one", par), traj.p,
-                               [study.fx, 0.0, 0.0], study.at)
+    assert comp["rigid"].k_slider == math.inf and comp[
+        "finite"
+    ] == pf.stiffness.realistic_parameters(par)
+    F = simulation.wrench_at_A(
+        pf.Manipulator.paper_case("one", par), traj.p, [study.fx, 0.0, 0.0], study.at
+    )
     for case in ("none", "one", "two"):
         robot = pf.Manipulator.paper_case(case, par)
         for key, f in (("free", None), ("loaded", F)):
@@ -43,20 +47,29 @@ def test_the_four_models_along_the_path(set_name):
             assert np.array_equal(res["paper"], d.d_alpha)
             # the rigid stiffness model turns the platform about A by the moment over sum k U^2
             g = (np.zeros(3) if f is None else f) - robot.generalized_forces(
-                traj.p, traj.pdot, traj.pddot)
-            k = 1.0 / (robot.inverse_kinematics(traj.p).q[:, 2:] / (par.E0 * par.SA)
-                       + 1.0 / par.k) * robot.active[2:]
+                traj.p, traj.pdot, traj.pddot
+            )
+            k = (
+                1.0
+                / (robot.inverse_kinematics(traj.p).q[:, 2:] / (par.E0 * par.SA) + 1.0 / par.k)
+                * robot.active[2:]
+            )
             assert res["stiffness_rigid"] == pytest.approx(
-                g[:, 2] / (k * d.U ** 2).sum(axis=1), rel=1e-10)
-            assert res["dA_finite"] == pytest.approx(np.hypot(res["dx_finite"],
-                                                              res["dy_finite"]), rel=1e-15)
-            assert (res["dA_finite"] > 0).all() and (res["dy_finite"] < 0).all()   # A sags
+                g[:, 2] / (k * d.U**2).sum(axis=1), rel=1e-10
+            )
+            assert res["dA_finite"] == pytest.approx(
+                np.hypot(res["dx_finite"], res["dy_finite"]), rel=1e-15
+            )
+            assert (res["dA_finite"] > 0).all() and (res["dy_finite"] < 0).all()  # A sags
     cols = stiffness_study.summary_columns(comp)
-    assert cols["two"]["max_abs_d_alpha_weighted_payload [rad]"] == np.abs(
-        comp["two"]["loaded"]["weighted"]).max()
+    assert (
+        cols["two"]["max_abs_d_alpha_weighted_payload [rad]"]
+        == np.abs(comp["two"]["loaded"]["weighted"]).max()
+    )
     # with one active strut the weights do not matter
-    assert comp["none"]["free"]["weighted"] == pytest.approx(comp["none"]["free"]["paper"],
-                                                             rel=1e-12)
+    assert comp["none"]["free"]["weighted"] == pytest.approx(
+        comp["none"]["free"]["paper"], rel=1e-12
+    )
     md = stiffness_study.summary_markdown(comp)
     assert "## The stiffness model beside Eq. 49" in md and "ball-screw" in md
 
@@ -70,11 +83,15 @@ def test_reproduce_writes_the_stiffness_figures_and_summary(tmp_path, capsys):
     summary = simulation.read_csv(out / "summary.csv")
     fig = simulation.read_csv(out / "stiffness_d_alpha.csv")
     for j, case in enumerate(("none", "one", "two")):
-        assert summary["max_abs_d_alpha_stiffness_finite_no_payload [rad]"][j] == np.abs(
-            fig[f"d_alpha_stiffness_finite_{case}_no_payload [rad]"]).max()
+        assert (
+            summary["max_abs_d_alpha_stiffness_finite_no_payload [rad]"][j]
+            == np.abs(fig[f"d_alpha_stiffness_finite_{case}_no_payload [rad]"]).max()
+        )
         # the paper's own column is untouched and is the figure's paper curve
-        assert summary["max_abs_d_alpha_no_payload [rad]"][j] == np.abs(
-            fig[f"d_alpha_paper_{case}_no_payload [rad]"]).max()
+        assert (
+            summary["max_abs_d_alpha_no_payload [rad]"][j]
+            == np.abs(fig[f"d_alpha_paper_{case}_no_payload [rad]"]).max()
+        )
     printed = capsys.readouterr().out
     assert "## The stiffness model beside Eq. 49" in printed
     assert (out / "summary.md").read_text() in printed

@@ -1,14 +1,15 @@
 """Design sweeps, local engine: against the paper's study, the independent static model, the
 exact route, and on bad input, invalid designs, files and resume."""
+
 import math
 import types
 
 import numpy as np
 import pytest
-
-import pkmflex as pf
 import statics
 from parameter_sets import ASYMMETRIC, SETS
+
+import pkmflex as pf
 from pkmflex import designs, metrics, sweeps
 
 pd = pytest.importorskip("pandas")
@@ -72,7 +73,7 @@ def test_the_paper_strut_3_is_reported_by_the_strut_check(paper_traj):
     assert by.loc["none", "status"] == "ok" and by.loc["one", "status"] == "ok"
     assert by.loc["two", "status"] == "strut out of telescopic range"
     assert by.loc["two", "n_invalid"] == 1001 and by.loc["two", "first_invalid"] == 0
-    assert by.loc["two", "l3_min"] > 1.5                  # l31 + l32 = 1.5 m
+    assert by.loc["two", "l3_min"] > 1.5  # l31 + l32 = 1.5 m
     assert np.isfinite(by.loc["two", "max_abs_d_alpha"])  # the metrics are there all the same
 
 
@@ -124,8 +125,7 @@ def test_a_static_path_matches_the_independent_model(name):
 def _mixed_grid():
     """Designs that are fine, that lose the path's ends (reach), drive a slider off its column,
     need a longer strut, or are no machine at all."""
-    return {"L1": [0.95, 1.15, 1.3], "d": [1.0, 1.17, 1.5, 2.3], "H": [1.8, 3.0],
-            "l31": [1.0, 2.0]}
+    return {"L1": [0.95, 1.15, 1.3], "d": [1.0, 1.17, 1.5, 2.3], "H": [1.8, 3.0], "l31": [1.0, 2.0]}
 
 
 def test_the_compiled_pass_equals_the_exact_route():
@@ -150,8 +150,9 @@ def test_statistics_equal_an_evaluation_with_every_check_on():
     table = designs.design_table(_mixed_grid())
     for _, row in df[~df.status.str.startswith("invalid design")].iterrows():
         par = table.parameters(int(row.design))
-        robot = pf.Manipulator(par, metrics.case_actuators(row.case), check_columns=True,
-                               check_struts=True)
+        robot = pf.Manipulator(
+            par, metrics.case_actuators(row.case), check_columns=True, check_struts=True
+        )
         rep = robot.check_poses(traj.p)
         assert row.n_invalid == rep.n_invalid
         if rep.n_invalid:
@@ -166,11 +167,11 @@ def test_statistics_equal_an_evaluation_with_every_check_on():
 
 
 def test_invalid_designs_are_rows_not_errors(paper_traj):
-    df = pf.sweep([{"L1": -1.0}, {"h": 3.5}, {}, {"d": 2.5}], cases=("one",),
-                  trajectory=paper_traj)
-    assert list(df.status[:2]) == ["invalid design: parameter L1 = -1.0 m must be > 0",
-                                   "invalid design: parameter h = 3.5 m must be below the "
-                                   "column height H = 3.0 m"]
+    df = pf.sweep([{"L1": -1.0}, {"h": 3.5}, {}, {"d": 2.5}], cases=("one",), trajectory=paper_traj)
+    assert list(df.status[:2]) == [
+        "invalid design: parameter L1 = -1.0 m must be > 0",
+        "invalid design: parameter h = 3.5 m must be below the column height H = 3.0 m",
+    ]
     assert df.status[2] == "ok" and df.status[3].startswith("invalid design: parameter d = 2.5")
     assert np.isnan(df.max_abs_d_alpha[[0, 1, 3]]).all()
     assert (df.n_invalid[[0, 1, 3]] == 1001).all() and df.first_reason[0] == "invalid design"
@@ -187,11 +188,16 @@ def test_a_constant_load_is_that_of_simulate(paper_traj):
 
 
 def test_registered_metrics(paper_traj):
-    df = pf.sweep([{}, {"l11": 1.1}], cases=("one", "two"), trajectory=paper_traj,
-                  metrics=("deformation", "strut_deformation"))
+    df = pf.sweep(
+        [{}, {"l11": 1.1}],
+        cases=("one", "two"),
+        trajectory=paper_traj,
+        metrics=("deformation", "strut_deformation"),
+    )
     assert "max_abs_u1" in df.columns and "max_abs_tau_q1" not in df.columns
-    d = pf.Manipulator.paper_case("two").deformation(paper_traj.p, paper_traj.pdot,
-                                                     paper_traj.pddot)
+    d = pf.Manipulator.paper_case("two").deformation(
+        paper_traj.p, paper_traj.pdot, paper_traj.pddot
+    )
     row = df[(df.design == 0) & (df.case == "two")].iloc[0]
     assert math.isclose(row.max_abs_u3, np.abs(d.u[:, 2]).max(), rel_tol=1e-12)
     assert math.isnan(df[(df.design == 0) & (df.case == "one")].iloc[0].max_abs_u3)
@@ -204,7 +210,7 @@ def test_registered_metrics(paper_traj):
     pf.register_metric(name, {"rms_d_alpha": "rad"}, rms, replace=True)
     try:
         df = pf.sweep([{}], cases=("two",), trajectory=paper_traj, metrics=(name,))
-        assert math.isclose(df.rms_d_alpha[0], np.sqrt(np.mean(d.d_alpha ** 2)), rel_tol=1e-12)
+        assert math.isclose(df.rms_d_alpha[0], np.sqrt(np.mean(d.d_alpha**2)), rel_tol=1e-12)
         assert df.attrs["units"]["rms_d_alpha"] == "rad"
         with pytest.raises(ValueError, match="already registered"):
             pf.register_metric(name, {"x": "-"}, rms)
@@ -216,31 +222,37 @@ def test_registered_metrics(paper_traj):
 
 def test_bad_design_tables_are_refused_with_a_clear_message(paper_traj):
     for table, match in (
-            ([{"L9": 1.0}], "unknown parameter name.*'L9'"),
-            ({"L1": [1.0, "x"]}, "grid axis L1, value 1 must be a real number"),
-            ([{}, {"d": float("nan")}], "design 1: parameter d = nan is not finite"),
-            ([{"d": True}], "design 0: parameter d must be a real number"),
-            ([], "the design table is empty"),
-            ({}, "the design grid is empty"),
-            ({"L1": []}, "grid axis L1 is empty"),
-            (pd.DataFrame(), "the design table is empty"),
-            (pd.DataFrame({"L1": [1.0, np.inf]}), "design 1: parameter L1 = inf is not finite"),
-            (42, "designs must be")):
+        ([{"L9": 1.0}], "unknown parameter name.*'L9'"),
+        ({"L1": [1.0, "x"]}, "grid axis L1, value 1 must be a real number"),
+        ([{}, {"d": float("nan")}], "design 1: parameter d = nan is not finite"),
+        ([{"d": True}], "design 0: parameter d must be a real number"),
+        ([], "the design table is empty"),
+        ({}, "the design grid is empty"),
+        ({"L1": []}, "grid axis L1 is empty"),
+        (pd.DataFrame(), "the design table is empty"),
+        (pd.DataFrame({"L1": [1.0, np.inf]}), "design 1: parameter L1 = inf is not finite"),
+        (42, "designs must be"),
+    ):
         with pytest.raises((ValueError, TypeError), match=match):
             pf.sweep(table, trajectory=paper_traj)
-    for text, match in (("L1=0.9:1.4:0", "count must be at least 1"),
-                        ("L1=0.9:1.4:-3", "count must be at least 1"),
-                        ("L1=0.9:1.4", "a range is LOW:HIGH:COUNT"),
-                        ("Lx=1", "unknown parameter"), ("L1=a", "not a number"),
-                        ("L1=1:2:2.5", "must be an integer"), ("L1", "a grid axis is")):
+    for text, match in (
+        ("L1=0.9:1.4:0", "count must be at least 1"),
+        ("L1=0.9:1.4:-3", "count must be at least 1"),
+        ("L1=0.9:1.4", "a range is LOW:HIGH:COUNT"),
+        ("Lx=1", "unknown parameter"),
+        ("L1=a", "not a number"),
+        ("L1=1:2:2.5", "must be an integer"),
+        ("L1", "a grid axis is"),
+    ):
         with pytest.raises(ValueError, match=match):
             designs.parse_axis(text)
     with pytest.raises(ValueError, match="a case is one of"):
         pf.sweep([{}], cases=("three",), trajectory=paper_traj)
     with pytest.raises(ValueError, match="engine must be"):
         pf.sweep([{}], engine="spark", trajectory=paper_traj)
-    bad = types.SimpleNamespace(p=np.full((3, 3), np.nan), pdot=np.zeros((3, 3)),
-                                pddot=np.zeros((3, 3)))
+    bad = types.SimpleNamespace(
+        p=np.full((3, 3), np.nan), pdot=np.zeros((3, 3)), pddot=np.zeros((3, 3))
+    )
     with pytest.raises(ValueError, match="trajectory's p is not finite at sample 0"):
         pf.sweep([{}], trajectory=bad)
 
@@ -252,8 +264,8 @@ def test_design_tables_in_every_form_are_one_table():
     np.testing.assert_array_equal(designs.design_table(rows).values, grid.values)
     np.testing.assert_array_equal(designs.design_table(pd.DataFrame(rows)).values, grid.values)
     np.testing.assert_array_equal(
-        designs.design_table([pf.Parameters.paper().replace(**r) for r in rows]).values,
-        grid.values)
+        designs.design_table([pf.Parameters.paper().replace(**r) for r in rows]).values, grid.values
+    )
     name, values = designs.parse_axis("L1=0.9:1.4:11")
     assert name == "L1" and np.array_equal(values, np.linspace(0.9, 1.4, 11))
     assert designs.parse_axis("d=1.0,1.2")[1].tolist() == [1.0, 1.2]
@@ -272,8 +284,7 @@ def test_design_tables_in_every_form_are_one_table():
     assert (problems != "").sum() > 20
 
 
-def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper_traj,
-                                                                monkeypatch):
+def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper_traj, monkeypatch):
     grid = {"L1": np.linspace(1.0, 1.3, 4), "d": np.linspace(1.0, 1.2, 3)}
     whole = pf.sweep(grid, trajectory=paper_traj)
     out = tmp_path / "sweep.parquet"
@@ -286,7 +297,10 @@ def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper
         pf.sweep(grid, trajectory=paper_traj, out=out, partition_size=2, progress=interrupt)
     parts = out.with_name("sweep.parquet.parts")
     assert sorted(p.name for p in parts.glob("part-*.parquet")) == [
-        "part-00000.parquet", "part-00001.parquet", "part-00002.parquet"]
+        "part-00000.parquet",
+        "part-00001.parquet",
+        "part-00002.parquet",
+    ]
     assert not out.exists()
     ran = []
     real = sweeps.run_partition
@@ -297,7 +311,7 @@ def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper
 
     monkeypatch.setattr(sweeps, "run_partition", counting)
     done = pf.sweep(grid, trajectory=paper_traj, out=out, partition_size=2, resume=True)
-    assert ran == [6, 8, 10]                      # only the three missing partitions
+    assert ran == [6, 8, 10]  # only the three missing partitions
     assert_same_table(done, whole, rtol=0)
     assert not parts.exists()
     back = sweeps.read_parquet(out)
@@ -308,8 +322,9 @@ def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper
     with pytest.raises(KeyboardInterrupt):
         pf.sweep(grid, trajectory=paper_traj, out=out, partition_size=2, progress=interrupt)
     with pytest.raises(ValueError, match="partitions of another sweep"):
-        pf.sweep(grid, trajectory=paper_traj, out=out, partition_size=2, resume=True,
-                 d_alpha_allow=2e-4)
+        pf.sweep(
+            grid, trajectory=paper_traj, out=out, partition_size=2, resume=True, d_alpha_allow=2e-4
+        )
 
 
 def test_the_compiled_payload_is_largest_load():
@@ -322,13 +337,19 @@ def test_the_compiled_payload_is_largest_load():
     a = rng.normal(0, 1, (n, 6)) * np.array([6e-5, 6e3, 6e3, 6e3, 6e3, 6e3])
     b = rng.normal(0, 1, (n, 6)) * np.array([1e-8, 0.5, 0.5, 0.5, 0.5, 0.5])
     b[rng.random((n, 6)) < 0.1] = 0.0
-    b[:50] = 0.0                                              # no limit depends on the load
+    b[:50] = 0.0  # no limit depends on the load
     c = np.array([1e-4, 1e4, 1e4, 9e3, 1e4, 8e3])
     use = np.array([True, True, False, True, True, True])
     q = np.tile([[1.0], [1.0], [1.2], [1.2], [1.2]], n)
-    bufs = (q, np.ones((2, n)), np.ascontiguousarray(a[:, 1:].T),
-            np.ascontiguousarray(b[:, 1:].T), np.ascontiguousarray(a[:, :1].T),
-            np.ascontiguousarray(b[:, :1].T), np.ones((1, n)))
+    bufs = (
+        q,
+        np.ones((2, n)),
+        np.ascontiguousarray(a[:, 1:].T),
+        np.ascontiguousarray(b[:, 1:].T),
+        np.ascontiguousarray(a[:, :1].T),
+        np.ascontiguousarray(b[:, :1].T),
+        np.ones((1, n)),
+    )
     p = np.zeros((3, n))
     bounds = np.array([-1.0, 1.0, 5.0, 0.5, 0.5, 0.5, 2.0, 2.0, 2.0])
     limits = np.array([*c, 1e8, 1e-12, 1e6])
@@ -353,14 +374,14 @@ def test_a_singular_path_takes_the_exact_route():
     one of the checked route."""
     traj = pf.line_trajectory([-0.5, 0.3, -0.5], [0.5, 0.3, 0.5], n=101)
     df = pf.sweep([{}, {"L1": 1.2}], cases=("none",), trajectory=traj, cond_max=15.0)
-    exact = pf.sweep([{}, {"L1": 1.2}], cases=("none",), trajectory=traj, cond_max=15.0,
-                     exact=True)
+    exact = pf.sweep([{}, {"L1": 1.2}], cases=("none",), trajectory=traj, cond_max=15.0, exact=True)
     assert_same_table(df, exact, rtol=1e-12)
     assert (df.status == "singular").any()
     for _, row in df.iterrows():
         par = designs.design_table([{"L1": row.L1}]).parameters(0)
-        rep = pf.Manipulator(par, pf.PAPER_CASES["none"], cond_max=15.0, check_columns=True,
-                             check_struts=True).check_poses(traj.p)
+        rep = pf.Manipulator(
+            par, pf.PAPER_CASES["none"], cond_max=15.0, check_columns=True, check_struts=True
+        ).check_poses(traj.p)
         assert row.n_invalid == rep.n_invalid
         assert row.first_reason == pf.REASONS[rep.code[row.first_invalid]]
 
@@ -371,8 +392,13 @@ def test_the_compiled_reduction_uses_the_validation_codes():
     import inspect
 
     from pkmflex import metrics, validation
+
     src = inspect.getsource(metrics)
     assert "# validation's UNREACHABLE, ZERO_STRUT, OFF_COLUMN, TELESCOPIC" in src
-    assert (validation.UNREACHABLE, validation.ZERO_STRUT, validation.OFF_COLUMN,
-            validation.TELESCOPIC) == (3, 4, 5, 8)
+    assert (
+        validation.UNREACHABLE,
+        validation.ZERO_STRUT,
+        validation.OFF_COLUMN,
+        validation.TELESCOPIC,
+    ) == (3, 4, 5, 8)
     assert "3.0 if ~reach else (4.0 if short else (5.0 if off else (8.0 if tel" in src

@@ -1,5 +1,6 @@
 """Design sweeps on a Dask LocalCluster (worker processes): the same table as the local engine,
 a worker killed mid-sweep, and an unreachable scheduler."""
+
 import os
 import signal
 import socket
@@ -21,8 +22,9 @@ GRID = {"L1": np.linspace(1.0, 1.3, 5), "d": np.linspace(1.0, 1.25, 4)}
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                       dashboard_address=None)
+    cluster = distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    )
     c = distributed.Client(cluster)
     try:
         yield c
@@ -39,8 +41,15 @@ def traj():
 def test_dask_gives_the_local_table(client, traj, tmp_path):
     local = pf.sweep(GRID, trajectory=traj)
     seen = []
-    remote = pf.sweep(GRID, trajectory=traj, engine="dask", scheduler=client, partition_size=3,
-                      out=tmp_path / "s.parquet", progress=lambda d, t: seen.append((d, t)))
+    remote = pf.sweep(
+        GRID,
+        trajectory=traj,
+        engine="dask",
+        scheduler=client,
+        partition_size=3,
+        out=tmp_path / "s.parquet",
+        progress=lambda d, t: seen.append((d, t)),
+    )
     assert_same_table(remote, local, rtol=0)
     assert seen[-1] == (7, 7)
     assert_same_table(pf.sweeps.read_parquet(tmp_path / "s.parquet"), local, rtol=0)
@@ -48,15 +57,22 @@ def test_dask_gives_the_local_table(client, traj, tmp_path):
 
 def test_an_address_is_a_cluster(client, traj):
     local = pf.sweep(GRID, cases=("one",), trajectory=traj)
-    remote = pf.sweep(GRID, cases=("one",), trajectory=traj, engine="dask",
-                      scheduler=client.scheduler.address, partition_size=4)
+    remote = pf.sweep(
+        GRID,
+        cases=("one",),
+        trajectory=traj,
+        engine="dask",
+        scheduler=client.scheduler.address,
+        partition_size=4,
+    )
     assert_same_table(remote, local, rtol=0)
 
 
 def test_a_worker_killed_mid_sweep_loses_no_row(client, traj):
     """One worker is killed (SIGKILL) after the first partition arrives; its tasks are run again
     elsewhere and every row is there exactly once, as the local engine computes it."""
-    def slow(ctx):                          # keeps each task busy long enough to be killed
+
+    def slow(ctx):  # keeps each task busy long enough to be killed
         time.sleep(0.02)
         return {"slow": float(ctx.params.L1)}
 
@@ -72,8 +88,15 @@ def test_a_worker_killed_mid_sweep_loses_no_row(client, traj):
                 killed.append(pid)
 
         metrics = ("deformation", "payload", "test_slow")
-        remote = pf.sweep(GRID, trajectory=traj, metrics=metrics, engine="dask",
-                          scheduler=client, partition_size=1, progress=kill_one)
+        remote = pf.sweep(
+            GRID,
+            trajectory=traj,
+            metrics=metrics,
+            engine="dask",
+            scheduler=client,
+            partition_size=1,
+            progress=kill_one,
+        )
         local = pf.sweep(GRID, trajectory=traj, metrics=metrics)
     finally:
         pf.METRICS.pop("test_slow")
@@ -87,14 +110,21 @@ def test_a_worker_killed_mid_sweep_loses_no_row(client, traj):
 
 
 def test_an_unreachable_scheduler_fails_within_seconds(traj):
-    with socket.socket() as s:                # a free local port: nothing listens there
+    with socket.socket() as s:  # a free local port: nothing listens there
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
     t0 = time.perf_counter()
-    with pytest.raises(ConnectionError, match=f"cannot reach the Dask scheduler at "
-                                              f"tcp://127.0.0.1:{port} within 2 s"):
-        pf.sweep(GRID, trajectory=traj, engine="dask", scheduler=f"tcp://127.0.0.1:{port}",
-                 connect_timeout=2.0)
+    with pytest.raises(
+        ConnectionError,
+        match=f"cannot reach the Dask scheduler at tcp://127.0.0.1:{port} within 2 s",
+    ):
+        pf.sweep(
+            GRID,
+            trajectory=traj,
+            engine="dask",
+            scheduler=f"tcp://127.0.0.1:{port}",
+            connect_timeout=2.0,
+        )
     assert time.perf_counter() - t0 < 10.0
     with pytest.raises(TypeError, match="scheduler must be"):
         pf.sweep(GRID, trajectory=traj, engine="dask", scheduler=8786)

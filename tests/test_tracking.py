@@ -5,13 +5,14 @@ obeys e'' + kd e' + kp e = 0 exactly, whose closed-form solution the error must 
 largest time-scale factor against the inverse dynamics along a trajectory planned anew by
 ruckig with the scaled limits.
 """
+
 import math
 
 import numpy as np
 import pytest
+from parameter_sets import SETS
 
 import pkmflex as pf
-from parameter_sets import SETS
 from pkmflex import tracking
 
 pytest.importorskip("scipy")
@@ -27,8 +28,8 @@ def path():
 @pytest.mark.parametrize("case", CASES)
 def test_error_follows_the_closed_form_without_saturation(path, case, set_name):
     robot = pf.Manipulator.paper_case(case, SETS[set_name])
-    w = 20.0                                    # kp = w^2, kd = 2 w: critically damped
-    e0 = np.array([2e-3, -1.5e-3, 3e-3])        # m, m, rad
+    w = 20.0  # kp = w^2, kd = 2 w: critically damped
+    e0 = np.array([2e-3, -1.5e-3, 3e-3])  # m, m, rad
     p0, v0, _ = path.at(0.0)
     res = pf.track(robot, path, kp=w * w, kd=2 * w, p0=p0 + e0, pdot0=v0)
     assert res.integration.completed and res.saturation_onset is None
@@ -45,7 +46,7 @@ def test_time_scale_limit_is_exact(path, case, set_name):
     assert 0.5 < s < 3.0 and binding in robot.actuators and 0.0 <= t_b <= path.duration
     j = ("q1", "q2", "l1", "l2", "l3").index(binding)
     for factor, inside in ((1.0 - 1e-7, True), (1.0 + 1e-7, False)):
-        fast = tracking.scaled(path, s * factor)            # planned anew by ruckig
+        fast = tracking.scaled(path, s * factor)  # planned anew by ruckig
         assert fast.duration == pytest.approx(path.duration / (s * factor), rel=1e-12)
         tau = robot.actuator_forces(fast.p, fast.pdot, fast.pddot)
         assert (np.abs(tau).max() <= 1e4) == inside
@@ -99,14 +100,17 @@ def test_a_known_external_force_is_compensated():
     np.testing.assert_allclose(res.tau, free, rtol=0, atol=1e-4)
 
 
-@pytest.mark.parametrize("kw, error, match", [
-    (dict(kp=-1.0), ValueError, "kp must be finite and >= 0"),
-    (dict(kd=[1.0, 2.0]), ValueError, "kd must be a number or 3 numbers"),
-    (dict(distribution="min-max"), ValueError, "unknown distribution 'min-max'"),
-    (dict(distribution=3), TypeError, "distribution must be a name or a callable"),
-    (dict(tau_max=-5.0), ValueError, "tau_max must be positive"),
-    (dict(f_ext=[1.0, 2.0]), ValueError, "f_ext must be a finite wrench"),
-])
+@pytest.mark.parametrize(
+    "kw, error, match",
+    [
+        (dict(kp=-1.0), ValueError, "kp must be finite and >= 0"),
+        (dict(kd=[1.0, 2.0]), ValueError, "kd must be a number or 3 numbers"),
+        (dict(distribution="min-max"), ValueError, "unknown distribution 'min-max'"),
+        (dict(distribution=3), TypeError, "distribution must be a name or a callable"),
+        (dict(tau_max=-5.0), ValueError, "tau_max must be positive"),
+        (dict(f_ext=[1.0, 2.0]), ValueError, "f_ext must be a finite wrench"),
+    ],
+)
 def test_bad_arguments(kw, error, match):
     robot = pf.Manipulator.paper_case("one")
     path = pf.paper_trajectory(n=11)
@@ -120,6 +124,7 @@ def test_bad_arguments(kw, error, match):
 
 def test_tracking_figure_writes_its_data(tmp_path):
     import matplotlib
+
     matplotlib.use("Agg")
     from pkmflex import simulation
 
@@ -135,5 +140,5 @@ def test_tracking_figure_writes_its_data(tmp_path):
     for j, joint in enumerate(("q1", "q2", "l1", "l2")):
         np.testing.assert_array_equal(data[f"tau_{joint} [N]"], res.tau[:, j])
         np.testing.assert_array_equal(data[f"saturated_{joint}"], res.saturated[:, j])
-    assert "tau_l3 [N]" not in data                      # inactive in case one
+    assert "tau_l3 [N]" not in data  # inactive in case one
     assert data["saturated_q2"].any()

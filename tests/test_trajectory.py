@@ -1,4 +1,5 @@
 """The jerk-limited straight-line trajectory: limits, rest-to-rest, path, alpha linear in s."""
+
 import math
 
 import numpy as np
@@ -41,10 +42,10 @@ def test_derivatives_are_consistent_by_finite_differences(paper):
     # central differences of s and sdot against the reported sdot and sddot
     v_fd = (paper.s[2:] - paper.s[:-2]) / (2 * dt)
     a_fd = (paper.sdot[2:] - paper.sdot[:-2]) / (2 * dt)
-    assert np.abs(v_fd - paper.sdot[1:-1]).max() < 100.0 * dt ** 2
+    assert np.abs(v_fd - paper.sdot[1:-1]).max() < 100.0 * dt**2
     assert np.abs(a_fd - paper.sddot[1:-1]).max() < 100.0 * dt
     j_fd = (paper.sddot[2:] - paper.sddot[:-2]) / (2 * dt)
-    smooth = np.abs(paper.sdddot[2:] - paper.sdddot[:-2]) == 0    # away from jerk switches
+    smooth = np.abs(paper.sdddot[2:] - paper.sdddot[:-2]) == 0  # away from jerk switches
     assert np.abs(j_fd - paper.sdddot[1:-1])[smooth].max() < 1e-6
     # pose rates are the path derivatives times the fixed direction
     for k in range(3):
@@ -56,10 +57,10 @@ def test_derivatives_are_consistent_by_finite_differences(paper):
 def test_straight_line_and_alpha_linear_in_path_length(paper):
     x, y, alpha = paper.p.T
     assert np.abs(y - 0.4).max() < 1e-15
-    s = np.hypot(x + 0.4, y - 0.4)                    # path length of A from the start
+    s = np.hypot(x + 0.4, y - 0.4)  # path length of A from the start
     assert s == pytest.approx(paper.s, abs=1e-12)
     assert alpha == pytest.approx(-math.pi / 10 + s / 0.8 * (math.pi / 5), abs=1e-12)
-    assert np.all(np.diff(paper.s) >= -1e-15)         # rest to rest, never backwards
+    assert np.all(np.diff(paper.s) >= -1e-15)  # rest to rest, never backwards
 
 
 def test_oblique_line_short_path_and_limits():
@@ -82,10 +83,17 @@ def test_time_optimal_duration_of_a_full_seven_segment_profile():
     assert tr.duration == pytest.approx(0.8 / 1.2 + 1.2 / 10.0 + 10.0 / 100.0, rel=1e-9)
 
 
-@pytest.mark.parametrize("kw, match", [
-    (dict(v_max=0.0), "v_max"), (dict(a_max=-1.0), "a_max"), (dict(j_max=math.inf), "j_max"),
-    (dict(v_max=math.nan), "v_max"), (dict(n=1), "n must be at least 2"), (dict(n=10.5), "integer"),
-])
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        (dict(v_max=0.0), "v_max"),
+        (dict(a_max=-1.0), "a_max"),
+        (dict(j_max=math.inf), "j_max"),
+        (dict(v_max=math.nan), "v_max"),
+        (dict(n=1), "n must be at least 2"),
+        (dict(n=10.5), "integer"),
+    ],
+)
 def test_bad_arguments(kw, match):
     with pytest.raises(ValueError, match=match):
         pf.line_trajectory((-0.4, 0.4, 0.0), (0.4, 0.4, 0.0), **kw)

@@ -1,5 +1,6 @@
 """Trajectory.at(t): the jerk-limited profile itself at any time, against ruckig's own
 evaluation (Trajectory.at_time of a separately planned profile) and by differences."""
+
 import math
 
 import numpy as np
@@ -22,16 +23,22 @@ def ruckig_states(length, v_max, a_max, j_max, times):
     return out[:, 0], out[:, 1], out[:, 2], traj.duration
 
 
-@pytest.mark.parametrize("limits", [dict(v_max=1.2, a_max=10.0, j_max=100.0),
-                                    dict(v_max=0.5, a_max=2.0, j_max=30.0),
-                                    dict(v_max=3.0, a_max=1.0, j_max=400.0)])
+@pytest.mark.parametrize(
+    "limits",
+    [
+        dict(v_max=1.2, a_max=10.0, j_max=100.0),
+        dict(v_max=0.5, a_max=2.0, j_max=30.0),
+        dict(v_max=3.0, a_max=1.0, j_max=400.0),
+    ],
+)
 def test_at_matches_ruckig_at_random_times(limits):
     start, end = np.array([-0.2, 0.3, 0.1]), np.array([0.1, 0.7, -0.2])
     tr = pf.line_trajectory(start, end, n=11, **limits)
     L = math.hypot(0.3, 0.4)
     times = np.random.default_rng(80).uniform(0.0, tr.duration, 500)
-    s, sd, sdd, duration = ruckig_states(L, limits["v_max"], limits["a_max"], limits["j_max"],
-                                         times)
+    s, sd, sdd, duration = ruckig_states(
+        L, limits["v_max"], limits["a_max"], limits["j_max"], times
+    )
     assert tr.duration == pytest.approx(duration, rel=1e-15)
     p, pdot, pddot = tr.at(times)
     u = (end - start) / L
@@ -50,7 +57,7 @@ def test_at_the_sample_times_gives_the_samples():
 
 def test_rates_are_the_derivatives_between_samples():
     """Central differences of at() at times between the samples (not an interpolation)."""
-    tr = pf.paper_trajectory(n=5)                       # five samples only
+    tr = pf.paper_trajectory(n=5)  # five samples only
     t = np.linspace(0.01, tr.duration - 0.01, 400)
     h = 1e-6
     p_plus, v_plus, _ = tr.at(t + h)
@@ -83,8 +90,20 @@ def test_bad_times_and_sample_only_trajectories():
         tr.at([0.1, np.nan])
     with pytest.raises(ValueError, match="time"):
         tr.at("soon")
-    samples = pf.Trajectory(t=tr.t, p=tr.p, pdot=tr.pdot, pddot=tr.pddot, s=tr.s,
-                            sdot=tr.sdot, sddot=tr.sddot, sdddot=tr.sdddot, start=tr.start,
-                            end=tr.end, v_max=tr.v_max, a_max=tr.a_max, j_max=tr.j_max)
+    samples = pf.Trajectory(
+        t=tr.t,
+        p=tr.p,
+        pdot=tr.pdot,
+        pddot=tr.pddot,
+        s=tr.s,
+        sdot=tr.sdot,
+        sddot=tr.sddot,
+        sdddot=tr.sdddot,
+        start=tr.start,
+        end=tr.end,
+        v_max=tr.v_max,
+        a_max=tr.a_max,
+        j_max=tr.j_max,
+    )
     with pytest.raises(ValueError, match="samples only"):
         samples.at(0.1)

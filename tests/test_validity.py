@@ -4,15 +4,15 @@ Truth: the deformation the kernels return, against the stated limits (0.01 rad, 
 Since d_alpha is proportional to 1/E0 when the joints are rigid, scaling E0 moves a result
 across the limit by a factor known in advance.
 """
+
 import warnings
 
 import numpy as np
+import parameter_sets
 import pytest
 
 import pkmflex as pf
 from pkmflex import validity
-
-import parameter_sets
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.validation.PkmflexWarning")
 
@@ -43,13 +43,12 @@ def test_the_warning_fires_exactly_past_the_limit(name):
             warnings.simplefilter("always")
             d = weak.deformation(p, pd, pdd)
         got = [w for w in record if issubclass(w.category, validity.ValidityWarning)]
-        assert np.abs(d.d_alpha).max() == pytest.approx(factor * validity.D_ALPHA_MAX,
-                                                        rel=1e-9)
+        assert np.abs(d.d_alpha).max() == pytest.approx(factor * validity.D_ALPHA_MAX, rel=1e-9)
         strain = validity.strain(base, d.u, d.u_joint).max()
         assert (len(got) == 1) == (warns or strain > validity.STRAIN_MAX)
         if warns:
             assert "|d_alpha| = " in str(got[0].message) and "check E0" in str(got[0].message)
-            assert got[0].filename == __file__       # points at the caller
+            assert got[0].filename == __file__  # points at the caller
 
 
 def test_the_issue_example_is_flagged_by_python_and_the_command_line(tmp_path):
@@ -58,15 +57,14 @@ def test_the_issue_example_is_flagged_by_python_and_the_command_line(tmp_path):
     with pytest.warns(validity.ValidityWarning, match="outside the model's validity"):
         res = pf.simulate(robot, pf.paper_trajectory(n=51))
     assert np.abs(res.d_alpha).max() > 1e16
-    assert len(res.validity) == 3                    # d_alpha, strain, what to check
+    assert len(res.validity) == 3  # d_alpha, strain, what to check
     with warnings.catch_warnings():
         warnings.simplefilter("error", validity.ValidityWarning)
-        res.max_payload()                            # the result already warned
+        res.max_payload()  # the result already warned
 
 
 def test_masked_samples_do_not_count():
-    robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2",
-                                                                                 "l2"))
+    robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2", "l2"))
     p = np.array([[9.0, 0.4, 0.0], [0.1, 0.5, 0.2]])
     z = np.zeros((2, 3))
     with pytest.warns(validity.ValidityWarning, match="at 1 sample"):

@@ -1,12 +1,13 @@
 """Workspace maps against the independent static model (tests/statics.py) and the API."""
+
 import json
 
 import numpy as np
 import pytest
-
-import pkmflex as pf
 import statics
 from parameter_sets import SETS
+
+import pkmflex as pf
 from pkmflex import workspace
 
 CASES = tuple(pf.PAPER_CASES)
@@ -21,11 +22,15 @@ def _truth(par, case, P):
     reach = reasons != "unreachable"
     Pr = P[reach]
     tau = statics.forces(par, acts, Pr)
-    return {"reason": reasons, "reach": reach, "tau": tau,
-            "d_alpha": statics.deformation(par, acts, Pr, tau),
-            "cond": statics.cond(par, acts, Pr),
-            "payload": statics.payload(par, acts, Pr),
-            "payload-": statics.payload(par, acts, Pr, direction=-1.0)}
+    return {
+        "reason": reasons,
+        "reach": reach,
+        "tau": tau,
+        "d_alpha": statics.deformation(par, acts, Pr, tau),
+        "cond": statics.cond(par, acts, Pr),
+        "payload": statics.payload(par, acts, Pr),
+        "payload-": statics.payload(par, acts, Pr, direction=-1.0),
+    }
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -36,8 +41,13 @@ def test_static_map_matches_the_independent_model(name, plane, case):
     robot = pf.Manipulator.paper_case(case, par)
     if plane == "xy":
         m = pf.workspace_map(robot, X, Y, alpha=0.1)
-        P = np.column_stack([np.meshgrid(X, Y)[0].ravel(), np.meshgrid(X, Y)[1].ravel(),
-                             np.full(X.size * Y.size, 0.1)])
+        P = np.column_stack(
+            [
+                np.meshgrid(X, Y)[0].ravel(),
+                np.meshgrid(X, Y)[1].ravel(),
+                np.full(X.size * Y.size, 0.1),
+            ]
+        )
         assert m.shape == (Y.size, X.size)
     else:
         m = pf.workspace_map(robot, X, 0.6, alpha=ALPHA)
@@ -58,8 +68,9 @@ def test_static_map_matches_the_independent_model(name, plane, case):
     d_alpha = m.d_alpha.ravel()[reach]
     assert (np.abs(d_alpha - t["d_alpha"]) <= tol * np.abs(t["d_alpha"]).max()).all()
     for got, bind, (F, binding, exceeded) in (
-            (m.max_payload, m.binding, t["payload"]),
-            (m.max_payload_minus_x, m.binding_minus_x, t["payload-"])):
+        (m.max_payload, m.binding, t["payload"]),
+        (m.max_payload_minus_x, m.binding_minus_x, t["payload-"]),
+    ):
         got, bind = got.ravel()[reach], bind.ravel()[reach]
         assert (got[exceeded] == 0.0).all()
         np.testing.assert_array_equal(bind, binding)
@@ -92,9 +103,10 @@ def test_the_paper_design_fails_the_strut_check_only_in_case_two():
     for case, expected in (("none", 0), ("one", 0), ("two", 9)):
         m = pf.workspace_map(pf.Manipulator.paper_case(case), x, 0.4, alpha=np.array([0.0]))
         assert m.counts.get("strut out of telescopic range", 0) == expected
-        assert np.isfinite(m.d_alpha).all()          # the values are there all the same
-    off = pf.workspace_map(pf.Manipulator.paper_case("two"), x, 0.4, alpha=np.array([0.0]),
-                           check_struts=False)
+        assert np.isfinite(m.d_alpha).all()  # the values are there all the same
+    off = pf.workspace_map(
+        pf.Manipulator.paper_case("two"), x, 0.4, alpha=np.array([0.0]), check_struts=False
+    )
     assert off.valid.all()
 
 
@@ -113,8 +125,9 @@ def test_a_given_motion_is_the_deformation_of_the_manipulator(name):
     # the payload is on top of the given load: at F + fx_max e_x the binding limit is reached
     fx = m.max_payload.ravel()
     k = np.isfinite(fx) & (fx > 0)
-    loaded = robot.deformation(P[k], pdot.reshape(-1, 3)[k], pddot.reshape(-1, 3)[k],
-                               F + np.outer(fx[k], [1.0, 0.0, 0.0]))
+    loaded = robot.deformation(
+        P[k], pdot.reshape(-1, 3)[k], pddot.reshape(-1, 3)[k], F + np.outer(fx[k], [1.0, 0.0, 0.0])
+    )
     bind = m.binding.ravel()[k]
     for j, joint in enumerate(pf.manipulator.JOINTS):
         sel = bind == joint
@@ -141,6 +154,7 @@ def test_files_carry_the_data_and_the_units(tmp_path):
     np.testing.assert_array_equal(df["d_alpha [rad]"].to_numpy(), m.d_alpha.ravel())
     assert list(df["reason"]) == list(m.reasons.ravel())
     import pyarrow.parquet as pq
+
     meta = json.loads(pq.read_schema(tmp_path / "m.parquet").metadata[b"pkmflex"])
     assert meta["units"]["cond"] == "-"
 
@@ -149,14 +163,15 @@ def test_bad_grids_are_refused_with_a_clear_message():
     robot = pf.Manipulator.paper_case("one")
     x = np.linspace(-0.3, 0.3, 5)
     for args, kw, match in (
-            ((x, x), {"alpha": x}, "not both"),
-            ((x, 0.4), {}, "must be a grid"),
-            (([], x), {}, "grid of x is empty"),
-            ((x, [0.1, np.nan]), {}, "not finite at index 1"),
-            ((np.ones((2, 2)), x), {}, "1-D grid"),
-            ((x, x), {"pdot": [1, 2]}, "pdot must have shape"),
-            ((x, x), {"d_alpha_allow": 0.0}, "d_alpha_allow"),
-            ((x, ["a", "b"]), {}, "real numbers")):
+        ((x, x), {"alpha": x}, "not both"),
+        ((x, 0.4), {}, "must be a grid"),
+        (([], x), {}, "grid of x is empty"),
+        ((x, [0.1, np.nan]), {}, "not finite at index 1"),
+        ((np.ones((2, 2)), x), {}, "1-D grid"),
+        ((x, x), {"pdot": [1, 2]}, "pdot must have shape"),
+        ((x, x), {"d_alpha_allow": 0.0}, "d_alpha_allow"),
+        ((x, ["a", "b"]), {}, "real numbers"),
+    ):
         with pytest.raises((ValueError, TypeError), match=match):
             pf.workspace_map(robot, *args, **kw)
     with pytest.raises(TypeError, match="Manipulator"):

@@ -21,6 +21,7 @@ first run every selected test on the unmutated copy (the control), which must pa
 
     python tools/mutation.py [--jobs N] [--only NAME ...] [--list] [--keep]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -39,8 +40,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 # -- the tests a mutation is run against -------------------------------------------------------
 KIN = ("tests/test_kinematics.py",)
-LAG = ("tests/test_dynamics.py::test_generalized_force_matches_lagrange",
-       "tests/test_dynamics.py::test_mass_bias_gravity_match_lagrange")
+LAG = (
+    "tests/test_dynamics.py::test_generalized_force_matches_lagrange",
+    "tests/test_dynamics.py::test_mass_bias_gravity_match_lagrange",
+)
 POWER = ("tests/test_power_balance.py",)
 DEF = ("tests/test_deformation.py::test_u_and_d_alpha_against_numpy_eqs_45_to_49",)
 DIST = ("tests/test_distribution.py",)
@@ -53,13 +56,14 @@ ACC = ("tests/test_accuracy.py::test_towards_the_reach_limit_results_stay_finite
 class Mutation:
     """Replace ``old`` (a string, or a tuple of strings, each occurring exactly once in
     ``path``) by ``new`` (the same shape)."""
+
     name: str
     path: str
     old: str | tuple
     new: str | tuple
     tests: tuple
     why: str
-    equivalent: str = ""        # why it cannot change an output (expected to survive)
+    equivalent: str = ""  # why it cannot change an output (expected to survive)
 
     @property
     def edits(self):
@@ -75,117 +79,271 @@ class Mutation:
 M = Mutation
 MUTATIONS = [
     # -- physics: the derivation (derive/) ------------------------------------------------------
-    M("link2-length-L1", "derive/model/geometry.py",
-      'prog.define(f"q{i}", y + L * s.cb[i]', 'prog.define(f"q{i}", y + P["L1"] * s.cb[i]',
-      KIN + AUDIT, "slider 2's height computed with L1 instead of L2 (left for right)"),
-    M("link2-inertia-I21", "derive/model/dynamics.py",
-      'P[f"m2{i}"], P[f"I2{i}"], pos.D[i]', 'P[f"m2{i}"], P["I21"], pos.D[i]',
-      POWER + LAG, "link 2 given link 1's inertia I21 instead of I22"),
-    M("deformation-literal-9.8", "derive/model/deformation.py",
-      "    g = GRAVITY\n", "    g = sp.Matrix([0, -sp.Rational(49, 5)])\n",
-      DEF, "the deformation uses a literal 9.8 m/s^2 instead of the parameter g"),
-    M("columns-swapped", "derive/model/symbols.py",
-      'return -P["d"] / 2 if i == 1 else P["d"] / 2',
-      'return P["d"] / 2 if i == 1 else -P["d"] / 2',
-      LAG, "column 1 placed at +d/2 and column 2 at -d/2"),
-    M("centripetal-sign", "derive/model/dynamics.py",
-      "- b.omega ** 2 * b.r_pg)", "+ b.omega ** 2 * b.r_pg)",
-      POWER + LAG, "sign of the centripetal term of the inertial force"),
-    M("lower-part-offset-sign", "derive/model/dynamics.py",
-      'P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 38-39"', '-P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 38-39"',
-      POWER + LAG, "the lower part's centre placed on the wrong side of B"),
-    M("upper-part-length-li2", "derive/model/dynamics.py",
-      '-P[f"l{i}1"] / 2 * pos.s[i], "Eqs. 36-37"', '-P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 36-37"',
-      POWER + LAG, "the upper part's centre at l_i2/2 instead of l_i1/2 from E_i"),
-    M("platform-centre-at-B", "derive/model/dynamics.py",
-      'pos.RrB / 2, "Eqs. 40-41"', 'pos.RrB, "Eqs. 40-41"',
-      POWER + LAG, "the platform's centre of mass at B instead of midway A-B"),
-    M("strut3-lower-mass-m42", "derive/model/dynamics.py",
-      'body(f"lower{i}", P[f"m4{i}"]', 'body(f"lower{i}", P[f"m4{min(i, 2)}"]',
-      POWER + LAG, "strut 3's lower part given strut 2's mass (strut numbers)"),
-    M("sin-phi-sign", "derive/model/geometry.py",
-      'prog.define(f"sphi{i}", -be[0] / s.l[i]', 'prog.define(f"sphi{i}", be[0] / s.l[i]',
-      KIN + POWER, "sign of sin(phi_i): the strut direction mirrored in x"),
-    M("strut3-top-at-H-plus-h", "derive/model/geometry.py",
-      "3: sp.Matrix([0, H])}", "3: sp.Matrix([0, H + h])}",
-      KIN, "the fixed pivot E_3 placed at H + h (a constant slip)"),
-    M("gravity-sign", "derive/model/symbols.py",
-      'GRAVITY = sp.Matrix([0, -P["g"]])', 'GRAVITY = sp.Matrix([0, P["g"]])',
-      POWER + LAG, "gravity along +Y"),
-    M("strut3-pivot-accel-slider2", "derive/model/kinematics.py",
-      "a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in (1, 2, 3)}",
-      "a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[min(i, 2)])) for i in (1, 2, 3)}",
-      DEF, "the fixed pivot E_3 given slider 2's acceleration (strut numbers)"),
-    M("deformation-lower-length-li1", "derive/model/deformation.py",
-      "+ f_l * li2 / 2) / EA", "+ f_l * li1 / 2) / EA",
-      DEF, "the lower part's term of u_i with l_i1 instead of l_i2"),
-    M("joint-deformation-sign", "derive/model/deformation.py",
-      '-(f_u + f_l) / P["k"]', '-(f_u - f_l) / P["k"]',
-      DEF, "sign of the lower part's load in the joint deformation"),
-    M("strut-force-off-by-one", "derive/model/deformation.py",
-      "(-tau[i + 1] * pos.l[i]", "(-tau[i] * pos.l[i]",
-      DEF, "strut i deformed by the force of the joint before it (off by one)"),
-    M("compatibility-column-y", "derive/model/deformation.py",
-      "U.append(J[i + 1, 2])", "U.append(J[i + 1, 1])",
-      DEF, "U_i taken from the y column of J instead of the alpha column"),
-    M("least-squares-not-squared", "derive/model/deformation.py",
-      "w[i] * U[i] ** 2 for i in range(3)", "w[i] * U[i] for i in range(3)",
-      DEF, "the least-squares denominator sum w_i U_i instead of sum w_i U_i^2"),
-    M("distribution-inactive-carry", "derive/model/distribution.py",
-      'w[j] * sum(J[j, c] * lam[c] for c in range(3))', 'sum(J[j, c] * lam[c] for c in range(3))',
-      DIST, "an inactive actuator is given the force of its row"),
-    M("distribution-drops-l3", "derive/model/distribution.py",
-      "w[j] * J[j, r] * J[j, c] for j in range(5)", "w[j] * J[j, r] * J[j, c] for j in range(4)",
-      DIST, "the normal matrix J_a^T J_a summed over the first four actuators only"),
-    M("distribution-adjugate-transposed", "derive/model/distribution.py",
-      "adj[r, c] * inv_det", "adj[c, r] * inv_det",
-      DIST, "the adjugate read transposed",
-      equivalent="J_a^T J_a is symmetric, so its adjugate is too: the emitted kernels are "
-                 "byte-identical"),
-    M("strut-inertias-I3-I4-swapped", "derive/model/dynamics.py",
-      ('P[f"m3{i}"], P[f"I3{i}"], pos.Ecol[i]', 'P[f"m4{i}"], P[f"I4{i}"], pos.B'),
-      ('P[f"m3{i}"], P[f"I4{i}"], pos.Ecol[i]', 'P[f"m4{i}"], P[f"I3{i}"], pos.B'),
-      POWER + LAG + DEF, "the inertias of the upper and lower parts of strut i swapped",
-      equivalent="both parts of strut i rotate with phi_i, so only I3i + I4i enters Q (and the "
-                 "deformation uses no inertia): every output is unchanged to round-off"),
+    M(
+        "link2-length-L1",
+        "derive/model/geometry.py",
+        'prog.define(f"q{i}", y + L * s.cb[i]',
+        'prog.define(f"q{i}", y + P["L1"] * s.cb[i]',
+        KIN + AUDIT,
+        "slider 2's height computed with L1 instead of L2 (left for right)",
+    ),
+    M(
+        "link2-inertia-I21",
+        "derive/model/dynamics.py",
+        'P[f"m2{i}"], P[f"I2{i}"], pos.D[i]',
+        'P[f"m2{i}"], P["I21"], pos.D[i]',
+        POWER + LAG,
+        "link 2 given link 1's inertia I21 instead of I22",
+    ),
+    M(
+        "deformation-literal-9.8",
+        "derive/model/deformation.py",
+        "    g = GRAVITY\n",
+        "    g = sp.Matrix([0, -sp.Rational(49, 5)])\n",
+        DEF,
+        "the deformation uses a literal 9.8 m/s^2 instead of the parameter g",
+    ),
+    M(
+        "columns-swapped",
+        "derive/model/symbols.py",
+        'return -P["d"] / 2 if i == 1 else P["d"] / 2',
+        'return P["d"] / 2 if i == 1 else -P["d"] / 2',
+        LAG,
+        "column 1 placed at +d/2 and column 2 at -d/2",
+    ),
+    M(
+        "centripetal-sign",
+        "derive/model/dynamics.py",
+        "- b.omega ** 2 * b.r_pg)",
+        "+ b.omega ** 2 * b.r_pg)",
+        POWER + LAG,
+        "sign of the centripetal term of the inertial force",
+    ),
+    M(
+        "lower-part-offset-sign",
+        "derive/model/dynamics.py",
+        'P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 38-39"',
+        '-P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 38-39"',
+        POWER + LAG,
+        "the lower part's centre placed on the wrong side of B",
+    ),
+    M(
+        "upper-part-length-li2",
+        "derive/model/dynamics.py",
+        '-P[f"l{i}1"] / 2 * pos.s[i], "Eqs. 36-37"',
+        '-P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 36-37"',
+        POWER + LAG,
+        "the upper part's centre at l_i2/2 instead of l_i1/2 from E_i",
+    ),
+    M(
+        "platform-centre-at-B",
+        "derive/model/dynamics.py",
+        'pos.RrB / 2, "Eqs. 40-41"',
+        'pos.RrB, "Eqs. 40-41"',
+        POWER + LAG,
+        "the platform's centre of mass at B instead of midway A-B",
+    ),
+    M(
+        "strut3-lower-mass-m42",
+        "derive/model/dynamics.py",
+        'body(f"lower{i}", P[f"m4{i}"]',
+        'body(f"lower{i}", P[f"m4{min(i, 2)}"]',
+        POWER + LAG,
+        "strut 3's lower part given strut 2's mass (strut numbers)",
+    ),
+    M(
+        "sin-phi-sign",
+        "derive/model/geometry.py",
+        'prog.define(f"sphi{i}", -be[0] / s.l[i]',
+        'prog.define(f"sphi{i}", be[0] / s.l[i]',
+        KIN + POWER,
+        "sign of sin(phi_i): the strut direction mirrored in x",
+    ),
+    M(
+        "strut3-top-at-H-plus-h",
+        "derive/model/geometry.py",
+        "3: sp.Matrix([0, H])}",
+        "3: sp.Matrix([0, H + h])}",
+        KIN,
+        "the fixed pivot E_3 placed at H + h (a constant slip)",
+    ),
+    M(
+        "gravity-sign",
+        "derive/model/symbols.py",
+        'GRAVITY = sp.Matrix([0, -P["g"]])',
+        'GRAVITY = sp.Matrix([0, P["g"]])',
+        POWER + LAG,
+        "gravity along +Y",
+    ),
+    M(
+        "strut3-pivot-accel-slider2",
+        "derive/model/kinematics.py",
+        "a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in (1, 2, 3)}",
+        "a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[min(i, 2)])) for i in (1, 2, 3)}",
+        DEF,
+        "the fixed pivot E_3 given slider 2's acceleration (strut numbers)",
+    ),
+    M(
+        "deformation-lower-length-li1",
+        "derive/model/deformation.py",
+        "+ f_l * li2 / 2) / EA",
+        "+ f_l * li1 / 2) / EA",
+        DEF,
+        "the lower part's term of u_i with l_i1 instead of l_i2",
+    ),
+    M(
+        "joint-deformation-sign",
+        "derive/model/deformation.py",
+        '-(f_u + f_l) / P["k"]',
+        '-(f_u - f_l) / P["k"]',
+        DEF,
+        "sign of the lower part's load in the joint deformation",
+    ),
+    M(
+        "strut-force-off-by-one",
+        "derive/model/deformation.py",
+        "(-tau[i + 1] * pos.l[i]",
+        "(-tau[i] * pos.l[i]",
+        DEF,
+        "strut i deformed by the force of the joint before it (off by one)",
+    ),
+    M(
+        "compatibility-column-y",
+        "derive/model/deformation.py",
+        "U.append(J[i + 1, 2])",
+        "U.append(J[i + 1, 1])",
+        DEF,
+        "U_i taken from the y column of J instead of the alpha column",
+    ),
+    M(
+        "least-squares-not-squared",
+        "derive/model/deformation.py",
+        "w[i] * U[i] ** 2 for i in range(3)",
+        "w[i] * U[i] for i in range(3)",
+        DEF,
+        "the least-squares denominator sum w_i U_i instead of sum w_i U_i^2",
+    ),
+    M(
+        "distribution-inactive-carry",
+        "derive/model/distribution.py",
+        "w[j] * sum(J[j, c] * lam[c] for c in range(3))",
+        "sum(J[j, c] * lam[c] for c in range(3))",
+        DIST,
+        "an inactive actuator is given the force of its row",
+    ),
+    M(
+        "distribution-drops-l3",
+        "derive/model/distribution.py",
+        "w[j] * J[j, r] * J[j, c] for j in range(5)",
+        "w[j] * J[j, r] * J[j, c] for j in range(4)",
+        DIST,
+        "the normal matrix J_a^T J_a summed over the first four actuators only",
+    ),
+    M(
+        "distribution-adjugate-transposed",
+        "derive/model/distribution.py",
+        "adj[r, c] * inv_det",
+        "adj[c, r] * inv_det",
+        DIST,
+        "the adjugate read transposed",
+        equivalent="J_a^T J_a is symmetric, so its adjugate is too: the emitted kernels are "
+        "byte-identical",
+    ),
+    M(
+        "strut-inertias-I3-I4-swapped",
+        "derive/model/dynamics.py",
+        ('P[f"m3{i}"], P[f"I3{i}"], pos.Ecol[i]', 'P[f"m4{i}"], P[f"I4{i}"], pos.B'),
+        ('P[f"m3{i}"], P[f"I4{i}"], pos.Ecol[i]', 'P[f"m4{i}"], P[f"I3{i}"], pos.B'),
+        POWER + LAG + DEF,
+        "the inertias of the upper and lower parts of strut i swapped",
+        equivalent="both parts of strut i rotate with phi_i, so only I3i + I4i enters Q (and the "
+        "deformation uses no inertia): every output is unchanged to round-off",
+    ),
     # -- the runtime (src/pkmflex) ---------------------------------------------------------------
-    M("absent-strut-keeps-inertia", "src/pkmflex/manipulator.py",
-      "present[f] = 0.0        # an absent strut", "present[f] = present[f]  # an absent strut",
-      LAG, "an absent strut keeps its masses and inertias"),
-    M("absent-strut-keeps-I3", "src/pkmflex/manipulator.py",
-      '(f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}")', '(f"m3{i}", f"m4{i}", f"I4{i}")',
-      LAG, "an absent strut keeps its upper part's inertia"),
-    M("absent-strut-index", "src/pkmflex/manipulator.py",
-      "if self._active[1 + i] == 0.0:", "if self._active[i] == 0.0:",
-      LAG, "the struts present read from the wrong actuator (strut numbers)"),
-    M("chunk-boundary", "src/pkmflex/batches.py",
-      "hi = min(n, lo + CHUNK)", "hi = min(n, lo + CHUNK - 1)",
-      CHUNKS, "each chunk stops one sample short of the next"),
-    M("error-index-in-chunk", "src/pkmflex/batches.py",
-      "index=lo + i, reason=reason)", "index=i, reason=reason)",
-      CHUNKS, "the exception's index counted within the chunk, not the batch"),
-    M("message-index-in-chunk", "src/pkmflex/batches.py",
-      "index=lo + i), reason", "index=i), reason",
-      CHUNKS, "the message's sample number counted within the chunk"),
-    M("broadcast-row", "src/pkmflex/batches.py",
-      "if a.shape[0] == 1:", "if a.shape[0] == 0:",
-      CHUNKS, "one row given for the whole batch is not broadcast"),
-    M("beta-from-cos-sin", "src/pkmflex/quantities.py",
-      'np.arctan2(o["beta_sc"][..., 0::2], o["beta_sc"][..., 1::2])',
-      'np.arctan2(o["beta_sc"][..., 1::2], o["beta_sc"][..., 0::2])',
-      KIN, "the link angle from (cos, sin) instead of (sin, cos)"),
-    M("reach-limits-L1-L2-swapped", "src/pkmflex/validation.py",
-      "lo, hi = params.d / 2 - params.L2, -params.d / 2 + params.L1",
-      "lo, hi = params.d / 2 - params.L1, -params.d / 2 + params.L2",
-      ACC, "the reach limits of the two links swapped (left for right)"),
+    M(
+        "absent-strut-keeps-inertia",
+        "src/pkmflex/manipulator.py",
+        "present[f] = 0.0        # an absent strut",
+        "present[f] = present[f]  # an absent strut",
+        LAG,
+        "an absent strut keeps its masses and inertias",
+    ),
+    M(
+        "absent-strut-keeps-I3",
+        "src/pkmflex/manipulator.py",
+        '(f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}")',
+        '(f"m3{i}", f"m4{i}", f"I4{i}")',
+        LAG,
+        "an absent strut keeps its upper part's inertia",
+    ),
+    M(
+        "absent-strut-index",
+        "src/pkmflex/manipulator.py",
+        "if self._active[1 + i] == 0.0:",
+        "if self._active[i] == 0.0:",
+        LAG,
+        "the struts present read from the wrong actuator (strut numbers)",
+    ),
+    M(
+        "chunk-boundary",
+        "src/pkmflex/batches.py",
+        "hi = min(n, lo + CHUNK)",
+        "hi = min(n, lo + CHUNK - 1)",
+        CHUNKS,
+        "each chunk stops one sample short of the next",
+    ),
+    M(
+        "error-index-in-chunk",
+        "src/pkmflex/batches.py",
+        "index=lo + i, reason=reason)",
+        "index=i, reason=reason)",
+        CHUNKS,
+        "the exception's index counted within the chunk, not the batch",
+    ),
+    M(
+        "message-index-in-chunk",
+        "src/pkmflex/batches.py",
+        "index=lo + i), reason",
+        "index=i), reason",
+        CHUNKS,
+        "the message's sample number counted within the chunk",
+    ),
+    M(
+        "broadcast-row",
+        "src/pkmflex/batches.py",
+        "if a.shape[0] == 1:",
+        "if a.shape[0] == 0:",
+        CHUNKS,
+        "one row given for the whole batch is not broadcast",
+    ),
+    M(
+        "beta-from-cos-sin",
+        "src/pkmflex/quantities.py",
+        'np.arctan2(o["beta_sc"][..., 0::2], o["beta_sc"][..., 1::2])',
+        'np.arctan2(o["beta_sc"][..., 1::2], o["beta_sc"][..., 0::2])',
+        KIN,
+        "the link angle from (cos, sin) instead of (sin, cos)",
+    ),
+    M(
+        "reach-limits-L1-L2-swapped",
+        "src/pkmflex/validation.py",
+        "lo, hi = params.d / 2 - params.L2, -params.d / 2 + params.L1",
+        "lo, hi = params.d / 2 - params.L1, -params.d / 2 + params.L2",
+        ACC,
+        "the reach limits of the two links swapped (left for right)",
+    ),
 ]
 
 
 # -- copies of the repository -------------------------------------------------------------------
 def tracked_files(root: Path) -> list:
     """Files of the repository: tracked and untracked, not ignored (git ls-files)."""
-    out = subprocess.run(["git", "ls-files", "-z", "-co", "--exclude-standard"], cwd=root,
-                         capture_output=True, check=True).stdout
+    out = subprocess.run(
+        ["git", "ls-files", "-z", "-co", "--exclude-standard"],
+        cwd=root,
+        capture_output=True,
+        check=True,
+    ).stdout
     return [f for f in out.decode().split("\0") if f and (root / f).is_file()]
 
 
@@ -210,53 +368,92 @@ def clone(base: Path, dest: Path) -> Path:
 
 def environment(copy: Path, jit: bool) -> dict:
     env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "NUMBA_"))}
-    env.update(PYTHONPATH=str(copy / "src"), PYTHONHASHSEED="0", PKMFLEX_ROOT=str(copy),
-               HYPOTHESIS_PROFILE="ci", NUMBA_NUM_THREADS="1", MPLBACKEND="Agg")
+    env.update(
+        PYTHONPATH=str(copy / "src"),
+        PYTHONHASHSEED="0",
+        PKMFLEX_ROOT=str(copy),
+        HYPOTHESIS_PROFILE="ci",
+        NUMBA_NUM_THREADS="1",
+        MPLBACKEND="Agg",
+    )
     if not jit:
         env["NUMBA_DISABLE_JIT"] = "1"
     return env
 
 
-PROBE = ("import sys, pkmflex, pkmflex.generated, derive, bodies; "
-         "print(pkmflex.__file__); print(pkmflex.generated.__file__); print(derive.__file__); "
-         "print(bodies.__file__)")
+PROBE = (
+    "import sys, pkmflex, pkmflex.generated, derive, bodies; "
+    "print(pkmflex.__file__); print(pkmflex.generated.__file__); print(derive.__file__); "
+    "print(bodies.__file__)"
+)
 
 
 def probe(copy: Path, jit: bool) -> None:
     """Stop unless the copy's own packages are the ones imported."""
-    out = subprocess.run([sys.executable, "-c", PROBE], cwd=copy, capture_output=True, text=True,
-                         env={**environment(copy, jit), "PYTHONPATH": f"{copy / 'src'}:{copy}:"
-                                                                      f"{copy / 'tests'}"})
+    out = subprocess.run(
+        [sys.executable, "-c", PROBE],
+        cwd=copy,
+        capture_output=True,
+        text=True,
+        env={**environment(copy, jit), "PYTHONPATH": f"{copy / 'src'}:{copy}:{copy / 'tests'}"},
+    )
     paths = out.stdout.split()
     real = copy.resolve()
-    if out.returncode != 0 or len(paths) != 4 or not all(
-            Path(p).resolve().is_relative_to(real) for p in paths):
+    if (
+        out.returncode != 0
+        or len(paths) != 4
+        or not all(Path(p).resolve().is_relative_to(real) for p in paths)
+    ):
         raise SystemExit(f"the copy {copy} does not import its own code:\n{out.stdout}{out.stderr}")
 
 
 def regenerate(copy: Path, audit: bool) -> subprocess.CompletedProcess:
     """Emit the kernels (and, with ``audit``, the paper audit) of the copy's derivation."""
-    code = ("import sys; from pathlib import Path; from derive.codegen import emit; "
-            "emit.main(['generated'], log=lambda *a: None)")
+    code = (
+        "import sys; from pathlib import Path; from derive.codegen import emit; "
+        "emit.main(['generated'], log=lambda *a: None)"
+    )
     if audit:
-        code += ("; from derive.audit import compare; "
-                 "compare.main(['generated'], log=lambda *a: None)")
-    return subprocess.run([sys.executable, "-c", code], cwd=copy, capture_output=True, text=True,
-                          env=environment(copy, jit=True), timeout=900)
+        code += (
+            "; from derive.audit import compare; compare.main(['generated'], log=lambda *a: None)"
+        )
+    return subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=copy,
+        capture_output=True,
+        text=True,
+        env=environment(copy, jit=True),
+        timeout=900,
+    )
 
 
 def run_tests(copy: Path, tests, jit: bool, first_failure=True) -> subprocess.CompletedProcess:
-    args = [sys.executable, "-m", "pytest", "-q", "-rfE", "-p", "no:cacheprovider",
-            f"--rootdir={copy}", "-c", str(copy / "pyproject.toml"), *tests]
+    args = [
+        sys.executable,
+        "-m",
+        "pytest",
+        "-q",
+        "-rfE",
+        "-p",
+        "no:cacheprovider",
+        f"--rootdir={copy}",
+        "-c",
+        str(copy / "pyproject.toml"),
+        *tests,
+    ]
     if first_failure:
         args.insert(4, "-x")
-    return subprocess.run(args, cwd=copy, capture_output=True, text=True,
-                          env=environment(copy, jit), timeout=1800)
+    return subprocess.run(
+        args, cwd=copy, capture_output=True, text=True, env=environment(copy, jit), timeout=1800
+    )
 
 
 def _kernels(copy: Path) -> dict:
-    return {p.name: p.read_bytes() for p in sorted((copy / "generated").glob("*.py"))
-            if p.name != "__init__.py"}
+    return {
+        p.name: p.read_bytes()
+        for p in sorted((copy / "generated").glob("*.py"))
+        if p.name != "__init__.py"
+    }
 
 
 def _failed(out: str) -> str:
@@ -280,8 +477,10 @@ def apply(copy: Path, mut: Mutation) -> None:
     for old, new in mut.edits:
         found = text.count(old)
         if found != 1:
-            raise SystemExit(f"mutation {mut.name}: {old!r} occurs {found} times in "
-                             f"{mut.path}, expected once: the list is out of date")
+            raise SystemExit(
+                f"mutation {mut.name}: {old!r} occurs {found} times in "
+                f"{mut.path}, expected once: the list is out of date"
+            )
         text = text.replace(old, new)
     path.write_text(text)
 
@@ -325,7 +524,7 @@ def main(argv=None) -> int:
             base = make_copy(ROOT, files, work / ("base-derive" if derive_mode else "base-runtime"))
             jit = not derive_mode
             cache = ROOT / "generated" / "__pycache__"
-            if jit and cache.is_dir():      # the working tree's kernel cache, if current
+            if jit and cache.is_dir():  # the working tree's kernel cache, if current
                 shutil.copytree(cache, base / "generated" / "__pycache__", dirs_exist_ok=True)
             probe(base, jit)
             tests = sorted({t for m in muts if m.derive == derive_mode for t in m.tests})
@@ -336,8 +535,11 @@ def main(argv=None) -> int:
                 print(ctl.stdout[-4000:], ctl.stderr[-2000:])
                 raise SystemExit("the unmutated copy fails its tests: no mutation can be judged")
             mode = "derive, NUMBA_DISABLE_JIT=1" if derive_mode else "runtime, compiled"
-            print(f"control ({mode}): {len(tests)} test selections pass on the unmutated copy "
-                  f"({time.perf_counter() - t0:.0f} s)", flush=True)
+            print(
+                f"control ({mode}): {len(tests)} test selections pass on the unmutated copy "
+                f"({time.perf_counter() - t0:.0f} s)",
+                flush=True,
+            )
             return derive_mode, base
 
         modes = sorted({m.derive for m in muts})
@@ -362,14 +564,18 @@ def main(argv=None) -> int:
     explained = [o for o in survivors if o.mutation.equivalent]
     unexplained = [o for o in survivors if not o.mutation.equivalent]
     judged = len(outcomes) - len(explained)
-    print(f"\nkill rate: {len(killed)}/{len(outcomes)} mutations killed "
-          f"({len(killed)}/{judged} = {100.0 * len(killed) / max(judged, 1):.0f} % of the "
-          f"non-equivalent ones), {time.perf_counter() - t0:.0f} s")
+    print(
+        f"\nkill rate: {len(killed)}/{len(outcomes)} mutations killed "
+        f"({len(killed)}/{judged} = {100.0 * len(killed) / max(judged, 1):.0f} % of the "
+        f"non-equivalent ones), {time.perf_counter() - t0:.0f} s"
+    )
     for o in explained:
         print(f"survivor {o.mutation.name} (equivalent): {o.mutation.equivalent}")
     for o in unexplained:
-        print(f"SURVIVOR {o.mutation.name}: {o.mutation.why} ({o.mutation.path}); "
-              f"tests run: {', '.join(o.mutation.tests)}")
+        print(
+            f"SURVIVOR {o.mutation.name}: {o.mutation.why} ({o.mutation.path}); "
+            f"tests run: {', '.join(o.mutation.tests)}"
+        )
     for o in killed:
         if o.mutation.equivalent:
             print(f"note: {o.mutation.name} was marked equivalent but was killed by {o.by}")

@@ -4,6 +4,7 @@ Prints ``{"import_s", "first_kernel_call_s", "import_and_first_call_s", "first_a
 (seconds; ``first_api_call_s`` is the error's text if that call fails). The Numba cache is
 whatever ``NUMBA_CACHE_DIR`` (or the default next to the kernels) holds.
 """
+
 import json
 import time
 
@@ -30,8 +31,16 @@ def main():
         api = time.perf_counter() - t2
     except Exception as exc:
         api = repr(exc)
-    print(json.dumps({"import_s": t1 - t0, "first_kernel_call_s": t2 - t1,
-                      "import_and_first_call_s": t2 - t0, "first_api_call_s": api}))
+    print(
+        json.dumps(
+            {
+                "import_s": t1 - t0,
+                "first_kernel_call_s": t2 - t1,
+                "import_and_first_call_s": t2 - t0,
+                "first_api_call_s": api,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

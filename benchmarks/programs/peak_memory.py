@@ -6,6 +6,7 @@ compiled for before the measurement. Prints ``{"n", "rss_before", "peak_before",
 whether the peak could be reset to the current RSS before the call (Linux ``clear_refs``),
 without which ``peak`` also covers the drawing of the inputs.
 """
+
 import json
 import resource
 import sys
@@ -61,9 +62,20 @@ def main(argv=None):
     tau = robot.actuator_forces(p, pd, pdd, f)
     dt = time.perf_counter() - t0
     peak = peak_rss()
-    print(json.dumps({"n": n, "rss_before": before, "peak_before": peak_before, "peak": peak,
-                      "peak_reset": reset, "inputs_bytes": p.nbytes * 4,
-                      "output_bytes": tau.nbytes, "call_s": dt}))
+    print(
+        json.dumps(
+            {
+                "n": n,
+                "rss_before": before,
+                "peak_before": peak_before,
+                "peak": peak,
+                "peak_reset": reset,
+                "inputs_bytes": p.nbytes * 4,
+                "output_bytes": tau.nbytes,
+                "call_s": dt,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -27,6 +27,7 @@ the output is byte-identical on every machine.
 ``python -m derive OUTDIR`` runs it after the emitter: ``main([OUTDIR])`` writes
 ``OUTDIR/paper_audit.json`` and ``OUTDIR/AUDIT.md``.
 """
+
 from __future__ import annotations
 
 import json
@@ -37,10 +38,11 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
+
 from pkmflex import states
 
 from ..model import build, dynamics
-from ..model.symbols import ACCEL, ACTIVE, P, POSE, RATE, TAU, WRENCH
+from ..model.symbols import ACCEL, ACTIVE, POSE, RATE, TAU, WRENCH, P
 from . import independent, printed
 
 #: Random states compared at, and the seed that draws them.
@@ -71,11 +73,18 @@ def given(m) -> printed.Given:
     """The quantities the printed equations take from elsewhere, as derived."""
     wr = dynamics.inertial_wrenches(_Inline(m.prog), m.bodies)
     return printed.Given(
-        J=m.J, H={k: v[0] for k, v in m.HG.items()}, G={k: v[1] for k, v in m.HG.items()},
-        F={k: v[0] for k, v in wr.items()}, M={k: v[1] for k, v in wr.items()},
-        v={b.name: b.v_pivot for b in m.bodies}, omega={b.name: b.omega for b in m.bodies},
-        U=list(m.deform["U"]), u=list(m.deform["u"]), uJ=list(m.deform["u_joint"]),
-        d_alpha=m.deform["d_alpha"])
+        J=m.J,
+        H={k: v[0] for k, v in m.HG.items()},
+        G={k: v[1] for k, v in m.HG.items()},
+        F={k: v[0] for k, v in wr.items()},
+        M={k: v[1] for k, v in wr.items()},
+        v={b.name: b.v_pivot for b in m.bodies},
+        omega={b.name: b.omega for b in m.bodies},
+        U=list(m.deform["U"]),
+        u=list(m.deform["u"]),
+        uJ=list(m.deform["u_joint"]),
+        d_alpha=m.deform["d_alpha"],
+    )
 
 
 def derived_targets(m, gv) -> dict:
@@ -87,8 +96,11 @@ def derived_targets(m, gv) -> dict:
         1: {"": sp.Matrix(pos.B)},
         2: by((1, 2), lambda i: pos.D[i]),
         3: by((1, 2, 3), lambda i: pos.Ecol[i]),
-        4: {"": M1(pos.q[1])}, 5: {"": M1(pos.q[2])},
-        6: {"": M1(pos.l[1])}, 7: {"": M1(pos.l[2])}, 8: {"": M1(pos.l[3])},
+        4: {"": M1(pos.q[1])},
+        5: {"": M1(pos.q[2])},
+        6: {"": M1(pos.l[1])},
+        7: {"": M1(pos.l[2])},
+        8: {"": M1(pos.l[3])},
         9: {"": sp.Matrix(vel.vB)},
         10: by((1, 2), lambda i: M1(vel.qd[i])),
         11: by((1, 2), lambda i: M1(vel.bd[i])),
@@ -106,21 +118,36 @@ def derived_targets(m, gv) -> dict:
         43: {"": m.Q},
         44: {"": sp.Matrix(gv.U)},
         45: by((1, 2, 3), lambda i: M1(gv.u[i - 1])),
-        46: by((1, 2, 3), lambda i: sp.Matrix([sp.Symbol(f"a_upper{i}_{c}", real=True) for c in "xy"])),
-        47: by((1, 2, 3), lambda i: sp.Matrix([sp.Symbol(f"a_lower{i}_{c}", real=True) for c in "xy"])),
+        46: by(
+            (1, 2, 3), lambda i: sp.Matrix([sp.Symbol(f"a_upper{i}_{c}", real=True) for c in "xy"])
+        ),
+        47: by(
+            (1, 2, 3), lambda i: sp.Matrix([sp.Symbol(f"a_lower{i}_{c}", real=True) for c in "xy"])
+        ),
         48: by((1, 2, 3), lambda i: M1(gv.uJ[i - 1])),
         49: {"": None},
         50: {"": m.Q - sp.Matrix(WRENCH)},
     }
-    kinds = [(16, "slider", "H", (1, 2)), (17, "slider", "G", (1, 2)), (18, "link", "H", (1, 2)),
-             (19, "link", "G", (1, 2)), (20, "upper", "H", (1, 2, 3)), (21, "upper", "G", (1, 2, 3)),
-             (22, "lower", "H", (1, 2, 3)), (23, "lower", "G", (1, 2, 3))]
+    kinds = [
+        (16, "slider", "H", (1, 2)),
+        (17, "slider", "G", (1, 2)),
+        (18, "link", "H", (1, 2)),
+        (19, "link", "G", (1, 2)),
+        (20, "upper", "H", (1, 2, 3)),
+        (21, "upper", "G", (1, 2, 3)),
+        (22, "lower", "H", (1, 2, 3)),
+        (23, "lower", "G", (1, 2, 3)),
+    ]
     for k, body, which, idx in kinds:
         src = gv.H if which == "H" else gv.G
         t[k] = by(idx, lambda i: src[f"{body}{i}"])
     t[24], t[25] = {"": gv.H["platform"]}, {"": gv.G["platform"]}
-    for k, body, idx in ((32, "slider", (1, 2)), (34, "link", (1, 2)), (36, "upper", (1, 2, 3)),
-                         (38, "lower", (1, 2, 3))):
+    for k, body, idx in (
+        (32, "slider", (1, 2)),
+        (34, "link", (1, 2)),
+        (36, "upper", (1, 2, 3)),
+        (38, "lower", (1, 2, 3)),
+    ):
         t[k] = by(idx, lambda i: gv.F[f"{body}{i}"])
         t[k + 1] = by(idx, lambda i: M1(gv.M[f"{body}{i}"]))
     t[40], t[41] = {"": gv.F["platform"]}, {"": M1(gv.M["platform"])}
@@ -141,13 +168,17 @@ def random_states(m, n=N_STATES, seed=SEED, parameters=None) -> dict:
     """
     parameters = dict(printed.TABLE_1 if parameters is None else parameters)
     rng = np.random.default_rng(seed)
-    p, pd, pdd = states.random_states(n, rng, validate=False, x=(-0.4, 0.4), y=(0.2, 0.8),
-                                      alpha=(-0.5, 0.5), pddot_scale=10.0)
+    p, pd, pdd = states.random_states(
+        n, rng, validate=False, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5), pddot_scale=10.0
+    )
     wrench = [rng.normal(0.0, 2000.0, n), rng.normal(0.0, 2000.0, n), rng.normal(0.0, 500.0, n)]
     # the stiffness model's k_slider, k_link enter no printed equation
-    env = {s: np.full(n, v, dtype=complex) for s, v in
-           ((P[k], parameters[k]) for k in P if k in parameters
-            and k not in ("k_slider", "k_link"))}
+    env = {
+        s: np.full(n, v, dtype=complex)
+        for s, v in (
+            (P[k], parameters[k]) for k in P if k in parameters and k not in ("k_slider", "k_link")
+        )
+    }
     for s, v in zip(POSE + RATE + ACCEL + WRENCH, [*p.T, *pd.T, *pdd.T, *wrench]):
         env[s] = v.astype(complex)
     for s in ACTIVE:
@@ -198,7 +229,9 @@ _DIM_RULES = [
     (r"(Mz|M_\w+|Q_alpha)", (1, 2, -2)),
     (r"(I\d\d|IN)", (1, 2, 0)),
     (r"(m\d\d|mN)", (1, 0, 0)),
-    (r"E0", (1, -1, -2)), (r"SA", (0, 2, 0)), (r"k", (1, 0, -2)),
+    (r"E0", (1, -1, -2)),
+    (r"SA", (0, 2, 0)),
+    (r"k", (1, 0, -2)),
 ]
 
 
@@ -214,7 +247,7 @@ def _fmt_dim(d):
 def dimension(expr):
     """Dimension (kg, m, s exponents) of ``expr``, None if unknown; DimensionError if mixed."""
     if expr.is_Number:
-        return None if expr == 0 else (0, 0, 0)      # 0 has every dimension
+        return None if expr == 0 else (0, 0, 0)  # 0 has every dimension
     if expr.is_Symbol:
         for pat, d in _DIM_RULES:
             if re.fullmatch(pat, expr.name):
@@ -257,8 +290,11 @@ def dimension_problem(value, target) -> str | None:
         except DimensionError as err:
             return f"{label} entry ({rc[0] + 1},{rc[1] + 1}): {err}".lstrip()
         if da is not None and db is not None and da != db:
-            return (f"{label} entry ({rc[0] + 1},{rc[1] + 1}): {_fmt_dim(da)} where the derived quantity is "
-                    f"{_fmt_dim(db)}").lstrip()
+            return (
+                f"{label} entry ({rc[0] + 1},{rc[1] + 1}): {_fmt_dim(da)} where the derived "
+                "quantity is "
+                f"{_fmt_dim(db)}"
+            ).lstrip()
     return None
 
 
@@ -304,15 +340,24 @@ def compare(reading, gv, target, env, prog, derived=None):
     labels = list(dict.fromkeys(lab for lab, _ in bad))
     if len(value) == 1 and len(pairs) > 1:
         labels = [f"entries {', '.join(f'({r + 1},{c + 1})' for _, (r, c) in bad)}"] if bad else []
-    nonreal = int(np.sum(np.any(np.abs(va.imag) > 1e-12 * np.maximum(np.abs(va.real), 1e-300), axis=0)))
-    res = {"ok": True, "match": bool(agree.all()),
-           "max_abs_diff": 0.0 if agree.all() else _round(float(diff.max())),
-           "max_rel_diff": 0.0 if agree.all() else _round(float((diff / np.maximum(scale, floor)).max())),
-           "labels": [lab for lab in labels if lab], "nonreal": nonreal,
-           "dimension": dimension_problem(value, target)}
+    nonreal = int(
+        np.sum(np.any(np.abs(va.imag) > 1e-12 * np.maximum(np.abs(va.real), 1e-300), axis=0))
+    )
+    res = {
+        "ok": True,
+        "match": bool(agree.all()),
+        "max_abs_diff": 0.0 if agree.all() else _round(float(diff.max())),
+        "max_rel_diff": 0.0
+        if agree.all()
+        else _round(float((diff / np.maximum(scale, floor)).max())),
+        "labels": [lab for lab in labels if lab],
+        "nonreal": nonreal,
+        "dimension": dimension_problem(value, target),
+    }
     if res["match"]:
-        res["symbolic"] = _symbolic(pairs if derived is None else _entry_pairs(value, derived),
-                                    prog)
+        res["symbolic"] = _symbolic(
+            pairs if derived is None else _entry_pairs(value, derived), prog
+        )
     return res
 
 
@@ -346,8 +391,11 @@ def _symbolic(pairs, prog, levels=6, max_ops=200):
                 return "not attempted (expression too large)"
             if sp.expand(num) == 0:
                 break
-            defined = {s: prog.definition(s).expr for s in d.free_symbols
-                       if s in prog and not _KEEP.fullmatch(s.name)}
+            defined = {
+                s: prog.definition(s).expr
+                for s in d.free_symbols
+                if s in prog and not _KEEP.fullmatch(s.name)
+            }
             if not defined:
                 return "not shown"
             d = d.xreplace(defined)
@@ -360,8 +408,10 @@ def _symbolic(pairs, prog, levels=6, max_ops=200):
 def independent_targets() -> dict:
     """{equation: (what it is, {label: Matrix})}: the counterpart each equation is compared with
     where it is not the derivation's own quantity."""
-    out = {k: (independent.SOURCES[src], mats)
-           for k, (src, mats) in independent.reference_targets().items()}
+    out = {
+        k: (independent.SOURCES[src], mats)
+        for k, (src, mats) in independent.reference_targets().items()
+    }
     q_ext = independent.Q_LAGRANGE - sp.Matrix(WRENCH)
     out[50] = (independent.SOURCES["lagrange"], {"": q_ext})
     return out
@@ -369,8 +419,10 @@ def independent_targets() -> dict:
 
 #: What an equation without an independent counterpart is compared with.
 _DERIVATION = "the derivation (derive/model)"
-_TAU_SOURCE = ("the derivation's inertial wrenches, with tau solving J^T tau = Q of Lagrange's "
-               "equations (derive/reference/lagrange.py) and the closed-form J")
+_TAU_SOURCE = (
+    "the derivation's inertial wrenches, with tau solving J^T tau = Q of Lagrange's "
+    "equations (derive/reference/lagrange.py) and the closed-form J"
+)
 
 
 def audit(n=N_STATES, seed=SEED, parameters=None) -> dict:
@@ -397,12 +449,21 @@ def audit(n=N_STATES, seed=SEED, parameters=None) -> dict:
         lit = compare_with(eq.printed)
         what = "the derivation" if ref is None else "the independent reference"
         why = independent.BY_CONSTRUCTION.get(num)
-        entry = {"quantity": eq.quantity, "printed": eq.latex, "reading": eq.reading,
-                 "derived": _derived_text(num, tgt, m.prog, gv), "corrected": None,
-                 "remark": eq.remark or None, "max_abs_diff": None,
-                 "max_rel_diff": None, "symbolic": None, "dimension": None,
-                 "checked_against": source, "by_construction": why is not None,
-                 "by_construction_reason": why}
+        entry = {
+            "quantity": eq.quantity,
+            "printed": eq.latex,
+            "reading": eq.reading,
+            "derived": _derived_text(num, tgt, m.prog, gv),
+            "corrected": None,
+            "remark": eq.remark or None,
+            "max_abs_diff": None,
+            "max_rel_diff": None,
+            "symbolic": None,
+            "dimension": None,
+            "checked_against": source,
+            "by_construction": why is not None,
+            "by_construction_reason": why,
+        }
         notes = []
         if lit["ok"]:
             entry["max_abs_diff"], entry["max_rel_diff"] = lit["max_abs_diff"], lit["max_rel_diff"]
@@ -414,8 +475,10 @@ def audit(n=N_STATES, seed=SEED, parameters=None) -> dict:
         else:
             if lit["ok"]:
                 where = f" (for {', '.join(lit['labels'])})" if lit["labels"] else ""
-                notes.append(f"The printed form disagrees with {what}{where}; largest "
-                             f"difference {lit['max_abs_diff']:g} (relative {lit['max_rel_diff']:g}).")
+                notes.append(
+                    f"The printed form disagrees with {what}{where}; largest "
+                    f"difference {lit['max_abs_diff']:g} (relative {lit['max_rel_diff']:g})."
+                )
                 if lit["nonreal"]:
                     notes.append(f"It has no real value at {lit['nonreal']} of {n} states.")
                 if lit["dimension"]:
@@ -441,32 +504,47 @@ def audit(n=N_STATES, seed=SEED, parameters=None) -> dict:
                 entry["status"] = "not-checkable"
                 notes.append(f"No reading of the printed form agrees with {what}.")
         if eq.remark and entry["status"] in ("erratum", "convention"):
-            notes.append(eq.remark)     # commentary on a discrepancy the comparison found
+            notes.append(eq.remark)  # commentary on a discrepancy the comparison found
         entry["note"] = " ".join(notes)
         out[str(num)] = entry
     counts = {s: sum(e["status"] == s for e in out.values()) for s in STATUSES}
-    built = {s: sum(e["status"] == s and e["by_construction"] for e in out.values())
-             for s in STATUSES}
-    meta = {"states": n, "seed": seed, "rtol": RTOL, "counts": counts,
-            "by_construction": built,
-            "parameters": ("Table 1 of the paper; k = 1e8 N/m, g = 9.8 m/s^2 (MODEL.md)"
-                           if parameters is None else "given")}
+    built = {
+        s: sum(e["status"] == s and e["by_construction"] for e in out.values()) for s in STATUSES
+    }
+    meta = {
+        "states": n,
+        "seed": seed,
+        "rtol": RTOL,
+        "counts": counts,
+        "by_construction": built,
+        "parameters": (
+            "Table 1 of the paper; k = 1e8 N/m, g = 9.8 m/s^2 (MODEL.md)"
+            if parameters is None
+            else "given"
+        ),
+    }
     return {"equations": out, "meta": meta}
 
 
-_Q_TEXT = (r"\mathbf{Q} = -\sum_b (\mathbf{H}_b^T\mathbf{F}_b + \mathbf{G}_b^T M_b)"
-           r"\text{ over the 11 moving bodies}")
-_FS_TEXT = (r",\ f^{\mathrm{upper}}_i = m_{3i}\mathbf{s}_i^T(\mathbf{g} - \mathbf{a}^u_i),\ "
-            r"f^{\mathrm{lower}}_i = m_{4i}\mathbf{s}_i^T(\mathbf{g} - \mathbf{a}^l_i)")
+_Q_TEXT = (
+    r"\mathbf{Q} = -\sum_b (\mathbf{H}_b^T\mathbf{F}_b + \mathbf{G}_b^T M_b)"
+    r"\text{ over the 11 moving bodies}"
+)
+_FS_TEXT = (
+    r",\ f^{\mathrm{upper}}_i = m_{3i}\mathbf{s}_i^T(\mathbf{g} - \mathbf{a}^u_i),\ "
+    r"f^{\mathrm{lower}}_i = m_{4i}\mathbf{s}_i^T(\mathbf{g} - \mathbf{a}^l_i)"
+)
 _DERIVED_SUFFIX = {45: _FS_TEXT, 48: _FS_TEXT}
 _RELATION_TEXT = {
     43: r"\mathbf{J}^T\boldsymbol\tau = " + _Q_TEXT,
     50: r"\mathbf{J}^T\boldsymbol\tau = \mathbf{Q} - \mathbf{Q}_{ext},\ " + _Q_TEXT,
-    42: r"\dot{\mathbf{q}}^T\boldsymbol\tau + \sum_b (\mathbf{F}_b^T\mathbf{v}_b + M_b\omega_b) = 0 "
-        r"\text{ for } \mathbf{J}^T\boldsymbol\tau = \mathbf{Q} = -\sum_b(\mathbf{H}_b^T\mathbf{F}_b + "
-        r"\mathbf{G}_b^T M_b)",
-    49: r"d\alpha = \frac{\sum_i w_i U_i (u_i + u^J_i)}{\sum_i w_i U_i^2} \text{ (least squares over "
-        r"the active struts)}",
+    42: r"\dot{\mathbf{q}}^T\boldsymbol\tau + \sum_b (\mathbf{F}_b^T\mathbf{v}_b"
+    r" + M_b\omega_b) = 0 "
+    r"\text{ for } \mathbf{J}^T\boldsymbol\tau = \mathbf{Q} = -\sum_b(\mathbf{H}_b^T\mathbf{F}_b + "
+    r"\mathbf{G}_b^T M_b)",
+    49: r"d\alpha = \frac{\sum_i w_i U_i (u_i + u^J_i)}{\sum_i w_i U_i^2}"
+    r" \text{ (least squares over "
+    r"the active struts)}",
 }
 
 
@@ -474,24 +552,49 @@ def latex_names() -> dict:
     """LaTeX for the program's symbol names (sphi1 -> \\sin\\varphi_{1}, ...)."""
     m = build()
     names = {}
-    rules = [(r"sb(\d)", r"\\sin\\beta_{\1}"), (r"cb(\d)", r"\\cos\\beta_{\1}"),
-             (r"sphi(\d)", r"\\sin\\varphi_{\1}"), (r"cphi(\d)", r"\\cos\\varphi_{\1}"),
-             (r"ca", r"\\cos\\alpha"), (r"sa", r"\\sin\\alpha"),
-             (r"bd(\d)", r"\\dot\\beta_{\1}"), (r"bdd(\d)", r"\\ddot\\beta_{\1}"),
-             (r"phid(\d)", r"\\dot\\varphi_{\1}"), (r"phidd(\d)", r"\\ddot\\varphi_{\1}"),
-             (r"qd(\d)", r"\\dot q_{\1}"), (r"qdd(\d)", r"\\ddot q_{\1}"),
-             (r"ld(\d)", r"\\dot l_{\1}"), (r"ldd(\d)", r"\\ddot l_{\1}"),
-             (r"vB_([xy])", r"\\dot \1_B"), (r"aB_([xy])", r"\\ddot \1_B"), (r"B_([xy])", r"\1_B"),
-             (r"xd", r"\\dot x"), (r"yd", r"\\dot y"), (r"alphad", r"\\dot\\alpha"),
-             (r"xdd", r"\\ddot x"), (r"ydd", r"\\ddot y"), (r"alphadd", r"\\ddot\\alpha"),
-             (r"J_(\w+)_(\w)", r"J_{\1,\2}"), (r"F_(\w+)_([xy])", r"F_{\\mathrm{\1},\2}"),
-             (r"M_(\w+)", r"M_{\\mathrm{\1}}"), (r"Q_(\w+)", r"Q_{\1}"),
-             (r"a_(upper|lower)(\d)_([xy])", r"a^{\\mathrm{\1}}_{\2\3}"),
-             (r"tau(\d)", r"\\tau_{\1}"), (r"([mI])(\d\d)", r"\1_{\2}"), (r"l(\d\d)", r"l_{\1}"),
-             (r"IN", r"I_N"), (r"mN", r"m_N"), (r"E0", r"E_0"), (r"SA", r"S_A"),
-             (r"uJ(\d)", r"u^J_{\1}"), (r"d_alpha", r"d\\alpha"),
-             (r"fs_(upper|lower)(\d)", r"f^{\\mathrm{\1}}_{\2}")]
-    syms = set(P.values()) | set(POSE + RATE + ACCEL + WRENCH + TAU) | {d.symbol for d in m.prog.defs}
+    rules = [
+        (r"sb(\d)", r"\\sin\\beta_{\1}"),
+        (r"cb(\d)", r"\\cos\\beta_{\1}"),
+        (r"sphi(\d)", r"\\sin\\varphi_{\1}"),
+        (r"cphi(\d)", r"\\cos\\varphi_{\1}"),
+        (r"ca", r"\\cos\\alpha"),
+        (r"sa", r"\\sin\\alpha"),
+        (r"bd(\d)", r"\\dot\\beta_{\1}"),
+        (r"bdd(\d)", r"\\ddot\\beta_{\1}"),
+        (r"phid(\d)", r"\\dot\\varphi_{\1}"),
+        (r"phidd(\d)", r"\\ddot\\varphi_{\1}"),
+        (r"qd(\d)", r"\\dot q_{\1}"),
+        (r"qdd(\d)", r"\\ddot q_{\1}"),
+        (r"ld(\d)", r"\\dot l_{\1}"),
+        (r"ldd(\d)", r"\\ddot l_{\1}"),
+        (r"vB_([xy])", r"\\dot \1_B"),
+        (r"aB_([xy])", r"\\ddot \1_B"),
+        (r"B_([xy])", r"\1_B"),
+        (r"xd", r"\\dot x"),
+        (r"yd", r"\\dot y"),
+        (r"alphad", r"\\dot\\alpha"),
+        (r"xdd", r"\\ddot x"),
+        (r"ydd", r"\\ddot y"),
+        (r"alphadd", r"\\ddot\\alpha"),
+        (r"J_(\w+)_(\w)", r"J_{\1,\2}"),
+        (r"F_(\w+)_([xy])", r"F_{\\mathrm{\1},\2}"),
+        (r"M_(\w+)", r"M_{\\mathrm{\1}}"),
+        (r"Q_(\w+)", r"Q_{\1}"),
+        (r"a_(upper|lower)(\d)_([xy])", r"a^{\\mathrm{\1}}_{\2\3}"),
+        (r"tau(\d)", r"\\tau_{\1}"),
+        (r"([mI])(\d\d)", r"\1_{\2}"),
+        (r"l(\d\d)", r"l_{\1}"),
+        (r"IN", r"I_N"),
+        (r"mN", r"m_N"),
+        (r"E0", r"E_0"),
+        (r"SA", r"S_A"),
+        (r"uJ(\d)", r"u^J_{\1}"),
+        (r"d_alpha", r"d\\alpha"),
+        (r"fs_(upper|lower)(\d)", r"f^{\\mathrm{\1}}_{\2}"),
+    ]
+    syms = (
+        set(P.values()) | set(POSE + RATE + ACCEL + WRENCH + TAU) | {d.symbol for d in m.prog.defs}
+    )
     for s in syms:
         for pat, rep in rules:
             if re.fullmatch(pat, s.name):
@@ -508,10 +611,14 @@ def derived_latex(target, prog, gv) -> str:
     names = latex_names()
     parts = []
     for label, mat in target.items():
-        mat = mat.applyfunc(lambda e: prog.definition(e).expr if (
-            e.is_Symbol and e in prog and not _ANGLE.fullmatch(e.name)) else e)
-        tex = sp.latex(mat if mat.shape != (1, 1) else mat[0, 0], symbol_names=names,
-                       mat_delim="[")
+        mat = mat.applyfunc(
+            lambda e: (
+                prog.definition(e).expr
+                if (e.is_Symbol and e in prog and not _ANGLE.fullmatch(e.name))
+                else e
+            )
+        )
+        tex = sp.latex(mat if mat.shape != (1, 1) else mat[0, 0], symbol_names=names, mat_delim="[")
         parts.append(f"{label}: {tex}" if label else tex)
     return "; ".join(parts)
 
@@ -565,29 +672,45 @@ def render_markdown(result) -> str:
         note = e["note"].replace("|", "\\|")
         verdict = e["status"] + (" (holds by construction)" if e["by_construction"] else "")
         lines.append(f"| {k} | {e['quantity']} | {verdict} | {diff} | {sym} | {note} |")
-    lines += ["", "## Errata", "",
-              "Printed form, corrected form (verified as the table says) and the size of the "
-              "error of the printed form at the audit's states (largest absolute difference, in "
-              "the units of the quantity; relative to the quantity's largest magnitude).", ""]
+    lines += [
+        "",
+        "## Errata",
+        "",
+        "Printed form, corrected form (verified as the table says) and the size of the "
+        "error of the printed form at the audit's states (largest absolute difference, in "
+        "the units of the quantity; relative to the quantity's largest magnitude).",
+        "",
+    ]
     for k in sorted(eqs, key=int):
         e = eqs[k]
         if e["status"] != "erratum":
             continue
-        size = ("not defined (the printed form cannot be evaluated)" if e["max_abs_diff"] is None
-                else f"{e['max_abs_diff']:g} (relative {e['max_rel_diff']:g})")
-        lines += [f"### Eq. {k}: {e['quantity']}", "",
-                  f"- printed: $`{e['printed']}`$",
-                  f"- corrected: $`{e['corrected']}`$",
-                  f"- error size: {size}",
-                  f"- {e['note']}", ""]
-    lines += ["## Holding by construction", "",
-              "These verdicts are not evidence for the derivation: no independent counterpart "
-              "exists.", ""]
+        size = (
+            "not defined (the printed form cannot be evaluated)"
+            if e["max_abs_diff"] is None
+            else f"{e['max_abs_diff']:g} (relative {e['max_rel_diff']:g})"
+        )
+        lines += [
+            f"### Eq. {k}: {e['quantity']}",
+            "",
+            f"- printed: $`{e['printed']}`$",
+            f"- corrected: $`{e['corrected']}`$",
+            f"- error size: {size}",
+            f"- {e['note']}",
+            "",
+        ]
+    lines += [
+        "## Holding by construction",
+        "",
+        "These verdicts are not evidence for the derivation: no independent counterpart exists.",
+        "",
+    ]
     for k in sorted(eqs, key=int):
         e = eqs[k]
         if e["by_construction"]:
-            lines.append(f"- Eq. {k} ({e['quantity']}, {e['status']}): "
-                         f"{e['by_construction_reason']}")
+            lines.append(
+                f"- Eq. {k} ({e['quantity']}, {e['status']}): {e['by_construction_reason']}"
+            )
     lines += ["", "## Checked against", ""]
     for k in sorted(eqs, key=int):
         lines.append(f"- Eq. {k}: {eqs[k]['checked_against']}")
@@ -596,9 +719,13 @@ def render_markdown(result) -> str:
         e = eqs[k]
         if e["status"] == "convention":
             lines.append(f"- Eq. {k} ({e['quantity']}): {e['note']}")
-    lines += ["", "## Readings", "",
-              "How the printed symbols are read (see also the docstring of "
-              "`derive/audit/printed.py`).", ""]
+    lines += [
+        "",
+        "## Readings",
+        "",
+        "How the printed symbols are read (see also the docstring of `derive/audit/printed.py`).",
+        "",
+    ]
     for k in sorted(eqs, key=int):
         if eqs[k]["reading"]:
             lines.append(f"- Eq. {k}: {eqs[k]['reading']}")
@@ -615,10 +742,12 @@ def main(argv=None, log=print):
     (out / "paper_audit.json").write_text(json.dumps(result, indent=1, sort_keys=True) + "\n")
     (out / "AUDIT.md").write_text(render_markdown(result))
     c = result["meta"]["counts"]
-    log(f"wrote {out / 'paper_audit.json'}, {out / 'AUDIT.md'}: "
+    log(
+        f"wrote {out / 'paper_audit.json'}, {out / 'AUDIT.md'}: "
         + ", ".join(f"{v} {k}" for k, v in c.items())
         + f", {sum(result['meta']['by_construction'].values())} of them by construction"
-        + f" ({time.perf_counter() - t0:.1f} s)")
+        + f" ({time.perf_counter() - t0:.1f} s)"
+    )
     return result
 
 

@@ -17,9 +17,10 @@ compared with that instead:
 What the reference cannot check holds by construction: :data:`BY_CONSTRUCTION` says why, in one
 line per equation; the audit reports it beside the (unchanged) verdict.
 """
+
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -30,22 +31,22 @@ from ..reference.placement import POSE, STRUTS, ddt, par
 #: Equation number -> why its verdict holds by construction (no independent check exists).
 BY_CONSTRUCTION = {
     1: "B = A + R(alpha) r'_B is how MODEL.md defines the platform's pose (alpha, l0): the "
-       "derivation and the reference both place B by this formula.",
+    "derivation and the reference both place B by this formula.",
     17: "A slider only translates (MODEL.md): its angular velocity is 0 by definition, so G_1i "
-        "= 0 in every model.",
+    "= 0 in every model.",
     24: "A = (x, y) defines the pose: the velocity of A is (xdot, ydot) by definition, so H_N "
-        "= [e1, e2]^T in every model.",
+    "= [e1, e2]^T in every model.",
     25: "alpha is a coordinate of the pose: the platform's angular velocity is alphadot by "
-        "definition, so G_N = e3^T in every model.",
+    "definition, so G_N = e3^T in every model.",
     33: "A slider is a point mass at its pivot that only translates (MODEL.md): its moment "
-        "about the pivot is 0 by definition.",
+    "about the pivot is 0 by definition.",
     45: "MODEL.md's reading of this equation defines u_i, so the corrected form is the "
-        "derivation's own formula (there is no independent model of the strut deformation); "
-        "the erratum (the printed form is dimensionally inconsistent) is a real finding.",
+    "derivation's own formula (there is no independent model of the strut deformation); "
+    "the erratum (the printed form is dimensionally inconsistent) is a real finding.",
     48: "MODEL.md's reading of this equation defines u^J_i, so the corrected form is the "
-        "derivation's own formula; the erratum (dimensionally inconsistent) is a real finding.",
+    "derivation's own formula; the erratum (dimensionally inconsistent) is a real finding.",
     49: "d alpha is defined as the least-squares solution of the compatibility equations "
-        "(MODEL.md), and the convention reading is their normal equation.",
+    "(MODEL.md), and the convention reading is their normal equation.",
 }
 
 #: What each independent counterpart is (for the audit's "checked_against" field).
@@ -79,21 +80,23 @@ def _wrench(b):
     return F, sp.Matrix([[M]])
 
 
-@lru_cache(maxsize=None)
+@cache
 def targets() -> dict:
     """{equation: (source, {label: Matrix})} of the counterparts in closed form, and the names
     of the Lagrange generalized force (evaluated numerically, see :func:`lagrange_Q`)."""
     pt = placement.points()
     bodies = _bodies()
-    M1 = lambda e: sp.Matrix([[e]])                       # noqa: E731
+    M1 = lambda e: sp.Matrix([[e]])  # noqa: E731
     jac = lambda v: sp.Matrix(v).jacobian(sp.Matrix(POSE))  # noqa: E731
     vB, aB = ddt(pt.B), ddt(ddt(pt.B))
     t = {
         1: ("placement", {"": pt.B}),
         2: ("placement", _by((1, 2), lambda i: pt.D[i])),
         3: ("placement", _by((1, 2, 3), lambda i: pt.E[i])),
-        4: ("placement", {"": M1(pt.q[1])}), 5: ("placement", {"": M1(pt.q[2])}),
-        6: ("placement", {"": M1(pt.l[1])}), 7: ("placement", {"": M1(pt.l[2])}),
+        4: ("placement", {"": M1(pt.q[1])}),
+        5: ("placement", {"": M1(pt.q[2])}),
+        6: ("placement", {"": M1(pt.l[1])}),
+        7: ("placement", {"": M1(pt.l[2])}),
         8: ("placement", {"": M1(pt.l[3])}),
         9: ("rates", {"": vB}),
         10: ("rates", _by((1, 2), lambda i: M1(ddt(pt.q[i])))),
@@ -112,22 +115,41 @@ def targets() -> dict:
         46: ("rates", _by(STRUTS, lambda i: ddt(ddt(bodies[f"upper{i}"].centre)))),
         47: ("rates", _by(STRUTS, lambda i: ddt(ddt(bodies[f"lower{i}"].centre)))),
     }
-    kinds = [(16, "slider", "H", (1, 2)), (17, "slider", "G", (1, 2)), (18, "link", "H", (1, 2)),
-             (19, "link", "G", (1, 2)), (20, "upper", "H", STRUTS), (21, "upper", "G", STRUTS),
-             (22, "lower", "H", STRUTS), (23, "lower", "G", STRUTS), (24, "platform", "H", None),
-             (25, "platform", "G", None)]
+    kinds = [
+        (16, "slider", "H", (1, 2)),
+        (17, "slider", "G", (1, 2)),
+        (18, "link", "H", (1, 2)),
+        (19, "link", "G", (1, 2)),
+        (20, "upper", "H", STRUTS),
+        (21, "upper", "G", STRUTS),
+        (22, "lower", "H", STRUTS),
+        (23, "lower", "G", STRUTS),
+        (24, "platform", "H", None),
+        (25, "platform", "G", None),
+    ]
     for k, kind, which, idx in kinds:
+
         def link_jacobian(name, which=which):
             b = bodies[name]
             if which == "H":
                 return jac(b.pivot)
             return sp.zeros(1, 3) if b.angle is None else jac([b.angle])
-        t[k] = ("rates", {"": link_jacobian(kind)} if idx is None
-                else _by(idx, lambda i, kind=kind, f=link_jacobian: f(f"{kind}{i}")))
-    for k, kind, idx in ((32, "slider", (1, 2)), (34, "link", (1, 2)), (36, "upper", STRUTS),
-                         (38, "lower", STRUTS), (40, "platform", None)):
-        name = (lambda i, kind=kind: kind if i is None else f"{kind}{i}")
-        pick = (lambda j, name=name: lambda i: _wrench(bodies[name(i)])[j])
+
+        t[k] = (
+            "rates",
+            {"": link_jacobian(kind)}
+            if idx is None
+            else _by(idx, lambda i, kind=kind, f=link_jacobian: f(f"{kind}{i}")),
+        )
+    for k, kind, idx in (
+        (32, "slider", (1, 2)),
+        (34, "link", (1, 2)),
+        (36, "upper", STRUTS),
+        (38, "lower", STRUTS),
+        (40, "platform", None),
+    ):
+        name = lambda i, kind=kind: kind if i is None else f"{kind}{i}"
+        pick = lambda j, name=name: lambda i: _wrench(bodies[name(i)])[j]
         t[k] = ("wrenches", {"": pick(0)(None)} if idx is None else _by(idx, pick(0)))
         t[k + 1] = ("wrenches", {"": pick(1)(None)} if idx is None else _by(idx, pick(1)))
     return t
@@ -137,7 +159,7 @@ def targets() -> dict:
 Q_LAGRANGE = sp.Matrix([sp.Symbol(f"Q_lagrange_{c}", real=True) for c in ("x", "y", "alpha")])
 
 
-@lru_cache(maxsize=None)
+@cache
 def _compiled():
     """One lambdified function over every closed-form counterpart (parameters by name)."""
     entries = []
@@ -153,14 +175,19 @@ def _symbol(k, label, r, c):
     return sp.Symbol(f"ref{k}_{label.replace('=', '')}_{r + 1}{c + 1}", real=True)
 
 
-@lru_cache(maxsize=None)
+@cache
 def reference_targets() -> dict:
     """{equation: (source, {label: Matrix})}: every independent counterpart, as symbols whose
     values :func:`evaluate` gives (Eqs. 43 and 50: the Lagrange generalized force)."""
     out = {}
     for k, (src, mats) in targets().items():
-        out[k] = (src, {label: sp.Matrix(*m.shape, lambda r, c, k=k, label=label:
-                                         _symbol(k, label, r, c)) for label, m in mats.items()})
+        out[k] = (
+            src,
+            {
+                label: sp.Matrix(*m.shape, lambda r, c, k=k, label=label: _symbol(k, label, r, c))
+                for label, m in mats.items()
+            },
+        )
     out[43] = ("lagrange", {"": Q_LAGRANGE})
     return out
 

@@ -5,6 +5,7 @@ Each module of ``generated/`` is a title, the equations it implements and a list
 (:func:`plain`), or those left after substituting values for some inputs (:func:`specialize`:
 the mass matrix, the bias and the gravity forces are the generalized force at special states).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -12,7 +13,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..model import build, build_chain, build_design, build_stiffness, forward
-from ..model.symbols import ACCEL, ACTIVE, P, PARAMETERS, POSE, RATE, TAU, WRENCH
+from ..model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH, P
 from .program import Definition, Program
 
 
@@ -22,9 +23,9 @@ class Kernel:
 
     name: str
     doc: str
-    inputs: tuple          # names of input arrays, e.g. ("p", "pd")
-    outputs: list          # [(array name, [expr, ...], doc)]
-    defs: list             # [Definition] the needed definitions, in program order
+    inputs: tuple  # names of input arrays, e.g. ("p", "pd")
+    outputs: list  # [(array name, [expr, ...], doc)]
+    defs: list  # [Definition] the needed definitions, in program order
     uses_active: bool = False
 
 
@@ -71,9 +72,14 @@ def checked(kernel, prog, pos):
         ("checks", checks, "q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks")
     ]
     exprs = [e for _, outs, _ in outputs for e in outs]
-    return Kernel(kernel.name + "_checked",
-                  kernel.doc + " Also writes the quantities of the runtime's pose checks.",
-                  kernel.inputs, outputs, plain(prog, exprs), kernel.uses_active)
+    return Kernel(
+        kernel.name + "_checked",
+        kernel.doc + " Also writes the quantities of the runtime's pose checks.",
+        kernel.inputs,
+        outputs,
+        plain(prog, exprs),
+        kernel.uses_active,
+    )
 
 
 def _kinematics(m):
@@ -82,20 +88,31 @@ def _kinematics(m):
     beta_sc = [m.pos.sb[1], m.pos.cb[1], m.pos.sb[2], m.pos.cb[2]]
     phi_sc = [v for i in (1, 2, 3) for v in (m.pos.sphi[i], m.pos.cphi[i])]
     J = list(m.J)
-    return ("Position and velocity analysis: inverse kinematics and Jacobian.",
-            "Implements Eqs. 1-15.", [
-        Kernel("inverse_kinematics",
-               "Joint coordinates q = (q1, q2, l1, l2, l3) (m) and the sines and cosines of the "
-               "link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).",
-               ("p",), [("q", q, "joint coordinates (m)"),
-                        ("beta_sc", beta_sc, "sin, cos of beta_1, beta_2"),
-                        ("phi_sc", phi_sc, "sin, cos of phi_1..phi_3")],
-               plain(prog, q + beta_sc + phi_sc)),
-        Kernel("jacobian",
-               "Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).",
-               ("p",), [("J", J, "J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha")],
-               plain(prog, J)),
-    ])
+    return (
+        "Position and velocity analysis: inverse kinematics and Jacobian.",
+        "Implements Eqs. 1-15.",
+        [
+            Kernel(
+                "inverse_kinematics",
+                "Joint coordinates q = (q1, q2, l1, l2, l3) (m) and the sines and cosines of the "
+                "link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).",
+                ("p",),
+                [
+                    ("q", q, "joint coordinates (m)"),
+                    ("beta_sc", beta_sc, "sin, cos of beta_1, beta_2"),
+                    ("phi_sc", phi_sc, "sin, cos of phi_1..phi_3"),
+                ],
+                plain(prog, q + beta_sc + phi_sc),
+            ),
+            Kernel(
+                "jacobian",
+                "Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).",
+                ("p",),
+                [("J", J, "J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha")],
+                plain(prog, J),
+            ),
+        ],
+    )
 
 
 def _mass_matrix(prog, Q):
@@ -130,40 +147,67 @@ def _dynamics(m):
         "generalized_forces",
         "Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity "
         "demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).",
-        ("p", "pd", "pdd"), [("Q", Q, "Q = (Qx, Qy, Qalpha)")], plain(prog, Q))
-    return ("Inverse dynamics by the principle of virtual work.",
-            "Implements Eqs. 1-43 (generalized force Q = M pddot + C + G).", [
-        generalized,
-        checked(generalized, prog, m.pos),
-        Kernel("mass_matrix",
-               "Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part "
-               "of Q (Eqs. 1-43 with pdot = 0, g = 0).",
-               ("p",), [("M", M, "M row-major")], mass_defs),
-        Kernel("bias_forces",
-               "Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 "
-               "(Eqs. 1-43).",
-               ("p", "pd"), [("C", C, "C")], C_defs),
-        Kernel("gravity_forces",
-               "Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).",
-               ("p",), [("G", G, "G")], G_defs),
-    ])
+        ("p", "pd", "pdd"),
+        [("Q", Q, "Q = (Qx, Qy, Qalpha)")],
+        plain(prog, Q),
+    )
+    return (
+        "Inverse dynamics by the principle of virtual work.",
+        "Implements Eqs. 1-43 (generalized force Q = M pddot + C + G).",
+        [
+            generalized,
+            checked(generalized, prog, m.pos),
+            Kernel(
+                "mass_matrix",
+                "Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part "
+                "of Q (Eqs. 1-43 with pdot = 0, g = 0).",
+                ("p",),
+                [("M", M, "M row-major")],
+                mass_defs,
+            ),
+            Kernel(
+                "bias_forces",
+                "Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 "
+                "(Eqs. 1-43).",
+                ("p", "pd"),
+                [("C", C, "C")],
+                C_defs,
+            ),
+            Kernel(
+                "gravity_forces",
+                "Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).",
+                ("p",),
+                [("G", G, "G")],
+                G_defs,
+            ),
+        ],
+    )
 
 
 def _deformation(m):
     dfm = m.deform
     outs = list(dfm["u"]) + list(dfm["u_joint"]) + list(dfm["U"]) + [dfm["d_alpha"]]
-    return ("Flexible deformation of the struts and joints.",
-            "Implements Eqs. 44-49 (with Eqs. 1-31).", [
-        Kernel("deformation",
-               "Strut deformations u_i (m, Eq. 45), joint deformations u^J_i (m, Eq. 48), "
-               "compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation "
-               "d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.",
-               ("p", "pd", "pdd", "tau"),
-               [("u", dfm["u"], "u1..u3 (m)"), ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-                ("U", dfm["U"], "U1..U3 (m/rad)"),
-                ("d_alpha", [dfm["d_alpha"]], "d_alpha (rad)")],
-               plain(m.prog, outs), uses_active=True),
-    ])
+    return (
+        "Flexible deformation of the struts and joints.",
+        "Implements Eqs. 44-49 (with Eqs. 1-31).",
+        [
+            Kernel(
+                "deformation",
+                "Strut deformations u_i (m, Eq. 45), joint deformations u^J_i (m, Eq. 48), "
+                "compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation "
+                "d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.",
+                ("p", "pd", "pdd", "tau"),
+                [
+                    ("u", dfm["u"], "u1..u3 (m)"),
+                    ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
+                    ("U", dfm["U"], "U1..U3 (m/rad)"),
+                    ("d_alpha", [dfm["d_alpha"]], "d_alpha (rad)"),
+                ],
+                plain(m.prog, outs),
+                uses_active=True,
+            ),
+        ],
+    )
 
 
 def _chain(c):
@@ -177,21 +221,33 @@ def _chain(c):
         "Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces "
         "tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius "
         "condition number of J_a^T J_a (>= cond2(J_a)^2).",
-        ("p", "pd", "pdd", "fext"), [tau, d_alpha, cond],
-        plain(c.prog, chain_out), uses_active=True)
+        ("p", "pd", "pdd", "fext"),
+        [tau, d_alpha, cond],
+        plain(c.prog, chain_out),
+        uses_active=True,
+    )
     deformation = Kernel(
         "deformation_chain",
         "As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint "
         "deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) "
         "under the minimum-norm forces, in one pass.",
         ("p", "pd", "pdd", "fext"),
-        [tau, ("u", dfm["u"], "u1..u3 (m)"), ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-         ("U", dfm["U"], "U1..U3 (m/rad)"), d_alpha, cond],
+        [
+            tau,
+            ("u", dfm["u"], "u1..u3 (m)"),
+            ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
+            ("U", dfm["U"], "U1..U3 (m/rad)"),
+            d_alpha,
+            cond,
+        ],
         plain(c.prog, chain_out + dfm["u"] + dfm["u_joint"] + dfm["U"]),
-        uses_active=True)
-    return ("The full per-sample chain in one pass.",
-            "Implements Eqs. 1-49 and the minimum-norm force distribution.",
-            [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)])
+        uses_active=True,
+    )
+    return (
+        "The full per-sample chain in one pass.",
+        "Implements Eqs. 1-49 and the minimum-norm force distribution.",
+        [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)],
+    )
 
 
 def _stiffness(s):
@@ -200,65 +256,106 @@ def _stiffness(s):
     K = [st.K[r, c] for r in range(3) for c in range(3)]
     cond = ("cond", [s.cond], "condF(J_a^T J_a)")
     dfm = s.deform
-    forces = [("tau", st.tau, "tau1..tau5 (N), stiffness model, 0 for inactive actuators"),
-              ("link_force", st.link_force, "tensions of links 1, 2 (N)"),
-              ("slider_deviation", st.slider_deviation,
-               "slider deviations from the commanded positions (m)")]
-    return ("The position-controlled stiffness model: Cartesian compliance, deflection and forces.",
-            "Implements MODEL.md, Stiffness (with Eqs. 1-49).", [
-        Kernel("compliance",
-               "Cartesian compliance C (3x3, row-major flat) at A in (x, y, alpha): dp = C w for "
-               "a wrench w = (Fx, Fy, Mz) the springs take up (m/N, 1/N, rad/(N m)); 0 along "
-               "rigid directions. Plus the Frobenius condition number of J_a^T J_a.",
-               ("p",), [("C", C, "C row-major"), cond], plain(s.prog, C + [s.cond]),
-               uses_active=True),
-        Kernel("stiffness_matrix",
-               "Cartesian stiffness K = C^-1 (3x3, row-major flat; N/m, N, N m/rad), valid only "
-               "without a rigid chain (an actuated slider with rigid drive and link).",
-               ("p",), [("K", K, "K row-major")], plain(s.prog, K), uses_active=True),
-        Kernel("deflection",
-               "Platform displacement dp = C (Q_ext - Q) (m, m, rad) under the load the springs "
-               "take up, the actuator forces, link tensions and slider deviations it needs, "
-               "and the Frobenius condition number of J_a^T J_a.",
-               ("p", "pd", "pdd", "fext"), [("dp", st.dp, "dx, dy, d_alpha (m, m, rad)")]
-               + forces + [cond],
-               plain(s.prog, st.dp + st.tau + st.link_force + st.slider_deviation + [s.cond]),
-               uses_active=True),
-        Kernel("weighted_deformation_chain",
-               "As ``deformation_chain`` (minimum-norm forces, Eqs. 44-48), with the least "
-               "squares of Eq. 49 weighted by the strut chain stiffnesses 1/(l_i/(E0 SA) + 1/k) "
-               "(the force-controlled counterpart of the stiffness model).",
-               ("p", "pd", "pdd", "fext"),
-               [("tau", list(s.tau), "tau1..tau5 (N), minimum norm"),
-                ("u", dfm["u"], "u1..u3 (m)"), ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-                ("U", dfm["U"], "U1..U3 (m/rad)"),
-                ("d_alpha", [st.d_alpha_weighted], "weighted d_alpha (rad)"), cond],
-               plain(s.prog, list(s.tau) + dfm["u"] + dfm["u_joint"] + dfm["U"]
-                     + [st.d_alpha_weighted, s.cond]),
-               uses_active=True),
-    ])
+    forces = [
+        ("tau", st.tau, "tau1..tau5 (N), stiffness model, 0 for inactive actuators"),
+        ("link_force", st.link_force, "tensions of links 1, 2 (N)"),
+        (
+            "slider_deviation",
+            st.slider_deviation,
+            "slider deviations from the commanded positions (m)",
+        ),
+    ]
+    return (
+        "The position-controlled stiffness model: Cartesian compliance, deflection and forces.",
+        "Implements MODEL.md, Stiffness (with Eqs. 1-49).",
+        [
+            Kernel(
+                "compliance",
+                "Cartesian compliance C (3x3, row-major flat) at A in (x, y, alpha): dp = C w for "
+                "a wrench w = (Fx, Fy, Mz) the springs take up (m/N, 1/N, rad/(N m)); 0 along "
+                "rigid directions. Plus the Frobenius condition number of J_a^T J_a.",
+                ("p",),
+                [("C", C, "C row-major"), cond],
+                plain(s.prog, C + [s.cond]),
+                uses_active=True,
+            ),
+            Kernel(
+                "stiffness_matrix",
+                "Cartesian stiffness K = C^-1 (3x3, row-major flat; N/m, N, N m/rad), valid only "
+                "without a rigid chain (an actuated slider with rigid drive and link).",
+                ("p",),
+                [("K", K, "K row-major")],
+                plain(s.prog, K),
+                uses_active=True,
+            ),
+            Kernel(
+                "deflection",
+                "Platform displacement dp = C (Q_ext - Q) (m, m, rad) under the load the springs "
+                "take up, the actuator forces, link tensions and slider deviations it needs, "
+                "and the Frobenius condition number of J_a^T J_a.",
+                ("p", "pd", "pdd", "fext"),
+                [("dp", st.dp, "dx, dy, d_alpha (m, m, rad)")] + forces + [cond],
+                plain(s.prog, st.dp + st.tau + st.link_force + st.slider_deviation + [s.cond]),
+                uses_active=True,
+            ),
+            Kernel(
+                "weighted_deformation_chain",
+                "As ``deformation_chain`` (minimum-norm forces, Eqs. 44-48), with the least "
+                "squares of Eq. 49 weighted by the strut chain stiffnesses 1/(l_i/(E0 SA) + 1/k) "
+                "(the force-controlled counterpart of the stiffness model).",
+                ("p", "pd", "pdd", "fext"),
+                [
+                    ("tau", list(s.tau), "tau1..tau5 (N), minimum norm"),
+                    ("u", dfm["u"], "u1..u3 (m)"),
+                    ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
+                    ("U", dfm["U"], "U1..U3 (m/rad)"),
+                    ("d_alpha", [st.d_alpha_weighted], "weighted d_alpha (rad)"),
+                    cond,
+                ],
+                plain(
+                    s.prog,
+                    list(s.tau)
+                    + dfm["u"]
+                    + dfm["u_joint"]
+                    + dfm["U"]
+                    + [st.d_alpha_weighted, s.cond],
+                ),
+                uses_active=True,
+            ),
+        ],
+    )
 
 
 def _design(c):
     q = [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3]]
-    outs = [("q", q, "joint coordinates q1, q2, l1, l2, l3 (m)"),
-            ("cb", [c.pos.cb[1], c.pos.cb[2]], "cos(beta_1), cos(beta_2)"),
-            ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
-            ("tau_fx", list(c.tau_fx), "d tau_j / d Fx for a force Fx at A (N/N)"),
-            ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
-            ("d_alpha_fx", [c.d_alpha_fx], "d d_alpha / d Fx for a force Fx at A (rad/N)"),
-            ("cond", [c.cond], "condF(J_a^T J_a)")]
+    outs = [
+        ("q", q, "joint coordinates q1, q2, l1, l2, l3 (m)"),
+        ("cb", [c.pos.cb[1], c.pos.cb[2]], "cos(beta_1), cos(beta_2)"),
+        ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
+        ("tau_fx", list(c.tau_fx), "d tau_j / d Fx for a force Fx at A (N/N)"),
+        ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
+        ("d_alpha_fx", [c.d_alpha_fx], "d d_alpha / d Fx for a force Fx at A (rad/N)"),
+        ("cond", [c.cond], "condF(J_a^T J_a)"),
+    ]
     exprs = [e for _, es, _ in outs for e in es]
-    return ("Workspace maps and design sweeps: the full chain with the payload sensitivities.",
-            "Implements Eqs. 1-49, the minimum-norm force distribution and its exact slopes "
-            "with respect to a horizontal force at A.", [
-        Kernel("design_chain",
-               "As ``full_chain``, with the joint coordinates q (m), cos(beta_i) and the exact "
-               "slopes of tau (N/N) and d_alpha (rad/N) per unit horizontal force Fx at A "
-               "(tau and d_alpha are affine in Fx), in one pass: everything a workspace map "
-               "point or a sample of a design sweep needs.",
-               ("p", "pd", "pdd", "fext"), outs, plain(c.prog, exprs), uses_active=True),
-    ])
+    return (
+        "Workspace maps and design sweeps: the full chain with the payload sensitivities.",
+        "Implements Eqs. 1-49, the minimum-norm force distribution and its exact slopes "
+        "with respect to a horizontal force at A.",
+        [
+            Kernel(
+                "design_chain",
+                "As ``full_chain``, with the joint coordinates q (m), cos(beta_i) and the exact "
+                "slopes of tau (N/N) and d_alpha (rad/N) per unit horizontal force Fx at A "
+                "(tau and d_alpha are affine in Fx), in one pass: everything a workspace map "
+                "point or a sample of a design sweep needs.",
+                ("p", "pd", "pdd", "fext"),
+                outs,
+                plain(c.prog, exprs),
+                uses_active=True,
+            ),
+        ],
+    )
 
 
 def _forward(m):
@@ -269,28 +366,42 @@ def _forward(m):
     h_defs, h = specialize(prog, Q, dict.fromkeys(ACCEL, 0), "_h", "pddot = 0")
     J_defs = plain(prog, list(m.J))
     defs = _merge(_merge(mass_defs, h_defs), J_defs)
-    solve = Program(inputs=POSE + RATE + TAU + WRENCH + ACTIVE + tuple(d.symbol for d in defs),
-                    parameters=PARAMETERS)
+    solve = Program(
+        inputs=POSE + RATE + TAU + WRENCH + ACTIVE + tuple(d.symbol for d in defs),
+        parameters=PARAMETERS,
+    )
     pddot, cond = forward.forward_dynamics(solve, sp.Matrix(3, 3, M), h, m.J)
-    return ("Forward dynamics: the platform accelerations that given actuator forces produce.",
-            "Implements Eqs. 1-43 and 50, solved for pddot.", [
-        Kernel("forward_dynamics",
-               "Platform acceleration pddot (m/s^2, m/s^2, rad/s^2) from the actuator forces "
-               "tau (N; inactive ones do not act) and the external wrench at A: "
-               "pddot = M^-1 (J^T W tau + Q_ext - C - G), with M, C + G the inverse dynamics' "
-               "own (Eqs. 1-43, 50); plus the Frobenius condition number of M.",
-               ("p", "pd", "tau", "fext"),
-               [("pdd", pddot, "pddot = (xdd, ydd, alphadd)"),
-                ("cond_M", [cond], "condF(M) >= cond2(M)")],
-               defs + solve.dependencies(pddot + [cond]), uses_active=True),
-    ])
+    return (
+        "Forward dynamics: the platform accelerations that given actuator forces produce.",
+        "Implements Eqs. 1-43 and 50, solved for pddot.",
+        [
+            Kernel(
+                "forward_dynamics",
+                "Platform acceleration pddot (m/s^2, m/s^2, rad/s^2) from the actuator forces "
+                "tau (N; inactive ones do not act) and the external wrench at A: "
+                "pddot = M^-1 (J^T W tau + Q_ext - C - G), with M, C + G the inverse dynamics' "
+                "own (Eqs. 1-43, 50); plus the Frobenius condition number of M.",
+                ("p", "pd", "tau", "fext"),
+                [
+                    ("pdd", pddot, "pddot = (xdd, ydd, alphadd)"),
+                    ("cond_M", [cond], "condF(M) >= cond2(M)"),
+                ],
+                defs + solve.dependencies(pddot + [cond]),
+                uses_active=True,
+            ),
+        ],
+    )
 
 
 def kernels():
     """All emitted modules: {file name: (title, equations, [Kernel])}."""
     m = build()
-    return {"kinematics.py": _kinematics(m), "dynamics.py": _dynamics(m),
-            "deformation.py": _deformation(m), "chain.py": _chain(build_chain()),
-            "stiffness.py": _stiffness(build_stiffness()),
-            "design.py": _design(build_design()),
-            "forward.py": _forward(m)}
+    return {
+        "kinematics.py": _kinematics(m),
+        "dynamics.py": _dynamics(m),
+        "deformation.py": _deformation(m),
+        "chain.py": _chain(build_chain()),
+        "stiffness.py": _stiffness(build_stiffness()),
+        "design.py": _design(build_design()),
+        "forward.py": _forward(m),
+    }

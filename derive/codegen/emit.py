@@ -5,6 +5,7 @@ the derivation's sources in ``generated/__init__.py``.
 (``make generate``) also runs the paper audit. The output is byte-identical run to run and for
 every ``PYTHONHASHSEED`` (SymPy pinned, symbol sets ordered before printing).
 """
+
 from __future__ import annotations
 
 import difflib
@@ -25,8 +26,11 @@ _DIGEST_LINE = re.compile(r'^DERIVATION_SHA256 = "[0-9a-f]{64}"$', re.M)
 def derivation_digest(root: Path = DERIVE) -> str:
     """SHA-256 over every ``*.py`` below ``root`` (relative path and content, sorted by path)."""
     h = hashlib.sha256()
-    files = sorted((p.relative_to(root).as_posix(), p) for p in root.rglob("*.py")
-                   if "__pycache__" not in p.parts)
+    files = sorted(
+        (p.relative_to(root).as_posix(), p)
+        for p in root.rglob("*.py")
+        if "__pycache__" not in p.parts
+    )
     for rel, path in files:
         h.update(rel.encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()
@@ -54,25 +58,34 @@ def differences(committed: Path, fresh: Path) -> list[str]:
     digest differs (derive/ changed but no emitted file did); otherwise unified diffs and the
     names of missing or extra files.
     """
+
     def files(root):
-        return {p.relative_to(root).as_posix() for p in root.rglob("*")
-                if p.is_file() and "__pycache__" not in p.parts}
+        return {
+            p.relative_to(root).as_posix()
+            for p in root.rglob("*")
+            if p.is_file() and "__pycache__" not in p.parts
+        }
 
     old, new = files(committed), files(fresh)
     lines = [f"only in {committed}: {f}" for f in sorted(old - new)]
     lines += [f"missing from {committed}: {f}" for f in sorted(new - old)]
-    changed = [f for f in sorted(old & new)
-               if (committed / f).read_bytes() != (fresh / f).read_bytes()]
+    changed = [
+        f for f in sorted(old & new) if (committed / f).read_bytes() != (fresh / f).read_bytes()
+    ]
     if not lines and changed == ["__init__.py"]:
         a, b = ((d / "__init__.py").read_text() for d in (committed, fresh))
         if _DIGEST_LINE.sub("", a) == _DIGEST_LINE.sub("", b):
-            return ["derive/ changed but the emitted kernels did not: run `make generate` to "
-                    "record the new digest"]
+            return [
+                "derive/ changed but the emitted kernels did not: run `make generate` to "
+                "record the new digest"
+            ]
     for f in changed:
         a = (committed / f).read_text().splitlines(keepends=True)
         b = (fresh / f).read_text().splitlines(keepends=True)
-        lines += [ln.rstrip("\n") for ln in difflib.unified_diff(
-            a, b, f"{committed.name}/{f}", f"emitted/{f}")]
+        lines += [
+            ln.rstrip("\n")
+            for ln in difflib.unified_diff(a, b, f"{committed.name}/{f}", f"emitted/{f}")
+        ]
     return lines
 
 

@@ -1,5 +1,6 @@
 """The printer of the kernels' scalar code: SymPy expressions as Python that Numba compiles to
 straight-line arithmetic, with no ``pow`` call and no library sin or cos in the loop."""
+
 from sympy.printing.pycode import PythonCodePrinter
 
 
@@ -22,7 +23,7 @@ class KernelPrinter(PythonCodePrinter):
         b, e = expr.base, expr.exp
         if not (e.is_Rational and e.q in (1, 2, 4)):
             return super()._print_Pow(expr, rational)
-        whole, rest = divmod(abs(int(e.p)), int(e.q))      # |e| = whole + rest / q
+        whole, rest = divmod(abs(int(e.p)), int(e.q))  # |e| = whole + rest / q
         base = self.parenthesize(b, 100)
         factors = [base] * whole
         if rest:

@@ -13,6 +13,7 @@ and to earlier names, so the program can be
 Symbols that are neither inputs nor defined are the program's parameters: constant in time and
 given to it explicitly (``Program(inputs=..., parameters=...)``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -26,7 +27,7 @@ class Definition:
 
     symbol: sp.Symbol
     expr: sp.Expr
-    eq: str          # equation tag, e.g. "Eq. 12"
+    eq: str  # equation tag, e.g. "Eq. 12"
     doc: str
 
 
@@ -36,7 +37,7 @@ class Program:
 
     inputs: tuple
     parameters: tuple
-    rates: dict = field(default_factory=dict)       # symbol -> its time derivative (expr)
+    rates: dict = field(default_factory=dict)  # symbol -> its time derivative (expr)
     defs: list = field(default_factory=list)
     _by_symbol: dict = field(default_factory=dict)
 
@@ -141,7 +142,9 @@ class Program:
             if s in needed:
                 continue
             needed.add(s)
-            stack.extend(t for t in self._by_symbol[s].expr.free_symbols
-                         if t in self._by_symbol and t not in needed)
+            stack.extend(
+                t
+                for t in self._by_symbol[s].expr.free_symbols
+                if t in self._by_symbol and t not in needed
+            )
         return [d for d in self.defs if d.symbol in needed]
-

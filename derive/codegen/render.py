@@ -16,6 +16,7 @@ The text depends only on the definitions and SymPy's (pinned) CSE: symbol sets a
 name or by program order before anything is printed, so it is the same for every
 ``PYTHONHASHSEED``.
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -85,7 +86,11 @@ if __name__ != "pkmflex.generated":
 
 #: The rows of each input array a kernel can take.
 INPUT_ARRAYS = {
-    "p": POSE, "pd": RATE, "pdd": ACCEL, "fext": WRENCH, "tau": TAU,
+    "p": POSE,
+    "pd": RATE,
+    "pdd": ACCEL,
+    "fext": WRENCH,
+    "tau": TAU,
 }
 
 
@@ -98,8 +103,9 @@ def _emit_body(defs, outputs, indent):
     exprs = [d.expr for d in defs] + [sp.sympify(o) for _, outs, _ in outputs for o in outs]
     # CSE temporaries t0, t1, ... must not shadow a named quantity, an input or a parameter
     taken = {str(d.symbol) for d in defs} | {str(s) for e in exprs for s in e.free_symbols}
-    temps = sp.numbered_symbols("t", real=True,
-                                exclude=[sp.Symbol(n, real=True) for n in sorted(taken)])
+    temps = sp.numbered_symbols(
+        "t", real=True, exclude=[sp.Symbol(n, real=True) for n in sorted(taken)]
+    )
     repl, reduced = sp.cse(exprs, symbols=temps, order="none")
     repl_expr = dict(repl)
     repl_order = {s: k for k, (s, _) in enumerate(repl)}
@@ -120,7 +126,7 @@ def _emit_body(defs, outputs, indent):
             emit_repl(dep)
 
     last_eq = None
-    for d, red in zip(defs, reduced[:len(defs)]):
+    for d, red in zip(defs, reduced[: len(defs)]):
         if d.eq != last_eq:
             lines.append(f"{pad}# {d.eq}")
             last_eq = d.eq
@@ -160,8 +166,12 @@ def render_kernel(k) -> str:
     for _, outs, _ in k.outputs:
         for o in outs:
             used |= sp.sympify(o).free_symbols
-    args = (list(k.inputs) + ["theta"] + (["w"] if k.uses_active else [])
-            + [f"out_{a}" for a, _, _ in k.outputs])
+    args = (
+        list(k.inputs)
+        + ["theta"]
+        + (["w"] if k.uses_active else [])
+        + [f"out_{a}" for a, _, _ in k.outputs]
+    )
     first = k.inputs[0]
     lines = [
         "",
@@ -176,12 +186,15 @@ def render_kernel(k) -> str:
     for a in k.inputs:
         names = ", ".join(str(s) for s in INPUT_ARRAYS[a])
         lines.append(f"    {a} : ({len(INPUT_ARRAYS[a])}, N) float64, rows ({names})")
-    lines.append(f"    theta : ({len(PARAMETERS)},) float64, parameters in the order of "
-                 "``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, "
-                 "I4i set to 0")
+    lines.append(
+        f"    theta : ({len(PARAMETERS)},) float64, parameters in the order of "
+        "``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, "
+        "I4i set to 0"
+    )
     if k.uses_active:
-        lines.append("    w : (5,) float64, actuator activity weights (1 active, 0 inactive), "
-                     "joint order")
+        lines.append(
+            "    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order"
+        )
     for a, outs, d in k.outputs:
         lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {d}")
     lines.append('    """')

@@ -12,6 +12,7 @@
 - :mod:`derive.model.forward`      forward dynamics: pddot from the actuator forces (Eq. 43 solved)
 - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 """
+
 from .assemble import build, build_chain, build_design, build_stiffness
 
 __all__ = ["build", "build_chain", "build_design", "build_stiffness"]

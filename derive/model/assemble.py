@@ -1,9 +1,10 @@
 """The whole staged derivation assembled into one program, and the quantities it exposes."""
-from functools import lru_cache
+
+from functools import cache
 from types import SimpleNamespace
 
-from . import deformation, design, distribution, dynamics, geometry, kinematics, stiffness
 from ..codegen.program import Program
+from . import deformation, design, distribution, dynamics, geometry, kinematics, stiffness
 from .symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
 
@@ -20,7 +21,7 @@ def _stages(inputs):
     return m
 
 
-@lru_cache(maxsize=None)
+@cache
 def build():
     """The model with the actuator forces tau1..tau5 as inputs of the deformation (Eqs. 1-49).
 
@@ -39,7 +40,7 @@ def _chain():
     return m
 
 
-@lru_cache(maxsize=None)
+@cache
 def build_chain():
     """The full chain: the model plus the minimum-norm distribution feeding the deformation.
 
@@ -48,7 +49,7 @@ def build_chain():
     return _chain()
 
 
-@lru_cache(maxsize=None)
+@cache
 def build_design():
     """The full chain with the payload sensitivities d tau / d Fx and d d_alpha / d Fx
     (:mod:`derive.model.design`), for the workspace maps and the design sweeps."""
@@ -57,7 +58,7 @@ def build_design():
     return m
 
 
-@lru_cache(maxsize=None)
+@cache
 def build_stiffness():
     """The stiffness model (MODEL.md, "Stiffness") beside the paper's deformation.
 

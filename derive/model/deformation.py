@@ -9,6 +9,7 @@ a^u_i, a^l_i the accelerations of the centres of the upper and lower parts (Eqs.
     U_i   = d l_i / d alpha at fixed A   (= J[l_i, alpha])                           (Eq. 44)
     d_alpha = sum_i w_i U_i (u_i + u^J_i) / sum_i w_i U_i^2  over the active struts (Eq. 49)
 """
+
 import sympy as sp
 
 from .planar import rotate90
@@ -29,22 +30,40 @@ def deformation(prog, pos, vel, acc, J, tau):
         w, wd = vel.phid[i], acc.phidd[i]
         r_u = -li1 / 2 * s
         r_l = li2 / 2 * s
-        a_u = prog.define_vector(f"a_upper{i}", acc.aE[i] + wd * rotate90(r_u) - w ** 2 * r_u,
-                                 "Eq. 46", f"acceleration of the centre of upper part {i} (m/s^2)")
-        a_l = prog.define_vector(f"a_lower{i}", acc.aB + wd * rotate90(r_l) - w ** 2 * r_l,
-                                 "Eq. 47", f"acceleration of the centre of lower part {i} (m/s^2)")
-        f_u = prog.define(f"fs_upper{i}", m3 * (s.T * (g - a_u))[0], "Eq. 45",
-                          f"m3{i} s_{i}.(g - a_u) (N)")
-        f_l = prog.define(f"fs_lower{i}", m4 * (s.T * (g - a_l))[0], "Eq. 45",
-                          f"m4{i} s_{i}.(g - a_l) (N)")
-        u.append(prog.define(f"u{i}", (-tau[i + 1] * pos.l[i] - f_u * li1 / 2 + f_l * li2 / 2) / EA,
-                             "Eq. 45", f"axial deformation of strut {i} (m)"))
-        uJ.append(prog.define(f"uJ{i}", -(f_u + f_l) / P["k"], "Eq. 48",
-                              f"deformation of joint {i} (m)"))
+        a_u = prog.define_vector(
+            f"a_upper{i}",
+            acc.aE[i] + wd * rotate90(r_u) - w**2 * r_u,
+            "Eq. 46",
+            f"acceleration of the centre of upper part {i} (m/s^2)",
+        )
+        a_l = prog.define_vector(
+            f"a_lower{i}",
+            acc.aB + wd * rotate90(r_l) - w**2 * r_l,
+            "Eq. 47",
+            f"acceleration of the centre of lower part {i} (m/s^2)",
+        )
+        f_u = prog.define(
+            f"fs_upper{i}", m3 * (s.T * (g - a_u))[0], "Eq. 45", f"m3{i} s_{i}.(g - a_u) (N)"
+        )
+        f_l = prog.define(
+            f"fs_lower{i}", m4 * (s.T * (g - a_l))[0], "Eq. 45", f"m4{i} s_{i}.(g - a_l) (N)"
+        )
+        u.append(
+            prog.define(
+                f"u{i}",
+                (-tau[i + 1] * pos.l[i] - f_u * li1 / 2 + f_l * li2 / 2) / EA,
+                "Eq. 45",
+                f"axial deformation of strut {i} (m)",
+            )
+        )
+        uJ.append(
+            prog.define(f"uJ{i}", -(f_u + f_l) / P["k"], "Eq. 48", f"deformation of joint {i} (m)")
+        )
         U.append(J[i + 1, 2])
     w = ACTIVE[2:]
     num = sp.Add(*[w[i] * U[i] * (u[i] + uJ[i]) for i in range(3)])
     den = sp.Add(*[w[i] * U[i] ** 2 for i in range(3)])
-    d_alpha = prog.define("d_alpha", num / den, "Eq. 49",
-                          "angular deformation of the platform (rad)")
+    d_alpha = prog.define(
+        "d_alpha", num / den, "Eq. 49", "angular deformation of the platform (rad)"
+    )
     return {"u": u, "u_joint": uJ, "U": U, "d_alpha": d_alpha}

@@ -10,6 +10,7 @@ derivatives with respect to ``Fx``, taken through the program's definitions
 
 from which the largest admissible ``Fx`` follows in closed form at every state.
 """
+
 from .symbols import JOINT_NAMES, WRENCH
 
 
@@ -24,10 +25,18 @@ def payload_sensitivity(prog, tau, d_alpha):
     memo = {}
     tau_fx = []
     for j, name in enumerate(JOINT_NAMES):
-        sym = prog.define(f"tau{j + 1}_fx", prog.grad(tau[j], Fx, memo), "payload",
-                          f"d tau_{name} / d Fx, force at A (N/N)")
+        sym = prog.define(
+            f"tau{j + 1}_fx",
+            prog.grad(tau[j], Fx, memo),
+            "payload",
+            f"d tau_{name} / d Fx, force at A (N/N)",
+        )
         memo[tau[j]] = sym
         tau_fx.append(sym)
-    d_alpha_fx = prog.define("d_alpha_fx", prog.grad(d_alpha, Fx, memo), "payload",
-                             "d d_alpha / d Fx, force at A (rad/N)")
+    d_alpha_fx = prog.define(
+        "d_alpha_fx",
+        prog.grad(d_alpha, Fx, memo),
+        "payload",
+        "d d_alpha / d Fx, force at A (rad/N)",
+    )
     return tau_fx, d_alpha_fx

@@ -13,21 +13,23 @@ G = d omega / d pdot gives the generalized force the actuators must supply,
 
     Q = -sum_b (H_b^T F_b + G_b^T M_b),       J_a^T tau_a = Q - Q_ext  (Eqs. 43, 50).
 """
+
 from dataclasses import dataclass
 
 import sympy as sp
 
 from .kinematics import link_jacobians
 from .planar import cross, rotate90
-from .symbols import GRAVITY, P, RATE
+from .symbols import GRAVITY, RATE, P
 
 
 @dataclass
 class Body:
     """A moving body as the virtual-work equation sees it (see module docstring)."""
+
     name: str
     mass: sp.Expr
-    inertia: sp.Expr            # about the pivot
+    inertia: sp.Expr  # about the pivot
     v_pivot: sp.Matrix
     a_pivot: sp.Matrix
     omega: sp.Expr
@@ -43,19 +45,52 @@ def bodies(prog, pos, vel, acc):
     (E_i for a slider and an upper strut part, D_i for a link, B for a lower part, A for the
     platform); angular accelerations are the time derivatives of the angular rates.
     """
+
     def body(name, m, inertia, pivot, omega, r_pg, eqs):
         v = prog.ddt(pivot)
         return Body(name, m, inertia, v, prog.ddt(v), omega, prog.ddt(omega), r_pg, eqs)
 
     zero = sp.S.Zero
-    out = [body(f"slider{i}", P[f"m1{i}"], zero, pos.Ecol[i], zero, sp.zeros(2, 1),
-                "Eqs. 32-33") for i in (1, 2)]
-    out += [body(f"link{i}", P[f"m2{i}"], P[f"I2{i}"], pos.D[i], vel.bd[i],
-                 -P[f"L{i}"] / 2 * pos.n[i], "Eqs. 34-35") for i in (1, 2)]
-    out += [body(f"upper{i}", P[f"m3{i}"], P[f"I3{i}"], pos.Ecol[i], vel.phid[i],
-                 -P[f"l{i}1"] / 2 * pos.s[i], "Eqs. 36-37") for i in (1, 2, 3)]
-    out += [body(f"lower{i}", P[f"m4{i}"], P[f"I4{i}"], pos.B, vel.phid[i],
-                 P[f"l{i}2"] / 2 * pos.s[i], "Eqs. 38-39") for i in (1, 2, 3)]
+    out = [
+        body(f"slider{i}", P[f"m1{i}"], zero, pos.Ecol[i], zero, sp.zeros(2, 1), "Eqs. 32-33")
+        for i in (1, 2)
+    ]
+    out += [
+        body(
+            f"link{i}",
+            P[f"m2{i}"],
+            P[f"I2{i}"],
+            pos.D[i],
+            vel.bd[i],
+            -P[f"L{i}"] / 2 * pos.n[i],
+            "Eqs. 34-35",
+        )
+        for i in (1, 2)
+    ]
+    out += [
+        body(
+            f"upper{i}",
+            P[f"m3{i}"],
+            P[f"I3{i}"],
+            pos.Ecol[i],
+            vel.phid[i],
+            -P[f"l{i}1"] / 2 * pos.s[i],
+            "Eqs. 36-37",
+        )
+        for i in (1, 2, 3)
+    ]
+    out += [
+        body(
+            f"lower{i}",
+            P[f"m4{i}"],
+            P[f"I4{i}"],
+            pos.B,
+            vel.phid[i],
+            P[f"l{i}2"] / 2 * pos.s[i],
+            "Eqs. 38-39",
+        )
+        for i in (1, 2, 3)
+    ]
     out.append(body("platform", P["mN"], P["IN"], pos.A, RATE[2], pos.RrB / 2, "Eqs. 40-41"))
     return out
 
@@ -66,16 +101,26 @@ def inertial_wrenches(prog, body_list):
     g = GRAVITY
     for b in body_list:
         a_rel = b.a_pivot - g
-        F = -b.mass * (a_rel + b.omegadot * rotate90(b.r_pg) - b.omega ** 2 * b.r_pg)
+        F = -b.mass * (a_rel + b.omegadot * rotate90(b.r_pg) - b.omega**2 * b.r_pg)
         M = -b.inertia * b.omegadot - b.mass * cross(b.r_pg, a_rel)
-        Fs = sp.Matrix([e if sp.sympify(e).is_Atom else
-                        prog.define(f"F_{b.name}_{c}", e, b.eqs_wrench,
-                                    f"inertial force on {b.name} (N)")
-                        for e, c in zip(F, "xy")])
+        Fs = sp.Matrix(
+            [
+                e
+                if sp.sympify(e).is_Atom
+                else prog.define(
+                    f"F_{b.name}_{c}", e, b.eqs_wrench, f"inertial force on {b.name} (N)"
+                )
+                for e, c in zip(F, "xy")
+            ]
+        )
         Ms = sp.sympify(M)
         if not Ms.is_Atom:
-            Ms = prog.define(f"M_{b.name}", Ms, b.eqs_wrench,
-                             f"inertial moment on {b.name} about its pivot (N m)")
+            Ms = prog.define(
+                f"M_{b.name}",
+                Ms,
+                b.eqs_wrench,
+                f"inertial moment on {b.name} about its pivot (N m)",
+            )
         out[b.name] = (Fs, Ms)
     return out
 
@@ -92,6 +137,12 @@ def generalized_force(prog, pos, vel, acc):
             H, G = HG[b.name]
             F, M = wrenches[b.name]
             terms.append(H[0, k] * F[0] + H[1, k] * F[1] + G[0, k] * M)
-        Q.append(prog.define(f"Q_{c}", -sp.Add(*terms), "Eq. 43",
-                             f"generalized force on {c} ({'N m' if c == 'alpha' else 'N'})"))
+        Q.append(
+            prog.define(
+                f"Q_{c}",
+                -sp.Add(*terms),
+                "Eq. 43",
+                f"generalized force on {c} ({'N m' if c == 'alpha' else 'N'})",
+            )
+        )
     return sp.Matrix(Q), body_list, HG

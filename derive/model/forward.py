@@ -13,6 +13,7 @@ definitions the inverse dynamics does. The 3x3 solve is written out with the adj
 emitted loop has no branch. The Frobenius condition number of M, |M|_F |M^-1|_F >= cond2(M),
 flags a singular mass matrix.
 """
+
 import sympy as sp
 
 from .symbols import ACCEL, ACTIVE, TAU, WRENCH
@@ -43,26 +44,52 @@ def forward_dynamics(prog, M, h, J, tau=TAU, wrench=WRENCH, w=ACTIVE):
     """
     axes = ("x", "y", "alpha")
     units = ("N", "N", "N m")
-    Qa = [prog.define(f"Qa_{c}", sp.Add(*[w[j] * tau[j] * J[j, k] for j in range(5)]), EQ,
-                      f"generalized force of the actuators on {c}, J^T W tau ({u})")
-          for k, (c, u) in enumerate(zip(axes, units))]
-    rhs = [prog.define(f"rhs_{c}", Qa[k] + wrench[k] - h[k], EQ,
-                       f"J^T W tau + Q_ext - C - G on {c} ({u})")
-           for k, (c, u) in enumerate(zip(axes, units))]
-    names = sp.Matrix(3, 3, lambda r, c: M[r, c] if sp.sympify(M[r, c]).is_Atom else
-                      prog.define(f"Mf{r}{c}", M[r, c], EQ, f"mass matrix, entry ({r}, {c})"))
+    Qa = [
+        prog.define(
+            f"Qa_{c}",
+            sp.Add(*[w[j] * tau[j] * J[j, k] for j in range(5)]),
+            EQ,
+            f"generalized force of the actuators on {c}, J^T W tau ({u})",
+        )
+        for k, (c, u) in enumerate(zip(axes, units))
+    ]
+    rhs = [
+        prog.define(
+            f"rhs_{c}", Qa[k] + wrench[k] - h[k], EQ, f"J^T W tau + Q_ext - C - G on {c} ({u})"
+        )
+        for k, (c, u) in enumerate(zip(axes, units))
+    ]
+    names = sp.Matrix(
+        3,
+        3,
+        lambda r, c: (
+            M[r, c]
+            if sp.sympify(M[r, c]).is_Atom
+            else prog.define(f"Mf{r}{c}", M[r, c], EQ, f"mass matrix, entry ({r}, {c})")
+        ),
+    )
     adj = names.adjugate()
     det = prog.define("detM", sum(names[0, c] * adj[c, 0] for c in range(3)), EQ, "det(M)")
     inv_det = prog.define("inv_detM", 1 / det, EQ, "1 / det(M)")
-    Minv = sp.Matrix(3, 3, lambda r, c: prog.define(f"Minv{r}{c}", adj[r, c] * inv_det, EQ,
-                                                     f"M^-1, entry ({r}, {c})"))
-    pddot = [prog.define(f"{a}_fd", sum(Minv[r, c] * rhs[c] for c in range(3)), EQ,
-                         f"acceleration {a} from the forces ({u})")
-             for r, (a, u) in enumerate(zip(ACCEL, ("m/s^2", "m/s^2", "rad/s^2")))]
+    Minv = sp.Matrix(
+        3,
+        3,
+        lambda r, c: prog.define(f"Minv{r}{c}", adj[r, c] * inv_det, EQ, f"M^-1, entry ({r}, {c})"),
+    )
+    pddot = [
+        prog.define(
+            f"{a}_fd",
+            sum(Minv[r, c] * rhs[c] for c in range(3)),
+            EQ,
+            f"acceleration {a} from the forces ({u})",
+        )
+        for r, (a, u) in enumerate(zip(ACCEL, ("m/s^2", "m/s^2", "rad/s^2")))
+    ]
 
     def fro2(A):
         return sum(A[r, c] ** 2 for r in range(3) for c in range(3))
 
-    cond = prog.define("cond_M", sp.sqrt(fro2(names) * fro2(Minv)), EQ,
-                       "condF(M) = |M|_F |M^-1|_F >= cond2(M)")
+    cond = prog.define(
+        "cond_M", sp.sqrt(fro2(names) * fro2(Minv)), EQ, "condF(M) = |M|_F |M^-1|_F >= cond2(M)"
+    )
     return pddot, cond

@@ -8,6 +8,7 @@ i = 1, 2 and E_3 = (0, H).
 Angles are carried by their sine and cosine (``sb1, cb1``: beta_1; ``sphi1, cphi1``: phi_1), so
 no inverse trigonometric function enters the kernels.
 """
+
 from types import SimpleNamespace
 
 import sympy as sp
@@ -40,16 +41,19 @@ def position_analysis(prog):
         s.n[i] = sp.Matrix([-s.sb[i], s.cb[i]])
         s.D[i] = sp.Matrix([column_x(i), s.q[i]])
 
-    s.Ecol = {1: sp.Matrix([column_x(1), s.q[1] + h]),
-              2: sp.Matrix([column_x(2), s.q[2] + h]),
-              3: sp.Matrix([0, H])}
+    s.Ecol = {
+        1: sp.Matrix([column_x(1), s.q[1] + h]),
+        2: sp.Matrix([column_x(2), s.q[2] + h]),
+        3: sp.Matrix([0, H]),
+    }
     s.l, s.sphi, s.cphi, s.s, s.BE = {}, {}, {}, {}, {}
     for i in (1, 2, 3):
         # Eq. 3: E_i - B = l_i s_i; Eqs. 6-8: l_i = |E_i - B| (the printed '-' is a '+')
         be = prog.define_vector(f"BE{i}", s.Ecol[i] - s.B, "Eq. 3", f"E_{i} - B (m)")
         s.BE[i] = be
-        s.l[i] = prog.define(f"l{i}", sp.sqrt(be[0] ** 2 + be[1] ** 2), f"Eq. {5 + i}",
-                             f"strut {i} length (m)")
+        s.l[i] = prog.define(
+            f"l{i}", sp.sqrt(be[0] ** 2 + be[1] ** 2), f"Eq. {5 + i}", f"strut {i} length (m)"
+        )
         s.sphi[i] = prog.define(f"sphi{i}", -be[0] / s.l[i], "Eq. 3", f"sin(phi_{i})")
         s.cphi[i] = prog.define(f"cphi{i}", be[1] / s.l[i], "Eq. 3", f"cos(phi_{i})")
         s.s[i] = sp.Matrix([-s.sphi[i], s.cphi[i]])

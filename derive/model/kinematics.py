@@ -5,19 +5,20 @@ solving for the unknown rates; accelerations by differentiating the rates once m
 Jacobian and the link Jacobians are the partial derivatives of the joint and pivot velocities
 with respect to pdot.
 """
+
 from types import SimpleNamespace
 
 import sympy as sp
 
-from .symbols import ACCEL, JOINT_NAMES, RATE, P, alphad, x, y, xd, yd
+from .symbols import ACCEL, JOINT_NAMES, RATE, P, alphad, x, xd, y, yd
 
 
 def _unit_simplify(expr, pairs):
     """Simplify ``expr`` using sin^2 + cos^2 = 1 for each (sin, cos) symbol pair."""
     num, den = sp.fraction(sp.together(expr))
     for sn, cs in pairs:
-        den = sp.expand(den.subs(sn ** 2, 1 - cs ** 2))
-        num = sp.expand(num.subs(sn ** 2, 1 - cs ** 2))
+        den = sp.expand(den.subs(sn**2, 1 - cs**2))
+        num = sp.expand(num.subs(sn**2, 1 - cs**2))
     return sp.factor_terms(num / den)
 
 
@@ -56,22 +57,34 @@ def velocity_analysis(prog, pos):
     prog.set_rate(pos.B[1], v.vB[1])
     v.qd, v.bd, v.ld, v.phid = {}, {}, {}, {}
     for i in (1, 2):
-        constraint = pos.D[i] - sp.Matrix([x, y]) - P[f"L{i}"] * pos.n[i]       # Eq. 2
+        constraint = pos.D[i] - sp.Matrix([x, y]) - P[f"L{i}"] * pos.n[i]  # Eq. 2
         v.qd[i], v.bd[i] = _solve_rates(
-            prog, constraint, (pos.sb[i], pos.cb[i]), [pos.q[i]], [f"qd{i}", f"bd{i}"],
-            ["Eq. 10", "Eq. 11"], [f"slider {i} rate (m/s)", f"d beta_{i}/dt (rad/s)"])
+            prog,
+            constraint,
+            (pos.sb[i], pos.cb[i]),
+            [pos.q[i]],
+            [f"qd{i}", f"bd{i}"],
+            ["Eq. 10", "Eq. 11"],
+            [f"slider {i} rate (m/s)", f"d beta_{i}/dt (rad/s)"],
+        )
         prog.set_rate(pos.q[i], v.qd[i])
         prog.set_rate(pos.sb[i], pos.cb[i] * v.bd[i])
         prog.set_rate(pos.cb[i], -pos.sb[i] * v.bd[i])
     for i in (1, 2, 3):
         be = pos.BE[i]
-        constraint = be - pos.l[i] * pos.s[i]                                    # Eq. 3
+        constraint = be - pos.l[i] * pos.s[i]  # Eq. 3
         # BE_i rates follow from its definition (E_i and B rates are known)
         for c in be:
             prog.set_rate(c, prog.ddt(prog.definition(c).expr))
         v.ld[i], v.phid[i] = _solve_rates(
-            prog, constraint, (pos.sphi[i], pos.cphi[i]), [pos.l[i]], [f"ld{i}", f"phid{i}"],
-            ["Eq. 12", "Eq. 13"], [f"strut {i} stretch rate (m/s)", f"d phi_{i}/dt (rad/s)"])
+            prog,
+            constraint,
+            (pos.sphi[i], pos.cphi[i]),
+            [pos.l[i]],
+            [f"ld{i}", f"phid{i}"],
+            ["Eq. 12", "Eq. 13"],
+            [f"strut {i} stretch rate (m/s)", f"d phi_{i}/dt (rad/s)"],
+        )
         prog.set_rate(pos.l[i], v.ld[i])
         prog.set_rate(pos.sphi[i], pos.cphi[i] * v.phid[i])
         prog.set_rate(pos.cphi[i], -pos.sphi[i] * v.phid[i])
@@ -105,17 +118,33 @@ def acceleration_analysis(prog, pos, vel):
     prog.set_rate(vel.vB[1], a.aB[1])
     a.qdd, a.bdd, a.ldd, a.phidd = {}, {}, {}, {}
     for i in (1, 2):
-        a.bdd[i] = prog.define(f"bdd{i}", prog.ddt(prog.definition(vel.bd[i]).expr), "Eq. 29",
-                               f"d2 beta_{i}/dt2 (rad/s^2)")
+        a.bdd[i] = prog.define(
+            f"bdd{i}",
+            prog.ddt(prog.definition(vel.bd[i]).expr),
+            "Eq. 29",
+            f"d2 beta_{i}/dt2 (rad/s^2)",
+        )
         prog.set_rate(vel.bd[i], a.bdd[i])
-        a.qdd[i] = prog.define(f"qdd{i}", prog.ddt(prog.definition(vel.qd[i]).expr), "Eq. 27",
-                               f"slider {i} acceleration (m/s^2)")
+        a.qdd[i] = prog.define(
+            f"qdd{i}",
+            prog.ddt(prog.definition(vel.qd[i]).expr),
+            "Eq. 27",
+            f"slider {i} acceleration (m/s^2)",
+        )
         prog.set_rate(vel.qd[i], a.qdd[i])
     for i in (1, 2, 3):
-        a.ldd[i] = prog.define(f"ldd{i}", prog.ddt(prog.definition(vel.ld[i]).expr), "Eq. 28",
-                               f"strut {i} stretch acceleration (m/s^2)")
-        a.phidd[i] = prog.define(f"phidd{i}", prog.ddt(prog.definition(vel.phid[i]).expr),
-                                 "Eq. 30", f"d2 phi_{i}/dt2 (rad/s^2)")
+        a.ldd[i] = prog.define(
+            f"ldd{i}",
+            prog.ddt(prog.definition(vel.ld[i]).expr),
+            "Eq. 28",
+            f"strut {i} stretch acceleration (m/s^2)",
+        )
+        a.phidd[i] = prog.define(
+            f"phidd{i}",
+            prog.ddt(prog.definition(vel.phid[i]).expr),
+            "Eq. 30",
+            f"d2 phi_{i}/dt2 (rad/s^2)",
+        )
         prog.set_rate(vel.ld[i], a.ldd[i])
         prog.set_rate(vel.phid[i], a.phidd[i])
     # Eq. 31: the pivots' accelerations, by differentiating their positions twice

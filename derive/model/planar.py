@@ -1,4 +1,5 @@
 """Planar vector helpers: the z component of the cross product and the rotation by +90 degrees."""
+
 import sympy as sp
 
 #: E = [[0, -1], [1, 0]]: rotation by +90 degrees (Eq. 9).

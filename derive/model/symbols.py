@@ -5,15 +5,49 @@ every kernel; it follows Table 1 of the paper, then the joint stiffness ``k``, g
 (MODEL.md) and the stiffnesses of the slider drives and of the links, ``k_slider`` and ``k_link``
 (``inf`` where rigid; MODEL.md, "Stiffness").
 """
+
 import sympy as sp
 
 #: Parameter vector order (Table 1, then k, g, k_slider and k_link). SI units.
 PARAMETER_NAMES = (
-    "l0", "L1", "L2", "h", "H", "d",
-    "l11", "l21", "l31", "l12", "l22", "l32",
-    "I21", "I22", "I31", "I32", "I33", "I41", "I42", "I43", "IN",
-    "m11", "m12", "m21", "m22", "m31", "m32", "m33", "m41", "m42", "m43", "mN",
-    "E0", "SA", "k", "g", "k_slider", "k_link",
+    "l0",
+    "L1",
+    "L2",
+    "h",
+    "H",
+    "d",
+    "l11",
+    "l21",
+    "l31",
+    "l12",
+    "l22",
+    "l32",
+    "I21",
+    "I22",
+    "I31",
+    "I32",
+    "I33",
+    "I41",
+    "I42",
+    "I43",
+    "IN",
+    "m11",
+    "m12",
+    "m21",
+    "m22",
+    "m31",
+    "m32",
+    "m33",
+    "m41",
+    "m42",
+    "m43",
+    "mN",
+    "E0",
+    "SA",
+    "k",
+    "g",
+    "k_slider",
+    "k_link",
 )
 
 PARAMETERS = tuple(sp.Symbol(n, positive=True) for n in PARAMETER_NAMES)
@@ -45,4 +79,4 @@ def column_x(i):
     return -P["d"] / 2 if i == 1 else P["d"] / 2
 
 
-GRAVITY = sp.Matrix([0, -P["g"]])   # g = [0, -g] (Eq. 32)
+GRAVITY = sp.Matrix([0, -P["g"]])  # g = [0, -g] (Eq. 32)

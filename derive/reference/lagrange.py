@@ -18,16 +18,35 @@ machine's Q is the sum over the groups it has. A strut that is not actuated is l
 from the actuators alone; the runtime's parameter vector (with its zeroed inertias) is never
 used.
 """
+
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
-from sympy.physics.mechanics import (LagrangesMethod, Lagrangian, Particle, Point,
-                                     ReferenceFrame, RigidBody, dynamicsymbols, inertia)
+from sympy.physics.mechanics import (
+    LagrangesMethod,
+    Lagrangian,
+    Particle,
+    Point,
+    ReferenceFrame,
+    RigidBody,
+    dynamicsymbols,
+    inertia,
+)
 
-from .placement import (ACCEL, POSE, RATE, STRUTS, Compiled, base_bodies, ddt, par,
-                        present_struts, strut_bodies)
+from .placement import (
+    ACCEL,
+    POSE,
+    RATE,
+    STRUTS,
+    Compiled,
+    base_bodies,
+    ddt,
+    par,
+    present_struts,
+    strut_bodies,
+)
 
 GROUPS = ("base",) + tuple(f"strut{i}" for i in STRUTS)
 
@@ -53,8 +72,7 @@ def _mechanics(group):
             part = Particle(b.name, G, b.mass)
         else:
             frame = N.orientnew(b.name + "_frame", "Axis", (b.angle.xreplace(to_t), N.z))
-            part = RigidBody(b.name, G, frame, b.mass,
-                             (inertia(frame, 0, 0, b.central_inertia), G))
+            part = RigidBody(b.name, G, frame, b.mass, (inertia(frame, 0, 0, b.central_inertia), G))
         part.potential_energy = b.mass * g * cy
         parts.append(part)
     return parts, N, (x, y, al)
@@ -70,7 +88,7 @@ def _plain(coords):
     return lambda e: e.xreplace(rep)
 
 
-@lru_cache(maxsize=None)
+@cache
 def group_energies(group: str):
     """(T, V) of one group of bodies ("base", "strut1", "strut2", "strut3") in POSE, RATE."""
     parts, N, coords = _mechanics(group)
@@ -80,7 +98,7 @@ def group_energies(group: str):
     return T, V
 
 
-@lru_cache(maxsize=None)
+@cache
 def group_model(group: str):
     """(Q, M, (T, V)) of one group of bodies from Lagrange's equations."""
     T, V = group_energies(group)
@@ -90,7 +108,7 @@ def group_model(group: str):
     return Q, M, (T, V)
 
 
-@lru_cache(maxsize=None)
+@cache
 def lagranges_method(group: str) -> sp.Matrix:
     """Q of one group of bodies formed by ``sympy.physics.mechanics.LagrangesMethod`` (slow:
     seconds for the base group, tens of seconds for a strut)."""
@@ -116,7 +134,7 @@ def lagrange_model(struts=STRUTS):
     return Q, M, (T, V)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _compiled(group: str):
     Q, M, (T, V) = group_model(group)
     return Compiled(list(Q)), Compiled(list(M)), Compiled([T]), Compiled([V])
@@ -156,9 +174,8 @@ class Numeric:
         return self._sum(3, params, p)[..., 0]
 
 
-@lru_cache(maxsize=None)
+@cache
 def numeric(actuators=("q1", "q2", "l1", "l2", "l3")) -> Numeric:
     """The Lagrange derivation for a machine with these actuators (MODEL.md: a strut that is
     not actuated is absent)."""
     return Numeric(present_struts(actuators))
-

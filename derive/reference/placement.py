@@ -8,10 +8,11 @@ from the struts present: a strut that is not actuated is absent (MODEL.md), so i
 not in the list. Rates and accelerations are time derivatives of these closed forms along
 ``p(t)`` (:func:`ddt`), never the model's constraint differentiation.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -62,6 +63,7 @@ class Points:
     ``D``, ``E``, ``q``, ``beta`` by link / slider i = 1, 2; ``E`` also has the fixed pivot 3;
     ``l``, ``s`` (unit vector from B to E_i), ``phi`` by strut i = 1, 2, 3.
     """
+
     A: sp.Matrix
     B: sp.Matrix
     D: dict
@@ -73,7 +75,7 @@ class Points:
     phi: dict
 
 
-@lru_cache(maxsize=None)
+@cache
 def points() -> Points:
     """The geometry of MODEL.md in closed form (assembly mode: D_i above A)."""
     x, y, a = POSE
@@ -84,7 +86,7 @@ def points() -> Points:
     D, E, q, beta = {}, {}, {}, {}
     for i in (1, 2):
         L = par(f"L{i}")
-        q[i] = y + sp.sqrt(L ** 2 - (x - c[i]) ** 2)
+        q[i] = y + sp.sqrt(L**2 - (x - c[i]) ** 2)
         beta[i] = sp.asin((x - c[i]) / L)
         D[i] = sp.Matrix([c[i], q[i]])
         E[i] = sp.Matrix([c[i], q[i] + h])
@@ -92,9 +94,9 @@ def points() -> Points:
     l, s, phi = {}, {}, {}
     for i in STRUTS:
         dx, dy = E[i][0] - B[0], E[i][1] - B[1]
-        l[i] = sp.sqrt(dx ** 2 + dy ** 2)
+        l[i] = sp.sqrt(dx**2 + dy**2)
         s[i] = sp.Matrix([dx, dy]) / l[i]
-        phi[i] = sp.atan2(-dx, dy)        # s_i = (-sin phi_i, cos phi_i)
+        phi[i] = sp.atan2(-dx, dy)  # s_i = (-sin phi_i, cos phi_i)
     return Points(A, B, D, E, q, beta, l, s, phi)
 
 
@@ -111,6 +113,7 @@ class Body:
     ``angle`` is None for a body that only translates (a slider); ``r`` is the distance from
     the pivot to the centre, so the central inertia is ``inertia - mass r^2``.
     """
+
     name: str
     mass: sp.Expr
     centre: sp.Matrix
@@ -121,7 +124,7 @@ class Body:
 
     @property
     def central_inertia(self):
-        return self.inertia - self.mass * self.r ** 2
+        return self.inertia - self.mass * self.r**2
 
 
 def base_bodies() -> list:
@@ -131,8 +134,17 @@ def base_bodies() -> list:
     out = [Body("platform", par("mN"), (pt.A + pt.B) / 2, pt.A, POSE[2], par("IN"), l0 / 2)]
     for i in (1, 2):
         out.append(Body(f"slider{i}", par(f"m1{i}"), pt.E[i], pt.E[i]))
-        out.append(Body(f"link{i}", par(f"m2{i}"), (pt.A + pt.D[i]) / 2, pt.D[i], pt.beta[i],
-                        par(f"I2{i}"), par(f"L{i}") / 2))
+        out.append(
+            Body(
+                f"link{i}",
+                par(f"m2{i}"),
+                (pt.A + pt.D[i]) / 2,
+                pt.D[i],
+                pt.beta[i],
+                par(f"I2{i}"),
+                par(f"L{i}") / 2,
+            )
+        )
     return out
 
 
@@ -140,10 +152,24 @@ def strut_bodies(i: int) -> list:
     """The two parts of strut i: the upper one pivots at E_i, the lower one at B."""
     pt = points()
     li1, li2 = par(f"l{i}1"), par(f"l{i}2")
-    upper = Body(f"upper{i}", par(f"m3{i}"), pt.E[i] - li1 / 2 * pt.s[i], pt.E[i], pt.phi[i],
-                 par(f"I3{i}"), li1 / 2)
-    lower = Body(f"lower{i}", par(f"m4{i}"), pt.B + li2 / 2 * pt.s[i], pt.B, pt.phi[i],
-                 par(f"I4{i}"), li2 / 2)
+    upper = Body(
+        f"upper{i}",
+        par(f"m3{i}"),
+        pt.E[i] - li1 / 2 * pt.s[i],
+        pt.E[i],
+        pt.phi[i],
+        par(f"I3{i}"),
+        li1 / 2,
+    )
+    lower = Body(
+        f"lower{i}",
+        par(f"m4{i}"),
+        pt.B + li2 / 2 * pt.s[i],
+        pt.B,
+        pt.phi[i],
+        par(f"I4{i}"),
+        li2 / 2,
+    )
     return [upper, lower]
 
 

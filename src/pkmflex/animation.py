@@ -66,8 +66,13 @@ class GifWriter:
         self.frames.append(im.convert("RGB"))
 
     def finish(self):
-        self.frames[0].save(self.outfile, save_all=True, append_images=self.frames[1:],
-                            duration=int(round(1000 / self.fps)), loop=0)
+        self.frames[0].save(
+            self.outfile,
+            save_all=True,
+            append_images=self.frames[1:],
+            duration=int(round(1000 / self.fps)),
+            loop=0,
+        )
 
 
 class _Mp4Writer:
@@ -77,6 +82,7 @@ class _Mp4Writer:
 
     def __init__(self, fps: int):
         from matplotlib import animation
+
         self.inner = animation.FFMpegWriter(fps=fps, bitrate=2400)
 
     def setup(self, fig, outfile, dpi=None):
@@ -97,16 +103,30 @@ def _writer(path: Path, fps: int):
         return GifWriter(fps)
     if suffix == ".mp4":
         if not animation.writers.is_available("ffmpeg"):
-            raise ValueError(f"writing {path.name} needs ffmpeg, which is not installed; "
-                             "write a .gif instead (pillow)")
+            raise ValueError(
+                f"writing {path.name} needs ffmpeg, which is not installed; "
+                "write a .gif instead (pillow)"
+            )
         return _Mp4Writer(fps)
-    raise ValueError(f"unknown output format {suffix or '(none)'!r} for {path}; choose among "
-                     f"{', '.join(FORMATS)}")
+    raise ValueError(
+        f"unknown output format {suffix or '(none)'!r} for {path}; choose among "
+        f"{', '.join(FORMATS)}"
+    )
 
 
-def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A",
-            frames: int = 120, fps: int = 24, magnify: float | None = None, dpi: int = 90,
-            result: SimulationResult | None = None, progress=None) -> dict:
+def animate(
+    robot: Manipulator,
+    traj: Trajectory,
+    out,
+    f_ext=None,
+    at: str = "A",
+    frames: int = 120,
+    fps: int = 24,
+    magnify: float | None = None,
+    dpi: int = 90,
+    result: SimulationResult | None = None,
+    progress=None,
+) -> dict:
     """Write an animation of ``robot`` moving along ``traj`` to ``out`` (.gif or .mp4).
 
     Parameters
@@ -148,7 +168,7 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
         raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
     if isinstance(fps, bool) or not isinstance(fps, (int, np.integer)) or fps < 1:
         raise ValueError(f"fps must be an integer >= 1, got {fps!r}")
-    writer = _writer(path, int(fps))           # an unknown format fails before any work
+    writer = _writer(path, int(fps))  # an unknown format fails before any work
     plt = _pyplot()
 
     res = result if result is not None else simulate(robot, traj, f_ext=f_ext, at=at)
@@ -160,13 +180,23 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
     limit = float(np.max(np.abs(res.tau))) or 1.0
 
     fig = plt.figure(figsize=(7.0, 9.6))
-    grid = fig.add_gridspec(3, 1, height_ratios=(5.0, 1.0, 1.1), hspace=0.32, top=0.94,
-                            bottom=0.06, left=0.12, right=0.97)
+    grid = fig.add_gridspec(
+        3,
+        1,
+        height_ratios=(5.0, 1.0, 1.1),
+        hspace=0.32,
+        top=0.94,
+        bottom=0.06,
+        left=0.12,
+        right=0.97,
+    )
     ax = fig.add_subplot(grid[0])
     drawing = MachineDrawing(ax, robot, force_limit=limit, labels=True)
-    fig.suptitle(f"actuators {', '.join(robot.actuators)}"
-                 + ("" if f_ext is None else f"; payload {np.asarray(f_ext).tolist()} N at {at}"),
-                 fontsize=9)
+    fig.suptitle(
+        f"actuators {', '.join(robot.actuators)}"
+        + ("" if f_ext is None else f"; payload {np.asarray(f_ext).tolist()} N at {at}"),
+        fontsize=9,
+    )
     stamp = ax.title
     stamp.set_fontsize(10)
     ax_d = fig.add_subplot(grid[1])
@@ -176,8 +206,9 @@ def animate(robot: Manipulator, traj: Trajectory, out, f_ext=None, at: str = "A"
     ax_t = fig.add_subplot(grid[2], sharex=ax_d)
     for j, joint in enumerate(JOINTS):
         if joint in robot.actuators:
-            ax_t.plot(res.t, res.tau[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=1.2,
-                      label=joint)
+            ax_t.plot(
+                res.t, res.tau[:, j] / 1e3, color=ACTUATOR_COLOURS[joint], lw=1.2, label=joint
+            )
     ax_t.set_ylabel("force (kN)")
     ax_t.set_xlabel("time t (s)")
     ax_t.grid(alpha=0.3)

@@ -76,8 +76,15 @@ class _Buffers:
 
 
 def evaluate(
-    robot, name: str, p, on_invalid="raise", progress=None, constants=(), check_columns=None,
-    check_struts=None, **inputs,
+    robot,
+    name: str,
+    p,
+    on_invalid="raise",
+    progress=None,
+    constants=(),
+    check_columns=None,
+    check_struts=None,
+    **inputs,
 ):
     """Run quantity ``name`` of :data:`QUANTITIES` for ``robot`` over the batch ``p``.
 
@@ -188,8 +195,11 @@ def evaluate(
                 with np.errstate(all="ignore"):
                     est = validation.active_cond_estimate(bufs["J"], robot._active)
             _, conds = validation.singular_codes(
-                est, lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta), robot._active,
-                robot.cond_max, cc,
+                est,
+                lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta),
+                robot._active,
+                robot.cond_max,
+                cc,
                 validation.FREE if qty.free else validation.SINGULAR,
             )
         for name, buf in bufs.items():

@@ -12,6 +12,7 @@
 A user error (bad argument, invalid pose, missing file) prints one line
 ``pkmflex: error: ...`` to stderr and exits with status 2.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,8 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import (__version__, compilecache, output, paper, parameters, plots, validation,
-               validity)
+from . import __version__, compilecache, output, paper, parameters, plots, validation, validity
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
 from .paper import STUDY, PaperStudy
 from .parameters import Parameters
@@ -46,6 +46,7 @@ class _Parser(argparse.ArgumentParser):
 # -- argument helpers -----------------------------------------------------------------------------
 def _number(convert, ok, requirement, kind="a number"):
     """An argparse type: ``convert`` the text, then require ``ok(value)``."""
+
     def parse(text):
         try:
             v = convert(text)
@@ -54,17 +55,20 @@ def _number(convert, ok, requirement, kind="a number"):
         if not ok(v):
             raise argparse.ArgumentTypeError(f"must be {requirement}, got {text!r}")
         return v
+
     return parse
 
 
 _positive = _number(float, lambda v: math.isfinite(v) and v > 0, "a positive finite number")
 _finite = _number(float, math.isfinite, "finite")
+
+
 def _integer(text):
     """An integer count in any notation: ``1001``, ``1_000_000``, ``1e8`` (not ``1.5``)."""
     try:
         return int(text)
     except ValueError:
-        v = float(text)                  # ValueError for text that is no number at all
+        v = float(text)  # ValueError for text that is no number at all
         if not (math.isfinite(v) and v == int(v)):
             raise ValueError(text) from None
         return int(v)
@@ -84,8 +88,9 @@ def _actuators(text):
     acts = tuple(a for a in text.replace(" ", "").split(",") if a)
     unknown = [a for a in acts if a not in JOINTS]
     if unknown:
-        raise argparse.ArgumentTypeError(f"unknown actuator(s) {','.join(unknown)}; "
-                                         f"choose among {','.join(JOINTS)}")
+        raise argparse.ArgumentTypeError(
+            f"unknown actuator(s) {','.join(unknown)}; choose among {','.join(JOINTS)}"
+        )
     return acts
 
 
@@ -103,12 +108,14 @@ def load_parameters(path=None, k=None) -> Parameters:
         try:
             params = Parameters.from_toml(path)
         except OSError as exc:
-            raise UsageError(f"parameter file {path}: cannot be read "
-                             f"({exc.strerror or exc})") from None
+            raise UsageError(
+                f"parameter file {path}: cannot be read ({exc.strerror or exc})"
+            ) from None
         except (parameters.ParameterFileError, ValueError, TypeError, KeyError) as exc:
             text = str(exc)
-            raise UsageError(text if str(path) in text
-                             else f"cannot read parameters from {path}: {text}") from None
+            raise UsageError(
+                text if str(path) in text else f"cannot read parameters from {path}: {text}"
+            ) from None
     if k is not None:
         params = params.replace(k=k)
     return params
@@ -121,24 +128,34 @@ def _progress_for(n):
 
 # -- reproduce ------------------------------------------------------------------------------------
 def cmd_reproduce(args) -> int:
-    study = PaperStudy(n=args.n, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max,
-                       fx=args.fx, at=args.at, d_alpha_allow=args.d_alpha_allow,
-                       tau_max=args.tau_max)
+    study = PaperStudy(
+        n=args.n,
+        v_max=args.v_max,
+        a_max=args.a_max,
+        j_max=args.j_max,
+        fx=args.fx,
+        at=args.at,
+        d_alpha_allow=args.d_alpha_allow,
+        tau_max=args.tau_max,
+    )
     out = Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
-    plots.require()                       # a missing matplotlib before any work
+    plots.require()  # a missing matplotlib before any work
     compilecache.ensure()
     t0 = time.perf_counter()
-    md = paper.reproduce(out, params, study, _progress_for(6 * args.n),
-                         fig_format=args.format, dpi=args.dpi)
+    md = paper.reproduce(
+        out, params, study, _progress_for(6 * args.n), fig_format=args.format, dpi=args.dpi
+    )
     print(md, end="")
-    print(f"\nwrote fig1.{args.format} ... fig8.{args.format}, stiffness_d_alpha.png, "
-          f"stiffness_deflection.png, their CSVs, summary.md and summary.csv to {out}/ in "
-          f"{time.perf_counter() - t0:.1f} s")
+    print(
+        f"\nwrote fig1.{args.format} ... fig8.{args.format}, stiffness_d_alpha.png, "
+        f"stiffness_deflection.png, their CSVs, summary.md and summary.csv to {out}/ in "
+        f"{time.perf_counter() - t0:.1f} s"
+    )
     return 0
 
 
@@ -148,8 +165,11 @@ def cmd_simulate(args) -> int:
     actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
     robot = Manipulator(params, actuators=actuators, check_columns=args.check_columns)
     if args.trajectory is not None:
-        given = [o for o, v in (("--start", args.start), ("--end", args.end), ("-n", args.n))
-                 if v is not None]
+        given = [
+            o
+            for o, v in (("--start", args.start), ("--end", args.end), ("-n", args.n))
+            if v is not None
+        ]
         if given:
             raise UsageError(f"--trajectory gives the motion: drop {', '.join(given)}")
         motion, n = Trajectory.from_csv(args.trajectory), None
@@ -159,37 +179,52 @@ def cmd_simulate(args) -> int:
         start = STUDY.start if args.start is None else args.start
         end = STUDY.end if args.end is None else args.end
         if tuple(start) == tuple(end):
-            raise UsageError(f"--start and --end are the same pose {list(start)}: the motion "
-                             "must move A or turn the platform")
+            raise UsageError(
+                f"--start and --end are the same pose {list(start)}: the motion "
+                "must move A or turn the platform"
+            )
         motion = line_motion(start, end, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max)
         n = samples = STUDY.n if args.n is None else args.n
         what = "a straight line"
     force = [args.fx, 0.0, 0.0] if args.fx else None
     direction = -1 if args.fx < 0 else +1
-    limits = {"d_alpha_allow": args.d_alpha_allow, "tau_max": args.tau_max,
-              "direction": direction}
+    limits = {"d_alpha_allow": args.d_alpha_allow, "tau_max": args.tau_max, "direction": direction}
     if args.out is not None:
-        output.format_of(args.out, args.format)   # an unknown extension before any work
+        output.format_of(args.out, args.format)  # an unknown extension before any work
     compilecache.ensure()
-    run = output.stream_simulation(robot, motion, n, path=args.out, fmt=args.format,
-                                   f_ext=force, at=args.at, payload=limits,
-                                   progress=_progress_for(samples))
-    print(f"machine: {','.join(robot.actuators)}; {what}, {run.n} samples over "
-          f"{run.duration:.4f} s; payload Fx = {args.fx:g} N at {args.at}")
+    run = output.stream_simulation(
+        robot,
+        motion,
+        n,
+        path=args.out,
+        fmt=args.format,
+        f_ext=force,
+        at=args.at,
+        payload=limits,
+        progress=_progress_for(samples),
+    )
+    print(
+        f"machine: {','.join(robot.actuators)}; {what}, {run.n} samples over "
+        f"{run.duration:.4f} s; payload Fx = {args.fx:g} N at {args.at}"
+    )
     flag = ""
     if run.outside_validity:
-        flag = (f"  OUTSIDE THE MODEL'S VALIDITY at {run.outside_validity} of {run.n} samples "
-                f"(small deformation: |d_alpha| <= {validity.D_ALPHA_MAX:g} rad, strain <= "
-                f"{validity.STRAIN_MAX:g}); the results are not physical")
+        flag = (
+            f"  OUTSIDE THE MODEL'S VALIDITY at {run.outside_validity} of {run.n} samples "
+            f"(small deformation: |d_alpha| <= {validity.D_ALPHA_MAX:g} rad, strain <= "
+            f"{validity.STRAIN_MAX:g}); the results are not physical"
+        )
     print(f"max |d_alpha| = {run.max_abs_d_alpha:.6g} rad{flag}")
     for j, joint in enumerate(JOINTS):
         if joint in robot.actuators:
             print(f"max |tau_{joint}| = {run.max_abs_tau[j]:.6g} N")
     sign = "+X" if direction > 0 else "-X"
     binding = ", ".join(f"{k} {100.0 * v / run.n:.0f} %" for k, v in run.binding.most_common())
-    print(f"additional payload along {sign} within |d_alpha| <= {args.d_alpha_allow:g} rad and "
-          f"|tau_j| <= {args.tau_max:g} N: min {run.payload_min:.6g} N, mean "
-          f"{run.payload_mean:.6g} N (binding: {binding})")
+    print(
+        f"additional payload along {sign} within |d_alpha| <= {args.d_alpha_allow:g} rad and "
+        f"|tau_j| <= {args.tau_max:g} N: min {run.payload_min:.6g} N, mean "
+        f"{run.payload_mean:.6g} N (binding: {binding})"
+    )
     if args.out:
         print(f"wrote {args.out} ({output.format_of(args.out, args.format)})")
     return 0
@@ -200,23 +235,36 @@ def cmd_animate(args) -> int:
     from . import animation
 
     suffix = Path(args.out).suffix.lower()
-    if suffix not in animation.FORMATS:           # before the simulation, not after it
-        raise UsageError(f"unknown output format {suffix or '(none)'!r} for {args.out}; "
-                         f"choose among {', '.join(animation.FORMATS)}")
+    if suffix not in animation.FORMATS:  # before the simulation, not after it
+        raise UsageError(
+            f"unknown output format {suffix or '(none)'!r} for {args.out}; "
+            f"choose among {', '.join(animation.FORMATS)}"
+        )
     params = load_parameters(args.params, args.k)
     actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
     robot = Manipulator(params, actuators=actuators)
-    traj = line_trajectory(args.start, args.end, v_max=args.v_max, a_max=args.a_max,
-                           j_max=args.j_max, n=args.n)
+    traj = line_trajectory(
+        args.start, args.end, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max, n=args.n
+    )
     force = [args.fx, 0.0, 0.0] if args.fx else None
     t0 = time.perf_counter()
-    info = animation.animate(robot, traj, args.out, f_ext=force, at=args.at,
-                             frames=args.frames, fps=args.fps, magnify=args.magnify,
-                             dpi=args.dpi)
+    info = animation.animate(
+        robot,
+        traj,
+        args.out,
+        f_ext=force,
+        at=args.at,
+        frames=args.frames,
+        fps=args.fps,
+        magnify=args.magnify,
+        dpi=args.dpi,
+    )
     w, h = info["size"]
-    print(f"wrote {info['path']}: {info['frames']} frames ({w} x {h} px) of {len(traj)} samples "
-          f"over {traj.duration:.4f} s, d_alpha magnified x {info['magnify']:g}, in "
-          f"{time.perf_counter() - t0:.1f} s")
+    print(
+        f"wrote {info['path']}: {info['frames']} frames ({w} x {h} px) of {len(traj)} samples "
+        f"over {traj.duration:.4f} s, d_alpha magnified x {info['magnify']:g}, in "
+        f"{time.perf_counter() - t0:.1f} s"
+    )
     return 0
 
 
@@ -244,8 +292,7 @@ def _shape(text):
     parts = text.lower().split("x")
     if len(parts) != 2:
         raise argparse.ArgumentTypeError(f"a grid is NXxNY, e.g. 401x401, got {text!r}")
-    return tuple(_number(int, lambda v: v >= 2, "at least 2", kind="an integer")(v)
-                 for v in parts)
+    return tuple(_number(int, lambda v: v >= 2, "at least 2", kind="an integer")(v) for v in parts)
 
 
 def _vector(text):
@@ -257,6 +304,7 @@ def _vector(text):
 
 def _axis(text):
     from .designs import parse_axis
+
     try:
         return parse_axis(text)
     except ValueError as exc:
@@ -277,9 +325,17 @@ def cmd_workspace(args) -> int:
         rows = np.linspace(*second, args.grid[1])
     y, alpha = (rows, args.alpha) if args.plane == "xy" else (args.y, rows)
     t0 = time.perf_counter()
-    m = workspace.workspace_map(robot, x, y, alpha, pdot=args.pdot, pddot=args.pddot,
-                                f_ext=[args.fx, 0.0, 0.0], d_alpha_allow=args.d_alpha_allow,
-                                tau_max=args.tau_max)
+    m = workspace.workspace_map(
+        robot,
+        x,
+        y,
+        alpha,
+        pdot=args.pdot,
+        pddot=args.pddot,
+        f_ext=[args.fx, 0.0, 0.0],
+        d_alpha_allow=args.d_alpha_allow,
+        tau_max=args.tau_max,
+    )
     elapsed = time.perf_counter() - t0
     formats = ("npz", "parquet") if args.format == "both" else (args.format,)
     written = workspace.write(m, args.out, formats, figures=not args.no_figures)
@@ -302,24 +358,39 @@ def cmd_sweep(args) -> int:
         if len(table) != len(args.grid):
             raise UsageError("a parameter is given twice in --grid")
     else:
-        raise UsageError("give the designs: --grid NAME=LOW:HIGH:COUNT (repeated) or "
-                         "--designs FILE.csv|.parquet")
-    traj = line_trajectory(STUDY.start, STUDY.end, v_max=args.v_max, a_max=args.a_max,
-                           j_max=args.j_max, n=args.n)
+        raise UsageError(
+            "give the designs: --grid NAME=LOW:HIGH:COUNT (repeated) or --designs FILE.csv|.parquet"
+        )
+    traj = line_trajectory(
+        STUDY.start, STUDY.end, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max, n=args.n
+    )
     t0 = time.perf_counter()
-    df = sweeps.sweep(table, cases=args.cases, trajectory=traj,
-                      metrics=args.metrics, engine=args.engine, scheduler=args.scheduler,
-                      base=base, d_alpha_allow=args.d_alpha_allow, tau_max=args.tau_max,
-                      check_columns=not args.no_column_check,
-                      check_struts=not args.no_strut_check, out=args.out, resume=args.resume,
-                      partition_size=args.partition_size, n_workers=args.workers,
-                      progress=True if sys.stderr.isatty() else None)
+    df = sweeps.sweep(
+        table,
+        cases=args.cases,
+        trajectory=traj,
+        metrics=args.metrics,
+        engine=args.engine,
+        scheduler=args.scheduler,
+        base=base,
+        d_alpha_allow=args.d_alpha_allow,
+        tau_max=args.tau_max,
+        check_columns=not args.no_column_check,
+        check_struts=not args.no_strut_check,
+        out=args.out,
+        resume=args.resume,
+        partition_size=args.partition_size,
+        n_workers=args.workers,
+        progress=True if sys.stderr.isatty() else None,
+    )
     elapsed = time.perf_counter() - t0
     for line in sweeps.summary(df):
         print(line)
     samples = len(df) * args.n
-    print(f"{samples:.3g} kernel samples in {elapsed:.2f} s ({samples / elapsed:.3g} "
-          f"samples/s, engine {args.engine}); wrote {args.out}")
+    print(
+        f"{samples:.3g} kernel samples in {elapsed:.2f} s ({samples / elapsed:.3g} "
+        f"samples/s, engine {args.engine}); wrote {args.out}"
+    )
     if args.plots:
         from . import design_plots
 
@@ -347,96 +418,201 @@ def _cases(text):
 
 def _add_design_tools(sub):
     ws = _subcommand(
-        sub, "workspace", "maps of one machine over a grid of poses",
+        sub,
+        "workspace",
+        "maps of one machine over a grid of poses",
         "Map one machine over an (x, y) grid at a fixed alpha, or an (x, alpha) grid at a\n"
         "fixed y: validity and its reason at every point, cond(J_a), d_alpha, the forces and\n"
         "the maximum static payload with its binding limit; heatmaps (PNG) and the data\n"
         "(.npz or Parquet, with units).",
-        ["pkmflex workspace --case two --alpha 0.1 --grid 401x401 --out ws/",
-         "pkmflex workspace --case one --plane x-alpha --y 0.5 --format parquet --out ws1/"])
+        [
+            "pkmflex workspace --case two --alpha 0.1 --grid 401x401 --out ws/",
+            "pkmflex workspace --case one --plane x-alpha --y 0.5 --format parquet --out ws1/",
+        ],
+    )
     which = ws.add_mutually_exclusive_group()
-    which.add_argument("--case", choices=tuple(PAPER_CASES), default="two",
-                       help="paper case (default two)")
-    which.add_argument("--actuators", type=_actuators, metavar="LIST",
-                       help="active actuators, e.g. q1,q2,l1,l2")
-    ws.add_argument("--plane", choices=("xy", "x-alpha"), default="xy",
-                    help="map (x, y) at a fixed alpha, or (x, alpha) at a fixed y (default xy)")
-    ws.add_argument("--alpha", type=_finite, default=0.0, metavar="RAD",
-                    help="alpha of the plane xy (rad), default 0")
-    ws.add_argument("--y", type=_finite, default=STUDY.start[1], metavar="M",
-                    help=f"y of the plane x-alpha (m), default {STUDY.start[1]:g}")
-    ws.add_argument("--grid", type=_shape, default=(401, 401), metavar="NXxNY",
-                    help="grid points along x and along y (or alpha), default 401x401")
-    ws.add_argument("--x-range", type=_range, metavar="LO:HI",
-                    help="x range (m), default the reach of both links")
-    ws.add_argument("--y-range", type=_range, metavar="LO:HI",
-                    help="y range (m), default [0, H - h]")
-    ws.add_argument("--alpha-range", type=_range, metavar="LO:HI",
-                    help="alpha range (rad), default [-pi/4, pi/4]")
-    ws.add_argument("--pdot", type=_vector, metavar="X,Y,A",
-                    help="platform rate (m/s, m/s, rad/s) at every point, default at rest")
-    ws.add_argument("--pddot", type=_vector, metavar="X,Y,A",
-                    help="platform acceleration (m/s^2, m/s^2, rad/s^2), default 0")
-    ws.add_argument("--fx", type=_finite, default=0.0, metavar="N",
-                    help="horizontal load at A on top of which the payload is computed (N)")
-    ws.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
-                    metavar="RAD", help="allowable |d_alpha| of the payload (rad), default "
-                    f"{STUDY.d_alpha_allow:g}")
-    ws.add_argument("--tau-max", type=_positive, default=STUDY.tau_max, metavar="N",
-                    help=f"force limit of every actuator (N), default {STUDY.tau_max:g}")
+    which.add_argument(
+        "--case", choices=tuple(PAPER_CASES), default="two", help="paper case (default two)"
+    )
+    which.add_argument(
+        "--actuators", type=_actuators, metavar="LIST", help="active actuators, e.g. q1,q2,l1,l2"
+    )
+    ws.add_argument(
+        "--plane",
+        choices=("xy", "x-alpha"),
+        default="xy",
+        help="map (x, y) at a fixed alpha, or (x, alpha) at a fixed y (default xy)",
+    )
+    ws.add_argument(
+        "--alpha",
+        type=_finite,
+        default=0.0,
+        metavar="RAD",
+        help="alpha of the plane xy (rad), default 0",
+    )
+    ws.add_argument(
+        "--y",
+        type=_finite,
+        default=STUDY.start[1],
+        metavar="M",
+        help=f"y of the plane x-alpha (m), default {STUDY.start[1]:g}",
+    )
+    ws.add_argument(
+        "--grid",
+        type=_shape,
+        default=(401, 401),
+        metavar="NXxNY",
+        help="grid points along x and along y (or alpha), default 401x401",
+    )
+    ws.add_argument(
+        "--x-range",
+        type=_range,
+        metavar="LO:HI",
+        help="x range (m), default the reach of both links",
+    )
+    ws.add_argument(
+        "--y-range", type=_range, metavar="LO:HI", help="y range (m), default [0, H - h]"
+    )
+    ws.add_argument(
+        "--alpha-range",
+        type=_range,
+        metavar="LO:HI",
+        help="alpha range (rad), default [-pi/4, pi/4]",
+    )
+    ws.add_argument(
+        "--pdot",
+        type=_vector,
+        metavar="X,Y,A",
+        help="platform rate (m/s, m/s, rad/s) at every point, default at rest",
+    )
+    ws.add_argument(
+        "--pddot",
+        type=_vector,
+        metavar="X,Y,A",
+        help="platform acceleration (m/s^2, m/s^2, rad/s^2), default 0",
+    )
+    ws.add_argument(
+        "--fx",
+        type=_finite,
+        default=0.0,
+        metavar="N",
+        help="horizontal load at A on top of which the payload is computed (N)",
+    )
+    ws.add_argument(
+        "--d-alpha-allow",
+        type=_positive,
+        default=STUDY.d_alpha_allow,
+        metavar="RAD",
+        help=f"allowable |d_alpha| of the payload (rad), default {STUDY.d_alpha_allow:g}",
+    )
+    ws.add_argument(
+        "--tau-max",
+        type=_positive,
+        default=STUDY.tau_max,
+        metavar="N",
+        help=f"force limit of every actuator (N), default {STUDY.tau_max:g}",
+    )
     ws.add_argument("--params", metavar="FILE.toml", help="parameter file (default: Table 1)")
     ws.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k")
-    ws.add_argument("--format", choices=("npz", "parquet", "both"), default="npz",
-                    help="data file format (default npz; parquet needs pkmflex[sweep])")
+    ws.add_argument(
+        "--format",
+        choices=("npz", "parquet", "both"),
+        default="npz",
+        help="data file format (default npz; parquet needs pkmflex[sweep])",
+    )
     ws.add_argument("--no-figures", action="store_true", help="write the data only")
     ws.add_argument("--out", required=True, metavar="DIR", help="output folder")
     ws.set_defaults(run=cmd_workspace)
 
     sw = _subcommand(
-        sub, "sweep", "many designs x cases along the paper's path",
+        sub,
+        "sweep",
+        "many designs x cases along the paper's path",
         "Run a table of designs (a grid of parameter axes or a CSV/Parquet file) for the\n"
         "cases along the paper's path, locally or on a Dask cluster, and write one row per\n"
         "design and case (status, max |d_alpha|, max |tau_j|, payload, ranges) as Parquet;\n"
         "an interrupted sweep resumes with --resume. Needs pkmflex[sweep].",
-        ["pkmflex sweep --grid L1=0.9:1.4:11 --grid d=1.0:1.4:9 --cases one,two "
-         "--out sweep.parquet",
-         "pkmflex sweep --designs designs.csv --engine dask --scheduler tcp://host:8786 "
-         "--out s.parquet"])
-    sw.add_argument("--grid", type=_axis, action="append", metavar="NAME=LO:HI:COUNT",
-                    help="a parameter axis (repeat for a grid): NAME=LO:HI:COUNT, "
-                    "NAME=V1,V2,... or NAME=VALUE")
-    sw.add_argument("--designs", metavar="FILE", help="design table, .csv or .parquet, one "
-                    "design per row, columns parameter names")
-    sw.add_argument("--cases", type=_cases, default=("none", "one", "two"), metavar="LIST",
-                    help="cases, e.g. one,two or q1,q2,l1,l3 (default none,one,two)")
+        [
+            "pkmflex sweep --grid L1=0.9:1.4:11 --grid d=1.0:1.4:9 --cases one,two "
+            "--out sweep.parquet",
+            "pkmflex sweep --designs designs.csv --engine dask --scheduler tcp://host:8786 "
+            "--out s.parquet",
+        ],
+    )
+    sw.add_argument(
+        "--grid",
+        type=_axis,
+        action="append",
+        metavar="NAME=LO:HI:COUNT",
+        help="a parameter axis (repeat for a grid): NAME=LO:HI:COUNT, NAME=V1,V2,... or NAME=VALUE",
+    )
+    sw.add_argument(
+        "--designs",
+        metavar="FILE",
+        help="design table, .csv or .parquet, one design per row, columns parameter names",
+    )
+    sw.add_argument(
+        "--cases",
+        type=_cases,
+        default=("none", "one", "two"),
+        metavar="LIST",
+        help="cases, e.g. one,two or q1,q2,l1,l3 (default none,one,two)",
+    )
     sw.add_argument("--out", required=True, metavar="FILE.parquet", help="the table")
-    sw.add_argument("--resume", action="store_true",
-                    help="reuse the partitions an interrupted sweep wrote next to --out")
+    sw.add_argument(
+        "--resume",
+        action="store_true",
+        help="reuse the partitions an interrupted sweep wrote next to --out",
+    )
     sw.add_argument("--engine", choices=("local", "dask"), default="local")
-    sw.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler, e.g. tcp://host:8786 "
-                    "(default: a LocalCluster on this machine)")
-    sw.add_argument("--workers", type=_number(int, lambda v: v >= 1, "at least 1",
-                                              kind="an integer"),
-                    metavar="N", help="LocalCluster workers (default one per core)")
-    sw.add_argument("--partition-size", type=_number(int, lambda v: v >= 1, "at least 1",
-                                                     kind="an integer"),
-                    metavar="N", help="designs per task (default about 2e6 kernel samples)")
-    sw.add_argument("--metrics", type=lambda t: tuple(m for m in t.split(",") if m),
-                    metavar="LIST", help="registered metrics (default every built-in one)")
+    sw.add_argument(
+        "--scheduler",
+        metavar="ADDR",
+        help="Dask scheduler, e.g. tcp://host:8786 (default: a LocalCluster on this machine)",
+    )
+    sw.add_argument(
+        "--workers",
+        type=_number(int, lambda v: v >= 1, "at least 1", kind="an integer"),
+        metavar="N",
+        help="LocalCluster workers (default one per core)",
+    )
+    sw.add_argument(
+        "--partition-size",
+        type=_number(int, lambda v: v >= 1, "at least 1", kind="an integer"),
+        metavar="N",
+        help="designs per task (default about 2e6 kernel samples)",
+    )
+    sw.add_argument(
+        "--metrics",
+        type=lambda t: tuple(m for m in t.split(",") if m),
+        metavar="LIST",
+        help="registered metrics (default every built-in one)",
+    )
     sw.add_argument("--params", metavar="FILE.toml", help="base parameters (default Table 1)")
     sw.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k of the base")
-    sw.add_argument("-n", "--n", type=_count, default=STUDY.n, metavar="N",
-                    help=f"samples along the paper's path, default {STUDY.n}")
+    sw.add_argument(
+        "-n",
+        "--n",
+        type=_count,
+        default=STUDY.n,
+        metavar="N",
+        help=f"samples along the paper's path, default {STUDY.n}",
+    )
     sw.add_argument("--v-max", type=_positive, default=STUDY.v_max, metavar="M/S")
     sw.add_argument("--a-max", type=_positive, default=STUDY.a_max, metavar="M/S2")
     sw.add_argument("--j-max", type=_positive, default=STUDY.j_max, metavar="M/S3")
-    sw.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
-                    metavar="RAD")
+    sw.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow, metavar="RAD")
     sw.add_argument("--tau-max", type=_positive, default=STUDY.tau_max, metavar="N")
-    sw.add_argument("--no-strut-check", action="store_true",
-                    help="do not count struts outside their telescopic range as invalid")
-    sw.add_argument("--no-column-check", action="store_true",
-                    help="do not count sliders off their columns as invalid")
+    sw.add_argument(
+        "--no-strut-check",
+        action="store_true",
+        help="do not count struts outside their telescopic range as invalid",
+    )
+    sw.add_argument(
+        "--no-column-check",
+        action="store_true",
+        help="do not count sliders off their columns as invalid",
+    )
     sw.add_argument("--plots", metavar="DIR", help="also write the Pareto and sensitivity plots")
     sw.set_defaults(run=cmd_sweep)
 
@@ -462,25 +638,60 @@ def cmd_warm_up(args) -> int:
 
 # -- parser and entry point ---------------------------------------------------------------------
 def _common(p, n_default):
-    p.add_argument("--params", metavar="FILE.toml",
-                   help="parameter file (default: the paper's Table 1)")
+    p.add_argument(
+        "--params", metavar="FILE.toml", help="parameter file (default: the paper's Table 1)"
+    )
     p.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k (default 1e8 N/m)")
-    p.add_argument("--v-max", type=_positive, default=STUDY.v_max, metavar="M/S",
-                   help=f"speed limit of A (m/s), default {STUDY.v_max:g}")
-    p.add_argument("--a-max", type=_positive, default=STUDY.a_max, metavar="M/S2",
-                   help=f"acceleration limit of A (m/s^2), default {STUDY.a_max:g}")
-    p.add_argument("--j-max", type=_positive, default=STUDY.j_max, metavar="M/S3",
-                   help=f"jerk limit of A (m/s^3), default {STUDY.j_max:g}")
-    p.add_argument("-n", "--n", type=_count, default=n_default, metavar="N",
-                   help=f"samples (e.g. 1001, 1e6), default {n_default or STUDY.n}")
-    p.add_argument("--at", choices=APPLICATION_POINTS, default=STUDY.at,
-                   help=f"point of application of the payload (default {STUDY.at})")
-    p.add_argument("--d-alpha-allow", type=_positive, default=STUDY.d_alpha_allow,
-                   metavar="RAD", help="allowable |d_alpha| for the maximum payload (rad), "
-                   f"default {STUDY.d_alpha_allow:g}")
-    p.add_argument("--tau-max", type=_positive, default=STUDY.tau_max, metavar="N",
-                   help="force limit of every actuator for the maximum payload (N), "
-                   f"default {STUDY.tau_max:g}")
+    p.add_argument(
+        "--v-max",
+        type=_positive,
+        default=STUDY.v_max,
+        metavar="M/S",
+        help=f"speed limit of A (m/s), default {STUDY.v_max:g}",
+    )
+    p.add_argument(
+        "--a-max",
+        type=_positive,
+        default=STUDY.a_max,
+        metavar="M/S2",
+        help=f"acceleration limit of A (m/s^2), default {STUDY.a_max:g}",
+    )
+    p.add_argument(
+        "--j-max",
+        type=_positive,
+        default=STUDY.j_max,
+        metavar="M/S3",
+        help=f"jerk limit of A (m/s^3), default {STUDY.j_max:g}",
+    )
+    p.add_argument(
+        "-n",
+        "--n",
+        type=_count,
+        default=n_default,
+        metavar="N",
+        help=f"samples (e.g. 1001, 1e6), default {n_default or STUDY.n}",
+    )
+    p.add_argument(
+        "--at",
+        choices=APPLICATION_POINTS,
+        default=STUDY.at,
+        help=f"point of application of the payload (default {STUDY.at})",
+    )
+    p.add_argument(
+        "--d-alpha-allow",
+        type=_positive,
+        default=STUDY.d_alpha_allow,
+        metavar="RAD",
+        help=f"allowable |d_alpha| for the maximum payload (rad), default {STUDY.d_alpha_allow:g}",
+    )
+    p.add_argument(
+        "--tau-max",
+        type=_positive,
+        default=STUDY.tau_max,
+        metavar="N",
+        help="force limit of every actuator for the maximum payload (N), "
+        f"default {STUDY.tau_max:g}",
+    )
 
 
 class _CommandList(argparse.HelpFormatter):
@@ -495,129 +706,222 @@ class _CommandList(argparse.HelpFormatter):
 def _subcommand(sub, name, summary, description, examples):
     """A subcommand with a one-line ``summary`` (in ``pkmflex --help``), a ``description``
     and ``examples`` (in ``pkmflex NAME --help``)."""
-    return sub.add_parser(name, help=summary, description=description,
-                          epilog="examples:\n" + "\n".join(f"  {e}" for e in examples),
-                          formatter_class=argparse.RawDescriptionHelpFormatter)
+    return sub.add_parser(
+        name,
+        help=summary,
+        description=description,
+        epilog="examples:\n" + "\n".join(f"  {e}" for e in examples),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog=PROG, description="Deformation analysis of a 3-DOF parallel manipulator "
-                     "with one or two additional branches (Chen, Wu, Yu and Wang, 2013).",
-                     epilog="Run 'pkmflex COMMAND --help' for a command's options and examples.",
-                     formatter_class=_CommandList)
+    parser = _Parser(
+        prog=PROG,
+        description="Deformation analysis of a 3-DOF parallel manipulator "
+        "with one or two additional branches (Chen, Wu, Yu and Wang, 2013).",
+        epilog="Run 'pkmflex COMMAND --help' for a command's options and examples.",
+        formatter_class=_CommandList,
+    )
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     rep = _subcommand(
-        sub, "reproduce", "the paper's Section 4: Figs. 2-8 and a summary",
+        sub,
+        "reproduce",
+        "the paper's Section 4: Figs. 2-8 and a summary",
         "Run Sections 4.1 (no payload) and 4.2 (payload) for the machines none, one and two\n"
         "along the paper's path; write Figs. 2-8, the data of each figure (figN.csv), every\n"
         "sample (simulation_*.csv) and the summary with the paper's conclusion checked in\n"
         "numbers (summary.md, summary.csv).",
-        ["pkmflex reproduce                       # into out/",
-         "pkmflex reproduce --out results --format svg --dpi 200",
-         "pkmflex reproduce -n 5001 --fx 3000 --at centre --params my.toml"])
+        [
+            "pkmflex reproduce                       # into out/",
+            "pkmflex reproduce --out results --format svg --dpi 200",
+            "pkmflex reproduce -n 5001 --fx 3000 --at centre --params my.toml",
+        ],
+    )
     rep.add_argument("--out", default="out", metavar="DIR", help="output folder (default out/)")
     _common(rep, STUDY.n)
-    rep.add_argument("--fx", type=_finite, default=STUDY.fx, metavar="N",
-                     help=f"payload of Section 4.2, along X (N), default {STUDY.fx:g}")
-    rep.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
-                     help="file format of the figures (default png)")
-    rep.add_argument("--dpi", type=_number(_integer, lambda v: 10 <= v <= 2400,
-                                           "between 10 and 2400", kind="an integer"),
-                     default=120, metavar="DPI", help="resolution of PNG figures (default 120)")
+    rep.add_argument(
+        "--fx",
+        type=_finite,
+        default=STUDY.fx,
+        metavar="N",
+        help=f"payload of Section 4.2, along X (N), default {STUDY.fx:g}",
+    )
+    rep.add_argument(
+        "--format",
+        choices=("png", "svg", "pdf"),
+        default="png",
+        help="file format of the figures (default png)",
+    )
+    rep.add_argument(
+        "--dpi",
+        type=_number(_integer, lambda v: 10 <= v <= 2400, "between 10 and 2400", kind="an integer"),
+        default=120,
+        metavar="DPI",
+        help="resolution of PNG figures (default 120)",
+    )
     rep.set_defaults(run=cmd_reproduce)
 
     sim = _subcommand(
-        sub, "simulate", "one machine along a planned or given trajectory",
+        sub,
+        "simulate",
+        "one machine along a planned or given trajectory",
         "Simulate one machine along a straight line (jerk-limited S-profile, as in the paper)\n"
         "or along a trajectory read from a CSV file; print max |d_alpha|, max |tau_j| and the\n"
         "additional payload the machine can carry, and write every sample (--out). The run\n"
         "goes piece by piece, so any number of samples fits in memory.",
-        ["pkmflex simulate --case one --fx 1500 --at centre --out one.csv",
-         "pkmflex simulate --actuators q1,q2,l1,l3 --start -0.3,0.5,0 --end 0.3,0.6,0.2 "
-         "-n 5001",
-         "pkmflex simulate --start 0,0.4,-0.3 --end 0,0.4,0.3      # rotation only",
-         "pkmflex simulate --trajectory motion.csv --out run.parquet",
-         "pkmflex simulate -n 1e7 --out big.npz"])
+        [
+            "pkmflex simulate --case one --fx 1500 --at centre --out one.csv",
+            "pkmflex simulate --actuators q1,q2,l1,l3 --start -0.3,0.5,0 --end 0.3,0.6,0.2 -n 5001",
+            "pkmflex simulate --start 0,0.4,-0.3 --end 0,0.4,0.3      # rotation only",
+            "pkmflex simulate --trajectory motion.csv --out run.parquet",
+            "pkmflex simulate -n 1e7 --out big.npz",
+        ],
+    )
     which = sim.add_mutually_exclusive_group()
-    which.add_argument("--case", choices=tuple(PAPER_CASES), default="two",
-                       help="paper case (default two)")
-    which.add_argument("--actuators", type=_actuators, metavar="LIST",
-                       help="active actuators, e.g. q1,q2,l1,l2")
-    sim.add_argument("--start", type=_pose, metavar="X,Y,ALPHA",
-                     help="start pose (m, m, rad), default the paper's")
-    sim.add_argument("--end", type=_pose, metavar="X,Y,ALPHA",
-                     help="end pose (m, m, rad), default the paper's")
-    sim.add_argument("--trajectory", metavar="FILE.csv",
-                     help="motion from a CSV file (columns t [s], x [m], y [m], alpha [rad], "
-                     "optionally the rates) instead of --start/--end/-n")
+    which.add_argument(
+        "--case", choices=tuple(PAPER_CASES), default="two", help="paper case (default two)"
+    )
+    which.add_argument(
+        "--actuators", type=_actuators, metavar="LIST", help="active actuators, e.g. q1,q2,l1,l2"
+    )
+    sim.add_argument(
+        "--start",
+        type=_pose,
+        metavar="X,Y,ALPHA",
+        help="start pose (m, m, rad), default the paper's",
+    )
+    sim.add_argument(
+        "--end", type=_pose, metavar="X,Y,ALPHA", help="end pose (m, m, rad), default the paper's"
+    )
+    sim.add_argument(
+        "--trajectory",
+        metavar="FILE.csv",
+        help="motion from a CSV file (columns t [s], x [m], y [m], alpha [rad], "
+        "optionally the rates) instead of --start/--end/-n",
+    )
     _common(sim, None)
-    sim.add_argument("--fx", type=_finite, default=0.0, metavar="N",
-                     help="horizontal payload (N), default 0")
-    sim.add_argument("--check-columns", action="store_true",
-                     help="also refuse poses that drive a slider off its column")
+    sim.add_argument(
+        "--fx", type=_finite, default=0.0, metavar="N", help="horizontal payload (N), default 0"
+    )
+    sim.add_argument(
+        "--check-columns",
+        action="store_true",
+        help="also refuse poses that drive a slider off its column",
+    )
     sim.add_argument("--out", metavar="FILE", help="write every sample (.csv, .parquet, .npz)")
-    sim.add_argument("--format", choices=output.FORMATS,
-                     help="format of --out (default: from its extension, else csv)")
+    sim.add_argument(
+        "--format",
+        choices=output.FORMATS,
+        help="format of --out (default: from its extension, else csv)",
+    )
     sim.set_defaults(run=cmd_simulate)
 
     chk = _subcommand(
-        sub, "check-params", "consistency findings of a parameter set",
+        sub,
+        "check-params",
+        "consistency findings of a parameter set",
         "List what no single value of a parameter set shows (inertias below m r^2, struts\n"
         "too short or too long for the paper's path, sliders off their columns); exit status\n"
         "1 if there are any (as for the paper's own set), 0 if none.",
-        ["pkmflex check-params", "pkmflex check-params --params my.toml"])
+        ["pkmflex check-params", "pkmflex check-params --params my.toml"],
+    )
     chk.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")
     chk.set_defaults(run=cmd_check_params)
 
     par = _subcommand(
-        sub, "params", "print a parameter set, or a commented template, as TOML",
+        sub,
+        "params",
+        "print a parameter set, or a commented template, as TOML",
         "Print the parameter set of --params (the fields it does not give from the paper's\n"
         "set) as TOML, or with --template a commented file with every field, its unit and\n"
         "meaning, to change only the lines you need.",
-        ["pkmflex params --template > my.toml", "pkmflex params --params my.toml"])
-    par.add_argument("--template", action="store_true",
-                     help="a commented template with units instead of a parameter set")
+        ["pkmflex params --template > my.toml", "pkmflex params --params my.toml"],
+    )
+    par.add_argument(
+        "--template",
+        action="store_true",
+        help="a commented template with units instead of a parameter set",
+    )
     par.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")
     par.set_defaults(run=cmd_params)
 
     warm = _subcommand(
-        sub, "warm-up", "compile all kernels into Numba's cache ahead of first use",
+        sub,
+        "warm-up",
+        "compile all kernels into Numba's cache ahead of first use",
         "Compile every kernel for this machine and store it in Numba's cache, in parallel\n"
         "processes; later runs load the kernels instead of compiling them on first use.",
-        ["pkmflex warm-up", "pkmflex warm-up --processes 1"])
-    warm.add_argument("--processes", type=_number(_integer, lambda v: v >= 1, "at least 1",
-                                                  kind="an integer"),
-                      metavar="N", help="compiling processes (default: one per core)")
+        ["pkmflex warm-up", "pkmflex warm-up --processes 1"],
+    )
+    warm.add_argument(
+        "--processes",
+        type=_number(_integer, lambda v: v >= 1, "at least 1", kind="an integer"),
+        metavar="N",
+        help="compiling processes (default: one per core)",
+    )
     warm.set_defaults(run=cmd_warm_up)
     ani = _subcommand(
-        sub, "animate", "the machine moving along a straight-line trajectory",
+        sub,
+        "animate",
+        "the machine moving along a straight-line trajectory",
         "Simulate one machine along a straight line and draw it moving: forces as colours,\n"
         "the deformation magnified (the factor printed on every frame), a time stamp, and the\n"
         "d_alpha and tau traces below. GIF through pillow; MP4 when ffmpeg is installed.",
-        ["pkmflex animate --case two --out two.gif",
-         "pkmflex animate --case one --fx 2000 --frames 200 --out one.mp4"])
+        [
+            "pkmflex animate --case two --out two.gif",
+            "pkmflex animate --case one --fx 2000 --frames 200 --out one.mp4",
+        ],
+    )
     which = ani.add_mutually_exclusive_group()
-    which.add_argument("--case", choices=tuple(PAPER_CASES), default="two",
-                       help="paper case (default two)")
-    which.add_argument("--actuators", type=_actuators, metavar="LIST",
-                       help="active actuators, e.g. q1,q2,l1,l2")
-    ani.add_argument("--start", type=_pose, default=STUDY.start, metavar="X,Y,ALPHA",
-                     help="start pose (m, m, rad), default the paper's")
-    ani.add_argument("--end", type=_pose, default=STUDY.end, metavar="X,Y,ALPHA",
-                     help="end pose (m, m, rad), default the paper's")
+    which.add_argument(
+        "--case", choices=tuple(PAPER_CASES), default="two", help="paper case (default two)"
+    )
+    which.add_argument(
+        "--actuators", type=_actuators, metavar="LIST", help="active actuators, e.g. q1,q2,l1,l2"
+    )
+    ani.add_argument(
+        "--start",
+        type=_pose,
+        default=STUDY.start,
+        metavar="X,Y,ALPHA",
+        help="start pose (m, m, rad), default the paper's",
+    )
+    ani.add_argument(
+        "--end",
+        type=_pose,
+        default=STUDY.end,
+        metavar="X,Y,ALPHA",
+        help="end pose (m, m, rad), default the paper's",
+    )
     _common(ani, STUDY.n)
-    ani.add_argument("--fx", type=_finite, default=0.0, metavar="N",
-                     help="horizontal payload (N), default 0")
-    ani.add_argument("--out", required=True, metavar="FILE.gif",
-                     help="output file: .gif (pillow) or .mp4 (ffmpeg)")
-    ani.add_argument("--frames", type=_count, default=120, metavar="N",
-                     help="frames drawn, spread over the samples (default 120)")
-    ani.add_argument("--fps", type=_count, default=24, metavar="N",
-                     help="frames per second (default 24)")
-    ani.add_argument("--magnify", type=_positive, metavar="FACTOR",
-                     help="magnification of d_alpha (default: max |d_alpha| shown as 0.15 rad)")
+    ani.add_argument(
+        "--fx", type=_finite, default=0.0, metavar="N", help="horizontal payload (N), default 0"
+    )
+    ani.add_argument(
+        "--out",
+        required=True,
+        metavar="FILE.gif",
+        help="output file: .gif (pillow) or .mp4 (ffmpeg)",
+    )
+    ani.add_argument(
+        "--frames",
+        type=_count,
+        default=120,
+        metavar="N",
+        help="frames drawn, spread over the samples (default 120)",
+    )
+    ani.add_argument(
+        "--fps", type=_count, default=24, metavar="N", help="frames per second (default 24)"
+    )
+    ani.add_argument(
+        "--magnify",
+        type=_positive,
+        metavar="FACTOR",
+        help="magnification of d_alpha (default: max |d_alpha| shown as 0.15 rad)",
+    )
     ani.add_argument("--dpi", type=_count, default=90, metavar="N", help="resolution (default 90)")
     ani.set_defaults(run=cmd_animate)
 
@@ -647,8 +951,11 @@ def _join_option_values(parser, argv):
             for sub in action.choices.values():
                 actions += sub._actions
     for action in actions:
-        if action.option_strings and action.nargs is None and not isinstance(
-                action, (argparse._StoreConstAction, argparse._HelpAction)):
+        if (
+            action.option_strings
+            and action.nargs is None
+            and not isinstance(action, (argparse._StoreConstAction, argparse._HelpAction))
+        ):
             takes_value.update(action.option_strings)
     out, i = [], 0
     while i < len(argv):
@@ -672,8 +979,10 @@ def main(argv=None) -> int:
             return 0
         args = parser.parse_args(argv)
         if args.command is None:
-            raise UsageError("a command is required: reproduce, simulate, check-params, "
-                             "params or warm-up (pkmflex --help)")
+            raise UsageError(
+                "a command is required: reproduce, simulate, check-params, "
+                "params or warm-up (pkmflex --help)"
+            )
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning
             if args.run is cmd_check_params:
@@ -682,7 +991,7 @@ def main(argv=None) -> int:
             return args.run(args)
     except (UsageError, ValueError, ImportError, MemoryError) as exc:
         if isinstance(exc, ImportError) and "pip install pkmflex" not in str(exc):
-            raise                           # a broken installation, not a missing extra
+            raise  # a broken installation, not a missing extra
         message = " ".join(str(exc).split()) or type(exc).__name__
         print(f"{PROG}: error: {message}", file=sys.stderr)
         return 2

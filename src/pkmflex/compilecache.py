@@ -10,12 +10,11 @@ cache.
 
 from __future__ import annotations
 
+import inspect
 import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
-
-import inspect
 
 from . import kernels
 from .quantities import QUANTITIES
@@ -53,7 +52,7 @@ def is_cached(name: str) -> bool:
         return True
     try:
         return os.path.exists(k._cache._cache_file._index_path)
-    except AttributeError:              # another Numba: cannot tell, assume it is there
+    except AttributeError:  # another Numba: cannot tell, assume it is there
         return True
 
 
@@ -113,8 +112,11 @@ def ensure(names=SIMULATION, stream=sys.stderr) -> list[str]:
     on ``stream`` saying so; return those compiled (none when all are cached)."""
     todo = missing(names)
     if todo:
-        print(f"pkmflex: note: compiling {len(todo)} kernel(s) for this machine, once "
-              "(Numba caches them for later runs; `pkmflex warm-up` compiles all ahead)",
-              file=stream, flush=True)
+        print(
+            f"pkmflex: note: compiling {len(todo)} kernel(s) for this machine, once "
+            "(Numba caches them for later runs; `pkmflex warm-up` compiles all ahead)",
+            file=stream,
+            flush=True,
+        )
         warm_up(todo)
     return todo

@@ -21,23 +21,41 @@ def _save(fig, path):
     # bbox "tight": the legends outside the axes are part of the figure
     fig.savefig(path, dpi=120, bbox_inches="tight")
     import matplotlib.pyplot as plt
+
     plt.close(fig)
 
+
 #: Colour of every reason code in the validity map.
-REASON_COLOURS = {"valid": "#4daf4a", "unreachable": "#ffffff", "zero strut length": "#000000",
-                  "slider off column": "#ff7f00", "singular": "#e41a1c",
-                  "non-finite result": "#999999", "strut out of telescopic range": "#377eb8",
-                  "non-finite input": "#999999", "alpha out of range": "#999999"}
-BINDING_COLOURS = {"d_alpha": "#984ea3", "q1": "tab:blue", "q2": "tab:orange",
-                   "l1": "tab:green", "l2": "tab:red", "l3": "tab:purple", "none": "#dddddd"}
+REASON_COLOURS = {
+    "valid": "#4daf4a",
+    "unreachable": "#ffffff",
+    "zero strut length": "#000000",
+    "slider off column": "#ff7f00",
+    "singular": "#e41a1c",
+    "non-finite result": "#999999",
+    "strut out of telescopic range": "#377eb8",
+    "non-finite input": "#999999",
+    "alpha out of range": "#999999",
+}
+BINDING_COLOURS = {
+    "d_alpha": "#984ea3",
+    "q1": "tab:blue",
+    "q2": "tab:orange",
+    "l1": "tab:green",
+    "l2": "tab:red",
+    "l3": "tab:purple",
+    "none": "#dddddd",
+}
 
 #: The maps written by :func:`workspace_figures`: file stem -> (title, unit).
-MAPS = {"validity": ("validity (reason of every point)", ""),
-        "cond": ("cond(J_a), log10", "log10 (-)"),
-        "d_alpha": ("angular deformation d_alpha", "urad"),
-        "peak_tau": ("largest |tau_j| over the active actuators", "kN"),
-        "max_payload": ("maximum payload at A along +X", "kN"),
-        "binding": ("limit binding the maximum payload along +X", "")}
+MAPS = {
+    "validity": ("validity (reason of every point)", ""),
+    "cond": ("cond(J_a), log10", "log10 (-)"),
+    "d_alpha": ("angular deformation d_alpha", "urad"),
+    "peak_tau": ("largest |tau_j| over the active actuators", "kN"),
+    "max_payload": ("maximum payload at A along +X", "kN"),
+    "binding": ("limit binding the maximum payload along +X", ""),
+}
 
 
 def _extent(m):
@@ -46,7 +64,7 @@ def _extent(m):
 
 def _frame(ax, m, title, path=True):
     ylabel = "y (m)" if m.plane == "xy" else "alpha (rad)"
-    fixed = (f"alpha = {m.fixed:.4g} rad" if m.plane == "xy" else f"y = {m.fixed:.4g} m")
+    fixed = f"alpha = {m.fixed:.4g} rad" if m.plane == "xy" else f"y = {m.fixed:.4g} m"
     ax.set_xlabel("x of A (m)")
     ax.set_ylabel(ylabel)
     ax.set_title(f"{title}\n{','.join(m.actuators)}; {fixed}", fontsize=9)
@@ -54,8 +72,9 @@ def _frame(ax, m, title, path=True):
     if m.reachable.any() and not m.reachable.all():
         ax.contour(X, R, m.reachable.astype(float), levels=[0.5], colors="k", linewidths=1.2)
     if m.valid.any() and not m.valid.all():
-        ax.contour(X, R, m.valid.astype(float), levels=[0.5], colors="k", linewidths=0.9,
-                   linestyles="--")
+        ax.contour(
+            X, R, m.valid.astype(float), levels=[0.5], colors="k", linewidths=0.9, linestyles="--"
+        )
     if path:
         xs = [PAPER_START[0], PAPER_END[0]]
         if m.plane == "xy":
@@ -84,8 +103,15 @@ def _heat(plt, m, values, title, unit, path, cmap="viridis", symmetric=False):
             lim = max(abs(lo), abs(hi)) or 1.0
             lo, hi = -lim, lim
         kw = {"vmin": lo, "vmax": hi if hi > lo else lo + 1.0}
-    im = ax.imshow(v, origin="lower", extent=_extent(m), aspect="auto", cmap=cmap,
-                   interpolation="nearest", **kw)
+    im = ax.imshow(
+        v,
+        origin="lower",
+        extent=_extent(m),
+        aspect="auto",
+        cmap=cmap,
+        interpolation="nearest",
+        **kw,
+    )
     bar = fig.colorbar(im, ax=ax, extend="both")
     bar.set_label(unit)
     _frame(ax, m, title, path)
@@ -101,14 +127,27 @@ def _categories(plt, m, labels, colours, title, path):
     for k, n in enumerate(names):
         index[labels == n] = k
     fig, ax = plt.subplots(figsize=(6.4, 5.0))
-    ax.imshow(index, origin="lower", extent=_extent(m), aspect="auto",
-              cmap=ListedColormap([colours[n] for n in names] or ["white"]),
-              vmin=-0.5, vmax=max(len(names), 1) - 0.5, interpolation="nearest")
+    ax.imshow(
+        index,
+        origin="lower",
+        extent=_extent(m),
+        aspect="auto",
+        cmap=ListedColormap([colours[n] for n in names] or ["white"]),
+        vmin=-0.5,
+        vmax=max(len(names), 1) - 0.5,
+        interpolation="nearest",
+    )
     _frame(ax, m, title, path)
     handles = [Patch(facecolor=colours[n], edgecolor="0.5", label=n) for n in names]
     path_legend = ax.get_legend()
-    ax.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12),
-              ncol=3, frameon=False)
+    ax.legend(
+        handles=handles,
+        fontsize=7,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.12),
+        ncol=3,
+        frameon=False,
+    )
     if path_legend is not None:
         ax.add_artist(path_legend)
     return fig
@@ -124,14 +163,26 @@ def workspace_figures(m, out_dir, prefix: str = "ws", path: bool = True) -> list
     figs = {
         "validity": _categories(plt, m, m.reasons, REASON_COLOURS, MAPS["validity"][0], path),
         "cond": _heat(plt, m, np.log10(m.cond), *MAPS["cond"], path, cmap="magma_r"),
-        "d_alpha": _heat(plt, m, m.d_alpha * 1e6, *MAPS["d_alpha"], path, cmap="RdBu_r",
-                         symmetric=True),
+        "d_alpha": _heat(
+            plt, m, m.d_alpha * 1e6, *MAPS["d_alpha"], path, cmap="RdBu_r", symmetric=True
+        ),
         "peak_tau": _heat(plt, m, m.peak_tau / 1e3, *MAPS["peak_tau"], path, cmap="cividis"),
-        "max_payload": _heat(plt, m, np.where(np.isinf(m.max_payload), np.nan,
-                                              m.max_payload) / 1e3,
-                             *MAPS["max_payload"], path, cmap="viridis"),
-        "binding": _categories(plt, m, np.where(m.model_valid, m.binding, ""),
-                               BINDING_COLOURS, MAPS["binding"][0], path),
+        "max_payload": _heat(
+            plt,
+            m,
+            np.where(np.isinf(m.max_payload), np.nan, m.max_payload) / 1e3,
+            *MAPS["max_payload"],
+            path,
+            cmap="viridis",
+        ),
+        "binding": _categories(
+            plt,
+            m,
+            np.where(m.model_valid, m.binding, ""),
+            BINDING_COLOURS,
+            MAPS["binding"][0],
+            path,
+        ),
     }
     for name, fig in figs.items():
         p = out / f"{prefix}_{name}.png"
@@ -173,8 +224,11 @@ def pareto_plot(df, path, only_ok: bool = True):
         fronts.append(r[f])
     ax.set_xlabel("peak actuator force max_j max_t |tau_j| (kN)")
     ax.set_ylabel("max |d_alpha| along the path (urad)")
-    ax.set_title("Designs: deformation against actuator force (lines: Pareto fronts)"
-                 + ("; status ok only" if only_ok else ""), fontsize=9)
+    ax.set_title(
+        "Designs: deformation against actuator force (lines: Pareto fronts)"
+        + ("; status ok only" if only_ok else ""),
+        fontsize=9,
+    )
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     _save(fig, path)
@@ -183,8 +237,9 @@ def pareto_plot(df, path, only_ok: bool = True):
     return pd.concat(fronts) if fronts else rows.iloc[:0]
 
 
-def sensitivity_plot(df, path, parameters=None,
-                     metrics=("max_abs_d_alpha", "peak_tau", "min_max_payload")):
+def sensitivity_plot(
+    df, path, parameters=None, metrics=("max_abs_d_alpha", "peak_tau", "min_max_payload")
+):
     """Per swept parameter (columns) and metric (rows): the metric against the parameter's
     value, median over the other parameters with their min-max band, one colour per case."""
     plt = _pyplot()
@@ -194,10 +249,18 @@ def sensitivity_plot(df, path, parameters=None,
         parameters = [n for n in PARAMETER_NAMES if df[n].nunique() > 1]
     if not parameters:
         raise ValueError("no parameter varies in the table: nothing to plot")
-    scale = {"max_abs_d_alpha": (1e6, "urad"), "peak_tau": (1e-3, "kN"),
-             "min_max_payload": (1e-3, "kN"), "mean_max_payload": (1e-3, "kN")}
-    fig, axes = plt.subplots(len(metrics), len(parameters), squeeze=False,
-                             figsize=(3.2 * len(parameters), 2.6 * len(metrics)))
+    scale = {
+        "max_abs_d_alpha": (1e6, "urad"),
+        "peak_tau": (1e-3, "kN"),
+        "min_max_payload": (1e-3, "kN"),
+        "mean_max_payload": (1e-3, "kN"),
+    }
+    fig, axes = plt.subplots(
+        len(metrics),
+        len(parameters),
+        squeeze=False,
+        figsize=(3.2 * len(parameters), 2.6 * len(metrics)),
+    )
     ok = df[df.status == "ok"]
     units = df.attrs.get("units", {})
     for c, name in enumerate(parameters):
@@ -207,20 +270,38 @@ def sensitivity_plot(df, path, parameters=None,
             for case in dict.fromkeys(ok.case):
                 g = ok[ok.case == case].groupby(name)[metric]
                 v = g.median().index.to_numpy()
-                ax.plot(v, g.median().to_numpy() * k, "-o", ms=3, color=CASE_COLOURS.get(case),
-                        label=case)
-                ax.fill_between(v, g.min().to_numpy() * k, g.max().to_numpy() * k,
-                                color=CASE_COLOURS.get(case), alpha=0.15)
+                ax.plot(
+                    v,
+                    g.median().to_numpy() * k,
+                    "-o",
+                    ms=3,
+                    color=CASE_COLOURS.get(case),
+                    label=case,
+                )
+                ax.fill_between(
+                    v,
+                    g.min().to_numpy() * k,
+                    g.max().to_numpy() * k,
+                    color=CASE_COLOURS.get(case),
+                    alpha=0.15,
+                )
             if r == len(metrics) - 1:
                 ax.set_xlabel(f"{name} ({units.get(name, '')})")
             if c == 0:
                 ax.set_ylabel(f"{metric} ({unit})", fontsize=8)
             ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=7)
-    fig.suptitle("Sensitivity: median over the other parameters, band = min to max "
-                 "(status ok)", fontsize=9)
+    fig.suptitle(
+        "Sensitivity: median over the other parameters, band = min to max (status ok)", fontsize=9
+    )
     _save(fig, path)
 
 
-__all__ = ["workspace_figures", "pareto_plot", "pareto_front", "sensitivity_plot", "MAPS",
-           "REASON_COLOURS"]
+__all__ = [
+    "workspace_figures",
+    "pareto_plot",
+    "pareto_front",
+    "sensitivity_plot",
+    "MAPS",
+    "REASON_COLOURS",
+]

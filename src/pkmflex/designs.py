@@ -51,7 +51,7 @@ class DesignTable:
         """Design ``i`` as :class:`~pkmflex.Parameters` (``ValueError`` if it is invalid)."""
         return Parameters(**dict(zip(PARAMETER_NAMES, self.values[i].tolist())))
 
-    def part(self, lo: int, hi: int) -> "DesignTable":
+    def part(self, lo: int, hi: int) -> DesignTable:
         """Designs ``lo:hi`` as a table of their own."""
         return DesignTable(self.values[lo:hi], self.varied, self.problems[lo:hi])
 
@@ -59,8 +59,10 @@ class DesignTable:
 def _unknown(names):
     bad = [n for n in names if n not in PARAMETER_NAMES]
     if bad:
-        raise ValueError(f"unknown parameter name(s) {', '.join(map(repr, bad))} in the design "
-                         f"table; the parameters are {', '.join(PARAMETER_NAMES)}")
+        raise ValueError(
+            f"unknown parameter name(s) {', '.join(map(repr, bad))} in the design "
+            f"table; the parameters are {', '.join(PARAMETER_NAMES)}"
+        )
 
 
 def _number(value, where, name):
@@ -81,13 +83,16 @@ def _grid(spec: dict, base: np.ndarray):
     for name, values in spec.items():
         a = np.atleast_1d(np.asarray(values, dtype=object))
         if a.ndim != 1:
-            raise ValueError(f"grid axis {name} must be a number or a 1-D sequence, got shape "
-                             f"{a.shape}")
+            raise ValueError(
+                f"grid axis {name} must be a number or a 1-D sequence, got shape {a.shape}"
+            )
         if a.size == 0:
-            raise ValueError(f"grid axis {name} is empty (a grid needs at least one value per "
-                             "axis)")
-        axes.append(np.array([_number(v, f"grid axis {name}, value {k}", name)
-                              for k, v in enumerate(a)]))
+            raise ValueError(
+                f"grid axis {name} is empty (a grid needs at least one value per axis)"
+            )
+        axes.append(
+            np.array([_number(v, f"grid axis {name}, value {k}", name) for k, v in enumerate(a)])
+        )
     mesh = np.meshgrid(*axes, indexing="ij")
     values = np.repeat(base[None, :], mesh[0].size, axis=0)
     for name, m in zip(spec, mesh):
@@ -104,11 +109,15 @@ def _rows(rows, base: np.ndarray):
         if isinstance(row, Parameters):
             row = row.as_dict()
         if not isinstance(row, dict):
-            raise ValueError(f"design {i} must be a dict of parameter values or a Parameters, "
-                             f"got {type(row).__name__}")
+            raise ValueError(
+                f"design {i} must be a dict of parameter values or a Parameters, "
+                f"got {type(row).__name__}"
+            )
         _unknown(row)
         for name, v in row.items():
-            values[i, PARAMETER_NAMES.index(name)] = _number(v, f"design {i}: parameter {name}", name)
+            values[i, PARAMETER_NAMES.index(name)] = _number(
+                v, f"design {i}: parameter {name}", name
+            )
             if name not in varied:
                 varied.append(name)
     return values, tuple(n for n in PARAMETER_NAMES if n in varied)
@@ -125,7 +134,9 @@ def _frame(df, base: np.ndarray):
         for i, v in enumerate(raw):
             if isinstance(v, np.generic):
                 v = v.item()
-            values[i, PARAMETER_NAMES.index(name)] = _number(v, f"design {i}: parameter {name}", name)
+            values[i, PARAMETER_NAMES.index(name)] = _number(
+                v, f"design {i}: parameter {name}", name
+            )
     return values, tuple(names)
 
 
@@ -157,8 +168,10 @@ def design_table(designs, base: Parameters | None = None) -> DesignTable:
     elif hasattr(designs, "columns") and hasattr(designs, "to_numpy"):
         values, varied = _frame(designs, b)
     else:
-        raise TypeError("designs must be a grid spec (dict of axes), a list of dicts or a "
-                        f"pandas DataFrame, got {type(designs).__name__}")
+        raise TypeError(
+            "designs must be a grid spec (dict of axes), a list of dicts or a "
+            f"pandas DataFrame, got {type(designs).__name__}"
+        )
     return DesignTable(values, varied, machine_problems(values))
 
 
@@ -189,8 +202,9 @@ def parse_axis(text: str):
     name, sep, rest = text.partition("=")
     name = name.strip()
     if not sep or not name or not rest.strip():
-        raise ValueError(f"a grid axis is NAME=LOW:HIGH:COUNT, NAME=V1,V2,... or NAME=VALUE, "
-                         f"got {text!r}")
+        raise ValueError(
+            f"a grid axis is NAME=LOW:HIGH:COUNT, NAME=V1,V2,... or NAME=VALUE, got {text!r}"
+        )
     _unknown([name])
 
     def num(s):
@@ -210,8 +224,9 @@ def parse_axis(text: str):
         try:
             count = int(parts[2])
         except ValueError:
-            raise ValueError(f"grid axis {name}: the count must be an integer, got "
-                             f"{parts[2]!r}") from None
+            raise ValueError(
+                f"grid axis {name}: the count must be an integer, got {parts[2]!r}"
+            ) from None
         if count < 1:
             raise ValueError(f"grid axis {name}: the count must be at least 1, got {count}")
         return name, np.linspace(lo, hi, count)
@@ -228,8 +243,9 @@ def read_designs(path):
     try:
         import pandas as pd
     except ImportError:
-        raise ImportError("reading a design table needs pandas: pip install pkmflex[sweep]") \
-            from None
+        raise ImportError(
+            "reading a design table needs pandas: pip install pkmflex[sweep]"
+        ) from None
     text = str(path)
     if text.endswith(".parquet"):
         return pd.read_parquet(path)

@@ -29,12 +29,13 @@ SLIDER_COLOUR = "tab:orange"
 #: Colour map of the forces (symmetric about zero: blue pulls, red pushes).
 FORCE_CMAP = "coolwarm"
 
-SLIDER_WIDTH = 0.11      # m, as drawn
-COLUMN_WIDTH = 0.05      # m
+SLIDER_WIDTH = 0.11  # m, as drawn
+COLUMN_WIDTH = 0.05  # m
 
 
 def _pyplot():
     from .plots import _pyplot as load
+
     return load()
 
 
@@ -89,8 +90,14 @@ class MachineDrawing:
         Add a colour bar of the forces (kN) once forces are drawn.
     """
 
-    def __init__(self, ax, robot: Manipulator, force_limit: float | None = None,
-                 labels: bool = True, colorbar: bool = True):
+    def __init__(
+        self,
+        ax,
+        robot: Manipulator,
+        force_limit: float | None = None,
+        labels: bool = True,
+        colorbar: bool = True,
+    ):
         import matplotlib.patheffects as pe
         from matplotlib.patches import Rectangle
 
@@ -101,50 +108,95 @@ class MachineDrawing:
         par = robot.params
         c = {1: -par.d / 2, 2: par.d / 2}
         span = par.d / 2 + 0.45
-        ax.plot([-span, span], [0.0, 0.0], color="0.25", lw=2.5, solid_capstyle="butt",
-                zorder=1)
+        ax.plot([-span, span], [0.0, 0.0], color="0.25", lw=2.5, solid_capstyle="butt", zorder=1)
         for i in (1, 2):
-            ax.add_patch(Rectangle((c[i] - COLUMN_WIDTH / 2, 0.0), COLUMN_WIDTH, par.H,
-                                   color=FRAME_COLOUR, alpha=0.5, lw=0, zorder=1))
-        ax.plot([c[1], c[2]], [par.H, par.H], color=FRAME_COLOUR, lw=5, alpha=0.5, zorder=1,
-                solid_capstyle="butt")
-        self.sliders = {i: ax.add_patch(Rectangle((c[i] - SLIDER_WIDTH / 2, 0.0), SLIDER_WIDTH,
-                                                  par.h, facecolor=SLIDER_COLOUR,
-                                                  edgecolor="k", lw=0.8, zorder=3))
-                        for i in (1, 2)}
+            ax.add_patch(
+                Rectangle(
+                    (c[i] - COLUMN_WIDTH / 2, 0.0),
+                    COLUMN_WIDTH,
+                    par.H,
+                    color=FRAME_COLOUR,
+                    alpha=0.5,
+                    lw=0,
+                    zorder=1,
+                )
+            )
+        ax.plot(
+            [c[1], c[2]],
+            [par.H, par.H],
+            color=FRAME_COLOUR,
+            lw=5,
+            alpha=0.5,
+            zorder=1,
+            solid_capstyle="butt",
+        )
+        self.sliders = {
+            i: ax.add_patch(
+                Rectangle(
+                    (c[i] - SLIDER_WIDTH / 2, 0.0),
+                    SLIDER_WIDTH,
+                    par.h,
+                    facecolor=SLIDER_COLOUR,
+                    edgecolor="k",
+                    lw=0.8,
+                    zorder=3,
+                )
+            )
+            for i in (1, 2)
+        }
 
         def line(lw, colour, z):
-            (ln,) = ax.plot([], [], color=colour, lw=lw, solid_capstyle="round", zorder=z,
-                            path_effects=[pe.Stroke(linewidth=lw + 1.6, foreground="k"),
-                                          pe.Normal()])
+            (ln,) = ax.plot(
+                [],
+                [],
+                color=colour,
+                lw=lw,
+                solid_capstyle="round",
+                zorder=z,
+                path_effects=[pe.Stroke(linewidth=lw + 1.6, foreground="k"), pe.Normal()],
+            )
             return ln
 
         self.links = {i: line(4.0, LINK_COLOUR, 4) for i in (1, 2)}
         self.upper = {i: line(7.0, STRUT_COLOUR, 5) for i in self.struts}
         self.lower = {i: line(3.5, STRUT_COLOUR, 6) for i in self.struts}
-        self.gaps = {i: ax.plot([], [], color=GAP_COLOUR, lw=1.4, ls=(0, (3, 2)), zorder=6)[0]
-                     for i in self.struts}
-        self.platform = ax.plot([], [], color=PLATFORM_COLOUR, lw=6.0, solid_capstyle="round",
-                                zorder=8)[0]
+        self.gaps = {
+            i: ax.plot([], [], color=GAP_COLOUR, lw=1.4, ls=(0, (3, 2)), zorder=6)[0]
+            for i in self.struts
+        }
+        self.platform = ax.plot(
+            [], [], color=PLATFORM_COLOUR, lw=6.0, solid_capstyle="round", zorder=8
+        )[0]
         self.deformed = ax.plot([], [], color=DEFORMED_COLOUR, lw=2.0, ls="--", zorder=9)[0]
         names = ["A", "B", "D1", "D2", "E1", "E2"] + (["E3"] if 3 in self.struts else [])
-        self.pivots = {n: ax.plot([], [], "o", ms=6, mfc="white", mec="k", mew=1.3,
-                                  zorder=10)[0] for n in names}
+        self.pivots = {
+            n: ax.plot([], [], "o", ms=6, mfc="white", mec="k", mew=1.3, zorder=10)[0]
+            for n in names
+        }
         self.pivot_labels = {}
         self.length_labels = {}
         if labels:
             for n in names:
                 text = f"${n[0]}_{n[1]}$" if len(n) == 2 else f"${n}$"
-                self.pivot_labels[n] = ax.annotate(text, (0, 0), xytext=(7, 5),
-                                                   textcoords="offset points", fontsize=11,
-                                                   zorder=11)
+                self.pivot_labels[n] = ax.annotate(
+                    text, (0, 0), xytext=(7, 5), textcoords="offset points", fontsize=11, zorder=11
+                )
             for i in self.struts:
                 self.length_labels[i] = ax.annotate(
-                    "", (0, 0), xytext=(0, 0), textcoords="offset points", fontsize=7.5,
-                    ha="center", va="center", zorder=11, color="0.15",
-                    bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85))
-        self.factor_text = ax.text(0.02, 0.985, "", transform=ax.transAxes, va="top",
-                                   fontsize=8.5, color=DEFORMED_COLOUR)
+                    "",
+                    (0, 0),
+                    xytext=(0, 0),
+                    textcoords="offset points",
+                    fontsize=7.5,
+                    ha="center",
+                    va="center",
+                    zorder=11,
+                    color="0.15",
+                    bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85),
+                )
+        self.factor_text = ax.text(
+            0.02, 0.985, "", transform=ax.transAxes, va="top", fontsize=8.5, color=DEFORMED_COLOUR
+        )
         ax.set_aspect("equal")
         ax.set_xlim(-span, span)
         ax.set_ylim(-0.12, par.H + 0.42)
@@ -164,6 +216,7 @@ class MachineDrawing:
     # -- colours ---------------------------------------------------------------------------
     def _norm(self, forces):
         from matplotlib.colors import Normalize
+
         if self.force_limit is None:
             top = float(np.max(np.abs(forces))) if np.any(forces) else 1e4
             self.force_limit = top
@@ -176,15 +229,22 @@ class MachineDrawing:
             return None
         f = np.asarray(forces, dtype=np.float64)
         if f.shape != (5,) or not np.isfinite(f).all():
-            raise ValueError(f"forces must be 5 finite actuator forces (N) in joint order "
-                             f"{JOINTS}, got {forces!r}")
+            raise ValueError(
+                f"forces must be 5 finite actuator forces (N) in joint order "
+                f"{JOINTS}, got {forces!r}"
+            )
         norm = self._norm(f)
         cmap = plt.get_cmap(FORCE_CMAP)
         if self.colorbar is None and self._want_colorbar:
             from matplotlib.cm import ScalarMappable
+
             self.colorbar = self.ax.figure.colorbar(
-                ScalarMappable(norm=norm, cmap=cmap), ax=self.ax, shrink=0.6, pad=0.02,
-                label="actuator force (kN): slider and its link, strut")
+                ScalarMappable(norm=norm, cmap=cmap),
+                ax=self.ax,
+                shrink=0.6,
+                pad=0.02,
+                label="actuator force (kN): slider and its link, strut",
+            )
         return {name: cmap(norm(f[j] / 1e3)) for j, name in enumerate(JOINTS)}
 
     # -- drawing ---------------------------------------------------------------------------
@@ -234,8 +294,10 @@ class MachineDrawing:
                 normal = np.array([(E - B)[1], -(E - B)[0]]) / length
                 lab.set_position(tuple(34.0 * normal))
                 # plain text: mathtext is parsed anew whenever the text changes (every frame)
-                text = (f"l{i} = {length:.3f} m\n(parts {getattr(par, f'l{i}1'):g} + "
-                        f"{getattr(par, f'l{i}2'):g} m)")
+                text = (
+                    f"l{i} = {length:.3f} m\n(parts {getattr(par, f'l{i}1'):g} + "
+                    f"{getattr(par, f'l{i}2'):g} m)"
+                )
                 if gap:
                     text += f"\ngap {length - parts:.3f} m"
                 lab.set_text(text)
@@ -243,13 +305,13 @@ class MachineDrawing:
         self.platform.set_data(*np.column_stack([pts["A"], pts["B"]]))
         if d_alpha is not None:
             if magnify is None or not (math.isfinite(magnify) and magnify > 0):
-                raise ValueError(f"magnify must be a positive number with d_alpha, got "
-                                 f"{magnify!r}")
+                raise ValueError(f"magnify must be a positive number with d_alpha, got {magnify!r}")
             a = float(p[2]) + magnify * float(d_alpha)
             Bd = pts["A"] + par.l0 * np.array([-math.sin(a), math.cos(a)])
             self.deformed.set_data(*np.column_stack([pts["A"], Bd]))
-            self.factor_text.set_text(f"d_alpha = {float(d_alpha) * 1e6:.2f} urad, dashed "
-                                      f"x {magnify:g}")
+            self.factor_text.set_text(
+                f"d_alpha = {float(d_alpha) * 1e6:.2f} urad, dashed x {magnify:g}"
+            )
         else:
             self.deformed.set_data([], [])
             self.factor_text.set_text("")
@@ -261,8 +323,16 @@ class MachineDrawing:
         return pts
 
 
-def draw(robot: Manipulator, p, forces=None, ax=None, d_alpha=None, magnify=None,
-         labels: bool = True, force_limit: float | None = None) -> MachineDrawing:
+def draw(
+    robot: Manipulator,
+    p,
+    forces=None,
+    ax=None,
+    d_alpha=None,
+    magnify=None,
+    labels: bool = True,
+    force_limit: float | None = None,
+) -> MachineDrawing:
     """Draw ``robot`` to scale at pose ``p`` (3,) (m, m, rad) on ``ax`` (a new figure if None).
 
     Parameters
@@ -320,13 +390,21 @@ def figure1(path, params=None, pose=None):
     fig, ax = plt.subplots(figsize=(6.4, 7.8))
     drawing = MachineDrawing(ax, robot)
     pts = drawing.update(pose)
-    ax.set_title("Fig. 1 (reconstructed)  The 3-DOF parallel manipulator with two additional "
-                 f"branches,\nto scale, at the start pose p = ({pose[0]:g} m, {pose[1]:g} m, "
-                 f"{pose[2]:.4f} rad)", fontsize=9)
+    ax.set_title(
+        "Fig. 1 (reconstructed)  The 3-DOF parallel manipulator with two additional "
+        f"branches,\nto scale, at the start pose p = ({pose[0]:g} m, {pose[1]:g} m, "
+        f"{pose[2]:.4f} rad)",
+        fontsize=9,
+    )
     path = Path(path)
     names = [k for k in pts if k != "lengths"]
-    write_csv(path.with_suffix(".csv"), {
-        "point": np.array(names), "x [m]": np.array([pts[k][0] for k in names]),
-        "y [m]": np.array([pts[k][1] for k in names])})
+    write_csv(
+        path.with_suffix(".csv"),
+        {
+            "point": np.array(names),
+            "x [m]": np.array([pts[k][0] for k in names]),
+            "y [m]": np.array([pts[k][1] for k in names]),
+        },
+    )
     _save(fig, path)
     return pts

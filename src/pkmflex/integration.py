@@ -35,8 +35,13 @@ ATOL = 1e-12
 SERIAL_BELOW = 4096
 
 #: Check names, in the order of the margins of :class:`_Workspace`, as in :data:`REASONS`.
-_MARGIN_REASONS = (validation.UNREACHABLE, validation.UNREACHABLE, validation.ZERO_STRUT,
-                   validation.ZERO_STRUT, validation.ZERO_STRUT)
+_MARGIN_REASONS = (
+    validation.UNREACHABLE,
+    validation.UNREACHABLE,
+    validation.ZERO_STRUT,
+    validation.ZERO_STRUT,
+    validation.ZERO_STRUT,
+)
 _COLUMN_REASONS = (validation.OFF_COLUMN,) * 4
 
 
@@ -105,8 +110,10 @@ def _import_scipy():
     try:
         from scipy.integrate import solve_ivp
     except ImportError:
-        raise ImportError("integrating one trajectory with an adaptive method needs scipy: "
-                          "pip install pkmflex[motion] (or use method=\"RK4\")") from None
+        raise ImportError(
+            "integrating one trajectory with an adaptive method needs scipy: "
+            'pip install pkmflex[motion] (or use method="RK4")'
+        ) from None
     return solve_ivp
 
 
@@ -124,15 +131,17 @@ def _times(t):
     step = np.diff(a)
     if not (step > 0).all():
         i = int(np.argmax(~(step > 0))) + 1
-        raise ValueError(f"t must be strictly increasing: t[{i}] = {float(a[i])!r} s <= "
-                         f"t[{i - 1}] = {float(a[i - 1])!r} s")
+        raise ValueError(
+            f"t must be strictly increasing: t[{i}] = {float(a[i])!r} s <= "
+            f"t[{i - 1}] = {float(a[i - 1])!r} s"
+        )
     return a
 
 
 def _states(name, value):
     """(M, 3) float64 and single, finite (names the first bad sample)."""
     a, single = validation.as_batch(name, value)
-    return np.array(a.T, dtype=np.float64, order="C"), single    # a copy: never the caller's
+    return np.array(a.T, dtype=np.float64, order="C"), single  # a copy: never the caller's
 
 
 class _Signal:
@@ -159,18 +168,19 @@ class _Signal:
         shapes = [(width,), (n, width)] + ([] if single else [(m, n, width)])
         if a.shape not in shapes:
             want = " or ".join(str(s) for s in shapes)
-            raise ValueError(f"{name} must have shape {want} (sampled on t, {n} times), "
-                             f"got {a.shape}")
+            raise ValueError(
+                f"{name} must have shape {want} (sampled on t, {n} times), got {a.shape}"
+            )
         a = np.asarray(a, dtype=np.float64)
         flat = a.reshape(-1, width)
         bad = ~np.isfinite(flat).all(axis=1)
         if bad.any():
             i = int(np.argmax(bad))
-            where = (f"sample {i}" if a.ndim < 3 else
-                     f"trajectory {i // n}, sample {i % n}")
+            where = f"sample {i}" if a.ndim < 3 else f"trajectory {i // n}, sample {i % n}"
             raise ValueError(f"{name} is not finite at {where}: {flat[i].tolist()}")
-        self._check_inactive(flat, lambda i: f"sample {i}" if a.ndim < 3 else
-                             f"trajectory {i // n}, sample {i % n}")
+        self._check_inactive(
+            flat, lambda i: f"sample {i}" if a.ndim < 3 else f"trajectory {i // n}, sample {i % n}"
+        )
         self.kind = {1: "const", 2: "shared", 3: "each"}[a.ndim]
         self.a = a
 
@@ -182,10 +192,12 @@ class _Signal:
             i = int(np.argmax(bad))
             names = [j for j, off in zip(JOINTS, self.inactive) if off]
             k = int(np.argmax(flat[i, self.inactive] != 0.0))
-            raise ValueError(f"{self.name} gives {flat[i, self.inactive][k]:.6g} N to the "
-                             f"inactive actuator {names[k]} at {where(i)}; an inactive "
-                             f"actuator carries no force (active: "
-                             f"{', '.join(self.robot.actuators)})")
+            raise ValueError(
+                f"{self.name} gives {flat[i, self.inactive][k]:.6g} N to the "
+                f"inactive actuator {names[k]} at {where(i)}; an inactive "
+                f"actuator carries no force (active: "
+                f"{', '.join(self.robot.actuators)})"
+            )
 
     def at(self, t, P, V, idx):
         """Values (width, len(idx)) at time ``t`` for trajectories ``idx`` in state P, V (3, m)."""
@@ -210,21 +222,28 @@ class _Signal:
         try:
             a = np.asarray(out, dtype=np.float64)
         except (TypeError, ValueError):
-            raise IntegrationError(f"{self.name}(t, p, pdot) returned {type(out).__name__}, "
-                                   f"not an array of numbers, at t = {t:.9g} s") from None
+            raise IntegrationError(
+                f"{self.name}(t, p, pdot) returned {type(out).__name__}, "
+                f"not an array of numbers, at t = {t:.9g} s"
+            ) from None
         ok = [(self.width,)] + ([] if self.single else [(m, self.width), (self.m, self.width)])
         if a.shape not in ok:
             want = " or ".join(dict.fromkeys(str(s) for s in ok))
-            raise IntegrationError(f"{self.name}(t, p, pdot) returned shape {a.shape} at "
-                                   f"t = {t:.9g} s; expected {want}")
+            raise IntegrationError(
+                f"{self.name}(t, p, pdot) returned shape {a.shape} at "
+                f"t = {t:.9g} s; expected {want}"
+            )
         rows = a.reshape(-1, self.width)
-        if rows.shape[0] == self.m != m:        # one row per trajectory: the running ones
+        if rows.shape[0] == self.m != m:  # one row per trajectory: the running ones
             rows = rows[idx]
         if not np.isfinite(rows).all():
-            raise IntegrationError(f"{self.name}(t, p, pdot) returned a non-finite value at "
-                                   f"t = {t:.9g} s: {a.tolist()}")
-        self._check_inactive(rows, lambda i: f"t = {t:.9g} s" + ("" if self.single else
-                                                                f", trajectory {i}"))
+            raise IntegrationError(
+                f"{self.name}(t, p, pdot) returned a non-finite value at "
+                f"t = {t:.9g} s: {a.tolist()}"
+            )
+        self._check_inactive(
+            rows, lambda i: f"t = {t:.9g} s" + ("" if self.single else f", trajectory {i}")
+        )
         if rows.shape[0] == 1:
             return np.repeat(rows[0][:, None], m, axis=1)
         return np.ascontiguousarray(rows.T)
@@ -234,6 +253,7 @@ class _Signal:
 def _threads_for(m):
     """One Numba thread for small batches, the whole pool otherwise."""
     import numba
+
     before = numba.get_num_threads()
     try:
         if m < SERIAL_BELOW:
@@ -277,10 +297,16 @@ class _Dynamics:
                 break
             except validation.InvalidSampleError as exc:
                 j = exc.index
-                gone = sel[j:j + 1] if isinstance(j, int) and 0 <= j < sel.size else sel
+                gone = sel[j : j + 1] if isinstance(j, int) and 0 <= j < sel.size else sel
                 text = str(exc.reason or exc)
-                name = next((r for r in sorted(validation.REASONS, key=len, reverse=True)
-                             if text.startswith(r)), "refused by the force callable")
+                name = next(
+                    (
+                        r
+                        for r in sorted(validation.REASONS, key=len, reverse=True)
+                        if text.startswith(r)
+                    ),
+                    "refused by the force callable",
+                )
                 for g in idx[gone]:
                     self.refusals[int(g)] = (name, f"the force callable refused the state: {exc}")
                 sel = sel[~np.isin(sel, gone)]
@@ -324,8 +350,9 @@ class _Dynamics:
         ok = np.isfinite(T).all(axis=0) & np.isfinite(F).all(axis=0)
         first = None
         if ok.any():
-            r = self.robot.forward_dynamics(P[:, ok].T, V[:, ok].T, T[:, ok].T, F[:, ok].T,
-                                            on_invalid="mask")
+            r = self.robot.forward_dynamics(
+                P[:, ok].T, V[:, ok].T, T[:, ok].T, F[:, ok].T, on_invalid="mask"
+            )
             names[ok] = np.asarray(validation.REASONS, dtype=object)[r.report.code]
             first = r.report.first
         for j in np.flatnonzero(~ok):
@@ -369,8 +396,9 @@ class _Workspace:
             A, cond = np.empty((3, 1)), np.empty((1, 1))
             kernels.forward_dynamics(P, V, T, F, self.dyn.theta, self.dyn.w, A, cond)
             with np.errstate(divide="ignore", invalid="ignore"):
-                m.append(math.log(self.dyn.cond_max) - math.log(cond[0, 0])
-                         if cond[0, 0] > 0 else -1.0)
+                m.append(
+                    math.log(self.dyn.cond_max) - math.log(cond[0, 0]) if cond[0, 0] > 0 else -1.0
+                )
         self._key, self._value = key, np.asarray(m, dtype=np.float64)
         self.last = (t, y.copy())
         return self._value
@@ -379,9 +407,11 @@ class _Workspace:
         def event(k):
             def g(t, y):
                 return self.margins(t, y)[k]
+
             g.terminal = True
             g.direction = -1.0
             return g
+
         return [event(k) for k in range(len(self.reasons))]
 
     def describe(self, k, t, y):
@@ -392,13 +422,16 @@ class _Workspace:
         conds = {}
         if self.reasons[k] == validation.SINGULAR_MASS:
             conds = {0: self.dyn.cond_max * math.exp(-self.margins(t, y)[k])}
-        text = validation.describe(self.dyn.robot.params, P, 0, code, q, conds,
-                                   self.dyn.cond_max, "pddot")
+        text = validation.describe(
+            self.dyn.robot.params, P, 0, code, q, conds, self.dyn.cond_max, "pddot"
+        )
         reach = self.L - np.abs(y[0] - self.c)
         i = int(np.argmin(reach))
         if self.reasons[k] == validation.SINGULAR_MASS and reach[i] < 1e-3 * self.L[i]:
-            text += (f" (link {i + 1} at full extension: |x - c{i + 1}| = "
-                     f"{abs(y[0] - self.c[i]):.9g} m, L{i + 1} = {self.L[i]:.6g} m)")
+            text += (
+                f" (link {i + 1} at full extension: |x - c{i + 1}| = "
+                f"{abs(y[0] - self.c[i]):.9g} m, L{i + 1} = {self.L[i]:.6g} m)"
+            )
         return f"left the workspace at t = {t:.9g} s ({validation._pose_text(P, 0)}): {text}"
 
 
@@ -419,7 +452,7 @@ def _solve_one(dyn, t, p0, v0, method, rtol, atol, breaks, m_index=0):
         P, V = y[:3, None].copy(), y[3:, None].copy()
         A, bad, (T, F) = dyn.accel(tt, P, V, idx, strict=False)
         if bad[0]:
-            if np.isfinite(y).all():          # the latest state the solver tried beyond the edge
+            if np.isfinite(y).all():  # the latest state the solver tried beyond the edge
                 invalid["state"] = (tt, P, V, T, F)
             return np.full(6, np.nan)
         return np.concatenate([y[3:], A[:, 0]])
@@ -433,14 +466,22 @@ def _solve_one(dyn, t, p0, v0, method, rtol, atol, breaks, m_index=0):
     ts, ys = [t[:1]], [y[:, None]]
     for a, b in zip(cuts[:-1], cuts[1:]):
         inner = t[(t > a) & (t <= b)]
-        sol = solve_ivp(rhs, (a, b), y, method=method, t_eval=np.union1d(inner, [b]),
-                        rtol=rtol, atol=atol, events=events)
-        keep = np.isin(sol.t, inner)            # a break between samples is not an output
+        sol = solve_ivp(
+            rhs,
+            (a, b),
+            y,
+            method=method,
+            t_eval=np.union1d(inner, [b]),
+            rtol=rtol,
+            atol=atol,
+            events=events,
+        )
+        keep = np.isin(sol.t, inner)  # a break between samples is not an output
         ts.append(sol.t[keep])
         ys.append(sol.y[:, keep])
         if sol.status != 0:
             break
-        y = sol.y[:, -1]                        # the state at b
+        y = sol.y[:, -1]  # the state at b
     tt, Y = np.concatenate(ts), np.hstack(ys)
     P, V = Y[:3].T.copy(), Y[3:].T.copy()
     if sol.status == 0:
@@ -456,10 +497,24 @@ def _solve_one(dyn, t, p0, v0, method, rtol, atol, breaks, m_index=0):
         _, Pb, Vb, Tb, Fb = invalid["state"]
         names, first = dyn.diagnose(Pb, Vb, Tb, Fb, idx)
         reason = str(names[0])
-        return (tt, P, V, t_last, y_last, reason,
-                f"stopped at t = {t_last:.9g} s, the next step leaves the workspace: {first}")
-    return tt, P, V, t_last, y_last, "integration failed", \
-        f"integration failed at t = {t_last:.9g} s: {sol.message}"
+        return (
+            tt,
+            P,
+            V,
+            t_last,
+            y_last,
+            reason,
+            f"stopped at t = {t_last:.9g} s, the next step leaves the workspace: {first}",
+        )
+    return (
+        tt,
+        P,
+        V,
+        t_last,
+        y_last,
+        "integration failed",
+        f"integration failed at t = {t_last:.9g} s: {sol.message}",
+    )
 
 
 def _rk4(dyn, t, P0, V0, substeps):
@@ -499,25 +554,26 @@ def _rk4(dyn, t, P0, V0, substeps):
             bad = b1 | b2 | b3 | b4
             if bad.any():
                 stages = ((p, v, f1), (p2, v2, f2), (p3, v3, f3), (p4, v4, f4))
-                which = np.argmax(np.vstack([b1, b2, b3, b4]), axis=0)    # first bad stage
+                which = np.argmax(np.vstack([b1, b2, b3, b4]), axis=0)  # first bad stage
                 for s, (ps, vs, (Ts, Fs)) in enumerate(stages):
                     sel = np.flatnonzero(bad & (which == s))
                     if sel.size == 0:
                         continue
                     gone = idx[sel]
-                    names, msg = dyn.diagnose(ps[:, sel], vs[:, sel], Ts[:, sel], Fs[:, sel],
-                                              gone)
+                    names, msg = dyn.diagnose(ps[:, sel], vs[:, sel], Ts[:, sel], Fs[:, sel], gone)
                     reasons[gone] = [str(r) for r in names]
                     t_stop[gone] = ts
                     y_stop[gone] = np.vstack([p[:, sel], v[:, sel]]).T
                     if first is None:
-                        first = (f"trajectory {gone[0]} stopped at t = {ts:.9g} s, the next "
-                                 f"step leaves the workspace: {msg}")
+                        first = (
+                            f"trajectory {gone[0]} stopped at t = {ts:.9g} s, the next "
+                            f"step leaves the workspace: {msg}"
+                        )
                 alive[idx[bad]] = False
             dp = v + 2.0 * v2 + 2.0 * v3 + v4
             dv = a1 + 2.0 * a2 + 2.0 * a3 + a4
             if all_alive and not bad.any():
-                P += (h / 6.0) * dp                 # p and v are P and V themselves
+                P += (h / 6.0) * dp  # p and v are P and V themselves
                 V += (h / 6.0) * dv
             else:
                 ok = ~bad
@@ -538,9 +594,19 @@ def _rk4(dyn, t, P0, V0, substeps):
     return Pout, Vout, t_stop, y_stop, reasons, first
 
 
-def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "DOP853",
-              rtol: float = 1e-10, atol: float = ATOL, substeps: int = 1,
-              breaks=None) -> IntegrationResult:
+def integrate(
+    robot: Manipulator,
+    t,
+    p0,
+    pdot0,
+    tau,
+    f_ext=None,
+    method: str = "DOP853",
+    rtol: float = 1e-10,
+    atol: float = ATOL,
+    substeps: int = 1,
+    breaks=None,
+) -> IntegrationResult:
     """Integrate the forward dynamics of ``robot`` from ``(p0, pdot0)`` over the times ``t``.
 
     Parameters
@@ -624,19 +690,32 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
             t_stop, reasons, first = np.empty(m), np.full(m, None, dtype=object), None
             y_stop = np.empty((m, 6))
             for j in range(m):
-                tt, Pj, Vj, ts, y_stop[j], r, msg = _solve_one(dyn, t, P0[j], V0[j], method,
-                                                               rtol, atol, breaks, m_index=j)
-                Pout[j, :len(tt)], Vout[j, :len(tt)] = Pj, Vj
+                tt, Pj, Vj, ts, y_stop[j], r, msg = _solve_one(
+                    dyn, t, P0[j], V0[j], method, rtol, atol, breaks, m_index=j
+                )
+                Pout[j, : len(tt)], Vout[j, : len(tt)] = Pj, Vj
                 t_stop[j], reasons[j] = ts, r
                 if r is not None and first is None:
                     first = msg if single else f"trajectory {j}: {msg}"
         completed = np.array([r is None for r in reasons])
         message = "completed" if first is None else first
         if not single:
-            return IntegrationResult(t=t, p=Pout, pdot=Vout, pddot=None, tau=None, f_ext=None,
-                                     completed=completed, t_stop=t_stop, p_stop=y_stop[:, :3],
-                                     pdot_stop=y_stop[:, 3:], reason=reasons,
-                                     message=message, method=method, nfev=dyn.nfev)
+            return IntegrationResult(
+                t=t,
+                p=Pout,
+                pdot=Vout,
+                pddot=None,
+                tau=None,
+                f_ext=None,
+                completed=completed,
+                t_stop=t_stop,
+                p_stop=y_stop[:, :3],
+                pdot_stop=y_stop[:, 3:],
+                reason=reasons,
+                message=message,
+                method=method,
+                nfev=dyn.nfev,
+            )
         k = int(np.isfinite(Pout[0, :, 0]).sum())
         p, v, tk = Pout[0, :k], Vout[0, :k], t[:k]
         taus, fs = np.empty((k, 5)), np.empty((k, 3))
@@ -645,8 +724,19 @@ def integrate(robot: Manipulator, t, p0, pdot0, tau, f_ext=None, method: str = "
             Ti, Fi = dyn.forces(tk[i], p[i][:, None].copy(), v[i][:, None].copy(), one)
             taus[i], fs[i] = Ti[:, 0], Fi[:, 0]
         pdd = robot.forward_dynamics(p, v, taus, fs, on_invalid="mask").value
-    return IntegrationResult(t=tk.copy(), p=p.copy(), pdot=v.copy(), pddot=pdd, tau=taus,
-                             f_ext=fs, completed=bool(completed[0]), t_stop=float(t_stop[0]),
-                             p_stop=y_stop[0, :3].copy(), pdot_stop=y_stop[0, 3:].copy(),
-                             reason=reasons[0], message=message, method=method,
-                             nfev=dyn.nfev)
+    return IntegrationResult(
+        t=tk.copy(),
+        p=p.copy(),
+        pdot=v.copy(),
+        pddot=pdd,
+        tau=taus,
+        f_ext=fs,
+        completed=bool(completed[0]),
+        t_stop=float(t_stop[0]),
+        p_stop=y_stop[0, :3].copy(),
+        pdot_stop=y_stop[0, 3:].copy(),
+        reason=reasons[0],
+        message=message,
+        method=method,
+        nfev=dyn.nfev,
+    )

@@ -4,12 +4,15 @@ This module only imports them and checks that their parameter order is the one o
 :class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
 ``(k, N)`` out (see each kernel's docstring).
 """
+
 from .generated import chain, deformation, design, dynamics, forward, kinematics, stiffness
 from .parameters import PARAMETER_NAMES
 
-_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, stiffness, design,
-                               forward)
-          if tuple(m.PARAMETERS) != PARAMETER_NAMES]
+_STALE = [
+    m.__name__
+    for m in (chain, deformation, dynamics, kinematics, stiffness, design, forward)
+    if tuple(m.PARAMETERS) != PARAMETER_NAMES
+]
 
 
 def require_current() -> None:
@@ -20,8 +23,11 @@ def require_current() -> None:
     being brought up to date.
     """
     if _STALE:
-        raise RuntimeError(f"{', '.join(_STALE)} emitted for another parameter order than "
-                           "pkmflex.Parameters; run make generate")
+        raise RuntimeError(
+            f"{', '.join(_STALE)} emitted for another parameter order than "
+            "pkmflex.Parameters; run make generate"
+        )
+
 
 inverse_kinematics = kinematics.inverse_kinematics
 jacobian = kinematics.jacobian
@@ -36,9 +42,20 @@ deformation_chain = chain.deformation_chain
 full_chain_checked = chain.full_chain_checked
 deformation_chain_checked = chain.deformation_chain_checked
 
-__all__ = ["inverse_kinematics", "jacobian", "generalized_forces", "mass_matrix", "bias_forces",
-           "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain",
-           "generalized_forces_checked", "full_chain_checked", "deformation_chain_checked"]
+__all__ = [
+    "inverse_kinematics",
+    "jacobian",
+    "generalized_forces",
+    "mass_matrix",
+    "bias_forces",
+    "gravity_forces",
+    "deformation_kernel",
+    "full_chain",
+    "deformation_chain",
+    "generalized_forces_checked",
+    "full_chain_checked",
+    "deformation_chain_checked",
+]
 compliance = stiffness.compliance
 stiffness_matrix = stiffness.stiffness_matrix
 deflection = stiffness.deflection

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from numba import njit
 
-
 # x - x is 0.0 for a finite x and NaN for NaN or +-inf: summed over a sample's values it tells
 # whether all are finite without a branch per value, which keeps these loops vectorizable.
 

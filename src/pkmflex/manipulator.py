@@ -5,6 +5,7 @@ Arrays in and out: a pose ``p = (x, y, alpha)`` (m, m, rad) is ``(3,)`` for one 
 rad/s^2) and the external wrench ``f_ext = (Fx, Fy, Mz)`` at A (N, N, N m). Outputs follow
 the batch shape of ``p``. Joint order is ``(q1, q2, l1, l2, l3)`` everywhere.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -86,10 +87,14 @@ class Manipulator:
     samples, plus a :class:`~pkmflex.validation.PoseReport` (``valid``, reason codes, counts).
     """
 
-    def __init__(self, params: Parameters | None = None,
-                 actuators: str | tuple[str, ...] = PAPER_CASES["two"],
-                 cond_max: float = validation.COND_MAX, check_columns: bool = False,
-                 check_struts: bool = False):
+    def __init__(
+        self,
+        params: Parameters | None = None,
+        actuators: str | tuple[str, ...] = PAPER_CASES["two"],
+        cond_max: float = validation.COND_MAX,
+        check_columns: bool = False,
+        check_struts: bool = False,
+    ):
         kernels.require_current()
         params = Parameters.paper() if params is None else params
         if not isinstance(params, Parameters):
@@ -124,7 +129,7 @@ class Manipulator:
         self._theta = kernel_theta(params.to_vector(), self._active)
 
     @classmethod
-    def paper_case(cls, case: str, params: Parameters | None = None, **kw) -> "Manipulator":
+    def paper_case(cls, case: str, params: Parameters | None = None, **kw) -> Manipulator:
         """The paper's machines: ``"none"`` (q1, q2, l2), ``"one"`` (+ l1), ``"two"`` (+ l1, l3)."""
         if case not in PAPER_CASES:
             raise ValueError(f"unknown case {case!r}; choose among {tuple(PAPER_CASES)}")
@@ -166,8 +171,9 @@ class Manipulator:
         """Parameter vector passed to the kernels, absent struts' inertia set to zero (38,)."""
         return self._theta.copy()
 
-    def check_poses(self, p: ArrayLike, check_columns: bool | None = None,
-                    check_struts: bool | None = None) -> validation.PoseReport:
+    def check_poses(
+        self, p: ArrayLike, check_columns: bool | None = None, check_struts: bool | None = None
+    ) -> validation.PoseReport:
         """Every pose check, singularity included, without raising.
 
         Parameters
@@ -185,11 +191,14 @@ class Manipulator:
             ``valid`` (N,) bool, ``code`` (N,) reason codes, ``counts`` per reason and the
             message for the first invalid sample.
         """
-        return evaluate(self, "check_poses", p, "mask", check_columns=check_columns,
-                        check_struts=check_struts).report
+        return evaluate(
+            self, "check_poses", p, "mask", check_columns=check_columns, check_struts=check_struts
+        ).report
 
     # -- kinematics -------------------------------------------------------------------------
-    def inverse_kinematics(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> InverseKinematics:
+    def inverse_kinematics(
+        self, p: ArrayLike, on_invalid: str = "raise", progress=None
+    ) -> InverseKinematics:
         """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8).
 
         Returns ``InverseKinematics(q (..., 5) m, beta (..., 2) rad, phi (..., 3) rad)``;
@@ -202,18 +211,24 @@ class Manipulator:
         return evaluate(self, "jacobian", p, on_invalid, progress)
 
     # -- dynamics ---------------------------------------------------------------------------
-    def generalized_forces(self, p: ArrayLike, pdot: ArrayLike, pddot: ArrayLike,
-                           on_invalid: str = "raise", progress=None) -> np.ndarray:
+    def generalized_forces(
+        self,
+        p: ArrayLike,
+        pdot: ArrayLike,
+        pddot: ArrayLike,
+        on_invalid: str = "raise",
+        progress=None,
+    ) -> np.ndarray:
         """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43)."""
-        return evaluate(self, "generalized_forces", p, on_invalid, progress, pdot=pdot,
-                        pddot=pddot)
+        return evaluate(self, "generalized_forces", p, on_invalid, progress, pdot=pdot, pddot=pddot)
 
     def mass_matrix(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2)."""
         return evaluate(self, "mass_matrix", p, on_invalid, progress)
 
-    def bias_forces(self, p: ArrayLike, pdot: ArrayLike, on_invalid: str = "raise",
-                    progress=None) -> np.ndarray:
+    def bias_forces(
+        self, p: ArrayLike, pdot: ArrayLike, on_invalid: str = "raise", progress=None
+    ) -> np.ndarray:
         """Velocity-product forces ``C(p, pdot)`` (..., 3) (N, N, N m)."""
         return evaluate(self, "bias_forces", p, on_invalid, progress, pdot=pdot)
 
@@ -221,20 +236,28 @@ class Manipulator:
         """Gravity forces ``G(p)`` (..., 3) (N, N, N m)."""
         return evaluate(self, "gravity_forces", p, on_invalid, progress)
 
-    def actuator_forces(self, p: ArrayLike, pdot: ArrayLike, pddot: ArrayLike,
-                        f_ext: ArrayLike | None = None, on_invalid: str = "raise",
-                        progress=None) -> np.ndarray:
+    def actuator_forces(
+        self,
+        p: ArrayLike,
+        pdot: ArrayLike,
+        pddot: ArrayLike,
+        f_ext: ArrayLike | None = None,
+        on_invalid: str = "raise",
+        progress=None,
+    ) -> np.ndarray:
         """Minimum-norm actuator forces ``tau`` (..., 5) (N), 0 for inactive actuators.
 
         Solves J_a^T tau_a = Q - Q_ext with the least 2-norm tau_a; ``f_ext`` = (Fx, Fy, Mz)
         at A, ``(3,)`` or ``(N, 3)``. A singular active Jacobian (cond(J_a) > ``cond_max``)
         is refused. ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
         """
-        return evaluate(self, "actuator_forces", p, on_invalid, progress, pdot=pdot,
-                        pddot=pddot, f_ext=f_ext)
+        return evaluate(
+            self, "actuator_forces", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
+        )
 
-    def forward_dynamics(self, p, pdot, tau, f_ext=None, on_invalid: str = "raise",
-                         progress=None) -> np.ndarray:
+    def forward_dynamics(
+        self, p, pdot, tau, f_ext=None, on_invalid: str = "raise", progress=None
+    ) -> np.ndarray:
         """Platform acceleration ``pddot`` (..., 3) (m/s^2, m/s^2, rad/s^2) that the actuator
         forces ``tau`` produce: ``pddot = M^-1 (J_a^T tau_a + Q_ext - C - G)``.
 
@@ -243,21 +266,29 @@ class Manipulator:
         (Fx, Fy, Mz) at A. A pose with ``condF(M) > cond_max`` is refused as a singular mass
         matrix. ``on_invalid="mask"`` returns ``Masked(pddot, PoseReport)`` instead.
         """
-        return evaluate(self, "forward_dynamics", p, on_invalid, progress, pdot=pdot, tau=tau,
-                        f_ext=f_ext)
+        return evaluate(
+            self, "forward_dynamics", p, on_invalid, progress, pdot=pdot, tau=tau, f_ext=f_ext
+        )
 
     # -- deformation ------------------------------------------------------------------------
-    def deformation(self, p: ArrayLike, pdot: ArrayLike, pddot: ArrayLike,
-                    f_ext: ArrayLike | None = None, on_invalid: str = "raise",
-                    progress=None) -> Deformation:
+    def deformation(
+        self,
+        p: ArrayLike,
+        pdot: ArrayLike,
+        pddot: ArrayLike,
+        f_ext: ArrayLike | None = None,
+        on_invalid: str = "raise",
+        progress=None,
+    ) -> Deformation:
         """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49).
 
         Returns ``Deformation(d_alpha (...,) rad, u (..., 3) m, u_joint (..., 3) m,
         U (..., 3) m/rad, tau (..., 5) N)``; ``on_invalid="mask"`` returns
         ``Masked(Deformation, PoseReport)`` instead.
         """
-        return evaluate(self, "deformation", p, on_invalid, progress, pdot=pdot, pddot=pddot,
-                        f_ext=f_ext)
+        return evaluate(
+            self, "deformation", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
+        )
 
     # -- stiffness model (MODEL.md, "Stiffness") ------------------------------------------------
     def compliance(self, p, on_invalid: str = "raise", progress=None) -> np.ndarray:
@@ -282,8 +313,9 @@ class Manipulator:
         """
         return stiffness_model.stiffness(self, p, on_invalid, progress)
 
-    def deflection(self, p, pdot=None, pddot=None, f_ext=None, on_invalid: str = "raise",
-                   progress=None) -> Deflection:
+    def deflection(
+        self, p, pdot=None, pddot=None, f_ext=None, on_invalid: str = "raise", progress=None
+    ) -> Deflection:
         """Displacement of the platform under the load the springs take up, and the forces.
 
         ``dp = C (Q_ext - Q)`` with ``Q = Q(p, pdot, pddot)`` (omitted rates and accelerations
@@ -292,11 +324,13 @@ class Manipulator:
         slider_deviation (..., 2) m)``; ``on_invalid="mask"`` returns ``Masked(Deflection,
         PoseReport)``. A free direction is refused as for :meth:`compliance`.
         """
-        return evaluate(self, "deflection", p, on_invalid, progress, pdot=pdot, pddot=pddot,
-                        f_ext=f_ext)
+        return evaluate(
+            self, "deflection", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
+        )
 
-    def stiffness_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
-                         progress=None) -> np.ndarray:
+    def stiffness_forces(
+        self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise", progress=None
+    ) -> np.ndarray:
         """Actuator forces ``tau`` (..., 5) (N) of the stiffness model, 0 for inactive ones.
 
         The forces the actuated elements carry when the platform takes up ``Q - Q_ext``
@@ -304,11 +338,13 @@ class Manipulator:
         ``tau_a^T C_a tau_a / 2`` of the joint-space compliance ``C_a`` (MODEL.md). For
         independent compliant chains, the weighted minimum-norm distribution with weights 1/k.
         """
-        return evaluate(self, "stiffness_forces", p, on_invalid, progress, pdot=pdot,
-                        pddot=pddot, f_ext=f_ext)
+        return evaluate(
+            self, "stiffness_forces", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
+        )
 
-    def principal_stiffness(self, p, length=None, on_invalid: str = "raise",
-                            progress=None) -> PrincipalStiffness:
+    def principal_stiffness(
+        self, p, length=None, on_invalid: str = "raise", progress=None
+    ) -> PrincipalStiffness:
         """Principal stiffnesses (N/m) and directions of the finite part of the stiffness.
 
         In the coordinates ``(x, y, length alpha)`` (``length`` default ``params.l0``): the
@@ -319,13 +355,22 @@ class Manipulator:
         """
         return stiffness_model.principal_stiffness(self, p, length, on_invalid, progress)
 
-    def weighted_deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
-                             progress=None) -> Deformation:
+    def weighted_deformation(
+        self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise", progress=None
+    ) -> Deformation:
         """As :meth:`deformation`, with the least squares of Eq. 49 weighted by the strut chain
         stiffnesses ``k_i = 1 / (l_i/(E0 SA) + 1/k)``: the force-controlled counterpart of the
         stiffness model. ``d_alpha`` differs from the stiffness model's with rigid drives and
         links by ``sum_i k_i U_i (u_i + u^J_i + tau_i / k_i) / sum_i k_i U_i^2``: the struts'
         own inertia and weight (Eqs. 45, 48) and the joint, which Eq. 48 loads with those
         alone (MODEL.md)."""
-        return evaluate(self, "weighted_deformation", p, on_invalid, progress, pdot=pdot,
-                        pddot=pddot, f_ext=f_ext)
+        return evaluate(
+            self,
+            "weighted_deformation",
+            p,
+            on_invalid,
+            progress,
+            pdot=pdot,
+            pddot=pddot,
+            f_ext=f_ext,
+        )

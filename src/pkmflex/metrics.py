@@ -40,12 +40,33 @@ from .parameters import PARAMETER_NAMES
 
 # -- layout of the per-design statistics ----------------------------------------------------------
 STAT_NAMES = (
-    "n_suspect", "n_invalid", "first_invalid", "first_code", "max_abs_d_alpha",
-    "max_abs_tau_q1", "max_abs_tau_q2", "max_abs_tau_l1", "max_abs_tau_l2", "max_abs_tau_l3",
-    "min_max_payload", "sum_max_payload", "binding_min", "min_max_payload_minus_x",
-    "sum_max_payload_minus_x", "binding_min_minus_x",
-    "l1_min", "l1_max", "l2_min", "l2_max", "l3_min", "l3_max",
-    "q1_min", "q1_max", "q2_min", "q2_max", "n_model",
+    "n_suspect",
+    "n_invalid",
+    "first_invalid",
+    "first_code",
+    "max_abs_d_alpha",
+    "max_abs_tau_q1",
+    "max_abs_tau_q2",
+    "max_abs_tau_l1",
+    "max_abs_tau_l2",
+    "max_abs_tau_l3",
+    "min_max_payload",
+    "sum_max_payload",
+    "binding_min",
+    "min_max_payload_minus_x",
+    "sum_max_payload_minus_x",
+    "binding_min_minus_x",
+    "l1_min",
+    "l1_max",
+    "l2_min",
+    "l2_max",
+    "l3_min",
+    "l3_max",
+    "q1_min",
+    "q1_max",
+    "q2_min",
+    "q2_max",
+    "n_model",
 )
 S = {name: k for k, name in enumerate(STAT_NAMES)}
 N_STATS = len(STAT_NAMES)
@@ -54,12 +75,20 @@ N_STATS = len(STAT_NAMES)
 LIMIT_NAMES = ("d_alpha",) + JOINTS
 
 #: Units of the sweep's columns (parameters' units are those of :data:`pkmflex.parameters.UNITS`).
-UNITS = {"n_samples": "-", "n_invalid": "-", "first_invalid": "-", "max_abs_d_alpha": "rad",
-         "peak_tau": "N", "min_max_payload": "N", "mean_max_payload": "N",
-         "min_max_payload_minus_x": "N", "mean_max_payload_minus_x": "N",
-         **{f"max_abs_tau_{j}": "N" for j in JOINTS},
-         **{f"l{i}_{e}": "m" for i in (1, 2, 3) for e in ("min", "max")},
-         **{f"q{i}_{e}": "m" for i in (1, 2) for e in ("min", "max", "stroke")}}
+UNITS = {
+    "n_samples": "-",
+    "n_invalid": "-",
+    "first_invalid": "-",
+    "max_abs_d_alpha": "rad",
+    "peak_tau": "N",
+    "min_max_payload": "N",
+    "mean_max_payload": "N",
+    "min_max_payload_minus_x": "N",
+    "mean_max_payload_minus_x": "N",
+    **{f"max_abs_tau_{j}": "N" for j in JOINTS},
+    **{f"l{i}_{e}": "m" for i in (1, 2, 3) for e in ("min", "max")},
+    **{f"q{i}_{e}": "m" for i in (1, 2) for e in ("min", "max", "stroke")},
+}
 
 
 # -- the compiled pass ----------------------------------------------------------------------------
@@ -77,14 +106,39 @@ def _limit(a, b, c, on, k, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin):
     lt_p = num_p * d_p < n_p * den
     lt_m = num_m * d_m < n_m * den
     e = on & (abs(a) > c) & (exc < 0.0)
-    return (num_p if lt_p else n_p, den if lt_p else d_p, k if lt_p else w_p,
-            num_m if lt_m else n_m, den if lt_m else d_m, k if lt_m else w_m,
-            k if e else exc, fin & (abs(a) < math.inf) & (abs(b) < math.inf))
+    return (
+        num_p if lt_p else n_p,
+        den if lt_p else d_p,
+        k if lt_p else w_p,
+        num_m if lt_m else n_m,
+        den if lt_m else d_m,
+        k if lt_m else w_m,
+        k if e else exc,
+        fin & (abs(a) < math.inf) & (abs(b) < math.inf),
+    )
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def _path_stats(p, q, cb, tau, tau_fx, d_alpha, d_alpha_fx, cond, bounds, limits, use,
-                checks, F_p, W_p, F_m, W_m, flag, out):
+def _path_stats(
+    p,
+    q,
+    cb,
+    tau,
+    tau_fx,
+    d_alpha,
+    d_alpha_fx,
+    cond,
+    bounds,
+    limits,
+    use,
+    checks,
+    F_p,
+    W_p,
+    F_m,
+    W_m,
+    flag,
+    out,
+):
     """The statistics ``out`` (N_STATS,) of one design from the kernel's outputs, ``(k, N)``
     arrays, in two loops. First, per sample (branch-free, so that the loop vectorizes): the
     payload along
@@ -121,29 +175,41 @@ def _path_stats(p, q, cb, tau, tau_fx, d_alpha, d_alpha_fx, cond, bounds, limits
         model = reach & ~short & ~big
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = 1.0, 0.0, -1.0, 1.0, 0.0, -1.0, -1.0, True
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
-            d_alpha[0, i], d_alpha_fx[0, i], c0, True, 0.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+            d_alpha[0, i], d_alpha_fx[0, i], c0, True, 0.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin
+        )
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
-            tau[0, i], tau_fx[0, i], c1, u1, 1.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+            tau[0, i], tau_fx[0, i], c1, u1, 1.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin
+        )
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
-            tau[1, i], tau_fx[1, i], c2, u2, 2.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+            tau[1, i], tau_fx[1, i], c2, u2, 2.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin
+        )
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
-            tau[2, i], tau_fx[2, i], c3, u3, 3.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+            tau[2, i], tau_fx[2, i], c3, u3, 3.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin
+        )
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
-            tau[3, i], tau_fx[3, i], c4, u4, 4.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+            tau[3, i], tau_fx[3, i], c4, u4, 4.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin
+        )
         n_p, d_p, w_p, n_m, d_m, w_m, exc, fin = _limit(
-            tau[4, i], tau_fx[4, i], c5, u5, 5.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin)
+            tau[4, i], tau_fx[4, i], c5, u5, 5.0, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin
+        )
         ex = exc >= 0.0
         F_p[i] = 0.0 if ex else n_p / d_p
         W_p[i] = exc if ex else w_p
         F_m[i] = 0.0 if ex else n_m / d_m
         W_m[i] = exc if ex else w_m
         off = ch0 & ~((q[0, i] >= 0.0) & (q[0, i] <= top) & (q[1, i] >= 0.0) & (q[1, i] <= top))
-        tel = ((ch1 & ~((l1 >= lo1) & (l1 <= hi1))) | (ch2 & ~((l2 >= lo2) & (l2 <= hi2)))
-               | (ch3 & ~((l3 >= lo3) & (l3 <= hi3))))
+        tel = (
+            (ch1 & ~((l1 >= lo1) & (l1 <= hi1)))
+            | (ch2 & ~((l2 >= lo2) & (l2 <= hi2)))
+            | (ch3 & ~((l3 >= lo3) & (l3 <= hi3)))
+        )
         # validation's UNREACHABLE, ZERO_STRUT, OFF_COLUMN, TELESCOPIC
         code = 3.0 if ~reach else (4.0 if short else (5.0 if off else (8.0 if tel else 0.0)))
-        suspect = ((abs(p[2, i]) > alpha_max) | (reach & big)
-                   | (model & ~((cond[0, i] <= cond_max2) & fin)))
+        suspect = (
+            (abs(p[2, i]) > alpha_max)
+            | (reach & big)
+            | (model & ~((cond[0, i] <= cond_max2) & fin))
+        )
         flag[i] = -1.0 if suspect else code
     # then the reduction (:func:`_reduce`)
     _reduce(q, tau, d_alpha, F_p, W_p, F_m, W_m, flag, out)
@@ -174,7 +240,7 @@ def _reduce(q, tau, d_alpha, F_p, W_p, F_m, W_m, flag, out):
             if first < 0:
                 first, code = i, f
             if f == 3.0 or f == 4.0:
-                continue                          # unreachable, zero strut: no values
+                continue  # unreachable, zero strut: no values
         n_model += 1
         mda = max(mda, abs(d_alpha[0, i]))
         t0 = max(t0, abs(tau[0, i]))
@@ -230,8 +296,15 @@ class Limits:
     check_struts: bool = True
 
     def vector(self) -> np.ndarray:
-        return np.array([self.d_alpha_allow, *self.tau_max, self.cond_max, validation.STRUT_MIN,
-                         validation.ALPHA_MAX])
+        return np.array(
+            [
+                self.d_alpha_allow,
+                *self.tau_max,
+                self.cond_max,
+                validation.STRUT_MIN,
+                validation.ALPHA_MAX,
+            ]
+        )
 
 
 @dataclass(frozen=True)
@@ -248,7 +321,7 @@ class Path:
         return int(self.p.shape[1])
 
     @classmethod
-    def from_arrays(cls, p, pdot, pddot, f_ext=None) -> "Path":
+    def from_arrays(cls, p, pdot, pddot, f_ext=None) -> Path:
         arrays = []
         for name, a in (("p", p), ("pdot", pdot), ("pddot", pddot)):
             a = np.asarray(validation.real_array(name, a), dtype=np.float64)
@@ -263,16 +336,22 @@ class Path:
         for name, a in zip(("p", "pdot", "pddot"), arrays):
             bad = ~np.isfinite(a).all(axis=1)
             if bad.any():
-                raise ValueError(f"the trajectory's {name} is not finite at sample "
-                                 f"{int(np.argmax(bad))}")
+                raise ValueError(
+                    f"the trajectory's {name} is not finite at sample {int(np.argmax(bad))}"
+                )
         if not (np.abs(arrays[0][:, 2]) <= validation.ALPHA_MAX).all():
             raise ValueError(f"the trajectory's alpha exceeds {validation.ALPHA_MAX:g} rad")
-        F = np.zeros(3) if f_ext is None else np.asarray(
-            validation.real_array("f_ext", f_ext), dtype=np.float64)
+        F = (
+            np.zeros(3)
+            if f_ext is None
+            else np.asarray(validation.real_array("f_ext", f_ext), dtype=np.float64)
+        )
         if F.shape != (3,) or not np.isfinite(F).all():
             raise ValueError(f"f_ext must be a finite wrench (Fx, Fy, Mz) (3,), got {f_ext!r}")
-        return cls(*(np.ascontiguousarray(a.T) for a in arrays),
-                   np.ascontiguousarray(np.broadcast_to(F[:, None], (3, n))))
+        return cls(
+            *(np.ascontiguousarray(a.T) for a in arrays),
+            np.ascontiguousarray(np.broadcast_to(F[:, None], (3, n))),
+        )
 
 
 def case_actuators(case) -> tuple:
@@ -282,14 +361,15 @@ def case_actuators(case) -> tuple:
     acts = tuple(case.split(",")) if isinstance(case, str) else tuple(case)
     unknown = [a for a in acts if a not in JOINTS]
     if unknown or len(acts) < 3 or len(set(acts)) != len(acts):
-        raise ValueError(f"a case is one of {tuple(PAPER_CASES)} or at least 3 distinct "
-                         f"actuators among {JOINTS}, got {case!r}")
+        raise ValueError(
+            f"a case is one of {tuple(PAPER_CASES)} or at least 3 distinct "
+            f"actuators among {JOINTS}, got {case!r}"
+        )
     return tuple(j for j in JOINTS if j in acts)
 
 
 def case_label(case) -> str:
-    return case if isinstance(case, str) and case in PAPER_CASES else ",".join(
-        case_actuators(case))
+    return case if isinstance(case, str) and case in PAPER_CASES else ",".join(case_actuators(case))
 
 
 def design_bounds(values: np.ndarray) -> np.ndarray:
@@ -300,8 +380,15 @@ def design_bounds(values: np.ndarray) -> np.ndarray:
     up = np.column_stack([v[:, k[f"l{i}1"]] for i in (1, 2, 3)])
     low = np.column_stack([v[:, k[f"l{i}2"]] for i in (1, 2, 3)])
     # as validation.reach_codes: |x - c_i| < L_i for both links
-    return np.column_stack([v[:, k["d"]] / 2 - v[:, k["L2"]], -v[:, k["d"]] / 2 + v[:, k["L1"]],
-                            v[:, k["H"]] - v[:, k["h"]], np.maximum(up, low), up + low])
+    return np.column_stack(
+        [
+            v[:, k["d"]] / 2 - v[:, k["L2"]],
+            -v[:, k["d"]] / 2 + v[:, k["L1"]],
+            v[:, k["H"]] - v[:, k["h"]],
+            np.maximum(up, low),
+            up + low,
+        ]
+    )
 
 
 # -- the exact path -------------------------------------------------------------------------------
@@ -311,10 +398,18 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
     per-sample values (NaN where the model is not defined) with the reason codes."""
     robot = _robot(params, actuators, limits.cond_max)
     given = {"pdot": path.pdot.T, "pddot": path.pddot.T, "f_ext": path.f_ext.T}
-    model = evaluate(robot, "design", path.p.T, "mask", check_columns=False,
-                     check_struts=False, **given)
-    checked = evaluate(robot, "design", path.p.T, "mask", check_columns=limits.check_columns,
-                       check_struts=limits.check_struts, **given)
+    model = evaluate(
+        robot, "design", path.p.T, "mask", check_columns=False, check_struts=False, **given
+    )
+    checked = evaluate(
+        robot,
+        "design",
+        path.p.T,
+        "mask",
+        check_columns=limits.check_columns,
+        check_struts=limits.check_struts,
+        **given,
+    )
     code = checked.report.code
     ok = model.valid
     v = model.value
@@ -335,13 +430,11 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
         a = np.column_stack([v["d_alpha"], v["tau"]])[ok]
         b = np.column_stack([v["d_alpha_fx"], v["tau_fx"]])[ok]
         for tag, direction in (("", +1), ("_minus_x", -1)):
-            F, names = payload_limits(a, b, active, limits.d_alpha_allow, limits.tau_max,
-                                      direction)
+            F, names = payload_limits(a, b, active, limits.d_alpha_allow, limits.tau_max, direction)
             m = int(np.argmin(F))
             out[S["min_max_payload" + tag]] = F[m]
             out[S["sum_max_payload" + tag]] = F.sum()
-            out[S["binding_min" + tag]] = (-1 if names[m] == "none"
-                                           else LIMIT_NAMES.index(names[m]))
+            out[S["binding_min" + tag]] = -1 if names[m] == "none" else LIMIT_NAMES.index(names[m])
         q = v["q"][ok]
         for r in range(3):
             out[S[f"l{r + 1}_min"]], out[S[f"l{r + 1}_max"]] = q[:, 2 + r].min(), q[:, 2 + r].max()
@@ -383,8 +476,11 @@ class PathContext:
     @cached_property
     def robot(self) -> Manipulator:
         """The design's machine (no consistency warnings)."""
-        return self._exact["robot"] if self._exact else _robot(self.params, self.actuators,
-                                                               self.limits.cond_max)
+        return (
+            self._exact["robot"]
+            if self._exact
+            else _robot(self.params, self.actuators, self.limits.cond_max)
+        )
 
     @cached_property
     def samples(self) -> dict:
@@ -392,10 +488,12 @@ class PathContext:
         NaN where the model is not defined), ``model_valid`` (N,) and the reason ``code`` (N,)."""
         if self._exact is None:
             scratch = np.empty(N_STATS)
-            self._exact = exact_stats(self.params, self.actuators, self.path, self.limits,
-                                      scratch)
-        return {**self._exact["values"], "model_valid": self._exact["model_valid"],
-                "code": self._exact["code"]}
+            self._exact = exact_stats(self.params, self.actuators, self.path, self.limits, scratch)
+        return {
+            **self._exact["values"],
+            "model_valid": self._exact["model_valid"],
+            "code": self._exact["code"],
+        }
 
 
 @dataclass(frozen=True)
@@ -425,8 +523,9 @@ METRICS: dict = {}
 DEFAULT_METRICS = ("validity", "deformation", "forces", "payload", "strokes")
 
 
-def register_metric(name: str, columns: dict, compute: Callable | None, doc: str = "",
-                    replace: bool = False) -> Metric:
+def register_metric(
+    name: str, columns: dict, compute: Callable | None, doc: str = "", replace: bool = False
+) -> Metric:
     """Add a metric to :data:`METRICS` (``replace=True`` to redefine one).
 
     ``compute(ctx)`` returns a number for each of ``columns`` (name -> unit); it runs once per
@@ -444,46 +543,69 @@ def _builtin(name, columns, doc):
     register_metric(name, {c: UNITS.get(c, "-") for c in columns}, None, doc)
 
 
-_builtin("validity", ("n_samples", "n_invalid", "first_invalid", "first_reason"),
-         "samples on the path, invalid samples (every check), the first one and its reason")
+_builtin(
+    "validity",
+    ("n_samples", "n_invalid", "first_invalid", "first_reason"),
+    "samples on the path, invalid samples (every check), the first one and its reason",
+)
 _builtin("deformation", ("max_abs_d_alpha",), "largest |d_alpha| along the path")
-_builtin("forces", tuple(f"max_abs_tau_{j}" for j in JOINTS) + ("peak_tau",),
-         "largest |tau_j| per actuator (NaN if inactive) and over the active ones")
-_builtin("payload", ("min_max_payload", "mean_max_payload", "binding_min_payload",
-                     "min_max_payload_minus_x", "mean_max_payload_minus_x",
-                     "binding_min_payload_minus_x"),
-         "minimum and mean over the path of the maximum payload at A along +X (and -X), and "
-         "the limit binding at the minimum")
-_builtin("strokes", tuple(f"l{i}_{e}" for i in (1, 2, 3) for e in ("min", "max"))
-         + tuple(f"q{i}_{e}" for i in (1, 2) for e in ("min", "max", "stroke")),
-         "ranges of the strut lengths (NaN if absent) and of the slider positions")
+_builtin(
+    "forces",
+    tuple(f"max_abs_tau_{j}" for j in JOINTS) + ("peak_tau",),
+    "largest |tau_j| per actuator (NaN if inactive) and over the active ones",
+)
+_builtin(
+    "payload",
+    (
+        "min_max_payload",
+        "mean_max_payload",
+        "binding_min_payload",
+        "min_max_payload_minus_x",
+        "mean_max_payload_minus_x",
+        "binding_min_payload_minus_x",
+    ),
+    "minimum and mean over the path of the maximum payload at A along +X (and -X), and "
+    "the limit binding at the minimum",
+)
+_builtin(
+    "strokes",
+    tuple(f"l{i}_{e}" for i in (1, 2, 3) for e in ("min", "max"))
+    + tuple(f"q{i}_{e}" for i in (1, 2) for e in ("min", "max", "stroke")),
+    "ranges of the strut lengths (NaN if absent) and of the slider positions",
+)
 
 
 def _strut_deformation(ctx: PathContext) -> dict:
-    d = ctx.robot.deformation(ctx.path.p.T, ctx.path.pdot.T, ctx.path.pddot.T,
-                              ctx.path.f_ext.T, on_invalid="mask")
+    d = ctx.robot.deformation(
+        ctx.path.p.T, ctx.path.pdot.T, ctx.path.pddot.T, ctx.path.f_ext.T, on_invalid="mask"
+    )
     ok = d.valid
     out = {}
     for i in range(3):
         active = f"l{i + 1}" in ctx.actuators and ok.any()
         out[f"max_abs_u{i + 1}"] = float(np.max(np.abs(d.value.u[ok, i]))) if active else math.nan
-        out[f"max_abs_uJ{i + 1}"] = (float(np.max(np.abs(d.value.u_joint[ok, i]))) if active
-                                     else math.nan)
+        out[f"max_abs_uJ{i + 1}"] = (
+            float(np.max(np.abs(d.value.u_joint[ok, i]))) if active else math.nan
+        )
     return out
 
 
-register_metric("strut_deformation",
-                {**{f"max_abs_u{i}": "m" for i in (1, 2, 3)},
-                 **{f"max_abs_uJ{i}": "m" for i in (1, 2, 3)}},
-                _strut_deformation,
-                "largest axial deformation of every active strut and its joint (through "
-                "Manipulator.deformation, per design: slower than the built-in metrics)")
+register_metric(
+    "strut_deformation",
+    {**{f"max_abs_u{i}": "m" for i in (1, 2, 3)}, **{f"max_abs_uJ{i}": "m" for i in (1, 2, 3)}},
+    _strut_deformation,
+    "largest axial deformation of every active strut and its joint (through "
+    "Manipulator.deformation, per design: slower than the built-in metrics)",
+)
 
 
 def resolve(metrics) -> tuple:
     """Metric names -> :class:`Metric` objects (default :data:`DEFAULT_METRICS`)."""
-    names = DEFAULT_METRICS if metrics is None else (
-        (metrics,) if isinstance(metrics, str) else tuple(metrics))
+    names = (
+        DEFAULT_METRICS
+        if metrics is None
+        else ((metrics,) if isinstance(metrics, str) else tuple(metrics))
+    )
     unknown = [m for m in names if m not in METRICS]
     if unknown:
         raise ValueError(f"unknown metric(s) {unknown}; registered: {tuple(METRICS)}")
@@ -507,7 +629,7 @@ def stat_columns(stats: np.ndarray, active: np.ndarray, n: int) -> dict:
         idx = np.where(np.isnan(k), len(names) - 1, k + 1).astype(int)
         return names[idx].astype(str)
 
-    def count(col, missing):                       # NaN for a design that is no machine
+    def count(col, missing):  # NaN for a design that is no machine
         return np.nan_to_num(s[:, S[col]], nan=missing).astype(np.int64)
 
     first_code = count("first_code", 0)
@@ -515,8 +637,9 @@ def stat_columns(stats: np.ndarray, active: np.ndarray, n: int) -> dict:
         "n_samples": np.full(s.shape[0], n, dtype=np.int64),
         "n_invalid": count("n_invalid", 0),
         "first_invalid": count("first_invalid", -1),
-        "first_reason": np.where(first_code > 0, np.asarray(validation.REASONS)[first_code],
-                                 "").astype(str),
+        "first_reason": np.where(
+            first_code > 0, np.asarray(validation.REASONS)[first_code], ""
+        ).astype(str),
         "max_abs_d_alpha": s[:, S["max_abs_d_alpha"]],
     }
     taus = []

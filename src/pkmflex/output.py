@@ -61,8 +61,9 @@ def format_of(path, fmt: str | None = None) -> str:
         return fmt
     ext = Path(path).suffix.lower()
     if ext and ext not in EXTENSIONS:
-        raise ValueError(f"{path}: unknown extension {ext!r}; use .csv, .parquet or .npz, or "
-                         "give the format")
+        raise ValueError(
+            f"{path}: unknown extension {ext!r}; use .csv, .parquet or .npz, or give the format"
+        )
     return EXTENSIONS.get(ext, "csv")
 
 
@@ -132,8 +133,12 @@ class TableWriter:
     def _open(self, arrays):
         if self.fmt == "csv" and self._arrow is not None:
             pa = self._arrow
-            schema = pa.schema([(n, pa.float64() if _is_number(a) else pa.string())
-                                for n, a in zip(self._names, arrays)])
+            schema = pa.schema(
+                [
+                    (n, pa.float64() if _is_number(a) else pa.string())
+                    for n, a in zip(self._names, arrays)
+                ]
+            )
             # strings are quoted, numbers never
             opts = pa.csv.WriteOptions(include_header=True, quoting_style="needed")
             self._schema = schema
@@ -144,27 +149,38 @@ class TableWriter:
             self._csv.writerow(self._names)
         elif self.fmt == "parquet":
             pa = self._arrow
-            self._schema = pa.schema([(n, pa.float64() if _is_number(a) else pa.string())
-                                      for n, a in zip(self._names, arrays)])
+            self._schema = pa.schema(
+                [
+                    (n, pa.float64() if _is_number(a) else pa.string())
+                    for n, a in zip(self._names, arrays)
+                ]
+            )
             self._sink = pa.parquet.ParquetWriter(str(self.path), self._schema)
         else:
             self._tmp = Path(tempfile.mkdtemp(prefix=".pkmflex-", dir=self.path.parent))
-            self._dtypes = [np.dtype(np.float64) if _is_number(a) else
-                            np.dtype(f"<U{STRING_WIDTH}") for a in arrays]
+            self._dtypes = [
+                np.dtype(np.float64) if _is_number(a) else np.dtype(f"<U{STRING_WIDTH}")
+                for a in arrays
+            ]
             self._parts = [open(self._tmp / f"{k}.bin", "wb") for k in range(len(arrays))]
 
     def _arrow_batch(self, arrays):
         pa = self._arrow
-        cols = [pa.array(np.asarray(a, dtype=np.float64)) if _is_number(a)
-                else pa.array(a.astype(str).tolist(), type=pa.string()) for a in arrays]
+        cols = [
+            pa.array(np.asarray(a, dtype=np.float64))
+            if _is_number(a)
+            else pa.array(a.astype(str).tolist(), type=pa.string())
+            for a in arrays
+        ]
         return pa.record_batch(cols, schema=self._schema)
 
     def _write_csv(self, arrays):
         if self._arrow is not None:
             self._sink.write_batch(self._arrow_batch(arrays))
             return
-        text = [[repr(float(v)) for v in a.tolist()] if _is_number(a) else a.astype(str)
-                for a in arrays]
+        text = [
+            [repr(float(v)) for v in a.tolist()] if _is_number(a) else a.astype(str) for a in arrays
+        ]
         self._csv.writerows(zip(*text))
 
     def _write_parquet(self, arrays):
@@ -209,9 +225,14 @@ class TableWriter:
                     np.lib.format.write_array(out, header, allow_pickle=False)
                 for k, (name, dt) in enumerate(zip(self._names, self._dtypes)):
                     with zf.open(f"{_key(name)}.npy", "w", force_zip64=True) as out:
-                        np.lib.format.write_array_header_2_0(out, {
-                            "descr": np.lib.format.dtype_to_descr(dt),
-                            "fortran_order": False, "shape": (self.rows,)})
+                        np.lib.format.write_array_header_2_0(
+                            out,
+                            {
+                                "descr": np.lib.format.dtype_to_descr(dt),
+                                "fortran_order": False,
+                                "shape": (self.rows,),
+                            },
+                        )
                         with open(self._tmp / f"{k}.bin", "rb") as part:
                             shutil.copyfileobj(part, out, 1 << 22)
         finally:
@@ -229,7 +250,7 @@ def write(path, columns: dict, fmt: str | None = None, piece: int = PIECE) -> No
     n = n.pop() if n else 0
     with TableWriter(path, fmt) as w:
         for lo in range(0, max(n, 1), piece):
-            w.write({k: a[lo:lo + piece] for k, a in arrays.items()})
+            w.write({k: a[lo : lo + piece] for k, a in arrays.items()})
 
 
 def read(path, fmt: str | None = None) -> dict:
@@ -292,6 +313,7 @@ class RunSummary:
     path : Path or None
         The file written.
     """
+
     n: int = 0
     duration: float = 0.0
     actuators: tuple = ()
@@ -310,9 +332,18 @@ class RunSummary:
         return self.payload_sum / self.n if self.n and self.binding else math.nan
 
 
-def stream_simulation(robot, motion, n: int | None = None, path=None, fmt: str | None = None,
-                      f_ext=None, at: str = "A", payload: dict | None = None,
-                      piece: int = PIECE, progress=None) -> RunSummary:
+def stream_simulation(
+    robot,
+    motion,
+    n: int | None = None,
+    path=None,
+    fmt: str | None = None,
+    f_ext=None,
+    at: str = "A",
+    payload: dict | None = None,
+    piece: int = PIECE,
+    progress=None,
+) -> RunSummary:
     """Simulate ``robot`` along ``motion`` piece by piece, writing each piece as it is done.
 
     Memory is that of one piece whatever the number of samples; the samples written are
@@ -370,8 +401,12 @@ def stream_simulation(robot, motion, n: int | None = None, path=None, fmt: str |
     if piece < 1:
         raise ValueError(f"piece must be a positive number of samples, got {piece}")
     report = batches.progress_hook(progress)
-    summary = RunSummary(n=total, duration=duration, actuators=robot.actuators,
-                         path=None if path is None else Path(path))
+    summary = RunSummary(
+        n=total,
+        duration=duration,
+        actuators=robot.actuators,
+        path=None if path is None else Path(path),
+    )
     writer = TableWriter(path, fmt) if path is not None else None
     try:
         for lo in range(0, total, piece):
@@ -397,8 +432,11 @@ def stream_simulation(robot, motion, n: int | None = None, path=None, fmt: str |
     if writer is not None:
         writer.close()
     if summary.outside_validity:
-        warnings.warn(f"{summary.outside_validity} of {total} samples: "
-                      + "; ".join(summary.validity), validity.ValidityWarning, stacklevel=2)
+        warnings.warn(
+            f"{summary.outside_validity} of {total} samples: " + "; ".join(summary.validity),
+            validity.ValidityWarning,
+            stacklevel=2,
+        )
     return summary
 
 
@@ -428,8 +466,9 @@ def _accumulate(summary, res, pay, lo):
     outside = validity.outside(res.robot.params, res.d_alpha, res.u, res.u_joint)
     count = int(outside.sum())
     if count and not summary.validity:
-        summary.validity = validity.findings(res.robot.params, res.d_alpha, res.u,
-                                             res.u_joint, offset=lo)
+        summary.validity = validity.findings(
+            res.robot.params, res.d_alpha, res.u, res.u_joint, offset=lo
+        )
     summary.outside_validity += count
 
 

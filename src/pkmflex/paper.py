@@ -183,8 +183,10 @@ def warn_findings(params: Parameters) -> None:
     are properties of the reference data (``pkmflex check-params`` lists them), nor for the
     paper set with other slider-drive and link stiffnesses, which no finding depends on.
     """
-    if params in _WARNED or params.replace(k_slider=math.inf, k_link=math.inf) == \
-            Parameters.paper():
+    if (
+        params in _WARNED
+        or params.replace(k_slider=math.inf, k_link=math.inf) == Parameters.paper()
+    ):
         return
     _WARNED.add(params)
     findings = consistency_findings(params)
@@ -218,12 +220,18 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
 
     params = Parameters.paper() if params is None else params
     # every run of the study is kept for the figures: refuse what does not fit, up front
-    memory.require(study.n, memory.TRAJECTORY_BYTES + 2 * len(CASES) * memory.SIMULATION_BYTES
-                   + 2 * len(CASES) * memory.PAYLOAD_BYTES, "the paper's study",
-                   "use fewer samples: the figures need every run of the study in memory (1001 "
-                   "samples resolve it; `pkmflex simulate --out FILE` streams a single run)")
-    traj = line_trajectory(study.start, study.end, v_max=study.v_max, a_max=study.a_max,
-                           j_max=study.j_max, n=study.n)
+    memory.require(
+        study.n,
+        memory.TRAJECTORY_BYTES
+        + 2 * len(CASES) * memory.SIMULATION_BYTES
+        + 2 * len(CASES) * memory.PAYLOAD_BYTES,
+        "the paper's study",
+        "use fewer samples: the figures need every run of the study in memory (1001 "
+        "samples resolve it; `pkmflex simulate --out FILE` streams a single run)",
+    )
+    traj = line_trajectory(
+        study.start, study.end, v_max=study.v_max, a_max=study.a_max, j_max=study.j_max, n=study.n
+    )
     runs = {"trajectory": traj}
     report = batches.progress_hook(progress)
     stages = 4 * len(CASES)
@@ -237,15 +245,18 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     for c, case in enumerate(CASES):
         robot = Manipulator.paper_case(case, params)
         free = simulate(robot, traj, progress=stage(4 * c))
-        loaded = simulate(robot, traj, f_ext=[study.fx, 0.0, 0.0], at=study.at,
-                          progress=stage(4 * c + 1))
+        loaded = simulate(
+            robot, traj, f_ext=[study.fx, 0.0, 0.0], at=study.at, progress=stage(4 * c + 1)
+        )
         runs[case] = {
             "free": free,
             "loaded": loaded,
-            "payload+": free.max_payload(study.d_alpha_allow, study.tau_max, +1, at=study.at,
-                                         progress=stage(4 * c + 2)),
-            "payload-": free.max_payload(study.d_alpha_allow, study.tau_max, -1, at=study.at,
-                                         progress=stage(4 * c + 3)),
+            "payload+": free.max_payload(
+                study.d_alpha_allow, study.tau_max, +1, at=study.at, progress=stage(4 * c + 2)
+            ),
+            "payload-": free.max_payload(
+                study.d_alpha_allow, study.tau_max, -1, at=study.at, progress=stage(4 * c + 3)
+            ),
         }
     from . import stiffness_study
 
@@ -357,6 +368,7 @@ def verdicts(runs: dict, study: PaperStudy = STUDY, every: int = 1) -> dict:
     Returns ``{"ratios": (no payload, payload) of max |d_alpha| one / two, "similar": bool,
     "growth": {case: max |d_alpha| with / without payload}, "larger": bool}``.
     """
+
     def peak(case, key):
         return float(np.max(np.abs(runs[case][key].d_alpha[::every])))
 
@@ -365,8 +377,12 @@ def verdicts(runs: dict, study: PaperStudy = STUDY, every: int = 1) -> dict:
 
     ratios = tuple(div(peak("one", key), peak("two", key)) for key in ("free", "loaded"))
     growth = {c: div(peak(c, "loaded"), peak(c, "free")) for c in CASES}
-    return {"ratios": ratios, "similar": all(r <= study.similar_ratio for r in ratios),
-            "growth": growth, "larger": all(growth[c] > 1.0 for c in ("one", "two"))}
+    return {
+        "ratios": ratios,
+        "similar": all(r <= study.similar_ratio for r in ratios),
+        "growth": growth,
+        "larger": all(growth[c] > 1.0 for c in ("one", "two")),
+    }
 
 
 def not_conclusive(runs: dict, study: PaperStudy = STUDY) -> list[str]:
@@ -396,8 +412,9 @@ def not_conclusive(runs: dict, study: PaperStudy = STUDY) -> list[str]:
         if changed:
             out.append(
                 "too coarse to conclude: the conclusion(s) "
-                + ", ".join({"similar": "one ~ two", "larger": "payload > none"}[k]
-                            for k in changed)
+                + ", ".join(
+                    {"similar": "one ~ two", "larger": "payload > none"}[k] for k in changed
+                )
                 + f" change when only every other of the {len(traj)} samples is used; "
                 "use more samples."
             )
@@ -408,8 +425,11 @@ def not_conclusive(runs: dict, study: PaperStudy = STUDY) -> list[str]:
             res = runs[case][key]
             found = findings(res.robot.params, res.d_alpha, res.u, res.u_joint)
             if found:
-                out.append(f"the deformation is outside the model's validity (case {case}): "
-                           + "; ".join(found) + ".")
+                out.append(
+                    f"the deformation is outside the model's validity (case {case}): "
+                    + "; ".join(found)
+                    + "."
+                )
                 return out
     return out
 
@@ -425,8 +445,14 @@ def summary_markdown(rows, lines, setup: str) -> str:
     head = ["case", "actuators", "max abs d_alpha (urad) no payload / payload"]
     head += [f"max abs tau {j} (N) no payload / payload" for j in JOINTS]
     head += ["max payload +X (N) min / mean", "max payload -X (N) min / mean", "binding +X"]
-    out = ["# pkmflex reproduce: summary", "", setup, "",
-           "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    out = [
+        "# pkmflex reproduce: summary",
+        "",
+        setup,
+        "",
+        "| " + " | ".join(head) + " |",
+        "|" + "---|" * len(head),
+    ]
     for r in rows:
         cells = [
             r["case"],
@@ -458,8 +484,14 @@ def setup_text(params: Parameters, study: PaperStudy, duration: float) -> str:
     )
 
 
-def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STUDY,
-              progress=None, fig_format: str = "png", dpi: int = 120) -> str:
+def reproduce(
+    out_dir,
+    params: Parameters | None = None,
+    study: PaperStudy = STUDY,
+    progress=None,
+    fig_format: str = "png",
+    dpi: int = 120,
+) -> str:
     """Run the study and write Figs. 2-8 (``fig_format``: png, svg or pdf, and CSV), Fig. 1
     reconstructed (the machine at the start pose, :func:`pkmflex.drawing.figure1`), every
     sample as CSV, and ``summary.md`` / ``summary.csv`` into ``out_dir``; return the summary
@@ -487,26 +519,37 @@ def reproduce(out_dir, params: Parameters | None = None, study: PaperStudy = STU
         if report is not None:
             report(k * n, passes * n)
 
-    runs = run(params, study, None if report is None else
-               (lambda d, t: report(d, t // (4 * len(CASES)) * passes)))
+    runs = run(
+        params,
+        study,
+        None if report is None else (lambda d, t: report(d, t // (4 * len(CASES)) * passes)),
+    )
     payload_text = f"Fx = {study.fx:g} N at {study.at}"
-    limits_text = (f"at {study.at}, |d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= "
-                   f"{study.tau_max:g} N")
-    plots.paper_figures(out, {c: runs[c] for c in CASES}, payload_text, limits_text,
-                        fmt=fig_format, dpi=dpi, phases=runs["trajectory"].phases)
-    plots.figure1(out / f"fig1.{fig_format}", params, study.start)   # the machine, to scale
+    limits_text = (
+        f"at {study.at}, |d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= {study.tau_max:g} N"
+    )
+    plots.paper_figures(
+        out,
+        {c: runs[c] for c in CASES},
+        payload_text,
+        limits_text,
+        fmt=fig_format,
+        dpi=dpi,
+        phases=runs["trajectory"].phases,
+    )
+    plots.figure1(out / f"fig1.{fig_format}", params, study.start)  # the machine, to scale
     done(4 * len(CASES) + 1)
     for c, case in enumerate(CASES):
-        runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv",
-                                  runs[case]["payload+"])
+        runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv", runs[case]["payload+"])
         done(4 * len(CASES) + 2 + 2 * c)
         runs[case]["loaded"].to_csv(out / f"simulation_{case}_payload.csv")
         done(4 * len(CASES) + 3 + 2 * c)
     from . import stiffness_study
 
     comp = runs["stiffness"]
-    plots.stiffness_figures(out, runs["trajectory"].t, comp,
-                            stiffness_study.finite_text(comp["finite"]), payload_text)
+    plots.stiffness_figures(
+        out, runs["trajectory"].t, comp, stiffness_study.finite_text(comp["finite"]), payload_text
+    )
     rows, lines = summary(runs, study)
     md = summary_markdown(rows, lines, setup_text(params, study, runs["trajectory"].duration))
     md += stiffness_study.summary_markdown(comp)

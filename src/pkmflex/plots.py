@@ -5,6 +5,7 @@ Each figure is written as an image (PNG, SVG or PDF) together with a CSV of the 
 backend. Every time axis marks the phases of the S-profile (numbered bands, named in a line
 under the axes).
 """
+
 from __future__ import annotations
 
 import textwrap
@@ -18,17 +19,30 @@ from .manipulator import JOINTS
 from .simulation import write_csv
 
 #: Line colour per actuator, shared by every force figure.
-ACTUATOR_COLOURS = {"q1": "tab:blue", "q2": "tab:orange", "l1": "tab:green", "l2": "tab:red",
-                    "l3": "tab:purple"}
+ACTUATOR_COLOURS = {
+    "q1": "tab:blue",
+    "q2": "tab:orange",
+    "l1": "tab:green",
+    "l2": "tab:red",
+    "l3": "tab:purple",
+}
 #: Line colour per paper case.
 CASE_COLOURS = {"none": "0.45", "one": "tab:blue", "two": "tab:red"}
-CASE_LABELS = {"none": "none (q1, q2, l2)", "one": "one additional branch (+ l1)",
-               "two": "two additional branches (+ l1, l3)"}
+CASE_LABELS = {
+    "none": "none (q1, q2, l2)",
+    "one": "one additional branch (+ l1)",
+    "two": "two additional branches (+ l1, l3)",
+}
 #: Colour per binding limit of the maximum payload.
 BINDING_COLOURS = {"d_alpha": "black", "none": "white", **ACTUATOR_COLOURS}
 #: What each actuator is, for the figures.
-ACTUATOR_NAMES = {"q1": "slider 1", "q2": "slider 2", "l1": "strut 1", "l2": "strut 2",
-                  "l3": "strut 3"}
+ACTUATOR_NAMES = {
+    "q1": "slider 1",
+    "q2": "slider 2",
+    "l1": "strut 1",
+    "l2": "strut 2",
+    "l3": "strut 3",
+}
 
 FORMATS = ("png", "svg", "pdf")
 
@@ -37,10 +51,12 @@ def _pyplot():
     try:
         import matplotlib
     except ImportError:
-        raise ImportError("the figures need matplotlib: pip install pkmflex[plot] "
-                          "(or pkmflex[all])") from None
+        raise ImportError(
+            "the figures need matplotlib: pip install pkmflex[plot] (or pkmflex[all])"
+        ) from None
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     return plt
 
 
@@ -51,13 +67,13 @@ def require() -> None:
 
 def _legend(ax, ncol=2):
     """A legend below the axes, so that no curve is hidden."""
-    ax.legend(fontsize=8, ncol=ncol, loc="upper center", bbox_to_anchor=(0.5, -0.16),
-              frameon=False)
+    ax.legend(fontsize=8, ncol=ncol, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
 def _save(fig, path, dpi=120):
     fig.savefig(path, dpi=dpi, bbox_inches="tight")
     import matplotlib.pyplot as plt
+
     plt.close(fig)
 
 
@@ -76,12 +92,27 @@ def mark_phases(axes, phases, caption_fig=None):
                 ax.axvspan(t0, t1, color="0.93", zorder=0, lw=0)
     top = axes[0]
     for k, (t0, t1, _) in enumerate(phases):
-        top.text(0.5 * (t0 + t1), 1.0, str(k + 1), transform=top.get_xaxis_transform(),
-                 ha="center", va="bottom", fontsize=7, color="0.35")
+        top.text(
+            0.5 * (t0 + t1),
+            1.0,
+            str(k + 1),
+            transform=top.get_xaxis_transform(),
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            color="0.35",
+        )
     if caption_fig is not None:
         names = "; ".join(f"{k + 1} {name}" for k, (_, _, name) in enumerate(phases))
-        caption_fig.text(0.5, -0.01, textwrap.fill(f"phases of the S-profile: {names}", 130),
-                         ha="center", va="top", fontsize=7, color="0.35")
+        caption_fig.text(
+            0.5,
+            -0.01,
+            textwrap.fill(f"phases of the S-profile: {names}", 130),
+            ha="center",
+            va="top",
+            fontsize=7,
+            color="0.35",
+        )
 
 
 def _time_axis(ax):
@@ -89,8 +120,9 @@ def _time_axis(ax):
     ax.grid(alpha=0.3)
 
 
-def deformation_figure(path, t, curves: dict, title: str, reference: dict | None = None,
-                       phases=(), dpi=120):
+def deformation_figure(
+    path, t, curves: dict, title: str, reference: dict | None = None, phases=(), dpi=120
+):
     """Angular deformation d_alpha over time, one line per case.
 
     With ``reference`` (e.g. the deformation without payload) a second panel shows the
@@ -108,17 +140,29 @@ def deformation_figure(path, t, curves: dict, title: str, reference: dict | None
     """
     plt = _pyplot()
     if reference:
-        fig, (ax, dx) = plt.subplots(2, 1, figsize=(7.5, 6.4), sharex=True,
-                                     gridspec_kw={"height_ratios": [3, 2]})
+        fig, (ax, dx) = plt.subplots(
+            2, 1, figsize=(7.5, 6.4), sharex=True, gridspec_kw={"height_ratios": [3, 2]}
+        )
     else:
         fig, ax = plt.subplots(figsize=(7.5, 4.6))
         dx = None
     for case, y in curves.items():
-        ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=1.6,
-                label=_label(case) + (", with payload" if reference else ""))
+        ax.plot(
+            t,
+            1e6 * np.asarray(y),
+            color=CASE_COLOURS.get(case),
+            lw=1.6,
+            label=_label(case) + (", with payload" if reference else ""),
+        )
     for case, y in (reference or {}).items():
-        ax.plot(t, 1e6 * np.asarray(y), color=CASE_COLOURS.get(case), lw=0.9, ls=":",
-                label=f"{case}, without payload")
+        ax.plot(
+            t,
+            1e6 * np.asarray(y),
+            color=CASE_COLOURS.get(case),
+            lw=0.9,
+            ls=":",
+            label=f"{case}, without payload",
+        )
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
     ax.set_title(title, fontsize=10, pad=12)
@@ -156,12 +200,19 @@ def _pair_legend(ax, handles, ref_handles):
             right.append((r, r.get_label()))
     # matplotlib fills a legend column by column: first every curve, then every reference
     items = left + right
-    ax.legend([h for h, _ in items], [lab for _, lab in items], ncol=2, fontsize=7,
-              loc="best", framealpha=0.85)
+    ax.legend(
+        [h for h, _ in items],
+        [lab for _, lab in items],
+        ncol=2,
+        fontsize=7,
+        loc="best",
+        framealpha=0.85,
+    )
 
 
-def forces_figure(path, t, tau, actuators, title: str, reference=None, phases=(), dpi=120,
-                  case: str = ""):
+def forces_figure(
+    path, t, tau, actuators, title: str, reference=None, phases=(), dpi=120, case: str = ""
+):
     """Driving forces of the active actuators over time: sliders and struts in two panels.
 
     The slider forces (several kN) and the strut forces (below 1 kN in the paper's study) get
@@ -184,20 +235,32 @@ def forces_figure(path, t, tau, actuators, title: str, reference=None, phases=()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.6), sharex=True)
     tau = np.asarray(tau)
     who = f" ({case})" if case else ""
-    for ax, group, unit, scale in ((top, ("q1", "q2"), "kN", 1e-3),
-                                   (bottom, ("l1", "l2", "l3"), "N", 1.0)):
+    for ax, group, unit, scale in (
+        (top, ("q1", "q2"), "kN", 1e-3),
+        (bottom, ("l1", "l2", "l3"), "N", 1.0),
+    ):
         handles, refs = {}, {}
         for j, joint in enumerate(JOINTS):
             if joint in group and joint in actuators:
-                (handles[joint],) = ax.plot(t, tau[:, j] * scale, color=ACTUATOR_COLOURS[joint],
-                                            lw=1.6, label=f"$\\tau$ {joint}{who}")
+                (handles[joint],) = ax.plot(
+                    t,
+                    tau[:, j] * scale,
+                    color=ACTUATOR_COLOURS[joint],
+                    lw=1.6,
+                    label=f"$\\tau$ {joint}{who}",
+                )
         if reference is not None:
             rtau, racts, rlabel = reference
             for j, joint in enumerate(JOINTS):
                 if joint in group and joint in racts:
-                    (refs[joint],) = ax.plot(t, np.asarray(rtau)[:, j] * scale,
-                                             color=ACTUATOR_COLOURS[joint], lw=0.9, ls="--",
-                                             label=f"$\\tau$ {joint} ({rlabel})")
+                    (refs[joint],) = ax.plot(
+                        t,
+                        np.asarray(rtau)[:, j] * scale,
+                        color=ACTUATOR_COLOURS[joint],
+                        lw=0.9,
+                        ls="--",
+                        label=f"$\\tau$ {joint} ({rlabel})",
+                    )
         ax.axhline(0.0, color="k", lw=0.5)
         kind = "slider" if group[0].startswith("q") else "strut"
         ax.set_ylabel(f"{kind} force ({unit})")
@@ -218,26 +281,35 @@ def binding_text(bindings: dict) -> str:
     alone = {key: next(iter(c)) for key, c in limits.items() if len(c) == 1}
     if len(alone) == len(limits):
         by_direction = {}
-        for (case, sign), label in alone.items():
+        for (_case, sign), label in alone.items():
             by_direction.setdefault(sign, set()).add(label)
         if all(len(v) == 1 for v in by_direction.values()):
-            parts = [f"{sign}: the {ACTUATOR_NAMES.get(lab, lab)} force ({lab})"
-                     if lab in ACTUATOR_NAMES else f"{sign}: {lab}"
-                     for sign, (lab,) in sorted(by_direction.items())]
+            parts = [
+                f"{sign}: the {ACTUATOR_NAMES.get(lab, lab)} force ({lab})"
+                if lab in ACTUATOR_NAMES
+                else f"{sign}: {lab}"
+                for sign, (lab,) in sorted(by_direction.items())
+            ]
             forces = all(lab in ACTUATOR_NAMES for v in by_direction.values() for lab in v)
-            tail = (" - the payload is set by the assumed actuator force limit, not by the "
-                    "deformation" if forces else "")
-            return ("binding limit at every sample of every case, " + "; ".join(parts) + tail)
+            tail = (
+                " - the payload is set by the assumed actuator force limit, not by the deformation"
+                if forces
+                else ""
+            )
+            return "binding limit at every sample of every case, " + "; ".join(parts) + tail
     parts = []
     for (case, sign), c in limits.items():
         total = sum(c.values())
-        parts.append(f"{case} {sign}: " + ", ".join(
-            f"{lab} {100.0 * k / total:.0f} %" for lab, k in c.most_common()))
+        parts.append(
+            f"{case} {sign}: "
+            + ", ".join(f"{lab} {100.0 * k / total:.0f} %" for lab, k in c.most_common())
+        )
     return "binding limit: " + "; ".join(parts)
 
 
-def payload_figure(path, t, curves: dict, title: str, bindings: dict | None = None,
-                   phases=(), dpi=120):
+def payload_figure(
+    path, t, curves: dict, title: str, bindings: dict | None = None, phases=(), dpi=120
+):
     """Maximum horizontal payload over time, and which limit binds.
 
     Parameters
@@ -253,8 +325,9 @@ def payload_figure(path, t, curves: dict, title: str, bindings: dict | None = No
     """
     plt = _pyplot()
     if bindings:
-        fig, (ax, bx) = plt.subplots(2, 1, figsize=(8.5, 7.0), sharex=True,
-                                     gridspec_kw={"height_ratios": [4, 1.5]})
+        fig, (ax, bx) = plt.subplots(
+            2, 1, figsize=(8.5, 7.0), sharex=True, gridspec_kw={"height_ratios": [4, 1.5]}
+        )
     else:
         fig, ax = plt.subplots(figsize=(7.5, 5.0))
         bx = None
@@ -272,11 +345,14 @@ def payload_figure(path, t, curves: dict, title: str, bindings: dict | None = No
         ax.legend(fontsize=7, ncol=2, loc="best", framealpha=0.85)
     axes = [ax]
     if bx is not None:
-        rows = [(case, sign, labels) for case, pair in bindings.items()
-                for sign, labels in zip(("+X", "-X"), pair)]
+        rows = [
+            (case, sign, labels)
+            for case, pair in bindings.items()
+            for sign, labels in zip(("+X", "-X"), pair)
+        ]
         names = sorted({lab for _, _, labels in rows for lab in np.asarray(labels).tolist()})
         edges = np.concatenate([[t[0]], 0.5 * (t[1:] + t[:-1]), [t[-1]]])
-        for r, (case, sign, labels) in enumerate(rows):
+        for r, (_case, _sign, labels) in enumerate(rows):
             labels = np.asarray(labels)
             for name in names:
                 on = labels == name
@@ -284,17 +360,28 @@ def payload_figure(path, t, curves: dict, title: str, bindings: dict | None = No
                     # one bar per run of equal labels
                     starts = np.flatnonzero(on & ~np.r_[False, on[:-1]])
                     stops = np.flatnonzero(on & ~np.r_[on[1:], False])
-                    bx.broken_barh([(edges[a], edges[b + 1] - edges[a])
-                                    for a, b in zip(starts, stops)], (r - 0.4, 0.8),
-                                   color=BINDING_COLOURS.get(name, "0.6"), edgecolor="none")
-        bx.set_yticks(range(len(rows)), [f"{case} {sign}" for case, sign, _ in rows],
-                      fontsize=7)
+                    bx.broken_barh(
+                        [(edges[a], edges[b + 1] - edges[a]) for a, b in zip(starts, stops)],
+                        (r - 0.4, 0.8),
+                        color=BINDING_COLOURS.get(name, "0.6"),
+                        edgecolor="none",
+                    )
+        bx.set_yticks(range(len(rows)), [f"{case} {sign}" for case, sign, _ in rows], fontsize=7)
         bx.set_ylim(len(rows) - 0.5, -0.5)
-        handles = [plt.Rectangle((0, 0), 1, 1, color=BINDING_COLOURS.get(n, "0.6"),
-                                 ec="0.5", lw=0.5) for n in names]
-        bx.legend(handles, [f"{n} ({ACTUATOR_NAMES[n]} force)" if n in ACTUATOR_NAMES else n
-                            for n in names], title="binding limit", title_fontsize=7,
-                  fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
+        handles = [
+            plt.Rectangle((0, 0), 1, 1, color=BINDING_COLOURS.get(n, "0.6"), ec="0.5", lw=0.5)
+            for n in names
+        ]
+        bx.legend(
+            handles,
+            [f"{n} ({ACTUATOR_NAMES[n]} force)" if n in ACTUATOR_NAMES else n for n in names],
+            title="binding limit",
+            title_fontsize=7,
+            fontsize=7,
+            loc="center left",
+            bbox_to_anchor=(1.01, 0.5),
+            frameon=False,
+        )
         text = binding_text({(case, sign): np.asarray(labels) for case, sign, labels in rows})
         bx.set_title(textwrap.fill(text, 110), fontsize=8, loc="left")
         axes.append(bx)
@@ -308,12 +395,20 @@ def payload_figure(path, t, curves: dict, title: str, bindings: dict | None = No
 
 
 def _tau_columns(prefix, res):
-    return {f"tau_{prefix}_{j} [N]": res.tau[:, k] for k, j in enumerate(JOINTS)
-            if j in res.actuators}
+    return {
+        f"tau_{prefix}_{j} [N]": res.tau[:, k] for k, j in enumerate(JOINTS) if j in res.actuators
+    }
 
 
-def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str, fmt: str = "png",
-                  dpi: int = 120, phases=()) -> list:
+def paper_figures(
+    out_dir,
+    runs: dict,
+    payload_text: str,
+    limits_text: str,
+    fmt: str = "png",
+    dpi: int = 120,
+    phases=(),
+) -> list:
     """Write Figs. 2-8 (``fig2.<fmt>`` ... ``fig8.<fmt>``) and their data (``figN.csv``).
 
     Parameters
@@ -339,17 +434,25 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str, fmt:
     t = runs[cases[0]]["free"].t
     written = []
 
-    def emit(name, columns, draw):
+    def emit(name, columns, render):
         write_csv(out / f"{name}.csv", {"t [s]": t, **columns})
-        draw(out / f"{name}.{fmt}")
+        render(out / f"{name}.{fmt}")
         written.append(out / f"{name}.{fmt}")
 
     free = {c: runs[c]["free"].d_alpha for c in cases}
     loaded = {c: runs[c]["loaded"].d_alpha for c in cases}
-    emit("fig2", {f"d_alpha_{c} [rad]": v for c, v in free.items()},
-         lambda p: deformation_figure(
-             p, t, free, "Fig. 2  Angular deformation of the platform about A, no payload",
-             phases=phases, dpi=dpi))
+    emit(
+        "fig2",
+        {f"d_alpha_{c} [rad]": v for c, v in free.items()},
+        lambda p: deformation_figure(
+            p,
+            t,
+            free,
+            "Fig. 2  Angular deformation of the platform about A, no payload",
+            phases=phases,
+            dpi=dpi,
+        ),
+    )
 
     def forces(name, case, key, what):
         if case not in runs:
@@ -359,21 +462,54 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str, fmt:
         cols = _tau_columns(case, res)
         if ref is not None:
             cols.update(_tau_columns("none", ref))
-        emit(name, cols, lambda p: forces_figure(
-            p, t, res.tau, res.actuators, what,
-            None if ref is None else (ref.tau, ref.actuators, "none"), phases=phases,
-            dpi=dpi, case=case))
+        emit(
+            name,
+            cols,
+            lambda p: forces_figure(
+                p,
+                t,
+                res.tau,
+                res.actuators,
+                what,
+                None if ref is None else (ref.tau, ref.actuators, "none"),
+                phases=phases,
+                dpi=dpi,
+                case=case,
+            ),
+        )
 
-    forces("fig3", "one", "free", "Fig. 3  Driving forces without payload: one additional "
-           "branch (solid) against none (dashed)")
-    forces("fig4", "two", "free", "Fig. 4  Driving forces without payload: two additional "
-           "branches (solid) against none (dashed)")
-    emit("fig5", {**{f"d_alpha_{c}_payload [rad]": v for c, v in loaded.items()},
-                  **{f"d_alpha_{c}_no_payload [rad]": v for c, v in free.items()},
-                  **{f"d_alpha_{c}_difference [rad]": loaded[c] - free[c] for c in cases}},
-         lambda p: deformation_figure(
-             p, t, loaded, f"Fig. 5  Angular deformation with payload ({payload_text}) and "
-             "its change by the payload", reference=free, phases=phases, dpi=dpi))
+    forces(
+        "fig3",
+        "one",
+        "free",
+        "Fig. 3  Driving forces without payload: one additional "
+        "branch (solid) against none (dashed)",
+    )
+    forces(
+        "fig4",
+        "two",
+        "free",
+        "Fig. 4  Driving forces without payload: two additional "
+        "branches (solid) against none (dashed)",
+    )
+    emit(
+        "fig5",
+        {
+            **{f"d_alpha_{c}_payload [rad]": v for c, v in loaded.items()},
+            **{f"d_alpha_{c}_no_payload [rad]": v for c, v in free.items()},
+            **{f"d_alpha_{c}_difference [rad]": loaded[c] - free[c] for c in cases},
+        },
+        lambda p: deformation_figure(
+            p,
+            t,
+            loaded,
+            f"Fig. 5  Angular deformation with payload ({payload_text}) and "
+            "its change by the payload",
+            reference=free,
+            phases=phases,
+            dpi=dpi,
+        ),
+    )
     pay = {c: (runs[c]["payload+"].fx_max, runs[c]["payload-"].fx_max) for c in cases}
     bind = {c: (runs[c]["payload+"].binding, runs[c]["payload-"].binding) for c in cases}
     cols = {}
@@ -382,20 +518,43 @@ def paper_figures(out_dir, runs: dict, payload_text: str, limits_text: str, fmt:
         cols[f"binding_{c}_+X"] = runs[c]["payload+"].binding
         cols[f"fx_max_{c}_-X [N]"] = runs[c]["payload-"].fx_max
         cols[f"binding_{c}_-X"] = runs[c]["payload-"].binding
-    emit("fig6", cols, lambda p: payload_figure(
-        p, t, pay, f"Fig. 6  Maximum horizontal payload and the limit that binds "
-        f"({limits_text})", bindings=bind, phases=phases, dpi=dpi))
-    forces("fig7", "one", "loaded", f"Fig. 7  Driving forces with payload ({payload_text}): "
-           "one additional branch (solid) against none (dashed)")
-    forces("fig8", "two", "loaded", f"Fig. 8  Driving forces with payload ({payload_text}): "
-           "two additional branches (solid) against none (dashed)")
+    emit(
+        "fig6",
+        cols,
+        lambda p: payload_figure(
+            p,
+            t,
+            pay,
+            f"Fig. 6  Maximum horizontal payload and the limit that binds ({limits_text})",
+            bindings=bind,
+            phases=phases,
+            dpi=dpi,
+        ),
+    )
+    forces(
+        "fig7",
+        "one",
+        "loaded",
+        f"Fig. 7  Driving forces with payload ({payload_text}): "
+        "one additional branch (solid) against none (dashed)",
+    )
+    forces(
+        "fig8",
+        "two",
+        "loaded",
+        f"Fig. 8  Driving forces with payload ({payload_text}): "
+        "two additional branches (solid) against none (dashed)",
+    )
     return written
 
 
 #: Line style per model of the stiffness comparison (pkmflex.stiffness_study.MODELS).
-MODEL_STYLES = {"paper": ("0.35", "-", 1.6), "weighted": ("tab:green", "--", 1.4),
-                "stiffness_rigid": ("tab:blue", ":", 1.8),
-                "stiffness_finite": ("tab:red", "-", 1.2)}
+MODEL_STYLES = {
+    "paper": ("0.35", "-", 1.6),
+    "weighted": ("tab:green", "--", 1.4),
+    "stiffness_rigid": ("tab:blue", ":", 1.8),
+    "stiffness_finite": ("tab:red", "-", 1.2),
+}
 
 
 def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: str) -> list:
@@ -429,8 +588,9 @@ def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: st
                 y = comp[case][key][model]
                 cols[f"d_alpha_{model}_{case}_{'no_payload' if r == 0 else 'payload'} [rad]"] = y
                 colour, ls, lw = MODEL_STYLES[model]
-                ax.plot(t, 1e6 * np.asarray(y), color=colour, ls=ls, lw=lw,
-                        label=MODEL_LABELS[model])
+                ax.plot(
+                    t, 1e6 * np.asarray(y), color=colour, ls=ls, lw=lw, label=MODEL_LABELS[model]
+                )
             ax.axhline(0.0, color="k", lw=0.5)
             ax.set_title(f"{_label(case)}, {what}", fontsize=8)
             ax.grid(alpha=0.3)
@@ -440,8 +600,9 @@ def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: st
                 ax.set_xlabel("time t (s)")
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
-    fig.suptitle(f"Angular deformation: Eq. 49 and the stiffness model\n(finite: {finite_text})",
-                 fontsize=9)
+    fig.suptitle(
+        f"Angular deformation: Eq. 49 and the stiffness model\n(finite: {finite_text})", fontsize=9
+    )
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
     png = out / "stiffness_d_alpha.png"
     write_csv(png.with_suffix(".csv"), cols)
@@ -456,14 +617,18 @@ def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: st
             res = comp[case][key]
             for name in ("dx", "dy", "dA"):
                 cols[f"{name}_finite_{case}_{tag} [m]"] = res[f"{name}_finite"]
-            ax.plot(t, 1e6 * res["dA_finite"], color=CASE_COLOURS.get(case), ls=ls,
-                    lw=1.6 if key == "free" else 1.0,
-                    label=f"{_label(case)}, {'no payload' if key == 'free' else 'payload'}")
+            ax.plot(
+                t,
+                1e6 * res["dA_finite"],
+                color=CASE_COLOURS.get(case),
+                ls=ls,
+                lw=1.6 if key == "free" else 1.0,
+                label=f"{_label(case)}, {'no payload' if key == 'free' else 'payload'}",
+            )
     ax.set_xlabel("time t (s)")
     ax.set_ylabel(r"displacement of A, $|dA| = \sqrt{dx^2 + dy^2}$ ($\mu$m)")
     ax.set_ylim(bottom=0.0)
-    ax.set_title(f"Displacement of the tool point A, stiffness model\n({finite_text})",
-                 fontsize=8)
+    ax.set_title(f"Displacement of the tool point A, stiffness model\n({finite_text})", fontsize=8)
     ax.grid(alpha=0.3)
     _legend(ax)
     png = out / "stiffness_deflection.png"
@@ -488,8 +653,9 @@ def tracking_figure(path, result, title: str = "Tracking under force limits"):
     t = r.t
     fig, (ax_e, ax_f) = plt.subplots(2, 1, figsize=(7.5, 6.4), sharex=True)
     ax_e.plot(t, r.error_position * 1e3, color="tab:blue", lw=1.5, label="|A - A_ref| (mm)")
-    ax_e.plot(t, np.abs(r.error_alpha) * 1e3, color="tab:red", lw=1.2,
-              label="|alpha - alpha_ref| (mrad)")
+    ax_e.plot(
+        t, np.abs(r.error_alpha) * 1e3, color="tab:red", lw=1.2, label="|alpha - alpha_ref| (mrad)"
+    )
     ax_e.set_ylabel("tracking error")
     ax_e.grid(alpha=0.3)
     ax_e.legend(fontsize=8, frameon=False)
@@ -514,8 +680,15 @@ def tracking_figure(path, result, title: str = "Tracking under force limits"):
     ax_f.grid(alpha=0.3)
     _legend(ax_f, ncol=5)
     onset = r.saturation_onset
-    ax_e.set_title(f"{title}\n" + ("no force limit bites" if onset is None else
-                                   f"saturation (shaded) from t = {onset:.3f} s; max error "
-                                   f"{r.max_error_position * 1e3:.2f} mm"), fontsize=10)
+    ax_e.set_title(
+        f"{title}\n"
+        + (
+            "no force limit bites"
+            if onset is None
+            else f"saturation (shaded) from t = {onset:.3f} s; max error "
+            f"{r.max_error_position * 1e3:.2f} mm"
+        ),
+        fontsize=10,
+    )
     write_csv(Path(path).with_suffix(".csv"), cols)
     _save(fig, path)

@@ -103,9 +103,11 @@ def _no_inactive_force(robot, inputs):
         i = int(np.argmax(bad))
         names = [j for j, a in zip(("q1", "q2", "l1", "l2", "l3"), robot.active) if a == 0.0]
         k = int(np.argmax(tau[i, inactive] != 0.0))
-        raise ValueError(f"tau gives {tau[i, inactive][k]:.6g} N to the inactive actuator "
-                         f"{names[k]} at sample {i}; an inactive actuator carries no force "
-                         f"(active: {', '.join(robot.actuators)})")
+        raise ValueError(
+            f"tau gives {tau[i, inactive][k]:.6g} N to the inactive actuator "
+            f"{names[k]} at sample {i}; an inactive actuator carries no force "
+            f"(active: {', '.join(robot.actuators)})"
+        )
 
 
 def _inverse_kinematics(o):
@@ -151,8 +153,12 @@ QUANTITIES = {
         "jacobian", (), (Output("J", 15, (5, 3)),), "J", singular="jacobian", keep=()
     ),
     "generalized_forces": Quantity(
-        "generalized_forces_checked", ("pdot", "pddot"), (Output("Q", 3, _V3),) + CHECKS, "Q",
-        keep=("Q",), checks=True,
+        "generalized_forces_checked",
+        ("pdot", "pddot"),
+        (Output("Q", 3, _V3),) + CHECKS,
+        "Q",
+        keep=("Q",),
+        checks=True,
     ),
     "mass_matrix": Quantity("mass_matrix", (), (Output("M", 9, (3, 3)),), "M"),
     "bias_forces": Quantity("bias_forces", ("pdot",), (Output("C", 3, _V3),), "C"),
@@ -195,14 +201,24 @@ QUANTITIES = {
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
         checks=True,
+        check=_small_deformation,
     ),
     # the stiffness model (MODEL.md, "Stiffness"; pkmflex.stiffness)
     "compliance": Quantity(
-        "compliance", (), (Output("C", 9, (3, 3)), Output("cond", 1, ())), "compliance",
-        uses_active=True, singular="cond", free=True,
+        "compliance",
+        (),
+        (Output("C", 9, (3, 3)), Output("cond", 1, ())),
+        "compliance",
+        uses_active=True,
+        singular="cond",
+        free=True,
     ),
     "stiffness": Quantity(
-        "stiffness_matrix", (), (Output("K", 9, (3, 3)),), "stiffness", uses_active=True,
+        "stiffness_matrix",
+        (),
+        (Output("K", 9, (3, 3)),),
+        "stiffness",
+        uses_active=True,
     ),
     "deflection": Quantity(
         "deflection",

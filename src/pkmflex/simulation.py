@@ -7,6 +7,7 @@ machine can carry within an allowable angular deformation and actuator force lim
 (MODEL.md, last paragraph), in closed form: the forces and the deformation are affine in the
 external force, so two evaluations give slope and offset exactly.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,6 +26,7 @@ APPLICATION_POINTS = ("A", "B", "centre")
 
 #: Default force limit of every actuator (N); an assumption, the paper gives none.
 TAU_MAX_DEFAULT = STUDY.tau_max
+
 
 def _lever(robot: Manipulator, p: np.ndarray, at: str) -> np.ndarray:
     """Vector (N, 2) from A to the point of application (m)."""
@@ -70,6 +72,7 @@ class Payload:
     d_alpha_allow : allowable |d_alpha| (rad)
     tau_max : (5,) force limits (N), joint order; only active actuators count
     """
+
     t: np.ndarray
     fx_max: np.ndarray
     binding: np.ndarray
@@ -101,6 +104,7 @@ class SimulationResult:
     actuators : the active actuators
     robot : the machine simulated (used by :meth:`max_payload`)
     """
+
     t: np.ndarray
     p: np.ndarray
     pdot: np.ndarray
@@ -117,8 +121,14 @@ class SimulationResult:
     def __len__(self) -> int:
         return int(self.t.shape[0])
 
-    def max_payload(self, d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=None, direction: int = +1,
-                    at: str = "A", progress=None) -> Payload:
+    def max_payload(
+        self,
+        d_alpha_allow: float = STUDY.d_alpha_allow,
+        tau_max=None,
+        direction: int = +1,
+        at: str = "A",
+        progress=None,
+    ) -> Payload:
         """Largest horizontal force at each instant within the deformation and force limits.
 
         The payload ``Fx >= 0`` (magnitude, along ``direction``) acts at point ``at`` on top of
@@ -146,8 +156,9 @@ class SimulationResult:
         """
         allow = float(d_alpha_allow)
         if not (math.isfinite(allow) and allow > 0.0):
-            raise ValueError("d_alpha_allow must be a positive finite angle (rad), "
-                             f"got {d_alpha_allow!r}")
+            raise ValueError(
+                f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
+            )
         if direction not in (1, -1):
             raise ValueError(f"direction must be +1 or -1, got {direction!r}")
         limits = _tau_limits(tau_max)
@@ -156,8 +167,9 @@ class SimulationResult:
         with warnings.catch_warnings():
             # 1 N more than this result, which has warned already if it is outside validity
             warnings.simplefilter("ignore", validity.ValidityWarning)
-            loaded = self.robot.deformation(self.p, self.pdot, self.pddot, self.f_ext + unit,
-                                            progress=progress)
+            loaded = self.robot.deformation(
+                self.p, self.pdot, self.pddot, self.f_ext + unit, progress=progress
+            )
         tau1, da1 = loaded.tau, loaded.d_alpha
         # Offset a and slope b of every limited quantity, rows: d_alpha, then the 5 actuators.
         a = np.column_stack([self.d_alpha, self.tau])
@@ -168,8 +180,15 @@ class SimulationResult:
         a, b, c, names = a[:, counts], b[:, counts], c[counts], names[counts]
         fx, k = largest_load(a, b, c)
         binding = np.where(np.isinf(fx), "none", names[k]).astype(str)
-        return Payload(t=self.t.copy(), fx_max=fx, binding=binding, direction=int(direction),
-                       at=at, d_alpha_allow=allow, tau_max=limits)
+        return Payload(
+            t=self.t.copy(),
+            fx_max=fx,
+            binding=binding,
+            direction=int(direction),
+            at=at,
+            d_alpha_allow=allow,
+            tau_max=limits,
+        )
 
     @property
     def validity(self) -> list[str]:
@@ -251,18 +270,23 @@ def _tau_limits(tau_max) -> np.ndarray:
             raise ValueError(f"unknown actuator(s) in tau_max: {sorted(unknown)}")
         lim = np.array([float(tau_max.get(j, TAU_MAX_DEFAULT)) for j in JOINTS])
     else:
-        lim = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (5,)).copy() \
-            if np.ndim(tau_max) in (0, 1) and np.size(tau_max) in (1, 5) else None
+        lim = (
+            np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (5,)).copy()
+            if np.ndim(tau_max) in (0, 1) and np.size(tau_max) in (1, 5)
+            else None
+        )
         if lim is None:
-            raise ValueError("tau_max must be a number or 5 numbers (joint order), "
-                             f"got {tau_max!r}")
+            raise ValueError(
+                f"tau_max must be a number or 5 numbers (joint order), got {tau_max!r}"
+            )
     if not (np.isfinite(lim).all() and (lim > 0).all()):
         raise ValueError(f"tau_max must be positive and finite, got {lim.tolist()}")
     return lim
 
 
-def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
-             progress=None) -> SimulationResult:
+def simulate(
+    robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A", progress=None
+) -> SimulationResult:
     """Actuator forces and flexible deformation of ``robot`` along ``traj``.
 
     Parameters
@@ -295,16 +319,26 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
     if f_ext is None:
         F = np.zeros((n, 3))
     else:
-        F, single = validation.as_batch("f_ext", f_ext)     # names the first non-finite sample
+        F, single = validation.as_batch("f_ext", f_ext)  # names the first non-finite sample
         F = validation.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
-    _lever(robot, p[:1], at)                        # validates ``at`` when f_ext is None
+    _lever(robot, p[:1], at)  # validates ``at`` when f_ext is None
     memory.require(n, memory.SIMULATION_BYTES, "simulate")
     d = robot.deformation(p, traj.pdot, traj.pddot, F, progress=progress)
-    return SimulationResult(t=traj.t.copy(), p=p.copy(), pdot=traj.pdot.copy(),
-                            pddot=traj.pddot.copy(), f_ext=F, tau=d.tau, d_alpha=d.d_alpha,
-                            u=d.u, u_joint=d.u_joint, U=d.U, actuators=robot.actuators,
-                            robot=robot)
+    return SimulationResult(
+        t=traj.t.copy(),
+        p=p.copy(),
+        pdot=traj.pdot.copy(),
+        pddot=traj.pddot.copy(),
+        f_ext=F,
+        tau=d.tau,
+        d_alpha=d.d_alpha,
+        u=d.u,
+        u_joint=d.u_joint,
+        U=d.U,
+        actuators=robot.actuators,
+        robot=robot,
+    )
 
 
 def write_csv(path, columns: dict) -> None:

@@ -103,7 +103,7 @@ def random_states(
             robot = Manipulator.paper_case("two")
         kept, count, tried = [], 0, 0
         while count < n:
-            m = min(max(64, 2 * (n - count)), 1 << 18)   # bounded memory for large n
+            m = min(max(64, 2 * (n - count)), 1 << 18)  # bounded memory for large n
             cand = draw(m)
             tried += m
             ok = robot.check_poses(cand).valid

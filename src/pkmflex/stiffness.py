@@ -27,13 +27,16 @@ from .parameters import Parameters
 BALL_SCREW = {"root_diameter": 0.034, "free_length": 1.5, "k_nut": 1.0e9, "k_bearing": 1.0e9}
 
 
-def ball_screw_stiffness(E: float = 2.1e11, root_diameter: float = BALL_SCREW["root_diameter"],
-                         free_length: float = BALL_SCREW["free_length"],
-                         k_nut: float = BALL_SCREW["k_nut"],
-                         k_bearing: float = BALL_SCREW["k_bearing"]) -> float:
+def ball_screw_stiffness(
+    E: float = 2.1e11,
+    root_diameter: float = BALL_SCREW["root_diameter"],
+    free_length: float = BALL_SCREW["free_length"],
+    k_nut: float = BALL_SCREW["k_nut"],
+    k_bearing: float = BALL_SCREW["k_bearing"],
+) -> float:
     """Axial stiffness (N/m) of a ball-screw drive: screw ``E A / L`` in series with nut and
     bearing. Defaults: :data:`BALL_SCREW`, steel (E = 2.1e11 Pa): 1.01e8 N/m."""
-    screw = E * math.pi * root_diameter ** 2 / 4.0 / free_length
+    screw = E * math.pi * root_diameter**2 / 4.0 / free_length
     return 1.0 / (1.0 / screw + 1.0 / k_nut + 1.0 / k_bearing)
 
 
@@ -43,8 +46,9 @@ def realistic_parameters(params: Parameters) -> Parameters:
     ``k_slider``: :func:`ball_screw_stiffness` (1.01e8 N/m); ``k_link``: a link of the struts'
     section and material, ``E0 SA / max(L1, L2)`` (2.74e8 N/m for Table 1).
     """
-    return params.replace(k_slider=ball_screw_stiffness(),
-                          k_link=params.E0 * params.SA / max(params.L1, params.L2))
+    return params.replace(
+        k_slider=ball_screw_stiffness(), k_link=params.E0 * params.SA / max(params.L1, params.L2)
+    )
 
 
 def rigid_chains(robot) -> tuple:
@@ -66,7 +70,8 @@ def stiffness(robot, p, on_invalid="raise", progress=None):
         raise ValueError(
             f"the Cartesian stiffness is infinite along the rigid chain(s) {', '.join(rigid)} "
             "(actuated slider with k_slider = k_link = inf): it is not a number; use "
-            "compliance() (0 along rigid directions) or principal_stiffness() (the finite part)")
+            "compliance() (0 along rigid directions) or principal_stiffness() (the finite part)"
+        )
     return evaluate(robot, "stiffness", p, on_invalid, progress)
 
 
@@ -75,8 +80,11 @@ def principal_stiffness(robot, p, length=None, on_invalid="raise", progress=None
     from .results import PrincipalStiffness
 
     ell = robot.params.l0 if length is None else length
-    if isinstance(ell, bool) or not isinstance(ell, (int, float, np.integer, np.floating)) \
-            or not (math.isfinite(ell) and ell > 0):
+    if (
+        isinstance(ell, bool)
+        or not isinstance(ell, (int, float, np.integer, np.floating))
+        or not (math.isfinite(ell) and ell > 0)
+    ):
         raise ValueError(f"length must be a positive finite length (m), got {length!r}")
     ell = float(ell)
     res = evaluate(robot, "compliance", p, on_invalid, progress)
@@ -86,12 +94,12 @@ def principal_stiffness(robot, p, length=None, on_invalid="raise", progress=None
     C = C.reshape(-1, 3, 3)
     m = 3 - len(rigid_chains(robot))
     scale = np.array([1.0, 1.0, ell])
-    Cs = C * scale[:, None] * scale[None, :]              # compliance in (x, y, length alpha)
+    Cs = C * scale[:, None] * scale[None, :]  # compliance in (x, y, length alpha)
     k = np.full((C.shape[0], m), np.nan)
     V = np.full((C.shape[0], 3, m), np.nan)
     ok = np.isfinite(Cs).all(axis=(1, 2))
     if ok.any():
-        lam, vec = np.linalg.eigh(Cs[ok])                 # ascending compliances
+        lam, vec = np.linalg.eigh(Cs[ok])  # ascending compliances
         # the rigid directions are the 3 - m zero compliances; the finite part the m largest,
         # softest (largest compliance) first
         k[ok] = 1.0 / lam[:, ::-1][:, :m]

@@ -26,10 +26,12 @@ from .stiffness import realistic_parameters
 
 #: The four models, in the order of the figure and the summary.
 MODELS = ("paper", "weighted", "stiffness_rigid", "stiffness_finite")
-MODEL_LABELS = {"paper": "Eq. 49 (paper: unweighted, min-norm forces)",
-                "weighted": "Eq. 49 weighted by k_i",
-                "stiffness_rigid": "stiffness model, rigid drives and links",
-                "stiffness_finite": "stiffness model, finite drives and links"}
+MODEL_LABELS = {
+    "paper": "Eq. 49 (paper: unweighted, min-norm forces)",
+    "weighted": "Eq. 49 weighted by k_i",
+    "stiffness_rigid": "stiffness model, rigid drives and links",
+    "stiffness_finite": "stiffness model, finite drives and links",
+}
 
 
 def finite_parameters(params: Parameters) -> Parameters:
@@ -68,8 +70,10 @@ def run(params: Parameters, study, trajectory, runs: dict | None = None) -> dict
     for case in CASES:
         r_rigid = Manipulator.paper_case(case, rigid)
         r_finite = Manipulator.paper_case(case, finite)
-        loads = {"free": np.zeros_like(p),
-                 "loaded": wrench_at_A(r_rigid, p, [study.fx, 0.0, 0.0], study.at)}
+        loads = {
+            "free": np.zeros_like(p),
+            "loaded": wrench_at_A(r_rigid, p, [study.fx, 0.0, 0.0], study.at),
+        }
         out[case] = {}
         for key, F in loads.items():
             if runs is not None:
@@ -93,8 +97,10 @@ def finite_text(finite: Parameters) -> str:
     """Where the finite stiffnesses come from, in one phrase."""
     realistic = realistic_parameters(finite)
     if finite.k_slider == realistic.k_slider and finite.k_link == realistic.k_link:
-        return (f"k_slider = {finite.k_slider:.3g} N/m (ball-screw drive), k_link = "
-                f"{finite.k_link:.3g} N/m (links of the struts' section, E0 SA / L)")
+        return (
+            f"k_slider = {finite.k_slider:.3g} N/m (ball-screw drive), k_link = "
+            f"{finite.k_link:.3g} N/m (links of the struts' section, E0 SA / L)"
+        )
     return f"k_slider = {finite.k_slider:.3g} N/m, k_link = {finite.k_link:.3g} N/m (given)"
 
 
@@ -108,7 +114,8 @@ def summary_columns(comp: dict) -> dict:
         for key, tag in (("free", "no_payload"), ("loaded", "payload")):
             for model in MODELS:
                 row[f"max_abs_d_alpha_{model}_{tag} [rad]"] = float(
-                    np.max(np.abs(comp[case][key][model])))
+                    np.max(np.abs(comp[case][key][model]))
+                )
             row[f"max_dA_finite_{tag} [m]"] = float(np.max(comp[case][key]["dA_finite"]))
         cols[case] = row
     return cols
@@ -130,26 +137,36 @@ def summary_lines(comp: dict) -> list[str]:
         "weight (Eqs. 45, 48) and the joint, which Eq. 48 loads with those alone and the "
         "stiffness model with the whole strut force; at most "
         f"{worst('free', 'weighted', 'stiffness_rigid') * 1e6:.2f} urad without and "
-        f"{worst('loaded', 'weighted', 'stiffness_rigid') * 1e6:.2f} urad with payload.")
-    ratio = {c: cols[c]["max_abs_d_alpha_paper_no_payload [rad]"]
-             / cols[c]["max_abs_d_alpha_weighted_no_payload [rad]"] for c in CASES}
+        f"{worst('loaded', 'weighted', 'stiffness_rigid') * 1e6:.2f} urad with payload."
+    )
+    ratio = {
+        c: cols[c]["max_abs_d_alpha_paper_no_payload [rad]"]
+        / cols[c]["max_abs_d_alpha_weighted_no_payload [rad]"]
+        for c in CASES
+    }
     lines.append(
         "Unweighted (paper) against weighted Eq. 49, max |d_alpha| ratio without payload: "
         + ", ".join(f"{c} {v:.3f}" for c, v in ratio.items())
-        + " (the weights matter only with more than one active strut).")
-    for key, tag, what in (("free", "no_payload", "without"), ("loaded", "payload", "with")):
+        + " (the weights matter only with more than one active strut)."
+    )
+    for _key, tag, what in (("free", "no_payload", "without"), ("loaded", "payload", "with")):
         parts = []
         for c in CASES:
             fin = cols[c][f"max_abs_d_alpha_stiffness_finite_{tag} [rad]"]
             rig = cols[c][f"max_abs_d_alpha_stiffness_rigid_{tag} [rad]"]
             dA = cols[c][f"max_dA_finite_{tag} [m]"]
             parts.append(f"{c} {rig * 1e6:.2f} -> {fin * 1e6:.2f} urad, |dA| <= {dA * 1e6:.1f} um")
-        lines.append(f"Finite drives and links, {what} payload (max |d_alpha| rigid -> finite; "
-                     "max |dA|): " + "; ".join(parts) + ".")
-    one, two = (cols[c]["max_abs_d_alpha_stiffness_finite_no_payload [rad]"]
-                for c in ("one", "two"))
-    lines.append(f"Stiffness model with finite drives and links, max |d_alpha| one / two = "
-                 f"{one / two:.3f} without payload.")
+        lines.append(
+            f"Finite drives and links, {what} payload (max |d_alpha| rigid -> finite; "
+            "max |dA|): " + "; ".join(parts) + "."
+        )
+    one, two = (
+        cols[c]["max_abs_d_alpha_stiffness_finite_no_payload [rad]"] for c in ("one", "two")
+    )
+    lines.append(
+        f"Stiffness model with finite drives and links, max |d_alpha| one / two = "
+        f"{one / two:.3f} without payload."
+    )
     return lines
 
 
@@ -160,22 +177,37 @@ def summary_markdown(comp: dict) -> str:
     cols = summary_columns(comp)
     head = ["case"] + [f"max abs d_alpha (urad), {MODEL_LABELS[m]}" for m in MODELS]
     head += ["max abs dA (um), finite"]
-    out = ["", "## The stiffness model beside Eq. 49", "",
-           f"Finite set: {finite_text(comp['finite'])}; rigid set: k_slider = k_link = inf. "
-           "Each cell: no payload / payload.", "",
-           "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    out = [
+        "",
+        "## The stiffness model beside Eq. 49",
+        "",
+        f"Finite set: {finite_text(comp['finite'])}; rigid set: k_slider = k_link = inf. "
+        "Each cell: no payload / payload.",
+        "",
+        "| " + " | ".join(head) + " |",
+        "|" + "---|" * len(head),
+    ]
     for c in CASES:
         cells = [c]
         for m in MODELS:
             a = cols[c][f"max_abs_d_alpha_{m}_no_payload [rad]"]
             b = cols[c][f"max_abs_d_alpha_{m}_payload [rad]"]
             cells.append(f"{a * 1e6:.2f} / {b * 1e6:.2f}")
-        cells.append(f"{cols[c]['max_dA_finite_no_payload [m]'] * 1e6:.1f} / "
-                     f"{cols[c]['max_dA_finite_payload [m]'] * 1e6:.1f}")
+        cells.append(
+            f"{cols[c]['max_dA_finite_no_payload [m]'] * 1e6:.1f} / "
+            f"{cols[c]['max_dA_finite_payload [m]'] * 1e6:.1f}"
+        )
         out.append("| " + " | ".join(cells) + " |")
     out += [""] + [f"- {line}" for line in summary_lines(comp)]
     return "\n".join(out) + "\n"
 
 
-__all__ = ["MODELS", "run", "finite_parameters", "finite_text", "summary_columns",
-           "summary_lines", "summary_markdown"]
+__all__ = [
+    "MODELS",
+    "run",
+    "finite_parameters",
+    "finite_text",
+    "summary_columns",
+    "summary_lines",
+    "summary_markdown",
+]

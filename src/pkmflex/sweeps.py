@@ -80,8 +80,15 @@ def _active(actuators) -> np.ndarray:
     return np.array([1.0 if j in actuators else 0.0 for j in JOINTS])
 
 
-def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limits: Limits,
-                  chosen: tuple, exact: bool = False) -> dict:
+def run_partition(
+    table: DesignTable,
+    start: int,
+    cases: tuple,
+    path: Path,
+    limits: Limits,
+    chosen: tuple,
+    exact: bool = False,
+) -> dict:
     """Rows (design-major: every case of a design in turn) for the designs of ``table``,
     numbered from ``start``, as ``{column: (R,) array}``.
 
@@ -103,8 +110,10 @@ def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limi
             active = _active(acts)
             thetas = kernel_theta(table.values, active)
             use = np.concatenate([[True], active > 0])
-            checks = np.array([limits.check_columns]
-                              + [limits.check_struts and active[2 + r] > 0 for r in range(3)])
+            checks = np.array(
+                [limits.check_columns]
+                + [limits.check_struts and active[2 + r] > 0 for r in range(3)]
+            )
             stats = np.full((D, N_STATS), np.nan)
             bufs = [np.empty((k, n)) for k in (5, 2, 5, 5, 1, 1, 1)]
             scratch = [np.empty(n) for _ in range(5)]
@@ -114,15 +123,21 @@ def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limi
                     continue
                 done = None
                 if not exact:
-                    kernels.design_chain(path.p, path.pdot, path.pddot, path.f_ext, thetas[j],
-                                         active, *bufs)
-                    mt._path_stats(path.p, *bufs, bounds[j], lim, use, checks, *scratch,
-                                   stats[j])
+                    kernels.design_chain(
+                        path.p, path.pdot, path.pddot, path.f_ext, thetas[j], active, *bufs
+                    )
+                    mt._path_stats(path.p, *bufs, bounds[j], lim, use, checks, *scratch, stats[j])
                 if exact or stats[j, mt.S["n_suspect"]] > 0:
                     done = exact_stats(table.parameters(j), acts, path, limits, stats[j])
                 if extra:
-                    ctx = mt.PathContext(table.parameters(j), acts, path, limits,
-                                              dict(zip(mt.STAT_NAMES, stats[j])), done)
+                    ctx = mt.PathContext(
+                        table.parameters(j),
+                        acts,
+                        path,
+                        limits,
+                        dict(zip(mt.STAT_NAMES, stats[j])),
+                        done,
+                    )
                     for m in extra:
                         values = m.compute(ctx)
                         for c in m.columns:
@@ -136,10 +151,11 @@ def run_partition(table: DesignTable, start: int, cases: tuple, path: Path, limi
 def _rows(table, start, labels, acts_of, per_case, chosen, n):
     D, C = len(table), len(labels)
     R = D * C
-    out = {"design": np.repeat(np.arange(start, start + D, dtype=np.int64), C),
-           "case": np.tile(np.array(labels, dtype=object), D).astype(str),
-           "actuators": np.tile(np.array([",".join(a) for a in acts_of], dtype=object),
-                                D).astype(str)}
+    out = {
+        "design": np.repeat(np.arange(start, start + D, dtype=np.int64), C),
+        "case": np.tile(np.array(labels, dtype=object), D).astype(str),
+        "actuators": np.tile(np.array([",".join(a) for a in acts_of], dtype=object), D).astype(str),
+    }
     values = np.repeat(table.values, C, axis=0)
     for k, name in enumerate(PARAMETER_NAMES):
         out[name] = values[:, k]
@@ -173,8 +189,10 @@ def _path_of(trajectory, f_ext) -> Path:
         trajectory = paper_trajectory()
     for name in ("p", "pdot", "pddot"):
         if not hasattr(trajectory, name):
-            raise TypeError("trajectory must be a pkmflex Trajectory (or have p, pdot and pddot "
-                            f"arrays (N, 3)), got {type(trajectory).__name__}")
+            raise TypeError(
+                "trajectory must be a pkmflex Trajectory (or have p, pdot and pddot "
+                f"arrays (N, 3)), got {type(trajectory).__name__}"
+            )
     return Path.from_arrays(trajectory.p, trajectory.pdot, trajectory.pddot, f_ext)
 
 
@@ -194,11 +212,24 @@ def _spec_digest(table, cases, path, limits, metric_names, bounds) -> str:
     h = hashlib.sha256()
     for a in (table.values, path.p, path.pdot, path.pddot, path.f_ext):
         h.update(np.ascontiguousarray(a).tobytes())
-    h.update(json.dumps({"problems": table.problems.tolist(), "cases": [str(c) for c in cases],
-                         "limits": [limits.d_alpha_allow, list(limits.tau_max), limits.cond_max,
-                                    limits.check_columns, limits.check_struts],
-                         "metrics": list(metric_names), "partitions": bounds,
-                         "kernels": DERIVATION_SHA256}).encode())
+    h.update(
+        json.dumps(
+            {
+                "problems": table.problems.tolist(),
+                "cases": [str(c) for c in cases],
+                "limits": [
+                    limits.d_alpha_allow,
+                    list(limits.tau_max),
+                    limits.cond_max,
+                    limits.check_columns,
+                    limits.check_struts,
+                ],
+                "metrics": list(metric_names),
+                "partitions": bounds,
+                "kernels": DERIVATION_SHA256,
+            }
+        ).encode()
+    )
     return h.hexdigest()
 
 
@@ -224,9 +255,11 @@ class _Store:
             except (OSError, ValueError):
                 old = {}
             if old.get("digest") != digest:
-                raise ValueError(f"{self.dir} holds partitions of another sweep (other designs, "
-                                 "cases, path, limits or metrics); remove it or run without "
-                                 "resume")
+                raise ValueError(
+                    f"{self.dir} holds partitions of another sweep (other designs, "
+                    "cases, path, limits or metrics); remove it or run without "
+                    "resume"
+                )
         elif self.dir.exists():
             shutil.rmtree(self.dir)
         self.dir.mkdir(parents=True, exist_ok=True)
@@ -258,6 +291,7 @@ def _arrow():
     _require("pyarrow", "a sweep's Parquet files")
     import pyarrow as pa
     import pyarrow.parquet as pq
+
     return pa, pq
 
 
@@ -294,25 +328,44 @@ def _progress(progress, total):
     try:
         from tqdm import tqdm
     except ImportError:
+
         def line(done):
             sys.stderr.write(f"\rsweep: {done}/{total} partitions")
             if done >= total:
                 sys.stderr.write("\n")
+
         return line, lambda: None
     bar = tqdm(total=total, unit="partition", desc="sweep")
 
     def step(done):
         bar.update(done - bar.n)
+
     return step, bar.close
 
 
-def sweep(designs, cases=("none", "one", "two"), trajectory=None, metrics=None,
-          engine: str = "local", scheduler=None, *, base=None, f_ext=None,
-          d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=STUDY.tau_max,
-          cond_max: float = validation.COND_MAX, check_columns: bool = True,
-          check_struts: bool = True, out=None, resume: bool = False, partition_size=None,
-          progress=None, n_workers: int | None = None, connect_timeout: float = 5.0,
-          exact: bool = False):
+def sweep(
+    designs,
+    cases=("none", "one", "two"),
+    trajectory=None,
+    metrics=None,
+    engine: str = "local",
+    scheduler=None,
+    *,
+    base=None,
+    f_ext=None,
+    d_alpha_allow: float = STUDY.d_alpha_allow,
+    tau_max=STUDY.tau_max,
+    cond_max: float = validation.COND_MAX,
+    check_columns: bool = True,
+    check_struts: bool = True,
+    out=None,
+    resume: bool = False,
+    partition_size=None,
+    progress=None,
+    n_workers: int | None = None,
+    connect_timeout: float = 5.0,
+    exact: bool = False,
+):
     """Evaluate every design of ``designs`` for every case along ``trajectory``.
 
     Parameters
@@ -367,7 +420,7 @@ def sweep(designs, cases=("none", "one", "two"), trajectory=None, metrics=None,
     if not cases:
         raise ValueError("cases is empty: give at least one case")
     for c in cases:
-        mt.case_actuators(c)                              # refuse bad cases before any work
+        mt.case_actuators(c)  # refuse bad cases before any work
     chosen = mt.resolve(metrics)
     metric_names = tuple(m.name for m in chosen)
     from .simulation import _tau_limits
@@ -375,10 +428,12 @@ def sweep(designs, cases=("none", "one", "two"), trajectory=None, metrics=None,
     lim = _tau_limits(tau_max)
     allow = float(d_alpha_allow)
     if not (math.isfinite(allow) and allow > 0):
-        raise ValueError(f"d_alpha_allow must be a positive finite angle (rad), got "
-                         f"{d_alpha_allow!r}")
-    limits = Limits(allow, tuple(lim.tolist()), float(cond_max), bool(check_columns),
-                    bool(check_struts))
+        raise ValueError(
+            f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
+        )
+    limits = Limits(
+        allow, tuple(lim.tolist()), float(cond_max), bool(check_columns), bool(check_struts)
+    )
     path = _path_of(trajectory, f_ext)
     bounds = partition_bounds(len(table), len(cases), path.n, partition_size)
     store = None
@@ -403,12 +458,23 @@ def sweep(designs, cases=("none", "one", "two"), trajectory=None, metrics=None,
                     store.write(k, results[k])
                 step(len(results))
         else:
-            _run_dask(table, bounds, todo, args, results, store, step, scheduler, n_workers,
-                      connect_timeout)
+            _run_dask(
+                table,
+                bounds,
+                todo,
+                args,
+                results,
+                store,
+                step,
+                scheduler,
+                n_workers,
+                connect_timeout,
+            )
     finally:
         close()
-    cols = {name: np.concatenate([results[k][name] for k in range(len(bounds))])
-            for name in results[0]}
+    cols = {
+        name: np.concatenate([results[k][name] for k in range(len(bounds))]) for name in results[0]
+    }
     df = pd.DataFrame(cols)
     df.attrs["units"] = {c: u for c, u in units().items() if c in df.columns}
     if store is not None:
@@ -422,29 +488,36 @@ def _client(scheduler, n_workers, connect_timeout):
     try:
         from dask.distributed import Client, LocalCluster
     except ImportError:
-        raise ImportError("the Dask engine needs dask.distributed: pip install "
-                          "pkmflex[sweep]") from None
+        raise ImportError(
+            "the Dask engine needs dask.distributed: pip install pkmflex[sweep]"
+        ) from None
     if isinstance(scheduler, Client):
         return scheduler, None, None
     if scheduler is None:
         workers = n_workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+        cluster = LocalCluster(
+            n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=None
+        )
         return Client(cluster), cluster, None
     if not isinstance(scheduler, str):
-        raise TypeError("scheduler must be None, an address such as 'tcp://host:8786' or a "
-                        f"dask.distributed.Client, got {type(scheduler).__name__}")
+        raise TypeError(
+            "scheduler must be None, an address such as 'tcp://host:8786' or a "
+            f"dask.distributed.Client, got {type(scheduler).__name__}"
+        )
     try:
         client = Client(scheduler, timeout=f"{float(connect_timeout)}s")
     except (OSError, TimeoutError) as exc:
-        raise ConnectionError(f"cannot reach the Dask scheduler at {scheduler} within "
-                              f"{float(connect_timeout):g} s ({type(exc).__name__}: "
-                              f"{' '.join(str(exc).split())[:200]})") from None
+        raise ConnectionError(
+            f"cannot reach the Dask scheduler at {scheduler} within "
+            f"{float(connect_timeout):g} s ({type(exc).__name__}: "
+            f"{' '.join(str(exc).split())[:200]})"
+        ) from None
     return client, None, client
 
 
-def _run_dask(table, bounds, todo, args, results, store, step, scheduler, n_workers,
-              connect_timeout):
+def _run_dask(
+    table, bounds, todo, args, results, store, step, scheduler, n_workers, connect_timeout
+):
     from dask.distributed import as_completed
 
     client, cluster, owned = _client(scheduler, n_workers, connect_timeout)
@@ -454,8 +527,18 @@ def _run_dask(table, bounds, todo, args, results, store, step, scheduler, n_work
         futures = {}
         for k in todo:
             lo, hi = bounds[k]
-            f = client.submit(run_partition, table.part(lo, hi), lo, cases, shared, limits,
-                              chosen, exact, retries=3, pure=False)
+            f = client.submit(
+                run_partition,
+                table.part(lo, hi),
+                lo,
+                cases,
+                shared,
+                limits,
+                chosen,
+                exact,
+                retries=3,
+                pure=False,
+            )
             futures[f] = k
         for f in as_completed(list(futures)):
             k = futures[f]
@@ -485,7 +568,9 @@ def summary(df) -> list:
             continue
         best = ok.loc[ok.max_abs_d_alpha.idxmin()]
         params = ", ".join(f"{n} = {best[n]:.4g}" for n in varied)
-        lines.append(f"{case}: least max |d_alpha| {best.max_abs_d_alpha * 1e6:.4g} urad at "
-                     f"design {best.design} ({params}); peak |tau| {best.peak_tau:.6g} N, "
-                     f"min payload +X {best.min_max_payload:.6g} N")
+        lines.append(
+            f"{case}: least max |d_alpha| {best.max_abs_d_alpha * 1e6:.4g} urad at "
+            f"design {best.design} ({params}); peak |tau| {best.peak_tau:.6g} N, "
+            f"min payload +X {best.min_max_payload:.6g} N"
+        )
     return lines

@@ -95,7 +95,7 @@ class TrackingResult:
             j = k
             while j + 1 < len(hit) and hit[j + 1]:
                 j += 1
-            acts = tuple(a for n, a in enumerate(JOINTS) if self.saturated[k:j + 1, n].any())
+            acts = tuple(a for n, a in enumerate(JOINTS) if self.saturated[k : j + 1, n].any())
             out.append((float(self.t[k]), float(self.t[j]), acts))
             k = j + 1
         return out
@@ -104,26 +104,35 @@ class TrackingResult:
         """Time (s) each actuator spends saturated, by the output samples (trapezoid-free:
         samples times the step), for the actuators that saturate."""
         dt = np.gradient(self.t) if len(self.t) > 1 else np.zeros(1)
-        return {a: float(np.sum(dt[self.saturated[:, n]])) for n, a in enumerate(JOINTS)
-                if self.saturated[:, n].any()}
+        return {
+            a: float(np.sum(dt[self.saturated[:, n]]))
+            for n, a in enumerate(JOINTS)
+            if self.saturated[:, n].any()
+        }
 
     def summary(self) -> str:
         """One paragraph: errors, saturation, completion."""
         onset = self.saturation_onset
-        sat = ("no force limit bites" if onset is None else
-               f"saturation from t = {onset:.4f} s ("
-               + ", ".join(f"{a} {v * 1e3:.1f} ms" for a, v in self.saturated_time().items())
-               + ")")
-        return (f"max |A - A_ref| = {self.max_error_position:.3e} m, max |alpha - alpha_ref| = "
-                f"{self.max_error_alpha:.3e} rad; {sat}; {self.integration.message}")
+        sat = (
+            "no force limit bites"
+            if onset is None
+            else f"saturation from t = {onset:.4f} s ("
+            + ", ".join(f"{a} {v * 1e3:.1f} ms" for a, v in self.saturated_time().items())
+            + ")"
+        )
+        return (
+            f"max |A - A_ref| = {self.max_error_position:.3e} m, max |alpha - alpha_ref| = "
+            f"{self.max_error_alpha:.3e} rad; {sat}; {self.integration.message}"
+        )
 
 
 def _gains(name, value):
     try:
         g = np.broadcast_to(np.asarray(value, dtype=np.float64), (3,)).copy()
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number or 3 numbers (x, y, alpha), "
-                         f"got {value!r}") from None
+        raise ValueError(
+            f"{name} must be a number or 3 numbers (x, y, alpha), got {value!r}"
+        ) from None
     if not (np.isfinite(g).all() and (g >= 0).all()):
         raise ValueError(f"{name} must be finite and >= 0, got {g.tolist()}")
     return g
@@ -138,8 +147,15 @@ def _wrench(f_ext):
     return f
 
 
-def controller(robot: Manipulator, traj: Trajectory, kp, kd, tau_max=STUDY.tau_max,
-               distribution="min-norm", f_ext=None):
+def controller(
+    robot: Manipulator,
+    traj: Trajectory,
+    kp,
+    kd,
+    tau_max=STUDY.tau_max,
+    distribution="min-norm",
+    f_ext=None,
+):
     """The saturated computed-torque law as ``(tau(t, p, pdot), command(t, p, pdot))``.
 
     ``tau`` returns the applied forces (5,) (clipped), ``command`` the unclipped ones; both in
@@ -150,8 +166,10 @@ def controller(robot: Manipulator, traj: Trajectory, kp, kd, tau_max=STUDY.tau_m
     F = _wrench(f_ext)
     if isinstance(distribution, str):
         if distribution not in DISTRIBUTIONS:
-            raise ValueError(f"unknown distribution {distribution!r}; choose among "
-                             f"{DISTRIBUTIONS} or pass a callable (p, pdot, pddot, f_ext)")
+            raise ValueError(
+                f"unknown distribution {distribution!r}; choose among "
+                f"{DISTRIBUTIONS} or pass a callable (p, pdot, pddot, f_ext)"
+            )
 
         def distribute(p, pd, pdd, f):
             return robot.actuator_forces(p, pd, pdd, f)
@@ -173,9 +191,21 @@ def controller(robot: Manipulator, traj: Trajectory, kp, kd, tau_max=STUDY.tau_m
     return tau, command
 
 
-def track(robot: Manipulator, traj: Trajectory, kp, kd, tau_max=STUDY.tau_max,
-          distribution="min-norm", f_ext=None, t=None, p0=None, pdot0=None,
-          method: str = "DOP853", rtol: float = 1e-9, atol: float = ATOL) -> TrackingResult:
+def track(
+    robot: Manipulator,
+    traj: Trajectory,
+    kp,
+    kd,
+    tau_max=STUDY.tau_max,
+    distribution="min-norm",
+    f_ext=None,
+    t=None,
+    p0=None,
+    pdot0=None,
+    method: str = "DOP853",
+    rtol: float = 1e-9,
+    atol: float = ATOL,
+) -> TrackingResult:
     """Track ``traj`` with a saturated computed-torque controller.
 
     Parameters
@@ -212,19 +242,40 @@ def track(robot: Manipulator, traj: Trajectory, kp, kd, tau_max=STUDY.tau_max,
     pr0, vr0, _ = traj.at(t[0]) if np.ndim(t) == 1 and len(t) else (None, None, None)
     p0 = pr0 if p0 is None else p0
     pdot0 = vr0 if pdot0 is None else pdot0
-    breaks = None if traj.profile is None else traj.profile.starts   # the jerk switches
-    res = integrate(robot, t, p0, pdot0, tau, f_ext=_wrench(f_ext), method=method, rtol=rtol,
-                    atol=atol, breaks=breaks)
+    breaks = None if traj.profile is None else traj.profile.starts  # the jerk switches
+    res = integrate(
+        robot,
+        t,
+        p0,
+        pdot0,
+        tau,
+        f_ext=_wrench(f_ext),
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        breaks=breaks,
+    )
     cmd = np.array([command(tk, pk, vk) for tk, pk, vk in zip(res.t, res.p, res.pdot)])
     cmd = cmd.reshape(-1, 5)
     limits = _tau_limits(tau_max)
     pr, vr, _ = traj.at(res.t)
     active = robot.active > 0
     return TrackingResult(
-        t=res.t, p=res.p, pdot=res.pdot, p_ref=pr, pdot_ref=vr, tau_cmd=cmd, tau=res.tau,
-        saturated=(np.abs(cmd) > limits) & active, error_position=np.hypot(
-            *(res.p[:, :2] - pr[:, :2]).T), error_alpha=res.p[:, 2] - pr[:, 2],
-        tau_max=limits, kp=_gains("kp", kp), kd=_gains("kd", kd), integration=res)
+        t=res.t,
+        p=res.p,
+        pdot=res.pdot,
+        p_ref=pr,
+        pdot_ref=vr,
+        tau_cmd=cmd,
+        tau=res.tau,
+        saturated=(np.abs(cmd) > limits) & active,
+        error_position=np.hypot(*(res.p[:, :2] - pr[:, :2]).T),
+        error_alpha=res.p[:, 2] - pr[:, 2],
+        tau_max=limits,
+        kp=_gains("kp", kp),
+        kd=_gains("kd", kd),
+        integration=res,
+    )
 
 
 def time_scale_limit(robot: Manipulator, traj: Trajectory, tau_max=STUDY.tau_max, f_ext=None):
@@ -255,5 +306,11 @@ def time_scale_limit(robot: Manipulator, traj: Trajectory, tau_max=STUDY.tau_max
 
 def scaled(traj: Trajectory, s: float, n: int | None = None) -> Trajectory:
     """``traj``'s path ``s`` times faster (limits ``s v, s^2 a, s^3 j``), ``n`` samples."""
-    return line_trajectory(traj.start, traj.end, v_max=traj.v_max * s, a_max=traj.a_max * s * s,
-                           j_max=traj.j_max * s ** 3, n=len(traj) if n is None else n)
+    return line_trajectory(
+        traj.start,
+        traj.end,
+        v_max=traj.v_max * s,
+        a_max=traj.a_max * s * s,
+        j_max=traj.j_max * s**3,
+        n=len(traj) if n is None else n,
+    )

@@ -13,6 +13,7 @@ A sampled motion (:class:`Trajectory`) is what the simulation runs on: the plann
 ``n`` instants, or any samples given by :meth:`Trajectory.from_arrays` or read by
 :meth:`Trajectory.from_csv`.
 """
+
 from __future__ import annotations
 
 import csv
@@ -30,13 +31,21 @@ from .paper import PAPER_END, PAPER_START, STUDY
 W_MAX, DW_MAX, DDW_MAX = 1.0, 10.0, 100.0
 
 #: The seven phases of a rest-to-rest S-profile, in order.
-PHASES = ("increasing acceleration", "constant acceleration", "decreasing acceleration",
-          "constant speed", "increasing deceleration", "constant deceleration",
-          "decreasing deceleration")
+PHASES = (
+    "increasing acceleration",
+    "constant acceleration",
+    "decreasing acceleration",
+    "constant speed",
+    "increasing deceleration",
+    "constant deceleration",
+    "decreasing deceleration",
+)
 
 #: How the rates of a trajectory were obtained when they were not given.
-DIFFERENTIATION = ("numpy.gradient, second order: central differences inside, one-sided "
-                   "second-order differences at both ends (non-uniform spacing allowed)")
+DIFFERENTIATION = (
+    "numpy.gradient, second order: central differences inside, one-sided "
+    "second-order differences at both ends (non-uniform spacing allowed)"
+)
 
 
 @dataclass(frozen=True)
@@ -66,6 +75,7 @@ class Trajectory:
         The planned motion the samples come from, which :meth:`at` evaluates; None for given
         samples.
     """
+
     t: np.ndarray
     p: np.ndarray
     pdot: np.ndarray
@@ -99,8 +109,10 @@ class Trajectory:
             (m, m, rad), (m/s, m/s, rad/s), (m/s^2, m/s^2, rad/s^2), ``t``'s shape plus 3.
         """
         if self.profile is None:
-            raise ValueError("this trajectory holds samples only; at() needs a planned motion "
-                             "(line_trajectory, paper_trajectory, Trajectory.from_waypoints)")
+            raise ValueError(
+                "this trajectory holds samples only; at() needs a planned motion "
+                "(line_trajectory, paper_trajectory, Trajectory.from_waypoints)"
+            )
         try:
             tt = np.asarray(t, dtype=np.float64)
         except (TypeError, ValueError):
@@ -127,19 +139,34 @@ class Trajectory:
     def __len__(self) -> int:
         return int(self.t.shape[0])
 
-    def piece(self, lo: int, hi: int) -> "Trajectory":
+    def piece(self, lo: int, hi: int) -> Trajectory:
         """Samples ``lo:hi`` as a trajectory (views, no copy); for running in pieces."""
+
         def cut(a):
             return None if a is None else a[lo:hi]
-        return Trajectory(t=self.t[lo:hi], p=self.p[lo:hi], pdot=self.pdot[lo:hi],
-                          pddot=self.pddot[lo:hi], s=cut(self.s), sdot=cut(self.sdot),
-                          sddot=cut(self.sddot), sdddot=cut(self.sdddot), start=self.start,
-                          end=self.end, v_max=self.v_max, a_max=self.a_max, j_max=self.j_max,
-                          phases=self.phases, rates=self.rates, profile=self.profile)
+
+        return Trajectory(
+            t=self.t[lo:hi],
+            p=self.p[lo:hi],
+            pdot=self.pdot[lo:hi],
+            pddot=self.pddot[lo:hi],
+            s=cut(self.s),
+            sdot=cut(self.sdot),
+            sddot=cut(self.sddot),
+            sdddot=cut(self.sdddot),
+            start=self.start,
+            end=self.end,
+            v_max=self.v_max,
+            a_max=self.a_max,
+            j_max=self.j_max,
+            phases=self.phases,
+            rates=self.rates,
+            profile=self.profile,
+        )
 
     # -- any motion ----------------------------------------------------------------------------
     @classmethod
-    def from_arrays(cls, t, p, pdot=None, pddot=None) -> "Trajectory":
+    def from_arrays(cls, t, p, pdot=None, pddot=None) -> Trajectory:
         """A trajectory from samples; rates not given are obtained by differentiation.
 
         Parameters
@@ -171,8 +198,9 @@ class Trajectory:
         p = _samples("p", p, n)
         derived = pdot is None or pddot is None
         if derived and n < 3:
-            raise ValueError(f"computing the rates needs at least 3 samples, got {n}; give "
-                             "pdot and pddot")
+            raise ValueError(
+                f"computing the rates needs at least 3 samples, got {n}; give pdot and pddot"
+            )
         memory.require(n, memory.TRAJECTORY_BYTES, "the trajectory")
         if pdot is None:
             pdot = np.gradient(p, t, axis=0, edge_order=2)
@@ -182,11 +210,18 @@ class Trajectory:
             pddot = np.gradient(pdot, t, axis=0, edge_order=2)
         else:
             pddot = _samples("pddot", pddot, n)
-        return cls(t=t, p=p, pdot=pdot, pddot=pddot, start=p[0].copy(), end=p[-1].copy(),
-                   rates=DIFFERENTIATION if derived else "given")
+        return cls(
+            t=t,
+            p=p,
+            pdot=pdot,
+            pddot=pddot,
+            start=p[0].copy(),
+            end=p[-1].copy(),
+            rates=DIFFERENTIATION if derived else "given",
+        )
 
     @classmethod
-    def from_csv(cls, path) -> "Trajectory":
+    def from_csv(cls, path) -> Trajectory:
         """A trajectory from a CSV file with a header row.
 
         Columns (any order, others ignored; a unit in brackets is optional and checked):
@@ -210,8 +245,14 @@ class Trajectory:
             raise ValueError(f"{path}: empty file, expected a header row with t, x, y, alpha")
         index = _columns(path, header)
         try:
-            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2,
-                              usecols=sorted(index.values()), dtype=np.float64)
+            data = np.loadtxt(
+                path,
+                delimiter=",",
+                skiprows=1,
+                ndmin=2,
+                usecols=sorted(index.values()),
+                dtype=np.float64,
+            )
         except ValueError as exc:
             raise ValueError(f"{path}: {exc}") from None
         where = {c: k for k, c in enumerate(sorted(index.values()))}
@@ -224,8 +265,10 @@ class Trajectory:
             present = [n for n in names if n in index]
             if present and len(present) < 3:
                 missing = [n for n in names if n not in index]
-                raise ValueError(f"{path}: column(s) {', '.join(missing)} missing: give all "
-                                 f"three of {', '.join(names)} or none")
+                raise ValueError(
+                    f"{path}: column(s) {', '.join(missing)} missing: give all "
+                    f"three of {', '.join(names)} or none"
+                )
             rates[key] = col(names) if present else None
         try:
             return cls.from_arrays(col(("t",))[:, 0], col(_POSE_NAMES), **rates)
@@ -233,24 +276,44 @@ class Trajectory:
             raise ValueError(f"{path}: {exc}") from None
 
     @classmethod
-    def from_waypoints(cls, waypoints, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
-                       j_max: float = STUDY.j_max, n: int = STUDY.n, *, w_max=None,
-                       dw_max=None, ddw_max=None) -> "Trajectory":
+    def from_waypoints(
+        cls,
+        waypoints,
+        v_max: float = STUDY.v_max,
+        a_max: float = STUDY.a_max,
+        j_max: float = STUDY.j_max,
+        n: int = STUDY.n,
+        *,
+        w_max=None,
+        dw_max=None,
+        ddw_max=None,
+    ) -> Trajectory:
         """A jerk-limited motion through waypoints, sampled at ``n`` uniform instants.
 
         Straight segments between consecutive waypoints (A on a line, alpha linear in the path
         length of A), each a time-optimal rest-to-rest S-profile: the platform stops at every
         waypoint. See :func:`waypoint_motion` for the parameters.
         """
-        return waypoint_motion(waypoints, v_max, a_max, j_max, w_max=w_max, dw_max=dw_max,
-                               ddw_max=ddw_max).trajectory(n)
+        return waypoint_motion(
+            waypoints, v_max, a_max, j_max, w_max=w_max, dw_max=dw_max, ddw_max=ddw_max
+        ).trajectory(n)
 
 
 _POSE_NAMES = ("x", "y", "alpha")
 _RATE_NAMES = ("xdot", "ydot", "alphadot")
 _ACCEL_NAMES = ("xddot", "yddot", "alphaddot")
-_UNITS = {"t": "s", "x": "m", "y": "m", "alpha": "rad", "xdot": "m/s", "ydot": "m/s",
-          "alphadot": "rad/s", "xddot": "m/s^2", "yddot": "m/s^2", "alphaddot": "rad/s^2"}
+_UNITS = {
+    "t": "s",
+    "x": "m",
+    "y": "m",
+    "alpha": "rad",
+    "xdot": "m/s",
+    "ydot": "m/s",
+    "alphadot": "rad/s",
+    "xddot": "m/s^2",
+    "yddot": "m/s^2",
+    "alphaddot": "rad/s^2",
+}
 _HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[\s*([^\]]*?)\s*\])?\s*$")
 
 
@@ -269,8 +332,10 @@ def _columns(path, header):
         index[name] = k
     missing = [n for n in ("t",) + _POSE_NAMES if n not in index]
     if missing:
-        raise ValueError(f"{path}: column(s) {', '.join(missing)} missing; the header must "
-                         "name t [s], x [m], y [m], alpha [rad]")
+        raise ValueError(
+            f"{path}: column(s) {', '.join(missing)} missing; the header must "
+            "name t [s], x [m], y [m], alpha [rad]"
+        )
     return index
 
 
@@ -290,8 +355,9 @@ def _times(t):
     step = np.diff(t)
     if not (step > 0).all():
         i = int(np.argmax(~(step > 0)))
-        raise ValueError(f"t must increase strictly: t[{i}] = {t[i]!r} s, "
-                         f"t[{i + 1}] = {t[i + 1]!r} s")
+        raise ValueError(
+            f"t must increase strictly: t[{i}] = {t[i]!r} s, t[{i + 1}] = {t[i + 1]!r} s"
+        )
     return t
 
 
@@ -324,6 +390,7 @@ class Profile:
     length : float
         Final value of ``sigma``.
     """
+
     durations: np.ndarray
     jerk: np.ndarray
     a: np.ndarray
@@ -364,8 +431,10 @@ def _import_ruckig():
     try:
         import ruckig
     except ImportError:
-        raise ImportError("the jerk-limited trajectory needs the ruckig library, a dependency "
-                          "of pkmflex: pip install pkmflex (or pip install ruckig)") from None
+        raise ImportError(
+            "the jerk-limited trajectory needs the ruckig library, a dependency "
+            "of pkmflex: pip install pkmflex (or pip install ruckig)"
+        ) from None
     return ruckig
 
 
@@ -381,10 +450,14 @@ def plan_profile(length: float, v_max: float, a_max: float, j_max: float) -> Pro
     if result != ruckig.Result.Working and result != ruckig.Result.Finished:
         raise ValueError(f"ruckig could not plan the profile: {result}")
     prof = traj.profiles[0][0]
-    return Profile(durations=np.array(prof.t, dtype=np.float64),
-                   jerk=np.array(prof.j, dtype=np.float64),
-                   a=np.array(prof.a, dtype=np.float64), v=np.array(prof.v, dtype=np.float64),
-                   s=np.array(prof.p, dtype=np.float64), length=float(length))
+    return Profile(
+        durations=np.array(prof.t, dtype=np.float64),
+        jerk=np.array(prof.j, dtype=np.float64),
+        a=np.array(prof.a, dtype=np.float64),
+        v=np.array(prof.v, dtype=np.float64),
+        s=np.array(prof.p, dtype=np.float64),
+        length=float(length),
+    )
 
 
 # -- planned motions ----------------------------------------------------------------------------
@@ -412,6 +485,7 @@ class Motion:
     w_max, dw_max, ddw_max : float or None
         Limits of alpha (rad/s, rad/s^2, rad/s^3); None where not set.
     """
+
     waypoints: np.ndarray
     profiles: tuple
     directions: np.ndarray
@@ -453,8 +527,9 @@ class Motion:
             b = t0 + pr.boundaries
             for i, name in enumerate(PHASES):
                 if b[i + 1] > b[i]:
-                    out.append((float(b[i]), float(b[i + 1]),
-                                f"segment {k + 1}: {name}" if many else name))
+                    out.append(
+                        (float(b[i]), float(b[i + 1]), f"segment {k + 1}: {name}" if many else name)
+                    )
         return tuple(out)
 
     def times(self, n: int, lo: int = 0, hi: int | None = None) -> np.ndarray:
@@ -474,8 +549,7 @@ class Motion:
         m = t.shape[0]
         out = {k: np.zeros((m, 3)) for k in ("p", "pdot", "pddot")}
         out.update({k: np.zeros(m) for k in ("s", "sdot", "sddot", "sdddot")})
-        seg = np.clip(np.searchsorted(self._starts[1:], t, side="right"), 0,
-                      len(self.profiles) - 1)
+        seg = np.clip(np.searchsorted(self._starts[1:], t, side="right"), 0, len(self.profiles) - 1)
         travelled = 0.0
         for k, pr in enumerate(self.profiles):
             on = np.flatnonzero(seg == k)
@@ -500,11 +574,24 @@ class Motion:
         """Samples ``lo:hi`` of the motion sampled at ``n`` uniform instants."""
         t = self.times(n, lo, hi)
         f = self.sample(t)
-        return Trajectory(t=t, p=f["p"], pdot=f["pdot"], pddot=f["pddot"], s=f["s"],
-                          sdot=f["sdot"], sddot=f["sddot"], sdddot=f["sdddot"],
-                          start=self.waypoints[0].copy(), end=self.waypoints[-1].copy(),
-                          v_max=self.v_max, a_max=self.a_max, j_max=self.j_max,
-                          phases=self.phases, rates="planned", profile=self)
+        return Trajectory(
+            t=t,
+            p=f["p"],
+            pdot=f["pdot"],
+            pddot=f["pddot"],
+            s=f["s"],
+            sdot=f["sdot"],
+            sddot=f["sddot"],
+            sdddot=f["sdddot"],
+            start=self.waypoints[0].copy(),
+            end=self.waypoints[-1].copy(),
+            v_max=self.v_max,
+            a_max=self.a_max,
+            j_max=self.j_max,
+            phases=self.phases,
+            rates="planned",
+            profile=self,
+        )
 
     def trajectory(self, n: int) -> Trajectory:
         """The motion at ``n`` uniform instants from 0 to the duration (``n >= 2``).
@@ -566,16 +653,28 @@ def _segment(p0, p1, limits, angular, k):
             j_max = min(j_max, ddw_max / kappa) if ddw_max is not None else j_max
         return plan_profile(length, v_max, a_max, j_max), (p1 - p0) / length, True
     if turn > 0.0:
-        lim = (W_MAX if w_max is None else w_max, DW_MAX if dw_max is None else dw_max,
-               DDW_MAX if ddw_max is None else ddw_max)
+        lim = (
+            W_MAX if w_max is None else w_max,
+            DW_MAX if dw_max is None else dw_max,
+            DDW_MAX if ddw_max is None else ddw_max,
+        )
         return plan_profile(turn, *lim), (p1 - p0) / turn, False
-    raise ValueError(f"waypoints {k} and {k + 1} are the same pose {p0.tolist()}: "
-                     "a segment must move A or turn the platform")
+    raise ValueError(
+        f"waypoints {k} and {k + 1} are the same pose {p0.tolist()}: "
+        "a segment must move A or turn the platform"
+    )
 
 
-def waypoint_motion(waypoints, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
-                    j_max: float = STUDY.j_max, *, w_max=None, dw_max=None,
-                    ddw_max=None) -> Motion:
+def waypoint_motion(
+    waypoints,
+    v_max: float = STUDY.v_max,
+    a_max: float = STUDY.a_max,
+    j_max: float = STUDY.j_max,
+    *,
+    w_max=None,
+    dw_max=None,
+    ddw_max=None,
+) -> Motion:
     """A jerk-limited motion through ``waypoints``, at rest at each of them.
 
     Parameters
@@ -610,28 +709,63 @@ def waypoint_motion(waypoints, v_max: float = STUDY.v_max, a_max: float = STUDY.
     if bad.any():
         i = int(np.argmax(bad))
         raise ValueError(f"waypoint {i} is not finite: {w[i].tolist()}")
-    limits = tuple(_positive(k, v) for k, v in
-                   (("v_max", v_max), ("a_max", a_max), ("j_max", j_max)))
-    angular = tuple(_optional_positive(k, v) for k, v in
-                    (("w_max", w_max), ("dw_max", dw_max), ("ddw_max", ddw_max)))
+    limits = tuple(
+        _positive(k, v) for k, v in (("v_max", v_max), ("a_max", a_max), ("j_max", j_max))
+    )
+    angular = tuple(
+        _optional_positive(k, v)
+        for k, v in (("w_max", w_max), ("dw_max", dw_max), ("ddw_max", ddw_max))
+    )
     segs = [_segment(w[k], w[k + 1], limits, angular, k) for k in range(w.shape[0] - 1)]
-    return Motion(waypoints=w, profiles=tuple(s[0] for s in segs),
-                  directions=np.array([s[1] for s in segs]),
-                  moves_A=np.array([s[2] for s in segs]), v_max=limits[0], a_max=limits[1],
-                  j_max=limits[2], w_max=angular[0], dw_max=angular[1], ddw_max=angular[2])
+    return Motion(
+        waypoints=w,
+        profiles=tuple(s[0] for s in segs),
+        directions=np.array([s[1] for s in segs]),
+        moves_A=np.array([s[2] for s in segs]),
+        v_max=limits[0],
+        a_max=limits[1],
+        j_max=limits[2],
+        w_max=angular[0],
+        dw_max=angular[1],
+        ddw_max=angular[2],
+    )
 
 
-def line_motion(start, end, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
-                j_max: float = STUDY.j_max, *, w_max=None, dw_max=None,
-                ddw_max=None) -> Motion:
+def line_motion(
+    start,
+    end,
+    v_max: float = STUDY.v_max,
+    a_max: float = STUDY.a_max,
+    j_max: float = STUDY.j_max,
+    *,
+    w_max=None,
+    dw_max=None,
+    ddw_max=None,
+) -> Motion:
     """The straight-line motion from ``start`` to ``end`` (see :func:`waypoint_motion`)."""
-    return waypoint_motion([_pose("start", start), _pose("end", end)], v_max, a_max, j_max,
-                           w_max=w_max, dw_max=dw_max, ddw_max=ddw_max)
+    return waypoint_motion(
+        [_pose("start", start), _pose("end", end)],
+        v_max,
+        a_max,
+        j_max,
+        w_max=w_max,
+        dw_max=dw_max,
+        ddw_max=ddw_max,
+    )
 
 
-def line_trajectory(start, end, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
-                    j_max: float = STUDY.j_max, n: int = STUDY.n, *, w_max=None, dw_max=None,
-                    ddw_max=None) -> Trajectory:
+def line_trajectory(
+    start,
+    end,
+    v_max: float = STUDY.v_max,
+    a_max: float = STUDY.a_max,
+    j_max: float = STUDY.j_max,
+    n: int = STUDY.n,
+    *,
+    w_max=None,
+    dw_max=None,
+    ddw_max=None,
+) -> Trajectory:
     """Straight-line motion of A from ``start`` to ``end``, alpha linear in the path length.
 
     Parameters
@@ -661,14 +795,21 @@ def line_trajectory(start, end, v_max: float = STUDY.v_max, a_max: float = STUDY
     p0, p1 = _pose("start", start), _pose("end", end)
     n = _sample_count(n)
     if (p0 == p1).all():
-        raise ValueError(f"start and end are the same pose {p0.tolist()}: the motion must "
-                         "move A or turn the platform")
-    return line_motion(p0, p1, v_max, a_max, j_max, w_max=w_max, dw_max=dw_max,
-                       ddw_max=ddw_max).trajectory(n)
+        raise ValueError(
+            f"start and end are the same pose {p0.tolist()}: the motion must "
+            "move A or turn the platform"
+        )
+    return line_motion(
+        p0, p1, v_max, a_max, j_max, w_max=w_max, dw_max=dw_max, ddw_max=ddw_max
+    ).trajectory(n)
 
 
-def paper_trajectory(n: int = STUDY.n, v_max: float = STUDY.v_max, a_max: float = STUDY.a_max,
-                     j_max: float = STUDY.j_max) -> Trajectory:
+def paper_trajectory(
+    n: int = STUDY.n,
+    v_max: float = STUDY.v_max,
+    a_max: float = STUDY.a_max,
+    j_max: float = STUDY.j_max,
+) -> Trajectory:
     """The path of the paper's Section 4 (:data:`PAPER_START` to :data:`PAPER_END`).
 
     The paper gives only ``v_max = 1.2 m/s``; ``a_max`` and ``j_max`` are MODEL.md defaults

@@ -33,6 +33,7 @@ By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueErr
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
 :class:`PoseReport`.
 """
+
 from __future__ import annotations
 
 import numbers
@@ -51,11 +52,32 @@ STRUT_MIN = 1.0e-12
 ALPHA_MAX = 1.0e6
 
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
-REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
-           "slider off column", "singular", "non-finite result",
-           "strut out of telescopic range", "free direction", "singular mass matrix")
-(VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
- BAD_RESULT, TELESCOPIC, FREE, SINGULAR_MASS) = range(len(REASONS))
+REASONS = (
+    "valid",
+    "non-finite input",
+    "alpha out of range",
+    "unreachable",
+    "zero strut length",
+    "slider off column",
+    "singular",
+    "non-finite result",
+    "strut out of telescopic range",
+    "free direction",
+    "singular mass matrix",
+)
+(
+    VALID,
+    NONFINITE,
+    ALPHA_RANGE,
+    UNREACHABLE,
+    ZERO_STRUT,
+    OFF_COLUMN,
+    SINGULAR,
+    BAD_RESULT,
+    TELESCOPIC,
+    FREE,
+    SINGULAR_MASS,
+) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -88,6 +110,7 @@ class PoseReport:
     first : str or None
         Full message for the first invalid sample (index, pose, reason with numbers), or None.
     """
+
     valid: np.ndarray
     code: np.ndarray
     counts: dict
@@ -119,6 +142,7 @@ class Masked:
     report : PoseReport
         Which samples are valid, their reasons and the count per reason.
     """
+
     value: object
     report: PoseReport
 
@@ -146,23 +170,25 @@ def real_array(name, value):
         raise TypeError(f"{name} must be an array of real numbers, got {type(value).__name__}")
     try:
         a = np.asarray(value)
-    except Exception as exc:                     # ragged lists and the like
+    except Exception as exc:  # ragged lists and the like
         raise ValueError(f"{name} cannot be read as an array: {exc}") from None
     kind = a.dtype.kind
     if kind in "iuf":
         return a
     if kind == "O":
         # object arrays are converted only if every element is a real number
-        if not all(isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
-                   for v in a.flat):
-            raise ValueError(f"{name} must hold real numbers, got an object array with "
-                             f"non-numeric elements")
+        if not all(
+            isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)) for v in a.flat
+        ):
+            raise ValueError(
+                f"{name} must hold real numbers, got an object array with non-numeric elements"
+            )
         return a.astype(np.float64)
     raise ValueError(f"{name} must hold real numbers, got dtype {a.dtype}")
 
 
 def as_batch(name: str, value, width: int = 3, finite: bool = True):
-    """Return ``(array (width, N) float64 C-contiguous, single)`` from ``(width,)`` or ``(N, width)``.
+    """``(array (width, N) float64 C-contiguous, single)`` from ``(width,)`` or ``(N, width)``.
 
     ``finite=True`` raises :class:`InvalidSampleError` at the first sample holding NaN or inf;
     ``finite=False`` leaves them to the caller.
@@ -175,14 +201,17 @@ def as_batch(name: str, value, width: int = 3, finite: bool = True):
         single = False
     else:
         raise ValueError(f"{name} must have shape ({width},) or (N, {width}), got {a.shape}")
-    with np.errstate(over="ignore"):            # e.g. float128 beyond the float64 range -> inf
+    with np.errstate(over="ignore"):  # e.g. float128 beyond the float64 range -> inf
         a = np.ascontiguousarray(a.T, dtype=np.float64)
     if finite:
         bad = ~np.isfinite(a).all(axis=0)
         if bad.any():
             i = int(np.argmax(bad))
-            raise InvalidSampleError(f"{name} is not finite at sample {i}: {a[:, i].tolist()}",
-                                     index=i, reason="non-finite input")
+            raise InvalidSampleError(
+                f"{name} is not finite at sample {i}: {a[:, i].tolist()}",
+                index=i,
+                reason="non-finite input",
+            )
     return a, single
 
 
@@ -198,7 +227,7 @@ def match_batch(name: str, a: np.ndarray, n: int) -> np.ndarray:
 # -- per-sample reason codes ------------------------------------------------------------------
 def _set(code, bad, reason):
     """Give ``reason`` to the samples in ``bad`` that have no reason yet (in place)."""
-    if bad.any():                               # the common all-valid case stays cheap
+    if bad.any():  # the common all-valid case stays cheap
         code[bad & (code == VALID)] = reason
 
 
@@ -238,7 +267,7 @@ def joint_codes(params, q, code, columns: bool = False, cos_beta=None, struts=No
     if cos_beta is not None:
         _set_rows(code, cos_beta > 0.0, UNREACHABLE)
     # an overflow in the geometry (|p| ~ 1e154 m or more) would pass the length test below
-    lengths = q[2:5]       # NaN or inf only if the sums of squares overflowed or q_i did
+    lengths = q[2:5]  # NaN or inf only if the sums of squares overflowed or q_i did
     _set_rows(code, lengths < np.inf, BAD_RESULT)
     _set_rows(code, lengths > STRUT_MIN, ZERO_STRUT)
     if columns:
@@ -258,8 +287,8 @@ def active_cond_estimate(J, active):
     J : (15, N) row-major 5x3 Jacobians (the kernels' layout); active : (5,) 0/1 weights.
     Returns (N,); inf where J_a^T J_a is exactly singular, NaN where J is not finite.
     """
-    Jr = J.reshape(5, 3, -1)[np.asarray(active) > 0]          # (k, 3, N)
-    N = np.einsum("rin,rjn->ijn", Jr, Jr)                       # (3, 3, N) = J_a^T J_a
+    Jr = J.reshape(5, 3, -1)[np.asarray(active) > 0]  # (k, 3, N)
+    N = np.einsum("rin,rjn->ijn", Jr, Jr)  # (3, 3, N) = J_a^T J_a
     a, b, c = N[0, 0], N[0, 1], N[0, 2]
     d, e, f = N[1, 1], N[1, 2], N[2, 2]
     # cofactors of the symmetric N (its adjugate)
@@ -320,8 +349,7 @@ def _pose_text(P, i):
     return f"p = ({x:.6g}, {y:.6g}, {a:.6g})"
 
 
-def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None,
-             struts=None):
+def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None, struts=None):
     """The reason of sample ``i``, with the numbers that make it so (``struts``: the (3,) bool
     of struts checked against their telescopic range, None for all)."""
     r = int(code[i])
@@ -339,25 +367,35 @@ def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=Non
     if r == OFF_COLUMN and q is not None:
         top = params.H - params.h
         k = 0 if not (0.0 <= q[0, i] <= top) else 1
-        return (f"slider off column: q{k + 1} = {q[k, i]:.6g} m outside [0, H - h] = "
-                f"[0, {top:.6g}] m")
+        return (
+            f"slider off column: q{k + 1} = {q[k, i]:.6g} m outside [0, H - h] = [0, {top:.6g}] m"
+        )
     if r == TELESCOPIC and q is not None:
         lo, hi = telescopic_range(params)
-        out = [k for k in range(3) if (struts is None or struts[k])
-               and not lo[k] <= q[2 + k, i] <= hi[k]]
+        out = [
+            k
+            for k in range(3)
+            if (struts is None or struts[k]) and not lo[k] <= q[2 + k, i] <= hi[k]
+        ]
         k = out[0] if out else 0
         s = k + 1
-        return (f"strut out of telescopic range: l{s} = {q[2 + k, i]:.6g} m outside "
-                f"[max(l{s}1, l{s}2), l{s}1 + l{s}2] = [{lo[k]:.6g}, {hi[k]:.6g}] m")
+        return (
+            f"strut out of telescopic range: l{s} = {q[2 + k, i]:.6g} m outside "
+            f"[max(l{s}1, l{s}2), l{s}1 + l{s}2] = [{lo[k]:.6g}, {hi[k]:.6g}] m"
+        )
     if r == SINGULAR and conds is not None and i in conds:
         return f"singular active Jacobian: cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}"
     if r == FREE and conds is not None and i in conds:
-        return (f"free direction: the active chains do not constrain all three directions of "
-                f"the platform (cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}), its compliance "
-                "is unbounded")
+        return (
+            f"free direction: the active chains do not constrain all three directions of "
+            f"the platform (cond(J_a) = {conds[i]:.3g} > {cond_max:.3g}), its compliance "
+            "is unbounded"
+        )
     if r == SINGULAR_MASS and conds is not None and i in conds:
-        return (f"singular mass matrix: condF(M) = {conds[i]:.3g} > {cond_max:.3g}; the "
-                "inertia cannot be inverted at this pose")
+        return (
+            f"singular mass matrix: condF(M) = {conds[i]:.3g} > {cond_max:.3g}; the "
+            "inertia cannot be inverted at this pose"
+        )
     if r == BAD_RESULT:
         if q is not None and not np.isfinite(q[:, i]).all():
             return "inverse kinematics is not finite: pose too far from the machine"

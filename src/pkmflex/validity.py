@@ -34,8 +34,7 @@ class ValidityWarning(PkmflexWarning):
 
 def _strut_scale(params) -> np.ndarray:
     """(3,) the shortest length each strut can have, its longer part (m)."""
-    return np.array([max(getattr(params, f"l{i}1"), getattr(params, f"l{i}2"))
-                     for i in (1, 2, 3)])
+    return np.array([max(getattr(params, f"l{i}1"), getattr(params, f"l{i}2")) for i in (1, 2, 3)])
 
 
 def strain(params, u, u_joint) -> np.ndarray:
@@ -63,9 +62,10 @@ def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     out = []
     da = np.atleast_1d(np.abs(d_alpha))
     e = strain(params, u, u_joint)
-    for values, limit, what, unit in ((da, D_ALPHA_MAX, "|d_alpha|", " rad"),
-                                      (e, STRAIN_MAX, "strut strain (|u_i| + |u_i^J|) / l_i",
-                                       "")):
+    for values, limit, what, unit in (
+        (da, D_ALPHA_MAX, "|d_alpha|", " rad"),
+        (e, STRAIN_MAX, "strut strain (|u_i| + |u_i^J|) / l_i", ""),
+    ):
         with np.errstate(invalid="ignore"):
             over = values > limit
         if over.any():
@@ -84,6 +84,9 @@ def warn_outside(params, d_alpha, u, u_joint, stacklevel: int = 3) -> list[str]:
     findings."""
     found = findings(params, d_alpha, u, u_joint)
     if found:
-        warnings.warn("deformation outside the model's validity: " + "; ".join(found),
-                      ValidityWarning, stacklevel=stacklevel)
+        warnings.warn(
+            "deformation outside the model's validity: " + "; ".join(found),
+            ValidityWarning,
+            stacklevel=stacklevel,
+        )
     return found

@@ -30,14 +30,33 @@ from .paper import STUDY
 from .simulation import _tau_limits, largest_load
 
 #: Units of every array of a :class:`WorkspaceMap` (also written into its files).
-UNITS = {"x": "m", "y": "m", "alpha": "rad", "valid": "-", "model_valid": "-", "reason": "-",
-         "cond": "-", "d_alpha": "rad", "max_payload": "N", "binding": "-",
-         "max_payload_minus_x": "N", "binding_minus_x": "-", "tau": "N", "q": "m",
-         "peak_tau": "N"}
+UNITS = {
+    "x": "m",
+    "y": "m",
+    "alpha": "rad",
+    "valid": "-",
+    "model_valid": "-",
+    "reason": "-",
+    "cond": "-",
+    "d_alpha": "rad",
+    "max_payload": "N",
+    "binding": "-",
+    "max_payload_minus_x": "N",
+    "binding_minus_x": "-",
+    "tau": "N",
+    "q": "m",
+    "peak_tau": "N",
+}
 
 #: The model's own failures: where these codes stand, the map has no values (NaN).
-MODEL_FAILURES = (validation.NONFINITE, validation.ALPHA_RANGE, validation.UNREACHABLE,
-                  validation.ZERO_STRUT, validation.SINGULAR, validation.BAD_RESULT)
+MODEL_FAILURES = (
+    validation.NONFINITE,
+    validation.ALPHA_RANGE,
+    validation.UNREACHABLE,
+    validation.ZERO_STRUT,
+    validation.SINGULAR,
+    validation.BAD_RESULT,
+)
 
 
 @dataclass(frozen=True)
@@ -144,8 +163,9 @@ class WorkspaceMap:
     @property
     def reachable(self) -> np.ndarray:
         """(nr, nx) bool: both links reach A (the reachable workspace)."""
-        return ~np.isin(self.reason, (validation.UNREACHABLE, validation.NONFINITE,
-                                      validation.ALPHA_RANGE))
+        return ~np.isin(
+            self.reason, (validation.UNREACHABLE, validation.NONFINITE, validation.ALPHA_RANGE)
+        )
 
     def columns(self) -> dict:
         """The map as flat named columns, one entry per grid point (row-major), with units."""
@@ -174,20 +194,41 @@ class WorkspaceMap:
 
     def metadata(self) -> dict:
         """What the map is of: machine, plane, limits, motion, parameters and units."""
-        motion = {k: np.asarray(v).tolist() if np.asarray(v).size <= 3 else "per point"
-                  for k, v in self.motion.items()}
-        return {"actuators": list(self.actuators), "plane": self.plane,
-                "fixed": {"alpha [rad]" if self.plane == "xy" else "y [m]": self.fixed},
-                "d_alpha_allow [rad]": self.d_alpha_allow,
-                "tau_max [N]": np.asarray(self.tau_max).tolist(), "motion": motion,
-                "reasons": list(validation.REASONS), "units": UNITS,
-                "parameters": self.params.as_dict()}
+        motion = {
+            k: np.asarray(v).tolist() if np.asarray(v).size <= 3 else "per point"
+            for k, v in self.motion.items()
+        }
+        return {
+            "actuators": list(self.actuators),
+            "plane": self.plane,
+            "fixed": {"alpha [rad]" if self.plane == "xy" else "y [m]": self.fixed},
+            "d_alpha_allow [rad]": self.d_alpha_allow,
+            "tau_max [N]": np.asarray(self.tau_max).tolist(),
+            "motion": motion,
+            "reasons": list(validation.REASONS),
+            "units": UNITS,
+            "parameters": self.params.as_dict(),
+        }
 
     def to_npz(self, path) -> None:
         """Write every array and ``metadata`` (JSON, with the units) to a ``.npz`` file."""
-        arrays = {name: getattr(self, name) for name in (
-            "x", "rows", "valid", "reason", "model_valid", "cond", "d_alpha", "tau", "q",
-            "peak_tau", "max_payload", "max_payload_minus_x")}
+        arrays = {
+            name: getattr(self, name)
+            for name in (
+                "x",
+                "rows",
+                "valid",
+                "reason",
+                "model_valid",
+                "cond",
+                "d_alpha",
+                "tau",
+                "q",
+                "peak_tau",
+                "max_payload",
+                "max_payload_minus_x",
+            )
+        }
         arrays["binding"] = self.binding.astype(str)
         arrays["binding_minus_x"] = self.binding_minus_x.astype(str)
         arrays["metadata"] = np.array(json.dumps(self.metadata()))
@@ -235,8 +276,9 @@ def _motion(name, value, npts, shape):
     elif a.shape in ((npts, 3), tuple(shape) + (3,)):
         out = a.reshape(npts, 3)
     else:
-        raise ValueError(f"{name} must have shape (3,), ({npts}, 3) or {tuple(shape) + (3,)}, "
-                         f"got {a.shape}")
+        raise ValueError(
+            f"{name} must have shape (3,), ({npts}, 3) or {tuple(shape) + (3,)}, got {a.shape}"
+        )
     if not np.isfinite(out).all():
         raise ValueError(f"{name} is not finite")
     return out
@@ -252,11 +294,14 @@ def grid_points(x, y, alpha=0.0):
     x = _axis("x", x, "m")
     y_vec, a_vec = np.ndim(y) > 0, np.ndim(alpha) > 0
     if y_vec and a_vec:
-        raise ValueError("give either y or alpha as a grid (vector), not both: the map is over "
-                         "(x, y) at a fixed alpha or over (x, alpha) at a fixed y")
+        raise ValueError(
+            "give either y or alpha as a grid (vector), not both: the map is over "
+            "(x, y) at a fixed alpha or over (x, alpha) at a fixed y"
+        )
     if not y_vec and not a_vec:
-        raise ValueError("y (or alpha) must be a grid (vector): the map is over (x, y) or "
-                         "(x, alpha)")
+        raise ValueError(
+            "y (or alpha) must be a grid (vector): the map is over (x, y) or (x, alpha)"
+        )
     if y_vec:
         rows, plane, fixed = _axis("y", y, "m"), "xy", _axis("alpha", [alpha], "rad")[0]
     else:
@@ -302,12 +347,11 @@ def active_cond(robot, P, cond_gram):
     m = P.shape[0]
     J = np.empty((15, m))
     kernels.jacobian(np.ascontiguousarray(P.T), robot._theta, J)
-    rows = J.reshape(5, 3, m)[robot._active > 0]                 # (k, 3, M)
+    rows = J.reshape(5, 3, m)[robot._active > 0]  # (k, 3, M)
     N = np.einsum("rim,rjm->ijm", rows, rows)
     a, b, c, d, e, f = N[0, 0], N[0, 1], N[0, 2], N[1, 1], N[1, 2], N[2, 2]
     q = (a + d + f) / 3.0
-    p = np.sqrt(((a - q) ** 2 + (d - q) ** 2 + (f - q) ** 2 + 2.0 * (b * b + c * c + e * e))
-                / 6.0)
+    p = np.sqrt(((a - q) ** 2 + (d - q) ** 2 + (f - q) ** 2 + 2.0 * (b * b + c * c + e * e)) / 6.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         A, D, F = (a - q) / p, (d - q) / p, (f - q) / p
         Bn, Cn, En = b / p, c / p, e / p
@@ -316,17 +360,27 @@ def active_cond(robot, P, cond_gram):
         big = q + 2.0 * p * np.cos(phi)
         small = q + 2.0 * p * np.cos(phi + 2.0 * math.pi / 3.0)
         cond = np.sqrt(big / small)
-    cond = np.where(p == 0.0, 1.0, cond)                        # N a multiple of the identity
+    cond = np.where(p == 0.0, 1.0, cond)  # N a multiple of the identity
     hard = ~(np.sqrt(cond_gram) <= _GRAM_COND_MAX) | ~np.isfinite(cond)
     if hard.any():
         cond[hard] = validation.exact_cond(J[:, hard], robot._active)
     return cond
 
 
-def workspace_map(robot: Manipulator, x, y, alpha=0.0, pdot=None, pddot=None, f_ext=None,
-                  d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=None,
-                  check_columns: bool = True, check_struts: bool = True,
-                  progress=None) -> WorkspaceMap:
+def workspace_map(
+    robot: Manipulator,
+    x,
+    y,
+    alpha=0.0,
+    pdot=None,
+    pddot=None,
+    f_ext=None,
+    d_alpha_allow: float = STUDY.d_alpha_allow,
+    tau_max=None,
+    check_columns: bool = True,
+    check_struts: bool = True,
+    progress=None,
+) -> WorkspaceMap:
     """Evaluate ``robot`` over a grid of poses.
 
     Parameters
@@ -360,18 +414,22 @@ def workspace_map(robot: Manipulator, x, y, alpha=0.0, pdot=None, pddot=None, f_
         raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
     allow = float(d_alpha_allow)
     if not (math.isfinite(allow) and allow > 0.0):
-        raise ValueError(f"d_alpha_allow must be a positive finite angle (rad), got "
-                         f"{d_alpha_allow!r}")
+        raise ValueError(
+            f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
+        )
     limits = _tau_limits(tau_max)
     P, plane, fixed, xs, rows = grid_points(x, y, alpha)
     shape = (rows.size, xs.size)
     n = P.shape[0]
-    motion = {k: _motion(k, v, n, shape) for k, v in (("pdot", pdot), ("pddot", pddot),
-                                                       ("f_ext", f_ext))}
-    model = evaluate(robot, "design", P, "mask", progress, check_columns=False,
-                     check_struts=False, **motion)
-    checked = evaluate(robot, "design", P, "mask", check_columns=check_columns,
-                       check_struts=check_struts, **motion)
+    motion = {
+        k: _motion(k, v, n, shape) for k, v in (("pdot", pdot), ("pddot", pddot), ("f_ext", f_ext))
+    }
+    model = evaluate(
+        robot, "design", P, "mask", progress, check_columns=False, check_struts=False, **motion
+    )
+    checked = evaluate(
+        robot, "design", P, "mask", check_columns=check_columns, check_struts=check_struts, **motion
+    )
     values, ok = model.value, model.valid
     cond = np.full(n, np.nan)
     idx = np.flatnonzero(ok)
@@ -396,12 +454,26 @@ def workspace_map(robot: Manipulator, x, y, alpha=0.0, pdot=None, pddot=None, f_
         return np.ascontiguousarray(np.asarray(v).T.reshape((5,) + shape))
 
     return WorkspaceMap(
-        x=xs, rows=rows, plane=plane, fixed=fixed, valid=grid(checked.valid),
-        reason=grid(checked.report.code), model_valid=grid(ok), cond=grid(cond),
-        d_alpha=grid(values["d_alpha"]), tau=rows5(tau), q=rows5(values["q"]),
-        peak_tau=grid(peak), max_payload=grid(pay), binding=grid(bind),
-        max_payload_minus_x=grid(pay_m), binding_minus_x=grid(bind_m),
-        actuators=robot.actuators, params=robot.params, d_alpha_allow=allow, tau_max=limits,
+        x=xs,
+        rows=rows,
+        plane=plane,
+        fixed=fixed,
+        valid=grid(checked.valid),
+        reason=grid(checked.report.code),
+        model_valid=grid(ok),
+        cond=grid(cond),
+        d_alpha=grid(values["d_alpha"]),
+        tau=rows5(tau),
+        q=rows5(values["q"]),
+        peak_tau=grid(peak),
+        max_payload=grid(pay),
+        binding=grid(bind),
+        max_payload_minus_x=grid(pay_m),
+        binding_minus_x=grid(bind_m),
+        actuators=robot.actuators,
+        params=robot.params,
+        d_alpha_allow=allow,
+        tau_max=limits,
         motion=motion,
     )
 
@@ -422,10 +494,12 @@ def default_axes(params, plane: str = "xy", shape=(401, 401)):
 def summary(m: WorkspaceMap) -> list:
     """A few lines describing a map in numbers (for the command line)."""
     valid, ok = m.valid, m.model_valid
-    lines = [f"machine {','.join(m.actuators)}; plane {m.plane} at "
-             + (f"alpha = {m.fixed:g} rad" if m.plane == "xy" else f"y = {m.fixed:g} m")
-             + f"; grid {m.x.size} x {m.rows.size} = {m.valid.size} points",
-             "points: " + ", ".join(f"{k} {v}" for k, v in m.counts.items())]
+    lines = [
+        f"machine {','.join(m.actuators)}; plane {m.plane} at "
+        + (f"alpha = {m.fixed:g} rad" if m.plane == "xy" else f"y = {m.fixed:g} m")
+        + f"; grid {m.x.size} x {m.rows.size} = {m.valid.size} points",
+        "points: " + ", ".join(f"{k} {v}" for k, v in m.counts.items()),
+    ]
     for name, where in (("feasible (every check)", valid), ("model defined", ok)):
         if not where.any():
             lines.append(f"{name}: no point")
@@ -435,12 +509,14 @@ def summary(m: WorkspaceMap) -> list:
             f"{name}: cond(J_a) {np.nanmin(m.cond[where]):.4g} to {np.nanmax(m.cond[where]):.4g}; "
             f"|d_alpha| up to {np.nanmax(np.abs(m.d_alpha[where])) * 1e6:.4g} urad; peak |tau| "
             f"up to {np.nanmax(m.peak_tau[where]):.6g} N; max payload +X "
-            f"{np.nanmin(pay):.6g} to {np.nanmax(pay):.6g} N")
+            f"{np.nanmin(pay):.6g} to {np.nanmax(pay):.6g} N"
+        )
     return lines
 
 
-def write(m: WorkspaceMap, out_dir, formats=("npz",), figures: bool = True,
-          prefix: str = "ws") -> list:
+def write(
+    m: WorkspaceMap, out_dir, formats=("npz",), figures: bool = True, prefix: str = "ws"
+) -> list:
     """Write a map into ``out_dir``: ``<prefix>.npz`` and/or ``<prefix>.parquet``, and the
     heatmaps ``<prefix>_<map>.png`` (:func:`pkmflex.design_plots.workspace_figures`); returns
     the paths written."""
