@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..model import build, build_chain
+from ..model.assemble import build_redundancy
 from ..model.symbols import ACCEL, P, RATE
 from .program import Definition
 
@@ -164,8 +165,31 @@ def _chain(c):
     ])
 
 
+def _redundancy(c):
+    P = [c.P[j, k] for j in range(5) for k in range(j, 5)]
+    b = list(c.b[2:])
+    outs = list(c.tau) + P + [c.a0] + b + [c.cond]
+    return ("What every balancing force distribution needs, in one pass.",
+            "Implements Eqs. 1-49, the minimum-norm force distribution, the projector onto "
+            "null(J_a^T) and d_alpha affine in tau.", [
+        Kernel("redundancy_chain",
+               "Minimum-norm actuator forces tau (N), the orthogonal projector P onto the null "
+               "space of J_a^T (joint order; every balancing tau is tau + P mu), the "
+               "coefficients of d_alpha = a0 + b . tau (Eq. 49; b of q1, q2 is 0) and the "
+               "Frobenius condition number of J_a^T J_a, in one pass.",
+               ("p", "pd", "pdd", "fext"),
+               [("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
+                ("P", P, "P upper triangle row by row: (q1,q1), (q1,q2), ..., (l3,l3)"),
+                ("a0", [c.a0], "d_alpha at tau = 0 (rad)"),
+                ("b", b, "d d_alpha / d tau of l1, l2, l3 (rad/N)"),
+                ("cond", [c.cond], "condF(J_a^T J_a)")],
+               plain(c.prog, outs), uses_active=True),
+    ])
+
+
 def kernels():
     """All emitted modules: {file name: (title, equations, [Kernel])}."""
     m = build()
     return {"kinematics.py": _kinematics(m), "dynamics.py": _dynamics(m),
-            "deformation.py": _deformation(m), "chain.py": _chain(build_chain())}
+            "deformation.py": _deformation(m), "chain.py": _chain(build_chain()),
+            "redundancy.py": _redundancy(build_redundancy())}

@@ -2,7 +2,7 @@
 from functools import lru_cache
 from types import SimpleNamespace
 
-from . import deformation, distribution, dynamics, geometry, kinematics
+from . import deformation, distribution, dynamics, geometry, kinematics, redundancy
 from ..codegen.program import Program
 from .symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
@@ -41,4 +41,18 @@ def build_chain():
     Qe = [m.Q[k] - WRENCH[k] for k in range(3)]
     m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
     m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
+    return m
+
+
+@lru_cache(maxsize=None)
+def build_redundancy():
+    """The full chain plus what every other balancing force distribution needs.
+
+    The minimum-norm forces and their deformation as in :func:`build_chain`, the projector
+    onto the null space of J_a^T, and the coefficients of d_alpha = a0 + b . tau
+    (:mod:`derive.model.redundancy`).
+    """
+    m = build_chain.__wrapped__()
+    m.P = redundancy.null_space_projector(m.prog, m.J)
+    m.a0, m.b = redundancy.deformation_affine_in_tau(m.prog, m.deform, m.tau)
     return m

@@ -113,7 +113,7 @@ def evaluate(
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
     ]
-    kernel = getattr(kernels, qty.kernel)
+    kernel = qty.kernel if callable(qty.kernel) else getattr(kernels, qty.kernel)
     for lo in range(0, n, CHUNK):
         hi = min(n, lo + CHUNK)
         m = hi - lo
@@ -144,10 +144,14 @@ def evaluate(
                 est, lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta), robot._active,
                 robot.cond_max, cc,
             )
+        ratios = None
+        if qty.feasibility is not None:
+            ratios = bufs[qty.feasibility][0]
+            validation.infeasible_codes(cc, ratios)
         validation.result_codes(cc, *bufs.values())
         i = validation.first_invalid(cc)
         if i is not None:
-            message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds)
+            message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, ratios)
             if not mask:
                 raise validation.InvalidSampleError(message, index=lo + i, reason=reason)
             first = first if first is not None else message
@@ -168,7 +172,7 @@ def _jacobian_at(Pc, idx, theta):
     return J
 
 
-def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds):
+def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, ratios=None):
     """(message, reason) for sample ``i`` of a chunk starting at ``lo``."""
     if cc[i] == validation.NONFINITE:
         given = {"p": Pc, **Rc}
@@ -178,6 +182,7 @@ def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds):
             "non-finite input",
         )
     reason = validation.describe(
-        robot.params, Pc, i, cc, q, conds, robot.cond_max, qty.what
+        robot.params, Pc, i, cc, q, conds, robot.cond_max, qty.what,
+        ratio=None if ratios is None else float(ratios[i]),
     )
     return validation.invalid_message(Pc, i, reason, index=lo + i), reason

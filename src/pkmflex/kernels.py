@@ -4,10 +4,10 @@ This module only imports them and checks that their parameter order is the one o
 :class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
 ``(k, N)`` out (see each kernel's docstring).
 """
-from .generated import chain, deformation, dynamics, kinematics
+from .generated import chain, deformation, dynamics, kinematics, redundancy
 from .parameters import PARAMETER_NAMES
 
-_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics)
+_STALE = [m.__name__ for m in (chain, deformation, dynamics, kinematics, redundancy)
           if tuple(m.PARAMETERS) != PARAMETER_NAMES]
 
 
@@ -31,6 +31,8 @@ gravity_forces = dynamics.gravity_forces
 deformation_kernel = deformation.deformation
 full_chain = chain.full_chain
 deformation_chain = chain.deformation_chain
+redundancy_chain = redundancy.redundancy_chain
 
 __all__ = ["inverse_kinematics", "jacobian", "generalized_forces", "mass_matrix", "bias_forces",
-           "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain"]
+           "gravity_forces", "deformation_kernel", "full_chain", "deformation_chain",
+           "redundancy_chain"]

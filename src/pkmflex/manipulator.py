@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels, paper, validation
+from . import distributions, kernels, paper, validation
 from .batches import evaluate
 from .parameters import Parameters
 from .results import Deformation, InverseKinematics
@@ -185,24 +185,38 @@ class Manipulator:
         return evaluate(self, "gravity_forces", p, on_invalid, progress)
 
     def actuator_forces(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
-                        progress=None) -> np.ndarray:
-        """Minimum-norm actuator forces ``tau`` (..., 5) (N), 0 for inactive actuators.
+                        progress=None, *, distribution: str = "min-norm",
+                        tau_max=distributions.TAU_MAX_DEFAULT, weights=None) -> np.ndarray:
+        """Actuator forces ``tau`` (..., 5) (N) that balance the motion, 0 for inactive actuators.
 
-        Solves J_a^T tau_a = Q - Q_ext with the least 2-norm tau_a; ``f_ext`` = (Fx, Fy, Mz)
-        at A, ``(3,)`` or ``(N, 3)``. A singular active Jacobian (cond(J_a) > ``cond_max``)
-        is refused. ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
+        Solves J_a^T tau_a = Q - Q_ext; ``f_ext`` = (Fx, Fy, Mz) at A, ``(3,)`` or ``(N, 3)``.
+        Among the balancing forces, ``distribution`` picks (:mod:`pkmflex.distributions`):
+        ``"min-norm"`` the least 2-norm (default), ``"weighted"`` the least
+        ``tau^T W tau``, W = diag(``weights``) (default ``1 / tau_max^2``),
+        ``"min-deformation"`` the least ``|d_alpha|`` with every ``|tau_j| <= tau_max_j``,
+        ``"min-max-force"`` the least ``max_j |tau_j| / tau_max_j`` (both: ties by the least
+        2-norm). ``tau_max`` (N): one number, five (joint order) or a dict by actuator name;
+        the first two strategies do not enforce it. A singular active Jacobian
+        (cond(J_a) > ``cond_max``) is refused, and so is, under the last two, a sample with no
+        balancing force within ``tau_max`` (``"infeasible"``). ``on_invalid="mask"`` returns
+        ``Masked(tau, PoseReport)`` instead.
         """
-        return evaluate(self, "actuator_forces", p, on_invalid, progress, pdot=pdot,
+        name, consts = distributions.row("actuator_forces", distribution, tau_max, weights)
+        return evaluate(self, name, p, on_invalid, progress, constants=consts, pdot=pdot,
                         pddot=pddot, f_ext=f_ext)
 
     # -- deformation ------------------------------------------------------------------------
     def deformation(self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise",
-                    progress=None) -> Deformation:
-        """Strut, joint and platform deformation under the minimum-norm forces (Eqs. 44-49).
+                    progress=None, *, distribution: str = "min-norm",
+                    tau_max=distributions.TAU_MAX_DEFAULT, weights=None) -> Deformation:
+        """Strut, joint and platform deformation under the actuator forces (Eqs. 44-49).
 
-        Returns ``Deformation(d_alpha (...,) rad, u (..., 3) m, u_joint (..., 3) m,
-        U (..., 3) m/rad, tau (..., 5) N)``; ``on_invalid="mask"`` returns
-        ``Masked(Deformation, PoseReport)`` instead.
+        The forces are those of :meth:`actuator_forces` with the same ``distribution``,
+        ``tau_max`` and ``weights`` (default: the minimum-norm forces). Returns
+        ``Deformation(d_alpha (...,) rad, u (..., 3) m, u_joint (..., 3) m,
+        U (..., 3) m/rad, tau (..., 5) N)``, ``tau`` the forces used; ``on_invalid="mask"``
+        returns ``Masked(Deformation, PoseReport)`` instead.
         """
-        return evaluate(self, "deformation", p, on_invalid, progress, pdot=pdot, pddot=pddot,
-                        f_ext=f_ext)
+        name, consts = distributions.row("deformation", distribution, tau_max, weights)
+        return evaluate(self, name, p, on_invalid, progress, constants=consts, pdot=pdot,
+                        pddot=pddot, f_ext=f_ext)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import distributions
 from .results import Deformation, InverseKinematics
 
 
@@ -32,9 +33,10 @@ class Quantity:
 
     Attributes
     ----------
-    kernel : str
-        Name of the kernel in :mod:`pkmflex.kernels`; it is called as
-        ``kernel(p, *inputs, theta, [w], *constants, *outputs)`` on ``(3, n)`` chunks.
+    kernel : str or callable
+        Name of the kernel in :mod:`pkmflex.kernels` (or a function with its signature); it is
+        called as ``kernel(p, *inputs, theta, [w], *constants, *outputs)`` on ``(3, n)``
+        chunks.
     inputs : tuple of str
         Batched inputs after ``p``, each ``(3,)`` or ``(N, 3)``: ``"pdot"``, ``"pddot"``,
         ``"f_ext"`` (``f_ext`` may be omitted: no external wrench).
@@ -52,6 +54,9 @@ class Quantity:
     result : callable or None
         ``result(arrays) -> value`` from ``{output name: (N, *shape) array}``; None returns the
         single output (or the first, if there are more).
+    feasibility : str or None
+        Name of an output holding, per sample, the least ratio ``max_j |tau_j| / tau_max_j``
+        any balancing force reaches; above 1 the sample is ``"infeasible"``.
     """
 
     kernel: str
@@ -62,6 +67,7 @@ class Quantity:
     constants: tuple = ()
     singular: str | None = None
     result: Callable | None = None
+    feasibility: str | None = None
 
 
 def _inverse_kinematics(o):
@@ -121,3 +127,35 @@ QUANTITIES = {
         result=_deformation,
     ),
 }
+
+
+def _raw(o):
+    return o
+
+
+#: Outputs of the redundancy kernel: the minimum-norm forces, the projector onto null(J_a^T),
+#: d_alpha = a0 + b . tau and the condition number (for :func:`distributions.payload`).
+REDUNDANCY_OUTPUTS = (Output("tau", 5, (5,)), Output("P", 15, (15,)), Output("a0", 1, ()),
+                      Output("b", 3, _V3), Output("cond", 1, ()))
+QUANTITIES["redundancy"] = Quantity(
+    "redundancy_chain", ("pdot", "pddot", "f_ext"), REDUNDANCY_OUTPUTS, "tau",
+    uses_active=True, singular="cond", result=_raw,
+)
+
+# actuator_forces and deformation under the other force distributions (distributions.row)
+_RATIO = Output("s", 1, ())
+_DIST_CONSTANTS = ("tau_max", "weights", "strategy")
+for _name in distributions.STRATEGIES[1:]:
+    _feasible = "s" if _name in distributions.CONSTRAINED else None
+    QUANTITIES[f"actuator_forces:{_name}"] = Quantity(
+        distributions.forces_chain, ("pdot", "pddot", "f_ext"),
+        (Output("tau", 5, (5,)),) + CHAIN_TAIL + (_RATIO,), "tau", uses_active=True,
+        constants=_DIST_CONSTANTS, singular="cond", result=_tau, feasibility=_feasible,
+    )
+    QUANTITIES[f"deformation:{_name}"] = Quantity(
+        distributions.deformation_chain, ("pdot", "pddot", "f_ext"),
+        (Output("tau", 5, (5,)), Output("u", 3, _V3), Output("u_joint", 3, _V3),
+         Output("U", 3, _V3)) + CHAIN_TAIL + (_RATIO,),
+        "deformation", uses_active=True, constants=_DIST_CONSTANTS, singular="cond",
+        result=_deformation, feasibility=_feasible,
+    )

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import validation
+from . import distributions, validation
 from .manipulator import JOINTS, Manipulator
 from .paper import STUDY
 from .trajectory import Trajectory
@@ -24,7 +24,7 @@ from .trajectory import Trajectory
 APPLICATION_POINTS = ("A", "B", "centre")
 
 #: Default force limit of every actuator (N); an assumption, the paper gives none.
-TAU_MAX_DEFAULT = STUDY.tau_max
+TAU_MAX_DEFAULT = distributions.TAU_MAX_DEFAULT
 
 def _lever(robot: Manipulator, p: np.ndarray, at: str) -> np.ndarray:
     """Vector (N, 2) from A to the point of application (m)."""
@@ -69,6 +69,9 @@ class Payload:
     at : point of application ("A", "B" or "centre")
     d_alpha_allow : allowable |d_alpha| (rad)
     tau_max : (5,) force limits (N), joint order; only active actuators count
+    distribution : the force distribution under which the payload is carried
+        (:data:`pkmflex.distributions.PAYLOAD_DISTRIBUTIONS`); with ``"optimal"`` and
+        ``"min-deformation"``, ``binding`` names the limits that bind together, joined by '+'
     """
     t: np.ndarray
     fx_max: np.ndarray
@@ -77,6 +80,7 @@ class Payload:
     at: str
     d_alpha_allow: float
     tau_max: np.ndarray
+    distribution: str = "min-norm"
 
     def force(self) -> np.ndarray:
         """The maximum payload as a force (Fx, Fy, Mz) at the point of application (N, 3)."""
@@ -100,6 +104,9 @@ class SimulationResult:
     U : (N, 3) compatibility d l_i / d alpha (m/rad)
     actuators : the active actuators
     robot : the machine simulated (used by :meth:`max_payload`)
+    distribution : the force distribution of ``tau`` (:data:`pkmflex.distributions.STRATEGIES`)
+    tau_max : (5,) the force limits it was given (N), or None
+    weights : (5,) the weights of ``"weighted"``, or None
     """
     t: np.ndarray
     p: np.ndarray
@@ -113,18 +120,28 @@ class SimulationResult:
     U: np.ndarray
     actuators: tuple
     robot: Manipulator = field(repr=False, compare=False)
+    distribution: str = "min-norm"
+    tau_max: np.ndarray | None = None
+    weights: np.ndarray | None = None
 
     def __len__(self) -> int:
         return int(self.t.shape[0])
 
-    def max_payload(self, d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=None, direction: int = +1,
-                    at: str = "A", progress=None) -> Payload:
+    def max_payload(self, d_alpha_allow: float = STUDY.d_alpha_allow, tau_max=None,
+                    direction: int = +1, at: str = "A", progress=None, distribution=None,
+                    weights=None) -> Payload:
         """Largest horizontal force at each instant within the deformation and force limits.
 
         The payload ``Fx >= 0`` (magnitude, along ``direction``) acts at point ``at`` on top of
-        this result's own external wrench. Because ``tau`` and ``d_alpha`` are affine in the
-        external force, the largest ``Fx`` with ``|d_alpha| <= d_alpha_allow`` and
-        ``|tau_j| <= tau_max_j`` for every active ``j`` is found in closed form.
+        this result's own external wrench, carried by the force distribution
+        ``distribution``. Under ``"min-norm"`` and ``"weighted"`` ``tau`` and ``d_alpha`` are
+        affine in the external force, so the largest ``Fx`` with
+        ``|d_alpha| <= d_alpha_allow`` and ``|tau_j| <= tau_max_j`` for every active ``j`` is
+        found in closed form. ``"optimal"`` is the largest ``Fx`` for which some balancing
+        force within the limits keeps ``|d_alpha| <= d_alpha_allow`` (a linear program in
+        ``Fx`` and the null-space coordinates, solved exactly); ``"min-deformation"`` allows
+        the same. Under ``"min-max-force"`` the forces are piecewise affine in ``Fx``; the
+        payload is where its deformation or its forces first reach a limit.
 
         Parameters
         ----------
@@ -132,13 +149,21 @@ class SimulationResult:
             Allowable angular deformation (rad), > 0.
         tau_max : float, (5,) array_like, dict or None
             Force limits (N): one for all, one per joint (joint order), or a dict by actuator
-            name (missing names take the default); default 10 kN each.
+            name (missing names take the default); default 10 kN each. They are also the
+            limits of the constrained distributions and set the default weights of
+            ``"weighted"`` (``1 / tau_max^2``).
         direction : {+1, -1}
             Payload along +X or -X.
         at : {"A", "B", "centre"}
             Point of application; off A, the force also exerts a moment about A.
         progress : callable(done, total), True or None
             Progress report, see :func:`simulate`.
+        distribution : str or None
+            One of :data:`pkmflex.distributions.PAYLOAD_DISTRIBUTIONS`; None (default): the
+            distribution this result was simulated with, its weights included
+            (``"min-norm"`` unless :func:`simulate` was told otherwise).
+        weights : float, (5,) array_like, dict or None
+            Weights of ``"weighted"`` (1/N^2); default ``1 / tau_max^2``.
 
         Returns
         -------
@@ -151,21 +176,44 @@ class SimulationResult:
         if direction not in (1, -1):
             raise ValueError(f"direction must be +1 or -1, got {direction!r}")
         limits = _tau_limits(tau_max)
+        dist = self.distribution if distribution is None else distributions.check_strategy(
+            distribution, distributions.PAYLOAD_DISTRIBUTIONS)
+        if distribution is None and dist == "weighted" and weights is None:
+            weights = self.weights                  # the result's own distribution
         unit = wrench_at_A(self.robot, self.p, [float(direction), 0.0, 0.0], at)
+        if dist in ("min-norm", "weighted"):
+            fx, binding = self._affine_payload(dist, limits, weights, unit, allow, progress)
+        else:
+            if weights is not None:
+                raise ValueError(f"weights apply to distribution='weighted', not {dist!r}")
+            fx, binding = distributions.payload(self.robot, self.p, self.pdot, self.pddot,
+                                                self.f_ext, unit, limits, allow, dist, progress)
+        return Payload(t=self.t.copy(), fx_max=fx, binding=binding, direction=int(direction),
+                       at=at, d_alpha_allow=allow, tau_max=limits, distribution=dist)
+
+    def _affine_payload(self, dist, limits, weights, unit, allow, progress):
+        """The payload of a distribution affine in the load: two evaluations, closed form."""
+        kw = {}
+        if dist != "min-norm":
+            kw = dict(distribution=dist, tau_max=limits, weights=weights)
+        if dist == "min-norm" == self.distribution:
+            tau0, da0 = self.tau, self.d_alpha
+        else:
+            base = self.robot.deformation(self.p, self.pdot, self.pddot, self.f_ext,
+                                          progress=progress, **kw)
+            tau0, da0 = base.tau, base.d_alpha
         loaded = self.robot.deformation(self.p, self.pdot, self.pddot, self.f_ext + unit,
-                                        progress=progress)
+                                        progress=progress, **kw)
         tau1, da1 = loaded.tau, loaded.d_alpha
         # Offset a and slope b of every limited quantity, rows: d_alpha, then the 5 actuators.
-        a = np.column_stack([self.d_alpha, self.tau])
-        b = np.column_stack([da1 - self.d_alpha, tau1 - self.tau])
+        a = np.column_stack([da0, tau0])
+        b = np.column_stack([da1 - da0, tau1 - tau0])
         c = np.concatenate([[allow], limits])
         names = np.array(("d_alpha",) + JOINTS, dtype=object)
         counts = np.concatenate([[True], self.robot.active > 0])
         a, b, c, names = a[:, counts], b[:, counts], c[counts], names[counts]
         fx, k = largest_load(a, b, c)
-        binding = np.where(np.isinf(fx), "none", names[k]).astype(str)
-        return Payload(t=self.t.copy(), fx_max=fx, binding=binding, direction=int(direction),
-                       at=at, d_alpha_allow=allow, tau_max=limits)
+        return fx, np.where(np.isinf(fx), "none", names[k]).astype(str)
 
     def columns(self, payload: Payload | None = None) -> dict:
         """The result as named columns ``{"t [s]": (N,), ...}`` (the layout of :meth:`to_csv`)."""
@@ -226,26 +274,12 @@ def largest_load(offset, slope, limit):
 
 
 def _tau_limits(tau_max) -> np.ndarray:
-    if tau_max is None:
-        lim = np.full(5, TAU_MAX_DEFAULT)
-    elif isinstance(tau_max, dict):
-        unknown = set(tau_max) - set(JOINTS)
-        if unknown:
-            raise ValueError(f"unknown actuator(s) in tau_max: {sorted(unknown)}")
-        lim = np.array([float(tau_max.get(j, TAU_MAX_DEFAULT)) for j in JOINTS])
-    else:
-        lim = np.broadcast_to(np.asarray(tau_max, dtype=np.float64), (5,)).copy() \
-            if np.ndim(tau_max) in (0, 1) and np.size(tau_max) in (1, 5) else None
-        if lim is None:
-            raise ValueError("tau_max must be a number or 5 numbers (joint order), "
-                             f"got {tau_max!r}")
-    if not (np.isfinite(lim).all() and (lim > 0).all()):
-        raise ValueError(f"tau_max must be positive and finite, got {lim.tolist()}")
-    return lim
+    return distributions.tau_limits(tau_max)
 
 
 def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
-             progress=None) -> SimulationResult:
+             progress=None, distribution: str = "min-norm", tau_max=TAU_MAX_DEFAULT,
+             weights=None) -> SimulationResult:
     """Actuator forces and flexible deformation of ``robot`` along ``traj``.
 
     Parameters
@@ -259,6 +293,9 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
         Point of application of ``f_ext``; off A the force also exerts a moment about A.
     progress : callable(done, total), True or None
         Called after every chunk of samples; ``True`` writes a progress line to stderr.
+    distribution, tau_max, weights
+        The force distribution over the redundant actuators and its settings, as in
+        :meth:`Manipulator.actuator_forces` (default: the minimum-norm forces).
 
     Returns
     -------
@@ -267,7 +304,8 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
     Raises
     ------
     ValueError
-        On a wrong shape, an unreachable or singular pose (naming the first bad sample).
+        On a wrong shape, an unreachable or singular pose, or (under a constrained
+        distribution) a sample with no forces within ``tau_max`` (naming the first bad sample).
     """
     if not isinstance(robot, Manipulator):
         raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
@@ -282,11 +320,13 @@ def simulate(robot: Manipulator, traj: Trajectory, f_ext=None, at: str = "A",
         F = validation.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
     _lever(robot, p[:1], at)                        # validates ``at`` when f_ext is None
-    d = robot.deformation(p, traj.pdot, traj.pddot, F, progress=progress)
+    dist, limits, wts = distributions.settings(distribution, tau_max, weights)
+    d = robot.deformation(p, traj.pdot, traj.pddot, F, progress=progress, distribution=dist,
+                          tau_max=tau_max, weights=weights)
     return SimulationResult(t=traj.t.copy(), p=p.copy(), pdot=traj.pdot.copy(),
                             pddot=traj.pddot.copy(), f_ext=F, tau=d.tau, d_alpha=d.d_alpha,
                             u=d.u, u_joint=d.u_joint, U=d.U, actuators=robot.actuators,
-                            robot=robot)
+                            robot=robot, distribution=dist, tau_max=limits, weights=wts)
 
 
 def write_csv(path, columns: dict) -> None:

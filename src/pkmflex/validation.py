@@ -12,7 +12,10 @@ order, the first failing check giving the reason:
 5. ``slider off column``: ``q_i`` outside ``[0, H - h]`` (only when the column check is on);
 6. ``singular``: ``cond2(J_a) > cond_max`` (only where the active Jacobian is inverted, and in
    :meth:`Manipulator.check_poses`);
-7. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
+7. ``infeasible``: under a force distribution that keeps every force within its limit
+   (``"min-deformation"``, ``"min-max-force"``), no balancing force does
+   (``min max_j |tau_j| / tau_max_j > 1``);
+8. ``non-finite result``: a kernel output is NaN or inf although the checks above passed (or
    the geometry overflowed, |p| beyond ~1e154 m).
 
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
@@ -38,9 +41,9 @@ ALPHA_MAX = 1.0e6
 
 #: Reason codes: ``REASONS[code]``; code 0 is a valid sample.
 REASONS = ("valid", "non-finite input", "alpha out of range", "unreachable", "zero strut length",
-           "slider off column", "singular", "non-finite result")
+           "slider off column", "singular", "non-finite result", "infeasible")
 (VALID, NONFINITE, ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, SINGULAR,
- BAD_RESULT) = range(len(REASONS))
+ BAD_RESULT, INFEASIBLE) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
 
@@ -280,6 +283,13 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code):
     return code, dict(zip(suspect[bad].tolist(), c[bad].tolist()))
 
 
+def infeasible_codes(code, ratio):
+    """Mark samples whose least force ratio ``min max_j |tau_j| / tau_max_j`` (N,) exceeds 1
+    (no balancing force within the limits) as infeasible (in place); return ``code``."""
+    _set(code, ratio > 1.0, INFEASIBLE)
+    return code
+
+
 def result_codes(code, *arrays):
     """Mark samples whose ``(k, N)`` outputs hold NaN or inf (in place); return ``code``."""
     for a in arrays:
@@ -293,9 +303,13 @@ def _pose_text(P, i):
     return f"p = ({x:.6g}, {y:.6g}, {a:.6g})"
 
 
-def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None):
+def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None, ratio=None):
     """The reason of sample ``i``, with the numbers that make it so."""
     r = int(code[i])
+    if r == INFEASIBLE:
+        least = "" if ratio is None else (
+            f" (the least max_j |tau_j| / tau_max_j of the balancing forces is {ratio:.6g})")
+        return f"infeasible: no distribution of the forces within tau_max{least}"
     if r == ALPHA_RANGE:
         return f"alpha out of range: |alpha| = {abs(P[2, i]):.6g} rad > {ALPHA_MAX:.6g} rad"
     if r == UNREACHABLE:

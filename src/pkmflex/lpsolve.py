@@ -1,0 +1,748 @@
+"""Exact per-sample solutions of the small linear and quadratic programs of the redundancy.
+
+The physics comes from the emitted kernel ``generated/redundancy.py``: per sample the
+minimum-norm forces ``t`` (5), the projector ``P`` onto the null space of ``J_a^T`` and the
+coefficients of ``d_alpha = a0 + b . tau``. What is left is an algorithm, not physics, and it
+is written by hand here rather than emitted: it branches (pivoting, enumeration of
+certificates and vertices), which the emitted kernels, straight-line and branch-free by design,
+do not. The module imports nothing from the project, so that Numba's cache (``cache=True``),
+which is keyed by this file alone, stays valid.
+
+The problems
+------------
+Per sample, with n_a active actuators and r = n_a - 3 <= 2 redundant ones:
+
+- a basis: the pivoted Cholesky factor of ``P`` (rank r) is an orthonormal basis ``N``
+  (n_a x r) of null(J_a^T), so every balancing force is ``tau = t + N lam``,
+  ``|tau|^2 = |t|^2 + |lam|^2`` (``t`` is orthogonal to the null space) and
+  ``d_alpha = d + c . lam`` with ``d = a0 + b . t``, ``c = N^T b``;
+- limits ``|tau_j| <= m_j`` read, with ``alpha_j = t_j / m_j`` and ``gamma_j = N_j / m_j``,
+  ``|alpha_j + gamma_j . lam| <= 1``: an intersection of slabs in lam (an interval for r = 1,
+  a convex polygon for r = 2);
+- the least ratio ``s* = min_lam max_j |tau_j| / m_j`` is, by linear-programming duality,
+  ``max |c_S . alpha_S| / |c_S|_1`` over the subsets S of r + 1 rows, ``c_S`` spanning the
+  left null space of ``gamma_S`` (its cofactors; for r = 1 the pair ``(gamma_k, -gamma_j)``);
+  the best subset is the certificate, and at the optimum every row of it is at
+  ``+-s* m_j`` with the sign of its dual weight. ``s* <= 1`` is feasibility;
+- ``"min-max-force"``: lam at ``s*`` (unique unless the certificate is degenerate; ties by
+  the least |lam|, i.e. the least 2-norm of tau);
+- ``"min-deformation"``: along a level line ``d_alpha = v`` of the objective, each slab is an
+  interval of the line's parameter; the pairwise conditions ``lower_j <= upper_k`` are linear in
+  v and give the exact range ``[v_lo, v_hi]`` of d_alpha over the feasible set; v* is the value
+  of least magnitude in it and lam the point of least norm on that level line (the tie-break);
+  with ``c = 0`` the point of least norm of the feasible set;
+- ``"weighted"``: ``lam = -(N^T W N)^-1 N^T W t`` (the minimum of ``tau^T W tau``);
+- the optimal payload: with ``t = t0 + F t1`` the slabs move linearly with the payload F and the
+  deformation limit is one more slab; by Helly's theorem they intersect iff every r + 1 of them
+  do, and each such condition is ``|c_S . alpha_S(F)| <= |c_S|_1``, linear in F, so the largest
+  F is the least of closed-form bounds, as for the minimum-norm forces;
+- the payload under ``"min-max-force"``: ``s*(F)`` is the upper envelope of the certificate
+  lines, walked piece by piece; on a piece lam is affine in F, and so is d_alpha.
+
+Everything is exact up to rounding: no iteration, no tolerance on an optimum. Degenerate
+certificates (two parallel rows of ``gamma`` or a zero row, which happen only at isolated poses)
+fall back to an enumeration of the candidate points of least norm (the origin, the projections
+onto every slab boundary and every vertex), feasible to a relative 1e-12.
+
+Layout: structure of arrays, ``(k, N)`` in and out, as the emitted kernels; a ``prange`` over
+blocks of samples, each block with its own scratch arrays.
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Strategy codes of :func:`distribute`.
+WEIGHTED, MIN_DEFORMATION, MIN_MAX_FORCE = 0, 1, 2
+#: Payload modes of :func:`payload`.
+OPTIMAL, MIN_MAX_PAYLOAD = 0, 1
+
+_EPS = 2.220446049250313e-16
+_BLOCK = 256
+
+
+# -- the basis and the scaled rows --------------------------------------------------------------
+@njit(cache=True)
+def _prepare(tau, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb):
+    """Fill the scaled rows of sample ``i``; return (n_a, d, c0, c1, ok).
+
+    Pm (5, 5), Nb (5, 2): scratch; idx (5,) int: joint index of active row k; al (5,):
+    alpha_k; ga (5, 2): gamma_k; bb (5,): b of row k (rad/N).
+    """
+    k = 0
+    for j in range(5):
+        for l in range(j, 5):
+            v = P[k, i]
+            Pm[j, l] = v
+            Pm[l, j] = v
+            k += 1
+    ok = True
+    for c in range(2):
+        for j in range(5):
+            Nb[j, c] = 0.0
+    for c in range(r):
+        best = -1.0
+        kb = -1
+        for j in range(5):
+            if act[j] > 0.0 and Pm[j, j] > best:
+                best = Pm[j, j]
+                kb = j
+        # trace(P) = r, so an exact projector has a pivot >= 1/5 at every step
+        if not best > 1e-3:
+            ok = False
+            break
+        s = 1.0 / math.sqrt(best)
+        for j in range(5):
+            Nb[j, c] = Pm[j, kb] * s if act[j] > 0.0 else 0.0
+        for j in range(5):
+            for l in range(5):
+                Pm[j, l] -= Nb[j, c] * Nb[l, c]
+    na = 0
+    d = a0[0, i]
+    c0 = 0.0
+    c1 = 0.0
+    for j in range(5):
+        bj = b[j - 2, i] if j >= 2 else 0.0
+        d += bj * tau[j, i]
+        if act[j] > 0.0:
+            idx[na] = j
+            al[na] = tau[j, i] / lim[j]
+            ga[na, 0] = Nb[j, 0] / lim[j]
+            ga[na, 1] = Nb[j, 1] / lim[j]
+            bb[na] = bj
+            c0 += bj * Nb[j, 0]
+            c1 += bj * Nb[j, 1]
+            na += 1
+    return na, d, c0, c1, ok
+
+
+@njit(cache=True)
+def _cross(ga, p, q):
+    return ga[p, 0] * ga[q, 1] - ga[p, 1] * ga[q, 0]
+
+
+@njit(cache=True)
+def _cofactors3(ga, i, j, k):
+    """Cofactors (ci, cj, ck) of rows i, j, k: ci g_i + cj g_j + ck g_k = 0; rounding -> 0."""
+    ci = _cross(ga, j, k)
+    cj = _cross(ga, k, i)
+    ck = _cross(ga, i, j)
+    ni = math.hypot(ga[i, 0], ga[i, 1])
+    nj = math.hypot(ga[j, 0], ga[j, 1])
+    nk = math.hypot(ga[k, 0], ga[k, 1])
+    if abs(ci) <= 8.0 * _EPS * nj * nk:
+        ci = 0.0
+    if abs(cj) <= 8.0 * _EPS * nk * ni:
+        cj = 0.0
+    if abs(ck) <= 8.0 * _EPS * ni * nj:
+        ck = 0.0
+    return ci, cj, ck
+
+
+# -- the least ratio s* and its certificate ------------------------------------------------------
+@njit(cache=True)
+def _chebyshev(na, r, al, ga, cert, cw):
+    """s* = min over lam of max_k |al_k + ga_k . lam|; the certificate rows and dual weights.
+
+    cert (3,) int, cw (3,) float: rows and weights y_k (sum |y_k| = 1, y . al = s*) of the
+    best subset; returns (s*, size of the subset).
+    """
+    best = -1.0
+    size = 0
+    if r == 0:
+        for k in range(na):
+            if abs(al[k]) > best:
+                best = abs(al[k])
+                cert[0] = k
+                cw[0] = 1.0 if al[k] >= 0.0 else -1.0
+        return best, 1
+    if r == 1:
+        for i in range(na):
+            for j in range(i + 1, na):
+                ci = ga[j, 0]
+                cj = -ga[i, 0]
+                den = abs(ci) + abs(cj)
+                if den > 0.0:
+                    num = ci * al[i] + cj * al[j]
+                    v = abs(num) / den
+                    if v > best:
+                        best = v
+                        sg = 1.0 if num >= 0.0 else -1.0
+                        cert[0], cert[1] = i, j
+                        cw[0], cw[1] = sg * ci / den, sg * cj / den
+                        size = 2
+        return best, size
+    for i in range(na):
+        for j in range(i + 1, na):
+            for k in range(j + 1, na):
+                ci, cj, ck = _cofactors3(ga, i, j, k)
+                den = abs(ci) + abs(cj) + abs(ck)
+                if den > 0.0:
+                    num = ci * al[i] + cj * al[j] + ck * al[k]
+                    v = abs(num) / den
+                    if v > best:
+                        best = v
+                        sg = 1.0 if num >= 0.0 else -1.0
+                        cert[0], cert[1], cert[2] = i, j, k
+                        cw[0], cw[1], cw[2] = sg * ci / den, sg * cj / den, sg * ck / den
+                        size = 3
+    return best, size
+
+
+# -- points of least norm -------------------------------------------------------------------
+@njit(cache=True)
+def _interval(na, al, ga, s):
+    """The interval of lam (r = 1) with |al_k + ga_k lam| <= s for every k."""
+    lo = -np.inf
+    hi = np.inf
+    for k in range(na):
+        g = ga[k, 0]
+        if g > 0.0:
+            lo = max(lo, (-s - al[k]) / g)
+            hi = min(hi, (s - al[k]) / g)
+        elif g < 0.0:
+            lo = max(lo, (s - al[k]) / g)
+            hi = min(hi, (-s - al[k]) / g)
+    return lo, hi
+
+
+@njit(cache=True)
+def _clip(x, lo, hi):
+    """x clipped to [lo, hi]; the midpoint if rounding left lo > hi."""
+    if lo > hi:
+        return 0.5 * (lo + hi)
+    return min(max(x, lo), hi)
+
+
+@njit(cache=True)
+def _feasible(na, al, ga, s, l0, l1):
+    lim = s * (1.0 + 1e-12) + 1e-300
+    for k in range(na):
+        if abs(al[k] + ga[k, 0] * l0 + ga[k, 1] * l1) > lim:
+            return False
+    return True
+
+
+@njit(cache=True)
+def _polygon_min_norm(na, al, ga, s, lam):
+    """The point of least norm of {lam : |al_k + ga_k . lam| <= s} (r = 2), by enumeration.
+
+    Candidates: the origin, the projection of the origin onto every boundary line and every
+    vertex of two boundary lines; the feasible one (to 1e-12 relative) of least norm.
+    Returns False if none is feasible.
+    """
+    best = np.inf
+    if _feasible(na, al, ga, s, 0.0, 0.0):
+        lam[0] = 0.0
+        lam[1] = 0.0
+        return True
+    for k in range(na):
+        g2 = ga[k, 0] * ga[k, 0] + ga[k, 1] * ga[k, 1]
+        if g2 == 0.0:
+            continue
+        for sg in (-1.0, 1.0):
+            h = (sg * s - al[k]) / g2
+            l0, l1 = h * ga[k, 0], h * ga[k, 1]
+            nrm = l0 * l0 + l1 * l1
+            if nrm < best and _feasible(na, al, ga, s, l0, l1):
+                best = nrm
+                lam[0], lam[1] = l0, l1
+    for k in range(na):
+        for m in range(k + 1, na):
+            det = _cross(ga, k, m)
+            if det == 0.0:
+                continue
+            for sk in (-1.0, 1.0):
+                for sm in (-1.0, 1.0):
+                    rk = sk * s - al[k]
+                    rm = sm * s - al[m]
+                    l0 = (rk * ga[m, 1] - rm * ga[k, 1]) / det
+                    l1 = (ga[k, 0] * rm - ga[m, 0] * rk) / det
+                    nrm = l0 * l0 + l1 * l1
+                    if nrm < best and _feasible(na, al, ga, s, l0, l1):
+                        best = nrm
+                        lam[0], lam[1] = l0, l1
+    return best < np.inf
+
+
+@njit(cache=True)
+def _certificate_point(al, ga, s, cert, cw, lam):
+    """lam (r = 2) at which the three certificate rows are at +-s; False if degenerate."""
+    if cw[0] == 0.0 or cw[1] == 0.0 or cw[2] == 0.0:
+        return False
+    # solve the pair of rows whose cross product is largest (the excluded row's weight)
+    e = 0
+    for q in range(1, 3):
+        if abs(cw[q]) > abs(cw[e]):
+            e = q
+    p1 = (e + 1) % 3
+    p2 = (e + 2) % 3
+    a, bq = cert[p1], cert[p2]
+    ra = (s if cw[p1] > 0.0 else -s) - al[a]
+    rb = (s if cw[p2] > 0.0 else -s) - al[bq]
+    det = _cross(ga, a, bq)
+    lam[0] = (ra * ga[bq, 1] - rb * ga[a, 1]) / det
+    lam[1] = (ga[a, 0] * rb - ga[bq, 0] * ra) / det
+    return True
+
+
+# -- the strategies -----------------------------------------------------------------------------
+@njit(cache=True)
+def _min_max(na, r, al, ga, cert, cw, lam):
+    """lam of the least max ratio (ties: least |lam|); returns s*."""
+    s, size = _chebyshev(na, r, al, ga, cert, cw)
+    lam[0] = 0.0
+    lam[1] = 0.0
+    if r == 1:
+        lo, hi = _interval(na, al, ga, s)
+        lam[0] = _clip(0.0, lo, hi)
+    elif r == 2:
+        if not _certificate_point(al, ga, s, cert, cw, lam):
+            _polygon_min_norm(na, al, ga, s * (1.0 + 1e-12), lam)
+    return s
+
+
+@njit(cache=True)
+def _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work):
+    """lam of the least |d + c . lam| within the limits (ties: least |lam|), s* <= 1.
+
+    work (4, 5): scratch.
+    """
+    lam[0] = 0.0
+    lam[1] = 0.0
+    if r == 0:
+        return
+    # c is zero within its rounding: d_alpha does not depend on the null space
+    scale = 0.0
+    for k in range(na):
+        scale += abs(bb[k])
+    kappa = math.hypot(c0, c1)
+    flat = kappa <= 16.0 * _EPS * scale
+    if r == 1:
+        lo, hi = _interval(na, al, ga, 1.0)
+        lam[0] = _clip(0.0 if flat else -d / c0, lo, hi)
+        return
+    if flat:
+        if not _polygon_min_norm(na, al, ga, 1.0 + 1e-12, lam):
+            lam[0] = np.nan
+        return
+    # lam(v, t) = chat (v - d) / kappa + t u on the level line d_alpha = v
+    h0, h1 = c0 / kappa, c1 / kappa
+    u0, u1 = -h1, h0
+    A, Pk, Qa, Sg = work[0], work[1], work[2], work[3]
+    for k in range(na):
+        Pk[k] = (ga[k, 0] * h0 + ga[k, 1] * h1) / kappa
+        A[k] = al[k] - Pk[k] * d
+        q = ga[k, 0] * u0 + ga[k, 1] * u1
+        Qa[k] = abs(q)
+        Sg[k] = 1.0 if q >= 0.0 else -1.0
+    vlo, vhi = -np.inf, np.inf
+    for l in range(na):
+        for k in range(na):
+            if k == l:
+                continue
+            # lower_l(v) <= upper_k(v), multiplied by |Q_l| |Q_k|
+            G = Sg[k] * Pk[k] * Qa[l] - Sg[l] * Pk[l] * Qa[k]
+            H = Qa[l] + Qa[k] - Sg[k] * A[k] * Qa[l] + Sg[l] * A[l] * Qa[k]
+            if G > 0.0:
+                vhi = min(vhi, H / G)
+            elif G < 0.0:
+                vlo = max(vlo, H / G)
+    v = _clip(0.0, vlo, vhi)
+    tlo, thi = -np.inf, np.inf
+    for k in range(na):
+        if Qa[k] > 0.0:
+            base = Sg[k] * (A[k] + Pk[k] * v)
+            tlo = max(tlo, (-1.0 - base) / Qa[k])
+            thi = min(thi, (1.0 - base) / Qa[k])
+    t = _clip(0.0, tlo, thi)
+    lam[0] = h0 * (v - d) / kappa + t * u0
+    lam[1] = h1 * (v - d) / kappa + t * u1
+
+
+@njit(cache=True)
+def _weighted(na, r, al, ga, lim, idx, wts, lam):
+    """lam minimizing tau^T W tau: (N^T W N) lam = -N^T W t (in the scaled rows)."""
+    a00 = 0.0
+    a01 = 0.0
+    a11 = 0.0
+    r0 = 0.0
+    r1 = 0.0
+    for k in range(na):
+        m = lim[idx[k]]
+        wk = wts[idx[k]] * m * m
+        n0, n1 = ga[k, 0], ga[k, 1]
+        a00 += wk * n0 * n0
+        a01 += wk * n0 * n1
+        a11 += wk * n1 * n1
+        r0 -= wk * n0 * al[k]
+        r1 -= wk * n1 * al[k]
+    lam[0] = 0.0
+    lam[1] = 0.0
+    if r == 1:
+        lam[0] = r0 / a00
+    elif r == 2:
+        det = a00 * a11 - a01 * a01
+        lam[0] = (a11 * r0 - a01 * r1) / det
+        lam[1] = (a00 * r1 - a01 * r0) / det
+
+
+@njit(parallel=True, cache=True)
+def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s):
+    """Balancing actuator forces by a strategy, per sample.
+
+    Parameters
+    ----------
+    tau_mn : (5, N) minimum-norm forces (N), joint order
+    P : (15, N) upper triangle of the projector onto null(J_a^T), row by row
+    a0 : (1, N) d_alpha at tau = 0 (rad)
+    b : (3, N) d d_alpha / d tau of l1, l2, l3 (rad/N)
+    act : (5,) activity weights (1 active, 0 inactive)
+    lim : (5,) force limits (N), > 0
+    wts : (5,) weights W of ``"weighted"`` (1/N^2), > 0
+    strategy : int, WEIGHTED, MIN_DEFORMATION or MIN_MAX_FORCE
+    out_tau : (5, N) written: the forces (N), 0 for inactive actuators
+    out_d_alpha : (1, N) written: d_alpha = a0 + b . tau (rad)
+    out_s : (1, N) written: s* = min over balancing tau of max_j |tau_j| / lim_j; > 1 means no
+        distribution within the limits (infeasible); for ``"weighted"`` 0
+    """
+    n = tau_mn.shape[1]
+    na_act = 0
+    for j in range(5):
+        if act[j] > 0.0:
+            na_act += 1
+    r = na_act - 3
+    nblk = (n + _BLOCK - 1) // _BLOCK
+    for blk in prange(nblk):
+        Pm = np.empty((5, 5))
+        Nb = np.empty((5, 2))
+        idx = np.empty(5, dtype=np.int64)
+        al = np.empty(5)
+        ga = np.empty((5, 2))
+        bb = np.empty(5)
+        cert = np.empty(3, dtype=np.int64)
+        cw = np.zeros(3)
+        lam = np.zeros(2)
+        work = np.empty((4, 5))
+        for i in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
+            na, d, c0, c1, ok = _prepare(tau_mn, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga,
+                                         bb)
+            s = 0.0
+            if not ok:
+                lam[0] = np.nan
+                lam[1] = np.nan
+            elif strategy == WEIGHTED:
+                _weighted(na, r, al, ga, lim, idx, wts, lam)
+            else:
+                s = _min_max(na, r, al, ga, cert, cw, lam)
+                if strategy == MIN_DEFORMATION and s <= 1.0:
+                    _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work)
+            da = a0[0, i]
+            for j in range(5):
+                v = tau_mn[j, i] + Nb[j, 0] * lam[0] + Nb[j, 1] * lam[1]
+                v = v if act[j] > 0.0 else 0.0
+                out_tau[j, i] = v
+                if j >= 2:
+                    da += b[j - 2, i] * v
+            out_d_alpha[0, i] = da
+            out_s[0, i] = s
+
+
+# -- the maximum payload -----------------------------------------------------------------------
+@njit(cache=True)
+def _slabs(t0, t1, i, na, idx, lim, al, ga, bb, a0i, allow, c0, c1, A, B, G):
+    """Rows of the payload problem: |A_k + B_k F + G_k . lam| <= 1, the actuators then d_alpha.
+
+    al, ga hold the scaled rows at F = 0 (from :func:`_prepare`); returns the row count.
+    """
+    dA = a0i
+    dB = 0.0
+    for k in range(na):
+        j = idx[k]
+        A[k] = al[k]
+        B[k] = (t1[j, i] - t0[j, i]) / lim[j]
+        G[k, 0] = ga[k, 0]
+        G[k, 1] = ga[k, 1]
+        dA += bb[k] * t0[j, i]
+        dB += bb[k] * (t1[j, i] - t0[j, i])
+    A[na] = dA / allow
+    B[na] = dB / allow
+    G[na, 0] = c0 / allow
+    G[na, 1] = c1 / allow
+    return na + 1
+
+
+@njit(cache=True)
+def _bound(off, slope):
+    """Largest F >= 0 with |off + slope F| <= 1: (F, exceeded at F = 0)."""
+    if abs(off) > 1.0:
+        return 0.0, True
+    if slope > 0.0:
+        return (1.0 - off) / slope, False
+    if slope < 0.0:
+        return (-1.0 - off) / slope, False
+    return np.inf, False
+
+
+@njit(cache=True)
+def _mask(idx, rows, weights, count, na):
+    """Bit mask of the limits in a certificate: bit 0 d_alpha (row na), bit 1 + j actuator j."""
+    m = 0
+    for q in range(count):
+        if weights[q] != 0.0:
+            k = rows[q]
+            m |= 1 if k == na else 1 << (1 + idx[k])
+    return m
+
+
+@njit(cache=True)
+def _payload_optimal(nrow, na, r, A, B, G, idx):
+    """Largest F such that some lam satisfies every row; (F, binding mask)."""
+    best = np.inf
+    mask = 0
+    hit = False
+    rows = np.empty(3, dtype=np.int64)
+    wq = np.empty(3)
+    if r == 0:
+        for k in range(nrow):
+            f, ex = _bound(A[k], B[k])
+            rows[0] = k
+            wq[0] = 1.0
+            if ex and not hit:
+                hit = True
+                best = 0.0
+                mask = _mask(idx, rows, wq, 1, na)
+            elif not hit and f < best:
+                best = f
+                mask = _mask(idx, rows, wq, 1, na)
+        return best, mask
+    if r == 1:
+        for i in range(nrow):
+            for j in range(i + 1, nrow):
+                ci, cj = G[j, 0], -G[i, 0]
+                den = abs(ci) + abs(cj)
+                if den == 0.0:
+                    continue
+                f, ex = _bound((ci * A[i] + cj * A[j]) / den, (ci * B[i] + cj * B[j]) / den)
+                rows[0], rows[1] = i, j
+                wq[0], wq[1] = ci, cj
+                if ex and not hit:
+                    hit = True
+                    best = 0.0
+                    mask = _mask(idx, rows, wq, 2, na)
+                elif not hit and f < best:
+                    best = f
+                    mask = _mask(idx, rows, wq, 2, na)
+        return best, mask
+    for i in range(nrow):
+        for j in range(i + 1, nrow):
+            for k in range(j + 1, nrow):
+                ci, cj, ck = _cofactors3(G, i, j, k)
+                den = abs(ci) + abs(cj) + abs(ck)
+                if den == 0.0:
+                    continue
+                f, ex = _bound((ci * A[i] + cj * A[j] + ck * A[k]) / den,
+                               (ci * B[i] + cj * B[j] + ck * B[k]) / den)
+                rows[0], rows[1], rows[2] = i, j, k
+                wq[0], wq[1], wq[2] = ci, cj, ck
+                if ex and not hit:
+                    hit = True
+                    best = 0.0
+                    mask = _mask(idx, rows, wq, 3, na)
+                elif not hit and f < best:
+                    best = f
+                    mask = _mask(idx, rows, wq, 3, na)
+    return best, mask
+
+
+@njit(cache=True)
+def _lines(na, r, A, B, G, L0, L1, Lr, Lw):
+    """The certificate lines of s*(F) over the actuator rows: s*(F) = max_q L0_q + L1_q F.
+
+    Lr (K, 3) rows, Lw (K, 3) dual weights (sum |w| = 1) of line q; returns K.
+    """
+    K = 0
+    if r == 0:
+        for k in range(na):
+            for sg in (-1.0, 1.0):
+                L0[K], L1[K] = sg * A[k], sg * B[k]
+                Lr[K, 0], Lw[K, 0], Lw[K, 1], Lw[K, 2] = k, sg, 0.0, 0.0
+                K += 1
+        return K
+    if r == 1:
+        for i in range(na):
+            for j in range(i + 1, na):
+                ci, cj = G[j, 0], -G[i, 0]
+                den = abs(ci) + abs(cj)
+                if den == 0.0:
+                    continue
+                for sg in (-1.0, 1.0):
+                    wi, wj = sg * ci / den, sg * cj / den
+                    L0[K] = wi * A[i] + wj * A[j]
+                    L1[K] = wi * B[i] + wj * B[j]
+                    Lr[K, 0], Lr[K, 1] = i, j
+                    Lw[K, 0], Lw[K, 1], Lw[K, 2] = wi, wj, 0.0
+                    K += 1
+        return K
+    for i in range(na):
+        for j in range(i + 1, na):
+            for k in range(j + 1, na):
+                ci, cj, ck = _cofactors3(G, i, j, k)
+                den = abs(ci) + abs(cj) + abs(ck)
+                if den == 0.0:
+                    continue
+                for sg in (-1.0, 1.0):
+                    wi, wj, wk = sg * ci / den, sg * cj / den, sg * ck / den
+                    L0[K] = wi * A[i] + wj * A[j] + wk * A[k]
+                    L1[K] = wi * B[i] + wj * B[j] + wk * B[k]
+                    Lr[K, 0], Lr[K, 1], Lr[K, 2] = i, j, k
+                    Lw[K, 0], Lw[K, 1], Lw[K, 2] = wi, wj, wk
+                    K += 1
+    return K
+
+
+@njit(cache=True)
+def _lam_on_line(r, A, B, G, F, s, rows, wts, lam):
+    """lam at payload F where the rows of a certificate line are at +-s (r = 1, 2)."""
+    lam[0] = 0.0
+    lam[1] = 0.0
+    if r == 1:
+        # the row with the larger |gamma| of the pair
+        k = rows[0] if abs(G[rows[0], 0]) >= abs(G[rows[1], 0]) else rows[1]
+        q = 0 if k == rows[0] else 1
+        target = s if wts[q] > 0.0 else -s
+        lam[0] = (target - A[k] - B[k] * F) / G[k, 0]
+        return
+    if r == 2:
+        e = 0
+        for q in range(1, 3):
+            if abs(wts[q]) > abs(wts[e]):
+                e = q
+        p1, p2 = (e + 1) % 3, (e + 2) % 3
+        a, c = rows[p1], rows[p2]
+        ra = (s if wts[p1] > 0.0 else -s) - A[a] - B[a] * F
+        rc = (s if wts[p2] > 0.0 else -s) - A[c] - B[c] * F
+        det = G[a, 0] * G[c, 1] - G[a, 1] * G[c, 0]
+        lam[0] = (ra * G[c, 1] - rc * G[a, 1]) / det
+        lam[1] = (G[a, 0] * rc - G[c, 0] * ra) / det
+
+
+@njit(cache=True)
+def _payload_min_max(na, r, A, B, G, idx):
+    """Largest F with every load under the min-max distribution within its limit.
+
+    Walks the upper envelope s*(F) of the certificate lines from F = 0; on each piece the
+    distribution (lam) and d_alpha are affine in F. (F, binding mask).
+    """
+    K = 40
+    L0 = np.empty(K)
+    L1 = np.empty(K)
+    Lr = np.zeros((K, 3), dtype=np.int64)
+    Lw = np.zeros((K, 3))
+    K = _lines(na, r, A, B, G, L0, L1, Lr, Lw)
+    lam = np.zeros(2)
+    rows = np.empty(3, dtype=np.int64)
+    wq = np.empty(3)
+    # the line on top at F = 0 (ties: the steeper one)
+    cur = 0
+    for q in range(1, K):
+        if L0[q] > L0[cur] or (L0[q] == L0[cur] and L1[q] > L1[cur]):
+            cur = q
+    dk = na                                       # the d_alpha row
+    Fa = 0.0
+    for _ in range(K + 1):
+        for q in range(3):
+            rows[q] = Lr[cur, q]
+            wq[q] = Lw[cur, q]
+        s_a = L0[cur] + L1[cur] * Fa
+        if s_a > 1.0:                              # only at F = 0: no distribution fits
+            return 0.0, _mask(idx, rows, wq, r + 1, na)
+        # next breakpoint of the envelope: the first steeper line to cross the current one.
+        # The current line is on top at Fa, so a steeper one crosses it at Fa or later; one
+        # that crosses earlier does so only by rounding and counts as crossing at Fa.
+        # Ties: the steepest.
+        Fb = np.inf
+        nxt = -1
+        for q in range(K):
+            if L1[q] > L1[cur]:
+                f = max((L0[cur] - L0[q]) / (L1[q] - L1[cur]), Fa)
+                if f < Fb or (f == Fb and L1[q] > L1[nxt]):
+                    Fb = f
+                    nxt = q
+        # where the envelope reaches 1 on this piece
+        F1 = (1.0 - L0[cur]) / L1[cur] if L1[cur] > 0.0 else np.inf
+        E = min(Fb, F1)
+        # d_alpha on the piece, affine: at Fa and at Fa + 1
+        _lam_on_line(r, A, B, G, Fa, s_a, rows, wq, lam)
+        da = A[dk] + B[dk] * Fa + G[dk, 0] * lam[0] + G[dk, 1] * lam[1]
+        s_b = L0[cur] + L1[cur] * (Fa + 1.0)
+        _lam_on_line(r, A, B, G, Fa + 1.0, s_b, rows, wq, lam)
+        db = A[dk] + B[dk] * (Fa + 1.0) + G[dk, 0] * lam[0] + G[dk, 1] * lam[1] - da
+        if abs(da) > 1.0:
+            return Fa, 1
+        if db > 0.0:
+            Fc = Fa + (1.0 - da) / db
+        elif db < 0.0:
+            Fc = Fa + (-1.0 - da) / db
+        else:
+            Fc = np.inf
+        if Fc <= E:
+            return Fc, 1
+        if F1 <= Fb:
+            return F1, _mask(idx, rows, wq, r + 1, na)
+        if nxt < 0:
+            return np.inf, 0
+        Fa = Fb
+        cur = nxt
+    return Fa, 0
+
+
+@njit(parallel=True, cache=True)
+def payload(tau0, tau1, P, a0, b, act, lim, allow, mode, out_f, out_mask):
+    """Largest payload per sample, for a unit payload that changes the minimum-norm forces
+    from ``tau0`` to ``tau1``.
+
+    Parameters
+    ----------
+    tau0, tau1 : (5, N) minimum-norm forces (N) without and with a unit payload
+    P, a0, b : as :func:`distribute` (they do not depend on the payload)
+    act, lim : (5,) activity weights and force limits (N)
+    allow : float, allowable |d_alpha| (rad)
+    mode : OPTIMAL (some balancing tau within the limits keeps |d_alpha| <= allow) or
+        MIN_MAX_PAYLOAD (the min-max-force distribution does)
+    out_f : (N,) written: the largest payload (in units of the unit payload), 0 where a limit
+        is exceeded without payload, inf where none depends on it
+    out_mask : (N,) int64 written: the binding limits, bit 0 d_alpha, bit 1 + j actuator j
+    """
+    n = tau0.shape[1]
+    na_act = 0
+    for j in range(5):
+        if act[j] > 0.0:
+            na_act += 1
+    r = na_act - 3
+    nblk = (n + _BLOCK - 1) // _BLOCK
+    for blk in prange(nblk):
+        Pm = np.empty((5, 5))
+        Nb = np.empty((5, 2))
+        idx = np.empty(5, dtype=np.int64)
+        al = np.empty(5)
+        ga = np.empty((5, 2))
+        bb = np.empty(5)
+        A = np.empty(6)
+        B = np.empty(6)
+        G = np.zeros((6, 2))
+        for i in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
+            na, d, c0, c1, ok = _prepare(tau0, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga,
+                                         bb)
+            if not ok:
+                out_f[i] = np.nan
+                out_mask[i] = 0
+                continue
+            nrow = _slabs(tau0, tau1, i, na, idx, lim, al, ga, bb, a0[0, i], allow, c0, c1,
+                          A, B, G)
+            if mode == OPTIMAL:
+                f, m = _payload_optimal(nrow, na, r, A, B, G, idx)
+            else:
+                f, m = _payload_min_max(na, r, A, B, G, idx)
+            out_f[i] = f
+            out_mask[i] = m
