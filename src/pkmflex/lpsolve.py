@@ -58,16 +58,21 @@ WEIGHTED, MIN_DEFORMATION, MIN_MAX_FORCE = 0, 1, 2
 OPTIMAL, MIN_MAX_PAYLOAD = 0, 1
 
 _EPS = 2.220446049250313e-16
+#: Absolute error of the orthonormal basis (it comes from P, accurate to about eps cond(N)):
+#: a basis row this small is zero, and so is a cross product of two rows within its rounding.
+_NOISE = 1e-13
 _BLOCK = 256
 
 
 # -- the basis and the scaled rows --------------------------------------------------------------
 @njit(cache=True)
-def _prepare(tau, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb):
+def _prepare(tau, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb, sig):
     """Fill the scaled rows of sample ``i``; return (n_a, d, c0, c1, ok).
 
     Pm (5, 5), Nb (5, 2): scratch; idx (5,) int: joint index of active row k; al (5,):
-    alpha_k; ga (5, 2): gamma_k; bb (5,): b of row k (rad/N).
+    alpha_k; ga (5, 2): gamma_k; bb (5,): b of row k (rad/N); sig (6,): the scale 1 / m_k of
+    row k's rounding (:func:`_cofactors3`). A basis row within its rounding of 0 (the
+    actuator's force is fixed by the balance) is set to 0.
     """
     k = 0
     for j in range(5):
@@ -102,6 +107,10 @@ def _prepare(tau, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb):
     c0 = 0.0
     c1 = 0.0
     for j in range(5):
+        if math.hypot(Nb[j, 0], Nb[j, 1]) <= _NOISE:
+            Nb[j, 0] = 0.0
+            Nb[j, 1] = 0.0
+    for j in range(5):
         bj = b[j - 2, i] if j >= 2 else 0.0
         d += bj * tau[j, i]
         if act[j] > 0.0:
@@ -110,6 +119,7 @@ def _prepare(tau, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb):
             ga[na, 0] = Nb[j, 0] / lim[j]
             ga[na, 1] = Nb[j, 1] / lim[j]
             bb[na] = bj
+            sig[na] = 1.0 / lim[j]
             c0 += bj * Nb[j, 0]
             c1 += bj * Nb[j, 1]
             na += 1
@@ -122,26 +132,30 @@ def _cross(ga, p, q):
 
 
 @njit(cache=True)
-def _cofactors3(ga, i, j, k):
-    """Cofactors (ci, cj, ck) of rows i, j, k: ci g_i + cj g_j + ck g_k = 0; rounding -> 0."""
+def _cofactors3(ga, sig, i, j, k):
+    """Cofactors (ci, cj, ck) of rows i, j, k: ci g_i + cj g_j + ck g_k = 0.
+
+    A cofactor within the rounding of its cross product, _NOISE (sig_a |g_b| + sig_b |g_a|),
+    is set to 0 (the two rows are parallel).
+    """
     ci = _cross(ga, j, k)
     cj = _cross(ga, k, i)
     ck = _cross(ga, i, j)
     ni = math.hypot(ga[i, 0], ga[i, 1])
     nj = math.hypot(ga[j, 0], ga[j, 1])
     nk = math.hypot(ga[k, 0], ga[k, 1])
-    if abs(ci) <= 8.0 * _EPS * nj * nk:
+    if abs(ci) <= _NOISE * (sig[j] * nk + sig[k] * nj):
         ci = 0.0
-    if abs(cj) <= 8.0 * _EPS * nk * ni:
+    if abs(cj) <= _NOISE * (sig[k] * ni + sig[i] * nk):
         cj = 0.0
-    if abs(ck) <= 8.0 * _EPS * ni * nj:
+    if abs(ck) <= _NOISE * (sig[i] * nj + sig[j] * ni):
         ck = 0.0
     return ci, cj, ck
 
 
 # -- the least ratio s* and its certificate ------------------------------------------------------
 @njit(cache=True)
-def _chebyshev(na, r, al, ga, cert, cw):
+def _chebyshev(na, r, al, ga, sig, cert, cw):
     """s* = min over lam of max_k |al_k + ga_k . lam|; the certificate rows and dual weights.
 
     cert (3,) int, cw (3,) float: rows and weights y_k (sum |y_k| = 1, y . al = s*) of the
@@ -175,7 +189,7 @@ def _chebyshev(na, r, al, ga, cert, cw):
     for i in range(na):
         for j in range(i + 1, na):
             for k in range(j + 1, na):
-                ci, cj, ck = _cofactors3(ga, i, j, k)
+                ci, cj, ck = _cofactors3(ga, sig, i, j, k)
                 den = abs(ci) + abs(cj) + abs(ck)
                 if den > 0.0:
                     num = ci * al[i] + cj * al[j] + ck * al[k]
@@ -288,9 +302,9 @@ def _certificate_point(al, ga, s, cert, cw, lam):
 
 # -- the strategies -----------------------------------------------------------------------------
 @njit(cache=True)
-def _min_max(na, r, al, ga, cert, cw, lam):
+def _min_max(na, r, al, ga, sig, cert, cw, lam):
     """lam of the least max ratio (ties: least |lam|); returns s*."""
-    s, size = _chebyshev(na, r, al, ga, cert, cw)
+    s, size = _chebyshev(na, r, al, ga, sig, cert, cw)
     lam[0] = 0.0
     lam[1] = 0.0
     if r == 1:
@@ -317,7 +331,7 @@ def _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work):
     for k in range(na):
         scale += abs(bb[k])
     kappa = math.hypot(c0, c1)
-    flat = kappa <= 16.0 * _EPS * scale
+    flat = kappa <= _NOISE * scale
     if r == 1:
         lo, hi = _interval(na, al, ga, 1.0)
         lam[0] = _clip(0.0 if flat else -d / c0, lo, hi)
@@ -336,7 +350,9 @@ def _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work):
         q = ga[k, 0] * u0 + ga[k, 1] * u1
         Qa[k] = abs(q)
         Sg[k] = 1.0 if q >= 0.0 else -1.0
+    # the range [vlo, vhi] of d_alpha over the feasible set, and the pair of rows bounding it
     vlo, vhi = -np.inf, np.inf
+    lo_l, lo_k, hi_l, hi_k = -1, -1, -1, -1
     for l in range(na):
         for k in range(na):
             if k == l:
@@ -344,20 +360,54 @@ def _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work):
             # lower_l(v) <= upper_k(v), multiplied by |Q_l| |Q_k|
             G = Sg[k] * Pk[k] * Qa[l] - Sg[l] * Pk[l] * Qa[k]
             H = Qa[l] + Qa[k] - Sg[k] * A[k] * Qa[l] + Sg[l] * A[l] * Qa[k]
-            if G > 0.0:
-                vhi = min(vhi, H / G)
-            elif G < 0.0:
-                vlo = max(vlo, H / G)
+            if G > 0.0 and H / G < vhi:
+                vhi = H / G
+                hi_l, hi_k = l, k
+            elif G < 0.0 and H / G > vlo:
+                vlo = H / G
+                lo_l, lo_k = l, k
     v = _clip(0.0, vlo, vhi)
+    # at v = vlo or vhi with both rows oblique to the level lines the optimum is the vertex of
+    # row l's lower and row k's upper boundary (rho_l = -Sg_l, rho_k = +Sg_k): solved from
+    # those two rows, so that both limits are met to rounding
+    vl, vk = -1, -1
+    if v == vlo and vlo > 0.0:
+        vl, vk = lo_l, lo_k
+    elif v == vhi and vhi < 0.0:
+        vl, vk = hi_l, hi_k
+    if vl >= 0 and Qa[vl] > 0.0 and Qa[vk] > 0.0:
+        if _solve2(ga[vl, 0], ga[vl, 1], -Sg[vl] - al[vl], ga[vk, 0], ga[vk, 1],
+                   Sg[vk] - al[vk], lam):
+            return
     tlo, thi = -np.inf, np.inf
+    klo, khi = -1, -1
     for k in range(na):
         if Qa[k] > 0.0:
             base = Sg[k] * (A[k] + Pk[k] * v)
-            tlo = max(tlo, (-1.0 - base) / Qa[k])
-            thi = min(thi, (1.0 - base) / Qa[k])
+            if (-1.0 - base) / Qa[k] > tlo:
+                tlo = (-1.0 - base) / Qa[k]
+                klo = k
+            if (1.0 - base) / Qa[k] < thi:
+                thi = (1.0 - base) / Qa[k]
+                khi = k
     t = _clip(0.0, tlo, thi)
     lam[0] = h0 * (v - d) / kappa + t * u0
     lam[1] = h1 * (v - d) / kappa + t * u1
+    # on the level line, at a limit: solved from the level line and that row
+    if v == 0.0 and tlo <= thi and (t == tlo or t == thi):
+        k, side = (klo, -Sg[klo]) if t == tlo else (khi, Sg[khi])
+        _solve2(c0, c1, -d, ga[k, 0], ga[k, 1], side - al[k], lam)
+
+
+@njit(cache=True)
+def _solve2(a0_, a1_, ra, b0_, b1_, rb, lam):
+    """lam with a . lam = ra and b . lam = rb (Cramer); False (lam untouched) if singular."""
+    det = a0_ * b1_ - a1_ * b0_
+    if det == 0.0:
+        return False
+    lam[0] = (ra * b1_ - rb * a1_) / det
+    lam[1] = (a0_ * rb - b0_ * ra) / det
+    return True
 
 
 @njit(cache=True)
@@ -424,9 +474,10 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
         cw = np.zeros(3)
         lam = np.zeros(2)
         work = np.empty((4, 5))
+        sig = np.empty(6)
         for i in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
             na, d, c0, c1, ok = _prepare(tau_mn, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga,
-                                         bb)
+                                         bb, sig)
             s = 0.0
             if not ok:
                 lam[0] = np.nan
@@ -434,7 +485,7 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
             elif strategy == WEIGHTED:
                 _weighted(na, r, al, ga, lim, idx, wts, lam)
             else:
-                s = _min_max(na, r, al, ga, cert, cw, lam)
+                s = _min_max(na, r, al, ga, sig, cert, cw, lam)
                 if strategy == MIN_DEFORMATION and s <= 1.0:
                     _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work)
             da = a0[0, i]
@@ -450,7 +501,7 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
 
 # -- the maximum payload -----------------------------------------------------------------------
 @njit(cache=True)
-def _slabs(t0, t1, i, na, idx, lim, al, ga, bb, a0i, allow, c0, c1, A, B, G):
+def _slabs(t0, t1, i, na, idx, lim, al, ga, bb, sig, a0i, allow, c0, c1, A, B, G):
     """Rows of the payload problem: |A_k + B_k F + G_k . lam| <= 1, the actuators then d_alpha.
 
     al, ga hold the scaled rows at F = 0 (from :func:`_prepare`); returns the row count.
@@ -467,8 +518,13 @@ def _slabs(t0, t1, i, na, idx, lim, al, ga, bb, a0i, allow, c0, c1, A, B, G):
         dB += bb[k] * (t1[j, i] - t0[j, i])
     A[na] = dA / allow
     B[na] = dB / allow
-    G[na, 0] = c0 / allow
-    G[na, 1] = c1 / allow
+    scale = 0.0
+    for k in range(na):
+        scale += abs(bb[k])
+    sig[na] = scale / allow
+    flat = math.hypot(c0, c1) <= _NOISE * scale      # d_alpha independent of the null space
+    G[na, 0] = 0.0 if flat else c0 / allow
+    G[na, 1] = 0.0 if flat else c1 / allow
     return na + 1
 
 
@@ -496,7 +552,7 @@ def _mask(idx, rows, weights, count, na):
 
 
 @njit(cache=True)
-def _payload_optimal(nrow, na, r, A, B, G, idx):
+def _payload_optimal(nrow, na, r, A, B, G, sig, idx):
     """Largest F such that some lam satisfies every row; (F, binding mask)."""
     best = np.inf
     mask = 0
@@ -504,7 +560,9 @@ def _payload_optimal(nrow, na, r, A, B, G, idx):
     rows = np.empty(3, dtype=np.int64)
     wq = np.empty(3)
     if r == 0:
-        for k in range(nrow):
+        # d_alpha first, as the minimum-norm payload reports a limit exceeded without payload
+        for q in range(nrow):
+            k = (q + nrow - 1) % nrow
             f, ex = _bound(A[k], B[k])
             rows[0] = k
             wq[0] = 1.0
@@ -537,7 +595,7 @@ def _payload_optimal(nrow, na, r, A, B, G, idx):
     for i in range(nrow):
         for j in range(i + 1, nrow):
             for k in range(j + 1, nrow):
-                ci, cj, ck = _cofactors3(G, i, j, k)
+                ci, cj, ck = _cofactors3(G, sig, i, j, k)
                 den = abs(ci) + abs(cj) + abs(ck)
                 if den == 0.0:
                     continue
@@ -556,7 +614,7 @@ def _payload_optimal(nrow, na, r, A, B, G, idx):
 
 
 @njit(cache=True)
-def _lines(na, r, A, B, G, L0, L1, Lr, Lw):
+def _lines(na, r, A, B, G, sig, L0, L1, Lr, Lw):
     """The certificate lines of s*(F) over the actuator rows: s*(F) = max_q L0_q + L1_q F.
 
     Lr (K, 3) rows, Lw (K, 3) dual weights (sum |w| = 1) of line q; returns K.
@@ -587,7 +645,7 @@ def _lines(na, r, A, B, G, L0, L1, Lr, Lw):
     for i in range(na):
         for j in range(i + 1, na):
             for k in range(j + 1, na):
-                ci, cj, ck = _cofactors3(G, i, j, k)
+                ci, cj, ck = _cofactors3(G, sig, i, j, k)
                 den = abs(ci) + abs(cj) + abs(ck)
                 if den == 0.0:
                     continue
@@ -628,7 +686,7 @@ def _lam_on_line(r, A, B, G, F, s, rows, wts, lam):
 
 
 @njit(cache=True)
-def _payload_min_max(na, r, A, B, G, idx):
+def _payload_min_max(na, r, A, B, G, sig, idx):
     """Largest F with every load under the min-max distribution within its limit.
 
     Walks the upper envelope s*(F) of the certificate lines from F = 0; on each piece the
@@ -639,7 +697,7 @@ def _payload_min_max(na, r, A, B, G, idx):
     L1 = np.empty(K)
     Lr = np.zeros((K, 3), dtype=np.int64)
     Lw = np.zeros((K, 3))
-    K = _lines(na, r, A, B, G, L0, L1, Lr, Lw)
+    K = _lines(na, r, A, B, G, sig, L0, L1, Lr, Lw)
     lam = np.zeros(2)
     rows = np.empty(3, dtype=np.int64)
     wq = np.empty(3)
@@ -655,8 +713,6 @@ def _payload_min_max(na, r, A, B, G, idx):
             rows[q] = Lr[cur, q]
             wq[q] = Lw[cur, q]
         s_a = L0[cur] + L1[cur] * Fa
-        if s_a > 1.0:                              # only at F = 0: no distribution fits
-            return 0.0, _mask(idx, rows, wq, r + 1, na)
         # next breakpoint of the envelope: the first steeper line to cross the current one.
         # The current line is on top at Fa, so a steeper one crosses it at Fa or later; one
         # that crosses earlier does so only by rounding and counts as crossing at Fa.
@@ -680,6 +736,8 @@ def _payload_min_max(na, r, A, B, G, idx):
         db = A[dk] + B[dk] * (Fa + 1.0) + G[dk, 0] * lam[0] + G[dk, 1] * lam[1] - da
         if abs(da) > 1.0:
             return Fa, 1
+        if s_a > 1.0:                              # only at F = 0: no distribution fits
+            return 0.0, _mask(idx, rows, wq, r + 1, na)
         if db > 0.0:
             Fc = Fa + (1.0 - da) / db
         elif db < 0.0:
@@ -731,18 +789,19 @@ def payload(tau0, tau1, P, a0, b, act, lim, allow, mode, out_f, out_mask):
         A = np.empty(6)
         B = np.empty(6)
         G = np.zeros((6, 2))
+        sig = np.empty(6)
         for i in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
             na, d, c0, c1, ok = _prepare(tau0, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga,
-                                         bb)
+                                         bb, sig)
             if not ok:
                 out_f[i] = np.nan
                 out_mask[i] = 0
                 continue
-            nrow = _slabs(tau0, tau1, i, na, idx, lim, al, ga, bb, a0[0, i], allow, c0, c1,
-                          A, B, G)
+            nrow = _slabs(tau0, tau1, i, na, idx, lim, al, ga, bb, sig, a0[0, i], allow, c0,
+                          c1, A, B, G)
             if mode == OPTIMAL:
-                f, m = _payload_optimal(nrow, na, r, A, B, G, idx)
+                f, m = _payload_optimal(nrow, na, r, A, B, G, sig, idx)
             else:
-                f, m = _payload_min_max(na, r, A, B, G, idx)
+                f, m = _payload_min_max(na, r, A, B, G, sig, idx)
             out_f[i] = f
             out_mask[i] = m
