@@ -4,7 +4,16 @@ from functools import cache
 from types import SimpleNamespace
 
 from ..codegen.program import Program
-from . import deformation, design, distribution, dynamics, geometry, kinematics, stiffness
+from . import (
+    deformation,
+    design,
+    distribution,
+    dynamics,
+    geometry,
+    kinematics,
+    redundancy,
+    stiffness,
+)
 from .symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
 
 
@@ -71,4 +80,18 @@ def build_stiffness():
     m.tau, m.cond = distribution.minimum_norm_forces(m.prog, m.J, Qe)
     m.deform = deformation.deformation(m.prog, m.pos, m.vel, m.acc, m.J, m.tau)
     m.stiff = stiffness.stiffness_model(m.prog, m.pos, m.J, [-e for e in Qe], m.deform)
+    return m
+
+
+@cache
+def build_redundancy():
+    """The full chain plus what every other balancing force distribution needs.
+
+    The minimum-norm forces and their deformation as in :func:`build_chain`, the projector
+    onto the null space of J_a^T, and the coefficients of d_alpha = a0 + b . tau
+    (:mod:`derive.model.redundancy`).
+    """
+    m = _chain()
+    m.P = redundancy.null_space_projector(m.prog, m.J)
+    m.a0, m.b = redundancy.deformation_affine_in_tau(m.prog, m.deform, m.tau)
     return m

@@ -141,7 +141,7 @@ def evaluate(
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
     ]
-    kernel = getattr(kernels, qty.kernel)
+    kernel = qty.kernel if callable(qty.kernel) else getattr(kernels, qty.kernel)
     P = _native(P)
     R = {k: _native(a) for k, a in R.items()}
     size = min(n, CHUNK)
@@ -202,6 +202,10 @@ def evaluate(
                 cc,
                 validation.FREE if qty.free else validation.SINGULAR,
             )
+        ratios = None
+        if qty.feasibility is not None:
+            ratios = bufs[qty.feasibility][0]
+            validation.infeasible_codes(cc, ratios)
         for name, buf in bufs.items():
             if name in rows_out:
                 layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
@@ -209,7 +213,7 @@ def evaluate(
                 layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
         i = validation.first_invalid(cc)
         if i is not None:
-            message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts)
+            message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts, ratios)
             if not mask:
                 raise validation.InvalidSampleError(message, index=lo + i, reason=reason)
             first = first if first is not None else message
@@ -235,7 +239,7 @@ def _jacobian_at(Pc, idx, theta):
     return J
 
 
-def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None):
+def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None, ratios=None):
     """(message, reason) for sample ``i`` of a chunk starting at ``lo``."""
     if cc[i] == validation.NONFINITE:
         given = {"p": Pc, **Rc}
@@ -245,6 +249,15 @@ def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None):
             "non-finite input",
         )
     reason = validation.describe(
-        robot.params, Pc, i, cc, q, conds, robot.cond_max, qty.what, struts
+        robot.params,
+        Pc,
+        i,
+        cc,
+        q,
+        conds,
+        robot.cond_max,
+        qty.what,
+        struts,
+        ratio=None if ratios is None else float(ratios[i]),
     )
     return validation.invalid_message(Pc, i, reason, index=lo + i), reason

@@ -5,12 +5,21 @@ This module only imports them and checks that their parameter order is the one o
 ``(k, N)`` out (see each kernel's docstring).
 """
 
-from .generated import chain, deformation, design, dynamics, forward, kinematics, stiffness
+from .generated import (
+    chain,
+    deformation,
+    design,
+    dynamics,
+    forward,
+    kinematics,
+    redundancy,
+    stiffness,
+)
 from .parameters import PARAMETER_NAMES
 
 _STALE = [
     m.__name__
-    for m in (chain, deformation, dynamics, kinematics, stiffness, design, forward)
+    for m in (chain, deformation, dynamics, kinematics, stiffness, design, forward, redundancy)
     if tuple(m.PARAMETERS) != PARAMETER_NAMES
 ]
 
@@ -68,3 +77,6 @@ __all__ += ["design_chain"]
 forward_dynamics = forward.forward_dynamics
 
 __all__ += ["forward_dynamics"]
+redundancy_chain = redundancy.redundancy_chain
+
+__all__ += ["redundancy_chain"]

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import batches, kernels, memory
+from . import kernels, memory
 from .parameters import Parameters
 from .validation import PkmflexWarning
 
@@ -233,7 +233,9 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
         study.start, study.end, v_max=study.v_max, a_max=study.a_max, j_max=study.j_max, n=study.n
     )
     runs = {"trajectory": traj}
-    report = batches.progress_hook(progress)
+    from .batches import progress_hook  # here: batches' table imports this module's STUDY
+
+    report = progress_hook(progress)
     stages = 4 * len(CASES)
 
     def stage(k):
@@ -511,7 +513,9 @@ def reproduce(
     params = Parameters.paper() if params is None else params
     # one progress over the whole run: 12 passes over the samples, then the figures and the
     # six sample files, each counted as one pass
-    report = batches.progress_hook(progress)
+    from .batches import progress_hook  # here: batches' table imports this module's STUDY
+
+    report = progress_hook(progress)
     passes = 4 * len(CASES) + 1 + 2 * len(CASES)
     n = study.n
 

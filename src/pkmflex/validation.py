@@ -27,7 +27,11 @@ order, the first failing check giving the reason:
 10. ``singular mass matrix`` (code 10): ``condF(M) > cond_max`` (only where M is inverted, the
     forward dynamics); checked before 7.
 
-Codes 8-10 come after the original seven so that those keep their numbers.
+11. ``infeasible`` (code 11): under a force distribution that keeps every force within its
+    limit (``"min-deformation"``, ``"min-max-force"``), no balancing force does
+    (``min max_j |tau_j| / tau_max_j > 1``); checked before 7.
+
+Codes 8-11 come after the original seven so that those keep their numbers.
 
 By default the first bad sample raises :class:`InvalidSampleError` (a ``ValueError``) naming the
 argument, the index, the pose and the reason; in mask mode the codes are returned as a
@@ -64,6 +68,7 @@ REASONS = (
     "strut out of telescopic range",
     "free direction",
     "singular mass matrix",
+    "infeasible",
 )
 (
     VALID,
@@ -77,6 +82,7 @@ REASONS = (
     TELESCOPIC,
     FREE,
     SINGULAR_MASS,
+    INFEASIBLE,
 ) = range(len(REASONS))
 
 ON_INVALID = ("raise", "mask")
@@ -343,16 +349,33 @@ def mass_codes(cond_M, cond_max, code):
     return code, dict(zip(bad.tolist(), cond_M[bad].tolist()))
 
 
+def infeasible_codes(code, ratio):
+    """Mark samples whose least force ratio ``min max_j |tau_j| / tau_max_j`` (N,) exceeds 1
+    (no balancing force within the limits) as infeasible (in place); return ``code``."""
+    _set(code, ratio > 1.0, INFEASIBLE)
+    return code
+
+
 # -- reporting --------------------------------------------------------------------------------
 def _pose_text(P, i):
     x, y, a = P[:, i]
     return f"p = ({x:.6g}, {y:.6g}, {a:.6g})"
 
 
-def describe(params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None, struts=None):
+def describe(
+    params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None, struts=None, ratio=None
+):
     """The reason of sample ``i``, with the numbers that make it so (``struts``: the (3,) bool
-    of struts checked against their telescopic range, None for all)."""
+    of struts checked against their telescopic range, None for all; ``ratio``: the least force
+    ratio of a constrained force distribution)."""
     r = int(code[i])
+    if r == INFEASIBLE:
+        least = (
+            ""
+            if ratio is None
+            else (f" (the least max_j |tau_j| / tau_max_j of the balancing forces is {ratio:.6g})")
+        )
+        return f"infeasible: no distribution of the forces within tau_max{least}"
     if r == ALPHA_RANGE:
         return f"alpha out of range: |alpha| = {abs(P[2, i]):.6g} rad > {ALPHA_MAX:.6g} rad"
     if r == UNREACHABLE:
