@@ -486,3 +486,22 @@ def test_closed_form_of_the_bordered_system_is_exact():
         got_X = X.applyfunc(lambda e: prog.expand(e).xreplace(vals))
         got_F = F.applyfunc(lambda e: prog.expand(e).xreplace(vals))
         assert got_X == inv[:3, :3] and got_F == inv[3:, :3]
+
+
+@pytest.mark.parametrize("name", SETS)
+def test_distribution_stiffness_is_the_stiffness_models_forces(name):
+    """actuator_forces(distribution="stiffness") is stiffness_forces, and those balance the
+    motion: J_a^T tau_a = Q - Q_ext with the kernels' own J and Q."""
+    par = SETS[name].replace(k_slider=1.0e8, k_link=2.0e8)
+    robot = pf.Manipulator(par, actuators=("q1", "q2", "l1", "l2", "l3"))
+    p, pd, pdd = pf.random_states(200, seed=91, robot=robot)
+    f = np.random.default_rng(92).normal(0.0, 500.0, p.shape)
+    tau = robot.actuator_forces(p, pd, pdd, f, distribution="stiffness")
+    np.testing.assert_array_equal(tau, robot.stiffness_forces(p, pd, pdd, f))
+    residual = np.einsum("nji,nj->ni", robot.jacobian(p), tau) - (
+        robot.generalized_forces(p, pd, pdd) - f
+    )
+    assert np.abs(residual).max() <= 1e-9 * np.abs(tau).max()
+    assert not np.allclose(tau, robot.actuator_forces(p, pd, pdd, f))  # not the min-norm ones
+    with pytest.raises(ValueError, match="weights apply to distribution='weighted'"):
+        robot.actuator_forces(p, pd, pdd, f, distribution="stiffness", weights=np.ones(5))
