@@ -259,10 +259,10 @@ class Manipulator:
         ``"min-max-force"`` the least ``max_j |tau_j| / tau_max_j`` (both: ties by the least
         2-norm), ``"stiffness"`` the forces of the stiffness model (:meth:`stiffness_forces`,
         position-controlled, every element a spring). ``tau_max`` (N): one number, five (joint
-        order) or a dict by actuator name; the first two strategies do not enforce it. A singular active Jacobian
-        (cond(J_a) > ``cond_max``) is refused, and so is, under the last two, a sample with no
-        balancing force within ``tau_max`` (``"infeasible"``). ``on_invalid="mask"`` returns
-        ``Masked(tau, PoseReport)`` instead.
+        order) or a dict by actuator name; the first two strategies do not enforce it. A
+        singular active Jacobian (cond(J_a) > ``cond_max``) is refused, and so is, under the
+        two constrained strategies, a sample with no balancing force within ``tau_max``
+        (``"infeasible"``). ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
         """
         if distribution == "stiffness":  # the stiffness model's forces (MODEL.md, "Stiffness")
             if weights is not None:
