@@ -137,8 +137,8 @@ def test_singular_mass_matrix_is_its_own_reason(lagrange, case):
     assert r.counts == {"singular mass matrix": 1}
     assert pf.REASONS[r.report.code[1]] == "singular mass matrix"
     assert np.isnan(r.value[1]).all() and np.isfinite(r.value[[0, 2]]).all()
-    # the codes that existed before keep their numbers; the new one is last
-    assert pf.REASONS[-1] == "singular mass matrix" and pf.REASONS[6] == "singular"
+    # the codes that existed before keep their numbers; the new ones follow them
+    assert pf.REASONS[10] == "singular mass matrix" and pf.REASONS[6] == "singular"
 
 
 def test_shapes_single_and_batch():
