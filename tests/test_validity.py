@@ -70,3 +70,30 @@ def test_masked_samples_do_not_count():
     with pytest.warns(validity.ValidityWarning, match="at 1 sample"):
         m = robot.deformation(p, z, z, on_invalid="mask")
     assert m.counts == {"unreachable": 1}
+
+
+def test_findings_name_the_largest_sample_and_count_like_numpy():
+    """The one compiled pass of ``findings`` against the same statistics by NumPy."""
+    base = pf.Parameters.paper()
+    rng = np.random.default_rng(3)
+    n = 5000
+    d_alpha = rng.normal(0.0, 4e-3, n)
+    u = rng.normal(0.0, 2e-3, (n, 3))
+    uj = rng.normal(0.0, 2e-3, (n, 3))
+    d_alpha[17] = np.nan
+    u[29] = np.nan
+    uj[29] = np.nan
+    scale = np.array([max(base.l11, base.l12), max(base.l21, base.l22), max(base.l31, base.l32)])
+    with np.errstate(invalid="ignore"):
+        da = np.abs(d_alpha)
+        e = ((np.abs(u) + np.abs(uj)) / scale).max(axis=1)
+    lines = validity.findings(base, d_alpha, u, u_joint=uj, offset=100)
+    for values, limit, line in zip(
+        (da, e), (validity.D_ALPHA_MAX, validity.STRAIN_MAX), lines[:2], strict=True
+    ):
+        with np.errstate(invalid="ignore"):
+            over = values > limit
+        k = int(np.nanargmax(np.where(over, values, -np.inf)))
+        assert f"= {values[k]:.3g}" in line
+        assert f"at sample {100 + k} " in line
+        assert f"at {int(over.sum())} sample(s)" in line

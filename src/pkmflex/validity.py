@@ -19,6 +19,7 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+from numba import njit
 
 from .validation import PkmflexWarning
 
@@ -54,25 +55,59 @@ def outside(params, d_alpha, u, u_joint) -> np.ndarray:
         return (da > D_ALPHA_MAX) | (e > STRAIN_MAX)
 
 
+@njit(cache=True, error_model="numpy")
+def _extremes(d_alpha, u, u_joint, scale, limits, out):
+    """One pass over the samples: per limit (|d_alpha|, strain) the count of samples over it,
+    the largest value over it and its sample (-1: none); NaN samples count as inside.
+
+    d_alpha (N,), u and u_joint (N, 3), scale (3,), limits (2,); out (2, 3) written.
+    """
+    for k in range(2):
+        out[k, 0] = 0.0
+        out[k, 1] = -np.inf
+        out[k, 2] = -1.0
+    for i in range(d_alpha.shape[0]):
+        e = 0.0
+        for c in range(3):
+            e = max(e, (abs(u[i, c]) + abs(u_joint[i, c])) / scale[c])
+        da = abs(d_alpha[i])
+        for k in range(2):
+            v = da if k == 0 else e
+            if v > limits[k]:
+                out[k, 0] += 1.0
+                if v > out[k, 1]:
+                    out[k, 1] = v
+                    out[k, 2] = i
+
+
 def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     """One line per limit the samples exceed (empty when every sample is small).
 
     ``offset`` is added to the sample numbers named (for a piece of a longer run).
     """
     out = []
-    da = np.atleast_1d(np.abs(d_alpha))
-    e = strain(params, u, u_joint)
-    for values, limit, what, unit in (
-        (da, D_ALPHA_MAX, "|d_alpha|", " rad"),
-        (e, STRAIN_MAX, "strut strain (|u_i| + |u_i^J|) / l_i", ""),
+    u, uj = np.atleast_2d(u), np.atleast_2d(u_joint)
+    da = np.atleast_1d(d_alpha)
+    stats = np.empty((2, 3))
+    # one compiled pass: the results of a large call are read once, with no temporaries
+    _extremes(
+        np.ascontiguousarray(da, dtype=np.float64),
+        np.ascontiguousarray(u, dtype=np.float64),
+        np.ascontiguousarray(uj, dtype=np.float64),
+        _strut_scale(params),
+        np.array([D_ALPHA_MAX, STRAIN_MAX]),
+        stats,
+    )
+    for (count, value, k), limit, what, unit in zip(
+        stats.tolist(),
+        (D_ALPHA_MAX, STRAIN_MAX),
+        ("|d_alpha|", "strut strain (|u_i| + |u_i^J|) / l_i"),
+        (" rad", ""),
     ):
-        with np.errstate(invalid="ignore"):
-            over = values > limit
-        if over.any():
-            k = int(np.nanargmax(np.where(over, values, -np.inf)))
+        if count > 0:
             out.append(
-                f"{what} = {values[k]:.3g}{unit} at sample {offset + k} exceeds the "
-                f"small-deformation limit {limit:g}{unit} at {int(over.sum())} sample(s)"
+                f"{what} = {value:.3g}{unit} at sample {offset + int(k)} exceeds the "
+                f"small-deformation limit {limit:g}{unit} at {int(count)} sample(s)"
             )
     if out:
         out.append("the linear deformation model does not hold there: check E0, SA and k")
