@@ -41,7 +41,7 @@ def test_notebook_executes(script, tmp_path):
 
 
 def test_all_parts_have_a_notebook():
-    assert [p.stem[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04", "05", "06"]
+    assert [p.stem[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04", "05", "06", "07"]
 
 
 def test_notebooks_leave_sys_path_alone():
