@@ -153,7 +153,8 @@ def cmd_reproduce(args) -> int:
     print(md, end="")
     print(
         f"\nwrote fig1.{args.format} ... fig8.{args.format}, stiffness_d_alpha.png, "
-        f"stiffness_deflection.png, their CSVs, summary.md and summary.csv to {out}/ in "
+        "stiffness_deflection.png, distributions_d_alpha.png, distributions_payload.png, "
+        f"their CSVs, summary.md and summary.csv to {out}/ in "
         f"{time.perf_counter() - t0:.1f} s"
     )
     return 0

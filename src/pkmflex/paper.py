@@ -210,8 +210,9 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     """Sections 4.1 and 4.2 for the cases none, one and two.
 
     Returns ``{case: {"free", "loaded": SimulationResult, "payload+", "payload-": Payload}}``,
-    the trajectory under the key ``"trajectory"`` and the stiffness model beside Eq. 49
-    (:func:`pkmflex.stiffness_study.run`) under ``"stiffness"``.
+    the trajectory under the key ``"trajectory"``, the stiffness model beside Eq. 49
+    (:func:`pkmflex.stiffness_study.run`) under ``"stiffness"`` and the force distributions
+    side by side (:func:`pkmflex.distribution_study.run`) under ``"distributions"``.
     """
     # imported here: the trajectory and simulation modules take their defaults from this one
     from .manipulator import Manipulator
@@ -263,6 +264,9 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     from . import stiffness_study
 
     runs["stiffness"] = stiffness_study.run(params, study, traj, runs)
+    from . import distribution_study
+
+    runs["distributions"] = distribution_study.run(params, study, traj, runs)
     return runs
 
 
@@ -500,7 +504,9 @@ def reproduce(
     as Markdown. ``dpi`` is the resolution of PNG figures.
 
     Beside the paper's figures: ``stiffness_d_alpha.png`` and ``stiffness_deflection.png``
-    (with CSVs), the stiffness model beside Eq. 49, whose maxima close the summary.
+    (with CSVs), the stiffness model beside Eq. 49, and ``distributions_d_alpha.png`` and
+    ``distributions_payload.png`` (with CSVs), the force distributions over the redundant
+    actuators side by side; the maxima of both close the summary.
 
     Needs matplotlib (``pip install pkmflex[plot]``, or ``pkmflex[all]``).
     """
@@ -554,11 +560,17 @@ def reproduce(
     plots.stiffness_figures(
         out, runs["trajectory"].t, comp, stiffness_study.finite_text(comp["finite"]), payload_text
     )
+    from . import distribution_study
+
+    dist = runs["distributions"]
+    plots.distribution_figures(out, runs["trajectory"].t, dist, payload_text, limits_text)
     rows, lines = summary(runs, study)
     md = summary_markdown(rows, lines, setup_text(params, study, runs["trajectory"].duration))
     md += stiffness_study.summary_markdown(comp)
+    md += distribution_study.summary_markdown(dist, study)
     extra = stiffness_study.summary_columns(comp)
-    rows = [{**row, **extra[row["case"]]} for row in rows]
+    more = distribution_study.summary_columns(dist)
+    rows = [{**row, **extra[row["case"]], **more[row["case"]]} for row in rows]
     (out / "summary.md").write_text(md)
     write_csv(out / "summary.csv", {k: np.array([r[k] for r in rows]) for k in rows[0]})
     return md

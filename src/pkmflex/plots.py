@@ -638,6 +638,99 @@ def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: st
     return written
 
 
+#: Colour, line style and width of each force distribution in the distribution figures.
+DISTRIBUTION_STYLES = {
+    "min-norm": ("black", "-", 1.8),
+    "weighted": ("tab:orange", "--", 1.2),
+    "min-deformation": ("tab:green", "-", 1.4),
+    "min-max-force": ("tab:purple", ":", 1.6),
+    "optimal": ("tab:red", "--", 1.0),
+}
+
+
+def distribution_figures(out_dir, t, dist: dict, payload_text: str, limits_text: str) -> list:
+    """The force distributions side by side: ``distributions_d_alpha.png`` (d_alpha per
+    strategy, cases one and two, without and with payload) and ``distributions_payload.png``
+    (maximum payload +X per distribution, every case), each with its CSV (every case).
+
+    Parameters
+    ----------
+    out_dir : folder to write into (must exist)
+    t : (N,) times (s)
+    dist : the result of :func:`pkmflex.distribution_study.run`
+    payload_text : description of the payload, for the titles
+    limits_text : the limits of the maximum payload, for the titles
+
+    Returns
+    -------
+    list of Path, the PNG files written
+    """
+    from .distribution_study import LOADS
+    from .distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
+
+    plt = _pyplot()
+    out = Path(out_dir)
+    cases = [c for c in ("none", "one", "two") if c in dist]
+    shown = [c for c in cases if c != "none"] or cases
+    cols = {"t [s]": t}
+    for case in cases:
+        for key, tag in LOADS:
+            for s in STRATEGIES:
+                cols[f"d_alpha_{s}_{case}_{tag} [rad]"] = dist[case]["forces"][s][key]["d_alpha"]
+    fig, axes = plt.subplots(2, len(shown), figsize=(11.5, 7.2), sharex=True, squeeze=False)
+    for r, (key, tag) in enumerate(LOADS):
+        what = "no payload" if key == "free" else f"payload {payload_text}"
+        for c, case in enumerate(shown):
+            ax = axes[r, c]
+            for s in STRATEGIES:
+                colour, ls, lw = DISTRIBUTION_STYLES[s]
+                y = cols[f"d_alpha_{s}_{case}_{tag} [rad]"]
+                ax.plot(t, 1e6 * np.asarray(y), color=colour, ls=ls, lw=lw, label=s)
+            ax.axhline(0.0, color="k", lw=0.5)
+            ax.set_title(f"{_label(case)}, {what}", fontsize=8)
+            ax.grid(alpha=0.3)
+            if c == 0:
+                ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
+            if r == 1:
+                ax.set_xlabel("time t (s)")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8, frameon=False)
+    note = " (none: no redundancy, every strategy the same)" if "none" in cases else ""
+    fig.suptitle(f"Angular deformation under each force distribution{note}", fontsize=9)
+    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
+    png = out / "distributions_d_alpha.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    written = [png]
+
+    cols = {"t [s]": t}
+    fig, axes = plt.subplots(1, len(cases), figsize=(12.5, 4.4), squeeze=False)
+    for c, case in enumerate(cases):
+        ax = axes[0, c]
+        for d in PAYLOAD_DISTRIBUTIONS:
+            fx = dist[case]["payload"][d].fx_max
+            cols[f"fx_max_{d}_{case}_+X [N]"] = fx
+            colour, ls, lw = DISTRIBUTION_STYLES[d]
+            ax.plot(t, np.asarray(fx), color=colour, ls=ls, lw=lw, label=d)
+        ax.set_title(_label(case), fontsize=8)
+        ax.set_xlabel("time t (s)")
+        ax.set_ylim(bottom=0.0)
+        ax.grid(alpha=0.3)
+        if c == 0:
+            ax.set_ylabel("maximum payload +X (N)")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.suptitle(f"Maximum payload +X under each force distribution ({limits_text})", fontsize=9)
+    fig.tight_layout(rect=(0, 0.08, 1, 0.94))
+    png = out / "distributions_payload.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    written.append(png)
+    return written
+
+
 def tracking_figure(path, result, title: str = "Tracking under force limits"):
     """Tracking error and actuator forces of a :class:`~pkmflex.tracking.TrackingResult`,
     with the intervals where a force limit bites shaded; PNG with its data as CSV.
