@@ -24,7 +24,17 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, compilecache, output, paper, parameters, plots, validation, validity
+from . import (
+    __version__,
+    compilecache,
+    distributions,
+    output,
+    paper,
+    parameters,
+    plots,
+    validation,
+    validity,
+)
 from .manipulator import JOINTS, PAPER_CASES, Manipulator
 from .paper import STUDY, PaperStudy
 from .parameters import Parameters
@@ -82,6 +92,25 @@ def _pose(text):
     if len(parts) != 3:
         raise argparse.ArgumentTypeError(f"a pose is x,y,alpha (m, m, rad), got {text!r}")
     return tuple(_finite(p) for p in parts)
+
+
+def _tau_max(text):
+    """Force limits (N): one positive number for every actuator, or five in joint order."""
+    parts = text.replace(" ", "").split(",")
+    if len(parts) not in (1, len(JOINTS)):
+        raise argparse.ArgumentTypeError(
+            f"one force limit for every actuator or {len(JOINTS)} in joint order "
+            f"{','.join(JOINTS)} (N), got {len(parts)} values: {text!r}"
+        )
+    values = tuple(_positive(p) for p in parts)
+    return values[0] if len(values) == 1 else values
+
+
+def _limits_text(tau_max) -> str:
+    """``10000`` for one limit, ``(q1 5000, q2 5000, ...)`` for five."""
+    if isinstance(tau_max, tuple):
+        return "(" + ", ".join(f"{j} {v:g}" for j, v in zip(JOINTS, tau_max)) + ")"
+    return f"{tau_max:g}"
 
 
 def _actuators(text):
@@ -203,10 +232,18 @@ def cmd_simulate(args) -> int:
         at=args.at,
         payload=limits,
         progress=_progress_for(samples),
+        distribution=args.distribution,
+        tau_max=args.tau_max,
     )
     print(
         f"machine: {','.join(robot.actuators)}; {what}, {run.n} samples over "
-        f"{run.duration:.4f} s; payload Fx = {args.fx:g} N at {args.at}"
+        f"{run.duration:.4f} s; payload Fx = {args.fx:g} N at {args.at}; force "
+        f"distribution {args.distribution}"
+        + (
+            f" (|tau_j| <= {_limits_text(args.tau_max)} N)"
+            if args.distribution in distributions.CONSTRAINED
+            else ""
+        )
     )
     flag = ""
     if run.outside_validity:
@@ -223,7 +260,8 @@ def cmd_simulate(args) -> int:
     binding = ", ".join(f"{k} {100.0 * v / run.n:.0f} %" for k, v in run.binding.most_common())
     print(
         f"additional payload along {sign} within |d_alpha| <= {args.d_alpha_allow:g} rad and "
-        f"|tau_j| <= {args.tau_max:g} N: min {run.payload_min:.6g} N, mean "
+        f"|tau_j| <= {_limits_text(args.tau_max)} N, forces {args.distribution}: min "
+        f"{run.payload_min:.6g} N, mean "
         f"{run.payload_mean:.6g} N (binding: {binding})"
     )
     if args.out:
@@ -638,7 +676,7 @@ def cmd_warm_up(args) -> int:
 
 
 # -- parser and entry point ---------------------------------------------------------------------
-def _common(p, n_default):
+def _common(p, n_default, per_joint_limits=False):
     p.add_argument(
         "--params", metavar="FILE.toml", help="parameter file (default: the paper's Table 1)"
     )
@@ -685,6 +723,17 @@ def _common(p, n_default):
         metavar="RAD",
         help=f"allowable |d_alpha| for the maximum payload (rad), default {STUDY.d_alpha_allow:g}",
     )
+    if per_joint_limits:
+        p.add_argument(
+            "--tau-max",
+            type=_tau_max,
+            default=STUDY.tau_max,
+            metavar="N[,N,N,N,N]",
+            help="force limits of the actuators (N): one for all or five in joint order "
+            f"{','.join(JOINTS)}; kept by the constrained distributions and by the maximum "
+            f"payload, default {STUDY.tau_max:g}",
+        )
+        return
     p.add_argument(
         "--tau-max",
         type=_positive,
@@ -779,6 +828,8 @@ def build_parser() -> argparse.ArgumentParser:
             "pkmflex simulate --start 0,0.4,-0.3 --end 0,0.4,0.3      # rotation only",
             "pkmflex simulate --trajectory motion.csv --out run.parquet",
             "pkmflex simulate -n 1e7 --out big.npz",
+            "pkmflex simulate --case two --distribution min-deformation --tau-max 8000",
+            "pkmflex simulate --distribution min-max-force --tau-max 5000,5000,3000,3000,3000",
         ],
     )
     which = sim.add_mutually_exclusive_group()
@@ -803,7 +854,15 @@ def build_parser() -> argparse.ArgumentParser:
         help="motion from a CSV file (columns t [s], x [m], y [m], alpha [rad], "
         "optionally the rates) instead of --start/--end/-n",
     )
-    _common(sim, None)
+    _common(sim, None, per_joint_limits=True)
+    sim.add_argument(
+        "--distribution",
+        choices=distributions.STRATEGIES,
+        default="min-norm",
+        help="force distribution over the redundant actuators, also the one that carries the "
+        "maximum payload (default min-norm; min-deformation and min-max-force keep "
+        "|tau_j| <= --tau-max)",
+    )
     sim.add_argument(
         "--fx", type=_finite, default=0.0, metavar="N", help="horizontal payload (N), default 0"
     )

@@ -343,6 +343,9 @@ def stream_simulation(
     payload: dict | None = None,
     piece: int = PIECE,
     progress=None,
+    distribution: str = "min-norm",
+    tau_max=None,
+    weights=None,
 ) -> RunSummary:
     """Simulate ``robot`` along ``motion`` piece by piece, writing each piece as it is done.
 
@@ -373,6 +376,11 @@ def stream_simulation(
         Samples per piece.
     progress : callable(done, total), True or None
         Called after every piece is computed and written; True writes a line to stderr.
+    distribution, tau_max, weights
+        The force distribution over the redundant actuators and its settings, as for
+        :func:`~pkmflex.simulate` (default: the minimum-norm forces; ``tau_max`` None: the
+        default limits, N). The maximum payload is carried by the same distribution unless
+        ``payload`` names another.
 
     Returns
     -------
@@ -400,6 +408,9 @@ def stream_simulation(
     piece = int(piece)
     if piece < 1:
         raise ValueError(f"piece must be a positive number of samples, got {piece}")
+    forces = {"distribution": distribution, "weights": weights}
+    if tau_max is not None:
+        forces["tau_max"] = tau_max
     report = batches.progress_hook(progress)
     summary = RunSummary(
         n=total,
@@ -416,7 +427,7 @@ def stream_simulation(
                 with warnings.catch_warnings():
                     # the summary counts the samples outside the model's validity instead
                     warnings.simplefilter("ignore", validity.ValidityWarning)
-                    res = simulate(robot, tr, f_ext=f_ext, at=at)
+                    res = simulate(robot, tr, f_ext=f_ext, at=at, **forces)
                     pay = None if payload is None else res.max_payload(at=at, **payload)
             except InvalidSampleError as exc:
                 raise _renumbered(exc, lo) from None
