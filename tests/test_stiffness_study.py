@@ -92,6 +92,35 @@ def test_reproduce_writes_the_stiffness_figures_and_summary(tmp_path, capsys):
             summary["max_abs_d_alpha_no_payload [rad]"][j]
             == np.abs(fig[f"d_alpha_paper_{case}_no_payload [rad]"]).max()
         )
+    # the force distributions: their figures' data and the summary's columns
+    from pkmflex.distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
+
+    da = simulation.read_csv(out / "distributions_d_alpha.csv")
+    pay = simulation.read_csv(out / "distributions_payload.csv")
+    for name in ("distributions_d_alpha", "distributions_payload"):
+        assert (out / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    for j, case in enumerate(("none", "one", "two")):
+        sim = simulation.read_csv(out / f"simulation_{case}_payload.csv")
+        # min-norm is the paper's own run, and min-deformation the least of every strategy
+        assert (
+            summary["max_abs_d_alpha_payload_min-norm [rad]"][j]
+            == np.abs(sim["d_alpha [rad]"]).max()
+        )
+        for tag in ("no_payload", "payload"):
+            least = summary[f"max_abs_d_alpha_{tag}_min-deformation [rad]"][j]
+            for s in STRATEGIES:
+                col = f"max_abs_d_alpha_{tag}_{s} [rad]"
+                assert summary[col][j] == np.abs(da[f"d_alpha_{s}_{case}_{tag} [rad]"]).max()
+                assert least <= summary[col][j] * (1 + 1e-9)
+                assert summary[f"infeasible_{tag}_{s}"][j] == 0
+        free = simulation.read_csv(out / f"simulation_{case}_no_payload.csv")
+        np.testing.assert_array_equal(pay[f"fx_max_min-norm_{case}_+X [N]"], free["fx_max [N]"])
+        for d in PAYLOAD_DISTRIBUTIONS:
+            fx = pay[f"fx_max_{d}_{case}_+X [N]"]
+            assert summary[f"payload_min_+X_{d} [N]"][j] == fx.min()
+            assert (fx <= pay[f"fx_max_optimal_{case}_+X [N]"] * (1 + 1e-9)).all()
     printed = capsys.readouterr().out
+    assert "## Force distributions: using the redundancy" in printed
+    assert "distributions_payload.png" in printed
     assert "## The stiffness model beside Eq. 49" in printed
     assert (out / "summary.md").read_text() in printed
