@@ -13,6 +13,21 @@ so that a region the machine could only reach with longer struts or columns stil
 numbers; ``valid`` is the feasible workspace, where every check passes. All values come from
 one compiled kernel, ``design_chain`` (:mod:`pkmflex.kernels`), through
 :func:`pkmflex.batches.evaluate`.
+
+On request the map also carries (:attr:`WorkspaceMap.extra`, each also an attribute):
+
+- ``distributions=``: for each other force distribution (:mod:`pkmflex.distributions`) its
+  ``d_alpha_<key>`` and ``tau_<key>`` (``<key>`` the strategy with ``_`` for ``-``, e.g.
+  ``d_alpha_min_deformation``), with ``force_ratio``, the least ``max_j |tau_j| / tau_max_j``
+  over every balancing distribution, and ``infeasible`` (``force_ratio > 1``: no distribution
+  within ``tau_max``; the constrained strategies' values are NaN there). From the emitted
+  redundancy kernel and the per-sample programs of :mod:`pkmflex.lpsolve`.
+- ``stiffness=``: the principal stiffnesses ``k_principal`` of the position-controlled
+  stiffness model (MODEL.md, "Stiffness"), the softest ``k_min``, and the stiffness along each
+  coordinate, ``k_x``, ``k_y`` (N/m) and ``k_alpha`` (N m/rad): the load along that coordinate
+  over the displacement it causes there, ``1 / C_ii``. A rigid chain (an actuated slider with
+  ``k_slider = k_link = inf``, the paper's default) makes its directions infinitely stiff:
+  they are ``inf`` in ``k_principal``, and ``k_min`` is the finite part's softest.
 """
 
 from __future__ import annotations
@@ -23,10 +38,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import distributions as dist_mod
 from . import kernels, validation
-from .batches import evaluate
+from .batches import CHUNK, evaluate
 from .manipulator import JOINTS, Manipulator
 from .paper import STUDY
+from .parameters import Parameters
 from .simulation import _tau_limits, largest_load
 
 #: Units of every array of a :class:`WorkspaceMap` (also written into its files).
@@ -46,7 +63,20 @@ UNITS = {
     "tau": "N",
     "q": "m",
     "peak_tau": "N",
+    # the extras (distributions=, stiffness=)
+    **{f"d_alpha_{k}": "rad" for k in ("weighted", "min_deformation", "min_max_force")},
+    **{f"tau_{k}": "N" for k in ("weighted", "min_deformation", "min_max_force")},
+    "force_ratio": "-",
+    "infeasible": "-",
+    "k_principal": "N/m",
+    "k_min": "N/m",
+    "k_x": "N/m",
+    "k_y": "N/m",
+    "k_alpha": "N m/rad",
 }
+
+#: The force distributions a map can carry besides its own minimum-norm forces.
+MAP_DISTRIBUTIONS = dist_mod.STRATEGIES[1:]
 
 #: The model's own failures: where these codes stand, the map has no values (NaN).
 MODEL_FAILURES = (
@@ -106,6 +136,13 @@ class WorkspaceMap:
     motion : dict
         ``{"pdot": (3,), "pddot": (3,), "f_ext": (3,)}`` when the motion is uniform over the
         grid, else the per-point arrays (N, 3).
+    extra : dict of str to array
+        The fields asked for with ``distributions=`` and ``stiffness=`` (see
+        :func:`workspace_map`), NaN where the model is not defined; each is also an attribute
+        (``m.d_alpha_min_deformation``). Units in :data:`UNITS`.
+    settings : dict
+        How the extras were computed (the distributions, weights, the stiffness model's
+        ``k_slider``, ``k_link``, length scale and rigid chains); written into the metadata.
     """
 
     x: np.ndarray
@@ -129,6 +166,19 @@ class WorkspaceMap:
     d_alpha_allow: float = STUDY.d_alpha_allow
     tau_max: np.ndarray = field(default_factory=lambda: np.full(5, STUDY.tau_max))
     motion: dict = field(default_factory=dict, repr=False)
+    extra: dict = field(default_factory=dict, repr=False)
+    settings: dict = field(default_factory=dict, repr=False)
+
+    def __getattr__(self, name):
+        # only reached when the normal lookup fails: the extras as attributes
+        if not name.startswith("_"):
+            extra = self.__dict__.get("extra", {})
+            if name in extra:
+                return extra[name]
+        raise AttributeError(
+            f"{type(self).__name__!r} has no attribute {name!r}"
+            + ("" if name.startswith("_") else "; extras of this map: " + str(list(self.extra)))
+        )
 
     @property
     def shape(self) -> tuple:
@@ -190,6 +240,15 @@ class WorkspaceMap:
         cols["binding"] = self.binding.ravel()
         cols["max_payload_minus_x [N]"] = self.max_payload_minus_x.ravel()
         cols["binding_minus_x"] = self.binding_minus_x.ravel()
+        for name, v in self.extra.items():
+            unit = UNITS[name]
+            suffix = "" if unit == "-" else f" [{unit}]"
+            if v.ndim == 2:
+                cols[name + suffix] = v.ravel()
+            else:  # per joint (tau_*) or per principal direction (k_principal)
+                labels = JOINTS if v.shape[0] == 5 else tuple(str(i + 1) for i in range(3))
+                for j, label in enumerate(labels):
+                    cols[f"{name}_{label}{suffix}"] = v[j].ravel()
         return cols
 
     def metadata(self) -> dict:
@@ -205,6 +264,7 @@ class WorkspaceMap:
             "d_alpha_allow [rad]": self.d_alpha_allow,
             "tau_max [N]": np.asarray(self.tau_max).tolist(),
             "motion": motion,
+            **({"extras": dict(self.settings)} if self.settings else {}),
             "reasons": list(validation.REASONS),
             "units": UNITS,
             "parameters": self.params.as_dict(),
@@ -229,6 +289,7 @@ class WorkspaceMap:
                 "max_payload_minus_x",
             )
         }
+        arrays.update(self.extra)
         arrays["binding"] = self.binding.astype(str)
         arrays["binding_minus_x"] = self.binding_minus_x.astype(str)
         arrays["metadata"] = np.array(json.dumps(self.metadata()))
@@ -367,6 +428,196 @@ def active_cond(robot, P, cond_gram):
     return cond
 
 
+def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=None):
+    """Actuator forces and d_alpha under a force distribution at poses where the model is
+    defined, and the least force ratio.
+
+    Parameters
+    ----------
+    robot : Manipulator
+    P : (M, 3) array
+        Poses (m, m, rad), every one reachable and regular (the map's ``model_valid``).
+    pdot, pddot, f_ext : (3,) or (M, 3) array
+        Motion and external wrench at A (SI units).
+    strategy : {"weighted", "min-deformation", "min-max-force"}
+    limits : (5,) array
+        Force limits (N), joint order.
+    weights : None or (5,) array
+        Weights of ``"weighted"`` (1/N^2); None: ``1 / limits^2``.
+
+    Returns
+    -------
+    tau : (M, 5) float
+        The distribution's forces (N), 0 for inactive actuators.
+    d_alpha : (M,) float
+        d_alpha = a0 + b . tau under those forces (rad), Eq. 49.
+    ratio : (M,) float
+        s* = the least ``max_j |tau_j| / tau_max_j`` over every balancing distribution (> 1:
+        infeasible); 0 for ``"weighted"``, which does not compute it.
+    """
+    _, (lim, wts, code) = dist_mod.row("actuator_forces", strategy, limits, weights)
+    m = P.shape[0]
+    tau, d_alpha, ratio = np.empty((m, 5)), np.empty(m), np.empty(m)
+    given = [np.broadcast_to(np.asarray(a, dtype=np.float64), (m, 3)) for a in (pdot, pddot, f_ext)]
+    for lo in range(0, m, CHUNK):
+        hi = min(m, lo + CHUNK)
+        n = hi - lo
+        pc, pd, pdd, fe = (np.ascontiguousarray(a[lo:hi].T) for a in (P, *given))
+        t, da, c, r = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+        dist_mod.forces_chain(
+            pc, pd, pdd, fe, robot._theta, robot._active, lim, wts, code, t, da, c, r
+        )
+        tau[lo:hi], d_alpha[lo:hi], ratio[lo:hi] = t.T, da[0], r[0]
+    return tau, d_alpha, ratio
+
+
+def stiffness_fields(robot, P, length=None) -> dict:
+    """Principal and coordinate stiffnesses of the stiffness model at regular poses.
+
+    Parameters
+    ----------
+    robot : Manipulator
+        Its parameters' ``k_slider``, ``k_link`` (and the strut chains) set the stiffness.
+    P : (M, 3) array
+        Poses (m, m, rad) where the model is defined.
+    length : float, optional
+        Length scale of alpha for the principal stiffnesses (m), default ``params.l0``.
+
+    Returns
+    -------
+    dict
+        ``k_principal`` (3, M) N/m, ascending, ``inf`` for the directions of rigid chains;
+        ``k_min`` (M,) N/m, the softest; ``k_x``, ``k_y`` (M,) N/m and ``k_alpha`` (M,) N m/rad,
+        ``1 / C_ii`` of the compliance C (inf where C_ii = 0), all from
+        :meth:`~pkmflex.Manipulator.principal_stiffness`: ``C = V diag(1 / k) V^T`` in
+        ``(x, y, length alpha)``, the rigid directions adding no compliance.
+    """
+    from .stiffness import principal_stiffness
+
+    if P.shape[0] == 0:
+        empty = np.empty(0)
+        return {
+            "k_principal": np.empty((3, 0)),
+            "k_min": empty,
+            "k_x": empty,
+            "k_y": empty,
+            "k_alpha": empty,
+        }
+    res = principal_stiffness(robot, P, length, on_invalid="mask")
+    ps = res.value
+    k = np.atleast_2d(ps.stiffness)  # (M, m)
+    V = ps.directions.reshape(k.shape[0], 3, -1)  # (M, 3, m)
+    mm = k.shape[1]
+    kp = np.full((3, k.shape[0]), np.inf)
+    kp[:mm] = k.T
+    kp[:, ~res.valid] = np.nan
+    with np.errstate(divide="ignore"):
+        diag = np.einsum("mij,mj->im", V**2, 1.0 / k)  # (3, M) compliances, scaled
+        kd = 1.0 / diag
+    return {
+        "k_principal": kp,
+        "k_min": kp[0].copy(),
+        "k_x": kd[0],
+        "k_y": kd[1],
+        "k_alpha": kd[2] * ps.length**2,
+    }
+
+
+def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length):
+    """The extra fields (flat, (n,) or (k, n)) and their settings for :func:`workspace_map`."""
+    extra, settings = {}, {}
+    sel = {k: (v if v.ndim == 1 else v[idx]) for k, v in motion.items()}
+    Pi = P[idx]
+    if strategies:
+        ratio = None
+        for s in strategies:
+            tau, d_alpha, r = distribution_fields(
+                robot, Pi, sel["pdot"], sel["pddot"], sel["f_ext"], s, limits, weights
+            )
+            if s in dist_mod.CONSTRAINED:
+                ratio = r
+                bad = r > 1.0
+                tau[bad], d_alpha[bad] = np.nan, np.nan
+            key = s.replace("-", "_")
+            extra[f"d_alpha_{key}"] = np.full(n, np.nan)
+            extra[f"d_alpha_{key}"][idx] = d_alpha
+            extra[f"tau_{key}"] = np.full((5, n), np.nan)
+            extra[f"tau_{key}"][:, idx] = tau.T
+        if ratio is None:  # only "weighted": the least ratio from the min-max program
+            ratio = distribution_fields(
+                robot, Pi, sel["pdot"], sel["pddot"], sel["f_ext"], "min-max-force", limits
+            )[2]
+        extra["force_ratio"] = np.full(n, np.nan)
+        extra["force_ratio"][idx] = ratio
+        extra["infeasible"] = np.zeros(n, dtype=bool)
+        extra["infeasible"][idx] = ratio > 1.0
+        settings["distributions"] = list(strategies)
+        if "weighted" in strategies:
+            w = 1.0 / limits**2 if weights is None else weights
+            settings["weights [1/N^2]"] = np.asarray(w).tolist()
+    if stiff is not None:
+        from .stiffness import rigid_chains
+
+        fields = stiffness_fields(stiff, Pi, length)
+        for name, v in fields.items():
+            full = np.full((v.shape[0], n) if v.ndim == 2 else n, np.nan)
+            full[..., idx] = v
+            extra[name] = full
+        par = stiff.params
+        settings["stiffness"] = {
+            "k_slider [N/m]": par.k_slider,
+            "k_link [N/m]": par.k_link,
+            "k [N/m]": par.k,
+            "length [m]": par.l0 if length is None else float(length),
+            "rigid chains": list(rigid_chains(stiff)),
+        }
+    return extra, settings
+
+
+def _strategies(distributions) -> tuple:
+    if distributions is None:
+        return ()
+    names = (distributions,) if isinstance(distributions, str) else tuple(distributions)
+    for s in names:
+        if s == "min-norm":
+            raise ValueError(
+                "the minimum-norm distribution is the map's own d_alpha and tau; "
+                f"distributions= takes the others, among {MAP_DISTRIBUTIONS}"
+            )
+        dist_mod.check_strategy(s, MAP_DISTRIBUTIONS)
+    return tuple(dict.fromkeys(names))
+
+
+#: The parameters the stiffness model may change against the machine's (the rest must agree).
+STIFFNESS_PARAMETERS = ("k_slider", "k_link", "k", "E0", "SA")
+
+
+def _stiffness_robot(robot, stiffness):
+    """The machine whose stiffness the map shows: None (not asked), ``robot`` (True) or
+    ``robot`` with a given parameter set that differs in :data:`STIFFNESS_PARAMETERS` only."""
+    if stiffness is None or stiffness is False:
+        return None
+    if stiffness is True:
+        return robot
+    if not isinstance(stiffness, Parameters):
+        raise TypeError(
+            "stiffness must be True, False or a Parameters (the machine's with other "
+            f"k_slider, k_link), got {type(stiffness).__name__}"
+        )
+    a, b = robot.params.as_dict(), stiffness.as_dict()
+    other = [k for k in a if k not in STIFFNESS_PARAMETERS and a[k] != b[k]]
+    if other:
+        raise ValueError(
+            "the stiffness parameters may differ from the machine's only in "
+            f"{STIFFNESS_PARAMETERS}; they differ in {other}"
+        )
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", validation.PkmflexWarning)
+        return Manipulator(stiffness, robot.actuators, cond_max=robot.cond_max)
+
+
 def workspace_map(
     robot: Manipulator,
     x,
@@ -380,6 +631,11 @@ def workspace_map(
     check_columns: bool = True,
     check_struts: bool = True,
     progress=None,
+    *,
+    distributions=(),
+    weights=None,
+    stiffness=False,
+    stiffness_length=None,
 ) -> WorkspaceMap:
     """Evaluate ``robot`` over a grid of poses.
 
@@ -405,10 +661,32 @@ def workspace_map(
         (default on; the values are computed there all the same).
     progress : None, True or callable(done, total)
         Progress of the evaluation, see :func:`pkmflex.batches.evaluate`.
+    distributions : str or sequence of str, optional
+        Other force distributions to map, among ``"weighted"``, ``"min-deformation"``,
+        ``"min-max-force"`` (:mod:`pkmflex.distributions`, limits ``tau_max``). Each adds
+        ``d_alpha_<key>`` (nr, nx) rad and ``tau_<key>`` (5, nr, nx) N, ``<key>`` the name
+        with ``_`` for ``-``; any adds ``force_ratio`` (nr, nx), the least
+        ``max_j |tau_j| / tau_max_j`` of the balancing forces, and ``infeasible`` (nr, nx) bool,
+        ``force_ratio > 1``, where the constrained strategies' values are NaN. ``valid`` and
+        ``reason`` are unchanged. Default none.
+    weights : None, float, (5,) array_like or dict
+        Weights of ``"weighted"`` (1/N^2), default ``1 / tau_max^2``.
+    stiffness : bool or Parameters
+        True: add the principal stiffnesses of ``robot``'s stiffness model, ``k_principal``
+        (3, nr, nx) N/m ascending, ``k_min`` (nr, nx) N/m, and ``k_x``, ``k_y`` (nr, nx) N/m,
+        ``k_alpha`` (nr, nx) N m/rad (:func:`stiffness_fields`). A Parameters: the same with
+        that parameter set, which may differ from ``robot.params`` in
+        :data:`STIFFNESS_PARAMETERS` only (e.g. ``pkmflex.stiffness.realistic_parameters``:
+        ball-screw drives, 1.01e8 N/m, and links of the struts' section). With the default
+        rigid drives and links (inf) the actuated sliders' directions are infinitely stiff:
+        ``inf`` in ``k_principal``; ``k_min`` is then the rotation's. Default False.
+    stiffness_length : float, optional
+        Length scale of alpha of the principal stiffnesses (m), default ``params.l0``.
 
     Returns
     -------
     WorkspaceMap
+        The extras in :attr:`WorkspaceMap.extra`, how they were computed in ``settings``.
     """
     if not isinstance(robot, Manipulator):
         raise TypeError(f"robot must be a Manipulator, got {type(robot).__name__}")
@@ -418,6 +696,14 @@ def workspace_map(
             f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
         )
     limits = _tau_limits(tau_max)
+    strategies = _strategies(distributions)
+    if weights is not None:
+        if "weighted" not in strategies:
+            raise ValueError("weights apply to distributions=('weighted', ...)")
+        weights = dist_mod.per_joint("weights", weights)
+    stiff = _stiffness_robot(robot, stiffness)
+    if stiffness_length is not None and stiff is None:
+        raise ValueError("stiffness_length applies to stiffness=True (or a Parameters)")
     P, plane, fixed, xs, rows = grid_points(x, y, alpha)
     shape = (rows.size, xs.size)
     n = P.shape[0]
@@ -447,6 +733,13 @@ def workspace_map(
     with np.errstate(invalid="ignore"):
         peak = np.where(ok, np.max(np.abs(tau[:, active]), axis=1), np.nan)
 
+    extra, settings = {}, {}
+    if strategies or stiff is not None:
+        extra, settings = _extras(
+            robot, P, idx, motion, n, limits, strategies, weights, stiff, stiffness_length
+        )
+        extra = {k: v.reshape(v.shape[:-1] + shape) for k, v in extra.items()}
+
     def grid(v):
         return np.asarray(v).reshape(shape)
 
@@ -475,6 +768,8 @@ def workspace_map(
         d_alpha_allow=allow,
         tau_max=limits,
         motion=motion,
+        extra=extra,
+        settings=settings,
     )
 
 
