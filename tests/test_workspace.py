@@ -176,3 +176,175 @@ def test_bad_grids_are_refused_with_a_clear_message():
             pf.workspace_map(robot, *args, **kw)
     with pytest.raises(TypeError, match="Manipulator"):
         pf.workspace_map("two", x, x)
+
+
+# -- the extras: other force distributions and the stiffness model -------------------------------
+STRATEGIES = ("min-deformation", "min-max-force", "weighted")
+#: limits that leave both feasible and infeasible points on the grid (X, Y) at alpha = 0.1
+TAU_MAX = {"none": 1.0e4, "one": 5.5e3, "two": 4.0e3}
+
+
+def _poses(m):
+    Xg, Yg = np.meshgrid(m.x, m.rows)
+    return np.column_stack([Xg.ravel(), Yg.ravel(), np.full(Xg.size, m.fixed)])
+
+
+def test_default_maps_carry_no_extras():
+    m = pf.workspace_map(pf.Manipulator.paper_case("two"), X, Y, alpha=0.1)
+    assert m.extra == {} and m.settings == {} and "extras" not in m.metadata()
+    with pytest.raises(AttributeError, match="extras of this map"):
+        _ = m.d_alpha_min_deformation
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_distribution_fields_are_those_of_per_point_calls(case):
+    robot = pf.Manipulator.paper_case(case)
+    lim = TAU_MAX[case]
+    m = pf.workspace_map(robot, X, Y, alpha=0.1, distributions=STRATEGIES, tau_max=lim)
+    P = _poses(m)
+    ok = m.model_valid.ravel()
+    infeasible = m.infeasible.ravel()
+    assert not infeasible[~ok].any()
+    if case != "none":
+        assert 0 < infeasible[ok].sum() < ok.sum()  # both kinds are checked below
+    zero = np.zeros(3)
+    picks = np.flatnonzero(ok)[:: max(1, ok.sum() // 8)]
+    for i in picks:
+        for s in STRATEGIES:
+            key = s.replace("-", "_")
+            tau = robot.actuator_forces(
+                P[i], zero, zero, on_invalid="mask", distribution=s, tau_max=lim
+            )
+            d = robot.deformation(P[i], zero, zero, on_invalid="mask", distribution=s, tau_max=lim)
+            if s != "weighted" and infeasible[i]:
+                assert tau.report.counts == {"infeasible": 1}
+                assert np.isnan(m.extra[f"d_alpha_{key}"].ravel()[i])
+                continue
+            assert tau.valid.all()
+            np.testing.assert_allclose(
+                m.extra[f"tau_{key}"].reshape(5, -1)[:, i], tau.value, rtol=1e-9, atol=1e-6
+            )
+            np.testing.assert_allclose(
+                m.extra[f"d_alpha_{key}"].ravel()[i], d.value.d_alpha, rtol=1e-8, atol=1e-15
+            )
+        # the least force ratio is the min-max distribution's own ratio ...
+        t = robot.actuator_forces(
+            P[i], zero, zero, on_invalid="mask", distribution="min-max-force", tau_max=1e9
+        ).value
+        ratio = np.max(np.abs(t[robot.active > 0])) / lim
+        assert m.force_ratio.ravel()[i] == pytest.approx(ratio, rel=1e-9)
+        assert infeasible[i] == (ratio > 1.0)
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_min_deformation_deforms_no_more_than_the_min_norm_forces(case):
+    robot = pf.Manipulator.paper_case(case)
+    x, y = np.linspace(-0.5, 0.5, 41), np.linspace(0.0, 2.7, 37)
+    m = pf.workspace_map(robot, x, y, alpha=0.1, distributions="min-deformation", tau_max=2e4)
+    lim = m.tau_max[robot.active > 0, None, None]
+    within = m.model_valid & (np.max(np.abs(m.tau[robot.active > 0]) / lim, axis=0) <= 1.0)
+    assert within.sum() > 500
+    md, mn = np.abs(m.d_alpha_min_deformation[within]), np.abs(m.d_alpha[within])
+    assert (md <= mn + 1e-12 * np.max(mn)).all()
+    if case == "none":  # no redundancy: one balancing force
+        np.testing.assert_allclose(md, mn, rtol=1e-9, atol=1e-16)
+    else:
+        assert (md < 0.99 * mn).mean() > 0.9  # the redundancy is spent on d_alpha
+    # the least force ratio is never above the min-norm forces' own
+    assert (
+        m.force_ratio[within]
+        <= np.max(np.abs(m.tau) / m.tau_max[:, None, None], axis=0)[within] * (1 + 1e-12)
+    ).all()
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_stiffness_fields_are_the_eigenvalues_of_the_stiffness_matrix(case):
+    from pkmflex.stiffness import realistic_parameters
+
+    finite = realistic_parameters(pf.Parameters.paper())
+    robot = pf.Manipulator.paper_case(case)
+    m = pf.workspace_map(robot, X, Y, alpha=0.1, stiffness=finite)
+    assert m.settings["stiffness"]["rigid chains"] == []
+    assert m.metadata()["extras"]["stiffness"]["k_slider [N/m]"] == finite.k_slider
+    P = _poses(m)
+    ok = m.model_valid.ravel()
+    assert (
+        np.isnan(m.k_min.ravel()[~ok]).all()
+        and np.isfinite(m.k_principal.reshape(3, -1)[:, ok]).all()
+    )
+    idx = np.flatnonzero(ok)[::7]
+    K = pf.Manipulator.paper_case(case, finite).stiffness(P[idx])  # (M, 3, 3)
+    ell = finite.l0
+    S = np.diag([1.0, 1.0, 1.0 / ell])
+    eig = np.linalg.eigvalsh(S @ K @ S)  # in (x, y, ell alpha): N/m, ascending
+    np.testing.assert_allclose(m.k_principal.reshape(3, -1)[:, idx].T, eig, rtol=1e-8)
+    np.testing.assert_allclose(m.k_min.ravel()[idx], eig[:, 0], rtol=1e-8)
+    C = np.linalg.inv(K)
+    np.testing.assert_allclose(m.k_x.ravel()[idx], 1.0 / C[:, 0, 0], rtol=1e-8)
+    np.testing.assert_allclose(m.k_y.ravel()[idx], 1.0 / C[:, 1, 1], rtol=1e-8)
+    np.testing.assert_allclose(m.k_alpha.ravel()[idx], 1.0 / C[:, 2, 2], rtol=1e-8)
+    # against the per-point method, with another length scale
+    m2 = pf.workspace_map(robot, X, Y, alpha=0.1, stiffness=finite, stiffness_length=1.0)
+    fr = pf.Manipulator.paper_case(case, finite)
+    for i in idx[:3]:
+        ps = fr.principal_stiffness(P[i], length=1.0)
+        np.testing.assert_allclose(m2.k_principal.reshape(3, -1)[:, i], ps.stiffness, rtol=1e-12)
+    np.testing.assert_allclose(m2.k_alpha, m.k_alpha, rtol=1e-9)  # N m/rad: no length in it
+
+
+def test_rigid_drives_give_infinite_stiffness_along_the_sliders():
+    robot = pf.Manipulator.paper_case("two")  # the paper's k_slider = k_link = inf
+    m = pf.workspace_map(robot, X, Y, alpha=0.1, stiffness=True)
+    assert m.settings["stiffness"]["rigid chains"] == ["q1", "q2"]
+    ok = m.model_valid
+    kp = m.k_principal[:, ok]
+    assert np.isinf(kp[1:]).all() and np.isfinite(kp[0]).all()
+    P = _poses(m)[ok.ravel()]
+    np.testing.assert_allclose(
+        m.k_min[ok], robot.principal_stiffness(P).stiffness[:, 0], rtol=1e-12
+    )
+    # A is held by the rigid sliders and links: no translational compliance
+    assert np.isinf(m.k_x[ok]).all() and np.isinf(m.k_y[ok]).all()
+    C = robot.compliance(P)
+    np.testing.assert_allclose(m.k_alpha[ok], 1.0 / C[:, 2, 2], rtol=1e-9)
+
+
+def test_the_extras_go_into_the_files(tmp_path):
+    robot = pf.Manipulator.paper_case("two")
+    m = pf.workspace_map(
+        robot, X, Y, alpha=0.1, distributions=("min-deformation",), stiffness=True, tau_max=4e3
+    )
+    m.to_npz(tmp_path / "m.npz")
+    with np.load(tmp_path / "m.npz") as f:
+        np.testing.assert_array_equal(f["d_alpha_min_deformation"], m.d_alpha_min_deformation)
+        np.testing.assert_array_equal(f["k_principal"], m.k_principal)
+        np.testing.assert_array_equal(f["infeasible"], m.infeasible)
+        meta = json.loads(str(f["metadata"]))
+    assert meta["units"]["k_alpha"] == "N m/rad" and meta["units"]["k_min"] == "N/m"
+    assert meta["extras"]["distributions"] == ["min-deformation"]
+    cols = m.columns()
+    np.testing.assert_array_equal(cols["force_ratio"], m.force_ratio.ravel())
+    np.testing.assert_array_equal(
+        cols["tau_min_deformation_l3 [N]"], m.tau_min_deformation[4].ravel()
+    )
+    np.testing.assert_array_equal(cols["k_principal_1 [N/m]"], m.k_principal[0].ravel())
+    assert "d_alpha_min_deformation [rad]" in cols and "k_alpha [N m/rad]" in cols
+
+
+def test_bad_extras_are_refused_with_a_clear_message():
+    robot = pf.Manipulator.paper_case("two")
+    x = np.linspace(-0.3, 0.3, 5)
+    for kw, match in (
+        ({"distributions": ("min-deformation", "fastest")}, "unknown distribution 'fastest'"),
+        ({"distributions": "min-norm"}, "map's own d_alpha"),
+        ({"distributions": "min-deformation", "tau_max": 0.0}, "tau_max must be positive"),
+        ({"distributions": "min-max-force", "tau_max": -5.0}, "tau_max must be positive"),
+        ({"distributions": "min-deformation", "weights": 1.0}, "weights apply"),
+        ({"distributions": "weighted", "weights": [1, 1, 1, 1, 0]}, "weights must be positive"),
+        ({"stiffness": "yes"}, "stiffness must be True"),
+        ({"stiffness": pf.Parameters.paper().replace(L1=1.3)}, "differ in \\['L1'\\]"),
+        ({"stiffness_length": 1.0}, "stiffness_length applies"),
+        ({"stiffness": True, "stiffness_length": -1.0}, "length must be a positive"),
+    ):
+        with pytest.raises((ValueError, TypeError), match=match):
+            pf.workspace_map(robot, x, x, **kw)
