@@ -47,6 +47,33 @@ def test_workspace_command_writes_maps_data_and_figures(tmp_path, capsys):
         assert (out / f"ws_{name}.png").stat().st_size > 5000
 
 
+def test_workspace_command_maps_distributions_and_stiffness(tmp_path, capsys):
+    from pkmflex.stiffness import realistic_parameters
+
+    out = tmp_path / "ws"
+    argv = ["workspace", "--grid", "21x17", "--alpha", "0.1", "--out", str(out)]
+    argv += ["--distributions", "min-deformation,min-max-force", "--stiffness", "realistic"]
+    assert cli.main(argv) == 0
+    text = capsys.readouterr().out
+    assert "softest principal stiffness" in text and "min-deformation forces" in text
+    x, y = workspace.default_axes(pf.Parameters.paper(), "xy", (21, 17))
+    m = pf.workspace_map(
+        pf.Manipulator.paper_case("two"),
+        x,
+        y,
+        alpha=0.1,
+        distributions=("min-deformation", "min-max-force"),
+        stiffness=realistic_parameters(pf.Parameters.paper()),
+    )
+    with np.load(out / "ws.npz") as f:
+        np.testing.assert_array_equal(f["d_alpha_min_deformation"], m.d_alpha_min_deformation)
+        np.testing.assert_array_equal(f["k_min"], m.k_min)
+    for name in design_plots.EXTRA_MAPS:
+        if name != "d_alpha_weighted":
+            assert (out / f"ws_{name}.png").stat().st_size > 5000, name
+    assert not (out / "ws_d_alpha_weighted.png").exists()
+
+
 def test_workspace_command_in_the_plane_x_alpha(tmp_path):
     out = tmp_path / "xa"
     assert (
@@ -142,6 +169,8 @@ def test_sweep_command_reads_a_design_file(tmp_path):
         (["sweep", "--grid", "L1=1", "--cases", "one,three", "--out", "x.parquet"], "a case is"),
         (["workspace", "--grid", "401", "--out", "x"], "a grid is NXxNY"),
         (["workspace", "--x-range", "1", "--out", "x"], "a range is LOW:HIGH"),
+        (["workspace", "--distributions", "min-norm", "--out", "x"], "distributions are"),
+        (["workspace", "--stiffness", "soft", "--out", "x"], "invalid choice: 'soft'"),
     ],
 )
 def test_refusals_are_one_line_with_status_2(argv, match, capsys, monkeypatch, tmp_path):

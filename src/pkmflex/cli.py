@@ -311,6 +311,30 @@ def _axis(text):
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+def _distributions(text):
+    from . import workspace
+
+    names = tuple(n for n in text.replace(" ", "").split(",") if n)
+    bad = [n for n in names if n not in workspace.MAP_DISTRIBUTIONS]
+    if bad or not names:
+        choices = ", ".join(workspace.MAP_DISTRIBUTIONS)
+        raise argparse.ArgumentTypeError(
+            f"distributions are a comma-separated list among {choices}, got {text!r}"
+        )
+    return names
+
+
+def _map_stiffness(choice, params):
+    """``--stiffness``: None (off), "own" (the parameters' k_slider, k_link) or "realistic"."""
+    if choice is None:
+        return False
+    if choice == "own":
+        return True
+    from .stiffness_study import finite_parameters
+
+    return finite_parameters(params)
+
+
 def cmd_workspace(args) -> int:
     from . import workspace
 
@@ -335,6 +359,8 @@ def cmd_workspace(args) -> int:
         f_ext=[args.fx, 0.0, 0.0],
         d_alpha_allow=args.d_alpha_allow,
         tau_max=args.tau_max,
+        distributions=args.distributions,
+        stiffness=_map_stiffness(args.stiffness, params),
     )
     elapsed = time.perf_counter() - t0
     formats = ("npz", "parquet") if args.format == "both" else (args.format,)
@@ -511,6 +537,23 @@ def _add_design_tools(sub):
         default=STUDY.tau_max,
         metavar="N",
         help=f"force limit of every actuator (N), default {STUDY.tau_max:g}",
+    )
+    ws.add_argument(
+        "--distributions",
+        type=_distributions,
+        default=(),
+        metavar="LIST",
+        help="also map d_alpha under these force distributions (within --tau-max), e.g. "
+        "min-deformation,min-max-force, with the least force ratio",
+    )
+    ws.add_argument(
+        "--stiffness",
+        nargs="?",
+        const="own",
+        choices=("own", "realistic"),
+        help="also map the principal stiffnesses: of the parameters' own k_slider, k_link "
+        "(own, the default; rigid ones are infinitely stiff) or, where those are rigid, of "
+        "ball-screw drives and links of the struts' section (realistic)",
     )
     ws.add_argument("--params", metavar="FILE.toml", help="parameter file (default: Table 1)")
     ws.add_argument("--k", type=_positive, metavar="N/m", help="joint stiffness k")

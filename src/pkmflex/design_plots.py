@@ -58,6 +58,21 @@ MAPS = {
 }
 
 
+#: The maps of the extras (:func:`pkmflex.workspace_map` with ``distributions=`` or
+#: ``stiffness=``), written where the map carries them: file stem -> (title, unit).
+EXTRA_MAPS = {
+    **{
+        f"d_alpha_{k}": (f"d_alpha under the {k.replace('_', '-')} forces", "urad")
+        for k in ("weighted", "min_deformation", "min_max_force")
+    },
+    "force_ratio": ("least max_j |tau_j| / tau_max_j (> 1: infeasible)", "-"),
+    "k_min": ("softest principal stiffness, log10", "log10 (N/m)"),
+    "k_x": ("stiffness along x, 1 / C_xx, log10", "log10 (N/m)"),
+    "k_y": ("stiffness along y, 1 / C_yy, log10", "log10 (N/m)"),
+    "k_alpha": ("rotational stiffness, 1 / C_alpha alpha, log10", "log10 (N m/rad)"),
+}
+
+
 def _extent(m):
     return [m.x[0], m.x[-1], m.rows[0], m.rows[-1]]
 
@@ -155,7 +170,9 @@ def _categories(plt, m, labels, colours, title, path):
 
 def workspace_figures(m, out_dir, prefix: str = "ws", path: bool = True) -> list:
     """Write the heatmaps of a :class:`~pkmflex.WorkspaceMap` as PNG files into ``out_dir``:
-    ``<prefix>_<map>.png`` for every map of :data:`MAPS`; returns their paths."""
+    ``<prefix>_<map>.png`` for every map of :data:`MAPS`, and of :data:`EXTRA_MAPS` that the
+    map carries (a stiffness that is infinite everywhere, e.g. ``k_x`` with rigid drives and
+    links, is not drawn); returns their paths."""
     plt = _pyplot()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -184,6 +201,19 @@ def workspace_figures(m, out_dir, prefix: str = "ws", path: bool = True) -> list
             path,
         ),
     }
+    extra = getattr(m, "extra", {})
+    for name, (title, unit) in EXTRA_MAPS.items():
+        if name not in extra:
+            continue
+        v = extra[name]
+        if name.startswith("d_alpha"):
+            figs[name] = _heat(plt, m, v * 1e6, title, unit, path, cmap="RdBu_r", symmetric=True)
+        elif name == "force_ratio":
+            figs[name] = _heat(plt, m, v, title, unit, path, cmap="cividis")
+        elif np.isfinite(v).any():  # a stiffness: infinite along rigid chains, not drawn
+            with np.errstate(divide="ignore"):
+                logk = np.log10(np.where(np.isinf(v), np.nan, v))
+            figs[name] = _heat(plt, m, logk, title, unit, path, cmap="viridis")
     for name, fig in figs.items():
         p = out / f"{prefix}_{name}.png"
         _save(fig, p)

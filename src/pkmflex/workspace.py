@@ -806,6 +806,35 @@ def summary(m: WorkspaceMap) -> list:
             f"up to {np.nanmax(m.peak_tau[where]):.6g} N; max payload +X "
             f"{np.nanmin(pay):.6g} to {np.nanmax(pay):.6g} N"
         )
+    ex = m.extra
+    if valid.any():
+        for s in m.settings.get("distributions", ()):
+            key = f"d_alpha_{s.replace('-', '_')}"
+            v = np.abs(ex[key][valid])
+            lines.append(
+                f"feasible, {s} forces: |d_alpha| up to {np.nanmax(v) * 1e6:.4g} urad"
+                if np.isfinite(v).any()
+                else f"feasible, {s} forces: no point within tau_max"
+            )
+        if "force_ratio" in ex:
+            r = ex["force_ratio"][valid]
+            lines.append(
+                f"feasible: least max |tau_j| / tau_max_j {np.nanmin(r):.4g} to "
+                f"{np.nanmax(r):.4g}; {int(ex['infeasible'][valid].sum())} points with no "
+                "distribution within tau_max"
+            )
+        if "k_min" in ex:
+            st = m.settings["stiffness"]
+            rigid = st["rigid chains"]
+            lines.append(
+                f"feasible: softest principal stiffness {np.nanmin(ex['k_min'][valid]):.4g} to "
+                f"{np.nanmax(ex['k_min'][valid]):.4g} N/m, rotational "
+                f"{np.nanmin(ex['k_alpha'][valid]):.4g} to {np.nanmax(ex['k_alpha'][valid]):.4g}"
+                f" N m/rad (k_slider {st['k_slider [N/m]']:.3g}, k_link {st['k_link [N/m]']:.3g}"
+                " N/m"
+                + (f"; rigid chains {','.join(rigid)}: infinitely stiff" if rigid else "")
+                + ")"
+            )
     return lines
 
 
