@@ -402,3 +402,71 @@ def test_the_compiled_reduction_uses_the_validation_codes():
         validation.TELESCOPIC,
     ) == (3, 4, 5, 8)
     assert "3.0 if ~reach else (4.0 if short else (5.0 if off else (8.0 if tel" in src
+
+
+def test_min_deformation_and_stiffness_metrics_are_the_direct_computations():
+    traj = pf.paper_trajectory(n=201)
+    lim = 7.0e3  # case one needs more than this on part of the path, case two does not
+    finite = {"k_slider": 1.0e8, "k_link": 2.7e8}
+    rows = [{**finite}, {**finite, "L1": 1.15, "k_slider": 5.0e7}]
+    df = pf.sweep(
+        rows,
+        cases=("one", "two"),
+        trajectory=traj,
+        metrics=("deformation", "min_deformation", "principal_stiffness"),
+        tau_max=lim,
+    )
+    units = df.attrs["units"]
+    assert units["max_abs_d_alpha_min_deformation"] == "rad" and units["max_force_ratio"] == "-"
+    assert units["min_principal_stiffness"] == "N/m" and units["min_stiffness_alpha"] == "N m/rad"
+    base = pf.Parameters.paper()
+    zero_load = np.zeros(3)
+    n_infeasible = 0
+    for j, design in enumerate(rows):
+        par = base.replace(**design)
+        for case in ("one", "two"):
+            row = df[(df.design == j) & (df.case == case)].iloc[0]
+            robot = pf.Manipulator.paper_case(case, par)
+            d = robot.deformation(
+                traj.p,
+                traj.pdot,
+                traj.pddot,
+                zero_load,
+                on_invalid="mask",
+                distribution="min-deformation",
+                tau_max=lim,
+            )
+            assert math.isclose(
+                row.max_abs_d_alpha_min_deformation,
+                np.max(np.abs(d.value.d_alpha[d.valid])),
+                rel_tol=1e-9,
+            )
+            assert row.n_infeasible == d.report.counts.get("infeasible", 0)
+            n_infeasible += row.n_infeasible
+            assert row.max_abs_d_alpha_min_deformation <= row.max_abs_d_alpha
+            t = robot.actuator_forces(
+                traj.p, traj.pdot, traj.pddot, distribution="min-max-force", tau_max=1e9
+            )
+            ratio = np.max(np.abs(t[:, robot.active > 0]), axis=1) / lim
+            assert math.isclose(row.max_force_ratio, ratio.max(), rel_tol=1e-9)
+            K = robot.stiffness(traj.p)
+            S = np.diag([1.0, 1.0, 1.0 / par.l0])
+            k = np.linalg.eigvalsh(S @ K @ S)
+            assert math.isclose(row.min_principal_stiffness, k[:, 0].min(), rel_tol=1e-8)
+            C = np.linalg.inv(K)
+            for col, i in (
+                ("min_stiffness_x", 0),
+                ("min_stiffness_y", 1),
+                ("min_stiffness_alpha", 2),
+            ):
+                assert math.isclose(row[col], np.min(1.0 / C[:, i, i]), rel_tol=1e-8), col
+    assert n_infeasible > 0  # the infeasible samples are left out, and counted
+
+
+def test_stiffness_metric_of_rigid_drives_is_the_rotation():
+    traj = pf.paper_trajectory(n=101)
+    df = pf.sweep([{}], cases=("two",), trajectory=traj, metrics=("principal_stiffness",))
+    robot = pf.Manipulator.paper_case("two")
+    ps = robot.principal_stiffness(traj.p)
+    assert math.isclose(df.min_principal_stiffness[0], ps.stiffness[:, 0].min(), rel_tol=1e-12)
+    assert math.isinf(df.min_stiffness_x[0]) and math.isinf(df.min_stiffness_y[0])

@@ -599,6 +599,70 @@ register_metric(
 )
 
 
+def _model_samples(ctx: PathContext):
+    """The path's poses and motion (N, 3) at the samples where the model is defined."""
+    ok = ctx.samples["model_valid"]
+    path = ctx.path
+    return ok, tuple(a.T[ok] for a in (path.p, path.pdot, path.pddot, path.f_ext))
+
+
+def _min_deformation(ctx: PathContext) -> dict:
+    from .workspace import distribution_fields
+
+    ok, (p, pd, pdd, fe) = _model_samples(ctx)
+    out = {"max_abs_d_alpha_min_deformation": math.nan, "max_force_ratio": math.nan}
+    out["n_infeasible"] = 0
+    if not ok.any():
+        return out
+    limits = np.asarray(ctx.limits.tau_max, dtype=np.float64)
+    _, d_alpha, ratio = distribution_fields(ctx.robot, p, pd, pdd, fe, "min-deformation", limits)
+    feasible = ratio <= 1.0
+    out["n_infeasible"] = int((~feasible).sum())
+    out["max_force_ratio"] = float(ratio.max())
+    if feasible.any():
+        out["max_abs_d_alpha_min_deformation"] = float(np.max(np.abs(d_alpha[feasible])))
+    return out
+
+
+register_metric(
+    "min_deformation",
+    {"max_abs_d_alpha_min_deformation": "rad", "max_force_ratio": "-", "n_infeasible": "-"},
+    _min_deformation,
+    "largest |d_alpha| along the path under the min-deformation forces (over the samples where "
+    "some distribution fits within tau_max), the largest least force ratio "
+    "min max_j |tau_j| / tau_max_j (> 1: infeasible) and the number of infeasible samples "
+    "(per-sample linear programs: slower than the built-in metrics)",
+)
+
+
+def _principal_stiffness(ctx: PathContext) -> dict:
+    from .workspace import stiffness_fields
+
+    ok, (p, *_) = _model_samples(ctx)
+    names = ("k_min", "k_x", "k_y", "k_alpha")
+    cols = ("min_principal_stiffness", "min_stiffness_x", "min_stiffness_y", "min_stiffness_alpha")
+    if not ok.any():
+        return dict.fromkeys(cols, math.nan)
+    f = stiffness_fields(ctx.robot, p)
+    return {c: float(np.nanmin(f[n])) for c, n in zip(cols, names)}
+
+
+register_metric(
+    "principal_stiffness",
+    {
+        "min_principal_stiffness": "N/m",
+        "min_stiffness_x": "N/m",
+        "min_stiffness_y": "N/m",
+        "min_stiffness_alpha": "N m/rad",
+    },
+    _principal_stiffness,
+    "softest principal stiffness of the stiffness model along the path (in (x, y, l0 alpha)), "
+    "and the least stiffness along x, y (1 / C_xx, 1 / C_yy) and in rotation (1 / C_aa); the "
+    "design's k_slider, k_link: with rigid ones (inf) their directions are infinitely stiff "
+    "(the minimum is the rotation's, k_x and k_y may be inf)",
+)
+
+
 def resolve(metrics) -> tuple:
     """Metric names -> :class:`Metric` objects (default :data:`DEFAULT_METRICS`)."""
     names = (
