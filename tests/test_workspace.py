@@ -348,3 +348,21 @@ def test_bad_extras_are_refused_with_a_clear_message():
     ):
         with pytest.raises((ValueError, TypeError), match=match):
             pf.workspace_map(robot, x, x, **kw)
+
+
+def test_distribution_fields_follow_a_per_point_motion():
+    robot = pf.Manipulator.paper_case("two")
+    rng = np.random.default_rng(3)
+    shape = (Y.size, X.size)
+    pdot, pddot = rng.normal(0, 0.3, shape + (3,)), rng.normal(0, 2.0, shape + (3,))
+    m = pf.workspace_map(
+        robot, X, Y, alpha=0.1, pdot=pdot, pddot=pddot, distributions="min-deformation"
+    )
+    P = _poses(m)
+    ok = np.flatnonzero(m.model_valid.ravel())[::9]
+    d = robot.deformation(
+        P[ok], pdot.reshape(-1, 3)[ok], pddot.reshape(-1, 3)[ok], distribution="min-deformation"
+    )
+    np.testing.assert_allclose(
+        m.d_alpha_min_deformation.ravel()[ok], d.d_alpha, rtol=1e-8, atol=1e-15
+    )
