@@ -63,6 +63,13 @@ def test_version_and_bare_usage():
         assert summary and summary in hit[0]
 
 
+def test_python_dash_m_is_the_command():
+    r = subprocess.run(
+        [sys.executable, "-m", "pkmflex", "--version"], capture_output=True, text=True, timeout=600
+    )
+    assert r.returncode == 0 and r.stdout.strip() == f"pkmflex {pf.__version__}"
+
+
 def test_every_subcommand_has_a_description_and_an_example():
     commands = cli.build_parser()._subparsers._group_actions[0].choices
     assert {"reproduce", "simulate", "check-params", "params", "warm-up"} <= set(commands)

@@ -45,14 +45,15 @@ fall back to an enumeration of the candidate points of least norm (the origin, t
 onto every slab boundary and every vertex), feasible to a relative 1e-12.
 
 Two paths. The straight-line kernels (``_vector*``) write the same algorithms over scalars,
-with selects instead of branches (80-300 ns per sample); each writes a margin per sample, and
-a sample they do not settle (a degenerate certificate, d_alpha independent of the null space,
-an infeasible sample, a basis not of rank r) is solved again by the general path
+with selects instead of branches, vectorized by LLVM (18-43 ns per sample); each writes a
+margin per sample, and a sample they do not settle (a degenerate certificate, d_alpha
+independent of the null space, an infeasible sample, a basis not of rank r) is solved again
+by the general path
 (``_general``: small arrays, branches, every case; about 1 us per sample), which is also the
 one the payload uses.
 
 Layout: structure of arrays, ``(k, N)`` in and out, as the emitted kernels; a ``prange`` over
-samples (straight-line) or over blocks of samples, each block with its own scratch arrays
+samples (vectorized) or over blocks of samples, each block with its own scratch arrays
 (general).
 """
 
@@ -503,13 +504,14 @@ def _general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, ou
 
 # -- the straight-line kernels -----------------------------------------------------------------
 # Per sample, the same algorithms as above written as straight-line code over scalars, with
-# selects instead of branches (the general path above, with its small arrays and branches, runs
-# at about 1 us per sample; these at 80-300 ns). With every helper inlined by Numba
-# (inline="always") LLVM vectorizes these loops across samples and they run at 13-37 ns, but
-# Numba's inlining then takes about 9 minutes to compile them, on every machine once: the
-# helpers stay plain functions. A sample these do not settle (a degenerate certificate, d_alpha
-# independent of the null space, an infeasible sample under "min-deformation", a basis that is
-# not of rank r) is flagged and solved by :func:`_general`.
+# selects instead of branches, so that LLVM vectorizes the loops across samples (the general
+# path above, with its small arrays and branches, runs at about 1 us per sample; these at
+# 18-43 ns). Only the per-sample functions called from the loops are inlined by Numba
+# (inline="always"), which LLVM needs to vectorize the loop; the small helpers they call are
+# left to LLVM's own inliner. Inlining those too in Numba gains little (13-37 ns) and takes
+# Numba about 9 minutes to compile, against 20 s. A sample these do not settle (a degenerate
+# certificate, d_alpha independent of the null space, an infeasible sample under
+# "min-deformation", a basis that is not of rank r) is flagged and solved by :func:`_general`.
 @njit(error_model="numpy")
 def _pick(v, best, k, kb):
     up = v > best
@@ -531,7 +533,7 @@ def _cliv(x, lo, hi):
     return 0.5 * (lo + hi) if lo > hi else min(max(x, lo), hi)
 
 
-@njit(error_model="numpy")
+@njit(inline="always", error_model="numpy")
 def _basis_v(p00, p01, p02, p03, p04, p11, p12, p13, p14, p22, p23, p24, p33, p34, p44, r):
     """The pivoted Cholesky factor of P (rank r, its upper triangle given): the smallest pivot
     less 1e-3 (an exact projector's pivots are >= 1/5), first column (5), second column (5).
@@ -618,7 +620,7 @@ def _solve2v(a0_, a1_, ra, b0_, b1_, rb):
     return (ra * b1_ - rb * a1_) / det, (a0_ * rb - b0_ * ra) / det, det
 
 
-@njit(error_model="numpy")
+@njit(inline="always", error_model="numpy")
 def _cert_lam(st):
     """lam at which the three rows of the best subset are at +-s* (Cramer on the pair with
     the largest cross product); and a margin, 0 where the subset is degenerate (a zero
@@ -695,7 +697,7 @@ def _tb(st, A, Pv, iQ, S, v, k):
     )
 
 
-@njit(error_model="numpy")
+@njit(inline="always", error_model="numpy")
 def _mindef2(
     a0_, a1_, a2_, a3_, a4_, g00, g10, g20, g30, g40, g01, g11, g21, g31, g41, d, c0, c1, bsum
 ):
@@ -787,7 +789,7 @@ def _mindef2(
     return lam0, lam1, margin
 
 
-@njit(error_model="numpy")
+@njit(inline="always", error_model="numpy")
 def _scan3(
     a0_,
     a1_,
@@ -830,7 +832,7 @@ def _scan3(
     return st
 
 
-@njit(error_model="numpy")
+@njit(inline="always", error_model="numpy")
 def _sample2(t, p, a0i, b2, b3, b4, m, w, strategy):
     """One sample, r = 2: (tau (5), d_alpha, s, margin); margin <= 0: not settled.
 

@@ -615,7 +615,9 @@ def _min_deformation(ctx: PathContext) -> dict:
     if not ok.any():
         return out
     limits = np.asarray(ctx.limits.tau_max, dtype=np.float64)
-    _, d_alpha, ratio = distribution_fields(ctx.robot, p, pd, pdd, fe, "min-deformation", limits)
+    _, d_alpha, _ = distribution_fields(ctx.robot, p, pd, pdd, fe, "min-deformation", limits)
+    # the least force ratio is the min-max program's (min-deformation's is its own forces')
+    ratio = distribution_fields(ctx.robot, p, pd, pdd, fe, "min-max-force", limits)[2]
     feasible = ratio <= 1.0
     out["n_infeasible"] = int((~feasible).sum())
     out["max_force_ratio"] = float(ratio.max())

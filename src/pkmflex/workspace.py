@@ -535,7 +535,8 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
                 robot, Pi, sel["pdot"], sel["pddot"], sel["f_ext"], s, limits, weights
             )
             if s in dist_mod.CONSTRAINED:
-                ratio = r
+                if s == "min-max-force":  # its ratio is the least one; min-deformation's
+                    ratio = r  # is that of its own forces (above 1 only where infeasible)
                 bad = r > 1.0
                 tau[bad], d_alpha[bad] = np.nan, np.nan
             key = s.replace("-", "_")
@@ -543,7 +544,7 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
             extra[f"d_alpha_{key}"][idx] = d_alpha
             extra[f"tau_{key}"] = np.full((5, n), np.nan)
             extra[f"tau_{key}"][:, idx] = tau.T
-        if ratio is None:  # only "weighted": the least ratio from the min-max program
+        if ratio is None:  # the least ratio from the min-max program
             ratio = distribution_fields(
                 robot, Pi, sel["pdot"], sel["pddot"], sel["f_ext"], "min-max-force", limits
             )[2]
