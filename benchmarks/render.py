@@ -14,6 +14,9 @@ TARGETS = {
     "cold_start_s": 60.0,  # import + first call, cold Numba cache
     "generate_s": 120.0,  # make generate
     "accuracy": 1e-12,  # relative to the unoptimized derivation
+    "api_ratio": 1.25,  # actuator_forces over the bare kernel, N = 1e6
+    "dist_ratio": 3.0,  # min-deformation, min-max-force over the min-norm kernel, N = 1e6
+    "payload_ms": 50.0,  # max_payload(distribution="optimal"), paper path
 }
 
 #: Keys of the timed variants (``Case.key``).
@@ -43,6 +46,8 @@ class Report:
     mem: dict = field(default_factory=dict)
     acc: dict = field(default_factory=dict)
     vec: dict = field(default_factory=dict)
+    more: list = field(default_factory=list)  # bandwidth, API and distribution cases
+    traffic: dict = field(default_factory=dict)  # bytes per sample, see :func:`_memory`
 
     def reference(self):
         """pkmflex's kernel on one thread, by N: what the ratios divide by."""
@@ -129,6 +134,8 @@ def markdown(r: Report) -> str:
     )
     add("")
     L += _timings(r)
+    L += _memory(r)
+    L += _api(r)
     L += _ops(r)
     L += _checks(r)
     L += _hot_loop(r)
@@ -241,9 +248,10 @@ def _checks(r):
     if k2 and v is not None:
         s = v / k2.median
         L.append(
-            f"| speed-up on 2 threads, N = {nbig:.0e} | {s:.2f}x ({k2.median:.1f} "
-            f"ns/sample; best rounds {k1.best / k2.best:.2f}x) | >= {T['speedup_2t']}x | "
-            f"{_met(s, T['speedup_2t'], below=False)} |"
+            f"| speed-up on 2 threads, N = {nbig:.0e}: median 1-thread round over median "
+            f"2-thread round | {s:.2f}x ({k2.median:.1f} ns/sample; median of the per-round "
+            f"ratios {paired_speedup(k1, k2):.2f}x, best rounds {k1.best / k2.best:.2f}x) | "
+            f">= {T['speedup_2t']}x | {_met(s, T['speedup_2t'], below=False)} |"
         )
     L += _start_rows(r.start)
     text, val = _gen_value(r.gen)
@@ -377,3 +385,189 @@ def _hot_loop(r):
         "",
     ]
     return L
+
+
+def paired_speedup(one, two):
+    """Median over rounds of one round's time on one thread over the same round's on two
+    (the rounds are interleaved, so a round's pair saw the same machine load)."""
+    pairs = [a / b for a, b in zip(one.samples, two.samples) if b > 0]
+    return float(np.median(pairs)) if pairs else float("nan")
+
+
+def _find(cases, key, threads, n=None):
+    for c in cases:
+        if c.key == key and c.threads == threads and c.ok and (n is None or c.n == n):
+            return c
+    return None
+
+
+def _memory(r):
+    from .bandwidth import (
+        BYTES_PER_ELEMENT,
+        COPY,
+        COPY_NUMPY,
+        PAGE,
+        TOUCH_FRESH,
+        TOUCH_REUSED,
+        gb_per_s,
+        memory_bound_ns,
+    )
+
+    if not r.more or not r.traffic:
+        return []
+    cs = [c for c in r.more if c.key in BYTES_PER_ELEMENT]
+    if not cs:
+        return []
+    n = cs[0].n
+    L = [
+        "## Memory bandwidth, first touch, bytes per sample",
+        "",
+        f"Copy of {n:.1e} float64 ({n * 8 / 1e6:.0f} MB per array"
+        f"{', far beyond the caches' if n * 8 > 2**26 else ', within the caches (--quick)'}), "
+        f"timed in the same rounds as the kernels. Bandwidth in GB/s (1e9 bytes) counts read + "
+        f"write bytes, the STREAM convention: 2 x 8 bytes per element for copy, 8 for a write "
+        f"(the write-allocate read of the destination is not counted).",
+        "",
+        "| variant | threads | ns per element (median) | GB/s (median) | GB/s (best round) |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for c in cs:
+        if not c.ok:
+            L.append(f"| {c.variant} | {c.threads} | error: {c.error} | | |")
+            continue
+        b = BYTES_PER_ELEMENT[c.key]
+        L.append(
+            f"| {c.variant} | {c.threads} | {c.median:.3f} | {gb_per_s(c.median, b):.1f} | "
+            f"{gb_per_s(c.best, b):.1f} |"
+        )
+    L.append("")
+    parts = []
+    for t in sorted({c.threads for c in cs}):
+        f, u = _find(cs, TOUCH_FRESH, t), _find(cs, TOUCH_REUSED, t)
+        if f and u:
+            d = f.median - u.median
+            parts.append(
+                f"{t} thread(s): {f.median:.3f} against {u.median:.3f} ns per 8 bytes, "
+                f"first touch {d:.3f} ns per 8 bytes = {d * PAGE / 8 / 1e3:.2f} us per "
+                f"4 KiB page ({f.median / u.median:.1f}x the reused array)"
+            )
+    if parts:
+        L += [
+            "First touch, writing a fresh `np.empty` array against a reused one: "
+            + "; ".join(parts)
+            + ".",
+            "",
+        ]
+    tr = r.traffic
+    L += [
+        "Bytes each sample moves, counted from the kernels' signatures (`generated/chain.py`: "
+        "every `(k, N) float64` argument, written or read), against the copy bandwidth on the "
+        "same number of threads: memory-bound time = bytes / bandwidth, and the measured time "
+        "over it (1: the loop runs at memory speed; the bench passes a full `(N, 3)` f_ext, "
+        "not a broadcast one).",
+        "",
+        "| chain | threads | bytes read / written per sample | memory-bound ns/sample | "
+        "measured ns/sample (median) | measured / memory-bound |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    threads = sorted({c.threads for c in cs if c.key == COPY})
+    for label, key, rw in tr["rows"]:
+        for t in threads:
+            cp = _find(cs, COPY, t) or _find(cs, COPY_NUMPY, t)
+            m = _find(r.cases + r.more, key, t, tr["n"])
+            if cp is None:
+                continue
+            gbs = gb_per_s(cp.median, BYTES_PER_ELEMENT[cp.key])
+            bound = memory_bound_ns(sum(rw), gbs)
+            meas = f"{m.median:.1f}" if m else "n/a"
+            ratio = f"{m.median / bound:.2f}x" if m else ""
+            L.append(f"| {label} | {t} | {rw[0]} / {rw[1]} | {bound:.2f} | {meas} | {ratio} |")
+    L += ["", tr["note"], ""]
+    return L
+
+
+def _api(r):
+    from . import api
+
+    if not r.more:
+        return []
+    T = TARGETS
+    n = next((c.n for c in r.more if c.key == api.KERNEL_FRESH), None)
+    if n is None:
+        return []
+    pool = r.cases + r.more
+
+    def pick(key, t):
+        for c in pool:
+            if c.key == key and c.threads == t and c.n == n and c.ok:
+                return c
+        return None
+
+    L = [
+        f"## The API and the force distributions against the bare kernel, N = {n:.0e}",
+        "",
+        f'Case "two", the same random valid states (the distributions with tau_max = '
+        f"{api.TAU_MAX:.0e} N, every sample feasible), timed in the same rounds as the bare "
+        f"kernel; the ratio divides by the bare `full_chain` kernel (minimum-norm forces) on the "
+        f"same number of threads. `simulate` runs along the paper's path sampled {n:.0e} "
+        f"times.",
+        "",
+        "| variant | threads | ns/sample (median) | range over rounds | ratio to bare kernel "
+        "| target | met |",
+        "|---|---:|---:|---:|---:|---|---|",
+    ]
+    rows = [
+        (KERNEL, "bare kernel `kernels.full_chain`, outputs reused", None),
+        (api.KERNEL_FRESH, "bare kernel, outputs `np.empty` each call", None),
+        (API, "`robot.actuator_forces` (min-norm)", T["api_ratio"]),
+        (api.DEFORMATION, "`robot.deformation` (its own chain)", None),
+        (api.GENERALIZED, "`robot.generalized_forces` (its own kernel)", None),
+        (api.SIMULATE, "`pf.simulate(robot, traj)` (deformation chain + result)", None),
+    ]
+    for d in api.STRATEGIES:
+        target = T["dist_ratio"] if d != "weighted" else None
+        rows.append((api.dist_key(d), f"`actuator_forces(distribution={d!r})`", target))
+    rows.append((api.REDUNDANCY, "component: `kernels.redundancy_chain` alone", None))
+    for d in api.STRATEGIES:
+        rows.append((api.distribute_key(d), f"component: `lpsolve.distribute` alone, {d}", None))
+    threads = sorted({c.threads for c in r.more if c.key == api.KERNEL_FRESH})
+    for t in threads:
+        ref = pick(KERNEL, t)
+        for key, label, target in rows:
+            c = pick(key, t)
+            if c is None:
+                err = next((x.error for x in pool if x.key == key and x.threads == t), None)
+                L.append(f"| {label} | {t} | {'error: ' + err if err else 'n/a'} | | | | |")
+                continue
+            med, rng = fmt_ns(c)
+            ratio = c.median / ref.median if ref else None
+            tgt = f"<= {target}x" if target else ""
+            met = _met(ratio, target) if target else ""
+            L.append(
+                f"| {label} | {t} | {med} | {rng} | "
+                f"{f'{ratio:.2f}x' if ratio is not None else ''} | {tgt} | {met} |"
+            )
+    L.append("")
+    for t in threads:
+        c = next((x for x in r.more if x.key == api.PAYLOAD and x.threads == t), None)
+        if c is None:
+            continue
+        if not c.ok:
+            L.append(f"- `max_payload`, {t} thread(s): error: {c.error}")
+            continue
+        ms, best = c.median * c.n / 1e6, c.best * c.n / 1e6
+        L.append(
+            f'- `SimulationResult.max_payload(distribution="optimal")` on the paper path '
+            f"({c.n} samples), {t} thread(s): {ms:.1f} ms (best round {best:.1f} ms; "
+            f"{c.median:,.0f} ns/sample); target < {T['payload_ms']:.0f} ms: "
+            f"{_met(ms, T['payload_ms'])}"
+        )
+    L.append("")
+    return L
+
+
+def more_lines(report):
+    """One console line per bandwidth, API and distribution case."""
+    for c in report.more:
+        med, _ = fmt_ns(c)
+        yield f"  {c.variant:56s} {c.threads} thr  N={c.n:.0e}: {med:>10s} ns/sample"

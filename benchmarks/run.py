@@ -11,6 +11,12 @@ noise hits them alike):
 - the single-pass-CSE Numba baselines (printed like pkmflex's kernels, with polynomial and with
   libm sin/cos; 1 thread, N = 1e5, 1e6) and the vectorized ``sympy.lambdify`` baseline
   (N = 1e5), built by :mod:`benchmarks.baselines`;
+- the machine's copy bandwidth and first-touch cost (:mod:`benchmarks.bandwidth`) and, from the
+  bytes each sample moves, the kernel's and the API's time against the memory-bound time;
+- at N = 1e6 on 1 and 2 threads, the API (``actuator_forces``, ``deformation``,
+  ``generalized_forces``, ``simulate``), the kernel writing into fresh outputs, the force
+  distributions and their components, and ``max_payload(distribution="optimal")`` on the
+  paper path, each against the bare kernel (:mod:`benchmarks.api`);
 
 and, in fresh interpreters, the start-up (``import pkmflex`` and a first full-chain call, with
 a warm and with an empty Numba cache), the time of ``python -m derive`` (``make generate``)
@@ -21,7 +27,7 @@ what the compiler made of the hot loops, prints the tables and writes them to
 
 Usage, from the repository root::
 
-    python -m benchmarks.run                      # the full suite, about 5 min (make bench)
+    python -m benchmarks.run                      # the full suite, about 2-3 min (make bench)
     python -m benchmarks.run --quick --no-write   # a smoke test, about 1 min
     python -m benchmarks.run --rounds 15          # more timed rounds per variant
 
@@ -35,7 +41,7 @@ import time
 
 import numpy as np
 
-from . import analysis, baselines, harness, processes, render
+from . import analysis, api, bandwidth, baselines, harness, processes, render
 from .harness import Case
 from .render import API, KERNEL, LAMBDIFY, SINGLE_PASS, SINGLE_PASS_LIBM, Report
 
@@ -99,6 +105,33 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
     ]
     cases.append(Case(LAMBDIFY, "lambdify baseline (NumPy)", 1, sizes[1], lam(sizes[1])))
     return cases
+
+
+def traffic(n):
+    """Bytes per sample of the bare kernel and of ``actuator_forces``, for the report."""
+    from pkmflex import kernels
+
+    k = bandwidth.traffic(kernels.full_chain.py_func.__doc__)
+    kc = bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__)
+    in_cache, in_memory = bandwidth.api_traffic(*kc, user_read=k[0], user_written=5 * 8)
+    f = bandwidth.write_allocate_factor(*k)
+    note = (
+        f"The API's chunk buffers (`pkmflex.batches.CHUNK` samples, {sum(kc) // 8 + 12} rows "
+        f"of float64) come to {(sum(kc) + k[0]) * (1 << 16) / 2**20:.1f} MiB against a "
+        f"32 MiB L3 shared with the other core, so the API's bound lies between its two rows. "
+        f"Counting the write-allocate read of every written byte (for the kernel and the copy "
+        f"alike) multiplies the kernel's measured / memory-bound ratio by {f:.2f}."
+    )
+    return {
+        "n": n,
+        "note": note,
+        "rows": [
+            ("bare kernel `full_chain`, outputs reused", render.KERNEL, k),
+            ("bare kernel, outputs `np.empty` each call", api.KERNEL_FRESH, k),
+            ("`actuator_forces`, chunk buffers in cache", render.API, in_cache),
+            ("`actuator_forces`, chunk buffers in memory", render.API, in_memory),
+        ],
+    }
 
 
 def check_accuracy(robot, base, soa, n, n_lambdify, log):
@@ -192,15 +225,21 @@ def main(argv=None):
     full = harness.structure_of_arrays(harness.random_inputs(big, robot))
     soa = {n: tuple(np.ascontiguousarray(a[:, :n]) for a in full) for n in sizes}
     api_in = {n: tuple(np.ascontiguousarray(a.T) for a in soa[n]) for n in sizes if n >= 10**4}
-    cases = build_cases(robot, base, soa, api_in, sizes, harness.thread_counts())
+    threads = harness.thread_counts()
+    cases = build_cases(robot, base, soa, api_in, sizes, threads)
+    more = bandwidth.cases(threads, 10**6 if quick else bandwidth.COPY_N)
+    more += api.cases(robot, soa[big], api_in[big], threads)
 
     log(f"timing ({rounds} rounds):")
-    harness.time_cases(cases, rounds, min_time, log)
+    harness.time_cases(cases + more, rounds, min_time, log)
     info["threading_layer"] = harness.threading_layer()
     report = Report(
         info=info, cases=cases, rounds=rounds, ops=ops, baseline=meta, emitter_module=EMITTER_MODULE
     )
+    report.more, report.traffic = more, traffic(big)
     for line in render.case_lines(report):
+        log(line)
+    for line in render.more_lines(report):
         log(line)
 
     log("accuracy:")

@@ -87,3 +87,52 @@ def test_pkmflex_agrees_with_single_pass(setup, variant):
     a, b = np.vstack(a), np.vstack(b)
     normwise = (np.abs(a - b).max(axis=1) / np.abs(b).max(axis=1)).max()
     assert normwise <= 1e-12
+
+
+# -- pure logic of the bandwidth and traffic report (no timing) -------------------------------
+def test_traffic_counts_the_full_chain_signature():
+    from benchmarks import bandwidth
+    from pkmflex import kernels
+
+    # p, pd, pdd, fext read (4 x 3 rows); tau 5, d_alpha 1, cond 1 written
+    assert bandwidth.traffic(kernels.full_chain.py_func.__doc__) == (96, 56)
+    # the checked twin also writes the 7 rows of the pose checks
+    assert bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__) == (96, 112)
+
+
+def test_traffic_ignores_per_call_vectors():
+    from benchmarks import bandwidth
+
+    doc = """
+    Parameters
+    ----------
+    x : (2, N) float64, rows (a, b)
+    theta : (38,) float64, parameters
+    w : (5,) float64, weights
+    out : (4, N) float64, written: something
+    """
+    assert bandwidth.traffic(doc) == (16, 32)
+
+
+def test_bandwidth_arithmetic():
+    from benchmarks import bandwidth
+
+    assert bandwidth.gb_per_s(2.0, 16) == 8.0  # 16 bytes in 2 ns: 8 GB/s
+    assert bandwidth.memory_bound_ns(152, 8.0) == 19.0
+    in_cache, in_memory = bandwidth.api_traffic(96, 112, user_read=96, user_written=40)
+    assert in_cache == (96, 40)
+    assert in_memory == (96 + 96 + 40 + 88, 40 + 96 + 112)
+    # write-allocate: the copy 16 -> 24 bytes, a chain writing nothing is unaffected by it
+    assert bandwidth.write_allocate_factor(96, 0) == pytest.approx(16 / 24)
+    assert bandwidth.write_allocate_factor(8, 8) == pytest.approx(1.0)
+
+
+def test_paired_speedup_is_the_median_of_per_round_ratios():
+    from benchmarks.harness import Case
+    from benchmarks.render import paired_speedup
+
+    one, two = Case("k", "k", 1, 10, None), Case("k", "k", 2, 10, None)
+    one.samples, two.samples = [10.0, 20.0, 12.0], [5.0, 5.0, 10.0]
+    assert paired_speedup(one, two) == 2.0  # ratios 2, 4, 1.2
+    two.samples = []
+    assert np.isnan(paired_speedup(one, two))

@@ -1,0 +1,106 @@
+"""The public API and the force distributions against the bare kernel, at one N.
+
+Variants (:class:`benchmarks.harness.Case`, timed with the rest of the suite so that the
+ratios to the bare ``full_chain`` kernel come from the same rounds):
+
+- ``full_chain`` writing into freshly allocated outputs (``np.empty`` every call), to tell
+  the first-touch cost of new arrays from the API's own overhead;
+- ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
+  path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case);
+- ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
+  ``min-max-force`` (``tau_max`` large, so every sample is feasible), and their two
+  components: ``kernels.redundancy_chain`` alone and ``lpsolve.distribute`` alone;
+- ``SimulationResult.max_payload(distribution="optimal")`` on the paper's 1001-sample path.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .harness import Case
+
+#: ``tau_max`` (N) of the distribution rows: large, every sample feasible.
+TAU_MAX = 1e5
+STRATEGIES = ("weighted", "min-deformation", "min-max-force")
+
+KERNEL_FRESH = "kernel_fresh"
+DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_simulate"
+REDUNDANCY, PAYLOAD = "redundancy_chain", "max_payload"
+
+
+def dist_key(strategy):
+    return f"dist:{strategy}"
+
+
+def distribute_key(strategy):
+    return f"distribute:{strategy}"
+
+
+def cases(robot, soa, rows, threads):
+    """The variants at ``n`` = the batch size of ``soa`` ((3, n) arrays) and ``rows`` ((n, 3))."""
+    import pkmflex as pf
+    from pkmflex import kernels, lpsolve
+
+    theta, act = robot.theta, robot.active
+    n = soa[0].shape[1]
+    p, pd, pdd, f = rows
+
+    def fresh():
+        kernels.full_chain(*soa, theta, act, np.empty((5, n)), np.empty((1, n)), np.empty((1, n)))
+
+    traj = pf.paper_trajectory(n=n)
+    red = tuple(np.empty((k, n)) for k in (5, 15, 1, 3, 1))
+    kernels.redundancy_chain(*soa, theta, act, *red)
+    lim, wts = np.full(5, TAU_MAX), 1.0 / np.full(5, TAU_MAX) ** 2
+    dist_out = (np.empty((5, n)), np.empty((1, n)), np.empty((1, n)))
+    codes = {
+        "weighted": lpsolve.WEIGHTED,
+        "min-deformation": lpsolve.MIN_DEFORMATION,
+        "min-max-force": lpsolve.MIN_MAX_FORCE,
+    }
+    paper = pf.simulate(pf.Manipulator.paper_case("two"), pf.paper_trajectory())
+
+    def redundancy():
+        kernels.redundancy_chain(*soa, theta, act, *red)
+
+    def api_dist(d):
+        return lambda: robot.actuator_forces(p, pd, pdd, f, distribution=d, tau_max=TAU_MAX)
+
+    def distribute(code):
+        return lambda: lpsolve.distribute(*red[:4], act, lim, wts, code, *dist_out)
+
+    out = []
+    for t in threads:
+        out += [
+            Case(KERNEL_FRESH, "bare kernel, outputs allocated each call", t, n, fresh),
+            Case(
+                DEFORMATION, "`robot.deformation`", t, n, lambda: robot.deformation(p, pd, pdd, f)
+            ),
+            Case(
+                GENERALIZED,
+                "`robot.generalized_forces`",
+                t,
+                n,
+                lambda: robot.generalized_forces(p, pd, pdd),
+            ),
+            Case(SIMULATE, "`pf.simulate(robot, traj)`", t, n, lambda: pf.simulate(robot, traj)),
+        ]
+        out += [
+            Case(dist_key(d), f"`actuator_forces(..., distribution={d!r})`", t, n, api_dist(d))
+            for d in STRATEGIES
+        ]
+        out.append(Case(REDUNDANCY, "`kernels.redundancy_chain` alone", t, n, redundancy))
+        out += [
+            Case(distribute_key(d), f"`lpsolve.distribute` alone, {d}", t, n, distribute(c))
+            for d, c in codes.items()
+        ]
+        out.append(
+            Case(
+                PAYLOAD,
+                '`max_payload(distribution="optimal")`, paper path',
+                t,
+                paper.t.size,
+                lambda: paper.max_payload(distribution="optimal"),
+            )
+        )
+    return out

@@ -1,0 +1,135 @@
+"""The machine's memory bandwidth and first-touch cost, and the bytes each chain moves.
+
+The timed variants are :class:`benchmarks.harness.Case` objects timed with the rest of the
+suite (same process, rounds interleaved), so the memory-bound time per sample they give is
+comparable with the kernels' measured ns/sample:
+
+- a STREAM-like copy ``a[:] = b`` (NumPy, one thread) and a Numba ``prange`` copy (1 and 2
+  threads) on two arrays far beyond the caches; the bandwidth counts read + write bytes, the
+  STREAM convention (2 x 8 bytes per element for copy; the write-allocate read of the
+  destination is not counted);
+- the first touch: writing every element of a freshly allocated ``np.empty`` array (the
+  page faults and the kernel zeroing the pages) against writing into a reused one.
+
+:func:`traffic` counts, from a kernel's NumPy-style docstring, the bytes one sample reads and
+writes (every ``(k, N) float64`` parameter, written when its description says so).
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from .harness import Case
+
+#: Elements (float64) of each copy array: 320 MB, ten times the 32 MiB L3.
+COPY_N = 40_000_000
+
+#: Case keys.
+COPY_NUMPY, COPY, TOUCH_FRESH, TOUCH_REUSED = "copy_numpy", "copy", "touch_fresh", "touch_reused"
+#: Bytes per element counted by each key (STREAM convention: read + write).
+BYTES_PER_ELEMENT = {COPY_NUMPY: 16, COPY: 16, TOUCH_FRESH: 8, TOUCH_REUSED: 8}
+PAGE = 4096
+
+_PARAM = re.compile(r"^\s*(\w+)\s*:\s*\((\d+),\s*N\)\s*float64\s*,?\s*(.*)$")
+
+
+def traffic(doc: str):
+    """(bytes read, bytes written) per sample by a kernel documented as in ``generated/``.
+
+    Every parameter ``name : (k, N) float64, ...`` moves ``8 k`` bytes per sample; it is an
+    output if its description starts with ``written``, an input otherwise. Per-call vectors
+    (``(38,)``, ``(5,)``) are not per sample and are not counted.
+    """
+    read = written = 0
+    for line in doc.splitlines():
+        m = _PARAM.match(line)
+        if m:
+            nbytes = 8 * int(m.group(2))
+            if m.group(3).startswith("written"):
+                written += nbytes
+            else:
+                read += nbytes
+    return read, written
+
+
+def gb_per_s(ns_per_element: float, bytes_per_element: int) -> float:
+    """Bandwidth (GB/s, 1e9 bytes) of ``bytes_per_element`` moved in ``ns_per_element``."""
+    return bytes_per_element / ns_per_element
+
+
+def memory_bound_ns(bytes_per_sample: float, gbs: float) -> float:
+    """Least time per sample (ns) to move ``bytes_per_sample`` at ``gbs`` GB/s."""
+    return bytes_per_sample / gbs
+
+
+def api_traffic(kernel_read: int, kernel_written: int, user_read: int, user_written: int):
+    """(read, written) bytes per sample of a checked API call through the chunk loop
+    (``pkmflex.batches``), with its ``(k, chunk)`` buffers in cache and in memory.
+
+    In cache, only the user's rows move: read once by the gather into the buffers and the kept
+    outputs written once by the copy back. If the buffers leave the cache, they add the
+    gather's writes (``user_read``), the kernel's reads and writes, the copy back's reads
+    (``user_written``) and the checks' reads of p, the pose quantities (q, cos beta: 7 rows)
+    and cond (1 row), 88 bytes.
+    """
+    in_cache = (user_read, user_written)
+    checks = 8 * (3 + 7 + 1)
+    in_memory = (
+        user_read + kernel_read + user_written + checks,
+        user_written + user_read + kernel_written,
+    )
+    return in_cache, in_memory
+
+
+def write_allocate_factor(read: int, written: int, copy_bytes: int = 16) -> float:
+    """How the measured / memory-bound ratio changes if every written byte is also read
+    (write-allocate), for the chain and for the copy alike: the chain's bytes grow by
+    ``(read + 2 written) / (read + written)``, the copy's by 24 / 16."""
+    return ((read + 2 * written) / (read + written)) / ((copy_bytes + copy_bytes / 2) / copy_bytes)
+
+
+def _copy_kernel():
+    import numba
+
+    @numba.njit(parallel=True, cache=False)
+    def copy(dst, src):
+        for i in numba.prange(src.size):
+            dst[i] = src[i]
+
+    @numba.njit(parallel=True, cache=False)
+    def fill(dst, value):
+        for i in numba.prange(dst.size):
+            dst[i] = value
+
+    return copy, fill
+
+
+def cases(threads, n=COPY_N):
+    """The copy and first-touch variants on two ``n``-element arrays (2 x 8 n bytes)."""
+    copy, fill = _copy_kernel()
+    a = np.empty(n)
+    b = np.full(n, 1.0)
+    a[:] = b
+
+    def np_copy():
+        a[:] = b
+
+    def nb_copy():
+        copy(a, b)
+
+    def fresh():
+        fill(np.empty(n), 2.0)
+
+    def reused():
+        fill(a, 2.0)
+
+    out = [Case(COPY_NUMPY, "copy `a[:] = b` (NumPy)", 1, n, np_copy)]
+    for t in threads:
+        out += [
+            Case(COPY, "copy (Numba `prange`)", t, n, nb_copy),
+            Case(TOUCH_FRESH, "write into a fresh `np.empty` array", t, n, fresh),
+            Case(TOUCH_REUSED, "write into a reused array", t, n, reused),
+        ]
+    return out
