@@ -54,6 +54,21 @@ def traffic(doc: str):
     return read, written
 
 
+def huge_pages() -> str:
+    """The transparent-huge-page settings (``enabled``, ``defrag``), as the kernel marks them."""
+    from pathlib import Path
+
+    out = []
+    for name in ("enabled", "defrag"):
+        try:
+            text = Path(f"/sys/kernel/mm/transparent_hugepage/{name}").read_text()
+            m = re.search(r"\[(\w[\w+]*)\]", text)
+            out.append(f"{name} {m.group(1) if m else text.strip()}")
+        except OSError:
+            out.append(f"{name} unknown")
+    return ", ".join(out)
+
+
 def gb_per_s(ns_per_element: float, bytes_per_element: int) -> float:
     """Bandwidth (GB/s, 1e9 bytes) of ``bytes_per_element`` moved in ``ns_per_element``."""
     return bytes_per_element / ns_per_element

@@ -455,7 +455,10 @@ def _memory(r):
         L += [
             "First touch, writing a fresh `np.empty` array against a reused one: "
             + "; ".join(parts)
-            + ".",
+            + f". NumPy asks for transparent huge pages on arrays of 4 MiB and more (here THP "
+            f"{r.traffic.get('thp', 'unknown')}), so the faults are of 2 MiB pages where the "
+            f"kernel finds them (with defrag madvise a fault may compact memory first); the "
+            f"per-4-KiB figure is the cost per 4 KiB of memory.",
             "",
         ]
     tr = r.traffic

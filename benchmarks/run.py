@@ -124,6 +124,7 @@ def traffic(n):
     )
     return {
         "n": n,
+        "thp": bandwidth.huge_pages(),
         "note": note,
         "rows": [
             ("bare kernel `full_chain`, outputs reused", render.KERNEL, k),
