@@ -97,3 +97,12 @@ def test_findings_name_the_largest_sample_and_count_like_numpy():
         assert f"= {values[k]:.3g}" in line
         assert f"at sample {100 + k} " in line
         assert f"at {int(over.sum())} sample(s)" in line
+
+
+def test_the_other_distributions_warn_too():
+    par = pf.Parameters.paper().replace(E0=2.1e-11)
+    robot = pf.Manipulator(par, actuators=("q1", "q2", "l1", "l2", "l3"))
+    p, pd, pdd = pf.random_states(20, seed=4, robot=pf.Manipulator.paper_case("two"))
+    with pytest.warns(validity.ValidityWarning, match="outside the model's validity"):
+        d = robot.deformation(p, pd, pdd, distribution="weighted", weights=[1, 1, 1, 2, 3])
+    assert np.abs(d.d_alpha).max() > validity.D_ALPHA_MAX

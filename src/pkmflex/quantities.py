@@ -334,6 +334,7 @@ for _name in distributions.STRATEGIES[1:]:
         constants=_DIST_CONSTANTS,
         singular="cond",
         result=_tau,
+        keep=("tau",),
         feasibility=_feasible,
     )
     QUANTITIES[f"deformation:{_name}"] = Quantity(
@@ -352,5 +353,7 @@ for _name in distributions.STRATEGIES[1:]:
         constants=_DIST_CONSTANTS,
         singular="cond",
         result=_deformation,
+        keep=("tau", "u", "u_joint", "U", "d_alpha"),
+        check=_small_deformation,
         feasibility=_feasible,
     )

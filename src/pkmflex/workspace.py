@@ -452,8 +452,9 @@ def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=
     d_alpha : (M,) float
         d_alpha = a0 + b . tau under those forces (rad), Eq. 49.
     ratio : (M,) float
-        s* = the least ``max_j |tau_j| / tau_max_j`` over every balancing distribution (> 1:
-        infeasible); 0 for ``"weighted"``, which does not compute it.
+        ``max_j |tau_j| / tau_max_j``: for ``"min-max-force"`` the least over every balancing
+        distribution, s*; for ``"min-deformation"`` that of its own forces (at most 1); where
+        no distribution fits (both, > 1: infeasible) s*; 0 for ``"weighted"``.
     """
     _, (lim, wts, code) = dist_mod.row("actuator_forces", strategy, limits, weights)
     m = P.shape[0]
