@@ -17,9 +17,11 @@ import numpy as np
 from . import kernels, layout, validation
 from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
-#: Samples per chunk: about 20 MB of working memory, small enough that the allocator reuses its
-#: blocks instead of mapping fresh pages for every chunk (about 30 % faster than 2^18 samples).
-CHUNK = 1 << 16
+#: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
+#: chain), small enough that the allocator reuses its blocks instead of mapping fresh pages for
+#: every chunk (about 30 % faster than 2^18 samples) and that the buffers stay in the last-level
+#: cache between the passes (9-16 % faster than 2^16 at N = 1e6, one thread, in one run).
+CHUNK = 1 << 14
 
 
 def stderr_progress(done: int, total: int) -> None:
