@@ -351,6 +351,26 @@ def test_infeasible_is_its_own_reason_named_with_the_sample():
         robot.actuator_forces(p2, pd[0], pdd[0], f2, distribution="min-deformation", tau_max=big)
 
 
+@pytest.mark.parametrize("strategy", distributions.CONSTRAINED)
+def test_the_infeasible_message_names_the_factor_that_just_fits(strategy):
+    # s* scales as 1 / tau_max: limits s* times as large are the least that fit (the message's
+    # claim), checked by the solver itself on either side of it
+    robot = pf.Manipulator.paper_case("two")
+    p, pd, pdd, f = states(robot, 1)
+    lim = np.array([9000.0, 8000.0, 3000.0, 2500.0, 2000.0])
+    with pytest.raises(pf.InvalidSampleError) as err:
+        robot.actuator_forces(p, pd, pdd, f, distribution=strategy, tau_max=lim)
+    factor = float(err.value.reason.split("limits ")[1].split(" times")[0])
+    assert factor > 1.0
+    wider = lim * factor * (1 + 1e-5)
+    ok = robot.actuator_forces(p, pd, pdd, f, distribution=strategy, tau_max=wider)
+    assert (np.abs(ok[0]) <= wider * (1 + 1e-12)).all()  # at a limit, up to rounding
+    with pytest.raises(pf.InvalidSampleError, match="infeasible"):
+        robot.actuator_forces(
+            p, pd, pdd, f, distribution=strategy, tau_max=lim * factor * (1 - 1e-5)
+        )
+
+
 @pytest.mark.parametrize(
     "kw, match",
     [

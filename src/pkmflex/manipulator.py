@@ -34,14 +34,14 @@ def kernel_theta(values, active) -> np.ndarray:
 
     Parameters
     ----------
-    values : (36,) or (D, 36) array_like
+    values : (38,) or (D, 38) array_like
         Parameter values in :data:`~pkmflex.PARAMETER_NAMES` order (SI units).
     active : (5,) array_like
         Activity weights, joint order (1.0 active, 0.0 inactive).
 
     Returns
     -------
-    (36,) or (D, 36) float64 array, a copy with the masses and inertias of every absent
+    (38,) or (D, 38) float64 array, a copy with the masses and inertias of every absent
     (not actuated) strut set to 0: an absent strut carries no inertia or weight.
     """
     theta = np.array(values, dtype=np.float64)

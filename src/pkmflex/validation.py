@@ -373,7 +373,10 @@ def describe(
         least = (
             ""
             if ratio is None
-            else (f" (the least max_j |tau_j| / tau_max_j of the balancing forces is {ratio:.6g})")
+            else (
+                f" (the least max_j |tau_j| / tau_max_j of the balancing forces is {ratio:.6g}:"
+                f" limits {ratio:.6g} times as large would just fit)"
+            )
         )
         return f"infeasible: no distribution of the forces within tau_max{least}"
     if r == ALPHA_RANGE:
