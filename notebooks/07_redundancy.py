@@ -32,7 +32,6 @@ from scipy.optimize import linprog, minimize
 
 import pkmflex as pf
 from pkmflex import kernels
-from pkmflex.batches import evaluate
 
 T0 = time.perf_counter()
 
@@ -59,8 +58,9 @@ print(f"largest minimum-norm force of case two: {peak[k]:.1f} N")
 # right singular vectors of `J_a^T` (3 x n_a) beyond its rank 3 are an orthonormal basis `N` of
 # its null space. Every `tau_mn + N lam` balances the same generalized force `Q`
 # (`robot.generalized_forces`), and `tau_mn` (the minimum-norm forces) is orthogonal to `N`. The
-# kernel's projector `P` onto the null space (`pkmflex.kernels.redundancy_chain`, here through the
-# `"redundancy"` row of the batch runner) is `N N^T`.
+# library's own family (`robot.force_family`: the minimum-norm forces, a basis of the null space
+# from the kernel's projector `P`, and `d_alpha = a0 + b . tau`) spans the same space: its
+# projector is `N N^T`.
 
 # %%
 rng = np.random.default_rng(7)
@@ -74,10 +74,9 @@ for case, robot in ROBOTS.items():
     N = Vt[3:].T  # (n_a, r)
     Q = robot.generalized_forces(p, pd, pdd)
     tau_mn = robot.actuator_forces(p, pd, pdd)[act]
-    red = evaluate(robot, "redundancy", p, pdot=pd, pddot=pdd)
-    P = np.zeros((5, 5))
-    P[np.triu_indices(5)] = red["P"]
-    P = P + np.triu(P, 1).T
+    fam = robot.force_family(p, pd, pdd)
+    P = fam.null_space @ fam.null_space.T
+    red = {"a0": fam.a0, "b": fam.b[2:]}
     lam = rng.normal(scale=5e3, size=(r, 20))
     family = tau_mn[:, None] + N @ lam  # 20 balancing force vectors
     balance = np.abs(Ja.T @ family - Q[:, None]).max() / np.abs(Q).max()

@@ -431,3 +431,51 @@ def test_simulate_and_max_payload_settings():
         res.max_payload(distribution="optimal", weights=1.0)
     with pytest.raises(pf.InvalidSampleError, match="infeasible"):
         pf.simulate(robot, traj, distribution="min-deformation", tau_max=500.0)
+
+
+@pytest.mark.parametrize("sname", parameter_sets.SETS)
+@pytest.mark.parametrize("case", ("none", "one", "two"))
+def test_force_family_against_the_jacobian_and_the_eq49_kernel(sname, case):
+    robot = pf.Manipulator.paper_case(case, parameter_sets.SETS[sname])
+    p, pd, pdd, f = states(robot, 300)
+    fam = robot.force_family(p, pd, pdd, f)
+    r = int(robot.active.sum()) - 3
+    assert fam.null_space.shape == (300, 5, r)
+    J, rhs, a0, b = ref.problem(robot, p, pd, pdd, f)
+    act = robot.active > 0
+    N = fam.null_space[:, act, :]
+    scale = np.linalg.norm(J, axis=(1, 2))
+    # an orthonormal basis of null(J_a^T), zero rows for the inactive actuators
+    assert np.max(np.abs(np.einsum("nkc,nkr->ncr", J, N)), initial=0.0) <= 1e-13 * scale.max()
+    np.testing.assert_allclose(
+        np.einsum("nkr,nks->nrs", N, N), np.broadcast_to(np.eye(r), (300, r, r)), atol=1e-13
+    )
+    assert (fam.null_space[:, ~act, :] == 0).all()
+    # every member balances the motion: J_a^T tau = Q - Q_ext (the generalized forces)
+    lam = np.random.default_rng(8).normal(0.0, 2000.0, (300, r))
+    tau = fam.tau(lam)
+    np.testing.assert_allclose(
+        np.einsum("nkc,nk->nc", J, tau[:, act]), rhs, rtol=0, atol=1e-9 * np.abs(rhs).max()
+    )
+    # d_alpha affine in tau: the Eq. 49 kernel at those forces, and its finite differences
+    np.testing.assert_allclose(
+        fam.d_alpha(tau), ref.d_alpha_of(robot, p, pd, pdd, tau), rtol=1e-9, atol=1e-18
+    )
+    np.testing.assert_allclose(fam.a0, a0, rtol=1e-9, atol=1e-18)
+    np.testing.assert_allclose(fam.b[:, act], b, rtol=1e-6, atol=1e-18)
+
+
+def test_force_family_of_one_sample_and_masked():
+    robot = pf.Manipulator.paper_case("two")
+    p, pd, pdd, f = states(robot, 2)
+    one = robot.force_family(p[0], pd[0], pdd[0], f[0])
+    both = robot.force_family(p, pd, pdd, f)
+    np.testing.assert_array_equal(one.tau_min_norm, both.tau_min_norm[0])
+    assert one.null_space.shape == (5, 2) and np.ndim(one.a0) == 0
+    bad = p.copy()
+    bad[1, 0] = 9.0  # unreachable
+    m = robot.force_family(bad, pd, pdd, f, on_invalid="mask")
+    assert m.counts == {"unreachable": 1}
+    assert np.isnan(m.value.null_space[1]).all() and np.isfinite(m.value.null_space[0]).all()
+    with pytest.raises(pf.InvalidSampleError, match="sample 1"):
+        robot.force_family(bad, pd, pdd, f)

@@ -16,7 +16,7 @@ from .memory import MemoryBudgetError
 from .metrics import METRICS, register_metric
 from .paper import STUDY, PaperStudy, reference_path
 from .parameters import PARAMETER_NAMES, ParameterFileError, Parameters
-from .results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
+from .results import Deflection, Deformation, ForceFamily, InverseKinematics, PrincipalStiffness
 from .simulation import Payload, SimulationResult, simulate
 from .states import random_states
 from .sweeps import sweep
@@ -72,7 +72,7 @@ __all__ += [
     "PaperStudy",
     "STUDY",
 ]
-__all__ += ["Deflection", "PrincipalStiffness", "stiffness"]
+__all__ += ["Deflection", "PrincipalStiffness", "stiffness", "ForceFamily"]
 __all__ += [
     "WorkspaceMap",
     "workspace_map",

@@ -256,3 +256,32 @@ def payload(robot, p, pdot, pddot, f_ext, unit, limits, allow, distribution, pro
         mask,
     )
     return fx, binding_names(mask, fx)
+
+
+# -- the family itself -------------------------------------------------------------------------
+def family(robot, o: dict):
+    """:class:`~pkmflex.results.ForceFamily` from the redundancy kernel's outputs ``o`` (the
+    ``"redundancy"`` row: tau, P, a0, b, for one sample or (N, ...)); the basis of the null
+    space is the eigenvectors of the projector P with eigenvalue 1 (NaN where masked)."""
+    from .results import ForceFamily
+
+    single = np.ndim(o["a0"]) == 0
+    tau = np.atleast_2d(o["tau"])
+    n = tau.shape[0]
+    r = int(np.count_nonzero(robot.active)) - 3
+    iu = np.triu_indices(5)
+    P = np.zeros((n, 5, 5))
+    P[:, iu[0], iu[1]] = np.asarray(o["P"]).reshape(n, 15)
+    P = P + np.triu(P, 1).transpose(0, 2, 1)
+    basis = np.full((n, 5, r), np.nan)
+    ok = np.isfinite(P).all(axis=(1, 2))
+    if r and ok.any():
+        _, vec = np.linalg.eigh(P[ok])  # ascending: the r eigenvalues 1 last
+        basis[ok] = vec[:, :, 5 - r :]
+        basis[ok] *= robot.active[None, :, None] > 0  # exact zeros for inactive actuators
+    b = np.zeros((n, 5))
+    b[:, 2:] = np.asarray(o["b"]).reshape(n, 3)
+    a0 = np.asarray(o["a0"]).reshape(n)
+    if single:
+        return ForceFamily(tau[0], basis[0], a0[0], b[0])
+    return ForceFamily(tau, basis, a0, b)

@@ -281,6 +281,26 @@ class Manipulator:
             f_ext=f_ext,
         )
 
+    def force_family(
+        self,
+        p: ArrayLike,
+        pdot: ArrayLike,
+        pddot: ArrayLike,
+        f_ext: ArrayLike | None = None,
+        on_invalid: str = "raise",
+        progress=None,
+    ):
+        """Every balancing force distribution: :class:`~pkmflex.results.ForceFamily` with the
+        minimum-norm forces, an orthonormal basis of null(J_a^T) and d_alpha affine in tau
+        (Eq. 49), per sample (MODEL.md, "Force distributions"). ``on_invalid="mask"`` returns
+        ``Masked(ForceFamily, PoseReport)`` instead."""
+        o = evaluate(
+            self, "redundancy", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
+        )
+        if isinstance(o, validation.Masked):
+            return validation.Masked(distributions.family(self, o.value), o.report)
+        return distributions.family(self, o)
+
     def forward_dynamics(
         self, p, pdot, tau, f_ext=None, on_invalid: str = "raise", progress=None
     ) -> np.ndarray:

@@ -74,3 +74,33 @@ class PrincipalStiffness:
     stiffness: np.ndarray
     directions: np.ndarray
     length: float
+
+
+@dataclass(frozen=True)
+class ForceFamily:
+    """Every force distribution that balances a motion (MODEL.md, "Force distributions").
+
+    With r = n_active - 3 redundant actuators the balancing forces are
+    ``tau = tau_min_norm + null_space @ lam`` for every ``lam`` (r,) (N), all with the same
+    ``J_a^T tau``, and the angular deformation under them is ``d_alpha = a0 + b . tau``
+    (Eq. 49).
+
+    tau_min_norm : (..., 5) minimum-norm forces (N), joint order, 0 for inactive actuators
+    null_space : (..., 5, r) an orthonormal basis of null(J_a^T) (joint order; rows of inactive
+        actuators 0); any basis: its signs and rotation within the null space are not fixed
+    a0 : (...,) d_alpha at tau = 0 (rad)
+    b : (..., 5) d d_alpha / d tau_j (rad/N); 0 for the sliders
+    """
+
+    tau_min_norm: np.ndarray
+    null_space: np.ndarray
+    a0: np.ndarray
+    b: np.ndarray
+
+    def tau(self, lam) -> np.ndarray:
+        """Balancing forces (..., 5) (N) for ``lam`` (..., r) (N)."""
+        return self.tau_min_norm + np.einsum("...jr,...r->...j", self.null_space, lam)
+
+    def d_alpha(self, tau) -> np.ndarray:
+        """Angular deformation (...,) (rad) under forces ``tau`` (..., 5) (N) of this family."""
+        return self.a0 + np.einsum("...j,...j->...", self.b, tau)
