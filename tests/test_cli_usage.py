@@ -242,13 +242,20 @@ def test_warm_up_fills_an_empty_cache_and_the_cli_says_when_it_compiles(tmp_path
     assert r.returncode == 0 and len(notes) == 1 and "compiling 3 kernel(s)" in notes[0]
     r = run("simulate", "-n", "11", env=env)
     assert r.returncode == 0 and "pkmflex: note:" not in r.stderr
+    # under a force distribution: the redundancy and Eq. 49 kernels and the per-sample programs
+    dist = ("simulate", "-n", "11", "--case", "two", "--distribution", "min-max-force")
+    r = run(*dist, "--tau-max", "9000", env=env)
+    notes = [ln for ln in r.stderr.splitlines() if ln.startswith("pkmflex: note:")]
+    assert r.returncode == 0 and len(notes) == 1 and "compiling 3 kernel(s)" in notes[0]
+    r = run(*dist, "--tau-max", "9500", env=env)
+    assert r.returncode == 0 and "pkmflex: note:" not in r.stderr
     probe = "import json, pkmflex.compilecache as c; print(json.dumps(c.missing()))"
     missing = json.loads(
         subprocess.run(
             [sys.executable, "-c", probe], capture_output=True, text=True, env=env
         ).stdout
     )
-    assert set(missing) == set(compilecache.KERNELS) - set(compilecache.SIMULATION)
+    assert set(missing) == set(compilecache.TARGETS) - set(compilecache.DISTRIBUTED_SIMULATION)
 
 
 def test_a_study_that_does_not_fit_is_refused_up_front(tmp_path, capsys):

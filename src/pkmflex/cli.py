@@ -174,7 +174,7 @@ def cmd_reproduce(args) -> int:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
     plots.require()  # a missing matplotlib before any work
-    compilecache.ensure()
+    compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
     t0 = time.perf_counter()
     md = paper.reproduce(
         out, params, study, _progress_for(6 * args.n), fig_format=args.format, dpi=args.dpi
@@ -221,7 +221,11 @@ def cmd_simulate(args) -> int:
     limits = {"d_alpha_allow": args.d_alpha_allow, "tau_max": args.tau_max, "direction": direction}
     if args.out is not None:
         output.format_of(args.out, args.format)  # an unknown extension before any work
-    compilecache.ensure()
+    compilecache.ensure(
+        compilecache.SIMULATION
+        if args.distribution == "min-norm"
+        else compilecache.DISTRIBUTED_SIMULATION
+    )
     run = output.stream_simulation(
         robot,
         motion,
@@ -955,8 +959,9 @@ def build_parser() -> argparse.ArgumentParser:
         sub,
         "warm-up",
         "compile all kernels into Numba's cache ahead of first use",
-        "Compile every kernel for this machine and store it in Numba's cache, in parallel\n"
-        "processes; later runs load the kernels instead of compiling them on first use.",
+        "Compile every kernel for this machine, and the force distributions' per-sample\n"
+        "programs, and store them in Numba's cache, in parallel processes; later runs load\n"
+        "them instead of compiling them on first use.",
         ["pkmflex warm-up", "pkmflex warm-up --processes 1"],
     )
     warm.add_argument(

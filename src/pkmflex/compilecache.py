@@ -29,10 +29,18 @@ def _cost(name):
 #: parallel workers finish together).
 KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 
+#: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve`), compiled as
+#: one unit by calling every strategy and payload mode on a few samples (about 20 s).
+SOLVERS = "force-distributions"
+#: What :func:`warm_up` compiles by default: every kernel, then the solvers.
+TARGETS = KERNELS + (SOLVERS,)
+
 #: What the command line's simulations call: the deformation's kernel (from the table of
 #: quantities), the inverse kinematics of the pose checks and, for poses close to a
 #: singularity, the Jacobian.
 SIMULATION = (QUANTITIES["deformation"].kernel, "inverse_kinematics", "jacobian")
+#: The same under a force distribution other than the minimum norm.
+DISTRIBUTED_SIMULATION = SIMULATION + ("redundancy_chain", "deformation_kernel", SOLVERS)
 
 
 def _signature(kernel):
@@ -45,9 +53,15 @@ def _signature(kernel):
     return tuple(vec if n in ("theta", "w") else batch for n in names)
 
 
-def is_cached(name: str) -> bool:
-    """True if kernel ``name`` is compiled in this process or has an entry in Numba's cache."""
-    k = getattr(kernels, name)
+def _dispatchers(name):
+    if name == SOLVERS:
+        from . import lpsolve
+
+        return [v for v in vars(lpsolve).values() if hasattr(v, "overloads")]
+    return [getattr(kernels, name)]
+
+
+def _in_cache(k) -> bool:
     if k.overloads:
         return True
     try:
@@ -56,25 +70,70 @@ def is_cached(name: str) -> bool:
         return True
 
 
-def missing(names=KERNELS) -> list[str]:
+def is_cached(name: str) -> bool:
+    """True if kernel ``name`` (or every function of :data:`SOLVERS`) is compiled in this
+    process or has an entry in Numba's cache."""
+    return all(_in_cache(k) for k in _dispatchers(name))
+
+
+def missing(names=TARGETS) -> list[str]:
     """The kernels of ``names`` that a call would have to compile."""
     return [n for n in names if not is_cached(n)]
 
 
+def _compile_solvers() -> None:
+    """Every strategy of the force distributions and every payload mode, for none, one and
+    two redundant actuators, on a few samples: feasible ones (the vectorized path) and, with
+    limits too small, infeasible ones (the general path)."""
+    import numpy as np
+
+    from . import lpsolve
+    from .batches import evaluate
+    from .manipulator import Manipulator
+    from .simulation import simulate
+    from .states import random_states
+    from .trajectory import paper_trajectory
+
+    traj = paper_trajectory(n=5)
+    for case in ("none", "one", "two"):
+        robot = Manipulator.paper_case(case)
+        p, pd, pdd = random_states(4, seed=1, robot=robot)
+        for tau_max in (1e5, 1.0):
+            for strategy in ("weighted", "min-deformation", "min-max-force"):
+                robot.actuator_forces(
+                    p, pd, pdd, distribution=strategy, tau_max=tau_max, on_invalid="mask"
+                )
+        res = simulate(robot, traj)
+        for mode in ("optimal", "min-max-force"):
+            res.max_payload(distribution=mode, tau_max=np.full(5, 1e4))
+        # the general path, which the vectorized one hands only the samples it cannot settle
+        o = evaluate(robot, "redundancy", p, "raise", None, pdot=pd, pddot=pdd)
+        soa = [np.ascontiguousarray(o[k].reshape(4, -1).T) for k in ("tau", "P", "a0", "b")]
+        lim = np.full(5, 1e4)
+        for code in (lpsolve.WEIGHTED, lpsolve.MIN_DEFORMATION, lpsolve.MIN_MAX_FORCE):
+            out = (np.empty((5, 4)), np.empty((1, 4)), np.empty((1, 4)))
+            lpsolve._general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
+
+
 def compile_kernel(name: str) -> str:
-    """Compile kernel ``name`` for the signature the runtime calls it with (into the cache)."""
+    """Compile kernel ``name`` for the signature the runtime calls it with (into the cache);
+    :data:`SOLVERS` by calling them."""
+    if name == SOLVERS:
+        _compile_solvers()
+        return name
     k = getattr(kernels, name)
     k.compile(_signature(k))
     return name
 
 
-def warm_up(names=KERNELS, processes: int | None = None, log=None) -> list[str]:
+def warm_up(names=TARGETS, processes: int | None = None, log=None) -> list[str]:
     """Compile the kernels ``names`` into Numba's cache, ``processes`` at a time.
 
     Parameters
     ----------
     names : sequence of str
-        Kernels of :mod:`pkmflex.kernels` (default: every one, :data:`KERNELS`).
+        Kernels of :mod:`pkmflex.kernels` and :data:`SOLVERS` (default: every one,
+        :data:`TARGETS`).
     processes : int, optional
         Worker processes (default: one per core, at most one per kernel); 1 compiles in this
         process.
@@ -87,7 +146,7 @@ def warm_up(names=KERNELS, processes: int | None = None, log=None) -> list[str]:
         The kernels compiled.
     """
     names = list(names)
-    unknown = [n for n in names if n not in KERNELS]
+    unknown = [n for n in names if n not in TARGETS]
     if unknown:
         raise ValueError(f"unknown kernel(s): {', '.join(unknown)}")
     workers = processes or min(len(names), os.cpu_count() or 1)
