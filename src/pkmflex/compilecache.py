@@ -32,8 +32,8 @@ KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 #: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve`), compiled as
 #: one unit by calling every strategy and payload mode on a few samples (about 20 s).
 SOLVERS = "force-distributions"
-#: What :func:`warm_up` compiles by default: every kernel, then the solvers.
-TARGETS = KERNELS + (SOLVERS,)
+#: What :func:`warm_up` compiles by default: the solvers (the longest) first, then every kernel.
+TARGETS = (SOLVERS,) + KERNELS
 
 #: What the command line's simulations call: the deformation's kernel (from the table of
 #: quantities), the inverse kinematics of the pose checks and, for poses close to a
