@@ -27,8 +27,6 @@ deformation as small as any distribution can.
 
 from __future__ import annotations
 
-import threading
-
 import numpy as np
 
 from . import kernels, lpsolve
@@ -141,29 +139,11 @@ def row(method: str, distribution, tau_max, weights):
 
 
 # -- the chains the rows run (kernel, then the per-sample programs) -----------------------------
-_SCRATCH = threading.local()
-
-
-def _intermediates(n) -> tuple:
-    """(tau_mn (5, n), P (15, n), a0 (1, n), b (3, n)): the redundancy kernel's outputs for one
-    chunk, reused from chunk to chunk and call to call (per thread; the two chunk sizes of the
-    last call are kept). Fresh arrays would be written to fresh pages at every chunk, which on
-    this kind of machine costs about as much as the arithmetic (24 rows of 8 bytes a sample)."""
-    kept = getattr(_SCRATCH, "arrays", None)
-    if kept is None:
-        kept = _SCRATCH.arrays = {}
-    arrays = kept.get(n)
-    if arrays is None:
-        if len(kept) >= 2:
-            kept.clear()
-        arrays = kept[n] = tuple(np.empty((k, n)) for k in (5, 15, 1, 3, 1))
-    return arrays
-
-
 def forces_chain(p, pd, pdd, fext, theta, w, lim, wts, code, out_tau, out_d_alpha, out_cond, out_s):
     """Actuator forces by a strategy over a ``(3, n)`` chunk: the emitted redundancy kernel,
     then :func:`pkmflex.lpsolve.distribute`. ``out_s`` (1, n): the least max ratio s*."""
-    tau_mn, P, a0, b, _ = _intermediates(p.shape[1])
+    n = p.shape[1]
+    tau_mn, P, a0, b = np.empty((5, n)), np.empty((15, n)), np.empty((1, n)), np.empty((3, n))
     kernels.redundancy_chain(p, pd, pdd, fext, theta, w, tau_mn, P, a0, b, out_cond)
     lpsolve.distribute(tau_mn, P, a0, b, w, lim, wts, int(code[0]), out_tau, out_d_alpha, out_s)
 
@@ -198,7 +178,7 @@ def deformation_chain(
         wts,
         code,
         out_tau,
-        _intermediates(p.shape[1])[4],
+        out_d_alpha,  # overwritten below by Eq. 49 at the same forces
         out_cond,
         out_s,
     )

@@ -952,6 +952,9 @@ def _sample2(t, p, a0i, b2, b3, b4, m, w, strategy):
     return v0, v1, v2, v3, v4, a0i + b2 * v2 + b3 * v3 + b4 * v4, s, margin
 
 
+# One kernel per strategy, alike but for the constant they pass: with the strategy a run-time
+# argument LLVM keeps every branch of _sample2 as selects (measured: 43-44 ns per sample for
+# each strategy, against 13, 19 and 35 ns with the constant).
 @njit(parallel=True, cache=True, error_model="numpy")
 def _vector2_weighted(tau_mn, P, a0, b, lim, wts, out_tau, out_d_alpha, out_s, margin):
     """:func:`distribute` with "weighted" for five active actuators (r = 2), vectorized;
