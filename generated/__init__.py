@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "8d5035ee61a472f9b1e6c60f770618c5ef3b04dc3f9e34d178631de6e8eb7fcb"
+DERIVATION_SHA256 = "59290b0933d178963d08716f39829fe6164199c370d068f6899d02bcf26e2623"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -479,3 +479,60 @@ def test_force_family_of_one_sample_and_masked():
     assert np.isnan(m.value.null_space[1]).all() and np.isfinite(m.value.null_space[0]).all()
     with pytest.raises(pf.InvalidSampleError, match="sample 1"):
         robot.force_family(bad, pd, pdd, f)
+
+
+@pytest.mark.parametrize("sname", list(parameter_sets.SETS))
+@pytest.mark.parametrize("strategy", ["weighted", "min-deformation", "min-max-force"])
+def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):
+    """The emitted one-pass chains (five active actuators) against the redundancy kernel's
+    outputs run through ``lpsolve.distribute``: the same forces, d_alpha and ratio at every
+    sample the pass settles, and, through ``forces_chain`` (the pass, then the two passes for
+    the samples it leaves), at every sample; the pose checks' quantities against the inverse
+    kinematics. The limits leave some samples infeasible and some at d_alpha = 0."""
+    robot = pf.Manipulator.paper_case("two", parameter_sets.SETS[sname])
+    n = 3000
+    p, pd, pdd, f = (np.ascontiguousarray(a.T) for a in states(robot, n, seed=11))
+    theta, w = robot._theta, robot._active
+    lim, wts = LIM5, LIM5**-2.0
+    code = distributions._CODES[strategy]
+    fused = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+    cond, checks = np.empty((1, n)), np.empty((7, n))
+    kernels.ONE_PASS_DISTRIBUTIONS[code](p, pd, pdd, f, theta, w, lim, wts, *fused, cond, checks)
+    tau_mn, P, a0, b, cond2 = (np.empty((k, n)) for k in (5, 15, 1, 3, 1))
+    kernels.redundancy_chain(p, pd, pdd, f, theta, w, tau_mn, P, a0, b, cond2)
+    two = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
+    lpsolve.distribute(tau_mn, P, a0, b, w, lim, wts, code, *two)
+    settled = fused[3][0] > 0.0
+    assert settled.mean() > 0.5
+    scale = np.linalg.norm(two[0], axis=0)
+    assert np.max(np.abs(fused[0] - two[0])[:, settled] / scale[settled]) < 1e-13
+    assert np.max(np.abs(fused[1] - two[1])[:, settled]) < 1e-13 * np.max(np.abs(two[1]))
+    np.testing.assert_allclose(fused[2][:, settled], two[2][:, settled], rtol=1e-13, atol=0)
+    np.testing.assert_array_equal(cond, cond2)
+    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    kernels.inverse_kinematics(p, theta, q, bsc, psc)
+    np.testing.assert_allclose(checks[:5], q, rtol=1e-15, atol=1e-15)
+    np.testing.assert_allclose(checks[5:], bsc[1::2], rtol=1e-15, atol=1e-15)
+    chained = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+    distributions.forces_chain(
+        p,
+        pd,
+        pdd,
+        f,
+        theta,
+        w,
+        lim,
+        wts,
+        [code],
+        chained[0],
+        chained[1],
+        chained[3],
+        chained[2],
+        np.empty((7, n)),
+    )
+    assert np.max(np.abs(chained[0] - two[0]) / scale) < 1e-13
+    np.testing.assert_allclose(chained[2], two[2], rtol=1e-13, atol=0)
+    if strategy != "weighted":
+        s = two[2][0]
+        assert (s > 1.0).sum() > 10 and (s <= 1.0).sum() > 10  # infeasible and feasible ones
+        assert (~settled).sum() >= (s > 1.0).sum() * (strategy == "min-deformation")

@@ -9,6 +9,7 @@ the mass matrix, the bias and the gravity forces are the generalized force at sp
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import sympy as sp
 
@@ -16,6 +17,23 @@ from ..model import build, build_chain, build_design, build_stiffness, forward
 from ..model.assemble import build_redundancy
 from ..model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH, P
 from .program import Definition, Program
+
+#: The hand-written per-sample programs copied into ``generated/distribution.py``: the text
+#: after the marker line.
+TEMPLATE = Path(__file__).with_name("vector_programs.py")
+TEMPLATE_MARKER = "# -- copied into generated/distribution.py from here "
+
+
+@dataclass
+class Finish:
+    """The tail of a one-pass chain: derived quantities kept as locals and handed, per sample,
+    to a program of the module's hand-written helpers (see ``derive/codegen/vector_programs.py``),
+    whose results the kernel stores."""
+
+    quantities: list  # [(name, [expr, ...])]: the program's arguments, not stored
+    setup: list  # lines before the loop: the program's loop-invariant arguments
+    call: str  # "<results> = <program>(...)", {name} standing for "expr, expr, ..."
+    stores: list  # [(array name, [result name, ...], doc)], written as out_<array>[row, i]
 
 
 @dataclass
@@ -28,6 +46,8 @@ class Kernel:
     outputs: list  # [(array name, [expr, ...], doc)]
     defs: list  # [Definition] the needed definitions, in program order
     uses_active: bool = False
+    constants: tuple = ()  # [(name, doc)]: per-call vectors after w
+    finish: Finish | None = None
 
 
 def specialize(prog, outputs, subs, suffix, where):
@@ -424,9 +444,97 @@ def _redundancy(c):
     )
 
 
+#: The strategies with a one-pass chain: (kernel name, code of the template, what it minimizes).
+ONE_PASS_STRATEGIES = (
+    ("weighted_chain", "WEIGHTED", "the least tau^T W tau, W = diag(wts)"),
+    (
+        "min_deformation_chain",
+        "MIN_DEFORMATION",
+        "the least |d_alpha| with |tau_j| <= lim_j (ties by the least 2-norm)",
+    ),
+    (
+        "min_max_force_chain",
+        "MIN_MAX_FORCE",
+        "the least max_j |tau_j| / lim_j (ties by the least 2-norm)",
+    ),
+)
+
+
+def _distribution(c):
+    """The redundancy chain and a force distribution in one pass, for five active actuators
+    (r = 2): the chain's quantities go to the template's per-sample program ``_sample2``
+    instead of memory."""
+    P = [c.P[j, k] for j in range(5) for k in range(j, 5)]
+    b = list(c.b[2:])
+    quantities = [("tau_mn", list(c.tau)), ("P", P), ("a0", [c.a0]), ("b", b)]
+    checks = [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3], c.pos.cb[1]]
+    checks.append(c.pos.cb[2])
+    outputs = [
+        ("cond", [c.cond], "condF(J_a^T J_a)"),
+        ("checks", checks, "q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks"),
+    ]
+    exprs = [e for _, es in quantities for e in es] + [e for _, es, _ in outputs for e in es]
+
+    stores = [
+        ("tau", [f"v{j}" for j in range(5)], "tau1..tau5 (N) of the distribution"),
+        ("d_alpha", ["da"], "d_alpha = a0 + b . tau at those forces (rad, Eq. 49)"),
+        (
+            "s",
+            ["s"],
+            "above 1 where no balancing force is within the limits (then s* = min over "
+            "balancing tau of max_j |tau_j| / lim_j); otherwise s* for min-max-force, the "
+            "largest ratio of the forces found for min-deformation, 0 for weighted",
+        ),
+        ("margin", ["mg"], "<= 0 where the sample is left to the general path of lpsolve"),
+    ]
+    kernels = []
+    for name, strategy, what in ONE_PASS_STRATEGIES:
+        finish = Finish(
+            quantities,
+            [
+                "    inv_lim = (1.0 / lim[0], 1.0 / lim[1], 1.0 / lim[2], 1.0 / lim[3], "
+                "1.0 / lim[4])",
+                "    wts_t = (wts[0], wts[1], wts[2], wts[3], wts[4])",
+            ],
+            "v0, v1, v2, v3, v4, da, s, mg = _sample2(({tau_mn}), ({P}), {a0}, {b}, inv_lim, "
+            f"wts_t, {strategy})",
+            stores,
+        )
+        kernels.append(
+            Kernel(
+                name,
+                f"Actuator forces tau (N) of {what}, in one pass for five active actuators: the "
+                "redundancy chain (minimum-norm forces, the projector onto null(J_a^T) and "
+                "d_alpha = a0 + b . tau) handed per sample to the template's program "
+                "``_sample2``; plus d_alpha at those forces, the force ratio s, a margin, the "
+                "Frobenius condition number of J_a^T J_a and the quantities of the runtime's "
+                "pose checks.",
+                ("p", "pd", "pdd", "fext"),
+                outputs,
+                plain(c.prog, exprs),
+                uses_active=True,
+                constants=(
+                    ("lim", "(5,) float64, force limits (N), > 0, joint order"),
+                    ("wts", "(5,) float64, weights W of weighted (1/N^2), > 0, joint order"),
+                ),
+                finish=finish,
+            )
+        )
+    return (
+        "The force distributions over the redundant actuators in one pass.",
+        "Implements Eqs. 1-49, the projector onto null(J_a^T), d_alpha affine in tau and the "
+        "distributions of pkmflex.distributions (the programs after the template "
+        "derive/codegen/vector_programs.py).",
+        kernels,
+        TEMPLATE.read_text().split(TEMPLATE_MARKER, 1)[1].lstrip("-").lstrip("\n"),
+    )
+
+
 def kernels():
-    """All emitted modules: {file name: (title, equations, [Kernel])}."""
+    """All emitted modules: {file name: (title, equations, [Kernel], helpers)}, ``helpers`` the
+    hand-written code the module's kernels call (empty for most)."""
     m = build()
+    red = build_redundancy()
     return {
         "kinematics.py": _kinematics(m),
         "dynamics.py": _dynamics(m),
@@ -435,5 +543,6 @@ def kernels():
         "stiffness.py": _stiffness(build_stiffness()),
         "design.py": _design(build_design()),
         "forward.py": _forward(m),
-        "redundancy.py": _redundancy(build_redundancy()),
+        "redundancy.py": _redundancy(red),
+        "distribution.py": _distribution(red),
     }

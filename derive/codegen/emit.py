@@ -43,8 +43,8 @@ def main(argv=None, log=print) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     (out / "__init__.py").write_text(INIT.replace("{digest}", derivation_digest()))
     written = {}
-    for fname, (title, eqs, ks) in kernels().items():
-        text = render_module(title, eqs, ks)
+    for fname, (title, eqs, ks, *helpers) in kernels().items():
+        text = render_module(title, eqs, ks, *helpers)
         (out / fname).write_text(text)
         written[fname] = text.count("\n")
         log(f"wrote {out / fname}: " + ", ".join(f"{k.name} ({count_ops(k)} ops)" for k in ks))

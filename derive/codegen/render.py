@@ -94,12 +94,15 @@ INPUT_ARRAYS = {
 }
 
 
-def _emit_body(defs, outputs, indent):
+def _emit_body(defs, outputs, indent, quantities=()):
     """Lines computing ``outputs`` from the definitions ``defs`` with CSE.
 
     ``defs``: :class:`~derive.codegen.program.Definition` in program order; ``outputs``:
-    ``[(array name, [expr, ...], doc)]``, written as ``out_<name>[row, i]``.
+    ``[(array name, [expr, ...], doc)]``, written as ``out_<name>[row, i]``; ``quantities``:
+    ``[(name, [expr, ...])]``, the arguments of a finishing program, computed but not stored.
+    Returns the lines and ``{name: "code, code, ..."}`` of the quantities.
     """
+    outputs = list(outputs) + [(name, outs, None) for name, outs in quantities]
     exprs = [d.expr for d in defs] + [sp.sympify(o) for _, outs, _ in outputs for o in outs]
     # CSE temporaries t0, t1, ... must not shadow a named quantity, an input or a parameter
     taken = {str(d.symbol) for d in defs} | {str(s) for e in exprs for s in e.free_symbols}
@@ -134,21 +137,29 @@ def _emit_body(defs, outputs, indent):
         comment = f"  # {d.doc}" if d.doc else ""
         lines.append(f"{pad}{d.symbol} = {code(red)}{comment}")
     out_lines = []
+    args = {}
     k = len(defs)
-    for arr, outs, _ in outputs:
+    for arr, outs, doc in outputs:
+        codes = []
         for row, _ in enumerate(outs):
             red = reduced[k]
             k += 1
             emit_deps(red)
-            out_lines.append(f"{pad}out_{arr}[{row}, i] = {code(red)}")
+            codes.append(code(red))
+            if doc is not None:
+                out_lines.append(f"{pad}out_{arr}[{row}, i] = {codes[-1]}")
+        if doc is None:
+            args[arr] = ", ".join(codes)
     if out_lines:
         lines.append(f"{pad}# outputs")
-    return lines + out_lines
+    return lines + out_lines, args
 
 
 def count_ops(kernel) -> int:
     """Arithmetic operations of the kernel body after CSE (SymPy's count_ops)."""
     exprs = [d.expr for d in kernel.defs] + [o for _, outs, _ in kernel.outputs for o in outs]
+    if kernel.finish is not None:
+        exprs += [o for _, outs in kernel.finish.quantities for o in outs]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="none")
     return int(sum(sp.count_ops(e) for _, e in repl) + sum(sp.count_ops(e) for e in reduced))
 
@@ -160,17 +171,20 @@ def render_kernel(k) -> str:
     body across samples without run-time alias checks (a plain ``range`` loop over a dozen
     arrays stays scalar); the thread pool hands each thread a contiguous block of samples.
     """
+    finish = k.finish
+    stored = (finish.stores if finish else []) + k.outputs
     used = set()
     for d in k.defs:
         used |= d.expr.free_symbols
-    for _, outs, _ in k.outputs:
+    for _, outs in (finish.quantities if finish else []) + [(a, o) for a, o, _ in k.outputs]:
         for o in outs:
             used |= sp.sympify(o).free_symbols
     args = (
         list(k.inputs)
         + ["theta"]
         + (["w"] if k.uses_active else [])
-        + [f"out_{a}" for a, _, _ in k.outputs]
+        + [c for c, _ in k.constants]
+        + [f"out_{a}" for a, _, _ in stored]
     )
     first = k.inputs[0]
     lines = [
@@ -195,7 +209,9 @@ def render_kernel(k) -> str:
         lines.append(
             "    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order"
         )
-    for a, outs, d in k.outputs:
+    for c, d in k.constants:
+        lines.append(f"    {c} : {d}")
+    for a, outs, d in stored:
         lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {d}")
     lines.append('    """')
     for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
@@ -205,18 +221,29 @@ def render_kernel(k) -> str:
         for j, s in enumerate(ACTIVE):
             if s in used:
                 lines.append(f"    {s} = w[{j}]")
+    if finish:
+        lines += finish.setup
     lines.append(f"    for i in prange({first}.shape[1]):")
     for a in k.inputs:
         for r, s in enumerate(INPUT_ARRAYS[a]):
             if s in used:
                 lines.append(f"        {s} = {a}[{r}, i]")
-    lines += _emit_body(k.defs, k.outputs, 8)
+    body, args = _emit_body(k.defs, k.outputs, 8, finish.quantities if finish else ())
+    lines += body
+    if finish:
+        lines.append("        # the per-sample program")
+        lines.append(f"        {finish.call.format(**args)}")
+        for a, names, _ in finish.stores:
+            lines += [f"        out_{a}[{row}, i] = {v}" for row, v in enumerate(names)]
     return "\n".join(lines) + "\n"
 
 
-def render_module(title, eqs, kernels) -> str:
-    """A module of ``generated/``: header, the sin/cos helpers and the kernels."""
+def render_module(title, eqs, kernels, helpers="") -> str:
+    """A module of ``generated/``: header, the sin/cos helpers, hand-written ``helpers`` (the
+    code a kernel's :class:`~derive.codegen.catalog.Finish` calls) and the kernels."""
     text = HEADER.format(title=title, eqs=eqs, params=PARAMETER_NAMES) + SINCOS
+    if helpers:
+        text += "\n\n" + helpers.rstrip() + "\n"
     for k in kernels:
         text += render_kernel(k)
     return text

@@ -29,8 +29,9 @@ def _cost(name):
 #: parallel workers finish together).
 KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 
-#: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve`), compiled as
-#: one unit by calling every strategy and payload mode on a few samples (about 20 s).
+#: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve` and the emitted
+#: ``generated/distribution.py`` with its one-pass chains), compiled as one unit by calling
+#: every strategy and payload mode on a few samples (about 40 s).
 SOLVERS = "force-distributions"
 #: What :func:`warm_up` compiles by default: the solvers (the longest) first, then every kernel.
 TARGETS = (SOLVERS,) + KERNELS
@@ -57,7 +58,8 @@ def _dispatchers(name):
     if name == SOLVERS:
         from . import lpsolve
 
-        return [v for v in vars(lpsolve).values() if hasattr(v, "overloads")]
+        units = (lpsolve, kernels.distribution)
+        return [v for m in units for v in vars(m).values() if hasattr(v, "overloads")]
     return [getattr(kernels, name)]
 
 

@@ -139,13 +139,63 @@ def row(method: str, distribution, tau_max, weights):
 
 
 # -- the chains the rows run (kernel, then the per-sample programs) -----------------------------
-def forces_chain(p, pd, pdd, fext, theta, w, lim, wts, code, out_tau, out_d_alpha, out_cond, out_s):
-    """Actuator forces by a strategy over a ``(3, n)`` chunk: the emitted redundancy kernel,
-    then :func:`pkmflex.lpsolve.distribute`. ``out_s`` (1, n): the least max ratio s*."""
+def forces_chain(
+    p, pd, pdd, fext, theta, w, lim, wts, code, out_tau, out_d_alpha, out_cond, out_s, out_checks
+):
+    """Actuator forces by a strategy over a ``(3, n)`` chunk. ``out_s`` (1, n): the least max
+    ratio s*; ``out_checks`` (7, n): q1, q2, l1, l2, l3, cos(beta_1), cos(beta_2).
+
+    With five active actuators, one emitted pass (:data:`pkmflex.kernels.ONE_PASS_DISTRIBUTIONS`)
+    settles almost every sample; the redundancy kernel and :func:`pkmflex.lpsolve.distribute`
+    run again only for the samples it leaves (degenerate or infeasible ones). Otherwise the
+    redundancy kernel, then :func:`pkmflex.lpsolve.distribute`, and the inverse kinematics for
+    the checks.
+    """
+    n = p.shape[1]
+    strategy = int(code[0])
+    if np.all(w > 0.0):
+        margin = np.empty((1, n))
+        kernels.ONE_PASS_DISTRIBUTIONS[strategy](
+            p,
+            pd,
+            pdd,
+            fext,
+            theta,
+            w,
+            lim,
+            wts,
+            out_tau,
+            out_d_alpha,
+            out_s,
+            margin,
+            out_cond,
+            out_checks,
+        )
+        rows = np.flatnonzero(~(margin[0] > 0.0))
+        if rows.size:
+            given = [np.ascontiguousarray(a[:, rows]) for a in (p, pd, pdd, fext)]
+            t, d, s = np.empty((5, rows.size)), np.empty((1, rows.size)), np.empty((1, rows.size))
+            _distribute(*given, theta, w, lim, wts, strategy, t, d, s)
+            out_tau[:, rows], out_d_alpha[:, rows], out_s[:, rows] = t, d, s
+        return
+    _distribute(
+        p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_d_alpha, out_s, out_cond
+    )
+    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    kernels.inverse_kinematics(p, theta, q, bsc, psc)
+    out_checks[:5], out_checks[5:] = q, bsc[1::2]
+
+
+def _distribute(
+    p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_d_alpha, out_s, cond=None
+):
+    """The redundancy kernel, then :func:`pkmflex.lpsolve.distribute` (``cond``: (1, n) for its
+    condition number, None to drop it)."""
     n = p.shape[1]
     tau_mn, P, a0, b = np.empty((5, n)), np.empty((15, n)), np.empty((1, n)), np.empty((3, n))
-    kernels.redundancy_chain(p, pd, pdd, fext, theta, w, tau_mn, P, a0, b, out_cond)
-    lpsolve.distribute(tau_mn, P, a0, b, w, lim, wts, int(code[0]), out_tau, out_d_alpha, out_s)
+    cond = np.empty((1, n)) if cond is None else cond
+    kernels.redundancy_chain(p, pd, pdd, fext, theta, w, tau_mn, P, a0, b, cond)
+    lpsolve.distribute(tau_mn, P, a0, b, w, lim, wts, strategy, out_tau, out_d_alpha, out_s)
 
 
 def deformation_chain(
@@ -165,6 +215,7 @@ def deformation_chain(
     out_d_alpha,
     out_cond,
     out_s,
+    out_checks,
 ):
     """As :func:`forces_chain`, then Eqs. 44-49 at the forces found (the deformation kernel)."""
     forces_chain(
@@ -181,6 +232,7 @@ def deformation_chain(
         out_d_alpha,  # overwritten below by Eq. 49 at the same forces
         out_cond,
         out_s,
+        out_checks,
     )
     kernels.deformation_kernel(
         p, pd, pdd, out_tau, theta, w, out_u, out_u_joint, out_U, out_d_alpha

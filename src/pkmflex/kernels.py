@@ -9,6 +9,7 @@ from .generated import (
     chain,
     deformation,
     design,
+    distribution,
     dynamics,
     forward,
     kinematics,
@@ -19,7 +20,17 @@ from .parameters import PARAMETER_NAMES
 
 _STALE = [
     m.__name__
-    for m in (chain, deformation, dynamics, kinematics, stiffness, design, forward, redundancy)
+    for m in (
+        chain,
+        deformation,
+        dynamics,
+        kinematics,
+        stiffness,
+        design,
+        forward,
+        redundancy,
+        distribution,
+    )
     if tuple(m.PARAMETERS) != PARAMETER_NAMES
 ]
 
@@ -80,3 +91,12 @@ __all__ += ["forward_dynamics"]
 redundancy_chain = redundancy.redundancy_chain
 
 __all__ += ["redundancy_chain"]
+
+# The force distributions in one pass (five active actuators), keyed by lpsolve's strategy code;
+# compiled with the per-sample programs (pkmflex.compilecache.SOLVERS), not with the kernels
+# above: their limits and weights are (5,) vectors.
+ONE_PASS_DISTRIBUTIONS = {
+    distribution.WEIGHTED: distribution.weighted_chain,
+    distribution.MIN_DEFORMATION: distribution.min_deformation_chain,
+    distribution.MIN_MAX_FORCE: distribution.min_max_force_chain,
+}

@@ -328,13 +328,14 @@ for _name in distributions.STRATEGIES[1:]:
     QUANTITIES[f"actuator_forces:{_name}"] = Quantity(
         distributions.forces_chain,
         ("pdot", "pddot", "f_ext"),
-        (Output("tau", 5, (5,)),) + CHAIN_TAIL + (_RATIO,),
+        (Output("tau", 5, (5,)),) + CHAIN_TAIL + (_RATIO,) + CHECKS,
         "tau",
         uses_active=True,
         constants=_DIST_CONSTANTS,
         singular="cond",
         result=_tau,
         keep=("tau",),
+        checks=True,
         feasibility=_feasible,
     )
     QUANTITIES[f"deformation:{_name}"] = Quantity(
@@ -347,7 +348,8 @@ for _name in distributions.STRATEGIES[1:]:
             Output("U", 3, _V3),
         )
         + CHAIN_TAIL
-        + (_RATIO,),
+        + (_RATIO,)
+        + CHECKS,
         "deformation",
         uses_active=True,
         constants=_DIST_CONSTANTS,
@@ -355,5 +357,6 @@ for _name in distributions.STRATEGIES[1:]:
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
         check=_small_deformation,
+        checks=True,
         feasibility=_feasible,
     )

@@ -466,7 +466,20 @@ def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=
         pc, pd, pdd, fe = (np.ascontiguousarray(a[lo:hi].T) for a in (P, *given))
         t, da, c, r = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
         dist_mod.forces_chain(
-            pc, pd, pdd, fe, robot._theta, robot._active, lim, wts, code, t, da, c, r
+            pc,
+            pd,
+            pdd,
+            fe,
+            robot._theta,
+            robot._active,
+            lim,
+            wts,
+            code,
+            t,
+            da,
+            c,
+            r,
+            np.empty((7, n)),
         )
         tau[lo:hi], d_alpha[lo:hi], ratio[lo:hi] = t.T, da[0], r[0]
     return tau, d_alpha, ratio
