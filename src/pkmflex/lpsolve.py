@@ -507,8 +507,6 @@ def _general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, ou
             out_s[0, i] = s
 
 
-
-
 def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s):
     """Balancing actuator forces by a strategy, per sample.
 
