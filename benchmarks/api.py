@@ -8,8 +8,9 @@ ratios to the bare ``full_chain`` kernel come from the same rounds):
 - ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
   path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case);
 - ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
-  ``min-max-force`` (``tau_max`` large, so every sample is feasible), and their two
-  components: ``kernels.redundancy_chain`` alone and ``lpsolve.distribute`` alone;
+  ``min-max-force`` (``tau_max`` large, so every sample is feasible), the one-pass chains
+  they run (``kernels.ONE_PASS_DISTRIBUTIONS``, outputs reused, as the bare kernel), and the
+  two passes those fuse: ``kernels.redundancy_chain`` alone and ``lpsolve.distribute`` alone;
 - ``SimulationResult.max_payload(distribution="optimal")`` on the paper's 1001-sample path.
 """
 
@@ -34,6 +35,10 @@ def dist_key(strategy):
 
 def distribute_key(strategy):
     return f"distribute:{strategy}"
+
+
+def one_pass_key(strategy):
+    return f"one-pass:{strategy}"
 
 
 def cases(robot, soa, rows, threads):
@@ -69,6 +74,12 @@ def cases(robot, soa, rows, threads):
     def distribute(code):
         return lambda: lpsolve.distribute(*red[:4], act, lim, wts, code, *dist_out)
 
+    one_out = tuple(np.empty((k, n)) for k in (5, 1, 1, 1, 1, 7))
+
+    def one_pass(code):
+        chain = kernels.ONE_PASS_DISTRIBUTIONS[code]
+        return lambda: chain(*soa, theta, act, lim, wts, *one_out)
+
     out = []
     for t in threads:
         out += [
@@ -88,6 +99,10 @@ def cases(robot, soa, rows, threads):
         out += [
             Case(dist_key(d), f"`actuator_forces(..., distribution={d!r})`", t, n, api_dist(d))
             for d in STRATEGIES
+        ]
+        out += [
+            Case(one_pass_key(d), f"one-pass chain, {d}", t, n, one_pass(c))
+            for d, c in codes.items()
         ]
         out.append(Case(REDUNDANCY, "`kernels.redundancy_chain` alone", t, n, redundancy))
         out += [

@@ -513,7 +513,10 @@ def _api(r):
         f"{api.TAU_MAX:.0e} N, every sample feasible), timed in the same rounds as the bare "
         f"kernel; the ratio divides by the bare `full_chain` kernel (minimum-norm forces) on the "
         f"same number of threads. `simulate` runs along the paper's path sampled {n:.0e} "
-        f"times.",
+        f"times. The one-pass chains are the distributions' kernels (outputs reused, as the bare "
+        f"kernel's): the redundancy chain and the per-sample program in one loop, what "
+        f"`actuator_forces(distribution=...)` runs for five actuators; the components are "
+        f"the two passes they replace.",
         "",
         "| variant | threads | ns/sample (median) | range over rounds | ratio to bare kernel "
         "| target | met |",
@@ -528,8 +531,11 @@ def _api(r):
         (api.SIMULATE, "`pf.simulate(robot, traj)` (deformation chain + result)", None),
     ]
     for d in api.STRATEGIES:
+        rows.append((api.dist_key(d), f"`actuator_forces(distribution={d!r})`", None))
+    for d in api.STRATEGIES:
         target = T["dist_ratio"] if d != "weighted" else None
-        rows.append((api.dist_key(d), f"`actuator_forces(distribution={d!r})`", target))
+        name = d.replace("-", "_")
+        rows.append((api.one_pass_key(d), f"one-pass chain `distribution.{name}_chain`", target))
     rows.append((api.REDUNDANCY, "component: `kernels.redundancy_chain` alone", None))
     for d in api.STRATEGIES:
         rows.append((api.distribute_key(d), f"component: `lpsolve.distribute` alone, {d}", None))

@@ -31,7 +31,7 @@ KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 
 #: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve` and the emitted
 #: ``generated/distribution.py`` with its one-pass chains), compiled as one unit by calling
-#: every strategy and payload mode on a few samples (about 40 s).
+#: every strategy and payload mode on a few samples (about 1 min, measured from an empty cache).
 SOLVERS = "force-distributions"
 #: What :func:`warm_up` compiles by default: the solvers (the longest) first, then every kernel.
 TARGETS = (SOLVERS,) + KERNELS
@@ -108,12 +108,15 @@ def _compile_solvers() -> None:
         res = simulate(robot, traj)
         for mode in ("optimal", "min-max-force"):
             res.max_payload(distribution=mode, tau_max=np.full(5, 1e4))
-        # the general path, which the vectorized one hands only the samples it cannot settle
+        # the programs over the redundancy kernel's outputs (for five actuators the one-pass
+        # chains hand them only the samples they leave) and the general path, which the
+        # vectorized one hands only the samples it cannot settle
         o = evaluate(robot, "redundancy", p, "raise", None, pdot=pd, pddot=pdd)
         soa = [np.ascontiguousarray(o[k].reshape(4, -1).T) for k in ("tau", "P", "a0", "b")]
         lim = np.full(5, 1e4)
         for code in (lpsolve.WEIGHTED, lpsolve.MIN_DEFORMATION, lpsolve.MIN_MAX_FORCE):
             out = (np.empty((5, 4)), np.empty((1, 4)), np.empty((1, 4)))
+            lpsolve.distribute(*soa, robot.active, lim, 1.0 / lim**2, code, *out)
             lpsolve._general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
 
 
