@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from . import kernels, layout, validation
+from . import kernels, layout, posecodes, validation
 from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
@@ -139,6 +139,12 @@ def evaluate(
     columns = robot.check_columns if check_columns is None else bool(check_columns)
     telescopic = robot.check_struts if check_struts is None else bool(check_struts)
     struts = robot._active[2:] > 0 if telescopic else None
+    limits = posecodes.limits(
+        robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, struts
+    )
+    # the estimate of cond(J_a) from the kernel's own output, counted in the pose-check pass
+    count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
+    no_cond = np.empty(0)
     theta = robot._theta
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
@@ -168,7 +174,6 @@ def evaluate(
         for k, a in R.items():
             layout.gather(a, lo, b[k], cc, validation.NONFINITE)
             Rc[k] = b[k]
-        validation.reach_codes(robot.params, Pc, cc)
         if qty.kernel == "inverse_kinematics":
             q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
             kernel(Pc, theta, q, bsc, psc)
@@ -183,11 +188,12 @@ def evaluate(
             kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
             if qty.checks:
                 q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
-        validation.joint_codes(robot.params, q, cc, columns, cos_beta, struts)
+        cond = bufs["cond"][0] if count_cond else no_cond
+        suspects = posecodes.pose_codes(Pc, q, cos_beta, limits, cond, robot.cond_max, cc)
         conds = {}
         if qty.singular == "mass":
             _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
-        elif qty.singular is not None:
+        elif qty.singular is not None and (qty.singular != "cond" or suspects):
             if qty.singular == "cond":
                 # condF(J_a^T J_a) >= cond2(J_a)^2: its square root bounds cond2(J_a) from
                 # above, so only the samples it flags are confirmed exactly

@@ -1,64 +1,60 @@
-"""Compiled copies between the user's layout and the kernels' layout, with the finiteness checks
-folded in.
+"""Compiled copies between the user's layout and the kernels' layout, with the finiteness checks.
 
 Users pass samples as rows, ``(N, 3)``; the kernels read and write structure of arrays,
-``(3, n)`` in and ``(k, n)`` out, which is what lets LLVM vectorize their loops across samples
-(reading the rows directly inside a kernel keeps it scalar: about 5x slower). These loops copy
-one chunk each way and mark non-finite samples on the way, so no separate pass over the data is
-needed. Self-contained (no project imports) so that Numba's cache stays valid.
+``(3, n)`` in and ``(k, n)`` out, which is what lets LLVM vectorize their loops across samples.
+Reading the rows inside a kernel keeps it scalar when they are indexed as 2-D arrays (about 5x
+slower); indexed flat (``p[3 * i + r]``) LLVM vectorizes the interleaved loads, at about the
+cost of the copy here (+4.9 ns per sample on the full chain, measured), but writing rows
+(``out[5 * i + r]``) keeps the whole loop scalar again (5x). So these loops copy one chunk each
+way, into and out of buffers that stay in the cache, and check that the values are finite.
+Self-contained (no project imports) so that Numba's cache stays valid.
 """
 
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
-# x - x is 0.0 for a finite x and NaN for NaN or +-inf: summed over a sample's values it tells
-# whether all are finite without a branch per value, which keeps these loops vectorizable.
+# x - x is 0.0 for a finite x and NaN for NaN or +-inf. Each copy is a plain loop (which LLVM
+# vectorizes or at least pipelines), then one vectorized OR-reduction over the chunk's columns
+# tells whether every value is finite; only a chunk that holds a non-finite value is walked
+# again to mark its samples. A per-sample code update inside the copy costs as much as the copy.
 
 
 @njit(cache=True, error_model="numpy")
+def _all_finite(buf):
+    """True if every value of ``buf`` (k, m) is finite."""
+    k, m = buf.shape
+    bad = 0
+    for r in range(k):
+        for j in range(m):
+            v = buf[r, j]
+            bad |= (v - v) != 0.0
+    return bad == 0
+
+
+@njit(cache=True, error_model="numpy")
+def _mark(buf, code, flag):
+    """``code[j] = flag`` where column j of ``buf`` (k, m) is not finite and ``code[j]`` is 0."""
+    k, m = buf.shape
+    for j in range(m):
+        s = 0.0
+        for r in range(k):
+            v = buf[r, j]
+            s += v - v
+        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
+
+
 def gather(a, lo, out, code, flag):
     """Rows ``lo : lo + m`` of ``a`` (N, k) into ``out`` (k, m); ``a`` with one row is repeated.
 
-    Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``.
+    Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``. The copy is
+    NumPy's (its transposing copy is 1.3x faster than a compiled loop here, measured).
     """
-    if a.shape[1] != 3:
-        _gather_any(a, lo, out, code, flag)
-        return
     m = out.shape[1]
-    if a.shape[0] == 1:
-        x0, x1, x2 = a[0, 0], a[0, 1], a[0, 2]
-        bad = (x0 - x0) + (x1 - x1) + (x2 - x2) != 0.0
-        for j in range(m):
-            out[0, j] = x0
-            out[1, j] = x1
-            out[2, j] = x2
-            code[j] = flag if (bad and code[j] == 0) else code[j]
-        return
-    for j in range(m):
-        x0 = a[lo + j, 0]
-        x1 = a[lo + j, 1]
-        x2 = a[lo + j, 2]
-        out[0, j] = x0
-        out[1, j] = x1
-        out[2, j] = x2
-        bad = (x0 - x0) + (x1 - x1) + (x2 - x2) != 0.0
-        code[j] = flag if (bad and code[j] == 0) else code[j]
-
-
-@njit(cache=True, error_model="numpy")
-def _gather_any(a, lo, out, code, flag):
-    """:func:`gather` for any width k (the actuator forces, k = 5)."""
-    k, m = out.shape
-    single = a.shape[0] == 1
-    for j in range(m):
-        r = 0 if single else lo + j
-        s = 0.0
-        for c in range(k):
-            v = a[r, c]
-            out[c, j] = v
-            s += v - v
-        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
+    np.copyto(out, (a[:1] if a.shape[0] == 1 else a[lo : lo + m]).T)
+    if not _all_finite(out):
+        _mark(out, code, flag)
 
 
 @njit(cache=True, error_model="numpy")
@@ -68,22 +64,23 @@ def scatter(buf, out, lo, code, flag):
     Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``.
     """
     k, m = buf.shape
-    for j in range(m):
-        s = 0.0
-        for r in range(k):
-            v = buf[r, j]
-            out[lo + j, r] = v + 0.0
-            s += v - v
-        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
+    if k == 5:
+        for j in range(m):
+            out[lo + j, 0] = buf[0, j] + 0.0
+            out[lo + j, 1] = buf[1, j] + 0.0
+            out[lo + j, 2] = buf[2, j] + 0.0
+            out[lo + j, 3] = buf[3, j] + 0.0
+            out[lo + j, 4] = buf[4, j] + 0.0
+    else:
+        for j in range(m):
+            for r in range(k):
+                out[lo + j, r] = buf[r, j] + 0.0
+    if not _all_finite(buf):
+        _mark(buf, code, flag)
 
 
 @njit(cache=True, error_model="numpy")
 def mark_nonfinite(buf, code, flag):
     """``code[j] = flag`` where column j of ``buf`` (k, m) is not finite and ``code[j]`` is 0."""
-    k, m = buf.shape
-    for j in range(m):
-        s = 0.0
-        for r in range(k):
-            v = buf[r, j]
-            s += v - v
-        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
+    if not _all_finite(buf):
+        _mark(buf, code, flag)

@@ -440,8 +440,10 @@ def report(code, message=None) -> PoseReport:
 
 
 def first_invalid(code) -> int | None:
-    bad = np.flatnonzero(code != VALID)
-    return int(bad[0]) if bad.size else None
+    """Index of the first sample with a reason (code != 0), or None."""
+    if not code.any():  # the common case, without a temporary
+        return None
+    return int(np.argmax(code != VALID))
 
 
 def invalid_message(P, i, reason, index=None):
