@@ -64,7 +64,16 @@ def scatter(buf, out, lo, code, flag):
     Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``.
     """
     k, m = buf.shape
-    if k == 5:
+    # the widths of the kernels' outputs unrolled: a loop over a run-time width is 3-5x slower
+    if k == 1:
+        for j in range(m):
+            out[lo + j, 0] = buf[0, j] + 0.0
+    elif k == 3:
+        for j in range(m):
+            out[lo + j, 0] = buf[0, j] + 0.0
+            out[lo + j, 1] = buf[1, j] + 0.0
+            out[lo + j, 2] = buf[2, j] + 0.0
+    elif k == 5:
         for j in range(m):
             out[lo + j, 0] = buf[0, j] + 0.0
             out[lo + j, 1] = buf[1, j] + 0.0
