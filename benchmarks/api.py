@@ -4,7 +4,9 @@ Variants (:class:`benchmarks.harness.Case`, timed with the rest of the suite so 
 ratios to the bare ``full_chain`` kernel come from the same rounds):
 
 - ``full_chain`` writing into freshly allocated outputs (``np.empty`` every call), to tell
-  the first-touch cost of new arrays from the API's own overhead;
+  the first-touch cost of new arrays from the API's own overhead, and the bare
+  ``deformation_chain`` and ``generalized_forces`` kernels (outputs reused), the references of
+  the API calls that run them;
 - ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
   path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case);
 - ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
@@ -25,6 +27,8 @@ TAU_MAX = 1e5
 STRATEGIES = ("weighted", "min-deformation", "min-max-force")
 
 KERNEL_FRESH = "kernel_fresh"
+#: The bare kernels the other API calls run, outputs reused (each API's own reference).
+BARE_DEFORMATION, BARE_GENERALIZED = "bare_deformation_chain", "bare_generalized_forces"
 DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_simulate"
 REDUNDANCY, PAYLOAD = "redundancy_chain", "max_payload"
 
@@ -52,6 +56,15 @@ def cases(robot, soa, rows, threads):
 
     def fresh():
         kernels.full_chain(*soa, theta, act, np.empty((5, n)), np.empty((1, n)), np.empty((1, n)))
+
+    def_out = tuple(np.empty((k, n)) for k in (5, 3, 3, 3, 1, 1))
+    q_out = np.empty((3, n))
+
+    def bare_deformation():
+        kernels.deformation_chain(*soa, theta, act, *def_out)
+
+    def bare_generalized():
+        kernels.generalized_forces(*soa[:3], theta, q_out)
 
     traj = pf.paper_trajectory(n=n)
     red = tuple(np.empty((k, n)) for k in (5, 15, 1, 3, 1))
@@ -84,6 +97,8 @@ def cases(robot, soa, rows, threads):
     for t in threads:
         out += [
             Case(KERNEL_FRESH, "bare kernel, outputs allocated each call", t, n, fresh),
+            Case(BARE_DEFORMATION, "bare `deformation_chain`", t, n, bare_deformation),
+            Case(BARE_GENERALIZED, "bare `generalized_forces`", t, n, bare_generalized),
             Case(
                 DEFORMATION, "`robot.deformation`", t, n, lambda: robot.deformation(p, pd, pdd, f)
             ),

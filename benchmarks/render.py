@@ -511,50 +511,67 @@ def _api(r):
         "",
         f'Case "two", the same random valid states (the distributions with tau_max = '
         f"{api.TAU_MAX:.0e} N, every sample feasible), timed in the same rounds as the bare "
-        f"kernel; the ratio divides by the bare `full_chain` kernel (minimum-norm forces) on the "
-        f"same number of threads. `simulate` runs along the paper's path sampled {n:.0e} "
+        f"kernel; the first ratio divides by the bare `full_chain` kernel (minimum-norm forces) on "
+        f"the same number of threads, the second by the bare kernel the call itself runs (outputs "
+        f"reused), on which the API targets are judged; the one-pass chains' target is on the "
+        f"first. `simulate` runs along the paper's path sampled {n:.0e} "
         f"times. The one-pass chains are the distributions' kernels (outputs reused, as the bare "
         f"kernel's): the redundancy chain and the per-sample program in one loop, what "
         f"`actuator_forces(distribution=...)` runs for five actuators; the components are "
         f"the two passes they replace.",
         "",
         "| variant | threads | ns/sample (median) | range over rounds | ratio to bare kernel "
-        "| target | met |",
-        "|---|---:|---:|---:|---:|---|---|",
+        "| ratio to its own bare kernel | target | met |",
+        "|---|---:|---:|---:|---:|---:|---|---|",
     ]
+    # (key, label, target, key of its own kernel: the target is on the ratio to it, if any)
     rows = [
-        (KERNEL, "bare kernel `kernels.full_chain`, outputs reused", None),
-        (api.KERNEL_FRESH, "bare kernel, outputs `np.empty` each call", None),
-        (API, "`robot.actuator_forces` (min-norm)", T["api_ratio"]),
-        (api.DEFORMATION, "`robot.deformation` (its own chain)", None),
-        (api.GENERALIZED, "`robot.generalized_forces` (its own kernel)", None),
-        (api.SIMULATE, "`pf.simulate(robot, traj)` (deformation chain + result)", None),
+        (KERNEL, "bare kernel `kernels.full_chain`, outputs reused", None, None),
+        (api.KERNEL_FRESH, "bare kernel, outputs `np.empty` each call", None, None),
+        (api.BARE_DEFORMATION, "bare `kernels.deformation_chain`, outputs reused", None, None),
+        (api.BARE_GENERALIZED, "bare `kernels.generalized_forces`, outputs reused", None, None),
+        (API, "`robot.actuator_forces` (min-norm)", T["api_ratio"], KERNEL),
+        (api.DEFORMATION, "`robot.deformation`", T["api_ratio"], api.BARE_DEFORMATION),
+        (api.GENERALIZED, "`robot.generalized_forces`", T["api_ratio"], api.BARE_GENERALIZED),
+        (
+            api.SIMULATE,
+            "`pf.simulate(robot, traj)` (deformation chain + result)",
+            T["api_ratio"],
+            api.BARE_DEFORMATION,
+        ),
     ]
     for d in api.STRATEGIES:
-        rows.append((api.dist_key(d), f"`actuator_forces(distribution={d!r})`", None))
+        own = api.one_pass_key(d)
+        rows.append((api.dist_key(d), f"`actuator_forces(distribution={d!r})`", None, own))
     for d in api.STRATEGIES:
         target = T["dist_ratio"] if d != "weighted" else None
         name = d.replace("-", "_")
-        rows.append((api.one_pass_key(d), f"one-pass chain `distribution.{name}_chain`", target))
-    rows.append((api.REDUNDANCY, "component: `kernels.redundancy_chain` alone", None))
+        label = f"one-pass chain `distribution.{name}_chain`"
+        rows.append((api.one_pass_key(d), label, target, None))
+    rows.append((api.REDUNDANCY, "component: `kernels.redundancy_chain` alone", None, None))
     for d in api.STRATEGIES:
-        rows.append((api.distribute_key(d), f"component: `lpsolve.distribute` alone, {d}", None))
+        label = f"component: `lpsolve.distribute` alone, {d}"
+        rows.append((api.distribute_key(d), label, None, None))
     threads = sorted({c.threads for c in r.more if c.key == api.KERNEL_FRESH})
     for t in threads:
         ref = pick(KERNEL, t)
-        for key, label, target in rows:
+        for key, label, target, own_key in rows:
             c = pick(key, t)
             if c is None:
                 err = next((x.error for x in pool if x.key == key and x.threads == t), None)
-                L.append(f"| {label} | {t} | {'error: ' + err if err else 'n/a'} | | | | |")
+                L.append(f"| {label} | {t} | {'error: ' + err if err else 'n/a'} | | | | | |")
                 continue
             med, rng = fmt_ns(c)
             ratio = c.median / ref.median if ref else None
+            own = pick(own_key, t) if own_key else None
+            own_ratio = c.median / own.median if own else None
+            judged = own_ratio if own_key else ratio
             tgt = f"<= {target}x" if target else ""
-            met = _met(ratio, target) if target else ""
+            met = _met(judged, target) if target else ""
             L.append(
                 f"| {label} | {t} | {med} | {rng} | "
-                f"{f'{ratio:.2f}x' if ratio is not None else ''} | {tgt} | {met} |"
+                f"{f'{ratio:.2f}x' if ratio is not None else ''} | "
+                f"{f'{own_ratio:.2f}x' if own_ratio is not None else ''} | {tgt} | {met} |"
             )
     L.append("")
     for t in threads:
