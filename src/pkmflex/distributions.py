@@ -63,6 +63,8 @@ def per_joint(name, value, default=None) -> np.ndarray:
 
     Names missing from a dict take ``default`` (an error if there is none).
     """
+    if type(value) in (float, int) and 0.0 < value < np.inf:  # the common case, quickly
+        return np.full(5, float(value))
     if isinstance(value, dict):
         unknown = set(value) - set(JOINTS)
         if unknown:

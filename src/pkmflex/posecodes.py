@@ -14,6 +14,7 @@ those of :data:`pkmflex.validation.REASONS` (tested).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -23,6 +24,13 @@ ALPHA_RANGE, UNREACHABLE, ZERO_STRUT, OFF_COLUMN, BAD_RESULT, TELESCOPIC = 2, 3,
 
 
 def limits(params, alpha_max, strut_min, columns, struts):
+    """:func:`_limits`, remembered per setting (``struts``: None or a (3,) bool array)."""
+    key = None if struts is None else tuple(bool(s) for s in struts)
+    return _limits(params, alpha_max, strut_min, bool(columns), key)
+
+
+@functools.lru_cache(maxsize=64)
+def _limits(params, alpha_max, strut_min, columns, struts):
     """The (12,) float vector of :func:`pose_codes`: the reach interval of x, ``alpha_max``,
     ``strut_min``, ``H - h``, 1.0 with the column check (0.0 without), the telescopic ranges of
     struts 1-3 (lower, upper; ``[-inf, inf]`` for a strut not checked, which every length that
@@ -34,9 +42,10 @@ def limits(params, alpha_max, strut_min, columns, struts):
     v[5] = 1.0 if columns else 0.0
     for i in range(3):
         a, b = getattr(params, f"l{i + 1}1"), getattr(params, f"l{i + 1}2")
-        on = struts is not None and bool(struts[i])
+        on = struts is not None and struts[i]
         v[6 + i] = max(a, b) if on else -np.inf
         v[9 + i] = a + b if on else np.inf
+    v.flags.writeable = False  # shared by every call with the same setting
     return v
 
 
