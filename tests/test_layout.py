@@ -1,0 +1,78 @@
+"""The copies between the users' rows and the kernels' columns, against NumPy.
+
+``layout.gather`` and ``layout.scatter`` copy a chunk each way and give the samples holding a
+NaN or an inf a reason code, but only those without one yet; ``scatter`` writes -0.0 as 0.0.
+Checked on chunks in the middle of a batch, for the widths the kernels use, for an input of one
+row repeated along the chunk and for a non-contiguous input.
+"""
+
+import numpy as np
+import pytest
+
+from pkmflex import layout
+
+FLAG = 7
+
+
+def _batch(n, k, seed):
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=(n, k))
+    a[5, min(1, k - 1)] = np.nan
+    a[9, k - 1] = np.inf
+    a[12, 0] = -np.inf
+    a[14] = -0.0
+    return a
+
+
+def _codes(m, seed):
+    code = np.zeros(m, dtype=np.int8)
+    code[np.random.default_rng(seed).integers(0, m, 5)] = 3  # reasons given earlier
+    return code
+
+
+@pytest.mark.parametrize("k", [1, 3, 5, 15])
+def test_gather_copies_rows_into_columns_and_marks_what_is_not_finite(k):
+    n, lo, m = 40, 4, 20
+    a = _batch(n, k, seed=k)
+    for given in (a, np.asfortranarray(a), a[:1].copy()):
+        out = np.full((k, m), 99.0)
+        code = _codes(m, seed=1)
+        want_code = code.copy()
+        rows = given[:1].repeat(m, axis=0) if given.shape[0] == 1 else given[lo : lo + m]
+        bad = ~np.isfinite(rows).all(axis=1)
+        want_code[bad & (want_code == 0)] = FLAG
+        layout.gather(given, lo, out, code, FLAG)
+        np.testing.assert_array_equal(out, rows.T)
+        np.testing.assert_array_equal(code, want_code)
+    assert (code == FLAG).sum() == 0  # the single row is finite
+
+
+@pytest.mark.parametrize("k", [1, 3, 5, 15])
+def test_scatter_copies_columns_into_rows_without_negative_zeros(k):
+    n, lo, m = 40, 6, 20
+    buf = np.ascontiguousarray(_batch(m, k, seed=10 + k).T)
+    out = np.full((n, k), 99.0)
+    code = _codes(m, seed=2)
+    want_code = code.copy()
+    bad = ~np.isfinite(buf).all(axis=0)
+    want_code[bad & (want_code == 0)] = FLAG
+    layout.scatter(buf, out, lo, code, FLAG)
+    np.testing.assert_array_equal(out[lo : lo + m], buf.T)
+    assert not np.signbit(out[lo + 14]).any()  # -0.0 written as 0.0
+    assert (out[:lo] == 99.0).all() and (out[lo + m :] == 99.0).all()
+    np.testing.assert_array_equal(code, want_code)
+    assert (code == FLAG).sum() >= 2  # some of the three non-finite samples had no reason
+
+
+def test_mark_nonfinite_marks_only_samples_without_a_reason():
+    buf = np.ones((2, 30))
+    code = _codes(30, seed=3)
+    layout.mark_nonfinite(buf, code, FLAG)
+    assert (code == FLAG).sum() == 0
+    buf[0, 4], buf[1, 8] = np.nan, -np.inf
+    before = code.copy()
+    layout.mark_nonfinite(buf, code, FLAG)
+    want = before.copy()
+    for j in (4, 8):
+        want[j] = FLAG if before[j] == 0 else before[j]
+    np.testing.assert_array_equal(code, want)
