@@ -481,6 +481,18 @@ def test_force_family_of_one_sample_and_masked():
         robot.force_family(bad, pd, pdd, f)
 
 
+def test_the_emitted_programs_use_the_strategy_codes_of_lpsolve():
+    programs = kernels.distribution
+    assert (programs.WEIGHTED, programs.MIN_DEFORMATION, programs.MIN_MAX_FORCE) == (
+        lpsolve.WEIGHTED,
+        lpsolve.MIN_DEFORMATION,
+        lpsolve.MIN_MAX_FORCE,
+    )
+    assert kernels.ONE_PASS_DISTRIBUTIONS[lpsolve.MIN_DEFORMATION] is (
+        programs.min_deformation_chain
+    )
+
+
 @pytest.mark.parametrize("sname", list(parameter_sets.SETS))
 @pytest.mark.parametrize("strategy", ["weighted", "min-deformation", "min-max-force"])
 def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):
