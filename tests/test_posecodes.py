@@ -1,13 +1,14 @@
 """The compiled pose-check pass against the NumPy checks it replaces, sample by sample.
 
-``pkmflex.posecodes.pose_codes`` must give every sample the reason code that
-``validation.reach_codes`` followed by ``validation.joint_codes`` gives it, for every
+``pkmflex.posecodes.pose_codes`` must give every sample the reason code that the NumPy checks of
+``pose_reference`` (``reach_codes`` followed by ``joint_codes``) give it, for every
 combination of the column and telescopic checks, on poses chosen to fail each check (and
 several at once, where the order decides), with NaN and inf among the values; and it must count
 as singular candidates exactly the valid samples that ``validation.singular_codes`` examines.
 """
 
 import numpy as np
+import pose_reference as ref
 import pytest
 
 import pkmflex as pf
@@ -66,8 +67,8 @@ def test_pose_codes_equal_the_numpy_checks(columns, struts, case):
     mask = None if struts is None else np.array(struts)
     want = start.copy()
     with np.errstate(invalid="ignore"):
-        validation.reach_codes(params, P, want)
-        validation.joint_codes(params, q, want, columns, cos_beta, mask)
+        ref.reach_codes(params, P, want)
+        ref.joint_codes(params, q, want, columns, cos_beta, mask)
     lim = posecodes.limits(params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, mask)
     got = start.copy()
     cond = np.random.default_rng(1).uniform(0.0, 2e16, n)

@@ -217,7 +217,7 @@ def evaluate(
         for name, buf in bufs.items():
             if name in rows_out:
                 layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
-            elif name != "checks":  # the checks' values were tested by joint_codes
+            elif name != "checks":  # the checks' values were tested by the pose checks
                 layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
         i = validation.first_invalid(cc)
         if i is not None:

@@ -379,7 +379,7 @@ def design_bounds(values: np.ndarray) -> np.ndarray:
     v = values
     up = np.column_stack([v[:, k[f"l{i}1"]] for i in (1, 2, 3)])
     low = np.column_stack([v[:, k[f"l{i}2"]] for i in (1, 2, 3)])
-    # as validation.reach_codes: |x - c_i| < L_i for both links
+    # as the runtime's reach check (pkmflex.posecodes): |x - c_i| < L_i for both links
     return np.column_stack(
         [
             v[:, k["d"]] / 2 - v[:, k["L2"]],

@@ -3,10 +3,11 @@
 :func:`pose_codes` gives each sample of a chunk the reason code of the first pose check it
 fails, in the order of :mod:`pkmflex.validation` (``alpha out of range``, ``unreachable``, a
 non-finite strut length, ``zero strut length``, ``slider off column``, ``strut out of
-telescopic range``), exactly as :func:`~pkmflex.validation.reach_codes` followed by
-:func:`~pkmflex.validation.joint_codes` does with NumPy, and counts the samples whose estimated
-condition number calls for the exact check of ``singular``. One pass over the chunk's columns
-instead of a dozen NumPy temporaries: about 0.5 against 3.5 ns per sample (measured at N = 1e6).
+telescopic range``), exactly as the NumPy checks it replaced did (they are its reference in
+``tests/pose_reference.py``), and counts the samples whose estimated condition number calls for
+the exact check of ``singular``. One pass over the chunk's columns instead of a dozen NumPy
+temporaries: 1.2 against 3.5 ns per sample for these checks and the singularity count
+(measured at N = 1e6, one thread).
 
 Self-contained (no project imports) so that Numba's cache stays valid; the reason codes are
 those of :data:`pkmflex.validation.REASONS` (tested).

@@ -1,8 +1,8 @@
 """Input and pose checks shared by every entry point of :class:`~pkmflex.Manipulator`.
 
 Inputs are converted to float64 structure-of-arrays batches ``(3, N)``. Each sample then gets a
-reason code (:data:`REASONS`, 0 = valid), computed with vectorized array operations in this
-order, the first failing check giving the reason:
+reason code (:data:`REASONS`, 0 = valid), the pose checks in one compiled pass
+(:mod:`pkmflex.posecodes`), in this order, the first failing check giving the reason:
 
 1. ``non-finite input``: a NaN or inf in the pose, rates, accelerations or wrench;
 2. ``alpha out of range``: ``|alpha| > ALPHA_MAX`` (1e6 rad), beyond which the kernels' sine
@@ -237,54 +237,12 @@ def _set(code, bad, reason):
         code[bad & (code == VALID)] = reason
 
 
-def _set_rows(code, ok, reason):
-    """As :func:`_set` for a ``(k, N)`` array ``ok`` of per-row passes."""
-    if not ok.all():
-        _set(code, ~ok.all(axis=0), reason)
-
-
-def reach_codes(params, P, code):
-    """Mark poses with ``|alpha| > ALPHA_MAX`` or that a link cannot reach, ``|x - c_i| >= L_i``
-    (in place); return ``code``."""
-    _set(code, ~(np.abs(P[2]) <= ALPHA_MAX), ALPHA_RANGE)
-    x = P[0]
-    # |x - c_i| < L_i for both links: x in (c2 - L2, c1 + L1), and NaN fails
-    lo, hi = params.d / 2 - params.L2, -params.d / 2 + params.L1
-    _set(code, ~((x > lo) & (x < hi)), UNREACHABLE)
-    return code
-
-
 def telescopic_range(params):
     """(lower (3,), upper (3,)): the lengths (m) struts 1-3 can span,
     ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
     upper = np.array([getattr(params, f"l{i}1") for i in (1, 2, 3)])
     lower = np.array([getattr(params, f"l{i}2") for i in (1, 2, 3)])
     return np.maximum(upper, lower), upper + lower
-
-
-def joint_codes(params, q, code, columns: bool = False, cos_beta=None, struts=None):
-    """Mark zero-length struts and, with ``columns``, sliders off their columns (in place).
-
-    ``q`` (5, N): joint coordinates (q1, q2, l1, l2, l3) from the inverse kinematics (m);
-    ``cos_beta`` (2, N): cos(beta_1), cos(beta_2); a link whose cos(beta_i) rounded to 0
-    (|x - c_i| within an ulp of L_i) counts as out of reach. ``struts``: None, or (3,) bool,
-    the struts whose length must lie in :func:`telescopic_range` (the active ones).
-    """
-    if cos_beta is not None:
-        _set_rows(code, cos_beta > 0.0, UNREACHABLE)
-    # an overflow in the geometry (|p| ~ 1e154 m or more) would pass the length test below
-    lengths = q[2:5]  # NaN or inf only if the sums of squares overflowed or q_i did
-    _set_rows(code, lengths < np.inf, BAD_RESULT)
-    _set_rows(code, lengths > STRUT_MIN, ZERO_STRUT)
-    if columns:
-        top = params.H - params.h
-        _set_rows(code, (q[0:2] >= 0.0) & (q[0:2] <= top), OFF_COLUMN)
-    if struts is not None and np.any(struts):
-        lo, hi = telescopic_range(params)
-        rows = np.flatnonzero(struts)
-        lengths = q[2 + rows]
-        _set_rows(code, (lengths >= lo[rows, None]) & (lengths <= hi[rows, None]), TELESCOPIC)
-    return code
 
 
 def active_cond_estimate(J, active):
