@@ -500,7 +500,9 @@ def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):
     outputs run through ``lpsolve.distribute``: the same forces, d_alpha and ratio at every
     sample the pass settles, and, through ``forces_chain`` (the pass, then the two passes for
     the samples it leaves), at every sample; the pose checks' quantities against the inverse
-    kinematics. The limits leave some samples infeasible and some at d_alpha = 0."""
+    kinematics. The limits leave some samples infeasible and some at d_alpha = 0. (Both paths
+    run the same per-sample program: this checks the fusion; the program itself is checked
+    against linprog and the KKT enumeration above, through the API, which runs the one pass.)"""
     robot = pf.Manipulator.paper_case("two", parameter_sets.SETS[sname])
     n = 3000
     p, pd, pdd, f = (np.ascontiguousarray(a.T) for a in states(robot, n, seed=11))
