@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from derive.codegen import emit
-from derive.codegen.catalog import Kernel, plain, specialize
+from derive.codegen.catalog import Finish, Kernel, plain, specialize
 from derive.codegen.printer import KernelPrinter, code
 from derive.codegen.program import Program
 from derive.codegen.render import render_kernel, render_module
@@ -269,6 +269,61 @@ def test_rendered_kernel_compiles_and_computes(tmp_path):
     out2 = np.empty((2, n))
     mod.names(p, theta, out2)
     assert np.max(np.abs(out2 - ref_names) / np.abs(ref_names).max(axis=1, keepdims=True)) < 1e-14
+
+
+HELPERS = """
+@njit(error_model="numpy")
+def _program(a, b, c, scale):
+    return a[0] * b + c * scale[1], a[1] - b * scale[0]
+"""
+
+
+def test_a_finishing_program_gets_the_quantities_and_its_results_are_stored(tmp_path):
+    """A kernel with a :class:`Finish`: two derived quantities (one a tuple) and a constant
+    vector go to a hand-written program in the module's helpers, its two results are stored,
+    and an ordinary output beside them is still written; against NumPy."""
+    X, Y, A = POSE
+    l0 = P["l0"]
+    prog = Program(inputs=POSE, parameters=PARAMETERS)
+    r2 = prog.define("r2", X**2 + Y**2 + l0, "Eq. T5", "squared radius (m^2)")
+    c = prog.define("c", sp.cos(A), "Eq. T5", "cos(alpha)")
+    quantities = [("a", [r2, X * Y]), ("b", [c]), ("c", [r2 * c + Y])]
+    exprs = [r2, X * Y, c, r2 * c + Y, X + A]
+    finish = Finish(
+        quantities,
+        ["    scale_t = (scale[0], scale[1])"],
+        "u, v = _program(({a}), {b}, {c}, scale_t)",
+        [("uv", ["u", "v"], "the program's results")],
+    )
+    kernel = Kernel(
+        "finished",
+        "A finishing program.",
+        ("p",),
+        [("plain", [X + A], "x + alpha")],
+        plain(prog, exprs),
+        constants=(("scale", "(2,) float64, two factors"),),
+        finish=finish,
+    )
+    text = render_module("A finishing program for the tests.", "", [kernel], HELPERS)
+    assert "def finished(p, theta, scale, out_uv, out_plain):" in text
+    path = tmp_path / "finished_kernel.py"
+    path.write_text(text)
+    spec = importlib.util.spec_from_file_location("finished_kernel", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rng = np.random.default_rng(7)
+    n = 131
+    p = np.ascontiguousarray(np.vstack([rng.uniform(-1, 1, (2, n)), rng.uniform(-3, 3, n)]))
+    theta = rng.uniform(0.5, 2.0, len(PARAMETERS))
+    scale = np.array([0.5, 3.0])
+    uv, plain_out = np.empty((2, n)), np.empty((1, n))
+    mod.finished(p, theta, scale, uv, plain_out)
+    x_, y_, a_ = p
+    rr = x_**2 + y_**2 + theta[PARAMETERS.index(l0)]
+    cc = np.cos(a_)
+    want = np.array([rr * cc + (rr * cc + y_) * 3.0, x_ * y_ - cc * 0.5])
+    assert np.max(np.abs(uv - want)) < 1e-13 * np.max(np.abs(want))
+    np.testing.assert_allclose(plain_out[0], x_ + a_, rtol=1e-15, atol=1e-15)
 
 
 # -- the digest and the comparison of make check-generated ---------------------------------------
