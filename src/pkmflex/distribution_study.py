@@ -247,10 +247,53 @@ def summary_lines(dist: dict, study) -> list[str]:
     return lines
 
 
+def _table(title, head, rows):
+    """A Markdown section: ``### title``, then the table of ``head`` and ``rows`` (lists of
+    cells)."""
+    lines = ["", f"### {title}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return lines + ["| " + " | ".join(r) + " |" for r in rows]
+
+
 def summary_markdown(dist: dict, study) -> str:
     """The comparison as a Markdown section (appended to ``summary.md``)."""
     cols = summary_columns(dist)
     cases = tuple(dist)
+
+    def pair(c, key_a, key_b, scale, digits):
+        return f"{cols[c][key_a] * scale:.{digits}f} / {cols[c][key_b] * scale:.{digits}f}"
+
+    d_alpha = [
+        [c]
+        + [
+            pair(
+                c,
+                f"max_abs_d_alpha_no_payload_{s} [rad]",
+                f"max_abs_d_alpha_payload_{s} [rad]",
+                1e6,
+                2,
+            )
+            for s in STRATEGIES
+        ]
+        for c in cases
+    ]
+    tau = [
+        [c, j]
+        + [
+            pair(c, f"max_abs_tau_{j}_no_payload_{s} [N]", f"max_abs_tau_{j}_payload_{s} [N]", 1, 1)
+            for s in STRATEGIES
+        ]
+        for c in cases
+        for j in JOINTS
+        if not math.isnan(cols[c][f"max_abs_tau_{j}_no_payload_min-norm [N]"])
+    ]
+    payload = [
+        [c]
+        + [
+            pair(c, f"payload_min_+X_{d} [N]", f"payload_mean_+X_{d} [N]", 1, 1)
+            for d in PAYLOAD_DISTRIBUTIONS
+        ]
+        for c in cases
+    ]
     out = [
         "",
         "## Force distributions: using the redundancy",
@@ -260,51 +303,10 @@ def summary_markdown(dist: dict, study) -> str:
         f"Fx = {study.fx:g} N at {study.at}; maximum payload within |d_alpha| <= "
         f"{study.d_alpha_allow:g} rad, |tau_j| <= {study.tau_max:g} N. The case none has no "
         "redundancy: every strategy gives the same forces.",
-        "",
-        "### max abs d_alpha (urad), no payload / payload",
-        "",
-        "| case | " + " | ".join(STRATEGIES) + " |",
-        "|" + "---|" * (len(STRATEGIES) + 1),
     ]
-    for c in cases:
-        cells = [c]
-        for s in STRATEGIES:
-            a = cols[c][f"max_abs_d_alpha_no_payload_{s} [rad]"]
-            b = cols[c][f"max_abs_d_alpha_payload_{s} [rad]"]
-            cells.append(f"{a * 1e6:.2f} / {b * 1e6:.2f}")
-        out.append("| " + " | ".join(cells) + " |")
-    out += [
-        "",
-        "### max abs tau_j (N), no payload / payload",
-        "",
-        "| case | joint | " + " | ".join(STRATEGIES) + " |",
-        "|" + "---|" * (len(STRATEGIES) + 2),
-    ]
-    for c in cases:
-        for j in JOINTS:
-            if math.isnan(cols[c][f"max_abs_tau_{j}_no_payload_min-norm [N]"]):
-                continue
-            cells = [c, j]
-            for s in STRATEGIES:
-                a = cols[c][f"max_abs_tau_{j}_no_payload_{s} [N]"]
-                b = cols[c][f"max_abs_tau_{j}_payload_{s} [N]"]
-                cells.append(f"{a:.1f} / {b:.1f}")
-            out.append("| " + " | ".join(cells) + " |")
-    out += [
-        "",
-        "### max payload +X (N), min / mean",
-        "",
-        "| case | " + " | ".join(PAYLOAD_DISTRIBUTIONS) + " |",
-        "|" + "---|" * (len(PAYLOAD_DISTRIBUTIONS) + 1),
-    ]
-    for c in cases:
-        cells = [c]
-        for d in PAYLOAD_DISTRIBUTIONS:
-            cells.append(
-                f"{cols[c][f'payload_min_+X_{d} [N]']:.1f} / "
-                f"{cols[c][f'payload_mean_+X_{d} [N]']:.1f}"
-            )
-        out.append("| " + " | ".join(cells) + " |")
+    out += _table("max abs d_alpha (urad), no payload / payload", ["case", *STRATEGIES], d_alpha)
+    out += _table("max abs tau_j (N), no payload / payload", ["case", "joint", *STRATEGIES], tau)
+    out += _table("max payload +X (N), min / mean", ["case", *PAYLOAD_DISTRIBUTIONS], payload)
     out += [""] + [f"- {line}" for line in summary_lines(dist, study)]
     return "\n".join(out) + "\n"
 
