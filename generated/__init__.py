@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "59290b0933d178963d08716f39829fe6164199c370d068f6899d02bcf26e2623"
+DERIVATION_SHA256 = "82fbab7af1d07f7df6a04815c994c0ed8cceccccb347f1f59bde3e174dd32e57"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -41,6 +41,57 @@ def _cos(x):
     return -v if (n + 1) & 2 else v
 
 
+#: Reason codes (those of ``pkmflex.validation``).
+_NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
+    1, 2, 3, 4, 5, 7, 8,
+)  # fmt: skip
+
+
+@njit(inline="always", error_model="numpy")
+def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
+    """The reason code of the first pose check a sample fails, 0 for none.
+
+    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (12,): the reach
+    interval of x, ``alpha_max``, ``strut_min``, ``H - h``, 1.0 with the column check (0.0
+    without), the telescopic ranges of struts 1-3 (lower, upper).
+    """
+    reach = (x > lim[0]) & (x < lim[1]) & (cb1 > 0.0) & (cb2 > 0.0)
+    finite = (l1 < np.inf) & (l2 < np.inf) & (l3 < np.inf)
+    length = (l1 > lim[3]) & (l2 > lim[3]) & (l3 > lim[3])
+    top = lim[4]
+    column = (lim[5] == 0.0) | ((q1 >= 0.0) & (q1 <= top) & (q2 >= 0.0) & (q2 <= top))
+    tele = (
+        (l1 >= lim[6]) & (l1 <= lim[9]) & (l2 >= lim[7]) & (l2 <= lim[10])
+        & (l3 >= lim[8]) & (l3 <= lim[11])
+    )  # fmt: skip
+    # the first failing check gives the reason
+    r = _TELESCOPIC if not tele else 0
+    r = _OFF_COLUMN if not column else r
+    r = _ZERO_STRUT if not length else r
+    r = _BAD_RESULT if not finite else r
+    r = _UNREACHABLE if not reach else r
+    r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
+    return _NONFINITE if nonfinite != 0.0 else r
+
+
+@njit(cache=True, error_model="numpy")
+def pose_codes(P, q, cos_beta, lim, code):
+    """Reason codes of the pose checks over a chunk of columns, in place.
+
+    Parameters
+    ----------
+    P : (3, m) poses; q : (5, m) joint coordinates q1, q2, l1, l2, l3 (m); cos_beta : (2, m)
+    lim : (12,) float64, as for :func:`_pose_reason`
+    code : (m,) int8, 0 where no earlier check failed; written
+    """
+    for j in range(P.shape[1]):
+        r = _pose_reason(
+            P[0, j], P[2, j], q[0, j], q[1, j], q[2, j], q[3, j], q[4, j],
+            cos_beta[0, j], cos_beta[1, j], 0.0, lim,
+        )  # fmt: skip
+        code[j] = code[j] if code[j] != 0 else r
+
+
 @njit(parallel=True, cache=True, error_model="numpy")
 def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
     """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius condition number of J_a^T J_a (>= cond2(J_a)^2).
@@ -780,21 +831,22 @@ def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, o
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def full_chain_checked(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond, out_checks):
-    """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius condition number of J_a^T J_a (>= cond2(J_a)^2). Also writes the quantities of the runtime's pose checks.
+def full_chain_checked(p, pd, pdd, fext, theta, w, lim, out_tau, out_d_alpha, out_cond, out_code):
+    """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius condition number of J_a^T J_a (>= cond2(J_a)^2). Also writes each sample's reason code of the pose checks.
 
     Parameters
     ----------
-    p : (3, N) float64, rows (x, y, alpha)
-    pd : (3, N) float64, rows (xd, yd, alphad)
-    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
-    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    p : (N,) records of 3 float64, fields (x, y, alpha)
+    pd : (N,) records of 3 float64, fields (xd, yd, alphad)
+    pdd : (N,) records of 3 float64, fields (xdd, ydd, alphadd)
+    fext : (N,) records of 3 float64, fields (Fx, Fy, Mz)
     theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
-    out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
-    out_d_alpha : (1, N) float64, written: d_alpha (rad)
-    out_cond : (1, N) float64, written: condF(J_a^T J_a)
-    out_checks : (7, N) float64, written: q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks
+    lim : (12,) float64, the limits of the pose checks (``_pose_reason``)
+    out_tau : (N,) records of 5 float64, written: tau1..tau5 (N), 0 for inactive actuators
+    out_d_alpha : (N,) float64, written: d_alpha (rad)
+    out_cond : (N,) float64, written: condF(J_a^T J_a)
+    out_code : (N,) int8, written: the reason code of the first pose check the sample fails (``pkmflex.validation.REASONS``), 0 if none
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -837,19 +889,19 @@ def full_chain_checked(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_con
     w3 = w[2]
     w4 = w[3]
     w5 = w[4]
-    for i in prange(p.shape[1]):
-        x = p[0, i]
-        y = p[1, i]
-        alpha = p[2, i]
-        xd = pd[0, i]
-        yd = pd[1, i]
-        alphad = pd[2, i]
-        xdd = pdd[0, i]
-        ydd = pdd[1, i]
-        alphadd = pdd[2, i]
-        Fx = fext[0, i]
-        Fy = fext[1, i]
-        Mz = fext[2, i]
+    for i in prange(p.shape[0]):
+        x = p[i].f0
+        y = p[i].f1
+        alpha = p[i].f2
+        xd = pd[i].f0
+        yd = pd[i].f1
+        alphad = pd[i].f2
+        xdd = pdd[i].f0
+        ydd = pdd[i].f1
+        alphadd = pdd[i].f2
+        Fx = fext[i].f0
+        Fy = fext[i].f1
+        Mz = fext[i].f2
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
@@ -1134,41 +1186,38 @@ def full_chain_checked(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_con
         # Eq. 49
         d_alpha = (t88*(u1 + uJ1) + t89*(u2 + uJ2) + t90*(u3 + uJ3))/t91  # angular deformation of the platform (rad)
         # outputs
-        out_tau[0, i] = tau1
-        out_tau[1, i] = tau2
-        out_tau[2, i] = tau3
-        out_tau[3, i] = tau4
-        out_tau[4, i] = tau5
-        out_d_alpha[0, i] = d_alpha
-        out_cond[0, i] = cond_N
-        out_checks[0, i] = q1
-        out_checks[1, i] = q2
-        out_checks[2, i] = l1
-        out_checks[3, i] = l2
-        out_checks[4, i] = l3
-        out_checks[5, i] = cb1
-        out_checks[6, i] = cb2
+        out_tau[i].f0 = tau1 + 0.0
+        out_tau[i].f1 = tau2 + 0.0
+        out_tau[i].f2 = tau3 + 0.0
+        out_tau[i].f3 = tau4 + 0.0
+        out_tau[i].f4 = tau5 + 0.0
+        out_d_alpha[i] = d_alpha + 0.0
+        out_cond[i] = cond_N + 0.0
+        # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)
+        nonfinite = (x - x) + (y - y) + (alpha - alpha) + (xd - xd) + (yd - yd) + (alphad - alphad) + (xdd - xdd) + (ydd - ydd) + (alphadd - alphadd) + (Fx - Fx) + (Fy - Fy) + (Mz - Mz)  # 0.0 where every input is finite
+        out_code[i] = _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim)
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def deformation_chain_checked(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, out_U, out_d_alpha, out_cond, out_checks):
-    """As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) under the minimum-norm forces, in one pass. Also writes the quantities of the runtime's pose checks.
+def deformation_chain_checked(p, pd, pdd, fext, theta, w, lim, out_tau, out_u, out_u_joint, out_U, out_d_alpha, out_cond, out_code):
+    """As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) under the minimum-norm forces, in one pass. Also writes each sample's reason code of the pose checks.
 
     Parameters
     ----------
-    p : (3, N) float64, rows (x, y, alpha)
-    pd : (3, N) float64, rows (xd, yd, alphad)
-    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
-    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    p : (N,) records of 3 float64, fields (x, y, alpha)
+    pd : (N,) records of 3 float64, fields (xd, yd, alphad)
+    pdd : (N,) records of 3 float64, fields (xdd, ydd, alphadd)
+    fext : (N,) records of 3 float64, fields (Fx, Fy, Mz)
     theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
     w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
-    out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
-    out_u : (3, N) float64, written: u1..u3 (m)
-    out_u_joint : (3, N) float64, written: uJ1..uJ3 (m)
-    out_U : (3, N) float64, written: U1..U3 (m/rad)
-    out_d_alpha : (1, N) float64, written: d_alpha (rad)
-    out_cond : (1, N) float64, written: condF(J_a^T J_a)
-    out_checks : (7, N) float64, written: q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks
+    lim : (12,) float64, the limits of the pose checks (``_pose_reason``)
+    out_tau : (N,) records of 5 float64, written: tau1..tau5 (N), 0 for inactive actuators
+    out_u : (N,) records of 3 float64, written: u1..u3 (m)
+    out_u_joint : (N,) records of 3 float64, written: uJ1..uJ3 (m)
+    out_U : (N,) records of 3 float64, written: U1..U3 (m/rad)
+    out_d_alpha : (N,) float64, written: d_alpha (rad)
+    out_cond : (N,) float64, written: condF(J_a^T J_a)
+    out_code : (N,) int8, written: the reason code of the first pose check the sample fails (``pkmflex.validation.REASONS``), 0 if none
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -1211,19 +1260,19 @@ def deformation_chain_checked(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_
     w3 = w[2]
     w4 = w[3]
     w5 = w[4]
-    for i in prange(p.shape[1]):
-        x = p[0, i]
-        y = p[1, i]
-        alpha = p[2, i]
-        xd = pd[0, i]
-        yd = pd[1, i]
-        alphad = pd[2, i]
-        xdd = pdd[0, i]
-        ydd = pdd[1, i]
-        alphadd = pdd[2, i]
-        Fx = fext[0, i]
-        Fy = fext[1, i]
-        Mz = fext[2, i]
+    for i in prange(p.shape[0]):
+        x = p[i].f0
+        y = p[i].f1
+        alpha = p[i].f2
+        xd = pd[i].f0
+        yd = pd[i].f1
+        alphad = pd[i].f2
+        xdd = pdd[i].f0
+        ydd = pdd[i].f1
+        alphadd = pdd[i].f2
+        Fx = fext[i].f0
+        Fy = fext[i].f1
+        Mz = fext[i].f2
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
@@ -1508,26 +1557,22 @@ def deformation_chain_checked(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_
         # Eq. 49
         d_alpha = (t88*(u1 + uJ1) + t89*(u2 + uJ2) + t90*(u3 + uJ3))/t91  # angular deformation of the platform (rad)
         # outputs
-        out_tau[0, i] = tau1
-        out_tau[1, i] = tau2
-        out_tau[2, i] = tau3
-        out_tau[3, i] = tau4
-        out_tau[4, i] = tau5
-        out_u[0, i] = u1
-        out_u[1, i] = u2
-        out_u[2, i] = u3
-        out_u_joint[0, i] = uJ1
-        out_u_joint[1, i] = uJ2
-        out_u_joint[2, i] = uJ3
-        out_U[0, i] = J_l1_a
-        out_U[1, i] = J_l2_a
-        out_U[2, i] = J_l3_a
-        out_d_alpha[0, i] = d_alpha
-        out_cond[0, i] = cond_N
-        out_checks[0, i] = q1
-        out_checks[1, i] = q2
-        out_checks[2, i] = l1
-        out_checks[3, i] = l2
-        out_checks[4, i] = l3
-        out_checks[5, i] = cb1
-        out_checks[6, i] = cb2
+        out_tau[i].f0 = tau1 + 0.0
+        out_tau[i].f1 = tau2 + 0.0
+        out_tau[i].f2 = tau3 + 0.0
+        out_tau[i].f3 = tau4 + 0.0
+        out_tau[i].f4 = tau5 + 0.0
+        out_u[i].f0 = u1 + 0.0
+        out_u[i].f1 = u2 + 0.0
+        out_u[i].f2 = u3 + 0.0
+        out_u_joint[i].f0 = uJ1 + 0.0
+        out_u_joint[i].f1 = uJ2 + 0.0
+        out_u_joint[i].f2 = uJ3 + 0.0
+        out_U[i].f0 = J_l1_a + 0.0
+        out_U[i].f1 = J_l2_a + 0.0
+        out_U[i].f2 = J_l3_a + 0.0
+        out_d_alpha[i] = d_alpha + 0.0
+        out_cond[i] = cond_N + 0.0
+        # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)
+        nonfinite = (x - x) + (y - y) + (alpha - alpha) + (xd - xd) + (yd - yd) + (alphad - alphad) + (xdd - xdd) + (ydd - ydd) + (alphadd - alphadd) + (Fx - Fx) + (Fy - Fy) + (Mz - Mz)  # 0.0 where every input is finite
+        out_code[i] = _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim)

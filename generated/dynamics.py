@@ -41,6 +41,57 @@ def _cos(x):
     return -v if (n + 1) & 2 else v
 
 
+#: Reason codes (those of ``pkmflex.validation``).
+_NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
+    1, 2, 3, 4, 5, 7, 8,
+)  # fmt: skip
+
+
+@njit(inline="always", error_model="numpy")
+def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
+    """The reason code of the first pose check a sample fails, 0 for none.
+
+    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (12,): the reach
+    interval of x, ``alpha_max``, ``strut_min``, ``H - h``, 1.0 with the column check (0.0
+    without), the telescopic ranges of struts 1-3 (lower, upper).
+    """
+    reach = (x > lim[0]) & (x < lim[1]) & (cb1 > 0.0) & (cb2 > 0.0)
+    finite = (l1 < np.inf) & (l2 < np.inf) & (l3 < np.inf)
+    length = (l1 > lim[3]) & (l2 > lim[3]) & (l3 > lim[3])
+    top = lim[4]
+    column = (lim[5] == 0.0) | ((q1 >= 0.0) & (q1 <= top) & (q2 >= 0.0) & (q2 <= top))
+    tele = (
+        (l1 >= lim[6]) & (l1 <= lim[9]) & (l2 >= lim[7]) & (l2 <= lim[10])
+        & (l3 >= lim[8]) & (l3 <= lim[11])
+    )  # fmt: skip
+    # the first failing check gives the reason
+    r = _TELESCOPIC if not tele else 0
+    r = _OFF_COLUMN if not column else r
+    r = _ZERO_STRUT if not length else r
+    r = _BAD_RESULT if not finite else r
+    r = _UNREACHABLE if not reach else r
+    r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
+    return _NONFINITE if nonfinite != 0.0 else r
+
+
+@njit(cache=True, error_model="numpy")
+def pose_codes(P, q, cos_beta, lim, code):
+    """Reason codes of the pose checks over a chunk of columns, in place.
+
+    Parameters
+    ----------
+    P : (3, m) poses; q : (5, m) joint coordinates q1, q2, l1, l2, l3 (m); cos_beta : (2, m)
+    lim : (12,) float64, as for :func:`_pose_reason`
+    code : (m,) int8, 0 where no earlier check failed; written
+    """
+    for j in range(P.shape[1]):
+        r = _pose_reason(
+            P[0, j], P[2, j], q[0, j], q[1, j], q[2, j], q[3, j], q[4, j],
+            cos_beta[0, j], cos_beta[1, j], 0.0, lim,
+        )  # fmt: skip
+        code[j] = code[j] if code[j] != 0 else r
+
+
 @njit(parallel=True, cache=True, error_model="numpy")
 def generalized_forces(p, pd, pdd, theta, out_Q):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).
@@ -281,17 +332,18 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
-def generalized_forces_checked(p, pd, pdd, theta, out_Q, out_checks):
-    """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43). Also writes the quantities of the runtime's pose checks.
+def generalized_forces_checked(p, pd, pdd, theta, lim, out_Q, out_code):
+    """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43). Also writes each sample's reason code of the pose checks.
 
     Parameters
     ----------
-    p : (3, N) float64, rows (x, y, alpha)
-    pd : (3, N) float64, rows (xd, yd, alphad)
-    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    p : (N,) records of 3 float64, fields (x, y, alpha)
+    pd : (N,) records of 3 float64, fields (xd, yd, alphad)
+    pdd : (N,) records of 3 float64, fields (xdd, ydd, alphadd)
     theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
-    out_Q : (3, N) float64, written: Q = (Qx, Qy, Qalpha)
-    out_checks : (7, N) float64, written: q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks
+    lim : (12,) float64, the limits of the pose checks (``_pose_reason``)
+    out_Q : (N,) records of 3 float64, written: Q = (Qx, Qy, Qalpha)
+    out_code : (N,) int8, written: the reason code of the first pose check the sample fails (``pkmflex.validation.REASONS``), 0 if none
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -326,16 +378,16 @@ def generalized_forces_checked(p, pd, pdd, theta, out_Q, out_checks):
     m43 = theta[30]
     mN = theta[31]
     g = theta[35]
-    for i in prange(p.shape[1]):
-        x = p[0, i]
-        y = p[1, i]
-        alpha = p[2, i]
-        xd = pd[0, i]
-        yd = pd[1, i]
-        alphad = pd[2, i]
-        xdd = pdd[0, i]
-        ydd = pdd[1, i]
-        alphadd = pdd[2, i]
+    for i in prange(p.shape[0]):
+        x = p[i].f0
+        y = p[i].f1
+        alpha = p[i].f2
+        xd = pd[i].f0
+        yd = pd[i].f1
+        alphad = pd[i].f2
+        xdd = pdd[i].f0
+        ydd = pdd[i].f1
+        alphadd = pdd[i].f2
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
@@ -515,16 +567,12 @@ def generalized_forces_checked(p, pd, pdd, theta, out_Q, out_checks):
         t70 = l0*t11*(ca*cphi3 + sa*sphi3)
         Q_alpha = F_lower1_x*t2 + F_lower1_y*t1 + F_lower2_x*t2 + F_lower2_y*t1 + F_lower3_x*t2 + F_lower3_y*t1 + M_lower1*t68 + M_lower2*t69 + M_lower3*t70 - M_platform + M_upper1*t68 + M_upper2*t69 + M_upper3*t70  # generalized force on alpha (N m)
         # outputs
-        out_Q[0, i] = Q_x
-        out_Q[1, i] = Q_y
-        out_Q[2, i] = Q_alpha
-        out_checks[0, i] = q1
-        out_checks[1, i] = q2
-        out_checks[2, i] = l1
-        out_checks[3, i] = l2
-        out_checks[4, i] = l3
-        out_checks[5, i] = cb1
-        out_checks[6, i] = cb2
+        out_Q[i].f0 = Q_x + 0.0
+        out_Q[i].f1 = Q_y + 0.0
+        out_Q[i].f2 = Q_alpha + 0.0
+        # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)
+        nonfinite = (x - x) + (y - y) + (alpha - alpha) + (xd - xd) + (yd - yd) + (alphad - alphad) + (xdd - xdd) + (ydd - ydd) + (alphadd - alphadd)  # 0.0 where every input is finite
+        out_code[i] = _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim)
 
 
 @njit(parallel=True, cache=True, error_model="numpy")

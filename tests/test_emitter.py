@@ -326,6 +326,58 @@ def test_a_finishing_program_gets_the_quantities_and_its_results_are_stored(tmp_
     np.testing.assert_allclose(plain_out[0], x_ + a_, rtol=1e-15, atol=1e-15)
 
 
+def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_path):
+    """``layout="rows"``: the inputs read from record views of (n, 3) rows, the outputs written
+    into record views of (n, k) rows (a plain array for k = 1) with -0.0 as 0.0, and with
+    ``pose_checks`` the reason code of each sample from the copied pose-check template:
+    a non-finite input first, then alpha out of range, then x out of reach; against NumPy."""
+    from derive.codegen.catalog import POSE_MARKER, POSE_TEMPLATE, _template
+    from pkmflex import layout, validation
+
+    X, Y, A = POSE
+    prog = Program(inputs=POSE, parameters=PARAMETERS)
+    s = prog.define("s", X * Y, "Eq. T6", "product (m^2)")
+    checks = [X, Y, X + 2, Y + 2, X + 3, sp.Integer(1), sp.Integer(1)]  # all pass but reach
+    kernel = Kernel(
+        "rowwise",
+        "A row kernel.",
+        ("p",),
+        [("two", [s, -X * 0], "x y and -0 x"), ("one", [A], "alpha")],
+        plain(prog, [s, A] + checks),
+        layout="rows",
+        pose_checks=checks,
+    )
+    text = render_module(
+        "A row kernel for the tests.", "", [kernel], _template(POSE_TEMPLATE, POSE_MARKER)
+    )
+    assert "def rowwise(p, theta, lim, out_two, out_one, out_code):" in text
+    assert "        x = p[i].f0" in text and "out_two[i].f1 = " in text and "out_one[i] = " in text
+    path = tmp_path / "row_kernel.py"
+    path.write_text(text)
+    spec = importlib.util.spec_from_file_location("row_kernel", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rng = np.random.default_rng(8)
+    n = 203
+    p = np.column_stack([rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)])
+    p[7, 1] = np.nan
+    p[11, 2] = np.inf
+    theta = rng.uniform(0.5, 2.0, len(PARAMETERS))
+    lim = np.array([-0.5, 0.5, 0.8, -1e9, 1e9, 0.0] + [-np.inf] * 3 + [np.inf] * 3)
+    two, one, code = np.empty((n, 2)), np.empty((n, 1)), np.full(n, -1, np.int8)
+    with np.errstate(invalid="ignore"):
+        mod.rowwise(layout.records(p), theta, lim, layout.records(two), layout.records(one), code)
+    np.testing.assert_array_equal(two[:, 0], p[:, 0] * p[:, 1])
+    assert (two[:, 1] == 0.0).all() and not np.signbit(two[:, 1]).any()
+    np.testing.assert_array_equal(one[:, 0], p[:, 2])
+    want = np.zeros(n, np.int8)
+    want[~(np.abs(p[:, 0]) < 0.5)] = validation.UNREACHABLE
+    want[~(np.abs(p[:, 2]) <= 0.8)] = validation.ALPHA_RANGE
+    want[~np.isfinite(p).all(axis=1)] = validation.NONFINITE
+    assert {0, validation.UNREACHABLE, validation.ALPHA_RANGE} <= set(want.tolist())
+    np.testing.assert_array_equal(code, want)
+
+
 # -- the digest and the comparison of make check-generated ---------------------------------------
 def _tree(root, files):
     for rel, text in files.items():

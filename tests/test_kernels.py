@@ -15,7 +15,7 @@ from pkmflex.generated import chain as chain_module
 import pkmflex as pf
 from derive import model
 from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
-from pkmflex import kernels, random_states
+from pkmflex import kernels, layout, posecodes, random_states, validation
 
 
 def _values(p, pd, pdd, f, w, theta):
@@ -109,35 +109,46 @@ def test_named_quantities_carry_their_description():
         for body in (gen / name).read_text().split("    for i in prange(")[1:]:
             for line in body.splitlines()[1:]:
                 m = re.match(r"        (\w+) = (.*)$", line)
-                if m and not re.fullmatch(r"t\d+", m[1]) and not re.match(r"\w+\[\d, i\]$", m[2]):
+                if (
+                    m
+                    and not re.fullmatch(r"t\d+", m[1])
+                    and not re.match(r"\w+(\[\d, i\]|\[i\]\.f\d)$", m[2])
+                ):
                     assert re.search(r"\S  # \S", line), (name, line)
 
 
 @pytest.mark.parametrize("case", ("one", "two"))
-def test_checked_kernels_write_the_same_values_and_the_inverse_kinematics(case):
-    """The ``_checked`` twins the API calls: the same outputs bit for bit, plus q and cos(beta)
-    equal to the inverse kinematics kernel's (to a few ulps: the CSE of the two differs)."""
+def test_checked_row_kernels_write_the_same_values_as_the_column_kernels(case):
+    """The ``_checked`` twins the API calls read and write rows (record views): the same values
+    as the column kernels, bit for bit (-0.0 written as 0.0), on valid states and on states
+    with unreachable poses and non-finite values, where both write NaN alike."""
     robot = pf.Manipulator.paper_case(case)
     p, pd, pdd = random_states(500, seed=45, robot=robot)
+    p[::37] = [5.0, 0.1, 0.0]  # unreachable: NaN
+    pd[3::41, 1] = np.inf
     f = np.random.default_rng(46).normal(0, 1000, (500, 3))
     n = p.shape[0]
-    P, Pd, Pdd, F = (np.ascontiguousarray(a.T) for a in (p, pd, pdd, f))
-    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
-    kernels.inverse_kinematics(P, robot.theta, q, bsc, psc)
-    expect_checks = np.vstack([q, bsc[1::2]])
-    for plain_k, checked_k, rows in (
-        (kernels.full_chain, kernels.full_chain_checked, (5, 1, 1)),
-        (kernels.deformation_chain, kernels.deformation_chain_checked, (5, 3, 3, 3, 1, 1)),
+    cols = [np.ascontiguousarray(a.T) for a in (p, pd, pdd, f)]
+    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    R = layout.records
+    for column_k, row_k, widths, k_in, extra in (
+        (kernels.full_chain, kernels.full_chain_checked, (5, 1, 1), 4, [robot.active]),
+        (
+            kernels.deformation_chain,
+            kernels.deformation_chain_checked,
+            (5, 3, 3, 3, 1, 1),
+            4,
+            [robot.active],
+        ),
+        (kernels.generalized_forces, kernels.generalized_forces_checked, (3,), 3, []),
     ):
-        a = [np.empty((r, n)) for r in rows]
-        b = [np.empty((r, n)) for r in rows] + [np.empty((7, n))]
-        plain_k(P, Pd, Pdd, F, robot.theta, robot.active, *a)
-        checked_k(P, Pd, Pdd, F, robot.theta, robot.active, *b)
+        a = [np.empty((k, n)) for k in widths]
+        b = [np.empty((n, k)) for k in widths]
+        with np.errstate(all="ignore"):
+            column_k(*cols[:k_in], robot.theta, *extra, *a)
+            row_k(*(R(x) for x in (p, pd, pdd, f)[:k_in]), robot.theta, *extra, lim,
+                  *map(R, b), np.empty(n, np.int8))  # fmt: skip
         for x, y in zip(a, b):
-            np.testing.assert_array_equal(x, y)
-        np.testing.assert_allclose(b[-1], expect_checks, rtol=1e-15, atol=0)
-    Q, Q2, checks = np.empty((3, n)), np.empty((3, n)), np.empty((7, n))
-    kernels.generalized_forces(P, Pd, Pdd, robot.theta, Q)
-    kernels.generalized_forces_checked(P, Pd, Pdd, robot.theta, Q2, checks)
-    np.testing.assert_array_equal(Q, Q2)
-    np.testing.assert_allclose(checks, expect_checks, rtol=1e-15, atol=0)
+            np.testing.assert_array_equal(x.T, y)
+            assert not np.signbit(y[y == 0.0]).any()
+        assert np.isnan(b[0][::37]).all()

@@ -1,4 +1,4 @@
-"""The copies between the users' rows and the kernels' columns, against NumPy.
+"""The copies between the users' rows and the kernels' columns, and the row views, against NumPy.
 
 ``layout.gather`` and ``layout.scatter`` copy a chunk each way and give the samples holding a
 NaN or an inf a reason code, but only those without one yet; ``scatter`` writes -0.0 as 0.0.
@@ -76,3 +76,39 @@ def test_mark_nonfinite_marks_only_samples_without_a_reason():
     for j in (4, 8):
         want[j] = FLAG if before[j] == 0 else before[j]
     np.testing.assert_array_equal(code, want)
+
+
+@pytest.mark.parametrize("k", [1, 3, 5, 7])
+def test_records_view_the_rows_in_place(k):
+    """A record view is the same memory: field r of record j is a[j, r], and a write through the
+    view is a write into the rows."""
+    a = _batch(40, k, seed=4)[10:30]  # rows of a larger batch: C-contiguous, offset
+    v = layout.records(a)
+    assert v.shape == (20,) and np.shares_memory(v, a)
+    fields = [v] if k == 1 else [v[f"f{r}"] for r in range(k)]
+    for r, f in enumerate(fields):
+        np.testing.assert_array_equal(f, a[:, r])
+    fields[-1][3] = 123.0
+    assert a[3, k - 1] == 123.0
+
+
+def test_mark_rows_first_invalid_marks_and_finds_the_first_code():
+    """Over a tuple of row arrays of different widths: every sample with a non-finite value in
+    any of them and no reason yet is marked, and the first sample with any code is returned."""
+    m = 30
+    arrays = tuple(np.random.default_rng(k).normal(size=(m, k)) for k in (5, 1, 3))
+    arrays[0][17, 4] = np.nan
+    arrays[1][11, 0] = -np.inf
+    arrays[2][25, 1] = np.inf
+    code = np.zeros(m, dtype=np.int8)
+    code[25] = 3  # a reason given earlier stays
+    want = code.copy()
+    want[[11, 17]] = FLAG
+    assert layout.mark_rows_first_invalid(arrays, code, FLAG) == 11
+    np.testing.assert_array_equal(code, want)
+    clean = tuple(np.ones((m, k)) for k in (5, 1, 3))
+    code = np.zeros(m, dtype=np.int8)
+    assert layout.mark_rows_first_invalid(clean, code, FLAG) == -1
+    assert not code.any()
+    code[29] = 2
+    assert layout.mark_rows_first_invalid(clean, code, FLAG) == 29

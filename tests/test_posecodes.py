@@ -1,22 +1,28 @@
-"""The compiled pose-check pass against the NumPy checks it replaces, sample by sample.
+"""The compiled pose checks against the NumPy checks they replace, sample by sample.
 
-``pkmflex.posecodes.pose_codes`` must give every sample the reason code that the NumPy checks of
-``pose_reference`` (``reach_codes`` followed by ``joint_codes``) give it, for every
-combination of the column and telescopic checks, on poses chosen to fail each check (and
-several at once, where the order decides), with NaN and inf among the values; and it must count
-as singular candidates exactly the valid samples that ``validation.singular_codes`` examines.
+The checks are emitted with the kernels (``derive/codegen/pose_checks.py``): the column pass
+``pkmflex.posecodes.pose_codes`` and the reason code the public API's row kernels (the
+``_checked`` twins) write as they go. Both must give every sample the reason code that the
+NumPy checks of ``pose_reference`` (``reach_codes`` followed by ``joint_codes``, after the
+finiteness of the inputs) give it, for every combination of the column and telescopic checks, on
+poses chosen to fail each check (and several at once, where the order decides), with NaN and inf
+among the values; and ``singular_candidates`` must count exactly the valid samples that
+``validation.singular_codes`` examines.
 """
 
 import numpy as np
 import pose_reference as ref
 import pytest
+from pkmflex.generated import chain, dynamics
 
 import pkmflex as pf
-from pkmflex import kernels, posecodes, validation
+from pkmflex import kernels, layout, posecodes, validation
 
 
-def test_the_codes_are_those_of_validation():
+@pytest.mark.parametrize("module", [chain, dynamics])
+def test_the_codes_are_those_of_validation(module):
     names = {
+        "NONFINITE": validation.NONFINITE,
         "ALPHA_RANGE": validation.ALPHA_RANGE,
         "UNREACHABLE": validation.UNREACHABLE,
         "ZERO_STRUT": validation.ZERO_STRUT,
@@ -24,7 +30,7 @@ def test_the_codes_are_those_of_validation():
         "BAD_RESULT": validation.BAD_RESULT,
         "TELESCOPIC": validation.TELESCOPIC,
     }
-    assert {k: getattr(posecodes, k) for k in names} == names
+    assert {k: getattr(module, "_" + k) for k in names} == names
 
 
 def _poses(params, n, seed):
@@ -73,7 +79,8 @@ def test_pose_codes_equal_the_numpy_checks(columns, struts, case):
     got = start.copy()
     cond = np.random.default_rng(1).uniform(0.0, 2e16, n)
     cond[19::31] = np.nan
-    suspects = posecodes.pose_codes(P, q, cos_beta, lim, cond, 1e8, got)
+    posecodes.pose_codes(P, q, cos_beta, lim, got)
+    suspects = posecodes.singular_candidates(cond, 1e8, got)
     np.testing.assert_array_equal(got, want)
     counts = np.bincount(want, minlength=len(validation.REASONS))
     expected = [validation.VALID, validation.NONFINITE, validation.ALPHA_RANGE]
@@ -85,4 +92,57 @@ def test_pose_codes_equal_the_numpy_checks(columns, struts, case):
     with np.errstate(invalid="ignore"):
         examined = ~(np.sqrt(cond) <= 1e8) & (want == validation.VALID)
     assert suspects == int(examined.sum()) > 0
-    assert posecodes.pose_codes(P, q, cos_beta, lim, np.empty(0), 1e8, start.copy()) == 0
+
+
+def _reference(params, inputs, q, cos_beta, columns, mask):
+    """The codes of the NumPy checks: a non-finite input (``np.isfinite`` on ``inputs``, each
+    (3, n)), then the pose checks."""
+    want = np.zeros(q.shape[1], dtype=np.int8)
+    want[~np.isfinite(np.vstack(inputs)).all(axis=0)] = validation.NONFINITE
+    with np.errstate(invalid="ignore"):
+        ref.reach_codes(params, inputs[0], want)
+        ref.joint_codes(params, q, want, columns, cos_beta, mask)
+    return want
+
+
+@pytest.mark.parametrize("columns", [False, True])
+@pytest.mark.parametrize("struts", [None, (True, True, True)])
+@pytest.mark.parametrize("case", ["none", "two"])
+def test_the_row_kernels_write_the_codes_of_the_numpy_checks(columns, struts, case):
+    """The code each ``_checked`` row kernel writes against the NumPy checks on the inverse
+    kinematics kernel's q and cos(beta) (a separate kernel, its CSE different: the poses on the
+    reach limits, where cos(beta) is 0 up to rounding, are left out)."""
+    robot = pf.Manipulator.paper_case(case)
+    params = robot.params
+    P = _poses(params, 4000, seed=8)
+    keep = np.ones(P.shape[1], bool)
+    keep[::17] = keep[1::17] = False
+    P = np.ascontiguousarray(P[:, keep])
+    n = P.shape[1]
+    rng = np.random.default_rng(9)
+    pd, pdd, f = rng.normal(0, 1, (3, n)), rng.normal(0, 8, (3, n)), rng.normal(0, 500, (3, n))
+    pd[2, 21::79] = np.nan
+    pdd[0, 25::83] = -np.inf
+    f[1, 27::89] = np.inf
+    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    with np.errstate(all="ignore"):
+        kernels.inverse_kinematics(P, robot._theta, q, bsc, psc)
+    cos_beta = np.ascontiguousarray(bsc[1::2])
+    mask = None if struts is None else np.array(struts)
+    lim = posecodes.limits(params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, mask)
+    R = layout.records
+    for kernel, widths, inputs, extra in (
+        (kernels.full_chain_checked, (5, 1, 1), (P, pd, pdd, f), [robot.active]),
+        (kernels.deformation_chain_checked, (5, 3, 3, 3, 1, 1), (P, pd, pdd, f), [robot.active]),
+        (kernels.generalized_forces_checked, (3,), (P, pd, pdd), []),
+    ):
+        want = _reference(params, inputs, q, cos_beta, columns, mask)
+        counts = np.bincount(want, minlength=len(validation.REASONS))
+        assert counts[validation.NONFINITE] > 0 and counts[validation.UNREACHABLE] > 0, counts
+        assert counts[validation.VALID] > 0, counts
+        got = np.full(n, -1, dtype=np.int8)
+        rows = [np.ascontiguousarray(a.T) for a in inputs]
+        outs = [np.empty((n, k)) for k in widths]
+        with np.errstate(all="ignore"):
+            kernel(*map(R, rows), robot.theta, *extra, lim, *map(R, outs), got)
+        np.testing.assert_array_equal(got, want, err_msg=kernel.__name__)

@@ -22,6 +22,14 @@ from .program import Definition, Program
 #: after the marker line.
 TEMPLATE = Path(__file__).with_name("vector_programs.py")
 TEMPLATE_MARKER = "# -- copied into generated/distribution.py from here "
+#: The pose checks copied into the modules with row kernels: the text after the marker line.
+POSE_TEMPLATE = Path(__file__).with_name("pose_checks.py")
+POSE_MARKER = "# -- copied into generated/ from here "
+
+
+def _template(path, marker):
+    """The text of a template after its marker line."""
+    return path.read_text().split(marker, 1)[1].lstrip("-").lstrip("\n")
 
 
 @dataclass
@@ -48,6 +56,8 @@ class Kernel:
     uses_active: bool = False
     constants: tuple = ()  # [(name, doc)]: per-call vectors after w
     finish: Finish | None = None
+    layout: str = "columns"  # or "rows": the users' (N, k) rows, see render.render_kernel
+    pose_checks: list | None = None  # rows only: q1, q2, l1, l2, l3, cb1, cb2 for _pose_reason
 
 
 def specialize(prog, outputs, subs, suffix, where):
@@ -85,21 +95,22 @@ def plain(prog, outputs):
 
 
 def checked(kernel, prog, pos):
-    """The same kernel, named ``<name>_checked``, that also writes what the runtime's pose
-    checks need (q1, q2, l1, l2, l3 and cos(beta_1), cos(beta_2)), so no separate inverse
-    kinematics pass is needed before it."""
+    """The same kernel, named ``<name>_checked``, for the public API: it reads and writes the
+    users' rows (``layout="rows"``, so no copy between layouts is needed) and writes each
+    sample's reason code of the pose checks as it goes (``derive/codegen/pose_checks.py``), from
+    q1, q2, l1, l2, l3, cos(beta_1), cos(beta_2) and the finiteness of its inputs, so neither an
+    inverse kinematics pass before it nor a pass over the inputs or the checks is needed."""
     checks = [pos.q[1], pos.q[2], pos.l[1], pos.l[2], pos.l[3], pos.cb[1], pos.cb[2]]
-    outputs = kernel.outputs + [
-        ("checks", checks, "q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks")
-    ]
-    exprs = [e for _, outs, _ in outputs for e in outs]
+    exprs = [e for _, outs, _ in kernel.outputs for e in outs] + checks
     return Kernel(
         kernel.name + "_checked",
-        kernel.doc + " Also writes the quantities of the runtime's pose checks.",
+        kernel.doc + " Also writes each sample's reason code of the pose checks.",
         kernel.inputs,
-        outputs,
+        kernel.outputs,
         plain(prog, exprs),
         kernel.uses_active,
+        layout="rows",
+        pose_checks=checks,
     )
 
 
@@ -202,6 +213,7 @@ def _dynamics(m):
                 G_defs,
             ),
         ],
+        _template(POSE_TEMPLATE, POSE_MARKER),
     )
 
 
@@ -268,6 +280,7 @@ def _chain(c):
         "The full per-sample chain in one pass.",
         "Implements Eqs. 1-49 and the minimum-norm force distribution.",
         [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)],
+        _template(POSE_TEMPLATE, POSE_MARKER),
     )
 
 
@@ -526,7 +539,7 @@ def _distribution(c):
         "distributions of pkmflex.distributions (the programs after the template "
         "derive/codegen/vector_programs.py).",
         kernels,
-        TEMPLATE.read_text().split(TEMPLATE_MARKER, 1)[1].lstrip("-").lstrip("\n"),
+        _template(TEMPLATE, TEMPLATE_MARKER),
     )
 
 

@@ -3,7 +3,8 @@
 Every kernel
 
 - loops over a batch of samples laid out as structure of arrays (inputs ``(3, N)``, outputs
-  ``(k, N)``), with ``prange`` so the batch is split over threads,
+  ``(k, N)``), or, for the public API's kernels (``layout="rows"``), as the users' rows
+  (``(N, k)`` arrays viewed as records), with ``prange`` so the batch is split over threads,
 - takes the parameter vector ``theta`` (order: ``PARAMETERS`` in the emitted module) and, where
   needed, the actuator activity weights ``w`` (5,), and uses no global state,
 - keeps the paper's staged quantities as named temporaries, one line each, under a comment naming
@@ -94,13 +95,25 @@ INPUT_ARRAYS = {
 }
 
 
-def _emit_body(defs, outputs, indent, quantities=()):
+def column_store(arr, row, width, value):
+    """``out_<arr>[row, i] = value``: row ``row`` of a ``(width, N)`` output."""
+    return f"out_{arr}[{row}, i] = {value}"
+
+
+def row_store(arr, row, width, value):
+    """Field ``row`` of record ``i`` (a plain element where ``width`` is 1), -0.0 written as
+    0.0 (``+ 0.0``), as every result of the public API."""
+    value = value if value.isidentifier() else f"({value})"
+    return f"out_{arr}[i] = {value} + 0.0" if width == 1 else f"out_{arr}[i].f{row} = {value} + 0.0"
+
+
+def _emit_body(defs, outputs, indent, quantities=(), store=column_store):
     """Lines computing ``outputs`` from the definitions ``defs`` with CSE.
 
     ``defs``: :class:`~derive.codegen.program.Definition` in program order; ``outputs``:
-    ``[(array name, [expr, ...], doc)]``, written as ``out_<name>[row, i]``; ``quantities``:
-    ``[(name, [expr, ...])]``, the arguments of a finishing program, computed but not stored.
-    Returns the lines and ``{name: "code, code, ..."}`` of the quantities.
+    ``[(array name, [expr, ...], doc)]``, each written by ``store(name, row, width, code)``;
+    ``quantities``: ``[(name, [expr, ...])]``, the arguments of a finishing program, computed
+    but not stored. Returns the lines and ``{name: "code, code, ..."}`` of the quantities.
     """
     outputs = list(outputs) + [(name, outs, None) for name, outs in quantities]
     exprs = [d.expr for d in defs] + [sp.sympify(o) for _, outs, _ in outputs for o in outs]
@@ -147,7 +160,7 @@ def _emit_body(defs, outputs, indent, quantities=()):
             emit_deps(red)
             codes.append(code(red))
             if doc is not None:
-                out_lines.append(f"{pad}out_{arr}[{row}, i] = {codes[-1]}")
+                out_lines.append(pad + store(arr, row, len(outs), codes[-1]))
         if doc is None:
             args[arr] = ", ".join(codes)
     if out_lines:
@@ -170,6 +183,13 @@ def render_kernel(k) -> str:
     Numba marks the iterations of a ``prange`` loop independent, which lets LLVM vectorize the
     body across samples without run-time alias checks (a plain ``range`` loop over a dozen
     arrays stays scalar); the thread pool hands each thread a contiguous block of samples.
+
+    ``layout="rows"`` reads and writes the users' ``(N, k)`` rows through record views (one
+    record of k float64 per sample, ``pkmflex.layout.records``): a record's size is a
+    compile-time constant, so LLVM sees every field at a constant stride and vectorizes the
+    interleaved loads and stores with shuffles. Indexing the rows as 2-D arrays (their stride
+    known only at run time) or flat with computed indices (which need more run-time checks than
+    LLVM makes) keeps the loop scalar, and so does one column-layout output among the rows.
     """
     finish = k.finish
     stored = (finish.stores if finish else []) + k.outputs
@@ -184,7 +204,9 @@ def render_kernel(k) -> str:
         + ["theta"]
         + (["w"] if k.uses_active else [])
         + [c for c, _ in k.constants]
+        + (["lim"] if k.pose_checks else [])
         + [f"out_{a}" for a, _, _ in stored]
+        + (["out_code"] if k.pose_checks else [])
     )
     first = k.inputs[0]
     lines = [
@@ -197,9 +219,14 @@ def render_kernel(k) -> str:
         "    Parameters",
         "    ----------",
     ]
+    rows = k.layout == "rows"
     for a in k.inputs:
         names = ", ".join(str(s) for s in INPUT_ARRAYS[a])
-        lines.append(f"    {a} : ({len(INPUT_ARRAYS[a])}, N) float64, rows ({names})")
+        width = len(INPUT_ARRAYS[a])
+        if rows:
+            lines.append(f"    {a} : (N,) records of {width} float64, fields ({names})")
+        else:
+            lines.append(f"    {a} : ({width}, N) float64, rows ({names})")
     lines.append(
         f"    theta : ({len(PARAMETERS)},) float64, parameters in the order of "
         "``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, "
@@ -211,8 +238,21 @@ def render_kernel(k) -> str:
         )
     for c, d in k.constants:
         lines.append(f"    {c} : {d}")
+    if k.pose_checks:
+        lines.append("    lim : (12,) float64, the limits of the pose checks (``_pose_reason``)")
     for a, outs, d in stored:
-        lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {d}")
+        width = len(outs)
+        if not rows:
+            lines.append(f"    out_{a} : ({len(outs)}, N) float64, written: {d}")
+        elif width == 1:
+            lines.append(f"    out_{a} : (N,) float64, written: {d}")
+        else:
+            lines.append(f"    out_{a} : (N,) records of {width} float64, written: {d}")
+    if k.pose_checks:
+        lines.append(
+            "    out_code : (N,) int8, written: the reason code of the first pose check the "
+            "sample fails (``pkmflex.validation.REASONS``), 0 if none"
+        )
     lines.append('    """')
     for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
         if s in used:
@@ -223,13 +263,28 @@ def render_kernel(k) -> str:
                 lines.append(f"    {s} = w[{j}]")
     if finish:
         lines += finish.setup
-    lines.append(f"    for i in prange({first}.shape[1]):")
+    if rows and finish:
+        raise ValueError(f"{k.name}: a finishing program is emitted for the column layout only")
+    lines.append(f"    for i in prange({first}.shape[{0 if rows else 1}]):")
+    checks = k.pose_checks
+    if checks and not rows:
+        raise ValueError(f"{k.name}: the pose checks are emitted for the row layout only")
+    loaded = []
     for a in k.inputs:
         for r, s in enumerate(INPUT_ARRAYS[a]):
-            if s in used:
-                lines.append(f"        {s} = {a}[{r}, i]")
-    body, args = _emit_body(k.defs, k.outputs, 8, finish.quantities if finish else ())
+            if s in used or checks:
+                loaded.append(s)
+                lines.append(f"        {s} = {a}[i].f{r}" if rows else f"        {s} = {a}[{r}, i]")
+    quantities = finish.quantities if finish else [("checks", checks)] if checks else []
+    body, args = _emit_body(k.defs, k.outputs, 8, quantities, row_store if rows else column_store)
     lines += body
+    if checks:
+        flag = " + ".join(f"({s} - {s})" for s in loaded)
+        lines.append("        # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)")
+        lines.append(f"        nonfinite = {flag}  # 0.0 where every input is finite")
+        lines.append(
+            f"        out_code[i] = _pose_reason(x, alpha, {args['checks']}, nonfinite, lim)"
+        )
     if finish:
         lines.append("        # the per-sample program")
         lines.append(f"        {finish.call.format(**args)}")

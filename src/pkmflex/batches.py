@@ -1,11 +1,13 @@
 """The one chunk loop behind every :class:`~pkmflex.Manipulator` method and :func:`simulate`.
 
 :func:`evaluate` runs a row of :data:`pkmflex.quantities.QUANTITIES` over a batch of any size
-in chunks of :data:`CHUNK` samples: per chunk it converts the inputs to the kernels'
-structure-of-arrays layout, gives every sample a reason code (:mod:`pkmflex.validation`), runs
-the inverse kinematics for the pose checks and the quantity's kernel, and copies the outputs
-into one preallocated result. Errors name the sample's index in the whole batch; an optional
-progress hook is called after every chunk.
+in chunks of :data:`CHUNK` samples. The public API's kernels (rows marked ``rows``) read the
+users' ``(N, 3)`` rows in place and write the result's rows directly, each sample's reason code
+of the input and pose checks with them; the others get, per chunk, the inputs converted to
+their structure-of-arrays layout, a reason code per sample (:mod:`pkmflex.validation`), the
+inverse kinematics for the pose checks, and their outputs copied into one preallocated result.
+Then the singularity, feasibility and finiteness checks of the outputs. Errors name the sample's
+index in the whole batch; an optional progress hook is called after every chunk.
 """
 
 from __future__ import annotations
@@ -18,9 +20,10 @@ from . import kernels, layout, posecodes, validation
 from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
-#: chain), small enough that the allocator reuses its blocks instead of mapping fresh pages for
-#: every chunk (about 30 % faster than 2^18 samples) and that the buffers stay in the last-level
-#: cache between the passes (9-16 % faster than 2^16 at N = 1e6, one thread, in one run).
+#: chain on the column path), small enough that the allocator reuses its blocks instead of
+#: mapping fresh pages for every chunk (about 30 % faster than 2^18 samples) and that the
+#: buffers stay in the last-level cache between the passes (9-16 % faster than 2^16 at
+#: N = 1e6, one thread, in one run).
 CHUNK = 1 << 14
 
 
@@ -60,6 +63,14 @@ def _native(a):
         return a
     with np.errstate(over="ignore"):  # e.g. float128 beyond the float64 range -> inf
         return a.astype(np.float64)
+
+
+def _writable_rows(a):
+    """``a`` as C-contiguous writable rows (else a copy): the type the row kernels are compiled
+    for, so a read-only input (a memory map, a zero-copy Arrow column) does not make Numba
+    compile a second version of the kernel."""
+    a = np.ascontiguousarray(a)
+    return a if a.flags.writeable else a.copy()
 
 
 class _Buffers:
@@ -144,7 +155,6 @@ def evaluate(
     )
     # the estimate of cond(J_a) from the kernel's own output, counted in the pose-check pass
     count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
-    no_cond = np.empty(0)
     theta = robot._theta
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
@@ -153,43 +163,75 @@ def evaluate(
     P = _native(P)
     R = {k: _native(a) for k, a in R.items()}
     size = min(n, CHUNK)
-    shapes = {"p": 3, **{k: a.shape[1] for k, a in R.items()}}
-    if not qty.checks:
-        shapes.update(q=5, beta_sc=4, phi_sc=6)
-    if qty.kernel != "inverse_kinematics":
-        shapes.update({o.name: o.rows for o in qty.outputs})
-    buffers = _Buffers(shapes, size)
     rows_out = {o.name: out[o.name].reshape(n, o.rows) for o in kept}
+    if qty.rows:
+        P = _writable_rows(P)
+        # an input given once is repeated over a chunk, which the row kernel reads
+        R = {
+            k: _writable_rows(a if a.shape[0] == n else np.repeat(a, size, 0)) for k, a in R.items()
+        }
+        chunk_rows = {
+            o.name: np.empty((size, o.rows)) for o in qty.outputs if o.name not in rows_out
+        }
+    else:
+        shapes = {"p": 3, **{k: a.shape[1] for k, a in R.items()}}
+        if not qty.checks:
+            shapes.update(q=5, beta_sc=4, phi_sc=6)
+        if qty.kernel != "inverse_kinematics":
+            shapes.update({o.name: o.rows for o in qty.outputs})
+        buffers = _Buffers(shapes, size)
     for lo in range(0, n, CHUNK):
         hi = min(n, lo + CHUNK)
         m = hi - lo
-        b = buffers.get(m)
         if mask:
             cc = code[lo:hi]
         else:
             cc = np.zeros(m, dtype=np.int8)
-        Pc = b["p"]
-        layout.gather(P, lo, Pc, cc, validation.NONFINITE)
-        Rc = {}
-        for k, a in R.items():
-            layout.gather(a, lo, b[k], cc, validation.NONFINITE)
-            Rc[k] = b[k]
-        if qty.kernel == "inverse_kinematics":
-            q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
-            kernel(Pc, theta, q, bsc, psc)
-            bufs = {"q": q, "beta_sc": bsc, "phi_sc": psc}
-            cos_beta = bsc[1::2]
+        if qty.rows:
+            given = [P[lo:hi]] + [a[lo:hi] if a.shape[0] == n else a[:m] for a in R.values()]
+            written = {
+                o.name: rows_out[o.name][lo:hi] if o.name in rows_out else chunk_rows[o.name][:m]
+                for o in qty.outputs
+            }
+            # the kernel writes every sample's code of the input and pose checks into cc
+            kernel(
+                *map(layout.records, given),
+                theta,
+                *extra,
+                limits,
+                *map(layout.records, written.values()),
+                cc,
+            )
+            # what follows reads the chunk as (k, m) columns: transposed views
+            Pc = given[0].T
+            Rc = {k: a.T for k, a in zip(R, given[1:])}
+            bufs = {k: a.T for k, a in written.items()}
+            q = None  # the joint coordinates, computed only for a message
         else:
-            if not qty.checks:
+            b = buffers.get(m)
+            Pc = b["p"]
+            layout.gather(P, lo, Pc, cc, validation.NONFINITE)
+            Rc = {}
+            for k, a in R.items():
+                layout.gather(a, lo, b[k], cc, validation.NONFINITE)
+                Rc[k] = b[k]
+            if qty.kernel == "inverse_kinematics":
                 q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
-                kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
+                kernel(Pc, theta, q, bsc, psc)
+                bufs = {"q": q, "beta_sc": bsc, "phi_sc": psc}
                 cos_beta = bsc[1::2]
-            bufs = {o.name: b[o.name] for o in qty.outputs}
-            kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
-            if qty.checks:
-                q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
-        cond = bufs["cond"][0] if count_cond else no_cond
-        suspects = posecodes.pose_codes(Pc, q, cos_beta, limits, cond, robot.cond_max, cc)
+            else:
+                if not qty.checks:
+                    q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
+                    kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
+                    cos_beta = bsc[1::2]
+                bufs = {o.name: b[o.name] for o in qty.outputs}
+                kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
+                if qty.checks:
+                    q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
+        if not qty.rows:
+            posecodes.pose_codes(Pc, q, cos_beta, limits, cc)
+        suspects = count_cond and posecodes.singular_candidates(bufs["cond"][0], robot.cond_max, cc)
         conds = {}
         if qty.singular == "mass":
             _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
@@ -214,12 +256,21 @@ def evaluate(
         if qty.feasibility is not None:
             ratios = bufs[qty.feasibility][0]
             validation.infeasible_codes(cc, ratios)
-        for name, buf in bufs.items():
-            if name in rows_out:
-                layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
-            elif name != "checks":  # the checks' values were tested by the pose checks
-                layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
-        i = validation.first_invalid(cc)
+        if qty.rows:
+            j = layout.mark_rows_first_invalid(tuple(written.values()), cc, validation.BAD_RESULT)
+            i = None if j < 0 else j
+        else:
+            for name, buf in bufs.items():
+                if name in rows_out:
+                    layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
+                elif name != "checks":  # the checks' values were tested by the pose checks
+                    layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
+            i = validation.first_invalid(cc)
+        if i is not None and q is None:
+            q = np.empty((5, m))
+            kernels.inverse_kinematics(
+                np.ascontiguousarray(Pc), theta, q, np.empty((4, m)), np.empty((6, m))
+            )
         if i is not None:
             message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts, ratios)
             if not mask:

@@ -45,13 +45,36 @@ DISTRIBUTED_SIMULATION = SIMULATION + ("redundancy_chain", "deformation_kernel",
 
 
 def _signature(kernel):
-    """Numba signature of a kernel: 1-D C arrays for ``theta`` and ``w``, 2-D C arrays for the
-    batches (every argument is float64 and writable, as :mod:`pkmflex.batches` passes them)."""
+    """Numba signature of a kernel, read from its docstring as :mod:`pkmflex.batches` passes
+    the arguments: ``(k, N)`` batches as 2-D C arrays, ``(N,) records of k float64`` as
+    :func:`pkmflex.layout.records` views, ``(N,)`` float64 or int8 as 1-D C arrays and every
+    per-call vector (``theta``, ``w``, ``lim``) as a 1-D C array; all writable."""
+    import re
+
+    import numba
+    import numpy as np
     from numba import types
 
-    names = inspect.signature(kernel.py_func).parameters
-    vec, batch = types.float64[::1], types.float64[:, ::1]
-    return tuple(vec if n in ("theta", "w") else batch for n in names)
+    from .layout import records
+
+    doc = {}
+    for line in kernel.py_func.__doc__.splitlines():
+        m = re.match(r"\s+(\w+) : (.*)$", line)
+        if m:
+            doc[m[1]] = m[2]
+
+    def typ(name):
+        d = doc.get(name, "")
+        m = re.match(r"\(N,\) records of (\d+) float64", d)
+        if m:
+            return numba.typeof(records(np.empty((1, int(m[1])))))
+        if d.startswith("(N,) int8"):
+            return types.int8[::1]
+        if re.match(r"\(\d+, N\) float64", d):
+            return types.float64[:, ::1]
+        return types.float64[::1]
+
+    return tuple(typ(n) for n in inspect.signature(kernel.py_func).parameters)
 
 
 def _dispatchers(name):

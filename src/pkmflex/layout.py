@@ -1,19 +1,32 @@
 """Compiled copies between the user's layout and the kernels' layout, with the finiteness checks.
 
-Users pass samples as rows, ``(N, 3)``; the kernels read and write structure of arrays,
-``(3, n)`` in and ``(k, n)`` out, which is what lets LLVM vectorize their loops across samples.
-Reading the rows inside a kernel keeps it scalar when they are indexed as 2-D arrays (about 5x
-slower); indexed flat (``p[3 * i + r]``) LLVM vectorizes the interleaved loads, at about the
-cost of the copy here (+4.9 ns per sample on the full chain, measured), but writing rows
-(``out[5 * i + r]``) keeps the whole loop scalar again (5x). So these loops copy one chunk each
-way, into and out of buffers that stay in the cache, and check that the values are finite.
-Self-contained (no project imports) so that Numba's cache stays valid.
+Users pass samples as rows, ``(N, 3)``. The public API's kernels (the ``_checked`` twins) read
+and write those rows in place through :func:`records` views; the other kernels read and write
+structure of arrays, ``(3, n)`` in and ``(k, n)`` out, and these loops copy one chunk each way,
+into and out of buffers that stay in the cache, and check that the values are finite.
+Why records: a record's size is a compile-time constant, so LLVM vectorizes the interleaved
+loads and stores of a row kernel with shuffles (it is then as fast as the column kernel or
+faster: fewer memory streams); the same rows indexed as 2-D arrays (their stride known only at
+run time) keep the loop scalar, about 5x slower. Self-contained (no project imports) so that
+Numba's cache stays valid.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+#: The record type of a row of k float64 (fields f0, f1, ...), by k.
+_RECORDS = {k: np.dtype(",".join(["f8"] * k)) for k in range(2, 16)}
+
+
+def records(a):
+    """The rows of ``a`` (m, k), C-contiguous float64, as an (m,) array of records of k float64
+    (fields ``f0``, ``f1``, ...), a view; for k = 1 the (m,) array of its values."""
+    if a.shape[1] == 1:
+        return a.reshape(-1)
+    return a.view(_RECORDS[a.shape[1]])[:, 0]
+
 
 # x - x is 0.0 for a finite x and NaN for NaN or +-inf. Each copy is a plain loop (which LLVM
 # vectorizes or at least pipelines), then one vectorized OR-reduction over the chunk's columns
@@ -93,3 +106,39 @@ def mark_nonfinite(buf, code, flag):
     """``code[j] = flag`` where column j of ``buf`` (k, m) is not finite and ``code[j]`` is 0."""
     if not _all_finite(buf):
         _mark(buf, code, flag)
+
+
+@njit(cache=True, error_model="numpy")
+def _all_finite_flat(a):
+    bad = 0
+    for j in range(a.shape[0]):
+        v = a[j]
+        bad |= (v - v) != 0.0
+    return bad == 0
+
+
+@njit(cache=True, error_model="numpy")
+def _mark_rows(a, code, flag):
+    m, k = a.shape
+    for j in range(m):
+        s = 0.0
+        for r in range(k):
+            v = a[j, r]
+            s += v - v
+        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
+
+
+@njit(cache=True, error_model="numpy")
+def mark_rows_first_invalid(arrays, code, flag):
+    """Mark, then find: ``code[j] = flag`` where row j of any of ``arrays`` (a tuple of (m, k)
+    C-contiguous arrays) is not finite and ``code[j]`` is 0; return the index of the first
+    sample with a code, or -1. One call per chunk for what would be a pass per array and a
+    ``code.any()``: one vectorized reduction per array, the rows walked only where it finds a
+    non-finite value."""
+    for a in arrays:
+        if not _all_finite_flat(a.reshape(-1)):
+            _mark_rows(a, code, flag)
+    for j in range(code.shape[0]):
+        if code[j] != 0:
+            return j
+    return -1

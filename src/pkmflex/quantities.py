@@ -36,7 +36,7 @@ class Quantity:
     kernel : str or callable
         Name of the kernel in :mod:`pkmflex.kernels` (or a function with its signature); it is
         called as ``kernel(p, *inputs, theta, [w], *constants, *outputs)`` on ``(3, n)``
-        chunks.
+        chunks (on record views of ``(n, 3)`` rows with ``rows``).
     inputs : tuple of str
         Batched inputs after ``p``, each ``(3,)`` or ``(N, 3)``: ``"pdot"``, ``"pddot"``,
         ``"f_ext"`` (``f_ext`` may be omitted: no external wrench).
@@ -62,6 +62,12 @@ class Quantity:
     checks : bool
         The kernel's last output ``checks`` (7 rows: q1, q2, l1, l2, l3, cos(beta_1),
         cos(beta_2)) is what the pose checks need, so no inverse kinematics runs before it.
+    rows : bool
+        The kernel reads and writes the users' rows, ``(n, k)`` arrays viewed as records
+        (:func:`pkmflex.layout.records`), instead of ``(3, n)`` / ``(k, n)`` columns, so its
+        outputs are written straight into the result, with no copy; it also takes the limits
+        of the pose checks after the constants and writes every sample's reason code of the
+        pose checks (and of a non-finite input) into an int8 array after its outputs.
     keep : tuple of str or None
         The outputs the result is built from (kept for the whole batch); the others live only
         as long as their chunk. None keeps every output.
@@ -88,6 +94,7 @@ class Quantity:
     result: Callable | None = None
     keep: tuple | None = None
     checks: bool = False
+    rows: bool = False
     optional: tuple = ("f_ext",)
     free: bool = False
     validate: Callable | None = None
@@ -160,10 +167,10 @@ QUANTITIES = {
     "generalized_forces": Quantity(
         "generalized_forces_checked",
         ("pdot", "pddot"),
-        (Output("Q", 3, _V3),) + CHECKS,
+        (Output("Q", 3, _V3),),
         "Q",
         keep=("Q",),
-        checks=True,
+        rows=True,
     ),
     "mass_matrix": Quantity("mass_matrix", (), (Output("M", 9, (3, 3)),), "M"),
     "bias_forces": Quantity("bias_forces", ("pdot",), (Output("C", 3, _V3),), "C"),
@@ -171,13 +178,13 @@ QUANTITIES = {
     "actuator_forces": Quantity(
         "full_chain_checked",
         ("pdot", "pddot", "f_ext"),
-        (Output("tau", 5, (5,)),) + CHAIN_TAIL + CHECKS,
+        (Output("tau", 5, (5,)),) + CHAIN_TAIL,
         "tau",
         uses_active=True,
         singular="cond",
         result=_tau,
         keep=("tau",),
-        checks=True,
+        rows=True,
     ),
     "forward_dynamics": Quantity(
         "forward_dynamics",
@@ -198,14 +205,13 @@ QUANTITIES = {
             Output("u_joint", 3, _V3),
             Output("U", 3, _V3),
         )
-        + CHAIN_TAIL
-        + CHECKS,
+        + CHAIN_TAIL,
         "deformation",
         uses_active=True,
         singular="cond",
         result=_deformation,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
-        checks=True,
+        rows=True,
         check=_small_deformation,
     ),
     # the stiffness model (MODEL.md, "Stiffness"; pkmflex.stiffness)

@@ -1,0 +1,71 @@
+"""The per-sample pose checks, copied into the modules of ``generated/`` whose kernels the public
+API runs.
+
+Each sample gets the reason code of the first pose check it fails, in the order of
+``pkmflex.validation`` (``alpha out of range``, ``unreachable``, a non-finite strut length,
+``zero strut length``, ``slider off column``, ``strut out of telescopic range``), after a
+non-finite input. The row kernels (``layout="rows"``) call :func:`_pose_reason` on the values
+they hold in registers and write the code as they go, so no pass over the chunk is needed for
+the checks; :func:`pose_codes` is the same check as a pass over ``(k, m)`` columns, for the
+other kernels. The limits come from ``pkmflex.posecodes.limits``; the codes are those of
+``pkmflex.validation.REASONS`` (tested). The NumPy checks these replaced are their reference in
+``tests/pose_reference.py``.
+
+This file is a template, not a module of the runtime: ``derive/codegen/emit.py`` copies
+everything below the marker line verbatim into the emitted modules, so Numba's cache, keyed by
+the file of each function, sees every change to it.
+"""
+
+import numpy as np
+from numba import njit
+
+# -- copied into generated/ from here ---------------------------------------------------------
+#: Reason codes (those of ``pkmflex.validation``).
+_NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
+    1, 2, 3, 4, 5, 7, 8,
+)  # fmt: skip
+
+
+@njit(inline="always", error_model="numpy")
+def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
+    """The reason code of the first pose check a sample fails, 0 for none.
+
+    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (12,): the reach
+    interval of x, ``alpha_max``, ``strut_min``, ``H - h``, 1.0 with the column check (0.0
+    without), the telescopic ranges of struts 1-3 (lower, upper).
+    """
+    reach = (x > lim[0]) & (x < lim[1]) & (cb1 > 0.0) & (cb2 > 0.0)
+    finite = (l1 < np.inf) & (l2 < np.inf) & (l3 < np.inf)
+    length = (l1 > lim[3]) & (l2 > lim[3]) & (l3 > lim[3])
+    top = lim[4]
+    column = (lim[5] == 0.0) | ((q1 >= 0.0) & (q1 <= top) & (q2 >= 0.0) & (q2 <= top))
+    tele = (
+        (l1 >= lim[6]) & (l1 <= lim[9]) & (l2 >= lim[7]) & (l2 <= lim[10])
+        & (l3 >= lim[8]) & (l3 <= lim[11])
+    )  # fmt: skip
+    # the first failing check gives the reason
+    r = _TELESCOPIC if not tele else 0
+    r = _OFF_COLUMN if not column else r
+    r = _ZERO_STRUT if not length else r
+    r = _BAD_RESULT if not finite else r
+    r = _UNREACHABLE if not reach else r
+    r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
+    return _NONFINITE if nonfinite != 0.0 else r
+
+
+@njit(cache=True, error_model="numpy")
+def pose_codes(P, q, cos_beta, lim, code):
+    """Reason codes of the pose checks over a chunk of columns, in place.
+
+    Parameters
+    ----------
+    P : (3, m) poses; q : (5, m) joint coordinates q1, q2, l1, l2, l3 (m); cos_beta : (2, m)
+    lim : (12,) float64, as for :func:`_pose_reason`
+    code : (m,) int8, 0 where no earlier check failed; written
+    """
+    for j in range(P.shape[1]):
+        r = _pose_reason(
+            P[0, j], P[2, j], q[0, j], q[1, j], q[2, j], q[3, j], q[4, j],
+            cos_beta[0, j], cos_beta[1, j], 0.0, lim,
+        )  # fmt: skip
+        code[j] = code[j] if code[j] != 0 else r
