@@ -55,21 +55,49 @@ def outside(params, d_alpha, u, u_joint) -> np.ndarray:
         return (da > D_ALPHA_MAX) | (e > STRAIN_MAX)
 
 
+@njit(inline="always", error_model="numpy")
+def _strain(a0, a1, a2, b0, b1, b2, inv_scale):
+    """The largest strain bound of one sample (struts' and joints' deformations a, b)."""
+    return max(
+        (abs(a0) + abs(b0)) * inv_scale[0],
+        max((abs(a1) + abs(b1)) * inv_scale[1], (abs(a2) + abs(b2)) * inv_scale[2]),
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def _largest(d_alpha, u, u_joint, inv_scale):
+    """(max |d_alpha|, max strain) over the samples, NaN samples ignored: one branch-free pass
+    that LLVM vectorizes (``u``, ``u_joint`` as (N,) records of 3 float64)."""
+    da_max = 0.0
+    e_max = 0.0
+    for i in range(d_alpha.shape[0]):
+        a = u[i]
+        b = u_joint[i]
+        e = _strain(a.f0, a.f1, a.f2, b.f0, b.f1, b.f2, inv_scale)
+        da = abs(d_alpha[i])
+        da_max = da if da > da_max else da_max
+        e_max = e if e > e_max else e_max
+    return da_max, e_max
+
+
+def _records3(a):
+    return a.view(np.dtype("f8,f8,f8"))[:, 0]
+
+
 @njit(cache=True, error_model="numpy")
 def _extremes(d_alpha, u, u_joint, scale, limits, out):
     """One pass over the samples: per limit (|d_alpha|, strain) the count of samples over it,
     the largest value over it and its sample (-1: none); NaN samples count as inside.
 
-    d_alpha (N,), u and u_joint (N, 3), scale (3,), limits (2,); out (2, 3) written.
+    d_alpha (N,), u and u_joint (N, 3), scale (3,) the reciprocals of the struts' lengths,
+    limits (2,); out (2, 3) written.
     """
     for k in range(2):
         out[k, 0] = 0.0
         out[k, 1] = -np.inf
         out[k, 2] = -1.0
     for i in range(d_alpha.shape[0]):
-        e = 0.0
-        for c in range(3):
-            e = max(e, (abs(u[i, c]) + abs(u_joint[i, c])) / scale[c])
+        e = _strain(u[i, 0], u[i, 1], u[i, 2], u_joint[i, 0], u_joint[i, 1], u_joint[i, 2], scale)
         da = abs(d_alpha[i])
         for k in range(2):
             v = da if k == 0 else e
@@ -88,16 +116,16 @@ def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     out = []
     u, uj = np.atleast_2d(u), np.atleast_2d(u_joint)
     da = np.atleast_1d(d_alpha)
-    stats = np.empty((2, 3))
-    # one compiled pass: the results of a large call are read once, with no temporaries
-    _extremes(
-        np.ascontiguousarray(da, dtype=np.float64),
-        np.ascontiguousarray(u, dtype=np.float64),
-        np.ascontiguousarray(uj, dtype=np.float64),
-        _strut_scale(params),
-        np.array([D_ALPHA_MAX, STRAIN_MAX]),
-        stats,
-    )
+    stats = np.zeros((2, 3))
+    da = np.ascontiguousarray(da, dtype=np.float64)
+    u = np.ascontiguousarray(u, dtype=np.float64)
+    uj = np.ascontiguousarray(uj, dtype=np.float64)
+    scale = 1.0 / _strut_scale(params)
+    # compiled passes, no temporaries: the largest values first (the common case, every
+    # sample small, ends there), the counts and the worst samples only if a limit is exceeded
+    da_max, e_max = _largest(da, _records3(u), _records3(uj), scale)
+    if da_max > D_ALPHA_MAX or e_max > STRAIN_MAX:
+        _extremes(da, u, uj, scale, np.array([D_ALPHA_MAX, STRAIN_MAX]), stats)
     for (count, value, k), limit, what, unit in zip(
         stats.tolist(),
         (D_ALPHA_MAX, STRAIN_MAX),
