@@ -373,11 +373,13 @@ def simulate(
     p = np.ascontiguousarray(traj.p, dtype=np.float64)
     n = p.shape[0]
     if f_ext is None:
-        F = np.zeros((n, 3))
+        F = np.zeros((n, 3))  # for the result; the kernels are told there is no load
+        load = None
     else:
         F, single = validation.as_batch("f_ext", f_ext)  # names the first non-finite sample
         F = validation.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
+        load = F
     _lever(robot, p[:1], at)  # validates ``at`` when f_ext is None
     memory.require(n, memory.SIMULATION_BYTES, "simulate")
     dist, limits, wts = distributions.settings(distribution, tau_max, weights)
@@ -385,7 +387,7 @@ def simulate(
         p,
         traj.pdot,
         traj.pddot,
-        F,
+        load,
         progress=progress,
         distribution=dist,
         tau_max=tau_max,
