@@ -69,3 +69,39 @@ def test_chunked_mismatch_names_the_whole_batch(small_chunks):
     p, pd, pdd = pf.random_states(1000, seed=52)
     with pytest.raises(ValueError, match="pddot has 999 samples, p has 1000"):
         robot.generalized_forces(p, pd, pdd[:999])
+
+
+@pytest.mark.parametrize("chunk", [64, batches.CHUNK])
+def test_row_kernels_take_inputs_in_any_layout(monkeypatch, chunk):
+    """The API's row kernels read the users' arrays in place: read-only, Fortran-ordered,
+    strided, float32 and single-sample (repeated) inputs give the column kernels' values on
+    the same float64 samples, bit for bit, over whole and partial chunks."""
+    from pkmflex import kernels
+
+    monkeypatch.setattr(batches, "CHUNK", chunk)
+    robot = pf.Manipulator.paper_case("two")
+    n = 1001
+    p, pd, pdd = pf.random_states(2 * n, seed=54)
+    p, pd = p[::2], pd[::2]  # strided views
+    pdd = np.asfortranarray(pdd[:n])
+    pdd.flags.writeable = False
+    f32 = np.random.default_rng(55).normal(0, 100, (n, 3)).astype(np.float32)
+    single = np.array([10.0, -20.0, 3.0])
+    cols = [np.ascontiguousarray(np.asarray(a, dtype=np.float64).T) for a in (p, pd, pdd)]
+    for f, fc in ((f32, f32.astype(np.float64).T), (single, np.repeat(single[:, None], n, 1))):
+        fc = np.ascontiguousarray(fc)
+        tau, d_alpha, cond = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
+        kernels.full_chain(*cols, fc, robot.theta, robot.active, tau, d_alpha, cond)
+        got = robot.actuator_forces(p, pd, pdd, f)
+        np.testing.assert_array_equal(got, tau.T)
+        assert got.flags.c_contiguous and got.flags.writeable and got.base is None
+        out = [np.empty((k, n)) for k in (5, 3, 3, 3, 1, 1)]
+        kernels.deformation_chain(*cols, fc, robot.theta, robot.active, *out)
+        d = robot.deformation(p, pd, pdd, f)
+        for name, want in zip(("tau", "u", "u_joint", "U"), out):
+            np.testing.assert_array_equal(getattr(d, name), want.T)
+        np.testing.assert_array_equal(d.d_alpha, out[4][0])
+    Q = np.empty((3, n))
+    kernels.generalized_forces(*cols, robot.theta, Q)
+    np.testing.assert_array_equal(robot.generalized_forces(p, pd, pdd), Q.T)
+    assert not pdd.flags.writeable  # the input is not touched
