@@ -12,7 +12,8 @@ comparable with the kernels' measured ns/sample:
   page faults and the kernel zeroing the pages) against writing into a reused one.
 
 :func:`traffic` counts, from a kernel's NumPy-style docstring, the bytes one sample reads and
-writes (every ``(k, N) float64`` parameter, written when its description says so).
+writes (every ``(k, N) float64`` parameter, and the row kernels' ``(N,) records of k float64``,
+``(N,) float64`` and ``(N,) int8``, written when its description says so).
 """
 
 from __future__ import annotations
@@ -33,6 +34,10 @@ BYTES_PER_ELEMENT = {COPY_NUMPY: 16, COPY: 16, TOUCH_FRESH: 8, TOUCH_REUSED: 8}
 PAGE = 4096
 
 _PARAM = re.compile(r"^\s*(\w+)\s*:\s*\((\d+),\s*N\)\s*float64\s*,?\s*(.*)$")
+#: The row kernels' batches: ``(N,) records of k float64``, ``(N,) float64``, ``(N,) int8``.
+_ROW_PARAM = re.compile(
+    r"^\s*(\w+)\s*:\s*\(N,\)\s*(?:records of (\d+) )?(float64|int8)\s*,?\s*(.*)$"
+)
 
 
 def traffic(doc: str):
@@ -46,11 +51,17 @@ def traffic(doc: str):
     for line in doc.splitlines():
         m = _PARAM.match(line)
         if m:
-            nbytes = 8 * int(m.group(2))
-            if m.group(3).startswith("written"):
-                written += nbytes
-            else:
-                read += nbytes
+            nbytes, what = 8 * int(m.group(2)), m.group(3)
+        else:
+            m = _ROW_PARAM.match(line)
+            if not m:
+                continue
+            nbytes = (8 if m.group(3) == "float64" else 1) * int(m.group(2) or 1)
+            what = m.group(4)
+        if what.startswith("written"):
+            written += nbytes
+        else:
+            read += nbytes
     return read, written
 
 
@@ -79,22 +90,18 @@ def memory_bound_ns(bytes_per_sample: float, gbs: float) -> float:
     return bytes_per_sample / gbs
 
 
-def api_traffic(kernel_read: int, kernel_written: int, user_read: int, user_written: int):
-    """(read, written) bytes per sample of a checked API call through the chunk loop
-    (``pkmflex.batches``), with its ``(k, chunk)`` buffers in cache and in memory.
+def api_traffic(kernel_read: int, kernel_written: int, kept_written: int):
+    """(read, written) bytes per sample of an API call through the chunk loop
+    (``pkmflex.batches``) with a row kernel, its chunk buffers in cache and in memory.
 
-    In cache, only the user's rows move: read once by the gather into the buffers and the kept
-    outputs written once by the copy back. If the buffers leave the cache, they add the
-    gather's writes (``user_read``), the kernel's reads and writes, the copy back's reads
-    (``user_written``) and the checks' reads of p, the pose quantities (q, cos beta: 7 rows)
-    and cond (1 row), 88 bytes.
+    The row kernel reads the user's rows in place and writes the kept outputs straight into
+    the result. In cache, only those move: the rows read once, the kept outputs written once.
+    If the chunk's data leave the cache, the kernel's other outputs (the chunk buffers and the
+    codes) are written too, and the output check and the scan for the first bad sample read
+    back everything the kernel wrote.
     """
-    in_cache = (user_read, user_written)
-    checks = 8 * (3 + 7 + 1)
-    in_memory = (
-        user_read + kernel_read + user_written + checks,
-        user_written + user_read + kernel_written,
-    )
+    in_cache = (kernel_read, kept_written)
+    in_memory = (kernel_read + kernel_written, kernel_written)
     return in_cache, in_memory
 
 

@@ -6,7 +6,7 @@ noise hits them alike):
 
 - ``pkmflex.kernels.full_chain`` called directly on structure-of-arrays batches, on 1 and 2
   threads, N = 1e3, 1e5, 1e6;
-- the high-level API ``Manipulator.actuator_forces`` (validation and layout conversion
+- the high-level API ``Manipulator.actuator_forces`` (every check, the users' rows read in place
   included), N = 1e5, 1e6;
 - the single-pass-CSE Numba baselines (printed like pkmflex's kernels, with polynomial and with
   libm sin/cos; 1 thread, N = 1e5, 1e6) and the vectorized ``sympy.lambdify`` baseline
@@ -79,7 +79,7 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
         Case(KERNEL, "pkmflex kernel", t, n, kernel(n, _outputs(n))) for t in threads for n in sizes
     ]
     cases += [
-        Case(API, "pkmflex `actuator_forces` API", t, n, api(n), "validation, layout conversion")
+        Case(API, "pkmflex `actuator_forces` API", t, n, api(n), "every check, rows in place")
         for t in threads
         for n in api_in
     ]
@@ -110,17 +110,19 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
 def traffic(n):
     """Bytes per sample of the bare kernel and of ``actuator_forces``, for the report."""
     from pkmflex import kernels
+    from pkmflex.batches import CHUNK
 
     k = bandwidth.traffic(kernels.full_chain.py_func.__doc__)
     kc = bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__)
-    in_cache, in_memory = bandwidth.api_traffic(*kc, user_read=k[0], user_written=5 * 8)
+    in_cache, in_memory = bandwidth.api_traffic(*kc, kept_written=5 * 8)
     f = bandwidth.write_allocate_factor(*k)
     note = (
-        f"The API's chunk buffers (`pkmflex.batches.CHUNK` samples, {sum(kc) // 8 + 12} rows "
-        f"of float64) come to {(sum(kc) + k[0]) * (1 << 16) / 2**20:.1f} MiB against a "
-        f"32 MiB L3 shared with the other core, so the API's bound lies between its two rows. "
-        f"Counting the write-allocate read of every written byte (for the kernel and the copy "
-        f"alike) multiplies the kernel's measured / memory-bound ratio by {f:.2f}."
+        f"`actuator_forces` runs the row twin `full_chain_checked`, which reads the users' rows "
+        f"in place and writes tau into the result; a chunk (`pkmflex.batches.CHUNK` = {CHUNK} "
+        f"samples) of what it reads and writes comes to {sum(kc) * CHUNK / 2**20:.1f} MiB, "
+        f"well inside the 32 MiB L3 shared with the other core, so the API's bound is its "
+        f"first row. Counting the write-allocate read of every written byte (for the kernel "
+        f"and the copy alike) multiplies the kernel's measured / memory-bound ratio by {f:.2f}."
     )
     return {
         "n": n,
@@ -129,8 +131,8 @@ def traffic(n):
         "rows": [
             ("bare kernel `full_chain`, outputs reused", render.KERNEL, k),
             ("bare kernel, outputs `np.empty` each call", api.KERNEL_FRESH, k),
-            ("`actuator_forces`, chunk buffers in cache", render.API, in_cache),
-            ("`actuator_forces`, chunk buffers in memory", render.API, in_memory),
+            ("`actuator_forces`, a chunk's data in cache", render.API, in_cache),
+            ("`actuator_forces`, a chunk's data in memory", render.API, in_memory),
         ],
     }
 

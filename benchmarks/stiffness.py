@@ -7,7 +7,7 @@ elements), in nanoseconds per sample (median of interleaved rounds, :mod:`benchm
 - the kernels ``compliance``, ``deflection`` and, for reference, ``deformation_chain`` (today's
   ``Manipulator.deformation``), on 1 thread and on every thread;
 - the methods ``Manipulator.compliance``, ``Manipulator.deflection`` and
-  ``Manipulator.deformation`` (checks and layout conversion included).
+  ``Manipulator.deformation`` (every check included).
 
 Usage, from the repository root::
 

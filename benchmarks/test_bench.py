@@ -96,8 +96,8 @@ def test_traffic_counts_the_full_chain_signature():
 
     # p, pd, pdd, fext read (4 x 3 rows); tau 5, d_alpha 1, cond 1 written
     assert bandwidth.traffic(kernels.full_chain.py_func.__doc__) == (96, 56)
-    # the checked twin also writes the 7 rows of the pose checks
-    assert bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__) == (96, 112)
+    # the row twin reads the same rows and writes the same outputs and one reason code (int8)
+    assert bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__) == (96, 57)
 
 
 def test_traffic_ignores_per_call_vectors():
@@ -119,9 +119,9 @@ def test_bandwidth_arithmetic():
 
     assert bandwidth.gb_per_s(2.0, 16) == 8.0  # 16 bytes in 2 ns: 8 GB/s
     assert bandwidth.memory_bound_ns(152, 8.0) == 19.0
-    in_cache, in_memory = bandwidth.api_traffic(96, 112, user_read=96, user_written=40)
+    in_cache, in_memory = bandwidth.api_traffic(96, 57, kept_written=40)
     assert in_cache == (96, 40)
-    assert in_memory == (96 + 96 + 40 + 88, 40 + 96 + 112)
+    assert in_memory == (96 + 57, 57)
     # write-allocate: the copy 16 -> 24 bytes, a chain writing nothing is unaffected by it
     assert bandwidth.write_allocate_factor(96, 0) == pytest.approx(16 / 24)
     assert bandwidth.write_allocate_factor(8, 8) == pytest.approx(1.0)
