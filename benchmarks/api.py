@@ -4,7 +4,9 @@ Variants (:class:`benchmarks.harness.Case`, timed with the rest of the suite so 
 ratios to the bare ``full_chain`` kernel come from the same rounds):
 
 - ``full_chain`` writing into freshly allocated outputs (``np.empty`` every call), to tell
-  the first-touch cost of new arrays from the API's own overhead, and the bare
+  the first-touch cost of new arrays from the API's own overhead; the row twin the API runs
+  (``full_chain_checked`` on the users' rows, with the pose codes) into reused and into fresh
+  outputs; and the bare
   ``deformation_chain`` and ``generalized_forces`` kernels (outputs reused), the references of
   the API calls that run them;
 - ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
@@ -27,6 +29,9 @@ TAU_MAX = 1e5
 STRATEGIES = ("weighted", "min-deformation", "min-max-force")
 
 KERNEL_FRESH = "kernel_fresh"
+#: The row twin the API runs (``full_chain_checked`` on the users' rows, with the pose codes),
+#: outputs reused and outputs allocated each call.
+ROWS, ROWS_FRESH = "rows_kernel", "rows_kernel_fresh"
 #: The bare kernels the other API calls run, outputs reused (each API's own reference).
 BARE_DEFORMATION, BARE_GENERALIZED = "bare_deformation_chain", "bare_generalized_forces"
 DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_simulate"
@@ -56,6 +61,22 @@ def cases(robot, soa, rows, threads):
 
     def fresh():
         kernels.full_chain(*soa, theta, act, np.empty((5, n)), np.empty((1, n)), np.empty((1, n)))
+
+    from pkmflex import layout, posecodes, validation
+
+    R = layout.records
+    struts = robot.active[2:] > 0 if robot.check_struts else None  # the API's settings
+    lim = posecodes.limits(
+        robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, robot.check_columns, struts
+    )
+    row_in = [R(np.ascontiguousarray(a)) for a in rows]
+    row_out = (np.empty((n, 5)), np.empty(n), np.empty(n), np.empty(n, np.int8))
+
+    def rows_kernel(outputs):
+        kernels.full_chain_checked(*row_in, theta, act, lim, R(outputs[0]), *outputs[1:])
+
+    def rows_fresh():
+        rows_kernel((np.empty((n, 5)), np.empty(n), np.empty(n), np.empty(n, np.int8)))
 
     def_out = tuple(np.empty((k, n)) for k in (5, 3, 3, 3, 1, 1))
     q_out = np.empty((3, n))
@@ -97,6 +118,8 @@ def cases(robot, soa, rows, threads):
     for t in threads:
         out += [
             Case(KERNEL_FRESH, "bare kernel, outputs allocated each call", t, n, fresh),
+            Case(ROWS, "row twin, outputs reused", t, n, lambda: rows_kernel(row_out)),
+            Case(ROWS_FRESH, "row twin, outputs allocated each call", t, n, rows_fresh),
             Case(BARE_DEFORMATION, "bare `deformation_chain`", t, n, bare_deformation),
             Case(BARE_GENERALIZED, "bare `generalized_forces`", t, n, bare_generalized),
             Case(

@@ -528,6 +528,8 @@ def _api(r):
     rows = [
         (KERNEL, "bare kernel `kernels.full_chain`, outputs reused", None, None),
         (api.KERNEL_FRESH, "bare kernel, outputs `np.empty` each call", None, None),
+        (api.ROWS, "row twin `full_chain_checked` on the users' rows, outputs reused", None, None),
+        (api.ROWS_FRESH, "row twin, outputs `np.empty` each call", None, None),
         (api.BARE_DEFORMATION, "bare `kernels.deformation_chain`, outputs reused", None, None),
         (api.BARE_GENERALIZED, "bare `kernels.generalized_forces`, outputs reused", None, None),
         (API, "`robot.actuator_forces` (min-norm)", T["api_ratio"], KERNEL),
