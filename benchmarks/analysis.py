@@ -45,14 +45,16 @@ def instruction_mix(dispatcher, args):
     def count(pat):
         return len(re.findall(pat, asm, flags=re.M))
 
-    lanes = [int(k) for k in re.findall(r"<(\d+) x double>", ir)]
+    # the arithmetic's vectors (an interleaved group of loads or stores, or a few fused
+    # operations on one, can be wider: 5 x 8)
+    lanes = [int(k) for k in re.findall(r"= f(?:add|sub|mul|div) (?:\w+ )*<(\d+) x double>", ir)]
     libm = re.findall(
         r"call[^@\n]*@(?:llvm\.)?((?:sin|cos|tan|pow|exp|log|atan2?|asin|acos)"
         r"(?:\.v\d+f64|\.f64)?)\(",
         ir,
     )
     return {
-        "vector width": max(lanes) if lanes else 1,
+        "vector width": max(set(lanes), key=lanes.count) if lanes else 1,  # the most common
         "libm": ", ".join(f"{libm.count(f)} {f}" for f in sorted(set(libm))) or "none",
         "div/sqrt packed": count(r"^\s+v(?:div|sqrt)pd\s"),
         "div/sqrt scalar": count(r"^\s+v(?:div|sqrt)sd\s"),
@@ -61,5 +63,8 @@ def instruction_mix(dispatcher, args):
         "xmm (2 lanes)": count(rf"^\s+v{_ARITH}pd\s+.*%xmm"),
         "scalar": count(rf"^\s+v{_ARITH}sd\s"),
         "calls": count(r"^\s+call"),
+        # how interleaved loads and stores (the row kernels' records) were vectorized
+        "shuffles": count(r"^\s+v(?:perm[it]2pd|permpd|shufpd|unpck[lh]pd|shuff64x2)\s"),
+        "gathers": count(r"^\s+v(?:gather|scatter)\w+\s"),
         "parallel": bool(opts.get("parallel")),
     }

@@ -365,23 +365,26 @@ def _hot_loop(r):
         "mean the loop is vectorized across samples.",
         "",
         "| kernel | vector width (doubles) | packed zmm | packed ymm | packed xmm | scalar | "
-        "of which div/sqrt, packed / scalar | sin, cos, pow calls in the IR |",
-        "|---|---:|---:|---:|---:|---:|---:|---|",
+        "of which div/sqrt, packed / scalar | shuffles / gathers | sin, cos, pow calls in the IR |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for name, m in r.vec.items():
         if "error" in m:
-            L.append(f"| {name} | error: {m['error']} | | | | | | |")
+            L.append(f"| {name} | error: {m['error']} | | | | | | | |")
         else:
             L.append(
                 f"| {name} | {m['vector width']} | {m['zmm (8 lanes)']} | "
                 f"{m['ymm (4 lanes)']} | {m['xmm (2 lanes)']} | {m['scalar']} | "
-                f"{m['div/sqrt packed']} / {m['div/sqrt scalar']} | {m['libm']} |"
+                f"{m['div/sqrt packed']} / {m['div/sqrt scalar']} | "
+                f"{m.get('shuffles', '')} / {m.get('gathers', '')} | {m['libm']} |"
             )
     L += [
         "",
         "Scalar instructions are mostly the loop's scalar remainder, a second copy of the "
-        "body. Without SVML, a vector `llvm.sin`/`llvm.cos`/`llvm.pow` is split into one libm "
-        "call per lane.",
+        "body. Shuffles (`vpermt2pd`, `vpermi2pd`, ...) are how the row twin's interleaved "
+        "record loads and stores were vectorized; gathers would mean they were not done "
+        "as shuffles. Without SVML, a vector `llvm.sin`/`llvm.cos`/`llvm.pow` is split into "
+        "one libm call per lane.",
         "",
     ]
     return L

@@ -167,19 +167,32 @@ def check_accuracy(robot, base, soa, n, n_lambdify, log):
 
 def inspect_loops(robot, base, soa, log):
     """The instruction mix of pkmflex's kernel and of the single-pass baselines."""
-    from pkmflex import kernels
+    from pkmflex import kernels, layout, posecodes, validation
 
     n = 64
     small = tuple(np.ascontiguousarray(a[:, :n]) for a in soa)
     theta = (robot.theta,)
+    R = layout.records
+    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    rows = tuple(R(np.ascontiguousarray(a.T)) for a in small)
+    rows_out = (R(np.empty((n, 5))), np.empty(n), np.empty(n), np.empty(n, np.int8))
     vec = {}
-    for name, disp, extra in (
-        ("pkmflex full_chain", kernels.full_chain, theta + (robot.active,)),
-        ("single-pass CSE baseline", base.single_pass, theta),
-        ("single-pass CSE baseline, libm sin/cos", base.single_pass_libm, theta),
+    for name, disp, args in (
+        ("pkmflex full_chain", kernels.full_chain, small + theta + (robot.active,) + _outputs(n)),
+        (
+            "pkmflex full_chain_checked (row twin: records, pose codes)",
+            kernels.full_chain_checked,
+            rows + theta + (robot.active, lim) + rows_out,
+        ),
+        ("single-pass CSE baseline", base.single_pass, small + theta + _outputs(n)),
+        (
+            "single-pass CSE baseline, libm sin/cos",
+            base.single_pass_libm,
+            small + theta + _outputs(n),
+        ),
     ):
         try:
-            vec[name] = analysis.instruction_mix(disp, small + extra + _outputs(n))
+            vec[name] = analysis.instruction_mix(disp, args)
             log(f"  {name}: {vec[name]}")
         except Exception as exc:
             vec[name] = {"error": f"{type(exc).__name__}: {exc}"}

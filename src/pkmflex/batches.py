@@ -153,7 +153,7 @@ def evaluate(
     limits = posecodes.limits(
         robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, struts
     )
-    # the estimate of cond(J_a) from the kernel's own output, counted in the pose-check pass
+    # the estimate of cond(J_a) from the kernel's own output, counted after the pose checks
     count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
     theta = robot._theta
     extra = ([robot._active] if qty.uses_active else []) + [
