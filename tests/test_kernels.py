@@ -152,3 +152,42 @@ def test_checked_row_kernels_write_the_same_values_as_the_column_kernels(case):
             np.testing.assert_array_equal(x.T, y)
             assert not np.signbit(y[y == 0.0]).any()
         assert np.isnan(b[0][::37]).all()
+
+
+@pytest.mark.skipif(
+    __import__("platform").machine() not in ("x86_64", "AMD64"), reason="x86 machine code"
+)
+@pytest.mark.parametrize(
+    "name, widths, uses_w",
+    [
+        ("generalized_forces_checked", (3,), False),
+        ("deformation_chain_checked", (5, 3, 3, 3, 1, 1), True),
+    ],
+)
+def test_row_kernels_are_vectorized_across_samples_without_gathers(name, widths, uses_w):
+    """The API's row kernels must stay vectorized: their record loads and stores done with
+    shuffles, not gathers, and the body on packed (ymm or zmm) registers. A 2-D store, a flat
+    index or a signed computed index among them turns the loop scalar or gathered (see
+    ``derive/codegen/render.py``), which no result shows; the machine code does. Compiled
+    afresh (cached code cannot be inspected)."""
+    import re
+
+    import numba
+
+    robot = pf.Manipulator.paper_case("two")
+    n = 64
+    R = layout.records
+    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    k = getattr(kernels, name)
+    fresh = numba.njit(parallel=True, error_model="numpy")(k.py_func)
+    inputs = len(k.py_func.__code__.co_varnames[: k.py_func.__code__.co_argcount]) - len(widths)
+    inputs -= 4 if uses_w else 3  # theta, [w], lim, out_code
+    args = [R(np.zeros((n, 3)))] * inputs + [robot.theta] + ([robot.active] if uses_w else [])
+    args += [lim] + [R(np.empty((n, w))) for w in widths] + [np.empty(n, np.int8)]
+    fresh(*args)
+    asm = fresh.inspect_asm(fresh.signatures[0])
+    packed = len(
+        re.findall(r"^\s+v(?:add|sub|mul|div|fn?m(?:add|sub)\d*)pd\s+.*%[yz]mm", asm, re.M)
+    )
+    assert packed > 300, packed
+    assert not re.search(r"^\s+v(?:gather|scatter)", asm, re.M)
