@@ -310,11 +310,19 @@ MUTATIONS = [
     ),
     M(
         "broadcast-row",
-        "src/pkmflex/batches.py",
-        "if a.shape[0] == 1:",
-        "if a.shape[0] == 0:",
+        "src/pkmflex/layout.py",
+        "a[:1] if a.shape[0] == 1 else",
+        "a[:1] if a.shape[0] == 0 else",
         CHUNKS,
-        "one row given for the whole batch is not broadcast",
+        "one row given for the whole batch is not broadcast (the column kernels' copy)",
+    ),
+    M(
+        "first-invalid-off-by-one",
+        "src/pkmflex/layout.py",
+        "        if code[j] != 0:\n            return j\n",
+        "        if code[j] != 0:\n            return j + 1\n",
+        CHUNKS,
+        "the first bad sample of a chunk one too far",
     ),
     M(
         "beta-from-cos-sin",
@@ -326,10 +334,10 @@ MUTATIONS = [
     ),
     M(
         "reach-limits-L1-L2-swapped",
-        "src/pkmflex/validation.py",
-        "lo, hi = params.d / 2 - params.L2, -params.d / 2 + params.L1",
-        "lo, hi = params.d / 2 - params.L1, -params.d / 2 + params.L2",
-        ACC,
+        "src/pkmflex/posecodes.py",
+        "v[0], v[1] = params.d / 2 - params.L2, -params.d / 2 + params.L1",
+        "v[0], v[1] = params.d / 2 - params.L1, -params.d / 2 + params.L2",
+        ACC + ("tests/test_posecodes.py",),
         "the reach limits of the two links swapped (left for right)",
     ),
 ]

@@ -22,7 +22,8 @@ from .quantities import QUANTITIES
 
 def _cost(name):
     """Length of a kernel's source: a proxy of its compilation time."""
-    return len(inspect.getsource(getattr(kernels, name).py_func))
+    k = getattr(kernels, name)
+    return len(inspect.getsource(getattr(k, "py_func", k)))  # a plain function without the JIT
 
 
 #: Every kernel of :mod:`pkmflex.kernels`, the most expensive to compile first (so that

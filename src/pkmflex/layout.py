@@ -13,6 +13,7 @@ Numba's cache stays valid.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 from numba import njit
 
@@ -22,10 +23,15 @@ _RECORDS = {k: np.dtype(",".join(["f8"] * k)) for k in range(2, 16)}
 
 def records(a):
     """The rows of ``a`` (m, k), C-contiguous float64, as an (m,) array of records of k float64
-    (fields ``f0``, ``f1``, ...), a view; for k = 1 the (m,) array of its values."""
+    (fields ``f0``, ``f1``, ...), a view; for k = 1 the (m,) array of its values.
+
+    With Numba's JIT disabled (``NUMBA_DISABLE_JIT=1``, the kernels run as plain Python) the
+    view is a ``np.recarray``, whose records take the fields as attributes as compiled code does.
+    """
     if a.shape[1] == 1:
         return a.reshape(-1)
-    return a.view(_RECORDS[a.shape[1]])[:, 0]
+    view = a.view(_RECORDS[a.shape[1]])[:, 0]
+    return view.view(np.recarray) if numba.config.DISABLE_JIT else view
 
 
 # x - x is 0.0 for a finite x and NaN for NaN or +-inf. Each copy is a plain loop (which LLVM
