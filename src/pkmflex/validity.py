@@ -21,6 +21,7 @@ import warnings
 import numpy as np
 from numba import njit
 
+from .layout import records
 from .validation import PkmflexWarning
 
 #: Largest |d_alpha| (rad) of a small rotation.
@@ -80,10 +81,6 @@ def _largest(d_alpha, u, u_joint, inv_scale):
     return da_max, e_max
 
 
-def _records3(a):
-    return a.view(np.dtype("f8,f8,f8"))[:, 0]
-
-
 @njit(cache=True, error_model="numpy")
 def _extremes(d_alpha, u, u_joint, scale, limits, out):
     """One pass over the samples: per limit (|d_alpha|, strain) the count of samples over it,
@@ -123,7 +120,7 @@ def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     scale = 1.0 / _strut_scale(params)
     # compiled passes, no temporaries: the largest values first (the common case, every
     # sample small, ends there), the counts and the worst samples only if a limit is exceeded
-    da_max, e_max = _largest(da, _records3(u), _records3(uj), scale)
+    da_max, e_max = _largest(da, records(u), records(uj), scale)
     if da_max > D_ALPHA_MAX or e_max > STRAIN_MAX:
         _extremes(da, u, uj, scale, np.array([D_ALPHA_MAX, STRAIN_MAX]), stats)
     for (count, value, k), limit, what, unit in zip(
