@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "82fbab7af1d07f7df6a04815c994c0ed8cceccccb347f1f59bde3e174dd32e57"
+DERIVATION_SHA256 = "76c931912514a84fb15b5261be5cfc3b87849fb1cac737b567ef6d9b25e3d246"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -74,24 +74,6 @@ def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
     return _NONFINITE if nonfinite != 0.0 else r
 
 
-@njit(cache=True, error_model="numpy")
-def pose_codes(P, q, cos_beta, lim, code):
-    """Reason codes of the pose checks over a chunk of columns, in place.
-
-    Parameters
-    ----------
-    P : (3, m) poses; q : (5, m) joint coordinates q1, q2, l1, l2, l3 (m); cos_beta : (2, m)
-    lim : (12,) float64, as for :func:`_pose_reason`
-    code : (m,) int8, 0 where no earlier check failed; written
-    """
-    for j in range(P.shape[1]):
-        r = _pose_reason(
-            P[0, j], P[2, j], q[0, j], q[1, j], q[2, j], q[3, j], q[4, j],
-            cos_beta[0, j], cos_beta[1, j], 0.0, lim,
-        )  # fmt: skip
-        code[j] = code[j] if code[j] != 0 else r
-
-
 @njit(parallel=True, cache=True, error_model="numpy")
 def generalized_forces(p, pd, pdd, theta, out_Q):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).

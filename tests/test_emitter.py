@@ -249,13 +249,19 @@ def test_named_definitions_carry_their_description():
     assert text.count("math.sqrt(") == 4
 
 
-def test_rendered_kernel_compiles_and_computes(tmp_path):
-    kernels = _tiny_kernels()
-    path = tmp_path / "tiny_kernels.py"
-    path.write_text(render_module("Tiny kernels for the tests.", "", kernels))
-    spec = importlib.util.spec_from_file_location("tiny_kernels", path)
+def _load(tmp_path, name, text):
+    """The module ``name`` with source ``text``, written into ``tmp_path`` and imported."""
+    path = tmp_path / f"{name}.py"
+    path.write_text(text)
+    spec = importlib.util.spec_from_file_location(name, path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
+    return mod
+
+
+def test_rendered_kernel_compiles_and_computes(tmp_path):
+    kernels = _tiny_kernels()
+    mod = _load(tmp_path, "tiny_kernels", render_module("Tiny kernels for the tests.", "", kernels))
     rng = np.random.default_rng(5)
     n = 257
     p = np.ascontiguousarray(
@@ -306,11 +312,7 @@ def test_a_finishing_program_gets_the_quantities_and_its_results_are_stored(tmp_
     )
     text = render_module("A finishing program for the tests.", "", [kernel], HELPERS)
     assert "def finished(p, theta, scale, out_uv, out_plain):" in text
-    path = tmp_path / "finished_kernel.py"
-    path.write_text(text)
-    spec = importlib.util.spec_from_file_location("finished_kernel", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = _load(tmp_path, "finished_kernel", text)
     rng = np.random.default_rng(7)
     n = 131
     p = np.ascontiguousarray(np.vstack([rng.uniform(-1, 1, (2, n)), rng.uniform(-3, 3, n)]))
@@ -331,7 +333,7 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
     into record views of (n, k) rows (a plain array for k = 1) with -0.0 as 0.0, and with
     ``pose_checks`` the reason code of each sample from the copied pose-check template:
     a non-finite input first, then alpha out of range, then x out of reach; against NumPy."""
-    from derive.codegen.catalog import POSE_MARKER, POSE_TEMPLATE, _template
+    from derive.codegen.catalog import _pose_checks
     from pkmflex import layout, validation
 
     X, Y, A = POSE
@@ -348,15 +350,11 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
         pose_checks=checks,
     )
     text = render_module(
-        "A row kernel for the tests.", "", [kernel], _template(POSE_TEMPLATE, POSE_MARKER)
+        "A row kernel for the tests.", "", [kernel], _pose_checks(column_pass=False)
     )
     assert "def rowwise(p, theta, lim, out_two, out_one, out_code):" in text
     assert "        x = p[i].f0" in text and "out_two[i].f1 = " in text and "out_one[i] = " in text
-    path = tmp_path / "row_kernel.py"
-    path.write_text(text)
-    spec = importlib.util.spec_from_file_location("row_kernel", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = _load(tmp_path, "row_kernel", text)
     rng = np.random.default_rng(8)
     n = 203
     p = np.column_stack([rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)])

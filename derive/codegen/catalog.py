@@ -22,14 +22,27 @@ from .program import Definition, Program
 #: after the marker line.
 TEMPLATE = Path(__file__).with_name("vector_programs.py")
 TEMPLATE_MARKER = "# -- copied into generated/distribution.py from here "
-#: The pose checks copied into the modules with row kernels: the text after the marker line.
+#: The pose checks copied into the modules with row kernels: the text after the marker line,
+#: the column pass (after its own marker) into ``generated/chain.py`` only.
 POSE_TEMPLATE = Path(__file__).with_name("pose_checks.py")
 POSE_MARKER = "# -- copied into generated/ from here "
+POSE_COLUMN_MARKER = "# -- the column pass, copied into generated/chain.py only, from here "
 
 
-def _template(path, marker):
-    """The text of a template after its marker line."""
-    return path.read_text().split(marker, 1)[1].lstrip("-").lstrip("\n")
+def _template(path, marker, end=None):
+    """The text of a template after its marker line (and before the line ``end``)."""
+    text = path.read_text().split(marker, 1)[1]
+    if end is not None:
+        text = text.split(end, 1)[0]
+    return text.lstrip("-").lstrip("\n").rstrip() + "\n"
+
+
+def _pose_checks(column_pass: bool) -> str:
+    """The pose-check helper, with or without the column pass (its marker line dropped)."""
+    helper = _template(POSE_TEMPLATE, POSE_MARKER, POSE_COLUMN_MARKER)
+    if not column_pass:
+        return helper
+    return helper + "\n\n" + _template(POSE_TEMPLATE, POSE_COLUMN_MARKER)
 
 
 @dataclass
@@ -213,7 +226,7 @@ def _dynamics(m):
                 G_defs,
             ),
         ],
-        _template(POSE_TEMPLATE, POSE_MARKER),
+        _pose_checks(column_pass=False),
     )
 
 
@@ -280,7 +293,7 @@ def _chain(c):
         "The full per-sample chain in one pass.",
         "Implements Eqs. 1-49 and the minimum-norm force distribution.",
         [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)],
-        _template(POSE_TEMPLATE, POSE_MARKER),
+        _pose_checks(column_pass=True),
     )
 
 

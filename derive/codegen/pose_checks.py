@@ -11,9 +11,11 @@ other kernels. The limits come from ``pkmflex.posecodes.limits``; the codes are 
 ``pkmflex.validation.REASONS`` (tested). The NumPy checks these replaced are their reference in
 ``tests/pose_reference.py``.
 
-This file is a template, not a module of the runtime: ``derive/codegen/emit.py`` copies
-everything below the marker line verbatim into the emitted modules, so Numba's cache, keyed by
-the file of each function, sees every change to it.
+This file is a template, not a module of the runtime: ``derive/codegen/emit.py`` copies the
+text below the first marker line verbatim into every emitted module with row kernels (each
+kernel must have its helper in its own file: Numba's cache, keyed by file, sees only changes to
+that file), and the column pass after the second marker into ``generated/chain.py`` only, from
+where the runtime takes it.
 """
 
 import numpy as np
@@ -53,6 +55,7 @@ def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
     return _NONFINITE if nonfinite != 0.0 else r
 
 
+# -- the column pass, copied into generated/chain.py only, from here ---------------------------
 @njit(cache=True, error_model="numpy")
 def pose_codes(P, q, cos_beta, lim, code):
     """Reason codes of the pose checks over a chunk of columns, in place.

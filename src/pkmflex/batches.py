@@ -267,10 +267,7 @@ def evaluate(
                     layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
             i = validation.first_invalid(cc)
         if i is not None and q is None:
-            q = np.empty((5, m))
-            kernels.inverse_kinematics(
-                np.ascontiguousarray(Pc), theta, q, np.empty((4, m)), np.empty((6, m))
-            )
+            q = _joint_coordinates(Pc, theta)
         if i is not None:
             message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts, ratios)
             if not mask:
@@ -290,6 +287,16 @@ def evaluate(
     else:
         value = out[kept[0].name] if kept else None
     return validation.Masked(value, validation.report(code, first)) if mask else value
+
+
+def _joint_coordinates(Pc, theta):
+    """q (5, m) of the poses ``Pc`` (3, m), for a message (the row kernels do not write q)."""
+    m = Pc.shape[1]
+    q = np.empty((5, m))
+    kernels.inverse_kinematics(
+        np.ascontiguousarray(Pc), theta, q, np.empty((4, m)), np.empty((6, m))
+    )
+    return q
 
 
 def _jacobian_at(Pc, idx, theta):

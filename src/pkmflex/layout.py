@@ -115,26 +115,6 @@ def mark_nonfinite(buf, code, flag):
 
 
 @njit(cache=True, error_model="numpy")
-def _all_finite_flat(a):
-    bad = 0
-    for j in range(a.shape[0]):
-        v = a[j]
-        bad |= (v - v) != 0.0
-    return bad == 0
-
-
-@njit(cache=True, error_model="numpy")
-def _mark_rows(a, code, flag):
-    m, k = a.shape
-    for j in range(m):
-        s = 0.0
-        for r in range(k):
-            v = a[j, r]
-            s += v - v
-        code[j] = flag if (s != 0.0 and code[j] == 0) else code[j]
-
-
-@njit(cache=True, error_model="numpy")
 def mark_rows_first_invalid(arrays, code, flag):
     """Mark, then find: ``code[j] = flag`` where row j of any of ``arrays`` (a tuple of (m, k)
     C-contiguous arrays) is not finite and ``code[j]`` is 0; return the index of the first
@@ -142,8 +122,9 @@ def mark_rows_first_invalid(arrays, code, flag):
     ``code.any()``: one vectorized reduction per array, the rows walked only where it finds a
     non-finite value."""
     for a in arrays:
-        if not _all_finite_flat(a.reshape(-1)):
-            _mark_rows(a, code, flag)
+        # the rows as one long row, and as the columns of their transpose
+        if not _all_finite(a.reshape(1, -1)):
+            _mark(a.T, code, flag)
     for j in range(code.shape[0]):
         if code[j] != 0:
             return j

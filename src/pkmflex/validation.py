@@ -1,8 +1,9 @@
 """Input and pose checks shared by every entry point of :class:`~pkmflex.Manipulator`.
 
-Inputs are converted to float64 structure-of-arrays batches ``(3, N)``. Each sample then gets a
-reason code (:data:`REASONS`, 0 = valid), the pose checks in one compiled pass
-(:mod:`pkmflex.posecodes`), in this order, the first failing check giving the reason:
+Inputs are converted to float64 batches. Each sample then gets a reason code (:data:`REASONS`,
+0 = valid), the input and pose checks emitted with the kernels (the public API's row kernels
+compute them as they go, the other kernels' chunks get them in one compiled pass; see
+:mod:`pkmflex.posecodes`), in this order, the first failing check giving the reason:
 
 1. ``non-finite input``: a NaN or inf in the pose, rates, accelerations or wrench;
 2. ``alpha out of range``: ``|alpha| > ALPHA_MAX`` (1e6 rad), beyond which the kernels' sine

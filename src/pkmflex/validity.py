@@ -43,8 +43,8 @@ def strain(params, u, u_joint) -> np.ndarray:
     """(N,) the largest axial strain bound (|u_i| + |u_i^J|) / max(l_i1, l_i2) over the
     struts; ``u``, ``u_joint`` (N, 3) (m)."""
     u, uj = np.atleast_2d(u), np.atleast_2d(u_joint)
-    with np.errstate(invalid="ignore"):
-        return ((np.abs(u) + np.abs(uj)) / _strut_scale(params)).max(axis=1)
+    with np.errstate(invalid="ignore"):  # times the reciprocal, as the warning's pass does
+        return ((np.abs(u) + np.abs(uj)) * (1.0 / _strut_scale(params))).max(axis=1)
 
 
 def outside(params, d_alpha, u, u_joint) -> np.ndarray:
@@ -82,11 +82,11 @@ def _largest(d_alpha, u, u_joint, inv_scale):
 
 
 @njit(cache=True, error_model="numpy")
-def _extremes(d_alpha, u, u_joint, scale, limits, out):
+def _extremes(d_alpha, u, u_joint, inv_scale, limits, out):
     """One pass over the samples: per limit (|d_alpha|, strain) the count of samples over it,
     the largest value over it and its sample (-1: none); NaN samples count as inside.
 
-    d_alpha (N,), u and u_joint (N, 3), scale (3,) the reciprocals of the struts' lengths,
+    d_alpha (N,), u and u_joint (N, 3), inv_scale (3,) the reciprocals of the struts' lengths,
     limits (2,); out (2, 3) written.
     """
     for k in range(2):
@@ -94,7 +94,9 @@ def _extremes(d_alpha, u, u_joint, scale, limits, out):
         out[k, 1] = -np.inf
         out[k, 2] = -1.0
     for i in range(d_alpha.shape[0]):
-        e = _strain(u[i, 0], u[i, 1], u[i, 2], u_joint[i, 0], u_joint[i, 1], u_joint[i, 2], scale)
+        e = _strain(
+            u[i, 0], u[i, 1], u[i, 2], u_joint[i, 0], u_joint[i, 1], u_joint[i, 2], inv_scale
+        )
         da = abs(d_alpha[i])
         for k in range(2):
             v = da if k == 0 else e
@@ -117,12 +119,12 @@ def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     da = np.ascontiguousarray(da, dtype=np.float64)
     u = np.ascontiguousarray(u, dtype=np.float64)
     uj = np.ascontiguousarray(uj, dtype=np.float64)
-    scale = 1.0 / _strut_scale(params)
+    inv_scale = 1.0 / _strut_scale(params)
     # compiled passes, no temporaries: the largest values first (the common case, every
     # sample small, ends there), the counts and the worst samples only if a limit is exceeded
-    da_max, e_max = _largest(da, records(u), records(uj), scale)
+    da_max, e_max = _largest(da, records(u), records(uj), inv_scale)
     if da_max > D_ALPHA_MAX or e_max > STRAIN_MAX:
-        _extremes(da, u, uj, scale, np.array([D_ALPHA_MAX, STRAIN_MAX]), stats)
+        _extremes(da, u, uj, inv_scale, np.array([D_ALPHA_MAX, STRAIN_MAX]), stats)
     for (count, value, k), limit, what, unit in zip(
         stats.tolist(),
         (D_ALPHA_MAX, STRAIN_MAX),
