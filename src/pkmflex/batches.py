@@ -97,6 +97,7 @@ def evaluate(
     constants=(),
     check_columns=None,
     check_struts=None,
+    out=None,
     **inputs,
 ):
     """Run quantity ``name`` of :data:`QUANTITIES` for ``robot`` over the batch ``p``.
@@ -119,6 +120,11 @@ def evaluate(
         Check the sliders on their columns (default: the robot's setting).
     check_struts : bool, optional
         Check every active strut against its telescopic range (default: the robot's setting).
+    out : ndarray or result object, optional
+        Arrays to write the result into instead of new ones (:func:`result_arrays`): for a row
+        with one kept output, an array of the result's shape; otherwise an object with one
+        attribute per kept output (a result of an earlier call of the same size, e.g. a
+        :class:`~pkmflex.results.Deformation`). Returned filled; on an error, partly written.
     **inputs
         The row's batched inputs (``pdot``, ``pddot``, ``f_ext``), each ``(3,)`` or ``(N, 3)``.
 
@@ -144,7 +150,7 @@ def evaluate(
     if qty.validate is not None:
         qty.validate(robot, R)
     kept = [o for o in qty.outputs if qty.keep is None or o.name in qty.keep]
-    out = {o.name: np.empty((n,) + o.shape) for o in kept}
+    out, owners = result_arrays(qty, kept, n, single, out, [P, *R.values()])
     code = np.zeros(n, dtype=np.int8) if mask else None  # per chunk only when raising
     first = None
     columns = robot.check_columns if check_columns is None else bool(check_columns)
@@ -280,6 +286,7 @@ def evaluate(
             report(hi, n)
     if single:
         out = {k: v[0] for k, v in out.items()}
+    out.update(owners)  # the caller's own arrays, not views of them
     if qty.check is not None:
         qty.check(robot, out)
     if qty.result is not None:
@@ -287,6 +294,55 @@ def evaluate(
     else:
         value = out[kept[0].name] if kept else None
     return validation.Masked(value, validation.report(code, first)) if mask else value
+
+
+def result_arrays(qty, kept, n, single, given, inputs):
+    """``({name: (n, *shape) float64 array}, {name: the caller's array})`` of the kept outputs
+    ``kept``: new arrays (and no caller's), or the caller's ``given`` (see :func:`evaluate`'s
+    ``out``), checked, as views with the leading axis of ``n`` = 1 for a single sample.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``given`` lacks an output, or one of its arrays has the wrong type, dtype or shape,
+        is not C-contiguous or writable, or overlaps an input or another output.
+    """
+    if given is None:
+        return {o.name: np.empty((n,) + o.shape) for o in kept}, {}
+    if len(kept) == 1 and not hasattr(given, kept[0].name):
+        given = {kept[0].name: given}  # an array, checked below
+    elif isinstance(given, np.ndarray):
+        names = ", ".join(o.name for o in kept)
+        raise TypeError(
+            f"out must be a {qty.what} result of the same size (with the arrays {names}), "
+            "got an array"
+        )
+    else:
+        missing = [o.name for o in kept if not hasattr(given, o.name)]
+        if missing:
+            raise TypeError(
+                f"out must be a {qty.what} result of the same size; "
+                f"{type(given).__name__} has no {', '.join(missing)}"
+            )
+        given = {o.name: getattr(given, o.name) for o in kept}
+    arrays = {}
+    for o in kept:
+        a = given[o.name]
+        what = "out" if len(kept) == 1 else f"out.{o.name}"
+        shape = o.shape if single else (n,) + o.shape
+        if not isinstance(a, np.ndarray):
+            raise TypeError(f"{what} must be a numpy array, got {type(a).__name__}")
+        if a.dtype != np.float64 or a.shape != shape:
+            raise ValueError(
+                f"{what} must be a float64 array of shape {shape}, got {a.dtype} {a.shape}"
+            )
+        if not (a.flags.c_contiguous and a.flags.writeable):
+            raise ValueError(f"{what} must be C-contiguous and writable")
+        for other in [*inputs, *arrays.values()]:
+            if np.may_share_memory(a, other):
+                raise ValueError(f"{what} overlaps an input or another output")
+        arrays[o.name] = a.reshape((n,) + o.shape)
+    return arrays, {o.name: given[o.name] for o in kept}
 
 
 def _joint_coordinates(Pc, theta):

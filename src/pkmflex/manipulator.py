@@ -218,9 +218,17 @@ class Manipulator:
         pddot: ArrayLike,
         on_invalid: str = "raise",
         progress=None,
+        *,
+        out=None,
     ) -> np.ndarray:
-        """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43)."""
-        return evaluate(self, "generalized_forces", p, on_invalid, progress, pdot=pdot, pddot=pddot)
+        """Generalized force ``Q`` (..., 3) (N, N, N m), with J_a^T tau_a = Q - Q_ext (Eq. 43).
+
+        ``out``: a float64 C-contiguous array of Q's shape to write into and return instead of
+        a new array (see :meth:`actuator_forces`).
+        """
+        return evaluate(
+            self, "generalized_forces", p, on_invalid, progress, out=out, pdot=pdot, pddot=pddot
+        )
 
     def mass_matrix(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Mass matrix ``M(p)`` (..., 3, 3) of Q = M pddot + C + G (kg, kg m, kg m^2)."""
@@ -248,6 +256,7 @@ class Manipulator:
         distribution: str = "min-norm",
         tau_max=distributions.TAU_MAX_DEFAULT,
         weights=None,
+        out=None,
     ) -> np.ndarray:
         """Actuator forces ``tau`` (..., 5) (N) that balance the motion, 0 for inactive actuators.
 
@@ -263,11 +272,16 @@ class Manipulator:
         singular active Jacobian (cond(J_a) > ``cond_max``) is refused, and so is, under the
         two constrained strategies, a sample with no balancing force within ``tau_max``
         (``"infeasible"``). ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
+
+        ``out``: a float64 C-contiguous writable array of tau's shape, (N, 5) or (5,), that is
+        written and returned instead of a new array: calls over batches of one size that reuse
+        it skip the cost of fresh memory (the README's Performance). It must not overlap an
+        input; on an error it is left partly written.
         """
         if distribution == "stiffness":  # the stiffness model's forces (MODEL.md, "Stiffness")
             if weights is not None:
                 raise ValueError("weights apply to distribution='weighted', not 'stiffness'")
-            return self.stiffness_forces(p, pdot, pddot, f_ext, on_invalid, progress)
+            return self.stiffness_forces(p, pdot, pddot, f_ext, on_invalid, progress, out=out)
         name, consts = distributions.row("actuator_forces", distribution, tau_max, weights)
         return evaluate(
             self,
@@ -276,6 +290,7 @@ class Manipulator:
             on_invalid,
             progress,
             constants=consts,
+            out=out,
             pdot=pdot,
             pddot=pddot,
             f_ext=f_ext,
@@ -329,6 +344,7 @@ class Manipulator:
         distribution: str = "min-norm",
         tau_max=distributions.TAU_MAX_DEFAULT,
         weights=None,
+        out=None,
     ) -> Deformation:
         """Strut, joint and platform deformation under the actuator forces (Eqs. 44-49).
 
@@ -336,7 +352,9 @@ class Manipulator:
         ``tau_max`` and ``weights`` (default: the minimum-norm forces). Returns
         ``Deformation(d_alpha (...,) rad, u (..., 3) m, u_joint (..., 3) m,
         U (..., 3) m/rad, tau (..., 5) N)``, ``tau`` the forces used; ``on_invalid="mask"``
-        returns ``Masked(Deformation, PoseReport)`` instead.
+        returns ``Masked(Deformation, PoseReport)`` instead. ``out``: a ``Deformation`` of the
+        same size (from an earlier call) whose arrays are overwritten, as in
+        :meth:`actuator_forces`.
         """
         name, consts = distributions.row("deformation", distribution, tau_max, weights)
         return evaluate(
@@ -346,6 +364,7 @@ class Manipulator:
             on_invalid,
             progress,
             constants=consts,
+            out=out,
             pdot=pdot,
             pddot=pddot,
             f_ext=f_ext,
@@ -390,7 +409,7 @@ class Manipulator:
         )
 
     def stiffness_forces(
-        self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise", progress=None
+        self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise", progress=None, *, out=None
     ) -> np.ndarray:
         """Actuator forces ``tau`` (..., 5) (N) of the stiffness model, 0 for inactive ones.
 
@@ -398,9 +417,18 @@ class Manipulator:
         (``J_a^T tau_a = Q - Q_ext``): the distribution minimizing the complementary energy
         ``tau_a^T C_a tau_a / 2`` of the joint-space compliance ``C_a`` (MODEL.md). For
         independent compliant chains, the weighted minimum-norm distribution with weights 1/k.
+        ``out`` as in :meth:`actuator_forces`.
         """
         return evaluate(
-            self, "stiffness_forces", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
+            self,
+            "stiffness_forces",
+            p,
+            on_invalid,
+            progress,
+            out=out,
+            pdot=pdot,
+            pddot=pddot,
+            f_ext=f_ext,
         )
 
     def principal_stiffness(
