@@ -45,15 +45,20 @@ def _cos(x):
 _NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
     1, 2, 3, 4, 5, 7, 8,
 )  # fmt: skip
+#: Not a reason: a sample whose outputs the runtime confirms (``pkmflex.batches``); it becomes
+#: 0 or a reason there and is never reported.
+_TO_CONFIRM = -1
 
 
 @njit(inline="always", error_model="numpy")
 def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
     """The reason code of the first pose check a sample fails, 0 for none.
 
-    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (12,): the reach
+    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (18,): the reach
     interval of x, ``alpha_max``, ``strut_min``, ``H - h``, 1.0 with the column check (0.0
-    without), the telescopic ranges of struts 1-3 (lower, upper).
+    without), the telescopic ranges of struts 1-3 (lower, upper); then ``cond_max`` (for
+    :func:`_result_reason`), ``D_ALPHA_MAX``, the reciprocals of the struts' scales and
+    ``STRAIN_MAX`` (for :func:`_validity_reason`).
     """
     reach = (x > lim[0]) & (x < lim[1]) & (cb1 > 0.0) & (cb2 > 0.0)
     finite = (l1 < np.inf) & (l2 < np.inf) & (l3 < np.inf)
@@ -72,6 +77,30 @@ def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
     r = _UNREACHABLE if not reach else r
     r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
     return _NONFINITE if nonfinite != 0.0 else r
+
+
+@njit(inline="always", error_model="numpy")
+def _result_reason(r, result, cond, lim):
+    """``r``, or ``_TO_CONFIRM`` where ``r`` is 0 but an output is not finite (``result``, a sum
+    of ``v - v`` over the outputs, not 0.0) or ``sqrt(cond)`` is not at most ``lim[12]``
+    (NaN included): the samples ``pkmflex.posecodes.singular_candidates`` and the outputs'
+    finiteness check would single out."""
+    confirm = (result != 0.0) | (not (math.sqrt(cond) <= lim[12]))
+    return _TO_CONFIRM if (r == 0) & confirm else r
+
+
+@njit(inline="always", error_model="numpy")
+def _validity_reason(r, d_alpha, u1, u2, u3, uj1, uj2, uj3, lim):
+    """``r``, or ``_TO_CONFIRM`` where ``r`` is 0 but the sample leaves the small-deformation
+    model's validity: ``|d_alpha| > lim[13]`` or the largest strain bound
+    ``(|u_i| + |u_i^J|) * lim[14 + i]`` above ``lim[17]``, the operations of
+    ``pkmflex.validity`` (NaN counts as inside there and here)."""
+    e = max(
+        (abs(u1) + abs(uj1)) * lim[14],
+        max((abs(u2) + abs(uj2)) * lim[15], (abs(u3) + abs(uj3)) * lim[16]),
+    )
+    outside = (abs(d_alpha) > lim[13]) | (e > lim[17])
+    return _TO_CONFIRM if (r == 0) & outside else r
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
@@ -323,9 +352,9 @@ def generalized_forces_checked(p, pd, pdd, theta, lim, out_Q, out_code):
     pd : (N,) records of 3 float64, fields (xd, yd, alphad)
     pdd : (N,) records of 3 float64, fields (xdd, ydd, alphadd)
     theta : (38,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
-    lim : (12,) float64, the limits of the pose checks (``_pose_reason``)
+    lim : (18,) float64, the limits of the pose checks (``_pose_reason``), cond_max and the small-deformation limits (``_result_reason``, ``_validity_reason``)
     out_Q : (N,) records of 3 float64, written: Q = (Qx, Qy, Qalpha)
-    out_code : (N,) int8, written: the reason code of the first pose check the sample fails (``pkmflex.validation.REASONS``), 0 if none
+    out_code : (N,) int8, written: the reason code of the first pose check the sample fails (``pkmflex.validation.REASONS``), -1 where the outputs are to be confirmed (``_result_reason``), 0 if neither
     """
     l0 = theta[0]
     L1 = theta[1]
@@ -554,7 +583,10 @@ def generalized_forces_checked(p, pd, pdd, theta, lim, out_Q, out_code):
         out_Q[i].f2 = Q_alpha + 0.0
         # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)
         nonfinite = (x - x) + (y - y) + (alpha - alpha) + (xd - xd) + (yd - yd) + (alphad - alphad) + (xdd - xdd) + (ydd - ydd) + (alphadd - alphadd)  # 0.0 where every input is finite
-        out_code[i] = _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim)
+        result = (Q_x - Q_x) + (Q_y - Q_y) + (Q_alpha - Q_alpha)  # 0.0 where every output is finite
+        code = _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim)  # the first pose check failed, 0 for none
+        code = _result_reason(code, result, 0.0, lim)  # -1 where the outputs are to be confirmed
+        out_code[i] = code
 
 
 @njit(parallel=True, cache=True, error_model="numpy")

@@ -105,3 +105,62 @@ def test_row_kernels_take_inputs_in_any_layout(monkeypatch, chunk):
     kernels.generalized_forces(*cols, robot.theta, Q)
     np.testing.assert_array_equal(robot.generalized_forces(p, pd, pdd), Q.T)
     assert not pdd.flags.writeable  # the input is not touched
+
+
+@pytest.mark.parametrize("method", ["actuator_forces", "deformation", "generalized_forces"])
+def test_a_non_finite_result_and_a_singular_pose_are_found_in_any_chunk(small_chunks, method):
+    """The row kernels flag the samples to confirm; the chunk loop confirms them: rates so
+    large that the outputs overflow give "non-finite result" at that sample's index, a pose
+    past cond_max "singular", and every other sample equals the same call on it alone."""
+    robot = pf.Manipulator.paper_case("two", cond_max=9.0)
+    p, pd, pdd = pf.random_states(400, seed=54, robot=pf.Manipulator.paper_case("two"))
+    cond = np.array([np.linalg.cond(robot.jacobian(x)[robot.active > 0]) for x in p])
+    far = np.flatnonzero(cond > 9.0)
+    assert 50 < far.size < 350
+    singular = far if method != "generalized_forces" else far[:0]  # Q inverts no J_a
+    near = np.setdiff1d(np.arange(400), far)
+    overflow = near[[near.size // 3, -1]]  # a sample singular would be reported as singular
+    pd[overflow] = 1e160
+    call = getattr(robot, method)
+    bad = np.union1d(singular, overflow)
+    with pytest.raises(pf.InvalidSampleError, match=f"sample {bad[0]} ") as err:
+        call(p, pd, pdd)
+    assert err.value.index == bad[0]
+    masked = call(p, pd, pdd, on_invalid="mask")
+    assert np.flatnonzero(~masked.valid).tolist() == bad.tolist()
+    want = {"non-finite result": 2} | ({"singular": far.size} if singular.size else {})
+    assert masked.counts == want
+    ok = np.setdiff1d(np.arange(400), bad)
+    alone = getattr(pf.Manipulator.paper_case("two"), method)(p[ok], pd[ok], pdd[ok])
+    value = masked.value
+    if method == "deformation":
+        value, alone = value.tau, alone.tau
+    np.testing.assert_array_equal(value[ok], alone)
+    assert np.isnan(value[bad]).all()
+
+
+def test_the_one_sample_outside_the_small_deformation_model_is_found_in_any_chunk(small_chunks):
+    """The deformation twin flags the samples past the small-deformation limits, and the
+    check runs only for a batch with a flag: one sample 5 % past |d_alpha|'s limit among 1000
+    (16 chunks) is named by its index, 5 % below none is."""
+    import warnings
+
+    from pkmflex import validity
+
+    base = pf.Parameters.paper().replace(k=1e30)  # rigid joints: d_alpha ~ 1/E0
+    robot = pf.Manipulator(base, actuators=("q1", "q2", "l2"))
+    p, pd, pdd = pf.random_states(1000, seed=55, robot=robot)
+    d_alpha = np.abs(robot.deformation(p, pd, pdd).d_alpha)
+    worst = int(np.argmax(d_alpha))
+    for factor in (1.05, 0.95):
+        E0 = base.E0 * d_alpha[worst] / (factor * validity.D_ALPHA_MAX)
+        weak = pf.Manipulator(base.replace(E0=E0), actuators=("q1", "q2", "l2"))
+        with warnings.catch_warnings(record=True) as record:
+            warnings.simplefilter("always")
+            weak.deformation(p, pd, pdd)
+        got = [str(w.message) for w in record if issubclass(w.category, validity.ValidityWarning)]
+        if factor > 1:
+            assert len(got) == 1 and f"at sample {worst} exceeds" in got[0], got
+            assert "at 1 sample(s)" in got[0]
+        else:
+            assert got == []

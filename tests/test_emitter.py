@@ -332,9 +332,10 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
     """``layout="rows"``: the inputs read from record views of (n, 3) rows, the outputs written
     into record views of (n, k) rows (a plain array for k = 1) with -0.0 as 0.0, and with
     ``pose_checks`` the reason code of each sample from the copied pose-check template:
-    a non-finite input first, then alpha out of range, then x out of reach; against NumPy."""
+    a non-finite input first, then alpha out of range, then x out of reach, and a valid sample
+    with a non-finite output flagged to be confirmed; against NumPy."""
     from derive.codegen.catalog import _pose_checks
-    from pkmflex import layout, validation
+    from pkmflex import layout, posecodes, validation
 
     X, Y, A = POSE
     prog = Program(inputs=POSE, parameters=PARAMETERS)
@@ -344,8 +345,8 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
         "rowwise",
         "A row kernel.",
         ("p",),
-        [("two", [s, -X * 0], "x y and -0 x"), ("one", [A], "alpha")],
-        plain(prog, [s, A] + checks),
+        [("two", [s, -X * 0], "x y and -0 x"), ("one", [A + Y * Y], "alpha + y^2")],
+        plain(prog, [s, A + Y * Y] + checks),
         layout="rows",
         pose_checks=checks,
     )
@@ -360,15 +361,18 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
     p = np.column_stack([rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)])
     p[7, 1] = np.nan
     p[11, 2] = np.inf
+    p[[13, 14], :] = [[0.1, 1e200, 0.1], [0.9, 1e200, 0.1]]  # y^2 overflows; 14 out of reach
     theta = rng.uniform(0.5, 2.0, len(PARAMETERS))
-    lim = np.array([-0.5, 0.5, 0.8, -1e9, 1e9, 0.0] + [-np.inf] * 3 + [np.inf] * 3)
+    lim = np.array([-0.5, 0.5, 0.8, -1e300, 1e300, 0.0] + [-np.inf] * 3 + [np.inf] * 3)
+    lim = np.concatenate([lim, [np.inf] * 6])  # no condition estimate, no validity flags
     two, one, code = np.empty((n, 2)), np.empty((n, 1)), np.full(n, -1, np.int8)
     with np.errstate(invalid="ignore"):
         mod.rowwise(layout.records(p), theta, lim, layout.records(two), layout.records(one), code)
     np.testing.assert_array_equal(two[:, 0], p[:, 0] * p[:, 1])
     assert (two[:, 1] == 0.0).all() and not np.signbit(two[:, 1]).any()
-    np.testing.assert_array_equal(one[:, 0], p[:, 2])
+    np.testing.assert_array_equal(one[:, 0], p[:, 2] + p[:, 1] * p[:, 1])
     want = np.zeros(n, np.int8)
+    want[13] = posecodes.TO_CONFIRM  # valid, but an output is not finite
     want[~(np.abs(p[:, 0]) < 0.5)] = validation.UNREACHABLE
     want[~(np.abs(p[:, 2]) <= 0.8)] = validation.ALPHA_RANGE
     want[~np.isfinite(p).all(axis=1)] = validation.NONFINITE

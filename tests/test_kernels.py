@@ -168,7 +168,9 @@ def test_row_kernels_are_vectorized_across_samples_without_gathers(name, widths,
     """The API's row kernels must stay vectorized: their record loads and stores done with
     shuffles, not gathers, and the body on packed (ymm or zmm) registers. A 2-D store, a flat
     index or a signed computed index among them turns the loop scalar or gathered (see
-    ``derive/codegen/render.py``), which no result shows; the machine code does. Compiled
+    ``derive/codegen/render.py``), which no result shows; the machine code does. The code
+    must not be interleaved either (the vectorized body copied four times over, which a
+    reduction in the loop caused, and slower). Compiled
     afresh (cached code cannot be inspected)."""
     import re
 
@@ -190,4 +192,7 @@ def test_row_kernels_are_vectorized_across_samples_without_gathers(name, widths,
         re.findall(r"^\s+v(?:add|sub|mul|div|fn?m(?:add|sub)\d*)pd\s+.*%[yz]mm", asm, re.M)
     )
     assert packed > 300, packed
+    # nor interleaved several times over (a reduction in the loop does that: 4x the code)
+    plain = len(re.findall(r"^\s+v(?:add|sub|mul|div|fn?m(?:add|sub)\d*)pd\s", asm, re.M))
+    assert plain < 1500, plain
     assert not re.search(r"^\s+v(?:gather|scatter)", asm, re.M)

@@ -16,7 +16,7 @@ import pytest
 from pkmflex.generated import chain, dynamics
 
 import pkmflex as pf
-from pkmflex import kernels, layout, posecodes, validation
+from pkmflex import kernels, layout, posecodes, validation, validity
 
 
 @pytest.mark.parametrize("module", [chain, dynamics])
@@ -145,4 +145,82 @@ def test_the_row_kernels_write_the_codes_of_the_numpy_checks(columns, struts, ca
         outs = [np.empty((n, k)) for k in widths]
         with np.errstate(all="ignore"):
             kernel(*map(R, rows), robot.theta, *extra, lim, *map(R, outs), got)
+            # a valid sample is flagged where an output is not finite, and for the deformation
+            # twin also outside the small-deformation model (the next tests)
+            flag = ~np.all([np.isfinite(o).all(axis=1) for o in outs], axis=0)
+            if kernel is kernels.deformation_chain_checked:
+                flag |= validity.outside(params, outs[4][:, 0], outs[1], outs[2])
+        want = np.where((want == validation.VALID) & flag, posecodes.TO_CONFIRM, want)
         np.testing.assert_array_equal(got, want, err_msg=kernel.__name__)
+
+
+@pytest.mark.parametrize("case", ["two", "one"])
+def test_the_row_kernels_flag_the_samples_whose_outputs_the_runtime_confirms(case):
+    """On poses every check passes, a row kernel writes ``TO_CONFIRM`` exactly where an output
+    is not finite (rates so large that the velocity products overflow) or sqrt(cond) exceeds
+    lim's cond_max (set to the median here, so half the samples), and keeps a non-finite
+    input's code."""
+    robot = pf.Manipulator.paper_case(case)
+    n = 3000
+    p, pd, pdd = pf.random_states(n, seed=12, robot=robot)
+    pd[5::97] = 1e160  # finite, but its square is not
+    pdd[7::101, 1] = np.nan
+    f = np.random.default_rng(13).normal(0, 500, (n, 3))
+    R = layout.records
+    for kernel, widths, inputs, extra, has_cond in (
+        (kernels.full_chain_checked, (5, 1, 1), (p, pd, pdd, f), [robot.active], True),
+        (
+            kernels.deformation_chain_checked,
+            (5, 3, 3, 3, 1, 1),
+            (p, pd, pdd, f),
+            [robot.active],
+            True,
+        ),
+        (kernels.generalized_forces_checked, (3,), (p, pd, pdd), [], False),
+    ):
+        outs = [np.empty((n, k)) for k in widths]
+        code = np.zeros(n, np.int8)
+        lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+        with np.errstate(all="ignore"):
+            kernel(*map(R, inputs), robot.theta, *extra, lim, *map(R, outs), code)
+        cond = outs[-1][:, 0] if has_cond else np.zeros(n)
+        cond_max = float(np.median(np.sqrt(cond))) if has_cond else 1e8
+        lim = posecodes.limits(
+            robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None, cond_max
+        )
+        with np.errstate(all="ignore"):
+            kernel(*map(R, inputs), robot.theta, *extra, lim, *map(R, outs), code)
+            finite = np.all([np.isfinite(o).all(axis=1) for o in outs], axis=0)
+            far = np.sqrt(cond) <= cond_max
+        want = np.where(finite & far, validation.VALID, posecodes.TO_CONFIRM).astype(np.int8)
+        want[7::101] = validation.NONFINITE
+        assert (~finite).sum() >= n // 97 and (want == posecodes.TO_CONFIRM).sum() > (
+            n // 3 if has_cond else n // 100
+        )
+        np.testing.assert_array_equal(code, want, err_msg=kernel.__name__)
+
+
+def test_the_deformation_twin_flags_the_samples_outside_the_small_deformation_model():
+    """With the small-deformation limits of lim set to the medians of |d_alpha| and of the
+    strain bound (``pkmflex.validity.strain``, NumPy), the deformation twin flags exactly the
+    samples beyond either (``validity``'s test), and none with the real limits."""
+    robot = pf.Manipulator.paper_case("two")
+    n = 2000
+    p, pd, pdd = pf.random_states(n, seed=14, robot=robot)
+    f = np.random.default_rng(15).normal(0, 2000, (n, 3))
+    R = layout.records
+    outs = [np.empty((n, k)) for k in (5, 3, 3, 3, 1, 1)]
+    code = np.zeros(n, np.int8)
+    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    args = (*map(R, (p, pd, pdd, f)), robot.theta, robot.active)
+    kernels.deformation_chain_checked(*args, lim, *map(R, outs), code)
+    tau, u, uj, _, d_alpha, _ = outs
+    assert not validity.outside(robot.params, d_alpha[:, 0], u, uj).any()
+    assert (code == 0).all()
+    e = validity.strain(robot.params, u, uj)
+    low = lim.copy()
+    low[13], low[17] = np.median(np.abs(d_alpha)), np.median(e)
+    kernels.deformation_chain_checked(*args, low, *map(R, outs), code)
+    outside = (np.abs(d_alpha[:, 0]) > low[13]) | (e > low[17])
+    assert 0.5 * n < outside.sum() < 0.9 * n
+    np.testing.assert_array_equal(code, np.where(outside, posecodes.TO_CONFIRM, 0))

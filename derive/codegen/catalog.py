@@ -71,6 +71,7 @@ class Kernel:
     finish: Finish | None = None
     layout: str = "columns"  # or "rows": the users' (N, k) rows, see render.render_kernel
     pose_checks: list | None = None  # rows only: q1, q2, l1, l2, l3, cb1, cb2 for _pose_reason
+    validity: bool = False  # with pose_checks: flag its outputs d_alpha, u, u_joint's validity
 
 
 def specialize(prog, outputs, subs, suffix, where):
@@ -112,7 +113,9 @@ def checked(kernel, prog, pos):
     users' rows (``layout="rows"``, so no copy between layouts is needed) and writes each
     sample's reason code of the pose checks as it goes (``derive/codegen/pose_checks.py``), from
     q1, q2, l1, l2, l3, cos(beta_1), cos(beta_2) and the finiteness of its inputs, so neither an
-    inverse kinematics pass before it nor a pass over the inputs or the checks is needed."""
+    inverse kinematics pass before it nor a pass over the inputs or the checks is needed. A
+    kernel with the deformation outputs (d_alpha, u, u_joint) also flags the samples outside
+    the small-deformation model's validity, so that a batch with none needs no check of it."""
     checks = [pos.q[1], pos.q[2], pos.l[1], pos.l[2], pos.l[3], pos.cb[1], pos.cb[2]]
     exprs = [e for _, outs, _ in kernel.outputs for e in outs] + checks
     return Kernel(
@@ -124,6 +127,7 @@ def checked(kernel, prog, pos):
         kernel.uses_active,
         layout="rows",
         pose_checks=checks,
+        validity={"d_alpha", "u", "u_joint"} <= {a for a, _, _ in kernel.outputs},
     )
 
 

@@ -7,9 +7,15 @@ Each sample gets the reason code of the first pose check it fails, in the order 
 non-finite input. The row kernels (``layout="rows"``) call :func:`_pose_reason` on the values
 they hold in registers and write the code as they go, so no pass over the chunk is needed for
 the checks; :func:`pose_codes` is the same check as a pass over ``(k, m)`` columns, for the
-other kernels. The limits come from ``pkmflex.posecodes.limits``; the codes are those of
-``pkmflex.validation.REASONS`` (tested). The NumPy checks these replaced are their reference in
-``tests/pose_reference.py``.
+other kernels. The row kernels also flag, with :func:`_result_reason`, every sample the pose
+checks pass but whose outputs the runtime must look at (not finite, or a condition estimate
+above the limit, or with :func:`_validity_reason` a deformation beyond the small-deformation
+limits of ``pkmflex.validity``), so that a chunk whose codes are all 0 needs no pass after the
+kernel either, and a batch with none no small-deformation check
+(a count in the kernel, a reduction, makes LLVM interleave the vectorized loop four times
+over: 4x the code, and slower). The limits come from ``pkmflex.posecodes.limits``; the codes
+are those of ``pkmflex.validation.REASONS`` (tested). The NumPy checks these replaced are their
+reference in ``tests/pose_reference.py``.
 
 This file is a template, not a module of the runtime: ``derive/codegen/emit.py`` copies the
 text below the first marker line verbatim into every emitted module with row kernels (each
@@ -17,6 +23,8 @@ kernel must have its helper in its own file: Numba's cache, keyed by file, sees 
 that file), and the column pass after the second marker into ``generated/chain.py`` only, from
 where the runtime takes it.
 """
+
+import math
 
 import numpy as np
 from numba import njit
@@ -26,15 +34,20 @@ from numba import njit
 _NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
     1, 2, 3, 4, 5, 7, 8,
 )  # fmt: skip
+#: Not a reason: a sample whose outputs the runtime confirms (``pkmflex.batches``); it becomes
+#: 0 or a reason there and is never reported.
+_TO_CONFIRM = -1
 
 
 @njit(inline="always", error_model="numpy")
 def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
     """The reason code of the first pose check a sample fails, 0 for none.
 
-    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (12,): the reach
+    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (18,): the reach
     interval of x, ``alpha_max``, ``strut_min``, ``H - h``, 1.0 with the column check (0.0
-    without), the telescopic ranges of struts 1-3 (lower, upper).
+    without), the telescopic ranges of struts 1-3 (lower, upper); then ``cond_max`` (for
+    :func:`_result_reason`), ``D_ALPHA_MAX``, the reciprocals of the struts' scales and
+    ``STRAIN_MAX`` (for :func:`_validity_reason`).
     """
     reach = (x > lim[0]) & (x < lim[1]) & (cb1 > 0.0) & (cb2 > 0.0)
     finite = (l1 < np.inf) & (l2 < np.inf) & (l3 < np.inf)
@@ -55,6 +68,30 @@ def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
     return _NONFINITE if nonfinite != 0.0 else r
 
 
+@njit(inline="always", error_model="numpy")
+def _result_reason(r, result, cond, lim):
+    """``r``, or ``_TO_CONFIRM`` where ``r`` is 0 but an output is not finite (``result``, a sum
+    of ``v - v`` over the outputs, not 0.0) or ``sqrt(cond)`` is not at most ``lim[12]``
+    (NaN included): the samples ``pkmflex.posecodes.singular_candidates`` and the outputs'
+    finiteness check would single out."""
+    confirm = (result != 0.0) | (not (math.sqrt(cond) <= lim[12]))
+    return _TO_CONFIRM if (r == 0) & confirm else r
+
+
+@njit(inline="always", error_model="numpy")
+def _validity_reason(r, d_alpha, u1, u2, u3, uj1, uj2, uj3, lim):
+    """``r``, or ``_TO_CONFIRM`` where ``r`` is 0 but the sample leaves the small-deformation
+    model's validity: ``|d_alpha| > lim[13]`` or the largest strain bound
+    ``(|u_i| + |u_i^J|) * lim[14 + i]`` above ``lim[17]``, the operations of
+    ``pkmflex.validity`` (NaN counts as inside there and here)."""
+    e = max(
+        (abs(u1) + abs(uj1)) * lim[14],
+        max((abs(u2) + abs(uj2)) * lim[15], (abs(u3) + abs(uj3)) * lim[16]),
+    )
+    outside = (abs(d_alpha) > lim[13]) | (e > lim[17])
+    return _TO_CONFIRM if (r == 0) & outside else r
+
+
 # -- the column pass, copied into generated/chain.py only, from here ---------------------------
 @njit(cache=True, error_model="numpy")
 def pose_codes(P, q, cos_beta, lim, code):
@@ -63,7 +100,7 @@ def pose_codes(P, q, cos_beta, lim, code):
     Parameters
     ----------
     P : (3, m) poses; q : (5, m) joint coordinates q1, q2, l1, l2, l3 (m); cos_beta : (2, m)
-    lim : (12,) float64, as for :func:`_pose_reason`
+    lim : (18,) float64, as for :func:`_pose_reason`
     code : (m,) int8, 0 where no earlier check failed; written
     """
     for j in range(P.shape[1]):

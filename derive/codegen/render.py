@@ -113,7 +113,8 @@ def _emit_body(defs, outputs, indent, quantities=(), store=column_store):
     ``defs``: :class:`~derive.codegen.program.Definition` in program order; ``outputs``:
     ``[(array name, [expr, ...], doc)]``, each written by ``store(name, row, width, code)``;
     ``quantities``: ``[(name, [expr, ...])]``, the arguments of a finishing program, computed
-    but not stored. Returns the lines and ``{name: "code, code, ..."}`` of the quantities.
+    but not stored. Returns the lines, ``{name: "code, code, ..."}`` of the quantities and
+    ``{array name: [code, ...]}`` of the stored outputs.
     """
     outputs = list(outputs) + [(name, outs, None) for name, outs in quantities]
     exprs = [d.expr for d in defs] + [sp.sympify(o) for _, outs, _ in outputs for o in outs]
@@ -150,7 +151,7 @@ def _emit_body(defs, outputs, indent, quantities=(), store=column_store):
         comment = f"  # {d.doc}" if d.doc else ""
         lines.append(f"{pad}{d.symbol} = {code(red)}{comment}")
     out_lines = []
-    args = {}
+    args, stored = {}, {}
     k = len(defs)
     for arr, outs, doc in outputs:
         codes = []
@@ -163,9 +164,11 @@ def _emit_body(defs, outputs, indent, quantities=(), store=column_store):
                 out_lines.append(pad + store(arr, row, len(outs), codes[-1]))
         if doc is None:
             args[arr] = ", ".join(codes)
+        else:
+            stored[arr] = codes
     if out_lines:
         lines.append(f"{pad}# outputs")
-    return lines + out_lines, args
+    return lines + out_lines, args, stored
 
 
 def count_ops(kernel) -> int:
@@ -239,7 +242,11 @@ def render_kernel(k) -> str:
     for c, d in k.constants:
         lines.append(f"    {c} : {d}")
     if k.pose_checks:
-        lines.append("    lim : (12,) float64, the limits of the pose checks (``_pose_reason``)")
+        lines.append(
+            "    lim : (18,) float64, the limits of the pose checks (``_pose_reason``), "
+            "cond_max and the small-deformation limits (``_result_reason``, "
+            "``_validity_reason``)"
+        )
     for a, outs, d in stored:
         width = len(outs)
         if not rows:
@@ -251,7 +258,8 @@ def render_kernel(k) -> str:
     if k.pose_checks:
         lines.append(
             "    out_code : (N,) int8, written: the reason code of the first pose check the "
-            "sample fails (``pkmflex.validation.REASONS``), 0 if none"
+            "sample fails (``pkmflex.validation.REASONS``), -1 where the outputs are to be "
+            "confirmed (``_result_reason``), 0 if neither"
         )
     lines.append('    """')
     for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
@@ -265,8 +273,8 @@ def render_kernel(k) -> str:
         lines += finish.setup
     if rows and finish:
         raise ValueError(f"{k.name}: a finishing program is emitted for the column layout only")
-    lines.append(f"    for i in prange({first}.shape[{0 if rows else 1}]):")
     checks = k.pose_checks
+    lines.append(f"    for i in prange({first}.shape[{0 if rows else 1}]):")
     if checks and not rows:
         raise ValueError(f"{k.name}: the pose checks are emitted for the row layout only")
     loaded = []
@@ -276,15 +284,31 @@ def render_kernel(k) -> str:
                 loaded.append(s)
                 lines.append(f"        {s} = {a}[i].f{r}" if rows else f"        {s} = {a}[{r}, i]")
     quantities = finish.quantities if finish else [("checks", checks)] if checks else []
-    body, args = _emit_body(k.defs, k.outputs, 8, quantities, row_store if rows else column_store)
+    body, args, values = _emit_body(
+        k.defs, k.outputs, 8, quantities, row_store if rows else column_store
+    )
     lines += body
     if checks:
         flag = " + ".join(f"({s} - {s})" for s in loaded)
-        lines.append("        # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)")
-        lines.append(f"        nonfinite = {flag}  # 0.0 where every input is finite")
-        lines.append(
-            f"        out_code[i] = _pose_reason(x, alpha, {args['checks']}, nonfinite, lim)"
-        )
+        outs = [v if v.isidentifier() else f"({v})" for a, _, _ in k.outputs for v in values[a]]
+        result = " + ".join(f"({v} - {v})" for v in outs)
+        cond = values["cond"][0] if "cond" in values else "0.0"
+        lines += [
+            "        # the pose checks (v - v is 0.0 for a finite v, NaN for NaN, +-inf)",
+            f"        nonfinite = {flag}  # 0.0 where every input is finite",
+            f"        result = {result}  # 0.0 where every output is finite",
+            f"        code = _pose_reason(x, alpha, {args['checks']}, nonfinite, lim)"
+            "  # the first pose check failed, 0 for none",
+            f"        code = _result_reason(code, result, {cond}, lim)"
+            "  # -1 where the outputs are to be confirmed",
+        ]
+        if k.validity:
+            small = ", ".join(values["d_alpha"] + values["u"] + values["u_joint"])
+            lines.append(
+                f"        code = _validity_reason(code, {small}, lim)"
+                "  # -1 also outside the small-deformation model"
+            )
+        lines.append("        out_code[i] = code")
     if finish:
         lines.append("        # the per-sample program")
         lines.append(f"        {finish.call.format(**args)}")

@@ -156,11 +156,16 @@ def evaluate(
     columns = robot.check_columns if check_columns is None else bool(check_columns)
     telescopic = robot.check_struts if check_struts is None else bool(check_struts)
     struts = robot._active[2:] > 0 if telescopic else None
-    limits = posecodes.limits(
-        robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, struts
-    )
     # the estimate of cond(J_a) from the kernel's own output, counted after the pose checks
     count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
+    limits = posecodes.limits(
+        robot.params,
+        validation.ALPHA_MAX,
+        validation.STRUT_MIN,
+        columns,
+        struts,
+        robot.cond_max if count_cond else np.inf,
+    )
     theta = robot._theta
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
@@ -186,6 +191,7 @@ def evaluate(
         if qty.kernel != "inverse_kinematics":
             shapes.update({o.name: o.rows for o in qty.outputs})
         buffers = _Buffers(shapes, size)
+    any_flagged = False
     for lo in range(0, n, CHUNK):
         hi = min(n, lo + CHUNK)
         m = hi - lo
@@ -199,7 +205,8 @@ def evaluate(
                 o.name: rows_out[o.name][lo:hi] if o.name in rows_out else chunk_rows[o.name][:m]
                 for o in qty.outputs
             }
-            # the kernel writes every sample's code of the input and pose checks into cc
+            # the kernel writes every sample's code of the input and pose checks into cc, and
+            # flags those whose outputs the checks below confirm
             kernel(
                 *map(layout.records, given),
                 theta,
@@ -208,6 +215,10 @@ def evaluate(
                 *map(layout.records, written.values()),
                 cc,
             )
+            flagged = cc.any()
+            any_flagged |= flagged
+            if flagged:
+                cc[cc == posecodes.TO_CONFIRM] = validation.VALID
             # what follows reads the chunk as (k, m) columns: transposed views
             Pc = given[0].T
             Rc = {k: a.T for k, a in zip(R, given[1:])}
@@ -237,6 +248,10 @@ def evaluate(
                     q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
         if not qty.rows:
             posecodes.pose_codes(Pc, q, cos_beta, limits, cc)
+        elif not flagged:  # every sample valid, its outputs finite, far from singular, small
+            if report is not None:
+                report(hi, n)
+            continue
         suspects = count_cond and posecodes.singular_candidates(bufs["cond"][0], robot.cond_max, cc)
         conds = {}
         if qty.singular == "mass":
@@ -287,7 +302,7 @@ def evaluate(
     if single:
         out = {k: v[0] for k, v in out.items()}
     out.update(owners)  # the caller's own arrays, not views of them
-    if qty.check is not None:
+    if qty.check is not None and (any_flagged or not qty.flags_check):
         qty.check(robot, out)
     if qty.result is not None:
         value = qty.result(out)

@@ -79,6 +79,10 @@ class Quantity:
     check : callable or None
         ``check(robot, arrays)`` on the whole batch's kept outputs before the result is
         built, e.g. a warning where a model leaves its validity; None for no check.
+    flags_check : bool
+        The row kernel flags every sample ``check`` would find (its code
+        :data:`pkmflex.posecodes.TO_CONFIRM`), so ``check`` runs only on a batch where a
+        sample was flagged.
     feasibility : str or None
         Name of an output holding, per sample, the least ratio ``max_j |tau_j| / tau_max_j``
         any balancing force reaches; above 1 the sample is ``"infeasible"``.
@@ -99,6 +103,7 @@ class Quantity:
     free: bool = False
     validate: Callable | None = None
     check: Callable | None = None
+    flags_check: bool = False
     feasibility: str | None = None
 
 
@@ -213,6 +218,7 @@ QUANTITIES = {
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
         rows=True,
         check=_small_deformation,
+        flags_check=True,
     ),
     # the stiffness model (MODEL.md, "Stiffness"; pkmflex.stiffness)
     "compliance": Quantity(

@@ -39,12 +39,18 @@ def _strut_scale(params) -> np.ndarray:
     return np.array([max(getattr(params, f"l{i}1"), getattr(params, f"l{i}2")) for i in (1, 2, 3)])
 
 
+def inverse_strut_scale(params) -> np.ndarray:
+    """(3,) the reciprocals of :func:`_strut_scale` (1/m), by which every strain here (and the
+    deformation kernel's flag, ``pkmflex.posecodes.limits``) multiplies."""
+    return 1.0 / _strut_scale(params)
+
+
 def strain(params, u, u_joint) -> np.ndarray:
     """(N,) the largest axial strain bound (|u_i| + |u_i^J|) / max(l_i1, l_i2) over the
     struts; ``u``, ``u_joint`` (N, 3) (m)."""
     u, uj = np.atleast_2d(u), np.atleast_2d(u_joint)
     with np.errstate(invalid="ignore"):  # times the reciprocal, as the warning's pass does
-        return ((np.abs(u) + np.abs(uj)) * (1.0 / _strut_scale(params))).max(axis=1)
+        return ((np.abs(u) + np.abs(uj)) * inverse_strut_scale(params)).max(axis=1)
 
 
 def outside(params, d_alpha, u, u_joint) -> np.ndarray:
@@ -119,7 +125,7 @@ def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     da = np.ascontiguousarray(da, dtype=np.float64)
     u = np.ascontiguousarray(u, dtype=np.float64)
     uj = np.ascontiguousarray(uj, dtype=np.float64)
-    inv_scale = 1.0 / _strut_scale(params)
+    inv_scale = inverse_strut_scale(params)
     # compiled passes, no temporaries: the largest values first (the common case, every
     # sample small, ends there), the counts and the worst samples only if a limit is exceeded
     da_max, e_max = _largest(da, records(u), records(uj), inv_scale)
