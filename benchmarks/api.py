@@ -10,7 +10,8 @@ ratios to the bare ``full_chain`` kernel come from the same rounds):
   ``deformation_chain`` and ``generalized_forces`` kernels (outputs reused), the references of
   the API calls that run them;
 - ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
-  path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case);
+  path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case), and the three
+  API calls writing into an earlier result (``out=``);
 - ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
   ``min-max-force`` (``tau_max`` large, so every sample is feasible), the one-pass chains
   they run (``kernels.ONE_PASS_DISTRIBUTIONS``, outputs reused, as the bare kernel), and the
@@ -35,6 +36,9 @@ ROWS, ROWS_FRESH = "rows_kernel", "rows_kernel_fresh"
 #: The bare kernels the other API calls run, outputs reused (each API's own reference).
 BARE_DEFORMATION, BARE_GENERALIZED = "bare_deformation_chain", "bare_generalized_forces"
 DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_simulate"
+#: The same API calls writing into the result of an earlier call (``out=``), as the bare
+#: kernels write into reused outputs.
+ACTUATOR_OUT, DEFORMATION_OUT, GENERALIZED_OUT = "api_out", "api_deformation_out", "api_gen_out"
 REDUNDANCY, PAYLOAD = "redundancy_chain", "max_payload"
 
 
@@ -114,9 +118,33 @@ def cases(robot, soa, rows, threads):
         chain = kernels.ONE_PASS_DISTRIBUTIONS[code]
         return lambda: chain(*soa, theta, act, lim, wts, *one_out)
 
+    tau_out, q_result = robot.actuator_forces(p, pd, pdd, f), robot.generalized_forces(p, pd, pdd)
+    earlier = robot.deformation(p, pd, pdd, f)
+
     out = []
     for t in threads:
         out += [
+            Case(
+                ACTUATOR_OUT,
+                "`robot.actuator_forces(..., out=)`",
+                t,
+                n,
+                lambda: robot.actuator_forces(p, pd, pdd, f, out=tau_out),
+            ),
+            Case(
+                DEFORMATION_OUT,
+                "`robot.deformation(..., out=)`",
+                t,
+                n,
+                lambda: robot.deformation(p, pd, pdd, f, out=earlier),
+            ),
+            Case(
+                GENERALIZED_OUT,
+                "`robot.generalized_forces(..., out=)`",
+                t,
+                n,
+                lambda: robot.generalized_forces(p, pd, pdd, out=q_result),
+            ),
             Case(KERNEL_FRESH, "bare kernel, outputs allocated each call", t, n, fresh),
             Case(ROWS, "row twin, outputs reused", t, n, lambda: rows_kernel(row_out)),
             Case(ROWS_FRESH, "row twin, outputs allocated each call", t, n, rows_fresh),

@@ -489,7 +489,31 @@ def _memory(r):
             ratio = f"{m.median / bound:.2f}x" if m else ""
             L.append(f"| {label} | {t} | {rw[0]} / {rw[1]} | {bound:.2f} | {meas} | {ratio} |")
     L += ["", tr["note"], ""]
+    L += _speedup_bound(r, cs, tr)
     return L
+
+
+def _speedup_bound(r, cs, tr):
+    """What the copy bandwidth on two threads allows the bare kernel's two-thread speed-up:
+    T1 / max(T1 / 2, bytes / bandwidth), counting the write-allocate read of every written
+    byte (the memory traffic a store that misses the caches makes)."""
+    from .bandwidth import BYTES_PER_ELEMENT, COPY, gb_per_s, memory_bound_ns
+
+    k1, cp = _find(r.cases, KERNEL, 1, tr["n"]), _find(cs, COPY, 2)
+    rw = next((rw for _, key, rw in tr["rows"] if key == KERNEL), None)
+    if k1 is None or cp is None or rw is None:
+        return []
+    gbs = gb_per_s(cp.median, BYTES_PER_ELEMENT[cp.key])
+    t2 = memory_bound_ns(rw[0] + 2 * rw[1], gbs)
+    bound = k1.median / max(k1.median / 2, t2)
+    return [
+        f"What memory allows the bare kernel on two threads: {rw[0]} + 2 x {rw[1]} bytes per "
+        f"sample (the write-allocate read counted) at the two-thread copy bandwidth of "
+        f"{gbs:.1f} GB/s take {t2:.2f} ns, against half the one-thread time, "
+        f"{k1.median / 2:.2f} ns: the two-thread speed-up can reach at most "
+        f"{bound:.2f}x in this run (2.00x where the arithmetic bounds both).",
+        "",
+    ]
 
 
 def _api(r):
@@ -517,7 +541,10 @@ def _api(r):
         f"kernel; the first ratio divides by the bare `full_chain` kernel (minimum-norm forces) on "
         f"the same number of threads, the second by the bare kernel the call itself runs (outputs "
         f"reused), on which the API targets are judged; the one-pass chains' target is on the "
-        f"first. `simulate` runs along the paper's path sampled {n:.0e} "
+        f"first. The calls with `out=` write into the result of an earlier call, as the bare "
+        f"kernels write into reused outputs; the calls without it return new arrays, and pay "
+        f"for their first touch (the section above). `simulate` runs along the paper's path "
+        f"sampled {n:.0e} "
         f"times. The one-pass chains are the distributions' kernels (outputs reused, as the bare "
         f"kernel's): the redundancy chain and the per-sample program in one loop, what "
         f"`actuator_forces(distribution=...)` runs for five actuators; the components are "
@@ -538,6 +565,19 @@ def _api(r):
         (API, "`robot.actuator_forces` (min-norm)", T["api_ratio"], KERNEL),
         (api.DEFORMATION, "`robot.deformation`", T["api_ratio"], api.BARE_DEFORMATION),
         (api.GENERALIZED, "`robot.generalized_forces`", T["api_ratio"], api.BARE_GENERALIZED),
+        (api.ACTUATOR_OUT, "`robot.actuator_forces(..., out=)`", T["api_ratio"], KERNEL),
+        (
+            api.DEFORMATION_OUT,
+            "`robot.deformation(..., out=)`",
+            T["api_ratio"],
+            api.BARE_DEFORMATION,
+        ),
+        (
+            api.GENERALIZED_OUT,
+            "`robot.generalized_forces(..., out=)`",
+            T["api_ratio"],
+            api.BARE_GENERALIZED,
+        ),
         (
             api.SIMULATE,
             "`pf.simulate(robot, traj)` (deformation chain + result)",
