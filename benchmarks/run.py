@@ -110,7 +110,7 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
 def traffic(n):
     """Bytes per sample of the bare kernel and of ``actuator_forces``, for the report."""
     from pkmflex import kernels
-    from pkmflex.batches import CHUNK
+    from pkmflex.batches import CHUNK, ROW_CHUNK_FACTOR
 
     k = bandwidth.traffic(kernels.full_chain.py_func.__doc__)
     kc = bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__)
@@ -118,8 +118,10 @@ def traffic(n):
     f = bandwidth.write_allocate_factor(*k)
     note = (
         f"`actuator_forces` runs the row twin `full_chain_checked`, which reads the users' rows "
-        f"in place and writes tau into the result; a chunk (`pkmflex.batches.CHUNK` = {CHUNK} "
-        f"samples) of what it reads and writes comes to {sum(kc) * CHUNK / 2**20:.1f} MiB, "
+        f"in place and writes tau into the result; a chunk of the row kernels "
+        f"(`pkmflex.batches.CHUNK` x `ROW_CHUNK_FACTOR` = {CHUNK * ROW_CHUNK_FACTOR} samples) "
+        f"of what it reads and writes comes to "
+        f"{sum(kc) * CHUNK * ROW_CHUNK_FACTOR / 2**20:.1f} MiB, "
         f"well inside the 32 MiB L3 shared with the other core, so the API's bound is its "
         f"first row. Counting the write-allocate read of every written byte (for the kernel "
         f"and the copy alike) multiplies the kernel's measured / memory-bound ratio by {f:.2f}."

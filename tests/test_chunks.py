@@ -39,8 +39,12 @@ def test_progress_counts_the_chunks(small_chunks):
     robot = pf.Manipulator.paper_case("one")
     p, pd, pdd = pf.random_states(200, seed=53)
     calls = []
-    robot.generalized_forces(p, pd, pdd, progress=lambda done, total: calls.append((done, total)))
+    robot.jacobian(p, progress=lambda done, total: calls.append((done, total)))
     assert calls == [(64, 200), (128, 200), (192, 200), (200, 200)]
+    calls.clear()  # the row kernels' chunks are ROW_CHUNK_FACTOR = 4 times larger
+    p, pd, pdd = pf.random_states(600, seed=53)
+    robot.generalized_forces(p, pd, pdd, progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(256, 600), (512, 600), (600, 600)]
     with pytest.raises(TypeError, match="progress must be"):
         robot.jacobian(p, progress="yes")
 

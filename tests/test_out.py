@@ -82,6 +82,7 @@ def test_masked_into_out_has_nan_at_the_bad_samples_only(monkeypatch):
 
 def test_on_an_error_out_is_written_only_before_the_bad_chunk(monkeypatch):
     monkeypatch.setattr(batches, "CHUNK", 64)
+    monkeypatch.setattr(batches, "ROW_CHUNK_FACTOR", 1)
     p, pd, pdd, f = _states()
     p[200, 0] = 2.5
     out = np.full((len(p), 5), 7.0)

@@ -152,6 +152,7 @@ def test_payload_at_B_is_a_force_and_a_moment_about_A(traj):
 def test_chunks_and_progress(monkeypatch, traj, results):
     calls = []
     monkeypatch.setattr(batches, "CHUNK", 50)
+    monkeypatch.setattr(batches, "ROW_CHUNK_FACTOR", 1)  # chunks of 50 for the row kernels too
     res = pf.simulate(
         results["two"].robot, traj, progress=lambda done, total: calls.append((done, total))
     )

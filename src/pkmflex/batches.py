@@ -1,13 +1,16 @@
 """The one chunk loop behind every :class:`~pkmflex.Manipulator` method and :func:`simulate`.
 
 :func:`evaluate` runs a row of :data:`pkmflex.quantities.QUANTITIES` over a batch of any size
-in chunks of :data:`CHUNK` samples. The public API's kernels (rows marked ``rows``) read the
-users' ``(N, 3)`` rows in place and write the result's rows directly, each sample's reason code
-of the input and pose checks with them; the others get, per chunk, the inputs converted to
-their structure-of-arrays layout, a reason code per sample (:mod:`pkmflex.validation`), the
-inverse kinematics for the pose checks, and their outputs copied into one preallocated result.
-Then the singularity, feasibility and finiteness checks of the outputs. Errors name the sample's
-index in the whole batch; an optional progress hook is called after every chunk.
+in chunks of :data:`CHUNK` samples (:data:`ROW_CHUNK_FACTOR` times that for the row kernels).
+The public API's kernels (rows marked ``rows``) read the users' ``(N, 3)`` rows in place and
+write the result's rows directly, each sample's reason code of the input and pose checks with
+them, and flag (:data:`pkmflex.posecodes.TO_CONFIRM`) the samples whose outputs the checks
+after them must look at; a chunk they flag none in needs no pass after them. The others get,
+per chunk, the inputs converted to their structure-of-arrays layout, a reason code per sample
+(:mod:`pkmflex.validation`), the inverse kinematics for the pose checks, and their outputs
+copied into one preallocated result. Then the singularity, feasibility and finiteness checks of
+the outputs. Errors name the sample's index in the whole batch; an optional progress hook is
+called after every chunk.
 """
 
 from __future__ import annotations
@@ -25,6 +28,12 @@ from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 #: buffers stay in the last-level cache between the passes (9-16 % faster than 2^16 at
 #: N = 1e6, one thread, in one run).
 CHUNK = 1 << 14
+#: The row kernels (the public API's) take chunks this many times larger (2^16 samples): they
+#: copy nothing per chunk and nothing reads a chunk back unless a kernel flagged a sample, so
+#: the chunk need not stay in the cache, and fewer launches of the thread pool cost less (at
+#: N = 1e6, in one run: actuator_forces 10.3 -> 9.5 ns per sample on two threads, equal to one
+#: kernel call over the whole batch; deformation 12.1 -> 10.7; 17.9 -> 17.2 on one thread).
+ROW_CHUNK_FACTOR = 4
 
 
 def stderr_progress(done: int, total: int) -> None:
@@ -173,7 +182,8 @@ def evaluate(
     kernel = qty.kernel if callable(qty.kernel) else getattr(kernels, qty.kernel)
     P = _native(P)
     R = {k: _native(a) for k, a in R.items()}
-    size = min(n, CHUNK)
+    step = CHUNK * ROW_CHUNK_FACTOR if qty.rows else CHUNK
+    size = min(n, step)
     rows_out = {o.name: out[o.name].reshape(n, o.rows) for o in kept}
     if qty.rows:
         P = _writable_rows(P)
@@ -192,8 +202,8 @@ def evaluate(
             shapes.update({o.name: o.rows for o in qty.outputs})
         buffers = _Buffers(shapes, size)
     any_flagged = False
-    for lo in range(0, n, CHUNK):
-        hi = min(n, lo + CHUNK)
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
         m = hi - lo
         if mask:
             cc = code[lo:hi]
