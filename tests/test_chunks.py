@@ -112,10 +112,14 @@ def test_row_kernels_take_inputs_in_any_layout(monkeypatch, chunk):
 
 
 @pytest.mark.parametrize("method", ["actuator_forces", "deformation", "generalized_forces"])
-def test_a_non_finite_result_and_a_singular_pose_are_found_in_any_chunk(small_chunks, method):
+def test_a_non_finite_result_and_a_singular_pose_are_found_in_any_chunk(
+    small_chunks, monkeypatch, method
+):
     """The row kernels flag the samples to confirm; the chunk loop confirms them: rates so
     large that the outputs overflow give "non-finite result" at that sample's index, a pose
-    past cond_max "singular", and every other sample equals the same call on it alone."""
+    past cond_max "singular" (also in the chunks with nothing else to confirm: chunks of 64),
+    and every other sample equals the same call on it alone."""
+    monkeypatch.setattr(batches, "ROW_CHUNK_FACTOR", 1)
     robot = pf.Manipulator.paper_case("two", cond_max=9.0)
     p, pd, pdd = pf.random_states(400, seed=54, robot=pf.Manipulator.paper_case("two"))
     cond = np.array([np.linalg.cond(robot.jacobian(x)[robot.active > 0]) for x in p])

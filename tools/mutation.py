@@ -49,6 +49,7 @@ DEF = ("tests/test_deformation.py::test_u_and_d_alpha_against_numpy_eqs_45_to_49
 DIST = ("tests/test_distribution.py",)
 AUDIT = ("tests/test_audit.py::test_the_asymmetric_set_gives_the_same_verdicts",)
 CHUNKS = ("tests/test_chunks.py",)
+POSECODES = ("tests/test_posecodes.py",)
 ACC = ("tests/test_accuracy.py::test_towards_the_reach_limit_results_stay_finite_or_are_refused",)
 
 
@@ -287,10 +288,50 @@ MUTATIONS = [
     M(
         "chunk-boundary",
         "src/pkmflex/batches.py",
-        "hi = min(n, lo + CHUNK)",
-        "hi = min(n, lo + CHUNK - 1)",
+        "hi = min(n, lo + step)",
+        "hi = min(n, lo + step - 1)",
         CHUNKS,
         "each chunk stops one sample short of the next",
+    ),
+    M(
+        "row-flags-ignored",
+        "src/pkmflex/batches.py",
+        "flagged = cc.any()",
+        "flagged = False",
+        CHUNKS,
+        "a chunk the row kernel flagged samples in skips the checks after the kernel",
+    ),
+    M(
+        "row-flags-not-reset",
+        "src/pkmflex/batches.py",
+        "cc[cc == posecodes.TO_CONFIRM] = validation.VALID",
+        "cc[cc == posecodes.TO_CONFIRM] = posecodes.TO_CONFIRM",
+        CHUNKS,
+        "the samples flagged to be confirmed keep their flag through the checks",
+    ),
+    M(
+        "validity-check-skipped",
+        "src/pkmflex/batches.py",
+        "(any_flagged or not qty.flags_check)",
+        "(not qty.flags_check)",
+        CHUNKS,
+        "the small-deformation check never runs for the deformation twin's batches",
+    ),
+    M(
+        "row-cond-flag-dropped",
+        "generated/chain.py",
+        "confirm = (result != 0.0) | (not (math.sqrt(cond) <= lim[12]))",
+        "confirm = result != 0.0",
+        CHUNKS,
+        "the row kernels do not flag a condition estimate above cond_max",
+    ),
+    M(
+        "row-strain-flag-dropped",
+        "generated/chain.py",
+        "outside = (abs(d_alpha) > lim[13]) | (e > lim[17])",
+        "outside = abs(d_alpha) > lim[13]",
+        POSECODES,
+        "the deformation twin does not flag a strain past the small-deformation limit",
     ),
     M(
         "error-index-in-chunk",
