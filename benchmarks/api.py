@@ -10,8 +10,8 @@ ratios to the bare ``full_chain`` kernel come from the same rounds):
   ``deformation_chain`` and ``generalized_forces`` kernels (outputs reused), the references of
   the API calls that run them;
 - ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
-  path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case), and the three
-  API calls writing into an earlier result (``out=``);
+  path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case), and the four
+  calls writing into an earlier result (``out=``);
 - ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
   ``min-max-force`` (``tau_max`` large, so every sample is feasible), the one-pass chains
   they run (``kernels.ONE_PASS_DISTRIBUTIONS``, outputs reused, as the bare kernel), and the
@@ -39,6 +39,7 @@ DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_
 #: The same API calls writing into the result of an earlier call (``out=``), as the bare
 #: kernels write into reused outputs.
 ACTUATOR_OUT, DEFORMATION_OUT, GENERALIZED_OUT = "api_out", "api_deformation_out", "api_gen_out"
+SIMULATE_OUT = "api_simulate_out"
 REDUNDANCY, PAYLOAD = "redundancy_chain", "max_payload"
 
 
@@ -120,6 +121,7 @@ def cases(robot, soa, rows, threads):
 
     tau_out, q_result = robot.actuator_forces(p, pd, pdd, f), robot.generalized_forces(p, pd, pdd)
     earlier = robot.deformation(p, pd, pdd, f)
+    earlier_run = pf.simulate(robot, traj)
 
     out = []
     for t in threads:
@@ -144,6 +146,13 @@ def cases(robot, soa, rows, threads):
                 t,
                 n,
                 lambda: robot.generalized_forces(p, pd, pdd, out=q_result),
+            ),
+            Case(
+                SIMULATE_OUT,
+                "`pf.simulate(robot, traj, out=)`",
+                t,
+                n,
+                lambda: pf.simulate(robot, traj, out=earlier_run),
             ),
             Case(KERNEL_FRESH, "bare kernel, outputs allocated each call", t, n, fresh),
             Case(ROWS, "row twin, outputs reused", t, n, lambda: rows_kernel(row_out)),

@@ -579,6 +579,12 @@ def _api(r):
             api.BARE_GENERALIZED,
         ),
         (
+            api.SIMULATE_OUT,
+            "`pf.simulate(robot, traj, out=)`",
+            T["api_ratio"],
+            api.BARE_DEFORMATION,
+        ),
+        (
             api.SIMULATE,
             "`pf.simulate(robot, traj)` (deformation chain + result)",
             T["api_ratio"],

@@ -172,3 +172,24 @@ def test_the_one_sample_outside_the_small_deformation_model_is_found_in_any_chun
             assert "at 1 sample(s)" in got[0]
         else:
             assert got == []
+
+
+def test_read_only_inputs_are_read_in_place_where_their_memory_is_writable():
+    """The row kernels are compiled for writable arrays: a read-only view of writable memory
+    (a Trajectory's samples) is read in place, read-only memory is copied, and both give the
+    values of the writable array."""
+    base = np.arange(30.0).reshape(10, 3)
+    view = base[2:8]
+    view.flags.writeable = False
+    got = batches._writable_rows(view)
+    assert got.flags.writeable and np.shares_memory(got, base) and np.array_equal(got, view)
+    frozen = np.arange(30.0).reshape(10, 3).copy()  # owns its memory
+    frozen.flags.writeable = False
+    got = batches._writable_rows(frozen[1:4])
+    assert got.flags.writeable and not np.shares_memory(got, frozen)
+    assert np.array_equal(got, frozen[1:4])
+    robot = pf.Manipulator.paper_case("two")
+    traj = pf.paper_trajectory(n=301)
+    assert not traj.p.flags.writeable
+    want = robot.actuator_forces(traj.p.copy(), traj.pdot.copy(), traj.pddot.copy())
+    np.testing.assert_array_equal(robot.actuator_forces(traj.p, traj.pdot, traj.pddot), want)

@@ -319,3 +319,31 @@ def test_user_error_from_a_real_process():
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and proc.stderr.startswith("pkmflex: error: ")
     assert "Traceback" not in proc.stderr
+
+
+def test_the_result_shares_the_trajectorys_read_only_samples(traj, results):
+    """A trajectory's arrays are read-only, so the simulation keeps them instead of copies."""
+    for name in ("t", "p", "pdot", "pddot", "s", "start"):
+        a = getattr(traj, name)
+        assert not a.flags.writeable, name
+        with pytest.raises(ValueError, match="read-only"):
+            a[0] = 0.0
+    res = results["two"]
+    for name in ("t", "p", "pdot", "pddot"):
+        assert np.shares_memory(getattr(res, name), getattr(traj, name)), name
+    given = pf.Trajectory.from_arrays(traj.t, traj.p.copy())  # from_arrays copies
+    assert not np.shares_memory(given.p, traj.p) and not given.p.flags.writeable
+
+
+def test_simulate_into_an_earlier_result(traj, results):
+    """``out=``: the forces and the deformation of a second run overwrite the arrays of an
+    earlier result of the same size, and equal a new run's."""
+    robot = results["two"].robot
+    earlier = pf.simulate(pf.Manipulator.paper_case("one"), traj, f_ext=[500.0, 0.0, 0.0])
+    res = pf.simulate(robot, traj, out=earlier)
+    for name in ("tau", "d_alpha", "u", "u_joint", "U"):
+        assert getattr(res, name) is getattr(earlier, name), name
+        np.testing.assert_array_equal(getattr(res, name), getattr(results["two"], name))
+    np.testing.assert_array_equal(res.f_ext, 0.0)
+    with pytest.raises(ValueError, match=r"out.tau must be .* \(202, 5\), got float64 \(201, 5\)"):
+        pf.simulate(robot, pf.paper_trajectory(n=N + 1), out=earlier)

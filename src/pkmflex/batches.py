@@ -75,11 +75,24 @@ def _native(a):
 
 
 def _writable_rows(a):
-    """``a`` as C-contiguous writable rows (else a copy): the type the row kernels are compiled
-    for, so a read-only input (a memory map, a zero-copy Arrow column) does not make Numba
-    compile a second version of the kernel."""
+    """``a`` as C-contiguous writable rows: the type the row kernels are compiled for, so a
+    read-only input does not make Numba compile a second version of the kernel. A read-only
+    view of writable memory (a :class:`~pkmflex.Trajectory`'s samples) is viewed writable,
+    since the kernels only read their inputs; read-only memory (a memory map, a zero-copy
+    Arrow column) is copied."""
     a = np.ascontiguousarray(a)
-    return a if a.flags.writeable else a.copy()
+    if a.flags.writeable:
+        return a
+    owner = a
+    while isinstance(owner.base, np.ndarray):
+        owner = owner.base
+    if owner is a or not owner.flags.writeable:
+        return a.copy()
+    offset = a.__array_interface__["data"][0] - owner.__array_interface__["data"][0]
+    try:
+        return np.ndarray(a.shape, a.dtype, buffer=owner, offset=offset, strides=a.strides)
+    except (TypeError, ValueError, BufferError):  # an owner that exports no flat buffer
+        return a.copy()
 
 
 class _Buffers:

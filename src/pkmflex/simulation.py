@@ -99,7 +99,8 @@ class SimulationResult:
     Attributes
     ----------
     t : (N,) times (s)
-    p, pdot, pddot : (N, 3) pose, rate and acceleration (m, rad; per s, per s^2)
+    p, pdot, pddot : (N, 3) pose, rate and acceleration (m, rad; per s, per s^2); from
+        :func:`simulate`, these four are the trajectory's own read-only arrays
     f_ext : (N, 3) external wrench about A (Fx, Fy, Mz) (N, N, N m)
     tau : (N, 5) actuator forces (N), joint order (q1, q2, l1, l2, l3), 0 for inactive ones
     d_alpha : (N,) angular deformation of the platform about A (rad)
@@ -329,6 +330,12 @@ def _tau_limits(tau_max) -> np.ndarray:
     return distributions.tau_limits(tau_max)
 
 
+def _kept(a):
+    """``a`` itself if nobody can write to it through the trajectory (a read-only trajectory
+    array, shared), else a copy."""
+    return a if not a.flags.writeable else a.copy()
+
+
 def simulate(
     robot: Manipulator,
     traj: Trajectory,
@@ -338,6 +345,8 @@ def simulate(
     distribution: str = "min-norm",
     tau_max=TAU_MAX_DEFAULT,
     weights=None,
+    *,
+    out=None,
 ) -> SimulationResult:
     """Actuator forces and flexible deformation of ``robot`` along ``traj``.
 
@@ -355,10 +364,17 @@ def simulate(
     distribution, tau_max, weights
         The force distribution over the redundant actuators and its settings, as in
         :meth:`Manipulator.actuator_forces` (default: the minimum-norm forces).
+    out : SimulationResult, optional
+        An earlier result of the same size whose force and deformation arrays (``tau``,
+        ``d_alpha``, ``u``, ``u_joint``, ``U``) are overwritten and returned in the new result,
+        instead of new arrays (as ``out`` of :meth:`Manipulator.deformation`): runs over
+        trajectories of one length skip the cost of fresh memory. ``out`` itself then holds
+        the new forces beside its old trajectory; use the returned result.
 
     Returns
     -------
     SimulationResult
+        Its ``t``, ``p``, ``pdot`` and ``pddot`` are the trajectory's own (read-only) arrays.
 
     Raises
     ------
@@ -392,12 +408,13 @@ def simulate(
         distribution=dist,
         tau_max=tau_max,
         weights=weights,
+        out=out,
     )
     return SimulationResult(
-        t=traj.t.copy(),
-        p=p.copy(),
-        pdot=traj.pdot.copy(),
-        pddot=traj.pddot.copy(),
+        t=_kept(traj.t),
+        p=_kept(p),
+        pdot=_kept(traj.pdot),
+        pddot=_kept(traj.pddot),
         f_ext=F,
         tau=d.tau,
         d_alpha=d.d_alpha,

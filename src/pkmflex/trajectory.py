@@ -48,9 +48,13 @@ DIFFERENTIATION = (
 )
 
 
+#: The array attributes of a :class:`Trajectory`, read-only.
+_SAMPLE_FIELDS = ("t", "p", "pdot", "pddot", "s", "sdot", "sddot", "sdddot", "start", "end")
+
+
 @dataclass(frozen=True)
 class Trajectory:
-    """A sampled platform trajectory.
+    """A sampled platform trajectory; its arrays are read-only.
 
     Attributes
     ----------
@@ -92,6 +96,17 @@ class Trajectory:
     phases: tuple = ()
     rates: str = "planned"
     profile: Motion | None = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self):
+        # the samples are read-only (views), as the dataclass is frozen: a result that keeps
+        # them (``simulate``) shares them instead of copying, and they cannot drift from
+        # ``profile``
+        for name in _SAMPLE_FIELDS:
+            a = getattr(self, name)
+            if isinstance(a, np.ndarray) and a.flags.writeable:
+                view = a.view()
+                view.flags.writeable = False
+                object.__setattr__(self, name, view)
 
     def at(self, t):
         """Pose, rate and acceleration at time(s) ``t`` from the jerk-limited profile itself
