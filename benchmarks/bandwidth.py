@@ -97,11 +97,11 @@ def api_traffic(kernel_read: int, kernel_written: int, kept_written: int):
     The row kernel reads the user's rows in place and writes the kept outputs straight into
     the result. In cache, only those move: the rows read once, the kept outputs written once.
     If the chunk's data leave the cache, the kernel's other outputs (the chunk buffers and the
-    codes) are written too, and the output check and the scan for the first bad sample read
-    back everything the kernel wrote.
+    codes) are written too, and the scan of the codes for a flag (1 byte per sample) reads the
+    codes back; nothing else is read back where no sample is flagged.
     """
     in_cache = (kernel_read, kept_written)
-    in_memory = (kernel_read + kernel_written, kernel_written)
+    in_memory = (kernel_read + 1, kernel_written)
     return in_cache, in_memory
 
 

@@ -121,7 +121,7 @@ def test_bandwidth_arithmetic():
     assert bandwidth.memory_bound_ns(152, 8.0) == 19.0
     in_cache, in_memory = bandwidth.api_traffic(96, 57, kept_written=40)
     assert in_cache == (96, 40)
-    assert in_memory == (96 + 57, 57)
+    assert in_memory == (96 + 1, 57)  # the codes scanned back, 1 byte per sample
     # write-allocate: the copy 16 -> 24 bytes, a chain writing nothing is unaffected by it
     assert bandwidth.write_allocate_factor(96, 0) == pytest.approx(16 / 24)
     assert bandwidth.write_allocate_factor(8, 8) == pytest.approx(1.0)
