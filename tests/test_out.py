@@ -132,3 +132,28 @@ def test_deformation_needs_a_result_as_out():
         ROBOT.deformation(p, pd, pdd, out=np.empty((len(p), 5)))
     with pytest.raises(TypeError, match="dict has no tau, u, u_joint, U, d_alpha"):
         ROBOT.deformation(p, pd, pdd, out={"tau": np.empty((len(p), 5))})
+
+
+def test_out_allocates_no_result_memory():
+    """What ``out=`` is for: the call allocates only its chunk buffers, not the result
+    (NumPy's allocations, traced by tracemalloc)."""
+    import tracemalloc
+
+    p, pd, pdd, f = _states(200_000, seed=72)
+    tau = np.empty((len(p), 5))
+    d = ROBOT.deformation(p, pd, pdd, f)
+    ROBOT.actuator_forces(p, pd, pdd, f, out=tau)  # compiled before tracing
+
+    def peak(call):
+        tracemalloc.start()
+        try:
+            call()
+            return tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+
+    result = tau.nbytes  # 8 MB
+    assert peak(lambda: ROBOT.actuator_forces(p, pd, pdd, f)) >= result
+    assert peak(lambda: ROBOT.actuator_forces(p, pd, pdd, f, out=tau)) < 0.2 * result
+    fields = sum(getattr(d, k).nbytes for k in DEFORMATION_FIELDS)  # 24 MB
+    assert peak(lambda: ROBOT.deformation(p, pd, pdd, f, out=d)) < 0.1 * fields
