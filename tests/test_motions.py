@@ -223,7 +223,7 @@ def test_a_run_that_does_not_fit_is_refused_before_anything_is_allocated(monkeyp
     robot = pf.Manipulator.paper_case("one")
     res = pf.simulate(robot, tr)
     monkeypatch.setattr(memory, "available_bytes", lambda: 10**6)  # 1 MB free
-    with pytest.raises(memory.MemoryBudgetError, match=r"simulate of 1e\+04 samples.*2.2 MB"):
+    with pytest.raises(memory.MemoryBudgetError, match=r"simulate of 1e\+04 samples.*1.4 MB"):
         pf.simulate(robot, tr)
     with pytest.raises(memory.MemoryBudgetError, match="maximum payload"):
         res.max_payload()

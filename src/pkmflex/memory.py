@@ -18,9 +18,9 @@ USABLE_FRACTION = 0.8
 #: Bytes per sample of an in-memory :class:`~pkmflex.Trajectory`: t (1), p, pdot, pddot (9)
 #: and the path-length profile s, sdot, sddot, sdddot (4), float64.
 TRAJECTORY_BYTES = 14 * 8
-#: Bytes per sample of :func:`~pkmflex.simulate`: the copies of t, p, pdot, pddot (10), the
-#: wrench (3), tau (5), d_alpha (1), u, u_joint, U (9), float64.
-SIMULATION_BYTES = 28 * 8
+#: Bytes per sample of :func:`~pkmflex.simulate`: the wrench (3), tau (5), d_alpha (1), u,
+#: u_joint, U (9), float64; the result shares the trajectory's t, p, pdot and pddot.
+SIMULATION_BYTES = 18 * 8
 #: Bytes per sample of :meth:`~pkmflex.SimulationResult.max_payload`: the loaded deformation
 #: (15), offsets, slopes and loads of the six limits (18), the unit wrench (3), float64, and
 #: the result (float64 load, index and a short label).
