@@ -273,8 +273,8 @@ def render_kernel(k) -> str:
         lines += finish.setup
     if rows and finish:
         raise ValueError(f"{k.name}: a finishing program is emitted for the column layout only")
-    checks = k.pose_checks
     lines.append(f"    for i in prange({first}.shape[{0 if rows else 1}]):")
+    checks = k.pose_checks
     if checks and not rows:
         raise ValueError(f"{k.name}: the pose checks are emitted for the row layout only")
     loaded = []

@@ -10,7 +10,8 @@ estimated condition number calls for the exact check of ``singular``. The row ke
 those samples themselves, and every sample with a non-finite output, with :data:`TO_CONFIRM`,
 which the runtime resets before it runs that check and the outputs' (no reason has this code).
 
-Self-contained (no project imports but the emitted checks) so that Numba's cache stays valid.
+Its compiled functions are self-contained (no project imports but the emitted checks) so that
+Numba's cache stays valid; :func:`limits` (plain Python) reads :mod:`pkmflex.validity`'s limits.
 """
 
 from __future__ import annotations

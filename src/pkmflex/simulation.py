@@ -412,7 +412,7 @@ def simulate(
     )
     return SimulationResult(
         t=_kept(traj.t),
-        p=_kept(p),
+        p=_kept(p) if p is traj.p else p,  # else converted: already a copy
         pdot=_kept(traj.pdot),
         pddot=_kept(traj.pddot),
         f_ext=F,
