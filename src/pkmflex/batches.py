@@ -271,45 +271,23 @@ def evaluate(
                     q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
         if not qty.rows:
             posecodes.pose_codes(Pc, q, cos_beta, limits, cc)
-        elif not flagged:  # every sample valid, its outputs finite, far from singular, small
-            if report is not None:
-                report(hi, n)
-            continue
-        suspects = count_cond and posecodes.singular_candidates(bufs["cond"][0], robot.cond_max, cc)
-        conds = {}
-        if qty.singular == "mass":
-            _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
-        elif qty.singular is not None and (qty.singular != "cond" or suspects):
-            if qty.singular == "cond":
-                # condF(J_a^T J_a) >= cond2(J_a)^2: its square root bounds cond2(J_a) from
-                # above, so only the samples it flags are confirmed exactly
-                with np.errstate(invalid="ignore"):
-                    est = np.sqrt(bufs["cond"][0])
+        i, conds, ratios = None, {}, None
+        # a row kernel's chunk without a flag: every sample valid, its outputs finite, far
+        # from singular and small, so no check of the outputs is needed
+        if not qty.rows or flagged:
+            conds, ratios = _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond)
+            if qty.rows:
+                j = layout.mark_rows_first_invalid(
+                    tuple(written.values()), cc, validation.BAD_RESULT
+                )
+                i = None if j < 0 else j
             else:
-                with np.errstate(all="ignore"):
-                    est = validation.active_cond_estimate(bufs["J"], robot._active)
-            _, conds = validation.singular_codes(
-                est,
-                lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta),
-                robot._active,
-                robot.cond_max,
-                cc,
-                validation.FREE if qty.free else validation.SINGULAR,
-            )
-        ratios = None
-        if qty.feasibility is not None:
-            ratios = bufs[qty.feasibility][0]
-            validation.infeasible_codes(cc, ratios)
-        if qty.rows:
-            j = layout.mark_rows_first_invalid(tuple(written.values()), cc, validation.BAD_RESULT)
-            i = None if j < 0 else j
-        else:
-            for name, buf in bufs.items():
-                if name in rows_out:
-                    layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
-                elif name != "checks":  # the checks' values were tested by the pose checks
-                    layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
-            i = validation.first_invalid(cc)
+                for name, buf in bufs.items():
+                    if name in rows_out:
+                        layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
+                    elif name != "checks":  # the checks' values were tested by the pose checks
+                        layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
+                i = validation.first_invalid(cc)
         if i is not None and q is None:
             q = _joint_coordinates(Pc, theta)
         if i is not None:
@@ -332,6 +310,38 @@ def evaluate(
     else:
         value = out[kept[0].name] if kept else None
     return validation.Masked(value, validation.report(code, first)) if mask else value
+
+
+def _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond):
+    """The singularity and feasibility checks of a chunk's outputs ``bufs`` ((k, m) each),
+    marking ``cc`` in place; returns (the exact condition numbers by sample, the feasibility
+    ratios or None), for the message."""
+    suspects = count_cond and posecodes.singular_candidates(bufs["cond"][0], robot.cond_max, cc)
+    conds = {}
+    if qty.singular == "mass":
+        _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
+    elif qty.singular is not None and (qty.singular != "cond" or suspects):
+        if qty.singular == "cond":
+            # condF(J_a^T J_a) >= cond2(J_a)^2: its square root bounds cond2(J_a) from
+            # above, so only the samples it flags are confirmed exactly
+            with np.errstate(invalid="ignore"):
+                est = np.sqrt(bufs["cond"][0])
+        else:
+            with np.errstate(all="ignore"):
+                est = validation.active_cond_estimate(bufs["J"], robot._active)
+        _, conds = validation.singular_codes(
+            est,
+            lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta),
+            robot._active,
+            robot.cond_max,
+            cc,
+            validation.FREE if qty.free else validation.SINGULAR,
+        )
+    ratios = None
+    if qty.feasibility is not None:
+        ratios = bufs[qty.feasibility][0]
+        validation.infeasible_codes(cc, ratios)
+    return conds, ratios
 
 
 def result_arrays(qty, kept, n, single, given, inputs):
