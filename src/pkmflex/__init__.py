@@ -7,7 +7,7 @@ compiled kernels.
 >>> tau = robot.actuator_forces([0.0, 0.4, 0.0], [0.5, 0.0, 0.1], [1.0, 0.0, 0.0])
 """
 
-from . import output, paper, plots, stiffness, validity  # noqa: F401  (pf.plots.draw, ...)
+from . import output, paper, plots, resultpool, stiffness, validity  # noqa: F401  (pf.plots.draw, ...)
 from .compilecache import warm_up
 from .designs import DesignTable, design_table
 from .integration import IntegrationResult, integrate

@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 
-from . import kernels, layout, posecodes, validation
+from . import kernels, layout, posecodes, resultpool, validation
 from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
@@ -346,8 +346,9 @@ def _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond):
 
 def result_arrays(qty, kept, n, single, given, inputs):
     """``({name: (n, *shape) float64 array}, {name: the caller's array})`` of the kept outputs
-    ``kept``: new arrays (and no caller's), or the caller's ``given`` (see :func:`evaluate`'s
-    ``out``), checked, as views with the leading axis of ``n`` = 1 for a single sample.
+    ``kept``: new arrays (from :mod:`pkmflex.resultpool`; no caller's), or the caller's
+    ``given`` (see :func:`evaluate`'s ``out``), checked, as views with the leading axis of
+    ``n`` = 1 for a single sample.
 
     Raises
     ------
@@ -356,7 +357,7 @@ def result_arrays(qty, kept, n, single, given, inputs):
         is not C-contiguous or writable, or overlaps an input or another output.
     """
     if given is None:
-        return {o.name: np.empty((n,) + o.shape) for o in kept}, {}
+        return {o.name: resultpool.empty((n,) + o.shape) for o in kept}, {}
     if len(kept) == 1 and not hasattr(given, kept[0].name):
         given = {kept[0].name: given}  # an array, checked below
     elif isinstance(given, np.ndarray):
