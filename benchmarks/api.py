@@ -11,7 +11,9 @@ ratios to the bare ``full_chain`` kernel come from the same rounds):
   the API calls that run them;
 - ``robot.deformation``, ``robot.generalized_forces`` and ``pf.simulate`` along the paper's
   path sampled ``n`` times (``robot.actuator_forces`` is the suite's API case), and the four
-  calls writing into an earlier result (``out=``);
+  calls writing into an earlier result (``out=``); the default calls take the memory of the
+  result they dropped a call before from :mod:`pkmflex.resultpool`, and ``actuator_forces``,
+  ``deformation`` and ``simulate`` are timed again with the pool off (every result new);
 - ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
   ``min-max-force`` (``tau_max`` large, so every sample is feasible), the one-pass chains
   they run (``kernels.ONE_PASS_DISTRIBUTIONS``, outputs reused, as the bare kernel), and the
@@ -40,6 +42,9 @@ DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_
 #: kernels write into reused outputs.
 ACTUATOR_OUT, DEFORMATION_OUT, GENERALIZED_OUT = "api_out", "api_deformation_out", "api_gen_out"
 SIMULATE_OUT = "api_simulate_out"
+#: The default calls with the result pool off (``pkmflex.resultpool.disabled``): every result
+#: in new memory, as a call whose previous result is still held gets it.
+ACTUATOR_NEW, DEFORMATION_NEW, SIMULATE_NEW = "api_new", "api_deformation_new", "api_simulate_new"
 REDUNDANCY, PAYLOAD = "redundancy_chain", "max_payload"
 
 
@@ -58,7 +63,7 @@ def one_pass_key(strategy):
 def cases(robot, soa, rows, threads):
     """The variants at ``n`` = the batch size of ``soa`` ((3, n) arrays) and ``rows`` ((n, 3))."""
     import pkmflex as pf
-    from pkmflex import kernels, lpsolve
+    from pkmflex import kernels, lpsolve, resultpool
 
     theta, act = robot.theta, robot.active
     n = soa[0].shape[1]
@@ -123,9 +128,37 @@ def cases(robot, soa, rows, threads):
     earlier = robot.deformation(p, pd, pdd, f)
     earlier_run = pf.simulate(robot, traj)
 
+    def new_memory(call):
+        def run():
+            with resultpool.disabled():
+                call()
+
+        return run
+
     out = []
     for t in threads:
         out += [
+            Case(
+                ACTUATOR_NEW,
+                "`robot.actuator_forces`, pool off",
+                t,
+                n,
+                new_memory(lambda: robot.actuator_forces(p, pd, pdd, f)),
+            ),
+            Case(
+                DEFORMATION_NEW,
+                "`robot.deformation`, pool off",
+                t,
+                n,
+                new_memory(lambda: robot.deformation(p, pd, pdd, f)),
+            ),
+            Case(
+                SIMULATE_NEW,
+                "`pf.simulate(robot, traj)`, pool off",
+                t,
+                n,
+                new_memory(lambda: pf.simulate(robot, traj)),
+            ),
             Case(
                 ACTUATOR_OUT,
                 "`robot.actuator_forces(..., out=)`",

@@ -250,8 +250,8 @@ def _checks(r):
         L.append(
             f"| speed-up on 2 threads, N = {nbig:.0e}: median 1-thread round over median "
             f"2-thread round | {s:.2f}x ({k2.median:.1f} ns/sample; median of the per-round "
-            f"ratios {paired_speedup(k1, k2):.2f}x, best rounds {k1.best / k2.best:.2f}x) | "
-            f">= {T['speedup_2t']}x | {_met(s, T['speedup_2t'], below=False)} |"
+            f"ratios {paired_speedup(k1, k2):.2f}x, best rounds {k1.best / k2.best:.2f}x"
+            f"{_cores_note(r)}) | >= {T['speedup_2t']}x | {_met(s, T['speedup_2t'], below=False)} |"
         )
     L += _start_rows(r.start)
     text, val = _gen_value(r.gen)
@@ -390,6 +390,12 @@ def _hot_loop(r):
     return L
 
 
+def _pool_limit():
+    from pkmflex import resultpool
+
+    return f"{resultpool.limit() / 2**20:.0f} MiB"
+
+
 def paired_speedup(one, two):
     """Median over rounds of one round's time on one thread over the same round's on two
     (the rounds are interleaved, so a round's pair saw the same machine load)."""
@@ -493,6 +499,21 @@ def _memory(r):
     return L
 
 
+def _cores_speedup(r):
+    """(median 1-thread over median 2-thread, median of per-round ratios) of arithmetic alone."""
+    from .cores import ARITHMETIC
+
+    a1, a2 = _find(r.more or [], ARITHMETIC, 1), _find(r.more or [], ARITHMETIC, 2)
+    if a1 is None or a2 is None:
+        return None
+    return a1.median / a2.median, paired_speedup(a1, a2)
+
+
+def _cores_note(r):
+    s = _cores_speedup(r)
+    return f"; arithmetic alone on these cores {s[0]:.2f}x" if s else ""
+
+
 def _speedup_bound(r, cs, tr):
     """What the copy bandwidth on two threads allows the bare kernel's two-thread speed-up:
     T1 / max(T1 / 2, bytes / bandwidth), counting the write-allocate read of every written
@@ -512,6 +533,25 @@ def _speedup_bound(r, cs, tr):
         f"{gbs:.1f} GB/s take {t2:.2f} ns, against half the one-thread time, "
         f"{k1.median / 2:.2f} ns: the two-thread speed-up can reach at most "
         f"{bound:.2f}x in this run (2.00x where the arithmetic bounds both).",
+        "",
+    ] + _cores_lines(r, k1, _find(r.cases, KERNEL, 2, tr["n"]))
+
+
+def _cores_lines(r, k1, k2):
+    """What the cores give to arithmetic alone, against the bare kernel's two-thread speed-up."""
+    from .cores import LANES, SWEEPS, WIDTH
+
+    s = _cores_speedup(r)
+    if s is None or k2 is None:
+        return []
+    kernel = k1.median / k2.median
+    return [
+        f"What the cores give: arithmetic alone ({LANES} lanes, each sweeping its own "
+        f"{WIDTH}-double row in L1 {SWEEPS} times with a multiply-add; no memory traffic), timed "
+        f"in the same rounds, ran {s[0]:.2f}x faster on two threads than on one (median of the "
+        f"per-round ratios {s[1]:.2f}x); the bare kernel's {kernel:.2f}x is "
+        f"{kernel / s[0]:.2f} of it. Arithmetic alone below 2x means that the second core "
+        f"was not all this process's in these rounds.",
         "",
     ]
 
@@ -542,8 +582,11 @@ def _api(r):
         f"the same number of threads, the second by the bare kernel the call itself runs (outputs "
         f"reused), on which the API targets are judged; the one-pass chains' target is on the "
         f"first. The calls with `out=` write into the result of an earlier call, as the bare "
-        f"kernels write into reused outputs; the calls without it return new arrays, and pay "
-        f"for their first touch (the section above). `simulate` runs along the paper's path "
+        f"kernels write into reused outputs. The calls without it return new arrays: by "
+        f"default in the memory of the result the previous call dropped "
+        f"(`pkmflex.resultpool`, limit {_pool_limit()}), and with the pool off in new memory, "
+        f"which pays for its first touch (the section above), as a call does whose previous "
+        f"result is still held. `simulate` runs along the paper's path "
         f"sampled {n:.0e} "
         f"times. The one-pass chains are the distributions' kernels (outputs reused, as the bare "
         f"kernel's): the redundancy chain and the per-sample program in one loop, what "
@@ -590,6 +633,9 @@ def _api(r):
             T["api_ratio"],
             api.BARE_DEFORMATION,
         ),
+        (api.ACTUATOR_NEW, "`robot.actuator_forces`, pool off (new memory)", None, KERNEL),
+        (api.DEFORMATION_NEW, "`robot.deformation`, pool off", None, api.BARE_DEFORMATION),
+        (api.SIMULATE_NEW, "`pf.simulate(robot, traj)`, pool off", None, api.BARE_DEFORMATION),
     ]
     for d in api.STRATEGIES:
         own = api.one_pass_key(d)

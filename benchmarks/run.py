@@ -13,6 +13,8 @@ noise hits them alike):
   (N = 1e5), built by :mod:`benchmarks.baselines`;
 - the machine's copy bandwidth and first-touch cost (:mod:`benchmarks.bandwidth`) and, from the
   bytes each sample moves, the kernel's and the API's time against the memory-bound time;
+  what the two cores give to arithmetic alone (:mod:`benchmarks.cores`), against the kernel's
+  two-thread speed-up;
 - at N = 1e6 on 1 and 2 threads, the API (``actuator_forces``, ``deformation``,
   ``generalized_forces``, ``simulate``), the kernel writing into fresh outputs, the force
   distributions and their components, and ``max_payload(distribution="optimal")`` on the
@@ -41,7 +43,7 @@ import time
 
 import numpy as np
 
-from . import analysis, api, bandwidth, baselines, harness, processes, render
+from . import analysis, api, bandwidth, baselines, cores, harness, processes, render
 from .harness import Case
 from .render import API, KERNEL, LAMBDIFY, SINGLE_PASS, SINGLE_PASS_LIBM, Report
 
@@ -246,6 +248,7 @@ def main(argv=None):
     threads = harness.thread_counts()
     cases = build_cases(robot, base, soa, api_in, sizes, threads)
     more = bandwidth.cases(threads, 10**6 if quick else bandwidth.COPY_N)
+    more += cores.cases(threads)
     more += api.cases(robot, soa[big], api_in[big], threads)
 
     log(f"timing ({rounds} rounds):")

@@ -136,3 +136,22 @@ def test_paired_speedup_is_the_median_of_per_round_ratios():
     assert paired_speedup(one, two) == 2.0  # ratios 2, 4, 1.2
     two.samples = []
     assert np.isnan(paired_speedup(one, two))
+
+
+def test_the_cores_line_compares_the_kernel_with_arithmetic_alone():
+    from types import SimpleNamespace
+
+    from benchmarks.cores import ARITHMETIC
+    from benchmarks.harness import Case
+    from benchmarks.render import _cores_lines, _cores_speedup
+
+    a1, a2 = Case(ARITHMETIC, "a", 1, 10, None), Case(ARITHMETIC, "a", 2, 10, None)
+    a1.samples, a2.samples = [10.0, 10.0, 10.0], [5.0, 6.0, 8.0]  # ratios 2, 1.67, 1.25
+    k1, k2 = Case("k", "k", 1, 10, None), Case("k", "k", 2, 10, None)
+    k1.samples, k2.samples = [20.0], [16.0]
+    r = SimpleNamespace(more=[a1, a2])
+    assert _cores_speedup(r) == (10.0 / 6.0, 10.0 / 6.0)
+    (line, _) = _cores_lines(r, k1, k2)
+    assert "ran 1.67x faster on two threads" in line
+    assert "the bare kernel's 1.25x is 0.75 of it" in line
+    assert _cores_speedup(SimpleNamespace(more=[a1])) is None
