@@ -130,6 +130,16 @@ def test_the_limit_bounds_what_is_held_and_drops_the_oldest_first():
     assert resultpool.stats()["held"] == 16000
 
 
+def test_a_request_takes_only_memory_of_its_own_size():
+    big = resultpool.empty((1000,))
+    big_mem = big.ctypes.data
+    del big
+    small = resultpool.empty((500,))  # would fit in the dropped 8 kB, but would waste half
+    assert small.ctypes.data != big_mem
+    assert [m.size for m in resultpool._free] == [1000]
+    assert resultpool.stats()["hits"] == 0 and resultpool.stats()["misses"] == 2
+
+
 def test_a_lower_limit_frees_at_once_and_zero_turns_the_pool_off():
     ROBOT.deformation(*_states())  # dropped at once: its five arrays go to the pool
     s = resultpool.stats()

@@ -50,6 +50,7 @@ DIST = ("tests/test_distribution.py",)
 AUDIT = ("tests/test_audit.py::test_the_asymmetric_set_gives_the_same_verdicts",)
 CHUNKS = ("tests/test_chunks.py",)
 POSECODES = ("tests/test_posecodes.py",)
+POOL = ("tests/test_resultpool.py",)
 ACC = ("tests/test_accuracy.py::test_towards_the_reach_limit_results_stay_finite_or_are_refused",)
 
 
@@ -332,6 +333,38 @@ MUTATIONS = [
         "outside = abs(d_alpha) > lim[13]",
         POSECODES,
         "the deformation twin does not flag a strain past the small-deformation limit",
+    ),
+    M(
+        "pool-block-not-taken",
+        "src/pkmflex/resultpool.py",
+        "mem = _free.pop(i)",
+        "mem = _free[i]",
+        POOL,
+        "the pool hands out memory and keeps it, so two live results can share it",
+    ),
+    M(
+        "pool-given-back-at-once",
+        "src/pkmflex/resultpool.py",
+        "    return np.asarray(_Block(mem, shape))",
+        "    _give_back(mem)\n    return mem.reshape(shape)",
+        POOL,
+        "the memory goes back to the pool as it is handed out, not when the result is dropped",
+    ),
+    M(
+        "pool-limit-ignored",
+        "src/pkmflex/resultpool.py",
+        'while _state["held"] > limit:',
+        'while _state["held"] > 2 * limit:',
+        POOL,
+        "dropped memory is kept beyond the limit",
+    ),
+    M(
+        "pool-any-larger-block",
+        "src/pkmflex/resultpool.py",
+        "if _free[i].size == count:",
+        "if _free[i].size >= count:",
+        POOL,
+        "a request takes any larger block, not one of its own size",
     ),
     M(
         "error-index-in-chunk",
