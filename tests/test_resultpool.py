@@ -217,3 +217,29 @@ def test_a_bad_limit_is_refused_by_name(value, error, match):
 def test_a_float_limit_with_an_integral_value_is_taken():
     assert resultpool.set_limit(512e6) == 64 * 2**20
     assert resultpool.limit() == 512_000_000
+
+
+def test_release_frees_what_is_held_and_keeps_the_limit():
+    ROBOT.deformation(*_states())
+    assert resultpool.release() == N * 15 * 8
+    assert resultpool.stats()["held"] == 0 and resultpool.stats()["blocks"] == 0
+    assert resultpool.limit() == 64 * 2**20
+    assert resultpool.release() == 0
+
+
+def test_a_run_refused_for_memory_first_frees_the_pool(monkeypatch):
+    from pkmflex import memory
+
+    ROBOT.deformation(*_states())  # dropped: the pool holds its memory
+    held = resultpool.stats()["held"]
+    assert held == N * 15 * 8
+
+    def available():  # the machine's memory, with the pool's counted as used
+        return 10**6 + (held if resultpool.stats()["held"] == 0 else 0)
+
+    monkeypatch.setattr(memory, "available_bytes", available)
+    fits_once_freed = int(memory.USABLE_FRACTION * (10**6 + held))
+    assert memory.require(1, fits_once_freed, "a run") == fits_once_freed
+    assert resultpool.stats()["held"] == 0
+    with pytest.raises(pf.MemoryBudgetError, match="a run of 1 samples would need"):
+        memory.require(1, fits_once_freed + 1, "a run")

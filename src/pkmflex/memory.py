@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import os
 
+from . import resultpool
+
 #: Fraction of the available memory a single run may plan to use; the rest is headroom for
 #: the interpreter, temporaries and the rest of the machine.
 USABLE_FRACTION = 0.8
@@ -83,10 +85,13 @@ def require(n_samples: int, bytes_per_sample: int, what: str, advice: str = ADVI
     Raises
     ------
     MemoryBudgetError
-        If the estimate exceeds :data:`USABLE_FRACTION` of :func:`available_bytes`.
+        If the estimate exceeds :data:`USABLE_FRACTION` of :func:`available_bytes`, after
+        the result pool has freed the memory it held (:func:`pkmflex.resultpool.release`).
     """
     need = int(n_samples) * int(bytes_per_sample)
     free = available_bytes()
+    if need > USABLE_FRACTION * free and resultpool.release():
+        free = available_bytes()  # the memory of dropped results, freed, counts as available
     if need > USABLE_FRACTION * free:
         raise MemoryBudgetError(
             f"{what} of {n_samples:.4g} samples would need about {human(need)} of memory, "

@@ -14,7 +14,8 @@ or ``np.frombuffer`` of it. The memory goes back to the pool only when the block
 that is, when nothing can read or write it any more.
 
 ``set_limit(0)`` turns the pool off and frees what it holds; :func:`disabled` does so for a
-``with`` block. The pool is per process (a Dask worker has its own).
+``with`` block, :func:`release` frees it and keeps the limit; :func:`pkmflex.memory.require`
+frees it before it refuses a run. The pool is per process (a Dask worker has its own).
 """
 
 from __future__ import annotations
@@ -125,6 +126,15 @@ def set_limit(nbytes: int) -> int:
         while _state["held"] > _state["limit"]:
             _state["held"] -= _free.pop(0).nbytes
     return old
+
+
+def release() -> int:
+    """Free the memory the pool holds (the limit stays); returns the bytes freed."""
+    with _lock:
+        freed = _state["held"]
+        _free.clear()
+        _state["held"] = 0
+    return freed
 
 
 def stats() -> dict[str, int]:
