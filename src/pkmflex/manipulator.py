@@ -276,7 +276,8 @@ class Manipulator:
         ``out``: a float64 C-contiguous writable array of tau's shape, (N, 5) or (5,), that is
         written and returned instead of a new array: calls over batches of one size that reuse
         it skip the cost of fresh memory (the README's Performance). It must not overlap an
-        input; on an error it is left partly written.
+        input; on an error it is left partly written. Without ``out``, a result of 1 MiB and
+        more takes the memory of a dropped result of the same size (:mod:`pkmflex.resultpool`).
         """
         if distribution == "stiffness":  # the stiffness model's forces (MODEL.md, "Stiffness")
             if weights is not None:
