@@ -6,7 +6,8 @@ their physical cores with other guests, two threads may get less than twice one.
 here has no memory traffic at all: each of :data:`LANES` lanes sweeps its own
 :data:`WIDTH`-double row (8 KiB, in the L1 cache) :data:`SWEEPS` times with a vectorizable
 multiply-add, split over the threads by ``prange``. Its speed-up, timed in the same rounds as
-the kernels, is what the cores allow the kernel's in this run.
+the kernels, tells how much of the second core the machine lent during the run; its rounds see
+other moments than the kernel's, so it is a guide, not a bound.
 """
 
 from __future__ import annotations

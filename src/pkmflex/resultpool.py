@@ -1,12 +1,12 @@
 """Memory of dropped results, kept to hold the next result of the same size.
 
 A batch of 1e6 samples returns 40 to 144 MB of float64 arrays. Memory fresh from the operating
-system costs a page fault and its zeroing on the first write: 0.3 to 2.6 ns per 8 bytes on the
+system costs a page fault and its zeroing on the first write: 0.3 to 2.2 ns per 8 bytes on the
 bench machine (``benchmarks/RESULTS.md``, "first touch"), which for ``deformation`` (120 bytes
-per sample) is up to 0.8x of the kernel that fills it. A loop that calls the API once per
-design and keeps only a summary would pay it on every call. The pool keeps the memory of the
-results the caller has dropped, up to :func:`limit` bytes, and gives it to the next result
-of the same size; a call that finds none allocates, as NumPy would.
+per sample) is 5 to 33 ns per sample, against 15-25 ns for the kernel that fills it. A loop
+that calls the API once per design and keeps only a summary would pay it on every call. The
+pool keeps the memory of the results the caller has dropped, up to :func:`limit` bytes, and
+gives it to the next result of the same size; a call that finds none allocates, as NumPy would.
 
 Safety: a pooled array is made from a :class:`_Block`, which NumPy keeps (directly or through
 the array it was viewed from) as the base of the array and of every view, reshape, memoryview
@@ -30,7 +30,7 @@ import numpy as np
 DEFAULT_LIMIT = 512 * 2**20
 
 #: Arrays smaller than this are not pooled: NumPy takes them from the heap, whose pages are
-#: already mapped, and a pooled array's bookkeeping (about 2 us) would cost more than it saves.
+#: already mapped, and a pooled array's bookkeeping (about 5 us) would cost more than it saves.
 MIN_BYTES = 2**20
 
 _lock = threading.RLock()
