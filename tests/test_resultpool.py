@@ -243,3 +243,77 @@ def test_a_run_refused_for_memory_first_frees_the_pool(monkeypatch):
     assert resultpool.stats()["held"] == 0
     with pytest.raises(pf.MemoryBudgetError, match="a run of 1 samples would need"):
         memory.require(1, fits_once_freed + 1, "a run")
+
+
+def _arrays(result):
+    """Every float64 array of a result: an array, a Masked value, a dataclass or a tuple."""
+    if isinstance(result, np.ndarray):
+        return [result] if result.dtype == np.float64 else []
+    if isinstance(result, pf.Masked):
+        return _arrays(result.value)
+    if isinstance(result, tuple):
+        return [a for x in result for a in _arrays(x)]
+    if hasattr(result, "__dataclass_fields__"):
+        return [a for k in result.__dataclass_fields__ for a in _arrays(getattr(result, k))]
+    return []
+
+
+def _poison_all(result):
+    for a in _arrays(result):
+        if a.flags.writeable:
+            a.fill(7.0)
+            a.flat[::3] = np.nan
+
+
+CALLS = {
+    "inverse_kinematics": lambda r, p, pd, pdd, f, m: r.inverse_kinematics(p, m),
+    "jacobian": lambda r, p, pd, pdd, f, m: r.jacobian(p, m),
+    "generalized_forces": lambda r, p, pd, pdd, f, m: r.generalized_forces(p, pd, pdd, m),
+    "mass_matrix": lambda r, p, pd, pdd, f, m: r.mass_matrix(p, m),
+    "bias_forces": lambda r, p, pd, pdd, f, m: r.bias_forces(p, pd, m),
+    "gravity_forces": lambda r, p, pd, pdd, f, m: r.gravity_forces(p, m),
+    "deformation": lambda r, p, pd, pdd, f, m: r.deformation(p, pd, pdd, f, m),
+    "compliance": lambda r, p, pd, pdd, f, m: r.compliance(p, m),
+    "principal_stiffness": lambda r, p, pd, pdd, f, m: r.principal_stiffness(p, None, m),
+    "deflection": lambda r, p, pd, pdd, f, m: r.deflection(p, pd, pdd, f, m),
+    "stiffness_forces": lambda r, p, pd, pdd, f, m: r.stiffness_forces(p, pd, pdd, f, m),
+    "weighted_deformation": lambda r, p, pd, pdd, f, m: r.weighted_deformation(p, pd, pdd, f, m),
+    "force_family": lambda r, p, pd, pdd, f, m: r.force_family(p, pd, pdd, f, m),
+    "forward_dynamics": lambda r, p, pd, pdd, f, m: r.forward_dynamics(
+        p, pd, np.nan_to_num(r.actuator_forces(p, pd, pdd, f, "mask").value), f, m
+    ),
+}
+CALLS.update(
+    {
+        f"actuator_forces:{d}": (
+            lambda r, p, pd, pdd, f, m, d=d: r.actuator_forces(
+                p, pd, pdd, f, m, distribution=d, **({} if d == "stiffness" else {"tau_max": 1e6})
+            )
+        )
+        for d in ("min-norm", "weighted", "min-deformation", "min-max-force", "stiffness")
+    }
+)
+
+
+@pytest.mark.parametrize("on_invalid", ["raise", "mask"])
+@pytest.mark.parametrize("case", ["one", "two"])
+@pytest.mark.parametrize("name", sorted(CALLS))
+def test_every_result_in_reused_memory_equals_one_in_new_memory(name, case, on_invalid):
+    """Stale values left in the memory of a dropped result never show through: every entry of
+    every array, NaN at masked samples and zeros at inactive actuators included, is written."""
+    robot = pf.Manipulator.paper_case(case)
+    call = CALLS[name]
+    first, second = _states(400, seed=11), _states(400, seed=12)
+    if on_invalid == "mask":
+        second[0][[4, 300], 0] = 2.5  # unreachable
+    with resultpool.disabled():
+        want = _arrays(call(robot, *second, on_invalid))
+    dropped = call(robot, *first, "raise")
+    _poison_all(dropped)
+    hits = resultpool.stats()["hits"]
+    del dropped
+    got = _arrays(call(robot, *second, on_invalid))
+    assert resultpool.stats()["hits"] > hits  # the new result is in reused memory
+    assert len(got) == len(want) > 0
+    for g, w in zip(got, want):
+        np.testing.assert_array_equal(g, w)
