@@ -317,3 +317,18 @@ def test_every_result_in_reused_memory_equals_one_in_new_memory(name, case, on_i
     assert len(got) == len(want) > 0
     for g, w in zip(got, want):
         np.testing.assert_array_equal(g, w)
+
+
+def test_a_simulation_in_reused_memory_equals_one_in_new_memory():
+    robot, traj = ROBOT, pf.paper_trajectory(n=2001)
+    with resultpool.disabled():
+        want = _arrays(pf.simulate(robot, traj, f_ext=[150.0, -80.0, 5.0]))
+    dropped = pf.simulate(robot, traj)
+    _poison_all(dropped)
+    hits = resultpool.stats()["hits"]
+    del dropped
+    got = _arrays(pf.simulate(robot, traj, f_ext=[150.0, -80.0, 5.0]))
+    assert resultpool.stats()["hits"] >= hits + len(FIELDS)
+    assert len(got) == len(want) >= len(FIELDS)
+    for g, w in zip(got, want):
+        np.testing.assert_array_equal(g, w)
