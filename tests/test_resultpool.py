@@ -332,3 +332,29 @@ def test_a_simulation_in_reused_memory_equals_one_in_new_memory():
     assert len(got) == len(want) >= len(FIELDS)
     for g, w in zip(got, want):
         np.testing.assert_array_equal(g, w)
+
+
+def _child_call(queue):
+    s0 = resultpool.stats()
+    a = resultpool.empty((1000,))  # no kernel: Numba's OpenMP pool does not survive a fork
+    a[:] = 1.0
+    del a
+    queue.put((s0, resultpool.stats()))
+
+
+def test_a_forked_child_starts_with_an_empty_pool_and_a_free_lock():
+    import multiprocessing
+
+    ROBOT.deformation(*_states())  # the parent holds memory
+    assert resultpool.stats()["blocks"] == len(FIELDS)
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    with resultpool._lock:  # held by this thread at the fork: the child must not wait for it
+        child = ctx.Process(target=_child_call, args=(queue,))
+        child.start()
+    before, after = queue.get(timeout=20)
+    child.join(timeout=60)
+    assert child.exitcode == 0
+    assert before["held"] == before["blocks"] == before["hits"] == 0
+    assert after["blocks"] == 1 and after["misses"] == 1  # its own array, in its own pool
+    assert resultpool.stats()["blocks"] == len(FIELDS)  # the parent's is untouched

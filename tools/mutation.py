@@ -351,6 +351,14 @@ MUTATIONS = [
         "the memory goes back to the pool as it is handed out, not when the result is dropped",
     ),
     M(
+        "pool-fork-unhandled",
+        "src/pkmflex/resultpool.py",
+        "os.register_at_fork(after_in_child=_after_fork_in_child)",
+        "pass",
+        POOL,
+        "a forked child inherits the parent's pool and its lock as they were at the fork",
+    ),
+    M(
         "pool-limit-ignored",
         "src/pkmflex/resultpool.py",
         'while _state["held"] > limit:',

@@ -21,6 +21,7 @@ frees it before it refuses a run. The pool is per process (a Dask worker has its
 from __future__ import annotations
 
 import contextlib
+import os
 import threading
 
 import numpy as np
@@ -36,6 +37,18 @@ MIN_BYTES = 2**20
 _lock = threading.RLock()
 _free: list[np.ndarray] = []  # oldest first; float64, 1-D, owning their memory
 _state = {"limit": DEFAULT_LIMIT, "held": 0, "hits": 0, "misses": 0}
+
+
+def _after_fork_in_child():
+    """A forked child starts with a new lock (the parent's may have been held by another
+    thread at the fork) and an empty pool (its copy of the parent's free memory is dropped)."""
+    global _lock
+    _lock = threading.RLock()
+    _free.clear()
+    _state.update(held=0, hits=0, misses=0)
+
+
+os.register_at_fork(after_in_child=_after_fork_in_child)
 
 
 class _Block:
