@@ -361,8 +361,8 @@ MUTATIONS = [
     M(
         "pool-limit-ignored",
         "src/pkmflex/resultpool.py",
-        'while _state["held"] > limit:',
-        'while _state["held"] > 2 * limit:',
+        'while _state["held"] > nbytes:',
+        'while _state["held"] > 2 * nbytes:',
         POOL,
         "dropped memory is kept beyond the limit",
     ),

@@ -248,6 +248,7 @@ def evaluate(
             bufs = {k: a.T for k, a in written.items()}
             q = None  # the joint coordinates, computed only for a message
         else:
+            flagged = True  # the column kernels' chunks are always checked
             b = buffers.get(m)
             Pc = b["p"]
             layout.gather(P, lo, Pc, cc, validation.NONFINITE)
@@ -274,7 +275,7 @@ def evaluate(
         i, conds, ratios = None, {}, None
         # a row kernel's chunk without a flag: every sample valid, its outputs finite, far
         # from singular and small, so no check of the outputs is needed
-        if not qty.rows or flagged:
+        if flagged:
             conds, ratios = _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond)
             if qty.rows:
                 j = layout.mark_rows_first_invalid(

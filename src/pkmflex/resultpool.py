@@ -100,13 +100,22 @@ def empty(shape: tuple[int, ...]) -> np.ndarray:
 
 def _give_back(mem: np.ndarray) -> None:
     with _lock:
-        limit = _state["limit"]
-        if mem.nbytes > limit:
+        if mem.nbytes > _state["limit"]:
             return
         _free.append(mem)
         _state["held"] += mem.nbytes
-        while _state["held"] > limit:
-            _state["held"] -= _free.pop(0).nbytes
+        _evict_to(_state["limit"])
+
+
+def _evict_to(nbytes: int) -> int:
+    """Free the oldest memory until the pool holds at most ``nbytes``; returns the bytes freed.
+    The caller holds the lock."""
+    freed = 0
+    while _state["held"] > nbytes:
+        mem = _free.pop(0)
+        _state["held"] -= mem.nbytes
+        freed += mem.nbytes
+    return freed
 
 
 def limit() -> int:
@@ -136,18 +145,14 @@ def set_limit(nbytes: int) -> int:
     with _lock:
         old = _state["limit"]
         _state["limit"] = int(nbytes)
-        while _state["held"] > _state["limit"]:
-            _state["held"] -= _free.pop(0).nbytes
+        _evict_to(_state["limit"])
     return old
 
 
 def release() -> int:
     """Free the memory the pool holds (the limit stays); returns the bytes freed."""
     with _lock:
-        freed = _state["held"]
-        _free.clear()
-        _state["held"] = 0
-    return freed
+        return _evict_to(0)
 
 
 def stats() -> dict[str, int]:
