@@ -1,6 +1,6 @@
 """Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "e4efa3ee18ad81e61f0d9e375693f9b1e99ed8e657e6f5ebce12834114ad1b56"
+DERIVATION_SHA256 = "62b30e25ff7e4668008df513e2da4d50de0ee0c00d16aefe5e8c5c5a28bb5b69"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

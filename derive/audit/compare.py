@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from pkmflex import states
+from pkmflex_states import draw_states
 
 from ..model import build, dynamics
 from ..model.symbols import ACCEL, ACTIVE, POSE, RATE, TAU, WRENCH, P
@@ -159,7 +159,8 @@ def random_states(m, n=N_STATES, seed=SEED, parameters=None) -> dict:
     """{symbol: (n,) complex array} for every input, parameter, program quantity and
     independent counterpart (:func:`derive.audit.independent.evaluate`).
 
-    Poses, rates and accelerations from :func:`pkmflex.random_states` (poses uniform in the
+    Poses, rates and accelerations from :func:`pkmflex_states.draw_states`, the runtime's
+    ``pkmflex.random_states(..., validate=False)`` without importing it (poses uniform in the
     reachable box x in [-0.4, 0.4] m, y in [0.2, 0.8] m, alpha in [-0.5, 0.5] rad; normal rates
     of 1 m/s, 1 rad/s and accelerations of 10 m/s^2, 10 rad/s^2), then from the same generator
     an external wrench (2 kN, 2 kN, 0.5 kN m); all five actuators active, tau the minimum-norm
@@ -168,8 +169,8 @@ def random_states(m, n=N_STATES, seed=SEED, parameters=None) -> dict:
     """
     parameters = dict(printed.TABLE_1 if parameters is None else parameters)
     rng = np.random.default_rng(seed)
-    p, pd, pdd = states.random_states(
-        n, rng, validate=False, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5), pddot_scale=10.0
+    p, pd, pdd = draw_states(
+        n, rng, x=(-0.4, 0.4), y=(0.2, 0.8), alpha=(-0.5, 0.5), pdot_scale=1.0, pddot_scale=10.0
     )
     wrench = [rng.normal(0.0, 2000.0, n), rng.normal(0.0, 2000.0, n), rng.normal(0.0, 500.0, n)]
     # the stiffness model's k_slider, k_link enter no printed equation
