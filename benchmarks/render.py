@@ -100,8 +100,36 @@ def _seconds(v, digits):
     return f"{v:.{digits}f} s" if isinstance(v, float) else str(v)
 
 
+#: The heading of the dated diary at the end of ``RESULTS.md``: written by hand, not by a run,
+#: and carried over by :func:`keep_earlier_runs` when ``make bench`` rewrites the file.
+EARLIER_RUNS = "## Earlier runs"
+
+
+def earlier_runs(text):
+    """The section ``## Earlier runs`` of a ``RESULTS.md`` text, from its heading to the next
+    ``## `` heading or the end (its sub-headings are ``###``); "" if it has none."""
+    lines, inside = [], False
+    for line in text.splitlines(keepends=True):
+        if line.rstrip() == EARLIER_RUNS:
+            inside = True
+        elif inside and line.startswith("## "):
+            break
+        if inside:
+            lines.append(line)
+    return "".join(lines).rstrip() + "\n" if lines else ""
+
+
+def keep_earlier_runs(new, old):
+    """``new`` (a run's :func:`markdown`) followed by the section ``## Earlier runs`` of ``old``
+    (the file it replaces), so that a bench run does not erase the diary."""
+    section = earlier_runs(old)
+    if not section or earlier_runs(new):
+        return new
+    return new.rstrip("\n") + "\n\n" + section
+
+
 def markdown(r: Report) -> str:
-    """The whole of ``RESULTS.md``."""
+    """``RESULTS.md`` but its section ``## Earlier runs`` (see :func:`keep_earlier_runs`)."""
     info = r.info
     L = ["# Benchmark results", ""]
     add = L.append

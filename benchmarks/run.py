@@ -25,7 +25,8 @@ a warm and with an empty Numba cache), the time of ``python -m derive`` (``make 
 and the peak memory of a 1e7-sample ``actuator_forces`` call beyond its outputs. It checks
 that pkmflex agrees with the single-pass baseline, reports the operation counts after CSE and
 what the compiler made of the hot loops, prints the tables and writes them to
-``benchmarks/RESULTS.md``.
+``benchmarks/RESULTS.md``, keeping that file's section "## Earlier runs" (the dated diary of
+earlier runs) after them.
 
 Usage, from the repository root::
 
@@ -280,7 +281,8 @@ def main(argv=None):
     print()
     print(text)
     if not args.no_write:
-        RESULTS.write_text(text)
+        old = RESULTS.read_text() if RESULTS.exists() else ""
+        RESULTS.write_text(render.keep_earlier_runs(text, old))  # the diary stays
         print(f"wrote {RESULTS.relative_to(harness.ROOT)}")
 
 

@@ -155,3 +155,32 @@ def test_the_cores_line_compares_the_kernel_with_arithmetic_alone():
     assert "ran 1.67x faster on two threads" in line
     assert "the bare kernel's 1.25x is 0.75 of it" in line
     assert _cores_speedup(SimpleNamespace(more=[a1])) is None
+
+
+# -- the diary of earlier runs survives a new run's RESULTS.md --------------------------------
+def test_a_new_run_keeps_the_earlier_runs_of_the_file_it_replaces():
+    from benchmarks.render import earlier_runs, keep_earlier_runs
+
+    diary = "## Earlier runs\n\nKept.\n\n### 2026-12-15 06:32\n\n| a | b |\n|---|---|\n"
+    old = "# Benchmark results\n\nold run\n\n## Full chain\n\nold table\n\n" + diary
+    new = "# Benchmark results\n\nnew run\n\n## Full chain\n\nnew table\n"
+    assert earlier_runs(old) == diary
+    written = keep_earlier_runs(new, old)
+    assert written == new + "\n" + diary
+    assert keep_earlier_runs(new, written) == written  # run after run, the same diary once
+    assert keep_earlier_runs(written, old) == written  # a text that has one keeps its own
+    assert keep_earlier_runs(new, "") == new  # no file yet
+    assert keep_earlier_runs(new, "# Benchmark results\n\nold run\n") == new
+    # the section ends at the next level-2 heading, which is not carried over
+    assert earlier_runs(diary + "\n## Later\n\nx\n") == diary
+
+
+def test_the_committed_results_have_the_diary_last():
+    from benchmarks.harness import ROOT
+    from benchmarks.render import EARLIER_RUNS, earlier_runs
+
+    text = (ROOT / "benchmarks" / "RESULTS.md").read_text()
+    section = earlier_runs(text)
+    assert section.startswith(EARLIER_RUNS + "\n")
+    assert text.endswith(section)  # nothing after it, so nothing a run would drop
+    assert "06:32" in section and "7f9fc30" in section
