@@ -5,23 +5,84 @@ compiled kernels.
 >>> import pkmflex as pf
 >>> robot = pf.Manipulator.paper_case("one")
 >>> tau = robot.actuator_forces([0.0, 0.4, 0.0], [0.5, 0.0, 0.1], [1.0, 0.0, 0.0])
+
+The package is layered, each layer importing only those below it:
+
+- :mod:`pkmflex.model`: the machine's data (its description, parameters, results, the paper's
+  study settings, the exceptions);
+- :mod:`pkmflex.engine`: the backend's kernels, the table of quantities, the chunk loop, the
+  checks, memory and the result pool;
+- :mod:`pkmflex.forces` and :mod:`pkmflex.stiffness`: the force distributions, their exact
+  solvers and the payload; the stiffness model;
+- :mod:`pkmflex.robot`: :class:`Manipulator`, the facade over one machine, and its random
+  valid states;
+- :mod:`pkmflex.io`, :mod:`pkmflex.motion`, :mod:`pkmflex.plots`, :mod:`pkmflex.design`:
+  tables on disk; trajectories, simulation, integration and tracking; pictures; workspace maps
+  and sweeps;
+- :mod:`pkmflex.paper` and :mod:`pkmflex.cli`: the paper's study and the command line.
+
+The modules of the flat layout before these layers (``pkmflex.kernels``, ``pkmflex.batches``,
+``pkmflex.output``, ...) stay importable under their old names (:data:`MOVED`).
 """
 
-from . import output, paper, plots, resultpool, stiffness, validity  # noqa: F401  (pf.plots.draw, ...)
+import sys
+import types
+
+from . import (
+    compilecache,
+    design,
+    engine,
+    forces,
+    io,
+    model,
+    motion,
+    paper,
+    plots,
+    robot,
+    stiffness,
+)
 from .compilecache import warm_up
-from .designs import DesignTable, design_table
-from .integration import IntegrationResult, integrate
-from .manipulator import PAPER_CASES, Manipulator
-from .memory import MemoryBudgetError
-from .metrics import METRICS, register_metric
-from .paper import STUDY, PaperStudy, reference_path
-from .parameters import PARAMETER_NAMES, ParameterFileError, Parameters
-from .results import Deflection, Deformation, ForceFamily, InverseKinematics, PrincipalStiffness
-from .simulation import Payload, SimulationResult, simulate
-from .states import random_states
-from .sweeps import sweep
-from .tracking import TrackingResult, time_scale_limit, track
-from .trajectory import (
+from .design import designs, fields, metrics, sweeps, workspace
+from .design.designs import DesignTable, design_table
+from .design.metrics import METRICS, register_metric
+from .design.sweeps import sweep
+from .design.workspace import WorkspaceMap, workspace_map
+from .engine import (
+    batches,
+    consistency,
+    inputs,
+    kernels,
+    layout,
+    memory,
+    poses,
+    quantities,
+    resultpool,
+    validity,
+)
+from .engine.poses import REASONS, Masked, PoseReport
+from .forces import chains, distributions, exact, payload
+from .io import tables
+from .model import errors, machine, parameters, results, study
+from .model.errors import (
+    InvalidSampleError,
+    MemoryBudgetError,
+    PkmflexWarning,
+    ValidityWarning,
+)
+from .model.parameters import PARAMETER_NAMES, ParameterFileError, Parameters
+from .model.results import (
+    Deflection,
+    Deformation,
+    ForceFamily,
+    InverseKinematics,
+    PrincipalStiffness,
+)
+from .model.study import PAPER_CASES, STUDY, PaperStudy, reference_path
+from .motion import integration, simulation, streaming, tracking, trajectory
+from .motion.integration import IntegrationResult, integrate
+from .motion.simulation import Payload, SimulationResult, simulate
+from .motion.tracking import TrackingResult, time_scale_limit, track
+from .motion.trajectory import (
     Motion,
     Trajectory,
     line_motion,
@@ -29,9 +90,10 @@ from .trajectory import (
     paper_trajectory,
     waypoint_motion,
 )
-from .validation import REASONS, InvalidSampleError, Masked, PkmflexWarning, PoseReport
-from .validity import ValidityWarning
-from .workspace import WorkspaceMap, workspace_map
+from .plots import animation, design_figures, drawing, figures
+from .robot import manipulator, states
+from .robot.manipulator import Manipulator
+from .robot.states import random_states
 
 
 def set_num_threads(n: int) -> None:
@@ -41,39 +103,91 @@ def set_num_threads(n: int) -> None:
     numba.set_num_threads(int(n))
 
 
+def _view(name: str, *parts: types.ModuleType) -> types.ModuleType:
+    """A module ``name`` holding the public names of ``parts`` (a flat module that was split)."""
+    view = types.ModuleType(name, f"The names of {', '.join(m.__name__ for m in parts)}.")
+    for m in parts:
+        view.__dict__.update({k: v for k, v in vars(m).items() if not k.startswith("__")})
+    return view
+
+
+#: The modules of the flat layout, by old name: the module each became, or a view of the
+#: modules it was split into (later parts win where a name is in two).
+MOVED = {
+    "kernels": kernels,
+    "layout": layout,
+    "validation": _view("pkmflex.validation", inputs, poses, errors),
+    "posecodes": poses,
+    "validity": _view("pkmflex.validity", validity, errors),
+    "memory": _view("pkmflex.memory", memory, errors),
+    "resultpool": resultpool,
+    "quantities": quantities,
+    "batches": batches,
+    "lpsolve": exact,
+    "distributions": _view("pkmflex.distributions", distributions, chains, payload),
+    "manipulator": _view("pkmflex.manipulator", machine, study, manipulator),
+    "states": states,
+    "parameters": parameters,
+    "results": results,
+    "trajectory": trajectory,
+    "simulation": _view("pkmflex.simulation", payload, tables, simulation),
+    "integration": integration,
+    "tracking": tracking,
+    "output": _view("pkmflex.output", tables, streaming),
+    "workspace": _view("pkmflex.workspace", fields, workspace),
+    "designs": designs,
+    "metrics": metrics,
+    "sweeps": sweeps,
+    "drawing": drawing,
+    "animation": animation,
+    "design_plots": design_figures,
+    "distribution_study": paper.distribution_study,
+    "stiffness_study": paper.stiffness_study,
+}
+for _old, _module in MOVED.items():
+    sys.modules[f"{__name__}.{_old}"] = _module
+    globals()[_old] = _module
+del _old, _module
+
 __all__ = [
+    # the machine and its quantities
     "Manipulator",
     "Parameters",
     "PARAMETER_NAMES",
     "PAPER_CASES",
     "InverseKinematics",
     "Deformation",
-    "InvalidSampleError",
-    "set_num_threads",
-]
-__all__ += [
-    "Trajectory",
-    "paper_trajectory",
-    "line_trajectory",
-    "simulate",
-    "SimulationResult",
-    "Payload",
+    "Deflection",
+    "PrincipalStiffness",
+    "ForceFamily",
     "random_states",
-]
-__all__ += ["integrate", "IntegrationResult", "track", "TrackingResult", "time_scale_limit"]
-__all__ += [
+    "set_num_threads",
+    "warm_up",
+    # checks, errors and warnings
     "PoseReport",
     "Masked",
     "REASONS",
+    "InvalidSampleError",
     "PkmflexWarning",
     "ParameterFileError",
-    "reference_path",
-    "paper",
-    "PaperStudy",
-    "STUDY",
-]
-__all__ += ["Deflection", "PrincipalStiffness", "stiffness", "ForceFamily"]
-__all__ += [
+    "ValidityWarning",
+    "MemoryBudgetError",
+    # motion
+    "Trajectory",
+    "Motion",
+    "paper_trajectory",
+    "line_trajectory",
+    "line_motion",
+    "waypoint_motion",
+    "simulate",
+    "SimulationResult",
+    "Payload",
+    "integrate",
+    "IntegrationResult",
+    "track",
+    "TrackingResult",
+    "time_scale_limit",
+    # design
     "WorkspaceMap",
     "workspace_map",
     "DesignTable",
@@ -81,16 +195,17 @@ __all__ += [
     "METRICS",
     "register_metric",
     "sweep",
-]
-__all__ += [
-    "Motion",
-    "line_motion",
-    "waypoint_motion",
-    "MemoryBudgetError",
-    "ValidityWarning",
-    "warm_up",
+    # the paper's study
+    "reference_path",
+    "PaperStudy",
+    "STUDY",
+    # subpackages and modules
+    "paper",
+    "plots",
+    "stiffness",
     "output",
     "validity",
+    "resultpool",
 ]
 __version__ = "0.1.0"
 #: The paper this package implements.

@@ -16,8 +16,15 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 
-from . import kernels
-from .quantities import QUANTITIES
+from .engine import kernels
+from .engine.batches import evaluate
+from .engine.layout import records
+from .engine.quantities import QUANTITIES
+from .forces import exact
+from .motion.simulation import simulate
+from .motion.trajectory import paper_trajectory
+from .robot.manipulator import Manipulator
+from .robot.states import random_states
 
 
 def _cost(name):
@@ -56,8 +63,6 @@ def _signature(kernel):
     import numpy as np
     from numba import types
 
-    from .layout import records
-
     doc = {}
     for line in kernel.py_func.__doc__.splitlines():
         m = re.match(r"\s+(\w+) : (.*)$", line)
@@ -80,9 +85,7 @@ def _signature(kernel):
 
 def _dispatchers(name):
     if name == SOLVERS:
-        from . import lpsolve
-
-        units = (lpsolve, kernels.distribution)
+        units = (exact, kernels.distribution)
         return [v for m in units for v in vars(m).values() if hasattr(v, "overloads")]
     return [getattr(kernels, name)]
 
@@ -113,13 +116,6 @@ def _compile_solvers() -> None:
     limits too small, infeasible ones (the general path)."""
     import numpy as np
 
-    from . import lpsolve
-    from .batches import evaluate
-    from .manipulator import Manipulator
-    from .simulation import simulate
-    from .states import random_states
-    from .trajectory import paper_trajectory
-
     traj = paper_trajectory(n=5)
     for case in ("none", "one", "two"):
         robot = Manipulator.paper_case(case)
@@ -138,10 +134,10 @@ def _compile_solvers() -> None:
         o = evaluate(robot, "redundancy", p, "raise", None, pdot=pd, pddot=pdd)
         soa = [np.ascontiguousarray(o[k].reshape(4, -1).T) for k in ("tau", "P", "a0", "b")]
         lim = np.full(5, 1e4)
-        for code in (lpsolve.WEIGHTED, lpsolve.MIN_DEFORMATION, lpsolve.MIN_MAX_FORCE):
+        for code in (exact.WEIGHTED, exact.MIN_DEFORMATION, exact.MIN_MAX_FORCE):
             out = (np.empty((5, 4)), np.empty((1, 4)), np.empty((1, 4)))
-            lpsolve.distribute(*soa, robot.active, lim, 1.0 / lim**2, code, *out)
-            lpsolve._general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
+            exact.distribute(*soa, robot.active, lim, 1.0 / lim**2, code, *out)
+            exact._general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
 
 
 def compile_kernel(name: str) -> str:

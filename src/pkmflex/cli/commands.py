@@ -24,22 +24,23 @@ from pathlib import Path
 
 import numpy as np
 
-from . import (
-    __version__,
-    compilecache,
-    distributions,
-    output,
-    paper,
-    parameters,
-    plots,
-    validation,
-    validity,
-)
-from .manipulator import JOINTS, PAPER_CASES, Manipulator
-from .paper import STUDY, PaperStudy
-from .parameters import Parameters
-from .simulation import APPLICATION_POINTS
-from .trajectory import Trajectory, line_motion, line_trajectory
+from .. import __version__, compilecache, paper
+from ..design import designs, sweeps, workspace
+from ..design.designs import parse_axis
+from ..design.metrics import case_actuators
+from ..engine import consistency, validity
+from ..forces import distributions
+from ..forces.payload import APPLICATION_POINTS
+from ..io import tables
+from ..model import errors, parameters
+from ..model.machine import JOINTS
+from ..model.parameters import Parameters
+from ..model.study import PAPER_CASES, STUDY, PaperStudy
+from ..motion import streaming
+from ..motion.trajectory import Trajectory, line_motion, line_trajectory
+from ..paper.stiffness_study import finite_parameters
+from ..plots import animation, design_figures, figures
+from ..robot.manipulator import Manipulator
 
 PROG = "pkmflex"
 
@@ -173,7 +174,7 @@ def cmd_reproduce(args) -> int:
     except OSError as exc:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
     params = load_parameters(args.params, args.k)
-    plots.require()  # a missing matplotlib before any work
+    figures.require()  # a missing matplotlib before any work
     compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
     t0 = time.perf_counter()
     md = paper.reproduce(
@@ -220,13 +221,13 @@ def cmd_simulate(args) -> int:
     direction = -1 if args.fx < 0 else +1
     limits = {"d_alpha_allow": args.d_alpha_allow, "tau_max": args.tau_max, "direction": direction}
     if args.out is not None:
-        output.format_of(args.out, args.format)  # an unknown extension before any work
+        tables.format_of(args.out, args.format)  # an unknown extension before any work
     compilecache.ensure(
         compilecache.SIMULATION
         if args.distribution == "min-norm"
         else compilecache.DISTRIBUTED_SIMULATION
     )
-    run = output.stream_simulation(
+    run = streaming.stream_simulation(
         robot,
         motion,
         n,
@@ -269,13 +270,12 @@ def cmd_simulate(args) -> int:
         f"{run.payload_mean:.6g} N (binding: {binding})"
     )
     if args.out:
-        print(f"wrote {args.out} ({output.format_of(args.out, args.format)})")
+        print(f"wrote {args.out} ({tables.format_of(args.out, args.format)})")
     return 0
 
 
 # -- animate ----------------------------------------------------------------------------------
 def cmd_animate(args) -> int:
-    from . import animation
 
     suffix = Path(args.out).suffix.lower()
     if suffix not in animation.FORMATS:  # before the simulation, not after it
@@ -314,7 +314,7 @@ def cmd_animate(args) -> int:
 # -- check-params -----------------------------------------------------------------------------
 def cmd_check_params(args) -> int:
     params = load_parameters(args.params)
-    findings = paper.consistency_findings(params)
+    findings = consistency.consistency_findings(params)
     for f in findings:
         print(f)
     if not findings:
@@ -346,7 +346,6 @@ def _vector(text):
 
 
 def _axis(text):
-    from .designs import parse_axis
 
     try:
         return parse_axis(text)
@@ -355,7 +354,6 @@ def _axis(text):
 
 
 def _distributions(text):
-    from . import workspace
 
     names = tuple(n for n in text.replace(" ", "").split(",") if n)
     bad = [n for n in names if n not in workspace.MAP_DISTRIBUTIONS]
@@ -373,13 +371,11 @@ def _map_stiffness(choice, params):
         return False
     if choice == "own":
         return True
-    from .stiffness_study import finite_parameters
 
     return finite_parameters(params)
 
 
 def cmd_workspace(args) -> int:
-    from . import workspace
 
     params = load_parameters(args.params, args.k)
     actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
@@ -415,7 +411,6 @@ def cmd_workspace(args) -> int:
 
 
 def cmd_sweep(args) -> int:
-    from . import designs, sweeps
 
     base = load_parameters(args.params, args.k)
     if args.designs and args.grid:
@@ -461,18 +456,15 @@ def cmd_sweep(args) -> int:
         f"samples/s, engine {args.engine}); wrote {args.out}"
     )
     if args.plots:
-        from . import design_plots
-
         plots = Path(args.plots)
         plots.mkdir(parents=True, exist_ok=True)
-        design_plots.pareto_plot(df, plots / "pareto.png")
-        design_plots.sensitivity_plot(df, plots / "sensitivity.png")
+        design_figures.pareto_plot(df, plots / "pareto.png")
+        design_figures.sensitivity_plot(df, plots / "sensitivity.png")
         print(f"wrote pareto.png and sensitivity.png to {plots}")
     return 0
 
 
 def _cases(text):
-    from .metrics import case_actuators
 
     cases = tuple(c for c in text.replace(" ", "").split(",") if c)
     if not cases:
@@ -921,7 +913,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--out", metavar="FILE", help="write every sample (.csv, .parquet, .npz)")
     sim.add_argument(
         "--format",
-        choices=output.FORMATS,
+        choices=tables.FORMATS,
         help="format of --out (default: from its extension, else csv)",
     )
     sim.set_defaults(run=cmd_simulate)
@@ -1095,7 +1087,7 @@ def main(argv=None) -> int:
             warnings.showwarning = _show_warning
             if args.run is cmd_check_params:
                 # the findings are printed as the result; do not repeat them as warnings
-                warnings.simplefilter("ignore", validation.PkmflexWarning)
+                warnings.simplefilter("ignore", errors.PkmflexWarning)
             return args.run(args)
     except (UsageError, ValueError, ImportError, MemoryError) as exc:
         if isinstance(exc, ImportError) and "pip install pkmflex" not in str(exc):

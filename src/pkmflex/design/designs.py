@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .parameters import MAY_BE_RIGID, PARAMETER_NAMES, UNITS, Parameters
+from ..model.parameters import MAY_BE_RIGID, PARAMETER_NAMES, UNITS, Parameters
 
 
 @dataclass(frozen=True)

@@ -33,10 +33,14 @@ from functools import cached_property
 import numpy as np
 from numba import njit, prange
 
-from . import validation
-from .batches import evaluate
-from .manipulator import JOINTS, PAPER_CASES, Manipulator
-from .parameters import PARAMETER_NAMES
+from ..engine import inputs, poses
+from ..engine.batches import evaluate
+from ..model import errors
+from ..model.machine import JOINTS
+from ..model.parameters import PARAMETER_NAMES
+from ..model.study import PAPER_CASES
+from ..robot.manipulator import Manipulator
+from .fields import distribution_fields, payload_limits, stiffness_fields
 
 # -- layout of the per-design statistics ----------------------------------------------------------
 STAT_NAMES = (
@@ -291,7 +295,7 @@ class Limits:
 
     d_alpha_allow: float
     tau_max: tuple
-    cond_max: float = validation.COND_MAX
+    cond_max: float = poses.COND_MAX
     check_columns: bool = True
     check_struts: bool = True
 
@@ -301,8 +305,8 @@ class Limits:
                 self.d_alpha_allow,
                 *self.tau_max,
                 self.cond_max,
-                validation.STRUT_MIN,
-                validation.ALPHA_MAX,
+                poses.STRUT_MIN,
+                poses.ALPHA_MAX,
             ]
         )
 
@@ -324,7 +328,7 @@ class Path:
     def from_arrays(cls, p, pdot, pddot, f_ext=None) -> Path:
         arrays = []
         for name, a in (("p", p), ("pdot", pdot), ("pddot", pddot)):
-            a = np.asarray(validation.real_array(name, a), dtype=np.float64)
+            a = np.asarray(inputs.real_array(name, a), dtype=np.float64)
             if a.ndim != 2 or a.shape[1] != 3:
                 raise ValueError(f"the trajectory's {name} must have shape (N, 3), got {a.shape}")
             arrays.append(a)
@@ -339,12 +343,12 @@ class Path:
                 raise ValueError(
                     f"the trajectory's {name} is not finite at sample {int(np.argmax(bad))}"
                 )
-        if not (np.abs(arrays[0][:, 2]) <= validation.ALPHA_MAX).all():
-            raise ValueError(f"the trajectory's alpha exceeds {validation.ALPHA_MAX:g} rad")
+        if not (np.abs(arrays[0][:, 2]) <= poses.ALPHA_MAX).all():
+            raise ValueError(f"the trajectory's alpha exceeds {poses.ALPHA_MAX:g} rad")
         F = (
             np.zeros(3)
             if f_ext is None
-            else np.asarray(validation.real_array("f_ext", f_ext), dtype=np.float64)
+            else np.asarray(inputs.real_array("f_ext", f_ext), dtype=np.float64)
         )
         if F.shape != (3,) or not np.isfinite(F).all():
             raise ValueError(f"f_ext must be a finite wrench (Fx, Fy, Mz) (3,), got {f_ext!r}")
@@ -415,14 +419,12 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
     v = model.value
     out[:] = np.nan
     out[S["n_suspect"]] = 0
-    bad = np.flatnonzero(code != validation.VALID)
+    bad = np.flatnonzero(code != poses.VALID)
     out[S["n_invalid"]] = bad.size
     out[S["first_invalid"]] = bad[0] if bad.size else -1
     out[S["first_code"]] = code[bad[0]] if bad.size else 0
     out[S["n_model"]] = int(ok.sum())
     if ok.any():
-        from .workspace import payload_limits
-
         active = robot._active > 0
         out[S["max_abs_d_alpha"]] = np.max(np.abs(v["d_alpha"][ok]))
         for j, name in enumerate(JOINTS):
@@ -446,7 +448,7 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
 def _robot(params, actuators, cond_max):
     with warnings.catch_warnings():
         # a sweep reports its designs' strut and column ranges itself
-        warnings.simplefilter("ignore", validation.PkmflexWarning)
+        warnings.simplefilter("ignore", errors.PkmflexWarning)
         return Manipulator(params, actuators=actuators, cond_max=cond_max)
 
 
@@ -607,7 +609,6 @@ def _model_samples(ctx: PathContext):
 
 
 def _min_deformation(ctx: PathContext) -> dict:
-    from .workspace import distribution_fields
 
     ok, (p, pd, pdd, fe) = _model_samples(ctx)
     out = {"max_abs_d_alpha_min_deformation": math.nan, "max_force_ratio": math.nan}
@@ -638,7 +639,6 @@ register_metric(
 
 
 def _principal_stiffness(ctx: PathContext) -> dict:
-    from .workspace import stiffness_fields
 
     ok, (p, *_) = _model_samples(ctx)
     names = ("k_min", "k_x", "k_y", "k_alpha")
@@ -703,9 +703,9 @@ def stat_columns(stats: np.ndarray, active: np.ndarray, n: int) -> dict:
         "n_samples": np.full(s.shape[0], n, dtype=np.int64),
         "n_invalid": count("n_invalid", 0),
         "first_invalid": count("first_invalid", -1),
-        "first_reason": np.where(
-            first_code > 0, np.asarray(validation.REASONS)[first_code], ""
-        ).astype(str),
+        "first_reason": np.where(first_code > 0, np.asarray(poses.REASONS)[first_code], "").astype(
+            str
+        ),
         "max_abs_d_alpha": s[:, S["max_abs_d_alpha"]],
     }
     taus = []

@@ -34,14 +34,18 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from . import kernels, validation
+from ..engine import kernels, poses
+from ..forces import distributions
+from ..generated import DERIVATION_SHA256
+from ..model.machine import JOINTS
+from ..model.parameters import PARAMETER_NAMES
+from ..model.parameters import UNITS as PARAMETER_UNITS
+from ..model.study import STUDY
+from ..motion.trajectory import paper_trajectory
+from ..robot.manipulator import kernel_theta
 from . import metrics as mt
 from .designs import DesignTable, design_table
-from .manipulator import JOINTS, kernel_theta
 from .metrics import N_STATS, Limits, Path, exact_stats
-from .paper import STUDY
-from .parameters import PARAMETER_NAMES
-from .parameters import UNITS as PARAMETER_UNITS
 
 #: Kernel samples per partition (designs x cases x path samples): about 40 ms of work, so that
 #: a task's overhead on a cluster (about 1 ms) stays small and a sweep still splits into many.
@@ -184,8 +188,6 @@ def _rows(table, start, labels, acts_of, per_case, chosen, n):
 # -- the sweep ------------------------------------------------------------------------------------
 def _path_of(trajectory, f_ext) -> Path:
     if trajectory is None:
-        from .trajectory import paper_trajectory
-
         trajectory = paper_trajectory()
     for name in ("p", "pdot", "pddot"):
         if not hasattr(trajectory, name):
@@ -207,7 +209,6 @@ def partition_bounds(n_designs: int, n_cases: int, n_samples: int, size=None) ->
 
 
 def _spec_digest(table, cases, path, limits, metric_names, bounds) -> str:
-    from .generated import DERIVATION_SHA256
 
     h = hashlib.sha256()
     for a in (table.values, path.p, path.pdot, path.pddot, path.f_ext):
@@ -355,7 +356,7 @@ def sweep(
     f_ext=None,
     d_alpha_allow: float = STUDY.d_alpha_allow,
     tau_max=STUDY.tau_max,
-    cond_max: float = validation.COND_MAX,
+    cond_max: float = poses.COND_MAX,
     check_columns: bool = True,
     check_struts: bool = True,
     out=None,
@@ -423,9 +424,8 @@ def sweep(
         mt.case_actuators(c)  # refuse bad cases before any work
     chosen = mt.resolve(metrics)
     metric_names = tuple(m.name for m in chosen)
-    from .simulation import _tau_limits
 
-    lim = _tau_limits(tau_max)
+    lim = distributions.tau_limits(tau_max)
     allow = float(d_alpha_allow)
     if not (math.isfinite(allow) and allow > 0):
         raise ValueError(

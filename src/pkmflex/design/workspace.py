@@ -38,13 +38,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import distributions as dist_mod
-from . import kernels, validation
-from .batches import CHUNK, evaluate
-from .manipulator import JOINTS, Manipulator
-from .paper import STUDY
-from .parameters import Parameters
-from .simulation import _tau_limits, largest_load
+from ..engine import inputs, poses
+from ..engine.batches import evaluate
+from ..forces import distributions
+from ..model import errors
+from ..model.machine import JOINTS
+from ..model.parameters import Parameters
+from ..model.study import STUDY
+from ..plots.design_figures import workspace_figures
+from ..robot.manipulator import Manipulator
+from ..stiffness.springs import rigid_chains
+from .fields import active_cond, distribution_fields, payload_limits, stiffness_fields
 
 #: Units of every array of a :class:`WorkspaceMap` (also written into its files).
 UNITS = {
@@ -76,16 +80,16 @@ UNITS = {
 }
 
 #: The force distributions a map can carry besides its own minimum-norm forces.
-MAP_DISTRIBUTIONS = dist_mod.STRATEGIES[1:]
+MAP_DISTRIBUTIONS = distributions.STRATEGIES[1:]
 
 #: The model's own failures: where these codes stand, the map has no values (NaN).
 MODEL_FAILURES = (
-    validation.NONFINITE,
-    validation.ALPHA_RANGE,
-    validation.UNREACHABLE,
-    validation.ZERO_STRUT,
-    validation.SINGULAR,
-    validation.BAD_RESULT,
+    poses.NONFINITE,
+    poses.ALPHA_RANGE,
+    poses.UNREACHABLE,
+    poses.ZERO_STRUT,
+    poses.SINGULAR,
+    poses.BAD_RESULT,
 )
 
 
@@ -202,20 +206,18 @@ class WorkspaceMap:
     @property
     def reasons(self) -> np.ndarray:
         """(nr, nx) str: the reason name of every point."""
-        return np.asarray(validation.REASONS)[self.reason]
+        return np.asarray(poses.REASONS)[self.reason]
 
     @property
     def counts(self) -> dict:
         """Number of points per reason, for the reasons that occur (``"valid"`` included)."""
-        hist = np.bincount(self.reason.ravel(), minlength=len(validation.REASONS))
-        return {validation.REASONS[r]: int(hist[r]) for r in range(len(hist)) if hist[r]}
+        hist = np.bincount(self.reason.ravel(), minlength=len(poses.REASONS))
+        return {poses.REASONS[r]: int(hist[r]) for r in range(len(hist)) if hist[r]}
 
     @property
     def reachable(self) -> np.ndarray:
         """(nr, nx) bool: both links reach A (the reachable workspace)."""
-        return ~np.isin(
-            self.reason, (validation.UNREACHABLE, validation.NONFINITE, validation.ALPHA_RANGE)
-        )
+        return ~np.isin(self.reason, (poses.UNREACHABLE, poses.NONFINITE, poses.ALPHA_RANGE))
 
     def columns(self) -> dict:
         """The map as flat named columns, one entry per grid point (row-major), with units."""
@@ -265,7 +267,7 @@ class WorkspaceMap:
             "tau_max [N]": np.asarray(self.tau_max).tolist(),
             "motion": motion,
             **({"extras": dict(self.settings)} if self.settings else {}),
-            "reasons": list(validation.REASONS),
+            "reasons": list(poses.REASONS),
             "units": UNITS,
             "parameters": self.params.as_dict(),
         }
@@ -315,7 +317,7 @@ def _pyarrow():
 
 
 def _axis(name, value, unit):
-    a = validation.real_array(name, value)
+    a = inputs.real_array(name, value)
     if a.ndim != 1:
         raise ValueError(f"{name} must be a number or a 1-D grid ({unit}), got shape {a.shape}")
     if a.size == 0:
@@ -331,7 +333,7 @@ def _motion(name, value, npts, shape):
     """(3,) or per point (npts, 3) from None, (3,), (npts, 3) or (*shape, 3)."""
     if value is None:
         return np.zeros(3)
-    a = validation.real_array(name, value).astype(np.float64)
+    a = inputs.real_array(name, value).astype(np.float64)
     if a.shape == (3,):
         out = a
     elif a.shape in ((npts, 3), tuple(shape) + (3,)):
@@ -376,167 +378,6 @@ def grid_points(x, y, alpha=0.0):
     return P, plane, float(fixed), x, rows
 
 
-def payload_limits(values, slopes, actuators_active, d_alpha_allow, tau_max, direction=+1):
-    """Largest force along ``direction`` X at A per sample and the index of its binding limit.
-
-    ``values`` (N, 6): d_alpha (rad) and tau (N) at no additional load; ``slopes`` (N, 6): their
-    change per unit Fx (rad/N, N/N); only d_alpha and the active actuators count
-    (``actuators_active`` (5,) bool). Returns ``(F (N,), names (N,) str)`` from
-    :func:`pkmflex.simulation.largest_load`; ``"none"`` where F is infinite.
-    """
-    keep = np.concatenate([[True], np.asarray(actuators_active, dtype=bool)])
-    names = np.array(("d_alpha",) + JOINTS, dtype=object)[keep]
-    c = np.concatenate([[float(d_alpha_allow)], np.asarray(tau_max, dtype=np.float64)])[keep]
-    F, which = largest_load(values[:, keep], direction * slopes[:, keep], c)
-    return F, np.where(np.isinf(F), "none", names.astype(str)[which])
-
-
-#: Below this bound on cond(J_a) the closed-form eigenvalues of J_a^T J_a give cond(J_a) to
-#: about eps cond^2 < 1e-9 relative; above it, an SVD of J_a.
-_GRAM_COND_MAX = 1.0e3
-
-
-def active_cond(robot, P, cond_gram):
-    """2-norm condition number of the active Jacobian at poses P (M, 3).
-
-    ``cond_gram`` (M,): the kernel's Frobenius condition number of N = J_a^T J_a, whose square
-    root bounds cond2(J_a) from above. Where that bound is below ``_GRAM_COND_MAX``, cond2(J_a)
-    is ``sqrt(lambda_max / lambda_min)`` from the closed-form (trigonometric) eigenvalues of the
-    symmetric 3x3 N, vectorized; elsewhere the singular values of J_a (``numpy.linalg``), which
-    stay accurate up to the singular poses. Both from the compiled Jacobian.
-    """
-    m = P.shape[0]
-    J = np.empty((15, m))
-    kernels.jacobian(np.ascontiguousarray(P.T), robot._theta, J)
-    rows = J.reshape(5, 3, m)[robot._active > 0]  # (k, 3, M)
-    N = np.einsum("rim,rjm->ijm", rows, rows)
-    a, b, c, d, e, f = N[0, 0], N[0, 1], N[0, 2], N[1, 1], N[1, 2], N[2, 2]
-    q = (a + d + f) / 3.0
-    p = np.sqrt(((a - q) ** 2 + (d - q) ** 2 + (f - q) ** 2 + 2.0 * (b * b + c * c + e * e)) / 6.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        A, D, F = (a - q) / p, (d - q) / p, (f - q) / p
-        Bn, Cn, En = b / p, c / p, e / p
-        r = 0.5 * (A * (D * F - En * En) - Bn * (Bn * F - En * Cn) + Cn * (Bn * En - D * Cn))
-        phi = np.arccos(np.clip(r, -1.0, 1.0)) / 3.0
-        big = q + 2.0 * p * np.cos(phi)
-        small = q + 2.0 * p * np.cos(phi + 2.0 * math.pi / 3.0)
-        cond = np.sqrt(big / small)
-    cond = np.where(p == 0.0, 1.0, cond)  # N a multiple of the identity
-    hard = ~(np.sqrt(cond_gram) <= _GRAM_COND_MAX) | ~np.isfinite(cond)
-    if hard.any():
-        cond[hard] = validation.exact_cond(J[:, hard], robot._active)
-    return cond
-
-
-def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=None):
-    """Actuator forces and d_alpha under a force distribution at poses where the model is
-    defined, and the least force ratio.
-
-    Parameters
-    ----------
-    robot : Manipulator
-    P : (M, 3) array
-        Poses (m, m, rad), every one reachable and regular (the map's ``model_valid``).
-    pdot, pddot, f_ext : (3,) or (M, 3) array
-        Motion and external wrench at A (SI units).
-    strategy : {"weighted", "min-deformation", "min-max-force"}
-    limits : (5,) array
-        Force limits (N), joint order.
-    weights : None or (5,) array
-        Weights of ``"weighted"`` (1/N^2); None: ``1 / limits^2``.
-
-    Returns
-    -------
-    tau : (M, 5) float
-        The distribution's forces (N), 0 for inactive actuators.
-    d_alpha : (M,) float
-        d_alpha = a0 + b . tau under those forces (rad), Eq. 49.
-    ratio : (M,) float
-        ``max_j |tau_j| / tau_max_j``: for ``"min-max-force"`` the least over every balancing
-        distribution, s*; for ``"min-deformation"`` that of its own forces (at most 1); where
-        no distribution fits (both, > 1: infeasible) s*; 0 for ``"weighted"``.
-    """
-    _, (lim, wts, code) = dist_mod.row("actuator_forces", strategy, limits, weights)
-    m = P.shape[0]
-    tau, d_alpha, ratio = np.empty((m, 5)), np.empty(m), np.empty(m)
-    given = [np.broadcast_to(np.asarray(a, dtype=np.float64), (m, 3)) for a in (pdot, pddot, f_ext)]
-    for lo in range(0, m, CHUNK):
-        hi = min(m, lo + CHUNK)
-        n = hi - lo
-        pc, pd, pdd, fe = (np.ascontiguousarray(a[lo:hi].T) for a in (P, *given))
-        t, da, c, r = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
-        dist_mod.forces_chain(
-            pc,
-            pd,
-            pdd,
-            fe,
-            robot._theta,
-            robot._active,
-            lim,
-            wts,
-            code,
-            t,
-            da,
-            c,
-            r,
-            np.empty((7, n)),
-        )
-        tau[lo:hi], d_alpha[lo:hi], ratio[lo:hi] = t.T, da[0], r[0]
-    return tau, d_alpha, ratio
-
-
-def stiffness_fields(robot, P, length=None) -> dict:
-    """Principal and coordinate stiffnesses of the stiffness model at regular poses.
-
-    Parameters
-    ----------
-    robot : Manipulator
-        Its parameters' ``k_slider``, ``k_link`` (and the strut chains) set the stiffness.
-    P : (M, 3) array
-        Poses (m, m, rad) where the model is defined.
-    length : float, optional
-        Length scale of alpha for the principal stiffnesses (m), default ``params.l0``.
-
-    Returns
-    -------
-    dict
-        ``k_principal`` (3, M) N/m, ascending, ``inf`` for the directions of rigid chains;
-        ``k_min`` (M,) N/m, the softest; ``k_x``, ``k_y`` (M,) N/m and ``k_alpha`` (M,) N m/rad,
-        ``1 / C_ii`` of the compliance C (inf where C_ii = 0), all from
-        :meth:`~pkmflex.Manipulator.principal_stiffness`: ``C = V diag(1 / k) V^T`` in
-        ``(x, y, length alpha)``, the rigid directions adding no compliance.
-    """
-    from .stiffness import principal_stiffness
-
-    if P.shape[0] == 0:
-        empty = np.empty(0)
-        return {
-            "k_principal": np.empty((3, 0)),
-            "k_min": empty,
-            "k_x": empty,
-            "k_y": empty,
-            "k_alpha": empty,
-        }
-    res = principal_stiffness(robot, P, length, on_invalid="mask")
-    ps = res.value
-    k = np.atleast_2d(ps.stiffness)  # (M, m)
-    V = ps.directions.reshape(k.shape[0], 3, -1)  # (M, 3, m)
-    mm = k.shape[1]
-    kp = np.full((3, k.shape[0]), np.inf)
-    kp[:mm] = k.T
-    kp[:, ~res.valid] = np.nan
-    with np.errstate(divide="ignore"):
-        diag = np.einsum("mij,mj->im", V**2, 1.0 / k)  # (3, M) compliances, scaled
-        kd = 1.0 / diag
-    return {
-        "k_principal": kp,
-        "k_min": kp[0].copy(),
-        "k_x": kd[0],
-        "k_y": kd[1],
-        "k_alpha": kd[2] * ps.length**2,
-    }
-
-
 def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length):
     """The extra fields (flat, (n,) or (k, n)) and their settings for :func:`workspace_map`."""
     extra, settings = {}, {}
@@ -548,7 +389,7 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
             tau, d_alpha, r = distribution_fields(
                 robot, Pi, sel["pdot"], sel["pddot"], sel["f_ext"], s, limits, weights
             )
-            if s in dist_mod.CONSTRAINED:
+            if s in distributions.CONSTRAINED:
                 if s == "min-max-force":  # its ratio is the least one; min-deformation's
                     ratio = r  # is that of its own forces (above 1 only where infeasible)
                 bad = r > 1.0
@@ -571,8 +412,6 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
             w = 1.0 / limits**2 if weights is None else weights
             settings["weights [1/N^2]"] = np.asarray(w).tolist()
     if stiff is not None:
-        from .stiffness import rigid_chains
-
         fields = stiffness_fields(stiff, Pi, length)
         for name, v in fields.items():
             full = np.full((v.shape[0], n) if v.ndim == 2 else n, np.nan)
@@ -589,17 +428,17 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
     return extra, settings
 
 
-def _strategies(distributions) -> tuple:
-    if distributions is None:
+def _strategies(requested) -> tuple:
+    if requested is None:
         return ()
-    names = (distributions,) if isinstance(distributions, str) else tuple(distributions)
+    names = (requested,) if isinstance(requested, str) else tuple(requested)
     for s in names:
         if s == "min-norm":
             raise ValueError(
                 "the minimum-norm distribution is the map's own d_alpha and tau; "
                 f"distributions= takes the others, among {MAP_DISTRIBUTIONS}"
             )
-        dist_mod.check_strategy(s, MAP_DISTRIBUTIONS)
+        distributions.check_strategy(s, MAP_DISTRIBUTIONS)
     return tuple(dict.fromkeys(names))
 
 
@@ -629,7 +468,7 @@ def _stiffness_robot(robot, stiffness):
     import warnings
 
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", validation.PkmflexWarning)
+        warnings.simplefilter("ignore", errors.PkmflexWarning)
         return Manipulator(stiffness, robot.actuators, cond_max=robot.cond_max)
 
 
@@ -710,12 +549,12 @@ def workspace_map(
         raise ValueError(
             f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
         )
-    limits = _tau_limits(tau_max)
+    limits = distributions.tau_limits(tau_max)
     strategies = _strategies(distributions)
     if weights is not None:
         if "weighted" not in strategies:
             raise ValueError("weights apply to distributions=('weighted', ...)")
-        weights = dist_mod.per_joint("weights", weights)
+        weights = distributions.per_joint("weights", weights)
     stiff = _stiffness_robot(robot, stiffness)
     if stiffness_length is not None and stiff is None:
         raise ValueError("stiffness_length applies to stiffness=True (or a Parameters)")
@@ -874,7 +713,5 @@ def write(
         else:
             raise ValueError(f"format must be 'npz' or 'parquet', got {fmt!r}")
     if figures:
-        from .design_plots import workspace_figures
-
         written += workspace_figures(m, out, prefix)
     return written

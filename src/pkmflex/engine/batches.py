@@ -19,7 +19,9 @@ import sys
 
 import numpy as np
 
-from . import kernels, layout, posecodes, resultpool, validation
+from ..model import errors
+from . import kernels, layout, poses, resultpool
+from .inputs import on_invalid_mode, real_array
 from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
@@ -58,7 +60,7 @@ def progress_hook(progress):
 def _rows(name, value, width=3):
     """``(array (M, width) of real numbers, single)`` from a ``(width,)`` or ``(M, width)``
     input."""
-    a = validation.real_array(name, value)
+    a = real_array(name, value)
     if a.ndim == 1 and a.shape[0] == width:
         return a[None, :], True
     if a.ndim == 2 and a.shape[1] == width:
@@ -155,7 +157,7 @@ def evaluate(
     The row's result, ``(N, *shape)`` per output, or ``(*shape)`` for a single sample.
     """
     qty: Quantity = QUANTITIES[name]
-    mask = validation.on_invalid_mode(on_invalid)
+    mask = on_invalid_mode(on_invalid)
     report = progress_hook(progress)
     P, single = _rows("p", p)
     n = P.shape[0]
@@ -180,10 +182,10 @@ def evaluate(
     struts = robot._active[2:] > 0 if telescopic else None
     # the estimate of cond(J_a) from the kernel's own output, counted after the pose checks
     count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
-    limits = posecodes.limits(
+    limits = poses.limits(
         robot.params,
-        validation.ALPHA_MAX,
-        validation.STRUT_MIN,
+        poses.ALPHA_MAX,
+        poses.STRUT_MIN,
         columns,
         struts,
         robot.cond_max if count_cond else np.inf,
@@ -241,7 +243,7 @@ def evaluate(
             flagged = cc.any()
             any_flagged |= flagged
             if flagged:
-                cc[cc == posecodes.TO_CONFIRM] = validation.VALID
+                cc[cc == poses.TO_CONFIRM] = poses.VALID
             # what follows reads the chunk as (k, m) columns: transposed views
             Pc = given[0].T
             Rc = {k: a.T for k, a in zip(R, given[1:])}
@@ -251,10 +253,10 @@ def evaluate(
             flagged = True  # the column kernels' chunks are always checked
             b = buffers.get(m)
             Pc = b["p"]
-            layout.gather(P, lo, Pc, cc, validation.NONFINITE)
+            layout.gather(P, lo, Pc, cc, poses.NONFINITE)
             Rc = {}
             for k, a in R.items():
-                layout.gather(a, lo, b[k], cc, validation.NONFINITE)
+                layout.gather(a, lo, b[k], cc, poses.NONFINITE)
                 Rc[k] = b[k]
             if qty.kernel == "inverse_kinematics":
                 q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
@@ -271,32 +273,30 @@ def evaluate(
                 if qty.checks:
                     q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
         if not qty.rows:
-            posecodes.pose_codes(Pc, q, cos_beta, limits, cc)
+            poses.pose_codes(Pc, q, cos_beta, limits, cc)
         i, conds, ratios = None, {}, None
         # a row kernel's chunk without a flag: every sample valid, its outputs finite, far
         # from singular and small, so no check of the outputs is needed
         if flagged:
             conds, ratios = _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond)
             if qty.rows:
-                j = layout.mark_rows_first_invalid(
-                    tuple(written.values()), cc, validation.BAD_RESULT
-                )
+                j = layout.mark_rows_first_invalid(tuple(written.values()), cc, poses.BAD_RESULT)
                 i = None if j < 0 else j
             else:
                 for name, buf in bufs.items():
                     if name in rows_out:
-                        layout.scatter(buf, rows_out[name], lo, cc, validation.BAD_RESULT)
+                        layout.scatter(buf, rows_out[name], lo, cc, poses.BAD_RESULT)
                     elif name != "checks":  # the checks' values were tested by the pose checks
-                        layout.mark_nonfinite(buf, cc, validation.BAD_RESULT)
-                i = validation.first_invalid(cc)
+                        layout.mark_nonfinite(buf, cc, poses.BAD_RESULT)
+                i = poses.first_invalid(cc)
         if i is not None and q is None:
             q = _joint_coordinates(Pc, theta)
         if i is not None:
             message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts, ratios)
             if not mask:
-                raise validation.InvalidSampleError(message, index=lo + i, reason=reason)
+                raise errors.InvalidSampleError(message, index=lo + i, reason=reason)
             first = first if first is not None else message
-            bad = cc != validation.VALID
+            bad = cc != poses.VALID
             for rows in rows_out.values():
                 rows[lo:hi][bad] = np.nan
         if report is not None:
@@ -310,17 +310,17 @@ def evaluate(
         value = qty.result(out)
     else:
         value = out[kept[0].name] if kept else None
-    return validation.Masked(value, validation.report(code, first)) if mask else value
+    return poses.Masked(value, poses.report(code, first)) if mask else value
 
 
 def _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond):
     """The singularity and feasibility checks of a chunk's outputs ``bufs`` ((k, m) each),
     marking ``cc`` in place; returns (the exact condition numbers by sample, the feasibility
     ratios or None), for the message."""
-    suspects = count_cond and posecodes.singular_candidates(bufs["cond"][0], robot.cond_max, cc)
+    suspects = count_cond and poses.singular_candidates(bufs["cond"][0], robot.cond_max, cc)
     conds = {}
     if qty.singular == "mass":
-        _, conds = validation.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
+        _, conds = poses.mass_codes(bufs["cond_M"][0], robot.cond_max, cc)
     elif qty.singular is not None and (qty.singular != "cond" or suspects):
         if qty.singular == "cond":
             # condF(J_a^T J_a) >= cond2(J_a)^2: its square root bounds cond2(J_a) from
@@ -329,19 +329,19 @@ def _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond):
                 est = np.sqrt(bufs["cond"][0])
         else:
             with np.errstate(all="ignore"):
-                est = validation.active_cond_estimate(bufs["J"], robot._active)
-        _, conds = validation.singular_codes(
+                est = poses.active_cond_estimate(bufs["J"], robot._active)
+        _, conds = poses.singular_codes(
             est,
             lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta),
             robot._active,
             robot.cond_max,
             cc,
-            validation.FREE if qty.free else validation.SINGULAR,
+            poses.FREE if qty.free else poses.SINGULAR,
         )
     ratios = None
     if qty.feasibility is not None:
         ratios = bufs[qty.feasibility][0]
-        validation.infeasible_codes(cc, ratios)
+        poses.infeasible_codes(cc, ratios)
     return conds, ratios
 
 
@@ -413,14 +413,14 @@ def _jacobian_at(Pc, idx, theta):
 
 def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None, ratios=None):
     """(message, reason) for sample ``i`` of a chunk starting at ``lo``."""
-    if cc[i] == validation.NONFINITE:
+    if cc[i] == poses.NONFINITE:
         given = {"p": Pc, **Rc}
         key = next(k for k, a in given.items() if not np.isfinite(a[:, i]).all())
         return (
             f"{key} is not finite at sample {lo + i}: {given[key][:, i].tolist()}",
             "non-finite input",
         )
-    reason = validation.describe(
+    reason = poses.describe(
         robot.params,
         Pc,
         i,
@@ -432,4 +432,4 @@ def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None, ratios=None):
         struts,
         ratio=None if ratios is None else float(ratios[i]),
     )
-    return validation.invalid_message(Pc, i, reason, index=lo + i), reason
+    return poses.invalid_message(Pc, i, reason, index=lo + i), reason

@@ -5,7 +5,7 @@ This module only imports them and checks that their parameter order is the one o
 ``(k, N)`` out (see each kernel's docstring).
 """
 
-from .generated import (
+from ..generated import (
     chain,
     deformation,
     design,
@@ -16,7 +16,7 @@ from .generated import (
     redundancy,
     stiffness,
 )
-from .parameters import PARAMETER_NAMES
+from ..model.parameters import PARAMETER_NAMES
 
 _STALE = [
     m.__name__

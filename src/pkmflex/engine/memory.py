@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 
+from ..model.errors import MemoryBudgetError
 from . import resultpool
 
 #: Fraction of the available memory a single run may plan to use; the rest is headroom for
@@ -33,10 +34,6 @@ ADVICE = (
     "split it into pieces (Motion.piece / Trajectory.piece and pkmflex.output.stream_simulation"
     " write each piece as it is computed), or let `pkmflex simulate --out FILE` stream it"
 )
-
-
-class MemoryBudgetError(MemoryError):
-    """A run would need more memory than the machine has available; nothing was allocated."""
 
 
 def available_bytes() -> int:

@@ -41,10 +41,16 @@ argument, the index, the pose and the reason; in mask mode the codes are returne
 
 from __future__ import annotations
 
-import numbers
+import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
+
+from ..generated.chain import _TO_CONFIRM as TO_CONFIRM
+from ..generated.chain import pose_codes as pose_codes
+from . import validity
 
 #: Default threshold on cond(J_a) above which a pose counts as singular.
 COND_MAX = 1.0e8
@@ -85,21 +91,6 @@ REASONS = (
     SINGULAR_MASS,
     INFEASIBLE,
 ) = range(len(REASONS))
-
-ON_INVALID = ("raise", "mask")
-
-
-class PkmflexWarning(UserWarning):
-    """A consistency finding: the inputs are accepted but probably not what was meant."""
-
-
-class InvalidSampleError(ValueError):
-    """A sample of a batch is invalid; ``index`` and ``reason`` say which and why."""
-
-    def __init__(self, message, index=None, reason=None):
-        super().__init__(message)
-        self.index = index
-        self.reason = reason
 
 
 @dataclass(frozen=True)
@@ -160,75 +151,6 @@ class Masked:
     @property
     def counts(self) -> dict:
         return self.report.counts
-
-
-def on_invalid_mode(on_invalid) -> bool:
-    """True for mask mode; refuse anything but ``"raise"`` and ``"mask"``."""
-    if not (isinstance(on_invalid, str) and on_invalid in ON_INVALID):
-        raise ValueError(f"on_invalid must be one of {ON_INVALID}, got {on_invalid!r}")
-    return on_invalid == "mask"
-
-
-def real_array(name, value):
-    """``value`` as an array of real numbers (int or float dtype); refuse anything else."""
-    if value is None:
-        raise TypeError(f"{name} is required")
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be an array of real numbers, got {type(value).__name__}")
-    try:
-        a = np.asarray(value)
-    except Exception as exc:  # ragged lists and the like
-        raise ValueError(f"{name} cannot be read as an array: {exc}") from None
-    kind = a.dtype.kind
-    if kind in "iuf":
-        return a
-    if kind == "O":
-        # object arrays are converted only if every element is a real number
-        if not all(
-            isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)) for v in a.flat
-        ):
-            raise ValueError(
-                f"{name} must hold real numbers, got an object array with non-numeric elements"
-            )
-        return a.astype(np.float64)
-    raise ValueError(f"{name} must hold real numbers, got dtype {a.dtype}")
-
-
-def as_batch(name: str, value, width: int = 3, finite: bool = True):
-    """``(array (width, N) float64 C-contiguous, single)`` from ``(width,)`` or ``(N, width)``.
-
-    ``finite=True`` raises :class:`InvalidSampleError` at the first sample holding NaN or inf;
-    ``finite=False`` leaves them to the caller.
-    """
-    a = real_array(name, value)
-    if a.ndim == 1 and a.shape[0] == width:
-        single = True
-        a = a[None, :]
-    elif a.ndim == 2 and a.shape[1] == width:
-        single = False
-    else:
-        raise ValueError(f"{name} must have shape ({width},) or (N, {width}), got {a.shape}")
-    with np.errstate(over="ignore"):  # e.g. float128 beyond the float64 range -> inf
-        a = np.ascontiguousarray(a.T, dtype=np.float64)
-    if finite:
-        bad = ~np.isfinite(a).all(axis=0)
-        if bad.any():
-            i = int(np.argmax(bad))
-            raise InvalidSampleError(
-                f"{name} is not finite at sample {i}: {a[:, i].tolist()}",
-                index=i,
-                reason="non-finite input",
-            )
-    return a, single
-
-
-def match_batch(name: str, a: np.ndarray, n: int) -> np.ndarray:
-    """Broadcast a (k, 1) batch to (k, n); refuse any other mismatch."""
-    if a.shape[1] == n:
-        return a
-    if a.shape[1] == 1:
-        return np.ascontiguousarray(np.broadcast_to(a, (a.shape[0], n)))
-    raise ValueError(f"{name} has {a.shape[1]} samples, p has {n}")
 
 
 # -- per-sample reason codes ------------------------------------------------------------------
@@ -408,3 +330,54 @@ def first_invalid(code) -> int | None:
 def invalid_message(P, i, reason, index=None):
     """Message for column ``i`` of ``P``, numbered ``index`` in the whole batch (default i)."""
     return f"invalid pose at sample {i if index is None else index} ({_pose_text(P, i)}): {reason}"
+
+
+# -- the limits of the emitted pose checks ----------------------------------------------------
+def limits(params, alpha_max, strut_min, columns, struts, cond_max=math.inf):
+    """:func:`_limits`, remembered per setting (``struts``: None or a (3,) bool array)."""
+    key = None if struts is None else tuple(bool(s) for s in struts)
+    return _limits(params, alpha_max, strut_min, bool(columns), key, float(cond_max))
+
+
+@functools.lru_cache(maxsize=64)
+def _limits(params, alpha_max, strut_min, columns, struts, cond_max):
+    """The (18,) float vector of the pose checks (``lim``): the reach interval of x, ``alpha_max``,
+    ``strut_min``, ``H - h``, 1.0 with the column check (0.0 without), the telescopic ranges of
+    struts 1-3 (lower, upper; ``[-inf, inf]`` for a strut not checked, which every length that
+    passes the finiteness check before it meets); the ``cond_max`` above which a row kernel
+    flags a sample's condition estimate for the exact check (inf: no singularity check); and the
+    small-deformation limits of :mod:`pkmflex.validity`, ``D_ALPHA_MAX``, the reciprocals of the
+    struts' scales and ``STRAIN_MAX``, beyond which the deformation kernel flags a sample."""
+
+    v = np.empty(18)
+    v[0], v[1] = params.d / 2 - params.L2, -params.d / 2 + params.L1
+    v[2], v[3] = alpha_max, strut_min
+    v[4] = params.H - params.h
+    v[5] = 1.0 if columns else 0.0
+    for i in range(3):
+        a, b = getattr(params, f"l{i + 1}1"), getattr(params, f"l{i + 1}2")
+        on = struts is not None and struts[i]
+        v[6 + i] = max(a, b) if on else -np.inf
+        v[9 + i] = a + b if on else np.inf
+    v[12] = cond_max
+    v[13] = validity.D_ALPHA_MAX
+    v[14:17] = validity.inverse_strut_scale(params)
+    v[17] = validity.STRAIN_MAX
+    v.flags.writeable = False  # shared by every call with the same setting
+    return v
+
+
+@njit(cache=True, error_model="numpy")
+def singular_candidates(cond, cond_max, code):
+    """The samples still valid (``code`` 0) whose ``sqrt(cond)`` exceeds ``cond_max`` or is NaN.
+
+    Parameters
+    ----------
+    cond : (m,) condF(J_a^T J_a), which bounds cond2(J_a)^2 from above
+    cond_max : float
+    code : (m,) int8 reason codes
+    """
+    suspects = 0
+    for j in range(code.shape[0]):
+        suspects += (code[j] == 0) & (not (math.sqrt(cond[j]) <= cond_max))
+    return suspects

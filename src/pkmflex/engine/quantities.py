@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import distributions, validity
-from .results import Deflection, Deformation, InverseKinematics
+from ..model.results import Deflection, Deformation, InverseKinematics
+from . import validity
 
 
 @dataclass(frozen=True)
@@ -134,29 +134,30 @@ def _inverse_kinematics(o):
     return InverseKinematics(o["q"], beta, phi)
 
 
-def _tau(o):
+def tau_result(o):
     return o["tau"]
 
 
-def _deformation(o):
+def deformation_result(o):
     return Deformation(o["d_alpha"], o["u"], o["u_joint"], o["U"], o["tau"])
 
 
 def _deflection(o):
-    return Deflection(o["dp"], _tau(o), o["link_force"], o["slider_deviation"])
+    return Deflection(o["dp"], tau_result(o), o["link_force"], o["slider_deviation"])
 
 
 def _design(o):
-    _tau(o)
+    tau_result(o)
     return o
 
 
-def _small_deformation(robot, o):
+def warn_small_deformation(robot, o):
     # warn_outside -> here -> batches.evaluate -> Manipulator.deformation -> the caller
     validity.warn_outside(robot.params, o["d_alpha"], o["u"], o["u_joint"], stacklevel=5)
 
 
-_V3 = (3,)
+#: The per-sample shape of a 3-vector (a pose, a wrench, a deflection).
+V3 = (3,)
 IK_OUTPUTS = (Output("q", 5, (5,)), Output("beta_sc", 4, (4,)), Output("phi_sc", 6, (6,)))
 CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()))
 CHECKS = (Output("checks", 7, (7,)),)
@@ -172,14 +173,14 @@ QUANTITIES = {
     "generalized_forces": Quantity(
         "generalized_forces_checked",
         ("pdot", "pddot"),
-        (Output("Q", 3, _V3),),
+        (Output("Q", 3, V3),),
         "Q",
         keep=("Q",),
         rows=True,
     ),
     "mass_matrix": Quantity("mass_matrix", (), (Output("M", 9, (3, 3)),), "M"),
-    "bias_forces": Quantity("bias_forces", ("pdot",), (Output("C", 3, _V3),), "C"),
-    "gravity_forces": Quantity("gravity_forces", (), (Output("G", 3, _V3),), "G"),
+    "bias_forces": Quantity("bias_forces", ("pdot",), (Output("C", 3, V3),), "C"),
+    "gravity_forces": Quantity("gravity_forces", (), (Output("G", 3, V3),), "G"),
     "actuator_forces": Quantity(
         "full_chain_checked",
         ("pdot", "pddot", "f_ext"),
@@ -187,14 +188,14 @@ QUANTITIES = {
         "tau",
         uses_active=True,
         singular="cond",
-        result=_tau,
+        result=tau_result,
         keep=("tau",),
         rows=True,
     ),
     "forward_dynamics": Quantity(
         "forward_dynamics",
         ("pdot", "tau", "f_ext"),
-        (Output("pdd", 3, _V3), Output("cond_M", 1, ())),
+        (Output("pdd", 3, V3), Output("cond_M", 1, ())),
         "pddot",
         uses_active=True,
         singular="mass",
@@ -206,18 +207,18 @@ QUANTITIES = {
         ("pdot", "pddot", "f_ext"),
         (
             Output("tau", 5, (5,)),
-            Output("u", 3, _V3),
-            Output("u_joint", 3, _V3),
-            Output("U", 3, _V3),
+            Output("u", 3, V3),
+            Output("u_joint", 3, V3),
+            Output("U", 3, V3),
         )
         + CHAIN_TAIL,
         "deformation",
         uses_active=True,
         singular="cond",
-        result=_deformation,
+        result=deformation_result,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
         rows=True,
-        check=_small_deformation,
+        check=warn_small_deformation,
         flags_check=True,
     ),
     # the stiffness model (MODEL.md, "Stiffness"; pkmflex.stiffness)
@@ -241,7 +242,7 @@ QUANTITIES = {
         "deflection",
         ("pdot", "pddot", "f_ext"),
         (
-            Output("dp", 3, _V3),
+            Output("dp", 3, V3),
             Output("tau", 5, (5,)),
             Output("link_force", 2, (2,)),
             Output("slider_deviation", 2, (2,)),
@@ -258,7 +259,7 @@ QUANTITIES = {
         "deflection",
         ("pdot", "pddot", "f_ext"),
         (
-            Output("dp", 3, _V3),
+            Output("dp", 3, V3),
             Output("tau", 5, (5,)),
             Output("link_force", 2, (2,)),
             Output("slider_deviation", 2, (2,)),
@@ -267,7 +268,7 @@ QUANTITIES = {
         "tau",
         uses_active=True,
         singular="cond",
-        result=_tau,
+        result=tau_result,
         free=True,
         keep=("tau",),
     ),
@@ -276,17 +277,17 @@ QUANTITIES = {
         ("pdot", "pddot", "f_ext"),
         (
             Output("tau", 5, (5,)),
-            Output("u", 3, _V3),
-            Output("u_joint", 3, _V3),
-            Output("U", 3, _V3),
+            Output("u", 3, V3),
+            Output("u_joint", 3, V3),
+            Output("U", 3, V3),
         )
         + CHAIN_TAIL,
         "deformation",
         uses_active=True,
         singular="cond",
-        result=_deformation,
+        result=deformation_result,
         keep=("tau", "u", "u_joint", "U", "d_alpha"),
-        check=_small_deformation,
+        check=warn_small_deformation,
     ),
     # the workspace maps and the design sweeps' exact path (pkmflex.workspace, pkmflex.metrics)
     "design": Quantity(
@@ -314,12 +315,12 @@ def _raw(o):
 
 
 #: Outputs of the redundancy kernel: the minimum-norm forces, the projector onto null(J_a^T),
-#: d_alpha = a0 + b . tau and the condition number (for :func:`distributions.payload`).
+#: d_alpha = a0 + b . tau and the condition number (for :func:`pkmflex.forces.payload.distributed_payload`).
 REDUNDANCY_OUTPUTS = (
     Output("tau", 5, (5,)),
     Output("P", 15, (15,)),
     Output("a0", 1, ()),
-    Output("b", 3, _V3),
+    Output("b", 3, V3),
     Output("cond", 1, ()),
 )
 QUANTITIES["redundancy"] = Quantity(
@@ -331,44 +332,3 @@ QUANTITIES["redundancy"] = Quantity(
     singular="cond",
     result=_raw,
 )
-
-# actuator_forces and deformation under the other force distributions (distributions.row)
-_RATIO = Output("s", 1, ())
-_DIST_CONSTANTS = ("tau_max", "weights", "strategy")
-for _name in distributions.STRATEGIES[1:]:
-    _feasible = "s" if _name in distributions.CONSTRAINED else None
-    QUANTITIES[f"actuator_forces:{_name}"] = Quantity(
-        distributions.forces_chain,
-        ("pdot", "pddot", "f_ext"),
-        (Output("tau", 5, (5,)),) + CHAIN_TAIL + (_RATIO,) + CHECKS,
-        "tau",
-        uses_active=True,
-        constants=_DIST_CONSTANTS,
-        singular="cond",
-        result=_tau,
-        keep=("tau",),
-        checks=True,
-        feasibility=_feasible,
-    )
-    QUANTITIES[f"deformation:{_name}"] = Quantity(
-        distributions.deformation_chain,
-        ("pdot", "pddot", "f_ext"),
-        (
-            Output("tau", 5, (5,)),
-            Output("u", 3, _V3),
-            Output("u_joint", 3, _V3),
-            Output("U", 3, _V3),
-        )
-        + CHAIN_TAIL
-        + (_RATIO,)
-        + CHECKS,
-        "deformation",
-        uses_active=True,
-        constants=_DIST_CONSTANTS,
-        singular="cond",
-        result=_deformation,
-        keep=("tau", "u", "u_joint", "U", "d_alpha"),
-        check=_small_deformation,
-        checks=True,
-        feasibility=_feasible,
-    )

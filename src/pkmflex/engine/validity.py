@@ -21,17 +21,13 @@ import warnings
 import numpy as np
 from numba import njit
 
+from ..model.errors import ValidityWarning
 from .layout import records
-from .validation import PkmflexWarning
 
 #: Largest |d_alpha| (rad) of a small rotation.
 D_ALPHA_MAX = 1.0e-2
 #: Largest axial strain (strut and joint) of a small deformation.
 STRAIN_MAX = 1.0e-2
-
-
-class ValidityWarning(PkmflexWarning):
-    """A result lies outside the small-deformation model's validity."""
 
 
 def _strut_scale(params) -> np.ndarray:

@@ -29,10 +29,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels, lpsolve
-from .paper import STUDY
-
-JOINTS = ("q1", "q2", "l1", "l2", "l3")
+from ..model.machine import JOINTS
+from ..model.results import ForceFamily
+from ..model.study import STUDY
+from . import exact
 
 #: The force distributions, by name.
 STRATEGIES = ("min-norm", "weighted", "min-deformation", "min-max-force")
@@ -44,10 +44,11 @@ CONSTRAINED = ("min-deformation", "min-max-force")
 #: Default force limit of every actuator (N); an assumption, the paper gives none.
 TAU_MAX_DEFAULT = STUDY.tau_max
 
-_CODES = {
-    "weighted": lpsolve.WEIGHTED,
-    "min-deformation": lpsolve.MIN_DEFORMATION,
-    "min-max-force": lpsolve.MIN_MAX_FORCE,
+#: The strategies' codes in the exact solvers (:mod:`pkmflex.forces.exact`).
+CODES = {
+    "weighted": exact.WEIGHTED,
+    "min-deformation": exact.MIN_DEFORMATION,
+    "min-max-force": exact.MIN_MAX_FORCE,
 }
 
 
@@ -129,175 +130,11 @@ def settings(distribution, tau_max, weights):
     return distribution, limits, weights
 
 
-def row(method: str, distribution, tau_max, weights):
-    """The row of :data:`pkmflex.quantities.QUANTITIES` and its constants for ``method``
-    (``"actuator_forces"`` or ``"deformation"``) under a strategy."""
-    name, limits, weights = settings(distribution, tau_max, weights)
-    if name == "min-norm":
-        return method, ()
-    limits = np.full(5, TAU_MAX_DEFAULT) if limits is None else limits
-    wts = np.ones(5) if weights is None else weights
-    return f"{method}:{name}", (limits, wts, np.array([float(_CODES[name])]))
-
-
-# -- the chains the rows run (kernel, then the per-sample programs) -----------------------------
-def forces_chain(
-    p, pd, pdd, fext, theta, w, lim, wts, code, out_tau, out_d_alpha, out_cond, out_s, out_checks
-):
-    """Actuator forces by a strategy over a ``(3, n)`` chunk. ``out_s`` (1, n): the least max
-    ratio s*; ``out_checks`` (7, n): q1, q2, l1, l2, l3, cos(beta_1), cos(beta_2).
-
-    With five active actuators, one emitted pass (:data:`pkmflex.kernels.ONE_PASS_DISTRIBUTIONS`)
-    settles almost every sample; the redundancy kernel and :func:`pkmflex.lpsolve.distribute`
-    run again only for the samples it leaves (degenerate or infeasible ones). Otherwise the
-    redundancy kernel, then :func:`pkmflex.lpsolve.distribute`, and the inverse kinematics for
-    the checks.
-    """
-    n = p.shape[1]
-    strategy = int(code[0])
-    if np.all(w > 0.0):
-        margin = np.empty((1, n))
-        kernels.ONE_PASS_DISTRIBUTIONS[strategy](
-            p,
-            pd,
-            pdd,
-            fext,
-            theta,
-            w,
-            lim,
-            wts,
-            out_tau,
-            out_d_alpha,
-            out_s,
-            margin,
-            out_cond,
-            out_checks,
-        )
-        rows = np.flatnonzero(~(margin[0] > 0.0))
-        if rows.size:
-            given = [np.ascontiguousarray(a[:, rows]) for a in (p, pd, pdd, fext)]
-            t, d, s = np.empty((5, rows.size)), np.empty((1, rows.size)), np.empty((1, rows.size))
-            _distribute(*given, theta, w, lim, wts, strategy, t, d, s)
-            out_tau[:, rows], out_d_alpha[:, rows], out_s[:, rows] = t, d, s
-        return
-    _distribute(
-        p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_d_alpha, out_s, out_cond
-    )
-    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
-    kernels.inverse_kinematics(p, theta, q, bsc, psc)
-    out_checks[:5], out_checks[5:] = q, bsc[1::2]
-
-
-def _distribute(
-    p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_d_alpha, out_s, cond=None
-):
-    """The redundancy kernel, then :func:`pkmflex.lpsolve.distribute` (``cond``: (1, n) for its
-    condition number, None to drop it)."""
-    n = p.shape[1]
-    tau_mn, P, a0, b = np.empty((5, n)), np.empty((15, n)), np.empty((1, n)), np.empty((3, n))
-    cond = np.empty((1, n)) if cond is None else cond
-    kernels.redundancy_chain(p, pd, pdd, fext, theta, w, tau_mn, P, a0, b, cond)
-    lpsolve.distribute(tau_mn, P, a0, b, w, lim, wts, strategy, out_tau, out_d_alpha, out_s)
-
-
-def deformation_chain(
-    p,
-    pd,
-    pdd,
-    fext,
-    theta,
-    w,
-    lim,
-    wts,
-    code,
-    out_tau,
-    out_u,
-    out_u_joint,
-    out_U,
-    out_d_alpha,
-    out_cond,
-    out_s,
-    out_checks,
-):
-    """As :func:`forces_chain`, then Eqs. 44-49 at the forces found (the deformation kernel)."""
-    forces_chain(
-        p,
-        pd,
-        pdd,
-        fext,
-        theta,
-        w,
-        lim,
-        wts,
-        code,
-        out_tau,
-        out_d_alpha,  # overwritten below by Eq. 49 at the same forces
-        out_cond,
-        out_s,
-        out_checks,
-    )
-    kernels.deformation_kernel(
-        p, pd, pdd, out_tau, theta, w, out_u, out_u_joint, out_U, out_d_alpha
-    )
-
-
-# -- the maximum payload -----------------------------------------------------------------------
-def binding_names(mask, fx) -> np.ndarray:
-    """(N,) str: the limits of a bit mask (bit 0 d_alpha, bit 1 + j actuator j) joined by '+';
-    ``"none"`` where the payload is unbounded."""
-    names = ("d_alpha",) + JOINTS
-    out = []
-    for m, f in zip(np.asarray(mask).tolist(), np.asarray(fx).tolist()):
-        parts = [names[k] for k in range(6) if m >> k & 1]
-        out.append("none" if (not parts or f == np.inf) else "+".join(parts))
-    return np.array(out, dtype=str)
-
-
-def payload(robot, p, pdot, pddot, f_ext, unit, limits, allow, distribution, progress=None):
-    """Largest multiple F >= 0 of the load ``unit`` (N, 3) on top of ``f_ext`` (N, 3), per
-    sample, with a strategy that solves a linear program (``"optimal"``,
-    ``"min-deformation"`` or ``"min-max-force"``).
-
-    Returns (F (N,), binding (N,) str). With ``"optimal"`` (and ``"min-deformation"``, which
-    allows the same payload) the binding limits are those of the set of r + 1 limits that
-    cannot all be met beyond F, joined by '+'; with ``"min-max-force"``, ``"d_alpha"`` or the
-    force limits at which no distribution fits any more.
-    """
-    from .batches import evaluate
-
-    mode = lpsolve.MIN_MAX_PAYLOAD if distribution == "min-max-force" else lpsolve.OPTIMAL
-    base = evaluate(robot, "redundancy", p, "raise", progress, pdot=pdot, pddot=pddot, f_ext=f_ext)
-    loaded = evaluate(
-        robot, "redundancy", p, "raise", progress, pdot=pdot, pddot=pddot, f_ext=f_ext + unit
-    )
-
-    def soa(a):
-        return np.ascontiguousarray(a.reshape(a.shape[0], -1).T)
-
-    n = base["tau"].shape[0]
-    fx, mask = np.empty(n), np.empty(n, dtype=np.int64)
-    lpsolve.payload(
-        soa(base["tau"]),
-        soa(loaded["tau"]),
-        soa(base["P"]),
-        soa(base["a0"]),
-        soa(base["b"]),
-        robot.active,
-        np.asarray(limits, dtype=np.float64),
-        float(allow),
-        mode,
-        fx,
-        mask,
-    )
-    return fx, binding_names(mask, fx)
-
-
 # -- the family itself -------------------------------------------------------------------------
 def family(robot, o: dict):
     """:class:`~pkmflex.results.ForceFamily` from the redundancy kernel's outputs ``o`` (the
     ``"redundancy"`` row: tau, P, a0, b, for one sample or (N, ...)); the basis of the null
     space is the eigenvectors of the projector P with eigenvalue 1 (NaN where masked)."""
-    from .results import ForceFamily
 
     single = np.ndim(o["a0"]) == 0
     tau = np.atleast_2d(o["tau"])

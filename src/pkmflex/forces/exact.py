@@ -65,7 +65,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .generated import distribution as programs
+from ..generated import distribution as programs
 
 #: Strategy codes of :func:`distribute`.
 WEIGHTED, MIN_DEFORMATION, MIN_MAX_FORCE = 0, 1, 2

@@ -21,8 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import kernels, validation
-from .manipulator import JOINTS, Manipulator
+from ..engine import inputs, kernels, poses
+from ..model import errors
+from ..model.machine import JOINTS
+from ..robot.manipulator import Manipulator
 
 #: Methods of ``scipy.integrate.solve_ivp``, and the batched fixed-step scheme.
 IVP_METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
@@ -36,13 +38,13 @@ SERIAL_BELOW = 4096
 
 #: Check names, in the order of the margins of :class:`_Workspace`, as in :data:`REASONS`.
 _MARGIN_REASONS = (
-    validation.UNREACHABLE,
-    validation.UNREACHABLE,
-    validation.ZERO_STRUT,
-    validation.ZERO_STRUT,
-    validation.ZERO_STRUT,
+    poses.UNREACHABLE,
+    poses.UNREACHABLE,
+    poses.ZERO_STRUT,
+    poses.ZERO_STRUT,
+    poses.ZERO_STRUT,
 )
-_COLUMN_REASONS = (validation.OFF_COLUMN,) * 4
+_COLUMN_REASONS = (poses.OFF_COLUMN,) * 4
 
 
 @dataclass(frozen=True)
@@ -140,7 +142,7 @@ def _times(t):
 
 def _states(name, value):
     """(M, 3) float64 and single, finite (names the first bad sample)."""
-    a, single = validation.as_batch(name, value)
+    a, single = inputs.as_batch(name, value)
     return np.array(a.T, dtype=np.float64, order="C"), single  # a copy: never the caller's
 
 
@@ -164,7 +166,7 @@ class _Signal:
         if callable(value):
             self.kind, self.fn = "callable", value
             return
-        a = validation.real_array(name, value)
+        a = inputs.real_array(name, value)
         shapes = [(width,), (n, width)] + ([] if single else [(m, n, width)])
         if a.shape not in shapes:
             want = " or ".join(str(s) for s in shapes)
@@ -285,7 +287,7 @@ class _Dynamics:
         """
         try:
             return self.tau.at(t, P, V, idx), self.f_ext.at(t, P, V, idx)
-        except validation.InvalidSampleError:
+        except errors.InvalidSampleError:
             pass
         m = P.shape[1]
         T, F = np.full((5, m), np.nan), np.full((3, m), np.nan)
@@ -295,16 +297,12 @@ class _Dynamics:
                 T[:, sel] = self.tau.at(t, P[:, sel], V[:, sel], idx[sel])
                 F[:, sel] = self.f_ext.at(t, P[:, sel], V[:, sel], idx[sel])
                 break
-            except validation.InvalidSampleError as exc:
+            except errors.InvalidSampleError as exc:
                 j = exc.index
                 gone = sel[j : j + 1] if isinstance(j, int) and 0 <= j < sel.size else sel
                 text = str(exc.reason or exc)
                 name = next(
-                    (
-                        r
-                        for r in sorted(validation.REASONS, key=len, reverse=True)
-                        if text.startswith(r)
-                    ),
+                    (r for r in sorted(poses.REASONS, key=len, reverse=True) if text.startswith(r)),
                     "refused by the force callable",
                 )
                 for g in idx[gone]:
@@ -353,7 +351,7 @@ class _Dynamics:
             r = self.robot.forward_dynamics(
                 P[:, ok].T, V[:, ok].T, T[:, ok].T, F[:, ok].T, on_invalid="mask"
             )
-            names[ok] = np.asarray(validation.REASONS, dtype=object)[r.report.code]
+            names[ok] = np.asarray(poses.REASONS, dtype=object)[r.report.code]
             first = r.report.first
         for j in np.flatnonzero(~ok):
             names[j], msg = self.refusals.get(int(idx[j]), ("integration failed", None))
@@ -378,7 +376,7 @@ class _Workspace:
         self.top = par.H - par.h
         self.reasons = _MARGIN_REASONS + (_COLUMN_REASONS if dyn.columns else ())
         if math.isfinite(dyn.cond_max):
-            self.reasons += (validation.SINGULAR_MASS,)
+            self.reasons += (poses.SINGULAR_MASS,)
         self._key = None
         self.last = None
 
@@ -388,7 +386,7 @@ class _Workspace:
             return self._value
         P, V = y[:3, None].copy(), y[3:, None].copy()
         q, _ = self.dyn.joints(P)
-        m = [*(self.L - np.abs(y[0] - self.c)), *(q[2:5, 0] - validation.STRUT_MIN)]
+        m = [*(self.L - np.abs(y[0] - self.c)), *(q[2:5, 0] - poses.STRUT_MIN)]
         if self.dyn.columns:
             m += [q[0, 0], self.top - q[0, 0], q[1, 0], self.top - q[1, 0]]
         if math.isfinite(self.dyn.cond_max):
@@ -420,19 +418,19 @@ class _Workspace:
         P = y[:3, None].copy()
         q, _ = self.dyn.joints(P)
         conds = {}
-        if self.reasons[k] == validation.SINGULAR_MASS:
+        if self.reasons[k] == poses.SINGULAR_MASS:
             conds = {0: self.dyn.cond_max * math.exp(-self.margins(t, y)[k])}
-        text = validation.describe(
+        text = poses.describe(
             self.dyn.robot.params, P, 0, code, q, conds, self.dyn.cond_max, "pddot"
         )
         reach = self.L - np.abs(y[0] - self.c)
         i = int(np.argmin(reach))
-        if self.reasons[k] == validation.SINGULAR_MASS and reach[i] < 1e-3 * self.L[i]:
+        if self.reasons[k] == poses.SINGULAR_MASS and reach[i] < 1e-3 * self.L[i]:
             text += (
                 f" (link {i + 1} at full extension: |x - c{i + 1}| = "
                 f"{abs(y[0] - self.c[i]):.9g} m, L{i + 1} = {self.L[i]:.6g} m)"
             )
-        return f"left the workspace at t = {t:.9g} s ({validation._pose_text(P, 0)}): {text}"
+        return f"left the workspace at t = {t:.9g} s ({poses._pose_text(P, 0)}): {text}"
 
 
 # -- the integrators -----------------------------------------------------------------------------
@@ -489,7 +487,7 @@ def _solve_one(dyn, t, p0, v0, method, rtol, atol, breaks, m_index=0):
     if sol.status == 1:
         k = next(i for i, te in enumerate(sol.t_events) if len(te))
         t_stop, y_stop = float(sol.t_events[k][0]), sol.y_events[k][0]
-        reason = validation.REASONS[space.reasons[k]]
+        reason = poses.REASONS[space.reasons[k]]
         return tt, P, V, t_stop, y_stop, reason, space.describe(k, t_stop, y_stop)
     t_last, y_last = space.last if space.last is not None else (float(t[0]), Y[:, 0])
     t_last = float(t_last)

@@ -16,45 +16,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import distributions, memory, validation, validity
-from .manipulator import JOINTS, Manipulator
-from .paper import STUDY
+from ..engine import inputs, memory, validity
+from ..forces import distributions
+from ..forces.payload import distributed_payload, largest_load, lever, wrench_at_A
+from ..io import tables
+from ..model.machine import JOINTS
+from ..model.study import STUDY
+from ..robot.manipulator import Manipulator
 from .trajectory import Trajectory
-
-#: Points of the platform at which a payload may act.
-APPLICATION_POINTS = ("A", "B", "centre")
 
 #: Default force limit of every actuator (N); an assumption, the paper gives none.
 TAU_MAX_DEFAULT = distributions.TAU_MAX_DEFAULT
-
-
-def _lever(robot: Manipulator, p: np.ndarray, at: str) -> np.ndarray:
-    """Vector (N, 2) from A to the point of application (m)."""
-    if at not in APPLICATION_POINTS:
-        raise ValueError(f"point of application must be one of {APPLICATION_POINTS}, got {at!r}")
-    frac = {"A": 0.0, "B": 1.0, "centre": 0.5}[at]
-    l0 = robot.params.l0
-    alpha = p[:, 2]
-    return frac * l0 * np.column_stack([-np.sin(alpha), np.cos(alpha)])
-
-
-def wrench_at_A(robot: Manipulator, p, force, at: str = "A") -> np.ndarray:
-    """The wrench about A (Fx, Fy, Mz) (N, 3) of a load applied at point ``at`` of the platform.
-
-    Parameters
-    ----------
-    robot : Manipulator
-    p : (N, 3) poses (m, m, rad)
-    force : (3,) or (N, 3)
-        (Fx, Fy, Mz) applied at ``at`` (N, N, N m); Mz is a pure couple.
-    at : {"A", "B", "centre"}
-        Point of application; "centre" is the midpoint of A-B.
-    """
-    p = np.asarray(p, dtype=np.float64)
-    F = np.broadcast_to(np.asarray(force, dtype=np.float64), p.shape).copy()
-    r = _lever(robot, p, at)
-    F[:, 2] += r[:, 0] * F[:, 1] - r[:, 1] * F[:, 0]
-    return F
 
 
 @dataclass(frozen=True)
@@ -188,7 +160,7 @@ class SimulationResult:
             )
         if direction not in (1, -1):
             raise ValueError(f"direction must be +1 or -1, got {direction!r}")
-        limits = _tau_limits(tau_max)
+        limits = distributions.tau_limits(tau_max)
         memory.require(len(self), memory.PAYLOAD_BYTES, "the maximum payload")
         dist = (
             self.distribution
@@ -203,7 +175,7 @@ class SimulationResult:
         else:
             if weights is not None:
                 raise ValueError(f"weights apply to distribution='weighted', not {dist!r}")
-            fx, binding = distributions.payload(
+            fx, binding = distributed_payload(
                 self.robot,
                 self.p,
                 self.pdot,
@@ -290,44 +262,12 @@ class SimulationResult:
         The header names every column with its unit; numbers are written in their shortest
         exact decimal form, so :func:`read_csv` returns them bit for bit.
         """
-        write_csv(path, self.columns(payload))
+        tables.write_csv(path, self.columns(payload))
 
     def write(self, path, payload: Payload | None = None, fmt: str | None = None) -> None:
         """Write the result as CSV, Parquet or ``.npz`` (``fmt`` or the extension of
         ``path``; see :mod:`pkmflex.output`), one row per sample."""
-        from . import output
-
-        output.write(path, self.columns(payload), fmt)
-
-
-def largest_load(offset, slope, limit):
-    """Largest ``F >= 0`` with ``|offset_k + slope_k F| <= limit_k`` for every k, per row.
-
-    Parameters
-    ----------
-    offset, slope : (N, K) values of the limited quantities at no load and their change per
-        unit load
-    limit : (K,) positive limits
-
-    Returns
-    -------
-    F : (N,) the largest load; 0 where a quantity is already beyond its limit at no load,
-        ``inf`` where no quantity changes with the load
-    which : (N,) int, index k of the limit that binds (the first exceeded one where F = 0)
-    """
-    a, b = np.asarray(offset, dtype=np.float64), np.asarray(slope, dtype=np.float64)
-    c = np.asarray(limit, dtype=np.float64)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        # |a + b F| reaches c where b F = c sign(b) - a, on the side b moves towards
-        f = np.where(b != 0.0, (c - a * np.sign(b)) / np.abs(b), np.inf)
-    exceeded = np.abs(a) > c
-    f = np.where(exceeded, 0.0, np.maximum(f, 0.0))
-    which = np.where(exceeded.any(axis=1), np.argmax(exceeded, axis=1), np.argmin(f, axis=1))
-    return f[np.arange(f.shape[0]), which], which
-
-
-def _tau_limits(tau_max) -> np.ndarray:
-    return distributions.tau_limits(tau_max)
+        tables.write(path, self.columns(payload), fmt)
 
 
 def _kept(a):
@@ -392,11 +332,11 @@ def simulate(
         F = np.zeros((n, 3))  # for the result; the kernels are told there is no load
         load = None
     else:
-        F, single = validation.as_batch("f_ext", f_ext)  # names the first non-finite sample
-        F = validation.match_batch("f_ext", F, n).T
+        F, single = inputs.as_batch("f_ext", f_ext)  # names the first non-finite sample
+        F = inputs.match_batch("f_ext", F, n).T
         F = wrench_at_A(robot, p, F, at)
         load = F
-    _lever(robot, p[:1], at)  # validates ``at`` when f_ext is None
+    lever(robot, p[:1], at)  # validates ``at`` when f_ext is None
     memory.require(n, memory.SIMULATION_BYTES, "simulate")
     dist, limits, wts = distributions.settings(distribution, tau_max, weights)
     d = robot.deformation(
@@ -427,18 +367,3 @@ def simulate(
         tau_max=limits,
         weights=wts,
     )
-
-
-def write_csv(path, columns: dict) -> None:
-    """Write named columns (equal length; numbers or strings) as CSV with a header row
-    (:func:`pkmflex.output.write`: pyarrow's writer when installed)."""
-    from . import output
-
-    output.write(path, columns, "csv")
-
-
-def read_csv(path) -> dict:
-    """Read a CSV written by :func:`write_csv`: ``{name: (N,) float array or str array}``."""
-    from . import output
-
-    return output.read(path, "csv")

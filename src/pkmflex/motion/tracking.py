@@ -24,10 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..forces import distributions
+from ..forces.payload import largest_load
+from ..model.machine import JOINTS
+from ..model.study import STUDY
+from ..robot.manipulator import Manipulator
 from .integration import ATOL, IntegrationResult, integrate
-from .manipulator import JOINTS, Manipulator
-from .paper import STUDY
-from .simulation import _tau_limits, largest_load
 from .trajectory import Trajectory, line_trajectory
 
 #: Force distributions by name; a callable ``(p, pdot, pddot, f_ext) -> tau (5,)`` also works.
@@ -162,7 +164,7 @@ def controller(
     joint order (N). Arguments as for :func:`track`.
     """
     kp, kd = _gains("kp", kp), _gains("kd", kd)
-    limits = _tau_limits(tau_max)
+    limits = distributions.tau_limits(tau_max)
     F = _wrench(f_ext)
     if isinstance(distribution, str):
         if distribution not in DISTRIBUTIONS:
@@ -257,7 +259,7 @@ def track(
     )
     cmd = np.array([command(tk, pk, vk) for tk, pk, vk in zip(res.t, res.p, res.pdot)])
     cmd = cmd.reshape(-1, 5)
-    limits = _tau_limits(tau_max)
+    limits = distributions.tau_limits(tau_max)
     pr, vr, _ = traj.at(res.t)
     active = robot.active > 0
     return TrackingResult(
@@ -292,7 +294,7 @@ def time_scale_limit(robot: Manipulator, traj: Trajectory, tau_max=STUDY.tau_max
         time along the original trajectory (s) where it does; ``s_max = 0`` if the forces at
         rest already exceed a limit.
     """
-    limits = _tau_limits(tau_max)
+    limits = distributions.tau_limits(tau_max)
     F = _wrench(f_ext)
     zero = np.zeros_like(traj.p)
     rest = robot.actuator_forces(traj.p, zero, zero, F)

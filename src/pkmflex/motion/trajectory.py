@@ -23,8 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import memory
-from .paper import PAPER_END, PAPER_START, STUDY
+from ..engine import memory
+from ..model.study import PAPER_END, PAPER_START, STUDY
 
 #: Default angular limits of a rotation-only segment (rad/s, rad/s^2, rad/s^3): the paper's
 #: own path reaches 0.94 rad/s, 7.9 rad/s^2 and 79 rad/s^3 in alpha; these round them up.

@@ -18,9 +18,13 @@ import math
 
 import numpy as np
 
-from .distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
+from ..forces.distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
+from ..forces.payload import wrench_at_A
+from ..model.machine import JOINTS
+from ..model.study import CASES
+from ..motion.simulation import simulate
+from ..robot.manipulator import Manipulator
 
-JOINTS = ("q1", "q2", "l1", "l2", "l3")
 #: The two loads of a run: key of :func:`run`'s result and tag of the summary columns.
 LOADS = (("free", "no_payload"), ("loaded", "payload"))
 
@@ -47,9 +51,6 @@ def run(params, study, trajectory, runs: dict | None = None) -> dict:
         "tau": (N, 5) N, "infeasible": int, "reasons": {reason: count}}}},
         "payload": {distribution: Payload}}}``; masked samples hold NaN.
     """
-    from .manipulator import Manipulator
-    from .paper import CASES
-    from .simulation import simulate, wrench_at_A
 
     p, pd, pdd = trajectory.p, trajectory.pdot, trajectory.pddot
     out = {}

@@ -13,196 +13,23 @@ the path (or given poses), which is how the study finds that the paper's strut 3
 from __future__ import annotations
 
 import math
-import warnings
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from . import kernels, memory
-from .parameters import Parameters
-from .validation import PkmflexWarning
-
-#: The paper's path (Section 4.1): A from (-0.4, 0.4) m to (0.4, 0.4) m, alpha from -pi/10 to
-#: pi/10, linear in the path length of A.
-PAPER_START = (-0.4, 0.4, -math.pi / 10)
-PAPER_END = (0.4, 0.4, math.pi / 10)
-
-#: The paper's cases, in the order of the study.
-CASES = ("none", "one", "two")
-
-
-@dataclass(frozen=True)
-class PaperStudy:
-    """The settings of Section 4 (MODEL.md, "The paper's simulation"); SI units.
-
-    Attributes
-    ----------
-    start, end : (3,) tuple
-        End poses of the path (m, m, rad).
-    n : int
-        Samples along the path.
-    v_max, a_max, j_max : float
-        Limits of the path-length profile of A (m/s, m/s^2, m/s^3); the paper gives only
-        ``v_max``, the others are MODEL.md's defaults.
-    fx : float
-        Payload of Section 4.2, along X (N); the paper gives no value.
-    at : {"A", "B", "centre"}
-        Its point of application.
-    d_alpha_allow : float
-        Allowable |d_alpha| of the maximum payload (rad).
-    tau_max : float
-        Force limit of every actuator for the maximum payload (N); an assumption.
-    similar_ratio : float
-        max|d_alpha|(one) / max|d_alpha|(two) up to which one branch counts as deforming
-        "about as little" as two.
-    """
-
-    start: tuple = PAPER_START
-    end: tuple = PAPER_END
-    n: int = 1001
-    v_max: float = 1.2
-    a_max: float = 10.0
-    j_max: float = 100.0
-    fx: float = 2000.0
-    at: str = "A"
-    d_alpha_allow: float = 1.0e-4
-    tau_max: float = 1.0e4
-    similar_ratio: float = 1.25
-
-    def __post_init__(self):
-        for name in ("v_max", "a_max", "j_max", "d_alpha_allow", "tau_max", "similar_ratio"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"{name} must be a positive finite number, got {v!r}")
-        if not (isinstance(self.fx, (int, float)) and math.isfinite(self.fx)):
-            raise ValueError(f"fx must be a finite number (N), got {self.fx!r}")
-        if isinstance(self.n, bool) or not isinstance(self.n, (int, np.integer)) or self.n < 2:
-            raise ValueError(f"n must be an integer >= 2, got {self.n!r}")
-        if self.at not in ("A", "B", "centre"):
-            raise ValueError(f"at must be 'A', 'B' or 'centre', got {self.at!r}")
-
-    @property
-    def is_paper_path(self) -> bool:
-        return tuple(self.start) == PAPER_START and tuple(self.end) == PAPER_END
-
-
-#: The defaults of Section 4.
-STUDY = PaperStudy()
-
-
-def reference_path(n: int = 201, start=PAPER_START, end=PAPER_END) -> np.ndarray:
-    """Poses (n, 3) on the straight path from ``start`` to ``end`` (default: the paper's),
-    alpha linear in the path length of A."""
-    s = np.linspace(0.0, 1.0, n)[:, None]
-    return (1.0 - s) * np.asarray(start, dtype=np.float64) + s * np.asarray(end, dtype=np.float64)
-
-
-# -- consistency along the path ------------------------------------------------------------------
-def consistency_findings(params: Parameters, poses=None) -> list[str]:
-    """What no single value of ``params`` shows; the set is accepted, each is worth a look.
-
-    The inertias below the parallel-axis bound (:meth:`Parameters.inertia_findings`), and over
-    the poses: every pose reachable by both links; each telescopic strut no longer than its
-    two parts together and no shorter than the longer part; each slider on its column
-    (``0 <= q_i <= H - h``). All three struts are checked (the parameters do not say which are
-    actuated).
-
-    Parameters
-    ----------
-    params : Parameters
-    poses : (N, 3) or (3,) array_like, optional
-        Poses (m, m, rad); default :func:`reference_path`, the paper's Section 4 path.
-
-    Returns
-    -------
-    list of str
-        One line per finding, empty when the set is consistent.
-    """
-    out = params.inertia_findings()
-    P = reference_path() if poses is None else np.asarray(poses, dtype=np.float64)
-    P = np.atleast_2d(P)
-    if P.ndim != 2 or P.shape[1] != 3 or not np.isfinite(P).all():
-        raise ValueError(f"poses must be finite with shape (3,) or (N, 3), got {P.shape}")
-    where = "the paper's path" if poses is None else "the given poses"
-    x = P[:, 0]
-    for i, L, c in ((1, params.L1, -params.d / 2), (2, params.L2, params.d / 2)):
-        far = ~(np.abs(x - c) < L)
-        if far.any():
-            j = int(np.argmax(far))
-            out.append(
-                f"{int(far.sum())} of {len(P)} poses ({where}) are out of reach of link {i} "
-                f"(first: p = {_fmt(P[j])}, |x - c{i}| = {abs(P[j, 0] - c):.6g} m >= "
-                f"L{i} = {L:.6g} m)"
-            )
-    reach = (np.abs(x + params.d / 2) < params.L1) & (np.abs(x - params.d / 2) < params.L2)
-    if not reach.any():
-        return out
-    q = joint_coordinates(params, P[reach])
-    for i in (1, 2, 3):
-        upper, lower = getattr(params, f"l{i}1"), getattr(params, f"l{i}2")
-        lo, hi = float(q[:, 1 + i].min()), float(q[:, 1 + i].max())
-        if hi > upper + lower:
-            out.append(
-                f"strut {i} must reach {hi:.6g} m on {where}, longer than its two parts "
-                f"together (l{i}1 + l{i}2 = {upper + lower:.6g} m)"
-            )
-        if lo < max(upper, lower):
-            longer = f"l{i}1" if upper >= lower else f"l{i}2"
-            out.append(
-                f"strut {i} must shorten to {lo:.6g} m on {where}, shorter than its longer "
-                f"part ({longer} = {max(upper, lower):.6g} m)"
-            )
-    top = params.H - params.h
-    for i in (1, 2):
-        lo, hi = float(q[:, i - 1].min()), float(q[:, i - 1].max())
-        if lo < 0.0 or hi > top:
-            out.append(
-                f"slider {i} is driven off its column on {where}: q{i} in [{lo:.6g}, {hi:.6g}] "
-                f"m, the column allows [0, H - h] = [0, {top:.6g}] m"
-            )
-    return out
-
-
-def joint_coordinates(params: Parameters, P: np.ndarray) -> np.ndarray:
-    """Joint coordinates (N, 5) (q1, q2, l1, l2, l3) of reachable poses (N, 3), compiled."""
-    Pt = np.ascontiguousarray(np.asarray(P, dtype=np.float64).T)
-    n = Pt.shape[1]
-    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
-    kernels.inverse_kinematics(Pt, params.to_vector(), q, bsc, psc)
-    return q.T
-
-
-_WARNED: set = set()
-
-
-def warn_findings(params: Parameters) -> None:
-    """One :class:`PkmflexWarning` line for a parameter set with consistency findings.
-
-    Once per distinct set per process, and never for the unmodified paper set, whose findings
-    are properties of the reference data (``pkmflex check-params`` lists them), nor for the
-    paper set with other slider-drive and link stiffnesses, which no finding depends on.
-    """
-    if (
-        params in _WARNED
-        or params.replace(k_slider=math.inf, k_link=math.inf) == Parameters.paper()
-    ):
-        return
-    _WARNED.add(params)
-    findings = consistency_findings(params)
-    if findings:
-        more = f" (and {len(findings) - 1} more)" if len(findings) > 1 else ""
-        warnings.warn(
-            f"{len(findings)} consistency finding(s) for this parameter set: {findings[0]}"
-            f"{more}; list them with `pkmflex check-params --params FILE` or "
-            "pkmflex.paper.consistency_findings(params)",
-            PkmflexWarning,
-            stacklevel=3,
-        )
-
-
-def _fmt(p) -> str:
-    return "(" + ", ".join(f"{v:.6g}" for v in p) + ")"
+from ..engine import memory
+from ..engine.batches import progress_hook
+from ..engine.validity import findings
+from ..io.tables import write_csv
+from ..model.machine import JOINTS
+from ..model.parameters import Parameters
+from ..model.study import CASES, STUDY, PaperStudy
+from ..motion.simulation import simulate
+from ..motion.trajectory import line_trajectory
+from ..plots import figures as plot_figures
+from ..plots.drawing import figure1
+from ..robot.manipulator import Manipulator
+from . import distribution_study, figures, stiffness_study
 
 
 # -- the study ---------------------------------------------------------------------------------
@@ -215,9 +42,6 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     side by side (:func:`pkmflex.distribution_study.run`) under ``"distributions"``.
     """
     # imported here: the trajectory and simulation modules take their defaults from this one
-    from .manipulator import Manipulator
-    from .simulation import simulate
-    from .trajectory import line_trajectory
 
     params = Parameters.paper() if params is None else params
     # every run of the study is kept for the figures: refuse what does not fit, up front
@@ -234,7 +58,6 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
         study.start, study.end, v_max=study.v_max, a_max=study.a_max, j_max=study.j_max, n=study.n
     )
     runs = {"trajectory": traj}
-    from .batches import progress_hook  # here: batches' table imports this module's STUDY
 
     report = progress_hook(progress)
     stages = 4 * len(CASES)
@@ -261,10 +84,8 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
                 study.d_alpha_allow, study.tau_max, -1, at=study.at, progress=stage(4 * c + 3)
             ),
         }
-    from . import stiffness_study
 
     runs["stiffness"] = stiffness_study.run(params, study, traj, runs)
-    from . import distribution_study
 
     runs["distributions"] = distribution_study.run(params, study, traj, runs)
     return runs
@@ -278,7 +99,6 @@ def most_common(labels):
 
 def summary(runs: dict, study: PaperStudy = STUDY) -> tuple[list[dict], list[str]]:
     """Per-case summary rows (numbers) and the paper's conclusion checked in numbers (lines)."""
-    from .manipulator import JOINTS
 
     rows = []
     for case in CASES:
@@ -424,7 +244,6 @@ def not_conclusive(runs: dict, study: PaperStudy = STUDY) -> list[str]:
                 + f" change when only every other of the {len(traj)} samples is used; "
                 "use more samples."
             )
-    from .validity import findings
 
     for case in CASES:
         for key in ("free", "loaded"):
@@ -446,7 +265,6 @@ def _fmt_number(v, scale=1.0, digits=1):
 
 def summary_markdown(rows, lines, setup: str) -> str:
     """The summary as a Markdown document (the table printed by ``pkmflex reproduce``)."""
-    from .manipulator import JOINTS
 
     head = ["case", "actuators", "max abs d_alpha (urad) no payload / payload"]
     head += [f"max abs tau {j} (N) no payload / payload" for j in JOINTS]
@@ -510,16 +328,13 @@ def reproduce(
 
     Needs matplotlib (``pip install pkmflex[plot]``, or ``pkmflex[all]``).
     """
-    from . import plots
-    from .simulation import write_csv
 
-    plots.require()
+    plot_figures.require()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     params = Parameters.paper() if params is None else params
     # one progress over the whole run: 12 passes over the samples, then the figures and the
     # six sample files, each counted as one pass
-    from .batches import progress_hook  # here: batches' table imports this module's STUDY
 
     report = progress_hook(progress)
     passes = 4 * len(CASES) + 1 + 2 * len(CASES)
@@ -538,7 +353,7 @@ def reproduce(
     limits_text = (
         f"at {study.at}, |d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= {study.tau_max:g} N"
     )
-    plots.paper_figures(
+    figures.paper_figures(
         out,
         {c: runs[c] for c in CASES},
         payload_text,
@@ -547,23 +362,21 @@ def reproduce(
         dpi=dpi,
         phases=runs["trajectory"].phases,
     )
-    plots.figure1(out / f"fig1.{fig_format}", params, study.start)  # the machine, to scale
+    figure1(out / f"fig1.{fig_format}", params, study.start)  # the machine, to scale
     done(4 * len(CASES) + 1)
     for c, case in enumerate(CASES):
         runs[case]["free"].to_csv(out / f"simulation_{case}_no_payload.csv", runs[case]["payload+"])
         done(4 * len(CASES) + 2 + 2 * c)
         runs[case]["loaded"].to_csv(out / f"simulation_{case}_payload.csv")
         done(4 * len(CASES) + 3 + 2 * c)
-    from . import stiffness_study
 
     comp = runs["stiffness"]
-    plots.stiffness_figures(
+    figures.stiffness_figures(
         out, runs["trajectory"].t, comp, stiffness_study.finite_text(comp["finite"]), payload_text
     )
-    from . import distribution_study
 
     dist = runs["distributions"]
-    plots.distribution_figures(out, runs["trajectory"].t, dist, payload_text, limits_text)
+    figures.distribution_figures(out, runs["trajectory"].t, dist, payload_text, limits_text)
     rows, lines = summary(runs, study)
     md = summary_markdown(rows, lines, setup_text(params, study, runs["trajectory"].duration))
     md += stiffness_study.summary_markdown(comp)

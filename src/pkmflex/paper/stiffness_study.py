@@ -21,8 +21,11 @@ import math
 
 import numpy as np
 
-from .parameters import Parameters
-from .stiffness import realistic_parameters
+from ..forces.payload import wrench_at_A
+from ..model.parameters import Parameters
+from ..model.study import CASES
+from ..robot.manipulator import Manipulator
+from ..stiffness.springs import realistic_parameters
 
 #: The four models, in the order of the figure and the summary.
 MODELS = ("paper", "weighted", "stiffness_rigid", "stiffness_finite")
@@ -59,9 +62,6 @@ def run(params: Parameters, study, trajectory, runs: dict | None = None) -> dict
         ``{"rigid": Parameters, "finite": Parameters, case: {"free" | "loaded": {model: (N,)
         d_alpha (rad), "dA_finite": (N,) m, "dx_finite", "dy_finite": (N,) m}}}``
     """
-    from .manipulator import Manipulator
-    from .paper import CASES
-    from .simulation import wrench_at_A
 
     rigid = params.replace(k_slider=math.inf, k_link=math.inf)
     finite = finite_parameters(params)
@@ -106,7 +106,6 @@ def finite_text(finite: Parameters) -> str:
 
 def summary_columns(comp: dict) -> dict:
     """Per-case maxima as summary columns ``{case: {column: value}}``."""
-    from .paper import CASES
 
     cols = {}
     for case in CASES:
@@ -123,7 +122,6 @@ def summary_columns(comp: dict) -> dict:
 
 def summary_lines(comp: dict) -> list[str]:
     """What the comparison shows, in numbers (one line each)."""
-    from .paper import CASES
 
     cols = summary_columns(comp)
 
@@ -172,7 +170,6 @@ def summary_lines(comp: dict) -> list[str]:
 
 def summary_markdown(comp: dict) -> str:
     """The comparison as a Markdown section (appended to ``summary.md``)."""
-    from .paper import CASES
 
     cols = summary_columns(comp)
     head = ["case"] + [f"max abs d_alpha (urad), {MODEL_LABELS[m]}" for m in MODELS]

@@ -17,9 +17,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .manipulator import JOINTS, Manipulator
-from .simulation import SimulationResult, simulate
-from .trajectory import Trajectory
+from ..engine import optional
+from ..model.machine import JOINTS
+from ..motion.simulation import SimulationResult, simulate
+from ..motion.trajectory import Trajectory
+from ..robot.manipulator import Manipulator
+from .drawing import MachineDrawing
+from .figures import ACTUATOR_COLOURS
 
 #: Output formats by file suffix.
 FORMATS = (".gif", ".mp4")
@@ -160,8 +164,6 @@ def animate(
     ValueError
         On an unknown output format, an MP4 without ffmpeg, a bad frame count.
     """
-    from .drawing import MachineDrawing
-    from .plots import ACTUATOR_COLOURS, _pyplot
 
     path = Path(out)
     if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 2:
@@ -169,7 +171,7 @@ def animate(
     if isinstance(fps, bool) or not isinstance(fps, (int, np.integer)) or fps < 1:
         raise ValueError(f"fps must be an integer >= 1, got {fps!r}")
     writer = _writer(path, int(fps))  # an unknown format fails before any work
-    plt = _pyplot()
+    plt = optional.pyplot()
 
     res = result if result is not None else simulate(robot, traj, f_ext=f_ext, at=at)
     factor = magnification(res.d_alpha) if magnify is None else float(magnify)

@@ -13,17 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .paper import PAPER_END, PAPER_START
-from .plots import CASE_COLOURS, _pyplot
-
-
-def _save(fig, path):
-    # bbox "tight": the legends outside the axes are part of the figure
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    import matplotlib.pyplot as plt
-
-    plt.close(fig)
-
+from ..engine import optional
+from ..model.parameters import PARAMETER_NAMES
+from ..model.study import PAPER_END, PAPER_START
+from .figures import CASE_COLOURS, save
 
 #: Colour of every reason code in the validity map.
 REASON_COLOURS = {
@@ -173,7 +166,7 @@ def workspace_figures(m, out_dir, prefix: str = "ws", path: bool = True) -> list
     ``<prefix>_<map>.png`` for every map of :data:`MAPS`, and of :data:`EXTRA_MAPS` that the
     map carries (a stiffness that is infinite everywhere, e.g. ``k_x`` with rigid drives and
     links, is not drawn); returns their paths."""
-    plt = _pyplot()
+    plt = optional.pyplot()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = []
@@ -216,7 +209,7 @@ def workspace_figures(m, out_dir, prefix: str = "ws", path: bool = True) -> list
             figs[name] = _heat(plt, m, logk, title, unit, path, cmap="viridis")
     for name, fig in figs.items():
         p = out / f"{prefix}_{name}.png"
-        _save(fig, p)
+        save(fig, p)
         written.append(p)
     return written
 
@@ -239,7 +232,7 @@ def pareto_front(x, y) -> np.ndarray:
 def pareto_plot(df, path, only_ok: bool = True):
     """max |d_alpha| against the peak actuator force, one colour per case, the Pareto front of
     each case drawn as a line; writes ``path`` (PNG) and returns the front rows."""
-    plt = _pyplot()
+    plt = optional.pyplot()
     fig, ax = plt.subplots(figsize=(7.0, 5.0))
     rows = df[df.status == "ok"] if only_ok else df
     fronts = []
@@ -261,7 +254,7 @@ def pareto_plot(df, path, only_ok: bool = True):
     )
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    _save(fig, path)
+    save(fig, path)
     import pandas as pd
 
     return pd.concat(fronts) if fronts else rows.iloc[:0]
@@ -272,10 +265,8 @@ def sensitivity_plot(
 ):
     """Per swept parameter (columns) and metric (rows): the metric against the parameter's
     value, median over the other parameters with their min-max band, one colour per case."""
-    plt = _pyplot()
+    plt = optional.pyplot()
     if parameters is None:
-        from .parameters import PARAMETER_NAMES
-
         parameters = [n for n in PARAMETER_NAMES if df[n].nunique() > 1]
     if not parameters:
         raise ValueError("no parameter varies in the table: nothing to plot")
@@ -324,7 +315,7 @@ def sensitivity_plot(
     fig.suptitle(
         "Sensitivity: median over the other parameters, band = min to max (status ok)", fontsize=9
     )
-    _save(fig, path)
+    save(fig, path)
 
 
 __all__ = [

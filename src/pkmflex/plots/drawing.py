@@ -13,10 +13,16 @@ Every coordinate comes from the compiled inverse kinematics of :class:`~pkmflex.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
-from .manipulator import JOINTS, Manipulator
+from ..engine import optional
+from ..io.tables import write_csv
+from ..model.machine import JOINTS
+from ..model.study import PAPER_START
+from ..robot.manipulator import Manipulator
+from .figures import save
 
 #: Colours of the parts that carry no force colour.
 FRAME_COLOUR = "0.55"
@@ -31,12 +37,6 @@ FORCE_CMAP = "coolwarm"
 
 SLIDER_WIDTH = 0.11  # m, as drawn
 COLUMN_WIDTH = 0.05  # m
-
-
-def _pyplot():
-    from .plots import _pyplot as load
-
-    return load()
 
 
 def machine_points(robot: Manipulator, p) -> dict:
@@ -224,7 +224,7 @@ class MachineDrawing:
 
     def _colours(self, forces):
         """{member: colour}: slider i and link i by tau_qi, strut i by tau_li."""
-        plt = _pyplot()
+        plt = optional.pyplot()
         if forces is None:
             return None
         f = np.asarray(forces, dtype=np.float64)
@@ -352,7 +352,7 @@ def draw(
     MachineDrawing
         ``.ax`` the Axes, ``.points`` the points drawn (m).
     """
-    plt = _pyplot()
+    plt = optional.pyplot()
     if ax is None:
         _, ax = plt.subplots(figsize=(6.4, 7.6))
     drawing = MachineDrawing(ax, robot, force_limit=force_limit, labels=labels)
@@ -378,13 +378,7 @@ def figure1(path, params=None, pose=None):
     dict
         The points drawn (m).
     """
-    from pathlib import Path
-
-    from .paper import PAPER_START
-    from .plots import _save
-    from .simulation import write_csv
-
-    plt = _pyplot()
+    plt = optional.pyplot()
     pose = np.asarray(PAPER_START if pose is None else pose, dtype=np.float64)
     robot = Manipulator.paper_case("two", params)
     fig, ax = plt.subplots(figsize=(6.4, 7.8))
@@ -406,5 +400,5 @@ def figure1(path, params=None, pose=None):
             "y [m]": np.array([pts[k][1] for k in names]),
         },
     )
-    _save(fig, path)
+    save(fig, path)
     return pts

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .drawing import MachineDrawing, draw, figure1  # noqa: F401  (pf.plots.draw)
-from .manipulator import JOINTS
-from .simulation import write_csv
+from ..engine import optional
+from ..io.tables import write_csv
+from ..model.machine import JOINTS
 
 #: Line colour per actuator, shared by every force figure.
 ACTUATOR_COLOURS = {
@@ -47,37 +47,26 @@ ACTUATOR_NAMES = {
 FORMATS = ("png", "svg", "pdf")
 
 
-def _pyplot():
-    try:
-        import matplotlib
-    except ImportError:
-        raise ImportError(
-            "the figures need matplotlib: pip install pkmflex[plot] (or pkmflex[all])"
-        ) from None
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def require() -> None:
     """Raise the ImportError naming the extra if matplotlib is missing (before a long run)."""
-    _pyplot()
+    optional.pyplot()
 
 
-def _legend(ax, ncol=2):
+def legend_below(ax, ncol=2):
     """A legend below the axes, so that no curve is hidden."""
     ax.legend(fontsize=8, ncol=ncol, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
-def _save(fig, path, dpi=120):
+def save(fig, path, dpi=120):
+    """Write ``fig`` to ``path`` (its extent fitted to what it holds) and close it."""
     fig.savefig(path, dpi=dpi, bbox_inches="tight")
     import matplotlib.pyplot as plt
 
     plt.close(fig)
 
 
-def _label(case):
+def case_label(case):
+    """A paper case's name in the figures' legends."""
     return CASE_LABELS.get(case, case)
 
 
@@ -138,7 +127,7 @@ def deformation_figure(
     phases : the trajectory's phases ``(begin, end, name)``, marked on the time axis
     dpi : resolution of a PNG
     """
-    plt = _pyplot()
+    plt = optional.pyplot()
     if reference:
         fig, (ax, dx) = plt.subplots(
             2, 1, figsize=(7.5, 6.4), sharex=True, gridspec_kw={"height_ratios": [3, 2]}
@@ -152,7 +141,7 @@ def deformation_figure(
             1e6 * np.asarray(y),
             color=CASE_COLOURS.get(case),
             lw=1.6,
-            label=_label(case) + (", with payload" if reference else ""),
+            label=case_label(case) + (", with payload" if reference else ""),
         )
     for case, y in (reference or {}).items():
         ax.plot(
@@ -182,12 +171,12 @@ def deformation_figure(
         _time_axis(ax)
     mark_phases(axes, phases, fig)
     fig.tight_layout()
-    _save(fig, path, dpi)
+    save(fig, path, dpi)
 
 
 def _pair_legend(ax, handles, ref_handles):
     """A legend of two columns that reads in pairs: a curve beside its reference."""
-    plt = _pyplot()
+    plt = optional.pyplot()
     blank = plt.Line2D([], [], color="none")
     left, right = [], []
     for joint, h in handles.items():
@@ -231,7 +220,7 @@ def forces_figure(
     dpi : resolution of a PNG
     case : name of the machine of ``tau``, for the legend
     """
-    plt = _pyplot()
+    plt = optional.pyplot()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.6), sharex=True)
     tau = np.asarray(tau)
     who = f" ({case})" if case else ""
@@ -271,7 +260,7 @@ def forces_figure(
     _time_axis(bottom)
     mark_phases([top, bottom], phases, fig)
     fig.tight_layout()
-    _save(fig, path, dpi)
+    save(fig, path, dpi)
 
 
 def binding_text(bindings: dict) -> str:
@@ -323,7 +312,7 @@ def payload_figure(
     phases : the trajectory's phases, marked on the time axis
     dpi : resolution of a PNG
     """
-    plt = _pyplot()
+    plt = optional.pyplot()
     if bindings:
         fig, (ax, bx) = plt.subplots(
             2, 1, figsize=(8.5, 7.0), sharex=True, gridspec_kw={"height_ratios": [4, 1.5]}
@@ -333,7 +322,7 @@ def payload_figure(
         bx = None
     for case, (pos, neg) in curves.items():
         c = CASE_COLOURS.get(case)
-        ax.plot(t, np.asarray(pos) / 1e3, color=c, lw=1.6, label=f"{_label(case)}, +X")
+        ax.plot(t, np.asarray(pos) / 1e3, color=c, lw=1.6, label=f"{case_label(case)}, +X")
         ax.plot(t, np.asarray(neg) / 1e3, color=c, lw=1.0, ls="--", label=f"{case}, -X")
     ax.set_ylabel("maximum horizontal payload |Fx| (kN)")
     ax.set_ylim(bottom=0.0)
@@ -391,344 +380,7 @@ def payload_figure(
         _time_axis(ax)
     mark_phases(axes, phases, fig)
     fig.tight_layout()
-    _save(fig, path, dpi)
-
-
-def _tau_columns(prefix, res):
-    return {
-        f"tau_{prefix}_{j} [N]": res.tau[:, k] for k, j in enumerate(JOINTS) if j in res.actuators
-    }
-
-
-def paper_figures(
-    out_dir,
-    runs: dict,
-    payload_text: str,
-    limits_text: str,
-    fmt: str = "png",
-    dpi: int = 120,
-    phases=(),
-) -> list:
-    """Write Figs. 2-8 (``fig2.<fmt>`` ... ``fig8.<fmt>``) and their data (``figN.csv``).
-
-    Parameters
-    ----------
-    out_dir : folder to write into (must exist)
-    runs : {case: {"free": SimulationResult, "loaded": SimulationResult,
-                   "payload+": Payload, "payload-": Payload}}; cases among "none", "one",
-        "two" ("none" is drawn as the reference where present)
-    payload_text : description of the applied payload, for the titles
-    limits_text : description of the limits of the maximum payload, for the title of Fig. 6
-    fmt : {"png", "svg", "pdf"}, the image format
-    dpi : resolution of PNG images
-    phases : the trajectory's S-profile phases ``(begin, end, name)``, marked on every figure
-
-    Returns
-    -------
-    list of Path, the images written
-    """
-    if fmt not in FORMATS:
-        raise ValueError(f"unknown figure format {fmt!r}; choose among {', '.join(FORMATS)}")
-    out = Path(out_dir)
-    cases = [c for c in ("none", "one", "two") if c in runs]
-    t = runs[cases[0]]["free"].t
-    written = []
-
-    def emit(name, columns, render):
-        write_csv(out / f"{name}.csv", {"t [s]": t, **columns})
-        render(out / f"{name}.{fmt}")
-        written.append(out / f"{name}.{fmt}")
-
-    free = {c: runs[c]["free"].d_alpha for c in cases}
-    loaded = {c: runs[c]["loaded"].d_alpha for c in cases}
-    emit(
-        "fig2",
-        {f"d_alpha_{c} [rad]": v for c, v in free.items()},
-        lambda p: deformation_figure(
-            p,
-            t,
-            free,
-            "Fig. 2  Angular deformation of the platform about A, no payload",
-            phases=phases,
-            dpi=dpi,
-        ),
-    )
-
-    def forces(name, case, key, what):
-        if case not in runs:
-            return
-        res = runs[case][key]
-        ref = runs["none"][key] if "none" in runs else None
-        cols = _tau_columns(case, res)
-        if ref is not None:
-            cols.update(_tau_columns("none", ref))
-        emit(
-            name,
-            cols,
-            lambda p: forces_figure(
-                p,
-                t,
-                res.tau,
-                res.actuators,
-                what,
-                None if ref is None else (ref.tau, ref.actuators, "none"),
-                phases=phases,
-                dpi=dpi,
-                case=case,
-            ),
-        )
-
-    forces(
-        "fig3",
-        "one",
-        "free",
-        "Fig. 3  Driving forces without payload: one additional "
-        "branch (solid) against none (dashed)",
-    )
-    forces(
-        "fig4",
-        "two",
-        "free",
-        "Fig. 4  Driving forces without payload: two additional "
-        "branches (solid) against none (dashed)",
-    )
-    emit(
-        "fig5",
-        {
-            **{f"d_alpha_{c}_payload [rad]": v for c, v in loaded.items()},
-            **{f"d_alpha_{c}_no_payload [rad]": v for c, v in free.items()},
-            **{f"d_alpha_{c}_difference [rad]": loaded[c] - free[c] for c in cases},
-        },
-        lambda p: deformation_figure(
-            p,
-            t,
-            loaded,
-            f"Fig. 5  Angular deformation with payload ({payload_text}) and "
-            "its change by the payload",
-            reference=free,
-            phases=phases,
-            dpi=dpi,
-        ),
-    )
-    pay = {c: (runs[c]["payload+"].fx_max, runs[c]["payload-"].fx_max) for c in cases}
-    bind = {c: (runs[c]["payload+"].binding, runs[c]["payload-"].binding) for c in cases}
-    cols = {}
-    for c in cases:
-        cols[f"fx_max_{c}_+X [N]"] = runs[c]["payload+"].fx_max
-        cols[f"binding_{c}_+X"] = runs[c]["payload+"].binding
-        cols[f"fx_max_{c}_-X [N]"] = runs[c]["payload-"].fx_max
-        cols[f"binding_{c}_-X"] = runs[c]["payload-"].binding
-    emit(
-        "fig6",
-        cols,
-        lambda p: payload_figure(
-            p,
-            t,
-            pay,
-            f"Fig. 6  Maximum horizontal payload and the limit that binds ({limits_text})",
-            bindings=bind,
-            phases=phases,
-            dpi=dpi,
-        ),
-    )
-    forces(
-        "fig7",
-        "one",
-        "loaded",
-        f"Fig. 7  Driving forces with payload ({payload_text}): "
-        "one additional branch (solid) against none (dashed)",
-    )
-    forces(
-        "fig8",
-        "two",
-        "loaded",
-        f"Fig. 8  Driving forces with payload ({payload_text}): "
-        "two additional branches (solid) against none (dashed)",
-    )
-    return written
-
-
-#: Line style per model of the stiffness comparison (pkmflex.stiffness_study.MODELS).
-MODEL_STYLES = {
-    "paper": ("0.35", "-", 1.6),
-    "weighted": ("tab:green", "--", 1.4),
-    "stiffness_rigid": ("tab:blue", ":", 1.8),
-    "stiffness_finite": ("tab:red", "-", 1.2),
-}
-
-
-def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: str) -> list:
-    """The stiffness model beside Eq. 49: ``stiffness_d_alpha.png`` and
-    ``stiffness_deflection.png``, each with its CSV.
-
-    Parameters
-    ----------
-    out_dir : folder to write into (must exist)
-    t : (N,) times (s)
-    comp : the result of :func:`pkmflex.stiffness_study.run`
-    finite_text : where the finite stiffnesses come from, for the titles
-    payload_text : description of the payload, for the titles
-
-    Returns
-    -------
-    list of Path, the PNG files written
-    """
-    from .stiffness_study import MODEL_LABELS, MODELS
-
-    plt = _pyplot()
-    out = Path(out_dir)
-    cases = [c for c in ("none", "one", "two") if c in comp]
-    loads = (("free", "no payload"), ("loaded", f"payload {payload_text}"))
-    cols = {"t [s]": t}
-    fig, axes = plt.subplots(2, len(cases), figsize=(12.5, 7.2), sharex=True, squeeze=False)
-    for r, (key, what) in enumerate(loads):
-        for c, case in enumerate(cases):
-            ax = axes[r, c]
-            for model in MODELS:
-                y = comp[case][key][model]
-                cols[f"d_alpha_{model}_{case}_{'no_payload' if r == 0 else 'payload'} [rad]"] = y
-                colour, ls, lw = MODEL_STYLES[model]
-                ax.plot(
-                    t, 1e6 * np.asarray(y), color=colour, ls=ls, lw=lw, label=MODEL_LABELS[model]
-                )
-            ax.axhline(0.0, color="k", lw=0.5)
-            ax.set_title(f"{_label(case)}, {what}", fontsize=8)
-            ax.grid(alpha=0.3)
-            if c == 0:
-                ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
-            if r == 1:
-                ax.set_xlabel("time t (s)")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
-    fig.suptitle(
-        f"Angular deformation: Eq. 49 and the stiffness model\n(finite: {finite_text})", fontsize=9
-    )
-    fig.tight_layout(rect=(0, 0.07, 1, 0.96))
-    png = out / "stiffness_d_alpha.png"
-    write_csv(png.with_suffix(".csv"), cols)
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    written = [png]
-
-    cols = {"t [s]": t}
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
-    for case in cases:
-        for key, ls, tag in (("free", "-", "no_payload"), ("loaded", "--", "payload")):
-            res = comp[case][key]
-            for name in ("dx", "dy", "dA"):
-                cols[f"{name}_finite_{case}_{tag} [m]"] = res[f"{name}_finite"]
-            ax.plot(
-                t,
-                1e6 * res["dA_finite"],
-                color=CASE_COLOURS.get(case),
-                ls=ls,
-                lw=1.6 if key == "free" else 1.0,
-                label=f"{_label(case)}, {'no payload' if key == 'free' else 'payload'}",
-            )
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel(r"displacement of A, $|dA| = \sqrt{dx^2 + dy^2}$ ($\mu$m)")
-    ax.set_ylim(bottom=0.0)
-    ax.set_title(f"Displacement of the tool point A, stiffness model\n({finite_text})", fontsize=8)
-    ax.grid(alpha=0.3)
-    _legend(ax)
-    png = out / "stiffness_deflection.png"
-    write_csv(png.with_suffix(".csv"), cols)
-    _save(fig, png)
-    written.append(png)
-    return written
-
-
-#: Colour, line style and width of each force distribution in the distribution figures.
-DISTRIBUTION_STYLES = {
-    "min-norm": ("black", "-", 1.8),
-    "weighted": ("tab:orange", "--", 1.2),
-    "min-deformation": ("tab:green", "-", 1.4),
-    "min-max-force": ("tab:purple", ":", 1.6),
-    "optimal": ("tab:red", "--", 1.0),
-}
-
-
-def distribution_figures(out_dir, t, dist: dict, payload_text: str, limits_text: str) -> list:
-    """The force distributions side by side: ``distributions_d_alpha.png`` (d_alpha per
-    strategy, cases one and two, without and with payload) and ``distributions_payload.png``
-    (maximum payload +X per distribution, every case), each with its CSV (every case).
-
-    Parameters
-    ----------
-    out_dir : folder to write into (must exist)
-    t : (N,) times (s)
-    dist : the result of :func:`pkmflex.distribution_study.run`
-    payload_text : description of the payload, for the titles
-    limits_text : the limits of the maximum payload, for the titles
-
-    Returns
-    -------
-    list of Path, the PNG files written
-    """
-    from .distribution_study import LOADS
-    from .distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
-
-    plt = _pyplot()
-    out = Path(out_dir)
-    cases = [c for c in ("none", "one", "two") if c in dist]
-    shown = [c for c in cases if c != "none"] or cases
-    cols = {"t [s]": t}
-    for case in cases:
-        for key, tag in LOADS:
-            for s in STRATEGIES:
-                cols[f"d_alpha_{s}_{case}_{tag} [rad]"] = dist[case]["forces"][s][key]["d_alpha"]
-    fig, axes = plt.subplots(2, len(shown), figsize=(11.5, 7.2), sharex=True, squeeze=False)
-    for r, (key, tag) in enumerate(LOADS):
-        what = "no payload" if key == "free" else f"payload {payload_text}"
-        for c, case in enumerate(shown):
-            ax = axes[r, c]
-            for s in STRATEGIES:
-                colour, ls, lw = DISTRIBUTION_STYLES[s]
-                y = cols[f"d_alpha_{s}_{case}_{tag} [rad]"]
-                ax.plot(t, 1e6 * np.asarray(y), color=colour, ls=ls, lw=lw, label=s)
-            ax.axhline(0.0, color="k", lw=0.5)
-            ax.set_title(f"{_label(case)}, {what}", fontsize=8)
-            ax.grid(alpha=0.3)
-            if c == 0:
-                ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
-            if r == 1:
-                ax.set_xlabel("time t (s)")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8, frameon=False)
-    note = " (none: no redundancy, every strategy the same)" if "none" in cases else ""
-    fig.suptitle(f"Angular deformation under each force distribution{note}", fontsize=9)
-    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
-    png = out / "distributions_d_alpha.png"
-    write_csv(png.with_suffix(".csv"), cols)
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    written = [png]
-
-    cols = {"t [s]": t}
-    fig, axes = plt.subplots(1, len(cases), figsize=(12.5, 4.4), squeeze=False)
-    for c, case in enumerate(cases):
-        ax = axes[0, c]
-        for d in PAYLOAD_DISTRIBUTIONS:
-            fx = dist[case]["payload"][d].fx_max
-            cols[f"fx_max_{d}_{case}_+X [N]"] = fx
-            colour, ls, lw = DISTRIBUTION_STYLES[d]
-            ax.plot(t, np.asarray(fx), color=colour, ls=ls, lw=lw, label=d)
-        ax.set_title(_label(case), fontsize=8)
-        ax.set_xlabel("time t (s)")
-        ax.set_ylim(bottom=0.0)
-        ax.grid(alpha=0.3)
-        if c == 0:
-            ax.set_ylabel("maximum payload +X (N)")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8, frameon=False)
-    fig.suptitle(f"Maximum payload +X under each force distribution ({limits_text})", fontsize=9)
-    fig.tight_layout(rect=(0, 0.08, 1, 0.94))
-    png = out / "distributions_payload.png"
-    write_csv(png.with_suffix(".csv"), cols)
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    written.append(png)
-    return written
+    save(fig, path, dpi)
 
 
 def tracking_figure(path, result, title: str = "Tracking under force limits"):
@@ -741,7 +393,7 @@ def tracking_figure(path, result, title: str = "Tracking under force limits"):
     result : TrackingResult
     title : figure title
     """
-    plt = _pyplot()
+    plt = optional.pyplot()
     r = result
     t = r.t
     fig, (ax_e, ax_f) = plt.subplots(2, 1, figsize=(7.5, 6.4), sharex=True)
@@ -771,7 +423,7 @@ def tracking_figure(path, result, title: str = "Tracking under force limits"):
     ax_f.set_ylabel("force (kN); dashed: commanded")
     ax_f.set_xlabel("time t (s)")
     ax_f.grid(alpha=0.3)
-    _legend(ax_f, ncol=5)
+    legend_below(ax_f, ncol=5)
     onset = r.saturation_onset
     ax_e.set_title(
         f"{title}\n"
@@ -784,4 +436,4 @@ def tracking_figure(path, result, title: str = "Tracking under force limits"):
         fontsize=10,
     )
     write_csv(Path(path).with_suffix(".csv"), cols)
-    _save(fig, path)
+    save(fig, path)

@@ -11,20 +11,14 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import distributions, kernels, paper, validation
-from . import stiffness as stiffness_model
-from .batches import evaluate
-from .parameters import PARAMETER_NAMES, Parameters
-from .results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
-
-JOINTS = ("q1", "q2", "l1", "l2", "l3")
-
-#: The paper's cases (MODEL.md): non-redundant, one and two additional branches.
-PAPER_CASES = {
-    "none": ("q1", "q2", "l2"),
-    "one": ("q1", "q2", "l1", "l2"),
-    "two": ("q1", "q2", "l1", "l2", "l3"),
-}
+from ..engine import consistency, kernels, poses
+from ..engine.batches import evaluate
+from ..forces import chains, distributions
+from ..model.machine import JOINTS
+from ..model.parameters import PARAMETER_NAMES, Parameters
+from ..model.results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
+from ..model.study import PAPER_CASES
+from ..stiffness import springs as stiffness_model
 
 _STRUT_FIELDS = {i: (f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}") for i in (1, 2, 3)}
 
@@ -91,7 +85,7 @@ class Manipulator:
         self,
         params: Parameters | None = None,
         actuators: str | tuple[str, ...] = PAPER_CASES["two"],
-        cond_max: float = validation.COND_MAX,
+        cond_max: float = poses.COND_MAX,
         check_columns: bool = False,
         check_struts: bool = False,
     ):
@@ -122,7 +116,7 @@ class Manipulator:
         self._check_columns = bool(check_columns)
         self._check_struts = bool(check_struts)
         self._params = params
-        paper.warn_findings(params)
+        consistency.warn_findings(params)
         self._actuators = tuple(j for j in JOINTS if j in acts)
         self._cond_max = cond_max
         self._active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])
@@ -173,7 +167,7 @@ class Manipulator:
 
     def check_poses(
         self, p: ArrayLike, check_columns: bool | None = None, check_struts: bool | None = None
-    ) -> validation.PoseReport:
+    ) -> poses.PoseReport:
         """Every pose check, singularity included, without raising.
 
         Parameters
@@ -283,7 +277,7 @@ class Manipulator:
             if weights is not None:
                 raise ValueError("weights apply to distribution='weighted', not 'stiffness'")
             return self.stiffness_forces(p, pdot, pddot, f_ext, on_invalid, progress, out=out)
-        name, consts = distributions.row("actuator_forces", distribution, tau_max, weights)
+        name, consts = chains.row("actuator_forces", distribution, tau_max, weights)
         return evaluate(
             self,
             name,
@@ -313,8 +307,8 @@ class Manipulator:
         o = evaluate(
             self, "redundancy", p, on_invalid, progress, pdot=pdot, pddot=pddot, f_ext=f_ext
         )
-        if isinstance(o, validation.Masked):
-            return validation.Masked(distributions.family(self, o.value), o.report)
+        if isinstance(o, poses.Masked):
+            return poses.Masked(distributions.family(self, o.value), o.report)
         return distributions.family(self, o)
 
     def forward_dynamics(
@@ -357,7 +351,7 @@ class Manipulator:
         same size (from an earlier call) whose arrays are overwritten, as in
         :meth:`actuator_forces`.
         """
-        name, consts = distributions.row("deformation", distribution, tau_max, weights)
+        name, consts = chains.row("deformation", distribution, tau_max, weights)
         return evaluate(
             self,
             name,

@@ -10,37 +10,12 @@ returned state is valid for that robot.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-#: Default box of poses: x (m), y (m), alpha (rad); inside the reach of the paper's machine.
-X_RANGE = (-0.45, 0.45)
-Y_RANGE = (0.1, 0.9)
-ALPHA_RANGE = (-0.6, 0.6)
-#: Default standard deviations of the rates (m/s, rad/s) and accelerations (m/s^2, rad/s^2).
-PDOT_SCALE = 1.0
-PDDOT_SCALE = 8.0
+import pkmflex_states as sampler
+from pkmflex_states import ALPHA_RANGE, PDDOT_SCALE, PDOT_SCALE, X_RANGE, Y_RANGE
 
-
-def _interval(name, value):
-    try:
-        lo, hi = (float(v) for v in value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high), got {value!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
-        raise ValueError(f"{name} must be finite with low <= high, got {value!r}")
-    return lo, hi
-
-
-def _scale(name, value):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not (math.isfinite(v) and v >= 0.0):
-        raise ValueError(f"{name} must be finite and >= 0, got {value!r}")
-    return v
+from .manipulator import Manipulator
 
 
 def random_states(
@@ -83,28 +58,21 @@ def random_states(
         On a bad count, range or scale, or when fewer than 1 % of the box is valid for the robot
         (the box and the machine do not fit together).
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
-        raise ValueError(f"n must be an integer >= 0, got {n!r}")
-    n = int(n)
-    box = [_interval("x", x), _interval("y", y), _interval("alpha", alpha)]
-    s1, s2 = _scale("pdot_scale", pdot_scale), _scale("pddot_scale", pddot_scale)
-    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
-    lo, hi = np.array([b[0] for b in box]), np.array([b[1] for b in box])
-
-    def draw(m):
-        return lo + (hi - lo) * rng.random((m, 3))
+    n = sampler.count(n)
+    box = (sampler.interval("x", x), sampler.interval("y", y), sampler.interval("alpha", alpha))
+    s1 = sampler.scale("pdot_scale", pdot_scale)
+    s2 = sampler.scale("pddot_scale", pddot_scale)
+    rng = sampler.generator(seed)
 
     if not validate:
-        p = draw(n)
+        p = sampler.draw_poses(rng, n, box)
     else:
         if robot is None:
-            from .manipulator import Manipulator
-
             robot = Manipulator.paper_case("two")
         kept, count, tried = [], 0, 0
         while count < n:
             m = min(max(64, 2 * (n - count)), 1 << 18)  # bounded memory for large n
-            cand = draw(m)
+            cand = sampler.draw_poses(rng, m, box)
             tried += m
             ok = robot.check_poses(cand).valid
             kept.append(cand[ok])
@@ -115,6 +83,5 @@ def random_states(
                     f"alpha = {box[2]} are valid for {robot!r}; choose a box inside its workspace"
                 )
         p = np.concatenate(kept)[:n] if kept else np.empty((0, 3))
-    pdot = rng.normal(0.0, s1, (n, 3))
-    pddot = rng.normal(0.0, s2, (n, 3))
+    pdot, pddot = sampler.draw_motion(rng, n, s1, s2)
     return p, pdot, pddot

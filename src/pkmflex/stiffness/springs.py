@@ -16,9 +16,10 @@ import math
 
 import numpy as np
 
-from . import validation
-from .batches import evaluate
-from .parameters import Parameters
+from ..engine import poses
+from ..engine.batches import evaluate
+from ..model.parameters import Parameters
+from ..model.results import PrincipalStiffness
 
 #: A ball-screw slider drive (the realistic set of :func:`realistic_parameters`): a 40 mm screw
 #: of 34 mm root diameter, loaded over 1.5 m from its fixed bearing (half the column), in series
@@ -77,7 +78,6 @@ def stiffness(robot, p, on_invalid="raise", progress=None):
 
 def principal_stiffness(robot, p, length=None, on_invalid="raise", progress=None):
     """Principal stiffnesses of the finite part; see :meth:`Manipulator.principal_stiffness`."""
-    from .results import PrincipalStiffness
 
     ell = robot.params.l0 if length is None else length
     if (
@@ -105,4 +105,4 @@ def principal_stiffness(robot, p, length=None, on_invalid="raise", progress=None
         k[ok] = 1.0 / lam[:, ::-1][:, :m]
         V[ok] = vec[:, :, ::-1][:, :, :m]
     out = PrincipalStiffness(k[0] if single else k, V[0] if single else V, ell)
-    return validation.Masked(out, res.report) if mask else out
+    return poses.Masked(out, res.report) if mask else out

@@ -1,0 +1,1 @@
+"""Tables on disk: CSV, Parquet and ``.npz``, written at once or in pieces, and read back."""
