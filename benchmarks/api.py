@@ -17,7 +17,7 @@ ratios to the bare ``full_chain`` kernel come from the same rounds):
 - ``robot.actuator_forces`` under the strategies ``weighted``, ``min-deformation`` and
   ``min-max-force`` (``tau_max`` large, so every sample is feasible), the one-pass chains
   they run (``kernels.ONE_PASS_DISTRIBUTIONS``, outputs reused, as the bare kernel), and the
-  two passes those fuse: ``kernels.redundancy_chain`` alone and ``lpsolve.distribute`` alone;
+  two passes those fuse: ``kernels.redundancy_chain`` alone and ``exact.distribute`` alone;
 - ``SimulationResult.max_payload(distribution="optimal")`` on the paper's 1001-sample path.
 """
 
@@ -42,7 +42,7 @@ DEFORMATION, GENERALIZED, SIMULATE = "api_deformation", "api_generalized", "api_
 #: kernels write into reused outputs.
 ACTUATOR_OUT, DEFORMATION_OUT, GENERALIZED_OUT = "api_out", "api_deformation_out", "api_gen_out"
 SIMULATE_OUT = "api_simulate_out"
-#: The default calls with the result pool off (``pkmflex.resultpool.disabled``): every result
+#: The default calls with the result pool off (``pkmflex.engine.resultpool.disabled``): every result
 #: in new memory, as a call whose previous result is still held gets it.
 ACTUATOR_NEW, DEFORMATION_NEW, SIMULATE_NEW = "api_new", "api_deformation_new", "api_simulate_new"
 REDUNDANCY, PAYLOAD = "redundancy_chain", "max_payload"
@@ -63,7 +63,8 @@ def one_pass_key(strategy):
 def cases(robot, soa, rows, threads):
     """The variants at ``n`` = the batch size of ``soa`` ((3, n) arrays) and ``rows`` ((n, 3))."""
     import pkmflex as pf
-    from pkmflex import kernels, lpsolve, resultpool
+    from pkmflex.engine import kernels, poses, resultpool
+    from pkmflex.forces import exact
 
     theta, act = robot.theta, robot.active
     n = soa[0].shape[1]
@@ -72,12 +73,12 @@ def cases(robot, soa, rows, threads):
     def fresh():
         kernels.full_chain(*soa, theta, act, np.empty((5, n)), np.empty((1, n)), np.empty((1, n)))
 
-    from pkmflex import layout, posecodes, validation
+    from pkmflex.engine import layout
 
     R = layout.records
     struts = robot.active[2:] > 0 if robot.check_struts else None  # the API's settings
-    lim = posecodes.limits(
-        robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, robot.check_columns, struts
+    lim = poses.limits(
+        robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, robot.check_columns, struts
     )
     row_in = [R(np.ascontiguousarray(a)) for a in rows]
     row_out = (np.empty((n, 5)), np.empty(n), np.empty(n), np.empty(n, np.int8))
@@ -103,9 +104,9 @@ def cases(robot, soa, rows, threads):
     lim, wts = np.full(5, TAU_MAX), 1.0 / np.full(5, TAU_MAX) ** 2
     dist_out = (np.empty((5, n)), np.empty((1, n)), np.empty((1, n)))
     codes = {
-        "weighted": lpsolve.WEIGHTED,
-        "min-deformation": lpsolve.MIN_DEFORMATION,
-        "min-max-force": lpsolve.MIN_MAX_FORCE,
+        "weighted": exact.WEIGHTED,
+        "min-deformation": exact.MIN_DEFORMATION,
+        "min-max-force": exact.MIN_MAX_FORCE,
     }
     paper = pf.simulate(pf.Manipulator.paper_case("two"), pf.paper_trajectory())
 
@@ -116,7 +117,7 @@ def cases(robot, soa, rows, threads):
         return lambda: robot.actuator_forces(p, pd, pdd, f, distribution=d, tau_max=TAU_MAX)
 
     def distribute(code):
-        return lambda: lpsolve.distribute(*red[:4], act, lim, wts, code, *dist_out)
+        return lambda: exact.distribute(*red[:4], act, lim, wts, code, *dist_out)
 
     one_out = tuple(np.empty((k, n)) for k in (5, 1, 1, 1, 1, 7))
 
@@ -214,7 +215,7 @@ def cases(robot, soa, rows, threads):
         ]
         out.append(Case(REDUNDANCY, "`kernels.redundancy_chain` alone", t, n, redundancy))
         out += [
-            Case(distribute_key(d), f"`lpsolve.distribute` alone, {d}", t, n, distribute(c))
+            Case(distribute_key(d), f"`exact.distribute` alone, {d}", t, n, distribute(c))
             for d, c in codes.items()
         ]
         out.append(

@@ -22,7 +22,7 @@ from .harness import Case
 def kernel_cases(robot, sizes, threads):
     """The forward-dynamics kernel (and the full chain beside it) on SoA batches."""
     import pkmflex as pf
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     cases = []
     for n in sizes:
@@ -118,7 +118,7 @@ def single_trajectory(robot, rounds):
 def animation_time(robot, frames):
     """Wall and CPU seconds of animate() for the 1001-sample paper path."""
     import pkmflex as pf
-    from pkmflex import animation
+    from pkmflex.plots import animation
 
     traj = pf.paper_trajectory()
     with tempfile.TemporaryDirectory() as tmp:

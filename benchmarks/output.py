@@ -29,7 +29,8 @@ def rows(n: int = 1_000_000) -> list[tuple[str, int, float]]:
     import ruckig
 
     import pkmflex as pf
-    from pkmflex import output, trajectory
+    from pkmflex.io import tables
+    from pkmflex.motion import streaming, trajectory
 
     out = []
     motion = trajectory.line_motion(pf.paper.PAPER_START, pf.paper.PAPER_END)
@@ -55,27 +56,27 @@ def rows(n: int = 1_000_000) -> list[tuple[str, int, float]]:
         d = Path(tmp)
         for fmt in ("csv", "parquet", "npz"):
             out.append(
-                (f"write {fmt}", n, _best(lambda f=fmt: output.write(d / f"r.{f}", cols), 1))
+                (f"write {fmt}", n, _best(lambda f=fmt: tables.write(d / f"r.{f}", cols), 1))
             )
-        keep = output._pyarrow
-        output._pyarrow = lambda: None
+        keep = tables._pyarrow
+        tables._pyarrow = lambda: None
         try:
             small = {k: v[:m] for k, v in cols.items()}
             out.append(
                 (
                     "write csv, standard library (no pyarrow)",
                     m,
-                    _best(lambda: output.write(d / "s.csv", small), 1),
+                    _best(lambda: tables.write(d / "s.csv", small), 1),
                 )
             )
         finally:
-            output._pyarrow = keep
+            tables._pyarrow = keep
         out.append(
             (
                 "stream_simulation to npz (simulate + max payload + write)",
                 n,
                 _best(
-                    lambda: output.stream_simulation(
+                    lambda: streaming.stream_simulation(
                         robot, motion, n, path=d / "s.npz", payload={}
                     ),
                     1,

@@ -419,7 +419,7 @@ def _hot_loop(r):
 
 
 def _pool_limit():
-    from pkmflex import resultpool
+    from pkmflex.engine import resultpool
 
     return f"{resultpool.limit() / 2**20:.0f} MiB"
 

@@ -4,7 +4,7 @@ In one run and on the same random valid states it measures, in nanoseconds per s
 of repeated timings after a warm-up, the variants interleaved round by round so that machine
 noise hits them alike):
 
-- ``pkmflex.kernels.full_chain`` called directly on structure-of-arrays batches, on 1 and 2
+- ``pkmflex.engine.kernels.full_chain`` called directly on structure-of-arrays batches, on 1 and 2
   threads, N = 1e3, 1e5, 1e6;
 - the high-level API ``Manipulator.actuator_forces`` (every check, the users' rows read in place
   included), N = 1e5, 1e6;
@@ -61,7 +61,7 @@ def _outputs(n):
 
 def build_cases(robot, base, soa, api_in, sizes, threads):
     """The timed variants, each with its own output arrays."""
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     theta, active = robot.theta, robot.active
 
@@ -112,8 +112,8 @@ def build_cases(robot, base, soa, api_in, sizes, threads):
 
 def traffic(n):
     """Bytes per sample of the bare kernel and of ``actuator_forces``, for the report."""
-    from pkmflex import kernels
-    from pkmflex.batches import CHUNK, ROW_CHUNK_FACTOR
+    from pkmflex.engine import kernels
+    from pkmflex.engine.batches import CHUNK, ROW_CHUNK_FACTOR
 
     k = bandwidth.traffic(kernels.full_chain.py_func.__doc__)
     kc = bandwidth.traffic(kernels.full_chain_checked.py_func.__doc__)
@@ -122,7 +122,7 @@ def traffic(n):
     note = (
         f"`actuator_forces` runs the row twin `full_chain_checked`, which reads the users' rows "
         f"in place and writes tau into the result; a chunk of the row kernels "
-        f"(`pkmflex.batches.CHUNK` x `ROW_CHUNK_FACTOR` = {CHUNK * ROW_CHUNK_FACTOR} samples) "
+        f"(`pkmflex.engine.batches.CHUNK` x `ROW_CHUNK_FACTOR` = {CHUNK * ROW_CHUNK_FACTOR} samples) "
         f"of what it reads and writes comes to "
         f"{sum(kc) * CHUNK * ROW_CHUNK_FACTOR / 2**20:.1f} MiB, "
         f"well inside the 32 MiB L3 shared with the other core, so the API's bound is its "
@@ -144,7 +144,7 @@ def traffic(n):
 
 def check_accuracy(robot, base, soa, n, n_lambdify, log):
     """pkmflex, the libm variant and lambdify against the single-pass baseline."""
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     try:
         harness.set_threads(None)
@@ -172,13 +172,13 @@ def check_accuracy(robot, base, soa, n, n_lambdify, log):
 
 def inspect_loops(robot, base, soa, log):
     """The instruction mix of pkmflex's kernel and of the single-pass baselines."""
-    from pkmflex import kernels, layout, posecodes, validation
+    from pkmflex.engine import kernels, layout, poses
 
     n = 64
     small = tuple(np.ascontiguousarray(a[:, :n]) for a in soa)
     theta = (robot.theta,)
     R = layout.records
-    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None)
     rows = tuple(R(np.ascontiguousarray(a.T)) for a in small)
     rows_out = (R(np.empty((n, 5))), np.empty(n), np.empty(n), np.empty(n, np.int8))
     vec = {}

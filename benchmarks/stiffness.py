@@ -27,7 +27,7 @@ from .harness import Case
 
 def build_cases(robot, inputs, n, threads):
     """The timed variants (kernels and methods) for ``n`` samples."""
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     p, pd, pdd, f = inputs
     P, Pd, Pdd, F = harness.structure_of_arrays(inputs)

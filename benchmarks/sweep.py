@@ -5,7 +5,7 @@ side on the same machine, and a projection to a 100-worker cluster.
 
 The sweep is ``designs`` designs (a grid over L1, L2, d and l31 around Table 1) x the cases
 none, one and two on the paper's 1001-sample path: 3e7 kernel samples for 10,000 designs. The
-bare kernel is ``pkmflex.kernels.design_chain`` on one thread, over the same path (1001 samples
+bare kernel is ``pkmflex.engine.kernels.design_chain`` on one thread, over the same path (1001 samples
 a call, the sweep's access pattern) and over one batch of 1e6 samples; ``full_chain`` (the
 kernel of ``make bench``) is timed beside it. Every figure is the best of ``repeat`` runs.
 Prints one row per variant (ns/sample, samples/s and the ratios the issue asks for) and the
@@ -46,7 +46,7 @@ def bare_kernels(traj, repeat):
     import numba
 
     import pkmflex as pf
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     numba.set_num_threads(1)
     robot = pf.Manipulator.paper_case("two")
@@ -82,7 +82,7 @@ def bare_kernels(traj, repeat):
 def workspace_map_time(repeat):
     """Seconds for a 401x401 static map of case two (kernels loaded), and its ns/point."""
     import pkmflex as pf
-    from pkmflex import workspace
+    from pkmflex.design import workspace
 
     robot = pf.Manipulator.paper_case("two")
     x, y = workspace.default_axes(robot.params, "xy", (401, 401))

@@ -31,7 +31,7 @@ def _outs(n):
 def test_pkmflex_kernel(benchmark, setup, threads):
     import numba
 
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     robot, soa, _ = setup
     if threads > numba.config.NUMBA_NUM_THREADS:
@@ -78,7 +78,7 @@ def test_lambdify_baseline(benchmark, setup):
 @pytest.mark.parametrize("variant", ["single_pass", "single_pass_libm"])
 def test_pkmflex_agrees_with_single_pass(setup, variant):
     """The accuracy check of the suite, as a test: pkmflex equals the unoptimized chain."""
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     robot, soa, base = setup
     a, b = _outs(N), _outs(N)
@@ -92,7 +92,7 @@ def test_pkmflex_agrees_with_single_pass(setup, variant):
 # -- pure logic of the bandwidth and traffic report (no timing) -------------------------------
 def test_traffic_counts_the_full_chain_signature():
     from benchmarks import bandwidth
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     # p, pd, pdd, fext read (4 x 3 rows); tau 5, d_alpha 1, cond 1 written
     assert bandwidth.traffic(kernels.full_chain.py_func.__doc__) == (96, 56)

@@ -139,7 +139,7 @@ grid = np.column_stack([gx.ravel(), gy.ravel(), np.zeros(gx.size)])
 Jg = robot.jacobian(grid)
 fig, axs = plt.subplots(1, 3, figsize=(12, 3.2), sharey=True)
 for axx, case in zip(axs, ("none", "one", "two")):
-    act = [pf.manipulator.JOINTS.index(j) for j in pf.PAPER_CASES[case]]
+    act = [pf.robot.manipulator.JOINTS.index(j) for j in pf.PAPER_CASES[case]]
     cond = np.linalg.cond(Jg[:, act, :]).reshape(gx.shape)
     cs = axx.contourf(gx, gy, cond, levels=20)
     fig.colorbar(cs, ax=axx)

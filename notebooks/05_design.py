@@ -27,7 +27,8 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 import pkmflex as pf
-from pkmflex import design_plots, workspace
+from pkmflex.design import workspace
+from pkmflex.plots import design_figures
 
 pd.set_option("display.width", 160)
 pd.set_option("display.max_columns", 20)
@@ -176,8 +177,8 @@ near[cols].sort_values(["case", "l31", "l32"])
 # the sensitivity of the metrics to each swept parameter:
 
 # %%
-front = design_plots.pareto_plot(df, out / "pareto.png")
-design_plots.sensitivity_plot(df, out / "sensitivity.png")
+front = design_figures.pareto_plot(df, out / "pareto.png")
+design_figures.sensitivity_plot(df, out / "sensitivity.png")
 display(Markdown(f"![Pareto]({out / 'pareto.png'})"))
 display(Markdown(f"![sensitivity]({out / 'sensitivity.png'})"))
 

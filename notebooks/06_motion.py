@@ -24,10 +24,10 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from tests.bodies import state_energy  # the independent body model of the tests
 
 import pkmflex as pf
-from pkmflex import tracking
-from tests.bodies import state_energy  # the independent body model of the tests
+from pkmflex.motion import tracking
 
 FIGURES = Path(tempfile.mkdtemp(prefix="pkmflex-motion-"))  # outside the repository
 
@@ -85,7 +85,7 @@ plt.show()
 # ## Energy without forces
 #
 # With `tau = 0` and no external force the machine falls and swings; its kinetic plus potential
-# energy, computed from the body positions alone (`tests/bodies.py`, body velocities by
+# energy, computed from the body positions alone (`tests/reference/bodies.py`, body velocities by
 # differences of body positions along the motion), stays constant.
 
 # %%

@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import linprog, minimize
 
 import pkmflex as pf
-from pkmflex import kernels
+from pkmflex.engine import kernels
 
 T0 = time.perf_counter()
 
@@ -103,7 +103,7 @@ for case, robot in ROBOTS.items():
 #
 # Two routes, each against the coefficients `(a0, b)` that the redundancy kernel carries:
 #
-# 1. the deformation kernel of Eqs. 44-49 (`pkmflex.kernels.deformation_kernel`, the one behind
+# 1. the deformation kernel of Eqs. 44-49 (`pkmflex.engine.kernels.deformation_kernel`, the one behind
 #    `robot.deformation`) evaluated at 12 arbitrary force vectors (not balancing: the model of
 #    Eqs. 45-49 takes any forces), and `d_alpha = a0 + b . tau` fitted by least squares;
 # 2. through the public API only: `robot.deformation(..., distribution="weighted", weights=w)`

@@ -14,7 +14,7 @@ finite or the pose is refused; nothing overflows to inf silently.
 import mpmath as mp
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 
@@ -134,7 +134,7 @@ def _reference_forces(Qf, Jf, robot, p, pd, pdd, f):
     J = mp.matrix(5, 3)
     for k, v in enumerate(Jf(robot.params, p)):
         J[k // 3, k % 3] = v
-    rows = [i for i, j in enumerate(pf.manipulator.JOINTS) if j in robot.actuators]
+    rows = [i for i, j in enumerate(pf.robot.manipulator.JOINTS) if j in robot.actuators]
     Ja = mp.matrix([[J[i, j] for j in range(3)] for i in rows])
     lam = mp.lu_solve(Ja.T * Ja, Q - mp.matrix(_mp(f)))
     tau_a = Ja * lam
@@ -303,7 +303,7 @@ def test_towards_a_singular_pose_forces_grow_then_the_pose_is_refused(par):
 @pytest.mark.parametrize("case", CASES)
 def test_kernel_condition_estimate_bounds_the_exact_condition(par, case):
     """The singularity check may only miss nothing: the kernel's estimate is >= cond2(J_a)."""
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     robot = pf.Manipulator.paper_case(case, par)
     a0 = _singular_alpha(pf.Manipulator.paper_case("none", par), 0.1, 0.4)

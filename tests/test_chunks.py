@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import batches
+from pkmflex.engine import batches
 
 
 @pytest.fixture
@@ -80,7 +80,7 @@ def test_row_kernels_take_inputs_in_any_layout(monkeypatch, chunk):
     """The API's row kernels read the users' arrays in place: read-only, Fortran-ordered,
     strided, float32 and single-sample (repeated) inputs give the column kernels' values on
     the same float64 samples, bit for bit, over whole and partial chunks."""
-    from pkmflex import kernels
+    from pkmflex.engine import kernels
 
     monkeypatch.setattr(batches, "CHUNK", chunk)
     robot = pf.Manipulator.paper_case("two")
@@ -153,7 +153,8 @@ def test_the_one_sample_outside_the_small_deformation_model_is_found_in_any_chun
     (16 chunks) is named by its index, 5 % below none is."""
     import warnings
 
-    from pkmflex import validity
+    from pkmflex.engine import validity
+    from pkmflex.model import errors
 
     base = pf.Parameters.paper().replace(k=1e30)  # rigid joints: d_alpha ~ 1/E0
     robot = pf.Manipulator(base, actuators=("q1", "q2", "l2"))
@@ -166,7 +167,7 @@ def test_the_one_sample_outside_the_small_deformation_model_is_found_in_any_chun
         with warnings.catch_warnings(record=True) as record:
             warnings.simplefilter("always")
             weak.deformation(p, pd, pdd)
-        got = [str(w.message) for w in record if issubclass(w.category, validity.ValidityWarning)]
+        got = [str(w.message) for w in record if issubclass(w.category, errors.ValidityWarning)]
         if factor > 1:
             assert len(got) == 1 and f"at sample {worst} exceeds" in got[0], got
             assert "at 1 sample(s)" in got[0]

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import cli, simulation
+from pkmflex import cli
+from pkmflex.io import tables
 
 
 def test_pose_options_accept_a_leading_minus(tmp_path):
@@ -27,7 +28,7 @@ def test_pose_options_accept_a_leading_minus(tmp_path):
         )
         == 0
     )
-    data = simulation.read_csv(path)
+    data = tables.read_csv(path)
     traj = pf.line_trajectory([-0.3, 0.5, 0.0], [0.3, 0.6, 0.2], n=51)
     np.testing.assert_array_equal(
         data["d_alpha [rad]"], pf.simulate(pf.Manipulator.paper_case("one"), traj).d_alpha
@@ -46,7 +47,7 @@ def test_negative_numbers_in_every_notation(tmp_path):
         )
         outs.append(path.read_bytes())
     assert len(set(outs)) == 1
-    data = simulation.read_csv(tmp_path / "s0.csv")
+    data = tables.read_csv(tmp_path / "s0.csv")
     assert (data["Fx [N]"] == -1000.0).all()
 
 

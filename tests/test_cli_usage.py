@@ -17,7 +17,9 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import cli, compilecache, memory, output
+from pkmflex import cli, compilecache
+from pkmflex.engine import memory
+from pkmflex.io import tables
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -125,7 +127,7 @@ def test_a_partial_parameter_file_takes_the_rest_from_the_paper(tmp_path):
         pf.Manipulator.paper_case("one", pf.Parameters.paper().replace(k=5.0e7, mN=180.0)),
         pf.paper_trajectory(n=101),
     )
-    np.testing.assert_array_equal(output.read(out)["d_alpha [rad]"], expect.d_alpha)
+    np.testing.assert_array_equal(tables.read(out)["d_alpha [rad]"], expect.d_alpha)
     r = run("params", "--params", tmp_path / "mine.toml")
     assert tomllib.loads(r.stdout) == pf.Parameters.paper().replace(k=5.0e7, mN=180.0).as_dict()
 
@@ -137,7 +139,7 @@ def test_the_template_is_commented_with_units_and_uncommented_is_the_paper_set(t
     body = [ln for ln in r.stdout.splitlines() if ln.startswith("# ") and " = " in ln]
     assert [ln.split()[1] for ln in body] == list(pf.PARAMETER_NAMES)
     for ln, name in zip(body, pf.PARAMETER_NAMES):
-        assert f"# {pf.parameters.UNITS[name]}: " in ln, ln
+        assert f"# {pf.model.parameters.UNITS[name]}: " in ln, ln
     active = "\n".join(ln[2:] for ln in body) + "\n"
     assert tomllib.loads(active) == pf.Parameters.paper().as_dict()
     (tmp_path / "t.toml").write_text(r.stdout)
@@ -165,7 +167,7 @@ def test_counts_in_scientific_notation_and_the_column_check(tmp_path):
 def test_a_trajectory_file_drives_the_simulation(tmp_path):
     tr = pf.Trajectory.from_waypoints([(-0.3, 0.4, 0.0), (0.2, 0.5, 0.2), (0.2, 0.5, -0.1)], n=801)
     traj_file = tmp_path / "motion.csv"
-    output.write(
+    tables.write(
         traj_file,
         {"t [s]": tr.t, "x [m]": tr.p[:, 0], "y [m]": tr.p[:, 1], "alpha [rad]": tr.p[:, 2]},
     )
@@ -174,7 +176,7 @@ def test_a_trajectory_file_drives_the_simulation(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "801 samples" in r.stdout and "parquet" in r.stdout
     expect = pf.simulate(pf.Manipulator.paper_case("one"), pf.Trajectory.from_csv(traj_file))
-    back = output.read(out)
+    back = tables.read(out)
     np.testing.assert_array_equal(back["d_alpha [rad]"], expect.d_alpha)
     np.testing.assert_array_equal(back["alphadot [rad/s]"], expect.pdot[:, 2])
     line = one_error_line(run("simulate", "--trajectory", traj_file, "--start", "0,0.4,0"))
@@ -190,7 +192,7 @@ def test_output_formats_hold_the_same_samples(tmp_path, fmt):
         pf.Manipulator.paper_case("two"), pf.paper_trajectory(n=201), f_ext=[-1000.0, 0.0, 0.0]
     )
     pay = res.max_payload(direction=-1)
-    back = output.read(out, fmt)
+    back = tables.read(out, fmt)
     for k, v in res.columns(pay).items():
         assert np.array_equal(back[k], v), k
 

@@ -8,8 +8,8 @@ parameter set; every test runs on Table 1 and on the asymmetric set.
 
 import numpy as np
 import pytest
-from bodies import body_frames
-from parameter_sets import SETS
+from reference.bodies import body_frames
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 from pkmflex import random_states

@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import cli, design_plots, workspace
+from pkmflex import cli
+from pkmflex.design import workspace
+from pkmflex.plots import design_figures
 
 pd = pytest.importorskip("pandas")
 pytest.importorskip("pyarrow")
@@ -43,7 +45,7 @@ def test_workspace_command_writes_maps_data_and_figures(tmp_path, capsys):
     m = pf.workspace_map(pf.Manipulator.paper_case("two"), x, y, alpha=0.1)
     np.testing.assert_array_equal(d_alpha, m.d_alpha)
     assert len(pd.read_parquet(out / "ws.parquet")) == 1271
-    for name in design_plots.MAPS:
+    for name in design_figures.MAPS:
         assert (out / f"ws_{name}.png").stat().st_size > 5000
 
 
@@ -68,7 +70,7 @@ def test_workspace_command_maps_distributions_and_stiffness(tmp_path, capsys):
     with np.load(out / "ws.npz") as f:
         np.testing.assert_array_equal(f["d_alpha_min_deformation"], m.d_alpha_min_deformation)
         np.testing.assert_array_equal(f["k_min"], m.k_min)
-    for name in design_plots.EXTRA_MAPS:
+    for name in design_figures.EXTRA_MAPS:
         if name != "d_alpha_weighted":
             assert (out / f"ws_{name}.png").stat().st_size > 5000, name
     assert not (out / "ws_d_alpha_weighted.png").exists()
@@ -133,7 +135,7 @@ def test_sweep_command_writes_the_table_and_plots(tmp_path, capsys):
     )
     text = capsys.readouterr().out
     assert "12 rows (6 designs x 2 cases)" in text
-    df = pf.sweeps.read_parquet(out)
+    df = pf.design.sweeps.read_parquet(out)
     traj = pf.line_trajectory(pf.STUDY.start, pf.STUDY.end, n=201)
     want = pf.sweep(
         {"L1": np.linspace(1.1, 1.2, 3), "d": [1.1, 1.17]}, cases=("one", "two"), trajectory=traj
@@ -154,7 +156,7 @@ def test_sweep_command_reads_a_design_file(tmp_path):
         )
         == 0
     )
-    df = pf.sweeps.read_parquet(out)
+    df = pf.design.sweeps.read_parquet(out)
     assert list(df.l31) == [2.0, 2.2] and list(df.L1) == [1.1, 1.2]
 
 
@@ -207,7 +209,7 @@ def test_unreachable_scheduler_on_the_command_line(capsys, monkeypatch, tmp_path
 def test_pareto_front_is_the_set_of_undominated_points():
     rng = np.random.default_rng(9)
     x, y = rng.random(300), rng.random(300)
-    front = design_plots.pareto_front(x, y)
+    front = design_figures.pareto_front(x, y)
     for i in range(300):
         dominated = ((x <= x[i]) & (y <= y[i]) & ((x < x[i]) | (y < y[i]))).any()
         assert front[i] == (not dominated)

@@ -3,10 +3,10 @@ the change of the full chain's forces and deformation under a horizontal force a
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
-from pkmflex import kernels
+from pkmflex.engine import kernels
 
 sp = pytest.importorskip("sympy")
 from derive import model  # noqa: E402

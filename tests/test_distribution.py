@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 from pkmflex import random_states

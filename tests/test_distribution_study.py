@@ -9,13 +9,20 @@ optimum (no strategy deforms less than min-deformation, none carries more than o
 
 import numpy as np
 import pytest
-from distribution_reference import largest_payload, least_deformation, least_ratio, problem
+from reference.distribution_reference import (
+    largest_payload,
+    least_deformation,
+    least_ratio,
+    problem,
+)
 
 import pkmflex as pf
-from pkmflex import cli, distribution_study, output, paper
-from pkmflex.distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
-from pkmflex.simulation import wrench_at_A
-from pkmflex.trajectory import line_trajectory
+from pkmflex import cli, paper
+from pkmflex.forces.distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
+from pkmflex.forces.payload import wrench_at_A
+from pkmflex.io import tables
+from pkmflex.motion.trajectory import line_trajectory
+from pkmflex.paper import distribution_study
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -153,7 +160,7 @@ def test_simulate_min_max_force_keeps_the_limits_and_balances_the_motion(tmp_pat
     assert cli.main(argv + ["--case", "one", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "force distribution min-max-force (|tau_j| <= 7800 N)" in printed
-    run = output.read(out)
+    run = tables.read(out)
     robot = pf.Manipulator.paper_case("one")
     tau = np.column_stack([run[f"tau_{j} [N]"] for j in distribution_study.JOINTS])
     assert np.abs(tau).max() <= 7800.0 * (1 + 1e-12)
@@ -181,7 +188,7 @@ def test_simulate_takes_five_limits_in_joint_order(tmp_path, capsys):
     limits = "9000,9000,6000,5000,4000"
     argv = ["simulate", "--case", "two", "--distribution", "min-deformation", "-n", "21"]
     assert cli.main(argv + ["--tau-max", limits, "--out", str(out)]) == 0
-    run = output.read(out)
+    run = tables.read(out)
     for joint, lim in zip(distribution_study.JOINTS, map(float, limits.split(","))):
         assert np.abs(run[f"tau_{joint} [N]"]).max() <= lim * (1 + 1e-12)
     assert "(q1 9000, q2 9000, l1 6000, l2 5000, l3 4000) N" in capsys.readouterr().out

@@ -15,10 +15,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from parameter_sets import SETS  # noqa: E402
+from reference.parameter_sets import SETS  # noqa: E402
 
 import pkmflex as pf  # noqa: E402
-from pkmflex import animation, cli, drawing, simulation  # noqa: E402
+from pkmflex import cli
+from pkmflex.io import tables
+from pkmflex.plots import (
+    animation,
+    drawing,  # noqa: E402
+)
 
 PIL = pytest.importorskip("PIL.Image")
 CASES = ("none", "one", "two")
@@ -137,7 +142,7 @@ def test_figure1_png_and_csv(tmp_path, set_name):
     par = SETS[set_name]
     path = tmp_path / "fig1.png"
     drawing.figure1(path, par)
-    data = simulation.read_csv(tmp_path / "fig1.csv")
+    data = tables.read_csv(tmp_path / "fig1.csv")
     ref = geometry(par, pf.paper.PAPER_START)
     for name, x, y in zip(data["point"], data["x [m]"], data["y [m]"]):
         np.testing.assert_allclose([x, y], ref[name], rtol=0, atol=1e-13)

@@ -7,8 +7,8 @@ the columns and leaves the absent struts out itself.
 
 import numpy as np
 import pytest
-from bodies import body_frames, present_bodies
-from parameter_sets import SETS
+from reference.bodies import body_frames, present_bodies
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 from pkmflex import random_states
@@ -88,7 +88,7 @@ def test_Q_is_M_pddot_plus_C_plus_G(par):
 @PARAMS
 @pytest.mark.parametrize("case", CASES)
 def test_gravity_is_gradient_of_potential(par, case):
-    """At rest Q = dV/dp, V computed from body positions (tests/bodies.py) by differences."""
+    """At rest Q = dV/dp, V computed from body positions (tests/reference/bodies.py) by differences."""
     robot = pf.Manipulator.paper_case(case, par)
     p, _, _ = random_states(200, seed=13, robot=robot)
     names = present_bodies(robot.actuators)

@@ -335,7 +335,7 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
     a non-finite input first, then alpha out of range, then x out of reach, and a valid sample
     with a non-finite output flagged to be confirmed; against NumPy."""
     from derive.codegen.catalog import _pose_checks
-    from pkmflex import layout, posecodes, validation
+    from pkmflex.engine import layout, poses
 
     X, Y, A = POSE
     prog = Program(inputs=POSE, parameters=PARAMETERS)
@@ -372,11 +372,11 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
     assert (two[:, 1] == 0.0).all() and not np.signbit(two[:, 1]).any()
     np.testing.assert_array_equal(one[:, 0], p[:, 2] + p[:, 1] * p[:, 1])
     want = np.zeros(n, np.int8)
-    want[13] = posecodes.TO_CONFIRM  # valid, but an output is not finite
-    want[~(np.abs(p[:, 0]) < 0.5)] = validation.UNREACHABLE
-    want[~(np.abs(p[:, 2]) <= 0.8)] = validation.ALPHA_RANGE
-    want[~np.isfinite(p).all(axis=1)] = validation.NONFINITE
-    assert {0, validation.UNREACHABLE, validation.ALPHA_RANGE} <= set(want.tolist())
+    want[13] = poses.TO_CONFIRM  # valid, but an output is not finite
+    want[~(np.abs(p[:, 0]) < 0.5)] = poses.UNREACHABLE
+    want[~(np.abs(p[:, 2]) <= 0.8)] = poses.ALPHA_RANGE
+    want[~np.isfinite(p).all(axis=1)] = poses.NONFINITE
+    assert {0, poses.UNREACHABLE, poses.ALPHA_RANGE} <= set(want.tolist())
     np.testing.assert_array_equal(code, want)
 
 

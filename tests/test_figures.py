@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import output, paper, plots
+from pkmflex import paper, plots
+from pkmflex.io import tables
 
 pytest.importorskip("matplotlib")
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
@@ -26,10 +27,10 @@ def study(tmp_path_factory):
 
 
 def test_fig5_shows_the_change_the_payload_makes(study):
-    fig5 = output.read(study / "fig5.csv")
+    fig5 = tables.read(study / "fig5.csv")
     for case in paper.CASES:
-        loaded = output.read(study / f"simulation_{case}_payload.csv")["d_alpha [rad]"]
-        free = output.read(study / f"simulation_{case}_no_payload.csv")["d_alpha [rad]"]
+        loaded = tables.read(study / f"simulation_{case}_payload.csv")["d_alpha [rad]"]
+        free = tables.read(study / f"simulation_{case}_no_payload.csv")["d_alpha [rad]"]
         np.testing.assert_array_equal(fig5[f"d_alpha_{case}_difference [rad]"], loaded - free)
     # the change is what the top panel cannot show: below 5 % of the deformation itself
     diff = np.abs(fig5["d_alpha_two_difference [rad]"]).max()
@@ -39,9 +40,9 @@ def test_fig5_shows_the_change_the_payload_makes(study):
 
 
 def test_fig6_names_the_limit_that_binds(study):
-    fig6 = output.read(study / "fig6.csv")
+    fig6 = tables.read(study / "fig6.csv")
     for case in paper.CASES:
-        sim = output.read(study / f"simulation_{case}_no_payload.csv")
+        sim = tables.read(study / f"simulation_{case}_no_payload.csv")
         assert fig6[f"binding_{case}_+X"].tolist() == sim["binding"].tolist()
         np.testing.assert_array_equal(fig6[f"fx_max_{case}_+X [N]"], sim["fx_max [N]"])
         assert set(fig6[f"binding_{case}_+X"]) == {"q1"}  # as the issue observed
@@ -53,9 +54,9 @@ def test_fig6_names_the_limit_that_binds(study):
 
 
 def test_force_figures_hold_both_machines(study):
-    fig3 = output.read(study / "fig3.csv")
-    one = output.read(study / "simulation_one_no_payload.csv")
-    none = output.read(study / "simulation_none_no_payload.csv")
+    fig3 = tables.read(study / "fig3.csv")
+    one = tables.read(study / "simulation_one_no_payload.csv")
+    none = tables.read(study / "simulation_none_no_payload.csv")
     for j in ("q1", "q2", "l1", "l2"):
         np.testing.assert_array_equal(fig3[f"tau_one_{j} [N]"], one[f"tau_{j} [N]"])
     for j in ("q1", "q2", "l2"):

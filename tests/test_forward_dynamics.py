@@ -10,7 +10,7 @@ import warnings
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 

@@ -2,14 +2,14 @@
 the batched RK4 against the adaptive solver, stops at the workspace's edges, bad input.
 
 Independent truths: the planned path itself (the round trip), the kinetic and potential energy
-of the bodies computed from their positions alone (tests/bodies.py), the slider positions of the
+of the bodies computed from their positions alone (tests/reference/bodies.py), the slider positions of the
 body model at a stop, the fourth order of RK4 against a tight adaptive solution.
 """
 
 import numpy as np
 import pytest
-from bodies import body_frames, state_energy
-from parameter_sets import SETS
+from reference.bodies import body_frames, state_energy
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 

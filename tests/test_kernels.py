@@ -9,13 +9,14 @@ import math
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
 from pkmflex.generated import chain as chain_module
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 from derive import model
 from derive.model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH
-from pkmflex import kernels, layout, posecodes, random_states, validation
+from pkmflex import random_states
+from pkmflex.engine import kernels, layout, poses
 
 
 def _values(p, pd, pdd, f, w, theta):
@@ -129,7 +130,7 @@ def test_checked_row_kernels_write_the_same_values_as_the_column_kernels(case):
     f = np.random.default_rng(46).normal(0, 1000, (500, 3))
     n = p.shape[0]
     cols = [np.ascontiguousarray(a.T) for a in (p, pd, pdd, f)]
-    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None)
     R = layout.records
     for column_k, row_k, widths, k_in, extra in (
         (kernels.full_chain, kernels.full_chain_checked, (5, 1, 1), 4, [robot.active]),
@@ -179,7 +180,7 @@ def test_row_kernels_are_vectorized_across_samples_without_gathers(name, widths,
     robot = pf.Manipulator.paper_case("two")
     n = 64
     R = layout.records
-    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None)
     k = getattr(kernels, name)
     fresh = numba.njit(parallel=True, error_model="numpy")(k.py_func)
     inputs = len(k.py_func.__code__.co_varnames[: k.py_func.__code__.co_argcount]) - len(widths)

@@ -3,7 +3,7 @@ Table 1 and on the asymmetric parameter set."""
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 from pkmflex import random_states

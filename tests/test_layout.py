@@ -9,7 +9,7 @@ row repeated along the chunk and for a non-contiguous input.
 import numpy as np
 import pytest
 
-from pkmflex import layout
+from pkmflex.engine import layout
 
 FLAG = 7
 

@@ -7,12 +7,14 @@ the textbook duration of a seven-phase profile, and the limits the profile must 
 import math
 
 import numpy as np
-import parameter_sets
 import pytest
+from reference import parameter_sets
 
 import pkmflex as pf
-from pkmflex import memory, trajectory
-from pkmflex.trajectory import Trajectory
+from pkmflex.engine import memory
+from pkmflex.model import errors
+from pkmflex.motion import trajectory
+from pkmflex.motion.trajectory import Trajectory
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -217,17 +219,17 @@ def test_equal_waypoints_and_bad_limits_are_refused():
 
 # -- memory -------------------------------------------------------------------------------------
 def test_a_run_that_does_not_fit_is_refused_before_anything_is_allocated(monkeypatch):
-    with pytest.raises(memory.MemoryBudgetError, match=r"1e\+12 samples.*TB.*split it"):
+    with pytest.raises(errors.MemoryBudgetError, match=r"1e\+12 samples.*TB.*split it"):
         pf.paper_trajectory(n=10**12)
     tr = pf.paper_trajectory(n=10**4)
     robot = pf.Manipulator.paper_case("one")
     res = pf.simulate(robot, tr)
     monkeypatch.setattr(memory, "available_bytes", lambda: 10**6)  # 1 MB free
-    with pytest.raises(memory.MemoryBudgetError, match=r"simulate of 1e\+04 samples.*1.4 MB"):
+    with pytest.raises(errors.MemoryBudgetError, match=r"simulate of 1e\+04 samples.*1.4 MB"):
         pf.simulate(robot, tr)
-    with pytest.raises(memory.MemoryBudgetError, match="maximum payload"):
+    with pytest.raises(errors.MemoryBudgetError, match="maximum payload"):
         res.max_payload()
-    assert isinstance(memory.MemoryBudgetError("x"), MemoryError)
+    assert isinstance(errors.MemoryBudgetError("x"), MemoryError)
 
 
 # -- g = 0 ---------------------------------------------------------------------------------------

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import batches
+from pkmflex.engine import batches
 
 ROBOT = pf.Manipulator.paper_case("two")
 DEFORMATION_FIELDS = ("d_alpha", "u", "u_joint", "U", "tau")
@@ -121,7 +121,7 @@ def test_a_read_only_or_overlapping_out_is_refused():
     with pytest.raises(ValueError, match="out overlaps an input or another output"):
         ROBOT.generalized_forces(rows, pd, pdd, out=rows)
     d = ROBOT.deformation(p, pd, pdd)
-    shared = pf.results.Deformation(d.d_alpha, d.u, d.u, d.U, d.tau)  # u and u_joint alike
+    shared = pf.model.results.Deformation(d.d_alpha, d.u, d.u, d.U, d.tau)  # u and u_joint alike
     with pytest.raises(ValueError, match="out.u_joint overlaps an input or another output"):
         ROBOT.deformation(p, pd, pdd, out=shared)
 

@@ -5,11 +5,14 @@ simulation and maximum payload (a streamed run must write exactly their samples)
 """
 
 import numpy as np
-import parameter_sets
 import pytest
+from reference import parameter_sets
 
 import pkmflex as pf
-from pkmflex import batches, output, validity
+from pkmflex.engine import batches
+from pkmflex.io import tables
+from pkmflex.model import errors
+from pkmflex.motion import streaming
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -18,7 +21,7 @@ FORMATS = [
     "npz",
     pytest.param(
         "parquet",
-        marks=pytest.mark.skipif(output._pyarrow() is None, reason="pyarrow is not installed"),
+        marks=pytest.mark.skipif(tables._pyarrow() is None, reason="pyarrow is not installed"),
     ),
 ]
 
@@ -38,8 +41,8 @@ def awkward_columns(n=1000, seed=5):
 def test_every_number_reads_back_bit_for_bit(tmp_path, fmt):
     cols = awkward_columns()
     path = tmp_path / f"table.{fmt}"
-    output.write(path, cols, piece=77)
-    back = output.read(path)
+    tables.write(path, cols, piece=77)
+    back = tables.read(path)
     assert list(back) == list(cols)
     for k, v in cols.items():
         if v.dtype.kind == "f":
@@ -50,24 +53,24 @@ def test_every_number_reads_back_bit_for_bit(tmp_path, fmt):
 
 def test_the_standard_library_writer_gives_the_same_values(tmp_path, monkeypatch):
     cols = awkward_columns(200)
-    output.write(tmp_path / "arrow.csv", cols)
-    monkeypatch.setattr(output, "_pyarrow", lambda: None)
-    output.write(tmp_path / "plain.csv", cols)
-    a, b = output.read(tmp_path / "arrow.csv"), output.read(tmp_path / "plain.csv")
+    tables.write(tmp_path / "arrow.csv", cols)
+    monkeypatch.setattr(tables, "_pyarrow", lambda: None)
+    tables.write(tmp_path / "plain.csv", cols)
+    a, b = tables.read(tmp_path / "arrow.csv"), tables.read(tmp_path / "plain.csv")
     for k in cols:
         assert np.array_equal(a[k], b[k])
 
 
 def test_format_from_the_extension_and_refusals(tmp_path):
-    assert output.format_of("a.CSV") == "csv" and output.format_of("a.pq") == "parquet"
-    assert output.format_of("a") == "csv" and output.format_of("a.txt", "npz") == "npz"
+    assert tables.format_of("a.CSV") == "csv" and tables.format_of("a.pq") == "parquet"
+    assert tables.format_of("a") == "csv" and tables.format_of("a.txt", "npz") == "npz"
     with pytest.raises(ValueError, match="unknown extension '.xlsx'"):
-        output.format_of("a.xlsx")
+        tables.format_of("a.xlsx")
     with pytest.raises(ValueError, match="unknown format"):
-        output.format_of("a.csv", "hdf5")
+        tables.format_of("a.csv", "hdf5")
     with pytest.raises(FileNotFoundError):
-        output.TableWriter(tmp_path / "no" / "such.csv")
-    with output.TableWriter(tmp_path / "x.npz") as w:
+        tables.TableWriter(tmp_path / "no" / "such.csv")
+    with tables.TableWriter(tmp_path / "x.npz") as w:
         w.write({"a [m]": np.zeros(3)})
         with pytest.raises(ValueError, match="columns of the first"):
             w.write({"b [m]": np.zeros(3)})
@@ -76,7 +79,7 @@ def test_format_from_the_extension_and_refusals(tmp_path):
 def test_a_failed_write_leaves_no_partial_file(tmp_path):
     path = tmp_path / "part.npz"
     with pytest.raises(RuntimeError):
-        with output.TableWriter(path) as w:
+        with tables.TableWriter(path) as w:
             w.write({"a [m]": np.zeros(5)})
             raise RuntimeError("interrupted")
     assert list(tmp_path.iterdir()) == []
@@ -86,11 +89,11 @@ def test_a_failed_write_leaves_no_partial_file(tmp_path):
 @pytest.mark.parametrize("fmt", FORMATS)
 def test_a_streamed_run_writes_the_in_memory_samples(tmp_path, name, fmt):
     robot = pf.Manipulator(parameter_sets.SETS[name], actuators=("q1", "q2", "l1", "l2"))
-    motion = pf.trajectory.line_motion((-0.35, 0.45, -0.2), (0.3, 0.55, 0.25))
+    motion = pf.motion.trajectory.line_motion((-0.35, 0.45, -0.2), (0.3, 0.55, 0.25))
     n = 2001
     limits = {"d_alpha_allow": 1e-4, "tau_max": 1e4, "direction": -1}
     path = tmp_path / f"run.{fmt}"
-    run = output.stream_simulation(
+    run = streaming.stream_simulation(
         robot,
         motion,
         n,
@@ -102,7 +105,7 @@ def test_a_streamed_run_writes_the_in_memory_samples(tmp_path, name, fmt):
     )
     res = pf.simulate(robot, motion.trajectory(n), f_ext=[-500.0, 0.0, 0.0], at="centre")
     pay = res.max_payload(at="centre", **limits)
-    back = output.read(path)
+    back = tables.read(path)
     for k, v in res.columns(pay).items():
         assert np.array_equal(back[k], v), k
     assert run.max_abs_d_alpha == np.abs(res.d_alpha).max()
@@ -116,7 +119,7 @@ def test_a_streamed_run_writes_the_in_memory_samples(tmp_path, name, fmt):
 def test_stream_progress_counts_every_sample_and_errors_are_numbered_in_the_whole_run(tmp_path):
     robot = pf.Manipulator.paper_case("one")
     calls = []
-    output.stream_simulation(
+    streaming.stream_simulation(
         robot,
         pf.paper_trajectory(n=1000),
         path=tmp_path / "a.csv",
@@ -124,21 +127,21 @@ def test_stream_progress_counts_every_sample_and_errors_are_numbered_in_the_whol
         progress=lambda d, t: calls.append((d, t)),
     )
     assert calls == [(300, 1000), (600, 1000), (900, 1000), (1000, 1000)]
-    far = pf.trajectory.line_motion((0.0, 0.4, 0.0), (1.6, 0.4, 0.0))
+    far = pf.motion.trajectory.line_motion((0.0, 0.4, 0.0), (1.6, 0.4, 0.0))
     x = far.trajectory(1001).p[:, 0]
     first = int(np.argmax(np.abs(x + 0.585) >= 1.15))  # |x - c1| >= L1
     assert first > 300
     path = tmp_path / "far.csv"
     with pytest.raises(ValueError, match=f"invalid pose at sample {first} ") as exc:
-        output.stream_simulation(robot, far, 1001, path=path, piece=300)
+        streaming.stream_simulation(robot, far, 1001, path=path, piece=300)
     assert exc.value.index == first and not path.exists()
 
 
 def test_a_streamed_run_outside_validity_warns_once_with_the_count():
     robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2", "l2"))
-    with pytest.warns(validity.ValidityWarning, match="101 of 101 samples") as record:
-        run = output.stream_simulation(robot, pf.paper_trajectory(n=101), piece=40, payload={})
-    assert len([w for w in record if issubclass(w.category, validity.ValidityWarning)]) == 1
+    with pytest.warns(errors.ValidityWarning, match="101 of 101 samples") as record:
+        run = streaming.stream_simulation(robot, pf.paper_trajectory(n=101), piece=40, payload={})
+    assert len([w for w in record if issubclass(w.category, errors.ValidityWarning)]) == 1
     assert run.outside_validity == 101 and run.max_abs_d_alpha > 1e10
 
 
@@ -146,6 +149,6 @@ def test_the_chunk_loop_and_the_pieces_agree_when_both_split(tmp_path, monkeypat
     monkeypatch.setattr(batches, "CHUNK", 64)
     robot = pf.Manipulator.paper_case("two")
     tr = pf.paper_trajectory(n=500)
-    output.stream_simulation(robot, tr, path=tmp_path / "s.npz", piece=100)
-    back = output.read(tmp_path / "s.npz")
+    streaming.stream_simulation(robot, tr, path=tmp_path / "s.npz", piece=100)
+    back = tables.read(tmp_path / "s.npz")
     np.testing.assert_array_equal(back["d_alpha [rad]"], pf.simulate(robot, tr).d_alpha)

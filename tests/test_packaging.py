@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 
 import pkmflex as pf
-from pkmflex import cli, output, plots
+from pkmflex import cli, plots
+from pkmflex.io import tables
 
 ROOT = Path(__file__).resolve().parents[1]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
@@ -75,7 +76,7 @@ def test_missing_extras_are_named_in_one_line(monkeypatch, tmp_path, capsys):
     assert len(err) == 1 and "pkmflex[all]" in err[0] and err[0].startswith("pkmflex: error:")
     monkeypatch.setattr(builtins, "__import__", without("pyarrow"))
     with pytest.raises(ImportError, match=r"pip install pkmflex\[io\]"):
-        output.TableWriter(tmp_path / "x.parquet")
+        tables.TableWriter(tmp_path / "x.parquet")
 
 
 def test_make_reproduce_installs_only_the_extra_it_needs_and_quietly():
@@ -90,7 +91,7 @@ def test_one_sample_and_a_batch_share_one_compilation():
     i.e. a second compilation of every kernel, once a batch followed."""
     code = """
 import json, numpy as np, pkmflex as pf
-from pkmflex import kernels
+from pkmflex.engine import kernels
 r = pf.Manipulator.paper_case("two")
 p, pd, pdd = pf.random_states(8, seed=1, robot=r)
 for x in (slice(0, 1), slice(None)):

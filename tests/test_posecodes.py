@@ -1,34 +1,34 @@
 """The compiled pose checks against the NumPy checks they replace, sample by sample.
 
 The checks are emitted with the kernels (``derive/codegen/pose_checks.py``): the column pass
-``pkmflex.posecodes.pose_codes`` and the reason code the public API's row kernels (the
+``pkmflex.engine.poses.pose_codes`` and the reason code the public API's row kernels (the
 ``_checked`` twins) write as they go. Both must give every sample the reason code that the
 NumPy checks of ``pose_reference`` (``reach_codes`` followed by ``joint_codes``, after the
 finiteness of the inputs) give it, for every combination of the column and telescopic checks, on
 poses chosen to fail each check (and several at once, where the order decides), with NaN and inf
 among the values; and ``singular_candidates`` must count exactly the valid samples that
-``validation.singular_codes`` examines.
+``poses.singular_codes`` examines.
 """
 
 import numpy as np
-import pose_reference as ref
 import pytest
 from pkmflex.generated import chain, dynamics
+from reference import pose_reference as ref
 
 import pkmflex as pf
-from pkmflex import kernels, layout, posecodes, validation, validity
+from pkmflex.engine import kernels, layout, poses, validity
 
 
 @pytest.mark.parametrize("module", [chain, dynamics])
 def test_the_codes_are_those_of_validation(module):
     names = {
-        "NONFINITE": validation.NONFINITE,
-        "ALPHA_RANGE": validation.ALPHA_RANGE,
-        "UNREACHABLE": validation.UNREACHABLE,
-        "ZERO_STRUT": validation.ZERO_STRUT,
-        "OFF_COLUMN": validation.OFF_COLUMN,
-        "BAD_RESULT": validation.BAD_RESULT,
-        "TELESCOPIC": validation.TELESCOPIC,
+        "NONFINITE": poses.NONFINITE,
+        "ALPHA_RANGE": poses.ALPHA_RANGE,
+        "UNREACHABLE": poses.UNREACHABLE,
+        "ZERO_STRUT": poses.ZERO_STRUT,
+        "OFF_COLUMN": poses.OFF_COLUMN,
+        "BAD_RESULT": poses.BAD_RESULT,
+        "TELESCOPIC": poses.TELESCOPIC,
     }
     assert {k: getattr(module, "_" + k) for k in names} == names
 
@@ -69,28 +69,28 @@ def test_pose_codes_equal_the_numpy_checks(columns, struts, case):
     q[3, 17::73] = np.nan
     cos_beta = np.ascontiguousarray(bsc[1::2])
     start = np.zeros(n, dtype=np.int8)
-    start[3::29] = validation.NONFINITE  # a reason given earlier stays
+    start[3::29] = poses.NONFINITE  # a reason given earlier stays
     mask = None if struts is None else np.array(struts)
     want = start.copy()
     with np.errstate(invalid="ignore"):
         ref.reach_codes(params, P, want)
         ref.joint_codes(params, q, want, columns, cos_beta, mask)
-    lim = posecodes.limits(params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, mask)
+    lim = poses.limits(params, poses.ALPHA_MAX, poses.STRUT_MIN, columns, mask)
     got = start.copy()
     cond = np.random.default_rng(1).uniform(0.0, 2e16, n)
     cond[19::31] = np.nan
-    posecodes.pose_codes(P, q, cos_beta, lim, got)
-    suspects = posecodes.singular_candidates(cond, 1e8, got)
+    poses.pose_codes(P, q, cos_beta, lim, got)
+    suspects = poses.singular_candidates(cond, 1e8, got)
     np.testing.assert_array_equal(got, want)
-    counts = np.bincount(want, minlength=len(validation.REASONS))
-    expected = [validation.VALID, validation.NONFINITE, validation.ALPHA_RANGE]
-    expected += [validation.UNREACHABLE, validation.ZERO_STRUT, validation.BAD_RESULT]
-    expected += [validation.OFF_COLUMN] if columns else []
+    counts = np.bincount(want, minlength=len(poses.REASONS))
+    expected = [poses.VALID, poses.NONFINITE, poses.ALPHA_RANGE]
+    expected += [poses.UNREACHABLE, poses.ZERO_STRUT, poses.BAD_RESULT]
+    expected += [poses.OFF_COLUMN] if columns else []
     assert all(counts[c] > 0 for c in expected), counts
     if struts is not None and case == "two":
-        assert counts[validation.TELESCOPIC] > 0
+        assert counts[poses.TELESCOPIC] > 0
     with np.errstate(invalid="ignore"):
-        examined = ~(np.sqrt(cond) <= 1e8) & (want == validation.VALID)
+        examined = ~(np.sqrt(cond) <= 1e8) & (want == poses.VALID)
     assert suspects == int(examined.sum()) > 0
 
 
@@ -98,7 +98,7 @@ def _reference(params, inputs, q, cos_beta, columns, mask):
     """The codes of the NumPy checks: a non-finite input (``np.isfinite`` on ``inputs``, each
     (3, n)), then the pose checks."""
     want = np.zeros(q.shape[1], dtype=np.int8)
-    want[~np.isfinite(np.vstack(inputs)).all(axis=0)] = validation.NONFINITE
+    want[~np.isfinite(np.vstack(inputs)).all(axis=0)] = poses.NONFINITE
     with np.errstate(invalid="ignore"):
         ref.reach_codes(params, inputs[0], want)
         ref.joint_codes(params, q, want, columns, cos_beta, mask)
@@ -129,7 +129,7 @@ def test_the_row_kernels_write_the_codes_of_the_numpy_checks(columns, struts, ca
         kernels.inverse_kinematics(P, robot._theta, q, bsc, psc)
     cos_beta = np.ascontiguousarray(bsc[1::2])
     mask = None if struts is None else np.array(struts)
-    lim = posecodes.limits(params, validation.ALPHA_MAX, validation.STRUT_MIN, columns, mask)
+    lim = poses.limits(params, poses.ALPHA_MAX, poses.STRUT_MIN, columns, mask)
     R = layout.records
     for kernel, widths, inputs, extra in (
         (kernels.full_chain_checked, (5, 1, 1), (P, pd, pdd, f), [robot.active]),
@@ -137,9 +137,9 @@ def test_the_row_kernels_write_the_codes_of_the_numpy_checks(columns, struts, ca
         (kernels.generalized_forces_checked, (3,), (P, pd, pdd), []),
     ):
         want = _reference(params, inputs, q, cos_beta, columns, mask)
-        counts = np.bincount(want, minlength=len(validation.REASONS))
-        assert counts[validation.NONFINITE] > 0 and counts[validation.UNREACHABLE] > 0, counts
-        assert counts[validation.VALID] > 0, counts
+        counts = np.bincount(want, minlength=len(poses.REASONS))
+        assert counts[poses.NONFINITE] > 0 and counts[poses.UNREACHABLE] > 0, counts
+        assert counts[poses.VALID] > 0, counts
         got = np.full(n, -1, dtype=np.int8)
         rows = [np.ascontiguousarray(a.T) for a in inputs]
         outs = [np.empty((n, k)) for k in widths]
@@ -150,7 +150,7 @@ def test_the_row_kernels_write_the_codes_of_the_numpy_checks(columns, struts, ca
             flag = ~np.all([np.isfinite(o).all(axis=1) for o in outs], axis=0)
             if kernel is kernels.deformation_chain_checked:
                 flag |= validity.outside(params, outs[4][:, 0], outs[1], outs[2])
-        want = np.where((want == validation.VALID) & flag, posecodes.TO_CONFIRM, want)
+        want = np.where((want == poses.VALID) & flag, poses.TO_CONFIRM, want)
         np.testing.assert_array_equal(got, want, err_msg=kernel.__name__)
 
 
@@ -180,21 +180,21 @@ def test_the_row_kernels_flag_the_samples_whose_outputs_the_runtime_confirms(cas
     ):
         outs = [np.empty((n, k)) for k in widths]
         code = np.zeros(n, np.int8)
-        lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+        lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None)
         with np.errstate(all="ignore"):
             kernel(*map(R, inputs), robot.theta, *extra, lim, *map(R, outs), code)
         cond = outs[-1][:, 0] if has_cond else np.zeros(n)
         cond_max = float(np.median(np.sqrt(cond))) if has_cond else 1e8
-        lim = posecodes.limits(
-            robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None, cond_max
+        lim = poses.limits(
+            robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None, cond_max
         )
         with np.errstate(all="ignore"):
             kernel(*map(R, inputs), robot.theta, *extra, lim, *map(R, outs), code)
             finite = np.all([np.isfinite(o).all(axis=1) for o in outs], axis=0)
             far = np.sqrt(cond) <= cond_max
-        want = np.where(finite & far, validation.VALID, posecodes.TO_CONFIRM).astype(np.int8)
-        want[7::101] = validation.NONFINITE
-        assert (~finite).sum() >= n // 97 and (want == posecodes.TO_CONFIRM).sum() > (
+        want = np.where(finite & far, poses.VALID, poses.TO_CONFIRM).astype(np.int8)
+        want[7::101] = poses.NONFINITE
+        assert (~finite).sum() >= n // 97 and (want == poses.TO_CONFIRM).sum() > (
             n // 3 if has_cond else n // 100
         )
         np.testing.assert_array_equal(code, want, err_msg=kernel.__name__)
@@ -202,7 +202,7 @@ def test_the_row_kernels_flag_the_samples_whose_outputs_the_runtime_confirms(cas
 
 def test_the_deformation_twin_flags_the_samples_outside_the_small_deformation_model():
     """With the small-deformation limits of lim set to the medians of |d_alpha| and of the
-    strain bound (``pkmflex.validity.strain``, NumPy), the deformation twin flags exactly the
+    strain bound (``pkmflex.engine.validity.strain``, NumPy), the deformation twin flags exactly the
     samples beyond either (``validity``'s test), and none with the real limits."""
     robot = pf.Manipulator.paper_case("two")
     n = 2000
@@ -211,7 +211,7 @@ def test_the_deformation_twin_flags_the_samples_outside_the_small_deformation_mo
     R = layout.records
     outs = [np.empty((n, k)) for k in (5, 3, 3, 3, 1, 1)]
     code = np.zeros(n, np.int8)
-    lim = posecodes.limits(robot.params, validation.ALPHA_MAX, validation.STRUT_MIN, True, None)
+    lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None)
     args = (*map(R, (p, pd, pdd, f)), robot.theta, robot.active)
     kernels.deformation_chain_checked(*args, lim, *map(R, outs), code)
     tau, u, uj, _, d_alpha, _ = outs
@@ -223,4 +223,4 @@ def test_the_deformation_twin_flags_the_samples_outside_the_small_deformation_mo
     kernels.deformation_chain_checked(*args, low, *map(R, outs), code)
     outside = (np.abs(d_alpha[:, 0]) > low[13]) | (e > low[17])
     assert 0.5 * n < outside.sum() < 0.9 * n
-    np.testing.assert_array_equal(code, np.where(outside, posecodes.TO_CONFIRM, 0))
+    np.testing.assert_array_equal(code, np.where(outside, poses.TO_CONFIRM, 0))

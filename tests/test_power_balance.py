@@ -1,13 +1,13 @@
 """Along a smooth trajectory, actuator power equals d(kinetic + potential energy)/dt.
 
-The energy is computed from body positions (tests/bodies.py), not from the kernels, on Table 1
+The energy is computed from body positions (tests/reference/bodies.py), not from the kernels, on Table 1
 and on the asymmetric parameter set.
 """
 
 import numpy as np
 import pytest
-from bodies import energy
-from parameter_sets import SETS
+from reference.bodies import energy
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 

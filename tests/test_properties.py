@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
-from strategies import actuator_sets, parameter_sets, seeds, states, usable
+from reference.strategies import actuator_sets, parameter_sets, seeds, states, usable
 
 import pkmflex as pf
 

@@ -8,13 +8,14 @@ and parameter set; the limits are chosen so that some samples are infeasible, so
 d_alpha = 0 (a segment of minimizers, the tie-break decides) and the others end on a vertex.
 """
 
-import distribution_reference as ref
 import numpy as np
-import parameter_sets
 import pytest
+from reference import distribution_reference as ref
+from reference import parameter_sets
 
 import pkmflex as pf
-from pkmflex import batches, distributions, kernels, lpsolve
+from pkmflex.engine import batches, kernels
+from pkmflex.forces import chains, distributions, exact, payload
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -176,7 +177,7 @@ def test_optimal_payload_against_linprog(setup):
     unit = np.zeros((n, 3))
     unit[:, 0] = 1.0
     allow = 5e-5
-    fx, binding = distributions.payload(
+    fx, binding = payload.distributed_payload(
         robot, p[:n], pd[:n], pdd[:n], f[:n], unit, LIM5, allow, "optimal"
     )
     want = ref.largest_payload(
@@ -237,8 +238,8 @@ def test_min_deformation_payload_is_the_optimal_one(setup):
     robot = setup["robot"]
     p, pd, pdd, f = (a[:200] for a in setup["x"])
     unit = np.tile([1.0, 0.0, 0.0], (200, 1))
-    opt, _ = distributions.payload(robot, p, pd, pdd, f, unit, LIM5, 5e-5, "optimal")
-    md, _ = distributions.payload(robot, p, pd, pdd, f, unit, LIM5, 5e-5, "min-deformation")
+    opt, _ = payload.distributed_payload(robot, p, pd, pdd, f, unit, LIM5, 5e-5, "optimal")
+    md, _ = payload.distributed_payload(robot, p, pd, pdd, f, unit, LIM5, 5e-5, "min-deformation")
     np.testing.assert_array_equal(md, opt)
     pos = (opt > 0) & np.isfinite(opt)
     for scale, inside in ((1 - 1e-9, True), (1 + 1e-9, False)):
@@ -309,7 +310,7 @@ def test_ties_of_min_max_force_by_the_least_norm():
     a0 = rng.normal(size=(1, n)) * 1e-5
     b = np.ascontiguousarray((rng.normal(size=(n, 3)) * 1e-8).T)
     out = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
-    lpsolve.distribute(
+    exact.distribute(
         np.ascontiguousarray(tau_mn.T),
         P,
         a0,
@@ -317,7 +318,7 @@ def test_ties_of_min_max_force_by_the_least_norm():
         np.ones(5),
         lim,
         lim**-2,
-        lpsolve.MIN_MAX_FORCE,
+        exact.MIN_MAX_FORCE,
         *out,
     )
     s_ref, _ = ref.least_ratio(J, rhs, lim)
@@ -484,11 +485,11 @@ def test_force_family_of_one_sample_and_masked():
 def test_the_emitted_programs_use_the_strategy_codes_of_lpsolve():
     programs = kernels.distribution
     assert (programs.WEIGHTED, programs.MIN_DEFORMATION, programs.MIN_MAX_FORCE) == (
-        lpsolve.WEIGHTED,
-        lpsolve.MIN_DEFORMATION,
-        lpsolve.MIN_MAX_FORCE,
+        exact.WEIGHTED,
+        exact.MIN_DEFORMATION,
+        exact.MIN_MAX_FORCE,
     )
-    assert kernels.ONE_PASS_DISTRIBUTIONS[lpsolve.MIN_DEFORMATION] is (
+    assert kernels.ONE_PASS_DISTRIBUTIONS[exact.MIN_DEFORMATION] is (
         programs.min_deformation_chain
     )
 
@@ -497,7 +498,7 @@ def test_the_emitted_programs_use_the_strategy_codes_of_lpsolve():
 @pytest.mark.parametrize("strategy", ["weighted", "min-deformation", "min-max-force"])
 def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):
     """The emitted one-pass chains (five active actuators) against the redundancy kernel's
-    outputs run through ``lpsolve.distribute``: the same forces, d_alpha and ratio at every
+    outputs run through ``exact.distribute``: the same forces, d_alpha and ratio at every
     sample the pass settles, and, through ``forces_chain`` (the pass, then the two passes for
     the samples it leaves), at every sample; the pose checks' quantities against the inverse
     kinematics. The limits leave some samples infeasible and some at d_alpha = 0. (Both paths
@@ -508,14 +509,14 @@ def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):
     p, pd, pdd, f = (np.ascontiguousarray(a.T) for a in states(robot, n, seed=11))
     theta, w = robot._theta, robot._active
     lim, wts = LIM5, LIM5**-2.0
-    code = distributions._CODES[strategy]
+    code = distributions.CODES[strategy]
     fused = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
     cond, checks = np.empty((1, n)), np.empty((7, n))
     kernels.ONE_PASS_DISTRIBUTIONS[code](p, pd, pdd, f, theta, w, lim, wts, *fused, cond, checks)
     tau_mn, P, a0, b, cond2 = (np.empty((k, n)) for k in (5, 15, 1, 3, 1))
     kernels.redundancy_chain(p, pd, pdd, f, theta, w, tau_mn, P, a0, b, cond2)
     two = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
-    lpsolve.distribute(tau_mn, P, a0, b, w, lim, wts, code, *two)
+    exact.distribute(tau_mn, P, a0, b, w, lim, wts, code, *two)
     settled = fused[3][0] > 0.0
     assert settled.mean() > 0.5
     scale = np.linalg.norm(two[0], axis=0)
@@ -528,7 +529,7 @@ def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):
     np.testing.assert_allclose(checks[:5], q, rtol=1e-15, atol=1e-15)
     np.testing.assert_allclose(checks[5:], bsc[1::2], rtol=1e-15, atol=1e-15)
     chained = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
-    distributions.forces_chain(
+    chains.forces_chain(
         p,
         pd,
         pdd,

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import resultpool
+from pkmflex.engine import resultpool
 
 ROBOT = pf.Manipulator.paper_case("two")
 FIELDS = ("d_alpha", "u", "u_joint", "U", "tau")
@@ -228,7 +228,7 @@ def test_release_frees_what_is_held_and_keeps_the_limit():
 
 
 def test_a_run_refused_for_memory_first_frees_the_pool(monkeypatch):
-    from pkmflex import memory
+    from pkmflex.engine import memory
 
     ROBOT.deformation(*_states())  # dropped: the pool holds its memory
     held = resultpool.stats()["held"]

@@ -10,7 +10,10 @@ import pytest
 import ruckig  # noqa: F401  (test extra: a missing ruckig fails the run, it never skips)
 
 import pkmflex as pf
-from pkmflex import batches, cli, simulation
+from pkmflex import cli
+from pkmflex.engine import batches
+from pkmflex.forces import payload
+from pkmflex.io import tables
 
 N = 201
 # changed parameter sets draw consistency warnings, which are not under test here
@@ -118,7 +121,7 @@ def test_largest_load_closed_form_by_hand():
     offset = np.array([[1.0, -2.0], [0.5, 0.0], [3.0, 0.0], [0.0, 0.0]])
     slope = np.array([[1.0, 1.0], [-0.5, 0.0], [1.0, 1.0], [0.0, 0.0]])
     limit = np.array([2.0, 5.0])
-    F, which = simulation.largest_load(offset, slope, limit)
+    F, which = payload.largest_load(offset, slope, limit)
     # row 0: 1 + F <= 2 -> 1; -2 + F <= 5 -> 7.  row 1: |0.5 - 0.5 F| <= 2 -> F <= 5; other free.
     # row 2: |3| > 2 already.  row 3: nothing depends on F.
     assert F.tolist() == [1.0, 5.0, 0.0, math.inf]
@@ -177,7 +180,7 @@ def test_csv_round_trip(tmp_path, results):
     pay = res.max_payload(tau_max=1e9, at="B")
     path = tmp_path / "two.csv"
     res.to_csv(path, pay)
-    back = simulation.read_csv(path)
+    back = tables.read_csv(path)
     assert np.array_equal(back["t [s]"], res.t)
     assert np.array_equal(back["alpha [rad]"], res.p[:, 2])
     assert np.array_equal(back["yddot [m/s^2]"], res.pddot[:, 1])
@@ -197,21 +200,21 @@ def test_reproduce_writes_figures_data_and_summary(tmp_path, capsys):
     for k in range(2, 9):
         png = out / f"fig{k}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-        data = simulation.read_csv(out / f"fig{k}.csv")
+        data = tables.read_csv(out / f"fig{k}.csv")
         assert data["t [s]"].shape == (1001,)
-    bindings = set(simulation.read_csv(out / "fig6.csv")["binding_one_+X"])
+    bindings = set(tables.read_csv(out / "fig6.csv")["binding_one_+X"])
     assert bindings <= {"d_alpha", "q1", "q2", "l1", "l2"}
-    summary = simulation.read_csv(out / "summary.csv")
+    summary = tables.read_csv(out / "summary.csv")
     assert summary["case"].tolist() == ["none", "one", "two"]
     printed = capsys.readouterr().out
     assert (out / "summary.md").read_text() in printed
     assert "| one | q1,q2,l1,l2 |" in printed and "Conclusion" in printed
     # the summary agrees with the per-case simulation CSV it was computed from
-    sim = simulation.read_csv(out / "simulation_two_no_payload.csv")
+    sim = tables.read_csv(out / "simulation_two_no_payload.csv")
     assert summary["max_abs_d_alpha_no_payload [rad]"][2] == np.abs(sim["d_alpha [rad]"]).max()
     assert (
         summary["payload_min_+X [N]"][1]
-        == simulation.read_csv(out / "simulation_one_no_payload.csv")["fx_max [N]"].min()
+        == tables.read_csv(out / "simulation_one_no_payload.csv")["fx_max [N]"].min()
     )
 
 
@@ -237,7 +240,7 @@ def test_simulate_command(tmp_path, capsys):
         )
         == 0
     )
-    data = simulation.read_csv(path)
+    data = tables.read_csv(path)
     assert data["t [s]"].shape == (101,)
     robot = pf.Manipulator(pf.Parameters.paper().replace(k=5e7), actuators=("q1", "q2", "l1", "l2"))
     tr = pf.paper_trajectory(n=101)
@@ -268,7 +271,7 @@ def test_simulate_reads_a_parameter_file(tmp_path, capsys):
         == 0
     )
     expect = pf.simulate(pf.Manipulator.paper_case("one", par), pf.paper_trajectory(n=51))
-    assert np.array_equal(simulation.read_csv(out)["tau_q1 [N]"], expect.tau[:, 0])
+    assert np.array_equal(tables.read_csv(out)["tau_q1 [N]"], expect.tau[:, 0])
     (tmp_path / "bad.toml").write_text("l0 = 'long'\n")
     assert cli.main(["simulate", "--params", str(tmp_path / "bad.toml")]) == 2
     err = capsys.readouterr().err.splitlines()

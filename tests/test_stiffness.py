@@ -16,8 +16,8 @@ import math
 
 import numpy as np
 import pytest
-import stiffness_reference as ref
-from parameter_sets import SETS
+from reference import stiffness_reference as ref
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
 

@@ -5,10 +5,13 @@ import math
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
-from pkmflex import cli, simulation, stiffness_study
+from pkmflex import cli
+from pkmflex.forces import payload
+from pkmflex.io import tables
+from pkmflex.paper import stiffness_study
 
 
 def test_realistic_stiffnesses_are_a_ball_screw_and_links_of_the_struts_section():
@@ -36,7 +39,7 @@ def test_the_four_models_along_the_path(set_name):
     assert comp["rigid"].k_slider == math.inf and comp[
         "finite"
     ] == pf.stiffness.realistic_parameters(par)
-    F = simulation.wrench_at_A(
+    F = payload.wrench_at_A(
         pf.Manipulator.paper_case("one", par), traj.p, [study.fx, 0.0, 0.0], study.at
     )
     for case in ("none", "one", "two"):
@@ -79,9 +82,9 @@ def test_reproduce_writes_the_stiffness_figures_and_summary(tmp_path, capsys):
     assert cli.main(["reproduce", "--out", str(out), "-n", "101"]) == 0
     for name in ("stiffness_d_alpha", "stiffness_deflection"):
         assert (out / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-        assert simulation.read_csv(out / f"{name}.csv")["t [s]"].shape == (101,)
-    summary = simulation.read_csv(out / "summary.csv")
-    fig = simulation.read_csv(out / "stiffness_d_alpha.csv")
+        assert tables.read_csv(out / f"{name}.csv")["t [s]"].shape == (101,)
+    summary = tables.read_csv(out / "summary.csv")
+    fig = tables.read_csv(out / "stiffness_d_alpha.csv")
     for j, case in enumerate(("none", "one", "two")):
         assert (
             summary["max_abs_d_alpha_stiffness_finite_no_payload [rad]"][j]
@@ -93,14 +96,14 @@ def test_reproduce_writes_the_stiffness_figures_and_summary(tmp_path, capsys):
             == np.abs(fig[f"d_alpha_paper_{case}_no_payload [rad]"]).max()
         )
     # the force distributions: their figures' data and the summary's columns
-    from pkmflex.distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
+    from pkmflex.forces.distributions import PAYLOAD_DISTRIBUTIONS, STRATEGIES
 
-    da = simulation.read_csv(out / "distributions_d_alpha.csv")
-    pay = simulation.read_csv(out / "distributions_payload.csv")
+    da = tables.read_csv(out / "distributions_d_alpha.csv")
+    pay = tables.read_csv(out / "distributions_payload.csv")
     for name in ("distributions_d_alpha", "distributions_payload"):
         assert (out / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for j, case in enumerate(("none", "one", "two")):
-        sim = simulation.read_csv(out / f"simulation_{case}_payload.csv")
+        sim = tables.read_csv(out / f"simulation_{case}_payload.csv")
         # min-norm is the paper's own run, and min-deformation the least of every strategy
         assert (
             summary["max_abs_d_alpha_payload_min-norm [rad]"][j]
@@ -113,7 +116,7 @@ def test_reproduce_writes_the_stiffness_figures_and_summary(tmp_path, capsys):
                 assert summary[col][j] == np.abs(da[f"d_alpha_{s}_{case}_{tag} [rad]"]).max()
                 assert least <= summary[col][j] * (1 + 1e-9)
                 assert summary[f"infeasible_{tag}_{s}"][j] == 0
-        free = simulation.read_csv(out / f"simulation_{case}_no_payload.csv")
+        free = tables.read_csv(out / f"simulation_{case}_no_payload.csv")
         np.testing.assert_array_equal(pay[f"fx_max_min-norm_{case}_+X [N]"], free["fx_max [N]"])
         for d in PAYLOAD_DISTRIBUTIONS:
             fx = pay[f"fx_max_{d}_{case}_+X [N]"]

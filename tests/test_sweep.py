@@ -6,11 +6,11 @@ import types
 
 import numpy as np
 import pytest
-import statics
-from parameter_sets import ASYMMETRIC, SETS
+from reference import statics
+from reference.parameter_sets import ASYMMETRIC, SETS
 
 import pkmflex as pf
-from pkmflex import designs, metrics, sweeps
+from pkmflex.design import designs, metrics, sweeps
 
 pd = pytest.importorskip("pandas")
 pytest.importorskip("pyarrow")
@@ -48,7 +48,7 @@ def test_the_base_design_reproduces_the_paper_study(name, paper_traj):
         free, plus, minus = (runs[case][k] for k in ("free", "payload+", "payload-"))
         assert row.status == "ok" and row.n_invalid == 0 and row.n_samples == len(free)
         assert math.isclose(row.max_abs_d_alpha, np.abs(free.d_alpha).max(), rel_tol=1e-12)
-        for j, joint in enumerate(pf.manipulator.JOINTS):
+        for j, joint in enumerate(pf.robot.manipulator.JOINTS):
             got = row[f"max_abs_tau_{joint}"]
             if joint in free.actuators:
                 assert math.isclose(got, np.abs(free.tau[:, j]).max(), rel_tol=1e-12)
@@ -330,7 +330,7 @@ def test_the_table_is_written_partition_by_partition_and_resumes(tmp_path, paper
 def test_the_compiled_payload_is_largest_load():
     """Per sample, the compiled pass's payload and binding index are those of
     simulation.largest_load, slopes of zero and limits exceeded at no load included."""
-    from pkmflex.simulation import largest_load
+    from pkmflex.forces.payload import largest_load
 
     rng = np.random.default_rng(11)
     n = 4000
@@ -391,15 +391,16 @@ def test_the_compiled_reduction_uses_the_validation_codes():
     they must be validation's."""
     import inspect
 
-    from pkmflex import metrics, validation
+    from pkmflex.design import metrics
+    from pkmflex.engine import poses
 
     src = inspect.getsource(metrics)
     assert "# validation's UNREACHABLE, ZERO_STRUT, OFF_COLUMN, TELESCOPIC" in src
     assert (
-        validation.UNREACHABLE,
-        validation.ZERO_STRUT,
-        validation.OFF_COLUMN,
-        validation.TELESCOPIC,
+        poses.UNREACHABLE,
+        poses.ZERO_STRUT,
+        poses.OFF_COLUMN,
+        poses.TELESCOPIC,
     ) == (3, 4, 5, 8)
     assert "3.0 if ~reach else (4.0 if short else (5.0 if off else (8.0 if tel" in src
 

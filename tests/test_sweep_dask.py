@@ -52,7 +52,7 @@ def test_dask_gives_the_local_table(client, traj, tmp_path):
     )
     assert_same_table(remote, local, rtol=0)
     assert seen[-1] == (7, 7)
-    assert_same_table(pf.sweeps.read_parquet(tmp_path / "s.parquet"), local, rtol=0)
+    assert_same_table(pf.design.sweeps.read_parquet(tmp_path / "s.parquet"), local, rtol=0)
 
 
 def test_an_address_is_a_cluster(client, traj):

@@ -10,10 +10,10 @@ import math
 
 import numpy as np
 import pytest
-from parameter_sets import SETS
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
-from pkmflex import tracking
+from pkmflex.motion import tracking
 
 pytest.importorskip("scipy")
 CASES = ("none", "one", "two")
@@ -126,7 +126,7 @@ def test_tracking_figure_writes_its_data(tmp_path):
     import matplotlib
 
     matplotlib.use("Agg")
-    from pkmflex import simulation
+    from pkmflex.io import tables
 
     robot = pf.Manipulator.paper_case("one")
     path = pf.paper_trajectory(n=101)
@@ -134,7 +134,7 @@ def test_tracking_figure_writes_its_data(tmp_path):
     res = pf.track(robot, tracking.scaled(path, 1.3 * s), kp=400.0, kd=40.0)
     pf.plots.tracking_figure(tmp_path / "trk.png", res)
     assert (tmp_path / "trk.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    data = simulation.read_csv(tmp_path / "trk.csv")
+    data = tables.read_csv(tmp_path / "trk.csv")
     np.testing.assert_array_equal(data["t [s]"], res.t)
     np.testing.assert_array_equal(data["error_A [m]"], res.error_position)
     for j, joint in enumerate(("q1", "q2", "l1", "l2")):

@@ -8,13 +8,14 @@ across the limit by a factor known in advance.
 import warnings
 
 import numpy as np
-import parameter_sets
 import pytest
+from reference import parameter_sets
 
 import pkmflex as pf
-from pkmflex import validity
+from pkmflex.engine import validity
+from pkmflex.model import errors
 
-pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.validation.PkmflexWarning")
+pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.model.errors.PkmflexWarning")
 
 
 def _rigid_joints(par):
@@ -42,7 +43,7 @@ def test_the_warning_fires_exactly_past_the_limit(name):
         with warnings.catch_warnings(record=True) as record:
             warnings.simplefilter("always")
             d = weak.deformation(p, pd, pdd)
-        got = [w for w in record if issubclass(w.category, validity.ValidityWarning)]
+        got = [w for w in record if issubclass(w.category, errors.ValidityWarning)]
         assert np.abs(d.d_alpha).max() == pytest.approx(factor * validity.D_ALPHA_MAX, rel=1e-9)
         strain = validity.strain(base, d.u, d.u_joint).max()
         assert (len(got) == 1) == (warns or strain > validity.STRAIN_MAX)
@@ -54,12 +55,12 @@ def test_the_warning_fires_exactly_past_the_limit(name):
 def test_the_issue_example_is_flagged_by_python_and_the_command_line(tmp_path):
     par = pf.Parameters.paper().replace(E0=2.1e-11)
     robot = pf.Manipulator(par, actuators=("q1", "q2", "l1", "l2", "l3"))
-    with pytest.warns(validity.ValidityWarning, match="outside the model's validity"):
+    with pytest.warns(errors.ValidityWarning, match="outside the model's validity"):
         res = pf.simulate(robot, pf.paper_trajectory(n=51))
     assert np.abs(res.d_alpha).max() > 1e16
     assert len(res.validity) == 3  # d_alpha, strain, what to check
     with warnings.catch_warnings():
-        warnings.simplefilter("error", validity.ValidityWarning)
+        warnings.simplefilter("error", errors.ValidityWarning)
         res.max_payload()  # the result already warned
 
 
@@ -67,7 +68,7 @@ def test_masked_samples_do_not_count():
     robot = pf.Manipulator(pf.Parameters.paper().replace(E0=2.1e-11), actuators=("q1", "q2", "l2"))
     p = np.array([[9.0, 0.4, 0.0], [0.1, 0.5, 0.2]])
     z = np.zeros((2, 3))
-    with pytest.warns(validity.ValidityWarning, match="at 1 sample"):
+    with pytest.warns(errors.ValidityWarning, match="at 1 sample"):
         m = robot.deformation(p, z, z, on_invalid="mask")
     assert m.counts == {"unreachable": 1}
 
@@ -103,6 +104,6 @@ def test_the_other_distributions_warn_too():
     par = pf.Parameters.paper().replace(E0=2.1e-11)
     robot = pf.Manipulator(par, actuators=("q1", "q2", "l1", "l2", "l3"))
     p, pd, pdd = pf.random_states(20, seed=4, robot=pf.Manipulator.paper_case("two"))
-    with pytest.warns(validity.ValidityWarning, match="outside the model's validity"):
+    with pytest.warns(errors.ValidityWarning, match="outside the model's validity"):
         d = robot.deformation(p, pd, pdd, distribution="weighted", weights=[1, 1, 1, 2, 3])
     assert np.abs(d.d_alpha).max() > validity.D_ALPHA_MAX

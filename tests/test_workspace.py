@@ -4,11 +4,11 @@ import json
 
 import numpy as np
 import pytest
-import statics
-from parameter_sets import SETS
+from reference import statics
+from reference.parameter_sets import SETS
 
 import pkmflex as pf
-from pkmflex import workspace
+from pkmflex.design import workspace
 
 CASES = tuple(pf.PAPER_CASES)
 X = np.linspace(-0.45, 0.45, 10)
@@ -129,7 +129,7 @@ def test_a_given_motion_is_the_deformation_of_the_manipulator(name):
         P[k], pdot.reshape(-1, 3)[k], pddot.reshape(-1, 3)[k], F + np.outer(fx[k], [1.0, 0.0, 0.0])
     )
     bind = m.binding.ravel()[k]
-    for j, joint in enumerate(pf.manipulator.JOINTS):
+    for j, joint in enumerate(pf.robot.manipulator.JOINTS):
         sel = bind == joint
         np.testing.assert_allclose(np.abs(loaded.tau[sel, j]), 1e4, rtol=1e-9)
     sel = bind == "d_alpha"

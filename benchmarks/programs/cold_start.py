@@ -12,7 +12,7 @@ t0 = time.perf_counter()
 import numpy as np  # noqa: E402
 
 import pkmflex  # noqa: E402
-from pkmflex import kernels  # noqa: E402
+from pkmflex.engine import kernels  # noqa: E402
 
 t1 = time.perf_counter()
 

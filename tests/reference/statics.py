@@ -2,14 +2,15 @@
 
 Shares no code with derive/, generated/ or pkmflex: joint coordinates from the geometry, the
 Jacobian by central differences of them, the gravity forces by central differences of the
-potential energy of the bodies present (tests/bodies.py), the minimum-norm forces by a
+potential energy of the bodies present (tests/reference/bodies.py), the minimum-norm forces by a
 pseudo-inverse, the deformation of Eqs. 45-49 at rest, the maximum payload as a linear program
 solved by ``scipy.optimize.linprog``, and the reason codes of the pose checks.
 """
 
-import bodies
 import numpy as np
 from scipy.optimize import linprog
+
+from . import bodies
 
 JOINTS = ("q1", "q2", "l1", "l2", "l3")
 
