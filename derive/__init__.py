@@ -22,11 +22,13 @@ Subpackages by role:
     ``sympy.physics.mechanics`` computes
 - :mod:`derive.codegen`: from the derivation to ``generated/``
 
-  - :mod:`derive.codegen.program`    straight-line programs of named intermediate quantities
-  - :mod:`derive.codegen.printer`    SymPy expressions as scalar Numba code
-  - :mod:`derive.codegen.catalog`    what is emitted: the kernels, their inputs and outputs
-  - :mod:`derive.codegen.render`     how a kernel is written: module text, loop, CSE, comments
-  - :mod:`derive.codegen.emit`       writes ``generated/`` and the digest of these sources
+  - :mod:`derive.codegen.program`      straight-line programs of named intermediate quantities
+  - :mod:`derive.codegen.catalog`      what is emitted: the kernels, their inputs and outputs
+  - :mod:`derive.codegen.cse`          a kernel body as a schedule with shared subexpressions
+  - :mod:`derive.codegen.description`  the machine description (``generated/machine.py``)
+  - :mod:`derive.codegen.backends`     the text in one language: ``backends/numba/`` (printer,
+    templates of the modules, pose checks, force-distribution programs)
+  - :mod:`derive.codegen.emit`         writes ``generated/`` and the digest of these sources
 
 - :mod:`derive.audit`: the paper audit
 

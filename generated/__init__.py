@@ -1,6 +1,9 @@
-"""Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``."""
+"""Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``.
+
+Template: derive/codegen/backends/numba/package.py
+"""
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "62b30e25ff7e4668008df513e2da4d50de0ee0c00d16aefe5e8c5c5a28bb5b69"
+DERIVATION_SHA256 = "7baa926bceca773efa74c30ee1afae742b5988b40c8620ed07e6fba34105d2a8"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

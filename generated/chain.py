@@ -2,6 +2,9 @@
 
 Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
 ``make generate``. Implements Eqs. 1-49 and the minimum-norm force distribution.
+
+Template: derive/codegen/backends/numba/kernel_module.py
+Template: derive/codegen/backends/numba/pose_checks.py
 """
 import math
 

@@ -1,7 +1,10 @@
 """The force distributions over the redundant actuators in one pass.
 
 Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
-``make generate``. Implements Eqs. 1-49, the projector onto null(J_a^T), d_alpha affine in tau and the distributions of pkmflex.distributions (the programs after the template derive/codegen/vector_programs.py).
+``make generate``. Implements Eqs. 1-49, the projector onto null(J_a^T), d_alpha affine in tau and the distributions of pkmflex.distributions.
+
+Template: derive/codegen/backends/numba/kernel_module.py
+Template: derive/codegen/backends/numba/vector_programs.py
 """
 import math
 

@@ -2,6 +2,9 @@
 
 Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
 ``make generate``. Implements Eqs. 1-43 (generalized force Q = M pddot + C + G).
+
+Template: derive/codegen/backends/numba/kernel_module.py
+Template: derive/codegen/backends/numba/pose_checks.py
 """
 import math
 

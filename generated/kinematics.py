@@ -2,6 +2,8 @@
 
 Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
 ``make generate``. Implements Eqs. 1-15.
+
+Template: derive/codegen/backends/numba/kernel_module.py
 """
 import math
 

@@ -2,6 +2,8 @@
 
 Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
 ``make generate``. Implements Eqs. 1-49, the minimum-norm force distribution, the projector onto null(J_a^T) and d_alpha affine in tau.
+
+Template: derive/codegen/backends/numba/kernel_module.py
 """
 import math
 

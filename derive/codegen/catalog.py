@@ -1,60 +1,125 @@
 """What is emitted: every kernel of ``generated/``, its inputs, outputs and definitions.
 
-Each module of ``generated/`` is a title, the equations it implements and a list of
-:class:`Kernel`. A kernel's definitions are those of the derivation its outputs need
-(:func:`plain`), or those left after substituting values for some inputs (:func:`specialize`:
-the mass matrix, the bias and the gravity forces are the generalized force at special states).
+Each module of ``generated/`` is a :class:`Module`: a title, the equations it implements, a list
+of :class:`Kernel` and the names of the hand-written helpers its kernels call (which each
+backend provides, ``derive/codegen/backends/<name>/``). A kernel's definitions are those of the
+derivation its outputs need (:func:`plain`), or those left after substituting values for some
+inputs (:func:`specialize`: the mass matrix, the bias and the gravity forces are the generalized
+force at special states). Each output carries its shape per sample and the name of each row
+(:class:`Output`), from which ``generated/machine.py`` describes it. Nothing here is the text of
+a backend.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
+from itertools import product
+from typing import NamedTuple
 
 import sympy as sp
 
 from ..model import build, build_chain, build_design, build_stiffness, forward
 from ..model.assemble import build_redundancy
-from ..model.symbols import ACCEL, ACTIVE, PARAMETERS, POSE, RATE, TAU, WRENCH, P
+from ..model.symbols import (
+    ACCEL,
+    ACTIVE,
+    JOINT_NAMES,
+    PARAMETERS,
+    POSE,
+    RATE,
+    TAU,
+    WRENCH,
+    P,
+)
 from .program import Definition, Program
 
-#: The hand-written per-sample programs copied into ``generated/distribution.py``: the text
-#: after the marker line.
-TEMPLATE = Path(__file__).with_name("vector_programs.py")
-TEMPLATE_MARKER = "# -- copied into generated/distribution.py from here "
-#: The pose checks copied into the modules with row kernels: the text after the marker line,
-#: the column pass (after its own marker) into ``generated/chain.py`` only.
-POSE_TEMPLATE = Path(__file__).with_name("pose_checks.py")
-POSE_MARKER = "# -- copied into generated/ from here "
-POSE_COLUMN_MARKER = "# -- the column pass, copied into generated/chain.py only, from here "
+#: The rows of each input array a kernel can take.
+INPUT_ARRAYS = {
+    "p": POSE,
+    "pd": RATE,
+    "pdd": ACCEL,
+    "fext": WRENCH,
+    "tau": TAU,
+}
+
+_POSE = tuple(str(s) for s in POSE)  # x, y, alpha
+_STRUTS = JOINT_NAMES[2:]  # l1, l2, l3
+_LINKS = ("link1", "link2")  # link i joins A to D_i (MODEL.md)
 
 
-def _template(path, marker, end=None):
-    """The text of a template after its marker line (and before the line ``end``)."""
-    text = path.read_text().split(marker, 1)[1]
-    if end is not None:
-        text = text.split(end, 1)[0]
-    return text.lstrip("-").lstrip("\n").rstrip() + "\n"
+class Output(NamedTuple):
+    """An array a kernel writes: ``exprs`` one per row, ``doc`` what it holds; ``shape`` per
+    sample in the runtime's result and ``rows`` the name of each row (None: a scalar, ``()``
+    and the array's own name)."""
+
+    name: str
+    exprs: list
+    doc: str
+    shape: tuple | None = None
+    rows: tuple | None = None
 
 
-def _pose_checks(column_pass: bool) -> str:
-    """The pose-check helper, with or without the column pass (its marker line dropped)."""
-    helper = _template(POSE_TEMPLATE, POSE_MARKER, POSE_COLUMN_MARKER)
-    if not column_pass:
-        return helper
-    return helper + "\n\n" + _template(POSE_TEMPLATE, POSE_COLUMN_MARKER)
+def scalar(name, expr, doc) -> Output:
+    """One row, shape ``()``."""
+    return Output(name, [expr], doc, (), (name,))
+
+
+def vector(name, exprs, doc, over) -> Output:
+    """One row per label of ``over``, named ``name[label]``, shape ``(len(over),)``."""
+    assert len(exprs) == len(over), name
+    return Output(name, list(exprs), doc, (len(over),), tuple(f"{name}[{o}]" for o in over))
+
+
+def named(name, exprs, doc, rows) -> Output:
+    """One row per name of ``rows`` (each a quantity of its own), shape ``(len(rows),)``."""
+    assert len(exprs) == len(rows), name
+    return Output(name, list(exprs), doc, (len(rows),), tuple(rows))
+
+
+def matrix(name, exprs, doc, rows, cols) -> Output:
+    """A matrix row-major flat, rows named ``name[row,col]``, shape ``(len(rows), len(cols))``."""
+    assert len(exprs) == len(rows) * len(cols), name
+    labels = tuple(f"{name}[{r},{c}]" for r, c in product(rows, cols))
+    return Output(name, list(exprs), doc, (len(rows), len(cols)), labels)
+
+
+def _exprs(outputs):
+    return [e for o in outputs for e in o[1]]
 
 
 @dataclass
 class Finish:
     """The tail of a one-pass chain: derived quantities kept as locals and handed, per sample,
-    to a program of the module's hand-written helpers (see ``derive/codegen/vector_programs.py``),
-    whose results the kernel stores."""
+    to a program of the module's hand-written helpers, whose results the kernel stores.
+
+    ``program`` names the program and its option (``("sample2", "WEIGHTED")``: the backend's
+    text calls it, the Numba one ``derive/codegen/backends/numba/helpers.py``); without it,
+    ``setup`` and ``call`` are that text already (a backend's own, for its tests)."""
 
     quantities: list  # [(name, [expr, ...])]: the program's arguments, not stored
     setup: list  # lines before the loop: the program's loop-invariant arguments
     call: str  # "<results> = <program>(...)", {name} standing for "expr, expr, ..."
-    stores: list  # [(array name, [result name, ...], doc)], written as out_<array>[row, i]
+    stores: list  # [Output or (array name, [result name, ...], doc)], out_<array>[row, i]
+    program: tuple = ()  # (program name, option) of the backend's helpers, or ()
+
+
+class Module(NamedTuple):
+    """A module of ``generated/``: ``helpers`` names the hand-written code its kernels call
+    (``"pose_checks"``, ``"pose_column_pass"``, ``"vector_programs"``), from the backend."""
+
+    title: str
+    eqs: str
+    kernels: list
+    helpers: tuple = ()
+
+
+def _pose_checks(column_pass: bool) -> str:
+    """The Numba backend's pose-check helpers (for ``tests/test_emitter.py``; the emitter names
+    them in :attr:`Module.helpers`)."""
+    from .backends.numba import helpers
+
+    names = ("pose_checks", "pose_column_pass") if column_pass else ("pose_checks",)
+    return helpers.helpers(names)[0]
 
 
 @dataclass
@@ -67,7 +132,7 @@ class Kernel:
     outputs: list  # [(array name, [expr, ...], doc)]
     defs: list  # [Definition] the needed definitions, in program order
     uses_active: bool = False
-    constants: tuple = ()  # [(name, doc)]: per-call vectors after w
+    constants: tuple = ()  # [(name, doc, rows)]: per-call vectors after w
     finish: Finish | None = None
     layout: str = "columns"  # or "rows": the users' (N, k) rows, see render.render_kernel
     pose_checks: list | None = None  # rows only: q1, q2, l1, l2, l3, cb1, cb2 for _pose_reason
@@ -111,13 +176,14 @@ def plain(prog, outputs):
 def checked(kernel, prog, pos):
     """The same kernel, named ``<name>_checked``, for the public API: it reads and writes the
     users' rows (``layout="rows"``, so no copy between layouts is needed) and writes each
-    sample's reason code of the pose checks as it goes (``derive/codegen/pose_checks.py``), from
-    q1, q2, l1, l2, l3, cos(beta_1), cos(beta_2) and the finiteness of its inputs, so neither an
-    inverse kinematics pass before it nor a pass over the inputs or the checks is needed. A
+    sample's reason code of the pose checks as it goes (the backend's pose checks, e.g.
+    ``derive/codegen/backends/numba/pose_checks.py``), from q1, q2, l1, l2, l3, cos(beta_1),
+    cos(beta_2) and the finiteness of its inputs, so neither an inverse kinematics pass before
+    it nor a pass over the inputs or the checks is needed. A
     kernel with the deformation outputs (d_alpha, u, u_joint) also flags the samples outside
     the small-deformation model's validity, so that a batch with none needs no check of it."""
     checks = [pos.q[1], pos.q[2], pos.l[1], pos.l[2], pos.l[3], pos.cb[1], pos.cb[2]]
-    exprs = [e for _, outs, _ in kernel.outputs for e in outs] + checks
+    exprs = _exprs(kernel.outputs) + checks
     return Kernel(
         kernel.name + "_checked",
         kernel.doc + " Also writes each sample's reason code of the pose checks.",
@@ -127,8 +193,16 @@ def checked(kernel, prog, pos):
         kernel.uses_active,
         layout="rows",
         pose_checks=checks,
-        validity={"d_alpha", "u", "u_joint"} <= {a for a, _, _ in kernel.outputs},
+        validity={"d_alpha", "u", "u_joint"} <= {o[0] for o in kernel.outputs},
     )
+
+
+def _sin_cos(angle, n):
+    """sin_<angle>1, cos_<angle>1, sin_<angle>2, ...: the rows of a sin/cos output."""
+    return tuple(f"{f}_{angle}{i}" for i in range(1, n + 1) for f in ("sin", "cos"))
+
+
+_CHECK_ROWS = JOINT_NAMES + ("cos_beta1", "cos_beta2")
 
 
 def _kinematics(m):
@@ -147,9 +221,9 @@ def _kinematics(m):
                 "link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).",
                 ("p",),
                 [
-                    ("q", q, "joint coordinates (m)"),
-                    ("beta_sc", beta_sc, "sin, cos of beta_1, beta_2"),
-                    ("phi_sc", phi_sc, "sin, cos of phi_1..phi_3"),
+                    named("q", q, "joint coordinates (m)", JOINT_NAMES),
+                    named("beta_sc", beta_sc, "sin, cos of beta_1, beta_2", _sin_cos("beta", 2)),
+                    named("phi_sc", phi_sc, "sin, cos of phi_1..phi_3", _sin_cos("phi", 3)),
                 ],
                 plain(prog, q + beta_sc + phi_sc),
             ),
@@ -157,7 +231,15 @@ def _kinematics(m):
                 "jacobian",
                 "Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).",
                 ("p",),
-                [("J", J, "J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha")],
+                [
+                    matrix(
+                        "J",
+                        J,
+                        "J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha",
+                        JOINT_NAMES,
+                        _POSE,
+                    )
+                ],
                 plain(prog, J),
             ),
         ],
@@ -197,7 +279,7 @@ def _dynamics(m):
         "Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity "
         "demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).",
         ("p", "pd", "pdd"),
-        [("Q", Q, "Q = (Qx, Qy, Qalpha)")],
+        [vector("Q", Q, "Q = (Qx, Qy, Qalpha)", _POSE)],
         plain(prog, Q),
     )
     return (
@@ -211,7 +293,7 @@ def _dynamics(m):
                 "Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part "
                 "of Q (Eqs. 1-43 with pdot = 0, g = 0).",
                 ("p",),
-                [("M", M, "M row-major")],
+                [matrix("M", M, "M row-major", _POSE, _POSE)],
                 mass_defs,
             ),
             Kernel(
@@ -219,19 +301,28 @@ def _dynamics(m):
                 "Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 "
                 "(Eqs. 1-43).",
                 ("p", "pd"),
-                [("C", C, "C")],
+                [vector("C", C, "C", _POSE)],
                 C_defs,
             ),
             Kernel(
                 "gravity_forces",
                 "Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).",
                 ("p",),
-                [("G", G, "G")],
+                [vector("G", G, "G", _POSE)],
                 G_defs,
             ),
         ],
-        _pose_checks(column_pass=False),
+        ("pose_checks",),
     )
+
+
+def _strut_outputs(dfm):
+    """u, u_joint and U of the struts."""
+    return [
+        vector("u", dfm["u"], "u1..u3 (m)", _STRUTS),
+        vector("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)", _STRUTS),
+        vector("U", dfm["U"], "U1..U3 (m/rad)", _STRUTS),
+    ]
 
 
 def _deformation(m):
@@ -247,12 +338,7 @@ def _deformation(m):
                 "compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation "
                 "d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.",
                 ("p", "pd", "pdd", "tau"),
-                [
-                    ("u", dfm["u"], "u1..u3 (m)"),
-                    ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-                    ("U", dfm["U"], "U1..U3 (m/rad)"),
-                    ("d_alpha", [dfm["d_alpha"]], "d_alpha (rad)"),
-                ],
+                _strut_outputs(dfm) + [scalar("d_alpha", dfm["d_alpha"], "d_alpha (rad)")],
                 plain(m.prog, outs),
                 uses_active=True,
             ),
@@ -263,9 +349,9 @@ def _deformation(m):
 def _chain(c):
     dfm = c.deform
     chain_out = list(c.tau) + [dfm["d_alpha"], c.cond]
-    tau = ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators")
-    d_alpha = ("d_alpha", [dfm["d_alpha"]], "d_alpha (rad)")
-    cond = ("cond", [c.cond], "condF(J_a^T J_a)")
+    tau = vector("tau", c.tau, "tau1..tau5 (N), 0 for inactive actuators", JOINT_NAMES)
+    d_alpha = scalar("d_alpha", dfm["d_alpha"], "d_alpha (rad)")
+    cond = scalar("cond", c.cond, "condF(J_a^T J_a)")
     full = Kernel(
         "full_chain",
         "Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces "
@@ -282,14 +368,7 @@ def _chain(c):
         "deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) "
         "under the minimum-norm forces, in one pass.",
         ("p", "pd", "pdd", "fext"),
-        [
-            tau,
-            ("u", dfm["u"], "u1..u3 (m)"),
-            ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-            ("U", dfm["U"], "U1..U3 (m/rad)"),
-            d_alpha,
-            cond,
-        ],
+        [tau, *_strut_outputs(dfm), d_alpha, cond],
         plain(c.prog, chain_out + dfm["u"] + dfm["u_joint"] + dfm["U"]),
         uses_active=True,
     )
@@ -297,7 +376,7 @@ def _chain(c):
         "The full per-sample chain in one pass.",
         "Implements Eqs. 1-49 and the minimum-norm force distribution.",
         [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)],
-        _pose_checks(column_pass=True),
+        ("pose_checks", "pose_column_pass"),
     )
 
 
@@ -305,15 +384,18 @@ def _stiffness(s):
     st = s.stiff
     C = [st.C[r, c] for r in range(3) for c in range(3)]
     K = [st.K[r, c] for r in range(3) for c in range(3)]
-    cond = ("cond", [s.cond], "condF(J_a^T J_a)")
+    cond = scalar("cond", s.cond, "condF(J_a^T J_a)")
     dfm = s.deform
     forces = [
-        ("tau", st.tau, "tau1..tau5 (N), stiffness model, 0 for inactive actuators"),
-        ("link_force", st.link_force, "tensions of links 1, 2 (N)"),
-        (
+        vector(
+            "tau", st.tau, "tau1..tau5 (N), stiffness model, 0 for inactive actuators", JOINT_NAMES
+        ),
+        vector("link_force", st.link_force, "tensions of links 1, 2 (N)", _LINKS),
+        vector(
             "slider_deviation",
             st.slider_deviation,
             "slider deviations from the commanded positions (m)",
+            JOINT_NAMES[:2],
         ),
     ]
     return (
@@ -326,7 +408,7 @@ def _stiffness(s):
                 "a wrench w = (Fx, Fy, Mz) the springs take up (m/N, 1/N, rad/(N m)); 0 along "
                 "rigid directions. Plus the Frobenius condition number of J_a^T J_a.",
                 ("p",),
-                [("C", C, "C row-major"), cond],
+                [matrix("C", C, "C row-major", _POSE, _POSE), cond],
                 plain(s.prog, C + [s.cond]),
                 uses_active=True,
             ),
@@ -335,7 +417,7 @@ def _stiffness(s):
                 "Cartesian stiffness K = C^-1 (3x3, row-major flat; N/m, N, N m/rad), valid only "
                 "without a rigid chain (an actuated slider with rigid drive and link).",
                 ("p",),
-                [("K", K, "K row-major")],
+                [matrix("K", K, "K row-major", _POSE, _POSE)],
                 plain(s.prog, K),
                 uses_active=True,
             ),
@@ -345,7 +427,7 @@ def _stiffness(s):
                 "take up, the actuator forces, link tensions and slider deviations it needs, "
                 "and the Frobenius condition number of J_a^T J_a.",
                 ("p", "pd", "pdd", "fext"),
-                [("dp", st.dp, "dx, dy, d_alpha (m, m, rad)")] + forces + [cond],
+                [vector("dp", st.dp, "dx, dy, d_alpha (m, m, rad)", _POSE)] + forces + [cond],
                 plain(s.prog, st.dp + st.tau + st.link_force + st.slider_deviation + [s.cond]),
                 uses_active=True,
             ),
@@ -356,11 +438,9 @@ def _stiffness(s):
                 "(the force-controlled counterpart of the stiffness model).",
                 ("p", "pd", "pdd", "fext"),
                 [
-                    ("tau", list(s.tau), "tau1..tau5 (N), minimum norm"),
-                    ("u", dfm["u"], "u1..u3 (m)"),
-                    ("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)"),
-                    ("U", dfm["U"], "U1..U3 (m/rad)"),
-                    ("d_alpha", [st.d_alpha_weighted], "weighted d_alpha (rad)"),
+                    vector("tau", s.tau, "tau1..tau5 (N), minimum norm", JOINT_NAMES),
+                    *_strut_outputs(dfm),
+                    scalar("d_alpha", st.d_alpha_weighted, "weighted d_alpha (rad)"),
                     cond,
                 ],
                 plain(
@@ -380,15 +460,15 @@ def _stiffness(s):
 def _design(c):
     q = [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3]]
     outs = [
-        ("q", q, "joint coordinates q1, q2, l1, l2, l3 (m)"),
-        ("cb", [c.pos.cb[1], c.pos.cb[2]], "cos(beta_1), cos(beta_2)"),
-        ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
-        ("tau_fx", list(c.tau_fx), "d tau_j / d Fx for a force Fx at A (N/N)"),
-        ("d_alpha", [c.deform["d_alpha"]], "d_alpha (rad)"),
-        ("d_alpha_fx", [c.d_alpha_fx], "d d_alpha / d Fx for a force Fx at A (rad/N)"),
-        ("cond", [c.cond], "condF(J_a^T J_a)"),
+        named("q", q, "joint coordinates q1, q2, l1, l2, l3 (m)", JOINT_NAMES),
+        named("cb", [c.pos.cb[1], c.pos.cb[2]], "cos(beta_1), cos(beta_2)", _CHECK_ROWS[5:]),
+        vector("tau", c.tau, "tau1..tau5 (N), 0 for inactive actuators", JOINT_NAMES),
+        vector("tau_fx", c.tau_fx, "d tau_j / d Fx for a force Fx at A (N/N)", JOINT_NAMES),
+        scalar("d_alpha", c.deform["d_alpha"], "d_alpha (rad)"),
+        scalar("d_alpha_fx", c.d_alpha_fx, "d d_alpha / d Fx for a force Fx at A (rad/N)"),
+        scalar("cond", c.cond, "condF(J_a^T J_a)"),
     ]
-    exprs = [e for _, es, _ in outs for e in es]
+    exprs = _exprs(outs)
     return (
         "Workspace maps and design sweeps: the full chain with the payload sensitivities.",
         "Implements Eqs. 1-49, the minimum-norm force distribution and its exact slopes "
@@ -434,14 +514,20 @@ def _forward(m):
                 "own (Eqs. 1-43, 50); plus the Frobenius condition number of M.",
                 ("p", "pd", "tau", "fext"),
                 [
-                    ("pdd", pddot, "pddot = (xdd, ydd, alphadd)"),
-                    ("cond_M", [cond], "condF(M) >= cond2(M)"),
+                    vector("pdd", pddot, "pddot = (xdd, ydd, alphadd)", _POSE),
+                    scalar("cond_M", cond, "condF(M) >= cond2(M)"),
                 ],
                 defs + solve.dependencies(pddot + [cond]),
                 uses_active=True,
             ),
         ],
     )
+
+
+#: The upper triangle of a joint-space matrix, row by row: q1,q1  q1,q2  ...  l3,l3.
+_UPPER = tuple(
+    f"{a},{b}" for j, a in enumerate(JOINT_NAMES) for k, b in enumerate(JOINT_NAMES) if k >= j
+)
 
 
 def _redundancy(c):
@@ -461,11 +547,16 @@ def _redundancy(c):
                 "Frobenius condition number of J_a^T J_a, in one pass.",
                 ("p", "pd", "pdd", "fext"),
                 [
-                    ("tau", list(c.tau), "tau1..tau5 (N), 0 for inactive actuators"),
-                    ("P", P, "P upper triangle row by row: (q1,q1), (q1,q2), ..., (l3,l3)"),
-                    ("a0", [c.a0], "d_alpha at tau = 0 (rad)"),
-                    ("b", b, "d d_alpha / d tau of l1, l2, l3 (rad/N)"),
-                    ("cond", [c.cond], "condF(J_a^T J_a)"),
+                    vector("tau", c.tau, "tau1..tau5 (N), 0 for inactive actuators", JOINT_NAMES),
+                    vector(
+                        "P",
+                        P,
+                        "P upper triangle row by row: (q1,q1), (q1,q2), ..., (l3,l3)",
+                        _UPPER,
+                    ),
+                    scalar("a0", c.a0, "d_alpha at tau = 0 (rad)"),
+                    vector("b", b, "d d_alpha / d tau of l1, l2, l3 (rad/N)", _STRUTS),
+                    scalar("cond", c.cond, "condF(J_a^T J_a)"),
                 ],
                 plain(c.prog, outs),
                 uses_active=True,
@@ -500,36 +591,34 @@ def _distribution(c):
     checks = [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3], c.pos.cb[1]]
     checks.append(c.pos.cb[2])
     outputs = [
-        ("cond", [c.cond], "condF(J_a^T J_a)"),
-        ("checks", checks, "q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks"),
+        scalar("cond", c.cond, "condF(J_a^T J_a)"),
+        named(
+            "checks",
+            checks,
+            "q1, q2, l1, l2, l3 (m), cos(beta_1), cos(beta_2), for the checks",
+            _CHECK_ROWS,
+        ),
     ]
-    exprs = [e for _, es in quantities for e in es] + [e for _, es, _ in outputs for e in es]
+    exprs = [e for _, es in quantities for e in es] + _exprs(outputs)
 
+    # the results of the program (names of its text), stored as they come
     stores = [
-        ("tau", [f"v{j}" for j in range(5)], "tau1..tau5 (N) of the distribution"),
-        ("d_alpha", ["da"], "d_alpha = a0 + b . tau at those forces (rad, Eq. 49)"),
-        (
+        vector(
+            "tau", [f"v{j}" for j in range(5)], "tau1..tau5 (N) of the distribution", JOINT_NAMES
+        ),
+        scalar("d_alpha", "da", "d_alpha = a0 + b . tau at those forces (rad, Eq. 49)"),
+        scalar(
             "s",
-            ["s"],
+            "s",
             "above 1 where no balancing force is within the limits (then s* = min over "
             "balancing tau of max_j |tau_j| / lim_j); otherwise s* for min-max-force, the "
             "largest ratio of the forces found for min-deformation, 0 for weighted",
         ),
-        ("margin", ["mg"], "<= 0 where the sample is left to the general path of lpsolve"),
+        scalar("margin", "mg", "<= 0 where the sample is left to the general path of lpsolve"),
     ]
     kernels = []
     for name, strategy, what in ONE_PASS_STRATEGIES:
-        finish = Finish(
-            quantities,
-            [
-                "    inv_lim = (1.0 / lim[0], 1.0 / lim[1], 1.0 / lim[2], 1.0 / lim[3], "
-                "1.0 / lim[4])",
-                "    wts_t = (wts[0], wts[1], wts[2], wts[3], wts[4])",
-            ],
-            "v0, v1, v2, v3, v4, da, s, mg = _sample2(({tau_mn}), ({P}), {a0}, {b}, inv_lim, "
-            f"wts_t, {strategy})",
-            stores,
-        )
+        finish = Finish(quantities, [], "", stores, program=("sample2", strategy))
         kernels.append(
             Kernel(
                 name,
@@ -544,8 +633,8 @@ def _distribution(c):
                 plain(c.prog, exprs),
                 uses_active=True,
                 constants=(
-                    ("lim", "(5,) float64, force limits (N), > 0, joint order"),
-                    ("wts", "(5,) float64, weights W of weighted (1/N^2), > 0, joint order"),
+                    ("lim", "(5,) float64, force limits (N), > 0, joint order", 5),
+                    ("wts", "(5,) float64, weights W of weighted (1/N^2), > 0, joint order", 5),
                 ),
                 finish=finish,
             )
@@ -553,19 +642,18 @@ def _distribution(c):
     return (
         "The force distributions over the redundant actuators in one pass.",
         "Implements Eqs. 1-49, the projector onto null(J_a^T), d_alpha affine in tau and the "
-        "distributions of pkmflex.distributions (the programs after the template "
-        "derive/codegen/vector_programs.py).",
+        "distributions of pkmflex.distributions.",
         kernels,
-        _template(TEMPLATE, TEMPLATE_MARKER),
+        ("vector_programs",),
     )
 
 
 def kernels():
-    """All emitted modules: {file name: (title, equations, [Kernel], helpers)}, ``helpers`` the
+    """All emitted modules: {file name: :class:`Module`}, ``helpers`` the names of the
     hand-written code the module's kernels call (empty for most)."""
     m = build()
     red = build_redundancy()
-    return {
+    modules = {
         "kinematics.py": _kinematics(m),
         "dynamics.py": _dynamics(m),
         "deformation.py": _deformation(m),
@@ -576,3 +664,4 @@ def kernels():
         "redundancy.py": _redundancy(red),
         "distribution.py": _distribution(red),
     }
+    return {name: Module(*parts) for name, parts in modules.items()}

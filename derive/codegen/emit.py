@@ -1,5 +1,7 @@
 """Writes the kernels of :mod:`derive.codegen.catalog` into ``generated/``, with the digest of
-the derivation's sources in ``generated/__init__.py``.
+the derivation's sources in ``generated/__init__.py`` and the machine description
+(:mod:`derive.codegen.description`) in ``generated/machine.py``, all in the text of the backend
+:data:`BACKEND` (``derive/codegen/backends/numba/``).
 
 ``python -m derive.codegen.emit OUTDIR`` writes the kernels alone; ``python -m derive OUTDIR``
 (``make generate``) also runs the paper audit. The output is byte-identical run to run and for
@@ -14,8 +16,10 @@ import re
 import sys
 from pathlib import Path
 
+from . import description
+from .backends import numba as BACKEND
 from .catalog import kernels
-from .render import INIT, count_ops, render_module
+from .cse import count_ops
 
 #: The folder whose sources the digest covers: derive/.
 DERIVE = Path(__file__).resolve().parents[1]
@@ -37,17 +41,26 @@ def derivation_digest(root: Path = DERIVE) -> str:
 
 
 def main(argv=None, log=print) -> dict:
-    """``main([OUTDIR])``: write the kernel modules and ``__init__.py``; return {file: lines}."""
+    """``main([OUTDIR])``: write the kernel modules, ``__init__.py`` and ``machine.py``; return
+    {kernel module: lines}."""
     argv = sys.argv[1:] if argv is None else argv
     out = Path(argv[0] if argv else "generated")
     out.mkdir(parents=True, exist_ok=True)
-    (out / "__init__.py").write_text(INIT.replace("{digest}", derivation_digest()))
+    (out / "__init__.py").write_text(BACKEND.render_init(derivation_digest()))
+    modules = kernels()
     written = {}
-    for fname, (title, eqs, ks, *helpers) in kernels().items():
-        text = render_module(title, eqs, ks, *helpers)
+    for fname, module in modules.items():
+        text = BACKEND.render_module(module)
         (out / fname).write_text(text)
         written[fname] = text.count("\n")
-        log(f"wrote {out / fname}: " + ", ".join(f"{k.name} ({count_ops(k)} ops)" for k in ks))
+        log(
+            f"wrote {out / fname}: "
+            + ", ".join(f"{k.name} ({count_ops(k)} ops)" for k in module.kernels)
+        )
+    desc = description.describe(modules)
+    notes = {"POSE_LIMITS": description.POSE_LIMIT_DOCS}
+    (out / "machine.py").write_text(BACKEND.render_machine(desc, description.DOCS, notes))
+    log(f"wrote {out / 'machine.py'}: {len(desc['KERNELS'])} kernels described")
     return written
 
 

@@ -8,7 +8,7 @@ and to earlier names, so the program can be
 - differentiated in time (:meth:`Program.ddt`, chain rule through the recorded rates),
 - differentiated with respect to an input (:meth:`Program.grad`, chain rule through definitions),
 - expanded into closed form (:meth:`Program.expand`) for audits and cross-checks,
-- emitted as code with the names kept as temporaries (:mod:`derive.codegen.render`).
+- emitted as code with the names kept as temporaries (:mod:`derive.codegen.cse`, a backend).
 
 Symbols that are neither inputs nor defined are the program's parameters: constant in time and
 given to it explicitly (``Program(inputs=..., parameters=...)``).
