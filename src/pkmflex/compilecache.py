@@ -20,7 +20,8 @@ from .engine import kernels
 from .engine.batches import evaluate
 from .engine.layout import records
 from .engine.quantities import QUANTITIES
-from .forces import exact
+from .forces import exact, exact_payload
+from .model.machine import N_JOINTS
 from .motion.simulation import simulate
 from .motion.trajectory import paper_trajectory
 from .robot.manipulator import Manipulator
@@ -37,7 +38,8 @@ def _cost(name):
 #: parallel workers finish together).
 KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 
-#: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve` and the emitted
+#: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve`, i.e.
+#: :mod:`pkmflex.forces.exact` and :mod:`pkmflex.forces.exact_payload`, and the emitted
 #: ``generated/distribution.py`` with its one-pass chains), compiled as one unit by calling
 #: every strategy and payload mode on a few samples (about 1 min, measured from an empty cache).
 SOLVERS = "force-distributions"
@@ -85,7 +87,7 @@ def _signature(kernel):
 
 def _dispatchers(name):
     if name == SOLVERS:
-        units = (exact, kernels.distribution)
+        units = (exact, exact_payload, kernels.distribution)
         return [v for m in units for v in vars(m).values() if hasattr(v, "overloads")]
     return [getattr(kernels, name)]
 
@@ -127,15 +129,15 @@ def _compile_solvers() -> None:
                 )
         res = simulate(robot, traj)
         for mode in ("optimal", "min-max-force"):
-            res.max_payload(distribution=mode, tau_max=np.full(5, 1e4))
+            res.max_payload(distribution=mode, tau_max=np.full(N_JOINTS, 1e4))
         # the programs over the redundancy kernel's outputs (for five actuators the one-pass
         # chains hand them only the samples they leave) and the general path, which the
         # vectorized one hands only the samples it cannot settle
         o = evaluate(robot, "redundancy", p, "raise", None, pdot=pd, pddot=pdd)
         soa = [np.ascontiguousarray(o[k].reshape(4, -1).T) for k in ("tau", "P", "a0", "b")]
-        lim = np.full(5, 1e4)
+        lim = np.full(N_JOINTS, 1e4)
         for code in (exact.WEIGHTED, exact.MIN_DEFORMATION, exact.MIN_MAX_FORCE):
-            out = (np.empty((5, 4)), np.empty((1, 4)), np.empty((1, 4)))
+            out = (np.empty((N_JOINTS, 4)), np.empty((1, 4)), np.empty((1, 4)))
             exact.distribute(*soa, robot.active, lim, 1.0 / lim**2, code, *out)
             exact._general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
 

@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 
-from ..model import errors
+from ..model import errors, machine
 from . import kernels, layout, poses, resultpool
 from .inputs import on_invalid_mode, real_array
 from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
@@ -179,7 +179,7 @@ def evaluate(
     first = None
     columns = robot.check_columns if check_columns is None else bool(check_columns)
     telescopic = robot.check_struts if check_struts is None else bool(check_struts)
-    struts = robot._active[2:] > 0 if telescopic else None
+    struts = robot.active[machine.N_SLIDERS :] > 0 if telescopic else None
     # the estimate of cond(J_a) from the kernel's own output, counted after the pose checks
     count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
     limits = poses.limits(
@@ -271,7 +271,8 @@ def evaluate(
                 bufs = {o.name: b[o.name] for o in qty.outputs}
                 kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
                 if qty.checks:
-                    q, cos_beta = bufs["checks"][:5], bufs["checks"][5:]
+                    checks = bufs["checks"]
+                    q, cos_beta = checks[: machine.N_JOINTS], checks[machine.N_JOINTS :]
         if not qty.rows:
             poses.pose_codes(Pc, q, cos_beta, limits, cc)
         i, conds, ratios = None, {}, None
@@ -396,17 +397,15 @@ def result_arrays(qty, kept, n, single, given, inputs):
 
 
 def _joint_coordinates(Pc, theta):
-    """q (5, m) of the poses ``Pc`` (3, m), for a message (the row kernels do not write q)."""
-    m = Pc.shape[1]
-    q = np.empty((5, m))
-    kernels.inverse_kinematics(
-        np.ascontiguousarray(Pc), theta, q, np.empty((4, m)), np.empty((6, m))
-    )
+    """q (n_joints, m) of the poses ``Pc`` (3, m), for a message (the row kernels do not write
+    q)."""
+    q, bsc, psc = kernels.empty_outputs("inverse_kinematics", Pc.shape[1])
+    kernels.inverse_kinematics(np.ascontiguousarray(Pc), theta, q, bsc, psc)
     return q
 
 
 def _jacobian_at(Pc, idx, theta):
-    J = np.empty((15, idx.size))
+    (J,) = kernels.empty_outputs("jacobian", idx.size)
     kernels.jacobian(np.ascontiguousarray(Pc[:, idx]), theta, J)
     return J
 

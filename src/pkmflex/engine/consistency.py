@@ -13,6 +13,7 @@ import warnings
 import numpy as np
 
 from ..model.errors import PkmflexWarning
+from ..model.machine import N_SLIDERS, SLIDERS, STRUTS
 from ..model.parameters import Parameters
 from ..model.study import reference_path
 from . import kernels
@@ -59,9 +60,10 @@ def consistency_findings(params: Parameters, poses=None) -> list[str]:
     if not reach.any():
         return out
     q = joint_coordinates(params, P[reach])
-    for i in (1, 2, 3):
-        upper, lower = getattr(params, f"l{i}1"), getattr(params, f"l{i}2")
-        lo, hi = float(q[:, 1 + i].min()), float(q[:, 1 + i].max())
+    for j, s in enumerate(STRUTS, N_SLIDERS):
+        i = j - N_SLIDERS + 1  # the strut's number
+        upper, lower = getattr(params, f"{s}1"), getattr(params, f"{s}2")
+        lo, hi = float(q[:, j].min()), float(q[:, j].max())
         if hi > upper + lower:
             out.append(
                 f"strut {i} must reach {hi:.6g} m on {where}, longer than its two parts "
@@ -74,7 +76,7 @@ def consistency_findings(params: Parameters, poses=None) -> list[str]:
                 f"part ({longer} = {max(upper, lower):.6g} m)"
             )
     top = params.H - params.h
-    for i in (1, 2):
+    for i, _ in enumerate(SLIDERS, 1):
         lo, hi = float(q[:, i - 1].min()), float(q[:, i - 1].max())
         if lo < 0.0 or hi > top:
             out.append(
@@ -85,10 +87,11 @@ def consistency_findings(params: Parameters, poses=None) -> list[str]:
 
 
 def joint_coordinates(params: Parameters, P: np.ndarray) -> np.ndarray:
-    """Joint coordinates (N, 5) (q1, q2, l1, l2, l3) of reachable poses (N, 3), compiled."""
+    """Joint coordinates (N, n_joints) (:data:`pkmflex.model.machine.JOINTS`) of reachable
+    poses (N, 3), compiled."""
     Pt = np.ascontiguousarray(np.asarray(P, dtype=np.float64).T)
     n = Pt.shape[1]
-    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    q, bsc, psc = kernels.empty_outputs("inverse_kinematics", n)
     kernels.inverse_kinematics(Pt, params.to_vector(), q, bsc, psc)
     return q.T
 

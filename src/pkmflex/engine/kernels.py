@@ -1,37 +1,45 @@
-"""The compiled kernels of ``generated/`` (installed as ``pkmflex.generated``).
+"""The backend's compiled kernels: the one runtime module that picks them.
 
-This module only imports them and checks that their parameter order is the one of
-:class:`pkmflex.Parameters`; the kernels take structure-of-arrays batches, ``(3, N)`` in and
-``(k, N)`` out (see each kernel's docstring).
+derive/ emits the kernels through a backend (``derive/codegen/backends/<language>/``, see its
+README); the Numba CPU backend writes them into ``generated/`` (installed as
+``pkmflex.generated``). This module imports the modules of :data:`BACKEND`'s package that the
+machine description names (:data:`pkmflex.model.machine.KERNELS`), refuses kernels emitted for
+another parameter order than :class:`pkmflex.Parameters` (:func:`require_current`), and gives
+every kernel under its own name: ``kernels.full_chain``, ``kernels.jacobian``, ... (the kernel
+``deformation``, whose module has the same name, as ``deformation_kernel``). The kernels take
+structure-of-arrays batches, ``(3, N)`` in and ``(k, N)`` out, or the users' rows for the
+``_checked`` twins (see each kernel's docstring and its entry in the description).
+
+Everything above the engine calls the kernels through this module only, so that another
+backend is one more entry of :data:`PACKAGES` providing the same names and signatures.
 """
 
-from ..generated import (
-    chain,
-    deformation,
-    design,
-    distribution,
-    dynamics,
-    forward,
-    kinematics,
-    redundancy,
-    stiffness,
-)
+import importlib
+
+import numpy as np
+
+from ..model import machine
 from ..model.parameters import PARAMETER_NAMES
+
+#: The backend whose kernels run, and the package each backend's kernels are emitted into.
+BACKEND = "numba"
+PACKAGES = {"numba": "pkmflex.generated"}
+
+#: The emitted modules, by name (those the machine description's kernels live in).
+MODULES = {
+    name: importlib.import_module(f"{PACKAGES[BACKEND]}.{name}")
+    for name in sorted({k["module"] for k in machine.KERNELS.values()})
+}
+#: Kernels whose runtime name differs from their emitted one (the emitted name is a module's).
+RENAMED = {"deformation": "deformation_kernel"}
+#: The module whose kernels compile with the per-sample programs of the force distributions
+#: (:data:`pkmflex.compilecache.SOLVERS`), not alone: their limits and weights are per joint.
+SOLVER_MODULE = "distribution"
 
 _STALE = [
     m.__name__
-    for m in (
-        chain,
-        deformation,
-        dynamics,
-        kinematics,
-        stiffness,
-        design,
-        forward,
-        redundancy,
-        distribution,
-    )
-    if tuple(m.PARAMETERS) != PARAMETER_NAMES
+    for m in MODULES.values()
+    if tuple(m.PARAMETERS) != PARAMETER_NAMES or tuple(m.PARAMETERS) != machine.PARAMETERS
 ]
 
 
@@ -39,8 +47,7 @@ def require_current() -> None:
     """Refuse to run kernels emitted for another parameter order than :class:`Parameters`.
 
     Checked when a :class:`~pkmflex.Manipulator` is built rather than on import, so that
-    ``import pkmflex`` (and the paper audit of ``make generate``) works while ``generated/`` is
-    being brought up to date.
+    ``import pkmflex`` works while ``generated/`` is being brought up to date.
     """
     if _STALE:
         raise RuntimeError(
@@ -49,54 +56,34 @@ def require_current() -> None:
         )
 
 
-inverse_kinematics = kinematics.inverse_kinematics
-jacobian = kinematics.jacobian
-generalized_forces = dynamics.generalized_forces
-generalized_forces_checked = dynamics.generalized_forces_checked
-mass_matrix = dynamics.mass_matrix
-bias_forces = dynamics.bias_forces
-gravity_forces = dynamics.gravity_forces
-deformation_kernel = deformation.deformation
-full_chain = chain.full_chain
-deformation_chain = chain.deformation_chain
-full_chain_checked = chain.full_chain_checked
-deformation_chain_checked = chain.deformation_chain_checked
+def empty_outputs(kernel: str, n: int) -> tuple:
+    """New float64 arrays ``(rows, n)`` for every output of ``kernel``, in its argument order
+    (rows from the machine description)."""
+    return tuple(
+        np.empty((rows, n))
+        for name, rows, _, _ in machine.KERNELS[kernel]["outputs"]
+        if name not in machine.INT8_OUTPUTS
+    )
 
-__all__ = [
-    "inverse_kinematics",
-    "jacobian",
-    "generalized_forces",
-    "mass_matrix",
-    "bias_forces",
-    "gravity_forces",
-    "deformation_kernel",
-    "full_chain",
-    "deformation_chain",
-    "generalized_forces_checked",
-    "full_chain_checked",
-    "deformation_chain_checked",
-]
-compliance = stiffness.compliance
-stiffness_matrix = stiffness.stiffness_matrix
-deflection = stiffness.deflection
-weighted_deformation_chain = stiffness.weighted_deformation_chain
 
-__all__ += ["compliance", "stiffness_matrix", "deflection", "weighted_deformation_chain"]
-design_chain = design.design_chain
+_KERNELS = {
+    RENAMED.get(name, name): getattr(MODULES[spec["module"]], name)
+    for name, spec in machine.KERNELS.items()
+}
+globals().update(_KERNELS)
+distribution = MODULES[SOLVER_MODULE]
 
-__all__ += ["design_chain"]
-forward_dynamics = forward.forward_dynamics
-
-__all__ += ["forward_dynamics"]
-redundancy_chain = redundancy.redundancy_chain
-
-__all__ += ["redundancy_chain"]
-
-# The force distributions in one pass (five active actuators), keyed by lpsolve's strategy code;
-# compiled with the per-sample programs (pkmflex.compilecache.SOLVERS), not with the kernels
-# above: their limits and weights are (5,) vectors.
+#: The force distributions in one pass (every actuator active), keyed by the exact solvers'
+#: strategy code (:mod:`pkmflex.forces.exact`).
 ONE_PASS_DISTRIBUTIONS = {
     distribution.WEIGHTED: distribution.weighted_chain,
     distribution.MIN_DEFORMATION: distribution.min_deformation_chain,
     distribution.MIN_MAX_FORCE: distribution.min_max_force_chain,
 }
+
+#: The kernels compiled one by one (:mod:`pkmflex.compilecache`), in the description's order.
+__all__ = [
+    RENAMED.get(name, name)
+    for name, spec in machine.KERNELS.items()
+    if spec["module"] != SOLVER_MODULE
+]

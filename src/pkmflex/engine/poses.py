@@ -48,9 +48,12 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ..generated.chain import _TO_CONFIRM as TO_CONFIRM
 from ..generated.chain import pose_codes as pose_codes
+from ..model import machine
 from . import validity
+
+#: Not a reason: a sample whose outputs the chunk loop confirms (it becomes 0 or a reason there).
+TO_CONFIRM = machine.REASON_CODES["TO_CONFIRM"]
 
 #: Default threshold on cond(J_a) above which a pose counts as singular.
 COND_MAX = 1.0e8
@@ -161,10 +164,10 @@ def _set(code, bad, reason):
 
 
 def telescopic_range(params):
-    """(lower (3,), upper (3,)): the lengths (m) struts 1-3 can span,
+    """(lower (n_struts,), upper (n_struts,)): the lengths (m) each strut can span,
     ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
-    upper = np.array([getattr(params, f"l{i}1") for i in (1, 2, 3)])
-    lower = np.array([getattr(params, f"l{i}2") for i in (1, 2, 3)])
+    upper = np.array([getattr(params, f"{s}1") for s in machine.STRUTS])
+    lower = np.array([getattr(params, f"{s}2") for s in machine.STRUTS])
     return np.maximum(upper, lower), upper + lower
 
 
@@ -174,7 +177,7 @@ def active_cond_estimate(J, active):
     J : (15, N) row-major 5x3 Jacobians (the kernels' layout); active : (5,) 0/1 weights.
     Returns (N,); inf where J_a^T J_a is exactly singular, NaN where J is not finite.
     """
-    Jr = J.reshape(5, 3, -1)[np.asarray(active) > 0]  # (k, 3, N)
+    Jr = J.reshape(machine.N_JOINTS, machine.N_POSE, -1)[np.asarray(active) > 0]  # (k, 3, N)
     N = np.einsum("rin,rjn->ijn", Jr, Jr)  # (3, 3, N) = J_a^T J_a
     a, b, c = N[0, 0], N[0, 1], N[0, 2]
     d, e, f = N[1, 1], N[1, 2], N[2, 2]
@@ -190,7 +193,7 @@ def active_cond_estimate(J, active):
 
 def exact_cond(J, active):
     """cond2(J_a) per sample by SVD; J (15, M) as in :func:`active_cond_estimate`."""
-    Ja = J.T.reshape(-1, 5, 3)[:, np.asarray(active) > 0, :]
+    Ja = J.T.reshape(-1, machine.N_JOINTS, machine.N_POSE)[:, np.asarray(active) > 0, :]
     finite = np.isfinite(Ja).all(axis=(1, 2))
     c = np.full(Ja.shape[0], np.inf)
     if finite.any():
@@ -281,8 +284,8 @@ def describe(
         lo, hi = telescopic_range(params)
         out = [
             k
-            for k in range(3)
-            if (struts is None or struts[k]) and not lo[k] <= q[2 + k, i] <= hi[k]
+            for k in range(machine.N_STRUTS)
+            if (struts is None or struts[k]) and not lo[k] <= q[machine.N_SLIDERS + k, i] <= hi[k]
         ]
         k = out[0] if out else 0
         s = k + 1
@@ -341,7 +344,8 @@ def limits(params, alpha_max, strut_min, columns, struts, cond_max=math.inf):
 
 @functools.lru_cache(maxsize=64)
 def _limits(params, alpha_max, strut_min, columns, struts, cond_max):
-    """The (18,) float vector of the pose checks (``lim``): the reach interval of x, ``alpha_max``,
+    """The float vector of the pose checks (``lim``, slots named by ``machine.POSE_LIMITS``): the
+    reach interval of x, ``alpha_max``,
     ``strut_min``, ``H - h``, 1.0 with the column check (0.0 without), the telescopic ranges of
     struts 1-3 (lower, upper; ``[-inf, inf]`` for a strut not checked, which every length that
     passes the finiteness check before it meets); the ``cond_max`` above which a row kernel
@@ -349,20 +353,22 @@ def _limits(params, alpha_max, strut_min, columns, struts, cond_max):
     small-deformation limits of :mod:`pkmflex.validity`, ``D_ALPHA_MAX``, the reciprocals of the
     struts' scales and ``STRAIN_MAX``, beyond which the deformation kernel flags a sample."""
 
-    v = np.empty(18)
-    v[0], v[1] = params.d / 2 - params.L2, -params.d / 2 + params.L1
-    v[2], v[3] = alpha_max, strut_min
-    v[4] = params.H - params.h
-    v[5] = 1.0 if columns else 0.0
-    for i in range(3):
-        a, b = getattr(params, f"l{i + 1}1"), getattr(params, f"l{i + 1}2")
+    at = machine.slot
+    v = np.empty(len(machine.POSE_LIMITS))
+    v[at("x_min")], v[at("x_max")] = params.d / 2 - params.L2, -params.d / 2 + params.L1
+    v[at("alpha_max")], v[at("strut_min")] = alpha_max, strut_min
+    v[at("column_top")] = params.H - params.h
+    v[at("columns")] = 1.0 if columns else 0.0
+    inv_scale = validity.inverse_strut_scale(params)
+    for i, s in enumerate(machine.STRUTS):
+        a, b = getattr(params, f"{s}1"), getattr(params, f"{s}2")  # upper and lower part (m)
         on = struts is not None and struts[i]
-        v[6 + i] = max(a, b) if on else -np.inf
-        v[9 + i] = a + b if on else np.inf
-    v[12] = cond_max
-    v[13] = validity.D_ALPHA_MAX
-    v[14:17] = validity.inverse_strut_scale(params)
-    v[17] = validity.STRAIN_MAX
+        v[at(f"{s}_lo")] = max(a, b) if on else -np.inf
+        v[at(f"{s}_hi")] = a + b if on else np.inf
+        v[at(f"{s}_inv_scale")] = inv_scale[i]
+    v[at("cond_max")] = cond_max
+    v[at("d_alpha_max")] = validity.D_ALPHA_MAX
+    v[at("strain_max")] = validity.STRAIN_MAX
     v.flags.writeable = False  # shared by every call with the same setting
     return v
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..model import machine
 from ..model.results import Deflection, Deformation, InverseKinematics
 from . import validity
 
@@ -108,7 +109,18 @@ class Quantity:
 
 
 #: Samples of a batched input that are not 3-vectors (the actuator forces, joint order).
-INPUT_WIDTH = {"tau": 5}
+INPUT_WIDTH = {"tau": machine.width("tau")}
+
+
+def kernel_outputs(kernel: str, *names: str) -> tuple:
+    """The float64 :class:`Output` s of ``kernel`` in its argument order, from the machine
+    description (only ``names``, in that order, if given)."""
+    outs = {
+        n: Output(n, rows, tuple(shape))
+        for n, rows, shape, _ in machine.KERNELS[kernel]["outputs"]
+        if n not in machine.INT8_OUTPUTS
+    }
+    return tuple(outs[n] for n in names) if names else tuple(outs.values())
 
 
 def _no_inactive_force(robot, inputs):
@@ -156,35 +168,36 @@ def warn_small_deformation(robot, o):
     validity.warn_outside(robot.params, o["d_alpha"], o["u"], o["u_joint"], stacklevel=5)
 
 
-#: The per-sample shape of a 3-vector (a pose, a wrench, a deflection).
-V3 = (3,)
-IK_OUTPUTS = (Output("q", 5, (5,)), Output("beta_sc", 4, (4,)), Output("phi_sc", 6, (6,)))
-CHAIN_TAIL = (Output("d_alpha", 1, ()), Output("cond", 1, ()))
-CHECKS = (Output("checks", 7, (7,)),)
+IK_OUTPUTS = kernel_outputs("inverse_kinematics")
+CHAIN_TAIL = kernel_outputs("full_chain", "d_alpha", "cond")
+#: The joint coordinates and the cosines of the link angles, what the pose checks read.
+CHECKS = kernel_outputs("weighted_chain", "checks")
+#: The minimum-norm forces and the deformation of Eqs. 44-49 at them.
+DEFORMATION_OUTPUTS = kernel_outputs("deformation_chain", "tau", "u", "u_joint", "U")
 
 QUANTITIES = {
     "inverse_kinematics": Quantity(
         "inverse_kinematics", (), IK_OUTPUTS, "q", result=_inverse_kinematics
     ),
-    "jacobian": Quantity("jacobian", (), (Output("J", 15, (5, 3)),), "J"),
+    "jacobian": Quantity("jacobian", (), kernel_outputs("jacobian"), "J"),
     "check_poses": Quantity(
-        "jacobian", (), (Output("J", 15, (5, 3)),), "J", singular="jacobian", keep=()
+        "jacobian", (), kernel_outputs("jacobian"), "J", singular="jacobian", keep=()
     ),
     "generalized_forces": Quantity(
         "generalized_forces_checked",
         ("pdot", "pddot"),
-        (Output("Q", 3, V3),),
+        kernel_outputs("generalized_forces_checked"),
         "Q",
         keep=("Q",),
         rows=True,
     ),
-    "mass_matrix": Quantity("mass_matrix", (), (Output("M", 9, (3, 3)),), "M"),
-    "bias_forces": Quantity("bias_forces", ("pdot",), (Output("C", 3, V3),), "C"),
-    "gravity_forces": Quantity("gravity_forces", (), (Output("G", 3, V3),), "G"),
+    "mass_matrix": Quantity("mass_matrix", (), kernel_outputs("mass_matrix"), "M"),
+    "bias_forces": Quantity("bias_forces", ("pdot",), kernel_outputs("bias_forces"), "C"),
+    "gravity_forces": Quantity("gravity_forces", (), kernel_outputs("gravity_forces"), "G"),
     "actuator_forces": Quantity(
         "full_chain_checked",
         ("pdot", "pddot", "f_ext"),
-        (Output("tau", 5, (5,)),) + CHAIN_TAIL,
+        kernel_outputs("full_chain_checked"),
         "tau",
         uses_active=True,
         singular="cond",
@@ -195,7 +208,7 @@ QUANTITIES = {
     "forward_dynamics": Quantity(
         "forward_dynamics",
         ("pdot", "tau", "f_ext"),
-        (Output("pdd", 3, V3), Output("cond_M", 1, ())),
+        kernel_outputs("forward_dynamics"),
         "pddot",
         uses_active=True,
         singular="mass",
@@ -205,13 +218,7 @@ QUANTITIES = {
     "deformation": Quantity(
         "deformation_chain_checked",
         ("pdot", "pddot", "f_ext"),
-        (
-            Output("tau", 5, (5,)),
-            Output("u", 3, V3),
-            Output("u_joint", 3, V3),
-            Output("U", 3, V3),
-        )
-        + CHAIN_TAIL,
+        DEFORMATION_OUTPUTS + CHAIN_TAIL,
         "deformation",
         uses_active=True,
         singular="cond",
@@ -225,7 +232,7 @@ QUANTITIES = {
     "compliance": Quantity(
         "compliance",
         (),
-        (Output("C", 9, (3, 3)), Output("cond", 1, ())),
+        kernel_outputs("compliance"),
         "compliance",
         uses_active=True,
         singular="cond",
@@ -234,20 +241,14 @@ QUANTITIES = {
     "stiffness": Quantity(
         "stiffness_matrix",
         (),
-        (Output("K", 9, (3, 3)),),
+        kernel_outputs("stiffness_matrix"),
         "stiffness",
         uses_active=True,
     ),
     "deflection": Quantity(
         "deflection",
         ("pdot", "pddot", "f_ext"),
-        (
-            Output("dp", 3, V3),
-            Output("tau", 5, (5,)),
-            Output("link_force", 2, (2,)),
-            Output("slider_deviation", 2, (2,)),
-            Output("cond", 1, ()),
-        ),
+        kernel_outputs("deflection"),
         "deflection",
         uses_active=True,
         singular="cond",
@@ -258,13 +259,7 @@ QUANTITIES = {
     "stiffness_forces": Quantity(
         "deflection",
         ("pdot", "pddot", "f_ext"),
-        (
-            Output("dp", 3, V3),
-            Output("tau", 5, (5,)),
-            Output("link_force", 2, (2,)),
-            Output("slider_deviation", 2, (2,)),
-            Output("cond", 1, ()),
-        ),
+        kernel_outputs("deflection"),
         "tau",
         uses_active=True,
         singular="cond",
@@ -275,13 +270,7 @@ QUANTITIES = {
     "weighted_deformation": Quantity(
         "weighted_deformation_chain",
         ("pdot", "pddot", "f_ext"),
-        (
-            Output("tau", 5, (5,)),
-            Output("u", 3, V3),
-            Output("u_joint", 3, V3),
-            Output("U", 3, V3),
-        )
-        + CHAIN_TAIL,
+        DEFORMATION_OUTPUTS + CHAIN_TAIL,
         "deformation",
         uses_active=True,
         singular="cond",
@@ -293,15 +282,7 @@ QUANTITIES = {
     "design": Quantity(
         "design_chain",
         ("pdot", "pddot", "f_ext"),
-        (
-            Output("q", 5, (5,)),
-            Output("cb", 2, (2,)),
-            Output("tau", 5, (5,)),
-            Output("tau_fx", 5, (5,)),
-            Output("d_alpha", 1, ()),
-            Output("d_alpha_fx", 1, ()),
-            Output("cond", 1, ()),
-        ),
+        kernel_outputs("design_chain"),
         "design quantities",
         uses_active=True,
         singular="cond",
@@ -315,14 +296,9 @@ def _raw(o):
 
 
 #: Outputs of the redundancy kernel: the minimum-norm forces, the projector onto null(J_a^T),
-#: d_alpha = a0 + b . tau and the condition number (for :func:`pkmflex.forces.payload.distributed_payload`).
-REDUNDANCY_OUTPUTS = (
-    Output("tau", 5, (5,)),
-    Output("P", 15, (15,)),
-    Output("a0", 1, ()),
-    Output("b", 3, V3),
-    Output("cond", 1, ()),
-)
+#: d_alpha = a0 + b . tau and the condition number (for
+#: :func:`pkmflex.forces.payload.distributed_payload`).
+REDUNDANCY_OUTPUTS = kernel_outputs("redundancy_chain")
 QUANTITIES["redundancy"] = Quantity(
     "redundancy_chain",
     ("pdot", "pddot", "f_ext"),

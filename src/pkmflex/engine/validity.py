@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from ..model.errors import ValidityWarning
+from ..model.machine import STRUTS
 from .layout import records
 
 #: Largest |d_alpha| (rad) of a small rotation.
@@ -31,8 +32,8 @@ STRAIN_MAX = 1.0e-2
 
 
 def _strut_scale(params) -> np.ndarray:
-    """(3,) the shortest length each strut can have, its longer part (m)."""
-    return np.array([max(getattr(params, f"l{i}1"), getattr(params, f"l{i}2")) for i in (1, 2, 3)])
+    """(n_struts,) the shortest length each strut can have, its longer part (m)."""
+    return np.array([max(getattr(params, f"{s}1"), getattr(params, f"{s}2")) for s in STRUTS])
 
 
 def inverse_strut_scale(params) -> np.ndarray:

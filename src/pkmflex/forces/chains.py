@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..engine import kernels, quantities
+from ..model.machine import N_JOINTS
 from . import distributions, exact
 
 
@@ -16,8 +17,8 @@ def row(method: str, distribution, tau_max, weights):
     name, limits, weights = distributions.settings(distribution, tau_max, weights)
     if name == "min-norm":
         return method, ()
-    limits = np.full(5, distributions.TAU_MAX_DEFAULT) if limits is None else limits
-    wts = np.ones(5) if weights is None else weights
+    limits = np.full(N_JOINTS, distributions.TAU_MAX_DEFAULT) if limits is None else limits
+    wts = np.ones(N_JOINTS) if weights is None else weights
     return f"{method}:{name}", (limits, wts, np.array([float(distributions.CODES[name])]))
 
 
@@ -26,7 +27,7 @@ def forces_chain(
     p, pd, pdd, fext, theta, w, lim, wts, code, out_tau, out_d_alpha, out_cond, out_s, out_checks
 ):
     """Actuator forces by a strategy over a ``(3, n)`` chunk. ``out_s`` (1, n): the least max
-    ratio s*; ``out_checks`` (7, n): q1, q2, l1, l2, l3, cos(beta_1), cos(beta_2).
+    ratio s*; ``out_checks`` (n_joints + 2, n): the joint coordinates, cos(beta_1), cos(beta_2).
 
     With five active actuators, one emitted pass (:data:`pkmflex.kernels.ONE_PASS_DISTRIBUTIONS`)
     settles almost every sample; the redundancy kernel and :func:`pkmflex.exact.distribute`
@@ -57,16 +58,17 @@ def forces_chain(
         rows = np.flatnonzero(~(margin[0] > 0.0))
         if rows.size:
             given = [np.ascontiguousarray(a[:, rows]) for a in (p, pd, pdd, fext)]
-            t, d, s = np.empty((5, rows.size)), np.empty((1, rows.size)), np.empty((1, rows.size))
+            m = rows.size
+            t, d, s = np.empty((N_JOINTS, m)), np.empty((1, m)), np.empty((1, m))
             _distribute(*given, theta, w, lim, wts, strategy, t, d, s)
             out_tau[:, rows], out_d_alpha[:, rows], out_s[:, rows] = t, d, s
         return
     _distribute(
         p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_d_alpha, out_s, out_cond
     )
-    q, bsc, psc = np.empty((5, n)), np.empty((4, n)), np.empty((6, n))
+    q, bsc, psc = kernels.empty_outputs("inverse_kinematics", n)
     kernels.inverse_kinematics(p, theta, q, bsc, psc)
-    out_checks[:5], out_checks[5:] = q, bsc[1::2]
+    out_checks[:N_JOINTS], out_checks[N_JOINTS:] = q, bsc[1::2]
 
 
 def _distribute(
@@ -75,8 +77,8 @@ def _distribute(
     """The redundancy kernel, then :func:`pkmflex.exact.distribute` (``cond``: (1, n) for its
     condition number, None to drop it)."""
     n = p.shape[1]
-    tau_mn, P, a0, b = np.empty((5, n)), np.empty((15, n)), np.empty((1, n)), np.empty((3, n))
-    cond = np.empty((1, n)) if cond is None else cond
+    tau_mn, P, a0, b, cond_new = kernels.empty_outputs("redundancy_chain", n)
+    cond = cond_new if cond is None else cond
     kernels.redundancy_chain(p, pd, pdd, fext, theta, w, tau_mn, P, a0, b, cond)
     exact.distribute(tau_mn, P, a0, b, w, lim, wts, strategy, out_tau, out_d_alpha, out_s)
 
@@ -123,14 +125,14 @@ def deformation_chain(
 
 
 # actuator_forces and deformation under the other force distributions (chains.row)
-_RATIO = quantities.Output("s", 1, ())
+_RATIO = quantities.kernel_outputs("weighted_chain", "s")[0]
 _DIST_CONSTANTS = ("tau_max", "weights", "strategy")
 for _name in distributions.STRATEGIES[1:]:
     _feasible = "s" if _name in distributions.CONSTRAINED else None
     quantities.QUANTITIES[f"actuator_forces:{_name}"] = quantities.Quantity(
         forces_chain,
         ("pdot", "pddot", "f_ext"),
-        (quantities.Output("tau", 5, (5,)),)
+        quantities.kernel_outputs("full_chain", "tau")
         + quantities.CHAIN_TAIL
         + (_RATIO,)
         + quantities.CHECKS,
@@ -146,15 +148,7 @@ for _name in distributions.STRATEGIES[1:]:
     quantities.QUANTITIES[f"deformation:{_name}"] = quantities.Quantity(
         deformation_chain,
         ("pdot", "pddot", "f_ext"),
-        (
-            quantities.Output("tau", 5, (5,)),
-            quantities.Output("u", 3, quantities.V3),
-            quantities.Output("u_joint", 3, quantities.V3),
-            quantities.Output("U", 3, quantities.V3),
-        )
-        + quantities.CHAIN_TAIL
-        + (_RATIO,)
-        + quantities.CHECKS,
+        quantities.DEFORMATION_OUTPUTS + quantities.CHAIN_TAIL + (_RATIO,) + quantities.CHECKS,
         "deformation",
         uses_active=True,
         constants=_DIST_CONSTANTS,

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS
 from ..model.results import ForceFamily
 from ..model.study import STUDY
 from . import exact
@@ -65,7 +65,7 @@ def per_joint(name, value, default=None) -> np.ndarray:
     Names missing from a dict take ``default`` (an error if there is none).
     """
     if type(value) in (float, int) and 0.0 < value < np.inf:  # the common case, quickly
-        return np.full(5, float(value))
+        return np.full(N_JOINTS, float(value))
     if isinstance(value, dict):
         unknown = set(value) - set(JOINTS)
         if unknown:
@@ -79,11 +79,11 @@ def per_joint(name, value, default=None) -> np.ndarray:
             raise ValueError(f"{name} must hold numbers, got {value!r}") from None
     else:
         shape_ok = not isinstance(value, (bool, np.bool_, str, bytes)) and (
-            np.ndim(value) == 0 or (np.ndim(value) == 1 and np.size(value) in (1, 5))
+            np.ndim(value) == 0 or (np.ndim(value) == 1 and np.size(value) in (1, N_JOINTS))
         )
         try:
             v = (
-                np.broadcast_to(np.asarray(value, dtype=np.float64), (5,)).copy()
+                np.broadcast_to(np.asarray(value, dtype=np.float64), (N_JOINTS,)).copy()
                 if shape_ok
                 else None
             )
@@ -99,7 +99,7 @@ def per_joint(name, value, default=None) -> np.ndarray:
 def tau_limits(tau_max) -> np.ndarray:
     """Force limits (5,) (N): None for the default, a number, 5 numbers or a dict by name."""
     if tau_max is None:
-        return np.full(5, TAU_MAX_DEFAULT)
+        return np.full(N_JOINTS, TAU_MAX_DEFAULT)
     return per_joint("tau_max", tau_max, TAU_MAX_DEFAULT)
 
 
@@ -140,18 +140,19 @@ def family(robot, o: dict):
     tau = np.atleast_2d(o["tau"])
     n = tau.shape[0]
     r = int(np.count_nonzero(robot.active)) - 3
-    iu = np.triu_indices(5)
-    P = np.zeros((n, 5, 5))
-    P[:, iu[0], iu[1]] = np.asarray(o["P"]).reshape(n, 15)
+    m = N_JOINTS
+    iu = np.triu_indices(m)
+    P = np.zeros((n, m, m))
+    P[:, iu[0], iu[1]] = np.asarray(o["P"]).reshape(n, iu[0].size)
     P = P + np.triu(P, 1).transpose(0, 2, 1)
-    basis = np.full((n, 5, r), np.nan)
+    basis = np.full((n, m, r), np.nan)
     ok = np.isfinite(P).all(axis=(1, 2))
     if r and ok.any():
         _, vec = np.linalg.eigh(P[ok])  # ascending: the r eigenvalues 1 last
-        basis[ok] = vec[:, :, 5 - r :]
+        basis[ok] = vec[:, :, m - r :]
         basis[ok] *= robot.active[None, :, None] > 0  # exact zeros for inactive actuators
-    b = np.zeros((n, 5))
-    b[:, 2:] = np.asarray(o["b"]).reshape(n, 3)
+    b = np.zeros((n, m))
+    b[:, N_SLIDERS:] = np.asarray(o["b"]).reshape(n, m - N_SLIDERS)
     a0 = np.asarray(o["a0"]).reshape(n)
     if single:
         return ForceFamily(tau[0], basis[0], a0[0], b[0])

@@ -16,6 +16,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from .machine import N_SLIDERS, N_STRUTS
+
 #: Fields with a default value of their own (not from Table 1).
 OPTIONAL = ("k", "g", "k_slider", "k_link")
 
@@ -50,16 +52,19 @@ DESCRIPTIONS = {
     "h": "slider length D_i-E_i",
     "H": "column height, Y of the fixed pivot E_3",
     "d": "distance between the columns",
-    **{f"l{i}1": f"upper-part length of strut {i}" for i in (1, 2, 3)},
-    **{f"l{i}2": f"lower-part length of strut {i}" for i in (1, 2, 3)},
-    **{f"I2{i}": f"inertia of link {i} about D_{i}" for i in (1, 2)},
-    **{f"I3{i}": f"inertia of the upper part of strut {i} about E_{i}" for i in (1, 2, 3)},
-    **{f"I4{i}": f"inertia of the lower part of strut {i} about B" for i in (1, 2, 3)},
+    **{f"l{i}1": f"upper-part length of strut {i}" for i in range(1, N_STRUTS + 1)},
+    **{f"l{i}2": f"lower-part length of strut {i}" for i in range(1, N_STRUTS + 1)},
+    **{f"I2{i}": f"inertia of link {i} about D_{i}" for i in range(1, N_SLIDERS + 1)},
+    **{
+        f"I3{i}": f"inertia of the upper part of strut {i} about E_{i}"
+        for i in range(1, N_STRUTS + 1)
+    },
+    **{f"I4{i}": f"inertia of the lower part of strut {i} about B" for i in range(1, N_STRUTS + 1)},
     "IN": "inertia of the platform about A",
-    **{f"m1{i}": f"mass of slider {i}" for i in (1, 2)},
-    **{f"m2{i}": f"mass of link {i}" for i in (1, 2)},
-    **{f"m3{i}": f"mass of the upper part of strut {i}" for i in (1, 2, 3)},
-    **{f"m4{i}": f"mass of the lower part of strut {i}" for i in (1, 2, 3)},
+    **{f"m1{i}": f"mass of slider {i}" for i in range(1, N_SLIDERS + 1)},
+    **{f"m2{i}": f"mass of link {i}" for i in range(1, N_SLIDERS + 1)},
+    **{f"m3{i}": f"mass of the upper part of strut {i}" for i in range(1, N_STRUTS + 1)},
+    **{f"m4{i}": f"mass of the lower part of strut {i}" for i in range(1, N_STRUTS + 1)},
     "mN": "mass of the platform",
     "E0": "Young's modulus of the struts",
     "SA": "section area of the struts",
@@ -224,14 +229,16 @@ class Parameters:
     def _pivot_bodies(self):
         """(inertia, mass, pivot, r, r as text) for every body with a rotational inertia."""
         rows = [
-            (f"I2{i}", f"m2{i}", f"D_{i}", getattr(self, f"L{i}") / 2, f"L{i}/2") for i in (1, 2)
+            (f"I2{i}", f"m2{i}", f"D_{i}", getattr(self, f"L{i}") / 2, f"L{i}/2")
+            for i in range(1, N_SLIDERS + 1)
         ]
         rows += [
             (f"I3{i}", f"m3{i}", f"E_{i}", getattr(self, f"l{i}1") / 2, f"l{i}1/2")
-            for i in (1, 2, 3)
+            for i in range(1, N_STRUTS + 1)
         ]
         rows += [
-            (f"I4{i}", f"m4{i}", "B", getattr(self, f"l{i}2") / 2, f"l{i}2/2") for i in (1, 2, 3)
+            (f"I4{i}", f"m4{i}", "B", getattr(self, f"l{i}2") / 2, f"l{i}2/2")
+            for i in range(1, N_STRUTS + 1)
         ]
         rows.append(("IN", "mN", "A", self.l0 / 2, "l0/2"))
         return rows

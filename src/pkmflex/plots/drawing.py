@@ -19,7 +19,7 @@ import numpy as np
 
 from ..engine import optional
 from ..io.tables import write_csv
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS, STRUT_ATTACHMENTS, STRUTS
 from ..model.study import PAPER_START
 from ..robot.manipulator import Manipulator
 from .figures import save
@@ -54,24 +54,30 @@ def machine_points(robot: Manipulator, p) -> dict:
     B = A + par.l0 * np.array([-math.sin(a), math.cos(a)])
     c = {1: -par.d / 2, 2: par.d / 2}
     pts = {"A": A, "B": B}
-    for i in (1, 2):
+    for i in range(1, N_SLIDERS + 1):
         pts[f"D{i}"] = np.array([c[i], ik.q[i - 1]])
-        pts[f"E{i}"] = np.array([c[i], ik.q[i - 1] + par.h])
-    pts["E3"] = np.array([0.0, par.H])
+    for s in STRUTS:  # each strut's upper joint, where it is attached
+        anchor = STRUT_ATTACHMENTS[s]["anchor"]
+        if anchor == "base":
+            pts[STRUT_ATTACHMENTS[s]["upper"]] = np.array([0.0, par.H])
+        else:  # "slider<k>": the joint rides h above D_k
+            k = int(anchor.removeprefix("slider"))
+            pts[STRUT_ATTACHMENTS[s]["upper"]] = np.array([c[k], ik.q[k - 1] + par.h])
     lengths = {}
     for i in present_struts(robot):
         E = pts[f"E{i}"]
-        s = (E - B) / ik.q[1 + i]
+        length = ik.q[N_SLIDERS - 1 + i]
+        s = (E - B) / length
         pts[f"U{i}"] = E - getattr(par, f"l{i}1") * s
         pts[f"L{i}"] = B + getattr(par, f"l{i}2") * s
-        lengths[i] = float(ik.q[1 + i])
+        lengths[i] = float(length)
     pts["lengths"] = lengths
     return pts
 
 
 def present_struts(robot: Manipulator) -> tuple:
     """The struts in the model: the actuated ones (MODEL.md: an unactuated strut is absent)."""
-    return tuple(i for i in (1, 2, 3) if f"l{i}" in robot.actuators)
+    return tuple(i for i, s in enumerate(STRUTS, 1) if s in robot.actuators)
 
 
 class MachineDrawing:
@@ -109,7 +115,7 @@ class MachineDrawing:
         c = {1: -par.d / 2, 2: par.d / 2}
         span = par.d / 2 + 0.45
         ax.plot([-span, span], [0.0, 0.0], color="0.25", lw=2.5, solid_capstyle="butt", zorder=1)
-        for i in (1, 2):
+        for i in range(1, N_SLIDERS + 1):
             ax.add_patch(
                 Rectangle(
                     (c[i] - COLUMN_WIDTH / 2, 0.0),
@@ -142,7 +148,7 @@ class MachineDrawing:
                     zorder=3,
                 )
             )
-            for i in (1, 2)
+            for i in range(1, N_SLIDERS + 1)
         }
 
         def line(lw, colour, z):
@@ -157,7 +163,7 @@ class MachineDrawing:
             )
             return ln
 
-        self.links = {i: line(4.0, LINK_COLOUR, 4) for i in (1, 2)}
+        self.links = {i: line(4.0, LINK_COLOUR, 4) for i in range(1, N_SLIDERS + 1)}
         self.upper = {i: line(7.0, STRUT_COLOUR, 5) for i in self.struts}
         self.lower = {i: line(3.5, STRUT_COLOUR, 6) for i in self.struts}
         self.gaps = {
@@ -228,9 +234,9 @@ class MachineDrawing:
         if forces is None:
             return None
         f = np.asarray(forces, dtype=np.float64)
-        if f.shape != (5,) or not np.isfinite(f).all():
+        if f.shape != (N_JOINTS,) or not np.isfinite(f).all():
             raise ValueError(
-                f"forces must be 5 finite actuator forces (N) in joint order "
+                f"forces must be {N_JOINTS} finite actuator forces (N) in joint order "
                 f"{JOINTS}, got {forces!r}"
             )
         norm = self._norm(f)
@@ -269,7 +275,7 @@ class MachineDrawing:
         par = self.robot.params
         pts = machine_points(self.robot, p)
         colours = self._colours(forces)
-        for i in (1, 2):
+        for i in range(1, N_SLIDERS + 1):
             D = pts[f"D{i}"]
             self.sliders[i].set_xy((D[0] - SLIDER_WIDTH / 2, D[1]))
             self.links[i].set_data(*np.column_stack([pts["A"], D]))

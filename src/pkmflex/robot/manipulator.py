@@ -14,13 +14,16 @@ from numpy.typing import ArrayLike
 from ..engine import consistency, kernels, poses
 from ..engine.batches import evaluate
 from ..forces import chains, distributions
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_SLIDERS, N_STRUTS
 from ..model.parameters import PARAMETER_NAMES, Parameters
 from ..model.results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
 from ..model.study import PAPER_CASES
 from ..stiffness import springs as stiffness_model
 
-_STRUT_FIELDS = {i: (f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}") for i in (1, 2, 3)}
+#: The masses and inertias of each strut's two parts (Table 1 names), by joint index.
+STRUT_FIELDS = {
+    N_SLIDERS + i - 1: (f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}") for i in range(1, N_STRUTS + 1)
+}
 
 
 def kernel_theta(values, active) -> np.ndarray:
@@ -39,9 +42,9 @@ def kernel_theta(values, active) -> np.ndarray:
     (not actuated) strut set to 0: an absent strut carries no inertia or weight.
     """
     theta = np.array(values, dtype=np.float64)
-    for i in (1, 2, 3):
-        if active[1 + i] == 0.0:
-            theta[..., [PARAMETER_NAMES.index(f) for f in _STRUT_FIELDS[i]]] = 0.0
+    for j, fields in STRUT_FIELDS.items():
+        if active[j] == 0.0:
+            theta[..., [PARAMETER_NAMES.index(f) for f in fields]] = 0.0
     return theta
 
 
