@@ -264,15 +264,15 @@ MUTATIONS = [
     # -- the runtime (src/pkmflex) ---------------------------------------------------------------
     M(
         "absent-strut-keeps-inertia",
-        "src/pkmflex/manipulator.py",
-        "theta[..., [PARAMETER_NAMES.index(f) for f in _STRUT_FIELDS[i]]] = 0.0",
-        "theta[..., [PARAMETER_NAMES.index(f) for f in _STRUT_FIELDS[i]]] *= 1.0",
+        "src/pkmflex/robot/manipulator.py",
+        "theta[..., [PARAMETER_NAMES.index(f) for f in fields]] = 0.0",
+        "theta[..., [PARAMETER_NAMES.index(f) for f in fields]] *= 1.0",
         LAG,
         "an absent strut keeps its masses and inertias",
     ),
     M(
         "absent-strut-keeps-I3",
-        "src/pkmflex/manipulator.py",
+        "src/pkmflex/robot/manipulator.py",
         '(f"m3{i}", f"m4{i}", f"I3{i}", f"I4{i}")',
         '(f"m3{i}", f"m4{i}", f"I4{i}")',
         LAG,
@@ -280,15 +280,15 @@ MUTATIONS = [
     ),
     M(
         "absent-strut-index",
-        "src/pkmflex/manipulator.py",
-        "if active[1 + i] == 0.0:",
-        "if active[i] == 0.0:",
+        "src/pkmflex/robot/manipulator.py",
+        "N_SLIDERS + i - 1: (",
+        "N_SLIDERS + i - 2: (",
         LAG,
         "the struts present read from the wrong actuator (strut numbers)",
     ),
     M(
         "chunk-boundary",
-        "src/pkmflex/batches.py",
+        "src/pkmflex/engine/batches.py",
         "hi = min(n, lo + step)",
         "hi = min(n, lo + step - 1)",
         CHUNKS,
@@ -296,7 +296,7 @@ MUTATIONS = [
     ),
     M(
         "row-flags-ignored",
-        "src/pkmflex/batches.py",
+        "src/pkmflex/engine/batches.py",
         "flagged = cc.any()",
         "flagged = False",
         CHUNKS,
@@ -304,15 +304,15 @@ MUTATIONS = [
     ),
     M(
         "row-flags-not-reset",
-        "src/pkmflex/batches.py",
-        "cc[cc == posecodes.TO_CONFIRM] = validation.VALID",
-        "cc[cc == posecodes.TO_CONFIRM] = posecodes.TO_CONFIRM",
+        "src/pkmflex/engine/batches.py",
+        "cc[cc == poses.TO_CONFIRM] = poses.VALID",
+        "cc[cc == poses.TO_CONFIRM] = poses.TO_CONFIRM",
         CHUNKS,
         "the samples flagged to be confirmed keep their flag through the checks",
     ),
     M(
         "validity-check-skipped",
-        "src/pkmflex/batches.py",
+        "src/pkmflex/engine/batches.py",
         "(any_flagged or not qty.flags_check)",
         "(not qty.flags_check)",
         CHUNKS,
@@ -336,7 +336,7 @@ MUTATIONS = [
     ),
     M(
         "pool-block-not-taken",
-        "src/pkmflex/resultpool.py",
+        "src/pkmflex/engine/resultpool.py",
         "mem = _free.pop(i)",
         "mem = _free[i]",
         POOL,
@@ -344,7 +344,7 @@ MUTATIONS = [
     ),
     M(
         "pool-given-back-at-once",
-        "src/pkmflex/resultpool.py",
+        "src/pkmflex/engine/resultpool.py",
         "    return np.asarray(_Block(mem, shape))",
         "    _give_back(mem)\n    return mem.reshape(shape)",
         POOL,
@@ -352,7 +352,7 @@ MUTATIONS = [
     ),
     M(
         "pool-fork-unhandled",
-        "src/pkmflex/resultpool.py",
+        "src/pkmflex/engine/resultpool.py",
         "os.register_at_fork(after_in_child=_after_fork_in_child)",
         "pass",
         POOL,
@@ -360,7 +360,7 @@ MUTATIONS = [
     ),
     M(
         "pool-limit-ignored",
-        "src/pkmflex/resultpool.py",
+        "src/pkmflex/engine/resultpool.py",
         'while _state["held"] > nbytes:',
         'while _state["held"] > 2 * nbytes:',
         POOL,
@@ -368,7 +368,7 @@ MUTATIONS = [
     ),
     M(
         "pool-any-larger-block",
-        "src/pkmflex/resultpool.py",
+        "src/pkmflex/engine/resultpool.py",
         "if _free[i].size == count:",
         "if _free[i].size >= count:",
         POOL,
@@ -376,7 +376,7 @@ MUTATIONS = [
     ),
     M(
         "error-index-in-chunk",
-        "src/pkmflex/batches.py",
+        "src/pkmflex/engine/batches.py",
         "index=lo + i, reason=reason)",
         "index=i, reason=reason)",
         CHUNKS,
@@ -384,7 +384,7 @@ MUTATIONS = [
     ),
     M(
         "message-index-in-chunk",
-        "src/pkmflex/batches.py",
+        "src/pkmflex/engine/batches.py",
         "index=lo + i), reason",
         "index=i), reason",
         CHUNKS,
@@ -392,7 +392,7 @@ MUTATIONS = [
     ),
     M(
         "broadcast-row",
-        "src/pkmflex/layout.py",
+        "src/pkmflex/engine/layout.py",
         "a[:1] if a.shape[0] == 1 else",
         "a[:1] if a.shape[0] == 0 else",
         CHUNKS,
@@ -400,7 +400,7 @@ MUTATIONS = [
     ),
     M(
         "first-invalid-off-by-one",
-        "src/pkmflex/layout.py",
+        "src/pkmflex/engine/layout.py",
         "        if code[j] != 0:\n            return j\n",
         "        if code[j] != 0:\n            return j + 1\n",
         CHUNKS,
@@ -408,7 +408,7 @@ MUTATIONS = [
     ),
     M(
         "beta-from-cos-sin",
-        "src/pkmflex/quantities.py",
+        "src/pkmflex/engine/quantities.py",
         'np.arctan2(o["beta_sc"][..., 0::2], o["beta_sc"][..., 1::2])',
         'np.arctan2(o["beta_sc"][..., 1::2], o["beta_sc"][..., 0::2])',
         KIN,
@@ -416,9 +416,9 @@ MUTATIONS = [
     ),
     M(
         "reach-limits-L1-L2-swapped",
-        "src/pkmflex/posecodes.py",
-        "v[0], v[1] = params.d / 2 - params.L2, -params.d / 2 + params.L1",
-        "v[0], v[1] = params.d / 2 - params.L1, -params.d / 2 + params.L2",
+        "src/pkmflex/engine/poses.py",
+        'v[at("x_min")], v[at("x_max")] = params.d / 2 - params.L2, -params.d / 2 + params.L1',
+        'v[at("x_min")], v[at("x_max")] = params.d / 2 - params.L1, -params.d / 2 + params.L2',
         ACC + ("tests/test_posecodes.py",),
         "the reach limits of the two links swapped (left for right)",
     ),
