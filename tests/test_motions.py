@@ -13,7 +13,7 @@ from reference import parameter_sets
 import pkmflex as pf
 from pkmflex.engine import memory
 from pkmflex.model import errors
-from pkmflex.motion import trajectory
+from pkmflex.motion import profile, trajectory
 from pkmflex.motion.trajectory import Trajectory
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
@@ -128,7 +128,7 @@ def test_bad_csv_files_are_named(tmp_path, text, match):
 # -- the S-profile and waypoints ----------------------------------------------------------------
 def test_the_closed_form_profile_is_ruckigs_own_evaluation():
     ruckig = pytest.importorskip("ruckig")
-    prof = trajectory.plan_profile(0.8, 1.2, 10.0, 100.0)
+    prof = profile.plan_profile(0.8, 1.2, 10.0, 100.0)
     inp = ruckig.InputParameter(1)
     inp.current_position, inp.target_position = [0.0], [0.8]
     inp.max_velocity, inp.max_acceleration, inp.max_jerk = [1.2], [10.0], [100.0]
@@ -167,7 +167,7 @@ def test_waypoints_are_passed_at_rest_within_the_limits():
     # the second segment turns the platform only: A stands still, alpha within its limits
     on = (tr.t > arrivals[1]) & (tr.t < arrivals[2])
     assert np.abs(tr.pdot[on, :2]).max() == 0.0
-    assert np.abs(tr.pdot[on, 2]).max() <= trajectory.W_MAX * (1 + 1e-12)
+    assert np.abs(tr.pdot[on, 2]).max() <= profile.W_MAX * (1 + 1e-12)
     assert len([ph for ph in tr.phases if ph[2].startswith("segment 2")]) >= 3
     assert tr.s[-1] == pytest.approx(math.hypot(0.4, 0.1) + math.hypot(0.2, 0.15), abs=1e-14)
     via = Trajectory.from_waypoints(w, n=6001, **lim)

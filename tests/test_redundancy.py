@@ -8,6 +8,9 @@ and parameter set; the limits are chosen so that some samples are infeasible, so
 d_alpha = 0 (a segment of minimizers, the tie-break decides) and the others end on a vertex.
 """
 
+import hashlib
+from pathlib import Path
+
 import numpy as np
 import pytest
 from reference import distribution_reference as ref
@@ -15,7 +18,7 @@ from reference import parameter_sets
 
 import pkmflex as pf
 from pkmflex.engine import batches, kernels
-from pkmflex.forces import chains, distributions, exact, payload
+from pkmflex.forces import chains, distributions, exact, exact_payload, payload
 
 pytestmark = pytest.mark.filterwarnings("ignore::pkmflex.PkmflexWarning")
 
@@ -489,8 +492,21 @@ def test_the_emitted_programs_use_the_strategy_codes_of_lpsolve():
         exact.MIN_DEFORMATION,
         exact.MIN_MAX_FORCE,
     )
-    assert kernels.ONE_PASS_DISTRIBUTIONS[exact.MIN_DEFORMATION] is (
-        programs.min_deformation_chain
+    assert kernels.ONE_PASS_DISTRIBUTIONS[exact.MIN_DEFORMATION] is (programs.min_deformation_chain)
+
+
+def test_the_payload_programs_record_the_helpers_they_compile_in():
+    """The payload's programs (exact_payload.py) call helpers of exact.py, whose code Numba keeps
+    in exact_payload.py's cache entry, checked against that file alone: the digest of those
+    helpers recorded there must be current, so that changing them changes exact_payload.py too
+    (and Numba compiles its programs again)."""
+    text = Path(exact.__file__).read_text(encoding="utf-8")
+    start = text.index("#: Absolute error of the orthonormal basis")
+    end = text.index("# -- the least ratio s*")
+    digest = hashlib.sha256(text[start:end].encode()).hexdigest()
+    assert exact_payload.HELPERS_SHA256 == digest, (
+        "the helpers exact_payload.py takes from exact.py changed: check its programs and set "
+        f"HELPERS_SHA256 = {digest!r} there"
     )
 
 

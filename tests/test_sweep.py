@@ -10,7 +10,7 @@ from reference import statics
 from reference.parameter_sets import ASYMMETRIC, SETS
 
 import pkmflex as pf
-from pkmflex.design import designs, metrics, sweeps
+from pkmflex.design import designs, metrics, path_statistics, sweeps
 
 pd = pytest.importorskip("pandas")
 pytest.importorskip("pyarrow")
@@ -354,8 +354,8 @@ def test_the_compiled_payload_is_largest_load():
     bounds = np.array([-1.0, 1.0, 5.0, 0.5, 0.5, 0.5, 2.0, 2.0, 2.0])
     limits = np.array([*c, 1e8, 1e-12, 1e6])
     scratch = [np.empty(n) for _ in range(5)]
-    out = np.empty(metrics.N_STATS)
-    metrics.path_stats(bufs, p, bounds, limits, use, np.zeros(4, dtype=bool), scratch, out)
+    out = np.empty(path_statistics.N_STATS)
+    path_statistics.path_stats(bufs, p, bounds, limits, use, np.zeros(4, dtype=bool), scratch, out)
     for direction, (F, W) in ((1, scratch[:2]), (-1, scratch[2:4])):
         want, which = largest_load(a[:, use], direction * b[:, use], c[use])
         np.testing.assert_array_equal(F, want)
@@ -364,8 +364,8 @@ def test_the_compiled_payload_is_largest_load():
         np.testing.assert_array_equal(W[finite], names[finite])
         assert (W[~finite] == -1).all() and (~finite).sum() >= 20
     assert (scratch[4] == 0).all()
-    assert out[metrics.S["min_max_payload"]] == scratch[0].min()
-    assert out[metrics.S["n_model"]] == n
+    assert out[path_statistics.S["min_max_payload"]] == scratch[0].min()
+    assert out[path_statistics.S["n_model"]] == n
 
 
 def test_a_singular_path_takes_the_exact_route():
@@ -387,14 +387,13 @@ def test_a_singular_path_takes_the_exact_route():
 
 
 def test_the_compiled_reduction_uses_the_validation_codes():
-    """pkmflex.metrics is self-contained for Numba's cache, so it spells the codes as numbers:
-    they must be validation's."""
+    """pkmflex.design.path_statistics is self-contained for Numba's cache, so it spells the codes
+    as numbers: they must be validation's."""
     import inspect
 
-    from pkmflex.design import metrics
     from pkmflex.engine import poses
 
-    src = inspect.getsource(metrics)
+    src = inspect.getsource(path_statistics)
     assert "# validation's UNREACHABLE, ZERO_STRUT, OFF_COLUMN, TELESCOPIC" in src
     assert (
         poses.UNREACHABLE,

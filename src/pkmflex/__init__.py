@@ -42,11 +42,12 @@ from . import (
     stiffness,
 )
 from .compilecache import warm_up
-from .design import designs, fields, metrics, sweeps, workspace
+from .design import designs, fields, maps, metrics, path_statistics, sweeps, workspace
 from .design.designs import DesignTable, design_table
+from .design.maps import WorkspaceMap
 from .design.metrics import METRICS, register_metric
 from .design.sweeps import sweep
-from .design.workspace import WorkspaceMap, workspace_map
+from .design.workspace import workspace_map
 from .engine import (
     batches,
     consistency,
@@ -60,7 +61,7 @@ from .engine import (
     validity,
 )
 from .engine.poses import REASONS, Masked, PoseReport
-from .forces import chains, distributions, exact, payload
+from .forces import chains, distributions, exact, exact_payload, payload
 from .io import tables
 from .model import errors, machine, parameters, results, study
 from .model.errors import (
@@ -78,7 +79,16 @@ from .model.results import (
     PrincipalStiffness,
 )
 from .model.study import PAPER_CASES, STUDY, PaperStudy, reference_path
-from .motion import integration, simulation, streaming, tracking, trajectory
+from .motion import (
+    integration,
+    integrator,
+    profile,
+    simulation,
+    streaming,
+    tracking,
+    trajectory,
+    trajectory_inputs,
+)
 from .motion.integration import IntegrationResult, integrate
 from .motion.simulation import Payload, SimulationResult, simulate
 from .motion.tracking import TrackingResult, time_scale_limit, track
@@ -123,20 +133,20 @@ MOVED = {
     "resultpool": resultpool,
     "quantities": quantities,
     "batches": batches,
-    "lpsolve": exact,
+    "lpsolve": _view("pkmflex.lpsolve", exact, exact_payload),
     "distributions": _view("pkmflex.distributions", distributions, chains, payload),
     "manipulator": _view("pkmflex.manipulator", machine, study, manipulator),
     "states": states,
     "parameters": parameters,
     "results": results,
-    "trajectory": trajectory,
+    "trajectory": _view("pkmflex.trajectory", profile, trajectory_inputs, trajectory),
     "simulation": _view("pkmflex.simulation", payload, tables, simulation),
-    "integration": integration,
+    "integration": _view("pkmflex.integration", integrator, integration),
     "tracking": tracking,
     "output": _view("pkmflex.output", tables, streaming),
-    "workspace": _view("pkmflex.workspace", fields, workspace),
+    "workspace": _view("pkmflex.workspace", fields, maps, workspace),
     "designs": designs,
-    "metrics": metrics,
+    "metrics": _view("pkmflex.metrics", path_statistics, metrics),
     "sweeps": sweeps,
     "drawing": drawing,
     "animation": animation,

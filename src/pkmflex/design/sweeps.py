@@ -45,7 +45,17 @@ from ..motion.trajectory import paper_trajectory
 from ..robot.manipulator import kernel_theta
 from . import metrics as mt
 from .designs import DesignTable, design_table
-from .metrics import N_STATS, Limits, Path, exact_stats
+from .path_statistics import (
+    N_STATS,
+    STAT_NAMES,
+    Limits,
+    Path,
+    S,
+    design_bounds,
+    exact_stats,
+    path_stats,
+    stat_columns,
+)
 
 #: Kernel samples per partition (designs x cases x path samples): about 40 ms of work, so that
 #: a task's overhead on a cluster (about 1 ms) stays small and a sweep still splits into many.
@@ -98,7 +108,8 @@ def run_partition(
 
     ``chosen``: the :class:`~pkmflex.metrics.Metric` objects to report (they travel with the
     task, so a metric registered in the calling process also runs on a cluster's workers).
-    ``exact=True`` evaluates every design through :func:`pkmflex.metrics.exact_stats` instead
+    ``exact=True`` evaluates every design through
+    :func:`~pkmflex.design.path_statistics.exact_stats` instead
     of the compiled pass (the reference the compiled pass is tested against).
     """
     kernels.require_current()
@@ -106,7 +117,7 @@ def run_partition(
     D, n = len(table), path.n
     labels = [mt.case_label(c) for c in cases]
     acts_of = [mt.case_actuators(c) for c in cases]
-    bounds = mt.design_bounds(table.values)
+    bounds = design_bounds(table.values)
     lim = limits.vector()
     per_case = []
     with _kernel_threads(n):
@@ -130,8 +141,8 @@ def run_partition(
                     kernels.design_chain(
                         path.p, path.pdot, path.pddot, path.f_ext, thetas[j], active, *bufs
                     )
-                    mt._path_stats(path.p, *bufs, bounds[j], lim, use, checks, *scratch, stats[j])
-                if exact or stats[j, mt.S["n_suspect"]] > 0:
+                    path_stats(bufs, path.p, bounds[j], lim, use, checks, scratch, stats[j])
+                if exact or stats[j, S["n_suspect"]] > 0:
                     done = exact_stats(table.parameters(j), acts, path, limits, stats[j])
                 if extra:
                     ctx = mt.PathContext(
@@ -139,14 +150,14 @@ def run_partition(
                         acts,
                         path,
                         limits,
-                        dict(zip(mt.STAT_NAMES, stats[j])),
+                        dict(zip(STAT_NAMES, stats[j])),
                         done,
                     )
                     for m in extra:
                         values = m.compute(ctx)
                         for c in m.columns:
                             added[c][j] = values[c]
-            cols = mt.stat_columns(stats, active, n)
+            cols = stat_columns(stats, active, n)
             cols.update(added)
             per_case.append(cols)
     return _rows(table, start, labels, acts_of, per_case, chosen, n)

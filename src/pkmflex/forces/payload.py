@@ -11,7 +11,7 @@ import numpy as np
 
 from ..engine.batches import evaluate
 from ..model.machine import JOINTS
-from . import exact
+from . import exact_payload
 
 #: Points of the platform at which a payload may act.
 APPLICATION_POINTS = ("A", "B", "centre")
@@ -96,7 +96,10 @@ def distributed_payload(
     cannot all be met beyond F, joined by '+'; with ``"min-max-force"``, ``"d_alpha"`` or the
     force limits at which no distribution fits any more.
     """
-    mode = exact.MIN_MAX_PAYLOAD if distribution == "min-max-force" else exact.OPTIMAL
+    if distribution == "min-max-force":
+        mode = exact_payload.MIN_MAX_PAYLOAD
+    else:
+        mode = exact_payload.OPTIMAL
     base = evaluate(robot, "redundancy", p, "raise", progress, pdot=pdot, pddot=pddot, f_ext=f_ext)
     loaded = evaluate(
         robot, "redundancy", p, "raise", progress, pdot=pdot, pddot=pddot, f_ext=f_ext + unit
@@ -107,7 +110,7 @@ def distributed_payload(
 
     n = base["tau"].shape[0]
     fx, mask = np.empty(n), np.empty(n, dtype=np.int64)
-    exact.payload(
+    exact_payload.payload(
         soa(base["tau"]),
         soa(loaded["tau"]),
         soa(base["P"]),

@@ -7,7 +7,9 @@ seven-phase (S-shaped) profile under the limits ``v_max`` (m/s), ``a_max`` (m/s^
 ``j_max`` (m/s^3) of A, computed by the ``ruckig`` library (MODEL.md, "The paper's simulation")
 and evaluated in closed form (the jerk is constant in each phase). A segment that only turns
 the platform (A fixed, alpha changes) follows the same profile in alpha under the angular
-limits ``w_max`` (rad/s), ``dw_max`` (rad/s^2) and ``ddw_max`` (rad/s^3).
+limits ``w_max`` (rad/s), ``dw_max`` (rad/s^2) and ``ddw_max`` (rad/s^3). The profile of a
+segment is :mod:`pkmflex.motion.profile`'s; the checks of the inputs are
+:mod:`pkmflex.motion.trajectory_inputs`'.
 
 A sampled motion (:class:`Trajectory`) is what the simulation runs on: the planned motion at
 ``n`` instants, or any samples given by :meth:`Trajectory.from_arrays` or read by
@@ -17,28 +19,24 @@ A sampled motion (:class:`Trajectory`) is what the simulation runs on: the plann
 from __future__ import annotations
 
 import csv
-import math
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..engine import memory
 from ..model.study import PAPER_END, PAPER_START, STUDY
-
-#: Default angular limits of a rotation-only segment (rad/s, rad/s^2, rad/s^3): the paper's
-#: own path reaches 0.94 rad/s, 7.9 rad/s^2 and 79 rad/s^3 in alpha; these round them up.
-W_MAX, DW_MAX, DDW_MAX = 1.0, 10.0, 100.0
-
-#: The seven phases of a rest-to-rest S-profile, in order.
-PHASES = (
-    "increasing acceleration",
-    "constant acceleration",
-    "decreasing acceleration",
-    "constant speed",
-    "increasing deceleration",
-    "constant deceleration",
-    "decreasing deceleration",
+from .profile import PHASES, plan_segment
+from .trajectory_inputs import (
+    ACCELERATION_COLUMNS,
+    POSE_COLUMNS,
+    RATE_COLUMNS,
+    csv_columns,
+    optional_limit,
+    pose_samples,
+    positive_limit,
+    sample_count,
+    sample_times,
+    single_pose,
 )
 
 #: How the rates of a trajectory were obtained when they were not given.
@@ -208,9 +206,9 @@ class Trajectory:
             Naming the array and the first bad sample: a wrong shape, a non-finite value,
             times that do not increase, or too few samples.
         """
-        t = _times(t)
+        t = sample_times(t)
         n = t.shape[0]
-        p = _samples("p", p, n)
+        p = pose_samples("p", p, n)
         derived = pdot is None or pddot is None
         if derived and n < 3:
             raise ValueError(
@@ -220,11 +218,11 @@ class Trajectory:
         if pdot is None:
             pdot = np.gradient(p, t, axis=0, edge_order=2)
         else:
-            pdot = _samples("pdot", pdot, n)
+            pdot = pose_samples("pdot", pdot, n)
         if pddot is None:
             pddot = np.gradient(pdot, t, axis=0, edge_order=2)
         else:
-            pddot = _samples("pddot", pddot, n)
+            pddot = pose_samples("pddot", pddot, n)
         return cls(
             t=t,
             p=p,
@@ -258,7 +256,7 @@ class Trajectory:
             header = next(csv.reader(fh), None)
         if not header:
             raise ValueError(f"{path}: empty file, expected a header row with t, x, y, alpha")
-        index = _columns(path, header)
+        index = csv_columns(path, header)
         try:
             data = np.loadtxt(
                 path,
@@ -276,7 +274,7 @@ class Trajectory:
             return np.column_stack([data[:, where[index[n]]] for n in names])
 
         rates = {}
-        for key, names in (("pdot", _RATE_NAMES), ("pddot", _ACCEL_NAMES)):
+        for key, names in (("pdot", RATE_COLUMNS), ("pddot", ACCELERATION_COLUMNS)):
             present = [n for n in names if n in index]
             if present and len(present) < 3:
                 missing = [n for n in names if n not in index]
@@ -286,7 +284,7 @@ class Trajectory:
                 )
             rates[key] = col(names) if present else None
         try:
-            return cls.from_arrays(col(("t",))[:, 0], col(_POSE_NAMES), **rates)
+            return cls.from_arrays(col(("t",))[:, 0], col(POSE_COLUMNS), **rates)
         except ValueError as exc:
             raise ValueError(f"{path}: {exc}") from None
 
@@ -314,167 +312,6 @@ class Trajectory:
         ).trajectory(n)
 
 
-_POSE_NAMES = ("x", "y", "alpha")
-_RATE_NAMES = ("xdot", "ydot", "alphadot")
-_ACCEL_NAMES = ("xddot", "yddot", "alphaddot")
-_UNITS = {
-    "t": "s",
-    "x": "m",
-    "y": "m",
-    "alpha": "rad",
-    "xdot": "m/s",
-    "ydot": "m/s",
-    "alphadot": "rad/s",
-    "xddot": "m/s^2",
-    "yddot": "m/s^2",
-    "alphaddot": "rad/s^2",
-}
-_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[\s*([^\]]*?)\s*\])?\s*$")
-
-
-def _columns(path, header):
-    """{known column name: index in the file} from a header row; checks units and duplicates."""
-    index = {}
-    for k, raw in enumerate(header):
-        m = _HEADER.match(raw)
-        if not m or m.group(1) not in _UNITS:
-            continue
-        name, unit = m.group(1), m.group(2)
-        if unit is not None and unit != _UNITS[name]:
-            raise ValueError(f"{path}: column {raw!r} is in {unit}, expected {_UNITS[name]}")
-        if name in index:
-            raise ValueError(f"{path}: column {name} appears twice")
-        index[name] = k
-    missing = [n for n in ("t",) + _POSE_NAMES if n not in index]
-    if missing:
-        raise ValueError(
-            f"{path}: column(s) {', '.join(missing)} missing; the header must "
-            "name t [s], x [m], y [m], alpha [rad]"
-        )
-    return index
-
-
-def _times(t):
-    try:
-        t = np.array(t, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError("t must be an array of times (s)") from None
-    if t.ndim != 1:
-        raise ValueError(f"t must have shape (N,), got {t.shape}")
-    if t.shape[0] < 2:
-        raise ValueError(f"a trajectory needs at least 2 samples, got {t.shape[0]}")
-    bad = ~np.isfinite(t)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise ValueError(f"t is not finite at sample {i}: {t[i]}")
-    step = np.diff(t)
-    if not (step > 0).all():
-        i = int(np.argmax(~(step > 0)))
-        raise ValueError(
-            f"t must increase strictly: t[{i}] = {t[i]!r} s, t[{i + 1}] = {t[i + 1]!r} s"
-        )
-    return t
-
-
-def _samples(name, a, n):
-    try:
-        a = np.array(a, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be an array of real numbers") from None
-    if a.shape != (n, 3):
-        raise ValueError(f"{name} must have shape ({n}, 3) like t, got {a.shape}")
-    bad = ~np.isfinite(a).all(axis=1)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise ValueError(f"{name} is not finite at sample {i}: {a[i].tolist()}")
-    return a
-
-
-# -- the S-profile ----------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Profile:
-    """A rest-to-rest profile of a path parameter ``sigma`` from 0 to ``length``, piecewise
-    constant in jerk (seven phases, some possibly of zero duration).
-
-    Attributes
-    ----------
-    durations, jerk : (7,) ndarray
-        Duration (s) and jerk (unit/s^3) of each phase (:data:`PHASES`).
-    a, v, s : (8,) ndarray
-        Acceleration, speed and position of ``sigma`` at the phase boundaries.
-    length : float
-        Final value of ``sigma``.
-    """
-
-    durations: np.ndarray
-    jerk: np.ndarray
-    a: np.ndarray
-    v: np.ndarray
-    s: np.ndarray
-    length: float
-
-    @property
-    def duration(self) -> float:
-        return float(self.boundaries[-1])
-
-    @property
-    def boundaries(self) -> np.ndarray:
-        """(8,) times of the phase boundaries (s), from 0 to the duration."""
-        return np.concatenate([[0.0], np.cumsum(self.durations)])
-
-    def __call__(self, t):
-        """``sigma`` and its first three time derivatives at times ``t`` (N,) in
-        ``[0, duration]``; exact at rest before 0 and after the duration."""
-        t = np.asarray(t, dtype=np.float64)
-        b = self.boundaries
-        k = np.minimum(np.searchsorted(b[1:], t, side="right"), 6)
-        tau = t - b[k]
-        j, a, v, s = self.jerk[k], self.a[k], self.v[k], self.s[k]
-        sig = s + tau * (v + tau * (0.5 * a + tau * j / 6.0))
-        sd = v + tau * (a + 0.5 * tau * j)
-        sdd = a + tau * j
-        sddd = j.copy()
-        done = t >= b[-1]
-        sig[done], sd[done], sdd[done], sddd[done] = self.length, 0.0, 0.0, 0.0
-        rest = t <= 0.0
-        sig[rest], sd[rest], sdd[rest] = 0.0, 0.0, 0.0
-        sddd[t < 0.0] = 0.0
-        return sig, sd, sdd, sddd
-
-
-def _import_ruckig():
-    try:
-        import ruckig
-    except ImportError:
-        raise ImportError(
-            "the jerk-limited trajectory needs the ruckig library, a dependency "
-            "of pkmflex: pip install pkmflex (or pip install ruckig)"
-        ) from None
-    return ruckig
-
-
-def plan_profile(length: float, v_max: float, a_max: float, j_max: float) -> Profile:
-    """The time-optimal rest-to-rest profile from 0 to ``length`` (ruckig) under the limits."""
-    ruckig = _import_ruckig()
-    inp = ruckig.InputParameter(1)
-    inp.current_position, inp.current_velocity, inp.current_acceleration = [0.0], [0.0], [0.0]
-    inp.target_position, inp.target_velocity, inp.target_acceleration = [length], [0.0], [0.0]
-    inp.max_velocity, inp.max_acceleration, inp.max_jerk = [v_max], [a_max], [j_max]
-    traj = ruckig.Trajectory(1)
-    result = ruckig.Ruckig(1).calculate(inp, traj)
-    if result != ruckig.Result.Working and result != ruckig.Result.Finished:
-        raise ValueError(f"ruckig could not plan the profile: {result}")
-    prof = traj.profiles[0][0]
-    return Profile(
-        durations=np.array(prof.t, dtype=np.float64),
-        jerk=np.array(prof.j, dtype=np.float64),
-        a=np.array(prof.a, dtype=np.float64),
-        v=np.array(prof.v, dtype=np.float64),
-        s=np.array(prof.p, dtype=np.float64),
-        length=float(length),
-    )
-
-
 # -- planned motions ----------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Motion:
@@ -488,7 +325,7 @@ class Motion:
     ----------
     waypoints : (K + 1, 3) ndarray
         Poses the motion passes through and stops at (m, m, rad).
-    profiles : tuple of Profile
+    profiles : tuple of :class:`~pkmflex.motion.profile.Profile`
         One per segment, of the segment's path parameter.
     directions : (K, 3) ndarray
         d p / d sigma per segment.
@@ -550,7 +387,7 @@ class Motion:
     def times(self, n: int, lo: int = 0, hi: int | None = None) -> np.ndarray:
         """Times ``lo:hi`` of ``n`` uniform samples from 0 to the duration (s), as
         ``numpy.linspace(0, duration, n)[lo:hi]`` computes them."""
-        n = _sample_count(n)
+        n = sample_count(n)
         hi = n if hi is None else hi
         t = np.arange(lo, hi, dtype=np.float64) * (self.duration / (n - 1))
         if hi == n and hi > lo:
@@ -614,70 +451,9 @@ class Motion:
         Raises :class:`~pkmflex.memory.MemoryBudgetError` if ``n`` samples do not fit in
         the memory available (sample in pieces with :meth:`piece` then).
         """
-        n = _sample_count(n)
+        n = sample_count(n)
         memory.require(n, memory.TRAJECTORY_BYTES, "the trajectory")
         return self.piece(n, 0, n)
-
-
-def _positive(name, value):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not (math.isfinite(v) and v > 0.0):
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
-    return v
-
-
-def _optional_positive(name, value):
-    return None if value is None else _positive(name, value)
-
-
-def _pose(name, value):
-    try:
-        a = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pose (x, y, alpha), got {value!r}") from None
-    if a.shape != (3,):
-        raise ValueError(f"{name} must have shape (3,) (x, y, alpha), got shape {a.shape}")
-    if not np.isfinite(a).all():
-        raise ValueError(f"{name} must be finite, got {a.tolist()}")
-    return a
-
-
-def _sample_count(n):
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise ValueError(f"n must be an integer, got {n!r}")
-    if n < 2:
-        raise ValueError(f"n must be at least 2, got {n}")
-    return int(n)
-
-
-def _segment(p0, p1, limits, angular, k):
-    """(profile, direction, moves A) of the straight segment from p0 to p1."""
-    v_max, a_max, j_max = limits
-    w_max, dw_max, ddw_max = angular
-    length = float(np.hypot(*(p1[:2] - p0[:2])))
-    turn = abs(float(p1[2] - p0[2]))
-    if length > 0.0:
-        # alpha = alpha0 + kappa s: the angular limits bound the rates of s by limit / kappa
-        kappa = turn / length
-        if kappa > 0.0:
-            v_max = min(v_max, w_max / kappa) if w_max is not None else v_max
-            a_max = min(a_max, dw_max / kappa) if dw_max is not None else a_max
-            j_max = min(j_max, ddw_max / kappa) if ddw_max is not None else j_max
-        return plan_profile(length, v_max, a_max, j_max), (p1 - p0) / length, True
-    if turn > 0.0:
-        lim = (
-            W_MAX if w_max is None else w_max,
-            DW_MAX if dw_max is None else dw_max,
-            DDW_MAX if ddw_max is None else ddw_max,
-        )
-        return plan_profile(turn, *lim), (p1 - p0) / turn, False
-    raise ValueError(
-        f"waypoints {k} and {k + 1} are the same pose {p0.tolist()}: "
-        "a segment must move A or turn the platform"
-    )
 
 
 def waypoint_motion(
@@ -701,8 +477,9 @@ def waypoint_motion(
     w_max, dw_max, ddw_max : float, optional
         Limits of the rate (rad/s), acceleration (rad/s^2) and jerk (rad/s^3) of alpha. Where A
         moves they apply only if given (by default A's limits set the pace, as in the paper);
-        a segment that only turns the platform uses them, default :data:`W_MAX`,
-        :data:`DW_MAX`, :data:`DDW_MAX`.
+        a segment that only turns the platform uses them, default
+        :data:`~pkmflex.motion.profile.W_MAX`, :data:`~pkmflex.motion.profile.DW_MAX`,
+        :data:`~pkmflex.motion.profile.DDW_MAX`.
 
     Returns
     -------
@@ -725,13 +502,13 @@ def waypoint_motion(
         i = int(np.argmax(bad))
         raise ValueError(f"waypoint {i} is not finite: {w[i].tolist()}")
     limits = tuple(
-        _positive(k, v) for k, v in (("v_max", v_max), ("a_max", a_max), ("j_max", j_max))
+        positive_limit(k, v) for k, v in (("v_max", v_max), ("a_max", a_max), ("j_max", j_max))
     )
     angular = tuple(
-        _optional_positive(k, v)
+        optional_limit(k, v)
         for k, v in (("w_max", w_max), ("dw_max", dw_max), ("ddw_max", ddw_max))
     )
-    segs = [_segment(w[k], w[k + 1], limits, angular, k) for k in range(w.shape[0] - 1)]
+    segs = [plan_segment(w[k], w[k + 1], limits, angular, k) for k in range(w.shape[0] - 1)]
     return Motion(
         waypoints=w,
         profiles=tuple(s[0] for s in segs),
@@ -759,7 +536,7 @@ def line_motion(
 ) -> Motion:
     """The straight-line motion from ``start`` to ``end`` (see :func:`waypoint_motion`)."""
     return waypoint_motion(
-        [_pose("start", start), _pose("end", end)],
+        [single_pose("start", start), single_pose("end", end)],
         v_max,
         a_max,
         j_max,
@@ -807,8 +584,8 @@ def line_trajectory(
     MemoryBudgetError
         If ``n`` samples do not fit in the memory available.
     """
-    p0, p1 = _pose("start", start), _pose("end", end)
-    n = _sample_count(n)
+    p0, p1 = single_pose("start", start), single_pose("end", end)
+    n = sample_count(n)
     if (p0 == p1).all():
         raise ValueError(
             f"start and end are the same pose {p0.tolist()}: the motion must "
