@@ -77,9 +77,7 @@ def cases(robot, soa, rows, threads):
 
     R = layout.records
     struts = robot.active[2:] > 0 if robot.check_struts else None  # the API's settings
-    lim = poses.limits(
-        robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, robot.check_columns, struts
-    )
+    lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, robot.check_columns, struts)
     row_in = [R(np.ascontiguousarray(a)) for a in rows]
     row_out = (np.empty((n, 5)), np.empty(n), np.empty(n), np.empty(n, np.int8))
 

@@ -1,6 +1,7 @@
 """The baselines of the benchmark, built from the derivation for the same full chain.
 
-The full chain is the one ``pkmflex.engine.kernels.full_chain`` computes: inverse kinematics, Jacobian,
+The full chain is the one ``pkmflex.engine.kernels.full_chain`` computes: inverse kinematics,
+Jacobian,
 generalized force ``Q``, minimum-norm actuator forces ``tau`` and the angular deformation
 ``d_alpha``, plus the condition estimate ``cond`` of the active Jacobian; here for the paper's
 case "two" (every actuator active, ``w = (1, 1, 1, 1, 1)`` folded in as constants).

@@ -122,7 +122,8 @@ def traffic(n):
     note = (
         f"`actuator_forces` runs the row twin `full_chain_checked`, which reads the users' rows "
         f"in place and writes tau into the result; a chunk of the row kernels "
-        f"(`pkmflex.engine.batches.CHUNK` x `ROW_CHUNK_FACTOR` = {CHUNK * ROW_CHUNK_FACTOR} samples) "
+        "(`pkmflex.engine.batches.CHUNK` x `ROW_CHUNK_FACTOR` = "
+        f"{CHUNK * ROW_CHUNK_FACTOR} samples) "
         f"of what it reads and writes comes to "
         f"{sum(kc) * CHUNK * ROW_CHUNK_FACTOR / 2**20:.1f} MiB, "
         f"well inside the 32 MiB L3 shared with the other core, so the API's bound is its "

@@ -5,7 +5,8 @@ side on the same machine, and a projection to a 100-worker cluster.
 
 The sweep is ``designs`` designs (a grid over L1, L2, d and l31 around Table 1) x the cases
 none, one and two on the paper's 1001-sample path: 3e7 kernel samples for 10,000 designs. The
-bare kernel is ``pkmflex.engine.kernels.design_chain`` on one thread, over the same path (1001 samples
+bare kernel is ``pkmflex.engine.kernels.design_chain`` on one thread, over the same path (1001
+samples
 a call, the sweep's access pattern) and over one batch of 1e6 samples; ``full_chain`` (the
 kernel of ``make bench``) is timed beside it. Every figure is the best of ``repeat`` runs.
 Prints one row per variant (ns/sample, samples/s and the ratios the issue asks for) and the

@@ -103,9 +103,9 @@ for case, robot in ROBOTS.items():
 #
 # Two routes, each against the coefficients `(a0, b)` that the redundancy kernel carries:
 #
-# 1. the deformation kernel of Eqs. 44-49 (`pkmflex.engine.kernels.deformation_kernel`, the one behind
-#    `robot.deformation`) evaluated at 12 arbitrary force vectors (not balancing: the model of
-#    Eqs. 45-49 takes any forces), and `d_alpha = a0 + b . tau` fitted by least squares;
+# 1. the deformation kernel of Eqs. 44-49 (`pkmflex.engine.kernels.deformation_kernel`, the one
+#    behind `robot.deformation`) evaluated at 12 arbitrary force vectors (not balancing: the
+#    model of Eqs. 45-49 takes any forces), and `d_alpha = a0 + b . tau` fitted by least squares;
 # 2. through the public API only: `robot.deformation(..., distribution="weighted", weights=w)`
 #    at 8 random weight vectors gives 8 balancing forces and their `d_alpha`; on the family
 #    `d_alpha = d + c . lam` with `d = a0 + b . tau_mn`, `c = N^T b` (the sliders' `b` is 0:

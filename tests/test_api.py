@@ -66,7 +66,8 @@ def _diff(f, p, v, h):
 @pytest.mark.parametrize("strut, less", [(3, "one"), (1, ("q1", "q2", "l2", "l3"))])
 def test_absent_strut_removes_exactly_its_two_parts(par, strut, less):
     """A machine with strut i minus the same machine without it is strut i alone: its weight in
-    G and its kinetic energy in M, both from the independent body model (tests/reference/bodies.py)."""
+    G and its kinetic energy in M, both from the independent body model
+    (tests/reference/bodies.py)."""
     more = pf.Manipulator.paper_case("two", par)
     less = (
         pf.Manipulator.paper_case(less, par)

@@ -147,8 +147,10 @@ def test_the_generalized_force_is_checked_against_lagrange(par):
 
 
 def test_the_references_share_nothing_with_the_model():
-    """derive/reference and tests/reference/bodies.py import nothing of derive.model or of pkmflex."""
-    files = sorted((ROOT / "derive" / "reference").glob("*.py")) + [ROOT / "tests" / "reference" / "bodies.py"]
+    """derive/reference and tests/reference/bodies.py import nothing of derive.model or of
+    pkmflex."""
+    files = sorted((ROOT / "derive" / "reference").glob("*.py"))
+    files.append(ROOT / "tests" / "reference" / "bodies.py")
     for path in files:
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom):

@@ -88,7 +88,8 @@ def test_Q_is_M_pddot_plus_C_plus_G(par):
 @PARAMS
 @pytest.mark.parametrize("case", CASES)
 def test_gravity_is_gradient_of_potential(par, case):
-    """At rest Q = dV/dp, V computed from body positions (tests/reference/bodies.py) by differences."""
+    """At rest Q = dV/dp, V computed from body positions (tests/reference/bodies.py) by
+    differences."""
     robot = pf.Manipulator.paper_case(case, par)
     p, _, _ = random_states(200, seed=13, robot=robot)
     names = present_bodies(robot.actuators)

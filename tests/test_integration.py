@@ -2,7 +2,8 @@
 the batched RK4 against the adaptive solver, stops at the workspace's edges, bad input.
 
 Independent truths: the planned path itself (the round trip), the kinetic and potential energy
-of the bodies computed from their positions alone (tests/reference/bodies.py), the slider positions of the
+of the bodies computed from their positions alone (tests/reference/bodies.py), the slider
+positions of the
 body model at a stop, the fourth order of RK4 against a tight adaptive solution.
 """
 

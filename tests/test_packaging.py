@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 
 import pkmflex as pf
-from pkmflex import cli, plots
+from pkmflex import cli
+from pkmflex.engine import optional
 from pkmflex.io import tables
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -70,7 +71,7 @@ def test_missing_extras_are_named_in_one_line(monkeypatch, tmp_path, capsys):
 
     monkeypatch.setattr(builtins, "__import__", without("matplotlib"))
     with pytest.raises(ImportError, match=r"pip install pkmflex\[plot\]"):
-        plots._pyplot()
+        optional.pyplot()
     assert cli.main(["reproduce", "-n", "11", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "pkmflex[all]" in err[0] and err[0].startswith("pkmflex: error:")

@@ -185,9 +185,7 @@ def test_the_row_kernels_flag_the_samples_whose_outputs_the_runtime_confirms(cas
             kernel(*map(R, inputs), robot.theta, *extra, lim, *map(R, outs), code)
         cond = outs[-1][:, 0] if has_cond else np.zeros(n)
         cond_max = float(np.median(np.sqrt(cond))) if has_cond else 1e8
-        lim = poses.limits(
-            robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None, cond_max
-        )
+        lim = poses.limits(robot.params, poses.ALPHA_MAX, poses.STRUT_MIN, True, None, cond_max)
         with np.errstate(all="ignore"):
             kernel(*map(R, inputs), robot.theta, *extra, lim, *map(R, outs), code)
             finite = np.all([np.isfinite(o).all(axis=1) for o in outs], axis=0)

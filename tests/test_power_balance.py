@@ -1,6 +1,7 @@
 """Along a smooth trajectory, actuator power equals d(kinetic + potential energy)/dt.
 
-The energy is computed from body positions (tests/reference/bodies.py), not from the kernels, on Table 1
+The energy is computed from body positions (tests/reference/bodies.py), not from the kernels,
+on Table 1
 and on the asymmetric parameter set.
 """
 

@@ -50,7 +50,6 @@ from .design.sweeps import sweep
 from .design.workspace import workspace_map
 from .engine import (
     batches,
-    consistency,
     inputs,
     kernels,
     layout,
@@ -100,7 +99,7 @@ from .motion.trajectory import (
     paper_trajectory,
     waypoint_motion,
 )
-from .plots import animation, design_figures, drawing, figures
+from .plots import animation, design_figures, drawing
 from .robot import manipulator, states
 from .robot.manipulator import Manipulator
 from .robot.states import random_states
@@ -209,10 +208,18 @@ __all__ = [
     "reference_path",
     "PaperStudy",
     "STUDY",
-    # subpackages and modules
-    "paper",
-    "plots",
+    # the layers, bottom to top, and the modules the README names
+    "model",
+    "engine",
+    "forces",
     "stiffness",
+    "robot",
+    "io",
+    "motion",
+    "plots",
+    "design",
+    "paper",
+    "compilecache",
     "output",
     "validity",
     "resultpool",

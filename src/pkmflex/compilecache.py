@@ -139,7 +139,7 @@ def _compile_solvers() -> None:
         for code in (exact.WEIGHTED, exact.MIN_DEFORMATION, exact.MIN_MAX_FORCE):
             out = (np.empty((N_JOINTS, 4)), np.empty((1, 4)), np.empty((1, 4)))
             exact.distribute(*soa, robot.active, lim, 1.0 / lim**2, code, *out)
-            exact._general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
+            exact.general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
 
 
 def compile_kernel(name: str) -> str:

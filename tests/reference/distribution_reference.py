@@ -3,7 +3,8 @@
 Nothing here uses the null-space basis, the projector or the coefficients the kernels emit:
 the balancing condition comes from ``robot.jacobian`` and ``robot.generalized_forces``, the
 deformation as a function of tau from the Eq. 49 kernel evaluated at given forces
-(``pkmflex.engine.kernels.deformation_kernel``, affine in tau, so two evaluations per actuator give its
+(``pkmflex.engine.kernels.deformation_kernel``, affine in tau, so two evaluations per actuator
+give its
 coefficients), the linear programs are solved by ``scipy.optimize.linprog`` (HiGHS, dual
 simplex, so the solution is a vertex) and the 2-norm tie-breaks by an explicit enumeration of
 the Karush-Kuhn-Tucker active sets of the convex QP, vectorized over samples.

@@ -69,6 +69,6 @@ def available(module: str):
 
 def pyplot():
     """``matplotlib.pyplot`` on the non-interactive Agg backend (extra ``plot``)."""
-    matplotlib = require("matplotlib", "the figures", alternative=" (or pkmflex[all])")
+    matplotlib = require("matplotlib", "drawing figures", alternative=" (or pkmflex[all])")
     matplotlib.use("Agg")
     return importlib.import_module("matplotlib.pyplot")

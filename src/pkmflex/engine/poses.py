@@ -241,7 +241,7 @@ def infeasible_codes(code, ratio):
 
 
 # -- reporting --------------------------------------------------------------------------------
-def _pose_text(P, i):
+def pose_text(P, i):
     x, y, a = P[:, i]
     return f"p = ({x:.6g}, {y:.6g}, {a:.6g})"
 
@@ -332,7 +332,7 @@ def first_invalid(code) -> int | None:
 
 def invalid_message(P, i, reason, index=None):
     """Message for column ``i`` of ``P``, numbered ``index`` in the whole batch (default i)."""
-    return f"invalid pose at sample {i if index is None else index} ({_pose_text(P, i)}): {reason}"
+    return f"invalid pose at sample {i if index is None else index} ({pose_text(P, i)}): {reason}"
 
 
 # -- the limits of the emitted pose checks ----------------------------------------------------

@@ -51,7 +51,7 @@ the one-pass chains of five active actuators call them on the redundancy chain's
 without leaving the kernel; :func:`distribute` runs their kernels over the redundancy chain's
 outputs. Each writes a margin per sample, and a sample they do not settle (a degenerate
 certificate, d_alpha independent of the null space, an infeasible sample, a basis not of rank
-r) is solved again by the general path here (``_general``: small arrays, branches, every case;
+r) is solved again by the general path here (``general``: small arrays, branches, every case;
 about 1 us per sample), on which the payload's programs build.
 
 Layout: structure of arrays, ``(k, N)`` in and out, as the emitted kernels; a ``prange`` over
@@ -452,7 +452,7 @@ def _weighted(na, r, al, ga, lim, idx, wts, lam):
 
 
 @njit(parallel=True, cache=True)
-def _general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s, rows):
+def general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s, rows):
     """:func:`distribute` at the samples ``rows`` only, one sample at a time, every case
     (degenerate certificates, d_alpha independent of the null space, infeasible samples)."""
     na_act = 0
@@ -570,4 +570,4 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
         )
     rows = np.flatnonzero(~(flag > 0.0))
     if rows.size:
-        _general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s, rows)
+        general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s, rows)

@@ -343,7 +343,7 @@ class WorkspaceMargins:
                 f" (link {i + 1} at full extension: |x - c{i + 1}| = "
                 f"{abs(y[0] - self.c[i]):.9g} m, L{i + 1} = {self.L[i]:.6g} m)"
             )
-        return f"left the workspace at t = {t:.9g} s ({poses._pose_text(P, 0)}): {text}"
+        return f"left the workspace at t = {t:.9g} s ({poses.pose_text(P, 0)}): {text}"
 
 
 # -- the integrators -----------------------------------------------------------------------------
