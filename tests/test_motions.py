@@ -67,7 +67,10 @@ def test_given_rates_are_kept_and_a_simulation_runs_on_them():
 @pytest.mark.parametrize(
     "kw, match",
     [
-        (dict(t=[0.0, 1.0, 1.0], p=np.zeros((3, 3))), r"t must increase strictly: t\[1\]"),
+        (
+            dict(t=[0.0, 1.0, 1.0], p=np.zeros((3, 3))),
+            r"t must be strictly increasing: t\[2\] = 1.0 s <= t\[1\]",
+        ),
         (dict(t=[0.0, np.nan, 2.0], p=np.zeros((3, 3))), "t is not finite at sample 1"),
         (dict(t=[0.0, 1.0, 2.0], p=np.zeros((3, 2))), r"p must have shape \(3, 3\)"),
         (
@@ -114,7 +117,7 @@ def test_a_plain_csv_of_poses_gets_its_rates_by_differentiation(tmp_path):
         ("t,x,y,alpha,xdot\n0,0,0.4,0,1\n1,0,0.4,0,1\n2,0,0.4,0,1\n", "ydot, alphadot missing"),
         ("t,x,y,alpha\n0,0,0.4,0\n1,zero,0.4,0\n", "zero"),
         ("", "empty file"),
-        ("t,x,y,alpha\n0,0,0.4,0\n0,0.1,0.4,0\n1,0.2,0.4,0\n", "increase strictly"),
+        ("t,x,y,alpha\n0,0,0.4,0\n0,0.1,0.4,0\n1,0.2,0.4,0\n", "strictly increasing"),
     ],
 )
 def test_bad_csv_files_are_named(tmp_path, text, match):

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..engine import optional
 from ..model.parameters import MAY_BE_RIGID, PARAMETER_NAMES, UNITS, Parameters
 
 
@@ -240,12 +241,7 @@ def read_designs(path):
     """A design table from a CSV or Parquet file (one design per row, columns parameter
     names), as a pandas DataFrame for :func:`design_table`. Needs pandas (and pyarrow for
     Parquet): ``pip install pkmflex[sweep]``."""
-    try:
-        import pandas as pd
-    except ImportError:
-        raise ImportError(
-            "reading a design table needs pandas: pip install pkmflex[sweep]"
-        ) from None
+    pd = optional.require("pandas", "reading a design table", extra="sweep")
     text = str(path)
     if text.endswith(".parquet"):
         return pd.read_parquet(path)

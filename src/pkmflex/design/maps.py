@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..engine import poses
+from ..engine import optional, poses
 from ..model.machine import JOINTS
 from ..model.study import STUDY
 
@@ -268,17 +268,9 @@ class WorkspaceMap:
     def to_parquet(self, path) -> None:
         """Write :meth:`columns` as a Parquet table (units in the names and in the schema
         metadata). Needs pandas and pyarrow: ``pip install pkmflex[sweep]``."""
-        pa, pq = _pyarrow()
+        pa = optional.require("pyarrow", "Parquet output", extra="sweep")
+        pq = optional.require("pyarrow.parquet", "Parquet output", extra="sweep")
         table = pa.table(self.columns())
         meta = dict(table.schema.metadata or {})
         meta[b"pkmflex"] = json.dumps(self.metadata()).encode()
         pq.write_table(table.replace_schema_metadata(meta), path)
-
-
-def _pyarrow():
-    try:
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-    except ImportError:
-        raise ImportError("Parquet output needs pyarrow: pip install pkmflex[sweep]") from None
-    return pa, pq

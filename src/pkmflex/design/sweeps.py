@@ -34,7 +34,7 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from ..engine import kernels, poses
+from ..engine import kernels, optional, poses
 from ..forces import distributions
 from ..generated import DERIVATION_SHA256
 from ..model.machine import JOINTS
@@ -65,13 +65,6 @@ TARGET_SAMPLES = 2_000_000
 SINGLE_THREAD_BELOW = 1 << 15
 
 ENGINES = ("local", "dask")
-
-
-def _require(module, what):
-    try:
-        return __import__(module)
-    except ImportError:
-        raise ImportError(f"{what} needs {module}: pip install pkmflex[sweep]") from None
 
 
 # -- one partition --------------------------------------------------------------------------------
@@ -300,7 +293,7 @@ class _Store:
 
 
 def _arrow():
-    _require("pyarrow", "a sweep's Parquet files")
+    optional.require("pyarrow", "a sweep's Parquet files", extra="sweep")
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -320,7 +313,7 @@ def write_parquet(df, path, extra: dict | None = None) -> None:
 def read_parquet(path):
     """A sweep's table written by :func:`sweep` (``out``) or :func:`write_parquet`, with the
     units in ``df.attrs["units"]``."""
-    pd = _require("pandas", "reading a sweep")
+    pd = optional.require("pandas", "reading a sweep", extra="sweep")
     _, pq = _arrow()
     df = pd.read_parquet(path)
     meta = pq.read_schema(path).metadata or {}
@@ -424,7 +417,7 @@ def sweep(
         One row per design and case, in design order, cases in the order given; units in
         ``df.attrs["units"]``.
     """
-    pd = _require("pandas", "a sweep")
+    pd = optional.require("pandas", "a sweep", extra="sweep")
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
     table = design_table(designs, base)
@@ -495,13 +488,8 @@ def sweep(
 
 def _client(scheduler, n_workers, connect_timeout):
     """(client, cluster to close or None, client to close or None)."""
-    _require("dask", "the Dask engine")
-    try:
-        from dask.distributed import Client, LocalCluster
-    except ImportError:
-        raise ImportError(
-            "the Dask engine needs dask.distributed: pip install pkmflex[sweep]"
-        ) from None
+    distributed = optional.require("dask.distributed", "the Dask engine", extra="sweep")
+    Client, LocalCluster = distributed.Client, distributed.LocalCluster
     if isinstance(scheduler, Client):
         return scheduler, None, None
     if scheduler is None:

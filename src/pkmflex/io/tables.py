@@ -29,6 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..engine import optional
+
 #: The table formats, and the extensions that select them.
 FORMATS = ("csv", "parquet", "npz")
 EXTENSIONS = {".csv": "csv", ".parquet": "parquet", ".pq": "parquet", ".npz": "npz"}
@@ -41,13 +43,11 @@ STRING_WIDTH = 16
 
 
 def _pyarrow():
-    try:
-        import pyarrow
-        import pyarrow.csv
-        import pyarrow.parquet
-    except ImportError:
+    """pyarrow with its CSV and Parquet modules loaded, or None: the standard library's csv
+    writer serves then, and Parquet is refused naming the extra ``io``."""
+    if optional.available("pyarrow.csv") is None or optional.available("pyarrow.parquet") is None:
         return None
-    return pyarrow
+    return optional.available("pyarrow")
 
 
 def format_of(path, fmt: str | None = None) -> str:
@@ -95,7 +95,7 @@ class TableWriter:
         self._names = None
         self._arrow = _pyarrow()
         if self.fmt == "parquet" and self._arrow is None:
-            raise ImportError("writing Parquet needs pyarrow: pip install pkmflex[io]")
+            raise ImportError(f"writing Parquet needs pyarrow: {optional.hint('pyarrow')}")
         if not self.path.parent.is_dir():
             raise FileNotFoundError(2, "no such folder", str(self.path.parent))
         self._sink = None
@@ -260,7 +260,7 @@ def read(path, fmt: str | None = None) -> dict:
     if fmt == "parquet":
         pa = _pyarrow()
         if pa is None:
-            raise ImportError("reading Parquet needs pyarrow: pip install pkmflex[io]")
+            raise ImportError(f"reading Parquet needs pyarrow: {optional.hint('pyarrow')}")
         table = pa.parquet.read_table(str(path))
         return {n: _from_arrow(table.column(n)) for n in table.column_names}
     with open(path, newline="", encoding="utf-8") as fh:

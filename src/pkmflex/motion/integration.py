@@ -26,6 +26,7 @@ import numpy as np
 from ..engine import inputs
 from ..robot.manipulator import Manipulator
 from .integrator import BatchDynamics, ForceSignal, rk4_batch, solve_adaptive, threads_for
+from .trajectory_inputs import sample_times
 
 #: Methods of ``scipy.integrate.solve_ivp``, and the batched fixed-step scheme.
 IVP_METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
@@ -89,27 +90,6 @@ class IntegrationResult:
 
     def __len__(self) -> int:
         return int(self.t.shape[0])
-
-
-def _times(t):
-    try:
-        a = np.asarray(t, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"t must be an array of times (s), got {t!r}") from None
-    if a.ndim != 1 or a.shape[0] < 2:
-        raise ValueError(f"t must be a 1-D array of at least 2 times, got shape {a.shape}")
-    bad = ~np.isfinite(a)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise ValueError(f"t is not finite at sample {i}: {a[i]}")
-    step = np.diff(a)
-    if not (step > 0).all():
-        i = int(np.argmax(~(step > 0))) + 1
-        raise ValueError(
-            f"t must be strictly increasing: t[{i}] = {float(a[i])!r} s <= "
-            f"t[{i - 1}] = {float(a[i - 1])!r} s"
-        )
-    return a
 
 
 def _states(name, value):
@@ -186,7 +166,7 @@ def integrate(
             raise ValueError(f"{name} must be a positive finite number, got {v!r}")
     if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
         raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
-    t = _times(t)
+    t = sample_times(t)
     breaks = np.zeros(0) if breaks is None else np.asarray(breaks, dtype=np.float64).ravel()
     if not np.isfinite(breaks).all():
         raise ValueError("breaks must be finite times (s)")

@@ -19,7 +19,7 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from ..engine import inputs, kernels, poses
+from ..engine import inputs, kernels, optional, poses
 from ..model import errors
 from ..model.machine import JOINTS
 from ..robot.manipulator import Manipulator
@@ -40,17 +40,6 @@ _COLUMN_REASONS = (poses.OFF_COLUMN,) * 4
 
 class IntegrationError(ValueError):
     """A force callable returned something that cannot drive the integration."""
-
-
-def _import_scipy():
-    try:
-        from scipy.integrate import solve_ivp
-    except ImportError:
-        raise ImportError(
-            "integrating one trajectory with an adaptive method needs scipy: "
-            'pip install pkmflex[motion] (or use method="RK4")'
-        ) from None
-    return solve_ivp
 
 
 # -- the forces along the integration ---------------------------------------------------------
@@ -355,7 +344,11 @@ def solve_adaptive(dyn, t, p0, v0, method, rtol, atol, breaks, m_index=0):
     the integration restarts there instead of letting the step control find the kinks (about
     four times fewer evaluations on the paper's path); so it does at the given ``breaks``.
     """
-    solve_ivp = _import_scipy()
+    solve_ivp = optional.require(
+        "scipy.integrate",
+        "integrating one trajectory with an adaptive method",
+        alternative=' (or use method="RK4")',
+    ).solve_ivp
     idx = np.array([m_index], dtype=np.int64)
     invalid = {}
 

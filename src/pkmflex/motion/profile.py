@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..engine import optional
+
 #: Default angular limits of a rotation-only segment (rad/s, rad/s^2, rad/s^3): the paper's
 #: own path reaches 0.94 rad/s, 7.9 rad/s^2 and 79 rad/s^3 in alpha; these round them up.
 W_MAX, DW_MAX, DDW_MAX = 1.0, 10.0, 100.0
@@ -84,20 +86,9 @@ class Profile:
         return sig, sd, sdd, sddd
 
 
-def _import_ruckig():
-    try:
-        import ruckig
-    except ImportError:
-        raise ImportError(
-            "the jerk-limited trajectory needs the ruckig library, a dependency "
-            "of pkmflex: pip install pkmflex (or pip install ruckig)"
-        ) from None
-    return ruckig
-
-
 def plan_profile(length: float, v_max: float, a_max: float, j_max: float) -> Profile:
     """The time-optimal rest-to-rest profile from 0 to ``length`` (ruckig) under the limits."""
-    ruckig = _import_ruckig()
+    ruckig = optional.require("ruckig", "the jerk-limited trajectory")
     inp = ruckig.InputParameter(1)
     inp.current_position, inp.current_velocity, inp.current_acceleration = [0.0], [0.0], [0.0]
     inp.target_position, inp.target_velocity, inp.target_acceleration = [length], [0.0], [0.0]

@@ -55,24 +55,27 @@ def csv_columns(path, header):
 
 
 def sample_times(t):
-    """The sample times ``t`` (s) as a (N,) float64 copy: finite, strictly increasing, N >= 2."""
+    """The sample times ``t`` (s) as a (N,) float64 copy: finite, strictly increasing, N >= 2.
+
+    The one check of a time axis, for the trajectories and the integration alike.
+    """
     try:
         t = np.array(t, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError("t must be an array of times (s)") from None
+        raise ValueError(f"t must be an array of times (s), got {t!r}") from None
     if t.ndim != 1:
         raise ValueError(f"t must have shape (N,), got {t.shape}")
     if t.shape[0] < 2:
-        raise ValueError(f"a trajectory needs at least 2 samples, got {t.shape[0]}")
+        raise ValueError(f"t must hold at least 2 times, got {t.shape[0]}")
     bad = ~np.isfinite(t)
     if bad.any():
         i = int(np.argmax(bad))
         raise ValueError(f"t is not finite at sample {i}: {t[i]}")
     step = np.diff(t)
     if not (step > 0).all():
-        i = int(np.argmax(~(step > 0)))
+        i = int(np.argmax(~(step > 0))) + 1
         raise ValueError(
-            f"t must increase strictly: t[{i}] = {t[i]!r} s, t[{i + 1}] = {t[i + 1]!r} s"
+            f"t must be strictly increasing: t[{i}] = {t[i]!r} s <= t[{i - 1}] = {t[i - 1]!r} s"
         )
     return t
 
