@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..engine import optional, poses
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS
 from ..model.study import STUDY
 
 #: Units of every array of a :class:`WorkspaceMap` (also written into its files).
@@ -136,7 +136,7 @@ class WorkspaceMap:
     actuators: tuple
     params: object = field(repr=False)
     d_alpha_allow: float = STUDY.d_alpha_allow
-    tau_max: np.ndarray = field(default_factory=lambda: np.full(5, STUDY.tau_max))
+    tau_max: np.ndarray = field(default_factory=lambda: np.full(N_JOINTS, STUDY.tau_max))
     motion: dict = field(default_factory=dict, repr=False)
     extra: dict = field(default_factory=dict, repr=False)
     settings: dict = field(default_factory=dict, repr=False)
@@ -216,7 +216,11 @@ class WorkspaceMap:
             if v.ndim == 2:
                 cols[name + suffix] = v.ravel()
             else:  # per joint (tau_*) or per principal direction (k_principal)
-                labels = JOINTS if v.shape[0] == 5 else tuple(str(i + 1) for i in range(3))
+                labels = (
+                    JOINTS
+                    if v.shape[0] == N_JOINTS
+                    else tuple(str(i + 1) for i in range(v.shape[0]))
+                )
                 for j, label in enumerate(labels):
                     cols[f"{name}_{label}{suffix}"] = v[j].ravel()
         return cols

@@ -17,7 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_STRUTS, SLIDERS, STRUTS
 from ..model.study import PAPER_CASES
 from ..robot.manipulator import Manipulator
 from .fields import distribution_fields, stiffness_fields
@@ -165,8 +165,8 @@ _builtin(
 )
 _builtin(
     "strokes",
-    tuple(f"l{i}_{e}" for i in (1, 2, 3) for e in ("min", "max"))
-    + tuple(f"q{i}_{e}" for i in (1, 2) for e in ("min", "max", "stroke")),
+    tuple(f"{s}_{e}" for s in STRUTS for e in ("min", "max"))
+    + tuple(f"{q}_{e}" for q in SLIDERS for e in ("min", "max", "stroke")),
     "ranges of the strut lengths (NaN if absent) and of the slider positions",
 )
 
@@ -177,7 +177,7 @@ def _strut_deformation(ctx: PathContext) -> dict:
     )
     ok = d.valid
     out = {}
-    for i in range(3):
+    for i in range(N_STRUTS):
         active = f"l{i + 1}" in ctx.actuators and ok.any()
         out[f"max_abs_u{i + 1}"] = float(np.max(np.abs(d.value.u[ok, i]))) if active else math.nan
         out[f"max_abs_uJ{i + 1}"] = (
@@ -188,7 +188,10 @@ def _strut_deformation(ctx: PathContext) -> dict:
 
 register_metric(
     "strut_deformation",
-    {**{f"max_abs_u{i}": "m" for i in (1, 2, 3)}, **{f"max_abs_uJ{i}": "m" for i in (1, 2, 3)}},
+    {
+        **{f"max_abs_u{i}": "m" for i in range(1, N_STRUTS + 1)},
+        **{f"max_abs_uJ{i}": "m" for i in range(1, N_STRUTS + 1)},
+    },
     _strut_deformation,
     "largest axial deformation of every active strut and its joint (through "
     "Manipulator.deformation, per design: slower than the built-in metrics)",

@@ -35,7 +35,7 @@ from numba import njit, prange
 from ..engine import inputs, poses
 from ..engine.batches import evaluate
 from ..model import errors
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_SLIDERS, SLIDERS, STRUTS
 from ..model.parameters import PARAMETER_NAMES
 from ..robot.manipulator import Manipulator
 from .fields import payload_limits
@@ -88,8 +88,8 @@ UNITS = {
     "min_max_payload_minus_x": "N",
     "mean_max_payload_minus_x": "N",
     **{f"max_abs_tau_{j}": "N" for j in JOINTS},
-    **{f"l{i}_{e}": "m" for i in (1, 2, 3) for e in ("min", "max")},
-    **{f"q{i}_{e}": "m" for i in (1, 2) for e in ("min", "max", "stroke")},
+    **{f"{s}_{e}": "m" for s in STRUTS for e in ("min", "max")},
+    **{f"{q}_{e}": "m" for q in SLIDERS for e in ("min", "max", "stroke")},
 }
 
 
@@ -361,8 +361,8 @@ def design_bounds(values: np.ndarray) -> np.ndarray:
     ranges, from parameter rows (D, 36); the bounds :func:`path_stats` checks against."""
     k = {n: i for i, n in enumerate(PARAMETER_NAMES)}
     v = values
-    up = np.column_stack([v[:, k[f"l{i}1"]] for i in (1, 2, 3)])
-    low = np.column_stack([v[:, k[f"l{i}2"]] for i in (1, 2, 3)])
+    up = np.column_stack([v[:, k[f"{s}1"]] for s in STRUTS])
+    low = np.column_stack([v[:, k[f"{s}2"]] for s in STRUTS])
     # as the runtime's reach check (pkmflex.posecodes): |x - c_i| < L_i for both links
     return np.column_stack(
         [
@@ -418,10 +418,8 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
             out[S["sum_max_payload" + tag]] = F.sum()
             out[S["binding_min" + tag]] = -1 if names[m] == "none" else LIMIT_NAMES.index(names[m])
         q = v["q"][ok]
-        for r in range(3):
-            out[S[f"l{r + 1}_min"]], out[S[f"l{r + 1}_max"]] = q[:, 2 + r].min(), q[:, 2 + r].max()
-        for r in range(2):
-            out[S[f"q{r + 1}_min"]], out[S[f"q{r + 1}_max"]] = q[:, r].min(), q[:, r].max()
+        for r, name in enumerate(JOINTS):  # the sliders, then the struts
+            out[S[f"{name}_min"]], out[S[f"{name}_max"]] = q[:, r].min(), q[:, r].max()
     return {"robot": robot, "values": v, "model_valid": ok, "code": code}
 
 
@@ -475,11 +473,11 @@ def stat_columns(stats: np.ndarray, active: np.ndarray, n: int) -> dict:
     cols["min_max_payload_minus_x"] = s[:, S["min_max_payload_minus_x"]]
     cols["mean_max_payload_minus_x"] = mean_neg
     cols["binding_min_payload_minus_x"] = binding("binding_min_minus_x")
-    for i in (1, 2, 3):
-        present = active[1 + i]
+    for j, s_name in enumerate(STRUTS, N_SLIDERS):
         for e in ("min", "max"):
-            cols[f"l{i}_{e}"] = s[:, S[f"l{i}_{e}"]] if present else np.full(s.shape[0], np.nan)
-    for i in (1, 2):
-        cols[f"q{i}_min"], cols[f"q{i}_max"] = s[:, S[f"q{i}_min"]], s[:, S[f"q{i}_max"]]
-        cols[f"q{i}_stroke"] = cols[f"q{i}_max"] - cols[f"q{i}_min"]
+            key = f"{s_name}_{e}"
+            cols[key] = s[:, S[key]] if active[j] else np.full(s.shape[0], np.nan)
+    for q in SLIDERS:
+        cols[f"{q}_min"], cols[f"{q}_max"] = s[:, S[f"{q}_min"]], s[:, S[f"{q}_max"]]
+        cols[f"{q}_stroke"] = cols[f"{q}_max"] - cols[f"{q}_min"]
     return cols

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine import inputs
+from ..model.machine import N_JOINTS
 from ..robot.manipulator import Manipulator
 from .integrator import BatchDynamics, ForceSignal, rk4_batch, solve_adaptive, threads_for
 from .trajectory_inputs import sample_times
@@ -223,7 +224,7 @@ def integrate(
             )
         k = int(np.isfinite(Pout[0, :, 0]).sum())
         p, v, tk = Pout[0, :k], Vout[0, :k], t[:k]
-        taus, fs = np.empty((k, 5)), np.empty((k, 3))
+        taus, fs = np.empty((k, N_JOINTS)), np.empty((k, 3))
         one = np.zeros(1, dtype=np.int64)
         for i in range(k):
             Ti, Fi = dyn.forces(tk[i], p[i][:, None].copy(), v[i][:, None].copy(), one)

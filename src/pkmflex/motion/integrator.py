@@ -21,7 +21,7 @@ import numpy as np
 
 from ..engine import inputs, kernels, optional, poses
 from ..model import errors
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS
 from ..robot.manipulator import Manipulator
 
 #: Batches smaller than this run on one thread: waking the thread pool costs more than the work.
@@ -187,7 +187,7 @@ class BatchDynamics:
         except errors.InvalidSampleError:
             pass
         m = P.shape[1]
-        T, F = np.full((5, m), np.nan), np.full((3, m), np.nan)
+        T, F = np.full((N_JOINTS, m), np.nan), np.full((3, m), np.nan)
         sel = np.arange(m)
         while sel.size:
             try:
@@ -235,7 +235,7 @@ class BatchDynamics:
         """(q (5, m), bsc (4, m)): the joint coordinates and sin, cos of the link angles
         beta_1, beta_2 at the poses P (3, m), from the inverse kinematics kernel."""
         m = P.shape[1]
-        q, bsc, psc = np.empty((5, m)), np.empty((4, m)), np.empty((6, m))
+        q, bsc, psc = kernels.empty_outputs("inverse_kinematics", m)
         kernels.inverse_kinematics(P, self.theta, q, bsc, psc)
         return q, bsc
 

@@ -20,7 +20,7 @@ from ..engine import inputs, memory, validity
 from ..forces import distributions
 from ..forces.payload import distributed_payload, largest_load, lever, wrench_at_A
 from ..io import tables
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_STRUTS
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
 from .trajectory import Trajectory
@@ -247,9 +247,9 @@ class SimulationResult:
         for j, joint in enumerate(JOINTS):
             cols[f"tau_{joint} [N]"] = self.tau[:, j]
         cols["d_alpha [rad]"] = self.d_alpha
-        for i in range(3):
+        for i in range(N_STRUTS):
             cols[f"u{i + 1} [m]"] = self.u[:, i]
-        for i in range(3):
+        for i in range(N_STRUTS):
             cols[f"uJ{i + 1} [m]"] = self.u_joint[:, i]
         if payload is not None:
             cols["fx_max [N]"] = payload.fx_max

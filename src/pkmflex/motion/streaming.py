@@ -12,6 +12,7 @@ import numpy as np
 from ..engine import batches, validity
 from ..io.tables import PIECE, TableWriter
 from ..model.errors import InvalidSampleError
+from ..model.machine import N_JOINTS
 from .simulation import simulate
 from .trajectory import Motion, Trajectory
 
@@ -49,7 +50,7 @@ class RunSummary:
     actuators: tuple = ()
     max_abs_d_alpha: float = 0.0
     argmax_d_alpha: int = 0
-    max_abs_tau: np.ndarray = field(default_factory=lambda: np.zeros(5))
+    max_abs_tau: np.ndarray = field(default_factory=lambda: np.zeros(N_JOINTS))
     payload_min: float = math.inf
     payload_sum: float = 0.0
     binding: Counter = field(default_factory=Counter)

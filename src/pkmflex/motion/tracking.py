@@ -26,7 +26,7 @@ import numpy as np
 
 from ..forces import distributions
 from ..forces.payload import largest_load
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
 from .integration import ATOL, IntegrationResult, integrate
@@ -258,7 +258,7 @@ def track(
         breaks=breaks,
     )
     cmd = np.array([command(tk, pk, vk) for tk, pk, vk in zip(res.t, res.p, res.pdot)])
-    cmd = cmd.reshape(-1, 5)
+    cmd = cmd.reshape(-1, N_JOINTS)
     limits = distributions.tau_limits(tau_max)
     pr, vr, _ = traj.at(res.t)
     active = robot.active > 0
