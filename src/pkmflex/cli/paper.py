@@ -1,0 +1,121 @@
+"""``pkmflex reproduce`` (the paper's Section 4) and ``pkmflex check-params`` (the consistency
+findings of a parameter set)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from .. import compilecache, paper
+from ..engine import consistency
+from ..model.study import STUDY, PaperStudy
+from ..plots import figures
+from .shared import (
+    UsageError,
+    add_common,
+    finite,
+    integer,
+    load_parameters,
+    number,
+    progress_for,
+    subcommand,
+)
+
+
+# -- reproduce ------------------------------------------------------------------------------------
+def cmd_reproduce(args) -> int:
+    study = PaperStudy(
+        n=args.n,
+        v_max=args.v_max,
+        a_max=args.a_max,
+        j_max=args.j_max,
+        fx=args.fx,
+        at=args.at,
+        d_alpha_allow=args.d_alpha_allow,
+        tau_max=args.tau_max,
+    )
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
+    params = load_parameters(args.params, args.k)
+    figures.require()  # a missing matplotlib before any work
+    compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
+    t0 = time.perf_counter()
+    md = paper.reproduce(
+        out, params, study, progress_for(6 * args.n), fig_format=args.format, dpi=args.dpi
+    )
+    print(md, end="")
+    print(
+        f"\nwrote fig1.{args.format} ... fig8.{args.format}, stiffness_d_alpha.png, "
+        "stiffness_deflection.png, distributions_d_alpha.png, distributions_payload.png, "
+        f"their CSVs, summary.md and summary.csv to {out}/ in "
+        f"{time.perf_counter() - t0:.1f} s"
+    )
+    return 0
+
+
+def add_reproduce(sub):
+    rep = subcommand(
+        sub,
+        "reproduce",
+        "the paper's Section 4: Figs. 2-8 and a summary",
+        "Run Sections 4.1 (no payload) and 4.2 (payload) for the machines none, one and two\n"
+        "along the paper's path; write Figs. 2-8, the data of each figure (figN.csv), every\n"
+        "sample (simulation_*.csv) and the summary with the paper's conclusion checked in\n"
+        "numbers (summary.md, summary.csv).",
+        [
+            "pkmflex reproduce                       # into out/",
+            "pkmflex reproduce --out results --format svg --dpi 200",
+            "pkmflex reproduce -n 5001 --fx 3000 --at centre --params my.toml",
+        ],
+    )
+    rep.add_argument("--out", default="out", metavar="DIR", help="output folder (default out/)")
+    add_common(rep, STUDY.n)
+    rep.add_argument(
+        "--fx",
+        type=finite,
+        default=STUDY.fx,
+        metavar="N",
+        help=f"payload of Section 4.2, along X (N), default {STUDY.fx:g}",
+    )
+    rep.add_argument(
+        "--format",
+        choices=("png", "svg", "pdf"),
+        default="png",
+        help="file format of the figures (default png)",
+    )
+    rep.add_argument(
+        "--dpi",
+        type=number(integer, lambda v: 10 <= v <= 2400, "between 10 and 2400", kind="an integer"),
+        default=120,
+        metavar="DPI",
+        help="resolution of PNG figures (default 120)",
+    )
+    rep.set_defaults(run=cmd_reproduce)
+
+
+# -- check-params ---------------------------------------------------------------------------------
+def cmd_check_params(args) -> int:
+    params = load_parameters(args.params)
+    findings = consistency.consistency_findings(params)
+    for f in findings:
+        print(f)
+    if not findings:
+        print("no findings")
+    return 1 if findings else 0
+
+
+def add_check_params(sub):
+    chk = subcommand(
+        sub,
+        "check-params",
+        "consistency findings of a parameter set",
+        "List what no single value of a parameter set shows (inertias below m r^2, struts\n"
+        "too short or too long for the paper's path, sliders off their columns); exit status\n"
+        "1 if there are any (as for the paper's own set), 0 if none.",
+        ["pkmflex check-params", "pkmflex check-params --params my.toml"],
+    )
+    chk.add_argument("--params", metavar="FILE.toml", help="parameter file (default: the paper's)")
+    chk.set_defaults(run=cmd_check_params)
