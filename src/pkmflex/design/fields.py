@@ -8,11 +8,11 @@ import math
 
 import numpy as np
 
-from ..engine import kernels, poses
+from ..engine import kernels, poses, quantities
 from ..engine.batches import CHUNK
 from ..forces import chains
 from ..forces.payload import largest_load
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS
 from ..stiffness.springs import principal_stiffness
 
 
@@ -46,9 +46,9 @@ def active_cond(robot, P, cond_gram):
     stay accurate up to the singular poses. Both from the compiled Jacobian.
     """
     m = P.shape[0]
-    J = np.empty((15, m))
+    (J,) = kernels.empty_outputs("jacobian", m)
     kernels.jacobian(np.ascontiguousarray(P.T), robot._theta, J)
-    rows = J.reshape(5, 3, m)[robot._active > 0]  # (k, 3, M)
+    rows = J.reshape(N_JOINTS, 3, m)[robot._active > 0]  # (k, 3, M)
     N = np.einsum("rim,rjm->ijm", rows, rows)
     a, b, c, d, e, f = N[0, 0], N[0, 1], N[0, 2], N[1, 1], N[1, 2], N[2, 2]
     q = (a + d + f) / 3.0
@@ -98,13 +98,14 @@ def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=
     """
     _, (lim, wts, code) = chains.row("actuator_forces", strategy, limits, weights)
     m = P.shape[0]
-    tau, d_alpha, ratio = np.empty((m, 5)), np.empty(m), np.empty(m)
+    tau, d_alpha, ratio = np.empty((m, N_JOINTS)), np.empty(m), np.empty(m)
     given = [np.broadcast_to(np.asarray(a, dtype=np.float64), (m, 3)) for a in (pdot, pddot, f_ext)]
     for lo in range(0, m, CHUNK):
         hi = min(m, lo + CHUNK)
         n = hi - lo
         pc, pd, pdd, fe = (np.ascontiguousarray(a[lo:hi].T) for a in (P, *given))
-        t, da, c, r = np.empty((5, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+        t, da, c, r = np.empty((N_JOINTS, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+        (checks,) = quantities.CHECKS
         chains.forces_chain(
             pc,
             pd,
@@ -119,7 +120,7 @@ def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=
             da,
             c,
             r,
-            np.empty((7, n)),
+            np.empty((checks.rows, n)),
         )
         tau[lo:hi], d_alpha[lo:hi], ratio[lo:hi] = t.T, da[0], r[0]
     return tau, d_alpha, ratio

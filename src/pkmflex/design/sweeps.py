@@ -37,7 +37,7 @@ import numpy as np
 from ..engine import kernels, optional, poses
 from ..forces import distributions
 from ..generated import DERIVATION_SHA256
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS
 from ..model.parameters import PARAMETER_NAMES
 from ..model.parameters import UNITS as PARAMETER_UNITS
 from ..model.study import STUDY
@@ -120,11 +120,11 @@ def run_partition(
             use = np.concatenate([[True], active > 0])
             checks = np.array(
                 [limits.check_columns]
-                + [limits.check_struts and active[2 + r] > 0 for r in range(3)]
+                + [limits.check_struts and active[j] > 0 for j in range(N_SLIDERS, N_JOINTS)]
             )
             stats = np.full((D, N_STATS), np.nan)
-            bufs = [np.empty((k, n)) for k in (5, 2, 5, 5, 1, 1, 1)]
-            scratch = [np.empty(n) for _ in range(5)]
+            bufs = list(kernels.empty_outputs("design_chain", n))
+            scratch = [np.empty(n) for _ in ("F_p", "W_p", "F_m", "W_m", "flag")]
             added = {c: np.full(D, np.nan) for m in extra for c in m.columns}
             for j in range(D):
                 if table.problems[j]:

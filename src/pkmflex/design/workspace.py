@@ -44,6 +44,7 @@ from ..engine import inputs
 from ..engine.batches import evaluate
 from ..forces import distributions as force_distributions  # the keyword distributions= hides it
 from ..model import errors
+from ..model.machine import N_JOINTS
 from ..model.parameters import Parameters
 from ..model.study import STUDY
 from ..plots.design_figures import workspace_figures
@@ -137,7 +138,7 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
             key = s.replace("-", "_")
             extra[f"d_alpha_{key}"] = np.full(n, np.nan)
             extra[f"d_alpha_{key}"][idx] = d_alpha
-            extra[f"tau_{key}"] = np.full((5, n), np.nan)
+            extra[f"tau_{key}"] = np.full((N_JOINTS, n), np.nan)
             extra[f"tau_{key}"][:, idx] = tau.T
         if ratio is None:  # the least ratio from the min-max program
             ratio = distribution_fields(
@@ -337,8 +338,8 @@ def workspace_map(
     def grid(v):
         return np.asarray(v).reshape(shape)
 
-    def rows5(v):
-        return np.ascontiguousarray(np.asarray(v).T.reshape((5,) + shape))
+    def per_joint(v):
+        return np.ascontiguousarray(np.asarray(v).T.reshape((N_JOINTS,) + shape))
 
     return WorkspaceMap(
         x=xs,
@@ -350,8 +351,8 @@ def workspace_map(
         model_valid=grid(ok),
         cond=grid(cond),
         d_alpha=grid(values["d_alpha"]),
-        tau=rows5(tau),
-        q=rows5(values["q"]),
+        tau=per_joint(tau),
+        q=per_joint(values["q"]),
         peak_tau=grid(peak),
         max_payload=grid(pay),
         binding=grid(bind),

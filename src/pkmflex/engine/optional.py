@@ -8,7 +8,7 @@ scipy: pip install pkmflex[motion]``.
 
 from __future__ import annotations
 
-import importlib
+import sys
 
 #: The extra of ``pyproject.toml`` that installs each optional library (by import name).
 EXTRAS = {
@@ -22,6 +22,13 @@ EXTRAS = {
     "tqdm": "sweep",
     "ruckig": None,  # a core dependency: named, in case an installation lost it
 }
+
+
+def _load(module: str):
+    """The module ``module``, imported through ``__import__`` as an import statement would be
+    (so that what hides a library from import statements hides it here too)."""
+    __import__(module)
+    return sys.modules[module]
 
 
 def hint(module: str, extra: str | None = None) -> str:
@@ -53,7 +60,7 @@ def require(module: str, what: str, extra: str | None = None, alternative: str =
         ``"{what} needs {library}: pip install pkmflex[{extra}]"``.
     """
     try:
-        return importlib.import_module(module)
+        return _load(module)
     except ImportError:
         top = module.split(".")[0]
         raise ImportError(f"{what} needs {top}: {hint(module, extra)}{alternative}") from None
@@ -62,7 +69,7 @@ def require(module: str, what: str, extra: str | None = None, alternative: str =
 def available(module: str):
     """The module if it imports, else None (for a faster path where one is optional)."""
     try:
-        return importlib.import_module(module)
+        return _load(module)
     except ImportError:
         return None
 
@@ -71,4 +78,4 @@ def pyplot():
     """``matplotlib.pyplot`` on the non-interactive Agg backend (extra ``plot``)."""
     matplotlib = require("matplotlib", "drawing figures", alternative=" (or pkmflex[all])")
     matplotlib.use("Agg")
-    return importlib.import_module("matplotlib.pyplot")
+    return _load("matplotlib.pyplot")

@@ -75,7 +75,8 @@ def sample_times(t):
     if not (step > 0).all():
         i = int(np.argmax(~(step > 0))) + 1
         raise ValueError(
-            f"t must be strictly increasing: t[{i}] = {t[i]!r} s <= t[{i - 1}] = {t[i - 1]!r} s"
+            f"t must be strictly increasing: t[{i}] = {float(t[i])!r} s <= "
+            f"t[{i - 1}] = {float(t[i - 1])!r} s"
         )
     return t
 
