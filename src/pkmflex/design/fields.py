@@ -21,7 +21,7 @@ def payload_limits(values, slopes, actuators_active, d_alpha_allow, tau_max, dir
 
     ``values`` (N, 6): d_alpha (rad) and tau (N) at no additional load; ``slopes`` (N, 6): their
     change per unit Fx (rad/N, N/N); only d_alpha and the active actuators count
-    (``actuators_active`` (5,) bool). Returns ``(F (N,), names (N,) str)`` from
+    (``actuators_active`` (n_joints,) bool). Returns ``(F (N,), names (N,) str)`` from
     :func:`pkmflex.simulation.largest_load`; ``"none"`` where F is infinite.
     """
     keep = np.concatenate([[True], np.asarray(actuators_active, dtype=bool)])
@@ -80,14 +80,14 @@ def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=
     pdot, pddot, f_ext : (3,) or (M, 3) array
         Motion and external wrench at A (SI units).
     strategy : {"weighted", "min-deformation", "min-max-force"}
-    limits : (5,) array
+    limits : (n_joints,) array
         Force limits (N), joint order.
-    weights : None or (5,) array
+    weights : None or (n_joints,) array
         Weights of ``"weighted"`` (1/N^2); None: ``1 / limits^2``.
 
     Returns
     -------
-    tau : (M, 5) float
+    tau : (M, n_joints) float
         The distribution's forces (N), 0 for inactive actuators.
     d_alpha : (M,) float
         d_alpha = a0 + b . tau under those forces (rad), Eq. 49.

@@ -103,7 +103,7 @@ class WorkspaceMap:
     params : Parameters
     d_alpha_allow : float
         Allowable |d_alpha| (rad).
-    tau_max : (5,) float
+    tau_max : (n_joints,) float
         Force limits (N), joint order.
     motion : dict
         ``{"pdot": (3,), "pddot": (3,), "f_ext": (3,)}`` when the motion is uniform over the

@@ -249,7 +249,7 @@ def workspace_map(
         External wrench (Fx, Fy, Mz) at A (N, N, N m) on top of which the payload is computed.
     d_alpha_allow : float
         Allowable |d_alpha| for the payload (rad), default 1e-4.
-    tau_max : float, (5,) array_like, dict or None
+    tau_max : float, (n_joints,) array_like, dict or None
         Actuator force limits (N), default 10 kN each (as :meth:`SimulationResult.max_payload`).
     check_columns, check_struts : bool
         Count a slider off its column, an active strut outside its telescopic range, as invalid
@@ -264,7 +264,7 @@ def workspace_map(
         ``max_j |tau_j| / tau_max_j`` of the balancing forces, and ``infeasible`` (nr, nx) bool,
         ``force_ratio > 1``, where the constrained strategies' values are NaN. ``valid`` and
         ``reason`` are unchanged. Default none.
-    weights : None, float, (5,) array_like or dict
+    weights : None, float, (n_joints,) array_like or dict
         Weights of ``"weighted"`` (1/N^2), default ``1 / tau_max^2``.
     stiffness : bool or Parameters
         True: add the principal stiffnesses of ``robot``'s stiffness model, ``k_principal``

@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 
 from ..model.errors import MemoryBudgetError
+from ..model.machine import N_JOINTS, N_STRUTS
 from . import resultpool
 
 #: Fraction of the available memory a single run may plan to use; the rest is headroom for
@@ -21,13 +22,14 @@ USABLE_FRACTION = 0.8
 #: Bytes per sample of an in-memory :class:`~pkmflex.Trajectory`: t (1), p, pdot, pddot (9)
 #: and the path-length profile s, sdot, sddot, sdddot (4), float64.
 TRAJECTORY_BYTES = 14 * 8
-#: Bytes per sample of :func:`~pkmflex.simulate`: the wrench (3), tau (5), d_alpha (1), u,
-#: u_joint, U (9), float64; the result shares the trajectory's t, p, pdot and pddot.
-SIMULATION_BYTES = 18 * 8
+#: Bytes per sample of :func:`~pkmflex.simulate`: the wrench (3), tau (n_joints), d_alpha (1),
+#: u, u_joint, U (3 n_struts), float64; the result shares the trajectory's t, p, pdot and pddot.
+SIMULATION_BYTES = (3 + N_JOINTS + 1 + 3 * N_STRUTS) * 8
 #: Bytes per sample of :meth:`~pkmflex.SimulationResult.max_payload`: the loaded deformation
-#: (15), offsets, slopes and loads of the six limits (18), the unit wrench (3), float64, and
-#: the result (float64 load, index and a short label).
-PAYLOAD_BYTES = 36 * 8 + 8 + 8 + 28
+#: (tau, u, u_joint, U, d_alpha as above), offsets, slopes and loads of the limits (d_alpha and
+#: one per joint: 3 (1 + n_joints)), the unit wrench (3), float64, and the result (float64
+#: load, index and a short label).
+PAYLOAD_BYTES = (N_JOINTS + 3 * N_STRUTS + 1 + 3 * (1 + N_JOINTS) + 3) * 8 + 8 + 8 + 28
 
 #: How to run what does not fit (the end of every refusal).
 ADVICE = (

@@ -174,7 +174,8 @@ def telescopic_range(params):
 def active_cond_estimate(J, active):
     """Upper estimate ``sqrt(condF(J_a^T J_a)) >= cond2(J_a)`` per sample, vectorized.
 
-    J : (15, N) row-major 5x3 Jacobians (the kernels' layout); active : (5,) 0/1 weights.
+    J : (3 n_joints, N) row-major n_joints x 3 Jacobians (the kernels' layout); active :
+    (n_joints,) 0/1 weights.
     Returns (N,); inf where J_a^T J_a is exactly singular, NaN where J is not finite.
     """
     Jr = J.reshape(machine.N_JOINTS, machine.N_POSE, -1)[np.asarray(active) > 0]  # (k, 3, N)
@@ -192,7 +193,7 @@ def active_cond_estimate(J, active):
 
 
 def exact_cond(J, active):
-    """cond2(J_a) per sample by SVD; J (15, M) as in :func:`active_cond_estimate`."""
+    """cond2(J_a) per sample by SVD; J (3 n_joints, M) as in :func:`active_cond_estimate`."""
     Ja = J.T.reshape(-1, machine.N_JOINTS, machine.N_POSE)[:, np.asarray(active) > 0, :]
     finite = np.isfinite(Ja).all(axis=(1, 2))
     c = np.full(Ja.shape[0], np.inf)
@@ -206,7 +207,7 @@ def singular_codes(cond_est, jacobian_of, active, cond_max, code, reason=SINGULA
     """Mark samples with cond2(J_a) > cond_max (in place); return ``(code, {index: cond})``.
 
     ``cond_est`` (N,) is an upper estimate of cond2(J_a); samples above ``cond_max`` are
-    confirmed with the exact condition number of ``jacobian_of(indices) -> (15, M)``.
+    confirmed with the exact condition number of ``jacobian_of(indices) -> (3 n_joints, M)``.
     ``reason``: the code they get (``SINGULAR``, or ``FREE`` for the stiffness model).
     """
     if not np.isfinite(cond_max):

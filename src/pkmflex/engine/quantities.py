@@ -46,7 +46,7 @@ class Quantity:
     what : str
         The quantity's name in error messages.
     uses_active : bool
-        The kernel takes the activity weights ``w`` (5,) after ``theta``.
+        The kernel takes the activity weights ``w`` (n_joints,) after ``theta``.
     constants : tuple of str
         Per-call vectors passed after ``w`` (given by the method, not batched).
     singular : None, "cond", "jacobian" or "mass"

@@ -60,7 +60,7 @@ def check_strategy(distribution, choices=STRATEGIES) -> str:
 
 
 def per_joint(name, value, default=None) -> np.ndarray:
-    """(5,) positive finite values from one number, five (joint order) or a dict by name.
+    """(n_joints,) positive finite values from one number, n_joints (joint order) or a dict by name.
 
     Names missing from a dict take ``default`` (an error if there is none).
     """
@@ -90,21 +90,25 @@ def per_joint(name, value, default=None) -> np.ndarray:
         except (TypeError, ValueError):
             v = None
         if v is None:
-            raise ValueError(f"{name} must be a number or 5 numbers (joint order), got {value!r}")
+            raise ValueError(
+                f"{name} must be a number or {N_JOINTS} numbers (joint order), got {value!r}"
+            )
     if not (np.isfinite(v).all() and (v > 0).all()):
         raise ValueError(f"{name} must be positive and finite, got {v.tolist()}")
     return v
 
 
 def tau_limits(tau_max) -> np.ndarray:
-    """Force limits (5,) (N): None for the default, a number, 5 numbers or a dict by name."""
+    """Force limits (n_joints,) (N): None for the default, a number, n_joints numbers or a dict by
+    name."""
     if tau_max is None:
         return np.full(N_JOINTS, TAU_MAX_DEFAULT)
     return per_joint("tau_max", tau_max, TAU_MAX_DEFAULT)
 
 
 def settings(distribution, tau_max, weights):
-    """The checked settings of a strategy: (name, limits (5,) or None, weights (5,) or None).
+    """The checked settings of a strategy: (name, limits (n_joints,) or None, weights (n_joints,)
+    or None).
 
     ``weights`` only go with ``"weighted"`` (default ``1 / tau_max^2``); the constrained
     strategies need ``tau_max``.

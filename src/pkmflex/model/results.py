@@ -1,4 +1,7 @@
-"""Result types of the :class:`~pkmflex.Manipulator` methods that return more than one array."""
+"""Result types of the :class:`~pkmflex.Manipulator` methods that return more than one array.
+
+Shapes write ``n_joints`` for the machine's joint count (:data:`pkmflex.model.machine.N_JOINTS`,
+5 on the paper's machine: q1, q2, l1, l2, l3)."""
 
 from __future__ import annotations
 
@@ -11,7 +14,7 @@ import numpy as np
 class InverseKinematics:
     """Inverse kinematics of a pose (Eqs. 1-8).
 
-    q : (..., 5) joint coordinates (q1, q2, l1, l2, l3) (m)
+    q : (..., n_joints) joint coordinates (q1, q2, l1, l2, l3) (m)
     beta : (..., 2) link angles beta_1, beta_2 from the vertical (rad)
     phi : (..., 3) strut angles phi_1..phi_3 from the vertical (rad)
     """
@@ -29,7 +32,7 @@ class Deformation:
     u : (..., 3) axial deformations of struts 1-3 (m; 0 for an absent strut)
     u_joint : (..., 3) deformations of the slider-strut joints (m)
     U : (..., 3) compatibility, d l_i / d alpha at fixed A (m/rad)
-    tau : (..., 5) actuator forces used (N)
+    tau : (..., n_joints) actuator forces used (N)
     """
 
     d_alpha: np.ndarray
@@ -45,8 +48,9 @@ class Deflection:
 
     dp : (..., 3) displacement of the platform (dx, dy, d_alpha) (m, m, rad) at A, the springs
         taking up the load Q - Q_ext: ``dp = C (Q_ext - Q)``
-    tau : (..., 5) actuator forces (N), joint order, 0 for inactive actuators: the forces of the
-        slider drives and of the strut chains (positive pushes a slider up, a strut longer)
+    tau : (..., n_joints) actuator forces (N), joint order, 0 for inactive actuators: the
+        forces of the slider drives and of the strut chains (positive pushes a slider up, a
+        strut longer)
     link_force : (..., 2) tensions of the links A-D_1, A-D_2 (N)
     slider_deviation : (..., 2) actual minus commanded slider positions (m)
     """
@@ -85,11 +89,11 @@ class ForceFamily:
     ``J_a^T tau``, and the angular deformation under them is ``d_alpha = a0 + b . tau``
     (Eq. 49).
 
-    tau_min_norm : (..., 5) minimum-norm forces (N), joint order, 0 for inactive actuators
+    tau_min_norm : (..., n_joints) minimum-norm forces (N), joint order, 0 for inactive actuators
     null_space : (..., 5, r) an orthonormal basis of null(J_a^T) (joint order; rows of inactive
         actuators 0); any basis: its signs and rotation within the null space are not fixed
     a0 : (...,) d_alpha at tau = 0 (rad)
-    b : (..., 5) d d_alpha / d tau_j (rad/N); 0 for the sliders
+    b : (..., n_joints) d d_alpha / d tau_j (rad/N); 0 for the sliders
     """
 
     tau_min_norm: np.ndarray
@@ -98,9 +102,10 @@ class ForceFamily:
     b: np.ndarray
 
     def tau(self, lam) -> np.ndarray:
-        """Balancing forces (..., 5) (N) for ``lam`` (..., r) (N)."""
+        """Balancing forces (..., n_joints) (N) for ``lam`` (..., r) (N)."""
         return self.tau_min_norm + np.einsum("...jr,...r->...j", self.null_space, lam)
 
     def d_alpha(self, tau) -> np.ndarray:
-        """Angular deformation (...,) (rad) under forces ``tau`` (..., 5) (N) of this family."""
+        """Angular deformation (...,) (rad) under forces ``tau`` (..., n_joints) (N) of this
+        family."""
         return self.a0 + np.einsum("...j,...j->...", self.b, tau)

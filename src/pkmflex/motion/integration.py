@@ -51,7 +51,7 @@ class IntegrationResult:
         NaN after a trajectory stopped.
     pddot : (K, 3) ndarray or None
         Acceleration at ``t`` (m/s^2, m/s^2, rad/s^2); one trajectory only (None for a batch).
-    tau : (K, 5) ndarray or None
+    tau : (K, n_joints) ndarray or None
         Actuator forces applied at ``t`` (N, joint order); one trajectory only.
     f_ext : (K, 3) ndarray or None
         External wrench at A applied at ``t`` (N, N, N m); one trajectory only.
@@ -121,12 +121,12 @@ def integrate(
         Output times (s), strictly increasing; the integration starts at ``t[0]``.
     p0, pdot0 : (3,) or (M, 3) array_like
         Initial pose (m, m, rad) and rate (m/s, m/s, rad/s); (M, 3) integrates M trajectories.
-    tau : (5,), (N, 5), (M, N, 5) array_like or callable
+    tau : (n_joints,), (N, n_joints), (M, N, n_joints) array_like or callable
         Actuator forces (N, joint order; 0 for inactive actuators): a constant, samples on
-        ``t`` (linear in between; (M, N, 5) one series per trajectory), or a callable
-        ``tau(t, p, pdot)`` returning (5,), e.g. a controller. For a batch it gets the m
-        trajectories still running, p and pdot (m, 3), and returns (5,), (m, 5) or (M, 5)
-        (one row per trajectory, of which the running ones are used).
+        ``t`` (linear in between; (M, N, n_joints) one series per trajectory), or a callable
+        ``tau(t, p, pdot)`` returning (n_joints,), e.g. a controller. For a batch it gets the m
+        trajectories still running, p and pdot (m, 3), and returns (n_joints,), (m, n_joints) or
+        (M, n_joints) (one row per trajectory, of which the running ones are used).
     f_ext : None, (3,), (N, 3), (M, N, 3) array_like or callable
         External wrench (Fx, Fy, Mz) at A (N, N, N m), like ``tau``; None for none.
     method : str
@@ -146,8 +146,8 @@ def integrate(
     -------
     IntegrationResult
         One trajectory (``p0`` of shape (3,)): ``p``, ``pdot``, ``pddot`` (K, 3) and ``tau``
-        (K, 5) at the K requested times reached. A batch: ``p``, ``pdot`` (M, N, 3), NaN after
-        a trajectory's stop.
+        (K, n_joints) at the K requested times reached. A batch: ``p``, ``pdot`` (M, N, 3), NaN
+        after a trajectory's stop.
 
     Raises
     ------

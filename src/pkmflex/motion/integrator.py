@@ -175,7 +175,7 @@ class BatchDynamics:
         self.refusals = {}
 
     def forces(self, t, P, V, idx):
-        """(tau (5, m), f_ext (3, m)) at time t for the trajectories ``idx`` in state P, V.
+        """(tau (n_joints, m), f_ext (3, m)) at time t for the trajectories ``idx`` in state P, V.
 
         A force callable that raises :class:`~pkmflex.InvalidSampleError` (a controller asked
         about a state it cannot handle, e.g. a trial stage of an adaptive step beyond the
@@ -232,7 +232,7 @@ class BatchDynamics:
         return A, bad, (T, F)
 
     def joints(self, P):
-        """(q (5, m), bsc (4, m)): the joint coordinates and sin, cos of the link angles
+        """(q (n_joints, m), bsc (4, m)): the joint coordinates and sin, cos of the link angles
         beta_1, beta_2 at the poses P (3, m), from the inverse kinematics kernel."""
         m = P.shape[1]
         q, bsc, psc = kernels.empty_outputs("inverse_kinematics", m)

@@ -42,7 +42,7 @@ class Payload:
     direction : +1 (along +X) or -1 (along -X)
     at : point of application ("A", "B" or "centre")
     d_alpha_allow : allowable |d_alpha| (rad)
-    tau_max : (5,) force limits (N), joint order; only active actuators count
+    tau_max : (n_joints,) force limits (N), joint order; only active actuators count
     distribution : the force distribution under which the payload is carried
         (:data:`pkmflex.distributions.PAYLOAD_DISTRIBUTIONS`); with ``"optimal"`` and
         ``"min-deformation"``, ``binding`` names the limits that bind together, joined by '+'
@@ -74,15 +74,15 @@ class SimulationResult:
     p, pdot, pddot : (N, 3) pose, rate and acceleration (m, rad; per s, per s^2); from
         :func:`simulate`, these four are the trajectory's own read-only arrays
     f_ext : (N, 3) external wrench about A (Fx, Fy, Mz) (N, N, N m)
-    tau : (N, 5) actuator forces (N), joint order (q1, q2, l1, l2, l3), 0 for inactive ones
+    tau : (N, n_joints) actuator forces (N), joint order (q1, q2, l1, l2, l3), 0 for inactive ones
     d_alpha : (N,) angular deformation of the platform about A (rad)
     u, u_joint : (N, 3) axial strut and joint deformations (m), 0 for absent struts
     U : (N, 3) compatibility d l_i / d alpha (m/rad)
     actuators : the active actuators
     robot : the machine simulated (used by :meth:`max_payload`)
     distribution : the force distribution of ``tau`` (:data:`pkmflex.distributions.STRATEGIES`)
-    tau_max : (5,) the force limits it was given (N), or None
-    weights : (5,) the weights of ``"weighted"``, or None
+    tau_max : (n_joints,) the force limits it was given (N), or None
+    weights : (n_joints,) the weights of ``"weighted"``, or None
     """
 
     t: np.ndarray
@@ -131,7 +131,7 @@ class SimulationResult:
         ----------
         d_alpha_allow : float
             Allowable angular deformation (rad), > 0.
-        tau_max : float, (5,) array_like, dict or None
+        tau_max : float, (n_joints,) array_like, dict or None
             Force limits (N): one for all, one per joint (joint order), or a dict by actuator
             name (missing names take the default); default 10 kN each. They are also the
             limits of the constrained distributions and set the default weights of
@@ -146,7 +146,7 @@ class SimulationResult:
             One of :data:`pkmflex.distributions.PAYLOAD_DISTRIBUTIONS`; None (default): the
             distribution this result was simulated with, its weights included
             (``"min-norm"`` unless :func:`simulate` was told otherwise).
-        weights : float, (5,) array_like, dict or None
+        weights : float, (n_joints,) array_like, dict or None
             Weights of ``"weighted"`` (1/N^2); default ``1 / tau_max^2``.
 
         Returns

@@ -31,7 +31,7 @@ class RunSummary:
     actuators : tuple of str
     max_abs_d_alpha : float
         max |d_alpha| (rad); ``argmax_d_alpha`` its sample.
-    max_abs_tau : (5,) ndarray
+    max_abs_tau : (n_joints,) ndarray
         max |tau_j| per actuator (N), joint order (0 for inactive ones).
     payload_min, payload_mean : float
         Minimum and mean of the maximum payload (N); NaN without a payload.

@@ -32,7 +32,8 @@ from ..robot.manipulator import Manipulator
 from .integration import ATOL, IntegrationResult, integrate
 from .trajectory import Trajectory, line_trajectory
 
-#: Force distributions by name; a callable ``(p, pdot, pddot, f_ext) -> tau (5,)`` also works.
+#: Force distributions by name; a callable ``(p, pdot, pddot, f_ext) -> tau (n_joints,)`` also
+#: works.
 DISTRIBUTIONS = ("min-norm",)
 
 
@@ -45,12 +46,12 @@ class TrackingResult:
     t : (K,) times (s)
     p, pdot : (K, 3) actual pose and rate (m, m, rad; m/s, m/s, rad/s)
     p_ref, pdot_ref : (K, 3) reference pose and rate
-    tau_cmd : (K, 5) forces the controller asks for (N, joint order)
-    tau : (K, 5) forces applied, ``tau_cmd`` clipped to the limits (N)
-    saturated : (K, 5) bool, where an active actuator's command exceeds its limit
+    tau_cmd : (K, n_joints) forces the controller asks for (N, joint order)
+    tau : (K, n_joints) forces applied, ``tau_cmd`` clipped to the limits (N)
+    saturated : (K, n_joints) bool, where an active actuator's command exceeds its limit
     error_position : (K,) distance of A from its reference (m)
     error_alpha : (K,) alpha - alpha_ref (rad)
-    tau_max : (5,) force limits (N)
+    tau_max : (n_joints,) force limits (N)
     kp, kd : (3,) gains (1/s^2, 1/s) on x, y, alpha
     integration : IntegrationResult (``completed``, ``reason`` if it stopped early)
     """
@@ -160,8 +161,8 @@ def controller(
 ):
     """The saturated computed-torque law as ``(tau(t, p, pdot), command(t, p, pdot))``.
 
-    ``tau`` returns the applied forces (5,) (clipped), ``command`` the unclipped ones; both in
-    joint order (N). Arguments as for :func:`track`.
+    ``tau`` returns the applied forces (n_joints,) (clipped), ``command`` the unclipped ones;
+    both in joint order (N). Arguments as for :func:`track`.
     """
     kp, kd = _gains("kp", kp), _gains("kd", kd)
     limits = distributions.tau_limits(tau_max)
@@ -218,11 +219,11 @@ def track(
     kp, kd : float or (3,)
         Position (1/s^2) and rate (1/s) gains on (x, y, alpha); ``kp = w^2, kd = 2 w`` damps
         critically at ``w`` rad/s.
-    tau_max : float, (5,) or dict
+    tau_max : float, (n_joints,) or dict
         Force limits (N), as for :meth:`SimulationResult.max_payload` (default 10 kN each).
     distribution : "min-norm" or callable
         How the commanded generalized force becomes actuator forces: the minimum 2-norm one,
-        or ``distribution(p, pdot, pddot, f_ext) -> tau (5,)``.
+        or ``distribution(p, pdot, pddot, f_ext) -> tau (n_joints,)``.
     f_ext : None or (3,)
         A constant external wrench at A (N, N, N m), acting on the machine and known to (so
         compensated by) the controller.

@@ -48,7 +48,7 @@ def run(params, study, trajectory, runs: dict | None = None) -> dict:
     -------
     dict
         ``{case: {"actuators": tuple, "forces": {strategy: {"free" | "loaded": {"d_alpha": (N,) rad,
-        "tau": (N, 5) N, "infeasible": int, "reasons": {reason: count}}}},
+        "tau": (N, n_joints) N, "infeasible": int, "reasons": {reason: count}}}},
         "payload": {distribution: Payload}}}``; masked samples hold NaN.
     """
 

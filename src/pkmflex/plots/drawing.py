@@ -259,7 +259,7 @@ class MachineDrawing:
 
         Parameters
         ----------
-        forces : (5,) array_like, optional
+        forces : (n_joints,) array_like, optional
             Actuator forces (N), joint order: colour the struts, sliders and links.
         d_alpha : float, optional
             Angular deformation of the platform about A (rad), drawn as a dashed platform
@@ -343,7 +343,7 @@ def draw(
 
     Parameters
     ----------
-    forces : (5,) array_like, optional
+    forces : (n_joints,) array_like, optional
         Actuator forces (N), joint order, e.g. ``robot.actuator_forces(p, pdot, pddot)``: the
         struts are coloured by their force, each slider and its link by the slider's.
     d_alpha, magnify : float, optional

@@ -212,10 +212,10 @@ def forces_figure(
     ----------
     path : image to write
     t : (N,) times (s)
-    tau : (N, 5) actuator forces (N), joint order
+    tau : (N, n_joints) actuator forces (N), joint order
     actuators : active actuators of ``tau``
     title : figure title
-    reference : (tau (N, 5), actuators, label) or None, drawn dashed in the same colours
+    reference : (tau (N, n_joints), actuators, label) or None, drawn dashed in the same colours
     phases : the trajectory's phases, marked on the time axis
     dpi : resolution of a PNG
     case : name of the machine of ``tau``, for the legend

@@ -33,7 +33,7 @@ def kernel_theta(values, active) -> np.ndarray:
     ----------
     values : (38,) or (D, 38) array_like
         Parameter values in :data:`~pkmflex.PARAMETER_NAMES` order (SI units).
-    active : (5,) array_like
+    active : (n_joints,) array_like
         Activity weights, joint order (1.0 active, 0.0 inactive).
 
     Returns
@@ -148,7 +148,7 @@ class Manipulator:
 
     @property
     def active(self) -> np.ndarray:
-        """Activity weights (5,), 1.0 for an active actuator, joint order (a copy)."""
+        """Activity weights (n_joints,), 1.0 for an active actuator, joint order (a copy)."""
         return self._active.copy()
 
     @property
@@ -198,13 +198,13 @@ class Manipulator:
     ) -> InverseKinematics:
         """Joint coordinates and angles of pose(s) ``p`` (Eqs. 1-8).
 
-        Returns ``InverseKinematics(q (..., 5) m, beta (..., 2) rad, phi (..., 3) rad)``;
+        Returns ``InverseKinematics(q (..., n_joints) m, beta (..., 2) rad, phi (..., 3) rad)``;
         ``on_invalid="mask"`` returns ``Masked(InverseKinematics, PoseReport)`` instead.
         """
         return evaluate(self, "inverse_kinematics", p, on_invalid, progress)
 
     def jacobian(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
-        """Jacobian ``J`` (..., 5, 3) with qdot = J pdot, rows (q1, q2, l1, l2, l3) (Eq. 15)."""
+        """Jacobian ``J`` (..., n_joints, 3) with qdot = J pdot, rows in joint order (Eq. 15)."""
         return evaluate(self, "jacobian", p, on_invalid, progress)
 
     # -- dynamics ---------------------------------------------------------------------------
@@ -255,7 +255,8 @@ class Manipulator:
         weights=None,
         out=None,
     ) -> np.ndarray:
-        """Actuator forces ``tau`` (..., 5) (N) that balance the motion, 0 for inactive actuators.
+        """Actuator forces ``tau`` (..., n_joints) (N) that balance the motion, 0 for inactive
+        actuators.
 
         Solves J_a^T tau_a = Q - Q_ext; ``f_ext`` = (Fx, Fy, Mz) at A, ``(3,)`` or ``(N, 3)``.
         Among the balancing forces, ``distribution`` picks (:mod:`pkmflex.distributions`):
@@ -270,11 +271,12 @@ class Manipulator:
         two constrained strategies, a sample with no balancing force within ``tau_max``
         (``"infeasible"``). ``on_invalid="mask"`` returns ``Masked(tau, PoseReport)`` instead.
 
-        ``out``: a float64 C-contiguous writable array of tau's shape, (N, 5) or (5,), that is
-        written and returned instead of a new array: calls over batches of one size that reuse
-        it skip the cost of fresh memory (the README's Performance). It must not overlap an
-        input; on an error it is left partly written. Without ``out``, a result of 1 MiB and
-        more takes the memory of a dropped result of the same size (:mod:`pkmflex.resultpool`).
+        ``out``: a float64 C-contiguous writable array of tau's shape, (N, n_joints) or
+        (n_joints,), that is written and returned instead of a new array: calls over batches of
+        one size that reuse it skip the cost of fresh memory (the README's Performance). It must
+        not overlap an input; on an error it is left partly written. Without ``out``, a result
+        of 1 MiB and more takes the memory of a dropped result of the same size
+        (:mod:`pkmflex.resultpool`).
         """
         if distribution == "stiffness":  # the stiffness model's forces (MODEL.md, "Stiffness")
             if weights is not None:
@@ -320,7 +322,8 @@ class Manipulator:
         """Platform acceleration ``pddot`` (..., 3) (m/s^2, m/s^2, rad/s^2) that the actuator
         forces ``tau`` produce: ``pddot = M^-1 (J_a^T tau_a + Q_ext - C - G)``.
 
-        ``tau`` (5,) or (N, 5) in joint order (N); an inactive actuator's entry must be 0.
+        ``tau`` (n_joints,) or (N, n_joints) in joint order (N); an inactive actuator's entry
+        must be 0.
         Only the part of ``tau_a`` outside the null space of ``J_a^T`` acts. ``f_ext`` =
         (Fx, Fy, Mz) at A. A pose with ``condF(M) > cond_max`` is refused as a singular mass
         matrix. ``on_invalid="mask"`` returns ``Masked(pddot, PoseReport)`` instead.
@@ -349,7 +352,7 @@ class Manipulator:
         The forces are those of :meth:`actuator_forces` with the same ``distribution``,
         ``tau_max`` and ``weights`` (default: the minimum-norm forces). Returns
         ``Deformation(d_alpha (...,) rad, u (..., 3) m, u_joint (..., 3) m,
-        U (..., 3) m/rad, tau (..., 5) N)``, ``tau`` the forces used; ``on_invalid="mask"``
+        U (..., 3) m/rad, tau (..., n_joints) N)``, ``tau`` the forces used; ``on_invalid="mask"``
         returns ``Masked(Deformation, PoseReport)`` instead. ``out``: a ``Deformation`` of the
         same size (from an earlier call) whose arrays are overwritten, as in
         :meth:`actuator_forces`.
@@ -398,7 +401,7 @@ class Manipulator:
 
         ``dp = C (Q_ext - Q)`` with ``Q = Q(p, pdot, pddot)`` (omitted rates and accelerations
         are zero: statics under gravity); ``f_ext = (Fx, Fy, Mz)`` at A. Returns
-        ``Deflection(dp (..., 3) m, m, rad; tau (..., 5) N; link_force (..., 2) N;
+        ``Deflection(dp (..., 3) m, m, rad; tau (..., n_joints) N; link_force (..., 2) N;
         slider_deviation (..., 2) m)``; ``on_invalid="mask"`` returns ``Masked(Deflection,
         PoseReport)``. A free direction is refused as for :meth:`compliance`.
         """
@@ -409,7 +412,7 @@ class Manipulator:
     def stiffness_forces(
         self, p, pdot, pddot, f_ext=None, on_invalid: str = "raise", progress=None, *, out=None
     ) -> np.ndarray:
-        """Actuator forces ``tau`` (..., 5) (N) of the stiffness model, 0 for inactive ones.
+        """Actuator forces ``tau`` (..., n_joints) (N) of the stiffness model, 0 for inactive ones.
 
         The forces the actuated elements carry when the platform takes up ``Q - Q_ext``
         (``J_a^T tau_a = Q - Q_ext``): the distribution minimizing the complementary energy
