@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "7baa926bceca773efa74c30ee1afae742b5988b40c8620ed07e6fba34105d2a8"
+DERIVATION_SHA256 = "cf3ead1f6c07e0a97d060bd90b48047794feb5e9a709f5831337e60b33b68f0b"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

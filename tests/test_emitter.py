@@ -334,7 +334,7 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
     ``pose_checks`` the reason code of each sample from the copied pose-check template:
     a non-finite input first, then alpha out of range, then x out of reach, and a valid sample
     with a non-finite output flagged to be confirmed; against NumPy."""
-    from derive.codegen.catalog import _pose_checks
+    from derive.codegen.backends.numba import helpers
     from pkmflex.engine import layout, poses
 
     X, Y, A = POSE
@@ -351,7 +351,7 @@ def test_a_row_kernel_reads_and_writes_records_and_writes_the_pose_codes(tmp_pat
         pose_checks=checks,
     )
     text = render_module(
-        "A row kernel for the tests.", "", [kernel], _pose_checks(column_pass=False)
+        "A row kernel for the tests.", "", [kernel], helpers.helpers(("pose_checks",))[0]
     )
     assert "def rowwise(p, theta, lim, out_two, out_one, out_code):" in text
     assert "        x = p[i].f0" in text and "out_two[i].f1 = " in text and "out_one[i] = " in text

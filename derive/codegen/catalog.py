@@ -113,15 +113,6 @@ class Module(NamedTuple):
     helpers: tuple = ()
 
 
-def _pose_checks(column_pass: bool) -> str:
-    """The Numba backend's pose-check helpers (for ``tests/test_emitter.py``; the emitter names
-    them in :attr:`Module.helpers`)."""
-    from .backends.numba import helpers
-
-    names = ("pose_checks", "pose_column_pass") if column_pass else ("pose_checks",)
-    return helpers.helpers(names)[0]
-
-
 @dataclass
 class Kernel:
     """One emitted function."""
