@@ -72,7 +72,7 @@ def svg_text(tmp_path_factory):
     out = tmp_path_factory.mktemp("svg")
     runs = paper.run(study=pf.PaperStudy(n=201))
     with matplotlib.rc_context({"svg.fonttype": "none"}):  # text as text
-        plots.paper_figures(
+        paper.figures.paper_figures(
             out,
             {c: runs[c] for c in paper.CASES},
             "Fx = 2000 N at A",
@@ -114,7 +114,7 @@ def test_dpi_and_formats(tmp_path):
     plots.deformation_figure(tmp_path / "d.pdf", t, curves, "d")
     assert (tmp_path / "d.pdf").read_bytes()[:5] == b"%PDF-"
     with pytest.raises(ValueError, match="unknown figure format"):
-        plots.paper_figures(tmp_path, {}, "", "", fmt="gif")
+        paper.figures.paper_figures(tmp_path, {}, "", "", fmt="gif")
 
 
 # -- the study's verdicts -------------------------------------------------------------------------

@@ -112,11 +112,13 @@ def set_num_threads(n: int) -> None:
     numba.set_num_threads(int(n))
 
 
-def _view(name: str, *parts: types.ModuleType) -> types.ModuleType:
-    """A module ``name`` holding the public names of ``parts`` (a flat module that was split)."""
+def _view(name: str, *parts: types.ModuleType, **renamed) -> types.ModuleType:
+    """A module ``name`` holding the public names of ``parts`` (a flat module that was split),
+    and ``renamed``: old name -> the object it names now."""
     view = types.ModuleType(name, f"The names of {', '.join(m.__name__ for m in parts)}.")
     for m in parts:
         view.__dict__.update({k: v for k, v in vars(m).items() if not k.startswith("__")})
+    view.__dict__.update(renamed)
     return view
 
 
@@ -133,7 +135,13 @@ MOVED = {
     "quantities": quantities,
     "batches": batches,
     "lpsolve": _view("pkmflex.lpsolve", exact, exact_payload),
-    "distributions": _view("pkmflex.distributions", distributions, chains, payload),
+    "distributions": _view(
+        "pkmflex.distributions",
+        distributions,
+        chains,
+        payload,
+        payload=payload.distributed_payload,
+    ),
     "manipulator": _view("pkmflex.manipulator", machine, study, manipulator),
     "states": states,
     "parameters": parameters,
@@ -157,6 +165,10 @@ for _old, _module in MOVED.items():
     sys.modules[f"{__name__}.{_old}"] = _module
     globals()[_old] = _module
 del _old, _module
+# the flat plots module held the paper's figures too, which now join the paper's run
+for _name in paper.figures.__all__:
+    setattr(plots, _name, getattr(paper.figures, _name))
+del _name
 
 __all__ = [
     # the machine and its quantities

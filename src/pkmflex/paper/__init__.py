@@ -8,6 +8,7 @@ from ..model.study import CASES, PAPER_END, PAPER_START, STUDY, PaperStudy, refe
 from .figures import distribution_figures, paper_figures, stiffness_figures
 from .run import (
     MIN_SAMPLES_PER_PHASE,
+    most_common,
     not_conclusive,
     reproduce,
     run,
@@ -27,6 +28,7 @@ __all__ = [
     "consistency_findings",
     "distribution_figures",
     "joint_coordinates",
+    "most_common",
     "not_conclusive",
     "paper_figures",
     "reference_path",

@@ -358,3 +358,12 @@ def distribution_figures(out_dir, t, dist: dict, payload_text: str, limits_text:
     plt.close(fig)
     written.append(png)
     return written
+
+
+__all__ = [
+    "MODEL_STYLES",
+    "DISTRIBUTION_STYLES",
+    "paper_figures",
+    "stiffness_figures",
+    "distribution_figures",
+]

@@ -4,7 +4,10 @@ machine drawn to scale, its animation, and the design tools' figures."""
 from .drawing import MachineDrawing, draw, figure1
 from .figures import (
     ACTUATOR_COLOURS,
+    ACTUATOR_NAMES,
+    BINDING_COLOURS,
     CASE_COLOURS,
+    CASE_LABELS,
     FORMATS,
     binding_text,
     deformation_figure,
@@ -17,7 +20,10 @@ from .figures import (
 
 __all__ = [
     "ACTUATOR_COLOURS",
+    "ACTUATOR_NAMES",
+    "BINDING_COLOURS",
     "CASE_COLOURS",
+    "CASE_LABELS",
     "FORMATS",
     "MachineDrawing",
     "binding_text",
