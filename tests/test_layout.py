@@ -47,7 +47,7 @@ def test_gather_copies_rows_into_columns_and_marks_what_is_not_finite(k):
     assert (code == FLAG).sum() == 0  # the single row is finite
 
 
-@pytest.mark.parametrize("k", [1, 3, 5, 15])
+@pytest.mark.parametrize("k", sorted({1, 3, 5, 15, 21, *layout.UNROLLED_WIDTHS}))
 def test_scatter_copies_columns_into_rows_without_negative_zeros(k):
     n, lo, m = 40, 6, 20
     buf = np.ascontiguousarray(_batch(m, k, seed=10 + k).T)
@@ -78,7 +78,17 @@ def test_mark_nonfinite_marks_only_samples_without_a_reason():
     np.testing.assert_array_equal(code, want)
 
 
-@pytest.mark.parametrize("k", [1, 3, 5, 7])
+def test_scatter_unrolls_the_widths_of_the_machine_description():
+    """scatter has unrolled copies for the kernels' most frequent output widths (a run-time
+    width is 3-5x slower there); they are a constant of layout.py, for Numba's cache: it must
+    cover the description's (one value, the pose, the struts, the joints)."""
+    from pkmflex.model import machine
+
+    missing = {1, machine.N_POSE, machine.N_STRUTS, machine.N_JOINTS} - set(layout.UNROLLED_WIDTHS)
+    assert not missing, f"add copies for the widths {missing} to layout.scatter, UNROLLED_WIDTHS"
+
+
+@pytest.mark.parametrize("k", [1, 3, 5, 7, 21])
 def test_records_view_the_rows_in_place(k):
     """A record view is the same memory: field r of record j is a[j, r], and a write through the
     view is a write into the rows."""

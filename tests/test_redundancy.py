@@ -510,6 +510,33 @@ def test_the_payload_programs_record_the_helpers_they_compile_in():
     )
 
 
+def test_the_compiled_programs_are_written_for_the_widths_of_the_machine_description():
+    """exact.py's compiled programs (and the payload's, through scaled_rows) take their widths
+    from constants of their own file, for Numba's cache: they must be the description's, the
+    rows of the redundancy kernel's outputs they read (the forces per joint, b per strut, the
+    struts last), and a machine of other widths is refused at import."""
+    from pkmflex.model import machine
+
+    assert (exact.N_JOINTS, exact.N_STRUTS) == (machine.N_JOINTS, machine.N_STRUTS)
+    tau_rows, P_rows, b_rows = (machine.output("redundancy_chain", k)[0] for k in ("tau", "P", "b"))
+    assert (tau_rows, P_rows, b_rows) == (
+        exact.N_JOINTS,
+        exact.N_JOINTS * (exact.N_JOINTS + 1) // 2,
+        exact.N_STRUTS,
+    )
+    assert machine.output("redundancy_chain", "b")[2] == tuple(f"b[{s}]" for s in machine.STRUTS)
+    assert machine.JOINTS[-machine.N_STRUTS :] == machine.STRUTS
+    exact.check_widths(machine.JOINTS, machine.STRUTS)
+    other = (
+        (machine.JOINTS + ("l4",), machine.STRUTS + ("l4",)),  # one strut more
+        (machine.JOINTS[1:], machine.STRUTS),  # one slider less
+        (machine.STRUTS + machine.SLIDERS, machine.STRUTS),  # the struts first
+    )
+    for joints, struts in other:
+        with pytest.raises(ImportError, match="must be extended for this machine"):
+            exact.check_widths(joints, struts)
+
+
 @pytest.mark.parametrize("sname", list(parameter_sets.SETS))
 @pytest.mark.parametrize("strategy", ["weighted", "min-deformation", "min-max-force"])
 def test_one_pass_chains_are_the_two_passes_they_fuse(strategy, sname):

@@ -368,6 +368,58 @@ def test_the_compiled_payload_is_largest_load():
     assert out[path_statistics.S["n_model"]] == n
 
 
+def test_the_compiled_pass_is_written_for_the_machine_description():
+    """The compiled pass spells its joints out (a variable and a statistics slot per joint,
+    strut and slider), for speed: it must be written for the description's joints, and refuses
+    at import a machine it is not written for."""
+    from pkmflex.model import machine
+
+    ps = path_statistics
+    assert (ps.COMPILED_JOINTS, ps.COMPILED_SLIDERS, ps.COMPILED_STRUTS) == (
+        machine.JOINTS,
+        machine.SLIDERS,
+        machine.STRUTS,
+    )
+    ps.check_compiled_joints(machine.JOINTS, machine.SLIDERS, machine.STRUTS)
+    other = (
+        (machine.JOINTS + ("l4",), machine.SLIDERS, machine.STRUTS + ("l4",)),  # a strut more
+        (machine.JOINTS[1:], machine.SLIDERS[1:], machine.STRUTS),  # a slider less
+        (("q1", "q2", "l2", "l1", "l3"), machine.SLIDERS, ("l2", "l1", "l3")),  # another order
+    )
+    for joints, sliders, struts in other:
+        with pytest.raises(ImportError, match="must be regenerated or extended for this machine"):
+            ps.check_compiled_joints(joints, sliders, struts)
+
+
+def test_the_statistics_slots_the_compiled_pass_writes_are_those_named_by_the_description():
+    """STAT_NAMES is built from the description's joints; the compiled pass writes each slot by
+    number: every per-joint, per-strut and per-slider statistic must land under its name."""
+    from pkmflex.model import machine
+
+    rng = np.random.default_rng(5)
+    n, nj, ns = 500, machine.N_JOINTS, machine.N_STRUTS
+    q = rng.uniform(0.5, 1.5, (nj, n))
+    tau, tau_fx = rng.normal(0, 1e3, (nj, n)), rng.normal(0, 1, (nj, n))
+    d_alpha, d_alpha_fx = rng.normal(0, 1e-5, (1, n)), rng.normal(0, 1e-8, (1, n))
+    bufs = (q, np.ones((machine.N_SLIDERS, n)), tau, tau_fx, d_alpha, d_alpha_fx, np.ones((1, n)))
+    bounds = np.array([-1.0, 1.0, 5.0, *[0.1] * ns, *[2.0] * ns])
+    limits = np.array([1e-4, *[1e4] * nj, 1e8, 1e-12, 1e6])
+    use, checks = np.ones(1 + nj, dtype=bool), np.zeros(1 + ns, dtype=bool)
+    scratch = [np.empty(n) for _ in range(5)]
+    out = np.full(path_statistics.N_STATS, -7.0)
+    path_statistics.path_stats(bufs, np.zeros((3, n)), bounds, limits, use, checks, scratch, out)
+    S = path_statistics.S
+    assert len(S) == path_statistics.N_STATS == len(path_statistics.STAT_NAMES)
+    assert out[S["n_model"]] == n and out[S["n_invalid"]] == 0 and out[S["n_suspect"]] == 0
+    assert out[S["max_abs_d_alpha"]] == np.abs(d_alpha).max()
+    for j, name in enumerate(machine.JOINTS):  # the sliders, then the struts
+        assert out[S[f"max_abs_tau_{name}"]] == np.abs(tau[j]).max()
+        assert (out[S[f"{name}_min"]], out[S[f"{name}_max"]]) == (q[j].min(), q[j].max())
+    assert out[S["min_max_payload"]] == scratch[0].min()
+    assert math.isclose(out[S["sum_max_payload_minus_x"]], scratch[2].sum(), rel_tol=1e-12)
+    assert not (out == -7.0).any()  # every slot written
+
+
 def test_a_singular_path_takes_the_exact_route():
     """With cond_max = 15, part of the path counts as singular (cond(J_a) runs from 11 to 20 on
     it for Table 1, case none): the compiled pass cannot decide it and the design's row is the

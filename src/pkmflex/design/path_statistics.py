@@ -17,7 +17,11 @@ evaluated again through :func:`pkmflex.batches.evaluate`, whose checks are the d
 where the model is defined (reason ``valid``, ``slider off column`` or ``strut out of
 telescopic range``), NaN if there are none. The compiled functions call nothing outside this
 file, and spell the reason codes as numbers, so that Numba's cache, keyed by this file alone,
-stays valid (the codes are tested against validation's).
+stays valid (the codes are tested against validation's). For speed they are written out per
+joint (a variable and a slot of the statistics per joint, strut and slider), for the joints of
+:data:`COMPILED_JOINTS`, which the import checks against the machine description
+(:func:`check_compiled_joints`); the layout of the statistics (:data:`STAT_NAMES`) and
+everything at the Python level are built from the description.
 
 The settings a sweep passes along (:class:`Limits`, :class:`Path`) are defined here too; the
 registry of metrics, which builds on these statistics, is :mod:`pkmflex.design.metrics`.
@@ -41,33 +45,50 @@ from ..robot.manipulator import Manipulator
 from .fields import payload_limits
 
 # -- layout of the per-design statistics ----------------------------------------------------------
+#: The joints the compiled pass (:func:`_path_stats`, :func:`_reduce`) is written out for, one
+#: variable or statistics slot per joint, strut and slider (the sliders' columns, the struts'
+#: lengths and telescopic ranges, the forces' limits): unrolled for speed, so that it holds for
+#: this machine only. :func:`check_compiled_joints` compares them with the machine description
+#: at import.
+COMPILED_SLIDERS = ("q1", "q2")
+COMPILED_STRUTS = ("l1", "l2", "l3")
+COMPILED_JOINTS = COMPILED_SLIDERS + COMPILED_STRUTS
+
+
+def check_compiled_joints(joints, sliders, struts) -> None:
+    """Raise ImportError unless the machine's ``joints``, ``sliders`` and ``struts`` are those
+    the compiled pass is written out for (:data:`COMPILED_JOINTS`)."""
+    given = tuple(joints), tuple(sliders), tuple(struts)
+    if given != (COMPILED_JOINTS, COMPILED_SLIDERS, COMPILED_STRUTS):
+        raise ImportError(
+            "pkmflex.design.path_statistics: the compiled pass of the sweep's statistics "
+            f"(_path_stats, _reduce) is written out for the joints {COMPILED_JOINTS} (sliders "
+            f"{COMPILED_SLIDERS}, struts {COMPILED_STRUTS}); the machine description "
+            f"(generated/machine.py) has the joints {given[0]} (sliders {given[1]}, struts "
+            f"{given[2]}). The compiled pass must be regenerated or extended for this machine "
+            "(its per-joint variables and statistics slots), and COMPILED_SLIDERS and "
+            "COMPILED_STRUTS with it"
+        )
+
+
+check_compiled_joints(JOINTS, SLIDERS, STRUTS)
+
+#: The statistics of one design, in the slots the compiled pass writes (:func:`_reduce`).
 STAT_NAMES = (
     "n_suspect",
     "n_invalid",
     "first_invalid",
     "first_code",
     "max_abs_d_alpha",
-    "max_abs_tau_q1",
-    "max_abs_tau_q2",
-    "max_abs_tau_l1",
-    "max_abs_tau_l2",
-    "max_abs_tau_l3",
+    *(f"max_abs_tau_{j}" for j in JOINTS),
     "min_max_payload",
     "sum_max_payload",
     "binding_min",
     "min_max_payload_minus_x",
     "sum_max_payload_minus_x",
     "binding_min_minus_x",
-    "l1_min",
-    "l1_max",
-    "l2_min",
-    "l2_max",
-    "l3_min",
-    "l3_max",
-    "q1_min",
-    "q1_max",
-    "q2_min",
-    "q2_max",
+    *(f"{s}_{e}" for s in STRUTS for e in ("min", "max")),
+    *(f"{q}_{e}" for q in SLIDERS for e in ("min", "max")),
     "n_model",
 )
 S = {name: k for k, name in enumerate(STAT_NAMES)}
@@ -285,7 +306,7 @@ class Limits:
     """Limits and checks of a sweep (SI units).
 
     d_alpha_allow : allowable |d_alpha| of the payload (rad)
-    tau_max : (5,) actuator force limits (N), joint order
+    tau_max : actuator force limits (N), one per joint, joint order
     cond_max : threshold on cond(J_a) above which a sample is singular
     check_columns, check_struts : count a slider off its column, an active strut outside its
         telescopic range, as an invalid sample

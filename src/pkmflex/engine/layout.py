@@ -17,8 +17,14 @@ import numba
 import numpy as np
 from numba import njit
 
-#: The record type of a row of k float64 (fields f0, f1, ...), by k.
-_RECORDS = {k: np.dtype(",".join(["f8"] * k)) for k in range(2, 16)}
+#: The record type of a row of k float64 (fields f0, f1, ...), by k, made on first use (any k).
+_RECORDS: dict = {}
+
+#: The widths :func:`scatter` has unrolled copies for, by far the most frequent widths of the
+#: kernels' outputs on this machine: one value, the pose or wrench (and the struts), the joints.
+#: Any other width takes its general loop, 3-5x slower; ``tests/test_layout.py`` checks that
+#: these cover the machine description's widths (a machine with other widths adds its copies).
+UNROLLED_WIDTHS = (1, 3, 5)
 
 
 def records(a):
@@ -28,9 +34,13 @@ def records(a):
     With Numba's JIT disabled (``NUMBA_DISABLE_JIT=1``, the kernels run as plain Python) the
     view is a ``np.recarray``, whose records take the fields as attributes as compiled code does.
     """
-    if a.shape[1] == 1:
+    k = a.shape[1]
+    if k == 1:
         return a.reshape(-1)
-    view = a.view(_RECORDS[a.shape[1]])[:, 0]
+    record = _RECORDS.get(k)
+    if record is None:
+        record = _RECORDS.setdefault(k, np.dtype(",".join(["f8"] * k)))
+    view = a.view(record)[:, 0]
     return view.view(np.recarray) if numba.config.DISABLE_JIT else view
 
 
@@ -83,7 +93,7 @@ def scatter(buf, out, lo, code, flag):
     Where a value is not finite and ``code`` is still 0, ``code`` gets ``flag``.
     """
     k, m = buf.shape
-    # the widths of the kernels' outputs unrolled: a loop over a run-time width is 3-5x slower
+    # the widths of UNROLLED_WIDTHS unrolled: a loop over a run-time width is 3-5x slower
     if k == 1:
         for j in range(m):
             out[lo + j, 0] = buf[0, j] + 0.0

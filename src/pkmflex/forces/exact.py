@@ -1,16 +1,19 @@
 """Exact per-sample solutions of the small linear and quadratic programs of the redundancy.
 
 The physics comes from the emitted kernel ``generated/redundancy.py``: per sample the
-minimum-norm forces ``t`` (5), the projector ``P`` onto the null space of ``J_a^T`` and the
-coefficients of ``d_alpha = a0 + b . tau``. What is left is an algorithm, not physics, and it
-is written by hand here rather than emitted: it branches (pivoting, enumeration of
-certificates and vertices), which the emitted kernels, straight-line and branch-free by design,
-do not. Its compiled functions call nothing outside this file, so that Numba's cache
-(``cache=True``), which is keyed by this file alone, stays valid; the emitted programs are
-called from Python only. The maximum payload's programs (:mod:`pkmflex.forces.exact_payload`)
-call three of its helpers, :func:`scaled_rows`, :func:`cofactors3` and :data:`BASIS_NOISE`
-(public for that reason): Numba compiles them into that file's cached code, which a change
-here does not invalidate, so a change to them must come with a change to that file (its
+minimum-norm forces ``t`` (one per joint), the projector ``P`` onto the null space of
+``J_a^T`` and the coefficients of ``d_alpha = a0 + b . tau``. What is left is an algorithm,
+not physics, and it is written by hand here rather than emitted: it branches (pivoting,
+enumeration of certificates and vertices), which the emitted kernels, straight-line and
+branch-free by design, do not. Its compiled functions call nothing outside this file, so that
+Numba's cache (``cache=True``), which is keyed by this file alone, stays valid; the emitted
+programs are called from Python only. For the same reason the widths they are written for,
+:data:`N_JOINTS` and :data:`N_STRUTS`, are constants of this file, checked at import against
+the machine description (:func:`check_widths`), rather than read from it. The maximum
+payload's programs (:mod:`pkmflex.forces.exact_payload`) call three of its helpers,
+:func:`scaled_rows`, :func:`cofactors3` and :data:`BASIS_NOISE`, and take :data:`N_JOINTS`
+(public for that reason): Numba compiles them into that file's cached code, which a change here
+does not invalidate, so a change to them must come with a change to that file (its
 :data:`~pkmflex.forces.exact_payload.HELPERS_SHA256`, which a test checks).
 
 The problems
@@ -65,6 +68,7 @@ import numpy as np
 from numba import njit, prange
 
 from ..generated import distribution as programs
+from ..model import machine
 
 #: Strategy codes of :func:`distribute`.
 WEIGHTED, MIN_DEFORMATION, MIN_MAX_FORCE = 0, 1, 2
@@ -73,8 +77,36 @@ _EPS = 2.220446049250313e-16
 #: Absolute error of the orthonormal basis (it comes from P, accurate to about eps cond(N)):
 #: a basis row this small is zero, and so is a cross product of two rows within its rounding.
 BASIS_NOISE = 1e-13
+#: The widths the compiled programs are written for: the joints (the rows of the forces, the
+#: sliders then the struts) and the struts among them (the rows of ``b``). Constants of this
+#: file, not the arrays' shapes: with them LLVM unrolls the small loops over the joints (bounds
+#: read from the shapes made the general path 12-50 % and the payload's programs 15 % slower,
+#: measured), and Numba's cache, keyed by this file, follows a change to them. The programs are
+#: otherwise written for any widths (r <= 2 redundant actuators); :func:`check_widths` compares
+#: them with the machine description at import.
+N_JOINTS = 5
+N_STRUTS = 3
+_N_SLIDERS = N_JOINTS - N_STRUTS
 #: Samples per block of the general path's ``prange`` (each block has its own scratch arrays).
 _BLOCK = 256
+
+
+def check_widths(joints, struts) -> None:
+    """Raise ImportError unless the machine's ``joints`` and ``struts`` (names, the struts last)
+    have the widths :data:`N_JOINTS` and :data:`N_STRUTS` the compiled programs are written
+    for."""
+    joints, struts = tuple(joints), tuple(struts)
+    if (len(joints), len(struts)) != (N_JOINTS, N_STRUTS) or joints[-len(struts) :] != struts:
+        raise ImportError(
+            f"pkmflex.forces.exact: the compiled force distributions are written for "
+            f"{N_JOINTS} joints whose last {N_STRUTS} are struts; the machine description "
+            f"(generated/machine.py) has the joints {joints} and the struts {struts}. The "
+            "compiled programs must be extended for this machine: set N_JOINTS and N_STRUTS in "
+            "forces/exact.py to its widths (and HELPERS_SHA256 in forces/exact_payload.py)"
+        )
+
+
+check_widths(machine.JOINTS, machine.STRUTS)
 
 
 # -- the basis and the scaled rows --------------------------------------------------------------
@@ -82,49 +114,51 @@ _BLOCK = 256
 def scaled_rows(tau, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb, sig, nr):
     """Fill the scaled rows of sample ``i``; return (n_a, d, c0, c1, ok).
 
-    Pm (5, 5), Nb (5, 2): scratch; idx (5,) int: joint index of active row k; al (5,):
-    alpha_k; ga (5, 2): gamma_k; bb (5,): b of row k (rad/N); sig (6,): the scale 1 / m_k of
-    row k's rounding (:func:`cofactors3`); nr (6,): |gamma_k|. A basis row within its
-    rounding of 0 (the actuator's force is fixed by the balance) is set to 0.
+    With n = :data:`N_JOINTS`: Pm (n, n), Nb (n, 2): scratch; idx (n,) int: joint index of
+    active row k; al (n,): alpha_k; ga (n, 2): gamma_k; bb (n,): b of row k (rad/N); sig
+    (n + 1,): the scale 1 / m_k of row k's rounding (:func:`cofactors3`); nr (n + 1,):
+    |gamma_k|. A basis row within its rounding of 0 (the actuator's force is fixed by the
+    balance) is set to 0.
     """
+    n = N_JOINTS
     k = 0
-    for j in range(5):
-        for l in range(j, 5):
+    for j in range(n):
+        for l in range(j, n):
             v = P[k, i]
             Pm[j, l] = v
             Pm[l, j] = v
             k += 1
     ok = True
     for c in range(2):
-        for j in range(5):
+        for j in range(n):
             Nb[j, c] = 0.0
     for c in range(r):
         best = -1.0
         kb = -1
-        for j in range(5):
+        for j in range(n):
             if act[j] > 0.0 and Pm[j, j] > best:
                 best = Pm[j, j]
                 kb = j
-        # trace(P) = r, so an exact projector has a pivot >= 1/5 at every step
+        # trace(P) = r, so an exact projector has a pivot >= 1/n at every step
         if not best > 1e-3:
             ok = False
             break
         s = 1.0 / math.sqrt(best)
-        for j in range(5):
+        for j in range(n):
             Nb[j, c] = Pm[j, kb] * s if act[j] > 0.0 else 0.0
-        for j in range(5):
-            for l in range(5):
+        for j in range(n):
+            for l in range(n):
                 Pm[j, l] -= Nb[j, c] * Nb[l, c]
     na = 0
     d = a0[0, i]
     c0 = 0.0
     c1 = 0.0
-    for j in range(5):
+    for j in range(n):
         if Nb[j, 0] * Nb[j, 0] + Nb[j, 1] * Nb[j, 1] <= BASIS_NOISE * BASIS_NOISE:
             Nb[j, 0] = 0.0
             Nb[j, 1] = 0.0
-    for j in range(5):
-        bj = b[j - 2, i] if j >= 2 else 0.0
+    for j in range(n):
+        bj = b[j - _N_SLIDERS, i] if j >= _N_SLIDERS else 0.0
         d += bj * tau[j, i]
         if act[j] > 0.0:
             idx[na] = j
@@ -332,7 +366,7 @@ def _min_max(na, r, al, ga, sig, nr, cert, cw, lam):
 def _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work):
     """lam of the least |d + c . lam| within the limits (ties: least |lam|), s* <= 1.
 
-    work (4, 5): scratch.
+    work (4, N_JOINTS): scratch.
     """
     lam[0] = 0.0
     lam[1] = 0.0
@@ -455,26 +489,27 @@ def _weighted(na, r, al, ga, lim, idx, wts, lam):
 def general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out_s, rows):
     """:func:`distribute` at the samples ``rows`` only, one sample at a time, every case
     (degenerate certificates, d_alpha independent of the null space, infeasible samples)."""
+    nj = N_JOINTS
     na_act = 0
-    for j in range(5):
+    for j in range(nj):
         if act[j] > 0.0:
             na_act += 1
     r = na_act - 3
     n = rows.shape[0]
     nblk = (n + _BLOCK - 1) // _BLOCK
     for blk in prange(nblk):
-        Pm = np.empty((5, 5))
-        Nb = np.empty((5, 2))
-        idx = np.empty(5, dtype=np.int64)
-        al = np.empty(5)
-        ga = np.empty((5, 2))
-        bb = np.empty(5)
+        Pm = np.empty((nj, nj))
+        Nb = np.empty((nj, 2))
+        idx = np.empty(nj, dtype=np.int64)
+        al = np.empty(nj)
+        ga = np.empty((nj, 2))
+        bb = np.empty(nj)
         cert = np.empty(3, dtype=np.int64)
         cw = np.zeros(3)
         lam = np.zeros(2)
-        work = np.empty((4, 5))
-        sig = np.empty(6)
-        nr = np.empty(6)
+        work = np.empty((4, nj))
+        sig = np.empty(nj + 1)
+        nr = np.empty(nj + 1)
         for q in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
             i = rows[q]
             na, d, c0, c1, ok = scaled_rows(
@@ -492,13 +527,13 @@ def general(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, out
                     _min_deformation(na, r, al, ga, bb, d, c0, c1, lam, work)
             da = a0[0, i]
             mx = 0.0
-            for j in range(5):
+            for j in range(nj):
                 v = tau_mn[j, i] + Nb[j, 0] * lam[0] + Nb[j, 1] * lam[1]
                 v = v if act[j] > 0.0 else 0.0
                 out_tau[j, i] = v
                 mx = max(mx, abs(v) / lim[j])
-                if j >= 2:
-                    da += b[j - 2, i] * v
+                if j >= _N_SLIDERS:
+                    da += b[j - _N_SLIDERS, i] * v
             out_d_alpha[0, i] = da
             if strategy == MIN_DEFORMATION and s <= 1.0:
                 s = min(mx, 1.0)
@@ -510,15 +545,16 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
 
     Parameters
     ----------
-    tau_mn : (5, N) minimum-norm forces (N), joint order
-    P : (15, N) upper triangle of the projector onto null(J_a^T), row by row
+    tau_mn : (n, N) minimum-norm forces (N), joint order (n = :data:`N_JOINTS` joints: the
+        sliders, then the :data:`N_STRUTS` struts)
+    P : (n (n + 1) / 2, N) upper triangle of the projector onto null(J_a^T), row by row
     a0 : (1, N) d_alpha at tau = 0 (rad)
-    b : (3, N) d d_alpha / d tau of l1, l2, l3 (rad/N)
-    act : (5,) activity weights (1 active, 0 inactive)
-    lim : (5,) force limits (N), > 0
-    wts : (5,) weights W of ``"weighted"`` (1/N^2), > 0
+    b : (n_struts, N) d d_alpha / d tau of the struts (rad/N)
+    act : (n,) activity weights (1 active, 0 inactive)
+    lim : (n,) force limits (N), > 0
+    wts : (n,) weights W of ``"weighted"`` (1/N^2), > 0
     strategy : int, WEIGHTED, MIN_DEFORMATION or MIN_MAX_FORCE
-    out_tau : (5, N) written: the forces (N), 0 for inactive actuators
+    out_tau : (n, N) written: the forces (N), 0 for inactive actuators
     out_d_alpha : (1, N) written: d_alpha = a0 + b . tau (rad)
     out_s : (1, N) written: above 1 where no balancing force is within the limits (then
         s* = min over balancing tau of max_j |tau_j| / lim_j); otherwise s* for
@@ -528,7 +564,7 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
     act = np.asarray(act, dtype=np.float64)
     on = np.flatnonzero(act > 0.0)
     r = on.size - 3
-    n = tau_mn.shape[1]
+    n_joints, n = tau_mn.shape
     if r == 0:
         programs._vector0(tau_mn, a0, b, act, lim, strategy, out_tau, out_d_alpha, out_s)
         return
@@ -545,7 +581,8 @@ def distribute(tau_mn, P, a0, b, act, lim, wts, strategy, out_tau, out_d_alpha, 
         bad = np.flatnonzero(~(flag > 0.0))
         if bad.size:
             k = bad.size
-            t_, d_, s_, m_ = np.empty((5, k)), np.empty((1, k)), np.empty((1, k)), np.empty(k)
+            t_, m_ = np.empty((n_joints, k)), np.empty(k)
+            d_, s_ = np.empty((1, k)), np.empty((1, k))
             programs._minmax2_at(tau_mn, P, a0, b, lim, bad, t_, d_, s_, m_)
             over = (s_[0] > 1.0) & (m_ > 0.0)
             done = bad[over]

@@ -15,7 +15,8 @@ Exact up to rounding, as the distributions: no iteration, no tolerance on an opt
 Numba's cache: the compiled :func:`payload` calls, besides the functions of this file, the
 distributions' helpers :func:`~pkmflex.forces.exact.scaled_rows` (the basis and the scaled
 rows of a sample), :func:`~pkmflex.forces.exact.cofactors3` (with the ``_cross`` it calls)
-and the constant :data:`~pkmflex.forces.exact.BASIS_NOISE`, imported from
+and the constants :data:`~pkmflex.forces.exact.BASIS_NOISE` and
+:data:`~pkmflex.forces.exact.N_JOINTS` (the widths it is written for), imported from
 :mod:`pkmflex.forces.exact` rather than copied, so that both programs share one definition of
 the rows. Numba resolves them when it compiles this file and keeps their code in this file's
 cache entry, whose validity it judges by this file alone: a change to them in ``exact.py``
@@ -35,16 +36,16 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .exact import BASIS_NOISE, cofactors3, scaled_rows
+from .exact import BASIS_NOISE, N_JOINTS, cofactors3, scaled_rows
 
 #: Payload modes of :func:`payload`.
 OPTIMAL, MIN_MAX_PAYLOAD = 0, 1
 
 #: SHA-256 of the text of ``exact.py`` that this file's compiled code takes in: from the
 #: comment of ``BASIS_NOISE`` to the end of the section "the basis and the scaled rows"
-#: (``scaled_rows``, ``_cross``, ``cofactors3``). See the module's docstring; the test that
-#: checks it prints the new value.
-HELPERS_SHA256 = "e8460c4207c84537b6b1978ee36182c3d0421a0ad7d50e71fa826d4b7b5b859e"
+#: (the widths ``N_JOINTS`` and ``N_STRUTS``, ``scaled_rows``, ``_cross``, ``cofactors3``). See
+#: the module's docstring; the test that checks it prints the new value.
+HELPERS_SHA256 = "059276eb543aec087f3a3f84178c7ca9c2b5eaa16580b111507695245f0fceae"
 
 #: Samples per block of the ``prange`` (each block has its own scratch arrays).
 _BLOCK = 256
@@ -317,9 +318,10 @@ def payload(tau0, tau1, P, a0, b, act, lim, allow, mode, out_f, out_mask):
 
     Parameters
     ----------
-    tau0, tau1 : (5, N) minimum-norm forces (N) without and with a unit payload
+    tau0, tau1 : (n, N) minimum-norm forces (N) without and with a unit payload, joint order
+        (n = :data:`~pkmflex.forces.exact.N_JOINTS`)
     P, a0, b : as :func:`~pkmflex.forces.exact.distribute` (they do not depend on the payload)
-    act, lim : (5,) activity weights and force limits (N)
+    act, lim : (n,) activity weights and force limits (N)
     allow : float, allowable |d_alpha| (rad)
     mode : OPTIMAL (some balancing tau within the limits keeps |d_alpha| <= allow) or
         MIN_MAX_PAYLOAD (the min-max-force distribution does)
@@ -328,24 +330,25 @@ def payload(tau0, tau1, P, a0, b, act, lim, allow, mode, out_f, out_mask):
     out_mask : (N,) int64 written: the binding limits, bit 0 d_alpha, bit 1 + j actuator j
     """
     n = tau0.shape[1]
+    nj = N_JOINTS  # the payload problem has a row per active joint, then d_alpha
     na_act = 0
-    for j in range(5):
+    for j in range(nj):
         if act[j] > 0.0:
             na_act += 1
     r = na_act - 3
     nblk = (n + _BLOCK - 1) // _BLOCK
     for blk in prange(nblk):
-        Pm = np.empty((5, 5))
-        Nb = np.empty((5, 2))
-        idx = np.empty(5, dtype=np.int64)
-        al = np.empty(5)
-        ga = np.empty((5, 2))
-        bb = np.empty(5)
-        A = np.empty(6)
-        B = np.empty(6)
-        G = np.zeros((6, 2))
-        sig = np.empty(6)
-        nr = np.empty(6)
+        Pm = np.empty((nj, nj))
+        Nb = np.empty((nj, 2))
+        idx = np.empty(nj, dtype=np.int64)
+        al = np.empty(nj)
+        ga = np.empty((nj, 2))
+        bb = np.empty(nj)
+        A = np.empty(nj + 1)
+        B = np.empty(nj + 1)
+        G = np.zeros((nj + 1, 2))
+        sig = np.empty(nj + 1)
+        nr = np.empty(nj + 1)
         for i in range(blk * _BLOCK, min(n, (blk + 1) * _BLOCK)):
             na, d, c0, c1, ok = scaled_rows(
                 tau0, P, a0, b, i, act, lim, r, Pm, Nb, idx, al, ga, bb, sig, nr
