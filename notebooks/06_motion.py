@@ -24,7 +24,7 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from tests.bodies import state_energy  # the independent body model of the tests
+from tests.reference.bodies import state_energy  # the independent body model of the tests
 
 import pkmflex as pf
 from pkmflex.motion import tracking

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import pkmflex as pf
-from pkmflex import paper as paper_module
+from pkmflex.engine import consistency
 
 PAPER = pf.Parameters.paper()
 
@@ -15,9 +15,9 @@ PAPER = pf.Parameters.paper()
 @pytest.fixture
 def fresh_warnings():
     """Forget which parameter sets have already warned (warnings are once per set)."""
-    paper_module._WARNED.clear()
+    consistency._WARNED.clear()
     yield
-    paper_module._WARNED.clear()
+    consistency._WARNED.clear()
 
 
 # -- hard checks --------------------------------------------------------------------------------
