@@ -24,10 +24,10 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from tests.reference.bodies import state_energy  # the independent body model of the tests
 
 import pkmflex as pf
 from pkmflex.motion import tracking
+from tests.reference.bodies import state_energy  # the independent body model of the tests
 
 FIGURES = Path(tempfile.mkdtemp(prefix="pkmflex-motion-"))  # outside the repository
 
