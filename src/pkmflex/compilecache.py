@@ -34,11 +34,11 @@ def _cost(name):
     return len(inspect.getsource(getattr(k, "py_func", k)))  # a plain function without the JIT
 
 
-#: Every kernel of :mod:`pkmflex.kernels`, the most expensive to compile first (so that
+#: Every kernel of :mod:`pkmflex.engine.kernels`, the most expensive to compile first (so that
 #: parallel workers finish together).
 KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 
-#: The per-sample programs of the force distributions (:mod:`pkmflex.lpsolve`, i.e.
+#: The per-sample programs of the force distributions (:mod:`pkmflex.forces.exact`, i.e.
 #: :mod:`pkmflex.forces.exact` and :mod:`pkmflex.forces.exact_payload`, and the emitted
 #: ``generated/distribution.py`` with its one-pass chains), compiled as one unit by calling
 #: every strategy and payload mode on a few samples (about 1 min, measured from an empty cache).
@@ -55,9 +55,9 @@ DISTRIBUTED_SIMULATION = SIMULATION + ("redundancy_chain", "deformation_kernel",
 
 
 def _signature(kernel):
-    """Numba signature of a kernel, read from its docstring as :mod:`pkmflex.batches` passes
+    """Numba signature of a kernel, read from its docstring as :mod:`pkmflex.engine.batches` passes
     the arguments: ``(k, N)`` batches as 2-D C arrays, ``(N,) records of k float64`` as
-    :func:`pkmflex.layout.records` views, ``(N,)`` float64 or int8 as 1-D C arrays and every
+    :func:`pkmflex.engine.layout.records` views, ``(N,)`` float64 or int8 as 1-D C arrays and every
     per-call vector (``theta``, ``w``, ``lim``) as a 1-D C array; all writable."""
     import re
 
@@ -159,7 +159,7 @@ def warm_up(names=TARGETS, processes: int | None = None, log=None) -> list[str]:
     Parameters
     ----------
     names : sequence of str
-        Kernels of :mod:`pkmflex.kernels` and :data:`SOLVERS` (default: every one,
+        Kernels of :mod:`pkmflex.engine.kernels` and :data:`SOLVERS` (default: every one,
         :data:`TARGETS`).
     processes : int, optional
         Worker processes (default: one per core, at most one per kernel); 1 compiles in this

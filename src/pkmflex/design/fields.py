@@ -22,7 +22,7 @@ def payload_limits(values, slopes, actuators_active, d_alpha_allow, tau_max, dir
     ``values`` (N, 6): d_alpha (rad) and tau (N) at no additional load; ``slopes`` (N, 6): their
     change per unit Fx (rad/N, N/N); only d_alpha and the active actuators count
     (``actuators_active`` (n_joints,) bool). Returns ``(F (N,), names (N,) str)`` from
-    :func:`pkmflex.simulation.largest_load`; ``"none"`` where F is infinite.
+    :func:`pkmflex.motion.simulation.largest_load`; ``"none"`` where F is infinite.
     """
     keep = np.concatenate([[True], np.asarray(actuators_active, dtype=bool)])
     names = np.array(("d_alpha",) + JOINTS, dtype=object)[keep]

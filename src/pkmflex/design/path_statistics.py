@@ -10,9 +10,9 @@ largest |d_alpha| and |tau_j|, the minimum and mean of the maximum payload along
 positions (:data:`STAT_NAMES`; :func:`stat_columns` makes them the sweep's columns).
 
 The compiled pass decides the reach, the zero struts, the sliders on their columns and the
-active struts within their telescopic ranges as :mod:`pkmflex.validation` does; where it cannot
+active struts within their telescopic ranges as :mod:`pkmflex.engine.poses` does; where it cannot
 decide (a possibly singular ``J_a``, a non-finite value) it flags the design, which is then
-evaluated again through :func:`pkmflex.batches.evaluate`, whose checks are the definition
+evaluated again through :func:`pkmflex.engine.batches.evaluate`, whose checks are the definition
 (:func:`exact_stats`). Both give the same row; the metrics are taken over the samples
 where the model is defined (reason ``valid``, ``slider off column`` or ``strut out of
 telescopic range``), NaN if there are none. The compiled functions call nothing outside this
@@ -97,7 +97,8 @@ N_STATS = len(STAT_NAMES)
 #: The limits a payload can hit, in the order of the binding index of the statistics.
 LIMIT_NAMES = ("d_alpha",) + JOINTS
 
-#: Units of the sweep's columns (parameters' units are those of :data:`pkmflex.parameters.UNITS`).
+#: Units of the sweep's columns (parameters' units are those of
+#: :data:`pkmflex.model.parameters.UNITS`).
 UNITS = {
     "n_samples": "-",
     "n_invalid": "-",
@@ -120,7 +121,7 @@ def _limit(a, b, c, on, k, n_p, d_p, w_p, n_m, d_m, w_m, exc, fin):
     """One limit |a + b F| <= c of the payload F >= 0 along +X and -X: the running minimum of
     the load at which it binds, kept as a fraction num/den (den = |b|; den = 0: no bound) so
     that the minimum over the limits takes no division; ``exc``: the first limit exceeded at
-    F = 0. The scalar form of :func:`pkmflex.simulation.largest_load`."""
+    F = 0. The scalar form of :func:`pkmflex.motion.simulation.largest_load`."""
     free = (b == 0.0) | (not on)
     den = 0.0 if free else abs(b)
     sa = a if b > 0.0 else -a
@@ -398,7 +399,7 @@ def design_bounds(values: np.ndarray) -> np.ndarray:
 
 # -- the exact path -------------------------------------------------------------------------------
 def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) -> dict:
-    """The statistics of one design through :func:`pkmflex.batches.evaluate` (the checks'
+    """The statistics of one design through :func:`pkmflex.engine.batches.evaluate` (the checks'
     definition); writes ``out`` (N_STATS,) as :func:`_path_stats` does and returns the
     per-sample values (NaN where the model is not defined) with the reason codes."""
     robot = design_machine(params, actuators, limits.cond_max)

@@ -1,9 +1,9 @@
 """Design sweeps: many designs x the paper's cases along a path, locally or on a Dask cluster.
 
-:func:`sweep` evaluates every design of a table (:mod:`pkmflex.designs`) for every case along a
-trajectory (default: the paper's path, 1001 samples) and returns one row per design and case
-(:mod:`pkmflex.metrics`): the design's parameters, ``case``, ``status`` (``"ok"``, the reason of
-the first invalid sample, or why the design is not a valid machine) and the metrics. A bad
+:func:`sweep` evaluates every design of a table (:mod:`pkmflex.design.designs`) for every case
+along a trajectory (default: the paper's path, 1001 samples) and returns one row per design and case
+(:mod:`pkmflex.design.metrics`): the design's parameters, ``case``, ``status`` (``"ok"``, the
+reason of the first invalid sample, or why the design is not a valid machine) and the metrics. A bad
 design is a row, never an aborted sweep.
 
 The designs are cut into partitions of consecutive designs, each carrying about
@@ -99,7 +99,7 @@ def run_partition(
     """Rows (design-major: every case of a design in turn) for the designs of ``table``,
     numbered from ``start``, as ``{column: (R,) array}``.
 
-    ``chosen``: the :class:`~pkmflex.metrics.Metric` objects to report (they travel with the
+    ``chosen``: the :class:`~pkmflex.design.metrics.Metric` objects to report (they travel with the
     task, so a metric registered in the calling process also runs on a cluster's workers).
     ``exact=True`` evaluates every design through
     :func:`~pkmflex.design.path_statistics.exact_stats` instead
@@ -376,7 +376,7 @@ def sweep(
     Parameters
     ----------
     designs : dict (grid spec), list of dicts, pandas.DataFrame or DesignTable
-        The designs, see :func:`pkmflex.designs.design_table`; parameters not given are those
+        The designs, see :func:`pkmflex.design.designs.design_table`; parameters not given are those
         of ``base`` (default :meth:`Parameters.paper`).
     cases : sequence
         Paper case names (``"none"``, ``"one"``, ``"two"``) or actuator lists.

@@ -11,17 +11,17 @@ the conditioning of ``J_a``. The values (``cond``, ``d_alpha``, ``tau``, the pay
 wherever the model itself is defined (``model_valid``: reachable, no zero strut, regular, finite),
 so that a region the machine could only reach with longer struts or columns still shows its
 numbers; ``valid`` is the feasible workspace, where every check passes. All values come from
-one compiled kernel, ``design_chain`` (:mod:`pkmflex.kernels`), through
-:func:`pkmflex.batches.evaluate`.
+one compiled kernel, ``design_chain`` (:mod:`pkmflex.engine.kernels`), through
+:func:`pkmflex.engine.batches.evaluate`.
 
 On request the map also carries (:attr:`WorkspaceMap.extra`, each also an attribute):
 
-- ``distributions=``: for each other force distribution (:mod:`pkmflex.distributions`) its
+- ``distributions=``: for each other force distribution (:mod:`pkmflex.forces.distributions`) its
   ``d_alpha_<key>`` and ``tau_<key>`` (``<key>`` the strategy with ``_`` for ``-``, e.g.
   ``d_alpha_min_deformation``), with ``force_ratio``, the least ``max_j |tau_j| / tau_max_j``
   over every balancing distribution, and ``infeasible`` (``force_ratio > 1``: no distribution
   within ``tau_max``; the constrained strategies' values are NaN there). From the emitted
-  redundancy kernel and the per-sample programs of :mod:`pkmflex.lpsolve`.
+  redundancy kernel and the per-sample programs of :mod:`pkmflex.forces.exact`.
 - ``stiffness=``: the principal stiffnesses ``k_principal`` of the position-controlled
   stiffness model (MODEL.md, "Stiffness"), the softest ``k_min``, and the stiffness along each
   coordinate, ``k_x``, ``k_y`` (N/m) and ``k_alpha`` (N m/rad): the load along that coordinate
@@ -255,10 +255,10 @@ def workspace_map(
         Count a slider off its column, an active strut outside its telescopic range, as invalid
         (default on; the values are computed there all the same).
     progress : None, True or callable(done, total)
-        Progress of the evaluation, see :func:`pkmflex.batches.evaluate`.
+        Progress of the evaluation, see :func:`pkmflex.engine.batches.evaluate`.
     distributions : str or sequence of str, optional
         Other force distributions to map, among ``"weighted"``, ``"min-deformation"``,
-        ``"min-max-force"`` (:mod:`pkmflex.distributions`, limits ``tau_max``). Each adds
+        ``"min-max-force"`` (:mod:`pkmflex.forces.distributions`, limits ``tau_max``). Each adds
         ``d_alpha_<key>`` (nr, nx) rad and ``tau_<key>`` (5, nr, nx) N, ``<key>`` the name
         with ``_`` for ``-``; any adds ``force_ratio`` (nr, nx), the least
         ``max_j |tau_j| / tau_max_j`` of the balancing forces, and ``infeasible`` (nr, nx) bool,
@@ -437,8 +437,8 @@ def write(
     m: WorkspaceMap, out_dir, formats=("npz",), figures: bool = True, prefix: str = "ws"
 ) -> list:
     """Write a map into ``out_dir``: ``<prefix>.npz`` and/or ``<prefix>.parquet``, and the
-    heatmaps ``<prefix>_<map>.png`` (:func:`pkmflex.design_plots.workspace_figures`); returns
-    the paths written."""
+    heatmaps ``<prefix>_<map>.png`` (:func:`pkmflex.plots.design_figures.workspace_figures`);
+    returns the paths written."""
     from pathlib import Path
 
     out = Path(out_dir)

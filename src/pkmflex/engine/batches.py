@@ -1,13 +1,13 @@
 """The one chunk loop behind every :class:`~pkmflex.Manipulator` method and :func:`simulate`.
 
-:func:`evaluate` runs a row of :data:`pkmflex.quantities.QUANTITIES` over a batch of any size
+:func:`evaluate` runs a row of :data:`pkmflex.engine.quantities.QUANTITIES` over a batch of any size
 in chunks of :data:`CHUNK` samples (:data:`ROW_CHUNK_FACTOR` times that for the row kernels).
 The public API's kernels (rows marked ``rows``) read the users' ``(N, 3)`` rows in place and
 write the result's rows directly, each sample's reason code of the input and pose checks with
-them, and flag (:data:`pkmflex.posecodes.TO_CONFIRM`) the samples whose outputs the checks
+them, and flag (:data:`pkmflex.engine.poses.TO_CONFIRM`) the samples whose outputs the checks
 after them must look at; a chunk they flag none in needs no pass after them. The others get,
 per chunk, the inputs converted to their structure-of-arrays layout, a reason code per sample
-(:mod:`pkmflex.validation`), the inverse kinematics for the pose checks, and their outputs
+(:mod:`pkmflex.engine.poses`), the inverse kinematics for the pose checks, and their outputs
 copied into one preallocated result. Then the singularity, feasibility and finiteness checks of
 the outputs. Errors name the sample's index in the whole batch; an optional progress hook is
 called after every chunk.
@@ -130,7 +130,7 @@ def evaluate(
     ----------
     robot : Manipulator
     name : str
-        Row of :data:`~pkmflex.quantities.QUANTITIES`.
+        Row of :data:`~pkmflex.engine.quantities.QUANTITIES`.
     p : (3,) or (N, 3) array_like
         Pose(s) (m, m, rad).
     on_invalid : {"raise", "mask"}
@@ -148,7 +148,7 @@ def evaluate(
         Arrays to write the result into instead of new ones (:func:`result_arrays`): for a row
         with one kept output, an array of the result's shape; otherwise an object with one
         attribute per kept output (a result of an earlier call of the same size, e.g. a
-        :class:`~pkmflex.results.Deformation`). Returned filled; on an error, partly written.
+        :class:`~pkmflex.model.results.Deformation`). Returned filled; on an error, partly written.
     **inputs
         The row's batched inputs (``pdot``, ``pddot``, ``f_ext``), each ``(3,)`` or ``(N, 3)``.
 
@@ -348,7 +348,7 @@ def _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond):
 
 def result_arrays(qty, kept, n, single, given, inputs):
     """``({name: (n, *shape) float64 array}, {name: the caller's array})`` of the kept outputs
-    ``kept``: new arrays (from :mod:`pkmflex.resultpool`; no caller's), or the caller's
+    ``kept``: new arrays (from :mod:`pkmflex.engine.resultpool`; no caller's), or the caller's
     ``given`` (see :func:`evaluate`'s ``out``), checked, as views with the leading axis of
     ``n`` = 1 for a single sample.
 

@@ -85,7 +85,7 @@ def require(n_samples: int, bytes_per_sample: int, what: str, advice: str = ADVI
     ------
     MemoryBudgetError
         If the estimate exceeds :data:`USABLE_FRACTION` of :func:`available_bytes`, after
-        the result pool has freed the memory it held (:func:`pkmflex.resultpool.release`).
+        the result pool has freed the memory it held (:func:`pkmflex.engine.resultpool.release`).
     """
     need = int(n_samples) * int(bytes_per_sample)
     free = available_bytes()

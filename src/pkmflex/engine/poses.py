@@ -3,7 +3,7 @@
 Inputs are converted to float64 batches. Each sample then gets a reason code (:data:`REASONS`,
 0 = valid), the input and pose checks emitted with the kernels (the public API's row kernels
 compute them as they go, the other kernels' chunks get them in one compiled pass; see
-:mod:`pkmflex.posecodes`), in this order, the first failing check giving the reason:
+:mod:`pkmflex.engine.poses`), in this order, the first failing check giving the reason:
 
 1. ``non-finite input``: a NaN or inf in the pose, rates, accelerations or wrench;
 2. ``alpha out of range``: ``|alpha| > ALPHA_MAX`` (1e6 rad), beyond which the kernels' sine
@@ -351,8 +351,8 @@ def _limits(params, alpha_max, strut_min, columns, struts, cond_max):
     struts 1-3 (lower, upper; ``[-inf, inf]`` for a strut not checked, which every length that
     passes the finiteness check before it meets); the ``cond_max`` above which a row kernel
     flags a sample's condition estimate for the exact check (inf: no singularity check); and the
-    small-deformation limits of :mod:`pkmflex.validity`, ``D_ALPHA_MAX``, the reciprocals of the
-    struts' scales and ``STRAIN_MAX``, beyond which the deformation kernel flags a sample."""
+    small-deformation limits of :mod:`pkmflex.engine.validity`, ``D_ALPHA_MAX``, the reciprocals of
+    the struts' scales and ``STRAIN_MAX``, beyond which the deformation kernel flags a sample."""
 
     at = machine.slot
     v = np.empty(len(machine.POSE_LIMITS))

@@ -1,10 +1,10 @@
 """The table of quantities: what each :class:`~pkmflex.Manipulator` method computes.
 
-One row per public method: the kernel of :mod:`pkmflex.kernels` that computes it, the named
+One row per public method: the kernel of :mod:`pkmflex.engine.kernels` that computes it, the named
 inputs after the pose, the arrays the kernel writes (rows per sample and the shape each sample
 takes in the result), which checks apply beyond the pose checks every method runs, and how the
-result is assembled. :mod:`pkmflex.batches` runs any row over a batch; adding a quantity is one
-kernel plus one row here (and a one-line method).
+result is assembled. :mod:`pkmflex.engine.batches` runs any row over a batch; adding a quantity is
+one kernel plus one row here (and a one-line method).
 """
 
 from __future__ import annotations
@@ -35,8 +35,8 @@ class Quantity:
     Attributes
     ----------
     kernel : str or callable
-        Name of the kernel in :mod:`pkmflex.kernels` (or a function with its signature); it is
-        called as ``kernel(p, *inputs, theta, [w], *constants, *outputs)`` on ``(3, n)``
+        Name of the kernel in :mod:`pkmflex.engine.kernels` (or a function with its signature); it
+        is called as ``kernel(p, *inputs, theta, [w], *constants, *outputs)`` on ``(3, n)``
         chunks (on record views of ``(n, 3)`` rows with ``rows``).
     inputs : tuple of str
         Batched inputs after ``p``, each ``(3,)`` or ``(N, 3)``: ``"pdot"``, ``"pddot"``,
@@ -65,7 +65,7 @@ class Quantity:
         cos(beta_2)) is what the pose checks need, so no inverse kinematics runs before it.
     rows : bool
         The kernel reads and writes the users' rows, ``(n, k)`` arrays viewed as records
-        (:func:`pkmflex.layout.records`), instead of ``(3, n)`` / ``(k, n)`` columns, so its
+        (:func:`pkmflex.engine.layout.records`), instead of ``(3, n)`` / ``(k, n)`` columns, so its
         outputs are written straight into the result, with no copy; it also takes the limits
         of the pose checks after the constants and writes every sample's reason code of the
         pose checks (and of a non-finite input) into an int8 array after its outputs.
@@ -82,7 +82,7 @@ class Quantity:
         built, e.g. a warning where a model leaves its validity; None for no check.
     flags_check : bool
         The row kernel flags every sample ``check`` would find (its code
-        :data:`pkmflex.posecodes.TO_CONFIRM`), so ``check`` runs only on a batch where a
+        :data:`pkmflex.engine.poses.TO_CONFIRM`), so ``check`` runs only on a batch where a
         sample was flagged.
     feasibility : str or None
         Name of an output holding, per sample, the least ratio ``max_j |tau_j| / tau_max_j``

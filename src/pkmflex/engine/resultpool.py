@@ -14,7 +14,7 @@ or ``np.frombuffer`` of it. The memory goes back to the pool only when the block
 that is, when nothing can read or write it any more.
 
 ``set_limit(0)`` turns the pool off and frees what it holds; :func:`disabled` does so for a
-``with`` block, :func:`release` frees it and keeps the limit; :func:`pkmflex.memory.require`
+``with`` block, :func:`release` frees it and keeps the limit; :func:`pkmflex.engine.memory.require`
 frees it before it refuses a run. The pool is per process (a Dask worker has its own).
 """
 

@@ -38,7 +38,7 @@ def _strut_scale(params) -> np.ndarray:
 
 def inverse_strut_scale(params) -> np.ndarray:
     """(3,) the reciprocals of :func:`_strut_scale` (1/m), by which every strain here (and the
-    deformation kernel's flag, ``pkmflex.posecodes.limits``) multiplies."""
+    deformation kernel's flag, ``pkmflex.engine.poses.limits``) multiplies."""
     return 1.0 / _strut_scale(params)
 
 

@@ -29,7 +29,8 @@ def forces_chain(
     """Actuator forces by a strategy over a ``(3, n)`` chunk. ``out_s`` (1, n): the least max
     ratio s*; ``out_checks`` (n_joints + 2, n): the joint coordinates, cos(beta_1), cos(beta_2).
 
-    With five active actuators, one emitted pass (:data:`pkmflex.kernels.ONE_PASS_DISTRIBUTIONS`)
+    With five active actuators, one emitted pass
+    (:data:`pkmflex.engine.kernels.ONE_PASS_DISTRIBUTIONS`)
     settles almost every sample; the redundancy kernel and :func:`pkmflex.exact.distribute`
     run again only for the samples it leaves (degenerate or infeasible ones). Otherwise the
     redundancy kernel, then :func:`pkmflex.exact.distribute`, and the inverse kinematics for

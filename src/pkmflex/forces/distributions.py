@@ -16,8 +16,8 @@ The first two are closed forms and ignore the limits; the last two are the exact
 small linear programs, and a sample where no balancing tau fits within ``tau_max`` is
 ``"infeasible"`` (raised with its index, or masked). The physics (the minimum-norm forces,
 the projector onto the null space, d_alpha affine in tau) comes from the emitted kernel
-``pkmflex.kernels.redundancy_chain``; the programs are solved per sample by
-:mod:`pkmflex.lpsolve`.
+``pkmflex.engine.kernels.redundancy_chain``; the programs are solved per sample by
+:mod:`pkmflex.forces.exact`.
 
 For the maximum payload, ``"optimal"`` is the largest payload for which *some* balancing tau
 within the limits keeps ``|d_alpha| <= allow`` (a linear program in the payload and lambda).
@@ -136,7 +136,7 @@ def settings(distribution, tau_max, weights):
 
 # -- the family itself -------------------------------------------------------------------------
 def family(robot, o: dict):
-    """:class:`~pkmflex.results.ForceFamily` from the redundancy kernel's outputs ``o`` (the
+    """:class:`~pkmflex.model.results.ForceFamily` from the redundancy kernel's outputs ``o`` (the
     ``"redundancy"`` row: tau, P, a0, b, for one sample or (N, ...)); the basis of the null
     space is the eigenvectors of the projector P with eigenvalue 1 (NaN where masked)."""
 

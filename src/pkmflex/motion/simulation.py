@@ -1,7 +1,7 @@
 """Forces and deformation along a trajectory, and the maximum horizontal payload (Section 4).
 
 :func:`simulate` evaluates the actuator forces and the flexible deformation of a
-:class:`~pkmflex.Manipulator` at every sample of a :class:`~pkmflex.trajectory.Trajectory`.
+:class:`~pkmflex.Manipulator` at every sample of a :class:`~pkmflex.motion.trajectory.Trajectory`.
 :meth:`SimulationResult.max_payload` gives, per instant, the largest horizontal force the
 machine can carry within an allowable angular deformation and actuator force limits
 (MODEL.md, last paragraph), in closed form: the forces and the deformation are affine in the
@@ -44,7 +44,7 @@ class Payload:
     d_alpha_allow : allowable |d_alpha| (rad)
     tau_max : (n_joints,) force limits (N), joint order; only active actuators count
     distribution : the force distribution under which the payload is carried
-        (:data:`pkmflex.distributions.PAYLOAD_DISTRIBUTIONS`); with ``"optimal"`` and
+        (:data:`pkmflex.forces.distributions.PAYLOAD_DISTRIBUTIONS`); with ``"optimal"`` and
         ``"min-deformation"``, ``binding`` names the limits that bind together, joined by '+'
     """
 
@@ -80,7 +80,8 @@ class SimulationResult:
     U : (N, 3) compatibility d l_i / d alpha (m/rad)
     actuators : the active actuators
     robot : the machine simulated (used by :meth:`max_payload`)
-    distribution : the force distribution of ``tau`` (:data:`pkmflex.distributions.STRATEGIES`)
+    distribution : the force distribution of ``tau``
+    (:data:`pkmflex.forces.distributions.STRATEGIES`)
     tau_max : (n_joints,) the force limits it was given (N), or None
     weights : (n_joints,) the weights of ``"weighted"``, or None
     """
@@ -143,7 +144,7 @@ class SimulationResult:
         progress : callable(done, total), True or None
             Progress report, see :func:`simulate`.
         distribution : str or None
-            One of :data:`pkmflex.distributions.PAYLOAD_DISTRIBUTIONS`; None (default): the
+            One of :data:`pkmflex.forces.distributions.PAYLOAD_DISTRIBUTIONS`; None (default): the
             distribution this result was simulated with, its weights included
             (``"min-norm"`` unless :func:`simulate` was told otherwise).
         weights : float, (n_joints,) array_like, dict or None
@@ -230,7 +231,7 @@ class SimulationResult:
     @property
     def validity(self) -> list[str]:
         """Where the result leaves the small-deformation model's validity, one line per
-        limit exceeded (:mod:`pkmflex.validity`); empty when it holds everywhere."""
+        limit exceeded (:mod:`pkmflex.engine.validity`); empty when it holds everywhere."""
         return validity.findings(self.robot.params, self.d_alpha, self.u, self.u_joint)
 
     def columns(self, payload: Payload | None = None) -> dict:
@@ -266,7 +267,7 @@ class SimulationResult:
 
     def write(self, path, payload: Payload | None = None, fmt: str | None = None) -> None:
         """Write the result as CSV, Parquet or ``.npz`` (``fmt`` or the extension of
-        ``path``; see :mod:`pkmflex.output`), one row per sample."""
+        ``path``; see :mod:`pkmflex.io.tables`), one row per sample."""
         tables.write(path, self.columns(payload), fmt)
 
 

@@ -38,7 +38,7 @@ class RunSummary:
     binding : collections.Counter
         Samples per binding limit of the maximum payload.
     outside_validity : int
-        Samples outside the small-deformation model's validity (:mod:`pkmflex.validity`).
+        Samples outside the small-deformation model's validity (:mod:`pkmflex.engine.validity`).
     validity : list of str
         Its findings on the first piece that has any.
     path : Path or None
@@ -91,7 +91,7 @@ def stream_simulation(
         A planned motion (then ``n`` samples of it are made piece by piece) or a sampled
         trajectory (``n`` ignored).
     n : int, optional
-        Samples of a :class:`~pkmflex.trajectory.Motion`.
+        Samples of a :class:`~pkmflex.motion.trajectory.Motion`.
     path : str or Path, optional
         File to write every sample to (:meth:`SimulationResult.columns` layout, with the
         maximum payload); None writes nothing (only the summary is kept).

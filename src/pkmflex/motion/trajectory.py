@@ -448,7 +448,7 @@ class Motion:
     def trajectory(self, n: int) -> Trajectory:
         """The motion at ``n`` uniform instants from 0 to the duration (``n >= 2``).
 
-        Raises :class:`~pkmflex.memory.MemoryBudgetError` if ``n`` samples do not fit in
+        Raises :class:`~pkmflex.engine.memory.MemoryBudgetError` if ``n`` samples do not fit in
         the memory available (sample in pieces with :meth:`piece` then).
         """
         n = sample_count(n)

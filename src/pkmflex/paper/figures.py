@@ -197,7 +197,7 @@ def stiffness_figures(out_dir, t, comp: dict, finite_text: str, payload_text: st
     ----------
     out_dir : folder to write into (must exist)
     t : (N,) times (s)
-    comp : the result of :func:`pkmflex.stiffness_study.run`
+    comp : the result of :func:`pkmflex.paper.stiffness_study.run`
     finite_text : where the finite stiffnesses come from, for the titles
     payload_text : description of the payload, for the titles
 
@@ -288,7 +288,7 @@ def distribution_figures(out_dir, t, dist: dict, payload_text: str, limits_text:
     ----------
     out_dir : folder to write into (must exist)
     t : (N,) times (s)
-    dist : the result of :func:`pkmflex.distribution_study.run`
+    dist : the result of :func:`pkmflex.paper.distribution_study.run`
     payload_text : description of the payload, for the titles
     limits_text : the limits of the maximum payload, for the titles
 

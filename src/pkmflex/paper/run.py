@@ -38,8 +38,8 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
 
     Returns ``{case: {"free", "loaded": SimulationResult, "payload+", "payload-": Payload}}``,
     the trajectory under the key ``"trajectory"``, the stiffness model beside Eq. 49
-    (:func:`pkmflex.stiffness_study.run`) under ``"stiffness"`` and the force distributions
-    side by side (:func:`pkmflex.distribution_study.run`) under ``"distributions"``.
+    (:func:`pkmflex.paper.stiffness_study.run`) under ``"stiffness"`` and the force distributions
+    side by side (:func:`pkmflex.paper.distribution_study.run`) under ``"distributions"``.
     """
     # imported here: the trajectory and simulation modules take their defaults from this one
 
@@ -217,7 +217,7 @@ def not_conclusive(runs: dict, study: PaperStudy = STUDY) -> list[str]:
     A run too coarse to conclude: a phase of the S-profile holds fewer than
     :data:`MIN_SAMPLES_PER_PHASE` samples, or a conclusion changes when only every other
     sample is used (the sampled maxima have not converged). A run outside the deformation
-    model's validity (:mod:`pkmflex.validity`) concludes nothing about the machine.
+    model's validity (:mod:`pkmflex.engine.validity`) concludes nothing about the machine.
     """
     out = []
     traj = runs["trajectory"]
@@ -317,7 +317,7 @@ def reproduce(
     dpi: int = 120,
 ) -> str:
     """Run the study and write Figs. 2-8 (``fig_format``: png, svg or pdf, and CSV), Fig. 1
-    reconstructed (the machine at the start pose, :func:`pkmflex.drawing.figure1`), every
+    reconstructed (the machine at the start pose, :func:`pkmflex.plots.drawing.figure1`), every
     sample as CSV, and ``summary.md`` / ``summary.csv`` into ``out_dir``; return the summary
     as Markdown. ``dpi`` is the resolution of PNG figures.
 

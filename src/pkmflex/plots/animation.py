@@ -1,6 +1,6 @@
 """The machine moving along a trajectory (matplotlib and pillow; extra ``plot``).
 
-Each frame draws the machine at one sample (:class:`~pkmflex.drawing.MachineDrawing`) with
+Each frame draws the machine at one sample (:class:`~pkmflex.plots.drawing.MachineDrawing`) with
 the force colours and the platform's deformation magnified (the factor printed on the frame),
 the time, and below it the traces of d_alpha and of the actuator forces with a cursor at that
 time. A GIF is written with pillow from the canvas, the still parts drawn once and only the

@@ -6,7 +6,7 @@ strut longer than its two parts shows the gap between them) and the platform A-B
 matplotlib Axes, in metres, with the pivots labelled as in the paper (A, B, D_i, E_i). Given the
 actuator forces, the struts are coloured by their force and each slider with its link by the
 slider's force (the model has no other member force). :meth:`MachineDrawing.update` moves the
-same artists to another pose, which is how :mod:`pkmflex.animation` draws its frames.
+same artists to another pose, which is how :mod:`pkmflex.plots.animation` draws its frames.
 Every coordinate comes from the compiled inverse kinematics of :class:`~pkmflex.Manipulator`.
 """
 

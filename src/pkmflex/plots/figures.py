@@ -384,7 +384,7 @@ def payload_figure(
 
 
 def tracking_figure(path, result, title: str = "Tracking under force limits"):
-    """Tracking error and actuator forces of a :class:`~pkmflex.tracking.TrackingResult`,
+    """Tracking error and actuator forces of a :class:`~pkmflex.motion.tracking.TrackingResult`,
     with the intervals where a force limit bites shaded; PNG with its data as CSV.
 
     Parameters

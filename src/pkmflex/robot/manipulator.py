@@ -72,16 +72,17 @@ class Manipulator:
     Notes
     -----
     Every method takes one sample or a batch of any size, run in chunks by
-    :func:`pkmflex.batches.evaluate` (``progress=True`` or a callable ``progress(done, total)``
-    reports the chunks), and checks its inputs in one place (:mod:`pkmflex.validation`): shapes and
-    finiteness, reachability of both links, strut lengths > 0, optionally the sliders on their
+    :func:`pkmflex.engine.batches.evaluate` (``progress=True`` or a callable ``progress(done,
+    total)``
+    reports the chunks), and checks its inputs in one place (:mod:`pkmflex.engine.poses`): shapes
+    and finiteness, reachability of both links, strut lengths > 0, optionally the sliders on their
     columns, and, where the active Jacobian is inverted (:meth:`actuator_forces`,
     :meth:`deformation`), its conditioning. The kinematic and dynamic quantities (``q``, ``J``,
     ``Q``, ``M``, ``C``, ``G``) are well defined at a singular ``J_a``, so those methods do not
     refuse it; :meth:`check_poses` reports every check. By default the first bad sample raises
     :class:`~pkmflex.InvalidSampleError`; with ``on_invalid="mask"`` a method returns a
-    :class:`~pkmflex.validation.Masked` result instead: the usual value with NaN at the bad
-    samples, plus a :class:`~pkmflex.validation.PoseReport` (``valid``, reason codes, counts).
+    :class:`~pkmflex.engine.poses.Masked` result instead: the usual value with NaN at the bad
+    samples, plus a :class:`~pkmflex.engine.poses.PoseReport` (``valid``, reason codes, counts).
     """
 
     def __init__(
@@ -259,7 +260,7 @@ class Manipulator:
         actuators.
 
         Solves J_a^T tau_a = Q - Q_ext; ``f_ext`` = (Fx, Fy, Mz) at A, ``(3,)`` or ``(N, 3)``.
-        Among the balancing forces, ``distribution`` picks (:mod:`pkmflex.distributions`):
+        Among the balancing forces, ``distribution`` picks (:mod:`pkmflex.forces.distributions`):
         ``"min-norm"`` the least 2-norm (default), ``"weighted"`` the least
         ``tau^T W tau``, W = diag(``weights``) (default ``1 / tau_max^2``),
         ``"min-deformation"`` the least ``|d_alpha|`` with every ``|tau_j| <= tau_max_j``,
@@ -276,7 +277,7 @@ class Manipulator:
         one size that reuse it skip the cost of fresh memory (the README's Performance). It must
         not overlap an input; on an error it is left partly written. Without ``out``, a result
         of 1 MiB and more takes the memory of a dropped result of the same size
-        (:mod:`pkmflex.resultpool`).
+        (:mod:`pkmflex.engine.resultpool`).
         """
         if distribution == "stiffness":  # the stiffness model's forces (MODEL.md, "Stiffness")
             if weights is not None:
@@ -305,7 +306,7 @@ class Manipulator:
         on_invalid: str = "raise",
         progress=None,
     ):
-        """Every balancing force distribution: :class:`~pkmflex.results.ForceFamily` with the
+        """Every balancing force distribution: :class:`~pkmflex.model.results.ForceFamily` with the
         minimum-norm forces, an orthonormal basis of null(J_a^T) and d_alpha affine in tau
         (Eq. 49), per sample (MODEL.md, "Force distributions"). ``on_invalid="mask"`` returns
         ``Masked(ForceFamily, PoseReport)`` instead."""
