@@ -54,15 +54,16 @@ def machine_points(robot: Manipulator, p) -> dict:
     B = A + par.l0 * np.array([-math.sin(a), math.cos(a)])
     c = {1: -par.d / 2, 2: par.d / 2}
     pts = {"A": A, "B": B}
-    for i in range(1, N_SLIDERS + 1):
+    upper = {s: STRUT_ATTACHMENTS[s]["upper"] for s in STRUTS}
+    anchor = {s: STRUT_ATTACHMENTS[s]["anchor"] for s in STRUTS}
+    for i in range(1, N_SLIDERS + 1):  # each slider, then the upper joints riding on it
         pts[f"D{i}"] = np.array([c[i], ik.q[i - 1]])
-    for s in STRUTS:  # each strut's upper joint, where it is attached
-        anchor = STRUT_ATTACHMENTS[s]["anchor"]
-        if anchor == "base":
-            pts[STRUT_ATTACHMENTS[s]["upper"]] = np.array([0.0, par.H])
-        else:  # "slider<k>": the joint rides h above D_k
-            k = int(anchor.removeprefix("slider"))
-            pts[STRUT_ATTACHMENTS[s]["upper"]] = np.array([c[k], ik.q[k - 1] + par.h])
+        for s in STRUTS:
+            if anchor[s] == f"slider{i}":  # h above D_i
+                pts[upper[s]] = np.array([c[i], ik.q[i - 1] + par.h])
+    for s in STRUTS:
+        if anchor[s] == "base":
+            pts[upper[s]] = np.array([0.0, par.H])
     lengths = {}
     for i in present_struts(robot):
         E = pts[f"E{i}"]
