@@ -37,7 +37,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from derive.codegen.printer import KernelPrinter, code
+from derive.codegen.backends.numba.printer import KernelPrinter, code
 
 ROOT = Path(__file__).resolve().parent.parent
 CACHE_DIR = Path(__file__).resolve().parent / ".results"
@@ -137,7 +137,7 @@ def _kernel(name, doc, repl, reduced, printer) -> list:
 
 def render_single_pass(repl, reduced) -> str:
     """Source of both single-pass kernels from one CSE result (replacements, reduced outputs)."""
-    from derive.codegen.render import SINCOS
+    from derive.codegen.backends.numba.kernel_module import SINCOS
 
     poly = _kernel(
         "single_pass_chain",
@@ -207,7 +207,7 @@ def pkmflex_chain_ops():
     """(operations after CSE of pkmflex's emitted ``full_chain``, seconds), or (None, None)."""
     try:
         from derive.codegen import catalog
-        from derive.codegen.render import count_ops
+        from derive.codegen.cse import count_ops
 
         t0 = time.perf_counter()
         kernel = next(k for k in catalog.kernels()["chain.py"][2] if k.name == "full_chain")

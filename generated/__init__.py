@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "cf3ead1f6c07e0a97d060bd90b48047794feb5e9a709f5831337e60b33b68f0b"
+DERIVATION_SHA256 = "856e95842737aed04b5c129b8e36513e2f4926bb23a4f9ca56dcd62f99f73e7a"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

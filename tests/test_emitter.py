@@ -12,10 +12,10 @@ import pytest
 import sympy as sp
 
 from derive.codegen import emit
+from derive.codegen.backends.numba.kernel_module import render_kernel, render_module
+from derive.codegen.backends.numba.printer import KernelPrinter, code
 from derive.codegen.catalog import Finish, Kernel, plain, specialize
-from derive.codegen.printer import KernelPrinter, code
 from derive.codegen.program import Program
-from derive.codegen.render import render_kernel, render_module
 from derive.model.symbols import PARAMETERS, POSE, P
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -169,10 +169,10 @@ def test_row_kernels_are_vectorized_across_samples_without_gathers(name, widths,
     """The API's row kernels must stay vectorized: their record loads and stores done with
     shuffles, not gathers, and the body on packed (ymm or zmm) registers. A 2-D store, a flat
     index or a signed computed index among them turns the loop scalar or gathered (see
-    ``derive/codegen/render.py``), which no result shows; the machine code does. The code
-    must not be interleaved either (the vectorized body copied four times over, which a
-    reduction in the loop caused, and slower). Compiled
-    afresh (cached code cannot be inspected)."""
+    ``derive/codegen/backends/numba/kernel_module.py``), which no result shows; the machine
+    code does. The code must not be interleaved either (the vectorized body copied four times
+    over, which a reduction in the loop caused, and slower). Compiled afresh (cached code cannot
+    be inspected)."""
     import re
 
     import numba

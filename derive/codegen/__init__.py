@@ -13,6 +13,4 @@ The text of one language, ``derive/codegen/backends/<name>/`` (``backends/README
 - :mod:`derive.codegen.backends.numba`  the Numba CPU kernels: printer, module templates, pose
   checks, force-distribution programs
 
-:mod:`derive.codegen.printer` and :mod:`derive.codegen.render` are the Numba backend's printer
-and kernel-module template under their old names.
 """
