@@ -472,7 +472,7 @@ def environment(copy: Path, jit: bool) -> dict:
 
 
 PROBE = (
-    "import sys, pkmflex, pkmflex.generated, derive, bodies; "
+    "import sys, pkmflex, pkmflex.generated, derive; from reference import bodies; "
     "print(pkmflex.__file__); print(pkmflex.generated.__file__); print(derive.__file__); "
     "print(bodies.__file__)"
 )
