@@ -10,7 +10,7 @@ one kernel plus one row here (and a one-line method).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -256,17 +256,6 @@ QUANTITIES = {
         optional=("pdot", "pddot", "f_ext"),
         free=True,
     ),
-    "stiffness_forces": Quantity(
-        "deflection",
-        ("pdot", "pddot", "f_ext"),
-        kernel_outputs("deflection"),
-        "tau",
-        uses_active=True,
-        singular="cond",
-        result=tau_result,
-        free=True,
-        keep=("tau",),
-    ),
     "weighted_deformation": Quantity(
         "weighted_deformation_chain",
         ("pdot", "pddot", "f_ext"),
@@ -289,6 +278,11 @@ QUANTITIES = {
         result=_design,
     ),
 }
+
+# the stiffness model's forces: the deflection kernel, only tau kept (pdot, pddot required)
+QUANTITIES["stiffness_forces"] = replace(
+    QUANTITIES["deflection"], what="tau", result=tau_result, keep=("tau",), optional=("f_ext",)
+)
 
 
 def _raw(o):
