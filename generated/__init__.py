@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "856e95842737aed04b5c129b8e36513e2f4926bb23a4f9ca56dcd62f99f73e7a"
+DERIVATION_SHA256 = "4f353532107da2c8a60f0fb74b152ab7a5fc794b911d07ae35a518fa12755562"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

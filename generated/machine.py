@@ -7,6 +7,10 @@ Plain Python literals, no imports.
 Template: derive/codegen/backends/numba/package.py
 """
 
+#: The machine the kernels were derived for: 'paper' (MODEL.md), or 'struts<n>' (the family's
+#: machines with n struts, anchors and platform points in theta).
+MACHINE = "paper"
+
 #: Joint (actuator) coordinates in the kernels' row order.
 JOINTS = ("q1", "q2", "l1", "l2", "l3")
 

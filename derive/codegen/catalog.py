@@ -20,11 +20,10 @@ import sympy as sp
 
 from ..model import build, build_chain, build_design, build_stiffness, forward
 from ..model.assemble import build_redundancy
+from ..model.layout import MAX_STRUTS, PAPER, Layout, family
 from ..model.symbols import (
     ACCEL,
-    ACTIVE,
     JOINT_NAMES,
-    PARAMETERS,
     POSE,
     RATE,
     TAU,
@@ -33,14 +32,15 @@ from ..model.symbols import (
 )
 from .program import Definition, Program
 
-#: The rows of each input array a kernel can take.
-INPUT_ARRAYS = {
-    "p": POSE,
-    "pd": RATE,
-    "pdd": ACCEL,
-    "fext": WRENCH,
-    "tau": TAU,
-}
+
+def input_arrays(layout: Layout) -> dict:
+    """The rows of each input array a kernel of ``layout``'s machine can take."""
+    return {"p": POSE, "pd": RATE, "pdd": ACCEL, "fext": WRENCH, "tau": layout.tau}
+
+
+#: The rows of each input array a kernel of the paper's machine can take.
+INPUT_ARRAYS = input_arrays(PAPER)
+assert INPUT_ARRAYS["tau"] == TAU
 
 _POSE = tuple(str(s) for s in POSE)  # x, y, alpha
 _STRUTS = JOINT_NAMES[2:]  # l1, l2, l3
@@ -105,12 +105,14 @@ class Finish:
 
 class Module(NamedTuple):
     """A module of ``generated/``: ``helpers`` names the hand-written code its kernels call
-    (``"pose_checks"``, ``"pose_column_pass"``, ``"vector_programs"``), from the backend."""
+    (``"pose_checks"``, ``"pose_column_pass"``, ``"vector_programs"``), from the backend;
+    ``machine`` the layout of struts its kernels were derived for."""
 
     title: str
     eqs: str
     kernels: list
     helpers: tuple = ()
+    machine: Layout = PAPER
 
 
 @dataclass
@@ -128,6 +130,7 @@ class Kernel:
     layout: str = "columns"  # or "rows": the users' (N, k) rows, see render.render_kernel
     pose_checks: list | None = None  # rows only: q1, q2, l1, l2, l3, cb1, cb2 for _pose_reason
     validity: bool = False  # with pose_checks: flag its outputs d_alpha, u, u_joint's validity
+    machine: Layout = PAPER  # the layout of struts the kernel was derived for
 
 
 def specialize(prog, outputs, subs, suffix, where):
@@ -196,11 +199,24 @@ def _sin_cos(angle, n):
 _CHECK_ROWS = JOINT_NAMES + ("cos_beta1", "cos_beta2")
 
 
+def _joints(m):
+    """The joint coordinates q1, q2, l1, ..., ln of ``m``'s layout (expressions)."""
+    return [m.pos.q[1], m.pos.q[2]] + [m.pos.l[j] for j in m.layout.struts]
+
+
+def _names(layout):
+    """(joint names, strut names, "q1, q2, l1, ..."): the rows of the joint-space outputs."""
+    joints = layout.joint_names
+    return joints, joints[2:], ", ".join(joints)
+
+
 def _kinematics(m):
     prog = m.prog
-    q = [m.pos.q[1], m.pos.q[2], m.pos.l[1], m.pos.l[2], m.pos.l[3]]
+    joints, _, listed = _names(m.layout)
+    n = m.layout.n_struts
+    q = _joints(m)
     beta_sc = [m.pos.sb[1], m.pos.cb[1], m.pos.sb[2], m.pos.cb[2]]
-    phi_sc = [v for i in (1, 2, 3) for v in (m.pos.sphi[i], m.pos.cphi[i])]
+    phi_sc = [v for i in m.layout.struts for v in (m.pos.sphi[i], m.pos.cphi[i])]
     J = list(m.J)
     return (
         "Position and velocity analysis: inverse kinematics and Jacobian.",
@@ -208,26 +224,26 @@ def _kinematics(m):
         [
             Kernel(
                 "inverse_kinematics",
-                "Joint coordinates q = (q1, q2, l1, l2, l3) (m) and the sines and cosines of the "
+                f"Joint coordinates q = ({listed}) (m) and the sines and cosines of the "
                 "link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).",
                 ("p",),
                 [
-                    named("q", q, "joint coordinates (m)", JOINT_NAMES),
+                    named("q", q, "joint coordinates (m)", joints),
                     named("beta_sc", beta_sc, "sin, cos of beta_1, beta_2", _sin_cos("beta", 2)),
-                    named("phi_sc", phi_sc, "sin, cos of phi_1..phi_3", _sin_cos("phi", 3)),
+                    named("phi_sc", phi_sc, f"sin, cos of phi_1..phi_{n}", _sin_cos("phi", n)),
                 ],
                 plain(prog, q + beta_sc + phi_sc),
             ),
             Kernel(
                 "jacobian",
-                "Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).",
+                f"Jacobian J ({len(joints)}x3, row-major flat) with qdot = J pdot (Eqs. 9-15).",
                 ("p",),
                 [
                     matrix(
                         "J",
                         J,
-                        "J row-major, rows q1, q2, l1, l2, l3; columns x, y, alpha",
-                        JOINT_NAMES,
+                        f"J row-major, rows {listed}; columns x, y, alpha",
+                        joints,
                         _POSE,
                     )
                 ],
@@ -278,7 +294,7 @@ def _dynamics(m):
         "Implements Eqs. 1-43 (generalized force Q = M pddot + C + G).",
         [
             generalized,
-            checked(generalized, prog, m.pos),
+            *_twins([generalized], prog, m),
             Kernel(
                 "mass_matrix",
                 "Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part "
@@ -307,12 +323,19 @@ def _dynamics(m):
     )
 
 
-def _strut_outputs(dfm):
+def _twins(kernels, prog, m):
+    """The row twins (:func:`checked`) of ``kernels``: the paper's machine only (their pose
+    checks are written for its three struts); the family's kernels run on columns."""
+    return [] if m.layout.generic else [checked(k, prog, m.pos) for k in kernels]
+
+
+def _strut_outputs(dfm, layout):
     """u, u_joint and U of the struts."""
+    n, struts = layout.n_struts, layout.joint_names[2:]
     return [
-        vector("u", dfm["u"], "u1..u3 (m)", _STRUTS),
-        vector("u_joint", dfm["u_joint"], "uJ1..uJ3 (m)", _STRUTS),
-        vector("U", dfm["U"], "U1..U3 (m/rad)", _STRUTS),
+        vector("u", dfm["u"], f"u1..u{n} (m)", struts),
+        vector("u_joint", dfm["u_joint"], f"uJ1..uJ{n} (m)", struts),
+        vector("U", dfm["U"], f"U1..U{n} (m/rad)", struts),
     ]
 
 
@@ -329,7 +352,8 @@ def _deformation(m):
                 "compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation "
                 "d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.",
                 ("p", "pd", "pdd", "tau"),
-                _strut_outputs(dfm) + [scalar("d_alpha", dfm["d_alpha"], "d_alpha (rad)")],
+                _strut_outputs(dfm, m.layout)
+                + [scalar("d_alpha", dfm["d_alpha"], "d_alpha (rad)")],
                 plain(m.prog, outs),
                 uses_active=True,
             ),
@@ -340,7 +364,8 @@ def _deformation(m):
 def _chain(c):
     dfm = c.deform
     chain_out = list(c.tau) + [dfm["d_alpha"], c.cond]
-    tau = vector("tau", c.tau, "tau1..tau5 (N), 0 for inactive actuators", JOINT_NAMES)
+    joints = c.layout.joint_names
+    tau = vector("tau", c.tau, _tau_doc(c.layout, "0 for inactive actuators"), joints)
     d_alpha = scalar("d_alpha", dfm["d_alpha"], "d_alpha (rad)")
     cond = scalar("cond", c.cond, "condF(J_a^T J_a)")
     full = Kernel(
@@ -359,15 +384,16 @@ def _chain(c):
         "deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) "
         "under the minimum-norm forces, in one pass.",
         ("p", "pd", "pdd", "fext"),
-        [tau, *_strut_outputs(dfm), d_alpha, cond],
+        [tau, *_strut_outputs(dfm, c.layout), d_alpha, cond],
         plain(c.prog, chain_out + dfm["u"] + dfm["u_joint"] + dfm["U"]),
         uses_active=True,
     )
+    helpers = ("pose_checks", "pose_column_pass")
     return (
         "The full per-sample chain in one pass.",
         "Implements Eqs. 1-49 and the minimum-norm force distribution.",
-        [full, deformation, checked(full, c.prog, c.pos), checked(deformation, c.prog, c.pos)],
-        ("pose_checks", "pose_column_pass"),
+        [full, deformation, *_twins([full, deformation], c.prog, c)],
+        ("family_pose_column_pass",) if c.layout.generic else helpers,
     )
 
 
@@ -430,7 +456,7 @@ def _stiffness(s):
                 ("p", "pd", "pdd", "fext"),
                 [
                     vector("tau", s.tau, "tau1..tau5 (N), minimum norm", JOINT_NAMES),
-                    *_strut_outputs(dfm),
+                    *_strut_outputs(dfm, s.layout),
                     scalar("d_alpha", st.d_alpha_weighted, "weighted d_alpha (rad)"),
                     cond,
                 ],
@@ -448,13 +474,18 @@ def _stiffness(s):
     )
 
 
+def _tau_doc(layout, what):
+    """``tau1..tau<n> (N), <what>``."""
+    return f"tau1..tau{layout.n_joints} (N), {what}"
+
+
 def _design(c):
-    q = [c.pos.q[1], c.pos.q[2], c.pos.l[1], c.pos.l[2], c.pos.l[3]]
+    joints, _, listed = _names(c.layout)
     outs = [
-        named("q", q, "joint coordinates q1, q2, l1, l2, l3 (m)", JOINT_NAMES),
+        named("q", _joints(c), f"joint coordinates {listed} (m)", joints),
         named("cb", [c.pos.cb[1], c.pos.cb[2]], "cos(beta_1), cos(beta_2)", _CHECK_ROWS[5:]),
-        vector("tau", c.tau, "tau1..tau5 (N), 0 for inactive actuators", JOINT_NAMES),
-        vector("tau_fx", c.tau_fx, "d tau_j / d Fx for a force Fx at A (N/N)", JOINT_NAMES),
+        vector("tau", c.tau, _tau_doc(c.layout, "0 for inactive actuators"), joints),
+        vector("tau_fx", c.tau_fx, "d tau_j / d Fx for a force Fx at A (N/N)", joints),
         scalar("d_alpha", c.deform["d_alpha"], "d_alpha (rad)"),
         scalar("d_alpha_fx", c.d_alpha_fx, "d d_alpha / d Fx for a force Fx at A (rad/N)"),
         scalar("cond", c.cond, "condF(J_a^T J_a)"),
@@ -488,11 +519,14 @@ def _forward(m):
     h_defs, h = specialize(prog, Q, dict.fromkeys(ACCEL, 0), "_h", "pddot = 0")
     J_defs = plain(prog, list(m.J))
     defs = _merge(_merge(mass_defs, h_defs), J_defs)
+    layout = m.layout
     solve = Program(
-        inputs=POSE + RATE + TAU + WRENCH + ACTIVE + tuple(d.symbol for d in defs),
-        parameters=PARAMETERS,
+        inputs=POSE + RATE + layout.tau + WRENCH + layout.active + tuple(d.symbol for d in defs),
+        parameters=layout.parameters,
     )
-    pddot, cond = forward.forward_dynamics(solve, sp.Matrix(3, 3, M), h, m.J)
+    pddot, cond = forward.forward_dynamics(
+        solve, sp.Matrix(3, 3, M), h, m.J, layout.tau, WRENCH, layout.active
+    )
     return (
         "Forward dynamics: the platform accelerations that given actuator forces produce.",
         "Implements Eqs. 1-43 and 50, solved for pddot.",
@@ -521,8 +555,15 @@ _UPPER = tuple(
 )
 
 
+def _upper(joints):
+    """The upper triangle of a joint-space matrix, row by row: q1,q1  q1,q2  ...  ln,ln."""
+    return tuple(f"{a},{b}" for j, a in enumerate(joints) for k, b in enumerate(joints) if k >= j)
+
+
 def _redundancy(c):
-    P = [c.P[j, k] for j in range(5) for k in range(j, 5)]
+    joints, struts, _ = _names(c.layout)
+    n = len(joints)
+    P = [c.P[j, k] for j in range(n) for k in range(j, n)]
     b = list(c.b[2:])
     outs = list(c.tau) + P + [c.a0] + b + [c.cond]
     return (
@@ -538,15 +579,16 @@ def _redundancy(c):
                 "Frobenius condition number of J_a^T J_a, in one pass.",
                 ("p", "pd", "pdd", "fext"),
                 [
-                    vector("tau", c.tau, "tau1..tau5 (N), 0 for inactive actuators", JOINT_NAMES),
+                    vector("tau", c.tau, _tau_doc(c.layout, "0 for inactive actuators"), joints),
                     vector(
                         "P",
                         P,
-                        "P upper triangle row by row: (q1,q1), (q1,q2), ..., (l3,l3)",
-                        _UPPER,
+                        f"P upper triangle row by row: (q1,q1), (q1,q2), ..., ({joints[-1]},"
+                        f"{joints[-1]})",
+                        _upper(joints),
                     ),
                     scalar("a0", c.a0, "d_alpha at tau = 0 (rad)"),
-                    vector("b", b, "d d_alpha / d tau of l1, l2, l3 (rad/N)", _STRUTS),
+                    vector("b", b, f"d d_alpha / d tau of {', '.join(struts)} (rad/N)", struts),
                     scalar("cond", c.cond, "condF(J_a^T J_a)"),
                 ],
                 plain(c.prog, outs),
@@ -639,9 +681,25 @@ def _distribution(c):
     )
 
 
-def kernels():
-    """All emitted modules: {file name: :class:`Module`}, ``helpers`` the names of the
-    hand-written code the module's kernels call (empty for most)."""
+#: The modules emitted for a machine of the family (the stiffness model, whose chains are
+#: written for one strut per slider, and the one-pass distributions, written for five
+#: actuators, are the paper's machine's only).
+FAMILY_MODULES = (
+    "kinematics.py",
+    "dynamics.py",
+    "deformation.py",
+    "chain.py",
+    "design.py",
+    "forward.py",
+    "redundancy.py",
+)
+
+
+def kernels(layout: Layout = PAPER):
+    """All emitted modules for ``layout``'s machine: {file name: :class:`Module`}, ``helpers``
+    the names of the hand-written code the module's kernels call (empty for most)."""
+    if layout.generic:
+        return _family_kernels(layout)
     m = build()
     red = build_redundancy()
     modules = {
@@ -656,3 +714,28 @@ def kernels():
         "distribution.py": _distribution(red),
     }
     return {name: Module(*parts) for name, parts in modules.items()}
+
+
+def _family_kernels(layout):
+    m = build(layout)
+    parts = {
+        "kinematics.py": lambda: _kinematics(m),
+        "dynamics.py": lambda: _dynamics(m),
+        "deformation.py": lambda: _deformation(m),
+        "chain.py": lambda: _chain(build_chain(layout)),
+        "design.py": lambda: _design(build_design(layout)),
+        "forward.py": lambda: _forward(m),
+        "redundancy.py": lambda: _redundancy(build_redundancy(layout)),
+    }
+    modules = {}
+    for name in FAMILY_MODULES:
+        module = Module(*parts[name](), machine=layout)
+        for k in module.kernels:
+            k.machine = layout
+        modules[name] = module
+    return modules
+
+
+def family_layouts() -> tuple:
+    """The layouts of the family shipped in ``generated/family/``: 1 to 6 struts."""
+    return tuple(family(n) for n in range(1, MAX_STRUTS + 1))

@@ -14,37 +14,36 @@ from __future__ import annotations
 import sympy as sp
 
 from ..model import geometry
-from ..model.symbols import (
-    ACCEL,
-    ACTIVE,
-    JOINT_NAMES,
-    PARAMETER_NAMES,
-    PARAMETERS,
-    POSE,
-    RATE,
-    TAU,
-    WRENCH,
-)
-from .catalog import INPUT_ARRAYS, Output
+from ..model.layout import PAPER
+from ..model.symbols import ACCEL, JOINT_NAMES, POSE, RATE, WRENCH
+from .catalog import Output, input_arrays
 from .program import Program
 
-_STRUTS = JOINT_NAMES[2:]
 
-#: The slots of the pose checks' limit vector ``lim``, in order, with what each holds.
-POSE_LIMIT_DOCS = {
-    "x_min": "d/2 - L2: x above it (link 2 within reach)",
-    "x_max": "L1 - d/2: x below it (link 1 within reach)",
-    "alpha_max": "|alpha| at most this (rad)",
-    "strut_min": "every strut longer than this (m)",
-    "column_top": "H - h: the top of a slider's range (m), with the column check",
-    "columns": "1.0 with the column check (q1, q2 in [0, H - h]), 0.0 without",
-    **{f"{s}_lo": f"max({s}1, {s}2): {s} at least this (m), -inf unchecked" for s in _STRUTS},
-    **{f"{s}_hi": f"{s}1 + {s}2: {s} at most this (m), inf unchecked" for s in _STRUTS},
-    "cond_max": "sqrt(cond) above it is flagged to confirm (inf: no check)",
-    "d_alpha_max": "|d_alpha| above it leaves the small-deformation model (rad)",
-    **{f"{s}_inv_scale": f"1 / max({s}1, {s}2) (1/m), the scale of {s}'s strain" for s in _STRUTS},
-    "strain_max": "a strain bound above it leaves the small-deformation model",
-}
+def pose_limit_docs(struts) -> dict:
+    """The slots of the pose checks' limit vector ``lim`` for a machine with ``struts``, in
+    order, with what each holds (the struts' slots contiguous, strut by strut)."""
+    return {
+        "x_min": "d/2 - L2: x above it (link 2 within reach)",
+        "x_max": "L1 - d/2: x below it (link 1 within reach)",
+        "alpha_max": "|alpha| at most this (rad)",
+        "strut_min": "every strut longer than this (m)",
+        "column_top": "H - h: the top of a slider's range (m), with the column check",
+        "columns": "1.0 with the column check (q1, q2 in [0, H - h]), 0.0 without",
+        **{f"{s}_lo": f"max({s}1, {s}2): {s} at least this (m), -inf unchecked" for s in struts},
+        **{f"{s}_hi": f"{s}1 + {s}2: {s} at most this (m), inf unchecked" for s in struts},
+        "cond_max": "sqrt(cond) above it is flagged to confirm (inf: no check)",
+        "d_alpha_max": "|d_alpha| above it leaves the small-deformation model (rad)",
+        **{
+            f"{s}_inv_scale": f"1 / max({s}1, {s}2) (1/m), the scale of {s}'s strain"
+            for s in struts
+        },
+        "strain_max": "a strain bound above it leaves the small-deformation model",
+    }
+
+
+#: The slots of the paper's machine's limit vector ``lim``, in order, with what each holds.
+POSE_LIMIT_DOCS = pose_limit_docs(JOINT_NAMES[2:])
 POSE_LIMITS = tuple(POSE_LIMIT_DOCS)
 
 #: The reason codes the emitted pose checks write (those of the runtime's reasons), and
@@ -71,9 +70,10 @@ def arguments(k):
     """(inputs, outputs) of the kernel ``k`` in its call order: ``[(argument name, rows)]``
     (rows None for a constant whose width the catalog does not give) and ``[(argument name,
     Output)]`` (a finishing program's results first, then the outputs, then the codes)."""
-    inputs = [(a, len(INPUT_ARRAYS[a])) for a in k.inputs] + [("theta", len(PARAMETERS))]
+    arrays = input_arrays(k.machine)
+    inputs = [(a, len(arrays[a])) for a in k.inputs] + [("theta", len(k.machine.parameter_names))]
     if k.uses_active:
-        inputs.append(("w", len(ACTIVE)))
+        inputs.append(("w", len(k.machine.active)))
     inputs += [(c[0], c[2] if len(c) > 2 else None) for c in k.constants]
     if k.pose_checks:
         inputs.append(("lim", len(POSE_LIMITS)))
@@ -88,19 +88,25 @@ def _names(symbols):
     return tuple(str(s) for s in symbols)
 
 
-def _geometry():
+def _geometry(layout):
     """Sliders, struts, links, angles and the points each strut joins, from Eqs. 1-8."""
-    prog = Program(inputs=POSE + RATE, parameters=PARAMETERS)
-    pos = geometry.position_analysis(prog)
+    prog = Program(inputs=POSE + RATE, parameters=layout.parameters)
+    pos = geometry.position_analysis(prog, layout)
     sliders = tuple(str(pos.q[i]) for i in sorted(pos.q))
     struts = tuple(str(pos.l[i]) for i in sorted(pos.l))
-    if sliders + struts != JOINT_NAMES:
-        raise ValueError(f"joint order {JOINT_NAMES} is not sliders {sliders} + struts {struts}")
+    if sliders + struts != layout.joint_names:
+        raise ValueError(
+            f"joint order {layout.joint_names} is not sliders {sliders} + struts {struts}"
+        )
     attachments = {}
     for i, strut in zip(sorted(pos.l), struts):
         upper = pos.Ecol[i]
+        if layout.generic:
+            # E_i = a_i + on_i1 (c_1, q_1) + on_i2 (c_2, q_2): the anchor is in theta
+            attachments[strut] = {"upper": f"E{i}", "anchor": "theta", "lower": pos.point[i]}
+            continue
         on = [j for j in sorted(pos.q) if pos.q[j] in upper.free_symbols]
-        if len(on) > 1 or not upper.free_symbols <= set(PARAMETERS) | {pos.q[j] for j in on}:
+        if len(on) > 1 or not upper.free_symbols <= set(layout.parameters) | {pos.q[j] for j in on}:
             raise ValueError(f"E{i} is neither on one slider nor on the base")
         # strut i runs from B to E_i: E_i - B is its definition (Eq. 3)
         lower = {str(b).rsplit("_", 1)[0] for b in pos.B}
@@ -152,15 +158,17 @@ def _kernels(modules):
     return table
 
 
-def describe(modules) -> dict:
-    """The machine description of the catalog's ``modules`` ({file name: Module}): {name:
-    value} in the order ``generated/machine.py`` lists them, every value a plain literal."""
-    g = _geometry()
+def describe(modules, layout=PAPER) -> dict:
+    """The machine description of the catalog's ``modules`` ({file name: Module}) derived for
+    ``layout``: {name: value} in the order ``generated/machine.py`` lists them, every value a
+    plain literal."""
+    g = _geometry(layout)
     desc = {
-        "JOINTS": JOINT_NAMES,
+        "MACHINE": layout.name,
+        "JOINTS": layout.joint_names,
         "SLIDERS": g["sliders"],
         "STRUTS": g["struts"],
-        "N_JOINTS": len(JOINT_NAMES),
+        "N_JOINTS": layout.n_joints,
         "POSE": _names(POSE),
         "N_POSE": len(POSE),
         "WRENCH": _names(WRENCH),
@@ -168,16 +176,16 @@ def describe(modules) -> dict:
         "BETA": g["beta"],
         "PHI": g["phi"],
         "STRUT_ATTACHMENTS": g["attachments"],
-        "PARAMETERS": tuple(PARAMETER_NAMES),
+        "PARAMETERS": tuple(layout.parameter_names),
         "INPUT_ROWS": {
             INPUT_NAMES[a]: _names(rows)
             for a, rows in (("p", POSE), ("pd", RATE), ("pdd", ACCEL), ("fext", WRENCH))
         }
-        | {"tau": _names(TAU), "w": _names(ACTIVE)},
+        | {"tau": _names(layout.tau), "w": _names(layout.active)},
         "ARGUMENTS": {INPUT_NAMES[a]: a for a in INPUT_NAMES if INPUT_NAMES[a] != a},
         "INT8_OUTPUTS": (CODE.name,),
         "KERNELS": _kernels(modules),
-        "POSE_LIMITS": POSE_LIMITS,
+        "POSE_LIMITS": tuple(pose_limit_docs(g["struts"])),
         "REASON_CODES": dict(REASON_CODES),
     }
     return desc
@@ -185,6 +193,10 @@ def describe(modules) -> dict:
 
 #: What each name of the description is (the comments of ``generated/machine.py``).
 DOCS = {
+    "MACHINE": (
+        "The machine the kernels were derived for: 'paper' (MODEL.md), or 'struts<n>' (the "
+        "family's machines with n struts, anchors and platform points in theta)."
+    ),
     "JOINTS": "Joint (actuator) coordinates in the kernels' row order.",
     "SLIDERS": "The slider positions among JOINTS.",
     "STRUTS": "The strut lengths among JOINTS.",

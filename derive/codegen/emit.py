@@ -16,9 +16,10 @@ import re
 import sys
 from pathlib import Path
 
+from ..model.layout import PAPER
 from . import description
 from .backends import numba as BACKEND
-from .catalog import kernels
+from .catalog import family_layouts, kernels
 from .cse import count_ops
 
 #: The folder whose sources the digest covers: derive/.
@@ -40,27 +41,42 @@ def derivation_digest(root: Path = DERIVE) -> str:
     return h.hexdigest()
 
 
-def main(argv=None, log=print) -> dict:
-    """``main([OUTDIR])``: write the kernel modules, ``__init__.py`` and ``machine.py``; return
-    {kernel module: lines}."""
-    argv = sys.argv[1:] if argv is None else argv
-    out = Path(argv[0] if argv else "generated")
+def _write_package(out: Path, layout, package: str, digest: str, log) -> dict:
+    """Write the kernels of ``layout``'s machine, ``__init__.py`` and ``machine.py`` into
+    ``out`` (installed as ``package``); return {kernel module: lines}."""
     out.mkdir(parents=True, exist_ok=True)
-    (out / "__init__.py").write_text(BACKEND.render_init(derivation_digest()))
-    modules = kernels()
+    (out / "__init__.py").write_text(BACKEND.render_init(digest, package))
+    modules = kernels(layout)
     written = {}
     for fname, module in modules.items():
         text = BACKEND.render_module(module)
         (out / fname).write_text(text)
-        written[fname] = text.count("\n")
+        written[str(out / fname)] = text.count("\n")
         log(
             f"wrote {out / fname}: "
             + ", ".join(f"{k.name} ({count_ops(k)} ops)" for k in module.kernels)
         )
-    desc = description.describe(modules)
-    notes = {"POSE_LIMITS": description.POSE_LIMIT_DOCS}
+    desc = description.describe(modules, layout)
+    notes = {"POSE_LIMITS": description.pose_limit_docs(desc["STRUTS"])}
     (out / "machine.py").write_text(BACKEND.render_machine(desc, description.DOCS, notes))
     log(f"wrote {out / 'machine.py'}: {len(desc['KERNELS'])} kernels described")
+    return written
+
+
+def main(argv=None, log=print) -> dict:
+    """``main([OUTDIR])``: write the paper's machine's kernel modules, ``__init__.py`` and
+    ``machine.py`` into OUTDIR, and those of the family's machines into
+    ``OUTDIR/family/struts<n>/``; return {kernel module: lines}."""
+    argv = sys.argv[1:] if argv is None else argv
+    out = Path(argv[0] if argv else "generated")
+    digest = derivation_digest()
+    written = _write_package(out, PAPER, "pkmflex.generated", digest, log)
+    family = out / "family"
+    family.mkdir(exist_ok=True)
+    (family / "__init__.py").write_text(BACKEND.render_family_init())
+    for layout in family_layouts():
+        package = f"pkmflex.generated.family.{layout.name}"
+        written |= _write_package(family / layout.name, layout, package, digest, log)
     return written
 
 

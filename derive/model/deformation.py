@@ -12,20 +12,22 @@ a^u_i, a^l_i the accelerations of the centres of the upper and lower parts (Eqs.
 
 import sympy as sp
 
+from .layout import symbol
 from .planar import rotate90
-from .symbols import ACTIVE, GRAVITY, P
+from .symbols import GRAVITY, P
 
 
 def deformation(prog, pos, vel, acc, J, tau):
     """Add Eqs. 44-49 to ``prog``; return dict of u, u_joint, U (3 each) and d_alpha.
 
-    ``tau``: the five actuator forces (symbols or expressions), joint order.
+    ``tau``: the actuator forces (symbols or expressions), joint order (q1, q2, l1, ..., ln).
     """
     EA = P["E0"] * P["SA"]
     g = GRAVITY
     u, uJ, U = [], [], []
-    for i in (1, 2, 3):
-        m3, m4, li1, li2 = P[f"m3{i}"], P[f"m4{i}"], P[f"l{i}1"], P[f"l{i}2"]
+    layout = pos.layout
+    for i in layout.struts:
+        m3, m4, li1, li2 = (symbol(n) for n in (f"m3{i}", f"m4{i}", f"l{i}1", f"l{i}2"))
         s = pos.s[i]
         w, wd = vel.phid[i], acc.phidd[i]
         r_u = -li1 / 2 * s
@@ -38,7 +40,7 @@ def deformation(prog, pos, vel, acc, J, tau):
         )
         a_l = prog.define_vector(
             f"a_lower{i}",
-            acc.aB + wd * rotate90(r_l) - w**2 * r_l,
+            acc.aBp[pos.point[i]] + wd * rotate90(r_l) - w**2 * r_l,
             "Eq. 47",
             f"acceleration of the centre of lower part {i} (m/s^2)",
         )
@@ -60,9 +62,9 @@ def deformation(prog, pos, vel, acc, J, tau):
             prog.define(f"uJ{i}", -(f_u + f_l) / P["k"], "Eq. 48", f"deformation of joint {i} (m)")
         )
         U.append(J[i + 1, 2])
-    w = ACTIVE[2:]
-    num = sp.Add(*[w[i] * U[i] * (u[i] + uJ[i]) for i in range(3)])
-    den = sp.Add(*[w[i] * U[i] ** 2 for i in range(3)])
+    w = layout.active[2:]
+    num = sp.Add(*[w[i] * U[i] * (u[i] + uJ[i]) for i in range(layout.n_struts)])
+    den = sp.Add(*[w[i] * U[i] ** 2 for i in range(layout.n_struts)])
     d_alpha = prog.define(
         "d_alpha", num / den, "Eq. 49", "angular deformation of the platform (rad)"
     )

@@ -11,10 +11,11 @@ derivatives with respect to ``Fx``, taken through the program's definitions
 from which the largest admissible ``Fx`` follows in closed form at every state.
 """
 
-from .symbols import JOINT_NAMES, WRENCH
+from .layout import PAPER
+from .symbols import WRENCH
 
 
-def payload_sensitivity(prog, tau, d_alpha):
+def payload_sensitivity(prog, tau, d_alpha, layout=PAPER):
     """Add d tau_j / d Fx and d d_alpha / d Fx to ``prog``; return (tau_fx (5,), d_alpha_fx).
 
     ``tau``: the five defined actuator forces of the chain; ``d_alpha``: its defined angular
@@ -24,7 +25,7 @@ def payload_sensitivity(prog, tau, d_alpha):
     Fx = WRENCH[0]
     memo = {}
     tau_fx = []
-    for j, name in enumerate(JOINT_NAMES):
+    for j, name in enumerate(layout.joint_names):
         sym = prog.define(
             f"tau{j + 1}_fx",
             prog.grad(tau[j], Fx, memo),

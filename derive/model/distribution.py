@@ -13,16 +13,18 @@ certainly regular and only the others need an exact check.
 
 import sympy as sp
 
-from .symbols import ACTIVE, JOINT_NAMES
+from .layout import PAPER
 
 
-def minimum_norm_forces(prog, J, Qe):
-    """Add the distribution; return (tau (5,), Frobenius condition number of J_a^T J_a)."""
-    w = ACTIVE
+def minimum_norm_forces(prog, J, Qe, layout=PAPER):
+    """Add the distribution; return (tau (n_joints,), Frobenius condition number of
+    J_a^T J_a)."""
+    w = layout.active
+    names_j = layout.joint_names
     names = {}
     for r in range(3):
         for c in range(r, 3):
-            e = sp.Add(*[w[j] * J[j, r] * J[j, c] for j in range(5)])
+            e = sp.Add(*[w[j] * J[j, r] * J[j, c] for j in range(len(w))])
             names[r, c] = names[c, r] = prog.define(
                 f"N{r}{c}", e, "min-norm", f"J_a^T J_a, entry ({r}, {c})"
             )
@@ -55,9 +57,9 @@ def minimum_norm_forces(prog, J, Qe):
             f"tau{j + 1}",
             w[j] * sum(J[j, c] * lam[c] for c in range(3)),
             "min-norm",
-            f"force of actuator {JOINT_NAMES[j]} (N)",
+            f"force of actuator {names_j[j]} (N)",
         )
-        for j in range(5)
+        for j in range(len(w))
     ]
 
     def fro2(M):

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .kinematics import link_jacobians
+from .layout import symbol
 from .planar import cross, rotate90
 from .symbols import GRAVITY, RATE, P
 
@@ -52,7 +53,9 @@ def bodies(prog, pos, vel, acc):
 
     zero = sp.S.Zero
     out = [
-        body(f"slider{i}", P[f"m1{i}"], zero, pos.Ecol[i], zero, sp.zeros(2, 1), "Eqs. 32-33")
+        body(
+            f"slider{i}", P[f"m1{i}"], zero, pos.slider_point[i], zero, sp.zeros(2, 1), "Eqs. 32-33"
+        )
         for i in (1, 2)
     ]
     out += [
@@ -70,26 +73,26 @@ def bodies(prog, pos, vel, acc):
     out += [
         body(
             f"upper{i}",
-            P[f"m3{i}"],
-            P[f"I3{i}"],
+            symbol(f"m3{i}"),
+            symbol(f"I3{i}"),
             pos.Ecol[i],
             vel.phid[i],
-            -P[f"l{i}1"] / 2 * pos.s[i],
+            -symbol(f"l{i}1") / 2 * pos.s[i],
             "Eqs. 36-37",
         )
-        for i in (1, 2, 3)
+        for i in pos.layout.struts
     ]
     out += [
         body(
             f"lower{i}",
-            P[f"m4{i}"],
-            P[f"I4{i}"],
-            pos.B,
+            symbol(f"m4{i}"),
+            symbol(f"I4{i}"),
+            pos.Bp[i],
             vel.phid[i],
-            P[f"l{i}2"] / 2 * pos.s[i],
+            symbol(f"l{i}2") / 2 * pos.s[i],
             "Eqs. 38-39",
         )
-        for i in (1, 2, 3)
+        for i in pos.layout.struts
     ]
     out.append(body("platform", P["mN"], P["IN"], pos.A, RATE[2], pos.RrB / 2, "Eqs. 40-41"))
     return out

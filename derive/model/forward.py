@@ -47,7 +47,7 @@ def forward_dynamics(prog, M, h, J, tau=TAU, wrench=WRENCH, w=ACTIVE):
     Qa = [
         prog.define(
             f"Qa_{c}",
-            sp.Add(*[w[j] * tau[j] * J[j, k] for j in range(5)]),
+            sp.Add(*[w[j] * tau[j] * J[j, k] for j in range(len(tau))]),
             EQ,
             f"generalized force of the actuators on {c}, J^T W tau ({u})",
         )

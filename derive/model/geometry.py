@@ -13,13 +13,15 @@ from types import SimpleNamespace
 
 import sympy as sp
 
+from .layout import PAPER
 from .symbols import P, alpha, alphad, column_x, x, y
 
 
-def position_analysis(prog):
-    """Add Eqs. 1-8 to ``prog``; return the position-level quantities."""
-    l0, h, H = P["l0"], P["h"], P["H"]
-    s = SimpleNamespace()
+def position_analysis(prog, layout=PAPER):
+    """Add Eqs. 1-8 to ``prog`` for the struts of ``layout``; return the position-level
+    quantities (``B``: the paper's B; ``Bp[j]``: strut j's lower joint, ``point[j]`` its name)."""
+    l0 = P["l0"]
+    s = SimpleNamespace(layout=layout)
     s.ca = prog.define("ca", sp.cos(alpha), "Eq. 1", "cos(alpha)")
     s.sa = prog.define("sa", sp.sin(alpha), "Eq. 1", "sin(alpha)")
     prog.set_rate(s.ca, -s.sa * alphad)
@@ -27,7 +29,20 @@ def position_analysis(prog):
     s.A = sp.Matrix([x, y])
     # Eq. 1: r_B = r_A + R r'_B, r'_B = (0, l0)
     s.RrB = sp.Matrix([-l0 * s.sa, l0 * s.ca])
-    s.B = prog.define_vector("B", s.A + s.RrB, "Eq. 1", "position of B (m)")
+    s.Bp, s.point = {}, {}
+    if layout.generic:
+        s.B = None
+        for j in layout.struts:
+            b = layout.platform_point(j)
+            Rb = sp.Matrix([s.ca * b[0] - s.sa * b[1], s.sa * b[0] + s.ca * b[1]])
+            s.Bp[j] = prog.define_vector(
+                f"B{j}", s.A + Rb, "Eq. 1", f"position of strut {j}'s platform joint B_{j} (m)"
+            )
+            s.point[j] = f"B{j}"
+    else:
+        s.B = prog.define_vector("B", s.A + s.RrB, "Eq. 1", "position of B (m)")
+        s.Bp = dict.fromkeys(layout.struts, s.B)
+        s.point = dict.fromkeys(layout.struts, "B")
 
     s.sb, s.cb, s.q, s.D, s.n = {}, {}, {}, {}, {}
     for i in (1, 2):
@@ -41,19 +56,17 @@ def position_analysis(prog):
         s.n[i] = sp.Matrix([-s.sb[i], s.cb[i]])
         s.D[i] = sp.Matrix([column_x(i), s.q[i]])
 
-    s.Ecol = {
-        1: sp.Matrix([column_x(1), s.q[1] + h]),
-        2: sp.Matrix([column_x(2), s.q[2] + h]),
-        3: sp.Matrix([0, H]),
-    }
+    s.Ecol = {j: layout.upper_joint(j, s.q) for j in layout.struts}
+    # a point of each slider (it translates: any point moves with q_i): E_i on the paper's
+    # machine, D_i on the family's, whose struts need not ride on the sliders
+    s.slider_point = {i: s.D[i] if layout.generic else s.Ecol[i] for i in (1, 2)}
     s.l, s.sphi, s.cphi, s.s, s.BE = {}, {}, {}, {}, {}
-    for i in (1, 2, 3):
+    for i in layout.struts:
         # Eq. 3: E_i - B = l_i s_i; Eqs. 6-8: l_i = |E_i - B| (the printed '-' is a '+')
-        be = prog.define_vector(f"BE{i}", s.Ecol[i] - s.B, "Eq. 3", f"E_{i} - B (m)")
+        be = prog.define_vector(f"BE{i}", s.Ecol[i] - s.Bp[i], "Eq. 3", f"E_{i} - {s.point[i]} (m)")
         s.BE[i] = be
-        s.l[i] = prog.define(
-            f"l{i}", sp.sqrt(be[0] ** 2 + be[1] ** 2), f"Eq. {5 + i}", f"strut {i} length (m)"
-        )
+        eq = "Eqs. 6-8" if layout.generic else f"Eq. {5 + i}"
+        s.l[i] = prog.define(f"l{i}", sp.sqrt(be[0] ** 2 + be[1] ** 2), eq, f"strut {i} length (m)")
         s.sphi[i] = prog.define(f"sphi{i}", -be[0] / s.l[i], "Eq. 3", f"sin(phi_{i})")
         s.cphi[i] = prog.define(f"cphi{i}", be[1] / s.l[i], "Eq. 3", f"cos(phi_{i})")
         s.s[i] = sp.Matrix([-s.sphi[i], s.cphi[i]])

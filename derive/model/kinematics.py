@@ -10,7 +10,7 @@ from types import SimpleNamespace
 
 import sympy as sp
 
-from .symbols import ACCEL, JOINT_NAMES, RATE, P, alphad, x, xd, y, yd
+from .symbols import ACCEL, RATE, P, alphad, x, xd, y, yd
 
 
 def _unit_simplify(expr, pairs):
@@ -51,10 +51,18 @@ def _solve_rates(prog, constraint, angle_pair, known_rates, unknown_names, eqs, 
 def velocity_analysis(prog, pos):
     """Eqs. 9-13: rates of B, of the sliders, links and struts."""
     v = SimpleNamespace()
-    # Eq. 9
-    v.vB = prog.define_vector("vB", prog.ddt(pos.B), "Eq. 9", "velocity of B (m/s)")
-    prog.set_rate(pos.B[0], v.vB[0])
-    prog.set_rate(pos.B[1], v.vB[1])
+    # Eq. 9, for each platform joint (the paper's B, or B_j of each strut)
+    v.vBp = {}
+    for j, name in pos.point.items():
+        if name in v.vBp:
+            continue
+        B = pos.Bp[j]
+        v.vBp[name] = prog.define_vector(
+            f"v{name}", prog.ddt(B), "Eq. 9", f"velocity of {name} (m/s)"
+        )
+        prog.set_rate(B[0], v.vBp[name][0])
+        prog.set_rate(B[1], v.vBp[name][1])
+    v.vB = v.vBp.get("B")
     v.qd, v.bd, v.ld, v.phid = {}, {}, {}, {}
     for i in (1, 2):
         constraint = pos.D[i] - sp.Matrix([x, y]) - P[f"L{i}"] * pos.n[i]  # Eq. 2
@@ -70,7 +78,7 @@ def velocity_analysis(prog, pos):
         prog.set_rate(pos.q[i], v.qd[i])
         prog.set_rate(pos.sb[i], pos.cb[i] * v.bd[i])
         prog.set_rate(pos.cb[i], -pos.sb[i] * v.bd[i])
-    for i in (1, 2, 3):
+    for i in pos.layout.struts:
         be = pos.BE[i]
         constraint = be - pos.l[i] * pos.s[i]  # Eq. 3
         # BE_i rates follow from its definition (E_i and B rates are known)
@@ -88,14 +96,15 @@ def velocity_analysis(prog, pos):
         prog.set_rate(pos.l[i], v.ld[i])
         prog.set_rate(pos.sphi[i], pos.cphi[i] * v.phid[i])
         prog.set_rate(pos.cphi[i], -pos.sphi[i] * v.phid[i])
-    v.qdot = [v.qd[1], v.qd[2], v.ld[1], v.ld[2], v.ld[3]]
+    v.qdot = [v.qd[1], v.qd[2]] + [v.ld[j] for j in pos.layout.struts]
+    v.layout = pos.layout
     return v
 
 
 def jacobian(prog, vel):
-    """Eqs. 14-15: J[j, k] = d qdot_j / d pdot_k, rows (q1, q2, l1, l2, l3)."""
-    names = JOINT_NAMES
-    J = sp.zeros(5, 3)
+    """Eqs. 14-15: J[j, k] = d qdot_j / d pdot_k, rows (q1, q2, l1, ..., ln)."""
+    names = vel.layout.joint_names
+    J = sp.zeros(len(names), 3)
     for j, qd in enumerate(vel.qdot):
         for k, (rate, c) in enumerate(zip(RATE, "xya")):
             e = sp.factor_terms(prog.grad(qd, rate))
@@ -112,10 +121,15 @@ def acceleration_analysis(prog, pos, vel):
     prog.set_rate(xd, ACCEL[0])
     prog.set_rate(yd, ACCEL[1])
     prog.set_rate(alphad, ACCEL[2])
-    vB = sp.Matrix([prog.definition(c).expr for c in vel.vB])
-    a.aB = prog.define_vector("aB", prog.ddt(vB), "Eq. 26", "acceleration of B (m/s^2)")
-    prog.set_rate(vel.vB[0], a.aB[0])
-    prog.set_rate(vel.vB[1], a.aB[1])
+    a.aBp = {}
+    for name, vB in vel.vBp.items():
+        expr = sp.Matrix([prog.definition(c).expr for c in vB])
+        a.aBp[name] = prog.define_vector(
+            f"a{name}", prog.ddt(expr), "Eq. 26", f"acceleration of {name} (m/s^2)"
+        )
+        prog.set_rate(vB[0], a.aBp[name][0])
+        prog.set_rate(vB[1], a.aBp[name][1])
+    a.aB = a.aBp.get("B")
     a.qdd, a.bdd, a.ldd, a.phidd = {}, {}, {}, {}
     for i in (1, 2):
         a.bdd[i] = prog.define(
@@ -132,7 +146,7 @@ def acceleration_analysis(prog, pos, vel):
             f"slider {i} acceleration (m/s^2)",
         )
         prog.set_rate(vel.qd[i], a.qdd[i])
-    for i in (1, 2, 3):
+    for i in pos.layout.struts:
         a.ldd[i] = prog.define(
             f"ldd{i}",
             prog.ddt(prog.definition(vel.ld[i]).expr),
@@ -149,7 +163,7 @@ def acceleration_analysis(prog, pos, vel):
         prog.set_rate(vel.phid[i], a.phidd[i])
     # Eq. 31: the pivots' accelerations, by differentiating their positions twice
     # (D_i and E_i move with slider i; E_3 is fixed)
-    a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in (1, 2, 3)}
+    a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in pos.layout.struts}
     a.aA = prog.ddt(prog.ddt(pos.A))
     return a
 

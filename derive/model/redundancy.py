@@ -24,15 +24,17 @@ evaluated at tau = 0.
 
 import sympy as sp
 
-from .symbols import ACTIVE, JOINT_NAMES
+from .layout import PAPER
 
 
-def null_space_projector(prog, J):
+def null_space_projector(prog, J, layout=PAPER):
     """Add P = W - W J N^-1 J^T W; return {(j, k): symbol} for j <= k (joint order).
 
     Uses the entries ``Ninv{r}{c}`` of N^-1 that :func:`minimum_norm_forces` defined.
     """
-    w = ACTIVE
+    w = layout.active
+    names = layout.joint_names
+    n = len(w)
     Ninv = {}
     for r in range(3):
         for c in range(r, 3):
@@ -42,48 +44,47 @@ def null_space_projector(prog, J):
             Ninv[r, c] = Ninv[c, r] = s
     # g_j = J_j N^-1 (a row per actuator), shared by the entries of P
     g = {}
-    for j in range(5):
+    for j in range(n):
         g[j] = [
             prog.define(
-                f"JNinv_{JOINT_NAMES[j]}_{c}",
+                f"JNinv_{names[j]}_{c}",
                 sp.Add(*[J[j, r] * Ninv[r, c] for r in range(3)]),
                 "null space",
-                f"(J N^-1)[{JOINT_NAMES[j]}, {c}]",
+                f"(J N^-1)[{names[j]}, {c}]",
             )
             for c in range(3)
         ]
     P = {}
-    for j in range(5):
-        for k in range(j, 5):
+    for j in range(n):
+        for k in range(j, n):
             jk = sp.Add(*[g[j][c] * J[k, c] for c in range(3)])
             e = (w[j] if j == k else 0) - w[j] * w[k] * jk
             P[j, k] = prog.define(
-                f"P_{JOINT_NAMES[j]}_{JOINT_NAMES[k]}",
+                f"P_{names[j]}_{names[k]}",
                 e,
                 "null space",
-                f"projector onto null(J_a^T), entry ({JOINT_NAMES[j]}, {JOINT_NAMES[k]})",
+                f"projector onto null(J_a^T), entry ({names[j]}, {names[k]})",
             )
     return P
 
 
-def deformation_affine_in_tau(prog, deform, tau):
+def deformation_affine_in_tau(prog, deform, tau, layout=PAPER):
     """Add a0 and b_j of d_alpha = a0 + b . tau (Eq. 49); return (a0, [b_1..b_5]).
 
     ``deform``: the result of :func:`derive.model.deformation.deformation` built on the
     forces ``tau`` (five defined symbols). b_1 and b_2 are returned as the number 0.
     """
     d_alpha = deform["d_alpha"]
+    names = layout.joint_names
     b = []
     for j, t in enumerate(tau):
         e = sp.factor_terms(prog.grad(prog.definition(d_alpha).expr, t))
         if e == 0:
             b.append(sp.S.Zero)
             continue
-        sym = prog.define(
-            f"b_{JOINT_NAMES[j]}", e, "Eq. 49", f"d d_alpha / d tau_{JOINT_NAMES[j]} (rad/N)"
-        )
+        sym = prog.define(f"b_{names[j]}", e, "Eq. 49", f"d d_alpha / d tau_{names[j]} (rad/N)")
         if set(tau) & {d.symbol for d in prog.dependencies([sym])}:
-            raise ValueError(f"d_alpha is not affine in tau_{JOINT_NAMES[j]}")
+            raise ValueError(f"d_alpha is not affine in tau_{names[j]}")
         b.append(sym)
     if b[0] != 0 or b[1] != 0:
         raise ValueError("the slider forces should not enter d_alpha")

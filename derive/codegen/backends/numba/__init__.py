@@ -11,6 +11,6 @@ The interface :mod:`derive.codegen.emit` uses (``derive/codegen/backends/README.
 """
 
 from .kernel_module import render_catalog_module as render_module
-from .package import render_init, render_machine
+from .package import render_family_init, render_init, render_machine
 
-__all__ = ["render_module", "render_init", "render_machine"]
+__all__ = ["render_module", "render_init", "render_family_init", "render_machine"]

@@ -28,6 +28,8 @@ ROOT = HERE.parents[3]
 POSE_TEMPLATE = HERE / "pose_checks.py"
 POSE_MARKER = "# -- copied into generated/ from here "
 POSE_COLUMN_MARKER = "# -- the column pass, copied into generated/chain.py only, from here "
+FAMILY_POSE_TEMPLATE = HERE / "family_pose_checks.py"
+FAMILY_POSE_MARKER = "# -- copied into generated/family/ from here "
 PROGRAMS_TEMPLATE = HERE / "vector_programs.py"
 PROGRAMS_MARKER = "# -- copied into generated/distribution.py from here "
 
@@ -90,6 +92,27 @@ def _pose_checks() -> str:
     return text
 
 
+#: The slots the family's column pass names: those every machine shares (its struts' slots
+#: are counted from ``l1_lo``, the first of them).
+_SHARED_SLOTS = POSE_LIMITS[: POSE_LIMITS.index("l1_lo") + 1]
+
+
+def _family_pose_checks() -> str:
+    text = _template(FAMILY_POSE_TEMPLATE, FAMILY_POSE_MARKER)
+    for name in _SLOT.findall(text):
+        if name not in _SHARED_SLOTS:
+            raise ValueError(
+                f"{FAMILY_POSE_TEMPLATE.name}: S.{name} is no slot every machine shares"
+            )
+    codes = template_reason_codes(text)
+    if any(REASON_CODES.get(k) != v for k, v in codes.items()):
+        raise ValueError(
+            f"{FAMILY_POSE_TEMPLATE.name}: reason codes {codes} are not those of REASON_CODES "
+            f"{REASON_CODES} of derive/codegen/description.py"
+        )
+    return pose_check_text(text)
+
+
 #: {name: (template file, its text)} of the helpers a module can name.
 HELPERS = {
     "pose_checks": (POSE_TEMPLATE, _pose_checks),
@@ -98,6 +121,7 @@ HELPERS = {
         lambda: pose_check_text(_template(POSE_TEMPLATE, POSE_COLUMN_MARKER)),
     ),
     "vector_programs": (PROGRAMS_TEMPLATE, lambda: _template(PROGRAMS_TEMPLATE, PROGRAMS_MARKER)),
+    "family_pose_column_pass": (FAMILY_POSE_TEMPLATE, _family_pose_checks),
 }
 
 

@@ -24,8 +24,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ....model.symbols import ACTIVE, PARAMETER_NAMES, PARAMETERS
-from ...catalog import INPUT_ARRAYS
+from ...catalog import input_arrays
 from ...cse import parts, schedule
 from ...description import POSE_LIMITS
 from . import helpers
@@ -153,6 +152,8 @@ def render_kernel(k) -> str:
         + [f"out_{a}" for a, _, _ in stored]
         + (["out_code"] if k.pose_checks else [])
     )
+    machine = k.machine
+    arrays = input_arrays(machine)
     first = k.inputs[0]
     lines = [
         "",
@@ -166,20 +167,21 @@ def render_kernel(k) -> str:
     ]
     rows = k.layout == "rows"
     for a in k.inputs:
-        names = ", ".join(str(s) for s in INPUT_ARRAYS[a])
-        width = len(INPUT_ARRAYS[a])
+        names = ", ".join(str(s) for s in arrays[a])
+        width = len(arrays[a])
         if rows:
             lines.append(f"    {a} : (N,) records of {width} float64, fields ({names})")
         else:
             lines.append(f"    {a} : ({width}, N) float64, rows ({names})")
     lines.append(
-        f"    theta : ({len(PARAMETERS)},) float64, parameters in the order of "
+        f"    theta : ({len(machine.parameter_names)},) float64, parameters in the order of "
         "``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, "
         "I4i set to 0"
     )
     if k.uses_active:
         lines.append(
-            "    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order"
+            f"    w : ({machine.n_joints},) float64, actuator activity weights (1 active, "
+            "0 inactive), joint order"
         )
     for c in k.constants:
         lines.append(f"    {c[0]} : {c[1]}")
@@ -204,11 +206,11 @@ def render_kernel(k) -> str:
             "confirmed (``_result_reason``), 0 if neither"
         )
     lines.append('    """')
-    for j, (n, s) in enumerate(zip(PARAMETER_NAMES, PARAMETERS)):
+    for j, (n, s) in enumerate(zip(machine.parameter_names, machine.parameters)):
         if s in used:
             lines.append(f"    {n} = theta[{j}]")
     if k.uses_active:
-        for j, s in enumerate(ACTIVE):
+        for j, s in enumerate(machine.active):
             if s in used:
                 lines.append(f"    {s} = w[{j}]")
     if finish:
@@ -221,7 +223,7 @@ def render_kernel(k) -> str:
         raise ValueError(f"{k.name}: the pose checks are emitted for the row layout only")
     loaded = []
     for a in k.inputs:
-        for r, s in enumerate(INPUT_ARRAYS[a]):
+        for r, s in enumerate(arrays[a]):
             if s in used or checks:
                 loaded.append(s)
                 lines.append(f"        {s} = {a}[i].f{r}" if rows else f"        {s} = {a}[{r}, i]")
@@ -259,12 +261,15 @@ def render_kernel(k) -> str:
     return "\n".join(lines) + "\n"
 
 
-def render_module(title, eqs, kernels, helper_code="", templates=()) -> str:
+def render_module(title, eqs, kernels, helper_code="", templates=(), parameter_names=None) -> str:
     """A module of ``generated/``: header, the sin/cos helpers, hand-written ``helper_code``
     (the code a kernel's :class:`~derive.codegen.catalog.Finish` or pose checks call, from the
-    ``templates`` named in the header beside this one) and the kernels."""
+    ``templates`` named in the header beside this one) and the kernels; ``parameter_names``
+    the order of ``theta`` (default: the first kernel's machine's)."""
     named = "\n".join(f"Template: {t}" for t in (TEMPLATE, *templates))
-    text = HEADER.format(title=title, eqs=eqs, templates=named, params=PARAMETER_NAMES) + SINCOS
+    if parameter_names is None:
+        parameter_names = kernels[0].machine.parameter_names
+    text = HEADER.format(title=title, eqs=eqs, templates=named, params=parameter_names) + SINCOS
     if helper_code:
         text += "\n\n" + helper_code.rstrip() + "\n"
     for k in kernels:
@@ -275,4 +280,11 @@ def render_module(title, eqs, kernels, helper_code="", templates=()) -> str:
 def render_catalog_module(module) -> str:
     """A :class:`~derive.codegen.catalog.Module` as the text of its file in ``generated/``."""
     helper_code, templates = helpers.helpers(module.helpers)
-    return render_module(module.title, module.eqs, module.kernels, helper_code, templates)
+    return render_module(
+        module.title,
+        module.eqs,
+        module.kernels,
+        helper_code,
+        templates,
+        module.machine.parameter_names,
+    )

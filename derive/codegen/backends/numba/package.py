@@ -27,8 +27,17 @@ DERIVATION_SHA256 = "{{digest}}"
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
 # later run, so only the installed name may import them.
-if __name__ != "pkmflex.generated":
-    raise ImportError(f"import the kernels as pkmflex.generated, not as {{__name__}}")
+if __name__ != "{{package}}":
+    raise ImportError(f"import the kernels as {{package}}, not as {{__name__}}")
+'''
+
+FAMILY_INIT = f'''"""The kernels of the family's machines (MODEL.md, "A family of machines"),
+one package per strut count: ``struts<n>`` runs every machine with n struts, its anchors and
+platform points in ``theta``. Emitted by ``derive/codegen/emit.py``: do not edit; run
+``make generate``.
+
+Template: {TEMPLATE}
+"""
 '''
 
 MACHINE_HEADER = f'''"""The machine description: the names and widths of the emitted kernels.
@@ -44,9 +53,15 @@ Template: {TEMPLATE}
 WIDTH = 100
 
 
-def render_init(digest: str) -> str:
-    """``generated/__init__.py`` with the digest of the derivation's sources."""
-    return INIT.replace("{digest}", digest)
+def render_init(digest: str, package: str = "pkmflex.generated") -> str:
+    """``generated/__init__.py`` (or a family package's, ``package`` its installed name) with
+    the digest of the derivation's sources."""
+    return INIT.replace("{digest}", digest).replace("{package}", package)
+
+
+def render_family_init() -> str:
+    """``generated/family/__init__.py``."""
+    return FAMILY_INIT
 
 
 def _fill(items, pad) -> str:

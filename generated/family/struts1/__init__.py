@@ -1,0 +1,12 @@
+"""Kernels emitted by ``derive/codegen/emit.py``: do not edit; run ``make generate``.
+
+Template: derive/codegen/backends/numba/package.py
+"""
+#: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
+DERIVATION_SHA256 = "4f353532107da2c8a60f0fb74b152ab7a5fc794b911d07ae35a518fa12755562"
+
+# Numba caches compiled kernels next to these files, keyed by file; loaded under another module
+# name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
+# later run, so only the installed name may import them.
+if __name__ != "pkmflex.generated.family.struts1":
+    raise ImportError(f"import the kernels as pkmflex.generated.family.struts1, not as {__name__}")

@@ -1,0 +1,187 @@
+"""Flexible deformation of the struts and joints.
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 44-49 (with Eqs. 1-31).
+
+Template: derive/codegen/backends/numba/kernel_module.py
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'I21', 'I22', 'IN', 'm11', 'm12', 'm21', 'm22', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link', 'on11', 'on12', 'a1x', 'a1y', 'b1x', 'b1y', 'l11', 'l12', 'm31', 'm41', 'I31', 'I41')
+
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alpha):
+    """Strut deformations u_i (m, Eq. 45), joint deformations u^J_i (m, Eq. 48), compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    tau : (3, N) float64, rows (tau1, tau2, tau3)
+    theta : (32,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (3,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_u : (1, N) float64, written: u1..u1 (m)
+    out_u_joint : (1, N) float64, written: uJ1..uJ1 (m)
+    out_U : (1, N) float64, written: U1..U1 (m/rad)
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    """
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        tau3 = tau[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        # Eq. 2
+        t6 = 1.0/L1
+        t7 = (0.5)*d
+        sb1 = t6*(t7 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        q1 = L1*cb1 + y  # slider 1 position (m)
+        # Eq. 2
+        t8 = 1.0/L2
+        sb2 = t8*(-t7 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        q2 = L2*cb2 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t7  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t9 = 1.0/l1
+        sphi1 = -BE1_x*t9  # sin(phi_1)
+        cphi1 = BE1_y*t9  # cos(phi_1)
+        # Eq. 9
+        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        # Eq. 10
+        t10 = 1.0/cb1
+        t11 = cb1*yd - sb1*xd
+        qd1 = t10*t11  # slider 1 rate (m/s)
+        # Eq. 11
+        bd1 = t10*t6*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t12 = 1.0/cb2
+        t13 = cb2*yd - sb2*xd
+        qd2 = t12*t13  # slider 2 rate (m/s)
+        # Eq. 11
+        bd2 = t12*t8*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t14 = sphi1*vB1_x
+        t15 = on11*qd1
+        t16 = on12*qd2
+        ld1 = cphi1*t15 + cphi1*t16 - cphi1*vB1_y + t14  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t17 = cphi1*vB1_x - sphi1*t15 - sphi1*t16 + sphi1*vB1_y
+        phid1 = t17*t9  # d phi_1/dt (rad/s)
+        # Eq. 15
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        # Eq. 26
+        t18 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t18 + t1*t18 + xdd  # acceleration of B1 (m/s^2)
+        t19 = -ydd
+        aB1_y = alphadd*t2 - t18*t3 - t18*t4 - t19  # acceleration of B1 (m/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t10*yd - t11/(cb1*cb1)) - bd1*xd - sb1*t10*xdd - t19  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t12*yd - t13/(cb2*cb2)) - bd2*xd - sb2*t12*xdd - t19  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t20 = on11*qdd1
+        t21 = sphi1*t9
+        t22 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t9 + aB1_y*sphi1*t9 + cphi1*phid1*t9*(-t15 - t16 + vB1_y) - phid1*t14*t9 - t20*t21 - t21*t22 - ld1*t17/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        # Eq. 46
+        t23 = (0.5)*l11
+        t24 = cphi1*t23
+        t25 = (phid1*phid1)
+        t26 = sphi1*t23
+        a_upper1_x = phidd1*t24 - t25*t26  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = phidd1*t26 + t20 + t22 + t24*t25  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        t27 = (0.5)*l12
+        t28 = t25*t27
+        t29 = phidd1*t27
+        a_lower1_x = aB1_x - cphi1*t29 + sphi1*t28  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t28 - sphi1*t29  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t23 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        uJ1 = (-fs_lower1 - fs_upper1)/k  # deformation of joint 1 (m)
+        # Eq. 49
+        d_alpha = (u1 + uJ1)/J_l1_a  # angular deformation of the platform (rad)
+        # outputs
+        out_u[0, i] = u1
+        out_u_joint[0, i] = uJ1
+        out_U[0, i] = J_l1_a
+        out_d_alpha[0, i] = d_alpha

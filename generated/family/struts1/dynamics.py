@@ -1,0 +1,749 @@
+"""Inverse dynamics by the principle of virtual work.
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 1-43 (generalized force Q = M pddot + C + G).
+
+Template: derive/codegen/backends/numba/kernel_module.py
+Template: derive/codegen/backends/numba/pose_checks.py
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'I21', 'I22', 'IN', 'm11', 'm12', 'm21', 'm22', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link', 'on11', 'on12', 'a1x', 'a1y', 'b1x', 'b1y', 'l11', 'l12', 'm31', 'm41', 'I31', 'I41')
+
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
+#: Reason codes (those of ``pkmflex.validation``).
+_NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
+    1, 2, 3, 4, 5, 7, 8,
+)  # fmt: skip
+#: Not a reason: a sample whose outputs the runtime confirms (``pkmflex.batches``); it becomes
+#: 0 or a reason there and is never reported.
+_TO_CONFIRM = -1
+
+
+@njit(inline="always", error_model="numpy")
+def _pose_reason(x, alpha, q1, q2, l1, l2, l3, cb1, cb2, nonfinite, lim):
+    """The reason code of the first pose check a sample fails, 0 for none.
+
+    ``nonfinite``: 0.0 where every input of the sample is finite; ``lim`` (18,): the reach
+    interval of x, ``alpha_max``, ``strut_min``, ``H - h``, 1.0 with the column check (0.0
+    without), the telescopic ranges of struts 1-3 (lower, upper); then ``cond_max`` (for
+    :func:`_result_reason`), ``D_ALPHA_MAX``, the reciprocals of the struts' scales and
+    ``STRAIN_MAX`` (for :func:`_validity_reason`).
+    """
+    reach = (x > lim[0]) & (x < lim[1]) & (cb1 > 0.0) & (cb2 > 0.0)
+    finite = (l1 < np.inf) & (l2 < np.inf) & (l3 < np.inf)
+    length = (l1 > lim[3]) & (l2 > lim[3]) & (l3 > lim[3])
+    top = lim[4]
+    column = (lim[5] == 0.0) | ((q1 >= 0.0) & (q1 <= top) & (q2 >= 0.0) & (q2 <= top))
+    tele = (
+        (l1 >= lim[6]) & (l1 <= lim[9]) & (l2 >= lim[7]) & (l2 <= lim[10])
+        & (l3 >= lim[8]) & (l3 <= lim[11])
+    )  # fmt: skip
+    # the first failing check gives the reason
+    r = _TELESCOPIC if not tele else 0
+    r = _OFF_COLUMN if not column else r
+    r = _ZERO_STRUT if not length else r
+    r = _BAD_RESULT if not finite else r
+    r = _UNREACHABLE if not reach else r
+    r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
+    return _NONFINITE if nonfinite != 0.0 else r
+
+
+@njit(inline="always", error_model="numpy")
+def _result_reason(r, result, cond, lim):
+    """``r``, or ``_TO_CONFIRM`` where ``r`` is 0 but an output is not finite (``result``, a sum
+    of ``v - v`` over the outputs, not 0.0) or ``sqrt(cond)`` is not at most ``lim[12]``
+    (NaN included): the samples ``pkmflex.posecodes.singular_candidates`` and the outputs'
+    finiteness check would single out."""
+    confirm = (result != 0.0) | (not (math.sqrt(cond) <= lim[12]))
+    return _TO_CONFIRM if (r == 0) & confirm else r
+
+
+@njit(inline="always", error_model="numpy")
+def _validity_reason(r, d_alpha, u1, u2, u3, uj1, uj2, uj3, lim):
+    """``r``, or ``_TO_CONFIRM`` where ``r`` is 0 but the sample leaves the small-deformation
+    model's validity: ``|d_alpha| > lim[13]`` or the largest strain bound
+    ``(|u_i| + |u_i^J|) * lim[14 + i]`` above ``lim[17]``, the operations of
+    ``pkmflex.validity`` (NaN counts as inside there and here)."""
+    e = max(
+        (abs(u1) + abs(uj1)) * lim[14],
+        max((abs(u2) + abs(uj2)) * lim[15], (abs(u3) + abs(uj3)) * lim[16]),
+    )
+    outside = (abs(d_alpha) > lim[13]) | (e > lim[17])
+    return _TO_CONFIRM if (r == 0) & outside else r
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def generalized_forces(p, pd, pdd, theta, out_Q):
+    """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    theta : (32,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    out_Q : (3, N) float64, written: Q = (Qx, Qy, Qalpha)
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        # Eq. 2
+        t6 = 1.0/L1
+        t7 = (0.5)*d
+        sb1 = t6*(t7 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t8 = L1*cb1
+        q1 = t8 + y  # slider 1 position (m)
+        # Eq. 2
+        t9 = 1.0/L2
+        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t10 = L2*cb2
+        q2 = t10 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t7  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t11 = 1.0/l1
+        sphi1 = -BE1_x*t11  # sin(phi_1)
+        cphi1 = BE1_y*t11  # cos(phi_1)
+        # Eq. 9
+        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        # Eq. 10
+        t12 = 1.0/cb1
+        t13 = sb1*xd
+        t14 = cb1*yd - t13
+        qd1 = t12*t14  # slider 1 rate (m/s)
+        # Eq. 11
+        t15 = t12*t6
+        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t16 = 1.0/cb2
+        t17 = sb2*xd
+        t18 = cb2*yd - t17
+        qd2 = t16*t18  # slider 2 rate (m/s)
+        # Eq. 11
+        t19 = t16*t9
+        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t20 = sphi1*vB1_x
+        t21 = on11*qd1
+        t22 = on12*qd2
+        ld1 = cphi1*t21 + cphi1*t22 - cphi1*vB1_y + t20  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t23 = cphi1*vB1_x - sphi1*t21 - sphi1*t22 + sphi1*vB1_y
+        phid1 = t11*t23  # d phi_1/dt (rad/s)
+        # Eq. 26
+        t24 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t24 + t1*t24 + xdd  # acceleration of B1 (m/s^2)
+        t25 = -ydd
+        aB1_y = alphadd*t2 - t24*t3 - t24*t4 - t25  # acceleration of B1 (m/s^2)
+        # Eq. 29
+        t26 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t13*t26*t6 + t15*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        t27 = sb1*t12
+        qdd1 = -bd1*sb1*(t12*yd - t14*t26) - bd1*xd - t25 - t27*xdd  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t28 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t17*t28*t9 + t19*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        t29 = sb2*t16
+        qdd2 = -bd2*sb2*(t16*yd - t18*t28) - bd2*xd - t25 - t29*xdd  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t30 = on11*qdd1
+        t31 = sphi1*t11
+        t32 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t11 + aB1_y*sphi1*t11 + cphi1*phid1*t11*(-t21 - t22 + vB1_y) - phid1*t11*t20 - t30*t31 - t31*t32 - ld1*t23/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t33 = g + qdd1
+        F_slider1_y = -m11*t33  # inertial force on slider1 (N)
+        t34 = g + qdd2
+        F_slider2_y = -m12*t34  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t35 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t8 + bdd1*t35 + t33)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t33*t35  # inertial moment on link1 about its pivot (N m)
+        t36 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t10 + bdd2*t36 + t34)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t34*t36  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t37 = (0.5)*l11
+        t38 = (phid1*phid1)
+        t39 = cphi1*t38
+        t40 = phidd1*sphi1
+        t41 = g + t30 + t32
+        F_upper1_y = -m31*(t37*t39 + t37*t40 + t41)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t37*t41  # inertial moment on upper1 about its pivot (N m)
+        # Eqs. 38-39
+        t42 = (0.5)*l12
+        t43 = sphi1*t42
+        t44 = cphi1*t42
+        F_lower1_x = -m41*(aB1_x - phidd1*t44 + t38*t43)  # inertial force on lower1 (N)
+        t45 = aB1_y + g
+        F_lower1_y = -m41*(-t39*t42 - t40*t42 + t45)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t44 - t43*t45)  # inertial moment on lower1 about its pivot (N m)
+        # Eqs. 40-41
+        t46 = (0.5)*l0
+        t47 = sa*t46
+        t48 = ca*t46
+        F_platform_x = -mN*(-alphadd*t48 + t24*t47 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t47 + g - t24*t48 - t25)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t47*(g + ydd) - t48*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t49 = on11*t27
+        t50 = on12*t29
+        t51 = t11*(cphi1 + sphi1*t49 + sphi1*t50)
+        Q_x = F_link1_y*sb1*t12 + F_link2_y*sb2*t16 - F_lower1_x - F_platform_x + F_slider1_y*sb1*t12 + F_slider2_y*sb2*t16 + F_upper1_y*(t49 + t50) - M_link1*t15 - M_link2*t19 - M_lower1*t51 - M_upper1*t51  # generalized force on x (N)
+        t52 = on11 + on12
+        t53 = t31*(1.0 - t52)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t52 - M_lower1*t53 - M_upper1*t53  # generalized force on y (N)
+        t54 = t11*(-cphi1*t5 + sphi1*t2)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 - M_lower1*t54 - M_platform - M_upper1*t54  # generalized force on alpha (N m)
+        # outputs
+        out_Q[0, i] = Q_x
+        out_Q[1, i] = Q_y
+        out_Q[2, i] = Q_alpha
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def mass_matrix(p, theta, out_M):
+    """Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part of Q (Eqs. 1-43 with pdot = 0, g = 0).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    theta : (32,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    out_M : (9, N) float64, written: M row-major
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca - b1y*sa
+        B1_x = t0 + x  # position of strut 1's platform joint B_1 (m)
+        t1 = b1x*sa + b1y*ca
+        B1_y = t1 + y  # position of strut 1's platform joint B_1 (m)
+        # Eq. 2
+        t2 = 1.0/L1
+        t3 = (0.5)*d
+        sb1 = t2*(t3 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        q1 = L1*cb1 + y  # slider 1 position (m)
+        # Eq. 2
+        t4 = 1.0/L2
+        sb2 = t4*(-t3 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        q2 = L2*cb2 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t3  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
+        # Eq. 29
+        t6 = 1.0/cb1
+        t7 = t2*t6
+        bdd1_m0 = t7  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 27
+        t8 = sb1*t6
+        qdd1_m0 = -t8  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 29
+        t9 = 1.0/cb2
+        t10 = t4*t9
+        bdd2_m0 = t10  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 27
+        t11 = sb2*t9
+        qdd2_m0 = -t11  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 30
+        t12 = on11*qdd1_m0
+        t13 = sphi1*t5
+        t14 = on12*qdd2_m0
+        phidd1_m0 = cphi1*t5 - t12*t13 - t13*t14  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eqs. 32-33
+        F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eqs. 34-35
+        t15 = (0.5)*L1*sb1
+        F_link1_y_m0 = -m21*(bdd1_m0*t15 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t16 = m21*t15
+        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t16  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t17 = (0.5)*L2*sb2
+        F_link2_y_m0 = -m22*(bdd2_m0*t17 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t18 = m22*t17
+        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t18  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eqs. 36-37
+        t19 = (0.5)*phidd1_m0
+        t20 = l11*sphi1
+        t21 = t12 + t14
+        F_upper1_y_m0 = -m31*(t19*t20 + t21)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t22 = m31*t20
+        t23 = (0.5)*t22
+        M_upper1_m0 = -I31*phidd1_m0 - t21*t23  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eqs. 38-39
+        t24 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t19*t24 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t25 = l12*sphi1
+        F_lower1_y_m0 = m41*t19*t25  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eqs. 40-41
+        t26 = -mN
+        F_platform_x_m0 = t26  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t27 = (0.5)*l0*mN
+        t28 = ca*t27
+        M_platform_m0 = t28  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 43
+        t29 = on11*t8
+        t30 = on12*t11
+        t31 = t29 + t30
+        t32 = t5*(cphi1 + sphi1*t29 + sphi1*t30)
+        Q_x_m0 = F_link1_y_m0*sb1*t6 + F_link2_y_m0*sb2*t9 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t6 + F_slider2_y_m0*sb2*t9 + F_upper1_y_m0*t31 - M_link1_m0*t7 - M_link2_m0*t10 - M_lower1_m0*t32 - M_upper1_m0*t32  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t33 = on11 + on12
+        t34 = t13*(1.0 - t33)
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t33 - M_lower1_m0*t34 - M_upper1_m0*t34  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t35 = t5*(-cphi1*t1 + sphi1*t0)
+        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 - M_lower1_m0*t35 - M_platform_m0 - M_upper1_m0*t35  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 30
+        phidd1_m1 = -on11*t13 - on12*t13 + sphi1*t5  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eqs. 32-33
+        F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eqs. 34-35
+        F_link1_y_m1 = -m21  # inertial force on link1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link1_m1 = -t16  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link2_m1 = -t18  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eqs. 36-37
+        t36 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(t20*t36 + t33)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - t23*t33  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eqs. 38-39
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t24  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t25*t36 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eqs. 40-41
+        F_platform_y_m1 = t26  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t37 = sa*t27
+        M_platform_m1 = t37  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 43
+        Q_x_m1 = F_link1_y_m1*t8 + F_link2_y_m1*t11 - F_lower1_x_m1 + F_slider1_y_m1*t8 + F_slider2_y_m1*t11 + F_upper1_y_m1*t31 - M_link1_m1*t7 - M_link2_m1*t10 - M_lower1_m1*t32 - M_upper1_m1*t32  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t33 - M_lower1_m1*t34 - M_upper1_m1*t34  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 - M_lower1_m1*t35 - M_platform_m1 - M_upper1_m1*t35  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 26
+        aB1_x_m2 = -t1  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_y_m2 = t0  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        # Eq. 30
+        phidd1_m2 = aB1_x_m2*cphi1*t5 + aB1_y_m2*t13  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        # Eqs. 36-37
+        t38 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -t22*t38  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        # Eqs. 38-39
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t24*t38)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t25*t38)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t24 - 0.5*aB1_y_m2*t25)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        # Eqs. 40-41
+        F_platform_x_m2 = t28  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t37  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        # Eq. 43
+        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t31 - M_lower1_m2*t32 - M_upper1_m2*t32  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t33 - M_lower1_m2*t34 - M_upper1_m2*t34  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 - M_lower1_m2*t35 - M_platform_m2 - M_upper1_m2*t35  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        # outputs
+        out_M[0, i] = Q_x_m0
+        out_M[1, i] = Q_x_m1
+        out_M[2, i] = Q_x_m2
+        out_M[3, i] = Q_y_m0
+        out_M[4, i] = Q_y_m1
+        out_M[5, i] = Q_y_m2
+        out_M[6, i] = Q_alpha_m0
+        out_M[7, i] = Q_alpha_m1
+        out_M[8, i] = Q_alpha_m2
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def bias_forces(p, pd, theta, out_C):
+    """Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 (Eqs. 1-43).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    theta : (32,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    out_C : (3, N) float64, written: C
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        # Eq. 2
+        t6 = 1.0/L1
+        t7 = (0.5)*d
+        sb1 = t6*(t7 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t8 = L1*cb1
+        q1 = t8 + y  # slider 1 position (m)
+        # Eq. 2
+        t9 = 1.0/L2
+        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t10 = L2*cb2
+        q2 = t10 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t7  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t11 = 1.0/l1
+        sphi1 = -BE1_x*t11  # sin(phi_1)
+        cphi1 = BE1_y*t11  # cos(phi_1)
+        # Eq. 9
+        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        # Eq. 10
+        t12 = 1.0/cb1
+        t13 = sb1*xd
+        t14 = cb1*yd - t13
+        qd1 = t12*t14  # slider 1 rate (m/s)
+        # Eq. 11
+        t15 = t12*t6
+        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t16 = 1.0/cb2
+        t17 = sb2*xd
+        t18 = cb2*yd - t17
+        qd2 = t16*t18  # slider 2 rate (m/s)
+        # Eq. 11
+        t19 = t16*t9
+        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t20 = sphi1*vB1_x
+        t21 = on11*qd1
+        t22 = on12*qd2
+        ld1 = cphi1*t21 + cphi1*t22 - cphi1*vB1_y + t20  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t23 = cphi1*vB1_x - sphi1*t21 - sphi1*t22 + sphi1*vB1_y
+        phid1 = t11*t23  # d phi_1/dt (rad/s)
+        # Eq. 26
+        t24 = (alphad*alphad)
+        aB1_x_c = b1y*sa*t24 - t0*t24  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB1_y_c = -t24*t3 - t24*t4  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        # Eq. 29
+        t25 = 1.0/(cb1*cb1)
+        bdd1_c = bd1*t13*t25*t6  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        # Eq. 27
+        qdd1_c = -bd1*sb1*(t12*yd - t14*t25) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
+        # Eq. 29
+        t26 = 1.0/(cb2*cb2)
+        bdd2_c = bd2*t17*t26*t9  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        # Eq. 27
+        qdd2_c = -bd2*sb2*(t16*yd - t18*t26) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
+        # Eq. 30
+        t27 = on11*qdd1_c
+        t28 = sphi1*t11
+        t29 = on12*qdd2_c
+        phidd1_c = aB1_x_c*cphi1*t11 + aB1_y_c*sphi1*t11 + cphi1*phid1*t11*(-t21 - t22 + vB1_y) - phid1*t11*t20 - t27*t28 - t28*t29 - ld1*t23/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        # Eqs. 32-33
+        F_slider1_y_c = -m11*qdd1_c  # inertial force on slider1 (N), at pddot = 0, g = 0
+        F_slider2_y_c = -m12*qdd2_c  # inertial force on slider2 (N), at pddot = 0, g = 0
+        # Eqs. 34-35
+        t30 = (0.5)*L1*sb1
+        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t8 + bdd1_c*t30 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
+        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t30  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
+        t31 = (0.5)*L2*sb2
+        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t10 + bdd2_c*t31 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
+        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t31  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
+        # Eqs. 36-37
+        t32 = (0.5)*l11
+        t33 = (phid1*phid1)
+        t34 = cphi1*t33
+        t35 = phidd1_c*sphi1
+        t36 = t27 + t29
+        F_upper1_y_c = -m31*(t32*t34 + t32*t35 + t36)  # inertial force on upper1 (N), at pddot = 0, g = 0
+        M_upper1_c = -I31*phidd1_c - m31*sphi1*t32*t36  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
+        # Eqs. 38-39
+        t37 = (0.5)*l12
+        t38 = sphi1*t37
+        t39 = cphi1*t37
+        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t39 + t33*t38)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        F_lower1_y_c = -m41*(aB1_y_c - t34*t37 - t35*t37)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t39 - aB1_y_c*t38)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
+        # Eqs. 40-41
+        t40 = (0.5)*l0*mN*t24
+        F_platform_x_c = -sa*t40  # inertial force on platform (N), at pddot = 0, g = 0
+        F_platform_y_c = ca*t40  # inertial force on platform (N), at pddot = 0, g = 0
+        # Eq. 43
+        t41 = on11*sb1*t12
+        t42 = on12*sb2*t16
+        t43 = t11*(cphi1 + sphi1*t41 + sphi1*t42)
+        Q_x_c = F_link1_y_c*sb1*t12 + F_link2_y_c*sb2*t16 - F_lower1_x_c - F_platform_x_c + F_slider1_y_c*sb1*t12 + F_slider2_y_c*sb2*t16 + F_upper1_y_c*(t41 + t42) - M_link1_c*t15 - M_link2_c*t19 - M_lower1_c*t43 - M_upper1_c*t43  # generalized force on x (N), at pddot = 0, g = 0
+        t44 = on11 + on12
+        t45 = t28*(1.0 - t44)
+        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t44 - M_lower1_c*t45 - M_upper1_c*t45  # generalized force on y (N), at pddot = 0, g = 0
+        t46 = t11*(-cphi1*t5 + sphi1*t2)
+        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 - M_lower1_c*t46 - M_upper1_c*t46  # generalized force on alpha (N m), at pddot = 0, g = 0
+        # outputs
+        out_C[0, i] = Q_x_c
+        out_C[1, i] = Q_y_c
+        out_C[2, i] = Q_alpha_c
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def gravity_forces(p, theta, out_G):
+    """Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    theta : (32,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    out_G : (3, N) float64, written: G
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca - b1y*sa
+        B1_x = t0 + x  # position of strut 1's platform joint B_1 (m)
+        t1 = b1x*sa + b1y*ca
+        B1_y = t1 + y  # position of strut 1's platform joint B_1 (m)
+        # Eq. 2
+        t2 = 1.0/L1
+        t3 = (0.5)*d
+        sb1 = t2*(t3 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        q1 = L1*cb1 + y  # slider 1 position (m)
+        # Eq. 2
+        t4 = 1.0/L2
+        sb2 = t4*(-t3 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        q2 = L2*cb2 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t3  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
+        # Eqs. 32-33
+        F_slider1_y_g = -g*m11  # inertial force on slider1 (N), at pdot = 0, pddot = 0
+        F_slider2_y_g = -g*m12  # inertial force on slider2 (N), at pdot = 0, pddot = 0
+        # Eqs. 34-35
+        t6 = g*m21
+        F_link1_y_g = -t6  # inertial force on link1 (N), at pdot = 0, pddot = 0
+        M_link1_g = -0.5*L1*sb1*t6  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = 0
+        t7 = g*m22
+        F_link2_y_g = -t7  # inertial force on link2 (N), at pdot = 0, pddot = 0
+        M_link2_g = -0.5*L2*sb2*t7  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = 0
+        # Eqs. 36-37
+        t8 = g*m31
+        F_upper1_y_g = -t8  # inertial force on upper1 (N), at pdot = 0, pddot = 0
+        t9 = (0.5)*sphi1
+        M_upper1_g = -l11*t8*t9  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = 0
+        # Eqs. 38-39
+        t10 = g*m41
+        F_lower1_y_g = -t10  # inertial force on lower1 (N), at pdot = 0, pddot = 0
+        M_lower1_g = l12*t10*t9  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = 0
+        # Eqs. 40-41
+        t11 = g*mN
+        F_platform_y_g = -t11  # inertial force on platform (N), at pdot = 0, pddot = 0
+        M_platform_g = (0.5)*l0*sa*t11  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = 0
+        # Eq. 43
+        t12 = 1.0/cb1
+        t13 = sb1*t12
+        t14 = on11*t13
+        t15 = 1.0/cb2
+        t16 = sb2*t15
+        t17 = on12*t16
+        t18 = t5*(cphi1 + sphi1*t14 + sphi1*t17)
+        Q_x_g = F_link1_y_g*t13 + F_link2_y_g*t16 + F_slider1_y_g*t13 + F_slider2_y_g*t16 + F_upper1_y_g*(t14 + t17) - M_link1_g*t12*t2 - M_link2_g*t15*t4 - M_lower1_g*t18 - M_upper1_g*t18  # generalized force on x (N), at pdot = 0, pddot = 0
+        t19 = on11 + on12
+        t20 = sphi1*t5*(1.0 - t19)
+        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t19 - M_lower1_g*t20 - M_upper1_g*t20  # generalized force on y (N), at pdot = 0, pddot = 0
+        t21 = t5*(-cphi1*t1 + sphi1*t0)
+        Q_alpha_g = -F_lower1_y_g*t0 - M_lower1_g*t21 - M_platform_g - M_upper1_g*t21  # generalized force on alpha (N m), at pdot = 0, pddot = 0
+        # outputs
+        out_G[0, i] = Q_x_g
+        out_G[1, i] = Q_y_g
+        out_G[2, i] = Q_alpha_g

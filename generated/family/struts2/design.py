@@ -1,0 +1,420 @@
+"""Workspace maps and design sweeps: the full chain with the payload sensitivities.
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 1-49, the minimum-norm force distribution and its exact slopes with respect to a horizontal force at A.
+
+Template: derive/codegen/backends/numba/kernel_module.py
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'I21', 'I22', 'IN', 'm11', 'm12', 'm21', 'm22', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link', 'on11', 'on12', 'a1x', 'a1y', 'b1x', 'b1y', 'l11', 'l12', 'm31', 'm41', 'I31', 'I41', 'on21', 'on22', 'a2x', 'a2y', 'b2x', 'b2y', 'l21', 'l22', 'm32', 'm42', 'I32', 'I42')
+
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def design_chain(p, pd, pdd, fext, theta, w, out_q, out_cb, out_tau, out_tau_fx, out_d_alpha, out_d_alpha_fx, out_cond):
+    """As ``full_chain``, with the joint coordinates q (m), cos(beta_i) and the exact slopes of tau (N/N) and d_alpha (rad/N) per unit horizontal force Fx at A (tau and d_alpha are affine in Fx), in one pass: everything a workspace map point or a sample of a design sweep needs.
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    theta : (44,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (4,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_q : (4, N) float64, written: joint coordinates q1, q2, l1, l2 (m)
+    out_cb : (2, N) float64, written: cos(beta_1), cos(beta_2)
+    out_tau : (4, N) float64, written: tau1..tau4 (N), 0 for inactive actuators
+    out_tau_fx : (4, N) float64, written: d tau_j / d Fx for a force Fx at A (N/N)
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_d_alpha_fx : (1, N) float64, written: d d_alpha / d Fx for a force Fx at A (rad/N)
+    out_cond : (1, N) float64, written: condF(J_a^T J_a)
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    on21 = theta[32]
+    on22 = theta[33]
+    a2x = theta[34]
+    a2y = theta[35]
+    b2x = theta[36]
+    b2y = theta[37]
+    l21 = theta[38]
+    l22 = theta[39]
+    m32 = theta[40]
+    m42 = theta[41]
+    I32 = theta[42]
+    I42 = theta[43]
+    w1 = w[0]
+    w2 = w[1]
+    w3 = w[2]
+    w4 = w[3]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        Fx = fext[0, i]
+        Fy = fext[1, i]
+        Mz = fext[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        t6 = b2x*ca
+        t7 = b2y*sa
+        t8 = t6 - t7
+        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
+        t9 = b2x*sa
+        t10 = b2y*ca
+        t11 = t10 + t9
+        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        # Eq. 2
+        t12 = 1.0/L1
+        t13 = (0.5)*d
+        sb1 = t12*(t13 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t14 = L1*cb1
+        q1 = t14 + y  # slider 1 position (m)
+        # Eq. 2
+        t15 = 1.0/L2
+        sb2 = t15*(-t13 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t16 = L2*cb2
+        q2 = t16 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t17 = 1.0/l1
+        sphi1 = -BE1_x*t17  # sin(phi_1)
+        cphi1 = BE1_y*t17  # cos(phi_1)
+        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
+        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        # Eqs. 6-8
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t18 = 1.0/l2
+        sphi2 = -BE2_x*t18  # sin(phi_2)
+        cphi2 = BE2_y*t18  # cos(phi_2)
+        # Eq. 9
+        t19 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t19  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t19  # velocity of B2 (m/s)
+        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        # Eq. 10
+        t20 = 1.0/cb1
+        t21 = sb1*xd
+        t22 = cb1*yd - t21
+        qd1 = t20*t22  # slider 1 rate (m/s)
+        # Eq. 11
+        t23 = t12*t20
+        bd1 = t23*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t24 = 1.0/cb2
+        t25 = sb2*xd
+        t26 = cb2*yd - t25
+        qd2 = t24*t26  # slider 2 rate (m/s)
+        # Eq. 11
+        t27 = t15*t24
+        bd2 = t27*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t28 = sphi1*vB1_x
+        t29 = on11*qd1
+        t30 = on12*qd2
+        ld1 = cphi1*t29 + cphi1*t30 - cphi1*vB1_y + t28  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t31 = cphi1*vB1_x - sphi1*t29 - sphi1*t30 + sphi1*vB1_y
+        phid1 = t17*t31  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t32 = sphi2*vB2_x
+        t33 = on21*qd1
+        t34 = on22*qd2
+        ld2 = cphi2*t33 + cphi2*t34 - cphi2*vB2_y + t32  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t35 = cphi2*vB2_x - sphi2*t33 - sphi2*t34 + sphi2*vB2_y
+        phid2 = t18*t35  # d phi_2/dt (rad/s)
+        # Eq. 15
+        t36 = sb1*t20
+        J_q1_x = -t36  # dq1/dx (m/m)
+        t37 = sb2*t24
+        J_q2_x = -t37  # dq2/dx (m/m)
+        t38 = on11*t36
+        t39 = on12*t37
+        J_l1_x = -cphi1*t38 - cphi1*t39 + sphi1  # dl1/dx (m/m)
+        t40 = on11 + on12
+        t41 = t40 - 1.0
+        J_l1_y = cphi1*t41  # dl1/dy (m/m)
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t42 = on21*t36
+        t43 = on22*t37
+        J_l2_x = -cphi2*t42 - cphi2*t43 + sphi2  # dl2/dx (m/m)
+        t44 = on21 + on22
+        t45 = t44 - 1.0
+        J_l2_y = cphi2*t45  # dl2/dy (m/m)
+        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        # Eq. 26
+        t46 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t46 + t1*t46 + xdd  # acceleration of B1 (m/s^2)
+        t47 = -ydd
+        aB1_y = alphadd*t2 - t3*t46 - t4*t46 - t47  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t46*t6 + t46*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t46 - t46*t9 - t47  # acceleration of B2 (m/s^2)
+        # Eq. 29
+        t48 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t12*t21*t48 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t20*yd - t22*t48) - bd1*xd - t36*xdd - t47  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t49 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t15*t25*t49 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        qdd2 = -bd2*sb2*(t24*yd - t26*t49) - bd2*xd - t37*xdd - t47  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t50 = on11*qdd1
+        t51 = sphi1*t17
+        t52 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t17 + aB1_y*sphi1*t17 + cphi1*phid1*t17*(-t29 - t30 + vB1_y) - phid1*t17*t28 - t50*t51 - t51*t52 - ld1*t31/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t53 = on21*qdd1
+        t54 = sphi2*t18
+        t55 = on22*qdd2
+        phidd2 = aB2_x*cphi2*t18 + aB2_y*sphi2*t18 + cphi2*phid2*t18*(-t33 - t34 + vB2_y) - phid2*t18*t32 - t53*t54 - t54*t55 - ld2*t35/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t56 = g + qdd1
+        F_slider1_y = -m11*t56  # inertial force on slider1 (N)
+        t57 = g + qdd2
+        F_slider2_y = -m12*t57  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t58 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t58 + t56)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t56*t58  # inertial moment on link1 about its pivot (N m)
+        t59 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t59 + t57)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t57*t59  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t60 = t50 + t52
+        t61 = g + t60
+        t62 = (0.5)*l11
+        t63 = (phid1*phid1)
+        t64 = cphi1*t63
+        t65 = phidd1*sphi1
+        t66 = t62*t64 + t62*t65
+        F_upper1_y = -m31*(t61 + t66)  # inertial force on upper1 (N)
+        t67 = sphi1*t62
+        M_upper1 = -I31*phidd1 - m31*t61*t67  # inertial moment on upper1 about its pivot (N m)
+        t68 = t53 + t55
+        t69 = g + t68
+        t70 = (0.5)*l21
+        t71 = (phid2*phid2)
+        t72 = cphi2*t71
+        t73 = phidd2*sphi2
+        t74 = t70*t72 + t70*t73
+        F_upper2_y = -m32*(t69 + t74)  # inertial force on upper2 (N)
+        t75 = sphi2*t70
+        M_upper2 = -I32*phidd2 - m32*t69*t75  # inertial moment on upper2 about its pivot (N m)
+        # Eqs. 38-39
+        t76 = (0.5)*l12
+        t77 = sphi1*t76
+        t78 = cphi1*t76
+        t79 = aB1_x - phidd1*t78 + t63*t77
+        F_lower1_x = -m41*t79  # inertial force on lower1 (N)
+        t80 = t64*t76
+        t81 = t65*t76
+        t82 = aB1_y + g
+        F_lower1_y = -m41*(-t80 - t81 + t82)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t78 - t77*t82)  # inertial moment on lower1 about its pivot (N m)
+        t83 = (0.5)*l22
+        t84 = sphi2*t83
+        t85 = cphi2*t83
+        t86 = aB2_x - phidd2*t85 + t71*t84
+        F_lower2_x = -m42*t86  # inertial force on lower2 (N)
+        t87 = t72*t83
+        t88 = t73*t83
+        t89 = aB2_y + g
+        F_lower2_y = -m42*(-t87 - t88 + t89)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t85 - t84*t89)  # inertial moment on lower2 about its pivot (N m)
+        # Eqs. 40-41
+        t90 = (0.5)*l0
+        t91 = sa*t90
+        t92 = ca*t90
+        F_platform_x = -mN*(-alphadd*t92 + t46*t91 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t91 + g - t46*t92 - t47)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t91*(g + ydd) - t92*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t93 = t17*(cphi1 + sphi1*t38 + sphi1*t39)
+        t94 = t18*(cphi2 + sphi2*t42 + sphi2*t43)
+        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*(t38 + t39) + F_upper2_y*(t42 + t43) - M_link1*t23 - M_link2*t27 - M_lower1*t93 - M_lower2*t94 - M_upper1*t93 - M_upper2*t94  # generalized force on x (N)
+        t95 = -t41*t51
+        t96 = -t45*t54
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t40 - F_upper2_y*t44 - M_lower1*t95 - M_lower2*t96 - M_upper1*t95 - M_upper2*t96  # generalized force on y (N)
+        t97 = t17*(-cphi1*t5 + sphi1*t2)
+        t98 = t18*(-cphi2*t11 + sphi2*t8)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t97 - M_lower2*t98 - M_platform - M_upper1*t97 - M_upper2*t98  # generalized force on alpha (N m)
+        # min-norm
+        N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
+        t99 = J_q1_x*w1
+        t100 = J_q2_x*w2
+        t101 = J_l1_x*w3
+        t102 = J_l2_x*w4
+        N01 = J_l1_y*t101 + J_l2_y*t102 + t100 + t99  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t101 + J_l2_a*t102  # J_a^T J_a, entry (0, 2)
+        N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + w1 + w2  # J_a^T J_a, entry (1, 1)
+        t103 = J_l1_a*w3
+        t104 = J_l2_a*w4
+        N12 = J_l1_y*t103 + J_l2_y*t104  # J_a^T J_a, entry (1, 2)
+        t105 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
+        N22 = t105  # J_a^T J_a, entry (2, 2)
+        t106 = (N12*N12)
+        t107 = N11*N22 - t106
+        t108 = -N01*N22 + N02*N12
+        t109 = N01*N12 - N02*N11
+        detN = N00*t107 + N01*t108 + N02*t109  # det(J_a^T J_a)
+        inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
+        Ninv00 = inv_detN*t107  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t108  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t109  # (J_a^T J_a)^-1, entry (0, 2)
+        t110 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t110)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
+        t111 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t111)  # (J_a^T J_a)^-1, entry (2, 2)
+        t112 = -Fx + Q_x
+        t113 = -Fy + Q_y
+        t114 = -Mz + Q_alpha
+        lam0 = Ninv00*t112 + Ninv01*t113 + Ninv02*t114  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t112 + Ninv11*t113 + Ninv12*t114  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t112 + Ninv12*t113 + Ninv22*t114  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
+        tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
+        tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
+        tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t106 + 2.0*t110 + 2.0*t111)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        # Eq. 46
+        a_upper1_x = cphi1*phidd1*t62 - t63*t67  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = t60 + t66  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        a_lower1_x = t79  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t80 - t81  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t115 = 1.0/(E0*SA)
+        u1 = t115*((0.5)*fs_lower1*l12 - fs_upper1*t62 - l1*tau3)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        t116 = 1.0/k
+        uJ1 = t116*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        # Eq. 46
+        a_upper2_x = cphi2*phidd2*t70 - t71*t75  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = t68 + t74  # acceleration of the centre of upper part 2 (m/s^2)
+        # Eq. 47
+        a_lower2_x = t86  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t87 - t88  # acceleration of the centre of lower part 2 (m/s^2)
+        # Eq. 45
+        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        u2 = t115*((0.5)*fs_lower2*l22 - fs_upper2*t70 - l2*tau4)  # axial deformation of strut 2 (m)
+        # Eq. 48
+        uJ2 = t116*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        # Eq. 49
+        t117 = 1.0/t105
+        d_alpha = t117*(t103*(u1 + uJ1) + t104*(u2 + uJ2))  # angular deformation of the platform (rad)
+        # payload
+        tau1_fx = -Ninv00*t99 - Ninv01*w1  # d tau_q1 / d Fx, force at A (N/N)
+        tau2_fx = -Ninv00*t100 - Ninv01*w2  # d tau_q2 / d Fx, force at A (N/N)
+        tau3_fx = -J_l1_y*Ninv01*w3 - Ninv00*t101 - Ninv02*t103  # d tau_l1 / d Fx, force at A (N/N)
+        tau4_fx = -J_l2_y*Ninv01*w4 - Ninv00*t102 - Ninv02*t104  # d tau_l2 / d Fx, force at A (N/N)
+        t118 = t115*t117
+        d_alpha_fx = -l1*t103*t118*tau3_fx - l2*t104*t118*tau4_fx  # d d_alpha / d Fx, force at A (rad/N)
+        # outputs
+        out_q[0, i] = q1
+        out_q[1, i] = q2
+        out_q[2, i] = l1
+        out_q[3, i] = l2
+        out_cb[0, i] = cb1
+        out_cb[1, i] = cb2
+        out_tau[0, i] = tau1
+        out_tau[1, i] = tau2
+        out_tau[2, i] = tau3
+        out_tau[3, i] = tau4
+        out_tau_fx[0, i] = tau1_fx
+        out_tau_fx[1, i] = tau2_fx
+        out_tau_fx[2, i] = tau3_fx
+        out_tau_fx[3, i] = tau4_fx
+        out_d_alpha[0, i] = d_alpha
+        out_d_alpha_fx[0, i] = d_alpha_fx
+        out_cond[0, i] = cond_N

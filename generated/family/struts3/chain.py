@@ -1,0 +1,982 @@
+"""The full per-sample chain in one pass.
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 1-49 and the minimum-norm force distribution.
+
+Template: derive/codegen/backends/numba/kernel_module.py
+Template: derive/codegen/backends/numba/family_pose_checks.py
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'I21', 'I22', 'IN', 'm11', 'm12', 'm21', 'm22', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link', 'on11', 'on12', 'a1x', 'a1y', 'b1x', 'b1y', 'l11', 'l12', 'm31', 'm41', 'I31', 'I41', 'on21', 'on22', 'a2x', 'a2y', 'b2x', 'b2y', 'l21', 'l22', 'm32', 'm42', 'I32', 'I42', 'on31', 'on32', 'a3x', 'a3y', 'b3x', 'b3y', 'l31', 'l32', 'm33', 'm43', 'I33', 'I43')
+
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
+#: Reason codes (those of ``pkmflex.engine.poses.REASONS``).
+_NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
+    1, 2, 3, 4, 5, 7, 8,
+)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def pose_codes(P, q, cos_beta, lim, code):
+    """Reason codes of the pose checks over a chunk of columns, in place.
+
+    Parameters
+    ----------
+    P : (3, m) poses; q : (2 + n, m) joint coordinates q1, q2, l1, ..., ln (m);
+    cos_beta : (2, m)
+    lim : float64, the limits of ``machine.POSE_LIMITS`` (n struts)
+    code : (m,) int8, 0 where no earlier check failed; written
+    """
+    n = q.shape[0] - 2
+    top = lim[4]
+    for j in range(P.shape[1]):
+        x, alpha, q1, q2 = P[0, j], P[2, j], q[0, j], q[1, j]
+        reach = (x > lim[0]) & (x < lim[1]) & (cos_beta[0, j] > 0.0)
+        reach &= cos_beta[1, j] > 0.0
+        finite, length, tele = True, True, True
+        for k in range(n):
+            length_k = q[2 + k, j]
+            finite &= length_k < np.inf
+            length &= length_k > lim[3]
+            tele &= (length_k >= lim[6 + k]) & (length_k <= lim[6 + n + k])
+        column = (lim[5] == 0.0) | ((q1 >= 0.0) & (q1 <= top) & (q2 >= 0.0) & (q2 <= top))
+        # the first failing check gives the reason
+        r = _TELESCOPIC if not tele else 0
+        r = _OFF_COLUMN if not column else r
+        r = _ZERO_STRUT if not length else r
+        r = _BAD_RESULT if not finite else r
+        r = _UNREACHABLE if not reach else r
+        r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
+        code[j] = code[j] if code[j] != 0 else r
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
+    """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius condition number of J_a^T J_a (>= cond2(J_a)^2).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    theta : (56,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_cond : (1, N) float64, written: condF(J_a^T J_a)
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    on21 = theta[32]
+    on22 = theta[33]
+    a2x = theta[34]
+    a2y = theta[35]
+    b2x = theta[36]
+    b2y = theta[37]
+    l21 = theta[38]
+    l22 = theta[39]
+    m32 = theta[40]
+    m42 = theta[41]
+    I32 = theta[42]
+    I42 = theta[43]
+    on31 = theta[44]
+    on32 = theta[45]
+    a3x = theta[46]
+    a3y = theta[47]
+    b3x = theta[48]
+    b3y = theta[49]
+    l31 = theta[50]
+    l32 = theta[51]
+    m33 = theta[52]
+    m43 = theta[53]
+    I33 = theta[54]
+    I43 = theta[55]
+    w1 = w[0]
+    w2 = w[1]
+    w3 = w[2]
+    w4 = w[3]
+    w5 = w[4]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        Fx = fext[0, i]
+        Fy = fext[1, i]
+        Mz = fext[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        t6 = b2x*ca
+        t7 = b2y*sa
+        t8 = t6 - t7
+        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
+        t9 = b2x*sa
+        t10 = b2y*ca
+        t11 = t10 + t9
+        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        t12 = b3x*ca
+        t13 = b3y*sa
+        t14 = t12 - t13
+        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
+        t15 = b3x*sa
+        t16 = b3y*ca
+        t17 = t15 + t16
+        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        # Eq. 2
+        t18 = 1.0/L1
+        t19 = (0.5)*d
+        sb1 = t18*(t19 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t20 = L1*cb1
+        q1 = t20 + y  # slider 1 position (m)
+        # Eq. 2
+        t21 = 1.0/L2
+        sb2 = t21*(-t19 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t22 = L2*cb2
+        q2 = t22 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t19  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t23 = 1.0/l1
+        sphi1 = -BE1_x*t23  # sin(phi_1)
+        cphi1 = BE1_y*t23  # cos(phi_1)
+        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t19  # E_2 - B2 (m)
+        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        # Eqs. 6-8
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t24 = 1.0/l2
+        sphi2 = -BE2_x*t24  # sin(phi_2)
+        cphi2 = BE2_y*t24  # cos(phi_2)
+        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t19  # E_3 - B3 (m)
+        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        # Eqs. 6-8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
+        # Eq. 3
+        t25 = 1.0/l3
+        sphi3 = -BE3_x*t25  # sin(phi_3)
+        cphi3 = BE3_y*t25  # cos(phi_3)
+        # Eq. 9
+        t26 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t26  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t26  # velocity of B2 (m/s)
+        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t26  # velocity of B3 (m/s)
+        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        # Eq. 10
+        t27 = 1.0/cb1
+        t28 = sb1*xd
+        t29 = cb1*yd - t28
+        qd1 = t27*t29  # slider 1 rate (m/s)
+        # Eq. 11
+        t30 = t18*t27
+        bd1 = t30*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t31 = 1.0/cb2
+        t32 = sb2*xd
+        t33 = cb2*yd - t32
+        qd2 = t31*t33  # slider 2 rate (m/s)
+        # Eq. 11
+        t34 = t21*t31
+        bd2 = t34*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t35 = sphi1*vB1_x
+        t36 = on11*qd1
+        t37 = on12*qd2
+        ld1 = cphi1*t36 + cphi1*t37 - cphi1*vB1_y + t35  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t38 = cphi1*vB1_x - sphi1*t36 - sphi1*t37 + sphi1*vB1_y
+        phid1 = t23*t38  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t39 = sphi2*vB2_x
+        t40 = on21*qd1
+        t41 = on22*qd2
+        ld2 = cphi2*t40 + cphi2*t41 - cphi2*vB2_y + t39  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t42 = cphi2*vB2_x - sphi2*t40 - sphi2*t41 + sphi2*vB2_y
+        phid2 = t24*t42  # d phi_2/dt (rad/s)
+        # Eq. 12
+        t43 = sphi3*vB3_x
+        t44 = on31*qd1
+        t45 = on32*qd2
+        ld3 = cphi3*t44 + cphi3*t45 - cphi3*vB3_y + t43  # strut 3 stretch rate (m/s)
+        # Eq. 13
+        t46 = cphi3*vB3_x - sphi3*t44 - sphi3*t45 + sphi3*vB3_y
+        phid3 = t25*t46  # d phi_3/dt (rad/s)
+        # Eq. 15
+        t47 = sb1*t27
+        J_q1_x = -t47  # dq1/dx (m/m)
+        t48 = sb2*t31
+        J_q2_x = -t48  # dq2/dx (m/m)
+        t49 = on11*t47
+        t50 = on12*t48
+        J_l1_x = -cphi1*t49 - cphi1*t50 + sphi1  # dl1/dx (m/m)
+        t51 = on11 + on12
+        t52 = t51 - 1.0
+        J_l1_y = cphi1*t52  # dl1/dy (m/m)
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t53 = on21*t47
+        t54 = on22*t48
+        J_l2_x = -cphi2*t53 - cphi2*t54 + sphi2  # dl2/dx (m/m)
+        t55 = on21 + on22
+        t56 = t55 - 1.0
+        J_l2_y = cphi2*t56  # dl2/dy (m/m)
+        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        t57 = on31*t47
+        t58 = on32*t48
+        J_l3_x = -cphi3*t57 - cphi3*t58 + sphi3  # dl3/dx (m/m)
+        t59 = on31 + on32
+        t60 = t59 - 1.0
+        J_l3_y = cphi3*t60  # dl3/dy (m/m)
+        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        # Eq. 26
+        t61 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t61 + t1*t61 + xdd  # acceleration of B1 (m/s^2)
+        t62 = -ydd
+        aB1_y = alphadd*t2 - t3*t61 - t4*t61 - t62  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t61 + t61*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t61 - t61*t9 - t62  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t61 + t13*t61 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t61 - t16*t61 - t62  # acceleration of B3 (m/s^2)
+        # Eq. 29
+        t63 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t18*t28*t63 + t30*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t27*yd - t29*t63) - bd1*xd - t47*xdd - t62  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t64 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t21*t32*t64 + t34*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        qdd2 = -bd2*sb2*(t31*yd - t33*t64) - bd2*xd - t48*xdd - t62  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t65 = on11*qdd1
+        t66 = sphi1*t23
+        t67 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t23 + aB1_y*sphi1*t23 + cphi1*phid1*t23*(-t36 - t37 + vB1_y) - phid1*t23*t35 - t65*t66 - t66*t67 - ld1*t38/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t68 = on21*qdd1
+        t69 = sphi2*t24
+        t70 = on22*qdd2
+        phidd2 = aB2_x*cphi2*t24 + aB2_y*sphi2*t24 + cphi2*phid2*t24*(-t40 - t41 + vB2_y) - phid2*t24*t39 - t68*t69 - t69*t70 - ld2*t42/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t71 = on31*qdd1
+        t72 = sphi3*t25
+        t73 = on32*qdd2
+        phidd3 = aB3_x*cphi3*t25 + aB3_y*sphi3*t25 + cphi3*phid3*t25*(-t44 - t45 + vB3_y) - phid3*t25*t43 - t71*t72 - t72*t73 - ld3*t46/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t74 = g + qdd1
+        F_slider1_y = -m11*t74  # inertial force on slider1 (N)
+        t75 = g + qdd2
+        F_slider2_y = -m12*t75  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t76 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t20 + bdd1*t76 + t74)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t74*t76  # inertial moment on link1 about its pivot (N m)
+        t77 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t22 + bdd2*t77 + t75)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t75*t77  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t78 = t65 + t67
+        t79 = g + t78
+        t80 = (0.5)*l11
+        t81 = (phid1*phid1)
+        t82 = cphi1*t81
+        t83 = phidd1*sphi1
+        t84 = t80*t82 + t80*t83
+        F_upper1_y = -m31*(t79 + t84)  # inertial force on upper1 (N)
+        t85 = sphi1*t80
+        M_upper1 = -I31*phidd1 - m31*t79*t85  # inertial moment on upper1 about its pivot (N m)
+        t86 = t68 + t70
+        t87 = g + t86
+        t88 = (0.5)*l21
+        t89 = (phid2*phid2)
+        t90 = cphi2*t89
+        t91 = phidd2*sphi2
+        t92 = t88*t90 + t88*t91
+        F_upper2_y = -m32*(t87 + t92)  # inertial force on upper2 (N)
+        t93 = sphi2*t88
+        M_upper2 = -I32*phidd2 - m32*t87*t93  # inertial moment on upper2 about its pivot (N m)
+        t94 = t71 + t73
+        t95 = g + t94
+        t96 = (0.5)*l31
+        t97 = (phid3*phid3)
+        t98 = cphi3*t97
+        t99 = phidd3*sphi3
+        t100 = t96*t98 + t96*t99
+        F_upper3_y = -m33*(t100 + t95)  # inertial force on upper3 (N)
+        t101 = sphi3*t96
+        M_upper3 = -I33*phidd3 - m33*t101*t95  # inertial moment on upper3 about its pivot (N m)
+        # Eqs. 38-39
+        t102 = (0.5)*l12
+        t103 = sphi1*t102
+        t104 = cphi1*t102
+        t105 = aB1_x - phidd1*t104 + t103*t81
+        F_lower1_x = -m41*t105  # inertial force on lower1 (N)
+        t106 = t102*t82
+        t107 = t102*t83
+        t108 = aB1_y + g
+        F_lower1_y = -m41*(-t106 - t107 + t108)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t104 - t103*t108)  # inertial moment on lower1 about its pivot (N m)
+        t109 = (0.5)*l22
+        t110 = sphi2*t109
+        t111 = cphi2*t109
+        t112 = aB2_x - phidd2*t111 + t110*t89
+        F_lower2_x = -m42*t112  # inertial force on lower2 (N)
+        t113 = t109*t90
+        t114 = t109*t91
+        t115 = aB2_y + g
+        F_lower2_y = -m42*(-t113 - t114 + t115)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t111 - t110*t115)  # inertial moment on lower2 about its pivot (N m)
+        t116 = (0.5)*l32
+        t117 = sphi3*t116
+        t118 = cphi3*t116
+        t119 = aB3_x - phidd3*t118 + t117*t97
+        F_lower3_x = -m43*t119  # inertial force on lower3 (N)
+        t120 = t116*t98
+        t121 = t116*t99
+        t122 = aB3_y + g
+        F_lower3_y = -m43*(-t120 - t121 + t122)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t118 - t117*t122)  # inertial moment on lower3 about its pivot (N m)
+        # Eqs. 40-41
+        t123 = (0.5)*l0
+        t124 = sa*t123
+        t125 = ca*t123
+        F_platform_x = -mN*(-alphadd*t125 + t124*t61 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t124 + g - t125*t61 - t62)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t124*(g + ydd) - t125*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t126 = t23*(cphi1 + sphi1*t49 + sphi1*t50)
+        t127 = t24*(cphi2 + sphi2*t53 + sphi2*t54)
+        t128 = t25*(cphi3 + sphi3*t57 + sphi3*t58)
+        Q_x = F_link1_y*sb1*t27 + F_link2_y*sb2*t31 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t27 + F_slider2_y*sb2*t31 + F_upper1_y*(t49 + t50) + F_upper2_y*(t53 + t54) + F_upper3_y*(t57 + t58) - M_link1*t30 - M_link2*t34 - M_lower1*t126 - M_lower2*t127 - M_lower3*t128 - M_upper1*t126 - M_upper2*t127 - M_upper3*t128  # generalized force on x (N)
+        t129 = -t52*t66
+        t130 = -t56*t69
+        t131 = -t60*t72
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t51 - F_upper2_y*t55 - F_upper3_y*t59 - M_lower1*t129 - M_lower2*t130 - M_lower3*t131 - M_upper1*t129 - M_upper2*t130 - M_upper3*t131  # generalized force on y (N)
+        t132 = t23*(-cphi1*t5 + sphi1*t2)
+        t133 = t24*(-cphi2*t11 + sphi2*t8)
+        t134 = t25*(-cphi3*t17 + sphi3*t14)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 - M_lower1*t132 - M_lower2*t133 - M_lower3*t134 - M_platform - M_upper1*t132 - M_upper2*t133 - M_upper3*t134  # generalized force on alpha (N m)
+        # min-norm
+        N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
+        t135 = J_l1_x*w3
+        t136 = J_l2_x*w4
+        t137 = J_l3_x*w5
+        N01 = J_l1_y*t135 + J_l2_y*t136 + J_l3_y*t137 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t135 + J_l2_a*t136 + J_l3_a*t137  # J_a^T J_a, entry (0, 2)
+        N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + w1 + w2  # J_a^T J_a, entry (1, 1)
+        t138 = J_l1_a*w3
+        t139 = J_l2_a*w4
+        t140 = J_l3_a*w5
+        N12 = J_l1_y*t138 + J_l2_y*t139 + J_l3_y*t140  # J_a^T J_a, entry (1, 2)
+        t141 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5
+        N22 = t141  # J_a^T J_a, entry (2, 2)
+        t142 = (N12*N12)
+        t143 = N11*N22 - t142
+        t144 = -N01*N22 + N02*N12
+        t145 = N01*N12 - N02*N11
+        detN = N00*t143 + N01*t144 + N02*t145  # det(J_a^T J_a)
+        inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
+        Ninv00 = inv_detN*t143  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t144  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t145  # (J_a^T J_a)^-1, entry (0, 2)
+        t146 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t146)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
+        t147 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t147)  # (J_a^T J_a)^-1, entry (2, 2)
+        t148 = -Fx + Q_x
+        t149 = -Fy + Q_y
+        t150 = -Mz + Q_alpha
+        lam0 = Ninv00*t148 + Ninv01*t149 + Ninv02*t150  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t148 + Ninv11*t149 + Ninv12*t150  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t148 + Ninv12*t149 + Ninv22*t150  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
+        tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
+        tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
+        tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
+        tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t142 + 2.0*t146 + 2.0*t147)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        # Eq. 46
+        a_upper1_x = cphi1*phidd1*t80 - t81*t85  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = t78 + t84  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        a_lower1_x = t105  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t106 - t107  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t151 = 1.0/(E0*SA)
+        u1 = t151*((0.5)*fs_lower1*l12 - fs_upper1*t80 - l1*tau3)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        t152 = 1.0/k
+        uJ1 = t152*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        # Eq. 46
+        a_upper2_x = cphi2*phidd2*t88 - t89*t93  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = t86 + t92  # acceleration of the centre of upper part 2 (m/s^2)
+        # Eq. 47
+        a_lower2_x = t112  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t113 - t114  # acceleration of the centre of lower part 2 (m/s^2)
+        # Eq. 45
+        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        u2 = t151*((0.5)*fs_lower2*l22 - fs_upper2*t88 - l2*tau4)  # axial deformation of strut 2 (m)
+        # Eq. 48
+        uJ2 = t152*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        # Eq. 46
+        a_upper3_x = cphi3*phidd3*t96 - t101*t97  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = t100 + t94  # acceleration of the centre of upper part 3 (m/s^2)
+        # Eq. 47
+        a_lower3_x = t119  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - t120 - t121  # acceleration of the centre of lower part 3 (m/s^2)
+        # Eq. 45
+        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
+        u3 = t151*((0.5)*fs_lower3*l32 - fs_upper3*t96 - l3*tau5)  # axial deformation of strut 3 (m)
+        # Eq. 48
+        uJ3 = t152*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        # Eq. 49
+        d_alpha = (t138*(u1 + uJ1) + t139*(u2 + uJ2) + t140*(u3 + uJ3))/t141  # angular deformation of the platform (rad)
+        # outputs
+        out_tau[0, i] = tau1
+        out_tau[1, i] = tau2
+        out_tau[2, i] = tau3
+        out_tau[3, i] = tau4
+        out_tau[4, i] = tau5
+        out_d_alpha[0, i] = d_alpha
+        out_cond[0, i] = cond_N
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, out_U, out_d_alpha, out_cond):
+    """As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) under the minimum-norm forces, in one pass.
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    theta : (56,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (5,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_tau : (5, N) float64, written: tau1..tau5 (N), 0 for inactive actuators
+    out_u : (3, N) float64, written: u1..u3 (m)
+    out_u_joint : (3, N) float64, written: uJ1..uJ3 (m)
+    out_U : (3, N) float64, written: U1..U3 (m/rad)
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_cond : (1, N) float64, written: condF(J_a^T J_a)
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    on21 = theta[32]
+    on22 = theta[33]
+    a2x = theta[34]
+    a2y = theta[35]
+    b2x = theta[36]
+    b2y = theta[37]
+    l21 = theta[38]
+    l22 = theta[39]
+    m32 = theta[40]
+    m42 = theta[41]
+    I32 = theta[42]
+    I42 = theta[43]
+    on31 = theta[44]
+    on32 = theta[45]
+    a3x = theta[46]
+    a3y = theta[47]
+    b3x = theta[48]
+    b3y = theta[49]
+    l31 = theta[50]
+    l32 = theta[51]
+    m33 = theta[52]
+    m43 = theta[53]
+    I33 = theta[54]
+    I43 = theta[55]
+    w1 = w[0]
+    w2 = w[1]
+    w3 = w[2]
+    w4 = w[3]
+    w5 = w[4]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        Fx = fext[0, i]
+        Fy = fext[1, i]
+        Mz = fext[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        t6 = b2x*ca
+        t7 = b2y*sa
+        t8 = t6 - t7
+        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
+        t9 = b2x*sa
+        t10 = b2y*ca
+        t11 = t10 + t9
+        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        t12 = b3x*ca
+        t13 = b3y*sa
+        t14 = t12 - t13
+        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
+        t15 = b3x*sa
+        t16 = b3y*ca
+        t17 = t15 + t16
+        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        # Eq. 2
+        t18 = 1.0/L1
+        t19 = (0.5)*d
+        sb1 = t18*(t19 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t20 = L1*cb1
+        q1 = t20 + y  # slider 1 position (m)
+        # Eq. 2
+        t21 = 1.0/L2
+        sb2 = t21*(-t19 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t22 = L2*cb2
+        q2 = t22 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t19  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t23 = 1.0/l1
+        sphi1 = -BE1_x*t23  # sin(phi_1)
+        cphi1 = BE1_y*t23  # cos(phi_1)
+        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t19  # E_2 - B2 (m)
+        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        # Eqs. 6-8
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t24 = 1.0/l2
+        sphi2 = -BE2_x*t24  # sin(phi_2)
+        cphi2 = BE2_y*t24  # cos(phi_2)
+        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t19  # E_3 - B3 (m)
+        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        # Eqs. 6-8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
+        # Eq. 3
+        t25 = 1.0/l3
+        sphi3 = -BE3_x*t25  # sin(phi_3)
+        cphi3 = BE3_y*t25  # cos(phi_3)
+        # Eq. 9
+        t26 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t26  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t26  # velocity of B2 (m/s)
+        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t26  # velocity of B3 (m/s)
+        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        # Eq. 10
+        t27 = 1.0/cb1
+        t28 = sb1*xd
+        t29 = cb1*yd - t28
+        qd1 = t27*t29  # slider 1 rate (m/s)
+        # Eq. 11
+        t30 = t18*t27
+        bd1 = t30*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t31 = 1.0/cb2
+        t32 = sb2*xd
+        t33 = cb2*yd - t32
+        qd2 = t31*t33  # slider 2 rate (m/s)
+        # Eq. 11
+        t34 = t21*t31
+        bd2 = t34*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t35 = sphi1*vB1_x
+        t36 = on11*qd1
+        t37 = on12*qd2
+        ld1 = cphi1*t36 + cphi1*t37 - cphi1*vB1_y + t35  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t38 = cphi1*vB1_x - sphi1*t36 - sphi1*t37 + sphi1*vB1_y
+        phid1 = t23*t38  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t39 = sphi2*vB2_x
+        t40 = on21*qd1
+        t41 = on22*qd2
+        ld2 = cphi2*t40 + cphi2*t41 - cphi2*vB2_y + t39  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t42 = cphi2*vB2_x - sphi2*t40 - sphi2*t41 + sphi2*vB2_y
+        phid2 = t24*t42  # d phi_2/dt (rad/s)
+        # Eq. 12
+        t43 = sphi3*vB3_x
+        t44 = on31*qd1
+        t45 = on32*qd2
+        ld3 = cphi3*t44 + cphi3*t45 - cphi3*vB3_y + t43  # strut 3 stretch rate (m/s)
+        # Eq. 13
+        t46 = cphi3*vB3_x - sphi3*t44 - sphi3*t45 + sphi3*vB3_y
+        phid3 = t25*t46  # d phi_3/dt (rad/s)
+        # Eq. 15
+        t47 = sb1*t27
+        J_q1_x = -t47  # dq1/dx (m/m)
+        t48 = sb2*t31
+        J_q2_x = -t48  # dq2/dx (m/m)
+        t49 = on11*t47
+        t50 = on12*t48
+        J_l1_x = -cphi1*t49 - cphi1*t50 + sphi1  # dl1/dx (m/m)
+        t51 = on11 + on12
+        t52 = t51 - 1.0
+        J_l1_y = cphi1*t52  # dl1/dy (m/m)
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t53 = on21*t47
+        t54 = on22*t48
+        J_l2_x = -cphi2*t53 - cphi2*t54 + sphi2  # dl2/dx (m/m)
+        t55 = on21 + on22
+        t56 = t55 - 1.0
+        J_l2_y = cphi2*t56  # dl2/dy (m/m)
+        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        t57 = on31*t47
+        t58 = on32*t48
+        J_l3_x = -cphi3*t57 - cphi3*t58 + sphi3  # dl3/dx (m/m)
+        t59 = on31 + on32
+        t60 = t59 - 1.0
+        J_l3_y = cphi3*t60  # dl3/dy (m/m)
+        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        # Eq. 26
+        t61 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t61 + t1*t61 + xdd  # acceleration of B1 (m/s^2)
+        t62 = -ydd
+        aB1_y = alphadd*t2 - t3*t61 - t4*t61 - t62  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t61 + t61*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t61 - t61*t9 - t62  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t61 + t13*t61 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t61 - t16*t61 - t62  # acceleration of B3 (m/s^2)
+        # Eq. 29
+        t63 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t18*t28*t63 + t30*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t27*yd - t29*t63) - bd1*xd - t47*xdd - t62  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t64 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t21*t32*t64 + t34*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        qdd2 = -bd2*sb2*(t31*yd - t33*t64) - bd2*xd - t48*xdd - t62  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t65 = on11*qdd1
+        t66 = sphi1*t23
+        t67 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t23 + aB1_y*sphi1*t23 + cphi1*phid1*t23*(-t36 - t37 + vB1_y) - phid1*t23*t35 - t65*t66 - t66*t67 - ld1*t38/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t68 = on21*qdd1
+        t69 = sphi2*t24
+        t70 = on22*qdd2
+        phidd2 = aB2_x*cphi2*t24 + aB2_y*sphi2*t24 + cphi2*phid2*t24*(-t40 - t41 + vB2_y) - phid2*t24*t39 - t68*t69 - t69*t70 - ld2*t42/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t71 = on31*qdd1
+        t72 = sphi3*t25
+        t73 = on32*qdd2
+        phidd3 = aB3_x*cphi3*t25 + aB3_y*sphi3*t25 + cphi3*phid3*t25*(-t44 - t45 + vB3_y) - phid3*t25*t43 - t71*t72 - t72*t73 - ld3*t46/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t74 = g + qdd1
+        F_slider1_y = -m11*t74  # inertial force on slider1 (N)
+        t75 = g + qdd2
+        F_slider2_y = -m12*t75  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t76 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t20 + bdd1*t76 + t74)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t74*t76  # inertial moment on link1 about its pivot (N m)
+        t77 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t22 + bdd2*t77 + t75)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t75*t77  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t78 = t65 + t67
+        t79 = g + t78
+        t80 = (0.5)*l11
+        t81 = (phid1*phid1)
+        t82 = cphi1*t81
+        t83 = phidd1*sphi1
+        t84 = t80*t82 + t80*t83
+        F_upper1_y = -m31*(t79 + t84)  # inertial force on upper1 (N)
+        t85 = sphi1*t80
+        M_upper1 = -I31*phidd1 - m31*t79*t85  # inertial moment on upper1 about its pivot (N m)
+        t86 = t68 + t70
+        t87 = g + t86
+        t88 = (0.5)*l21
+        t89 = (phid2*phid2)
+        t90 = cphi2*t89
+        t91 = phidd2*sphi2
+        t92 = t88*t90 + t88*t91
+        F_upper2_y = -m32*(t87 + t92)  # inertial force on upper2 (N)
+        t93 = sphi2*t88
+        M_upper2 = -I32*phidd2 - m32*t87*t93  # inertial moment on upper2 about its pivot (N m)
+        t94 = t71 + t73
+        t95 = g + t94
+        t96 = (0.5)*l31
+        t97 = (phid3*phid3)
+        t98 = cphi3*t97
+        t99 = phidd3*sphi3
+        t100 = t96*t98 + t96*t99
+        F_upper3_y = -m33*(t100 + t95)  # inertial force on upper3 (N)
+        t101 = sphi3*t96
+        M_upper3 = -I33*phidd3 - m33*t101*t95  # inertial moment on upper3 about its pivot (N m)
+        # Eqs. 38-39
+        t102 = (0.5)*l12
+        t103 = sphi1*t102
+        t104 = cphi1*t102
+        t105 = aB1_x - phidd1*t104 + t103*t81
+        F_lower1_x = -m41*t105  # inertial force on lower1 (N)
+        t106 = t102*t82
+        t107 = t102*t83
+        t108 = aB1_y + g
+        F_lower1_y = -m41*(-t106 - t107 + t108)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t104 - t103*t108)  # inertial moment on lower1 about its pivot (N m)
+        t109 = (0.5)*l22
+        t110 = sphi2*t109
+        t111 = cphi2*t109
+        t112 = aB2_x - phidd2*t111 + t110*t89
+        F_lower2_x = -m42*t112  # inertial force on lower2 (N)
+        t113 = t109*t90
+        t114 = t109*t91
+        t115 = aB2_y + g
+        F_lower2_y = -m42*(-t113 - t114 + t115)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t111 - t110*t115)  # inertial moment on lower2 about its pivot (N m)
+        t116 = (0.5)*l32
+        t117 = sphi3*t116
+        t118 = cphi3*t116
+        t119 = aB3_x - phidd3*t118 + t117*t97
+        F_lower3_x = -m43*t119  # inertial force on lower3 (N)
+        t120 = t116*t98
+        t121 = t116*t99
+        t122 = aB3_y + g
+        F_lower3_y = -m43*(-t120 - t121 + t122)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t118 - t117*t122)  # inertial moment on lower3 about its pivot (N m)
+        # Eqs. 40-41
+        t123 = (0.5)*l0
+        t124 = sa*t123
+        t125 = ca*t123
+        F_platform_x = -mN*(-alphadd*t125 + t124*t61 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t124 + g - t125*t61 - t62)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t124*(g + ydd) - t125*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t126 = t23*(cphi1 + sphi1*t49 + sphi1*t50)
+        t127 = t24*(cphi2 + sphi2*t53 + sphi2*t54)
+        t128 = t25*(cphi3 + sphi3*t57 + sphi3*t58)
+        Q_x = F_link1_y*sb1*t27 + F_link2_y*sb2*t31 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t27 + F_slider2_y*sb2*t31 + F_upper1_y*(t49 + t50) + F_upper2_y*(t53 + t54) + F_upper3_y*(t57 + t58) - M_link1*t30 - M_link2*t34 - M_lower1*t126 - M_lower2*t127 - M_lower3*t128 - M_upper1*t126 - M_upper2*t127 - M_upper3*t128  # generalized force on x (N)
+        t129 = -t52*t66
+        t130 = -t56*t69
+        t131 = -t60*t72
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t51 - F_upper2_y*t55 - F_upper3_y*t59 - M_lower1*t129 - M_lower2*t130 - M_lower3*t131 - M_upper1*t129 - M_upper2*t130 - M_upper3*t131  # generalized force on y (N)
+        t132 = t23*(-cphi1*t5 + sphi1*t2)
+        t133 = t24*(-cphi2*t11 + sphi2*t8)
+        t134 = t25*(-cphi3*t17 + sphi3*t14)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 - M_lower1*t132 - M_lower2*t133 - M_lower3*t134 - M_platform - M_upper1*t132 - M_upper2*t133 - M_upper3*t134  # generalized force on alpha (N m)
+        # min-norm
+        N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
+        t135 = J_l1_x*w3
+        t136 = J_l2_x*w4
+        t137 = J_l3_x*w5
+        N01 = J_l1_y*t135 + J_l2_y*t136 + J_l3_y*t137 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t135 + J_l2_a*t136 + J_l3_a*t137  # J_a^T J_a, entry (0, 2)
+        N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + w1 + w2  # J_a^T J_a, entry (1, 1)
+        t138 = J_l1_a*w3
+        t139 = J_l2_a*w4
+        t140 = J_l3_a*w5
+        N12 = J_l1_y*t138 + J_l2_y*t139 + J_l3_y*t140  # J_a^T J_a, entry (1, 2)
+        t141 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5
+        N22 = t141  # J_a^T J_a, entry (2, 2)
+        t142 = (N12*N12)
+        t143 = N11*N22 - t142
+        t144 = -N01*N22 + N02*N12
+        t145 = N01*N12 - N02*N11
+        detN = N00*t143 + N01*t144 + N02*t145  # det(J_a^T J_a)
+        inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
+        Ninv00 = inv_detN*t143  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t144  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t145  # (J_a^T J_a)^-1, entry (0, 2)
+        t146 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t146)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
+        t147 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t147)  # (J_a^T J_a)^-1, entry (2, 2)
+        t148 = -Fx + Q_x
+        t149 = -Fy + Q_y
+        t150 = -Mz + Q_alpha
+        lam0 = Ninv00*t148 + Ninv01*t149 + Ninv02*t150  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t148 + Ninv11*t149 + Ninv12*t150  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t148 + Ninv12*t149 + Ninv22*t150  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
+        tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
+        tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
+        tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
+        tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t142 + 2.0*t146 + 2.0*t147)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        # Eq. 46
+        a_upper1_x = cphi1*phidd1*t80 - t81*t85  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = t78 + t84  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        a_lower1_x = t105  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t106 - t107  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t151 = 1.0/(E0*SA)
+        u1 = t151*((0.5)*fs_lower1*l12 - fs_upper1*t80 - l1*tau3)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        t152 = 1.0/k
+        uJ1 = t152*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        # Eq. 46
+        a_upper2_x = cphi2*phidd2*t88 - t89*t93  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = t86 + t92  # acceleration of the centre of upper part 2 (m/s^2)
+        # Eq. 47
+        a_lower2_x = t112  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t113 - t114  # acceleration of the centre of lower part 2 (m/s^2)
+        # Eq. 45
+        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        u2 = t151*((0.5)*fs_lower2*l22 - fs_upper2*t88 - l2*tau4)  # axial deformation of strut 2 (m)
+        # Eq. 48
+        uJ2 = t152*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        # Eq. 46
+        a_upper3_x = cphi3*phidd3*t96 - t101*t97  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = t100 + t94  # acceleration of the centre of upper part 3 (m/s^2)
+        # Eq. 47
+        a_lower3_x = t119  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - t120 - t121  # acceleration of the centre of lower part 3 (m/s^2)
+        # Eq. 45
+        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
+        u3 = t151*((0.5)*fs_lower3*l32 - fs_upper3*t96 - l3*tau5)  # axial deformation of strut 3 (m)
+        # Eq. 48
+        uJ3 = t152*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        # Eq. 49
+        d_alpha = (t138*(u1 + uJ1) + t139*(u2 + uJ2) + t140*(u3 + uJ3))/t141  # angular deformation of the platform (rad)
+        # outputs
+        out_tau[0, i] = tau1
+        out_tau[1, i] = tau2
+        out_tau[2, i] = tau3
+        out_tau[3, i] = tau4
+        out_tau[4, i] = tau5
+        out_u[0, i] = u1
+        out_u[1, i] = u2
+        out_u[2, i] = u3
+        out_u_joint[0, i] = uJ1
+        out_u_joint[1, i] = uJ2
+        out_u_joint[2, i] = uJ3
+        out_U[0, i] = J_l1_a
+        out_U[1, i] = J_l2_a
+        out_U[2, i] = J_l3_a
+        out_d_alpha[0, i] = d_alpha
+        out_cond[0, i] = cond_N

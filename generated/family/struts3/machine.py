@@ -1,0 +1,264 @@
+"""The machine description: the names and widths of the emitted kernels.
+
+Emitted by ``derive/codegen/emit.py`` from ``derive/codegen/description.py`` (the derivation's
+symbols, its position analysis and the catalog of kernels): do not edit; run ``make generate``.
+Plain Python literals, no imports.
+
+Template: derive/codegen/backends/numba/package.py
+"""
+
+#: The machine the kernels were derived for: 'paper' (MODEL.md), or 'struts<n>' (the family's
+#: machines with n struts, anchors and platform points in theta).
+MACHINE = "struts3"
+
+#: Joint (actuator) coordinates in the kernels' row order.
+JOINTS = ("q1", "q2", "l1", "l2", "l3")
+
+#: The slider positions among JOINTS.
+SLIDERS = ("q1", "q2")
+
+#: The strut lengths among JOINTS.
+STRUTS = ("l1", "l2", "l3")
+
+#: len(JOINTS).
+N_JOINTS = 5
+
+#: Platform pose coordinates p, in row order.
+POSE = ("x", "y", "alpha")
+
+#: len(POSE).
+N_POSE = 3
+
+#: External wrench on the platform at A (f_ext), in row order.
+WRENCH = ("Fx", "Fy", "Mz")
+
+#: The links A-D_i, in the order of SLIDERS (link i holds slider i).
+LINKS = ("link1", "link2")
+
+#: The link angles (beta_sc: sin, cos of each, in this order).
+BETA = ("beta1", "beta2")
+
+#: The strut angles (phi_sc: sin, cos of each, in this order).
+PHI = ("phi1", "phi2", "phi3")
+
+#: For each strut, its upper joint, what that joint rides on and its lower joint (on the platform).
+STRUT_ATTACHMENTS = {
+    "l1": {"upper": "E1", "anchor": "theta", "lower": "B1"},
+    "l2": {"upper": "E2", "anchor": "theta", "lower": "B2"},
+    "l3": {"upper": "E3", "anchor": "theta", "lower": "B3"},
+}
+
+#: Order of the parameter vector theta every kernel takes.
+PARAMETERS = (
+    "l0", "L1", "L2", "h", "H", "d", "I21", "I22", "IN", "m11", "m12", "m21", "m22", "mN", "E0",
+    "SA", "k", "g", "k_slider", "k_link", "on11", "on12", "a1x", "a1y", "b1x", "b1y", "l11", "l12",
+    "m31", "m41", "I31", "I41", "on21", "on22", "a2x", "a2y", "b2x", "b2y", "l21", "l22", "m32",
+    "m42", "I32", "I42", "on31", "on32", "a3x", "a3y", "b3x", "b3y", "l31", "l32", "m33", "m43",
+    "I33", "I43",
+)
+
+#: The rows of each batched input and of the activity weights w.
+INPUT_ROWS = {
+    "p": ("x", "y", "alpha"),
+    "pdot": ("xd", "yd", "alphad"),
+    "pddot": ("xdd", "ydd", "alphadd"),
+    "f_ext": ("Fx", "Fy", "Mz"),
+    "tau": ("tau1", "tau2", "tau3", "tau4", "tau5"),
+    "w": ("w1", "w2", "w3", "w4", "w5"),
+}
+
+#: The kernels' argument name of an input where it differs from the name here; an output <name> is
+#: the argument out_<name>.
+ARGUMENTS = {"pdot": "pd", "pddot": "pdd", "f_ext": "fext"}
+
+#: Outputs of dtype int8 (every other array is float64).
+INT8_OUTPUTS = ("code",)
+
+#: Every emitted kernel: its module of generated/, its layout ('columns': (rows, N) arrays; 'rows':
+#: (N, rows) arrays as records), its inputs (name, rows) and outputs (name, rows, shape per sample
+#: in the runtime's result, the name of each row), in call order.
+KERNELS = {
+    "inverse_kinematics": {
+        "module": "kinematics",
+        "layout": "columns",
+        "inputs": (("p", 3), ("theta", 56)),
+        "outputs": (
+            ("q", 5, (5,), ("q1", "q2", "l1", "l2", "l3")),
+            ("beta_sc", 4, (4,), ("sin_beta1", "cos_beta1", "sin_beta2", "cos_beta2")),
+            (
+                "phi_sc",
+                6,
+                (6,),
+                ("sin_phi1", "cos_phi1", "sin_phi2", "cos_phi2", "sin_phi3", "cos_phi3"),
+            ),
+        ),
+    },
+    "jacobian": {
+        "module": "kinematics",
+        "layout": "columns",
+        "inputs": (("p", 3), ("theta", 56)),
+        "outputs": (
+            (
+                "J",
+                15,
+                (5, 3),
+                (
+                    "J[q1,x]", "J[q1,y]", "J[q1,alpha]", "J[q2,x]", "J[q2,y]", "J[q2,alpha]",
+                    "J[l1,x]", "J[l1,y]", "J[l1,alpha]", "J[l2,x]", "J[l2,y]", "J[l2,alpha]",
+                    "J[l3,x]", "J[l3,y]", "J[l3,alpha]",
+                ),
+            ),
+        ),
+    },
+    "generalized_forces": {
+        "module": "dynamics",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("pddot", 3), ("theta", 56)),
+        "outputs": (("Q", 3, (3,), ("Q[x]", "Q[y]", "Q[alpha]")),),
+    },
+    "mass_matrix": {
+        "module": "dynamics",
+        "layout": "columns",
+        "inputs": (("p", 3), ("theta", 56)),
+        "outputs": (
+            (
+                "M",
+                9,
+                (3, 3),
+                (
+                    "M[x,x]", "M[x,y]", "M[x,alpha]", "M[y,x]", "M[y,y]", "M[y,alpha]",
+                    "M[alpha,x]", "M[alpha,y]", "M[alpha,alpha]",
+                ),
+            ),
+        ),
+    },
+    "bias_forces": {
+        "module": "dynamics",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("theta", 56)),
+        "outputs": (("C", 3, (3,), ("C[x]", "C[y]", "C[alpha]")),),
+    },
+    "gravity_forces": {
+        "module": "dynamics",
+        "layout": "columns",
+        "inputs": (("p", 3), ("theta", 56)),
+        "outputs": (("G", 3, (3,), ("G[x]", "G[y]", "G[alpha]")),),
+    },
+    "deformation": {
+        "module": "deformation",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("pddot", 3), ("tau", 5), ("theta", 56), ("w", 5)),
+        "outputs": (
+            ("u", 3, (3,), ("u[l1]", "u[l2]", "u[l3]")),
+            ("u_joint", 3, (3,), ("u_joint[l1]", "u_joint[l2]", "u_joint[l3]")),
+            ("U", 3, (3,), ("U[l1]", "U[l2]", "U[l3]")),
+            ("d_alpha", 1, (), ("d_alpha",)),
+        ),
+    },
+    "full_chain": {
+        "module": "chain",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("pddot", 3), ("f_ext", 3), ("theta", 56), ("w", 5)),
+        "outputs": (
+            ("tau", 5, (5,), ("tau[q1]", "tau[q2]", "tau[l1]", "tau[l2]", "tau[l3]")),
+            ("d_alpha", 1, (), ("d_alpha",)),
+            ("cond", 1, (), ("cond",)),
+        ),
+    },
+    "deformation_chain": {
+        "module": "chain",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("pddot", 3), ("f_ext", 3), ("theta", 56), ("w", 5)),
+        "outputs": (
+            ("tau", 5, (5,), ("tau[q1]", "tau[q2]", "tau[l1]", "tau[l2]", "tau[l3]")),
+            ("u", 3, (3,), ("u[l1]", "u[l2]", "u[l3]")),
+            ("u_joint", 3, (3,), ("u_joint[l1]", "u_joint[l2]", "u_joint[l3]")),
+            ("U", 3, (3,), ("U[l1]", "U[l2]", "U[l3]")),
+            ("d_alpha", 1, (), ("d_alpha",)),
+            ("cond", 1, (), ("cond",)),
+        ),
+    },
+    "design_chain": {
+        "module": "design",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("pddot", 3), ("f_ext", 3), ("theta", 56), ("w", 5)),
+        "outputs": (
+            ("q", 5, (5,), ("q1", "q2", "l1", "l2", "l3")),
+            ("cb", 2, (2,), ("cos_beta1", "cos_beta2")),
+            ("tau", 5, (5,), ("tau[q1]", "tau[q2]", "tau[l1]", "tau[l2]", "tau[l3]")),
+            (
+                "tau_fx",
+                5,
+                (5,),
+                ("tau_fx[q1]", "tau_fx[q2]", "tau_fx[l1]", "tau_fx[l2]", "tau_fx[l3]"),
+            ),
+            ("d_alpha", 1, (), ("d_alpha",)),
+            ("d_alpha_fx", 1, (), ("d_alpha_fx",)),
+            ("cond", 1, (), ("cond",)),
+        ),
+    },
+    "forward_dynamics": {
+        "module": "forward",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("tau", 5), ("f_ext", 3), ("theta", 56), ("w", 5)),
+        "outputs": (
+            ("pdd", 3, (3,), ("pdd[x]", "pdd[y]", "pdd[alpha]")),
+            ("cond_M", 1, (), ("cond_M",)),
+        ),
+    },
+    "redundancy_chain": {
+        "module": "redundancy",
+        "layout": "columns",
+        "inputs": (("p", 3), ("pdot", 3), ("pddot", 3), ("f_ext", 3), ("theta", 56), ("w", 5)),
+        "outputs": (
+            ("tau", 5, (5,), ("tau[q1]", "tau[q2]", "tau[l1]", "tau[l2]", "tau[l3]")),
+            (
+                "P",
+                15,
+                (15,),
+                (
+                    "P[q1,q1]", "P[q1,q2]", "P[q1,l1]", "P[q1,l2]", "P[q1,l3]", "P[q2,q2]",
+                    "P[q2,l1]", "P[q2,l2]", "P[q2,l3]", "P[l1,l1]", "P[l1,l2]", "P[l1,l3]",
+                    "P[l2,l2]", "P[l2,l3]", "P[l3,l3]",
+                ),
+            ),
+            ("a0", 1, (), ("a0",)),
+            ("b", 3, (3,), ("b[l1]", "b[l2]", "b[l3]")),
+            ("cond", 1, (), ("cond",)),
+        ),
+    },
+}
+
+#: The slots of the pose checks' limit vector lim, in order.
+POSE_LIMITS = (
+    "x_min",  # 0: d/2 - L2: x above it (link 2 within reach)
+    "x_max",  # 1: L1 - d/2: x below it (link 1 within reach)
+    "alpha_max",  # 2: |alpha| at most this (rad)
+    "strut_min",  # 3: every strut longer than this (m)
+    "column_top",  # 4: H - h: the top of a slider's range (m), with the column check
+    "columns",  # 5: 1.0 with the column check (q1, q2 in [0, H - h]), 0.0 without
+    "l1_lo",  # 6: max(l11, l12): l1 at least this (m), -inf unchecked
+    "l2_lo",  # 7: max(l21, l22): l2 at least this (m), -inf unchecked
+    "l3_lo",  # 8: max(l31, l32): l3 at least this (m), -inf unchecked
+    "l1_hi",  # 9: l11 + l12: l1 at most this (m), inf unchecked
+    "l2_hi",  # 10: l21 + l22: l2 at most this (m), inf unchecked
+    "l3_hi",  # 11: l31 + l32: l3 at most this (m), inf unchecked
+    "cond_max",  # 12: sqrt(cond) above it is flagged to confirm (inf: no check)
+    "d_alpha_max",  # 13: |d_alpha| above it leaves the small-deformation model (rad)
+    "l1_inv_scale",  # 14: 1 / max(l11, l12) (1/m), the scale of l1's strain
+    "l2_inv_scale",  # 15: 1 / max(l21, l22) (1/m), the scale of l2's strain
+    "l3_inv_scale",  # 16: 1 / max(l31, l32) (1/m), the scale of l3's strain
+    "strain_max",  # 17: a strain bound above it leaves the small-deformation model
+)
+
+#: The reason codes the pose checks write; TO_CONFIRM is no reason.
+REASON_CODES = {
+    "NONFINITE": 1,
+    "ALPHA_RANGE": 2,
+    "UNREACHABLE": 3,
+    "ZERO_STRUT": 4,
+    "OFF_COLUMN": 5,
+    "BAD_RESULT": 7,
+    "TELESCOPIC": 8,
+    "TO_CONFIRM": -1,
+}

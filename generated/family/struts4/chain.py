@@ -1,0 +1,1167 @@
+"""The full per-sample chain in one pass.
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 1-49 and the minimum-norm force distribution.
+
+Template: derive/codegen/backends/numba/kernel_module.py
+Template: derive/codegen/backends/numba/family_pose_checks.py
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'I21', 'I22', 'IN', 'm11', 'm12', 'm21', 'm22', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link', 'on11', 'on12', 'a1x', 'a1y', 'b1x', 'b1y', 'l11', 'l12', 'm31', 'm41', 'I31', 'I41', 'on21', 'on22', 'a2x', 'a2y', 'b2x', 'b2y', 'l21', 'l22', 'm32', 'm42', 'I32', 'I42', 'on31', 'on32', 'a3x', 'a3y', 'b3x', 'b3y', 'l31', 'l32', 'm33', 'm43', 'I33', 'I43', 'on41', 'on42', 'a4x', 'a4y', 'b4x', 'b4y', 'l41', 'l42', 'm34', 'm44', 'I34', 'I44')
+
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
+#: Reason codes (those of ``pkmflex.engine.poses.REASONS``).
+_NONFINITE, _ALPHA_RANGE, _UNREACHABLE, _ZERO_STRUT, _OFF_COLUMN, _BAD_RESULT, _TELESCOPIC = (
+    1, 2, 3, 4, 5, 7, 8,
+)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def pose_codes(P, q, cos_beta, lim, code):
+    """Reason codes of the pose checks over a chunk of columns, in place.
+
+    Parameters
+    ----------
+    P : (3, m) poses; q : (2 + n, m) joint coordinates q1, q2, l1, ..., ln (m);
+    cos_beta : (2, m)
+    lim : float64, the limits of ``machine.POSE_LIMITS`` (n struts)
+    code : (m,) int8, 0 where no earlier check failed; written
+    """
+    n = q.shape[0] - 2
+    top = lim[4]
+    for j in range(P.shape[1]):
+        x, alpha, q1, q2 = P[0, j], P[2, j], q[0, j], q[1, j]
+        reach = (x > lim[0]) & (x < lim[1]) & (cos_beta[0, j] > 0.0)
+        reach &= cos_beta[1, j] > 0.0
+        finite, length, tele = True, True, True
+        for k in range(n):
+            length_k = q[2 + k, j]
+            finite &= length_k < np.inf
+            length &= length_k > lim[3]
+            tele &= (length_k >= lim[6 + k]) & (length_k <= lim[6 + n + k])
+        column = (lim[5] == 0.0) | ((q1 >= 0.0) & (q1 <= top) & (q2 >= 0.0) & (q2 <= top))
+        # the first failing check gives the reason
+        r = _TELESCOPIC if not tele else 0
+        r = _OFF_COLUMN if not column else r
+        r = _ZERO_STRUT if not length else r
+        r = _BAD_RESULT if not finite else r
+        r = _UNREACHABLE if not reach else r
+        r = _ALPHA_RANGE if not (abs(alpha) <= lim[2]) else r
+        code[j] = code[j] if code[j] != 0 else r
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
+    """Inverse kinematics, Jacobian, generalized force Q, minimum-norm actuator forces tau (N) and angular deformation d_alpha (rad) in one pass, plus the Frobenius condition number of J_a^T J_a (>= cond2(J_a)^2).
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    theta : (68,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (6,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_tau : (6, N) float64, written: tau1..tau6 (N), 0 for inactive actuators
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_cond : (1, N) float64, written: condF(J_a^T J_a)
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    on21 = theta[32]
+    on22 = theta[33]
+    a2x = theta[34]
+    a2y = theta[35]
+    b2x = theta[36]
+    b2y = theta[37]
+    l21 = theta[38]
+    l22 = theta[39]
+    m32 = theta[40]
+    m42 = theta[41]
+    I32 = theta[42]
+    I42 = theta[43]
+    on31 = theta[44]
+    on32 = theta[45]
+    a3x = theta[46]
+    a3y = theta[47]
+    b3x = theta[48]
+    b3y = theta[49]
+    l31 = theta[50]
+    l32 = theta[51]
+    m33 = theta[52]
+    m43 = theta[53]
+    I33 = theta[54]
+    I43 = theta[55]
+    on41 = theta[56]
+    on42 = theta[57]
+    a4x = theta[58]
+    a4y = theta[59]
+    b4x = theta[60]
+    b4y = theta[61]
+    l41 = theta[62]
+    l42 = theta[63]
+    m34 = theta[64]
+    m44 = theta[65]
+    I34 = theta[66]
+    I44 = theta[67]
+    w1 = w[0]
+    w2 = w[1]
+    w3 = w[2]
+    w4 = w[3]
+    w5 = w[4]
+    w6 = w[5]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        Fx = fext[0, i]
+        Fy = fext[1, i]
+        Mz = fext[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        t6 = b2x*ca
+        t7 = b2y*sa
+        t8 = t6 - t7
+        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
+        t9 = b2x*sa
+        t10 = b2y*ca
+        t11 = t10 + t9
+        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        t12 = b3x*ca
+        t13 = b3y*sa
+        t14 = t12 - t13
+        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
+        t15 = b3x*sa
+        t16 = b3y*ca
+        t17 = t15 + t16
+        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        t18 = b4x*ca
+        t19 = b4y*sa
+        t20 = t18 - t19
+        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
+        t21 = b4x*sa
+        t22 = b4y*ca
+        t23 = t21 + t22
+        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
+        # Eq. 2
+        t24 = 1.0/L1
+        t25 = (0.5)*d
+        sb1 = t24*(t25 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t26 = L1*cb1
+        q1 = t26 + y  # slider 1 position (m)
+        # Eq. 2
+        t27 = 1.0/L2
+        sb2 = t27*(-t25 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t28 = L2*cb2
+        q2 = t28 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t25  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t29 = 1.0/l1
+        sphi1 = -BE1_x*t29  # sin(phi_1)
+        cphi1 = BE1_y*t29  # cos(phi_1)
+        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t25  # E_2 - B2 (m)
+        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        # Eqs. 6-8
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t30 = 1.0/l2
+        sphi2 = -BE2_x*t30  # sin(phi_2)
+        cphi2 = BE2_y*t30  # cos(phi_2)
+        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t25  # E_3 - B3 (m)
+        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        # Eqs. 6-8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
+        # Eq. 3
+        t31 = 1.0/l3
+        sphi3 = -BE3_x*t31  # sin(phi_3)
+        cphi3 = BE3_y*t31  # cos(phi_3)
+        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t25  # E_4 - B4 (m)
+        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        # Eqs. 6-8
+        l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
+        # Eq. 3
+        t32 = 1.0/l4
+        sphi4 = -BE4_x*t32  # sin(phi_4)
+        cphi4 = BE4_y*t32  # cos(phi_4)
+        # Eq. 9
+        t33 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t33  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t33  # velocity of B2 (m/s)
+        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t33  # velocity of B3 (m/s)
+        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*t21 - alphad*t22 - t33  # velocity of B4 (m/s)
+        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
+        # Eq. 10
+        t34 = 1.0/cb1
+        t35 = sb1*xd
+        t36 = cb1*yd - t35
+        qd1 = t34*t36  # slider 1 rate (m/s)
+        # Eq. 11
+        t37 = t24*t34
+        bd1 = t37*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t38 = 1.0/cb2
+        t39 = sb2*xd
+        t40 = cb2*yd - t39
+        qd2 = t38*t40  # slider 2 rate (m/s)
+        # Eq. 11
+        t41 = t27*t38
+        bd2 = t41*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t42 = sphi1*vB1_x
+        t43 = on11*qd1
+        t44 = on12*qd2
+        ld1 = cphi1*t43 + cphi1*t44 - cphi1*vB1_y + t42  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t45 = cphi1*vB1_x - sphi1*t43 - sphi1*t44 + sphi1*vB1_y
+        phid1 = t29*t45  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t46 = sphi2*vB2_x
+        t47 = on21*qd1
+        t48 = on22*qd2
+        ld2 = cphi2*t47 + cphi2*t48 - cphi2*vB2_y + t46  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t49 = cphi2*vB2_x - sphi2*t47 - sphi2*t48 + sphi2*vB2_y
+        phid2 = t30*t49  # d phi_2/dt (rad/s)
+        # Eq. 12
+        t50 = sphi3*vB3_x
+        t51 = on31*qd1
+        t52 = on32*qd2
+        ld3 = cphi3*t51 + cphi3*t52 - cphi3*vB3_y + t50  # strut 3 stretch rate (m/s)
+        # Eq. 13
+        t53 = cphi3*vB3_x - sphi3*t51 - sphi3*t52 + sphi3*vB3_y
+        phid3 = t31*t53  # d phi_3/dt (rad/s)
+        # Eq. 12
+        t54 = sphi4*vB4_x
+        t55 = on41*qd1
+        t56 = on42*qd2
+        ld4 = cphi4*t55 + cphi4*t56 - cphi4*vB4_y + t54  # strut 4 stretch rate (m/s)
+        # Eq. 13
+        t57 = cphi4*vB4_x - sphi4*t55 - sphi4*t56 + sphi4*vB4_y
+        phid4 = t32*t57  # d phi_4/dt (rad/s)
+        # Eq. 15
+        t58 = sb1*t34
+        J_q1_x = -t58  # dq1/dx (m/m)
+        t59 = sb2*t38
+        J_q2_x = -t59  # dq2/dx (m/m)
+        t60 = on11*t58
+        t61 = on12*t59
+        J_l1_x = -cphi1*t60 - cphi1*t61 + sphi1  # dl1/dx (m/m)
+        t62 = on11 + on12
+        t63 = t62 - 1.0
+        J_l1_y = cphi1*t63  # dl1/dy (m/m)
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t64 = on21*t58
+        t65 = on22*t59
+        J_l2_x = -cphi2*t64 - cphi2*t65 + sphi2  # dl2/dx (m/m)
+        t66 = on21 + on22
+        t67 = t66 - 1.0
+        J_l2_y = cphi2*t67  # dl2/dy (m/m)
+        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        t68 = on31*t58
+        t69 = on32*t59
+        J_l3_x = -cphi3*t68 - cphi3*t69 + sphi3  # dl3/dx (m/m)
+        t70 = on31 + on32
+        t71 = t70 - 1.0
+        J_l3_y = cphi3*t71  # dl3/dy (m/m)
+        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        t72 = on41*t58
+        t73 = on42*t59
+        J_l4_x = -cphi4*t72 - cphi4*t73 + sphi4  # dl4/dx (m/m)
+        t74 = on41 + on42
+        t75 = t74 - 1.0
+        J_l4_y = cphi4*t75  # dl4/dy (m/m)
+        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
+        # Eq. 26
+        t76 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t76 + t1*t76 + xdd  # acceleration of B1 (m/s^2)
+        t77 = -ydd
+        aB1_y = alphadd*t2 - t3*t76 - t4*t76 - t77  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t76 + t7*t76 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t76 - t76*t9 - t77  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t76 + t13*t76 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t76 - t16*t76 - t77  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t76 + t19*t76 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t76 - t22*t76 - t77  # acceleration of B4 (m/s^2)
+        # Eq. 29
+        t78 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t24*t35*t78 + t37*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t34*yd - t36*t78) - bd1*xd - t58*xdd - t77  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t79 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t27*t39*t79 + t41*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        qdd2 = -bd2*sb2*(t38*yd - t40*t79) - bd2*xd - t59*xdd - t77  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t80 = on11*qdd1
+        t81 = sphi1*t29
+        t82 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t29 + aB1_y*sphi1*t29 + cphi1*phid1*t29*(-t43 - t44 + vB1_y) - phid1*t29*t42 - t80*t81 - t81*t82 - ld1*t45/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t83 = on21*qdd1
+        t84 = sphi2*t30
+        t85 = on22*qdd2
+        phidd2 = aB2_x*cphi2*t30 + aB2_y*sphi2*t30 + cphi2*phid2*t30*(-t47 - t48 + vB2_y) - phid2*t30*t46 - t83*t84 - t84*t85 - ld2*t49/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t86 = on31*qdd1
+        t87 = sphi3*t31
+        t88 = on32*qdd2
+        phidd3 = aB3_x*cphi3*t31 + aB3_y*sphi3*t31 + cphi3*phid3*t31*(-t51 - t52 + vB3_y) - phid3*t31*t50 - t86*t87 - t87*t88 - ld3*t53/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t89 = on41*qdd1
+        t90 = sphi4*t32
+        t91 = on42*qdd2
+        phidd4 = aB4_x*cphi4*t32 + aB4_y*sphi4*t32 + cphi4*phid4*t32*(-t55 - t56 + vB4_y) - phid4*t32*t54 - t89*t90 - t90*t91 - ld4*t57/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t92 = g + qdd1
+        F_slider1_y = -m11*t92  # inertial force on slider1 (N)
+        t93 = g + qdd2
+        F_slider2_y = -m12*t93  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t94 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t26 + bdd1*t94 + t92)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t92*t94  # inertial moment on link1 about its pivot (N m)
+        t95 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t28 + bdd2*t95 + t93)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t93*t95  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t96 = t80 + t82
+        t97 = g + t96
+        t98 = (0.5)*l11
+        t99 = (phid1*phid1)
+        t100 = cphi1*t99
+        t101 = phidd1*sphi1
+        t102 = t100*t98 + t101*t98
+        F_upper1_y = -m31*(t102 + t97)  # inertial force on upper1 (N)
+        t103 = sphi1*t98
+        M_upper1 = -I31*phidd1 - m31*t103*t97  # inertial moment on upper1 about its pivot (N m)
+        t104 = t83 + t85
+        t105 = g + t104
+        t106 = (0.5)*l21
+        t107 = (phid2*phid2)
+        t108 = cphi2*t107
+        t109 = phidd2*sphi2
+        t110 = t106*t108 + t106*t109
+        F_upper2_y = -m32*(t105 + t110)  # inertial force on upper2 (N)
+        t111 = sphi2*t106
+        M_upper2 = -I32*phidd2 - m32*t105*t111  # inertial moment on upper2 about its pivot (N m)
+        t112 = t86 + t88
+        t113 = g + t112
+        t114 = (0.5)*l31
+        t115 = (phid3*phid3)
+        t116 = cphi3*t115
+        t117 = phidd3*sphi3
+        t118 = t114*t116 + t114*t117
+        F_upper3_y = -m33*(t113 + t118)  # inertial force on upper3 (N)
+        t119 = sphi3*t114
+        M_upper3 = -I33*phidd3 - m33*t113*t119  # inertial moment on upper3 about its pivot (N m)
+        t120 = t89 + t91
+        t121 = g + t120
+        t122 = (0.5)*l41
+        t123 = (phid4*phid4)
+        t124 = cphi4*t123
+        t125 = phidd4*sphi4
+        t126 = t122*t124 + t122*t125
+        F_upper4_y = -m34*(t121 + t126)  # inertial force on upper4 (N)
+        t127 = sphi4*t122
+        M_upper4 = -I34*phidd4 - m34*t121*t127  # inertial moment on upper4 about its pivot (N m)
+        # Eqs. 38-39
+        t128 = (0.5)*l12
+        t129 = sphi1*t128
+        t130 = cphi1*t128
+        t131 = aB1_x - phidd1*t130 + t129*t99
+        F_lower1_x = -m41*t131  # inertial force on lower1 (N)
+        t132 = t100*t128
+        t133 = t101*t128
+        t134 = aB1_y + g
+        F_lower1_y = -m41*(-t132 - t133 + t134)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t130 - t129*t134)  # inertial moment on lower1 about its pivot (N m)
+        t135 = (0.5)*l22
+        t136 = sphi2*t135
+        t137 = cphi2*t135
+        t138 = aB2_x - phidd2*t137 + t107*t136
+        F_lower2_x = -m42*t138  # inertial force on lower2 (N)
+        t139 = t108*t135
+        t140 = t109*t135
+        t141 = aB2_y + g
+        F_lower2_y = -m42*(-t139 - t140 + t141)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t137 - t136*t141)  # inertial moment on lower2 about its pivot (N m)
+        t142 = (0.5)*l32
+        t143 = sphi3*t142
+        t144 = cphi3*t142
+        t145 = aB3_x - phidd3*t144 + t115*t143
+        F_lower3_x = -m43*t145  # inertial force on lower3 (N)
+        t146 = t116*t142
+        t147 = t117*t142
+        t148 = aB3_y + g
+        F_lower3_y = -m43*(-t146 - t147 + t148)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t144 - t143*t148)  # inertial moment on lower3 about its pivot (N m)
+        t149 = (0.5)*l42
+        t150 = sphi4*t149
+        t151 = cphi4*t149
+        t152 = aB4_x - phidd4*t151 + t123*t150
+        F_lower4_x = -m44*t152  # inertial force on lower4 (N)
+        t153 = t124*t149
+        t154 = t125*t149
+        t155 = aB4_y + g
+        F_lower4_y = -m44*(-t153 - t154 + t155)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t151 - t150*t155)  # inertial moment on lower4 about its pivot (N m)
+        # Eqs. 40-41
+        t156 = (0.5)*l0
+        t157 = sa*t156
+        t158 = ca*t156
+        F_platform_x = -mN*(-alphadd*t158 + t157*t76 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t157 + g - t158*t76 - t77)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t157*(g + ydd) - t158*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t159 = t29*(cphi1 + sphi1*t60 + sphi1*t61)
+        t160 = t30*(cphi2 + sphi2*t64 + sphi2*t65)
+        t161 = t31*(cphi3 + sphi3*t68 + sphi3*t69)
+        t162 = t32*(cphi4 + sphi4*t72 + sphi4*t73)
+        Q_x = F_link1_y*sb1*t34 + F_link2_y*sb2*t38 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_platform_x + F_slider1_y*sb1*t34 + F_slider2_y*sb2*t38 + F_upper1_y*(t60 + t61) + F_upper2_y*(t64 + t65) + F_upper3_y*(t68 + t69) + F_upper4_y*(t72 + t73) - M_link1*t37 - M_link2*t41 - M_lower1*t159 - M_lower2*t160 - M_lower3*t161 - M_lower4*t162 - M_upper1*t159 - M_upper2*t160 - M_upper3*t161 - M_upper4*t162  # generalized force on x (N)
+        t163 = -t63*t81
+        t164 = -t67*t84
+        t165 = -t71*t87
+        t166 = -t75*t90
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t62 - F_upper2_y*t66 - F_upper3_y*t70 - F_upper4_y*t74 - M_lower1*t163 - M_lower2*t164 - M_lower3*t165 - M_lower4*t166 - M_upper1*t163 - M_upper2*t164 - M_upper3*t165 - M_upper4*t166  # generalized force on y (N)
+        t167 = t29*(-cphi1*t5 + sphi1*t2)
+        t168 = t30*(-cphi2*t11 + sphi2*t8)
+        t169 = t31*(-cphi3*t17 + sphi3*t14)
+        t170 = t32*(-cphi4*t23 + sphi4*t20)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 - M_lower1*t167 - M_lower2*t168 - M_lower3*t169 - M_lower4*t170 - M_platform - M_upper1*t167 - M_upper2*t168 - M_upper3*t169 - M_upper4*t170  # generalized force on alpha (N m)
+        # min-norm
+        N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_l4_x*J_l4_x)*w6 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
+        t171 = J_l1_x*w3
+        t172 = J_l2_x*w4
+        t173 = J_l3_x*w5
+        t174 = J_l4_x*w6
+        N01 = J_l1_y*t171 + J_l2_y*t172 + J_l3_y*t173 + J_l4_y*t174 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t171 + J_l2_a*t172 + J_l3_a*t173 + J_l4_a*t174  # J_a^T J_a, entry (0, 2)
+        N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + (J_l4_y*J_l4_y)*w6 + w1 + w2  # J_a^T J_a, entry (1, 1)
+        t175 = J_l1_a*w3
+        t176 = J_l2_a*w4
+        t177 = J_l3_a*w5
+        t178 = J_l4_a*w6
+        N12 = J_l1_y*t175 + J_l2_y*t176 + J_l3_y*t177 + J_l4_y*t178  # J_a^T J_a, entry (1, 2)
+        t179 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6
+        N22 = t179  # J_a^T J_a, entry (2, 2)
+        t180 = (N12*N12)
+        t181 = N11*N22 - t180
+        t182 = -N01*N22 + N02*N12
+        t183 = N01*N12 - N02*N11
+        detN = N00*t181 + N01*t182 + N02*t183  # det(J_a^T J_a)
+        inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
+        Ninv00 = inv_detN*t181  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t182  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t183  # (J_a^T J_a)^-1, entry (0, 2)
+        t184 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t184)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
+        t185 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t185)  # (J_a^T J_a)^-1, entry (2, 2)
+        t186 = -Fx + Q_x
+        t187 = -Fy + Q_y
+        t188 = -Mz + Q_alpha
+        lam0 = Ninv00*t186 + Ninv01*t187 + Ninv02*t188  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t186 + Ninv11*t187 + Ninv12*t188  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t186 + Ninv12*t187 + Ninv22*t188  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
+        tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
+        tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
+        tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
+        tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
+        tau6 = w6*(J_l4_a*lam2 + J_l4_x*lam0 + J_l4_y*lam1)  # force of actuator l4 (N)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t180 + 2.0*t184 + 2.0*t185)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        # Eq. 46
+        a_upper1_x = cphi1*phidd1*t98 - t103*t99  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = t102 + t96  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        a_lower1_x = t131  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t132 - t133  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t189 = 1.0/(E0*SA)
+        u1 = t189*((0.5)*fs_lower1*l12 - fs_upper1*t98 - l1*tau3)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        t190 = 1.0/k
+        uJ1 = t190*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        # Eq. 46
+        a_upper2_x = cphi2*phidd2*t106 - t107*t111  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = t104 + t110  # acceleration of the centre of upper part 2 (m/s^2)
+        # Eq. 47
+        a_lower2_x = t138  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t139 - t140  # acceleration of the centre of lower part 2 (m/s^2)
+        # Eq. 45
+        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        u2 = t189*((0.5)*fs_lower2*l22 - fs_upper2*t106 - l2*tau4)  # axial deformation of strut 2 (m)
+        # Eq. 48
+        uJ2 = t190*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        # Eq. 46
+        a_upper3_x = cphi3*phidd3*t114 - t115*t119  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = t112 + t118  # acceleration of the centre of upper part 3 (m/s^2)
+        # Eq. 47
+        a_lower3_x = t145  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - t146 - t147  # acceleration of the centre of lower part 3 (m/s^2)
+        # Eq. 45
+        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
+        u3 = t189*((0.5)*fs_lower3*l32 - fs_upper3*t114 - l3*tau5)  # axial deformation of strut 3 (m)
+        # Eq. 48
+        uJ3 = t190*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        # Eq. 46
+        a_upper4_x = cphi4*phidd4*t122 - t123*t127  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = t120 + t126  # acceleration of the centre of upper part 4 (m/s^2)
+        # Eq. 47
+        a_lower4_x = t152  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - t153 - t154  # acceleration of the centre of lower part 4 (m/s^2)
+        # Eq. 45
+        fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
+        fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
+        u4 = t189*((0.5)*fs_lower4*l42 - fs_upper4*t122 - l4*tau6)  # axial deformation of strut 4 (m)
+        # Eq. 48
+        uJ4 = t190*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        # Eq. 49
+        d_alpha = (t175*(u1 + uJ1) + t176*(u2 + uJ2) + t177*(u3 + uJ3) + t178*(u4 + uJ4))/t179  # angular deformation of the platform (rad)
+        # outputs
+        out_tau[0, i] = tau1
+        out_tau[1, i] = tau2
+        out_tau[2, i] = tau3
+        out_tau[3, i] = tau4
+        out_tau[4, i] = tau5
+        out_tau[5, i] = tau6
+        out_d_alpha[0, i] = d_alpha
+        out_cond[0, i] = cond_N
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, out_U, out_d_alpha, out_cond):
+    """As ``full_chain``, with the strut deformations u_i (m, Eq. 45), the joint deformations u^J_i (m, Eq. 48) and the compatibility U_i (m/rad, Eq. 44) under the minimum-norm forces, in one pass.
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    fext : (3, N) float64, rows (Fx, Fy, Mz)
+    theta : (68,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (6,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_tau : (6, N) float64, written: tau1..tau6 (N), 0 for inactive actuators
+    out_u : (4, N) float64, written: u1..u4 (m)
+    out_u_joint : (4, N) float64, written: uJ1..uJ4 (m)
+    out_U : (4, N) float64, written: U1..U4 (m/rad)
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    out_cond : (1, N) float64, written: condF(J_a^T J_a)
+    """
+    l0 = theta[0]
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    I21 = theta[6]
+    I22 = theta[7]
+    IN = theta[8]
+    m11 = theta[9]
+    m12 = theta[10]
+    m21 = theta[11]
+    m22 = theta[12]
+    mN = theta[13]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    I31 = theta[30]
+    I41 = theta[31]
+    on21 = theta[32]
+    on22 = theta[33]
+    a2x = theta[34]
+    a2y = theta[35]
+    b2x = theta[36]
+    b2y = theta[37]
+    l21 = theta[38]
+    l22 = theta[39]
+    m32 = theta[40]
+    m42 = theta[41]
+    I32 = theta[42]
+    I42 = theta[43]
+    on31 = theta[44]
+    on32 = theta[45]
+    a3x = theta[46]
+    a3y = theta[47]
+    b3x = theta[48]
+    b3y = theta[49]
+    l31 = theta[50]
+    l32 = theta[51]
+    m33 = theta[52]
+    m43 = theta[53]
+    I33 = theta[54]
+    I43 = theta[55]
+    on41 = theta[56]
+    on42 = theta[57]
+    a4x = theta[58]
+    a4y = theta[59]
+    b4x = theta[60]
+    b4y = theta[61]
+    l41 = theta[62]
+    l42 = theta[63]
+    m34 = theta[64]
+    m44 = theta[65]
+    I34 = theta[66]
+    I44 = theta[67]
+    w1 = w[0]
+    w2 = w[1]
+    w3 = w[2]
+    w4 = w[3]
+    w5 = w[4]
+    w6 = w[5]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        Fx = fext[0, i]
+        Fy = fext[1, i]
+        Mz = fext[2, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        t6 = b2x*ca
+        t7 = b2y*sa
+        t8 = t6 - t7
+        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
+        t9 = b2x*sa
+        t10 = b2y*ca
+        t11 = t10 + t9
+        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        t12 = b3x*ca
+        t13 = b3y*sa
+        t14 = t12 - t13
+        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
+        t15 = b3x*sa
+        t16 = b3y*ca
+        t17 = t15 + t16
+        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        t18 = b4x*ca
+        t19 = b4y*sa
+        t20 = t18 - t19
+        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
+        t21 = b4x*sa
+        t22 = b4y*ca
+        t23 = t21 + t22
+        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
+        # Eq. 2
+        t24 = 1.0/L1
+        t25 = (0.5)*d
+        sb1 = t24*(t25 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        t26 = L1*cb1
+        q1 = t26 + y  # slider 1 position (m)
+        # Eq. 2
+        t27 = 1.0/L2
+        sb2 = t27*(-t25 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        t28 = L2*cb2
+        q2 = t28 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t25  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t29 = 1.0/l1
+        sphi1 = -BE1_x*t29  # sin(phi_1)
+        cphi1 = BE1_y*t29  # cos(phi_1)
+        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t25  # E_2 - B2 (m)
+        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        # Eqs. 6-8
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t30 = 1.0/l2
+        sphi2 = -BE2_x*t30  # sin(phi_2)
+        cphi2 = BE2_y*t30  # cos(phi_2)
+        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t25  # E_3 - B3 (m)
+        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        # Eqs. 6-8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
+        # Eq. 3
+        t31 = 1.0/l3
+        sphi3 = -BE3_x*t31  # sin(phi_3)
+        cphi3 = BE3_y*t31  # cos(phi_3)
+        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t25  # E_4 - B4 (m)
+        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        # Eqs. 6-8
+        l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
+        # Eq. 3
+        t32 = 1.0/l4
+        sphi4 = -BE4_x*t32  # sin(phi_4)
+        cphi4 = BE4_y*t32  # cos(phi_4)
+        # Eq. 9
+        t33 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t33  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t33  # velocity of B2 (m/s)
+        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t33  # velocity of B3 (m/s)
+        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*t21 - alphad*t22 - t33  # velocity of B4 (m/s)
+        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
+        # Eq. 10
+        t34 = 1.0/cb1
+        t35 = sb1*xd
+        t36 = cb1*yd - t35
+        qd1 = t34*t36  # slider 1 rate (m/s)
+        # Eq. 11
+        t37 = t24*t34
+        bd1 = t37*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t38 = 1.0/cb2
+        t39 = sb2*xd
+        t40 = cb2*yd - t39
+        qd2 = t38*t40  # slider 2 rate (m/s)
+        # Eq. 11
+        t41 = t27*t38
+        bd2 = t41*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t42 = sphi1*vB1_x
+        t43 = on11*qd1
+        t44 = on12*qd2
+        ld1 = cphi1*t43 + cphi1*t44 - cphi1*vB1_y + t42  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t45 = cphi1*vB1_x - sphi1*t43 - sphi1*t44 + sphi1*vB1_y
+        phid1 = t29*t45  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t46 = sphi2*vB2_x
+        t47 = on21*qd1
+        t48 = on22*qd2
+        ld2 = cphi2*t47 + cphi2*t48 - cphi2*vB2_y + t46  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t49 = cphi2*vB2_x - sphi2*t47 - sphi2*t48 + sphi2*vB2_y
+        phid2 = t30*t49  # d phi_2/dt (rad/s)
+        # Eq. 12
+        t50 = sphi3*vB3_x
+        t51 = on31*qd1
+        t52 = on32*qd2
+        ld3 = cphi3*t51 + cphi3*t52 - cphi3*vB3_y + t50  # strut 3 stretch rate (m/s)
+        # Eq. 13
+        t53 = cphi3*vB3_x - sphi3*t51 - sphi3*t52 + sphi3*vB3_y
+        phid3 = t31*t53  # d phi_3/dt (rad/s)
+        # Eq. 12
+        t54 = sphi4*vB4_x
+        t55 = on41*qd1
+        t56 = on42*qd2
+        ld4 = cphi4*t55 + cphi4*t56 - cphi4*vB4_y + t54  # strut 4 stretch rate (m/s)
+        # Eq. 13
+        t57 = cphi4*vB4_x - sphi4*t55 - sphi4*t56 + sphi4*vB4_y
+        phid4 = t32*t57  # d phi_4/dt (rad/s)
+        # Eq. 15
+        t58 = sb1*t34
+        J_q1_x = -t58  # dq1/dx (m/m)
+        t59 = sb2*t38
+        J_q2_x = -t59  # dq2/dx (m/m)
+        t60 = on11*t58
+        t61 = on12*t59
+        J_l1_x = -cphi1*t60 - cphi1*t61 + sphi1  # dl1/dx (m/m)
+        t62 = on11 + on12
+        t63 = t62 - 1.0
+        J_l1_y = cphi1*t63  # dl1/dy (m/m)
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t64 = on21*t58
+        t65 = on22*t59
+        J_l2_x = -cphi2*t64 - cphi2*t65 + sphi2  # dl2/dx (m/m)
+        t66 = on21 + on22
+        t67 = t66 - 1.0
+        J_l2_y = cphi2*t67  # dl2/dy (m/m)
+        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        t68 = on31*t58
+        t69 = on32*t59
+        J_l3_x = -cphi3*t68 - cphi3*t69 + sphi3  # dl3/dx (m/m)
+        t70 = on31 + on32
+        t71 = t70 - 1.0
+        J_l3_y = cphi3*t71  # dl3/dy (m/m)
+        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        t72 = on41*t58
+        t73 = on42*t59
+        J_l4_x = -cphi4*t72 - cphi4*t73 + sphi4  # dl4/dx (m/m)
+        t74 = on41 + on42
+        t75 = t74 - 1.0
+        J_l4_y = cphi4*t75  # dl4/dy (m/m)
+        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
+        # Eq. 26
+        t76 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t76 + t1*t76 + xdd  # acceleration of B1 (m/s^2)
+        t77 = -ydd
+        aB1_y = alphadd*t2 - t3*t76 - t4*t76 - t77  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t76 + t7*t76 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t76 - t76*t9 - t77  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t76 + t13*t76 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t76 - t16*t76 - t77  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t76 + t19*t76 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t76 - t22*t76 - t77  # acceleration of B4 (m/s^2)
+        # Eq. 29
+        t78 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t24*t35*t78 + t37*xdd  # d2 beta_1/dt2 (rad/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t34*yd - t36*t78) - bd1*xd - t58*xdd - t77  # slider 1 acceleration (m/s^2)
+        # Eq. 29
+        t79 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t27*t39*t79 + t41*xdd  # d2 beta_2/dt2 (rad/s^2)
+        # Eq. 27
+        qdd2 = -bd2*sb2*(t38*yd - t40*t79) - bd2*xd - t59*xdd - t77  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t80 = on11*qdd1
+        t81 = sphi1*t29
+        t82 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t29 + aB1_y*sphi1*t29 + cphi1*phid1*t29*(-t43 - t44 + vB1_y) - phid1*t29*t42 - t80*t81 - t81*t82 - ld1*t45/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t83 = on21*qdd1
+        t84 = sphi2*t30
+        t85 = on22*qdd2
+        phidd2 = aB2_x*cphi2*t30 + aB2_y*sphi2*t30 + cphi2*phid2*t30*(-t47 - t48 + vB2_y) - phid2*t30*t46 - t83*t84 - t84*t85 - ld2*t49/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t86 = on31*qdd1
+        t87 = sphi3*t31
+        t88 = on32*qdd2
+        phidd3 = aB3_x*cphi3*t31 + aB3_y*sphi3*t31 + cphi3*phid3*t31*(-t51 - t52 + vB3_y) - phid3*t31*t50 - t86*t87 - t87*t88 - ld3*t53/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t89 = on41*qdd1
+        t90 = sphi4*t32
+        t91 = on42*qdd2
+        phidd4 = aB4_x*cphi4*t32 + aB4_y*sphi4*t32 + cphi4*phid4*t32*(-t55 - t56 + vB4_y) - phid4*t32*t54 - t89*t90 - t90*t91 - ld4*t57/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        # Eqs. 32-33
+        t92 = g + qdd1
+        F_slider1_y = -m11*t92  # inertial force on slider1 (N)
+        t93 = g + qdd2
+        F_slider2_y = -m12*t93  # inertial force on slider2 (N)
+        # Eqs. 34-35
+        t94 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t26 + bdd1*t94 + t92)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t92*t94  # inertial moment on link1 about its pivot (N m)
+        t95 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t28 + bdd2*t95 + t93)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t93*t95  # inertial moment on link2 about its pivot (N m)
+        # Eqs. 36-37
+        t96 = t80 + t82
+        t97 = g + t96
+        t98 = (0.5)*l11
+        t99 = (phid1*phid1)
+        t100 = cphi1*t99
+        t101 = phidd1*sphi1
+        t102 = t100*t98 + t101*t98
+        F_upper1_y = -m31*(t102 + t97)  # inertial force on upper1 (N)
+        t103 = sphi1*t98
+        M_upper1 = -I31*phidd1 - m31*t103*t97  # inertial moment on upper1 about its pivot (N m)
+        t104 = t83 + t85
+        t105 = g + t104
+        t106 = (0.5)*l21
+        t107 = (phid2*phid2)
+        t108 = cphi2*t107
+        t109 = phidd2*sphi2
+        t110 = t106*t108 + t106*t109
+        F_upper2_y = -m32*(t105 + t110)  # inertial force on upper2 (N)
+        t111 = sphi2*t106
+        M_upper2 = -I32*phidd2 - m32*t105*t111  # inertial moment on upper2 about its pivot (N m)
+        t112 = t86 + t88
+        t113 = g + t112
+        t114 = (0.5)*l31
+        t115 = (phid3*phid3)
+        t116 = cphi3*t115
+        t117 = phidd3*sphi3
+        t118 = t114*t116 + t114*t117
+        F_upper3_y = -m33*(t113 + t118)  # inertial force on upper3 (N)
+        t119 = sphi3*t114
+        M_upper3 = -I33*phidd3 - m33*t113*t119  # inertial moment on upper3 about its pivot (N m)
+        t120 = t89 + t91
+        t121 = g + t120
+        t122 = (0.5)*l41
+        t123 = (phid4*phid4)
+        t124 = cphi4*t123
+        t125 = phidd4*sphi4
+        t126 = t122*t124 + t122*t125
+        F_upper4_y = -m34*(t121 + t126)  # inertial force on upper4 (N)
+        t127 = sphi4*t122
+        M_upper4 = -I34*phidd4 - m34*t121*t127  # inertial moment on upper4 about its pivot (N m)
+        # Eqs. 38-39
+        t128 = (0.5)*l12
+        t129 = sphi1*t128
+        t130 = cphi1*t128
+        t131 = aB1_x - phidd1*t130 + t129*t99
+        F_lower1_x = -m41*t131  # inertial force on lower1 (N)
+        t132 = t100*t128
+        t133 = t101*t128
+        t134 = aB1_y + g
+        F_lower1_y = -m41*(-t132 - t133 + t134)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t130 - t129*t134)  # inertial moment on lower1 about its pivot (N m)
+        t135 = (0.5)*l22
+        t136 = sphi2*t135
+        t137 = cphi2*t135
+        t138 = aB2_x - phidd2*t137 + t107*t136
+        F_lower2_x = -m42*t138  # inertial force on lower2 (N)
+        t139 = t108*t135
+        t140 = t109*t135
+        t141 = aB2_y + g
+        F_lower2_y = -m42*(-t139 - t140 + t141)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t137 - t136*t141)  # inertial moment on lower2 about its pivot (N m)
+        t142 = (0.5)*l32
+        t143 = sphi3*t142
+        t144 = cphi3*t142
+        t145 = aB3_x - phidd3*t144 + t115*t143
+        F_lower3_x = -m43*t145  # inertial force on lower3 (N)
+        t146 = t116*t142
+        t147 = t117*t142
+        t148 = aB3_y + g
+        F_lower3_y = -m43*(-t146 - t147 + t148)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t144 - t143*t148)  # inertial moment on lower3 about its pivot (N m)
+        t149 = (0.5)*l42
+        t150 = sphi4*t149
+        t151 = cphi4*t149
+        t152 = aB4_x - phidd4*t151 + t123*t150
+        F_lower4_x = -m44*t152  # inertial force on lower4 (N)
+        t153 = t124*t149
+        t154 = t125*t149
+        t155 = aB4_y + g
+        F_lower4_y = -m44*(-t153 - t154 + t155)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t151 - t150*t155)  # inertial moment on lower4 about its pivot (N m)
+        # Eqs. 40-41
+        t156 = (0.5)*l0
+        t157 = sa*t156
+        t158 = ca*t156
+        F_platform_x = -mN*(-alphadd*t158 + t157*t76 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t157 + g - t158*t76 - t77)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t157*(g + ydd) - t158*xdd)  # inertial moment on platform about its pivot (N m)
+        # Eq. 43
+        t159 = t29*(cphi1 + sphi1*t60 + sphi1*t61)
+        t160 = t30*(cphi2 + sphi2*t64 + sphi2*t65)
+        t161 = t31*(cphi3 + sphi3*t68 + sphi3*t69)
+        t162 = t32*(cphi4 + sphi4*t72 + sphi4*t73)
+        Q_x = F_link1_y*sb1*t34 + F_link2_y*sb2*t38 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_platform_x + F_slider1_y*sb1*t34 + F_slider2_y*sb2*t38 + F_upper1_y*(t60 + t61) + F_upper2_y*(t64 + t65) + F_upper3_y*(t68 + t69) + F_upper4_y*(t72 + t73) - M_link1*t37 - M_link2*t41 - M_lower1*t159 - M_lower2*t160 - M_lower3*t161 - M_lower4*t162 - M_upper1*t159 - M_upper2*t160 - M_upper3*t161 - M_upper4*t162  # generalized force on x (N)
+        t163 = -t63*t81
+        t164 = -t67*t84
+        t165 = -t71*t87
+        t166 = -t75*t90
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t62 - F_upper2_y*t66 - F_upper3_y*t70 - F_upper4_y*t74 - M_lower1*t163 - M_lower2*t164 - M_lower3*t165 - M_lower4*t166 - M_upper1*t163 - M_upper2*t164 - M_upper3*t165 - M_upper4*t166  # generalized force on y (N)
+        t167 = t29*(-cphi1*t5 + sphi1*t2)
+        t168 = t30*(-cphi2*t11 + sphi2*t8)
+        t169 = t31*(-cphi3*t17 + sphi3*t14)
+        t170 = t32*(-cphi4*t23 + sphi4*t20)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 - M_lower1*t167 - M_lower2*t168 - M_lower3*t169 - M_lower4*t170 - M_platform - M_upper1*t167 - M_upper2*t168 - M_upper3*t169 - M_upper4*t170  # generalized force on alpha (N m)
+        # min-norm
+        N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_l4_x*J_l4_x)*w6 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
+        t171 = J_l1_x*w3
+        t172 = J_l2_x*w4
+        t173 = J_l3_x*w5
+        t174 = J_l4_x*w6
+        N01 = J_l1_y*t171 + J_l2_y*t172 + J_l3_y*t173 + J_l4_y*t174 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t171 + J_l2_a*t172 + J_l3_a*t173 + J_l4_a*t174  # J_a^T J_a, entry (0, 2)
+        N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + (J_l4_y*J_l4_y)*w6 + w1 + w2  # J_a^T J_a, entry (1, 1)
+        t175 = J_l1_a*w3
+        t176 = J_l2_a*w4
+        t177 = J_l3_a*w5
+        t178 = J_l4_a*w6
+        N12 = J_l1_y*t175 + J_l2_y*t176 + J_l3_y*t177 + J_l4_y*t178  # J_a^T J_a, entry (1, 2)
+        t179 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6
+        N22 = t179  # J_a^T J_a, entry (2, 2)
+        t180 = (N12*N12)
+        t181 = N11*N22 - t180
+        t182 = -N01*N22 + N02*N12
+        t183 = N01*N12 - N02*N11
+        detN = N00*t181 + N01*t182 + N02*t183  # det(J_a^T J_a)
+        inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
+        Ninv00 = inv_detN*t181  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t182  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t183  # (J_a^T J_a)^-1, entry (0, 2)
+        t184 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t184)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
+        t185 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t185)  # (J_a^T J_a)^-1, entry (2, 2)
+        t186 = -Fx + Q_x
+        t187 = -Fy + Q_y
+        t188 = -Mz + Q_alpha
+        lam0 = Ninv00*t186 + Ninv01*t187 + Ninv02*t188  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t186 + Ninv11*t187 + Ninv12*t188  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t186 + Ninv12*t187 + Ninv22*t188  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
+        tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
+        tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
+        tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
+        tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
+        tau6 = w6*(J_l4_a*lam2 + J_l4_x*lam0 + J_l4_y*lam1)  # force of actuator l4 (N)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t180 + 2.0*t184 + 2.0*t185)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        # Eq. 46
+        a_upper1_x = cphi1*phidd1*t98 - t103*t99  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = t102 + t96  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        a_lower1_x = t131  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t132 - t133  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t189 = 1.0/(E0*SA)
+        u1 = t189*((0.5)*fs_lower1*l12 - fs_upper1*t98 - l1*tau3)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        t190 = 1.0/k
+        uJ1 = t190*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        # Eq. 46
+        a_upper2_x = cphi2*phidd2*t106 - t107*t111  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = t104 + t110  # acceleration of the centre of upper part 2 (m/s^2)
+        # Eq. 47
+        a_lower2_x = t138  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t139 - t140  # acceleration of the centre of lower part 2 (m/s^2)
+        # Eq. 45
+        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        u2 = t189*((0.5)*fs_lower2*l22 - fs_upper2*t106 - l2*tau4)  # axial deformation of strut 2 (m)
+        # Eq. 48
+        uJ2 = t190*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        # Eq. 46
+        a_upper3_x = cphi3*phidd3*t114 - t115*t119  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = t112 + t118  # acceleration of the centre of upper part 3 (m/s^2)
+        # Eq. 47
+        a_lower3_x = t145  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - t146 - t147  # acceleration of the centre of lower part 3 (m/s^2)
+        # Eq. 45
+        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
+        u3 = t189*((0.5)*fs_lower3*l32 - fs_upper3*t114 - l3*tau5)  # axial deformation of strut 3 (m)
+        # Eq. 48
+        uJ3 = t190*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        # Eq. 46
+        a_upper4_x = cphi4*phidd4*t122 - t123*t127  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = t120 + t126  # acceleration of the centre of upper part 4 (m/s^2)
+        # Eq. 47
+        a_lower4_x = t152  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - t153 - t154  # acceleration of the centre of lower part 4 (m/s^2)
+        # Eq. 45
+        fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
+        fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
+        u4 = t189*((0.5)*fs_lower4*l42 - fs_upper4*t122 - l4*tau6)  # axial deformation of strut 4 (m)
+        # Eq. 48
+        uJ4 = t190*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        # Eq. 49
+        d_alpha = (t175*(u1 + uJ1) + t176*(u2 + uJ2) + t177*(u3 + uJ3) + t178*(u4 + uJ4))/t179  # angular deformation of the platform (rad)
+        # outputs
+        out_tau[0, i] = tau1
+        out_tau[1, i] = tau2
+        out_tau[2, i] = tau3
+        out_tau[3, i] = tau4
+        out_tau[4, i] = tau5
+        out_tau[5, i] = tau6
+        out_u[0, i] = u1
+        out_u[1, i] = u2
+        out_u[2, i] = u3
+        out_u[3, i] = u4
+        out_u_joint[0, i] = uJ1
+        out_u_joint[1, i] = uJ2
+        out_u_joint[2, i] = uJ3
+        out_u_joint[3, i] = uJ4
+        out_U[0, i] = J_l1_a
+        out_U[1, i] = J_l2_a
+        out_U[2, i] = J_l3_a
+        out_U[3, i] = J_l4_a
+        out_d_alpha[0, i] = d_alpha
+        out_cond[0, i] = cond_N

@@ -1,0 +1,392 @@
+"""Flexible deformation of the struts and joints.
+
+Emitted by ``derive/codegen/emit.py`` from the derivation in ``derive/``: do not edit; run
+``make generate``. Implements Eqs. 44-49 (with Eqs. 1-31).
+
+Template: derive/codegen/backends/numba/kernel_module.py
+"""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: Order of the parameter vector ``theta`` every kernel here takes.
+PARAMETERS = ('l0', 'L1', 'L2', 'h', 'H', 'd', 'I21', 'I22', 'IN', 'm11', 'm12', 'm21', 'm22', 'mN', 'E0', 'SA', 'k', 'g', 'k_slider', 'k_link', 'on11', 'on12', 'a1x', 'a1y', 'b1x', 'b1y', 'l11', 'l12', 'm31', 'm41', 'I31', 'I41', 'on21', 'on22', 'a2x', 'a2y', 'b2x', 'b2y', 'l21', 'l22', 'm32', 'm42', 'I32', 'I42', 'on31', 'on32', 'a3x', 'a3y', 'b3x', 'b3y', 'l31', 'l32', 'm33', 'm43', 'I33', 'I43', 'on41', 'on42', 'a4x', 'a4y', 'b4x', 'b4y', 'l41', 'l42', 'm34', 'm44', 'I34', 'I44')
+
+
+@njit(inline="always", error_model="numpy")
+def _reduce_quadrant(x):
+    """(quadrant mod 4, sin r, cos r) with x = quadrant * pi/2 + r, |r| <= pi/4."""
+    q = math.floor(x * 0.6366197723675814 + 0.5)
+    r = ((x - q * 1.5707963267341256) - q * 6.077100506303966e-11) - q * 2.0222662487111665e-21
+    z = r * r
+    s = r + r * z * (((((1.5896230157654656e-10 * z - 2.5050747762857807e-08) * z
+                        + 2.7557313621385722e-06) * z - 1.9841269829589539e-04) * z
+                      + 8.3333333333221186e-03) * z - 1.6666666666666630e-01)
+    c = 1.0 - 0.5 * z + z * z * (((((-1.1358536521387682e-11 * z + 2.0875700841974731e-09) * z
+                                    - 2.7557314179296739e-07) * z + 2.4801587288851704e-05) * z
+                                  - 1.3888888888873056e-03) * z + 4.1666666666666593e-02)
+    return np.int64(q) & 3, s, c
+
+
+@njit(inline="always", error_model="numpy")
+def _sin(x):
+    n, s, c = _reduce_quadrant(x)
+    v = c if n & 1 else s
+    return -v if n & 2 else v
+
+
+@njit(inline="always", error_model="numpy")
+def _cos(x):
+    n, s, c = _reduce_quadrant(x)
+    v = s if n & 1 else c
+    return -v if (n + 1) & 2 else v
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alpha):
+    """Strut deformations u_i (m, Eq. 45), joint deformations u^J_i (m, Eq. 48), compatibility U_i (m/rad, Eq. 44) and the least-squares angular deformation d_alpha (rad, Eq. 49) over the active struts, for given actuator forces tau.
+
+    Parameters
+    ----------
+    p : (3, N) float64, rows (x, y, alpha)
+    pd : (3, N) float64, rows (xd, yd, alphad)
+    pdd : (3, N) float64, rows (xdd, ydd, alphadd)
+    tau : (6, N) float64, rows (tau1, tau2, tau3, tau4, tau5, tau6)
+    theta : (68,) float64, parameters in the order of ``PARAMETERS``; for a strut that is absent (not actuated), its m3i, m4i, I3i, I4i set to 0
+    w : (6,) float64, actuator activity weights (1 active, 0 inactive), joint order
+    out_u : (4, N) float64, written: u1..u4 (m)
+    out_u_joint : (4, N) float64, written: uJ1..uJ4 (m)
+    out_U : (4, N) float64, written: U1..U4 (m/rad)
+    out_d_alpha : (1, N) float64, written: d_alpha (rad)
+    """
+    L1 = theta[1]
+    L2 = theta[2]
+    d = theta[5]
+    E0 = theta[14]
+    SA = theta[15]
+    k = theta[16]
+    g = theta[17]
+    on11 = theta[20]
+    on12 = theta[21]
+    a1x = theta[22]
+    a1y = theta[23]
+    b1x = theta[24]
+    b1y = theta[25]
+    l11 = theta[26]
+    l12 = theta[27]
+    m31 = theta[28]
+    m41 = theta[29]
+    on21 = theta[32]
+    on22 = theta[33]
+    a2x = theta[34]
+    a2y = theta[35]
+    b2x = theta[36]
+    b2y = theta[37]
+    l21 = theta[38]
+    l22 = theta[39]
+    m32 = theta[40]
+    m42 = theta[41]
+    on31 = theta[44]
+    on32 = theta[45]
+    a3x = theta[46]
+    a3y = theta[47]
+    b3x = theta[48]
+    b3y = theta[49]
+    l31 = theta[50]
+    l32 = theta[51]
+    m33 = theta[52]
+    m43 = theta[53]
+    on41 = theta[56]
+    on42 = theta[57]
+    a4x = theta[58]
+    a4y = theta[59]
+    b4x = theta[60]
+    b4y = theta[61]
+    l41 = theta[62]
+    l42 = theta[63]
+    m34 = theta[64]
+    m44 = theta[65]
+    w3 = w[2]
+    w4 = w[3]
+    w5 = w[4]
+    w6 = w[5]
+    for i in prange(p.shape[1]):
+        x = p[0, i]
+        y = p[1, i]
+        alpha = p[2, i]
+        xd = pd[0, i]
+        yd = pd[1, i]
+        alphad = pd[2, i]
+        xdd = pdd[0, i]
+        ydd = pdd[1, i]
+        alphadd = pdd[2, i]
+        tau3 = tau[2, i]
+        tau4 = tau[3, i]
+        tau5 = tau[4, i]
+        tau6 = tau[5, i]
+        # Eq. 1
+        ca = _cos(alpha)  # cos(alpha)
+        sa = _sin(alpha)  # sin(alpha)
+        t0 = b1x*ca
+        t1 = b1y*sa
+        t2 = t0 - t1
+        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
+        t3 = b1x*sa
+        t4 = b1y*ca
+        t5 = t3 + t4
+        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        t6 = b2x*ca
+        t7 = b2y*sa
+        t8 = t6 - t7
+        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
+        t9 = b2x*sa
+        t10 = b2y*ca
+        t11 = t10 + t9
+        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        t12 = b3x*ca
+        t13 = b3y*sa
+        t14 = t12 - t13
+        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
+        t15 = b3x*sa
+        t16 = b3y*ca
+        t17 = t15 + t16
+        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        t18 = b4x*ca
+        t19 = b4y*sa
+        t20 = t18 - t19
+        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
+        t21 = b4x*sa
+        t22 = b4y*ca
+        t23 = t21 + t22
+        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
+        # Eq. 2
+        t24 = 1.0/L1
+        t25 = (0.5)*d
+        sb1 = t24*(t25 + x)  # sin(beta_1)
+        cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
+        # Eq. 4
+        q1 = L1*cb1 + y  # slider 1 position (m)
+        # Eq. 2
+        t26 = 1.0/L2
+        sb2 = t26*(-t25 + x)  # sin(beta_2)
+        cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
+        # Eq. 5
+        q2 = L2*cb2 + y  # slider 2 position (m)
+        # Eq. 3
+        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t25  # E_1 - B1 (m)
+        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        # Eqs. 6-8
+        l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
+        # Eq. 3
+        t27 = 1.0/l1
+        sphi1 = -BE1_x*t27  # sin(phi_1)
+        cphi1 = BE1_y*t27  # cos(phi_1)
+        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t25  # E_2 - B2 (m)
+        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        # Eqs. 6-8
+        l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
+        # Eq. 3
+        t28 = 1.0/l2
+        sphi2 = -BE2_x*t28  # sin(phi_2)
+        cphi2 = BE2_y*t28  # cos(phi_2)
+        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t25  # E_3 - B3 (m)
+        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        # Eqs. 6-8
+        l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
+        # Eq. 3
+        t29 = 1.0/l3
+        sphi3 = -BE3_x*t29  # sin(phi_3)
+        cphi3 = BE3_y*t29  # cos(phi_3)
+        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t25  # E_4 - B4 (m)
+        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        # Eqs. 6-8
+        l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
+        # Eq. 3
+        t30 = 1.0/l4
+        sphi4 = -BE4_x*t30  # sin(phi_4)
+        cphi4 = BE4_y*t30  # cos(phi_4)
+        # Eq. 9
+        t31 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t31  # velocity of B1 (m/s)
+        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t31  # velocity of B2 (m/s)
+        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t31  # velocity of B3 (m/s)
+        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*t21 - alphad*t22 - t31  # velocity of B4 (m/s)
+        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
+        # Eq. 10
+        t32 = 1.0/cb1
+        t33 = cb1*yd - sb1*xd
+        qd1 = t32*t33  # slider 1 rate (m/s)
+        # Eq. 11
+        bd1 = t24*t32*xd  # d beta_1/dt (rad/s)
+        # Eq. 10
+        t34 = 1.0/cb2
+        t35 = cb2*yd - sb2*xd
+        qd2 = t34*t35  # slider 2 rate (m/s)
+        # Eq. 11
+        bd2 = t26*t34*xd  # d beta_2/dt (rad/s)
+        # Eq. 12
+        t36 = sphi1*vB1_x
+        t37 = on11*qd1
+        t38 = on12*qd2
+        ld1 = cphi1*t37 + cphi1*t38 - cphi1*vB1_y + t36  # strut 1 stretch rate (m/s)
+        # Eq. 13
+        t39 = cphi1*vB1_x - sphi1*t37 - sphi1*t38 + sphi1*vB1_y
+        phid1 = t27*t39  # d phi_1/dt (rad/s)
+        # Eq. 12
+        t40 = sphi2*vB2_x
+        t41 = on21*qd1
+        t42 = on22*qd2
+        ld2 = cphi2*t41 + cphi2*t42 - cphi2*vB2_y + t40  # strut 2 stretch rate (m/s)
+        # Eq. 13
+        t43 = cphi2*vB2_x - sphi2*t41 - sphi2*t42 + sphi2*vB2_y
+        phid2 = t28*t43  # d phi_2/dt (rad/s)
+        # Eq. 12
+        t44 = sphi3*vB3_x
+        t45 = on31*qd1
+        t46 = on32*qd2
+        ld3 = cphi3*t45 + cphi3*t46 - cphi3*vB3_y + t44  # strut 3 stretch rate (m/s)
+        # Eq. 13
+        t47 = cphi3*vB3_x - sphi3*t45 - sphi3*t46 + sphi3*vB3_y
+        phid3 = t29*t47  # d phi_3/dt (rad/s)
+        # Eq. 12
+        t48 = sphi4*vB4_x
+        t49 = on41*qd1
+        t50 = on42*qd2
+        ld4 = cphi4*t49 + cphi4*t50 - cphi4*vB4_y + t48  # strut 4 stretch rate (m/s)
+        # Eq. 13
+        t51 = cphi4*vB4_x - sphi4*t49 - sphi4*t50 + sphi4*vB4_y
+        phid4 = t30*t51  # d phi_4/dt (rad/s)
+        # Eq. 15
+        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
+        # Eq. 26
+        t52 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t52 + t1*t52 + xdd  # acceleration of B1 (m/s^2)
+        t53 = -ydd
+        aB1_y = alphadd*t2 - t3*t52 - t4*t52 - t53  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t52*t6 + t52*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t52 - t52*t9 - t53  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t52 + t13*t52 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t52 - t16*t52 - t53  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t52 + t19*t52 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t52 - t22*t52 - t53  # acceleration of B4 (m/s^2)
+        # Eq. 27
+        qdd1 = -bd1*sb1*(t32*yd - t33/(cb1*cb1)) - bd1*xd - sb1*t32*xdd - t53  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t34*yd - t35/(cb2*cb2)) - bd2*xd - sb2*t34*xdd - t53  # slider 2 acceleration (m/s^2)
+        # Eq. 30
+        t54 = on11*qdd1
+        t55 = sphi1*t27
+        t56 = on12*qdd2
+        phidd1 = aB1_x*cphi1*t27 + aB1_y*sphi1*t27 + cphi1*phid1*t27*(-t37 - t38 + vB1_y) - phid1*t27*t36 - t54*t55 - t55*t56 - ld1*t39/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t57 = on21*qdd1
+        t58 = sphi2*t28
+        t59 = on22*qdd2
+        phidd2 = aB2_x*cphi2*t28 + aB2_y*sphi2*t28 + cphi2*phid2*t28*(-t41 - t42 + vB2_y) - phid2*t28*t40 - t57*t58 - t58*t59 - ld2*t43/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t60 = on31*qdd1
+        t61 = sphi3*t29
+        t62 = on32*qdd2
+        phidd3 = aB3_x*cphi3*t29 + aB3_y*sphi3*t29 + cphi3*phid3*t29*(-t45 - t46 + vB3_y) - phid3*t29*t44 - t60*t61 - t61*t62 - ld3*t47/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t63 = on41*qdd1
+        t64 = sphi4*t30
+        t65 = on42*qdd2
+        phidd4 = aB4_x*cphi4*t30 + aB4_y*sphi4*t30 + cphi4*phid4*t30*(-t49 - t50 + vB4_y) - phid4*t30*t48 - t63*t64 - t64*t65 - ld4*t51/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        # Eq. 46
+        t66 = (0.5)*l11
+        t67 = cphi1*t66
+        t68 = (phid1*phid1)
+        t69 = sphi1*t66
+        a_upper1_x = phidd1*t67 - t68*t69  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = phidd1*t69 + t54 + t56 + t67*t68  # acceleration of the centre of upper part 1 (m/s^2)
+        # Eq. 47
+        t70 = (0.5)*l12
+        t71 = t68*t70
+        t72 = phidd1*t70
+        a_lower1_x = aB1_x - cphi1*t72 + sphi1*t71  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t71 - sphi1*t72  # acceleration of the centre of lower part 1 (m/s^2)
+        # Eq. 45
+        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t73 = 1.0/(E0*SA)
+        u1 = t73*((0.5)*fs_lower1*l12 - fs_upper1*t66 - l1*tau3)  # axial deformation of strut 1 (m)
+        # Eq. 48
+        t74 = 1.0/k
+        uJ1 = t74*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        # Eq. 46
+        t75 = (0.5)*l21
+        t76 = cphi2*t75
+        t77 = (phid2*phid2)
+        t78 = sphi2*t75
+        a_upper2_x = phidd2*t76 - t77*t78  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = phidd2*t78 + t57 + t59 + t76*t77  # acceleration of the centre of upper part 2 (m/s^2)
+        # Eq. 47
+        t79 = (0.5)*l22
+        t80 = t77*t79
+        t81 = phidd2*t79
+        a_lower2_x = aB2_x - cphi2*t81 + sphi2*t80  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - cphi2*t80 - sphi2*t81  # acceleration of the centre of lower part 2 (m/s^2)
+        # Eq. 45
+        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        u2 = t73*((0.5)*fs_lower2*l22 - fs_upper2*t75 - l2*tau4)  # axial deformation of strut 2 (m)
+        # Eq. 48
+        uJ2 = t74*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        # Eq. 46
+        t82 = (0.5)*l31
+        t83 = cphi3*t82
+        t84 = (phid3*phid3)
+        t85 = sphi3*t82
+        a_upper3_x = phidd3*t83 - t84*t85  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = phidd3*t85 + t60 + t62 + t83*t84  # acceleration of the centre of upper part 3 (m/s^2)
+        # Eq. 47
+        t86 = (0.5)*l32
+        t87 = t84*t86
+        t88 = phidd3*t86
+        a_lower3_x = aB3_x - cphi3*t88 + sphi3*t87  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - cphi3*t87 - sphi3*t88  # acceleration of the centre of lower part 3 (m/s^2)
+        # Eq. 45
+        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
+        u3 = t73*((0.5)*fs_lower3*l32 - fs_upper3*t82 - l3*tau5)  # axial deformation of strut 3 (m)
+        # Eq. 48
+        uJ3 = t74*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        # Eq. 46
+        t89 = (0.5)*l41
+        t90 = cphi4*t89
+        t91 = (phid4*phid4)
+        t92 = sphi4*t89
+        a_upper4_x = phidd4*t90 - t91*t92  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = phidd4*t92 + t63 + t65 + t90*t91  # acceleration of the centre of upper part 4 (m/s^2)
+        # Eq. 47
+        t93 = (0.5)*l42
+        t94 = t91*t93
+        t95 = phidd4*t93
+        a_lower4_x = aB4_x - cphi4*t95 + sphi4*t94  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - cphi4*t94 - sphi4*t95  # acceleration of the centre of lower part 4 (m/s^2)
+        # Eq. 45
+        fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
+        fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
+        u4 = t73*((0.5)*fs_lower4*l42 - fs_upper4*t89 - l4*tau6)  # axial deformation of strut 4 (m)
+        # Eq. 48
+        uJ4 = t74*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        # Eq. 49
+        d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3) + J_l4_a*w6*(u4 + uJ4))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6)  # angular deformation of the platform (rad)
+        # outputs
+        out_u[0, i] = u1
+        out_u[1, i] = u2
+        out_u[2, i] = u3
+        out_u[3, i] = u4
+        out_u_joint[0, i] = uJ1
+        out_u_joint[1, i] = uJ2
+        out_u_joint[2, i] = uJ3
+        out_u_joint[3, i] = uJ4
+        out_U[0, i] = J_l1_a
+        out_U[1, i] = J_l2_a
+        out_U[2, i] = J_l3_a
+        out_U[3, i] = J_l4_a
+        out_d_alpha[0, i] = d_alpha
