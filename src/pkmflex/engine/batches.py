@@ -19,10 +19,10 @@ import sys
 
 import numpy as np
 
-from ..model import errors, machine
-from . import kernels, layout, poses, resultpool
+from ..model import errors
+from . import layout, poses, resultpool
 from .inputs import on_invalid_mode, real_array
-from .quantities import INPUT_WIDTH, QUANTITIES, Quantity
+from .quantities import QUANTITIES, Quantity, kernel_outputs
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
 #: chain on the column path), small enough that the allocator reuses its blocks instead of
@@ -156,7 +156,17 @@ def evaluate(
     -------
     The row's result, ``(N, *shape)`` per output, or ``(*shape)`` for a single sample.
     """
-    qty: Quantity = QUANTITIES[name]
+    ks = robot._kernels  # the machine's kernels and description
+    desc = ks.description
+    if name not in robot._table:
+        what = QUANTITIES[name].what if name in QUANTITIES else name
+        raise ValueError(
+            f"{what} ({name.split(':')[0]}) is derived for the paper's machine only, not for "
+            f"the machine {robot.machine.name!r} with {desc.N_STRUTS} struts "
+            "(MODEL.md, 'A family of machines')"
+        )
+    qty: Quantity = robot._table[name]
+    widths = {"tau": desc.width("tau")}
     mask = on_invalid_mode(on_invalid)
     report = progress_hook(progress)
     P, single = _rows("p", p)
@@ -165,9 +175,9 @@ def evaluate(
     for key in qty.inputs:
         value = inputs.get(key)
         if value is None and key in qty.optional:  # omitted: zero (no wrench, at rest)
-            R[key] = np.zeros((1, INPUT_WIDTH.get(key, 3)))
+            R[key] = np.zeros((1, widths.get(key, 3)))
             continue
-        a, _ = _rows(key, value, INPUT_WIDTH.get(key, 3))
+        a, _ = _rows(key, value, widths.get(key, 3))
         if a.shape[0] not in (1, n):
             raise ValueError(f"{key} has {a.shape[0]} samples, p has {n}")
         R[key] = a
@@ -179,7 +189,7 @@ def evaluate(
     first = None
     columns = robot.check_columns if check_columns is None else bool(check_columns)
     telescopic = robot.check_struts if check_struts is None else bool(check_struts)
-    struts = robot.active[machine.N_SLIDERS :] > 0 if telescopic else None
+    struts = robot.active[desc.N_SLIDERS :] > 0 if telescopic else None
     # the estimate of cond(J_a) from the kernel's own output, counted after the pose checks
     count_cond = qty.singular == "cond" and np.isfinite(robot.cond_max)
     limits = poses.limits(
@@ -189,12 +199,13 @@ def evaluate(
         columns,
         struts,
         robot.cond_max if count_cond else np.inf,
+        desc,
     )
     theta = robot._theta
     extra = ([robot._active] if qty.uses_active else []) + [
         np.ascontiguousarray(c, dtype=np.float64) for c in constants
     ]
-    kernel = qty.kernel if callable(qty.kernel) else getattr(kernels, qty.kernel)
+    kernel = qty.kernel if callable(qty.kernel) else getattr(ks, qty.kernel)
     P = _native(P)
     R = {k: _native(a) for k, a in R.items()}
     step = CHUNK * ROW_CHUNK_FACTOR if qty.rows else CHUNK
@@ -212,7 +223,8 @@ def evaluate(
     else:
         shapes = {"p": 3, **{k: a.shape[1] for k, a in R.items()}}
         if not qty.checks:
-            shapes.update(q=5, beta_sc=4, phi_sc=6)
+            ik = kernel_outputs("inverse_kinematics", desc=desc)
+            shapes.update({o.name: o.rows for o in ik})
         if qty.kernel != "inverse_kinematics":
             shapes.update({o.name: o.rows for o in qty.outputs})
         buffers = _Buffers(shapes, size)
@@ -266,15 +278,15 @@ def evaluate(
             else:
                 if not qty.checks:
                     q, bsc, psc = b["q"], b["beta_sc"], b["phi_sc"]
-                    kernels.inverse_kinematics(Pc, theta, q, bsc, psc)
+                    ks.inverse_kinematics(Pc, theta, q, bsc, psc)
                     cos_beta = bsc[1::2]
                 bufs = {o.name: b[o.name] for o in qty.outputs}
                 kernel(Pc, *Rc.values(), theta, *extra, *bufs.values())
                 if qty.checks:
                     checks = bufs["checks"]
-                    q, cos_beta = checks[: machine.N_JOINTS], checks[machine.N_JOINTS :]
+                    q, cos_beta = checks[: desc.N_JOINTS], checks[desc.N_JOINTS :]
         if not qty.rows:
-            poses.pose_codes(Pc, q, cos_beta, limits, cc)
+            ks.pose_codes(Pc, q, cos_beta, limits, cc)
         i, conds, ratios = None, {}, None
         # a row kernel's chunk without a flag: every sample valid, its outputs finite, far
         # from singular and small, so no check of the outputs is needed
@@ -291,7 +303,7 @@ def evaluate(
                         layout.mark_nonfinite(buf, cc, poses.BAD_RESULT)
                 i = poses.first_invalid(cc)
         if i is not None and q is None:
-            q = _joint_coordinates(Pc, theta)
+            q = _joint_coordinates(ks, Pc, theta)
         if i is not None:
             message, reason = _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts, ratios)
             if not mask:
@@ -333,7 +345,7 @@ def _output_checks(robot, qty, bufs, cc, Pc, theta, count_cond):
                 est = poses.active_cond_estimate(bufs["J"], robot._active)
         _, conds = poses.singular_codes(
             est,
-            lambda idx, Pc=Pc: _jacobian_at(Pc, idx, theta),
+            lambda idx, Pc=Pc: _jacobian_at(robot._kernels, Pc, idx, theta),
             robot._active,
             robot.cond_max,
             cc,
@@ -396,17 +408,17 @@ def result_arrays(qty, kept, n, single, given, inputs):
     return arrays, {o.name: given[o.name] for o in kept}
 
 
-def _joint_coordinates(Pc, theta):
-    """q (n_joints, m) of the poses ``Pc`` (3, m), for a message (the row kernels do not write
-    q)."""
-    q, bsc, psc = kernels.empty_outputs("inverse_kinematics", Pc.shape[1])
-    kernels.inverse_kinematics(np.ascontiguousarray(Pc), theta, q, bsc, psc)
+def _joint_coordinates(ks, Pc, theta):
+    """q (n_joints, m) of the poses ``Pc`` (3, m) by the kernels ``ks``, for a message (the
+    row kernels do not write q)."""
+    q, bsc, psc = ks.empty_outputs("inverse_kinematics", Pc.shape[1])
+    ks.inverse_kinematics(np.ascontiguousarray(Pc), theta, q, bsc, psc)
     return q
 
 
-def _jacobian_at(Pc, idx, theta):
-    (J,) = kernels.empty_outputs("jacobian", idx.size)
-    kernels.jacobian(np.ascontiguousarray(Pc[:, idx]), theta, J)
+def _jacobian_at(ks, Pc, idx, theta):
+    (J,) = ks.empty_outputs("jacobian", idx.size)
+    ks.jacobian(np.ascontiguousarray(Pc[:, idx]), theta, J)
     return J
 
 
@@ -430,5 +442,6 @@ def _message(robot, qty, Pc, Rc, q, cc, i, lo, conds, struts=None, ratios=None):
         qty.what,
         struts,
         ratio=None if ratios is None else float(ratios[i]),
+        desc=robot._kernels.description,
     )
     return poses.invalid_message(Pc, i, reason, index=lo + i), reason

@@ -14,6 +14,7 @@ Everything above the engine calls the kernels through this module only, so that 
 backend is one more entry of :data:`PACKAGES` providing the same names and signatures.
 """
 
+import functools
 import importlib
 
 import numpy as np
@@ -87,3 +88,53 @@ __all__ = [
     for name, spec in machine.KERNELS.items()
     if spec["module"] != SOLVER_MODULE
 ]
+
+#: The column pass of the pose checks of the paper's machine.
+pose_codes = MODULES["chain"].pose_codes
+#: The description these kernels were emitted for (the paper's machine).
+description = machine.PAPER
+
+
+class KernelSet:
+    """The kernels of one emitted machine, under their own names (as this module gives the
+    paper's machine's): ``ks.full_chain``, ``ks.deformation_kernel``, ``ks.pose_codes``.
+
+    Parameters
+    ----------
+    description : pkmflex.model.machine.Description
+        The machine description the kernels were emitted with (its ``package``).
+    """
+
+    def __init__(self, description):
+        self.description = description
+        modules = {
+            name: importlib.import_module(f"{description.package}.{name}")
+            for name in sorted({k["module"] for k in description.KERNELS.values()})
+        }
+        for m in modules.values():
+            if tuple(m.PARAMETERS) != description.PARAMETERS:
+                raise RuntimeError(
+                    f"{m.__name__} emitted for another parameter order; run make generate"
+                )
+        for name, spec in description.KERNELS.items():
+            setattr(self, RENAMED.get(name, name), getattr(modules[spec["module"]], name))
+        self.pose_codes = modules["chain"].pose_codes
+        self.modules = modules
+
+    def __repr__(self):
+        return f"KernelSet({self.description.package})"
+
+    def empty_outputs(self, kernel: str, n: int) -> tuple:
+        """New float64 arrays ``(rows, n)`` for every output of ``kernel``, in its argument
+        order."""
+        return tuple(
+            np.empty((rows, n))
+            for name, rows, _, _ in self.description.KERNELS[kernel]["outputs"]
+            if name not in self.description.INT8_OUTPUTS
+        )
+
+
+@functools.cache
+def family(n_struts: int) -> KernelSet:
+    """The kernels of the family's machines with ``n_struts`` struts."""
+    return KernelSet(machine.family(n_struts))

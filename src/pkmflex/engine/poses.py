@@ -163,11 +163,11 @@ def _set(code, bad, reason):
         code[bad & (code == VALID)] = reason
 
 
-def telescopic_range(params):
-    """(lower (n_struts,), upper (n_struts,)): the lengths (m) each strut can span,
-    ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
-    upper = np.array([getattr(params, f"{s}1") for s in machine.STRUTS])
-    lower = np.array([getattr(params, f"{s}2") for s in machine.STRUTS])
+def telescopic_range(params, desc=machine.PAPER):
+    """(lower (n_struts,), upper (n_struts,)): the lengths (m) each strut of the machine
+    ``desc`` can span, ``[max(l_i1, l_i2), l_i1 + l_i2]``."""
+    upper = np.array([getattr(params, f"{s}1") for s in desc.STRUTS])
+    lower = np.array([getattr(params, f"{s}2") for s in desc.STRUTS])
     return np.maximum(upper, lower), upper + lower
 
 
@@ -178,7 +178,7 @@ def active_cond_estimate(J, active):
     (n_joints,) 0/1 weights.
     Returns (N,); inf where J_a^T J_a is exactly singular, NaN where J is not finite.
     """
-    Jr = J.reshape(machine.N_JOINTS, machine.N_POSE, -1)[np.asarray(active) > 0]  # (k, 3, N)
+    Jr = J.reshape(len(active), machine.N_POSE, -1)[np.asarray(active) > 0]  # (k, 3, N)
     N = np.einsum("rin,rjn->ijn", Jr, Jr)  # (3, 3, N) = J_a^T J_a
     a, b, c = N[0, 0], N[0, 1], N[0, 2]
     d, e, f = N[1, 1], N[1, 2], N[2, 2]
@@ -194,7 +194,7 @@ def active_cond_estimate(J, active):
 
 def exact_cond(J, active):
     """cond2(J_a) per sample by SVD; J (3 n_joints, M) as in :func:`active_cond_estimate`."""
-    Ja = J.T.reshape(-1, machine.N_JOINTS, machine.N_POSE)[:, np.asarray(active) > 0, :]
+    Ja = J.T.reshape(-1, len(active), machine.N_POSE)[:, np.asarray(active) > 0, :]
     finite = np.isfinite(Ja).all(axis=(1, 2))
     c = np.full(Ja.shape[0], np.inf)
     if finite.any():
@@ -248,11 +248,22 @@ def pose_text(P, i):
 
 
 def describe(
-    params, P, i, code, q=None, conds=None, cond_max=COND_MAX, what=None, struts=None, ratio=None
+    params,
+    P,
+    i,
+    code,
+    q=None,
+    conds=None,
+    cond_max=COND_MAX,
+    what=None,
+    struts=None,
+    ratio=None,
+    desc=machine.PAPER,
 ):
-    """The reason of sample ``i``, with the numbers that make it so (``struts``: the (3,) bool
-    of struts checked against their telescopic range, None for all; ``ratio``: the least force
-    ratio of a constrained force distribution)."""
+    """The reason of sample ``i``, with the numbers that make it so (``struts``: the
+    (n_struts,) bool of struts checked against their telescopic range, None for all;
+    ``ratio``: the least force ratio of a constrained force distribution; ``desc``: the
+    machine's description)."""
     r = int(code[i])
     if r == INFEASIBLE:
         least = (
@@ -273,7 +284,7 @@ def describe(
                 return f"unreachable: |x - c{k}| = {off:.6g} m >= L{k} = {L:.6g} m"
         return "unreachable: a link is within rounding of its full extension (cos(beta) = 0)"
     if r == ZERO_STRUT and q is not None:
-        k = int(np.argmin(q[2:5, i]))
+        k = int(np.argmin(q[desc.N_SLIDERS :, i]))
         return f"strut l{k + 1} has zero length ({q[2 + k, i]:.3g} m)"
     if r == OFF_COLUMN and q is not None:
         top = params.H - params.h
@@ -282,11 +293,11 @@ def describe(
             f"slider off column: q{k + 1} = {q[k, i]:.6g} m outside [0, H - h] = [0, {top:.6g}] m"
         )
     if r == TELESCOPIC and q is not None:
-        lo, hi = telescopic_range(params)
+        lo, hi = telescopic_range(params, desc)
         out = [
             k
-            for k in range(machine.N_STRUTS)
-            if (struts is None or struts[k]) and not lo[k] <= q[machine.N_SLIDERS + k, i] <= hi[k]
+            for k in range(desc.N_STRUTS)
+            if (struts is None or struts[k]) and not lo[k] <= q[desc.N_SLIDERS + k, i] <= hi[k]
         ]
         k = out[0] if out else 0
         s = k + 1
@@ -337,14 +348,15 @@ def invalid_message(P, i, reason, index=None):
 
 
 # -- the limits of the emitted pose checks ----------------------------------------------------
-def limits(params, alpha_max, strut_min, columns, struts, cond_max=math.inf):
-    """:func:`_limits`, remembered per setting (``struts``: None or a (3,) bool array)."""
+def limits(params, alpha_max, strut_min, columns, struts, cond_max=math.inf, desc=machine.PAPER):
+    """:func:`_limits`, remembered per setting (``struts``: None or an (n_struts,) bool
+    array; ``desc``: the machine's description, whose slots ``lim`` has)."""
     key = None if struts is None else tuple(bool(s) for s in struts)
-    return _limits(params, alpha_max, strut_min, bool(columns), key, float(cond_max))
+    return _limits(params, alpha_max, strut_min, bool(columns), key, float(cond_max), desc)
 
 
 @functools.lru_cache(maxsize=64)
-def _limits(params, alpha_max, strut_min, columns, struts, cond_max):
+def _limits(params, alpha_max, strut_min, columns, struts, cond_max, desc):
     """The float vector of the pose checks (``lim``, slots named by ``machine.POSE_LIMITS``): the
     reach interval of x, ``alpha_max``,
     ``strut_min``, ``H - h``, 1.0 with the column check (0.0 without), the telescopic ranges of
@@ -354,14 +366,14 @@ def _limits(params, alpha_max, strut_min, columns, struts, cond_max):
     small-deformation limits of :mod:`pkmflex.engine.validity`, ``D_ALPHA_MAX``, the reciprocals of
     the struts' scales and ``STRAIN_MAX``, beyond which the deformation kernel flags a sample."""
 
-    at = machine.slot
-    v = np.empty(len(machine.POSE_LIMITS))
+    at = desc.slot
+    v = np.empty(len(desc.POSE_LIMITS))
     v[at("x_min")], v[at("x_max")] = params.d / 2 - params.L2, -params.d / 2 + params.L1
     v[at("alpha_max")], v[at("strut_min")] = alpha_max, strut_min
     v[at("column_top")] = params.H - params.h
     v[at("columns")] = 1.0 if columns else 0.0
-    inv_scale = validity.inverse_strut_scale(params)
-    for i, s in enumerate(machine.STRUTS):
+    inv_scale = validity.inverse_strut_scale(params, desc.STRUTS)
+    for i, s in enumerate(desc.STRUTS):
         a, b = getattr(params, f"{s}1"), getattr(params, f"{s}2")  # upper and lower part (m)
         on = struts is not None and struts[i]
         v[at(f"{s}_lo")] = max(a, b) if on else -np.inf

@@ -112,13 +112,13 @@ class Quantity:
 INPUT_WIDTH = {"tau": machine.width("tau")}
 
 
-def kernel_outputs(kernel: str, *names: str) -> tuple:
+def kernel_outputs(kernel: str, *names: str, desc=machine.PAPER) -> tuple:
     """The float64 :class:`Output` s of ``kernel`` in its argument order, from the machine
-    description (only ``names``, in that order, if given)."""
+    description ``desc`` (only ``names``, in that order, if given)."""
     outs = {
         n: Output(n, rows, tuple(shape))
-        for n, rows, shape, _ in machine.KERNELS[kernel]["outputs"]
-        if n not in machine.INT8_OUTPUTS
+        for n, rows, shape, _ in desc.KERNELS[kernel]["outputs"]
+        if n not in desc.INT8_OUTPUTS
     }
     return tuple(outs[n] for n in names) if names else tuple(outs.values())
 
@@ -130,7 +130,7 @@ def _no_inactive_force(robot, inputs):
     bad = ((tau[:, inactive] != 0.0) & np.isfinite(tau[:, inactive])).any(axis=1)
     if bad.any():
         i = int(np.argmax(bad))
-        names = [j for j, a in zip(("q1", "q2", "l1", "l2", "l3"), robot.active) if a == 0.0]
+        names = [j for j, a in zip(robot.joints, robot.active) if a == 0.0]
         k = int(np.argmax(tau[i, inactive] != 0.0))
         raise ValueError(
             f"tau gives {tau[i, inactive][k]:.6g} N to the inactive actuator "
@@ -165,7 +165,14 @@ def _design(o):
 
 def warn_small_deformation(robot, o):
     # warn_outside -> here -> batches.evaluate -> Manipulator.deformation -> the caller
-    validity.warn_outside(robot.params, o["d_alpha"], o["u"], o["u_joint"], stacklevel=5)
+    validity.warn_outside(
+        robot.params,
+        o["d_alpha"],
+        o["u"],
+        o["u_joint"],
+        stacklevel=5,
+        struts=robot.description.STRUTS,
+    )
 
 
 IK_OUTPUTS = kernel_outputs("inverse_kinematics")
@@ -302,3 +309,53 @@ QUANTITIES["redundancy"] = Quantity(
     singular="cond",
     result=_raw,
 )
+
+
+def family_table(desc) -> dict:
+    """The table of quantities of a machine of the family (``desc``: its description): the
+    rows of :data:`QUANTITIES` its kernels provide, on the column kernels (the family has no
+    row twins) and without the stiffness model (derived for the paper's machine only)."""
+
+    def outs(kernel, *names):
+        return kernel_outputs(kernel, *names, desc=desc)
+
+    chain_tail = outs("full_chain", "d_alpha", "cond")
+    keep = ("tau", "u", "u_joint", "U", "d_alpha")
+    table = {
+        name: QUANTITIES[name]
+        for name in ("inverse_kinematics", "jacobian", "check_poses")
+        + ("mass_matrix", "bias_forces", "gravity_forces", "forward_dynamics", "design")
+    }
+    table = {
+        name: replace(q, outputs=outs(q.kernel, *(o.name for o in q.outputs)))
+        for name, q in table.items()
+    }
+    table["inverse_kinematics"] = replace(
+        table["inverse_kinematics"], outputs=outs("inverse_kinematics")
+    )
+    table["generalized_forces"] = Quantity(
+        "generalized_forces", ("pdot", "pddot"), outs("generalized_forces"), "Q"
+    )
+    table["actuator_forces"] = Quantity(
+        "full_chain",
+        ("pdot", "pddot", "f_ext"),
+        outs("full_chain"),
+        "tau",
+        uses_active=True,
+        singular="cond",
+        result=tau_result,
+        keep=("tau",),
+    )
+    table["deformation"] = Quantity(
+        "deformation_chain",
+        ("pdot", "pddot", "f_ext"),
+        outs("deformation_chain", "tau", "u", "u_joint", "U") + chain_tail,
+        "deformation",
+        uses_active=True,
+        singular="cond",
+        result=deformation_result,
+        keep=keep,
+        check=warn_small_deformation,
+    )
+    table["redundancy"] = replace(QUANTITIES["redundancy"], outputs=outs("redundancy_chain"))
+    return table

@@ -31,30 +31,31 @@ D_ALPHA_MAX = 1.0e-2
 STRAIN_MAX = 1.0e-2
 
 
-def _strut_scale(params) -> np.ndarray:
-    """(n_struts,) the shortest length each strut can have, its longer part (m)."""
-    return np.array([max(getattr(params, f"{s}1"), getattr(params, f"{s}2")) for s in STRUTS])
+def _strut_scale(params, struts=STRUTS) -> np.ndarray:
+    """(n_struts,) the shortest length each strut of ``struts`` (their names) can have, its
+    longer part (m)."""
+    return np.array([max(getattr(params, f"{s}1"), getattr(params, f"{s}2")) for s in struts])
 
 
-def inverse_strut_scale(params) -> np.ndarray:
-    """(3,) the reciprocals of :func:`_strut_scale` (1/m), by which every strain here (and the
-    deformation kernel's flag, ``pkmflex.engine.poses.limits``) multiplies."""
-    return 1.0 / _strut_scale(params)
+def inverse_strut_scale(params, struts=STRUTS) -> np.ndarray:
+    """(n_struts,) the reciprocals of :func:`_strut_scale` (1/m), by which every strain here
+    (and the deformation kernel's flag, ``pkmflex.engine.poses.limits``) multiplies."""
+    return 1.0 / _strut_scale(params, struts)
 
 
-def strain(params, u, u_joint) -> np.ndarray:
+def strain(params, u, u_joint, struts=STRUTS) -> np.ndarray:
     """(N,) the largest axial strain bound (|u_i| + |u_i^J|) / max(l_i1, l_i2) over the
-    struts; ``u``, ``u_joint`` (N, 3) (m)."""
+    struts; ``u``, ``u_joint`` (N, n_struts) (m)."""
     u, uj = np.atleast_2d(u), np.atleast_2d(u_joint)
     with np.errstate(invalid="ignore"):  # times the reciprocal, as the warning's pass does
-        return ((np.abs(u) + np.abs(uj)) * inverse_strut_scale(params)).max(axis=1)
+        return ((np.abs(u) + np.abs(uj)) * inverse_strut_scale(params, struts)).max(axis=1)
 
 
-def outside(params, d_alpha, u, u_joint) -> np.ndarray:
+def outside(params, d_alpha, u, u_joint, struts=STRUTS) -> np.ndarray:
     """(N,) bool: True where a sample leaves the small-deformation model's validity
     (NaN samples, e.g. masked ones, count as inside)."""
     da = np.atleast_1d(np.abs(d_alpha))
-    e = strain(params, u, u_joint)
+    e = strain(params, u, u_joint, struts)
     with np.errstate(invalid="ignore"):
         return (da > D_ALPHA_MAX) | (e > STRAIN_MAX)
 
@@ -110,11 +111,14 @@ def _extremes(d_alpha, u, u_joint, inv_scale, limits, out):
                     out[k, 2] = i
 
 
-def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
+def findings(params, d_alpha, u, u_joint, offset: int = 0, struts=STRUTS) -> list[str]:
     """One line per limit the samples exceed (empty when every sample is small).
 
-    ``offset`` is added to the sample numbers named (for a piece of a longer run).
+    ``offset`` is added to the sample numbers named (for a piece of a longer run); ``struts``
+    names the columns of ``u`` and ``u_joint`` (the paper's three by default).
     """
+    if len(struts) != len(STRUTS):
+        return _findings_any(params, d_alpha, u, u_joint, offset, struts)
     out = []
     u, uj = np.atleast_2d(u), np.atleast_2d(u_joint)
     da = np.atleast_1d(d_alpha)
@@ -144,10 +148,33 @@ def findings(params, d_alpha, u, u_joint, offset: int = 0) -> list[str]:
     return out
 
 
-def warn_outside(params, d_alpha, u, u_joint, stacklevel: int = 3) -> list[str]:
+def _findings_any(params, d_alpha, u, u_joint, offset, struts) -> list[str]:
+    """:func:`findings` for any number of struts, in NumPy (the compiled passes are written
+    for the paper's three)."""
+    da = np.abs(np.atleast_1d(d_alpha))
+    e = strain(params, u, u_joint, struts)
+    out = []
+    for v, limit, what, unit in (
+        (da, D_ALPHA_MAX, "|d_alpha|", " rad"),
+        (e, STRAIN_MAX, "strut strain (|u_i| + |u_i^J|) / l_i", ""),
+    ):
+        with np.errstate(invalid="ignore"):
+            over = v > limit
+        if over.any():
+            k = int(np.nanargmax(np.where(over, v, -np.inf)))
+            out.append(
+                f"{what} = {v[k]:.3g}{unit} at sample {offset + k} exceeds the "
+                f"small-deformation limit {limit:g}{unit} at {int(over.sum())} sample(s)"
+            )
+    if out:
+        out.append("the linear deformation model does not hold there: check E0, SA and k")
+    return out
+
+
+def warn_outside(params, d_alpha, u, u_joint, stacklevel: int = 3, struts=STRUTS) -> list[str]:
     """Warn (:class:`ValidityWarning`, one message) if any sample is outside; return the
     findings."""
-    found = findings(params, d_alpha, u, u_joint)
+    found = findings(params, d_alpha, u, u_joint, struts=struts)
     if found:
         warnings.warn(
             "deformation outside the model's validity: " + "; ".join(found),

@@ -7,18 +7,20 @@ from __future__ import annotations
 import numpy as np
 
 from ..engine import kernels, quantities
-from ..model.machine import N_JOINTS
+from ..model.machine import JOINTS, N_JOINTS
 from . import distributions, exact
 
 
-def row(method: str, distribution, tau_max, weights):
+def row(method: str, distribution, tau_max, weights, joints=JOINTS):
     """The row of :data:`pkmflex.engine.quantities.QUANTITIES` and its constants for ``method``
-    (``"actuator_forces"`` or ``"deformation"``) under a strategy."""
-    name, limits, weights = distributions.settings(distribution, tau_max, weights)
+    (``"actuator_forces"`` or ``"deformation"``) under a strategy (``joints``: the machine's
+    joint names)."""
+    name, limits, weights = distributions.settings(distribution, tau_max, weights, joints)
     if name == "min-norm":
         return method, ()
-    limits = np.full(N_JOINTS, distributions.TAU_MAX_DEFAULT) if limits is None else limits
-    wts = np.ones(N_JOINTS) if weights is None else weights
+    n = len(joints)
+    limits = np.full(n, distributions.TAU_MAX_DEFAULT) if limits is None else limits
+    wts = np.ones(n) if weights is None else weights
     return f"{method}:{name}", (limits, wts, np.array([float(distributions.CODES[name])]))
 
 

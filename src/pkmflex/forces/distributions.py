@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS
+from ..model.machine import JOINTS, N_SLIDERS
 from ..model.results import ForceFamily
 from ..model.study import STUDY
 from . import exact
@@ -59,31 +59,33 @@ def check_strategy(distribution, choices=STRATEGIES) -> str:
     return distribution
 
 
-def per_joint(name, value, default=None) -> np.ndarray:
+def per_joint(name, value, default=None, joints=JOINTS) -> np.ndarray:
     """(n_joints,) positive finite values from one number, n_joints (joint order) or a dict by name.
 
-    Names missing from a dict take ``default`` (an error if there is none).
+    Names missing from a dict take ``default`` (an error if there is none); ``joints``: the
+    machine's joint names (the paper's by default).
     """
+    n_joints = len(joints)
     if type(value) in (float, int) and 0.0 < value < np.inf:  # the common case, quickly
-        return np.full(N_JOINTS, float(value))
+        return np.full(n_joints, float(value))
     if isinstance(value, dict):
-        unknown = set(value) - set(JOINTS)
+        unknown = set(value) - set(joints)
         if unknown:
             raise ValueError(f"unknown actuator(s) in {name}: {sorted(unknown)}")
-        missing = [j for j in JOINTS if j not in value]
+        missing = [j for j in joints if j not in value]
         if missing and default is None:
             raise ValueError(f"{name} has no value for {missing}")
         try:
-            v = np.array([float(value.get(j, default)) for j in JOINTS])
+            v = np.array([float(value.get(j, default)) for j in joints])
         except (TypeError, ValueError):
             raise ValueError(f"{name} must hold numbers, got {value!r}") from None
     else:
         shape_ok = not isinstance(value, (bool, np.bool_, str, bytes)) and (
-            np.ndim(value) == 0 or (np.ndim(value) == 1 and np.size(value) in (1, N_JOINTS))
+            np.ndim(value) == 0 or (np.ndim(value) == 1 and np.size(value) in (1, n_joints))
         )
         try:
             v = (
-                np.broadcast_to(np.asarray(value, dtype=np.float64), (N_JOINTS,)).copy()
+                np.broadcast_to(np.asarray(value, dtype=np.float64), (n_joints,)).copy()
                 if shape_ok
                 else None
             )
@@ -91,22 +93,22 @@ def per_joint(name, value, default=None) -> np.ndarray:
             v = None
         if v is None:
             raise ValueError(
-                f"{name} must be a number or {N_JOINTS} numbers (joint order), got {value!r}"
+                f"{name} must be a number or {n_joints} numbers (joint order), got {value!r}"
             )
     if not (np.isfinite(v).all() and (v > 0).all()):
         raise ValueError(f"{name} must be positive and finite, got {v.tolist()}")
     return v
 
 
-def tau_limits(tau_max) -> np.ndarray:
+def tau_limits(tau_max, joints=JOINTS) -> np.ndarray:
     """Force limits (n_joints,) (N): None for the default, a number, n_joints numbers or a dict by
-    name."""
+    name (``joints``: the machine's joint names)."""
     if tau_max is None:
-        return np.full(N_JOINTS, TAU_MAX_DEFAULT)
-    return per_joint("tau_max", tau_max, TAU_MAX_DEFAULT)
+        return np.full(len(joints), TAU_MAX_DEFAULT)
+    return per_joint("tau_max", tau_max, TAU_MAX_DEFAULT, joints)
 
 
-def settings(distribution, tau_max, weights):
+def settings(distribution, tau_max, weights, joints=JOINTS):
     """The checked settings of a strategy: (name, limits (n_joints,) or None, weights (n_joints,)
     or None).
 
@@ -114,7 +116,7 @@ def settings(distribution, tau_max, weights):
     strategies need ``tau_max``.
     """
     check_strategy(distribution)
-    limits = None if tau_max is None else per_joint("tau_max", tau_max, TAU_MAX_DEFAULT)
+    limits = None if tau_max is None else per_joint("tau_max", tau_max, TAU_MAX_DEFAULT, joints)
     if distribution in CONSTRAINED and limits is None:
         raise ValueError(
             f"distribution {distribution!r} keeps the forces within their limits: give tau_max (N)"
@@ -130,7 +132,7 @@ def settings(distribution, tau_max, weights):
                 )
             weights = 1.0 / limits**2
         else:
-            weights = per_joint("weights", weights)
+            weights = per_joint("weights", weights, None, joints)
     return distribution, limits, weights
 
 
@@ -144,7 +146,7 @@ def family(robot, o: dict):
     tau = np.atleast_2d(o["tau"])
     n = tau.shape[0]
     r = int(np.count_nonzero(robot.active)) - 3
-    m = N_JOINTS
+    m = len(robot.active)
     iu = np.triu_indices(m)
     P = np.zeros((n, m, m))
     P[:, iu[0], iu[1]] = np.asarray(o["P"]).reshape(n, iu[0].size)
@@ -156,7 +158,7 @@ def family(robot, o: dict):
         basis[ok] = vec[:, :, m - r :]
         basis[ok] *= robot.active[None, :, None] > 0  # exact zeros for inactive actuators
     b = np.zeros((n, m))
-    b[:, N_SLIDERS:] = np.asarray(o["b"]).reshape(n, m - N_SLIDERS)
+    b[:, N_SLIDERS:] = np.asarray(o["b"]).reshape(n, m - N_SLIDERS)  # every machine: 2 sliders
     a0 = np.asarray(o["a0"]).reshape(n)
     if single:
         return ForceFamily(tau[0], basis[0], a0[0], b[0])

@@ -8,6 +8,9 @@ out; a machine with other struts changes this description, not the code that rea
 
 from __future__ import annotations
 
+import functools
+import importlib
+
 from ..generated import machine as emitted
 
 #: Joint (actuator) coordinates in the kernels' row order: the sliders, then the struts.
@@ -62,3 +65,68 @@ def slot(name: str) -> int:
 def width(name: str) -> int:
     """Rows of a batched input (``"p"``, ``"pdot"``, ``"pddot"``, ``"f_ext"``, ``"tau"``)."""
     return len(INPUT_ROWS[name])
+
+
+class Description:
+    """An emitted machine description (a ``machine.py`` of ``generated/``) under the names of
+    this module: the family's machines each have one (``generated/family/struts<n>/``).
+
+    Attributes
+    ----------
+    package : str
+        The package its kernels are emitted into (``pkmflex.generated.family.struts4``).
+    JOINTS, SLIDERS, STRUTS, N_JOINTS, N_SLIDERS, N_STRUTS, POSE, N_POSE, WRENCH, BETA, PHI,
+    STRUT_ATTACHMENTS, PARAMETERS, KERNELS, INPUT_ROWS, POSE_LIMITS, REASON_CODES, INT8_OUTPUTS,
+    STRUT_INDEX
+        As this module's own.
+    """
+
+    def __init__(self, module, package: str):
+        self.package = package
+        self.MACHINE = module.MACHINE
+        for name in (
+            "JOINTS", "SLIDERS", "STRUTS", "N_JOINTS", "POSE", "N_POSE", "WRENCH", "BETA", "PHI",
+            "STRUT_ATTACHMENTS", "PARAMETERS", "KERNELS", "INPUT_ROWS", "POSE_LIMITS",
+            "REASON_CODES", "INT8_OUTPUTS",
+        ):  # fmt: skip
+            setattr(self, name, getattr(module, name))
+        self.N_SLIDERS = len(self.SLIDERS)
+        self.N_STRUTS = len(self.STRUTS)
+        self.STRUT_INDEX = {s: i for i, s in enumerate(self.STRUTS)}
+
+    def __repr__(self):
+        return f"Description({self.MACHINE!r}, {self.N_STRUTS} struts)"
+
+    def output(self, kernel: str, name: str) -> tuple:
+        """``(rows, shape, row names)`` of the output ``name`` of ``kernel``."""
+        for n, rows, shape, row_names in self.KERNELS[kernel]["outputs"]:
+            if n == name:
+                return rows, shape, row_names
+        raise KeyError(f"{kernel} has no output {name!r}")
+
+    def slot(self, name: str) -> int:
+        """Index of ``name`` in the pose checks' limit vector (:attr:`POSE_LIMITS`)."""
+        return self.POSE_LIMITS.index(name)
+
+    def width(self, name: str) -> int:
+        """Rows of a batched input (``"p"``, ``"pdot"``, ``"pddot"``, ``"f_ext"``, ``"tau"``)."""
+        return len(self.INPUT_ROWS[name])
+
+
+#: The emitted machine of this module, as a :class:`Description` (the paper's machine).
+MACHINE: str = emitted.MACHINE
+PAPER = Description(emitted, "pkmflex.generated")
+
+
+#: The most struts a machine of the family has (one emitted package per count).
+MAX_STRUTS = 6
+
+
+@functools.cache
+def family(n_struts: int) -> Description:
+    """The description of the family's machines with ``n_struts`` struts (1 to
+    :data:`MAX_STRUTS`), emitted into ``generated/family/struts<n>/``."""
+    if not (isinstance(n_struts, int) and 1 <= n_struts <= MAX_STRUTS):
+        raise ValueError(f"a machine of the family has 1 to {MAX_STRUTS} struts, not {n_struts}")
+    package = f"{PAPER.package}.family.struts{n_struts}"
+    return Description(importlib.import_module(f"{package}.machine"), package)

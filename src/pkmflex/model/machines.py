@@ -212,6 +212,22 @@ class Machine:
         return cls(common=common, struts=struts, name=name, source=source)
 
     @classmethod
+    def from_parameters(cls, params: Parameters, name: str = "paper") -> Machine:
+        """The paper's layout (MODEL.md) with the values of a :class:`Parameters` set:
+        ``Machine.from_parameters(p).parameters() == p``."""
+        common = {n: getattr(params, n) for n in COMMON}
+        struts = [
+            Strut(
+                anchor,
+                at=(0.0, params.H) if anchor == "base" else (0.0, params.h),
+                platform=(0.0, params.l0),
+                **{part: getattr(params, f) for part, f in zip(PARTS, PAPER_PARTS[anchor])},
+            )
+            for anchor in ANCHORS
+        ]
+        return cls(common=common, struts=tuple(struts), name=name, source="<python>")
+
+    @classmethod
     def from_dict(cls, data, source: str = "<python>") -> Machine:
         """A machine from the structure of a machine file (``tomllib``'s result): an optional
         ``name``, an optional ``[machine]`` table and the ``[[strut]]`` tables."""
@@ -552,3 +568,48 @@ def _toml_string(s: str) -> str:
         else:
             out.append(c)
     return '"' + "".join(out) + '"'
+
+
+class MachineParameters(Mapping):
+    """A machine's parameter values by their family names (:meth:`Machine.values`), also as
+    attributes (``p.L1``, ``p.l41``, ``p.on12``): what the runtime's checks read of a machine
+    of the family, where a :class:`Parameters` set describes the paper's layout only.
+
+    Parameters
+    ----------
+    machine : Machine
+    """
+
+    def __init__(self, machine: Machine):
+        self._machine = machine
+        self._values = machine.values()
+
+    @property
+    def machine(self) -> Machine:
+        return self._machine
+
+    def __getattr__(self, name):
+        try:
+            return self.__dict__["_values"][name]
+        except KeyError:
+            raise AttributeError(
+                f"machine {self._machine.name!r} has no parameter {name!r}"
+            ) from None
+
+    def __getitem__(self, name):
+        return self._values[name]
+
+    def __iter__(self):
+        return iter(self._values)
+
+    def __len__(self):
+        return len(self._values)
+
+    def __hash__(self):
+        return hash(self._machine)
+
+    def __eq__(self, other):
+        return isinstance(other, MachineParameters) and other._machine == self._machine
+
+    def __repr__(self):
+        return f"MachineParameters({self._machine.name!r}, {self._machine.n_struts} struts)"

@@ -11,10 +11,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..engine import consistency, kernels, poses
+from ..engine import consistency, kernels, poses, quantities
 from ..engine.batches import evaluate
-from ..forces import chains, distributions
-from ..model.machine import JOINTS, N_SLIDERS, N_STRUTS
+from ..forces import chains, distributions, family_chains
+from ..model.machine import N_SLIDERS, N_STRUTS
+from ..model.machines import Machine, MachineParameters, load_machine
 from ..model.parameters import PARAMETER_NAMES, Parameters
 from ..model.results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
 from ..model.study import PAPER_CASES
@@ -48,6 +49,18 @@ def kernel_theta(values, active) -> np.ndarray:
     return theta
 
 
+def family_theta(machine: Machine, desc, active) -> np.ndarray:
+    """The family kernels' parameter vector of ``machine`` (in ``desc.PARAMETERS`` order), the
+    masses and inertias of every absent (not actuated) strut set to 0."""
+    names = desc.PARAMETERS
+    theta = machine.vector(names)
+    for k, strut in enumerate(desc.STRUTS):
+        if active[desc.N_SLIDERS + k] == 0.0:
+            j = strut[1:]
+            theta[[names.index(f) for f in (f"m3{j}", f"m4{j}", f"I3{j}", f"I4{j}")]] = 0.0
+    return theta
+
+
 class Manipulator:
     """The planar 3-DOF manipulator with a chosen set of actuators.
 
@@ -68,6 +81,11 @@ class Manipulator:
         Also refuse poses where an active strut is outside its telescopic range
         ``[max(l_i1, l_i2), l_i1 + l_i2]`` (off by default: the paper's strut 3 is outside it
         along the paper's path).
+    machine : Machine, optional
+        A machine of the family (:mod:`pkmflex.model.machines`, MODEL.md "A family of
+        machines") instead of ``params``: a machine of the paper's layout runs on the paper's
+        kernels with its values as ``params``; any other on the family's kernels for its
+        strut count (``actuators`` default: every actuator). :meth:`from_file` reads one.
 
     Notes
     -----
@@ -92,17 +110,43 @@ class Manipulator:
         cond_max: float = poses.COND_MAX,
         check_columns: bool = False,
         check_struts: bool = False,
+        *,
+        machine: Machine | None = None,
     ):
         kernels.require_current()
-        params = Parameters.paper() if params is None else params
-        if not isinstance(params, Parameters):
-            raise TypeError(f"params must be a Parameters, got {type(params).__name__}")
+        family = None
+        if machine is not None:
+            if not isinstance(machine, Machine):
+                raise TypeError(f"machine must be a Machine, got {type(machine).__name__}")
+            if params is not None:
+                raise ValueError(
+                    f"give params or machine, not both: {machine.source} holds its own values"
+                )
+            if machine.is_paper_layout:
+                params = machine.parameters()
+            else:
+                family = machine
+        if family is None:
+            params = Parameters.paper() if params is None else params
+            if not isinstance(params, Parameters):
+                raise TypeError(f"params must be a Parameters, got {type(params).__name__}")
+            self._machine = machine
+            self._kernels, self._table = kernels, quantities.QUANTITIES
+        else:
+            self._machine = family
+            self._kernels = kernels.family(family.n_struts)
+            self._table = family_chains.family_table(self._kernels)
+        joints = self._kernels.description.JOINTS
         if isinstance(actuators, str):
             actuators = (actuators,)
+        if actuators is None or (family is not None and actuators is PAPER_CASES["two"]):
+            actuators = joints
         acts = tuple(actuators)
-        unknown = [a for a in acts if a not in JOINTS]
+        if family is not None:
+            family.check_actuators(acts)
+        unknown = [a for a in acts if a not in joints]
         if unknown:
-            raise ValueError(f"unknown actuator(s) {unknown}; choose among {JOINTS}")
+            raise ValueError(f"unknown actuator(s) {unknown}; choose among {joints}")
         if len(set(acts)) != len(acts):
             raise ValueError(f"actuators listed twice: {acts}")
         if len(acts) < 3:
@@ -119,12 +163,30 @@ class Manipulator:
             raise TypeError(f"check_struts must be True or False, got {check_struts!r}")
         self._check_columns = bool(check_columns)
         self._check_struts = bool(check_struts)
-        self._params = params
-        consistency.warn_findings(params)
-        self._actuators = tuple(j for j in JOINTS if j in acts)
+        self._actuators = tuple(j for j in joints if j in acts)
         self._cond_max = cond_max
-        self._active = np.array([1.0 if j in acts else 0.0 for j in JOINTS])
-        self._theta = kernel_theta(params.to_vector(), self._active)
+        self._active = np.array([1.0 if j in acts else 0.0 for j in joints])
+        if family is None:
+            self._params = params
+            consistency.warn_findings(params)
+            self._theta = kernel_theta(params.to_vector(), self._active)
+        else:
+            self._params = MachineParameters(family)
+            self._theta = family_theta(family, self._kernels.description, self._active)
+
+    @classmethod
+    def from_file(cls, path, actuators=None, **kw) -> Manipulator:
+        """The machine of the machine file ``path`` (TOML, :func:`pkmflex.load_machine`),
+        with ``actuators`` (default: every actuator of the machine); ``kw`` as for the
+        constructor (``cond_max``, ``check_columns``, ``check_struts``).
+
+        Raises :class:`~pkmflex.MachineError` (a ``ValueError``), one line naming the file,
+        the strut and the problem, for a file that describes no machine or an actuator the
+        machine lacks."""
+        machine = load_machine(path)
+        if actuators is not None:
+            machine.check_actuators(actuators)
+        return cls(actuators=actuators, machine=machine, **kw)
 
     @classmethod
     def paper_case(cls, case: str, params: Parameters | None = None, **kw) -> Manipulator:
@@ -134,13 +196,40 @@ class Manipulator:
         return cls(params, actuators=PAPER_CASES[case], **kw)
 
     def __repr__(self):
+        if self._machine is not None and not self._machine.is_paper_layout:
+            return f"Manipulator(machine={self._machine.name!r}, actuators={self._actuators})"
         return f"Manipulator(actuators={self._actuators})"
 
     # read-only: the kernels' parameter vector is built from these once, in __init__
     @property
-    def params(self) -> Parameters:
-        """The parameter set."""
+    def params(self) -> Parameters | MachineParameters:
+        """The parameter set (for a machine of the family not of the paper's layout, its
+        values by name: :class:`~pkmflex.model.machines.MachineParameters`)."""
         return self._params
+
+    @property
+    def machine(self) -> Machine:
+        """The machine (:class:`~pkmflex.model.machines.Machine`; for the paper's layout, the
+        one of :attr:`params`)."""
+        if self._machine is None:
+            self._machine = Machine.from_parameters(self._params)
+        return self._machine
+
+    @property
+    def description(self):
+        """The emitted description of the machine's kernels
+        (:class:`~pkmflex.model.machine.Description`)."""
+        return self._kernels.description
+
+    @property
+    def joints(self) -> tuple:
+        """The joint (actuator) names in order: ``q1, q2, l1 ... ln``."""
+        return self._kernels.description.JOINTS
+
+    @property
+    def is_paper_layout(self) -> bool:
+        """True where the machine runs on the paper's kernels (the paper's three struts)."""
+        return self._kernels is kernels
 
     @property
     def actuators(self) -> tuple:
@@ -283,7 +372,7 @@ class Manipulator:
             if weights is not None:
                 raise ValueError("weights apply to distribution='weighted', not 'stiffness'")
             return self.stiffness_forces(p, pdot, pddot, f_ext, on_invalid, progress, out=out)
-        name, consts = chains.row("actuator_forces", distribution, tau_max, weights)
+        name, consts = chains.row("actuator_forces", distribution, tau_max, weights, self.joints)
         return evaluate(
             self,
             name,
@@ -358,7 +447,7 @@ class Manipulator:
         same size (from an earlier call) whose arrays are overwritten, as in
         :meth:`actuator_forces`.
         """
-        name, consts = chains.row("deformation", distribution, tau_max, weights)
+        name, consts = chains.row("deformation", distribution, tau_max, weights, self.joints)
         return evaluate(
             self,
             name,

@@ -1,0 +1,258 @@
+"""Machines of the family (MODEL.md, "A family of machines"): a fourth strut on the frame,
+struts off B, asymmetric parts, six struts, one strut.
+
+Every number is checked against the independent NumPy model of tests/reference/family.py
+(written from the geometry alone, its derivatives by finite differences and Lagrange's
+equations), against linear programs solved by SciPy, or against the paper's own kernels.
+"""
+
+import numpy as np
+import pytest
+from reference import family as ref
+from scipy.optimize import linprog
+
+import pkmflex as pf
+from pkmflex.engine import kernels
+from pkmflex.model.errors import MachineError
+from pkmflex.model.machines import Machine, Strut, paper_machine
+
+FOUR = Machine.build(
+    [
+        Strut("slider1"),
+        Strut("slider2"),
+        Strut("base", at=(0.0, 3.0)),
+        Strut("base", at=(0.3, 2.4), platform=(0.1, 0.2), l_upper=1.2, l_lower=0.8, m_upper=30.0),
+    ],
+    name="four",
+)
+OFFSET = Machine.build(
+    [
+        Strut("slider1", at=(0.05, 0.3), platform=(0.1, 0.25), l_upper=0.9, m_upper=45.0),
+        Strut("slider2", I_lower=2.0),
+        Strut("base", at=(-0.2, 2.6), platform=(0.0, 0.15), m_lower=12.0),
+    ],
+    name="offset",
+    L1=1.15,
+    d=1.1,
+)
+SIX = Machine.build(
+    [
+        Strut("slider1"),
+        Strut("slider1", at=(0.1, 0.5), platform=(-0.1, 0.1)),
+        Strut("slider2"),
+        Strut("slider2", at=(-0.1, 0.4), platform=(0.15, 0.2)),
+        Strut("base", at=(0.0, 3.0)),
+        Strut("base", at=(-0.4, 2.5), platform=(0.05, 0.3)),
+    ],
+    name="six",
+)
+MACHINES = {"four": FOUR, "offset": OFFSET, "six": SIX}
+
+
+def plain(machine):
+    """The machine as the reference model's plain description."""
+    parts = ("l_upper", "l_lower", "m_upper", "m_lower", "I_upper", "I_lower")
+    struts = [
+        {"anchor": s.anchor, "at": s.at, "platform": s.platform} | {k: getattr(s, k) for k in parts}
+        for s in machine.struts
+    ]
+    return {"common": dict(machine.common), "struts": struts}
+
+
+def states(n, seed):
+    rng = np.random.default_rng(seed)
+    p = np.column_stack(
+        [rng.uniform(-0.35, 0.35, n), rng.uniform(0.3, 0.5, n), rng.uniform(-0.3, 0.3, n)]
+    )
+    return p, rng.normal(0.0, 0.5, (n, 3)), rng.normal(0.0, 3.0, (n, 3))
+
+
+def rel(a, b):
+    return np.abs(np.asarray(a) - b).max() / np.abs(b).max()
+
+
+@pytest.mark.parametrize("name", sorted(MACHINES))
+def test_kinematics_dynamics_and_deformation_match_the_independent_body_model(name):
+    machine = MACHINES[name]
+    robot = pf.Manipulator(machine=machine)
+    assert robot.actuators == machine.joints and not robot.is_paper_layout
+    md, act = plain(machine), robot.actuators
+    p, pd, pdd = states(40, 7)
+    q, beta, phi = ref.joints(md, p)
+    ik = robot.inverse_kinematics(p)
+    np.testing.assert_allclose(ik.q, q, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(ik.phi, phi, rtol=0, atol=1e-13)
+    assert rel(robot.jacobian(p), ref.jacobian(md, p, order=6)) < 1e-9
+    M = robot.mass_matrix(p)
+    assert rel(M, ref.mass_matrix(md, act, p)) < 1e-9
+    Q = robot.generalized_forces(p, pd, pdd)
+    assert rel(Q, ref.generalized_force(md, act, p, pd, pdd)) < 1e-7
+    # Q = M pddot + C + G, each from its own kernel
+    CG = robot.bias_forces(p, pd) + robot.gravity_forces(p)
+    assert rel(np.einsum("nij,nj->ni", M, pdd) + CG, Q) < 1e-12
+    f_ext = np.array([300.0, -150.0, 40.0])
+    tau = robot.actuator_forces(p, pd, pdd, f_ext)
+    assert rel(tau, ref.minimum_norm_forces(md, act, p, pd, pdd, f_ext)) < 1e-7
+    d = robot.deformation(p, pd, pdd, f_ext)
+    r_da, r_u, r_uj, r_U = ref.deformation(md, act, p, pd, pdd, d.tau)
+    assert rel(d.d_alpha, r_da) < 1e-7
+    assert rel(d.u, r_u) < 1e-7 and rel(d.u_joint, r_uj) < 1e-7 and rel(d.U, r_U) < 1e-8
+    # forward dynamics inverts the inverse dynamics
+    np.testing.assert_allclose(robot.forward_dynamics(p, pd, tau, f_ext), pdd, atol=1e-9)
+
+
+def test_an_absent_strut_is_no_body_and_the_machine_without_it_gives_the_same_numbers():
+    three = pf.Manipulator.paper_case("two")  # the paper's kernels
+    four = pf.Manipulator(machine=FOUR, actuators=("q1", "q2", "l1", "l2", "l3"))
+    p, pd, pdd = states(30, 3)
+    assert rel(four.generalized_forces(p, pd, pdd), three.generalized_forces(p, pd, pdd)) < 1e-12
+    assert rel(four.mass_matrix(p), three.mass_matrix(p)) < 1e-12
+    tau4, tau3 = four.actuator_forces(p, pd, pdd), three.actuator_forces(p, pd, pdd)
+    assert np.all(tau4[:, 5] == 0.0) and rel(tau4[:, :5], tau3) < 1e-11
+    d4, d3 = four.deformation(p, pd, pdd), three.deformation(p, pd, pdd)
+    assert rel(d4.d_alpha, d3.d_alpha) < 1e-10 and np.all(d4.u[:, 3] == 0.0)
+    # its length and Jacobian row are still reported
+    q = ref.joints(plain(FOUR), p)[0]
+    np.testing.assert_allclose(four.inverse_kinematics(p).q[:, 5], q[:, 5], atol=1e-13)
+
+
+def test_the_family_kernels_on_the_paper_layout_reproduce_the_paper_kernels():
+    ks = kernels.family(3)
+    theta = paper_machine().vector(ks.description.PARAMETERS)
+    p, pd, pdd = (np.ascontiguousarray(a.T) for a in states(50, 11))
+    fext = np.zeros_like(p)
+    w = np.ones(5)
+    got = ks.empty_outputs("deformation_chain", p.shape[1])
+    ks.deformation_chain(p, pd, pdd, fext, theta, w, *got)
+    want = kernels.empty_outputs("deformation_chain", p.shape[1])
+    kernels.deformation_chain(p, pd, pdd, fext, pf.Parameters.paper().to_vector(), w, *want)
+    for g, e in zip(got, want):
+        assert rel(g, e) < 1e-12
+
+
+def test_the_paper_machine_file_runs_on_the_paper_kernels_bit_for_bit(tmp_path):
+    path = tmp_path / "paper.toml"
+    path.write_text(paper_machine().to_toml())
+    robot = pf.Manipulator.from_file(path)
+    paper = pf.Manipulator.paper_case("two")
+    assert robot.is_paper_layout and robot.params == pf.Parameters.paper()
+    p, pd, pdd = states(20, 5)
+    np.testing.assert_array_equal(
+        robot.actuator_forces(p, pd, pdd), paper.actuator_forces(p, pd, pdd)
+    )
+    one = pf.Manipulator.from_file(path, actuators=("q1", "q2", "l1", "l2"))
+    np.testing.assert_array_equal(
+        one.deformation(p, pd, pdd).d_alpha,
+        pf.Manipulator.paper_case("one").deformation(p, pd, pdd).d_alpha,
+    )
+
+
+def _balancing(robot, p, pd, pdd):
+    """J_a (3 x n_a per sample) and Q of the states, from the robot's own kernels."""
+    return robot.jacobian(p)[:, robot.active > 0], robot.generalized_forces(p, pd, pdd)
+
+
+def test_min_max_force_attains_the_linear_programs_optimum_with_five_redundant_actuators():
+    robot = pf.Manipulator(machine=SIX)
+    p, pd, pdd = states(8, 21)
+    lim = np.array([8e3, 9e3, 7e3, 6e3, 5e3, 6e3, 7e3, 8e3])
+    tau = robot.actuator_forces(p, pd, pdd, distribution="min-max-force", tau_max=lim)
+    J, Q = _balancing(robot, p, pd, pdd)
+    for i in range(len(p)):
+        n = lim.size
+        # variables (tau, s): min s, -s lim <= tau <= s lim, J^T tau = Q
+        A_ub = np.block([[np.eye(n), -lim[:, None]], [-np.eye(n), -lim[:, None]]])
+        res = linprog(
+            np.r_[np.zeros(n), 1.0],
+            A_ub=A_ub,
+            b_ub=np.zeros(2 * n),
+            A_eq=np.c_[J[i].T, np.zeros(3)],
+            b_eq=Q[i],
+            bounds=[(None, None)] * (n + 1),
+        )
+        assert res.status == 0
+        assert abs(np.max(np.abs(tau[i]) / lim) - res.x[-1]) < 1e-9
+        np.testing.assert_allclose(J[i].T @ tau[i], Q[i], rtol=0, atol=1e-8 * np.abs(Q[i]).max())
+
+
+def test_min_deformation_attains_the_least_deformation_of_the_reference_model():
+    robot = pf.Manipulator(machine=FOUR)
+    md, act = plain(FOUR), robot.actuators
+    p, pd, pdd = states(6, 4)
+    lim = np.full(6, 1e4)
+    tau = robot.actuator_forces(p, pd, pdd, distribution="min-deformation", tau_max=lim)
+    J, Q = _balancing(robot, p, pd, pdd)
+    step = 1e3
+    for i in range(len(p)):
+        args = (md, act, p[i : i + 1], pd[i : i + 1], pdd[i : i + 1])
+        a0 = ref.deformation(*args, np.zeros((1, 6)))[0][0]
+        b = np.array(
+            [
+                (ref.deformation(*args, step * np.eye(6)[j : j + 1])[0][0] - a0) / step
+                for j in range(6)
+            ]
+        )
+        # variables (tau, t): min t, -t <= a0 + b tau <= t, |tau| <= lim, J^T tau = Q
+        A_ub = np.array([np.r_[b, -1.0], np.r_[-b, -1.0]])
+        res = linprog(
+            np.r_[np.zeros(6), 1.0],
+            A_ub=A_ub,
+            b_ub=[-a0, a0],
+            A_eq=np.c_[J[i].T, np.zeros(3)],
+            b_eq=Q[i],
+            bounds=[(-v, v) for v in lim] + [(None, None)],
+        )
+        assert res.status == 0
+        got = abs(ref.deformation(*args, tau[i : i + 1])[0][0])
+        assert got <= res.x[-1] + 1e-9 * abs(a0) + 1e-15
+        assert np.all(np.abs(tau[i]) <= lim * (1 + 1e-12))
+
+
+def test_the_weighted_distribution_is_the_weighted_least_norm_solution():
+    robot = pf.Manipulator(machine=OFFSET)
+    p, pd, pdd = states(10, 8)
+    wts = np.array([1.0, 2.0, 0.5, 3.0, 1.5])
+    tau = robot.actuator_forces(p, pd, pdd, distribution="weighted", weights=wts)
+    J, Q = _balancing(robot, p, pd, pdd)
+    for i in range(len(p)):
+        Winv = np.diag(1.0 / wts)
+        want = Winv @ J[i] @ np.linalg.solve(J[i].T @ Winv @ J[i], Q[i])
+        assert rel(tau[i], want) < 1e-10
+
+
+def test_a_machine_file_with_one_strut_loads_and_runs(tmp_path):
+    path = tmp_path / "one.toml"
+    path.write_text(
+        "[machine]\nL1 = 1.15\n[[strut]]\nanchor = 'slider1'\nat = [0.0, 0.25]\n"
+        "platform = [0.0, 0.25]\nl_upper = 1.0\nl_lower = 0.5\nm_upper = 60.0\n"
+        "m_lower = 20.0\nI_upper = 7.2\nI_lower = 4.27\n"
+    )
+    robot = pf.Manipulator.from_file(path)
+    assert robot.actuators == ("q1", "q2", "l1") and robot.machine.name == "one"
+    p, pd, pdd = states(10, 2)
+    md = plain(robot.machine)
+    assert (
+        rel(
+            robot.generalized_forces(p, pd, pdd),
+            ref.generalized_force(md, robot.actuators, p, pd, pdd),
+        )
+        < 1e-7
+    )
+
+
+def test_bad_machines_and_calls_are_refused_with_one_line(tmp_path):
+    path = tmp_path / "m.toml"
+    path.write_text(FOUR.to_toml())
+    with pytest.raises(
+        MachineError, match=r"m\.toml: no actuator 'l5'; the machine has q1, q2, l1, l2, l3, l4"
+    ):
+        pf.Manipulator.from_file(path, actuators=("q1", "q2", "l5"))
+    with pytest.raises(ValueError, match="give params or machine, not both"):
+        pf.Manipulator(pf.Parameters.paper(), machine=FOUR)
+    robot = pf.Manipulator.from_file(path)
+    with pytest.raises(
+        ValueError, match="derived for the paper's machine only.*'four' with 4 struts"
+    ):
+        robot.compliance([0.0, 0.4, 0.0])
+    with pytest.raises(pf.InvalidSampleError, match="unreachable"):
+        robot.jacobian([5.0, 0.4, 0.0])
