@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ..model import build, build_chain, build_design, build_stiffness, forward
+from ..model import build, build_chain, build_design, build_stiffness, elements, forward
 from ..model.assemble import build_redundancy
 from ..model.layout import MAX_STRUTS, PAPER, Layout, family
 from ..model.symbols import (
@@ -681,9 +681,9 @@ def _distribution(c):
     )
 
 
-#: The modules emitted for a machine of the family (the stiffness model, whose chains are
-#: written for one strut per slider, and the one-pass distributions, written for five
-#: actuators, are the paper's machine's only).
+#: The modules emitted for a machine of the family (the closed-form stiffness model, written
+#: for one strut per slider, and the one-pass distributions, written for five actuators, are
+#: the paper's machine's only; the family's stiffness module holds its elements).
 FAMILY_MODULES = (
     "kinematics.py",
     "dynamics.py",
@@ -692,7 +692,35 @@ FAMILY_MODULES = (
     "design.py",
     "forward.py",
     "redundancy.py",
+    "stiffness.py",
 )
+
+
+def _elements(m):
+    """The family's stiffness elements: rows of their elongations in z = (dx, dy, d_alpha,
+    s_1, s_2) and their compliances."""
+    names, rows, comp = elements.elements(m.prog, m.pos)
+    z = ("dx", "dy", "d_alpha", "s1", "s2")
+    flat = [e for r in rows for e in r]
+    return (
+        "The compliant elements of the stiffness model: their elongation rows and compliances.",
+        "Implements MODEL.md, Stiffness and A family of machines (with Eqs. 1-8).",
+        [
+            Kernel(
+                "stiffness_elements",
+                "Per element (the drives of sliders 1, 2, links 1, 2, then the struts), the "
+                "row of its first-order elongation in z = (dx, dy, d_alpha, s1, s2) (m/m, "
+                "m/rad) and its compliance (m/N; 0 if rigid): the equilibrium of the stiffness "
+                "model is solved from them per sample.",
+                ("p",),
+                [
+                    matrix("rows", flat, "element rows, row-major (element, z)", tuple(names), z),
+                    named("compliance", comp, "element compliances (m/N)", tuple(names)),
+                ],
+                plain(m.prog, flat + comp),
+            ),
+        ],
+    )
 
 
 def kernels(layout: Layout = PAPER):
@@ -726,6 +754,7 @@ def _family_kernels(layout):
         "design.py": lambda: _design(build_design(layout)),
         "forward.py": lambda: _forward(m),
         "redundancy.py": lambda: _redundancy(build_redundancy(layout)),
+        "stiffness.py": lambda: _elements(m),
     }
     modules = {}
     for name in FAMILY_MODULES:

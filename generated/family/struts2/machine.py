@@ -213,6 +213,29 @@ KERNELS = {
             ("cond", 1, (), ("cond",)),
         ),
     },
+    "stiffness_elements": {
+        "module": "stiffness",
+        "layout": "columns",
+        "inputs": (("p", 3), ("theta", 44)),
+        "outputs": (
+            (
+                "rows",
+                30,
+                (6, 5),
+                (
+                    "rows[drive1,dx]", "rows[drive1,dy]", "rows[drive1,d_alpha]",
+                    "rows[drive1,s1]", "rows[drive1,s2]", "rows[drive2,dx]", "rows[drive2,dy]",
+                    "rows[drive2,d_alpha]", "rows[drive2,s1]", "rows[drive2,s2]", "rows[link1,dx]",
+                    "rows[link1,dy]", "rows[link1,d_alpha]", "rows[link1,s1]", "rows[link1,s2]",
+                    "rows[link2,dx]", "rows[link2,dy]", "rows[link2,d_alpha]", "rows[link2,s1]",
+                    "rows[link2,s2]", "rows[strut1,dx]", "rows[strut1,dy]", "rows[strut1,d_alpha]",
+                    "rows[strut1,s1]", "rows[strut1,s2]", "rows[strut2,dx]", "rows[strut2,dy]",
+                    "rows[strut2,d_alpha]", "rows[strut2,s1]", "rows[strut2,s2]",
+                ),
+            ),
+            ("compliance", 6, (6,), ("drive1", "drive2", "link1", "link2", "strut1", "strut2")),
+        ),
+    },
 }
 
 #: The slots of the pose checks' limit vector lim, in order.

@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "4f353532107da2c8a60f0fb74b152ab7a5fc794b911d07ae35a518fa12755562"
+DERIVATION_SHA256 = "564a17d9206f9a49b5aef0c40aa7bd86196e3a489575008d326e7542d31eaa6d"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
