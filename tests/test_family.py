@@ -15,6 +15,8 @@ import pkmflex as pf
 from pkmflex.engine import kernels
 from pkmflex.model.errors import MachineError
 from pkmflex.model.machines import Machine, Strut, paper_machine
+from pkmflex.robot.manipulator import family_theta
+from pkmflex.stiffness import equilibrium
 
 FOUR = Machine.build(
     [
@@ -250,9 +252,85 @@ def test_bad_machines_and_calls_are_refused_with_one_line(tmp_path):
     with pytest.raises(ValueError, match="give params or machine, not both"):
         pf.Manipulator(pf.Parameters.paper(), machine=FOUR)
     robot = pf.Manipulator.from_file(path)
-    with pytest.raises(
-        ValueError, match="derived for the paper's machine only.*'four' with 4 struts"
-    ):
-        robot.compliance([0.0, 0.4, 0.0])
+    with pytest.raises(ValueError, match=r"infinite along the rigid chain\(s\) q1, q2"):
+        robot.stiffness([0.0, 0.4, 0.0])
     with pytest.raises(pf.InvalidSampleError, match="unreachable"):
         robot.jacobian([5.0, 0.4, 0.0])
+
+
+def _rows_by_differences(machine, p, h=1e-6):
+    """Elongation rows (m_all, 5) of drives, links and struts at pose ``p`` by central
+    differences of the element lengths of the reference geometry (commanded q and l fixed)."""
+    md = plain(machine)
+    q0 = ref.joints(md, p[None])[0][0]
+    c = {1: -machine.common["d"] / 2, 2: machine.common["d"] / 2}
+
+    def lengths(z):
+        x, y, a = p + z[:3]
+        s = z[3:]
+        A = np.array([x, y])
+        out = [s[0], s[1]]
+        for i in (1, 2):
+            out.append(np.hypot(c[i] - x, q0[i - 1] + s[i - 1] - y))
+        for st in machine.struts:
+            bx, by = st.platform
+            B = A + np.array([np.cos(a) * bx - np.sin(a) * by, np.sin(a) * bx + np.cos(a) * by])
+            if st.anchor == "base":
+                E = np.array(st.at)
+            else:
+                i = int(st.anchor[-1])
+                E = np.array([c[i] + st.at[0], q0[i - 1] + s[i - 1] + st.at[1]])
+            out.append(np.hypot(*(E - B)))
+        return np.array(out)
+
+    return np.array([(lengths(h * e) - lengths(-h * e)) / (2 * h) for e in np.eye(5)]).T
+
+
+@pytest.mark.parametrize("name", ["four", "six"])
+def test_the_stiffness_model_of_a_family_machine_against_element_rows_by_differences(name):
+    machine = Machine.build(MACHINES[name].struts, name=name, k_slider=1.0e8, k_link=2.7e8, k=5e7)
+    acts = machine.joints[:2] + machine.joints[3:]  # strut 1 absent
+    robot = pf.Manipulator(machine=machine, actuators=acts)
+    p, pd, pdd = states(5, 9)
+    f_ext = np.array([500.0, -300.0, 80.0])
+    C = robot.compliance(p)
+    K = robot.stiffness(p)
+    d = robot.deflection(p, pd, pdd, f_ext)
+    g = f_ext - robot.generalized_forces(p, pd, pdd)
+    present = np.r_[True, True, True, True, False, [True] * (machine.n_struts - 1)]
+    EA, k = machine.common["E0"] * machine.common["SA"], machine.common["k"]
+    lengths = robot.inverse_kinematics(p).q[:, 2:]
+    for i in range(len(p)):
+        A = _rows_by_differences(machine, p[i])[present]
+        comp = np.r_[[1e-8] * 2, [1 / 2.7e8] * 2, lengths[i, 1:] / EA + 1 / k]
+        H = A.T @ (A / comp[:, None])  # stiffness in z = (dp, s)
+        Kz = H[:3, :3] - H[:3, 3:] @ np.linalg.solve(H[3:, 3:], H[3:, :3])  # sliders out
+        assert rel(K[i], Kz) < 1e-7 and rel(C[i], np.linalg.inv(Kz)) < 1e-7
+        np.testing.assert_allclose(K[i] @ C[i], np.eye(3), atol=1e-9)
+        np.testing.assert_allclose(C[i], C[i].T, rtol=0, atol=1e-12 * np.abs(C[i]).max())
+        np.testing.assert_allclose(d.dp[i], C[i] @ g[i], rtol=1e-10, atol=0)
+        # the platform balances: the elements' tensions (tau = -tension) carry the load
+        z = np.linalg.solve(H, np.r_[g[i], 0.0, 0.0])
+        tension = (A @ z) / comp
+        strut_tau = -tension[4:]
+        assert rel(d.tau[i, 3:], strut_tau) < 1e-7 and d.tau[i, 2] == 0.0
+        assert rel(d.slider_deviation[i], z[3:]) < 1e-7
+
+
+def test_the_stiffness_model_on_the_paper_layout_reproduces_the_paper_closed_form():
+    par = pf.Parameters.paper().replace(k_slider=1.01e8, k_link=2.74e8)
+    machine = Machine.from_parameters(par)
+    ks = kernels.family(3)
+    p, pd, pdd = (np.ascontiguousarray(a.T) for a in states(20, 13))
+    fext = np.ascontiguousarray(np.tile([[300.0], [-100.0], [50.0]], (1, 20)))
+    for case in ("none", "one", "two"):
+        paper = pf.Manipulator.paper_case(case, par)
+        theta = family_theta(machine, ks.description, paper.active)
+        C, J = np.empty((9, 20)), np.empty((15, 20))
+        equilibrium.compliance_chain(ks, p, theta, paper.active, C, J)
+        assert rel(C.T.reshape(-1, 3, 3), paper.compliance(p.T)) < 1e-12
+        out = [np.empty((3, 20)), np.empty((5, 20)), np.empty((2, 20)), np.empty((2, 20)), J]
+        equilibrium.deflection_chain(ks, p, pd, pdd, fext, theta, paper.active, *out)
+        d = paper.deflection(p.T, pd.T, pdd.T, fext.T)
+        for got, want in zip(out, (d.dp, d.tau, d.link_force, d.slider_deviation)):
+            assert rel(got.T, want) < 1e-11

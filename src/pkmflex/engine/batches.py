@@ -22,7 +22,7 @@ import numpy as np
 from ..model import errors
 from . import layout, poses, resultpool
 from .inputs import on_invalid_mode, real_array
-from .quantities import QUANTITIES, Quantity, kernel_outputs
+from .quantities import Quantity, kernel_outputs
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
 #: chain on the column path), small enough that the allocator reuses its blocks instead of
@@ -158,13 +158,6 @@ def evaluate(
     """
     ks = robot._kernels  # the machine's kernels and description
     desc = ks.description
-    if name not in robot._table:
-        what = QUANTITIES[name].what if name in QUANTITIES else name
-        raise ValueError(
-            f"{what} ({name.split(':')[0]}) is derived for the paper's machine only, not for "
-            f"the machine {robot.machine.name!r} with {desc.N_STRUTS} struts "
-            "(MODEL.md, 'A family of machines')"
-        )
     qty: Quantity = robot._table[name]
     widths = {"tau": desc.width("tau")}
     mask = on_invalid_mode(on_invalid)

@@ -1,5 +1,5 @@
-"""The force distributions of a machine of the family, run by the chunk loop, and its table of
-quantities.
+"""The force distributions of a machine of the family, run by the chunk loop, and their rows in
+its table of quantities.
 
 The family's kernels (``generated/family/struts<n>/``) give, per sample, what every balancing
 force distribution needs (the redundancy chain: the minimum-norm forces, the projector onto
@@ -134,14 +134,13 @@ def deformation_chain(
     ks.deformation_kernel(p, pd, pdd, out_tau, theta, w, out_u, out_u_joint, out_U, out_d_alpha)
 
 
-@functools.cache
-def family_table(ks) -> dict:
-    """The table of quantities of the family's machines with the kernels ``ks``
-    (:func:`pkmflex.engine.kernels.family`): :func:`pkmflex.engine.quantities.family_table` and
-    the rows of the force distributions beyond min-norm."""
+def distribution_rows(ks) -> dict:
+    """The rows of the force distributions beyond min-norm for the family's machines with the
+    kernels ``ks`` (:func:`pkmflex.engine.kernels.family`), keyed as in
+    :data:`pkmflex.engine.quantities.QUANTITIES`."""
     desc = ks.description
-    table = quantities.family_table(desc)
     n = desc.N_JOINTS
+    table = {}
 
     def outs(kernel, *names):
         return quantities.kernel_outputs(kernel, *names, desc=desc)

@@ -13,13 +13,14 @@ from numpy.typing import ArrayLike
 
 from ..engine import consistency, kernels, poses, quantities
 from ..engine.batches import evaluate
-from ..forces import chains, distributions, family_chains
+from ..forces import chains, distributions
 from ..model.machine import N_SLIDERS, N_STRUTS
 from ..model.machines import Machine, MachineParameters, load_machine
 from ..model.parameters import PARAMETER_NAMES, Parameters
 from ..model.results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
 from ..model.study import PAPER_CASES
 from ..stiffness import springs as stiffness_model
+from .family_table import family_table
 
 #: The masses and inertias of each strut's two parts (Table 1 names), by joint index.
 STRUT_FIELDS = {
@@ -135,7 +136,7 @@ class Manipulator:
         else:
             self._machine = family
             self._kernels = kernels.family(family.n_struts)
-            self._table = family_chains.family_table(self._kernels)
+            self._table = family_table(self._kernels)
         joints = self._kernels.description.JOINTS
         if isinstance(actuators, str):
             actuators = (actuators,)
