@@ -334,3 +334,60 @@ def test_the_stiffness_model_on_the_paper_layout_reproduces_the_paper_closed_for
         d = paper.deflection(p.T, pd.T, pdd.T, fext.T)
         for got, want in zip(out, (d.dp, d.tau, d.link_force, d.slider_deviation)):
             assert rel(got.T, want) < 1e-11
+
+
+def test_a_simulation_of_a_six_strut_machine_and_its_optimal_payload_against_linprog():
+    robot = pf.Manipulator(machine=SIX)
+    traj = pf.paper_trajectory(41)
+    res = pf.simulate(robot, traj)
+    md, act = plain(SIX), robot.actuators
+    assert res.tau.shape == (41, 8) and res.u.shape == (41, 6)
+    assert "tau_l6 [N]" in res.columns() and "uJ6 [m]" in res.columns()
+    assert rel(res.tau, ref.minimum_norm_forces(md, act, traj.p, traj.pdot, traj.pddot)) < 1e-7
+    allow, lim = 1e-5, np.full(8, 1e4)
+    pay = res.max_payload(d_alpha_allow=allow, tau_max=lim, distribution="optimal")
+    J, Q = _balancing(robot, traj.p, traj.pdot, traj.pddot)
+    step = 1e3
+    for i in range(0, 41, 8):
+        args = (md, act, traj.p[i : i + 1], traj.pdot[i : i + 1], traj.pddot[i : i + 1])
+        a0 = ref.deformation(*args, np.zeros((1, 8)))[0][0]
+        b = np.array(
+            [
+                (ref.deformation(*args, step * np.eye(8)[j : j + 1])[0][0] - a0) / step
+                for j in range(8)
+            ]
+        )
+        # variables (tau, Fx): max Fx, J^T tau = Q - Fx e_x, |tau| <= lim, |a0 + b tau| <= allow
+        res_lp = linprog(
+            np.r_[np.zeros(8), -1.0],
+            A_ub=np.array([np.r_[b, 0.0], np.r_[-b, 0.0]]),
+            b_ub=[allow - a0, allow + a0],
+            A_eq=np.c_[J[i].T, [1.0, 0.0, 0.0]],
+            b_eq=Q[i],
+            bounds=[(-v, v) for v in lim] + [(0, None)],
+        )
+        assert res_lp.status == 0
+        assert abs(pay.fx_max[i] - res_lp.x[-1]) <= 1e-7 * res_lp.x[-1]
+        assert pay.binding[i] != "none"
+    with pytest.raises(ValueError, match="'min-max-force' is computed for the paper's machine"):
+        res.max_payload(distribution="min-max-force")
+
+
+def test_the_telescopic_and_column_checks_and_the_validity_warning_on_a_family_machine():
+    robot = pf.Manipulator(machine=FOUR, check_struts=True, check_columns=True)
+    p = np.array([[0.0, 0.4, 0.0]])
+    report = robot.check_poses(p)
+    lengths = ref.joints(plain(FOUR), p)[0][0, 2:]
+    spans = [(max(s.l_upper, s.l_lower), s.l_upper + s.l_lower) for s in FOUR.struts]
+    outside = [k for k, (lo, hi) in enumerate(spans) if not lo <= lengths[k] <= hi]
+    assert outside  # strut 3 (1.0 m + 0.5 m) spans at most 1.5 m of its 2.6 m
+    assert report.reasons[0] == "strut out of telescopic range"
+    with pytest.raises(
+        pf.InvalidSampleError, match=rf"strut out of telescopic range: l{outside[0] + 1} = "
+    ):
+        robot.jacobian(p)
+    high = pf.Manipulator(machine=FOUR, check_columns=True)
+    assert high.check_poses([[0.0, 2.5, 0.0]]).reasons[0] == "slider off column"
+    soft = pf.Manipulator(machine=Machine.build(FOUR.struts, E0=2e6, k=1e4))
+    with pytest.warns(pf.ValidityWarning, match="small-deformation limit"):
+        soft.deformation(p, np.zeros(3), np.zeros(3))

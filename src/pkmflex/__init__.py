@@ -62,13 +62,15 @@ from .engine import (
 from .engine.poses import REASONS, Masked, PoseReport
 from .forces import chains, distributions, exact, exact_payload, payload
 from .io import tables
-from .model import errors, machine, parameters, results, study
+from .model import errors, machine, machines, parameters, results, study
 from .model.errors import (
     InvalidSampleError,
+    MachineError,
     MemoryBudgetError,
     PkmflexWarning,
     ValidityWarning,
 )
+from .model.machines import Machine, Strut, load_machine, paper_machine
 from .model.parameters import PARAMETER_NAMES, ParameterFileError, Parameters
 from .model.results import (
     Deflection,
@@ -175,6 +177,10 @@ __all__ = [
     "Manipulator",
     "Parameters",
     "PARAMETER_NAMES",
+    "Machine",
+    "Strut",
+    "load_machine",
+    "paper_machine",
     "PAPER_CASES",
     "InverseKinematics",
     "Deformation",
@@ -191,6 +197,7 @@ __all__ = [
     "InvalidSampleError",
     "PkmflexWarning",
     "ParameterFileError",
+    "MachineError",
     "ValidityWarning",
     "MemoryBudgetError",
     # motion

@@ -19,7 +19,7 @@ from ..engine import quantities
 from . import distributions, general
 
 
-def _unpack(P, n):
+def unpack_projectors(P, n):
     """(S, n, n) projectors from the kernel's upper triangles ``P`` (n (n + 1) / 2, S)."""
     S = P.shape[1]
     full = np.empty((S, n, n))
@@ -44,7 +44,7 @@ def distribute(ks, p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_
     n = tau_mn.shape[0]
     act = np.flatnonzero(w > 0.0)
     na, r = act.size, act.size - 3
-    full = _unpack(P, n)[:, act][:, :, act]
+    full = unpack_projectors(P, n)[:, act][:, :, act]
     tmn = np.ascontiguousarray(tau_mn[act].T)
     b_all = np.zeros((S, n))
     b_all[:, n - b.shape[0] :] = b.T

@@ -11,7 +11,8 @@ import numpy as np
 
 from ..engine.batches import evaluate
 from ..model.machine import JOINTS
-from . import exact_payload
+from . import exact_payload, general
+from .family_chains import unpack_projectors
 
 #: Points of the platform at which a payload may act.
 APPLICATION_POINTS = ("A", "B", "centre")
@@ -73,13 +74,13 @@ def largest_load(offset, slope, limit):
 
 
 # -- the maximum payload -----------------------------------------------------------------------
-def binding_names(mask, fx) -> np.ndarray:
-    """(N,) str: the limits of a bit mask (bit 0 d_alpha, bit 1 + j actuator j) joined by '+';
-    ``"none"`` where the payload is unbounded."""
-    names = ("d_alpha",) + JOINTS
+def binding_names(mask, fx, joints=JOINTS) -> np.ndarray:
+    """(N,) str: the limits of a bit mask (bit 0 d_alpha, bit 1 + j actuator j of ``joints``)
+    joined by '+'; ``"none"`` where the payload is unbounded."""
+    names = ("d_alpha",) + tuple(joints)
     out = []
     for m, f in zip(np.asarray(mask).tolist(), np.asarray(fx).tolist()):
-        parts = [names[k] for k in range(6) if m >> k & 1]
+        parts = [names[k] for k in range(len(names)) if m >> k & 1]
         out.append("none" if (not parts or f == np.inf) else "+".join(parts))
     return np.array(out, dtype=str)
 
@@ -104,6 +105,8 @@ def distributed_payload(
     loaded = evaluate(
         robot, "redundancy", p, "raise", progress, pdot=pdot, pddot=pddot, f_ext=f_ext + unit
     )
+    if not robot.is_paper_layout:
+        return _family_payload(robot, base, loaded, limits, allow, distribution)
 
     def soa(a):
         return np.ascontiguousarray(a.reshape(a.shape[0], -1).T)
@@ -124,3 +127,37 @@ def distributed_payload(
         mask,
     )
     return fx, binding_names(mask, fx)
+
+
+def _family_payload(robot, base, loaded, limits, allow, distribution):
+    """:func:`distributed_payload` of a machine of the family, by the exact linear program of
+    :func:`pkmflex.forces.general.optimal_payload` (any redundancy up to 5)."""
+    if distribution == "min-max-force":
+        raise ValueError(
+            "the payload under 'min-max-force' is computed for the paper's machine only; use "
+            "'optimal' (or 'min-deformation', which allows the same payload)"
+        )
+    act = np.flatnonzero(robot.active > 0)
+    r = act.size - 3
+    tau0, tau1 = base["tau"], loaded["tau"]
+    n = tau0.shape[0]
+    n_joints = robot.active.size
+    full = unpack_projectors(np.asarray(base["P"]).reshape(n, -1).T, n_joints)
+    N = general.null_basis(full[:, act][:, :, act], r)
+    b = np.zeros((n, n_joints))
+    b[:, n_joints - base["b"].shape[1] :] = base["b"]
+    fx, _, mask, _ = general.optimal_payload(
+        tau0[:, act],
+        tau1[:, act] - tau0[:, act],
+        N,
+        base["a0"],
+        loaded["a0"] - base["a0"],
+        b[:, act],
+        np.asarray(limits, dtype=np.float64)[act],
+        float(allow),
+    )
+    # bit 1 + k of the k-th active actuator -> bit 1 + its joint index
+    joint_mask = mask & 1
+    for k, j in enumerate(act.tolist()):
+        joint_mask |= ((mask >> (1 + k)) & 1) << (1 + j)
+    return fx, binding_names(joint_mask, fx, robot.joints)

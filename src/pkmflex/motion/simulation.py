@@ -20,7 +20,6 @@ from ..engine import inputs, memory, validity
 from ..forces import distributions
 from ..forces.payload import distributed_payload, largest_load, lever, wrench_at_A
 from ..io import tables
-from ..model.machine import JOINTS, N_STRUTS
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
 from .trajectory import Trajectory
@@ -161,7 +160,7 @@ class SimulationResult:
             )
         if direction not in (1, -1):
             raise ValueError(f"direction must be +1 or -1, got {direction!r}")
-        limits = distributions.tau_limits(tau_max)
+        limits = distributions.tau_limits(tau_max, self.robot.joints)
         memory.require(len(self), memory.PAYLOAD_BYTES, "the maximum payload")
         dist = (
             self.distribution
@@ -222,7 +221,7 @@ class SimulationResult:
         a = np.column_stack([da0, tau0])
         b = np.column_stack([da1 - da0, tau1 - tau0])
         c = np.concatenate([[allow], limits])
-        names = np.array(("d_alpha",) + JOINTS, dtype=object)
+        names = np.array(("d_alpha",) + self.robot.joints, dtype=object)
         counts = np.concatenate([[True], self.robot.active > 0])
         a, b, c, names = a[:, counts], b[:, counts], c[counts], names[counts]
         fx, k = largest_load(a, b, c)
@@ -232,7 +231,13 @@ class SimulationResult:
     def validity(self) -> list[str]:
         """Where the result leaves the small-deformation model's validity, one line per
         limit exceeded (:mod:`pkmflex.engine.validity`); empty when it holds everywhere."""
-        return validity.findings(self.robot.params, self.d_alpha, self.u, self.u_joint)
+        return validity.findings(
+            self.robot.params,
+            self.d_alpha,
+            self.u,
+            self.u_joint,
+            struts=self.robot.description.STRUTS,
+        )
 
     def columns(self, payload: Payload | None = None) -> dict:
         """The result as named columns ``{"t [s]": (N,), ...}`` (the layout of :meth:`to_csv`)."""
@@ -245,12 +250,13 @@ class SimulationResult:
             cols[name] = self.pddot[:, j]
         for j, name in enumerate(("Fx [N]", "Fy [N]", "Mz [N m]")):
             cols[name] = self.f_ext[:, j]
-        for j, joint in enumerate(JOINTS):
+        for j, joint in enumerate(self.robot.joints):
             cols[f"tau_{joint} [N]"] = self.tau[:, j]
         cols["d_alpha [rad]"] = self.d_alpha
-        for i in range(N_STRUTS):
+        n_struts = self.robot.description.N_STRUTS
+        for i in range(n_struts):
             cols[f"u{i + 1} [m]"] = self.u[:, i]
-        for i in range(N_STRUTS):
+        for i in range(n_struts):
             cols[f"uJ{i + 1} [m]"] = self.u_joint[:, i]
         if payload is not None:
             cols["fx_max [N]"] = payload.fx_max
@@ -339,7 +345,7 @@ def simulate(
         load = F
     lever(robot, p[:1], at)  # validates ``at`` when f_ext is None
     memory.require(n, memory.SIMULATION_BYTES, "simulate")
-    dist, limits, wts = distributions.settings(distribution, tau_max, weights)
+    dist, limits, wts = distributions.settings(distribution, tau_max, weights, robot.joints)
     d = robot.deformation(
         p,
         traj.pdot,
