@@ -6,12 +6,15 @@ Every number is checked against the independent NumPy model of tests/reference/f
 equations), against linear programs solved by SciPy, or against the paper's own kernels.
 """
 
+import re
+
 import numpy as np
 import pytest
 from reference import family as ref
 from scipy.optimize import linprog
 
 import pkmflex as pf
+from pkmflex.cli import main
 from pkmflex.engine import kernels
 from pkmflex.model.errors import MachineError
 from pkmflex.model.machines import Machine, Strut, paper_machine
@@ -391,3 +394,52 @@ def test_the_telescopic_and_column_checks_and_the_validity_warning_on_a_family_m
     soft = pf.Manipulator(machine=Machine.build(FOUR.struts, E0=2e6, k=1e4))
     with pytest.warns(pf.ValidityWarning, match="small-deformation limit"):
         soft.deformation(p, np.zeros(3), np.zeros(3))
+
+
+STRUT = '[[strut]]\nanchor = "slider1"\n'
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("[machine]\nL3 = 1.0\n" + STRUT, r"\[machine\]: unknown key 'L3'"),
+        ('[[strut]]\nanchor = "slider3"\n', r"strut 1: unknown anchor 'slider3'; choose among"),
+        ("[machine]\nL1 = 1.15\n", r"no struts; a machine has 1 to 6"),
+        (STRUT * 7, r"7 struts; a machine has at most 6"),
+        (STRUT + "l_upper = 0.0\n", r"strut 1: l_upper = 0.0 m: zero length"),
+        (STRUT + STRUT, r"strut 2 coincides with strut 1: the machine is singular"),
+        ('[[strut]]\nanchor = "base"\n', r"strut 1: a strut on the base needs its fixed point"),
+        (STRUT + "l_uper = 1.0\n", r"strut 1: unknown key 'l_uper'; did you mean 'l_upper'\?"),
+    ],
+)
+def test_check_machine_refuses_a_bad_file_with_one_line_and_status_2(
+    tmp_path, monkeypatch, capsys, text, message
+):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    monkeypatch.chdir(tmp_path)
+    assert main(["check-machine", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"pkmflex: error: {path}: ")
+    assert re.search(message, err[0]), err[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml"]  # nothing written
+
+
+def test_check_machine_reports_the_machine_at_a_pose(tmp_path, capsys):
+    path = tmp_path / "four.toml"
+    path.write_text(FOUR.to_toml())
+    assert main(["check-machine", str(path), "--actuators", "q1,q2,l7"]) == 2
+    assert "no actuator 'l7'; the machine has q1, q2, l1, l2, l3, l4" in capsys.readouterr().err
+    # the pose is valid once the telescopic ranges hold: parts long enough for every strut
+    long = Machine.build(
+        [
+            Strut(s.anchor, s.at, s.platform, l_upper=1.5, l_lower=1.0) if s.anchor == "base" else s
+            for s in FOUR.struts
+        ],
+        name="long",
+    )
+    path.write_text(long.to_toml())
+    assert main(["check-machine", str(path), "--pose", "0.1,0.4,0"]) == 0
+    out = capsys.readouterr().out
+    q = ref.joints(plain(long), np.array([[0.1, 0.4, 0.0]]))[0][0]
+    assert "4 strut(s), 4-strut kernels" in out and f"l4 = {q[5]:.4g} m" in out

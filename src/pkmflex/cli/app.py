@@ -9,7 +9,7 @@ import warnings
 from .. import __version__
 from ..engine import validity
 from ..model import errors
-from . import paper, params, simulate, sweep, warmup, workspace
+from . import machine, paper, params, simulate, sweep, warmup, workspace
 from .shared import PROG, Parser, UsageError
 
 #: The subcommands, each registered by its module, in the order of ``pkmflex --help``.
@@ -17,6 +17,7 @@ SUBCOMMANDS = (
     paper.add_reproduce,
     simulate.add_simulate,
     paper.add_check_params,
+    machine.add_check_machine,
     params.add_params,
     warmup.add_warm_up,
     simulate.add_animate,
