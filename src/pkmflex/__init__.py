@@ -62,7 +62,7 @@ from .engine import (
 from .engine.poses import REASONS, Masked, PoseReport
 from .forces import chains, distributions, exact, exact_payload, payload
 from .io import tables
-from .model import errors, machine, machines, parameters, results, study
+from .model import errors, machine, parameters, results, study
 from .model.errors import (
     InvalidSampleError,
     MachineError,
