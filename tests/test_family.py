@@ -443,3 +443,18 @@ def test_check_machine_reports_the_machine_at_a_pose(tmp_path, capsys):
     out = capsys.readouterr().out
     q = ref.joints(plain(long), np.array([[0.1, 0.4, 0.0]]))[0][0]
     assert "4 strut(s), 4-strut kernels" in out and f"l4 = {q[5]:.4g} m" in out
+
+
+def test_a_strut_count_whose_kernels_are_not_cached_says_so_in_one_line(capsys):
+    kernels.family.cache_clear()
+    ks = kernels.family(2)
+    err = capsys.readouterr().err
+    todo = ks.uncompiled()
+    if todo:  # a fresh cache: the note names the count
+        assert err == (
+            f"pkmflex: note: {len(todo)} kernel(s) of the machines with 2 strut(s) are not in "
+            "Numba's cache yet: each compiles when first called, once (cached for later runs)\n"
+        )
+    else:
+        assert err == ""
+    assert kernels.family(2) is ks and capsys.readouterr().err == ""  # once per process

@@ -16,6 +16,8 @@ backend is one more entry of :data:`PACKAGES` providing the same names and signa
 
 import functools
 import importlib
+import os
+import sys
 
 import numpy as np
 
@@ -124,6 +126,19 @@ class KernelSet:
     def __repr__(self):
         return f"KernelSet({self.description.package})"
 
+    def uncompiled(self) -> list:
+        """The kernels neither compiled in this process nor in Numba's cache."""
+        out = []
+        for name in self.description.KERNELS:
+            k = getattr(self, RENAMED.get(name, name))
+            try:
+                cached = bool(k.overloads) or os.path.exists(k._cache._cache_file._index_path)
+            except AttributeError:  # another Numba: cannot tell, assume it is there
+                cached = True
+            if not cached:
+                out.append(name)
+        return out
+
     def empty_outputs(self, kernel: str, n: int) -> tuple:
         """New float64 arrays ``(rows, n)`` for every output of ``kernel``, in its argument
         order."""
@@ -136,5 +151,16 @@ class KernelSet:
 
 @functools.cache
 def family(n_struts: int) -> KernelSet:
-    """The kernels of the family's machines with ``n_struts`` struts."""
-    return KernelSet(machine.family(n_struts))
+    """The kernels of the family's machines with ``n_struts`` struts; the first time in a
+    process that some are not in Numba's cache, one line on stderr says so."""
+    ks = KernelSet(machine.family(n_struts))
+    todo = ks.uncompiled()
+    if todo:
+        print(
+            f"pkmflex: note: {len(todo)} kernel(s) of the machines with {n_struts} strut(s) are "
+            "not in Numba's cache yet: each compiles when first called, once (cached for later "
+            "runs)",
+            file=sys.stderr,
+            flush=True,
+        )
+    return ks
