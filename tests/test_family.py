@@ -458,3 +458,19 @@ def test_a_strut_count_whose_kernels_are_not_cached_says_so_in_one_line(capsys):
     else:
         assert err == ""
     assert kernels.family(2) is ks and capsys.readouterr().err == ""  # once per process
+
+
+def test_min_deformation_is_infeasible_exactly_where_min_max_force_exceeds_the_limits():
+    robot = pf.Manipulator(machine=SIX)
+    box = {"x": (-0.4, 0.4), "y": (0.2, 0.8), "alpha": (-0.5, 0.5), "pddot_scale": 8.0}
+    p, pd, pdd = pf.random_states(300, np.random.default_rng(2024), robot=robot, **box)
+    lim = 6e3
+    kw = dict(tau_max=lim, on_invalid="mask")
+    s = np.abs(robot.actuator_forces(p, pd, pdd, distribution="min-max-force", **kw).value)
+    s = s.max(axis=1) / lim  # NaN where infeasible
+    least = robot.actuator_forces(p, pd, pdd, distribution="min-deformation", **kw)
+    feasible = least.report.valid
+    assert np.isnan(s).sum() > 5 and feasible.sum() > 100  # both kinds occur
+    np.testing.assert_array_equal(feasible, ~np.isnan(s))
+    assert np.all(np.abs(least.value[feasible]) <= lim * (1 + 4 * np.finfo(float).eps))
+    assert np.sum(np.isclose(np.abs(least.value[feasible]), lim, rtol=1e-12)) > 50  # on limits

@@ -36,7 +36,8 @@ def distribute(ks, p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_
     a ``(3, S)`` chunk, by the redundancy kernel of the kernel set ``ks`` and the exact
     per-sample programs; writes ``out_tau`` (n_joints, S), ``out_d_alpha`` (1, S) (``a0 + b .
     tau``) and ``out_s`` (1, S) (the largest ratio ``|tau_j| / tau_max_j`` of the forces found,
-    above 1 only where no balancing force is within the limits; 0 for weighted). Returns the
+    above 1 only where the solver finds no balancing force within the limits, at most 1
+    elsewhere (a force on its limit may exceed it by rounding); 0 for weighted). Returns the
     condition numbers (1, S)."""
     S = p.shape[1]
     tau_mn, P, a0, b, cond = ks.empty_outputs("redundancy_chain", S)
@@ -50,6 +51,8 @@ def distribute(ks, p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_
     b_all[:, n - b.shape[0] :] = b.T
     ba = np.ascontiguousarray(b_all[:, act])
     tau = np.full((S, na), np.nan)
+    # the solver's verdict: within the limits (forces on a limit may exceed it by rounding)
+    infeasible = np.zeros(S, dtype=bool)
     ok = np.isfinite(full).all(axis=(1, 2)) & np.isfinite(tmn).all(axis=1)
     ok &= np.isfinite(ba).all(axis=1) & np.isfinite(a0[0])
     idx = np.flatnonzero(ok)
@@ -64,14 +67,17 @@ def distribute(ks, p, pd, pdd, fext, theta, w, lim, wts, strategy, out_tau, out_
             lam = -np.linalg.solve(A, rhs[..., None])[..., 0] if r else np.zeros((idx.size, 0))
             tau[idx] = t0 + np.einsum("sjr,sr->sj", N, lam)
         elif strategy == distributions.CODES["min-deformation"]:
-            tau[idx], _ = general.min_deformation(t0, N, a0[0, idx], ba[idx], lim[act])
+            tau[idx], status = general.min_deformation(t0, N, a0[0, idx], ba[idx], lim[act])
+            infeasible[idx] = status == general.INFEASIBLE
         else:
-            tau[idx], _, _ = general.min_max_force(t0, N, lim[act])
+            tau[idx], _, status = general.min_max_force(t0, N, lim[act])
+            infeasible[idx] = status == general.INFEASIBLE
     out_tau[:] = 0.0
     out_tau[act] = tau.T
     out_d_alpha[0] = a0[0] + np.einsum("sj,sj->s", ba, tau)
     with np.errstate(invalid="ignore"):
         ratio = np.max(np.abs(tau) / lim[act], axis=1)
+        ratio = np.where(infeasible, ratio, np.minimum(ratio, 1.0))
     out_s[0] = 0.0 if strategy == distributions.CODES["weighted"] else ratio
     return cond
 
