@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike
 from ..engine import consistency, kernels, poses, quantities
 from ..engine.batches import evaluate
 from ..forces import chains, distributions
+from ..model.machine import JOINTS as JOINTS  # the paper's joint order, as before the family
 from ..model.machine import N_SLIDERS, N_STRUTS
 from ..model.machines import Machine, MachineParameters, load_machine
 from ..model.parameters import PARAMETER_NAMES, Parameters
