@@ -57,6 +57,11 @@ def position_analysis(prog, layout=PAPER):
         s.D[i] = sp.Matrix([column_x(i), s.q[i]])
 
     s.Ecol = {j: layout.upper_joint(j, s.q) for j in layout.struts}
+    if layout.generic:  # named, so that its rates below are one symbol each, not sums
+        s.Ecol = {
+            j: prog.define_vector(f"E{j}", e, "Eq. 3", f"upper joint E_{j} of strut {j} (m)")
+            for j, e in s.Ecol.items()
+        }
     # a point of each slider (it translates: any point moves with q_i): E_i on the paper's
     # machine, D_i on the family's, whose struts need not ride on the sliders
     s.slider_point = {i: s.D[i] if layout.generic else s.Ecol[i] for i in (1, 2)}

@@ -78,6 +78,15 @@ def velocity_analysis(prog, pos):
         prog.set_rate(pos.q[i], v.qd[i])
         prog.set_rate(pos.sb[i], pos.cb[i] * v.bd[i])
         prog.set_rate(pos.cb[i], -pos.sb[i] * v.bd[i])
+    if pos.layout.generic:
+        # E_j rides on the slider its anchor selects: its rate, one symbol per strut
+        for j in pos.layout.struts:
+            E = pos.Ecol[j]
+            prog.set_rate(E[0], 0)
+            vE = prog.define(
+                f"vE{j}_y", prog.ddt(prog.definition(E[1]).expr), "Eq. 9", f"rate of E_{j} (m/s)"
+            )
+            prog.set_rate(E[1], vE)
     for i in pos.layout.struts:
         be = pos.BE[i]
         constraint = be - pos.l[i] * pos.s[i]  # Eq. 3
@@ -161,6 +170,16 @@ def acceleration_analysis(prog, pos, vel):
         )
         prog.set_rate(vel.ld[i], a.ldd[i])
         prog.set_rate(vel.phid[i], a.phidd[i])
+    if pos.layout.generic:
+        for j in pos.layout.struts:
+            vE = prog.rate_of(pos.Ecol[j][1])
+            aE = prog.define(
+                f"aE{j}_y",
+                prog.ddt(prog.definition(vE).expr),
+                "Eq. 31",
+                f"acceleration of E_{j} (m/s^2)",
+            )
+            prog.set_rate(vE, aE)
     # Eq. 31: the pivots' accelerations, by differentiating their positions twice
     # (D_i and E_i move with slider i; E_3 is fixed)
     a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in pos.layout.struts}

@@ -113,8 +113,10 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t7  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
@@ -136,46 +138,48 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         qd2 = t12*t13  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t12*t8*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
         t14 = sphi1*vB1_x
-        t15 = on11*qd1
-        t16 = on12*qd2
-        ld1 = cphi1*t15 + cphi1*t16 - cphi1*vB1_y + t14  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t14  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t17 = cphi1*vB1_x - sphi1*t15 - sphi1*t16 + sphi1*vB1_y
-        phid1 = t17*t9  # d phi_1/dt (rad/s)
+        t15 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t15*t9  # d phi_1/dt (rad/s)
         # Eq. 15
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
         # Eq. 26
-        t18 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t18 + t1*t18 + xdd  # acceleration of B1 (m/s^2)
-        t19 = -ydd
-        aB1_y = alphadd*t2 - t18*t3 - t18*t4 - t19  # acceleration of B1 (m/s^2)
+        t16 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t16 + t1*t16 + xdd  # acceleration of B1 (m/s^2)
+        t17 = -ydd
+        aB1_y = alphadd*t2 - t16*t3 - t16*t4 - t17  # acceleration of B1 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t10*yd - t11/(cb1*cb1)) - bd1*xd - sb1*t10*xdd - t19  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t12*yd - t13/(cb2*cb2)) - bd2*xd - sb2*t12*xdd - t19  # slider 2 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t10*yd - t11/(cb1*cb1)) - bd1*xd - sb1*t10*xdd - t17  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t12*yd - t13/(cb2*cb2)) - bd2*xd - sb2*t12*xdd - t17  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t20 = on11*qdd1
-        t21 = sphi1*t9
-        t22 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t9 + aB1_y*sphi1*t9 + cphi1*phid1*t9*(-t15 - t16 + vB1_y) - phid1*t14*t9 - t20*t21 - t21*t22 - ld1*t17/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t18 = cphi1*t9
+        t19 = sphi1*t9
+        t20 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t18 + aB1_y*t19 - phid1*t14*t9 + phid1*t18*(vB1_y - vE1_y) - t19*t20 - ld1*t15/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t20  # acceleration of E_1 (m/s^2)
         # Eq. 46
-        t23 = (0.5)*l11
-        t24 = cphi1*t23
-        t25 = (phid1*phid1)
-        t26 = sphi1*t23
-        a_upper1_x = phidd1*t24 - t25*t26  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = phidd1*t26 + t20 + t22 + t24*t25  # acceleration of the centre of upper part 1 (m/s^2)
+        t21 = (0.5)*l11
+        t22 = cphi1*t21
+        t23 = (phid1*phid1)
+        t24 = sphi1*t21
+        a_upper1_x = phidd1*t22 - t23*t24  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + phidd1*t24 + t22*t23  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        t27 = (0.5)*l12
-        t28 = t25*t27
-        t29 = phidd1*t27
-        a_lower1_x = aB1_x - cphi1*t29 + sphi1*t28  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t28 - sphi1*t29  # acceleration of the centre of lower part 1 (m/s^2)
+        t25 = (0.5)*l12
+        t26 = t23*t25
+        t27 = phidd1*t25
+        a_lower1_x = aB1_x - cphi1*t27 + sphi1*t26  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t26 - sphi1*t27  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t23 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
+        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t21 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
         # Eq. 48
         uJ1 = (-fs_lower1 - fs_upper1)/k  # deformation of joint 1 (m)
         # Eq. 49

@@ -126,8 +126,10 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t10 = L2*cb2
         q2 = t10 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t7  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
@@ -151,10 +153,12 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t19 = -t18
         qdd2_m0 = t19  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t20 = on11*qdd1_m0
-        t21 = sphi1*t11
-        t22 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t11 - t20*t21 - t21*t22  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t20 = cphi1*t11
+        t21 = on11*qdd1_m0 + on12*qdd2_m0
+        t22 = sphi1*t11
+        phidd1_m0 = t20 - t21*t22  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t21  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -170,37 +174,36 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eqs. 36-37
         t27 = (0.5)*phidd1_m0
         t28 = l11*sphi1
-        t29 = t20 + t22
-        F_upper1_y_m0 = -m31*(t27*t28 + t29)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t30 = (0.5)*t28
-        t31 = m31*t30
-        M_upper1_m0 = -I31*phidd1_m0 - t29*t31  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t27*t28)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t29 = (0.5)*t28
+        t30 = m31*t29
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t30  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t32 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t27*t32 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t33 = l12*sphi1
-        F_lower1_y_m0 = m41*t27*t33  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t31 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t27*t31 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t32 = l12*sphi1
+        F_lower1_y_m0 = m41*t27*t32  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t34 = -mN
-        F_platform_x_m0 = t34  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t35 = (0.5)*l0*mN
-        t36 = ca*t35
-        M_platform_m0 = t36  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t33 = -mN
+        F_platform_x_m0 = t33  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t34 = (0.5)*l0*mN
+        t35 = ca*t34
+        M_platform_m0 = t35  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t37 = on11*t14
-        t38 = on12*t18
-        t39 = t37 + t38
-        t40 = t11*(cphi1 + sphi1*t37 + sphi1*t38)
-        Q_x_m0 = F_link1_y_m0*sb1*t12 + F_link2_y_m0*sb2*t16 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t12 + F_slider2_y_m0*sb2*t16 + F_upper1_y_m0*t39 - M_link1_m0*t13 - M_link2_m0*t17 - M_lower1_m0*t40 - M_upper1_m0*t40  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t41 = on11 + on12
-        t42 = t41 - 1.0
-        t43 = -t21*t42
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t41 - M_lower1_m0*t43 - M_upper1_m0*t43  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t44 = t11*(-cphi1*t5 + sphi1*t2)
-        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 - M_lower1_m0*t44 - M_platform_m0 - M_upper1_m0*t44  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t36 = on11*t14 + on12*t18
+        t37 = t11*(cphi1 + sphi1*t36)
+        Q_x_m0 = F_link1_y_m0*sb1*t12 + F_link2_y_m0*sb2*t16 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t12 + F_slider2_y_m0*sb2*t16 + F_upper1_y_m0*t36 - M_link1_m0*t13 - M_link2_m0*t17 - M_lower1_m0*t37 - M_upper1_m0*t37  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t38 = on11 + on12
+        t39 = t38 - 1.0
+        t40 = -t22*t39
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t38 - M_lower1_m0*t40 - M_upper1_m0*t40  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t41 = t11*(-cphi1*t5 + sphi1*t2)
+        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 - M_lower1_m0*t41 - M_platform_m0 - M_upper1_m0*t41  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t21 - on12*t21 + sphi1*t11  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t11 - t22*t38  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t38  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -210,140 +213,141 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t26  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t45 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t28*t45 + t41)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t31*t41  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t42 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t28*t42)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t30  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t32  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t33*t45 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t31  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t32*t42 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t34  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t46 = sa*t35
-        M_platform_m1 = t46  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t33  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t43 = sa*t34
+        M_platform_m1 = t43  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*t14 + F_link2_y_m1*t18 - F_lower1_x_m1 + F_slider1_y_m1*t14 + F_slider2_y_m1*t18 + F_upper1_y_m1*t39 - M_link1_m1*t13 - M_link2_m1*t17 - M_lower1_m1*t40 - M_upper1_m1*t40  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t41 - M_lower1_m1*t43 - M_upper1_m1*t43  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 - M_lower1_m1*t44 - M_platform_m1 - M_upper1_m1*t44  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*t14 + F_link2_y_m1*t18 - F_lower1_x_m1 + F_slider1_y_m1*t14 + F_slider2_y_m1*t18 + F_upper1_y_m1*t36 - M_link1_m1*t13 - M_link2_m1*t17 - M_lower1_m1*t37 - M_upper1_m1*t37  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t38 - M_lower1_m1*t40 - M_upper1_m1*t40  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 - M_lower1_m1*t41 - M_platform_m1 - M_upper1_m1*t41  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t5  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t2  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t11 + aB1_y_m2*t21  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t20 + aB1_y_m2*t22  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t47 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -m31*t28*t47  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t44 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t28*t44  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t32*t47)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t33*t47)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t48 = (0.5)*t32
-        t49 = (0.5)*t33
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t48 - aB1_y_m2*t49)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t31*t44)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t32*t44)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t45 = (0.5)*t31
+        t46 = (0.5)*t32
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t45 - aB1_y_m2*t46)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t36  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t46  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t35  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t43  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t39 - M_lower1_m2*t40 - M_upper1_m2*t40  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t41 - M_lower1_m2*t43 - M_upper1_m2*t43  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 - M_lower1_m2*t44 - M_platform_m2 - M_upper1_m2*t44  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t36 - M_lower1_m2*t37 - M_upper1_m2*t37  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t38 - M_lower1_m2*t40 - M_upper1_m2*t40  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 - M_lower1_m2*t41 - M_platform_m2 - M_upper1_m2*t41  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 9
         vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
         vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
         # Eq. 10
-        t50 = sb1*xd
-        t51 = cb1*yd - t50
-        qd1 = t12*t51  # slider 1 rate (m/s)
+        t47 = sb1*xd
+        t48 = cb1*yd - t47
+        qd1 = t12*t48  # slider 1 rate (m/s)
         # Eq. 11
         bd1 = t13*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t52 = sb2*xd
-        t53 = cb2*yd - t52
-        qd2 = t16*t53  # slider 2 rate (m/s)
+        t49 = sb2*xd
+        t50 = cb2*yd - t49
+        qd2 = t16*t50  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t17*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
-        t54 = on11*qd1
-        t55 = on12*qd2
-        ld1 = cphi1*t54 + cphi1*t55 - cphi1*vB1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t56 = cphi1*vB1_x - sphi1*t54 - sphi1*t55 + sphi1*vB1_y
-        phid1 = t11*t56  # d phi_1/dt (rad/s)
+        t51 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t11*t51  # d phi_1/dt (rad/s)
         # Eq. 26
-        t57 = (alphad*alphad)
-        aB1_x_h = b1y*sa*t57 - t0*t57  # acceleration of B1 (m/s^2), at pddot = 0
-        aB1_y_h = -t3*t57 - t4*t57  # acceleration of B1 (m/s^2), at pddot = 0
+        t52 = (alphad*alphad)
+        aB1_x_h = b1y*sa*t52 - t0*t52  # acceleration of B1 (m/s^2), at pddot = 0
+        aB1_y_h = -t3*t52 - t4*t52  # acceleration of B1 (m/s^2), at pddot = 0
         # Eq. 29
-        t58 = 1.0/(cb1*cb1)
-        bdd1_h = bd1*t50*t58*t6  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
+        t53 = 1.0/(cb1*cb1)
+        bdd1_h = bd1*t47*t53*t6  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd1_h = -bd1*sb1*(t12*yd - t51*t58) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
+        qdd1_h = -bd1*sb1*(t12*yd - t48*t53) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
         # Eq. 29
-        t59 = 1.0/(cb2*cb2)
-        bdd2_h = bd2*t52*t59*t9  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
+        t54 = 1.0/(cb2*cb2)
+        bdd2_h = bd2*t49*t54*t9  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd2_h = -bd2*sb2*(t16*yd - t53*t59) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
+        qdd2_h = -bd2*sb2*(t16*yd - t50*t54) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
         # Eq. 30
-        t60 = on11*qdd1_h
-        t61 = on12*qdd2_h
-        phidd1_h = aB1_x_h*cphi1*t11 + aB1_y_h*sphi1*t11 + cphi1*phid1*t11*(-t54 - t55 + vB1_y) - phid1*t21*vB1_x - t21*t60 - t21*t61 - ld1*t56/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        t55 = on11*qdd1_h + on12*qdd2_h
+        phidd1_h = aB1_x_h*t20 + aB1_y_h*t22 + phid1*t20*(vB1_y - vE1_y) - phid1*t22*vB1_x - t22*t55 - ld1*t51/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        # Eq. 31
+        aE1_y_h = t55  # acceleration of E_1 (m/s^2), at pddot = 0
         # Eqs. 32-33
-        t62 = g + qdd1_h
-        F_slider1_y_h = -m11*t62  # inertial force on slider1 (N), at pddot = 0
-        t63 = g + qdd2_h
-        F_slider2_y_h = -m12*t63  # inertial force on slider2 (N), at pddot = 0
+        t56 = g + qdd1_h
+        F_slider1_y_h = -m11*t56  # inertial force on slider1 (N), at pddot = 0
+        t57 = g + qdd2_h
+        F_slider2_y_h = -m12*t57  # inertial force on slider2 (N), at pddot = 0
         # Eqs. 34-35
-        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t8 + bdd1_h*t23 + t62)  # inertial force on link1 (N), at pddot = 0
-        M_link1_h = -I21*bdd1_h - t24*t62  # inertial moment on link1 about its pivot (N m), at pddot = 0
-        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t10 + bdd2_h*t25 + t63)  # inertial force on link2 (N), at pddot = 0
-        M_link2_h = -I22*bdd2_h - t26*t63  # inertial moment on link2 about its pivot (N m), at pddot = 0
+        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t8 + bdd1_h*t23 + t56)  # inertial force on link1 (N), at pddot = 0
+        M_link1_h = -I21*bdd1_h - t24*t56  # inertial moment on link1 about its pivot (N m), at pddot = 0
+        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t10 + bdd2_h*t25 + t57)  # inertial force on link2 (N), at pddot = 0
+        M_link2_h = -I22*bdd2_h - t26*t57  # inertial moment on link2 about its pivot (N m), at pddot = 0
         # Eqs. 36-37
-        t64 = (phid1*phid1)
-        t65 = g + t60 + t61
-        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t64 + phidd1_h*t30 + t65)  # inertial force on upper1 (N), at pddot = 0
-        M_upper1_h = -I31*phidd1_h - t31*t65  # inertial moment on upper1 about its pivot (N m), at pddot = 0
+        t58 = (phid1*phid1)
+        t59 = aE1_y_h + g
+        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t58 + phidd1_h*t29 + t59)  # inertial force on upper1 (N), at pddot = 0
+        M_upper1_h = -I31*phidd1_h - t30*t59  # inertial moment on upper1 about its pivot (N m), at pddot = 0
         # Eqs. 38-39
-        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t48 + t49*t64)  # inertial force on lower1 (N), at pddot = 0
-        t66 = aB1_y_h + g
-        F_lower1_y_h = -m41*(-phidd1_h*t49 - t48*t64 + t66)  # inertial force on lower1 (N), at pddot = 0
-        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t48 - t49*t66)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
+        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t45 + t46*t58)  # inertial force on lower1 (N), at pddot = 0
+        t60 = aB1_y_h + g
+        F_lower1_y_h = -m41*(-phidd1_h*t46 - t45*t58 + t60)  # inertial force on lower1 (N), at pddot = 0
+        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t45 - t46*t60)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
         # Eqs. 40-41
-        F_platform_x_h = -t46*t57  # inertial force on platform (N), at pddot = 0
-        F_platform_y_h = -mN*(-0.5*ca*l0*t57 + g)  # inertial force on platform (N), at pddot = 0
-        M_platform_h = g*t46  # inertial moment on platform about its pivot (N m), at pddot = 0
+        F_platform_x_h = -t43*t52  # inertial force on platform (N), at pddot = 0
+        F_platform_y_h = -mN*(-0.5*ca*l0*t52 + g)  # inertial force on platform (N), at pddot = 0
+        M_platform_h = g*t43  # inertial moment on platform about its pivot (N m), at pddot = 0
         # Eq. 43
-        Q_x_h = F_link1_y_h*sb1*t12 + F_link2_y_h*sb2*t16 - F_lower1_x_h - F_platform_x_h + F_slider1_y_h*sb1*t12 + F_slider2_y_h*sb2*t16 + F_upper1_y_h*t39 - M_link1_h*t13 - M_link2_h*t17 - M_lower1_h*t40 - M_upper1_h*t40  # generalized force on x (N), at pddot = 0
-        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t41 - M_lower1_h*t43 - M_upper1_h*t43  # generalized force on y (N), at pddot = 0
-        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 - M_lower1_h*t44 - M_platform_h - M_upper1_h*t44  # generalized force on alpha (N m), at pddot = 0
+        Q_x_h = F_link1_y_h*sb1*t12 + F_link2_y_h*sb2*t16 - F_lower1_x_h - F_platform_x_h + F_slider1_y_h*sb1*t12 + F_slider2_y_h*sb2*t16 + F_upper1_y_h*t36 - M_link1_h*t13 - M_link2_h*t17 - M_lower1_h*t37 - M_upper1_h*t37  # generalized force on x (N), at pddot = 0
+        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t38 - M_lower1_h*t40 - M_upper1_h*t40  # generalized force on y (N), at pddot = 0
+        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 - M_lower1_h*t41 - M_platform_h - M_upper1_h*t41  # generalized force on alpha (N m), at pddot = 0
         # Eq. 15
         J_q1_x = t15  # dq1/dx (m/m)
         J_q2_x = t19  # dq2/dx (m/m)
-        J_l1_x = -cphi1*t37 - cphi1*t38 + sphi1  # dl1/dx (m/m)
-        J_l1_y = cphi1*t42  # dl1/dy (m/m)
+        J_l1_x = -cphi1*t36 + sphi1  # dl1/dx (m/m)
+        J_l1_y = cphi1*t39  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
         # Eqs. 43, 50 for pddot
-        t67 = tau3*w3
-        t68 = tau1*w1
-        t69 = tau2*w2
-        Qa_x = J_l1_x*t67 + J_q1_x*t68 + J_q2_x*t69  # generalized force of the actuators on x, J^T W tau (N)
-        Qa_y = J_l1_y*t67 + t68 + t69  # generalized force of the actuators on y, J^T W tau (N)
-        Qa_alpha = J_l1_a*t67  # generalized force of the actuators on alpha, J^T W tau (N m)
+        t61 = tau3*w3
+        t62 = tau1*w1
+        t63 = tau2*w2
+        Qa_x = J_l1_x*t61 + J_q1_x*t62 + J_q2_x*t63  # generalized force of the actuators on x, J^T W tau (N)
+        Qa_y = J_l1_y*t61 + t62 + t63  # generalized force of the actuators on y, J^T W tau (N)
+        Qa_alpha = J_l1_a*t61  # generalized force of the actuators on alpha, J^T W tau (N m)
         rhs_x = Fx - Q_x_h + Qa_x  # J^T W tau + Q_ext - C - G on x (N)
         rhs_y = Fy - Q_y_h + Qa_y  # J^T W tau + Q_ext - C - G on y (N)
         rhs_alpha = Mz - Q_alpha_h + Qa_alpha  # J^T W tau + Q_ext - C - G on alpha (N m)
-        t70 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
-        t71 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
-        t72 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
-        detM = Q_x_m0*t70 + Q_x_m1*t71 + Q_x_m2*t72  # det(M)
+        t64 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
+        t65 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
+        t66 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
+        detM = Q_x_m0*t64 + Q_x_m1*t65 + Q_x_m2*t66  # det(M)
         inv_detM = 1.0/detM  # 1 / det(M)
-        Minv00 = inv_detM*t70  # M^-1, entry (0, 0)
+        Minv00 = inv_detM*t64  # M^-1, entry (0, 0)
         Minv01 = inv_detM*(Q_alpha_m1*Q_x_m2 - Q_alpha_m2*Q_x_m1)  # M^-1, entry (0, 1)
         Minv02 = inv_detM*(Q_x_m1*Q_y_m2 - Q_x_m2*Q_y_m1)  # M^-1, entry (0, 2)
-        Minv10 = inv_detM*t71  # M^-1, entry (1, 0)
+        Minv10 = inv_detM*t65  # M^-1, entry (1, 0)
         Minv11 = inv_detM*(-Q_alpha_m0*Q_x_m2 + Q_alpha_m2*Q_x_m0)  # M^-1, entry (1, 1)
         Minv12 = inv_detM*(-Q_x_m0*Q_y_m2 + Q_x_m2*Q_y_m0)  # M^-1, entry (1, 2)
-        Minv20 = inv_detM*t72  # M^-1, entry (2, 0)
+        Minv20 = inv_detM*t66  # M^-1, entry (2, 0)
         Minv21 = inv_detM*(Q_alpha_m0*Q_x_m1 - Q_alpha_m1*Q_x_m0)  # M^-1, entry (2, 1)
         Minv22 = inv_detM*(Q_x_m0*Q_y_m1 - Q_x_m1*Q_y_m0)  # M^-1, entry (2, 2)
         xdd_fd = Minv00*rhs_x + Minv01*rhs_y + Minv02*rhs_alpha  # acceleration xdd from the forces (m/s^2)

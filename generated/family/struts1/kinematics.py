@@ -85,8 +85,10 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t0  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t0 + on12*t0  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
@@ -147,8 +149,10 @@ def jacobian(p, theta, out_J):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t2  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t2 + on12*t2  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
@@ -160,7 +164,7 @@ def jacobian(p, theta, out_J):
         J_q1_x = -t4  # dq1/dx (m/m)
         t5 = sb2/cb2
         J_q2_x = -t5  # dq2/dx (m/m)
-        J_l1_x = -cphi1*on11*t4 - cphi1*on12*t5 + sphi1  # dl1/dx (m/m)
+        J_l1_x = -cphi1*(on11*t4 + on12*t5) + sphi1  # dl1/dx (m/m)
         J_l1_y = cphi1*(on11 + on12 - 1.0)  # dl1/dy (m/m)
         J_l1_a = -cphi1*t0 - sphi1*t1  # dl1/dalpha (m/rad)
         # outputs

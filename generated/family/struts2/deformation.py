@@ -134,16 +134,20 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t15 = 1.0/l1
         sphi1 = -BE1_x*t15  # sin(phi_1)
         cphi1 = BE1_y*t15  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -168,84 +172,86 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         qd2 = t20*t21  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t14*t20*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         # Eq. 12
         t22 = sphi1*vB1_x
-        t23 = on11*qd1
-        t24 = on12*qd2
-        ld1 = cphi1*t23 + cphi1*t24 - cphi1*vB1_y + t22  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t22  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t25 = cphi1*vB1_x - sphi1*t23 - sphi1*t24 + sphi1*vB1_y
-        phid1 = t15*t25  # d phi_1/dt (rad/s)
+        t23 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t15*t23  # d phi_1/dt (rad/s)
         # Eq. 12
-        t26 = sphi2*vB2_x
-        t27 = on21*qd1
-        t28 = on22*qd2
-        ld2 = cphi2*t27 + cphi2*t28 - cphi2*vB2_y + t26  # strut 2 stretch rate (m/s)
+        t24 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t24  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t29 = cphi2*vB2_x - sphi2*t27 - sphi2*t28 + sphi2*vB2_y
-        phid2 = t16*t29  # d phi_2/dt (rad/s)
+        t25 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t16*t25  # d phi_2/dt (rad/s)
         # Eq. 15
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
         # Eq. 26
-        t30 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t30 + t1*t30 + xdd  # acceleration of B1 (m/s^2)
-        t31 = -ydd
-        aB1_y = alphadd*t2 - t3*t30 - t30*t4 - t31  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t30*t6 + t30*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t30 - t30*t9 - t31  # acceleration of B2 (m/s^2)
+        t26 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t26 + t1*t26 + xdd  # acceleration of B1 (m/s^2)
+        t27 = -ydd
+        aB1_y = alphadd*t2 - t26*t3 - t26*t4 - t27  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t26*t6 + t26*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t26 - t26*t9 - t27  # acceleration of B2 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t18*yd - t19/(cb1*cb1)) - bd1*xd - sb1*t18*xdd - t31  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t20*yd - t21/(cb2*cb2)) - bd2*xd - sb2*t20*xdd - t31  # slider 2 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t18*yd - t19/(cb1*cb1)) - bd1*xd - sb1*t18*xdd - t27  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t20*yd - t21/(cb2*cb2)) - bd2*xd - sb2*t20*xdd - t27  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t32 = on11*qdd1
-        t33 = sphi1*t15
-        t34 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t15 + aB1_y*sphi1*t15 + cphi1*phid1*t15*(-t23 - t24 + vB1_y) - phid1*t15*t22 - t32*t33 - t33*t34 - ld1*t25/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t35 = on21*qdd1
-        t36 = sphi2*t16
-        t37 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t16 + aB2_y*sphi2*t16 + cphi2*phid2*t16*(-t27 - t28 + vB2_y) - phid2*t16*t26 - t35*t36 - t36*t37 - ld2*t29/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t28 = cphi1*t15
+        t29 = sphi1*t15
+        t30 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t28 + aB1_y*t29 - phid1*t15*t22 + phid1*t28*(vB1_y - vE1_y) - t29*t30 - ld1*t23/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t31 = cphi2*t16
+        t32 = sphi2*t16
+        t33 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t31 + aB2_y*t32 - phid2*t16*t24 + phid2*t31*(vB2_y - vE2_y) - t32*t33 - ld2*t25/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t30  # acceleration of E_1 (m/s^2)
+        aE2_y = t33  # acceleration of E_2 (m/s^2)
         # Eq. 46
-        t38 = (0.5)*l11
-        t39 = cphi1*t38
-        t40 = (phid1*phid1)
-        t41 = sphi1*t38
-        a_upper1_x = phidd1*t39 - t40*t41  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = phidd1*t41 + t32 + t34 + t39*t40  # acceleration of the centre of upper part 1 (m/s^2)
+        t34 = (0.5)*l11
+        t35 = cphi1*t34
+        t36 = (phid1*phid1)
+        t37 = sphi1*t34
+        a_upper1_x = phidd1*t35 - t36*t37  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + phidd1*t37 + t35*t36  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        t42 = (0.5)*l12
-        t43 = t40*t42
-        t44 = phidd1*t42
-        a_lower1_x = aB1_x - cphi1*t44 + sphi1*t43  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t43 - sphi1*t44  # acceleration of the centre of lower part 1 (m/s^2)
+        t38 = (0.5)*l12
+        t39 = t36*t38
+        t40 = phidd1*t38
+        a_lower1_x = aB1_x - cphi1*t40 + sphi1*t39  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t39 - sphi1*t40  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t45 = 1.0/(E0*SA)
-        u1 = t45*((0.5)*fs_lower1*l12 - fs_upper1*t38 - l1*tau3)  # axial deformation of strut 1 (m)
+        t41 = 1.0/(E0*SA)
+        u1 = t41*((0.5)*fs_lower1*l12 - fs_upper1*t34 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t46 = 1.0/k
-        uJ1 = t46*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t42 = 1.0/k
+        uJ1 = t42*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        t47 = (0.5)*l21
-        t48 = cphi2*t47
-        t49 = (phid2*phid2)
-        t50 = sphi2*t47
-        a_upper2_x = phidd2*t48 - t49*t50  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = phidd2*t50 + t35 + t37 + t48*t49  # acceleration of the centre of upper part 2 (m/s^2)
+        t43 = (0.5)*l21
+        t44 = cphi2*t43
+        t45 = (phid2*phid2)
+        t46 = sphi2*t43
+        a_upper2_x = phidd2*t44 - t45*t46  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + phidd2*t46 + t44*t45  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        t51 = (0.5)*l22
-        t52 = t49*t51
-        t53 = phidd2*t51
-        a_lower2_x = aB2_x - cphi2*t53 + sphi2*t52  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t52 - sphi2*t53  # acceleration of the centre of lower part 2 (m/s^2)
+        t47 = (0.5)*l22
+        t48 = t45*t47
+        t49 = phidd2*t47
+        a_lower2_x = aB2_x - cphi2*t49 + sphi2*t48  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - cphi2*t48 - sphi2*t49  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t45*((0.5)*fs_lower2*l22 - fs_upper2*t47 - l2*tau4)  # axial deformation of strut 2 (m)
+        u2 = t41*((0.5)*fs_lower2*l22 - fs_upper2*t43 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t46*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t42*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4)  # angular deformation of the platform (rad)
         # outputs

@@ -200,16 +200,20 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         t16 = L2*cb2
         q2 = t16 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t17 = 1.0/l1
         sphi1 = -BE1_x*t17  # sin(phi_1)
         cphi1 = BE1_y*t17  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -238,115 +242,115 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         # Eq. 11
         t27 = t15*t24
         bd2 = t27*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         # Eq. 12
         t28 = sphi1*vB1_x
-        t29 = on11*qd1
-        t30 = on12*qd2
-        ld1 = cphi1*t29 + cphi1*t30 - cphi1*vB1_y + t28  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t28  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t31 = cphi1*vB1_x - sphi1*t29 - sphi1*t30 + sphi1*vB1_y
-        phid1 = t17*t31  # d phi_1/dt (rad/s)
+        t29 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t17*t29  # d phi_1/dt (rad/s)
         # Eq. 12
-        t32 = sphi2*vB2_x
-        t33 = on21*qd1
-        t34 = on22*qd2
-        ld2 = cphi2*t33 + cphi2*t34 - cphi2*vB2_y + t32  # strut 2 stretch rate (m/s)
+        t30 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t30  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t35 = cphi2*vB2_x - sphi2*t33 - sphi2*t34 + sphi2*vB2_y
-        phid2 = t18*t35  # d phi_2/dt (rad/s)
+        t31 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t18*t31  # d phi_2/dt (rad/s)
         # Eq. 26
-        t36 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t36 + t1*t36 + xdd  # acceleration of B1 (m/s^2)
-        t37 = -ydd
-        aB1_y = alphadd*t2 - t3*t36 - t36*t4 - t37  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t36*t6 + t36*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t36 - t36*t9 - t37  # acceleration of B2 (m/s^2)
+        t32 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t32 + t1*t32 + xdd  # acceleration of B1 (m/s^2)
+        t33 = -ydd
+        aB1_y = alphadd*t2 - t3*t32 - t32*t4 - t33  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t32*t6 + t32*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t32 - t32*t9 - t33  # acceleration of B2 (m/s^2)
         # Eq. 29
-        t38 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t12*t21*t38 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t34 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t12*t21*t34 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        t39 = sb1*t20
-        qdd1 = -bd1*sb1*(t20*yd - t22*t38) - bd1*xd - t37 - t39*xdd  # slider 1 acceleration (m/s^2)
+        t35 = sb1*t20
+        qdd1 = -bd1*sb1*(t20*yd - t22*t34) - bd1*xd - t33 - t35*xdd  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t40 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t15*t25*t40 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t36 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t15*t25*t36 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        t41 = sb2*t24
-        qdd2 = -bd2*sb2*(t24*yd - t26*t40) - bd2*xd - t37 - t41*xdd  # slider 2 acceleration (m/s^2)
+        t37 = sb2*t24
+        qdd2 = -bd2*sb2*(t24*yd - t26*t36) - bd2*xd - t33 - t37*xdd  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t42 = on11*qdd1
-        t43 = sphi1*t17
-        t44 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t17 + aB1_y*sphi1*t17 + cphi1*phid1*t17*(-t29 - t30 + vB1_y) - phid1*t17*t28 - t42*t43 - t43*t44 - ld1*t31/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t45 = on21*qdd1
-        t46 = sphi2*t18
-        t47 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t18 + aB2_y*sphi2*t18 + cphi2*phid2*t18*(-t33 - t34 + vB2_y) - phid2*t18*t32 - t45*t46 - t46*t47 - ld2*t35/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t38 = cphi1*t17
+        t39 = sphi1*t17
+        t40 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t38 + aB1_y*t39 - phid1*t17*t28 + phid1*t38*(vB1_y - vE1_y) - t39*t40 - ld1*t29/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t41 = cphi2*t18
+        t42 = sphi2*t18
+        t43 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t41 + aB2_y*t42 - phid2*t18*t30 + phid2*t41*(vB2_y - vE2_y) - t42*t43 - ld2*t31/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t40  # acceleration of E_1 (m/s^2)
+        aE2_y = t43  # acceleration of E_2 (m/s^2)
         # Eqs. 32-33
-        t48 = g + qdd1
-        F_slider1_y = -m11*t48  # inertial force on slider1 (N)
-        t49 = g + qdd2
-        F_slider2_y = -m12*t49  # inertial force on slider2 (N)
+        t44 = g + qdd1
+        F_slider1_y = -m11*t44  # inertial force on slider1 (N)
+        t45 = g + qdd2
+        F_slider2_y = -m12*t45  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t50 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t50 + t48)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t48*t50  # inertial moment on link1 about its pivot (N m)
-        t51 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t51 + t49)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t49*t51  # inertial moment on link2 about its pivot (N m)
+        t46 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t46 + t44)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t44*t46  # inertial moment on link1 about its pivot (N m)
+        t47 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t47 + t45)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t45*t47  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t52 = (0.5)*l11
-        t53 = (phid1*phid1)
-        t54 = cphi1*t53
-        t55 = phidd1*sphi1
-        t56 = g + t42 + t44
-        F_upper1_y = -m31*(t52*t54 + t52*t55 + t56)  # inertial force on upper1 (N)
-        M_upper1 = -I31*phidd1 - m31*sphi1*t52*t56  # inertial moment on upper1 about its pivot (N m)
-        t57 = (0.5)*l21
-        t58 = (phid2*phid2)
-        t59 = cphi2*t58
-        t60 = phidd2*sphi2
-        t61 = g + t45 + t47
-        F_upper2_y = -m32*(t57*t59 + t57*t60 + t61)  # inertial force on upper2 (N)
-        M_upper2 = -I32*phidd2 - m32*sphi2*t57*t61  # inertial moment on upper2 about its pivot (N m)
+        t48 = (0.5)*l11
+        t49 = (phid1*phid1)
+        t50 = cphi1*t49
+        t51 = phidd1*sphi1
+        t52 = aE1_y + g
+        F_upper1_y = -m31*(t48*t50 + t48*t51 + t52)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t48*t52  # inertial moment on upper1 about its pivot (N m)
+        t53 = (0.5)*l21
+        t54 = (phid2*phid2)
+        t55 = cphi2*t54
+        t56 = phidd2*sphi2
+        t57 = aE2_y + g
+        F_upper2_y = -m32*(t53*t55 + t53*t56 + t57)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t53*t57  # inertial moment on upper2 about its pivot (N m)
         # Eqs. 38-39
-        t62 = (0.5)*l12
-        t63 = sphi1*t62
-        t64 = cphi1*t62
-        F_lower1_x = -m41*(aB1_x - phidd1*t64 + t53*t63)  # inertial force on lower1 (N)
-        t65 = aB1_y + g
-        F_lower1_y = -m41*(-t54*t62 - t55*t62 + t65)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t64 - t63*t65)  # inertial moment on lower1 about its pivot (N m)
-        t66 = (0.5)*l22
-        t67 = sphi2*t66
-        t68 = cphi2*t66
-        F_lower2_x = -m42*(aB2_x - phidd2*t68 + t58*t67)  # inertial force on lower2 (N)
-        t69 = aB2_y + g
-        F_lower2_y = -m42*(-t59*t66 - t60*t66 + t69)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t68 - t67*t69)  # inertial moment on lower2 about its pivot (N m)
+        t58 = (0.5)*l12
+        t59 = sphi1*t58
+        t60 = cphi1*t58
+        F_lower1_x = -m41*(aB1_x - phidd1*t60 + t49*t59)  # inertial force on lower1 (N)
+        t61 = aB1_y + g
+        F_lower1_y = -m41*(-t50*t58 - t51*t58 + t61)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t60 - t59*t61)  # inertial moment on lower1 about its pivot (N m)
+        t62 = (0.5)*l22
+        t63 = sphi2*t62
+        t64 = cphi2*t62
+        F_lower2_x = -m42*(aB2_x - phidd2*t64 + t54*t63)  # inertial force on lower2 (N)
+        t65 = aB2_y + g
+        F_lower2_y = -m42*(-t55*t62 - t56*t62 + t65)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t64 - t63*t65)  # inertial moment on lower2 about its pivot (N m)
         # Eqs. 40-41
-        t70 = (0.5)*l0
-        t71 = sa*t70
-        t72 = ca*t70
-        F_platform_x = -mN*(-alphadd*t72 + t36*t71 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t71 + g - t36*t72 - t37)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t71*(g + ydd) - t72*xdd)  # inertial moment on platform about its pivot (N m)
+        t66 = (0.5)*l0
+        t67 = sa*t66
+        t68 = ca*t66
+        F_platform_x = -mN*(-alphadd*t68 + t32*t67 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t67 + g - t32*t68 - t33)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t67*(g + ydd) - t68*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t73 = on11*t39
-        t74 = on12*t41
-        t75 = on21*t39
-        t76 = on22*t41
-        t77 = t17*(cphi1 + sphi1*t73 + sphi1*t74)
-        t78 = t18*(cphi2 + sphi2*t75 + sphi2*t76)
-        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*(t73 + t74) + F_upper2_y*(t75 + t76) - M_link1*t23 - M_link2*t27 - M_lower1*t77 - M_lower2*t78 - M_upper1*t77 - M_upper2*t78  # generalized force on x (N)
-        t79 = on11 + on12
-        t80 = on21 + on22
-        t81 = t43*(1.0 - t79)
-        t82 = t46*(1.0 - t80)
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t79 - F_upper2_y*t80 - M_lower1*t81 - M_lower2*t82 - M_upper1*t81 - M_upper2*t82  # generalized force on y (N)
-        t83 = t17*(-cphi1*t5 + sphi1*t2)
-        t84 = t18*(-cphi2*t11 + sphi2*t8)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t83 - M_lower2*t84 - M_platform - M_upper1*t83 - M_upper2*t84  # generalized force on alpha (N m)
+        t69 = on11*t35 + on12*t37
+        t70 = on21*t35 + on22*t37
+        t71 = t17*(cphi1 + sphi1*t69)
+        t72 = t18*(cphi2 + sphi2*t70)
+        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*t69 + F_upper2_y*t70 - M_link1*t23 - M_link2*t27 - M_lower1*t71 - M_lower2*t72 - M_upper1*t71 - M_upper2*t72  # generalized force on x (N)
+        t73 = on11 + on12
+        t74 = on21 + on22
+        t75 = t39*(1.0 - t73)
+        t76 = t42*(1.0 - t74)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t73 - F_upper2_y*t74 - M_lower1*t75 - M_lower2*t76 - M_upper1*t75 - M_upper2*t76  # generalized force on y (N)
+        t77 = t17*(-cphi1*t5 + sphi1*t2)
+        t78 = t18*(-cphi2*t11 + sphi2*t8)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t77 - M_lower2*t78 - M_platform - M_upper1*t77 - M_upper2*t78  # generalized force on alpha (N m)
         # outputs
         out_Q[0, i] = Q_x
         out_Q[1, i] = Q_y
@@ -428,16 +432,20 @@ def mass_matrix(p, theta, out_M):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t5  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t5 + on12*t5  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t5 + on22*t5  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t7 = 1.0/l1
         sphi1 = -BE1_x*t7  # sin(phi_1)
         cphi1 = BE1_y*t7  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t5  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -459,14 +467,17 @@ def mass_matrix(p, theta, out_M):
         t14 = sb2*t12
         qdd2_m0 = -t14  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t15 = on11*qdd1_m0
-        t16 = sphi1*t7
-        t17 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t7 - t15*t16 - t16*t17  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t18 = on21*qdd1_m0
-        t19 = sphi2*t8
-        t20 = on22*qdd2_m0
-        phidd2_m0 = cphi2*t8 - t18*t19 - t19*t20  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t15 = cphi1*t7
+        t16 = on11*qdd1_m0 + on12*qdd2_m0
+        t17 = sphi1*t7
+        phidd1_m0 = t15 - t16*t17  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t18 = cphi2*t8
+        t19 = on21*qdd1_m0 + on22*qdd2_m0
+        t20 = sphi2*t8
+        phidd2_m0 = t18 - t19*t20  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t16  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = t19  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -482,56 +493,53 @@ def mass_matrix(p, theta, out_M):
         # Eqs. 36-37
         t25 = (0.5)*phidd1_m0
         t26 = l11*sphi1
-        t27 = t15 + t17
-        F_upper1_y_m0 = -m31*(t25*t26 + t27)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t28 = m31*t26
-        t29 = (0.5)*t28
-        M_upper1_m0 = -I31*phidd1_m0 - t27*t29  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t30 = (0.5)*phidd2_m0
-        t31 = l21*sphi2
-        t32 = t18 + t20
-        F_upper2_y_m0 = -m32*(t30*t31 + t32)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t33 = m32*t31
-        t34 = (0.5)*t33
-        M_upper2_m0 = -I32*phidd2_m0 - t32*t34  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t25*t26)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t27 = m31*t26
+        t28 = (0.5)*t27
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t28  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t29 = (0.5)*phidd2_m0
+        t30 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t29*t30)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t31 = m32*t30
+        t32 = (0.5)*t31
+        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t32  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t35 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t25*t35 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t36 = l12*sphi1
-        F_lower1_y_m0 = m41*t25*t36  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t33 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t25*t33 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t34 = l12*sphi1
+        F_lower1_y_m0 = m41*t25*t34  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t37 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t30*t37 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t38 = l22*sphi2
-        F_lower2_y_m0 = m42*t30*t38  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t35 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t29*t35 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t36 = l22*sphi2
+        F_lower2_y_m0 = m42*t29*t36  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t39 = -mN
-        F_platform_x_m0 = t39  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t40 = (0.5)*l0*mN
-        t41 = ca*t40
-        M_platform_m0 = t41  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t37 = -mN
+        F_platform_x_m0 = t37  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t38 = (0.5)*l0*mN
+        t39 = ca*t38
+        M_platform_m0 = t39  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t42 = on11*t11
-        t43 = on12*t14
-        t44 = t42 + t43
-        t45 = on21*t11
-        t46 = on22*t14
-        t47 = t45 + t46
-        t48 = t7*(cphi1 + sphi1*t42 + sphi1*t43)
-        t49 = t8*(cphi2 + sphi2*t45 + sphi2*t46)
-        Q_x_m0 = F_link1_y_m0*sb1*t9 + F_link2_y_m0*sb2*t12 - F_lower1_x_m0 - F_lower2_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t9 + F_slider2_y_m0*sb2*t12 + F_upper1_y_m0*t44 + F_upper2_y_m0*t47 - M_link1_m0*t10 - M_link2_m0*t13 - M_lower1_m0*t48 - M_lower2_m0*t49 - M_upper1_m0*t48 - M_upper2_m0*t49  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t50 = on11 + on12
-        t51 = on21 + on22
-        t52 = t16*(1.0 - t50)
-        t53 = t19*(1.0 - t51)
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t50 - F_upper2_y_m0*t51 - M_lower1_m0*t52 - M_lower2_m0*t53 - M_upper1_m0*t52 - M_upper2_m0*t53  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t54 = t7*(-cphi1*t1 + sphi1*t0)
-        t55 = t8*(-cphi2*t3 + sphi2*t2)
-        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 + F_lower2_x_m0*t3 - F_lower2_y_m0*t2 - M_lower1_m0*t54 - M_lower2_m0*t55 - M_platform_m0 - M_upper1_m0*t54 - M_upper2_m0*t55  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t40 = on11*t11 + on12*t14
+        t41 = on21*t11 + on22*t14
+        t42 = t7*(cphi1 + sphi1*t40)
+        t43 = t8*(cphi2 + sphi2*t41)
+        Q_x_m0 = F_link1_y_m0*sb1*t9 + F_link2_y_m0*sb2*t12 - F_lower1_x_m0 - F_lower2_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t9 + F_slider2_y_m0*sb2*t12 + F_upper1_y_m0*t40 + F_upper2_y_m0*t41 - M_link1_m0*t10 - M_link2_m0*t13 - M_lower1_m0*t42 - M_lower2_m0*t43 - M_upper1_m0*t42 - M_upper2_m0*t43  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t44 = on11 + on12
+        t45 = on21 + on22
+        t46 = t17*(1.0 - t44)
+        t47 = t20*(1.0 - t45)
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t44 - F_upper2_y_m0*t45 - M_lower1_m0*t46 - M_lower2_m0*t47 - M_upper1_m0*t46 - M_upper2_m0*t47  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t48 = t7*(-cphi1*t1 + sphi1*t0)
+        t49 = t8*(-cphi2*t3 + sphi2*t2)
+        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 + F_lower2_x_m0*t3 - F_lower2_y_m0*t2 - M_lower1_m0*t48 - M_lower2_m0*t49 - M_platform_m0 - M_upper1_m0*t48 - M_upper2_m0*t49  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t16 - on12*t16 + sphi1*t7  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = -on21*t19 - on22*t19 + sphi2*t8  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t7 - t17*t44  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd2_m1 = sphi2*t8 - t20*t45  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t44  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t45  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -541,57 +549,57 @@ def mass_matrix(p, theta, out_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t24  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t56 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t26*t56 + t50)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t29*t50  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t57 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(t31*t57 + t51)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - t34*t51  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t50 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t26*t50)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t28  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t51 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t30*t51)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t32  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t35  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t36*t56 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t33  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t34*t50 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t37  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t38*t57 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t35  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t36*t51 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t39  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t58 = sa*t40
-        M_platform_m1 = t58  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t37  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t52 = sa*t38
+        M_platform_m1 = t52  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t9 + F_link2_y_m1*sb2*t12 - F_lower1_x_m1 - F_lower2_x_m1 + F_slider1_y_m1*sb1*t9 + F_slider2_y_m1*sb2*t12 + F_upper1_y_m1*t44 + F_upper2_y_m1*t47 - M_link1_m1*t10 - M_link2_m1*t13 - M_lower1_m1*t48 - M_lower2_m1*t49 - M_upper1_m1*t48 - M_upper2_m1*t49  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t50 - F_upper2_y_m1*t51 - M_lower1_m1*t52 - M_lower2_m1*t53 - M_upper1_m1*t52 - M_upper2_m1*t53  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 + F_lower2_x_m1*t3 - F_lower2_y_m1*t2 - M_lower1_m1*t54 - M_lower2_m1*t55 - M_platform_m1 - M_upper1_m1*t54 - M_upper2_m1*t55  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*sb1*t9 + F_link2_y_m1*sb2*t12 - F_lower1_x_m1 - F_lower2_x_m1 + F_slider1_y_m1*sb1*t9 + F_slider2_y_m1*sb2*t12 + F_upper1_y_m1*t40 + F_upper2_y_m1*t41 - M_link1_m1*t10 - M_link2_m1*t13 - M_lower1_m1*t42 - M_lower2_m1*t43 - M_upper1_m1*t42 - M_upper2_m1*t43  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t44 - F_upper2_y_m1*t45 - M_lower1_m1*t46 - M_lower2_m1*t47 - M_upper1_m1*t46 - M_upper2_m1*t47  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 + F_lower2_x_m1*t3 - F_lower2_y_m1*t2 - M_lower1_m1*t48 - M_lower2_m1*t49 - M_platform_m1 - M_upper1_m1*t48 - M_upper2_m1*t49  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t1  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t0  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB2_x_m2 = -t3  # acceleration of B2 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB2_y_m2 = t2  # acceleration of B2 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t7 + aB1_y_m2*t16  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*cphi2*t8 + aB2_y_m2*t19  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t15 + aB1_y_m2*t17  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd2_m2 = aB2_x_m2*t18 + aB2_y_m2*t20  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t59 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -t28*t59  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t53 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -t27*t53  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t60 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -t33*t60  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t54 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -t31*t54  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t35*t59)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t36*t59)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t35 - 0.5*aB1_y_m2*t36)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t37*t60)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t38*t60)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-0.5*aB2_x_m2*t37 - 0.5*aB2_y_m2*t38)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t33*t53)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t34*t53)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t33 - 0.5*aB1_y_m2*t34)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t35*t54)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t36*t54)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-0.5*aB2_x_m2*t35 - 0.5*aB2_y_m2*t36)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t41  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t58  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t39  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t52  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t44 + F_upper2_y_m2*t47 - M_lower1_m2*t48 - M_lower2_m2*t49 - M_upper1_m2*t48 - M_upper2_m2*t49  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t50 - F_upper2_y_m2*t51 - M_lower1_m2*t52 - M_lower2_m2*t53 - M_upper1_m2*t52 - M_upper2_m2*t53  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 + F_lower2_x_m2*t3 - F_lower2_y_m2*t2 - M_lower1_m2*t54 - M_lower2_m2*t55 - M_platform_m2 - M_upper1_m2*t54 - M_upper2_m2*t55  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t40 + F_upper2_y_m2*t41 - M_lower1_m2*t42 - M_lower2_m2*t43 - M_upper1_m2*t42 - M_upper2_m2*t43  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t44 - F_upper2_y_m2*t45 - M_lower1_m2*t46 - M_lower2_m2*t47 - M_upper1_m2*t46 - M_upper2_m2*t47  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 + F_lower2_x_m2*t3 - F_lower2_y_m2*t2 - M_lower1_m2*t48 - M_lower2_m2*t49 - M_platform_m2 - M_upper1_m2*t48 - M_upper2_m2*t49  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # outputs
         out_M[0, i] = Q_x_m0
         out_M[1, i] = Q_x_m1
@@ -692,16 +700,20 @@ def bias_forces(p, pd, theta, out_C):
         t16 = L2*cb2
         q2 = t16 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t17 = 1.0/l1
         sphi1 = -BE1_x*t17  # sin(phi_1)
         cphi1 = BE1_y*t17  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -730,107 +742,105 @@ def bias_forces(p, pd, theta, out_C):
         # Eq. 11
         t27 = t15*t24
         bd2 = t27*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         # Eq. 12
         t28 = sphi1*vB1_x
-        t29 = on11*qd1
-        t30 = on12*qd2
-        ld1 = cphi1*t29 + cphi1*t30 - cphi1*vB1_y + t28  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t28  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t31 = cphi1*vB1_x - sphi1*t29 - sphi1*t30 + sphi1*vB1_y
-        phid1 = t17*t31  # d phi_1/dt (rad/s)
+        t29 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t17*t29  # d phi_1/dt (rad/s)
         # Eq. 12
-        t32 = sphi2*vB2_x
-        t33 = on21*qd1
-        t34 = on22*qd2
-        ld2 = cphi2*t33 + cphi2*t34 - cphi2*vB2_y + t32  # strut 2 stretch rate (m/s)
+        t30 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t30  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t35 = cphi2*vB2_x - sphi2*t33 - sphi2*t34 + sphi2*vB2_y
-        phid2 = t18*t35  # d phi_2/dt (rad/s)
+        t31 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t18*t31  # d phi_2/dt (rad/s)
         # Eq. 26
-        t36 = (alphad*alphad)
-        aB1_x_c = b1y*sa*t36 - t0*t36  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB1_y_c = -t3*t36 - t36*t4  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB2_x_c = b2y*sa*t36 - t36*t6  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
-        aB2_y_c = -t10*t36 - t36*t9  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
+        t32 = (alphad*alphad)
+        aB1_x_c = b1y*sa*t32 - t0*t32  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB1_y_c = -t3*t32 - t32*t4  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB2_x_c = b2y*sa*t32 - t32*t6  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
+        aB2_y_c = -t10*t32 - t32*t9  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t37 = 1.0/(cb1*cb1)
-        bdd1_c = bd1*t12*t21*t37  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t33 = 1.0/(cb1*cb1)
+        bdd1_c = bd1*t12*t21*t33  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd1_c = -bd1*sb1*(t20*yd - t22*t37) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd1_c = -bd1*sb1*(t20*yd - t22*t33) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t38 = 1.0/(cb2*cb2)
-        bdd2_c = bd2*t15*t25*t38  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t34 = 1.0/(cb2*cb2)
+        bdd2_c = bd2*t15*t25*t34  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd2_c = -bd2*sb2*(t24*yd - t26*t38) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd2_c = -bd2*sb2*(t24*yd - t26*t34) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 30
-        t39 = on11*qdd1_c
-        t40 = sphi1*t17
-        t41 = on12*qdd2_c
-        phidd1_c = aB1_x_c*cphi1*t17 + aB1_y_c*sphi1*t17 + cphi1*phid1*t17*(-t29 - t30 + vB1_y) - phid1*t17*t28 - t39*t40 - t40*t41 - ld1*t31/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
-        t42 = on21*qdd1_c
-        t43 = sphi2*t18
-        t44 = on22*qdd2_c
-        phidd2_c = aB2_x_c*cphi2*t18 + aB2_y_c*sphi2*t18 + cphi2*phid2*t18*(-t33 - t34 + vB2_y) - phid2*t18*t32 - t42*t43 - t43*t44 - ld2*t35/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t35 = cphi1*t17
+        t36 = sphi1*t17
+        t37 = on11*qdd1_c + on12*qdd2_c
+        phidd1_c = aB1_x_c*t35 + aB1_y_c*t36 - phid1*t17*t28 + phid1*t35*(vB1_y - vE1_y) - t36*t37 - ld1*t29/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t38 = cphi2*t18
+        t39 = sphi2*t18
+        t40 = on21*qdd1_c + on22*qdd2_c
+        phidd2_c = aB2_x_c*t38 + aB2_y_c*t39 - phid2*t18*t30 + phid2*t38*(vB2_y - vE2_y) - t39*t40 - ld2*t31/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        # Eq. 31
+        aE1_y_c = t37  # acceleration of E_1 (m/s^2), at pddot = 0, g = 0
+        aE2_y_c = t40  # acceleration of E_2 (m/s^2), at pddot = 0, g = 0
         # Eqs. 32-33
         F_slider1_y_c = -m11*qdd1_c  # inertial force on slider1 (N), at pddot = 0, g = 0
         F_slider2_y_c = -m12*qdd2_c  # inertial force on slider2 (N), at pddot = 0, g = 0
         # Eqs. 34-35
-        t45 = (0.5)*L1*sb1
-        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t14 + bdd1_c*t45 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
-        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t45  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
-        t46 = (0.5)*L2*sb2
-        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t16 + bdd2_c*t46 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
-        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t46  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
+        t41 = (0.5)*L1*sb1
+        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t14 + bdd1_c*t41 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
+        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t41  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
+        t42 = (0.5)*L2*sb2
+        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t16 + bdd2_c*t42 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
+        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t42  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 36-37
-        t47 = (0.5)*l11
-        t48 = (phid1*phid1)
-        t49 = cphi1*t48
-        t50 = phidd1_c*sphi1
-        t51 = t39 + t41
-        F_upper1_y_c = -m31*(t47*t49 + t47*t50 + t51)  # inertial force on upper1 (N), at pddot = 0, g = 0
-        M_upper1_c = -I31*phidd1_c - m31*sphi1*t47*t51  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
-        t52 = (0.5)*l21
-        t53 = (phid2*phid2)
-        t54 = cphi2*t53
-        t55 = phidd2_c*sphi2
-        t56 = t42 + t44
-        F_upper2_y_c = -m32*(t52*t54 + t52*t55 + t56)  # inertial force on upper2 (N), at pddot = 0, g = 0
-        M_upper2_c = -I32*phidd2_c - m32*sphi2*t52*t56  # inertial moment on upper2 about its pivot (N m), at pddot = 0, g = 0
+        t43 = (0.5)*l11
+        t44 = (phid1*phid1)
+        t45 = cphi1*t44
+        t46 = phidd1_c*sphi1
+        F_upper1_y_c = -m31*(aE1_y_c + t43*t45 + t43*t46)  # inertial force on upper1 (N), at pddot = 0, g = 0
+        M_upper1_c = -I31*phidd1_c - aE1_y_c*m31*sphi1*t43  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
+        t47 = (0.5)*l21
+        t48 = (phid2*phid2)
+        t49 = cphi2*t48
+        t50 = phidd2_c*sphi2
+        F_upper2_y_c = -m32*(aE2_y_c + t47*t49 + t47*t50)  # inertial force on upper2 (N), at pddot = 0, g = 0
+        M_upper2_c = -I32*phidd2_c - aE2_y_c*m32*sphi2*t47  # inertial moment on upper2 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 38-39
-        t57 = (0.5)*l12
-        t58 = sphi1*t57
-        t59 = cphi1*t57
-        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t59 + t48*t58)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        F_lower1_y_c = -m41*(aB1_y_c - t49*t57 - t50*t57)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t59 - aB1_y_c*t58)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
-        t60 = (0.5)*l22
-        t61 = sphi2*t60
-        t62 = cphi2*t60
-        F_lower2_x_c = -m42*(aB2_x_c - phidd2_c*t62 + t53*t61)  # inertial force on lower2 (N), at pddot = 0, g = 0
-        F_lower2_y_c = -m42*(aB2_y_c - t54*t60 - t55*t60)  # inertial force on lower2 (N), at pddot = 0, g = 0
-        M_lower2_c = -I42*phidd2_c - m42*(-aB2_x_c*t62 - aB2_y_c*t61)  # inertial moment on lower2 about its pivot (N m), at pddot = 0, g = 0
+        t51 = (0.5)*l12
+        t52 = sphi1*t51
+        t53 = cphi1*t51
+        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t53 + t44*t52)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        F_lower1_y_c = -m41*(aB1_y_c - t45*t51 - t46*t51)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t53 - aB1_y_c*t52)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
+        t54 = (0.5)*l22
+        t55 = sphi2*t54
+        t56 = cphi2*t54
+        F_lower2_x_c = -m42*(aB2_x_c - phidd2_c*t56 + t48*t55)  # inertial force on lower2 (N), at pddot = 0, g = 0
+        F_lower2_y_c = -m42*(aB2_y_c - t49*t54 - t50*t54)  # inertial force on lower2 (N), at pddot = 0, g = 0
+        M_lower2_c = -I42*phidd2_c - m42*(-aB2_x_c*t56 - aB2_y_c*t55)  # inertial moment on lower2 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 40-41
-        t63 = (0.5)*l0*mN*t36
-        F_platform_x_c = -sa*t63  # inertial force on platform (N), at pddot = 0, g = 0
-        F_platform_y_c = ca*t63  # inertial force on platform (N), at pddot = 0, g = 0
+        t57 = (0.5)*l0*mN*t32
+        F_platform_x_c = -sa*t57  # inertial force on platform (N), at pddot = 0, g = 0
+        F_platform_y_c = ca*t57  # inertial force on platform (N), at pddot = 0, g = 0
         # Eq. 43
-        t64 = sb1*t20
-        t65 = on11*t64
-        t66 = sb2*t24
-        t67 = on12*t66
-        t68 = on21*t64
-        t69 = on22*t66
-        t70 = t17*(cphi1 + sphi1*t65 + sphi1*t67)
-        t71 = t18*(cphi2 + sphi2*t68 + sphi2*t69)
-        Q_x_c = F_link1_y_c*sb1*t20 + F_link2_y_c*sb2*t24 - F_lower1_x_c - F_lower2_x_c - F_platform_x_c + F_slider1_y_c*sb1*t20 + F_slider2_y_c*sb2*t24 + F_upper1_y_c*(t65 + t67) + F_upper2_y_c*(t68 + t69) - M_link1_c*t23 - M_link2_c*t27 - M_lower1_c*t70 - M_lower2_c*t71 - M_upper1_c*t70 - M_upper2_c*t71  # generalized force on x (N), at pddot = 0, g = 0
-        t72 = on11 + on12
-        t73 = on21 + on22
-        t74 = t40*(1.0 - t72)
-        t75 = t43*(1.0 - t73)
-        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_lower2_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t72 - F_upper2_y_c*t73 - M_lower1_c*t74 - M_lower2_c*t75 - M_upper1_c*t74 - M_upper2_c*t75  # generalized force on y (N), at pddot = 0, g = 0
-        t76 = t17*(-cphi1*t5 + sphi1*t2)
-        t77 = t18*(-cphi2*t11 + sphi2*t8)
-        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 + F_lower2_x_c*t11 - F_lower2_y_c*t8 - M_lower1_c*t76 - M_lower2_c*t77 - M_upper1_c*t76 - M_upper2_c*t77  # generalized force on alpha (N m), at pddot = 0, g = 0
+        t58 = sb1*t20
+        t59 = sb2*t24
+        t60 = on11*t58 + on12*t59
+        t61 = on21*t58 + on22*t59
+        t62 = t17*(cphi1 + sphi1*t60)
+        t63 = t18*(cphi2 + sphi2*t61)
+        Q_x_c = F_link1_y_c*sb1*t20 + F_link2_y_c*sb2*t24 - F_lower1_x_c - F_lower2_x_c - F_platform_x_c + F_slider1_y_c*sb1*t20 + F_slider2_y_c*sb2*t24 + F_upper1_y_c*t60 + F_upper2_y_c*t61 - M_link1_c*t23 - M_link2_c*t27 - M_lower1_c*t62 - M_lower2_c*t63 - M_upper1_c*t62 - M_upper2_c*t63  # generalized force on x (N), at pddot = 0, g = 0
+        t64 = on11 + on12
+        t65 = on21 + on22
+        t66 = t36*(1.0 - t64)
+        t67 = t39*(1.0 - t65)
+        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_lower2_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t64 - F_upper2_y_c*t65 - M_lower1_c*t66 - M_lower2_c*t67 - M_upper1_c*t66 - M_upper2_c*t67  # generalized force on y (N), at pddot = 0, g = 0
+        t68 = t17*(-cphi1*t5 + sphi1*t2)
+        t69 = t18*(-cphi2*t11 + sphi2*t8)
+        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 + F_lower2_x_c*t11 - F_lower2_y_c*t8 - M_lower1_c*t68 - M_lower2_c*t69 - M_upper1_c*t68 - M_upper2_c*t69  # generalized force on alpha (N m), at pddot = 0, g = 0
         # outputs
         out_C[0, i] = Q_x_c
         out_C[1, i] = Q_y_c
@@ -906,16 +916,20 @@ def gravity_forces(p, theta, out_G):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t5  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t5 + on12*t5  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t5 + on22*t5  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t7 = 1.0/l1
         sphi1 = -BE1_x*t7  # sin(phi_1)
         cphi1 = BE1_y*t7  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t5  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -955,23 +969,21 @@ def gravity_forces(p, theta, out_G):
         # Eq. 43
         t18 = 1.0/cb1
         t19 = sb1*t18
-        t20 = on11*t19
-        t21 = 1.0/cb2
-        t22 = sb2*t21
-        t23 = on12*t22
-        t24 = on21*t19
-        t25 = on22*t22
-        t26 = t7*(cphi1 + sphi1*t20 + sphi1*t23)
-        t27 = t8*(cphi2 + sphi2*t24 + sphi2*t25)
-        Q_x_g = F_link1_y_g*t19 + F_link2_y_g*t22 + F_slider1_y_g*t19 + F_slider2_y_g*t22 + F_upper1_y_g*(t20 + t23) + F_upper2_y_g*(t24 + t25) - M_link1_g*t18*t4 - M_link2_g*t21*t6 - M_lower1_g*t26 - M_lower2_g*t27 - M_upper1_g*t26 - M_upper2_g*t27  # generalized force on x (N), at pdot = 0, pddot = 0
-        t28 = on11 + on12
-        t29 = on21 + on22
-        t30 = sphi1*t7*(1.0 - t28)
-        t31 = sphi2*t8*(1.0 - t29)
-        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_lower2_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t28 - F_upper2_y_g*t29 - M_lower1_g*t30 - M_lower2_g*t31 - M_upper1_g*t30 - M_upper2_g*t31  # generalized force on y (N), at pdot = 0, pddot = 0
-        t32 = t7*(-cphi1*t1 + sphi1*t0)
-        t33 = t8*(-cphi2*t3 + sphi2*t2)
-        Q_alpha_g = -F_lower1_y_g*t0 - F_lower2_y_g*t2 - M_lower1_g*t32 - M_lower2_g*t33 - M_platform_g - M_upper1_g*t32 - M_upper2_g*t33  # generalized force on alpha (N m), at pdot = 0, pddot = 0
+        t20 = 1.0/cb2
+        t21 = sb2*t20
+        t22 = on11*t19 + on12*t21
+        t23 = on21*t19 + on22*t21
+        t24 = t7*(cphi1 + sphi1*t22)
+        t25 = t8*(cphi2 + sphi2*t23)
+        Q_x_g = F_link1_y_g*t19 + F_link2_y_g*t21 + F_slider1_y_g*t19 + F_slider2_y_g*t21 + F_upper1_y_g*t22 + F_upper2_y_g*t23 - M_link1_g*t18*t4 - M_link2_g*t20*t6 - M_lower1_g*t24 - M_lower2_g*t25 - M_upper1_g*t24 - M_upper2_g*t25  # generalized force on x (N), at pdot = 0, pddot = 0
+        t26 = on11 + on12
+        t27 = on21 + on22
+        t28 = sphi1*t7*(1.0 - t26)
+        t29 = sphi2*t8*(1.0 - t27)
+        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_lower2_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t26 - F_upper2_y_g*t27 - M_lower1_g*t28 - M_lower2_g*t29 - M_upper1_g*t28 - M_upper2_g*t29  # generalized force on y (N), at pdot = 0, pddot = 0
+        t30 = t7*(-cphi1*t1 + sphi1*t0)
+        t31 = t8*(-cphi2*t3 + sphi2*t2)
+        Q_alpha_g = -F_lower1_y_g*t0 - F_lower2_y_g*t2 - M_lower1_g*t30 - M_lower2_g*t31 - M_platform_g - M_upper1_g*t30 - M_upper2_g*t31  # generalized force on alpha (N m), at pdot = 0, pddot = 0
         # outputs
         out_G[0, i] = Q_x_g
         out_G[1, i] = Q_y_g

@@ -93,16 +93,20 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t0  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t0 + on12*t0  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t0 + on22*t0  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t1 = 1.0/l1
         sphi1 = -BE1_x*t1  # sin(phi_1)
         cphi1 = BE1_y*t1  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t0  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -176,16 +180,20 @@ def jacobian(p, theta, out_J):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t4  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t4 + on12*t4  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t4 + on22*t4  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t5 = 1.0/l1
         sphi1 = -BE1_x*t5  # sin(phi_1)
         cphi1 = BE1_y*t5  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t4  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -197,10 +205,10 @@ def jacobian(p, theta, out_J):
         J_q1_x = -t7  # dq1/dx (m/m)
         t8 = sb2/cb2
         J_q2_x = -t8  # dq2/dx (m/m)
-        J_l1_x = -cphi1*on11*t7 - cphi1*on12*t8 + sphi1  # dl1/dx (m/m)
+        J_l1_x = -cphi1*(on11*t7 + on12*t8) + sphi1  # dl1/dx (m/m)
         J_l1_y = cphi1*(on11 + on12 - 1.0)  # dl1/dy (m/m)
         J_l1_a = -cphi1*t0 - sphi1*t1  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*on21*t7 - cphi2*on22*t8 + sphi2  # dl2/dx (m/m)
+        J_l2_x = -cphi2*(on21*t7 + on22*t8) + sphi2  # dl2/dx (m/m)
         J_l2_y = cphi2*(on21 + on22 - 1.0)  # dl2/dy (m/m)
         J_l2_a = -cphi2*t2 - sphi2*t3  # dl2/dalpha (m/rad)
         # outputs

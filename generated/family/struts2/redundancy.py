@@ -153,16 +153,20 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         t16 = L2*cb2
         q2 = t16 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t17 = 1.0/l1
         sphi1 = -BE1_x*t17  # sin(phi_1)
         cphi1 = BE1_y*t17  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
@@ -191,198 +195,196 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         # Eq. 11
         t27 = t15*t24
         bd2 = t27*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         # Eq. 12
         t28 = sphi1*vB1_x
-        t29 = on11*qd1
-        t30 = on12*qd2
-        ld1 = cphi1*t29 + cphi1*t30 - cphi1*vB1_y + t28  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t28  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t31 = cphi1*vB1_x - sphi1*t29 - sphi1*t30 + sphi1*vB1_y
-        phid1 = t17*t31  # d phi_1/dt (rad/s)
+        t29 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t17*t29  # d phi_1/dt (rad/s)
         # Eq. 12
-        t32 = sphi2*vB2_x
-        t33 = on21*qd1
-        t34 = on22*qd2
-        ld2 = cphi2*t33 + cphi2*t34 - cphi2*vB2_y + t32  # strut 2 stretch rate (m/s)
+        t30 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t30  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t35 = cphi2*vB2_x - sphi2*t33 - sphi2*t34 + sphi2*vB2_y
-        phid2 = t18*t35  # d phi_2/dt (rad/s)
+        t31 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t18*t31  # d phi_2/dt (rad/s)
         # Eq. 15
-        t36 = sb1*t20
-        J_q1_x = -t36  # dq1/dx (m/m)
-        t37 = sb2*t24
-        J_q2_x = -t37  # dq2/dx (m/m)
-        t38 = on11*t36
-        t39 = on12*t37
-        J_l1_x = -cphi1*t38 - cphi1*t39 + sphi1  # dl1/dx (m/m)
-        t40 = on11 + on12
-        t41 = t40 - 1.0
-        J_l1_y = cphi1*t41  # dl1/dy (m/m)
+        t32 = sb1*t20
+        J_q1_x = -t32  # dq1/dx (m/m)
+        t33 = sb2*t24
+        J_q2_x = -t33  # dq2/dx (m/m)
+        t34 = on11*t32 + on12*t33
+        J_l1_x = -cphi1*t34 + sphi1  # dl1/dx (m/m)
+        t35 = on11 + on12
+        t36 = t35 - 1.0
+        J_l1_y = cphi1*t36  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t42 = on21*t36
-        t43 = on22*t37
-        J_l2_x = -cphi2*t42 - cphi2*t43 + sphi2  # dl2/dx (m/m)
-        t44 = on21 + on22
-        t45 = t44 - 1.0
-        J_l2_y = cphi2*t45  # dl2/dy (m/m)
+        t37 = on21*t32 + on22*t33
+        J_l2_x = -cphi2*t37 + sphi2  # dl2/dx (m/m)
+        t38 = on21 + on22
+        t39 = t38 - 1.0
+        J_l2_y = cphi2*t39  # dl2/dy (m/m)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
         # Eq. 26
-        t46 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t46 + t1*t46 + xdd  # acceleration of B1 (m/s^2)
-        t47 = -ydd
-        aB1_y = alphadd*t2 - t3*t46 - t4*t46 - t47  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t46*t6 + t46*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t46 - t46*t9 - t47  # acceleration of B2 (m/s^2)
+        t40 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t40 + t1*t40 + xdd  # acceleration of B1 (m/s^2)
+        t41 = -ydd
+        aB1_y = alphadd*t2 - t3*t40 - t4*t40 - t41  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t40*t6 + t40*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t40 - t40*t9 - t41  # acceleration of B2 (m/s^2)
         # Eq. 29
-        t48 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t12*t21*t48 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t42 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t12*t21*t42 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t20*yd - t22*t48) - bd1*xd - t36*xdd - t47  # slider 1 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t20*yd - t22*t42) - bd1*xd - t32*xdd - t41  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t49 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t15*t25*t49 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t43 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t15*t25*t43 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t24*yd - t26*t49) - bd2*xd - t37*xdd - t47  # slider 2 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t24*yd - t26*t43) - bd2*xd - t33*xdd - t41  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t50 = on11*qdd1
-        t51 = sphi1*t17
-        t52 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t17 + aB1_y*sphi1*t17 + cphi1*phid1*t17*(-t29 - t30 + vB1_y) - phid1*t17*t28 - t50*t51 - t51*t52 - ld1*t31/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t53 = on21*qdd1
-        t54 = sphi2*t18
-        t55 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t18 + aB2_y*sphi2*t18 + cphi2*phid2*t18*(-t33 - t34 + vB2_y) - phid2*t18*t32 - t53*t54 - t54*t55 - ld2*t35/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t44 = cphi1*t17
+        t45 = sphi1*t17
+        t46 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t44 + aB1_y*t45 - phid1*t17*t28 + phid1*t44*(vB1_y - vE1_y) - t45*t46 - ld1*t29/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t47 = cphi2*t18
+        t48 = sphi2*t18
+        t49 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t47 + aB2_y*t48 - phid2*t18*t30 + phid2*t47*(vB2_y - vE2_y) - t48*t49 - ld2*t31/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t46  # acceleration of E_1 (m/s^2)
+        aE2_y = t49  # acceleration of E_2 (m/s^2)
         # Eqs. 32-33
-        t56 = g + qdd1
-        F_slider1_y = -m11*t56  # inertial force on slider1 (N)
-        t57 = g + qdd2
-        F_slider2_y = -m12*t57  # inertial force on slider2 (N)
+        t50 = g + qdd1
+        F_slider1_y = -m11*t50  # inertial force on slider1 (N)
+        t51 = g + qdd2
+        F_slider2_y = -m12*t51  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t58 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t58 + t56)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t56*t58  # inertial moment on link1 about its pivot (N m)
-        t59 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t59 + t57)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t57*t59  # inertial moment on link2 about its pivot (N m)
+        t52 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t52 + t50)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t50*t52  # inertial moment on link1 about its pivot (N m)
+        t53 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t53 + t51)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t51*t53  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t60 = t50 + t52
-        t61 = g + t60
-        t62 = (0.5)*l11
-        t63 = (phid1*phid1)
-        t64 = cphi1*t63
-        t65 = phidd1*sphi1
+        t54 = aE1_y + g
+        t55 = (0.5)*l11
+        t56 = (phid1*phid1)
+        t57 = cphi1*t56
+        t58 = phidd1*sphi1
+        t59 = t55*t57 + t55*t58
+        F_upper1_y = -m31*(t54 + t59)  # inertial force on upper1 (N)
+        t60 = sphi1*t55
+        M_upper1 = -I31*phidd1 - m31*t54*t60  # inertial moment on upper1 about its pivot (N m)
+        t61 = aE2_y + g
+        t62 = (0.5)*l21
+        t63 = (phid2*phid2)
+        t64 = cphi2*t63
+        t65 = phidd2*sphi2
         t66 = t62*t64 + t62*t65
-        F_upper1_y = -m31*(t61 + t66)  # inertial force on upper1 (N)
-        t67 = sphi1*t62
-        M_upper1 = -I31*phidd1 - m31*t61*t67  # inertial moment on upper1 about its pivot (N m)
-        t68 = t53 + t55
-        t69 = g + t68
-        t70 = (0.5)*l21
-        t71 = (phid2*phid2)
-        t72 = cphi2*t71
-        t73 = phidd2*sphi2
-        t74 = t70*t72 + t70*t73
-        F_upper2_y = -m32*(t69 + t74)  # inertial force on upper2 (N)
-        t75 = sphi2*t70
-        M_upper2 = -I32*phidd2 - m32*t69*t75  # inertial moment on upper2 about its pivot (N m)
+        F_upper2_y = -m32*(t61 + t66)  # inertial force on upper2 (N)
+        t67 = sphi2*t62
+        M_upper2 = -I32*phidd2 - m32*t61*t67  # inertial moment on upper2 about its pivot (N m)
         # Eqs. 38-39
-        t76 = (0.5)*l12
-        t77 = sphi1*t76
-        t78 = cphi1*t76
-        t79 = aB1_x - phidd1*t78 + t63*t77
-        F_lower1_x = -m41*t79  # inertial force on lower1 (N)
-        t80 = t64*t76
-        t81 = t65*t76
-        t82 = aB1_y + g
-        F_lower1_y = -m41*(-t80 - t81 + t82)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t78 - t77*t82)  # inertial moment on lower1 about its pivot (N m)
-        t83 = (0.5)*l22
-        t84 = sphi2*t83
-        t85 = cphi2*t83
-        t86 = aB2_x - phidd2*t85 + t71*t84
-        F_lower2_x = -m42*t86  # inertial force on lower2 (N)
-        t87 = t72*t83
-        t88 = t73*t83
-        t89 = aB2_y + g
-        F_lower2_y = -m42*(-t87 - t88 + t89)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t85 - t84*t89)  # inertial moment on lower2 about its pivot (N m)
+        t68 = (0.5)*l12
+        t69 = sphi1*t68
+        t70 = cphi1*t68
+        t71 = aB1_x - phidd1*t70 + t56*t69
+        F_lower1_x = -m41*t71  # inertial force on lower1 (N)
+        t72 = t57*t68
+        t73 = t58*t68
+        t74 = aB1_y + g
+        F_lower1_y = -m41*(-t72 - t73 + t74)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t70 - t69*t74)  # inertial moment on lower1 about its pivot (N m)
+        t75 = (0.5)*l22
+        t76 = sphi2*t75
+        t77 = cphi2*t75
+        t78 = aB2_x - phidd2*t77 + t63*t76
+        F_lower2_x = -m42*t78  # inertial force on lower2 (N)
+        t79 = t64*t75
+        t80 = t65*t75
+        t81 = aB2_y + g
+        F_lower2_y = -m42*(-t79 - t80 + t81)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t77 - t76*t81)  # inertial moment on lower2 about its pivot (N m)
         # Eqs. 40-41
-        t90 = (0.5)*l0
-        t91 = sa*t90
-        t92 = ca*t90
-        F_platform_x = -mN*(-alphadd*t92 + t46*t91 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t91 + g - t46*t92 - t47)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t91*(g + ydd) - t92*xdd)  # inertial moment on platform about its pivot (N m)
+        t82 = (0.5)*l0
+        t83 = sa*t82
+        t84 = ca*t82
+        F_platform_x = -mN*(-alphadd*t84 + t40*t83 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t83 + g - t40*t84 - t41)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t83*(g + ydd) - t84*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t93 = t17*(cphi1 + sphi1*t38 + sphi1*t39)
-        t94 = t18*(cphi2 + sphi2*t42 + sphi2*t43)
-        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*(t38 + t39) + F_upper2_y*(t42 + t43) - M_link1*t23 - M_link2*t27 - M_lower1*t93 - M_lower2*t94 - M_upper1*t93 - M_upper2*t94  # generalized force on x (N)
-        t95 = -t41*t51
-        t96 = -t45*t54
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t40 - F_upper2_y*t44 - M_lower1*t95 - M_lower2*t96 - M_upper1*t95 - M_upper2*t96  # generalized force on y (N)
-        t97 = t17*(-cphi1*t5 + sphi1*t2)
-        t98 = t18*(-cphi2*t11 + sphi2*t8)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t97 - M_lower2*t98 - M_platform - M_upper1*t97 - M_upper2*t98  # generalized force on alpha (N m)
+        t85 = t17*(cphi1 + sphi1*t34)
+        t86 = t18*(cphi2 + sphi2*t37)
+        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*t34 + F_upper2_y*t37 - M_link1*t23 - M_link2*t27 - M_lower1*t85 - M_lower2*t86 - M_upper1*t85 - M_upper2*t86  # generalized force on x (N)
+        t87 = -t36*t45
+        t88 = -t39*t48
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t35 - F_upper2_y*t38 - M_lower1*t87 - M_lower2*t88 - M_upper1*t87 - M_upper2*t88  # generalized force on y (N)
+        t89 = t17*(-cphi1*t5 + sphi1*t2)
+        t90 = t18*(-cphi2*t11 + sphi2*t8)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t89 - M_lower2*t90 - M_platform - M_upper1*t89 - M_upper2*t90  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t99 = J_l1_x*w3
-        t100 = J_l2_x*w4
-        N01 = J_l1_y*t99 + J_l2_y*t100 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t99 + J_l2_a*t100  # J_a^T J_a, entry (0, 2)
+        t91 = J_l1_x*w3
+        t92 = J_l2_x*w4
+        N01 = J_l1_y*t91 + J_l2_y*t92 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t91 + J_l2_a*t92  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t101 = J_l1_a*w3
-        t102 = J_l2_a*w4
-        N12 = J_l1_y*t101 + J_l2_y*t102  # J_a^T J_a, entry (1, 2)
-        t103 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
-        N22 = t103  # J_a^T J_a, entry (2, 2)
-        t104 = (N12*N12)
-        t105 = N11*N22 - t104
-        t106 = -N01*N22 + N02*N12
-        t107 = N01*N12 - N02*N11
-        detN = N00*t105 + N01*t106 + N02*t107  # det(J_a^T J_a)
+        t93 = J_l1_a*w3
+        t94 = J_l2_a*w4
+        N12 = J_l1_y*t93 + J_l2_y*t94  # J_a^T J_a, entry (1, 2)
+        t95 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
+        N22 = t95  # J_a^T J_a, entry (2, 2)
+        t96 = (N12*N12)
+        t97 = N11*N22 - t96
+        t98 = -N01*N22 + N02*N12
+        t99 = N01*N12 - N02*N11
+        detN = N00*t97 + N01*t98 + N02*t99  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t105  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t106  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t107  # (J_a^T J_a)^-1, entry (0, 2)
-        t108 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t108)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t97  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t98  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t99  # (J_a^T J_a)^-1, entry (0, 2)
+        t100 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t100)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t109 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t109)  # (J_a^T J_a)^-1, entry (2, 2)
-        t110 = -Fx + Q_x
-        t111 = -Fy + Q_y
-        t112 = -Mz + Q_alpha
-        lam0 = Ninv00*t110 + Ninv01*t111 + Ninv02*t112  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t110 + Ninv11*t111 + Ninv12*t112  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t110 + Ninv12*t111 + Ninv22*t112  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t101 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t101)  # (J_a^T J_a)^-1, entry (2, 2)
+        t102 = -Fx + Q_x
+        t103 = -Fy + Q_y
+        t104 = -Mz + Q_alpha
+        lam0 = Ninv00*t102 + Ninv01*t103 + Ninv02*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t102 + Ninv11*t103 + Ninv12*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t102 + Ninv12*t103 + Ninv22*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
         tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t104 + 2.0*t108 + 2.0*t109)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t100 + 2.0*t101 + 2.0*t96)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 46
-        a_upper1_x = cphi1*phidd1*t62 - t63*t67  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = t60 + t66  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_x = cphi1*phidd1*t55 - t56*t60  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + t59  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        a_lower1_x = t79  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t80 - t81  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_x = t71  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t72 - t73  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
         # Eq. 48
-        t113 = 1.0/k
-        uJ1 = t113*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t105 = 1.0/k
+        uJ1 = t105*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        a_upper2_x = cphi2*phidd2*t70 - t71*t75  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = t68 + t74  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_x = cphi2*phidd2*t62 - t63*t67  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + t66  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        a_lower2_x = t86  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t87 - t88  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_x = t78  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t79 - t80  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
         # Eq. 48
-        uJ2 = t113*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t105*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # null space
         JNinv_q1_0 = J_q1_x*Ninv00 + Ninv01  # (J N^-1)[q1, 0]
         JNinv_q1_1 = J_q1_x*Ninv01 + Ninv11  # (J N^-1)[q1, 1]
@@ -407,16 +409,16 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         P_l1_l2 = -w3*w4*(JNinv_l1_0*J_l2_x + JNinv_l1_1*J_l2_y + JNinv_l1_2*J_l2_a)  # projector onto null(J_a^T), entry (l1, l2)
         P_l2_l2 = -(w4*w4)*(JNinv_l2_0*J_l2_x + JNinv_l2_1*J_l2_y + JNinv_l2_2*J_l2_a) + w4  # projector onto null(J_a^T), entry (l2, l2)
         # Eq. 49
-        t114 = 1.0/t103
-        t115 = 1.0/(E0*SA)
-        t116 = t114*t115
-        b_l1 = -l1*t101*t116  # d d_alpha / d tau_l1 (rad/N)
-        b_l2 = -l2*t102*t116  # d d_alpha / d tau_l2 (rad/N)
+        t106 = 1.0/t95
+        t107 = 1.0/(E0*SA)
+        t108 = t106*t107
+        b_l1 = -l1*t108*t93  # d d_alpha / d tau_l1 (rad/N)
+        b_l2 = -l2*t108*t94  # d d_alpha / d tau_l2 (rad/N)
         # Eq. 45
-        u0_1 = t115*(fs_lower1*t76 - fs_upper1*t62)  # axial deformation of strut 1 at tau = 0 (m)
-        u0_2 = t115*(fs_lower2*t83 - fs_upper2*t70)  # axial deformation of strut 2 at tau = 0 (m)
+        u0_1 = t107*(fs_lower1*t68 - fs_upper1*t55)  # axial deformation of strut 1 at tau = 0 (m)
+        u0_2 = t107*(fs_lower2*t75 - fs_upper2*t62)  # axial deformation of strut 2 at tau = 0 (m)
         # Eq. 49
-        a0 = t114*(t101*(u0_1 + uJ1) + t102*(u0_2 + uJ2))  # angular deformation of the platform at tau = 0 (rad)
+        a0 = t106*(t93*(u0_1 + uJ1) + t94*(u0_2 + uJ2))  # angular deformation of the platform at tau = 0 (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2

@@ -154,24 +154,30 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t19  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t19 + on12*t19  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t19 + on22*t19  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t19 + on32*t19  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t21 = 1.0/l1
         sphi1 = -BE1_x*t21  # sin(phi_1)
         cphi1 = BE1_y*t21  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t19  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t22 = 1.0/l2
         sphi2 = -BE2_x*t22  # sin(phi_2)
         cphi2 = BE2_y*t22  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t19  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
@@ -198,118 +204,120 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         qd2 = t27*t28  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t20*t27*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
         # Eq. 12
         t29 = sphi1*vB1_x
-        t30 = on11*qd1
-        t31 = on12*qd2
-        ld1 = cphi1*t30 + cphi1*t31 - cphi1*vB1_y + t29  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t29  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t32 = cphi1*vB1_x - sphi1*t30 - sphi1*t31 + sphi1*vB1_y
-        phid1 = t21*t32  # d phi_1/dt (rad/s)
+        t30 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t21*t30  # d phi_1/dt (rad/s)
         # Eq. 12
-        t33 = sphi2*vB2_x
-        t34 = on21*qd1
-        t35 = on22*qd2
-        ld2 = cphi2*t34 + cphi2*t35 - cphi2*vB2_y + t33  # strut 2 stretch rate (m/s)
+        t31 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t31  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t36 = cphi2*vB2_x - sphi2*t34 - sphi2*t35 + sphi2*vB2_y
-        phid2 = t22*t36  # d phi_2/dt (rad/s)
+        t32 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t22*t32  # d phi_2/dt (rad/s)
         # Eq. 12
-        t37 = sphi3*vB3_x
-        t38 = on31*qd1
-        t39 = on32*qd2
-        ld3 = cphi3*t38 + cphi3*t39 - cphi3*vB3_y + t37  # strut 3 stretch rate (m/s)
+        t33 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t33  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t40 = cphi3*vB3_x - sphi3*t38 - sphi3*t39 + sphi3*vB3_y
-        phid3 = t23*t40  # d phi_3/dt (rad/s)
+        t34 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t23*t34  # d phi_3/dt (rad/s)
         # Eq. 15
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
         # Eq. 26
-        t41 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t41 + t1*t41 + xdd  # acceleration of B1 (m/s^2)
-        t42 = -ydd
-        aB1_y = alphadd*t2 - t3*t41 - t4*t41 - t42  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t41*t6 + t41*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t41 - t41*t9 - t42  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t41 + t13*t41 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t41 - t16*t41 - t42  # acceleration of B3 (m/s^2)
+        t35 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t35 + t1*t35 + xdd  # acceleration of B1 (m/s^2)
+        t36 = -ydd
+        aB1_y = alphadd*t2 - t3*t35 - t35*t4 - t36  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t35*t6 + t35*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t35 - t35*t9 - t36  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t35 + t13*t35 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t35 - t16*t35 - t36  # acceleration of B3 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t25*yd - t26/(cb1*cb1)) - bd1*xd - sb1*t25*xdd - t42  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t27*yd - t28/(cb2*cb2)) - bd2*xd - sb2*t27*xdd - t42  # slider 2 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t25*yd - t26/(cb1*cb1)) - bd1*xd - sb1*t25*xdd - t36  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t27*yd - t28/(cb2*cb2)) - bd2*xd - sb2*t27*xdd - t36  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t43 = on11*qdd1
-        t44 = sphi1*t21
-        t45 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t21 + aB1_y*sphi1*t21 + cphi1*phid1*t21*(-t30 - t31 + vB1_y) - phid1*t21*t29 - t43*t44 - t44*t45 - ld1*t32/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t46 = on21*qdd1
-        t47 = sphi2*t22
-        t48 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t22 + aB2_y*sphi2*t22 + cphi2*phid2*t22*(-t34 - t35 + vB2_y) - phid2*t22*t33 - t46*t47 - t47*t48 - ld2*t36/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t49 = on31*qdd1
-        t50 = sphi3*t23
-        t51 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t23 + aB3_y*sphi3*t23 + cphi3*phid3*t23*(-t38 - t39 + vB3_y) - phid3*t23*t37 - t49*t50 - t50*t51 - ld3*t40/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t37 = cphi1*t21
+        t38 = sphi1*t21
+        t39 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t37 + aB1_y*t38 - phid1*t21*t29 + phid1*t37*(vB1_y - vE1_y) - t38*t39 - ld1*t30/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t40 = cphi2*t22
+        t41 = sphi2*t22
+        t42 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t40 + aB2_y*t41 - phid2*t22*t31 + phid2*t40*(vB2_y - vE2_y) - t41*t42 - ld2*t32/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t43 = cphi3*t23
+        t44 = sphi3*t23
+        t45 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t43 + aB3_y*t44 - phid3*t23*t33 + phid3*t43*(vB3_y - vE3_y) - t44*t45 - ld3*t34/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t39  # acceleration of E_1 (m/s^2)
+        aE2_y = t42  # acceleration of E_2 (m/s^2)
+        aE3_y = t45  # acceleration of E_3 (m/s^2)
         # Eq. 46
-        t52 = (0.5)*l11
-        t53 = cphi1*t52
-        t54 = (phid1*phid1)
-        t55 = sphi1*t52
-        a_upper1_x = phidd1*t53 - t54*t55  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = phidd1*t55 + t43 + t45 + t53*t54  # acceleration of the centre of upper part 1 (m/s^2)
+        t46 = (0.5)*l11
+        t47 = cphi1*t46
+        t48 = (phid1*phid1)
+        t49 = sphi1*t46
+        a_upper1_x = phidd1*t47 - t48*t49  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + phidd1*t49 + t47*t48  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        t56 = (0.5)*l12
-        t57 = t54*t56
-        t58 = phidd1*t56
-        a_lower1_x = aB1_x - cphi1*t58 + sphi1*t57  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t57 - sphi1*t58  # acceleration of the centre of lower part 1 (m/s^2)
+        t50 = (0.5)*l12
+        t51 = t48*t50
+        t52 = phidd1*t50
+        a_lower1_x = aB1_x - cphi1*t52 + sphi1*t51  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t51 - sphi1*t52  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t59 = 1.0/(E0*SA)
-        u1 = t59*((0.5)*fs_lower1*l12 - fs_upper1*t52 - l1*tau3)  # axial deformation of strut 1 (m)
+        t53 = 1.0/(E0*SA)
+        u1 = t53*((0.5)*fs_lower1*l12 - fs_upper1*t46 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t60 = 1.0/k
-        uJ1 = t60*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t54 = 1.0/k
+        uJ1 = t54*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        t61 = (0.5)*l21
-        t62 = cphi2*t61
-        t63 = (phid2*phid2)
-        t64 = sphi2*t61
-        a_upper2_x = phidd2*t62 - t63*t64  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = phidd2*t64 + t46 + t48 + t62*t63  # acceleration of the centre of upper part 2 (m/s^2)
+        t55 = (0.5)*l21
+        t56 = cphi2*t55
+        t57 = (phid2*phid2)
+        t58 = sphi2*t55
+        a_upper2_x = phidd2*t56 - t57*t58  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + phidd2*t58 + t56*t57  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        t65 = (0.5)*l22
-        t66 = t63*t65
-        t67 = phidd2*t65
-        a_lower2_x = aB2_x - cphi2*t67 + sphi2*t66  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t66 - sphi2*t67  # acceleration of the centre of lower part 2 (m/s^2)
+        t59 = (0.5)*l22
+        t60 = t57*t59
+        t61 = phidd2*t59
+        a_lower2_x = aB2_x - cphi2*t61 + sphi2*t60  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - cphi2*t60 - sphi2*t61  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t59*((0.5)*fs_lower2*l22 - fs_upper2*t61 - l2*tau4)  # axial deformation of strut 2 (m)
+        u2 = t53*((0.5)*fs_lower2*l22 - fs_upper2*t55 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t60*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t54*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 46
-        t68 = (0.5)*l31
-        t69 = cphi3*t68
-        t70 = (phid3*phid3)
-        t71 = sphi3*t68
-        a_upper3_x = phidd3*t69 - t70*t71  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = phidd3*t71 + t49 + t51 + t69*t70  # acceleration of the centre of upper part 3 (m/s^2)
+        t62 = (0.5)*l31
+        t63 = cphi3*t62
+        t64 = (phid3*phid3)
+        t65 = sphi3*t62
+        a_upper3_x = phidd3*t63 - t64*t65  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = aE3_y + phidd3*t65 + t63*t64  # acceleration of the centre of upper part 3 (m/s^2)
         # Eq. 47
-        t72 = (0.5)*l32
-        t73 = t70*t72
-        t74 = phidd3*t72
-        a_lower3_x = aB3_x - cphi3*t74 + sphi3*t73  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - cphi3*t73 - sphi3*t74  # acceleration of the centre of lower part 3 (m/s^2)
+        t66 = (0.5)*l32
+        t67 = t64*t66
+        t68 = phidd3*t66
+        a_lower3_x = aB3_x - cphi3*t68 + sphi3*t67  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - cphi3*t67 - sphi3*t68  # acceleration of the centre of lower part 3 (m/s^2)
         # Eq. 45
         fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
         fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t59*((0.5)*fs_lower3*l32 - fs_upper3*t68 - l3*tau5)  # axial deformation of strut 3 (m)
+        u3 = t53*((0.5)*fs_lower3*l32 - fs_upper3*t62 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t60*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t54*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5)  # angular deformation of the platform (rad)
         # outputs

@@ -170,24 +170,30 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t22 = L2*cb2
         q2 = t22 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t19  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t19 + on12*t19  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t19 + on22*t19  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t19 + on32*t19  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t23 = 1.0/l1
         sphi1 = -BE1_x*t23  # sin(phi_1)
         cphi1 = BE1_y*t23  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t19  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t24 = 1.0/l2
         sphi2 = -BE2_x*t24  # sin(phi_2)
         cphi2 = BE2_y*t24  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t19  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
@@ -211,18 +217,22 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t33 = -t32
         qdd2_m0 = t33  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t34 = on11*qdd1_m0
-        t35 = sphi1*t23
-        t36 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t23 - t34*t35 - t35*t36  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t37 = on21*qdd1_m0
-        t38 = sphi2*t24
-        t39 = on22*qdd2_m0
-        phidd2_m0 = cphi2*t24 - t37*t38 - t38*t39  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t40 = on31*qdd1_m0
-        t41 = sphi3*t25
-        t42 = on32*qdd2_m0
-        phidd3_m0 = cphi3*t25 - t40*t41 - t41*t42  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t34 = cphi1*t23
+        t35 = on11*qdd1_m0 + on12*qdd2_m0
+        t36 = sphi1*t23
+        phidd1_m0 = t34 - t35*t36  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t37 = cphi2*t24
+        t38 = on21*qdd1_m0 + on22*qdd2_m0
+        t39 = sphi2*t24
+        phidd2_m0 = t37 - t38*t39  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t40 = cphi3*t25
+        t41 = on31*qdd1_m0 + on32*qdd2_m0
+        t42 = sphi3*t25
+        phidd3_m0 = t40 - t41*t42  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t35  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = t38  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE3_y_m0 = t41  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -238,79 +248,74 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eqs. 36-37
         t47 = (0.5)*phidd1_m0
         t48 = l11*sphi1
-        t49 = t34 + t36
-        F_upper1_y_m0 = -m31*(t47*t48 + t49)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t50 = (0.5)*t48
-        t51 = m31*t50
-        M_upper1_m0 = -I31*phidd1_m0 - t49*t51  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t52 = (0.5)*phidd2_m0
-        t53 = l21*sphi2
-        t54 = t37 + t39
-        F_upper2_y_m0 = -m32*(t52*t53 + t54)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t55 = (0.5)*t53
-        t56 = m32*t55
-        M_upper2_m0 = -I32*phidd2_m0 - t54*t56  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t57 = (0.5)*phidd3_m0
-        t58 = l31*sphi3
-        t59 = t40 + t42
-        F_upper3_y_m0 = -m33*(t57*t58 + t59)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t60 = (0.5)*t58
-        t61 = m33*t60
-        M_upper3_m0 = -I33*phidd3_m0 - t59*t61  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t47*t48)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t49 = (0.5)*t48
+        t50 = m31*t49
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t50  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t51 = (0.5)*phidd2_m0
+        t52 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t51*t52)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t53 = (0.5)*t52
+        t54 = m32*t53
+        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t54  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t55 = (0.5)*phidd3_m0
+        t56 = l31*sphi3
+        F_upper3_y_m0 = -m33*(aE3_y_m0 + t55*t56)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t57 = (0.5)*t56
+        t58 = m33*t57
+        M_upper3_m0 = -I33*phidd3_m0 - aE3_y_m0*t58  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t62 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t47*t62 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t63 = l12*sphi1
-        F_lower1_y_m0 = m41*t47*t63  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t59 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t47*t59 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t60 = l12*sphi1
+        F_lower1_y_m0 = m41*t47*t60  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t64 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t52*t64 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t65 = l22*sphi2
-        F_lower2_y_m0 = m42*t52*t65  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t61 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t51*t61 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t62 = l22*sphi2
+        F_lower2_y_m0 = m42*t51*t62  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t66 = cphi3*l32
-        F_lower3_x_m0 = -m43*(-t57*t66 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t67 = l32*sphi3
-        F_lower3_y_m0 = m43*t57*t67  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t63 = cphi3*l32
+        F_lower3_x_m0 = -m43*(-t55*t63 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t64 = l32*sphi3
+        F_lower3_y_m0 = m43*t55*t64  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower3_m0 = -I43*phidd3_m0 + (0.5)*cphi3*l32*m43  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t68 = -mN
-        F_platform_x_m0 = t68  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t69 = (0.5)*l0*mN
-        t70 = ca*t69
-        M_platform_m0 = t70  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t65 = -mN
+        F_platform_x_m0 = t65  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t66 = (0.5)*l0*mN
+        t67 = ca*t66
+        M_platform_m0 = t67  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t71 = on11*t28
-        t72 = on12*t32
-        t73 = t71 + t72
-        t74 = on21*t28
-        t75 = on22*t32
-        t76 = t74 + t75
-        t77 = on31*t28
-        t78 = on32*t32
-        t79 = t77 + t78
-        t80 = t23*(cphi1 + sphi1*t71 + sphi1*t72)
-        t81 = t24*(cphi2 + sphi2*t74 + sphi2*t75)
-        t82 = t25*(cphi3 + sphi3*t77 + sphi3*t78)
-        Q_x_m0 = F_link1_y_m0*sb1*t26 + F_link2_y_m0*sb2*t30 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t26 + F_slider2_y_m0*sb2*t30 + F_upper1_y_m0*t73 + F_upper2_y_m0*t76 + F_upper3_y_m0*t79 - M_link1_m0*t27 - M_link2_m0*t31 - M_lower1_m0*t80 - M_lower2_m0*t81 - M_lower3_m0*t82 - M_upper1_m0*t80 - M_upper2_m0*t81 - M_upper3_m0*t82  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t83 = on11 + on12
-        t84 = on21 + on22
-        t85 = on31 + on32
-        t86 = t83 - 1.0
-        t87 = -t35*t86
-        t88 = t84 - 1.0
-        t89 = -t38*t88
-        t90 = t85 - 1.0
-        t91 = -t41*t90
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t83 - F_upper2_y_m0*t84 - F_upper3_y_m0*t85 - M_lower1_m0*t87 - M_lower2_m0*t89 - M_lower3_m0*t91 - M_upper1_m0*t87 - M_upper2_m0*t89 - M_upper3_m0*t91  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t92 = t23*(-cphi1*t5 + sphi1*t2)
-        t93 = t24*(-cphi2*t11 + sphi2*t8)
-        t94 = t25*(-cphi3*t17 + sphi3*t14)
-        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 - M_lower1_m0*t92 - M_lower2_m0*t93 - M_lower3_m0*t94 - M_platform_m0 - M_upper1_m0*t92 - M_upper2_m0*t93 - M_upper3_m0*t94  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t68 = on11*t28 + on12*t32
+        t69 = on21*t28 + on22*t32
+        t70 = on31*t28 + on32*t32
+        t71 = t23*(cphi1 + sphi1*t68)
+        t72 = t24*(cphi2 + sphi2*t69)
+        t73 = t25*(cphi3 + sphi3*t70)
+        Q_x_m0 = F_link1_y_m0*sb1*t26 + F_link2_y_m0*sb2*t30 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t26 + F_slider2_y_m0*sb2*t30 + F_upper1_y_m0*t68 + F_upper2_y_m0*t69 + F_upper3_y_m0*t70 - M_link1_m0*t27 - M_link2_m0*t31 - M_lower1_m0*t71 - M_lower2_m0*t72 - M_lower3_m0*t73 - M_upper1_m0*t71 - M_upper2_m0*t72 - M_upper3_m0*t73  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t74 = on11 + on12
+        t75 = on21 + on22
+        t76 = on31 + on32
+        t77 = t74 - 1.0
+        t78 = -t36*t77
+        t79 = t75 - 1.0
+        t80 = -t39*t79
+        t81 = t76 - 1.0
+        t82 = -t42*t81
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t74 - F_upper2_y_m0*t75 - F_upper3_y_m0*t76 - M_lower1_m0*t78 - M_lower2_m0*t80 - M_lower3_m0*t82 - M_upper1_m0*t78 - M_upper2_m0*t80 - M_upper3_m0*t82  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t83 = t23*(-cphi1*t5 + sphi1*t2)
+        t84 = t24*(-cphi2*t11 + sphi2*t8)
+        t85 = t25*(-cphi3*t17 + sphi3*t14)
+        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 - M_lower1_m0*t83 - M_lower2_m0*t84 - M_lower3_m0*t85 - M_platform_m0 - M_upper1_m0*t83 - M_upper2_m0*t84 - M_upper3_m0*t85  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t35 - on12*t35 + sphi1*t23  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = -on21*t38 - on22*t38 + sphi2*t24  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd3_m1 = -on31*t41 - on32*t41 + sphi3*t25  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t23 - t36*t74  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd2_m1 = sphi2*t24 - t39*t75  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd3_m1 = sphi3*t25 - t42*t76  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t74  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t75  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE3_y_m1 = t76  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -320,33 +325,33 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t46  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t95 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t48*t95 + t83)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t51*t83  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t96 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(t53*t96 + t84)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - t56*t84  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t97 = (0.5)*phidd3_m1
-        F_upper3_y_m1 = -m33*(t58*t97 + t85)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper3_m1 = -I33*phidd3_m1 - t61*t85  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t86 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t48*t86)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t50  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t87 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t52*t87)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t54  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t88 = (0.5)*phidd3_m1
+        F_upper3_y_m1 = -m33*(aE3_y_m1 + t56*t88)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t58  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t62  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t63*t95 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t59  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t60*t86 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t64  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t65*t96 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t61  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t62*t87 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t66  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_y_m1 = -m43*(-t67*t97 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t63  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_y_m1 = -m43*(-t64*t88 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower3_m1 = -I43*phidd3_m1 + (0.5)*l32*m43*sphi3  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t68  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t98 = sa*t69
-        M_platform_m1 = t98  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t65  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t89 = sa*t66
+        M_platform_m1 = t89  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t26 + F_link2_y_m1*sb2*t30 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 + F_slider1_y_m1*sb1*t26 + F_slider2_y_m1*sb2*t30 + F_upper1_y_m1*t73 + F_upper2_y_m1*t76 + F_upper3_y_m1*t79 - M_link1_m1*t27 - M_link2_m1*t31 - M_lower1_m1*t80 - M_lower2_m1*t81 - M_lower3_m1*t82 - M_upper1_m1*t80 - M_upper2_m1*t81 - M_upper3_m1*t82  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t83 - F_upper2_y_m1*t84 - F_upper3_y_m1*t85 - M_lower1_m1*t87 - M_lower2_m1*t89 - M_lower3_m1*t91 - M_upper1_m1*t87 - M_upper2_m1*t89 - M_upper3_m1*t91  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 - M_lower1_m1*t92 - M_lower2_m1*t93 - M_lower3_m1*t94 - M_platform_m1 - M_upper1_m1*t92 - M_upper2_m1*t93 - M_upper3_m1*t94  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*sb1*t26 + F_link2_y_m1*sb2*t30 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 + F_slider1_y_m1*sb1*t26 + F_slider2_y_m1*sb2*t30 + F_upper1_y_m1*t68 + F_upper2_y_m1*t69 + F_upper3_y_m1*t70 - M_link1_m1*t27 - M_link2_m1*t31 - M_lower1_m1*t71 - M_lower2_m1*t72 - M_lower3_m1*t73 - M_upper1_m1*t71 - M_upper2_m1*t72 - M_upper3_m1*t73  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t74 - F_upper2_y_m1*t75 - F_upper3_y_m1*t76 - M_lower1_m1*t78 - M_lower2_m1*t80 - M_lower3_m1*t82 - M_upper1_m1*t78 - M_upper2_m1*t80 - M_upper3_m1*t82  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 - M_lower1_m1*t83 - M_lower2_m1*t84 - M_lower3_m1*t85 - M_platform_m1 - M_upper1_m1*t83 - M_upper2_m1*t84 - M_upper3_m1*t85  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t5  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t2  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
@@ -355,192 +360,191 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         aB3_x_m2 = -t17  # acceleration of B3 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB3_y_m2 = t14  # acceleration of B3 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t23 + aB1_y_m2*t35  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*cphi2*t24 + aB2_y_m2*t38  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd3_m2 = aB3_x_m2*cphi3*t25 + aB3_y_m2*t41  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t34 + aB1_y_m2*t36  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd2_m2 = aB2_x_m2*t37 + aB2_y_m2*t39  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd3_m2 = aB3_x_m2*t40 + aB3_y_m2*t42  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t99 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -m31*t48*t99  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t90 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t48*t90  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t100 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -m32*t100*t53  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t91 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -m32*t52*t91  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t101 = (0.5)*phidd3_m2
-        F_upper3_y_m2 = -m33*t101*t58  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t92 = (0.5)*phidd3_m2
+        F_upper3_y_m2 = -m33*t56*t92  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper3_m2 = -I33*phidd3_m2  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t62*t99)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t63*t99)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t102 = (0.5)*t62
-        t103 = (0.5)*t63
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t102 - aB1_y_m2*t103)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t100*t64)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t100*t65)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t104 = (0.5)*t64
-        t105 = (0.5)*t65
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t104 - aB2_y_m2*t105)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_x_m2 = -m43*(aB3_x_m2 - t101*t66)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_y_m2 = -m43*(aB3_y_m2 - t101*t67)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t106 = (0.5)*t66
-        t107 = (0.5)*t67
-        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t106 - aB3_y_m2*t107)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t59*t90)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t60*t90)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t93 = (0.5)*t59
+        t94 = (0.5)*t60
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t93 - aB1_y_m2*t94)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t61*t91)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t62*t91)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t95 = (0.5)*t61
+        t96 = (0.5)*t62
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t95 - aB2_y_m2*t96)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_x_m2 = -m43*(aB3_x_m2 - t63*t92)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_y_m2 = -m43*(aB3_y_m2 - t64*t92)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t97 = (0.5)*t63
+        t98 = (0.5)*t64
+        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t97 - aB3_y_m2*t98)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t70  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t98  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t67  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t89  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t73 + F_upper2_y_m2*t76 + F_upper3_y_m2*t79 - M_lower1_m2*t80 - M_lower2_m2*t81 - M_lower3_m2*t82 - M_upper1_m2*t80 - M_upper2_m2*t81 - M_upper3_m2*t82  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t83 - F_upper2_y_m2*t84 - F_upper3_y_m2*t85 - M_lower1_m2*t87 - M_lower2_m2*t89 - M_lower3_m2*t91 - M_upper1_m2*t87 - M_upper2_m2*t89 - M_upper3_m2*t91  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 - M_lower1_m2*t92 - M_lower2_m2*t93 - M_lower3_m2*t94 - M_platform_m2 - M_upper1_m2*t92 - M_upper2_m2*t93 - M_upper3_m2*t94  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t68 + F_upper2_y_m2*t69 + F_upper3_y_m2*t70 - M_lower1_m2*t71 - M_lower2_m2*t72 - M_lower3_m2*t73 - M_upper1_m2*t71 - M_upper2_m2*t72 - M_upper3_m2*t73  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t74 - F_upper2_y_m2*t75 - F_upper3_y_m2*t76 - M_lower1_m2*t78 - M_lower2_m2*t80 - M_lower3_m2*t82 - M_upper1_m2*t78 - M_upper2_m2*t80 - M_upper3_m2*t82  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 - M_lower1_m2*t83 - M_lower2_m2*t84 - M_lower3_m2*t85 - M_platform_m2 - M_upper1_m2*t83 - M_upper2_m2*t84 - M_upper3_m2*t85  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 9
-        t108 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t108  # velocity of B1 (m/s)
+        t99 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t99  # velocity of B1 (m/s)
         vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t108  # velocity of B2 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t99  # velocity of B2 (m/s)
         vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t108  # velocity of B3 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t99  # velocity of B3 (m/s)
         vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
         # Eq. 10
-        t109 = sb1*xd
-        t110 = cb1*yd - t109
-        qd1 = t110*t26  # slider 1 rate (m/s)
+        t100 = sb1*xd
+        t101 = cb1*yd - t100
+        qd1 = t101*t26  # slider 1 rate (m/s)
         # Eq. 11
         bd1 = t27*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t111 = sb2*xd
-        t112 = cb2*yd - t111
-        qd2 = t112*t30  # slider 2 rate (m/s)
+        t102 = sb2*xd
+        t103 = cb2*yd - t102
+        qd2 = t103*t30  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t31*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
         # Eq. 12
-        t113 = on11*qd1
-        t114 = on12*qd2
-        ld1 = cphi1*t113 + cphi1*t114 - cphi1*vB1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t115 = cphi1*vB1_x - sphi1*t113 - sphi1*t114 + sphi1*vB1_y
-        phid1 = t115*t23  # d phi_1/dt (rad/s)
+        t104 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t104*t23  # d phi_1/dt (rad/s)
         # Eq. 12
-        t116 = on21*qd1
-        t117 = on22*qd2
-        ld2 = cphi2*t116 + cphi2*t117 - cphi2*vB2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t118 = cphi2*vB2_x - sphi2*t116 - sphi2*t117 + sphi2*vB2_y
-        phid2 = t118*t24  # d phi_2/dt (rad/s)
+        t105 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t105*t24  # d phi_2/dt (rad/s)
         # Eq. 12
-        t119 = on31*qd1
-        t120 = on32*qd2
-        ld3 = cphi3*t119 + cphi3*t120 - cphi3*vB3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t121 = cphi3*vB3_x - sphi3*t119 - sphi3*t120 + sphi3*vB3_y
-        phid3 = t121*t25  # d phi_3/dt (rad/s)
+        t106 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t106*t25  # d phi_3/dt (rad/s)
         # Eq. 26
-        t122 = (alphad*alphad)
-        aB1_x_h = b1y*sa*t122 - t0*t122  # acceleration of B1 (m/s^2), at pddot = 0
-        aB1_y_h = -t122*t3 - t122*t4  # acceleration of B1 (m/s^2), at pddot = 0
-        aB2_x_h = b2y*sa*t122 - t122*t6  # acceleration of B2 (m/s^2), at pddot = 0
-        aB2_y_h = -t10*t122 - t122*t9  # acceleration of B2 (m/s^2), at pddot = 0
-        aB3_x_h = b3y*sa*t122 - t12*t122  # acceleration of B3 (m/s^2), at pddot = 0
-        aB3_y_h = -t122*t15 - t122*t16  # acceleration of B3 (m/s^2), at pddot = 0
+        t107 = (alphad*alphad)
+        aB1_x_h = b1y*sa*t107 - t0*t107  # acceleration of B1 (m/s^2), at pddot = 0
+        aB1_y_h = -t107*t3 - t107*t4  # acceleration of B1 (m/s^2), at pddot = 0
+        aB2_x_h = b2y*sa*t107 - t107*t6  # acceleration of B2 (m/s^2), at pddot = 0
+        aB2_y_h = -t10*t107 - t107*t9  # acceleration of B2 (m/s^2), at pddot = 0
+        aB3_x_h = b3y*sa*t107 - t107*t12  # acceleration of B3 (m/s^2), at pddot = 0
+        aB3_y_h = -t107*t15 - t107*t16  # acceleration of B3 (m/s^2), at pddot = 0
         # Eq. 29
-        t123 = 1.0/(cb1*cb1)
-        bdd1_h = bd1*t109*t123*t18  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
+        t108 = 1.0/(cb1*cb1)
+        bdd1_h = bd1*t100*t108*t18  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd1_h = -bd1*sb1*(-t110*t123 + t26*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
+        qdd1_h = -bd1*sb1*(-t101*t108 + t26*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
         # Eq. 29
-        t124 = 1.0/(cb2*cb2)
-        bdd2_h = bd2*t111*t124*t21  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
+        t109 = 1.0/(cb2*cb2)
+        bdd2_h = bd2*t102*t109*t21  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd2_h = -bd2*sb2*(-t112*t124 + t30*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
+        qdd2_h = -bd2*sb2*(-t103*t109 + t30*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
         # Eq. 30
-        t125 = on11*qdd1_h
-        t126 = on12*qdd2_h
-        phidd1_h = aB1_x_h*cphi1*t23 + aB1_y_h*sphi1*t23 + cphi1*phid1*t23*(-t113 - t114 + vB1_y) - phid1*t35*vB1_x - t125*t35 - t126*t35 - ld1*t115/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
-        t127 = on21*qdd1_h
-        t128 = on22*qdd2_h
-        phidd2_h = aB2_x_h*cphi2*t24 + aB2_y_h*sphi2*t24 + cphi2*phid2*t24*(-t116 - t117 + vB2_y) - phid2*t38*vB2_x - t127*t38 - t128*t38 - ld2*t118/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
-        t129 = on31*qdd1_h
-        t130 = on32*qdd2_h
-        phidd3_h = aB3_x_h*cphi3*t25 + aB3_y_h*sphi3*t25 + cphi3*phid3*t25*(-t119 - t120 + vB3_y) - phid3*t41*vB3_x - t129*t41 - t130*t41 - ld3*t121/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
+        t110 = on11*qdd1_h + on12*qdd2_h
+        phidd1_h = aB1_x_h*t34 + aB1_y_h*t36 + phid1*t34*(vB1_y - vE1_y) - phid1*t36*vB1_x - t110*t36 - ld1*t104/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        t111 = on21*qdd1_h + on22*qdd2_h
+        phidd2_h = aB2_x_h*t37 + aB2_y_h*t39 + phid2*t37*(vB2_y - vE2_y) - phid2*t39*vB2_x - t111*t39 - ld2*t105/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
+        t112 = on31*qdd1_h + on32*qdd2_h
+        phidd3_h = aB3_x_h*t40 + aB3_y_h*t42 + phid3*t40*(vB3_y - vE3_y) - phid3*t42*vB3_x - t112*t42 - ld3*t106/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
+        # Eq. 31
+        aE1_y_h = t110  # acceleration of E_1 (m/s^2), at pddot = 0
+        aE2_y_h = t111  # acceleration of E_2 (m/s^2), at pddot = 0
+        aE3_y_h = t112  # acceleration of E_3 (m/s^2), at pddot = 0
         # Eqs. 32-33
-        t131 = g + qdd1_h
-        F_slider1_y_h = -m11*t131  # inertial force on slider1 (N), at pddot = 0
-        t132 = g + qdd2_h
-        F_slider2_y_h = -m12*t132  # inertial force on slider2 (N), at pddot = 0
+        t113 = g + qdd1_h
+        F_slider1_y_h = -m11*t113  # inertial force on slider1 (N), at pddot = 0
+        t114 = g + qdd2_h
+        F_slider2_y_h = -m12*t114  # inertial force on slider2 (N), at pddot = 0
         # Eqs. 34-35
-        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t20 + bdd1_h*t43 + t131)  # inertial force on link1 (N), at pddot = 0
-        M_link1_h = -I21*bdd1_h - t131*t44  # inertial moment on link1 about its pivot (N m), at pddot = 0
-        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t22 + bdd2_h*t45 + t132)  # inertial force on link2 (N), at pddot = 0
-        M_link2_h = -I22*bdd2_h - t132*t46  # inertial moment on link2 about its pivot (N m), at pddot = 0
+        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t20 + bdd1_h*t43 + t113)  # inertial force on link1 (N), at pddot = 0
+        M_link1_h = -I21*bdd1_h - t113*t44  # inertial moment on link1 about its pivot (N m), at pddot = 0
+        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t22 + bdd2_h*t45 + t114)  # inertial force on link2 (N), at pddot = 0
+        M_link2_h = -I22*bdd2_h - t114*t46  # inertial moment on link2 about its pivot (N m), at pddot = 0
         # Eqs. 36-37
-        t133 = (phid1*phid1)
-        t134 = g + t125 + t126
-        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t133 + phidd1_h*t50 + t134)  # inertial force on upper1 (N), at pddot = 0
-        M_upper1_h = -I31*phidd1_h - t134*t51  # inertial moment on upper1 about its pivot (N m), at pddot = 0
-        t135 = (phid2*phid2)
-        t136 = g + t127 + t128
-        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t135 + phidd2_h*t55 + t136)  # inertial force on upper2 (N), at pddot = 0
-        M_upper2_h = -I32*phidd2_h - t136*t56  # inertial moment on upper2 about its pivot (N m), at pddot = 0
-        t137 = (phid3*phid3)
-        t138 = g + t129 + t130
-        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t137 + phidd3_h*t60 + t138)  # inertial force on upper3 (N), at pddot = 0
-        M_upper3_h = -I33*phidd3_h - t138*t61  # inertial moment on upper3 about its pivot (N m), at pddot = 0
+        t115 = (phid1*phid1)
+        t116 = aE1_y_h + g
+        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t115 + phidd1_h*t49 + t116)  # inertial force on upper1 (N), at pddot = 0
+        M_upper1_h = -I31*phidd1_h - t116*t50  # inertial moment on upper1 about its pivot (N m), at pddot = 0
+        t117 = (phid2*phid2)
+        t118 = aE2_y_h + g
+        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t117 + phidd2_h*t53 + t118)  # inertial force on upper2 (N), at pddot = 0
+        M_upper2_h = -I32*phidd2_h - t118*t54  # inertial moment on upper2 about its pivot (N m), at pddot = 0
+        t119 = (phid3*phid3)
+        t120 = aE3_y_h + g
+        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t119 + phidd3_h*t57 + t120)  # inertial force on upper3 (N), at pddot = 0
+        M_upper3_h = -I33*phidd3_h - t120*t58  # inertial moment on upper3 about its pivot (N m), at pddot = 0
         # Eqs. 38-39
-        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t102 + t103*t133)  # inertial force on lower1 (N), at pddot = 0
-        t139 = aB1_y_h + g
-        F_lower1_y_h = -m41*(-phidd1_h*t103 - t102*t133 + t139)  # inertial force on lower1 (N), at pddot = 0
-        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t102 - t103*t139)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
-        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t104 + t105*t135)  # inertial force on lower2 (N), at pddot = 0
-        t140 = aB2_y_h + g
-        F_lower2_y_h = -m42*(-phidd2_h*t105 - t104*t135 + t140)  # inertial force on lower2 (N), at pddot = 0
-        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t104 - t105*t140)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
-        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t106 + t107*t137)  # inertial force on lower3 (N), at pddot = 0
-        t141 = aB3_y_h + g
-        F_lower3_y_h = -m43*(-phidd3_h*t107 - t106*t137 + t141)  # inertial force on lower3 (N), at pddot = 0
-        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t106 - t107*t141)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
+        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t93 + t115*t94)  # inertial force on lower1 (N), at pddot = 0
+        t121 = aB1_y_h + g
+        F_lower1_y_h = -m41*(-phidd1_h*t94 - t115*t93 + t121)  # inertial force on lower1 (N), at pddot = 0
+        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t93 - t121*t94)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
+        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t95 + t117*t96)  # inertial force on lower2 (N), at pddot = 0
+        t122 = aB2_y_h + g
+        F_lower2_y_h = -m42*(-phidd2_h*t96 - t117*t95 + t122)  # inertial force on lower2 (N), at pddot = 0
+        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t95 - t122*t96)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
+        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t97 + t119*t98)  # inertial force on lower3 (N), at pddot = 0
+        t123 = aB3_y_h + g
+        F_lower3_y_h = -m43*(-phidd3_h*t98 - t119*t97 + t123)  # inertial force on lower3 (N), at pddot = 0
+        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t97 - t123*t98)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
         # Eqs. 40-41
-        F_platform_x_h = -t122*t98  # inertial force on platform (N), at pddot = 0
-        F_platform_y_h = -mN*(-0.5*ca*l0*t122 + g)  # inertial force on platform (N), at pddot = 0
-        M_platform_h = g*t98  # inertial moment on platform about its pivot (N m), at pddot = 0
+        F_platform_x_h = -t107*t89  # inertial force on platform (N), at pddot = 0
+        F_platform_y_h = -mN*(-0.5*ca*l0*t107 + g)  # inertial force on platform (N), at pddot = 0
+        M_platform_h = g*t89  # inertial moment on platform about its pivot (N m), at pddot = 0
         # Eq. 43
-        Q_x_h = F_link1_y_h*sb1*t26 + F_link2_y_h*sb2*t30 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_platform_x_h + F_slider1_y_h*sb1*t26 + F_slider2_y_h*sb2*t30 + F_upper1_y_h*t73 + F_upper2_y_h*t76 + F_upper3_y_h*t79 - M_link1_h*t27 - M_link2_h*t31 - M_lower1_h*t80 - M_lower2_h*t81 - M_lower3_h*t82 - M_upper1_h*t80 - M_upper2_h*t81 - M_upper3_h*t82  # generalized force on x (N), at pddot = 0
-        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t83 - F_upper2_y_h*t84 - F_upper3_y_h*t85 - M_lower1_h*t87 - M_lower2_h*t89 - M_lower3_h*t91 - M_upper1_h*t87 - M_upper2_h*t89 - M_upper3_h*t91  # generalized force on y (N), at pddot = 0
-        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 - M_lower1_h*t92 - M_lower2_h*t93 - M_lower3_h*t94 - M_platform_h - M_upper1_h*t92 - M_upper2_h*t93 - M_upper3_h*t94  # generalized force on alpha (N m), at pddot = 0
+        Q_x_h = F_link1_y_h*sb1*t26 + F_link2_y_h*sb2*t30 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_platform_x_h + F_slider1_y_h*sb1*t26 + F_slider2_y_h*sb2*t30 + F_upper1_y_h*t68 + F_upper2_y_h*t69 + F_upper3_y_h*t70 - M_link1_h*t27 - M_link2_h*t31 - M_lower1_h*t71 - M_lower2_h*t72 - M_lower3_h*t73 - M_upper1_h*t71 - M_upper2_h*t72 - M_upper3_h*t73  # generalized force on x (N), at pddot = 0
+        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t74 - F_upper2_y_h*t75 - F_upper3_y_h*t76 - M_lower1_h*t78 - M_lower2_h*t80 - M_lower3_h*t82 - M_upper1_h*t78 - M_upper2_h*t80 - M_upper3_h*t82  # generalized force on y (N), at pddot = 0
+        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 - M_lower1_h*t83 - M_lower2_h*t84 - M_lower3_h*t85 - M_platform_h - M_upper1_h*t83 - M_upper2_h*t84 - M_upper3_h*t85  # generalized force on alpha (N m), at pddot = 0
         # Eq. 15
         J_q1_x = t29  # dq1/dx (m/m)
         J_q2_x = t33  # dq2/dx (m/m)
-        J_l1_x = -cphi1*t71 - cphi1*t72 + sphi1  # dl1/dx (m/m)
-        J_l1_y = cphi1*t86  # dl1/dy (m/m)
+        J_l1_x = -cphi1*t68 + sphi1  # dl1/dx (m/m)
+        J_l1_y = cphi1*t77  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*t74 - cphi2*t75 + sphi2  # dl2/dx (m/m)
-        J_l2_y = cphi2*t88  # dl2/dy (m/m)
+        J_l2_x = -cphi2*t69 + sphi2  # dl2/dx (m/m)
+        J_l2_y = cphi2*t79  # dl2/dy (m/m)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*t77 - cphi3*t78 + sphi3  # dl3/dx (m/m)
-        J_l3_y = cphi3*t90  # dl3/dy (m/m)
+        J_l3_x = -cphi3*t70 + sphi3  # dl3/dx (m/m)
+        J_l3_y = cphi3*t81  # dl3/dy (m/m)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
         # Eqs. 43, 50 for pddot
-        t142 = tau3*w3
-        t143 = tau4*w4
-        t144 = tau5*w5
-        t145 = tau1*w1
-        t146 = tau2*w2
-        Qa_x = J_l1_x*t142 + J_l2_x*t143 + J_l3_x*t144 + J_q1_x*t145 + J_q2_x*t146  # generalized force of the actuators on x, J^T W tau (N)
-        Qa_y = J_l1_y*t142 + J_l2_y*t143 + J_l3_y*t144 + t145 + t146  # generalized force of the actuators on y, J^T W tau (N)
-        Qa_alpha = J_l1_a*t142 + J_l2_a*t143 + J_l3_a*t144  # generalized force of the actuators on alpha, J^T W tau (N m)
+        t124 = tau3*w3
+        t125 = tau4*w4
+        t126 = tau5*w5
+        t127 = tau1*w1
+        t128 = tau2*w2
+        Qa_x = J_l1_x*t124 + J_l2_x*t125 + J_l3_x*t126 + J_q1_x*t127 + J_q2_x*t128  # generalized force of the actuators on x, J^T W tau (N)
+        Qa_y = J_l1_y*t124 + J_l2_y*t125 + J_l3_y*t126 + t127 + t128  # generalized force of the actuators on y, J^T W tau (N)
+        Qa_alpha = J_l1_a*t124 + J_l2_a*t125 + J_l3_a*t126  # generalized force of the actuators on alpha, J^T W tau (N m)
         rhs_x = Fx - Q_x_h + Qa_x  # J^T W tau + Q_ext - C - G on x (N)
         rhs_y = Fy - Q_y_h + Qa_y  # J^T W tau + Q_ext - C - G on y (N)
         rhs_alpha = Mz - Q_alpha_h + Qa_alpha  # J^T W tau + Q_ext - C - G on alpha (N m)
-        t147 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
-        t148 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
-        t149 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
-        detM = Q_x_m0*t147 + Q_x_m1*t148 + Q_x_m2*t149  # det(M)
+        t129 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
+        t130 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
+        t131 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
+        detM = Q_x_m0*t129 + Q_x_m1*t130 + Q_x_m2*t131  # det(M)
         inv_detM = 1.0/detM  # 1 / det(M)
-        Minv00 = inv_detM*t147  # M^-1, entry (0, 0)
+        Minv00 = inv_detM*t129  # M^-1, entry (0, 0)
         Minv01 = inv_detM*(Q_alpha_m1*Q_x_m2 - Q_alpha_m2*Q_x_m1)  # M^-1, entry (0, 1)
         Minv02 = inv_detM*(Q_x_m1*Q_y_m2 - Q_x_m2*Q_y_m1)  # M^-1, entry (0, 2)
-        Minv10 = inv_detM*t148  # M^-1, entry (1, 0)
+        Minv10 = inv_detM*t130  # M^-1, entry (1, 0)
         Minv11 = inv_detM*(-Q_alpha_m0*Q_x_m2 + Q_alpha_m2*Q_x_m0)  # M^-1, entry (1, 1)
         Minv12 = inv_detM*(-Q_x_m0*Q_y_m2 + Q_x_m2*Q_y_m0)  # M^-1, entry (1, 2)
-        Minv20 = inv_detM*t149  # M^-1, entry (2, 0)
+        Minv20 = inv_detM*t131  # M^-1, entry (2, 0)
         Minv21 = inv_detM*(Q_alpha_m0*Q_x_m1 - Q_alpha_m1*Q_x_m0)  # M^-1, entry (2, 1)
         Minv22 = inv_detM*(Q_x_m0*Q_y_m1 - Q_x_m1*Q_y_m0)  # M^-1, entry (2, 2)
         xdd_fd = Minv00*rhs_x + Minv01*rhs_y + Minv02*rhs_alpha  # acceleration xdd from the forces (m/s^2)

@@ -101,24 +101,30 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t0  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t0 + on12*t0  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t0 + on22*t0  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t0 + on32*t0  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t1 = 1.0/l1
         sphi1 = -BE1_x*t1  # sin(phi_1)
         cphi1 = BE1_y*t1  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t0  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t2 = 1.0/l2
         sphi2 = -BE2_x*t2  # sin(phi_2)
         cphi2 = BE2_y*t2  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t0  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
@@ -205,24 +211,30 @@ def jacobian(p, theta, out_J):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t6  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t6 + on12*t6  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t6 + on22*t6  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t6 + on32*t6  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t7 = 1.0/l1
         sphi1 = -BE1_x*t7  # sin(phi_1)
         cphi1 = BE1_y*t7  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t6  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t8 = 1.0/l2
         sphi2 = -BE2_x*t8  # sin(phi_2)
         cphi2 = BE2_y*t8  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t6  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
@@ -234,13 +246,13 @@ def jacobian(p, theta, out_J):
         J_q1_x = -t10  # dq1/dx (m/m)
         t11 = sb2/cb2
         J_q2_x = -t11  # dq2/dx (m/m)
-        J_l1_x = -cphi1*on11*t10 - cphi1*on12*t11 + sphi1  # dl1/dx (m/m)
+        J_l1_x = -cphi1*(on11*t10 + on12*t11) + sphi1  # dl1/dx (m/m)
         J_l1_y = cphi1*(on11 + on12 - 1.0)  # dl1/dy (m/m)
         J_l1_a = -cphi1*t0 - sphi1*t1  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*on21*t10 - cphi2*on22*t11 + sphi2  # dl2/dx (m/m)
+        J_l2_x = -cphi2*(on21*t10 + on22*t11) + sphi2  # dl2/dx (m/m)
         J_l2_y = cphi2*(on21 + on22 - 1.0)  # dl2/dy (m/m)
         J_l2_a = -cphi2*t2 - sphi2*t3  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*on31*t10 - cphi3*on32*t11 + sphi3  # dl3/dx (m/m)
+        J_l3_x = -cphi3*(on31*t10 + on32*t11) + sphi3  # dl3/dx (m/m)
         J_l3_y = cphi3*(on31 + on32 - 1.0)  # dl3/dy (m/m)
         J_l3_a = -cphi3*t4 - sphi3*t5  # dl3/dalpha (m/rad)
         # outputs

@@ -174,32 +174,40 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t25  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t25 + on12*t25  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t25 + on22*t25  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t25 + on32*t25  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t25 + on42*t25  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t27 = 1.0/l1
         sphi1 = -BE1_x*t27  # sin(phi_1)
         cphi1 = BE1_y*t27  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t25  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t28 = 1.0/l2
         sphi2 = -BE2_x*t28  # sin(phi_2)
         cphi2 = BE2_y*t28  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t25  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t29 = 1.0/l3
         sphi3 = -BE3_x*t29  # sin(phi_3)
         cphi3 = BE3_y*t29  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t25  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
@@ -228,152 +236,154 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         qd2 = t34*t35  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t26*t34*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
         # Eq. 12
         t36 = sphi1*vB1_x
-        t37 = on11*qd1
-        t38 = on12*qd2
-        ld1 = cphi1*t37 + cphi1*t38 - cphi1*vB1_y + t36  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t36  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t39 = cphi1*vB1_x - sphi1*t37 - sphi1*t38 + sphi1*vB1_y
-        phid1 = t27*t39  # d phi_1/dt (rad/s)
+        t37 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t27*t37  # d phi_1/dt (rad/s)
         # Eq. 12
-        t40 = sphi2*vB2_x
-        t41 = on21*qd1
-        t42 = on22*qd2
-        ld2 = cphi2*t41 + cphi2*t42 - cphi2*vB2_y + t40  # strut 2 stretch rate (m/s)
+        t38 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t38  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t43 = cphi2*vB2_x - sphi2*t41 - sphi2*t42 + sphi2*vB2_y
-        phid2 = t28*t43  # d phi_2/dt (rad/s)
+        t39 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t28*t39  # d phi_2/dt (rad/s)
         # Eq. 12
-        t44 = sphi3*vB3_x
-        t45 = on31*qd1
-        t46 = on32*qd2
-        ld3 = cphi3*t45 + cphi3*t46 - cphi3*vB3_y + t44  # strut 3 stretch rate (m/s)
+        t40 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t40  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t47 = cphi3*vB3_x - sphi3*t45 - sphi3*t46 + sphi3*vB3_y
-        phid3 = t29*t47  # d phi_3/dt (rad/s)
+        t41 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t29*t41  # d phi_3/dt (rad/s)
         # Eq. 12
-        t48 = sphi4*vB4_x
-        t49 = on41*qd1
-        t50 = on42*qd2
-        ld4 = cphi4*t49 + cphi4*t50 - cphi4*vB4_y + t48  # strut 4 stretch rate (m/s)
+        t42 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t42  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t51 = cphi4*vB4_x - sphi4*t49 - sphi4*t50 + sphi4*vB4_y
-        phid4 = t30*t51  # d phi_4/dt (rad/s)
+        t43 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t30*t43  # d phi_4/dt (rad/s)
         # Eq. 15
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
         J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
         # Eq. 26
-        t52 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t52 + t1*t52 + xdd  # acceleration of B1 (m/s^2)
-        t53 = -ydd
-        aB1_y = alphadd*t2 - t3*t52 - t4*t52 - t53  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t52*t6 + t52*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t52 - t52*t9 - t53  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t52 + t13*t52 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t52 - t16*t52 - t53  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t52 + t19*t52 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t52 - t22*t52 - t53  # acceleration of B4 (m/s^2)
+        t44 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t44 + t1*t44 + xdd  # acceleration of B1 (m/s^2)
+        t45 = -ydd
+        aB1_y = alphadd*t2 - t3*t44 - t4*t44 - t45  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t44*t6 + t44*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t44 - t44*t9 - t45  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t44 + t13*t44 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t44 - t16*t44 - t45  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t44 + t19*t44 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t44 - t22*t44 - t45  # acceleration of B4 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t32*yd - t33/(cb1*cb1)) - bd1*xd - sb1*t32*xdd - t53  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t34*yd - t35/(cb2*cb2)) - bd2*xd - sb2*t34*xdd - t53  # slider 2 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t32*yd - t33/(cb1*cb1)) - bd1*xd - sb1*t32*xdd - t45  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t34*yd - t35/(cb2*cb2)) - bd2*xd - sb2*t34*xdd - t45  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t54 = on11*qdd1
-        t55 = sphi1*t27
-        t56 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t27 + aB1_y*sphi1*t27 + cphi1*phid1*t27*(-t37 - t38 + vB1_y) - phid1*t27*t36 - t54*t55 - t55*t56 - ld1*t39/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t57 = on21*qdd1
-        t58 = sphi2*t28
-        t59 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t28 + aB2_y*sphi2*t28 + cphi2*phid2*t28*(-t41 - t42 + vB2_y) - phid2*t28*t40 - t57*t58 - t58*t59 - ld2*t43/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t60 = on31*qdd1
-        t61 = sphi3*t29
-        t62 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t29 + aB3_y*sphi3*t29 + cphi3*phid3*t29*(-t45 - t46 + vB3_y) - phid3*t29*t44 - t60*t61 - t61*t62 - ld3*t47/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t63 = on41*qdd1
-        t64 = sphi4*t30
-        t65 = on42*qdd2
-        phidd4 = aB4_x*cphi4*t30 + aB4_y*sphi4*t30 + cphi4*phid4*t30*(-t49 - t50 + vB4_y) - phid4*t30*t48 - t63*t64 - t64*t65 - ld4*t51/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t46 = cphi1*t27
+        t47 = sphi1*t27
+        t48 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t46 + aB1_y*t47 - phid1*t27*t36 + phid1*t46*(vB1_y - vE1_y) - t47*t48 - ld1*t37/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t49 = cphi2*t28
+        t50 = sphi2*t28
+        t51 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t49 + aB2_y*t50 - phid2*t28*t38 + phid2*t49*(vB2_y - vE2_y) - t50*t51 - ld2*t39/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t52 = cphi3*t29
+        t53 = sphi3*t29
+        t54 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t52 + aB3_y*t53 - phid3*t29*t40 + phid3*t52*(vB3_y - vE3_y) - t53*t54 - ld3*t41/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t55 = cphi4*t30
+        t56 = sphi4*t30
+        t57 = on41*qdd1 + on42*qdd2
+        phidd4 = aB4_x*t55 + aB4_y*t56 - phid4*t30*t42 + phid4*t55*(vB4_y - vE4_y) - t56*t57 - ld4*t43/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t48  # acceleration of E_1 (m/s^2)
+        aE2_y = t51  # acceleration of E_2 (m/s^2)
+        aE3_y = t54  # acceleration of E_3 (m/s^2)
+        aE4_y = t57  # acceleration of E_4 (m/s^2)
         # Eq. 46
-        t66 = (0.5)*l11
-        t67 = cphi1*t66
-        t68 = (phid1*phid1)
-        t69 = sphi1*t66
-        a_upper1_x = phidd1*t67 - t68*t69  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = phidd1*t69 + t54 + t56 + t67*t68  # acceleration of the centre of upper part 1 (m/s^2)
+        t58 = (0.5)*l11
+        t59 = cphi1*t58
+        t60 = (phid1*phid1)
+        t61 = sphi1*t58
+        a_upper1_x = phidd1*t59 - t60*t61  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + phidd1*t61 + t59*t60  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        t70 = (0.5)*l12
-        t71 = t68*t70
-        t72 = phidd1*t70
-        a_lower1_x = aB1_x - cphi1*t72 + sphi1*t71  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t71 - sphi1*t72  # acceleration of the centre of lower part 1 (m/s^2)
+        t62 = (0.5)*l12
+        t63 = t60*t62
+        t64 = phidd1*t62
+        a_lower1_x = aB1_x - cphi1*t64 + sphi1*t63  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t63 - sphi1*t64  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t73 = 1.0/(E0*SA)
-        u1 = t73*((0.5)*fs_lower1*l12 - fs_upper1*t66 - l1*tau3)  # axial deformation of strut 1 (m)
+        t65 = 1.0/(E0*SA)
+        u1 = t65*((0.5)*fs_lower1*l12 - fs_upper1*t58 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t74 = 1.0/k
-        uJ1 = t74*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t66 = 1.0/k
+        uJ1 = t66*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        t75 = (0.5)*l21
-        t76 = cphi2*t75
-        t77 = (phid2*phid2)
-        t78 = sphi2*t75
-        a_upper2_x = phidd2*t76 - t77*t78  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = phidd2*t78 + t57 + t59 + t76*t77  # acceleration of the centre of upper part 2 (m/s^2)
+        t67 = (0.5)*l21
+        t68 = cphi2*t67
+        t69 = (phid2*phid2)
+        t70 = sphi2*t67
+        a_upper2_x = phidd2*t68 - t69*t70  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + phidd2*t70 + t68*t69  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        t79 = (0.5)*l22
-        t80 = t77*t79
-        t81 = phidd2*t79
-        a_lower2_x = aB2_x - cphi2*t81 + sphi2*t80  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t80 - sphi2*t81  # acceleration of the centre of lower part 2 (m/s^2)
+        t71 = (0.5)*l22
+        t72 = t69*t71
+        t73 = phidd2*t71
+        a_lower2_x = aB2_x - cphi2*t73 + sphi2*t72  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - cphi2*t72 - sphi2*t73  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t73*((0.5)*fs_lower2*l22 - fs_upper2*t75 - l2*tau4)  # axial deformation of strut 2 (m)
+        u2 = t65*((0.5)*fs_lower2*l22 - fs_upper2*t67 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t74*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t66*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 46
-        t82 = (0.5)*l31
-        t83 = cphi3*t82
-        t84 = (phid3*phid3)
-        t85 = sphi3*t82
-        a_upper3_x = phidd3*t83 - t84*t85  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = phidd3*t85 + t60 + t62 + t83*t84  # acceleration of the centre of upper part 3 (m/s^2)
+        t74 = (0.5)*l31
+        t75 = cphi3*t74
+        t76 = (phid3*phid3)
+        t77 = sphi3*t74
+        a_upper3_x = phidd3*t75 - t76*t77  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = aE3_y + phidd3*t77 + t75*t76  # acceleration of the centre of upper part 3 (m/s^2)
         # Eq. 47
-        t86 = (0.5)*l32
-        t87 = t84*t86
-        t88 = phidd3*t86
-        a_lower3_x = aB3_x - cphi3*t88 + sphi3*t87  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - cphi3*t87 - sphi3*t88  # acceleration of the centre of lower part 3 (m/s^2)
+        t78 = (0.5)*l32
+        t79 = t76*t78
+        t80 = phidd3*t78
+        a_lower3_x = aB3_x - cphi3*t80 + sphi3*t79  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - cphi3*t79 - sphi3*t80  # acceleration of the centre of lower part 3 (m/s^2)
         # Eq. 45
         fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
         fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t73*((0.5)*fs_lower3*l32 - fs_upper3*t82 - l3*tau5)  # axial deformation of strut 3 (m)
+        u3 = t65*((0.5)*fs_lower3*l32 - fs_upper3*t74 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t74*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t66*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 46
-        t89 = (0.5)*l41
-        t90 = cphi4*t89
-        t91 = (phid4*phid4)
-        t92 = sphi4*t89
-        a_upper4_x = phidd4*t90 - t91*t92  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = phidd4*t92 + t63 + t65 + t90*t91  # acceleration of the centre of upper part 4 (m/s^2)
+        t81 = (0.5)*l41
+        t82 = cphi4*t81
+        t83 = (phid4*phid4)
+        t84 = sphi4*t81
+        a_upper4_x = phidd4*t82 - t83*t84  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = aE4_y + phidd4*t84 + t82*t83  # acceleration of the centre of upper part 4 (m/s^2)
         # Eq. 47
-        t93 = (0.5)*l42
-        t94 = t91*t93
-        t95 = phidd4*t93
-        a_lower4_x = aB4_x - cphi4*t95 + sphi4*t94  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - cphi4*t94 - sphi4*t95  # acceleration of the centre of lower part 4 (m/s^2)
+        t85 = (0.5)*l42
+        t86 = t83*t85
+        t87 = phidd4*t85
+        a_lower4_x = aB4_x - cphi4*t87 + sphi4*t86  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - cphi4*t86 - sphi4*t87  # acceleration of the centre of lower part 4 (m/s^2)
         # Eq. 45
         fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
         fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
-        u4 = t73*((0.5)*fs_lower4*l42 - fs_upper4*t89 - l4*tau6)  # axial deformation of strut 4 (m)
+        u4 = t65*((0.5)*fs_lower4*l42 - fs_upper4*t81 - l4*tau6)  # axial deformation of strut 4 (m)
         # Eq. 48
-        uJ4 = t74*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        uJ4 = t66*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3) + J_l4_a*w6*(u4 + uJ4))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6)  # angular deformation of the platform (rad)
         # outputs

@@ -194,40 +194,50 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t31  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t31 + on12*t31  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t31 + on22*t31  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t31 + on32*t31  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t31 + on42*t31  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t31 + on52*t31  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t33 = 1.0/l1
         sphi1 = -BE1_x*t33  # sin(phi_1)
         cphi1 = BE1_y*t33  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t31  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t34 = 1.0/l2
         sphi2 = -BE2_x*t34  # sin(phi_2)
         cphi2 = BE2_y*t34  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t31  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t35 = 1.0/l3
         sphi3 = -BE3_x*t35  # sin(phi_3)
         cphi3 = BE3_y*t35  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t31  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t36 = 1.0/l4
         sphi4 = -BE4_x*t36  # sin(phi_4)
         cphi4 = BE4_y*t36  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t31  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -258,46 +268,42 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         qd2 = t41*t42  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t32*t41*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         # Eq. 12
         t43 = sphi1*vB1_x
-        t44 = on11*qd1
-        t45 = on12*qd2
-        ld1 = cphi1*t44 + cphi1*t45 - cphi1*vB1_y + t43  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t43  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t46 = cphi1*vB1_x - sphi1*t44 - sphi1*t45 + sphi1*vB1_y
-        phid1 = t33*t46  # d phi_1/dt (rad/s)
+        t44 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t33*t44  # d phi_1/dt (rad/s)
         # Eq. 12
-        t47 = sphi2*vB2_x
-        t48 = on21*qd1
-        t49 = on22*qd2
-        ld2 = cphi2*t48 + cphi2*t49 - cphi2*vB2_y + t47  # strut 2 stretch rate (m/s)
+        t45 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t45  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t50 = cphi2*vB2_x - sphi2*t48 - sphi2*t49 + sphi2*vB2_y
-        phid2 = t34*t50  # d phi_2/dt (rad/s)
+        t46 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t34*t46  # d phi_2/dt (rad/s)
         # Eq. 12
-        t51 = sphi3*vB3_x
-        t52 = on31*qd1
-        t53 = on32*qd2
-        ld3 = cphi3*t52 + cphi3*t53 - cphi3*vB3_y + t51  # strut 3 stretch rate (m/s)
+        t47 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t47  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t54 = cphi3*vB3_x - sphi3*t52 - sphi3*t53 + sphi3*vB3_y
-        phid3 = t35*t54  # d phi_3/dt (rad/s)
+        t48 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t35*t48  # d phi_3/dt (rad/s)
         # Eq. 12
-        t55 = sphi4*vB4_x
-        t56 = on41*qd1
-        t57 = on42*qd2
-        ld4 = cphi4*t56 + cphi4*t57 - cphi4*vB4_y + t55  # strut 4 stretch rate (m/s)
+        t49 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t49  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t58 = cphi4*vB4_x - sphi4*t56 - sphi4*t57 + sphi4*vB4_y
-        phid4 = t36*t58  # d phi_4/dt (rad/s)
+        t50 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t36*t50  # d phi_4/dt (rad/s)
         # Eq. 12
-        t59 = sphi5*vB5_x
-        t60 = on51*qd1
-        t61 = on52*qd2
-        ld5 = cphi5*t60 + cphi5*t61 - cphi5*vB5_y + t59  # strut 5 stretch rate (m/s)
+        t51 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t51  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t62 = cphi5*vB5_x - sphi5*t60 - sphi5*t61 + sphi5*vB5_y
-        phid5 = t37*t62  # d phi_5/dt (rad/s)
+        t52 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t37*t52  # d phi_5/dt (rad/s)
         # Eq. 15
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
@@ -305,139 +311,145 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
         J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
         # Eq. 26
-        t63 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t63 + t1*t63 + xdd  # acceleration of B1 (m/s^2)
-        t64 = -ydd
-        aB1_y = alphadd*t2 - t3*t63 - t4*t63 - t64  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t6*t63 + t63*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t63 - t63*t9 - t64  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t63 + t13*t63 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t63 - t16*t63 - t64  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t63 + t19*t63 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t63 - t22*t63 - t64  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t24*t63 + t25*t63 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t27*t63 - t28*t63 - t64  # acceleration of B5 (m/s^2)
+        t53 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t53 + t1*t53 + xdd  # acceleration of B1 (m/s^2)
+        t54 = -ydd
+        aB1_y = alphadd*t2 - t3*t53 - t4*t53 - t54  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t53*t6 + t53*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t53 - t53*t9 - t54  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t53 + t13*t53 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t53 - t16*t53 - t54  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t53 + t19*t53 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t53 - t22*t53 - t54  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*t29 - t24*t53 + t25*t53 + xdd  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*t26 - t27*t53 - t28*t53 - t54  # acceleration of B5 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t39*yd - t40/(cb1*cb1)) - bd1*xd - sb1*t39*xdd - t64  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t41*yd - t42/(cb2*cb2)) - bd2*xd - sb2*t41*xdd - t64  # slider 2 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t39*yd - t40/(cb1*cb1)) - bd1*xd - sb1*t39*xdd - t54  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t41*yd - t42/(cb2*cb2)) - bd2*xd - sb2*t41*xdd - t54  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t65 = on11*qdd1
-        t66 = sphi1*t33
-        t67 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t33 + aB1_y*sphi1*t33 + cphi1*phid1*t33*(-t44 - t45 + vB1_y) - phid1*t33*t43 - t65*t66 - t66*t67 - ld1*t46/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t68 = on21*qdd1
-        t69 = sphi2*t34
-        t70 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t34 + aB2_y*sphi2*t34 + cphi2*phid2*t34*(-t48 - t49 + vB2_y) - phid2*t34*t47 - t68*t69 - t69*t70 - ld2*t50/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t71 = on31*qdd1
-        t72 = sphi3*t35
-        t73 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t35 + aB3_y*sphi3*t35 + cphi3*phid3*t35*(-t52 - t53 + vB3_y) - phid3*t35*t51 - t71*t72 - t72*t73 - ld3*t54/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t74 = on41*qdd1
-        t75 = sphi4*t36
-        t76 = on42*qdd2
-        phidd4 = aB4_x*cphi4*t36 + aB4_y*sphi4*t36 + cphi4*phid4*t36*(-t56 - t57 + vB4_y) - phid4*t36*t55 - t74*t75 - t75*t76 - ld4*t58/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t77 = on51*qdd1
-        t78 = sphi5*t37
-        t79 = on52*qdd2
-        phidd5 = aB5_x*cphi5*t37 + aB5_y*sphi5*t37 + cphi5*phid5*t37*(-t60 - t61 + vB5_y) - phid5*t37*t59 - t77*t78 - t78*t79 - ld5*t62/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        t55 = cphi1*t33
+        t56 = sphi1*t33
+        t57 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t55 + aB1_y*t56 - phid1*t33*t43 + phid1*t55*(vB1_y - vE1_y) - t56*t57 - ld1*t44/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t58 = cphi2*t34
+        t59 = sphi2*t34
+        t60 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t58 + aB2_y*t59 - phid2*t34*t45 + phid2*t58*(vB2_y - vE2_y) - t59*t60 - ld2*t46/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t61 = cphi3*t35
+        t62 = sphi3*t35
+        t63 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t61 + aB3_y*t62 - phid3*t35*t47 + phid3*t61*(vB3_y - vE3_y) - t62*t63 - ld3*t48/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t64 = cphi4*t36
+        t65 = sphi4*t36
+        t66 = on41*qdd1 + on42*qdd2
+        phidd4 = aB4_x*t64 + aB4_y*t65 - phid4*t36*t49 + phid4*t64*(vB4_y - vE4_y) - t65*t66 - ld4*t50/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t67 = cphi5*t37
+        t68 = sphi5*t37
+        t69 = on51*qdd1 + on52*qdd2
+        phidd5 = aB5_x*t67 + aB5_y*t68 - phid5*t37*t51 + phid5*t67*(vB5_y - vE5_y) - t68*t69 - ld5*t52/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t57  # acceleration of E_1 (m/s^2)
+        aE2_y = t60  # acceleration of E_2 (m/s^2)
+        aE3_y = t63  # acceleration of E_3 (m/s^2)
+        aE4_y = t66  # acceleration of E_4 (m/s^2)
+        aE5_y = t69  # acceleration of E_5 (m/s^2)
         # Eq. 46
-        t80 = (0.5)*l11
-        t81 = cphi1*t80
-        t82 = (phid1*phid1)
-        t83 = sphi1*t80
-        a_upper1_x = phidd1*t81 - t82*t83  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = phidd1*t83 + t65 + t67 + t81*t82  # acceleration of the centre of upper part 1 (m/s^2)
+        t70 = (0.5)*l11
+        t71 = cphi1*t70
+        t72 = (phid1*phid1)
+        t73 = sphi1*t70
+        a_upper1_x = phidd1*t71 - t72*t73  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + phidd1*t73 + t71*t72  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        t84 = (0.5)*l12
-        t85 = t82*t84
-        t86 = phidd1*t84
-        a_lower1_x = aB1_x - cphi1*t86 + sphi1*t85  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t85 - sphi1*t86  # acceleration of the centre of lower part 1 (m/s^2)
+        t74 = (0.5)*l12
+        t75 = t72*t74
+        t76 = phidd1*t74
+        a_lower1_x = aB1_x - cphi1*t76 + sphi1*t75  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - cphi1*t75 - sphi1*t76  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t87 = 1.0/(E0*SA)
-        u1 = t87*((0.5)*fs_lower1*l12 - fs_upper1*t80 - l1*tau3)  # axial deformation of strut 1 (m)
+        t77 = 1.0/(E0*SA)
+        u1 = t77*((0.5)*fs_lower1*l12 - fs_upper1*t70 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t88 = 1.0/k
-        uJ1 = t88*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t78 = 1.0/k
+        uJ1 = t78*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        t89 = (0.5)*l21
-        t90 = cphi2*t89
-        t91 = (phid2*phid2)
-        t92 = sphi2*t89
-        a_upper2_x = phidd2*t90 - t91*t92  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = phidd2*t92 + t68 + t70 + t90*t91  # acceleration of the centre of upper part 2 (m/s^2)
+        t79 = (0.5)*l21
+        t80 = cphi2*t79
+        t81 = (phid2*phid2)
+        t82 = sphi2*t79
+        a_upper2_x = phidd2*t80 - t81*t82  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + phidd2*t82 + t80*t81  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        t93 = (0.5)*l22
-        t94 = t91*t93
-        t95 = phidd2*t93
-        a_lower2_x = aB2_x - cphi2*t95 + sphi2*t94  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t94 - sphi2*t95  # acceleration of the centre of lower part 2 (m/s^2)
+        t83 = (0.5)*l22
+        t84 = t81*t83
+        t85 = phidd2*t83
+        a_lower2_x = aB2_x - cphi2*t85 + sphi2*t84  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - cphi2*t84 - sphi2*t85  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t87*((0.5)*fs_lower2*l22 - fs_upper2*t89 - l2*tau4)  # axial deformation of strut 2 (m)
+        u2 = t77*((0.5)*fs_lower2*l22 - fs_upper2*t79 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t88*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t78*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 46
-        t96 = (0.5)*l31
-        t97 = cphi3*t96
-        t98 = (phid3*phid3)
-        t99 = sphi3*t96
-        a_upper3_x = phidd3*t97 - t98*t99  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = phidd3*t99 + t71 + t73 + t97*t98  # acceleration of the centre of upper part 3 (m/s^2)
+        t86 = (0.5)*l31
+        t87 = cphi3*t86
+        t88 = (phid3*phid3)
+        t89 = sphi3*t86
+        a_upper3_x = phidd3*t87 - t88*t89  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = aE3_y + phidd3*t89 + t87*t88  # acceleration of the centre of upper part 3 (m/s^2)
         # Eq. 47
-        t100 = (0.5)*l32
-        t101 = t100*t98
-        t102 = phidd3*t100
-        a_lower3_x = aB3_x - cphi3*t102 + sphi3*t101  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - cphi3*t101 - sphi3*t102  # acceleration of the centre of lower part 3 (m/s^2)
+        t90 = (0.5)*l32
+        t91 = t88*t90
+        t92 = phidd3*t90
+        a_lower3_x = aB3_x - cphi3*t92 + sphi3*t91  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - cphi3*t91 - sphi3*t92  # acceleration of the centre of lower part 3 (m/s^2)
         # Eq. 45
         fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
         fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t87*((0.5)*fs_lower3*l32 - fs_upper3*t96 - l3*tau5)  # axial deformation of strut 3 (m)
+        u3 = t77*((0.5)*fs_lower3*l32 - fs_upper3*t86 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t88*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t78*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 46
-        t103 = (0.5)*l41
-        t104 = cphi4*t103
-        t105 = (phid4*phid4)
-        t106 = sphi4*t103
-        a_upper4_x = phidd4*t104 - t105*t106  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = phidd4*t106 + t104*t105 + t74 + t76  # acceleration of the centre of upper part 4 (m/s^2)
+        t93 = (0.5)*l41
+        t94 = cphi4*t93
+        t95 = (phid4*phid4)
+        t96 = sphi4*t93
+        a_upper4_x = phidd4*t94 - t95*t96  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = aE4_y + phidd4*t96 + t94*t95  # acceleration of the centre of upper part 4 (m/s^2)
         # Eq. 47
-        t107 = (0.5)*l42
-        t108 = t105*t107
-        t109 = phidd4*t107
-        a_lower4_x = aB4_x - cphi4*t109 + sphi4*t108  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - cphi4*t108 - sphi4*t109  # acceleration of the centre of lower part 4 (m/s^2)
+        t97 = (0.5)*l42
+        t98 = t95*t97
+        t99 = phidd4*t97
+        a_lower4_x = aB4_x - cphi4*t99 + sphi4*t98  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - cphi4*t98 - sphi4*t99  # acceleration of the centre of lower part 4 (m/s^2)
         # Eq. 45
         fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
         fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
-        u4 = t87*((0.5)*fs_lower4*l42 - fs_upper4*t103 - l4*tau6)  # axial deformation of strut 4 (m)
+        u4 = t77*((0.5)*fs_lower4*l42 - fs_upper4*t93 - l4*tau6)  # axial deformation of strut 4 (m)
         # Eq. 48
-        uJ4 = t88*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        uJ4 = t78*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 46
-        t110 = (0.5)*l51
-        t111 = cphi5*t110
-        t112 = (phid5*phid5)
-        t113 = sphi5*t110
-        a_upper5_x = phidd5*t111 - t112*t113  # acceleration of the centre of upper part 5 (m/s^2)
-        a_upper5_y = phidd5*t113 + t111*t112 + t77 + t79  # acceleration of the centre of upper part 5 (m/s^2)
+        t100 = (0.5)*l51
+        t101 = cphi5*t100
+        t102 = (phid5*phid5)
+        t103 = sphi5*t100
+        a_upper5_x = phidd5*t101 - t102*t103  # acceleration of the centre of upper part 5 (m/s^2)
+        a_upper5_y = aE5_y + phidd5*t103 + t101*t102  # acceleration of the centre of upper part 5 (m/s^2)
         # Eq. 47
-        t114 = (0.5)*l52
-        t115 = t112*t114
-        t116 = phidd5*t114
-        a_lower5_x = aB5_x - cphi5*t116 + sphi5*t115  # acceleration of the centre of lower part 5 (m/s^2)
-        a_lower5_y = aB5_y - cphi5*t115 - sphi5*t116  # acceleration of the centre of lower part 5 (m/s^2)
+        t104 = (0.5)*l52
+        t105 = t102*t104
+        t106 = phidd5*t104
+        a_lower5_x = aB5_x - cphi5*t106 + sphi5*t105  # acceleration of the centre of lower part 5 (m/s^2)
+        a_lower5_y = aB5_y - cphi5*t105 - sphi5*t106  # acceleration of the centre of lower part 5 (m/s^2)
         # Eq. 45
         fs_upper5 = m35*(a_upper5_x*sphi5 + cphi5*(-a_upper5_y - g))  # m35 s_5.(g - a_u) (N)
         fs_lower5 = m45*(a_lower5_x*sphi5 + cphi5*(-a_lower5_y - g))  # m45 s_5.(g - a_l) (N)
-        u5 = t87*((0.5)*fs_lower5*l52 - fs_upper5*t110 - l5*tau7)  # axial deformation of strut 5 (m)
+        u5 = t77*((0.5)*fs_lower5*l52 - fs_upper5*t100 - l5*tau7)  # axial deformation of strut 5 (m)
         # Eq. 48
-        uJ5 = t88*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
+        uJ5 = t78*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3) + J_l4_a*w6*(u4 + uJ4) + J_l5_a*w7*(u5 + uJ5))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7)  # angular deformation of the platform (rad)
         # outputs

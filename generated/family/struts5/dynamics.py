@@ -260,40 +260,50 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         t34 = L2*cb2
         q2 = t34 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t31  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t31 + on12*t31  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t31 + on22*t31  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t31 + on32*t31  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t31 + on42*t31  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t31 + on52*t31  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t35 = 1.0/l1
         sphi1 = -BE1_x*t35  # sin(phi_1)
         cphi1 = BE1_y*t35  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t31  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t36 = 1.0/l2
         sphi2 = -BE2_x*t36  # sin(phi_2)
         cphi2 = BE2_y*t36  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t31  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t37 = 1.0/l3
         sphi3 = -BE3_x*t37  # sin(phi_3)
         cphi3 = BE3_y*t37  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t31  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t38 = 1.0/l4
         sphi4 = -BE4_x*t38  # sin(phi_4)
         cphi4 = BE4_y*t38  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t31  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -328,217 +338,214 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         # Eq. 11
         t48 = t33*t45
         bd2 = t48*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         # Eq. 12
         t49 = sphi1*vB1_x
-        t50 = on11*qd1
-        t51 = on12*qd2
-        ld1 = cphi1*t50 + cphi1*t51 - cphi1*vB1_y + t49  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t49  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t52 = cphi1*vB1_x - sphi1*t50 - sphi1*t51 + sphi1*vB1_y
-        phid1 = t35*t52  # d phi_1/dt (rad/s)
+        t50 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t35*t50  # d phi_1/dt (rad/s)
         # Eq. 12
-        t53 = sphi2*vB2_x
-        t54 = on21*qd1
-        t55 = on22*qd2
-        ld2 = cphi2*t54 + cphi2*t55 - cphi2*vB2_y + t53  # strut 2 stretch rate (m/s)
+        t51 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t51  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t56 = cphi2*vB2_x - sphi2*t54 - sphi2*t55 + sphi2*vB2_y
-        phid2 = t36*t56  # d phi_2/dt (rad/s)
+        t52 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t36*t52  # d phi_2/dt (rad/s)
         # Eq. 12
-        t57 = sphi3*vB3_x
-        t58 = on31*qd1
-        t59 = on32*qd2
-        ld3 = cphi3*t58 + cphi3*t59 - cphi3*vB3_y + t57  # strut 3 stretch rate (m/s)
+        t53 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t53  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t60 = cphi3*vB3_x - sphi3*t58 - sphi3*t59 + sphi3*vB3_y
-        phid3 = t37*t60  # d phi_3/dt (rad/s)
+        t54 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t37*t54  # d phi_3/dt (rad/s)
         # Eq. 12
-        t61 = sphi4*vB4_x
-        t62 = on41*qd1
-        t63 = on42*qd2
-        ld4 = cphi4*t62 + cphi4*t63 - cphi4*vB4_y + t61  # strut 4 stretch rate (m/s)
+        t55 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t55  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t64 = cphi4*vB4_x - sphi4*t62 - sphi4*t63 + sphi4*vB4_y
-        phid4 = t38*t64  # d phi_4/dt (rad/s)
+        t56 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t38*t56  # d phi_4/dt (rad/s)
         # Eq. 12
-        t65 = sphi5*vB5_x
-        t66 = on51*qd1
-        t67 = on52*qd2
-        ld5 = cphi5*t66 + cphi5*t67 - cphi5*vB5_y + t65  # strut 5 stretch rate (m/s)
+        t57 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t57  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t68 = cphi5*vB5_x - sphi5*t66 - sphi5*t67 + sphi5*vB5_y
-        phid5 = t39*t68  # d phi_5/dt (rad/s)
+        t58 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t39*t58  # d phi_5/dt (rad/s)
         # Eq. 26
-        t69 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t69 + t1*t69 + xdd  # acceleration of B1 (m/s^2)
-        t70 = -ydd
-        aB1_y = alphadd*t2 - t3*t69 - t4*t69 - t70  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t6*t69 + t69*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t69 - t69*t9 - t70  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t69 + t13*t69 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t69 - t16*t69 - t70  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t69 + t19*t69 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t69 - t22*t69 - t70  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t24*t69 + t25*t69 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t27*t69 - t28*t69 - t70  # acceleration of B5 (m/s^2)
+        t59 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t59 + t1*t59 + xdd  # acceleration of B1 (m/s^2)
+        t60 = -ydd
+        aB1_y = alphadd*t2 - t3*t59 - t4*t59 - t60  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t59*t6 + t59*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t59 - t59*t9 - t60  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t59 + t13*t59 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t59 - t16*t59 - t60  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t59 + t19*t59 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t59 - t22*t59 - t60  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*t29 - t24*t59 + t25*t59 + xdd  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*t26 - t27*t59 - t28*t59 - t60  # acceleration of B5 (m/s^2)
         # Eq. 29
-        t71 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t30*t42*t71 + t44*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t61 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t30*t42*t61 + t44*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        t72 = sb1*t41
-        qdd1 = -bd1*sb1*(t41*yd - t43*t71) - bd1*xd - t70 - t72*xdd  # slider 1 acceleration (m/s^2)
+        t62 = sb1*t41
+        qdd1 = -bd1*sb1*(t41*yd - t43*t61) - bd1*xd - t60 - t62*xdd  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t73 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t33*t46*t73 + t48*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t63 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t33*t46*t63 + t48*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        t74 = sb2*t45
-        qdd2 = -bd2*sb2*(t45*yd - t47*t73) - bd2*xd - t70 - t74*xdd  # slider 2 acceleration (m/s^2)
+        t64 = sb2*t45
+        qdd2 = -bd2*sb2*(t45*yd - t47*t63) - bd2*xd - t60 - t64*xdd  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t75 = on11*qdd1
-        t76 = sphi1*t35
-        t77 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t35 + aB1_y*sphi1*t35 + cphi1*phid1*t35*(-t50 - t51 + vB1_y) - phid1*t35*t49 - t75*t76 - t76*t77 - ld1*t52/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t78 = on21*qdd1
-        t79 = sphi2*t36
-        t80 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t36 + aB2_y*sphi2*t36 + cphi2*phid2*t36*(-t54 - t55 + vB2_y) - phid2*t36*t53 - t78*t79 - t79*t80 - ld2*t56/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t81 = on31*qdd1
-        t82 = sphi3*t37
-        t83 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t37 + aB3_y*sphi3*t37 + cphi3*phid3*t37*(-t58 - t59 + vB3_y) - phid3*t37*t57 - t81*t82 - t82*t83 - ld3*t60/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t84 = on41*qdd1
-        t85 = sphi4*t38
-        t86 = on42*qdd2
-        phidd4 = aB4_x*cphi4*t38 + aB4_y*sphi4*t38 + cphi4*phid4*t38*(-t62 - t63 + vB4_y) - phid4*t38*t61 - t84*t85 - t85*t86 - ld4*t64/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t87 = on51*qdd1
-        t88 = sphi5*t39
-        t89 = on52*qdd2
-        phidd5 = aB5_x*cphi5*t39 + aB5_y*sphi5*t39 + cphi5*phid5*t39*(-t66 - t67 + vB5_y) - phid5*t39*t65 - t87*t88 - t88*t89 - ld5*t68/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        t65 = cphi1*t35
+        t66 = sphi1*t35
+        t67 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t65 + aB1_y*t66 - phid1*t35*t49 + phid1*t65*(vB1_y - vE1_y) - t66*t67 - ld1*t50/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t68 = cphi2*t36
+        t69 = sphi2*t36
+        t70 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t68 + aB2_y*t69 - phid2*t36*t51 + phid2*t68*(vB2_y - vE2_y) - t69*t70 - ld2*t52/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t71 = cphi3*t37
+        t72 = sphi3*t37
+        t73 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t71 + aB3_y*t72 - phid3*t37*t53 + phid3*t71*(vB3_y - vE3_y) - t72*t73 - ld3*t54/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t74 = cphi4*t38
+        t75 = sphi4*t38
+        t76 = on41*qdd1 + on42*qdd2
+        phidd4 = aB4_x*t74 + aB4_y*t75 - phid4*t38*t55 + phid4*t74*(vB4_y - vE4_y) - t75*t76 - ld4*t56/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t77 = cphi5*t39
+        t78 = sphi5*t39
+        t79 = on51*qdd1 + on52*qdd2
+        phidd5 = aB5_x*t77 + aB5_y*t78 - phid5*t39*t57 + phid5*t77*(vB5_y - vE5_y) - t78*t79 - ld5*t58/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t67  # acceleration of E_1 (m/s^2)
+        aE2_y = t70  # acceleration of E_2 (m/s^2)
+        aE3_y = t73  # acceleration of E_3 (m/s^2)
+        aE4_y = t76  # acceleration of E_4 (m/s^2)
+        aE5_y = t79  # acceleration of E_5 (m/s^2)
         # Eqs. 32-33
-        t90 = g + qdd1
-        F_slider1_y = -m11*t90  # inertial force on slider1 (N)
-        t91 = g + qdd2
-        F_slider2_y = -m12*t91  # inertial force on slider2 (N)
+        t80 = g + qdd1
+        F_slider1_y = -m11*t80  # inertial force on slider1 (N)
+        t81 = g + qdd2
+        F_slider2_y = -m12*t81  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t92 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t32 + bdd1*t92 + t90)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t90*t92  # inertial moment on link1 about its pivot (N m)
-        t93 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t34 + bdd2*t93 + t91)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t91*t93  # inertial moment on link2 about its pivot (N m)
+        t82 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t32 + bdd1*t82 + t80)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t80*t82  # inertial moment on link1 about its pivot (N m)
+        t83 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t34 + bdd2*t83 + t81)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t81*t83  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t94 = (0.5)*l11
-        t95 = (phid1*phid1)
-        t96 = cphi1*t95
-        t97 = phidd1*sphi1
-        t98 = g + t75 + t77
-        F_upper1_y = -m31*(t94*t96 + t94*t97 + t98)  # inertial force on upper1 (N)
-        M_upper1 = -I31*phidd1 - m31*sphi1*t94*t98  # inertial moment on upper1 about its pivot (N m)
-        t99 = (0.5)*l21
-        t100 = (phid2*phid2)
-        t101 = cphi2*t100
-        t102 = phidd2*sphi2
-        t103 = g + t78 + t80
-        F_upper2_y = -m32*(t101*t99 + t102*t99 + t103)  # inertial force on upper2 (N)
-        M_upper2 = -I32*phidd2 - m32*sphi2*t103*t99  # inertial moment on upper2 about its pivot (N m)
-        t104 = (0.5)*l31
-        t105 = (phid3*phid3)
-        t106 = cphi3*t105
-        t107 = phidd3*sphi3
-        t108 = g + t81 + t83
-        F_upper3_y = -m33*(t104*t106 + t104*t107 + t108)  # inertial force on upper3 (N)
-        M_upper3 = -I33*phidd3 - m33*sphi3*t104*t108  # inertial moment on upper3 about its pivot (N m)
-        t109 = (0.5)*l41
-        t110 = (phid4*phid4)
-        t111 = cphi4*t110
-        t112 = phidd4*sphi4
-        t113 = g + t84 + t86
-        F_upper4_y = -m34*(t109*t111 + t109*t112 + t113)  # inertial force on upper4 (N)
-        M_upper4 = -I34*phidd4 - m34*sphi4*t109*t113  # inertial moment on upper4 about its pivot (N m)
-        t114 = (0.5)*l51
-        t115 = (phid5*phid5)
-        t116 = cphi5*t115
-        t117 = phidd5*sphi5
-        t118 = g + t87 + t89
-        F_upper5_y = -m35*(t114*t116 + t114*t117 + t118)  # inertial force on upper5 (N)
-        M_upper5 = -I35*phidd5 - m35*sphi5*t114*t118  # inertial moment on upper5 about its pivot (N m)
+        t84 = (0.5)*l11
+        t85 = (phid1*phid1)
+        t86 = cphi1*t85
+        t87 = phidd1*sphi1
+        t88 = aE1_y + g
+        F_upper1_y = -m31*(t84*t86 + t84*t87 + t88)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t84*t88  # inertial moment on upper1 about its pivot (N m)
+        t89 = (0.5)*l21
+        t90 = (phid2*phid2)
+        t91 = cphi2*t90
+        t92 = phidd2*sphi2
+        t93 = aE2_y + g
+        F_upper2_y = -m32*(t89*t91 + t89*t92 + t93)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t89*t93  # inertial moment on upper2 about its pivot (N m)
+        t94 = (0.5)*l31
+        t95 = (phid3*phid3)
+        t96 = cphi3*t95
+        t97 = phidd3*sphi3
+        t98 = aE3_y + g
+        F_upper3_y = -m33*(t94*t96 + t94*t97 + t98)  # inertial force on upper3 (N)
+        M_upper3 = -I33*phidd3 - m33*sphi3*t94*t98  # inertial moment on upper3 about its pivot (N m)
+        t99 = (0.5)*l41
+        t100 = (phid4*phid4)
+        t101 = cphi4*t100
+        t102 = phidd4*sphi4
+        t103 = aE4_y + g
+        F_upper4_y = -m34*(t101*t99 + t102*t99 + t103)  # inertial force on upper4 (N)
+        M_upper4 = -I34*phidd4 - m34*sphi4*t103*t99  # inertial moment on upper4 about its pivot (N m)
+        t104 = (0.5)*l51
+        t105 = (phid5*phid5)
+        t106 = cphi5*t105
+        t107 = phidd5*sphi5
+        t108 = aE5_y + g
+        F_upper5_y = -m35*(t104*t106 + t104*t107 + t108)  # inertial force on upper5 (N)
+        M_upper5 = -I35*phidd5 - m35*sphi5*t104*t108  # inertial moment on upper5 about its pivot (N m)
         # Eqs. 38-39
-        t119 = (0.5)*l12
-        t120 = sphi1*t119
-        t121 = cphi1*t119
-        F_lower1_x = -m41*(aB1_x - phidd1*t121 + t120*t95)  # inertial force on lower1 (N)
-        t122 = aB1_y + g
-        F_lower1_y = -m41*(-t119*t96 - t119*t97 + t122)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t121 - t120*t122)  # inertial moment on lower1 about its pivot (N m)
-        t123 = (0.5)*l22
-        t124 = sphi2*t123
-        t125 = cphi2*t123
-        F_lower2_x = -m42*(aB2_x - phidd2*t125 + t100*t124)  # inertial force on lower2 (N)
-        t126 = aB2_y + g
-        F_lower2_y = -m42*(-t101*t123 - t102*t123 + t126)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t125 - t124*t126)  # inertial moment on lower2 about its pivot (N m)
-        t127 = (0.5)*l32
-        t128 = sphi3*t127
-        t129 = cphi3*t127
-        F_lower3_x = -m43*(aB3_x - phidd3*t129 + t105*t128)  # inertial force on lower3 (N)
-        t130 = aB3_y + g
-        F_lower3_y = -m43*(-t106*t127 - t107*t127 + t130)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t129 - t128*t130)  # inertial moment on lower3 about its pivot (N m)
-        t131 = (0.5)*l42
-        t132 = sphi4*t131
-        t133 = cphi4*t131
-        F_lower4_x = -m44*(aB4_x - phidd4*t133 + t110*t132)  # inertial force on lower4 (N)
-        t134 = aB4_y + g
-        F_lower4_y = -m44*(-t111*t131 - t112*t131 + t134)  # inertial force on lower4 (N)
-        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t133 - t132*t134)  # inertial moment on lower4 about its pivot (N m)
-        t135 = (0.5)*l52
-        t136 = sphi5*t135
-        t137 = cphi5*t135
-        F_lower5_x = -m45*(aB5_x - phidd5*t137 + t115*t136)  # inertial force on lower5 (N)
-        t138 = aB5_y + g
-        F_lower5_y = -m45*(-t116*t135 - t117*t135 + t138)  # inertial force on lower5 (N)
-        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t137 - t136*t138)  # inertial moment on lower5 about its pivot (N m)
+        t109 = (0.5)*l12
+        t110 = sphi1*t109
+        t111 = cphi1*t109
+        F_lower1_x = -m41*(aB1_x - phidd1*t111 + t110*t85)  # inertial force on lower1 (N)
+        t112 = aB1_y + g
+        F_lower1_y = -m41*(-t109*t86 - t109*t87 + t112)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t111 - t110*t112)  # inertial moment on lower1 about its pivot (N m)
+        t113 = (0.5)*l22
+        t114 = sphi2*t113
+        t115 = cphi2*t113
+        F_lower2_x = -m42*(aB2_x - phidd2*t115 + t114*t90)  # inertial force on lower2 (N)
+        t116 = aB2_y + g
+        F_lower2_y = -m42*(-t113*t91 - t113*t92 + t116)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t115 - t114*t116)  # inertial moment on lower2 about its pivot (N m)
+        t117 = (0.5)*l32
+        t118 = sphi3*t117
+        t119 = cphi3*t117
+        F_lower3_x = -m43*(aB3_x - phidd3*t119 + t118*t95)  # inertial force on lower3 (N)
+        t120 = aB3_y + g
+        F_lower3_y = -m43*(-t117*t96 - t117*t97 + t120)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t119 - t118*t120)  # inertial moment on lower3 about its pivot (N m)
+        t121 = (0.5)*l42
+        t122 = sphi4*t121
+        t123 = cphi4*t121
+        F_lower4_x = -m44*(aB4_x - phidd4*t123 + t100*t122)  # inertial force on lower4 (N)
+        t124 = aB4_y + g
+        F_lower4_y = -m44*(-t101*t121 - t102*t121 + t124)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t123 - t122*t124)  # inertial moment on lower4 about its pivot (N m)
+        t125 = (0.5)*l52
+        t126 = sphi5*t125
+        t127 = cphi5*t125
+        F_lower5_x = -m45*(aB5_x - phidd5*t127 + t105*t126)  # inertial force on lower5 (N)
+        t128 = aB5_y + g
+        F_lower5_y = -m45*(-t106*t125 - t107*t125 + t128)  # inertial force on lower5 (N)
+        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t127 - t126*t128)  # inertial moment on lower5 about its pivot (N m)
         # Eqs. 40-41
-        t139 = (0.5)*l0
-        t140 = sa*t139
-        t141 = ca*t139
-        F_platform_x = -mN*(-alphadd*t141 + t140*t69 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t140 + g - t141*t69 - t70)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t140*(g + ydd) - t141*xdd)  # inertial moment on platform about its pivot (N m)
+        t129 = (0.5)*l0
+        t130 = sa*t129
+        t131 = ca*t129
+        F_platform_x = -mN*(-alphadd*t131 + t130*t59 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t130 + g - t131*t59 - t60)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t130*(g + ydd) - t131*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t142 = on11*t72
-        t143 = on12*t74
-        t144 = on21*t72
-        t145 = on22*t74
-        t146 = on31*t72
-        t147 = on32*t74
-        t148 = on41*t72
-        t149 = on42*t74
-        t150 = on51*t72
-        t151 = on52*t74
-        t152 = t35*(cphi1 + sphi1*t142 + sphi1*t143)
-        t153 = t36*(cphi2 + sphi2*t144 + sphi2*t145)
-        t154 = t37*(cphi3 + sphi3*t146 + sphi3*t147)
-        t155 = t38*(cphi4 + sphi4*t148 + sphi4*t149)
-        t156 = t39*(cphi5 + sphi5*t150 + sphi5*t151)
-        Q_x = F_link1_y*sb1*t41 + F_link2_y*sb2*t45 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_platform_x + F_slider1_y*sb1*t41 + F_slider2_y*sb2*t45 + F_upper1_y*(t142 + t143) + F_upper2_y*(t144 + t145) + F_upper3_y*(t146 + t147) + F_upper4_y*(t148 + t149) + F_upper5_y*(t150 + t151) - M_link1*t44 - M_link2*t48 - M_lower1*t152 - M_lower2*t153 - M_lower3*t154 - M_lower4*t155 - M_lower5*t156 - M_upper1*t152 - M_upper2*t153 - M_upper3*t154 - M_upper4*t155 - M_upper5*t156  # generalized force on x (N)
-        t157 = on11 + on12
-        t158 = on21 + on22
-        t159 = on31 + on32
-        t160 = on41 + on42
-        t161 = on51 + on52
-        t162 = t76*(1.0 - t157)
-        t163 = t79*(1.0 - t158)
-        t164 = t82*(1.0 - t159)
-        t165 = t85*(1.0 - t160)
-        t166 = t88*(1.0 - t161)
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t157 - F_upper2_y*t158 - F_upper3_y*t159 - F_upper4_y*t160 - F_upper5_y*t161 - M_lower1*t162 - M_lower2*t163 - M_lower3*t164 - M_lower4*t165 - M_lower5*t166 - M_upper1*t162 - M_upper2*t163 - M_upper3*t164 - M_upper4*t165 - M_upper5*t166  # generalized force on y (N)
-        t167 = t35*(-cphi1*t5 + sphi1*t2)
-        t168 = t36*(-cphi2*t11 + sphi2*t8)
-        t169 = t37*(-cphi3*t17 + sphi3*t14)
-        t170 = t38*(-cphi4*t23 + sphi4*t20)
-        t171 = t39*(-cphi5*t29 + sphi5*t26)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 - M_lower1*t167 - M_lower2*t168 - M_lower3*t169 - M_lower4*t170 - M_lower5*t171 - M_platform - M_upper1*t167 - M_upper2*t168 - M_upper3*t169 - M_upper4*t170 - M_upper5*t171  # generalized force on alpha (N m)
+        t132 = on11*t62 + on12*t64
+        t133 = on21*t62 + on22*t64
+        t134 = on31*t62 + on32*t64
+        t135 = on41*t62 + on42*t64
+        t136 = on51*t62 + on52*t64
+        t137 = t35*(cphi1 + sphi1*t132)
+        t138 = t36*(cphi2 + sphi2*t133)
+        t139 = t37*(cphi3 + sphi3*t134)
+        t140 = t38*(cphi4 + sphi4*t135)
+        t141 = t39*(cphi5 + sphi5*t136)
+        Q_x = F_link1_y*sb1*t41 + F_link2_y*sb2*t45 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_platform_x + F_slider1_y*sb1*t41 + F_slider2_y*sb2*t45 + F_upper1_y*t132 + F_upper2_y*t133 + F_upper3_y*t134 + F_upper4_y*t135 + F_upper5_y*t136 - M_link1*t44 - M_link2*t48 - M_lower1*t137 - M_lower2*t138 - M_lower3*t139 - M_lower4*t140 - M_lower5*t141 - M_upper1*t137 - M_upper2*t138 - M_upper3*t139 - M_upper4*t140 - M_upper5*t141  # generalized force on x (N)
+        t142 = on11 + on12
+        t143 = on21 + on22
+        t144 = on31 + on32
+        t145 = on41 + on42
+        t146 = on51 + on52
+        t147 = t66*(1.0 - t142)
+        t148 = t69*(1.0 - t143)
+        t149 = t72*(1.0 - t144)
+        t150 = t75*(1.0 - t145)
+        t151 = t78*(1.0 - t146)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t142 - F_upper2_y*t143 - F_upper3_y*t144 - F_upper4_y*t145 - F_upper5_y*t146 - M_lower1*t147 - M_lower2*t148 - M_lower3*t149 - M_lower4*t150 - M_lower5*t151 - M_upper1*t147 - M_upper2*t148 - M_upper3*t149 - M_upper4*t150 - M_upper5*t151  # generalized force on y (N)
+        t152 = t35*(-cphi1*t5 + sphi1*t2)
+        t153 = t36*(-cphi2*t11 + sphi2*t8)
+        t154 = t37*(-cphi3*t17 + sphi3*t14)
+        t155 = t38*(-cphi4*t23 + sphi4*t20)
+        t156 = t39*(-cphi5*t29 + sphi5*t26)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 - M_lower1*t152 - M_lower2*t153 - M_lower3*t154 - M_lower4*t155 - M_lower5*t156 - M_platform - M_upper1*t152 - M_upper2*t153 - M_upper3*t154 - M_upper4*t155 - M_upper5*t156  # generalized force on alpha (N m)
         # outputs
         out_Q[0, i] = Q_x
         out_Q[1, i] = Q_y
@@ -668,40 +675,50 @@ def mass_matrix(p, theta, out_M):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t11  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t11 + on12*t11  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t11 + on22*t11  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t11 + on32*t11  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t11 + on42*t11  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t11 + on52*t11  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t13 = 1.0/l1
         sphi1 = -BE1_x*t13  # sin(phi_1)
         cphi1 = BE1_y*t13  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t11  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t14 = 1.0/l2
         sphi2 = -BE2_x*t14  # sin(phi_2)
         cphi2 = BE2_y*t14  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t11  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t15 = 1.0/l3
         sphi3 = -BE3_x*t15  # sin(phi_3)
         cphi3 = BE3_y*t15  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t11  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t16 = 1.0/l4
         sphi4 = -BE4_x*t16  # sin(phi_4)
         cphi4 = BE4_y*t16  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t11  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -723,26 +740,32 @@ def mass_matrix(p, theta, out_M):
         t23 = sb2*t21
         qdd2_m0 = -t23  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t24 = on11*qdd1_m0
-        t25 = sphi1*t13
-        t26 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t13 - t24*t25 - t25*t26  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t27 = on21*qdd1_m0
-        t28 = sphi2*t14
-        t29 = on22*qdd2_m0
-        phidd2_m0 = cphi2*t14 - t27*t28 - t28*t29  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t30 = on31*qdd1_m0
-        t31 = sphi3*t15
-        t32 = on32*qdd2_m0
-        phidd3_m0 = cphi3*t15 - t30*t31 - t31*t32  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t33 = on41*qdd1_m0
-        t34 = sphi4*t16
-        t35 = on42*qdd2_m0
-        phidd4_m0 = cphi4*t16 - t33*t34 - t34*t35  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t36 = on51*qdd1_m0
-        t37 = sphi5*t17
-        t38 = on52*qdd2_m0
-        phidd5_m0 = cphi5*t17 - t36*t37 - t37*t38  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t24 = cphi1*t13
+        t25 = on11*qdd1_m0 + on12*qdd2_m0
+        t26 = sphi1*t13
+        phidd1_m0 = t24 - t25*t26  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t27 = cphi2*t14
+        t28 = on21*qdd1_m0 + on22*qdd2_m0
+        t29 = sphi2*t14
+        phidd2_m0 = t27 - t28*t29  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t30 = cphi3*t15
+        t31 = on31*qdd1_m0 + on32*qdd2_m0
+        t32 = sphi3*t15
+        phidd3_m0 = t30 - t31*t32  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t33 = cphi4*t16
+        t34 = on41*qdd1_m0 + on42*qdd2_m0
+        t35 = sphi4*t16
+        phidd4_m0 = t33 - t34*t35  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t36 = cphi5*t17
+        t37 = on51*qdd1_m0 + on52*qdd2_m0
+        t38 = sphi5*t17
+        phidd5_m0 = t36 - t37*t38  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t25  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = t28  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE3_y_m0 = t31  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE4_y_m0 = t34  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE5_y_m0 = t37  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -758,116 +781,107 @@ def mass_matrix(p, theta, out_M):
         # Eqs. 36-37
         t43 = (0.5)*phidd1_m0
         t44 = l11*sphi1
-        t45 = t24 + t26
-        F_upper1_y_m0 = -m31*(t43*t44 + t45)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t46 = m31*t44
-        t47 = (0.5)*t46
-        M_upper1_m0 = -I31*phidd1_m0 - t45*t47  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t48 = (0.5)*phidd2_m0
-        t49 = l21*sphi2
-        t50 = t27 + t29
-        F_upper2_y_m0 = -m32*(t48*t49 + t50)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t51 = m32*t49
-        t52 = (0.5)*t51
-        M_upper2_m0 = -I32*phidd2_m0 - t50*t52  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t53 = (0.5)*phidd3_m0
-        t54 = l31*sphi3
-        t55 = t30 + t32
-        F_upper3_y_m0 = -m33*(t53*t54 + t55)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t56 = m33*t54
-        t57 = (0.5)*t56
-        M_upper3_m0 = -I33*phidd3_m0 - t55*t57  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t58 = (0.5)*phidd4_m0
-        t59 = l41*sphi4
-        t60 = t33 + t35
-        F_upper4_y_m0 = -m34*(t58*t59 + t60)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t61 = m34*t59
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t43*t44)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t45 = m31*t44
+        t46 = (0.5)*t45
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t46  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t47 = (0.5)*phidd2_m0
+        t48 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t47*t48)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t49 = m32*t48
+        t50 = (0.5)*t49
+        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t50  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t51 = (0.5)*phidd3_m0
+        t52 = l31*sphi3
+        F_upper3_y_m0 = -m33*(aE3_y_m0 + t51*t52)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t53 = m33*t52
+        t54 = (0.5)*t53
+        M_upper3_m0 = -I33*phidd3_m0 - aE3_y_m0*t54  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t55 = (0.5)*phidd4_m0
+        t56 = l41*sphi4
+        F_upper4_y_m0 = -m34*(aE4_y_m0 + t55*t56)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t57 = m34*t56
+        t58 = (0.5)*t57
+        M_upper4_m0 = -I34*phidd4_m0 - aE4_y_m0*t58  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t59 = (0.5)*phidd5_m0
+        t60 = l51*sphi5
+        F_upper5_y_m0 = -m35*(aE5_y_m0 + t59*t60)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t61 = m35*t60
         t62 = (0.5)*t61
-        M_upper4_m0 = -I34*phidd4_m0 - t60*t62  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t63 = (0.5)*phidd5_m0
-        t64 = l51*sphi5
-        t65 = t36 + t38
-        F_upper5_y_m0 = -m35*(t63*t64 + t65)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t66 = m35*t64
-        t67 = (0.5)*t66
-        M_upper5_m0 = -I35*phidd5_m0 - t65*t67  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        M_upper5_m0 = -I35*phidd5_m0 - aE5_y_m0*t62  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t68 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t43*t68 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t69 = l12*sphi1
-        F_lower1_y_m0 = m41*t43*t69  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t63 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t43*t63 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t64 = l12*sphi1
+        F_lower1_y_m0 = m41*t43*t64  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t70 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t48*t70 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t71 = l22*sphi2
-        F_lower2_y_m0 = m42*t48*t71  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t65 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t47*t65 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t66 = l22*sphi2
+        F_lower2_y_m0 = m42*t47*t66  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t72 = cphi3*l32
-        F_lower3_x_m0 = -m43*(-t53*t72 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t73 = l32*sphi3
-        F_lower3_y_m0 = m43*t53*t73  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t67 = cphi3*l32
+        F_lower3_x_m0 = -m43*(-t51*t67 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t68 = l32*sphi3
+        F_lower3_y_m0 = m43*t51*t68  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower3_m0 = -I43*phidd3_m0 + (0.5)*cphi3*l32*m43  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t74 = cphi4*l42
-        F_lower4_x_m0 = -m44*(-t58*t74 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t75 = l42*sphi4
-        F_lower4_y_m0 = m44*t58*t75  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t69 = cphi4*l42
+        F_lower4_x_m0 = -m44*(-t55*t69 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t70 = l42*sphi4
+        F_lower4_y_m0 = m44*t55*t70  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower4_m0 = -I44*phidd4_m0 + (0.5)*cphi4*l42*m44  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t76 = cphi5*l52
-        F_lower5_x_m0 = -m45*(-t63*t76 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t77 = l52*sphi5
-        F_lower5_y_m0 = m45*t63*t77  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t71 = cphi5*l52
+        F_lower5_x_m0 = -m45*(-t59*t71 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t72 = l52*sphi5
+        F_lower5_y_m0 = m45*t59*t72  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower5_m0 = -I45*phidd5_m0 + (0.5)*cphi5*l52*m45  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t78 = -mN
-        F_platform_x_m0 = t78  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t79 = (0.5)*l0*mN
-        t80 = ca*t79
-        M_platform_m0 = t80  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t73 = -mN
+        F_platform_x_m0 = t73  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t74 = (0.5)*l0*mN
+        t75 = ca*t74
+        M_platform_m0 = t75  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t81 = on11*t20
-        t82 = on12*t23
-        t83 = t81 + t82
-        t84 = on21*t20
-        t85 = on22*t23
-        t86 = t84 + t85
-        t87 = on31*t20
-        t88 = on32*t23
-        t89 = t87 + t88
-        t90 = on41*t20
-        t91 = on42*t23
-        t92 = t90 + t91
-        t93 = on51*t20
-        t94 = on52*t23
-        t95 = t93 + t94
-        t96 = t13*(cphi1 + sphi1*t81 + sphi1*t82)
-        t97 = t14*(cphi2 + sphi2*t84 + sphi2*t85)
-        t98 = t15*(cphi3 + sphi3*t87 + sphi3*t88)
-        t99 = t16*(cphi4 + sphi4*t90 + sphi4*t91)
-        t100 = t17*(cphi5 + sphi5*t93 + sphi5*t94)
-        Q_x_m0 = F_link1_y_m0*sb1*t18 + F_link2_y_m0*sb2*t21 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t18 + F_slider2_y_m0*sb2*t21 + F_upper1_y_m0*t83 + F_upper2_y_m0*t86 + F_upper3_y_m0*t89 + F_upper4_y_m0*t92 + F_upper5_y_m0*t95 - M_link1_m0*t19 - M_link2_m0*t22 - M_lower1_m0*t96 - M_lower2_m0*t97 - M_lower3_m0*t98 - M_lower4_m0*t99 - M_lower5_m0*t100 - M_upper1_m0*t96 - M_upper2_m0*t97 - M_upper3_m0*t98 - M_upper4_m0*t99 - M_upper5_m0*t100  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t101 = on11 + on12
-        t102 = on21 + on22
-        t103 = on31 + on32
-        t104 = on41 + on42
-        t105 = on51 + on52
-        t106 = t25*(1.0 - t101)
-        t107 = t28*(1.0 - t102)
-        t108 = t31*(1.0 - t103)
-        t109 = t34*(1.0 - t104)
-        t110 = t37*(1.0 - t105)
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t101 - F_upper2_y_m0*t102 - F_upper3_y_m0*t103 - F_upper4_y_m0*t104 - F_upper5_y_m0*t105 - M_lower1_m0*t106 - M_lower2_m0*t107 - M_lower3_m0*t108 - M_lower4_m0*t109 - M_lower5_m0*t110 - M_upper1_m0*t106 - M_upper2_m0*t107 - M_upper3_m0*t108 - M_upper4_m0*t109 - M_upper5_m0*t110  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t111 = t13*(-cphi1*t1 + sphi1*t0)
-        t112 = t14*(-cphi2*t3 + sphi2*t2)
-        t113 = t15*(-cphi3*t5 + sphi3*t4)
-        t114 = t16*(-cphi4*t7 + sphi4*t6)
-        t115 = t17*(-cphi5*t9 + sphi5*t8)
-        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 + F_lower2_x_m0*t3 - F_lower2_y_m0*t2 + F_lower3_x_m0*t5 - F_lower3_y_m0*t4 + F_lower4_x_m0*t7 - F_lower4_y_m0*t6 + F_lower5_x_m0*t9 - F_lower5_y_m0*t8 - M_lower1_m0*t111 - M_lower2_m0*t112 - M_lower3_m0*t113 - M_lower4_m0*t114 - M_lower5_m0*t115 - M_platform_m0 - M_upper1_m0*t111 - M_upper2_m0*t112 - M_upper3_m0*t113 - M_upper4_m0*t114 - M_upper5_m0*t115  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t76 = on11*t20 + on12*t23
+        t77 = on21*t20 + on22*t23
+        t78 = on31*t20 + on32*t23
+        t79 = on41*t20 + on42*t23
+        t80 = on51*t20 + on52*t23
+        t81 = t13*(cphi1 + sphi1*t76)
+        t82 = t14*(cphi2 + sphi2*t77)
+        t83 = t15*(cphi3 + sphi3*t78)
+        t84 = t16*(cphi4 + sphi4*t79)
+        t85 = t17*(cphi5 + sphi5*t80)
+        Q_x_m0 = F_link1_y_m0*sb1*t18 + F_link2_y_m0*sb2*t21 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t18 + F_slider2_y_m0*sb2*t21 + F_upper1_y_m0*t76 + F_upper2_y_m0*t77 + F_upper3_y_m0*t78 + F_upper4_y_m0*t79 + F_upper5_y_m0*t80 - M_link1_m0*t19 - M_link2_m0*t22 - M_lower1_m0*t81 - M_lower2_m0*t82 - M_lower3_m0*t83 - M_lower4_m0*t84 - M_lower5_m0*t85 - M_upper1_m0*t81 - M_upper2_m0*t82 - M_upper3_m0*t83 - M_upper4_m0*t84 - M_upper5_m0*t85  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t86 = on11 + on12
+        t87 = on21 + on22
+        t88 = on31 + on32
+        t89 = on41 + on42
+        t90 = on51 + on52
+        t91 = t26*(1.0 - t86)
+        t92 = t29*(1.0 - t87)
+        t93 = t32*(1.0 - t88)
+        t94 = t35*(1.0 - t89)
+        t95 = t38*(1.0 - t90)
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t86 - F_upper2_y_m0*t87 - F_upper3_y_m0*t88 - F_upper4_y_m0*t89 - F_upper5_y_m0*t90 - M_lower1_m0*t91 - M_lower2_m0*t92 - M_lower3_m0*t93 - M_lower4_m0*t94 - M_lower5_m0*t95 - M_upper1_m0*t91 - M_upper2_m0*t92 - M_upper3_m0*t93 - M_upper4_m0*t94 - M_upper5_m0*t95  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t96 = t13*(-cphi1*t1 + sphi1*t0)
+        t97 = t14*(-cphi2*t3 + sphi2*t2)
+        t98 = t15*(-cphi3*t5 + sphi3*t4)
+        t99 = t16*(-cphi4*t7 + sphi4*t6)
+        t100 = t17*(-cphi5*t9 + sphi5*t8)
+        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 + F_lower2_x_m0*t3 - F_lower2_y_m0*t2 + F_lower3_x_m0*t5 - F_lower3_y_m0*t4 + F_lower4_x_m0*t7 - F_lower4_y_m0*t6 + F_lower5_x_m0*t9 - F_lower5_y_m0*t8 - M_lower1_m0*t96 - M_lower2_m0*t97 - M_lower3_m0*t98 - M_lower4_m0*t99 - M_lower5_m0*t100 - M_platform_m0 - M_upper1_m0*t96 - M_upper2_m0*t97 - M_upper3_m0*t98 - M_upper4_m0*t99 - M_upper5_m0*t100  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t25 - on12*t25 + sphi1*t13  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = -on21*t28 - on22*t28 + sphi2*t14  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd3_m1 = -on31*t31 - on32*t31 + sphi3*t15  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd4_m1 = -on41*t34 - on42*t34 + sphi4*t16  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd5_m1 = -on51*t37 - on52*t37 + sphi5*t17  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t13 - t26*t86  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd2_m1 = sphi2*t14 - t29*t87  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd3_m1 = sphi3*t15 - t32*t88  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd4_m1 = sphi4*t16 - t35*t89  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd5_m1 = sphi5*t17 - t38*t90  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t86  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t87  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE3_y_m1 = t88  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE4_y_m1 = t89  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE5_y_m1 = t90  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -877,45 +891,45 @@ def mass_matrix(p, theta, out_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t42  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t116 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t101 + t116*t44)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t101*t47  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t117 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(t102 + t117*t49)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - t102*t52  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t118 = (0.5)*phidd3_m1
-        F_upper3_y_m1 = -m33*(t103 + t118*t54)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper3_m1 = -I33*phidd3_m1 - t103*t57  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t119 = (0.5)*phidd4_m1
-        F_upper4_y_m1 = -m34*(t104 + t119*t59)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper4_m1 = -I34*phidd4_m1 - t104*t62  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t120 = (0.5)*phidd5_m1
-        F_upper5_y_m1 = -m35*(t105 + t120*t64)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper5_m1 = -I35*phidd5_m1 - t105*t67  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t101 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t101*t44)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t46  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t102 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t102*t48)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t50  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t103 = (0.5)*phidd3_m1
+        F_upper3_y_m1 = -m33*(aE3_y_m1 + t103*t52)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t54  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t104 = (0.5)*phidd4_m1
+        F_upper4_y_m1 = -m34*(aE4_y_m1 + t104*t56)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper4_m1 = -I34*phidd4_m1 - aE4_y_m1*t58  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t105 = (0.5)*phidd5_m1
+        F_upper5_y_m1 = -m35*(aE5_y_m1 + t105*t60)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper5_m1 = -I35*phidd5_m1 - aE5_y_m1*t62  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t68  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t116*t69 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t63  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t101*t64 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t70  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t117*t71 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t65  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t102*t66 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t72  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_y_m1 = -m43*(-t118*t73 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t67  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_y_m1 = -m43*(-t103*t68 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower3_m1 = -I43*phidd3_m1 + (0.5)*l32*m43*sphi3  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t74  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_y_m1 = -m44*(-t119*t75 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t69  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_y_m1 = -m44*(-t104*t70 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower4_m1 = -I44*phidd4_m1 + (0.5)*l42*m44*sphi4  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t76  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_y_m1 = -m45*(-t120*t77 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t71  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_y_m1 = -m45*(-t105*t72 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower5_m1 = -I45*phidd5_m1 + (0.5)*l52*m45*sphi5  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t78  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t121 = sa*t79
-        M_platform_m1 = t121  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t73  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t106 = sa*t74
+        M_platform_m1 = t106  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t18 + F_link2_y_m1*sb2*t21 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 + F_slider1_y_m1*sb1*t18 + F_slider2_y_m1*sb2*t21 + F_upper1_y_m1*t83 + F_upper2_y_m1*t86 + F_upper3_y_m1*t89 + F_upper4_y_m1*t92 + F_upper5_y_m1*t95 - M_link1_m1*t19 - M_link2_m1*t22 - M_lower1_m1*t96 - M_lower2_m1*t97 - M_lower3_m1*t98 - M_lower4_m1*t99 - M_lower5_m1*t100 - M_upper1_m1*t96 - M_upper2_m1*t97 - M_upper3_m1*t98 - M_upper4_m1*t99 - M_upper5_m1*t100  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t101 - F_upper2_y_m1*t102 - F_upper3_y_m1*t103 - F_upper4_y_m1*t104 - F_upper5_y_m1*t105 - M_lower1_m1*t106 - M_lower2_m1*t107 - M_lower3_m1*t108 - M_lower4_m1*t109 - M_lower5_m1*t110 - M_upper1_m1*t106 - M_upper2_m1*t107 - M_upper3_m1*t108 - M_upper4_m1*t109 - M_upper5_m1*t110  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 + F_lower2_x_m1*t3 - F_lower2_y_m1*t2 + F_lower3_x_m1*t5 - F_lower3_y_m1*t4 + F_lower4_x_m1*t7 - F_lower4_y_m1*t6 + F_lower5_x_m1*t9 - F_lower5_y_m1*t8 - M_lower1_m1*t111 - M_lower2_m1*t112 - M_lower3_m1*t113 - M_lower4_m1*t114 - M_lower5_m1*t115 - M_platform_m1 - M_upper1_m1*t111 - M_upper2_m1*t112 - M_upper3_m1*t113 - M_upper4_m1*t114 - M_upper5_m1*t115  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*sb1*t18 + F_link2_y_m1*sb2*t21 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 + F_slider1_y_m1*sb1*t18 + F_slider2_y_m1*sb2*t21 + F_upper1_y_m1*t76 + F_upper2_y_m1*t77 + F_upper3_y_m1*t78 + F_upper4_y_m1*t79 + F_upper5_y_m1*t80 - M_link1_m1*t19 - M_link2_m1*t22 - M_lower1_m1*t81 - M_lower2_m1*t82 - M_lower3_m1*t83 - M_lower4_m1*t84 - M_lower5_m1*t85 - M_upper1_m1*t81 - M_upper2_m1*t82 - M_upper3_m1*t83 - M_upper4_m1*t84 - M_upper5_m1*t85  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t86 - F_upper2_y_m1*t87 - F_upper3_y_m1*t88 - F_upper4_y_m1*t89 - F_upper5_y_m1*t90 - M_lower1_m1*t91 - M_lower2_m1*t92 - M_lower3_m1*t93 - M_lower4_m1*t94 - M_lower5_m1*t95 - M_upper1_m1*t91 - M_upper2_m1*t92 - M_upper3_m1*t93 - M_upper4_m1*t94 - M_upper5_m1*t95  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 + F_lower2_x_m1*t3 - F_lower2_y_m1*t2 + F_lower3_x_m1*t5 - F_lower3_y_m1*t4 + F_lower4_x_m1*t7 - F_lower4_y_m1*t6 + F_lower5_x_m1*t9 - F_lower5_y_m1*t8 - M_lower1_m1*t96 - M_lower2_m1*t97 - M_lower3_m1*t98 - M_lower4_m1*t99 - M_lower5_m1*t100 - M_platform_m1 - M_upper1_m1*t96 - M_upper2_m1*t97 - M_upper3_m1*t98 - M_upper4_m1*t99 - M_upper5_m1*t100  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t1  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t0  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
@@ -928,51 +942,51 @@ def mass_matrix(p, theta, out_M):
         aB5_x_m2 = -t9  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB5_y_m2 = t8  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t13 + aB1_y_m2*t25  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*cphi2*t14 + aB2_y_m2*t28  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd3_m2 = aB3_x_m2*cphi3*t15 + aB3_y_m2*t31  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd4_m2 = aB4_x_m2*cphi4*t16 + aB4_y_m2*t34  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd5_m2 = aB5_x_m2*cphi5*t17 + aB5_y_m2*t37  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t24 + aB1_y_m2*t26  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd2_m2 = aB2_x_m2*t27 + aB2_y_m2*t29  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd3_m2 = aB3_x_m2*t30 + aB3_y_m2*t32  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd4_m2 = aB4_x_m2*t33 + aB4_y_m2*t35  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd5_m2 = aB5_x_m2*t36 + aB5_y_m2*t38  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t122 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -t122*t46  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t107 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -t107*t45  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t123 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -t123*t51  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t108 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -t108*t49  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t124 = (0.5)*phidd3_m2
-        F_upper3_y_m2 = -t124*t56  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t109 = (0.5)*phidd3_m2
+        F_upper3_y_m2 = -t109*t53  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper3_m2 = -I33*phidd3_m2  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t125 = (0.5)*phidd4_m2
-        F_upper4_y_m2 = -t125*t61  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t110 = (0.5)*phidd4_m2
+        F_upper4_y_m2 = -t110*t57  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper4_m2 = -I34*phidd4_m2  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t126 = (0.5)*phidd5_m2
-        F_upper5_y_m2 = -t126*t66  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t111 = (0.5)*phidd5_m2
+        F_upper5_y_m2 = -t111*t61  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper5_m2 = -I35*phidd5_m2  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t122*t68)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t122*t69)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t68 - 0.5*aB1_y_m2*t69)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t123*t70)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t123*t71)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-0.5*aB2_x_m2*t70 - 0.5*aB2_y_m2*t71)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_x_m2 = -m43*(aB3_x_m2 - t124*t72)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_y_m2 = -m43*(aB3_y_m2 - t124*t73)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower3_m2 = -I43*phidd3_m2 - m43*(-0.5*aB3_x_m2*t72 - 0.5*aB3_y_m2*t73)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_x_m2 = -m44*(aB4_x_m2 - t125*t74)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_y_m2 = -m44*(aB4_y_m2 - t125*t75)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower4_m2 = -I44*phidd4_m2 - m44*(-0.5*aB4_x_m2*t74 - 0.5*aB4_y_m2*t75)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_x_m2 = -m45*(aB5_x_m2 - t126*t76)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_y_m2 = -m45*(aB5_y_m2 - t126*t77)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower5_m2 = -I45*phidd5_m2 - m45*(-0.5*aB5_x_m2*t76 - 0.5*aB5_y_m2*t77)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t107*t63)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t107*t64)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t63 - 0.5*aB1_y_m2*t64)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t108*t65)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t108*t66)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-0.5*aB2_x_m2*t65 - 0.5*aB2_y_m2*t66)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_x_m2 = -m43*(aB3_x_m2 - t109*t67)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_y_m2 = -m43*(aB3_y_m2 - t109*t68)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower3_m2 = -I43*phidd3_m2 - m43*(-0.5*aB3_x_m2*t67 - 0.5*aB3_y_m2*t68)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_x_m2 = -m44*(aB4_x_m2 - t110*t69)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_y_m2 = -m44*(aB4_y_m2 - t110*t70)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower4_m2 = -I44*phidd4_m2 - m44*(-0.5*aB4_x_m2*t69 - 0.5*aB4_y_m2*t70)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_x_m2 = -m45*(aB5_x_m2 - t111*t71)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_y_m2 = -m45*(aB5_y_m2 - t111*t72)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower5_m2 = -I45*phidd5_m2 - m45*(-0.5*aB5_x_m2*t71 - 0.5*aB5_y_m2*t72)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t80  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t121  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t75  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t106  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t83 + F_upper2_y_m2*t86 + F_upper3_y_m2*t89 + F_upper4_y_m2*t92 + F_upper5_y_m2*t95 - M_lower1_m2*t96 - M_lower2_m2*t97 - M_lower3_m2*t98 - M_lower4_m2*t99 - M_lower5_m2*t100 - M_upper1_m2*t96 - M_upper2_m2*t97 - M_upper3_m2*t98 - M_upper4_m2*t99 - M_upper5_m2*t100  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t101 - F_upper2_y_m2*t102 - F_upper3_y_m2*t103 - F_upper4_y_m2*t104 - F_upper5_y_m2*t105 - M_lower1_m2*t106 - M_lower2_m2*t107 - M_lower3_m2*t108 - M_lower4_m2*t109 - M_lower5_m2*t110 - M_upper1_m2*t106 - M_upper2_m2*t107 - M_upper3_m2*t108 - M_upper4_m2*t109 - M_upper5_m2*t110  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 + F_lower2_x_m2*t3 - F_lower2_y_m2*t2 + F_lower3_x_m2*t5 - F_lower3_y_m2*t4 + F_lower4_x_m2*t7 - F_lower4_y_m2*t6 + F_lower5_x_m2*t9 - F_lower5_y_m2*t8 - M_lower1_m2*t111 - M_lower2_m2*t112 - M_lower3_m2*t113 - M_lower4_m2*t114 - M_lower5_m2*t115 - M_platform_m2 - M_upper1_m2*t111 - M_upper2_m2*t112 - M_upper3_m2*t113 - M_upper4_m2*t114 - M_upper5_m2*t115  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t76 + F_upper2_y_m2*t77 + F_upper3_y_m2*t78 + F_upper4_y_m2*t79 + F_upper5_y_m2*t80 - M_lower1_m2*t81 - M_lower2_m2*t82 - M_lower3_m2*t83 - M_lower4_m2*t84 - M_lower5_m2*t85 - M_upper1_m2*t81 - M_upper2_m2*t82 - M_upper3_m2*t83 - M_upper4_m2*t84 - M_upper5_m2*t85  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t86 - F_upper2_y_m2*t87 - F_upper3_y_m2*t88 - F_upper4_y_m2*t89 - F_upper5_y_m2*t90 - M_lower1_m2*t91 - M_lower2_m2*t92 - M_lower3_m2*t93 - M_lower4_m2*t94 - M_lower5_m2*t95 - M_upper1_m2*t91 - M_upper2_m2*t92 - M_upper3_m2*t93 - M_upper4_m2*t94 - M_upper5_m2*t95  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 + F_lower2_x_m2*t3 - F_lower2_y_m2*t2 + F_lower3_x_m2*t5 - F_lower3_y_m2*t4 + F_lower4_x_m2*t7 - F_lower4_y_m2*t6 + F_lower5_x_m2*t9 - F_lower5_y_m2*t8 - M_lower1_m2*t96 - M_lower2_m2*t97 - M_lower3_m2*t98 - M_lower4_m2*t99 - M_lower5_m2*t100 - M_platform_m2 - M_upper1_m2*t96 - M_upper2_m2*t97 - M_upper3_m2*t98 - M_upper4_m2*t99 - M_upper5_m2*t100  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # outputs
         out_M[0, i] = Q_x_m0
         out_M[1, i] = Q_x_m1
@@ -1133,40 +1147,50 @@ def bias_forces(p, pd, theta, out_C):
         t34 = L2*cb2
         q2 = t34 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t31  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t31 + on12*t31  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t31 + on22*t31  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t31 + on32*t31  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t31 + on42*t31  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t31 + on52*t31  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t35 = 1.0/l1
         sphi1 = -BE1_x*t35  # sin(phi_1)
         cphi1 = BE1_y*t35  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t31  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t36 = 1.0/l2
         sphi2 = -BE2_x*t36  # sin(phi_2)
         cphi2 = BE2_y*t36  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t31  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t37 = 1.0/l3
         sphi3 = -BE3_x*t37  # sin(phi_3)
         cphi3 = BE3_y*t37  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t31  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t38 = 1.0/l4
         sphi4 = -BE4_x*t38  # sin(phi_4)
         cphi4 = BE4_y*t38  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t31  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -1201,206 +1225,198 @@ def bias_forces(p, pd, theta, out_C):
         # Eq. 11
         t48 = t33*t45
         bd2 = t48*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         # Eq. 12
         t49 = sphi1*vB1_x
-        t50 = on11*qd1
-        t51 = on12*qd2
-        ld1 = cphi1*t50 + cphi1*t51 - cphi1*vB1_y + t49  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t49  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t52 = cphi1*vB1_x - sphi1*t50 - sphi1*t51 + sphi1*vB1_y
-        phid1 = t35*t52  # d phi_1/dt (rad/s)
+        t50 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t35*t50  # d phi_1/dt (rad/s)
         # Eq. 12
-        t53 = sphi2*vB2_x
-        t54 = on21*qd1
-        t55 = on22*qd2
-        ld2 = cphi2*t54 + cphi2*t55 - cphi2*vB2_y + t53  # strut 2 stretch rate (m/s)
+        t51 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t51  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t56 = cphi2*vB2_x - sphi2*t54 - sphi2*t55 + sphi2*vB2_y
-        phid2 = t36*t56  # d phi_2/dt (rad/s)
+        t52 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t36*t52  # d phi_2/dt (rad/s)
         # Eq. 12
-        t57 = sphi3*vB3_x
-        t58 = on31*qd1
-        t59 = on32*qd2
-        ld3 = cphi3*t58 + cphi3*t59 - cphi3*vB3_y + t57  # strut 3 stretch rate (m/s)
+        t53 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t53  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t60 = cphi3*vB3_x - sphi3*t58 - sphi3*t59 + sphi3*vB3_y
-        phid3 = t37*t60  # d phi_3/dt (rad/s)
+        t54 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t37*t54  # d phi_3/dt (rad/s)
         # Eq. 12
-        t61 = sphi4*vB4_x
-        t62 = on41*qd1
-        t63 = on42*qd2
-        ld4 = cphi4*t62 + cphi4*t63 - cphi4*vB4_y + t61  # strut 4 stretch rate (m/s)
+        t55 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t55  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t64 = cphi4*vB4_x - sphi4*t62 - sphi4*t63 + sphi4*vB4_y
-        phid4 = t38*t64  # d phi_4/dt (rad/s)
+        t56 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t38*t56  # d phi_4/dt (rad/s)
         # Eq. 12
-        t65 = sphi5*vB5_x
-        t66 = on51*qd1
-        t67 = on52*qd2
-        ld5 = cphi5*t66 + cphi5*t67 - cphi5*vB5_y + t65  # strut 5 stretch rate (m/s)
+        t57 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t57  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t68 = cphi5*vB5_x - sphi5*t66 - sphi5*t67 + sphi5*vB5_y
-        phid5 = t39*t68  # d phi_5/dt (rad/s)
+        t58 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t39*t58  # d phi_5/dt (rad/s)
         # Eq. 26
-        t69 = (alphad*alphad)
-        aB1_x_c = b1y*sa*t69 - t0*t69  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB1_y_c = -t3*t69 - t4*t69  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB2_x_c = b2y*sa*t69 - t6*t69  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
-        aB2_y_c = -t10*t69 - t69*t9  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
-        aB3_x_c = b3y*sa*t69 - t12*t69  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
-        aB3_y_c = -t15*t69 - t16*t69  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
-        aB4_x_c = b4y*sa*t69 - t18*t69  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
-        aB4_y_c = -t21*t69 - t22*t69  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
-        aB5_x_c = b5y*sa*t69 - t24*t69  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
-        aB5_y_c = -t27*t69 - t28*t69  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
+        t59 = (alphad*alphad)
+        aB1_x_c = b1y*sa*t59 - t0*t59  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB1_y_c = -t3*t59 - t4*t59  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB2_x_c = b2y*sa*t59 - t59*t6  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
+        aB2_y_c = -t10*t59 - t59*t9  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
+        aB3_x_c = b3y*sa*t59 - t12*t59  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
+        aB3_y_c = -t15*t59 - t16*t59  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
+        aB4_x_c = b4y*sa*t59 - t18*t59  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
+        aB4_y_c = -t21*t59 - t22*t59  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
+        aB5_x_c = b5y*sa*t59 - t24*t59  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
+        aB5_y_c = -t27*t59 - t28*t59  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t70 = 1.0/(cb1*cb1)
-        bdd1_c = bd1*t30*t42*t70  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t60 = 1.0/(cb1*cb1)
+        bdd1_c = bd1*t30*t42*t60  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd1_c = -bd1*sb1*(t41*yd - t43*t70) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd1_c = -bd1*sb1*(t41*yd - t43*t60) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t71 = 1.0/(cb2*cb2)
-        bdd2_c = bd2*t33*t46*t71  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t61 = 1.0/(cb2*cb2)
+        bdd2_c = bd2*t33*t46*t61  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd2_c = -bd2*sb2*(t45*yd - t47*t71) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd2_c = -bd2*sb2*(t45*yd - t47*t61) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 30
-        t72 = on11*qdd1_c
-        t73 = sphi1*t35
-        t74 = on12*qdd2_c
-        phidd1_c = aB1_x_c*cphi1*t35 + aB1_y_c*sphi1*t35 + cphi1*phid1*t35*(-t50 - t51 + vB1_y) - phid1*t35*t49 - t72*t73 - t73*t74 - ld1*t52/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
-        t75 = on21*qdd1_c
-        t76 = sphi2*t36
-        t77 = on22*qdd2_c
-        phidd2_c = aB2_x_c*cphi2*t36 + aB2_y_c*sphi2*t36 + cphi2*phid2*t36*(-t54 - t55 + vB2_y) - phid2*t36*t53 - t75*t76 - t76*t77 - ld2*t56/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0, g = 0
-        t78 = on31*qdd1_c
-        t79 = sphi3*t37
-        t80 = on32*qdd2_c
-        phidd3_c = aB3_x_c*cphi3*t37 + aB3_y_c*sphi3*t37 + cphi3*phid3*t37*(-t58 - t59 + vB3_y) - phid3*t37*t57 - t78*t79 - t79*t80 - ld3*t60/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0, g = 0
-        t81 = on41*qdd1_c
-        t82 = sphi4*t38
-        t83 = on42*qdd2_c
-        phidd4_c = aB4_x_c*cphi4*t38 + aB4_y_c*sphi4*t38 + cphi4*phid4*t38*(-t62 - t63 + vB4_y) - phid4*t38*t61 - t81*t82 - t82*t83 - ld4*t64/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0, g = 0
-        t84 = on51*qdd1_c
-        t85 = sphi5*t39
-        t86 = on52*qdd2_c
-        phidd5_c = aB5_x_c*cphi5*t39 + aB5_y_c*sphi5*t39 + cphi5*phid5*t39*(-t66 - t67 + vB5_y) - phid5*t39*t65 - t84*t85 - t85*t86 - ld5*t68/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0, g = 0
+        t62 = cphi1*t35
+        t63 = sphi1*t35
+        t64 = on11*qdd1_c + on12*qdd2_c
+        phidd1_c = aB1_x_c*t62 + aB1_y_c*t63 - phid1*t35*t49 + phid1*t62*(vB1_y - vE1_y) - t63*t64 - ld1*t50/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t65 = cphi2*t36
+        t66 = sphi2*t36
+        t67 = on21*qdd1_c + on22*qdd2_c
+        phidd2_c = aB2_x_c*t65 + aB2_y_c*t66 - phid2*t36*t51 + phid2*t65*(vB2_y - vE2_y) - t66*t67 - ld2*t52/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t68 = cphi3*t37
+        t69 = sphi3*t37
+        t70 = on31*qdd1_c + on32*qdd2_c
+        phidd3_c = aB3_x_c*t68 + aB3_y_c*t69 - phid3*t37*t53 + phid3*t68*(vB3_y - vE3_y) - t69*t70 - ld3*t54/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0, g = 0
+        t71 = cphi4*t38
+        t72 = sphi4*t38
+        t73 = on41*qdd1_c + on42*qdd2_c
+        phidd4_c = aB4_x_c*t71 + aB4_y_c*t72 - phid4*t38*t55 + phid4*t71*(vB4_y - vE4_y) - t72*t73 - ld4*t56/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0, g = 0
+        t74 = cphi5*t39
+        t75 = sphi5*t39
+        t76 = on51*qdd1_c + on52*qdd2_c
+        phidd5_c = aB5_x_c*t74 + aB5_y_c*t75 - phid5*t39*t57 + phid5*t74*(vB5_y - vE5_y) - t75*t76 - ld5*t58/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0, g = 0
+        # Eq. 31
+        aE1_y_c = t64  # acceleration of E_1 (m/s^2), at pddot = 0, g = 0
+        aE2_y_c = t67  # acceleration of E_2 (m/s^2), at pddot = 0, g = 0
+        aE3_y_c = t70  # acceleration of E_3 (m/s^2), at pddot = 0, g = 0
+        aE4_y_c = t73  # acceleration of E_4 (m/s^2), at pddot = 0, g = 0
+        aE5_y_c = t76  # acceleration of E_5 (m/s^2), at pddot = 0, g = 0
         # Eqs. 32-33
         F_slider1_y_c = -m11*qdd1_c  # inertial force on slider1 (N), at pddot = 0, g = 0
         F_slider2_y_c = -m12*qdd2_c  # inertial force on slider2 (N), at pddot = 0, g = 0
         # Eqs. 34-35
-        t87 = (0.5)*L1*sb1
-        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t32 + bdd1_c*t87 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
-        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t87  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
-        t88 = (0.5)*L2*sb2
-        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t34 + bdd2_c*t88 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
-        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t88  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
+        t77 = (0.5)*L1*sb1
+        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t32 + bdd1_c*t77 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
+        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t77  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
+        t78 = (0.5)*L2*sb2
+        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t34 + bdd2_c*t78 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
+        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t78  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 36-37
-        t89 = (0.5)*l11
-        t90 = (phid1*phid1)
-        t91 = cphi1*t90
-        t92 = phidd1_c*sphi1
-        t93 = t72 + t74
-        F_upper1_y_c = -m31*(t89*t91 + t89*t92 + t93)  # inertial force on upper1 (N), at pddot = 0, g = 0
-        M_upper1_c = -I31*phidd1_c - m31*sphi1*t89*t93  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
-        t94 = (0.5)*l21
-        t95 = (phid2*phid2)
-        t96 = cphi2*t95
-        t97 = phidd2_c*sphi2
-        t98 = t75 + t77
-        F_upper2_y_c = -m32*(t94*t96 + t94*t97 + t98)  # inertial force on upper2 (N), at pddot = 0, g = 0
-        M_upper2_c = -I32*phidd2_c - m32*sphi2*t94*t98  # inertial moment on upper2 about its pivot (N m), at pddot = 0, g = 0
-        t99 = (0.5)*l31
-        t100 = (phid3*phid3)
-        t101 = cphi3*t100
-        t102 = phidd3_c*sphi3
-        t103 = t78 + t80
-        F_upper3_y_c = -m33*(t101*t99 + t102*t99 + t103)  # inertial force on upper3 (N), at pddot = 0, g = 0
-        M_upper3_c = -I33*phidd3_c - m33*sphi3*t103*t99  # inertial moment on upper3 about its pivot (N m), at pddot = 0, g = 0
-        t104 = (0.5)*l41
-        t105 = (phid4*phid4)
-        t106 = cphi4*t105
-        t107 = phidd4_c*sphi4
-        t108 = t81 + t83
-        F_upper4_y_c = -m34*(t104*t106 + t104*t107 + t108)  # inertial force on upper4 (N), at pddot = 0, g = 0
-        M_upper4_c = -I34*phidd4_c - m34*sphi4*t104*t108  # inertial moment on upper4 about its pivot (N m), at pddot = 0, g = 0
-        t109 = (0.5)*l51
-        t110 = (phid5*phid5)
-        t111 = cphi5*t110
-        t112 = phidd5_c*sphi5
-        t113 = t84 + t86
-        F_upper5_y_c = -m35*(t109*t111 + t109*t112 + t113)  # inertial force on upper5 (N), at pddot = 0, g = 0
-        M_upper5_c = -I35*phidd5_c - m35*sphi5*t109*t113  # inertial moment on upper5 about its pivot (N m), at pddot = 0, g = 0
+        t79 = (0.5)*l11
+        t80 = (phid1*phid1)
+        t81 = cphi1*t80
+        t82 = phidd1_c*sphi1
+        F_upper1_y_c = -m31*(aE1_y_c + t79*t81 + t79*t82)  # inertial force on upper1 (N), at pddot = 0, g = 0
+        M_upper1_c = -I31*phidd1_c - aE1_y_c*m31*sphi1*t79  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
+        t83 = (0.5)*l21
+        t84 = (phid2*phid2)
+        t85 = cphi2*t84
+        t86 = phidd2_c*sphi2
+        F_upper2_y_c = -m32*(aE2_y_c + t83*t85 + t83*t86)  # inertial force on upper2 (N), at pddot = 0, g = 0
+        M_upper2_c = -I32*phidd2_c - aE2_y_c*m32*sphi2*t83  # inertial moment on upper2 about its pivot (N m), at pddot = 0, g = 0
+        t87 = (0.5)*l31
+        t88 = (phid3*phid3)
+        t89 = cphi3*t88
+        t90 = phidd3_c*sphi3
+        F_upper3_y_c = -m33*(aE3_y_c + t87*t89 + t87*t90)  # inertial force on upper3 (N), at pddot = 0, g = 0
+        M_upper3_c = -I33*phidd3_c - aE3_y_c*m33*sphi3*t87  # inertial moment on upper3 about its pivot (N m), at pddot = 0, g = 0
+        t91 = (0.5)*l41
+        t92 = (phid4*phid4)
+        t93 = cphi4*t92
+        t94 = phidd4_c*sphi4
+        F_upper4_y_c = -m34*(aE4_y_c + t91*t93 + t91*t94)  # inertial force on upper4 (N), at pddot = 0, g = 0
+        M_upper4_c = -I34*phidd4_c - aE4_y_c*m34*sphi4*t91  # inertial moment on upper4 about its pivot (N m), at pddot = 0, g = 0
+        t95 = (0.5)*l51
+        t96 = (phid5*phid5)
+        t97 = cphi5*t96
+        t98 = phidd5_c*sphi5
+        F_upper5_y_c = -m35*(aE5_y_c + t95*t97 + t95*t98)  # inertial force on upper5 (N), at pddot = 0, g = 0
+        M_upper5_c = -I35*phidd5_c - aE5_y_c*m35*sphi5*t95  # inertial moment on upper5 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 38-39
-        t114 = (0.5)*l12
-        t115 = sphi1*t114
-        t116 = cphi1*t114
-        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t116 + t115*t90)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        F_lower1_y_c = -m41*(aB1_y_c - t114*t91 - t114*t92)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t116 - aB1_y_c*t115)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
-        t117 = (0.5)*l22
-        t118 = sphi2*t117
-        t119 = cphi2*t117
-        F_lower2_x_c = -m42*(aB2_x_c - phidd2_c*t119 + t118*t95)  # inertial force on lower2 (N), at pddot = 0, g = 0
-        F_lower2_y_c = -m42*(aB2_y_c - t117*t96 - t117*t97)  # inertial force on lower2 (N), at pddot = 0, g = 0
-        M_lower2_c = -I42*phidd2_c - m42*(-aB2_x_c*t119 - aB2_y_c*t118)  # inertial moment on lower2 about its pivot (N m), at pddot = 0, g = 0
-        t120 = (0.5)*l32
-        t121 = sphi3*t120
-        t122 = cphi3*t120
-        F_lower3_x_c = -m43*(aB3_x_c - phidd3_c*t122 + t100*t121)  # inertial force on lower3 (N), at pddot = 0, g = 0
-        F_lower3_y_c = -m43*(aB3_y_c - t101*t120 - t102*t120)  # inertial force on lower3 (N), at pddot = 0, g = 0
-        M_lower3_c = -I43*phidd3_c - m43*(-aB3_x_c*t122 - aB3_y_c*t121)  # inertial moment on lower3 about its pivot (N m), at pddot = 0, g = 0
-        t123 = (0.5)*l42
-        t124 = sphi4*t123
-        t125 = cphi4*t123
-        F_lower4_x_c = -m44*(aB4_x_c - phidd4_c*t125 + t105*t124)  # inertial force on lower4 (N), at pddot = 0, g = 0
-        F_lower4_y_c = -m44*(aB4_y_c - t106*t123 - t107*t123)  # inertial force on lower4 (N), at pddot = 0, g = 0
-        M_lower4_c = -I44*phidd4_c - m44*(-aB4_x_c*t125 - aB4_y_c*t124)  # inertial moment on lower4 about its pivot (N m), at pddot = 0, g = 0
-        t126 = (0.5)*l52
-        t127 = sphi5*t126
-        t128 = cphi5*t126
-        F_lower5_x_c = -m45*(aB5_x_c - phidd5_c*t128 + t110*t127)  # inertial force on lower5 (N), at pddot = 0, g = 0
-        F_lower5_y_c = -m45*(aB5_y_c - t111*t126 - t112*t126)  # inertial force on lower5 (N), at pddot = 0, g = 0
-        M_lower5_c = -I45*phidd5_c - m45*(-aB5_x_c*t128 - aB5_y_c*t127)  # inertial moment on lower5 about its pivot (N m), at pddot = 0, g = 0
+        t99 = (0.5)*l12
+        t100 = sphi1*t99
+        t101 = cphi1*t99
+        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t101 + t100*t80)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        F_lower1_y_c = -m41*(aB1_y_c - t81*t99 - t82*t99)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t101 - aB1_y_c*t100)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
+        t102 = (0.5)*l22
+        t103 = sphi2*t102
+        t104 = cphi2*t102
+        F_lower2_x_c = -m42*(aB2_x_c - phidd2_c*t104 + t103*t84)  # inertial force on lower2 (N), at pddot = 0, g = 0
+        F_lower2_y_c = -m42*(aB2_y_c - t102*t85 - t102*t86)  # inertial force on lower2 (N), at pddot = 0, g = 0
+        M_lower2_c = -I42*phidd2_c - m42*(-aB2_x_c*t104 - aB2_y_c*t103)  # inertial moment on lower2 about its pivot (N m), at pddot = 0, g = 0
+        t105 = (0.5)*l32
+        t106 = sphi3*t105
+        t107 = cphi3*t105
+        F_lower3_x_c = -m43*(aB3_x_c - phidd3_c*t107 + t106*t88)  # inertial force on lower3 (N), at pddot = 0, g = 0
+        F_lower3_y_c = -m43*(aB3_y_c - t105*t89 - t105*t90)  # inertial force on lower3 (N), at pddot = 0, g = 0
+        M_lower3_c = -I43*phidd3_c - m43*(-aB3_x_c*t107 - aB3_y_c*t106)  # inertial moment on lower3 about its pivot (N m), at pddot = 0, g = 0
+        t108 = (0.5)*l42
+        t109 = sphi4*t108
+        t110 = cphi4*t108
+        F_lower4_x_c = -m44*(aB4_x_c - phidd4_c*t110 + t109*t92)  # inertial force on lower4 (N), at pddot = 0, g = 0
+        F_lower4_y_c = -m44*(aB4_y_c - t108*t93 - t108*t94)  # inertial force on lower4 (N), at pddot = 0, g = 0
+        M_lower4_c = -I44*phidd4_c - m44*(-aB4_x_c*t110 - aB4_y_c*t109)  # inertial moment on lower4 about its pivot (N m), at pddot = 0, g = 0
+        t111 = (0.5)*l52
+        t112 = sphi5*t111
+        t113 = cphi5*t111
+        F_lower5_x_c = -m45*(aB5_x_c - phidd5_c*t113 + t112*t96)  # inertial force on lower5 (N), at pddot = 0, g = 0
+        F_lower5_y_c = -m45*(aB5_y_c - t111*t97 - t111*t98)  # inertial force on lower5 (N), at pddot = 0, g = 0
+        M_lower5_c = -I45*phidd5_c - m45*(-aB5_x_c*t113 - aB5_y_c*t112)  # inertial moment on lower5 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 40-41
-        t129 = (0.5)*l0*mN*t69
-        F_platform_x_c = -sa*t129  # inertial force on platform (N), at pddot = 0, g = 0
-        F_platform_y_c = ca*t129  # inertial force on platform (N), at pddot = 0, g = 0
+        t114 = (0.5)*l0*mN*t59
+        F_platform_x_c = -sa*t114  # inertial force on platform (N), at pddot = 0, g = 0
+        F_platform_y_c = ca*t114  # inertial force on platform (N), at pddot = 0, g = 0
         # Eq. 43
-        t130 = sb1*t41
-        t131 = on11*t130
-        t132 = sb2*t45
-        t133 = on12*t132
-        t134 = on21*t130
-        t135 = on22*t132
-        t136 = on31*t130
-        t137 = on32*t132
-        t138 = on41*t130
-        t139 = on42*t132
-        t140 = on51*t130
-        t141 = on52*t132
-        t142 = t35*(cphi1 + sphi1*t131 + sphi1*t133)
-        t143 = t36*(cphi2 + sphi2*t134 + sphi2*t135)
-        t144 = t37*(cphi3 + sphi3*t136 + sphi3*t137)
-        t145 = t38*(cphi4 + sphi4*t138 + sphi4*t139)
-        t146 = t39*(cphi5 + sphi5*t140 + sphi5*t141)
-        Q_x_c = F_link1_y_c*sb1*t41 + F_link2_y_c*sb2*t45 - F_lower1_x_c - F_lower2_x_c - F_lower3_x_c - F_lower4_x_c - F_lower5_x_c - F_platform_x_c + F_slider1_y_c*sb1*t41 + F_slider2_y_c*sb2*t45 + F_upper1_y_c*(t131 + t133) + F_upper2_y_c*(t134 + t135) + F_upper3_y_c*(t136 + t137) + F_upper4_y_c*(t138 + t139) + F_upper5_y_c*(t140 + t141) - M_link1_c*t44 - M_link2_c*t48 - M_lower1_c*t142 - M_lower2_c*t143 - M_lower3_c*t144 - M_lower4_c*t145 - M_lower5_c*t146 - M_upper1_c*t142 - M_upper2_c*t143 - M_upper3_c*t144 - M_upper4_c*t145 - M_upper5_c*t146  # generalized force on x (N), at pddot = 0, g = 0
-        t147 = on11 + on12
-        t148 = on21 + on22
-        t149 = on31 + on32
-        t150 = on41 + on42
-        t151 = on51 + on52
-        t152 = t73*(1.0 - t147)
-        t153 = t76*(1.0 - t148)
-        t154 = t79*(1.0 - t149)
-        t155 = t82*(1.0 - t150)
-        t156 = t85*(1.0 - t151)
-        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_lower2_y_c - F_lower3_y_c - F_lower4_y_c - F_lower5_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t147 - F_upper2_y_c*t148 - F_upper3_y_c*t149 - F_upper4_y_c*t150 - F_upper5_y_c*t151 - M_lower1_c*t152 - M_lower2_c*t153 - M_lower3_c*t154 - M_lower4_c*t155 - M_lower5_c*t156 - M_upper1_c*t152 - M_upper2_c*t153 - M_upper3_c*t154 - M_upper4_c*t155 - M_upper5_c*t156  # generalized force on y (N), at pddot = 0, g = 0
-        t157 = t35*(-cphi1*t5 + sphi1*t2)
-        t158 = t36*(-cphi2*t11 + sphi2*t8)
-        t159 = t37*(-cphi3*t17 + sphi3*t14)
-        t160 = t38*(-cphi4*t23 + sphi4*t20)
-        t161 = t39*(-cphi5*t29 + sphi5*t26)
-        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 + F_lower2_x_c*t11 - F_lower2_y_c*t8 + F_lower3_x_c*t17 - F_lower3_y_c*t14 + F_lower4_x_c*t23 - F_lower4_y_c*t20 + F_lower5_x_c*t29 - F_lower5_y_c*t26 - M_lower1_c*t157 - M_lower2_c*t158 - M_lower3_c*t159 - M_lower4_c*t160 - M_lower5_c*t161 - M_upper1_c*t157 - M_upper2_c*t158 - M_upper3_c*t159 - M_upper4_c*t160 - M_upper5_c*t161  # generalized force on alpha (N m), at pddot = 0, g = 0
+        t115 = sb1*t41
+        t116 = sb2*t45
+        t117 = on11*t115 + on12*t116
+        t118 = on21*t115 + on22*t116
+        t119 = on31*t115 + on32*t116
+        t120 = on41*t115 + on42*t116
+        t121 = on51*t115 + on52*t116
+        t122 = t35*(cphi1 + sphi1*t117)
+        t123 = t36*(cphi2 + sphi2*t118)
+        t124 = t37*(cphi3 + sphi3*t119)
+        t125 = t38*(cphi4 + sphi4*t120)
+        t126 = t39*(cphi5 + sphi5*t121)
+        Q_x_c = F_link1_y_c*sb1*t41 + F_link2_y_c*sb2*t45 - F_lower1_x_c - F_lower2_x_c - F_lower3_x_c - F_lower4_x_c - F_lower5_x_c - F_platform_x_c + F_slider1_y_c*sb1*t41 + F_slider2_y_c*sb2*t45 + F_upper1_y_c*t117 + F_upper2_y_c*t118 + F_upper3_y_c*t119 + F_upper4_y_c*t120 + F_upper5_y_c*t121 - M_link1_c*t44 - M_link2_c*t48 - M_lower1_c*t122 - M_lower2_c*t123 - M_lower3_c*t124 - M_lower4_c*t125 - M_lower5_c*t126 - M_upper1_c*t122 - M_upper2_c*t123 - M_upper3_c*t124 - M_upper4_c*t125 - M_upper5_c*t126  # generalized force on x (N), at pddot = 0, g = 0
+        t127 = on11 + on12
+        t128 = on21 + on22
+        t129 = on31 + on32
+        t130 = on41 + on42
+        t131 = on51 + on52
+        t132 = t63*(1.0 - t127)
+        t133 = t66*(1.0 - t128)
+        t134 = t69*(1.0 - t129)
+        t135 = t72*(1.0 - t130)
+        t136 = t75*(1.0 - t131)
+        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_lower2_y_c - F_lower3_y_c - F_lower4_y_c - F_lower5_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t127 - F_upper2_y_c*t128 - F_upper3_y_c*t129 - F_upper4_y_c*t130 - F_upper5_y_c*t131 - M_lower1_c*t132 - M_lower2_c*t133 - M_lower3_c*t134 - M_lower4_c*t135 - M_lower5_c*t136 - M_upper1_c*t132 - M_upper2_c*t133 - M_upper3_c*t134 - M_upper4_c*t135 - M_upper5_c*t136  # generalized force on y (N), at pddot = 0, g = 0
+        t137 = t35*(-cphi1*t5 + sphi1*t2)
+        t138 = t36*(-cphi2*t11 + sphi2*t8)
+        t139 = t37*(-cphi3*t17 + sphi3*t14)
+        t140 = t38*(-cphi4*t23 + sphi4*t20)
+        t141 = t39*(-cphi5*t29 + sphi5*t26)
+        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 + F_lower2_x_c*t11 - F_lower2_y_c*t8 + F_lower3_x_c*t17 - F_lower3_y_c*t14 + F_lower4_x_c*t23 - F_lower4_y_c*t20 + F_lower5_x_c*t29 - F_lower5_y_c*t26 - M_lower1_c*t137 - M_lower2_c*t138 - M_lower3_c*t139 - M_lower4_c*t140 - M_lower5_c*t141 - M_upper1_c*t137 - M_upper2_c*t138 - M_upper3_c*t139 - M_upper4_c*t140 - M_upper5_c*t141  # generalized force on alpha (N m), at pddot = 0, g = 0
         # outputs
         out_C[0, i] = Q_x_c
         out_C[1, i] = Q_y_c
@@ -1518,40 +1534,50 @@ def gravity_forces(p, theta, out_G):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t11  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t11 + on12*t11  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t11 + on22*t11  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t11 + on32*t11  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t11 + on42*t11  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t11 + on52*t11  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t13 = 1.0/l1
         sphi1 = -BE1_x*t13  # sin(phi_1)
         cphi1 = BE1_y*t13  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t11  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t14 = 1.0/l2
         sphi2 = -BE2_x*t14  # sin(phi_2)
         cphi2 = BE2_y*t14  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t11  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t15 = 1.0/l3
         sphi3 = -BE3_x*t15  # sin(phi_3)
         cphi3 = BE3_y*t15  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t11  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t16 = 1.0/l4
         sphi4 = -BE4_x*t16  # sin(phi_4)
         cphi4 = BE4_y*t16  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t11  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -1611,42 +1637,37 @@ def gravity_forces(p, theta, out_G):
         M_platform_g = (0.5)*l0*sa*t35  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = 0
         # Eq. 43
         t36 = 1.0/cb1
+        t38 = 1.0/cb2
         t37 = sb1*t36
-        t38 = on11*t37
-        t39 = 1.0/cb2
-        t40 = sb2*t39
-        t41 = on12*t40
-        t42 = on21*t37
-        t43 = on22*t40
-        t44 = on31*t37
-        t45 = on32*t40
-        t46 = on41*t37
-        t47 = on42*t40
-        t48 = on51*t37
-        t49 = on52*t40
-        t50 = t13*(cphi1 + sphi1*t38 + sphi1*t41)
-        t51 = t14*(cphi2 + sphi2*t42 + sphi2*t43)
-        t52 = t15*(cphi3 + sphi3*t44 + sphi3*t45)
-        t53 = t16*(cphi4 + sphi4*t46 + sphi4*t47)
-        t54 = t17*(cphi5 + sphi5*t48 + sphi5*t49)
-        Q_x_g = F_link1_y_g*sb1*t36 + F_link2_y_g*sb2*t39 + F_slider1_y_g*sb1*t36 + F_slider2_y_g*sb2*t39 + F_upper1_y_g*(t38 + t41) + F_upper2_y_g*(t42 + t43) + F_upper3_y_g*(t44 + t45) + F_upper4_y_g*(t46 + t47) + F_upper5_y_g*(t48 + t49) - M_link1_g*t10*t36 - M_link2_g*t12*t39 - M_lower1_g*t50 - M_lower2_g*t51 - M_lower3_g*t52 - M_lower4_g*t53 - M_lower5_g*t54 - M_upper1_g*t50 - M_upper2_g*t51 - M_upper3_g*t52 - M_upper4_g*t53 - M_upper5_g*t54  # generalized force on x (N), at pdot = 0, pddot = 0
-        t55 = on11 + on12
-        t56 = on21 + on22
-        t57 = on31 + on32
-        t58 = on41 + on42
-        t59 = on51 + on52
-        t60 = sphi1*t13*(1.0 - t55)
-        t61 = sphi2*t14*(1.0 - t56)
-        t62 = sphi3*t15*(1.0 - t57)
-        t63 = sphi4*t16*(1.0 - t58)
-        t64 = sphi5*t17*(1.0 - t59)
-        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_lower2_y_g - F_lower3_y_g - F_lower4_y_g - F_lower5_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t55 - F_upper2_y_g*t56 - F_upper3_y_g*t57 - F_upper4_y_g*t58 - F_upper5_y_g*t59 - M_lower1_g*t60 - M_lower2_g*t61 - M_lower3_g*t62 - M_lower4_g*t63 - M_lower5_g*t64 - M_upper1_g*t60 - M_upper2_g*t61 - M_upper3_g*t62 - M_upper4_g*t63 - M_upper5_g*t64  # generalized force on y (N), at pdot = 0, pddot = 0
-        t65 = t13*(-cphi1*t1 + sphi1*t0)
-        t66 = t14*(-cphi2*t3 + sphi2*t2)
-        t67 = t15*(-cphi3*t5 + sphi3*t4)
-        t68 = t16*(-cphi4*t7 + sphi4*t6)
-        t69 = t17*(-cphi5*t9 + sphi5*t8)
-        Q_alpha_g = -F_lower1_y_g*t0 - F_lower2_y_g*t2 - F_lower3_y_g*t4 - F_lower4_y_g*t6 - F_lower5_y_g*t8 - M_lower1_g*t65 - M_lower2_g*t66 - M_lower3_g*t67 - M_lower4_g*t68 - M_lower5_g*t69 - M_platform_g - M_upper1_g*t65 - M_upper2_g*t66 - M_upper3_g*t67 - M_upper4_g*t68 - M_upper5_g*t69  # generalized force on alpha (N m), at pdot = 0, pddot = 0
+        t39 = sb2*t38
+        t40 = on11*t37 + on12*t39
+        t41 = on21*t37 + on22*t39
+        t42 = on31*t37 + on32*t39
+        t43 = on41*t37 + on42*t39
+        t44 = on51*t37 + on52*t39
+        t45 = t13*(cphi1 + sphi1*t40)
+        t46 = t14*(cphi2 + sphi2*t41)
+        t47 = t15*(cphi3 + sphi3*t42)
+        t48 = t16*(cphi4 + sphi4*t43)
+        t49 = t17*(cphi5 + sphi5*t44)
+        Q_x_g = F_link1_y_g*sb1*t36 + F_link2_y_g*sb2*t38 + F_slider1_y_g*sb1*t36 + F_slider2_y_g*sb2*t38 + F_upper1_y_g*t40 + F_upper2_y_g*t41 + F_upper3_y_g*t42 + F_upper4_y_g*t43 + F_upper5_y_g*t44 - M_link1_g*t10*t36 - M_link2_g*t12*t38 - M_lower1_g*t45 - M_lower2_g*t46 - M_lower3_g*t47 - M_lower4_g*t48 - M_lower5_g*t49 - M_upper1_g*t45 - M_upper2_g*t46 - M_upper3_g*t47 - M_upper4_g*t48 - M_upper5_g*t49  # generalized force on x (N), at pdot = 0, pddot = 0
+        t50 = on11 + on12
+        t51 = on21 + on22
+        t52 = on31 + on32
+        t53 = on41 + on42
+        t54 = on51 + on52
+        t55 = sphi1*t13*(1.0 - t50)
+        t56 = sphi2*t14*(1.0 - t51)
+        t57 = sphi3*t15*(1.0 - t52)
+        t58 = sphi4*t16*(1.0 - t53)
+        t59 = sphi5*t17*(1.0 - t54)
+        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_lower2_y_g - F_lower3_y_g - F_lower4_y_g - F_lower5_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t50 - F_upper2_y_g*t51 - F_upper3_y_g*t52 - F_upper4_y_g*t53 - F_upper5_y_g*t54 - M_lower1_g*t55 - M_lower2_g*t56 - M_lower3_g*t57 - M_lower4_g*t58 - M_lower5_g*t59 - M_upper1_g*t55 - M_upper2_g*t56 - M_upper3_g*t57 - M_upper4_g*t58 - M_upper5_g*t59  # generalized force on y (N), at pdot = 0, pddot = 0
+        t60 = t13*(-cphi1*t1 + sphi1*t0)
+        t61 = t14*(-cphi2*t3 + sphi2*t2)
+        t62 = t15*(-cphi3*t5 + sphi3*t4)
+        t63 = t16*(-cphi4*t7 + sphi4*t6)
+        t64 = t17*(-cphi5*t9 + sphi5*t8)
+        Q_alpha_g = -F_lower1_y_g*t0 - F_lower2_y_g*t2 - F_lower3_y_g*t4 - F_lower4_y_g*t6 - F_lower5_y_g*t8 - M_lower1_g*t60 - M_lower2_g*t61 - M_lower3_g*t62 - M_lower4_g*t63 - M_lower5_g*t64 - M_platform_g - M_upper1_g*t60 - M_upper2_g*t61 - M_upper3_g*t62 - M_upper4_g*t63 - M_upper5_g*t64  # generalized force on alpha (N m), at pdot = 0, pddot = 0
         # outputs
         out_G[0, i] = Q_x_g
         out_G[1, i] = Q_y_g

@@ -214,40 +214,50 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t34 = L2*cb2
         q2 = t34 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t31  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t31 + on12*t31  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t31 + on22*t31  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t31 + on32*t31  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t31 + on42*t31  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t31 + on52*t31  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t35 = 1.0/l1
         sphi1 = -BE1_x*t35  # sin(phi_1)
         cphi1 = BE1_y*t35  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t31  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t36 = 1.0/l2
         sphi2 = -BE2_x*t36  # sin(phi_2)
         cphi2 = BE2_y*t36  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t31  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t37 = 1.0/l3
         sphi3 = -BE3_x*t37  # sin(phi_3)
         cphi3 = BE3_y*t37  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t31  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t38 = 1.0/l4
         sphi4 = -BE4_x*t38  # sin(phi_4)
         cphi4 = BE4_y*t38  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t31  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -271,26 +281,32 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t47 = -t46
         qdd2_m0 = t47  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t48 = on11*qdd1_m0
-        t49 = sphi1*t35
-        t50 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t35 - t48*t49 - t49*t50  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t51 = on21*qdd1_m0
-        t52 = sphi2*t36
-        t53 = on22*qdd2_m0
-        phidd2_m0 = cphi2*t36 - t51*t52 - t52*t53  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t54 = on31*qdd1_m0
-        t55 = sphi3*t37
-        t56 = on32*qdd2_m0
-        phidd3_m0 = cphi3*t37 - t54*t55 - t55*t56  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t57 = on41*qdd1_m0
-        t58 = sphi4*t38
-        t59 = on42*qdd2_m0
-        phidd4_m0 = cphi4*t38 - t57*t58 - t58*t59  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t60 = on51*qdd1_m0
-        t61 = sphi5*t39
-        t62 = on52*qdd2_m0
-        phidd5_m0 = cphi5*t39 - t60*t61 - t61*t62  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t48 = cphi1*t35
+        t49 = on11*qdd1_m0 + on12*qdd2_m0
+        t50 = sphi1*t35
+        phidd1_m0 = t48 - t49*t50  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t51 = cphi2*t36
+        t52 = on21*qdd1_m0 + on22*qdd2_m0
+        t53 = sphi2*t36
+        phidd2_m0 = t51 - t52*t53  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t54 = cphi3*t37
+        t55 = on31*qdd1_m0 + on32*qdd2_m0
+        t56 = sphi3*t37
+        phidd3_m0 = t54 - t55*t56  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t57 = cphi4*t38
+        t58 = on41*qdd1_m0 + on42*qdd2_m0
+        t59 = sphi4*t38
+        phidd4_m0 = t57 - t58*t59  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t60 = cphi5*t39
+        t61 = on51*qdd1_m0 + on52*qdd2_m0
+        t62 = sphi5*t39
+        phidd5_m0 = t60 - t61*t62  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t49  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = t52  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE3_y_m0 = t55  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE4_y_m0 = t58  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE5_y_m0 = t61  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -306,121 +322,112 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eqs. 36-37
         t67 = (0.5)*phidd1_m0
         t68 = l11*sphi1
-        t69 = t48 + t50
-        F_upper1_y_m0 = -m31*(t67*t68 + t69)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t70 = (0.5)*t68
-        t71 = m31*t70
-        M_upper1_m0 = -I31*phidd1_m0 - t69*t71  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t72 = (0.5)*phidd2_m0
-        t73 = l21*sphi2
-        t74 = t51 + t53
-        F_upper2_y_m0 = -m32*(t72*t73 + t74)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t75 = (0.5)*t73
-        t76 = m32*t75
-        M_upper2_m0 = -I32*phidd2_m0 - t74*t76  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t77 = (0.5)*phidd3_m0
-        t78 = l31*sphi3
-        t79 = t54 + t56
-        F_upper3_y_m0 = -m33*(t77*t78 + t79)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t80 = (0.5)*t78
-        t81 = m33*t80
-        M_upper3_m0 = -I33*phidd3_m0 - t79*t81  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t82 = (0.5)*phidd4_m0
-        t83 = l41*sphi4
-        t84 = t57 + t59
-        F_upper4_y_m0 = -m34*(t82*t83 + t84)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t85 = (0.5)*t83
-        t86 = m34*t85
-        M_upper4_m0 = -I34*phidd4_m0 - t84*t86  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t87 = (0.5)*phidd5_m0
-        t88 = l51*sphi5
-        t89 = t60 + t62
-        F_upper5_y_m0 = -m35*(t87*t88 + t89)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t90 = (0.5)*t88
-        t91 = m35*t90
-        M_upper5_m0 = -I35*phidd5_m0 - t89*t91  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t67*t68)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t69 = (0.5)*t68
+        t70 = m31*t69
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t70  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t71 = (0.5)*phidd2_m0
+        t72 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t71*t72)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t73 = (0.5)*t72
+        t74 = m32*t73
+        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t74  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t75 = (0.5)*phidd3_m0
+        t76 = l31*sphi3
+        F_upper3_y_m0 = -m33*(aE3_y_m0 + t75*t76)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t77 = (0.5)*t76
+        t78 = m33*t77
+        M_upper3_m0 = -I33*phidd3_m0 - aE3_y_m0*t78  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t79 = (0.5)*phidd4_m0
+        t80 = l41*sphi4
+        F_upper4_y_m0 = -m34*(aE4_y_m0 + t79*t80)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t81 = (0.5)*t80
+        t82 = m34*t81
+        M_upper4_m0 = -I34*phidd4_m0 - aE4_y_m0*t82  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t83 = (0.5)*phidd5_m0
+        t84 = l51*sphi5
+        F_upper5_y_m0 = -m35*(aE5_y_m0 + t83*t84)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t85 = (0.5)*t84
+        t86 = m35*t85
+        M_upper5_m0 = -I35*phidd5_m0 - aE5_y_m0*t86  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t92 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t67*t92 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t93 = l12*sphi1
-        F_lower1_y_m0 = m41*t67*t93  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t87 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t67*t87 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t88 = l12*sphi1
+        F_lower1_y_m0 = m41*t67*t88  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t94 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t72*t94 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t95 = l22*sphi2
-        F_lower2_y_m0 = m42*t72*t95  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t89 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t71*t89 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t90 = l22*sphi2
+        F_lower2_y_m0 = m42*t71*t90  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t96 = cphi3*l32
-        F_lower3_x_m0 = -m43*(-t77*t96 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t97 = l32*sphi3
-        F_lower3_y_m0 = m43*t77*t97  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t91 = cphi3*l32
+        F_lower3_x_m0 = -m43*(-t75*t91 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t92 = l32*sphi3
+        F_lower3_y_m0 = m43*t75*t92  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower3_m0 = -I43*phidd3_m0 + (0.5)*cphi3*l32*m43  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t98 = cphi4*l42
-        F_lower4_x_m0 = -m44*(-t82*t98 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t99 = l42*sphi4
-        F_lower4_y_m0 = m44*t82*t99  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t93 = cphi4*l42
+        F_lower4_x_m0 = -m44*(-t79*t93 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t94 = l42*sphi4
+        F_lower4_y_m0 = m44*t79*t94  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower4_m0 = -I44*phidd4_m0 + (0.5)*cphi4*l42*m44  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t100 = cphi5*l52
-        F_lower5_x_m0 = -m45*(-t100*t87 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t101 = l52*sphi5
-        F_lower5_y_m0 = m45*t101*t87  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t95 = cphi5*l52
+        F_lower5_x_m0 = -m45*(-t83*t95 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t96 = l52*sphi5
+        F_lower5_y_m0 = m45*t83*t96  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower5_m0 = -I45*phidd5_m0 + (0.5)*cphi5*l52*m45  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t102 = -mN
-        F_platform_x_m0 = t102  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t103 = (0.5)*l0*mN
-        t104 = ca*t103
-        M_platform_m0 = t104  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t97 = -mN
+        F_platform_x_m0 = t97  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t98 = (0.5)*l0*mN
+        t99 = ca*t98
+        M_platform_m0 = t99  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t105 = on11*t42
-        t106 = on12*t46
-        t107 = t105 + t106
-        t108 = on21*t42
-        t109 = on22*t46
-        t110 = t108 + t109
-        t111 = on31*t42
-        t112 = on32*t46
-        t113 = t111 + t112
-        t114 = on41*t42
-        t115 = on42*t46
-        t116 = t114 + t115
-        t117 = on51*t42
-        t118 = on52*t46
-        t119 = t117 + t118
-        t120 = t35*(cphi1 + sphi1*t105 + sphi1*t106)
-        t121 = t36*(cphi2 + sphi2*t108 + sphi2*t109)
-        t122 = t37*(cphi3 + sphi3*t111 + sphi3*t112)
-        t123 = t38*(cphi4 + sphi4*t114 + sphi4*t115)
-        t124 = t39*(cphi5 + sphi5*t117 + sphi5*t118)
-        Q_x_m0 = F_link1_y_m0*sb1*t40 + F_link2_y_m0*sb2*t44 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t40 + F_slider2_y_m0*sb2*t44 + F_upper1_y_m0*t107 + F_upper2_y_m0*t110 + F_upper3_y_m0*t113 + F_upper4_y_m0*t116 + F_upper5_y_m0*t119 - M_link1_m0*t41 - M_link2_m0*t45 - M_lower1_m0*t120 - M_lower2_m0*t121 - M_lower3_m0*t122 - M_lower4_m0*t123 - M_lower5_m0*t124 - M_upper1_m0*t120 - M_upper2_m0*t121 - M_upper3_m0*t122 - M_upper4_m0*t123 - M_upper5_m0*t124  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t125 = on11 + on12
-        t126 = on21 + on22
-        t127 = on31 + on32
-        t128 = on41 + on42
-        t129 = on51 + on52
-        t130 = t125 - 1.0
-        t131 = -t130*t49
-        t132 = t126 - 1.0
-        t133 = -t132*t52
-        t134 = t127 - 1.0
-        t135 = -t134*t55
-        t136 = t128 - 1.0
-        t137 = -t136*t58
-        t138 = t129 - 1.0
-        t139 = -t138*t61
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t125 - F_upper2_y_m0*t126 - F_upper3_y_m0*t127 - F_upper4_y_m0*t128 - F_upper5_y_m0*t129 - M_lower1_m0*t131 - M_lower2_m0*t133 - M_lower3_m0*t135 - M_lower4_m0*t137 - M_lower5_m0*t139 - M_upper1_m0*t131 - M_upper2_m0*t133 - M_upper3_m0*t135 - M_upper4_m0*t137 - M_upper5_m0*t139  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t140 = t35*(-cphi1*t5 + sphi1*t2)
-        t141 = t36*(-cphi2*t11 + sphi2*t8)
-        t142 = t37*(-cphi3*t17 + sphi3*t14)
-        t143 = t38*(-cphi4*t23 + sphi4*t20)
-        t144 = t39*(-cphi5*t29 + sphi5*t26)
-        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 + F_lower4_x_m0*t23 - F_lower4_y_m0*t20 + F_lower5_x_m0*t29 - F_lower5_y_m0*t26 - M_lower1_m0*t140 - M_lower2_m0*t141 - M_lower3_m0*t142 - M_lower4_m0*t143 - M_lower5_m0*t144 - M_platform_m0 - M_upper1_m0*t140 - M_upper2_m0*t141 - M_upper3_m0*t142 - M_upper4_m0*t143 - M_upper5_m0*t144  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t100 = on11*t42 + on12*t46
+        t101 = on21*t42 + on22*t46
+        t102 = on31*t42 + on32*t46
+        t103 = on41*t42 + on42*t46
+        t104 = on51*t42 + on52*t46
+        t105 = t35*(cphi1 + sphi1*t100)
+        t106 = t36*(cphi2 + sphi2*t101)
+        t107 = t37*(cphi3 + sphi3*t102)
+        t108 = t38*(cphi4 + sphi4*t103)
+        t109 = t39*(cphi5 + sphi5*t104)
+        Q_x_m0 = F_link1_y_m0*sb1*t40 + F_link2_y_m0*sb2*t44 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t40 + F_slider2_y_m0*sb2*t44 + F_upper1_y_m0*t100 + F_upper2_y_m0*t101 + F_upper3_y_m0*t102 + F_upper4_y_m0*t103 + F_upper5_y_m0*t104 - M_link1_m0*t41 - M_link2_m0*t45 - M_lower1_m0*t105 - M_lower2_m0*t106 - M_lower3_m0*t107 - M_lower4_m0*t108 - M_lower5_m0*t109 - M_upper1_m0*t105 - M_upper2_m0*t106 - M_upper3_m0*t107 - M_upper4_m0*t108 - M_upper5_m0*t109  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t110 = on11 + on12
+        t111 = on21 + on22
+        t112 = on31 + on32
+        t113 = on41 + on42
+        t114 = on51 + on52
+        t115 = t110 - 1.0
+        t116 = -t115*t50
+        t117 = t111 - 1.0
+        t118 = -t117*t53
+        t119 = t112 - 1.0
+        t120 = -t119*t56
+        t121 = t113 - 1.0
+        t122 = -t121*t59
+        t123 = t114 - 1.0
+        t124 = -t123*t62
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t110 - F_upper2_y_m0*t111 - F_upper3_y_m0*t112 - F_upper4_y_m0*t113 - F_upper5_y_m0*t114 - M_lower1_m0*t116 - M_lower2_m0*t118 - M_lower3_m0*t120 - M_lower4_m0*t122 - M_lower5_m0*t124 - M_upper1_m0*t116 - M_upper2_m0*t118 - M_upper3_m0*t120 - M_upper4_m0*t122 - M_upper5_m0*t124  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t125 = t35*(-cphi1*t5 + sphi1*t2)
+        t126 = t36*(-cphi2*t11 + sphi2*t8)
+        t127 = t37*(-cphi3*t17 + sphi3*t14)
+        t128 = t38*(-cphi4*t23 + sphi4*t20)
+        t129 = t39*(-cphi5*t29 + sphi5*t26)
+        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 + F_lower4_x_m0*t23 - F_lower4_y_m0*t20 + F_lower5_x_m0*t29 - F_lower5_y_m0*t26 - M_lower1_m0*t125 - M_lower2_m0*t126 - M_lower3_m0*t127 - M_lower4_m0*t128 - M_lower5_m0*t129 - M_platform_m0 - M_upper1_m0*t125 - M_upper2_m0*t126 - M_upper3_m0*t127 - M_upper4_m0*t128 - M_upper5_m0*t129  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t49 - on12*t49 + sphi1*t35  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = -on21*t52 - on22*t52 + sphi2*t36  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd3_m1 = -on31*t55 - on32*t55 + sphi3*t37  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd4_m1 = -on41*t58 - on42*t58 + sphi4*t38  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd5_m1 = -on51*t61 - on52*t61 + sphi5*t39  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t35 - t110*t50  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd2_m1 = sphi2*t36 - t111*t53  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd3_m1 = sphi3*t37 - t112*t56  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd4_m1 = sphi4*t38 - t113*t59  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd5_m1 = sphi5*t39 - t114*t62  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t110  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t111  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE3_y_m1 = t112  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE4_y_m1 = t113  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE5_y_m1 = t114  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -430,45 +437,45 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t66  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t145 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t125 + t145*t68)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t125*t71  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t146 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(t126 + t146*t73)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - t126*t76  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t147 = (0.5)*phidd3_m1
-        F_upper3_y_m1 = -m33*(t127 + t147*t78)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper3_m1 = -I33*phidd3_m1 - t127*t81  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t148 = (0.5)*phidd4_m1
-        F_upper4_y_m1 = -m34*(t128 + t148*t83)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper4_m1 = -I34*phidd4_m1 - t128*t86  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t149 = (0.5)*phidd5_m1
-        F_upper5_y_m1 = -m35*(t129 + t149*t88)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper5_m1 = -I35*phidd5_m1 - t129*t91  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t130 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t130*t68)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t70  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t131 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t131*t72)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t74  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t132 = (0.5)*phidd3_m1
+        F_upper3_y_m1 = -m33*(aE3_y_m1 + t132*t76)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t78  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t133 = (0.5)*phidd4_m1
+        F_upper4_y_m1 = -m34*(aE4_y_m1 + t133*t80)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper4_m1 = -I34*phidd4_m1 - aE4_y_m1*t82  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t134 = (0.5)*phidd5_m1
+        F_upper5_y_m1 = -m35*(aE5_y_m1 + t134*t84)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper5_m1 = -I35*phidd5_m1 - aE5_y_m1*t86  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t92  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t145*t93 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t87  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t130*t88 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t94  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t146*t95 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t89  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t131*t90 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t96  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_y_m1 = -m43*(-t147*t97 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t91  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_y_m1 = -m43*(-t132*t92 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower3_m1 = -I43*phidd3_m1 + (0.5)*l32*m43*sphi3  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t98  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_y_m1 = -m44*(-t148*t99 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t93  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_y_m1 = -m44*(-t133*t94 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower4_m1 = -I44*phidd4_m1 + (0.5)*l42*m44*sphi4  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t100  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_y_m1 = -m45*(-t101*t149 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t95  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_y_m1 = -m45*(-t134*t96 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower5_m1 = -I45*phidd5_m1 + (0.5)*l52*m45*sphi5  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t102  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t150 = sa*t103
-        M_platform_m1 = t150  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t97  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t135 = sa*t98
+        M_platform_m1 = t135  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t40 + F_link2_y_m1*sb2*t44 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 + F_slider1_y_m1*sb1*t40 + F_slider2_y_m1*sb2*t44 + F_upper1_y_m1*t107 + F_upper2_y_m1*t110 + F_upper3_y_m1*t113 + F_upper4_y_m1*t116 + F_upper5_y_m1*t119 - M_link1_m1*t41 - M_link2_m1*t45 - M_lower1_m1*t120 - M_lower2_m1*t121 - M_lower3_m1*t122 - M_lower4_m1*t123 - M_lower5_m1*t124 - M_upper1_m1*t120 - M_upper2_m1*t121 - M_upper3_m1*t122 - M_upper4_m1*t123 - M_upper5_m1*t124  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t125 - F_upper2_y_m1*t126 - F_upper3_y_m1*t127 - F_upper4_y_m1*t128 - F_upper5_y_m1*t129 - M_lower1_m1*t131 - M_lower2_m1*t133 - M_lower3_m1*t135 - M_lower4_m1*t137 - M_lower5_m1*t139 - M_upper1_m1*t131 - M_upper2_m1*t133 - M_upper3_m1*t135 - M_upper4_m1*t137 - M_upper5_m1*t139  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 + F_lower4_x_m1*t23 - F_lower4_y_m1*t20 + F_lower5_x_m1*t29 - F_lower5_y_m1*t26 - M_lower1_m1*t140 - M_lower2_m1*t141 - M_lower3_m1*t142 - M_lower4_m1*t143 - M_lower5_m1*t144 - M_platform_m1 - M_upper1_m1*t140 - M_upper2_m1*t141 - M_upper3_m1*t142 - M_upper4_m1*t143 - M_upper5_m1*t144  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*sb1*t40 + F_link2_y_m1*sb2*t44 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 + F_slider1_y_m1*sb1*t40 + F_slider2_y_m1*sb2*t44 + F_upper1_y_m1*t100 + F_upper2_y_m1*t101 + F_upper3_y_m1*t102 + F_upper4_y_m1*t103 + F_upper5_y_m1*t104 - M_link1_m1*t41 - M_link2_m1*t45 - M_lower1_m1*t105 - M_lower2_m1*t106 - M_lower3_m1*t107 - M_lower4_m1*t108 - M_lower5_m1*t109 - M_upper1_m1*t105 - M_upper2_m1*t106 - M_upper3_m1*t107 - M_upper4_m1*t108 - M_upper5_m1*t109  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t110 - F_upper2_y_m1*t111 - F_upper3_y_m1*t112 - F_upper4_y_m1*t113 - F_upper5_y_m1*t114 - M_lower1_m1*t116 - M_lower2_m1*t118 - M_lower3_m1*t120 - M_lower4_m1*t122 - M_lower5_m1*t124 - M_upper1_m1*t116 - M_upper2_m1*t118 - M_upper3_m1*t120 - M_upper4_m1*t122 - M_upper5_m1*t124  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 + F_lower4_x_m1*t23 - F_lower4_y_m1*t20 + F_lower5_x_m1*t29 - F_lower5_y_m1*t26 - M_lower1_m1*t125 - M_lower2_m1*t126 - M_lower3_m1*t127 - M_lower4_m1*t128 - M_lower5_m1*t129 - M_platform_m1 - M_upper1_m1*t125 - M_upper2_m1*t126 - M_upper3_m1*t127 - M_upper4_m1*t128 - M_upper5_m1*t129  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t5  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t2  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
@@ -481,262 +488,259 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         aB5_x_m2 = -t29  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB5_y_m2 = t26  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t35 + aB1_y_m2*t49  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*cphi2*t36 + aB2_y_m2*t52  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd3_m2 = aB3_x_m2*cphi3*t37 + aB3_y_m2*t55  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd4_m2 = aB4_x_m2*cphi4*t38 + aB4_y_m2*t58  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd5_m2 = aB5_x_m2*cphi5*t39 + aB5_y_m2*t61  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t48 + aB1_y_m2*t50  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd2_m2 = aB2_x_m2*t51 + aB2_y_m2*t53  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd3_m2 = aB3_x_m2*t54 + aB3_y_m2*t56  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd4_m2 = aB4_x_m2*t57 + aB4_y_m2*t59  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd5_m2 = aB5_x_m2*t60 + aB5_y_m2*t62  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t151 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -m31*t151*t68  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t136 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t136*t68  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t152 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -m32*t152*t73  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t137 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -m32*t137*t72  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t153 = (0.5)*phidd3_m2
-        F_upper3_y_m2 = -m33*t153*t78  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t138 = (0.5)*phidd3_m2
+        F_upper3_y_m2 = -m33*t138*t76  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper3_m2 = -I33*phidd3_m2  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t154 = (0.5)*phidd4_m2
-        F_upper4_y_m2 = -m34*t154*t83  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t139 = (0.5)*phidd4_m2
+        F_upper4_y_m2 = -m34*t139*t80  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper4_m2 = -I34*phidd4_m2  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t155 = (0.5)*phidd5_m2
-        F_upper5_y_m2 = -m35*t155*t88  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t140 = (0.5)*phidd5_m2
+        F_upper5_y_m2 = -m35*t140*t84  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper5_m2 = -I35*phidd5_m2  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t151*t92)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t151*t93)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t156 = (0.5)*t92
-        t157 = (0.5)*t93
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t156 - aB1_y_m2*t157)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t152*t94)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t152*t95)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t158 = (0.5)*t94
-        t159 = (0.5)*t95
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t158 - aB2_y_m2*t159)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_x_m2 = -m43*(aB3_x_m2 - t153*t96)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_y_m2 = -m43*(aB3_y_m2 - t153*t97)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t160 = (0.5)*t96
-        t161 = (0.5)*t97
-        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t160 - aB3_y_m2*t161)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_x_m2 = -m44*(aB4_x_m2 - t154*t98)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_y_m2 = -m44*(aB4_y_m2 - t154*t99)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t162 = (0.5)*t98
-        t163 = (0.5)*t99
-        M_lower4_m2 = -I44*phidd4_m2 - m44*(-aB4_x_m2*t162 - aB4_y_m2*t163)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_x_m2 = -m45*(aB5_x_m2 - t100*t155)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_y_m2 = -m45*(aB5_y_m2 - t101*t155)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t164 = (0.5)*t100
-        t165 = (0.5)*t101
-        M_lower5_m2 = -I45*phidd5_m2 - m45*(-aB5_x_m2*t164 - aB5_y_m2*t165)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t136*t87)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t136*t88)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t141 = (0.5)*t87
+        t142 = (0.5)*t88
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t141 - aB1_y_m2*t142)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t137*t89)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t137*t90)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t143 = (0.5)*t89
+        t144 = (0.5)*t90
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t143 - aB2_y_m2*t144)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_x_m2 = -m43*(aB3_x_m2 - t138*t91)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_y_m2 = -m43*(aB3_y_m2 - t138*t92)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t145 = (0.5)*t91
+        t146 = (0.5)*t92
+        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t145 - aB3_y_m2*t146)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_x_m2 = -m44*(aB4_x_m2 - t139*t93)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_y_m2 = -m44*(aB4_y_m2 - t139*t94)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t147 = (0.5)*t93
+        t148 = (0.5)*t94
+        M_lower4_m2 = -I44*phidd4_m2 - m44*(-aB4_x_m2*t147 - aB4_y_m2*t148)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_x_m2 = -m45*(aB5_x_m2 - t140*t95)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_y_m2 = -m45*(aB5_y_m2 - t140*t96)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t149 = (0.5)*t95
+        t150 = (0.5)*t96
+        M_lower5_m2 = -I45*phidd5_m2 - m45*(-aB5_x_m2*t149 - aB5_y_m2*t150)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t104  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t150  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t99  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t135  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t107 + F_upper2_y_m2*t110 + F_upper3_y_m2*t113 + F_upper4_y_m2*t116 + F_upper5_y_m2*t119 - M_lower1_m2*t120 - M_lower2_m2*t121 - M_lower3_m2*t122 - M_lower4_m2*t123 - M_lower5_m2*t124 - M_upper1_m2*t120 - M_upper2_m2*t121 - M_upper3_m2*t122 - M_upper4_m2*t123 - M_upper5_m2*t124  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t125 - F_upper2_y_m2*t126 - F_upper3_y_m2*t127 - F_upper4_y_m2*t128 - F_upper5_y_m2*t129 - M_lower1_m2*t131 - M_lower2_m2*t133 - M_lower3_m2*t135 - M_lower4_m2*t137 - M_lower5_m2*t139 - M_upper1_m2*t131 - M_upper2_m2*t133 - M_upper3_m2*t135 - M_upper4_m2*t137 - M_upper5_m2*t139  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 + F_lower4_x_m2*t23 - F_lower4_y_m2*t20 + F_lower5_x_m2*t29 - F_lower5_y_m2*t26 - M_lower1_m2*t140 - M_lower2_m2*t141 - M_lower3_m2*t142 - M_lower4_m2*t143 - M_lower5_m2*t144 - M_platform_m2 - M_upper1_m2*t140 - M_upper2_m2*t141 - M_upper3_m2*t142 - M_upper4_m2*t143 - M_upper5_m2*t144  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t100 + F_upper2_y_m2*t101 + F_upper3_y_m2*t102 + F_upper4_y_m2*t103 + F_upper5_y_m2*t104 - M_lower1_m2*t105 - M_lower2_m2*t106 - M_lower3_m2*t107 - M_lower4_m2*t108 - M_lower5_m2*t109 - M_upper1_m2*t105 - M_upper2_m2*t106 - M_upper3_m2*t107 - M_upper4_m2*t108 - M_upper5_m2*t109  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t110 - F_upper2_y_m2*t111 - F_upper3_y_m2*t112 - F_upper4_y_m2*t113 - F_upper5_y_m2*t114 - M_lower1_m2*t116 - M_lower2_m2*t118 - M_lower3_m2*t120 - M_lower4_m2*t122 - M_lower5_m2*t124 - M_upper1_m2*t116 - M_upper2_m2*t118 - M_upper3_m2*t120 - M_upper4_m2*t122 - M_upper5_m2*t124  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 + F_lower4_x_m2*t23 - F_lower4_y_m2*t20 + F_lower5_x_m2*t29 - F_lower5_y_m2*t26 - M_lower1_m2*t125 - M_lower2_m2*t126 - M_lower3_m2*t127 - M_lower4_m2*t128 - M_lower5_m2*t129 - M_platform_m2 - M_upper1_m2*t125 - M_upper2_m2*t126 - M_upper3_m2*t127 - M_upper4_m2*t128 - M_upper5_m2*t129  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 9
-        t166 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t166  # velocity of B1 (m/s)
+        t151 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t151  # velocity of B1 (m/s)
         vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t166  # velocity of B2 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t151  # velocity of B2 (m/s)
         vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t166  # velocity of B3 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t151  # velocity of B3 (m/s)
         vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
-        vB4_x = -alphad*t21 - alphad*t22 - t166  # velocity of B4 (m/s)
+        vB4_x = -alphad*t21 - alphad*t22 - t151  # velocity of B4 (m/s)
         vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
-        vB5_x = -alphad*t27 - alphad*t28 - t166  # velocity of B5 (m/s)
+        vB5_x = -alphad*t27 - alphad*t28 - t151  # velocity of B5 (m/s)
         vB5_y = alphad*t24 - alphad*t25 + yd  # velocity of B5 (m/s)
         # Eq. 10
-        t167 = sb1*xd
-        t168 = cb1*yd - t167
-        qd1 = t168*t40  # slider 1 rate (m/s)
+        t152 = sb1*xd
+        t153 = cb1*yd - t152
+        qd1 = t153*t40  # slider 1 rate (m/s)
         # Eq. 11
         bd1 = t41*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t169 = sb2*xd
-        t170 = cb2*yd - t169
-        qd2 = t170*t44  # slider 2 rate (m/s)
+        t154 = sb2*xd
+        t155 = cb2*yd - t154
+        qd2 = t155*t44  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t45*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         # Eq. 12
-        t171 = on11*qd1
-        t172 = on12*qd2
-        ld1 = cphi1*t171 + cphi1*t172 - cphi1*vB1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t173 = cphi1*vB1_x - sphi1*t171 - sphi1*t172 + sphi1*vB1_y
-        phid1 = t173*t35  # d phi_1/dt (rad/s)
+        t156 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t156*t35  # d phi_1/dt (rad/s)
         # Eq. 12
-        t174 = on21*qd1
-        t175 = on22*qd2
-        ld2 = cphi2*t174 + cphi2*t175 - cphi2*vB2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t176 = cphi2*vB2_x - sphi2*t174 - sphi2*t175 + sphi2*vB2_y
-        phid2 = t176*t36  # d phi_2/dt (rad/s)
+        t157 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t157*t36  # d phi_2/dt (rad/s)
         # Eq. 12
-        t177 = on31*qd1
-        t178 = on32*qd2
-        ld3 = cphi3*t177 + cphi3*t178 - cphi3*vB3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t179 = cphi3*vB3_x - sphi3*t177 - sphi3*t178 + sphi3*vB3_y
-        phid3 = t179*t37  # d phi_3/dt (rad/s)
+        t158 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t158*t37  # d phi_3/dt (rad/s)
         # Eq. 12
-        t180 = on41*qd1
-        t181 = on42*qd2
-        ld4 = cphi4*t180 + cphi4*t181 - cphi4*vB4_y + sphi4*vB4_x  # strut 4 stretch rate (m/s)
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + sphi4*vB4_x  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t182 = cphi4*vB4_x - sphi4*t180 - sphi4*t181 + sphi4*vB4_y
-        phid4 = t182*t38  # d phi_4/dt (rad/s)
+        t159 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t159*t38  # d phi_4/dt (rad/s)
         # Eq. 12
-        t183 = on51*qd1
-        t184 = on52*qd2
-        ld5 = cphi5*t183 + cphi5*t184 - cphi5*vB5_y + sphi5*vB5_x  # strut 5 stretch rate (m/s)
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + sphi5*vB5_x  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t185 = cphi5*vB5_x - sphi5*t183 - sphi5*t184 + sphi5*vB5_y
-        phid5 = t185*t39  # d phi_5/dt (rad/s)
+        t160 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t160*t39  # d phi_5/dt (rad/s)
         # Eq. 26
-        t186 = (alphad*alphad)
-        aB1_x_h = b1y*sa*t186 - t0*t186  # acceleration of B1 (m/s^2), at pddot = 0
-        aB1_y_h = -t186*t3 - t186*t4  # acceleration of B1 (m/s^2), at pddot = 0
-        aB2_x_h = b2y*sa*t186 - t186*t6  # acceleration of B2 (m/s^2), at pddot = 0
-        aB2_y_h = -t10*t186 - t186*t9  # acceleration of B2 (m/s^2), at pddot = 0
-        aB3_x_h = b3y*sa*t186 - t12*t186  # acceleration of B3 (m/s^2), at pddot = 0
-        aB3_y_h = -t15*t186 - t16*t186  # acceleration of B3 (m/s^2), at pddot = 0
-        aB4_x_h = b4y*sa*t186 - t18*t186  # acceleration of B4 (m/s^2), at pddot = 0
-        aB4_y_h = -t186*t21 - t186*t22  # acceleration of B4 (m/s^2), at pddot = 0
-        aB5_x_h = b5y*sa*t186 - t186*t24  # acceleration of B5 (m/s^2), at pddot = 0
-        aB5_y_h = -t186*t27 - t186*t28  # acceleration of B5 (m/s^2), at pddot = 0
+        t161 = (alphad*alphad)
+        aB1_x_h = b1y*sa*t161 - t0*t161  # acceleration of B1 (m/s^2), at pddot = 0
+        aB1_y_h = -t161*t3 - t161*t4  # acceleration of B1 (m/s^2), at pddot = 0
+        aB2_x_h = b2y*sa*t161 - t161*t6  # acceleration of B2 (m/s^2), at pddot = 0
+        aB2_y_h = -t10*t161 - t161*t9  # acceleration of B2 (m/s^2), at pddot = 0
+        aB3_x_h = b3y*sa*t161 - t12*t161  # acceleration of B3 (m/s^2), at pddot = 0
+        aB3_y_h = -t15*t161 - t16*t161  # acceleration of B3 (m/s^2), at pddot = 0
+        aB4_x_h = b4y*sa*t161 - t161*t18  # acceleration of B4 (m/s^2), at pddot = 0
+        aB4_y_h = -t161*t21 - t161*t22  # acceleration of B4 (m/s^2), at pddot = 0
+        aB5_x_h = b5y*sa*t161 - t161*t24  # acceleration of B5 (m/s^2), at pddot = 0
+        aB5_y_h = -t161*t27 - t161*t28  # acceleration of B5 (m/s^2), at pddot = 0
         # Eq. 29
-        t187 = 1.0/(cb1*cb1)
-        bdd1_h = bd1*t167*t187*t30  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
+        t162 = 1.0/(cb1*cb1)
+        bdd1_h = bd1*t152*t162*t30  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd1_h = -bd1*sb1*(-t168*t187 + t40*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
+        qdd1_h = -bd1*sb1*(-t153*t162 + t40*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
         # Eq. 29
-        t188 = 1.0/(cb2*cb2)
-        bdd2_h = bd2*t169*t188*t33  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
+        t163 = 1.0/(cb2*cb2)
+        bdd2_h = bd2*t154*t163*t33  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd2_h = -bd2*sb2*(-t170*t188 + t44*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
+        qdd2_h = -bd2*sb2*(-t155*t163 + t44*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
         # Eq. 30
-        t189 = on11*qdd1_h
-        t190 = on12*qdd2_h
-        phidd1_h = aB1_x_h*cphi1*t35 + aB1_y_h*sphi1*t35 + cphi1*phid1*t35*(-t171 - t172 + vB1_y) - phid1*t49*vB1_x - t189*t49 - t190*t49 - ld1*t173/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
-        t191 = on21*qdd1_h
-        t192 = on22*qdd2_h
-        phidd2_h = aB2_x_h*cphi2*t36 + aB2_y_h*sphi2*t36 + cphi2*phid2*t36*(-t174 - t175 + vB2_y) - phid2*t52*vB2_x - t191*t52 - t192*t52 - ld2*t176/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
-        t193 = on31*qdd1_h
-        t194 = on32*qdd2_h
-        phidd3_h = aB3_x_h*cphi3*t37 + aB3_y_h*sphi3*t37 + cphi3*phid3*t37*(-t177 - t178 + vB3_y) - phid3*t55*vB3_x - t193*t55 - t194*t55 - ld3*t179/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
-        t195 = on41*qdd1_h
-        t196 = on42*qdd2_h
-        phidd4_h = aB4_x_h*cphi4*t38 + aB4_y_h*sphi4*t38 + cphi4*phid4*t38*(-t180 - t181 + vB4_y) - phid4*t58*vB4_x - t195*t58 - t196*t58 - ld4*t182/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0
-        t197 = on51*qdd1_h
-        t198 = on52*qdd2_h
-        phidd5_h = aB5_x_h*cphi5*t39 + aB5_y_h*sphi5*t39 + cphi5*phid5*t39*(-t183 - t184 + vB5_y) - phid5*t61*vB5_x - t197*t61 - t198*t61 - ld5*t185/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0
+        t164 = on11*qdd1_h + on12*qdd2_h
+        phidd1_h = aB1_x_h*t48 + aB1_y_h*t50 + phid1*t48*(vB1_y - vE1_y) - phid1*t50*vB1_x - t164*t50 - ld1*t156/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        t165 = on21*qdd1_h + on22*qdd2_h
+        phidd2_h = aB2_x_h*t51 + aB2_y_h*t53 + phid2*t51*(vB2_y - vE2_y) - phid2*t53*vB2_x - t165*t53 - ld2*t157/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
+        t166 = on31*qdd1_h + on32*qdd2_h
+        phidd3_h = aB3_x_h*t54 + aB3_y_h*t56 + phid3*t54*(vB3_y - vE3_y) - phid3*t56*vB3_x - t166*t56 - ld3*t158/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
+        t167 = on41*qdd1_h + on42*qdd2_h
+        phidd4_h = aB4_x_h*t57 + aB4_y_h*t59 + phid4*t57*(vB4_y - vE4_y) - phid4*t59*vB4_x - t167*t59 - ld4*t159/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0
+        t168 = on51*qdd1_h + on52*qdd2_h
+        phidd5_h = aB5_x_h*t60 + aB5_y_h*t62 + phid5*t60*(vB5_y - vE5_y) - phid5*t62*vB5_x - t168*t62 - ld5*t160/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0
+        # Eq. 31
+        aE1_y_h = t164  # acceleration of E_1 (m/s^2), at pddot = 0
+        aE2_y_h = t165  # acceleration of E_2 (m/s^2), at pddot = 0
+        aE3_y_h = t166  # acceleration of E_3 (m/s^2), at pddot = 0
+        aE4_y_h = t167  # acceleration of E_4 (m/s^2), at pddot = 0
+        aE5_y_h = t168  # acceleration of E_5 (m/s^2), at pddot = 0
         # Eqs. 32-33
-        t199 = g + qdd1_h
-        F_slider1_y_h = -m11*t199  # inertial force on slider1 (N), at pddot = 0
-        t200 = g + qdd2_h
-        F_slider2_y_h = -m12*t200  # inertial force on slider2 (N), at pddot = 0
+        t169 = g + qdd1_h
+        F_slider1_y_h = -m11*t169  # inertial force on slider1 (N), at pddot = 0
+        t170 = g + qdd2_h
+        F_slider2_y_h = -m12*t170  # inertial force on slider2 (N), at pddot = 0
         # Eqs. 34-35
-        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t32 + bdd1_h*t63 + t199)  # inertial force on link1 (N), at pddot = 0
-        M_link1_h = -I21*bdd1_h - t199*t64  # inertial moment on link1 about its pivot (N m), at pddot = 0
-        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t34 + bdd2_h*t65 + t200)  # inertial force on link2 (N), at pddot = 0
-        M_link2_h = -I22*bdd2_h - t200*t66  # inertial moment on link2 about its pivot (N m), at pddot = 0
+        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t32 + bdd1_h*t63 + t169)  # inertial force on link1 (N), at pddot = 0
+        M_link1_h = -I21*bdd1_h - t169*t64  # inertial moment on link1 about its pivot (N m), at pddot = 0
+        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t34 + bdd2_h*t65 + t170)  # inertial force on link2 (N), at pddot = 0
+        M_link2_h = -I22*bdd2_h - t170*t66  # inertial moment on link2 about its pivot (N m), at pddot = 0
         # Eqs. 36-37
-        t201 = (phid1*phid1)
-        t202 = g + t189 + t190
-        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t201 + phidd1_h*t70 + t202)  # inertial force on upper1 (N), at pddot = 0
-        M_upper1_h = -I31*phidd1_h - t202*t71  # inertial moment on upper1 about its pivot (N m), at pddot = 0
-        t203 = (phid2*phid2)
-        t204 = g + t191 + t192
-        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t203 + phidd2_h*t75 + t204)  # inertial force on upper2 (N), at pddot = 0
-        M_upper2_h = -I32*phidd2_h - t204*t76  # inertial moment on upper2 about its pivot (N m), at pddot = 0
-        t205 = (phid3*phid3)
-        t206 = g + t193 + t194
-        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t205 + phidd3_h*t80 + t206)  # inertial force on upper3 (N), at pddot = 0
-        M_upper3_h = -I33*phidd3_h - t206*t81  # inertial moment on upper3 about its pivot (N m), at pddot = 0
-        t207 = (phid4*phid4)
-        t208 = g + t195 + t196
-        F_upper4_y_h = -m34*((0.5)*cphi4*l41*t207 + phidd4_h*t85 + t208)  # inertial force on upper4 (N), at pddot = 0
-        M_upper4_h = -I34*phidd4_h - t208*t86  # inertial moment on upper4 about its pivot (N m), at pddot = 0
-        t209 = (phid5*phid5)
-        t210 = g + t197 + t198
-        F_upper5_y_h = -m35*((0.5)*cphi5*l51*t209 + phidd5_h*t90 + t210)  # inertial force on upper5 (N), at pddot = 0
-        M_upper5_h = -I35*phidd5_h - t210*t91  # inertial moment on upper5 about its pivot (N m), at pddot = 0
+        t171 = (phid1*phid1)
+        t172 = aE1_y_h + g
+        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t171 + phidd1_h*t69 + t172)  # inertial force on upper1 (N), at pddot = 0
+        M_upper1_h = -I31*phidd1_h - t172*t70  # inertial moment on upper1 about its pivot (N m), at pddot = 0
+        t173 = (phid2*phid2)
+        t174 = aE2_y_h + g
+        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t173 + phidd2_h*t73 + t174)  # inertial force on upper2 (N), at pddot = 0
+        M_upper2_h = -I32*phidd2_h - t174*t74  # inertial moment on upper2 about its pivot (N m), at pddot = 0
+        t175 = (phid3*phid3)
+        t176 = aE3_y_h + g
+        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t175 + phidd3_h*t77 + t176)  # inertial force on upper3 (N), at pddot = 0
+        M_upper3_h = -I33*phidd3_h - t176*t78  # inertial moment on upper3 about its pivot (N m), at pddot = 0
+        t177 = (phid4*phid4)
+        t178 = aE4_y_h + g
+        F_upper4_y_h = -m34*((0.5)*cphi4*l41*t177 + phidd4_h*t81 + t178)  # inertial force on upper4 (N), at pddot = 0
+        M_upper4_h = -I34*phidd4_h - t178*t82  # inertial moment on upper4 about its pivot (N m), at pddot = 0
+        t179 = (phid5*phid5)
+        t180 = aE5_y_h + g
+        F_upper5_y_h = -m35*((0.5)*cphi5*l51*t179 + phidd5_h*t85 + t180)  # inertial force on upper5 (N), at pddot = 0
+        M_upper5_h = -I35*phidd5_h - t180*t86  # inertial moment on upper5 about its pivot (N m), at pddot = 0
         # Eqs. 38-39
-        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t156 + t157*t201)  # inertial force on lower1 (N), at pddot = 0
-        t211 = aB1_y_h + g
-        F_lower1_y_h = -m41*(-phidd1_h*t157 - t156*t201 + t211)  # inertial force on lower1 (N), at pddot = 0
-        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t156 - t157*t211)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
-        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t158 + t159*t203)  # inertial force on lower2 (N), at pddot = 0
-        t212 = aB2_y_h + g
-        F_lower2_y_h = -m42*(-phidd2_h*t159 - t158*t203 + t212)  # inertial force on lower2 (N), at pddot = 0
-        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t158 - t159*t212)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
-        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t160 + t161*t205)  # inertial force on lower3 (N), at pddot = 0
-        t213 = aB3_y_h + g
-        F_lower3_y_h = -m43*(-phidd3_h*t161 - t160*t205 + t213)  # inertial force on lower3 (N), at pddot = 0
-        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t160 - t161*t213)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
-        F_lower4_x_h = -m44*(aB4_x_h - phidd4_h*t162 + t163*t207)  # inertial force on lower4 (N), at pddot = 0
-        t214 = aB4_y_h + g
-        F_lower4_y_h = -m44*(-phidd4_h*t163 - t162*t207 + t214)  # inertial force on lower4 (N), at pddot = 0
-        M_lower4_h = -I44*phidd4_h - m44*(-aB4_x_h*t162 - t163*t214)  # inertial moment on lower4 about its pivot (N m), at pddot = 0
-        F_lower5_x_h = -m45*(aB5_x_h - phidd5_h*t164 + t165*t209)  # inertial force on lower5 (N), at pddot = 0
-        t215 = aB5_y_h + g
-        F_lower5_y_h = -m45*(-phidd5_h*t165 - t164*t209 + t215)  # inertial force on lower5 (N), at pddot = 0
-        M_lower5_h = -I45*phidd5_h - m45*(-aB5_x_h*t164 - t165*t215)  # inertial moment on lower5 about its pivot (N m), at pddot = 0
+        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t141 + t142*t171)  # inertial force on lower1 (N), at pddot = 0
+        t181 = aB1_y_h + g
+        F_lower1_y_h = -m41*(-phidd1_h*t142 - t141*t171 + t181)  # inertial force on lower1 (N), at pddot = 0
+        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t141 - t142*t181)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
+        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t143 + t144*t173)  # inertial force on lower2 (N), at pddot = 0
+        t182 = aB2_y_h + g
+        F_lower2_y_h = -m42*(-phidd2_h*t144 - t143*t173 + t182)  # inertial force on lower2 (N), at pddot = 0
+        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t143 - t144*t182)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
+        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t145 + t146*t175)  # inertial force on lower3 (N), at pddot = 0
+        t183 = aB3_y_h + g
+        F_lower3_y_h = -m43*(-phidd3_h*t146 - t145*t175 + t183)  # inertial force on lower3 (N), at pddot = 0
+        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t145 - t146*t183)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
+        F_lower4_x_h = -m44*(aB4_x_h - phidd4_h*t147 + t148*t177)  # inertial force on lower4 (N), at pddot = 0
+        t184 = aB4_y_h + g
+        F_lower4_y_h = -m44*(-phidd4_h*t148 - t147*t177 + t184)  # inertial force on lower4 (N), at pddot = 0
+        M_lower4_h = -I44*phidd4_h - m44*(-aB4_x_h*t147 - t148*t184)  # inertial moment on lower4 about its pivot (N m), at pddot = 0
+        F_lower5_x_h = -m45*(aB5_x_h - phidd5_h*t149 + t150*t179)  # inertial force on lower5 (N), at pddot = 0
+        t185 = aB5_y_h + g
+        F_lower5_y_h = -m45*(-phidd5_h*t150 - t149*t179 + t185)  # inertial force on lower5 (N), at pddot = 0
+        M_lower5_h = -I45*phidd5_h - m45*(-aB5_x_h*t149 - t150*t185)  # inertial moment on lower5 about its pivot (N m), at pddot = 0
         # Eqs. 40-41
-        F_platform_x_h = -t150*t186  # inertial force on platform (N), at pddot = 0
-        F_platform_y_h = -mN*(-0.5*ca*l0*t186 + g)  # inertial force on platform (N), at pddot = 0
-        M_platform_h = g*t150  # inertial moment on platform about its pivot (N m), at pddot = 0
+        F_platform_x_h = -t135*t161  # inertial force on platform (N), at pddot = 0
+        F_platform_y_h = -mN*(-0.5*ca*l0*t161 + g)  # inertial force on platform (N), at pddot = 0
+        M_platform_h = g*t135  # inertial moment on platform about its pivot (N m), at pddot = 0
         # Eq. 43
-        Q_x_h = F_link1_y_h*sb1*t40 + F_link2_y_h*sb2*t44 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_lower4_x_h - F_lower5_x_h - F_platform_x_h + F_slider1_y_h*sb1*t40 + F_slider2_y_h*sb2*t44 + F_upper1_y_h*t107 + F_upper2_y_h*t110 + F_upper3_y_h*t113 + F_upper4_y_h*t116 + F_upper5_y_h*t119 - M_link1_h*t41 - M_link2_h*t45 - M_lower1_h*t120 - M_lower2_h*t121 - M_lower3_h*t122 - M_lower4_h*t123 - M_lower5_h*t124 - M_upper1_h*t120 - M_upper2_h*t121 - M_upper3_h*t122 - M_upper4_h*t123 - M_upper5_h*t124  # generalized force on x (N), at pddot = 0
-        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_lower4_y_h - F_lower5_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t125 - F_upper2_y_h*t126 - F_upper3_y_h*t127 - F_upper4_y_h*t128 - F_upper5_y_h*t129 - M_lower1_h*t131 - M_lower2_h*t133 - M_lower3_h*t135 - M_lower4_h*t137 - M_lower5_h*t139 - M_upper1_h*t131 - M_upper2_h*t133 - M_upper3_h*t135 - M_upper4_h*t137 - M_upper5_h*t139  # generalized force on y (N), at pddot = 0
-        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 + F_lower4_x_h*t23 - F_lower4_y_h*t20 + F_lower5_x_h*t29 - F_lower5_y_h*t26 - M_lower1_h*t140 - M_lower2_h*t141 - M_lower3_h*t142 - M_lower4_h*t143 - M_lower5_h*t144 - M_platform_h - M_upper1_h*t140 - M_upper2_h*t141 - M_upper3_h*t142 - M_upper4_h*t143 - M_upper5_h*t144  # generalized force on alpha (N m), at pddot = 0
+        Q_x_h = F_link1_y_h*sb1*t40 + F_link2_y_h*sb2*t44 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_lower4_x_h - F_lower5_x_h - F_platform_x_h + F_slider1_y_h*sb1*t40 + F_slider2_y_h*sb2*t44 + F_upper1_y_h*t100 + F_upper2_y_h*t101 + F_upper3_y_h*t102 + F_upper4_y_h*t103 + F_upper5_y_h*t104 - M_link1_h*t41 - M_link2_h*t45 - M_lower1_h*t105 - M_lower2_h*t106 - M_lower3_h*t107 - M_lower4_h*t108 - M_lower5_h*t109 - M_upper1_h*t105 - M_upper2_h*t106 - M_upper3_h*t107 - M_upper4_h*t108 - M_upper5_h*t109  # generalized force on x (N), at pddot = 0
+        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_lower4_y_h - F_lower5_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t110 - F_upper2_y_h*t111 - F_upper3_y_h*t112 - F_upper4_y_h*t113 - F_upper5_y_h*t114 - M_lower1_h*t116 - M_lower2_h*t118 - M_lower3_h*t120 - M_lower4_h*t122 - M_lower5_h*t124 - M_upper1_h*t116 - M_upper2_h*t118 - M_upper3_h*t120 - M_upper4_h*t122 - M_upper5_h*t124  # generalized force on y (N), at pddot = 0
+        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 + F_lower4_x_h*t23 - F_lower4_y_h*t20 + F_lower5_x_h*t29 - F_lower5_y_h*t26 - M_lower1_h*t125 - M_lower2_h*t126 - M_lower3_h*t127 - M_lower4_h*t128 - M_lower5_h*t129 - M_platform_h - M_upper1_h*t125 - M_upper2_h*t126 - M_upper3_h*t127 - M_upper4_h*t128 - M_upper5_h*t129  # generalized force on alpha (N m), at pddot = 0
         # Eq. 15
         J_q1_x = t43  # dq1/dx (m/m)
         J_q2_x = t47  # dq2/dx (m/m)
-        J_l1_x = -cphi1*t105 - cphi1*t106 + sphi1  # dl1/dx (m/m)
-        J_l1_y = cphi1*t130  # dl1/dy (m/m)
+        J_l1_x = -cphi1*t100 + sphi1  # dl1/dx (m/m)
+        J_l1_y = cphi1*t115  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*t108 - cphi2*t109 + sphi2  # dl2/dx (m/m)
-        J_l2_y = cphi2*t132  # dl2/dy (m/m)
+        J_l2_x = -cphi2*t101 + sphi2  # dl2/dx (m/m)
+        J_l2_y = cphi2*t117  # dl2/dy (m/m)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*t111 - cphi3*t112 + sphi3  # dl3/dx (m/m)
-        J_l3_y = cphi3*t134  # dl3/dy (m/m)
+        J_l3_x = -cphi3*t102 + sphi3  # dl3/dx (m/m)
+        J_l3_y = cphi3*t119  # dl3/dy (m/m)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        J_l4_x = -cphi4*t114 - cphi4*t115 + sphi4  # dl4/dx (m/m)
-        J_l4_y = cphi4*t136  # dl4/dy (m/m)
+        J_l4_x = -cphi4*t103 + sphi4  # dl4/dx (m/m)
+        J_l4_y = cphi4*t121  # dl4/dy (m/m)
         J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        J_l5_x = -cphi5*t117 - cphi5*t118 + sphi5  # dl5/dx (m/m)
-        J_l5_y = cphi5*t138  # dl5/dy (m/m)
+        J_l5_x = -cphi5*t104 + sphi5  # dl5/dx (m/m)
+        J_l5_y = cphi5*t123  # dl5/dy (m/m)
         J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
         # Eqs. 43, 50 for pddot
-        t216 = tau3*w3
-        t217 = tau4*w4
-        t218 = tau5*w5
-        t219 = tau6*w6
-        t220 = tau7*w7
-        t221 = tau1*w1
-        t222 = tau2*w2
-        Qa_x = J_l1_x*t216 + J_l2_x*t217 + J_l3_x*t218 + J_l4_x*t219 + J_l5_x*t220 + J_q1_x*t221 + J_q2_x*t222  # generalized force of the actuators on x, J^T W tau (N)
-        Qa_y = J_l1_y*t216 + J_l2_y*t217 + J_l3_y*t218 + J_l4_y*t219 + J_l5_y*t220 + t221 + t222  # generalized force of the actuators on y, J^T W tau (N)
-        Qa_alpha = J_l1_a*t216 + J_l2_a*t217 + J_l3_a*t218 + J_l4_a*t219 + J_l5_a*t220  # generalized force of the actuators on alpha, J^T W tau (N m)
+        t186 = tau3*w3
+        t187 = tau4*w4
+        t188 = tau5*w5
+        t189 = tau6*w6
+        t190 = tau7*w7
+        t191 = tau1*w1
+        t192 = tau2*w2
+        Qa_x = J_l1_x*t186 + J_l2_x*t187 + J_l3_x*t188 + J_l4_x*t189 + J_l5_x*t190 + J_q1_x*t191 + J_q2_x*t192  # generalized force of the actuators on x, J^T W tau (N)
+        Qa_y = J_l1_y*t186 + J_l2_y*t187 + J_l3_y*t188 + J_l4_y*t189 + J_l5_y*t190 + t191 + t192  # generalized force of the actuators on y, J^T W tau (N)
+        Qa_alpha = J_l1_a*t186 + J_l2_a*t187 + J_l3_a*t188 + J_l4_a*t189 + J_l5_a*t190  # generalized force of the actuators on alpha, J^T W tau (N m)
         rhs_x = Fx - Q_x_h + Qa_x  # J^T W tau + Q_ext - C - G on x (N)
         rhs_y = Fy - Q_y_h + Qa_y  # J^T W tau + Q_ext - C - G on y (N)
         rhs_alpha = Mz - Q_alpha_h + Qa_alpha  # J^T W tau + Q_ext - C - G on alpha (N m)
-        t223 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
-        t224 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
-        t225 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
-        detM = Q_x_m0*t223 + Q_x_m1*t224 + Q_x_m2*t225  # det(M)
+        t193 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
+        t194 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
+        t195 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
+        detM = Q_x_m0*t193 + Q_x_m1*t194 + Q_x_m2*t195  # det(M)
         inv_detM = 1.0/detM  # 1 / det(M)
-        Minv00 = inv_detM*t223  # M^-1, entry (0, 0)
+        Minv00 = inv_detM*t193  # M^-1, entry (0, 0)
         Minv01 = inv_detM*(Q_alpha_m1*Q_x_m2 - Q_alpha_m2*Q_x_m1)  # M^-1, entry (0, 1)
         Minv02 = inv_detM*(Q_x_m1*Q_y_m2 - Q_x_m2*Q_y_m1)  # M^-1, entry (0, 2)
-        Minv10 = inv_detM*t224  # M^-1, entry (1, 0)
+        Minv10 = inv_detM*t194  # M^-1, entry (1, 0)
         Minv11 = inv_detM*(-Q_alpha_m0*Q_x_m2 + Q_alpha_m2*Q_x_m0)  # M^-1, entry (1, 1)
         Minv12 = inv_detM*(-Q_x_m0*Q_y_m2 + Q_x_m2*Q_y_m0)  # M^-1, entry (1, 2)
-        Minv20 = inv_detM*t225  # M^-1, entry (2, 0)
+        Minv20 = inv_detM*t195  # M^-1, entry (2, 0)
         Minv21 = inv_detM*(Q_alpha_m0*Q_x_m1 - Q_alpha_m1*Q_x_m0)  # M^-1, entry (2, 1)
         Minv22 = inv_detM*(Q_x_m0*Q_y_m1 - Q_x_m1*Q_y_m0)  # M^-1, entry (2, 2)
         xdd_fd = Minv00*rhs_x + Minv01*rhs_y + Minv02*rhs_alpha  # acceleration xdd from the forces (m/s^2)

@@ -117,40 +117,50 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t0  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t0 + on12*t0  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t0 + on22*t0  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t0 + on32*t0  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t0 + on42*t0  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t0 + on52*t0  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t1 = 1.0/l1
         sphi1 = -BE1_x*t1  # sin(phi_1)
         cphi1 = BE1_y*t1  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t0  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t2 = 1.0/l2
         sphi2 = -BE2_x*t2  # sin(phi_2)
         cphi2 = BE2_y*t2  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t0  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t3 = 1.0/l3
         sphi3 = -BE3_x*t3  # sin(phi_3)
         cphi3 = BE3_y*t3  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t0  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t4 = 1.0/l4
         sphi4 = -BE4_x*t4  # sin(phi_4)
         cphi4 = BE4_y*t4  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t0  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -263,40 +273,50 @@ def jacobian(p, theta, out_J):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t10  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t10 + on12*t10  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t10 + on22*t10  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t10 + on32*t10  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t10 + on42*t10  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t10 + on52*t10  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t11 = 1.0/l1
         sphi1 = -BE1_x*t11  # sin(phi_1)
         cphi1 = BE1_y*t11  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t10  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t12 = 1.0/l2
         sphi2 = -BE2_x*t12  # sin(phi_2)
         cphi2 = BE2_y*t12  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t10  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t13 = 1.0/l3
         sphi3 = -BE3_x*t13  # sin(phi_3)
         cphi3 = BE3_y*t13  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t10  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t14 = 1.0/l4
         sphi4 = -BE4_x*t14  # sin(phi_4)
         cphi4 = BE4_y*t14  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t10  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -308,19 +328,19 @@ def jacobian(p, theta, out_J):
         J_q1_x = -t16  # dq1/dx (m/m)
         t17 = sb2/cb2
         J_q2_x = -t17  # dq2/dx (m/m)
-        J_l1_x = -cphi1*on11*t16 - cphi1*on12*t17 + sphi1  # dl1/dx (m/m)
+        J_l1_x = -cphi1*(on11*t16 + on12*t17) + sphi1  # dl1/dx (m/m)
         J_l1_y = cphi1*(on11 + on12 - 1.0)  # dl1/dy (m/m)
         J_l1_a = -cphi1*t0 - sphi1*t1  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*on21*t16 - cphi2*on22*t17 + sphi2  # dl2/dx (m/m)
+        J_l2_x = -cphi2*(on21*t16 + on22*t17) + sphi2  # dl2/dx (m/m)
         J_l2_y = cphi2*(on21 + on22 - 1.0)  # dl2/dy (m/m)
         J_l2_a = -cphi2*t2 - sphi2*t3  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*on31*t16 - cphi3*on32*t17 + sphi3  # dl3/dx (m/m)
+        J_l3_x = -cphi3*(on31*t16 + on32*t17) + sphi3  # dl3/dx (m/m)
         J_l3_y = cphi3*(on31 + on32 - 1.0)  # dl3/dy (m/m)
         J_l3_a = -cphi3*t4 - sphi3*t5  # dl3/dalpha (m/rad)
-        J_l4_x = -cphi4*on41*t16 - cphi4*on42*t17 + sphi4  # dl4/dx (m/m)
+        J_l4_x = -cphi4*(on41*t16 + on42*t17) + sphi4  # dl4/dx (m/m)
         J_l4_y = cphi4*(on41 + on42 - 1.0)  # dl4/dy (m/m)
         J_l4_a = -cphi4*t6 - sphi4*t7  # dl4/dalpha (m/rad)
-        J_l5_x = -cphi5*on51*t16 - cphi5*on52*t17 + sphi5  # dl5/dx (m/m)
+        J_l5_x = -cphi5*(on51*t16 + on52*t17) + sphi5  # dl5/dx (m/m)
         J_l5_y = cphi5*(on51 + on52 - 1.0)  # dl5/dy (m/m)
         J_l5_a = -cphi5*t8 - sphi5*t9  # dl5/dalpha (m/rad)
         # outputs

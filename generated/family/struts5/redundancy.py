@@ -216,40 +216,50 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         t34 = L2*cb2
         q2 = t34 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t31  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t31 + on12*t31  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t31 + on22*t31  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t31 + on32*t31  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t31 + on42*t31  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t31 + on52*t31  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t35 = 1.0/l1
         sphi1 = -BE1_x*t35  # sin(phi_1)
         cphi1 = BE1_y*t35  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t31  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t36 = 1.0/l2
         sphi2 = -BE2_x*t36  # sin(phi_2)
         cphi2 = BE2_y*t36  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t31  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t37 = 1.0/l3
         sphi3 = -BE3_x*t37  # sin(phi_3)
         cphi3 = BE3_y*t37  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t31  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t38 = 1.0/l4
         sphi4 = -BE4_x*t38  # sin(phi_4)
         cphi4 = BE4_y*t38  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t31  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
@@ -284,308 +294,300 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         # Eq. 11
         t48 = t33*t45
         bd2 = t48*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         # Eq. 12
         t49 = sphi1*vB1_x
-        t50 = on11*qd1
-        t51 = on12*qd2
-        ld1 = cphi1*t50 + cphi1*t51 - cphi1*vB1_y + t49  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t49  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t52 = cphi1*vB1_x - sphi1*t50 - sphi1*t51 + sphi1*vB1_y
-        phid1 = t35*t52  # d phi_1/dt (rad/s)
+        t50 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t35*t50  # d phi_1/dt (rad/s)
         # Eq. 12
-        t53 = sphi2*vB2_x
-        t54 = on21*qd1
-        t55 = on22*qd2
-        ld2 = cphi2*t54 + cphi2*t55 - cphi2*vB2_y + t53  # strut 2 stretch rate (m/s)
+        t51 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t51  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t56 = cphi2*vB2_x - sphi2*t54 - sphi2*t55 + sphi2*vB2_y
-        phid2 = t36*t56  # d phi_2/dt (rad/s)
+        t52 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t36*t52  # d phi_2/dt (rad/s)
         # Eq. 12
-        t57 = sphi3*vB3_x
-        t58 = on31*qd1
-        t59 = on32*qd2
-        ld3 = cphi3*t58 + cphi3*t59 - cphi3*vB3_y + t57  # strut 3 stretch rate (m/s)
+        t53 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t53  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t60 = cphi3*vB3_x - sphi3*t58 - sphi3*t59 + sphi3*vB3_y
-        phid3 = t37*t60  # d phi_3/dt (rad/s)
+        t54 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t37*t54  # d phi_3/dt (rad/s)
         # Eq. 12
-        t61 = sphi4*vB4_x
-        t62 = on41*qd1
-        t63 = on42*qd2
-        ld4 = cphi4*t62 + cphi4*t63 - cphi4*vB4_y + t61  # strut 4 stretch rate (m/s)
+        t55 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t55  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t64 = cphi4*vB4_x - sphi4*t62 - sphi4*t63 + sphi4*vB4_y
-        phid4 = t38*t64  # d phi_4/dt (rad/s)
+        t56 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t38*t56  # d phi_4/dt (rad/s)
         # Eq. 12
-        t65 = sphi5*vB5_x
-        t66 = on51*qd1
-        t67 = on52*qd2
-        ld5 = cphi5*t66 + cphi5*t67 - cphi5*vB5_y + t65  # strut 5 stretch rate (m/s)
+        t57 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t57  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t68 = cphi5*vB5_x - sphi5*t66 - sphi5*t67 + sphi5*vB5_y
-        phid5 = t39*t68  # d phi_5/dt (rad/s)
+        t58 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t39*t58  # d phi_5/dt (rad/s)
         # Eq. 15
-        t69 = sb1*t41
-        J_q1_x = -t69  # dq1/dx (m/m)
-        t70 = sb2*t45
-        J_q2_x = -t70  # dq2/dx (m/m)
-        t71 = on11*t69
-        t72 = on12*t70
-        J_l1_x = -cphi1*t71 - cphi1*t72 + sphi1  # dl1/dx (m/m)
-        t73 = on11 + on12
-        t74 = t73 - 1.0
-        J_l1_y = cphi1*t74  # dl1/dy (m/m)
+        t59 = sb1*t41
+        J_q1_x = -t59  # dq1/dx (m/m)
+        t60 = sb2*t45
+        J_q2_x = -t60  # dq2/dx (m/m)
+        t61 = on11*t59 + on12*t60
+        J_l1_x = -cphi1*t61 + sphi1  # dl1/dx (m/m)
+        t62 = on11 + on12
+        t63 = t62 - 1.0
+        J_l1_y = cphi1*t63  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t75 = on21*t69
-        t76 = on22*t70
-        J_l2_x = -cphi2*t75 - cphi2*t76 + sphi2  # dl2/dx (m/m)
-        t77 = on21 + on22
-        t78 = t77 - 1.0
-        J_l2_y = cphi2*t78  # dl2/dy (m/m)
+        t64 = on21*t59 + on22*t60
+        J_l2_x = -cphi2*t64 + sphi2  # dl2/dx (m/m)
+        t65 = on21 + on22
+        t66 = t65 - 1.0
+        J_l2_y = cphi2*t66  # dl2/dy (m/m)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        t79 = on31*t69
-        t80 = on32*t70
-        J_l3_x = -cphi3*t79 - cphi3*t80 + sphi3  # dl3/dx (m/m)
-        t81 = on31 + on32
-        t82 = t81 - 1.0
-        J_l3_y = cphi3*t82  # dl3/dy (m/m)
+        t67 = on31*t59 + on32*t60
+        J_l3_x = -cphi3*t67 + sphi3  # dl3/dx (m/m)
+        t68 = on31 + on32
+        t69 = t68 - 1.0
+        J_l3_y = cphi3*t69  # dl3/dy (m/m)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        t83 = on41*t69
-        t84 = on42*t70
-        J_l4_x = -cphi4*t83 - cphi4*t84 + sphi4  # dl4/dx (m/m)
-        t85 = on41 + on42
-        t86 = t85 - 1.0
-        J_l4_y = cphi4*t86  # dl4/dy (m/m)
+        t70 = on41*t59 + on42*t60
+        J_l4_x = -cphi4*t70 + sphi4  # dl4/dx (m/m)
+        t71 = on41 + on42
+        t72 = t71 - 1.0
+        J_l4_y = cphi4*t72  # dl4/dy (m/m)
         J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        t87 = on51*t69
-        t88 = on52*t70
-        J_l5_x = -cphi5*t87 - cphi5*t88 + sphi5  # dl5/dx (m/m)
-        t89 = on51 + on52
-        t90 = t89 - 1.0
-        J_l5_y = cphi5*t90  # dl5/dy (m/m)
+        t73 = on51*t59 + on52*t60
+        J_l5_x = -cphi5*t73 + sphi5  # dl5/dx (m/m)
+        t74 = on51 + on52
+        t75 = t74 - 1.0
+        J_l5_y = cphi5*t75  # dl5/dy (m/m)
         J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
         # Eq. 26
-        t91 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t91 + t1*t91 + xdd  # acceleration of B1 (m/s^2)
-        t92 = -ydd
-        aB1_y = alphadd*t2 - t3*t91 - t4*t91 - t92  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t6*t91 + t7*t91 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t91 - t9*t91 - t92  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t91 + t13*t91 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t91 - t16*t91 - t92  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t91 + t19*t91 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t91 - t22*t91 - t92  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t24*t91 + t25*t91 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t27*t91 - t28*t91 - t92  # acceleration of B5 (m/s^2)
+        t76 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t76 + t1*t76 + xdd  # acceleration of B1 (m/s^2)
+        t77 = -ydd
+        aB1_y = alphadd*t2 - t3*t76 - t4*t76 - t77  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t76 + t7*t76 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t76 - t76*t9 - t77  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t76 + t13*t76 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t76 - t16*t76 - t77  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t76 + t19*t76 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t76 - t22*t76 - t77  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*t29 - t24*t76 + t25*t76 + xdd  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*t26 - t27*t76 - t28*t76 - t77  # acceleration of B5 (m/s^2)
         # Eq. 29
-        t93 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t30*t42*t93 + t44*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t78 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t30*t42*t78 + t44*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t41*yd - t43*t93) - bd1*xd - t69*xdd - t92  # slider 1 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t41*yd - t43*t78) - bd1*xd - t59*xdd - t77  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t94 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t33*t46*t94 + t48*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t79 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t33*t46*t79 + t48*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t45*yd - t47*t94) - bd2*xd - t70*xdd - t92  # slider 2 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t45*yd - t47*t79) - bd2*xd - t60*xdd - t77  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t95 = on11*qdd1
-        t96 = sphi1*t35
-        t97 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t35 + aB1_y*sphi1*t35 + cphi1*phid1*t35*(-t50 - t51 + vB1_y) - phid1*t35*t49 - t95*t96 - t96*t97 - ld1*t52/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t98 = on21*qdd1
-        t99 = sphi2*t36
-        t100 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t36 + aB2_y*sphi2*t36 + cphi2*phid2*t36*(-t54 - t55 + vB2_y) - phid2*t36*t53 - t100*t99 - t98*t99 - ld2*t56/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t101 = on31*qdd1
-        t102 = sphi3*t37
-        t103 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t37 + aB3_y*sphi3*t37 + cphi3*phid3*t37*(-t58 - t59 + vB3_y) - phid3*t37*t57 - t101*t102 - t102*t103 - ld3*t60/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t104 = on41*qdd1
-        t105 = sphi4*t38
-        t106 = on42*qdd2
-        phidd4 = aB4_x*cphi4*t38 + aB4_y*sphi4*t38 + cphi4*phid4*t38*(-t62 - t63 + vB4_y) - phid4*t38*t61 - t104*t105 - t105*t106 - ld4*t64/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t107 = on51*qdd1
-        t108 = sphi5*t39
-        t109 = on52*qdd2
-        phidd5 = aB5_x*cphi5*t39 + aB5_y*sphi5*t39 + cphi5*phid5*t39*(-t66 - t67 + vB5_y) - phid5*t39*t65 - t107*t108 - t108*t109 - ld5*t68/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        t80 = cphi1*t35
+        t81 = sphi1*t35
+        t82 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t80 + aB1_y*t81 - phid1*t35*t49 + phid1*t80*(vB1_y - vE1_y) - t81*t82 - ld1*t50/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t83 = cphi2*t36
+        t84 = sphi2*t36
+        t85 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t83 + aB2_y*t84 - phid2*t36*t51 + phid2*t83*(vB2_y - vE2_y) - t84*t85 - ld2*t52/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t86 = cphi3*t37
+        t87 = sphi3*t37
+        t88 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t86 + aB3_y*t87 - phid3*t37*t53 + phid3*t86*(vB3_y - vE3_y) - t87*t88 - ld3*t54/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t89 = cphi4*t38
+        t90 = sphi4*t38
+        t91 = on41*qdd1 + on42*qdd2
+        phidd4 = aB4_x*t89 + aB4_y*t90 - phid4*t38*t55 + phid4*t89*(vB4_y - vE4_y) - t90*t91 - ld4*t56/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t92 = cphi5*t39
+        t93 = sphi5*t39
+        t94 = on51*qdd1 + on52*qdd2
+        phidd5 = aB5_x*t92 + aB5_y*t93 - phid5*t39*t57 + phid5*t92*(vB5_y - vE5_y) - t93*t94 - ld5*t58/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t82  # acceleration of E_1 (m/s^2)
+        aE2_y = t85  # acceleration of E_2 (m/s^2)
+        aE3_y = t88  # acceleration of E_3 (m/s^2)
+        aE4_y = t91  # acceleration of E_4 (m/s^2)
+        aE5_y = t94  # acceleration of E_5 (m/s^2)
         # Eqs. 32-33
-        t110 = g + qdd1
-        F_slider1_y = -m11*t110  # inertial force on slider1 (N)
-        t111 = g + qdd2
-        F_slider2_y = -m12*t111  # inertial force on slider2 (N)
+        t95 = g + qdd1
+        F_slider1_y = -m11*t95  # inertial force on slider1 (N)
+        t96 = g + qdd2
+        F_slider2_y = -m12*t96  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t112 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t32 + bdd1*t112 + t110)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t110*t112  # inertial moment on link1 about its pivot (N m)
-        t113 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t34 + bdd2*t113 + t111)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t111*t113  # inertial moment on link2 about its pivot (N m)
+        t97 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t32 + bdd1*t97 + t95)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t95*t97  # inertial moment on link1 about its pivot (N m)
+        t98 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t34 + bdd2*t98 + t96)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t96*t98  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t114 = t95 + t97
-        t115 = g + t114
-        t116 = (0.5)*l11
-        t117 = (phid1*phid1)
-        t118 = cphi1*t117
-        t119 = phidd1*sphi1
-        t120 = t116*t118 + t116*t119
-        F_upper1_y = -m31*(t115 + t120)  # inertial force on upper1 (N)
-        t121 = sphi1*t116
-        M_upper1 = -I31*phidd1 - m31*t115*t121  # inertial moment on upper1 about its pivot (N m)
-        t122 = t100 + t98
-        t123 = g + t122
-        t124 = (0.5)*l21
-        t125 = (phid2*phid2)
-        t126 = cphi2*t125
-        t127 = phidd2*sphi2
-        t128 = t124*t126 + t124*t127
-        F_upper2_y = -m32*(t123 + t128)  # inertial force on upper2 (N)
-        t129 = sphi2*t124
-        M_upper2 = -I32*phidd2 - m32*t123*t129  # inertial moment on upper2 about its pivot (N m)
-        t130 = t101 + t103
-        t131 = g + t130
-        t132 = (0.5)*l31
-        t133 = (phid3*phid3)
-        t134 = cphi3*t133
-        t135 = phidd3*sphi3
-        t136 = t132*t134 + t132*t135
-        F_upper3_y = -m33*(t131 + t136)  # inertial force on upper3 (N)
-        t137 = sphi3*t132
-        M_upper3 = -I33*phidd3 - m33*t131*t137  # inertial moment on upper3 about its pivot (N m)
-        t138 = t104 + t106
-        t139 = g + t138
-        t140 = (0.5)*l41
-        t141 = (phid4*phid4)
-        t142 = cphi4*t141
-        t143 = phidd4*sphi4
-        t144 = t140*t142 + t140*t143
-        F_upper4_y = -m34*(t139 + t144)  # inertial force on upper4 (N)
-        t145 = sphi4*t140
-        M_upper4 = -I34*phidd4 - m34*t139*t145  # inertial moment on upper4 about its pivot (N m)
-        t146 = t107 + t109
-        t147 = g + t146
-        t148 = (0.5)*l51
-        t149 = (phid5*phid5)
-        t150 = cphi5*t149
-        t151 = phidd5*sphi5
-        t152 = t148*t150 + t148*t151
-        F_upper5_y = -m35*(t147 + t152)  # inertial force on upper5 (N)
-        t153 = sphi5*t148
-        M_upper5 = -I35*phidd5 - m35*t147*t153  # inertial moment on upper5 about its pivot (N m)
+        t99 = aE1_y + g
+        t100 = (0.5)*l11
+        t101 = (phid1*phid1)
+        t102 = cphi1*t101
+        t103 = phidd1*sphi1
+        t104 = t100*t102 + t100*t103
+        F_upper1_y = -m31*(t104 + t99)  # inertial force on upper1 (N)
+        t105 = sphi1*t100
+        M_upper1 = -I31*phidd1 - m31*t105*t99  # inertial moment on upper1 about its pivot (N m)
+        t106 = aE2_y + g
+        t107 = (0.5)*l21
+        t108 = (phid2*phid2)
+        t109 = cphi2*t108
+        t110 = phidd2*sphi2
+        t111 = t107*t109 + t107*t110
+        F_upper2_y = -m32*(t106 + t111)  # inertial force on upper2 (N)
+        t112 = sphi2*t107
+        M_upper2 = -I32*phidd2 - m32*t106*t112  # inertial moment on upper2 about its pivot (N m)
+        t113 = aE3_y + g
+        t114 = (0.5)*l31
+        t115 = (phid3*phid3)
+        t116 = cphi3*t115
+        t117 = phidd3*sphi3
+        t118 = t114*t116 + t114*t117
+        F_upper3_y = -m33*(t113 + t118)  # inertial force on upper3 (N)
+        t119 = sphi3*t114
+        M_upper3 = -I33*phidd3 - m33*t113*t119  # inertial moment on upper3 about its pivot (N m)
+        t120 = aE4_y + g
+        t121 = (0.5)*l41
+        t122 = (phid4*phid4)
+        t123 = cphi4*t122
+        t124 = phidd4*sphi4
+        t125 = t121*t123 + t121*t124
+        F_upper4_y = -m34*(t120 + t125)  # inertial force on upper4 (N)
+        t126 = sphi4*t121
+        M_upper4 = -I34*phidd4 - m34*t120*t126  # inertial moment on upper4 about its pivot (N m)
+        t127 = aE5_y + g
+        t128 = (0.5)*l51
+        t129 = (phid5*phid5)
+        t130 = cphi5*t129
+        t131 = phidd5*sphi5
+        t132 = t128*t130 + t128*t131
+        F_upper5_y = -m35*(t127 + t132)  # inertial force on upper5 (N)
+        t133 = sphi5*t128
+        M_upper5 = -I35*phidd5 - m35*t127*t133  # inertial moment on upper5 about its pivot (N m)
         # Eqs. 38-39
-        t154 = (0.5)*l12
-        t155 = sphi1*t154
-        t156 = cphi1*t154
-        t157 = aB1_x - phidd1*t156 + t117*t155
-        F_lower1_x = -m41*t157  # inertial force on lower1 (N)
-        t158 = t118*t154
-        t159 = t119*t154
-        t160 = aB1_y + g
-        F_lower1_y = -m41*(-t158 - t159 + t160)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t156 - t155*t160)  # inertial moment on lower1 about its pivot (N m)
-        t161 = (0.5)*l22
-        t162 = sphi2*t161
-        t163 = cphi2*t161
-        t164 = aB2_x - phidd2*t163 + t125*t162
-        F_lower2_x = -m42*t164  # inertial force on lower2 (N)
-        t165 = t126*t161
-        t166 = t127*t161
-        t167 = aB2_y + g
-        F_lower2_y = -m42*(-t165 - t166 + t167)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t163 - t162*t167)  # inertial moment on lower2 about its pivot (N m)
-        t168 = (0.5)*l32
-        t169 = sphi3*t168
-        t170 = cphi3*t168
-        t171 = aB3_x - phidd3*t170 + t133*t169
-        F_lower3_x = -m43*t171  # inertial force on lower3 (N)
-        t172 = t134*t168
-        t173 = t135*t168
-        t174 = aB3_y + g
-        F_lower3_y = -m43*(-t172 - t173 + t174)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t170 - t169*t174)  # inertial moment on lower3 about its pivot (N m)
-        t175 = (0.5)*l42
-        t176 = sphi4*t175
-        t177 = cphi4*t175
-        t178 = aB4_x - phidd4*t177 + t141*t176
-        F_lower4_x = -m44*t178  # inertial force on lower4 (N)
-        t179 = t142*t175
-        t180 = t143*t175
-        t181 = aB4_y + g
-        F_lower4_y = -m44*(-t179 - t180 + t181)  # inertial force on lower4 (N)
-        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t177 - t176*t181)  # inertial moment on lower4 about its pivot (N m)
-        t182 = (0.5)*l52
-        t183 = sphi5*t182
-        t184 = cphi5*t182
-        t185 = aB5_x - phidd5*t184 + t149*t183
-        F_lower5_x = -m45*t185  # inertial force on lower5 (N)
-        t186 = t150*t182
-        t187 = t151*t182
-        t188 = aB5_y + g
-        F_lower5_y = -m45*(-t186 - t187 + t188)  # inertial force on lower5 (N)
-        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t184 - t183*t188)  # inertial moment on lower5 about its pivot (N m)
+        t134 = (0.5)*l12
+        t135 = sphi1*t134
+        t136 = cphi1*t134
+        t137 = aB1_x - phidd1*t136 + t101*t135
+        F_lower1_x = -m41*t137  # inertial force on lower1 (N)
+        t138 = t102*t134
+        t139 = t103*t134
+        t140 = aB1_y + g
+        F_lower1_y = -m41*(-t138 - t139 + t140)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t136 - t135*t140)  # inertial moment on lower1 about its pivot (N m)
+        t141 = (0.5)*l22
+        t142 = sphi2*t141
+        t143 = cphi2*t141
+        t144 = aB2_x - phidd2*t143 + t108*t142
+        F_lower2_x = -m42*t144  # inertial force on lower2 (N)
+        t145 = t109*t141
+        t146 = t110*t141
+        t147 = aB2_y + g
+        F_lower2_y = -m42*(-t145 - t146 + t147)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t143 - t142*t147)  # inertial moment on lower2 about its pivot (N m)
+        t148 = (0.5)*l32
+        t149 = sphi3*t148
+        t150 = cphi3*t148
+        t151 = aB3_x - phidd3*t150 + t115*t149
+        F_lower3_x = -m43*t151  # inertial force on lower3 (N)
+        t152 = t116*t148
+        t153 = t117*t148
+        t154 = aB3_y + g
+        F_lower3_y = -m43*(-t152 - t153 + t154)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t150 - t149*t154)  # inertial moment on lower3 about its pivot (N m)
+        t155 = (0.5)*l42
+        t156 = sphi4*t155
+        t157 = cphi4*t155
+        t158 = aB4_x - phidd4*t157 + t122*t156
+        F_lower4_x = -m44*t158  # inertial force on lower4 (N)
+        t159 = t123*t155
+        t160 = t124*t155
+        t161 = aB4_y + g
+        F_lower4_y = -m44*(-t159 - t160 + t161)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t157 - t156*t161)  # inertial moment on lower4 about its pivot (N m)
+        t162 = (0.5)*l52
+        t163 = sphi5*t162
+        t164 = cphi5*t162
+        t165 = aB5_x - phidd5*t164 + t129*t163
+        F_lower5_x = -m45*t165  # inertial force on lower5 (N)
+        t166 = t130*t162
+        t167 = t131*t162
+        t168 = aB5_y + g
+        F_lower5_y = -m45*(-t166 - t167 + t168)  # inertial force on lower5 (N)
+        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t164 - t163*t168)  # inertial moment on lower5 about its pivot (N m)
         # Eqs. 40-41
-        t189 = (0.5)*l0
-        t190 = sa*t189
-        t191 = ca*t189
-        F_platform_x = -mN*(-alphadd*t191 + t190*t91 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t190 + g - t191*t91 - t92)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t190*(g + ydd) - t191*xdd)  # inertial moment on platform about its pivot (N m)
+        t169 = (0.5)*l0
+        t170 = sa*t169
+        t171 = ca*t169
+        F_platform_x = -mN*(-alphadd*t171 + t170*t76 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t170 + g - t171*t76 - t77)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t170*(g + ydd) - t171*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t192 = t35*(cphi1 + sphi1*t71 + sphi1*t72)
-        t193 = t36*(cphi2 + sphi2*t75 + sphi2*t76)
-        t194 = t37*(cphi3 + sphi3*t79 + sphi3*t80)
-        t195 = t38*(cphi4 + sphi4*t83 + sphi4*t84)
-        t196 = t39*(cphi5 + sphi5*t87 + sphi5*t88)
-        Q_x = F_link1_y*sb1*t41 + F_link2_y*sb2*t45 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_platform_x + F_slider1_y*sb1*t41 + F_slider2_y*sb2*t45 + F_upper1_y*(t71 + t72) + F_upper2_y*(t75 + t76) + F_upper3_y*(t79 + t80) + F_upper4_y*(t83 + t84) + F_upper5_y*(t87 + t88) - M_link1*t44 - M_link2*t48 - M_lower1*t192 - M_lower2*t193 - M_lower3*t194 - M_lower4*t195 - M_lower5*t196 - M_upper1*t192 - M_upper2*t193 - M_upper3*t194 - M_upper4*t195 - M_upper5*t196  # generalized force on x (N)
-        t197 = -t74*t96
-        t198 = -t78*t99
-        t199 = -t102*t82
-        t200 = -t105*t86
-        t201 = -t108*t90
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t73 - F_upper2_y*t77 - F_upper3_y*t81 - F_upper4_y*t85 - F_upper5_y*t89 - M_lower1*t197 - M_lower2*t198 - M_lower3*t199 - M_lower4*t200 - M_lower5*t201 - M_upper1*t197 - M_upper2*t198 - M_upper3*t199 - M_upper4*t200 - M_upper5*t201  # generalized force on y (N)
-        t202 = t35*(-cphi1*t5 + sphi1*t2)
-        t203 = t36*(-cphi2*t11 + sphi2*t8)
-        t204 = t37*(-cphi3*t17 + sphi3*t14)
-        t205 = t38*(-cphi4*t23 + sphi4*t20)
-        t206 = t39*(-cphi5*t29 + sphi5*t26)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 - M_lower1*t202 - M_lower2*t203 - M_lower3*t204 - M_lower4*t205 - M_lower5*t206 - M_platform - M_upper1*t202 - M_upper2*t203 - M_upper3*t204 - M_upper4*t205 - M_upper5*t206  # generalized force on alpha (N m)
+        t172 = t35*(cphi1 + sphi1*t61)
+        t173 = t36*(cphi2 + sphi2*t64)
+        t174 = t37*(cphi3 + sphi3*t67)
+        t175 = t38*(cphi4 + sphi4*t70)
+        t176 = t39*(cphi5 + sphi5*t73)
+        Q_x = F_link1_y*sb1*t41 + F_link2_y*sb2*t45 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_platform_x + F_slider1_y*sb1*t41 + F_slider2_y*sb2*t45 + F_upper1_y*t61 + F_upper2_y*t64 + F_upper3_y*t67 + F_upper4_y*t70 + F_upper5_y*t73 - M_link1*t44 - M_link2*t48 - M_lower1*t172 - M_lower2*t173 - M_lower3*t174 - M_lower4*t175 - M_lower5*t176 - M_upper1*t172 - M_upper2*t173 - M_upper3*t174 - M_upper4*t175 - M_upper5*t176  # generalized force on x (N)
+        t177 = -t63*t81
+        t178 = -t66*t84
+        t179 = -t69*t87
+        t180 = -t72*t90
+        t181 = -t75*t93
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t62 - F_upper2_y*t65 - F_upper3_y*t68 - F_upper4_y*t71 - F_upper5_y*t74 - M_lower1*t177 - M_lower2*t178 - M_lower3*t179 - M_lower4*t180 - M_lower5*t181 - M_upper1*t177 - M_upper2*t178 - M_upper3*t179 - M_upper4*t180 - M_upper5*t181  # generalized force on y (N)
+        t182 = t35*(-cphi1*t5 + sphi1*t2)
+        t183 = t36*(-cphi2*t11 + sphi2*t8)
+        t184 = t37*(-cphi3*t17 + sphi3*t14)
+        t185 = t38*(-cphi4*t23 + sphi4*t20)
+        t186 = t39*(-cphi5*t29 + sphi5*t26)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 - M_lower1*t182 - M_lower2*t183 - M_lower3*t184 - M_lower4*t185 - M_lower5*t186 - M_platform - M_upper1*t182 - M_upper2*t183 - M_upper3*t184 - M_upper4*t185 - M_upper5*t186  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_l4_x*J_l4_x)*w6 + (J_l5_x*J_l5_x)*w7 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t207 = J_l1_x*w3
-        t208 = J_l2_x*w4
-        t209 = J_l3_x*w5
-        t210 = J_l4_x*w6
-        t211 = J_l5_x*w7
-        N01 = J_l1_y*t207 + J_l2_y*t208 + J_l3_y*t209 + J_l4_y*t210 + J_l5_y*t211 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t207 + J_l2_a*t208 + J_l3_a*t209 + J_l4_a*t210 + J_l5_a*t211  # J_a^T J_a, entry (0, 2)
+        t187 = J_l1_x*w3
+        t188 = J_l2_x*w4
+        t189 = J_l3_x*w5
+        t190 = J_l4_x*w6
+        t191 = J_l5_x*w7
+        N01 = J_l1_y*t187 + J_l2_y*t188 + J_l3_y*t189 + J_l4_y*t190 + J_l5_y*t191 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t187 + J_l2_a*t188 + J_l3_a*t189 + J_l4_a*t190 + J_l5_a*t191  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + (J_l4_y*J_l4_y)*w6 + (J_l5_y*J_l5_y)*w7 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t212 = J_l1_a*w3
-        t213 = J_l2_a*w4
-        t214 = J_l3_a*w5
-        t215 = J_l4_a*w6
-        t216 = J_l5_a*w7
-        N12 = J_l1_y*t212 + J_l2_y*t213 + J_l3_y*t214 + J_l4_y*t215 + J_l5_y*t216  # J_a^T J_a, entry (1, 2)
-        t217 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7
-        N22 = t217  # J_a^T J_a, entry (2, 2)
-        t218 = (N12*N12)
-        t219 = N11*N22 - t218
-        t220 = -N01*N22 + N02*N12
-        t221 = N01*N12 - N02*N11
-        detN = N00*t219 + N01*t220 + N02*t221  # det(J_a^T J_a)
+        t192 = J_l1_a*w3
+        t193 = J_l2_a*w4
+        t194 = J_l3_a*w5
+        t195 = J_l4_a*w6
+        t196 = J_l5_a*w7
+        N12 = J_l1_y*t192 + J_l2_y*t193 + J_l3_y*t194 + J_l4_y*t195 + J_l5_y*t196  # J_a^T J_a, entry (1, 2)
+        t197 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7
+        N22 = t197  # J_a^T J_a, entry (2, 2)
+        t198 = (N12*N12)
+        t199 = N11*N22 - t198
+        t200 = -N01*N22 + N02*N12
+        t201 = N01*N12 - N02*N11
+        detN = N00*t199 + N01*t200 + N02*t201  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t219  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t220  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t221  # (J_a^T J_a)^-1, entry (0, 2)
-        t222 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t222)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t199  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t200  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t201  # (J_a^T J_a)^-1, entry (0, 2)
+        t202 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t202)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t223 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t223)  # (J_a^T J_a)^-1, entry (2, 2)
-        t224 = -Fx + Q_x
-        t225 = -Fy + Q_y
-        t226 = -Mz + Q_alpha
-        lam0 = Ninv00*t224 + Ninv01*t225 + Ninv02*t226  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t224 + Ninv11*t225 + Ninv12*t226  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t224 + Ninv12*t225 + Ninv22*t226  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t203 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t203)  # (J_a^T J_a)^-1, entry (2, 2)
+        t204 = -Fx + Q_x
+        t205 = -Fy + Q_y
+        t206 = -Mz + Q_alpha
+        lam0 = Ninv00*t204 + Ninv01*t205 + Ninv02*t206  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t204 + Ninv11*t205 + Ninv12*t206  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t204 + Ninv12*t205 + Ninv22*t206  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
@@ -593,63 +595,63 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
         tau6 = w6*(J_l4_a*lam2 + J_l4_x*lam0 + J_l4_y*lam1)  # force of actuator l4 (N)
         tau7 = w7*(J_l5_a*lam2 + J_l5_x*lam0 + J_l5_y*lam1)  # force of actuator l5 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t218 + 2.0*t222 + 2.0*t223)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t198 + 2.0*t202 + 2.0*t203)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 46
-        a_upper1_x = cphi1*phidd1*t116 - t117*t121  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = t114 + t120  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_x = cphi1*phidd1*t100 - t101*t105  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + t104  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        a_lower1_x = t157  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t158 - t159  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_x = t137  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t138 - t139  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
         # Eq. 48
-        t227 = 1.0/k
-        uJ1 = t227*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t207 = 1.0/k
+        uJ1 = t207*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        a_upper2_x = cphi2*phidd2*t124 - t125*t129  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = t122 + t128  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_x = cphi2*phidd2*t107 - t108*t112  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + t111  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        a_lower2_x = t164  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t165 - t166  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_x = t144  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t145 - t146  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
         # Eq. 48
-        uJ2 = t227*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t207*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 46
-        a_upper3_x = cphi3*phidd3*t132 - t133*t137  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = t130 + t136  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_x = cphi3*phidd3*t114 - t115*t119  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = aE3_y + t118  # acceleration of the centre of upper part 3 (m/s^2)
         # Eq. 47
-        a_lower3_x = t171  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - t172 - t173  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_x = t151  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - t152 - t153  # acceleration of the centre of lower part 3 (m/s^2)
         # Eq. 45
         fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
         fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
         # Eq. 48
-        uJ3 = t227*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t207*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 46
-        a_upper4_x = cphi4*phidd4*t140 - t141*t145  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = t138 + t144  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_x = cphi4*phidd4*t121 - t122*t126  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = aE4_y + t125  # acceleration of the centre of upper part 4 (m/s^2)
         # Eq. 47
-        a_lower4_x = t178  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - t179 - t180  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_x = t158  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - t159 - t160  # acceleration of the centre of lower part 4 (m/s^2)
         # Eq. 45
         fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
         fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
         # Eq. 48
-        uJ4 = t227*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        uJ4 = t207*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 46
-        a_upper5_x = cphi5*phidd5*t148 - t149*t153  # acceleration of the centre of upper part 5 (m/s^2)
-        a_upper5_y = t146 + t152  # acceleration of the centre of upper part 5 (m/s^2)
+        a_upper5_x = cphi5*phidd5*t128 - t129*t133  # acceleration of the centre of upper part 5 (m/s^2)
+        a_upper5_y = aE5_y + t132  # acceleration of the centre of upper part 5 (m/s^2)
         # Eq. 47
-        a_lower5_x = t185  # acceleration of the centre of lower part 5 (m/s^2)
-        a_lower5_y = aB5_y - t186 - t187  # acceleration of the centre of lower part 5 (m/s^2)
+        a_lower5_x = t165  # acceleration of the centre of lower part 5 (m/s^2)
+        a_lower5_y = aB5_y - t166 - t167  # acceleration of the centre of lower part 5 (m/s^2)
         # Eq. 45
         fs_upper5 = m35*(a_upper5_x*sphi5 + cphi5*(-a_upper5_y - g))  # m35 s_5.(g - a_u) (N)
         fs_lower5 = m45*(a_lower5_x*sphi5 + cphi5*(-a_lower5_y - g))  # m45 s_5.(g - a_l) (N)
         # Eq. 48
-        uJ5 = t227*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
+        uJ5 = t207*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
         # null space
         JNinv_q1_0 = J_q1_x*Ninv00 + Ninv01  # (J N^-1)[q1, 0]
         JNinv_q1_1 = J_q1_x*Ninv01 + Ninv11  # (J N^-1)[q1, 1]
@@ -701,22 +703,22 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         P_l4_l5 = -w6*w7*(JNinv_l4_0*J_l5_x + JNinv_l4_1*J_l5_y + JNinv_l4_2*J_l5_a)  # projector onto null(J_a^T), entry (l4, l5)
         P_l5_l5 = -(w7*w7)*(JNinv_l5_0*J_l5_x + JNinv_l5_1*J_l5_y + JNinv_l5_2*J_l5_a) + w7  # projector onto null(J_a^T), entry (l5, l5)
         # Eq. 49
-        t228 = 1.0/t217
-        t229 = 1.0/(E0*SA)
-        t230 = t228*t229
-        b_l1 = -l1*t212*t230  # d d_alpha / d tau_l1 (rad/N)
-        b_l2 = -l2*t213*t230  # d d_alpha / d tau_l2 (rad/N)
-        b_l3 = -l3*t214*t230  # d d_alpha / d tau_l3 (rad/N)
-        b_l4 = -l4*t215*t230  # d d_alpha / d tau_l4 (rad/N)
-        b_l5 = -l5*t216*t230  # d d_alpha / d tau_l5 (rad/N)
+        t208 = 1.0/t197
+        t209 = 1.0/(E0*SA)
+        t210 = t208*t209
+        b_l1 = -l1*t192*t210  # d d_alpha / d tau_l1 (rad/N)
+        b_l2 = -l2*t193*t210  # d d_alpha / d tau_l2 (rad/N)
+        b_l3 = -l3*t194*t210  # d d_alpha / d tau_l3 (rad/N)
+        b_l4 = -l4*t195*t210  # d d_alpha / d tau_l4 (rad/N)
+        b_l5 = -l5*t196*t210  # d d_alpha / d tau_l5 (rad/N)
         # Eq. 45
-        u0_1 = t229*(fs_lower1*t154 - fs_upper1*t116)  # axial deformation of strut 1 at tau = 0 (m)
-        u0_2 = t229*(fs_lower2*t161 - fs_upper2*t124)  # axial deformation of strut 2 at tau = 0 (m)
-        u0_3 = t229*(fs_lower3*t168 - fs_upper3*t132)  # axial deformation of strut 3 at tau = 0 (m)
-        u0_4 = t229*(fs_lower4*t175 - fs_upper4*t140)  # axial deformation of strut 4 at tau = 0 (m)
-        u0_5 = t229*(fs_lower5*t182 - fs_upper5*t148)  # axial deformation of strut 5 at tau = 0 (m)
+        u0_1 = t209*(fs_lower1*t134 - fs_upper1*t100)  # axial deformation of strut 1 at tau = 0 (m)
+        u0_2 = t209*(fs_lower2*t141 - fs_upper2*t107)  # axial deformation of strut 2 at tau = 0 (m)
+        u0_3 = t209*(fs_lower3*t148 - fs_upper3*t114)  # axial deformation of strut 3 at tau = 0 (m)
+        u0_4 = t209*(fs_lower4*t155 - fs_upper4*t121)  # axial deformation of strut 4 at tau = 0 (m)
+        u0_5 = t209*(fs_lower5*t162 - fs_upper5*t128)  # axial deformation of strut 5 at tau = 0 (m)
         # Eq. 49
-        a0 = t228*(t212*(u0_1 + uJ1) + t213*(u0_2 + uJ2) + t214*(u0_3 + uJ3) + t215*(u0_4 + uJ4) + t216*(u0_5 + uJ5))  # angular deformation of the platform at tau = 0 (rad)
+        a0 = t208*(t192*(u0_1 + uJ1) + t193*(u0_2 + uJ2) + t194*(u0_3 + uJ3) + t195*(u0_4 + uJ4) + t196*(u0_5 + uJ5))  # angular deformation of the platform at tau = 0 (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2

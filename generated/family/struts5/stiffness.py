@@ -136,40 +136,50 @@ def stiffness_elements(p, theta, out_rows, out_compliance):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t15  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t15 + on12*t15  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t15 + on22*t15  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t15 + on32*t15  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t15 + on42*t15  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t15 + on52*t15  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t16 = 1.0/l1
         sphi1 = -BE1_x*t16  # sin(phi_1)
         cphi1 = BE1_y*t16  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t15  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t17 = 1.0/l2
         sphi2 = -BE2_x*t17  # sin(phi_2)
         cphi2 = BE2_y*t17  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t15  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t18 = 1.0/l3
         sphi3 = -BE3_x*t18  # sin(phi_3)
         cphi3 = BE3_y*t18  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t15  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t19 = 1.0/l4
         sphi4 = -BE4_x*t19  # sin(phi_4)
         cphi4 = BE4_y*t19  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t15  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3

@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "564a17d9206f9a49b5aef0c40aa7bd86196e3a489575008d326e7542d31eaa6d"
+DERIVATION_SHA256 = "c6b15c9e832c3ba9310f85d2b2c3ffeb50851ed8a0395f5f1b5dd05373345ff8"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

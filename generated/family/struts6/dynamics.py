@@ -280,48 +280,60 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         t40 = L2*cb2
         q2 = t40 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t37  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t41 = 1.0/l1
         sphi1 = -BE1_x*t41  # sin(phi_1)
         cphi1 = BE1_y*t41  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t37  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t42 = 1.0/l2
         sphi2 = -BE2_x*t42  # sin(phi_2)
         cphi2 = BE2_y*t42  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t37  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t43 = 1.0/l3
         sphi3 = -BE3_x*t43  # sin(phi_3)
         cphi3 = BE3_y*t43  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t37  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t44 = 1.0/l4
         sphi4 = -BE4_x*t44  # sin(phi_4)
         cphi4 = BE4_y*t44  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t37  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
         t45 = 1.0/l5
         sphi5 = -BE5_x*t45  # sin(phi_5)
         cphi5 = BE5_y*t45  # cos(phi_5)
-        BE6_x = -B6_x + a6x + (0.5)*d*on62 - on61*t37  # E_6 - B6 (m)
-        BE6_y = -B6_y + a6y + on61*q1 + on62*q2  # E_6 - B6 (m)
+        BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
+        BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
@@ -358,251 +370,247 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         # Eq. 11
         t55 = t39*t52
         bd2 = t55*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
+        vE6_y = on61*qd1 + on62*qd2  # rate of E_6 (m/s)
         # Eq. 12
         t56 = sphi1*vB1_x
-        t57 = on11*qd1
-        t58 = on12*qd2
-        ld1 = cphi1*t57 + cphi1*t58 - cphi1*vB1_y + t56  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t56  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t59 = cphi1*vB1_x - sphi1*t57 - sphi1*t58 + sphi1*vB1_y
-        phid1 = t41*t59  # d phi_1/dt (rad/s)
+        t57 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t41*t57  # d phi_1/dt (rad/s)
         # Eq. 12
-        t60 = sphi2*vB2_x
-        t61 = on21*qd1
-        t62 = on22*qd2
-        ld2 = cphi2*t61 + cphi2*t62 - cphi2*vB2_y + t60  # strut 2 stretch rate (m/s)
+        t58 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t58  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t63 = cphi2*vB2_x - sphi2*t61 - sphi2*t62 + sphi2*vB2_y
-        phid2 = t42*t63  # d phi_2/dt (rad/s)
+        t59 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t42*t59  # d phi_2/dt (rad/s)
         # Eq. 12
-        t64 = sphi3*vB3_x
-        t65 = on31*qd1
-        t66 = on32*qd2
-        ld3 = cphi3*t65 + cphi3*t66 - cphi3*vB3_y + t64  # strut 3 stretch rate (m/s)
+        t60 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t60  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t67 = cphi3*vB3_x - sphi3*t65 - sphi3*t66 + sphi3*vB3_y
-        phid3 = t43*t67  # d phi_3/dt (rad/s)
+        t61 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t43*t61  # d phi_3/dt (rad/s)
         # Eq. 12
-        t68 = sphi4*vB4_x
-        t69 = on41*qd1
-        t70 = on42*qd2
-        ld4 = cphi4*t69 + cphi4*t70 - cphi4*vB4_y + t68  # strut 4 stretch rate (m/s)
+        t62 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t62  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t71 = cphi4*vB4_x - sphi4*t69 - sphi4*t70 + sphi4*vB4_y
-        phid4 = t44*t71  # d phi_4/dt (rad/s)
+        t63 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t44*t63  # d phi_4/dt (rad/s)
         # Eq. 12
-        t72 = sphi5*vB5_x
-        t73 = on51*qd1
-        t74 = on52*qd2
-        ld5 = cphi5*t73 + cphi5*t74 - cphi5*vB5_y + t72  # strut 5 stretch rate (m/s)
+        t64 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t64  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t75 = cphi5*vB5_x - sphi5*t73 - sphi5*t74 + sphi5*vB5_y
-        phid5 = t45*t75  # d phi_5/dt (rad/s)
+        t65 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t45*t65  # d phi_5/dt (rad/s)
         # Eq. 12
-        t76 = sphi6*vB6_x
-        t77 = on61*qd1
-        t78 = on62*qd2
-        ld6 = cphi6*t77 + cphi6*t78 - cphi6*vB6_y + t76  # strut 6 stretch rate (m/s)
+        t66 = sphi6*vB6_x
+        ld6 = -cphi6*vB6_y + cphi6*vE6_y + t66  # strut 6 stretch rate (m/s)
         # Eq. 13
-        t79 = cphi6*vB6_x - sphi6*t77 - sphi6*t78 + sphi6*vB6_y
-        phid6 = t46*t79  # d phi_6/dt (rad/s)
+        t67 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
+        phid6 = t46*t67  # d phi_6/dt (rad/s)
         # Eq. 26
-        t80 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t80 + t1*t80 + xdd  # acceleration of B1 (m/s^2)
-        t81 = -ydd
-        aB1_y = alphadd*t2 - t3*t80 - t4*t80 - t81  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t6*t80 + t7*t80 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t80 - t80*t9 - t81  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t80 + t13*t80 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t80 - t16*t80 - t81  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t80 + t19*t80 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t80 - t22*t80 - t81  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t24*t80 + t25*t80 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t27*t80 - t28*t80 - t81  # acceleration of B5 (m/s^2)
-        aB6_x = -alphadd*t35 - t30*t80 + t31*t80 + xdd  # acceleration of B6 (m/s^2)
-        aB6_y = alphadd*t32 - t33*t80 - t34*t80 - t81  # acceleration of B6 (m/s^2)
+        t68 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t68 + t1*t68 + xdd  # acceleration of B1 (m/s^2)
+        t69 = -ydd
+        aB1_y = alphadd*t2 - t3*t68 - t4*t68 - t69  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t68 + t68*t7 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t68 - t68*t9 - t69  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t68 + t13*t68 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t68 - t16*t68 - t69  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t68 + t19*t68 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t68 - t22*t68 - t69  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*t29 - t24*t68 + t25*t68 + xdd  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*t26 - t27*t68 - t28*t68 - t69  # acceleration of B5 (m/s^2)
+        aB6_x = -alphadd*t35 - t30*t68 + t31*t68 + xdd  # acceleration of B6 (m/s^2)
+        aB6_y = alphadd*t32 - t33*t68 - t34*t68 - t69  # acceleration of B6 (m/s^2)
         # Eq. 29
-        t82 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t36*t49*t82 + t51*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t70 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t36*t49*t70 + t51*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        t83 = sb1*t48
-        qdd1 = -bd1*sb1*(t48*yd - t50*t82) - bd1*xd - t81 - t83*xdd  # slider 1 acceleration (m/s^2)
+        t71 = sb1*t48
+        qdd1 = -bd1*sb1*(t48*yd - t50*t70) - bd1*xd - t69 - t71*xdd  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t84 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t39*t53*t84 + t55*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t72 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t39*t53*t72 + t55*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        t85 = sb2*t52
-        qdd2 = -bd2*sb2*(t52*yd - t54*t84) - bd2*xd - t81 - t85*xdd  # slider 2 acceleration (m/s^2)
+        t73 = sb2*t52
+        qdd2 = -bd2*sb2*(t52*yd - t54*t72) - bd2*xd - t69 - t73*xdd  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t86 = on11*qdd1
-        t87 = sphi1*t41
-        t88 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t41 + aB1_y*sphi1*t41 + cphi1*phid1*t41*(-t57 - t58 + vB1_y) - phid1*t41*t56 - t86*t87 - t87*t88 - ld1*t59/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t89 = on21*qdd1
-        t90 = sphi2*t42
-        t91 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t42 + aB2_y*sphi2*t42 + cphi2*phid2*t42*(-t61 - t62 + vB2_y) - phid2*t42*t60 - t89*t90 - t90*t91 - ld2*t63/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t92 = on31*qdd1
-        t93 = sphi3*t43
-        t94 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t43 + aB3_y*sphi3*t43 + cphi3*phid3*t43*(-t65 - t66 + vB3_y) - phid3*t43*t64 - t92*t93 - t93*t94 - ld3*t67/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t95 = on41*qdd1
-        t96 = sphi4*t44
-        t97 = on42*qdd2
-        phidd4 = aB4_x*cphi4*t44 + aB4_y*sphi4*t44 + cphi4*phid4*t44*(-t69 - t70 + vB4_y) - phid4*t44*t68 - t95*t96 - t96*t97 - ld4*t71/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t98 = on51*qdd1
-        t99 = sphi5*t45
-        t100 = on52*qdd2
-        phidd5 = aB5_x*cphi5*t45 + aB5_y*sphi5*t45 + cphi5*phid5*t45*(-t73 - t74 + vB5_y) - phid5*t45*t72 - t100*t99 - t98*t99 - ld5*t75/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
-        t101 = on61*qdd1
-        t102 = sphi6*t46
-        t103 = on62*qdd2
-        phidd6 = aB6_x*cphi6*t46 + aB6_y*sphi6*t46 + cphi6*phid6*t46*(-t77 - t78 + vB6_y) - phid6*t46*t76 - t101*t102 - t102*t103 - ld6*t79/(l6*l6)  # d2 phi_6/dt2 (rad/s^2)
+        t74 = cphi1*t41
+        t75 = sphi1*t41
+        t76 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t74 + aB1_y*t75 - phid1*t41*t56 + phid1*t74*(vB1_y - vE1_y) - t75*t76 - ld1*t57/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t77 = cphi2*t42
+        t78 = sphi2*t42
+        t79 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t77 + aB2_y*t78 - phid2*t42*t58 + phid2*t77*(vB2_y - vE2_y) - t78*t79 - ld2*t59/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t80 = cphi3*t43
+        t81 = sphi3*t43
+        t82 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t80 + aB3_y*t81 - phid3*t43*t60 + phid3*t80*(vB3_y - vE3_y) - t81*t82 - ld3*t61/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t83 = cphi4*t44
+        t84 = sphi4*t44
+        t85 = on41*qdd1 + on42*qdd2
+        phidd4 = aB4_x*t83 + aB4_y*t84 - phid4*t44*t62 + phid4*t83*(vB4_y - vE4_y) - t84*t85 - ld4*t63/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t86 = cphi5*t45
+        t87 = sphi5*t45
+        t88 = on51*qdd1 + on52*qdd2
+        phidd5 = aB5_x*t86 + aB5_y*t87 - phid5*t45*t64 + phid5*t86*(vB5_y - vE5_y) - t87*t88 - ld5*t65/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        t89 = cphi6*t46
+        t90 = sphi6*t46
+        t91 = on61*qdd1 + on62*qdd2
+        phidd6 = aB6_x*t89 + aB6_y*t90 - phid6*t46*t66 + phid6*t89*(vB6_y - vE6_y) - t90*t91 - ld6*t67/(l6*l6)  # d2 phi_6/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t76  # acceleration of E_1 (m/s^2)
+        aE2_y = t79  # acceleration of E_2 (m/s^2)
+        aE3_y = t82  # acceleration of E_3 (m/s^2)
+        aE4_y = t85  # acceleration of E_4 (m/s^2)
+        aE5_y = t88  # acceleration of E_5 (m/s^2)
+        aE6_y = t91  # acceleration of E_6 (m/s^2)
         # Eqs. 32-33
-        t104 = g + qdd1
-        F_slider1_y = -m11*t104  # inertial force on slider1 (N)
-        t105 = g + qdd2
-        F_slider2_y = -m12*t105  # inertial force on slider2 (N)
+        t92 = g + qdd1
+        F_slider1_y = -m11*t92  # inertial force on slider1 (N)
+        t93 = g + qdd2
+        F_slider2_y = -m12*t93  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t106 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t38 + bdd1*t106 + t104)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t104*t106  # inertial moment on link1 about its pivot (N m)
-        t107 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t40 + bdd2*t107 + t105)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t105*t107  # inertial moment on link2 about its pivot (N m)
+        t94 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t38 + bdd1*t94 + t92)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t92*t94  # inertial moment on link1 about its pivot (N m)
+        t95 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t40 + bdd2*t95 + t93)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t93*t95  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t108 = (0.5)*l11
-        t109 = (phid1*phid1)
-        t110 = cphi1*t109
-        t111 = phidd1*sphi1
-        t112 = g + t86 + t88
-        F_upper1_y = -m31*(t108*t110 + t108*t111 + t112)  # inertial force on upper1 (N)
-        M_upper1 = -I31*phidd1 - m31*sphi1*t108*t112  # inertial moment on upper1 about its pivot (N m)
-        t113 = (0.5)*l21
-        t114 = (phid2*phid2)
-        t115 = cphi2*t114
-        t116 = phidd2*sphi2
-        t117 = g + t89 + t91
-        F_upper2_y = -m32*(t113*t115 + t113*t116 + t117)  # inertial force on upper2 (N)
-        M_upper2 = -I32*phidd2 - m32*sphi2*t113*t117  # inertial moment on upper2 about its pivot (N m)
-        t118 = (0.5)*l31
-        t119 = (phid3*phid3)
-        t120 = cphi3*t119
-        t121 = phidd3*sphi3
-        t122 = g + t92 + t94
-        F_upper3_y = -m33*(t118*t120 + t118*t121 + t122)  # inertial force on upper3 (N)
-        M_upper3 = -I33*phidd3 - m33*sphi3*t118*t122  # inertial moment on upper3 about its pivot (N m)
-        t123 = (0.5)*l41
-        t124 = (phid4*phid4)
-        t125 = cphi4*t124
-        t126 = phidd4*sphi4
-        t127 = g + t95 + t97
-        F_upper4_y = -m34*(t123*t125 + t123*t126 + t127)  # inertial force on upper4 (N)
-        M_upper4 = -I34*phidd4 - m34*sphi4*t123*t127  # inertial moment on upper4 about its pivot (N m)
-        t128 = (0.5)*l51
-        t129 = (phid5*phid5)
-        t130 = cphi5*t129
-        t131 = phidd5*sphi5
-        t132 = g + t100 + t98
-        F_upper5_y = -m35*(t128*t130 + t128*t131 + t132)  # inertial force on upper5 (N)
-        M_upper5 = -I35*phidd5 - m35*sphi5*t128*t132  # inertial moment on upper5 about its pivot (N m)
-        t133 = (0.5)*l61
-        t134 = (phid6*phid6)
-        t135 = cphi6*t134
-        t136 = phidd6*sphi6
-        t137 = g + t101 + t103
-        F_upper6_y = -m36*(t133*t135 + t133*t136 + t137)  # inertial force on upper6 (N)
-        M_upper6 = -I36*phidd6 - m36*sphi6*t133*t137  # inertial moment on upper6 about its pivot (N m)
+        t96 = (0.5)*l11
+        t97 = (phid1*phid1)
+        t98 = cphi1*t97
+        t99 = phidd1*sphi1
+        t100 = aE1_y + g
+        F_upper1_y = -m31*(t100 + t96*t98 + t96*t99)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t100*t96  # inertial moment on upper1 about its pivot (N m)
+        t101 = (0.5)*l21
+        t102 = (phid2*phid2)
+        t103 = cphi2*t102
+        t104 = phidd2*sphi2
+        t105 = aE2_y + g
+        F_upper2_y = -m32*(t101*t103 + t101*t104 + t105)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t101*t105  # inertial moment on upper2 about its pivot (N m)
+        t106 = (0.5)*l31
+        t107 = (phid3*phid3)
+        t108 = cphi3*t107
+        t109 = phidd3*sphi3
+        t110 = aE3_y + g
+        F_upper3_y = -m33*(t106*t108 + t106*t109 + t110)  # inertial force on upper3 (N)
+        M_upper3 = -I33*phidd3 - m33*sphi3*t106*t110  # inertial moment on upper3 about its pivot (N m)
+        t111 = (0.5)*l41
+        t112 = (phid4*phid4)
+        t113 = cphi4*t112
+        t114 = phidd4*sphi4
+        t115 = aE4_y + g
+        F_upper4_y = -m34*(t111*t113 + t111*t114 + t115)  # inertial force on upper4 (N)
+        M_upper4 = -I34*phidd4 - m34*sphi4*t111*t115  # inertial moment on upper4 about its pivot (N m)
+        t116 = (0.5)*l51
+        t117 = (phid5*phid5)
+        t118 = cphi5*t117
+        t119 = phidd5*sphi5
+        t120 = aE5_y + g
+        F_upper5_y = -m35*(t116*t118 + t116*t119 + t120)  # inertial force on upper5 (N)
+        M_upper5 = -I35*phidd5 - m35*sphi5*t116*t120  # inertial moment on upper5 about its pivot (N m)
+        t121 = (0.5)*l61
+        t122 = (phid6*phid6)
+        t123 = cphi6*t122
+        t124 = phidd6*sphi6
+        t125 = aE6_y + g
+        F_upper6_y = -m36*(t121*t123 + t121*t124 + t125)  # inertial force on upper6 (N)
+        M_upper6 = -I36*phidd6 - m36*sphi6*t121*t125  # inertial moment on upper6 about its pivot (N m)
         # Eqs. 38-39
-        t138 = (0.5)*l12
-        t139 = sphi1*t138
-        t140 = cphi1*t138
-        F_lower1_x = -m41*(aB1_x - phidd1*t140 + t109*t139)  # inertial force on lower1 (N)
-        t141 = aB1_y + g
-        F_lower1_y = -m41*(-t110*t138 - t111*t138 + t141)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t140 - t139*t141)  # inertial moment on lower1 about its pivot (N m)
-        t142 = (0.5)*l22
-        t143 = sphi2*t142
-        t144 = cphi2*t142
-        F_lower2_x = -m42*(aB2_x - phidd2*t144 + t114*t143)  # inertial force on lower2 (N)
-        t145 = aB2_y + g
-        F_lower2_y = -m42*(-t115*t142 - t116*t142 + t145)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t144 - t143*t145)  # inertial moment on lower2 about its pivot (N m)
-        t146 = (0.5)*l32
-        t147 = sphi3*t146
-        t148 = cphi3*t146
-        F_lower3_x = -m43*(aB3_x - phidd3*t148 + t119*t147)  # inertial force on lower3 (N)
-        t149 = aB3_y + g
-        F_lower3_y = -m43*(-t120*t146 - t121*t146 + t149)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t148 - t147*t149)  # inertial moment on lower3 about its pivot (N m)
-        t150 = (0.5)*l42
-        t151 = sphi4*t150
-        t152 = cphi4*t150
-        F_lower4_x = -m44*(aB4_x - phidd4*t152 + t124*t151)  # inertial force on lower4 (N)
-        t153 = aB4_y + g
-        F_lower4_y = -m44*(-t125*t150 - t126*t150 + t153)  # inertial force on lower4 (N)
-        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t152 - t151*t153)  # inertial moment on lower4 about its pivot (N m)
-        t154 = (0.5)*l52
-        t155 = sphi5*t154
-        t156 = cphi5*t154
-        F_lower5_x = -m45*(aB5_x - phidd5*t156 + t129*t155)  # inertial force on lower5 (N)
-        t157 = aB5_y + g
-        F_lower5_y = -m45*(-t130*t154 - t131*t154 + t157)  # inertial force on lower5 (N)
-        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t156 - t155*t157)  # inertial moment on lower5 about its pivot (N m)
-        t158 = (0.5)*l62
-        t159 = sphi6*t158
-        t160 = cphi6*t158
-        F_lower6_x = -m46*(aB6_x - phidd6*t160 + t134*t159)  # inertial force on lower6 (N)
-        t161 = aB6_y + g
-        F_lower6_y = -m46*(-t135*t158 - t136*t158 + t161)  # inertial force on lower6 (N)
-        M_lower6 = -I46*phidd6 - m46*(-aB6_x*t160 - t159*t161)  # inertial moment on lower6 about its pivot (N m)
+        t126 = (0.5)*l12
+        t127 = sphi1*t126
+        t128 = cphi1*t126
+        F_lower1_x = -m41*(aB1_x - phidd1*t128 + t127*t97)  # inertial force on lower1 (N)
+        t129 = aB1_y + g
+        F_lower1_y = -m41*(-t126*t98 - t126*t99 + t129)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t128 - t127*t129)  # inertial moment on lower1 about its pivot (N m)
+        t130 = (0.5)*l22
+        t131 = sphi2*t130
+        t132 = cphi2*t130
+        F_lower2_x = -m42*(aB2_x - phidd2*t132 + t102*t131)  # inertial force on lower2 (N)
+        t133 = aB2_y + g
+        F_lower2_y = -m42*(-t103*t130 - t104*t130 + t133)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t132 - t131*t133)  # inertial moment on lower2 about its pivot (N m)
+        t134 = (0.5)*l32
+        t135 = sphi3*t134
+        t136 = cphi3*t134
+        F_lower3_x = -m43*(aB3_x - phidd3*t136 + t107*t135)  # inertial force on lower3 (N)
+        t137 = aB3_y + g
+        F_lower3_y = -m43*(-t108*t134 - t109*t134 + t137)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t136 - t135*t137)  # inertial moment on lower3 about its pivot (N m)
+        t138 = (0.5)*l42
+        t139 = sphi4*t138
+        t140 = cphi4*t138
+        F_lower4_x = -m44*(aB4_x - phidd4*t140 + t112*t139)  # inertial force on lower4 (N)
+        t141 = aB4_y + g
+        F_lower4_y = -m44*(-t113*t138 - t114*t138 + t141)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t140 - t139*t141)  # inertial moment on lower4 about its pivot (N m)
+        t142 = (0.5)*l52
+        t143 = sphi5*t142
+        t144 = cphi5*t142
+        F_lower5_x = -m45*(aB5_x - phidd5*t144 + t117*t143)  # inertial force on lower5 (N)
+        t145 = aB5_y + g
+        F_lower5_y = -m45*(-t118*t142 - t119*t142 + t145)  # inertial force on lower5 (N)
+        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t144 - t143*t145)  # inertial moment on lower5 about its pivot (N m)
+        t146 = (0.5)*l62
+        t147 = sphi6*t146
+        t148 = cphi6*t146
+        F_lower6_x = -m46*(aB6_x - phidd6*t148 + t122*t147)  # inertial force on lower6 (N)
+        t149 = aB6_y + g
+        F_lower6_y = -m46*(-t123*t146 - t124*t146 + t149)  # inertial force on lower6 (N)
+        M_lower6 = -I46*phidd6 - m46*(-aB6_x*t148 - t147*t149)  # inertial moment on lower6 about its pivot (N m)
         # Eqs. 40-41
-        t162 = (0.5)*l0
-        t163 = sa*t162
-        t164 = ca*t162
-        F_platform_x = -mN*(-alphadd*t164 + t163*t80 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t163 + g - t164*t80 - t81)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t163*(g + ydd) - t164*xdd)  # inertial moment on platform about its pivot (N m)
+        t150 = (0.5)*l0
+        t151 = sa*t150
+        t152 = ca*t150
+        F_platform_x = -mN*(-alphadd*t152 + t151*t68 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t151 + g - t152*t68 - t69)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t151*(g + ydd) - t152*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t165 = on11*t83
-        t166 = on12*t85
-        t167 = on21*t83
-        t168 = on22*t85
-        t169 = on31*t83
-        t170 = on32*t85
-        t171 = on41*t83
-        t172 = on42*t85
-        t173 = on51*t83
-        t174 = on52*t85
-        t175 = on61*t83
-        t176 = on62*t85
-        t177 = t41*(cphi1 + sphi1*t165 + sphi1*t166)
-        t178 = t42*(cphi2 + sphi2*t167 + sphi2*t168)
-        t179 = t43*(cphi3 + sphi3*t169 + sphi3*t170)
-        t180 = t44*(cphi4 + sphi4*t171 + sphi4*t172)
-        t181 = t45*(cphi5 + sphi5*t173 + sphi5*t174)
-        t182 = t46*(cphi6 + sphi6*t175 + sphi6*t176)
-        Q_x = F_link1_y*sb1*t48 + F_link2_y*sb2*t52 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_lower6_x - F_platform_x + F_slider1_y*sb1*t48 + F_slider2_y*sb2*t52 + F_upper1_y*(t165 + t166) + F_upper2_y*(t167 + t168) + F_upper3_y*(t169 + t170) + F_upper4_y*(t171 + t172) + F_upper5_y*(t173 + t174) + F_upper6_y*(t175 + t176) - M_link1*t51 - M_link2*t55 - M_lower1*t177 - M_lower2*t178 - M_lower3*t179 - M_lower4*t180 - M_lower5*t181 - M_lower6*t182 - M_upper1*t177 - M_upper2*t178 - M_upper3*t179 - M_upper4*t180 - M_upper5*t181 - M_upper6*t182  # generalized force on x (N)
-        t183 = on11 + on12
-        t184 = on21 + on22
-        t185 = on31 + on32
-        t186 = on41 + on42
-        t187 = on51 + on52
-        t188 = on61 + on62
-        t189 = t87*(1.0 - t183)
-        t190 = t90*(1.0 - t184)
-        t191 = t93*(1.0 - t185)
-        t192 = t96*(1.0 - t186)
-        t193 = t99*(1.0 - t187)
-        t194 = t102*(1.0 - t188)
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_lower6_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t183 - F_upper2_y*t184 - F_upper3_y*t185 - F_upper4_y*t186 - F_upper5_y*t187 - F_upper6_y*t188 - M_lower1*t189 - M_lower2*t190 - M_lower3*t191 - M_lower4*t192 - M_lower5*t193 - M_lower6*t194 - M_upper1*t189 - M_upper2*t190 - M_upper3*t191 - M_upper4*t192 - M_upper5*t193 - M_upper6*t194  # generalized force on y (N)
-        t195 = t41*(-cphi1*t5 + sphi1*t2)
-        t196 = t42*(-cphi2*t11 + sphi2*t8)
-        t197 = t43*(-cphi3*t17 + sphi3*t14)
-        t198 = t44*(-cphi4*t23 + sphi4*t20)
-        t199 = t45*(-cphi5*t29 + sphi5*t26)
-        t200 = t46*(-cphi6*t35 + sphi6*t32)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 + F_lower6_x*t35 - F_lower6_y*t32 - M_lower1*t195 - M_lower2*t196 - M_lower3*t197 - M_lower4*t198 - M_lower5*t199 - M_lower6*t200 - M_platform - M_upper1*t195 - M_upper2*t196 - M_upper3*t197 - M_upper4*t198 - M_upper5*t199 - M_upper6*t200  # generalized force on alpha (N m)
+        t153 = on11*t71 + on12*t73
+        t154 = on21*t71 + on22*t73
+        t155 = on31*t71 + on32*t73
+        t156 = on41*t71 + on42*t73
+        t157 = on51*t71 + on52*t73
+        t158 = on61*t71 + on62*t73
+        t159 = t41*(cphi1 + sphi1*t153)
+        t160 = t42*(cphi2 + sphi2*t154)
+        t161 = t43*(cphi3 + sphi3*t155)
+        t162 = t44*(cphi4 + sphi4*t156)
+        t163 = t45*(cphi5 + sphi5*t157)
+        t164 = t46*(cphi6 + sphi6*t158)
+        Q_x = F_link1_y*sb1*t48 + F_link2_y*sb2*t52 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_lower6_x - F_platform_x + F_slider1_y*sb1*t48 + F_slider2_y*sb2*t52 + F_upper1_y*t153 + F_upper2_y*t154 + F_upper3_y*t155 + F_upper4_y*t156 + F_upper5_y*t157 + F_upper6_y*t158 - M_link1*t51 - M_link2*t55 - M_lower1*t159 - M_lower2*t160 - M_lower3*t161 - M_lower4*t162 - M_lower5*t163 - M_lower6*t164 - M_upper1*t159 - M_upper2*t160 - M_upper3*t161 - M_upper4*t162 - M_upper5*t163 - M_upper6*t164  # generalized force on x (N)
+        t165 = on11 + on12
+        t166 = on21 + on22
+        t167 = on31 + on32
+        t168 = on41 + on42
+        t169 = on51 + on52
+        t170 = on61 + on62
+        t171 = t75*(1.0 - t165)
+        t172 = t78*(1.0 - t166)
+        t173 = t81*(1.0 - t167)
+        t174 = t84*(1.0 - t168)
+        t175 = t87*(1.0 - t169)
+        t176 = t90*(1.0 - t170)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_lower6_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t165 - F_upper2_y*t166 - F_upper3_y*t167 - F_upper4_y*t168 - F_upper5_y*t169 - F_upper6_y*t170 - M_lower1*t171 - M_lower2*t172 - M_lower3*t173 - M_lower4*t174 - M_lower5*t175 - M_lower6*t176 - M_upper1*t171 - M_upper2*t172 - M_upper3*t173 - M_upper4*t174 - M_upper5*t175 - M_upper6*t176  # generalized force on y (N)
+        t177 = t41*(-cphi1*t5 + sphi1*t2)
+        t178 = t42*(-cphi2*t11 + sphi2*t8)
+        t179 = t43*(-cphi3*t17 + sphi3*t14)
+        t180 = t44*(-cphi4*t23 + sphi4*t20)
+        t181 = t45*(-cphi5*t29 + sphi5*t26)
+        t182 = t46*(-cphi6*t35 + sphi6*t32)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 + F_lower6_x*t35 - F_lower6_y*t32 - M_lower1*t177 - M_lower2*t178 - M_lower3*t179 - M_lower4*t180 - M_lower5*t181 - M_lower6*t182 - M_platform - M_upper1*t177 - M_upper2*t178 - M_upper3*t179 - M_upper4*t180 - M_upper5*t181 - M_upper6*t182  # generalized force on alpha (N m)
         # outputs
         out_Q[0, i] = Q_x
         out_Q[1, i] = Q_y
@@ -748,48 +756,60 @@ def mass_matrix(p, theta, out_M):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t13 + on32*t13  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t13 + on42*t13  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t13 + on52*t13  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        E6_x = a6x - on61*t13 + on62*t13  # upper joint E_6 of strut 6 (m)
+        E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t15 = 1.0/l1
         sphi1 = -BE1_x*t15  # sin(phi_1)
         cphi1 = BE1_y*t15  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t16 = 1.0/l2
         sphi2 = -BE2_x*t16  # sin(phi_2)
         cphi2 = BE2_y*t16  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t13  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t17 = 1.0/l3
         sphi3 = -BE3_x*t17  # sin(phi_3)
         cphi3 = BE3_y*t17  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t13  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t18 = 1.0/l4
         sphi4 = -BE4_x*t18  # sin(phi_4)
         cphi4 = BE4_y*t18  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t13  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
         t19 = 1.0/l5
         sphi5 = -BE5_x*t19  # sin(phi_5)
         cphi5 = BE5_y*t19  # cos(phi_5)
-        BE6_x = -B6_x + a6x + (0.5)*d*on62 - on61*t13  # E_6 - B6 (m)
-        BE6_y = -B6_y + a6y + on61*q1 + on62*q2  # E_6 - B6 (m)
+        BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
+        BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
@@ -811,30 +831,37 @@ def mass_matrix(p, theta, out_M):
         t26 = sb2*t24
         qdd2_m0 = -t26  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t27 = on11*qdd1_m0
-        t28 = sphi1*t15
-        t29 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t15 - t27*t28 - t28*t29  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t30 = on21*qdd1_m0
-        t31 = sphi2*t16
-        t32 = on22*qdd2_m0
-        phidd2_m0 = cphi2*t16 - t30*t31 - t31*t32  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t33 = on31*qdd1_m0
-        t34 = sphi3*t17
-        t35 = on32*qdd2_m0
-        phidd3_m0 = cphi3*t17 - t33*t34 - t34*t35  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t36 = on41*qdd1_m0
-        t37 = sphi4*t18
-        t38 = on42*qdd2_m0
-        phidd4_m0 = cphi4*t18 - t36*t37 - t37*t38  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t39 = on51*qdd1_m0
-        t40 = sphi5*t19
-        t41 = on52*qdd2_m0
-        phidd5_m0 = cphi5*t19 - t39*t40 - t40*t41  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t42 = on61*qdd1_m0
-        t43 = sphi6*t20
-        t44 = on62*qdd2_m0
-        phidd6_m0 = cphi6*t20 - t42*t43 - t43*t44  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t27 = cphi1*t15
+        t28 = on11*qdd1_m0 + on12*qdd2_m0
+        t29 = sphi1*t15
+        phidd1_m0 = t27 - t28*t29  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t30 = cphi2*t16
+        t31 = on21*qdd1_m0 + on22*qdd2_m0
+        t32 = sphi2*t16
+        phidd2_m0 = t30 - t31*t32  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t33 = cphi3*t17
+        t34 = on31*qdd1_m0 + on32*qdd2_m0
+        t35 = sphi3*t17
+        phidd3_m0 = t33 - t34*t35  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t36 = cphi4*t18
+        t37 = on41*qdd1_m0 + on42*qdd2_m0
+        t38 = sphi4*t18
+        phidd4_m0 = t36 - t37*t38  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t39 = cphi5*t19
+        t40 = on51*qdd1_m0 + on52*qdd2_m0
+        t41 = sphi5*t19
+        phidd5_m0 = t39 - t40*t41  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t42 = cphi6*t20
+        t43 = on61*qdd1_m0 + on62*qdd2_m0
+        t44 = sphi6*t20
+        phidd6_m0 = t42 - t43*t44  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t28  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = t31  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE3_y_m0 = t34  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE4_y_m0 = t37  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE5_y_m0 = t40  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE6_y_m0 = t43  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -850,136 +877,125 @@ def mass_matrix(p, theta, out_M):
         # Eqs. 36-37
         t49 = (0.5)*phidd1_m0
         t50 = l11*sphi1
-        t51 = t27 + t29
-        F_upper1_y_m0 = -m31*(t49*t50 + t51)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t52 = m31*t50
-        t53 = (0.5)*t52
-        M_upper1_m0 = -I31*phidd1_m0 - t51*t53  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t54 = (0.5)*phidd2_m0
-        t55 = l21*sphi2
-        t56 = t30 + t32
-        F_upper2_y_m0 = -m32*(t54*t55 + t56)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t57 = m32*t55
-        t58 = (0.5)*t57
-        M_upper2_m0 = -I32*phidd2_m0 - t56*t58  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t59 = (0.5)*phidd3_m0
-        t60 = l31*sphi3
-        t61 = t33 + t35
-        F_upper3_y_m0 = -m33*(t59*t60 + t61)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t62 = m33*t60
-        t63 = (0.5)*t62
-        M_upper3_m0 = -I33*phidd3_m0 - t61*t63  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t64 = (0.5)*phidd4_m0
-        t65 = l41*sphi4
-        t66 = t36 + t38
-        F_upper4_y_m0 = -m34*(t64*t65 + t66)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t67 = m34*t65
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t49*t50)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t51 = m31*t50
+        t52 = (0.5)*t51
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t52  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t53 = (0.5)*phidd2_m0
+        t54 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t53*t54)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t55 = m32*t54
+        t56 = (0.5)*t55
+        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t56  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t57 = (0.5)*phidd3_m0
+        t58 = l31*sphi3
+        F_upper3_y_m0 = -m33*(aE3_y_m0 + t57*t58)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t59 = m33*t58
+        t60 = (0.5)*t59
+        M_upper3_m0 = -I33*phidd3_m0 - aE3_y_m0*t60  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t61 = (0.5)*phidd4_m0
+        t62 = l41*sphi4
+        F_upper4_y_m0 = -m34*(aE4_y_m0 + t61*t62)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t63 = m34*t62
+        t64 = (0.5)*t63
+        M_upper4_m0 = -I34*phidd4_m0 - aE4_y_m0*t64  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t65 = (0.5)*phidd5_m0
+        t66 = l51*sphi5
+        F_upper5_y_m0 = -m35*(aE5_y_m0 + t65*t66)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t67 = m35*t66
         t68 = (0.5)*t67
-        M_upper4_m0 = -I34*phidd4_m0 - t66*t68  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t69 = (0.5)*phidd5_m0
-        t70 = l51*sphi5
-        t71 = t39 + t41
-        F_upper5_y_m0 = -m35*(t69*t70 + t71)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t72 = m35*t70
-        t73 = (0.5)*t72
-        M_upper5_m0 = -I35*phidd5_m0 - t71*t73  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t74 = (0.5)*phidd6_m0
-        t75 = l61*sphi6
-        t76 = t42 + t44
-        F_upper6_y_m0 = -m36*(t74*t75 + t76)  # inertial force on upper6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t77 = m36*t75
-        t78 = (0.5)*t77
-        M_upper6_m0 = -I36*phidd6_m0 - t76*t78  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        M_upper5_m0 = -I35*phidd5_m0 - aE5_y_m0*t68  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t69 = (0.5)*phidd6_m0
+        t70 = l61*sphi6
+        F_upper6_y_m0 = -m36*(aE6_y_m0 + t69*t70)  # inertial force on upper6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t71 = m36*t70
+        t72 = (0.5)*t71
+        M_upper6_m0 = -I36*phidd6_m0 - aE6_y_m0*t72  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t79 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t49*t79 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t80 = l12*sphi1
-        F_lower1_y_m0 = m41*t49*t80  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t73 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t49*t73 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t74 = l12*sphi1
+        F_lower1_y_m0 = m41*t49*t74  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t81 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t54*t81 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t82 = l22*sphi2
-        F_lower2_y_m0 = m42*t54*t82  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t75 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t53*t75 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t76 = l22*sphi2
+        F_lower2_y_m0 = m42*t53*t76  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t83 = cphi3*l32
-        F_lower3_x_m0 = -m43*(-t59*t83 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t84 = l32*sphi3
-        F_lower3_y_m0 = m43*t59*t84  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t77 = cphi3*l32
+        F_lower3_x_m0 = -m43*(-t57*t77 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t78 = l32*sphi3
+        F_lower3_y_m0 = m43*t57*t78  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower3_m0 = -I43*phidd3_m0 + (0.5)*cphi3*l32*m43  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t85 = cphi4*l42
-        F_lower4_x_m0 = -m44*(-t64*t85 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t86 = l42*sphi4
-        F_lower4_y_m0 = m44*t64*t86  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t79 = cphi4*l42
+        F_lower4_x_m0 = -m44*(-t61*t79 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t80 = l42*sphi4
+        F_lower4_y_m0 = m44*t61*t80  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower4_m0 = -I44*phidd4_m0 + (0.5)*cphi4*l42*m44  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t87 = cphi5*l52
-        F_lower5_x_m0 = -m45*(-t69*t87 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t88 = l52*sphi5
-        F_lower5_y_m0 = m45*t69*t88  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t81 = cphi5*l52
+        F_lower5_x_m0 = -m45*(-t65*t81 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t82 = l52*sphi5
+        F_lower5_y_m0 = m45*t65*t82  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower5_m0 = -I45*phidd5_m0 + (0.5)*cphi5*l52*m45  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t89 = cphi6*l62
-        F_lower6_x_m0 = -m46*(-t74*t89 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t90 = l62*sphi6
-        F_lower6_y_m0 = m46*t74*t90  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t83 = cphi6*l62
+        F_lower6_x_m0 = -m46*(-t69*t83 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t84 = l62*sphi6
+        F_lower6_y_m0 = m46*t69*t84  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower6_m0 = -I46*phidd6_m0 + (0.5)*cphi6*l62*m46  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t91 = -mN
-        F_platform_x_m0 = t91  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t92 = (0.5)*l0*mN
-        t93 = ca*t92
-        M_platform_m0 = t93  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t85 = -mN
+        F_platform_x_m0 = t85  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t86 = (0.5)*l0*mN
+        t87 = ca*t86
+        M_platform_m0 = t87  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t94 = on11*t23
-        t95 = on12*t26
-        t96 = t94 + t95
-        t97 = on21*t23
-        t98 = on22*t26
-        t99 = t97 + t98
-        t100 = on31*t23
-        t101 = on32*t26
-        t102 = t100 + t101
-        t103 = on41*t23
-        t104 = on42*t26
-        t105 = t103 + t104
-        t106 = on51*t23
-        t107 = on52*t26
-        t108 = t106 + t107
-        t109 = on61*t23
-        t110 = on62*t26
-        t111 = t109 + t110
-        t112 = t15*(cphi1 + sphi1*t94 + sphi1*t95)
-        t113 = t16*(cphi2 + sphi2*t97 + sphi2*t98)
-        t114 = t17*(cphi3 + sphi3*t100 + sphi3*t101)
-        t115 = t18*(cphi4 + sphi4*t103 + sphi4*t104)
-        t116 = t19*(cphi5 + sphi5*t106 + sphi5*t107)
-        t117 = t20*(cphi6 + sphi6*t109 + sphi6*t110)
-        Q_x_m0 = F_link1_y_m0*sb1*t21 + F_link2_y_m0*sb2*t24 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_lower6_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t21 + F_slider2_y_m0*sb2*t24 + F_upper1_y_m0*t96 + F_upper2_y_m0*t99 + F_upper3_y_m0*t102 + F_upper4_y_m0*t105 + F_upper5_y_m0*t108 + F_upper6_y_m0*t111 - M_link1_m0*t22 - M_link2_m0*t25 - M_lower1_m0*t112 - M_lower2_m0*t113 - M_lower3_m0*t114 - M_lower4_m0*t115 - M_lower5_m0*t116 - M_lower6_m0*t117 - M_upper1_m0*t112 - M_upper2_m0*t113 - M_upper3_m0*t114 - M_upper4_m0*t115 - M_upper5_m0*t116 - M_upper6_m0*t117  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t118 = on11 + on12
-        t119 = on21 + on22
-        t120 = on31 + on32
-        t121 = on41 + on42
-        t122 = on51 + on52
-        t123 = on61 + on62
-        t124 = t28*(1.0 - t118)
-        t125 = t31*(1.0 - t119)
-        t126 = t34*(1.0 - t120)
-        t127 = t37*(1.0 - t121)
-        t128 = t40*(1.0 - t122)
-        t129 = t43*(1.0 - t123)
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_lower6_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t118 - F_upper2_y_m0*t119 - F_upper3_y_m0*t120 - F_upper4_y_m0*t121 - F_upper5_y_m0*t122 - F_upper6_y_m0*t123 - M_lower1_m0*t124 - M_lower2_m0*t125 - M_lower3_m0*t126 - M_lower4_m0*t127 - M_lower5_m0*t128 - M_lower6_m0*t129 - M_upper1_m0*t124 - M_upper2_m0*t125 - M_upper3_m0*t126 - M_upper4_m0*t127 - M_upper5_m0*t128 - M_upper6_m0*t129  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t130 = t15*(-cphi1*t1 + sphi1*t0)
-        t131 = t16*(-cphi2*t3 + sphi2*t2)
-        t132 = t17*(-cphi3*t5 + sphi3*t4)
-        t133 = t18*(-cphi4*t7 + sphi4*t6)
-        t134 = t19*(-cphi5*t9 + sphi5*t8)
-        t135 = t20*(-cphi6*t11 + sphi6*t10)
-        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 + F_lower2_x_m0*t3 - F_lower2_y_m0*t2 + F_lower3_x_m0*t5 - F_lower3_y_m0*t4 + F_lower4_x_m0*t7 - F_lower4_y_m0*t6 + F_lower5_x_m0*t9 - F_lower5_y_m0*t8 + F_lower6_x_m0*t11 - F_lower6_y_m0*t10 - M_lower1_m0*t130 - M_lower2_m0*t131 - M_lower3_m0*t132 - M_lower4_m0*t133 - M_lower5_m0*t134 - M_lower6_m0*t135 - M_platform_m0 - M_upper1_m0*t130 - M_upper2_m0*t131 - M_upper3_m0*t132 - M_upper4_m0*t133 - M_upper5_m0*t134 - M_upper6_m0*t135  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t88 = on11*t23 + on12*t26
+        t89 = on21*t23 + on22*t26
+        t90 = on31*t23 + on32*t26
+        t91 = on41*t23 + on42*t26
+        t92 = on51*t23 + on52*t26
+        t93 = on61*t23 + on62*t26
+        t94 = t15*(cphi1 + sphi1*t88)
+        t95 = t16*(cphi2 + sphi2*t89)
+        t96 = t17*(cphi3 + sphi3*t90)
+        t97 = t18*(cphi4 + sphi4*t91)
+        t98 = t19*(cphi5 + sphi5*t92)
+        t99 = t20*(cphi6 + sphi6*t93)
+        Q_x_m0 = F_link1_y_m0*sb1*t21 + F_link2_y_m0*sb2*t24 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_lower6_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t21 + F_slider2_y_m0*sb2*t24 + F_upper1_y_m0*t88 + F_upper2_y_m0*t89 + F_upper3_y_m0*t90 + F_upper4_y_m0*t91 + F_upper5_y_m0*t92 + F_upper6_y_m0*t93 - M_link1_m0*t22 - M_link2_m0*t25 - M_lower1_m0*t94 - M_lower2_m0*t95 - M_lower3_m0*t96 - M_lower4_m0*t97 - M_lower5_m0*t98 - M_lower6_m0*t99 - M_upper1_m0*t94 - M_upper2_m0*t95 - M_upper3_m0*t96 - M_upper4_m0*t97 - M_upper5_m0*t98 - M_upper6_m0*t99  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t100 = on11 + on12
+        t101 = on21 + on22
+        t102 = on31 + on32
+        t103 = on41 + on42
+        t104 = on51 + on52
+        t105 = on61 + on62
+        t106 = t29*(1.0 - t100)
+        t107 = t32*(1.0 - t101)
+        t108 = t35*(1.0 - t102)
+        t109 = t38*(1.0 - t103)
+        t110 = t41*(1.0 - t104)
+        t111 = t44*(1.0 - t105)
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_lower6_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t100 - F_upper2_y_m0*t101 - F_upper3_y_m0*t102 - F_upper4_y_m0*t103 - F_upper5_y_m0*t104 - F_upper6_y_m0*t105 - M_lower1_m0*t106 - M_lower2_m0*t107 - M_lower3_m0*t108 - M_lower4_m0*t109 - M_lower5_m0*t110 - M_lower6_m0*t111 - M_upper1_m0*t106 - M_upper2_m0*t107 - M_upper3_m0*t108 - M_upper4_m0*t109 - M_upper5_m0*t110 - M_upper6_m0*t111  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t112 = t15*(-cphi1*t1 + sphi1*t0)
+        t113 = t16*(-cphi2*t3 + sphi2*t2)
+        t114 = t17*(-cphi3*t5 + sphi3*t4)
+        t115 = t18*(-cphi4*t7 + sphi4*t6)
+        t116 = t19*(-cphi5*t9 + sphi5*t8)
+        t117 = t20*(-cphi6*t11 + sphi6*t10)
+        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 + F_lower2_x_m0*t3 - F_lower2_y_m0*t2 + F_lower3_x_m0*t5 - F_lower3_y_m0*t4 + F_lower4_x_m0*t7 - F_lower4_y_m0*t6 + F_lower5_x_m0*t9 - F_lower5_y_m0*t8 + F_lower6_x_m0*t11 - F_lower6_y_m0*t10 - M_lower1_m0*t112 - M_lower2_m0*t113 - M_lower3_m0*t114 - M_lower4_m0*t115 - M_lower5_m0*t116 - M_lower6_m0*t117 - M_platform_m0 - M_upper1_m0*t112 - M_upper2_m0*t113 - M_upper3_m0*t114 - M_upper4_m0*t115 - M_upper5_m0*t116 - M_upper6_m0*t117  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t28 - on12*t28 + sphi1*t15  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = -on21*t31 - on22*t31 + sphi2*t16  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd3_m1 = -on31*t34 - on32*t34 + sphi3*t17  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd4_m1 = -on41*t37 - on42*t37 + sphi4*t18  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd5_m1 = -on51*t40 - on52*t40 + sphi5*t19  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd6_m1 = -on61*t43 - on62*t43 + sphi6*t20  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t15 - t100*t29  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd2_m1 = sphi2*t16 - t101*t32  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd3_m1 = sphi3*t17 - t102*t35  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd4_m1 = sphi4*t18 - t103*t38  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd5_m1 = sphi5*t19 - t104*t41  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd6_m1 = sphi6*t20 - t105*t44  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t100  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t101  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE3_y_m1 = t102  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE4_y_m1 = t103  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE5_y_m1 = t104  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE6_y_m1 = t105  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -989,51 +1005,51 @@ def mass_matrix(p, theta, out_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t48  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t136 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t118 + t136*t50)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t118*t53  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t137 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(t119 + t137*t55)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - t119*t58  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t138 = (0.5)*phidd3_m1
-        F_upper3_y_m1 = -m33*(t120 + t138*t60)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper3_m1 = -I33*phidd3_m1 - t120*t63  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t139 = (0.5)*phidd4_m1
-        F_upper4_y_m1 = -m34*(t121 + t139*t65)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper4_m1 = -I34*phidd4_m1 - t121*t68  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t140 = (0.5)*phidd5_m1
-        F_upper5_y_m1 = -m35*(t122 + t140*t70)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper5_m1 = -I35*phidd5_m1 - t122*t73  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t141 = (0.5)*phidd6_m1
-        F_upper6_y_m1 = -m36*(t123 + t141*t75)  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper6_m1 = -I36*phidd6_m1 - t123*t78  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t118 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t118*t50)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t52  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t119 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t119*t54)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t56  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t120 = (0.5)*phidd3_m1
+        F_upper3_y_m1 = -m33*(aE3_y_m1 + t120*t58)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t60  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t121 = (0.5)*phidd4_m1
+        F_upper4_y_m1 = -m34*(aE4_y_m1 + t121*t62)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper4_m1 = -I34*phidd4_m1 - aE4_y_m1*t64  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t122 = (0.5)*phidd5_m1
+        F_upper5_y_m1 = -m35*(aE5_y_m1 + t122*t66)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper5_m1 = -I35*phidd5_m1 - aE5_y_m1*t68  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t123 = (0.5)*phidd6_m1
+        F_upper6_y_m1 = -m36*(aE6_y_m1 + t123*t70)  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper6_m1 = -I36*phidd6_m1 - aE6_y_m1*t72  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t79  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t136*t80 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t73  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t118*t74 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t81  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t137*t82 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t75  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t119*t76 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t83  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_y_m1 = -m43*(-t138*t84 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t77  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_y_m1 = -m43*(-t120*t78 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower3_m1 = -I43*phidd3_m1 + (0.5)*l32*m43*sphi3  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t85  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_y_m1 = -m44*(-t139*t86 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t79  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_y_m1 = -m44*(-t121*t80 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower4_m1 = -I44*phidd4_m1 + (0.5)*l42*m44*sphi4  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t87  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_y_m1 = -m45*(-t140*t88 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t81  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_y_m1 = -m45*(-t122*t82 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower5_m1 = -I45*phidd5_m1 + (0.5)*l52*m45*sphi5  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower6_x_m1 = (0.5)*m46*phidd6_m1*t89  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower6_y_m1 = -m46*(-t141*t90 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower6_x_m1 = (0.5)*m46*phidd6_m1*t83  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower6_y_m1 = -m46*(-t123*t84 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower6_m1 = -I46*phidd6_m1 + (0.5)*l62*m46*sphi6  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t91  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t142 = sa*t92
-        M_platform_m1 = t142  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t85  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t124 = sa*t86
+        M_platform_m1 = t124  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t21 + F_link2_y_m1*sb2*t24 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 - F_lower6_x_m1 + F_slider1_y_m1*sb1*t21 + F_slider2_y_m1*sb2*t24 + F_upper1_y_m1*t96 + F_upper2_y_m1*t99 + F_upper3_y_m1*t102 + F_upper4_y_m1*t105 + F_upper5_y_m1*t108 + F_upper6_y_m1*t111 - M_link1_m1*t22 - M_link2_m1*t25 - M_lower1_m1*t112 - M_lower2_m1*t113 - M_lower3_m1*t114 - M_lower4_m1*t115 - M_lower5_m1*t116 - M_lower6_m1*t117 - M_upper1_m1*t112 - M_upper2_m1*t113 - M_upper3_m1*t114 - M_upper4_m1*t115 - M_upper5_m1*t116 - M_upper6_m1*t117  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_lower6_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t118 - F_upper2_y_m1*t119 - F_upper3_y_m1*t120 - F_upper4_y_m1*t121 - F_upper5_y_m1*t122 - F_upper6_y_m1*t123 - M_lower1_m1*t124 - M_lower2_m1*t125 - M_lower3_m1*t126 - M_lower4_m1*t127 - M_lower5_m1*t128 - M_lower6_m1*t129 - M_upper1_m1*t124 - M_upper2_m1*t125 - M_upper3_m1*t126 - M_upper4_m1*t127 - M_upper5_m1*t128 - M_upper6_m1*t129  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 + F_lower2_x_m1*t3 - F_lower2_y_m1*t2 + F_lower3_x_m1*t5 - F_lower3_y_m1*t4 + F_lower4_x_m1*t7 - F_lower4_y_m1*t6 + F_lower5_x_m1*t9 - F_lower5_y_m1*t8 + F_lower6_x_m1*t11 - F_lower6_y_m1*t10 - M_lower1_m1*t130 - M_lower2_m1*t131 - M_lower3_m1*t132 - M_lower4_m1*t133 - M_lower5_m1*t134 - M_lower6_m1*t135 - M_platform_m1 - M_upper1_m1*t130 - M_upper2_m1*t131 - M_upper3_m1*t132 - M_upper4_m1*t133 - M_upper5_m1*t134 - M_upper6_m1*t135  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*sb1*t21 + F_link2_y_m1*sb2*t24 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 - F_lower6_x_m1 + F_slider1_y_m1*sb1*t21 + F_slider2_y_m1*sb2*t24 + F_upper1_y_m1*t88 + F_upper2_y_m1*t89 + F_upper3_y_m1*t90 + F_upper4_y_m1*t91 + F_upper5_y_m1*t92 + F_upper6_y_m1*t93 - M_link1_m1*t22 - M_link2_m1*t25 - M_lower1_m1*t94 - M_lower2_m1*t95 - M_lower3_m1*t96 - M_lower4_m1*t97 - M_lower5_m1*t98 - M_lower6_m1*t99 - M_upper1_m1*t94 - M_upper2_m1*t95 - M_upper3_m1*t96 - M_upper4_m1*t97 - M_upper5_m1*t98 - M_upper6_m1*t99  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_lower6_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t100 - F_upper2_y_m1*t101 - F_upper3_y_m1*t102 - F_upper4_y_m1*t103 - F_upper5_y_m1*t104 - F_upper6_y_m1*t105 - M_lower1_m1*t106 - M_lower2_m1*t107 - M_lower3_m1*t108 - M_lower4_m1*t109 - M_lower5_m1*t110 - M_lower6_m1*t111 - M_upper1_m1*t106 - M_upper2_m1*t107 - M_upper3_m1*t108 - M_upper4_m1*t109 - M_upper5_m1*t110 - M_upper6_m1*t111  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 + F_lower2_x_m1*t3 - F_lower2_y_m1*t2 + F_lower3_x_m1*t5 - F_lower3_y_m1*t4 + F_lower4_x_m1*t7 - F_lower4_y_m1*t6 + F_lower5_x_m1*t9 - F_lower5_y_m1*t8 + F_lower6_x_m1*t11 - F_lower6_y_m1*t10 - M_lower1_m1*t112 - M_lower2_m1*t113 - M_lower3_m1*t114 - M_lower4_m1*t115 - M_lower5_m1*t116 - M_lower6_m1*t117 - M_platform_m1 - M_upper1_m1*t112 - M_upper2_m1*t113 - M_upper3_m1*t114 - M_upper4_m1*t115 - M_upper5_m1*t116 - M_upper6_m1*t117  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t1  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t0  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
@@ -1048,58 +1064,58 @@ def mass_matrix(p, theta, out_M):
         aB6_x_m2 = -t11  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB6_y_m2 = t10  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t15 + aB1_y_m2*t28  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*cphi2*t16 + aB2_y_m2*t31  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd3_m2 = aB3_x_m2*cphi3*t17 + aB3_y_m2*t34  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd4_m2 = aB4_x_m2*cphi4*t18 + aB4_y_m2*t37  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd5_m2 = aB5_x_m2*cphi5*t19 + aB5_y_m2*t40  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd6_m2 = aB6_x_m2*cphi6*t20 + aB6_y_m2*t43  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t27 + aB1_y_m2*t29  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd2_m2 = aB2_x_m2*t30 + aB2_y_m2*t32  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd3_m2 = aB3_x_m2*t33 + aB3_y_m2*t35  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd4_m2 = aB4_x_m2*t36 + aB4_y_m2*t38  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd5_m2 = aB5_x_m2*t39 + aB5_y_m2*t41  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd6_m2 = aB6_x_m2*t42 + aB6_y_m2*t44  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t143 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -t143*t52  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t125 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -t125*t51  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t144 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -t144*t57  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t126 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -t126*t55  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t145 = (0.5)*phidd3_m2
-        F_upper3_y_m2 = -t145*t62  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t127 = (0.5)*phidd3_m2
+        F_upper3_y_m2 = -t127*t59  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper3_m2 = -I33*phidd3_m2  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t146 = (0.5)*phidd4_m2
-        F_upper4_y_m2 = -t146*t67  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t128 = (0.5)*phidd4_m2
+        F_upper4_y_m2 = -t128*t63  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper4_m2 = -I34*phidd4_m2  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t147 = (0.5)*phidd5_m2
-        F_upper5_y_m2 = -t147*t72  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t129 = (0.5)*phidd5_m2
+        F_upper5_y_m2 = -t129*t67  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper5_m2 = -I35*phidd5_m2  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t148 = (0.5)*phidd6_m2
-        F_upper6_y_m2 = -t148*t77  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t130 = (0.5)*phidd6_m2
+        F_upper6_y_m2 = -t130*t71  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper6_m2 = -I36*phidd6_m2  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t143*t79)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t143*t80)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t79 - 0.5*aB1_y_m2*t80)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t144*t81)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t144*t82)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-0.5*aB2_x_m2*t81 - 0.5*aB2_y_m2*t82)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_x_m2 = -m43*(aB3_x_m2 - t145*t83)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_y_m2 = -m43*(aB3_y_m2 - t145*t84)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower3_m2 = -I43*phidd3_m2 - m43*(-0.5*aB3_x_m2*t83 - 0.5*aB3_y_m2*t84)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_x_m2 = -m44*(aB4_x_m2 - t146*t85)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_y_m2 = -m44*(aB4_y_m2 - t146*t86)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower4_m2 = -I44*phidd4_m2 - m44*(-0.5*aB4_x_m2*t85 - 0.5*aB4_y_m2*t86)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_x_m2 = -m45*(aB5_x_m2 - t147*t87)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_y_m2 = -m45*(aB5_y_m2 - t147*t88)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower5_m2 = -I45*phidd5_m2 - m45*(-0.5*aB5_x_m2*t87 - 0.5*aB5_y_m2*t88)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower6_x_m2 = -m46*(aB6_x_m2 - t148*t89)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower6_y_m2 = -m46*(aB6_y_m2 - t148*t90)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower6_m2 = -I46*phidd6_m2 - m46*(-0.5*aB6_x_m2*t89 - 0.5*aB6_y_m2*t90)  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t125*t73)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t125*t74)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t73 - 0.5*aB1_y_m2*t74)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t126*t75)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t126*t76)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-0.5*aB2_x_m2*t75 - 0.5*aB2_y_m2*t76)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_x_m2 = -m43*(aB3_x_m2 - t127*t77)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_y_m2 = -m43*(aB3_y_m2 - t127*t78)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower3_m2 = -I43*phidd3_m2 - m43*(-0.5*aB3_x_m2*t77 - 0.5*aB3_y_m2*t78)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_x_m2 = -m44*(aB4_x_m2 - t128*t79)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_y_m2 = -m44*(aB4_y_m2 - t128*t80)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower4_m2 = -I44*phidd4_m2 - m44*(-0.5*aB4_x_m2*t79 - 0.5*aB4_y_m2*t80)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_x_m2 = -m45*(aB5_x_m2 - t129*t81)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_y_m2 = -m45*(aB5_y_m2 - t129*t82)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower5_m2 = -I45*phidd5_m2 - m45*(-0.5*aB5_x_m2*t81 - 0.5*aB5_y_m2*t82)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower6_x_m2 = -m46*(aB6_x_m2 - t130*t83)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower6_y_m2 = -m46*(aB6_y_m2 - t130*t84)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        M_lower6_m2 = -I46*phidd6_m2 - m46*(-0.5*aB6_x_m2*t83 - 0.5*aB6_y_m2*t84)  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t93  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t142  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t87  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t124  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_lower6_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t96 + F_upper2_y_m2*t99 + F_upper3_y_m2*t102 + F_upper4_y_m2*t105 + F_upper5_y_m2*t108 + F_upper6_y_m2*t111 - M_lower1_m2*t112 - M_lower2_m2*t113 - M_lower3_m2*t114 - M_lower4_m2*t115 - M_lower5_m2*t116 - M_lower6_m2*t117 - M_upper1_m2*t112 - M_upper2_m2*t113 - M_upper3_m2*t114 - M_upper4_m2*t115 - M_upper5_m2*t116 - M_upper6_m2*t117  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_lower6_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t118 - F_upper2_y_m2*t119 - F_upper3_y_m2*t120 - F_upper4_y_m2*t121 - F_upper5_y_m2*t122 - F_upper6_y_m2*t123 - M_lower1_m2*t124 - M_lower2_m2*t125 - M_lower3_m2*t126 - M_lower4_m2*t127 - M_lower5_m2*t128 - M_lower6_m2*t129 - M_upper1_m2*t124 - M_upper2_m2*t125 - M_upper3_m2*t126 - M_upper4_m2*t127 - M_upper5_m2*t128 - M_upper6_m2*t129  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 + F_lower2_x_m2*t3 - F_lower2_y_m2*t2 + F_lower3_x_m2*t5 - F_lower3_y_m2*t4 + F_lower4_x_m2*t7 - F_lower4_y_m2*t6 + F_lower5_x_m2*t9 - F_lower5_y_m2*t8 + F_lower6_x_m2*t11 - F_lower6_y_m2*t10 - M_lower1_m2*t130 - M_lower2_m2*t131 - M_lower3_m2*t132 - M_lower4_m2*t133 - M_lower5_m2*t134 - M_lower6_m2*t135 - M_platform_m2 - M_upper1_m2*t130 - M_upper2_m2*t131 - M_upper3_m2*t132 - M_upper4_m2*t133 - M_upper5_m2*t134 - M_upper6_m2*t135  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_lower6_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t88 + F_upper2_y_m2*t89 + F_upper3_y_m2*t90 + F_upper4_y_m2*t91 + F_upper5_y_m2*t92 + F_upper6_y_m2*t93 - M_lower1_m2*t94 - M_lower2_m2*t95 - M_lower3_m2*t96 - M_lower4_m2*t97 - M_lower5_m2*t98 - M_lower6_m2*t99 - M_upper1_m2*t94 - M_upper2_m2*t95 - M_upper3_m2*t96 - M_upper4_m2*t97 - M_upper5_m2*t98 - M_upper6_m2*t99  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_lower6_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t100 - F_upper2_y_m2*t101 - F_upper3_y_m2*t102 - F_upper4_y_m2*t103 - F_upper5_y_m2*t104 - F_upper6_y_m2*t105 - M_lower1_m2*t106 - M_lower2_m2*t107 - M_lower3_m2*t108 - M_lower4_m2*t109 - M_lower5_m2*t110 - M_lower6_m2*t111 - M_upper1_m2*t106 - M_upper2_m2*t107 - M_upper3_m2*t108 - M_upper4_m2*t109 - M_upper5_m2*t110 - M_upper6_m2*t111  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 + F_lower2_x_m2*t3 - F_lower2_y_m2*t2 + F_lower3_x_m2*t5 - F_lower3_y_m2*t4 + F_lower4_x_m2*t7 - F_lower4_y_m2*t6 + F_lower5_x_m2*t9 - F_lower5_y_m2*t8 + F_lower6_x_m2*t11 - F_lower6_y_m2*t10 - M_lower1_m2*t112 - M_lower2_m2*t113 - M_lower3_m2*t114 - M_lower4_m2*t115 - M_lower5_m2*t116 - M_lower6_m2*t117 - M_platform_m2 - M_upper1_m2*t112 - M_upper2_m2*t113 - M_upper3_m2*t114 - M_upper4_m2*t115 - M_upper5_m2*t116 - M_upper6_m2*t117  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # outputs
         out_M[0, i] = Q_x_m0
         out_M[1, i] = Q_x_m1
@@ -1280,48 +1296,60 @@ def bias_forces(p, pd, theta, out_C):
         t40 = L2*cb2
         q2 = t40 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t37  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t41 = 1.0/l1
         sphi1 = -BE1_x*t41  # sin(phi_1)
         cphi1 = BE1_y*t41  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t37  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t42 = 1.0/l2
         sphi2 = -BE2_x*t42  # sin(phi_2)
         cphi2 = BE2_y*t42  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t37  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t43 = 1.0/l3
         sphi3 = -BE3_x*t43  # sin(phi_3)
         cphi3 = BE3_y*t43  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t37  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t44 = 1.0/l4
         sphi4 = -BE4_x*t44  # sin(phi_4)
         cphi4 = BE4_y*t44  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t37  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
         t45 = 1.0/l5
         sphi5 = -BE5_x*t45  # sin(phi_5)
         cphi5 = BE5_y*t45  # cos(phi_5)
-        BE6_x = -B6_x + a6x + (0.5)*d*on62 - on61*t37  # E_6 - B6 (m)
-        BE6_y = -B6_y + a6y + on61*q1 + on62*q2  # E_6 - B6 (m)
+        BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
+        BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
@@ -1358,239 +1386,229 @@ def bias_forces(p, pd, theta, out_C):
         # Eq. 11
         t55 = t39*t52
         bd2 = t55*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
+        vE6_y = on61*qd1 + on62*qd2  # rate of E_6 (m/s)
         # Eq. 12
         t56 = sphi1*vB1_x
-        t57 = on11*qd1
-        t58 = on12*qd2
-        ld1 = cphi1*t57 + cphi1*t58 - cphi1*vB1_y + t56  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t56  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t59 = cphi1*vB1_x - sphi1*t57 - sphi1*t58 + sphi1*vB1_y
-        phid1 = t41*t59  # d phi_1/dt (rad/s)
+        t57 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t41*t57  # d phi_1/dt (rad/s)
         # Eq. 12
-        t60 = sphi2*vB2_x
-        t61 = on21*qd1
-        t62 = on22*qd2
-        ld2 = cphi2*t61 + cphi2*t62 - cphi2*vB2_y + t60  # strut 2 stretch rate (m/s)
+        t58 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t58  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t63 = cphi2*vB2_x - sphi2*t61 - sphi2*t62 + sphi2*vB2_y
-        phid2 = t42*t63  # d phi_2/dt (rad/s)
+        t59 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t42*t59  # d phi_2/dt (rad/s)
         # Eq. 12
-        t64 = sphi3*vB3_x
-        t65 = on31*qd1
-        t66 = on32*qd2
-        ld3 = cphi3*t65 + cphi3*t66 - cphi3*vB3_y + t64  # strut 3 stretch rate (m/s)
+        t60 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t60  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t67 = cphi3*vB3_x - sphi3*t65 - sphi3*t66 + sphi3*vB3_y
-        phid3 = t43*t67  # d phi_3/dt (rad/s)
+        t61 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t43*t61  # d phi_3/dt (rad/s)
         # Eq. 12
-        t68 = sphi4*vB4_x
-        t69 = on41*qd1
-        t70 = on42*qd2
-        ld4 = cphi4*t69 + cphi4*t70 - cphi4*vB4_y + t68  # strut 4 stretch rate (m/s)
+        t62 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t62  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t71 = cphi4*vB4_x - sphi4*t69 - sphi4*t70 + sphi4*vB4_y
-        phid4 = t44*t71  # d phi_4/dt (rad/s)
+        t63 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t44*t63  # d phi_4/dt (rad/s)
         # Eq. 12
-        t72 = sphi5*vB5_x
-        t73 = on51*qd1
-        t74 = on52*qd2
-        ld5 = cphi5*t73 + cphi5*t74 - cphi5*vB5_y + t72  # strut 5 stretch rate (m/s)
+        t64 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t64  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t75 = cphi5*vB5_x - sphi5*t73 - sphi5*t74 + sphi5*vB5_y
-        phid5 = t45*t75  # d phi_5/dt (rad/s)
+        t65 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t45*t65  # d phi_5/dt (rad/s)
         # Eq. 12
-        t76 = sphi6*vB6_x
-        t77 = on61*qd1
-        t78 = on62*qd2
-        ld6 = cphi6*t77 + cphi6*t78 - cphi6*vB6_y + t76  # strut 6 stretch rate (m/s)
+        t66 = sphi6*vB6_x
+        ld6 = -cphi6*vB6_y + cphi6*vE6_y + t66  # strut 6 stretch rate (m/s)
         # Eq. 13
-        t79 = cphi6*vB6_x - sphi6*t77 - sphi6*t78 + sphi6*vB6_y
-        phid6 = t46*t79  # d phi_6/dt (rad/s)
+        t67 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
+        phid6 = t46*t67  # d phi_6/dt (rad/s)
         # Eq. 26
-        t80 = (alphad*alphad)
-        aB1_x_c = b1y*sa*t80 - t0*t80  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB1_y_c = -t3*t80 - t4*t80  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB2_x_c = b2y*sa*t80 - t6*t80  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
-        aB2_y_c = -t10*t80 - t80*t9  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
-        aB3_x_c = b3y*sa*t80 - t12*t80  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
-        aB3_y_c = -t15*t80 - t16*t80  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
-        aB4_x_c = b4y*sa*t80 - t18*t80  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
-        aB4_y_c = -t21*t80 - t22*t80  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
-        aB5_x_c = b5y*sa*t80 - t24*t80  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
-        aB5_y_c = -t27*t80 - t28*t80  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
-        aB6_x_c = b6y*sa*t80 - t30*t80  # acceleration of B6 (m/s^2), at pddot = 0, g = 0
-        aB6_y_c = -t33*t80 - t34*t80  # acceleration of B6 (m/s^2), at pddot = 0, g = 0
+        t68 = (alphad*alphad)
+        aB1_x_c = b1y*sa*t68 - t0*t68  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB1_y_c = -t3*t68 - t4*t68  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB2_x_c = b2y*sa*t68 - t6*t68  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
+        aB2_y_c = -t10*t68 - t68*t9  # acceleration of B2 (m/s^2), at pddot = 0, g = 0
+        aB3_x_c = b3y*sa*t68 - t12*t68  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
+        aB3_y_c = -t15*t68 - t16*t68  # acceleration of B3 (m/s^2), at pddot = 0, g = 0
+        aB4_x_c = b4y*sa*t68 - t18*t68  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
+        aB4_y_c = -t21*t68 - t22*t68  # acceleration of B4 (m/s^2), at pddot = 0, g = 0
+        aB5_x_c = b5y*sa*t68 - t24*t68  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
+        aB5_y_c = -t27*t68 - t28*t68  # acceleration of B5 (m/s^2), at pddot = 0, g = 0
+        aB6_x_c = b6y*sa*t68 - t30*t68  # acceleration of B6 (m/s^2), at pddot = 0, g = 0
+        aB6_y_c = -t33*t68 - t34*t68  # acceleration of B6 (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t81 = 1.0/(cb1*cb1)
-        bdd1_c = bd1*t36*t49*t81  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t69 = 1.0/(cb1*cb1)
+        bdd1_c = bd1*t36*t49*t69  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd1_c = -bd1*sb1*(t48*yd - t50*t81) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd1_c = -bd1*sb1*(t48*yd - t50*t69) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t82 = 1.0/(cb2*cb2)
-        bdd2_c = bd2*t39*t53*t82  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t70 = 1.0/(cb2*cb2)
+        bdd2_c = bd2*t39*t53*t70  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd2_c = -bd2*sb2*(t52*yd - t54*t82) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd2_c = -bd2*sb2*(t52*yd - t54*t70) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 30
-        t83 = on11*qdd1_c
-        t84 = sphi1*t41
-        t85 = on12*qdd2_c
-        phidd1_c = aB1_x_c*cphi1*t41 + aB1_y_c*sphi1*t41 + cphi1*phid1*t41*(-t57 - t58 + vB1_y) - phid1*t41*t56 - t83*t84 - t84*t85 - ld1*t59/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
-        t86 = on21*qdd1_c
-        t87 = sphi2*t42
-        t88 = on22*qdd2_c
-        phidd2_c = aB2_x_c*cphi2*t42 + aB2_y_c*sphi2*t42 + cphi2*phid2*t42*(-t61 - t62 + vB2_y) - phid2*t42*t60 - t86*t87 - t87*t88 - ld2*t63/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0, g = 0
-        t89 = on31*qdd1_c
-        t90 = sphi3*t43
-        t91 = on32*qdd2_c
-        phidd3_c = aB3_x_c*cphi3*t43 + aB3_y_c*sphi3*t43 + cphi3*phid3*t43*(-t65 - t66 + vB3_y) - phid3*t43*t64 - t89*t90 - t90*t91 - ld3*t67/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0, g = 0
-        t92 = on41*qdd1_c
-        t93 = sphi4*t44
-        t94 = on42*qdd2_c
-        phidd4_c = aB4_x_c*cphi4*t44 + aB4_y_c*sphi4*t44 + cphi4*phid4*t44*(-t69 - t70 + vB4_y) - phid4*t44*t68 - t92*t93 - t93*t94 - ld4*t71/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0, g = 0
-        t95 = on51*qdd1_c
-        t96 = sphi5*t45
-        t97 = on52*qdd2_c
-        phidd5_c = aB5_x_c*cphi5*t45 + aB5_y_c*sphi5*t45 + cphi5*phid5*t45*(-t73 - t74 + vB5_y) - phid5*t45*t72 - t95*t96 - t96*t97 - ld5*t75/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0, g = 0
-        t98 = on61*qdd1_c
-        t99 = sphi6*t46
-        t100 = on62*qdd2_c
-        phidd6_c = aB6_x_c*cphi6*t46 + aB6_y_c*sphi6*t46 + cphi6*phid6*t46*(-t77 - t78 + vB6_y) - phid6*t46*t76 - t100*t99 - t98*t99 - ld6*t79/(l6*l6)  # d2 phi_6/dt2 (rad/s^2), at pddot = 0, g = 0
+        t71 = cphi1*t41
+        t72 = sphi1*t41
+        t73 = on11*qdd1_c + on12*qdd2_c
+        phidd1_c = aB1_x_c*t71 + aB1_y_c*t72 - phid1*t41*t56 + phid1*t71*(vB1_y - vE1_y) - t72*t73 - ld1*t57/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t74 = cphi2*t42
+        t75 = sphi2*t42
+        t76 = on21*qdd1_c + on22*qdd2_c
+        phidd2_c = aB2_x_c*t74 + aB2_y_c*t75 - phid2*t42*t58 + phid2*t74*(vB2_y - vE2_y) - t75*t76 - ld2*t59/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t77 = cphi3*t43
+        t78 = sphi3*t43
+        t79 = on31*qdd1_c + on32*qdd2_c
+        phidd3_c = aB3_x_c*t77 + aB3_y_c*t78 - phid3*t43*t60 + phid3*t77*(vB3_y - vE3_y) - t78*t79 - ld3*t61/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0, g = 0
+        t80 = cphi4*t44
+        t81 = sphi4*t44
+        t82 = on41*qdd1_c + on42*qdd2_c
+        phidd4_c = aB4_x_c*t80 + aB4_y_c*t81 - phid4*t44*t62 + phid4*t80*(vB4_y - vE4_y) - t81*t82 - ld4*t63/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0, g = 0
+        t83 = cphi5*t45
+        t84 = sphi5*t45
+        t85 = on51*qdd1_c + on52*qdd2_c
+        phidd5_c = aB5_x_c*t83 + aB5_y_c*t84 - phid5*t45*t64 + phid5*t83*(vB5_y - vE5_y) - t84*t85 - ld5*t65/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0, g = 0
+        t86 = cphi6*t46
+        t87 = sphi6*t46
+        t88 = on61*qdd1_c + on62*qdd2_c
+        phidd6_c = aB6_x_c*t86 + aB6_y_c*t87 - phid6*t46*t66 + phid6*t86*(vB6_y - vE6_y) - t87*t88 - ld6*t67/(l6*l6)  # d2 phi_6/dt2 (rad/s^2), at pddot = 0, g = 0
+        # Eq. 31
+        aE1_y_c = t73  # acceleration of E_1 (m/s^2), at pddot = 0, g = 0
+        aE2_y_c = t76  # acceleration of E_2 (m/s^2), at pddot = 0, g = 0
+        aE3_y_c = t79  # acceleration of E_3 (m/s^2), at pddot = 0, g = 0
+        aE4_y_c = t82  # acceleration of E_4 (m/s^2), at pddot = 0, g = 0
+        aE5_y_c = t85  # acceleration of E_5 (m/s^2), at pddot = 0, g = 0
+        aE6_y_c = t88  # acceleration of E_6 (m/s^2), at pddot = 0, g = 0
         # Eqs. 32-33
         F_slider1_y_c = -m11*qdd1_c  # inertial force on slider1 (N), at pddot = 0, g = 0
         F_slider2_y_c = -m12*qdd2_c  # inertial force on slider2 (N), at pddot = 0, g = 0
         # Eqs. 34-35
-        t101 = (0.5)*L1*sb1
-        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t38 + bdd1_c*t101 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
-        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t101  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
-        t102 = (0.5)*L2*sb2
-        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t40 + bdd2_c*t102 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
-        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t102  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
+        t89 = (0.5)*L1*sb1
+        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t38 + bdd1_c*t89 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
+        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t89  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
+        t90 = (0.5)*L2*sb2
+        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t40 + bdd2_c*t90 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
+        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t90  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 36-37
-        t103 = (0.5)*l11
-        t104 = (phid1*phid1)
-        t105 = cphi1*t104
-        t106 = phidd1_c*sphi1
-        t107 = t83 + t85
-        F_upper1_y_c = -m31*(t103*t105 + t103*t106 + t107)  # inertial force on upper1 (N), at pddot = 0, g = 0
-        M_upper1_c = -I31*phidd1_c - m31*sphi1*t103*t107  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
-        t108 = (0.5)*l21
-        t109 = (phid2*phid2)
-        t110 = cphi2*t109
-        t111 = phidd2_c*sphi2
-        t112 = t86 + t88
-        F_upper2_y_c = -m32*(t108*t110 + t108*t111 + t112)  # inertial force on upper2 (N), at pddot = 0, g = 0
-        M_upper2_c = -I32*phidd2_c - m32*sphi2*t108*t112  # inertial moment on upper2 about its pivot (N m), at pddot = 0, g = 0
-        t113 = (0.5)*l31
-        t114 = (phid3*phid3)
-        t115 = cphi3*t114
-        t116 = phidd3_c*sphi3
-        t117 = t89 + t91
-        F_upper3_y_c = -m33*(t113*t115 + t113*t116 + t117)  # inertial force on upper3 (N), at pddot = 0, g = 0
-        M_upper3_c = -I33*phidd3_c - m33*sphi3*t113*t117  # inertial moment on upper3 about its pivot (N m), at pddot = 0, g = 0
-        t118 = (0.5)*l41
-        t119 = (phid4*phid4)
-        t120 = cphi4*t119
-        t121 = phidd4_c*sphi4
-        t122 = t92 + t94
-        F_upper4_y_c = -m34*(t118*t120 + t118*t121 + t122)  # inertial force on upper4 (N), at pddot = 0, g = 0
-        M_upper4_c = -I34*phidd4_c - m34*sphi4*t118*t122  # inertial moment on upper4 about its pivot (N m), at pddot = 0, g = 0
-        t123 = (0.5)*l51
-        t124 = (phid5*phid5)
-        t125 = cphi5*t124
-        t126 = phidd5_c*sphi5
-        t127 = t95 + t97
-        F_upper5_y_c = -m35*(t123*t125 + t123*t126 + t127)  # inertial force on upper5 (N), at pddot = 0, g = 0
-        M_upper5_c = -I35*phidd5_c - m35*sphi5*t123*t127  # inertial moment on upper5 about its pivot (N m), at pddot = 0, g = 0
-        t128 = (0.5)*l61
-        t129 = (phid6*phid6)
-        t130 = cphi6*t129
-        t131 = phidd6_c*sphi6
-        t132 = t100 + t98
-        F_upper6_y_c = -m36*(t128*t130 + t128*t131 + t132)  # inertial force on upper6 (N), at pddot = 0, g = 0
-        M_upper6_c = -I36*phidd6_c - m36*sphi6*t128*t132  # inertial moment on upper6 about its pivot (N m), at pddot = 0, g = 0
+        t91 = (0.5)*l11
+        t92 = (phid1*phid1)
+        t93 = cphi1*t92
+        t94 = phidd1_c*sphi1
+        F_upper1_y_c = -m31*(aE1_y_c + t91*t93 + t91*t94)  # inertial force on upper1 (N), at pddot = 0, g = 0
+        M_upper1_c = -I31*phidd1_c - aE1_y_c*m31*sphi1*t91  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
+        t95 = (0.5)*l21
+        t96 = (phid2*phid2)
+        t97 = cphi2*t96
+        t98 = phidd2_c*sphi2
+        F_upper2_y_c = -m32*(aE2_y_c + t95*t97 + t95*t98)  # inertial force on upper2 (N), at pddot = 0, g = 0
+        M_upper2_c = -I32*phidd2_c - aE2_y_c*m32*sphi2*t95  # inertial moment on upper2 about its pivot (N m), at pddot = 0, g = 0
+        t99 = (0.5)*l31
+        t100 = (phid3*phid3)
+        t101 = cphi3*t100
+        t102 = phidd3_c*sphi3
+        F_upper3_y_c = -m33*(aE3_y_c + t101*t99 + t102*t99)  # inertial force on upper3 (N), at pddot = 0, g = 0
+        M_upper3_c = -I33*phidd3_c - aE3_y_c*m33*sphi3*t99  # inertial moment on upper3 about its pivot (N m), at pddot = 0, g = 0
+        t103 = (0.5)*l41
+        t104 = (phid4*phid4)
+        t105 = cphi4*t104
+        t106 = phidd4_c*sphi4
+        F_upper4_y_c = -m34*(aE4_y_c + t103*t105 + t103*t106)  # inertial force on upper4 (N), at pddot = 0, g = 0
+        M_upper4_c = -I34*phidd4_c - aE4_y_c*m34*sphi4*t103  # inertial moment on upper4 about its pivot (N m), at pddot = 0, g = 0
+        t107 = (0.5)*l51
+        t108 = (phid5*phid5)
+        t109 = cphi5*t108
+        t110 = phidd5_c*sphi5
+        F_upper5_y_c = -m35*(aE5_y_c + t107*t109 + t107*t110)  # inertial force on upper5 (N), at pddot = 0, g = 0
+        M_upper5_c = -I35*phidd5_c - aE5_y_c*m35*sphi5*t107  # inertial moment on upper5 about its pivot (N m), at pddot = 0, g = 0
+        t111 = (0.5)*l61
+        t112 = (phid6*phid6)
+        t113 = cphi6*t112
+        t114 = phidd6_c*sphi6
+        F_upper6_y_c = -m36*(aE6_y_c + t111*t113 + t111*t114)  # inertial force on upper6 (N), at pddot = 0, g = 0
+        M_upper6_c = -I36*phidd6_c - aE6_y_c*m36*sphi6*t111  # inertial moment on upper6 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 38-39
-        t133 = (0.5)*l12
-        t134 = sphi1*t133
-        t135 = cphi1*t133
-        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t135 + t104*t134)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        F_lower1_y_c = -m41*(aB1_y_c - t105*t133 - t106*t133)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t135 - aB1_y_c*t134)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
-        t136 = (0.5)*l22
-        t137 = sphi2*t136
-        t138 = cphi2*t136
-        F_lower2_x_c = -m42*(aB2_x_c - phidd2_c*t138 + t109*t137)  # inertial force on lower2 (N), at pddot = 0, g = 0
-        F_lower2_y_c = -m42*(aB2_y_c - t110*t136 - t111*t136)  # inertial force on lower2 (N), at pddot = 0, g = 0
-        M_lower2_c = -I42*phidd2_c - m42*(-aB2_x_c*t138 - aB2_y_c*t137)  # inertial moment on lower2 about its pivot (N m), at pddot = 0, g = 0
-        t139 = (0.5)*l32
-        t140 = sphi3*t139
-        t141 = cphi3*t139
-        F_lower3_x_c = -m43*(aB3_x_c - phidd3_c*t141 + t114*t140)  # inertial force on lower3 (N), at pddot = 0, g = 0
-        F_lower3_y_c = -m43*(aB3_y_c - t115*t139 - t116*t139)  # inertial force on lower3 (N), at pddot = 0, g = 0
-        M_lower3_c = -I43*phidd3_c - m43*(-aB3_x_c*t141 - aB3_y_c*t140)  # inertial moment on lower3 about its pivot (N m), at pddot = 0, g = 0
-        t142 = (0.5)*l42
-        t143 = sphi4*t142
-        t144 = cphi4*t142
-        F_lower4_x_c = -m44*(aB4_x_c - phidd4_c*t144 + t119*t143)  # inertial force on lower4 (N), at pddot = 0, g = 0
-        F_lower4_y_c = -m44*(aB4_y_c - t120*t142 - t121*t142)  # inertial force on lower4 (N), at pddot = 0, g = 0
-        M_lower4_c = -I44*phidd4_c - m44*(-aB4_x_c*t144 - aB4_y_c*t143)  # inertial moment on lower4 about its pivot (N m), at pddot = 0, g = 0
-        t145 = (0.5)*l52
-        t146 = sphi5*t145
-        t147 = cphi5*t145
-        F_lower5_x_c = -m45*(aB5_x_c - phidd5_c*t147 + t124*t146)  # inertial force on lower5 (N), at pddot = 0, g = 0
-        F_lower5_y_c = -m45*(aB5_y_c - t125*t145 - t126*t145)  # inertial force on lower5 (N), at pddot = 0, g = 0
-        M_lower5_c = -I45*phidd5_c - m45*(-aB5_x_c*t147 - aB5_y_c*t146)  # inertial moment on lower5 about its pivot (N m), at pddot = 0, g = 0
-        t148 = (0.5)*l62
-        t149 = sphi6*t148
-        t150 = cphi6*t148
-        F_lower6_x_c = -m46*(aB6_x_c - phidd6_c*t150 + t129*t149)  # inertial force on lower6 (N), at pddot = 0, g = 0
-        F_lower6_y_c = -m46*(aB6_y_c - t130*t148 - t131*t148)  # inertial force on lower6 (N), at pddot = 0, g = 0
-        M_lower6_c = -I46*phidd6_c - m46*(-aB6_x_c*t150 - aB6_y_c*t149)  # inertial moment on lower6 about its pivot (N m), at pddot = 0, g = 0
+        t115 = (0.5)*l12
+        t116 = sphi1*t115
+        t117 = cphi1*t115
+        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t117 + t116*t92)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        F_lower1_y_c = -m41*(aB1_y_c - t115*t93 - t115*t94)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t117 - aB1_y_c*t116)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
+        t118 = (0.5)*l22
+        t119 = sphi2*t118
+        t120 = cphi2*t118
+        F_lower2_x_c = -m42*(aB2_x_c - phidd2_c*t120 + t119*t96)  # inertial force on lower2 (N), at pddot = 0, g = 0
+        F_lower2_y_c = -m42*(aB2_y_c - t118*t97 - t118*t98)  # inertial force on lower2 (N), at pddot = 0, g = 0
+        M_lower2_c = -I42*phidd2_c - m42*(-aB2_x_c*t120 - aB2_y_c*t119)  # inertial moment on lower2 about its pivot (N m), at pddot = 0, g = 0
+        t121 = (0.5)*l32
+        t122 = sphi3*t121
+        t123 = cphi3*t121
+        F_lower3_x_c = -m43*(aB3_x_c - phidd3_c*t123 + t100*t122)  # inertial force on lower3 (N), at pddot = 0, g = 0
+        F_lower3_y_c = -m43*(aB3_y_c - t101*t121 - t102*t121)  # inertial force on lower3 (N), at pddot = 0, g = 0
+        M_lower3_c = -I43*phidd3_c - m43*(-aB3_x_c*t123 - aB3_y_c*t122)  # inertial moment on lower3 about its pivot (N m), at pddot = 0, g = 0
+        t124 = (0.5)*l42
+        t125 = sphi4*t124
+        t126 = cphi4*t124
+        F_lower4_x_c = -m44*(aB4_x_c - phidd4_c*t126 + t104*t125)  # inertial force on lower4 (N), at pddot = 0, g = 0
+        F_lower4_y_c = -m44*(aB4_y_c - t105*t124 - t106*t124)  # inertial force on lower4 (N), at pddot = 0, g = 0
+        M_lower4_c = -I44*phidd4_c - m44*(-aB4_x_c*t126 - aB4_y_c*t125)  # inertial moment on lower4 about its pivot (N m), at pddot = 0, g = 0
+        t127 = (0.5)*l52
+        t128 = sphi5*t127
+        t129 = cphi5*t127
+        F_lower5_x_c = -m45*(aB5_x_c - phidd5_c*t129 + t108*t128)  # inertial force on lower5 (N), at pddot = 0, g = 0
+        F_lower5_y_c = -m45*(aB5_y_c - t109*t127 - t110*t127)  # inertial force on lower5 (N), at pddot = 0, g = 0
+        M_lower5_c = -I45*phidd5_c - m45*(-aB5_x_c*t129 - aB5_y_c*t128)  # inertial moment on lower5 about its pivot (N m), at pddot = 0, g = 0
+        t130 = (0.5)*l62
+        t131 = sphi6*t130
+        t132 = cphi6*t130
+        F_lower6_x_c = -m46*(aB6_x_c - phidd6_c*t132 + t112*t131)  # inertial force on lower6 (N), at pddot = 0, g = 0
+        F_lower6_y_c = -m46*(aB6_y_c - t113*t130 - t114*t130)  # inertial force on lower6 (N), at pddot = 0, g = 0
+        M_lower6_c = -I46*phidd6_c - m46*(-aB6_x_c*t132 - aB6_y_c*t131)  # inertial moment on lower6 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 40-41
-        t151 = (0.5)*l0*mN*t80
-        F_platform_x_c = -sa*t151  # inertial force on platform (N), at pddot = 0, g = 0
-        F_platform_y_c = ca*t151  # inertial force on platform (N), at pddot = 0, g = 0
+        t133 = (0.5)*l0*mN*t68
+        F_platform_x_c = -sa*t133  # inertial force on platform (N), at pddot = 0, g = 0
+        F_platform_y_c = ca*t133  # inertial force on platform (N), at pddot = 0, g = 0
         # Eq. 43
-        t152 = sb1*t48
-        t153 = on11*t152
-        t154 = sb2*t52
-        t155 = on12*t154
-        t156 = on21*t152
-        t157 = on22*t154
-        t158 = on31*t152
-        t159 = on32*t154
-        t160 = on41*t152
-        t161 = on42*t154
-        t162 = on51*t152
-        t163 = on52*t154
-        t164 = on61*t152
-        t165 = on62*t154
-        t166 = t41*(cphi1 + sphi1*t153 + sphi1*t155)
-        t167 = t42*(cphi2 + sphi2*t156 + sphi2*t157)
-        t168 = t43*(cphi3 + sphi3*t158 + sphi3*t159)
-        t169 = t44*(cphi4 + sphi4*t160 + sphi4*t161)
-        t170 = t45*(cphi5 + sphi5*t162 + sphi5*t163)
-        t171 = t46*(cphi6 + sphi6*t164 + sphi6*t165)
-        Q_x_c = F_link1_y_c*sb1*t48 + F_link2_y_c*sb2*t52 - F_lower1_x_c - F_lower2_x_c - F_lower3_x_c - F_lower4_x_c - F_lower5_x_c - F_lower6_x_c - F_platform_x_c + F_slider1_y_c*sb1*t48 + F_slider2_y_c*sb2*t52 + F_upper1_y_c*(t153 + t155) + F_upper2_y_c*(t156 + t157) + F_upper3_y_c*(t158 + t159) + F_upper4_y_c*(t160 + t161) + F_upper5_y_c*(t162 + t163) + F_upper6_y_c*(t164 + t165) - M_link1_c*t51 - M_link2_c*t55 - M_lower1_c*t166 - M_lower2_c*t167 - M_lower3_c*t168 - M_lower4_c*t169 - M_lower5_c*t170 - M_lower6_c*t171 - M_upper1_c*t166 - M_upper2_c*t167 - M_upper3_c*t168 - M_upper4_c*t169 - M_upper5_c*t170 - M_upper6_c*t171  # generalized force on x (N), at pddot = 0, g = 0
-        t172 = on11 + on12
-        t173 = on21 + on22
-        t174 = on31 + on32
-        t175 = on41 + on42
-        t176 = on51 + on52
-        t177 = on61 + on62
-        t178 = t84*(1.0 - t172)
-        t179 = t87*(1.0 - t173)
-        t180 = t90*(1.0 - t174)
-        t181 = t93*(1.0 - t175)
-        t182 = t96*(1.0 - t176)
-        t183 = t99*(1.0 - t177)
-        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_lower2_y_c - F_lower3_y_c - F_lower4_y_c - F_lower5_y_c - F_lower6_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t172 - F_upper2_y_c*t173 - F_upper3_y_c*t174 - F_upper4_y_c*t175 - F_upper5_y_c*t176 - F_upper6_y_c*t177 - M_lower1_c*t178 - M_lower2_c*t179 - M_lower3_c*t180 - M_lower4_c*t181 - M_lower5_c*t182 - M_lower6_c*t183 - M_upper1_c*t178 - M_upper2_c*t179 - M_upper3_c*t180 - M_upper4_c*t181 - M_upper5_c*t182 - M_upper6_c*t183  # generalized force on y (N), at pddot = 0, g = 0
-        t184 = t41*(-cphi1*t5 + sphi1*t2)
-        t185 = t42*(-cphi2*t11 + sphi2*t8)
-        t186 = t43*(-cphi3*t17 + sphi3*t14)
-        t187 = t44*(-cphi4*t23 + sphi4*t20)
-        t188 = t45*(-cphi5*t29 + sphi5*t26)
-        t189 = t46*(-cphi6*t35 + sphi6*t32)
-        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 + F_lower2_x_c*t11 - F_lower2_y_c*t8 + F_lower3_x_c*t17 - F_lower3_y_c*t14 + F_lower4_x_c*t23 - F_lower4_y_c*t20 + F_lower5_x_c*t29 - F_lower5_y_c*t26 + F_lower6_x_c*t35 - F_lower6_y_c*t32 - M_lower1_c*t184 - M_lower2_c*t185 - M_lower3_c*t186 - M_lower4_c*t187 - M_lower5_c*t188 - M_lower6_c*t189 - M_upper1_c*t184 - M_upper2_c*t185 - M_upper3_c*t186 - M_upper4_c*t187 - M_upper5_c*t188 - M_upper6_c*t189  # generalized force on alpha (N m), at pddot = 0, g = 0
+        t134 = sb1*t48
+        t135 = sb2*t52
+        t136 = on11*t134 + on12*t135
+        t137 = on21*t134 + on22*t135
+        t138 = on31*t134 + on32*t135
+        t139 = on41*t134 + on42*t135
+        t140 = on51*t134 + on52*t135
+        t141 = on61*t134 + on62*t135
+        t142 = t41*(cphi1 + sphi1*t136)
+        t143 = t42*(cphi2 + sphi2*t137)
+        t144 = t43*(cphi3 + sphi3*t138)
+        t145 = t44*(cphi4 + sphi4*t139)
+        t146 = t45*(cphi5 + sphi5*t140)
+        t147 = t46*(cphi6 + sphi6*t141)
+        Q_x_c = F_link1_y_c*sb1*t48 + F_link2_y_c*sb2*t52 - F_lower1_x_c - F_lower2_x_c - F_lower3_x_c - F_lower4_x_c - F_lower5_x_c - F_lower6_x_c - F_platform_x_c + F_slider1_y_c*sb1*t48 + F_slider2_y_c*sb2*t52 + F_upper1_y_c*t136 + F_upper2_y_c*t137 + F_upper3_y_c*t138 + F_upper4_y_c*t139 + F_upper5_y_c*t140 + F_upper6_y_c*t141 - M_link1_c*t51 - M_link2_c*t55 - M_lower1_c*t142 - M_lower2_c*t143 - M_lower3_c*t144 - M_lower4_c*t145 - M_lower5_c*t146 - M_lower6_c*t147 - M_upper1_c*t142 - M_upper2_c*t143 - M_upper3_c*t144 - M_upper4_c*t145 - M_upper5_c*t146 - M_upper6_c*t147  # generalized force on x (N), at pddot = 0, g = 0
+        t148 = on11 + on12
+        t149 = on21 + on22
+        t150 = on31 + on32
+        t151 = on41 + on42
+        t152 = on51 + on52
+        t153 = on61 + on62
+        t154 = t72*(1.0 - t148)
+        t155 = t75*(1.0 - t149)
+        t156 = t78*(1.0 - t150)
+        t157 = t81*(1.0 - t151)
+        t158 = t84*(1.0 - t152)
+        t159 = t87*(1.0 - t153)
+        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_lower2_y_c - F_lower3_y_c - F_lower4_y_c - F_lower5_y_c - F_lower6_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t148 - F_upper2_y_c*t149 - F_upper3_y_c*t150 - F_upper4_y_c*t151 - F_upper5_y_c*t152 - F_upper6_y_c*t153 - M_lower1_c*t154 - M_lower2_c*t155 - M_lower3_c*t156 - M_lower4_c*t157 - M_lower5_c*t158 - M_lower6_c*t159 - M_upper1_c*t154 - M_upper2_c*t155 - M_upper3_c*t156 - M_upper4_c*t157 - M_upper5_c*t158 - M_upper6_c*t159  # generalized force on y (N), at pddot = 0, g = 0
+        t160 = t41*(-cphi1*t5 + sphi1*t2)
+        t161 = t42*(-cphi2*t11 + sphi2*t8)
+        t162 = t43*(-cphi3*t17 + sphi3*t14)
+        t163 = t44*(-cphi4*t23 + sphi4*t20)
+        t164 = t45*(-cphi5*t29 + sphi5*t26)
+        t165 = t46*(-cphi6*t35 + sphi6*t32)
+        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 + F_lower2_x_c*t11 - F_lower2_y_c*t8 + F_lower3_x_c*t17 - F_lower3_y_c*t14 + F_lower4_x_c*t23 - F_lower4_y_c*t20 + F_lower5_x_c*t29 - F_lower5_y_c*t26 + F_lower6_x_c*t35 - F_lower6_y_c*t32 - M_lower1_c*t160 - M_lower2_c*t161 - M_lower3_c*t162 - M_lower4_c*t163 - M_lower5_c*t164 - M_lower6_c*t165 - M_upper1_c*t160 - M_upper2_c*t161 - M_upper3_c*t162 - M_upper4_c*t163 - M_upper5_c*t164 - M_upper6_c*t165  # generalized force on alpha (N m), at pddot = 0, g = 0
         # outputs
         out_C[0, i] = Q_x_c
         out_C[1, i] = Q_y_c
@@ -1722,48 +1740,60 @@ def gravity_forces(p, theta, out_G):
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t13  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t13 + on32*t13  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t13 + on42*t13  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t13 + on52*t13  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        E6_x = a6x - on61*t13 + on62*t13  # upper joint E_6 of strut 6 (m)
+        E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t15 = 1.0/l1
         sphi1 = -BE1_x*t15  # sin(phi_1)
         cphi1 = BE1_y*t15  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t13  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t16 = 1.0/l2
         sphi2 = -BE2_x*t16  # sin(phi_2)
         cphi2 = BE2_y*t16  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t13  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t17 = 1.0/l3
         sphi3 = -BE3_x*t17  # sin(phi_3)
         cphi3 = BE3_y*t17  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t13  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t18 = 1.0/l4
         sphi4 = -BE4_x*t18  # sin(phi_4)
         cphi4 = BE4_y*t18  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t13  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
         t19 = 1.0/l5
         sphi5 = -BE5_x*t19  # sin(phi_5)
         cphi5 = BE5_y*t19  # cos(phi_5)
-        BE6_x = -B6_x + a6x + (0.5)*d*on62 - on61*t13  # E_6 - B6 (m)
-        BE6_y = -B6_y + a6y + on61*q1 + on62*q2  # E_6 - B6 (m)
+        BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
+        BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
@@ -1830,48 +1860,42 @@ def gravity_forces(p, theta, out_G):
         M_platform_g = (0.5)*l0*sa*t41  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = 0
         # Eq. 43
         t42 = 1.0/cb1
+        t44 = 1.0/cb2
         t43 = sb1*t42
-        t44 = on11*t43
-        t45 = 1.0/cb2
-        t46 = sb2*t45
-        t47 = on12*t46
-        t48 = on21*t43
-        t49 = on22*t46
-        t50 = on31*t43
-        t51 = on32*t46
-        t52 = on41*t43
-        t53 = on42*t46
-        t54 = on51*t43
-        t55 = on52*t46
-        t56 = on61*t43
-        t57 = on62*t46
-        t58 = t15*(cphi1 + sphi1*t44 + sphi1*t47)
-        t59 = t16*(cphi2 + sphi2*t48 + sphi2*t49)
-        t60 = t17*(cphi3 + sphi3*t50 + sphi3*t51)
-        t61 = t18*(cphi4 + sphi4*t52 + sphi4*t53)
-        t62 = t19*(cphi5 + sphi5*t54 + sphi5*t55)
-        t63 = t20*(cphi6 + sphi6*t56 + sphi6*t57)
-        Q_x_g = F_link1_y_g*sb1*t42 + F_link2_y_g*sb2*t45 + F_slider1_y_g*sb1*t42 + F_slider2_y_g*sb2*t45 + F_upper1_y_g*(t44 + t47) + F_upper2_y_g*(t48 + t49) + F_upper3_y_g*(t50 + t51) + F_upper4_y_g*(t52 + t53) + F_upper5_y_g*(t54 + t55) + F_upper6_y_g*(t56 + t57) - M_link1_g*t12*t42 - M_link2_g*t14*t45 - M_lower1_g*t58 - M_lower2_g*t59 - M_lower3_g*t60 - M_lower4_g*t61 - M_lower5_g*t62 - M_lower6_g*t63 - M_upper1_g*t58 - M_upper2_g*t59 - M_upper3_g*t60 - M_upper4_g*t61 - M_upper5_g*t62 - M_upper6_g*t63  # generalized force on x (N), at pdot = 0, pddot = 0
-        t64 = on11 + on12
-        t65 = on21 + on22
-        t66 = on31 + on32
-        t67 = on41 + on42
-        t68 = on51 + on52
-        t69 = on61 + on62
-        t70 = sphi1*t15*(1.0 - t64)
-        t71 = sphi2*t16*(1.0 - t65)
-        t72 = sphi3*t17*(1.0 - t66)
-        t73 = sphi4*t18*(1.0 - t67)
-        t74 = sphi5*t19*(1.0 - t68)
-        t75 = sphi6*t20*(1.0 - t69)
-        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_lower2_y_g - F_lower3_y_g - F_lower4_y_g - F_lower5_y_g - F_lower6_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t64 - F_upper2_y_g*t65 - F_upper3_y_g*t66 - F_upper4_y_g*t67 - F_upper5_y_g*t68 - F_upper6_y_g*t69 - M_lower1_g*t70 - M_lower2_g*t71 - M_lower3_g*t72 - M_lower4_g*t73 - M_lower5_g*t74 - M_lower6_g*t75 - M_upper1_g*t70 - M_upper2_g*t71 - M_upper3_g*t72 - M_upper4_g*t73 - M_upper5_g*t74 - M_upper6_g*t75  # generalized force on y (N), at pdot = 0, pddot = 0
-        t76 = t15*(-cphi1*t1 + sphi1*t0)
-        t77 = t16*(-cphi2*t3 + sphi2*t2)
-        t78 = t17*(-cphi3*t5 + sphi3*t4)
-        t79 = t18*(-cphi4*t7 + sphi4*t6)
-        t80 = t19*(-cphi5*t9 + sphi5*t8)
-        t81 = t20*(-cphi6*t11 + sphi6*t10)
-        Q_alpha_g = -F_lower1_y_g*t0 - F_lower2_y_g*t2 - F_lower3_y_g*t4 - F_lower4_y_g*t6 - F_lower5_y_g*t8 - F_lower6_y_g*t10 - M_lower1_g*t76 - M_lower2_g*t77 - M_lower3_g*t78 - M_lower4_g*t79 - M_lower5_g*t80 - M_lower6_g*t81 - M_platform_g - M_upper1_g*t76 - M_upper2_g*t77 - M_upper3_g*t78 - M_upper4_g*t79 - M_upper5_g*t80 - M_upper6_g*t81  # generalized force on alpha (N m), at pdot = 0, pddot = 0
+        t45 = sb2*t44
+        t46 = on11*t43 + on12*t45
+        t47 = on21*t43 + on22*t45
+        t48 = on31*t43 + on32*t45
+        t49 = on41*t43 + on42*t45
+        t50 = on51*t43 + on52*t45
+        t51 = on61*t43 + on62*t45
+        t52 = t15*(cphi1 + sphi1*t46)
+        t53 = t16*(cphi2 + sphi2*t47)
+        t54 = t17*(cphi3 + sphi3*t48)
+        t55 = t18*(cphi4 + sphi4*t49)
+        t56 = t19*(cphi5 + sphi5*t50)
+        t57 = t20*(cphi6 + sphi6*t51)
+        Q_x_g = F_link1_y_g*sb1*t42 + F_link2_y_g*sb2*t44 + F_slider1_y_g*sb1*t42 + F_slider2_y_g*sb2*t44 + F_upper1_y_g*t46 + F_upper2_y_g*t47 + F_upper3_y_g*t48 + F_upper4_y_g*t49 + F_upper5_y_g*t50 + F_upper6_y_g*t51 - M_link1_g*t12*t42 - M_link2_g*t14*t44 - M_lower1_g*t52 - M_lower2_g*t53 - M_lower3_g*t54 - M_lower4_g*t55 - M_lower5_g*t56 - M_lower6_g*t57 - M_upper1_g*t52 - M_upper2_g*t53 - M_upper3_g*t54 - M_upper4_g*t55 - M_upper5_g*t56 - M_upper6_g*t57  # generalized force on x (N), at pdot = 0, pddot = 0
+        t58 = on11 + on12
+        t59 = on21 + on22
+        t60 = on31 + on32
+        t61 = on41 + on42
+        t62 = on51 + on52
+        t63 = on61 + on62
+        t64 = sphi1*t15*(1.0 - t58)
+        t65 = sphi2*t16*(1.0 - t59)
+        t66 = sphi3*t17*(1.0 - t60)
+        t67 = sphi4*t18*(1.0 - t61)
+        t68 = sphi5*t19*(1.0 - t62)
+        t69 = sphi6*t20*(1.0 - t63)
+        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_lower2_y_g - F_lower3_y_g - F_lower4_y_g - F_lower5_y_g - F_lower6_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t58 - F_upper2_y_g*t59 - F_upper3_y_g*t60 - F_upper4_y_g*t61 - F_upper5_y_g*t62 - F_upper6_y_g*t63 - M_lower1_g*t64 - M_lower2_g*t65 - M_lower3_g*t66 - M_lower4_g*t67 - M_lower5_g*t68 - M_lower6_g*t69 - M_upper1_g*t64 - M_upper2_g*t65 - M_upper3_g*t66 - M_upper4_g*t67 - M_upper5_g*t68 - M_upper6_g*t69  # generalized force on y (N), at pdot = 0, pddot = 0
+        t70 = t15*(-cphi1*t1 + sphi1*t0)
+        t71 = t16*(-cphi2*t3 + sphi2*t2)
+        t72 = t17*(-cphi3*t5 + sphi3*t4)
+        t73 = t18*(-cphi4*t7 + sphi4*t6)
+        t74 = t19*(-cphi5*t9 + sphi5*t8)
+        t75 = t20*(-cphi6*t11 + sphi6*t10)
+        Q_alpha_g = -F_lower1_y_g*t0 - F_lower2_y_g*t2 - F_lower3_y_g*t4 - F_lower4_y_g*t6 - F_lower5_y_g*t8 - F_lower6_y_g*t10 - M_lower1_g*t70 - M_lower2_g*t71 - M_lower3_g*t72 - M_lower4_g*t73 - M_lower5_g*t74 - M_lower6_g*t75 - M_platform_g - M_upper1_g*t70 - M_upper2_g*t71 - M_upper3_g*t72 - M_upper4_g*t73 - M_upper5_g*t74 - M_upper6_g*t75  # generalized force on alpha (N m), at pdot = 0, pddot = 0
         # outputs
         out_G[0, i] = Q_x_g
         out_G[1, i] = Q_y_g

@@ -236,48 +236,60 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t40 = L2*cb2
         q2 = t40 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t37  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t41 = 1.0/l1
         sphi1 = -BE1_x*t41  # sin(phi_1)
         cphi1 = BE1_y*t41  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t37  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t42 = 1.0/l2
         sphi2 = -BE2_x*t42  # sin(phi_2)
         cphi2 = BE2_y*t42  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t37  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t43 = 1.0/l3
         sphi3 = -BE3_x*t43  # sin(phi_3)
         cphi3 = BE3_y*t43  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t37  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t44 = 1.0/l4
         sphi4 = -BE4_x*t44  # sin(phi_4)
         cphi4 = BE4_y*t44  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t37  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
         t45 = 1.0/l5
         sphi5 = -BE5_x*t45  # sin(phi_5)
         cphi5 = BE5_y*t45  # cos(phi_5)
-        BE6_x = -B6_x + a6x + (0.5)*d*on62 - on61*t37  # E_6 - B6 (m)
-        BE6_y = -B6_y + a6y + on61*q1 + on62*q2  # E_6 - B6 (m)
+        BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
+        BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
@@ -301,30 +313,37 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         t54 = -t53
         qdd2_m0 = t54  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        t55 = on11*qdd1_m0
-        t56 = sphi1*t41
-        t57 = on12*qdd2_m0
-        phidd1_m0 = cphi1*t41 - t55*t56 - t56*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t58 = on21*qdd1_m0
-        t59 = sphi2*t42
-        t60 = on22*qdd2_m0
-        phidd2_m0 = cphi2*t42 - t58*t59 - t59*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t61 = on31*qdd1_m0
-        t62 = sphi3*t43
-        t63 = on32*qdd2_m0
-        phidd3_m0 = cphi3*t43 - t61*t62 - t62*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t64 = on41*qdd1_m0
-        t65 = sphi4*t44
-        t66 = on42*qdd2_m0
-        phidd4_m0 = cphi4*t44 - t64*t65 - t65*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t67 = on51*qdd1_m0
-        t68 = sphi5*t45
-        t69 = on52*qdd2_m0
-        phidd5_m0 = cphi5*t45 - t67*t68 - t68*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t70 = on61*qdd1_m0
-        t71 = sphi6*t46
-        t72 = on62*qdd2_m0
-        phidd6_m0 = cphi6*t46 - t70*t71 - t71*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t55 = cphi1*t41
+        t56 = on11*qdd1_m0 + on12*qdd2_m0
+        t57 = sphi1*t41
+        phidd1_m0 = t55 - t56*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t58 = cphi2*t42
+        t59 = on21*qdd1_m0 + on22*qdd2_m0
+        t60 = sphi2*t42
+        phidd2_m0 = t58 - t59*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t61 = cphi3*t43
+        t62 = on31*qdd1_m0 + on32*qdd2_m0
+        t63 = sphi3*t43
+        phidd3_m0 = t61 - t62*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t64 = cphi4*t44
+        t65 = on41*qdd1_m0 + on42*qdd2_m0
+        t66 = sphi4*t44
+        phidd4_m0 = t64 - t65*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t67 = cphi5*t45
+        t68 = on51*qdd1_m0 + on52*qdd2_m0
+        t69 = sphi5*t45
+        phidd5_m0 = t67 - t68*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t70 = cphi6*t46
+        t71 = on61*qdd1_m0 + on62*qdd2_m0
+        t72 = sphi6*t46
+        phidd6_m0 = t70 - t71*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 31
+        aE1_y_m0 = t56  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = t59  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE3_y_m0 = t62  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE4_y_m0 = t65  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE5_y_m0 = t68  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE6_y_m0 = t71  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
@@ -340,142 +359,131 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eqs. 36-37
         t77 = (0.5)*phidd1_m0
         t78 = l11*sphi1
-        t79 = t55 + t57
-        F_upper1_y_m0 = -m31*(t77*t78 + t79)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t80 = (0.5)*t78
-        t81 = m31*t80
-        M_upper1_m0 = -I31*phidd1_m0 - t79*t81  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t82 = (0.5)*phidd2_m0
-        t83 = l21*sphi2
-        t84 = t58 + t60
-        F_upper2_y_m0 = -m32*(t82*t83 + t84)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t85 = (0.5)*t83
-        t86 = m32*t85
-        M_upper2_m0 = -I32*phidd2_m0 - t84*t86  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t87 = (0.5)*phidd3_m0
-        t88 = l31*sphi3
-        t89 = t61 + t63
-        F_upper3_y_m0 = -m33*(t87*t88 + t89)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t90 = (0.5)*t88
-        t91 = m33*t90
-        M_upper3_m0 = -I33*phidd3_m0 - t89*t91  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t92 = (0.5)*phidd4_m0
-        t93 = l41*sphi4
-        t94 = t64 + t66
-        F_upper4_y_m0 = -m34*(t92*t93 + t94)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t95 = (0.5)*t93
-        t96 = m34*t95
-        M_upper4_m0 = -I34*phidd4_m0 - t94*t96  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t97 = (0.5)*phidd5_m0
-        t98 = l51*sphi5
-        t99 = t67 + t69
-        F_upper5_y_m0 = -m35*(t97*t98 + t99)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t100 = (0.5)*t98
-        t101 = m35*t100
-        M_upper5_m0 = -I35*phidd5_m0 - t101*t99  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t102 = (0.5)*phidd6_m0
-        t103 = l61*sphi6
-        t104 = t70 + t72
-        F_upper6_y_m0 = -m36*(t102*t103 + t104)  # inertial force on upper6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t105 = (0.5)*t103
-        t106 = m36*t105
-        M_upper6_m0 = -I36*phidd6_m0 - t104*t106  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t77*t78)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t79 = (0.5)*t78
+        t80 = m31*t79
+        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t80  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t81 = (0.5)*phidd2_m0
+        t82 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t81*t82)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t83 = (0.5)*t82
+        t84 = m32*t83
+        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t84  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t85 = (0.5)*phidd3_m0
+        t86 = l31*sphi3
+        F_upper3_y_m0 = -m33*(aE3_y_m0 + t85*t86)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t87 = (0.5)*t86
+        t88 = m33*t87
+        M_upper3_m0 = -I33*phidd3_m0 - aE3_y_m0*t88  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t89 = (0.5)*phidd4_m0
+        t90 = l41*sphi4
+        F_upper4_y_m0 = -m34*(aE4_y_m0 + t89*t90)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t91 = (0.5)*t90
+        t92 = m34*t91
+        M_upper4_m0 = -I34*phidd4_m0 - aE4_y_m0*t92  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t93 = (0.5)*phidd5_m0
+        t94 = l51*sphi5
+        F_upper5_y_m0 = -m35*(aE5_y_m0 + t93*t94)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t95 = (0.5)*t94
+        t96 = m35*t95
+        M_upper5_m0 = -I35*phidd5_m0 - aE5_y_m0*t96  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t97 = (0.5)*phidd6_m0
+        t98 = l61*sphi6
+        F_upper6_y_m0 = -m36*(aE6_y_m0 + t97*t98)  # inertial force on upper6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t99 = (0.5)*t98
+        t100 = m36*t99
+        M_upper6_m0 = -I36*phidd6_m0 - aE6_y_m0*t100  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t107 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t107*t77 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t108 = l12*sphi1
-        F_lower1_y_m0 = m41*t108*t77  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t101 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t101*t77 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t102 = l12*sphi1
+        F_lower1_y_m0 = m41*t102*t77  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t109 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t109*t82 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t110 = l22*sphi2
-        F_lower2_y_m0 = m42*t110*t82  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t103 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t103*t81 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t104 = l22*sphi2
+        F_lower2_y_m0 = m42*t104*t81  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t111 = cphi3*l32
-        F_lower3_x_m0 = -m43*(-t111*t87 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t112 = l32*sphi3
-        F_lower3_y_m0 = m43*t112*t87  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t105 = cphi3*l32
+        F_lower3_x_m0 = -m43*(-t105*t85 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t106 = l32*sphi3
+        F_lower3_y_m0 = m43*t106*t85  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower3_m0 = -I43*phidd3_m0 + (0.5)*cphi3*l32*m43  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t113 = cphi4*l42
-        F_lower4_x_m0 = -m44*(-t113*t92 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t114 = l42*sphi4
-        F_lower4_y_m0 = m44*t114*t92  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t107 = cphi4*l42
+        F_lower4_x_m0 = -m44*(-t107*t89 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t108 = l42*sphi4
+        F_lower4_y_m0 = m44*t108*t89  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower4_m0 = -I44*phidd4_m0 + (0.5)*cphi4*l42*m44  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t115 = cphi5*l52
-        F_lower5_x_m0 = -m45*(-t115*t97 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t116 = l52*sphi5
-        F_lower5_y_m0 = m45*t116*t97  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t109 = cphi5*l52
+        F_lower5_x_m0 = -m45*(-t109*t93 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t110 = l52*sphi5
+        F_lower5_y_m0 = m45*t110*t93  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower5_m0 = -I45*phidd5_m0 + (0.5)*cphi5*l52*m45  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t117 = cphi6*l62
-        F_lower6_x_m0 = -m46*(-t102*t117 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t118 = l62*sphi6
-        F_lower6_y_m0 = m46*t102*t118  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t111 = cphi6*l62
+        F_lower6_x_m0 = -m46*(-t111*t97 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t112 = l62*sphi6
+        F_lower6_y_m0 = m46*t112*t97  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower6_m0 = -I46*phidd6_m0 + (0.5)*cphi6*l62*m46  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t119 = -mN
-        F_platform_x_m0 = t119  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t120 = (0.5)*l0*mN
-        t121 = ca*t120
-        M_platform_m0 = t121  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t113 = -mN
+        F_platform_x_m0 = t113  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t114 = (0.5)*l0*mN
+        t115 = ca*t114
+        M_platform_m0 = t115  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t122 = on11*t49
-        t123 = on12*t53
-        t124 = t122 + t123
-        t125 = on21*t49
-        t126 = on22*t53
-        t127 = t125 + t126
-        t128 = on31*t49
-        t129 = on32*t53
-        t130 = t128 + t129
-        t131 = on41*t49
-        t132 = on42*t53
-        t133 = t131 + t132
-        t134 = on51*t49
-        t135 = on52*t53
-        t136 = t134 + t135
-        t137 = on61*t49
-        t138 = on62*t53
-        t139 = t137 + t138
-        t140 = t41*(cphi1 + sphi1*t122 + sphi1*t123)
-        t141 = t42*(cphi2 + sphi2*t125 + sphi2*t126)
-        t142 = t43*(cphi3 + sphi3*t128 + sphi3*t129)
-        t143 = t44*(cphi4 + sphi4*t131 + sphi4*t132)
-        t144 = t45*(cphi5 + sphi5*t134 + sphi5*t135)
-        t145 = t46*(cphi6 + sphi6*t137 + sphi6*t138)
-        Q_x_m0 = F_link1_y_m0*sb1*t47 + F_link2_y_m0*sb2*t51 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_lower6_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t47 + F_slider2_y_m0*sb2*t51 + F_upper1_y_m0*t124 + F_upper2_y_m0*t127 + F_upper3_y_m0*t130 + F_upper4_y_m0*t133 + F_upper5_y_m0*t136 + F_upper6_y_m0*t139 - M_link1_m0*t48 - M_link2_m0*t52 - M_lower1_m0*t140 - M_lower2_m0*t141 - M_lower3_m0*t142 - M_lower4_m0*t143 - M_lower5_m0*t144 - M_lower6_m0*t145 - M_upper1_m0*t140 - M_upper2_m0*t141 - M_upper3_m0*t142 - M_upper4_m0*t143 - M_upper5_m0*t144 - M_upper6_m0*t145  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t146 = on11 + on12
-        t147 = on21 + on22
-        t148 = on31 + on32
-        t149 = on41 + on42
-        t150 = on51 + on52
-        t151 = on61 + on62
-        t152 = t146 - 1.0
-        t153 = -t152*t56
-        t154 = t147 - 1.0
-        t155 = -t154*t59
-        t156 = t148 - 1.0
-        t157 = -t156*t62
-        t158 = t149 - 1.0
-        t159 = -t158*t65
-        t160 = t150 - 1.0
-        t161 = -t160*t68
-        t162 = t151 - 1.0
-        t163 = -t162*t71
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_lower6_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t146 - F_upper2_y_m0*t147 - F_upper3_y_m0*t148 - F_upper4_y_m0*t149 - F_upper5_y_m0*t150 - F_upper6_y_m0*t151 - M_lower1_m0*t153 - M_lower2_m0*t155 - M_lower3_m0*t157 - M_lower4_m0*t159 - M_lower5_m0*t161 - M_lower6_m0*t163 - M_upper1_m0*t153 - M_upper2_m0*t155 - M_upper3_m0*t157 - M_upper4_m0*t159 - M_upper5_m0*t161 - M_upper6_m0*t163  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t164 = t41*(-cphi1*t5 + sphi1*t2)
-        t165 = t42*(-cphi2*t11 + sphi2*t8)
-        t166 = t43*(-cphi3*t17 + sphi3*t14)
-        t167 = t44*(-cphi4*t23 + sphi4*t20)
-        t168 = t45*(-cphi5*t29 + sphi5*t26)
-        t169 = t46*(-cphi6*t35 + sphi6*t32)
-        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 + F_lower4_x_m0*t23 - F_lower4_y_m0*t20 + F_lower5_x_m0*t29 - F_lower5_y_m0*t26 + F_lower6_x_m0*t35 - F_lower6_y_m0*t32 - M_lower1_m0*t164 - M_lower2_m0*t165 - M_lower3_m0*t166 - M_lower4_m0*t167 - M_lower5_m0*t168 - M_lower6_m0*t169 - M_platform_m0 - M_upper1_m0*t164 - M_upper2_m0*t165 - M_upper3_m0*t166 - M_upper4_m0*t167 - M_upper5_m0*t168 - M_upper6_m0*t169  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t116 = on11*t49 + on12*t53
+        t117 = on21*t49 + on22*t53
+        t118 = on31*t49 + on32*t53
+        t119 = on41*t49 + on42*t53
+        t120 = on51*t49 + on52*t53
+        t121 = on61*t49 + on62*t53
+        t122 = t41*(cphi1 + sphi1*t116)
+        t123 = t42*(cphi2 + sphi2*t117)
+        t124 = t43*(cphi3 + sphi3*t118)
+        t125 = t44*(cphi4 + sphi4*t119)
+        t126 = t45*(cphi5 + sphi5*t120)
+        t127 = t46*(cphi6 + sphi6*t121)
+        Q_x_m0 = F_link1_y_m0*sb1*t47 + F_link2_y_m0*sb2*t51 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_lower6_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t47 + F_slider2_y_m0*sb2*t51 + F_upper1_y_m0*t116 + F_upper2_y_m0*t117 + F_upper3_y_m0*t118 + F_upper4_y_m0*t119 + F_upper5_y_m0*t120 + F_upper6_y_m0*t121 - M_link1_m0*t48 - M_link2_m0*t52 - M_lower1_m0*t122 - M_lower2_m0*t123 - M_lower3_m0*t124 - M_lower4_m0*t125 - M_lower5_m0*t126 - M_lower6_m0*t127 - M_upper1_m0*t122 - M_upper2_m0*t123 - M_upper3_m0*t124 - M_upper4_m0*t125 - M_upper5_m0*t126 - M_upper6_m0*t127  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t128 = on11 + on12
+        t129 = on21 + on22
+        t130 = on31 + on32
+        t131 = on41 + on42
+        t132 = on51 + on52
+        t133 = on61 + on62
+        t134 = t128 - 1.0
+        t135 = -t134*t57
+        t136 = t129 - 1.0
+        t137 = -t136*t60
+        t138 = t130 - 1.0
+        t139 = -t138*t63
+        t140 = t131 - 1.0
+        t141 = -t140*t66
+        t142 = t132 - 1.0
+        t143 = -t142*t69
+        t144 = t133 - 1.0
+        t145 = -t144*t72
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_lower6_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t128 - F_upper2_y_m0*t129 - F_upper3_y_m0*t130 - F_upper4_y_m0*t131 - F_upper5_y_m0*t132 - F_upper6_y_m0*t133 - M_lower1_m0*t135 - M_lower2_m0*t137 - M_lower3_m0*t139 - M_lower4_m0*t141 - M_lower5_m0*t143 - M_lower6_m0*t145 - M_upper1_m0*t135 - M_upper2_m0*t137 - M_upper3_m0*t139 - M_upper4_m0*t141 - M_upper5_m0*t143 - M_upper6_m0*t145  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t146 = t41*(-cphi1*t5 + sphi1*t2)
+        t147 = t42*(-cphi2*t11 + sphi2*t8)
+        t148 = t43*(-cphi3*t17 + sphi3*t14)
+        t149 = t44*(-cphi4*t23 + sphi4*t20)
+        t150 = t45*(-cphi5*t29 + sphi5*t26)
+        t151 = t46*(-cphi6*t35 + sphi6*t32)
+        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 + F_lower4_x_m0*t23 - F_lower4_y_m0*t20 + F_lower5_x_m0*t29 - F_lower5_y_m0*t26 + F_lower6_x_m0*t35 - F_lower6_y_m0*t32 - M_lower1_m0*t146 - M_lower2_m0*t147 - M_lower3_m0*t148 - M_lower4_m0*t149 - M_lower5_m0*t150 - M_lower6_m0*t151 - M_platform_m0 - M_upper1_m0*t146 - M_upper2_m0*t147 - M_upper3_m0*t148 - M_upper4_m0*t149 - M_upper5_m0*t150 - M_upper6_m0*t151  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 30
-        phidd1_m1 = -on11*t56 - on12*t56 + sphi1*t41  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = -on21*t59 - on22*t59 + sphi2*t42  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd3_m1 = -on31*t62 - on32*t62 + sphi3*t43  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd4_m1 = -on41*t65 - on42*t65 + sphi4*t44  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd5_m1 = -on51*t68 - on52*t68 + sphi5*t45  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd6_m1 = -on61*t71 - on62*t71 + sphi6*t46  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd1_m1 = sphi1*t41 - t128*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd2_m1 = sphi2*t42 - t129*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd3_m1 = sphi3*t43 - t130*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd4_m1 = sphi4*t44 - t131*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd5_m1 = sphi5*t45 - t132*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        phidd6_m1 = sphi6*t46 - t133*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 31
+        aE1_y_m1 = t128  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t129  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE3_y_m1 = t130  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE4_y_m1 = t131  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE5_y_m1 = t132  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE6_y_m1 = t133  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
@@ -485,51 +493,51 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_link2_m1 = -t76  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t170 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(t146 + t170*t78)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - t146*t81  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t171 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(t147 + t171*t83)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - t147*t86  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t172 = (0.5)*phidd3_m1
-        F_upper3_y_m1 = -m33*(t148 + t172*t88)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper3_m1 = -I33*phidd3_m1 - t148*t91  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t173 = (0.5)*phidd4_m1
-        F_upper4_y_m1 = -m34*(t149 + t173*t93)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper4_m1 = -I34*phidd4_m1 - t149*t96  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t174 = (0.5)*phidd5_m1
-        F_upper5_y_m1 = -m35*(t150 + t174*t98)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper5_m1 = -I35*phidd5_m1 - t101*t150  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t175 = (0.5)*phidd6_m1
-        F_upper6_y_m1 = -m36*(t103*t175 + t151)  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper6_m1 = -I36*phidd6_m1 - t106*t151  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t152 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t152*t78)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t80  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t153 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t153*t82)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t84  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t154 = (0.5)*phidd3_m1
+        F_upper3_y_m1 = -m33*(aE3_y_m1 + t154*t86)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t88  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t155 = (0.5)*phidd4_m1
+        F_upper4_y_m1 = -m34*(aE4_y_m1 + t155*t90)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper4_m1 = -I34*phidd4_m1 - aE4_y_m1*t92  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t156 = (0.5)*phidd5_m1
+        F_upper5_y_m1 = -m35*(aE5_y_m1 + t156*t94)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper5_m1 = -I35*phidd5_m1 - aE5_y_m1*t96  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t157 = (0.5)*phidd6_m1
+        F_upper6_y_m1 = -m36*(aE6_y_m1 + t157*t98)  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper6_m1 = -I36*phidd6_m1 - aE6_y_m1*t100  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t107  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t108*t170 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t101  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t102*t152 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t109  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t110*t171 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t103  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t104*t153 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t111  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_y_m1 = -m43*(-t112*t172 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t105  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_y_m1 = -m43*(-t106*t154 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower3_m1 = -I43*phidd3_m1 + (0.5)*l32*m43*sphi3  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t113  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_y_m1 = -m44*(-t114*t173 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t107  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_y_m1 = -m44*(-t108*t155 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower4_m1 = -I44*phidd4_m1 + (0.5)*l42*m44*sphi4  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t115  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_y_m1 = -m45*(-t116*t174 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t109  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_y_m1 = -m45*(-t110*t156 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower5_m1 = -I45*phidd5_m1 + (0.5)*l52*m45*sphi5  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower6_x_m1 = (0.5)*m46*phidd6_m1*t117  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower6_y_m1 = -m46*(-t118*t175 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower6_x_m1 = (0.5)*m46*phidd6_m1*t111  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower6_y_m1 = -m46*(-t112*t157 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower6_m1 = -I46*phidd6_m1 + (0.5)*l62*m46*sphi6  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t119  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t176 = sa*t120
-        M_platform_m1 = t176  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t113  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t158 = sa*t114
+        M_platform_m1 = t158  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t47 + F_link2_y_m1*sb2*t51 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 - F_lower6_x_m1 + F_slider1_y_m1*sb1*t47 + F_slider2_y_m1*sb2*t51 + F_upper1_y_m1*t124 + F_upper2_y_m1*t127 + F_upper3_y_m1*t130 + F_upper4_y_m1*t133 + F_upper5_y_m1*t136 + F_upper6_y_m1*t139 - M_link1_m1*t48 - M_link2_m1*t52 - M_lower1_m1*t140 - M_lower2_m1*t141 - M_lower3_m1*t142 - M_lower4_m1*t143 - M_lower5_m1*t144 - M_lower6_m1*t145 - M_upper1_m1*t140 - M_upper2_m1*t141 - M_upper3_m1*t142 - M_upper4_m1*t143 - M_upper5_m1*t144 - M_upper6_m1*t145  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_lower6_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t146 - F_upper2_y_m1*t147 - F_upper3_y_m1*t148 - F_upper4_y_m1*t149 - F_upper5_y_m1*t150 - F_upper6_y_m1*t151 - M_lower1_m1*t153 - M_lower2_m1*t155 - M_lower3_m1*t157 - M_lower4_m1*t159 - M_lower5_m1*t161 - M_lower6_m1*t163 - M_upper1_m1*t153 - M_upper2_m1*t155 - M_upper3_m1*t157 - M_upper4_m1*t159 - M_upper5_m1*t161 - M_upper6_m1*t163  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 + F_lower4_x_m1*t23 - F_lower4_y_m1*t20 + F_lower5_x_m1*t29 - F_lower5_y_m1*t26 + F_lower6_x_m1*t35 - F_lower6_y_m1*t32 - M_lower1_m1*t164 - M_lower2_m1*t165 - M_lower3_m1*t166 - M_lower4_m1*t167 - M_lower5_m1*t168 - M_lower6_m1*t169 - M_platform_m1 - M_upper1_m1*t164 - M_upper2_m1*t165 - M_upper3_m1*t166 - M_upper4_m1*t167 - M_upper5_m1*t168 - M_upper6_m1*t169  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_x_m1 = F_link1_y_m1*sb1*t47 + F_link2_y_m1*sb2*t51 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 - F_lower6_x_m1 + F_slider1_y_m1*sb1*t47 + F_slider2_y_m1*sb2*t51 + F_upper1_y_m1*t116 + F_upper2_y_m1*t117 + F_upper3_y_m1*t118 + F_upper4_y_m1*t119 + F_upper5_y_m1*t120 + F_upper6_y_m1*t121 - M_link1_m1*t48 - M_link2_m1*t52 - M_lower1_m1*t122 - M_lower2_m1*t123 - M_lower3_m1*t124 - M_lower4_m1*t125 - M_lower5_m1*t126 - M_lower6_m1*t127 - M_upper1_m1*t122 - M_upper2_m1*t123 - M_upper3_m1*t124 - M_upper4_m1*t125 - M_upper5_m1*t126 - M_upper6_m1*t127  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_lower6_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t128 - F_upper2_y_m1*t129 - F_upper3_y_m1*t130 - F_upper4_y_m1*t131 - F_upper5_y_m1*t132 - F_upper6_y_m1*t133 - M_lower1_m1*t135 - M_lower2_m1*t137 - M_lower3_m1*t139 - M_lower4_m1*t141 - M_lower5_m1*t143 - M_lower6_m1*t145 - M_upper1_m1*t135 - M_upper2_m1*t137 - M_upper3_m1*t139 - M_upper4_m1*t141 - M_upper5_m1*t143 - M_upper6_m1*t145  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 + F_lower4_x_m1*t23 - F_lower4_y_m1*t20 + F_lower5_x_m1*t29 - F_lower5_y_m1*t26 + F_lower6_x_m1*t35 - F_lower6_y_m1*t32 - M_lower1_m1*t146 - M_lower2_m1*t147 - M_lower3_m1*t148 - M_lower4_m1*t149 - M_lower5_m1*t150 - M_lower6_m1*t151 - M_platform_m1 - M_upper1_m1*t146 - M_upper2_m1*t147 - M_upper3_m1*t148 - M_upper4_m1*t149 - M_upper5_m1*t150 - M_upper6_m1*t151  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
         aB1_x_m2 = -t5  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB1_y_m2 = t2  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
@@ -544,297 +552,293 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         aB6_x_m2 = -t35  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         aB6_y_m2 = t32  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*cphi1*t41 + aB1_y_m2*t56  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*cphi2*t42 + aB2_y_m2*t59  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd3_m2 = aB3_x_m2*cphi3*t43 + aB3_y_m2*t62  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd4_m2 = aB4_x_m2*cphi4*t44 + aB4_y_m2*t65  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd5_m2 = aB5_x_m2*cphi5*t45 + aB5_y_m2*t68  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd6_m2 = aB6_x_m2*cphi6*t46 + aB6_y_m2*t71  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd1_m2 = aB1_x_m2*t55 + aB1_y_m2*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd2_m2 = aB2_x_m2*t58 + aB2_y_m2*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd3_m2 = aB3_x_m2*t61 + aB3_y_m2*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd4_m2 = aB4_x_m2*t64 + aB4_y_m2*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd5_m2 = aB5_x_m2*t67 + aB5_y_m2*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        phidd6_m2 = aB6_x_m2*t70 + aB6_y_m2*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t177 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -m31*t177*t78  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t159 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t159*t78  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t178 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -m32*t178*t83  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t160 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -m32*t160*t82  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t179 = (0.5)*phidd3_m2
-        F_upper3_y_m2 = -m33*t179*t88  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t161 = (0.5)*phidd3_m2
+        F_upper3_y_m2 = -m33*t161*t86  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper3_m2 = -I33*phidd3_m2  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t180 = (0.5)*phidd4_m2
-        F_upper4_y_m2 = -m34*t180*t93  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t162 = (0.5)*phidd4_m2
+        F_upper4_y_m2 = -m34*t162*t90  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper4_m2 = -I34*phidd4_m2  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t181 = (0.5)*phidd5_m2
-        F_upper5_y_m2 = -m35*t181*t98  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t163 = (0.5)*phidd5_m2
+        F_upper5_y_m2 = -m35*t163*t94  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper5_m2 = -I35*phidd5_m2  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t182 = (0.5)*phidd6_m2
-        F_upper6_y_m2 = -m36*t103*t182  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t164 = (0.5)*phidd6_m2
+        F_upper6_y_m2 = -m36*t164*t98  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper6_m2 = -I36*phidd6_m2  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t107*t177)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t108*t177)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t183 = (0.5)*t107
-        t184 = (0.5)*t108
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t183 - aB1_y_m2*t184)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t109*t178)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t110*t178)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t185 = (0.5)*t109
-        t186 = (0.5)*t110
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t185 - aB2_y_m2*t186)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_x_m2 = -m43*(aB3_x_m2 - t111*t179)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_y_m2 = -m43*(aB3_y_m2 - t112*t179)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t187 = (0.5)*t111
-        t188 = (0.5)*t112
-        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t187 - aB3_y_m2*t188)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_x_m2 = -m44*(aB4_x_m2 - t113*t180)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_y_m2 = -m44*(aB4_y_m2 - t114*t180)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t189 = (0.5)*t113
-        t190 = (0.5)*t114
-        M_lower4_m2 = -I44*phidd4_m2 - m44*(-aB4_x_m2*t189 - aB4_y_m2*t190)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_x_m2 = -m45*(aB5_x_m2 - t115*t181)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_y_m2 = -m45*(aB5_y_m2 - t116*t181)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t191 = (0.5)*t115
-        t192 = (0.5)*t116
-        M_lower5_m2 = -I45*phidd5_m2 - m45*(-aB5_x_m2*t191 - aB5_y_m2*t192)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower6_x_m2 = -m46*(aB6_x_m2 - t117*t182)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower6_y_m2 = -m46*(aB6_y_m2 - t118*t182)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t193 = (0.5)*t117
-        t194 = (0.5)*t118
-        M_lower6_m2 = -I46*phidd6_m2 - m46*(-aB6_x_m2*t193 - aB6_y_m2*t194)  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t101*t159)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t102*t159)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t165 = (0.5)*t101
+        t166 = (0.5)*t102
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t165 - aB1_y_m2*t166)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t103*t160)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t104*t160)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t167 = (0.5)*t103
+        t168 = (0.5)*t104
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t167 - aB2_y_m2*t168)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_x_m2 = -m43*(aB3_x_m2 - t105*t161)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_y_m2 = -m43*(aB3_y_m2 - t106*t161)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t169 = (0.5)*t105
+        t170 = (0.5)*t106
+        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t169 - aB3_y_m2*t170)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_x_m2 = -m44*(aB4_x_m2 - t107*t162)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_y_m2 = -m44*(aB4_y_m2 - t108*t162)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t171 = (0.5)*t107
+        t172 = (0.5)*t108
+        M_lower4_m2 = -I44*phidd4_m2 - m44*(-aB4_x_m2*t171 - aB4_y_m2*t172)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_x_m2 = -m45*(aB5_x_m2 - t109*t163)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_y_m2 = -m45*(aB5_y_m2 - t110*t163)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t173 = (0.5)*t109
+        t174 = (0.5)*t110
+        M_lower5_m2 = -I45*phidd5_m2 - m45*(-aB5_x_m2*t173 - aB5_y_m2*t174)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower6_x_m2 = -m46*(aB6_x_m2 - t111*t164)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower6_y_m2 = -m46*(aB6_y_m2 - t112*t164)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t175 = (0.5)*t111
+        t176 = (0.5)*t112
+        M_lower6_m2 = -I46*phidd6_m2 - m46*(-aB6_x_m2*t175 - aB6_y_m2*t176)  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t121  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t176  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t115  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t158  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_lower6_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t124 + F_upper2_y_m2*t127 + F_upper3_y_m2*t130 + F_upper4_y_m2*t133 + F_upper5_y_m2*t136 + F_upper6_y_m2*t139 - M_lower1_m2*t140 - M_lower2_m2*t141 - M_lower3_m2*t142 - M_lower4_m2*t143 - M_lower5_m2*t144 - M_lower6_m2*t145 - M_upper1_m2*t140 - M_upper2_m2*t141 - M_upper3_m2*t142 - M_upper4_m2*t143 - M_upper5_m2*t144 - M_upper6_m2*t145  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_lower6_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t146 - F_upper2_y_m2*t147 - F_upper3_y_m2*t148 - F_upper4_y_m2*t149 - F_upper5_y_m2*t150 - F_upper6_y_m2*t151 - M_lower1_m2*t153 - M_lower2_m2*t155 - M_lower3_m2*t157 - M_lower4_m2*t159 - M_lower5_m2*t161 - M_lower6_m2*t163 - M_upper1_m2*t153 - M_upper2_m2*t155 - M_upper3_m2*t157 - M_upper4_m2*t159 - M_upper5_m2*t161 - M_upper6_m2*t163  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 + F_lower4_x_m2*t23 - F_lower4_y_m2*t20 + F_lower5_x_m2*t29 - F_lower5_y_m2*t26 + F_lower6_x_m2*t35 - F_lower6_y_m2*t32 - M_lower1_m2*t164 - M_lower2_m2*t165 - M_lower3_m2*t166 - M_lower4_m2*t167 - M_lower5_m2*t168 - M_lower6_m2*t169 - M_platform_m2 - M_upper1_m2*t164 - M_upper2_m2*t165 - M_upper3_m2*t166 - M_upper4_m2*t167 - M_upper5_m2*t168 - M_upper6_m2*t169  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_lower6_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t116 + F_upper2_y_m2*t117 + F_upper3_y_m2*t118 + F_upper4_y_m2*t119 + F_upper5_y_m2*t120 + F_upper6_y_m2*t121 - M_lower1_m2*t122 - M_lower2_m2*t123 - M_lower3_m2*t124 - M_lower4_m2*t125 - M_lower5_m2*t126 - M_lower6_m2*t127 - M_upper1_m2*t122 - M_upper2_m2*t123 - M_upper3_m2*t124 - M_upper4_m2*t125 - M_upper5_m2*t126 - M_upper6_m2*t127  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_lower6_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t128 - F_upper2_y_m2*t129 - F_upper3_y_m2*t130 - F_upper4_y_m2*t131 - F_upper5_y_m2*t132 - F_upper6_y_m2*t133 - M_lower1_m2*t135 - M_lower2_m2*t137 - M_lower3_m2*t139 - M_lower4_m2*t141 - M_lower5_m2*t143 - M_lower6_m2*t145 - M_upper1_m2*t135 - M_upper2_m2*t137 - M_upper3_m2*t139 - M_upper4_m2*t141 - M_upper5_m2*t143 - M_upper6_m2*t145  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 + F_lower4_x_m2*t23 - F_lower4_y_m2*t20 + F_lower5_x_m2*t29 - F_lower5_y_m2*t26 + F_lower6_x_m2*t35 - F_lower6_y_m2*t32 - M_lower1_m2*t146 - M_lower2_m2*t147 - M_lower3_m2*t148 - M_lower4_m2*t149 - M_lower5_m2*t150 - M_lower6_m2*t151 - M_platform_m2 - M_upper1_m2*t146 - M_upper2_m2*t147 - M_upper3_m2*t148 - M_upper4_m2*t149 - M_upper5_m2*t150 - M_upper6_m2*t151  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 9
-        t195 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t195  # velocity of B1 (m/s)
+        t177 = -xd
+        vB1_x = -alphad*t3 - alphad*t4 - t177  # velocity of B1 (m/s)
         vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t195  # velocity of B2 (m/s)
+        vB2_x = -alphad*t10 - alphad*t9 - t177  # velocity of B2 (m/s)
         vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t195  # velocity of B3 (m/s)
+        vB3_x = -alphad*t15 - alphad*t16 - t177  # velocity of B3 (m/s)
         vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
-        vB4_x = -alphad*t21 - alphad*t22 - t195  # velocity of B4 (m/s)
+        vB4_x = -alphad*t21 - alphad*t22 - t177  # velocity of B4 (m/s)
         vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
-        vB5_x = -alphad*t27 - alphad*t28 - t195  # velocity of B5 (m/s)
+        vB5_x = -alphad*t27 - alphad*t28 - t177  # velocity of B5 (m/s)
         vB5_y = alphad*t24 - alphad*t25 + yd  # velocity of B5 (m/s)
-        vB6_x = -alphad*t33 - alphad*t34 - t195  # velocity of B6 (m/s)
+        vB6_x = -alphad*t33 - alphad*t34 - t177  # velocity of B6 (m/s)
         vB6_y = alphad*t30 - alphad*t31 + yd  # velocity of B6 (m/s)
         # Eq. 10
-        t196 = sb1*xd
-        t197 = cb1*yd - t196
-        qd1 = t197*t47  # slider 1 rate (m/s)
+        t178 = sb1*xd
+        t179 = cb1*yd - t178
+        qd1 = t179*t47  # slider 1 rate (m/s)
         # Eq. 11
         bd1 = t48*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t198 = sb2*xd
-        t199 = cb2*yd - t198
-        qd2 = t199*t51  # slider 2 rate (m/s)
+        t180 = sb2*xd
+        t181 = cb2*yd - t180
+        qd2 = t181*t51  # slider 2 rate (m/s)
         # Eq. 11
         bd2 = t52*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
+        vE6_y = on61*qd1 + on62*qd2  # rate of E_6 (m/s)
         # Eq. 12
-        t200 = on11*qd1
-        t201 = on12*qd2
-        ld1 = cphi1*t200 + cphi1*t201 - cphi1*vB1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t202 = cphi1*vB1_x - sphi1*t200 - sphi1*t201 + sphi1*vB1_y
-        phid1 = t202*t41  # d phi_1/dt (rad/s)
+        t182 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t182*t41  # d phi_1/dt (rad/s)
         # Eq. 12
-        t203 = on21*qd1
-        t204 = on22*qd2
-        ld2 = cphi2*t203 + cphi2*t204 - cphi2*vB2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t205 = cphi2*vB2_x - sphi2*t203 - sphi2*t204 + sphi2*vB2_y
-        phid2 = t205*t42  # d phi_2/dt (rad/s)
+        t183 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t183*t42  # d phi_2/dt (rad/s)
         # Eq. 12
-        t206 = on31*qd1
-        t207 = on32*qd2
-        ld3 = cphi3*t206 + cphi3*t207 - cphi3*vB3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t208 = cphi3*vB3_x - sphi3*t206 - sphi3*t207 + sphi3*vB3_y
-        phid3 = t208*t43  # d phi_3/dt (rad/s)
+        t184 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t184*t43  # d phi_3/dt (rad/s)
         # Eq. 12
-        t209 = on41*qd1
-        t210 = on42*qd2
-        ld4 = cphi4*t209 + cphi4*t210 - cphi4*vB4_y + sphi4*vB4_x  # strut 4 stretch rate (m/s)
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + sphi4*vB4_x  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t211 = cphi4*vB4_x - sphi4*t209 - sphi4*t210 + sphi4*vB4_y
-        phid4 = t211*t44  # d phi_4/dt (rad/s)
+        t185 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t185*t44  # d phi_4/dt (rad/s)
         # Eq. 12
-        t212 = on51*qd1
-        t213 = on52*qd2
-        ld5 = cphi5*t212 + cphi5*t213 - cphi5*vB5_y + sphi5*vB5_x  # strut 5 stretch rate (m/s)
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + sphi5*vB5_x  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t214 = cphi5*vB5_x - sphi5*t212 - sphi5*t213 + sphi5*vB5_y
-        phid5 = t214*t45  # d phi_5/dt (rad/s)
+        t186 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t186*t45  # d phi_5/dt (rad/s)
         # Eq. 12
-        t215 = on61*qd1
-        t216 = on62*qd2
-        ld6 = cphi6*t215 + cphi6*t216 - cphi6*vB6_y + sphi6*vB6_x  # strut 6 stretch rate (m/s)
+        ld6 = -cphi6*vB6_y + cphi6*vE6_y + sphi6*vB6_x  # strut 6 stretch rate (m/s)
         # Eq. 13
-        t217 = cphi6*vB6_x - sphi6*t215 - sphi6*t216 + sphi6*vB6_y
-        phid6 = t217*t46  # d phi_6/dt (rad/s)
+        t187 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
+        phid6 = t187*t46  # d phi_6/dt (rad/s)
         # Eq. 26
-        t218 = (alphad*alphad)
-        aB1_x_h = b1y*sa*t218 - t0*t218  # acceleration of B1 (m/s^2), at pddot = 0
-        aB1_y_h = -t218*t3 - t218*t4  # acceleration of B1 (m/s^2), at pddot = 0
-        aB2_x_h = b2y*sa*t218 - t218*t6  # acceleration of B2 (m/s^2), at pddot = 0
-        aB2_y_h = -t10*t218 - t218*t9  # acceleration of B2 (m/s^2), at pddot = 0
-        aB3_x_h = b3y*sa*t218 - t12*t218  # acceleration of B3 (m/s^2), at pddot = 0
-        aB3_y_h = -t15*t218 - t16*t218  # acceleration of B3 (m/s^2), at pddot = 0
-        aB4_x_h = b4y*sa*t218 - t18*t218  # acceleration of B4 (m/s^2), at pddot = 0
-        aB4_y_h = -t21*t218 - t218*t22  # acceleration of B4 (m/s^2), at pddot = 0
-        aB5_x_h = b5y*sa*t218 - t218*t24  # acceleration of B5 (m/s^2), at pddot = 0
-        aB5_y_h = -t218*t27 - t218*t28  # acceleration of B5 (m/s^2), at pddot = 0
-        aB6_x_h = b6y*sa*t218 - t218*t30  # acceleration of B6 (m/s^2), at pddot = 0
-        aB6_y_h = -t218*t33 - t218*t34  # acceleration of B6 (m/s^2), at pddot = 0
+        t188 = (alphad*alphad)
+        aB1_x_h = b1y*sa*t188 - t0*t188  # acceleration of B1 (m/s^2), at pddot = 0
+        aB1_y_h = -t188*t3 - t188*t4  # acceleration of B1 (m/s^2), at pddot = 0
+        aB2_x_h = b2y*sa*t188 - t188*t6  # acceleration of B2 (m/s^2), at pddot = 0
+        aB2_y_h = -t10*t188 - t188*t9  # acceleration of B2 (m/s^2), at pddot = 0
+        aB3_x_h = b3y*sa*t188 - t12*t188  # acceleration of B3 (m/s^2), at pddot = 0
+        aB3_y_h = -t15*t188 - t16*t188  # acceleration of B3 (m/s^2), at pddot = 0
+        aB4_x_h = b4y*sa*t188 - t18*t188  # acceleration of B4 (m/s^2), at pddot = 0
+        aB4_y_h = -t188*t21 - t188*t22  # acceleration of B4 (m/s^2), at pddot = 0
+        aB5_x_h = b5y*sa*t188 - t188*t24  # acceleration of B5 (m/s^2), at pddot = 0
+        aB5_y_h = -t188*t27 - t188*t28  # acceleration of B5 (m/s^2), at pddot = 0
+        aB6_x_h = b6y*sa*t188 - t188*t30  # acceleration of B6 (m/s^2), at pddot = 0
+        aB6_y_h = -t188*t33 - t188*t34  # acceleration of B6 (m/s^2), at pddot = 0
         # Eq. 29
-        t219 = 1.0/(cb1*cb1)
-        bdd1_h = bd1*t196*t219*t36  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
+        t189 = 1.0/(cb1*cb1)
+        bdd1_h = bd1*t178*t189*t36  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd1_h = -bd1*sb1*(-t197*t219 + t47*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
+        qdd1_h = -bd1*sb1*(-t179*t189 + t47*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
         # Eq. 29
-        t220 = 1.0/(cb2*cb2)
-        bdd2_h = bd2*t198*t220*t39  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
+        t190 = 1.0/(cb2*cb2)
+        bdd2_h = bd2*t180*t190*t39  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd2_h = -bd2*sb2*(-t199*t220 + t51*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
+        qdd2_h = -bd2*sb2*(-t181*t190 + t51*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
         # Eq. 30
-        t221 = on11*qdd1_h
-        t222 = on12*qdd2_h
-        phidd1_h = aB1_x_h*cphi1*t41 + aB1_y_h*sphi1*t41 + cphi1*phid1*t41*(-t200 - t201 + vB1_y) - phid1*t56*vB1_x - t221*t56 - t222*t56 - ld1*t202/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
-        t223 = on21*qdd1_h
-        t224 = on22*qdd2_h
-        phidd2_h = aB2_x_h*cphi2*t42 + aB2_y_h*sphi2*t42 + cphi2*phid2*t42*(-t203 - t204 + vB2_y) - phid2*t59*vB2_x - t223*t59 - t224*t59 - ld2*t205/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
-        t225 = on31*qdd1_h
-        t226 = on32*qdd2_h
-        phidd3_h = aB3_x_h*cphi3*t43 + aB3_y_h*sphi3*t43 + cphi3*phid3*t43*(-t206 - t207 + vB3_y) - phid3*t62*vB3_x - t225*t62 - t226*t62 - ld3*t208/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
-        t227 = on41*qdd1_h
-        t228 = on42*qdd2_h
-        phidd4_h = aB4_x_h*cphi4*t44 + aB4_y_h*sphi4*t44 + cphi4*phid4*t44*(-t209 - t210 + vB4_y) - phid4*t65*vB4_x - t227*t65 - t228*t65 - ld4*t211/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0
-        t229 = on51*qdd1_h
-        t230 = on52*qdd2_h
-        phidd5_h = aB5_x_h*cphi5*t45 + aB5_y_h*sphi5*t45 + cphi5*phid5*t45*(-t212 - t213 + vB5_y) - phid5*t68*vB5_x - t229*t68 - t230*t68 - ld5*t214/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0
-        t231 = on61*qdd1_h
-        t232 = on62*qdd2_h
-        phidd6_h = aB6_x_h*cphi6*t46 + aB6_y_h*sphi6*t46 + cphi6*phid6*t46*(-t215 - t216 + vB6_y) - phid6*t71*vB6_x - t231*t71 - t232*t71 - ld6*t217/(l6*l6)  # d2 phi_6/dt2 (rad/s^2), at pddot = 0
+        t191 = on11*qdd1_h + on12*qdd2_h
+        phidd1_h = aB1_x_h*t55 + aB1_y_h*t57 + phid1*t55*(vB1_y - vE1_y) - phid1*t57*vB1_x - t191*t57 - ld1*t182/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        t192 = on21*qdd1_h + on22*qdd2_h
+        phidd2_h = aB2_x_h*t58 + aB2_y_h*t60 + phid2*t58*(vB2_y - vE2_y) - phid2*t60*vB2_x - t192*t60 - ld2*t183/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
+        t193 = on31*qdd1_h + on32*qdd2_h
+        phidd3_h = aB3_x_h*t61 + aB3_y_h*t63 + phid3*t61*(vB3_y - vE3_y) - phid3*t63*vB3_x - t193*t63 - ld3*t184/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
+        t194 = on41*qdd1_h + on42*qdd2_h
+        phidd4_h = aB4_x_h*t64 + aB4_y_h*t66 + phid4*t64*(vB4_y - vE4_y) - phid4*t66*vB4_x - t194*t66 - ld4*t185/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0
+        t195 = on51*qdd1_h + on52*qdd2_h
+        phidd5_h = aB5_x_h*t67 + aB5_y_h*t69 + phid5*t67*(vB5_y - vE5_y) - phid5*t69*vB5_x - t195*t69 - ld5*t186/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0
+        t196 = on61*qdd1_h + on62*qdd2_h
+        phidd6_h = aB6_x_h*t70 + aB6_y_h*t72 + phid6*t70*(vB6_y - vE6_y) - phid6*t72*vB6_x - t196*t72 - ld6*t187/(l6*l6)  # d2 phi_6/dt2 (rad/s^2), at pddot = 0
+        # Eq. 31
+        aE1_y_h = t191  # acceleration of E_1 (m/s^2), at pddot = 0
+        aE2_y_h = t192  # acceleration of E_2 (m/s^2), at pddot = 0
+        aE3_y_h = t193  # acceleration of E_3 (m/s^2), at pddot = 0
+        aE4_y_h = t194  # acceleration of E_4 (m/s^2), at pddot = 0
+        aE5_y_h = t195  # acceleration of E_5 (m/s^2), at pddot = 0
+        aE6_y_h = t196  # acceleration of E_6 (m/s^2), at pddot = 0
         # Eqs. 32-33
-        t233 = g + qdd1_h
-        F_slider1_y_h = -m11*t233  # inertial force on slider1 (N), at pddot = 0
-        t234 = g + qdd2_h
-        F_slider2_y_h = -m12*t234  # inertial force on slider2 (N), at pddot = 0
+        t197 = g + qdd1_h
+        F_slider1_y_h = -m11*t197  # inertial force on slider1 (N), at pddot = 0
+        t198 = g + qdd2_h
+        F_slider2_y_h = -m12*t198  # inertial force on slider2 (N), at pddot = 0
         # Eqs. 34-35
-        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t38 + bdd1_h*t73 + t233)  # inertial force on link1 (N), at pddot = 0
-        M_link1_h = -I21*bdd1_h - t233*t74  # inertial moment on link1 about its pivot (N m), at pddot = 0
-        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t40 + bdd2_h*t75 + t234)  # inertial force on link2 (N), at pddot = 0
-        M_link2_h = -I22*bdd2_h - t234*t76  # inertial moment on link2 about its pivot (N m), at pddot = 0
+        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t38 + bdd1_h*t73 + t197)  # inertial force on link1 (N), at pddot = 0
+        M_link1_h = -I21*bdd1_h - t197*t74  # inertial moment on link1 about its pivot (N m), at pddot = 0
+        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t40 + bdd2_h*t75 + t198)  # inertial force on link2 (N), at pddot = 0
+        M_link2_h = -I22*bdd2_h - t198*t76  # inertial moment on link2 about its pivot (N m), at pddot = 0
         # Eqs. 36-37
-        t235 = (phid1*phid1)
-        t236 = g + t221 + t222
-        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t235 + phidd1_h*t80 + t236)  # inertial force on upper1 (N), at pddot = 0
-        M_upper1_h = -I31*phidd1_h - t236*t81  # inertial moment on upper1 about its pivot (N m), at pddot = 0
-        t237 = (phid2*phid2)
-        t238 = g + t223 + t224
-        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t237 + phidd2_h*t85 + t238)  # inertial force on upper2 (N), at pddot = 0
-        M_upper2_h = -I32*phidd2_h - t238*t86  # inertial moment on upper2 about its pivot (N m), at pddot = 0
-        t239 = (phid3*phid3)
-        t240 = g + t225 + t226
-        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t239 + phidd3_h*t90 + t240)  # inertial force on upper3 (N), at pddot = 0
-        M_upper3_h = -I33*phidd3_h - t240*t91  # inertial moment on upper3 about its pivot (N m), at pddot = 0
-        t241 = (phid4*phid4)
-        t242 = g + t227 + t228
-        F_upper4_y_h = -m34*((0.5)*cphi4*l41*t241 + phidd4_h*t95 + t242)  # inertial force on upper4 (N), at pddot = 0
-        M_upper4_h = -I34*phidd4_h - t242*t96  # inertial moment on upper4 about its pivot (N m), at pddot = 0
-        t243 = (phid5*phid5)
-        t244 = g + t229 + t230
-        F_upper5_y_h = -m35*((0.5)*cphi5*l51*t243 + phidd5_h*t100 + t244)  # inertial force on upper5 (N), at pddot = 0
-        M_upper5_h = -I35*phidd5_h - t101*t244  # inertial moment on upper5 about its pivot (N m), at pddot = 0
-        t245 = (phid6*phid6)
-        t246 = g + t231 + t232
-        F_upper6_y_h = -m36*((0.5)*cphi6*l61*t245 + phidd6_h*t105 + t246)  # inertial force on upper6 (N), at pddot = 0
-        M_upper6_h = -I36*phidd6_h - t106*t246  # inertial moment on upper6 about its pivot (N m), at pddot = 0
+        t199 = (phid1*phid1)
+        t200 = aE1_y_h + g
+        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t199 + phidd1_h*t79 + t200)  # inertial force on upper1 (N), at pddot = 0
+        M_upper1_h = -I31*phidd1_h - t200*t80  # inertial moment on upper1 about its pivot (N m), at pddot = 0
+        t201 = (phid2*phid2)
+        t202 = aE2_y_h + g
+        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t201 + phidd2_h*t83 + t202)  # inertial force on upper2 (N), at pddot = 0
+        M_upper2_h = -I32*phidd2_h - t202*t84  # inertial moment on upper2 about its pivot (N m), at pddot = 0
+        t203 = (phid3*phid3)
+        t204 = aE3_y_h + g
+        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t203 + phidd3_h*t87 + t204)  # inertial force on upper3 (N), at pddot = 0
+        M_upper3_h = -I33*phidd3_h - t204*t88  # inertial moment on upper3 about its pivot (N m), at pddot = 0
+        t205 = (phid4*phid4)
+        t206 = aE4_y_h + g
+        F_upper4_y_h = -m34*((0.5)*cphi4*l41*t205 + phidd4_h*t91 + t206)  # inertial force on upper4 (N), at pddot = 0
+        M_upper4_h = -I34*phidd4_h - t206*t92  # inertial moment on upper4 about its pivot (N m), at pddot = 0
+        t207 = (phid5*phid5)
+        t208 = aE5_y_h + g
+        F_upper5_y_h = -m35*((0.5)*cphi5*l51*t207 + phidd5_h*t95 + t208)  # inertial force on upper5 (N), at pddot = 0
+        M_upper5_h = -I35*phidd5_h - t208*t96  # inertial moment on upper5 about its pivot (N m), at pddot = 0
+        t209 = (phid6*phid6)
+        t210 = aE6_y_h + g
+        F_upper6_y_h = -m36*((0.5)*cphi6*l61*t209 + phidd6_h*t99 + t210)  # inertial force on upper6 (N), at pddot = 0
+        M_upper6_h = -I36*phidd6_h - t100*t210  # inertial moment on upper6 about its pivot (N m), at pddot = 0
         # Eqs. 38-39
-        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t183 + t184*t235)  # inertial force on lower1 (N), at pddot = 0
-        t247 = aB1_y_h + g
-        F_lower1_y_h = -m41*(-phidd1_h*t184 - t183*t235 + t247)  # inertial force on lower1 (N), at pddot = 0
-        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t183 - t184*t247)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
-        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t185 + t186*t237)  # inertial force on lower2 (N), at pddot = 0
-        t248 = aB2_y_h + g
-        F_lower2_y_h = -m42*(-phidd2_h*t186 - t185*t237 + t248)  # inertial force on lower2 (N), at pddot = 0
-        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t185 - t186*t248)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
-        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t187 + t188*t239)  # inertial force on lower3 (N), at pddot = 0
-        t249 = aB3_y_h + g
-        F_lower3_y_h = -m43*(-phidd3_h*t188 - t187*t239 + t249)  # inertial force on lower3 (N), at pddot = 0
-        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t187 - t188*t249)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
-        F_lower4_x_h = -m44*(aB4_x_h - phidd4_h*t189 + t190*t241)  # inertial force on lower4 (N), at pddot = 0
-        t250 = aB4_y_h + g
-        F_lower4_y_h = -m44*(-phidd4_h*t190 - t189*t241 + t250)  # inertial force on lower4 (N), at pddot = 0
-        M_lower4_h = -I44*phidd4_h - m44*(-aB4_x_h*t189 - t190*t250)  # inertial moment on lower4 about its pivot (N m), at pddot = 0
-        F_lower5_x_h = -m45*(aB5_x_h - phidd5_h*t191 + t192*t243)  # inertial force on lower5 (N), at pddot = 0
-        t251 = aB5_y_h + g
-        F_lower5_y_h = -m45*(-phidd5_h*t192 - t191*t243 + t251)  # inertial force on lower5 (N), at pddot = 0
-        M_lower5_h = -I45*phidd5_h - m45*(-aB5_x_h*t191 - t192*t251)  # inertial moment on lower5 about its pivot (N m), at pddot = 0
-        F_lower6_x_h = -m46*(aB6_x_h - phidd6_h*t193 + t194*t245)  # inertial force on lower6 (N), at pddot = 0
-        t252 = aB6_y_h + g
-        F_lower6_y_h = -m46*(-phidd6_h*t194 - t193*t245 + t252)  # inertial force on lower6 (N), at pddot = 0
-        M_lower6_h = -I46*phidd6_h - m46*(-aB6_x_h*t193 - t194*t252)  # inertial moment on lower6 about its pivot (N m), at pddot = 0
+        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t165 + t166*t199)  # inertial force on lower1 (N), at pddot = 0
+        t211 = aB1_y_h + g
+        F_lower1_y_h = -m41*(-phidd1_h*t166 - t165*t199 + t211)  # inertial force on lower1 (N), at pddot = 0
+        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t165 - t166*t211)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
+        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t167 + t168*t201)  # inertial force on lower2 (N), at pddot = 0
+        t212 = aB2_y_h + g
+        F_lower2_y_h = -m42*(-phidd2_h*t168 - t167*t201 + t212)  # inertial force on lower2 (N), at pddot = 0
+        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t167 - t168*t212)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
+        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t169 + t170*t203)  # inertial force on lower3 (N), at pddot = 0
+        t213 = aB3_y_h + g
+        F_lower3_y_h = -m43*(-phidd3_h*t170 - t169*t203 + t213)  # inertial force on lower3 (N), at pddot = 0
+        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t169 - t170*t213)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
+        F_lower4_x_h = -m44*(aB4_x_h - phidd4_h*t171 + t172*t205)  # inertial force on lower4 (N), at pddot = 0
+        t214 = aB4_y_h + g
+        F_lower4_y_h = -m44*(-phidd4_h*t172 - t171*t205 + t214)  # inertial force on lower4 (N), at pddot = 0
+        M_lower4_h = -I44*phidd4_h - m44*(-aB4_x_h*t171 - t172*t214)  # inertial moment on lower4 about its pivot (N m), at pddot = 0
+        F_lower5_x_h = -m45*(aB5_x_h - phidd5_h*t173 + t174*t207)  # inertial force on lower5 (N), at pddot = 0
+        t215 = aB5_y_h + g
+        F_lower5_y_h = -m45*(-phidd5_h*t174 - t173*t207 + t215)  # inertial force on lower5 (N), at pddot = 0
+        M_lower5_h = -I45*phidd5_h - m45*(-aB5_x_h*t173 - t174*t215)  # inertial moment on lower5 about its pivot (N m), at pddot = 0
+        F_lower6_x_h = -m46*(aB6_x_h - phidd6_h*t175 + t176*t209)  # inertial force on lower6 (N), at pddot = 0
+        t216 = aB6_y_h + g
+        F_lower6_y_h = -m46*(-phidd6_h*t176 - t175*t209 + t216)  # inertial force on lower6 (N), at pddot = 0
+        M_lower6_h = -I46*phidd6_h - m46*(-aB6_x_h*t175 - t176*t216)  # inertial moment on lower6 about its pivot (N m), at pddot = 0
         # Eqs. 40-41
-        F_platform_x_h = -t176*t218  # inertial force on platform (N), at pddot = 0
-        F_platform_y_h = -mN*(-0.5*ca*l0*t218 + g)  # inertial force on platform (N), at pddot = 0
-        M_platform_h = g*t176  # inertial moment on platform about its pivot (N m), at pddot = 0
+        F_platform_x_h = -t158*t188  # inertial force on platform (N), at pddot = 0
+        F_platform_y_h = -mN*(-0.5*ca*l0*t188 + g)  # inertial force on platform (N), at pddot = 0
+        M_platform_h = g*t158  # inertial moment on platform about its pivot (N m), at pddot = 0
         # Eq. 43
-        Q_x_h = F_link1_y_h*sb1*t47 + F_link2_y_h*sb2*t51 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_lower4_x_h - F_lower5_x_h - F_lower6_x_h - F_platform_x_h + F_slider1_y_h*sb1*t47 + F_slider2_y_h*sb2*t51 + F_upper1_y_h*t124 + F_upper2_y_h*t127 + F_upper3_y_h*t130 + F_upper4_y_h*t133 + F_upper5_y_h*t136 + F_upper6_y_h*t139 - M_link1_h*t48 - M_link2_h*t52 - M_lower1_h*t140 - M_lower2_h*t141 - M_lower3_h*t142 - M_lower4_h*t143 - M_lower5_h*t144 - M_lower6_h*t145 - M_upper1_h*t140 - M_upper2_h*t141 - M_upper3_h*t142 - M_upper4_h*t143 - M_upper5_h*t144 - M_upper6_h*t145  # generalized force on x (N), at pddot = 0
-        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_lower4_y_h - F_lower5_y_h - F_lower6_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t146 - F_upper2_y_h*t147 - F_upper3_y_h*t148 - F_upper4_y_h*t149 - F_upper5_y_h*t150 - F_upper6_y_h*t151 - M_lower1_h*t153 - M_lower2_h*t155 - M_lower3_h*t157 - M_lower4_h*t159 - M_lower5_h*t161 - M_lower6_h*t163 - M_upper1_h*t153 - M_upper2_h*t155 - M_upper3_h*t157 - M_upper4_h*t159 - M_upper5_h*t161 - M_upper6_h*t163  # generalized force on y (N), at pddot = 0
-        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 + F_lower4_x_h*t23 - F_lower4_y_h*t20 + F_lower5_x_h*t29 - F_lower5_y_h*t26 + F_lower6_x_h*t35 - F_lower6_y_h*t32 - M_lower1_h*t164 - M_lower2_h*t165 - M_lower3_h*t166 - M_lower4_h*t167 - M_lower5_h*t168 - M_lower6_h*t169 - M_platform_h - M_upper1_h*t164 - M_upper2_h*t165 - M_upper3_h*t166 - M_upper4_h*t167 - M_upper5_h*t168 - M_upper6_h*t169  # generalized force on alpha (N m), at pddot = 0
+        Q_x_h = F_link1_y_h*sb1*t47 + F_link2_y_h*sb2*t51 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_lower4_x_h - F_lower5_x_h - F_lower6_x_h - F_platform_x_h + F_slider1_y_h*sb1*t47 + F_slider2_y_h*sb2*t51 + F_upper1_y_h*t116 + F_upper2_y_h*t117 + F_upper3_y_h*t118 + F_upper4_y_h*t119 + F_upper5_y_h*t120 + F_upper6_y_h*t121 - M_link1_h*t48 - M_link2_h*t52 - M_lower1_h*t122 - M_lower2_h*t123 - M_lower3_h*t124 - M_lower4_h*t125 - M_lower5_h*t126 - M_lower6_h*t127 - M_upper1_h*t122 - M_upper2_h*t123 - M_upper3_h*t124 - M_upper4_h*t125 - M_upper5_h*t126 - M_upper6_h*t127  # generalized force on x (N), at pddot = 0
+        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_lower4_y_h - F_lower5_y_h - F_lower6_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t128 - F_upper2_y_h*t129 - F_upper3_y_h*t130 - F_upper4_y_h*t131 - F_upper5_y_h*t132 - F_upper6_y_h*t133 - M_lower1_h*t135 - M_lower2_h*t137 - M_lower3_h*t139 - M_lower4_h*t141 - M_lower5_h*t143 - M_lower6_h*t145 - M_upper1_h*t135 - M_upper2_h*t137 - M_upper3_h*t139 - M_upper4_h*t141 - M_upper5_h*t143 - M_upper6_h*t145  # generalized force on y (N), at pddot = 0
+        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 + F_lower4_x_h*t23 - F_lower4_y_h*t20 + F_lower5_x_h*t29 - F_lower5_y_h*t26 + F_lower6_x_h*t35 - F_lower6_y_h*t32 - M_lower1_h*t146 - M_lower2_h*t147 - M_lower3_h*t148 - M_lower4_h*t149 - M_lower5_h*t150 - M_lower6_h*t151 - M_platform_h - M_upper1_h*t146 - M_upper2_h*t147 - M_upper3_h*t148 - M_upper4_h*t149 - M_upper5_h*t150 - M_upper6_h*t151  # generalized force on alpha (N m), at pddot = 0
         # Eq. 15
         J_q1_x = t50  # dq1/dx (m/m)
         J_q2_x = t54  # dq2/dx (m/m)
-        J_l1_x = -cphi1*t122 - cphi1*t123 + sphi1  # dl1/dx (m/m)
-        J_l1_y = cphi1*t152  # dl1/dy (m/m)
+        J_l1_x = -cphi1*t116 + sphi1  # dl1/dx (m/m)
+        J_l1_y = cphi1*t134  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*t125 - cphi2*t126 + sphi2  # dl2/dx (m/m)
-        J_l2_y = cphi2*t154  # dl2/dy (m/m)
+        J_l2_x = -cphi2*t117 + sphi2  # dl2/dx (m/m)
+        J_l2_y = cphi2*t136  # dl2/dy (m/m)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*t128 - cphi3*t129 + sphi3  # dl3/dx (m/m)
-        J_l3_y = cphi3*t156  # dl3/dy (m/m)
+        J_l3_x = -cphi3*t118 + sphi3  # dl3/dx (m/m)
+        J_l3_y = cphi3*t138  # dl3/dy (m/m)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        J_l4_x = -cphi4*t131 - cphi4*t132 + sphi4  # dl4/dx (m/m)
-        J_l4_y = cphi4*t158  # dl4/dy (m/m)
+        J_l4_x = -cphi4*t119 + sphi4  # dl4/dx (m/m)
+        J_l4_y = cphi4*t140  # dl4/dy (m/m)
         J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        J_l5_x = -cphi5*t134 - cphi5*t135 + sphi5  # dl5/dx (m/m)
-        J_l5_y = cphi5*t160  # dl5/dy (m/m)
+        J_l5_x = -cphi5*t120 + sphi5  # dl5/dx (m/m)
+        J_l5_y = cphi5*t142  # dl5/dy (m/m)
         J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
-        J_l6_x = -cphi6*t137 - cphi6*t138 + sphi6  # dl6/dx (m/m)
-        J_l6_y = cphi6*t162  # dl6/dy (m/m)
+        J_l6_x = -cphi6*t121 + sphi6  # dl6/dx (m/m)
+        J_l6_y = cphi6*t144  # dl6/dy (m/m)
         J_l6_a = -cphi6*t32 - sphi6*t35  # dl6/dalpha (m/rad)
         # Eqs. 43, 50 for pddot
-        t253 = tau3*w3
-        t254 = tau4*w4
-        t255 = tau5*w5
-        t256 = tau6*w6
-        t257 = tau7*w7
-        t258 = tau8*w8
-        t259 = tau1*w1
-        t260 = tau2*w2
-        Qa_x = J_l1_x*t253 + J_l2_x*t254 + J_l3_x*t255 + J_l4_x*t256 + J_l5_x*t257 + J_l6_x*t258 + J_q1_x*t259 + J_q2_x*t260  # generalized force of the actuators on x, J^T W tau (N)
-        Qa_y = J_l1_y*t253 + J_l2_y*t254 + J_l3_y*t255 + J_l4_y*t256 + J_l5_y*t257 + J_l6_y*t258 + t259 + t260  # generalized force of the actuators on y, J^T W tau (N)
-        Qa_alpha = J_l1_a*t253 + J_l2_a*t254 + J_l3_a*t255 + J_l4_a*t256 + J_l5_a*t257 + J_l6_a*t258  # generalized force of the actuators on alpha, J^T W tau (N m)
+        t217 = tau3*w3
+        t218 = tau4*w4
+        t219 = tau5*w5
+        t220 = tau6*w6
+        t221 = tau7*w7
+        t222 = tau8*w8
+        t223 = tau1*w1
+        t224 = tau2*w2
+        Qa_x = J_l1_x*t217 + J_l2_x*t218 + J_l3_x*t219 + J_l4_x*t220 + J_l5_x*t221 + J_l6_x*t222 + J_q1_x*t223 + J_q2_x*t224  # generalized force of the actuators on x, J^T W tau (N)
+        Qa_y = J_l1_y*t217 + J_l2_y*t218 + J_l3_y*t219 + J_l4_y*t220 + J_l5_y*t221 + J_l6_y*t222 + t223 + t224  # generalized force of the actuators on y, J^T W tau (N)
+        Qa_alpha = J_l1_a*t217 + J_l2_a*t218 + J_l3_a*t219 + J_l4_a*t220 + J_l5_a*t221 + J_l6_a*t222  # generalized force of the actuators on alpha, J^T W tau (N m)
         rhs_x = Fx - Q_x_h + Qa_x  # J^T W tau + Q_ext - C - G on x (N)
         rhs_y = Fy - Q_y_h + Qa_y  # J^T W tau + Q_ext - C - G on y (N)
         rhs_alpha = Mz - Q_alpha_h + Qa_alpha  # J^T W tau + Q_ext - C - G on alpha (N m)
-        t261 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
-        t262 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
-        t263 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
-        detM = Q_x_m0*t261 + Q_x_m1*t262 + Q_x_m2*t263  # det(M)
+        t225 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
+        t226 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
+        t227 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
+        detM = Q_x_m0*t225 + Q_x_m1*t226 + Q_x_m2*t227  # det(M)
         inv_detM = 1.0/detM  # 1 / det(M)
-        Minv00 = inv_detM*t261  # M^-1, entry (0, 0)
+        Minv00 = inv_detM*t225  # M^-1, entry (0, 0)
         Minv01 = inv_detM*(Q_alpha_m1*Q_x_m2 - Q_alpha_m2*Q_x_m1)  # M^-1, entry (0, 1)
         Minv02 = inv_detM*(Q_x_m1*Q_y_m2 - Q_x_m2*Q_y_m1)  # M^-1, entry (0, 2)
-        Minv10 = inv_detM*t262  # M^-1, entry (1, 0)
+        Minv10 = inv_detM*t226  # M^-1, entry (1, 0)
         Minv11 = inv_detM*(-Q_alpha_m0*Q_x_m2 + Q_alpha_m2*Q_x_m0)  # M^-1, entry (1, 1)
         Minv12 = inv_detM*(-Q_x_m0*Q_y_m2 + Q_x_m2*Q_y_m0)  # M^-1, entry (1, 2)
-        Minv20 = inv_detM*t263  # M^-1, entry (2, 0)
+        Minv20 = inv_detM*t227  # M^-1, entry (2, 0)
         Minv21 = inv_detM*(Q_alpha_m0*Q_x_m1 - Q_alpha_m1*Q_x_m0)  # M^-1, entry (2, 1)
         Minv22 = inv_detM*(Q_x_m0*Q_y_m1 - Q_x_m1*Q_y_m0)  # M^-1, entry (2, 2)
         xdd_fd = Minv00*rhs_x + Minv01*rhs_y + Minv02*rhs_alpha  # acceleration xdd from the forces (m/s^2)

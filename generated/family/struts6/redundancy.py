@@ -237,48 +237,60 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         t40 = L2*cb2
         q2 = t40 + y  # slider 2 position (m)
         # Eq. 3
-        BE1_x = -B1_x + a1x + (0.5)*d*on12 - on11*t37  # E_1 - B1 (m)
-        BE1_y = -B1_y + a1y + on11*q1 + on12*q2  # E_1 - B1 (m)
+        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
+        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
+        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
+        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
+        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
+        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
+        BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
+        BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
         t41 = 1.0/l1
         sphi1 = -BE1_x*t41  # sin(phi_1)
         cphi1 = BE1_y*t41  # cos(phi_1)
-        BE2_x = -B2_x + a2x + (0.5)*d*on22 - on21*t37  # E_2 - B2 (m)
-        BE2_y = -B2_y + a2y + on21*q1 + on22*q2  # E_2 - B2 (m)
+        BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
+        BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
         t42 = 1.0/l2
         sphi2 = -BE2_x*t42  # sin(phi_2)
         cphi2 = BE2_y*t42  # cos(phi_2)
-        BE3_x = -B3_x + a3x + (0.5)*d*on32 - on31*t37  # E_3 - B3 (m)
-        BE3_y = -B3_y + a3y + on31*q1 + on32*q2  # E_3 - B3 (m)
+        BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
+        BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
         t43 = 1.0/l3
         sphi3 = -BE3_x*t43  # sin(phi_3)
         cphi3 = BE3_y*t43  # cos(phi_3)
-        BE4_x = -B4_x + a4x + (0.5)*d*on42 - on41*t37  # E_4 - B4 (m)
-        BE4_y = -B4_y + a4y + on41*q1 + on42*q2  # E_4 - B4 (m)
+        BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
+        BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
         t44 = 1.0/l4
         sphi4 = -BE4_x*t44  # sin(phi_4)
         cphi4 = BE4_y*t44  # cos(phi_4)
-        BE5_x = -B5_x + a5x + (0.5)*d*on52 - on51*t37  # E_5 - B5 (m)
-        BE5_y = -B5_y + a5y + on51*q1 + on52*q2  # E_5 - B5 (m)
+        BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
+        BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
         t45 = 1.0/l5
         sphi5 = -BE5_x*t45  # sin(phi_5)
         cphi5 = BE5_y*t45  # cos(phi_5)
-        BE6_x = -B6_x + a6x + (0.5)*d*on62 - on61*t37  # E_6 - B6 (m)
-        BE6_y = -B6_y + a6y + on61*q1 + on62*q2  # E_6 - B6 (m)
+        BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
+        BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
@@ -315,354 +327,344 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         # Eq. 11
         t55 = t39*t52
         bd2 = t55*xd  # d beta_2/dt (rad/s)
+        # Eq. 9
+        vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
+        vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
+        vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
+        vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
+        vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
+        vE6_y = on61*qd1 + on62*qd2  # rate of E_6 (m/s)
         # Eq. 12
         t56 = sphi1*vB1_x
-        t57 = on11*qd1
-        t58 = on12*qd2
-        ld1 = cphi1*t57 + cphi1*t58 - cphi1*vB1_y + t56  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t56  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t59 = cphi1*vB1_x - sphi1*t57 - sphi1*t58 + sphi1*vB1_y
-        phid1 = t41*t59  # d phi_1/dt (rad/s)
+        t57 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
+        phid1 = t41*t57  # d phi_1/dt (rad/s)
         # Eq. 12
-        t60 = sphi2*vB2_x
-        t61 = on21*qd1
-        t62 = on22*qd2
-        ld2 = cphi2*t61 + cphi2*t62 - cphi2*vB2_y + t60  # strut 2 stretch rate (m/s)
+        t58 = sphi2*vB2_x
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t58  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t63 = cphi2*vB2_x - sphi2*t61 - sphi2*t62 + sphi2*vB2_y
-        phid2 = t42*t63  # d phi_2/dt (rad/s)
+        t59 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
+        phid2 = t42*t59  # d phi_2/dt (rad/s)
         # Eq. 12
-        t64 = sphi3*vB3_x
-        t65 = on31*qd1
-        t66 = on32*qd2
-        ld3 = cphi3*t65 + cphi3*t66 - cphi3*vB3_y + t64  # strut 3 stretch rate (m/s)
+        t60 = sphi3*vB3_x
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t60  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t67 = cphi3*vB3_x - sphi3*t65 - sphi3*t66 + sphi3*vB3_y
-        phid3 = t43*t67  # d phi_3/dt (rad/s)
+        t61 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
+        phid3 = t43*t61  # d phi_3/dt (rad/s)
         # Eq. 12
-        t68 = sphi4*vB4_x
-        t69 = on41*qd1
-        t70 = on42*qd2
-        ld4 = cphi4*t69 + cphi4*t70 - cphi4*vB4_y + t68  # strut 4 stretch rate (m/s)
+        t62 = sphi4*vB4_x
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t62  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t71 = cphi4*vB4_x - sphi4*t69 - sphi4*t70 + sphi4*vB4_y
-        phid4 = t44*t71  # d phi_4/dt (rad/s)
+        t63 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
+        phid4 = t44*t63  # d phi_4/dt (rad/s)
         # Eq. 12
-        t72 = sphi5*vB5_x
-        t73 = on51*qd1
-        t74 = on52*qd2
-        ld5 = cphi5*t73 + cphi5*t74 - cphi5*vB5_y + t72  # strut 5 stretch rate (m/s)
+        t64 = sphi5*vB5_x
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t64  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t75 = cphi5*vB5_x - sphi5*t73 - sphi5*t74 + sphi5*vB5_y
-        phid5 = t45*t75  # d phi_5/dt (rad/s)
+        t65 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
+        phid5 = t45*t65  # d phi_5/dt (rad/s)
         # Eq. 12
-        t76 = sphi6*vB6_x
-        t77 = on61*qd1
-        t78 = on62*qd2
-        ld6 = cphi6*t77 + cphi6*t78 - cphi6*vB6_y + t76  # strut 6 stretch rate (m/s)
+        t66 = sphi6*vB6_x
+        ld6 = -cphi6*vB6_y + cphi6*vE6_y + t66  # strut 6 stretch rate (m/s)
         # Eq. 13
-        t79 = cphi6*vB6_x - sphi6*t77 - sphi6*t78 + sphi6*vB6_y
-        phid6 = t46*t79  # d phi_6/dt (rad/s)
+        t67 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
+        phid6 = t46*t67  # d phi_6/dt (rad/s)
         # Eq. 15
-        t80 = sb1*t48
-        J_q1_x = -t80  # dq1/dx (m/m)
-        t81 = sb2*t52
-        J_q2_x = -t81  # dq2/dx (m/m)
-        t82 = on11*t80
-        t83 = on12*t81
-        J_l1_x = -cphi1*t82 - cphi1*t83 + sphi1  # dl1/dx (m/m)
-        t84 = on11 + on12
-        t85 = t84 - 1.0
-        J_l1_y = cphi1*t85  # dl1/dy (m/m)
+        t68 = sb1*t48
+        J_q1_x = -t68  # dq1/dx (m/m)
+        t69 = sb2*t52
+        J_q2_x = -t69  # dq2/dx (m/m)
+        t70 = on11*t68 + on12*t69
+        J_l1_x = -cphi1*t70 + sphi1  # dl1/dx (m/m)
+        t71 = on11 + on12
+        t72 = t71 - 1.0
+        J_l1_y = cphi1*t72  # dl1/dy (m/m)
         J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t86 = on21*t80
-        t87 = on22*t81
-        J_l2_x = -cphi2*t86 - cphi2*t87 + sphi2  # dl2/dx (m/m)
-        t88 = on21 + on22
-        t89 = t88 - 1.0
-        J_l2_y = cphi2*t89  # dl2/dy (m/m)
+        t73 = on21*t68 + on22*t69
+        J_l2_x = -cphi2*t73 + sphi2  # dl2/dx (m/m)
+        t74 = on21 + on22
+        t75 = t74 - 1.0
+        J_l2_y = cphi2*t75  # dl2/dy (m/m)
         J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        t90 = on31*t80
-        t91 = on32*t81
-        J_l3_x = -cphi3*t90 - cphi3*t91 + sphi3  # dl3/dx (m/m)
-        t92 = on31 + on32
-        t93 = t92 - 1.0
-        J_l3_y = cphi3*t93  # dl3/dy (m/m)
+        t76 = on31*t68 + on32*t69
+        J_l3_x = -cphi3*t76 + sphi3  # dl3/dx (m/m)
+        t77 = on31 + on32
+        t78 = t77 - 1.0
+        J_l3_y = cphi3*t78  # dl3/dy (m/m)
         J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        t94 = on41*t80
-        t95 = on42*t81
-        J_l4_x = -cphi4*t94 - cphi4*t95 + sphi4  # dl4/dx (m/m)
-        t96 = on41 + on42
-        t97 = t96 - 1.0
-        J_l4_y = cphi4*t97  # dl4/dy (m/m)
+        t79 = on41*t68 + on42*t69
+        J_l4_x = -cphi4*t79 + sphi4  # dl4/dx (m/m)
+        t80 = on41 + on42
+        t81 = t80 - 1.0
+        J_l4_y = cphi4*t81  # dl4/dy (m/m)
         J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        t98 = on51*t80
-        t99 = on52*t81
-        J_l5_x = -cphi5*t98 - cphi5*t99 + sphi5  # dl5/dx (m/m)
-        t100 = on51 + on52
-        t101 = t100 - 1.0
-        J_l5_y = cphi5*t101  # dl5/dy (m/m)
+        t82 = on51*t68 + on52*t69
+        J_l5_x = -cphi5*t82 + sphi5  # dl5/dx (m/m)
+        t83 = on51 + on52
+        t84 = t83 - 1.0
+        J_l5_y = cphi5*t84  # dl5/dy (m/m)
         J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
-        t102 = on61*t80
-        t103 = on62*t81
-        J_l6_x = -cphi6*t102 - cphi6*t103 + sphi6  # dl6/dx (m/m)
-        t104 = on61 + on62
-        t105 = t104 - 1.0
-        J_l6_y = cphi6*t105  # dl6/dy (m/m)
+        t85 = on61*t68 + on62*t69
+        J_l6_x = -cphi6*t85 + sphi6  # dl6/dx (m/m)
+        t86 = on61 + on62
+        t87 = t86 - 1.0
+        J_l6_y = cphi6*t87  # dl6/dy (m/m)
         J_l6_a = -cphi6*t32 - sphi6*t35  # dl6/dalpha (m/rad)
         # Eq. 26
-        t106 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t106 + t1*t106 + xdd  # acceleration of B1 (m/s^2)
-        t107 = -ydd
-        aB1_y = alphadd*t2 - t106*t3 - t106*t4 - t107  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t106*t6 + t106*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t106 - t106*t9 - t107  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t106*t12 + t106*t13 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t106*t15 - t106*t16 - t107  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t106*t18 + t106*t19 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t106*t21 - t106*t22 - t107  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t106*t24 + t106*t25 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t106*t27 - t106*t28 - t107  # acceleration of B5 (m/s^2)
-        aB6_x = -alphadd*t35 - t106*t30 + t106*t31 + xdd  # acceleration of B6 (m/s^2)
-        aB6_y = alphadd*t32 - t106*t33 - t106*t34 - t107  # acceleration of B6 (m/s^2)
+        t88 = (alphad*alphad)
+        aB1_x = -alphadd*t5 - t0*t88 + t1*t88 + xdd  # acceleration of B1 (m/s^2)
+        t89 = -ydd
+        aB1_y = alphadd*t2 - t3*t88 - t4*t88 - t89  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*t11 - t6*t88 + t7*t88 + xdd  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*t8 - t10*t88 - t88*t9 - t89  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*t17 - t12*t88 + t13*t88 + xdd  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*t14 - t15*t88 - t16*t88 - t89  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*t23 - t18*t88 + t19*t88 + xdd  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*t20 - t21*t88 - t22*t88 - t89  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*t29 - t24*t88 + t25*t88 + xdd  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*t26 - t27*t88 - t28*t88 - t89  # acceleration of B5 (m/s^2)
+        aB6_x = -alphadd*t35 - t30*t88 + t31*t88 + xdd  # acceleration of B6 (m/s^2)
+        aB6_y = alphadd*t32 - t33*t88 - t34*t88 - t89  # acceleration of B6 (m/s^2)
         # Eq. 29
-        t108 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t108*t36*t49 + t51*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t90 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t36*t49*t90 + t51*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(-t108*t50 + t48*yd) - bd1*xd - t107 - t80*xdd  # slider 1 acceleration (m/s^2)
+        qdd1 = -bd1*sb1*(t48*yd - t50*t90) - bd1*xd - t68*xdd - t89  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t109 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t109*t39*t53 + t55*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t91 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t39*t53*t91 + t55*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(-t109*t54 + t52*yd) - bd2*xd - t107 - t81*xdd  # slider 2 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t52*yd - t54*t91) - bd2*xd - t69*xdd - t89  # slider 2 acceleration (m/s^2)
         # Eq. 30
-        t110 = on11*qdd1
-        t111 = sphi1*t41
-        t112 = on12*qdd2
-        phidd1 = aB1_x*cphi1*t41 + aB1_y*sphi1*t41 + cphi1*phid1*t41*(-t57 - t58 + vB1_y) - phid1*t41*t56 - t110*t111 - t111*t112 - ld1*t59/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t113 = on21*qdd1
-        t114 = sphi2*t42
-        t115 = on22*qdd2
-        phidd2 = aB2_x*cphi2*t42 + aB2_y*sphi2*t42 + cphi2*phid2*t42*(-t61 - t62 + vB2_y) - phid2*t42*t60 - t113*t114 - t114*t115 - ld2*t63/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t116 = on31*qdd1
-        t117 = sphi3*t43
-        t118 = on32*qdd2
-        phidd3 = aB3_x*cphi3*t43 + aB3_y*sphi3*t43 + cphi3*phid3*t43*(-t65 - t66 + vB3_y) - phid3*t43*t64 - t116*t117 - t117*t118 - ld3*t67/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t119 = on41*qdd1
-        t120 = sphi4*t44
-        t121 = on42*qdd2
-        phidd4 = aB4_x*cphi4*t44 + aB4_y*sphi4*t44 + cphi4*phid4*t44*(-t69 - t70 + vB4_y) - phid4*t44*t68 - t119*t120 - t120*t121 - ld4*t71/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t122 = on51*qdd1
-        t123 = sphi5*t45
-        t124 = on52*qdd2
-        phidd5 = aB5_x*cphi5*t45 + aB5_y*sphi5*t45 + cphi5*phid5*t45*(-t73 - t74 + vB5_y) - phid5*t45*t72 - t122*t123 - t123*t124 - ld5*t75/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
-        t125 = on61*qdd1
-        t126 = sphi6*t46
-        t127 = on62*qdd2
-        phidd6 = aB6_x*cphi6*t46 + aB6_y*sphi6*t46 + cphi6*phid6*t46*(-t77 - t78 + vB6_y) - phid6*t46*t76 - t125*t126 - t126*t127 - ld6*t79/(l6*l6)  # d2 phi_6/dt2 (rad/s^2)
+        t92 = cphi1*t41
+        t93 = sphi1*t41
+        t94 = on11*qdd1 + on12*qdd2
+        phidd1 = aB1_x*t92 + aB1_y*t93 - phid1*t41*t56 + phid1*t92*(vB1_y - vE1_y) - t93*t94 - ld1*t57/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t95 = cphi2*t42
+        t96 = sphi2*t42
+        t97 = on21*qdd1 + on22*qdd2
+        phidd2 = aB2_x*t95 + aB2_y*t96 - phid2*t42*t58 + phid2*t95*(vB2_y - vE2_y) - t96*t97 - ld2*t59/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t98 = cphi3*t43
+        t99 = sphi3*t43
+        t100 = on31*qdd1 + on32*qdd2
+        phidd3 = aB3_x*t98 + aB3_y*t99 - phid3*t43*t60 + phid3*t98*(vB3_y - vE3_y) - t100*t99 - ld3*t61/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        t101 = cphi4*t44
+        t102 = sphi4*t44
+        t103 = on41*qdd1 + on42*qdd2
+        phidd4 = aB4_x*t101 + aB4_y*t102 + phid4*t101*(vB4_y - vE4_y) - phid4*t44*t62 - t102*t103 - ld4*t63/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t104 = cphi5*t45
+        t105 = sphi5*t45
+        t106 = on51*qdd1 + on52*qdd2
+        phidd5 = aB5_x*t104 + aB5_y*t105 + phid5*t104*(vB5_y - vE5_y) - phid5*t45*t64 - t105*t106 - ld5*t65/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
+        t107 = cphi6*t46
+        t108 = sphi6*t46
+        t109 = on61*qdd1 + on62*qdd2
+        phidd6 = aB6_x*t107 + aB6_y*t108 + phid6*t107*(vB6_y - vE6_y) - phid6*t46*t66 - t108*t109 - ld6*t67/(l6*l6)  # d2 phi_6/dt2 (rad/s^2)
+        # Eq. 31
+        aE1_y = t94  # acceleration of E_1 (m/s^2)
+        aE2_y = t97  # acceleration of E_2 (m/s^2)
+        aE3_y = t100  # acceleration of E_3 (m/s^2)
+        aE4_y = t103  # acceleration of E_4 (m/s^2)
+        aE5_y = t106  # acceleration of E_5 (m/s^2)
+        aE6_y = t109  # acceleration of E_6 (m/s^2)
         # Eqs. 32-33
-        t128 = g + qdd1
-        F_slider1_y = -m11*t128  # inertial force on slider1 (N)
-        t129 = g + qdd2
-        F_slider2_y = -m12*t129  # inertial force on slider2 (N)
+        t110 = g + qdd1
+        F_slider1_y = -m11*t110  # inertial force on slider1 (N)
+        t111 = g + qdd2
+        F_slider2_y = -m12*t111  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t130 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t38 + bdd1*t130 + t128)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t128*t130  # inertial moment on link1 about its pivot (N m)
-        t131 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t40 + bdd2*t131 + t129)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t129*t131  # inertial moment on link2 about its pivot (N m)
+        t112 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t38 + bdd1*t112 + t110)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t110*t112  # inertial moment on link1 about its pivot (N m)
+        t113 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t40 + bdd2*t113 + t111)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t111*t113  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t132 = t110 + t112
-        t133 = g + t132
-        t134 = (0.5)*l11
-        t135 = (phid1*phid1)
-        t136 = cphi1*t135
-        t137 = phidd1*sphi1
-        t138 = t134*t136 + t134*t137
-        F_upper1_y = -m31*(t133 + t138)  # inertial force on upper1 (N)
-        t139 = sphi1*t134
-        M_upper1 = -I31*phidd1 - m31*t133*t139  # inertial moment on upper1 about its pivot (N m)
-        t140 = t113 + t115
-        t141 = g + t140
-        t142 = (0.5)*l21
-        t143 = (phid2*phid2)
-        t144 = cphi2*t143
-        t145 = phidd2*sphi2
-        t146 = t142*t144 + t142*t145
-        F_upper2_y = -m32*(t141 + t146)  # inertial force on upper2 (N)
-        t147 = sphi2*t142
-        M_upper2 = -I32*phidd2 - m32*t141*t147  # inertial moment on upper2 about its pivot (N m)
-        t148 = t116 + t118
-        t149 = g + t148
-        t150 = (0.5)*l31
-        t151 = (phid3*phid3)
-        t152 = cphi3*t151
-        t153 = phidd3*sphi3
+        t114 = aE1_y + g
+        t115 = (0.5)*l11
+        t116 = (phid1*phid1)
+        t117 = cphi1*t116
+        t118 = phidd1*sphi1
+        t119 = t115*t117 + t115*t118
+        F_upper1_y = -m31*(t114 + t119)  # inertial force on upper1 (N)
+        t120 = sphi1*t115
+        M_upper1 = -I31*phidd1 - m31*t114*t120  # inertial moment on upper1 about its pivot (N m)
+        t121 = aE2_y + g
+        t122 = (0.5)*l21
+        t123 = (phid2*phid2)
+        t124 = cphi2*t123
+        t125 = phidd2*sphi2
+        t126 = t122*t124 + t122*t125
+        F_upper2_y = -m32*(t121 + t126)  # inertial force on upper2 (N)
+        t127 = sphi2*t122
+        M_upper2 = -I32*phidd2 - m32*t121*t127  # inertial moment on upper2 about its pivot (N m)
+        t128 = aE3_y + g
+        t129 = (0.5)*l31
+        t130 = (phid3*phid3)
+        t131 = cphi3*t130
+        t132 = phidd3*sphi3
+        t133 = t129*t131 + t129*t132
+        F_upper3_y = -m33*(t128 + t133)  # inertial force on upper3 (N)
+        t134 = sphi3*t129
+        M_upper3 = -I33*phidd3 - m33*t128*t134  # inertial moment on upper3 about its pivot (N m)
+        t135 = aE4_y + g
+        t136 = (0.5)*l41
+        t137 = (phid4*phid4)
+        t138 = cphi4*t137
+        t139 = phidd4*sphi4
+        t140 = t136*t138 + t136*t139
+        F_upper4_y = -m34*(t135 + t140)  # inertial force on upper4 (N)
+        t141 = sphi4*t136
+        M_upper4 = -I34*phidd4 - m34*t135*t141  # inertial moment on upper4 about its pivot (N m)
+        t142 = aE5_y + g
+        t143 = (0.5)*l51
+        t144 = (phid5*phid5)
+        t145 = cphi5*t144
+        t146 = phidd5*sphi5
+        t147 = t143*t145 + t143*t146
+        F_upper5_y = -m35*(t142 + t147)  # inertial force on upper5 (N)
+        t148 = sphi5*t143
+        M_upper5 = -I35*phidd5 - m35*t142*t148  # inertial moment on upper5 about its pivot (N m)
+        t149 = aE6_y + g
+        t150 = (0.5)*l61
+        t151 = (phid6*phid6)
+        t152 = cphi6*t151
+        t153 = phidd6*sphi6
         t154 = t150*t152 + t150*t153
-        F_upper3_y = -m33*(t149 + t154)  # inertial force on upper3 (N)
-        t155 = sphi3*t150
-        M_upper3 = -I33*phidd3 - m33*t149*t155  # inertial moment on upper3 about its pivot (N m)
-        t156 = t119 + t121
-        t157 = g + t156
-        t158 = (0.5)*l41
-        t159 = (phid4*phid4)
-        t160 = cphi4*t159
-        t161 = phidd4*sphi4
-        t162 = t158*t160 + t158*t161
-        F_upper4_y = -m34*(t157 + t162)  # inertial force on upper4 (N)
-        t163 = sphi4*t158
-        M_upper4 = -I34*phidd4 - m34*t157*t163  # inertial moment on upper4 about its pivot (N m)
-        t164 = t122 + t124
-        t165 = g + t164
-        t166 = (0.5)*l51
-        t167 = (phid5*phid5)
-        t168 = cphi5*t167
-        t169 = phidd5*sphi5
-        t170 = t166*t168 + t166*t169
-        F_upper5_y = -m35*(t165 + t170)  # inertial force on upper5 (N)
-        t171 = sphi5*t166
-        M_upper5 = -I35*phidd5 - m35*t165*t171  # inertial moment on upper5 about its pivot (N m)
-        t172 = t125 + t127
-        t173 = g + t172
-        t174 = (0.5)*l61
-        t175 = (phid6*phid6)
-        t176 = cphi6*t175
-        t177 = phidd6*sphi6
-        t178 = t174*t176 + t174*t177
-        F_upper6_y = -m36*(t173 + t178)  # inertial force on upper6 (N)
-        t179 = sphi6*t174
-        M_upper6 = -I36*phidd6 - m36*t173*t179  # inertial moment on upper6 about its pivot (N m)
+        F_upper6_y = -m36*(t149 + t154)  # inertial force on upper6 (N)
+        t155 = sphi6*t150
+        M_upper6 = -I36*phidd6 - m36*t149*t155  # inertial moment on upper6 about its pivot (N m)
         # Eqs. 38-39
-        t180 = (0.5)*l12
-        t181 = sphi1*t180
-        t182 = cphi1*t180
-        t183 = aB1_x - phidd1*t182 + t135*t181
-        F_lower1_x = -m41*t183  # inertial force on lower1 (N)
-        t184 = t136*t180
-        t185 = t137*t180
-        t186 = aB1_y + g
-        F_lower1_y = -m41*(-t184 - t185 + t186)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t182 - t181*t186)  # inertial moment on lower1 about its pivot (N m)
-        t187 = (0.5)*l22
-        t188 = sphi2*t187
-        t189 = cphi2*t187
-        t190 = aB2_x - phidd2*t189 + t143*t188
-        F_lower2_x = -m42*t190  # inertial force on lower2 (N)
-        t191 = t144*t187
-        t192 = t145*t187
-        t193 = aB2_y + g
-        F_lower2_y = -m42*(-t191 - t192 + t193)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t189 - t188*t193)  # inertial moment on lower2 about its pivot (N m)
-        t194 = (0.5)*l32
-        t195 = sphi3*t194
-        t196 = cphi3*t194
-        t197 = aB3_x - phidd3*t196 + t151*t195
-        F_lower3_x = -m43*t197  # inertial force on lower3 (N)
-        t198 = t152*t194
-        t199 = t153*t194
-        t200 = aB3_y + g
-        F_lower3_y = -m43*(-t198 - t199 + t200)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t196 - t195*t200)  # inertial moment on lower3 about its pivot (N m)
-        t201 = (0.5)*l42
-        t202 = sphi4*t201
-        t203 = cphi4*t201
-        t204 = aB4_x - phidd4*t203 + t159*t202
-        F_lower4_x = -m44*t204  # inertial force on lower4 (N)
-        t205 = t160*t201
-        t206 = t161*t201
-        t207 = aB4_y + g
-        F_lower4_y = -m44*(-t205 - t206 + t207)  # inertial force on lower4 (N)
-        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t203 - t202*t207)  # inertial moment on lower4 about its pivot (N m)
-        t208 = (0.5)*l52
-        t209 = sphi5*t208
-        t210 = cphi5*t208
-        t211 = aB5_x - phidd5*t210 + t167*t209
-        F_lower5_x = -m45*t211  # inertial force on lower5 (N)
-        t212 = t168*t208
-        t213 = t169*t208
-        t214 = aB5_y + g
-        F_lower5_y = -m45*(-t212 - t213 + t214)  # inertial force on lower5 (N)
-        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t210 - t209*t214)  # inertial moment on lower5 about its pivot (N m)
-        t215 = (0.5)*l62
-        t216 = sphi6*t215
-        t217 = cphi6*t215
-        t218 = aB6_x - phidd6*t217 + t175*t216
-        F_lower6_x = -m46*t218  # inertial force on lower6 (N)
-        t219 = t176*t215
-        t220 = t177*t215
-        t221 = aB6_y + g
-        F_lower6_y = -m46*(-t219 - t220 + t221)  # inertial force on lower6 (N)
-        M_lower6 = -I46*phidd6 - m46*(-aB6_x*t217 - t216*t221)  # inertial moment on lower6 about its pivot (N m)
+        t156 = (0.5)*l12
+        t157 = sphi1*t156
+        t158 = cphi1*t156
+        t159 = aB1_x - phidd1*t158 + t116*t157
+        F_lower1_x = -m41*t159  # inertial force on lower1 (N)
+        t160 = t117*t156
+        t161 = t118*t156
+        t162 = aB1_y + g
+        F_lower1_y = -m41*(-t160 - t161 + t162)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t158 - t157*t162)  # inertial moment on lower1 about its pivot (N m)
+        t163 = (0.5)*l22
+        t164 = sphi2*t163
+        t165 = cphi2*t163
+        t166 = aB2_x - phidd2*t165 + t123*t164
+        F_lower2_x = -m42*t166  # inertial force on lower2 (N)
+        t167 = t124*t163
+        t168 = t125*t163
+        t169 = aB2_y + g
+        F_lower2_y = -m42*(-t167 - t168 + t169)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t165 - t164*t169)  # inertial moment on lower2 about its pivot (N m)
+        t170 = (0.5)*l32
+        t171 = sphi3*t170
+        t172 = cphi3*t170
+        t173 = aB3_x - phidd3*t172 + t130*t171
+        F_lower3_x = -m43*t173  # inertial force on lower3 (N)
+        t174 = t131*t170
+        t175 = t132*t170
+        t176 = aB3_y + g
+        F_lower3_y = -m43*(-t174 - t175 + t176)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t172 - t171*t176)  # inertial moment on lower3 about its pivot (N m)
+        t177 = (0.5)*l42
+        t178 = sphi4*t177
+        t179 = cphi4*t177
+        t180 = aB4_x - phidd4*t179 + t137*t178
+        F_lower4_x = -m44*t180  # inertial force on lower4 (N)
+        t181 = t138*t177
+        t182 = t139*t177
+        t183 = aB4_y + g
+        F_lower4_y = -m44*(-t181 - t182 + t183)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t179 - t178*t183)  # inertial moment on lower4 about its pivot (N m)
+        t184 = (0.5)*l52
+        t185 = sphi5*t184
+        t186 = cphi5*t184
+        t187 = aB5_x - phidd5*t186 + t144*t185
+        F_lower5_x = -m45*t187  # inertial force on lower5 (N)
+        t188 = t145*t184
+        t189 = t146*t184
+        t190 = aB5_y + g
+        F_lower5_y = -m45*(-t188 - t189 + t190)  # inertial force on lower5 (N)
+        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t186 - t185*t190)  # inertial moment on lower5 about its pivot (N m)
+        t191 = (0.5)*l62
+        t192 = sphi6*t191
+        t193 = cphi6*t191
+        t194 = aB6_x - phidd6*t193 + t151*t192
+        F_lower6_x = -m46*t194  # inertial force on lower6 (N)
+        t195 = t152*t191
+        t196 = t153*t191
+        t197 = aB6_y + g
+        F_lower6_y = -m46*(-t195 - t196 + t197)  # inertial force on lower6 (N)
+        M_lower6 = -I46*phidd6 - m46*(-aB6_x*t193 - t192*t197)  # inertial moment on lower6 about its pivot (N m)
         # Eqs. 40-41
-        t222 = (0.5)*l0
-        t223 = sa*t222
-        t224 = ca*t222
-        F_platform_x = -mN*(-alphadd*t224 + t106*t223 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t223 + g - t106*t224 - t107)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t223*(g + ydd) - t224*xdd)  # inertial moment on platform about its pivot (N m)
+        t198 = (0.5)*l0
+        t199 = sa*t198
+        t200 = ca*t198
+        F_platform_x = -mN*(-alphadd*t200 + t199*t88 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t199 + g - t200*t88 - t89)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t199*(g + ydd) - t200*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t225 = t41*(cphi1 + sphi1*t82 + sphi1*t83)
-        t226 = t42*(cphi2 + sphi2*t86 + sphi2*t87)
-        t227 = t43*(cphi3 + sphi3*t90 + sphi3*t91)
-        t228 = t44*(cphi4 + sphi4*t94 + sphi4*t95)
-        t229 = t45*(cphi5 + sphi5*t98 + sphi5*t99)
-        t230 = t46*(cphi6 + sphi6*t102 + sphi6*t103)
-        Q_x = F_link1_y*sb1*t48 + F_link2_y*sb2*t52 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_lower6_x - F_platform_x + F_slider1_y*sb1*t48 + F_slider2_y*sb2*t52 + F_upper1_y*(t82 + t83) + F_upper2_y*(t86 + t87) + F_upper3_y*(t90 + t91) + F_upper4_y*(t94 + t95) + F_upper5_y*(t98 + t99) + F_upper6_y*(t102 + t103) - M_link1*t51 - M_link2*t55 - M_lower1*t225 - M_lower2*t226 - M_lower3*t227 - M_lower4*t228 - M_lower5*t229 - M_lower6*t230 - M_upper1*t225 - M_upper2*t226 - M_upper3*t227 - M_upper4*t228 - M_upper5*t229 - M_upper6*t230  # generalized force on x (N)
-        t231 = -t111*t85
-        t232 = -t114*t89
-        t233 = -t117*t93
-        t234 = -t120*t97
-        t235 = -t101*t123
-        t236 = -t105*t126
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_lower6_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t84 - F_upper2_y*t88 - F_upper3_y*t92 - F_upper4_y*t96 - F_upper5_y*t100 - F_upper6_y*t104 - M_lower1*t231 - M_lower2*t232 - M_lower3*t233 - M_lower4*t234 - M_lower5*t235 - M_lower6*t236 - M_upper1*t231 - M_upper2*t232 - M_upper3*t233 - M_upper4*t234 - M_upper5*t235 - M_upper6*t236  # generalized force on y (N)
-        t237 = t41*(-cphi1*t5 + sphi1*t2)
-        t238 = t42*(-cphi2*t11 + sphi2*t8)
-        t239 = t43*(-cphi3*t17 + sphi3*t14)
-        t240 = t44*(-cphi4*t23 + sphi4*t20)
-        t241 = t45*(-cphi5*t29 + sphi5*t26)
-        t242 = t46*(-cphi6*t35 + sphi6*t32)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 + F_lower6_x*t35 - F_lower6_y*t32 - M_lower1*t237 - M_lower2*t238 - M_lower3*t239 - M_lower4*t240 - M_lower5*t241 - M_lower6*t242 - M_platform - M_upper1*t237 - M_upper2*t238 - M_upper3*t239 - M_upper4*t240 - M_upper5*t241 - M_upper6*t242  # generalized force on alpha (N m)
+        t201 = t41*(cphi1 + sphi1*t70)
+        t202 = t42*(cphi2 + sphi2*t73)
+        t203 = t43*(cphi3 + sphi3*t76)
+        t204 = t44*(cphi4 + sphi4*t79)
+        t205 = t45*(cphi5 + sphi5*t82)
+        t206 = t46*(cphi6 + sphi6*t85)
+        Q_x = F_link1_y*sb1*t48 + F_link2_y*sb2*t52 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_lower6_x - F_platform_x + F_slider1_y*sb1*t48 + F_slider2_y*sb2*t52 + F_upper1_y*t70 + F_upper2_y*t73 + F_upper3_y*t76 + F_upper4_y*t79 + F_upper5_y*t82 + F_upper6_y*t85 - M_link1*t51 - M_link2*t55 - M_lower1*t201 - M_lower2*t202 - M_lower3*t203 - M_lower4*t204 - M_lower5*t205 - M_lower6*t206 - M_upper1*t201 - M_upper2*t202 - M_upper3*t203 - M_upper4*t204 - M_upper5*t205 - M_upper6*t206  # generalized force on x (N)
+        t207 = -t72*t93
+        t208 = -t75*t96
+        t209 = -t78*t99
+        t210 = -t102*t81
+        t211 = -t105*t84
+        t212 = -t108*t87
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_lower6_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t71 - F_upper2_y*t74 - F_upper3_y*t77 - F_upper4_y*t80 - F_upper5_y*t83 - F_upper6_y*t86 - M_lower1*t207 - M_lower2*t208 - M_lower3*t209 - M_lower4*t210 - M_lower5*t211 - M_lower6*t212 - M_upper1*t207 - M_upper2*t208 - M_upper3*t209 - M_upper4*t210 - M_upper5*t211 - M_upper6*t212  # generalized force on y (N)
+        t213 = t41*(-cphi1*t5 + sphi1*t2)
+        t214 = t42*(-cphi2*t11 + sphi2*t8)
+        t215 = t43*(-cphi3*t17 + sphi3*t14)
+        t216 = t44*(-cphi4*t23 + sphi4*t20)
+        t217 = t45*(-cphi5*t29 + sphi5*t26)
+        t218 = t46*(-cphi6*t35 + sphi6*t32)
+        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 + F_lower6_x*t35 - F_lower6_y*t32 - M_lower1*t213 - M_lower2*t214 - M_lower3*t215 - M_lower4*t216 - M_lower5*t217 - M_lower6*t218 - M_platform - M_upper1*t213 - M_upper2*t214 - M_upper3*t215 - M_upper4*t216 - M_upper5*t217 - M_upper6*t218  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_l4_x*J_l4_x)*w6 + (J_l5_x*J_l5_x)*w7 + (J_l6_x*J_l6_x)*w8 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t243 = J_l1_x*w3
-        t244 = J_l2_x*w4
-        t245 = J_l3_x*w5
-        t246 = J_l4_x*w6
-        t247 = J_l5_x*w7
-        t248 = J_l6_x*w8
-        N01 = J_l1_y*t243 + J_l2_y*t244 + J_l3_y*t245 + J_l4_y*t246 + J_l5_y*t247 + J_l6_y*t248 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t243 + J_l2_a*t244 + J_l3_a*t245 + J_l4_a*t246 + J_l5_a*t247 + J_l6_a*t248  # J_a^T J_a, entry (0, 2)
+        t219 = J_l1_x*w3
+        t220 = J_l2_x*w4
+        t221 = J_l3_x*w5
+        t222 = J_l4_x*w6
+        t223 = J_l5_x*w7
+        t224 = J_l6_x*w8
+        N01 = J_l1_y*t219 + J_l2_y*t220 + J_l3_y*t221 + J_l4_y*t222 + J_l5_y*t223 + J_l6_y*t224 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t219 + J_l2_a*t220 + J_l3_a*t221 + J_l4_a*t222 + J_l5_a*t223 + J_l6_a*t224  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + (J_l4_y*J_l4_y)*w6 + (J_l5_y*J_l5_y)*w7 + (J_l6_y*J_l6_y)*w8 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t249 = J_l1_a*w3
-        t250 = J_l2_a*w4
-        t251 = J_l3_a*w5
-        t252 = J_l4_a*w6
-        t253 = J_l5_a*w7
-        t254 = J_l6_a*w8
-        N12 = J_l1_y*t249 + J_l2_y*t250 + J_l3_y*t251 + J_l4_y*t252 + J_l5_y*t253 + J_l6_y*t254  # J_a^T J_a, entry (1, 2)
-        t255 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7 + (J_l6_a*J_l6_a)*w8
-        N22 = t255  # J_a^T J_a, entry (2, 2)
-        t256 = (N12*N12)
-        t257 = N11*N22 - t256
-        t258 = -N01*N22 + N02*N12
-        t259 = N01*N12 - N02*N11
-        detN = N00*t257 + N01*t258 + N02*t259  # det(J_a^T J_a)
+        t225 = J_l1_a*w3
+        t226 = J_l2_a*w4
+        t227 = J_l3_a*w5
+        t228 = J_l4_a*w6
+        t229 = J_l5_a*w7
+        t230 = J_l6_a*w8
+        N12 = J_l1_y*t225 + J_l2_y*t226 + J_l3_y*t227 + J_l4_y*t228 + J_l5_y*t229 + J_l6_y*t230  # J_a^T J_a, entry (1, 2)
+        t231 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7 + (J_l6_a*J_l6_a)*w8
+        N22 = t231  # J_a^T J_a, entry (2, 2)
+        t232 = (N12*N12)
+        t233 = N11*N22 - t232
+        t234 = -N01*N22 + N02*N12
+        t235 = N01*N12 - N02*N11
+        detN = N00*t233 + N01*t234 + N02*t235  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t257  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t258  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t259  # (J_a^T J_a)^-1, entry (0, 2)
-        t260 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t260)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t233  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t234  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t235  # (J_a^T J_a)^-1, entry (0, 2)
+        t236 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t236)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t261 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t261)  # (J_a^T J_a)^-1, entry (2, 2)
-        t262 = -Fx + Q_x
-        t263 = -Fy + Q_y
-        t264 = -Mz + Q_alpha
-        lam0 = Ninv00*t262 + Ninv01*t263 + Ninv02*t264  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t262 + Ninv11*t263 + Ninv12*t264  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t262 + Ninv12*t263 + Ninv22*t264  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t237 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t237)  # (J_a^T J_a)^-1, entry (2, 2)
+        t238 = -Fx + Q_x
+        t239 = -Fy + Q_y
+        t240 = -Mz + Q_alpha
+        lam0 = Ninv00*t238 + Ninv01*t239 + Ninv02*t240  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t238 + Ninv11*t239 + Ninv12*t240  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t238 + Ninv12*t239 + Ninv22*t240  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
@@ -671,74 +673,74 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         tau6 = w6*(J_l4_a*lam2 + J_l4_x*lam0 + J_l4_y*lam1)  # force of actuator l4 (N)
         tau7 = w7*(J_l5_a*lam2 + J_l5_x*lam0 + J_l5_y*lam1)  # force of actuator l5 (N)
         tau8 = w8*(J_l6_a*lam2 + J_l6_x*lam0 + J_l6_y*lam1)  # force of actuator l6 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t256 + 2.0*t260 + 2.0*t261)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t232 + 2.0*t236 + 2.0*t237)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 46
-        a_upper1_x = cphi1*phidd1*t134 - t135*t139  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = t132 + t138  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_x = cphi1*phidd1*t115 - t116*t120  # acceleration of the centre of upper part 1 (m/s^2)
+        a_upper1_y = aE1_y + t119  # acceleration of the centre of upper part 1 (m/s^2)
         # Eq. 47
-        a_lower1_x = t183  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t184 - t185  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_x = t159  # acceleration of the centre of lower part 1 (m/s^2)
+        a_lower1_y = aB1_y - t160 - t161  # acceleration of the centre of lower part 1 (m/s^2)
         # Eq. 45
         fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
         fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
         # Eq. 48
-        t265 = 1.0/k
-        uJ1 = t265*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
+        t241 = 1.0/k
+        uJ1 = t241*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 46
-        a_upper2_x = cphi2*phidd2*t142 - t143*t147  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = t140 + t146  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_x = cphi2*phidd2*t122 - t123*t127  # acceleration of the centre of upper part 2 (m/s^2)
+        a_upper2_y = aE2_y + t126  # acceleration of the centre of upper part 2 (m/s^2)
         # Eq. 47
-        a_lower2_x = t190  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t191 - t192  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_x = t166  # acceleration of the centre of lower part 2 (m/s^2)
+        a_lower2_y = aB2_y - t167 - t168  # acceleration of the centre of lower part 2 (m/s^2)
         # Eq. 45
         fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
         fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
         # Eq. 48
-        uJ2 = t265*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t241*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 46
-        a_upper3_x = cphi3*phidd3*t150 - t151*t155  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = t148 + t154  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_x = cphi3*phidd3*t129 - t130*t134  # acceleration of the centre of upper part 3 (m/s^2)
+        a_upper3_y = aE3_y + t133  # acceleration of the centre of upper part 3 (m/s^2)
         # Eq. 47
-        a_lower3_x = t197  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - t198 - t199  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_x = t173  # acceleration of the centre of lower part 3 (m/s^2)
+        a_lower3_y = aB3_y - t174 - t175  # acceleration of the centre of lower part 3 (m/s^2)
         # Eq. 45
         fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
         fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
         # Eq. 48
-        uJ3 = t265*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t241*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 46
-        a_upper4_x = cphi4*phidd4*t158 - t159*t163  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = t156 + t162  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_x = cphi4*phidd4*t136 - t137*t141  # acceleration of the centre of upper part 4 (m/s^2)
+        a_upper4_y = aE4_y + t140  # acceleration of the centre of upper part 4 (m/s^2)
         # Eq. 47
-        a_lower4_x = t204  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - t205 - t206  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_x = t180  # acceleration of the centre of lower part 4 (m/s^2)
+        a_lower4_y = aB4_y - t181 - t182  # acceleration of the centre of lower part 4 (m/s^2)
         # Eq. 45
         fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
         fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
         # Eq. 48
-        uJ4 = t265*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        uJ4 = t241*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 46
-        a_upper5_x = cphi5*phidd5*t166 - t167*t171  # acceleration of the centre of upper part 5 (m/s^2)
-        a_upper5_y = t164 + t170  # acceleration of the centre of upper part 5 (m/s^2)
+        a_upper5_x = cphi5*phidd5*t143 - t144*t148  # acceleration of the centre of upper part 5 (m/s^2)
+        a_upper5_y = aE5_y + t147  # acceleration of the centre of upper part 5 (m/s^2)
         # Eq. 47
-        a_lower5_x = t211  # acceleration of the centre of lower part 5 (m/s^2)
-        a_lower5_y = aB5_y - t212 - t213  # acceleration of the centre of lower part 5 (m/s^2)
+        a_lower5_x = t187  # acceleration of the centre of lower part 5 (m/s^2)
+        a_lower5_y = aB5_y - t188 - t189  # acceleration of the centre of lower part 5 (m/s^2)
         # Eq. 45
         fs_upper5 = m35*(a_upper5_x*sphi5 + cphi5*(-a_upper5_y - g))  # m35 s_5.(g - a_u) (N)
         fs_lower5 = m45*(a_lower5_x*sphi5 + cphi5*(-a_lower5_y - g))  # m45 s_5.(g - a_l) (N)
         # Eq. 48
-        uJ5 = t265*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
+        uJ5 = t241*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
         # Eq. 46
-        a_upper6_x = cphi6*phidd6*t174 - t175*t179  # acceleration of the centre of upper part 6 (m/s^2)
-        a_upper6_y = t172 + t178  # acceleration of the centre of upper part 6 (m/s^2)
+        a_upper6_x = cphi6*phidd6*t150 - t151*t155  # acceleration of the centre of upper part 6 (m/s^2)
+        a_upper6_y = aE6_y + t154  # acceleration of the centre of upper part 6 (m/s^2)
         # Eq. 47
-        a_lower6_x = t218  # acceleration of the centre of lower part 6 (m/s^2)
-        a_lower6_y = aB6_y - t219 - t220  # acceleration of the centre of lower part 6 (m/s^2)
+        a_lower6_x = t194  # acceleration of the centre of lower part 6 (m/s^2)
+        a_lower6_y = aB6_y - t195 - t196  # acceleration of the centre of lower part 6 (m/s^2)
         # Eq. 45
         fs_upper6 = m36*(a_upper6_x*sphi6 + cphi6*(-a_upper6_y - g))  # m36 s_6.(g - a_u) (N)
         fs_lower6 = m46*(a_lower6_x*sphi6 + cphi6*(-a_lower6_y - g))  # m46 s_6.(g - a_l) (N)
         # Eq. 48
-        uJ6 = t265*(-fs_lower6 - fs_upper6)  # deformation of joint 6 (m)
+        uJ6 = t241*(-fs_lower6 - fs_upper6)  # deformation of joint 6 (m)
         # null space
         JNinv_q1_0 = J_q1_x*Ninv00 + Ninv01  # (J N^-1)[q1, 0]
         JNinv_q1_1 = J_q1_x*Ninv01 + Ninv11  # (J N^-1)[q1, 1]
@@ -801,24 +803,24 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         P_l5_l6 = -w7*w8*(JNinv_l5_0*J_l6_x + JNinv_l5_1*J_l6_y + JNinv_l5_2*J_l6_a)  # projector onto null(J_a^T), entry (l5, l6)
         P_l6_l6 = -(w8*w8)*(JNinv_l6_0*J_l6_x + JNinv_l6_1*J_l6_y + JNinv_l6_2*J_l6_a) + w8  # projector onto null(J_a^T), entry (l6, l6)
         # Eq. 49
-        t266 = 1.0/t255
-        t267 = 1.0/(E0*SA)
-        t268 = t266*t267
-        b_l1 = -l1*t249*t268  # d d_alpha / d tau_l1 (rad/N)
-        b_l2 = -l2*t250*t268  # d d_alpha / d tau_l2 (rad/N)
-        b_l3 = -l3*t251*t268  # d d_alpha / d tau_l3 (rad/N)
-        b_l4 = -l4*t252*t268  # d d_alpha / d tau_l4 (rad/N)
-        b_l5 = -l5*t253*t268  # d d_alpha / d tau_l5 (rad/N)
-        b_l6 = -l6*t254*t268  # d d_alpha / d tau_l6 (rad/N)
+        t242 = 1.0/t231
+        t243 = 1.0/(E0*SA)
+        t244 = t242*t243
+        b_l1 = -l1*t225*t244  # d d_alpha / d tau_l1 (rad/N)
+        b_l2 = -l2*t226*t244  # d d_alpha / d tau_l2 (rad/N)
+        b_l3 = -l3*t227*t244  # d d_alpha / d tau_l3 (rad/N)
+        b_l4 = -l4*t228*t244  # d d_alpha / d tau_l4 (rad/N)
+        b_l5 = -l5*t229*t244  # d d_alpha / d tau_l5 (rad/N)
+        b_l6 = -l6*t230*t244  # d d_alpha / d tau_l6 (rad/N)
         # Eq. 45
-        u0_1 = t267*(fs_lower1*t180 - fs_upper1*t134)  # axial deformation of strut 1 at tau = 0 (m)
-        u0_2 = t267*(fs_lower2*t187 - fs_upper2*t142)  # axial deformation of strut 2 at tau = 0 (m)
-        u0_3 = t267*(fs_lower3*t194 - fs_upper3*t150)  # axial deformation of strut 3 at tau = 0 (m)
-        u0_4 = t267*(fs_lower4*t201 - fs_upper4*t158)  # axial deformation of strut 4 at tau = 0 (m)
-        u0_5 = t267*(fs_lower5*t208 - fs_upper5*t166)  # axial deformation of strut 5 at tau = 0 (m)
-        u0_6 = t267*(fs_lower6*t215 - fs_upper6*t174)  # axial deformation of strut 6 at tau = 0 (m)
+        u0_1 = t243*(fs_lower1*t156 - fs_upper1*t115)  # axial deformation of strut 1 at tau = 0 (m)
+        u0_2 = t243*(fs_lower2*t163 - fs_upper2*t122)  # axial deformation of strut 2 at tau = 0 (m)
+        u0_3 = t243*(fs_lower3*t170 - fs_upper3*t129)  # axial deformation of strut 3 at tau = 0 (m)
+        u0_4 = t243*(fs_lower4*t177 - fs_upper4*t136)  # axial deformation of strut 4 at tau = 0 (m)
+        u0_5 = t243*(fs_lower5*t184 - fs_upper5*t143)  # axial deformation of strut 5 at tau = 0 (m)
+        u0_6 = t243*(fs_lower6*t191 - fs_upper6*t150)  # axial deformation of strut 6 at tau = 0 (m)
         # Eq. 49
-        a0 = t266*(t249*(u0_1 + uJ1) + t250*(u0_2 + uJ2) + t251*(u0_3 + uJ3) + t252*(u0_4 + uJ4) + t253*(u0_5 + uJ5) + t254*(u0_6 + uJ6))  # angular deformation of the platform at tau = 0 (rad)
+        a0 = t242*(t225*(u0_1 + uJ1) + t226*(u0_2 + uJ2) + t227*(u0_3 + uJ3) + t228*(u0_4 + uJ4) + t229*(u0_5 + uJ5) + t230*(u0_6 + uJ6))  # angular deformation of the platform at tau = 0 (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2

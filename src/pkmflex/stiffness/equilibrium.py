@@ -7,8 +7,10 @@ first-order elongation row ``a_e`` in ``z = (dx, dy, d_alpha, s_1, s_2)`` and it
 
     sum_e a_e f_e = (g, 0, 0),      a_e . z = c_e f_e,       g = Q_ext - Q,
 
-a symmetric linear system in ``(z, f)`` of 5 + m unknowns (m elements present: a drive only on
-an actuated slider, a strut only when actuated; the links always), solved by LU per sample.
+a symmetric linear system in ``(z, f)`` (elements present: a drive only on an actuated
+slider, a strut only when actuated; the links always). Per sample the compliant elements
+condense into a 5 x 5 stiffness and the rigid ones stay as constraints, a system of at most 9
+unknowns solved by Gaussian elimination with partial pivoting (compiled).
 On the paper's layout it is the closed form of :mod:`pkmflex.generated.stiffness` (tested).
 The actuator forces are the tensions' opposites (``tau = -f``, positive pushing a slider up, a
 strut longer), the link forces the links' tensions, the slider deviations ``s``.
@@ -17,6 +19,7 @@ strut longer), the link forces the links' tensions, the slider deviations ``s``.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 #: The entries of z: the platform's displacement, then the sliders' deviations.
 Z = ("dx", "dy", "d_alpha", "s1", "s2")
@@ -47,29 +50,101 @@ def solve(rows, compliance, active, loads):
     """
     keep = present(active)
     S = rows.shape[1]
-    A = rows.T.reshape(S, -1, len(Z))[:, keep]  # (S, m, 5)
-    c = compliance.T[:, keep]  # (S, m)
-    m, K = A.shape[1], loads.shape[2]
-    system = np.zeros((S, 5 + m, 5 + m))
-    system[:, :5, 5:] = np.swapaxes(A, 1, 2)
-    system[:, 5:, :5] = A
-    system[:, 5:, 5:] = -c[:, :, None] * np.eye(m)
-    rhs = np.zeros((S, 5 + m, K))
-    rhs[:, :3] = loads
-    x = np.full((S, 5 + m, K), np.nan)
-    ok = np.isfinite(system).all(axis=(1, 2)) & np.isfinite(rhs).all(axis=(1, 2))
-    with np.errstate(all="ignore"):
-        try:
-            x[ok] = np.linalg.solve(system[ok], rhs[ok])
-        except np.linalg.LinAlgError:  # one singular sample: solve them one by one
-            for i in np.flatnonzero(ok):
-                try:
-                    x[i] = np.linalg.solve(system[i], rhs[i])
-                except np.linalg.LinAlgError:
-                    pass
+    K = loads.shape[2]
+    z = np.empty((S, 5, K))
     f = np.zeros((S, keep.size, K))
-    f[:, keep] = x[:, 5:]
-    return x[:, :5], f
+    _solve(
+        np.ascontiguousarray(rows),
+        np.ascontiguousarray(compliance),
+        keep,
+        np.ascontiguousarray(loads, dtype=np.float64),
+        z,
+        f,
+    )
+    return z, f
+
+
+@njit(cache=True, error_model="numpy")
+def _solve(rows, comp, keep, loads, z, f):
+    """Per sample: the compliant elements condensed into the stiffness ``H = sum a a^T / c``
+    (5 x 5), the rigid ones (``c = 0``) kept as constraints ``a . z = 0`` with their tensions
+    as multipliers, ``[[H, G^T], [G, 0]] [z; f_G] = [g, 0, 0; 0]`` solved by Gaussian
+    elimination with partial pivoting (NaN where singular); the compliant tensions are then
+    ``a . z / c``."""
+    m_all = keep.size
+    K = loads.shape[2]
+    for i in range(rows.shape[1]):
+        n_rigid = 0
+        for e in range(m_all):
+            if keep[e] and comp[e, i] == 0.0:
+                n_rigid += 1
+        size = 5 + n_rigid
+        A = np.zeros((size, size + K))
+        r = 5
+        for e in range(m_all):
+            if not keep[e]:
+                continue
+            c = comp[e, i]
+            if c == 0.0:
+                for k in range(5):
+                    A[r, k] = rows[5 * e + k, i]
+                    A[k, r] = rows[5 * e + k, i]
+                r += 1
+            else:
+                for k in range(5):
+                    for q in range(5):
+                        A[k, q] += rows[5 * e + k, i] * rows[5 * e + q, i] / c
+        for k in range(3):
+            for j in range(K):
+                A[k, size + j] = loads[i, k, j]
+        singular = False
+        for col in range(size):  # elimination with partial pivoting
+            piv, big = col, abs(A[col, col])
+            for rr in range(col + 1, size):
+                if abs(A[rr, col]) > big:
+                    piv, big = rr, abs(A[rr, col])
+            if not big > 0.0:
+                singular = True
+                break
+            if piv != col:
+                for q in range(size + K):
+                    A[col, q], A[piv, q] = A[piv, q], A[col, q]
+            for rr in range(col + 1, size):
+                factor = A[rr, col] / A[col, col]
+                if factor != 0.0:
+                    for q in range(col, size + K):
+                        A[rr, q] -= factor * A[col, q]
+        if singular:
+            z[i] = np.nan
+            for e in range(m_all):
+                for j in range(K):
+                    f[i, e, j] = np.nan if keep[e] else 0.0
+            continue
+        x = np.empty((size, K))
+        for rr in range(size - 1, -1, -1):
+            for j in range(K):
+                acc = A[rr, size + j]
+                for q in range(rr + 1, size):
+                    acc -= A[rr, q] * x[q, j]
+                x[rr, j] = acc / A[rr, rr]
+        r = 5
+        for e in range(m_all):
+            if not keep[e]:
+                continue
+            c = comp[e, i]
+            for j in range(K):
+                if c == 0.0:
+                    f[i, e, j] = x[r, j]
+                else:
+                    elong = 0.0
+                    for k in range(5):
+                        elong += rows[5 * e + k, i] * x[k, j]
+                    f[i, e, j] = elong / c
+            if c == 0.0:
+                r += 1
+        for k in range(5):
+            for j in range(K):
+                z[i, k, j] = x[k, j]
 
 
 def elements(ks, p, theta):
