@@ -65,6 +65,7 @@ bench: venv
 	$(BIN)/python -m benchmarks.motion
 	$(BIN)/python -m benchmarks.output
 	$(BIN)/python -m benchmarks.sweep
+	$(BIN)/python -m benchmarks.family --compile
 
 ## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
 reproduce: venv-run

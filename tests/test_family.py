@@ -30,28 +30,22 @@ FOUR = Machine.build(
     ],
     name="four",
 )
-OFFSET = Machine.build(
+#: Struts off B on both sliders (one anchor offset from D_i too), asymmetric parts, other
+#: common parameters.
+SIX = Machine.build(
     [
         Strut("slider1", at=(0.05, 0.3), platform=(0.1, 0.25), l_upper=0.9, m_upper=45.0),
+        Strut("slider1", at=(0.1, 0.5), platform=(-0.1, 0.1)),
         Strut("slider2", I_lower=2.0),
-        Strut("base", at=(-0.2, 2.6), platform=(0.0, 0.15), m_lower=12.0),
+        Strut("slider2", at=(-0.1, 0.4), platform=(0.15, 0.2)),
+        Strut("base", at=(0.0, 3.0)),
+        Strut("base", at=(-0.4, 2.5), platform=(0.05, 0.3), m_lower=12.0),
     ],
-    name="offset",
+    name="six",
     L1=1.15,
     d=1.1,
 )
-SIX = Machine.build(
-    [
-        Strut("slider1"),
-        Strut("slider1", at=(0.1, 0.5), platform=(-0.1, 0.1)),
-        Strut("slider2"),
-        Strut("slider2", at=(-0.1, 0.4), platform=(0.15, 0.2)),
-        Strut("base", at=(0.0, 3.0)),
-        Strut("base", at=(-0.4, 2.5), platform=(0.05, 0.3)),
-    ],
-    name="six",
-)
-MACHINES = {"four": FOUR, "offset": OFFSET, "six": SIX}
+MACHINES = {"four": FOUR, "six": SIX}
 
 
 def plain(machine):
@@ -165,14 +159,16 @@ def test_min_max_force_attains_the_linear_programs_optimum_with_five_redundant_a
     J, Q = _balancing(robot, p, pd, pdd)
     for i in range(len(p)):
         n = lim.size
-        # variables (tau, s): min s, -s lim <= tau <= s lim, J^T tau = Q
-        A_ub = np.block([[np.eye(n), -lim[:, None]], [-np.eye(n), -lim[:, None]]])
+        # variables (tau / lim, s) (scaled: HiGHS's tolerances are absolute):
+        # min s, -s <= tau_j / lim_j <= s, J^T tau = Q
+        A_ub = np.block([[np.eye(n), -np.ones((n, 1))], [-np.eye(n), -np.ones((n, 1))]])
+        scale = np.abs(Q[i]).max()
         res = linprog(
             np.r_[np.zeros(n), 1.0],
             A_ub=A_ub,
             b_ub=np.zeros(2 * n),
-            A_eq=np.c_[J[i].T, np.zeros(3)],
-            b_eq=Q[i],
+            A_eq=np.c_[J[i].T * lim / scale, np.zeros(3)],
+            b_eq=Q[i] / scale,
             bounds=[(None, None)] * (n + 1),
         )
         assert res.status == 0
@@ -197,26 +193,28 @@ def test_min_deformation_attains_the_least_deformation_of_the_reference_model():
                 for j in range(6)
             ]
         )
-        # variables (tau, t): min t, -t <= a0 + b tau <= t, |tau| <= lim, J^T tau = Q
-        A_ub = np.array([np.r_[b, -1.0], np.r_[-b, -1.0]])
+        # variables (tau / lim, t / d), d = sum_j |b_j| lim_j (scaled: HiGHS's tolerances are
+        # absolute): min t, -t <= a0 + b tau <= t, |tau| <= lim, J^T tau = Q
+        d, scale = np.abs(b) @ lim, np.abs(Q[i]).max()
+        A_ub = np.array([np.r_[b * lim / d, -1.0], np.r_[-b * lim / d, -1.0]])
         res = linprog(
             np.r_[np.zeros(6), 1.0],
             A_ub=A_ub,
-            b_ub=[-a0, a0],
-            A_eq=np.c_[J[i].T, np.zeros(3)],
-            b_eq=Q[i],
-            bounds=[(-v, v) for v in lim] + [(None, None)],
+            b_ub=[-a0 / d, a0 / d],
+            A_eq=np.c_[J[i].T * lim / scale, np.zeros(3)],
+            b_eq=Q[i] / scale,
+            bounds=[(-1.0, 1.0)] * 6 + [(None, None)],
         )
         assert res.status == 0
         got = abs(ref.deformation(*args, tau[i : i + 1])[0][0])
-        assert got <= res.x[-1] + 1e-9 * abs(a0) + 1e-15
+        assert abs(got - res.x[-1] * d) <= 1e-8 * d
         assert np.all(np.abs(tau[i]) <= lim * (1 + 1e-12))
 
 
 def test_the_weighted_distribution_is_the_weighted_least_norm_solution():
-    robot = pf.Manipulator(machine=OFFSET)
+    robot = pf.Manipulator(machine=FOUR)
     p, pd, pdd = states(10, 8)
-    wts = np.array([1.0, 2.0, 0.5, 3.0, 1.5])
+    wts = np.array([1.0, 2.0, 0.5, 3.0, 1.5, 0.7])
     tau = robot.actuator_forces(p, pd, pdd, distribution="weighted", weights=wts)
     J, Q = _balancing(robot, p, pd, pdd)
     for i in range(len(p)):
@@ -360,17 +358,20 @@ def test_a_simulation_of_a_six_strut_machine_and_its_optimal_payload_against_lin
                 for j in range(8)
             ]
         )
-        # variables (tau, Fx): max Fx, J^T tau = Q - Fx e_x, |tau| <= lim, |a0 + b tau| <= allow
+        # variables (tau / L, Fx / L), L = 10 kN, the d_alpha rows in units of allow (scaled:
+        # HiGHS's tolerances are absolute): max Fx, J^T tau = Q - Fx e_x, |tau| <= lim,
+        # |a0 + b tau| <= allow
+        L, scale = lim[0], np.abs(Q[i]).max()
         res_lp = linprog(
             np.r_[np.zeros(8), -1.0],
-            A_ub=np.array([np.r_[b, 0.0], np.r_[-b, 0.0]]),
-            b_ub=[allow - a0, allow + a0],
-            A_eq=np.c_[J[i].T, [1.0, 0.0, 0.0]],
-            b_eq=Q[i],
-            bounds=[(-v, v) for v in lim] + [(0, None)],
+            A_ub=np.array([np.r_[b * L / allow, 0.0], np.r_[-b * L / allow, 0.0]]),
+            b_ub=[1.0 - a0 / allow, 1.0 + a0 / allow],
+            A_eq=np.c_[J[i].T * L / scale, [L / scale, 0.0, 0.0]],
+            b_eq=Q[i] / scale,
+            bounds=[(-v / L, v / L) for v in lim] + [(0, None)],
         )
         assert res_lp.status == 0
-        assert abs(pay.fx_max[i] - res_lp.x[-1]) <= 1e-7 * res_lp.x[-1]
+        assert abs(pay.fx_max[i] - res_lp.x[-1] * L) <= 1e-7 * res_lp.x[-1] * L
         assert pay.binding[i] != "none"
     with pytest.raises(ValueError, match="'min-max-force' is computed for the paper's machine"):
         res.max_payload(distribution="min-max-force")

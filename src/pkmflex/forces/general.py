@@ -59,486 +59,25 @@ fails its check, an iteration cap; the results are NaN).
 
 Layout: samples first, ``(S, n_a)`` forces, ``(S, n_a, r)`` bases, ``(S,)`` scalars. The
 rows of the programs are built with NumPy over the batch; the compiled kernel
-(:func:`_solve`) loops over the samples, serially, with scratch arrays allocated once per call.
+(:func:`solve`) loops over the samples, serially, with scratch arrays allocated once per call.
 """
 
-import math
-
 import numpy as np
-from numba import njit
 
-#: Status codes, per sample.
-OK, INFEASIBLE, FAILED = 0, 1, 2
-#: A row of the orthonormal basis this small (absolute) is zero: the actuator's force is fixed
-#: by the balance. Also the relative size under which N^T b and the slopes in Fx are zero.
-BASIS_NOISE = 1e-13
-#: Largest number of active actuators (and so r <= MAX_ACTUATORS - 3).
-MAX_ACTUATORS = 8
-#: Tolerance of the orthonormality of N checked by the wrappers (max |N^T N - I|).
-ORTHONORMAL_TOL = 1e-8
-
-_PIV = 1e-10  # smallest pivot of the simplex, relative to the entering column's largest entry
-_RC = 1e-11  # negative reduced cost that enters, relative to |cost| + |dual|
-_CHECK = 1e-9  # primal and dual feasibility of the final basis (unit rows)
-_PHASE1 = 1e-9  # sum of the artificials above which the dual has no feasible point
-_ZERO_ROW = 1e-14  # a unit row whose lam part is this small is constant on the face
-_YPOS = 1e-12  # a dual weight above this fraction of their sum holds its row as an equality
-_MAXIT = 500
-_FEASIBLE = 1e-12  # a least ratio up to 1 + this is within the limits (rounding)
-
-# LP results
-_LP_OK, _LP_INFEASIBLE, _LP_FAILED, _LP_UNBOUNDED = 0, 1, 2, 3
-_FACE_FAILED = 4
-
-
-# -- the linear program ------------------------------------------------------------------------
-@njit(cache=True, error_model="numpy")
-def _invert(Mf, basis, p, Bm, Bi):
-    """Bi = B^-1 for the basis B = Mf[:, basis] (p x p), by Gauss-Jordan elimination with
-    partial pivoting (Bm: scratch); False if B is singular."""
-    for k in range(p):
-        for i in range(p):
-            Bm[i, k] = Mf[i, basis[k]]
-            Bi[i, k] = 1.0 if i == k else 0.0
-    for k in range(p):
-        piv = k
-        big = abs(Bm[k, k])
-        for i in range(k + 1, p):
-            if abs(Bm[i, k]) > big:
-                big = abs(Bm[i, k])
-                piv = i
-        if not big > 0.0:
-            return False
-        if piv != k:
-            for j in range(p):
-                Bm[k, j], Bm[piv, j] = Bm[piv, j], Bm[k, j]
-                Bi[k, j], Bi[piv, j] = Bi[piv, j], Bi[k, j]
-        d = Bm[k, k]
-        for j in range(p):
-            Bm[k, j] /= d
-            Bi[k, j] /= d
-        for i in range(p):
-            f = Bm[i, k]
-            if i != k and f != 0.0:
-                for j in range(p):
-                    Bm[i, j] -= f * Bm[k, j]
-                    Bi[i, j] -= f * Bi[k, j]
-    return True
-
-
-@njit(cache=True, error_model="numpy")
-def _simplex(Mf, q, cost, basis, p, nent, Bm, Bi, vec):
-    """Revised simplex: min cost . v over Mf v = q, v >= 0, from the feasible basis ``basis``
-    (p columns), entering among the columns < nent. Every iteration inverts its basis anew
-    from the data (p <= 6, :func:`_invert`), so rounding does not build up along the pivots.
-    The most negative reduced cost enters; Bland's rule after p degenerate pivots in a row,
-    until the next nondegenerate one: a run of degenerate pivots ends (Bland's rule cannot
-    cycle) and every other pivot lowers the objective, so no basis comes back and the method
-    ends.
-
-    Returns 0 optimal, 1 unbounded, 2 failed; Bm, Bi (p, p), vec (3, p): scratch, at the
-    optimum Bi = B^-1, vec[0] the basic values B^-1 q and vec[1] the simplex multipliers
-    B^-T cost_B.
-    """
-    xB, pi, w = vec[0], vec[1], vec[2]
-    degenerate = 0
-    for _ in range(_MAXIT):
-        bland = degenerate >= p
-        if not _invert(Mf, basis, p, Bm, Bi):
-            return 2
-        pin = 0.0
-        for i in range(p):
-            s = 0.0
-            t = 0.0
-            for k in range(p):
-                s += Bi[i, k] * q[k]
-                t += Bi[k, i] * cost[basis[k]]
-            xB[i] = s
-            pi[i] = t
-            pin += t * t
-        pin = math.sqrt(pin)
-        e = np.int64(-1)
-        best = 0.0
-        for j in range(nent):
-            isb = False
-            for k in range(p):
-                if basis[k] == j:
-                    isb = True
-            if isb:
-                continue
-            d = cost[j]
-            for k in range(p):
-                d -= pi[k] * Mf[k, j]
-            if d < -_RC * (abs(cost[j]) + pin):
-                if bland:
-                    e = j
-                    break
-                if d < best:
-                    best = d
-                    e = j
-        if e < 0:
-            return 0
-        wmax = 0.0
-        for i in range(p):
-            s = 0.0
-            for k in range(p):
-                s += Bi[i, k] * Mf[k, e]
-            w[i] = s
-            wmax = max(wmax, abs(s))
-        l = np.int64(-1)
-        ratio = np.inf
-        for k in range(p):
-            if w[k] > _PIV * wmax:
-                t = max(xB[k], 0.0) / w[k]
-                if t < ratio or (t == ratio and basis[k] < basis[l]):
-                    ratio = t
-                    l = k
-        if l < 0:
-            return 1
-        degenerate = degenerate + 1 if ratio == 0.0 else 0
-        basis[l] = e
-    return 2
-
-
-@njit(cache=True, error_model="numpy")
-def _crash(A, m, p, pair, basis, Q, v):
-    """A basis of the dual from the rows ``pair`` and ``pair + 1`` (the two sides of a bound
-    t, whose equal weights alone solve A^T y = -c = (0, ..., 0, -1)) and rows completing them to a
-    basis of R^p, the first ones with a residual of at least 0.3 after Gram-Schmidt (then
-    1e-6). Q (p, p), v (p,): scratch. Returns False if the rows do not span R^p."""
-    k = 0
-    for thr in (0.3, 1e-6):
-        for jj in range(m + 2):
-            j = pair + jj if jj < 2 else jj - 2
-            if k == p:
-                return True
-            taken = False
-            for l in range(k):
-                if basis[l] == j:
-                    taken = True
-            if taken:
-                continue
-            for i in range(p):
-                v[i] = A[j, i]
-            for _ in range(2):
-                for l in range(k):
-                    d = 0.0
-                    for i in range(p):
-                        d += Q[l, i] * v[i]
-                    for i in range(p):
-                        v[i] -= d * Q[l, i]
-            nv = 0.0
-            for i in range(p):
-                nv += v[i] * v[i]
-            nv = math.sqrt(nv)
-            if nv >= thr:
-                for i in range(p):
-                    Q[k, i] = v[i] / nv
-                basis[k] = j
-                k += 1
-    return k == p
-
-
-@njit(cache=True, error_model="numpy")
-def _lp(A, h, c, m, p, pair, Mf, cost, basis, Bi, Bm, vec, x, y, q):
-    """min c . x over A x <= h (m unit rows, x in R^p free), by the simplex on the dual.
-
-    The dual in standard form: min h . y over A^T y = -c, y >= 0. With ``pair`` >= 0 (the
-    program is min t and rows pair, pair + 1 are the two sides of a bound t) the dual starts
-    from the feasible basis of :func:`_crash`; otherwise (or if it fails) from phase 1, with
-    one artificial per equation. Returns _LP_OK (x (p,), the dual weights y (m,) >= 0 and the
-    basis (p rows) written), _LP_INFEASIBLE, _LP_UNBOUNDED (the dual has no feasible point)
-    or _LP_FAILED.
-    Mf (p, m + p), cost (m + p,), q (p,), Bm, Bi (p, p), vec (3, p): scratch.
-    """
-    n = m + p
-    for k in range(p):
-        sg = 1.0 if c[k] <= 0.0 else -1.0
-        for j in range(m):
-            Mf[k, j] = sg * A[j, k]
-        for j in range(m, n):
-            Mf[k, j] = 0.0
-        Mf[k, m + k] = 1.0
-        q[k] = -sg * c[k]
-        basis[k] = m + k
-    crashed = False
-    if pair >= 0 and _crash(A, m, p, pair, basis, Bm, vec[2]):
-        if _invert(Mf, basis, p, Bm, Bi):
-            crashed = True
-            for i in range(p):
-                s = 0.0
-                for k in range(p):
-                    s += Bi[i, k] * q[k]
-                crashed = crashed and s >= -1e-12
-    if not crashed:
-        for k in range(p):
-            basis[k] = m + k
-        for j in range(n):
-            cost[j] = 0.0 if j < m else 1.0
-        if _simplex(Mf, q, cost, basis, p, m, Bm, Bi, vec) != 0:
-            return _LP_FAILED
-        s = 0.0
-        for k in range(p):
-            s += cost[basis[k]] * vec[0][k]
-        if s > _PHASE1:
-            return _LP_UNBOUNDED
-    # the artificials left in the basis (at zero) out of it
-    for k in range(p):
-        if basis[k] >= m:
-            # row k of B^-1 times a column: its entry in the basic solution's row k
-            if not _invert(Mf, basis, p, Bm, Bi):
-                return _LP_FAILED
-            big = 0.0
-            e = np.int64(-1)
-            for j in range(m):
-                isb = False
-                for l in range(p):
-                    if basis[l] == j:
-                        isb = True
-                if isb:
-                    continue
-                v = 0.0
-                for i in range(p):
-                    v += Bi[k, i] * Mf[i, j]
-                if abs(v) > big:
-                    big = abs(v)
-                    e = j
-            if not big > _PIV:
-                return _LP_FAILED  # the rows of A do not span R^p
-            basis[k] = e
-    # phase 2: costs h / sig (the program is homogeneous in (h, x): tolerances relative)
-    sig = 0.0
-    for j in range(m):
-        sig = max(sig, abs(h[j]))
-    if not sig > 0.0:
-        sig = 1.0
-    for j in range(n):
-        cost[j] = h[j] / sig if j < m else 0.0
-    st = _simplex(Mf, q, cost, basis, p, m, Bm, Bi, vec)
-    if st == 1:
-        return _LP_INFEASIBLE
-    if st != 0:
-        return _LP_FAILED
-    # the certificate, from the final basis factored afresh: y_B = B^-1 q (the dual weights)
-    # and x = diag(sg) B^-T h_B (the basis rows as equalities, A_B x = h_B)
-    for j in range(m):
-        y[j] = 0.0
-    for k in range(p):
-        if vec[0][k] < -_CHECK:
-            return _LP_FAILED
-        y[basis[k]] = max(vec[0][k], 0.0)
-        x[k] = (1.0 if c[k] <= 0.0 else -1.0) * vec[1][k]
-    scale = 1.0
-    for l in range(p):
-        scale = max(scale, abs(x[l]))
-    for i in range(m):
-        s = -h[i] / sig
-        for l in range(p):
-            s += A[i, l] * x[l]
-        if s > _CHECK * scale:
-            return _LP_FAILED
-    for l in range(p):
-        x[l] *= sig
-    return _LP_OK
-
-
-# -- the least norm over the optimal face ------------------------------------------------------
-@njit(cache=True, error_model="numpy")
-def _face(A, h, x, y, m, r, Aq, hq, Q, R, pv, mu, W, kind, ind, v, ys):
-    """Least |x[:r]| over the LP's optimal face, from its vertex x[:r] (x[r] = t* fixed).
-
-    Rows of positive dual weight y are equalities, the others inequalities. Returns OK (x[:r]
-    overwritten) or FAILED (iteration cap; x[:r] a point of the face, the vertex or better).
-    Aq (m, r), hq (m,), Q, R (r, r), pv, mu, v, ys (r,), W, kind (m,), ind (r,): scratch.
-    """
-    if r == 0:
-        return OK
-    t = x[r]
-    ysum = 0.0
-    for i in range(m):
-        ysum += y[i]
-    nW = 0
-    for i in range(m):
-        nrm = 0.0
-        for q in range(r):
-            nrm += A[i, q] * A[i, q]
-        nrm = math.sqrt(nrm)
-        if nrm <= _ZERO_ROW:
-            kind[i] = 0
-            continue
-        for q in range(r):
-            Aq[i, q] = A[i, q] / nrm
-        hq[i] = (h[i] - A[i, r] * t) / nrm
-        kind[i] = 1
-        if y[i] > _YPOS * ysum:
-            kind[i] = 2
-            W[nW] = i
-            nW += 1
-    for _ in range(_MAXIT):
-        # orthonormal rows Q (k x r) spanning the working set's rows, R (k x k) upper
-        # triangular with row W[ind[q]] = sum_l R[l, q] Q[l]; Gram-Schmidt twice (orthogonal
-        # to rounding), a row dependent on the others skipped (the certificate's r + 1 rows)
-        k = 0
-        for w in range(nW):
-            if k == r:
-                break
-            i = W[w]
-            for l in range(k + 1):
-                R[l, k] = 0.0
-            for q in range(r):
-                v[q] = Aq[i, q]
-            for _ in range(2):
-                for l in range(k):
-                    d = 0.0
-                    for q in range(r):
-                        d += Q[l, q] * v[q]
-                    R[l, k] += d
-                    for q in range(r):
-                        v[q] -= d * Q[l, q]
-            nv = 0.0
-            for q in range(r):
-                nv += v[q] * v[q]
-            nv = math.sqrt(nv)
-            if nv > 1e-10:
-                for q in range(r):
-                    Q[k, q] = v[q] / nv
-                R[k, k] = nv
-                ind[k] = w
-                k += 1
-        # the least-norm point of the working set's affine set, from its right-hand sides (not
-        # from x, which may be far larger): ys = sum_l z_l Q_l with R^T z = hq_W
-        for q in range(k):
-            s = hq[W[ind[q]]]
-            for l in range(q):
-                s -= R[l, q] * mu[l]
-            mu[q] = s / R[q, q]
-        xn = 0.0
-        pn = 0.0
-        for q in range(r):
-            s = 0.0
-            for l in range(k):
-                s += mu[l] * Q[l, q]
-            ys[q] = s
-            pv[q] = s - x[q]
-            xn += s * s
-            pn += pv[q] * pv[q]
-        xn = math.sqrt(xn)
-        pn = math.sqrt(pn)
-        if pn <= 1e-15 * xn:
-            # at it: the multipliers of ys + sum_w lam_w a_w = 0, i.e. R lam = -z
-            for l in range(k - 1, -1, -1):
-                s = -mu[l]
-                for q in range(l + 1, k):
-                    s -= R[l, q] * mu[q]
-                mu[l] = s / R[l, l]
-            worst = -1e-12 * xn
-            drop = -1
-            for l in range(k):
-                if kind[W[ind[l]]] == 1 and mu[l] < worst:
-                    worst = mu[l]
-                    drop = ind[l]
-            if drop < 0:
-                return OK
-            for w in range(drop, nW - 1):
-                W[w] = W[w + 1]
-            nW -= 1
-            continue
-        # step towards it, up to the first blocking row
-        alpha = 1.0
-        blk = -1
-        for i in range(m):
-            if kind[i] != 1:
-                continue
-            inw = False
-            for w in range(nW):
-                if W[w] == i:
-                    inw = True
-                    break
-            if inw:
-                continue
-            ap = 0.0
-            ax = 0.0
-            for q in range(r):
-                ap += Aq[i, q] * pv[q]
-                ax += Aq[i, q] * x[q]
-            if ap > 1e-14 * pn:
-                ratio = max(hq[i] - ax, 0.0) / ap
-                if ratio < alpha:
-                    alpha = ratio
-                    blk = i
-        if blk < 0:
-            for q in range(r):
-                x[q] = ys[q]
-        else:
-            for q in range(r):
-                x[q] += alpha * pv[q]
-            W[nW] = blk
-            nW += 1
-    return FAILED
-
-
-# -- the compiled per-sample loop -------------------------------------------------------------
-@njit(cache=True, error_model="numpy")
-def _solve(
-    A,
-    h,
-    c,
-    pair,
-    face,
-    x,
-    y,
-    code,
-    Mf,
-    cost,
-    basis,
-    Bi,
-    Bm,
-    vec,
-    q,
-    Aq,
-    hq,
-    Q,
-    R,
-    pv,
-    mu,
-    vt,
-    ys,
-    W,
-    kind,
-    ind,
-):
-    """Per sample i: min c . x over A[i] x <= h[i] (unit rows, x in R^p free); then, with
-    ``face``, the least |x[:r]| over its optimal face (r = p - 1, x[r] fixed).
-
-    A (S, m, p), h (S, m), c (p,), pair (S,) (:func:`_lp`; -1 for none); written: x (S, p),
-    y (S, m) (the dual weights), code (S,) int8: an _LP_* code, or _FACE_FAILED (the LP
-    solved, the face's iteration cap reached). The others: scratch (:func:`_lp`,
-    :func:`_face`).
-
-    In the programs in min t (pair >= 0), rows 2k and 2k + 1 are the two sides of one
-    quantity, ``+-q_k <= t``: where both carry a positive dual weight both are tight, so
-    t* = 0, and x[r] is set to exactly 0 (rather than to its value within the rounding of the
-    largest right-hand side, which can be far larger than the quantity's own: limits of the
-    forces against d_alpha).
-    """
-    S, m, p = A.shape
-    r = p - 1
-    for i in range(S):
-        st = _lp(A[i], h[i], c, m, p, pair[i], Mf, cost, basis, Bi, Bm, vec, x[i], y[i], q)
-        if st == _LP_OK and pair[i] >= 0:
-            ysum = 0.0
-            for j in range(m):
-                ysum += y[i, j]
-            for k in range(m // 2):
-                if y[i, 2 * k] > _YPOS * ysum and y[i, 2 * k + 1] > _YPOS * ysum:
-                    x[i, r] = 0.0
-        if st == _LP_OK and face:
-            if (
-                _face(A[i], h[i], x[i], y[i], m, r, Aq, hq, Q, R, pv, mu, W, kind, ind, vt, ys)
-                != OK
-            ):
-                st = _FACE_FAILED
-        code[i] = st
+from .programs import (
+    BASIS_NOISE,
+    FAILED,
+    FEASIBLE,
+    INFEASIBLE,
+    LP_INFEASIBLE,
+    LP_OK,
+    LP_UNBOUNDED,
+    MAX_ACTUATORS,
+    OK,
+    ORTHONORMAL_TOL,
+    YPOS,
+    solve,
+)
 
 
 # -- the programs' rows (NumPy, over the batch) ------------------------------------------------
@@ -575,7 +114,7 @@ def _rows(G, alpha, beta, kappa, rho):
 
 
 def _run(A, h, sense, face, pair=None):
-    """:func:`_solve` for min (sense 1) or max (sense -1) of the last unknown; ``pair`` (S,):
+    """:func:`solve` for min (sense 1) or max (sense -1) of the last unknown; ``pair`` (S,):
     per sample a quantity whose bound is t (min t), its two rows a feasible start of the
     dual."""
     S, m, p = A.shape
@@ -591,13 +130,13 @@ def _run(A, h, sense, face, pair=None):
     work = (f((p, m + p)), f(m + p), f(p, i), f((p, p)), f((p, p)), f((3, p)), f(p))
     work += (f((m, r)), f(m), f((r, r)), f((r, r)), f(r), f(r), f(r), f(r), f(m, i), f(m, i))
     work += (f(r, i),)
-    _solve(A, h, c, pair, face, x, y, code, *work)
+    solve(A, h, c, pair, face, x, y, code, *work)
     return x, y, code
 
 
 def _binding(y, owner, n_a):
     """Bit mask (S,) of the rows of positive dual weight: bit 0 d_alpha, bit 1 + j actuator j."""
-    pos = y > _YPOS * y.sum(axis=1, keepdims=True)
+    pos = y > YPOS * y.sum(axis=1, keepdims=True)
     bits = np.where(owner == n_a, 1, np.left_shift(1, 1 + owner)).astype(np.int64)
     return np.bitwise_or.reduce(np.where(pos, bits, 0), axis=1)
 
@@ -655,8 +194,8 @@ def _min_max(sm):
     x, _, code = _run(A, h, 1.0, True, np.abs(sm.alpha).argmax(axis=1))
     tau = sm.forces(x)
     s = (np.abs(tau) / sm.lim).max(axis=1)
-    status = np.where(s > 1.0 + _FEASIBLE, INFEASIBLE, OK).astype(np.int8)
-    bad = code != _LP_OK
+    status = np.where(s > 1.0 + FEASIBLE, INFEASIBLE, OK).astype(np.int8)
+    bad = code != LP_OK
     status[bad] = FAILED
     tau[bad] = np.nan
     s[bad] = np.nan
@@ -829,11 +368,11 @@ def min_deformation(tau_mn, N, a0, b, tau_max):
         np.r_[np.ones(na), 0.0],
     )
     x, _, code = _run(A, h, 1.0, True, np.full(S, na))
-    code[~ok] = _LP_INFEASIBLE
+    code[~ok] = LP_INFEASIBLE
     tau = sm.forces(x)
-    status = np.where(code == _LP_OK, OK, FAILED).astype(np.int8)
-    tau[code != _LP_OK] = np.nan
-    out = np.flatnonzero(code == _LP_INFEASIBLE)
+    status = np.where(code == LP_OK, OK, FAILED).astype(np.int8)
+    tau[code != LP_OK] = np.nan
+    out = np.flatnonzero(code == LP_INFEASIBLE)
     if out.size:  # no tau within the limits: the forces of the least max ratio
         t_, _, st_ = _min_max(sm.take(out))
         tau[out] = t_
@@ -907,8 +446,8 @@ def optimal_payload(tau_mn, t_fx, N, a0, a_fx, b, tau_max, allow):
     A, h, owner, _ = _rows(G, alpha, 0.0, 1.0, 0.0)
     most = np.abs(alpha).argmax(axis=1)
     x, y, code = _run(A, h, 1.0, False, most)
-    failed = code != _LP_OK
-    over = ~failed & (x[:, r] > 1.0 + _FEASIBLE)
+    failed = code != LP_OK
+    over = ~failed & (x[:, r] > 1.0 + FEASIBLE)
     status[failed] = FAILED
     fx[failed] = np.nan
     status[over] = INFEASIBLE
@@ -916,7 +455,7 @@ def optimal_payload(tau_mn, t_fx, N, a0, a_fx, b, tau_max, allow):
     if over.any():  # the forces of the least worst ratio: ties by the least 2-norm
         x_, _, code_ = _run(A[over], h[over], 1.0, True, most[over])
         t_ = sm.take(over).forces(x_)
-        t_[code_ != _LP_OK] = np.nan
+        t_[code_ != LP_OK] = np.nan
         tau[over] = t_
     # 2. max z over (lam, z), Fx = Fs z: forces and d_alpha affine in z
     go = np.flatnonzero(~failed & ~over)
@@ -928,12 +467,12 @@ def optimal_payload(tau_mn, t_fx, N, a0, a_fx, b, tau_max, allow):
         )
         A, h, owner, _ = _rows(G[go], alpha[go], beta, 0.0, 1.0)
         x, y, code = _run(A, h, -1.0, True)
-        solved = code == _LP_OK
+        solved = code == LP_OK
         f = np.where(solved, np.maximum(x[:, r], 0.0) * Fs, np.nan)
-        f[code == _LP_UNBOUNDED] = np.inf
-        f[code == _LP_INFEASIBLE] = 0.0  # feasible at Fx = 0 only to rounding
-        st = np.where(code == _LP_INFEASIBLE, INFEASIBLE, OK).astype(np.int8)
-        st[~solved & (code != _LP_UNBOUNDED) & (code != _LP_INFEASIBLE)] = FAILED
+        f[code == LP_UNBOUNDED] = np.inf
+        f[code == LP_INFEASIBLE] = 0.0  # feasible at Fx = 0 only to rounding
+        st = np.where(code == LP_INFEASIBLE, INFEASIBLE, OK).astype(np.int8)
+        st[~solved & (code != LP_UNBOUNDED) & (code != LP_INFEASIBLE)] = FAILED
         fx[go] = f
         status[go] = st
         binding[go] = np.where(solved, _binding(y, owner, na), 0)
