@@ -87,25 +87,35 @@ def build_cases(inputs, n, threads):
         out = ks.empty_outputs("full_chain", n)
         return lambda: ks.full_chain(P, Pd, Pdd, F, theta, w, *out)
 
-    cases = []
-    for t in threads:
-        cases += [
-            Case("paper", "kernel full_chain, the paper's machine", t, n, chain(kernels, paper.theta, paper.active)),
-            Case("same", "kernel full_chain, 3 struts of the family (the paper's layout)", t, n, chain(same, same_theta, np.ones(5))),
-            Case("four", "kernel full_chain, 4 struts", t, n, chain(four._kernels, four.theta, four.active)),
-            Case("six", "kernel full_chain, 6 struts", t, n, chain(six._kernels, six.theta, six.active)),
-        ]  # fmt: skip
+    chains = {
+        "paper": ("kernel full_chain, the paper's machine", kernels, paper.theta, paper.active),
+        "same": ("kernel full_chain, 3 struts (the paper's layout)", same, same_theta, np.ones(5)),
+        "four": ("kernel full_chain, 4 struts", four._kernels, four.theta, four.active),
+        "six": ("kernel full_chain, 6 struts", six._kernels, six.theta, six.active),
+    }
+    cases = [
+        Case(key, what, t, n, chain(ks, theta, w))
+        for t in threads
+        for key, (what, ks, theta, w) in chains.items()
+    ]
     t = threads[-1]
     lim = 2e4  # the states' accelerations need more than 10 kN at a few samples
-    masked = dict(tau_max=lim, on_invalid="mask")
-    cases += [
-        Case("api_paper", "paper: actuator_forces", t, n, lambda: paper.actuator_forces(p, pd, pdd, f)),
-        Case("api_six", "six: actuator_forces", t, n, lambda: six.actuator_forces(p, pd, pdd, f)),
-        Case("md_paper", "paper: actuator_forces, min-deformation (r = 2)", t, n, lambda: paper.actuator_forces(p, pd, pdd, f, distribution="min-deformation", **masked)),
-        Case("md_six", "six: actuator_forces, min-deformation (r = 5)", t, n, lambda: six.actuator_forces(p, pd, pdd, f, distribution="min-deformation", **masked)),
-        Case("c_paper", "paper: compliance (closed form)", t, n, lambda: paper.compliance(p)),
-        Case("c_six", "six: compliance (equilibrium by LU)", t, n, lambda: six.compliance(p)),
-    ]  # fmt: skip
+    md = dict(distribution="min-deformation", tau_max=lim, on_invalid="mask")
+    calls = {
+        "api_paper": ("paper: actuator_forces", lambda: paper.actuator_forces(p, pd, pdd, f)),
+        "api_six": ("six: actuator_forces", lambda: six.actuator_forces(p, pd, pdd, f)),
+        "md_paper": (
+            "paper: actuator_forces, min-deformation (r = 2)",
+            lambda: paper.actuator_forces(p, pd, pdd, f, **md),
+        ),
+        "md_six": (
+            "six: actuator_forces, min-deformation (r = 5)",
+            lambda: six.actuator_forces(p, pd, pdd, f, **md),
+        ),
+        "c_paper": ("paper: compliance (closed form)", lambda: paper.compliance(p)),
+        "c_six": ("six: compliance (equilibrium, compiled)", lambda: six.compliance(p)),
+    }
+    cases += [Case(key, what, t, n, fn) for key, (what, fn) in calls.items()]
     return cases
 
 
