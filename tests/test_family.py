@@ -475,3 +475,41 @@ def test_min_deformation_is_infeasible_exactly_where_min_max_force_exceeds_the_l
     np.testing.assert_array_equal(feasible, ~np.isnan(s))
     assert np.all(np.abs(least.value[feasible]) <= lim * (1 + 4 * np.finfo(float).eps))
     assert np.sum(np.isclose(np.abs(least.value[feasible]), lim, rtol=1e-12)) > 50  # on limits
+
+
+@pytest.mark.parametrize("which", ["paper-two", "four", "six"])
+def test_forward_kinematics_inverts_the_inverse_kinematics(which):
+    robot = (
+        pf.Manipulator.paper_case("two")
+        if which == "paper-two"
+        else pf.Manipulator(machine=MACHINES[which])
+    )
+    p, _, _ = states(100, 17)
+    q = ref.joints(plain(robot.machine), p)[0]  # the independent model's joint coordinates
+    np.testing.assert_allclose(robot.forward_kinematics(q), p, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(robot.forward_kinematics(q[0]), p[0], rtol=0, atol=1e-12)
+    q[5, -1] += 1e-3  # a redundant strut that disagrees with the others
+    with pytest.raises(ValueError, match="q at sample 5 .* belongs to no pose of the model"):
+        robot.forward_kinematics(q)
+
+
+def test_forward_kinematics_of_a_non_redundant_set_has_two_roots_and_takes_the_nearest():
+    robot = pf.Manipulator.paper_case("none")
+    p, _, _ = states(100, 19)
+    q = robot.inverse_kinematics(p).q
+    # the root nearest the true angle is the pose itself
+    near = np.array([robot.forward_kinematics(q[i], alpha0=p[i, 2]) for i in range(len(p))])
+    np.testing.assert_allclose(near, p, rtol=0, atol=1e-12)
+    # from alpha0 = 0, another root at some samples: a pose with the same coordinates
+    other = robot.forward_kinematics(q)
+    assert np.any(np.abs(other[:, 2] - p[:, 2]) > 1e-3)
+    np.testing.assert_allclose(
+        robot.inverse_kinematics(other).q[:, [0, 1, 3]], q[:, [0, 1, 3]], atol=1e-12
+    )
+    np.testing.assert_array_equal(
+        other[:, :2].round(12), p[:, :2].round(12)
+    )  # A is fixed by q1, q2
+    with pytest.raises(ValueError, match="needs both sliders actuated"):
+        pf.Manipulator(actuators=("q1", "l1", "l2", "l3")).forward_kinematics(q)
+    with pytest.raises(ValueError, match=r"q must be \(5,\) or \(N, 5\)"):
+        robot.forward_kinematics(q[:, :3])

@@ -21,6 +21,7 @@ from ..model.parameters import PARAMETER_NAMES, Parameters
 from ..model.results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
 from ..model.study import PAPER_CASES
 from ..stiffness import springs as stiffness_model
+from . import forward_kinematics
 from .family_table import family_table
 
 #: The masses and inertias of each strut's two parts (Table 1 names), by joint index.
@@ -294,6 +295,14 @@ class Manipulator:
         ``on_invalid="mask"`` returns ``Masked(InverseKinematics, PoseReport)`` instead.
         """
         return evaluate(self, "inverse_kinematics", p, on_invalid, progress)
+
+    def forward_kinematics(self, q: ArrayLike, alpha0: float = 0.0) -> np.ndarray:
+        """The pose(s) ``p`` (..., 3) (m, m, rad) of the active joint coordinates ``q`` (...,
+        n_joints) in joint order (m; inactive entries ignored), the root nearest ``alpha0``
+        (rad): closed-form start, Gauss-Newton steps on the kernels' inverse kinematics to
+        round-off (:mod:`pkmflex.robot.forward_kinematics`). Needs both sliders actuated; a
+        redundant set whose coordinates belong to no pose is refused, naming the sample."""
+        return forward_kinematics.forward_kinematics(self, q, alpha0)
 
     def jacobian(self, p: ArrayLike, on_invalid: str = "raise", progress=None) -> np.ndarray:
         """Jacobian ``J`` (..., n_joints, 3) with qdot = J pdot, rows in joint order (Eq. 15)."""
