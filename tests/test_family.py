@@ -513,3 +513,26 @@ def test_forward_kinematics_of_a_non_redundant_set_has_two_roots_and_takes_the_n
         pf.Manipulator(actuators=("q1", "l1", "l2", "l3")).forward_kinematics(q)
     with pytest.raises(ValueError, match=r"q must be \(5,\) or \(N, 5\)"):
         robot.forward_kinematics(q[:, :3])
+
+
+def test_motion_of_a_family_machine_energy_tracking_and_the_time_scale():
+    robot = pf.Manipulator(machine=FOUR)
+    md = plain(FOUR)
+    # without forces nothing holds the sliders: the machine falls, T + V of the bodies present
+    # (the independent model's) is conserved
+    t = np.linspace(0.0, 0.2, 21)
+    free = pf.integrate(robot, t, np.array([0.0, 0.4, 0.0]), np.zeros(3), np.zeros(6))
+    E = ref.kinetic_energy(md, robot.actuators, free.p, free.pdot)
+    E = E + ref.potential_energy(md, robot.actuators, free.p)
+    assert free.completed and np.abs(E - E[0]).max() < 1e-9 * np.abs(E).max()
+    assert free.p[-1, 1] < 0.4 - 0.1  # it fell
+    # the computed-torque law on the model itself tracks exactly while no limit bites
+    traj = pf.paper_trajectory(201)
+    tracked = pf.track(robot, traj, kp=400.0, kd=40.0)
+    assert tracked.saturation_onset is None and tracked.max_error_position < 1e-9
+    # at the largest time scale the binding actuator's force reaches its limit
+    s, binding, t_bind = pf.time_scale_limit(robot, traj)
+    fast = pf.simulate(robot, pf.tracking.scaled(traj, s))
+    j = robot.joints.index(binding)
+    assert abs(np.abs(fast.tau[:, j]).max() - 1e4) < 1e-6 * 1e4
+    assert np.abs(fast.tau).max() <= 1e4 * (1 + 1e-9)

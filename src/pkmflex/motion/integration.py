@@ -24,7 +24,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine import inputs
-from ..model.machine import N_JOINTS
 from ..robot.manipulator import Manipulator
 from .integrator import BatchDynamics, ForceSignal, rk4_batch, solve_adaptive, threads_for
 from .trajectory_inputs import sample_times
@@ -180,7 +179,7 @@ def integrate(
             raise ValueError(f"pdot0 has {V0.shape[0]} states, p0 has {P0.shape[0]}")
     single = single and single_v
     m = P0.shape[0]
-    tau_s = ForceSignal("tau", tau, t, m, 5, single, robot)
+    tau_s = ForceSignal("tau", tau, t, m, robot.active.size, single, robot)
     f_s = ForceSignal("f_ext", f_ext, t, m, 3, single, robot)
     dyn = BatchDynamics(robot, tau_s, f_s)
     with threads_for(m):
@@ -224,7 +223,7 @@ def integrate(
             )
         k = int(np.isfinite(Pout[0, :, 0]).sum())
         p, v, tk = Pout[0, :k], Vout[0, :k], t[:k]
-        taus, fs = np.empty((k, N_JOINTS)), np.empty((k, 3))
+        taus, fs = np.empty((k, robot.active.size)), np.empty((k, 3))
         one = np.zeros(1, dtype=np.int64)
         for i in range(k):
             Ti, Fi = dyn.forces(tk[i], p[i][:, None].copy(), v[i][:, None].copy(), one)

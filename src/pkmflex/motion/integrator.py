@@ -19,22 +19,16 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from ..engine import inputs, kernels, optional, poses
+from ..engine import inputs, optional, poses
 from ..model import errors
-from ..model.machine import JOINTS, N_JOINTS
 from ..robot.manipulator import Manipulator
 
 #: Batches smaller than this run on one thread: waking the thread pool costs more than the work.
 SERIAL_BELOW = 4096
 
-#: Check names, in the order of the margins of :class:`WorkspaceMargins`, as in :data:`REASONS`.
-_MARGIN_REASONS = (
-    poses.UNREACHABLE,
-    poses.UNREACHABLE,
-    poses.ZERO_STRUT,
-    poses.ZERO_STRUT,
-    poses.ZERO_STRUT,
-)
+#: Check names, in the order of the margins of :class:`WorkspaceMargins`, as in :data:`REASONS`:
+#: the reach of both links, then every strut's length.
+_REACH_REASONS = (poses.UNREACHABLE, poses.UNREACHABLE)
 _COLUMN_REASONS = (poses.OFF_COLUMN,) * 4
 
 
@@ -55,7 +49,7 @@ class ForceSignal:
 
     def __init__(self, name, value, t, m, width, single, robot):
         self.name, self.width, self.t, self.m, self.single = name, width, t, m, single
-        self.inactive = (robot.active == 0.0) if width == 5 else None
+        self.inactive = (robot.active == 0.0) if width == robot.active.size else None
         self.robot = robot
         n = t.shape[0]
         if value is None:
@@ -89,7 +83,7 @@ class ForceSignal:
         bad = (flat[:, self.inactive] != 0.0).any(axis=1)
         if bad.any():
             i = int(np.argmax(bad))
-            names = [j for j, off in zip(JOINTS, self.inactive) if off]
+            names = [j for j, off in zip(self.robot.joints, self.inactive) if off]
             k = int(np.argmax(flat[i, self.inactive] != 0.0))
             raise ValueError(
                 f"{self.name} gives {flat[i, self.inactive][k]:.6g} N to the "
@@ -169,6 +163,7 @@ class BatchDynamics:
     def __init__(self, robot: Manipulator, tau: ForceSignal, f_ext: ForceSignal):
         self.robot, self.tau, self.f_ext = robot, tau, f_ext
         self.theta, self.w = robot._theta, robot._active
+        self.kernels = robot._kernels  # the machine's own
         self.cond_max = robot.cond_max
         self.columns = robot.check_columns
         self.nfev = 0
@@ -187,7 +182,7 @@ class BatchDynamics:
         except errors.InvalidSampleError:
             pass
         m = P.shape[1]
-        T, F = np.full((N_JOINTS, m), np.nan), np.full((3, m), np.nan)
+        T, F = np.full((self.robot.active.size, m), np.nan), np.full((3, m), np.nan)
         sel = np.arange(m)
         while sel.size:
             try:
@@ -218,7 +213,7 @@ class BatchDynamics:
         T, F = self.forces(t, P, V, idx)
         m = P.shape[1]
         A, cond = np.empty((3, m)), np.empty((1, m))
-        kernels.forward_dynamics(P, V, T, F, self.theta, self.w, A, cond)
+        self.kernels.forward_dynamics(P, V, T, F, self.theta, self.w, A, cond)
         self.nfev += m
         with np.errstate(invalid="ignore"):
             bad = ~np.isfinite(A).all(axis=0)
@@ -235,8 +230,8 @@ class BatchDynamics:
         """(q (n_joints, m), bsc (4, m)): the joint coordinates and sin, cos of the link angles
         beta_1, beta_2 at the poses P (3, m), from the inverse kinematics kernel."""
         m = P.shape[1]
-        q, bsc, psc = kernels.empty_outputs("inverse_kinematics", m)
-        kernels.inverse_kinematics(P, self.theta, q, bsc, psc)
+        q, bsc, psc = self.kernels.empty_outputs("inverse_kinematics", m)
+        self.kernels.inverse_kinematics(P, self.theta, q, bsc, psc)
         return q, bsc
 
     def diagnose(self, P, V, T, F, idx):
@@ -262,7 +257,7 @@ class BatchDynamics:
 class WorkspaceMargins:
     """Signed distances to the workspace's edges for one state (positive inside).
 
-    Margins: the reach of links 1 and 2 (m), the lengths of struts 1-3 above STRUT_MIN (m),
+    Margins: the reach of links 1 and 2 (m), the length of every strut above STRUT_MIN (m),
     with the column check both ends of both columns (m), and log(cond_max / condF(M)). Each is
     a terminal event of ``solve_ivp``; the last state the events saw is the last accepted step.
     """
@@ -273,7 +268,12 @@ class WorkspaceMargins:
         self.c = np.array([-par.d / 2, par.d / 2])
         self.L = np.array([par.L1, par.L2])
         self.top = par.H - par.h
-        self.reasons = _MARGIN_REASONS + (_COLUMN_REASONS if dyn.columns else ())
+        n_struts = dyn.robot.description.N_STRUTS
+        self.reasons = (
+            _REACH_REASONS
+            + (poses.ZERO_STRUT,) * n_struts
+            + (_COLUMN_REASONS if dyn.columns else ())
+        )
         if math.isfinite(dyn.cond_max):
             self.reasons += (poses.SINGULAR_MASS,)
         self._key = None
@@ -286,13 +286,13 @@ class WorkspaceMargins:
             return self._value
         P, V = y[:3, None].copy(), y[3:, None].copy()
         q, _ = self.dyn.joints(P)
-        m = [*(self.L - np.abs(y[0] - self.c)), *(q[2:5, 0] - poses.STRUT_MIN)]
+        m = [*(self.L - np.abs(y[0] - self.c)), *(q[2:, 0] - poses.STRUT_MIN)]
         if self.dyn.columns:
             m += [q[0, 0], self.top - q[0, 0], q[1, 0], self.top - q[1, 0]]
         if math.isfinite(self.dyn.cond_max):
             T, F = self.dyn.forces(t, P, V, np.zeros(1, dtype=np.int64))
             A, cond = np.empty((3, 1)), np.empty((1, 1))
-            kernels.forward_dynamics(P, V, T, F, self.dyn.theta, self.dyn.w, A, cond)
+            self.dyn.kernels.forward_dynamics(P, V, T, F, self.dyn.theta, self.dyn.w, A, cond)
             with np.errstate(divide="ignore", invalid="ignore"):
                 m.append(
                     math.log(self.dyn.cond_max) - math.log(cond[0, 0]) if cond[0, 0] > 0 else -1.0
@@ -323,7 +323,15 @@ class WorkspaceMargins:
         if self.reasons[k] == poses.SINGULAR_MASS:
             conds = {0: self.dyn.cond_max * math.exp(-self.margins(t, y)[k])}
         text = poses.describe(
-            self.dyn.robot.params, P, 0, code, q, conds, self.dyn.cond_max, "pddot"
+            self.dyn.robot.params,
+            P,
+            0,
+            code,
+            q,
+            conds,
+            self.dyn.cond_max,
+            "pddot",
+            desc=self.dyn.robot.description,
         )
         reach = self.L - np.abs(y[0] - self.c)
         i = int(np.argmin(reach))

@@ -142,6 +142,7 @@ def stream_simulation(
         n=total,
         duration=duration,
         actuators=robot.actuators,
+        max_abs_tau=np.zeros(robot.active.size),
         path=None if path is None else Path(path),
     )
     writer = TableWriter(path, fmt) if path is not None else None

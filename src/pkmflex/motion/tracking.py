@@ -26,7 +26,7 @@ import numpy as np
 
 from ..forces import distributions
 from ..forces.payload import largest_load
-from ..model.machine import JOINTS, N_JOINTS
+from ..model.machine import JOINTS
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
 from .integration import ATOL, IntegrationResult, integrate
@@ -70,6 +70,7 @@ class TrackingResult:
     kp: np.ndarray
     kd: np.ndarray
     integration: IntegrationResult
+    joints: tuple = JOINTS  # the machine's joint names, the columns of tau and saturated
 
     @property
     def max_error_position(self) -> float:
@@ -98,7 +99,7 @@ class TrackingResult:
             j = k
             while j + 1 < len(hit) and hit[j + 1]:
                 j += 1
-            acts = tuple(a for n, a in enumerate(JOINTS) if self.saturated[k : j + 1, n].any())
+            acts = tuple(a for n, a in enumerate(self.joints) if self.saturated[k : j + 1, n].any())
             out.append((float(self.t[k]), float(self.t[j]), acts))
             k = j + 1
         return out
@@ -109,7 +110,7 @@ class TrackingResult:
         dt = np.gradient(self.t) if len(self.t) > 1 else np.zeros(1)
         return {
             a: float(np.sum(dt[self.saturated[:, n]]))
-            for n, a in enumerate(JOINTS)
+            for n, a in enumerate(self.joints)
             if self.saturated[:, n].any()
         }
 
@@ -165,7 +166,7 @@ def controller(
     both in joint order (N). Arguments as for :func:`track`.
     """
     kp, kd = _gains("kp", kp), _gains("kd", kd)
-    limits = distributions.tau_limits(tau_max)
+    limits = distributions.tau_limits(tau_max, robot.joints)
     F = _wrench(f_ext)
     if isinstance(distribution, str):
         if distribution not in DISTRIBUTIONS:
@@ -259,8 +260,8 @@ def track(
         breaks=breaks,
     )
     cmd = np.array([command(tk, pk, vk) for tk, pk, vk in zip(res.t, res.p, res.pdot)])
-    cmd = cmd.reshape(-1, N_JOINTS)
-    limits = distributions.tau_limits(tau_max)
+    cmd = cmd.reshape(-1, robot.active.size)
+    limits = distributions.tau_limits(tau_max, robot.joints)
     pr, vr, _ = traj.at(res.t)
     active = robot.active > 0
     return TrackingResult(
@@ -278,6 +279,7 @@ def track(
         kp=_gains("kp", kp),
         kd=_gains("kd", kd),
         integration=res,
+        joints=robot.joints,
     )
 
 
@@ -295,7 +297,7 @@ def time_scale_limit(robot: Manipulator, traj: Trajectory, tau_max=STUDY.tau_max
         time along the original trajectory (s) where it does; ``s_max = 0`` if the forces at
         rest already exceed a limit.
     """
-    limits = distributions.tau_limits(tau_max)
+    limits = distributions.tau_limits(tau_max, robot.joints)
     F = _wrench(f_ext)
     zero = np.zeros_like(traj.p)
     rest = robot.actuator_forces(traj.p, zero, zero, F)
@@ -303,7 +305,7 @@ def time_scale_limit(robot: Manipulator, traj: Trajectory, tau_max=STUDY.tau_max
     act = robot.active > 0
     s2, which = largest_load(rest[:, act], (moving - rest)[:, act], limits[act])
     k = int(np.argmin(s2))
-    names = [j for j, a in zip(JOINTS, act) if a]
+    names = [j for j, a in zip(robot.joints, act) if a]
     return math.sqrt(float(s2[k])), names[int(which[k])], float(traj.t[k])
 
 
