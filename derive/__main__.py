@@ -5,9 +5,11 @@ happens) and compares it with DIR: exit status 0 if DIR is up to date, 1 otherwi
 difference printed (``make check-generated``).
 """
 
+import os
 import sys
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from .audit import compare
@@ -15,10 +17,15 @@ from .codegen import emit
 
 
 def generate(out: Path, log=print) -> str:
-    """Write the kernels and the audit into ``out``; return a one-sentence summary."""
+    """Write the kernels and the audit into ``out``; return a one-sentence summary.
+
+    The paper audit and the family's packages are derived in worker processes beside the
+    paper's kernels (independent derivations: the same files in any order)."""
     t0 = time.perf_counter()
-    written = emit.main([str(out)], log=log)
-    result = compare.main([str(out)], log=log)
+    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        audit = pool.submit(compare.main, [str(out)], log)
+        written = emit.main([str(out)], log=log, pool=pool)
+        result = audit.result()
     c = result["meta"]["counts"]
     return (
         f"Re-derived the model and wrote {len(written)} kernel modules "
@@ -32,7 +39,7 @@ def generate(out: Path, log=print) -> str:
 def check(target: Path) -> int:
     """0 if ``target`` holds what the derivation emits now, else 1 (the difference printed)."""
     with tempfile.TemporaryDirectory(prefix="pkmflex-gen-") as tmp:
-        generate(Path(tmp), log=lambda *_: None)
+        generate(Path(tmp), log=emit.quiet)
         diff = emit.differences(target, Path(tmp))
     if not diff:
         print(f"{target}/ is up to date")

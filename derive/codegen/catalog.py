@@ -19,7 +19,7 @@ from typing import NamedTuple
 import sympy as sp
 
 from ..model import build, build_chain, build_design, build_stiffness, elements, forward
-from ..model.assemble import build_redundancy
+from ..model.assemble import build_family_chain, build_redundancy
 from ..model.layout import MAX_STRUTS, PAPER, Layout, family
 from ..model.symbols import (
     ACCEL,
@@ -746,14 +746,15 @@ def kernels(layout: Layout = PAPER):
 
 def _family_kernels(layout):
     m = build(layout)
+    chain = build_family_chain(layout)
     parts = {
         "kinematics.py": lambda: _kinematics(m),
         "dynamics.py": lambda: _dynamics(m),
         "deformation.py": lambda: _deformation(m),
-        "chain.py": lambda: _chain(build_chain(layout)),
-        "design.py": lambda: _design(build_design(layout)),
+        "chain.py": lambda: _chain(chain),
+        "design.py": lambda: _design(chain),
         "forward.py": lambda: _forward(m),
-        "redundancy.py": lambda: _redundancy(build_redundancy(layout)),
+        "redundancy.py": lambda: _redundancy(chain),
         "stiffness.py": lambda: _elements(m),
     }
     modules = {}

@@ -63,20 +63,30 @@ def _write_package(out: Path, layout, package: str, digest: str, log) -> dict:
     return written
 
 
-def main(argv=None, log=print) -> dict:
+def quiet(*_):
+    """A log that says nothing (picklable, for the worker processes)."""
+
+
+def main(argv=None, log=print, pool=None) -> dict:
     """``main([OUTDIR])``: write the paper's machine's kernel modules, ``__init__.py`` and
     ``machine.py`` into OUTDIR, and those of the family's machines into
-    ``OUTDIR/family/struts<n>/``; return {kernel module: lines}."""
+    ``OUTDIR/family/struts<n>/``; return {kernel module: lines}. ``pool``: an executor the
+    family's packages are derived in, each on its own (independent derivations, the same files
+    whatever the order); ``log`` must then be picklable (``print`` or :func:`quiet`)."""
     argv = sys.argv[1:] if argv is None else argv
     out = Path(argv[0] if argv else "generated")
     digest = derivation_digest()
-    written = _write_package(out, PAPER, "pkmflex.generated", digest, log)
     family = out / "family"
-    family.mkdir(exist_ok=True)
+    family.mkdir(parents=True, exist_ok=True)
     (family / "__init__.py").write_text(BACKEND.render_family_init())
-    for layout in family_layouts():
-        package = f"pkmflex.generated.family.{layout.name}"
-        written |= _write_package(family / layout.name, layout, package, digest, log)
+    jobs = [
+        (family / layout.name, layout, f"pkmflex.generated.family.{layout.name}", digest, log)
+        for layout in reversed(family_layouts())  # the largest first: the pool ends sooner
+    ]
+    futures = [pool.submit(_write_package, *job) for job in jobs] if pool else []
+    written = _write_package(out, PAPER, "pkmflex.generated", digest, log)
+    for done in futures if pool else (_write_package(*job) for job in jobs):
+        written |= done.result() if pool else done
     return written
 
 

@@ -100,3 +100,15 @@ def build_redundancy(layout=PAPER):
     m.P = redundancy.null_space_projector(m.prog, m.J, layout)
     m.a0, m.b = redundancy.deformation_affine_in_tau(m.prog, m.deform, m.tau, layout)
     return m
+
+
+@cache
+def build_family_chain(layout):
+    """For a machine of the family (``layout.generic``): :func:`build_chain`,
+    :func:`build_design` and :func:`build_redundancy` in one program, derived once (their
+    definitions have distinct names, and each kernel takes only those its outputs need)."""
+    m = _chain(layout)
+    m.tau_fx, m.d_alpha_fx = design.payload_sensitivity(m.prog, m.tau, m.deform["d_alpha"], layout)
+    m.P = redundancy.null_space_projector(m.prog, m.J, layout)
+    m.a0, m.b = redundancy.deformation_affine_in_tau(m.prog, m.deform, m.tau, layout)
+    return m

@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "c6b15c9e832c3ba9310f85d2b2c3ffeb50851ed8a0395f5f1b5dd05373345ff8"
+DERIVATION_SHA256 = "d1529b03f6cf919320e51bcbbc2ddf0513defbcbe0446f2f49bc858ef20a4b6a"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
