@@ -330,9 +330,6 @@ def family_table(desc) -> dict:
         name: replace(q, outputs=outs(q.kernel, *(o.name for o in q.outputs)))
         for name, q in table.items()
     }
-    table["inverse_kinematics"] = replace(
-        table["inverse_kinematics"], outputs=outs("inverse_kinematics")
-    )
     table["generalized_forces"] = Quantity(
         "generalized_forces", ("pdot", "pddot"), outs("generalized_forces"), "Q"
     )
