@@ -16,6 +16,11 @@ from .audit import compare
 from .codegen import emit
 
 
+def _audit(out: Path, log) -> dict:
+    """The paper audit into ``out`` (in a worker process: ``compare.main`` looked up there)."""
+    return compare.main([str(out)], log=log)
+
+
 def generate(out: Path, log=print) -> str:
     """Write the kernels and the audit into ``out``; return a one-sentence summary.
 
@@ -23,7 +28,7 @@ def generate(out: Path, log=print) -> str:
     paper's kernels (independent derivations: the same files in any order)."""
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        audit = pool.submit(compare.main, [str(out)], log)
+        audit = pool.submit(_audit, out, log)
         written = emit.main([str(out)], log=log, pool=pool)
         result = audit.result()
     c = result["meta"]["counts"]

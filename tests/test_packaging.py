@@ -120,7 +120,7 @@ def test_the_version_is_the_packages():
 def test_make_generate_ends_with_a_sentence(monkeypatch, tmp_path):
     import derive.__main__ as entry
 
-    monkeypatch.setattr(entry.emit, "main", lambda argv, log: {"a.py": 10, "b.py": 5})
+    monkeypatch.setattr(entry.emit, "main", lambda argv, log, pool=None: {"a.py": 10, "b.py": 5})
     monkeypatch.setattr(
         entry.compare,
         "main",
@@ -128,7 +128,8 @@ def test_make_generate_ends_with_a_sentence(monkeypatch, tmp_path):
             "meta": {"counts": {"match": 19, "erratum": 23, "convention": 8, "not-checkable": 0}}
         },
     )
-    text = entry.generate(tmp_path, log=lambda *_: None)
+    # the audit runs in a forked worker, which sees the stub; the log is sent to it
+    text = entry.generate(tmp_path, log=entry.emit.quiet)
     assert text.startswith("Re-derived the model and wrote 2 kernel modules (15 lines)")
     assert (
         "of Eqs. 1-50, 19 match the paper, 23 are errata, 8 agree after a stated "

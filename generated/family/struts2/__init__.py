@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "d1529b03f6cf919320e51bcbbc2ddf0513defbcbe0446f2f49bc858ef20a4b6a"
+DERIVATION_SHA256 = "842fff083f56193ae1c21d9d02056491971e074a57fcf8b76dc4cea5b5c90c85"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every
