@@ -133,13 +133,22 @@ def generalized_force(prog, pos, vel, acc):
     body_list = bodies(prog, pos, vel, acc)
     HG = link_jacobians(prog, body_list)
     wrenches = inertial_wrenches(prog, body_list)
+    # the family's kernels take the moments of the bodies that turn together (a strut's two
+    # parts) as one sum, G^T (M_upper + M_lower): the same Q in fewer operations
+    turning = {}
+    for b in body_list:
+        key = b.omega if pos.layout.generic else b.name
+        turning.setdefault(key, []).append(b)
     Q = []
     for k, c in enumerate(("x", "y", "alpha")):
         terms = []
         for b in body_list:
-            H, G = HG[b.name]
-            F, M = wrenches[b.name]
-            terms.append(H[0, k] * F[0] + H[1, k] * F[1] + G[0, k] * M)
+            H, _ = HG[b.name]
+            F, _ = wrenches[b.name]
+            terms.append(H[0, k] * F[0] + H[1, k] * F[1])
+        for group in turning.values():
+            G = HG[group[0].name][1]
+            terms.append(G[0, k] * sp.Add(*[wrenches[b.name][1] for b in group]))
         Q.append(
             prog.define(
                 f"Q_{c}",

@@ -34,7 +34,15 @@ def position_analysis(prog, layout=PAPER):
         s.B = None
         for j in layout.struts:
             b = layout.platform_point(j)
-            Rb = sp.Matrix([s.ca * b[0] - s.sa * b[1], s.sa * b[0] + s.ca * b[1]])
+            Rb = prog.define_vector(
+                f"rB{j}",
+                [s.ca * b[0] - s.sa * b[1], s.sa * b[0] + s.ca * b[1]],
+                "Eq. 1",
+                f"R b_{j}: B_{j} - A in the base frame (m)",
+            )
+            # it turns with the platform: d(R b)/dt = alphad x R b, one symbol per component
+            prog.set_rate(Rb[0], -alphad * Rb[1])
+            prog.set_rate(Rb[1], alphad * Rb[0])
             s.Bp[j] = prog.define_vector(
                 f"B{j}", s.A + Rb, "Eq. 1", f"position of strut {j}'s platform joint B_{j} (m)"
             )

@@ -155,6 +155,17 @@ def acceleration_analysis(prog, pos, vel):
             f"slider {i} acceleration (m/s^2)",
         )
         prog.set_rate(vel.qd[i], a.qdd[i])
+    aE = {}
+    if pos.layout.generic:
+        for j in pos.layout.struts:
+            vE = prog.rate_of(pos.Ecol[j][1])
+            aE[j] = prog.define(
+                f"aE{j}_y",
+                prog.ddt(prog.definition(vE).expr),
+                "Eq. 31",
+                f"acceleration of E_{j} (m/s^2)",
+            )
+            prog.set_rate(vE, aE[j])
     for i in pos.layout.struts:
         a.ldd[i] = prog.define(
             f"ldd{i}",
@@ -164,27 +175,28 @@ def acceleration_analysis(prog, pos, vel):
         )
         a.phidd[i] = prog.define(
             f"phidd{i}",
-            prog.ddt(prog.definition(vel.phid[i]).expr),
+            _phidd(prog, pos, vel, a.aBp, aE, i),
             "Eq. 30",
             f"d2 phi_{i}/dt2 (rad/s^2)",
         )
         prog.set_rate(vel.ld[i], a.ldd[i])
         prog.set_rate(vel.phid[i], a.phidd[i])
-    if pos.layout.generic:
-        for j in pos.layout.struts:
-            vE = prog.rate_of(pos.Ecol[j][1])
-            aE = prog.define(
-                f"aE{j}_y",
-                prog.ddt(prog.definition(vE).expr),
-                "Eq. 31",
-                f"acceleration of E_{j} (m/s^2)",
-            )
-            prog.set_rate(vE, aE)
     # Eq. 31: the pivots' accelerations, by differentiating their positions twice
     # (D_i and E_i move with slider i; E_3 is fixed)
     a.aE = {i: prog.ddt(prog.ddt(pos.Ecol[i])) for i in pos.layout.struts}
     a.aA = prog.ddt(prog.ddt(pos.A))
     return a
+
+
+def _phidd(prog, pos, vel, aBp, aE, i):
+    """d2 phi_i/dt2: the rate of Eq. 13, or for the family's machines the same in fewer
+    operations. Eq. 3 differentiated twice, projected on n = ds/dphi = -(cos phi, sin phi):
+    n . (a_E - a_B) = 2 ldot phidot + l phiddot (n . s = 0, dn/dphi = -s; E_i's x is fixed)."""
+    if not pos.layout.generic:
+        return prog.ddt(prog.definition(vel.phid[i]).expr)
+    aB = aBp[pos.point[i]]
+    n_rel = pos.cphi[i] * aB[0] + pos.sphi[i] * (aB[1] - aE[i])
+    return (n_rel - 2 * vel.ld[i] * vel.phid[i]) / pos.l[i]
 
 
 def link_jacobians(prog, bodies):

@@ -147,189 +147,168 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t6 = 1.0/L1
-        t7 = (0.5)*d
-        sb1 = t6*(t7 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t8 = L1*cb1
-        q1 = t8 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t9 = 1.0/L2
-        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t10 = L2*cb2
-        q2 = t10 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t11 = 1.0/l1
-        sphi1 = -BE1_x*t11  # sin(phi_1)
-        cphi1 = BE1_y*t11  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         # Eq. 9
-        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB1_x = -alphad*rB1_y + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
         # Eq. 10
-        t12 = 1.0/cb1
-        t13 = sb1*xd
-        t14 = cb1*yd - t13
-        qd1 = t12*t14  # slider 1 rate (m/s)
+        t6 = 1.0/cb1
+        t7 = sb1*xd
+        t8 = cb1*yd - t7
+        qd1 = t6*t8  # slider 1 rate (m/s)
         # Eq. 11
-        t15 = t12*t6
-        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        t9 = t0*t6
+        bd1 = t9*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t16 = 1.0/cb2
-        t17 = sb2*xd
-        t18 = cb2*yd - t17
-        qd2 = t16*t18  # slider 2 rate (m/s)
+        t10 = 1.0/cb2
+        t11 = sb2*xd
+        t12 = cb2*yd - t11
+        qd2 = t10*t12  # slider 2 rate (m/s)
         # Eq. 11
-        t19 = t16*t9
-        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        t13 = t10*t3
+        bd2 = t13*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
-        t20 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t20  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t21 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t11*t21  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 15
-        t22 = sb1*t12
-        J_q1_x = -t22  # dq1/dx (m/m)
-        t23 = sb2*t16
-        J_q2_x = -t23  # dq2/dx (m/m)
-        t24 = on11*t22 + on12*t23
-        J_l1_x = -cphi1*t24 + sphi1  # dl1/dx (m/m)
-        t25 = on11 + on12
-        t26 = t25 - 1.0
-        J_l1_y = cphi1*t26  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t14 = sb1*t6
+        J_q1_x = -t14  # dq1/dx (m/m)
+        t15 = sb2*t10
+        J_q2_x = -t15  # dq2/dx (m/m)
+        t16 = on11*t14 + on12*t15
+        J_l1_x = -cphi1*t16 + sphi1  # dl1/dx (m/m)
+        t17 = on11 + on12
+        t18 = t17 - 1.0
+        J_l1_y = cphi1*t18  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
         # Eq. 26
-        t27 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t27 + t1*t27 + xdd  # acceleration of B1 (m/s^2)
-        t28 = -ydd
-        aB1_y = alphadd*t2 - t27*t3 - t27*t4 - t28  # acceleration of B1 (m/s^2)
+        t19 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t19 + xdd  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t19 + ydd  # acceleration of B1 (m/s^2)
         # Eq. 29
-        t29 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t13*t29*t6 + t15*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t20 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t20*t7 + t9*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t12*yd - t14*t29) - bd1*xd - t22*xdd - t28  # slider 1 acceleration (m/s^2)
+        t21 = -ydd
+        qdd1 = -bd1*sb1*(-t20*t8 + t6*yd) - bd1*xd - t14*xdd - t21  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t30 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t17*t30*t9 + t19*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t22 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t11*t22*t3 + t13*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t16*yd - t18*t30) - bd2*xd - t23*xdd - t28  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t31 = cphi1*t11
-        t32 = sphi1*t11
-        t33 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t31 + aB1_y*t32 - phid1*t11*t20 + phid1*t31*(vB1_y - vE1_y) - t32*t33 - ld1*t21/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t10*yd - t12*t22) - bd2*xd - t15*xdd - t21  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t33  # acceleration of E_1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        # Eq. 30
+        t23 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t23)  # d2 phi_1/dt2 (rad/s^2)
         # Eqs. 32-33
-        t34 = g + qdd1
-        F_slider1_y = -m11*t34  # inertial force on slider1 (N)
-        t35 = g + qdd2
-        F_slider2_y = -m12*t35  # inertial force on slider2 (N)
+        t24 = g + qdd1
+        F_slider1_y = -m11*t24  # inertial force on slider1 (N)
+        t25 = g + qdd2
+        F_slider2_y = -m12*t25  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t36 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t8 + bdd1*t36 + t34)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t34*t36  # inertial moment on link1 about its pivot (N m)
-        t37 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t10 + bdd2*t37 + t35)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t35*t37  # inertial moment on link2 about its pivot (N m)
+        t26 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t26 + t24)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t24*t26  # inertial moment on link1 about its pivot (N m)
+        t27 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t27 + t25)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t25*t27  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t38 = aE1_y + g
-        t39 = (0.5)*l11
-        t40 = (phid1*phid1)
-        t41 = cphi1*t40
-        t42 = phidd1*sphi1
-        t43 = t39*t41 + t39*t42
-        F_upper1_y = -m31*(t38 + t43)  # inertial force on upper1 (N)
-        t44 = sphi1*t39
-        M_upper1 = -I31*phidd1 - m31*t38*t44  # inertial moment on upper1 about its pivot (N m)
+        t28 = (0.5)*(phid1*phid1)
+        t29 = l11*t28
+        t30 = (0.5)*l11
+        t31 = phidd1*sphi1
+        t32 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t29 + t30*t31 + t32)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t30*t32  # inertial moment on upper1 about its pivot (N m)
         # Eqs. 38-39
-        t45 = (0.5)*l12
-        t46 = sphi1*t45
-        t47 = cphi1*t45
-        t48 = aB1_x - phidd1*t47 + t40*t46
-        F_lower1_x = -m41*t48  # inertial force on lower1 (N)
-        t49 = t41*t45
-        t50 = t42*t45
-        t51 = aB1_y + g
-        F_lower1_y = -m41*(-t49 - t50 + t51)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t47 - t46*t51)  # inertial moment on lower1 about its pivot (N m)
+        t33 = l12*t28
+        t34 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t34 + sphi1*t33)  # inertial force on lower1 (N)
+        t35 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t33 - t31*t34 + t35)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t34*t35 - t23*t34)  # inertial moment on lower1 about its pivot (N m)
         # Eqs. 40-41
-        t52 = (0.5)*l0
-        t53 = sa*t52
-        t54 = ca*t52
-        F_platform_x = -mN*(-alphadd*t54 + t27*t53 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t53 + g - t27*t54 - t28)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t53*(g + ydd) - t54*xdd)  # inertial moment on platform about its pivot (N m)
+        t36 = (0.5)*l0
+        t37 = sa*t36
+        t38 = ca*t36
+        F_platform_x = -mN*(-alphadd*t38 + t19*t37 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t37 + g - t19*t38 - t21)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t37*(g + ydd) - t38*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t55 = t11*(cphi1 + sphi1*t24)
-        Q_x = F_link1_y*sb1*t12 + F_link2_y*sb2*t16 - F_lower1_x - F_platform_x + F_slider1_y*sb1*t12 + F_slider2_y*sb2*t16 + F_upper1_y*t24 - M_link1*t15 - M_link2*t19 - M_lower1*t55 - M_upper1*t55  # generalized force on x (N)
-        t56 = -t26*t32
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t25 - M_lower1*t56 - M_upper1*t56  # generalized force on y (N)
-        t57 = t11*(-cphi1*t5 + sphi1*t2)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 - M_lower1*t57 - M_platform - M_upper1*t57  # generalized force on alpha (N m)
+        t39 = t5*(M_lower1 + M_upper1)
+        Q_x = F_link1_y*t14 + F_link2_y*t15 - F_lower1_x - F_platform_x + F_slider1_y*t14 + F_slider2_y*t15 + F_upper1_y*t16 - M_link1*t9 - M_link2*t13 - t39*(cphi1 + sphi1*t16)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t17 + sphi1*t18*t39  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x - M_platform - t39*(-cphi1*rB1_y + rB1_x*sphi1)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t58 = J_l1_x*w3
-        N01 = J_l1_y*t58 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t58  # J_a^T J_a, entry (0, 2)
+        t40 = J_l1_x*w3
+        N01 = J_l1_y*t40 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t40  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + w1 + w2  # J_a^T J_a, entry (1, 1)
         N12 = J_l1_a*J_l1_y*w3  # J_a^T J_a, entry (1, 2)
         N22 = (J_l1_a*J_l1_a)*w3  # J_a^T J_a, entry (2, 2)
-        t59 = (N12*N12)
-        t60 = N11*N22 - t59
-        t61 = -N01*N22 + N02*N12
-        t62 = N01*N12 - N02*N11
-        detN = N00*t60 + N01*t61 + N02*t62  # det(J_a^T J_a)
+        t41 = (N12*N12)
+        t42 = N11*N22 - t41
+        t43 = -N01*N22 + N02*N12
+        t44 = N01*N12 - N02*N11
+        detN = N00*t42 + N01*t43 + N02*t44  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t60  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t61  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t62  # (J_a^T J_a)^-1, entry (0, 2)
-        t63 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t63)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t42  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t43  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t44  # (J_a^T J_a)^-1, entry (0, 2)
+        t45 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t45)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t64 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t64)  # (J_a^T J_a)^-1, entry (2, 2)
-        t65 = -Fx + Q_x
-        t66 = -Fy + Q_y
-        t67 = -Mz + Q_alpha
-        lam0 = Ninv00*t65 + Ninv01*t66 + Ninv02*t67  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t65 + Ninv11*t66 + Ninv12*t67  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t65 + Ninv12*t66 + Ninv22*t67  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t46 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t46)  # (J_a^T J_a)^-1, entry (2, 2)
+        t47 = -Fx + Q_x
+        t48 = -Fy + Q_y
+        t49 = -Mz + Q_alpha
+        lam0 = Ninv00*t47 + Ninv01*t48 + Ninv02*t49  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t47 + Ninv11*t48 + Ninv12*t49  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t47 + Ninv12*t48 + Ninv22*t49  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t59 + 2.0*t63 + 2.0*t64)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t39 - t40*t44  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t43  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t48  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t49 - t50  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t41 + 2.0*t45 + 2.0*t46)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t39 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
+        t50 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t29 - t50)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + t33 - t50)  # m41 s_1.(g - a_l) (N)
+        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t30 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
         # Eq. 48
         uJ1 = (-fs_lower1 - fs_upper1)/k  # deformation of joint 1 (m)
         # Eq. 49
@@ -408,189 +387,168 @@ def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, o
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t6 = 1.0/L1
-        t7 = (0.5)*d
-        sb1 = t6*(t7 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t8 = L1*cb1
-        q1 = t8 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t9 = 1.0/L2
-        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t10 = L2*cb2
-        q2 = t10 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t11 = 1.0/l1
-        sphi1 = -BE1_x*t11  # sin(phi_1)
-        cphi1 = BE1_y*t11  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         # Eq. 9
-        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB1_x = -alphad*rB1_y + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
         # Eq. 10
-        t12 = 1.0/cb1
-        t13 = sb1*xd
-        t14 = cb1*yd - t13
-        qd1 = t12*t14  # slider 1 rate (m/s)
+        t6 = 1.0/cb1
+        t7 = sb1*xd
+        t8 = cb1*yd - t7
+        qd1 = t6*t8  # slider 1 rate (m/s)
         # Eq. 11
-        t15 = t12*t6
-        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        t9 = t0*t6
+        bd1 = t9*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t16 = 1.0/cb2
-        t17 = sb2*xd
-        t18 = cb2*yd - t17
-        qd2 = t16*t18  # slider 2 rate (m/s)
+        t10 = 1.0/cb2
+        t11 = sb2*xd
+        t12 = cb2*yd - t11
+        qd2 = t10*t12  # slider 2 rate (m/s)
         # Eq. 11
-        t19 = t16*t9
-        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        t13 = t10*t3
+        bd2 = t13*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
-        t20 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t20  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t21 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t11*t21  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 15
-        t22 = sb1*t12
-        J_q1_x = -t22  # dq1/dx (m/m)
-        t23 = sb2*t16
-        J_q2_x = -t23  # dq2/dx (m/m)
-        t24 = on11*t22 + on12*t23
-        J_l1_x = -cphi1*t24 + sphi1  # dl1/dx (m/m)
-        t25 = on11 + on12
-        t26 = t25 - 1.0
-        J_l1_y = cphi1*t26  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        t14 = sb1*t6
+        J_q1_x = -t14  # dq1/dx (m/m)
+        t15 = sb2*t10
+        J_q2_x = -t15  # dq2/dx (m/m)
+        t16 = on11*t14 + on12*t15
+        J_l1_x = -cphi1*t16 + sphi1  # dl1/dx (m/m)
+        t17 = on11 + on12
+        t18 = t17 - 1.0
+        J_l1_y = cphi1*t18  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
         # Eq. 26
-        t27 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t27 + t1*t27 + xdd  # acceleration of B1 (m/s^2)
-        t28 = -ydd
-        aB1_y = alphadd*t2 - t27*t3 - t27*t4 - t28  # acceleration of B1 (m/s^2)
+        t19 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t19 + xdd  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t19 + ydd  # acceleration of B1 (m/s^2)
         # Eq. 29
-        t29 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t13*t29*t6 + t15*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t20 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t20*t7 + t9*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t12*yd - t14*t29) - bd1*xd - t22*xdd - t28  # slider 1 acceleration (m/s^2)
+        t21 = -ydd
+        qdd1 = -bd1*sb1*(-t20*t8 + t6*yd) - bd1*xd - t14*xdd - t21  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t30 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t17*t30*t9 + t19*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t22 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t11*t22*t3 + t13*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t16*yd - t18*t30) - bd2*xd - t23*xdd - t28  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t31 = cphi1*t11
-        t32 = sphi1*t11
-        t33 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t31 + aB1_y*t32 - phid1*t11*t20 + phid1*t31*(vB1_y - vE1_y) - t32*t33 - ld1*t21/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t10*yd - t12*t22) - bd2*xd - t15*xdd - t21  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t33  # acceleration of E_1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        # Eq. 30
+        t23 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t23)  # d2 phi_1/dt2 (rad/s^2)
         # Eqs. 32-33
-        t34 = g + qdd1
-        F_slider1_y = -m11*t34  # inertial force on slider1 (N)
-        t35 = g + qdd2
-        F_slider2_y = -m12*t35  # inertial force on slider2 (N)
+        t24 = g + qdd1
+        F_slider1_y = -m11*t24  # inertial force on slider1 (N)
+        t25 = g + qdd2
+        F_slider2_y = -m12*t25  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t36 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t8 + bdd1*t36 + t34)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t34*t36  # inertial moment on link1 about its pivot (N m)
-        t37 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t10 + bdd2*t37 + t35)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t35*t37  # inertial moment on link2 about its pivot (N m)
+        t26 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t26 + t24)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t24*t26  # inertial moment on link1 about its pivot (N m)
+        t27 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t27 + t25)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t25*t27  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t38 = aE1_y + g
-        t39 = (0.5)*l11
-        t40 = (phid1*phid1)
-        t41 = cphi1*t40
-        t42 = phidd1*sphi1
-        t43 = t39*t41 + t39*t42
-        F_upper1_y = -m31*(t38 + t43)  # inertial force on upper1 (N)
-        t44 = sphi1*t39
-        M_upper1 = -I31*phidd1 - m31*t38*t44  # inertial moment on upper1 about its pivot (N m)
+        t28 = (0.5)*(phid1*phid1)
+        t29 = l11*t28
+        t30 = (0.5)*l11
+        t31 = phidd1*sphi1
+        t32 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t29 + t30*t31 + t32)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t30*t32  # inertial moment on upper1 about its pivot (N m)
         # Eqs. 38-39
-        t45 = (0.5)*l12
-        t46 = sphi1*t45
-        t47 = cphi1*t45
-        t48 = aB1_x - phidd1*t47 + t40*t46
-        F_lower1_x = -m41*t48  # inertial force on lower1 (N)
-        t49 = t41*t45
-        t50 = t42*t45
-        t51 = aB1_y + g
-        F_lower1_y = -m41*(-t49 - t50 + t51)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t47 - t46*t51)  # inertial moment on lower1 about its pivot (N m)
+        t33 = l12*t28
+        t34 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t34 + sphi1*t33)  # inertial force on lower1 (N)
+        t35 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t33 - t31*t34 + t35)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t34*t35 - t23*t34)  # inertial moment on lower1 about its pivot (N m)
         # Eqs. 40-41
-        t52 = (0.5)*l0
-        t53 = sa*t52
-        t54 = ca*t52
-        F_platform_x = -mN*(-alphadd*t54 + t27*t53 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t53 + g - t27*t54 - t28)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t53*(g + ydd) - t54*xdd)  # inertial moment on platform about its pivot (N m)
+        t36 = (0.5)*l0
+        t37 = sa*t36
+        t38 = ca*t36
+        F_platform_x = -mN*(-alphadd*t38 + t19*t37 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t37 + g - t19*t38 - t21)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t37*(g + ydd) - t38*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t55 = t11*(cphi1 + sphi1*t24)
-        Q_x = F_link1_y*sb1*t12 + F_link2_y*sb2*t16 - F_lower1_x - F_platform_x + F_slider1_y*sb1*t12 + F_slider2_y*sb2*t16 + F_upper1_y*t24 - M_link1*t15 - M_link2*t19 - M_lower1*t55 - M_upper1*t55  # generalized force on x (N)
-        t56 = -t26*t32
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t25 - M_lower1*t56 - M_upper1*t56  # generalized force on y (N)
-        t57 = t11*(-cphi1*t5 + sphi1*t2)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 - M_lower1*t57 - M_platform - M_upper1*t57  # generalized force on alpha (N m)
+        t39 = t5*(M_lower1 + M_upper1)
+        Q_x = F_link1_y*t14 + F_link2_y*t15 - F_lower1_x - F_platform_x + F_slider1_y*t14 + F_slider2_y*t15 + F_upper1_y*t16 - M_link1*t9 - M_link2*t13 - t39*(cphi1 + sphi1*t16)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t17 + sphi1*t18*t39  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x - M_platform - t39*(-cphi1*rB1_y + rB1_x*sphi1)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t58 = J_l1_x*w3
-        N01 = J_l1_y*t58 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t58  # J_a^T J_a, entry (0, 2)
+        t40 = J_l1_x*w3
+        N01 = J_l1_y*t40 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t40  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + w1 + w2  # J_a^T J_a, entry (1, 1)
         N12 = J_l1_a*J_l1_y*w3  # J_a^T J_a, entry (1, 2)
         N22 = (J_l1_a*J_l1_a)*w3  # J_a^T J_a, entry (2, 2)
-        t59 = (N12*N12)
-        t60 = N11*N22 - t59
-        t61 = -N01*N22 + N02*N12
-        t62 = N01*N12 - N02*N11
-        detN = N00*t60 + N01*t61 + N02*t62  # det(J_a^T J_a)
+        t41 = (N12*N12)
+        t42 = N11*N22 - t41
+        t43 = -N01*N22 + N02*N12
+        t44 = N01*N12 - N02*N11
+        detN = N00*t42 + N01*t43 + N02*t44  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t60  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t61  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t62  # (J_a^T J_a)^-1, entry (0, 2)
-        t63 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t63)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t42  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t43  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t44  # (J_a^T J_a)^-1, entry (0, 2)
+        t45 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t45)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t64 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t64)  # (J_a^T J_a)^-1, entry (2, 2)
-        t65 = -Fx + Q_x
-        t66 = -Fy + Q_y
-        t67 = -Mz + Q_alpha
-        lam0 = Ninv00*t65 + Ninv01*t66 + Ninv02*t67  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t65 + Ninv11*t66 + Ninv12*t67  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t65 + Ninv12*t66 + Ninv22*t67  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t46 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t46)  # (J_a^T J_a)^-1, entry (2, 2)
+        t47 = -Fx + Q_x
+        t48 = -Fy + Q_y
+        t49 = -Mz + Q_alpha
+        lam0 = Ninv00*t47 + Ninv01*t48 + Ninv02*t49  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t47 + Ninv11*t48 + Ninv12*t49  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t47 + Ninv12*t48 + Ninv22*t49  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t59 + 2.0*t63 + 2.0*t64)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t39 - t40*t44  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t43  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t48  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t49 - t50  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t41 + 2.0*t45 + 2.0*t46)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t39 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
+        t50 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t29 - t50)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + t33 - t50)  # m41 s_1.(g - a_l) (N)
+        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t30 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
         # Eq. 48
         uJ1 = (-fs_lower1 - fs_upper1)/k  # deformation of joint 1 (m)
         # Eq. 49

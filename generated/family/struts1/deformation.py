@@ -91,95 +91,71 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t6 = 1.0/L1
-        t7 = (0.5)*d
-        sb1 = t6*(t7 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        t8 = 1.0/L2
-        sb2 = t8*(-t7 + x)  # sin(beta_2)
+        t2 = 1.0/L2
+        sb2 = t2*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t9 = 1.0/l1
-        sphi1 = -BE1_x*t9  # sin(phi_1)
-        cphi1 = BE1_y*t9  # cos(phi_1)
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
         # Eq. 9
-        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB1_x = -alphad*rB1_y + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
         # Eq. 10
-        t10 = 1.0/cb1
-        t11 = cb1*yd - sb1*xd
-        qd1 = t10*t11  # slider 1 rate (m/s)
+        t4 = 1.0/cb1
+        t5 = cb1*yd - sb1*xd
+        qd1 = t4*t5  # slider 1 rate (m/s)
         # Eq. 11
-        bd1 = t10*t6*xd  # d beta_1/dt (rad/s)
+        bd1 = t0*t4*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t12 = 1.0/cb2
-        t13 = cb2*yd - sb2*xd
-        qd2 = t12*t13  # slider 2 rate (m/s)
+        t6 = 1.0/cb2
+        t7 = cb2*yd - sb2*xd
+        qd2 = t6*t7  # slider 2 rate (m/s)
         # Eq. 11
-        bd2 = t12*t8*xd  # d beta_2/dt (rad/s)
+        bd2 = t2*t6*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
-        # Eq. 12
-        t14 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t14  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t15 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t15*t9  # d phi_1/dt (rad/s)
+        phid1 = t3*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 15
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
         # Eq. 26
-        t16 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t16 + t1*t16 + xdd  # acceleration of B1 (m/s^2)
-        t17 = -ydd
-        aB1_y = alphadd*t2 - t16*t3 - t16*t4 - t17  # acceleration of B1 (m/s^2)
+        t8 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t8 + xdd  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t8 + ydd  # acceleration of B1 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t10*yd - t11/(cb1*cb1)) - bd1*xd - sb1*t10*xdd - t17  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t12*yd - t13/(cb2*cb2)) - bd2*xd - sb2*t12*xdd - t17  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t18 = cphi1*t9
-        t19 = sphi1*t9
-        t20 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t18 + aB1_y*t19 - phid1*t14*t9 + phid1*t18*(vB1_y - vE1_y) - t19*t20 - ld1*t15/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t9 = -ydd
+        qdd1 = -bd1*sb1*(t4*yd - t5/(cb1*cb1)) - bd1*xd - sb1*t4*xdd - t9  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t6*yd - t7/(cb2*cb2)) - bd2*xd - sb2*t6*xdd - t9  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t20  # acceleration of E_1 (m/s^2)
-        # Eq. 46
-        t21 = (0.5)*l11
-        t22 = cphi1*t21
-        t23 = (phid1*phid1)
-        t24 = sphi1*t21
-        a_upper1_x = phidd1*t22 - t23*t24  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + phidd1*t24 + t22*t23  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        t25 = (0.5)*l12
-        t26 = t23*t25
-        t27 = phidd1*t25
-        a_lower1_x = aB1_x - cphi1*t27 + sphi1*t26  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t26 - sphi1*t27  # acceleration of the centre of lower part 1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        u1 = ((0.5)*fs_lower1*l12 - fs_upper1*t21 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
+        t10 = cphi1*g
+        t11 = (0.5)*(phid1*phid1)
+        fs_upper1 = m31*(-aE1_y*cphi1 - l11*t11 - t10)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + l12*t11 - t10)  # m41 s_1.(g - a_l) (N)
+        u1 = ((0.5)*fs_lower1*l12 - 0.5*fs_upper1*l11 - l1*tau3)/(E0*SA)  # axial deformation of strut 1 (m)
         # Eq. 48
         uJ1 = (-fs_lower1 - fs_upper1)/k  # deformation of joint 1 (m)
         # Eq. 49

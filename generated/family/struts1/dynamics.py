@@ -156,135 +156,124 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t6 = 1.0/L1
-        t7 = (0.5)*d
-        sb1 = t6*(t7 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t8 = L1*cb1
-        q1 = t8 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t9 = 1.0/L2
-        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t10 = L2*cb2
-        q2 = t10 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t11 = 1.0/l1
-        sphi1 = -BE1_x*t11  # sin(phi_1)
-        cphi1 = BE1_y*t11  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         # Eq. 9
-        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB1_x = -alphad*rB1_y + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
         # Eq. 10
-        t12 = 1.0/cb1
-        t13 = sb1*xd
-        t14 = cb1*yd - t13
-        qd1 = t12*t14  # slider 1 rate (m/s)
+        t6 = 1.0/cb1
+        t7 = sb1*xd
+        t8 = cb1*yd - t7
+        qd1 = t6*t8  # slider 1 rate (m/s)
         # Eq. 11
-        t15 = t12*t6
-        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        t9 = t0*t6
+        bd1 = t9*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t16 = 1.0/cb2
-        t17 = sb2*xd
-        t18 = cb2*yd - t17
-        qd2 = t16*t18  # slider 2 rate (m/s)
+        t10 = 1.0/cb2
+        t11 = sb2*xd
+        t12 = cb2*yd - t11
+        qd2 = t10*t12  # slider 2 rate (m/s)
         # Eq. 11
-        t19 = t16*t9
-        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        t13 = t10*t3
+        bd2 = t13*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
-        t20 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t20  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t21 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t11*t21  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 26
-        t22 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t22 + t1*t22 + xdd  # acceleration of B1 (m/s^2)
-        t23 = -ydd
-        aB1_y = alphadd*t2 - t22*t3 - t22*t4 - t23  # acceleration of B1 (m/s^2)
+        t14 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t14 + xdd  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t14 + ydd  # acceleration of B1 (m/s^2)
         # Eq. 29
-        t24 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t13*t24*t6 + t15*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t15 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t15*t7 + t9*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        t25 = sb1*t12
-        qdd1 = -bd1*sb1*(t12*yd - t14*t24) - bd1*xd - t23 - t25*xdd  # slider 1 acceleration (m/s^2)
+        t16 = -ydd
+        t17 = sb1*t6
+        qdd1 = -bd1*sb1*(-t15*t8 + t6*yd) - bd1*xd - t16 - t17*xdd  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t26 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t17*t26*t9 + t19*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t18 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t11*t18*t3 + t13*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        t27 = sb2*t16
-        qdd2 = -bd2*sb2*(t16*yd - t18*t26) - bd2*xd - t23 - t27*xdd  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t28 = cphi1*t11
-        t29 = sphi1*t11
-        t30 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t28 + aB1_y*t29 - phid1*t11*t20 + phid1*t28*(vB1_y - vE1_y) - t29*t30 - ld1*t21/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
+        t19 = sb2*t10
+        qdd2 = -bd2*sb2*(t10*yd - t12*t18) - bd2*xd - t16 - t19*xdd  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t30  # acceleration of E_1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        # Eq. 30
+        t20 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t20)  # d2 phi_1/dt2 (rad/s^2)
         # Eqs. 32-33
-        t31 = g + qdd1
-        F_slider1_y = -m11*t31  # inertial force on slider1 (N)
-        t32 = g + qdd2
-        F_slider2_y = -m12*t32  # inertial force on slider2 (N)
+        t21 = g + qdd1
+        F_slider1_y = -m11*t21  # inertial force on slider1 (N)
+        t22 = g + qdd2
+        F_slider2_y = -m12*t22  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t33 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t8 + bdd1*t33 + t31)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t31*t33  # inertial moment on link1 about its pivot (N m)
-        t34 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t10 + bdd2*t34 + t32)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t32*t34  # inertial moment on link2 about its pivot (N m)
+        t23 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t23 + t21)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t21*t23  # inertial moment on link1 about its pivot (N m)
+        t24 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t24 + t22)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t22*t24  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t35 = (0.5)*l11
-        t36 = (phid1*phid1)
-        t37 = cphi1*t36
-        t38 = phidd1*sphi1
-        t39 = aE1_y + g
-        F_upper1_y = -m31*(t35*t37 + t35*t38 + t39)  # inertial force on upper1 (N)
-        M_upper1 = -I31*phidd1 - m31*sphi1*t35*t39  # inertial moment on upper1 about its pivot (N m)
+        t25 = (0.5)*l11
+        t26 = (phid1*phid1)
+        t27 = cphi1*t26
+        t28 = phidd1*sphi1
+        t29 = aE1_y + g
+        F_upper1_y = -m31*(t25*t27 + t25*t28 + t29)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t25*t29  # inertial moment on upper1 about its pivot (N m)
         # Eqs. 38-39
-        t40 = (0.5)*l12
-        t41 = sphi1*t40
-        t42 = cphi1*t40
-        F_lower1_x = -m41*(aB1_x - phidd1*t42 + t36*t41)  # inertial force on lower1 (N)
-        t43 = aB1_y + g
-        F_lower1_y = -m41*(-t37*t40 - t38*t40 + t43)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t42 - t41*t43)  # inertial moment on lower1 about its pivot (N m)
+        t30 = (0.5)*l12
+        t31 = sphi1*t30
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t30 + t26*t31)  # inertial force on lower1 (N)
+        t32 = aB1_y + g
+        F_lower1_y = -m41*(-t27*t30 - t28*t30 + t32)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-t20*t30 - t31*t32)  # inertial moment on lower1 about its pivot (N m)
         # Eqs. 40-41
-        t44 = (0.5)*l0
-        t45 = sa*t44
-        t46 = ca*t44
-        F_platform_x = -mN*(-alphadd*t46 + t22*t45 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t45 + g - t22*t46 - t23)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t45*(g + ydd) - t46*xdd)  # inertial moment on platform about its pivot (N m)
+        t33 = (0.5)*l0
+        t34 = sa*t33
+        t35 = ca*t33
+        F_platform_x = -mN*(-alphadd*t35 + t14*t34 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t34 + g - t14*t35 - t16)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t34*(g + ydd) - t35*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t47 = on11*t25 + on12*t27
-        t48 = t11*(cphi1 + sphi1*t47)
-        Q_x = F_link1_y*sb1*t12 + F_link2_y*sb2*t16 - F_lower1_x - F_platform_x + F_slider1_y*sb1*t12 + F_slider2_y*sb2*t16 + F_upper1_y*t47 - M_link1*t15 - M_link2*t19 - M_lower1*t48 - M_upper1*t48  # generalized force on x (N)
-        t49 = on11 + on12
-        t50 = t29*(1.0 - t49)
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t49 - M_lower1*t50 - M_upper1*t50  # generalized force on y (N)
-        t51 = t11*(-cphi1*t5 + sphi1*t2)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 - M_lower1*t51 - M_platform - M_upper1*t51  # generalized force on alpha (N m)
+        t36 = on11*t17 + on12*t19
+        t37 = t5*(M_lower1 + M_upper1)
+        Q_x = F_link1_y*t17 + F_link2_y*t19 - F_lower1_x - F_platform_x + F_slider1_y*t17 + F_slider2_y*t19 + F_upper1_y*t36 - M_link1*t9 - M_link2*t13 - t37*(cphi1 + sphi1*t36)  # generalized force on x (N)
+        t38 = on11 + on12
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t38 - sphi1*t37*(1.0 - t38)  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x - M_platform - t37*(-cphi1*rB1_y + rB1_x*sphi1)  # generalized force on alpha (N m)
         # outputs
         out_Q[0, i] = Q_x
         out_Q[1, i] = Q_y
@@ -332,144 +321,151 @@ def mass_matrix(p, theta, out_M):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca - b1y*sa
-        B1_x = t0 + x  # position of strut 1's platform joint B_1 (m)
-        t1 = b1x*sa + b1y*ca
-        B1_y = t1 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t2 = 1.0/L1
-        t3 = (0.5)*d
-        sb1 = t2*(t3 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        t4 = 1.0/L2
-        sb2 = t4*(-t3 + x)  # sin(beta_2)
+        t2 = 1.0/L2
+        sb2 = t2*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t3 + on12*t3  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t5 = 1.0/l1
-        sphi1 = -BE1_x*t5  # sin(phi_1)
-        cphi1 = BE1_y*t5  # cos(phi_1)
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
         # Eq. 29
-        t6 = 1.0/cb1
-        t7 = t2*t6
-        bdd1_m0 = t7  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t4 = 1.0/cb1
+        t5 = t0*t4
+        bdd1_m0 = t5  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 27
-        t8 = sb1*t6
-        qdd1_m0 = -t8  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t6 = sb1*t4
+        qdd1_m0 = -t6  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 29
-        t9 = 1.0/cb2
-        t10 = t4*t9
-        bdd2_m0 = t10  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t7 = 1.0/cb2
+        t8 = t2*t7
+        bdd2_m0 = t8  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 27
-        t11 = sb2*t9
-        qdd2_m0 = -t11  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        # Eq. 30
-        t12 = cphi1*t5
-        t13 = on11*qdd1_m0 + on12*qdd2_m0
-        t14 = sphi1*t5
-        phidd1_m0 = t12 - t13*t14  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t9 = sb2*t7
+        qdd2_m0 = -t9  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 31
-        aE1_y_m0 = t13  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE1_y_m0 = on11*qdd1_m0 + on12*qdd2_m0  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 30
+        t10 = aE1_y_m0*sphi1
+        phidd1_m0 = t3*(cphi1 - t10)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 34-35
-        t15 = (0.5)*L1*sb1
-        F_link1_y_m0 = -m21*(bdd1_m0*t15 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t16 = m21*t15
-        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t16  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t17 = (0.5)*L2*sb2
-        F_link2_y_m0 = -m22*(bdd2_m0*t17 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t18 = m22*t17
-        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t18  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t11 = (0.5)*L1*sb1
+        F_link1_y_m0 = -m21*(bdd1_m0*t11 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t12 = m21*t11
+        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t12  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t13 = (0.5)*L2*sb2
+        F_link2_y_m0 = -m22*(bdd2_m0*t13 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t14 = m22*t13
+        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t14  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 36-37
-        t19 = (0.5)*phidd1_m0
-        t20 = l11*sphi1
-        F_upper1_y_m0 = -m31*(aE1_y_m0 + t19*t20)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t21 = m31*t20
-        t22 = (0.5)*t21
-        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t22  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t15 = (0.5)*phidd1_m0
+        t16 = l11*sphi1
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t15*t16)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t17 = (0.5)*m31
+        M_upper1_m0 = -I31*phidd1_m0 - l11*t10*t17  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t23 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t19*t23 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t24 = l12*sphi1
-        F_lower1_y_m0 = m41*t19*t24  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t18 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t15*t18 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t19 = l12*sphi1
+        F_lower1_y_m0 = m41*t15*t19  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t25 = -mN
-        F_platform_x_m0 = t25  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t26 = (0.5)*l0*mN
-        t27 = ca*t26
-        M_platform_m0 = t27  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t20 = -mN
+        F_platform_x_m0 = t20  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t21 = (0.5)*l0*mN
+        t22 = ca*t21
+        M_platform_m0 = t22  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t28 = on11*t8 + on12*t11
-        t29 = t5*(cphi1 + sphi1*t28)
-        Q_x_m0 = F_link1_y_m0*sb1*t6 + F_link2_y_m0*sb2*t9 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t6 + F_slider2_y_m0*sb2*t9 + F_upper1_y_m0*t28 - M_link1_m0*t7 - M_link2_m0*t10 - M_lower1_m0*t29 - M_upper1_m0*t29  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t30 = on11 + on12
-        t31 = t14*(1.0 - t30)
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t30 - M_lower1_m0*t31 - M_upper1_m0*t31  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t32 = t5*(-cphi1*t1 + sphi1*t0)
-        Q_alpha_m0 = F_lower1_x_m0*t1 - F_lower1_y_m0*t0 - M_lower1_m0*t32 - M_platform_m0 - M_upper1_m0*t32  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        # Eq. 30
-        phidd1_m1 = sphi1*t5 - t14*t30  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t23 = on11*t6 + on12*t9
+        t24 = cphi1 + sphi1*t23
+        t25 = t3*(M_lower1_m0 + M_upper1_m0)
+        Q_x_m0 = F_link1_y_m0*t6 + F_link2_y_m0*t9 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*t6 + F_slider2_y_m0*t9 + F_upper1_y_m0*t23 - M_link1_m0*t5 - M_link2_m0*t8 - t24*t25  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t26 = on11 + on12
+        t27 = 1.0 - t26
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t26 - sphi1*t25*t27  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t28 = -cphi1*rB1_y + rB1_x*sphi1
+        Q_alpha_m0 = F_lower1_x_m0*rB1_y - F_lower1_y_m0*rB1_x - M_platform_m0 - t25*t28  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 31
-        aE1_y_m1 = t30  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE1_y_m1 = t26  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 30
+        t29 = sphi1*t3
+        phidd1_m1 = t29*(1.0 - aE1_y_m1)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 34-35
         F_link1_y_m1 = -m21  # inertial force on link1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_link1_m1 = -t16  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link1_m1 = -t12  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_link2_m1 = -t18  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link2_m1 = -t14  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t33 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(aE1_y_m1 + t20*t33)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t22  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t30 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t16*t30)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t16*t17  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t23  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t24*t33 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t18  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t19*t30 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t25  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t34 = sa*t26
-        M_platform_m1 = t34  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t20  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t31 = sa*t21
+        M_platform_m1 = t31  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*t8 + F_link2_y_m1*t11 - F_lower1_x_m1 + F_slider1_y_m1*t8 + F_slider2_y_m1*t11 + F_upper1_y_m1*t28 - M_link1_m1*t7 - M_link2_m1*t10 - M_lower1_m1*t29 - M_upper1_m1*t29  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t30 - M_lower1_m1*t31 - M_upper1_m1*t31  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t1 - F_lower1_y_m1*t0 - M_lower1_m1*t32 - M_platform_m1 - M_upper1_m1*t32  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t32 = M_lower1_m1 + M_upper1_m1
+        t33 = t3*t32
+        Q_x_m1 = F_link1_y_m1*t6 + F_link2_y_m1*t9 - F_lower1_x_m1 + F_slider1_y_m1*t6 + F_slider2_y_m1*t9 + F_upper1_y_m1*t23 - M_link1_m1*t5 - M_link2_m1*t8 - t24*t33  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t34 = t27*t29
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t26 - t32*t34  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*rB1_y - F_lower1_y_m1*rB1_x - M_platform_m1 - t28*t33  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
-        aB1_x_m2 = -t1  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB1_y_m2 = t0  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_x_m2 = -rB1_y  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_y_m2 = rB1_x  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*t12 + aB1_y_m2*t14  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t35 = aB1_x_m2*cphi1
+        t36 = aB1_y_m2*sphi1
+        phidd1_m2 = t3*(t35 + t36)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t35 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -t21*t35  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t37 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t16*t37  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t23*t35)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t24*t35)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-0.5*aB1_x_m2*t23 - 0.5*aB1_y_m2*t24)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t18*t37)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t19*t37)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t38 = (0.5)*l12
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-t35*t38 - t36*t38)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t27  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t34  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t22  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t31  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t28 - M_lower1_m2*t29 - M_upper1_m2*t29  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t30 - M_lower1_m2*t31 - M_upper1_m2*t31  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t1 - F_lower1_y_m2*t0 - M_lower1_m2*t32 - M_platform_m2 - M_upper1_m2*t32  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t39 = M_lower1_m2 + M_upper1_m2
+        t40 = t3*t39
+        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t23 - t24*t40  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t26 - t34*t39  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*rB1_y - F_lower1_y_m2*rB1_x - M_platform_m2 - t28*t40  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # outputs
         out_M[0, i] = Q_x_m0
         out_M[1, i] = Q_x_m1
@@ -526,125 +522,116 @@ def bias_forces(p, pd, theta, out_C):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t6 = 1.0/L1
-        t7 = (0.5)*d
-        sb1 = t6*(t7 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t8 = L1*cb1
-        q1 = t8 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t9 = 1.0/L2
-        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t10 = L2*cb2
-        q2 = t10 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t11 = 1.0/l1
-        sphi1 = -BE1_x*t11  # sin(phi_1)
-        cphi1 = BE1_y*t11  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         # Eq. 9
-        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB1_x = -alphad*rB1_y + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
         # Eq. 10
-        t12 = 1.0/cb1
-        t13 = sb1*xd
-        t14 = cb1*yd - t13
-        qd1 = t12*t14  # slider 1 rate (m/s)
+        t6 = 1.0/cb1
+        t7 = sb1*xd
+        t8 = cb1*yd - t7
+        qd1 = t6*t8  # slider 1 rate (m/s)
         # Eq. 11
-        t15 = t12*t6
-        bd1 = t15*xd  # d beta_1/dt (rad/s)
+        t9 = t0*t6
+        bd1 = t9*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t16 = 1.0/cb2
-        t17 = sb2*xd
-        t18 = cb2*yd - t17
-        qd2 = t16*t18  # slider 2 rate (m/s)
+        t10 = 1.0/cb2
+        t11 = sb2*xd
+        t12 = cb2*yd - t11
+        qd2 = t10*t12  # slider 2 rate (m/s)
         # Eq. 11
-        t19 = t16*t9
-        bd2 = t19*xd  # d beta_2/dt (rad/s)
+        t13 = t10*t3
+        bd2 = t13*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
-        t20 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t20  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t21 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t11*t21  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 26
-        t22 = (alphad*alphad)
-        aB1_x_c = b1y*sa*t22 - t0*t22  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
-        aB1_y_c = -t22*t3 - t22*t4  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        t14 = (alphad*alphad)
+        aB1_x_c = -rB1_x*t14  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
+        aB1_y_c = -rB1_y*t14  # acceleration of B1 (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t23 = 1.0/(cb1*cb1)
-        bdd1_c = bd1*t13*t23*t6  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        t15 = 1.0/(cb1*cb1)
+        bdd1_c = bd1*t0*t15*t7  # d2 beta_1/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd1_c = -bd1*sb1*(t12*yd - t14*t23) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
+        qdd1_c = -bd1*sb1*(-t15*t8 + t6*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 29
-        t24 = 1.0/(cb2*cb2)
-        bdd2_c = bd2*t17*t24*t9  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
+        t16 = 1.0/(cb2*cb2)
+        bdd2_c = bd2*t11*t16*t3  # d2 beta_2/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eq. 27
-        qdd2_c = -bd2*sb2*(t16*yd - t18*t24) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
-        # Eq. 30
-        t25 = cphi1*t11
-        t26 = sphi1*t11
-        t27 = on11*qdd1_c + on12*qdd2_c
-        phidd1_c = aB1_x_c*t25 + aB1_y_c*t26 - phid1*t11*t20 + phid1*t25*(vB1_y - vE1_y) - t26*t27 - ld1*t21/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
+        qdd2_c = -bd2*sb2*(t10*yd - t12*t16) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0, g = 0
         # Eq. 31
-        aE1_y_c = t27  # acceleration of E_1 (m/s^2), at pddot = 0, g = 0
+        aE1_y_c = on11*qdd1_c + on12*qdd2_c  # acceleration of E_1 (m/s^2), at pddot = 0, g = 0
+        # Eq. 30
+        t17 = aB1_x_c*cphi1
+        phidd1_c = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y_c - aE1_y_c) + t17)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0, g = 0
         # Eqs. 32-33
         F_slider1_y_c = -m11*qdd1_c  # inertial force on slider1 (N), at pddot = 0, g = 0
         F_slider2_y_c = -m12*qdd2_c  # inertial force on slider2 (N), at pddot = 0, g = 0
         # Eqs. 34-35
-        t28 = (0.5)*L1*sb1
-        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t8 + bdd1_c*t28 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
-        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t28  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
-        t29 = (0.5)*L2*sb2
-        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t10 + bdd2_c*t29 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
-        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t29  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
+        t18 = (0.5)*L1*sb1
+        F_link1_y_c = -m21*((0.5)*(bd1*bd1)*t2 + bdd1_c*t18 + qdd1_c)  # inertial force on link1 (N), at pddot = 0, g = 0
+        M_link1_c = -I21*bdd1_c - m21*qdd1_c*t18  # inertial moment on link1 about its pivot (N m), at pddot = 0, g = 0
+        t19 = (0.5)*L2*sb2
+        F_link2_y_c = -m22*((0.5)*(bd2*bd2)*t4 + bdd2_c*t19 + qdd2_c)  # inertial force on link2 (N), at pddot = 0, g = 0
+        M_link2_c = -I22*bdd2_c - m22*qdd2_c*t19  # inertial moment on link2 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 36-37
-        t30 = (0.5)*l11
-        t31 = (phid1*phid1)
-        t32 = cphi1*t31
-        t33 = phidd1_c*sphi1
-        F_upper1_y_c = -m31*(aE1_y_c + t30*t32 + t30*t33)  # inertial force on upper1 (N), at pddot = 0, g = 0
-        M_upper1_c = -I31*phidd1_c - aE1_y_c*m31*sphi1*t30  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
+        t20 = (0.5)*l11
+        t21 = (phid1*phid1)
+        t22 = cphi1*t21
+        t23 = phidd1_c*sphi1
+        F_upper1_y_c = -m31*(aE1_y_c + t20*t22 + t20*t23)  # inertial force on upper1 (N), at pddot = 0, g = 0
+        M_upper1_c = -I31*phidd1_c - aE1_y_c*m31*sphi1*t20  # inertial moment on upper1 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 38-39
-        t34 = (0.5)*l12
-        t35 = sphi1*t34
-        t36 = cphi1*t34
-        F_lower1_x_c = -m41*(aB1_x_c - phidd1_c*t36 + t31*t35)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        F_lower1_y_c = -m41*(aB1_y_c - t32*t34 - t33*t34)  # inertial force on lower1 (N), at pddot = 0, g = 0
-        M_lower1_c = -I41*phidd1_c - m41*(-aB1_x_c*t36 - aB1_y_c*t35)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
+        t24 = (0.5)*l12
+        t25 = sphi1*t24
+        F_lower1_x_c = -m41*(aB1_x_c - cphi1*phidd1_c*t24 + t21*t25)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        F_lower1_y_c = -m41*(aB1_y_c - t22*t24 - t23*t24)  # inertial force on lower1 (N), at pddot = 0, g = 0
+        M_lower1_c = -I41*phidd1_c - m41*(-aB1_y_c*t25 - t17*t24)  # inertial moment on lower1 about its pivot (N m), at pddot = 0, g = 0
         # Eqs. 40-41
-        t37 = (0.5)*l0*mN*t22
-        F_platform_x_c = -sa*t37  # inertial force on platform (N), at pddot = 0, g = 0
-        F_platform_y_c = ca*t37  # inertial force on platform (N), at pddot = 0, g = 0
+        t26 = (0.5)*l0*mN*t14
+        F_platform_x_c = -sa*t26  # inertial force on platform (N), at pddot = 0, g = 0
+        F_platform_y_c = ca*t26  # inertial force on platform (N), at pddot = 0, g = 0
         # Eq. 43
-        t38 = on11*sb1*t12 + on12*sb2*t16
-        t39 = t11*(cphi1 + sphi1*t38)
-        Q_x_c = F_link1_y_c*sb1*t12 + F_link2_y_c*sb2*t16 - F_lower1_x_c - F_platform_x_c + F_slider1_y_c*sb1*t12 + F_slider2_y_c*sb2*t16 + F_upper1_y_c*t38 - M_link1_c*t15 - M_link2_c*t19 - M_lower1_c*t39 - M_upper1_c*t39  # generalized force on x (N), at pddot = 0, g = 0
-        t40 = on11 + on12
-        t41 = t26*(1.0 - t40)
-        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t40 - M_lower1_c*t41 - M_upper1_c*t41  # generalized force on y (N), at pddot = 0, g = 0
-        t42 = t11*(-cphi1*t5 + sphi1*t2)
-        Q_alpha_c = F_lower1_x_c*t5 - F_lower1_y_c*t2 - M_lower1_c*t42 - M_upper1_c*t42  # generalized force on alpha (N m), at pddot = 0, g = 0
+        t27 = sb1*t6
+        t28 = sb2*t10
+        t29 = on11*t27 + on12*t28
+        t30 = t5*(M_lower1_c + M_upper1_c)
+        Q_x_c = F_link1_y_c*t27 + F_link2_y_c*t28 - F_lower1_x_c - F_platform_x_c + F_slider1_y_c*t27 + F_slider2_y_c*t28 + F_upper1_y_c*t29 - M_link1_c*t9 - M_link2_c*t13 - t30*(cphi1 + sphi1*t29)  # generalized force on x (N), at pddot = 0, g = 0
+        t31 = on11 + on12
+        Q_y_c = -F_link1_y_c - F_link2_y_c - F_lower1_y_c - F_platform_y_c - F_slider1_y_c - F_slider2_y_c - F_upper1_y_c*t31 - sphi1*t30*(1.0 - t31)  # generalized force on y (N), at pddot = 0, g = 0
+        Q_alpha_c = F_lower1_x_c*rB1_y - F_lower1_y_c*rB1_x - t30*(-cphi1*rB1_y + rB1_x*sphi1)  # generalized force on alpha (N m), at pddot = 0, g = 0
         # outputs
         out_C[0, i] = Q_x_c
         out_C[1, i] = Q_y_c
@@ -688,70 +675,68 @@ def gravity_forces(p, theta, out_G):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca - b1y*sa
-        B1_x = t0 + x  # position of strut 1's platform joint B_1 (m)
-        t1 = b1x*sa + b1y*ca
-        B1_y = t1 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t2 = 1.0/L1
-        t3 = (0.5)*d
-        sb1 = t2*(t3 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        t4 = 1.0/L2
-        sb2 = t4*(-t3 + x)  # sin(beta_2)
+        t2 = 1.0/L2
+        sb2 = t2*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t3 + on12*t3  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t5 = 1.0/l1
-        sphi1 = -BE1_x*t5  # sin(phi_1)
-        cphi1 = BE1_y*t5  # cos(phi_1)
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
         # Eqs. 32-33
         F_slider1_y_g = -g*m11  # inertial force on slider1 (N), at pdot = 0, pddot = 0
         F_slider2_y_g = -g*m12  # inertial force on slider2 (N), at pdot = 0, pddot = 0
         # Eqs. 34-35
-        t6 = g*m21
-        F_link1_y_g = -t6  # inertial force on link1 (N), at pdot = 0, pddot = 0
-        M_link1_g = -0.5*L1*sb1*t6  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = 0
-        t7 = g*m22
-        F_link2_y_g = -t7  # inertial force on link2 (N), at pdot = 0, pddot = 0
-        M_link2_g = -0.5*L2*sb2*t7  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = 0
+        t4 = g*m21
+        F_link1_y_g = -t4  # inertial force on link1 (N), at pdot = 0, pddot = 0
+        M_link1_g = -0.5*L1*sb1*t4  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = 0
+        t5 = g*m22
+        F_link2_y_g = -t5  # inertial force on link2 (N), at pdot = 0, pddot = 0
+        M_link2_g = -0.5*L2*sb2*t5  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = 0
         # Eqs. 36-37
-        t8 = g*m31
-        F_upper1_y_g = -t8  # inertial force on upper1 (N), at pdot = 0, pddot = 0
-        t9 = (0.5)*sphi1
-        M_upper1_g = -l11*t8*t9  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = 0
+        t6 = g*m31
+        F_upper1_y_g = -t6  # inertial force on upper1 (N), at pdot = 0, pddot = 0
+        t7 = (0.5)*sphi1
+        M_upper1_g = -l11*t6*t7  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = 0
         # Eqs. 38-39
-        t10 = g*m41
-        F_lower1_y_g = -t10  # inertial force on lower1 (N), at pdot = 0, pddot = 0
-        M_lower1_g = l12*t10*t9  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = 0
+        t8 = g*m41
+        F_lower1_y_g = -t8  # inertial force on lower1 (N), at pdot = 0, pddot = 0
+        M_lower1_g = l12*t7*t8  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = 0
         # Eqs. 40-41
-        t11 = g*mN
-        F_platform_y_g = -t11  # inertial force on platform (N), at pdot = 0, pddot = 0
-        M_platform_g = (0.5)*l0*sa*t11  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = 0
+        t9 = g*mN
+        F_platform_y_g = -t9  # inertial force on platform (N), at pdot = 0, pddot = 0
+        M_platform_g = (0.5)*l0*sa*t9  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = 0
         # Eq. 43
-        t12 = 1.0/cb1
-        t13 = sb1*t12
-        t14 = 1.0/cb2
-        t15 = sb2*t14
-        t16 = on11*t13 + on12*t15
-        t17 = t5*(cphi1 + sphi1*t16)
-        Q_x_g = F_link1_y_g*t13 + F_link2_y_g*t15 + F_slider1_y_g*t13 + F_slider2_y_g*t15 + F_upper1_y_g*t16 - M_link1_g*t12*t2 - M_link2_g*t14*t4 - M_lower1_g*t17 - M_upper1_g*t17  # generalized force on x (N), at pdot = 0, pddot = 0
-        t18 = on11 + on12
-        t19 = sphi1*t5*(1.0 - t18)
-        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t18 - M_lower1_g*t19 - M_upper1_g*t19  # generalized force on y (N), at pdot = 0, pddot = 0
-        t20 = t5*(-cphi1*t1 + sphi1*t0)
-        Q_alpha_g = -F_lower1_y_g*t0 - M_lower1_g*t20 - M_platform_g - M_upper1_g*t20  # generalized force on alpha (N m), at pdot = 0, pddot = 0
+        t10 = 1.0/cb1
+        t11 = sb1*t10
+        t12 = 1.0/cb2
+        t13 = sb2*t12
+        t14 = on11*t11 + on12*t13
+        t15 = t3*(M_lower1_g + M_upper1_g)
+        Q_x_g = F_link1_y_g*t11 + F_link2_y_g*t13 + F_slider1_y_g*t11 + F_slider2_y_g*t13 + F_upper1_y_g*t14 - M_link1_g*t0*t10 - M_link2_g*t12*t2 - t15*(cphi1 + sphi1*t14)  # generalized force on x (N), at pdot = 0, pddot = 0
+        t16 = on11 + on12
+        Q_y_g = -F_link1_y_g - F_link2_y_g - F_lower1_y_g - F_platform_y_g - F_slider1_y_g - F_slider2_y_g - F_upper1_y_g*t16 - sphi1*t15*(1.0 - t16)  # generalized force on y (N), at pdot = 0, pddot = 0
+        Q_alpha_g = -F_lower1_y_g*rB1_x - M_platform_g - t15*(-cphi1*rB1_y + rB1_x*sphi1)  # generalized force on alpha (N m), at pdot = 0, pddot = 0
         # outputs
         out_G[0, i] = Q_x_g
         out_G[1, i] = Q_y_g

@@ -102,252 +102,256 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t6 = 1.0/L1
-        t7 = (0.5)*d
-        sb1 = t6*(t7 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t8 = L1*cb1
-        q1 = t8 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t9 = 1.0/L2
-        sb2 = t9*(-t7 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t10 = L2*cb2
-        q2 = t10 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t7 + on12*t7  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t11 = 1.0/l1
-        sphi1 = -BE1_x*t11  # sin(phi_1)
-        cphi1 = BE1_y*t11  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         # Eq. 29
-        t12 = 1.0/cb1
-        t13 = t12*t6
-        bdd1_m0 = t13  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t6 = 1.0/cb1
+        t7 = t0*t6
+        bdd1_m0 = t7  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 27
-        t14 = sb1*t12
-        t15 = -t14
-        qdd1_m0 = t15  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t8 = sb1*t6
+        t9 = -t8
+        qdd1_m0 = t9  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 29
-        t16 = 1.0/cb2
-        t17 = t16*t9
-        bdd2_m0 = t17  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t10 = 1.0/cb2
+        t11 = t10*t3
+        bdd2_m0 = t11  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 27
-        t18 = sb2*t16
-        t19 = -t18
-        qdd2_m0 = t19  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        # Eq. 30
-        t20 = cphi1*t11
-        t21 = on11*qdd1_m0 + on12*qdd2_m0
-        t22 = sphi1*t11
-        phidd1_m0 = t20 - t21*t22  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t12 = sb2*t10
+        t13 = -t12
+        qdd2_m0 = t13  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 31
-        aE1_y_m0 = t21  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE1_y_m0 = on11*qdd1_m0 + on12*qdd2_m0  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 30
+        t14 = aE1_y_m0*sphi1
+        phidd1_m0 = t5*(cphi1 - t14)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 34-35
-        t23 = (0.5)*L1*sb1
-        F_link1_y_m0 = -m21*(bdd1_m0*t23 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t24 = m21*t23
-        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t24  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t25 = (0.5)*L2*sb2
-        F_link2_y_m0 = -m22*(bdd2_m0*t25 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t26 = m22*t25
-        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t26  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t15 = (0.5)*L1*sb1
+        F_link1_y_m0 = -m21*(bdd1_m0*t15 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t16 = m21*t15
+        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t16  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t17 = (0.5)*L2*sb2
+        F_link2_y_m0 = -m22*(bdd2_m0*t17 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t18 = m22*t17
+        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t18  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 36-37
-        t27 = (0.5)*phidd1_m0
-        t28 = l11*sphi1
-        F_upper1_y_m0 = -m31*(aE1_y_m0 + t27*t28)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t29 = (0.5)*t28
-        t30 = m31*t29
-        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t30  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t19 = (0.5)*phidd1_m0
+        t20 = l11*sphi1
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t19*t20)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t21 = (0.5)*m31
+        M_upper1_m0 = -I31*phidd1_m0 - l11*t14*t21  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t31 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t27*t31 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t32 = l12*sphi1
-        F_lower1_y_m0 = m41*t27*t32  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t22 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t19*t22 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t23 = l12*sphi1
+        F_lower1_y_m0 = m41*t19*t23  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t33 = -mN
-        F_platform_x_m0 = t33  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t34 = (0.5)*l0*mN
-        t35 = ca*t34
-        M_platform_m0 = t35  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t24 = -mN
+        F_platform_x_m0 = t24  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t25 = (0.5)*l0*mN
+        t26 = ca*t25
+        M_platform_m0 = t26  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t36 = on11*t14 + on12*t18
-        t37 = t11*(cphi1 + sphi1*t36)
-        Q_x_m0 = F_link1_y_m0*sb1*t12 + F_link2_y_m0*sb2*t16 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t12 + F_slider2_y_m0*sb2*t16 + F_upper1_y_m0*t36 - M_link1_m0*t13 - M_link2_m0*t17 - M_lower1_m0*t37 - M_upper1_m0*t37  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t38 = on11 + on12
-        t39 = t38 - 1.0
-        t40 = -t22*t39
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t38 - M_lower1_m0*t40 - M_upper1_m0*t40  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t41 = t11*(-cphi1*t5 + sphi1*t2)
-        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 - M_lower1_m0*t41 - M_platform_m0 - M_upper1_m0*t41  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        # Eq. 30
-        phidd1_m1 = sphi1*t11 - t22*t38  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t27 = on11*t8 + on12*t12
+        t28 = cphi1 + sphi1*t27
+        t29 = t5*(M_lower1_m0 + M_upper1_m0)
+        Q_x_m0 = F_link1_y_m0*t8 + F_link2_y_m0*t12 - F_lower1_x_m0 - F_platform_x_m0 + F_slider1_y_m0*t8 + F_slider2_y_m0*t12 + F_upper1_y_m0*t27 - M_link1_m0*t7 - M_link2_m0*t11 - t28*t29  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t30 = on11 + on12
+        t31 = t30 - 1.0
+        t32 = -t31
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t30 - sphi1*t29*t32  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t33 = -cphi1*rB1_y + rB1_x*sphi1
+        Q_alpha_m0 = F_lower1_x_m0*rB1_y - F_lower1_y_m0*rB1_x - M_platform_m0 - t29*t33  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 31
-        aE1_y_m1 = t38  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE1_y_m1 = t30  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 30
+        t34 = sphi1*t5
+        phidd1_m1 = t34*(1.0 - aE1_y_m1)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 34-35
         F_link1_y_m1 = -m21  # inertial force on link1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_link1_m1 = -t24  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link1_m1 = -t16  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_link2_m1 = -t26  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link2_m1 = -t18  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t42 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(aE1_y_m1 + t28*t42)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t30  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t35 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t20*t35)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t36 = t20*t21
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t36  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t31  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t32*t42 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t22  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t23*t35 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t33  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t43 = sa*t34
-        M_platform_m1 = t43  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t24  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t37 = sa*t25
+        M_platform_m1 = t37  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*t14 + F_link2_y_m1*t18 - F_lower1_x_m1 + F_slider1_y_m1*t14 + F_slider2_y_m1*t18 + F_upper1_y_m1*t36 - M_link1_m1*t13 - M_link2_m1*t17 - M_lower1_m1*t37 - M_upper1_m1*t37  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t38 - M_lower1_m1*t40 - M_upper1_m1*t40  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 - M_lower1_m1*t41 - M_platform_m1 - M_upper1_m1*t41  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t38 = M_lower1_m1 + M_upper1_m1
+        t39 = t38*t5
+        Q_x_m1 = F_link1_y_m1*t8 + F_link2_y_m1*t12 - F_lower1_x_m1 + F_slider1_y_m1*t8 + F_slider2_y_m1*t12 + F_upper1_y_m1*t27 - M_link1_m1*t7 - M_link2_m1*t11 - t28*t39  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t40 = t32*t34
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t30 - t38*t40  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*rB1_y - F_lower1_y_m1*rB1_x - M_platform_m1 - t33*t39  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
-        aB1_x_m2 = -t5  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB1_y_m2 = t2  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_x_m2 = -rB1_y  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_y_m2 = rB1_x  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*t20 + aB1_y_m2*t22  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t41 = aB1_x_m2*cphi1
+        t42 = aB1_y_m2*sphi1
+        phidd1_m2 = t5*(t41 + t42)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t44 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -m31*t28*t44  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t43 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t20*t43  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t31*t44)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t32*t44)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t45 = (0.5)*t31
-        t46 = (0.5)*t32
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t45 - aB1_y_m2*t46)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t22*t43)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t23*t43)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t44 = (0.5)*l12
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-t41*t44 - t42*t44)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t35  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t43  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t26  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t37  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t36 - M_lower1_m2*t37 - M_upper1_m2*t37  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t38 - M_lower1_m2*t40 - M_upper1_m2*t40  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 - M_lower1_m2*t41 - M_platform_m2 - M_upper1_m2*t41  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t45 = M_lower1_m2 + M_upper1_m2
+        t46 = t45*t5
+        Q_x_m2 = -F_lower1_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t27 - t28*t46  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t30 - t40*t45  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*rB1_y - F_lower1_y_m2*rB1_x - M_platform_m2 - t33*t46  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 9
-        vB1_x = -alphad*t3 - alphad*t4 + xd  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
+        vB1_x = -alphad*rB1_y + xd  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
         # Eq. 10
         t47 = sb1*xd
         t48 = cb1*yd - t47
-        qd1 = t12*t48  # slider 1 rate (m/s)
+        qd1 = t48*t6  # slider 1 rate (m/s)
         # Eq. 11
-        bd1 = t13*xd  # d beta_1/dt (rad/s)
+        bd1 = t7*xd  # d beta_1/dt (rad/s)
         # Eq. 10
         t49 = sb2*xd
         t50 = cb2*yd - t49
-        qd2 = t16*t50  # slider 2 rate (m/s)
+        qd2 = t10*t50  # slider 2 rate (m/s)
         # Eq. 11
-        bd2 = t17*xd  # d beta_2/dt (rad/s)
+        bd2 = t11*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         # Eq. 12
         ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t51 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t11*t51  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 26
-        t52 = (alphad*alphad)
-        aB1_x_h = b1y*sa*t52 - t0*t52  # acceleration of B1 (m/s^2), at pddot = 0
-        aB1_y_h = -t3*t52 - t4*t52  # acceleration of B1 (m/s^2), at pddot = 0
+        t51 = (alphad*alphad)
+        aB1_x_h = -rB1_x*t51  # acceleration of B1 (m/s^2), at pddot = 0
+        aB1_y_h = -rB1_y*t51  # acceleration of B1 (m/s^2), at pddot = 0
         # Eq. 29
-        t53 = 1.0/(cb1*cb1)
-        bdd1_h = bd1*t47*t53*t6  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
+        t52 = 1.0/(cb1*cb1)
+        bdd1_h = bd1*t0*t47*t52  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd1_h = -bd1*sb1*(t12*yd - t48*t53) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
+        qdd1_h = -bd1*sb1*(-t48*t52 + t6*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
         # Eq. 29
-        t54 = 1.0/(cb2*cb2)
-        bdd2_h = bd2*t49*t54*t9  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
+        t53 = 1.0/(cb2*cb2)
+        bdd2_h = bd2*t3*t49*t53  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd2_h = -bd2*sb2*(t16*yd - t50*t54) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
-        # Eq. 30
-        t55 = on11*qdd1_h + on12*qdd2_h
-        phidd1_h = aB1_x_h*t20 + aB1_y_h*t22 + phid1*t20*(vB1_y - vE1_y) - phid1*t22*vB1_x - t22*t55 - ld1*t51/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        qdd2_h = -bd2*sb2*(t10*yd - t50*t53) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
         # Eq. 31
-        aE1_y_h = t55  # acceleration of E_1 (m/s^2), at pddot = 0
+        aE1_y_h = on11*qdd1_h + on12*qdd2_h  # acceleration of E_1 (m/s^2), at pddot = 0
+        # Eq. 30
+        t54 = aB1_x_h*cphi1
+        phidd1_h = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y_h - aE1_y_h) + t54)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
         # Eqs. 32-33
-        t56 = g + qdd1_h
-        F_slider1_y_h = -m11*t56  # inertial force on slider1 (N), at pddot = 0
-        t57 = g + qdd2_h
-        F_slider2_y_h = -m12*t57  # inertial force on slider2 (N), at pddot = 0
+        t55 = g + qdd1_h
+        F_slider1_y_h = -m11*t55  # inertial force on slider1 (N), at pddot = 0
+        t56 = g + qdd2_h
+        F_slider2_y_h = -m12*t56  # inertial force on slider2 (N), at pddot = 0
         # Eqs. 34-35
-        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t8 + bdd1_h*t23 + t56)  # inertial force on link1 (N), at pddot = 0
-        M_link1_h = -I21*bdd1_h - t24*t56  # inertial moment on link1 about its pivot (N m), at pddot = 0
-        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t10 + bdd2_h*t25 + t57)  # inertial force on link2 (N), at pddot = 0
-        M_link2_h = -I22*bdd2_h - t26*t57  # inertial moment on link2 about its pivot (N m), at pddot = 0
+        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t2 + bdd1_h*t15 + t55)  # inertial force on link1 (N), at pddot = 0
+        M_link1_h = -I21*bdd1_h - t16*t55  # inertial moment on link1 about its pivot (N m), at pddot = 0
+        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t4 + bdd2_h*t17 + t56)  # inertial force on link2 (N), at pddot = 0
+        M_link2_h = -I22*bdd2_h - t18*t56  # inertial moment on link2 about its pivot (N m), at pddot = 0
         # Eqs. 36-37
-        t58 = (phid1*phid1)
+        t57 = (0.5)*(phid1*phid1)
+        t58 = (0.5)*phidd1_h
         t59 = aE1_y_h + g
-        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t58 + phidd1_h*t29 + t59)  # inertial force on upper1 (N), at pddot = 0
-        M_upper1_h = -I31*phidd1_h - t30*t59  # inertial moment on upper1 about its pivot (N m), at pddot = 0
+        F_upper1_y_h = -m31*(cphi1*l11*t57 + t20*t58 + t59)  # inertial force on upper1 (N), at pddot = 0
+        M_upper1_h = -I31*phidd1_h - t36*t59  # inertial moment on upper1 about its pivot (N m), at pddot = 0
         # Eqs. 38-39
-        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t45 + t46*t58)  # inertial force on lower1 (N), at pddot = 0
+        F_lower1_x_h = -m41*(aB1_x_h - t22*t58 + t23*t57)  # inertial force on lower1 (N), at pddot = 0
         t60 = aB1_y_h + g
-        F_lower1_y_h = -m41*(-phidd1_h*t46 - t45*t58 + t60)  # inertial force on lower1 (N), at pddot = 0
-        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t45 - t46*t60)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
+        F_lower1_y_h = -m41*(-t22*t57 - t23*t58 + t60)  # inertial force on lower1 (N), at pddot = 0
+        M_lower1_h = -I41*phidd1_h - m41*(-0.5*t23*t60 - t44*t54)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
         # Eqs. 40-41
-        F_platform_x_h = -t43*t52  # inertial force on platform (N), at pddot = 0
-        F_platform_y_h = -mN*(-0.5*ca*l0*t52 + g)  # inertial force on platform (N), at pddot = 0
-        M_platform_h = g*t43  # inertial moment on platform about its pivot (N m), at pddot = 0
+        F_platform_x_h = -t37*t51  # inertial force on platform (N), at pddot = 0
+        F_platform_y_h = -mN*(-0.5*ca*l0*t51 + g)  # inertial force on platform (N), at pddot = 0
+        M_platform_h = g*t37  # inertial moment on platform about its pivot (N m), at pddot = 0
         # Eq. 43
-        Q_x_h = F_link1_y_h*sb1*t12 + F_link2_y_h*sb2*t16 - F_lower1_x_h - F_platform_x_h + F_slider1_y_h*sb1*t12 + F_slider2_y_h*sb2*t16 + F_upper1_y_h*t36 - M_link1_h*t13 - M_link2_h*t17 - M_lower1_h*t37 - M_upper1_h*t37  # generalized force on x (N), at pddot = 0
-        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t38 - M_lower1_h*t40 - M_upper1_h*t40  # generalized force on y (N), at pddot = 0
-        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 - M_lower1_h*t41 - M_platform_h - M_upper1_h*t41  # generalized force on alpha (N m), at pddot = 0
+        t61 = M_lower1_h + M_upper1_h
+        t62 = t5*t61
+        Q_x_h = F_link1_y_h*t8 + F_link2_y_h*t12 - F_lower1_x_h - F_platform_x_h + F_slider1_y_h*t8 + F_slider2_y_h*t12 + F_upper1_y_h*t27 - M_link1_h*t7 - M_link2_h*t11 - t28*t62  # generalized force on x (N), at pddot = 0
+        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t30 - t40*t61  # generalized force on y (N), at pddot = 0
+        Q_alpha_h = F_lower1_x_h*rB1_y - F_lower1_y_h*rB1_x - M_platform_h - t33*t62  # generalized force on alpha (N m), at pddot = 0
         # Eq. 15
-        J_q1_x = t15  # dq1/dx (m/m)
-        J_q2_x = t19  # dq2/dx (m/m)
-        J_l1_x = -cphi1*t36 + sphi1  # dl1/dx (m/m)
-        J_l1_y = cphi1*t39  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
+        J_q1_x = t9  # dq1/dx (m/m)
+        J_q2_x = t13  # dq2/dx (m/m)
+        J_l1_x = -cphi1*t27 + sphi1  # dl1/dx (m/m)
+        J_l1_y = cphi1*t31  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
         # Eqs. 43, 50 for pddot
-        t61 = tau3*w3
-        t62 = tau1*w1
-        t63 = tau2*w2
-        Qa_x = J_l1_x*t61 + J_q1_x*t62 + J_q2_x*t63  # generalized force of the actuators on x, J^T W tau (N)
-        Qa_y = J_l1_y*t61 + t62 + t63  # generalized force of the actuators on y, J^T W tau (N)
-        Qa_alpha = J_l1_a*t61  # generalized force of the actuators on alpha, J^T W tau (N m)
+        t63 = tau3*w3
+        t64 = tau1*w1
+        t65 = tau2*w2
+        Qa_x = J_l1_x*t63 + J_q1_x*t64 + J_q2_x*t65  # generalized force of the actuators on x, J^T W tau (N)
+        Qa_y = J_l1_y*t63 + t64 + t65  # generalized force of the actuators on y, J^T W tau (N)
+        Qa_alpha = J_l1_a*t63  # generalized force of the actuators on alpha, J^T W tau (N m)
         rhs_x = Fx - Q_x_h + Qa_x  # J^T W tau + Q_ext - C - G on x (N)
         rhs_y = Fy - Q_y_h + Qa_y  # J^T W tau + Q_ext - C - G on y (N)
         rhs_alpha = Mz - Q_alpha_h + Qa_alpha  # J^T W tau + Q_ext - C - G on alpha (N m)
-        t64 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
-        t65 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
-        t66 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
-        detM = Q_x_m0*t64 + Q_x_m1*t65 + Q_x_m2*t66  # det(M)
+        t66 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
+        t67 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
+        t68 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
+        detM = Q_x_m0*t66 + Q_x_m1*t67 + Q_x_m2*t68  # det(M)
         inv_detM = 1.0/detM  # 1 / det(M)
-        Minv00 = inv_detM*t64  # M^-1, entry (0, 0)
+        Minv00 = inv_detM*t66  # M^-1, entry (0, 0)
         Minv01 = inv_detM*(Q_alpha_m1*Q_x_m2 - Q_alpha_m2*Q_x_m1)  # M^-1, entry (0, 1)
         Minv02 = inv_detM*(Q_x_m1*Q_y_m2 - Q_x_m2*Q_y_m1)  # M^-1, entry (0, 2)
-        Minv10 = inv_detM*t65  # M^-1, entry (1, 0)
+        Minv10 = inv_detM*t67  # M^-1, entry (1, 0)
         Minv11 = inv_detM*(-Q_alpha_m0*Q_x_m2 + Q_alpha_m2*Q_x_m0)  # M^-1, entry (1, 1)
         Minv12 = inv_detM*(-Q_x_m0*Q_y_m2 + Q_x_m2*Q_y_m0)  # M^-1, entry (1, 2)
-        Minv20 = inv_detM*t66  # M^-1, entry (2, 0)
+        Minv20 = inv_detM*t68  # M^-1, entry (2, 0)
         Minv21 = inv_detM*(Q_alpha_m0*Q_x_m1 - Q_alpha_m1*Q_x_m0)  # M^-1, entry (2, 1)
         Minv22 = inv_detM*(Q_x_m0*Q_y_m1 - Q_x_m1*Q_y_m0)  # M^-1, entry (2, 2)
         xdd_fd = Minv00*rhs_x + Minv01*rhs_y + Minv02*rhs_alpha  # acceleration xdd from the forces (m/s^2)

@@ -71,8 +71,10 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        B1_x = b1x*ca - b1y*sa + x  # position of strut 1's platform joint B_1 (m)
-        B1_y = b1x*sa + b1y*ca + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
         t0 = (0.5)*d
         sb1 = (t0 + x)/L1  # sin(beta_1)
@@ -133,40 +135,40 @@ def jacobian(p, theta, out_J):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca - b1y*sa
-        B1_x = t0 + x  # position of strut 1's platform joint B_1 (m)
-        t1 = b1x*sa + b1y*ca
-        B1_y = t1 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
-        t2 = (0.5)*d
-        sb1 = (t2 + x)/L1  # sin(beta_1)
+        t0 = (0.5)*d
+        sb1 = (t0 + x)/L1  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        sb2 = (-t2 + x)/L2  # sin(beta_2)
+        sb2 = (-t0 + x)/L2  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t2 + on12*t2  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t0 + on12*t0  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t3 = 1.0/l1
-        sphi1 = -BE1_x*t3  # sin(phi_1)
-        cphi1 = BE1_y*t3  # cos(phi_1)
+        t1 = 1.0/l1
+        sphi1 = -BE1_x*t1  # sin(phi_1)
+        cphi1 = BE1_y*t1  # cos(phi_1)
         # Eq. 15
-        t4 = sb1/cb1
-        J_q1_x = -t4  # dq1/dx (m/m)
-        t5 = sb2/cb2
-        J_q2_x = -t5  # dq2/dx (m/m)
-        J_l1_x = -cphi1*(on11*t4 + on12*t5) + sphi1  # dl1/dx (m/m)
+        t2 = sb1/cb1
+        J_q1_x = -t2  # dq1/dx (m/m)
+        t3 = sb2/cb2
+        J_q2_x = -t3  # dq2/dx (m/m)
+        J_l1_x = -cphi1*(on11*t2 + on12*t3) + sphi1  # dl1/dx (m/m)
         J_l1_y = cphi1*(on11 + on12 - 1.0)  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t0 - sphi1*t1  # dl1/dalpha (m/rad)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
         # outputs
         out_J[0, i] = J_q1_x
         out_J[1, i] = 1.0

@@ -76,10 +76,12 @@ def stiffness_elements(p, theta, out_rows, out_compliance):
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
         t0 = b1x*ca
-        B1_x = -b1y*sa + t0 + x  # position of strut 1's platform joint B_1 (m)
+        rB1_x = -b1y*sa + t0  # R b_1: B_1 - A in the base frame (m)
         t1 = b1x*sa
         t2 = b1y*ca
-        B1_y = t1 + t2 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_y = t1 + t2  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         # Eq. 2
         t3 = (0.5)*d
         sb1 = (t3 + x)/L1  # sin(beta_1)

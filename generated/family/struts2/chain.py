@@ -160,275 +160,234 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
         # Eq. 2
-        t12 = 1.0/L1
-        t13 = (0.5)*d
-        sb1 = t12*(t13 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t14 = L1*cb1
-        q1 = t14 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t15 = 1.0/L2
-        sb2 = t15*(-t13 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t16 = L2*cb2
-        q2 = t16 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t17 = 1.0/l1
-        sphi1 = -BE1_x*t17  # sin(phi_1)
-        cphi1 = BE1_y*t17  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t18 = 1.0/l2
-        sphi2 = -BE2_x*t18  # sin(phi_2)
-        cphi2 = BE2_y*t18  # cos(phi_2)
+        t6 = 1.0/l2
+        sphi2 = -BE2_x*t6  # sin(phi_2)
+        cphi2 = BE2_y*t6  # cos(phi_2)
         # Eq. 9
-        t19 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t19  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t19  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        t7 = -xd
+        vB1_x = -alphad*rB1_y - t7  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t7  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
         # Eq. 10
-        t20 = 1.0/cb1
-        t21 = sb1*xd
-        t22 = cb1*yd - t21
-        qd1 = t20*t22  # slider 1 rate (m/s)
+        t8 = 1.0/cb1
+        t9 = sb1*xd
+        t10 = cb1*yd - t9
+        qd1 = t10*t8  # slider 1 rate (m/s)
         # Eq. 11
-        t23 = t12*t20
-        bd1 = t23*xd  # d beta_1/dt (rad/s)
+        t11 = t0*t8
+        bd1 = t11*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t24 = 1.0/cb2
-        t25 = sb2*xd
-        t26 = cb2*yd - t25
-        qd2 = t24*t26  # slider 2 rate (m/s)
+        t12 = 1.0/cb2
+        t13 = sb2*xd
+        t14 = cb2*yd - t13
+        qd2 = t12*t14  # slider 2 rate (m/s)
         # Eq. 11
-        t27 = t15*t24
-        bd2 = t27*xd  # d beta_2/dt (rad/s)
+        t15 = t12*t3
+        bd2 = t15*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         # Eq. 12
-        t28 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t28  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t29 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t17*t29  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 12
-        t30 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t30  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t31 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t18*t31  # d phi_2/dt (rad/s)
+        phid2 = t6*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 15
-        t32 = sb1*t20
-        J_q1_x = -t32  # dq1/dx (m/m)
-        t33 = sb2*t24
-        J_q2_x = -t33  # dq2/dx (m/m)
-        t34 = on11*t32 + on12*t33
-        J_l1_x = -cphi1*t34 + sphi1  # dl1/dx (m/m)
-        t35 = on11 + on12
-        t36 = t35 - 1.0
-        J_l1_y = cphi1*t36  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t37 = on21*t32 + on22*t33
-        J_l2_x = -cphi2*t37 + sphi2  # dl2/dx (m/m)
-        t38 = on21 + on22
-        t39 = t38 - 1.0
-        J_l2_y = cphi2*t39  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        t16 = sb1*t8
+        J_q1_x = -t16  # dq1/dx (m/m)
+        t17 = sb2*t12
+        J_q2_x = -t17  # dq2/dx (m/m)
+        t18 = on11*t16 + on12*t17
+        J_l1_x = -cphi1*t18 + sphi1  # dl1/dx (m/m)
+        t19 = on11 + on12
+        t20 = t19 - 1.0
+        J_l1_y = cphi1*t20  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        t21 = on21*t16 + on22*t17
+        J_l2_x = -cphi2*t21 + sphi2  # dl2/dx (m/m)
+        t22 = on21 + on22
+        t23 = t22 - 1.0
+        J_l2_y = cphi2*t23  # dl2/dy (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
         # Eq. 26
-        t40 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t40 + t1*t40 + xdd  # acceleration of B1 (m/s^2)
-        t41 = -ydd
-        aB1_y = alphadd*t2 - t3*t40 - t4*t40 - t41  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t40*t6 + t40*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t40 - t40*t9 - t41  # acceleration of B2 (m/s^2)
+        t24 = -xdd
+        t25 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t25 - t24  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t25 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t25 - t24  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t25 + ydd  # acceleration of B2 (m/s^2)
         # Eq. 29
-        t42 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t12*t21*t42 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t26 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t26*t9 + t11*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t20*yd - t22*t42) - bd1*xd - t32*xdd - t41  # slider 1 acceleration (m/s^2)
+        t27 = -ydd
+        qdd1 = -bd1*sb1*(-t10*t26 + t8*yd) - bd1*xd - t16*xdd - t27  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t43 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t15*t25*t43 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t28 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t13*t28*t3 + t15*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t24*yd - t26*t43) - bd2*xd - t33*xdd - t41  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t44 = cphi1*t17
-        t45 = sphi1*t17
-        t46 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t44 + aB1_y*t45 - phid1*t17*t28 + phid1*t44*(vB1_y - vE1_y) - t45*t46 - ld1*t29/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t47 = cphi2*t18
-        t48 = sphi2*t18
-        t49 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t47 + aB2_y*t48 - phid2*t18*t30 + phid2*t47*(vB2_y - vE2_y) - t48*t49 - ld2*t31/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t12*yd - t14*t28) - bd2*xd - t17*xdd - t27  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t46  # acceleration of E_1 (m/s^2)
-        aE2_y = t49  # acceleration of E_2 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        # Eq. 30
+        t29 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t29)  # d2 phi_1/dt2 (rad/s^2)
+        t30 = aB2_x*cphi2
+        phidd2 = t6*(-2.0*ld2*phid2 + sphi2*(aB2_y - aE2_y) + t30)  # d2 phi_2/dt2 (rad/s^2)
         # Eqs. 32-33
-        t50 = g + qdd1
-        F_slider1_y = -m11*t50  # inertial force on slider1 (N)
-        t51 = g + qdd2
-        F_slider2_y = -m12*t51  # inertial force on slider2 (N)
+        t31 = g + qdd1
+        F_slider1_y = -m11*t31  # inertial force on slider1 (N)
+        t32 = g + qdd2
+        F_slider2_y = -m12*t32  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t52 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t52 + t50)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t50*t52  # inertial moment on link1 about its pivot (N m)
-        t53 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t53 + t51)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t51*t53  # inertial moment on link2 about its pivot (N m)
+        t33 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t33 + t31)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t31*t33  # inertial moment on link1 about its pivot (N m)
+        t34 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t34 + t32)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t32*t34  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t54 = aE1_y + g
-        t55 = (0.5)*l11
-        t56 = (phid1*phid1)
-        t57 = cphi1*t56
-        t58 = phidd1*sphi1
-        t59 = t55*t57 + t55*t58
-        F_upper1_y = -m31*(t54 + t59)  # inertial force on upper1 (N)
-        t60 = sphi1*t55
-        M_upper1 = -I31*phidd1 - m31*t54*t60  # inertial moment on upper1 about its pivot (N m)
-        t61 = aE2_y + g
-        t62 = (0.5)*l21
-        t63 = (phid2*phid2)
-        t64 = cphi2*t63
-        t65 = phidd2*sphi2
-        t66 = t62*t64 + t62*t65
-        F_upper2_y = -m32*(t61 + t66)  # inertial force on upper2 (N)
-        t67 = sphi2*t62
-        M_upper2 = -I32*phidd2 - m32*t61*t67  # inertial moment on upper2 about its pivot (N m)
+        t35 = (0.5)*(phid1*phid1)
+        t36 = l11*t35
+        t37 = (0.5)*l11
+        t38 = phidd1*sphi1
+        t39 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t36 + t37*t38 + t39)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t37*t39  # inertial moment on upper1 about its pivot (N m)
+        t40 = (0.5)*(phid2*phid2)
+        t41 = l21*t40
+        t42 = (0.5)*l21
+        t43 = phidd2*sphi2
+        t44 = aE2_y + g
+        F_upper2_y = -m32*(cphi2*t41 + t42*t43 + t44)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t42*t44  # inertial moment on upper2 about its pivot (N m)
         # Eqs. 38-39
-        t68 = (0.5)*l12
-        t69 = sphi1*t68
-        t70 = cphi1*t68
-        t71 = aB1_x - phidd1*t70 + t56*t69
-        F_lower1_x = -m41*t71  # inertial force on lower1 (N)
-        t72 = t57*t68
-        t73 = t58*t68
-        t74 = aB1_y + g
-        F_lower1_y = -m41*(-t72 - t73 + t74)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t70 - t69*t74)  # inertial moment on lower1 about its pivot (N m)
-        t75 = (0.5)*l22
-        t76 = sphi2*t75
-        t77 = cphi2*t75
-        t78 = aB2_x - phidd2*t77 + t63*t76
-        F_lower2_x = -m42*t78  # inertial force on lower2 (N)
-        t79 = t64*t75
-        t80 = t65*t75
-        t81 = aB2_y + g
-        F_lower2_y = -m42*(-t79 - t80 + t81)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t77 - t76*t81)  # inertial moment on lower2 about its pivot (N m)
+        t45 = l12*t35
+        t46 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t46 + sphi1*t45)  # inertial force on lower1 (N)
+        t47 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t45 - t38*t46 + t47)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t46*t47 - t29*t46)  # inertial moment on lower1 about its pivot (N m)
+        t48 = l22*t40
+        t49 = (0.5)*l22
+        F_lower2_x = -m42*(aB2_x - cphi2*phidd2*t49 + sphi2*t48)  # inertial force on lower2 (N)
+        t50 = aB2_y + g
+        F_lower2_y = -m42*(-cphi2*t48 - t43*t49 + t50)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-sphi2*t49*t50 - t30*t49)  # inertial moment on lower2 about its pivot (N m)
         # Eqs. 40-41
-        t82 = (0.5)*l0
-        t83 = sa*t82
-        t84 = ca*t82
-        F_platform_x = -mN*(-alphadd*t84 + t40*t83 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t83 + g - t40*t84 - t41)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t83*(g + ydd) - t84*xdd)  # inertial moment on platform about its pivot (N m)
+        t51 = (0.5)*l0
+        t52 = sa*t51
+        t53 = ca*t51
+        F_platform_x = -mN*(-alphadd*t53 + t25*t52 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t52 + g - t25*t53 - t27)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t52*(g + ydd) - t53*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t85 = t17*(cphi1 + sphi1*t34)
-        t86 = t18*(cphi2 + sphi2*t37)
-        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*t34 + F_upper2_y*t37 - M_link1*t23 - M_link2*t27 - M_lower1*t85 - M_lower2*t86 - M_upper1*t85 - M_upper2*t86  # generalized force on x (N)
-        t87 = -t36*t45
-        t88 = -t39*t48
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t35 - F_upper2_y*t38 - M_lower1*t87 - M_lower2*t88 - M_upper1*t87 - M_upper2*t88  # generalized force on y (N)
-        t89 = t17*(-cphi1*t5 + sphi1*t2)
-        t90 = t18*(-cphi2*t11 + sphi2*t8)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t89 - M_lower2*t90 - M_platform - M_upper1*t89 - M_upper2*t90  # generalized force on alpha (N m)
+        t54 = t5*(M_lower1 + M_upper1)
+        t55 = t6*(M_lower2 + M_upper2)
+        Q_x = F_link1_y*sb1*t8 + F_link2_y*sb2*t12 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t8 + F_slider2_y*sb2*t12 + F_upper1_y*t18 + F_upper2_y*t21 - M_link1*t11 - M_link2*t15 - t54*(cphi1 + sphi1*t18) - t55*(cphi2 + sphi2*t21)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t19 - F_upper2_y*t22 + sphi1*t20*t54 + sphi2*t23*t55  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x + F_lower2_x*rB2_y - F_lower2_y*rB2_x - M_platform - t54*(-cphi1*rB1_y + rB1_x*sphi1) - t55*(-cphi2*rB2_y + rB2_x*sphi2)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t91 = J_l1_x*w3
-        t92 = J_l2_x*w4
-        N01 = J_l1_y*t91 + J_l2_y*t92 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t91 + J_l2_a*t92  # J_a^T J_a, entry (0, 2)
+        t56 = J_l1_x*w3
+        t57 = J_l2_x*w4
+        N01 = J_l1_y*t56 + J_l2_y*t57 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t56 + J_l2_a*t57  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t93 = J_l1_a*w3
-        t94 = J_l2_a*w4
-        N12 = J_l1_y*t93 + J_l2_y*t94  # J_a^T J_a, entry (1, 2)
-        t95 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
-        N22 = t95  # J_a^T J_a, entry (2, 2)
-        t96 = (N12*N12)
-        t97 = N11*N22 - t96
-        t98 = -N01*N22 + N02*N12
-        t99 = N01*N12 - N02*N11
-        detN = N00*t97 + N01*t98 + N02*t99  # det(J_a^T J_a)
+        t58 = J_l1_a*w3
+        t59 = J_l2_a*w4
+        N12 = J_l1_y*t58 + J_l2_y*t59  # J_a^T J_a, entry (1, 2)
+        t60 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
+        N22 = t60  # J_a^T J_a, entry (2, 2)
+        t61 = (N12*N12)
+        t62 = N11*N22 - t61
+        t63 = -N01*N22 + N02*N12
+        t64 = N01*N12 - N02*N11
+        detN = N00*t62 + N01*t63 + N02*t64  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t97  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t98  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t99  # (J_a^T J_a)^-1, entry (0, 2)
-        t100 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t100)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t62  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t63  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t64  # (J_a^T J_a)^-1, entry (0, 2)
+        t65 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t65)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t101 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t101)  # (J_a^T J_a)^-1, entry (2, 2)
-        t102 = -Fx + Q_x
-        t103 = -Fy + Q_y
-        t104 = -Mz + Q_alpha
-        lam0 = Ninv00*t102 + Ninv01*t103 + Ninv02*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t102 + Ninv11*t103 + Ninv12*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t102 + Ninv12*t103 + Ninv22*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t66 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t66)  # (J_a^T J_a)^-1, entry (2, 2)
+        t67 = -Fx + Q_x
+        t68 = -Fy + Q_y
+        t69 = -Mz + Q_alpha
+        lam0 = Ninv00*t67 + Ninv01*t68 + Ninv02*t69  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t67 + Ninv11*t68 + Ninv12*t69  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t67 + Ninv12*t68 + Ninv22*t69  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
         tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t100 + 2.0*t101 + 2.0*t96)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t55 - t56*t60  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t59  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t71  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t72 - t73  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t61 + 2.0*t65 + 2.0*t66)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t105 = 1.0/(E0*SA)
-        u1 = t105*((0.5)*fs_lower1*l12 - fs_upper1*t55 - l1*tau3)  # axial deformation of strut 1 (m)
+        t70 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t36 - t70)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + t45 - t70)  # m41 s_1.(g - a_l) (N)
+        t71 = 1.0/(E0*SA)
+        u1 = t71*((0.5)*fs_lower1*l12 - fs_upper1*t37 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t106 = 1.0/k
-        uJ1 = t106*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        a_upper2_x = cphi2*phidd2*t62 - t63*t67  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + t66  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        a_lower2_x = t78  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t79 - t80  # acceleration of the centre of lower part 2 (m/s^2)
+        t72 = 1.0/k
+        uJ1 = t72*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t105*((0.5)*fs_lower2*l22 - fs_upper2*t62 - l2*tau4)  # axial deformation of strut 2 (m)
+        t73 = cphi2*g
+        fs_upper2 = m32*(-aE2_y*cphi2 - t41 - t73)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + t48 - t73)  # m42 s_2.(g - a_l) (N)
+        u2 = t71*((0.5)*fs_lower2*l22 - fs_upper2*t42 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t106*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t72*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 49
-        d_alpha = (t93*(u1 + uJ1) + t94*(u2 + uJ2))/t95  # angular deformation of the platform (rad)
+        d_alpha = (t58*(u1 + uJ1) + t59*(u2 + uJ2))/t60  # angular deformation of the platform (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2
@@ -517,275 +476,234 @@ def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, o
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
         # Eq. 2
-        t12 = 1.0/L1
-        t13 = (0.5)*d
-        sb1 = t12*(t13 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t14 = L1*cb1
-        q1 = t14 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t15 = 1.0/L2
-        sb2 = t15*(-t13 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t16 = L2*cb2
-        q2 = t16 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t17 = 1.0/l1
-        sphi1 = -BE1_x*t17  # sin(phi_1)
-        cphi1 = BE1_y*t17  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t18 = 1.0/l2
-        sphi2 = -BE2_x*t18  # sin(phi_2)
-        cphi2 = BE2_y*t18  # cos(phi_2)
+        t6 = 1.0/l2
+        sphi2 = -BE2_x*t6  # sin(phi_2)
+        cphi2 = BE2_y*t6  # cos(phi_2)
         # Eq. 9
-        t19 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t19  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t19  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        t7 = -xd
+        vB1_x = -alphad*rB1_y - t7  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t7  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
         # Eq. 10
-        t20 = 1.0/cb1
-        t21 = sb1*xd
-        t22 = cb1*yd - t21
-        qd1 = t20*t22  # slider 1 rate (m/s)
+        t8 = 1.0/cb1
+        t9 = sb1*xd
+        t10 = cb1*yd - t9
+        qd1 = t10*t8  # slider 1 rate (m/s)
         # Eq. 11
-        t23 = t12*t20
-        bd1 = t23*xd  # d beta_1/dt (rad/s)
+        t11 = t0*t8
+        bd1 = t11*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t24 = 1.0/cb2
-        t25 = sb2*xd
-        t26 = cb2*yd - t25
-        qd2 = t24*t26  # slider 2 rate (m/s)
+        t12 = 1.0/cb2
+        t13 = sb2*xd
+        t14 = cb2*yd - t13
+        qd2 = t12*t14  # slider 2 rate (m/s)
         # Eq. 11
-        t27 = t15*t24
-        bd2 = t27*xd  # d beta_2/dt (rad/s)
+        t15 = t12*t3
+        bd2 = t15*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         # Eq. 12
-        t28 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t28  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t29 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t17*t29  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 12
-        t30 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t30  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t31 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t18*t31  # d phi_2/dt (rad/s)
+        phid2 = t6*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 15
-        t32 = sb1*t20
-        J_q1_x = -t32  # dq1/dx (m/m)
-        t33 = sb2*t24
-        J_q2_x = -t33  # dq2/dx (m/m)
-        t34 = on11*t32 + on12*t33
-        J_l1_x = -cphi1*t34 + sphi1  # dl1/dx (m/m)
-        t35 = on11 + on12
-        t36 = t35 - 1.0
-        J_l1_y = cphi1*t36  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t37 = on21*t32 + on22*t33
-        J_l2_x = -cphi2*t37 + sphi2  # dl2/dx (m/m)
-        t38 = on21 + on22
-        t39 = t38 - 1.0
-        J_l2_y = cphi2*t39  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        t16 = sb1*t8
+        J_q1_x = -t16  # dq1/dx (m/m)
+        t17 = sb2*t12
+        J_q2_x = -t17  # dq2/dx (m/m)
+        t18 = on11*t16 + on12*t17
+        J_l1_x = -cphi1*t18 + sphi1  # dl1/dx (m/m)
+        t19 = on11 + on12
+        t20 = t19 - 1.0
+        J_l1_y = cphi1*t20  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        t21 = on21*t16 + on22*t17
+        J_l2_x = -cphi2*t21 + sphi2  # dl2/dx (m/m)
+        t22 = on21 + on22
+        t23 = t22 - 1.0
+        J_l2_y = cphi2*t23  # dl2/dy (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
         # Eq. 26
-        t40 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t40 + t1*t40 + xdd  # acceleration of B1 (m/s^2)
-        t41 = -ydd
-        aB1_y = alphadd*t2 - t3*t40 - t4*t40 - t41  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t40*t6 + t40*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t40 - t40*t9 - t41  # acceleration of B2 (m/s^2)
+        t24 = -xdd
+        t25 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t25 - t24  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t25 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t25 - t24  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t25 + ydd  # acceleration of B2 (m/s^2)
         # Eq. 29
-        t42 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t12*t21*t42 + t23*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t26 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t26*t9 + t11*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t20*yd - t22*t42) - bd1*xd - t32*xdd - t41  # slider 1 acceleration (m/s^2)
+        t27 = -ydd
+        qdd1 = -bd1*sb1*(-t10*t26 + t8*yd) - bd1*xd - t16*xdd - t27  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t43 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t15*t25*t43 + t27*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t28 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t13*t28*t3 + t15*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t24*yd - t26*t43) - bd2*xd - t33*xdd - t41  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t44 = cphi1*t17
-        t45 = sphi1*t17
-        t46 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t44 + aB1_y*t45 - phid1*t17*t28 + phid1*t44*(vB1_y - vE1_y) - t45*t46 - ld1*t29/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t47 = cphi2*t18
-        t48 = sphi2*t18
-        t49 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t47 + aB2_y*t48 - phid2*t18*t30 + phid2*t47*(vB2_y - vE2_y) - t48*t49 - ld2*t31/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t12*yd - t14*t28) - bd2*xd - t17*xdd - t27  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t46  # acceleration of E_1 (m/s^2)
-        aE2_y = t49  # acceleration of E_2 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        # Eq. 30
+        t29 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t29)  # d2 phi_1/dt2 (rad/s^2)
+        t30 = aB2_x*cphi2
+        phidd2 = t6*(-2.0*ld2*phid2 + sphi2*(aB2_y - aE2_y) + t30)  # d2 phi_2/dt2 (rad/s^2)
         # Eqs. 32-33
-        t50 = g + qdd1
-        F_slider1_y = -m11*t50  # inertial force on slider1 (N)
-        t51 = g + qdd2
-        F_slider2_y = -m12*t51  # inertial force on slider2 (N)
+        t31 = g + qdd1
+        F_slider1_y = -m11*t31  # inertial force on slider1 (N)
+        t32 = g + qdd2
+        F_slider2_y = -m12*t32  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t52 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t14 + bdd1*t52 + t50)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t50*t52  # inertial moment on link1 about its pivot (N m)
-        t53 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t16 + bdd2*t53 + t51)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t51*t53  # inertial moment on link2 about its pivot (N m)
+        t33 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t33 + t31)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t31*t33  # inertial moment on link1 about its pivot (N m)
+        t34 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t34 + t32)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t32*t34  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t54 = aE1_y + g
-        t55 = (0.5)*l11
-        t56 = (phid1*phid1)
-        t57 = cphi1*t56
-        t58 = phidd1*sphi1
-        t59 = t55*t57 + t55*t58
-        F_upper1_y = -m31*(t54 + t59)  # inertial force on upper1 (N)
-        t60 = sphi1*t55
-        M_upper1 = -I31*phidd1 - m31*t54*t60  # inertial moment on upper1 about its pivot (N m)
-        t61 = aE2_y + g
-        t62 = (0.5)*l21
-        t63 = (phid2*phid2)
-        t64 = cphi2*t63
-        t65 = phidd2*sphi2
-        t66 = t62*t64 + t62*t65
-        F_upper2_y = -m32*(t61 + t66)  # inertial force on upper2 (N)
-        t67 = sphi2*t62
-        M_upper2 = -I32*phidd2 - m32*t61*t67  # inertial moment on upper2 about its pivot (N m)
+        t35 = (0.5)*(phid1*phid1)
+        t36 = l11*t35
+        t37 = (0.5)*l11
+        t38 = phidd1*sphi1
+        t39 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t36 + t37*t38 + t39)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t37*t39  # inertial moment on upper1 about its pivot (N m)
+        t40 = (0.5)*(phid2*phid2)
+        t41 = l21*t40
+        t42 = (0.5)*l21
+        t43 = phidd2*sphi2
+        t44 = aE2_y + g
+        F_upper2_y = -m32*(cphi2*t41 + t42*t43 + t44)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t42*t44  # inertial moment on upper2 about its pivot (N m)
         # Eqs. 38-39
-        t68 = (0.5)*l12
-        t69 = sphi1*t68
-        t70 = cphi1*t68
-        t71 = aB1_x - phidd1*t70 + t56*t69
-        F_lower1_x = -m41*t71  # inertial force on lower1 (N)
-        t72 = t57*t68
-        t73 = t58*t68
-        t74 = aB1_y + g
-        F_lower1_y = -m41*(-t72 - t73 + t74)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t70 - t69*t74)  # inertial moment on lower1 about its pivot (N m)
-        t75 = (0.5)*l22
-        t76 = sphi2*t75
-        t77 = cphi2*t75
-        t78 = aB2_x - phidd2*t77 + t63*t76
-        F_lower2_x = -m42*t78  # inertial force on lower2 (N)
-        t79 = t64*t75
-        t80 = t65*t75
-        t81 = aB2_y + g
-        F_lower2_y = -m42*(-t79 - t80 + t81)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t77 - t76*t81)  # inertial moment on lower2 about its pivot (N m)
+        t45 = l12*t35
+        t46 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t46 + sphi1*t45)  # inertial force on lower1 (N)
+        t47 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t45 - t38*t46 + t47)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t46*t47 - t29*t46)  # inertial moment on lower1 about its pivot (N m)
+        t48 = l22*t40
+        t49 = (0.5)*l22
+        F_lower2_x = -m42*(aB2_x - cphi2*phidd2*t49 + sphi2*t48)  # inertial force on lower2 (N)
+        t50 = aB2_y + g
+        F_lower2_y = -m42*(-cphi2*t48 - t43*t49 + t50)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-sphi2*t49*t50 - t30*t49)  # inertial moment on lower2 about its pivot (N m)
         # Eqs. 40-41
-        t82 = (0.5)*l0
-        t83 = sa*t82
-        t84 = ca*t82
-        F_platform_x = -mN*(-alphadd*t84 + t40*t83 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t83 + g - t40*t84 - t41)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t83*(g + ydd) - t84*xdd)  # inertial moment on platform about its pivot (N m)
+        t51 = (0.5)*l0
+        t52 = sa*t51
+        t53 = ca*t51
+        F_platform_x = -mN*(-alphadd*t53 + t25*t52 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t52 + g - t25*t53 - t27)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t52*(g + ydd) - t53*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t85 = t17*(cphi1 + sphi1*t34)
-        t86 = t18*(cphi2 + sphi2*t37)
-        Q_x = F_link1_y*sb1*t20 + F_link2_y*sb2*t24 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t20 + F_slider2_y*sb2*t24 + F_upper1_y*t34 + F_upper2_y*t37 - M_link1*t23 - M_link2*t27 - M_lower1*t85 - M_lower2*t86 - M_upper1*t85 - M_upper2*t86  # generalized force on x (N)
-        t87 = -t36*t45
-        t88 = -t39*t48
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t35 - F_upper2_y*t38 - M_lower1*t87 - M_lower2*t88 - M_upper1*t87 - M_upper2*t88  # generalized force on y (N)
-        t89 = t17*(-cphi1*t5 + sphi1*t2)
-        t90 = t18*(-cphi2*t11 + sphi2*t8)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 - M_lower1*t89 - M_lower2*t90 - M_platform - M_upper1*t89 - M_upper2*t90  # generalized force on alpha (N m)
+        t54 = t5*(M_lower1 + M_upper1)
+        t55 = t6*(M_lower2 + M_upper2)
+        Q_x = F_link1_y*sb1*t8 + F_link2_y*sb2*t12 - F_lower1_x - F_lower2_x - F_platform_x + F_slider1_y*sb1*t8 + F_slider2_y*sb2*t12 + F_upper1_y*t18 + F_upper2_y*t21 - M_link1*t11 - M_link2*t15 - t54*(cphi1 + sphi1*t18) - t55*(cphi2 + sphi2*t21)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t19 - F_upper2_y*t22 + sphi1*t20*t54 + sphi2*t23*t55  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x + F_lower2_x*rB2_y - F_lower2_y*rB2_x - M_platform - t54*(-cphi1*rB1_y + rB1_x*sphi1) - t55*(-cphi2*rB2_y + rB2_x*sphi2)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t91 = J_l1_x*w3
-        t92 = J_l2_x*w4
-        N01 = J_l1_y*t91 + J_l2_y*t92 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t91 + J_l2_a*t92  # J_a^T J_a, entry (0, 2)
+        t56 = J_l1_x*w3
+        t57 = J_l2_x*w4
+        N01 = J_l1_y*t56 + J_l2_y*t57 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t56 + J_l2_a*t57  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t93 = J_l1_a*w3
-        t94 = J_l2_a*w4
-        N12 = J_l1_y*t93 + J_l2_y*t94  # J_a^T J_a, entry (1, 2)
-        t95 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
-        N22 = t95  # J_a^T J_a, entry (2, 2)
-        t96 = (N12*N12)
-        t97 = N11*N22 - t96
-        t98 = -N01*N22 + N02*N12
-        t99 = N01*N12 - N02*N11
-        detN = N00*t97 + N01*t98 + N02*t99  # det(J_a^T J_a)
+        t58 = J_l1_a*w3
+        t59 = J_l2_a*w4
+        N12 = J_l1_y*t58 + J_l2_y*t59  # J_a^T J_a, entry (1, 2)
+        t60 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4
+        N22 = t60  # J_a^T J_a, entry (2, 2)
+        t61 = (N12*N12)
+        t62 = N11*N22 - t61
+        t63 = -N01*N22 + N02*N12
+        t64 = N01*N12 - N02*N11
+        detN = N00*t62 + N01*t63 + N02*t64  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t97  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t98  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t99  # (J_a^T J_a)^-1, entry (0, 2)
-        t100 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t100)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t62  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t63  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t64  # (J_a^T J_a)^-1, entry (0, 2)
+        t65 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t65)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t101 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t101)  # (J_a^T J_a)^-1, entry (2, 2)
-        t102 = -Fx + Q_x
-        t103 = -Fy + Q_y
-        t104 = -Mz + Q_alpha
-        lam0 = Ninv00*t102 + Ninv01*t103 + Ninv02*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t102 + Ninv11*t103 + Ninv12*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t102 + Ninv12*t103 + Ninv22*t104  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t66 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t66)  # (J_a^T J_a)^-1, entry (2, 2)
+        t67 = -Fx + Q_x
+        t68 = -Fy + Q_y
+        t69 = -Mz + Q_alpha
+        lam0 = Ninv00*t67 + Ninv01*t68 + Ninv02*t69  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t67 + Ninv11*t68 + Ninv12*t69  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t67 + Ninv12*t68 + Ninv22*t69  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
         tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t100 + 2.0*t101 + 2.0*t96)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t55 - t56*t60  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t59  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t71  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t72 - t73  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t61 + 2.0*t65 + 2.0*t66)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t105 = 1.0/(E0*SA)
-        u1 = t105*((0.5)*fs_lower1*l12 - fs_upper1*t55 - l1*tau3)  # axial deformation of strut 1 (m)
+        t70 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t36 - t70)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + t45 - t70)  # m41 s_1.(g - a_l) (N)
+        t71 = 1.0/(E0*SA)
+        u1 = t71*((0.5)*fs_lower1*l12 - fs_upper1*t37 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t106 = 1.0/k
-        uJ1 = t106*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        a_upper2_x = cphi2*phidd2*t62 - t63*t67  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + t66  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        a_lower2_x = t78  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t79 - t80  # acceleration of the centre of lower part 2 (m/s^2)
+        t72 = 1.0/k
+        uJ1 = t72*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t105*((0.5)*fs_lower2*l22 - fs_upper2*t62 - l2*tau4)  # axial deformation of strut 2 (m)
+        t73 = cphi2*g
+        fs_upper2 = m32*(-aE2_y*cphi2 - t41 - t73)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + t48 - t73)  # m42 s_2.(g - a_l) (N)
+        u2 = t71*((0.5)*fs_lower2*l22 - fs_upper2*t42 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t106*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t72*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 49
-        d_alpha = (t93*(u1 + uJ1) + t94*(u2 + uJ2))/t95  # angular deformation of the platform (rad)
+        d_alpha = (t58*(u1 + uJ1) + t59*(u2 + uJ2))/t60  # angular deformation of the platform (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2

@@ -104,154 +104,107 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
         # Eq. 2
-        t12 = 1.0/L1
-        t13 = (0.5)*d
-        sb1 = t12*(t13 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        t14 = 1.0/L2
-        sb2 = t14*(-t13 + x)  # sin(beta_2)
+        t2 = 1.0/L2
+        sb2 = t2*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t13 + on12*t13  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t13 + on22*t13  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t15 = 1.0/l1
-        sphi1 = -BE1_x*t15  # sin(phi_1)
-        cphi1 = BE1_y*t15  # cos(phi_1)
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t16 = 1.0/l2
-        sphi2 = -BE2_x*t16  # sin(phi_2)
-        cphi2 = BE2_y*t16  # cos(phi_2)
+        t4 = 1.0/l2
+        sphi2 = -BE2_x*t4  # sin(phi_2)
+        cphi2 = BE2_y*t4  # cos(phi_2)
         # Eq. 9
-        t17 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t17  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t17  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
+        t5 = -xd
+        vB1_x = -alphad*rB1_y - t5  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t5  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
         # Eq. 10
-        t18 = 1.0/cb1
-        t19 = cb1*yd - sb1*xd
-        qd1 = t18*t19  # slider 1 rate (m/s)
+        t6 = 1.0/cb1
+        t7 = cb1*yd - sb1*xd
+        qd1 = t6*t7  # slider 1 rate (m/s)
         # Eq. 11
-        bd1 = t12*t18*xd  # d beta_1/dt (rad/s)
+        bd1 = t0*t6*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t20 = 1.0/cb2
-        t21 = cb2*yd - sb2*xd
-        qd2 = t20*t21  # slider 2 rate (m/s)
+        t8 = 1.0/cb2
+        t9 = cb2*yd - sb2*xd
+        qd2 = t8*t9  # slider 2 rate (m/s)
         # Eq. 11
-        bd2 = t14*t20*xd  # d beta_2/dt (rad/s)
+        bd2 = t2*t8*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
-        # Eq. 12
-        t22 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t22  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t23 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t15*t23  # d phi_1/dt (rad/s)
-        # Eq. 12
-        t24 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t24  # strut 2 stretch rate (m/s)
-        # Eq. 13
-        t25 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t16*t25  # d phi_2/dt (rad/s)
+        phid1 = t3*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
+        phid2 = t4*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 15
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
         # Eq. 26
-        t26 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t26 + t1*t26 + xdd  # acceleration of B1 (m/s^2)
-        t27 = -ydd
-        aB1_y = alphadd*t2 - t26*t3 - t26*t4 - t27  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t26*t6 + t26*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t26 - t26*t9 - t27  # acceleration of B2 (m/s^2)
+        t10 = -xdd
+        t11 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t11 - t10  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t11 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t11 - t10  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t11 + ydd  # acceleration of B2 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t18*yd - t19/(cb1*cb1)) - bd1*xd - sb1*t18*xdd - t27  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t20*yd - t21/(cb2*cb2)) - bd2*xd - sb2*t20*xdd - t27  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t28 = cphi1*t15
-        t29 = sphi1*t15
-        t30 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t28 + aB1_y*t29 - phid1*t15*t22 + phid1*t28*(vB1_y - vE1_y) - t29*t30 - ld1*t23/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t31 = cphi2*t16
-        t32 = sphi2*t16
-        t33 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t31 + aB2_y*t32 - phid2*t16*t24 + phid2*t31*(vB2_y - vE2_y) - t32*t33 - ld2*t25/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
+        t12 = -ydd
+        qdd1 = -bd1*sb1*(t6*yd - t7/(cb1*cb1)) - bd1*xd - sb1*t6*xdd - t12  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t8*yd - t9/(cb2*cb2)) - bd2*xd - sb2*t8*xdd - t12  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t30  # acceleration of E_1 (m/s^2)
-        aE2_y = t33  # acceleration of E_2 (m/s^2)
-        # Eq. 46
-        t34 = (0.5)*l11
-        t35 = cphi1*t34
-        t36 = (phid1*phid1)
-        t37 = sphi1*t34
-        a_upper1_x = phidd1*t35 - t36*t37  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + phidd1*t37 + t35*t36  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        t38 = (0.5)*l12
-        t39 = t36*t38
-        t40 = phidd1*t38
-        a_lower1_x = aB1_x - cphi1*t40 + sphi1*t39  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t39 - sphi1*t40  # acceleration of the centre of lower part 1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t41 = 1.0/(E0*SA)
-        u1 = t41*((0.5)*fs_lower1*l12 - fs_upper1*t34 - l1*tau3)  # axial deformation of strut 1 (m)
+        t13 = cphi1*g
+        t14 = (0.5)*(phid1*phid1)
+        fs_upper1 = m31*(-aE1_y*cphi1 - l11*t14 - t13)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + l12*t14 - t13)  # m41 s_1.(g - a_l) (N)
+        t15 = 1.0/(E0*SA)
+        u1 = t15*((0.5)*fs_lower1*l12 - 0.5*fs_upper1*l11 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t42 = 1.0/k
-        uJ1 = t42*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        t43 = (0.5)*l21
-        t44 = cphi2*t43
-        t45 = (phid2*phid2)
-        t46 = sphi2*t43
-        a_upper2_x = phidd2*t44 - t45*t46  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + phidd2*t46 + t44*t45  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        t47 = (0.5)*l22
-        t48 = t45*t47
-        t49 = phidd2*t47
-        a_lower2_x = aB2_x - cphi2*t49 + sphi2*t48  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t48 - sphi2*t49  # acceleration of the centre of lower part 2 (m/s^2)
+        t16 = 1.0/k
+        uJ1 = t16*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t41*((0.5)*fs_lower2*l22 - fs_upper2*t43 - l2*tau4)  # axial deformation of strut 2 (m)
+        t17 = cphi2*g
+        t18 = (0.5)*(phid2*phid2)
+        fs_upper2 = m32*(-aE2_y*cphi2 - l21*t18 - t17)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + l22*t18 - t17)  # m42 s_2.(g - a_l) (N)
+        u2 = t15*((0.5)*fs_lower2*l22 - 0.5*fs_upper2*l21 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t42*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
+        uJ2 = t16*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4)  # angular deformation of the platform (rad)
         # outputs

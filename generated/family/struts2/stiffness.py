@@ -82,15 +82,19 @@ def stiffness_elements(p, theta, out_rows, out_compliance):
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
         t0 = b1x*ca
-        B1_x = -b1y*sa + t0 + x  # position of strut 1's platform joint B_1 (m)
+        rB1_x = -b1y*sa + t0  # R b_1: B_1 - A in the base frame (m)
         t1 = b1x*sa
         t2 = b1y*ca
-        B1_y = t1 + t2 + y  # position of strut 1's platform joint B_1 (m)
+        rB1_y = t1 + t2  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
         t3 = b2x*ca
-        B2_x = -b2y*sa + t3 + x  # position of strut 2's platform joint B_2 (m)
+        rB2_x = -b2y*sa + t3  # R b_2: B_2 - A in the base frame (m)
         t4 = b2x*sa
         t5 = b2y*ca
-        B2_y = t4 + t5 + y  # position of strut 2's platform joint B_2 (m)
+        rB2_y = t4 + t5  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
         # Eq. 2
         t6 = (0.5)*d
         sb1 = (t6 + x)/L1  # sin(beta_1)

@@ -173,352 +173,290 @@ def full_chain(p, pd, pdd, fext, theta, w, out_tau, out_d_alpha, out_cond):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
-        t12 = b3x*ca
-        t13 = b3y*sa
-        t14 = t12 - t13
-        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
-        t15 = b3x*sa
-        t16 = b3y*ca
-        t17 = t15 + t16
-        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
         # Eq. 2
-        t18 = 1.0/L1
-        t19 = (0.5)*d
-        sb1 = t18*(t19 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t20 = L1*cb1
-        q1 = t20 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t21 = 1.0/L2
-        sb2 = t21*(-t19 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t22 = L2*cb2
-        q2 = t22 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t19 + on12*t19  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t19 + on22*t19  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t19 + on32*t19  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t1 + on32*t1  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t23 = 1.0/l1
-        sphi1 = -BE1_x*t23  # sin(phi_1)
-        cphi1 = BE1_y*t23  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t24 = 1.0/l2
-        sphi2 = -BE2_x*t24  # sin(phi_2)
-        cphi2 = BE2_y*t24  # cos(phi_2)
+        t6 = 1.0/l2
+        sphi2 = -BE2_x*t6  # sin(phi_2)
+        cphi2 = BE2_y*t6  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t25 = 1.0/l3
-        sphi3 = -BE3_x*t25  # sin(phi_3)
-        cphi3 = BE3_y*t25  # cos(phi_3)
+        t7 = 1.0/l3
+        sphi3 = -BE3_x*t7  # sin(phi_3)
+        cphi3 = BE3_y*t7  # cos(phi_3)
         # Eq. 9
-        t26 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t26  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t26  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t26  # velocity of B3 (m/s)
-        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        t8 = -xd
+        vB1_x = -alphad*rB1_y - t8  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t8  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*rB3_y - t8  # velocity of B3 (m/s)
+        vB3_y = alphad*rB3_x + yd  # velocity of B3 (m/s)
         # Eq. 10
-        t27 = 1.0/cb1
-        t28 = sb1*xd
-        t29 = cb1*yd - t28
-        qd1 = t27*t29  # slider 1 rate (m/s)
+        t9 = 1.0/cb1
+        t10 = sb1*xd
+        t11 = cb1*yd - t10
+        qd1 = t11*t9  # slider 1 rate (m/s)
         # Eq. 11
-        t30 = t18*t27
-        bd1 = t30*xd  # d beta_1/dt (rad/s)
+        t12 = t0*t9
+        bd1 = t12*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t31 = 1.0/cb2
-        t32 = sb2*xd
-        t33 = cb2*yd - t32
-        qd2 = t31*t33  # slider 2 rate (m/s)
+        t13 = 1.0/cb2
+        t14 = sb2*xd
+        t15 = cb2*yd - t14
+        qd2 = t13*t15  # slider 2 rate (m/s)
         # Eq. 11
-        t34 = t21*t31
-        bd2 = t34*xd  # d beta_2/dt (rad/s)
+        t16 = t13*t3
+        bd2 = t16*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
         # Eq. 12
-        t35 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t35  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t36 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t23*t36  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 12
-        t37 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t37  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t38 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t24*t38  # d phi_2/dt (rad/s)
+        phid2 = t6*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 12
-        t39 = sphi3*vB3_x
-        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t39  # strut 3 stretch rate (m/s)
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t40 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
-        phid3 = t25*t40  # d phi_3/dt (rad/s)
+        phid3 = t7*(cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y)  # d phi_3/dt (rad/s)
         # Eq. 15
-        t41 = sb1*t27
-        J_q1_x = -t41  # dq1/dx (m/m)
-        t42 = sb2*t31
-        J_q2_x = -t42  # dq2/dx (m/m)
-        t43 = on11*t41 + on12*t42
-        J_l1_x = -cphi1*t43 + sphi1  # dl1/dx (m/m)
-        t44 = on11 + on12
-        t45 = t44 - 1.0
-        J_l1_y = cphi1*t45  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t46 = on21*t41 + on22*t42
-        J_l2_x = -cphi2*t46 + sphi2  # dl2/dx (m/m)
-        t47 = on21 + on22
-        t48 = t47 - 1.0
-        J_l2_y = cphi2*t48  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        t49 = on31*t41 + on32*t42
-        J_l3_x = -cphi3*t49 + sphi3  # dl3/dx (m/m)
-        t50 = on31 + on32
-        t51 = t50 - 1.0
-        J_l3_y = cphi3*t51  # dl3/dy (m/m)
-        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        t17 = sb1*t9
+        J_q1_x = -t17  # dq1/dx (m/m)
+        t18 = sb2*t13
+        J_q2_x = -t18  # dq2/dx (m/m)
+        t19 = on11*t17 + on12*t18
+        J_l1_x = -cphi1*t19 + sphi1  # dl1/dx (m/m)
+        t20 = on11 + on12
+        t21 = t20 - 1.0
+        J_l1_y = cphi1*t21  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        t22 = on21*t17 + on22*t18
+        J_l2_x = -cphi2*t22 + sphi2  # dl2/dx (m/m)
+        t23 = on21 + on22
+        t24 = t23 - 1.0
+        J_l2_y = cphi2*t24  # dl2/dy (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        t25 = on31*t17 + on32*t18
+        J_l3_x = -cphi3*t25 + sphi3  # dl3/dx (m/m)
+        t26 = on31 + on32
+        t27 = t26 - 1.0
+        J_l3_y = cphi3*t27  # dl3/dy (m/m)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
         # Eq. 26
-        t52 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t52 + t1*t52 + xdd  # acceleration of B1 (m/s^2)
-        t53 = -ydd
-        aB1_y = alphadd*t2 - t3*t52 - t4*t52 - t53  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t52*t6 + t52*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t52 - t52*t9 - t53  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t52 + t13*t52 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t52 - t16*t52 - t53  # acceleration of B3 (m/s^2)
+        t28 = -xdd
+        t29 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t29 - t28  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t29 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t29 - t28  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t29 + ydd  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*rB3_y - rB3_x*t29 - t28  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*rB3_x - rB3_y*t29 + ydd  # acceleration of B3 (m/s^2)
         # Eq. 29
-        t54 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t18*t28*t54 + t30*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t30 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t10*t30 + t12*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t27*yd - t29*t54) - bd1*xd - t41*xdd - t53  # slider 1 acceleration (m/s^2)
+        t31 = -ydd
+        qdd1 = -bd1*sb1*(-t11*t30 + t9*yd) - bd1*xd - t17*xdd - t31  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t55 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t21*t32*t55 + t34*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t32 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t14*t3*t32 + t16*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t31*yd - t33*t55) - bd2*xd - t42*xdd - t53  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t56 = cphi1*t23
-        t57 = sphi1*t23
-        t58 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t56 + aB1_y*t57 - phid1*t23*t35 + phid1*t56*(vB1_y - vE1_y) - t57*t58 - ld1*t36/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t59 = cphi2*t24
-        t60 = sphi2*t24
-        t61 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t59 + aB2_y*t60 - phid2*t24*t37 + phid2*t59*(vB2_y - vE2_y) - t60*t61 - ld2*t38/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t62 = cphi3*t25
-        t63 = sphi3*t25
-        t64 = on31*qdd1 + on32*qdd2
-        phidd3 = aB3_x*t62 + aB3_y*t63 - phid3*t25*t39 + phid3*t62*(vB3_y - vE3_y) - t63*t64 - ld3*t40/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t13*yd - t15*t32) - bd2*xd - t18*xdd - t31  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t58  # acceleration of E_1 (m/s^2)
-        aE2_y = t61  # acceleration of E_2 (m/s^2)
-        aE3_y = t64  # acceleration of E_3 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        aE3_y = on31*qdd1 + on32*qdd2  # acceleration of E_3 (m/s^2)
+        # Eq. 30
+        t33 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t33)  # d2 phi_1/dt2 (rad/s^2)
+        t34 = aB2_x*cphi2
+        phidd2 = t6*(-2.0*ld2*phid2 + sphi2*(aB2_y - aE2_y) + t34)  # d2 phi_2/dt2 (rad/s^2)
+        t35 = aB3_x*cphi3
+        phidd3 = t7*(-2.0*ld3*phid3 + sphi3*(aB3_y - aE3_y) + t35)  # d2 phi_3/dt2 (rad/s^2)
         # Eqs. 32-33
-        t65 = g + qdd1
-        F_slider1_y = -m11*t65  # inertial force on slider1 (N)
-        t66 = g + qdd2
-        F_slider2_y = -m12*t66  # inertial force on slider2 (N)
+        t36 = g + qdd1
+        F_slider1_y = -m11*t36  # inertial force on slider1 (N)
+        t37 = g + qdd2
+        F_slider2_y = -m12*t37  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t67 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t20 + bdd1*t67 + t65)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t65*t67  # inertial moment on link1 about its pivot (N m)
-        t68 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t22 + bdd2*t68 + t66)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t66*t68  # inertial moment on link2 about its pivot (N m)
+        t38 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t38 + t36)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t36*t38  # inertial moment on link1 about its pivot (N m)
+        t39 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t39 + t37)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t37*t39  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t69 = aE1_y + g
-        t70 = (0.5)*l11
-        t71 = (phid1*phid1)
-        t72 = cphi1*t71
-        t73 = phidd1*sphi1
-        t74 = t70*t72 + t70*t73
-        F_upper1_y = -m31*(t69 + t74)  # inertial force on upper1 (N)
-        t75 = sphi1*t70
-        M_upper1 = -I31*phidd1 - m31*t69*t75  # inertial moment on upper1 about its pivot (N m)
-        t76 = aE2_y + g
-        t77 = (0.5)*l21
-        t78 = (phid2*phid2)
-        t79 = cphi2*t78
-        t80 = phidd2*sphi2
-        t81 = t77*t79 + t77*t80
-        F_upper2_y = -m32*(t76 + t81)  # inertial force on upper2 (N)
-        t82 = sphi2*t77
-        M_upper2 = -I32*phidd2 - m32*t76*t82  # inertial moment on upper2 about its pivot (N m)
-        t83 = aE3_y + g
-        t84 = (0.5)*l31
-        t85 = (phid3*phid3)
-        t86 = cphi3*t85
-        t87 = phidd3*sphi3
-        t88 = t84*t86 + t84*t87
-        F_upper3_y = -m33*(t83 + t88)  # inertial force on upper3 (N)
-        t89 = sphi3*t84
-        M_upper3 = -I33*phidd3 - m33*t83*t89  # inertial moment on upper3 about its pivot (N m)
+        t40 = (0.5)*(phid1*phid1)
+        t41 = l11*t40
+        t42 = (0.5)*l11
+        t43 = phidd1*sphi1
+        t44 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t41 + t42*t43 + t44)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t42*t44  # inertial moment on upper1 about its pivot (N m)
+        t45 = (0.5)*(phid2*phid2)
+        t46 = l21*t45
+        t47 = (0.5)*l21
+        t48 = phidd2*sphi2
+        t49 = aE2_y + g
+        F_upper2_y = -m32*(cphi2*t46 + t47*t48 + t49)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t47*t49  # inertial moment on upper2 about its pivot (N m)
+        t50 = (0.5)*(phid3*phid3)
+        t51 = l31*t50
+        t52 = (0.5)*l31
+        t53 = phidd3*sphi3
+        t54 = aE3_y + g
+        F_upper3_y = -m33*(cphi3*t51 + t52*t53 + t54)  # inertial force on upper3 (N)
+        M_upper3 = -I33*phidd3 - m33*sphi3*t52*t54  # inertial moment on upper3 about its pivot (N m)
         # Eqs. 38-39
-        t90 = (0.5)*l12
-        t91 = sphi1*t90
-        t92 = cphi1*t90
-        t93 = aB1_x - phidd1*t92 + t71*t91
-        F_lower1_x = -m41*t93  # inertial force on lower1 (N)
-        t94 = t72*t90
-        t95 = t73*t90
-        t96 = aB1_y + g
-        F_lower1_y = -m41*(-t94 - t95 + t96)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t92 - t91*t96)  # inertial moment on lower1 about its pivot (N m)
-        t97 = (0.5)*l22
-        t98 = sphi2*t97
-        t99 = cphi2*t97
-        t100 = aB2_x - phidd2*t99 + t78*t98
-        F_lower2_x = -m42*t100  # inertial force on lower2 (N)
-        t101 = t79*t97
-        t102 = t80*t97
-        t103 = aB2_y + g
-        F_lower2_y = -m42*(-t101 - t102 + t103)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t99 - t103*t98)  # inertial moment on lower2 about its pivot (N m)
-        t104 = (0.5)*l32
-        t105 = sphi3*t104
-        t106 = cphi3*t104
-        t107 = aB3_x - phidd3*t106 + t105*t85
-        F_lower3_x = -m43*t107  # inertial force on lower3 (N)
-        t108 = t104*t86
-        t109 = t104*t87
-        t110 = aB3_y + g
-        F_lower3_y = -m43*(-t108 - t109 + t110)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t106 - t105*t110)  # inertial moment on lower3 about its pivot (N m)
+        t55 = l12*t40
+        t56 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t56 + sphi1*t55)  # inertial force on lower1 (N)
+        t57 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t55 - t43*t56 + t57)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t56*t57 - t33*t56)  # inertial moment on lower1 about its pivot (N m)
+        t58 = l22*t45
+        t59 = (0.5)*l22
+        F_lower2_x = -m42*(aB2_x - cphi2*phidd2*t59 + sphi2*t58)  # inertial force on lower2 (N)
+        t60 = aB2_y + g
+        F_lower2_y = -m42*(-cphi2*t58 - t48*t59 + t60)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-sphi2*t59*t60 - t34*t59)  # inertial moment on lower2 about its pivot (N m)
+        t61 = l32*t50
+        t62 = (0.5)*l32
+        F_lower3_x = -m43*(aB3_x - cphi3*phidd3*t62 + sphi3*t61)  # inertial force on lower3 (N)
+        t63 = aB3_y + g
+        F_lower3_y = -m43*(-cphi3*t61 - t53*t62 + t63)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-sphi3*t62*t63 - t35*t62)  # inertial moment on lower3 about its pivot (N m)
         # Eqs. 40-41
-        t111 = (0.5)*l0
-        t112 = sa*t111
-        t113 = ca*t111
-        F_platform_x = -mN*(-alphadd*t113 + t112*t52 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t112 + g - t113*t52 - t53)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t112*(g + ydd) - t113*xdd)  # inertial moment on platform about its pivot (N m)
+        t64 = (0.5)*l0
+        t65 = sa*t64
+        t66 = ca*t64
+        F_platform_x = -mN*(-alphadd*t66 + t29*t65 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t65 + g - t29*t66 - t31)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t65*(g + ydd) - t66*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t114 = t23*(cphi1 + sphi1*t43)
-        t115 = t24*(cphi2 + sphi2*t46)
-        t116 = t25*(cphi3 + sphi3*t49)
-        Q_x = F_link1_y*sb1*t27 + F_link2_y*sb2*t31 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t27 + F_slider2_y*sb2*t31 + F_upper1_y*t43 + F_upper2_y*t46 + F_upper3_y*t49 - M_link1*t30 - M_link2*t34 - M_lower1*t114 - M_lower2*t115 - M_lower3*t116 - M_upper1*t114 - M_upper2*t115 - M_upper3*t116  # generalized force on x (N)
-        t117 = -t45*t57
-        t118 = -t48*t60
-        t119 = -t51*t63
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t44 - F_upper2_y*t47 - F_upper3_y*t50 - M_lower1*t117 - M_lower2*t118 - M_lower3*t119 - M_upper1*t117 - M_upper2*t118 - M_upper3*t119  # generalized force on y (N)
-        t120 = t23*(-cphi1*t5 + sphi1*t2)
-        t121 = t24*(-cphi2*t11 + sphi2*t8)
-        t122 = t25*(-cphi3*t17 + sphi3*t14)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 - M_lower1*t120 - M_lower2*t121 - M_lower3*t122 - M_platform - M_upper1*t120 - M_upper2*t121 - M_upper3*t122  # generalized force on alpha (N m)
+        t67 = t5*(M_lower1 + M_upper1)
+        t68 = t6*(M_lower2 + M_upper2)
+        t69 = t7*(M_lower3 + M_upper3)
+        Q_x = F_link1_y*sb1*t9 + F_link2_y*sb2*t13 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t9 + F_slider2_y*sb2*t13 + F_upper1_y*t19 + F_upper2_y*t22 + F_upper3_y*t25 - M_link1*t12 - M_link2*t16 - t67*(cphi1 + sphi1*t19) - t68*(cphi2 + sphi2*t22) - t69*(cphi3 + sphi3*t25)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t20 - F_upper2_y*t23 - F_upper3_y*t26 + sphi1*t21*t67 + sphi2*t24*t68 + sphi3*t27*t69  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x + F_lower2_x*rB2_y - F_lower2_y*rB2_x + F_lower3_x*rB3_y - F_lower3_y*rB3_x - M_platform - t67*(-cphi1*rB1_y + rB1_x*sphi1) - t68*(-cphi2*rB2_y + rB2_x*sphi2) - t69*(-cphi3*rB3_y + rB3_x*sphi3)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t123 = J_l1_x*w3
-        t124 = J_l2_x*w4
-        t125 = J_l3_x*w5
-        N01 = J_l1_y*t123 + J_l2_y*t124 + J_l3_y*t125 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t123 + J_l2_a*t124 + J_l3_a*t125  # J_a^T J_a, entry (0, 2)
+        t70 = J_l1_x*w3
+        t71 = J_l2_x*w4
+        t72 = J_l3_x*w5
+        N01 = J_l1_y*t70 + J_l2_y*t71 + J_l3_y*t72 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t70 + J_l2_a*t71 + J_l3_a*t72  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t126 = J_l1_a*w3
-        t127 = J_l2_a*w4
-        t128 = J_l3_a*w5
-        N12 = J_l1_y*t126 + J_l2_y*t127 + J_l3_y*t128  # J_a^T J_a, entry (1, 2)
-        t129 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5
-        N22 = t129  # J_a^T J_a, entry (2, 2)
-        t130 = (N12*N12)
-        t131 = N11*N22 - t130
-        t132 = -N01*N22 + N02*N12
-        t133 = N01*N12 - N02*N11
-        detN = N00*t131 + N01*t132 + N02*t133  # det(J_a^T J_a)
+        t73 = J_l1_a*w3
+        t74 = J_l2_a*w4
+        t75 = J_l3_a*w5
+        N12 = J_l1_y*t73 + J_l2_y*t74 + J_l3_y*t75  # J_a^T J_a, entry (1, 2)
+        t76 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5
+        N22 = t76  # J_a^T J_a, entry (2, 2)
+        t77 = (N12*N12)
+        t78 = N11*N22 - t77
+        t79 = -N01*N22 + N02*N12
+        t80 = N01*N12 - N02*N11
+        detN = N00*t78 + N01*t79 + N02*t80  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t131  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t132  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t133  # (J_a^T J_a)^-1, entry (0, 2)
-        t134 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t134)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t78  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t79  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t80  # (J_a^T J_a)^-1, entry (0, 2)
+        t81 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t81)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t135 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t135)  # (J_a^T J_a)^-1, entry (2, 2)
-        t136 = -Fx + Q_x
-        t137 = -Fy + Q_y
-        t138 = -Mz + Q_alpha
-        lam0 = Ninv00*t136 + Ninv01*t137 + Ninv02*t138  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t136 + Ninv11*t137 + Ninv12*t138  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t136 + Ninv12*t137 + Ninv22*t138  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t82 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t82)  # (J_a^T J_a)^-1, entry (2, 2)
+        t83 = -Fx + Q_x
+        t84 = -Fy + Q_y
+        t85 = -Mz + Q_alpha
+        lam0 = Ninv00*t83 + Ninv01*t84 + Ninv02*t85  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t83 + Ninv11*t84 + Ninv12*t85  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t83 + Ninv12*t84 + Ninv22*t85  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
         tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
         tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t130 + 2.0*t134 + 2.0*t135)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t70 - t71*t75  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t74  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t93  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t94 - t95  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t77 + 2.0*t81 + 2.0*t82)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t139 = 1.0/(E0*SA)
-        u1 = t139*((0.5)*fs_lower1*l12 - fs_upper1*t70 - l1*tau3)  # axial deformation of strut 1 (m)
+        t86 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t41 - t86)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + t55 - t86)  # m41 s_1.(g - a_l) (N)
+        t87 = 1.0/(E0*SA)
+        u1 = t87*((0.5)*fs_lower1*l12 - fs_upper1*t42 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t140 = 1.0/k
-        uJ1 = t140*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        a_upper2_x = cphi2*phidd2*t77 - t78*t82  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + t81  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        a_lower2_x = t100  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t101 - t102  # acceleration of the centre of lower part 2 (m/s^2)
+        t88 = 1.0/k
+        uJ1 = t88*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t139*((0.5)*fs_lower2*l22 - fs_upper2*t77 - l2*tau4)  # axial deformation of strut 2 (m)
+        t89 = cphi2*g
+        fs_upper2 = m32*(-aE2_y*cphi2 - t46 - t89)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + t58 - t89)  # m42 s_2.(g - a_l) (N)
+        u2 = t87*((0.5)*fs_lower2*l22 - fs_upper2*t47 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t140*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
-        # Eq. 46
-        a_upper3_x = cphi3*phidd3*t84 - t85*t89  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = aE3_y + t88  # acceleration of the centre of upper part 3 (m/s^2)
-        # Eq. 47
-        a_lower3_x = t107  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - t108 - t109  # acceleration of the centre of lower part 3 (m/s^2)
+        uJ2 = t88*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 45
-        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
-        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t139*((0.5)*fs_lower3*l32 - fs_upper3*t84 - l3*tau5)  # axial deformation of strut 3 (m)
+        t90 = cphi3*g
+        fs_upper3 = m33*(-aE3_y*cphi3 - t51 - t90)  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(aB3_x*sphi3 - aB3_y*cphi3 + t61 - t90)  # m43 s_3.(g - a_l) (N)
+        u3 = t87*((0.5)*fs_lower3*l32 - fs_upper3*t52 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t140*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t88*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 49
-        d_alpha = (t126*(u1 + uJ1) + t127*(u2 + uJ2) + t128*(u3 + uJ3))/t129  # angular deformation of the platform (rad)
+        d_alpha = (t73*(u1 + uJ1) + t74*(u2 + uJ2) + t75*(u3 + uJ3))/t76  # angular deformation of the platform (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2
@@ -621,352 +559,290 @@ def deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, o
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
-        t12 = b3x*ca
-        t13 = b3y*sa
-        t14 = t12 - t13
-        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
-        t15 = b3x*sa
-        t16 = b3y*ca
-        t17 = t15 + t16
-        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
         # Eq. 2
-        t18 = 1.0/L1
-        t19 = (0.5)*d
-        sb1 = t18*(t19 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t20 = L1*cb1
-        q1 = t20 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t21 = 1.0/L2
-        sb2 = t21*(-t19 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t22 = L2*cb2
-        q2 = t22 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t19 + on12*t19  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t19 + on22*t19  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t19 + on32*t19  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t1 + on32*t1  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t23 = 1.0/l1
-        sphi1 = -BE1_x*t23  # sin(phi_1)
-        cphi1 = BE1_y*t23  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t24 = 1.0/l2
-        sphi2 = -BE2_x*t24  # sin(phi_2)
-        cphi2 = BE2_y*t24  # cos(phi_2)
+        t6 = 1.0/l2
+        sphi2 = -BE2_x*t6  # sin(phi_2)
+        cphi2 = BE2_y*t6  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t25 = 1.0/l3
-        sphi3 = -BE3_x*t25  # sin(phi_3)
-        cphi3 = BE3_y*t25  # cos(phi_3)
+        t7 = 1.0/l3
+        sphi3 = -BE3_x*t7  # sin(phi_3)
+        cphi3 = BE3_y*t7  # cos(phi_3)
         # Eq. 9
-        t26 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t26  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t26  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t26  # velocity of B3 (m/s)
-        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
+        t8 = -xd
+        vB1_x = -alphad*rB1_y - t8  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t8  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*rB3_y - t8  # velocity of B3 (m/s)
+        vB3_y = alphad*rB3_x + yd  # velocity of B3 (m/s)
         # Eq. 10
-        t27 = 1.0/cb1
-        t28 = sb1*xd
-        t29 = cb1*yd - t28
-        qd1 = t27*t29  # slider 1 rate (m/s)
+        t9 = 1.0/cb1
+        t10 = sb1*xd
+        t11 = cb1*yd - t10
+        qd1 = t11*t9  # slider 1 rate (m/s)
         # Eq. 11
-        t30 = t18*t27
-        bd1 = t30*xd  # d beta_1/dt (rad/s)
+        t12 = t0*t9
+        bd1 = t12*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t31 = 1.0/cb2
-        t32 = sb2*xd
-        t33 = cb2*yd - t32
-        qd2 = t31*t33  # slider 2 rate (m/s)
+        t13 = 1.0/cb2
+        t14 = sb2*xd
+        t15 = cb2*yd - t14
+        qd2 = t13*t15  # slider 2 rate (m/s)
         # Eq. 11
-        t34 = t21*t31
-        bd2 = t34*xd  # d beta_2/dt (rad/s)
+        t16 = t13*t3
+        bd2 = t16*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
         # Eq. 12
-        t35 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t35  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t36 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t23*t36  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 12
-        t37 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t37  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t38 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t24*t38  # d phi_2/dt (rad/s)
+        phid2 = t6*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 12
-        t39 = sphi3*vB3_x
-        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t39  # strut 3 stretch rate (m/s)
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t40 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
-        phid3 = t25*t40  # d phi_3/dt (rad/s)
+        phid3 = t7*(cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y)  # d phi_3/dt (rad/s)
         # Eq. 15
-        t41 = sb1*t27
-        J_q1_x = -t41  # dq1/dx (m/m)
-        t42 = sb2*t31
-        J_q2_x = -t42  # dq2/dx (m/m)
-        t43 = on11*t41 + on12*t42
-        J_l1_x = -cphi1*t43 + sphi1  # dl1/dx (m/m)
-        t44 = on11 + on12
-        t45 = t44 - 1.0
-        J_l1_y = cphi1*t45  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t46 = on21*t41 + on22*t42
-        J_l2_x = -cphi2*t46 + sphi2  # dl2/dx (m/m)
-        t47 = on21 + on22
-        t48 = t47 - 1.0
-        J_l2_y = cphi2*t48  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        t49 = on31*t41 + on32*t42
-        J_l3_x = -cphi3*t49 + sphi3  # dl3/dx (m/m)
-        t50 = on31 + on32
-        t51 = t50 - 1.0
-        J_l3_y = cphi3*t51  # dl3/dy (m/m)
-        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
+        t17 = sb1*t9
+        J_q1_x = -t17  # dq1/dx (m/m)
+        t18 = sb2*t13
+        J_q2_x = -t18  # dq2/dx (m/m)
+        t19 = on11*t17 + on12*t18
+        J_l1_x = -cphi1*t19 + sphi1  # dl1/dx (m/m)
+        t20 = on11 + on12
+        t21 = t20 - 1.0
+        J_l1_y = cphi1*t21  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        t22 = on21*t17 + on22*t18
+        J_l2_x = -cphi2*t22 + sphi2  # dl2/dx (m/m)
+        t23 = on21 + on22
+        t24 = t23 - 1.0
+        J_l2_y = cphi2*t24  # dl2/dy (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        t25 = on31*t17 + on32*t18
+        J_l3_x = -cphi3*t25 + sphi3  # dl3/dx (m/m)
+        t26 = on31 + on32
+        t27 = t26 - 1.0
+        J_l3_y = cphi3*t27  # dl3/dy (m/m)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
         # Eq. 26
-        t52 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t52 + t1*t52 + xdd  # acceleration of B1 (m/s^2)
-        t53 = -ydd
-        aB1_y = alphadd*t2 - t3*t52 - t4*t52 - t53  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t52*t6 + t52*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t52 - t52*t9 - t53  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t52 + t13*t52 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t52 - t16*t52 - t53  # acceleration of B3 (m/s^2)
+        t28 = -xdd
+        t29 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t29 - t28  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t29 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t29 - t28  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t29 + ydd  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*rB3_y - rB3_x*t29 - t28  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*rB3_x - rB3_y*t29 + ydd  # acceleration of B3 (m/s^2)
         # Eq. 29
-        t54 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t18*t28*t54 + t30*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t30 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t10*t30 + t12*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t27*yd - t29*t54) - bd1*xd - t41*xdd - t53  # slider 1 acceleration (m/s^2)
+        t31 = -ydd
+        qdd1 = -bd1*sb1*(-t11*t30 + t9*yd) - bd1*xd - t17*xdd - t31  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t55 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t21*t32*t55 + t34*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t32 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t14*t3*t32 + t16*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t31*yd - t33*t55) - bd2*xd - t42*xdd - t53  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t56 = cphi1*t23
-        t57 = sphi1*t23
-        t58 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t56 + aB1_y*t57 - phid1*t23*t35 + phid1*t56*(vB1_y - vE1_y) - t57*t58 - ld1*t36/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t59 = cphi2*t24
-        t60 = sphi2*t24
-        t61 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t59 + aB2_y*t60 - phid2*t24*t37 + phid2*t59*(vB2_y - vE2_y) - t60*t61 - ld2*t38/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t62 = cphi3*t25
-        t63 = sphi3*t25
-        t64 = on31*qdd1 + on32*qdd2
-        phidd3 = aB3_x*t62 + aB3_y*t63 - phid3*t25*t39 + phid3*t62*(vB3_y - vE3_y) - t63*t64 - ld3*t40/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t13*yd - t15*t32) - bd2*xd - t18*xdd - t31  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t58  # acceleration of E_1 (m/s^2)
-        aE2_y = t61  # acceleration of E_2 (m/s^2)
-        aE3_y = t64  # acceleration of E_3 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        aE3_y = on31*qdd1 + on32*qdd2  # acceleration of E_3 (m/s^2)
+        # Eq. 30
+        t33 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t33)  # d2 phi_1/dt2 (rad/s^2)
+        t34 = aB2_x*cphi2
+        phidd2 = t6*(-2.0*ld2*phid2 + sphi2*(aB2_y - aE2_y) + t34)  # d2 phi_2/dt2 (rad/s^2)
+        t35 = aB3_x*cphi3
+        phidd3 = t7*(-2.0*ld3*phid3 + sphi3*(aB3_y - aE3_y) + t35)  # d2 phi_3/dt2 (rad/s^2)
         # Eqs. 32-33
-        t65 = g + qdd1
-        F_slider1_y = -m11*t65  # inertial force on slider1 (N)
-        t66 = g + qdd2
-        F_slider2_y = -m12*t66  # inertial force on slider2 (N)
+        t36 = g + qdd1
+        F_slider1_y = -m11*t36  # inertial force on slider1 (N)
+        t37 = g + qdd2
+        F_slider2_y = -m12*t37  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t67 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t20 + bdd1*t67 + t65)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t65*t67  # inertial moment on link1 about its pivot (N m)
-        t68 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t22 + bdd2*t68 + t66)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t66*t68  # inertial moment on link2 about its pivot (N m)
+        t38 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t38 + t36)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t36*t38  # inertial moment on link1 about its pivot (N m)
+        t39 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t39 + t37)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t37*t39  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t69 = aE1_y + g
-        t70 = (0.5)*l11
-        t71 = (phid1*phid1)
-        t72 = cphi1*t71
-        t73 = phidd1*sphi1
-        t74 = t70*t72 + t70*t73
-        F_upper1_y = -m31*(t69 + t74)  # inertial force on upper1 (N)
-        t75 = sphi1*t70
-        M_upper1 = -I31*phidd1 - m31*t69*t75  # inertial moment on upper1 about its pivot (N m)
-        t76 = aE2_y + g
-        t77 = (0.5)*l21
-        t78 = (phid2*phid2)
-        t79 = cphi2*t78
-        t80 = phidd2*sphi2
-        t81 = t77*t79 + t77*t80
-        F_upper2_y = -m32*(t76 + t81)  # inertial force on upper2 (N)
-        t82 = sphi2*t77
-        M_upper2 = -I32*phidd2 - m32*t76*t82  # inertial moment on upper2 about its pivot (N m)
-        t83 = aE3_y + g
-        t84 = (0.5)*l31
-        t85 = (phid3*phid3)
-        t86 = cphi3*t85
-        t87 = phidd3*sphi3
-        t88 = t84*t86 + t84*t87
-        F_upper3_y = -m33*(t83 + t88)  # inertial force on upper3 (N)
-        t89 = sphi3*t84
-        M_upper3 = -I33*phidd3 - m33*t83*t89  # inertial moment on upper3 about its pivot (N m)
+        t40 = (0.5)*(phid1*phid1)
+        t41 = l11*t40
+        t42 = (0.5)*l11
+        t43 = phidd1*sphi1
+        t44 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t41 + t42*t43 + t44)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t42*t44  # inertial moment on upper1 about its pivot (N m)
+        t45 = (0.5)*(phid2*phid2)
+        t46 = l21*t45
+        t47 = (0.5)*l21
+        t48 = phidd2*sphi2
+        t49 = aE2_y + g
+        F_upper2_y = -m32*(cphi2*t46 + t47*t48 + t49)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t47*t49  # inertial moment on upper2 about its pivot (N m)
+        t50 = (0.5)*(phid3*phid3)
+        t51 = l31*t50
+        t52 = (0.5)*l31
+        t53 = phidd3*sphi3
+        t54 = aE3_y + g
+        F_upper3_y = -m33*(cphi3*t51 + t52*t53 + t54)  # inertial force on upper3 (N)
+        M_upper3 = -I33*phidd3 - m33*sphi3*t52*t54  # inertial moment on upper3 about its pivot (N m)
         # Eqs. 38-39
-        t90 = (0.5)*l12
-        t91 = sphi1*t90
-        t92 = cphi1*t90
-        t93 = aB1_x - phidd1*t92 + t71*t91
-        F_lower1_x = -m41*t93  # inertial force on lower1 (N)
-        t94 = t72*t90
-        t95 = t73*t90
-        t96 = aB1_y + g
-        F_lower1_y = -m41*(-t94 - t95 + t96)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t92 - t91*t96)  # inertial moment on lower1 about its pivot (N m)
-        t97 = (0.5)*l22
-        t98 = sphi2*t97
-        t99 = cphi2*t97
-        t100 = aB2_x - phidd2*t99 + t78*t98
-        F_lower2_x = -m42*t100  # inertial force on lower2 (N)
-        t101 = t79*t97
-        t102 = t80*t97
-        t103 = aB2_y + g
-        F_lower2_y = -m42*(-t101 - t102 + t103)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t99 - t103*t98)  # inertial moment on lower2 about its pivot (N m)
-        t104 = (0.5)*l32
-        t105 = sphi3*t104
-        t106 = cphi3*t104
-        t107 = aB3_x - phidd3*t106 + t105*t85
-        F_lower3_x = -m43*t107  # inertial force on lower3 (N)
-        t108 = t104*t86
-        t109 = t104*t87
-        t110 = aB3_y + g
-        F_lower3_y = -m43*(-t108 - t109 + t110)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t106 - t105*t110)  # inertial moment on lower3 about its pivot (N m)
+        t55 = l12*t40
+        t56 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t56 + sphi1*t55)  # inertial force on lower1 (N)
+        t57 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t55 - t43*t56 + t57)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t56*t57 - t33*t56)  # inertial moment on lower1 about its pivot (N m)
+        t58 = l22*t45
+        t59 = (0.5)*l22
+        F_lower2_x = -m42*(aB2_x - cphi2*phidd2*t59 + sphi2*t58)  # inertial force on lower2 (N)
+        t60 = aB2_y + g
+        F_lower2_y = -m42*(-cphi2*t58 - t48*t59 + t60)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-sphi2*t59*t60 - t34*t59)  # inertial moment on lower2 about its pivot (N m)
+        t61 = l32*t50
+        t62 = (0.5)*l32
+        F_lower3_x = -m43*(aB3_x - cphi3*phidd3*t62 + sphi3*t61)  # inertial force on lower3 (N)
+        t63 = aB3_y + g
+        F_lower3_y = -m43*(-cphi3*t61 - t53*t62 + t63)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-sphi3*t62*t63 - t35*t62)  # inertial moment on lower3 about its pivot (N m)
         # Eqs. 40-41
-        t111 = (0.5)*l0
-        t112 = sa*t111
-        t113 = ca*t111
-        F_platform_x = -mN*(-alphadd*t113 + t112*t52 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t112 + g - t113*t52 - t53)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t112*(g + ydd) - t113*xdd)  # inertial moment on platform about its pivot (N m)
+        t64 = (0.5)*l0
+        t65 = sa*t64
+        t66 = ca*t64
+        F_platform_x = -mN*(-alphadd*t66 + t29*t65 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t65 + g - t29*t66 - t31)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t65*(g + ydd) - t66*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t114 = t23*(cphi1 + sphi1*t43)
-        t115 = t24*(cphi2 + sphi2*t46)
-        t116 = t25*(cphi3 + sphi3*t49)
-        Q_x = F_link1_y*sb1*t27 + F_link2_y*sb2*t31 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t27 + F_slider2_y*sb2*t31 + F_upper1_y*t43 + F_upper2_y*t46 + F_upper3_y*t49 - M_link1*t30 - M_link2*t34 - M_lower1*t114 - M_lower2*t115 - M_lower3*t116 - M_upper1*t114 - M_upper2*t115 - M_upper3*t116  # generalized force on x (N)
-        t117 = -t45*t57
-        t118 = -t48*t60
-        t119 = -t51*t63
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t44 - F_upper2_y*t47 - F_upper3_y*t50 - M_lower1*t117 - M_lower2*t118 - M_lower3*t119 - M_upper1*t117 - M_upper2*t118 - M_upper3*t119  # generalized force on y (N)
-        t120 = t23*(-cphi1*t5 + sphi1*t2)
-        t121 = t24*(-cphi2*t11 + sphi2*t8)
-        t122 = t25*(-cphi3*t17 + sphi3*t14)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 - M_lower1*t120 - M_lower2*t121 - M_lower3*t122 - M_platform - M_upper1*t120 - M_upper2*t121 - M_upper3*t122  # generalized force on alpha (N m)
+        t67 = t5*(M_lower1 + M_upper1)
+        t68 = t6*(M_lower2 + M_upper2)
+        t69 = t7*(M_lower3 + M_upper3)
+        Q_x = F_link1_y*sb1*t9 + F_link2_y*sb2*t13 - F_lower1_x - F_lower2_x - F_lower3_x - F_platform_x + F_slider1_y*sb1*t9 + F_slider2_y*sb2*t13 + F_upper1_y*t19 + F_upper2_y*t22 + F_upper3_y*t25 - M_link1*t12 - M_link2*t16 - t67*(cphi1 + sphi1*t19) - t68*(cphi2 + sphi2*t22) - t69*(cphi3 + sphi3*t25)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t20 - F_upper2_y*t23 - F_upper3_y*t26 + sphi1*t21*t67 + sphi2*t24*t68 + sphi3*t27*t69  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x + F_lower2_x*rB2_y - F_lower2_y*rB2_x + F_lower3_x*rB3_y - F_lower3_y*rB3_x - M_platform - t67*(-cphi1*rB1_y + rB1_x*sphi1) - t68*(-cphi2*rB2_y + rB2_x*sphi2) - t69*(-cphi3*rB3_y + rB3_x*sphi3)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t123 = J_l1_x*w3
-        t124 = J_l2_x*w4
-        t125 = J_l3_x*w5
-        N01 = J_l1_y*t123 + J_l2_y*t124 + J_l3_y*t125 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t123 + J_l2_a*t124 + J_l3_a*t125  # J_a^T J_a, entry (0, 2)
+        t70 = J_l1_x*w3
+        t71 = J_l2_x*w4
+        t72 = J_l3_x*w5
+        N01 = J_l1_y*t70 + J_l2_y*t71 + J_l3_y*t72 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t70 + J_l2_a*t71 + J_l3_a*t72  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t126 = J_l1_a*w3
-        t127 = J_l2_a*w4
-        t128 = J_l3_a*w5
-        N12 = J_l1_y*t126 + J_l2_y*t127 + J_l3_y*t128  # J_a^T J_a, entry (1, 2)
-        t129 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5
-        N22 = t129  # J_a^T J_a, entry (2, 2)
-        t130 = (N12*N12)
-        t131 = N11*N22 - t130
-        t132 = -N01*N22 + N02*N12
-        t133 = N01*N12 - N02*N11
-        detN = N00*t131 + N01*t132 + N02*t133  # det(J_a^T J_a)
+        t73 = J_l1_a*w3
+        t74 = J_l2_a*w4
+        t75 = J_l3_a*w5
+        N12 = J_l1_y*t73 + J_l2_y*t74 + J_l3_y*t75  # J_a^T J_a, entry (1, 2)
+        t76 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5
+        N22 = t76  # J_a^T J_a, entry (2, 2)
+        t77 = (N12*N12)
+        t78 = N11*N22 - t77
+        t79 = -N01*N22 + N02*N12
+        t80 = N01*N12 - N02*N11
+        detN = N00*t78 + N01*t79 + N02*t80  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t131  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t132  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t133  # (J_a^T J_a)^-1, entry (0, 2)
-        t134 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t134)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t78  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t79  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t80  # (J_a^T J_a)^-1, entry (0, 2)
+        t81 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t81)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t135 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t135)  # (J_a^T J_a)^-1, entry (2, 2)
-        t136 = -Fx + Q_x
-        t137 = -Fy + Q_y
-        t138 = -Mz + Q_alpha
-        lam0 = Ninv00*t136 + Ninv01*t137 + Ninv02*t138  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t136 + Ninv11*t137 + Ninv12*t138  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t136 + Ninv12*t137 + Ninv22*t138  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t82 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t82)  # (J_a^T J_a)^-1, entry (2, 2)
+        t83 = -Fx + Q_x
+        t84 = -Fy + Q_y
+        t85 = -Mz + Q_alpha
+        lam0 = Ninv00*t83 + Ninv01*t84 + Ninv02*t85  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t83 + Ninv11*t84 + Ninv12*t85  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t83 + Ninv12*t84 + Ninv22*t85  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
         tau4 = w4*(J_l2_a*lam2 + J_l2_x*lam0 + J_l2_y*lam1)  # force of actuator l2 (N)
         tau5 = w5*(J_l3_a*lam2 + J_l3_x*lam0 + J_l3_y*lam1)  # force of actuator l3 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t130 + 2.0*t134 + 2.0*t135)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t70 - t71*t75  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t74  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t93  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t94 - t95  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t77 + 2.0*t81 + 2.0*t82)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t139 = 1.0/(E0*SA)
-        u1 = t139*((0.5)*fs_lower1*l12 - fs_upper1*t70 - l1*tau3)  # axial deformation of strut 1 (m)
+        t86 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t41 - t86)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + t55 - t86)  # m41 s_1.(g - a_l) (N)
+        t87 = 1.0/(E0*SA)
+        u1 = t87*((0.5)*fs_lower1*l12 - fs_upper1*t42 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t140 = 1.0/k
-        uJ1 = t140*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        a_upper2_x = cphi2*phidd2*t77 - t78*t82  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + t81  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        a_lower2_x = t100  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t101 - t102  # acceleration of the centre of lower part 2 (m/s^2)
+        t88 = 1.0/k
+        uJ1 = t88*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t139*((0.5)*fs_lower2*l22 - fs_upper2*t77 - l2*tau4)  # axial deformation of strut 2 (m)
+        t89 = cphi2*g
+        fs_upper2 = m32*(-aE2_y*cphi2 - t46 - t89)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + t58 - t89)  # m42 s_2.(g - a_l) (N)
+        u2 = t87*((0.5)*fs_lower2*l22 - fs_upper2*t47 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t140*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
-        # Eq. 46
-        a_upper3_x = cphi3*phidd3*t84 - t85*t89  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = aE3_y + t88  # acceleration of the centre of upper part 3 (m/s^2)
-        # Eq. 47
-        a_lower3_x = t107  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - t108 - t109  # acceleration of the centre of lower part 3 (m/s^2)
+        uJ2 = t88*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 45
-        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
-        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t139*((0.5)*fs_lower3*l32 - fs_upper3*t84 - l3*tau5)  # axial deformation of strut 3 (m)
+        t90 = cphi3*g
+        fs_upper3 = m33*(-aE3_y*cphi3 - t51 - t90)  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(aB3_x*sphi3 - aB3_y*cphi3 + t61 - t90)  # m43 s_3.(g - a_l) (N)
+        u3 = t87*((0.5)*fs_lower3*l32 - fs_upper3*t52 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t140*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
+        uJ3 = t88*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 49
-        d_alpha = (t126*(u1 + uJ1) + t127*(u2 + uJ2) + t128*(u3 + uJ3))/t129  # angular deformation of the platform (rad)
+        d_alpha = (t73*(u1 + uJ1) + t74*(u2 + uJ2) + t75*(u3 + uJ3))/t76  # angular deformation of the platform (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2

@@ -128,262 +128,167 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
-        t12 = b3x*ca
-        t13 = b3y*sa
-        t14 = t12 - t13
-        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
-        t15 = b3x*sa
-        t16 = b3y*ca
-        t17 = t15 + t16
-        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
-        t18 = b4x*ca
-        t19 = b4y*sa
-        t20 = t18 - t19
-        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
-        t21 = b4x*sa
-        t22 = b4y*ca
-        t23 = t21 + t22
-        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
+        rB4_x = b4x*ca - b4y*sa  # R b_4: B_4 - A in the base frame (m)
+        rB4_y = b4x*sa + b4y*ca  # R b_4: B_4 - A in the base frame (m)
+        B4_x = rB4_x + x  # position of strut 4's platform joint B_4 (m)
+        B4_y = rB4_y + y  # position of strut 4's platform joint B_4 (m)
         # Eq. 2
-        t24 = 1.0/L1
-        t25 = (0.5)*d
-        sb1 = t24*(t25 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        t26 = 1.0/L2
-        sb2 = t26*(-t25 + x)  # sin(beta_2)
+        t2 = 1.0/L2
+        sb2 = t2*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t25 + on12*t25  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t25 + on22*t25  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t25 + on32*t25  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t1 + on32*t1  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
-        E4_x = a4x - on41*t25 + on42*t25  # upper joint E_4 of strut 4 (m)
+        E4_x = a4x - on41*t1 + on42*t1  # upper joint E_4 of strut 4 (m)
         E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t27 = 1.0/l1
-        sphi1 = -BE1_x*t27  # sin(phi_1)
-        cphi1 = BE1_y*t27  # cos(phi_1)
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t28 = 1.0/l2
-        sphi2 = -BE2_x*t28  # sin(phi_2)
-        cphi2 = BE2_y*t28  # cos(phi_2)
+        t4 = 1.0/l2
+        sphi2 = -BE2_x*t4  # sin(phi_2)
+        cphi2 = BE2_y*t4  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t29 = 1.0/l3
-        sphi3 = -BE3_x*t29  # sin(phi_3)
-        cphi3 = BE3_y*t29  # cos(phi_3)
+        t5 = 1.0/l3
+        sphi3 = -BE3_x*t5  # sin(phi_3)
+        cphi3 = BE3_y*t5  # cos(phi_3)
         BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
         BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
-        t30 = 1.0/l4
-        sphi4 = -BE4_x*t30  # sin(phi_4)
-        cphi4 = BE4_y*t30  # cos(phi_4)
+        t6 = 1.0/l4
+        sphi4 = -BE4_x*t6  # sin(phi_4)
+        cphi4 = BE4_y*t6  # cos(phi_4)
         # Eq. 9
-        t31 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t31  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t31  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t31  # velocity of B3 (m/s)
-        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
-        vB4_x = -alphad*t21 - alphad*t22 - t31  # velocity of B4 (m/s)
-        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
+        t7 = -xd
+        vB1_x = -alphad*rB1_y - t7  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t7  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*rB3_y - t7  # velocity of B3 (m/s)
+        vB3_y = alphad*rB3_x + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*rB4_y - t7  # velocity of B4 (m/s)
+        vB4_y = alphad*rB4_x + yd  # velocity of B4 (m/s)
         # Eq. 10
-        t32 = 1.0/cb1
-        t33 = cb1*yd - sb1*xd
-        qd1 = t32*t33  # slider 1 rate (m/s)
+        t8 = 1.0/cb1
+        t9 = cb1*yd - sb1*xd
+        qd1 = t8*t9  # slider 1 rate (m/s)
         # Eq. 11
-        bd1 = t24*t32*xd  # d beta_1/dt (rad/s)
+        bd1 = t0*t8*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t34 = 1.0/cb2
-        t35 = cb2*yd - sb2*xd
-        qd2 = t34*t35  # slider 2 rate (m/s)
+        t10 = 1.0/cb2
+        t11 = cb2*yd - sb2*xd
+        qd2 = t10*t11  # slider 2 rate (m/s)
         # Eq. 11
-        bd2 = t26*t34*xd  # d beta_2/dt (rad/s)
+        bd2 = t10*t2*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
         vE3_y = on31*qd1 + on32*qd2  # rate of E_3 (m/s)
         vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
-        # Eq. 12
-        t36 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t36  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t37 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t27*t37  # d phi_1/dt (rad/s)
-        # Eq. 12
-        t38 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t38  # strut 2 stretch rate (m/s)
-        # Eq. 13
-        t39 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t28*t39  # d phi_2/dt (rad/s)
-        # Eq. 12
-        t40 = sphi3*vB3_x
-        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t40  # strut 3 stretch rate (m/s)
-        # Eq. 13
-        t41 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
-        phid3 = t29*t41  # d phi_3/dt (rad/s)
-        # Eq. 12
-        t42 = sphi4*vB4_x
-        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t42  # strut 4 stretch rate (m/s)
-        # Eq. 13
-        t43 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
-        phid4 = t30*t43  # d phi_4/dt (rad/s)
+        phid1 = t3*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
+        phid2 = t4*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
+        phid3 = t5*(cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y)  # d phi_3/dt (rad/s)
+        phid4 = t6*(cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y)  # d phi_4/dt (rad/s)
         # Eq. 15
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
+        J_l4_a = -cphi4*rB4_x - rB4_y*sphi4  # dl4/dalpha (m/rad)
         # Eq. 26
-        t44 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t44 + t1*t44 + xdd  # acceleration of B1 (m/s^2)
-        t45 = -ydd
-        aB1_y = alphadd*t2 - t3*t44 - t4*t44 - t45  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t44*t6 + t44*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t44 - t44*t9 - t45  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t44 + t13*t44 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t44 - t16*t44 - t45  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t44 + t19*t44 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t44 - t22*t44 - t45  # acceleration of B4 (m/s^2)
+        t12 = -xdd
+        t13 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t13 - t12  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t13 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t13 - t12  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t13 + ydd  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*rB3_y - rB3_x*t13 - t12  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*rB3_x - rB3_y*t13 + ydd  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*rB4_y - rB4_x*t13 - t12  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*rB4_x - rB4_y*t13 + ydd  # acceleration of B4 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t32*yd - t33/(cb1*cb1)) - bd1*xd - sb1*t32*xdd - t45  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t34*yd - t35/(cb2*cb2)) - bd2*xd - sb2*t34*xdd - t45  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t46 = cphi1*t27
-        t47 = sphi1*t27
-        t48 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t46 + aB1_y*t47 - phid1*t27*t36 + phid1*t46*(vB1_y - vE1_y) - t47*t48 - ld1*t37/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t49 = cphi2*t28
-        t50 = sphi2*t28
-        t51 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t49 + aB2_y*t50 - phid2*t28*t38 + phid2*t49*(vB2_y - vE2_y) - t50*t51 - ld2*t39/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t52 = cphi3*t29
-        t53 = sphi3*t29
-        t54 = on31*qdd1 + on32*qdd2
-        phidd3 = aB3_x*t52 + aB3_y*t53 - phid3*t29*t40 + phid3*t52*(vB3_y - vE3_y) - t53*t54 - ld3*t41/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t55 = cphi4*t30
-        t56 = sphi4*t30
-        t57 = on41*qdd1 + on42*qdd2
-        phidd4 = aB4_x*t55 + aB4_y*t56 - phid4*t30*t42 + phid4*t55*(vB4_y - vE4_y) - t56*t57 - ld4*t43/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
+        t14 = -ydd
+        qdd1 = -bd1*sb1*(t8*yd - t9/(cb1*cb1)) - bd1*xd - sb1*t8*xdd - t14  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t10*yd - t11/(cb2*cb2)) - bd2*xd - sb2*t10*xdd - t14  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t48  # acceleration of E_1 (m/s^2)
-        aE2_y = t51  # acceleration of E_2 (m/s^2)
-        aE3_y = t54  # acceleration of E_3 (m/s^2)
-        aE4_y = t57  # acceleration of E_4 (m/s^2)
-        # Eq. 46
-        t58 = (0.5)*l11
-        t59 = cphi1*t58
-        t60 = (phid1*phid1)
-        t61 = sphi1*t58
-        a_upper1_x = phidd1*t59 - t60*t61  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + phidd1*t61 + t59*t60  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        t62 = (0.5)*l12
-        t63 = t60*t62
-        t64 = phidd1*t62
-        a_lower1_x = aB1_x - cphi1*t64 + sphi1*t63  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t63 - sphi1*t64  # acceleration of the centre of lower part 1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        aE3_y = on31*qdd1 + on32*qdd2  # acceleration of E_3 (m/s^2)
+        aE4_y = on41*qdd1 + on42*qdd2  # acceleration of E_4 (m/s^2)
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t65 = 1.0/(E0*SA)
-        u1 = t65*((0.5)*fs_lower1*l12 - fs_upper1*t58 - l1*tau3)  # axial deformation of strut 1 (m)
+        t15 = cphi1*g
+        t16 = (0.5)*(phid1*phid1)
+        fs_upper1 = m31*(-aE1_y*cphi1 - l11*t16 - t15)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + l12*t16 - t15)  # m41 s_1.(g - a_l) (N)
+        t17 = 1.0/(E0*SA)
+        u1 = t17*((0.5)*fs_lower1*l12 - 0.5*fs_upper1*l11 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t66 = 1.0/k
-        uJ1 = t66*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        t67 = (0.5)*l21
-        t68 = cphi2*t67
-        t69 = (phid2*phid2)
-        t70 = sphi2*t67
-        a_upper2_x = phidd2*t68 - t69*t70  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + phidd2*t70 + t68*t69  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        t71 = (0.5)*l22
-        t72 = t69*t71
-        t73 = phidd2*t71
-        a_lower2_x = aB2_x - cphi2*t73 + sphi2*t72  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t72 - sphi2*t73  # acceleration of the centre of lower part 2 (m/s^2)
+        t18 = 1.0/k
+        uJ1 = t18*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t65*((0.5)*fs_lower2*l22 - fs_upper2*t67 - l2*tau4)  # axial deformation of strut 2 (m)
+        t19 = cphi2*g
+        t20 = (0.5)*(phid2*phid2)
+        fs_upper2 = m32*(-aE2_y*cphi2 - l21*t20 - t19)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + l22*t20 - t19)  # m42 s_2.(g - a_l) (N)
+        u2 = t17*((0.5)*fs_lower2*l22 - 0.5*fs_upper2*l21 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t66*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
-        # Eq. 46
-        t74 = (0.5)*l31
-        t75 = cphi3*t74
-        t76 = (phid3*phid3)
-        t77 = sphi3*t74
-        a_upper3_x = phidd3*t75 - t76*t77  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = aE3_y + phidd3*t77 + t75*t76  # acceleration of the centre of upper part 3 (m/s^2)
-        # Eq. 47
-        t78 = (0.5)*l32
-        t79 = t76*t78
-        t80 = phidd3*t78
-        a_lower3_x = aB3_x - cphi3*t80 + sphi3*t79  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - cphi3*t79 - sphi3*t80  # acceleration of the centre of lower part 3 (m/s^2)
+        uJ2 = t18*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 45
-        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
-        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t65*((0.5)*fs_lower3*l32 - fs_upper3*t74 - l3*tau5)  # axial deformation of strut 3 (m)
+        t21 = cphi3*g
+        t22 = (0.5)*(phid3*phid3)
+        fs_upper3 = m33*(-aE3_y*cphi3 - l31*t22 - t21)  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(aB3_x*sphi3 - aB3_y*cphi3 + l32*t22 - t21)  # m43 s_3.(g - a_l) (N)
+        u3 = t17*((0.5)*fs_lower3*l32 - 0.5*fs_upper3*l31 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t66*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
-        # Eq. 46
-        t81 = (0.5)*l41
-        t82 = cphi4*t81
-        t83 = (phid4*phid4)
-        t84 = sphi4*t81
-        a_upper4_x = phidd4*t82 - t83*t84  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = aE4_y + phidd4*t84 + t82*t83  # acceleration of the centre of upper part 4 (m/s^2)
-        # Eq. 47
-        t85 = (0.5)*l42
-        t86 = t83*t85
-        t87 = phidd4*t85
-        a_lower4_x = aB4_x - cphi4*t87 + sphi4*t86  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - cphi4*t86 - sphi4*t87  # acceleration of the centre of lower part 4 (m/s^2)
+        uJ3 = t18*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 45
-        fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
-        fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
-        u4 = t65*((0.5)*fs_lower4*l42 - fs_upper4*t81 - l4*tau6)  # axial deformation of strut 4 (m)
+        t23 = cphi4*g
+        t24 = (0.5)*(phid4*phid4)
+        fs_upper4 = m34*(-aE4_y*cphi4 - l41*t24 - t23)  # m34 s_4.(g - a_u) (N)
+        fs_lower4 = m44*(aB4_x*sphi4 - aB4_y*cphi4 + l42*t24 - t23)  # m44 s_4.(g - a_l) (N)
+        u4 = t17*((0.5)*fs_lower4*l42 - 0.5*fs_upper4*l41 - l4*tau6)  # axial deformation of strut 4 (m)
         # Eq. 48
-        uJ4 = t66*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
+        uJ4 = t18*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3) + J_l4_a*w6*(u4 + uJ4))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6)  # angular deformation of the platform (rad)
         # outputs

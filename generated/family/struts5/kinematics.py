@@ -95,16 +95,26 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        B1_x = b1x*ca - b1y*sa + x  # position of strut 1's platform joint B_1 (m)
-        B1_y = b1x*sa + b1y*ca + y  # position of strut 1's platform joint B_1 (m)
-        B2_x = b2x*ca - b2y*sa + x  # position of strut 2's platform joint B_2 (m)
-        B2_y = b2x*sa + b2y*ca + y  # position of strut 2's platform joint B_2 (m)
-        B3_x = b3x*ca - b3y*sa + x  # position of strut 3's platform joint B_3 (m)
-        B3_y = b3x*sa + b3y*ca + y  # position of strut 3's platform joint B_3 (m)
-        B4_x = b4x*ca - b4y*sa + x  # position of strut 4's platform joint B_4 (m)
-        B4_y = b4x*sa + b4y*ca + y  # position of strut 4's platform joint B_4 (m)
-        B5_x = b5x*ca - b5y*sa + x  # position of strut 5's platform joint B_5 (m)
-        B5_y = b5x*sa + b5y*ca + y  # position of strut 5's platform joint B_5 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
+        rB4_x = b4x*ca - b4y*sa  # R b_4: B_4 - A in the base frame (m)
+        rB4_y = b4x*sa + b4y*ca  # R b_4: B_4 - A in the base frame (m)
+        B4_x = rB4_x + x  # position of strut 4's platform joint B_4 (m)
+        B4_y = rB4_y + y  # position of strut 4's platform joint B_4 (m)
+        rB5_x = b5x*ca - b5y*sa  # R b_5: B_5 - A in the base frame (m)
+        rB5_y = b5x*sa + b5y*ca  # R b_5: B_5 - A in the base frame (m)
+        B5_x = rB5_x + x  # position of strut 5's platform joint B_5 (m)
+        B5_y = rB5_y + y  # position of strut 5's platform joint B_5 (m)
         # Eq. 2
         t0 = (0.5)*d
         sb1 = (t0 + x)/L1  # sin(beta_1)
@@ -241,108 +251,108 @@ def jacobian(p, theta, out_J):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca - b1y*sa
-        B1_x = t0 + x  # position of strut 1's platform joint B_1 (m)
-        t1 = b1x*sa + b1y*ca
-        B1_y = t1 + y  # position of strut 1's platform joint B_1 (m)
-        t2 = b2x*ca - b2y*sa
-        B2_x = t2 + x  # position of strut 2's platform joint B_2 (m)
-        t3 = b2x*sa + b2y*ca
-        B2_y = t3 + y  # position of strut 2's platform joint B_2 (m)
-        t4 = b3x*ca - b3y*sa
-        B3_x = t4 + x  # position of strut 3's platform joint B_3 (m)
-        t5 = b3x*sa + b3y*ca
-        B3_y = t5 + y  # position of strut 3's platform joint B_3 (m)
-        t6 = b4x*ca - b4y*sa
-        B4_x = t6 + x  # position of strut 4's platform joint B_4 (m)
-        t7 = b4x*sa + b4y*ca
-        B4_y = t7 + y  # position of strut 4's platform joint B_4 (m)
-        t8 = b5x*ca - b5y*sa
-        B5_x = t8 + x  # position of strut 5's platform joint B_5 (m)
-        t9 = b5x*sa + b5y*ca
-        B5_y = t9 + y  # position of strut 5's platform joint B_5 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
+        rB4_x = b4x*ca - b4y*sa  # R b_4: B_4 - A in the base frame (m)
+        rB4_y = b4x*sa + b4y*ca  # R b_4: B_4 - A in the base frame (m)
+        B4_x = rB4_x + x  # position of strut 4's platform joint B_4 (m)
+        B4_y = rB4_y + y  # position of strut 4's platform joint B_4 (m)
+        rB5_x = b5x*ca - b5y*sa  # R b_5: B_5 - A in the base frame (m)
+        rB5_y = b5x*sa + b5y*ca  # R b_5: B_5 - A in the base frame (m)
+        B5_x = rB5_x + x  # position of strut 5's platform joint B_5 (m)
+        B5_y = rB5_y + y  # position of strut 5's platform joint B_5 (m)
         # Eq. 2
-        t10 = (0.5)*d
-        sb1 = (t10 + x)/L1  # sin(beta_1)
+        t0 = (0.5)*d
+        sb1 = (t0 + x)/L1  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        sb2 = (-t10 + x)/L2  # sin(beta_2)
+        sb2 = (-t0 + x)/L2  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t10 + on12*t10  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t0 + on12*t0  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t10 + on22*t10  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t0 + on22*t0  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t10 + on32*t10  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t0 + on32*t0  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
-        E4_x = a4x - on41*t10 + on42*t10  # upper joint E_4 of strut 4 (m)
+        E4_x = a4x - on41*t0 + on42*t0  # upper joint E_4 of strut 4 (m)
         E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
-        E5_x = a5x - on51*t10 + on52*t10  # upper joint E_5 of strut 5 (m)
+        E5_x = a5x - on51*t0 + on52*t0  # upper joint E_5 of strut 5 (m)
         E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t11 = 1.0/l1
-        sphi1 = -BE1_x*t11  # sin(phi_1)
-        cphi1 = BE1_y*t11  # cos(phi_1)
+        t1 = 1.0/l1
+        sphi1 = -BE1_x*t1  # sin(phi_1)
+        cphi1 = BE1_y*t1  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t12 = 1.0/l2
-        sphi2 = -BE2_x*t12  # sin(phi_2)
-        cphi2 = BE2_y*t12  # cos(phi_2)
+        t2 = 1.0/l2
+        sphi2 = -BE2_x*t2  # sin(phi_2)
+        cphi2 = BE2_y*t2  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t13 = 1.0/l3
-        sphi3 = -BE3_x*t13  # sin(phi_3)
-        cphi3 = BE3_y*t13  # cos(phi_3)
+        t3 = 1.0/l3
+        sphi3 = -BE3_x*t3  # sin(phi_3)
+        cphi3 = BE3_y*t3  # cos(phi_3)
         BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
         BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
-        t14 = 1.0/l4
-        sphi4 = -BE4_x*t14  # sin(phi_4)
-        cphi4 = BE4_y*t14  # cos(phi_4)
+        t4 = 1.0/l4
+        sphi4 = -BE4_x*t4  # sin(phi_4)
+        cphi4 = BE4_y*t4  # cos(phi_4)
         BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
         BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
-        t15 = 1.0/l5
-        sphi5 = -BE5_x*t15  # sin(phi_5)
-        cphi5 = BE5_y*t15  # cos(phi_5)
+        t5 = 1.0/l5
+        sphi5 = -BE5_x*t5  # sin(phi_5)
+        cphi5 = BE5_y*t5  # cos(phi_5)
         # Eq. 15
-        t16 = sb1/cb1
-        J_q1_x = -t16  # dq1/dx (m/m)
-        t17 = sb2/cb2
-        J_q2_x = -t17  # dq2/dx (m/m)
-        J_l1_x = -cphi1*(on11*t16 + on12*t17) + sphi1  # dl1/dx (m/m)
+        t6 = sb1/cb1
+        J_q1_x = -t6  # dq1/dx (m/m)
+        t7 = sb2/cb2
+        J_q2_x = -t7  # dq2/dx (m/m)
+        J_l1_x = -cphi1*(on11*t6 + on12*t7) + sphi1  # dl1/dx (m/m)
         J_l1_y = cphi1*(on11 + on12 - 1.0)  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t0 - sphi1*t1  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*(on21*t16 + on22*t17) + sphi2  # dl2/dx (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        J_l2_x = -cphi2*(on21*t6 + on22*t7) + sphi2  # dl2/dx (m/m)
         J_l2_y = cphi2*(on21 + on22 - 1.0)  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t2 - sphi2*t3  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*(on31*t16 + on32*t17) + sphi3  # dl3/dx (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        J_l3_x = -cphi3*(on31*t6 + on32*t7) + sphi3  # dl3/dx (m/m)
         J_l3_y = cphi3*(on31 + on32 - 1.0)  # dl3/dy (m/m)
-        J_l3_a = -cphi3*t4 - sphi3*t5  # dl3/dalpha (m/rad)
-        J_l4_x = -cphi4*(on41*t16 + on42*t17) + sphi4  # dl4/dx (m/m)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
+        J_l4_x = -cphi4*(on41*t6 + on42*t7) + sphi4  # dl4/dx (m/m)
         J_l4_y = cphi4*(on41 + on42 - 1.0)  # dl4/dy (m/m)
-        J_l4_a = -cphi4*t6 - sphi4*t7  # dl4/dalpha (m/rad)
-        J_l5_x = -cphi5*(on51*t16 + on52*t17) + sphi5  # dl5/dx (m/m)
+        J_l4_a = -cphi4*rB4_x - rB4_y*sphi4  # dl4/dalpha (m/rad)
+        J_l5_x = -cphi5*(on51*t6 + on52*t7) + sphi5  # dl5/dx (m/m)
         J_l5_y = cphi5*(on51 + on52 - 1.0)  # dl5/dy (m/m)
-        J_l5_a = -cphi5*t8 - sphi5*t9  # dl5/dalpha (m/rad)
+        J_l5_a = -cphi5*rB5_x - rB5_y*sphi5  # dl5/dalpha (m/rad)
         # outputs
         out_J[0, i] = J_q1_x
         out_J[1, i] = 1.0

@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "842fff083f56193ae1c21d9d02056491971e074a57fcf8b76dc4cea5b5c90c85"
+DERIVATION_SHA256 = "ed97cb16dfd302241ec4840b387c0756f04aadf2baca85db3c39ef899c7dba32"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -152,154 +152,130 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
-        t12 = b3x*ca
-        t13 = b3y*sa
-        t14 = t12 - t13
-        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
-        t15 = b3x*sa
-        t16 = b3y*ca
-        t17 = t15 + t16
-        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
-        t18 = b4x*ca
-        t19 = b4y*sa
-        t20 = t18 - t19
-        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
-        t21 = b4x*sa
-        t22 = b4y*ca
-        t23 = t21 + t22
-        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
-        t24 = b5x*ca
-        t25 = b5y*sa
-        t26 = t24 - t25
-        B5_x = t26 + x  # position of strut 5's platform joint B_5 (m)
-        t27 = b5x*sa
-        t28 = b5y*ca
-        t29 = t27 + t28
-        B5_y = t29 + y  # position of strut 5's platform joint B_5 (m)
-        t30 = b6x*ca
-        t31 = b6y*sa
-        t32 = t30 - t31
-        B6_x = t32 + x  # position of strut 6's platform joint B_6 (m)
-        t33 = b6x*sa
-        t34 = b6y*ca
-        t35 = t33 + t34
-        B6_y = t35 + y  # position of strut 6's platform joint B_6 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
+        rB4_x = b4x*ca - b4y*sa  # R b_4: B_4 - A in the base frame (m)
+        rB4_y = b4x*sa + b4y*ca  # R b_4: B_4 - A in the base frame (m)
+        B4_x = rB4_x + x  # position of strut 4's platform joint B_4 (m)
+        B4_y = rB4_y + y  # position of strut 4's platform joint B_4 (m)
+        rB5_x = b5x*ca - b5y*sa  # R b_5: B_5 - A in the base frame (m)
+        rB5_y = b5x*sa + b5y*ca  # R b_5: B_5 - A in the base frame (m)
+        B5_x = rB5_x + x  # position of strut 5's platform joint B_5 (m)
+        B5_y = rB5_y + y  # position of strut 5's platform joint B_5 (m)
+        rB6_x = b6x*ca - b6y*sa  # R b_6: B_6 - A in the base frame (m)
+        rB6_y = b6x*sa + b6y*ca  # R b_6: B_6 - A in the base frame (m)
+        B6_x = rB6_x + x  # position of strut 6's platform joint B_6 (m)
+        B6_y = rB6_y + y  # position of strut 6's platform joint B_6 (m)
         # Eq. 2
-        t36 = 1.0/L1
-        t37 = (0.5)*d
-        sb1 = t36*(t37 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
         q1 = L1*cb1 + y  # slider 1 position (m)
         # Eq. 2
-        t38 = 1.0/L2
-        sb2 = t38*(-t37 + x)  # sin(beta_2)
+        t2 = 1.0/L2
+        sb2 = t2*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
         q2 = L2*cb2 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t1 + on32*t1  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
-        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_x = a4x - on41*t1 + on42*t1  # upper joint E_4 of strut 4 (m)
         E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
-        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_x = a5x - on51*t1 + on52*t1  # upper joint E_5 of strut 5 (m)
         E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
-        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_x = a6x - on61*t1 + on62*t1  # upper joint E_6 of strut 6 (m)
         E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t39 = 1.0/l1
-        sphi1 = -BE1_x*t39  # sin(phi_1)
-        cphi1 = BE1_y*t39  # cos(phi_1)
+        t3 = 1.0/l1
+        sphi1 = -BE1_x*t3  # sin(phi_1)
+        cphi1 = BE1_y*t3  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t40 = 1.0/l2
-        sphi2 = -BE2_x*t40  # sin(phi_2)
-        cphi2 = BE2_y*t40  # cos(phi_2)
+        t4 = 1.0/l2
+        sphi2 = -BE2_x*t4  # sin(phi_2)
+        cphi2 = BE2_y*t4  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t41 = 1.0/l3
-        sphi3 = -BE3_x*t41  # sin(phi_3)
-        cphi3 = BE3_y*t41  # cos(phi_3)
+        t5 = 1.0/l3
+        sphi3 = -BE3_x*t5  # sin(phi_3)
+        cphi3 = BE3_y*t5  # cos(phi_3)
         BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
         BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
-        t42 = 1.0/l4
-        sphi4 = -BE4_x*t42  # sin(phi_4)
-        cphi4 = BE4_y*t42  # cos(phi_4)
+        t6 = 1.0/l4
+        sphi4 = -BE4_x*t6  # sin(phi_4)
+        cphi4 = BE4_y*t6  # cos(phi_4)
         BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
         BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
-        t43 = 1.0/l5
-        sphi5 = -BE5_x*t43  # sin(phi_5)
-        cphi5 = BE5_y*t43  # cos(phi_5)
+        t7 = 1.0/l5
+        sphi5 = -BE5_x*t7  # sin(phi_5)
+        cphi5 = BE5_y*t7  # cos(phi_5)
         BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
         BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
-        t44 = 1.0/l6
-        sphi6 = -BE6_x*t44  # sin(phi_6)
-        cphi6 = BE6_y*t44  # cos(phi_6)
+        t8 = 1.0/l6
+        sphi6 = -BE6_x*t8  # sin(phi_6)
+        cphi6 = BE6_y*t8  # cos(phi_6)
         # Eq. 9
-        t45 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t45  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t45  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t45  # velocity of B3 (m/s)
-        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
-        vB4_x = -alphad*t21 - alphad*t22 - t45  # velocity of B4 (m/s)
-        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
-        vB5_x = -alphad*t27 - alphad*t28 - t45  # velocity of B5 (m/s)
-        vB5_y = alphad*t24 - alphad*t25 + yd  # velocity of B5 (m/s)
-        vB6_x = -alphad*t33 - alphad*t34 - t45  # velocity of B6 (m/s)
-        vB6_y = alphad*t30 - alphad*t31 + yd  # velocity of B6 (m/s)
+        t9 = -xd
+        vB1_x = -alphad*rB1_y - t9  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t9  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*rB3_y - t9  # velocity of B3 (m/s)
+        vB3_y = alphad*rB3_x + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*rB4_y - t9  # velocity of B4 (m/s)
+        vB4_y = alphad*rB4_x + yd  # velocity of B4 (m/s)
+        vB5_x = -alphad*rB5_y - t9  # velocity of B5 (m/s)
+        vB5_y = alphad*rB5_x + yd  # velocity of B5 (m/s)
+        vB6_x = -alphad*rB6_y - t9  # velocity of B6 (m/s)
+        vB6_y = alphad*rB6_x + yd  # velocity of B6 (m/s)
         # Eq. 10
-        t46 = 1.0/cb1
-        t47 = cb1*yd - sb1*xd
-        qd1 = t46*t47  # slider 1 rate (m/s)
+        t10 = 1.0/cb1
+        t11 = cb1*yd - sb1*xd
+        qd1 = t10*t11  # slider 1 rate (m/s)
         # Eq. 11
-        bd1 = t36*t46*xd  # d beta_1/dt (rad/s)
+        bd1 = t0*t10*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t48 = 1.0/cb2
-        t49 = cb2*yd - sb2*xd
-        qd2 = t48*t49  # slider 2 rate (m/s)
+        t12 = 1.0/cb2
+        t13 = cb2*yd - sb2*xd
+        qd2 = t12*t13  # slider 2 rate (m/s)
         # Eq. 11
-        bd2 = t38*t48*xd  # d beta_2/dt (rad/s)
+        bd2 = t12*t2*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
@@ -307,215 +283,96 @@ def deformation(p, pd, pdd, tau, theta, w, out_u, out_u_joint, out_U, out_d_alph
         vE4_y = on41*qd1 + on42*qd2  # rate of E_4 (m/s)
         vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         vE6_y = on61*qd1 + on62*qd2  # rate of E_6 (m/s)
-        # Eq. 12
-        t50 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t50  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t51 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t39*t51  # d phi_1/dt (rad/s)
-        # Eq. 12
-        t52 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t52  # strut 2 stretch rate (m/s)
-        # Eq. 13
-        t53 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t40*t53  # d phi_2/dt (rad/s)
-        # Eq. 12
-        t54 = sphi3*vB3_x
-        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t54  # strut 3 stretch rate (m/s)
-        # Eq. 13
-        t55 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
-        phid3 = t41*t55  # d phi_3/dt (rad/s)
-        # Eq. 12
-        t56 = sphi4*vB4_x
-        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t56  # strut 4 stretch rate (m/s)
-        # Eq. 13
-        t57 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
-        phid4 = t42*t57  # d phi_4/dt (rad/s)
-        # Eq. 12
-        t58 = sphi5*vB5_x
-        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t58  # strut 5 stretch rate (m/s)
-        # Eq. 13
-        t59 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
-        phid5 = t43*t59  # d phi_5/dt (rad/s)
-        # Eq. 12
-        t60 = sphi6*vB6_x
-        ld6 = -cphi6*vB6_y + cphi6*vE6_y + t60  # strut 6 stretch rate (m/s)
-        # Eq. 13
-        t61 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
-        phid6 = t44*t61  # d phi_6/dt (rad/s)
+        phid1 = t3*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
+        phid2 = t4*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
+        phid3 = t5*(cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y)  # d phi_3/dt (rad/s)
+        phid4 = t6*(cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y)  # d phi_4/dt (rad/s)
+        phid5 = t7*(cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y)  # d phi_5/dt (rad/s)
+        phid6 = t8*(cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y)  # d phi_6/dt (rad/s)
         # Eq. 15
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
-        J_l6_a = -cphi6*t32 - sphi6*t35  # dl6/dalpha (m/rad)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
+        J_l4_a = -cphi4*rB4_x - rB4_y*sphi4  # dl4/dalpha (m/rad)
+        J_l5_a = -cphi5*rB5_x - rB5_y*sphi5  # dl5/dalpha (m/rad)
+        J_l6_a = -cphi6*rB6_x - rB6_y*sphi6  # dl6/dalpha (m/rad)
         # Eq. 26
-        t62 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t62 + t1*t62 + xdd  # acceleration of B1 (m/s^2)
-        t63 = -ydd
-        aB1_y = alphadd*t2 - t3*t62 - t4*t62 - t63  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t6*t62 + t62*t7 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t62 - t62*t9 - t63  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t62 + t13*t62 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t62 - t16*t62 - t63  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t62 + t19*t62 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t62 - t22*t62 - t63  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t24*t62 + t25*t62 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t27*t62 - t28*t62 - t63  # acceleration of B5 (m/s^2)
-        aB6_x = -alphadd*t35 - t30*t62 + t31*t62 + xdd  # acceleration of B6 (m/s^2)
-        aB6_y = alphadd*t32 - t33*t62 - t34*t62 - t63  # acceleration of B6 (m/s^2)
+        t14 = -xdd
+        t15 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t15 - t14  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t15 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t15 - t14  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t15 + ydd  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*rB3_y - rB3_x*t15 - t14  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*rB3_x - rB3_y*t15 + ydd  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*rB4_y - rB4_x*t15 - t14  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*rB4_x - rB4_y*t15 + ydd  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*rB5_y - rB5_x*t15 - t14  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*rB5_x - rB5_y*t15 + ydd  # acceleration of B5 (m/s^2)
+        aB6_x = -alphadd*rB6_y - rB6_x*t15 - t14  # acceleration of B6 (m/s^2)
+        aB6_y = alphadd*rB6_x - rB6_y*t15 + ydd  # acceleration of B6 (m/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t46*yd - t47/(cb1*cb1)) - bd1*xd - sb1*t46*xdd - t63  # slider 1 acceleration (m/s^2)
-        qdd2 = -bd2*sb2*(t48*yd - t49/(cb2*cb2)) - bd2*xd - sb2*t48*xdd - t63  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t64 = cphi1*t39
-        t65 = sphi1*t39
-        t66 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t64 + aB1_y*t65 - phid1*t39*t50 + phid1*t64*(vB1_y - vE1_y) - t65*t66 - ld1*t51/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t67 = cphi2*t40
-        t68 = sphi2*t40
-        t69 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t67 + aB2_y*t68 - phid2*t40*t52 + phid2*t67*(vB2_y - vE2_y) - t68*t69 - ld2*t53/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t70 = cphi3*t41
-        t71 = sphi3*t41
-        t72 = on31*qdd1 + on32*qdd2
-        phidd3 = aB3_x*t70 + aB3_y*t71 - phid3*t41*t54 + phid3*t70*(vB3_y - vE3_y) - t71*t72 - ld3*t55/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t73 = cphi4*t42
-        t74 = sphi4*t42
-        t75 = on41*qdd1 + on42*qdd2
-        phidd4 = aB4_x*t73 + aB4_y*t74 - phid4*t42*t56 + phid4*t73*(vB4_y - vE4_y) - t74*t75 - ld4*t57/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t76 = cphi5*t43
-        t77 = sphi5*t43
-        t78 = on51*qdd1 + on52*qdd2
-        phidd5 = aB5_x*t76 + aB5_y*t77 - phid5*t43*t58 + phid5*t76*(vB5_y - vE5_y) - t77*t78 - ld5*t59/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
-        t79 = cphi6*t44
-        t80 = sphi6*t44
-        t81 = on61*qdd1 + on62*qdd2
-        phidd6 = aB6_x*t79 + aB6_y*t80 - phid6*t44*t60 + phid6*t79*(vB6_y - vE6_y) - t80*t81 - ld6*t61/(l6*l6)  # d2 phi_6/dt2 (rad/s^2)
+        t16 = -ydd
+        qdd1 = -bd1*sb1*(t10*yd - t11/(cb1*cb1)) - bd1*xd - sb1*t10*xdd - t16  # slider 1 acceleration (m/s^2)
+        qdd2 = -bd2*sb2*(t12*yd - t13/(cb2*cb2)) - bd2*xd - sb2*t12*xdd - t16  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t66  # acceleration of E_1 (m/s^2)
-        aE2_y = t69  # acceleration of E_2 (m/s^2)
-        aE3_y = t72  # acceleration of E_3 (m/s^2)
-        aE4_y = t75  # acceleration of E_4 (m/s^2)
-        aE5_y = t78  # acceleration of E_5 (m/s^2)
-        aE6_y = t81  # acceleration of E_6 (m/s^2)
-        # Eq. 46
-        t82 = (0.5)*l11
-        t83 = cphi1*t82
-        t84 = (phid1*phid1)
-        t85 = sphi1*t82
-        a_upper1_x = phidd1*t83 - t84*t85  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + phidd1*t85 + t83*t84  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        t86 = (0.5)*l12
-        t87 = t84*t86
-        t88 = phidd1*t86
-        a_lower1_x = aB1_x - cphi1*t88 + sphi1*t87  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - cphi1*t87 - sphi1*t88  # acceleration of the centre of lower part 1 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        aE3_y = on31*qdd1 + on32*qdd2  # acceleration of E_3 (m/s^2)
+        aE4_y = on41*qdd1 + on42*qdd2  # acceleration of E_4 (m/s^2)
+        aE5_y = on51*qdd1 + on52*qdd2  # acceleration of E_5 (m/s^2)
+        aE6_y = on61*qdd1 + on62*qdd2  # acceleration of E_6 (m/s^2)
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
-        t89 = 1.0/(E0*SA)
-        u1 = t89*((0.5)*fs_lower1*l12 - fs_upper1*t82 - l1*tau3)  # axial deformation of strut 1 (m)
+        t17 = cphi1*g
+        t18 = (0.5)*(phid1*phid1)
+        fs_upper1 = m31*(-aE1_y*cphi1 - l11*t18 - t17)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 + l12*t18 - t17)  # m41 s_1.(g - a_l) (N)
+        t19 = 1.0/(E0*SA)
+        u1 = t19*((0.5)*fs_lower1*l12 - 0.5*fs_upper1*l11 - l1*tau3)  # axial deformation of strut 1 (m)
         # Eq. 48
-        t90 = 1.0/k
-        uJ1 = t90*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        t91 = (0.5)*l21
-        t92 = cphi2*t91
-        t93 = (phid2*phid2)
-        t94 = sphi2*t91
-        a_upper2_x = phidd2*t92 - t93*t94  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + phidd2*t94 + t92*t93  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        t95 = (0.5)*l22
-        t96 = t93*t95
-        t97 = phidd2*t95
-        a_lower2_x = aB2_x - cphi2*t97 + sphi2*t96  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - cphi2*t96 - sphi2*t97  # acceleration of the centre of lower part 2 (m/s^2)
+        t20 = 1.0/k
+        uJ1 = t20*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
-        u2 = t89*((0.5)*fs_lower2*l22 - fs_upper2*t91 - l2*tau4)  # axial deformation of strut 2 (m)
+        t21 = cphi2*g
+        t22 = (0.5)*(phid2*phid2)
+        fs_upper2 = m32*(-aE2_y*cphi2 - l21*t22 - t21)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 + l22*t22 - t21)  # m42 s_2.(g - a_l) (N)
+        u2 = t19*((0.5)*fs_lower2*l22 - 0.5*fs_upper2*l21 - l2*tau4)  # axial deformation of strut 2 (m)
         # Eq. 48
-        uJ2 = t90*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
-        # Eq. 46
-        t98 = (0.5)*l31
-        t99 = cphi3*t98
-        t100 = (phid3*phid3)
-        t101 = sphi3*t98
-        a_upper3_x = phidd3*t99 - t100*t101  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = aE3_y + phidd3*t101 + t100*t99  # acceleration of the centre of upper part 3 (m/s^2)
-        # Eq. 47
-        t102 = (0.5)*l32
-        t103 = t100*t102
-        t104 = phidd3*t102
-        a_lower3_x = aB3_x - cphi3*t104 + sphi3*t103  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - cphi3*t103 - sphi3*t104  # acceleration of the centre of lower part 3 (m/s^2)
+        uJ2 = t20*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 45
-        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
-        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
-        u3 = t89*((0.5)*fs_lower3*l32 - fs_upper3*t98 - l3*tau5)  # axial deformation of strut 3 (m)
+        t23 = cphi3*g
+        t24 = (0.5)*(phid3*phid3)
+        fs_upper3 = m33*(-aE3_y*cphi3 - l31*t24 - t23)  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(aB3_x*sphi3 - aB3_y*cphi3 + l32*t24 - t23)  # m43 s_3.(g - a_l) (N)
+        u3 = t19*((0.5)*fs_lower3*l32 - 0.5*fs_upper3*l31 - l3*tau5)  # axial deformation of strut 3 (m)
         # Eq. 48
-        uJ3 = t90*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
-        # Eq. 46
-        t105 = (0.5)*l41
-        t106 = cphi4*t105
-        t107 = (phid4*phid4)
-        t108 = sphi4*t105
-        a_upper4_x = phidd4*t106 - t107*t108  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = aE4_y + phidd4*t108 + t106*t107  # acceleration of the centre of upper part 4 (m/s^2)
-        # Eq. 47
-        t109 = (0.5)*l42
-        t110 = t107*t109
-        t111 = phidd4*t109
-        a_lower4_x = aB4_x - cphi4*t111 + sphi4*t110  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - cphi4*t110 - sphi4*t111  # acceleration of the centre of lower part 4 (m/s^2)
+        uJ3 = t20*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 45
-        fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
-        fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
-        u4 = t89*((0.5)*fs_lower4*l42 - fs_upper4*t105 - l4*tau6)  # axial deformation of strut 4 (m)
+        t25 = cphi4*g
+        t26 = (0.5)*(phid4*phid4)
+        fs_upper4 = m34*(-aE4_y*cphi4 - l41*t26 - t25)  # m34 s_4.(g - a_u) (N)
+        fs_lower4 = m44*(aB4_x*sphi4 - aB4_y*cphi4 + l42*t26 - t25)  # m44 s_4.(g - a_l) (N)
+        u4 = t19*((0.5)*fs_lower4*l42 - 0.5*fs_upper4*l41 - l4*tau6)  # axial deformation of strut 4 (m)
         # Eq. 48
-        uJ4 = t90*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
-        # Eq. 46
-        t112 = (0.5)*l51
-        t113 = cphi5*t112
-        t114 = (phid5*phid5)
-        t115 = sphi5*t112
-        a_upper5_x = phidd5*t113 - t114*t115  # acceleration of the centre of upper part 5 (m/s^2)
-        a_upper5_y = aE5_y + phidd5*t115 + t113*t114  # acceleration of the centre of upper part 5 (m/s^2)
-        # Eq. 47
-        t116 = (0.5)*l52
-        t117 = t114*t116
-        t118 = phidd5*t116
-        a_lower5_x = aB5_x - cphi5*t118 + sphi5*t117  # acceleration of the centre of lower part 5 (m/s^2)
-        a_lower5_y = aB5_y - cphi5*t117 - sphi5*t118  # acceleration of the centre of lower part 5 (m/s^2)
+        uJ4 = t20*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 45
-        fs_upper5 = m35*(a_upper5_x*sphi5 + cphi5*(-a_upper5_y - g))  # m35 s_5.(g - a_u) (N)
-        fs_lower5 = m45*(a_lower5_x*sphi5 + cphi5*(-a_lower5_y - g))  # m45 s_5.(g - a_l) (N)
-        u5 = t89*((0.5)*fs_lower5*l52 - fs_upper5*t112 - l5*tau7)  # axial deformation of strut 5 (m)
+        t27 = cphi5*g
+        t28 = (0.5)*(phid5*phid5)
+        fs_upper5 = m35*(-aE5_y*cphi5 - l51*t28 - t27)  # m35 s_5.(g - a_u) (N)
+        fs_lower5 = m45*(aB5_x*sphi5 - aB5_y*cphi5 + l52*t28 - t27)  # m45 s_5.(g - a_l) (N)
+        u5 = t19*((0.5)*fs_lower5*l52 - 0.5*fs_upper5*l51 - l5*tau7)  # axial deformation of strut 5 (m)
         # Eq. 48
-        uJ5 = t90*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
-        # Eq. 46
-        t119 = (0.5)*l61
-        t120 = cphi6*t119
-        t121 = (phid6*phid6)
-        t122 = sphi6*t119
-        a_upper6_x = phidd6*t120 - t121*t122  # acceleration of the centre of upper part 6 (m/s^2)
-        a_upper6_y = aE6_y + phidd6*t122 + t120*t121  # acceleration of the centre of upper part 6 (m/s^2)
-        # Eq. 47
-        t123 = (0.5)*l62
-        t124 = t121*t123
-        t125 = phidd6*t123
-        a_lower6_x = aB6_x - cphi6*t125 + sphi6*t124  # acceleration of the centre of lower part 6 (m/s^2)
-        a_lower6_y = aB6_y - cphi6*t124 - sphi6*t125  # acceleration of the centre of lower part 6 (m/s^2)
+        uJ5 = t20*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
         # Eq. 45
-        fs_upper6 = m36*(a_upper6_x*sphi6 + cphi6*(-a_upper6_y - g))  # m36 s_6.(g - a_u) (N)
-        fs_lower6 = m46*(a_lower6_x*sphi6 + cphi6*(-a_lower6_y - g))  # m46 s_6.(g - a_l) (N)
-        u6 = t89*((0.5)*fs_lower6*l62 - fs_upper6*t119 - l6*tau8)  # axial deformation of strut 6 (m)
+        t29 = cphi6*g
+        t30 = (0.5)*(phid6*phid6)
+        fs_upper6 = m36*(-aE6_y*cphi6 - l61*t30 - t29)  # m36 s_6.(g - a_u) (N)
+        fs_lower6 = m46*(aB6_x*sphi6 - aB6_y*cphi6 + l62*t30 - t29)  # m46 s_6.(g - a_l) (N)
+        u6 = t19*((0.5)*fs_lower6*l62 - 0.5*fs_upper6*l61 - l6*tau8)  # axial deformation of strut 6 (m)
         # Eq. 48
-        uJ6 = t90*(-fs_lower6 - fs_upper6)  # deformation of joint 6 (m)
+        uJ6 = t20*(-fs_lower6 - fs_upper6)  # deformation of joint 6 (m)
         # Eq. 49
         d_alpha = (J_l1_a*w3*(u1 + uJ1) + J_l2_a*w4*(u2 + uJ2) + J_l3_a*w5*(u3 + uJ3) + J_l4_a*w6*(u4 + uJ4) + J_l5_a*w7*(u5 + uJ5) + J_l6_a*w8*(u6 + uJ6))/((J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7 + (J_l6_a*J_l6_a)*w8)  # angular deformation of the platform (rad)
         # outputs

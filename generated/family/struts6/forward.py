@@ -172,476 +172,488 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
-        t12 = b3x*ca
-        t13 = b3y*sa
-        t14 = t12 - t13
-        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
-        t15 = b3x*sa
-        t16 = b3y*ca
-        t17 = t15 + t16
-        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
-        t18 = b4x*ca
-        t19 = b4y*sa
-        t20 = t18 - t19
-        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
-        t21 = b4x*sa
-        t22 = b4y*ca
-        t23 = t21 + t22
-        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
-        t24 = b5x*ca
-        t25 = b5y*sa
-        t26 = t24 - t25
-        B5_x = t26 + x  # position of strut 5's platform joint B_5 (m)
-        t27 = b5x*sa
-        t28 = b5y*ca
-        t29 = t27 + t28
-        B5_y = t29 + y  # position of strut 5's platform joint B_5 (m)
-        t30 = b6x*ca
-        t31 = b6y*sa
-        t32 = t30 - t31
-        B6_x = t32 + x  # position of strut 6's platform joint B_6 (m)
-        t33 = b6x*sa
-        t34 = b6y*ca
-        t35 = t33 + t34
-        B6_y = t35 + y  # position of strut 6's platform joint B_6 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
+        rB4_x = b4x*ca - b4y*sa  # R b_4: B_4 - A in the base frame (m)
+        rB4_y = b4x*sa + b4y*ca  # R b_4: B_4 - A in the base frame (m)
+        B4_x = rB4_x + x  # position of strut 4's platform joint B_4 (m)
+        B4_y = rB4_y + y  # position of strut 4's platform joint B_4 (m)
+        rB5_x = b5x*ca - b5y*sa  # R b_5: B_5 - A in the base frame (m)
+        rB5_y = b5x*sa + b5y*ca  # R b_5: B_5 - A in the base frame (m)
+        B5_x = rB5_x + x  # position of strut 5's platform joint B_5 (m)
+        B5_y = rB5_y + y  # position of strut 5's platform joint B_5 (m)
+        rB6_x = b6x*ca - b6y*sa  # R b_6: B_6 - A in the base frame (m)
+        rB6_y = b6x*sa + b6y*ca  # R b_6: B_6 - A in the base frame (m)
+        B6_x = rB6_x + x  # position of strut 6's platform joint B_6 (m)
+        B6_y = rB6_y + y  # position of strut 6's platform joint B_6 (m)
         # Eq. 2
-        t36 = 1.0/L1
-        t37 = (0.5)*d
-        sb1 = t36*(t37 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t38 = L1*cb1
-        q1 = t38 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t39 = 1.0/L2
-        sb2 = t39*(-t37 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t40 = L2*cb2
-        q2 = t40 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t1 + on32*t1  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
-        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_x = a4x - on41*t1 + on42*t1  # upper joint E_4 of strut 4 (m)
         E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
-        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_x = a5x - on51*t1 + on52*t1  # upper joint E_5 of strut 5 (m)
         E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
-        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_x = a6x - on61*t1 + on62*t1  # upper joint E_6 of strut 6 (m)
         E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t41 = 1.0/l1
-        sphi1 = -BE1_x*t41  # sin(phi_1)
-        cphi1 = BE1_y*t41  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t42 = 1.0/l2
-        sphi2 = -BE2_x*t42  # sin(phi_2)
-        cphi2 = BE2_y*t42  # cos(phi_2)
+        t6 = 1.0/l2
+        sphi2 = -BE2_x*t6  # sin(phi_2)
+        cphi2 = BE2_y*t6  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t43 = 1.0/l3
-        sphi3 = -BE3_x*t43  # sin(phi_3)
-        cphi3 = BE3_y*t43  # cos(phi_3)
+        t7 = 1.0/l3
+        sphi3 = -BE3_x*t7  # sin(phi_3)
+        cphi3 = BE3_y*t7  # cos(phi_3)
         BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
         BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
-        t44 = 1.0/l4
-        sphi4 = -BE4_x*t44  # sin(phi_4)
-        cphi4 = BE4_y*t44  # cos(phi_4)
+        t8 = 1.0/l4
+        sphi4 = -BE4_x*t8  # sin(phi_4)
+        cphi4 = BE4_y*t8  # cos(phi_4)
         BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
         BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
-        t45 = 1.0/l5
-        sphi5 = -BE5_x*t45  # sin(phi_5)
-        cphi5 = BE5_y*t45  # cos(phi_5)
+        t9 = 1.0/l5
+        sphi5 = -BE5_x*t9  # sin(phi_5)
+        cphi5 = BE5_y*t9  # cos(phi_5)
         BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
         BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
-        t46 = 1.0/l6
-        sphi6 = -BE6_x*t46  # sin(phi_6)
-        cphi6 = BE6_y*t46  # cos(phi_6)
+        t10 = 1.0/l6
+        sphi6 = -BE6_x*t10  # sin(phi_6)
+        cphi6 = BE6_y*t10  # cos(phi_6)
         # Eq. 29
-        t47 = 1.0/cb1
-        t48 = t36*t47
-        bdd1_m0 = t48  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t11 = 1.0/cb1
+        t12 = t0*t11
+        bdd1_m0 = t12  # d2 beta_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 27
-        t49 = sb1*t47
-        t50 = -t49
-        qdd1_m0 = t50  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t13 = sb1*t11
+        t14 = -t13
+        qdd1_m0 = t14  # slider 1 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 29
-        t51 = 1.0/cb2
-        t52 = t39*t51
-        bdd2_m0 = t52  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t15 = 1.0/cb2
+        t16 = t15*t3
+        bdd2_m0 = t16  # d2 beta_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 27
-        t53 = sb2*t51
-        t54 = -t53
-        qdd2_m0 = t54  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        # Eq. 30
-        t55 = cphi1*t41
-        t56 = on11*qdd1_m0 + on12*qdd2_m0
-        t57 = sphi1*t41
-        phidd1_m0 = t55 - t56*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t58 = cphi2*t42
-        t59 = on21*qdd1_m0 + on22*qdd2_m0
-        t60 = sphi2*t42
-        phidd2_m0 = t58 - t59*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t61 = cphi3*t43
-        t62 = on31*qdd1_m0 + on32*qdd2_m0
-        t63 = sphi3*t43
-        phidd3_m0 = t61 - t62*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t64 = cphi4*t44
-        t65 = on41*qdd1_m0 + on42*qdd2_m0
-        t66 = sphi4*t44
-        phidd4_m0 = t64 - t65*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t67 = cphi5*t45
-        t68 = on51*qdd1_m0 + on52*qdd2_m0
-        t69 = sphi5*t45
-        phidd5_m0 = t67 - t68*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t70 = cphi6*t46
-        t71 = on61*qdd1_m0 + on62*qdd2_m0
-        t72 = sphi6*t46
-        phidd6_m0 = t70 - t71*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t17 = sb2*t15
+        t18 = -t17
+        qdd2_m0 = t18  # slider 2 acceleration (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 31
-        aE1_y_m0 = t56  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        aE2_y_m0 = t59  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        aE3_y_m0 = t62  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        aE4_y_m0 = t65  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        aE5_y_m0 = t68  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
-        aE6_y_m0 = t71  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE1_y_m0 = on11*qdd1_m0 + on12*qdd2_m0  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE2_y_m0 = on21*qdd1_m0 + on22*qdd2_m0  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE3_y_m0 = on31*qdd1_m0 + on32*qdd2_m0  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE4_y_m0 = on41*qdd1_m0 + on42*qdd2_m0  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE5_y_m0 = on51*qdd1_m0 + on52*qdd2_m0  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        aE6_y_m0 = on61*qdd1_m0 + on62*qdd2_m0  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        # Eq. 30
+        t19 = aE1_y_m0*sphi1
+        phidd1_m0 = t5*(cphi1 - t19)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t20 = aE2_y_m0*sphi2
+        phidd2_m0 = t6*(cphi2 - t20)  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t21 = aE3_y_m0*sphi3
+        phidd3_m0 = t7*(cphi3 - t21)  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t22 = aE4_y_m0*sphi4
+        phidd4_m0 = t8*(cphi4 - t22)  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t23 = aE5_y_m0*sphi5
+        phidd5_m0 = t9*(cphi5 - t23)  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t24 = aE6_y_m0*sphi6
+        phidd6_m0 = t10*(cphi6 - t24)  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m0 = -m11*qdd1_m0  # inertial force on slider1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         F_slider2_y_m0 = -m12*qdd2_m0  # inertial force on slider2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 34-35
-        t73 = (0.5)*L1*sb1
-        F_link1_y_m0 = -m21*(bdd1_m0*t73 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t74 = m21*t73
-        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t74  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t75 = (0.5)*L2*sb2
-        F_link2_y_m0 = -m22*(bdd2_m0*t75 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t76 = m22*t75
-        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t76  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t25 = (0.5)*L1*sb1
+        F_link1_y_m0 = -m21*(bdd1_m0*t25 + qdd1_m0)  # inertial force on link1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t26 = m21*t25
+        M_link1_m0 = -I21*bdd1_m0 - qdd1_m0*t26  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t27 = (0.5)*L2*sb2
+        F_link2_y_m0 = -m22*(bdd2_m0*t27 + qdd2_m0)  # inertial force on link2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t28 = m22*t27
+        M_link2_m0 = -I22*bdd2_m0 - qdd2_m0*t28  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 36-37
-        t77 = (0.5)*phidd1_m0
-        t78 = l11*sphi1
-        F_upper1_y_m0 = -m31*(aE1_y_m0 + t77*t78)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t79 = (0.5)*t78
-        t80 = m31*t79
-        M_upper1_m0 = -I31*phidd1_m0 - aE1_y_m0*t80  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t81 = (0.5)*phidd2_m0
-        t82 = l21*sphi2
-        F_upper2_y_m0 = -m32*(aE2_y_m0 + t81*t82)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t83 = (0.5)*t82
-        t84 = m32*t83
-        M_upper2_m0 = -I32*phidd2_m0 - aE2_y_m0*t84  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t85 = (0.5)*phidd3_m0
-        t86 = l31*sphi3
-        F_upper3_y_m0 = -m33*(aE3_y_m0 + t85*t86)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t87 = (0.5)*t86
-        t88 = m33*t87
-        M_upper3_m0 = -I33*phidd3_m0 - aE3_y_m0*t88  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t89 = (0.5)*phidd4_m0
-        t90 = l41*sphi4
-        F_upper4_y_m0 = -m34*(aE4_y_m0 + t89*t90)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t91 = (0.5)*t90
-        t92 = m34*t91
-        M_upper4_m0 = -I34*phidd4_m0 - aE4_y_m0*t92  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t93 = (0.5)*phidd5_m0
-        t94 = l51*sphi5
-        F_upper5_y_m0 = -m35*(aE5_y_m0 + t93*t94)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t95 = (0.5)*t94
-        t96 = m35*t95
-        M_upper5_m0 = -I35*phidd5_m0 - aE5_y_m0*t96  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t97 = (0.5)*phidd6_m0
-        t98 = l61*sphi6
-        F_upper6_y_m0 = -m36*(aE6_y_m0 + t97*t98)  # inertial force on upper6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t99 = (0.5)*t98
-        t100 = m36*t99
-        M_upper6_m0 = -I36*phidd6_m0 - aE6_y_m0*t100  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t29 = (0.5)*phidd1_m0
+        t30 = l11*sphi1
+        F_upper1_y_m0 = -m31*(aE1_y_m0 + t29*t30)  # inertial force on upper1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t31 = (0.5)*m31
+        M_upper1_m0 = -I31*phidd1_m0 - l11*t19*t31  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t32 = (0.5)*phidd2_m0
+        t33 = l21*sphi2
+        F_upper2_y_m0 = -m32*(aE2_y_m0 + t32*t33)  # inertial force on upper2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t34 = (0.5)*m32
+        M_upper2_m0 = -I32*phidd2_m0 - l21*t20*t34  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t35 = (0.5)*phidd3_m0
+        t36 = l31*sphi3
+        F_upper3_y_m0 = -m33*(aE3_y_m0 + t35*t36)  # inertial force on upper3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t37 = (0.5)*m33
+        M_upper3_m0 = -I33*phidd3_m0 - l31*t21*t37  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t38 = (0.5)*phidd4_m0
+        t39 = l41*sphi4
+        F_upper4_y_m0 = -m34*(aE4_y_m0 + t38*t39)  # inertial force on upper4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t40 = (0.5)*m34
+        M_upper4_m0 = -I34*phidd4_m0 - l41*t22*t40  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t41 = (0.5)*phidd5_m0
+        t42 = l51*sphi5
+        F_upper5_y_m0 = -m35*(aE5_y_m0 + t41*t42)  # inertial force on upper5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t43 = (0.5)*m35
+        M_upper5_m0 = -I35*phidd5_m0 - l51*t23*t43  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t44 = (0.5)*phidd6_m0
+        t45 = l61*sphi6
+        F_upper6_y_m0 = -m36*(aE6_y_m0 + t44*t45)  # inertial force on upper6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t46 = (0.5)*m36
+        M_upper6_m0 = -I36*phidd6_m0 - l61*t24*t46  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 38-39
-        t101 = cphi1*l12
-        F_lower1_x_m0 = -m41*(-t101*t77 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t102 = l12*sphi1
-        F_lower1_y_m0 = m41*t102*t77  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t47 = cphi1*l12
+        F_lower1_x_m0 = -m41*(-t29*t47 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t48 = l12*sphi1
+        F_lower1_y_m0 = m41*t29*t48  # inertial force on lower1 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower1_m0 = -I41*phidd1_m0 + (0.5)*cphi1*l12*m41  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t103 = cphi2*l22
-        F_lower2_x_m0 = -m42*(-t103*t81 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t104 = l22*sphi2
-        F_lower2_y_m0 = m42*t104*t81  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t49 = cphi2*l22
+        F_lower2_x_m0 = -m42*(-t32*t49 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t50 = l22*sphi2
+        F_lower2_y_m0 = m42*t32*t50  # inertial force on lower2 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower2_m0 = -I42*phidd2_m0 + (0.5)*cphi2*l22*m42  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t105 = cphi3*l32
-        F_lower3_x_m0 = -m43*(-t105*t85 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t106 = l32*sphi3
-        F_lower3_y_m0 = m43*t106*t85  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t51 = cphi3*l32
+        F_lower3_x_m0 = -m43*(-t35*t51 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t52 = l32*sphi3
+        F_lower3_y_m0 = m43*t35*t52  # inertial force on lower3 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower3_m0 = -I43*phidd3_m0 + (0.5)*cphi3*l32*m43  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t107 = cphi4*l42
-        F_lower4_x_m0 = -m44*(-t107*t89 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t108 = l42*sphi4
-        F_lower4_y_m0 = m44*t108*t89  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t53 = cphi4*l42
+        F_lower4_x_m0 = -m44*(-t38*t53 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t54 = l42*sphi4
+        F_lower4_y_m0 = m44*t38*t54  # inertial force on lower4 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower4_m0 = -I44*phidd4_m0 + (0.5)*cphi4*l42*m44  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t109 = cphi5*l52
-        F_lower5_x_m0 = -m45*(-t109*t93 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t110 = l52*sphi5
-        F_lower5_y_m0 = m45*t110*t93  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t55 = cphi5*l52
+        F_lower5_x_m0 = -m45*(-t41*t55 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t56 = l52*sphi5
+        F_lower5_y_m0 = m45*t41*t56  # inertial force on lower5 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower5_m0 = -I45*phidd5_m0 + (0.5)*cphi5*l52*m45  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t111 = cphi6*l62
-        F_lower6_x_m0 = -m46*(-t111*t97 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t112 = l62*sphi6
-        F_lower6_y_m0 = m46*t112*t97  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t57 = cphi6*l62
+        F_lower6_x_m0 = -m46*(-t44*t57 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t58 = l62*sphi6
+        F_lower6_y_m0 = m46*t44*t58  # inertial force on lower6 (N), at pdot = 0, pddot = (1, 0, 0), g = 0
         M_lower6_m0 = -I46*phidd6_m0 + (0.5)*cphi6*l62*m46  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eqs. 40-41
-        t113 = -mN
-        F_platform_x_m0 = t113  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t114 = (0.5)*l0*mN
-        t115 = ca*t114
-        M_platform_m0 = t115  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t59 = -mN
+        F_platform_x_m0 = t59  # inertial force on platform (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t60 = (0.5)*l0*mN
+        t61 = ca*t60
+        M_platform_m0 = t61  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 43
-        t116 = on11*t49 + on12*t53
-        t117 = on21*t49 + on22*t53
-        t118 = on31*t49 + on32*t53
-        t119 = on41*t49 + on42*t53
-        t120 = on51*t49 + on52*t53
-        t121 = on61*t49 + on62*t53
-        t122 = t41*(cphi1 + sphi1*t116)
-        t123 = t42*(cphi2 + sphi2*t117)
-        t124 = t43*(cphi3 + sphi3*t118)
-        t125 = t44*(cphi4 + sphi4*t119)
-        t126 = t45*(cphi5 + sphi5*t120)
-        t127 = t46*(cphi6 + sphi6*t121)
-        Q_x_m0 = F_link1_y_m0*sb1*t47 + F_link2_y_m0*sb2*t51 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_lower6_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t47 + F_slider2_y_m0*sb2*t51 + F_upper1_y_m0*t116 + F_upper2_y_m0*t117 + F_upper3_y_m0*t118 + F_upper4_y_m0*t119 + F_upper5_y_m0*t120 + F_upper6_y_m0*t121 - M_link1_m0*t48 - M_link2_m0*t52 - M_lower1_m0*t122 - M_lower2_m0*t123 - M_lower3_m0*t124 - M_lower4_m0*t125 - M_lower5_m0*t126 - M_lower6_m0*t127 - M_upper1_m0*t122 - M_upper2_m0*t123 - M_upper3_m0*t124 - M_upper4_m0*t125 - M_upper5_m0*t126 - M_upper6_m0*t127  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t128 = on11 + on12
-        t129 = on21 + on22
-        t130 = on31 + on32
-        t131 = on41 + on42
-        t132 = on51 + on52
-        t133 = on61 + on62
-        t134 = t128 - 1.0
-        t135 = -t134*t57
-        t136 = t129 - 1.0
-        t137 = -t136*t60
-        t138 = t130 - 1.0
-        t139 = -t138*t63
-        t140 = t131 - 1.0
-        t141 = -t140*t66
-        t142 = t132 - 1.0
-        t143 = -t142*t69
-        t144 = t133 - 1.0
-        t145 = -t144*t72
-        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_lower6_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t128 - F_upper2_y_m0*t129 - F_upper3_y_m0*t130 - F_upper4_y_m0*t131 - F_upper5_y_m0*t132 - F_upper6_y_m0*t133 - M_lower1_m0*t135 - M_lower2_m0*t137 - M_lower3_m0*t139 - M_lower4_m0*t141 - M_lower5_m0*t143 - M_lower6_m0*t145 - M_upper1_m0*t135 - M_upper2_m0*t137 - M_upper3_m0*t139 - M_upper4_m0*t141 - M_upper5_m0*t143 - M_upper6_m0*t145  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
-        t146 = t41*(-cphi1*t5 + sphi1*t2)
-        t147 = t42*(-cphi2*t11 + sphi2*t8)
-        t148 = t43*(-cphi3*t17 + sphi3*t14)
-        t149 = t44*(-cphi4*t23 + sphi4*t20)
-        t150 = t45*(-cphi5*t29 + sphi5*t26)
-        t151 = t46*(-cphi6*t35 + sphi6*t32)
-        Q_alpha_m0 = F_lower1_x_m0*t5 - F_lower1_y_m0*t2 + F_lower2_x_m0*t11 - F_lower2_y_m0*t8 + F_lower3_x_m0*t17 - F_lower3_y_m0*t14 + F_lower4_x_m0*t23 - F_lower4_y_m0*t20 + F_lower5_x_m0*t29 - F_lower5_y_m0*t26 + F_lower6_x_m0*t35 - F_lower6_y_m0*t32 - M_lower1_m0*t146 - M_lower2_m0*t147 - M_lower3_m0*t148 - M_lower4_m0*t149 - M_lower5_m0*t150 - M_lower6_m0*t151 - M_platform_m0 - M_upper1_m0*t146 - M_upper2_m0*t147 - M_upper3_m0*t148 - M_upper4_m0*t149 - M_upper5_m0*t150 - M_upper6_m0*t151  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
-        # Eq. 30
-        phidd1_m1 = sphi1*t41 - t128*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd2_m1 = sphi2*t42 - t129*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd3_m1 = sphi3*t43 - t130*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd4_m1 = sphi4*t44 - t131*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd5_m1 = sphi5*t45 - t132*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        phidd6_m1 = sphi6*t46 - t133*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t62 = on11*t13 + on12*t17
+        t63 = on21*t13 + on22*t17
+        t64 = on31*t13 + on32*t17
+        t65 = on41*t13 + on42*t17
+        t66 = on51*t13 + on52*t17
+        t67 = on61*t13 + on62*t17
+        t68 = cphi1 + sphi1*t62
+        t69 = t5*(M_lower1_m0 + M_upper1_m0)
+        t70 = cphi2 + sphi2*t63
+        t71 = t6*(M_lower2_m0 + M_upper2_m0)
+        t72 = cphi3 + sphi3*t64
+        t73 = t7*(M_lower3_m0 + M_upper3_m0)
+        t74 = cphi4 + sphi4*t65
+        t75 = t8*(M_lower4_m0 + M_upper4_m0)
+        t76 = cphi5 + sphi5*t66
+        t77 = t9*(M_lower5_m0 + M_upper5_m0)
+        t78 = cphi6 + sphi6*t67
+        t79 = t10*(M_lower6_m0 + M_upper6_m0)
+        Q_x_m0 = F_link1_y_m0*sb1*t11 + F_link2_y_m0*sb2*t15 - F_lower1_x_m0 - F_lower2_x_m0 - F_lower3_x_m0 - F_lower4_x_m0 - F_lower5_x_m0 - F_lower6_x_m0 - F_platform_x_m0 + F_slider1_y_m0*sb1*t11 + F_slider2_y_m0*sb2*t15 + F_upper1_y_m0*t62 + F_upper2_y_m0*t63 + F_upper3_y_m0*t64 + F_upper4_y_m0*t65 + F_upper5_y_m0*t66 + F_upper6_y_m0*t67 - M_link1_m0*t12 - M_link2_m0*t16 - t68*t69 - t70*t71 - t72*t73 - t74*t75 - t76*t77 - t78*t79  # generalized force on x (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t80 = on11 + on12
+        t81 = on21 + on22
+        t82 = on31 + on32
+        t83 = on41 + on42
+        t84 = on51 + on52
+        t85 = on61 + on62
+        t86 = t80 - 1.0
+        t87 = -t86
+        t88 = t81 - 1.0
+        t89 = -t88
+        t90 = t82 - 1.0
+        t91 = -t90
+        t92 = t83 - 1.0
+        t93 = -t92
+        t94 = t84 - 1.0
+        t95 = -t94
+        t96 = t85 - 1.0
+        t97 = -t96
+        Q_y_m0 = -F_link1_y_m0 - F_link2_y_m0 - F_lower1_y_m0 - F_lower2_y_m0 - F_lower3_y_m0 - F_lower4_y_m0 - F_lower5_y_m0 - F_lower6_y_m0 - F_slider1_y_m0 - F_slider2_y_m0 - F_upper1_y_m0*t80 - F_upper2_y_m0*t81 - F_upper3_y_m0*t82 - F_upper4_y_m0*t83 - F_upper5_y_m0*t84 - F_upper6_y_m0*t85 - sphi1*t69*t87 - sphi2*t71*t89 - sphi3*t73*t91 - sphi4*t75*t93 - sphi5*t77*t95 - sphi6*t79*t97  # generalized force on y (N), at pdot = 0, pddot = (1, 0, 0), g = 0
+        t98 = -cphi1*rB1_y + rB1_x*sphi1
+        t99 = -cphi2*rB2_y + rB2_x*sphi2
+        t100 = -cphi3*rB3_y + rB3_x*sphi3
+        t101 = -cphi4*rB4_y + rB4_x*sphi4
+        t102 = -cphi5*rB5_y + rB5_x*sphi5
+        t103 = -cphi6*rB6_y + rB6_x*sphi6
+        Q_alpha_m0 = F_lower1_x_m0*rB1_y - F_lower1_y_m0*rB1_x + F_lower2_x_m0*rB2_y - F_lower2_y_m0*rB2_x + F_lower3_x_m0*rB3_y - F_lower3_y_m0*rB3_x + F_lower4_x_m0*rB4_y - F_lower4_y_m0*rB4_x + F_lower5_x_m0*rB5_y - F_lower5_y_m0*rB5_x + F_lower6_x_m0*rB6_y - F_lower6_y_m0*rB6_x - M_platform_m0 - t100*t73 - t101*t75 - t102*t77 - t103*t79 - t69*t98 - t71*t99  # generalized force on alpha (N m), at pdot = 0, pddot = (1, 0, 0), g = 0
         # Eq. 31
-        aE1_y_m1 = t128  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        aE2_y_m1 = t129  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        aE3_y_m1 = t130  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        aE4_y_m1 = t131  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        aE5_y_m1 = t132  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
-        aE6_y_m1 = t133  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE1_y_m1 = t80  # acceleration of E_1 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE2_y_m1 = t81  # acceleration of E_2 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE3_y_m1 = t82  # acceleration of E_3 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE4_y_m1 = t83  # acceleration of E_4 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE5_y_m1 = t84  # acceleration of E_5 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        aE6_y_m1 = t85  # acceleration of E_6 (m/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        # Eq. 30
+        t104 = sphi1*t5
+        phidd1_m1 = t104*(1.0 - aE1_y_m1)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t105 = sphi2*t6
+        phidd2_m1 = t105*(1.0 - aE2_y_m1)  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t106 = sphi3*t7
+        phidd3_m1 = t106*(1.0 - aE3_y_m1)  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t107 = sphi4*t8
+        phidd4_m1 = t107*(1.0 - aE4_y_m1)  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t108 = sphi5*t9
+        phidd5_m1 = t108*(1.0 - aE5_y_m1)  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t109 = sphi6*t10
+        phidd6_m1 = t109*(1.0 - aE6_y_m1)  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 32-33
         F_slider1_y_m1 = -m11  # inertial force on slider1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_slider2_y_m1 = -m12  # inertial force on slider2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 34-35
         F_link1_y_m1 = -m21  # inertial force on link1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_link1_m1 = -t74  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link1_m1 = -t26  # inertial moment on link1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         F_link2_y_m1 = -m22  # inertial force on link2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_link2_m1 = -t76  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        M_link2_m1 = -t28  # inertial moment on link2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 36-37
-        t152 = (0.5)*phidd1_m1
-        F_upper1_y_m1 = -m31*(aE1_y_m1 + t152*t78)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t80  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t153 = (0.5)*phidd2_m1
-        F_upper2_y_m1 = -m32*(aE2_y_m1 + t153*t82)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t84  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t154 = (0.5)*phidd3_m1
-        F_upper3_y_m1 = -m33*(aE3_y_m1 + t154*t86)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t88  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t155 = (0.5)*phidd4_m1
-        F_upper4_y_m1 = -m34*(aE4_y_m1 + t155*t90)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper4_m1 = -I34*phidd4_m1 - aE4_y_m1*t92  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t156 = (0.5)*phidd5_m1
-        F_upper5_y_m1 = -m35*(aE5_y_m1 + t156*t94)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper5_m1 = -I35*phidd5_m1 - aE5_y_m1*t96  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t157 = (0.5)*phidd6_m1
-        F_upper6_y_m1 = -m36*(aE6_y_m1 + t157*t98)  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        M_upper6_m1 = -I36*phidd6_m1 - aE6_y_m1*t100  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t110 = (0.5)*phidd1_m1
+        F_upper1_y_m1 = -m31*(aE1_y_m1 + t110*t30)  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t111 = t30*t31
+        M_upper1_m1 = -I31*phidd1_m1 - aE1_y_m1*t111  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t112 = (0.5)*phidd2_m1
+        F_upper2_y_m1 = -m32*(aE2_y_m1 + t112*t33)  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t113 = t33*t34
+        M_upper2_m1 = -I32*phidd2_m1 - aE2_y_m1*t113  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t114 = (0.5)*phidd3_m1
+        F_upper3_y_m1 = -m33*(aE3_y_m1 + t114*t36)  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t115 = t36*t37
+        M_upper3_m1 = -I33*phidd3_m1 - aE3_y_m1*t115  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t116 = (0.5)*phidd4_m1
+        F_upper4_y_m1 = -m34*(aE4_y_m1 + t116*t39)  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t117 = t39*t40
+        M_upper4_m1 = -I34*phidd4_m1 - aE4_y_m1*t117  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t118 = (0.5)*phidd5_m1
+        F_upper5_y_m1 = -m35*(aE5_y_m1 + t118*t42)  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t119 = t42*t43
+        M_upper5_m1 = -I35*phidd5_m1 - aE5_y_m1*t119  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t120 = (0.5)*phidd6_m1
+        F_upper6_y_m1 = -m36*(aE6_y_m1 + t120*t45)  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t121 = t45*t46
+        M_upper6_m1 = -I36*phidd6_m1 - aE6_y_m1*t121  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 38-39
-        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t101  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower1_y_m1 = -m41*(-t102*t152 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_x_m1 = (0.5)*m41*phidd1_m1*t47  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower1_y_m1 = -m41*(-t110*t48 + 1.0)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower1_m1 = -I41*phidd1_m1 + (0.5)*l12*m41*sphi1  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t103  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower2_y_m1 = -m42*(-t104*t153 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_x_m1 = (0.5)*m42*phidd2_m1*t49  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower2_y_m1 = -m42*(-t112*t50 + 1.0)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower2_m1 = -I42*phidd2_m1 + (0.5)*l22*m42*sphi2  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t105  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower3_y_m1 = -m43*(-t106*t154 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_x_m1 = (0.5)*m43*phidd3_m1*t51  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower3_y_m1 = -m43*(-t114*t52 + 1.0)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower3_m1 = -I43*phidd3_m1 + (0.5)*l32*m43*sphi3  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t107  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower4_y_m1 = -m44*(-t108*t155 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_x_m1 = (0.5)*m44*phidd4_m1*t53  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower4_y_m1 = -m44*(-t116*t54 + 1.0)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower4_m1 = -I44*phidd4_m1 + (0.5)*l42*m44*sphi4  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t109  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower5_y_m1 = -m45*(-t110*t156 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_x_m1 = (0.5)*m45*phidd5_m1*t55  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower5_y_m1 = -m45*(-t118*t56 + 1.0)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower5_m1 = -I45*phidd5_m1 + (0.5)*l52*m45*sphi5  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower6_x_m1 = (0.5)*m46*phidd6_m1*t111  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        F_lower6_y_m1 = -m46*(-t112*t157 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower6_x_m1 = (0.5)*m46*phidd6_m1*t57  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_lower6_y_m1 = -m46*(-t120*t58 + 1.0)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 1, 0), g = 0
         M_lower6_m1 = -I46*phidd6_m1 + (0.5)*l62*m46*sphi6  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eqs. 40-41
-        F_platform_y_m1 = t113  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        t158 = sa*t114
-        M_platform_m1 = t158  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        F_platform_y_m1 = t59  # inertial force on platform (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t122 = sa*t60
+        M_platform_m1 = t122  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 43
-        Q_x_m1 = F_link1_y_m1*sb1*t47 + F_link2_y_m1*sb2*t51 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 - F_lower6_x_m1 + F_slider1_y_m1*sb1*t47 + F_slider2_y_m1*sb2*t51 + F_upper1_y_m1*t116 + F_upper2_y_m1*t117 + F_upper3_y_m1*t118 + F_upper4_y_m1*t119 + F_upper5_y_m1*t120 + F_upper6_y_m1*t121 - M_link1_m1*t48 - M_link2_m1*t52 - M_lower1_m1*t122 - M_lower2_m1*t123 - M_lower3_m1*t124 - M_lower4_m1*t125 - M_lower5_m1*t126 - M_lower6_m1*t127 - M_upper1_m1*t122 - M_upper2_m1*t123 - M_upper3_m1*t124 - M_upper4_m1*t125 - M_upper5_m1*t126 - M_upper6_m1*t127  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_lower6_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t128 - F_upper2_y_m1*t129 - F_upper3_y_m1*t130 - F_upper4_y_m1*t131 - F_upper5_y_m1*t132 - F_upper6_y_m1*t133 - M_lower1_m1*t135 - M_lower2_m1*t137 - M_lower3_m1*t139 - M_lower4_m1*t141 - M_lower5_m1*t143 - M_lower6_m1*t145 - M_upper1_m1*t135 - M_upper2_m1*t137 - M_upper3_m1*t139 - M_upper4_m1*t141 - M_upper5_m1*t143 - M_upper6_m1*t145  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
-        Q_alpha_m1 = F_lower1_x_m1*t5 - F_lower1_y_m1*t2 + F_lower2_x_m1*t11 - F_lower2_y_m1*t8 + F_lower3_x_m1*t17 - F_lower3_y_m1*t14 + F_lower4_x_m1*t23 - F_lower4_y_m1*t20 + F_lower5_x_m1*t29 - F_lower5_y_m1*t26 + F_lower6_x_m1*t35 - F_lower6_y_m1*t32 - M_lower1_m1*t146 - M_lower2_m1*t147 - M_lower3_m1*t148 - M_lower4_m1*t149 - M_lower5_m1*t150 - M_lower6_m1*t151 - M_platform_m1 - M_upper1_m1*t146 - M_upper2_m1*t147 - M_upper3_m1*t148 - M_upper4_m1*t149 - M_upper5_m1*t150 - M_upper6_m1*t151  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t123 = M_lower1_m1 + M_upper1_m1
+        t124 = t123*t5
+        t125 = M_lower2_m1 + M_upper2_m1
+        t126 = t125*t6
+        t127 = M_lower3_m1 + M_upper3_m1
+        t128 = t127*t7
+        t129 = M_lower4_m1 + M_upper4_m1
+        t130 = t129*t8
+        t131 = M_lower5_m1 + M_upper5_m1
+        t132 = t131*t9
+        t133 = M_lower6_m1 + M_upper6_m1
+        t134 = t10*t133
+        Q_x_m1 = F_link1_y_m1*sb1*t11 + F_link2_y_m1*sb2*t15 - F_lower1_x_m1 - F_lower2_x_m1 - F_lower3_x_m1 - F_lower4_x_m1 - F_lower5_x_m1 - F_lower6_x_m1 + F_slider1_y_m1*sb1*t11 + F_slider2_y_m1*sb2*t15 + F_upper1_y_m1*t62 + F_upper2_y_m1*t63 + F_upper3_y_m1*t64 + F_upper4_y_m1*t65 + F_upper5_y_m1*t66 + F_upper6_y_m1*t67 - M_link1_m1*t12 - M_link2_m1*t16 - t124*t68 - t126*t70 - t128*t72 - t130*t74 - t132*t76 - t134*t78  # generalized force on x (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        t135 = t104*t87
+        t136 = t105*t89
+        t137 = t106*t91
+        t138 = t107*t93
+        t139 = t108*t95
+        t140 = t109*t97
+        Q_y_m1 = -F_link1_y_m1 - F_link2_y_m1 - F_lower1_y_m1 - F_lower2_y_m1 - F_lower3_y_m1 - F_lower4_y_m1 - F_lower5_y_m1 - F_lower6_y_m1 - F_platform_y_m1 - F_slider1_y_m1 - F_slider2_y_m1 - F_upper1_y_m1*t80 - F_upper2_y_m1*t81 - F_upper3_y_m1*t82 - F_upper4_y_m1*t83 - F_upper5_y_m1*t84 - F_upper6_y_m1*t85 - t123*t135 - t125*t136 - t127*t137 - t129*t138 - t131*t139 - t133*t140  # generalized force on y (N), at pdot = 0, pddot = (0, 1, 0), g = 0
+        Q_alpha_m1 = F_lower1_x_m1*rB1_y - F_lower1_y_m1*rB1_x + F_lower2_x_m1*rB2_y - F_lower2_y_m1*rB2_x + F_lower3_x_m1*rB3_y - F_lower3_y_m1*rB3_x + F_lower4_x_m1*rB4_y - F_lower4_y_m1*rB4_x + F_lower5_x_m1*rB5_y - F_lower5_y_m1*rB5_x + F_lower6_x_m1*rB6_y - F_lower6_y_m1*rB6_x - M_platform_m1 - t100*t128 - t101*t130 - t102*t132 - t103*t134 - t124*t98 - t126*t99  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 1, 0), g = 0
         # Eq. 26
-        aB1_x_m2 = -t5  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB1_y_m2 = t2  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB2_x_m2 = -t11  # acceleration of B2 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB2_y_m2 = t8  # acceleration of B2 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB3_x_m2 = -t17  # acceleration of B3 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB3_y_m2 = t14  # acceleration of B3 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB4_x_m2 = -t23  # acceleration of B4 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB4_y_m2 = t20  # acceleration of B4 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB5_x_m2 = -t29  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB5_y_m2 = t26  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB6_x_m2 = -t35  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        aB6_y_m2 = t32  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_x_m2 = -rB1_y  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB1_y_m2 = rB1_x  # acceleration of B1 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB2_x_m2 = -rB2_y  # acceleration of B2 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB2_y_m2 = rB2_x  # acceleration of B2 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB3_x_m2 = -rB3_y  # acceleration of B3 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB3_y_m2 = rB3_x  # acceleration of B3 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB4_x_m2 = -rB4_y  # acceleration of B4 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB4_y_m2 = rB4_x  # acceleration of B4 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB5_x_m2 = -rB5_y  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB5_y_m2 = rB5_x  # acceleration of B5 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB6_x_m2 = -rB6_y  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        aB6_y_m2 = rB6_x  # acceleration of B6 (m/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 30
-        phidd1_m2 = aB1_x_m2*t55 + aB1_y_m2*t57  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd2_m2 = aB2_x_m2*t58 + aB2_y_m2*t60  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd3_m2 = aB3_x_m2*t61 + aB3_y_m2*t63  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd4_m2 = aB4_x_m2*t64 + aB4_y_m2*t66  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd5_m2 = aB5_x_m2*t67 + aB5_y_m2*t69  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
-        phidd6_m2 = aB6_x_m2*t70 + aB6_y_m2*t72  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t141 = aB1_x_m2*cphi1
+        t142 = aB1_y_m2*sphi1
+        phidd1_m2 = t5*(t141 + t142)  # d2 phi_1/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t143 = aB2_x_m2*cphi2
+        t144 = aB2_y_m2*sphi2
+        phidd2_m2 = t6*(t143 + t144)  # d2 phi_2/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t145 = aB3_x_m2*cphi3
+        t146 = aB3_y_m2*sphi3
+        phidd3_m2 = t7*(t145 + t146)  # d2 phi_3/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t147 = aB4_x_m2*cphi4
+        t148 = aB4_y_m2*sphi4
+        phidd4_m2 = t8*(t147 + t148)  # d2 phi_4/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t149 = aB5_x_m2*cphi5
+        t150 = aB5_y_m2*sphi5
+        phidd5_m2 = t9*(t149 + t150)  # d2 phi_5/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t151 = aB6_x_m2*cphi6
+        t152 = aB6_y_m2*sphi6
+        phidd6_m2 = t10*(t151 + t152)  # d2 phi_6/dt2 (rad/s^2), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 36-37
-        t159 = (0.5)*phidd1_m2
-        F_upper1_y_m2 = -m31*t159*t78  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t153 = (0.5)*phidd1_m2
+        F_upper1_y_m2 = -m31*t153*t30  # inertial force on upper1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper1_m2 = -I31*phidd1_m2  # inertial moment on upper1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t160 = (0.5)*phidd2_m2
-        F_upper2_y_m2 = -m32*t160*t82  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t154 = (0.5)*phidd2_m2
+        F_upper2_y_m2 = -m32*t154*t33  # inertial force on upper2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper2_m2 = -I32*phidd2_m2  # inertial moment on upper2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t161 = (0.5)*phidd3_m2
-        F_upper3_y_m2 = -m33*t161*t86  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t155 = (0.5)*phidd3_m2
+        F_upper3_y_m2 = -m33*t155*t36  # inertial force on upper3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper3_m2 = -I33*phidd3_m2  # inertial moment on upper3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t162 = (0.5)*phidd4_m2
-        F_upper4_y_m2 = -m34*t162*t90  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t156 = (0.5)*phidd4_m2
+        F_upper4_y_m2 = -m34*t156*t39  # inertial force on upper4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper4_m2 = -I34*phidd4_m2  # inertial moment on upper4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t163 = (0.5)*phidd5_m2
-        F_upper5_y_m2 = -m35*t163*t94  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t157 = (0.5)*phidd5_m2
+        F_upper5_y_m2 = -m35*t157*t42  # inertial force on upper5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper5_m2 = -I35*phidd5_m2  # inertial moment on upper5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t164 = (0.5)*phidd6_m2
-        F_upper6_y_m2 = -m36*t164*t98  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t158 = (0.5)*phidd6_m2
+        F_upper6_y_m2 = -m36*t158*t45  # inertial force on upper6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_upper6_m2 = -I36*phidd6_m2  # inertial moment on upper6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 38-39
-        F_lower1_x_m2 = -m41*(aB1_x_m2 - t101*t159)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower1_y_m2 = -m41*(aB1_y_m2 - t102*t159)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t165 = (0.5)*t101
-        t166 = (0.5)*t102
-        M_lower1_m2 = -I41*phidd1_m2 - m41*(-aB1_x_m2*t165 - aB1_y_m2*t166)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_x_m2 = -m42*(aB2_x_m2 - t103*t160)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower2_y_m2 = -m42*(aB2_y_m2 - t104*t160)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t167 = (0.5)*t103
-        t168 = (0.5)*t104
-        M_lower2_m2 = -I42*phidd2_m2 - m42*(-aB2_x_m2*t167 - aB2_y_m2*t168)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_x_m2 = -m43*(aB3_x_m2 - t105*t161)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower3_y_m2 = -m43*(aB3_y_m2 - t106*t161)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t169 = (0.5)*t105
-        t170 = (0.5)*t106
-        M_lower3_m2 = -I43*phidd3_m2 - m43*(-aB3_x_m2*t169 - aB3_y_m2*t170)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_x_m2 = -m44*(aB4_x_m2 - t107*t162)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower4_y_m2 = -m44*(aB4_y_m2 - t108*t162)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t171 = (0.5)*t107
-        t172 = (0.5)*t108
-        M_lower4_m2 = -I44*phidd4_m2 - m44*(-aB4_x_m2*t171 - aB4_y_m2*t172)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_x_m2 = -m45*(aB5_x_m2 - t109*t163)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower5_y_m2 = -m45*(aB5_y_m2 - t110*t163)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t173 = (0.5)*t109
-        t174 = (0.5)*t110
-        M_lower5_m2 = -I45*phidd5_m2 - m45*(-aB5_x_m2*t173 - aB5_y_m2*t174)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower6_x_m2 = -m46*(aB6_x_m2 - t111*t164)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_lower6_y_m2 = -m46*(aB6_y_m2 - t112*t164)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        t175 = (0.5)*t111
-        t176 = (0.5)*t112
-        M_lower6_m2 = -I46*phidd6_m2 - m46*(-aB6_x_m2*t175 - aB6_y_m2*t176)  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_x_m2 = -m41*(aB1_x_m2 - t153*t47)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower1_y_m2 = -m41*(aB1_y_m2 - t153*t48)  # inertial force on lower1 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t159 = (0.5)*l12
+        M_lower1_m2 = -I41*phidd1_m2 - m41*(-t141*t159 - t142*t159)  # inertial moment on lower1 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_x_m2 = -m42*(aB2_x_m2 - t154*t49)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower2_y_m2 = -m42*(aB2_y_m2 - t154*t50)  # inertial force on lower2 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t160 = (0.5)*l22
+        M_lower2_m2 = -I42*phidd2_m2 - m42*(-t143*t160 - t144*t160)  # inertial moment on lower2 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_x_m2 = -m43*(aB3_x_m2 - t155*t51)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower3_y_m2 = -m43*(aB3_y_m2 - t155*t52)  # inertial force on lower3 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t161 = (0.5)*l32
+        M_lower3_m2 = -I43*phidd3_m2 - m43*(-t145*t161 - t146*t161)  # inertial moment on lower3 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_x_m2 = -m44*(aB4_x_m2 - t156*t53)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower4_y_m2 = -m44*(aB4_y_m2 - t156*t54)  # inertial force on lower4 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t162 = (0.5)*l42
+        M_lower4_m2 = -I44*phidd4_m2 - m44*(-t147*t162 - t148*t162)  # inertial moment on lower4 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_x_m2 = -m45*(aB5_x_m2 - t157*t55)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower5_y_m2 = -m45*(aB5_y_m2 - t157*t56)  # inertial force on lower5 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t163 = (0.5)*l52
+        M_lower5_m2 = -I45*phidd5_m2 - m45*(-t149*t163 - t150*t163)  # inertial moment on lower5 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower6_x_m2 = -m46*(aB6_x_m2 - t158*t57)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_lower6_y_m2 = -m46*(aB6_y_m2 - t158*t58)  # inertial force on lower6 (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t164 = (0.5)*l62
+        M_lower6_m2 = -I46*phidd6_m2 - m46*(-t151*t164 - t152*t164)  # inertial moment on lower6 about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eqs. 40-41
-        F_platform_x_m2 = t115  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        F_platform_y_m2 = t158  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_x_m2 = t61  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        F_platform_y_m2 = t122  # inertial force on platform (N), at pdot = 0, pddot = (0, 0, 1), g = 0
         M_platform_m2 = -IN  # inertial moment on platform about its pivot (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 43
-        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_lower6_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t116 + F_upper2_y_m2*t117 + F_upper3_y_m2*t118 + F_upper4_y_m2*t119 + F_upper5_y_m2*t120 + F_upper6_y_m2*t121 - M_lower1_m2*t122 - M_lower2_m2*t123 - M_lower3_m2*t124 - M_lower4_m2*t125 - M_lower5_m2*t126 - M_lower6_m2*t127 - M_upper1_m2*t122 - M_upper2_m2*t123 - M_upper3_m2*t124 - M_upper4_m2*t125 - M_upper5_m2*t126 - M_upper6_m2*t127  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_lower6_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t128 - F_upper2_y_m2*t129 - F_upper3_y_m2*t130 - F_upper4_y_m2*t131 - F_upper5_y_m2*t132 - F_upper6_y_m2*t133 - M_lower1_m2*t135 - M_lower2_m2*t137 - M_lower3_m2*t139 - M_lower4_m2*t141 - M_lower5_m2*t143 - M_lower6_m2*t145 - M_upper1_m2*t135 - M_upper2_m2*t137 - M_upper3_m2*t139 - M_upper4_m2*t141 - M_upper5_m2*t143 - M_upper6_m2*t145  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
-        Q_alpha_m2 = F_lower1_x_m2*t5 - F_lower1_y_m2*t2 + F_lower2_x_m2*t11 - F_lower2_y_m2*t8 + F_lower3_x_m2*t17 - F_lower3_y_m2*t14 + F_lower4_x_m2*t23 - F_lower4_y_m2*t20 + F_lower5_x_m2*t29 - F_lower5_y_m2*t26 + F_lower6_x_m2*t35 - F_lower6_y_m2*t32 - M_lower1_m2*t146 - M_lower2_m2*t147 - M_lower3_m2*t148 - M_lower4_m2*t149 - M_lower5_m2*t150 - M_lower6_m2*t151 - M_platform_m2 - M_upper1_m2*t146 - M_upper2_m2*t147 - M_upper3_m2*t148 - M_upper4_m2*t149 - M_upper5_m2*t150 - M_upper6_m2*t151  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
+        t165 = M_lower1_m2 + M_upper1_m2
+        t166 = t165*t5
+        t167 = M_lower2_m2 + M_upper2_m2
+        t168 = t167*t6
+        t169 = M_lower3_m2 + M_upper3_m2
+        t170 = t169*t7
+        t171 = M_lower4_m2 + M_upper4_m2
+        t172 = t171*t8
+        t173 = M_lower5_m2 + M_upper5_m2
+        t174 = t173*t9
+        t175 = M_lower6_m2 + M_upper6_m2
+        t176 = t10*t175
+        Q_x_m2 = -F_lower1_x_m2 - F_lower2_x_m2 - F_lower3_x_m2 - F_lower4_x_m2 - F_lower5_x_m2 - F_lower6_x_m2 - F_platform_x_m2 + F_upper1_y_m2*t62 + F_upper2_y_m2*t63 + F_upper3_y_m2*t64 + F_upper4_y_m2*t65 + F_upper5_y_m2*t66 + F_upper6_y_m2*t67 - t166*t68 - t168*t70 - t170*t72 - t172*t74 - t174*t76 - t176*t78  # generalized force on x (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_y_m2 = -F_lower1_y_m2 - F_lower2_y_m2 - F_lower3_y_m2 - F_lower4_y_m2 - F_lower5_y_m2 - F_lower6_y_m2 - F_platform_y_m2 - F_upper1_y_m2*t80 - F_upper2_y_m2*t81 - F_upper3_y_m2*t82 - F_upper4_y_m2*t83 - F_upper5_y_m2*t84 - F_upper6_y_m2*t85 - t135*t165 - t136*t167 - t137*t169 - t138*t171 - t139*t173 - t140*t175  # generalized force on y (N), at pdot = 0, pddot = (0, 0, 1), g = 0
+        Q_alpha_m2 = F_lower1_x_m2*rB1_y - F_lower1_y_m2*rB1_x + F_lower2_x_m2*rB2_y - F_lower2_y_m2*rB2_x + F_lower3_x_m2*rB3_y - F_lower3_y_m2*rB3_x + F_lower4_x_m2*rB4_y - F_lower4_y_m2*rB4_x + F_lower5_x_m2*rB5_y - F_lower5_y_m2*rB5_x + F_lower6_x_m2*rB6_y - F_lower6_y_m2*rB6_x - M_platform_m2 - t100*t170 - t101*t172 - t102*t174 - t103*t176 - t166*t98 - t168*t99  # generalized force on alpha (N m), at pdot = 0, pddot = (0, 0, 1), g = 0
         # Eq. 9
         t177 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t177  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t177  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t177  # velocity of B3 (m/s)
-        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
-        vB4_x = -alphad*t21 - alphad*t22 - t177  # velocity of B4 (m/s)
-        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
-        vB5_x = -alphad*t27 - alphad*t28 - t177  # velocity of B5 (m/s)
-        vB5_y = alphad*t24 - alphad*t25 + yd  # velocity of B5 (m/s)
-        vB6_x = -alphad*t33 - alphad*t34 - t177  # velocity of B6 (m/s)
-        vB6_y = alphad*t30 - alphad*t31 + yd  # velocity of B6 (m/s)
+        vB1_x = -alphad*rB1_y - t177  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t177  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*rB3_y - t177  # velocity of B3 (m/s)
+        vB3_y = alphad*rB3_x + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*rB4_y - t177  # velocity of B4 (m/s)
+        vB4_y = alphad*rB4_x + yd  # velocity of B4 (m/s)
+        vB5_x = -alphad*rB5_y - t177  # velocity of B5 (m/s)
+        vB5_y = alphad*rB5_x + yd  # velocity of B5 (m/s)
+        vB6_x = -alphad*rB6_y - t177  # velocity of B6 (m/s)
+        vB6_y = alphad*rB6_x + yd  # velocity of B6 (m/s)
         # Eq. 10
         t178 = sb1*xd
         t179 = cb1*yd - t178
-        qd1 = t179*t47  # slider 1 rate (m/s)
+        qd1 = t11*t179  # slider 1 rate (m/s)
         # Eq. 11
-        bd1 = t48*xd  # d beta_1/dt (rad/s)
+        bd1 = t12*xd  # d beta_1/dt (rad/s)
         # Eq. 10
         t180 = sb2*xd
         t181 = cb2*yd - t180
-        qd2 = t181*t51  # slider 2 rate (m/s)
+        qd2 = t15*t181  # slider 2 rate (m/s)
         # Eq. 11
-        bd2 = t52*xd  # d beta_2/dt (rad/s)
+        bd2 = t16*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
@@ -652,193 +664,205 @@ def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
         # Eq. 12
         ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t182 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t182*t41  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 12
         ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t183 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t183*t42  # d phi_2/dt (rad/s)
+        phid2 = t6*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 12
         ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t184 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
-        phid3 = t184*t43  # d phi_3/dt (rad/s)
+        phid3 = t7*(cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y)  # d phi_3/dt (rad/s)
         # Eq. 12
         ld4 = -cphi4*vB4_y + cphi4*vE4_y + sphi4*vB4_x  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t185 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
-        phid4 = t185*t44  # d phi_4/dt (rad/s)
+        phid4 = t8*(cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y)  # d phi_4/dt (rad/s)
         # Eq. 12
         ld5 = -cphi5*vB5_y + cphi5*vE5_y + sphi5*vB5_x  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t186 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
-        phid5 = t186*t45  # d phi_5/dt (rad/s)
+        phid5 = t9*(cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y)  # d phi_5/dt (rad/s)
         # Eq. 12
         ld6 = -cphi6*vB6_y + cphi6*vE6_y + sphi6*vB6_x  # strut 6 stretch rate (m/s)
         # Eq. 13
-        t187 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
-        phid6 = t187*t46  # d phi_6/dt (rad/s)
+        phid6 = t10*(cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y)  # d phi_6/dt (rad/s)
         # Eq. 26
-        t188 = (alphad*alphad)
-        aB1_x_h = b1y*sa*t188 - t0*t188  # acceleration of B1 (m/s^2), at pddot = 0
-        aB1_y_h = -t188*t3 - t188*t4  # acceleration of B1 (m/s^2), at pddot = 0
-        aB2_x_h = b2y*sa*t188 - t188*t6  # acceleration of B2 (m/s^2), at pddot = 0
-        aB2_y_h = -t10*t188 - t188*t9  # acceleration of B2 (m/s^2), at pddot = 0
-        aB3_x_h = b3y*sa*t188 - t12*t188  # acceleration of B3 (m/s^2), at pddot = 0
-        aB3_y_h = -t15*t188 - t16*t188  # acceleration of B3 (m/s^2), at pddot = 0
-        aB4_x_h = b4y*sa*t188 - t18*t188  # acceleration of B4 (m/s^2), at pddot = 0
-        aB4_y_h = -t188*t21 - t188*t22  # acceleration of B4 (m/s^2), at pddot = 0
-        aB5_x_h = b5y*sa*t188 - t188*t24  # acceleration of B5 (m/s^2), at pddot = 0
-        aB5_y_h = -t188*t27 - t188*t28  # acceleration of B5 (m/s^2), at pddot = 0
-        aB6_x_h = b6y*sa*t188 - t188*t30  # acceleration of B6 (m/s^2), at pddot = 0
-        aB6_y_h = -t188*t33 - t188*t34  # acceleration of B6 (m/s^2), at pddot = 0
+        t182 = (alphad*alphad)
+        aB1_x_h = -rB1_x*t182  # acceleration of B1 (m/s^2), at pddot = 0
+        aB1_y_h = -rB1_y*t182  # acceleration of B1 (m/s^2), at pddot = 0
+        aB2_x_h = -rB2_x*t182  # acceleration of B2 (m/s^2), at pddot = 0
+        aB2_y_h = -rB2_y*t182  # acceleration of B2 (m/s^2), at pddot = 0
+        aB3_x_h = -rB3_x*t182  # acceleration of B3 (m/s^2), at pddot = 0
+        aB3_y_h = -rB3_y*t182  # acceleration of B3 (m/s^2), at pddot = 0
+        aB4_x_h = -rB4_x*t182  # acceleration of B4 (m/s^2), at pddot = 0
+        aB4_y_h = -rB4_y*t182  # acceleration of B4 (m/s^2), at pddot = 0
+        aB5_x_h = -rB5_x*t182  # acceleration of B5 (m/s^2), at pddot = 0
+        aB5_y_h = -rB5_y*t182  # acceleration of B5 (m/s^2), at pddot = 0
+        aB6_x_h = -rB6_x*t182  # acceleration of B6 (m/s^2), at pddot = 0
+        aB6_y_h = -rB6_y*t182  # acceleration of B6 (m/s^2), at pddot = 0
         # Eq. 29
-        t189 = 1.0/(cb1*cb1)
-        bdd1_h = bd1*t178*t189*t36  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
+        t183 = 1.0/(cb1*cb1)
+        bdd1_h = bd1*t0*t178*t183  # d2 beta_1/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd1_h = -bd1*sb1*(-t179*t189 + t47*yd) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
+        qdd1_h = -bd1*sb1*(t11*yd - t179*t183) - bd1*xd  # slider 1 acceleration (m/s^2), at pddot = 0
         # Eq. 29
-        t190 = 1.0/(cb2*cb2)
-        bdd2_h = bd2*t180*t190*t39  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
+        t184 = 1.0/(cb2*cb2)
+        bdd2_h = bd2*t180*t184*t3  # d2 beta_2/dt2 (rad/s^2), at pddot = 0
         # Eq. 27
-        qdd2_h = -bd2*sb2*(-t181*t190 + t51*yd) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
-        # Eq. 30
-        t191 = on11*qdd1_h + on12*qdd2_h
-        phidd1_h = aB1_x_h*t55 + aB1_y_h*t57 + phid1*t55*(vB1_y - vE1_y) - phid1*t57*vB1_x - t191*t57 - ld1*t182/(l1*l1)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
-        t192 = on21*qdd1_h + on22*qdd2_h
-        phidd2_h = aB2_x_h*t58 + aB2_y_h*t60 + phid2*t58*(vB2_y - vE2_y) - phid2*t60*vB2_x - t192*t60 - ld2*t183/(l2*l2)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
-        t193 = on31*qdd1_h + on32*qdd2_h
-        phidd3_h = aB3_x_h*t61 + aB3_y_h*t63 + phid3*t61*(vB3_y - vE3_y) - phid3*t63*vB3_x - t193*t63 - ld3*t184/(l3*l3)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
-        t194 = on41*qdd1_h + on42*qdd2_h
-        phidd4_h = aB4_x_h*t64 + aB4_y_h*t66 + phid4*t64*(vB4_y - vE4_y) - phid4*t66*vB4_x - t194*t66 - ld4*t185/(l4*l4)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0
-        t195 = on51*qdd1_h + on52*qdd2_h
-        phidd5_h = aB5_x_h*t67 + aB5_y_h*t69 + phid5*t67*(vB5_y - vE5_y) - phid5*t69*vB5_x - t195*t69 - ld5*t186/(l5*l5)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0
-        t196 = on61*qdd1_h + on62*qdd2_h
-        phidd6_h = aB6_x_h*t70 + aB6_y_h*t72 + phid6*t70*(vB6_y - vE6_y) - phid6*t72*vB6_x - t196*t72 - ld6*t187/(l6*l6)  # d2 phi_6/dt2 (rad/s^2), at pddot = 0
+        qdd2_h = -bd2*sb2*(t15*yd - t181*t184) - bd2*xd  # slider 2 acceleration (m/s^2), at pddot = 0
         # Eq. 31
-        aE1_y_h = t191  # acceleration of E_1 (m/s^2), at pddot = 0
-        aE2_y_h = t192  # acceleration of E_2 (m/s^2), at pddot = 0
-        aE3_y_h = t193  # acceleration of E_3 (m/s^2), at pddot = 0
-        aE4_y_h = t194  # acceleration of E_4 (m/s^2), at pddot = 0
-        aE5_y_h = t195  # acceleration of E_5 (m/s^2), at pddot = 0
-        aE6_y_h = t196  # acceleration of E_6 (m/s^2), at pddot = 0
+        aE1_y_h = on11*qdd1_h + on12*qdd2_h  # acceleration of E_1 (m/s^2), at pddot = 0
+        aE2_y_h = on21*qdd1_h + on22*qdd2_h  # acceleration of E_2 (m/s^2), at pddot = 0
+        aE3_y_h = on31*qdd1_h + on32*qdd2_h  # acceleration of E_3 (m/s^2), at pddot = 0
+        aE4_y_h = on41*qdd1_h + on42*qdd2_h  # acceleration of E_4 (m/s^2), at pddot = 0
+        aE5_y_h = on51*qdd1_h + on52*qdd2_h  # acceleration of E_5 (m/s^2), at pddot = 0
+        aE6_y_h = on61*qdd1_h + on62*qdd2_h  # acceleration of E_6 (m/s^2), at pddot = 0
+        # Eq. 30
+        t185 = aB1_x_h*cphi1
+        phidd1_h = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y_h - aE1_y_h) + t185)  # d2 phi_1/dt2 (rad/s^2), at pddot = 0
+        t186 = aB2_x_h*cphi2
+        phidd2_h = t6*(-2.0*ld2*phid2 + sphi2*(aB2_y_h - aE2_y_h) + t186)  # d2 phi_2/dt2 (rad/s^2), at pddot = 0
+        t187 = aB3_x_h*cphi3
+        phidd3_h = t7*(-2.0*ld3*phid3 + sphi3*(aB3_y_h - aE3_y_h) + t187)  # d2 phi_3/dt2 (rad/s^2), at pddot = 0
+        t188 = aB4_x_h*cphi4
+        phidd4_h = t8*(-2.0*ld4*phid4 + sphi4*(aB4_y_h - aE4_y_h) + t188)  # d2 phi_4/dt2 (rad/s^2), at pddot = 0
+        t189 = aB5_x_h*cphi5
+        phidd5_h = t9*(-2.0*ld5*phid5 + sphi5*(aB5_y_h - aE5_y_h) + t189)  # d2 phi_5/dt2 (rad/s^2), at pddot = 0
+        t190 = aB6_x_h*cphi6
+        phidd6_h = t10*(-2.0*ld6*phid6 + sphi6*(aB6_y_h - aE6_y_h) + t190)  # d2 phi_6/dt2 (rad/s^2), at pddot = 0
         # Eqs. 32-33
-        t197 = g + qdd1_h
-        F_slider1_y_h = -m11*t197  # inertial force on slider1 (N), at pddot = 0
-        t198 = g + qdd2_h
-        F_slider2_y_h = -m12*t198  # inertial force on slider2 (N), at pddot = 0
+        t191 = g + qdd1_h
+        F_slider1_y_h = -m11*t191  # inertial force on slider1 (N), at pddot = 0
+        t192 = g + qdd2_h
+        F_slider2_y_h = -m12*t192  # inertial force on slider2 (N), at pddot = 0
         # Eqs. 34-35
-        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t38 + bdd1_h*t73 + t197)  # inertial force on link1 (N), at pddot = 0
-        M_link1_h = -I21*bdd1_h - t197*t74  # inertial moment on link1 about its pivot (N m), at pddot = 0
-        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t40 + bdd2_h*t75 + t198)  # inertial force on link2 (N), at pddot = 0
-        M_link2_h = -I22*bdd2_h - t198*t76  # inertial moment on link2 about its pivot (N m), at pddot = 0
+        F_link1_y_h = -m21*((0.5)*(bd1*bd1)*t2 + bdd1_h*t25 + t191)  # inertial force on link1 (N), at pddot = 0
+        M_link1_h = -I21*bdd1_h - t191*t26  # inertial moment on link1 about its pivot (N m), at pddot = 0
+        F_link2_y_h = -m22*((0.5)*(bd2*bd2)*t4 + bdd2_h*t27 + t192)  # inertial force on link2 (N), at pddot = 0
+        M_link2_h = -I22*bdd2_h - t192*t28  # inertial moment on link2 about its pivot (N m), at pddot = 0
         # Eqs. 36-37
-        t199 = (phid1*phid1)
-        t200 = aE1_y_h + g
-        F_upper1_y_h = -m31*((0.5)*cphi1*l11*t199 + phidd1_h*t79 + t200)  # inertial force on upper1 (N), at pddot = 0
-        M_upper1_h = -I31*phidd1_h - t200*t80  # inertial moment on upper1 about its pivot (N m), at pddot = 0
-        t201 = (phid2*phid2)
-        t202 = aE2_y_h + g
-        F_upper2_y_h = -m32*((0.5)*cphi2*l21*t201 + phidd2_h*t83 + t202)  # inertial force on upper2 (N), at pddot = 0
-        M_upper2_h = -I32*phidd2_h - t202*t84  # inertial moment on upper2 about its pivot (N m), at pddot = 0
-        t203 = (phid3*phid3)
-        t204 = aE3_y_h + g
-        F_upper3_y_h = -m33*((0.5)*cphi3*l31*t203 + phidd3_h*t87 + t204)  # inertial force on upper3 (N), at pddot = 0
-        M_upper3_h = -I33*phidd3_h - t204*t88  # inertial moment on upper3 about its pivot (N m), at pddot = 0
-        t205 = (phid4*phid4)
-        t206 = aE4_y_h + g
-        F_upper4_y_h = -m34*((0.5)*cphi4*l41*t205 + phidd4_h*t91 + t206)  # inertial force on upper4 (N), at pddot = 0
-        M_upper4_h = -I34*phidd4_h - t206*t92  # inertial moment on upper4 about its pivot (N m), at pddot = 0
-        t207 = (phid5*phid5)
-        t208 = aE5_y_h + g
-        F_upper5_y_h = -m35*((0.5)*cphi5*l51*t207 + phidd5_h*t95 + t208)  # inertial force on upper5 (N), at pddot = 0
-        M_upper5_h = -I35*phidd5_h - t208*t96  # inertial moment on upper5 about its pivot (N m), at pddot = 0
-        t209 = (phid6*phid6)
+        t193 = (0.5)*(phid1*phid1)
+        t194 = (0.5)*phidd1_h
+        t195 = aE1_y_h + g
+        F_upper1_y_h = -m31*(cphi1*l11*t193 + t194*t30 + t195)  # inertial force on upper1 (N), at pddot = 0
+        M_upper1_h = -I31*phidd1_h - t111*t195  # inertial moment on upper1 about its pivot (N m), at pddot = 0
+        t196 = (0.5)*(phid2*phid2)
+        t197 = (0.5)*phidd2_h
+        t198 = aE2_y_h + g
+        F_upper2_y_h = -m32*(cphi2*l21*t196 + t197*t33 + t198)  # inertial force on upper2 (N), at pddot = 0
+        M_upper2_h = -I32*phidd2_h - t113*t198  # inertial moment on upper2 about its pivot (N m), at pddot = 0
+        t199 = (0.5)*(phid3*phid3)
+        t200 = (0.5)*phidd3_h
+        t201 = aE3_y_h + g
+        F_upper3_y_h = -m33*(cphi3*l31*t199 + t200*t36 + t201)  # inertial force on upper3 (N), at pddot = 0
+        M_upper3_h = -I33*phidd3_h - t115*t201  # inertial moment on upper3 about its pivot (N m), at pddot = 0
+        t202 = (0.5)*(phid4*phid4)
+        t203 = (0.5)*phidd4_h
+        t204 = aE4_y_h + g
+        F_upper4_y_h = -m34*(cphi4*l41*t202 + t203*t39 + t204)  # inertial force on upper4 (N), at pddot = 0
+        M_upper4_h = -I34*phidd4_h - t117*t204  # inertial moment on upper4 about its pivot (N m), at pddot = 0
+        t205 = (0.5)*(phid5*phid5)
+        t206 = (0.5)*phidd5_h
+        t207 = aE5_y_h + g
+        F_upper5_y_h = -m35*(cphi5*l51*t205 + t206*t42 + t207)  # inertial force on upper5 (N), at pddot = 0
+        M_upper5_h = -I35*phidd5_h - t119*t207  # inertial moment on upper5 about its pivot (N m), at pddot = 0
+        t208 = (0.5)*(phid6*phid6)
+        t209 = (0.5)*phidd6_h
         t210 = aE6_y_h + g
-        F_upper6_y_h = -m36*((0.5)*cphi6*l61*t209 + phidd6_h*t99 + t210)  # inertial force on upper6 (N), at pddot = 0
-        M_upper6_h = -I36*phidd6_h - t100*t210  # inertial moment on upper6 about its pivot (N m), at pddot = 0
+        F_upper6_y_h = -m36*(cphi6*l61*t208 + t209*t45 + t210)  # inertial force on upper6 (N), at pddot = 0
+        M_upper6_h = -I36*phidd6_h - t121*t210  # inertial moment on upper6 about its pivot (N m), at pddot = 0
         # Eqs. 38-39
-        F_lower1_x_h = -m41*(aB1_x_h - phidd1_h*t165 + t166*t199)  # inertial force on lower1 (N), at pddot = 0
+        F_lower1_x_h = -m41*(aB1_x_h + t193*t48 - t194*t47)  # inertial force on lower1 (N), at pddot = 0
         t211 = aB1_y_h + g
-        F_lower1_y_h = -m41*(-phidd1_h*t166 - t165*t199 + t211)  # inertial force on lower1 (N), at pddot = 0
-        M_lower1_h = -I41*phidd1_h - m41*(-aB1_x_h*t165 - t166*t211)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
-        F_lower2_x_h = -m42*(aB2_x_h - phidd2_h*t167 + t168*t201)  # inertial force on lower2 (N), at pddot = 0
+        F_lower1_y_h = -m41*(-t193*t47 - t194*t48 + t211)  # inertial force on lower1 (N), at pddot = 0
+        M_lower1_h = -I41*phidd1_h - m41*(-t159*t185 - 0.5*t211*t48)  # inertial moment on lower1 about its pivot (N m), at pddot = 0
+        F_lower2_x_h = -m42*(aB2_x_h + t196*t50 - t197*t49)  # inertial force on lower2 (N), at pddot = 0
         t212 = aB2_y_h + g
-        F_lower2_y_h = -m42*(-phidd2_h*t168 - t167*t201 + t212)  # inertial force on lower2 (N), at pddot = 0
-        M_lower2_h = -I42*phidd2_h - m42*(-aB2_x_h*t167 - t168*t212)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
-        F_lower3_x_h = -m43*(aB3_x_h - phidd3_h*t169 + t170*t203)  # inertial force on lower3 (N), at pddot = 0
+        F_lower2_y_h = -m42*(-t196*t49 - t197*t50 + t212)  # inertial force on lower2 (N), at pddot = 0
+        M_lower2_h = -I42*phidd2_h - m42*(-t160*t186 - 0.5*t212*t50)  # inertial moment on lower2 about its pivot (N m), at pddot = 0
+        F_lower3_x_h = -m43*(aB3_x_h + t199*t52 - t200*t51)  # inertial force on lower3 (N), at pddot = 0
         t213 = aB3_y_h + g
-        F_lower3_y_h = -m43*(-phidd3_h*t170 - t169*t203 + t213)  # inertial force on lower3 (N), at pddot = 0
-        M_lower3_h = -I43*phidd3_h - m43*(-aB3_x_h*t169 - t170*t213)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
-        F_lower4_x_h = -m44*(aB4_x_h - phidd4_h*t171 + t172*t205)  # inertial force on lower4 (N), at pddot = 0
+        F_lower3_y_h = -m43*(-t199*t51 - t200*t52 + t213)  # inertial force on lower3 (N), at pddot = 0
+        M_lower3_h = -I43*phidd3_h - m43*(-t161*t187 - 0.5*t213*t52)  # inertial moment on lower3 about its pivot (N m), at pddot = 0
+        F_lower4_x_h = -m44*(aB4_x_h + t202*t54 - t203*t53)  # inertial force on lower4 (N), at pddot = 0
         t214 = aB4_y_h + g
-        F_lower4_y_h = -m44*(-phidd4_h*t172 - t171*t205 + t214)  # inertial force on lower4 (N), at pddot = 0
-        M_lower4_h = -I44*phidd4_h - m44*(-aB4_x_h*t171 - t172*t214)  # inertial moment on lower4 about its pivot (N m), at pddot = 0
-        F_lower5_x_h = -m45*(aB5_x_h - phidd5_h*t173 + t174*t207)  # inertial force on lower5 (N), at pddot = 0
+        F_lower4_y_h = -m44*(-t202*t53 - t203*t54 + t214)  # inertial force on lower4 (N), at pddot = 0
+        M_lower4_h = -I44*phidd4_h - m44*(-t162*t188 - 0.5*t214*t54)  # inertial moment on lower4 about its pivot (N m), at pddot = 0
+        F_lower5_x_h = -m45*(aB5_x_h + t205*t56 - t206*t55)  # inertial force on lower5 (N), at pddot = 0
         t215 = aB5_y_h + g
-        F_lower5_y_h = -m45*(-phidd5_h*t174 - t173*t207 + t215)  # inertial force on lower5 (N), at pddot = 0
-        M_lower5_h = -I45*phidd5_h - m45*(-aB5_x_h*t173 - t174*t215)  # inertial moment on lower5 about its pivot (N m), at pddot = 0
-        F_lower6_x_h = -m46*(aB6_x_h - phidd6_h*t175 + t176*t209)  # inertial force on lower6 (N), at pddot = 0
+        F_lower5_y_h = -m45*(-t205*t55 - t206*t56 + t215)  # inertial force on lower5 (N), at pddot = 0
+        M_lower5_h = -I45*phidd5_h - m45*(-t163*t189 - 0.5*t215*t56)  # inertial moment on lower5 about its pivot (N m), at pddot = 0
+        F_lower6_x_h = -m46*(aB6_x_h + t208*t58 - t209*t57)  # inertial force on lower6 (N), at pddot = 0
         t216 = aB6_y_h + g
-        F_lower6_y_h = -m46*(-phidd6_h*t176 - t175*t209 + t216)  # inertial force on lower6 (N), at pddot = 0
-        M_lower6_h = -I46*phidd6_h - m46*(-aB6_x_h*t175 - t176*t216)  # inertial moment on lower6 about its pivot (N m), at pddot = 0
+        F_lower6_y_h = -m46*(-t208*t57 - t209*t58 + t216)  # inertial force on lower6 (N), at pddot = 0
+        M_lower6_h = -I46*phidd6_h - m46*(-t164*t190 - 0.5*t216*t58)  # inertial moment on lower6 about its pivot (N m), at pddot = 0
         # Eqs. 40-41
-        F_platform_x_h = -t158*t188  # inertial force on platform (N), at pddot = 0
-        F_platform_y_h = -mN*(-0.5*ca*l0*t188 + g)  # inertial force on platform (N), at pddot = 0
-        M_platform_h = g*t158  # inertial moment on platform about its pivot (N m), at pddot = 0
+        F_platform_x_h = -t122*t182  # inertial force on platform (N), at pddot = 0
+        F_platform_y_h = -mN*(-0.5*ca*l0*t182 + g)  # inertial force on platform (N), at pddot = 0
+        M_platform_h = g*t122  # inertial moment on platform about its pivot (N m), at pddot = 0
         # Eq. 43
-        Q_x_h = F_link1_y_h*sb1*t47 + F_link2_y_h*sb2*t51 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_lower4_x_h - F_lower5_x_h - F_lower6_x_h - F_platform_x_h + F_slider1_y_h*sb1*t47 + F_slider2_y_h*sb2*t51 + F_upper1_y_h*t116 + F_upper2_y_h*t117 + F_upper3_y_h*t118 + F_upper4_y_h*t119 + F_upper5_y_h*t120 + F_upper6_y_h*t121 - M_link1_h*t48 - M_link2_h*t52 - M_lower1_h*t122 - M_lower2_h*t123 - M_lower3_h*t124 - M_lower4_h*t125 - M_lower5_h*t126 - M_lower6_h*t127 - M_upper1_h*t122 - M_upper2_h*t123 - M_upper3_h*t124 - M_upper4_h*t125 - M_upper5_h*t126 - M_upper6_h*t127  # generalized force on x (N), at pddot = 0
-        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_lower4_y_h - F_lower5_y_h - F_lower6_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t128 - F_upper2_y_h*t129 - F_upper3_y_h*t130 - F_upper4_y_h*t131 - F_upper5_y_h*t132 - F_upper6_y_h*t133 - M_lower1_h*t135 - M_lower2_h*t137 - M_lower3_h*t139 - M_lower4_h*t141 - M_lower5_h*t143 - M_lower6_h*t145 - M_upper1_h*t135 - M_upper2_h*t137 - M_upper3_h*t139 - M_upper4_h*t141 - M_upper5_h*t143 - M_upper6_h*t145  # generalized force on y (N), at pddot = 0
-        Q_alpha_h = F_lower1_x_h*t5 - F_lower1_y_h*t2 + F_lower2_x_h*t11 - F_lower2_y_h*t8 + F_lower3_x_h*t17 - F_lower3_y_h*t14 + F_lower4_x_h*t23 - F_lower4_y_h*t20 + F_lower5_x_h*t29 - F_lower5_y_h*t26 + F_lower6_x_h*t35 - F_lower6_y_h*t32 - M_lower1_h*t146 - M_lower2_h*t147 - M_lower3_h*t148 - M_lower4_h*t149 - M_lower5_h*t150 - M_lower6_h*t151 - M_platform_h - M_upper1_h*t146 - M_upper2_h*t147 - M_upper3_h*t148 - M_upper4_h*t149 - M_upper5_h*t150 - M_upper6_h*t151  # generalized force on alpha (N m), at pddot = 0
+        t217 = M_lower1_h + M_upper1_h
+        t218 = t217*t5
+        t219 = M_lower2_h + M_upper2_h
+        t220 = t219*t6
+        t221 = M_lower3_h + M_upper3_h
+        t222 = t221*t7
+        t223 = M_lower4_h + M_upper4_h
+        t224 = t223*t8
+        t225 = M_lower5_h + M_upper5_h
+        t226 = t225*t9
+        t227 = M_lower6_h + M_upper6_h
+        t228 = t10*t227
+        Q_x_h = F_link1_y_h*sb1*t11 + F_link2_y_h*sb2*t15 - F_lower1_x_h - F_lower2_x_h - F_lower3_x_h - F_lower4_x_h - F_lower5_x_h - F_lower6_x_h - F_platform_x_h + F_slider1_y_h*sb1*t11 + F_slider2_y_h*sb2*t15 + F_upper1_y_h*t62 + F_upper2_y_h*t63 + F_upper3_y_h*t64 + F_upper4_y_h*t65 + F_upper5_y_h*t66 + F_upper6_y_h*t67 - M_link1_h*t12 - M_link2_h*t16 - t218*t68 - t220*t70 - t222*t72 - t224*t74 - t226*t76 - t228*t78  # generalized force on x (N), at pddot = 0
+        Q_y_h = -F_link1_y_h - F_link2_y_h - F_lower1_y_h - F_lower2_y_h - F_lower3_y_h - F_lower4_y_h - F_lower5_y_h - F_lower6_y_h - F_platform_y_h - F_slider1_y_h - F_slider2_y_h - F_upper1_y_h*t80 - F_upper2_y_h*t81 - F_upper3_y_h*t82 - F_upper4_y_h*t83 - F_upper5_y_h*t84 - F_upper6_y_h*t85 - t135*t217 - t136*t219 - t137*t221 - t138*t223 - t139*t225 - t140*t227  # generalized force on y (N), at pddot = 0
+        Q_alpha_h = F_lower1_x_h*rB1_y - F_lower1_y_h*rB1_x + F_lower2_x_h*rB2_y - F_lower2_y_h*rB2_x + F_lower3_x_h*rB3_y - F_lower3_y_h*rB3_x + F_lower4_x_h*rB4_y - F_lower4_y_h*rB4_x + F_lower5_x_h*rB5_y - F_lower5_y_h*rB5_x + F_lower6_x_h*rB6_y - F_lower6_y_h*rB6_x - M_platform_h - t100*t222 - t101*t224 - t102*t226 - t103*t228 - t218*t98 - t220*t99  # generalized force on alpha (N m), at pddot = 0
         # Eq. 15
-        J_q1_x = t50  # dq1/dx (m/m)
-        J_q2_x = t54  # dq2/dx (m/m)
-        J_l1_x = -cphi1*t116 + sphi1  # dl1/dx (m/m)
-        J_l1_y = cphi1*t134  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        J_l2_x = -cphi2*t117 + sphi2  # dl2/dx (m/m)
-        J_l2_y = cphi2*t136  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        J_l3_x = -cphi3*t118 + sphi3  # dl3/dx (m/m)
-        J_l3_y = cphi3*t138  # dl3/dy (m/m)
-        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        J_l4_x = -cphi4*t119 + sphi4  # dl4/dx (m/m)
-        J_l4_y = cphi4*t140  # dl4/dy (m/m)
-        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        J_l5_x = -cphi5*t120 + sphi5  # dl5/dx (m/m)
-        J_l5_y = cphi5*t142  # dl5/dy (m/m)
-        J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
-        J_l6_x = -cphi6*t121 + sphi6  # dl6/dx (m/m)
-        J_l6_y = cphi6*t144  # dl6/dy (m/m)
-        J_l6_a = -cphi6*t32 - sphi6*t35  # dl6/dalpha (m/rad)
+        J_q1_x = t14  # dq1/dx (m/m)
+        J_q2_x = t18  # dq2/dx (m/m)
+        J_l1_x = -cphi1*t62 + sphi1  # dl1/dx (m/m)
+        J_l1_y = cphi1*t86  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        J_l2_x = -cphi2*t63 + sphi2  # dl2/dx (m/m)
+        J_l2_y = cphi2*t88  # dl2/dy (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        J_l3_x = -cphi3*t64 + sphi3  # dl3/dx (m/m)
+        J_l3_y = cphi3*t90  # dl3/dy (m/m)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
+        J_l4_x = -cphi4*t65 + sphi4  # dl4/dx (m/m)
+        J_l4_y = cphi4*t92  # dl4/dy (m/m)
+        J_l4_a = -cphi4*rB4_x - rB4_y*sphi4  # dl4/dalpha (m/rad)
+        J_l5_x = -cphi5*t66 + sphi5  # dl5/dx (m/m)
+        J_l5_y = cphi5*t94  # dl5/dy (m/m)
+        J_l5_a = -cphi5*rB5_x - rB5_y*sphi5  # dl5/dalpha (m/rad)
+        J_l6_x = -cphi6*t67 + sphi6  # dl6/dx (m/m)
+        J_l6_y = cphi6*t96  # dl6/dy (m/m)
+        J_l6_a = -cphi6*rB6_x - rB6_y*sphi6  # dl6/dalpha (m/rad)
         # Eqs. 43, 50 for pddot
-        t217 = tau3*w3
-        t218 = tau4*w4
-        t219 = tau5*w5
-        t220 = tau6*w6
-        t221 = tau7*w7
-        t222 = tau8*w8
-        t223 = tau1*w1
-        t224 = tau2*w2
-        Qa_x = J_l1_x*t217 + J_l2_x*t218 + J_l3_x*t219 + J_l4_x*t220 + J_l5_x*t221 + J_l6_x*t222 + J_q1_x*t223 + J_q2_x*t224  # generalized force of the actuators on x, J^T W tau (N)
-        Qa_y = J_l1_y*t217 + J_l2_y*t218 + J_l3_y*t219 + J_l4_y*t220 + J_l5_y*t221 + J_l6_y*t222 + t223 + t224  # generalized force of the actuators on y, J^T W tau (N)
-        Qa_alpha = J_l1_a*t217 + J_l2_a*t218 + J_l3_a*t219 + J_l4_a*t220 + J_l5_a*t221 + J_l6_a*t222  # generalized force of the actuators on alpha, J^T W tau (N m)
+        t229 = tau3*w3
+        t230 = tau4*w4
+        t231 = tau5*w5
+        t232 = tau6*w6
+        t233 = tau7*w7
+        t234 = tau8*w8
+        t235 = tau1*w1
+        t236 = tau2*w2
+        Qa_x = J_l1_x*t229 + J_l2_x*t230 + J_l3_x*t231 + J_l4_x*t232 + J_l5_x*t233 + J_l6_x*t234 + J_q1_x*t235 + J_q2_x*t236  # generalized force of the actuators on x, J^T W tau (N)
+        Qa_y = J_l1_y*t229 + J_l2_y*t230 + J_l3_y*t231 + J_l4_y*t232 + J_l5_y*t233 + J_l6_y*t234 + t235 + t236  # generalized force of the actuators on y, J^T W tau (N)
+        Qa_alpha = J_l1_a*t229 + J_l2_a*t230 + J_l3_a*t231 + J_l4_a*t232 + J_l5_a*t233 + J_l6_a*t234  # generalized force of the actuators on alpha, J^T W tau (N m)
         rhs_x = Fx - Q_x_h + Qa_x  # J^T W tau + Q_ext - C - G on x (N)
         rhs_y = Fy - Q_y_h + Qa_y  # J^T W tau + Q_ext - C - G on y (N)
         rhs_alpha = Mz - Q_alpha_h + Qa_alpha  # J^T W tau + Q_ext - C - G on alpha (N m)
-        t225 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
-        t226 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
-        t227 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
-        detM = Q_x_m0*t225 + Q_x_m1*t226 + Q_x_m2*t227  # det(M)
+        t237 = -Q_alpha_m1*Q_y_m2 + Q_alpha_m2*Q_y_m1
+        t238 = Q_alpha_m0*Q_y_m2 - Q_alpha_m2*Q_y_m0
+        t239 = -Q_alpha_m0*Q_y_m1 + Q_alpha_m1*Q_y_m0
+        detM = Q_x_m0*t237 + Q_x_m1*t238 + Q_x_m2*t239  # det(M)
         inv_detM = 1.0/detM  # 1 / det(M)
-        Minv00 = inv_detM*t225  # M^-1, entry (0, 0)
+        Minv00 = inv_detM*t237  # M^-1, entry (0, 0)
         Minv01 = inv_detM*(Q_alpha_m1*Q_x_m2 - Q_alpha_m2*Q_x_m1)  # M^-1, entry (0, 1)
         Minv02 = inv_detM*(Q_x_m1*Q_y_m2 - Q_x_m2*Q_y_m1)  # M^-1, entry (0, 2)
-        Minv10 = inv_detM*t226  # M^-1, entry (1, 0)
+        Minv10 = inv_detM*t238  # M^-1, entry (1, 0)
         Minv11 = inv_detM*(-Q_alpha_m0*Q_x_m2 + Q_alpha_m2*Q_x_m0)  # M^-1, entry (1, 1)
         Minv12 = inv_detM*(-Q_x_m0*Q_y_m2 + Q_x_m2*Q_y_m0)  # M^-1, entry (1, 2)
-        Minv20 = inv_detM*t227  # M^-1, entry (2, 0)
+        Minv20 = inv_detM*t239  # M^-1, entry (2, 0)
         Minv21 = inv_detM*(Q_alpha_m0*Q_x_m1 - Q_alpha_m1*Q_x_m0)  # M^-1, entry (2, 1)
         Minv22 = inv_detM*(Q_x_m0*Q_y_m1 - Q_x_m1*Q_y_m0)  # M^-1, entry (2, 2)
         xdd_fd = Minv00*rhs_x + Minv01*rhs_y + Minv02*rhs_alpha  # acceleration xdd from the forces (m/s^2)

@@ -173,160 +173,136 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         # Eq. 1
         ca = _cos(alpha)  # cos(alpha)
         sa = _sin(alpha)  # sin(alpha)
-        t0 = b1x*ca
-        t1 = b1y*sa
-        t2 = t0 - t1
-        B1_x = t2 + x  # position of strut 1's platform joint B_1 (m)
-        t3 = b1x*sa
-        t4 = b1y*ca
-        t5 = t3 + t4
-        B1_y = t5 + y  # position of strut 1's platform joint B_1 (m)
-        t6 = b2x*ca
-        t7 = b2y*sa
-        t8 = t6 - t7
-        B2_x = t8 + x  # position of strut 2's platform joint B_2 (m)
-        t9 = b2x*sa
-        t10 = b2y*ca
-        t11 = t10 + t9
-        B2_y = t11 + y  # position of strut 2's platform joint B_2 (m)
-        t12 = b3x*ca
-        t13 = b3y*sa
-        t14 = t12 - t13
-        B3_x = t14 + x  # position of strut 3's platform joint B_3 (m)
-        t15 = b3x*sa
-        t16 = b3y*ca
-        t17 = t15 + t16
-        B3_y = t17 + y  # position of strut 3's platform joint B_3 (m)
-        t18 = b4x*ca
-        t19 = b4y*sa
-        t20 = t18 - t19
-        B4_x = t20 + x  # position of strut 4's platform joint B_4 (m)
-        t21 = b4x*sa
-        t22 = b4y*ca
-        t23 = t21 + t22
-        B4_y = t23 + y  # position of strut 4's platform joint B_4 (m)
-        t24 = b5x*ca
-        t25 = b5y*sa
-        t26 = t24 - t25
-        B5_x = t26 + x  # position of strut 5's platform joint B_5 (m)
-        t27 = b5x*sa
-        t28 = b5y*ca
-        t29 = t27 + t28
-        B5_y = t29 + y  # position of strut 5's platform joint B_5 (m)
-        t30 = b6x*ca
-        t31 = b6y*sa
-        t32 = t30 - t31
-        B6_x = t32 + x  # position of strut 6's platform joint B_6 (m)
-        t33 = b6x*sa
-        t34 = b6y*ca
-        t35 = t33 + t34
-        B6_y = t35 + y  # position of strut 6's platform joint B_6 (m)
+        rB1_x = b1x*ca - b1y*sa  # R b_1: B_1 - A in the base frame (m)
+        rB1_y = b1x*sa + b1y*ca  # R b_1: B_1 - A in the base frame (m)
+        B1_x = rB1_x + x  # position of strut 1's platform joint B_1 (m)
+        B1_y = rB1_y + y  # position of strut 1's platform joint B_1 (m)
+        rB2_x = b2x*ca - b2y*sa  # R b_2: B_2 - A in the base frame (m)
+        rB2_y = b2x*sa + b2y*ca  # R b_2: B_2 - A in the base frame (m)
+        B2_x = rB2_x + x  # position of strut 2's platform joint B_2 (m)
+        B2_y = rB2_y + y  # position of strut 2's platform joint B_2 (m)
+        rB3_x = b3x*ca - b3y*sa  # R b_3: B_3 - A in the base frame (m)
+        rB3_y = b3x*sa + b3y*ca  # R b_3: B_3 - A in the base frame (m)
+        B3_x = rB3_x + x  # position of strut 3's platform joint B_3 (m)
+        B3_y = rB3_y + y  # position of strut 3's platform joint B_3 (m)
+        rB4_x = b4x*ca - b4y*sa  # R b_4: B_4 - A in the base frame (m)
+        rB4_y = b4x*sa + b4y*ca  # R b_4: B_4 - A in the base frame (m)
+        B4_x = rB4_x + x  # position of strut 4's platform joint B_4 (m)
+        B4_y = rB4_y + y  # position of strut 4's platform joint B_4 (m)
+        rB5_x = b5x*ca - b5y*sa  # R b_5: B_5 - A in the base frame (m)
+        rB5_y = b5x*sa + b5y*ca  # R b_5: B_5 - A in the base frame (m)
+        B5_x = rB5_x + x  # position of strut 5's platform joint B_5 (m)
+        B5_y = rB5_y + y  # position of strut 5's platform joint B_5 (m)
+        rB6_x = b6x*ca - b6y*sa  # R b_6: B_6 - A in the base frame (m)
+        rB6_y = b6x*sa + b6y*ca  # R b_6: B_6 - A in the base frame (m)
+        B6_x = rB6_x + x  # position of strut 6's platform joint B_6 (m)
+        B6_y = rB6_y + y  # position of strut 6's platform joint B_6 (m)
         # Eq. 2
-        t36 = 1.0/L1
-        t37 = (0.5)*d
-        sb1 = t36*(t37 + x)  # sin(beta_1)
+        t0 = 1.0/L1
+        t1 = (0.5)*d
+        sb1 = t0*(t1 + x)  # sin(beta_1)
         cb1 = math.sqrt(1.0 - (sb1*sb1))  # cos(beta_1) > 0
         # Eq. 4
-        t38 = L1*cb1
-        q1 = t38 + y  # slider 1 position (m)
+        t2 = L1*cb1
+        q1 = t2 + y  # slider 1 position (m)
         # Eq. 2
-        t39 = 1.0/L2
-        sb2 = t39*(-t37 + x)  # sin(beta_2)
+        t3 = 1.0/L2
+        sb2 = t3*(-t1 + x)  # sin(beta_2)
         cb2 = math.sqrt(1.0 - (sb2*sb2))  # cos(beta_2) > 0
         # Eq. 5
-        t40 = L2*cb2
-        q2 = t40 + y  # slider 2 position (m)
+        t4 = L2*cb2
+        q2 = t4 + y  # slider 2 position (m)
         # Eq. 3
-        E1_x = a1x - on11*t37 + on12*t37  # upper joint E_1 of strut 1 (m)
+        E1_x = a1x - on11*t1 + on12*t1  # upper joint E_1 of strut 1 (m)
         E1_y = a1y + on11*q1 + on12*q2  # upper joint E_1 of strut 1 (m)
-        E2_x = a2x - on21*t37 + on22*t37  # upper joint E_2 of strut 2 (m)
+        E2_x = a2x - on21*t1 + on22*t1  # upper joint E_2 of strut 2 (m)
         E2_y = a2y + on21*q1 + on22*q2  # upper joint E_2 of strut 2 (m)
-        E3_x = a3x - on31*t37 + on32*t37  # upper joint E_3 of strut 3 (m)
+        E3_x = a3x - on31*t1 + on32*t1  # upper joint E_3 of strut 3 (m)
         E3_y = a3y + on31*q1 + on32*q2  # upper joint E_3 of strut 3 (m)
-        E4_x = a4x - on41*t37 + on42*t37  # upper joint E_4 of strut 4 (m)
+        E4_x = a4x - on41*t1 + on42*t1  # upper joint E_4 of strut 4 (m)
         E4_y = a4y + on41*q1 + on42*q2  # upper joint E_4 of strut 4 (m)
-        E5_x = a5x - on51*t37 + on52*t37  # upper joint E_5 of strut 5 (m)
+        E5_x = a5x - on51*t1 + on52*t1  # upper joint E_5 of strut 5 (m)
         E5_y = a5y + on51*q1 + on52*q2  # upper joint E_5 of strut 5 (m)
-        E6_x = a6x - on61*t37 + on62*t37  # upper joint E_6 of strut 6 (m)
+        E6_x = a6x - on61*t1 + on62*t1  # upper joint E_6 of strut 6 (m)
         E6_y = a6y + on61*q1 + on62*q2  # upper joint E_6 of strut 6 (m)
         BE1_x = -B1_x + E1_x  # E_1 - B1 (m)
         BE1_y = -B1_y + E1_y  # E_1 - B1 (m)
         # Eqs. 6-8
         l1 = math.sqrt((BE1_x*BE1_x) + (BE1_y*BE1_y))  # strut 1 length (m)
         # Eq. 3
-        t41 = 1.0/l1
-        sphi1 = -BE1_x*t41  # sin(phi_1)
-        cphi1 = BE1_y*t41  # cos(phi_1)
+        t5 = 1.0/l1
+        sphi1 = -BE1_x*t5  # sin(phi_1)
+        cphi1 = BE1_y*t5  # cos(phi_1)
         BE2_x = -B2_x + E2_x  # E_2 - B2 (m)
         BE2_y = -B2_y + E2_y  # E_2 - B2 (m)
         # Eqs. 6-8
         l2 = math.sqrt((BE2_x*BE2_x) + (BE2_y*BE2_y))  # strut 2 length (m)
         # Eq. 3
-        t42 = 1.0/l2
-        sphi2 = -BE2_x*t42  # sin(phi_2)
-        cphi2 = BE2_y*t42  # cos(phi_2)
+        t6 = 1.0/l2
+        sphi2 = -BE2_x*t6  # sin(phi_2)
+        cphi2 = BE2_y*t6  # cos(phi_2)
         BE3_x = -B3_x + E3_x  # E_3 - B3 (m)
         BE3_y = -B3_y + E3_y  # E_3 - B3 (m)
         # Eqs. 6-8
         l3 = math.sqrt((BE3_x*BE3_x) + (BE3_y*BE3_y))  # strut 3 length (m)
         # Eq. 3
-        t43 = 1.0/l3
-        sphi3 = -BE3_x*t43  # sin(phi_3)
-        cphi3 = BE3_y*t43  # cos(phi_3)
+        t7 = 1.0/l3
+        sphi3 = -BE3_x*t7  # sin(phi_3)
+        cphi3 = BE3_y*t7  # cos(phi_3)
         BE4_x = -B4_x + E4_x  # E_4 - B4 (m)
         BE4_y = -B4_y + E4_y  # E_4 - B4 (m)
         # Eqs. 6-8
         l4 = math.sqrt((BE4_x*BE4_x) + (BE4_y*BE4_y))  # strut 4 length (m)
         # Eq. 3
-        t44 = 1.0/l4
-        sphi4 = -BE4_x*t44  # sin(phi_4)
-        cphi4 = BE4_y*t44  # cos(phi_4)
+        t8 = 1.0/l4
+        sphi4 = -BE4_x*t8  # sin(phi_4)
+        cphi4 = BE4_y*t8  # cos(phi_4)
         BE5_x = -B5_x + E5_x  # E_5 - B5 (m)
         BE5_y = -B5_y + E5_y  # E_5 - B5 (m)
         # Eqs. 6-8
         l5 = math.sqrt((BE5_x*BE5_x) + (BE5_y*BE5_y))  # strut 5 length (m)
         # Eq. 3
-        t45 = 1.0/l5
-        sphi5 = -BE5_x*t45  # sin(phi_5)
-        cphi5 = BE5_y*t45  # cos(phi_5)
+        t9 = 1.0/l5
+        sphi5 = -BE5_x*t9  # sin(phi_5)
+        cphi5 = BE5_y*t9  # cos(phi_5)
         BE6_x = -B6_x + E6_x  # E_6 - B6 (m)
         BE6_y = -B6_y + E6_y  # E_6 - B6 (m)
         # Eqs. 6-8
         l6 = math.sqrt((BE6_x*BE6_x) + (BE6_y*BE6_y))  # strut 6 length (m)
         # Eq. 3
-        t46 = 1.0/l6
-        sphi6 = -BE6_x*t46  # sin(phi_6)
-        cphi6 = BE6_y*t46  # cos(phi_6)
+        t10 = 1.0/l6
+        sphi6 = -BE6_x*t10  # sin(phi_6)
+        cphi6 = BE6_y*t10  # cos(phi_6)
         # Eq. 9
-        t47 = -xd
-        vB1_x = -alphad*t3 - alphad*t4 - t47  # velocity of B1 (m/s)
-        vB1_y = alphad*t0 - alphad*t1 + yd  # velocity of B1 (m/s)
-        vB2_x = -alphad*t10 - alphad*t9 - t47  # velocity of B2 (m/s)
-        vB2_y = alphad*t6 - alphad*t7 + yd  # velocity of B2 (m/s)
-        vB3_x = -alphad*t15 - alphad*t16 - t47  # velocity of B3 (m/s)
-        vB3_y = alphad*t12 - alphad*t13 + yd  # velocity of B3 (m/s)
-        vB4_x = -alphad*t21 - alphad*t22 - t47  # velocity of B4 (m/s)
-        vB4_y = alphad*t18 - alphad*t19 + yd  # velocity of B4 (m/s)
-        vB5_x = -alphad*t27 - alphad*t28 - t47  # velocity of B5 (m/s)
-        vB5_y = alphad*t24 - alphad*t25 + yd  # velocity of B5 (m/s)
-        vB6_x = -alphad*t33 - alphad*t34 - t47  # velocity of B6 (m/s)
-        vB6_y = alphad*t30 - alphad*t31 + yd  # velocity of B6 (m/s)
+        t11 = -xd
+        vB1_x = -alphad*rB1_y - t11  # velocity of B1 (m/s)
+        vB1_y = alphad*rB1_x + yd  # velocity of B1 (m/s)
+        vB2_x = -alphad*rB2_y - t11  # velocity of B2 (m/s)
+        vB2_y = alphad*rB2_x + yd  # velocity of B2 (m/s)
+        vB3_x = -alphad*rB3_y - t11  # velocity of B3 (m/s)
+        vB3_y = alphad*rB3_x + yd  # velocity of B3 (m/s)
+        vB4_x = -alphad*rB4_y - t11  # velocity of B4 (m/s)
+        vB4_y = alphad*rB4_x + yd  # velocity of B4 (m/s)
+        vB5_x = -alphad*rB5_y - t11  # velocity of B5 (m/s)
+        vB5_y = alphad*rB5_x + yd  # velocity of B5 (m/s)
+        vB6_x = -alphad*rB6_y - t11  # velocity of B6 (m/s)
+        vB6_y = alphad*rB6_x + yd  # velocity of B6 (m/s)
         # Eq. 10
-        t48 = 1.0/cb1
-        t49 = sb1*xd
-        t50 = cb1*yd - t49
-        qd1 = t48*t50  # slider 1 rate (m/s)
+        t12 = 1.0/cb1
+        t13 = sb1*xd
+        t14 = cb1*yd - t13
+        qd1 = t12*t14  # slider 1 rate (m/s)
         # Eq. 11
-        t51 = t36*t48
-        bd1 = t51*xd  # d beta_1/dt (rad/s)
+        t15 = t0*t12
+        bd1 = t15*xd  # d beta_1/dt (rad/s)
         # Eq. 10
-        t52 = 1.0/cb2
-        t53 = sb2*xd
-        t54 = cb2*yd - t53
-        qd2 = t52*t54  # slider 2 rate (m/s)
+        t16 = 1.0/cb2
+        t17 = sb2*xd
+        t18 = cb2*yd - t17
+        qd2 = t16*t18  # slider 2 rate (m/s)
         # Eq. 11
-        t55 = t39*t52
-        bd2 = t55*xd  # d beta_2/dt (rad/s)
+        t19 = t16*t3
+        bd2 = t19*xd  # d beta_2/dt (rad/s)
         # Eq. 9
         vE1_y = on11*qd1 + on12*qd2  # rate of E_1 (m/s)
         vE2_y = on21*qd1 + on22*qd2  # rate of E_2 (m/s)
@@ -335,336 +311,265 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         vE5_y = on51*qd1 + on52*qd2  # rate of E_5 (m/s)
         vE6_y = on61*qd1 + on62*qd2  # rate of E_6 (m/s)
         # Eq. 12
-        t56 = sphi1*vB1_x
-        ld1 = -cphi1*vB1_y + cphi1*vE1_y + t56  # strut 1 stretch rate (m/s)
+        ld1 = -cphi1*vB1_y + cphi1*vE1_y + sphi1*vB1_x  # strut 1 stretch rate (m/s)
         # Eq. 13
-        t57 = cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y
-        phid1 = t41*t57  # d phi_1/dt (rad/s)
+        phid1 = t5*(cphi1*vB1_x + sphi1*vB1_y - sphi1*vE1_y)  # d phi_1/dt (rad/s)
         # Eq. 12
-        t58 = sphi2*vB2_x
-        ld2 = -cphi2*vB2_y + cphi2*vE2_y + t58  # strut 2 stretch rate (m/s)
+        ld2 = -cphi2*vB2_y + cphi2*vE2_y + sphi2*vB2_x  # strut 2 stretch rate (m/s)
         # Eq. 13
-        t59 = cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y
-        phid2 = t42*t59  # d phi_2/dt (rad/s)
+        phid2 = t6*(cphi2*vB2_x + sphi2*vB2_y - sphi2*vE2_y)  # d phi_2/dt (rad/s)
         # Eq. 12
-        t60 = sphi3*vB3_x
-        ld3 = -cphi3*vB3_y + cphi3*vE3_y + t60  # strut 3 stretch rate (m/s)
+        ld3 = -cphi3*vB3_y + cphi3*vE3_y + sphi3*vB3_x  # strut 3 stretch rate (m/s)
         # Eq. 13
-        t61 = cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y
-        phid3 = t43*t61  # d phi_3/dt (rad/s)
+        phid3 = t7*(cphi3*vB3_x + sphi3*vB3_y - sphi3*vE3_y)  # d phi_3/dt (rad/s)
         # Eq. 12
-        t62 = sphi4*vB4_x
-        ld4 = -cphi4*vB4_y + cphi4*vE4_y + t62  # strut 4 stretch rate (m/s)
+        ld4 = -cphi4*vB4_y + cphi4*vE4_y + sphi4*vB4_x  # strut 4 stretch rate (m/s)
         # Eq. 13
-        t63 = cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y
-        phid4 = t44*t63  # d phi_4/dt (rad/s)
+        phid4 = t8*(cphi4*vB4_x + sphi4*vB4_y - sphi4*vE4_y)  # d phi_4/dt (rad/s)
         # Eq. 12
-        t64 = sphi5*vB5_x
-        ld5 = -cphi5*vB5_y + cphi5*vE5_y + t64  # strut 5 stretch rate (m/s)
+        ld5 = -cphi5*vB5_y + cphi5*vE5_y + sphi5*vB5_x  # strut 5 stretch rate (m/s)
         # Eq. 13
-        t65 = cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y
-        phid5 = t45*t65  # d phi_5/dt (rad/s)
+        phid5 = t9*(cphi5*vB5_x + sphi5*vB5_y - sphi5*vE5_y)  # d phi_5/dt (rad/s)
         # Eq. 12
-        t66 = sphi6*vB6_x
-        ld6 = -cphi6*vB6_y + cphi6*vE6_y + t66  # strut 6 stretch rate (m/s)
+        ld6 = -cphi6*vB6_y + cphi6*vE6_y + sphi6*vB6_x  # strut 6 stretch rate (m/s)
         # Eq. 13
-        t67 = cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y
-        phid6 = t46*t67  # d phi_6/dt (rad/s)
+        phid6 = t10*(cphi6*vB6_x + sphi6*vB6_y - sphi6*vE6_y)  # d phi_6/dt (rad/s)
         # Eq. 15
-        t68 = sb1*t48
-        J_q1_x = -t68  # dq1/dx (m/m)
-        t69 = sb2*t52
-        J_q2_x = -t69  # dq2/dx (m/m)
-        t70 = on11*t68 + on12*t69
-        J_l1_x = -cphi1*t70 + sphi1  # dl1/dx (m/m)
-        t71 = on11 + on12
-        t72 = t71 - 1.0
-        J_l1_y = cphi1*t72  # dl1/dy (m/m)
-        J_l1_a = -cphi1*t2 - sphi1*t5  # dl1/dalpha (m/rad)
-        t73 = on21*t68 + on22*t69
-        J_l2_x = -cphi2*t73 + sphi2  # dl2/dx (m/m)
-        t74 = on21 + on22
-        t75 = t74 - 1.0
-        J_l2_y = cphi2*t75  # dl2/dy (m/m)
-        J_l2_a = -cphi2*t8 - sphi2*t11  # dl2/dalpha (m/rad)
-        t76 = on31*t68 + on32*t69
-        J_l3_x = -cphi3*t76 + sphi3  # dl3/dx (m/m)
-        t77 = on31 + on32
-        t78 = t77 - 1.0
-        J_l3_y = cphi3*t78  # dl3/dy (m/m)
-        J_l3_a = -cphi3*t14 - sphi3*t17  # dl3/dalpha (m/rad)
-        t79 = on41*t68 + on42*t69
-        J_l4_x = -cphi4*t79 + sphi4  # dl4/dx (m/m)
-        t80 = on41 + on42
-        t81 = t80 - 1.0
-        J_l4_y = cphi4*t81  # dl4/dy (m/m)
-        J_l4_a = -cphi4*t20 - sphi4*t23  # dl4/dalpha (m/rad)
-        t82 = on51*t68 + on52*t69
-        J_l5_x = -cphi5*t82 + sphi5  # dl5/dx (m/m)
-        t83 = on51 + on52
-        t84 = t83 - 1.0
-        J_l5_y = cphi5*t84  # dl5/dy (m/m)
-        J_l5_a = -cphi5*t26 - sphi5*t29  # dl5/dalpha (m/rad)
-        t85 = on61*t68 + on62*t69
-        J_l6_x = -cphi6*t85 + sphi6  # dl6/dx (m/m)
-        t86 = on61 + on62
-        t87 = t86 - 1.0
-        J_l6_y = cphi6*t87  # dl6/dy (m/m)
-        J_l6_a = -cphi6*t32 - sphi6*t35  # dl6/dalpha (m/rad)
+        t20 = sb1*t12
+        J_q1_x = -t20  # dq1/dx (m/m)
+        t21 = sb2*t16
+        J_q2_x = -t21  # dq2/dx (m/m)
+        t22 = on11*t20 + on12*t21
+        J_l1_x = -cphi1*t22 + sphi1  # dl1/dx (m/m)
+        t23 = on11 + on12
+        t24 = t23 - 1.0
+        J_l1_y = cphi1*t24  # dl1/dy (m/m)
+        J_l1_a = -cphi1*rB1_x - rB1_y*sphi1  # dl1/dalpha (m/rad)
+        t25 = on21*t20 + on22*t21
+        J_l2_x = -cphi2*t25 + sphi2  # dl2/dx (m/m)
+        t26 = on21 + on22
+        t27 = t26 - 1.0
+        J_l2_y = cphi2*t27  # dl2/dy (m/m)
+        J_l2_a = -cphi2*rB2_x - rB2_y*sphi2  # dl2/dalpha (m/rad)
+        t28 = on31*t20 + on32*t21
+        J_l3_x = -cphi3*t28 + sphi3  # dl3/dx (m/m)
+        t29 = on31 + on32
+        t30 = t29 - 1.0
+        J_l3_y = cphi3*t30  # dl3/dy (m/m)
+        J_l3_a = -cphi3*rB3_x - rB3_y*sphi3  # dl3/dalpha (m/rad)
+        t31 = on41*t20 + on42*t21
+        J_l4_x = -cphi4*t31 + sphi4  # dl4/dx (m/m)
+        t32 = on41 + on42
+        t33 = t32 - 1.0
+        J_l4_y = cphi4*t33  # dl4/dy (m/m)
+        J_l4_a = -cphi4*rB4_x - rB4_y*sphi4  # dl4/dalpha (m/rad)
+        t34 = on51*t20 + on52*t21
+        J_l5_x = -cphi5*t34 + sphi5  # dl5/dx (m/m)
+        t35 = on51 + on52
+        t36 = t35 - 1.0
+        J_l5_y = cphi5*t36  # dl5/dy (m/m)
+        J_l5_a = -cphi5*rB5_x - rB5_y*sphi5  # dl5/dalpha (m/rad)
+        t37 = on61*t20 + on62*t21
+        J_l6_x = -cphi6*t37 + sphi6  # dl6/dx (m/m)
+        t38 = on61 + on62
+        t39 = t38 - 1.0
+        J_l6_y = cphi6*t39  # dl6/dy (m/m)
+        J_l6_a = -cphi6*rB6_x - rB6_y*sphi6  # dl6/dalpha (m/rad)
         # Eq. 26
-        t88 = (alphad*alphad)
-        aB1_x = -alphadd*t5 - t0*t88 + t1*t88 + xdd  # acceleration of B1 (m/s^2)
-        t89 = -ydd
-        aB1_y = alphadd*t2 - t3*t88 - t4*t88 - t89  # acceleration of B1 (m/s^2)
-        aB2_x = -alphadd*t11 - t6*t88 + t7*t88 + xdd  # acceleration of B2 (m/s^2)
-        aB2_y = alphadd*t8 - t10*t88 - t88*t9 - t89  # acceleration of B2 (m/s^2)
-        aB3_x = -alphadd*t17 - t12*t88 + t13*t88 + xdd  # acceleration of B3 (m/s^2)
-        aB3_y = alphadd*t14 - t15*t88 - t16*t88 - t89  # acceleration of B3 (m/s^2)
-        aB4_x = -alphadd*t23 - t18*t88 + t19*t88 + xdd  # acceleration of B4 (m/s^2)
-        aB4_y = alphadd*t20 - t21*t88 - t22*t88 - t89  # acceleration of B4 (m/s^2)
-        aB5_x = -alphadd*t29 - t24*t88 + t25*t88 + xdd  # acceleration of B5 (m/s^2)
-        aB5_y = alphadd*t26 - t27*t88 - t28*t88 - t89  # acceleration of B5 (m/s^2)
-        aB6_x = -alphadd*t35 - t30*t88 + t31*t88 + xdd  # acceleration of B6 (m/s^2)
-        aB6_y = alphadd*t32 - t33*t88 - t34*t88 - t89  # acceleration of B6 (m/s^2)
+        t40 = -xdd
+        t41 = (alphad*alphad)
+        aB1_x = -alphadd*rB1_y - rB1_x*t41 - t40  # acceleration of B1 (m/s^2)
+        aB1_y = alphadd*rB1_x - rB1_y*t41 + ydd  # acceleration of B1 (m/s^2)
+        aB2_x = -alphadd*rB2_y - rB2_x*t41 - t40  # acceleration of B2 (m/s^2)
+        aB2_y = alphadd*rB2_x - rB2_y*t41 + ydd  # acceleration of B2 (m/s^2)
+        aB3_x = -alphadd*rB3_y - rB3_x*t41 - t40  # acceleration of B3 (m/s^2)
+        aB3_y = alphadd*rB3_x - rB3_y*t41 + ydd  # acceleration of B3 (m/s^2)
+        aB4_x = -alphadd*rB4_y - rB4_x*t41 - t40  # acceleration of B4 (m/s^2)
+        aB4_y = alphadd*rB4_x - rB4_y*t41 + ydd  # acceleration of B4 (m/s^2)
+        aB5_x = -alphadd*rB5_y - rB5_x*t41 - t40  # acceleration of B5 (m/s^2)
+        aB5_y = alphadd*rB5_x - rB5_y*t41 + ydd  # acceleration of B5 (m/s^2)
+        aB6_x = -alphadd*rB6_y - rB6_x*t41 - t40  # acceleration of B6 (m/s^2)
+        aB6_y = alphadd*rB6_x - rB6_y*t41 + ydd  # acceleration of B6 (m/s^2)
         # Eq. 29
-        t90 = 1.0/(cb1*cb1)
-        bdd1 = bd1*t36*t49*t90 + t51*xdd  # d2 beta_1/dt2 (rad/s^2)
+        t42 = 1.0/(cb1*cb1)
+        bdd1 = bd1*t0*t13*t42 + t15*xdd  # d2 beta_1/dt2 (rad/s^2)
         # Eq. 27
-        qdd1 = -bd1*sb1*(t48*yd - t50*t90) - bd1*xd - t68*xdd - t89  # slider 1 acceleration (m/s^2)
+        t43 = -ydd
+        qdd1 = -bd1*sb1*(t12*yd - t14*t42) - bd1*xd - t20*xdd - t43  # slider 1 acceleration (m/s^2)
         # Eq. 29
-        t91 = 1.0/(cb2*cb2)
-        bdd2 = bd2*t39*t53*t91 + t55*xdd  # d2 beta_2/dt2 (rad/s^2)
+        t44 = 1.0/(cb2*cb2)
+        bdd2 = bd2*t17*t3*t44 + t19*xdd  # d2 beta_2/dt2 (rad/s^2)
         # Eq. 27
-        qdd2 = -bd2*sb2*(t52*yd - t54*t91) - bd2*xd - t69*xdd - t89  # slider 2 acceleration (m/s^2)
-        # Eq. 30
-        t92 = cphi1*t41
-        t93 = sphi1*t41
-        t94 = on11*qdd1 + on12*qdd2
-        phidd1 = aB1_x*t92 + aB1_y*t93 - phid1*t41*t56 + phid1*t92*(vB1_y - vE1_y) - t93*t94 - ld1*t57/(l1*l1)  # d2 phi_1/dt2 (rad/s^2)
-        t95 = cphi2*t42
-        t96 = sphi2*t42
-        t97 = on21*qdd1 + on22*qdd2
-        phidd2 = aB2_x*t95 + aB2_y*t96 - phid2*t42*t58 + phid2*t95*(vB2_y - vE2_y) - t96*t97 - ld2*t59/(l2*l2)  # d2 phi_2/dt2 (rad/s^2)
-        t98 = cphi3*t43
-        t99 = sphi3*t43
-        t100 = on31*qdd1 + on32*qdd2
-        phidd3 = aB3_x*t98 + aB3_y*t99 - phid3*t43*t60 + phid3*t98*(vB3_y - vE3_y) - t100*t99 - ld3*t61/(l3*l3)  # d2 phi_3/dt2 (rad/s^2)
-        t101 = cphi4*t44
-        t102 = sphi4*t44
-        t103 = on41*qdd1 + on42*qdd2
-        phidd4 = aB4_x*t101 + aB4_y*t102 + phid4*t101*(vB4_y - vE4_y) - phid4*t44*t62 - t102*t103 - ld4*t63/(l4*l4)  # d2 phi_4/dt2 (rad/s^2)
-        t104 = cphi5*t45
-        t105 = sphi5*t45
-        t106 = on51*qdd1 + on52*qdd2
-        phidd5 = aB5_x*t104 + aB5_y*t105 + phid5*t104*(vB5_y - vE5_y) - phid5*t45*t64 - t105*t106 - ld5*t65/(l5*l5)  # d2 phi_5/dt2 (rad/s^2)
-        t107 = cphi6*t46
-        t108 = sphi6*t46
-        t109 = on61*qdd1 + on62*qdd2
-        phidd6 = aB6_x*t107 + aB6_y*t108 + phid6*t107*(vB6_y - vE6_y) - phid6*t46*t66 - t108*t109 - ld6*t67/(l6*l6)  # d2 phi_6/dt2 (rad/s^2)
+        qdd2 = -bd2*sb2*(t16*yd - t18*t44) - bd2*xd - t21*xdd - t43  # slider 2 acceleration (m/s^2)
         # Eq. 31
-        aE1_y = t94  # acceleration of E_1 (m/s^2)
-        aE2_y = t97  # acceleration of E_2 (m/s^2)
-        aE3_y = t100  # acceleration of E_3 (m/s^2)
-        aE4_y = t103  # acceleration of E_4 (m/s^2)
-        aE5_y = t106  # acceleration of E_5 (m/s^2)
-        aE6_y = t109  # acceleration of E_6 (m/s^2)
+        aE1_y = on11*qdd1 + on12*qdd2  # acceleration of E_1 (m/s^2)
+        aE2_y = on21*qdd1 + on22*qdd2  # acceleration of E_2 (m/s^2)
+        aE3_y = on31*qdd1 + on32*qdd2  # acceleration of E_3 (m/s^2)
+        aE4_y = on41*qdd1 + on42*qdd2  # acceleration of E_4 (m/s^2)
+        aE5_y = on51*qdd1 + on52*qdd2  # acceleration of E_5 (m/s^2)
+        aE6_y = on61*qdd1 + on62*qdd2  # acceleration of E_6 (m/s^2)
+        # Eq. 30
+        t45 = aB1_x*cphi1
+        phidd1 = t5*(-2.0*ld1*phid1 + sphi1*(aB1_y - aE1_y) + t45)  # d2 phi_1/dt2 (rad/s^2)
+        t46 = aB2_x*cphi2
+        phidd2 = t6*(-2.0*ld2*phid2 + sphi2*(aB2_y - aE2_y) + t46)  # d2 phi_2/dt2 (rad/s^2)
+        t47 = aB3_x*cphi3
+        phidd3 = t7*(-2.0*ld3*phid3 + sphi3*(aB3_y - aE3_y) + t47)  # d2 phi_3/dt2 (rad/s^2)
+        t48 = aB4_x*cphi4
+        phidd4 = t8*(-2.0*ld4*phid4 + sphi4*(aB4_y - aE4_y) + t48)  # d2 phi_4/dt2 (rad/s^2)
+        t49 = aB5_x*cphi5
+        phidd5 = t9*(-2.0*ld5*phid5 + sphi5*(aB5_y - aE5_y) + t49)  # d2 phi_5/dt2 (rad/s^2)
+        t50 = aB6_x*cphi6
+        phidd6 = t10*(-2.0*ld6*phid6 + sphi6*(aB6_y - aE6_y) + t50)  # d2 phi_6/dt2 (rad/s^2)
         # Eqs. 32-33
-        t110 = g + qdd1
-        F_slider1_y = -m11*t110  # inertial force on slider1 (N)
-        t111 = g + qdd2
-        F_slider2_y = -m12*t111  # inertial force on slider2 (N)
+        t51 = g + qdd1
+        F_slider1_y = -m11*t51  # inertial force on slider1 (N)
+        t52 = g + qdd2
+        F_slider2_y = -m12*t52  # inertial force on slider2 (N)
         # Eqs. 34-35
-        t112 = (0.5)*L1*sb1
-        F_link1_y = -m21*((0.5)*(bd1*bd1)*t38 + bdd1*t112 + t110)  # inertial force on link1 (N)
-        M_link1 = -I21*bdd1 - m21*t110*t112  # inertial moment on link1 about its pivot (N m)
-        t113 = (0.5)*L2*sb2
-        F_link2_y = -m22*((0.5)*(bd2*bd2)*t40 + bdd2*t113 + t111)  # inertial force on link2 (N)
-        M_link2 = -I22*bdd2 - m22*t111*t113  # inertial moment on link2 about its pivot (N m)
+        t53 = (0.5)*L1*sb1
+        F_link1_y = -m21*((0.5)*(bd1*bd1)*t2 + bdd1*t53 + t51)  # inertial force on link1 (N)
+        M_link1 = -I21*bdd1 - m21*t51*t53  # inertial moment on link1 about its pivot (N m)
+        t54 = (0.5)*L2*sb2
+        F_link2_y = -m22*((0.5)*(bd2*bd2)*t4 + bdd2*t54 + t52)  # inertial force on link2 (N)
+        M_link2 = -I22*bdd2 - m22*t52*t54  # inertial moment on link2 about its pivot (N m)
         # Eqs. 36-37
-        t114 = aE1_y + g
-        t115 = (0.5)*l11
-        t116 = (phid1*phid1)
-        t117 = cphi1*t116
-        t118 = phidd1*sphi1
-        t119 = t115*t117 + t115*t118
-        F_upper1_y = -m31*(t114 + t119)  # inertial force on upper1 (N)
-        t120 = sphi1*t115
-        M_upper1 = -I31*phidd1 - m31*t114*t120  # inertial moment on upper1 about its pivot (N m)
-        t121 = aE2_y + g
-        t122 = (0.5)*l21
-        t123 = (phid2*phid2)
-        t124 = cphi2*t123
-        t125 = phidd2*sphi2
-        t126 = t122*t124 + t122*t125
-        F_upper2_y = -m32*(t121 + t126)  # inertial force on upper2 (N)
-        t127 = sphi2*t122
-        M_upper2 = -I32*phidd2 - m32*t121*t127  # inertial moment on upper2 about its pivot (N m)
-        t128 = aE3_y + g
-        t129 = (0.5)*l31
-        t130 = (phid3*phid3)
-        t131 = cphi3*t130
-        t132 = phidd3*sphi3
-        t133 = t129*t131 + t129*t132
-        F_upper3_y = -m33*(t128 + t133)  # inertial force on upper3 (N)
-        t134 = sphi3*t129
-        M_upper3 = -I33*phidd3 - m33*t128*t134  # inertial moment on upper3 about its pivot (N m)
-        t135 = aE4_y + g
-        t136 = (0.5)*l41
-        t137 = (phid4*phid4)
-        t138 = cphi4*t137
-        t139 = phidd4*sphi4
-        t140 = t136*t138 + t136*t139
-        F_upper4_y = -m34*(t135 + t140)  # inertial force on upper4 (N)
-        t141 = sphi4*t136
-        M_upper4 = -I34*phidd4 - m34*t135*t141  # inertial moment on upper4 about its pivot (N m)
-        t142 = aE5_y + g
-        t143 = (0.5)*l51
-        t144 = (phid5*phid5)
-        t145 = cphi5*t144
-        t146 = phidd5*sphi5
-        t147 = t143*t145 + t143*t146
-        F_upper5_y = -m35*(t142 + t147)  # inertial force on upper5 (N)
-        t148 = sphi5*t143
-        M_upper5 = -I35*phidd5 - m35*t142*t148  # inertial moment on upper5 about its pivot (N m)
-        t149 = aE6_y + g
-        t150 = (0.5)*l61
-        t151 = (phid6*phid6)
-        t152 = cphi6*t151
-        t153 = phidd6*sphi6
-        t154 = t150*t152 + t150*t153
-        F_upper6_y = -m36*(t149 + t154)  # inertial force on upper6 (N)
-        t155 = sphi6*t150
-        M_upper6 = -I36*phidd6 - m36*t149*t155  # inertial moment on upper6 about its pivot (N m)
+        t55 = (0.5)*(phid1*phid1)
+        t56 = l11*t55
+        t57 = (0.5)*l11
+        t58 = phidd1*sphi1
+        t59 = aE1_y + g
+        F_upper1_y = -m31*(cphi1*t56 + t57*t58 + t59)  # inertial force on upper1 (N)
+        M_upper1 = -I31*phidd1 - m31*sphi1*t57*t59  # inertial moment on upper1 about its pivot (N m)
+        t60 = (0.5)*(phid2*phid2)
+        t61 = l21*t60
+        t62 = (0.5)*l21
+        t63 = phidd2*sphi2
+        t64 = aE2_y + g
+        F_upper2_y = -m32*(cphi2*t61 + t62*t63 + t64)  # inertial force on upper2 (N)
+        M_upper2 = -I32*phidd2 - m32*sphi2*t62*t64  # inertial moment on upper2 about its pivot (N m)
+        t65 = (0.5)*(phid3*phid3)
+        t66 = l31*t65
+        t67 = (0.5)*l31
+        t68 = phidd3*sphi3
+        t69 = aE3_y + g
+        F_upper3_y = -m33*(cphi3*t66 + t67*t68 + t69)  # inertial force on upper3 (N)
+        M_upper3 = -I33*phidd3 - m33*sphi3*t67*t69  # inertial moment on upper3 about its pivot (N m)
+        t70 = (0.5)*(phid4*phid4)
+        t71 = l41*t70
+        t72 = (0.5)*l41
+        t73 = phidd4*sphi4
+        t74 = aE4_y + g
+        F_upper4_y = -m34*(cphi4*t71 + t72*t73 + t74)  # inertial force on upper4 (N)
+        M_upper4 = -I34*phidd4 - m34*sphi4*t72*t74  # inertial moment on upper4 about its pivot (N m)
+        t75 = (0.5)*(phid5*phid5)
+        t76 = l51*t75
+        t77 = (0.5)*l51
+        t78 = phidd5*sphi5
+        t79 = aE5_y + g
+        F_upper5_y = -m35*(cphi5*t76 + t77*t78 + t79)  # inertial force on upper5 (N)
+        M_upper5 = -I35*phidd5 - m35*sphi5*t77*t79  # inertial moment on upper5 about its pivot (N m)
+        t80 = (0.5)*(phid6*phid6)
+        t81 = l61*t80
+        t82 = (0.5)*l61
+        t83 = phidd6*sphi6
+        t84 = aE6_y + g
+        F_upper6_y = -m36*(cphi6*t81 + t82*t83 + t84)  # inertial force on upper6 (N)
+        M_upper6 = -I36*phidd6 - m36*sphi6*t82*t84  # inertial moment on upper6 about its pivot (N m)
         # Eqs. 38-39
-        t156 = (0.5)*l12
-        t157 = sphi1*t156
-        t158 = cphi1*t156
-        t159 = aB1_x - phidd1*t158 + t116*t157
-        F_lower1_x = -m41*t159  # inertial force on lower1 (N)
-        t160 = t117*t156
-        t161 = t118*t156
-        t162 = aB1_y + g
-        F_lower1_y = -m41*(-t160 - t161 + t162)  # inertial force on lower1 (N)
-        M_lower1 = -I41*phidd1 - m41*(-aB1_x*t158 - t157*t162)  # inertial moment on lower1 about its pivot (N m)
-        t163 = (0.5)*l22
-        t164 = sphi2*t163
-        t165 = cphi2*t163
-        t166 = aB2_x - phidd2*t165 + t123*t164
-        F_lower2_x = -m42*t166  # inertial force on lower2 (N)
-        t167 = t124*t163
-        t168 = t125*t163
-        t169 = aB2_y + g
-        F_lower2_y = -m42*(-t167 - t168 + t169)  # inertial force on lower2 (N)
-        M_lower2 = -I42*phidd2 - m42*(-aB2_x*t165 - t164*t169)  # inertial moment on lower2 about its pivot (N m)
-        t170 = (0.5)*l32
-        t171 = sphi3*t170
-        t172 = cphi3*t170
-        t173 = aB3_x - phidd3*t172 + t130*t171
-        F_lower3_x = -m43*t173  # inertial force on lower3 (N)
-        t174 = t131*t170
-        t175 = t132*t170
-        t176 = aB3_y + g
-        F_lower3_y = -m43*(-t174 - t175 + t176)  # inertial force on lower3 (N)
-        M_lower3 = -I43*phidd3 - m43*(-aB3_x*t172 - t171*t176)  # inertial moment on lower3 about its pivot (N m)
-        t177 = (0.5)*l42
-        t178 = sphi4*t177
-        t179 = cphi4*t177
-        t180 = aB4_x - phidd4*t179 + t137*t178
-        F_lower4_x = -m44*t180  # inertial force on lower4 (N)
-        t181 = t138*t177
-        t182 = t139*t177
-        t183 = aB4_y + g
-        F_lower4_y = -m44*(-t181 - t182 + t183)  # inertial force on lower4 (N)
-        M_lower4 = -I44*phidd4 - m44*(-aB4_x*t179 - t178*t183)  # inertial moment on lower4 about its pivot (N m)
-        t184 = (0.5)*l52
-        t185 = sphi5*t184
-        t186 = cphi5*t184
-        t187 = aB5_x - phidd5*t186 + t144*t185
-        F_lower5_x = -m45*t187  # inertial force on lower5 (N)
-        t188 = t145*t184
-        t189 = t146*t184
-        t190 = aB5_y + g
-        F_lower5_y = -m45*(-t188 - t189 + t190)  # inertial force on lower5 (N)
-        M_lower5 = -I45*phidd5 - m45*(-aB5_x*t186 - t185*t190)  # inertial moment on lower5 about its pivot (N m)
-        t191 = (0.5)*l62
-        t192 = sphi6*t191
-        t193 = cphi6*t191
-        t194 = aB6_x - phidd6*t193 + t151*t192
-        F_lower6_x = -m46*t194  # inertial force on lower6 (N)
-        t195 = t152*t191
-        t196 = t153*t191
-        t197 = aB6_y + g
-        F_lower6_y = -m46*(-t195 - t196 + t197)  # inertial force on lower6 (N)
-        M_lower6 = -I46*phidd6 - m46*(-aB6_x*t193 - t192*t197)  # inertial moment on lower6 about its pivot (N m)
+        t85 = l12*t55
+        t86 = (0.5)*l12
+        F_lower1_x = -m41*(aB1_x - cphi1*phidd1*t86 + sphi1*t85)  # inertial force on lower1 (N)
+        t87 = aB1_y + g
+        F_lower1_y = -m41*(-cphi1*t85 - t58*t86 + t87)  # inertial force on lower1 (N)
+        M_lower1 = -I41*phidd1 - m41*(-sphi1*t86*t87 - t45*t86)  # inertial moment on lower1 about its pivot (N m)
+        t88 = l22*t60
+        t89 = (0.5)*l22
+        F_lower2_x = -m42*(aB2_x - cphi2*phidd2*t89 + sphi2*t88)  # inertial force on lower2 (N)
+        t90 = aB2_y + g
+        F_lower2_y = -m42*(-cphi2*t88 - t63*t89 + t90)  # inertial force on lower2 (N)
+        M_lower2 = -I42*phidd2 - m42*(-sphi2*t89*t90 - t46*t89)  # inertial moment on lower2 about its pivot (N m)
+        t91 = l32*t65
+        t92 = (0.5)*l32
+        F_lower3_x = -m43*(aB3_x - cphi3*phidd3*t92 + sphi3*t91)  # inertial force on lower3 (N)
+        t93 = aB3_y + g
+        F_lower3_y = -m43*(-cphi3*t91 - t68*t92 + t93)  # inertial force on lower3 (N)
+        M_lower3 = -I43*phidd3 - m43*(-sphi3*t92*t93 - t47*t92)  # inertial moment on lower3 about its pivot (N m)
+        t94 = l42*t70
+        t95 = (0.5)*l42
+        F_lower4_x = -m44*(aB4_x - cphi4*phidd4*t95 + sphi4*t94)  # inertial force on lower4 (N)
+        t96 = aB4_y + g
+        F_lower4_y = -m44*(-cphi4*t94 - t73*t95 + t96)  # inertial force on lower4 (N)
+        M_lower4 = -I44*phidd4 - m44*(-sphi4*t95*t96 - t48*t95)  # inertial moment on lower4 about its pivot (N m)
+        t97 = l52*t75
+        t98 = (0.5)*l52
+        F_lower5_x = -m45*(aB5_x - cphi5*phidd5*t98 + sphi5*t97)  # inertial force on lower5 (N)
+        t99 = aB5_y + g
+        F_lower5_y = -m45*(-cphi5*t97 - t78*t98 + t99)  # inertial force on lower5 (N)
+        M_lower5 = -I45*phidd5 - m45*(-sphi5*t98*t99 - t49*t98)  # inertial moment on lower5 about its pivot (N m)
+        t100 = l62*t80
+        t101 = (0.5)*l62
+        F_lower6_x = -m46*(aB6_x - cphi6*phidd6*t101 + sphi6*t100)  # inertial force on lower6 (N)
+        t102 = aB6_y + g
+        F_lower6_y = -m46*(-cphi6*t100 - t101*t83 + t102)  # inertial force on lower6 (N)
+        M_lower6 = -I46*phidd6 - m46*(-sphi6*t101*t102 - t101*t50)  # inertial moment on lower6 about its pivot (N m)
         # Eqs. 40-41
-        t198 = (0.5)*l0
-        t199 = sa*t198
-        t200 = ca*t198
-        F_platform_x = -mN*(-alphadd*t200 + t199*t88 + xdd)  # inertial force on platform (N)
-        F_platform_y = -mN*(-alphadd*t199 + g - t200*t88 - t89)  # inertial force on platform (N)
-        M_platform = -IN*alphadd - mN*(-t199*(g + ydd) - t200*xdd)  # inertial moment on platform about its pivot (N m)
+        t103 = (0.5)*l0
+        t104 = sa*t103
+        t105 = ca*t103
+        F_platform_x = -mN*(-alphadd*t105 + t104*t41 + xdd)  # inertial force on platform (N)
+        F_platform_y = -mN*(-alphadd*t104 + g - t105*t41 - t43)  # inertial force on platform (N)
+        M_platform = -IN*alphadd - mN*(-t104*(g + ydd) - t105*xdd)  # inertial moment on platform about its pivot (N m)
         # Eq. 43
-        t201 = t41*(cphi1 + sphi1*t70)
-        t202 = t42*(cphi2 + sphi2*t73)
-        t203 = t43*(cphi3 + sphi3*t76)
-        t204 = t44*(cphi4 + sphi4*t79)
-        t205 = t45*(cphi5 + sphi5*t82)
-        t206 = t46*(cphi6 + sphi6*t85)
-        Q_x = F_link1_y*sb1*t48 + F_link2_y*sb2*t52 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_lower6_x - F_platform_x + F_slider1_y*sb1*t48 + F_slider2_y*sb2*t52 + F_upper1_y*t70 + F_upper2_y*t73 + F_upper3_y*t76 + F_upper4_y*t79 + F_upper5_y*t82 + F_upper6_y*t85 - M_link1*t51 - M_link2*t55 - M_lower1*t201 - M_lower2*t202 - M_lower3*t203 - M_lower4*t204 - M_lower5*t205 - M_lower6*t206 - M_upper1*t201 - M_upper2*t202 - M_upper3*t203 - M_upper4*t204 - M_upper5*t205 - M_upper6*t206  # generalized force on x (N)
-        t207 = -t72*t93
-        t208 = -t75*t96
-        t209 = -t78*t99
-        t210 = -t102*t81
-        t211 = -t105*t84
-        t212 = -t108*t87
-        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_lower6_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t71 - F_upper2_y*t74 - F_upper3_y*t77 - F_upper4_y*t80 - F_upper5_y*t83 - F_upper6_y*t86 - M_lower1*t207 - M_lower2*t208 - M_lower3*t209 - M_lower4*t210 - M_lower5*t211 - M_lower6*t212 - M_upper1*t207 - M_upper2*t208 - M_upper3*t209 - M_upper4*t210 - M_upper5*t211 - M_upper6*t212  # generalized force on y (N)
-        t213 = t41*(-cphi1*t5 + sphi1*t2)
-        t214 = t42*(-cphi2*t11 + sphi2*t8)
-        t215 = t43*(-cphi3*t17 + sphi3*t14)
-        t216 = t44*(-cphi4*t23 + sphi4*t20)
-        t217 = t45*(-cphi5*t29 + sphi5*t26)
-        t218 = t46*(-cphi6*t35 + sphi6*t32)
-        Q_alpha = F_lower1_x*t5 - F_lower1_y*t2 + F_lower2_x*t11 - F_lower2_y*t8 + F_lower3_x*t17 - F_lower3_y*t14 + F_lower4_x*t23 - F_lower4_y*t20 + F_lower5_x*t29 - F_lower5_y*t26 + F_lower6_x*t35 - F_lower6_y*t32 - M_lower1*t213 - M_lower2*t214 - M_lower3*t215 - M_lower4*t216 - M_lower5*t217 - M_lower6*t218 - M_platform - M_upper1*t213 - M_upper2*t214 - M_upper3*t215 - M_upper4*t216 - M_upper5*t217 - M_upper6*t218  # generalized force on alpha (N m)
+        t106 = t5*(M_lower1 + M_upper1)
+        t107 = t6*(M_lower2 + M_upper2)
+        t108 = t7*(M_lower3 + M_upper3)
+        t109 = t8*(M_lower4 + M_upper4)
+        t110 = t9*(M_lower5 + M_upper5)
+        t111 = t10*(M_lower6 + M_upper6)
+        Q_x = F_link1_y*sb1*t12 + F_link2_y*sb2*t16 - F_lower1_x - F_lower2_x - F_lower3_x - F_lower4_x - F_lower5_x - F_lower6_x - F_platform_x + F_slider1_y*sb1*t12 + F_slider2_y*sb2*t16 + F_upper1_y*t22 + F_upper2_y*t25 + F_upper3_y*t28 + F_upper4_y*t31 + F_upper5_y*t34 + F_upper6_y*t37 - M_link1*t15 - M_link2*t19 - t106*(cphi1 + sphi1*t22) - t107*(cphi2 + sphi2*t25) - t108*(cphi3 + sphi3*t28) - t109*(cphi4 + sphi4*t31) - t110*(cphi5 + sphi5*t34) - t111*(cphi6 + sphi6*t37)  # generalized force on x (N)
+        Q_y = -F_link1_y - F_link2_y - F_lower1_y - F_lower2_y - F_lower3_y - F_lower4_y - F_lower5_y - F_lower6_y - F_platform_y - F_slider1_y - F_slider2_y - F_upper1_y*t23 - F_upper2_y*t26 - F_upper3_y*t29 - F_upper4_y*t32 - F_upper5_y*t35 - F_upper6_y*t38 + sphi1*t106*t24 + sphi2*t107*t27 + sphi3*t108*t30 + sphi4*t109*t33 + sphi5*t110*t36 + sphi6*t111*t39  # generalized force on y (N)
+        Q_alpha = F_lower1_x*rB1_y - F_lower1_y*rB1_x + F_lower2_x*rB2_y - F_lower2_y*rB2_x + F_lower3_x*rB3_y - F_lower3_y*rB3_x + F_lower4_x*rB4_y - F_lower4_y*rB4_x + F_lower5_x*rB5_y - F_lower5_y*rB5_x + F_lower6_x*rB6_y - F_lower6_y*rB6_x - M_platform - t106*(-cphi1*rB1_y + rB1_x*sphi1) - t107*(-cphi2*rB2_y + rB2_x*sphi2) - t108*(-cphi3*rB3_y + rB3_x*sphi3) - t109*(-cphi4*rB4_y + rB4_x*sphi4) - t110*(-cphi5*rB5_y + rB5_x*sphi5) - t111*(-cphi6*rB6_y + rB6_x*sphi6)  # generalized force on alpha (N m)
         # min-norm
         N00 = (J_l1_x*J_l1_x)*w3 + (J_l2_x*J_l2_x)*w4 + (J_l3_x*J_l3_x)*w5 + (J_l4_x*J_l4_x)*w6 + (J_l5_x*J_l5_x)*w7 + (J_l6_x*J_l6_x)*w8 + (J_q1_x*J_q1_x)*w1 + (J_q2_x*J_q2_x)*w2  # J_a^T J_a, entry (0, 0)
-        t219 = J_l1_x*w3
-        t220 = J_l2_x*w4
-        t221 = J_l3_x*w5
-        t222 = J_l4_x*w6
-        t223 = J_l5_x*w7
-        t224 = J_l6_x*w8
-        N01 = J_l1_y*t219 + J_l2_y*t220 + J_l3_y*t221 + J_l4_y*t222 + J_l5_y*t223 + J_l6_y*t224 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
-        N02 = J_l1_a*t219 + J_l2_a*t220 + J_l3_a*t221 + J_l4_a*t222 + J_l5_a*t223 + J_l6_a*t224  # J_a^T J_a, entry (0, 2)
+        t112 = J_l1_x*w3
+        t113 = J_l2_x*w4
+        t114 = J_l3_x*w5
+        t115 = J_l4_x*w6
+        t116 = J_l5_x*w7
+        t117 = J_l6_x*w8
+        N01 = J_l1_y*t112 + J_l2_y*t113 + J_l3_y*t114 + J_l4_y*t115 + J_l5_y*t116 + J_l6_y*t117 + J_q1_x*w1 + J_q2_x*w2  # J_a^T J_a, entry (0, 1)
+        N02 = J_l1_a*t112 + J_l2_a*t113 + J_l3_a*t114 + J_l4_a*t115 + J_l5_a*t116 + J_l6_a*t117  # J_a^T J_a, entry (0, 2)
         N11 = (J_l1_y*J_l1_y)*w3 + (J_l2_y*J_l2_y)*w4 + (J_l3_y*J_l3_y)*w5 + (J_l4_y*J_l4_y)*w6 + (J_l5_y*J_l5_y)*w7 + (J_l6_y*J_l6_y)*w8 + w1 + w2  # J_a^T J_a, entry (1, 1)
-        t225 = J_l1_a*w3
-        t226 = J_l2_a*w4
-        t227 = J_l3_a*w5
-        t228 = J_l4_a*w6
-        t229 = J_l5_a*w7
-        t230 = J_l6_a*w8
-        N12 = J_l1_y*t225 + J_l2_y*t226 + J_l3_y*t227 + J_l4_y*t228 + J_l5_y*t229 + J_l6_y*t230  # J_a^T J_a, entry (1, 2)
-        t231 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7 + (J_l6_a*J_l6_a)*w8
-        N22 = t231  # J_a^T J_a, entry (2, 2)
-        t232 = (N12*N12)
-        t233 = N11*N22 - t232
-        t234 = -N01*N22 + N02*N12
-        t235 = N01*N12 - N02*N11
-        detN = N00*t233 + N01*t234 + N02*t235  # det(J_a^T J_a)
+        t118 = J_l1_a*w3
+        t119 = J_l2_a*w4
+        t120 = J_l3_a*w5
+        t121 = J_l4_a*w6
+        t122 = J_l5_a*w7
+        t123 = J_l6_a*w8
+        N12 = J_l1_y*t118 + J_l2_y*t119 + J_l3_y*t120 + J_l4_y*t121 + J_l5_y*t122 + J_l6_y*t123  # J_a^T J_a, entry (1, 2)
+        t124 = (J_l1_a*J_l1_a)*w3 + (J_l2_a*J_l2_a)*w4 + (J_l3_a*J_l3_a)*w5 + (J_l4_a*J_l4_a)*w6 + (J_l5_a*J_l5_a)*w7 + (J_l6_a*J_l6_a)*w8
+        N22 = t124  # J_a^T J_a, entry (2, 2)
+        t125 = (N12*N12)
+        t126 = N11*N22 - t125
+        t127 = -N01*N22 + N02*N12
+        t128 = N01*N12 - N02*N11
+        detN = N00*t126 + N01*t127 + N02*t128  # det(J_a^T J_a)
         inv_detN = 1.0/detN  # 1 / det(J_a^T J_a)
-        Ninv00 = inv_detN*t233  # (J_a^T J_a)^-1, entry (0, 0)
-        Ninv01 = inv_detN*t234  # (J_a^T J_a)^-1, entry (0, 1)
-        Ninv02 = inv_detN*t235  # (J_a^T J_a)^-1, entry (0, 2)
-        t236 = (N02*N02)
-        Ninv11 = inv_detN*(N00*N22 - t236)  # (J_a^T J_a)^-1, entry (1, 1)
+        Ninv00 = inv_detN*t126  # (J_a^T J_a)^-1, entry (0, 0)
+        Ninv01 = inv_detN*t127  # (J_a^T J_a)^-1, entry (0, 1)
+        Ninv02 = inv_detN*t128  # (J_a^T J_a)^-1, entry (0, 2)
+        t129 = (N02*N02)
+        Ninv11 = inv_detN*(N00*N22 - t129)  # (J_a^T J_a)^-1, entry (1, 1)
         Ninv12 = inv_detN*(-N00*N12 + N01*N02)  # (J_a^T J_a)^-1, entry (1, 2)
-        t237 = (N01*N01)
-        Ninv22 = inv_detN*(N00*N11 - t237)  # (J_a^T J_a)^-1, entry (2, 2)
-        t238 = -Fx + Q_x
-        t239 = -Fy + Q_y
-        t240 = -Mz + Q_alpha
-        lam0 = Ninv00*t238 + Ninv01*t239 + Ninv02*t240  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam1 = Ninv01*t238 + Ninv11*t239 + Ninv12*t240  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
-        lam2 = Ninv02*t238 + Ninv12*t239 + Ninv22*t240  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        t130 = (N01*N01)
+        Ninv22 = inv_detN*(N00*N11 - t130)  # (J_a^T J_a)^-1, entry (2, 2)
+        t131 = -Fx + Q_x
+        t132 = -Fy + Q_y
+        t133 = -Mz + Q_alpha
+        lam0 = Ninv00*t131 + Ninv01*t132 + Ninv02*t133  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam1 = Ninv01*t131 + Ninv11*t132 + Ninv12*t133  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
+        lam2 = Ninv02*t131 + Ninv12*t132 + Ninv22*t133  # lambda = (J_a^T J_a)^-1 (Q - Q_ext)
         tau1 = w1*(J_q1_x*lam0 + lam1)  # force of actuator q1 (N)
         tau2 = w2*(J_q2_x*lam0 + lam1)  # force of actuator q2 (N)
         tau3 = w3*(J_l1_a*lam2 + J_l1_x*lam0 + J_l1_y*lam1)  # force of actuator l1 (N)
@@ -673,74 +578,44 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         tau6 = w6*(J_l4_a*lam2 + J_l4_x*lam0 + J_l4_y*lam1)  # force of actuator l4 (N)
         tau7 = w7*(J_l5_a*lam2 + J_l5_x*lam0 + J_l5_y*lam1)  # force of actuator l5 (N)
         tau8 = w8*(J_l6_a*lam2 + J_l6_x*lam0 + J_l6_y*lam1)  # force of actuator l6 (N)
-        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t232 + 2.0*t236 + 2.0*t237)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
-        # Eq. 46
-        a_upper1_x = cphi1*phidd1*t115 - t116*t120  # acceleration of the centre of upper part 1 (m/s^2)
-        a_upper1_y = aE1_y + t119  # acceleration of the centre of upper part 1 (m/s^2)
-        # Eq. 47
-        a_lower1_x = t159  # acceleration of the centre of lower part 1 (m/s^2)
-        a_lower1_y = aB1_y - t160 - t161  # acceleration of the centre of lower part 1 (m/s^2)
+        cond_N = math.sqrt((N00*N00) + (N11*N11) + (N22*N22) + 2.0*t125 + 2.0*t129 + 2.0*t130)*math.sqrt((Ninv00*Ninv00) + 2.0*(Ninv01*Ninv01) + 2.0*(Ninv02*Ninv02) + (Ninv11*Ninv11) + 2.0*(Ninv12*Ninv12) + (Ninv22*Ninv22))  # condF(J_a^T J_a) = |N|_F |N^-1|_F >= cond2(J_a)^2
         # Eq. 45
-        fs_upper1 = m31*(a_upper1_x*sphi1 + cphi1*(-a_upper1_y - g))  # m31 s_1.(g - a_u) (N)
-        fs_lower1 = m41*(a_lower1_x*sphi1 + cphi1*(-a_lower1_y - g))  # m41 s_1.(g - a_l) (N)
+        t134 = cphi1*g
+        fs_upper1 = m31*(-aE1_y*cphi1 - t134 - t56)  # m31 s_1.(g - a_u) (N)
+        fs_lower1 = m41*(aB1_x*sphi1 - aB1_y*cphi1 - t134 + t85)  # m41 s_1.(g - a_l) (N)
         # Eq. 48
-        t241 = 1.0/k
-        uJ1 = t241*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
-        # Eq. 46
-        a_upper2_x = cphi2*phidd2*t122 - t123*t127  # acceleration of the centre of upper part 2 (m/s^2)
-        a_upper2_y = aE2_y + t126  # acceleration of the centre of upper part 2 (m/s^2)
-        # Eq. 47
-        a_lower2_x = t166  # acceleration of the centre of lower part 2 (m/s^2)
-        a_lower2_y = aB2_y - t167 - t168  # acceleration of the centre of lower part 2 (m/s^2)
+        t135 = 1.0/k
+        uJ1 = t135*(-fs_lower1 - fs_upper1)  # deformation of joint 1 (m)
         # Eq. 45
-        fs_upper2 = m32*(a_upper2_x*sphi2 + cphi2*(-a_upper2_y - g))  # m32 s_2.(g - a_u) (N)
-        fs_lower2 = m42*(a_lower2_x*sphi2 + cphi2*(-a_lower2_y - g))  # m42 s_2.(g - a_l) (N)
+        t136 = cphi2*g
+        fs_upper2 = m32*(-aE2_y*cphi2 - t136 - t61)  # m32 s_2.(g - a_u) (N)
+        fs_lower2 = m42*(aB2_x*sphi2 - aB2_y*cphi2 - t136 + t88)  # m42 s_2.(g - a_l) (N)
         # Eq. 48
-        uJ2 = t241*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
-        # Eq. 46
-        a_upper3_x = cphi3*phidd3*t129 - t130*t134  # acceleration of the centre of upper part 3 (m/s^2)
-        a_upper3_y = aE3_y + t133  # acceleration of the centre of upper part 3 (m/s^2)
-        # Eq. 47
-        a_lower3_x = t173  # acceleration of the centre of lower part 3 (m/s^2)
-        a_lower3_y = aB3_y - t174 - t175  # acceleration of the centre of lower part 3 (m/s^2)
+        uJ2 = t135*(-fs_lower2 - fs_upper2)  # deformation of joint 2 (m)
         # Eq. 45
-        fs_upper3 = m33*(a_upper3_x*sphi3 + cphi3*(-a_upper3_y - g))  # m33 s_3.(g - a_u) (N)
-        fs_lower3 = m43*(a_lower3_x*sphi3 + cphi3*(-a_lower3_y - g))  # m43 s_3.(g - a_l) (N)
+        t137 = cphi3*g
+        fs_upper3 = m33*(-aE3_y*cphi3 - t137 - t66)  # m33 s_3.(g - a_u) (N)
+        fs_lower3 = m43*(aB3_x*sphi3 - aB3_y*cphi3 - t137 + t91)  # m43 s_3.(g - a_l) (N)
         # Eq. 48
-        uJ3 = t241*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
-        # Eq. 46
-        a_upper4_x = cphi4*phidd4*t136 - t137*t141  # acceleration of the centre of upper part 4 (m/s^2)
-        a_upper4_y = aE4_y + t140  # acceleration of the centre of upper part 4 (m/s^2)
-        # Eq. 47
-        a_lower4_x = t180  # acceleration of the centre of lower part 4 (m/s^2)
-        a_lower4_y = aB4_y - t181 - t182  # acceleration of the centre of lower part 4 (m/s^2)
+        uJ3 = t135*(-fs_lower3 - fs_upper3)  # deformation of joint 3 (m)
         # Eq. 45
-        fs_upper4 = m34*(a_upper4_x*sphi4 + cphi4*(-a_upper4_y - g))  # m34 s_4.(g - a_u) (N)
-        fs_lower4 = m44*(a_lower4_x*sphi4 + cphi4*(-a_lower4_y - g))  # m44 s_4.(g - a_l) (N)
+        t138 = cphi4*g
+        fs_upper4 = m34*(-aE4_y*cphi4 - t138 - t71)  # m34 s_4.(g - a_u) (N)
+        fs_lower4 = m44*(aB4_x*sphi4 - aB4_y*cphi4 - t138 + t94)  # m44 s_4.(g - a_l) (N)
         # Eq. 48
-        uJ4 = t241*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
-        # Eq. 46
-        a_upper5_x = cphi5*phidd5*t143 - t144*t148  # acceleration of the centre of upper part 5 (m/s^2)
-        a_upper5_y = aE5_y + t147  # acceleration of the centre of upper part 5 (m/s^2)
-        # Eq. 47
-        a_lower5_x = t187  # acceleration of the centre of lower part 5 (m/s^2)
-        a_lower5_y = aB5_y - t188 - t189  # acceleration of the centre of lower part 5 (m/s^2)
+        uJ4 = t135*(-fs_lower4 - fs_upper4)  # deformation of joint 4 (m)
         # Eq. 45
-        fs_upper5 = m35*(a_upper5_x*sphi5 + cphi5*(-a_upper5_y - g))  # m35 s_5.(g - a_u) (N)
-        fs_lower5 = m45*(a_lower5_x*sphi5 + cphi5*(-a_lower5_y - g))  # m45 s_5.(g - a_l) (N)
+        t139 = cphi5*g
+        fs_upper5 = m35*(-aE5_y*cphi5 - t139 - t76)  # m35 s_5.(g - a_u) (N)
+        fs_lower5 = m45*(aB5_x*sphi5 - aB5_y*cphi5 - t139 + t97)  # m45 s_5.(g - a_l) (N)
         # Eq. 48
-        uJ5 = t241*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
-        # Eq. 46
-        a_upper6_x = cphi6*phidd6*t150 - t151*t155  # acceleration of the centre of upper part 6 (m/s^2)
-        a_upper6_y = aE6_y + t154  # acceleration of the centre of upper part 6 (m/s^2)
-        # Eq. 47
-        a_lower6_x = t194  # acceleration of the centre of lower part 6 (m/s^2)
-        a_lower6_y = aB6_y - t195 - t196  # acceleration of the centre of lower part 6 (m/s^2)
+        uJ5 = t135*(-fs_lower5 - fs_upper5)  # deformation of joint 5 (m)
         # Eq. 45
-        fs_upper6 = m36*(a_upper6_x*sphi6 + cphi6*(-a_upper6_y - g))  # m36 s_6.(g - a_u) (N)
-        fs_lower6 = m46*(a_lower6_x*sphi6 + cphi6*(-a_lower6_y - g))  # m46 s_6.(g - a_l) (N)
+        t140 = cphi6*g
+        fs_upper6 = m36*(-aE6_y*cphi6 - t140 - t81)  # m36 s_6.(g - a_u) (N)
+        fs_lower6 = m46*(aB6_x*sphi6 - aB6_y*cphi6 + t100 - t140)  # m46 s_6.(g - a_l) (N)
         # Eq. 48
-        uJ6 = t241*(-fs_lower6 - fs_upper6)  # deformation of joint 6 (m)
+        uJ6 = t135*(-fs_lower6 - fs_upper6)  # deformation of joint 6 (m)
         # null space
         JNinv_q1_0 = J_q1_x*Ninv00 + Ninv01  # (J N^-1)[q1, 0]
         JNinv_q1_1 = J_q1_x*Ninv01 + Ninv11  # (J N^-1)[q1, 1]
@@ -803,24 +678,24 @@ def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, 
         P_l5_l6 = -w7*w8*(JNinv_l5_0*J_l6_x + JNinv_l5_1*J_l6_y + JNinv_l5_2*J_l6_a)  # projector onto null(J_a^T), entry (l5, l6)
         P_l6_l6 = -(w8*w8)*(JNinv_l6_0*J_l6_x + JNinv_l6_1*J_l6_y + JNinv_l6_2*J_l6_a) + w8  # projector onto null(J_a^T), entry (l6, l6)
         # Eq. 49
-        t242 = 1.0/t231
-        t243 = 1.0/(E0*SA)
-        t244 = t242*t243
-        b_l1 = -l1*t225*t244  # d d_alpha / d tau_l1 (rad/N)
-        b_l2 = -l2*t226*t244  # d d_alpha / d tau_l2 (rad/N)
-        b_l3 = -l3*t227*t244  # d d_alpha / d tau_l3 (rad/N)
-        b_l4 = -l4*t228*t244  # d d_alpha / d tau_l4 (rad/N)
-        b_l5 = -l5*t229*t244  # d d_alpha / d tau_l5 (rad/N)
-        b_l6 = -l6*t230*t244  # d d_alpha / d tau_l6 (rad/N)
+        t141 = 1.0/t124
+        t142 = 1.0/(E0*SA)
+        t143 = t141*t142
+        b_l1 = -l1*t118*t143  # d d_alpha / d tau_l1 (rad/N)
+        b_l2 = -l2*t119*t143  # d d_alpha / d tau_l2 (rad/N)
+        b_l3 = -l3*t120*t143  # d d_alpha / d tau_l3 (rad/N)
+        b_l4 = -l4*t121*t143  # d d_alpha / d tau_l4 (rad/N)
+        b_l5 = -l5*t122*t143  # d d_alpha / d tau_l5 (rad/N)
+        b_l6 = -l6*t123*t143  # d d_alpha / d tau_l6 (rad/N)
         # Eq. 45
-        u0_1 = t243*(fs_lower1*t156 - fs_upper1*t115)  # axial deformation of strut 1 at tau = 0 (m)
-        u0_2 = t243*(fs_lower2*t163 - fs_upper2*t122)  # axial deformation of strut 2 at tau = 0 (m)
-        u0_3 = t243*(fs_lower3*t170 - fs_upper3*t129)  # axial deformation of strut 3 at tau = 0 (m)
-        u0_4 = t243*(fs_lower4*t177 - fs_upper4*t136)  # axial deformation of strut 4 at tau = 0 (m)
-        u0_5 = t243*(fs_lower5*t184 - fs_upper5*t143)  # axial deformation of strut 5 at tau = 0 (m)
-        u0_6 = t243*(fs_lower6*t191 - fs_upper6*t150)  # axial deformation of strut 6 at tau = 0 (m)
+        u0_1 = t142*(fs_lower1*t86 - fs_upper1*t57)  # axial deformation of strut 1 at tau = 0 (m)
+        u0_2 = t142*(fs_lower2*t89 - fs_upper2*t62)  # axial deformation of strut 2 at tau = 0 (m)
+        u0_3 = t142*(fs_lower3*t92 - fs_upper3*t67)  # axial deformation of strut 3 at tau = 0 (m)
+        u0_4 = t142*(fs_lower4*t95 - fs_upper4*t72)  # axial deformation of strut 4 at tau = 0 (m)
+        u0_5 = t142*(fs_lower5*t98 - fs_upper5*t77)  # axial deformation of strut 5 at tau = 0 (m)
+        u0_6 = t142*(fs_lower6*t101 - fs_upper6*t82)  # axial deformation of strut 6 at tau = 0 (m)
         # Eq. 49
-        a0 = t242*(t225*(u0_1 + uJ1) + t226*(u0_2 + uJ2) + t227*(u0_3 + uJ3) + t228*(u0_4 + uJ4) + t229*(u0_5 + uJ5) + t230*(u0_6 + uJ6))  # angular deformation of the platform at tau = 0 (rad)
+        a0 = t141*(t118*(u0_1 + uJ1) + t119*(u0_2 + uJ2) + t120*(u0_3 + uJ3) + t121*(u0_4 + uJ4) + t122*(u0_5 + uJ5) + t123*(u0_6 + uJ6))  # angular deformation of the platform at tau = 0 (rad)
         # outputs
         out_tau[0, i] = tau1
         out_tau[1, i] = tau2
