@@ -11,6 +11,11 @@ kernel (case "two") timed in the same rounds:
   ``Manipulator.compliance`` of the paper's machine and of the six-strut one (r = 5; the
   family's stiffness model is solved per sample by LU).
 
+Beside the table, the six-strut ``full_chain`` against the paper's in pairs: the two kernels
+called back to back on one thread, ``--pairs`` times, and the median (and quartiles) of each
+pair's ratio. The machine's load drifts over seconds, and a ratio of two medians taken rounds
+apart carries that drift; a pair shares it.
+
 With ``--compile`` it also times, in a fresh process with an empty Numba cache, the first call
 of the six-strut ``full_chain`` (its compilation).
 
@@ -119,6 +124,44 @@ def build_cases(inputs, n, threads):
     return cases
 
 
+def paired_ratios(inputs, n, pairs):
+    """Per-pair time ratios, six-strut ``full_chain`` / the paper's, on one thread: ``(pairs,)``.
+
+    Each pair calls the two kernels back to back (the order alternating), each call timed
+    alone, so that both see the same load."""
+    import time
+
+    import pkmflex as pf
+
+    P, Pd, Pdd, F = harness.structure_of_arrays(inputs)
+    paper = pf.Manipulator.paper_case("two")
+    six = pf.Manipulator(machine=machines()[1])
+
+    def call(robot):
+        out = robot._kernels.empty_outputs("full_chain", n)
+        args = (P, Pd, Pdd, F, robot.theta, robot.active, *out)
+        robot._kernels.full_chain(*args)
+
+        def timed():
+            t = time.perf_counter()
+            robot._kernels.full_chain(*args)
+            return time.perf_counter() - t
+
+        return timed
+
+    a, b = call(paper), call(six)
+    harness.set_threads(1)
+    ratios = []
+    for k in range(pairs):
+        if k % 2 == 0:
+            ta, tb = a(), b()
+        else:
+            tb, ta = b(), a()
+        ratios.append(tb / ta)
+    harness.set_threads(None)
+    return np.array(ratios)
+
+
 def compile_seconds() -> float:
     """Seconds of the first call of the six-strut ``full_chain`` in a fresh process with an
     empty Numba cache."""
@@ -138,6 +181,7 @@ def main(argv=None) -> list:
     ap.add_argument("--n", type=int, default=1_000_000, help="samples (default 1e6)")
     ap.add_argument("--rounds", type=int, default=7, help="timed rounds (default 7)")
     ap.add_argument("--min-time", type=float, default=0.2, help="seconds per timing (0.2)")
+    ap.add_argument("--pairs", type=int, default=41, help="paired calls (default 41)")
     ap.add_argument("--compile", action="store_true", help="also time a cold compilation")
     args = ap.parse_args(argv)
     robot = pf.Manipulator.paper_case("two")
@@ -159,6 +203,12 @@ def main(argv=None) -> list:
         ratio = c.median / base if c.ok else float("nan")
         value = f"{c.median:.1f} | {c.best:.1f}" if c.ok else f"error: {c.error} | -"
         print(f"| {c.variant} | {c.threads} | {value} | {ratio:.2f}x vs {against} |")
+    r = paired_ratios(inputs, args.n, args.pairs)
+    q1, q2, q3 = np.percentile(r, [25, 50, 75])
+    print(
+        f"six-strut full_chain / the paper's, {args.pairs} pairs on one thread: median "
+        f"{q2:.2f}x (quartiles {q1:.2f}-{q3:.2f}x)"
+    )
     if args.compile:
         print(f"first call of the six-strut full_chain, empty cache: {compile_seconds():.1f} s")
     return cases
