@@ -265,3 +265,37 @@ def test_a_study_that_does_not_fit_is_refused_up_front(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "would need about" in err[0] and "use fewer samples" in err[0]
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("sig, status", [("SIGINT", 130), ("SIGTERM", 143)])
+def test_an_interrupted_run_ends_in_one_line_and_leaves_nothing(tmp_path, sig, status):
+    """Truth: the signal's conventional exit status (128 + its number) and the folder's
+    listing, after the run has started writing its output."""
+    import signal
+    import time
+
+    if not EXE.exists():
+        pytest.skip("the pkmflex command is not installed")
+    out = tmp_path / "out"
+    out.mkdir()
+    proc = subprocess.Popen(
+        [str(EXE), "simulate", "-n", "5e7", "--out", str(out / "big.npz")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 300
+        while not any(out.iterdir()) and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert proc.poll() is None, proc.communicate()
+        time.sleep(0.5)  # well into the writing
+        proc.send_signal(getattr(signal, sig))
+        _, err = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == status, err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert lines[-1] == "pkmflex: interrupted" and "Traceback" not in err, err
+    assert list(out.iterdir()) == []

@@ -76,6 +76,27 @@ def test_format_from_the_extension_and_refusals(tmp_path):
             w.write({"b [m]": np.zeros(3)})
 
 
+def test_a_format_that_contradicts_the_extension_is_refused():
+    with pytest.raises(ValueError, match=r"x.csv: the extension .csv is csv, but the format"):
+        tables.format_of("x.csv", "parquet")
+    with pytest.raises(ValueError, match="extension .pq is parquet"):
+        tables.format_of("x.pq", "npz")
+    assert tables.format_of("x.PARQUET", "parquet") == "parquet"
+
+
+@pytest.mark.parametrize("fmt", ["csv", "npz"])
+def test_the_final_name_appears_only_when_the_table_is_complete(tmp_path, fmt):
+    path = tmp_path / f"t.{fmt}"
+    with tables.TableWriter(path) as w:
+        w.write({"a [m]": np.arange(4.0)})
+        w.write({"a [m]": np.arange(4.0, 7.0)})
+        assert not path.exists()
+        hidden = [p.name for p in tmp_path.iterdir()]
+        assert hidden and all(n.startswith(".t.") for n in hidden), hidden
+    assert [p.name for p in tmp_path.iterdir()] == [path.name]
+    assert np.array_equal(tables.read(path)["a [m]"], np.arange(7.0))
+
+
 def test_a_failed_write_leaves_no_partial_file(tmp_path):
     path = tmp_path / "part.npz"
     with pytest.raises(RuntimeError):

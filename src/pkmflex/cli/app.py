@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import signal
 import sys
+import threading
 import warnings
 
 from .. import __version__
@@ -89,8 +92,41 @@ def _join_option_values(parser, argv):
     return out
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Python next runs, so that every ``finally`` and abort path that an
+    interrupt takes (partial outputs removed) runs for it too."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt():
+    """SIGTERM handled as :class:`Terminated` while the command runs (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv=None) -> int:
-    """Run the ``pkmflex`` command; returns the exit status (2 on a user error)."""
+    """Run the ``pkmflex`` command; returns the exit status: 0, 2 on a user error, 130 after
+    Ctrl-C (SIGINT) and 143 after SIGTERM, each interrupt reported in one line with its
+    partial outputs removed."""
+    try:
+        with _terminate_as_interrupt():
+            return _run(argv)
+    except KeyboardInterrupt as exc:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+
+
+def _run(argv) -> int:
     parser = build_parser()
     argv = _join_option_values(parser, list(sys.argv[1:] if argv is None else argv))
     _SHOWN.clear()

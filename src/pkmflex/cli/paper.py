@@ -3,6 +3,7 @@ findings of a parameter set)."""
 
 from __future__ import annotations
 
+import contextlib
 import time
 from pathlib import Path
 
@@ -24,6 +25,7 @@ from .shared import (
 
 # -- reproduce ------------------------------------------------------------------------------------
 def cmd_reproduce(args) -> int:
+    t0 = time.perf_counter()
     study = PaperStudy(
         n=args.n,
         v_max=args.v_max,
@@ -35,23 +37,32 @@ def cmd_reproduce(args) -> int:
         tau_max=args.tau_max,
     )
     out = Path(args.out)
+    created = not out.exists()
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
-    params = load_parameters(args.params, args.k)
-    figures.require()  # a missing matplotlib before any work
-    compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
-    t0 = time.perf_counter()
-    md = paper.reproduce(
-        out, params, study, progress_for(6 * args.n), fig_format=args.format, dpi=args.dpi
-    )
+    try:
+        params = load_parameters(args.params, args.k)
+        figures.require()  # a missing matplotlib before any work
+        t_compile = time.perf_counter()
+        compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
+        t_compile = time.perf_counter() - t_compile
+        md = paper.reproduce(
+            out, params, study, progress_for(6 * args.n), fig_format=args.format, dpi=args.dpi
+        )
+    except BaseException:
+        if created:  # a folder this run made and left empty goes again
+            with contextlib.suppress(OSError):
+                out.rmdir()
+        raise
     print(md, end="")
+    compiling = f", {t_compile:.1f} s of it compiling kernels" if t_compile >= 0.5 else ""
     print(
         f"\nwrote fig1.{args.format} ... fig8.{args.format}, stiffness_d_alpha.png, "
         "stiffness_deflection.png, distributions_d_alpha.png, distributions_payload.png, "
         f"their CSVs, summary.md and summary.csv to {out}/ in "
-        f"{time.perf_counter() - t0:.1f} s"
+        f"{time.perf_counter() - t0:.1f} s{compiling}"
     )
     return 0
 

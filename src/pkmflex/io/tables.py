@@ -51,12 +51,20 @@ def _pyarrow():
 
 
 def format_of(path, fmt: str | None = None) -> str:
-    """The format of ``path``: ``fmt`` if given, else from the extension (default ``csv``)."""
+    """The format of ``path``: ``fmt`` if given, else from the extension (default ``csv``).
+
+    A ``fmt`` that contradicts a known extension (Parquet into ``x.csv``) is refused; any other
+    extension takes the format given."""
+    ext = Path(path).suffix.lower()
     if fmt is not None:
         if fmt not in FORMATS:
             raise ValueError(f"unknown format {fmt!r}; choose among {', '.join(FORMATS)}")
+        if EXTENSIONS.get(ext, fmt) != fmt:
+            raise ValueError(
+                f"{path}: the extension {ext} is {EXTENSIONS[ext]}, but the format asked is "
+                f"{fmt}; name the file .{fmt} or leave the format to the extension"
+            )
         return fmt
-    ext = Path(path).suffix.lower()
     if ext and ext not in EXTENSIONS:
         raise ValueError(
             f"{path}: unknown extension {ext!r}; use .csv, .parquet or .npz, or give the format"
@@ -76,9 +84,10 @@ def _is_number(a: np.ndarray) -> bool:
 class TableWriter:
     """Write a table in pieces: ``with TableWriter(path) as w: w.write(columns)``.
 
-    Every piece must have the same column names in the same order. The file is complete when
-    the writer is closed (on leaving the ``with`` block); on an exception the partial file is
-    removed.
+    Every piece must have the same column names in the same order. The pieces go to a hidden
+    file beside ``path`` (``.<name>.<random>.partial``), renamed to ``path`` when the writer is
+    closed (on leaving the ``with`` block): ``path`` never holds a half-written table. On an
+    exception (an interrupt included) the partial file is removed.
 
     Parameters
     ----------
@@ -100,6 +109,7 @@ class TableWriter:
             raise FileNotFoundError(2, "no such folder", str(self.path.parent))
         self._sink = None
         self._tmp = None
+        self._partial = None
 
     def __enter__(self):
         return self
@@ -128,6 +138,11 @@ class TableWriter:
         self.rows += lengths.pop() if lengths else 0
 
     def _open(self, arrays):
+        fd, partial = tempfile.mkstemp(
+            prefix=f".{self.path.name}.", suffix=".partial", dir=self.path.parent
+        )
+        os.close(fd)
+        self._partial = Path(partial)
         if self.fmt == "csv" and self._arrow is not None:
             pa = self._arrow
             schema = pa.schema(
@@ -139,9 +154,9 @@ class TableWriter:
             # strings are quoted, numbers never
             opts = pa.csv.WriteOptions(include_header=True, quoting_style="needed")
             self._schema = schema
-            self._sink = pa.csv.CSVWriter(str(self.path), schema, write_options=opts)
+            self._sink = pa.csv.CSVWriter(str(self._partial), schema, write_options=opts)
         elif self.fmt == "csv":
-            self._sink = open(self.path, "w", newline="", encoding="utf-8")
+            self._sink = open(self._partial, "w", newline="", encoding="utf-8")
             self._csv = csv.writer(self._sink)
             self._csv.writerow(self._names)
         elif self.fmt == "parquet":
@@ -152,9 +167,11 @@ class TableWriter:
                     for n, a in zip(self._names, arrays)
                 ]
             )
-            self._sink = pa.parquet.ParquetWriter(str(self.path), self._schema)
+            self._sink = pa.parquet.ParquetWriter(str(self._partial), self._schema)
         else:
-            self._tmp = Path(tempfile.mkdtemp(prefix=".pkmflex-", dir=self.path.parent))
+            self._tmp = Path(
+                tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".parts", dir=self.path.parent)
+            )
             self._dtypes = [
                 np.dtype(np.float64) if _is_number(a) else np.dtype(f"<U{STRING_WIDTH}")
                 for a in arrays
@@ -198,6 +215,8 @@ class TableWriter:
         else:
             self._sink.close()
         self._sink = None
+        os.replace(self._partial, self.path)
+        self._partial = None
 
     def abort(self) -> None:
         """Close and remove the partial file."""
@@ -209,14 +228,15 @@ class TableWriter:
         finally:
             if self._tmp is not None:
                 shutil.rmtree(self._tmp, ignore_errors=True)
-            if self.path.exists():
-                self.path.unlink()
+            if self._partial is not None:
+                remove_quietly(self._partial)
+                self._partial = None
 
     def _finish_npz(self):
         try:
             for fh in self._parts:
                 fh.close()
-            with zipfile.ZipFile(self.path, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+            with zipfile.ZipFile(self._partial, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
                 header = np.array(self._names, dtype=str)
                 with zf.open("columns.npy", "w", force_zip64=True) as out:
                     np.lib.format.write_array(out, header, allow_pickle=False)
