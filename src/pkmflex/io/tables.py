@@ -169,9 +169,8 @@ class TableWriter:
             )
             self._sink = pa.parquet.ParquetWriter(str(self._partial), self._schema)
         else:
-            self._tmp = Path(
-                tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".parts", dir=self.path.parent)
-            )
+            where = dict(prefix=f".{self.path.name}.", suffix=".parts", dir=self.path.parent)
+            self._tmp = Path(tempfile.mkdtemp(**where))
             self._dtypes = [
                 np.dtype(np.float64) if _is_number(a) else np.dtype(f"<U{STRING_WIDTH}")
                 for a in arrays
