@@ -53,7 +53,8 @@ def test_the_main_job_needs_no_extra_and_all_holds_the_rest():
     deps = " ".join(PROJECT["dependencies"])
     assert "ruckig" in deps and "numpy" in deps and "numba" in deps
     extras = PROJECT["optional-dependencies"]
-    assert {d.split(">")[0] for d in extras["all"]} == {"matplotlib", "pillow", "pyarrow"}
+    named = {e for k in ("plot", "io", "motion", "sweep") for e in extras[k]}
+    assert set(extras["all"]) == named
     for name in ("matplotlib", "pyarrow", "ruckig"):
         assert any(d.startswith(name) for d in extras["test"]), name
 
@@ -78,6 +79,24 @@ def test_missing_extras_are_named_in_one_line(monkeypatch, tmp_path, capsys):
     monkeypatch.setattr(builtins, "__import__", without("pyarrow"))
     with pytest.raises(ImportError, match=r"pip install pkmflex\[io\]"):
         tables.TableWriter(tmp_path / "x.parquet")
+
+
+def test_the_all_extra_holds_every_extra_a_user_needs_and_the_readme_lists_them():
+    """Truth: pyproject.toml's own tables, read by tomllib, and the README's extras table."""
+    import tomllib
+
+    extras = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"
+    ]
+    everything = set(extras["all"])
+    for module, extra in optional.EXTRAS.items():
+        if extra is not None:
+            missing = set(extras[extra]) - everything
+            assert not missing, (module, extra, missing)
+    readme = (ROOT / "README.md").read_text()
+    for extra in ("plot", "io", "motion", "sweep", "all"):
+        assert f"| `{extra}` |" in readme, extra
+    assert "pip install -e '.[motion]'" in optional.hint("scipy")
 
 
 def test_make_reproduce_installs_only_the_extra_it_needs_and_quietly():

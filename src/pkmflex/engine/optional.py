@@ -32,11 +32,15 @@ def _load(module: str):
 
 
 def hint(module: str, extra: str | None = None) -> str:
-    """How to install ``module``: ``pip install pkmflex[extra]`` (or pkmflex itself)."""
+    """How to install ``module``: ``pip install pkmflex[extra]``, the same for a source
+    checkout, and ``[all]``, which has every extra a user needs (or pkmflex itself)."""
     top = module.split(".")[0]
     extra = EXTRAS.get(top) if extra is None else extra
+    if not extra:
+        return f"pip install pkmflex (or pip install {top})"
     return (
-        f"pip install pkmflex[{extra}]" if extra else f"pip install pkmflex (or pip install {top})"
+        f"pip install pkmflex[{extra}] (in a source checkout: pip install -e '.[{extra}]'; "
+        "pkmflex[all] has every extra, and make reproduce installs it)"
     )
 
 
