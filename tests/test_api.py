@@ -176,3 +176,20 @@ def test_manipulator_state_is_read_only():
             setattr(robot, name, value)
     robot.active[0] = 0.0  # a copy: the machine keeps its actuators
     assert robot.active[0] == 1.0
+
+
+def test_a_results_repr_is_one_short_line_of_shapes_and_ranges():
+    """Truth: NumPy's own min and max of the arrays, and the length of the repr of the arrays
+    it replaces."""
+    robot = pf.Manipulator.paper_case("two")
+    res = pf.simulate(robot, pf.paper_trajectory(20001))
+    text = repr(res)
+    assert "\n" not in text and len(text) < 700, text
+    assert text.startswith("SimulationResult(t=<(20001,) in [0, ")
+    lo, hi = res.tau.min(), res.tau.max()
+    assert f"tau=<(20001, 5) in [{lo:.4g}, {hi:.4g}]>" in text
+    assert str(res) == text
+    bad = pf.model.results.Deformation(
+        np.array([1.0, np.nan]), np.zeros((2, 3)), np.zeros((2, 3)), np.ones((2, 3)), np.zeros(5)
+    )
+    assert "d_alpha=<(2,) in [1, 1], 1 not finite>" in repr(bad)

@@ -171,6 +171,8 @@ def test_sweep_command_reads_a_design_file(tmp_path):
         (["sweep", "--grid", "L1=1", "--cases", "one,three", "--out", "x.parquet"], "a case is"),
         (["workspace", "--grid", "401", "--out", "x"], "a grid is NXxNY"),
         (["workspace", "--x-range", "1", "--out", "x"], "a range is LOW:HIGH"),
+        (["workspace", "--x-range", "1:-1", "--out", "x"], "LOW < HIGH, got '1:-1'"),
+        (["workspace", "--y-range", "0.5:0.5", "--out", "x"], "LOW < HIGH"),
         (["workspace", "--distributions", "min-norm", "--out", "x"], "distributions are"),
         (["workspace", "--stiffness", "soft", "--out", "x"], "invalid choice: 'soft'"),
     ],

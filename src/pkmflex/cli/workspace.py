@@ -20,6 +20,8 @@ def _range(text):
     if len(parts) != 2:
         raise argparse.ArgumentTypeError(f"a range is LOW:HIGH, got {text!r}")
     lo, hi = (finite(v) for v in parts)
+    if not lo < hi:
+        raise argparse.ArgumentTypeError(f"a range is LOW:HIGH with LOW < HIGH, got {text!r}")
     return lo, hi
 
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from ..engine import optional, poses
 from ..model.machine import JOINTS, N_JOINTS
+from ..model.results import summary_repr
 from ..model.study import STUDY
 
 #: Units of every array of a :class:`WorkspaceMap` (also written into its files).
@@ -116,6 +117,8 @@ class WorkspaceMap:
         How the extras were computed (the distributions, weights, the stiffness model's
         ``k_slider``, ``k_link``, length scale and rigid chains); written into the metadata.
     """
+
+    __repr__ = summary_repr
 
     x: np.ndarray
     rows: np.ndarray

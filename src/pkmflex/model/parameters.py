@@ -204,6 +204,9 @@ class Parameters:
         return dataclasses.replace(self, **changes)
 
     def as_dict(self) -> dict:
+        """Every parameter by its Table 1 / MODEL.md name, in the order of
+        :data:`~pkmflex.model.parameters.PARAMETER_NAMES`: ``{name: float}`` (SI units, as the
+        attributes). ``Parameters(**p.as_dict())`` is ``p`` again."""
         return {n: getattr(self, n) for n in PARAMETER_NAMES}
 
     # -- consistency ------------------------------------------------------------------------

@@ -5,9 +5,37 @@ Shapes write ``n_joints`` for the machine's joint count (:data:`pkmflex.model.ma
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
+
+
+def summary_repr(result) -> str:
+    """A result's repr in one short line: each array field as its shape and the range of its
+    finite values (and the count of the others), every other field as its own repr.
+
+    ``print(result)`` of a million samples is then a line, not the arrays."""
+    parts = []
+    for f in fields(result):
+        if not f.repr:
+            continue
+        value = getattr(result, f.name)
+        text = _array_summary(value) if isinstance(value, np.ndarray) else repr(value)
+        parts.append(f"{f.name}={text}")
+    return f"{type(result).__name__}({', '.join(parts)})"
+
+
+def _array_summary(a: np.ndarray) -> str:
+    shape = "(" + ", ".join(map(str, a.shape)) + ("," if a.ndim == 1 else "") + ")"
+    if a.dtype.kind not in "biuf" or a.size == 0:
+        return f"<{shape} {a.dtype}>"
+    ok = a[np.isfinite(a)]
+    if a.ndim == 0:
+        return f"{float(a):.6g}"
+    text = f"<{shape} in [{ok.min():.4g}, {ok.max():.4g}]" if ok.size else f"<{shape}"
+    if ok.size < a.size:
+        text += f", {a.size - ok.size} not finite"
+    return text + ">"
 
 
 @dataclass(frozen=True)
@@ -18,6 +46,8 @@ class InverseKinematics:
     beta : (..., 2) link angles beta_1, beta_2 from the vertical (rad)
     phi : (..., 3) strut angles phi_1..phi_3 from the vertical (rad)
     """
+
+    __repr__ = summary_repr
 
     q: np.ndarray
     beta: np.ndarray
@@ -34,6 +64,8 @@ class Deformation:
     U : (..., 3) compatibility, d l_i / d alpha at fixed A (m/rad)
     tau : (..., n_joints) actuator forces used (N)
     """
+
+    __repr__ = summary_repr
 
     d_alpha: np.ndarray
     u: np.ndarray
@@ -55,6 +87,8 @@ class Deflection:
     slider_deviation : (..., 2) actual minus commanded slider positions (m)
     """
 
+    __repr__ = summary_repr
+
     dp: np.ndarray
     tau: np.ndarray
     link_force: np.ndarray
@@ -74,6 +108,8 @@ class PrincipalStiffness:
     directions : (..., 3, m) unit vectors, column j the direction of ``stiffness[..., j]``
     length : the length scale of alpha (m)
     """
+
+    __repr__ = summary_repr
 
     stiffness: np.ndarray
     directions: np.ndarray
@@ -95,6 +131,8 @@ class ForceFamily:
     a0 : (...,) d_alpha at tau = 0 (rad)
     b : (..., n_joints) d d_alpha / d tau_j (rad/N); 0 for the sliders
     """
+
+    __repr__ = summary_repr
 
     tau_min_norm: np.ndarray
     null_space: np.ndarray

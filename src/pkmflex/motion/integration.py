@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine import inputs
+from ..model.results import summary_repr
 from ..robot.manipulator import Manipulator
 from .integrator import BatchDynamics, ForceSignal, rk4_batch, solve_adaptive, threads_for
 from .trajectory_inputs import sample_times
@@ -72,6 +73,8 @@ class IntegrationResult:
     nfev : int
         Forward-dynamics evaluations (samples; a batch counts every trajectory).
     """
+
+    __repr__ = summary_repr
 
     t: np.ndarray
     p: np.ndarray

@@ -20,6 +20,7 @@ from ..engine import inputs, memory, validity
 from ..forces import distributions
 from ..forces.payload import distributed_payload, largest_load, lever, wrench_at_A
 from ..io import tables
+from ..model.results import summary_repr
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
 from .trajectory import Trajectory
@@ -84,6 +85,8 @@ class SimulationResult:
     tau_max : (n_joints,) the force limits it was given (N), or None
     weights : (n_joints,) the weights of ``"weighted"``, or None
     """
+
+    __repr__ = summary_repr
 
     t: np.ndarray
     p: np.ndarray

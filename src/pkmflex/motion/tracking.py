@@ -27,6 +27,7 @@ import numpy as np
 from ..forces import distributions
 from ..forces.payload import largest_load
 from ..model.machine import JOINTS
+from ..model.results import summary_repr
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
 from .integration import ATOL, IntegrationResult, integrate
@@ -55,6 +56,8 @@ class TrackingResult:
     kp, kd : (3,) gains (1/s^2, 1/s) on x, y, alpha
     integration : IntegrationResult (``completed``, ``reason`` if it stopped early)
     """
+
+    __repr__ = summary_repr
 
     t: np.ndarray
     p: np.ndarray
