@@ -130,6 +130,27 @@ def test_the_default_run_concludes():
     assert not any(ln.startswith("Not conclusive") for ln in lines)
 
 
+def test_the_summary_states_the_pose_finding_beside_the_verdicts():
+    """Truth: strut 3's length along the path from the geometry (E_3 = (0, H), B = A + R(alpha)
+    (0, l0)) against Table 1's telescopic range [max(l31, l32), l31 + l32]."""
+    n = 1001
+    runs = paper.run(None, pf.PaperStudy(n=n))
+    lines = paper.summary(runs)[1]
+    prm = pf.Parameters.paper()
+    x, y, a = runs["trajectory"].p.T
+    l3 = np.hypot(x - prm.l0 * np.sin(a), prm.H - (y + prm.l0 * np.cos(a)))
+    outside = (l3 < max(prm.l31, prm.l32)) | (l3 > prm.l31 + prm.l32)
+    assert outside.sum() == n  # the paper's case two: at every sample
+    found = [ln for ln in lines if ln.startswith("Pose finding")]
+    assert found == [
+        f"Pose finding: case two: strut out of telescopic range at {n} of {n} samples "
+        f"(the first: l3 = {l3[0]:.6g} m outside [max(l31, l32), l31 + l32] = "
+        f"[{max(prm.l31, prm.l32):g}, {prm.l31 + prm.l32:g}] m)."
+    ]
+    verdicts = [ln for ln in lines if ln.startswith("Conclusion")]
+    assert all(ln.endswith("but see the pose findings (case two).") for ln in verdicts)
+
+
 def test_a_coarse_run_does_not_conclude():
     lines = _conclusions(3)
     verdicts = [ln for ln in lines if ln.startswith("Conclusion")]

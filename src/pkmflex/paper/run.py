@@ -166,6 +166,10 @@ def summary(runs: dict, study: PaperStudy = STUDY) -> tuple[list[dict], list[str
     (r_free, r_load), holds, larger = full["ratios"], full["similar"], full["larger"]
     blocked = not_conclusive(runs, study)
 
+    found = pose_findings(runs)
+    flagged = sorted({f.split(":")[0] for f in found})
+    qualifier = f", but see the pose findings ({', '.join(flagged)})" if found else ""
+
     def verdict(ok):
         if blocked:
             return "NOT CONCLUSIVE"
@@ -174,14 +178,37 @@ def summary(runs: dict, study: PaperStudy = STUDY) -> tuple[list[dict], list[str
     lines.append(
         f"Conclusion (one additional branch deforms about as little as two, i.e. max |d_alpha| "
         f"one / two <= {study.similar_ratio}): {verdict(holds)} "
-        f"({r_free:.3f} without, {r_load:.3f} with payload)."
+        f"({r_free:.3f} without, {r_load:.3f} with payload){qualifier}."
     )
     lines.append(
         "Conclusion (the deformation with payload is greater than without, cases one and two): "
-        f"{verdict(larger)} (one {growth['one']:.4f}, two {growth['two']:.4f})."
+        f"{verdict(larger)} (one {growth['one']:.4f}, two {growth['two']:.4f}){qualifier}."
     )
     lines += [f"Not conclusive: {why}" for why in blocked]
+    lines += [f"Pose finding: {what}." for what in found]
     return rows, lines
+
+
+def pose_findings(runs: dict) -> list[str]:
+    """The pose checks each case's path fails, with the sliders' columns and every active
+    strut's telescopic range checked (:meth:`Manipulator.check_poses`): one text per case and
+    reason, ``"case two: strut out of telescopic range at 2001 of 2001 samples (the first:
+    l3 = ...)"``.
+
+    The paper's study runs every case along the whole path whatever these say (its Table 1
+    gives the struts' part lengths, not their strokes); a conclusion drawn from a case that
+    fails them is about a machine that could not make the motion as built."""
+    traj = runs["trajectory"]
+    out = []
+    for case in CASES:
+        robot = runs[case]["free"].robot
+        report = robot.check_poses(traj.p, check_columns=True, check_struts=True)
+        for reason, count in report.counts.items():
+            detail = report.first.rsplit(f"{reason}: ", 1)[-1] if report.first else ""
+            out.append(
+                f"case {case}: {reason} at {count} of {len(traj)} samples (the first: {detail})"
+            )
+    return out
 
 
 #: Fewest samples in a phase of the S-profile for a run to resolve it.
