@@ -138,19 +138,31 @@ def test_findings_at_given_poses():
         pf.paper.consistency_findings(PAPER, poses=[[np.nan, 0.4, 0.0]])
 
 
-def test_findings_are_warned_once_per_parameter_set(fresh_warnings):
-    par = PAPER.replace(mN=151.0)
-    with pytest.warns(pf.PkmflexWarning) as record:
-        pf.Manipulator(par)
-    findings = pf.paper.consistency_findings(par)
-    assert len(findings) == 4 and len(record) == 1  # one line per parameter set
-    message = str(record[0].message)
-    assert message.startswith("4 consistency finding(s) for this parameter set: " + findings[0])
-    assert "(and 3 more)" in message and "pkmflex check-params" in message
+def test_findings_are_warned_in_one_short_line_once_and_only_about_the_values_given(
+    fresh_warnings,
+):
+    """Truth: the parallel-axis bound m31 (l11/2)^2 by hand, and the paper set's own findings
+    (Table 1's), which a change of an unrelated value must not repeat."""
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        pf.Manipulator(par)  # the same set again: no repeat
-        pf.Manipulator(PAPER)  # the paper set: its findings are documented
+        pf.Manipulator(PAPER.replace(mN=151.0))  # Table 1's findings only: nothing to say
+        pf.Manipulator(PAPER)
+    heavy = PAPER.replace(m31=80.0)  # I31 = 7.2 < 80 * 0.5^2 = 20: a number of its own
+    assert 80.0 * (PAPER.l11 / 2) ** 2 > PAPER.I31
+    own = pf.paper.own_findings(heavy)
+    assert len(own) == 1 and own[0].startswith("I31 = 7.2 kg m^2 is below m31 (l11/2)^2 = 20")
+    with pytest.warns(pf.PkmflexWarning) as record:
+        pf.Manipulator(heavy)
+    assert len(record) == 1
+    message = str(record[0].message)
+    assert message == (
+        "1 consistency finding(s) about the parameters given; "
+        "`pkmflex check-params --params FILE` lists them"
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        pf.Manipulator(heavy)  # once per process: no repeat, nor for another set
+        pf.Manipulator(PAPER.replace(m32=90.0))
 
 
 # -- TOML files -------------------------------------------------------------------------------
@@ -158,9 +170,7 @@ def test_toml_round_trip_is_exact(tmp_path, fresh_warnings):
     par = PAPER.replace(E0=2.0e11 / 3.0, SA=1.0e-5, k=1.0e20, mN=0.1 + 0.2)
     path = tmp_path / "p.toml"
     par.to_toml(path)
-    with pytest.warns(pf.PkmflexWarning):
-        back = pf.Parameters.from_toml(path)
-        pf.Manipulator(back)  # a machine built from it warns, once
+    back = pf.Parameters.from_toml(path)
     assert back == par
     with warnings.catch_warnings():
         warnings.simplefilter("error")

@@ -7,6 +7,7 @@ findings (:func:`warn_findings`).
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 
@@ -96,29 +97,38 @@ def joint_coordinates(params: Parameters, P: np.ndarray) -> np.ndarray:
     return q.T
 
 
+#: The parameter sets already looked at, and (under ``"warned"``) whether this process has
+#: warned: one warning per process at most.
 _WARNED: set = set()
 
 
-def warn_findings(params: Parameters) -> None:
-    """One :class:`PkmflexWarning` line for a parameter set with consistency findings.
+def own_findings(params: Parameters) -> list[str]:
+    """The consistency findings of ``params`` that concern the values given: those the paper's
+    own set (Table 1, whose findings are properties of the reference data) does not have word
+    for word. A changed value a finding depends on changes its numbers, so it is kept."""
+    paper = _paper_findings()
+    return [f for f in consistency_findings(params) if f not in paper]
 
-    Once per distinct set per process, and never for the unmodified paper set, whose findings
-    are properties of the reference data (``pkmflex check-params`` lists them), nor for the
-    paper set with other slider-drive and link stiffnesses, which no finding depends on.
-    """
-    if (
-        params in _WARNED
-        or params.replace(k_slider=math.inf, k_link=math.inf) == Parameters.paper()
-    ):
+
+@functools.cache
+def _paper_findings() -> frozenset:
+    return frozenset(consistency_findings(Parameters.paper()))
+
+
+def warn_findings(params: Parameters) -> None:
+    """One short :class:`PkmflexWarning` line for a parameter set with findings of its own
+    (:func:`own_findings`), once per process: the first such set warns, no later one."""
+    if "warned" in _WARNED or params in _WARNED:
+        return
+    if params.replace(k_slider=math.inf, k_link=math.inf) == Parameters.paper():
         return
     _WARNED.add(params)
-    findings = consistency_findings(params)
-    if findings:
-        more = f" (and {len(findings) - 1} more)" if len(findings) > 1 else ""
+    found = own_findings(params)
+    if found:
+        _WARNED.add("warned")
         warnings.warn(
-            f"{len(findings)} consistency finding(s) for this parameter set: {findings[0]}"
-            f"{more}; list them with `pkmflex check-params --params FILE` or "
-            "pkmflex.paper.consistency_findings(params)",
+            f"{len(found)} consistency finding(s) about the parameters given; "
+            "`pkmflex check-params --params FILE` lists them",
             PkmflexWarning,
             stacklevel=3,
         )

@@ -3,7 +3,12 @@ their summary and verdicts, the studies beside them (the stiffness model, the fo
 distributions) and every figure, and the settings and consistency checks they rest on
 (re-exported from :mod:`pkmflex.model.study` and :mod:`pkmflex.engine.consistency`)."""
 
-from ..engine.consistency import consistency_findings, joint_coordinates, warn_findings
+from ..engine.consistency import (
+    consistency_findings,
+    joint_coordinates,
+    own_findings,
+    warn_findings,
+)
 from ..model.study import CASES, PAPER_END, PAPER_START, STUDY, PaperStudy, reference_path
 from .figures import distribution_figures, paper_figures, stiffness_figures
 from .run import (
@@ -26,6 +31,7 @@ __all__ = [
     "STUDY",
     "PaperStudy",
     "consistency_findings",
+    "own_findings",
     "distribution_figures",
     "joint_coordinates",
     "most_common",
