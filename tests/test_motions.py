@@ -5,6 +5,7 @@ the textbook duration of a seven-phase profile, and the limits the profile must 
 """
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -115,7 +116,10 @@ def test_a_plain_csv_of_poses_gets_its_rates_by_differentiation(tmp_path):
         ("t [s],x [mm],y [m],alpha [rad]\n0,0,0.4,0\n", r"is in mm, expected m"),
         ("t,x,y,alpha,x\n0,0,0.4,0,1\n", "appears twice"),
         ("t,x,y,alpha,xdot\n0,0,0.4,0,1\n1,0,0.4,0,1\n2,0,0.4,0,1\n", "ydot, alphadot missing"),
-        ("t,x,y,alpha\n0,0,0.4,0\n1,zero,0.4,0\n", "zero"),
+        ("t,x,y,alpha\n0,0,0.4,0\n1,zero,0.4,0\n", "line 3, column 'x': 'zero' is not a number"),
+        ("t,x,y,alpha\n0,0,0.4,0\n0.1,0.01\n", "line 3: 2 field.s., but the header has 4"),
+        ("t,x,y,alpha\n", "a header row but no samples"),
+        ("t;x;y;alpha\n0;0;0.4;0\n", "seems separated by ';'"),
         ("", "empty file"),
         ("t,x,y,alpha\n0,0,0.4,0\n0,0.1,0.4,0\n1,0.2,0.4,0\n", "strictly increasing"),
     ],
@@ -123,9 +127,11 @@ def test_a_plain_csv_of_poses_gets_its_rates_by_differentiation(tmp_path):
 def test_bad_csv_files_are_named(tmp_path, text, match):
     path = tmp_path / "bad.csv"
     path.write_text(text)
-    with pytest.raises(ValueError, match=match) as exc:
-        Trajectory.from_csv(path)
-    assert "bad.csv" in str(exc.value)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the error alone, no warning beside it
+        with pytest.raises(ValueError, match=match) as exc:
+            Trajectory.from_csv(path)
+    assert "bad.csv" in str(exc.value) and "np." not in str(exc.value)
 
 
 # -- the S-profile and waypoints ----------------------------------------------------------------

@@ -19,6 +19,7 @@ A sampled motion (:class:`Trajectory`) is what the simulation runs on: the plann
 from __future__ import annotations
 
 import csv
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -253,21 +254,32 @@ class Trajectory:
             If the file cannot be read.
         """
         with open(path, newline="", encoding="utf-8") as fh:
-            header = next(csv.reader(fh), None)
+            reader = csv.reader(fh)
+            header = next(reader, None)
+            has_rows = any(any(f.strip() for f in row) for row in reader)
         if not header:
             raise ValueError(f"{path}: empty file, expected a header row with t, x, y, alpha")
-        index = csv_columns(path, header)
-        try:
-            data = np.loadtxt(
-                path,
-                delimiter=",",
-                skiprows=1,
-                ndmin=2,
-                usecols=sorted(index.values()),
-                dtype=np.float64,
+        if len(header) == 1 and ";" in header[0]:
+            raise ValueError(
+                f"{path}: the header {header[0]!r} is one field: the file seems separated by "
+                "';'; pkmflex reads comma-separated CSV (a ',' between fields, '.' for decimals)"
             )
-        except ValueError as exc:
-            raise ValueError(f"{path}: {exc}") from None
+        index = csv_columns(path, header)
+        if not has_rows:
+            raise ValueError(f"{path}: a header row but no samples")
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # NumPy's own warnings: the checks below say it
+                data = np.loadtxt(
+                    path,
+                    delimiter=",",
+                    skiprows=1,
+                    ndmin=2,
+                    usecols=sorted(index.values()),
+                    dtype=np.float64,
+                )
+        except ValueError:
+            raise ValueError(_first_bad_field(path, header, sorted(index.values()))) from None
         where = {c: k for k, c in enumerate(sorted(index.values()))}
 
         def col(names):
@@ -310,6 +322,26 @@ class Trajectory:
         return waypoint_motion(
             waypoints, v_max, a_max, j_max, w_max=w_max, dw_max=dw_max, ddw_max=ddw_max
         ).trajectory(n)
+
+
+def _first_bad_field(path, header, columns) -> str:
+    """The first row of a CSV trajectory that NumPy could not read, as one line naming the
+    file, the line and the field."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        for line, row in enumerate(csv.reader(fh), start=1):
+            if line == 1 or not any(f.strip() for f in row):
+                continue
+            if len(row) <= columns[-1]:
+                return (
+                    f"{path}, line {line}: {len(row)} field(s), but the header has "
+                    f"{len(header)} and column {header[columns[-1]]!r} is field {columns[-1] + 1}"
+                )
+            for c in columns:
+                try:
+                    float(row[c])
+                except ValueError:
+                    return f"{path}, line {line}, column {header[c]!r}: {row[c]!r} is not a number"
+    return f"{path}: not a table of numbers under its header"
 
 
 # -- planned motions ----------------------------------------------------------------------------
