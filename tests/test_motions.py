@@ -241,6 +241,27 @@ def test_a_run_that_does_not_fit_is_refused_before_anything_is_allocated(monkeyp
     assert isinstance(errors.MemoryBudgetError("x"), MemoryError)
 
 
+def test_random_states_and_a_workspace_map_too_large_are_refused_with_their_estimate(
+    monkeypatch,
+):
+    """Truth: the estimates by hand (12 float64 a state; a map's per-pose budget times its
+    poses), against a machine with 1 GB free, of which 80 % may be planned."""
+    monkeypatch.setattr(memory, "available_bytes", lambda: 10**9)
+    n = 3 * 10**9
+    with pytest.raises(errors.MemoryBudgetError) as exc:
+        pf.random_states(n)
+    assert str(exc.value).startswith(
+        f"random_states of 3e+09 samples would need about {memory.human(n * 96)} of memory, "
+        "more than the 800.0 MB this machine can spare (1.0 GB available)"
+    )
+    robot = pf.Manipulator.paper_case("two")
+    x, y = np.linspace(-0.4, 0.4, 20000), np.linspace(0.3, 1.0, 20000)
+    with pytest.raises(errors.MemoryBudgetError, match=r"workspace map \(20000 x 20000 poses\)"):
+        pf.workspace_map(robot, x, y)
+    small = pf.workspace_map(robot, x[::1000], y[::1000])  # 20 x 20 fits
+    assert small.valid.shape == (20, 20)
+
+
 # -- g = 0 ---------------------------------------------------------------------------------------
 @pytest.mark.parametrize("name", parameter_sets.SETS)
 def test_a_machine_in_the_horizontal_plane(name, lagrange):

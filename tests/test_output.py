@@ -9,7 +9,7 @@ import pytest
 from reference import parameter_sets
 
 import pkmflex as pf
-from pkmflex.engine import batches
+from pkmflex.engine import batches, memory
 from pkmflex.io import tables
 from pkmflex.model import errors
 from pkmflex.motion import streaming
@@ -173,3 +173,40 @@ def test_the_chunk_loop_and_the_pieces_agree_when_both_split(tmp_path, monkeypat
     streaming.stream_simulation(robot, tr, path=tmp_path / "s.npz", piece=100)
     back = tables.read(tmp_path / "s.npz")
     np.testing.assert_array_equal(back["d_alpha [rad]"], pf.simulate(robot, tr).d_alpha)
+
+
+def test_a_run_that_would_not_fit_on_the_disk_is_refused_before_writing(tmp_path, monkeypatch):
+    """Truth: the estimate by hand from the columns a small run wrote (read back): 25
+    characters for each number of a CSV row, 9 for each label."""
+    import shutil as _shutil
+
+    robot = pf.Manipulator.paper_case("two")
+    motion = pf.motion.trajectory.line_motion((-0.35, 0.45, -0.2), (0.3, 0.55, 0.25))
+    small = tmp_path / "small" / "s.csv"
+    small.parent.mkdir()
+    streaming.stream_simulation(robot, motion, 100, path=small, payload={})
+    cols = tables.read(small)
+    numbers = sum(v.dtype.kind == "f" for v in cols.values())
+    labels = len(cols) - numbers
+    out = tmp_path / "out"
+    out.mkdir()
+    usage = _shutil.disk_usage(out)
+    monkeypatch.setattr(
+        tables.shutil, "disk_usage", lambda p: type(usage)(usage.total, usage.used, 10**6)
+    )
+    path = out / "big.csv"
+    with pytest.raises(errors.DiskBudgetError) as exc:
+        streaming.stream_simulation(robot, motion, 200_000, path=path, payload={}, piece=1000)
+    text = str(exc.value)
+    need = 200_000 * (25 * numbers + 9 * labels)
+    assert f"{path}: 2e+05 rows of {len(cols)} columns in csv" in text, text
+    assert f"would need about {memory.human(need)} of disk" in text, text
+    assert "more than the 1.0 MB free there" in text
+    assert list(out.iterdir()) == []
+
+
+def test_more_samples_than_a_run_can_index_are_refused():
+    robot = pf.Manipulator.paper_case("two")
+    motion = pf.motion.trajectory.line_motion((-0.35, 0.45, -0.2), (0.3, 0.55, 0.25))
+    with pytest.raises(ValueError, match=r"n = 1e\+30 samples is more than a run can index"):
+        streaming.stream_simulation(robot, motion, 10**30)

@@ -40,7 +40,7 @@ import math
 
 import numpy as np
 
-from ..engine import inputs
+from ..engine import inputs, memory
 from ..engine.batches import evaluate
 from ..forces import distributions as force_distributions  # the keyword distributions= hides it
 from ..model import errors
@@ -110,6 +110,13 @@ def grid_points(x, y, alpha=0.0):
         rows, plane, fixed = _axis("y", y, "m"), "xy", _axis("alpha", [alpha], "rad")[0]
     else:
         rows, plane, fixed = _axis("alpha", alpha, "rad"), "x-alpha", _axis("y", [y], "m")[0]
+    memory.require(
+        x.size * rows.size,
+        memory.WORKSPACE_BYTES,
+        f"a workspace map ({x.size} x {rows.size} poses)",
+        advice="use a coarser grid, or map the workspace in tiles (ranges of x and y) "
+        "and join them",
+    )
     X, R = np.meshgrid(x, rows)
     F = np.full(X.size, fixed)
     if plane == "xy":

@@ -31,6 +31,14 @@ SIMULATION_BYTES = (3 + N_JOINTS + 1 + 3 * N_STRUTS) * 8
 #: load, index and a short label).
 PAYLOAD_BYTES = (N_JOINTS + 3 * N_STRUTS + 1 + 3 * (1 + N_JOINTS) + 3) * 8 + 8 + 8 + 28
 
+#: Bytes per pose of :func:`~pkmflex.workspace_map` with its default fields: the poses and
+#: their grid (6), two passes of the design kernel (2 x 18), the payload's offsets and slopes
+#: (12), the map's fields (16 float64, two labels of 28 bytes), float64; an estimate from above.
+WORKSPACE_BYTES = (6 + 2 * 18 + 12 + 16) * 8 + 2 * 28
+#: Bytes per state of :func:`~pkmflex.random_states`: p, pdot, pddot and the kept draws
+#: before they are joined (12 float64).
+STATE_BYTES = 12 * 8
+
 #: How to run what does not fit (the end of every refusal).
 ADVICE = (
     "split it into pieces (Motion.piece / Trajectory.piece and pkmflex.output.stream_simulation"

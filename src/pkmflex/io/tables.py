@@ -29,7 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..engine import optional
+from ..engine import memory, optional
+from ..model.errors import DiskBudgetError
 
 #: The table formats, and the extensions that select them.
 FORMATS = ("csv", "parquet", "npz")
@@ -120,6 +121,35 @@ class TableWriter:
         else:
             self.abort()
         return False
+
+    # -- space ------------------------------------------------------------------------------
+    def require_space(self, rows: int, columns: dict) -> int:
+        """Refuse a table of ``rows`` rows with the columns of ``columns`` (a piece) that would
+        not fit on the disk of ``path``'s folder: an estimate from above per format (CSV: 25
+        characters a number; ``.npz``: 8 bytes a number, 4 a character, twice, for the parts
+        and the zip of them). Returns the estimate (bytes).
+
+        Raises
+        ------
+        DiskBudgetError
+            Naming the file, the estimate and the free space; nothing is written.
+        """
+        per_row = 0
+        for a in (np.asarray(v) for v in columns.values()):
+            if _is_number(a):
+                per_row += {"csv": 25, "parquet": 9, "npz": 16}[self.fmt]
+            else:
+                per_row += {"csv": 9, "parquet": 9, "npz": 8 * STRING_WIDTH}[self.fmt]
+        need = int(rows) * per_row
+        free = shutil.disk_usage(self.path.parent).free
+        if need > free:
+            raise DiskBudgetError(
+                f"{self.path}: {rows:.4g} rows of {len(columns)} columns in {self.fmt} would "
+                f"need about {memory.human(need)} of disk, more than the {memory.human(free)} "
+                "free there; write fewer samples, or to another folder"
+                + ("" if self.fmt != "csv" else ", or as .npz or .parquet (smaller than CSV)")
+            )
+        return need
 
     # -- pieces -----------------------------------------------------------------------------
     def write(self, columns: dict) -> None:

@@ -24,6 +24,10 @@ class MemoryBudgetError(MemoryError):
     """A run would need more memory than the machine has available; nothing was allocated."""
 
 
+class DiskBudgetError(OSError):
+    """A file would need more disk space than its folder has free; nothing was written."""
+
+
 class MachineError(ValueError):
     """A machine description cannot be used; the one-line message names its source (the file
     or ``<python>``), the strut (1-based) where the problem concerns one, and the problem."""

@@ -16,6 +16,9 @@ from ..model.machine import N_JOINTS
 from .simulation import simulate
 from .trajectory import Motion, Trajectory
 
+#: The most samples a run may have: sample indices and times stay exact in float64.
+MAX_SAMPLES = 2**53
+
 
 # -- streaming a simulation -----------------------------------------------------------------------
 @dataclass
@@ -131,6 +134,11 @@ def stream_simulation(
         duration = motion.duration
     else:
         raise TypeError(f"motion must be a Motion or a Trajectory, got {type(motion).__name__}")
+    if total > MAX_SAMPLES:
+        raise ValueError(
+            f"n = {total:.4g} samples is more than a run can index (at most 2^53 = "
+            f"{MAX_SAMPLES:.4g}, the integers a float64 time axis holds exactly)"
+        )
     piece = int(piece)
     if piece < 1:
         raise ValueError(f"piece must be a positive number of samples, got {piece}")
@@ -160,7 +168,10 @@ def stream_simulation(
                 raise _renumbered(exc, lo) from None
             _accumulate(summary, res, pay, lo)
             if writer is not None:
-                writer.write(res.columns(pay))
+                columns = res.columns(pay)
+                if lo == 0:
+                    writer.require_space(total, columns)
+                writer.write(columns)
             if report is not None:
                 report(hi, total)
     except BaseException:

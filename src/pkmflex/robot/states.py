@@ -15,6 +15,7 @@ import numpy as np
 import pkmflex_states as sampler
 from pkmflex_states import ALPHA_RANGE, PDDOT_SCALE, PDOT_SCALE, X_RANGE, Y_RANGE
 
+from ..engine import memory
 from .manipulator import Manipulator
 
 
@@ -59,6 +60,9 @@ def random_states(
         (the box and the machine do not fit together).
     """
     n = sampler.count(n)
+    memory.require(
+        n, memory.STATE_BYTES, "random_states", advice="draw the states in pieces (a smaller n)"
+    )
     box = (sampler.interval("x", x), sampler.interval("y", y), sampler.interval("alpha", alpha))
     s1 = sampler.scale("pdot_scale", pdot_scale)
     s2 = sampler.scale("pddot_scale", pddot_scale)
