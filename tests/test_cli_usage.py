@@ -299,3 +299,31 @@ def test_an_interrupted_run_ends_in_one_line_and_leaves_nothing(tmp_path, sig, s
     lines = [ln for ln in err.splitlines() if ln.strip()]
     assert lines[-1] == "pkmflex: interrupted" and "Traceback" not in err, err
     assert list(out.iterdir()) == []
+
+
+def test_progress_lines_elsewhere_than_a_terminal_every_few_seconds_with_the_time_left():
+    """Truth: a clock stepped by hand; the time left is the elapsed time scaled by the
+    fraction still to do. The first call starts the clock; no line until 5 s later."""
+    import io
+
+    from pkmflex.engine.progress import ProgressLines
+
+    now = [100.0]
+    out = io.StringIO()
+    report = ProgressLines("simulate", every=5.0, stream=out, tty=False, clock=lambda: now[0])
+    for done, t in ((0, 100.0), (10, 101.0), (25, 105.0), (40, 106.0), (50, 112.5), (100, 113)):
+        now[0] = t
+        report(done, 100)
+    assert out.getvalue().splitlines() == [
+        "simulate: 25 % (25 of 100), 15 s left",  # 5 s for a quarter: 15 s for the rest
+        "simulate: 50 % (50 of 100), 12 s left",  # 12.5 s for a half (12.5 rounds to 12)
+        "simulate: 100 % (100 of 100), done",
+    ]
+
+
+def test_simulate_with_progress_writes_lines_to_a_log():
+    r = run("simulate", "-n", "3e5", "--progress")
+    assert r.returncode == 0, r.stderr
+    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("simulate: ")]
+    assert lines and lines[-1] == "simulate: 100 % (3e+05 of 3e+05), done", r.stderr
+    assert "\r" not in r.stderr

@@ -49,7 +49,12 @@ def cmd_reproduce(args) -> int:
         compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
         t_compile = time.perf_counter() - t_compile
         md = paper.reproduce(
-            out, params, study, progress_for(6 * args.n), fig_format=args.format, dpi=args.dpi
+            out,
+            params,
+            study,
+            progress_for(6 * args.n, args.progress, "reproduce"),
+            fig_format=args.format,
+            dpi=args.dpi,
         )
     except BaseException:
         if created:  # a folder this run made and left empty goes again

@@ -9,6 +9,7 @@ import math
 import sys
 from pathlib import Path
 
+from ..engine.progress import ProgressLines
 from ..forces.payload import APPLICATION_POINTS
 from ..model import parameters
 from ..model.machine import JOINTS
@@ -122,9 +123,14 @@ def load_parameters(path=None, k=None) -> Parameters:
     return params
 
 
-def progress_for(n):
-    """A stderr progress line for long runs on a terminal, else nothing."""
-    return True if (n > 200_000 and sys.stderr.isatty()) else None
+def progress_for(n, asked=False, what="pkmflex"):
+    """The progress of a run of ``n`` samples: on a terminal a line redrawn in place (runs of
+    more than 2e5 samples, or when ``asked``); elsewhere, only when ``asked`` (``--progress``),
+    a line at most every 5 s, each with the time left (:class:`ProgressLines`)."""
+    tty = sys.stderr.isatty()
+    if asked or (tty and n > 200_000):
+        return ProgressLines(what, every=5.0, tty=tty)
+    return None
 
 
 # -- parsers --------------------------------------------------------------------------------------
@@ -151,7 +157,7 @@ def add_machine(p):
     )
 
 
-def add_common(p, n_default, per_joint_limits=False):
+def add_common(p, n_default, per_joint_limits=False, progress=True):
     """The options of a run along a straight line: parameters, limits of the motion, samples,
     the payload's point of application and the limits of the maximum payload."""
     p.add_argument(
@@ -187,6 +193,13 @@ def add_common(p, n_default, per_joint_limits=False):
         metavar="N",
         help=f"samples (e.g. 1001, 1e6), default {n_default or STUDY.n}",
     )
+    if progress:
+        p.add_argument(
+            "--progress",
+            action="store_true",
+            help="report progress on stderr also when it is no terminal: a line at most every "
+            "5 s, with the time left",
+        )
     p.add_argument(
         "--at",
         choices=APPLICATION_POINTS,

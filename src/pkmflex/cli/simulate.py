@@ -83,7 +83,7 @@ def cmd_simulate(args) -> int:
         f_ext=force,
         at=args.at,
         payload=limits,
-        progress=progress_for(samples),
+        progress=progress_for(samples, args.progress, "simulate"),
         distribution=args.distribution,
         tau_max=args.tau_max,
     )
@@ -246,7 +246,7 @@ def add_animate(sub):
         metavar="X,Y,ALPHA",
         help="end pose (m, m, rad), default the paper's",
     )
-    add_common(ani, STUDY.n)
+    add_common(ani, STUDY.n, progress=False)
     ani.add_argument(
         "--fx", type=finite, default=0.0, metavar="N", help="horizontal payload (N), default 0"
     )
