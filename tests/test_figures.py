@@ -182,3 +182,15 @@ def test_reproduce_reports_progress_over_the_whole_run(tmp_path):
     done = [d for d, _ in calls]
     assert done == sorted(done) and done[-1] == 19 * 101
     assert done[-7:] == [k * 101 for k in range(13, 20)]  # writing included
+
+
+def test_curves_drawn_over_each_other_are_named_as_one_line():
+    """Truth: arrays built equal, nearly equal (1e-12 of the scale) and different by hand."""
+    from pkmflex.paper.figures import coinciding
+
+    a = np.linspace(0.0, 1e4, 50)
+    curves = {"p": a, "q": a + 1e-8, "r": a * 1.01, "s": a.copy(), "u": a * 1.01}
+    curves["r"][3] = np.nan
+    curves["u"][3] = np.nan
+    assert coinciding(curves) == [("p", "q", "s"), ("r", "u")]
+    assert coinciding({"p": a, "r": a * 1.01}) == []

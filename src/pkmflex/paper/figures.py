@@ -337,12 +337,17 @@ def distribution_figures(out_dir, t, dist: dict, payload_text: str, limits_text:
     fig, axes = plt.subplots(1, len(cases), figsize=(12.5, 4.4), squeeze=False)
     for c, case in enumerate(cases):
         ax = axes[0, c]
+        curves = {}
         for d in PAYLOAD_DISTRIBUTIONS:
             fx = dist[case]["payload"][d].fx_max
             cols[f"fx_max_{d}_{case}_+X [N]"] = fx
+            curves[d] = np.asarray(fx)
             colour, ls, lw = DISTRIBUTION_STYLES[d]
-            ax.plot(t, np.asarray(fx), color=colour, ls=ls, lw=lw, label=d)
-        ax.set_title(case_label(case), fontsize=8)
+            ax.plot(t, curves[d], color=colour, ls=ls, lw=lw, label=d)
+        same = coinciding(curves)
+        # lines drawn over each other: say which, or the legend promises more lines than shown
+        note = "".join(f"\n{' = '.join(g)} (one line)" for g in same)
+        ax.set_title(case_label(case) + note, fontsize=8)
         ax.set_xlabel("time t (s)")
         ax.set_ylim(bottom=0.0)
         ax.grid(alpha=0.3)
@@ -367,3 +372,24 @@ __all__ = [
     "stiffness_figures",
     "distribution_figures",
 ]
+
+
+def coinciding(curves: dict, rtol: float = 1e-9) -> list[tuple]:
+    """Groups (two or more names, in order) of the curves ``{name: (N,) array}`` that are equal
+    to ``rtol`` of the largest value (NaN where the other is NaN), drawn over each other."""
+    names = list(curves)
+    scale = max((np.nanmax(np.abs(v)) for v in curves.values() if np.isfinite(v).any()), default=1)
+    groups, seen = [], set()
+    for i, a in enumerate(names):
+        if a in seen:
+            continue
+        group = [a] + [
+            b
+            for b in names[i + 1 :]
+            if b not in seen
+            and np.allclose(curves[a], curves[b], rtol=0.0, atol=rtol * scale, equal_nan=True)
+        ]
+        if len(group) > 1:
+            groups.append(tuple(group))
+            seen.update(group)
+    return groups

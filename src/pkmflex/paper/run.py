@@ -378,7 +378,8 @@ def reproduce(
     )
     payload_text = f"Fx = {study.fx:g} N at {study.at}"
     limits_text = (
-        f"at {study.at}, |d_alpha| <= {study.d_alpha_allow:g} rad, |tau_j| <= {study.tau_max:g} N"
+        f"at {study.at}, $|d\\alpha| \\leq$ {study.d_alpha_allow:g} rad, "
+        f"$|\\tau_j| \\leq$ {study.tau_max:g} N"
     )
     figures.paper_figures(
         out,

@@ -130,10 +130,10 @@ def deformation_figure(
     plt = optional.pyplot()
     if reference:
         fig, (ax, dx) = plt.subplots(
-            2, 1, figsize=(7.5, 6.4), sharex=True, gridspec_kw={"height_ratios": [3, 2]}
+            2, 1, figsize=(10.0, 6.4), sharex=True, gridspec_kw={"height_ratios": [3, 2]}
         )
     else:
-        fig, ax = plt.subplots(figsize=(7.5, 4.6))
+        fig, ax = plt.subplots(figsize=(10.0, 4.6))
         dx = None
     for case, y in curves.items():
         ax.plot(
@@ -156,7 +156,8 @@ def deformation_figure(
     ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
     ax.set_title(title, fontsize=10, pad=12)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2 if reference else 1, loc="best", framealpha=0.85)
+    # beside the axes, not on them: "best" still covers a curve (case two near t = 0.2-0.35 s)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     axes = [ax]
     if dx is not None:
         for case, y in curves.items():
@@ -164,7 +165,7 @@ def deformation_figure(
             dx.plot(t, 1e9 * diff, color=CASE_COLOURS.get(case), lw=1.4, label=case)
         dx.axhline(0.0, color="k", lw=0.5)
         dx.set_ylabel("with - without payload\n(nrad)")
-        dx.legend(fontsize=7, ncol=3, loc="best", framealpha=0.85)
+        dx.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
         axes.append(dx)
         _time_axis(dx)
     else:
