@@ -6,11 +6,11 @@ STAMP  := $(VENV)/.installed-stamp
 # pkmflex with the extra `all` only: what `make reproduce` needs
 RUN_STAMP := $(VENV)/.run-stamp
 LOG    := $(VENV)/install.log
-DEV_EXTRAS := [test,derive,plot,io,notebooks,bench,lint]
+DEV_EXTRAS := [test,derive,plot,io,notebooks,bench,lint,docs]
 RUN_EXTRAS := [all]
 OUT    ?= out
 
-.PHONY: venv venv-run generate check-generated lint test test-long mutation bench reproduce notebooks clean
+.PHONY: venv venv-run generate check-generated lint test test-long mutation bench reproduce notebooks docs clean
 
 venv: $(STAMP)
 
@@ -32,6 +32,10 @@ $(STAMP): pyproject.toml
 $(RUN_STAMP): pyproject.toml
 	$(call pip_install,$(RUN_EXTRAS))
 	@touch $(RUN_STAMP)
+
+## docs: build the documentation site into site/ (MkDocs + mkdocstrings, offline, warnings as errors)
+docs: venv
+	$(BIN)/mkdocs build --strict --site-dir site
 
 ## generate: re-derive Eqs. 1-50 and emit the kernels and the paper audit into generated/
 generate: venv
@@ -76,4 +80,4 @@ notebooks: venv
 	$(BIN)/python tests/test_notebooks.py notebooks
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis generated/__pycache__ $(OUT)
+	rm -rf $(VENV) .pytest_cache .hypothesis generated/__pycache__ $(OUT) site

@@ -174,12 +174,13 @@ def test_dimension_check():
 
 
 def test_readme_quotes_the_audit_counts():
-    """The counts in the README are those the audit computed, by construction apart."""
+    """The counts in the documentation's derivation page are those the audit computed, by
+    construction apart."""
     import re
 
     meta = COMMITTED["meta"]
     counts, built = meta["counts"], meta["by_construction"]
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "derivation.md").read_text()
     m = re.search(
         r"(\d+) equations match, (\d+) are errata\*\*.*?\*\*(\d+) agree after a stated "
         r"convention\*\*.*?(\d+) are not checkable",

@@ -122,6 +122,8 @@ class Strut:
         Rotational inertias (kg m^2), >= 0: the upper part about ``E_j``, the lower about
         ``B_j``.
 
+    Notes
+    -----
     The part values default to those of the paper's strut with the same anchor kind (Table 1):
     slider1 the paper's strut 1 (l11, l12, m31, m41, I31, I41), slider2 strut 2, base strut 3.
     """
