@@ -193,3 +193,16 @@ def test_a_results_repr_is_one_short_line_of_shapes_and_ranges():
         np.array([1.0, np.nan]), np.zeros((2, 3)), np.zeros((2, 3)), np.ones((2, 3)), np.zeros(5)
     )
     assert "d_alpha=<(2,) in [1, 1], 1 not finite>" in repr(bad)
+
+
+def test_error_messages_show_numbers_not_numpy_reprs():
+    """Truth: the numbers typed; NumPy's own repr (``np.float64(2.5)``) is what must not show."""
+    from pkmflex.model.errors import shown
+
+    assert shown(np.float64(2.5)) == "2.5" and shown(np.int64(3)) == "3"
+    assert shown(np.arange(3.0)) == "[0.0, 1.0, 2.0]" and shown("min-norm") == "'min-norm'"
+    assert shown(np.zeros((4, 5))) == "an array of shape (4, 5)"
+    with pytest.raises(ValueError, match=r"got 2\.5$"):
+        pf.random_states(np.float64(2.5))
+    with pytest.raises(ValueError, match=r"got 'X'$"):
+        pf.simulate(pf.Manipulator.paper_case("two"), pf.paper_trajectory(11), at="X")

@@ -48,7 +48,8 @@ def scale(name, value) -> float:
 def count(n) -> int:
     """``n`` as an int; a ValueError unless it is an integer >= 0."""
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
-        raise ValueError(f"n must be an integer >= 0, got {n!r}")
+        shown = n.item() if isinstance(n, np.generic) else n
+        raise ValueError(f"n must be an integer >= 0, got {shown!r}")
     return int(n)
 
 

@@ -12,6 +12,7 @@ from pathlib import Path
 from ..engine.progress import ProgressLines
 from ..forces.payload import APPLICATION_POINTS
 from ..model import parameters
+from ..model.errors import shown
 from ..model.machine import JOINTS
 from ..model.parameters import Parameters
 from ..model.study import PAPER_CASES, STUDY
@@ -40,7 +41,7 @@ def number(convert, ok, requirement, kind="a number"):
         except ValueError:
             raise argparse.ArgumentTypeError(f"not {kind}: {text!r}") from None
         if not ok(v):
-            raise argparse.ArgumentTypeError(f"must be {requirement}, got {text!r}")
+            raise argparse.ArgumentTypeError(f"must be {requirement}, got {shown(text)}")
         return v
 
     return parse
@@ -68,7 +69,7 @@ def pose(text):
     """A pose ``x,y,alpha`` (m, m, rad)."""
     parts = text.replace(" ", "").split(",")
     if len(parts) != 3:
-        raise argparse.ArgumentTypeError(f"a pose is x,y,alpha (m, m, rad), got {text!r}")
+        raise argparse.ArgumentTypeError(f"a pose is x,y,alpha (m, m, rad), got {shown(text)}")
     return tuple(finite(p) for p in parts)
 
 

@@ -9,6 +9,7 @@ import time
 import numpy as np
 
 from ..design import workspace
+from ..model.errors import shown
 from ..model.study import PAPER_CASES, STUDY
 from ..paper.stiffness_study import finite_parameters
 from ..robot.manipulator import Manipulator
@@ -18,24 +19,24 @@ from .shared import add_machine, finite, load_parameters, number, positive, subc
 def _range(text):
     parts = text.replace(" ", "").split(":")
     if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"a range is LOW:HIGH, got {text!r}")
+        raise argparse.ArgumentTypeError(f"a range is LOW:HIGH, got {shown(text)}")
     lo, hi = (finite(v) for v in parts)
     if not lo < hi:
-        raise argparse.ArgumentTypeError(f"a range is LOW:HIGH with LOW < HIGH, got {text!r}")
+        raise argparse.ArgumentTypeError(f"a range is LOW:HIGH with LOW < HIGH, got {shown(text)}")
     return lo, hi
 
 
 def _shape(text):
     parts = text.lower().split("x")
     if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"a grid is NXxNY, e.g. 401x401, got {text!r}")
+        raise argparse.ArgumentTypeError(f"a grid is NXxNY, e.g. 401x401, got {shown(text)}")
     return tuple(number(int, lambda v: v >= 2, "at least 2", kind="an integer")(v) for v in parts)
 
 
 def _vector(text):
     parts = text.replace(" ", "").split(",")
     if len(parts) != 3:
-        raise argparse.ArgumentTypeError(f"a rate or acceleration is x,y,alpha, got {text!r}")
+        raise argparse.ArgumentTypeError(f"a rate or acceleration is x,y,alpha, got {shown(text)}")
     return tuple(finite(p) for p in parts)
 
 
@@ -45,7 +46,7 @@ def _distributions(text):
     if bad or not names:
         choices = ", ".join(workspace.MAP_DISTRIBUTIONS)
         raise argparse.ArgumentTypeError(
-            f"distributions are a comma-separated list among {choices}, got {text!r}"
+            f"distributions are a comma-separated list among {choices}, got {shown(text)}"
         )
     return names
 

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine import optional
+from ..model.errors import shown
 from ..model.parameters import MAY_BE_RIGID, PARAMETER_NAMES, UNITS, Parameters
 
 
@@ -204,7 +205,7 @@ def parse_axis(text: str):
     name = name.strip()
     if not sep or not name or not rest.strip():
         raise ValueError(
-            f"a grid axis is NAME=LOW:HIGH:COUNT, NAME=V1,V2,... or NAME=VALUE, got {text!r}"
+            f"a grid axis is NAME=LOW:HIGH:COUNT, NAME=V1,V2,... or NAME=VALUE, got {shown(text)}"
         )
     _unknown([name])
 
@@ -220,7 +221,7 @@ def parse_axis(text: str):
     if ":" in rest:
         parts = rest.split(":")
         if len(parts) != 3:
-            raise ValueError(f"grid axis {name}: a range is LOW:HIGH:COUNT, got {rest!r}")
+            raise ValueError(f"grid axis {name}: a range is LOW:HIGH:COUNT, got {shown(rest)}")
         lo, hi = num(parts[0]), num(parts[1])
         try:
             count = int(parts[2])

@@ -17,6 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ..model.errors import shown
 from ..model.machine import JOINTS, N_STRUTS, SLIDERS, STRUTS
 from ..model.study import PAPER_CASES
 from ..robot.manipulator import Manipulator
@@ -34,7 +35,7 @@ def case_actuators(case) -> tuple:
     if unknown or len(acts) < 3 or len(set(acts)) != len(acts):
         raise ValueError(
             f"a case is one of {tuple(PAPER_CASES)} or at least 3 distinct "
-            f"actuators among {JOINTS}, got {case!r}"
+            f"actuators among {JOINTS}, got {shown(case)}"
         )
     return tuple(j for j in JOINTS if j in acts)
 

@@ -39,6 +39,7 @@ from numba import njit, prange
 from ..engine import inputs, poses
 from ..engine.batches import evaluate
 from ..model import errors
+from ..model.errors import shown
 from ..model.machine import JOINTS, N_SLIDERS, SLIDERS, STRUTS
 from ..model.parameters import PARAMETER_NAMES
 from ..robot.manipulator import Manipulator
@@ -371,7 +372,7 @@ class Path:
             else np.asarray(inputs.real_array("f_ext", f_ext), dtype=np.float64)
         )
         if F.shape != (3,) or not np.isfinite(F).all():
-            raise ValueError(f"f_ext must be a finite wrench (Fx, Fy, Mz) (3,), got {f_ext!r}")
+            raise ValueError(f"f_ext must be a finite wrench (Fx, Fy, Mz) (3,), got {shown(f_ext)}")
         return cls(
             *(np.ascontiguousarray(a.T) for a in arrays),
             np.ascontiguousarray(np.broadcast_to(F[:, None], (3, n))),

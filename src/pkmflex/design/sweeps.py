@@ -37,6 +37,7 @@ import numpy as np
 from ..engine import kernels, optional, poses
 from ..forces import distributions
 from ..generated import DERIVATION_SHA256
+from ..model.errors import shown
 from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS
 from ..model.parameters import PARAMETER_NAMES
 from ..model.parameters import UNITS as PARAMETER_UNITS
@@ -208,7 +209,7 @@ def partition_bounds(n_designs: int, n_cases: int, n_samples: int, size=None) ->
     if size is None:
         size = max(1, TARGET_SAMPLES // max(1, n_cases * n_samples))
     if isinstance(size, bool) or not isinstance(size, (int, np.integer)) or size < 1:
-        raise ValueError(f"partition_size must be an integer >= 1, got {size!r}")
+        raise ValueError(f"partition_size must be an integer >= 1, got {shown(size)}")
     return [(lo, min(n_designs, lo + int(size))) for lo in range(0, n_designs, int(size))]
 
 
@@ -419,7 +420,7 @@ def sweep(
     """
     pd = optional.require("pandas", "a sweep", extra="sweep")
     if engine not in ENGINES:
-        raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
+        raise ValueError(f"engine must be one of {ENGINES}, got {shown(engine)}")
     table = design_table(designs, base)
     cases = tuple(cases) if not isinstance(cases, str) else (cases,)
     if not cases:
@@ -433,7 +434,7 @@ def sweep(
     allow = float(d_alpha_allow)
     if not (math.isfinite(allow) and allow > 0):
         raise ValueError(
-            f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
+            f"d_alpha_allow must be a positive finite angle (rad), got {shown(d_alpha_allow)}"
         )
     limits = Limits(
         allow, tuple(lim.tolist()), float(cond_max), bool(check_columns), bool(check_struts)

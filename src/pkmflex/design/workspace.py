@@ -44,6 +44,7 @@ from ..engine import inputs, memory
 from ..engine.batches import evaluate
 from ..forces import distributions as force_distributions  # the keyword distributions= hides it
 from ..model import errors
+from ..model.errors import shown
 from ..model.machine import N_JOINTS
 from ..model.parameters import Parameters
 from ..model.study import STUDY
@@ -295,7 +296,7 @@ def workspace_map(
     allow = float(d_alpha_allow)
     if not (math.isfinite(allow) and allow > 0.0):
         raise ValueError(
-            f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
+            f"d_alpha_allow must be a positive finite angle (rad), got {shown(d_alpha_allow)}"
         )
     limits = force_distributions.tau_limits(tau_max)
     strategies = _strategies(distributions)
@@ -385,7 +386,7 @@ def default_axes(params, plane: str = "xy", shape=(401, 401)):
         return x, np.linspace(0.0, params.H - params.h, int(nr))
     if plane == "x-alpha":
         return x, np.linspace(-math.pi / 4, math.pi / 4, int(nr))
-    raise ValueError(f"plane must be 'xy' or 'x-alpha', got {plane!r}")
+    raise ValueError(f"plane must be 'xy' or 'x-alpha', got {shown(plane)}")
 
 
 def summary(m: WorkspaceMap) -> list:
@@ -459,7 +460,7 @@ def write(
             m.to_parquet(out / f"{prefix}.parquet")
             written.append(out / f"{prefix}.parquet")
         else:
-            raise ValueError(f"format must be 'npz' or 'parquet', got {fmt!r}")
+            raise ValueError(f"format must be 'npz' or 'parquet', got {shown(fmt)}")
     if figures:
         written += workspace_figures(m, out, prefix)
     return written

@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from ..model.errors import InvalidSampleError
+from ..model.errors import InvalidSampleError, shown
 
 ON_INVALID = ("raise", "mask")
 
@@ -14,7 +14,7 @@ ON_INVALID = ("raise", "mask")
 def on_invalid_mode(on_invalid) -> bool:
     """True for mask mode; refuse anything but ``"raise"`` and ``"mask"``."""
     if not (isinstance(on_invalid, str) and on_invalid in ON_INVALID):
-        raise ValueError(f"on_invalid must be one of {ON_INVALID}, got {on_invalid!r}")
+        raise ValueError(f"on_invalid must be one of {ON_INVALID}, got {shown(on_invalid)}")
     return on_invalid == "mask"
 
 

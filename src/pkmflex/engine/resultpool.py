@@ -26,6 +26,8 @@ import threading
 
 import numpy as np
 
+from ..model.errors import shown
+
 #: Bytes the pool may hold by default: a deformation result of 4e6 samples, or the results of
 #: every API call at N = 1e6 side by side.
 DEFAULT_LIMIT = 512 * 2**20
@@ -137,11 +139,13 @@ def set_limit(nbytes: int) -> int:
         If ``nbytes`` is negative.
     """
     if isinstance(nbytes, bool) or not isinstance(nbytes, (int, np.integer, float)):
-        raise TypeError(f"the result pool's limit must be a number of bytes, got {nbytes!r}")
+        raise TypeError(f"the result pool's limit must be a number of bytes, got {shown(nbytes)}")
     if isinstance(nbytes, float) and not nbytes.is_integer():
-        raise TypeError(f"the result pool's limit must be a whole number of bytes, got {nbytes!r}")
+        raise TypeError(
+            f"the result pool's limit must be a whole number of bytes, got {shown(nbytes)}"
+        )
     if nbytes < 0:
-        raise ValueError(f"the result pool's limit must be >= 0 bytes, got {nbytes!r}")
+        raise ValueError(f"the result pool's limit must be >= 0 bytes, got {shown(nbytes)}")
     with _lock:
         old = _state["limit"]
         _state["limit"] = int(nbytes)

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..model.errors import shown
 from ..model.machine import JOINTS, N_SLIDERS
 from ..model.results import ForceFamily
 from ..model.study import STUDY
@@ -78,7 +79,7 @@ def per_joint(name, value, default=None, joints=JOINTS) -> np.ndarray:
         try:
             v = np.array([float(value.get(j, default)) for j in joints])
         except (TypeError, ValueError):
-            raise ValueError(f"{name} must hold numbers, got {value!r}") from None
+            raise ValueError(f"{name} must hold numbers, got {shown(value)}") from None
     else:
         shape_ok = not isinstance(value, (bool, np.bool_, str, bytes)) and (
             np.ndim(value) == 0 or (np.ndim(value) == 1 and np.size(value) in (1, n_joints))
@@ -93,7 +94,7 @@ def per_joint(name, value, default=None, joints=JOINTS) -> np.ndarray:
             v = None
         if v is None:
             raise ValueError(
-                f"{name} must be a number or {n_joints} numbers (joint order), got {value!r}"
+                f"{name} must be a number or {n_joints} numbers (joint order), got {shown(value)}"
             )
     if not (np.isfinite(v).all() and (v > 0).all()):
         raise ValueError(f"{name} must be positive and finite, got {v.tolist()}")

@@ -64,6 +64,7 @@ rows of the programs are built with NumPy over the batch; the compiled kernel
 
 import numpy as np
 
+from ..model.errors import shown
 from .programs import (
     BASIS_NOISE,
     FAILED,
@@ -208,7 +209,7 @@ def _batch(name, what, value, shape):
     try:
         a = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"{name}: {what} must be numbers, got {value!r}") from None
+        raise ValueError(f"{name}: {what} must be numbers, got {shown(value)}") from None
     try:
         a = np.broadcast_to(a, shape)
     except ValueError:
@@ -281,7 +282,7 @@ def null_basis(P, r):
         raise ValueError(f"null_basis: P must be (n, n) or (S, n, n), got the shape {np.shape(P)}")
     n = Pa.shape[1]
     if isinstance(r, bool) or not isinstance(r, (int, np.integer)) or not 0 <= r <= n:
-        raise ValueError(f"null_basis: r must be an integer from 0 to {n}, got {r!r}")
+        raise ValueError(f"null_basis: r must be an integer from 0 to {n}, got {shown(r)}")
     r = int(r)
     for i in range(Pa.shape[0]):
         if not np.isfinite(Pa[i]).all():

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..engine.batches import evaluate
+from ..model.errors import shown
 from ..model.machine import JOINTS
 from . import exact_payload, general
 from .family_chains import unpack_projectors
@@ -21,7 +22,9 @@ APPLICATION_POINTS = ("A", "B", "centre")
 def lever(robot, p: np.ndarray, at: str) -> np.ndarray:
     """Vector (N, 2) from A to the point of application (m)."""
     if at not in APPLICATION_POINTS:
-        raise ValueError(f"point of application must be one of {APPLICATION_POINTS}, got {at!r}")
+        raise ValueError(
+            f"point of application must be one of {APPLICATION_POINTS}, got {shown(at)}"
+        )
     frac = {"A": 0.0, "B": 1.0, "centre": 0.5}[at]
     l0 = robot.params.l0
     alpha = p[:, 2]

@@ -3,6 +3,20 @@
 from __future__ import annotations
 
 
+def shown(value) -> str:
+    """``value`` as an error message shows it: ``repr``, with a NumPy scalar as the Python
+    number it holds (``2.5``, not ``np.float64(2.5)``) and a small array as a list (a large one
+    as its shape)."""
+    item = getattr(value, "item", None)
+    if callable(item) and getattr(value, "ndim", None) == 0:
+        return repr(item())
+    if hasattr(value, "tolist") and hasattr(value, "shape"):
+        if value.size <= 10:
+            return repr(value.tolist())
+        return f"an array of shape {tuple(value.shape)}"
+    return repr(value)
+
+
 class PkmflexWarning(UserWarning):
     """A consistency finding: the inputs are accepted but probably not what was meant."""
 

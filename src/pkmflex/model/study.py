@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import shown
+
 #: The paper's path (Section 4.1): A from (-0.4, 0.4) m to (0.4, 0.4) m, alpha from -pi/10 to
 #: pi/10, linear in the path length of A.
 PAPER_START = (-0.4, 0.4, -math.pi / 10)
@@ -67,13 +69,13 @@ class PaperStudy:
         for name in ("v_max", "a_max", "j_max", "d_alpha_allow", "tau_max", "similar_ratio"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"{name} must be a positive finite number, got {v!r}")
+                raise ValueError(f"{name} must be a positive finite number, got {shown(v)}")
         if not (isinstance(self.fx, (int, float)) and math.isfinite(self.fx)):
-            raise ValueError(f"fx must be a finite number (N), got {self.fx!r}")
+            raise ValueError(f"fx must be a finite number (N), got {shown(self.fx)}")
         if isinstance(self.n, bool) or not isinstance(self.n, (int, np.integer)) or self.n < 2:
-            raise ValueError(f"n must be an integer >= 2, got {self.n!r}")
+            raise ValueError(f"n must be an integer >= 2, got {shown(self.n)}")
         if self.at not in ("A", "B", "centre"):
-            raise ValueError(f"at must be 'A', 'B' or 'centre', got {self.at!r}")
+            raise ValueError(f"at must be 'A', 'B' or 'centre', got {shown(self.at)}")
 
     @property
     def is_paper_path(self) -> bool:

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine import inputs
+from ..model.errors import shown
 from ..model.results import summary_repr
 from ..robot.manipulator import Manipulator
 from .integrator import BatchDynamics, ForceSignal, rk4_batch, solve_adaptive, threads_for
@@ -166,9 +167,9 @@ def integrate(
         raise ValueError(f"unknown method {method!r}; choose among {METHODS}")
     for name, v in (("rtol", rtol), ("atol", atol)):
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be a positive finite number, got {v!r}")
+            raise ValueError(f"{name} must be a positive finite number, got {shown(v)}")
     if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
-        raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
+        raise ValueError(f"substeps must be an integer >= 1, got {shown(substeps)}")
     t = sample_times(t)
     breaks = np.zeros(0) if breaks is None else np.asarray(breaks, dtype=np.float64).ravel()
     if not np.isfinite(breaks).all():

@@ -20,6 +20,7 @@ from ..engine import inputs, memory, validity
 from ..forces import distributions
 from ..forces.payload import distributed_payload, largest_load, lever, wrench_at_A
 from ..io import tables
+from ..model.errors import shown
 from ..model.results import summary_repr
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
@@ -159,10 +160,10 @@ class SimulationResult:
         allow = float(d_alpha_allow)
         if not (math.isfinite(allow) and allow > 0.0):
             raise ValueError(
-                f"d_alpha_allow must be a positive finite angle (rad), got {d_alpha_allow!r}"
+                f"d_alpha_allow must be a positive finite angle (rad), got {shown(d_alpha_allow)}"
             )
         if direction not in (1, -1):
-            raise ValueError(f"direction must be +1 or -1, got {direction!r}")
+            raise ValueError(f"direction must be +1 or -1, got {shown(direction)}")
         limits = distributions.tau_limits(tau_max, self.robot.joints)
         memory.require(len(self), memory.PAYLOAD_BYTES, "the maximum payload")
         dist = (

@@ -26,6 +26,7 @@ import numpy as np
 
 from ..forces import distributions
 from ..forces.payload import largest_load
+from ..model.errors import shown
 from ..model.machine import JOINTS
 from ..model.results import summary_repr
 from ..model.study import STUDY
@@ -138,7 +139,7 @@ def _gains(name, value):
         g = np.broadcast_to(np.asarray(value, dtype=np.float64), (3,)).copy()
     except (TypeError, ValueError):
         raise ValueError(
-            f"{name} must be a number or 3 numbers (x, y, alpha), got {value!r}"
+            f"{name} must be a number or 3 numbers (x, y, alpha), got {shown(value)}"
         ) from None
     if not (np.isfinite(g).all() and (g >= 0).all()):
         raise ValueError(f"{name} must be finite and >= 0, got {g.tolist()}")
@@ -150,7 +151,7 @@ def _wrench(f_ext):
         return np.zeros(3)
     f = np.asarray(f_ext, dtype=np.float64)
     if f.shape != (3,) or not np.isfinite(f).all():
-        raise ValueError(f"f_ext must be a finite wrench (Fx, Fy, Mz) at A, got {f_ext!r}")
+        raise ValueError(f"f_ext must be a finite wrench (Fx, Fy, Mz) at A, got {shown(f_ext)}")
     return f
 
 

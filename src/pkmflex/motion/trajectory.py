@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..engine import memory
+from ..model.errors import shown
 from ..model.study import PAPER_END, PAPER_START, STUDY
 from .profile import PHASES, plan_segment
 from .trajectory_inputs import (
@@ -130,7 +131,7 @@ class Trajectory:
         try:
             tt = np.asarray(t, dtype=np.float64)
         except (TypeError, ValueError):
-            raise ValueError(f"t must be a time or an array of times (s), got {t!r}") from None
+            raise ValueError(f"t must be a time or an array of times (s), got {shown(t)}") from None
         if not np.isfinite(tt).all():
             raise ValueError("t must be finite")
         flat = np.clip(tt.reshape(-1), 0.0, self.profile.duration)  # at rest outside

@@ -12,6 +12,8 @@ import re
 
 import numpy as np
 
+from ..model.errors import shown
+
 #: The columns of a CSV file of samples (:meth:`Trajectory.from_csv`): the pose, its rate,
 #: its acceleration, and the unit of each (and of the time ``t``).
 POSE_COLUMNS = ("x", "y", "alpha")
@@ -62,7 +64,7 @@ def sample_times(t):
     try:
         t = np.array(t, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"t must be an array of times (s), got {t!r}") from None
+        raise ValueError(f"t must be an array of times (s), got {shown(t)}") from None
     if t.ndim != 1:
         raise ValueError(f"t must have shape (N,), got {t.shape}")
     if t.shape[0] < 2:
@@ -102,9 +104,9 @@ def positive_limit(name, value):
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
+        raise ValueError(f"{name} must be a number, got {shown(value)}") from None
     if not (math.isfinite(v) and v > 0.0):
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+        raise ValueError(f"{name} must be a positive finite number, got {shown(value)}")
     return v
 
 
@@ -118,7 +120,7 @@ def single_pose(name, value):
     try:
         a = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pose (x, y, alpha), got {value!r}") from None
+        raise ValueError(f"{name} must be a pose (x, y, alpha), got {shown(value)}") from None
     if a.shape != (3,):
         raise ValueError(f"{name} must have shape (3,) (x, y, alpha), got shape {a.shape}")
     if not np.isfinite(a).all():
@@ -129,7 +131,7 @@ def single_pose(name, value):
 def sample_count(n):
     """The number of samples ``n`` as an int, at least 2."""
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise ValueError(f"n must be an integer, got {n!r}")
+        raise ValueError(f"n must be an integer, got {shown(n)}")
     if n < 2:
         raise ValueError(f"n must be at least 2, got {n}")
     return int(n)

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from ..engine import optional
+from ..model.errors import shown
 from ..model.machine import JOINTS
 from ..motion.simulation import SimulationResult, simulate
 from ..motion.trajectory import Trajectory
@@ -167,16 +168,16 @@ def animate(
 
     path = Path(out)
     if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 2:
-        raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
+        raise ValueError(f"frames must be an integer >= 2, got {shown(frames)}")
     if isinstance(fps, bool) or not isinstance(fps, (int, np.integer)) or fps < 1:
-        raise ValueError(f"fps must be an integer >= 1, got {fps!r}")
+        raise ValueError(f"fps must be an integer >= 1, got {shown(fps)}")
     writer = _writer(path, int(fps))  # an unknown format fails before any work
     plt = optional.pyplot()
 
     res = result if result is not None else simulate(robot, traj, f_ext=f_ext, at=at)
     factor = magnification(res.d_alpha) if magnify is None else float(magnify)
     if not (math.isfinite(factor) and factor > 0):
-        raise ValueError(f"magnify must be a positive number, got {magnify!r}")
+        raise ValueError(f"magnify must be a positive number, got {shown(magnify)}")
     n = len(res)
     picks = np.unique(np.linspace(0, n - 1, min(int(frames), n)).round().astype(int))
     limit = float(np.max(np.abs(res.tau))) or 1.0

@@ -19,6 +19,7 @@ import numpy as np
 
 from ..engine import optional
 from ..io.tables import write_csv
+from ..model.errors import shown
 from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS, STRUT_ATTACHMENTS, STRUTS
 from ..model.study import PAPER_START
 from ..robot.manipulator import Manipulator
@@ -238,7 +239,7 @@ class MachineDrawing:
         if f.shape != (N_JOINTS,) or not np.isfinite(f).all():
             raise ValueError(
                 f"forces must be {N_JOINTS} finite actuator forces (N) in joint order "
-                f"{JOINTS}, got {forces!r}"
+                f"{JOINTS}, got {shown(forces)}"
             )
         norm = self._norm(f)
         cmap = plt.get_cmap(FORCE_CMAP)
@@ -312,7 +313,9 @@ class MachineDrawing:
         self.platform.set_data(*np.column_stack([pts["A"], pts["B"]]))
         if d_alpha is not None:
             if magnify is None or not (math.isfinite(magnify) and magnify > 0):
-                raise ValueError(f"magnify must be a positive number with d_alpha, got {magnify!r}")
+                raise ValueError(
+                    f"magnify must be a positive number with d_alpha, got {shown(magnify)}"
+                )
             a = float(p[2]) + magnify * float(d_alpha)
             Bd = pts["A"] + par.l0 * np.array([-math.sin(a), math.cos(a)])
             self.deformed.set_data(*np.column_stack([pts["A"], Bd]))

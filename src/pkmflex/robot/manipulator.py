@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike
 from ..engine import consistency, kernels, poses, quantities
 from ..engine.batches import evaluate
 from ..forces import chains, distributions
+from ..model.errors import shown
 from ..model.machine import JOINTS as JOINTS  # the paper's joint order, as before the family
 from ..model.machine import N_SLIDERS, N_STRUTS
 from ..model.machines import Machine, MachineParameters, load_machine
@@ -157,13 +158,13 @@ class Manipulator:
         try:
             cond_max = float(cond_max)
         except (TypeError, ValueError):
-            raise TypeError(f"cond_max must be a number > 1, got {cond_max!r}") from None
+            raise TypeError(f"cond_max must be a number > 1, got {shown(cond_max)}") from None
         if not cond_max > 1:
             raise ValueError(f"cond_max must be a number > 1 (or inf), got {cond_max}")
         if not isinstance(check_columns, (bool, np.bool_)):
-            raise TypeError(f"check_columns must be True or False, got {check_columns!r}")
+            raise TypeError(f"check_columns must be True or False, got {shown(check_columns)}")
         if not isinstance(check_struts, (bool, np.bool_)):
-            raise TypeError(f"check_struts must be True or False, got {check_struts!r}")
+            raise TypeError(f"check_struts must be True or False, got {shown(check_struts)}")
         self._check_columns = bool(check_columns)
         self._check_struts = bool(check_struts)
         self._actuators = tuple(j for j in joints if j in acts)

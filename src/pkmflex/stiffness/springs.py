@@ -18,6 +18,7 @@ import numpy as np
 
 from ..engine import poses
 from ..engine.batches import evaluate
+from ..model.errors import shown
 from ..model.parameters import Parameters
 from ..model.results import PrincipalStiffness
 
@@ -85,7 +86,7 @@ def principal_stiffness(robot, p, length=None, on_invalid="raise", progress=None
         or not isinstance(ell, (int, float, np.integer, np.floating))
         or not (math.isfinite(ell) and ell > 0)
     ):
-        raise ValueError(f"length must be a positive finite length (m), got {length!r}")
+        raise ValueError(f"length must be a positive finite length (m), got {shown(length)}")
     ell = float(ell)
     res = evaluate(robot, "compliance", p, on_invalid, progress)
     mask = on_invalid == "mask"
