@@ -82,6 +82,10 @@ def present_struts(robot: Manipulator) -> tuple:
     return tuple(i for i, s in enumerate(STRUTS, 1) if s in robot.actuators)
 
 
+#: Distance of a pivot's label from the pivot (points).
+LABEL_OFFSET = 13.0
+
+
 class MachineDrawing:
     """The machine on a matplotlib Axes, movable from pose to pose.
 
@@ -187,7 +191,15 @@ class MachineDrawing:
             for n in names:
                 text = f"${n[0]}_{n[1]}$" if len(n) == 2 else f"${n}$"
                 self.pivot_labels[n] = ax.annotate(
-                    text, (0, 0), xytext=(7, 5), textcoords="offset points", fontsize=11, zorder=11
+                    text,
+                    (0, 0),
+                    xytext=(7, 5),
+                    textcoords="offset points",
+                    fontsize=11,
+                    zorder=12,
+                    ha="center",
+                    va="center",
+                    bbox=dict(boxstyle="round,pad=0.08", fc="white", ec="none", alpha=0.75),
                 )
             for i in self.struts:
                 self.length_labels[i] = ax.annotate(
@@ -198,7 +210,7 @@ class MachineDrawing:
                     fontsize=7.5,
                     ha="center",
                     va="center",
-                    zorder=11,
+                    zorder=9,  # under the pivots (10) and their labels: a box never hides a pivot
                     color="0.15",
                     bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.85),
                 )
@@ -325,10 +337,21 @@ class MachineDrawing:
         else:
             self.deformed.set_data([], [])
             self.factor_text.set_text("")
+        # each label away from the parts meeting at its pivot: along the pivot's direction from
+        # the middle of the pivots, A below itself and B on along the platform
+        middle = np.mean([pts[n] for n in self.pivots], axis=0)
         for n, ln in self.pivots.items():
             ln.set_data([pts[n][0]], [pts[n][1]])
             if n in self.pivot_labels:
+                away = np.asarray(pts[n], dtype=float) - middle
+                if n == "A":  # below the tool point: the links and the platform are above it
+                    away = np.array([0.0, -1.0])
+                elif n == "B":  # on past B along the platform, clear of the links below
+                    away = np.asarray(pts["B"], dtype=float) - np.asarray(pts["A"], dtype=float)
+                norm = float(np.hypot(*away))
+                away = away / norm if norm > 0 else np.array([1.0, 0.0])
                 self.pivot_labels[n].xy = tuple(pts[n])
+                self.pivot_labels[n].xyann = tuple(LABEL_OFFSET * away)
         self.points = pts
         return pts
 
