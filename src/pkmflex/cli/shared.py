@@ -158,6 +158,16 @@ def add_machine(p):
     )
 
 
+def add_progress(p):
+    """``--progress``: progress lines also where stderr is no terminal (:func:`progress_for`)."""
+    p.add_argument(
+        "--progress",
+        action="store_true",
+        help="report progress on stderr also when it is no terminal: a line at most every "
+        "5 s, with the time left",
+    )
+
+
 def add_common(p, n_default, per_joint_limits=False, progress=True):
     """The options of a run along a straight line: parameters, limits of the motion, samples,
     the payload's point of application and the limits of the maximum payload."""
@@ -195,12 +205,7 @@ def add_common(p, n_default, per_joint_limits=False, progress=True):
         help=f"samples (e.g. 1001, 1e6), default {n_default or STUDY.n}",
     )
     if progress:
-        p.add_argument(
-            "--progress",
-            action="store_true",
-            help="report progress on stderr also when it is no terminal: a line at most every "
-            "5 s, with the time left",
-        )
+        add_progress(p)
     p.add_argument(
         "--at",
         choices=APPLICATION_POINTS,

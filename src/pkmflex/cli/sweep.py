@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import argparse
-import sys
+import math
 import time
 from pathlib import Path
 
@@ -13,7 +13,16 @@ from ..design.metrics import case_actuators
 from ..model.study import STUDY
 from ..motion.trajectory import line_trajectory
 from ..plots import design_figures
-from .shared import UsageError, count, load_parameters, number, positive, subcommand
+from .shared import (
+    UsageError,
+    add_progress,
+    count,
+    load_parameters,
+    number,
+    positive,
+    progress_for,
+    subcommand,
+)
 
 
 def _axis(text):
@@ -69,7 +78,8 @@ def cmd_sweep(args) -> int:
         resume=args.resume,
         partition_size=args.partition_size,
         n_workers=args.workers,
-        progress=True if sys.stderr.isatty() else None,
+        # the sweep reports per partition; a terminal always shows it
+        progress=progress_for(math.inf, args.progress, "sweep"),
     )
     elapsed = time.perf_counter() - t0
     for line in sweeps.summary(df):
@@ -179,4 +189,5 @@ def add_sweep(sub):
         help="do not count sliders off their columns as invalid",
     )
     sw.add_argument("--plots", metavar="DIR", help="also write the Pareto and sensitivity plots")
+    add_progress(sw)
     sw.set_defaults(run=cmd_sweep)

@@ -13,7 +13,16 @@ from ..model.errors import shown
 from ..model.study import PAPER_CASES, STUDY
 from ..paper.stiffness_study import finite_parameters
 from ..robot.manipulator import Manipulator
-from .shared import add_machine, finite, load_parameters, number, positive, subcommand
+from .shared import (
+    add_machine,
+    add_progress,
+    finite,
+    load_parameters,
+    number,
+    positive,
+    progress_for,
+    subcommand,
+)
 
 
 def _range(text):
@@ -84,6 +93,7 @@ def cmd_workspace(args) -> int:
         tau_max=args.tau_max,
         distributions=args.distributions,
         stiffness=_map_stiffness(args.stiffness, params),
+        progress=progress_for(x.size * rows.size, args.progress, "workspace"),
     )
     elapsed = time.perf_counter() - t0
     formats = ("npz", "parquet") if args.format == "both" else (args.format,)
@@ -211,4 +221,5 @@ def add_workspace(sub):
     )
     ws.add_argument("--no-figures", action="store_true", help="write the data only")
     ws.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    add_progress(ws)
     ws.set_defaults(run=cmd_workspace)
