@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from ..engine import kernels, poses, quantities
+from ..engine import poses, quantities
 from ..engine.batches import CHUNK
 from ..forces import chains
 from ..forces.payload import largest_load
@@ -16,16 +16,19 @@ from ..model.machine import JOINTS, N_JOINTS
 from ..stiffness.springs import principal_stiffness
 
 
-def payload_limits(values, slopes, actuators_active, d_alpha_allow, tau_max, direction=+1):
+def payload_limits(
+    values, slopes, actuators_active, d_alpha_allow, tau_max, direction=+1, joints=JOINTS
+):
     """Largest force along ``direction`` X at A per sample and the index of its binding limit.
 
-    ``values`` (N, 6): d_alpha (rad) and tau (N) at no additional load; ``slopes`` (N, 6): their
-    change per unit Fx (rad/N, N/N); only d_alpha and the active actuators count
-    (``actuators_active`` (n_joints,) bool). Returns ``(F (N,), names (N,) str)`` from
-    :func:`pkmflex.motion.simulation.largest_load`; ``"none"`` where F is infinite.
+    ``values`` (N, 1 + n_joints): d_alpha (rad) and tau (N) at no additional load; ``slopes``:
+    their change per unit Fx (rad/N, N/N); only d_alpha and the active actuators count
+    (``actuators_active`` (n_joints,) bool; ``joints`` the machine's names in order). Returns
+    ``(F (N,), names (N,) str)`` from :func:`pkmflex.motion.simulation.largest_load`;
+    ``"none"`` where F is infinite.
     """
     keep = np.concatenate([[True], np.asarray(actuators_active, dtype=bool)])
-    names = np.array(("d_alpha",) + JOINTS, dtype=object)[keep]
+    names = np.array(("d_alpha",) + tuple(joints), dtype=object)[keep]
     c = np.concatenate([[float(d_alpha_allow)], np.asarray(tau_max, dtype=np.float64)])[keep]
     F, which = largest_load(values[:, keep], direction * slopes[:, keep], c)
     return F, np.where(np.isinf(F), "none", names.astype(str)[which])
@@ -46,9 +49,10 @@ def active_cond(robot, P, cond_gram):
     stay accurate up to the singular poses. Both from the compiled Jacobian.
     """
     m = P.shape[0]
-    (J,) = kernels.empty_outputs("jacobian", m)
-    kernels.jacobian(np.ascontiguousarray(P.T), robot._theta, J)
-    rows = J.reshape(N_JOINTS, 3, m)[robot._active > 0]  # (k, 3, M)
+    ks = robot._kernels
+    (J,) = ks.empty_outputs("jacobian", m)
+    ks.jacobian(np.ascontiguousarray(P.T), robot._theta, J)
+    rows = J.reshape(len(robot.joints), 3, m)[robot._active > 0]  # (k, 3, M)
     N = np.einsum("rim,rjm->ijm", rows, rows)
     a, b, c, d, e, f = N[0, 0], N[0, 1], N[0, 2], N[1, 1], N[1, 2], N[2, 2]
     q = (a + d + f) / 3.0

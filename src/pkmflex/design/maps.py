@@ -143,6 +143,7 @@ class WorkspaceMap:
     motion: dict = field(default_factory=dict, repr=False)
     extra: dict = field(default_factory=dict, repr=False)
     settings: dict = field(default_factory=dict, repr=False)
+    joints: tuple = JOINTS
 
     def __getattr__(self, name):
         # only reached when the normal lookup fails: the extras as attributes
@@ -204,9 +205,9 @@ class WorkspaceMap:
         cols["reason"] = self.reasons.ravel()
         cols["cond [-]"] = self.cond.ravel()
         cols["d_alpha [rad]"] = self.d_alpha.ravel()
-        for j, name in enumerate(JOINTS):
+        for j, name in enumerate(self.joints):
             cols[f"tau_{name} [N]"] = self.tau[j].ravel()
-        for j, name in enumerate(JOINTS):
+        for j, name in enumerate(self.joints):
             cols[f"{name} [m]"] = self.q[j].ravel()
         cols["peak_tau [N]"] = self.peak_tau.ravel()
         cols["max_payload [N]"] = self.max_payload.ravel()
@@ -220,8 +221,8 @@ class WorkspaceMap:
                 cols[name + suffix] = v.ravel()
             else:  # per joint (tau_*) or per principal direction (k_principal)
                 labels = (
-                    JOINTS
-                    if v.shape[0] == N_JOINTS
+                    self.joints
+                    if v.shape[0] == len(self.joints)
                     else tuple(str(i + 1) for i in range(v.shape[0]))
                 )
                 for j, label in enumerate(labels):

@@ -298,8 +298,15 @@ def workspace_map(
         raise ValueError(
             f"d_alpha_allow must be a positive finite angle (rad), got {shown(d_alpha_allow)}"
         )
-    limits = force_distributions.tau_limits(tau_max)
+    joints = robot.joints
+    limits = force_distributions.tau_limits(tau_max, joints)
     strategies = _strategies(distributions)
+    if not robot.is_paper_layout and (strategies or stiffness is not False):
+        raise ValueError(
+            "the force distributions and the stiffness fields of a workspace map are the "
+            f"paper's layout's; machine {robot.machine.name!r} has its own: map its default "
+            "fields, or call actuator_forces / compliance on its poses"
+        )
     if weights is not None:
         if "weighted" not in strategies:
             raise ValueError("weights apply to distributions=('weighted', ...)")
@@ -330,8 +337,8 @@ def workspace_map(
     pay, bind = np.full(n, np.nan), np.full(n, "", dtype="<U7")
     pay_m, bind_m = np.full(n, np.nan), np.full(n, "", dtype="<U7")
     if idx.size:
-        pay[idx], bind[idx] = payload_limits(a[idx], b[idx], active, allow, limits, +1)
-        pay_m[idx], bind_m[idx] = payload_limits(a[idx], b[idx], active, allow, limits, -1)
+        pay[idx], bind[idx] = payload_limits(a[idx], b[idx], active, allow, limits, +1, joints)
+        pay_m[idx], bind_m[idx] = payload_limits(a[idx], b[idx], active, allow, limits, -1, joints)
     tau = values["tau"]
     with np.errstate(invalid="ignore"):
         peak = np.where(ok, np.max(np.abs(tau[:, active]), axis=1), np.nan)
@@ -347,7 +354,7 @@ def workspace_map(
         return np.asarray(v).reshape(shape)
 
     def per_joint(v):
-        return np.ascontiguousarray(np.asarray(v).T.reshape((N_JOINTS,) + shape))
+        return np.ascontiguousarray(np.asarray(v).T.reshape((len(joints),) + shape))
 
     return WorkspaceMap(
         x=xs,
@@ -373,6 +380,7 @@ def workspace_map(
         motion=motion,
         extra=extra,
         settings=settings,
+        joints=joints,
     )
 
 

@@ -1,0 +1,68 @@
+"""Workspace maps of the family's machines (issue: the family, part 2) against point calls of
+the core API: the joint coordinates, the minimum-norm forces and d_alpha at every pose, and the
+maximum payload from the forces at two loads, solved by hand (every limit is linear in Fx)."""
+
+import numpy as np
+import pytest
+
+import pkmflex as pf
+from pkmflex.model.machines import Machine, Strut
+
+FOUR = Machine.build(
+    [
+        Strut("slider1"),
+        Strut("slider2"),
+        Strut("base", at=(0.0, 3.0), l_upper=2.0, l_lower=1.0),
+        Strut("base", at=(0.3, 2.4), platform=(0.1, 0.2), l_upper=1.5, l_lower=1.0),
+    ],
+    name="four",
+)
+
+
+def _payload_by_hand(robot, p, d_alpha_allow, tau_max, direction):
+    """Largest |Fx| along ``direction`` at A with every active limit kept: d_alpha and tau are
+    affine in Fx, so each limit bounds Fx by (limit - value) / slope; the least bound binds."""
+    zero = np.zeros(3)
+    unit = np.array([direction, 0.0, 0.0])
+    t0, t1 = (robot.actuator_forces(p, zero, zero, f_ext=f) for f in (zero, unit))
+    d0, d1 = (robot.deformation(p, zero, zero, f_ext=f).d_alpha for f in (zero, unit))
+    bounds = []
+    for value, slope, limit in [(d0, d1 - d0, d_alpha_allow)] + [
+        (t0[j], t1[j] - t0[j], tau_max) for j in np.flatnonzero(robot.active)
+    ]:
+        if slope > 0:
+            bounds.append((limit - value) / slope)
+        elif slope < 0:
+            bounds.append((-limit - value) / slope)
+    return min(bounds)
+
+
+def test_a_map_of_a_four_strut_machine_is_the_point_calls_of_the_core_api():
+    robot = pf.Manipulator(machine=FOUR)
+    x, y = np.linspace(-0.3, 0.3, 5), np.linspace(0.35, 0.9, 4)
+    m = pf.workspace_map(robot, x, y, alpha=0.1)
+    assert m.tau.shape == (6, 4, 5) and m.joints == robot.joints
+    checked = 0
+    for r, yy in enumerate(y):
+        for c, xx in enumerate(x):
+            if not m.model_valid[r, c]:
+                continue
+            p = np.array([xx, yy, 0.1])
+            np.testing.assert_allclose(m.q[:, r, c], robot.inverse_kinematics(p).q, rtol=1e-13)
+            tau = robot.actuator_forces(p, np.zeros(3), np.zeros(3))
+            np.testing.assert_allclose(m.tau[:, r, c], tau, rtol=1e-9, atol=1e-9)
+            d = robot.deformation(p, np.zeros(3), np.zeros(3)).d_alpha
+            assert abs(m.d_alpha[r, c] - d) <= 1e-12 * abs(d) + 1e-18
+            for field, sign in (("max_payload", 1), ("max_payload_minus_x", -1)):
+                want = _payload_by_hand(robot, p, m.d_alpha_allow, m.tau_max[0], sign)
+                assert getattr(m, field)[r, c] == pytest.approx(want, rel=1e-8)
+            checked += 1
+    assert checked >= 15
+    table = m.columns()
+    assert "tau_l4 [N]" in table and "l4 [m]" in table
+
+
+def test_a_maps_extras_on_a_family_machine_are_refused_in_one_line():
+    robot = pf.Manipulator(machine=FOUR)
+    with pytest.raises(ValueError, match="paper's layout's; machine 'four' has its own"):
+        pf.workspace_map(robot, [0.0, 0.1], [0.5, 0.6], distributions=("min-deformation",))
