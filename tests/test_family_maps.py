@@ -66,3 +66,38 @@ def test_a_maps_extras_on_a_family_machine_are_refused_in_one_line():
     robot = pf.Manipulator(machine=FOUR)
     with pytest.raises(ValueError, match="paper's layout's; machine 'four' has its own"):
         pf.workspace_map(robot, [0.0, 0.1], [0.5, 0.6], distributions=("min-deformation",))
+
+
+def test_the_drawing_of_a_machine_with_a_strut_off_b_puts_every_joint_where_the_kinematics_does():
+    """Truth: the machine's own numbers by hand (E_j: its anchor point, on a slider h above
+    D_j; B_j = A + R(alpha) b_j) and the inverse kinematics' strut lengths."""
+    pytest.importorskip("matplotlib")
+    robot = pf.Manipulator(machine=FOUR)
+    p = np.array([0.05, 0.5, 0.12])
+    drawing = pf.plots.draw(robot, p)
+    par = robot.params
+    x, y, a = p
+    R = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    A = np.array([x, y])
+    q = robot.inverse_kinematics(p).q
+    E = {
+        1: np.array([-par.d / 2, q[0] + par.h]),
+        2: np.array([par.d / 2, q[1] + par.h]),
+        3: np.array([0.0, 3.0]),
+        4: np.array([0.3, 2.4]),
+    }
+    b = {1: (0.0, par.l0), 2: (0.0, par.l0), 3: (0.0, par.l0), 4: (0.1, 0.2)}
+    parts = {1: (par.l11, par.l12), 2: (par.l21, par.l22), 3: (2.0, 1.0), 4: (1.5, 1.0)}
+    for j in (1, 2, 3, 4):
+        B = A + R @ np.array(b[j])
+        assert np.linalg.norm(E[j] - B) == pytest.approx(q[1 + j], rel=1e-13)
+        s = (E[j] - B) / q[1 + j]
+        upper = np.column_stack(drawing.upper[j].get_data())
+        lower = np.column_stack(drawing.lower[j].get_data())
+        np.testing.assert_allclose(upper, [E[j], E[j] - parts[j][0] * s], atol=1e-12)
+        np.testing.assert_allclose(lower, [B, B + parts[j][1] * s], atol=1e-12)
+    star = np.column_stack(drawing.platform.get_data())
+    assert star.shape == (5, 2) and np.isnan(star[2]).all()  # A-B1, then A-B4
+    np.testing.assert_allclose(star[[0, 3]], [A, A], atol=1e-15)
+    np.testing.assert_allclose(star[[1, 4]], [A + R @ np.array(b[1]), A + R @ np.array(b[4])])
+    assert set(drawing.pivots) == {"A", "D1", "D2", "E1", "E2", "E3", "E4", "B1", "B4"}

@@ -20,7 +20,7 @@ import numpy as np
 from ..engine import optional
 from ..io.tables import write_csv
 from ..model.errors import shown
-from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS, STRUT_ATTACHMENTS, STRUTS
+from ..model.machine import N_SLIDERS, STRUT_ATTACHMENTS, STRUTS
 from ..model.study import PAPER_START
 from ..robot.manipulator import Manipulator
 from .figures import save
@@ -48,6 +48,8 @@ def machine_points(robot: Manipulator, p) -> dict:
     B towards ``E_i``); plus ``lengths``: {strut i: l_i} (m).
     """
     p = np.asarray(p, dtype=np.float64)
+    if not robot.is_paper_layout:
+        return _family_points(robot, p)
     par = robot.params
     ik = robot.inverse_kinematics(p)
     x, y, a = p
@@ -65,13 +67,49 @@ def machine_points(robot: Manipulator, p) -> dict:
     for s in STRUTS:
         if anchor[s] == "base":
             pts[upper[s]] = np.array([0.0, par.H])
+    return _strut_parts(robot, pts, ik.q, part_lengths(robot))
+
+
+def part_lengths(robot: Manipulator) -> dict:
+    """{strut i: (l_i1, l_i2)} (m): the lengths of its upper and lower parts."""
+    n = len(robot.joints) - N_SLIDERS
+    if robot.is_paper_layout:
+        par = robot.params
+        return {i: (getattr(par, f"l{i}1"), getattr(par, f"l{i}2")) for i in range(1, n + 1)}
+    v = robot.machine.values()
+    return {i: (v[f"l{i}1"], v[f"l{i}2"]) for i in range(1, n + 1)}
+
+
+def _family_points(robot: Manipulator, p) -> dict:
+    """:func:`machine_points` of a machine of the family: strut j's upper joint
+    ``E_j = a_j + on_j1 D_1 + on_j2 D_2`` (its anchor, MODEL.md "A family of machines") and
+    its platform joint ``B_j = A + R(alpha) b_j``."""
+    v = robot.machine.values()
+    q = robot.inverse_kinematics(p).q
+    x, y, a = p
+    A = np.array([x, y])
+    R = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
+    c = {1: -v["d"] / 2, 2: v["d"] / 2}
+    pts = {"A": A, "D1": np.array([c[1], q[0]]), "D2": np.array([c[2], q[1]])}
+    for j in range(1, len(robot.joints) - N_SLIDERS + 1):
+        on1, on2 = v[f"on{j}1"], v[f"on{j}2"]
+        pts[f"E{j}"] = np.array(
+            [v[f"a{j}x"] + on1 * c[1] + on2 * c[2], v[f"a{j}y"] + on1 * q[0] + on2 * q[1]]
+        )
+        pts[f"B{j}"] = A + R @ np.array([v[f"b{j}x"], v[f"b{j}y"]])
+    pts["B"] = pts["B1"]
+    return _strut_parts(robot, pts, q, part_lengths(robot))
+
+
+def _strut_parts(robot, pts, q, parts) -> dict:
+    """``pts`` with each present strut's part ends ``Ui``, ``Li`` and ``lengths``."""
     lengths = {}
     for i in present_struts(robot):
-        E = pts[f"E{i}"]
-        length = ik.q[N_SLIDERS - 1 + i]
+        E, B = pts[f"E{i}"], pts.get(f"B{i}", pts["B"])  # the paper's struts share B
+        length = q[N_SLIDERS - 1 + i]
         s = (E - B) / length
-        pts[f"U{i}"] = E - getattr(par, f"l{i}1") * s
-        pts[f"L{i}"] = B + getattr(par, f"l{i}2") * s
+        pts[f"U{i}"] = E - parts[i][0] * s
+        pts[f"L{i}"] = B + parts[i][1] * s
         lengths[i] = float(length)
     pts["lengths"] = lengths
     return pts
@@ -79,7 +117,8 @@ def machine_points(robot: Manipulator, p) -> dict:
 
 def present_struts(robot: Manipulator) -> tuple:
     """The struts in the model: the actuated ones (MODEL.md: an unactuated strut is absent)."""
-    return tuple(i for i, s in enumerate(STRUTS, 1) if s in robot.actuators)
+    struts = robot.joints[N_SLIDERS:]
+    return tuple(i for i, s in enumerate(struts, 1) if s in robot.actuators)
 
 
 #: Distance of a pivot's label from the pivot (points).
@@ -180,7 +219,20 @@ class MachineDrawing:
             [], [], color=PLATFORM_COLOUR, lw=6.0, solid_capstyle="round", zorder=8
         )[0]
         self.deformed = ax.plot([], [], color=DEFORMED_COLOUR, lw=2.0, ls="--", zorder=9)[0]
-        names = ["A", "B", "D1", "D2", "E1", "E2"] + (["E3"] if 3 in self.struts else [])
+        self.parts = part_lengths(robot)
+        if robot.is_paper_layout:
+            names = ["A", "B", "D1", "D2", "E1", "E2"] + (["E3"] if 3 in self.struts else [])
+            self.platform_points = ("B",)
+        else:  # every present strut's upper joint, and each distinct platform joint once
+            names = ["A", "D1", "D2"] + [f"E{i}" for i in self.struts]
+            v, seen = robot.machine.values(), set()
+            self.platform_points = ()
+            for i in self.struts:
+                b = (v[f"b{i}x"], v[f"b{i}y"])
+                if b not in seen:
+                    seen.add(b)
+                    self.platform_points += (f"B{i}",)
+            names += list(self.platform_points)
         self.pivots = {
             n: ax.plot([], [], "o", ms=6, mfc="white", mec="k", mew=1.3, zorder=10)[0]
             for n in names
@@ -189,7 +241,8 @@ class MachineDrawing:
         self.length_labels = {}
         if labels:
             for n in names:
-                text = f"${n[0]}_{n[1]}$" if len(n) == 2 else f"${n}$"
+                sub = n[1:] if len(n) <= 2 else f"{{{n[1:]}}}"
+                text = f"${n[0]}_{sub}$" if len(n) >= 2 else f"${n}$"
                 self.pivot_labels[n] = ax.annotate(
                     text,
                     (0, 0),
@@ -248,10 +301,11 @@ class MachineDrawing:
         if forces is None:
             return None
         f = np.asarray(forces, dtype=np.float64)
-        if f.shape != (N_JOINTS,) or not np.isfinite(f).all():
+        joints = self.robot.joints
+        if f.shape != (len(joints),) or not np.isfinite(f).all():
             raise ValueError(
-                f"forces must be {N_JOINTS} finite actuator forces (N) in joint order "
-                f"{JOINTS}, got {shown(forces)}"
+                f"forces must be {len(joints)} finite actuator forces (N) in joint order "
+                f"{joints}, got {shown(forces)}"
             )
         norm = self._norm(f)
         cmap = plt.get_cmap(FORCE_CMAP)
@@ -265,7 +319,16 @@ class MachineDrawing:
                 pad=0.02,
                 label="actuator force (kN): slider and its link, strut",
             )
-        return {name: cmap(norm(f[j] / 1e3)) for j, name in enumerate(JOINTS)}
+        return {name: cmap(norm(f[j] / 1e3)) for j, name in enumerate(joints)}
+
+    def _star(self, pts, ends):
+        """(x, y) of the platform: a segment from A to each platform joint's point in ``ends``,
+        the segments apart (NaN between them)."""
+        gap = np.full(2, np.nan)
+        rows = []
+        for name in self.platform_points:
+            rows += [pts["A"], ends[name], gap]
+        return np.column_stack(rows[:-1])
 
     # -- drawing ---------------------------------------------------------------------------
     def update(self, p, forces=None, d_alpha=None, magnify=None):
@@ -286,7 +349,6 @@ class MachineDrawing:
         dict
             The points drawn (see :func:`machine_points`).
         """
-        par = self.robot.params
         pts = machine_points(self.robot, p)
         colours = self._colours(forces)
         for i in range(1, N_SLIDERS + 1):
@@ -297,14 +359,14 @@ class MachineDrawing:
                 self.sliders[i].set_facecolor(colours[f"q{i}"])
                 self.links[i].set_color(colours[f"q{i}"])
         for i in self.struts:
-            E, B, U, L = pts[f"E{i}"], pts["B"], pts[f"U{i}"], pts[f"L{i}"]
+            E, B, U, L = pts[f"E{i}"], pts.get(f"B{i}", pts["B"]), pts[f"U{i}"], pts[f"L{i}"]
             self.upper[i].set_data(*np.column_stack([E, U]))
             self.lower[i].set_data(*np.column_stack([B, L]))
             if colours is not None:
                 self.upper[i].set_color(colours[f"l{i}"])
                 self.lower[i].set_color(colours[f"l{i}"])
             length = pts["lengths"][i]
-            parts = getattr(par, f"l{i}1") + getattr(par, f"l{i}2")
+            parts = self.parts[i][0] + self.parts[i][1]
             gap = length > parts
             self.gaps[i].set_data(*(np.column_stack([U, L]) if gap else ([], [])))
             if i in self.length_labels:
@@ -315,22 +377,22 @@ class MachineDrawing:
                 lab.set_position(tuple(34.0 * normal))
                 # plain text: mathtext is parsed anew whenever the text changes (every frame)
                 text = (
-                    f"l{i} = {length:.3f} m\n(parts {getattr(par, f'l{i}1'):g} + "
-                    f"{getattr(par, f'l{i}2'):g} m)"
+                    f"l{i} = {length:.3f} m\n(parts {self.parts[i][0]:g} + {self.parts[i][1]:g} m)"
                 )
                 if gap:
                     text += f"\ngap {length - parts:.3f} m"
                 lab.set_text(text)
                 lab.set_color(GAP_COLOUR if gap else "0.15")
-        self.platform.set_data(*np.column_stack([pts["A"], pts["B"]]))
+        self.platform.set_data(*self._star(pts, pts))
         if d_alpha is not None:
             if magnify is None or not (math.isfinite(magnify) and magnify > 0):
                 raise ValueError(
                     f"magnify must be a positive number with d_alpha, got {shown(magnify)}"
                 )
-            a = float(p[2]) + magnify * float(d_alpha)
-            Bd = pts["A"] + par.l0 * np.array([-math.sin(a), math.cos(a)])
-            self.deformed.set_data(*np.column_stack([pts["A"], Bd]))
+            turn = magnify * float(d_alpha)  # the platform turned about A
+            R = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
+            turned = {n: pts["A"] + R @ (pts[n] - pts["A"]) for n in self.platform_points}
+            self.deformed.set_data(*self._star(pts, turned))
             self.factor_text.set_text(
                 f"d_alpha = {float(d_alpha) * 1e6:.2f} urad, dashed x {magnify:g}"
             )
@@ -346,8 +408,8 @@ class MachineDrawing:
                 away = np.asarray(pts[n], dtype=float) - middle
                 if n == "A":  # below the tool point: the links and the platform are above it
                     away = np.array([0.0, -1.0])
-                elif n == "B":  # on past B along the platform, clear of the links below
-                    away = np.asarray(pts["B"], dtype=float) - np.asarray(pts["A"], dtype=float)
+                elif n[0] == "B":  # on past B along the platform, clear of the links below
+                    away = np.asarray(pts[n], dtype=float) - np.asarray(pts["A"], dtype=float)
                 norm = float(np.hypot(*away))
                 away = away / norm if norm > 0 else np.array([1.0, 0.0])
                 self.pivot_labels[n].xy = tuple(pts[n])
