@@ -101,3 +101,66 @@ def test_the_drawing_of_a_machine_with_a_strut_off_b_puts_every_joint_where_the_
     np.testing.assert_allclose(star[[0, 3]], [A, A], atol=1e-15)
     np.testing.assert_allclose(star[[1, 4]], [A + R @ np.array(b[1]), A + R @ np.array(b[4])])
     assert set(drawing.pivots) == {"A", "D1", "D2", "E1", "E2", "E3", "E4", "B1", "B4"}
+
+
+# -- the command line ----------------------------------------------------------------------------
+def _four_file(tmp_path):
+    path = tmp_path / "four.toml"
+    path.write_text(FOUR.to_toml())
+    return path
+
+
+def test_simulate_with_a_machine_file_prints_what_the_python_api_computes(tmp_path, capsys):
+    from pkmflex.cli import main
+    from pkmflex.model.study import STUDY
+    from pkmflex.motion.trajectory import line_trajectory
+
+    path = _four_file(tmp_path)
+    assert main(["simulate", "--machine", str(path), "-n", "201"]) == 0
+    out = capsys.readouterr().out
+    robot = pf.Manipulator.from_file(path)
+    res = pf.simulate(robot, line_trajectory(STUDY.start, STUDY.end, n=201))
+    for j, name in enumerate(robot.joints):
+        assert f"max |tau_{name}| = {np.max(np.abs(res.tau[:, j])):.6g} N" in out, name
+    assert f"max |d_alpha| = {np.max(np.abs(res.d_alpha)):.6g} rad" in out
+
+
+@pytest.mark.parametrize(
+    "extra, match",
+    [
+        (["--case", "one"], "drop --case"),
+        (["--params", "p.toml"], "drop --params"),
+        (["--k", "1e9"], "drop --k"),
+        (["--actuators", "q1,q2,l5"], "l5"),
+    ],
+)
+def test_a_machine_file_with_a_conflicting_option_is_one_line_and_status_2(
+    tmp_path, capsys, monkeypatch, extra, match
+):
+    from pkmflex.cli import main
+
+    path = _four_file(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    before = sorted(p.name for p in tmp_path.iterdir())
+    assert main(["simulate", "--machine", str(path), "--out", "x.csv", *extra]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("pkmflex: error:") and match in err[0], err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+@pytest.mark.parametrize("n", [1, 3, 4, 6])
+def test_the_machine_template_of_n_struts_loads_as_a_machine_of_n_struts(tmp_path, capsys, n):
+    """Truth: the machine file reader on the printed text; three struts are the paper's own
+    layout (its kernels)."""
+    from pkmflex.cli import main
+
+    assert main(["params", "--template", "--struts", str(n)]) == 0
+    path = tmp_path / "t.toml"
+    path.write_text(capsys.readouterr().out)
+    machine = pf.load_machine(path)
+    assert machine.n_struts == n and machine.joints == ("q1", "q2") + tuple(
+        f"l{j}" for j in range(1, n + 1)
+    )
+    assert machine.is_paper_layout == (n == 3)
+    robot = pf.Manipulator(machine=machine)
+    robot.inverse_kinematics([0.0, 0.5, 0.0])  # a pose of the paper's workspace

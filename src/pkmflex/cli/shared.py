@@ -16,6 +16,7 @@ from ..model.errors import shown
 from ..model.machine import JOINTS
 from ..model.parameters import Parameters
 from ..model.study import PAPER_CASES, STUDY
+from ..robot.manipulator import Manipulator
 
 PROG = "pkmflex"
 
@@ -88,12 +89,18 @@ def tau_max(text):
 def actuators(text):
     """Active actuators, a comma-separated list of joint names."""
     acts = tuple(a for a in text.replace(" ", "").split(",") if a)
-    unknown = [a for a in acts if a not in JOINTS]
+    unknown = [a for a in acts if a not in FAMILY_JOINTS]
     if unknown:
         raise argparse.ArgumentTypeError(
             f"unknown actuator(s) {','.join(unknown)}; choose among {','.join(JOINTS)}"
+            + " (or l4 ... l6 of a machine file's struts)"
         )
     return acts
+
+
+#: Every actuator name of a machine of the family (sliders, then up to six struts); which of
+#: them a machine has, its description says (checked once the machine is known).
+FAMILY_JOINTS = ("q1", "q2") + tuple(f"l{j}" for j in range(1, 7))
 
 
 # -- parameters and progress ----------------------------------------------------------------------
@@ -148,14 +155,51 @@ def subcommand(sub, name, summary, description, examples):
 
 
 def add_machine(p):
-    """``--case`` or ``--actuators``: the machine, one of the paper's or any actuator set."""
+    """``--case`` or ``--actuators``: the machine, one of the paper's or any actuator set; or
+    ``--machine FILE.toml``, a machine of the family (with ``--actuators`` among its own)."""
     which = p.add_mutually_exclusive_group()
     which.add_argument(
-        "--case", choices=tuple(PAPER_CASES), default="two", help="paper case (default two)"
+        "--case", choices=tuple(PAPER_CASES), default=None, help="paper case (default two)"
     )
     which.add_argument(
         "--actuators", type=actuators, metavar="LIST", help="active actuators, e.g. q1,q2,l1,l2"
     )
+    p.add_argument(
+        "--machine",
+        metavar="FILE.toml",
+        help="a machine of the family from its file (pkmflex check-machine FILE checks it); "
+        "its [machine] table gives the parameters, so not with --case, --params or --k",
+    )
+
+
+def machine_robot(args, **kw) -> Manipulator:
+    """The machine of ``--machine`` (its actuators all, or ``--actuators``), else the paper's
+    of ``--case`` / ``--actuators`` with ``--params`` and ``--k``; ``kw`` for the
+    :class:`Manipulator` (``check_columns``). A conflict is a :class:`UsageError`."""
+    if args.machine is not None:
+        clash = [
+            o
+            for o, v in (("--case", args.case), ("--params", args.params), ("--k", args.k))
+            if v is not None
+        ]
+        if clash:
+            raise UsageError(
+                f"--machine {args.machine} gives the machine and its parameters: drop "
+                + ", ".join(clash)
+                + " (the file's [machine] table sets any parameter)"
+            )
+        return Manipulator.from_file(args.machine, actuators=args.actuators, **kw)
+    if args.actuators is not None:
+        unknown = [a for a in args.actuators if a not in JOINTS]
+        if unknown:
+            raise UsageError(
+                f"unknown actuator(s) {','.join(unknown)} of the paper's machine; choose "
+                f"among {','.join(JOINTS)}, or give a machine file with --machine"
+            )
+    params = load_parameters(args.params, args.k)
+    case = "two" if args.case is None else args.case
+    acts = args.actuators if args.actuators is not None else PAPER_CASES[case]
+    return Manipulator(params, actuators=acts, **kw)
 
 
 def add_progress(p):

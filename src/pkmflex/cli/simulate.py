@@ -11,18 +11,17 @@ from ..engine import validity
 from ..forces import distributions
 from ..io import tables
 from ..model.machine import JOINTS
-from ..model.study import PAPER_CASES, STUDY
+from ..model.study import STUDY
 from ..motion import streaming
 from ..motion.trajectory import Trajectory, line_motion, line_trajectory
 from ..plots import animation
-from ..robot.manipulator import Manipulator
 from .shared import (
     UsageError,
     add_common,
     add_machine,
     count,
     finite,
-    load_parameters,
+    machine_robot,
     pose,
     positive,
     progress_for,
@@ -39,9 +38,7 @@ def _limits_text(tau_max) -> str:
 
 # -- simulate -------------------------------------------------------------------------------------
 def cmd_simulate(args) -> int:
-    params = load_parameters(args.params, args.k)
-    actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
-    robot = Manipulator(params, actuators=actuators, check_columns=args.check_columns)
+    robot = machine_robot(args, check_columns=args.check_columns)
     if args.trajectory is not None:
         given = [
             o
@@ -105,7 +102,7 @@ def cmd_simulate(args) -> int:
             f"{validity.STRAIN_MAX:g}); the results are not physical"
         )
     print(f"max |d_alpha| = {run.max_abs_d_alpha:.6g} rad{flag}")
-    for j, joint in enumerate(JOINTS):
+    for j, joint in enumerate(robot.joints):
         if joint in robot.actuators:
             print(f"max |tau_{joint}| = {run.max_abs_tau[j]:.6g} N")
     sign = "+X" if direction > 0 else "-X"
@@ -190,9 +187,7 @@ def cmd_animate(args) -> int:
             f"unknown output format {suffix or '(none)'!r} for {args.out}; "
             f"choose among {', '.join(animation.FORMATS)}"
         )
-    params = load_parameters(args.params, args.k)
-    actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
-    robot = Manipulator(params, actuators=actuators)
+    robot = machine_robot(args)
     traj = line_trajectory(
         args.start, args.end, v_max=args.v_max, a_max=args.a_max, j_max=args.j_max, n=args.n
     )

@@ -10,14 +10,13 @@ import numpy as np
 
 from ..design import workspace
 from ..model.errors import shown
-from ..model.study import PAPER_CASES, STUDY
+from ..model.study import STUDY
 from ..paper.stiffness_study import finite_parameters
-from ..robot.manipulator import Manipulator
 from .shared import (
     add_machine,
     add_progress,
     finite,
-    load_parameters,
+    machine_robot,
     number,
     positive,
     progress_for,
@@ -70,9 +69,8 @@ def _map_stiffness(choice, params):
 
 
 def cmd_workspace(args) -> int:
-    params = load_parameters(args.params, args.k)
-    actuators = args.actuators if args.actuators is not None else PAPER_CASES[args.case]
-    robot = Manipulator(params, actuators=actuators)
+    robot = machine_robot(args)
+    params = robot.params
     x, rows = workspace.default_axes(params, args.plane, args.grid)
     if args.x_range:
         x = np.linspace(*args.x_range, args.grid[0])

@@ -210,10 +210,11 @@ def _accumulate(summary, res, pay, lo):
         summary.payload_min = min(summary.payload_min, float(pay.fx_max.min()))
         summary.payload_sum += float(pay.fx_max.sum())
         summary.binding.update(Counter(pay.binding.tolist()))
-    outside = validity.outside(res.robot.params, res.d_alpha, res.u, res.u_joint)
+    struts = res.robot.description.STRUTS
+    outside = validity.outside(res.robot.params, res.d_alpha, res.u, res.u_joint, struts)
     count = int(outside.sum())
     if count and not summary.validity:
         summary.validity = validity.findings(
-            res.robot.params, res.d_alpha, res.u, res.u_joint, offset=lo
+            res.robot.params, res.d_alpha, res.u, res.u_joint, offset=lo, struts=struts
         )
     summary.outside_validity += count
