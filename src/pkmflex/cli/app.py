@@ -18,6 +18,7 @@ from .shared import PROG, Parser, UsageError
 #: The subcommands, each registered by its module, in the order of ``pkmflex --help``.
 SUBCOMMANDS = (
     paper.add_reproduce,
+    paper.add_branches,
     simulate.add_simulate,
     paper.add_check_params,
     machine.add_check_machine,

@@ -10,14 +10,17 @@ from pathlib import Path
 from .. import compilecache, paper
 from ..engine import consistency
 from ..model.study import STUDY, PaperStudy
+from ..paper import branches
 from ..plots import figures
 from .shared import (
     UsageError,
     add_common,
+    count,
     finite,
     integer,
     load_parameters,
     number,
+    positive,
     progress_for,
     subcommand,
 )
@@ -110,6 +113,58 @@ def add_reproduce(sub):
         help="resolution of PNG figures (default 120)",
     )
     rep.set_defaults(run=cmd_reproduce)
+
+
+# -- branches -------------------------------------------------------------------------------------
+def cmd_branches(args) -> int:
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
+    figures.require()
+    t0 = time.perf_counter()
+    params = load_parameters(args.params, args.k)
+    counts, placement = branches.run(params, n=args.n, tau_max=args.tau_max)
+    written = branches.write(out, counts, placement)
+    for line in branches.summary(counts, placement):
+        print(line)
+    print(
+        f"wrote {', '.join(p.name for p in written)} to {out}/ in {time.perf_counter() - t0:.1f} s"
+    )
+    return 0
+
+
+def add_branches(sub):
+    br = subcommand(
+        sub,
+        "branches",
+        "how many branches, and where: 0-4 additional, and the best place for one",
+        "The paper's question asked further, along its path: the machine with 0 to 4\n"
+        "additional branches, and one additional branch placed over a grid of anchors and\n"
+        "platform points, each under the minimum-norm and minimum-deformation forces (Eq. 49)\n"
+        "and the stiffness model with finite drives and links; a table (branches.csv) and a\n"
+        "figure (branches.png).",
+        ["pkmflex branches --out branches", "pkmflex branches -n 5001 --params my.toml"],
+    )
+    br.add_argument(
+        "--out", default="branches", metavar="DIR", help="output folder (default branches/)"
+    )
+    br.add_argument(
+        "--params", metavar="FILE.toml", help="parameter file (default: the paper's Table 1)"
+    )
+    br.add_argument("--k", type=positive, metavar="N/m", help="joint stiffness k (default 1e8 N/m)")
+    br.add_argument(
+        "-n", "--n", type=count, default=STUDY.n, metavar="N", help=f"samples, default {STUDY.n}"
+    )
+    br.add_argument(
+        "--tau-max",
+        type=positive,
+        default=STUDY.tau_max,
+        metavar="N",
+        help=f"force limit of the minimum-deformation forces (N), default {STUDY.tau_max:g}",
+    )
+    br.set_defaults(run=cmd_branches)
 
 
 # -- check-params ---------------------------------------------------------------------------------
