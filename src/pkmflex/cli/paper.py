@@ -139,7 +139,7 @@ def add_branches(sub):
     br = subcommand(
         sub,
         "branches",
-        "how many branches, and where: 0-4 additional, and the best place for one",
+        "0-4 additional branches, and the best place for one",
         "The paper's question asked further, along its path: the machine with 0 to 4\n"
         "additional branches, and one additional branch placed over a grid of anchors and\n"
         "platform points, each under the minimum-norm and minimum-deformation forces (Eq. 49)\n"
