@@ -245,7 +245,7 @@ class WorkspaceMap:
             **({"extras": dict(self.settings)} if self.settings else {}),
             "reasons": list(poses.REASONS),
             "units": UNITS,
-            "parameters": _parameters(self.params),
+            "parameters": self.params.as_dict(),
         }
 
     def to_npz(self, path) -> None:
@@ -282,11 +282,3 @@ class WorkspaceMap:
         meta = dict(table.schema.metadata or {})
         meta[b"pkmflex"] = json.dumps(self.metadata()).encode()
         pq.write_table(table.replace_schema_metadata(meta), path)
-
-
-def _parameters(params) -> dict:
-    """{name: value} of a map's machine: the paper's Table 1 set, or a family machine's
-    parameters by their family names (:meth:`pkmflex.Machine.values`)."""
-    if hasattr(params, "as_dict"):
-        return params.as_dict()
-    return dict(params.machine.values())

@@ -321,6 +321,22 @@ class Machine:
             out[f"I3{j}"], out[f"I4{j}"] = s.I_upper, s.I_lower
         return out
 
+    def upper_joints(self, q1, q2) -> np.ndarray:
+        """``E_j`` of every strut in the base frame (m), ``(n_struts, 2)`` plus the shape of the
+        slider positions ``q1``, ``q2`` (m): ``D_i + at`` for a strut on slider i (``D_i =
+        (c_i, q_i)``), ``at`` for one on the frame (MODEL.md, "A family of machines")."""
+        q = np.broadcast_arrays(np.asarray(q1, dtype=np.float64), np.asarray(q2, dtype=np.float64))
+        columns = (-self.common["d"] / 2, self.common["d"] / 2)
+        out = []
+        for s in self.struts:
+            if s.anchor == "base":
+                x, y = np.full_like(q[0], s.at[0]), np.full_like(q[0], s.at[1])
+            else:
+                i = int(s.anchor[-1]) - 1
+                x, y = np.full_like(q[i], columns[i] + s.at[0]), q[i] + s.at[1]
+            out.append(np.stack([x, y]))
+        return np.stack(out)
+
     def vector(self, order) -> np.ndarray:
         """:meth:`values` as a float64 array in the name order ``order``; a name the machine
         lacks raises :class:`MachineError` (a ``ValueError``) naming it."""
@@ -597,6 +613,11 @@ class MachineParameters(Mapping):
             raise AttributeError(
                 f"machine {self._machine.name!r} has no parameter {name!r}"
             ) from None
+
+    def as_dict(self) -> dict:
+        """Every value by its family name (:meth:`Machine.values`), as
+        :meth:`Parameters.as_dict` gives the paper's set's."""
+        return dict(self._values)
 
     def __getitem__(self, name):
         return self._values[name]

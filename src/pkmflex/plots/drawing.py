@@ -76,27 +76,23 @@ def part_lengths(robot: Manipulator) -> dict:
     if robot.is_paper_layout:
         par = robot.params
         return {i: (getattr(par, f"l{i}1"), getattr(par, f"l{i}2")) for i in range(1, n + 1)}
-    v = robot.machine.values()
-    return {i: (v[f"l{i}1"], v[f"l{i}2"]) for i in range(1, n + 1)}
+    return {i: (s.l_upper, s.l_lower) for i, s in enumerate(robot.machine.struts, 1)}
 
 
 def _family_points(robot: Manipulator, p) -> dict:
     """:func:`machine_points` of a machine of the family: strut j's upper joint
     ``E_j = a_j + on_j1 D_1 + on_j2 D_2`` (its anchor, MODEL.md "A family of machines") and
     its platform joint ``B_j = A + R(alpha) b_j``."""
-    v = robot.machine.values()
+    machine = robot.machine
     q = robot.inverse_kinematics(p).q
     x, y, a = p
     A = np.array([x, y])
     R = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
-    c = {1: -v["d"] / 2, 2: v["d"] / 2}
-    pts = {"A": A, "D1": np.array([c[1], q[0]]), "D2": np.array([c[2], q[1]])}
-    for j in range(1, len(robot.joints) - N_SLIDERS + 1):
-        on1, on2 = v[f"on{j}1"], v[f"on{j}2"]
-        pts[f"E{j}"] = np.array(
-            [v[f"a{j}x"] + on1 * c[1] + on2 * c[2], v[f"a{j}y"] + on1 * q[0] + on2 * q[1]]
-        )
-        pts[f"B{j}"] = A + R @ np.array([v[f"b{j}x"], v[f"b{j}y"]])
+    d = machine.common["d"]
+    pts = {"A": A, "D1": np.array([-d / 2, q[0]]), "D2": np.array([d / 2, q[1]])}
+    for j, (E, s) in enumerate(zip(machine.upper_joints(q[0], q[1]), machine.struts), 1):
+        pts[f"E{j}"] = E
+        pts[f"B{j}"] = A + R @ np.array(s.platform)
     pts["B"] = pts["B1"]
     return _strut_parts(robot, pts, q, part_lengths(robot))
 
@@ -225,10 +221,10 @@ class MachineDrawing:
             self.platform_points = ("B",)
         else:  # every present strut's upper joint, and each distinct platform joint once
             names = ["A", "D1", "D2"] + [f"E{i}" for i in self.struts]
-            v, seen = robot.machine.values(), set()
+            seen = set()
             self.platform_points = ()
             for i in self.struts:
-                b = (v[f"b{i}x"], v[f"b{i}y"])
+                b = tuple(robot.machine.struts[i - 1].platform)
                 if b not in seen:
                     seen.add(b)
                     self.platform_points += (f"B{i}",)

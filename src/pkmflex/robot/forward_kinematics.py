@@ -45,13 +45,8 @@ def _first_guess(robot, q, alpha0):
     if struts:
         k = struts[0]
         machine = robot.machine
-        s = machine.struts[k]
-        b = np.array(s.platform)
-        if s.anchor == "base":
-            E = np.broadcast_to(np.array(s.at), (n, 2))
-        else:
-            i = int(s.anchor[-1])
-            E = np.column_stack([np.full(n, (c1, c2)[i - 1] + s.at[0]), q[:, i - 1] + s.at[1]])
+        b = np.array(machine.struts[k].platform)
+        E = machine.upper_joints(q[:, 0], q[:, 1])[k].T  # (N, 2)
         u = E - A
         length = q[:, desc.N_SLIDERS + k]
         K = (np.sum(u * u, 1) + b @ b - length**2) / 2
