@@ -204,7 +204,10 @@ def pose_findings(runs: dict) -> list[str]:
         robot = runs[case]["free"].robot
         report = robot.check_poses(traj.p, check_columns=True, check_struts=True)
         for reason, count in report.counts.items():
-            detail = report.first.rsplit(f"{reason}: ", 1)[-1] if report.first else ""
+            # the report's own message is of its first invalid sample, whatever its reason
+            first = int(np.flatnonzero(report.reasons == reason)[0])
+            one = robot.check_poses(traj.p[first], check_columns=True, check_struts=True)
+            detail = one.first.rsplit(f"{reason}: ", 1)[-1]
             out.append(
                 f"case {case}: {reason} at {count} of {len(traj)} samples (the first: {detail})"
             )
