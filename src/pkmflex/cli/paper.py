@@ -3,9 +3,7 @@ findings of a parameter set)."""
 
 from __future__ import annotations
 
-import contextlib
 import time
-from pathlib import Path
 
 from .. import compilecache, paper
 from ..engine import consistency
@@ -13,13 +11,14 @@ from ..model.study import STUDY, PaperStudy
 from ..paper import branches
 from ..plots import figures
 from .shared import (
-    UsageError,
     add_common,
+    add_parameters,
     count,
     finite,
     integer,
     load_parameters,
     number,
+    output_folder,
     positive,
     progress_for,
     subcommand,
@@ -39,13 +38,7 @@ def cmd_reproduce(args) -> int:
         d_alpha_allow=args.d_alpha_allow,
         tau_max=args.tau_max,
     )
-    out = Path(args.out)
-    created = not out.exists()
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
-    try:
+    with output_folder(args.out) as out:
         params = load_parameters(args.params, args.k)
         figures.require()  # a missing matplotlib before any work
         t_compile = time.perf_counter()
@@ -59,11 +52,6 @@ def cmd_reproduce(args) -> int:
             fig_format=args.format,
             dpi=args.dpi,
         )
-    except BaseException:
-        if created:  # a folder this run made and left empty goes again
-            with contextlib.suppress(OSError):
-                out.rmdir()
-        raise
     print(md, end="")
     compiling = f", {t_compile:.1f} s of it compiling kernels" if t_compile >= 0.5 else ""
     print(
@@ -117,16 +105,12 @@ def add_reproduce(sub):
 
 # -- branches -------------------------------------------------------------------------------------
 def cmd_branches(args) -> int:
-    out = Path(args.out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
-    figures.require()
     t0 = time.perf_counter()
-    params = load_parameters(args.params, args.k)
-    counts, placement = branches.run(params, n=args.n, tau_max=args.tau_max)
-    written = branches.write(out, counts, placement)
+    with output_folder(args.out) as out:
+        params = load_parameters(args.params, args.k)
+        figures.require()  # a missing matplotlib before any work
+        counts, placement = branches.run(params, n=args.n, tau_max=args.tau_max)
+        written = branches.write(out, counts, placement)
     for line in branches.summary(counts, placement):
         print(line)
     print(
@@ -150,10 +134,7 @@ def add_branches(sub):
     br.add_argument(
         "--out", default="branches", metavar="DIR", help="output folder (default branches/)"
     )
-    br.add_argument(
-        "--params", metavar="FILE.toml", help="parameter file (default: the paper's Table 1)"
-    )
-    br.add_argument("--k", type=positive, metavar="N/m", help="joint stiffness k (default 1e8 N/m)")
+    add_parameters(br)
     br.add_argument(
         "-n", "--n", type=count, default=STUDY.n, metavar="N", help=f"samples, default {STUDY.n}"
     )

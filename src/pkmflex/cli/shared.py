@@ -5,6 +5,7 @@ the parameter loader and the progress switch."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import sys
 from pathlib import Path
@@ -13,7 +14,7 @@ from ..engine.progress import ProgressLines
 from ..forces.payload import APPLICATION_POINTS
 from ..model import parameters
 from ..model.errors import shown
-from ..model.machine import JOINTS
+from ..model.machine import JOINTS, MAX_STRUTS, family
 from ..model.parameters import Parameters
 from ..model.study import PAPER_CASES, STUDY
 from ..robot.manipulator import Manipulator
@@ -93,14 +94,14 @@ def actuators(text):
     if unknown:
         raise argparse.ArgumentTypeError(
             f"unknown actuator(s) {','.join(unknown)}; choose among {','.join(JOINTS)}"
-            + " (or l4 ... l6 of a machine file's struts)"
+            + f" (or l4 ... l{MAX_STRUTS} of a machine file's struts)"
         )
     return acts
 
 
 #: Every actuator name of a machine of the family (sliders, then up to six struts); which of
 #: them a machine has, its description says (checked once the machine is known).
-FAMILY_JOINTS = ("q1", "q2") + tuple(f"l{j}" for j in range(1, 7))
+FAMILY_JOINTS = family(MAX_STRUTS).JOINTS
 
 
 # -- parameters and progress ----------------------------------------------------------------------
@@ -212,13 +213,37 @@ def add_progress(p):
     )
 
 
-def add_common(p, n_default, per_joint_limits=False, progress=True):
-    """The options of a run along a straight line: parameters, limits of the motion, samples,
-    the payload's point of application and the limits of the maximum payload."""
+def add_parameters(p):
+    """``--params FILE.toml`` and ``--k``: the parameter set (:func:`load_parameters`)."""
     p.add_argument(
         "--params", metavar="FILE.toml", help="parameter file (default: the paper's Table 1)"
     )
     p.add_argument("--k", type=positive, metavar="N/m", help="joint stiffness k (default 1e8 N/m)")
+
+
+@contextlib.contextmanager
+def output_folder(path):
+    """The folder ``path``, made if need be (a :class:`UsageError` if it cannot be); if the
+    block fails (an interrupt included) and the folder is new and still empty, it goes again."""
+    out = Path(path)
+    created = not out.exists()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"cannot create output folder {out}: {exc.strerror}") from None
+    try:
+        yield out
+    except BaseException:
+        if created:
+            with contextlib.suppress(OSError):
+                out.rmdir()
+        raise
+
+
+def add_common(p, n_default, per_joint_limits=False, progress=True):
+    """The options of a run along a straight line: parameters, limits of the motion, samples,
+    the payload's point of application and the limits of the maximum payload."""
+    add_parameters(p)
     p.add_argument(
         "--v-max",
         type=positive,
