@@ -22,6 +22,7 @@ import numpy as np
 from ..model import errors
 from . import layout, poses, resultpool
 from .inputs import on_invalid_mode, real_array
+from .progress import ProgressLines
 from .quantities import Quantity, kernel_outputs
 
 #: Samples per chunk: about 5 MB of working memory (38 rows of float64 for the deformation
@@ -39,7 +40,8 @@ ROW_CHUNK_FACTOR = 4
 
 
 def stderr_progress(done: int, total: int) -> None:
-    """A progress line on stderr: ``evaluating: done/total samples (p %)``."""
+    """A progress line on stderr: ``evaluating: done/total samples (p %)`` (kept under its
+    name for callers of the flat layout; ``progress=True`` gives :class:`ProgressLines`)."""
     sys.stderr.write(f"\revaluating: {done}/{total} samples ({100.0 * done / total:3.0f} %)")
     if done >= total:
         sys.stderr.write("\n")
@@ -47,11 +49,13 @@ def stderr_progress(done: int, total: int) -> None:
 
 
 def progress_hook(progress):
-    """``None``, ``True`` (a stderr line) or a callable ``progress(done, total)``."""
+    """``None``, ``True`` (progress lines on stderr with the time left, a fresh
+    :class:`~pkmflex.engine.progress.ProgressLines` per run) or a callable
+    ``progress(done, total)``."""
     if progress is None:
         return None
     if progress is True:
-        return stderr_progress
+        return ProgressLines("evaluating")
     if callable(progress):
         return progress
     raise TypeError("progress must be None, True or a callable(done, total)")
