@@ -199,6 +199,8 @@ def test_a_run_that_would_not_fit_on_the_disk_is_refused_before_writing(tmp_path
         streaming.stream_simulation(robot, motion, 200_000, path=path, payload={}, piece=1000)
     text = str(exc.value)
     need = 200_000 * (25 * numbers + 9 * labels)
+    # an estimate from above: the small run's own bytes a row, as many rows, fit in it
+    assert small.stat().st_size / 100 * 200_000 <= need
     assert f"{path}: 2e+05 rows of {len(cols)} columns in csv" in text, text
     assert f"would need about {memory.human(need)} of disk" in text, text
     assert "more than the 1.0 MB free there" in text
