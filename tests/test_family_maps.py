@@ -62,10 +62,43 @@ def test_a_map_of_a_four_strut_machine_is_the_point_calls_of_the_core_api():
     assert "tau_l4 [N]" in table and "l4 [m]" in table
 
 
-def test_a_maps_extras_on_a_family_machine_are_refused_in_one_line():
-    robot = pf.Manipulator(machine=FOUR)
-    with pytest.raises(ValueError, match="paper's layout's; machine 'four' has its own"):
-        pf.workspace_map(robot, [0.0, 0.1], [0.5, 0.6], distributions=("min-deformation",))
+def test_a_maps_extras_on_a_family_machine_are_its_point_calls():
+    """The distributions' fields against ``actuator_forces(distribution=...)`` and Eq. 49 at
+    those forces by ``deformation``; the stiffness fields against the eigenvalues of
+    ``compliance`` taken apart by hand."""
+    springs = {**FOUR.common, "k_slider": 1e8, "k_link": 3e8}
+    robot = pf.Manipulator(machine=Machine.build(FOUR.struts, name="four", **springs))
+    x, y = np.array([-0.1, 0.05, 0.2]), np.array([0.5, 0.7])
+    m = pf.workspace_map(
+        robot,
+        x,
+        y,
+        alpha=0.05,
+        tau_max=4000.0,
+        distributions=("min-max-force", "weighted"),
+        stiffness=True,
+    )
+    zero = np.zeros(3)
+    checked = 0
+    for r, yy in enumerate(y):
+        for c, xx in enumerate(x):
+            if not m.model_valid[r, c]:
+                continue
+            p = np.array([xx, yy, 0.05])
+            for name, key in (("min-max-force", "min_max_force"), ("weighted", "weighted")):
+                want = robot.actuator_forces(p, zero, zero, distribution=name, tau_max=4000.0)
+                np.testing.assert_allclose(m.extra[f"tau_{key}"][:, r, c], want, atol=1e-6)
+                d = robot.deformation(p, zero, zero, distribution=name, tau_max=4000.0).d_alpha
+                assert m.extra[f"d_alpha_{key}"][r, c] == pytest.approx(d, rel=1e-9, abs=1e-15)
+            ratio = np.max(np.abs(m.extra["tau_min_max_force"][:, r, c])) / 4000.0
+            assert m.extra["force_ratio"][r, c] == pytest.approx(ratio, rel=1e-9)
+            C = robot.compliance(p) * np.outer([1, 1, robot.params.l0], [1, 1, robot.params.l0])
+            k = np.sort(1.0 / np.linalg.eigvalsh(C))
+            np.testing.assert_allclose(m.extra["k_principal"][:, r, c], k, rtol=1e-9)
+            checked += 1
+    assert checked >= 4
+    with pytest.raises(ValueError, match="stiffness= takes True for machine 'four'"):
+        pf.workspace_map(pf.Manipulator(machine=FOUR), x, y, stiffness=pf.Parameters.paper())
 
 
 def test_the_drawing_of_a_machine_with_a_strut_off_b_puts_every_joint_where_the_kinematics_does():

@@ -7,10 +7,10 @@ import math
 import time
 from pathlib import Path
 
-from ..design import designs, sweeps
-from ..design.designs import parse_axis
-from ..design.metrics import case_actuators
-from ..model.study import STUDY
+from ..design import designs, machine_designs, sweeps
+from ..design.machine_sweeps import ALL
+from ..model.machines import load_machine
+from ..model.study import PAPER_CASES, STUDY
 from ..motion.trajectory import line_trajectory
 from ..plots import design_figures
 from .shared import (
@@ -25,34 +25,46 @@ from .shared import (
 )
 
 
-def _axis(text):
-    try:
-        return parse_axis(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-
-
 def _cases(text):
-    cases = tuple(c for c in text.replace(" ", "").split(",") if c)
+    """``one,two`` (named cases), ``q1,q2,l1,l3`` (one actuator set) or several sets separated
+    by ``;``; checked by the sweep."""
+    cases = []
+    for group in text.replace(" ", "").split(";"):
+        names = tuple(c for c in group.split(",") if c)
+        if all(n in PAPER_CASES or n == ALL for n in names):
+            cases += names
+        elif names:
+            cases.append(names)
     if not cases:
         raise argparse.ArgumentTypeError("give at least one case")
-    for c in cases:
-        try:
-            case_actuators(c)
-        except ValueError as exc:
-            raise argparse.ArgumentTypeError(str(exc)) from None
-    return cases
+    return tuple(cases)
 
 
 def cmd_sweep(args) -> int:
-    base = load_parameters(args.params, args.k)
+    machine = None
+    if args.machine is not None:
+        clash = [o for o, v in (("--params", args.params), ("--k", args.k)) if v is not None]
+        if clash:
+            raise UsageError(
+                f"--machine {args.machine} gives the base machine and its parameters: drop "
+                + ", ".join(clash)
+                + " (the file's [machine] table sets any parameter)"
+            )
+        machine = load_machine(args.machine)
+        base = None
+    else:
+        base = load_parameters(args.params, args.k)
     if args.designs and args.grid:
         raise UsageError("give either --designs FILE or --grid axes, not both")
     if args.designs:
         table = designs.read_designs(args.designs)
     elif args.grid:
-        table = dict(args.grid)
-        if len(table) != len(args.grid):
+        axes = [
+            designs.parse_axis(a) if machine is None else machine_designs.parse_axis(a, machine)
+            for a in args.grid
+        ]
+        table = dict(axes)
+        if len(table) != len(axes):
             raise UsageError("a parameter is given twice in --grid")
     else:
         raise UsageError(
@@ -70,6 +82,7 @@ def cmd_sweep(args) -> int:
         engine=args.engine,
         scheduler=args.scheduler,
         base=base,
+        machine=machine,
         d_alpha_allow=args.d_alpha_allow,
         tau_max=args.tau_max,
         check_columns=not args.no_column_check,
@@ -112,14 +125,22 @@ def add_sweep(sub):
             "--out sweep.parquet",
             "pkmflex sweep --designs designs.csv --engine dask --scheduler tcp://host:8786 "
             "--out s.parquet",
+            "pkmflex sweep --machine four.toml --grid struts=3,4 --grid strut4.at_x=-0.3:0.3:7 "
+            "--out family.parquet",
         ],
     )
     sw.add_argument(
         "--grid",
-        type=_axis,
         action="append",
         metavar="NAME=LO:HI:COUNT",
-        help="a parameter axis (repeat for a grid): NAME=LO:HI:COUNT, NAME=V1,V2,... or NAME=VALUE",
+        help="a parameter axis (repeat for a grid): NAME=LO:HI:COUNT, NAME=V1,V2,... or "
+        "NAME=VALUE; with --machine also struts=3,4 and strut4.anchor=slider1,base",
+    )
+    sw.add_argument(
+        "--machine",
+        metavar="FILE.toml",
+        help="the base machine of a sweep of the family's machines (design variables struts, "
+        "the [machine] names, strut<j>.anchor, strut<j>.at_x ...); not with --params, --k",
     )
     sw.add_argument(
         "--designs",
@@ -129,9 +150,10 @@ def add_sweep(sub):
     sw.add_argument(
         "--cases",
         type=_cases,
-        default=("none", "one", "two"),
+        default=None,
         metavar="LIST",
-        help="cases, e.g. one,two or q1,q2,l1,l3 (default none,one,two)",
+        help="cases: one,two, an actuator set q1,q2,l1,l3, or sets separated by ';' "
+        "(default none,one,two; with --machine all)",
     )
     sw.add_argument("--out", required=True, metavar="FILE.parquet", help="the table")
     sw.add_argument(

@@ -13,6 +13,7 @@ from ..model.errors import shown
 from ..model.study import STUDY
 from ..paper.stiffness_study import finite_parameters
 from .shared import (
+    UsageError,
     add_machine,
     add_progress,
     finite,
@@ -59,13 +60,18 @@ def _distributions(text):
     return names
 
 
-def _map_stiffness(choice, params):
+def _map_stiffness(choice, robot):
     """``--stiffness``: None (off), "own" (the parameters' k_slider, k_link) or "realistic"."""
     if choice is None:
         return False
     if choice == "own":
         return True
-    return finite_parameters(params)
+    if not robot.is_paper_layout:
+        raise UsageError(
+            f"--stiffness realistic is the paper's layout's; for machine {robot.machine.name!r} "
+            "give k_slider and k_link in its file's [machine] table and use --stiffness own"
+        )
+    return finite_parameters(robot.params)
 
 
 def cmd_workspace(args) -> int:
@@ -90,7 +96,7 @@ def cmd_workspace(args) -> int:
         d_alpha_allow=args.d_alpha_allow,
         tau_max=args.tau_max,
         distributions=args.distributions,
-        stiffness=_map_stiffness(args.stiffness, params),
+        stiffness=_map_stiffness(args.stiffness, robot),
         progress=progress_for(x.size * rows.size, args.progress, "workspace"),
     )
     elapsed = time.perf_counter() - t0

@@ -194,9 +194,13 @@ def machine_problems(values: np.ndarray) -> np.ndarray:
     return out.astype(str)
 
 
-def parse_axis(text: str):
+def parse_axis(text: str, check_name=None, words=()):
     """``"L1=0.9:1.4:11"`` (11 values from 0.9 to 1.4), ``"d=1.0,1.2"`` or ``"h=0.3"`` ->
     ``(name, values)``, the form of ``pkmflex sweep --grid``.
+
+    ``check_name(name)`` raises for a name that is no design variable (default: one of
+    :data:`~pkmflex.PARAMETER_NAMES`); a name ending in one of ``words`` takes words
+    (``strut4.anchor=slider1,base``), returned as strings.
 
     Raises ``ValueError`` on an unknown name, a malformed range, a count below 1 or a value that
     is not a finite number.
@@ -207,7 +211,9 @@ def parse_axis(text: str):
         raise ValueError(
             f"a grid axis is NAME=LOW:HIGH:COUNT, NAME=V1,V2,... or NAME=VALUE, got {shown(text)}"
         )
-    _unknown([name])
+    (check_name or (lambda n: _unknown([n])))(name)
+    if words and name.endswith(tuple(words)):
+        return name, np.array([w.strip() for w in rest.split(",")], dtype=object)
 
     def num(s):
         try:

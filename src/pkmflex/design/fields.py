@@ -10,9 +10,9 @@ import numpy as np
 
 from ..engine import poses, quantities
 from ..engine.batches import CHUNK
-from ..forces import chains
+from ..forces import chains, family_chains
 from ..forces.payload import largest_load
-from ..model.machine import JOINTS, N_JOINTS
+from ..model.machine import JOINTS
 from ..stiffness.springs import principal_stiffness
 
 
@@ -100,15 +100,35 @@ def distribution_fields(robot, P, pdot, pddot, f_ext, strategy, limits, weights=
         distribution, s*; for ``"min-deformation"`` that of its own forces (at most 1); where
         no distribution fits (both, > 1: infeasible) s*; 0 for ``"weighted"``.
     """
-    _, (lim, wts, code) = chains.row("actuator_forces", strategy, limits, weights)
+    joints = robot.joints
+    n_joints = len(joints)
+    _, (lim, wts, code) = chains.row("actuator_forces", strategy, limits, weights, joints)
     m = P.shape[0]
-    tau, d_alpha, ratio = np.empty((m, N_JOINTS)), np.empty(m), np.empty(m)
+    tau, d_alpha, ratio = np.empty((m, n_joints)), np.empty(m), np.empty(m)
     given = [np.broadcast_to(np.asarray(a, dtype=np.float64), (m, 3)) for a in (pdot, pddot, f_ext)]
     for lo in range(0, m, CHUNK):
         hi = min(m, lo + CHUNK)
         n = hi - lo
         pc, pd, pdd, fe = (np.ascontiguousarray(a[lo:hi].T) for a in (P, *given))
-        t, da, c, r = np.empty((N_JOINTS, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+        t, da, c, r = np.empty((n_joints, n)), np.empty((1, n)), np.empty((1, n)), np.empty((1, n))
+        if not robot.is_paper_layout:  # the family's redundancy kernel and exact programs
+            family_chains.distribute(
+                robot._kernels,
+                pc,
+                pd,
+                pdd,
+                fe,
+                robot._theta,
+                robot._active,
+                lim,
+                wts,
+                int(code[0]),
+                t,
+                da,
+                r,
+            )
+            tau[lo:hi], d_alpha[lo:hi], ratio[lo:hi] = t.T, da[0], r[0]
+            continue
         (checks,) = quantities.CHECKS
         chains.forces_chain(
             pc,

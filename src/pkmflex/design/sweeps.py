@@ -39,13 +39,16 @@ from ..forces import distributions
 from ..generated import DERIVATION_SHA256
 from ..model.errors import shown
 from ..model.machine import JOINTS, N_JOINTS, N_SLIDERS
+from ..model.machines import Machine, load_machine
 from ..model.parameters import PARAMETER_NAMES
 from ..model.parameters import UNITS as PARAMETER_UNITS
 from ..model.study import STUDY
 from ..motion.trajectory import paper_trajectory
 from ..robot.manipulator import kernel_theta
+from . import machine_sweeps
 from . import metrics as mt
 from .designs import DesignTable, design_table
+from .machine_designs import MachineDesignTable, machine_design_table
 from .path_statistics import (
     N_STATS,
     STAT_NAMES,
@@ -216,7 +219,11 @@ def partition_bounds(n_designs: int, n_cases: int, n_samples: int, size=None) ->
 def _spec_digest(table, cases, path, limits, metric_names, bounds) -> str:
 
     h = hashlib.sha256()
-    for a in (table.values, path.p, path.pdot, path.pddot, path.f_ext):
+    if isinstance(table, MachineDesignTable):
+        h.update(table.digest_bytes())
+    else:
+        h.update(np.ascontiguousarray(table.values).tobytes())
+    for a in (path.p, path.pdot, path.pddot, path.f_ext):
         h.update(np.ascontiguousarray(a).tobytes())
     h.update(
         json.dumps(
@@ -306,7 +313,8 @@ def write_parquet(df, path, extra: dict | None = None) -> None:
     pa, pq = _arrow()
     table = pa.Table.from_pandas(df, preserve_index=False)
     meta = dict(table.schema.metadata or {})
-    cols = {c: u for c, u in units().items() if c in df.columns}
+    known = df.attrs.get("units") or units()
+    cols = {c: u for c, u in known.items() if c in df.columns}
     meta[b"pkmflex"] = json.dumps({"units": cols, **(extra or {})}).encode()
     pq.write_table(table.replace_schema_metadata(meta), path)
 
@@ -351,7 +359,7 @@ def _progress(progress, total):
 
 def sweep(
     designs,
-    cases=("none", "one", "two"),
+    cases=None,
     trajectory=None,
     metrics=None,
     engine: str = "local",
@@ -371,6 +379,7 @@ def sweep(
     n_workers: int | None = None,
     connect_timeout: float = 5.0,
     exact: bool = False,
+    machine=None,
 ):
     """Evaluate every design of ``designs`` for every case along ``trajectory``.
 
@@ -378,9 +387,13 @@ def sweep(
     ----------
     designs : dict (grid spec), list of dicts, pandas.DataFrame or DesignTable
         The designs, see :func:`pkmflex.design.designs.design_table`; parameters not given are those
-        of ``base`` (default :meth:`Parameters.paper`).
-    cases : sequence
-        Paper case names (``"none"``, ``"one"``, ``"two"``) or actuator lists.
+        of ``base`` (default :meth:`Parameters.paper`). With ``machine``: designs of the family
+        made from that machine, see :mod:`pkmflex.design.machine_designs` (``struts``, the common
+        parameters, ``strut<j>.anchor``, ``strut<j>.at_x`` ...).
+    cases : sequence, optional
+        Paper case names (``"none"``, ``"one"``, ``"two"``) or actuator lists; default the
+        paper's three. With ``machine``: ``"all"`` (every actuator of a design, the default) or
+        actuator lists.
     trajectory : Trajectory, optional
         The path (default :func:`pkmflex.paper_trajectory`, 1001 samples).
     metrics : sequence of str, optional
@@ -410,7 +423,14 @@ def sweep(
     connect_timeout : float
         Seconds to reach a scheduler before giving up (``ConnectionError``).
     exact : bool
-        Evaluate every design through the checked per-sample route (slower; for testing).
+        Evaluate every design through the checked per-sample route (slower; for testing). A
+        machine sweep always does.
+    machine : Machine or path, optional
+        The base machine of a sweep of the family's machines (a :class:`Machine` or a machine
+        file); its designs run on the family's kernels (:mod:`pkmflex.design.machine_sweeps`)
+        and the rows carry every design column (``struts``, the common parameters, each strut's
+        fields; NaN for a strut a design lacks) and a metric column per joint of the machine.
+        Not with ``base``.
 
     Returns
     -------
@@ -421,16 +441,33 @@ def sweep(
     pd = optional.require("pandas", "a sweep", extra="sweep")
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {ENGINES}, got {shown(engine)}")
-    table = design_table(designs, base)
+    chosen = mt.resolve(metrics)
+    metric_names = tuple(m.name for m in chosen)
+    if machine is not None:
+        if base is not None:
+            raise ValueError(
+                "give base (a Parameters set, for the paper's machine) or machine, not both"
+            )
+        if not isinstance(machine, Machine):
+            machine = load_machine(machine)
+        table = machine_design_table(designs, machine)
+        cases = (machine_sweeps.ALL,) if cases is None else cases
+        run, joints = machine_sweeps.run_partition, machine.joints
+        column_units = machine_sweeps.units(machine.n_struts, metrics)
+    else:
+        table = design_table(designs, base)
+        cases = ("none", "one", "two") if cases is None else cases
+        run, joints, column_units = run_partition, JOINTS, units()
     cases = tuple(cases) if not isinstance(cases, str) else (cases,)
     if not cases:
         raise ValueError("cases is empty: give at least one case")
-    for c in cases:
-        mt.case_actuators(c)  # refuse bad cases before any work
-    chosen = mt.resolve(metrics)
-    metric_names = tuple(m.name for m in chosen)
+    if machine is not None:
+        machine_sweeps.check_cases(table, cases)
+    else:
+        for c in cases:
+            mt.case_actuators(c)  # refuse bad cases before any work
 
-    lim = distributions.tau_limits(tau_max)
+    lim = distributions.tau_limits(tau_max, joints)
     allow = float(d_alpha_allow)
     if not (math.isfinite(allow) and allow > 0):
         raise ValueError(
@@ -458,12 +495,13 @@ def sweep(
         if engine == "local":
             for k in todo:
                 lo, hi = bounds[k]
-                results[k] = run_partition(table.part(lo, hi), lo, *args)
+                results[k] = run(table.part(lo, hi), lo, *args)
                 if store is not None:
                     store.write(k, results[k])
                 step(len(results))
         else:
             _run_dask(
+                run,
                 table,
                 bounds,
                 todo,
@@ -481,7 +519,8 @@ def sweep(
         name: np.concatenate([results[k][name] for k in range(len(bounds))]) for name in results[0]
     }
     df = pd.DataFrame(cols)
-    df.attrs["units"] = {c: u for c, u in units().items() if c in df.columns}
+    df.attrs["units"] = {c: u for c, u in column_units.items() if c in df.columns}
+    df.attrs["varied"] = list(table.varied)
     if store is not None:
         store.finish(df)
     return df
@@ -516,7 +555,7 @@ def _client(scheduler, n_workers, connect_timeout):
 
 
 def _run_dask(
-    table, bounds, todo, args, results, store, step, scheduler, n_workers, connect_timeout
+    run, table, bounds, todo, args, results, store, step, scheduler, n_workers, connect_timeout
 ):
     from dask.distributed import as_completed
 
@@ -528,7 +567,7 @@ def _run_dask(
         for k in todo:
             lo, hi = bounds[k]
             f = client.submit(
-                run_partition,
+                run,
                 table.part(lo, hi),
                 lo,
                 cases,
@@ -560,17 +599,24 @@ def summary(df) -> list:
     lines = [f"{len(df)} rows ({df.design.nunique()} designs x {df.case.nunique()} cases)"]
     counts = df.status.where(~df.status.str.startswith("invalid design"), "invalid design")
     lines.append("status: " + ", ".join(f"{k} {v}" for k, v in counts.value_counts().items()))
-    varied = [n for n in PARAMETER_NAMES if df[n].nunique() > 1]
+    given = df.attrs.get("varied", PARAMETER_NAMES)
+    varied = [n for n in given if n in df.columns and df[n].nunique(dropna=False) > 1]
     for case in dict.fromkeys(df.case):
         ok = df[(df.case == case) & (df.status == "ok")]
         if ok.empty:
             lines.append(f"{case}: no design with status ok")
             continue
         best = ok.loc[ok.max_abs_d_alpha.idxmin()]
-        params = ", ".join(f"{n} = {best[n]:.4g}" for n in varied)
+        params = ", ".join(
+            f"{n} = {_shown(best[n])}" for n in varied if _shown(best[n]) not in ("", "nan")
+        )
         lines.append(
             f"{case}: least max |d_alpha| {best.max_abs_d_alpha * 1e6:.4g} urad at "
             f"design {best.design} ({params}); peak |tau| {best.peak_tau:.6g} N, "
             f"min payload +X {best.min_max_payload:.6g} N"
         )
     return lines
+
+
+def _shown(v) -> str:
+    return v if isinstance(v, str) else f"{v:.4g}"

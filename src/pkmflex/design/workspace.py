@@ -45,7 +45,6 @@ from ..engine.batches import evaluate
 from ..forces import distributions as force_distributions  # the keyword distributions= hides it
 from ..model import errors
 from ..model.errors import shown
-from ..model.machine import N_JOINTS
 from ..model.parameters import Parameters
 from ..model.study import STUDY
 from ..plots.design_figures import workspace_figures
@@ -146,7 +145,7 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
             key = s.replace("-", "_")
             extra[f"d_alpha_{key}"] = np.full(n, np.nan)
             extra[f"d_alpha_{key}"][idx] = d_alpha
-            extra[f"tau_{key}"] = np.full((N_JOINTS, n), np.nan)
+            extra[f"tau_{key}"] = np.full((len(robot.joints), n), np.nan)
             extra[f"tau_{key}"][:, idx] = tau.T
         if ratio is None:  # the least ratio from the min-max program
             ratio = distribution_fields(
@@ -267,7 +266,7 @@ def workspace_map(
     distributions : str or sequence of str, optional
         Other force distributions to map, among ``"weighted"``, ``"min-deformation"``,
         ``"min-max-force"`` (:mod:`pkmflex.forces.distributions`, limits ``tau_max``). Each adds
-        ``d_alpha_<key>`` (nr, nx) rad and ``tau_<key>`` (5, nr, nx) N, ``<key>`` the name
+        ``d_alpha_<key>`` (nr, nx) rad and ``tau_<key>`` (n_joints, nr, nx) N, ``<key>`` the name
         with ``_`` for ``-``; any adds ``force_ratio`` (nr, nx), the least
         ``max_j |tau_j| / tau_max_j`` of the balancing forces, and ``infeasible`` (nr, nx) bool,
         ``force_ratio > 1``, where the constrained strategies' values are NaN. ``valid`` and
@@ -278,7 +277,7 @@ def workspace_map(
         True: add the principal stiffnesses of ``robot``'s stiffness model, ``k_principal``
         (3, nr, nx) N/m ascending, ``k_min`` (nr, nx) N/m, and ``k_x``, ``k_y`` (nr, nx) N/m,
         ``k_alpha`` (nr, nx) N m/rad (:func:`stiffness_fields`). A Parameters: the same with
-        that parameter set, which may differ from ``robot.params`` in
+        that parameter set (the paper's layout only), which may differ from ``robot.params`` in
         :data:`STIFFNESS_PARAMETERS` only (e.g. ``pkmflex.stiffness.realistic_parameters``:
         ball-screw drives, 1.01e8 N/m, and links of the struts' section). With the default
         rigid drives and links (inf) the actuated sliders' directions are infinitely stiff:
@@ -301,16 +300,16 @@ def workspace_map(
     joints = robot.joints
     limits = force_distributions.tau_limits(tau_max, joints)
     strategies = _strategies(distributions)
-    if not robot.is_paper_layout and (strategies or stiffness is not False):
+    if not robot.is_paper_layout and isinstance(stiffness, Parameters):
         raise ValueError(
-            "the force distributions and the stiffness fields of a workspace map are the "
-            f"paper's layout's; machine {robot.machine.name!r} has its own: map its default "
-            "fields, or call actuator_forces / compliance on its poses"
+            f"stiffness= takes True for machine {robot.machine.name!r} (its own springs); "
+            "a Parameters set describes the paper's layout: give the machine file's "
+            "k_slider, k_link instead"
         )
     if weights is not None:
         if "weighted" not in strategies:
             raise ValueError("weights apply to distributions=('weighted', ...)")
-        weights = force_distributions.per_joint("weights", weights)
+        weights = force_distributions.per_joint("weights", weights, joints=joints)
     stiff = _stiffness_robot(robot, stiffness)
     if stiffness_length is not None and stiff is None:
         raise ValueError("stiffness_length applies to stiffness=True (or a Parameters)")

@@ -267,7 +267,8 @@ def sensitivity_plot(
     value, median over the other parameters with their min-max band, one colour per case."""
     plt = optional.pyplot()
     if parameters is None:
-        parameters = [n for n in PARAMETER_NAMES if df[n].nunique() > 1]
+        given = df.attrs.get("varied", PARAMETER_NAMES)
+        parameters = [n for n in given if n in df.columns and df[n].nunique() > 1]
     if not parameters:
         raise ValueError("no parameter varies in the table: nothing to plot")
     scale = {
@@ -289,7 +290,8 @@ def sensitivity_plot(
             ax = axes[r][c]
             k, unit = scale.get(metric, (1.0, units.get(metric, "")))
             for case in dict.fromkeys(ok.case):
-                g = ok[ok.case == case].groupby(name)[metric]
+                rows = ok[(ok.case == case) & ok[name].notna() & (ok[name] != "")]
+                g = rows.groupby(name)[metric]
                 v = g.median().index.to_numpy()
                 ax.plot(
                     v,
