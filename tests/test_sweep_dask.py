@@ -55,6 +55,25 @@ def test_dask_gives_the_local_table(client, traj, tmp_path):
     assert_same_table(pf.design.sweeps.read_parquet(tmp_path / "s.parquet"), local, rtol=0)
 
 
+def test_dask_gives_the_local_table_of_a_machine_sweep(client, traj):
+    """Machines of the family travel to the workers (the design table holds Machine objects)."""
+    base = pf.Machine.build(
+        [
+            pf.Strut("slider1"),
+            pf.Strut("slider2"),
+            pf.Strut("base", at=(0.0, 3.0)),
+            pf.Strut("base", at=(0.3, 2.4), platform=(0.1, 0.2), l_upper=1.5, l_lower=1.0),
+        ]
+    )
+    grid = {"struts": [3, 4], "strut4.at_x": [-0.3, 0.0, 0.3]}
+    local = pf.sweep(grid, machine=base, trajectory=traj)
+    remote = pf.sweep(
+        grid, machine=base, trajectory=traj, engine="dask", scheduler=client, partition_size=2
+    )
+    assert len(remote) == 6 and remote.max_abs_d_alpha.notna().all()
+    assert_same_table(remote, local, rtol=0)
+
+
 def test_an_address_is_a_cluster(client, traj):
     local = pf.sweep(GRID, cases=("one",), trajectory=traj)
     remote = pf.sweep(
