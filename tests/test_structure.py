@@ -26,6 +26,7 @@ LAYERS = {
     "io": 2,
     "forces": 2,
     "stiffness": 2,
+    "vibration": 2,
     "robot": 3,
     "motion": 4,
     "plots": 5,

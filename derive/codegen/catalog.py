@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ..model import build, build_chain, build_design, build_stiffness, elements, forward
+from ..model import build, build_chain, build_design, build_stiffness, elements, forward, vibration
 from ..model.assemble import build_family_chain, build_redundancy
 from ..model.layout import MAX_STRUTS, PAPER, Layout, family
 from ..model.symbols import (
@@ -702,9 +702,11 @@ def _elements(m):
     names, rows, comp = elements.elements(m.prog, m.pos)
     z = ("dx", "dy", "d_alpha", "s1", "s2")
     flat = [e for r in rows for e in r]
+    mass = vibration.elastic_mass(m.prog, m.pos)
     return (
-        "The compliant elements of the stiffness model: their elongation rows and compliances.",
-        "Implements MODEL.md, Stiffness and A family of machines (with Eqs. 1-8).",
+        "The compliant elements of the stiffness model: their elongation rows and compliances; "
+        "the consistent mass of its coordinates.",
+        "Implements MODEL.md, Stiffness, Vibration and A family of machines (with Eqs. 1-8).",
         [
             Kernel(
                 "stiffness_elements",
@@ -718,6 +720,15 @@ def _elements(m):
                     named("compliance", comp, "element compliances (m/N)", tuple(names)),
                 ],
                 plain(m.prog, flat + comp),
+            ),
+            Kernel(
+                "elastic_mass",
+                "The consistent mass matrix of the elastic model in z = (dx, dy, d_alpha, s1, "
+                "s2) (kg, kg m, kg m^2): every moving body's kinetic energy for the motion of "
+                "z, each body on its pivot (MODEL.md, Vibration).",
+                ("p",),
+                [matrix("M", mass, "mass matrix of z, row-major", z, z)],
+                plain(m.prog, mass),
             ),
         ],
     )

@@ -9,13 +9,14 @@
 - :mod:`derive.model.deformation`  strut and joint deformation, Eqs. 44-49
 - :mod:`derive.model.stiffness`    the position-controlled stiffness model (Cartesian compliance)
 - :mod:`derive.model.elements`     the stiffness model's elements of any machine of the family
+- :mod:`derive.model.vibration`    the consistent mass of the elastic model of the family
 - :mod:`derive.model.layout`       where the struts are attached: the paper's machine, the family
 - :mod:`derive.model.design`       payload sensitivities d tau / d Fx, d d_alpha / d Fx
 - :mod:`derive.model.forward`      forward dynamics: pddot from the actuator forces (Eq. 43 solved)
 - :mod:`derive.model.assemble`     the stages assembled into one program (and the full chain)
 """
 
-from . import elements
+from . import elements, vibration
 from .assemble import build, build_chain, build_design, build_stiffness
 
-__all__ = ["build", "build_chain", "build_design", "build_stiffness", "elements"]
+__all__ = ["build", "build_chain", "build_design", "build_stiffness", "elements", "vibration"]

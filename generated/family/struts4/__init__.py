@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "ed97cb16dfd302241ec4840b387c0756f04aadf2baca85db3c39ef899c7dba32"
+DERIVATION_SHA256 = "6818e7d0976d9e67ee3854289d162830ecb53e46b8f9d2f512f0f46ad1dc8565"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

@@ -267,6 +267,25 @@ KERNELS = {
             ),
         ),
     },
+    "elastic_mass": {
+        "module": "stiffness",
+        "layout": "columns",
+        "inputs": (("p", 3), ("theta", 68)),
+        "outputs": (
+            (
+                "M",
+                25,
+                (5, 5),
+                (
+                    "M[dx,dx]", "M[dx,dy]", "M[dx,d_alpha]", "M[dx,s1]", "M[dx,s2]", "M[dy,dx]",
+                    "M[dy,dy]", "M[dy,d_alpha]", "M[dy,s1]", "M[dy,s2]", "M[d_alpha,dx]",
+                    "M[d_alpha,dy]", "M[d_alpha,d_alpha]", "M[d_alpha,s1]", "M[d_alpha,s2]",
+                    "M[s1,dx]", "M[s1,dy]", "M[s1,d_alpha]", "M[s1,s1]", "M[s1,s2]", "M[s2,dx]",
+                    "M[s2,dy]", "M[s2,d_alpha]", "M[s2,s1]", "M[s2,s2]",
+                ),
+            ),
+        ),
+    },
 }
 
 #: The slots of the pose checks' limit vector lim, in order.

@@ -164,3 +164,15 @@ def family(n_struts: int) -> KernelSet:
             flush=True,
         )
     return ks
+
+
+def family_theta(machine, desc, active) -> np.ndarray:
+    """The family kernels' parameter vector of ``machine`` (in ``desc.PARAMETERS`` order), the
+    masses and inertias of every absent (not actuated) strut set to 0."""
+    names = desc.PARAMETERS
+    theta = machine.vector(names)
+    for k, strut in enumerate(desc.STRUTS):
+        if active[desc.N_SLIDERS + k] == 0.0:
+            j = strut[1:]
+            theta[[names.index(f) for f in (f"m3{j}", f"m4{j}", f"I3{j}", f"I4{j}")]] = 0.0
+    return theta

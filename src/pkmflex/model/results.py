@@ -147,3 +147,24 @@ class ForceFamily:
         """Angular deformation (...,) (rad) under forces ``tau`` (..., n_joints) (N) of this
         family."""
         return self.a0 + np.einsum("...j,...j->...", self.b, tau)
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Natural frequencies and mode shapes of the elastic model about a pose (MODEL.md,
+    "Vibration").
+
+    hz : (..., k) natural frequencies (Hz), ascending; k = 5 minus the number of rigid elements
+        (drives of actuated sliders, links): 1 with the paper's rigid drives and links
+    modes : (..., n, k) mass-normalized mode shapes (``modes^T M modes = I``, M the consistent
+        mass), column j that of ``hz[..., j]``, rows named by ``coordinates`` (m, m, rad, m, m);
+        the largest entry of each is positive
+    coordinates : the names of the rows: ``dx``, ``dy``, ``d_alpha`` and ``s1``, ``s2`` for
+        each slider whose deviation is not held at zero by a rigid drive
+    """
+
+    __repr__ = summary_repr
+
+    hz: np.ndarray
+    modes: np.ndarray
+    coordinates: tuple

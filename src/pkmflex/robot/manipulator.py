@@ -13,15 +13,23 @@ from numpy.typing import ArrayLike
 
 from ..engine import consistency, kernels, poses, quantities
 from ..engine.batches import evaluate
+from ..engine.kernels import family_theta as family_theta  # the family's theta, by name
 from ..forces import chains, distributions
 from ..model.errors import shown
 from ..model.machine import JOINTS as JOINTS  # the paper's joint order, as before the family
 from ..model.machine import N_SLIDERS, N_STRUTS
 from ..model.machines import Machine, MachineParameters, load_machine
 from ..model.parameters import PARAMETER_NAMES, Parameters
-from ..model.results import Deflection, Deformation, InverseKinematics, PrincipalStiffness
+from ..model.results import (
+    Deflection,
+    Deformation,
+    InverseKinematics,
+    Modes,
+    PrincipalStiffness,
+)
 from ..model.study import PAPER_CASES
 from ..stiffness import springs as stiffness_model
+from ..vibration import modes as vibration_modes
 from . import forward_kinematics
 from .family_table import family_table
 
@@ -50,18 +58,6 @@ def kernel_theta(values, active) -> np.ndarray:
     for j, fields in STRUT_FIELDS.items():
         if active[j] == 0.0:
             theta[..., [PARAMETER_NAMES.index(f) for f in fields]] = 0.0
-    return theta
-
-
-def family_theta(machine: Machine, desc, active) -> np.ndarray:
-    """The family kernels' parameter vector of ``machine`` (in ``desc.PARAMETERS`` order), the
-    masses and inertias of every absent (not actuated) strut set to 0."""
-    names = desc.PARAMETERS
-    theta = machine.vector(names)
-    for k, strut in enumerate(desc.STRUTS):
-        if active[desc.N_SLIDERS + k] == 0.0:
-            j = strut[1:]
-            theta[[names.index(f) for f in (f"m3{j}", f"m4{j}", f"I3{j}", f"I4{j}")]] = 0.0
     return theta
 
 
@@ -533,6 +529,35 @@ class Manipulator:
             pddot=pddot,
             f_ext=f_ext,
         )
+
+    def natural_frequencies(self, p, on_invalid: str = "raise", progress=None) -> Modes:
+        """Natural frequencies (Hz) and mode shapes of the elastic model about pose(s) ``p``.
+
+        The stiffness model's springs (drives ``k_slider``, links ``k_link``, each active
+        strut in series with its joint ``k``) with the consistent mass of every moving body,
+        linearized about ``p`` at rest with the actuators held, without the geometric
+        stiffness of the gravity preload (MODEL.md, "Vibration").
+
+        Parameters
+        ----------
+        p : (3,) or (N, 3) array_like
+            Pose(s) (m, m, rad).
+        on_invalid : {"raise", "mask"}
+            As for :meth:`compliance`; a pose where the elastic model has a free direction (a
+            natural frequency of 0 Hz) or the consistent mass is not positive definite is an
+            invalid sample too.
+
+        Returns
+        -------
+        Modes
+            ``hz`` (k,) or (N, k) Hz ascending, ``modes`` (n, k) or (N, n, k) mass-normalized,
+            rows named by ``coordinates`` (``dx``, ``dy``, ``d_alpha``, and ``s1``, ``s2``
+            where no rigid drive holds the slider). ``k = 5`` minus the rigid drives of
+            actuated sliders and the rigid links: with the default rigid drives and links one
+            mode, the platform's turn about ``A``. ``on_invalid="mask"``: ``Masked(Modes,
+            PoseReport)``.
+        """
+        return vibration_modes.natural_frequencies(self, p, on_invalid, progress)
 
     def principal_stiffness(
         self, p, length=None, on_invalid: str = "raise", progress=None
