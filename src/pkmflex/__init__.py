@@ -90,6 +90,7 @@ from .motion import (
     trajectory,
     trajectory_inputs,
 )
+from .motion.elastic_response import elastic_response
 from .motion.integration import IntegrationResult, integrate
 from .motion.simulation import Payload, SimulationResult, simulate
 from .motion.tracking import TrackingResult, time_scale_limit, track
@@ -208,6 +209,7 @@ __all__ = [
     "line_motion",
     "waypoint_motion",
     "simulate",
+    "elastic_response",
     "SimulationResult",
     "Payload",
     "integrate",

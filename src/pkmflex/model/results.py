@@ -168,3 +168,33 @@ class Modes:
     hz: np.ndarray
     modes: np.ndarray
     coordinates: tuple
+
+
+@dataclass(frozen=True)
+class ElasticResponse:
+    """The elastic model's deflection along a motion, dynamic and quasi-static (MODEL.md,
+    "Vibration").
+
+    t : (N,) sample times (s)
+    dp : (N, 3) the platform's dynamic deflection (dx, dy, d_alpha) (m, m, rad)
+    slider_deviation : (N, 2) the sliders' dynamic deviations s1, s2 (m)
+    dp_quasi_static : (N, 3) the stiffness model's deflection at each sample, ``C (Q_ext - Q)``
+    d_alpha_paper : (N,) the paper's Eq. 49 d_alpha under the force distribution (rad)
+    lowest_hz : (N,) the lowest natural frequency at each sample (Hz)
+    amplification : (3,) max |dp| / max |dp_quasi_static| per coordinate (NaN where the
+        quasi-static one is 0: a coordinate the rigid elements hold)
+    damping : the modal damping ratio
+    distribution : the force distribution of ``d_alpha_paper``
+    """
+
+    __repr__ = summary_repr
+
+    t: np.ndarray
+    dp: np.ndarray
+    slider_deviation: np.ndarray
+    dp_quasi_static: np.ndarray
+    d_alpha_paper: np.ndarray
+    lowest_hz: np.ndarray
+    amplification: np.ndarray
+    damping: float
+    distribution: str

@@ -168,153 +168,6 @@ def _jacobi(A, V):
                     V[r, a], V[r, b] = cs * va - sn * vb, sn * va + cs * vb
 
 
-@njit(cache=True, error_model="numpy")
-def _modes(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag):
-    """Per sample where ``valid``: the basis ``T`` (5 x k) of null(rigid rows) by
-    Gram-Schmidt, the reduced stiffness ``sum_e (T^T a_e)(T^T a_e)^T / c_e`` and mass
-    ``T^T M T``, their generalized eigenproblem (Cholesky, Jacobi): ``hz`` (S, k) ascending,
-    ``shapes`` (S, len(rows_kept), k) the mass-normalized modes' rows ``rows_kept`` of z,
-    ``flag`` (S,) OK, FREE (a zero eigenvalue) or MASS (the mass not positive definite). NaN
-    where not valid."""
-    m_all = keep.size
-    k = hz.shape[1]
-    S = rows.shape[1]
-    U = np.empty((5, 5))  # orthonormal rows: the rigid rows, then the basis T (transposed)
-    pe = np.empty(k)
-    MT = np.empty((5, k))
-    Kr = np.empty((k, k))
-    Mr = np.empty((k, k))
-    L = np.empty((k, k))
-    A = np.empty((k, k))
-    V = np.empty((k, k))
-    X = np.empty((k, k))
-    Zm = np.empty((5, k))
-    order = np.empty(k, dtype=np.int64)
-    two_pi = 2.0 * math.pi
-    for i in range(S):
-        flag[i] = OK
-        if not valid[i]:
-            for j in range(k):
-                hz[i, j] = math.nan
-                for r in range(rows_kept.size):
-                    shapes[i, r, j] = math.nan
-            continue
-        n_u = 0
-        for e in range(m_all):  # the rigid rows, orthonormalized
-            if not (keep[e] and rigid[e]):
-                continue
-            for q in range(5):
-                U[n_u, q] = rows[5 * e + q, i]
-            _orthonormalize(U, n_u)
-            n_u += 1
-        n_r = n_u
-        while n_u < 5:  # the complement: the unit vector with the largest residual, in turn
-            best, best_q = -1.0, 0
-            for cand in range(5):
-                res = 1.0
-                for u in range(n_u):
-                    res -= U[u, cand] * U[u, cand]
-                if res > best:
-                    best, best_q = res, cand
-            for q in range(5):
-                U[n_u, q] = 1.0 if q == best_q else 0.0
-            _orthonormalize(U, n_u)
-            n_u += 1
-        for a in range(k):
-            for b in range(k):
-                Kr[a, b] = 0.0
-        for e in range(m_all):  # the compliant elements, projected on T
-            if not keep[e] or rigid[e]:
-                continue
-            for a in range(k):
-                acc = 0.0
-                for q in range(5):
-                    acc += rows[5 * e + q, i] * U[n_r + a, q]
-                pe[a] = acc
-            c_e = comp[e, i]
-            for a in range(k):
-                for b in range(k):
-                    Kr[a, b] += pe[a] * pe[b] / c_e
-        for r in range(5):  # T^T M T
-            for b in range(k):
-                acc = 0.0
-                for c in range(5):
-                    acc += M[5 * r + c, i] * U[n_r + b, c]
-                MT[r, b] = acc
-        for a in range(k):
-            for b in range(k):
-                acc = 0.0
-                for r in range(5):
-                    acc += U[n_r + a, r] * MT[r, b]
-                Mr[a, b] = acc
-        for a in range(k):  # Cholesky Mr = L L^T
-            for b in range(a + 1):
-                acc = Mr[a, b]
-                for q in range(b):
-                    acc -= L[a, q] * L[b, q]
-                if a == b:
-                    if not acc > 0.0:
-                        flag[i] = MASS
-                        break
-                    L[a, a] = math.sqrt(acc)
-                else:
-                    L[a, b] = acc / L[b, b]
-            if flag[i] != OK:
-                break
-        if flag[i] != OK:
-            continue
-        for b in range(k):  # X = L^-1 Kr
-            for a in range(k):
-                acc = Kr[a, b]
-                for q in range(a):
-                    acc -= L[a, q] * X[q, b]
-                X[a, b] = acc / L[a, a]
-        for a in range(k):  # A = X L^-T = L^-1 Kr L^-T
-            for b in range(k):
-                acc = X[a, b]
-                for q in range(b):
-                    acc -= A[a, q] * L[b, q]
-                A[a, b] = acc / L[b, b]
-        for a in range(k):  # symmetric to round-off: take the mean
-            for b in range(a + 1, k):
-                s = 0.5 * (A[a, b] + A[b, a])
-                A[a, b], A[b, a] = s, s
-        if k == 1:
-            V[0, 0] = 1.0
-        else:
-            _jacobi(A, V)
-        top = 0.0
-        for a in range(k):  # the eigenvalues' order, ascending (insertion sort)
-            top = max(top, abs(A[a, a]))
-            order[a] = a
-            r = a
-            while r > 0 and A[order[r - 1], order[r - 1]] > A[a, a]:
-                order[r] = order[r - 1]
-                r -= 1
-            order[r] = a
-        for j in range(k):
-            a = order[j]
-            lam = A[a, a]
-            if not lam > FREE_TOL * top:
-                flag[i] = FREE
-            hz[i, j] = math.sqrt(max(lam, 0.0)) / two_pi
-            for r in range(k - 1, -1, -1):  # x = L^-T v
-                acc = V[r, a]
-                for q in range(r + 1, k):
-                    acc -= L[q, r] * X[q, j]
-                X[r, j] = acc / L[r, r]
-            big, sign = 0.0, 1.0
-            for r in range(5):  # z = T x, the largest entry positive
-                acc = 0.0
-                for a2 in range(k):
-                    acc += U[n_r + a2, r] * X[a2, j]
-                Zm[r, j] = acc
-                if abs(acc) > big:
-                    big, sign = abs(acc), (1.0 if acc > 0.0 else -1.0)
-            for r in range(rows_kept.size):
-                shapes[i, r, j] = sign * Zm[rows_kept[r], j]
-
-
 @njit(cache=True, error_model="numpy", inline="always")
 def _orthonormalize(U, n):
     """Row ``n`` of ``U`` made orthogonal to rows ``0..n-1`` (orthonormal) and of unit norm."""
@@ -330,3 +183,171 @@ def _orthonormalize(U, n):
     inv = 1.0 / math.sqrt(nrm)
     for q in range(5):
         U[n, q] *= inv
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
+    """Sample ``i``'s reduced system: ``U`` (5, 5) orthonormal rows, the rigid elements' rows
+    (Gram-Schmidt) then the basis ``T`` of the motions they allow (rows ``n_r..4``, the unit
+    vector with the largest residual in turn); ``Kr = sum_e (T^T a_e)(T^T a_e)^T / c_e`` over
+    the compliant elements and ``Mr = T^T M_z T`` (k, k). Returns ``n_r``."""
+    m_all = keep.size
+    k = Kr.shape[0]
+    n_u = 0
+    for e in range(m_all):
+        if not (keep[e] and rigid[e]):
+            continue
+        for q in range(5):
+            U[n_u, q] = rows[5 * e + q, i]
+        _orthonormalize(U, n_u)
+        n_u += 1
+    n_r = n_u
+    while n_u < 5:
+        best, best_q = -1.0, 0
+        for cand in range(5):
+            res = 1.0
+            for u in range(n_u):
+                res -= U[u, cand] * U[u, cand]
+            if res > best:
+                best, best_q = res, cand
+        for q in range(5):
+            U[n_u, q] = 1.0 if q == best_q else 0.0
+        _orthonormalize(U, n_u)
+        n_u += 1
+    for a in range(k):
+        for b in range(k):
+            Kr[a, b] = 0.0
+    for e in range(m_all):
+        if not keep[e] or rigid[e]:
+            continue
+        for a in range(k):
+            acc = 0.0
+            for q in range(5):
+                acc += rows[5 * e + q, i] * U[n_r + a, q]
+            pe[a] = acc
+        c_e = comp[e, i]
+        for a in range(k):
+            for b in range(k):
+                Kr[a, b] += pe[a] * pe[b] / c_e
+    for r in range(5):
+        for b in range(k):
+            acc = 0.0
+            for c in range(5):
+                acc += M[5 * r + c, i] * U[n_r + b, c]
+            MT[r, b] = acc
+    for a in range(k):
+        for b in range(k):
+            acc = 0.0
+            for r in range(5):
+                acc += U[n_r + a, r] * MT[r, b]
+            Mr[a, b] = acc
+    return n_r
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _eigen(Kr, Mr, L, X, A, V, order, lam, Xm):
+    """``Kr x = lam Mr x``: ``lam`` (k,) ascending, ``Xm`` (k, k) its mass-normalized vectors
+    (columns); a Cholesky factor ``L`` of ``Mr``, ``A = L^-1 Kr L^-T`` by Jacobi rotations.
+    Returns OK, MASS (``Mr`` not positive definite) or FREE (an eigenvalue <= FREE_TOL times
+    the largest)."""
+    k = Kr.shape[0]
+    for a in range(k):  # Cholesky Mr = L L^T
+        for b in range(a + 1):
+            acc = Mr[a, b]
+            for q in range(b):
+                acc -= L[a, q] * L[b, q]
+            if a == b:
+                if not acc > 0.0:
+                    return MASS
+                L[a, a] = math.sqrt(acc)
+            else:
+                L[a, b] = acc / L[b, b]
+    for b in range(k):  # X = L^-1 Kr
+        for a in range(k):
+            acc = Kr[a, b]
+            for q in range(a):
+                acc -= L[a, q] * X[q, b]
+            X[a, b] = acc / L[a, a]
+    for a in range(k):  # A = X L^-T = L^-1 Kr L^-T
+        for b in range(k):
+            acc = X[a, b]
+            for q in range(b):
+                acc -= A[a, q] * L[b, q]
+            A[a, b] = acc / L[b, b]
+    for a in range(k):  # symmetric to round-off: take the mean
+        for b in range(a + 1, k):
+            s = 0.5 * (A[a, b] + A[b, a])
+            A[a, b], A[b, a] = s, s
+    if k == 1:
+        V[0, 0] = 1.0
+    else:
+        _jacobi(A, V)
+    top = 0.0
+    for a in range(k):  # the order, ascending (insertion sort)
+        top = max(top, abs(A[a, a]))
+        order[a] = a
+        r = a
+        while r > 0 and A[order[r - 1], order[r - 1]] > A[a, a]:
+            order[r] = order[r - 1]
+            r -= 1
+        order[r] = a
+    verdict = OK
+    for j in range(k):
+        a = order[j]
+        lam[j] = A[a, a]
+        if not lam[j] > FREE_TOL * top:
+            verdict = FREE
+        for r in range(k - 1, -1, -1):  # x = L^-T v
+            acc = V[r, a]
+            for q in range(r + 1, k):
+                acc -= L[q, r] * Xm[q, j]
+            Xm[r, j] = acc / L[r, r]
+    return verdict
+
+
+@njit(cache=True, error_model="numpy")
+def _modes(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag):
+    """Per sample where ``valid``: the reduced system (:func:`_system`) and its eigenproblem
+    (:func:`_eigen`): ``hz`` (S, k) ascending, ``shapes`` (S, len(rows_kept), k) the
+    mass-normalized modes' rows ``rows_kept`` of z (the largest entry of each positive),
+    ``flag`` (S,) OK, FREE or MASS. NaN where not valid."""
+    k = hz.shape[1]
+    S = rows.shape[1]
+    U = np.empty((5, 5))
+    pe = np.empty(k)
+    MT = np.empty((5, k))
+    Kr = np.empty((k, k))
+    Mr = np.empty((k, k))
+    L = np.empty((k, k))
+    A = np.empty((k, k))
+    V = np.empty((k, k))
+    X = np.empty((k, k))
+    Xm = np.empty((k, k))
+    lam = np.empty(k)
+    Zm = np.empty(5)
+    order = np.empty(k, dtype=np.int64)
+    two_pi = 2.0 * math.pi
+    for i in range(S):
+        flag[i] = OK
+        if not valid[i]:
+            for j in range(k):
+                hz[i, j] = math.nan
+                for r in range(rows_kept.size):
+                    shapes[i, r, j] = math.nan
+            continue
+        n_r = _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
+        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm)
+        if flag[i] == MASS:
+            continue
+        for j in range(k):
+            hz[i, j] = math.sqrt(max(lam[j], 0.0)) / two_pi
+            big, sign = 0.0, 1.0
+            for r in range(5):  # z = T x, the largest entry positive
+                acc = 0.0
+                for a in range(k):
+                    acc += U[n_r + a, r] * Xm[a, j]
+                Zm[r] = acc
+                if abs(acc) > big:
+                    big, sign = abs(acc), (1.0 if acc > 0.0 else -1.0)
+            for r in range(rows_kept.size):
+                shapes[i, r, j] = sign * Zm[rows_kept[r]]
