@@ -126,3 +126,44 @@ def test_a_mass_that_is_not_positive_definite_is_refused():
     m = springs(pf.paper_machine(), mN=1e4, IN=1e-6, k_slider=1e8)
     with pytest.raises(pf.InvalidSampleError, match="consistent mass is not positive definite"):
         pf.Manipulator(machine=m).natural_frequencies(P0)
+
+
+def test_a_maps_frequencies_are_the_point_calls():
+    for machine in (pf.paper_machine(), FOUR):
+        robot = pf.Manipulator(machine=springs(machine, k_slider=1e8))
+        x, y = np.array([-0.2, 0.0, 0.15]), np.array([0.45, 0.7])
+        m = pf.workspace_map(robot, x, y, alpha=0.05, frequencies=True)
+        assert m.extra["hz"].shape == (3, 2, 3) and m.extra["lowest_hz"].shape == (2, 3)
+        for r, yy in enumerate(y):
+            for c, xx in enumerate(x):
+                want = robot.natural_frequencies([xx, yy, 0.05]).hz
+                np.testing.assert_array_equal(m.extra["hz"][:, r, c], want)
+        assert m.lowest_hz[1, 2] == m.extra["hz"][0, 1, 2]
+        assert m.settings["frequencies"]["coordinates"] == ["dx", "dy", "d_alpha", "s1", "s2"]
+
+
+def test_a_sweeps_frequencies_are_those_along_the_path():
+    pytest.importorskip("pandas")
+    path = pf.paper_trajectory(n=101)
+    df = pf.sweep(
+        {"k_slider": [1e8, np.inf]},
+        cases=["one"],
+        trajectory=path,
+        metrics=["frequencies"],
+        check_struts=False,
+    )
+    for row, k in zip(df.itertuples(), (1e8, np.inf)):
+        robot = pf.Manipulator.paper_case("one", params=pf.Parameters.paper().replace(k_slider=k))
+        hz = robot.natural_frequencies(path.p).hz
+        assert row.min_lowest_hz == hz[:, 0].min() and row.max_lowest_hz == hz[:, 0].max()
+        assert row.max_highest_hz == hz[:, -1].max()
+    assert df.attrs["units"]["min_lowest_hz"] == "Hz"
+    fam = pf.sweep(
+        {"struts": [3, 4]},
+        trajectory=path,
+        machine=FOUR,
+        metrics=["frequencies"],
+        check_struts=False,
+    )
+    hz = pf.Manipulator(machine=FOUR).natural_frequencies(path.p).hz
+    assert fam.min_lowest_hz.iloc[1] == hz[:, 0].min()

@@ -97,6 +97,7 @@ def cmd_workspace(args) -> int:
         tau_max=args.tau_max,
         distributions=args.distributions,
         stiffness=_map_stiffness(args.stiffness, robot),
+        frequencies=args.frequencies,
         progress=progress_for(x.size * rows.size, args.progress, "workspace"),
     )
     elapsed = time.perf_counter() - t0
@@ -216,6 +217,12 @@ def add_workspace(sub):
         "ball-screw drives and links of the struts' section (realistic)",
     )
     ws.add_argument("--params", metavar="FILE.toml", help="parameter file (default: Table 1)")
+    ws.add_argument(
+        "--frequencies",
+        action="store_true",
+        help="also map the natural frequencies of the elastic model (its k_slider, k_link): "
+        "the lowest as a heatmap, all in the tables",
+    )
     ws.add_argument("--k", type=positive, metavar="N/m", help="joint stiffness k")
     ws.add_argument(
         "--format",

@@ -220,7 +220,7 @@ def parse_axis(text: str, check_name=None, words=()):
             v = float(s)
         except ValueError:
             raise ValueError(f"grid axis {name}: not a number: {s!r}") from None
-        if not math.isfinite(v):
+        if not math.isfinite(v) and not (v == math.inf and name in MAY_BE_RIGID):
             raise ValueError(f"grid axis {name}: {s!r} is not finite")
         return v
 

@@ -49,6 +49,8 @@ UNITS = {
     "k_x": "N/m",
     "k_y": "N/m",
     "k_alpha": "N m/rad",
+    "hz": "Hz",
+    "lowest_hz": "Hz",
 }
 
 #: The model's own failures: where these codes stand, the map has no values (NaN).

@@ -263,6 +263,29 @@ register_metric(
 )
 
 
+def _frequencies(ctx: PathContext) -> dict:
+    ok, (p, *_) = _model_samples(ctx)
+    cols = ("min_lowest_hz", "max_lowest_hz", "max_highest_hz")
+    if not ok.any():
+        return dict.fromkeys(cols, math.nan)
+    hz = np.atleast_2d(ctx.robot.natural_frequencies(p, on_invalid="mask").value.hz)
+    return {
+        "min_lowest_hz": float(np.nanmin(hz[:, 0])),
+        "max_lowest_hz": float(np.nanmax(hz[:, 0])),
+        "max_highest_hz": float(np.nanmax(hz[:, -1])),
+    }
+
+
+register_metric(
+    "frequencies",
+    {"min_lowest_hz": "Hz", "max_lowest_hz": "Hz", "max_highest_hz": "Hz"},
+    _frequencies,
+    "the lowest natural frequency of the elastic model along the path (its least and largest "
+    "value) and the highest one's largest (Manipulator.natural_frequencies with the design's "
+    "k_slider, k_link: one mode with rigid ones)",
+)
+
+
 def resolve(metrics) -> tuple:
     """Metric names -> :class:`Metric` objects (default :data:`DEFAULT_METRICS`)."""
     names = (

@@ -595,26 +595,43 @@ def _run_dask(
 
 def summary(df) -> list:
     """A few lines describing a sweep's table in numbers (for the command line): rows per
-    status, and per case the design of least max |d_alpha| among those with status ok."""
+    status, and per case among the designs with status ok the one of least max |d_alpha| (with
+    its peak force and payload where the table has them) and, with the ``frequencies``
+    metric, the one whose lowest natural frequency along the path is highest."""
     lines = [f"{len(df)} rows ({df.design.nunique()} designs x {df.case.nunique()} cases)"]
     counts = df.status.where(~df.status.str.startswith("invalid design"), "invalid design")
     lines.append("status: " + ", ".join(f"{k} {v}" for k, v in counts.value_counts().items()))
     given = df.attrs.get("varied", PARAMETER_NAMES)
     varied = [n for n in given if n in df.columns and df[n].nunique(dropna=False) > 1]
+
+    def where(row):
+        params = ", ".join(
+            f"{n} = {_shown(row[n])}" for n in varied if _shown(row[n]) not in ("", "nan")
+        )
+        return f"design {row.design} ({params})"
+
     for case in dict.fromkeys(df.case):
         ok = df[(df.case == case) & (df.status == "ok")]
         if ok.empty:
             lines.append(f"{case}: no design with status ok")
             continue
-        best = ok.loc[ok.max_abs_d_alpha.idxmin()]
-        params = ", ".join(
-            f"{n} = {_shown(best[n])}" for n in varied if _shown(best[n]) not in ("", "nan")
-        )
-        lines.append(
-            f"{case}: least max |d_alpha| {best.max_abs_d_alpha * 1e6:.4g} urad at "
-            f"design {best.design} ({params}); peak |tau| {best.peak_tau:.6g} N, "
-            f"min payload +X {best.min_max_payload:.6g} N"
-        )
+        if "max_abs_d_alpha" in ok and ok.max_abs_d_alpha.notna().any():
+            best = ok.loc[ok.max_abs_d_alpha.idxmin()]
+            extra = ""
+            if "peak_tau" in ok:
+                extra += f"; peak |tau| {best.peak_tau:.6g} N"
+            if "min_max_payload" in ok:
+                extra += f", min payload +X {best.min_max_payload:.6g} N"
+            lines.append(
+                f"{case}: least max |d_alpha| {best.max_abs_d_alpha * 1e6:.4g} urad at "
+                f"{where(best)}{extra}"
+            )
+        if "min_lowest_hz" in ok and ok.min_lowest_hz.notna().any():
+            best = ok.loc[ok.min_lowest_hz.idxmax()]
+            lines.append(
+                f"{case}: highest lowest natural frequency along the path "
+                f"{best.min_lowest_hz:.4g} Hz at {where(best)}"
+            )
     return lines
 
 

@@ -50,6 +50,7 @@ from ..model.study import STUDY
 from ..plots.design_figures import workspace_figures
 from ..robot.manipulator import Manipulator
 from ..stiffness.springs import rigid_chains
+from ..vibration import modes as vibration_modes
 from .fields import active_cond, distribution_fields, payload_limits, stiffness_fields
 from .maps import WorkspaceMap
 
@@ -176,6 +177,17 @@ def _extras(robot, P, idx, motion, n, limits, strategies, weights, stiff, length
     return extra, settings
 
 
+def _frequencies(robot, P, idx, n) -> dict:
+    """``hz`` (k, n) and ``lowest_hz`` (n,) of the elastic model at the poses ``idx`` where
+    the model is defined (NaN elsewhere and where the elastic model is singular)."""
+    k = 5 - int(vibration_modes.rigid_elements(robot).sum())
+    full = np.full((k, n), np.nan)
+    if idx.size:
+        res = robot.natural_frequencies(P[idx], on_invalid="mask")
+        full[:, idx] = np.asarray(res.value.hz).reshape(idx.size, k).T
+    return {"hz": full, "lowest_hz": full[0].copy()}
+
+
 def _strategies(requested) -> tuple:
     if requested is None:
         return ()
@@ -238,6 +250,7 @@ def workspace_map(
     weights=None,
     stiffness=False,
     stiffness_length=None,
+    frequencies=False,
 ) -> WorkspaceMap:
     """Evaluate ``robot`` over a grid of poses.
 
@@ -284,6 +297,11 @@ def workspace_map(
         ``inf`` in ``k_principal``; ``k_min`` is then the rotation's. Default False.
     stiffness_length : float, optional
         Length scale of alpha of the principal stiffnesses (m), default ``params.l0``.
+    frequencies : bool
+        True: add the natural frequencies of ``robot``'s elastic model
+        (:meth:`~pkmflex.Manipulator.natural_frequencies`: its ``k_slider``, ``k_link``, the
+        struts' springs and the consistent mass), ``hz`` (k, nr, nx) Hz ascending and
+        ``lowest_hz`` (nr, nx), NaN where the elastic model is singular. Default False.
 
     Returns
     -------
@@ -313,6 +331,8 @@ def workspace_map(
     stiff = _stiffness_robot(robot, stiffness)
     if stiffness_length is not None and stiff is None:
         raise ValueError("stiffness_length applies to stiffness=True (or a Parameters)")
+    if not isinstance(frequencies, (bool, np.bool_)):
+        raise TypeError(f"frequencies must be True or False, got {shown(frequencies)}")
     P, plane, fixed, xs, rows = grid_points(x, y, alpha)
     shape = (rows.size, xs.size)
     n = P.shape[0]
@@ -347,6 +367,14 @@ def workspace_map(
         extra, settings = _extras(
             robot, P, idx, motion, n, limits, strategies, weights, stiff, stiffness_length
         )
+    if frequencies:
+        extra.update(_frequencies(robot, P, idx, n))
+        settings["frequencies"] = {
+            "k_slider [N/m]": robot.params.k_slider,
+            "k_link [N/m]": robot.params.k_link,
+            "coordinates": list(vibration_modes.coordinates(robot)),
+        }
+    if extra:
         extra = {k: v.reshape(v.shape[:-1] + shape) for k, v in extra.items()}
 
     def grid(v):
@@ -432,6 +460,12 @@ def summary(m: WorkspaceMap) -> list:
                 f"feasible: least max |tau_j| / tau_max_j {np.nanmin(r):.4g} to "
                 f"{np.nanmax(r):.4g}; {int(ex['infeasible'][valid].sum())} points with no "
                 "distribution within tau_max"
+            )
+        if "lowest_hz" in ex:
+            f = ex["lowest_hz"][valid]
+            lines.append(
+                f"feasible: lowest natural frequency {np.nanmin(f):.4g} to {np.nanmax(f):.4g} "
+                f"Hz ({ex['hz'].shape[0]} mode(s))"
             )
         if "k_min" in ex:
             st = m.settings["stiffness"]

@@ -63,6 +63,7 @@ EXTRA_MAPS = {
     "k_x": ("stiffness along x, 1 / C_xx, log10", "log10 (N/m)"),
     "k_y": ("stiffness along y, 1 / C_yy, log10", "log10 (N/m)"),
     "k_alpha": ("rotational stiffness, 1 / C_alpha alpha, log10", "log10 (N m/rad)"),
+    "lowest_hz": ("lowest natural frequency of the elastic model", "Hz"),
 }
 
 
@@ -201,7 +202,7 @@ def workspace_figures(m, out_dir, prefix: str = "ws", path: bool = True) -> list
         v = extra[name]
         if name.startswith("d_alpha"):
             figs[name] = _heat(plt, m, v * 1e6, title, unit, path, cmap="RdBu_r", symmetric=True)
-        elif name == "force_ratio":
+        elif name in ("force_ratio", "lowest_hz"):
             figs[name] = _heat(plt, m, v, title, unit, path, cmap="cividis")
         elif np.isfinite(v).any():  # a stiffness: infinite along rigid chains, not drawn
             with np.errstate(divide="ignore"):
