@@ -122,7 +122,32 @@ def test_reproduce_writes_the_stiffness_figures_and_summary(tmp_path, capsys):
             fx = pay[f"fx_max_{d}_{case}_+X [N]"]
             assert summary[f"payload_min_+X_{d} [N]"][j] == fx.min()
             assert (fx <= pay[f"fx_max_optimal_{case}_+X [N]"] * (1 + 1e-9)).all()
+    # the vibration study: its figures' data against direct calls
+    from pkmflex.paper import vibration_study
+
+    freq = tables.read_csv(out / "vibration_frequency.csv")
+    resp = tables.read_csv(out / "vibration_response.csv")
+    amp = tables.read_csv(out / "vibration_amplification.csv")
+    path = pf.paper_trajectory(n=101)
+    finite = pf.stiffness.realistic_parameters(pf.Parameters.paper())
+    for j, case in enumerate(("none", "one", "two")):
+        robot = pf.Manipulator.paper_case(case, finite)
+        hz = robot.natural_frequencies(path.p).hz
+        np.testing.assert_array_equal(freq[f"lowest_hz_finite_{case} [Hz]"], hz[:, 0])
+        assert summary["min_lowest_hz_finite [Hz]"][j] == hz[:, 0].min()
+        qs = resp[f"d_alpha_quasi_static_finite_{case} [rad]"]
+        dyn = resp[f"d_alpha_dynamic_finite_{case} [rad]"]
+        assert summary["amplification_d_alpha_finite [-]"][j] == pytest.approx(
+            np.abs(dyn).max() / np.abs(qs).max(), rel=1e-15
+        )
+    robot = pf.Manipulator.paper_case("two", finite)
+    direct = pf.elastic_response(robot, vibration_study._motion(pf.STUDY, [robot]))
+    k = pf.stiffness.ball_screw_stiffness()
+    assert amp[f"amplification_d_alpha_k_slider_{k:.3g} [-]"][2] == direct.amplification[2]
+    assert (out / "vibration_response.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     printed = capsys.readouterr().out
+    assert "## Vibration: natural frequencies and the elastic response" in printed
+    assert "vibration_amplification.png" in printed
     assert "## Force distributions: using the redundancy" in printed
     assert "distributions_payload.png" in printed
     assert "## The stiffness model beside Eq. 49" in printed

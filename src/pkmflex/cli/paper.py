@@ -57,6 +57,7 @@ def cmd_reproduce(args) -> int:
     print(
         f"\nwrote fig1.{args.format} ... fig8.{args.format}, stiffness_d_alpha.png, "
         "stiffness_deflection.png, distributions_d_alpha.png, distributions_payload.png, "
+        "vibration_frequency.png, vibration_response.png, vibration_amplification.png, "
         f"their CSVs, summary.md and summary.csv to {out}/ in "
         f"{time.perf_counter() - t0:.1f} s{compiling}"
     )

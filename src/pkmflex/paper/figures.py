@@ -393,3 +393,131 @@ def coinciding(curves: dict, rtol: float = 1e-9) -> list[tuple]:
             groups.append(tuple(group))
             seen.update(group)
     return groups
+
+
+def vibration_figures(out_dir, t, vib: dict, finite_text: str) -> list:
+    """The elastic model's vibration along the path: ``vibration_frequency.png`` (the lowest
+    natural frequency against time, both sets), ``vibration_response.png`` (the dynamic against
+    the quasi-static d_alpha and the paper's, per set and case) and
+    ``vibration_amplification.png`` (the amplification against the jerk limit and the drive
+    stiffness), each with its CSV.
+
+    Parameters
+    ----------
+    out_dir : folder to write into (must exist)
+    t : (N,) times of the study (s)
+    vib : the result of :func:`pkmflex.paper.vibration_study.run`
+    finite_text : where the finite stiffnesses come from, for the titles
+    """
+    plt = optional.pyplot()
+    out = Path(out_dir)
+    cases = ("none", "one", "two")
+    written = []
+
+    cols = {"t [s]": t}
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    for name, ls in (("rigid", "-"), ("finite", "--")):
+        for case in cases:
+            hz = vib[name][case]["hz"]
+            cols[f"lowest_hz_{name}_{case} [Hz]"] = hz[:, 0]
+            what = "rigid drives and links" if name == "rigid" else "finite drives and links"
+            ax.plot(
+                t, hz[:, 0], color=CASE_COLOURS[case], ls=ls, label=f"{case_label(case)}, {what}"
+            )
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("lowest natural frequency (Hz)")
+    ax.set_title(f"Lowest natural frequency along the path\n(finite: {finite_text})", fontsize=8)
+    ax.grid(alpha=0.3)
+    legend_below(ax)
+    png = out / "vibration_frequency.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    save(fig, png)
+    written.append(png)
+
+    motion = vib["motion"]
+    cols = {"t [s]": motion.t}
+    fig, axes = plt.subplots(2, 3, figsize=(12.5, 7.2), sharex=True, squeeze=False)
+    for r, name in enumerate(("rigid", "finite")):
+        for c, case in enumerate(cases):
+            res = vib[name][case]["response"]
+            ax = axes[r, c]
+            tag = f"{name}_{case}"
+            cols[f"d_alpha_dynamic_{tag} [rad]"] = res.dp[:, 2]
+            cols[f"d_alpha_quasi_static_{tag} [rad]"] = res.dp_quasi_static[:, 2]
+            cols[f"d_alpha_paper_{tag} [rad]"] = res.d_alpha_paper
+            cols[f"dx_dynamic_{tag} [m]"], cols[f"dy_dynamic_{tag} [m]"] = (
+                res.dp[:, 0],
+                res.dp[:, 1],
+            )
+            ax.plot(motion.t, 1e6 * res.d_alpha_paper, color="0.6", lw=2.4, label="Eq. 49 (paper)")
+            ax.plot(
+                motion.t,
+                1e6 * res.dp_quasi_static[:, 2],
+                color="tab:blue",
+                lw=1.4,
+                label="stiffness model, quasi-static",
+            )
+            ax.plot(
+                motion.t,
+                1e6 * res.dp[:, 2],
+                color="tab:red",
+                lw=0.9,
+                ls="--",
+                label=f"elastic response, {res.damping:.0%} modal damping",
+            )
+            ax.set_title(
+                f"{case_label(case)}, {name}: amplification {res.amplification[2]:.4f}",
+                fontsize=8,
+            )
+            ax.grid(alpha=0.3)
+            if c == 0:
+                ax.set_ylabel(r"$d\alpha$ ($\mu$rad)")
+            if r == 1:
+                ax.set_xlabel("time t (s)")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+    fig.suptitle(
+        f"Dynamic against quasi-static rotation of the platform along the paper's motion\n"
+        f"(finite: {finite_text})",
+        fontsize=9,
+    )
+    fig.tight_layout(rect=(0, 0.06, 1, 0.95))
+    png = out / "vibration_response.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    written.append(png)
+
+    amp = vib["amplification"]
+    cols = {"j_max [m/s^3]": amp["jerk"]}
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    for d, k in enumerate(amp["k_slider"]):
+        cols[f"amplification_d_alpha_k_slider_{k:.3g} [-]"] = amp["d_alpha"][d]
+        cols[f"amplification_dA_k_slider_{k:.3g} [-]"] = amp["dA"][d]
+        line = ax.plot(
+            amp["jerk"], amp["d_alpha"][d], "-o", ms=4, label=rf"$d\alpha$, k_slider {k:.3g} N/m"
+        )
+        ax.plot(
+            amp["jerk"],
+            amp["dA"][d],
+            ":s",
+            ms=3,
+            color=line[0].get_color(),
+            label=f"|dA|, k_slider {k:.3g} N/m",
+        )
+    ax.axhline(1.0, color="k", lw=0.6)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"jerk limit of the S-curve $j_{max}$ (m/s$^3$)")
+    ax.set_ylabel("dynamic amplification, max |dynamic| / max |quasi-static|")
+    ax.set_title(
+        "Case two along the paper's path: amplification against the jerk limit and the drive "
+        "stiffness\n(links of the struts' section, 2 % modal damping)",
+        fontsize=8,
+    )
+    ax.grid(alpha=0.3, which="both")
+    legend_below(ax)
+    png = out / "vibration_amplification.png"
+    write_csv(png.with_suffix(".csv"), cols)
+    save(fig, png)
+    written.append(png)
+    return written

@@ -29,7 +29,7 @@ from ..motion.trajectory import line_trajectory
 from ..plots import figures as plot_figures
 from ..plots.drawing import figure1
 from ..robot.manipulator import Manipulator
-from . import distribution_study, figures, stiffness_study
+from . import distribution_study, figures, stiffness_study, vibration_study
 
 
 # -- the study ---------------------------------------------------------------------------------
@@ -38,8 +38,10 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
 
     Returns ``{case: {"free", "loaded": SimulationResult, "payload+", "payload-": Payload}}``,
     the trajectory under the key ``"trajectory"``, the stiffness model beside Eq. 49
-    (:func:`pkmflex.paper.stiffness_study.run`) under ``"stiffness"`` and the force distributions
-    side by side (:func:`pkmflex.paper.distribution_study.run`) under ``"distributions"``.
+    (:func:`pkmflex.paper.stiffness_study.run`) under ``"stiffness"``, the force distributions
+    side by side (:func:`pkmflex.paper.distribution_study.run`) under ``"distributions"`` and
+    the elastic model's vibration (:func:`pkmflex.paper.vibration_study.run`) under
+    ``"vibration"``.
     """
     # imported here: the trajectory and simulation modules take their defaults from this one
 
@@ -88,6 +90,7 @@ def run(params: Parameters | None = None, study: PaperStudy = STUDY, progress=No
     runs["stiffness"] = stiffness_study.run(params, study, traj, runs)
 
     runs["distributions"] = distribution_study.run(params, study, traj, runs)
+    runs["vibration"] = vibration_study.run(params, study, traj)
     return runs
 
 
@@ -354,7 +357,10 @@ def reproduce(
     Beside the paper's figures: ``stiffness_d_alpha.png`` and ``stiffness_deflection.png``
     (with CSVs), the stiffness model beside Eq. 49, and ``distributions_d_alpha.png`` and
     ``distributions_payload.png`` (with CSVs), the force distributions over the redundant
-    actuators side by side; the maxima of both close the summary.
+    actuators side by side; ``vibration_frequency.png``, ``vibration_response.png`` and
+    ``vibration_amplification.png`` (with CSVs), the elastic model's lowest natural frequency
+    along the path, its dynamic against its quasi-static deflection, and the amplification
+    against the jerk limit and the drive stiffness; their numbers close the summary.
 
     Needs matplotlib (``pip install pkmflex[plot]``, or ``pkmflex[all]``).
     """
@@ -408,13 +414,21 @@ def reproduce(
 
     dist = runs["distributions"]
     figures.distribution_figures(out, runs["trajectory"].t, dist, payload_text, limits_text)
+    vib = runs["vibration"]
+    figures.vibration_figures(
+        out, runs["trajectory"].t, vib, stiffness_study.finite_text(vib["finite_parameters"])
+    )
     rows, lines = summary(runs, study)
     md = summary_markdown(rows, lines, setup_text(params, study, runs["trajectory"].duration))
     md += stiffness_study.summary_markdown(comp)
     md += distribution_study.summary_markdown(dist, study)
+    md += vibration_study.summary_markdown(vib)
     extra = stiffness_study.summary_columns(comp)
     more = distribution_study.summary_columns(dist)
-    rows = [{**row, **extra[row["case"]], **more[row["case"]]} for row in rows]
+    vibration = vibration_study.summary_columns(vib)
+    rows = [
+        {**row, **extra[row["case"]], **more[row["case"]], **vibration[row["case"]]} for row in rows
+    ]
     (out / "summary.md").write_text(md)
     write_csv(out / "summary.csv", {k: np.array([r[k] for r in rows]) for k in rows[0]})
     return md
