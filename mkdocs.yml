@@ -26,6 +26,7 @@ nav:
       - The paper's study: guide/paper-study.md
       - Force distributions: guide/force-distributions.md
       - Stiffness: guide/stiffness.md
+      - Vibration: guide/vibration.md
       - Motion, simulation and pictures: guide/motion.md
       - Machines of the family: guide/machines.md
       - The command line and its files: guide/command-line.md
