@@ -70,6 +70,7 @@ bench: venv
 	$(BIN)/python -m benchmarks.output
 	$(BIN)/python -m benchmarks.sweep
 	$(BIN)/python -m benchmarks.family --compile
+	$(BIN)/python -m benchmarks.vibration
 
 ## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
 reproduce: venv-run

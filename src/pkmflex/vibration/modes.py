@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from ..engine import kernels, poses
 from ..engine.batches import evaluate
@@ -31,7 +31,7 @@ FREE_TOL = 1.0e-12
 
 #: Samples per kernel call: the kernels write (k, S) rows, read back per sample, so a chunk
 #: stays in the cache.
-CHUNK = 1024
+CHUNK = 4000
 
 #: The kernel's verdicts per sample.
 OK, FREE, MASS = 0, 1, 2
@@ -133,39 +133,137 @@ def _message(P, i, verdict) -> str:
     return poses.invalid_message(P.T, i, why)
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _hypot(a, b):
+    """sqrt(a^2 + b^2) without the libm call where the squares cannot overflow."""
+    big = max(abs(a), abs(b))
+    if big < 1e150:
+        return math.sqrt(a * a + b * b)
+    return big * math.sqrt((a / big) ** 2 + (b / big) ** 2)
+
+
 @njit(cache=True, error_model="numpy")
-def _jacobi(A, V):
-    """Eigenvalues of the symmetric ``A`` (n x n, overwritten: its diagonal) and their vectors
-    into ``V`` (columns), by cyclic Jacobi rotations to round-off."""
-    n = A.shape[0]
-    for r in range(n):
-        for c in range(n):
-            V[r, c] = 1.0 if r == c else 0.0
-    for _ in range(60):
-        off, scale = 0.0, 0.0
-        for r in range(n):
-            scale += A[r, r] * A[r, r]
-            for c in range(r + 1, n):
-                off += A[r, c] * A[r, c]
-        if off <= 1e-30 * scale:  # off-diagonal below 1e-15 of the matrix: round-off
-            return
-        for a in range(n - 1):
-            for b in range(a + 1, n):
-                if A[a, b] == 0.0:
-                    continue
-                theta = (A[b, b] - A[a, a]) / (2.0 * A[a, b])
-                t = (1.0 if theta >= 0.0 else -1.0) / (abs(theta) + math.sqrt(theta * theta + 1.0))
-                cs = 1.0 / math.sqrt(t * t + 1.0)
-                sn = t * cs
-                for r in range(n):  # A <- A J
-                    ra, rb = A[r, a], A[r, b]
-                    A[r, a], A[r, b] = cs * ra - sn * rb, sn * ra + cs * rb
-                for c in range(n):  # A <- J^T A
-                    ac, bc = A[a, c], A[b, c]
-                    A[a, c], A[b, c] = cs * ac - sn * bc, sn * ac + cs * bc
-                for r in range(n):
-                    va, vb = V[r, a], V[r, b]
-                    V[r, a], V[r, b] = cs * va - sn * vb, sn * va + cs * vb
+def _symmetric_eigen(V, d, e):
+    """Eigenvalues ``d`` (n,) and eigenvectors (the columns of ``V``) of the symmetric matrix
+    given in ``V`` (n x n, overwritten): Householder reduction to tridiagonal form, then the
+    implicit QL iteration (EISPACK's tred2 and tql2, as in JAMA); ``e`` (n,) scratch. Not
+    sorted."""
+    n = d.size
+    for j in range(n):
+        d[j] = V[n - 1, j]
+    for i in range(n - 1, 0, -1):  # tred2
+        scale, h = 0.0, 0.0
+        for k in range(i):
+            scale += abs(d[k])
+        if scale == 0.0:
+            e[i] = d[i - 1]
+            for j in range(i):
+                d[j] = V[i - 1, j]
+                V[i, j] = 0.0
+                V[j, i] = 0.0
+        else:
+            for k in range(i):
+                d[k] /= scale
+                h += d[k] * d[k]
+            f = d[i - 1]
+            g = math.sqrt(h)
+            if f > 0.0:
+                g = -g
+            e[i] = scale * g
+            h -= f * g
+            d[i - 1] = f - g
+            for j in range(i):
+                e[j] = 0.0
+            for j in range(i):
+                f = d[j]
+                V[j, i] = f
+                g = e[j] + V[j, j] * f
+                for k in range(j + 1, i):
+                    g += V[k, j] * d[k]
+                    e[k] += V[k, j] * f
+                e[j] = g
+            f = 0.0
+            for j in range(i):
+                e[j] /= h
+                f += e[j] * d[j]
+            hh = f / (h + h)
+            for j in range(i):
+                e[j] -= hh * d[j]
+            for j in range(i):
+                f, g = d[j], e[j]
+                for k in range(j, i):
+                    V[k, j] -= f * e[k] + g * d[k]
+                d[j] = V[i - 1, j]
+                V[i, j] = 0.0
+        d[i] = h
+    for i in range(n - 1):  # accumulate the transformations
+        V[n - 1, i] = V[i, i]
+        V[i, i] = 1.0
+        h = d[i + 1]
+        if h != 0.0:
+            for k in range(i + 1):
+                d[k] = V[k, i + 1] / h
+            for j in range(i + 1):
+                g = 0.0
+                for k in range(i + 1):
+                    g += V[k, i + 1] * V[k, j]
+                for k in range(i + 1):
+                    V[k, j] -= g * d[k]
+        for k in range(i + 1):
+            V[k, i + 1] = 0.0
+    for j in range(n):
+        d[j] = V[n - 1, j]
+        V[n - 1, j] = 0.0
+    V[n - 1, n - 1] = 1.0
+    e[0] = 0.0
+    for i in range(1, n):  # tql2
+        e[i - 1] = e[i]
+    e[n - 1] = 0.0
+    f, tst1, eps = 0.0, 0.0, 2.0**-52
+    for l in range(n):  # noqa: E741 (EISPACK's name)
+        tst1 = max(tst1, abs(d[l]) + abs(e[l]))
+        m = l
+        while m < n - 1 and abs(e[m]) > eps * tst1:
+            m += 1
+        if m > l:
+            for _ in range(64):
+                g = d[l]
+                p = (d[l + 1] - g) / (2.0 * e[l])
+                r = _hypot(p, 1.0)
+                if p < 0.0:
+                    r = -r
+                d[l] = e[l] / (p + r)
+                d[l + 1] = e[l] * (p + r)
+                dl1 = d[l + 1]
+                h = g - d[l]
+                for i in range(l + 2, n):
+                    d[i] -= h
+                f += h
+                p = d[m]
+                c, c2, c3 = 1.0, 1.0, 1.0
+                el1 = e[l + 1]
+                s, s2 = 0.0, 0.0
+                for i in range(m - 1, l - 1, -1):
+                    c3, c2, s2 = c2, c, s
+                    g = c * e[i]
+                    h = c * p
+                    r = _hypot(p, e[i])
+                    e[i + 1] = s * r
+                    s = e[i] / r
+                    c = p / r
+                    p = c * d[i] - s * g
+                    d[i + 1] = h + s * (c * g + s * d[i])
+                    for k in range(n):
+                        h = V[k, i + 1]
+                        V[k, i + 1] = s * V[k, i] + c * h
+                        V[k, i] = c * V[k, i] - s * h
+                p = -s * s2 * c3 * el1 * e[l] / dl1
+                e[l] = s * p
+                d[l] = c * p
+                if not abs(e[l]) > eps * tst1:
+                    break
+        d[l] = d[l] + f
+        e[l] = 0.0
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -202,6 +300,23 @@ def _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
         _orthonormalize(U, n_u)
         n_u += 1
     n_r = n_u
+    if n_r == 0:  # no rigid element: T is the identity
+        for a in range(5):
+            for b in range(5):
+                U[a, b] = 1.0 if a == b else 0.0
+                Kr[a, b] = 0.0
+                Mr[a, b] = M[5 * a + b, i]
+        for e in range(m_all):
+            if keep[e]:
+                c_e = comp[e, i]
+                for a in range(5):
+                    ra = rows[5 * e + a, i] / c_e
+                    for b in range(a, 5):
+                        Kr[a, b] += ra * rows[5 * e + b, i]
+        for a in range(5):
+            for b in range(a):
+                Kr[a, b] = Kr[b, a]
+        return 0
     while n_u < 5:
         best, best_q = -1.0, 0
         for cand in range(5):
@@ -245,9 +360,10 @@ def _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _eigen(Kr, Mr, L, X, A, V, order, lam, Xm):
+def _eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew):
     """``Kr x = lam Mr x``: ``lam`` (k,) ascending, ``Xm`` (k, k) its mass-normalized vectors
-    (columns); a Cholesky factor ``L`` of ``Mr``, ``A = L^-1 Kr L^-T`` by Jacobi rotations.
+    (columns); a Cholesky factor ``L`` of ``Mr``, ``A = L^-1 Kr L^-T`` by
+    :func:`_symmetric_eigen` (``ev``, ``ew``: (k,) scratch).
     Returns OK, MASS (``Mr`` not positive definite) or FREE (an eigenvalue <= FREE_TOL times
     the largest)."""
     k = Kr.shape[0]
@@ -280,21 +396,25 @@ def _eigen(Kr, Mr, L, X, A, V, order, lam, Xm):
             A[a, b], A[b, a] = s, s
     if k == 1:
         V[0, 0] = 1.0
+        ev[0] = A[0, 0]
     else:
-        _jacobi(A, V)
+        for a in range(k):
+            for b in range(k):
+                V[a, b] = A[a, b]
+        _symmetric_eigen(V, ev, ew)
     top = 0.0
     for a in range(k):  # the order, ascending (insertion sort)
-        top = max(top, abs(A[a, a]))
+        top = max(top, abs(ev[a]))
         order[a] = a
         r = a
-        while r > 0 and A[order[r - 1], order[r - 1]] > A[a, a]:
+        while r > 0 and ev[order[r - 1]] > ev[a]:
             order[r] = order[r - 1]
             r -= 1
         order[r] = a
     verdict = OK
     for j in range(k):
         a = order[j]
-        lam[j] = A[a, a]
+        lam[j] = ev[a]
         if not lam[j] > FREE_TOL * top:
             verdict = FREE
         for r in range(k - 1, -1, -1):  # x = L^-T v
@@ -305,14 +425,39 @@ def _eigen(Kr, Mr, L, X, A, V, order, lam, Xm):
     return verdict
 
 
-@njit(cache=True, error_model="numpy")
+#: Samples per block of the compiled loop: each block (a thread's share) has its own scratch.
+BLOCK = 256
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
 def _modes(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag):
     """Per sample where ``valid``: the reduced system (:func:`_system`) and its eigenproblem
     (:func:`_eigen`): ``hz`` (S, k) ascending, ``shapes`` (S, len(rows_kept), k) the
     mass-normalized modes' rows ``rows_kept`` of z (the largest entry of each positive),
-    ``flag`` (S,) OK, FREE or MASS. NaN where not valid."""
-    k = hz.shape[1]
+    ``flag`` (S,) OK, FREE or MASS. NaN where not valid. Blocks of :data:`BLOCK` samples run
+    in parallel, each with its own scratch."""
     S = rows.shape[1]
+    for blk in prange((S + BLOCK - 1) // BLOCK):
+        _modes_block(
+            rows,
+            comp,
+            keep,
+            rigid,
+            M,
+            valid,
+            rows_kept,
+            hz,
+            shapes,
+            flag,
+            blk * BLOCK,
+            min(S, (blk + 1) * BLOCK),
+        )
+
+
+@njit(cache=True, error_model="numpy")
+def _modes_block(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag, lo, hi):
+    """:func:`_modes` for the samples ``lo:hi``."""
+    k = hz.shape[1]
     U = np.empty((5, 5))
     pe = np.empty(k)
     MT = np.empty((5, k))
@@ -323,11 +468,11 @@ def _modes(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag):
     V = np.empty((k, k))
     X = np.empty((k, k))
     Xm = np.empty((k, k))
-    lam = np.empty(k)
+    lam, ev, ew = np.empty(k), np.empty(k), np.empty(k)
     Zm = np.empty(5)
     order = np.empty(k, dtype=np.int64)
     two_pi = 2.0 * math.pi
-    for i in range(S):
+    for i in range(lo, hi):
         flag[i] = OK
         if not valid[i]:
             for j in range(k):
@@ -336,7 +481,7 @@ def _modes(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag):
                     shapes[i, r, j] = math.nan
             continue
         n_r = _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
-        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm)
+        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew)
         if flag[i] == MASS:
             continue
         for j in range(k):

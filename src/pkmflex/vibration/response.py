@@ -84,13 +84,13 @@ def _respond(rows, comp, keep, rigid, M, g, t, zeta, z, zd, zs, lowest, flag):
     L, X, A = np.empty((k, k)), np.empty((k, k)), np.empty((k, k))
     V, Xm = np.empty((k, k)), np.empty((k, k))
     MX = np.empty((k, k))
-    lam = np.empty(k)
+    lam, ev, ew = np.empty(k), np.empty(k), np.empty(k)
     order = np.empty(k, dtype=np.int64)
     zn, vn, an = np.zeros(5), np.zeros(5), np.zeros(5)
     beta, gamma = 0.25, 0.5
     for i in range(t.size):
         n_r = _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
-        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm)
+        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew)
         if flag[i] != OK:
             for r in range(5):
                 z[i, r], zd[i, r], zs[i, r] = math.nan, math.nan, math.nan
