@@ -71,9 +71,10 @@ def test_workspace_command_maps_distributions_and_stiffness(tmp_path, capsys):
         np.testing.assert_array_equal(f["d_alpha_min_deformation"], m.d_alpha_min_deformation)
         np.testing.assert_array_equal(f["k_min"], m.k_min)
     for name in design_figures.EXTRA_MAPS:
-        if name != "d_alpha_weighted":
+        if name not in ("d_alpha_weighted", "lowest_hz"):
             assert (out / f"ws_{name}.png").stat().st_size > 5000, name
     assert not (out / "ws_d_alpha_weighted.png").exists()
+    assert not (out / "ws_lowest_hz.png").exists()  # not asked for
 
 
 def test_workspace_command_in_the_plane_x_alpha(tmp_path):

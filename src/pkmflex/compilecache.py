@@ -22,10 +22,14 @@ from .engine.layout import records
 from .engine.quantities import QUANTITIES
 from .forces import exact, exact_payload
 from .model.machine import N_JOINTS
+from .motion.elastic_response import elastic_response
 from .motion.simulation import simulate
-from .motion.trajectory import paper_trajectory
+from .motion.trajectory import Trajectory, paper_trajectory
 from .robot.manipulator import Manipulator
 from .robot.states import random_states
+from .stiffness.springs import realistic_parameters
+from .vibration import modes as vibration_modes
+from .vibration import response as vibration_response
 
 
 def _cost(name):
@@ -43,8 +47,13 @@ KERNELS = tuple(sorted(kernels.__all__, key=_cost, reverse=True))
 #: ``generated/distribution.py`` with its one-pass chains), compiled as one unit by calling
 #: every strategy and payload mode on a few samples (about 1 min, measured from an empty cache).
 SOLVERS = "force-distributions"
-#: What :func:`warm_up` compiles by default: the solvers (the longest) first, then every kernel.
-TARGETS = (SOLVERS,) + KERNELS
+#: The elastic model (:mod:`pkmflex.vibration`: the family's kernels of three struts that it
+#: runs on, its eigenproblem and its integration in time), compiled as one unit by calling
+#: ``natural_frequencies`` and ``elastic_response`` on a few samples.
+VIBRATION = "vibration"
+#: What :func:`warm_up` compiles by default: the solvers (the longest) first, the elastic model,
+#: then every kernel.
+TARGETS = (SOLVERS, VIBRATION) + KERNELS
 
 #: What the command line's simulations call: the deformation's kernel (from the table of
 #: quantities), the inverse kinematics of the pose checks and, for poses close to a
@@ -86,6 +95,16 @@ def _signature(kernel):
 
 
 def _dispatchers(name):
+    if name == VIBRATION:
+        ks = kernels.family(3, note=False)
+        units = (vibration_modes, vibration_response)
+        own = [  # the functions inlined into others are never compiled on their own
+            v
+            for m in units
+            for v in vars(m).values()
+            if hasattr(v, "overloads") and v.targetoptions.get("inline") != "always"
+        ]
+        return own + [getattr(ks, k) for k in ("stiffness_elements", "elastic_mass")]
     if name == SOLVERS:
         units = (exact, exact_payload, kernels.distribution)
         return [v for m in units for v in vars(m).values() if hasattr(v, "overloads")]
@@ -142,11 +161,28 @@ def _compile_solvers() -> None:
             exact.general(*soa, robot.active, lim, 1.0 / lim**2, code, *out, np.arange(4))
 
 
+def _compile_vibration() -> None:
+    """The elastic model's modes (one and five) and its response, on a few samples."""
+    import numpy as np
+
+    for params in (None, realistic_parameters(Manipulator.paper_case("two").params)):
+        robot = Manipulator.paper_case("two", params)
+        robot.natural_frequencies(np.array([[0.0, 0.5, 0.0], [0.1, 0.5, 0.1]]))
+        t = np.linspace(0.0, 1e-4, 3)  # steps fine enough for the highest frequency
+        still = Trajectory.from_arrays(
+            t, np.tile([0.0, 0.5, 0.0], (3, 1)), np.zeros((3, 3)), np.zeros((3, 3))
+        )
+        elastic_response(robot, still)
+
+
 def compile_kernel(name: str) -> str:
     """Compile kernel ``name`` for the signature the runtime calls it with (into the cache);
-    :data:`SOLVERS` by calling them."""
+    :data:`SOLVERS` and :data:`VIBRATION` by calling them."""
     if name == SOLVERS:
         _compile_solvers()
+        return name
+    if name == VIBRATION:
+        _compile_vibration()
         return name
     k = getattr(kernels, name)
     k.compile(_signature(k))
@@ -159,8 +195,8 @@ def warm_up(names=TARGETS, processes: int | None = None, log=None) -> list[str]:
     Parameters
     ----------
     names : sequence of str
-        Kernels of :mod:`pkmflex.engine.kernels` and :data:`SOLVERS` (default: every one,
-        :data:`TARGETS`).
+        Kernels of :mod:`pkmflex.engine.kernels`, :data:`SOLVERS` and :data:`VIBRATION`
+        (default: every one, :data:`TARGETS`).
     processes : int, optional
         Worker processes (default: one per core, at most one per kernel); 1 compiles in this
         process.

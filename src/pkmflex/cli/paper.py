@@ -42,7 +42,8 @@ def cmd_reproduce(args) -> int:
         params = load_parameters(args.params, args.k)
         figures.require()  # a missing matplotlib before any work
         t_compile = time.perf_counter()
-        compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION)  # the study compares them
+        # the study compares the distributions and runs the elastic model
+        compilecache.ensure(compilecache.DISTRIBUTED_SIMULATION + (compilecache.VIBRATION,))
         t_compile = time.perf_counter() - t_compile
         md = paper.reproduce(
             out,

@@ -150,11 +150,12 @@ class KernelSet:
 
 
 @functools.cache
-def family(n_struts: int) -> KernelSet:
+def family(n_struts: int, note: bool = True) -> KernelSet:
     """The kernels of the family's machines with ``n_struts`` struts; the first time in a
-    process that some are not in Numba's cache, one line on stderr says so."""
+    process that some are not in Numba's cache, one line on stderr says so (``note=False``:
+    not)."""
     ks = KernelSet(machine.family(n_struts))
-    todo = ks.uncompiled()
+    todo = ks.uncompiled() if note else ()
     if todo:
         print(
             f"pkmflex: note: {len(todo)} kernel(s) of the machines with {n_struts} strut(s) are "

@@ -418,6 +418,8 @@ def vibration_figures(out_dir, t, vib: dict, finite_text: str) -> list:
     fig, ax = plt.subplots(figsize=(7.5, 5.0))
     for name, ls in (("rigid", "-"), ("finite", "--")):
         for case in cases:
+            if "hz" not in vib[name][case]:
+                continue  # the elastic model is singular (the summary says why)
             hz = vib[name][case]["hz"]
             cols[f"lowest_hz_{name}_{case} [Hz]"] = hz[:, 0]
             what = "rigid drives and links" if name == "rigid" else "finite drives and links"
@@ -439,8 +441,11 @@ def vibration_figures(out_dir, t, vib: dict, finite_text: str) -> list:
     fig, axes = plt.subplots(2, 3, figsize=(12.5, 7.2), sharex=True, squeeze=False)
     for r, name in enumerate(("rigid", "finite")):
         for c, case in enumerate(cases):
-            res = vib[name][case]["response"]
             ax = axes[r, c]
+            if "response" not in vib[name][case]:
+                ax.set_title(f"{case_label(case)}, {name}: not computed", fontsize=8)
+                continue
+            res = vib[name][case]["response"]
             tag = f"{name}_{case}"
             cols[f"d_alpha_dynamic_{tag} [rad]"] = res.dp[:, 2]
             cols[f"d_alpha_quasi_static_{tag} [rad]"] = res.dp_quasi_static[:, 2]

@@ -43,10 +43,21 @@ def _motion(study, robots, j_max=None):
     """The paper's path with ``j_max``, sampled for the elastic response of every one of
     ``robots`` (the most samples any needs, at least the study's)."""
     j_max = study.j_max if j_max is None else j_max
-    probe = line_trajectory(study.start, study.end, study.v_max, study.a_max, j_max, n=study.n)
+    probe = line_trajectory(study.start, study.end, study.v_max, study.a_max, j_max, n=1001)
     duration = float(probe.t[-1])
-    n = max([study.n] + [samples_needed(r, duration, RESOLUTION, probe.p[::10]) for r in robots])
+    # 2 % beyond what the probe's poses need: the highest frequency between them
+    need = [samples_needed(r, 1.02 * duration, RESOLUTION, probe.p) for r in robots]
+    n = max([study.n] + need)
     return line_trajectory(study.start, study.end, study.v_max, study.a_max, j_max, n=n)
+
+
+def _regular(robot, trajectory) -> bool:
+    """True if ``robot``'s elastic model is regular along ``trajectory``."""
+    try:
+        robot.natural_frequencies(trajectory.p)
+    except ValueError:
+        return False
+    return True
 
 
 def run(params: Parameters, study, trajectory) -> dict:
@@ -63,22 +74,33 @@ def run(params: Parameters, study, trajectory) -> dict:
         for name, par in (("rigid", params), ("finite", finite))
         for case in CASES
     }
-    motion = _motion(study, robots.values())
+    try:
+        motion = _motion(study, robots.values())
+    except ValueError:  # some elastic model is singular: sample for the others
+        regular = [r for r in robots.values() if _regular(r, trajectory)]
+        motion = _motion(study, regular)
     out["motion"] = motion
     for name in SETS:
         out[name] = {}
         for case in CASES:
             robot = robots[name, case]
-            out[name][case] = {
-                "hz": np.atleast_2d(robot.natural_frequencies(trajectory.p).hz),
-                "response": elastic_response(robot, motion, damping=DAMPING),
-            }
+            try:
+                out[name][case] = {
+                    "hz": np.atleast_2d(robot.natural_frequencies(trajectory.p).hz),
+                    "response": elastic_response(robot, motion, damping=DAMPING),
+                }
+            except ValueError as exc:  # the elastic model is singular for these parameters
+                out[name][case] = {"error": " ".join(str(exc).split())}
     amp_a = np.empty((len(DRIVES), len(JERKS)))
     amp_A = np.empty((len(DRIVES), len(JERKS)))
     for d, k_slider in enumerate(DRIVES):
         robot = Manipulator.paper_case("two", finite.replace(k_slider=k_slider))
         for j, jerk in enumerate(JERKS):
-            res = elastic_response(robot, _motion(study, [robot], jerk), damping=DAMPING)
+            try:
+                res = elastic_response(robot, _motion(study, [robot], jerk), damping=DAMPING)
+            except ValueError:
+                amp_a[d, j] = amp_A[d, j] = math.nan
+                continue
             amp_a[d, j] = res.amplification[2]
             dA = np.hypot(res.dp[:, 0], res.dp[:, 1])
             dA_qs = np.hypot(res.dp_quasi_static[:, 0], res.dp_quasi_static[:, 1])
@@ -98,6 +120,11 @@ def summary_columns(vib: dict) -> dict:
     for case in CASES:
         row = {}
         for name in SETS:
+            if "error" in vib[name][case]:
+                row[f"min_lowest_hz_{name} [Hz]"] = math.nan
+                row[f"max_lowest_hz_{name} [Hz]"] = math.nan
+                row[f"amplification_d_alpha_{name} [-]"] = math.nan
+                continue
             hz = vib[name][case]["hz"]
             res = vib[name][case]["response"]
             row[f"min_lowest_hz_{name} [Hz]"] = float(np.nanmin(hz[:, 0]))
@@ -126,13 +153,17 @@ def summary_markdown(vib: dict) -> str:
     ]
     for case in CASES:
         c = cols[case]
-        modes = vib["finite"][case]["hz"].shape[1]
+        modes = vib["finite"][case]["hz"].shape[1] if "hz" in vib["finite"][case] else 0
         out.append(
             f"| {case} | {c['min_lowest_hz_rigid [Hz]']:.1f} to {c['max_lowest_hz_rigid [Hz]']:.1f}"
             f" | {c['amplification_d_alpha_rigid [-]']:.4f} | "
             f"{c['min_lowest_hz_finite [Hz]']:.1f} to {c['max_lowest_hz_finite [Hz]']:.1f} | "
             f"{modes} | {c['amplification_d_alpha_finite [-]']:.4f} |"
         )
+    for name in SETS:
+        for case in CASES:
+            if "error" in vib[name][case]:
+                out.append(f"\n{case}, {name} set: not computed: {vib[name][case]['error']}")
     amp = vib["amplification"]
     out += [
         "",
@@ -145,7 +176,7 @@ def summary_markdown(vib: dict) -> str:
     for d, k in enumerate(amp["k_slider"]):
         cells = [f"{a:.4f} ({b:.4f})" for a, b in zip(amp["d_alpha"][d], amp["dA"][d])]
         out.append(f"| {k:.3g} | " + " | ".join(cells) + " |")
-    worst = float(np.max(amp["d_alpha"]))
+    worst = float(np.nanmax(amp["d_alpha"])) if np.isfinite(amp["d_alpha"]).any() else math.nan
     out += [
         "",
         f"The largest amplification of d_alpha in the table is {worst:.4f}: "

@@ -284,7 +284,7 @@ def _orthonormalize(U, n):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
+def sample_system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
     """Sample ``i``'s reduced system: ``U`` (5, 5) orthonormal rows, the rigid elements' rows
     (Gram-Schmidt) then the basis ``T`` of the motions they allow (rows ``n_r..4``, the unit
     vector with the largest residual in turn); ``Kr = sum_e (T^T a_e)(T^T a_e)^T / c_e`` over
@@ -360,7 +360,7 @@ def _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew):
+def sample_eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew):
     """``Kr x = lam Mr x``: ``lam`` (k,) ascending, ``Xm`` (k, k) its mass-normalized vectors
     (columns); a Cholesky factor ``L`` of ``Mr``, ``A = L^-1 Kr L^-T`` by
     :func:`_symmetric_eigen` (``ev``, ``ew``: (k,) scratch).
@@ -431,8 +431,8 @@ BLOCK = 256
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def _modes(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag):
-    """Per sample where ``valid``: the reduced system (:func:`_system`) and its eigenproblem
-    (:func:`_eigen`): ``hz`` (S, k) ascending, ``shapes`` (S, len(rows_kept), k) the
+    """Per sample where ``valid``: the reduced system (:func:`sample_system`) and its eigenproblem
+    (:func:`sample_eigen`): ``hz`` (S, k) ascending, ``shapes`` (S, len(rows_kept), k) the
     mass-normalized modes' rows ``rows_kept`` of z (the largest entry of each positive),
     ``flag`` (S,) OK, FREE or MASS. NaN where not valid. Blocks of :data:`BLOCK` samples run
     in parallel, each with its own scratch."""
@@ -480,8 +480,8 @@ def _modes_block(rows, comp, keep, rigid, M, valid, rows_kept, hz, shapes, flag,
                 for r in range(rows_kept.size):
                     shapes[i, r, j] = math.nan
             continue
-        n_r = _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
-        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew)
+        n_r = sample_system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
+        flag[i] = sample_eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew)
         if flag[i] == MASS:
             continue
         for j in range(k):

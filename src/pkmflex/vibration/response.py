@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .modes import FREE, MASS, OK, _eigen, _system
+from .modes import FREE, MASS, OK, sample_eigen, sample_system
 
 __all__ = ["respond", "OK", "FREE", "MASS"]
 
@@ -89,8 +89,8 @@ def _respond(rows, comp, keep, rigid, M, g, t, zeta, z, zd, zs, lowest, flag):
     zn, vn, an = np.zeros(5), np.zeros(5), np.zeros(5)
     beta, gamma = 0.25, 0.5
     for i in range(t.size):
-        n_r = _system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
-        flag[i] = _eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew)
+        n_r = sample_system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr)
+        flag[i] = sample_eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew)
         if flag[i] != OK:
             for r in range(5):
                 z[i, r], zd[i, r], zs[i, r] = math.nan, math.nan, math.nan
