@@ -327,3 +327,40 @@ def test_simulate_with_progress_writes_lines_to_a_log():
     lines = [ln for ln in r.stderr.splitlines() if ln.startswith("simulate: ")]
     assert lines and lines[-1] == "simulate: 100 % (3e+05 of 3e+05), done", r.stderr
     assert "\r" not in r.stderr
+
+
+def test_after_warm_up_the_public_calls_compile_nothing(tmp_path):
+    """Truth: Numba's own count of cache misses per dispatcher in a new process after
+    ``warm_up`` of the kernels these calls run: every public call with documented input types
+    (one pose, a batch from random_states, lists, float32, a trajectory) finds its
+    specialization in the cache."""
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    names = [
+        "full_chain_checked",
+        "deformation_chain_checked",
+        "inverse_kinematics",
+        "jacobian",
+        "generalized_forces_checked",
+    ]
+    warm = f"import pkmflex.compilecache as c; c.warm_up({names!r}, processes=1)"
+    subprocess.run([sys.executable, "-c", warm], check=True, env=env, capture_output=True)
+    calls = f"""
+import json, numpy as np, pkmflex as pf
+from pkmflex.engine import kernels
+robot = pf.Manipulator.paper_case("two")
+p, pd, pdd = pf.random_states(20000, robot=robot)
+robot.actuator_forces(p, pd, pdd)
+robot.actuator_forces(p[0], pd[0], pdd[0], f_ext=[100.0, 0.0, 0.0])
+robot.actuator_forces(p.astype(np.float32), pd.tolist(), pdd)
+robot.deformation(p, pd, pdd)
+robot.deformation(p[3], pd[3], pdd[3])
+robot.generalized_forces(p, pd, pdd)
+robot.inverse_kinematics(p)
+robot.jacobian(p[0])
+pf.simulate(robot, pf.paper_trajectory(n=101))
+print(json.dumps({{n: len(getattr(kernels, n).stats.cache_misses) for n in {names!r}}}))
+"""
+    r = subprocess.run([sys.executable, "-c", calls], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    misses = json.loads(r.stdout.strip().splitlines()[-1])
+    assert misses == dict.fromkeys(names, 0), misses

@@ -67,7 +67,8 @@ def _signature(kernel):
     """Numba signature of a kernel, read from its docstring as :mod:`pkmflex.engine.batches` passes
     the arguments: ``(k, N)`` batches as 2-D C arrays, ``(N,) records of k float64`` as
     :func:`pkmflex.engine.layout.records` views, ``(N,)`` float64 or int8 as 1-D C arrays and every
-    per-call vector (``theta``, ``w``, ``lim``) as a 1-D C array; all writable."""
+    per-call vector (``theta``, ``w``, ``lim``) as a 1-D C array; all writable but the pose
+    checks' limits, which :func:`pkmflex.engine.poses.limits` shares read-only."""
     import re
 
     import numba
@@ -87,6 +88,8 @@ def _signature(kernel):
             return numba.typeof(records(np.empty((1, int(m[1])))))
         if d.startswith("(N,) int8"):
             return types.int8[::1]
+        if "the limits of the pose checks" in d:  # one read-only vector per setting, shared
+            return types.Array(types.float64, 1, "C", readonly=True)
         if re.match(r"\(\d+, N\) float64", d):
             return types.float64[:, ::1]
         return types.float64[::1]
