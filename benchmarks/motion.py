@@ -56,6 +56,37 @@ def kernel_cases(robot, sizes, threads):
     return cases
 
 
+def path_cases(robot, n, threads):
+    """The paths around the kernels: ``paper_trajectory(n)`` and ``Trajectory.at`` over n
+    times, beside the full chain kernel on n samples in the same run."""
+    import pkmflex as pf
+    from pkmflex.engine import kernels
+
+    traj = pf.paper_trajectory(n=n)
+    times = np.linspace(0.0, traj.duration, n)
+    P, PD, PDD, F = harness.structure_of_arrays(harness.random_inputs(n, robot))
+    th, w = robot.theta, robot.active
+    tau_o, da, cc = np.empty((5, n)), np.empty((1, n)), np.empty((1, n))
+    t = threads[-1]
+    return [
+        Case(
+            "path_traj",
+            "paper_trajectory(n) (profile sampled, compiled)",
+            t,
+            n,
+            lambda: pf.paper_trajectory(n=n),
+        ),
+        Case("path_at", "Trajectory.at(t) over n times", t, n, lambda: traj.at(times)),
+        Case(
+            "path_chain",
+            "full_chain kernel (for scale)",
+            t,
+            n,
+            lambda: kernels.full_chain(P, PD, PDD, F, th, w, tau_o, da, cc),
+        ),
+    ]
+
+
 def rk4_cases(robot, batches, steps):
     """integrate(method="RK4") over a batch: ns per forward-dynamics evaluation."""
     import pkmflex as pf
@@ -141,6 +172,7 @@ def main(argv=None):
     sizes = (10**4, 10**5) if quick else (10**3, 10**5, 10**6)
     cases = kernel_cases(robot, sizes, harness.thread_counts())
     cases += rk4_cases(robot, (100, 10000) if not quick else (100, 1000), 100 if not quick else 20)
+    cases += path_cases(robot, 10**5 if quick else 10**6, harness.thread_counts())
     print(f"load average at start: {harness.load_average()}")
     harness.time_cases(cases, rounds, 0.05 if quick else 0.2, print)
     print("\n| variant | threads | N | ns/sample (median) | best |")
