@@ -106,3 +106,33 @@ def test_bad_endpoints():
         pf.line_trajectory((0.1, 0.4), (0.2, 0.4, 0.0))
     with pytest.raises(ValueError, match="finite"):
         pf.line_trajectory((0.1, np.nan, 0.0), (0.2, 0.4, 0.0))
+
+
+def test_the_compiled_sampler_is_each_segments_profile_on_its_line():
+    """Truth: each segment's Profile (NumPy's closed form) placed on its line by hand, at times
+    inside, on the boundaries and outside the motion."""
+    motion = pf.Trajectory.from_waypoints(
+        [[-0.4, 0.4, 0.0], [0.2, 0.6, 0.3], [0.2, 0.6, -0.2], [0.4, 0.4, 0.0]], n=101
+    ).profile
+    starts = np.concatenate([[0.0], np.cumsum([pr.duration for pr in motion.profiles])])
+    t = np.concatenate([np.linspace(-0.5, starts[-1] + 0.5, 3001), starts])
+    got = motion.sample(t)
+    travelled = 0.0
+    for k, pr in enumerate(motion.profiles):
+        last = k == len(motion.profiles) - 1
+        on = (t >= starts[k]) & ((t < starts[k + 1]) | last) if k else (t < starts[1])
+        sig, sd, sdd, sddd = pr(t[on] - starts[k])
+        d = motion.directions[k]
+        want = motion.waypoints[k] + sig[:, None] * d
+        at_end = t[on] >= starts[k + 1]
+        want[at_end] = motion.waypoints[k + 1]
+        np.testing.assert_array_equal(got["p"][on], want)
+        np.testing.assert_array_equal(got["pdot"][on], sd[:, None] * d)
+        np.testing.assert_array_equal(got["pddot"][on], sdd[:, None] * d)
+        if motion.moves_A[k]:
+            np.testing.assert_array_equal(got["s"][on], travelled + sig)
+            np.testing.assert_array_equal(got["sdddot"][on], sddd)
+            travelled += pr.length
+        else:
+            assert (got["s"][on] == travelled).all() and (got["sdot"][on] == 0).all()
+    assert not motion.moves_A[1]  # the turn in place is covered
