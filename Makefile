@@ -71,6 +71,7 @@ bench: venv
 	$(BIN)/python -m benchmarks.sweep
 	$(BIN)/python -m benchmarks.family --compile
 	$(BIN)/python -m benchmarks.vibration
+	$(BIN)/python -m benchmarks.opcost
 
 ## reproduce: the paper's Section 4 (Figs. 2-8, CSVs, summary) into $(OUT)/
 reproduce: venv-run

@@ -799,6 +799,8 @@ def _vector0(tau_mn, a0, b, act, lim, strategy, out_tau, out_d_alpha, out_s):
 def weighted_chain(p, pd, pdd, fext, theta, w, lim, wts, out_tau, out_d_alpha, out_s, out_margin, out_cond, out_checks):
     """Actuator forces tau (N) of the least tau^T W tau, W = diag(wts), in one pass for five active actuators: the redundancy chain (minimum-norm forces, the projector onto null(J_a^T) and d_alpha = a0 + b . tau) handed per sample to the template's program ``_sample2``; plus d_alpha at those forces, the force ratio s, a margin, the Frobenius condition number of J_a^T J_a and the quantities of the runtime's pose checks.
 
+    Operations per sample of the emitted expressions: 276 additions, 508 multiplications, 16 divisions, 7 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -1218,6 +1220,8 @@ def weighted_chain(p, pd, pdd, fext, theta, w, lim, wts, out_tau, out_d_alpha, o
 def min_deformation_chain(p, pd, pdd, fext, theta, w, lim, wts, out_tau, out_d_alpha, out_s, out_margin, out_cond, out_checks):
     """Actuator forces tau (N) of the least |d_alpha| with |tau_j| <= lim_j (ties by the least 2-norm), in one pass for five active actuators: the redundancy chain (minimum-norm forces, the projector onto null(J_a^T) and d_alpha = a0 + b . tau) handed per sample to the template's program ``_sample2``; plus d_alpha at those forces, the force ratio s, a margin, the Frobenius condition number of J_a^T J_a and the quantities of the runtime's pose checks.
 
+    Operations per sample of the emitted expressions: 276 additions, 508 multiplications, 16 divisions, 7 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -1636,6 +1640,8 @@ def min_deformation_chain(p, pd, pdd, fext, theta, w, lim, wts, out_tau, out_d_a
 @njit(parallel=True, cache=True, error_model="numpy")
 def min_max_force_chain(p, pd, pdd, fext, theta, w, lim, wts, out_tau, out_d_alpha, out_s, out_margin, out_cond, out_checks):
     """Actuator forces tau (N) of the least max_j |tau_j| / lim_j (ties by the least 2-norm), in one pass for five active actuators: the redundancy chain (minimum-norm forces, the projector onto null(J_a^T) and d_alpha = a0 + b . tau) handed per sample to the template's program ``_sample2``; plus d_alpha at those forces, the force ratio s, a margin, the Frobenius condition number of J_a^T J_a and the quantities of the runtime's pose checks.
+
+    Operations per sample of the emitted expressions: 276 additions, 508 multiplications, 16 divisions, 7 square roots, 2 sines and cosines.
 
     Parameters
     ----------

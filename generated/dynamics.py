@@ -110,6 +110,8 @@ def _validity_reason(r, d_alpha, u1, u2, u3, uj1, uj2, uj3, lim):
 def generalized_forces(p, pd, pdd, theta, out_Q):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).
 
+    Operations per sample of the emitted expressions: 148 additions, 266 multiplications, 12 divisions, 5 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -348,6 +350,8 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
 @njit(parallel=True, cache=True, error_model="numpy")
 def generalized_forces_checked(p, pd, pdd, theta, lim, out_Q, out_code):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43). Also writes each sample's reason code of the pose checks.
+
+    Operations per sample of the emitted expressions: 148 additions, 266 multiplications, 12 divisions, 5 square roots, 2 sines and cosines.
 
     Parameters
     ----------
@@ -595,6 +599,8 @@ def generalized_forces_checked(p, pd, pdd, theta, lim, out_Q, out_code):
 @njit(parallel=True, cache=True, error_model="numpy")
 def mass_matrix(p, theta, out_M):
     """Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part of Q (Eqs. 1-43 with pdot = 0, g = 0).
+
+    Operations per sample of the emitted expressions: 159 additions, 258 multiplications, 7 divisions, 5 square roots, 2 sines and cosines.
 
     Parameters
     ----------
@@ -846,6 +852,8 @@ def mass_matrix(p, theta, out_M):
 def bias_forces(p, pd, theta, out_C):
     """Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 (Eqs. 1-43).
 
+    Operations per sample of the emitted expressions: 125 additions, 247 multiplications, 12 divisions, 5 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -1069,6 +1077,8 @@ def bias_forces(p, pd, theta, out_C):
 @njit(parallel=True, cache=True, error_model="numpy")
 def gravity_forces(p, theta, out_G):
     """Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).
+
+    Operations per sample of the emitted expressions: 55 additions, 108 multiplications, 7 divisions, 5 square roots, 2 sines and cosines.
 
     Parameters
     ----------

@@ -47,6 +47,8 @@ def _cos(x):
 def forward_dynamics(p, pd, tau, fext, theta, w, out_pdd, out_cond_M):
     """Platform acceleration pddot (m/s^2, m/s^2, rad/s^2) from the actuator forces tau (N; inactive ones do not act) and the external wrench at A: pddot = M^-1 (J^T W tau + Q_ext - C - G), with M, C + G the inverse dynamics' own (Eqs. 1-43, 50); plus the Frobenius condition number of M.
 
+    Operations per sample of the emitted expressions: 320 additions, 527 multiplications, 13 divisions, 7 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)

@@ -47,6 +47,8 @@ def _cos(x):
 def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
     """Joint coordinates q = (q1, q2, l1, l2, l3) (m) and the sines and cosines of the link angles beta_i and strut angles phi_i from the pose (Eqs. 1-8).
 
+    Operations per sample of the emitted expressions: 17 additions, 19 multiplications, 5 divisions, 5 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -129,6 +131,8 @@ def inverse_kinematics(p, theta, out_q, out_beta_sc, out_phi_sc):
 @njit(parallel=True, cache=True, error_model="numpy")
 def jacobian(p, theta, out_J):
     """Jacobian J (5x3, row-major flat) with qdot = J pdot (Eqs. 9-15).
+
+    Operations per sample of the emitted expressions: 22 additions, 30 multiplications, 7 divisions, 5 square roots, 2 sines and cosines.
 
     Parameters
     ----------

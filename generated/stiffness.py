@@ -47,6 +47,8 @@ def _cos(x):
 def compliance(p, theta, w, out_C, out_cond):
     """Cartesian compliance C (3x3, row-major flat) at A in (x, y, alpha): dp = C w for a wrench w = (Fx, Fy, Mz) the springs take up (m/N, 1/N, rad/(N m)); 0 along rigid directions. Plus the Frobenius condition number of J_a^T J_a.
 
+    Operations per sample of the emitted expressions: 157 additions, 282 multiplications, 18 divisions, 7 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -264,6 +266,8 @@ def compliance(p, theta, w, out_C, out_cond):
 def stiffness_matrix(p, theta, w, out_K):
     """Cartesian stiffness K = C^-1 (3x3, row-major flat; N/m, N, N m/rad), valid only without a rigid chain (an actuated slider with rigid drive and link).
 
+    Operations per sample of the emitted expressions: 55 additions, 103 multiplications, 18 divisions, 5 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -405,6 +409,8 @@ def stiffness_matrix(p, theta, w, out_K):
 @njit(parallel=True, cache=True, error_model="numpy")
 def deflection(p, pd, pdd, fext, theta, w, out_dp, out_tau, out_link_force, out_slider_deviation, out_cond):
     """Platform displacement dp = C (Q_ext - Q) (m, m, rad) under the load the springs take up, the actuator forces, link tensions and slider deviations it needs, and the Frobenius condition number of J_a^T J_a.
+
+    Operations per sample of the emitted expressions: 337 additions, 604 multiplications, 21 divisions, 7 square roots, 2 sines and cosines.
 
     Parameters
     ----------
@@ -847,6 +853,8 @@ def deflection(p, pd, pdd, fext, theta, w, out_dp, out_tau, out_link_force, out_
 @njit(parallel=True, cache=True, error_model="numpy")
 def weighted_deformation_chain(p, pd, pdd, fext, theta, w, out_tau, out_u, out_u_joint, out_U, out_d_alpha, out_cond):
     """As ``deformation_chain`` (minimum-norm forces, Eqs. 44-48), with the least squares of Eq. 49 weighted by the strut chain stiffnesses 1/(l_i/(E0 SA) + 1/k) (the force-controlled counterpart of the stiffness model).
+
+    Operations per sample of the emitted expressions: 241 additions, 426 multiplications, 19 divisions, 7 square roots, 2 sines and cosines.
 
     Parameters
     ----------

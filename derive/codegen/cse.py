@@ -102,3 +102,81 @@ def count_ops(kernel) -> int:
         exprs += [o for _, outs in kernel.finish.quantities for o in outs]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="none")
     return int(sum(sp.count_ops(e) for _, e in repl) + sum(sp.count_ops(e) for e in reduced))
+
+
+#: The kinds of :func:`operation_counts`, in the order the kernels' docstrings state them.
+OPERATION_KINDS = ("additions", "multiplications", "divisions", "square roots", "sines and cosines")
+
+
+def operation_counts(kernel) -> dict:
+    """Operations per sample of the kernel's emitted expressions (the CSE schedule's named
+    quantities, temporaries and stores), by kind, as the printer writes them
+    (:mod:`derive.codegen.backends.numba.printer`): an n-term sum is n - 1 additions or
+    subtractions; a product of n factors n - 1 multiplications (a coefficient other than +-1
+    one more), its denominator one division; ``x**n`` n - 1 multiplications, a half power one
+    square root more, a quarter power two; ``sin``, ``cos`` one each; a rational coefficient is
+    a float literal, a factor like any other. Negations and the
+    hand-written code the kernel calls (the pose checks, a finishing program) are not counted."""
+    finish = kernel.finish
+    quantities = finish.quantities if finish is not None else []
+    s = schedule(kernel.defs, kernel.outputs, quantities)
+    exprs = [step[2] for step in s.body if step[0] == "let"] + [st[3] for st in s.stores]
+    exprs += [e for es in s.quantities.values() for e in es]
+    count = dict.fromkeys(OPERATION_KINDS, 0)
+
+    def power(e):
+        """The multiplications and roots of ``b**|e|``."""
+        whole, rest = divmod(abs(int(e.p)), int(e.q))
+        count["multiplications"] += max(whole - 1, 0) + (1 if whole and rest else 0)
+        if rest:
+            count["square roots"] += 1 if e.q == 2 else 2
+            if e.q == 4 and rest == 3:
+                count["multiplications"] += 1
+
+    def walk(x):
+        if x.is_Atom:
+            return
+        if x.is_Add:
+            count["additions"] += len(x.args) - 1
+        elif x.is_Mul:
+            coeff, factors = x.as_coeff_mul()
+            num = [f for f in factors if not (f.is_Pow and f.exp.is_negative)]
+            den = [f for f in factors if f.is_Pow and f.exp.is_negative]
+            count["multiplications"] += max(len(num) - 1, 0) + max(len(den) - 1, 0)
+            if abs(coeff) != 1 and num:  # a coefficient is a float literal: one factor more
+                count["multiplications"] += 1
+            if den:
+                count["divisions"] += 1
+            for f in num:
+                walk(f)
+            for f in den:
+                walk(f.base) if f.exp == -1 else power_of(f.base, -f.exp)
+            return
+        elif x.is_Pow and x.exp.is_Rational and x.exp.q in (1, 2, 4):
+            power(x.exp)
+            if x.exp.is_negative:
+                count["divisions"] += 1
+            walk(x.base)
+            return
+        elif x.func in (sp.sin, sp.cos):
+            count["sines and cosines"] += 1
+        for a in x.args:
+            walk(a)
+
+    def power_of(base, e):
+        power(e)
+        walk(base)
+
+    for e in exprs:
+        walk(sp.sympify(e))
+    return count
+
+
+def operations_text(kernel) -> str:
+    """The docstring's sentence of :func:`operation_counts`."""
+    c = operation_counts(kernel)
+    return (
+        "Operations per sample of the emitted expressions: "
+        + ", ".join(f"{c[k]} {k}" for k in OPERATION_KINDS)
+        + "."
+    )

@@ -3,7 +3,7 @@
 Template: derive/codegen/backends/numba/package.py
 """
 #: SHA-256 of the derivation's sources (derive/**/*.py) these files were emitted from.
-DERIVATION_SHA256 = "6818e7d0976d9e67ee3854289d162830ecb53e46b8f9d2f512f0f46ad1dc8565"
+DERIVATION_SHA256 = "98b51a06080dde588283fef08401d5fd4318fc0ed699a010ce8c81fe6cea7a36"
 
 # Numba caches compiled kernels next to these files, keyed by file; loaded under another module
 # name (``generated.chain`` instead of ``pkmflex.generated.chain``) a cache entry breaks every

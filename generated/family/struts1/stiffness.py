@@ -47,6 +47,8 @@ def _cos(x):
 def stiffness_elements(p, theta, out_rows, out_compliance):
     """Per element (the drives of sliders 1, 2, links 1, 2, then the struts), the row of its first-order elongation in z = (dx, dy, d_alpha, s1, s2) (m/m, m/rad) and its compliance (m/N; 0 if rigid): the equilibrium of the stiffness model is solved from them per sample.
 
+    Operations per sample of the emitted expressions: 21 additions, 25 multiplications, 7 divisions, 3 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -155,6 +157,8 @@ def stiffness_elements(p, theta, out_rows, out_compliance):
 @njit(parallel=True, cache=True, error_model="numpy")
 def elastic_mass(p, theta, out_M):
     """The consistent mass matrix of the elastic model in z = (dx, dy, d_alpha, s1, s2) (kg, kg m, kg m^2): every moving body's kinetic energy for the motion of z, each body on its pivot (MODEL.md, Vibration).
+
+    Operations per sample of the emitted expressions: 93 additions, 152 multiplications, 7 divisions, 3 square roots, 2 sines and cosines.
 
     Parameters
     ----------

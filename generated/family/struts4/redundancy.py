@@ -47,6 +47,8 @@ def _cos(x):
 def redundancy_chain(p, pd, pdd, fext, theta, w, out_tau, out_P, out_a0, out_b, out_cond):
     """Minimum-norm actuator forces tau (N), the orthogonal projector P onto the null space of J_a^T (joint order; every balancing tau is tau + P mu), the coefficients of d_alpha = a0 + b . tau (Eq. 49; b of q1, q2 is 0) and the Frobenius condition number of J_a^T J_a, in one pass.
 
+    Operations per sample of the emitted expressions: 431 additions, 711 multiplications, 14 divisions, 8 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)

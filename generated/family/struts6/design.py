@@ -47,6 +47,8 @@ def _cos(x):
 def design_chain(p, pd, pdd, fext, theta, w, out_q, out_cb, out_tau, out_tau_fx, out_d_alpha, out_d_alpha_fx, out_cond):
     """As ``full_chain``, with the joint coordinates q (m), cos(beta_i) and the exact slopes of tau (N/N) and d_alpha (rad/N) per unit horizontal force Fx at A (tau and d_alpha are affine in Fx), in one pass: everything a workspace map point or a sample of a design sweep needs.
 
+    Operations per sample of the emitted expressions: 523 additions, 828 multiplications, 16 divisions, 10 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)

@@ -110,6 +110,8 @@ def _validity_reason(r, d_alpha, u1, u2, u3, uj1, uj2, uj3, lim):
 def generalized_forces(p, pd, pdd, theta, out_Q):
     """Generalized force Q (N, N, N m) on p = (x, y, alpha) that inertia and gravity demand, J_a^T tau_a = Q - Q_ext (Eqs. 1-43).
 
+    Operations per sample of the emitted expressions: 356 additions, 519 multiplications, 12 divisions, 8 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -555,6 +557,8 @@ def generalized_forces(p, pd, pdd, theta, out_Q):
 @njit(parallel=True, cache=True, error_model="numpy")
 def mass_matrix(p, theta, out_M):
     """Mass matrix M(p) (3x3, row-major flat; kg, kg m, kg m^2): the pddot-linear part of Q (Eqs. 1-43 with pdot = 0, g = 0).
+
+    Operations per sample of the emitted expressions: 400 additions, 639 multiplications, 10 divisions, 8 square roots, 2 sines and cosines.
 
     Parameters
     ----------
@@ -1109,6 +1113,8 @@ def mass_matrix(p, theta, out_M):
 def bias_forces(p, pd, theta, out_C):
     """Velocity-product forces C(p, pdot) (N, N, N m): Q with pddot = 0, g = 0 (Eqs. 1-43).
 
+    Operations per sample of the emitted expressions: 303 additions, 495 multiplications, 12 divisions, 8 square roots, 2 sines and cosines.
+
     Parameters
     ----------
     p : (3, N) float64, rows (x, y, alpha)
@@ -1529,6 +1535,8 @@ def bias_forces(p, pd, theta, out_C):
 @njit(parallel=True, cache=True, error_model="numpy")
 def gravity_forces(p, theta, out_G):
     """Gravity forces G(p) (N, N, N m): Q with pdot = pddot = 0 (Eqs. 1-43).
+
+    Operations per sample of the emitted expressions: 159 additions, 223 multiplications, 10 divisions, 8 square roots, 2 sines and cosines.
 
     Parameters
     ----------

@@ -25,7 +25,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...catalog import input_arrays
-from ...cse import parts, schedule
+from ...cse import operations_text, parts, schedule
 from ...description import POSE_LIMITS
 from . import helpers
 from .printer import code
@@ -161,6 +161,8 @@ def render_kernel(k) -> str:
         '@njit(parallel=True, cache=True, error_model="numpy")',
         f"def {k.name}({', '.join(args)}):",
         f'    """{k.doc}',
+        "",
+        f"    {operations_text(k)}",
         "",
         "    Parameters",
         "    ----------",
