@@ -23,12 +23,12 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit, prange
 
 from ..engine import memory
 from ..model.errors import shown
 from ..model.study import PAPER_END, PAPER_START, STUDY
 from .profile import PHASES, plan_segment
+from .sampling import sample_motion
 from .trajectory_inputs import (
     ACCELERATION_COLUMNS,
     POSE_COLUMNS,
@@ -431,21 +431,21 @@ class Motion:
     def sample(self, t) -> dict:
         """The motion at times ``t`` (N,): ``{"p", "pdot", "pddot": (N, 3), "s", "sdot",
         "sddot", "sdddot": (N,)}``, s being the path length of A from the start (m). Compiled
-        (:func:`_sample_motion`), the profiles' closed form as :meth:`Profile.__call__` writes
-        it."""
+        (:func:`pkmflex.motion.sampling.sample_motion`), the profiles' closed form as
+        :meth:`Profile.__call__` writes it."""
         t = np.ascontiguousarray(t, dtype=np.float64)
         m = t.shape[0]
         out = {k: np.empty((m, 3)) for k in ("p", "pdot", "pddot")}
         out.update({k: np.empty(m) for k in ("s", "sdot", "sddot", "sdddot")})
-        _sample_motion(t, *self._tables, *out.values())
+        sample_motion(t, *self._tables, *out.values())
         return out
 
     @property
     def _tables(self) -> tuple:
-        """The arrays :func:`_sample_motion` takes: segment starts (K + 1,), per segment its
-        phase boundaries (K, 8), jerk (K, 7), a, v, s at the boundaries (K, 8), length (K,),
-        the path length travelled before it (K,), waypoints (K + 1, 3), directions (K, 3),
-        moves_A (K,)."""
+        """The arrays :func:`~pkmflex.motion.sampling.sample_motion` takes: segment starts
+        (K + 1,), per segment its phase boundaries (K, 8), jerk (K, 7), a, v, s at the
+        boundaries (K, 8), length (K,), the path length travelled before it (K,), waypoints
+        (K + 1, 3), directions (K, 3), moves_A (K,)."""
         cached = self.__dict__.get("_sample_tables")
         if cached is None:
             pr = self.profiles
@@ -655,65 +655,3 @@ def paper_trajectory(
     See :func:`line_trajectory`.
     """
     return line_trajectory(PAPER_START, PAPER_END, v_max=v_max, a_max=a_max, j_max=j_max, n=n)
-
-
-@njit(parallel=True, cache=True, error_model="numpy")
-def _sample_motion(
-    t,
-    starts,
-    bounds,
-    jerk,
-    acc,
-    vel,
-    pos,
-    length,
-    travelled,
-    waypoints,
-    directions,
-    moves,
-    out_p,
-    out_pd,
-    out_pdd,
-    out_s,
-    out_sd,
-    out_sdd,
-    out_sddd,
-):
-    """The motion at the times ``t`` (N,) (the tables of :attr:`Motion._tables`): per sample
-    its segment (the last whose start is at or before t), its phase (the last boundary at or
-    before t, at most the seventh), the profile's closed form (exact at rest before its start
-    and after its end), the pose on the segment's line and the path length of A."""
-    K = length.size
-    for i in prange(t.size):
-        ti = t[i]
-        k = 0
-        while k < K - 1 and starts[k + 1] <= ti:
-            k += 1
-        tk = ti - starts[k]
-        ph = 0
-        while ph < 6 and bounds[k, ph + 1] <= tk:
-            ph += 1
-        tau = tk - bounds[k, ph]
-        j, a, v, s0 = jerk[k, ph], acc[k, ph], vel[k, ph], pos[k, ph]
-        sig = s0 + tau * (v + tau * (0.5 * a + tau * j / 6.0))
-        sd = v + tau * (a + 0.5 * tau * j)
-        sdd = a + tau * j
-        sddd = j
-        if tk >= bounds[k, 7]:
-            sig, sd, sdd, sddd = length[k], 0.0, 0.0, 0.0
-        if tk <= 0.0:
-            sig, sd, sdd = 0.0, 0.0, 0.0
-        if tk < 0.0:
-            sddd = 0.0
-        end = ti >= starts[k + 1]
-        for c in range(3):
-            d = directions[k, c]
-            out_p[i, c] = waypoints[k + 1, c] if end else waypoints[k, c] + sig * d
-            out_pd[i, c] = sd * d
-            out_pdd[i, c] = sdd * d
-        if moves[k]:
-            out_s[i] = travelled[k] + sig
-            out_sd[i], out_sdd[i], out_sddd[i] = sd, sdd, sddd
-        else:
-            out_s[i] = travelled[k]
-            out_sd[i], out_sdd[i], out_sddd[i] = 0.0, 0.0, 0.0
