@@ -17,20 +17,18 @@ a case naming an actuator some design lacks is refused before any work.
 from __future__ import annotations
 
 import math
-import warnings
 
 import numpy as np
 
 from ..engine import poses
 from ..engine.batches import evaluate
-from ..model import errors
 from ..model.study import PAPER_CASES
-from ..robot.manipulator import Manipulator
 from . import metrics as mt
 from .fields import payload_limits
 from .machine_designs import MachineDesignTable, design_columns
 from .machine_designs import units as design_units
 from .path_statistics import UNITS as STAT_UNITS
+from .path_statistics import design_machine
 
 #: The case of every actuator of a design.
 ALL = "all"
@@ -118,14 +116,6 @@ def _unit(column: str) -> str:
 def units(n_struts: int, chosen=None) -> dict:
     """Unit of every column of a machine sweep (design columns and metrics)."""
     return {**design_units(n_struts), **columns(n_struts, mt.resolve(chosen))}
-
-
-def design_robot(machine, actuators, cond_max) -> Manipulator:
-    """The machine of a design, without the consistency warnings (the sweep reports its
-    designs' strut and column ranges itself)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", errors.PkmflexWarning)
-        return Manipulator(machine=machine, actuators=actuators, cond_max=cond_max)
 
 
 def design_metrics(robot, path, limits, n_struts: int) -> tuple:
@@ -229,7 +219,7 @@ def run_partition(
                 row.update(_invalid_metrics(wanted, path.n))
                 rows.append(row)
                 continue
-            robot = design_robot(machine, acts, limits.cond_max)
+            robot = design_machine(None, acts, limits.cond_max, machine)
             values, samples = design_metrics(robot, path, limits, n_struts)
             if values["n_invalid"] > 0:
                 row["status"] = values["first_reason"]

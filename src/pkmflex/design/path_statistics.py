@@ -446,13 +446,13 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
     return {"robot": robot, "values": v, "model_valid": ok, "code": code}
 
 
-def design_machine(params, actuators, cond_max) -> Manipulator:
-    """The machine of a design (``params``, ``actuators``, ``cond_max``), without the consistency
-    warnings (a sweep reports its designs' strut and column ranges itself)."""
+def design_machine(params, actuators, cond_max, machine=None) -> Manipulator:
+    """The machine of a design (``params``, or a machine of the family ``machine``, with
+    ``actuators`` and ``cond_max``), without the consistency warnings (a sweep reports its
+    designs' strut and column ranges itself)."""
     with warnings.catch_warnings():
-        # a sweep reports its designs' strut and column ranges itself
         warnings.simplefilter("ignore", errors.PkmflexWarning)
-        return Manipulator(params, actuators=actuators, cond_max=cond_max)
+        return Manipulator(params, actuators=actuators, cond_max=cond_max, machine=machine)
 
 
 # -- rows -----------------------------------------------------------------------------------------

@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from ..engine import inputs
-from ..model.errors import InvalidSampleError, shown
+from ..model.errors import shown
 from ..model.results import ElasticResponse
 from ..model.study import STUDY
 from ..robot.manipulator import Manipulator
@@ -109,19 +109,7 @@ def elastic_response(
         Fb, _ = inputs.as_batch("f_ext", f_ext)
         F = np.ascontiguousarray(inputs.match_batch("f_ext", Fb, n).T)
     Q = robot.generalized_forces(p, trajectory.pdot, trajectory.pddot)
-    hz = robot.natural_frequencies(p).hz  # refuses an invalid or singular pose by name
-    step = float(np.max(np.diff(t)))
-    top = float(np.max(hz[:, -1]))
-    need = 1.0 / (resolution * top)
-    if step > need * (1.0 + 1e-9):
-        i = int(np.argmax(hz[:, -1]))
-        samples = int(math.ceil((t[-1] - t[0]) / need)) + 1
-        raise ValueError(
-            f"the trajectory is too coarse for the elastic response: its step {step * 1e3:.4g} "
-            f"ms against the highest natural frequency {top:.4g} Hz (at sample {i}) needs a step "
-            f"of at most {need * 1e3:.4g} ms ({resolution} steps a period): give about {samples} "
-            "samples over the same motion"
-        )
+    robot.compliance(p)  # refuses an invalid pose (or a free direction of the chains) by name
     ks, theta = modes.family_arguments(robot)
     Pc = np.ascontiguousarray(p.T)
     rows, comp = ks.empty_outputs("stiffness_elements", n)
@@ -129,20 +117,21 @@ def elastic_response(
     (M,) = ks.empty_outputs("elastic_mass", n)
     ks.elastic_mass(Pc, theta, M)
     g = np.ascontiguousarray((F - Q).T)
-    z, _, zs, lowest, flag = response.respond(
-        rows,
-        comp,
-        present(robot._active),
-        modes.rigid_elements(robot),
-        M,
-        g,
-        np.asarray(t, float),
-        damping,
-    )
-    bad = np.flatnonzero(flag != response.OK)
-    if bad.size:  # natural_frequencies has refused these already; kept as a guard
-        raise InvalidSampleError(
-            f"the elastic model is singular at sample {int(bad[0])}", index=int(bad[0])
+    keep, rigid = present(robot._active), modes.rigid_elements(robot)
+    t = np.asarray(t, dtype=np.float64)
+    z, _, zs, hz, flag = response.respond(rows, comp, keep, rigid, M, g, t, damping)
+    modes.refuse(p, flag)  # a free direction or a mass not positive definite, by name
+    step = float(np.max(np.diff(t)))
+    top = float(np.max(hz[:, 1]))
+    need = 1.0 / (resolution * top)
+    if step > need * (1.0 + 1e-9):  # the run is thrown away: its steps miss the highest mode
+        i = int(np.argmax(hz[:, 1]))
+        samples = int(math.ceil((t[-1] - t[0]) / need)) + 1
+        raise ValueError(
+            f"the trajectory is too coarse for the elastic response: its step {step * 1e3:.4g} "
+            f"ms against the highest natural frequency {top:.4g} Hz (at sample {i}) needs a step "
+            f"of at most {need * 1e3:.4g} ms ({resolution} steps a period): give about {samples} "
+            "samples over the same motion"
         )
     d_alpha = robot.deformation(
         p, trajectory.pdot, trajectory.pddot, F, distribution=distribution, tau_max=tau_max
@@ -157,7 +146,7 @@ def elastic_response(
         slider_deviation=z[:, 3:],
         dp_quasi_static=qs,
         d_alpha_paper=d_alpha,
-        lowest_hz=lowest,
+        lowest_hz=hz[:, 0],
         amplification=amp,
         damping=float(damping),
         distribution=distribution,

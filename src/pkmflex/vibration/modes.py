@@ -104,19 +104,27 @@ def natural_frequencies(robot, p, on_invalid: str = "raise", progress=None):
     bad = np.flatnonzero(verdict != OK)
     if bad.size:
         hz[bad], shapes[bad] = np.nan, np.nan
-        code = np.zeros(S, dtype=np.int8) if report is None else report.code.copy()
+        if report is None:
+            refuse(P, verdict)
+        code = report.code.copy()
         reason = {FREE: poses.FREE, MASS: poses.BAD_RESULT}
         for i in bad:
             code[i] = reason[int(verdict[i])]
         first = _message(P, int(bad[0]), int(verdict[bad[0]]))
-        if report is None:
-            raise errors.InvalidSampleError(
-                first, index=int(bad[0]), reason=poses.REASONS[code[bad[0]]]
-            )
         earlier = report.first if not report.valid[: bad[0]].all() else None
         report = poses.report(code, earlier or first)
     out = Modes(hz[0] if single else hz, shapes[0] if single else shapes, names)
     return poses.Masked(out, report) if on_invalid == "mask" else out
+
+
+def refuse(P, verdict) -> None:
+    """Raise :class:`~pkmflex.InvalidSampleError` for the first sample of ``verdict`` (S,)
+    that is not OK (a free direction, a mass not positive definite), ``P`` (S, 3) the poses."""
+    bad = np.flatnonzero(verdict != OK)
+    if bad.size:
+        i = int(bad[0])
+        reason = poses.REASONS[poses.FREE if verdict[i] == FREE else poses.BAD_RESULT]
+        raise errors.InvalidSampleError(_message(P, i, int(verdict[i])), index=i, reason=reason)
 
 
 def _message(P, i, verdict) -> str:

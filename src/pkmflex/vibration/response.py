@@ -26,9 +26,9 @@ __all__ = ["respond", "OK", "FREE", "MASS"]
 
 
 def respond(rows, comp, keep, rigid, M, g, t, zeta):
-    """The response over the samples: ``(z, zdot, z_static, lowest_hz, flag)``, ``z``,
-    ``zdot``, ``z_static`` (S, 5) in z = (dx, dy, d_alpha, s1, s2) (m, rad; per second),
-    ``lowest_hz`` (S,) the lowest natural frequency, ``flag`` (S,) OK, FREE or MASS.
+    """The response over the samples: ``(z, zdot, z_static, hz, flag)``, ``z``, ``zdot``,
+    ``z_static`` (S, 5) in z = (dx, dy, d_alpha, s1, s2) (m, rad; per second), ``hz`` (S, 2)
+    the lowest and the highest natural frequency, ``flag`` (S,) OK, FREE or MASS.
 
     rows, comp, M : the kernels' element rows (5 m_all, S), compliances (m_all, S) and
         consistent masses (25, S); keep, rigid : (m_all,) bool, the elements present and rigid;
@@ -37,10 +37,10 @@ def respond(rows, comp, keep, rigid, M, g, t, zeta):
     """
     S = t.size
     z, zd, zs = np.empty((S, 5)), np.empty((S, 5)), np.empty((S, 5))
-    lowest = np.empty(S)
+    hz = np.empty((S, 2))
     flag = np.empty(S, dtype=np.int64)
-    _respond(rows, comp, keep, rigid, M, g, t, float(zeta), z, zd, zs, lowest, flag)
-    return z, zd, zs, lowest, flag
+    _respond(rows, comp, keep, rigid, M, g, t, float(zeta), z, zd, zs, hz, flag)
+    return z, zd, zs, hz, flag
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -72,7 +72,7 @@ def _cholesky_solve(A, b, L, x):
 
 
 @njit(cache=True, error_model="numpy")
-def _respond(rows, comp, keep, rigid, M, g, t, zeta, z, zd, zs, lowest, flag):
+def _respond(rows, comp, keep, rigid, M, g, t, zeta, z, zd, zs, hz, flag):
     k = 5 - int(np.sum(keep & rigid))
     U = np.empty((5, 5))
     pe, F, Feff = np.empty(k), np.empty(k), np.empty(k)
@@ -94,9 +94,10 @@ def _respond(rows, comp, keep, rigid, M, g, t, zeta, z, zd, zs, lowest, flag):
         if flag[i] != OK:
             for r in range(5):
                 z[i, r], zd[i, r], zs[i, r] = math.nan, math.nan, math.nan
-            lowest[i] = math.nan
+            hz[i, 0], hz[i, 1] = math.nan, math.nan
             continue
-        lowest[i] = math.sqrt(lam[0]) / (2.0 * math.pi)
+        hz[i, 0] = math.sqrt(lam[0]) / (2.0 * math.pi)
+        hz[i, 1] = math.sqrt(lam[k - 1]) / (2.0 * math.pi)
         for a in range(k):  # the load on the basis, T^T (g, 0, 0)
             acc = 0.0
             for r in range(3):
