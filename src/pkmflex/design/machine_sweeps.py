@@ -21,14 +21,13 @@ import math
 import numpy as np
 
 from ..engine import poses
-from ..engine.batches import evaluate
 from ..model.study import PAPER_CASES
 from . import metrics as mt
 from .fields import payload_limits
 from .machine_designs import MachineDesignTable, design_columns
 from .machine_designs import units as design_units
 from .path_statistics import UNITS as STAT_UNITS
-from .path_statistics import design_machine
+from .path_statistics import design_machine, design_samples
 
 #: The case of every actuator of a design.
 ALL = "all"
@@ -127,19 +126,7 @@ def design_metrics(robot, path, limits, n_struts: int) -> tuple:
     not actuate the joint; the metrics are taken over the samples where the model is defined
     (reason valid, slider off column, strut out of telescopic range), NaN if there are none.
     """
-    given = {"pdot": path.pdot.T, "pddot": path.pddot.T, "f_ext": path.f_ext.T}
-    model = evaluate(
-        robot, "design", path.p.T, "mask", check_columns=False, check_struts=False, **given
-    )
-    checked = evaluate(
-        robot,
-        "design",
-        path.p.T,
-        "mask",
-        check_columns=limits.check_columns,
-        check_struts=limits.check_struts,
-        **given,
-    )
+    model, checked = design_samples(robot, path, limits)
     code = checked.report.code
     ok, v = model.valid, model.value
     joints = robot.joints

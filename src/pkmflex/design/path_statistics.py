@@ -399,11 +399,10 @@ def design_bounds(values: np.ndarray) -> np.ndarray:
 
 
 # -- the exact path -------------------------------------------------------------------------------
-def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) -> dict:
-    """The statistics of one design through :func:`pkmflex.engine.batches.evaluate` (the checks'
-    definition); writes ``out`` (N_STATS,) as :func:`_path_stats` does and returns the
-    per-sample values (NaN where the model is not defined) with the reason codes."""
-    robot = design_machine(params, actuators, limits.cond_max)
+def design_samples(robot, path: Path, limits: Limits) -> tuple:
+    """``(model, checked)``: the ``design`` quantity of ``robot`` along ``path`` through
+    :func:`pkmflex.engine.batches.evaluate`, masked, without the column and strut checks (where
+    the model is defined) and with those of ``limits`` (the samples' reasons)."""
     given = {"pdot": path.pdot.T, "pddot": path.pddot.T, "f_ext": path.f_ext.T}
     model = evaluate(
         robot, "design", path.p.T, "mask", check_columns=False, check_struts=False, **given
@@ -417,6 +416,15 @@ def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) 
         check_struts=limits.check_struts,
         **given,
     )
+    return model, checked
+
+
+def exact_stats(params, actuators, path: Path, limits: Limits, out: np.ndarray) -> dict:
+    """The statistics of one design through :func:`pkmflex.engine.batches.evaluate` (the checks'
+    definition); writes ``out`` (N_STATS,) as :func:`_path_stats` does and returns the
+    per-sample values (NaN where the model is not defined) with the reason codes."""
+    robot = design_machine(params, actuators, limits.cond_max)
+    model, checked = design_samples(robot, path, limits)
     code = checked.report.code
     ok = model.valid
     v = model.value

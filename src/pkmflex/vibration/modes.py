@@ -368,6 +368,25 @@ def sample_system(rows, comp, keep, rigid, M, i, U, pe, MT, Kr, Mr):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def cholesky(A, L):
+    """The lower Cholesky factor ``L`` of the symmetric ``A`` (k, k) (the lower triangle
+    written); False if ``A`` is not positive definite."""
+    k = A.shape[0]
+    for a in range(k):
+        for b in range(a + 1):
+            acc = A[a, b]
+            for q in range(b):
+                acc -= L[a, q] * L[b, q]
+            if a == b:
+                if not acc > 0.0:
+                    return False
+                L[a, a] = math.sqrt(acc)
+            else:
+                L[a, b] = acc / L[b, b]
+    return True
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def sample_eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew):
     """``Kr x = lam Mr x``: ``lam`` (k,) ascending, ``Xm`` (k, k) its mass-normalized vectors
     (columns); a Cholesky factor ``L`` of ``Mr``, ``A = L^-1 Kr L^-T`` by
@@ -375,17 +394,8 @@ def sample_eigen(Kr, Mr, L, X, A, V, order, lam, Xm, ev, ew):
     Returns OK, MASS (``Mr`` not positive definite) or FREE (an eigenvalue <= FREE_TOL times
     the largest)."""
     k = Kr.shape[0]
-    for a in range(k):  # Cholesky Mr = L L^T
-        for b in range(a + 1):
-            acc = Mr[a, b]
-            for q in range(b):
-                acc -= L[a, q] * L[b, q]
-            if a == b:
-                if not acc > 0.0:
-                    return MASS
-                L[a, a] = math.sqrt(acc)
-            else:
-                L[a, b] = acc / L[b, b]
+    if not cholesky(Mr, L):
+        return MASS
     for b in range(k):  # X = L^-1 Kr
         for a in range(k):
             acc = Kr[a, b]

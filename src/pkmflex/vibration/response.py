@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .modes import FREE, MASS, OK, sample_eigen, sample_system
+from .modes import FREE, MASS, OK, cholesky, sample_eigen, sample_system
 
 __all__ = ["respond", "OK", "FREE", "MASS"]
 
@@ -47,17 +47,8 @@ def respond(rows, comp, keep, rigid, M, g, t, zeta):
 def _cholesky_solve(A, b, L, x):
     """``x = A^-1 b`` for a symmetric positive definite ``A`` (k, k); False if it is not."""
     k = A.shape[0]
-    for a in range(k):
-        for c in range(a + 1):
-            acc = A[a, c]
-            for q in range(c):
-                acc -= L[a, q] * L[c, q]
-            if a == c:
-                if not acc > 0.0:
-                    return False
-                L[a, a] = math.sqrt(acc)
-            else:
-                L[a, c] = acc / L[c, c]
+    if not cholesky(A, L):
+        return False
     for a in range(k):
         acc = b[a]
         for q in range(a):
